@@ -1,0 +1,29 @@
+# The core layers. Third-party headers stay in their room: SUNDIALS only in
+# simulation/cvode_integrator.cc, yaml-cpp/nlohmann-json only in io/, CLI11 only in app/.
+ninatune_layer(core
+  SOURCES core/input_error.cc
+  DEPS Eigen3::Eigen fmt::fmt)
+
+ninatune_layer(models SOURCES models/plant.cc DEPS ninatune::core)
+
+ninatune_layer(controllers
+  SOURCES controllers/reference.cc controllers/controller_config.cc
+  DEPS ninatune::models)
+
+ninatune_layer(simulation
+  SOURCES simulation/cvode_integrator.cc simulation/rk4_integrator.cc
+          simulation/closed_loop.cc simulation/simulator.cc simulation/open_loop_plant.cc
+  DEPS ninatune::controllers)
+target_link_libraries(ninatune_simulation PRIVATE SUNDIALS::cvode)
+
+ninatune_layer(metrics
+  SOURCES metrics/tracking_metrics.cc metrics/step_metrics.cc
+  DEPS ninatune::simulation)
+
+ninatune_layer(io
+  SOURCES io/yaml_reader.cc io/plant_file.cc io/gains_file.cc io/scenario_file.cc
+          io/trace_csv.cc io/metrics_json.cc io/atomic_file.cc io/reference_csv.cc
+  DEPS ninatune::metrics)
+target_link_libraries(ninatune_io PRIVATE ${NINATUNE_YAML_TARGET} nlohmann_json::nlohmann_json)
+
+add_subdirectory(app)

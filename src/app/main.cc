@@ -1,0 +1,57 @@
+// ninatune: from rig logs to verified, deployable NINA adaptive-controller gains.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <string>
+
+#include "src/app/commands.h"
+#include "src/core/check.h"
+#include "src/core/input_error.h"
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ninatune: identify a flexible-joint rig, tune, verify and export NINA gains"};
+  app.set_version_flag("--version", std::string("ninatune ") + NINATUNE_VERSION);
+  app.require_subcommand(1);
+  std::map<const CLI::App*, ninatune::app::CommandRunner> runners;
+  const auto add = [&](ninatune::app::CommandRunner runner) {
+    runners[app.get_subcommands({}).back()] = std::move(runner);
+  };
+  add(ninatune::app::RegisterSimulate(app));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    for (const CLI::App* sub : app.get_subcommands()) return runners.at(sub)();
+  } catch (const ninatune::core::InputError& e) {
+    fmt::print(stderr, "ninatune: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const ninatune::core::InvariantError& e) {
+    fmt::print(stderr, "ninatune: {}\n", e.what());
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "ninatune: error: {}\n", e.what());
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

@@ -1,0 +1,154 @@
+// ninatune simulate --plant P.yaml --gains G.yaml --scenario S.yaml [--mode continuous|sampled]
+//                   [--sample-time T] [--integrator cvode|rk4] [--jacobian difference|analytic]
+//                   [--rk4-step H] [--rtol R] [--atol A] [--budget S] --out DIR
+//
+// Writes DIR/trace.csv and DIR/metrics.json and prints a metrics table. A simulation that
+// ends early (diverged, solver_failed, non_finite, budget_exceeded) still writes both files,
+// the trace up to the failure and the typed status, and exits 1.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "src/app/commands.h"
+#include "src/app/output_directory.h"
+#include "src/core/input_error.h"
+#include "src/io/gains_file.h"
+#include "src/io/metrics_json.h"
+#include "src/io/plant_file.h"
+#include "src/io/scenario_file.h"
+#include "src/io/trace_csv.h"
+#include "src/metrics/tracking_metrics.h"
+#include "src/simulation/simulator.h"
+
+namespace ninatune::app {
+namespace {
+
+struct SimulateArguments {
+  std::string plant, gains, scenario, out;
+  std::string mode = "continuous";
+  std::string integrator = "cvode";
+  std::string jacobian = "difference";
+  double sample_time = 0.0;
+  double rk4_step = 2e-6;
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-8;
+  double budget = 0.0;
+};
+
+void PrintMetricsTable(const metrics::TraceMetrics& m) {
+  fmt::print("{:<9} {:>20} {:>7} {:>22} {:>7} {:>9} {:>9} {:>10} {:>11}\n", "subsystem",
+             "SSP (deg)", "CTP (s)", "SSE (N m)", "CTE (s)", "RMS (deg)", "max (deg)",
+             "peak tau", "TV (N m/s)");
+  for (const auto& [name, s] : m.subsystems) {
+    fmt::print("{:<9} {:>20} {:>7.3f} {:>22} {:>7.3f} {:>9.4f} {:>9.4f} {:>10.4g} {:>11.4g}\n",
+               name, fmt::format("[{:.4f}, {:.4f}]", s.ssp_deg.first, s.ssp_deg.second),
+               s.ctp_s, fmt::format("[{:.4g}, {:.4g}]", s.sse.first, s.sse.second), s.cte_s,
+               s.rms_deg, s.max_abs_deg, s.peak_tau, s.tau_tv_per_s);
+  }
+}
+
+int RunSimulate(const SimulateArguments& args) {
+  const io::PlantFile plant_file = io::LoadPlantFile(args.plant);
+  const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, args.plant);
+  const io::GainsFile gains = io::LoadGainsFile(args.gains);
+  const simulation::Scenario scenario = io::LoadScenarioFile(args.scenario);
+  io::CheckScenarioFitsPlant(scenario, plant, args.scenario);
+  if (gains.controller.num_joints() != models::NumJoints(plant)) {
+    throw core::InputError(args.gains, 0, "controller.subsystems",
+                           fmt::format("the plant {} has {} joint(s), the gains give {}",
+                                       args.plant, models::NumJoints(plant),
+                                       gains.controller.num_joints()));
+  }
+
+  simulation::SimulationOptions options;
+  options.integrator.kind =
+      args.integrator == "rk4" ? simulation::IntegratorKind::kRk4 : simulation::IntegratorKind::kCvode;
+  options.integrator.rk4_step = args.rk4_step;
+  options.integrator.analytic_jacobian = args.jacobian == "analytic";
+  options.integrator.relative_tolerance = args.relative_tolerance;
+  options.integrator.absolute_tolerance = args.absolute_tolerance;
+  options.wall_clock_budget = args.budget;
+  if (args.mode == "sampled") {
+    options.mode = simulation::ControlMode::kSampled;
+    if (args.sample_time > 0.0) {
+      options.sample_time = args.sample_time;
+    } else if (gains.controller.sample_time) {
+      options.sample_time = *gains.controller.sample_time;
+    } else {
+      throw core::InputError(args.gains, 0, "controller.sample_time",
+                             "sampled mode needs --sample-time or a sample_time in the gains file");
+    }
+  }
+  PrepareOutputDirectory(args.out, "--out");
+
+  const simulation::SimulationResult result =
+      simulation::Simulate(plant, gains.controller, scenario, options);
+  metrics::MetricsOptions metric_options;
+  metric_options.steady_state_start = scenario.steady_state_start;
+  metric_options.estimation_steady_start = scenario.estimation_steady_start;
+  const metrics::TraceMetrics metrics = metrics::ComputeTraceMetrics(
+      result.trace, metric_options, "nina", scenario.name, simulation::StatusName(result.status));
+  const std::filesystem::path out(args.out);
+  io::WriteTraceCsv((out / "trace.csv").string(), result.trace);
+  io::WriteMetricsJson((out / "metrics.json").string(), metrics);
+
+  fmt::print("scenario {} ({} mode{}), status {}, {:.3f} s simulated in {:.3f} s wall\n",
+             scenario.name, args.mode,
+             options.mode == simulation::ControlMode::kSampled
+                 ? fmt::format(", T_c = {:g} s", options.sample_time)
+                 : std::string(),
+             simulation::StatusName(result.status), result.end_time, result.wall_seconds);
+  fmt::print("integrator: {} steps, {} RHS, {} Jacobians, {} error-test failures\n",
+             result.counters.steps, result.counters.rhs_evaluations,
+             result.counters.jacobian_evaluations, result.counters.error_test_failures);
+  PrintMetricsTable(metrics);
+  fmt::print("wrote {} and {}\n", (out / "trace.csv").string(), (out / "metrics.json").string());
+  if (result.status != simulation::SimulationStatus::kOk) {
+    fmt::print(stderr, "ninatune: simulation ended early: {}: {}\n",
+               simulation::StatusName(result.status), result.message);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner RegisterSimulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArguments>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate the closed loop of one scenario");
+  cmd->add_option("--plant", args->plant, "Plant file (YAML)")->required();
+  cmd->add_option("--gains", args->gains, "Gains file (YAML)")->required();
+  cmd->add_option("--scenario", args->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--out", args->out, "Output directory for trace.csv and metrics.json")->required();
+  cmd->add_option("--mode", args->mode, "continuous or sampled")
+      ->check(CLI::IsMember({"continuous", "sampled"}))
+      ->capture_default_str();
+  cmd->add_option("--sample-time", args->sample_time,
+                  "Controller period T_c in s (sampled mode; default: the gains file's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--integrator", args->integrator, "cvode or rk4")
+      ->check(CLI::IsMember({"cvode", "rk4"}))
+      ->capture_default_str();
+  cmd->add_option("--jacobian", args->jacobian,
+                  "CVODE Jacobian: difference (quotients) or analytic (autodiff)")
+      ->check(CLI::IsMember({"difference", "analytic"}))
+      ->capture_default_str();
+  cmd->add_option("--rk4-step", args->rk4_step, "RK4 step in s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--rtol", args->relative_tolerance, "CVODE relative tolerance")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--atol", args->absolute_tolerance, "CVODE absolute tolerance")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--budget", args->budget, "Wall-clock budget in s (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  return [args] { return RunSimulate(*args); };
+}
+
+}  // namespace ninatune::app

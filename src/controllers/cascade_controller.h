@@ -1,0 +1,134 @@
+// The cascade of the paper's Figure 1 for a flexible-joint plant with n joints:
+//
+//   load side   the load law tracks alpha_r and outputs tau_alpha, the desired elastic
+//               torque (a link-side torque, saturated at the load limit);
+//   Eq. (51)    turns tau_alpha into the motor reference (beta_r, beta_r_dot), link side;
+//   motor side  the motor law tracks eta * beta_r on the motor shaft (eta = gear ratio; 1 on
+//               the two-link arm) and outputs the motor-shaft torque (saturated).
+//
+// Controller state layout: [load-law states | motor-law states | beta_r (n)]. In continuous
+// mode the state is integrated with the plant; in sampled mode Advance() updates it once per
+// period: adaptive estimates by forward Euler (what a digital controller runs), beta_r by
+// the exact zero-order-hold solution of Eq. (51).
+//
+// Thread safety: immutable; Evaluate() and Advance() are const and keep no state.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "src/controllers/controller_config.h"
+#include "src/controllers/nina_side.h"
+#include "src/core/check.h"
+#include "src/models/flexible_joint_dynamics.h"
+
+namespace ninatune::controllers {
+
+// Load-side reference for every joint, as scalars of the evaluation type.
+template <typename T>
+struct LoadReference {
+  models::JointVector<T> ref, ref_dot, ref_ddot;
+};
+
+template <typename T>
+struct CascadeOutputs {
+  SideResult<T> load;                 // tau_alpha in load.torque
+  SideResult<T> motor;                // motor-shaft torque in motor.torque
+  models::JointVector<T> beta_r;      // link side, rad
+  models::JointVector<T> beta_r_dot;  // link side, rad/s
+  models::JointVector<T> beta_input;  // c of Eq. (51): beta_r_dot = -(k_s/k_d) beta_r + c
+};
+
+class CascadeController {
+ public:
+  // `gear_ratio` per joint comes from the plant (a known hardware constant).
+  CascadeController(const ControllerConfig& config, std::vector<double> gear_ratio)
+      : config_(config),
+        gear_ratio_(std::move(gear_ratio)),
+        load_(config.load, config.load_torque_limit, config.conditional_integration),
+        motor_(config.motor, config.motor_torque_limit, config.conditional_integration) {
+    NINATUNE_CHECK(static_cast<int>(gear_ratio_.size()) == config.num_joints(),
+                   "one gear ratio per joint");
+    NINATUNE_CHECK(static_cast<int>(config.inverse_map.size()) == config.num_joints(),
+                   "one inverse map per joint");
+  }
+
+  int num_joints() const { return config_.num_joints(); }
+  int num_states() const { return load_.num_states() + motor_.num_states() + num_joints(); }
+  int beta_offset() const { return load_.num_states() + motor_.num_states(); }
+  const ControllerConfig& config() const { return config_; }
+  double gear_ratio(int joint) const { return gear_ratio_[joint]; }
+
+  // Adaptive estimates from the config; beta_r(0) = alpha(0) + tau_alpha(0)/k_s.
+  void InitialState(const LoadReference<double>& reference,
+                    const models::FlexibleJointState<double>& measured, double* state) const {
+    load_.InitialState(state);
+    motor_.InitialState(state + load_.num_states());
+    SideResult<double> load;
+    load_.Evaluate(LoadSignals(reference, measured), state, &load, static_cast<double*>(nullptr));
+    for (int j = 0; j < num_joints(); ++j) {
+      state[beta_offset() + j] =
+          InitialMotorReference(config_.inverse_map[j], measured.q[j], load.torque[j]);
+    }
+  }
+
+  // Control outputs and controller-state derivatives (`state_dot` may be null).
+  template <typename T>
+  void Evaluate(const LoadReference<T>& reference, const models::FlexibleJointState<T>& measured,
+                const T* state, CascadeOutputs<T>* out, T* state_dot) const {
+    const int n = num_joints();
+    load_.Evaluate(LoadSignals(reference, measured), state, &out->load, state_dot);
+    out->beta_r.resize(n);
+    out->beta_r_dot.resize(n);
+    out->beta_input.resize(n);
+    SideSignals<T> motor_in;
+    motor_in.ref.resize(n);
+    motor_in.ref_dot.resize(n);
+    motor_in.ref_ddot.setZero(n);  // not available to a model-free motor law
+    for (int j = 0; j < n; ++j) {
+      const InverseMap& map = config_.inverse_map[j];
+      const T beta_r = state[beta_offset() + j];
+      const T input = MotorReferenceInput(map, out->load.torque[j], measured.q[j], measured.q_dot[j]);
+      out->beta_r[j] = beta_r;
+      out->beta_input[j] = input;
+      out->beta_r_dot[j] = MotorReferenceRate(map, beta_r, input);
+      motor_in.ref[j] = T(gear_ratio_[j]) * beta_r;
+      motor_in.ref_dot[j] = T(gear_ratio_[j]) * out->beta_r_dot[j];
+      if (state_dot != nullptr) state_dot[beta_offset() + j] = out->beta_r_dot[j];
+    }
+    motor_in.position = measured.motor;
+    motor_in.velocity = measured.motor_dot;
+    motor_.Evaluate(motor_in, state + load_.num_states(), &out->motor,
+                    state_dot == nullptr ? nullptr : state_dot + load_.num_states());
+  }
+
+  // One sample period of a digital controller, given this sample's outputs and derivatives.
+  void Advance(const CascadeOutputs<double>& out, const double* state_dot, double period,
+               double* state) const {
+    for (int i = 0; i < beta_offset(); ++i) state[i] += period * state_dot[i];
+    for (int j = 0; j < num_joints(); ++j) {
+      double& beta_r = state[beta_offset() + j];
+      beta_r = StepMotorReference(config_.inverse_map[j], beta_r, out.beta_input[j], period);
+    }
+  }
+
+ private:
+  template <typename T>
+  static SideSignals<T> LoadSignals(const LoadReference<T>& reference,
+                                    const models::FlexibleJointState<T>& measured) {
+    SideSignals<T> in;
+    in.ref = reference.ref;
+    in.ref_dot = reference.ref_dot;
+    in.ref_ddot = reference.ref_ddot;
+    in.position = measured.q;
+    in.velocity = measured.q_dot;
+    return in;
+  }
+
+  ControllerConfig config_;
+  std::vector<double> gear_ratio_;
+  NinaSide load_;
+  NinaSide motor_;
+};
+
+}  // namespace ninatune::controllers

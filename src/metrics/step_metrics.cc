@@ -1,0 +1,82 @@
+#include "src/metrics/step_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+
+namespace ninatune::metrics {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Time at which the normalised response y first reaches `level` (y_k >= level), searching
+// samples [first, n); interpolated between the sample before and the crossing sample when
+// the sample before is in the range. nullopt if never reached.
+std::optional<double> FirstCrossing(const std::vector<double>& time, const std::vector<double>& y,
+                                    std::size_t first, std::size_t n, double level) {
+  for (std::size_t k = first; k < n; ++k) {
+    if (!(y[k] >= level)) continue;
+    if (k == first || !std::isfinite(y[k - 1]) || !std::isfinite(y[k])) return time[k];
+    const double fraction = (level - y[k - 1]) / (y[k] - y[k - 1]);
+    return time[k - 1] + fraction * (time[k] - time[k - 1]);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+StepMetrics ComputeStepMetrics(const std::vector<double>& time, const std::vector<double>& position,
+                               double initial, double final, double step_time,
+                               double settling_fraction) {
+  StepMetrics metrics{kNaN, kNaN, 0.0};
+  const double step = final - initial;
+  const std::size_t n = std::min(time.size(), position.size());
+  const auto end = time.begin() + static_cast<std::ptrdiff_t>(n);
+  const auto first_it = std::lower_bound(time.begin(), end, step_time);
+  const std::size_t first = static_cast<std::size_t>(first_it - time.begin());
+  if (!(step != 0.0) || !std::isfinite(step) || first >= n) return metrics;
+
+  // Normalised response: 0 at `initial`, 1 at `final`, whatever the step's sign.
+  std::vector<double> y(n, 0.0);
+  for (std::size_t k = first; k < n; ++k) y[k] = (position[k] - initial) / step;
+
+  // Rise time, 10 % -> 90 %.
+  const std::optional<double> t10 = FirstCrossing(time, y, first, n, 0.1);
+  const std::optional<double> t90 = FirstCrossing(time, y, first, n, 0.9);
+  if (t10 && t90) metrics.rise_time_s = *t90 - *t10;
+
+  // Settling time: |y - 1| <= settling_fraction from then on.
+  const double tolerance = std::abs(settling_fraction);
+  auto inside = [&](double value) { return std::abs(value - 1.0) <= tolerance; };  // NaN: outside
+  std::size_t k = n;  // one past the last sample outside the band
+  while (k > first && inside(y[k - 1])) --k;
+  if (k == first) {
+    metrics.settling_time_s = 0.0;
+  } else if (k < n) {
+    // Sample k - 1 is outside and sample k inside: interpolate to the boundary crossing.
+    const double outside_value = y[k - 1];
+    double entry_time = time[k];
+    if (std::isfinite(outside_value)) {
+      const double boundary = outside_value > 1.0 ? 1.0 + tolerance : 1.0 - tolerance;
+      const double fraction = (outside_value - boundary) / (outside_value - y[k]);
+      entry_time = time[k - 1] + fraction * (time[k] - time[k - 1]);
+    }
+    metrics.settling_time_s = entry_time - step_time;
+  }
+
+  // Overshoot, sampled maximum beyond `final`.
+  double peak = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = first; j < n; ++j) {
+    if (std::isnan(y[j])) {
+      peak = kNaN;
+      break;
+    }
+    peak = std::max(peak, y[j]);
+  }
+  metrics.overshoot_percent = std::isnan(peak) ? kNaN : 100.0 * std::max(0.0, peak - 1.0);
+  return metrics;
+}
+
+}  // namespace ninatune::metrics

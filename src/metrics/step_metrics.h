@@ -1,0 +1,38 @@
+// Step-response metrics (paper Section 6.3, Figure 8) of one subsystem's tracked position
+// against a step of its reference from `initial` to `final` at `step_time`.
+// With the normalised response y(t) = (q(t) - initial) / (final - initial), over the samples
+// with t >= step_time:
+//   rise time      10 % -> 90 % of the step: t(y first reaches 0.9) - t(y first reaches 0.1)
+//                  (s), NaN if either level is never reached
+//   settling time  last time |q - final| leaves settling_fraction (2 %) of |final - initial|
+//                  (s, from step_time): 0 if inside from step_time on, NaN if the last
+//                  sample is still outside (never settles within the record)
+//   overshoot      max excursion beyond `final`, percent of the step size:
+//                  100 max(0, max_t y(t) - 1)
+//
+// Conventions: level crossings (rise) and the band entry (settling) are linearly
+// interpolated between samples; if the first sample at or after step_time is already past
+// a level, that sample's time is the crossing. The overshoot is the sampled maximum. The
+// metrics do not depend on the step's sign. A zero-size step (final == initial) or no sample
+// at or after step_time gives NaN rise and settling times and 0 overshoot; a NaN position
+// sample counts as outside the settling band and makes the overshoot NaN. `time` is
+// increasing; vectors of different lengths are used over their common prefix.
+//
+// Thread safety: a pure function; safe to call concurrently.
+#pragma once
+
+#include <vector>
+
+namespace ninatune::metrics {
+
+struct StepMetrics {
+  double rise_time_s = 0.0;
+  double settling_time_s = 0.0;
+  double overshoot_percent = 0.0;
+};
+
+StepMetrics ComputeStepMetrics(const std::vector<double>& time, const std::vector<double>& position,
+                               double initial, double final, double step_time,
+                               double settling_fraction = 0.02);
+
+}  // namespace ninatune::metrics

@@ -1,0 +1,148 @@
+// Dynamics shared by every flexible-joint plant (DESIGN.md section 2), with the physically
+// consistent spring sign. For joint j, with q the link angle and qm the motor coordinate
+// (the motor-shaft angle; qm = eta * theta where theta is the motor angle on the link side):
+//
+//   elastic torque   tau_e = k_s (qm/eta - q) + k_d (qm_dot/eta - q_dot)
+//   link side        M(q) q_ddot + bias(q, q_dot) = tau_e + tau_dist
+//   motor shaft      J_m qm_ddot + b_m qm_dot + tau_c tanh(qm_dot/v_c) + tau_e/eta = tau_m
+//
+// `bias` holds Coriolis/centrifugal, gravity and link-side friction. The paper's Eq. (50)
+// prints tau_e = k_s (alpha - beta) + ...; with its Eq. (48)-(49) that spring pushes the
+// link away from the motor (a negative spring) and breaks action and reaction. Eq. (51),
+// the controller's inverse map, is the exact inverse of the sign used here.
+//
+// State layout of every flexible-joint plant with n joints: x = [q(n), qm(n), q_dot(n),
+// qm_dot(n)]. A model provides num_joints() (1 or 2), LinkTerms(), PotentialEnergy() and
+// Motor(j); it holds no state.
+#pragma once
+
+#include "src/core/smooth.h"
+#include "src/models/joint_types.h"
+
+namespace ninatune::models {
+
+// One joint's drive train, in motor-shaft units except the spring (link side).
+template <typename T>
+struct MotorSide {
+  T inertia;                    // J_m, kg m^2 on the motor shaft
+  T viscous_friction;           // b_m, N m s/rad on the motor shaft
+  T coulomb_friction;           // tau_c, N m on the motor shaft
+  double coulomb_velocity;      // v_c, rad/s: tanh transition of the Coulomb term
+  double gear_ratio;            // eta = motor-shaft angle / link-side motor angle (1: direct)
+  T stiffness;                  // k_s, N m/rad, link side
+  T damping;                    // k_d, N m s/rad, link side
+};
+
+// Everything the closed loop and the metrics need at one state.
+template <typename T>
+struct FlexibleJointTerms {
+  JointMatrix<T> mass;            // M(q), kg m^2
+  JointMatrix<T> mass_dot;        // dM/dt along q_dot
+  JointVector<T> bias;            // h + G + link friction, N m
+  JointVector<T> elastic_torque;  // tau_e, N m (link side)
+  JointVector<T> q_ddot;          // rad/s^2
+  JointVector<T> motor_ddot;      // qm_ddot, rad/s^2 (motor shaft)
+};
+
+// Splits a flat state into its four joint-space blocks.
+template <typename T>
+struct FlexibleJointState {
+  JointVector<T> q, motor, q_dot, motor_dot;
+
+  static FlexibleJointState FromArray(int n, const T* x) {
+    FlexibleJointState s;
+    s.q.resize(n);
+    s.motor.resize(n);
+    s.q_dot.resize(n);
+    s.motor_dot.resize(n);
+    for (int j = 0; j < n; ++j) {
+      s.q[j] = x[j];
+      s.motor[j] = x[n + j];
+      s.q_dot[j] = x[2 * n + j];
+      s.motor_dot[j] = x[3 * n + j];
+    }
+    return s;
+  }
+};
+
+template <typename Model, typename T>
+JointVector<T> ElasticTorque(const Model& model, const FlexibleJointState<T>& s) {
+  const int n = model.num_joints();
+  JointVector<T> tau_e(n);
+  for (int j = 0; j < n; ++j) {
+    const MotorSide<T> m = model.Motor(j);
+    tau_e[j] = m.stiffness * (s.motor[j] / T(m.gear_ratio) - s.q[j]) +
+               m.damping * (s.motor_dot[j] / T(m.gear_ratio) - s.q_dot[j]);
+  }
+  return tau_e;
+}
+
+// Evaluates the plant at state `s` driven by motor-shaft torques and link-side disturbance
+// torques (both size n).
+template <typename Model, typename T>
+void EvaluateFlexibleJoint(const Model& model, const FlexibleJointState<T>& s,
+                           const JointVector<T>& motor_torque,
+                           const JointVector<T>& link_disturbance, FlexibleJointTerms<T>* out) {
+  const int n = model.num_joints();
+  model.LinkTerms(s.q, s.q_dot, &out->mass, &out->mass_dot, &out->bias);
+  out->elastic_torque = ElasticTorque(model, s);
+  const JointVector<T> link_rhs = out->elastic_torque + link_disturbance - out->bias;
+  if (n == 1) {
+    out->q_ddot.resize(1);
+    out->q_ddot[0] = link_rhs[0] / out->mass(0, 0);
+  } else {
+    // 2x2 solve by Cramer's rule: exact, allocation-free and autodiff-friendly.
+    const JointMatrix<T>& m = out->mass;
+    const T det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    out->q_ddot.resize(2);
+    out->q_ddot[0] = (m(1, 1) * link_rhs[0] - m(0, 1) * link_rhs[1]) / det;
+    out->q_ddot[1] = (m(0, 0) * link_rhs[1] - m(1, 0) * link_rhs[0]) / det;
+  }
+  out->motor_ddot.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const MotorSide<T> m = model.Motor(j);
+    const T friction = m.viscous_friction * s.motor_dot[j] +
+                       m.coulomb_friction * core::SmoothSign(s.motor_dot[j], m.coulomb_velocity);
+    out->motor_ddot[j] =
+        (motor_torque[j] - friction - out->elastic_torque[j] / T(m.gear_ratio)) / m.inertia;
+  }
+}
+
+// x_dot = f(x, u, d) in the flat layout [q, qm, q_dot, qm_dot].
+template <typename Model, typename T>
+void FlexibleJointDerivative(const Model& model, const T* x, const JointVector<T>& motor_torque,
+                             const JointVector<T>& link_disturbance, T* x_dot,
+                             FlexibleJointTerms<T>* terms_out = nullptr) {
+  const int n = model.num_joints();
+  const FlexibleJointState<T> s = FlexibleJointState<T>::FromArray(n, x);
+  FlexibleJointTerms<T> terms;
+  EvaluateFlexibleJoint(model, s, motor_torque, link_disturbance, &terms);
+  for (int j = 0; j < n; ++j) {
+    x_dot[j] = s.q_dot[j];
+    x_dot[n + j] = s.motor_dot[j];
+    x_dot[2 * n + j] = terms.q_ddot[j];
+    x_dot[3 * n + j] = terms.motor_ddot[j];
+  }
+  if (terms_out != nullptr) *terms_out = terms;
+}
+
+// Total mechanical energy (kinetic + gravity + spring), J. Conserved when every damping and
+// friction term and every input torque is zero; tests rely on it.
+template <typename Model, typename T>
+T FlexibleJointEnergy(const Model& model, const T* x) {
+  const int n = model.num_joints();
+  const FlexibleJointState<T> s = FlexibleJointState<T>::FromArray(n, x);
+  JointMatrix<T> mass, mass_dot;
+  JointVector<T> bias;
+  model.LinkTerms(s.q, s.q_dot, &mass, &mass_dot, &bias);
+  T energy = T(0.5) * s.q_dot.dot(mass * s.q_dot) + model.PotentialEnergy(s.q);
+  for (int j = 0; j < n; ++j) {
+    const MotorSide<T> m = model.Motor(j);
+    const T deflection = s.motor[j] / T(m.gear_ratio) - s.q[j];
+    energy += T(0.5) * m.inertia * s.motor_dot[j] * s.motor_dot[j] +
+              T(0.5) * m.stiffness * deflection * deflection;
+  }
+  return energy;
+}
+
+}  // namespace ninatune::models

@@ -1,0 +1,67 @@
+#include "src/models/plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace ninatune::models {
+namespace {
+
+template <typename Params>
+std::vector<std::string> CheckSigns(const Params& p, std::initializer_list<std::string_view> positive) {
+  std::vector<std::string> problems;
+  for (const auto& field : Params::Fields()) {
+    const double value = p.*(field.member);
+    const bool must_be_positive =
+        std::find(positive.begin(), positive.end(), field.name) != positive.end();
+    if (!std::isfinite(value)) {
+      problems.push_back(fmt::format("{} must be finite, found {}", field.name, value));
+    } else if (must_be_positive && !(value > 0.0)) {
+      problems.push_back(fmt::format("{} must be > 0 {}, found {}", field.name, field.unit, value));
+    } else if (value < 0.0) {
+      problems.push_back(fmt::format("{} must be >= 0 {}, found {}", field.name, field.unit, value));
+    }
+  }
+  return problems;
+}
+
+}  // namespace
+
+std::string ModelName(const FlexiblePlant& plant) {
+  return std::holds_alternative<TwoLinkFlexibleArm<double>>(plant) ? "two_link_flexible_arm"
+                                                                    : "flexible_joint_rig";
+}
+
+std::vector<std::string> ValidityProblems(const TwoLinkParameters<double>& p) {
+  return CheckSigns(p, {"m_1", "m_2", "l_1", "l_2", "d_1", "d_2", "J_1", "J_2", "k_s1", "k_s2"});
+}
+
+std::vector<std::string> ValidityProblems(const RigParameters<double>& p) {
+  // g_load may be zero (a horizontal rig) but not negative; damping k_d must be > 0
+  // because Eq. (51) divides by it.
+  return CheckSigns(p, {"J_load", "k_s", "k_d", "J_motor"});
+}
+
+FlexiblePlant Perturb(const FlexiblePlant& plant, const PlantPerturbation& perturbation) {
+  if (perturbation.IsNominal()) return plant;
+  if (const auto* arm = std::get_if<TwoLinkFlexibleArm<double>>(&plant)) {
+    TwoLinkParameters<double> p = arm->parameters();
+    const double s = perturbation.link_length_scale;
+    p.l_1 *= s;
+    p.l_2 *= s;
+    p.d_1 *= s;
+    p.d_2 *= s;
+    p.m_2 *= perturbation.load_scale;
+    p.k_s1 *= perturbation.stiffness_scale;
+    p.k_s2 *= perturbation.stiffness_scale;
+    return TwoLinkFlexibleArm<double>(p, arm->link_inertia());
+  }
+  const auto& rig = std::get<FlexibleJointRig<double>>(plant);
+  RigParameters<double> p = rig.parameters();
+  p.J_load *= perturbation.load_scale;
+  p.g_load *= perturbation.load_scale;
+  p.k_s *= perturbation.stiffness_scale;
+  return FlexibleJointRig<double>(p, rig.constants());
+}
+
+}  // namespace ninatune::models

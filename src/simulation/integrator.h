@@ -1,0 +1,48 @@
+// Integrators of an OdeSystem: CVODE (BDF, dense direct solver; cvode_integrator.h) and a
+// fixed-step classical RK4 (rk4_integrator.h), the independent cross-check and the paper's
+// own integrator. Both advance the state to an output time and restart at a discontinuity.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "src/simulation/ode_system.h"
+#include "src/simulation/trace.h"
+
+namespace ninatune::simulation {
+
+enum class IntegratorKind { kCvode, kRk4 };
+
+struct IntegratorOptions {
+  IntegratorKind kind = IntegratorKind::kCvode;
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-8;
+  long max_steps = 2'000'000;      // CVODE steps over the whole simulation
+  int max_order = 5;               // BDF order cap (5 is CVODE's maximum)
+  // Use OdeSystem::Jacobian (exact, forward-mode autodiff) instead of CVODE's difference
+  // quotients. Off by default: on the Section 6 run the exact Jacobian was measured to take
+  // 3.6x the steps (19.0k vs 5.3k) and 4x the time of difference quotients
+  // (tests/bench, BM_Section6Continuous_CVODE*), although it agrees with central differences
+  // to 1e-7 (tests/simulation/closed_loop_test.cc).
+  bool analytic_jacobian = false;
+  double rk4_step = 2e-6;          // s
+};
+
+enum class IntegratorStatus { kOk, kSolverFailed, kRhsFailed, kRhsFatal, kTooMuchWork };
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Advances the state from the current time to `t_out` without stepping past `t_stop`
+  // (>= t_out); `x` receives the state at t_out.
+  virtual IntegratorStatus AdvanceTo(double t_out, double t_stop, double* x) = 0;
+  // Restarts at (t, x) after a discontinuity of the right-hand side.
+  virtual void Restart(double t, const double* x) = 0;
+  virtual SolverCounters counters() const = 0;
+  virtual std::string last_message() const = 0;
+};
+
+std::unique_ptr<Integrator> MakeIntegrator(OdeSystem* system, const IntegratorOptions& options,
+                                           double t0, const double* x0);
+
+}  // namespace ninatune::simulation

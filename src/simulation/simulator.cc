@@ -1,0 +1,400 @@
+#include "src/simulation/simulator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <random>
+
+#include "src/core/input_error.h"
+#include "src/simulation/closed_loop.h"
+
+namespace ninatune::simulation {
+namespace {
+
+using models::FlexibleJointState;
+using models::JointVector;
+
+class Stopwatch {
+ public:
+  double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Shared by both ODE systems: the wall-clock budget (checked every 64 RHS calls) and the
+// detection of non-finite derivatives (a recoverable failure, so CVODE retries smaller).
+class GuardedSystem : public OdeSystem {
+ public:
+  GuardedSystem(const Stopwatch& clock, double budget) : clock_(clock), budget_(budget) {}
+  bool budget_spent() const { return budget_spent_; }
+  bool saw_non_finite() const { return saw_non_finite_; }
+
+ protected:
+  int Guard(const double* x_dot) {
+    if (budget_ > 0.0 && (++calls_ & 63) == 0 && clock_.Seconds() > budget_) {
+      budget_spent_ = true;
+      return -1;
+    }
+    for (int i = 0; i < size(); ++i) {
+      if (!std::isfinite(x_dot[i])) {
+        saw_non_finite_ = true;
+        return 1;
+      }
+    }
+    return 0;
+  }
+
+ private:
+  const Stopwatch& clock_;
+  double budget_;
+  long calls_ = 0;
+  bool budget_spent_ = false;
+  bool saw_non_finite_ = false;
+};
+
+class ContinuousSystem : public GuardedSystem {
+ public:
+  ContinuousSystem(const ClosedLoop& loop, const Stopwatch& clock, double budget)
+      : GuardedSystem(clock, budget), loop_(loop) {}
+  int size() const override { return loop_.state_size(); }
+  int Derivative(double t, const double* x, double* x_dot) override {
+    loop_.Derivative(t, x, x_dot);
+    return Guard(x_dot);
+  }
+  bool HasJacobian() const override { return true; }
+  int Jacobian(double t, const double* x, double* jacobian) override {
+    loop_.Jacobian(t, x, jacobian);
+    const int n = size() * size();
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(jacobian[i])) return 1;
+    }
+    return 0;
+  }
+
+ private:
+  const ClosedLoop& loop_;
+};
+
+// The plant alone under the held motor torques of one sample period.
+class HeldTorqueSystem : public GuardedSystem {
+ public:
+  HeldTorqueSystem(const ClosedLoop& loop, const Stopwatch& clock, double budget)
+      : GuardedSystem(clock, budget), loop_(loop), torque_(JointVector<double>::Zero(loop.num_joints())) {}
+  int size() const override { return loop_.plant_state_size(); }
+  void Hold(const JointVector<double>& torque) { torque_ = torque; }
+  int Derivative(double t, const double* x, double* x_dot) override {
+    loop_.PlantDerivative(t, x, torque_, x_dot, nullptr);
+    return Guard(x_dot);
+  }
+
+ private:
+  const ClosedLoop& loop_;
+  JointVector<double> torque_;
+};
+
+void ValidateOptions(const SimulationOptions& o, const Scenario& s) {
+  auto positive = [](double v, const char* key) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw core::InputError("", 0, key, fmt::format("expected a positive finite number, found {}", v));
+    }
+  };
+  positive(s.duration, "scenario.duration");
+  positive(s.output_period, "scenario.output_period");
+  positive(o.integrator.relative_tolerance, "relative_tolerance");
+  positive(o.integrator.absolute_tolerance, "absolute_tolerance");
+  positive(o.divergence_bound, "divergence_bound");
+  if (o.integrator.kind == IntegratorKind::kRk4) positive(o.integrator.rk4_step, "rk4_step");
+  if (o.mode == ControlMode::kSampled) positive(o.sample_time, "sample_time");
+}
+
+class TraceRecorder {
+ public:
+  TraceRecorder(int num_joints, bool enabled) : enabled_(enabled) {
+    for (int j = 0; j < num_joints; ++j) {
+      for (bool motor : {false, true}) {
+        SubsystemTrace s;
+        s.name = controllers::SubsystemName(motor, j);
+        s.motor_side = motor;
+        s.joint = j;
+        trace_.subsystems.push_back(s);
+      }
+    }
+    trace_.elastic_torque.resize(num_joints);
+    trace_.disturbance.resize(num_joints);
+  }
+
+  void Record(double t, const Observation& obs) {
+    if (!enabled_) return;
+    trace_.time.push_back(t);
+    for (std::size_t i = 0; i < obs.subsystems.size(); ++i) {
+      const SubsystemObservation& o = obs.subsystems[i];
+      SubsystemTrace& s = trace_.subsystems[i];
+      s.ref.push_back(o.ref);
+      s.ref_dot.push_back(o.ref_dot);
+      s.q.push_back(o.q);
+      s.q_dot.push_back(o.q_dot);
+      s.e.push_back(o.e);
+      s.xi.push_back(o.xi);
+      s.tau.push_back(o.tau);
+      s.F.push_back(o.F);
+      s.F_hat.push_back(o.F_hat);
+      s.W_hat.push_back(o.W_hat);
+      s.Fs_hat.push_back(o.Fs_hat);
+      s.saturated.push_back(o.saturated ? 1 : 0);
+    }
+    for (std::size_t j = 0; j < obs.elastic_torque.size(); ++j) {
+      trace_.elastic_torque[j].push_back(obs.elastic_torque[j]);
+      trace_.disturbance[j].push_back(obs.disturbance[j]);
+    }
+  }
+
+  Trace Take() { return std::move(trace_); }
+
+ private:
+  bool enabled_;
+  Trace trace_;
+};
+
+bool AllFinite(const Observation& obs) {
+  for (const SubsystemObservation& o : obs.subsystems) {
+    for (double v : {o.ref, o.ref_dot, o.q, o.q_dot, o.e, o.xi, o.tau, o.F, o.F_hat}) {
+      if (!std::isfinite(v)) return false;
+    }
+  }
+  return true;
+}
+
+// Ends the run when the record shows a failure; returns true if the run goes on.
+bool Accept(double t, const Observation& obs, const SimulationOptions& options,
+            SimulationResult* result) {
+  if (!AllFinite(obs)) {
+    result->status = SimulationStatus::kNonFinite;
+    result->message = fmt::format("non-finite signal at t = {:.6g} s", t);
+    return false;
+  }
+  const double worst = std::max(obs.max_load_error, obs.max_motor_error);
+  if (worst > options.divergence_bound) {
+    result->status = SimulationStatus::kDiverged;
+    result->message = fmt::format(
+        "tracking error {:.4g} rad exceeds the divergence bound {:.4g} rad at t = {:.6g} s",
+        worst, options.divergence_bound, t);
+    return false;
+  }
+  return true;
+}
+
+// Maps an integrator failure onto the simulation's status.
+void Fail(IntegratorStatus status, const GuardedSystem& system, const Integrator& integrator,
+          SimulationResult* result) {
+  if (system.budget_spent()) {
+    result->status = SimulationStatus::kBudgetExceeded;
+    result->message = "wall-clock budget exceeded";
+  } else if (status == IntegratorStatus::kRhsFailed || system.saw_non_finite()) {
+    result->status = SimulationStatus::kNonFinite;
+    result->message = "non-finite state derivative: " + integrator.last_message();
+  } else {
+    result->status = SimulationStatus::kSolverFailed;
+    result->message = integrator.last_message();
+  }
+}
+
+bool OverBudget(const Stopwatch& clock, const SimulationOptions& options, SimulationResult* result) {
+  if (options.wall_clock_budget > 0.0 && clock.Seconds() > options.wall_clock_budget) {
+    result->status = SimulationStatus::kBudgetExceeded;
+    result->message = fmt::format("wall-clock budget of {:.3g} s exceeded", options.wall_clock_budget);
+    return true;
+  }
+  return false;
+}
+
+bool OverStepLimit(const Integrator& integrator, const SimulationOptions& options,
+                   SimulationResult* result) {
+  if (options.integrator.kind == IntegratorKind::kCvode &&
+      integrator.counters().steps > options.integrator.max_steps) {
+    result->status = SimulationStatus::kSolverFailed;
+    result->message = fmt::format("more than {} integrator steps", options.integrator.max_steps);
+    return true;
+  }
+  return false;
+}
+
+// Advances to t_end, stopping and restarting the solver at every breakpoint on the way
+// (a breakpoint at t_end itself included). Without a breakpoint ahead, the solver may step
+// past t_end up to `horizon` and interpolate back (a stop time at every output would cost
+// 3-7x the steps).
+IntegratorStatus AdvanceAcross(Integrator& integrator, const std::vector<double>& breakpoints,
+                               std::size_t* next, double t_end, double horizon, double* x) {
+  constexpr double kSameTime = 1e-12;  // s
+  while (*next < breakpoints.size() && breakpoints[*next] < t_end - kSameTime) {
+    const double t_break = breakpoints[(*next)++];
+    const IntegratorStatus status = integrator.AdvanceTo(t_break, t_break, x);
+    if (status != IntegratorStatus::kOk) return status;
+    integrator.Restart(t_break, x);
+  }
+  const bool break_at_end = *next < breakpoints.size() && breakpoints[*next] <= t_end + kSameTime;
+  const double t_stop =
+      *next < breakpoints.size() ? std::max(breakpoints[*next], t_end) : std::max(horizon, t_end);
+  const IntegratorStatus status = integrator.AdvanceTo(t_end, break_at_end ? t_end : t_stop, x);
+  if (status == IntegratorStatus::kOk && break_at_end) {
+    ++*next;
+    integrator.Restart(t_end, x);
+  }
+  return status;
+}
+
+void RunContinuous(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,
+                   TraceRecorder* recorder, SimulationResult* result) {
+  const Scenario& scenario = loop.scenario();
+  std::vector<double> x = loop.InitialState();
+  ContinuousSystem system(loop, clock, options.wall_clock_budget);
+  std::unique_ptr<Integrator> integrator = MakeIntegrator(&system, options.integrator, 0.0, x.data());
+  const std::vector<double> breakpoints = loop.Breakpoints();
+  std::size_t next_breakpoint = 0;
+
+  Observation obs = loop.ObserveContinuous(0.0, x.data());
+  if (!Accept(0.0, obs, options, result)) return;
+  recorder->Record(0.0, obs);
+  const long outputs = std::lround(std::ceil(scenario.duration / scenario.output_period - 1e-9));
+  for (long k = 1; k <= outputs; ++k) {
+    const double t_out = std::min(static_cast<double>(k) * scenario.output_period, scenario.duration);
+    const IntegratorStatus status = AdvanceAcross(*integrator, breakpoints, &next_breakpoint, t_out,
+                                                   scenario.duration, x.data());
+    result->counters = integrator->counters();
+    if (status != IntegratorStatus::kOk) {
+      Fail(status, system, *integrator, result);
+      return;
+    }
+    result->end_time = t_out;
+    obs = loop.ObserveContinuous(t_out, x.data());
+    if (!Accept(t_out, obs, options, result)) return;
+    recorder->Record(t_out, obs);
+    if (OverBudget(clock, options, result) || OverStepLimit(*integrator, options, result)) return;
+  }
+}
+
+// Sampled measurements: noise, encoder quantisation and the velocity estimate.
+class Sensor {
+ public:
+  Sensor(const MeasurementNoise& noise, int num_joints, double period)
+      : noise_(noise), n_(num_joints), period_(period), rng_(noise.seed) {}
+
+  FlexibleJointState<double> Measure(const double* plant_x) {
+    FlexibleJointState<double> m = FlexibleJointState<double>::FromArray(n_, plant_x);
+    if (noise_.IsClean()) return m;
+    for (int j = 0; j < n_; ++j) {
+      // A fixed draw order (four normals per joint and sample) keeps runs reproducible.
+      const double n_q = normal_(rng_), n_m = normal_(rng_), n_qd = normal_(rng_), n_md = normal_(rng_);
+      m.q[j] = Quantise(m.q[j] + noise_.load_position_std * n_q, noise_.load_encoder_counts);
+      m.motor[j] = Quantise(m.motor[j] + noise_.motor_position_std * n_m, noise_.motor_encoder_counts);
+      if (noise_.velocity_source == MeasurementNoise::VelocitySource::kDifference) {
+        if (previous_.q.size() > 0) {
+          m.q_dot[j] = (m.q[j] - previous_.q[j]) / period_;
+          m.motor_dot[j] = (m.motor[j] - previous_.motor[j]) / period_;
+        }
+      } else {
+        m.q_dot[j] += noise_.load_velocity_std * n_qd;
+        m.motor_dot[j] += noise_.motor_velocity_std * n_md;
+      }
+    }
+    previous_ = m;
+    return m;
+  }
+
+ private:
+  static double Quantise(double angle, int counts) {
+    if (counts <= 0) return angle;
+    const double resolution = 2.0 * 3.141592653589793 / counts;
+    return std::round(angle / resolution) * resolution;
+  }
+
+  MeasurementNoise noise_;
+  int n_;
+  double period_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  FlexibleJointState<double> previous_;
+};
+
+void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,
+                TraceRecorder* recorder, SimulationResult* result) {
+  const Scenario& scenario = loop.scenario();
+  const controllers::CascadeController& controller = loop.controller();
+  const double period = options.sample_time;
+  const std::vector<double> initial = loop.InitialState();
+  const int plant_size = loop.plant_state_size();
+  std::vector<double> plant_x(initial.begin(), initial.begin() + plant_size);
+  std::vector<double> state(initial.begin() + plant_size, initial.end());
+  std::vector<double> state_dot(state.size(), 0.0);
+  HeldTorqueSystem system(loop, clock, options.wall_clock_budget);
+  std::unique_ptr<Integrator> integrator =
+      MakeIntegrator(&system, options.integrator, 0.0, plant_x.data());
+  const std::vector<double> breakpoints = loop.Breakpoints();
+  std::size_t next_breakpoint = 0;
+  Sensor sensor(scenario.noise, loop.num_joints(), period);
+  const long stride = std::max(1L, std::lround(scenario.output_period / period));
+  const long samples = static_cast<long>(std::floor(scenario.duration / period + 1e-9));
+
+  for (long k = 0; k <= samples; ++k) {
+    const double t = static_cast<double>(k) * period;
+    const FlexibleJointState<double> measured = sensor.Measure(plant_x.data());
+    controllers::CascadeOutputs<double> outputs;
+    controller.Evaluate(loop.ReferenceAt(t), measured, state.data(), &outputs, state_dot.data());
+    if (k % stride == 0) {
+      const Observation obs = loop.ObserveSampled(t, plant_x.data(), outputs);
+      if (!Accept(t, obs, options, result)) return;
+      recorder->Record(t, obs);
+    }
+    result->end_time = t;
+    if (k == samples) break;
+    system.Hold(outputs.motor.torque);
+    if (k > 0) integrator->Restart(t, plant_x.data());
+    // The held torque changes at the next sample, so the solver must not step past it.
+    const double t_next = static_cast<double>(k + 1) * period;
+    const IntegratorStatus status = AdvanceAcross(*integrator, breakpoints, &next_breakpoint,
+                                                  t_next, t_next, plant_x.data());
+    result->counters = integrator->counters();
+    if (status != IntegratorStatus::kOk) {
+      Fail(status, system, *integrator, result);
+      return;
+    }
+    controller.Advance(outputs, state_dot.data(), period, state.data());
+    if (OverBudget(clock, options, result) || OverStepLimit(*integrator, options, result)) return;
+  }
+}
+
+}  // namespace
+
+const char* StatusName(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::kOk: return "ok";
+    case SimulationStatus::kDiverged: return "diverged";
+    case SimulationStatus::kSolverFailed: return "solver_failed";
+    case SimulationStatus::kNonFinite: return "non_finite";
+    case SimulationStatus::kBudgetExceeded: return "budget_exceeded";
+  }
+  return "unknown";
+}
+
+SimulationResult Simulate(const models::FlexiblePlant& plant,
+                          const controllers::ControllerConfig& controller,
+                          const Scenario& scenario, const SimulationOptions& options) {
+  ValidateOptions(options, scenario);
+  const Stopwatch clock;
+  const ClosedLoop loop(models::Perturb(plant, scenario.perturbation), controller, scenario);
+  TraceRecorder recorder(loop.num_joints(), options.record_trace);
+  SimulationResult result;
+  if (options.mode == ControlMode::kContinuous) {
+    RunContinuous(loop, options, clock, &recorder, &result);
+  } else {
+    RunSampled(loop, options, clock, &recorder, &result);
+  }
+  result.trace = recorder.Take();
+  result.wall_seconds = clock.Seconds();
+  return result;
+}
+
+}  // namespace ninatune::simulation

@@ -1,0 +1,41 @@
+// Runs one closed-loop scenario and records its trace (DESIGN.md section 4).
+//
+// Continuous mode: plant and controller states are one ODE, integrated by CVODE (or RK4) to
+// every output time; the solver restarts at each disturbance or reference discontinuity.
+// Sampled mode: every T_c the controller reads the (optionally noisy, quantised) measured
+// signals, computes its output and updates its states; the plant is integrated over the
+// period under the held torque (zero-order hold), the solver restarting at every sample.
+//
+// A simulation never aborts: CVODE failures, non-finite values, a tracking error beyond the
+// divergence bound and a spent wall-clock budget end it with a typed status, and the trace
+// up to that point is kept. Thread safety: Simulate() shares nothing between calls.
+#pragma once
+
+#include "src/controllers/controller_config.h"
+#include "src/models/plant.h"
+#include "src/simulation/integrator.h"
+#include "src/simulation/scenario.h"
+#include "src/simulation/trace.h"
+
+namespace ninatune::simulation {
+
+enum class ControlMode { kContinuous, kSampled };
+
+struct SimulationOptions {
+  ControlMode mode = ControlMode::kContinuous;
+  double sample_time = 1e-3;         // s, T_c (sampled mode)
+  IntegratorOptions integrator;
+  double wall_clock_budget = 0.0;    // s; 0 = no budget
+  // A load-side error, or a motor-side error referred to the link side, beyond this bound
+  // ends the run as `diverged` (rad).
+  double divergence_bound = 2.0 * 3.141592653589793;
+  bool record_trace = true;          // false: keep only the status, counters and end time
+};
+
+// Applies the scenario's plant perturbation, then simulates. Options are validated
+// (core::InputError on a bad value).
+SimulationResult Simulate(const models::FlexiblePlant& plant,
+                          const controllers::ControllerConfig& controller,
+                          const Scenario& scenario, const SimulationOptions& options);
+
+}  // namespace ninatune::simulation

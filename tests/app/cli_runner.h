@@ -1,0 +1,44 @@
+// Runs the ninatune executable as a user would (a shell command), capturing its exit code
+// and its combined output.
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+namespace ninatune::testing {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+inline CliResult RunNinatune(const std::string& arguments) {
+  const std::string command = std::string(NINATUNE_BINARY) + " " + arguments + " 2>&1";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    result.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+inline std::string SourcePath(const std::string& relative) {
+  return std::string(NINATUNE_SOURCE_DIR) + "/" + relative;
+}
+
+// A fresh, empty directory for one test.
+inline std::filesystem::path FreshDirectory(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ninatune_cli_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace ninatune::testing

@@ -1,0 +1,143 @@
+// The `ninatune simulate` contract: files written, exit codes of DESIGN.md section 9 and
+// messages that name the file and key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/app/cli_runner.h"
+
+namespace ninatune::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Arm() { return "--plant " + SourcePath("configs/plants/two_link_table1.yaml"); }
+std::string Table2() { return "--gains " + SourcePath("configs/gains/two_link_table2.yaml"); }
+
+// Replaces the value of the first `key:` line in a YAML text.
+void SetValue(std::string* text, const std::string& key, const std::string& value) {
+  const std::size_t at = text->find(key + ":");
+  ASSERT_NE(at, std::string::npos) << key;
+  const std::size_t end = text->find_first_of("#\n", at);
+  text->replace(at, end - at, key + ": " + value + " ");
+}
+
+// A copy of the Section 6 scenario shortened to `duration` seconds.
+std::string ShortScenario(const fs::path& dir, double duration) {
+  std::ifstream in(SourcePath("configs/scenarios/section6_sinusoid.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  SetValue(&text, "duration", std::to_string(duration));
+  SetValue(&text, "steady_state_start", std::to_string(duration / 2));
+  SetValue(&text, "estimation_steady_start", std::to_string(duration / 2));
+  const fs::path path = dir / "short.yaml";
+  std::ofstream(path) << text;
+  return "--scenario " + path.string();
+}
+
+std::string WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(SimulateCliTest, WritesTraceAndMetricsAndPrintsTable) {
+  const fs::path dir = FreshDirectory("ok");
+  const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2() + " " +
+                                  ShortScenario(dir, 0.5) + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "trace.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "metrics.json"));
+  EXPECT_NE(r.output.find("SSP (deg)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("motor_2"), std::string::npos) << r.output;
+  std::ifstream metrics(dir / "out" / "metrics.json");
+  std::string json((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"status\": \"ok\""), std::string::npos) << json;
+}
+
+TEST(SimulateCliTest, DivergingSampledRunWritesBothFilesAndExitsOne) {
+  const fs::path dir = FreshDirectory("diverged");
+  const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2() + " " + ShortScenario(dir, 0.5) +
+                                  " --mode sampled --sample-time 0.001 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(dir / "out" / "trace.csv"));
+  std::ifstream metrics(dir / "out" / "metrics.json");
+  std::string json((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"status\": \"diverged\""), std::string::npos) << json;
+}
+
+TEST(SimulateCliTest, MissingRequiredOptionIsUsageError) {
+  const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--scenario"), std::string::npos) << r.output;
+}
+
+TEST(SimulateCliTest, UnknownModeIsUsageError) {
+  const fs::path dir = FreshDirectory("mode");
+  const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2() + " " + ShortScenario(dir, 0.1) +
+                                  " --mode hybrid --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--mode"), std::string::npos) << r.output;
+}
+
+TEST(SimulateCliTest, MissingPlantFileNamesTheFile) {
+  const fs::path dir = FreshDirectory("missing");
+  const CliResult r = RunNinatune("simulate --plant " + (dir / "nope.yaml").string() + " " + Table2() +
+                                  " " + ShortScenario(dir, 0.1) + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("nope.yaml"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));
+}
+
+TEST(SimulateCliTest, NegativeInertiaNamesFileLineAndKey) {
+  const fs::path dir = FreshDirectory("negative");
+  std::ifstream in(SourcePath("configs/plants/two_link_table1.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  SetValue(&text, "J_1", "-2.2e-3");
+  const std::string plant = WriteFile(dir / "plant.yaml", text);
+  const CliResult r = RunNinatune("simulate --plant " + plant + " " + Table2() + " " +
+                                  ShortScenario(dir, 0.1) + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("plant.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("J_1"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));
+}
+
+TEST(SimulateCliTest, GainsForAnotherPlantAreRejected) {
+  const fs::path dir = FreshDirectory("mismatch");
+  const CliResult r = RunNinatune("simulate " + Arm() + " --gains " +
+                                  SourcePath("configs/gains/rig_table5.yaml") + " " +
+                                  ShortScenario(dir, 0.1) + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("rig_table5.yaml"), std::string::npos) << r.output;
+}
+
+TEST(SimulateCliTest, SampledModeWithoutPeriodIsRejected) {
+  const fs::path dir = FreshDirectory("period");
+  const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2() + " " + ShortScenario(dir, 0.1) +
+                                  " --mode sampled --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("sample_time"), std::string::npos) << r.output;
+}
+
+TEST(SimulateCliTest, OutputPathThatIsAFileIsRejectedBeforeSimulating) {
+  const fs::path dir = FreshDirectory("outfile");
+  const std::string file = WriteFile(dir / "taken", "x");
+  const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2() + " " + ShortScenario(dir, 0.1) +
+                                  " --out " + file);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("expected a directory"), std::string::npos) << r.output;
+}
+
+TEST(SimulateCliTest, NoSubcommandIsUsageError) {
+  EXPECT_EQ(RunNinatune("").exit_code, 2);
+  EXPECT_EQ(RunNinatune("frobnicate").exit_code, 2);
+}
+
+TEST(SimulateCliTest, HelpExitsZero) {
+  const CliResult r = RunNinatune("simulate --help");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--integrator"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace ninatune::testing

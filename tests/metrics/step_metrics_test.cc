@@ -1,0 +1,182 @@
+// Tests of the step-response metrics (paper Section 6.3) against closed-form responses:
+// a first-order lag, for which rise and settling times are exact logarithms, and an
+// underdamped second-order system, whose overshoot is exp(-zeta pi / sqrt(1 - zeta^2)) and
+// whose rise and settling times are roots of its closed-form response (bisection here).
+#include "src/metrics/step_metrics.h"
+
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace ninatune::metrics {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::vector<double> UniformTime(double t0, double t1, double dt) {
+  const auto count = static_cast<std::size_t>(std::llround((t1 - t0) / dt)) + 1;
+  std::vector<double> time(count);
+  for (std::size_t k = 0; k < count; ++k) time[k] = t0 + static_cast<double>(k) * dt;
+  return time;
+}
+
+std::vector<double> Sample(const std::vector<double>& time,
+                           const std::function<double(double)>& f) {
+  std::vector<double> values(time.size());
+  for (std::size_t k = 0; k < time.size(); ++k) values[k] = f(time[k]);
+  return values;
+}
+
+// Root of g in [a, b] with g(a) and g(b) of opposite signs.
+double Bisect(const std::function<double(double)>& g, double a, double b) {
+  const bool a_negative = g(a) < 0.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (a + b);
+    ((g(mid) < 0.0) == a_negative ? a : b) = mid;
+  }
+  return 0.5 * (a + b);
+}
+
+// Unit step response of w_n^2 / (s^2 + 2 zeta w_n s + w_n^2), 0 < zeta < 1.
+double SecondOrderStep(double t, double zeta, double w_n) {
+  if (t <= 0.0) return 0.0;
+  const double root = std::sqrt(1.0 - zeta * zeta);
+  const double w_d = w_n * root;
+  return 1.0 - std::exp(-zeta * w_n * t) / root * std::sin(w_d * t + std::acos(zeta));
+}
+
+// First-order lag y = 1 - e^{-(t - t_s)/T} after t_s, 0 before.
+double FirstOrderStep(double t, double time_constant, double step_time) {
+  return t < step_time ? 0.0 : 1.0 - std::exp(-(t - step_time) / time_constant);
+}
+
+TEST(StepMetricsTest, FirstOrderLagHasClosedFormRiseAndSettling) {
+  // y(t) = 0.1 at T ln(10/9), 0.9 at T ln 10: rise = T ln 9; |y - 1| = 0.02 at T ln 50.
+  constexpr double kT = 0.2, kStep = 0.5;
+  const std::vector<double> time = UniformTime(0.0, 3.0, 1e-4);
+  const std::vector<double> q = Sample(time, [](double t) { return FirstOrderStep(t, kT, kStep); });
+  const StepMetrics m = ComputeStepMetrics(time, q, 0.0, 1.0, kStep);
+  EXPECT_NEAR(m.rise_time_s, kT * std::log(9.0), 1e-6);
+  EXPECT_NEAR(m.settling_time_s, kT * std::log(50.0), 1e-6);
+  EXPECT_DOUBLE_EQ(m.overshoot_percent, 0.0);
+}
+
+TEST(StepMetricsTest, NegativeStepGivesTheSameMetrics) {
+  constexpr double kT = 0.2, kStep = 0.5, kInitial = 2.0, kFinal = -1.0;
+  const std::vector<double> time = UniformTime(0.0, 3.0, 1e-4);
+  const std::vector<double> q = Sample(time, [](double t) {
+    return kInitial + (kFinal - kInitial) * FirstOrderStep(t, kT, kStep);
+  });
+  const StepMetrics m = ComputeStepMetrics(time, q, kInitial, kFinal, kStep);
+  EXPECT_NEAR(m.rise_time_s, kT * std::log(9.0), 1e-6);
+  EXPECT_NEAR(m.settling_time_s, kT * std::log(50.0), 1e-6);
+  EXPECT_DOUBLE_EQ(m.overshoot_percent, 0.0);
+}
+
+TEST(StepMetricsTest, SettlingFractionIsAnOption) {
+  constexpr double kT = 0.2, kStep = 0.5;
+  const std::vector<double> time = UniformTime(0.0, 3.0, 1e-4);
+  const std::vector<double> q = Sample(time, [](double t) { return FirstOrderStep(t, kT, kStep); });
+  EXPECT_NEAR(ComputeStepMetrics(time, q, 0.0, 1.0, kStep, 0.05).settling_time_s,
+              kT * std::log(20.0), 1e-6);
+}
+
+TEST(StepMetricsTest, UnderdampedSecondOrderMatchesClosedForm) {
+  constexpr double kZeta = 0.3, kWn = 10.0;
+  auto y = [](double t) { return SecondOrderStep(t, kZeta, kWn); };
+  const std::vector<double> time = UniformTime(0.0, 3.0, 1e-4);
+  const StepMetrics m = ComputeStepMetrics(time, Sample(time, y), 0.0, 1.0, 0.0);
+
+  const double root = std::sqrt(1.0 - kZeta * kZeta);
+  EXPECT_NEAR(m.overshoot_percent, 100.0 * std::exp(-kZeta * kPi / root), 1e-4);
+
+  // y rises monotonically up to the peak time pi / w_d.
+  const double t_peak = kPi / (kWn * root);
+  const double t10 = Bisect([&](double t) { return y(t) - 0.1; }, 0.0, t_peak);
+  const double t90 = Bisect([&](double t) { return y(t) - 0.9; }, 0.0, t_peak);
+  EXPECT_NEAR(m.rise_time_s, t90 - t10, 1e-6);
+
+  // Settling: the last time |y - 1| = 0.02; the envelope e^{-zeta w_n t} / sqrt(1 - zeta^2)
+  // bounds it from above.
+  const double envelope_bound = std::log(1.0 / (0.02 * root)) / (kZeta * kWn);
+  auto excess = [&](double t) { return std::abs(y(t) - 1.0) - 0.02; };
+  double b = envelope_bound;
+  while (excess(b) <= 0.0) b -= 1e-5;  // backward scan to the last sample outside
+  const double t_settle = Bisect(excess, b, b + 1e-5);
+  EXPECT_LE(m.settling_time_s, envelope_bound);
+  EXPECT_NEAR(m.settling_time_s, t_settle, 1e-6);
+}
+
+TEST(StepMetricsTest, InterpolatesLevelCrossingsOnACoarseGrid) {
+  // y = min(t, 1) sampled every 0.25 s: 10 % at 0.1, 90 % at 0.9, inside 2 % from 0.98.
+  const std::vector<double> time = UniformTime(0.0, 2.0, 0.25);
+  const std::vector<double> q = Sample(time, [](double t) { return std::min(t, 1.0); });
+  const StepMetrics m = ComputeStepMetrics(time, q, 0.0, 1.0, 0.0);
+  EXPECT_NEAR(m.rise_time_s, 0.8, 1e-12);
+  EXPECT_NEAR(m.settling_time_s, 0.98, 1e-12);
+  EXPECT_DOUBLE_EQ(m.overshoot_percent, 0.0);
+}
+
+TEST(StepMetricsTest, SamplesBeforeStepTimeAreIgnored) {
+  // Before the step, q sits far beyond `final` (a would-be 500 % overshoot and an early
+  // "crossing" of both levels); after it, the first-order lag.
+  constexpr double kT = 0.2, kStep = 0.5;
+  const std::vector<double> time = UniformTime(0.0, 3.0, 1e-4);
+  const std::vector<double> q = Sample(time, [](double t) {
+    return t < kStep ? 6.0 : FirstOrderStep(t, kT, kStep);
+  });
+  const StepMetrics m = ComputeStepMetrics(time, q, 0.0, 1.0, kStep);
+  EXPECT_NEAR(m.rise_time_s, kT * std::log(9.0), 1e-6);
+  EXPECT_NEAR(m.settling_time_s, kT * std::log(50.0), 1e-6);
+  EXPECT_DOUBLE_EQ(m.overshoot_percent, 0.0);
+}
+
+TEST(StepMetricsTest, RiseTimeIsNaNWhenNinetyPercentIsNeverReached) {
+  const std::vector<double> time = UniformTime(0.0, 3.0, 1e-3);
+  const std::vector<double> q =
+      Sample(time, [](double t) { return 0.8 * (1.0 - std::exp(-5.0 * t)); });
+  const StepMetrics m = ComputeStepMetrics(time, q, 0.0, 1.0, 0.0);
+  EXPECT_TRUE(std::isnan(m.rise_time_s));
+  EXPECT_TRUE(std::isnan(m.settling_time_s));  // never within 2 % of final
+  EXPECT_DOUBLE_EQ(m.overshoot_percent, 0.0);
+}
+
+TEST(StepMetricsTest, SettlingTimeIsNaNWhenStillOscillatingAtTheEnd) {
+  // y = 1 - cos(w t): rises (rise time = (acos(0.1) - acos(0.9)) / w), overshoots by 100 %
+  // and never settles.
+  constexpr double kW = 2.0 * kPi;
+  const std::vector<double> time = UniformTime(0.0, 3.0, 1e-4);
+  const std::vector<double> q = Sample(time, [](double t) { return 1.0 - std::cos(kW * t); });
+  const StepMetrics m = ComputeStepMetrics(time, q, 0.0, 1.0, 0.0);
+  EXPECT_NEAR(m.rise_time_s, (std::acos(0.1) - std::acos(0.9)) / kW, 1e-6);
+  EXPECT_TRUE(std::isnan(m.settling_time_s));
+  EXPECT_NEAR(m.overshoot_percent, 100.0, 1e-6);
+}
+
+TEST(StepMetricsTest, ResponseAlreadyAtFinalHasZeroTimes) {
+  const std::vector<double> time = UniformTime(0.0, 1.0, 0.1);
+  const std::vector<double> q(time.size(), 1.0);
+  const StepMetrics m = ComputeStepMetrics(time, q, 0.0, 1.0, 0.3);
+  EXPECT_DOUBLE_EQ(m.rise_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(m.settling_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(m.overshoot_percent, 0.0);
+}
+
+TEST(StepMetricsTest, DegenerateInputsGiveNaNTimesAndNoOvershoot) {
+  const std::vector<double> time = UniformTime(0.0, 1.0, 0.1);
+  const std::vector<double> q(time.size(), 1.0);
+  for (const StepMetrics& m : {ComputeStepMetrics(time, q, 1.0, 1.0, 0.0),  // zero step
+                               ComputeStepMetrics(time, q, 0.0, 1.0, 5.0),  // step after end
+                               ComputeStepMetrics({}, {}, 0.0, 1.0, 0.0)}) {
+    EXPECT_TRUE(std::isnan(m.rise_time_s));
+    EXPECT_TRUE(std::isnan(m.settling_time_s));
+    EXPECT_DOUBLE_EQ(m.overshoot_percent, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace ninatune::metrics
