@@ -1,0 +1,131 @@
+#include "src/io/atomic_file.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include "src/core/input_error.h"
+
+namespace ninatune::io {
+namespace {
+
+std::string ErrorText(int error) { return std::generic_category().message(error); }
+
+// Owns the temporary file until it has been renamed over the target.
+class TemporaryFile {
+ public:
+  TemporaryFile(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  ~TemporaryFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_) ::unlink(name_.c_str());
+  }
+
+  int fd() const { return fd_; }
+  const std::string& name() const { return name_; }
+
+  // Closes the descriptor; returns 0 or errno.
+  int Close() {
+    const int result = ::close(fd_);
+    fd_ = -1;
+    return result == 0 ? 0 : errno;
+  }
+  void Commit() { committed_ = true; }
+
+ private:
+  int fd_;
+  std::string name_;
+  bool committed_ = false;
+};
+
+[[noreturn]] void Fail(const std::string& path, const std::string& what, int error) {
+  throw std::runtime_error(
+      fmt::format("{}: cannot write the file: {}: {}", path, what, ErrorText(error)));
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, std::string_view contents) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (path.empty() || !target.has_filename()) {
+    throw core::InputError(path, 0, "", "cannot write the file: the path names no file");
+  }
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code error;
+  const fs::file_status directory_status = fs::status(directory, error);
+  if (!fs::exists(directory_status)) {
+    throw core::InputError(path, 0, "",
+                           fmt::format("cannot write the file: the directory '{}' does not exist",
+                                       directory.string()));
+  }
+  if (!fs::is_directory(directory_status)) {
+    throw core::InputError(
+        path, 0, "",
+        fmt::format("cannot write the file: '{}' is not a directory", directory.string()));
+  }
+  if (fs::is_directory(fs::status(target, error))) {
+    throw core::InputError(path, 0, "", "cannot write the file: the path is a directory");
+  }
+
+  const std::string pattern =
+      (directory / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  const int fd = ::mkostemp(name.data(), O_CLOEXEC);
+  if (fd < 0) {
+    const int mkstemp_error = errno;
+    if (mkstemp_error == EACCES || mkstemp_error == EPERM || mkstemp_error == EROFS) {
+      throw core::InputError(path, 0, "",
+                             fmt::format("cannot write the file: the directory '{}' is not "
+                                         "writable ({})",
+                                         directory.string(), ErrorText(mkstemp_error)));
+    }
+    Fail(path, fmt::format("cannot create a temporary file in '{}'", directory.string()),
+         mkstemp_error);
+  }
+  TemporaryFile temporary(fd, name.data());
+
+  const char* data = contents.data();
+  std::size_t remaining = contents.size();
+  while (remaining > 0) {
+    const ssize_t written = ::write(temporary.fd(), data, remaining);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      Fail(path, fmt::format("writing '{}' failed", temporary.name()), errno);
+    }
+    data += written;
+    remaining -= static_cast<std::size_t>(written);
+  }
+
+  // Keep an existing file's permissions; a new file gets rw-r--r--.
+  mode_t mode = S_IRUSR | S_IWUSR | S_IRGRP | S_IROTH;
+  struct stat existing {};
+  if (::stat(path.c_str(), &existing) == 0) mode = existing.st_mode & 07777;
+  if (::fchmod(temporary.fd(), mode) != 0) Fail(path, "setting permissions failed", errno);
+  if (::fsync(temporary.fd()) != 0) Fail(path, "fsync failed", errno);
+  if (const int close_error = temporary.Close(); close_error != 0) {
+    Fail(path, "closing the temporary file failed", close_error);
+  }
+  if (::rename(temporary.name().c_str(), path.c_str()) != 0) {
+    Fail(path, fmt::format("renaming '{}' over it failed", temporary.name()), errno);
+  }
+  temporary.Commit();
+
+  // Make the rename durable. Best effort: the new file is already complete and in place.
+  const int directory_fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (directory_fd >= 0) {
+    ::fsync(directory_fd);
+    ::close(directory_fd);
+  }
+}
+
+}  // namespace ninatune::io

@@ -1,0 +1,273 @@
+#include "src/io/plant_file.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "src/core/check.h"
+#include "src/core/input_error.h"
+#include "src/io/atomic_file.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::io {
+namespace {
+
+constexpr std::string_view kTwoLink = "two_link_flexible_arm";
+constexpr std::string_view kRig = "flexible_joint_rig";
+constexpr std::string_view kRigidAxis = "rigid_axis";
+constexpr std::string_view kPointMass = "point_mass";
+constexpr std::string_view kUniformRod = "uniform_rod";
+
+// models/plant.h has no check for the rigid axis; same rules, same wording.
+std::vector<std::string> RigidAxisProblems(const models::RigidAxisParameters<double>& p) {
+  std::vector<std::string> problems;
+  for (const auto& field : models::RigidAxisParameters<double>::Fields()) {
+    const double value = p.*(field.member);
+    if (!std::isfinite(value)) {
+      problems.push_back(fmt::format("{} must be finite, found {}", field.name, value));
+    } else if (field.name == "M" && !(value > 0.0)) {
+      problems.push_back(fmt::format("{} must be > 0 {}, found {}", field.name, field.unit, value));
+    } else if ((field.name == "F_v" || field.name == "F_c") && value < 0.0) {
+      problems.push_back(
+          fmt::format("{} must be >= 0 {}, found {}", field.name, field.unit, value));
+    }
+  }
+  return problems;
+}
+
+std::vector<std::string> Problems(const models::TwoLinkParameters<double>& p) {
+  return models::ValidityProblems(p);
+}
+std::vector<std::string> Problems(const models::RigParameters<double>& p) {
+  return models::ValidityProblems(p);
+}
+std::vector<std::string> Problems(const models::RigidAxisParameters<double>& p) {
+  return RigidAxisProblems(p);
+}
+
+template <typename Params>
+std::vector<std::string> NamesOf() {
+  std::vector<std::string> names;
+  for (const auto& field : Params::Fields()) names.emplace_back(field.name);
+  return names;
+}
+
+std::string Join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+// Every field of the table, no defaults; then the physical-validity check, reported at the
+// offending key (ValidityProblems messages start with the parameter name).
+template <typename Params>
+Params ReadParameters(const YamlNode& node, std::string_view model) {
+  const std::vector<std::string> names = NamesOf<Params>();
+  node.ExpectKeys(names);
+  Params parameters;
+  for (const auto& field : Params::Fields()) {
+    const std::optional<YamlNode> value = node.Find(field.name);
+    if (!value) {
+      throw core::InputError(
+          node.file(), node.line(), fmt::format("{}.{}", node.key_path(), field.name),
+          fmt::format("missing parameter '{}' ({}); the {} model needs all of: {}", field.name,
+                      field.unit, model, Join(names)));
+    }
+    parameters.*(field.member) = value->AsDouble();
+  }
+  const std::vector<std::string> problems = Problems(parameters);
+  if (!problems.empty()) {
+    const std::string& first = problems.front();
+    for (const auto& field : Params::Fields()) {
+      if (first.rfind(std::string(field.name) + " ", 0) == 0) node.Get(field.name).Fail(first);
+    }
+    node.Fail(first);
+  }
+  return parameters;
+}
+
+std::map<std::string, double> ReadUncertainty(const YamlNode& node,
+                                              const std::vector<std::string>& names) {
+  node.ExpectKeys(names);
+  std::map<std::string, double> sigma;
+  for (const auto& [name, value] : node.Entries()) {
+    sigma[name] = value.AsDouble(NumberRule::NonNegative());
+  }
+  return sigma;
+}
+
+std::vector<std::vector<double>> ReadCovariance(const YamlNode& node,
+                                                const std::vector<std::string>& names) {
+  const std::size_t n = names.size();
+  const std::vector<YamlNode> rows = node.Elements();
+  if (rows.size() != n) {
+    node.Fail(fmt::format("expected {} rows (one per parameter, in the order {}), found {}", n,
+                          Join(names), node.Describe()));
+  }
+  std::vector<std::vector<double>> covariance;
+  for (const YamlNode& row : rows) covariance.push_back(row.AsDoubleList(NumberRule::Any(), n));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (covariance[i][i] < 0.0) {
+      rows[i].Elements()[i].Fail(fmt::format("the variance of {} must be >= 0, found {}", names[i],
+                                             FormatDouble(covariance[i][i])));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const double a = covariance[i][j];
+      const double b = covariance[j][i];
+      if (std::abs(a - b) > 1e-9 * (std::abs(a) + std::abs(b))) {
+        rows[i].Elements()[j].Fail(fmt::format(
+            "the covariance must be symmetric: entry ({}, {}) = {} but ({}, {}) = {} ({} / {})", i,
+            j, FormatDouble(a), j, i, FormatDouble(b), names[i], names[j]));
+      }
+    }
+  }
+  return covariance;
+}
+
+PlantFile ReadPlant(const YamlNode& root) {
+  root.ExpectKeys({"plant"});
+  const YamlNode plant = root.Get("plant");
+  plant.ExpectMap();
+  const std::string model = plant.Get("model").AsChoice({kTwoLink, kRig, kRigidAxis});
+
+  std::vector<std::string> allowed = {"model", "parameters", "uncertainty", "covariance",
+                                      "identification"};
+  if (model == kTwoLink) allowed.emplace_back("link_inertia");
+  if (model == kRig) allowed.emplace_back("gear_ratio");
+  if (model == kRig || model == kRigidAxis) allowed.emplace_back("coulomb_velocity");
+  plant.ExpectKeys(allowed);
+
+  PlantFile result;
+  const YamlNode parameters = plant.Get("parameters");
+  if (model == kTwoLink) {
+    models::LinkInertia inertia = models::LinkInertia::kPointMass;
+    if (const auto node = plant.Find("link_inertia")) {
+      inertia = node->AsChoice({kPointMass, kUniformRod}) == kUniformRod
+                    ? models::LinkInertia::kUniformRod
+                    : models::LinkInertia::kPointMass;
+    }
+    result.model = models::TwoLinkFlexibleArm<double>(
+        ReadParameters<models::TwoLinkParameters<double>>(parameters, model), inertia);
+  } else if (model == kRig) {
+    models::RigConstants constants;
+    constants.gear_ratio = plant.GetDouble("gear_ratio", NumberRule::Positive());
+    constants.coulomb_velocity =
+        plant.GetDoubleOr("coulomb_velocity", constants.coulomb_velocity, NumberRule::Positive());
+    result.model = models::FlexibleJointRig<double>(
+        ReadParameters<models::RigParameters<double>>(parameters, model), constants);
+  } else {
+    const double coulomb_velocity = plant.GetDoubleOr(
+        "coulomb_velocity", models::RigidAxis<double>().coulomb_velocity(), NumberRule::Positive());
+    result.model = models::RigidAxis<double>(
+        ReadParameters<models::RigidAxisParameters<double>>(parameters, model), coulomb_velocity);
+  }
+
+  const std::vector<std::string> names = PlantParameterNames(result.model);
+  if (const auto node = plant.Find("uncertainty")) {
+    result.uncertainty = ReadUncertainty(*node, names);
+  }
+  if (const auto node = plant.Find("covariance")) result.covariance = ReadCovariance(*node, names);
+  if (const auto node = plant.Find("identification")) {
+    node->ExpectMap();
+    result.identification_yaml = node->ToYamlText();
+  }
+  return result;
+}
+
+template <typename Params>
+void FormatParameters(const Params& parameters, std::string* out) {
+  *out += "  parameters:\n";
+  for (const auto& field : Params::Fields()) {
+    *out += fmt::format("    {}: {}  # {}\n", field.name, FormatDouble(parameters.*(field.member)),
+                        field.unit);
+  }
+}
+
+}  // namespace
+
+std::string PlantModelName(const PlantModel& model) {
+  switch (model.index()) {
+    case 0:
+      return std::string(kTwoLink);
+    case 1:
+      return std::string(kRig);
+    default:
+      return std::string(kRigidAxis);
+  }
+}
+
+std::vector<std::string> PlantParameterNames(const PlantModel& model) {
+  return std::visit([](const auto& m) { return NamesOf<std::decay_t<decltype(m.parameters())>>(); },
+                    model);
+}
+
+PlantFile LoadPlantFile(const std::string& path) { return ReadPlant(YamlNode::LoadFile(path)); }
+
+PlantFile ParsePlantFile(const std::string& text, const std::string& source_name) {
+  return ReadPlant(YamlNode::Parse(text, source_name));
+}
+
+std::string FormatPlantFile(const PlantFile& plant) {
+  std::string out = "# Plant model (ninatune plant file, DESIGN.md section 9).\nplant:\n";
+  out += fmt::format("  model: {}\n", PlantModelName(plant.model));
+  if (const auto* arm = std::get_if<models::TwoLinkFlexibleArm<double>>(&plant.model)) {
+    out += fmt::format(
+        "  link_inertia: {}\n",
+        arm->link_inertia() == models::LinkInertia::kUniformRod ? kUniformRod : kPointMass);
+    FormatParameters(arm->parameters(), &out);
+  } else if (const auto* rig = std::get_if<models::FlexibleJointRig<double>>(&plant.model)) {
+    out += fmt::format("  gear_ratio: {}\n", FormatDouble(rig->constants().gear_ratio));
+    out += fmt::format("  coulomb_velocity: {}  # rad/s on the motor shaft\n",
+                       FormatDouble(rig->constants().coulomb_velocity));
+    FormatParameters(rig->parameters(), &out);
+  } else {
+    const auto& axis = std::get<models::RigidAxis<double>>(plant.model);
+    out += fmt::format("  coulomb_velocity: {}\n", FormatDouble(axis.coulomb_velocity()));
+    FormatParameters(axis.parameters(), &out);
+  }
+
+  const std::vector<std::string> names = PlantParameterNames(plant.model);
+  if (!plant.uncertainty.empty()) {
+    out += "  uncertainty:  # 1-sigma\n";
+    for (const auto& [name, sigma] : plant.uncertainty) {
+      NINATUNE_CHECK(std::find(names.begin(), names.end(), name) != names.end(),
+                     fmt::format("uncertainty of unknown parameter '{}'", name));
+    }
+    for (const std::string& name : names) {
+      if (const auto it = plant.uncertainty.find(name); it != plant.uncertainty.end()) {
+        out += fmt::format("    {}: {}\n", name, FormatDouble(it->second));
+      }
+    }
+  }
+  if (!plant.covariance.empty()) {
+    NINATUNE_CHECK(plant.covariance.size() == names.size(), "covariance must be n x n");
+    out += fmt::format("  covariance:  # parameter order: {}\n", Join(names));
+    for (const std::vector<double>& row : plant.covariance) {
+      NINATUNE_CHECK(row.size() == names.size(), "covariance must be n x n");
+      std::string cells;
+      for (const double value : row) cells += (cells.empty() ? "" : ", ") + FormatDouble(value);
+      out += fmt::format("    - [{}]\n", cells);
+    }
+  }
+  if (!plant.identification_yaml.empty()) {
+    CheckYamlMapText(plant.identification_yaml, "PlantFile::identification_yaml");
+    out += "  identification:\n" + IndentYaml(plant.identification_yaml, 4);
+  }
+  return out;
+}
+
+void WritePlantFile(const std::string& path, const PlantFile& plant) {
+  WriteFileAtomically(path, FormatPlantFile(plant));
+}
+
+models::FlexiblePlant FlexiblePlantOrThrow(const PlantFile& plant, const std::string& file) {
+  if (const auto* arm = std::get_if<models::TwoLinkFlexibleArm<double>>(&plant.model)) return *arm;
+  if (const auto* rig = std::get_if<models::FlexibleJointRig<double>>(&plant.model)) return *rig;
+  throw core::InputError(file, 0, "plant.model",
+                         "expected a flexible-joint plant (two_link_flexible_arm or "
+                         "flexible_joint_rig) for the NINA cascade, found rigid_axis");
+}
+
+}  // namespace ninatune::io

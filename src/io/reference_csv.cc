@@ -1,0 +1,160 @@
+#include "src/io/reference_csv.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include "src/core/input_error.h"
+
+namespace ninatune::io {
+namespace {
+
+std::string_view Trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t\r");
+  return text.substr(first, last - first + 1);
+}
+
+std::vector<std::string_view> SplitCells(std::string_view line) {
+  std::vector<std::string_view> cells;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', begin);
+    cells.push_back(
+        Trim(line.substr(begin, comma == std::string_view::npos ? comma : comma - begin)));
+    if (comma == std::string_view::npos) return cells;
+    begin = comma + 1;
+  }
+}
+
+std::optional<double> ParseCell(std::string_view cell) {
+  if (!cell.empty() && cell.front() == '+') cell.remove_prefix(1);
+  if (cell.empty()) return std::nullopt;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  if (error != std::errc() || end != cell.data() + cell.size()) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+int NumericCsv::ColumnIndex(const std::string& name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
+
+const std::vector<double>& NumericCsv::Column(const std::string& name) const {
+  const int index = ColumnIndex(name);
+  if (index < 0) {
+    std::string have;
+    for (const std::string& c : columns) have += (have.empty() ? "" : ", ") + c;
+    throw core::InputError(source, 1, name,
+                           fmt::format("missing column '{}'; the file has: {}", name, have));
+  }
+  return data[static_cast<std::size_t>(index)];
+}
+
+NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_name,
+                           bool allow_non_finite) {
+  NumericCsv table;
+  table.source = source_name;
+  std::istringstream in(text);
+  std::string raw;
+  int line_number = 0;
+  bool have_header = false;
+  while (std::getline(in, raw)) {
+    ++line_number;
+    const std::string_view line = Trim(raw);
+    if (!have_header) {
+      if (line.empty() || line.front() == '#') continue;
+      std::set<std::string> seen;
+      for (const std::string_view cell : SplitCells(line)) {
+        const std::string name(cell);
+        if (name.empty()) {
+          throw core::InputError(
+              source_name, line_number, "",
+              fmt::format("empty column name in the header (column {})", table.columns.size() + 1));
+        }
+        if (!seen.insert(name).second) {
+          throw core::InputError(source_name, line_number, name, "duplicate column name");
+        }
+        table.columns.push_back(name);
+      }
+      table.data.resize(table.columns.size());
+      have_header = true;
+      continue;
+    }
+    if (line.empty()) continue;
+    const std::vector<std::string_view> cells = SplitCells(line);
+    if (cells.size() != table.columns.size()) {
+      throw core::InputError(source_name, line_number, "",
+                             fmt::format("expected {} comma-separated values (one per column), "
+                                         "found {}",
+                                         table.columns.size(), cells.size()));
+    }
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::optional<double> value = ParseCell(cells[c]);
+      if (!value || (!allow_non_finite && !std::isfinite(*value))) {
+        throw core::InputError(source_name, line_number, table.columns[c],
+                               fmt::format("expected a {}number, found '{}'",
+                                           allow_non_finite ? "" : "finite ", cells[c]));
+      }
+      table.data[c].push_back(*value);
+    }
+    table.row_lines.push_back(line_number);
+  }
+  if (!have_header) {
+    throw core::InputError(source_name, 0, "", "the file is empty (expected a CSV header row)");
+  }
+  return table;
+}
+
+NumericCsv ReadNumericCsv(const std::string& path, bool allow_non_finite) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::exists(status)) {
+    throw core::InputError(path, 0, "", "cannot read the file: it does not exist");
+  }
+  if (fs::is_directory(status)) {
+    throw core::InputError(path, 0, "", "cannot read the file: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path, 0, "", "cannot read the file (permission denied?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw core::InputError(path, 0, "", "reading the file failed");
+  return ParseNumericCsv(text.str(), path, allow_non_finite);
+}
+
+controllers::TableReference ReadReferenceCsv(const std::string& path, const std::string& column) {
+  const NumericCsv table = ReadNumericCsv(path);
+  controllers::TableReference reference;
+  reference.source = path;
+  reference.time = table.Column("t");
+  reference.value = table.Column(column);
+  if (reference.time.size() < 2) {
+    throw core::InputError(
+        path, 0, "t",
+        fmt::format("a reference table needs at least two rows, found {}", reference.time.size()));
+  }
+  for (std::size_t k = 1; k < reference.time.size(); ++k) {
+    if (!(reference.time[k] > reference.time[k - 1])) {
+      throw core::InputError(path, table.row_lines[k], "t",
+                             fmt::format("time must be strictly increasing: {} follows {}",
+                                         reference.time[k], reference.time[k - 1]));
+    }
+  }
+  return reference;
+}
+
+}  // namespace ninatune::io

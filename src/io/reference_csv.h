@@ -1,0 +1,40 @@
+// Numeric CSV tables: the samples of a from-file reference (scenario `type: csv`) and, through
+// io/trace_csv.h, traces read back by tests and tools.
+//
+// Format: optional comment lines starting with '#' (and blank lines) before the header; one
+// header row of unique, non-empty column names; then rows of exactly as many comma-separated
+// numbers. Whitespace around cells is ignored; '\r\n' line ends are accepted.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "src/controllers/reference.h"
+
+namespace ninatune::io {
+
+struct NumericCsv {
+  std::string source;                     // file name, for messages
+  std::vector<std::string> columns;       // header, in file order
+  std::vector<std::vector<double>> data;  // data[column][row]
+  std::vector<int> row_lines;             // 1-based file line of each row
+
+  // Index of `name` in `columns`, or -1.
+  int ColumnIndex(const std::string& name) const;
+  // The column `name`; a missing column is a core::InputError naming the file and the column.
+  const std::vector<double>& Column(const std::string& name) const;
+  std::size_t num_rows() const { return row_lines.size(); }
+};
+
+// Reads a numeric CSV file. Throws core::InputError naming the file, the line and the column.
+// Cells must be finite unless `allow_non_finite` (then nan, inf, -inf are read as such).
+NumericCsv ReadNumericCsv(const std::string& path, bool allow_non_finite = false);
+// Same, from text; `source_name` stands for the file name in messages.
+NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_name,
+                           bool allow_non_finite = false);
+
+// A reference table from the columns `t` (s, strictly increasing, at least two rows) and
+// `column` (rad) of the CSV file `path`; other columns are ignored.
+controllers::TableReference ReadReferenceCsv(const std::string& path, const std::string& column);
+
+}  // namespace ninatune::io

@@ -1,0 +1,465 @@
+#include "src/io/yaml_reader.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "src/core/check.h"
+#include "src/core/input_error.h"
+
+namespace ninatune::io {
+
+struct YamlNode::Impl {
+  YAML::Node node;
+  std::string file;
+  std::string key_path;
+  int line = 0;
+};
+
+struct YamlNodeAccess {
+  static YamlNode Make(const YAML::Node& node, std::string file, std::string key_path, int line) {
+    auto impl = std::make_unique<YamlNode::Impl>();
+    impl->node = node;
+    impl->file = std::move(file);
+    impl->key_path = std::move(key_path);
+    impl->line = line;
+    return YamlNode(std::move(impl));
+  }
+  static const YAML::Node& Node(const YamlNode& n) { return n.impl_->node; }
+};
+
+namespace {
+
+// yaml-cpp marks are 0-based and -1 when unknown.
+int LineOf(const YAML::Mark& mark, int fallback) {
+  return mark.is_null() || mark.line < 0 ? fallback : mark.line + 1;
+}
+
+std::string ChildPath(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : fmt::format("{}.{}", parent, key);
+}
+
+std::string JoinQuoted(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+// Plain (unquoted, untagged) scalars have the non-specific tag "?" in yaml-cpp; quoted ones "!".
+bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
+
+// YAML 1.2 core-schema floats plus what std::from_chars reads; nullopt if not a number.
+std::optional<double> ParseNumber(std::string_view text) {
+  std::string_view body = text;
+  bool negative = false;
+  if (!body.empty() && (body.front() == '+' || body.front() == '-')) {
+    negative = body.front() == '-';
+    body.remove_prefix(1);
+  }
+  if (body == ".inf" || body == ".Inf" || body == ".INF") {
+    return negative ? -std::numeric_limits<double>::infinity()
+                    : std::numeric_limits<double>::infinity();
+  }
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (body.empty() || body.front() == '+' || body.front() == '-') return std::nullopt;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(body.data(), body.data() + body.size(), value);
+  if (end != body.data() + body.size()) return std::nullopt;
+  if (error == std::errc::result_out_of_range) {
+    // Beyond the range of a double (either way): read as infinity, which is then rejected as
+    // non-finite, rather than silently rounded to zero or to the largest double.
+    value = std::numeric_limits<double>::infinity();
+  } else if (error != std::errc()) {
+    return std::nullopt;
+  }
+  return negative ? -value : value;
+}
+
+template <typename Int>
+std::optional<Int> ParseInteger(std::string_view text) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty()) return std::nullopt;
+  Int value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::string DescribeNode(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null:
+      return "null (no value)";
+    case YAML::NodeType::Sequence:
+      return fmt::format("a list of {} entr{}", node.size(), node.size() == 1 ? "y" : "ies");
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      break;
+  }
+  const std::string& text = node.Scalar();
+  if (!IsPlainScalar(node)) return fmt::format("the quoted string '{}'", text);
+  if (ParseNumber(text)) return fmt::format("the number {}", text);
+  return fmt::format("the string '{}'", text);
+}
+
+// Rejects repeated and non-scalar keys anywhere in the document.
+void CheckKeys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      CheckKeys(node[i], file, fmt::format("{}[{}]", path, i));
+    }
+  } else if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const int line = LineOf(it->first.Mark(), 0);
+      if (!it->first.IsScalar()) {
+        throw core::InputError(
+            file, line, path,
+            fmt::format("map keys must be plain names, found {}", DescribeNode(it->first)));
+      }
+      const std::string& key = it->first.Scalar();
+      const std::string child = ChildPath(path, key);
+      if (!seen.insert(key).second) {
+        throw core::InputError(file, line, child,
+                               "duplicate key (each key may appear only once in a map)");
+      }
+      CheckKeys(it->second, file, child);
+    }
+  }
+}
+
+YamlNode FromDocuments(std::vector<YAML::Node> documents, const std::string& file) {
+  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
+    throw core::InputError(file, 0, "", "the file is empty (expected a YAML document)");
+  }
+  if (documents.size() > 1) {
+    throw core::InputError(
+        file, LineOf(documents[1].Mark(), 0), "",
+        fmt::format("expected one YAML document, found {} (separated by '---')", documents.size()));
+  }
+  CheckKeys(documents[0], file, "");
+  return YamlNodeAccess::Make(documents[0], file, "", LineOf(documents[0].Mark(), 1));
+}
+
+}  // namespace
+
+std::string NumberRule::Problem(double value) const {
+  std::string expected = "a finite number";
+  bool ok = std::isfinite(value);
+  if (sign == Sign::kPositive) {
+    expected = "a number > 0";
+    ok = ok && value > 0.0;
+  } else if (sign == Sign::kNonNegative) {
+    expected = "a number >= 0";
+    ok = ok && value >= 0.0;
+  }
+  if (min && max) {
+    expected += fmt::format(" in [{}, {}]", FormatDouble(*min), FormatDouble(*max));
+  } else if (min) {
+    expected += fmt::format(" (at least {})", FormatDouble(*min));
+  } else if (max) {
+    expected += fmt::format(" (at most {})", FormatDouble(*max));
+  }
+  if (min) ok = ok && value >= *min;
+  if (max) ok = ok && value <= *max;
+  return ok ? std::string() : fmt::format("expected {}, found {}", expected, FormatDouble(value));
+}
+
+YamlNode::YamlNode(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+YamlNode::YamlNode(const YamlNode& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+YamlNode& YamlNode::operator=(const YamlNode& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+YamlNode::YamlNode(YamlNode&&) noexcept = default;
+YamlNode& YamlNode::operator=(YamlNode&&) noexcept = default;
+YamlNode::~YamlNode() = default;
+
+YamlNode YamlNode::LoadFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (error || !fs::exists(status)) {
+    throw core::InputError(path, 0, "", "cannot read the file: it does not exist");
+  }
+  if (fs::is_directory(status)) {
+    throw core::InputError(path, 0, "", "cannot read the file: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf()) || in.bad()) {
+    // `text << rdbuf` fails on an empty file too; tell the two apart.
+    if (in && fs::file_size(path, error) == 0 && !error) {
+      throw core::InputError(path, 0, "", "the file is empty (expected a YAML document)");
+    }
+    throw core::InputError(path, 0, "", "cannot read the file (permission denied?)");
+  }
+  return Parse(text.str(), path);
+}
+
+YamlNode YamlNode::Parse(const std::string& text, const std::string& source_name) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw core::InputError(source_name, LineOf(e.mark, 0), "",
+                           fmt::format("YAML syntax error: {}", e.msg));
+  }
+  return FromDocuments(std::move(documents), source_name);
+}
+
+const std::string& YamlNode::file() const { return impl_->file; }
+const std::string& YamlNode::key_path() const { return impl_->key_path; }
+int YamlNode::line() const { return impl_->line; }
+
+YamlNode::Kind YamlNode::kind() const {
+  switch (impl_->node.Type()) {
+    case YAML::NodeType::Scalar:
+      return Kind::kScalar;
+    case YAML::NodeType::Sequence:
+      return Kind::kList;
+    case YAML::NodeType::Map:
+      return Kind::kMap;
+    default:
+      return Kind::kNull;
+  }
+}
+
+std::string YamlNode::Describe() const { return DescribeNode(impl_->node); }
+
+void YamlNode::Fail(const std::string& message) const {
+  throw core::InputError(impl_->file, impl_->line, impl_->key_path, message);
+}
+
+void YamlNode::ExpectMap() const {
+  if (!IsMap()) Fail(fmt::format("expected a map of 'key: value' entries, found {}", Describe()));
+}
+
+void YamlNode::ExpectKeys(std::initializer_list<std::string_view> allowed) const {
+  ExpectKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlNode::ExpectKeys(const std::vector<std::string>& allowed) const {
+  ExpectMap();
+  for (const auto& [key, value] : Entries()) {
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      value.Fail(fmt::format("unknown key '{}'; allowed keys here: {}", key, JoinQuoted(allowed)));
+    }
+  }
+}
+
+bool YamlNode::Has(std::string_view key) const { return Find(key).has_value(); }
+
+std::optional<YamlNode> YamlNode::Find(std::string_view key) const {
+  ExpectMap();
+  for (auto it = impl_->node.begin(); it != impl_->node.end(); ++it) {
+    if (it->first.Scalar() == key) {
+      return YamlNodeAccess::Make(it->second, impl_->file, ChildPath(impl_->key_path, key),
+                                  LineOf(it->first.Mark(), impl_->line));
+    }
+  }
+  return std::nullopt;
+}
+
+YamlNode YamlNode::Get(std::string_view key) const {
+  std::optional<YamlNode> child = Find(key);
+  if (!child) {
+    throw core::InputError(impl_->file, impl_->line, ChildPath(impl_->key_path, key),
+                           fmt::format("missing required key '{}'", key));
+  }
+  return std::move(*child);
+}
+
+std::vector<std::string> YamlNode::Keys() const {
+  std::vector<std::string> keys;
+  for (const auto& entry : Entries()) keys.push_back(entry.first);
+  return keys;
+}
+
+std::vector<std::pair<std::string, YamlNode>> YamlNode::Entries() const {
+  ExpectMap();
+  std::vector<std::pair<std::string, YamlNode>> entries;
+  for (auto it = impl_->node.begin(); it != impl_->node.end(); ++it) {
+    const std::string& key = it->first.Scalar();
+    entries.emplace_back(
+        key, YamlNodeAccess::Make(it->second, impl_->file, ChildPath(impl_->key_path, key),
+                                  LineOf(it->first.Mark(), impl_->line)));
+  }
+  return entries;
+}
+
+void YamlNode::ExpectList() const {
+  if (!IsList()) Fail(fmt::format("expected a list, found {}", Describe()));
+}
+
+std::vector<YamlNode> YamlNode::Elements() const {
+  ExpectList();
+  std::vector<YamlNode> elements;
+  const YAML::Node& node = impl_->node;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node element = node[i];
+    elements.push_back(YamlNodeAccess::Make(element, impl_->file,
+                                            fmt::format("{}[{}]", impl_->key_path, i),
+                                            LineOf(element.Mark(), impl_->line)));
+  }
+  return elements;
+}
+
+double YamlNode::AsDouble(const NumberRule& rule) const {
+  const YAML::Node& node = impl_->node;
+  std::optional<double> value;
+  if (IsPlainScalar(node)) value = ParseNumber(node.Scalar());
+  if (!value) Fail(fmt::format("expected a number, found {}", Describe()));
+  if (!std::isfinite(*value)) {
+    Fail(fmt::format("expected a finite number (within the range of a double), found {}",
+                     node.Scalar()));
+  }
+  const std::string problem = rule.Problem(*value);
+  if (!problem.empty()) Fail(problem);
+  return *value;
+}
+
+int YamlNode::AsInt(int min, int max) const {
+  const YAML::Node& node = impl_->node;
+  std::optional<std::int64_t> value;
+  if (IsPlainScalar(node)) value = ParseInteger<std::int64_t>(node.Scalar());
+  if (!value) Fail(fmt::format("expected an integer, found {}", Describe()));
+  if (*value < min || *value > max) {
+    Fail(fmt::format("expected an integer in [{}, {}], found {}", min, max, *value));
+  }
+  return static_cast<int>(*value);
+}
+
+std::uint64_t YamlNode::AsUint64() const {
+  const YAML::Node& node = impl_->node;
+  std::optional<std::uint64_t> value;
+  if (IsPlainScalar(node)) value = ParseInteger<std::uint64_t>(node.Scalar());
+  if (!value) Fail(fmt::format("expected a non-negative integer, found {}", Describe()));
+  return *value;
+}
+
+bool YamlNode::AsBool() const {
+  const YAML::Node& node = impl_->node;
+  if (IsPlainScalar(node)) {
+    const std::string& text = node.Scalar();
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+  }
+  Fail(fmt::format("expected true or false, found {}", Describe()));
+}
+
+std::string YamlNode::AsString() const {
+  if (!IsScalar()) Fail(fmt::format("expected a string, found {}", Describe()));
+  return impl_->node.Scalar();
+}
+
+std::string YamlNode::AsChoice(std::initializer_list<std::string_view> choices) const {
+  std::vector<std::string> names(choices.begin(), choices.end());
+  if (IsScalar()) {
+    const std::string& text = impl_->node.Scalar();
+    if (std::find(names.begin(), names.end(), text) != names.end()) return text;
+  }
+  Fail(fmt::format("expected one of {}, found {}", JoinQuoted(names), Describe()));
+}
+
+std::vector<double> YamlNode::AsDoubleList(const NumberRule& rule,
+                                           std::optional<std::size_t> size) const {
+  if (!IsList()) Fail(fmt::format("expected a list of numbers, found {}", Describe()));
+  if (size && impl_->node.size() != *size) {
+    Fail(fmt::format("expected a list of {} number{}, found {}", *size, *size == 1 ? "" : "s",
+                     Describe()));
+  }
+  std::vector<double> values;
+  for (const YamlNode& element : Elements()) values.push_back(element.AsDouble(rule));
+  return values;
+}
+
+double YamlNode::GetDouble(std::string_view key, const NumberRule& rule) const {
+  return Get(key).AsDouble(rule);
+}
+
+double YamlNode::GetDoubleOr(std::string_view key, double fallback, const NumberRule& rule) const {
+  return FindDouble(key, rule).value_or(fallback);
+}
+
+std::optional<double> YamlNode::FindDouble(std::string_view key, const NumberRule& rule) const {
+  const std::optional<YamlNode> child = Find(key);
+  if (!child) return std::nullopt;
+  return child->AsDouble(rule);
+}
+
+std::string YamlNode::GetString(std::string_view key) const { return Get(key).AsString(); }
+
+std::string YamlNode::GetStringOr(std::string_view key, const std::string& fallback) const {
+  const std::optional<YamlNode> child = Find(key);
+  return child ? child->AsString() : fallback;
+}
+
+bool YamlNode::GetBoolOr(std::string_view key, bool fallback) const {
+  const std::optional<YamlNode> child = Find(key);
+  return child ? child->AsBool() : fallback;
+}
+
+std::string YamlNode::ToYamlText() const {
+  YAML::Emitter emitter;
+  emitter << impl_->node;
+  return emitter.c_str();
+}
+
+std::string FormatDouble(double value) {
+  if (std::isnan(value)) return ".nan";
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  return fmt::format("{}", value);
+}
+
+std::string QuoteYamlString(std::string_view text) {
+  std::string out = "'";
+  for (const char c : text) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out + "'";
+}
+
+std::string IndentYaml(const std::string& text, int spaces) {
+  const std::string pad(static_cast<std::size_t>(spaces), ' ');
+  std::string out;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + begin, end - begin);
+    if (!line.empty()) out += pad;
+    out += line;
+    out += '\n';
+    begin = end + 1;
+  }
+  return out;
+}
+
+void CheckYamlMapText(const std::string& text, const std::string& what) {
+  if (text.empty()) return;
+  bool is_map = false;
+  try {
+    is_map = YAML::Load(text).IsMap();
+  } catch (const YAML::Exception& e) {
+    NINATUNE_CHECK(false, fmt::format("{} is not valid YAML: {}", what, e.what()));
+  }
+  NINATUNE_CHECK(is_map, fmt::format("{} must be a YAML map, found: {}", what, text));
+}
+
+}  // namespace ninatune::io

@@ -1,0 +1,128 @@
+#include "src/io/atomic_file.h"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <stdexcept>
+
+#include "tests/io/io_test_util.h"
+
+namespace ninatune::io {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadText;
+using testing::ScratchDir;
+using testing::ThrowsInputError;
+
+TEST(AtomicFileTest, WritesAndReplacesWithoutLeavingTemporaryFiles) {
+  ScratchDir dir;
+  const std::string path = dir.File("out.txt");
+  WriteFileAtomically(path, "first\n");
+  EXPECT_EQ(ReadText(path), "first\n");
+  WriteFileAtomically(path, std::string(100000, 'x'));
+  EXPECT_EQ(ReadText(path), std::string(100000, 'x'));
+  WriteFileAtomically(path, "");
+  EXPECT_EQ(ReadText(path), "");
+  EXPECT_EQ(dir.Entries(), std::vector<std::string>{"out.txt"});
+  EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                fs::perms::others_read);
+}
+
+TEST(AtomicFileTest, KeepsThePermissionsOfAnExistingFile) {
+  ScratchDir dir;
+  const std::string path = dir.Write("script.sh", "old");
+  fs::permissions(path, fs::perms::owner_all | fs::perms::group_read);
+  WriteFileAtomically(path, "new");
+  EXPECT_EQ(ReadText(path), "new");
+  EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
+            fs::perms::owner_all | fs::perms::group_read);
+}
+
+TEST(AtomicFileTest, MissingDirectoryIsAnInputError) {
+  ScratchDir dir;
+  const std::string path = dir.File("no/such/dir/out.txt");
+  EXPECT_TRUE(ThrowsInputError([&] { WriteFileAtomically(path, "x"); }, path, 0, "",
+                               "directory '" + dir.File("no/such/dir") + "' does not exist"));
+  const std::string file = dir.Write("file", "keep");
+  const std::string under_file = dir.File("file/out.txt");
+  EXPECT_TRUE(ThrowsInputError([&] { WriteFileAtomically(under_file, "x"); }, under_file, 0, "",
+                               "is not a directory"));
+  EXPECT_EQ(ReadText(file), "keep");
+}
+
+TEST(AtomicFileTest, DirectoryAsTargetIsRejectedAndKept) {
+  ScratchDir dir;
+  fs::create_directories(dir.path() / "sub");
+  dir.Write("sub/inside.txt", "keep");
+  const std::string target = dir.File("sub");
+  EXPECT_TRUE(
+      ThrowsInputError([&] { WriteFileAtomically(target, "x"); }, target, 0, "", "is a directory"));
+  EXPECT_EQ(ReadText(dir.File("sub/inside.txt")), "keep");
+  EXPECT_EQ(dir.Entries(), std::vector<std::string>{"sub"});
+}
+
+TEST(AtomicFileTest, UnwritableDirectoryDoesNotClobber) {
+  ScratchDir dir;
+  fs::create_directories(dir.path() / "locked");
+  const std::string path = dir.Write("locked/out.txt", "old contents");
+  fs::permissions(dir.path() / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+  const bool writable = ::access((dir.path() / "locked").c_str(), W_OK) == 0;
+  if (!writable) {
+    EXPECT_TRUE(ThrowsInputError([&] { WriteFileAtomically(path, "new"); }, path, 0, "",
+                                 "is not writable"));
+  }
+  fs::permissions(dir.path() / "locked", fs::perms::owner_all);
+  if (writable) GTEST_SKIP() << "running with permission overrides (root): cannot lock a directory";
+  EXPECT_EQ(ReadText(path), "old contents");
+  std::vector<std::string> entries;
+  for (const auto& entry : fs::directory_iterator(dir.path() / "locked")) {
+    entries.push_back(entry.path().filename().string());
+  }
+  EXPECT_EQ(entries, std::vector<std::string>{"out.txt"});
+}
+
+// A write that fails half-way (here: the file-size limit, which also binds root) must leave
+// the old file untouched and remove its temporary file.
+TEST(AtomicFileTest, FailedWriteDoesNotClobberAndLeavesNoTemporaryFile) {
+  ScratchDir dir;
+  const std::string path = dir.Write("out.txt", "old contents");
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 1024;
+  const auto previous_handler = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  try {
+    WriteFileAtomically(path, std::string(1 << 20, 'y'));
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous_handler);
+  EXPECT_TRUE(testing::Contains(message, path)) << message;
+  EXPECT_TRUE(testing::Contains(message, "cannot write the file")) << message;
+  EXPECT_EQ(ReadText(path), "old contents");
+  EXPECT_EQ(dir.Entries(), std::vector<std::string>{"out.txt"});
+}
+
+TEST(AtomicFileTest, RelativePathInTheWorkingDirectory) {
+  ScratchDir dir;
+  struct RestoreWorkingDirectory {
+    fs::path previous = fs::current_path();
+    ~RestoreWorkingDirectory() { fs::current_path(previous); }
+  } restore;
+  fs::current_path(dir.path());
+  EXPECT_NO_THROW(WriteFileAtomically("relative.txt", "here"));
+  EXPECT_EQ(ReadText(dir.File("relative.txt")), "here");
+  EXPECT_TRUE(ThrowsInputError([] { WriteFileAtomically("", "x"); }, "", 0, "", "names no file"));
+}
+
+}  // namespace
+}  // namespace ninatune::io
