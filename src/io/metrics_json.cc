@@ -15,6 +15,7 @@
 
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
+#include "src/io/text_file.h"
 
 namespace ninatune::io {
 namespace {
@@ -196,20 +197,7 @@ TraceMetrics ParseMetricsJson(const std::string& text, const std::string& source
 }
 
 TraceMetrics ReadMetricsJson(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (!fs::exists(status)) {
-    throw core::InputError(path, 0, "", "cannot read the file: it does not exist");
-  }
-  if (fs::is_directory(status)) {
-    throw core::InputError(path, 0, "", "cannot read the file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, 0, "", "cannot read the file (permission denied?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseMetricsJson(text.str(), path);
+  return ParseMetricsJson(ReadTextFile(path), path);
 }
 
 }  // namespace ninatune::io

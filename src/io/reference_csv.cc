@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "src/core/input_error.h"
+#include "src/io/text_file.h"
 
 namespace ninatune::io {
 namespace {
@@ -119,21 +120,7 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_na
 }
 
 NumericCsv ReadNumericCsv(const std::string& path, bool allow_non_finite) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (!fs::exists(status)) {
-    throw core::InputError(path, 0, "", "cannot read the file: it does not exist");
-  }
-  if (fs::is_directory(status)) {
-    throw core::InputError(path, 0, "", "cannot read the file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, 0, "", "cannot read the file (permission denied?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw core::InputError(path, 0, "", "reading the file failed");
-  return ParseNumericCsv(text.str(), path, allow_non_finite);
+  return ParseNumericCsv(ReadTextFile(path), path, allow_non_finite);
 }
 
 controllers::TableReference ReadReferenceCsv(const std::string& path, const std::string& column) {

@@ -14,6 +14,7 @@
 
 #include "src/core/check.h"
 #include "src/core/input_error.h"
+#include "src/io/text_file.h"
 
 namespace ninatune::io {
 
@@ -190,25 +191,9 @@ YamlNode& YamlNode::operator=(YamlNode&&) noexcept = default;
 YamlNode::~YamlNode() = default;
 
 YamlNode YamlNode::LoadFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (error || !fs::exists(status)) {
-    throw core::InputError(path, 0, "", "cannot read the file: it does not exist");
-  }
-  if (fs::is_directory(status)) {
-    throw core::InputError(path, 0, "", "cannot read the file: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (!in || !(text << in.rdbuf()) || in.bad()) {
-    // `text << rdbuf` fails on an empty file too; tell the two apart.
-    if (in && fs::file_size(path, error) == 0 && !error) {
-      throw core::InputError(path, 0, "", "the file is empty (expected a YAML document)");
-    }
-    throw core::InputError(path, 0, "", "cannot read the file (permission denied?)");
-  }
-  return Parse(text.str(), path);
+  const std::string text = ReadTextFile(path);
+  if (text.empty()) throw core::InputError(path, 0, "", "the file is empty (expected a YAML document)");
+  return Parse(text, path);
 }
 
 YamlNode YamlNode::Parse(const std::string& text, const std::string& source_name) {
