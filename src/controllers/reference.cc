@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "src/core/check.h"
@@ -56,12 +57,13 @@ Reference::Reference(const ReferenceSpec& spec, double duration) : spec_(spec) {
     for (std::size_t k = 0; k < n; ++k) table_samples_[k] = {table->value[k], d1[k], d2[k], 0.0};
   }
   if (spec_.prefilter_bandwidth > 0.0) {
-    // Integrate r_f'' = w^2 (r - r_f) - 2 w r_f' from rest at r(0) with RK4.
+    // Integrate r_f'' = w^2 (r - r_f) - 2 w r_f' with RK4, from rest at the value the
+    // reference has just before t = 0 (so that a step at t = 0 is filtered too).
     const double w = spec_.prefilter_bandwidth;
     const std::size_t steps = static_cast<std::size_t>(std::ceil(duration / kPrefilterStep)) + 2;
     table_step_ = kPrefilterStep;
     filtered_.resize(steps + 1);
-    double x = Raw(0.0)[0];
+    double x = Raw(-std::numeric_limits<double>::min())[0];
     double v = 0.0;
     auto accel = [&](double t, double xx, double vv) { return w * w * (Raw(t)[0] - xx) - 2.0 * w * vv; };
     for (std::size_t k = 0; k <= steps; ++k) {
