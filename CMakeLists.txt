@@ -76,6 +76,9 @@ function(ninatune_layer name)
 endfunction()
 
 add_subdirectory(src)
+add_subdirectory(identification)
+add_subdirectory(tuners)
+add_subdirectory(src/app)
 
 if(NINATUNE_BUILD_TESTS)
   enable_testing()

@@ -26,4 +26,5 @@ ninatune_layer(io
   DEPS ninatune::metrics)
 target_link_libraries(ninatune_io PRIVATE ${NINATUNE_YAML_TARGET} nlohmann_json::nlohmann_json)
 
-add_subdirectory(app)
+# src/app (the executable) is added by the top-level CMakeLists.txt after identification/ and
+# tuners/, because it is the one target that wires all of them together.

@@ -9,7 +9,8 @@ list(FILTER NINATUNE_TEST_SOURCES EXCLUDE REGEX "/bench/")
 
 add_executable(ninatune_tests ${NINATUNE_TEST_SOURCES})
 target_link_libraries(ninatune_tests PRIVATE
-  ninatune::io ninatune::metrics ninatune::simulation Ceres::ceres
+  ninatune::identification ninatune::tuners ninatune::io ninatune::metrics ninatune::simulation
+  Ceres::ceres
   GTest::gtest GTest::gtest_main ninatune_warnings)
 target_compile_definitions(ninatune_tests PRIVATE
   NINATUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -18,15 +18,24 @@ constexpr int kExitBadInput = 2;
 
 }  // namespace
 
+namespace ninatune::app {
+
+std::map<std::string, CommandRegistrar>& CommandRegistry() {
+  static std::map<std::string, CommandRegistrar> registry;
+  return registry;
+}
+
+}  // namespace ninatune::app
+
 int main(int argc, char** argv) {
   CLI::App app{"ninatune: identify a flexible-joint rig, tune, verify and export NINA gains"};
   app.set_version_flag("--version", std::string("ninatune ") + NINATUNE_VERSION);
   app.require_subcommand(1);
   std::map<const CLI::App*, ninatune::app::CommandRunner> runners;
-  const auto add = [&](ninatune::app::CommandRunner runner) {
-    runners[app.get_subcommands({}).back()] = std::move(runner);
-  };
-  add(ninatune::app::RegisterSimulate(app));
+  for (const auto& [name, registrar] : ninatune::app::CommandRegistry()) {
+    ninatune::app::CommandRunner runner = registrar(app);
+    runners[app.get_subcommand(name)] = std::move(runner);
+  }
 
   try {
     app.parse(argc, argv);

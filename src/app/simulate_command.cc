@@ -114,8 +114,6 @@ int RunSimulate(const SimulateArguments& args) {
   return 0;
 }
 
-}  // namespace
-
 CommandRunner RegisterSimulate(CLI::App& app) {
   auto args = std::make_shared<SimulateArguments>();
   CLI::App* cmd = app.add_subcommand("simulate", "Simulate the closed loop of one scenario");
@@ -150,5 +148,9 @@ CommandRunner RegisterSimulate(CLI::App& app) {
       ->capture_default_str();
   return [args] { return RunSimulate(*args); };
 }
+
+const CommandRegistration kRegistration{"simulate", &RegisterSimulate};
+
+}  // namespace
 
 }  // namespace ninatune::app
