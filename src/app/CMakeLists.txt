@@ -4,4 +4,5 @@ file(GLOB NINATUNE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_executable(ninatune ${NINATUNE_APP_SOURCES})
 target_link_libraries(ninatune PRIVATE
   ninatune::io ninatune::identification ninatune::tuners CLI11::CLI11 fmt::fmt ninatune_warnings)
-target_compile_definitions(ninatune PRIVATE NINATUNE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(ninatune PRIVATE NINATUNE_VERSION="${PROJECT_VERSION}"
+                           NINATUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -90,7 +90,8 @@ int RunSimulate(const SimulateArguments& args) {
   metric_options.steady_state_start = scenario.steady_state_start;
   metric_options.estimation_steady_start = scenario.estimation_steady_start;
   const metrics::TraceMetrics metrics = metrics::ComputeTraceMetrics(
-      result.trace, metric_options, "nina", scenario.name, simulation::StatusName(result.status));
+      result.trace, metric_options, controllers::ControllerTypeName(gains.controller.type),
+      scenario.name, simulation::StatusName(result.status));
   const std::filesystem::path out(args.out);
   io::WriteTraceCsv((out / "trace.csv").string(), result.trace);
   io::WriteMetricsJson((out / "metrics.json").string(), metrics);

@@ -15,10 +15,13 @@
 #pragma once
 
 #include <array>
+#include <variant>
 #include <vector>
 
 #include "src/controllers/controller_config.h"
+#include "src/controllers/ftsmc_side.h"
 #include "src/controllers/nina_side.h"
+#include "src/controllers/rbfn_side.h"
 #include "src/core/check.h"
 #include "src/models/flexible_joint_dynamics.h"
 
@@ -39,14 +42,18 @@ struct CascadeOutputs {
   models::JointVector<T> beta_input;  // c of Eq. (51): beta_r_dot = -(k_s/k_d) beta_r + c
 };
 
+// The law of one side: NINA or one of the baselines, all with the same interface
+// (num_states, lambda, InitialState, Evaluate).
+using SideLaw = std::variant<NinaSide, FtSmcSide, RbfnSide>;
+
 class CascadeController {
  public:
   // `gear_ratio` per joint comes from the plant (a known hardware constant).
   CascadeController(const ControllerConfig& config, std::vector<double> gear_ratio)
       : config_(config),
         gear_ratio_(std::move(gear_ratio)),
-        load_(config.load, config.load_torque_limit, config.conditional_integration),
-        motor_(config.motor, config.motor_torque_limit, config.conditional_integration) {
+        load_(MakeSide(config, false)),
+        motor_(MakeSide(config, true)) {
     NINATUNE_CHECK(static_cast<int>(gear_ratio_.size()) == config.num_joints(),
                    "one gear ratio per joint");
     NINATUNE_CHECK(static_cast<int>(config.inverse_map.size()) == config.num_joints(),
@@ -54,22 +61,41 @@ class CascadeController {
   }
 
   int num_joints() const { return config_.num_joints(); }
-  int num_states() const { return load_.num_states() + motor_.num_states() + num_joints(); }
-  int beta_offset() const { return load_.num_states() + motor_.num_states(); }
+  int load_states() const { return std::visit([](const auto& l) { return l.num_states(); }, load_); }
+  int motor_states() const { return std::visit([](const auto& l) { return l.num_states(); }, motor_); }
+  int num_states() const { return load_states() + motor_states() + num_joints(); }
+  int beta_offset() const { return load_states() + motor_states(); }
+  // Lambda of the synthetic error of a subsystem (for the true nonlinearity F).
+  double lambda(bool motor_side, int joint) const {
+    return std::visit([joint](const auto& l) { return l.lambda(joint); }, motor_side ? motor_ : load_);
+  }
   const ControllerConfig& config() const { return config_; }
   double gear_ratio(int joint) const { return gear_ratio_[joint]; }
 
   // Adaptive estimates from the config; beta_r(0) = alpha(0) + tau_alpha(0)/k_s.
   void InitialState(const LoadReference<double>& reference,
                     const models::FlexibleJointState<double>& measured, double* state) const {
-    load_.InitialState(state);
-    motor_.InitialState(state + load_.num_states());
+    const SideSignals<double> load_in = LoadSignals(reference, measured);
+    std::visit([&](const auto& l) { l.InitialState(load_in, state); }, load_);
     SideResult<double> load;
-    load_.Evaluate(LoadSignals(reference, measured), state, &load, static_cast<double*>(nullptr));
-    for (int j = 0; j < num_joints(); ++j) {
-      state[beta_offset() + j] =
-          InitialMotorReference(config_.inverse_map[j], measured.q[j], load.torque[j]);
+    std::visit([&](const auto& l) { l.Evaluate(load_in, state, &load, static_cast<double*>(nullptr)); },
+               load_);
+    const int n = num_joints();
+    SideSignals<double> motor_in;
+    motor_in.ref.resize(n);
+    motor_in.ref_dot.resize(n);
+    motor_in.ref_ddot.setZero(n);
+    for (int j = 0; j < n; ++j) {
+      const InverseMap& map = config_.inverse_map[j];
+      const double beta_r = InitialMotorReference(map, measured.q[j], load.torque[j]);
+      state[beta_offset() + j] = beta_r;
+      const double input = MotorReferenceInput(map, load.torque[j], measured.q[j], measured.q_dot[j]);
+      motor_in.ref[j] = gear_ratio_[j] * beta_r;
+      motor_in.ref_dot[j] = gear_ratio_[j] * MotorReferenceRate(map, beta_r, input);
     }
+    motor_in.position = measured.motor;
+    motor_in.velocity = measured.motor_dot;
+    std::visit([&](const auto& l) { l.InitialState(motor_in, state + load_states()); }, motor_);
   }
 
   // Control outputs and controller-state derivatives (`state_dot` may be null).
@@ -77,7 +103,8 @@ class CascadeController {
   void Evaluate(const LoadReference<T>& reference, const models::FlexibleJointState<T>& measured,
                 const T* state, CascadeOutputs<T>* out, T* state_dot) const {
     const int n = num_joints();
-    load_.Evaluate(LoadSignals(reference, measured), state, &out->load, state_dot);
+    std::visit([&](const auto& l) { l.Evaluate(LoadSignals(reference, measured), state, &out->load, state_dot); },
+               load_);
     out->beta_r.resize(n);
     out->beta_r_dot.resize(n);
     out->beta_input.resize(n);
@@ -98,8 +125,9 @@ class CascadeController {
     }
     motor_in.position = measured.motor;
     motor_in.velocity = measured.motor_dot;
-    motor_.Evaluate(motor_in, state + load_.num_states(), &out->motor,
-                    state_dot == nullptr ? nullptr : state_dot + load_.num_states());
+    T* motor_dot = state_dot == nullptr ? nullptr : state_dot + load_states();
+    std::visit([&](const auto& l) { l.Evaluate(motor_in, state + load_states(), &out->motor, motor_dot); },
+               motor_);
   }
 
   // One sample period of a digital controller, given this sample's outputs and derivatives.
@@ -113,6 +141,23 @@ class CascadeController {
   }
 
  private:
+  static SideLaw MakeSide(const ControllerConfig& c, bool motor_side) {
+    const std::vector<double>& limit = motor_side ? c.motor_torque_limit : c.load_torque_limit;
+    switch (c.type) {
+      case ControllerType::kFtSmc:
+        return FtSmcSide(motor_side ? c.ftsmc_motor : c.ftsmc_load,
+                         motor_side ? c.ftsmc_motor_options : c.ftsmc_load_options,
+                         /*shaping_allowed=*/!motor_side, limit, c.conditional_integration);
+      case ControllerType::kRbfn:
+        return RbfnSide(motor_side ? c.rbfn_motor : c.rbfn_load,
+                        motor_side ? c.rbfn_motor_options : c.rbfn_load_options, limit,
+                        c.conditional_integration);
+      case ControllerType::kNina:
+        break;
+    }
+    return NinaSide(motor_side ? c.motor : c.load, limit, c.conditional_integration);
+  }
+
   template <typename T>
   static SideSignals<T> LoadSignals(const LoadReference<T>& reference,
                                     const models::FlexibleJointState<T>& measured) {
@@ -127,8 +172,8 @@ class CascadeController {
 
   ControllerConfig config_;
   std::vector<double> gear_ratio_;
-  NinaSide load_;
-  NinaSide motor_;
+  SideLaw load_;
+  SideLaw motor_;
 };
 
 }  // namespace ninatune::controllers

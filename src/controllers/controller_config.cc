@@ -2,6 +2,15 @@
 
 namespace ninatune::controllers {
 
+const char* ControllerTypeName(ControllerType type) {
+  switch (type) {
+    case ControllerType::kNina: return "nina";
+    case ControllerType::kFtSmc: return "ftsmc";
+    case ControllerType::kRbfn: return "rbfn";
+  }
+  return "unknown";
+}
+
 std::string SubsystemName(bool motor_side, int joint) {
   return (motor_side ? "motor_" : "load_") + std::to_string(joint + 1);
 }

@@ -21,8 +21,9 @@ class NinaSide {
   int num_joints() const { return static_cast<int>(subsystems_.size()); }
   int num_states() const { return kNinaStateCount * num_joints(); }
   const NinaSubsystem& subsystem(int joint) const { return subsystems_[joint]; }
+  double lambda(int joint) const { return subsystems_[joint].gains.Lambda; }
 
-  void InitialState(double* state) const {
+  void InitialState(const SideSignals<double>& /*measured*/, double* state) const {
     for (int j = 0; j < num_joints(); ++j) {
       state[kNinaStateCount * j + kWHat] = subsystems_[j].w_hat0;
       state[kNinaStateCount * j + kFsHat] = subsystems_[j].fs_hat0;
@@ -34,7 +35,7 @@ class NinaSide {
   template <typename T>
   void Evaluate(const SideSignals<T>& in, const T* state, SideResult<T>* out, T* state_dot) const {
     const int n = num_joints();
-    Resize(n, out);
+    ResizeSideResult(n, out);
     for (int j = 0; j < n; ++j) {
       const T e = in.ref[j] - in.position[j];
       const T e_dot = in.ref_dot[j] - in.velocity[j];
@@ -59,17 +60,6 @@ class NinaSide {
   }
 
  private:
-  template <typename T>
-  static void Resize(int n, SideResult<T>* out) {
-    out->error.resize(n);
-    out->xi.resize(n);
-    out->raw_torque.resize(n);
-    out->torque.resize(n);
-    out->f_hat.resize(n);
-    out->w_hat.resize(n);
-    out->fs_hat.resize(n);
-  }
-
   std::vector<NinaSubsystem> subsystems_;
   std::vector<double> torque_limit_;
   bool conditional_integration_;

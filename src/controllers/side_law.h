@@ -25,4 +25,15 @@ struct SideResult {
   std::array<int, models::kMaxJoints> saturation{};  // +1 / -1 when clipped, else 0
 };
 
+template <typename T>
+void ResizeSideResult(int n, SideResult<T>* out) {
+  out->error.resize(n);
+  out->xi.resize(n);
+  out->raw_torque.resize(n);
+  out->torque.resize(n);
+  out->f_hat.resize(n);
+  out->w_hat.resize(n);
+  out->fs_hat.resize(n);
+}
+
 }  // namespace ninatune::controllers

@@ -21,6 +21,9 @@ using controllers::ControllerConfig;
 using controllers::InverseMap;
 using controllers::NinaGains;
 using controllers::NinaSubsystem;
+using controllers::FtSmcGains;
+using controllers::FtSmcOptions;
+using controllers::RbfnOptions;
 
 constexpr std::string_view kWHat0 = "W_hat0";
 constexpr std::string_view kFHat0 = "F_hat0";
@@ -51,12 +54,79 @@ std::optional<std::pair<bool, int>> ParseSubsystemName(const std::string& name) 
   return std::make_pair(motor, joint - 1);
 }
 
-std::vector<std::string> SubsystemKeys() {
+std::vector<std::string> SubsystemKeys(controllers::ControllerType type) {
   std::vector<std::string> keys = {"name"};
-  for (const auto& field : NinaGains<double>::Fields()) keys.emplace_back(field.name);
-  keys.emplace_back(kFHat0);
-  keys.emplace_back(kWHat0);
+  switch (type) {
+    case controllers::ControllerType::kNina:
+      for (const auto& field : NinaGains<double>::Fields()) keys.emplace_back(field.name);
+      keys.emplace_back(kFHat0);
+      keys.emplace_back(kWHat0);
+      break;
+    case controllers::ControllerType::kFtSmc:
+      for (const auto& field : FtSmcGains<double>::Fields()) keys.emplace_back(field.name);
+      break;
+    case controllers::ControllerType::kRbfn:
+      keys.insert(keys.end(), {"Lambda", "K"});
+      break;
+  }
   return keys;
+}
+
+// FT-SMC channel: Lambda, K > 0; k1, k2 >= 0; the fast-terminal term is optional (off).
+FtSmcGains<double> ReadFtSmcSubsystem(const YamlNode& node) {
+  FtSmcGains<double> g;
+  g.Lambda = node.GetDouble("Lambda", NumberRule::Positive());
+  g.K = node.GetDouble("K", NumberRule::Positive());
+  g.k1 = node.GetDouble("k1", NumberRule::NonNegative());
+  g.k2 = node.GetDouble("k2", NumberRule::NonNegative());
+  if (const auto v = node.FindDouble("terminal_lambda", NumberRule::NonNegative())) g.terminal_lambda = *v;
+  if (const auto v = node.FindDouble("terminal_gamma", NumberRule::Between(0.5, 1.0))) {
+    if (*v >= 1.0) node.Get("terminal_gamma").Fail(fmt::format("expected 1/2 <= gamma < 1, found {}", *v));
+    g.terminal_gamma = *v;
+  }
+  return g;
+}
+
+controllers::RbfnJointGains ReadRbfnSubsystem(const YamlNode& node) {
+  controllers::RbfnJointGains g;
+  g.Lambda = node.GetDouble("Lambda", NumberRule::Positive());
+  g.K = node.GetDouble("K", NumberRule::Positive());
+  return g;
+}
+
+FtSmcOptions ReadFtSmcOptions(const YamlNode& node, FtSmcOptions o) {
+  node.ExpectKeys({"boundary_layer", "reference_shaping", "differentiator_lipschitz"});
+  if (const auto v = node.FindDouble("boundary_layer", NumberRule::NonNegative())) o.boundary_layer = *v;
+  if (const auto v = node.FindDouble("reference_shaping", NumberRule::NonNegative())) o.reference_shaping = *v;
+  if (const auto v = node.FindDouble("differentiator_lipschitz", NumberRule::NonNegative())) {
+    o.differentiator_lipschitz = *v;
+  }
+  return o;
+}
+
+RbfnOptions ReadRbfnOptions(const YamlNode& node, RbfnOptions o) {
+  node.ExpectKeys({"units", "width", "gamma", "kappa", "input_scale", "ref_ddot_filter"});
+  if (const auto units = node.Find("units")) o.units = units->AsInt(1, 16);
+  if (const auto v = node.FindDouble("width", NumberRule::Positive())) o.width = *v;
+  if (const auto v = node.FindDouble("gamma", NumberRule::NonNegative())) o.gamma = *v;
+  if (const auto v = node.FindDouble("kappa", NumberRule::NonNegative())) o.kappa = *v;
+  if (const auto scale = node.Find("input_scale")) {
+    const std::vector<double> values = scale->AsDoubleList(NumberRule::Positive(), 4);
+    std::copy(values.begin(), values.end(), o.input_scale.begin());
+  }
+  if (const auto v = node.FindDouble("ref_ddot_filter", NumberRule::NonNegative())) o.ref_ddot_filter = *v;
+  return o;
+}
+
+// `ftsmc: {load: {...}, motor: {...}}` or `rbfn: {...}`: per-side options of a baseline.
+template <typename Options, typename Reader>
+void ReadSideOptions(const YamlNode& controller, std::string_view key, Reader read, Options* load,
+                     Options* motor) {
+  const std::optional<YamlNode> node = controller.Find(key);
+  if (!node) return;
+  node->ExpectKeys({"load", "motor"});
+  if (const auto l = node->Find("load")) *load = read(*l, *load);
+  if (const auto m = node->Find("motor")) *motor = read(*m, *motor);
 }
 
 NinaSubsystem ReadSubsystem(const YamlNode& node) {
@@ -127,10 +197,24 @@ GainsFile ReadGains(const YamlNode& root) {
 
   const YamlNode node = root.Get("controller");
   node.ExpectKeys({"type", "sample_time", "inverse_map", "torque_limit", "conditional_integration",
-                   "subsystems"});
+                   "subsystems", "ftsmc", "rbfn"});
   ControllerConfig& config = result.controller;
-  node.Get("type").AsChoice({"nina"});
-  config.type = controllers::ControllerType::kNina;
+  const std::string type = node.Get("type").AsChoice({"nina", "ftsmc", "rbfn"});
+  config.type = type == "ftsmc"  ? controllers::ControllerType::kFtSmc
+                : type == "rbfn" ? controllers::ControllerType::kRbfn
+                                 : controllers::ControllerType::kNina;
+  for (const char* block : {"ftsmc", "rbfn"}) {
+    if (block != type) {
+      if (const auto other = node.Find(block)) {
+        other->Fail(fmt::format("the '{}' block belongs to type {}, but this controller is {}",
+                                block, block, type));
+      }
+    }
+  }
+  ReadSideOptions(node, "ftsmc", ReadFtSmcOptions, &config.ftsmc_load_options,
+                  &config.ftsmc_motor_options);
+  ReadSideOptions(node, "rbfn", ReadRbfnOptions, &config.rbfn_load_options,
+                  &config.rbfn_motor_options);
   if (const auto sample_time = node.FindDouble("sample_time", NumberRule::Positive())) {
     config.sample_time = *sample_time;
   }
@@ -140,8 +224,8 @@ GainsFile ReadGains(const YamlNode& root) {
   const YamlNode list = node.Get("subsystems");
   const std::vector<YamlNode> entries = list.Elements();
   if (entries.empty()) list.Fail("expected at least the subsystems load_1 and motor_1, found none");
-  const std::vector<std::string> keys = SubsystemKeys();
-  std::map<std::pair<bool, int>, std::pair<NinaSubsystem, int>> by_name;  // -> (gains, line)
+  const std::vector<std::string> keys = SubsystemKeys(config.type);
+  std::map<std::pair<bool, int>, YamlNode> by_name;
   int num_joints = 0;
   for (const YamlNode& entry : entries) {
     entry.ExpectKeys(keys);
@@ -156,9 +240,9 @@ GainsFile ReadGains(const YamlNode& root) {
     }
     if (const auto it = by_name.find(*parsed); it != by_name.end()) {
       name_node.Fail(fmt::format("duplicate subsystem '{}' (first given on line {})", name,
-                                 it->second.second));
+                                 it->second.line()));
     }
-    by_name.emplace(*parsed, std::make_pair(ReadSubsystem(entry), entry.line()));
+    by_name.emplace(*parsed, entry);
     num_joints = std::max(num_joints, parsed->second + 1);
   }
   for (int j = 0; j < num_joints; ++j) {
@@ -170,8 +254,22 @@ GainsFile ReadGains(const YamlNode& root) {
                         controllers::SubsystemName(motor, j), num_joints));
       }
     }
-    config.load.push_back(by_name.at({false, j}).first);
-    config.motor.push_back(by_name.at({true, j}).first);
+    const YamlNode& load = by_name.at({false, j});
+    const YamlNode& motor = by_name.at({true, j});
+    switch (config.type) {
+      case controllers::ControllerType::kNina:
+        config.load.push_back(ReadSubsystem(load));
+        config.motor.push_back(ReadSubsystem(motor));
+        break;
+      case controllers::ControllerType::kFtSmc:
+        config.ftsmc_load.push_back(ReadFtSmcSubsystem(load));
+        config.ftsmc_motor.push_back(ReadFtSmcSubsystem(motor));
+        break;
+      case controllers::ControllerType::kRbfn:
+        config.rbfn_load.push_back(ReadRbfnSubsystem(load));
+        config.rbfn_motor.push_back(ReadRbfnSubsystem(motor));
+        break;
+    }
   }
 
   config.inverse_map = ReadInverseMaps(node.Get("inverse_map"), num_joints);
@@ -198,6 +296,35 @@ std::string FormatLimit(const std::vector<double>& limits) {
   std::string cells;
   for (const double value : limits) cells += (cells.empty() ? "" : ", ") + FormatDouble(value);
   return "[" + cells + "]";
+}
+
+std::string FormatFtSmcSubsystem(const std::string& name, const FtSmcGains<double>& g) {
+  std::string out = fmt::format("    - {{name: {}", name);
+  for (const auto& field : FtSmcGains<double>::Fields()) {
+    out += fmt::format(", {}: {}", field.name, FormatDouble(g.*(field.member)));
+  }
+  return out + "}\n";
+}
+
+std::string FormatRbfnSubsystem(const std::string& name, const controllers::RbfnJointGains& g) {
+  return fmt::format("    - {{name: {}, Lambda: {}, K: {}}}\n", name, FormatDouble(g.Lambda),
+                     FormatDouble(g.K));
+}
+
+std::string FormatFtSmcOptions(const FtSmcOptions& o) {
+  return fmt::format("{{boundary_layer: {}, reference_shaping: {}, differentiator_lipschitz: {}}}",
+                     FormatDouble(o.boundary_layer), FormatDouble(o.reference_shaping),
+                     FormatDouble(o.differentiator_lipschitz));
+}
+
+std::string FormatRbfnOptions(const RbfnOptions& o) {
+  return fmt::format(
+      "{{units: {}, width: {}, gamma: {}, kappa: {}, input_scale: [{}, {}, {}, {}], "
+      "ref_ddot_filter: {}}}",
+      o.units, FormatDouble(o.width), FormatDouble(o.gamma), FormatDouble(o.kappa),
+      FormatDouble(o.input_scale[0]), FormatDouble(o.input_scale[1]),
+      FormatDouble(o.input_scale[2]), FormatDouble(o.input_scale[3]),
+      FormatDouble(o.ref_ddot_filter));
 }
 
 std::string FormatSubsystem(const std::string& name, const NinaSubsystem& subsystem) {
@@ -227,15 +354,19 @@ std::string FormatGainsFile(const GainsFile& gains) {
   const int n = config.num_joints();
   const std::size_t joints = static_cast<std::size_t>(n);
   NINATUNE_CHECK(n >= 1, "a gains file needs at least one joint");
-  NINATUNE_CHECK(config.motor.size() == joints && config.inverse_map.size() == joints,
-                 "load, motor and inverse_map must have one entry per joint");
+  const std::size_t gains_per_side =
+      config.type == controllers::ControllerType::kFtSmc  ? config.ftsmc_load.size()
+      : config.type == controllers::ControllerType::kRbfn ? config.rbfn_load.size()
+                                                          : config.load.size();
+  NINATUNE_CHECK(gains_per_side == joints && config.inverse_map.size() == joints,
+                 "the gains and inverse_map must have one entry per joint");
   NINATUNE_CHECK(
       (config.load_torque_limit.empty() || config.load_torque_limit.size() == joints) &&
           (config.motor_torque_limit.empty() || config.motor_torque_limit.size() == joints),
       "torque limits must be empty or have one entry per joint");
 
-  std::string out = "# NINA controller gains (ninatune gains file, DESIGN.md section 9).\n";
-  out += "controller:\n  type: nina\n";
+  std::string out = "# Controller gains (ninatune gains file, DESIGN.md section 9).\n";
+  out += fmt::format("controller:\n  type: {}\n", controllers::ControllerTypeName(config.type));
   if (config.sample_time) {
     out += fmt::format("  sample_time: {}  # s\n", FormatDouble(*config.sample_time));
   }
@@ -263,12 +394,32 @@ std::string FormatGainsFile(const GainsFile& gains) {
   }
   out += fmt::format("  conditional_integration: {}\n",
                      config.conditional_integration ? "true" : "false");
+  if (config.type == controllers::ControllerType::kFtSmc) {
+    out += fmt::format("  ftsmc:\n    load: {}\n    motor: {}\n",
+                       FormatFtSmcOptions(config.ftsmc_load_options),
+                       FormatFtSmcOptions(config.ftsmc_motor_options));
+  } else if (config.type == controllers::ControllerType::kRbfn) {
+    out += fmt::format("  rbfn:\n    load: {}\n    motor: {}\n",
+                       FormatRbfnOptions(config.rbfn_load_options),
+                       FormatRbfnOptions(config.rbfn_motor_options));
+  }
   out += "  subsystems:\n";
-  for (int j = 0; j < n; ++j) {
-    out += FormatSubsystem(controllers::SubsystemName(false, j),
-                           config.load[static_cast<std::size_t>(j)]);
-    out += FormatSubsystem(controllers::SubsystemName(true, j),
-                           config.motor[static_cast<std::size_t>(j)]);
+  for (std::size_t j = 0; j < joints; ++j) {
+    const std::string load = controllers::SubsystemName(false, static_cast<int>(j));
+    const std::string motor = controllers::SubsystemName(true, static_cast<int>(j));
+    switch (config.type) {
+      case controllers::ControllerType::kNina:
+        out += FormatSubsystem(load, config.load[j]) + FormatSubsystem(motor, config.motor[j]);
+        break;
+      case controllers::ControllerType::kFtSmc:
+        out += FormatFtSmcSubsystem(load, config.ftsmc_load[j]) +
+               FormatFtSmcSubsystem(motor, config.ftsmc_motor[j]);
+        break;
+      case controllers::ControllerType::kRbfn:
+        out += FormatRbfnSubsystem(load, config.rbfn_load[j]) +
+               FormatRbfnSubsystem(motor, config.rbfn_motor[j]);
+        break;
+    }
   }
   if (!gains.stability_yaml.empty()) {
     CheckYamlMapText(gains.stability_yaml, "GainsFile::stability_yaml");

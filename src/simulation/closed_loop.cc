@@ -247,12 +247,10 @@ Observation ClosedLoop::Observe(double t, const double* plant_x,
   std::array<double, 4 * models::kMaxJoints> plant_dot{};
   PlantDerivative(t, plant_x, out.motor.torque, plant_dot.data(), &terms);
   const FlexibleJointState<double> s = FlexibleJointState<double>::FromArray(n, plant_x);
-  const controllers::ControllerConfig& config = controller_.config();
-
   // Load side, as vectors over the joints (M couples them).
   JointVector<double> xi_load(n), xi_dot_load(n);
   for (int j = 0; j < n; ++j) {
-    const double lambda = config.load[j].gains.Lambda;
+    const double lambda = controller_.lambda(false, j);
     const double e = reference.ref[j] - s.q[j];
     const double e_dot = reference.ref_dot[j] - s.q_dot[j];
     xi_load[j] = lambda * e + e_dot;
@@ -282,7 +280,7 @@ Observation ClosedLoop::Observe(double t, const double* plant_x,
     load.saturated = out.load.saturation[j] != 0;
 
     const double eta = controller_.gear_ratio(j);
-    const double lambda = config.motor[j].gains.Lambda;
+    const double lambda = controller_.lambda(true, j);
     SubsystemObservation& motor = obs.subsystems[2 * j + 1];
     motor.ref = eta * out.beta_r[j];
     motor.ref_dot = eta * out.beta_r_dot[j];

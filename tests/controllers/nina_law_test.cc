@@ -241,7 +241,7 @@ TEST(NinaSideTest, InitialStateComesFromTheConfig) {
   b.fs_hat0 = 4.0;
   const NinaSide side({a, b}, {}, true);
   double state[4] = {};
-  side.InitialState(state);
+  side.InitialState(SideSignals<double>{}, state);
   EXPECT_EQ(state[0], 0.25);
   EXPECT_EQ(state[1], -1.5);
   EXPECT_EQ(state[2], 3.0);

@@ -272,8 +272,12 @@ TEST(GainsFileTest, TopLevelAndTypeAreChecked) {
       "unknown key 'stabilty'; allowed keys here: controller, provenance, stability"));
   EXPECT_TRUE(ThrowsInputError([] { Parse(std::string(kRigGains) + "provenance: [1]\n"); },
                                "gains.yaml", 9, "provenance", "expected a map"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse(Replace(kRigGains, "type: nina", "type: pid")); },
+                               "gains.yaml", 2, "controller.type", "expected one of nina, ftsmc, rbfn"));
+  // NINA gains under another type name the first key that type does not know.
   EXPECT_TRUE(ThrowsInputError([] { Parse(Replace(kRigGains, "type: nina", "type: ftsmc")); },
-                               "gains.yaml", 2, "controller.type", "expected one of nina"));
+                               "gains.yaml", 7, "controller.subsystems[0].theta_s",
+                               "unknown key 'theta_s'"));
   EXPECT_TRUE(ThrowsInputError(
       [] { Parse(Replace(kRigGains, "sample_time: 0.001", "sample_time: -0.001")); }, "gains.yaml",
       3, "controller.sample_time", "expected a number > 0"));
@@ -288,5 +292,35 @@ TEST(GainsFileTest, TopLevelAndTypeAreChecked) {
   EXPECT_TRUE(ThrowsInputError([&] { LoadGainsFile(path); }, path, 0, "", "is a directory"));
 }
 
+// The baselines' gains files (controller.type ftsmc | rbfn) round-trip bit for bit and keep
+// their per-side options; a block of the other type is rejected.
+TEST(GainsFileTest, BaselineGainsRoundTripAndKeepTheirOptions) {
+  for (const char* name : {"two_link_ftsmc.yaml", "two_link_ftsmc_swapped.yaml", "two_link_rbfn.yaml",
+                           "two_link_rbfn_swapped.yaml"}) {
+    const GainsFile shipped = LoadGainsFile(SourcePath(std::string("configs/gains/") + name));
+    const std::string text = FormatGainsFile(shipped);
+    EXPECT_EQ(FormatGainsFile(Parse(text)), text) << name;
+  }
+  const ControllerConfig ft = LoadGainsFile(SourcePath("configs/gains/two_link_ftsmc.yaml")).controller;
+  ASSERT_EQ(ft.type, controllers::ControllerType::kFtSmc);
+  ASSERT_EQ(ft.ftsmc_motor.size(), 2u);
+  EXPECT_EQ(ft.ftsmc_motor[0].k2, 1.1e4);
+  EXPECT_EQ(ft.ftsmc_load[1].k1, 4.24);
+  EXPECT_EQ(ft.ftsmc_load_options.boundary_layer, 0.0);
+  const ControllerConfig rb = LoadGainsFile(SourcePath("configs/gains/two_link_rbfn.yaml")).controller;
+  ASSERT_EQ(rb.type, controllers::ControllerType::kRbfn);
+  EXPECT_EQ(rb.rbfn_motor_options.input_scale[1], 20.0);
+  EXPECT_EQ(rb.rbfn_motor_options.ref_ddot_filter, 2e-3);
+  EXPECT_EQ(rb.rbfn_load_options.kappa, 5e-4);
+  EXPECT_EQ(rb.rbfn_load[0].K, 5.0);
+
+  const std::string rbfn = FormatGainsFile(LoadGainsFile(SourcePath("configs/gains/two_link_rbfn.yaml")));
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(Replace(rbfn, "  rbfn:", "  ftsmc:")); }, "gains.yaml", 8,
+                               "controller.ftsmc", "belongs to type ftsmc"));
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(Replace(rbfn, "units: 5", "units: 40")); }, "gains.yaml", 9,
+                               "controller.rbfn.load.units", "expected an integer in [1, 16]"));
+}
+
 }  // namespace
 }  // namespace ninatune::io
+

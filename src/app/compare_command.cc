@@ -1,0 +1,319 @@
+// ninatune compare --config C.yaml --out DIR [--no-figures]
+//
+// Runs every controller of a comparison config (paper Section 6: NINA vs FT-SMC vs RBFN) on
+// the same plant and scenario and writes, per controller, DIR/<controller>/metrics.json and
+// trace.csv, and beside them DIR/table3.md (SSP, CTP per joint and side, like the paper's
+// Table 3), DIR/table4.md (SSE, CTE, like Table 4), DIR/effort.md (peak torque and torque
+// total variation per second: the chattering of Figure 7), DIR/compare.json (what ran) and
+// the figures (reports/plot_compare.py, matplotlib). When every reference is a step, also
+// DIR/step.md (rise/settling/overshoot, disturbance recovery, holding error: Figure 8). With
+// a sweep, every run is repeated per value under DIR/<controller>/<parameter>_<value>/ and
+// DIR/sweep.md tabulates them (Figures 9-10). Exit 1 if any run ends early (all files are
+// still written), 2 on bad input.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#include "src/app/commands.h"
+#include "src/app/output_directory.h"
+#include "src/core/input_error.h"
+#include "src/io/atomic_file.h"
+#include "src/io/compare_file.h"
+#include "src/io/gains_file.h"
+#include "src/io/metrics_json.h"
+#include "src/io/plant_file.h"
+#include "src/io/scenario_file.h"
+#include "src/io/trace_csv.h"
+#include "src/io/yaml_reader.h"
+#include "src/metrics/step_metrics.h"
+#include "src/metrics/tracking_metrics.h"
+#include "src/simulation/simulator.h"
+
+namespace ninatune::app {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+struct CompareArguments {
+  std::string config, out;
+  bool no_figures = false;
+};
+
+struct RunResult {
+  std::string controller;
+  std::string directory;  // relative to DIR
+  double sweep_value = 0.0;
+  simulation::SimulationResult simulation;
+  metrics::TraceMetrics metrics;
+};
+
+std::string Band(std::pair<double, double> band, int digits) {
+  return fmt::format("{:.{}f} ~ {:.{}f}", band.first, digits, band.second, digits);
+}
+
+// Table 3 / Table 4 layout: rows side x controller, columns joint bands, joint times, average.
+std::string SideTable(const std::vector<RunResult>& runs, int joints, bool estimation) {
+  std::string out = estimation ? "| side | controller |" : "| side | controller |";
+  for (int j = 1; j <= joints; ++j) out += fmt::format(" {} joint {} |", estimation ? "SSE (N m)" : "SSP (deg)", j);
+  for (int j = 1; j <= joints; ++j) out += fmt::format(" {} joint {} (s) |", estimation ? "CTE" : "CTP", j);
+  out += " average (s) |\n|---|---|";
+  for (int k = 0; k < 2 * joints + 1; ++k) out += "---|";
+  out += "\n";
+  for (const bool motor : {false, true}) {
+    for (const RunResult& run : runs) {
+      out += fmt::format("| {} | {} |", motor ? "motor" : "link", run.controller);
+      double sum = 0.0;
+      std::string times;
+      for (int j = 0; j < joints; ++j) {
+        const auto it = run.metrics.subsystems.find(controllers::SubsystemName(motor, j));
+        if (it == run.metrics.subsystems.end()) {
+          out += " - |";
+          times += " - |";
+          continue;
+        }
+        const metrics::SubsystemMetrics& m = it->second;
+        out += " " + (estimation ? Band(m.sse, 3) : Band(m.ssp_deg, 3)) + " |";
+        const double t = estimation ? m.cte_s : m.ctp_s;
+        times += fmt::format(" {:.2f} |", t);
+        sum += t;
+      }
+      out += times + fmt::format(" {:.2f} |\n", sum / joints);
+    }
+  }
+  return out;
+}
+
+std::string EffortTable(const std::vector<RunResult>& runs, int joints) {
+  std::string out =
+      "| controller | subsystem | peak abs(tau) (N m) | torque total variation (N m/s) | "
+      "saturated (s) |\n|---|---|---|---|---|\n";
+  for (const RunResult& run : runs) {
+    for (int j = 0; j < joints; ++j) {
+      for (const bool motor : {false, true}) {
+        const std::string name = controllers::SubsystemName(motor, j);
+        const auto it = run.metrics.subsystems.find(name);
+        if (it == run.metrics.subsystems.end()) continue;
+        out += fmt::format("| {} | {} | {:.4g} | {:.4g} | {:.3f} |\n", run.controller, name,
+                           it->second.peak_tau, it->second.tau_tv_per_s, it->second.saturated_s);
+      }
+    }
+  }
+  return out;
+}
+
+// Time after `edge` until |e| stays within `tolerance` (rad) up to `until`; NaN if never.
+double RecoveryTime(const std::vector<double>& t, const std::vector<double>& e, double edge,
+                    double until, double tolerance) {
+  double last_outside = edge;
+  bool any = false;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < edge || t[k] >= until) continue;
+    any = true;
+    if (std::abs(e[k]) > tolerance) last_outside = t[k];
+  }
+  if (!any || last_outside >= until - 1e-9) return std::nan("");
+  return last_outside - edge;
+}
+
+std::string Seconds(double v) { return std::isnan(v) ? std::string("not reached") : fmt::format("{:.3f}", v); }
+
+std::string StepTable(const std::vector<RunResult>& runs, const simulation::Scenario& scenario,
+                      double tolerance_deg) {
+  std::vector<double> edges;
+  for (const simulation::Disturbance& d : scenario.disturbances) {
+    edges.push_back(d.start);
+    if (std::isfinite(d.stop)) edges.push_back(d.stop);
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::string out = "| controller | joint | rise (s) | settling 2 % (s) | overshoot (%) | holding max abs(e) before the first disturbance (deg) |";
+  for (double edge : edges) out += fmt::format(" recovery after {:g} s (s) |", edge);
+  out += "\n|---|---|---|---|---|---|";
+  for (std::size_t k = 0; k < edges.size(); ++k) out += "---|";
+  out += "\n";
+  const double first_edge = edges.empty() ? scenario.duration : edges.front();
+  for (const RunResult& run : runs) {
+    const simulation::Trace& trace = run.simulation.trace;
+    for (std::size_t j = 0; j < scenario.reference.size(); ++j) {
+      const auto& step = std::get<controllers::StepReference>(scenario.reference[j].shape);
+      const simulation::SubsystemTrace* load = trace.Find(controllers::SubsystemName(false, static_cast<int>(j)));
+      if (load == nullptr || trace.time.empty()) continue;
+      const metrics::StepMetrics s = metrics::ComputeStepMetrics(trace.time, load->q, step.initial, step.final, step.time);
+      double holding = 0.0;
+      for (std::size_t k = 0; k < trace.time.size(); ++k) {
+        if (trace.time[k] >= first_edge - 1.0 && trace.time[k] < first_edge) holding = std::max(holding, std::abs(load->e[k]));
+      }
+      out += fmt::format("| {} | {} | {} | {} | {:.2f} | {:.3g} |", run.controller, j + 1, Seconds(s.rise_time_s),
+                         Seconds(s.settling_time_s), s.overshoot_percent, holding * kDeg);
+      for (std::size_t k = 0; k < edges.size(); ++k) {
+        const double until = k + 1 < edges.size() ? edges[k + 1] : scenario.duration + 1e-9;
+        out += " " + Seconds(RecoveryTime(trace.time, load->e, edges[k], until, tolerance_deg / kDeg)) + " |";
+      }
+      out += "\n";
+    }
+  }
+  out += fmt::format("\nRecovery: time after each disturbance edge until abs(e) stays within {:g} deg "
+                     "(until the next edge or the end).\n", tolerance_deg);
+  return out;
+}
+
+std::string SweepTable(const std::vector<RunResult>& runs, const std::string& parameter, int joints) {
+  std::string out = fmt::format("| {} | controller | status |", parameter);
+  for (int j = 1; j <= joints; ++j) out += fmt::format(" link SSP j{} (deg) | link CTP j{} (s) |", j, j);
+  for (int j = 1; j <= joints; ++j) out += fmt::format(" motor SSP j{} (deg) |", j);
+  for (int j = 1; j <= joints; ++j) out += fmt::format(" link SSE j{} (N m) |", j);
+  out += "\n|---|---|---|";
+  for (int k = 0; k < 4 * joints; ++k) out += "---|";
+  out += "\n";
+  for (const RunResult& run : runs) {
+    out += fmt::format("| {:g} | {} | {} |", run.sweep_value, run.controller, run.metrics.status);
+    auto get = [&](bool motor, int j) -> const metrics::SubsystemMetrics* {
+      const auto it = run.metrics.subsystems.find(controllers::SubsystemName(motor, j));
+      return it == run.metrics.subsystems.end() ? nullptr : &it->second;
+    };
+    for (int j = 0; j < joints; ++j) {
+      const auto* m = get(false, j);
+      out += m ? fmt::format(" {} | {:.2f} |", Band(m->ssp_deg, 3), m->ctp_s) : std::string(" - | - |");
+    }
+    for (int j = 0; j < joints; ++j) {
+      const auto* m = get(true, j);
+      out += m ? " " + Band(m->ssp_deg, 3) + " |" : std::string(" - |");
+    }
+    for (int j = 0; j < joints; ++j) {
+      const auto* m = get(false, j);
+      out += m ? " " + Band(m->sse, 3) + " |" : std::string(" - |");
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// Where reports/plot_compare.py lives: $NINATUNE_REPORTS_DIR, else the source tree.
+std::string PlotScript() {
+  if (const char* dir = std::getenv("NINATUNE_REPORTS_DIR")) return std::string(dir) + "/plot_compare.py";
+  return std::string(NINATUNE_SOURCE_DIR) + "/reports/plot_compare.py";
+}
+
+int RunCompare(const CompareArguments& args) {
+  const io::CompareConfig config = io::LoadCompareFile(args.config);
+  const io::PlantFile plant_file = io::LoadPlantFile(config.plant_path);
+  const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, config.plant_path);
+  const simulation::Scenario scenario = io::LoadScenarioFile(config.scenario_path);
+  io::CheckScenarioFitsPlant(scenario, plant, config.scenario_path);
+  const int joints = models::NumJoints(plant);
+  std::vector<io::GainsFile> gains;
+  for (const io::CompareRun& run : config.controllers) {
+    gains.push_back(io::LoadGainsFile(run.gains_path));
+    if (gains.back().controller.num_joints() != joints) {
+      throw core::InputError(run.gains_path, 0, "controller.subsystems",
+                             fmt::format("the plant has {} joint(s), these gains {}", joints,
+                                         gains.back().controller.num_joints()));
+    }
+  }
+  PrepareOutputDirectory(args.out, "--out");
+  const fs::path out(args.out);
+
+  std::vector<double> values = {0.0};
+  if (config.sweep) values = config.sweep->values;
+  std::vector<RunResult> runs;
+  bool all_ok = true;
+  metrics::MetricsOptions metric_options;
+  metric_options.steady_state_start = scenario.steady_state_start;
+  metric_options.estimation_steady_start = scenario.estimation_steady_start;
+  for (const double value : values) {
+    simulation::Scenario s = scenario;
+    if (config.sweep) io::ApplySweepValue(config.sweep->parameter, value, &s);
+    for (std::size_t c = 0; c < config.controllers.size(); ++c) {
+      RunResult run;
+      run.controller = config.controllers[c].name;
+      run.sweep_value = value;
+      run.directory = config.sweep ? fmt::format("{}/{}_{:g}", run.controller, config.sweep->parameter, value)
+                                   : run.controller;
+      fmt::print(stderr, "compare: {} {}...\n", run.controller,
+                 config.sweep ? fmt::format("({} = {:g})", config.sweep->parameter, value) : std::string());
+      run.simulation = simulation::Simulate(plant, gains[c].controller, s, config.options);
+      run.metrics = metrics::ComputeTraceMetrics(run.simulation.trace, metric_options,
+                                                 controllers::ControllerTypeName(gains[c].controller.type),
+                                                 s.name, simulation::StatusName(run.simulation.status));
+      if (run.simulation.status != simulation::SimulationStatus::kOk) {
+        all_ok = false;
+        fmt::print(stderr, "compare: {} ended early: {}: {}\n", run.controller,
+                   simulation::StatusName(run.simulation.status), run.simulation.message);
+      }
+      fs::create_directories(out / run.directory);
+      io::WriteTraceCsv((out / run.directory / "trace.csv").string(), run.simulation.trace);
+      io::WriteMetricsJson((out / run.directory / "metrics.json").string(), run.metrics);
+      fmt::print(stderr, "compare: {} done in {:.2f} s ({})\n", run.controller, run.simulation.wall_seconds,
+                 run.metrics.status);
+      // Keep only what the tables need beyond the files (traces of sweeps can be large).
+      if (config.sweep) run.simulation.trace = simulation::Trace{};
+      runs.push_back(std::move(run));
+    }
+  }
+
+  const std::string header = fmt::format("<!-- ninatune compare --config {} -->\n", args.config);
+  if (!config.sweep) {
+    io::WriteFileAtomically((out / "table3.md").string(),
+                            header + "# Tracking performance (like the paper's Table 3)\n\n" +
+                                SideTable(runs, joints, false));
+    io::WriteFileAtomically((out / "table4.md").string(),
+                            header + "# Nonlinearity estimation (like the paper's Table 4)\n\n" +
+                                SideTable(runs, joints, true));
+    io::WriteFileAtomically((out / "effort.md").string(),
+                            header + "# Control effort (Figure 7: chattering)\n\n" + EffortTable(runs, joints));
+    const bool steps = std::all_of(scenario.reference.begin(), scenario.reference.end(), [](const auto& r) {
+      return std::holds_alternative<controllers::StepReference>(r.shape);
+    });
+    if (steps) {
+      io::WriteFileAtomically((out / "step.md").string(),
+                              header + "# Step response and disturbance recovery (like Figure 8)\n\n" +
+                                  StepTable(runs, scenario, config.recovery_tolerance_deg));
+    }
+  } else {
+    io::WriteFileAtomically((out / "sweep.md").string(),
+                            header + fmt::format("# Sweep of {}\n\n", config.sweep->parameter) +
+                                SweepTable(runs, config.sweep->parameter, joints));
+  }
+  // The manifest the figure script reads.
+  std::string manifest = fmt::format("{{\n  \"name\": \"{}\",\n  \"joints\": {},\n  \"sweep\": {},\n  \"runs\": [\n",
+                                     config.name, joints,
+                                     config.sweep ? "\"" + config.sweep->parameter + "\"" : std::string("null"));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    manifest += fmt::format("    {{\"controller\": \"{}\", \"directory\": \"{}\", \"value\": {}, \"status\": \"{}\"}}{}\n",
+                            runs[i].controller, runs[i].directory, io::FormatDouble(runs[i].sweep_value),
+                            runs[i].metrics.status, i + 1 < runs.size() ? "," : "");
+  }
+  manifest += "  ]\n}\n";
+  io::WriteFileAtomically((out / "compare.json").string(), manifest);
+
+  if (!args.no_figures) {
+    const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", PlotScript(), out.string());
+    if (std::system(command.c_str()) != 0) {
+      fmt::print(stderr, "ninatune: figures failed ({}); the tables are written\n", command);
+      return 1;
+    }
+  }
+  for (const char* file : {"table3.md", "table4.md", "effort.md", "step.md", "sweep.md"}) {
+    if (fs::exists(out / file)) fmt::print("{}\n", (out / file).string());
+  }
+  return all_ok ? 0 : 1;
+}
+
+CommandRunner RegisterCompare(CLI::App& app) {
+  auto args = std::make_shared<CompareArguments>();
+  CLI::App* cmd = app.add_subcommand("compare", "Run NINA and the baselines side by side (paper Section 6)");
+  cmd->add_option("--config", args->config, "Comparison config (YAML)")->required();
+  cmd->add_option("--out", args->out, "Output directory")->required();
+  cmd->add_flag("--no-figures", args->no_figures, "Write tables and traces only");
+  return [args] { return RunCompare(*args); };
+}
+
+const CommandRegistration kRegistration{"compare", &RegisterCompare};
+
+}  // namespace
+}  // namespace ninatune::app

@@ -1,0 +1,100 @@
+#include "src/io/compare_file.h"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <set>
+
+#include "src/core/check.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::io {
+namespace {
+
+std::string Resolve(const std::string& config_path, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(config_path).parent_path() / p).lexically_normal().string();
+}
+
+bool IsPlainName(const std::string& name) {
+  if (name.empty()) return false;
+  for (const char c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+CompareConfig LoadCompareFile(const std::string& path) {
+  const YamlNode root = YamlNode::LoadFile(path);
+  root.ExpectKeys({"compare"});
+  const YamlNode node = root.Get("compare");
+  node.ExpectKeys({"name", "plant", "scenario", "mode", "sample_time", "integrator", "controllers",
+                   "sweep", "recovery_tolerance_deg"});
+  CompareConfig config;
+  config.name = node.GetString("name");
+  config.plant_path = Resolve(path, node.GetString("plant"));
+  config.scenario_path = Resolve(path, node.GetString("scenario"));
+  const std::string mode = node.Has("mode") ? node.Get("mode").AsChoice({"continuous", "sampled"})
+                                            : std::string("continuous");
+  if (mode == "sampled") {
+    config.options.mode = simulation::ControlMode::kSampled;
+    config.options.sample_time = node.GetDouble("sample_time", NumberRule::Positive());
+  } else if (node.Has("sample_time")) {
+    node.Get("sample_time").Fail("sample_time is only used with mode: sampled");
+  }
+  if (const auto integrator = node.Find("integrator")) {
+    integrator->ExpectKeys({"kind", "rk4_step", "rtol", "atol", "max_steps"});
+    const std::string kind = integrator->Get("kind").AsChoice({"cvode", "rk4"});
+    simulation::IntegratorOptions& o = config.options.integrator;
+    o.kind = kind == "rk4" ? simulation::IntegratorKind::kRk4 : simulation::IntegratorKind::kCvode;
+    o.rk4_step = integrator->GetDoubleOr("rk4_step", o.rk4_step, NumberRule::Positive());
+    o.relative_tolerance = integrator->GetDoubleOr("rtol", o.relative_tolerance, NumberRule::Positive());
+    o.absolute_tolerance = integrator->GetDoubleOr("atol", o.absolute_tolerance, NumberRule::Positive());
+    if (const auto steps = integrator->Find("max_steps")) o.max_steps = steps->AsInt(1);
+  }
+  const YamlNode list = node.Get("controllers");
+  std::set<std::string> names;
+  for (const YamlNode& entry : list.Elements()) {
+    entry.ExpectKeys({"name", "gains"});
+    CompareRun run;
+    run.name = entry.GetString("name");
+    if (!IsPlainName(run.name)) {
+      entry.Get("name").Fail(fmt::format(
+          "expected a plain name (letters, digits, _ or -; it names a directory), found '{}'", run.name));
+    }
+    if (!names.insert(run.name).second) {
+      entry.Get("name").Fail(fmt::format("duplicate controller name '{}'", run.name));
+    }
+    run.gains_path = Resolve(path, entry.GetString("gains"));
+    config.controllers.push_back(run);
+  }
+  if (config.controllers.empty()) list.Fail("expected at least one controller, found none");
+  if (const auto sweep = node.Find("sweep")) {
+    sweep->ExpectKeys({"parameter", "values"});
+    CompareSweep s;
+    s.parameter = sweep->Get("parameter").AsChoice({"load_scale", "link_length_scale", "stiffness_scale"});
+    const YamlNode values = sweep->Get("values");
+    s.values = values.AsDoubleList(NumberRule::Positive());
+    if (s.values.empty()) values.Fail("expected at least one value, found none");
+    config.sweep = s;
+  }
+  config.recovery_tolerance_deg =
+      node.GetDoubleOr("recovery_tolerance_deg", config.recovery_tolerance_deg, NumberRule::Positive());
+  return config;
+}
+
+void ApplySweepValue(const std::string& parameter, double value, simulation::Scenario* scenario) {
+  models::PlantPerturbation& p = scenario->perturbation;
+  if (parameter == "load_scale") {
+    p.load_scale = value;
+  } else if (parameter == "link_length_scale") {
+    p.link_length_scale = value;
+  } else {
+    NINATUNE_CHECK(parameter == "stiffness_scale", "unknown sweep parameter " + parameter);
+    p.stiffness_scale = value;
+  }
+}
+
+}  // namespace ninatune::io
