@@ -1,0 +1,155 @@
+#include "identification/equation_error.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/core/check.h"
+
+namespace ninatune::identification {
+namespace {
+
+struct Rows {
+  std::vector<std::vector<double>> regressors;  // one row per equation, full parameter width
+  std::vector<double> rhs;
+  std::vector<int> block;
+};
+
+void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, Rows* rows) {
+  const double eta = c.gear_ratio;
+  const auto& q = log.at("q_load");
+  const auto& qd = log.at("q_load_dot");
+  const auto& qdd = log.at("q_load_ddot");
+  const auto& m = log.at("q_motor");
+  const auto& md = log.at("q_motor_dot");
+  const auto& mdd = log.at("q_motor_ddot");
+  const auto& tau = log.at("tau_motor");
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const double delta = m[i] / eta - q[i];
+    const double delta_dot = md[i] / eta - qd[i];
+    rows->regressors.push_back({-qdd[i], -qd[i], -std::sin(q[i]), delta, delta_dot, 0, 0, 0, 0});
+    rows->rhs.push_back(0.0);
+    rows->block.push_back(0);
+    rows->regressors.push_back({0, 0, 0, delta / eta, delta_dot / eta, mdd[i], md[i],
+                                std::tanh(md[i] / c.coulomb_velocity), 0});
+    rows->rhs.push_back(tau[i]);
+    rows->block.push_back(1);
+    if (sensor) {
+      rows->regressors.push_back({0, 0, 0, delta, delta_dot, 0, 0, 0, 1});
+      rows->rhs.push_back(log.at("tau_load")[i]);
+      rows->block.push_back(2);
+    }
+  }
+}
+
+void BuildRigidAxis(const PreprocessedLog& log, Rows* rows) {
+  const auto& qd = log.at("q_dot");
+  const auto& qdd = log.at("q_ddot");
+  const auto& tau = log.at("tau");
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const double sign = qd[i] > 0.0 ? 1.0 : (qd[i] < 0.0 ? -1.0 : 0.0);
+    rows->regressors.push_back({qdd[i], qd[i], sign, 1.0});
+    rows->rhs.push_back(tau[i]);
+    rows->block.push_back(0);
+  }
+}
+
+}  // namespace
+
+EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
+                                     const KnownConstants& constants, bool use_torque_sensor,
+                                     const std::map<std::string, double>& fixed) {
+  EquationErrorResult result;
+  result.names = ParameterNames(kind);
+  const int p = static_cast<int>(result.names.size());
+  bool sensor = kind == ModelKind::kRig && use_torque_sensor;
+  for (const PreprocessedLog& log : logs) sensor = sensor && log.signals.count("tau_load") > 0;
+  result.used_torque_sensor = sensor;
+
+  Rows rows;
+  for (const PreprocessedLog& log : logs) {
+    if (kind == ModelKind::kRig) {
+      BuildRig(log, constants, sensor, &rows);
+    } else {
+      BuildRigidAxis(log, &rows);
+    }
+  }
+  result.values.assign(p, 0.0);
+  result.sigma.assign(p, 0.0);
+  result.estimated.assign(p, true);
+  std::vector<int> free;
+  for (int j = 0; j < p; ++j) {
+    const auto it = fixed.find(result.names[j]);
+    if (it != fixed.end()) {
+      result.values[j] = it->second;
+      result.estimated[j] = false;
+    } else if (kind == ModelKind::kRig && j == 8 && !sensor) {
+      result.estimated[j] = false;  // the sensor offset is not in the regression
+    } else {
+      free.push_back(j);
+    }
+  }
+  const int m = static_cast<int>(rows.rhs.size());
+  const int nf = static_cast<int>(free.size());
+  result.num_equations = static_cast<std::size_t>(m);
+  NINATUNE_CHECK(m > nf, "FitEquationError: fewer equations than parameters");
+
+  const int num_blocks = 3;
+  std::vector<double> weight(num_blocks, 1.0);
+  if (kind == ModelKind::kRig) weight[1] = constants.gear_ratio;  // motor rows in shaft units
+  Eigen::VectorXd theta(nf);
+  Eigen::MatrixXd cov;
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::MatrixXd a(m, nf);
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) {
+      const double w = weight[rows.block[i]];
+      double r = rows.rhs[i];
+      for (int j = 0; j < p; ++j) {
+        if (!result.estimated[j]) r -= rows.regressors[i][j] * result.values[j];
+      }
+      b[i] = w * r;
+      for (int k = 0; k < nf; ++k) a(i, k) = w * rows.regressors[i][free[k]];
+    }
+    Eigen::VectorXd scale = a.colwise().norm().transpose();
+    for (int k = 0; k < nf; ++k) scale[k] = scale[k] > 0.0 ? scale[k] : 1.0;
+    const Eigen::MatrixXd as = a * scale.cwiseInverse().asDiagonal();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(as, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const Eigen::VectorXd s = svd.singularValues();
+    result.condition_number = s[nf - 1] > 0.0 ? s[0] / s[nf - 1] : INFINITY;
+    svd.setThreshold(1e-12);
+    const Eigen::VectorXd theta_scaled = svd.solve(b);
+    theta = theta_scaled.cwiseQuotient(scale);
+    const Eigen::VectorXd residual = b - a * theta;
+    // Block RMS in the block's own units (undo the weight).
+    std::vector<double> sum(num_blocks, 0.0);
+    std::vector<int> count(num_blocks, 0);
+    for (int i = 0; i < m; ++i) {
+      sum[rows.block[i]] += std::pow(residual[i] / weight[rows.block[i]], 2);
+      ++count[rows.block[i]];
+    }
+    const char* block_names[] = {"link", "motor", "sensor"};
+    if (kind == ModelKind::kRigidAxis) block_names[0] = "force";
+    result.block_rms.clear();
+    for (int k = 0; k < num_blocks; ++k) {
+      if (count[k] == 0) continue;
+      const double rms = std::sqrt(sum[k] / count[k]);
+      result.block_rms[block_names[k]] = rms;
+      if (rms > 0.0) weight[k] = 1.0 / rms;
+    }
+    const double s2 = residual.squaredNorm() / (m - nf);
+    Eigen::VectorXd inv_s2(nf);
+    for (int k = 0; k < nf; ++k) inv_s2[k] = s[k] > 1e-12 * s[0] ? 1.0 / (s[k] * s[k]) : 0.0;
+    const Eigen::MatrixXd v = svd.matrixV();
+    cov = s2 * scale.cwiseInverse().asDiagonal() * v * inv_s2.asDiagonal() * v.transpose() *
+          scale.cwiseInverse().asDiagonal();
+  }
+  for (int k = 0; k < nf; ++k) {
+    result.values[free[k]] = theta[k];
+    result.sigma[free[k]] = std::sqrt(std::max(cov(k, k), 0.0));
+  }
+  return result;
+}
+
+}  // namespace ninatune::identification

@@ -1,0 +1,48 @@
+// Equation error (IDIM-LS style, DESIGN.md section 6.3): the model equations are linear in
+// the parameters once the filtered angles, velocities, accelerations and torques are known.
+//
+// Rig, with delta = q_motor/eta - q_load (spring deflection on the link side), theta =
+// [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset]:
+//   link    0         = -J_load q_ddot - b_load q_dot - g_load sin q + k_s delta + k_d delta_dot
+//   motor   tau_motor = J_motor qm_ddot + b_motor qm_dot + tau_c tanh(qm_dot/v_c)
+//                       + (k_s delta + k_d delta_dot) / eta
+//   sensor  tau_load  = k_s delta + k_d delta_dot + tau_sensor_offset     (when logged)
+// The link equation alone fixes only ratios; the motor (and sensor) rows fix the scale.
+// Without the sensor the offset does not enter and is reported as not identified.
+// Rigid axis: tau = M q_ddot + F_v q_dot + F_c sign(q_dot) + offset.
+//
+// Rows are weighted per equation block by 1 / (the block's residual RMS of a first,
+// unweighted-by-noise pass), so blocks in different units count by their noise. Fixed
+// parameters move to the right-hand side. Standard deviations are the usual
+// s^2 (A^T A)^-1 with s^2 = weighted RSS / (m - p); they assume white equation errors, which
+// filtered data are not, so they are optimistic (the output-error covariance is the one that
+// goes into the plant file).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "identification/experiment_log.h"
+#include "identification/preprocessing.h"
+
+namespace ninatune::identification {
+
+struct EquationErrorResult {
+  std::vector<std::string> names;  // ParameterNames(kind)
+  std::vector<double> values;
+  std::vector<double> sigma;       // 0 for fixed or unidentified parameters
+  std::vector<bool> estimated;     // false: fixed or not in the regression
+  bool used_torque_sensor = false;
+  std::size_t num_equations = 0;
+  std::map<std::string, double> block_rms;  // equation block -> residual RMS (its units)
+  double condition_number = 0.0;  // of the column-scaled regressor
+};
+
+// `fixed`: parameter name -> value held fixed. `use_torque_sensor` is ignored for a rigid
+// axis and when a log has no tau_load.
+EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
+                                     const KnownConstants& constants, bool use_torque_sensor,
+                                     const std::map<std::string, double>& fixed);
+
+}  // namespace ninatune::identification

@@ -1,0 +1,83 @@
+// The experiment spec (YAML): how the logs of one rig map onto the model's signals, which
+// hardware constants are known, how to preprocess, and how to fit. Every field is optional;
+// a rig log in the DESIGN.md section 9 format needs no spec at all.
+//
+//   identification:
+//     model: rig                      # or rigid_axis (the --model flag must agree)
+//     constants: {gear_ratio: 50, coulomb_velocity: 0.05}
+//     columns:                        # model signal -> log column, with a scale factor
+//       q: {column: qm_m}             # signal = scale * column (scale defaults to 1)
+//       tau: {column: vir_V, scale: 35.15065188248547}
+//     ranges: {q_load: [-10, 10]}     # plausible range of a signal, model units
+//     max_jitter: 0.1                 # allowed |dt - median dt| / median dt
+//     preprocessing: {cutoff_hz: 100, order: 4, decimation: 10, trim_start: 0, trim_end: 0}
+//     method: output_error            # or equation_error (the output-error start is always EE)
+//     segment_duration: 1.0           # s, multiple-shooting segment length
+//     loss: {type: huber, scale: 3}   # none, huber, cauchy; scale in units of the noise sigma
+//     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
+//
+// Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
+// Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
+// tau_sensor_offset; rigid_axis M, F_v, F_c, offset.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ninatune::identification {
+
+enum class ModelKind { kRig, kRigidAxis };
+
+// "rig" or "rigid_axis".
+const char* ModelKindName(ModelKind kind);
+
+struct ColumnMapping {
+  std::string column;  // name in the log's header
+  double scale = 1.0;  // signal = scale * column value
+};
+
+struct ParameterSpec {
+  std::optional<double> initial;  // overrides the equation-error start
+  bool fixed = false;             // held at `initial` (required when fixed)
+  std::optional<double> lower;    // bounds, parameter units
+  std::optional<double> upper;
+};
+
+struct PreprocessingSpec {
+  std::optional<double> cutoff_hz;  // zero-phase low-pass cut-off; absent: chosen from data
+  int order = 4;                    // Butterworth order (even: cascaded biquads)
+  int decimation = 1;               // keep one sample in `decimation` (equation error)
+  double trim_start = 0.0;          // s dropped at the start of every log
+  double trim_end = 0.0;            // s dropped at the end
+};
+
+enum class LossKind { kNone, kHuber, kCauchy };
+
+struct ExperimentSpec {
+  std::string source;                      // spec file, "" when none was given
+  std::optional<ModelKind> model;
+  std::map<std::string, double> constants;  // gear_ratio, coulomb_velocity
+  std::map<std::string, ColumnMapping> columns;
+  std::map<std::string, std::pair<double, double>> ranges;
+  double max_jitter = 0.1;
+  PreprocessingSpec preprocessing;
+  bool output_error = true;
+  double segment_duration = 1.0;  // s
+  LossKind loss = LossKind::kNone;
+  double loss_scale = 3.0;
+  std::map<std::string, ParameterSpec> parameters;
+};
+
+// Reads and validates a spec. Throws core::InputError (file, line, key).
+ExperimentSpec LoadExperimentSpec(const std::string& path);
+ExperimentSpec ParseExperimentSpec(const std::string& text, const std::string& source_name);
+
+// The model's signal names (required first, then optional) and parameter names.
+std::vector<std::string> RequiredSignals(ModelKind kind);
+std::vector<std::string> OptionalSignals(ModelKind kind);
+std::vector<std::string> ParameterNames(ModelKind kind);
+
+}  // namespace ninatune::identification

@@ -1,0 +1,297 @@
+#include "identification/identify.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "src/core/input_error.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::identification {
+namespace {
+
+double StartFloor(const std::string& name) {
+  if (name == "J_load") return 1e-3;
+  if (name == "b_load") return 1e-4;
+  if (name == "g_load") return 1e-2;
+  if (name == "k_s") return 1.0;
+  if (name == "k_d") return 1e-3;
+  if (name == "J_motor") return 1e-6;
+  if (name == "b_motor") return 1e-7;
+  if (name == "tau_c_motor") return 1e-5;
+  return 1e-3;  // M, F_v, F_c
+}
+
+bool IsOffset(const std::string& name) { return name == "tau_sensor_offset" || name == "offset"; }
+
+std::string Num(double v) { return io::FormatDouble(v); }
+
+std::string ParameterMap(const std::vector<std::string>& names, const std::vector<double>& values) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += fmt::format("{}{}: {}", i ? ", " : "", names[i], Num(values[i]));
+  }
+  return out + "}";
+}
+
+std::string ChannelFits(const ValidationResult& v) {
+  std::string out;
+  for (const ChannelValidation& c : v.channels) {
+    out += fmt::format("{}{}: {{fit_percent: {}, rmse: {}, white: {}, lags_outside: {}}}",
+                       out.empty() ? "" : ", ", c.name, Num(std::round(c.fit_percent * 1e4) / 1e4),
+                       Num(c.rmse), c.white ? "true" : "false", c.lags_outside);
+  }
+  return "{" + out + "}";
+}
+
+}  // namespace
+
+std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters) {
+  std::string out = fmt::format("{:<18} {:>13} {:>12} {:>29}\n", "parameter", "value", "1-sigma",
+                                "95 % interval");
+  for (const ParameterEstimate& p : parameters) {
+    std::string sigma, interval;
+    if (p.fixed) {
+      sigma = "fixed";
+    } else if (!p.identifiable) {
+      sigma = "n/a";
+      interval = "not separable";
+    } else {
+      sigma = fmt::format("{:.4g}", p.sigma);
+      interval = fmt::format("[{:.6g}, {:.6g}]", p.lower95, p.upper95);
+    }
+    out += fmt::format("{:<18} {:>13.6g} {:>12} {:>29}\n", p.name, p.value, sigma, interval);
+  }
+  return out;
+}
+
+IdentifyResult Identify(const IdentifyOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  IdentifyResult result;
+  if (options.logs.empty()) throw core::InputError("--log", 0, "", "give at least one --log");
+  if (options.spec_path) result.spec = LoadExperimentSpec(*options.spec_path);
+  const ExperimentSpec& spec = result.spec;
+  const ModelKind kind = options.model;
+  if (spec.model && *spec.model != kind) {
+    throw core::InputError(spec.source, 0, "identification.model",
+                           fmt::format("the spec is for the {} model, --model says {}",
+                                       ModelKindName(*spec.model), ModelKindName(kind)));
+  }
+  std::vector<ExperimentLog> logs, validation_logs;
+  for (const std::string& path : options.logs) logs.push_back(LoadExperimentLog(path, kind, spec));
+  for (const std::string& path : options.validation_logs) {
+    validation_logs.push_back(LoadExperimentLog(path, kind, spec));
+  }
+  std::vector<ExperimentLog> all = logs;
+  all.insert(all.end(), validation_logs.begin(), validation_logs.end());
+  result.constants = ResolveConstants(kind, all, spec, options.gear_ratio);
+
+  // Preprocessing: one cut-off for all logs (the first log's, unless the spec gives one), so
+  // that every log is filtered alike.
+  PreprocessingSpec pre = spec.preprocessing;
+  std::vector<PreprocessedLog> filtered;  // no decimation: shooting starts, validation
+  for (const ExperimentLog& log : logs) {
+    result.preprocessed.push_back(Preprocess(log, kind, pre));
+    if (!pre.cutoff_hz) pre.cutoff_hz = result.preprocessed.front().cutoff_hz;
+    for (const std::string& w : ExcitationWarnings(kind, result.preprocessed.back(), result.constants)) {
+      result.warnings.push_back(w);
+    }
+  }
+  result.preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
+  PreprocessingSpec undecimated = pre;
+  undecimated.decimation = 1;
+  for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated));
+
+  // Equation error.
+  const std::vector<std::string> names = ParameterNames(kind);
+  std::map<std::string, double> fixed;
+  for (const auto& [name, p] : spec.parameters) {
+    if (p.fixed) fixed[name] = *p.initial;
+  }
+  bool have_sensor = kind == ModelKind::kRig;
+  for (const ExperimentLog& log : logs) have_sensor = have_sensor && log.has("tau_load");
+  result.equation_error = FitEquationError(result.preprocessed, kind, result.constants, true, fixed);
+  if (have_sensor) {
+    result.equation_error_without_sensor =
+        FitEquationError(result.preprocessed, kind, result.constants, false, fixed);
+  }
+
+  std::vector<double> final_values = result.equation_error.values;
+  result.output_error_used = options.output_error.value_or(spec.output_error);
+  if (result.output_error_used) {
+    std::vector<ParameterStart> start(names.size());
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      double v = result.equation_error.values[j];
+      const auto it = spec.parameters.find(names[j]);
+      if (it != spec.parameters.end()) {
+        if (it->second.initial) v = *it->second.initial;
+        start[j].fixed = it->second.fixed;
+        start[j].lower = it->second.lower;
+        start[j].upper = it->second.upper;
+      }
+      if (!IsOffset(names[j]) && !(v > StartFloor(names[j]))) v = StartFloor(names[j]);
+      if (!std::isfinite(v)) v = IsOffset(names[j]) ? 0.0 : StartFloor(names[j]);
+      if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
+      if (start[j].upper && v > *start[j].upper) v = *start[j].upper;
+      start[j].value = v;
+    }
+    OutputErrorOptions oe;
+    oe.segment_duration = spec.segment_duration;
+    oe.loss = spec.loss;
+    oe.loss_scale = spec.loss_scale;
+    oe.num_threads = options.num_threads;
+    result.output_error = FitOutputError(kind, logs, filtered, result.constants, start, oe);
+    result.parameters = result.output_error.parameters;
+    for (std::size_t j = 0; j < names.size(); ++j) final_values[j] = result.parameters[j].value;
+    for (const std::string& s : result.output_error.not_separable) {
+      result.warnings.push_back("the data cannot separate " + s);
+    }
+  } else {
+    const EquationErrorResult& ee = result.equation_error;
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      ParameterEstimate e;
+      e.name = names[j];
+      e.value = ee.values[j];
+      e.fixed = !ee.estimated[j];
+      e.sigma = ee.sigma[j];
+      e.lower95 = e.value - 1.96 * e.sigma;
+      e.upper95 = e.value + 1.96 * e.sigma;
+      result.parameters.push_back(e);
+    }
+  }
+
+  for (std::size_t l = 0; l < logs.size(); ++l) {
+    result.estimation_fit.push_back(Validate(
+        kind, logs[l], kind == ModelKind::kRig ? filtered[l] : result.preprocessed[l],
+        result.constants, final_values));
+  }
+  for (const ExperimentLog& log : validation_logs) {
+    result.validation.push_back(Validate(
+        kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre),
+        result.constants, final_values));
+  }
+
+  // The plant file.
+  io::PlantFile& plant = result.plant;
+  if (kind == ModelKind::kRig) {
+    const models::RigParameters<double> p = models::RigParameters<double>::FromArray(final_values.data());
+    plant.model = models::FlexibleJointRig<double>(
+        p, models::RigConstants{result.constants.gear_ratio, result.constants.coulomb_velocity});
+  } else {
+    plant.model = models::RigidAxis<double>(
+        models::RigidAxisParameters<double>::FromArray(final_values.data()),
+        result.constants.coulomb_velocity);
+  }
+  const std::size_t plant_size = kind == ModelKind::kRig ? 8 : 4;
+  for (std::size_t j = 0; j < plant_size; ++j) {
+    const ParameterEstimate& e = result.parameters[j];
+    if (!e.fixed && e.identifiable && std::isfinite(e.sigma)) plant.uncertainty[e.name] = e.sigma;
+  }
+  bool covariance_ok = result.output_error_used && !result.output_error.covariance.empty();
+  for (std::size_t j = 0; covariance_ok && j < plant_size; ++j) {
+    covariance_ok = result.parameters[j].identifiable;
+  }
+  if (covariance_ok) {
+    plant.covariance.assign(plant_size, std::vector<double>(plant_size));
+    for (std::size_t a = 0; a < plant_size; ++a) {
+      for (std::size_t b = 0; b < plant_size; ++b) {
+        plant.covariance[a][b] = 0.5 * (result.output_error.covariance[a][b] +
+                                        result.output_error.covariance[b][a]);
+      }
+    }
+  }
+
+  std::string y;
+  y += fmt::format("method: {}\n", result.output_error_used
+                                       ? "output_error (multiple shooting, RK4 at the log period, ZOH torque)"
+                                       : "equation_error (IDIM-LS)");
+  y += "logs: [";
+  for (std::size_t i = 0; i < options.logs.size(); ++i) {
+    y += (i ? ", " : "") + io::QuoteYamlString(options.logs[i]);
+  }
+  y += "]\n";
+  if (!options.validation_logs.empty()) {
+    y += "validation_logs: [";
+    for (std::size_t i = 0; i < options.validation_logs.size(); ++i) {
+      y += (i ? ", " : "") + io::QuoteYamlString(options.validation_logs[i]);
+    }
+    y += "]\n";
+  }
+  if (options.spec_path) y += "spec: " + io::QuoteYamlString(*options.spec_path) + "\n";
+  y += "constants:\n";
+  if (kind == ModelKind::kRig) {
+    y += fmt::format("  gear_ratio: {{value: {}, from: {}}}\n", Num(result.constants.gear_ratio),
+                     io::QuoteYamlString(result.constants.origin.at("gear_ratio")));
+  }
+  y += fmt::format("  coulomb_velocity: {{value: {}, from: {}}}\n",
+                   Num(result.constants.coulomb_velocity),
+                   io::QuoteYamlString(result.constants.origin.at("coulomb_velocity")));
+  const PreprocessedLog& p0 = result.preprocessed.front();
+  y += fmt::format(
+      "preprocessing: {{low_pass: zero-phase Butterworth (forward-backward), order: {}, "
+      "cutoff_hz: {}, cutoff_from: {}, derivatives: central differences, decimation: {}, "
+      "trim_start_s: {}, trim_end_s: {}}}\n",
+      p0.order, Num(p0.cutoff_hz),
+      spec.preprocessing.cutoff_hz ? "spec" : "'data: 2 x the 95 % energy frequency of the position increments'",
+      p0.decimation, Num(spec.preprocessing.trim_start), Num(spec.preprocessing.trim_end));
+  y += "equation_error:\n";
+  y += fmt::format("  {}: {{values: {}, sigma: {}}}\n",
+                   result.equation_error.used_torque_sensor ? "with_torque_sensor" : "values",
+                   ParameterMap(names, result.equation_error.values),
+                   ParameterMap(names, result.equation_error.sigma));
+  if (result.equation_error_without_sensor) {
+    y += fmt::format("  without_torque_sensor: {{values: {}, sigma: {}}}\n",
+                     ParameterMap(names, result.equation_error_without_sensor->values),
+                     ParameterMap(names, result.equation_error_without_sensor->sigma));
+  }
+  if (result.output_error_used) {
+    const OutputErrorResult& oe = result.output_error;
+    y += fmt::format(
+        "output_error: {{status: {}, segments: {}, segment_duration_s: {}, residuals: {}, "
+        "iterations: {}, initial_cost: {}, final_cost: {}, loss: {}}}\n",
+        FitStatusName(oe.status), oe.num_segments, Num(spec.segment_duration), oe.num_residuals,
+        oe.iterations, Num(oe.initial_cost), Num(oe.final_cost),
+        spec.loss == LossKind::kNone ? "none" : (spec.loss == LossKind::kHuber ? "huber" : "cauchy"));
+    y += "noise_sigma: {";
+    for (std::size_t c = 0; c < oe.channels.size(); ++c) {
+      y += fmt::format("{}{}: {}", c ? ", " : "", oe.channels[c], Num(oe.channel_sigma[c]));
+    }
+    y += "}\n";
+    y += fmt::format("parameter_order: [{}]\n", fmt::join(names, ", "));
+    if (!oe.correlation.empty()) {
+      y += "correlation:\n";
+      for (const auto& row : oe.correlation) {
+        std::vector<std::string> cells;
+        for (const double v : row) cells.push_back(Num(std::round(v * 1e4) / 1e4));
+        y += fmt::format("  - [{}]\n", fmt::join(cells, ", "));
+      }
+    }
+  }
+  if (kind == ModelKind::kRig) {
+    const ParameterEstimate& off = result.parameters[8];
+    y += fmt::format("torque_sensor_offset: {{value: {}, sigma: {}, estimated: {}}}\n",
+                     Num(off.value), std::isfinite(off.sigma) ? Num(off.sigma) : ".nan",
+                     off.fixed ? "false" : "true");
+  }
+  y += "fit:\n  estimation:\n";
+  for (const ValidationResult& v : result.estimation_fit) {
+    y += fmt::format("    {}: {}\n", io::QuoteYamlString(v.source), ChannelFits(v));
+  }
+  if (!result.validation.empty()) {
+    y += "  validation:\n";
+    for (const ValidationResult& v : result.validation) {
+      y += fmt::format("    {}: {}\n", io::QuoteYamlString(v.source), ChannelFits(v));
+    }
+  }
+  if (!result.warnings.empty()) {
+    y += "warnings:\n";
+    for (const std::string& w : result.warnings) y += "  - " + io::QuoteYamlString(w) + "\n";
+  }
+  plant.identification_yaml = y;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace ninatune::identification

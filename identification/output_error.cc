@@ -1,0 +1,449 @@
+#include "identification/output_error.h"
+
+#include <Eigen/Dense>
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "identification/shooting_model.h"
+
+namespace ninatune::identification {
+
+const char* FitStatusName(FitStatus status) {
+  switch (status) {
+    case FitStatus::kConverged: return "converged";
+    case FitStatus::kNoConvergence: return "no_convergence";
+    case FitStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+namespace {
+
+constexpr double kContinuityFraction = 0.1;  // continuity residual scale, in noise sigmas
+constexpr double kVelocityScale = 100.0;     // 1/s: velocity-state sigma = 100 x position sigma
+
+// One shooting segment's data; owned by the fit, outlives the problem.
+struct SegmentData {
+  const double* input = nullptr;  // held torque of every step
+  int num_steps = 0;
+  std::vector<const double*> outputs;  // per model output channel, nullptr when not logged
+  std::vector<double> channel_weight;  // 1 / sigma_c
+  std::vector<double> residual_weight; // IRLS weights, num_steps x channels
+  std::vector<double> continuity_weight;
+  std::array<bool, 9> log_parameter{};
+  double step = 0.0;
+  ShootingConstants constants;
+  int num_active_channels = 0;
+};
+
+// Output and continuity residuals of one segment (see the header for the maths).
+template <typename Model>
+struct SegmentResidual {
+  explicit SegmentResidual(const SegmentData* data) : data_(data) {}
+
+  template <typename T>
+  bool Evaluate(const T* z, const T* x0, const T* x_next, T* residuals) const {
+    using std::exp;
+    constexpr int n = Model::kStateSize;
+    T p[Model::kNumParameters];
+    for (int j = 0; j < Model::kNumParameters; ++j) {
+      p[j] = data_->log_parameter[j] ? exp(z[j]) : z[j];
+    }
+    const auto plant = Model::Rig(p, data_->constants);
+    T x[n];
+    for (int i = 0; i < n; ++i) x[i] = x0[i];
+    int r = 0;
+    const int channels = static_cast<int>(data_->outputs.size());
+    for (int k = 0; k < data_->num_steps; ++k) {
+      T y[Model::kNumOutputs];
+      Model::Outputs(p, data_->constants, x, y);
+      for (int c = 0; c < channels; ++c) {
+        if (data_->outputs[c] == nullptr) continue;
+        const double w = data_->channel_weight[c] * data_->residual_weight[k * channels + c];
+        residuals[r++] = T(w) * (T(data_->outputs[c][k]) - y[c]);
+      }
+      Rk4Step<Model>(plant, data_->input[k], data_->step, x);
+      using std::isfinite;
+      if (!isfinite(x[0]) || !isfinite(x[1])) return false;  // a trial step blew up
+    }
+    if (x_next != nullptr) {
+      for (int i = 0; i < n; ++i) residuals[r++] = T(data_->continuity_weight[i]) * (x[i] - x_next[i]);
+    }
+    return true;
+  }
+
+  template <typename T>
+  bool operator()(const T* z, const T* x0, const T* x_next, T* residuals) const {
+    return Evaluate(z, x0, x_next, residuals);
+  }
+  template <typename T>
+  bool operator()(const T* z, const T* x0, T* residuals) const {
+    return Evaluate(z, x0, static_cast<const T*>(nullptr), residuals);
+  }
+
+  static int NumResiduals(const SegmentData& d, bool has_next) {
+    return d.num_steps * d.num_active_channels + (has_next ? Model::kStateSize : 0);
+  }
+
+  static ceres::CostFunction* Create(const SegmentData* data, bool has_next) {
+    const int m = NumResiduals(*data, has_next);
+    if (has_next) {
+      return new ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, Model::kNumParameters,
+                                             Model::kStateSize, Model::kStateSize>(
+          new SegmentResidual(data), m);
+    }
+    return new ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, Model::kNumParameters,
+                                           Model::kStateSize>(new SegmentResidual(data), m);
+  }
+
+ private:
+  const SegmentData* data_;
+};
+
+std::vector<std::string> ChannelNames(ModelKind kind) {
+  if (kind == ModelKind::kRig) return {"q_load", "q_motor", "tau_load"};
+  return {"q"};
+}
+
+std::string InputName(ModelKind kind) { return kind == ModelKind::kRig ? "tau_motor" : "tau"; }
+
+template <typename Model>
+OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
+                      const std::vector<PreprocessedLog>& filtered, const KnownConstants& constants,
+                      const std::vector<ParameterStart>& start_in,
+                      const OutputErrorOptions& options) {
+  constexpr int np = Model::kNumParameters;
+  constexpr int ns = Model::kStateSize;
+  const auto wall_start = std::chrono::steady_clock::now();
+  // Ceres logs rejected (non-finite) trial steps as glog warnings; they are expected here.
+  FLAGS_minloglevel = std::max(FLAGS_minloglevel, 2);
+  OutputErrorResult result;
+  const std::vector<std::string> names = ParameterNames(kind);
+  result.channels = ChannelNames(kind);
+  const int channels = static_cast<int>(result.channels.size());
+  std::vector<ParameterStart> start = start_in;
+  std::vector<bool> channel_logged(channels, true);
+  for (int c = 0; c < channels; ++c) {
+    for (const ExperimentLog& log : logs) channel_logged[c] = channel_logged[c] && log.has(result.channels[c]);
+  }
+  if (kind == ModelKind::kRig && !channel_logged[2]) start[8].fixed = true;  // offset unseen
+
+  std::array<bool, 9> is_log{};
+  for (int j = 0; j < np; ++j) {
+    is_log[j] = names[j] != "tau_sensor_offset" && names[j] != "offset";
+  }
+  std::array<double, np> z{};
+  for (int j = 0; j < np; ++j) {
+    z[j] = is_log[j] ? std::log(start[j].value) : start[j].value;
+  }
+
+  // Noise levels: first guess from the high-frequency content of each channel.
+  result.channel_sigma.assign(channels, 1.0);
+  for (int c = 0; c < channels; ++c) {
+    if (!channel_logged[c]) continue;
+    double sum = 0.0;
+    for (const PreprocessedLog& f : filtered) sum += std::pow(f.noise_rms.at(result.channels[c]), 2);
+    result.channel_sigma[c] = std::max(std::sqrt(sum / filtered.size()), 1e-9);
+  }
+
+  // Segments and their start states.
+  std::vector<std::unique_ptr<SegmentData>> segments;
+  std::vector<std::array<double, ns>> states;
+  std::vector<bool> has_next;
+  for (std::size_t l = 0; l < logs.size(); ++l) {
+    const ExperimentLog& log = logs[l];
+    const PreprocessedLog& f = filtered[l];
+    const int n = static_cast<int>(log.size());
+    const int per_segment =
+        std::max(10, static_cast<int>(std::lround(options.segment_duration / log.sample_time)));
+    for (int k0 = 0; k0 < n - 1; k0 += per_segment) {
+      int steps = std::min(per_segment, n - k0);
+      if (n - (k0 + steps) < per_segment / 2 && k0 + steps < n) steps = n - k0;  // no stub
+      auto d = std::make_unique<SegmentData>();
+      d->input = log.at(InputName(kind)).data() + k0;
+      d->num_steps = steps;
+      d->step = log.sample_time;
+      d->constants = {constants.gear_ratio, constants.coulomb_velocity};
+      d->log_parameter = is_log;
+      for (int c = 0; c < channels; ++c) {
+        d->outputs.push_back(channel_logged[c] ? log.at(result.channels[c]).data() + k0 : nullptr);
+        if (channel_logged[c]) ++d->num_active_channels;
+      }
+      d->residual_weight.assign(static_cast<std::size_t>(steps * channels), 1.0);
+      const int fi = std::clamp(k0 - 2, 0, static_cast<int>(f.size()) - 1);
+      std::array<double, ns> x0{};
+      const std::vector<std::string> state_signals =
+          kind == ModelKind::kRig
+              ? std::vector<std::string>{"q_load", "q_motor", "q_load_dot", "q_motor_dot"}
+              : std::vector<std::string>{"q", "q_dot"};
+      for (int i = 0; i < ns; ++i) x0[i] = f.at(state_signals[i])[fi];
+      states.push_back(x0);
+      const bool next = k0 + steps < n;
+      has_next.push_back(next);
+      segments.push_back(std::move(d));
+      if (!next) break;
+    }
+  }
+  result.num_segments = static_cast<int>(segments.size());
+
+  auto set_weights = [&]() {
+    for (auto& d : segments) {
+      d->channel_weight.assign(channels, 0.0);
+      for (int c = 0; c < channels; ++c) d->channel_weight[c] = 1.0 / result.channel_sigma[c];
+      d->continuity_weight.assign(ns, 0.0);
+      for (int i = 0; i < ns; ++i) {
+        const int pos = i % Model::kPositionStates;
+        const double sigma = result.channel_sigma[pos] * (i < Model::kPositionStates ? 1.0 : kVelocityScale);
+        d->continuity_weight[i] = 1.0 / (kContinuityFraction * sigma);
+      }
+    }
+  };
+
+  ceres::Solver::Summary summary;
+  auto solve = [&](bool first) {
+    ceres::Problem::Options problem_options;
+    problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
+    auto problem = std::make_unique<ceres::Problem>(problem_options);
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      ceres::CostFunction* cost = SegmentResidual<Model>::Create(segments[s].get(), has_next[s]);
+      if (has_next[s]) {
+        problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data(), states[s + 1].data());
+      } else {
+        problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data());
+      }
+    }
+    std::vector<int> fixed;
+    for (int j = 0; j < np; ++j) {
+      if (start[j].fixed) fixed.push_back(j);
+    }
+    if (static_cast<int>(fixed.size()) == np) {
+      problem->SetParameterBlockConstant(z.data());
+    } else if (!fixed.empty()) {
+      problem->SetManifold(z.data(), new ceres::SubsetManifold(np, fixed));
+    }
+    for (int j = 0; j < np; ++j) {
+      if (start[j].fixed) continue;
+      auto to_z = [&](double v) { return is_log[j] ? std::log(v) : v; };
+      if (start[j].lower && (!is_log[j] || *start[j].lower > 0.0)) {
+        problem->SetParameterLowerBound(z.data(), j, to_z(*start[j].lower));
+      }
+      if (start[j].upper && (!is_log[j] || *start[j].upper > 0.0)) {
+        problem->SetParameterUpperBound(z.data(), j, to_z(*start[j].upper));
+      }
+    }
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    solver.max_num_iterations = options.max_iterations;
+    solver.num_threads = options.num_threads;
+    solver.logging_type = ceres::SILENT;
+    solver.minimizer_progress_to_stdout = false;
+    solver.function_tolerance = 1e-10;
+    solver.parameter_tolerance = 1e-10;
+    ceres::Solver::Summary s;
+    ceres::Solve(solver, problem.get(), &s);
+    if (first) result.initial_cost = s.initial_cost;
+    result.iterations += static_cast<int>(s.iterations.size()) - 1;
+    summary = s;
+    return problem;
+  };
+
+  // Per-channel RMS of the output residuals (unweighted), and IRLS weights.
+  auto channel_rms = [&](bool update_irls) {
+    std::vector<double> sum(channels, 0.0);
+    std::vector<double> count(channels, 0.0);
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      SegmentData& d = *segments[s];
+      std::vector<double> r(static_cast<std::size_t>(SegmentResidual<Model>::NumResiduals(d, false)));
+      SegmentResidual<Model>(&d).Evaluate(z.data(), states[s].data(), static_cast<const double*>(nullptr), r.data());
+      int ri = 0;
+      for (int k = 0; k < d.num_steps; ++k) {
+        for (int c = 0; c < channels; ++c) {
+          if (d.outputs[c] == nullptr) continue;
+          const double w = d.channel_weight[c] * d.residual_weight[k * channels + c];
+          const double raw = w > 0.0 ? r[ri] / w : 0.0;
+          ++ri;
+          sum[c] += raw * raw;
+          count[c] += 1.0;
+          if (update_irls) {
+            const double scaled = std::abs(raw) / result.channel_sigma[c] / options.loss_scale;
+            double weight = 1.0;
+            if (options.loss == LossKind::kHuber && scaled > 1.0) weight = 1.0 / scaled;
+            if (options.loss == LossKind::kCauchy) weight = 1.0 / (1.0 + scaled * scaled);
+            d.residual_weight[k * channels + c] = std::sqrt(weight);
+          }
+        }
+      }
+    }
+    for (int c = 0; c < channels; ++c) {
+      if (count[c] > 0.0) result.channel_sigma[c] = std::max(std::sqrt(sum[c] / count[c]), 1e-12);
+    }
+  };
+
+  set_weights();
+  std::unique_ptr<ceres::Problem> problem = solve(true);
+  const int passes = options.loss == LossKind::kNone ? 1 : 3;
+  for (int pass = 0; pass < passes; ++pass) {
+    channel_rms(options.loss != LossKind::kNone);
+    set_weights();
+    problem = solve(false);
+  }
+  if (summary.termination_type == ceres::FAILURE || !summary.IsSolutionUsable()) {
+    result.status = FitStatus::kFailed;
+  } else {
+    result.status = summary.termination_type == ceres::CONVERGENCE ? FitStatus::kConverged
+                                                                   : FitStatus::kNoConvergence;
+  }
+  result.message = summary.message;
+  result.final_cost = summary.final_cost;
+  result.num_residuals = static_cast<std::size_t>(summary.num_residuals);
+
+  // Physical values.
+  std::array<double, np> p{};
+  for (int j = 0; j < np; ++j) p[j] = is_log[j] ? std::exp(z[j]) : z[j];
+  result.parameters.resize(np);
+  for (int j = 0; j < np; ++j) {
+    ParameterEstimate& e = result.parameters[j];
+    e.name = names[j];
+    e.value = p[j];
+    e.fixed = start[j].fixed;
+    e.lower95 = e.upper95 = e.value;
+  }
+  if (!options.compute_covariance || result.status == FitStatus::kFailed) {
+    result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
+  }
+
+  // Information matrix of the free parameters with the states eliminated (Schur).
+  std::vector<int> free;
+  for (int j = 0; j < np; ++j) {
+    if (!start[j].fixed) free.push_back(j);
+  }
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.parameter_blocks.push_back(z.data());
+  for (auto& x : states) evaluate.parameter_blocks.push_back(x.data());
+  ceres::CRSMatrix jacobian;
+  problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian);
+  const int cols = jacobian.num_cols;  // nf (tangent) + ns * segments
+  Eigen::MatrixXd jtj = Eigen::MatrixXd::Zero(cols, cols);
+  for (int row = 0; row < jacobian.num_rows; ++row) {
+    for (int a = jacobian.rows[row]; a < jacobian.rows[row + 1]; ++a) {
+      for (int b = jacobian.rows[row]; b < jacobian.rows[row + 1]; ++b) {
+        jtj(jacobian.cols[a], jacobian.cols[b]) += jacobian.values[a] * jacobian.values[b];
+      }
+    }
+  }
+  const int nz = cols - ns * static_cast<int>(states.size());
+  Eigen::MatrixXd info = jtj.topLeftCorner(nz, nz);
+  if (cols > nz) {
+    const Eigen::MatrixXd b = jtj.topRightCorner(nz, cols - nz);
+    const Eigen::MatrixXd d = jtj.bottomRightCorner(cols - nz, cols - nz);
+    info -= b * d.ldlt().solve(b.transpose());
+  }
+  info = 0.5 * (info + info.transpose());
+  Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  const double largest = eig.eigenvalues().maxCoeff();
+  std::vector<bool> separable(np, true);
+  bool rank_deficient = false;
+  for (int k = 0; k < nz; ++k) {
+    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
+    rank_deficient = true;
+    std::string members, combination;
+    const Eigen::VectorXd v = eig.eigenvectors().col(k);
+    for (int i = 0; i < nz; ++i) {
+      if (std::abs(v[i]) < 0.1) continue;
+      separable[free[i]] = false;
+      members += (members.empty() ? "" : ", ") + names[free[i]];
+      combination += fmt::format("{}{:.2f} {}", combination.empty() ? "" : " + ", v[i], names[free[i]]);
+    }
+    result.not_separable.push_back(fmt::format("{} (the scaled combination {} is not seen)",
+                                               members, combination));
+  }
+
+  Eigen::MatrixXd cov_z_free;  // nz x nz in z coordinates
+  bool ceres_covariance = false;
+  if (!rank_deficient) {
+    ceres::Covariance::Options covariance_options;
+    covariance_options.algorithm_type = ceres::SPARSE_QR;
+    covariance_options.num_threads = options.num_threads;
+    ceres::Covariance covariance(covariance_options);
+    std::vector<std::pair<const double*, const double*>> blocks = {{z.data(), z.data()}};
+    if (covariance.Compute(blocks, problem.get())) {
+      Eigen::Matrix<double, np, np, Eigen::RowMajor> c;
+      covariance.GetCovarianceBlock(z.data(), z.data(), c.data());
+      cov_z_free.resize(nz, nz);
+      for (int a = 0; a < nz; ++a) {
+        for (int b = 0; b < nz; ++b) cov_z_free(a, b) = c(free[a], free[b]);
+      }
+      ceres_covariance = true;
+    }
+  }
+  if (!ceres_covariance) {
+    // Pseudo-inverse on the separable subspace.
+    Eigen::VectorXd inv = eig.eigenvalues();
+    for (int k = 0; k < nz; ++k) inv[k] = inv[k] > 1e-8 * largest ? 1.0 / inv[k] : 0.0;
+    cov_z_free = scale.cwiseInverse().asDiagonal() * eig.eigenvectors() * inv.asDiagonal() *
+                 eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
+  }
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(np, np);
+  for (int a = 0; a < nz; ++a) {
+    for (int b = 0; b < nz; ++b) {
+      const double da = is_log[free[a]] ? p[free[a]] : 1.0;
+      const double db = is_log[free[b]] ? p[free[b]] : 1.0;
+      cov(free[a], free[b]) = da * db * cov_z_free(a, b);
+    }
+  }
+  result.covariance.assign(np, std::vector<double>(np, 0.0));
+  result.correlation.assign(np, std::vector<double>(np, 0.0));
+  for (int a = 0; a < np; ++a) {
+    for (int b = 0; b < np; ++b) {
+      result.covariance[a][b] = cov(a, b);
+      const double denom = std::sqrt(cov(a, a) * cov(b, b));
+      result.correlation[a][b] = a == b ? 1.0 : (denom > 0.0 ? cov(a, b) / denom : 0.0);
+    }
+  }
+  for (int k = 0; k < nz; ++k) {
+    const int j = free[k];
+    ParameterEstimate& e = result.parameters[j];
+    e.identifiable = separable[j];
+    if (!separable[j]) {
+      e.sigma = std::nan("");
+      e.lower95 = -INFINITY;
+      e.upper95 = INFINITY;
+      continue;
+    }
+    const double sigma_z = std::sqrt(std::max(cov_z_free(k, k), 0.0));
+    e.sigma = std::sqrt(std::max(cov(j, j), 0.0));
+    if (is_log[j]) {
+      e.lower95 = std::exp(z[j] - 1.96 * sigma_z);
+      e.upper95 = std::exp(z[j] + 1.96 * sigma_z);
+    } else {
+      e.lower95 = e.value - 1.96 * e.sigma;
+      e.upper95 = e.value + 1.96 * e.sigma;
+    }
+  }
+  result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace
+
+OutputErrorResult FitOutputError(ModelKind kind, const std::vector<ExperimentLog>& logs,
+                                 const std::vector<PreprocessedLog>& filtered,
+                                 const KnownConstants& constants,
+                                 const std::vector<ParameterStart>& start,
+                                 const OutputErrorOptions& options) {
+  if (kind == ModelKind::kRig) {
+    return Fit<RigShootingModel>(kind, logs, filtered, constants, start, options);
+  }
+  return Fit<RigidAxisShootingModel>(kind, logs, filtered, constants, start, options);
+}
+
+}  // namespace ninatune::identification

@@ -1,0 +1,165 @@
+#include "identification/preprocessing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "src/core/check.h"
+
+namespace ninatune::identification {
+namespace {
+
+struct Biquad {
+  double b0, b1, b2, a1, a2;
+};
+
+std::vector<Biquad> ButterworthSections(double sample_time, double cutoff_hz, int order) {
+  const double k = std::tan(std::numbers::pi * cutoff_hz * sample_time);
+  std::vector<Biquad> sections;
+  for (int i = 0; i < order / 2; ++i) {
+    const double q = 1.0 / (2.0 * std::cos(std::numbers::pi * (2 * i + 1) / (2.0 * order)));
+    const double norm = 1.0 / (1.0 + k / q + k * k);
+    Biquad s;
+    s.b0 = k * k * norm;
+    s.b1 = 2.0 * s.b0;
+    s.b2 = s.b0;
+    s.a1 = 2.0 * (k * k - 1.0) * norm;
+    s.a2 = (1.0 - k / q + k * k) * norm;
+    sections.push_back(s);
+  }
+  return sections;
+}
+
+// One pass, starting each section at the steady state of the first sample.
+void RunSections(const std::vector<Biquad>& sections, std::vector<double>* x) {
+  for (const Biquad& s : sections) {
+    const double x0 = (*x)[0];
+    // Direct form II transposed, initialised at steady state for a constant input x0.
+    double z1 = x0 * (1.0 - s.b0), z2 = x0 * (s.b2 - s.a2);
+    for (double& v : *x) {
+      const double in = v;
+      const double out = s.b0 * in + z1;
+      z1 = s.b1 * in - s.a1 * out + z2;
+      z2 = s.b2 * in - s.a2 * out;
+      v = out;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<double> ZeroPhaseLowPass(const std::vector<double>& x, double sample_time,
+                                     double cutoff_hz, int order) {
+  NINATUNE_CHECK(x.size() >= 2 && cutoff_hz > 0.0 && cutoff_hz < 0.5 / sample_time,
+                 "ZeroPhaseLowPass: bad signal or cut-off");
+  const std::vector<Biquad> sections = ButterworthSections(sample_time, cutoff_hz, order);
+  const std::size_t n = x.size();
+  const std::size_t pad = std::min<std::size_t>(
+      n - 1, static_cast<std::size_t>(std::ceil(6.0 / (cutoff_hz * sample_time))));
+  std::vector<double> y;
+  y.reserve(n + 2 * pad);
+  for (std::size_t i = pad; i >= 1; --i) y.push_back(2.0 * x[0] - x[i]);
+  y.insert(y.end(), x.begin(), x.end());
+  for (std::size_t i = 1; i <= pad; ++i) y.push_back(2.0 * x[n - 1] - x[n - 1 - i]);
+  RunSections(sections, &y);
+  std::reverse(y.begin(), y.end());
+  RunSections(sections, &y);
+  std::reverse(y.begin(), y.end());
+  return std::vector<double>(y.begin() + static_cast<long>(pad),
+                             y.begin() + static_cast<long>(pad + n));
+}
+
+std::vector<double> CentralDifference(const std::vector<double>& x, double sample_time) {
+  const std::size_t n = x.size();
+  std::vector<double> d(n);
+  for (std::size_t i = 1; i + 1 < n; ++i) d[i] = (x[i + 1] - x[i - 1]) / (2.0 * sample_time);
+  d[0] = (x[1] - x[0]) / sample_time;
+  d[n - 1] = (x[n - 1] - x[n - 2]) / sample_time;
+  return d;
+}
+
+double CutoffFromData(const std::vector<double>& x, double sample_time) {
+  const double fs = 1.0 / sample_time;
+  const std::size_t n = x.size();
+  std::vector<double> dx(n - 1);
+  for (std::size_t i = 1; i < n; ++i) dx[i - 1] = x[i] - x[i - 1];
+  constexpr int kBins = 200;
+  std::vector<double> power(kBins);
+  double total = 0.0;
+  for (int b = 0; b < kBins; ++b) {
+    const double f = (b + 0.5) / kBins * 0.25 * fs;
+    const double w = 2.0 * std::numbers::pi * f * sample_time;
+    const double coeff = 2.0 * std::cos(w);
+    double s1 = 0.0, s2 = 0.0;
+    for (const double v : dx) {
+      const double s0 = v + coeff * s1 - s2;
+      s2 = s1;
+      s1 = s0;
+    }
+    power[b] = s1 * s1 + s2 * s2 - coeff * s1 * s2;
+    total += power[b];
+  }
+  double cumulative = 0.0, f99 = 0.25 * fs;
+  for (int b = 0; b < kBins; ++b) {
+    cumulative += power[b];
+    if (cumulative >= 0.95 * total) {
+      f99 = (b + 1.0) / kBins * 0.25 * fs;
+      break;
+    }
+  }
+  return std::clamp(2.0 * f99, 0.01 * fs, 0.1 * fs);
+}
+
+PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec) {
+  PreprocessedLog out;
+  out.source = log.source;
+  out.order = spec.order;
+  out.decimation = spec.decimation;
+  const double h = log.sample_time;
+  const std::string position = kind == ModelKind::kRig ? "q_motor" : "q";
+  if (spec.cutoff_hz) {
+    out.cutoff_hz = *spec.cutoff_hz;
+  } else {
+    out.cutoff_hz = CutoffFromData(log.at(position), h);
+    out.cutoff_from_data = true;
+  }
+  out.cutoff_hz = std::min(out.cutoff_hz, 0.45 / h);
+  std::map<std::string, std::vector<double>> full;
+  auto filter = [&](const std::string& name) {
+    std::vector<double> f = ZeroPhaseLowPass(log.at(name), h, out.cutoff_hz, spec.order);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i) sum += std::pow(log.at(name)[i] - f[i], 2);
+    out.noise_rms[name] = std::sqrt(sum / static_cast<double>(f.size()));
+    return f;
+  };
+  auto position_signal = [&](const std::string& name) {
+    std::vector<double> q = filter(name);
+    std::vector<double> q_dot = CentralDifference(q, h);
+    full[name + "_ddot"] = CentralDifference(q_dot, h);
+    full[name + "_dot"] = std::move(q_dot);
+    full[name] = std::move(q);
+  };
+  if (kind == ModelKind::kRig) {
+    position_signal("q_load");
+    position_signal("q_motor");
+    full["tau_motor"] = filter("tau_motor");
+    if (log.has("tau_load")) full["tau_load"] = filter("tau_load");
+  } else {
+    position_signal("q");
+    full["tau"] = filter("tau");
+  }
+  full["t"] = log.at("t");
+  // Drop two samples at each end (one-sided second differences), then decimate.
+  const std::size_t n = log.size();
+  for (auto& [name, values] : full) {
+    std::vector<double> kept;
+    for (std::size_t i = 2; i + 2 < n; i += static_cast<std::size_t>(spec.decimation)) {
+      kept.push_back(values[i]);
+    }
+    out.signals[name] = std::move(kept);
+  }
+  out.sample_time = h * spec.decimation;
+  return out;
+}
+
+}  // namespace ninatune::identification

@@ -1,0 +1,54 @@
+// Preprocessing for the equation-error fit and the shooting starts (DESIGN.md section 6.2).
+//
+//   low-pass   Butterworth of even order n as n/2 cascaded biquads (bilinear transform with
+//              pre-warping), run forward then backward (zero phase, magnitude squared:
+//              the effective order is 2n and the -3 dB point moves to about 0.9 f_c for n=4);
+//              the ends are padded by odd reflection over 6 f_s / f_c samples;
+//   cut-off    from the spec, or from the data: 2 x the frequency below which 95 % of the
+//              energy of the motor-position increments lies (Goertzel bins up to f_s / 4),
+//              clamped to [0.01 f_s, 0.1 f_s] (encoder quantisation is white, so a higher
+//              cut-off lets acceleration noise bias the inertias of the equation error);
+//   derivative central differences on the filtered signal, one-sided at the ends;
+//   parallel   every channel (torques too) goes through the same zero-phase filter, so the
+//              linear equations stay consistent (IDIM-LS "parallel filtering");
+//   decimation keep every d-th sample after filtering.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "identification/experiment_log.h"
+
+namespace ninatune::identification {
+
+// Zero-phase Butterworth low-pass of `x` sampled every `sample_time` s.
+std::vector<double> ZeroPhaseLowPass(const std::vector<double>& x, double sample_time,
+                                     double cutoff_hz, int order);
+
+// Central differences (one-sided at both ends).
+std::vector<double> CentralDifference(const std::vector<double>& x, double sample_time);
+
+// 2 x the 95 % energy frequency of the increments of `x`, clamped (see the file comment).
+double CutoffFromData(const std::vector<double>& x, double sample_time);
+
+struct PreprocessedLog {
+  std::string source;
+  double sample_time = 0.0;  // s, after decimation
+  double cutoff_hz = 0.0;
+  bool cutoff_from_data = false;
+  int order = 4;
+  int decimation = 1;
+  // Filtered signals and their derivatives: for every position signal s: s, s_dot, s_ddot;
+  // torques: filtered values. Rig: q_load*, q_motor*, tau_motor, tau_load (if logged);
+  // rigid axis: q*, tau.
+  std::map<std::string, std::vector<double>> signals;
+  // Noise level of every raw channel: RMS of (raw - filtered), before decimation.
+  std::map<std::string, double> noise_rms;
+  std::size_t size() const { return signals.begin()->second.size(); }
+  const std::vector<double>& at(const std::string& s) const { return signals.at(s); }
+};
+
+PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec);
+
+}  // namespace ninatune::identification

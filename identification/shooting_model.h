@@ -1,0 +1,93 @@
+// The models as the output-error fit sees them: a flat parameter array in ParameterNames()
+// order, a state, one input (motor torque or force, held constant over a sample: the
+// zero-order hold of a digital drive) and the measured outputs; plus a fixed-step RK4 that
+// is templated on the scalar so that Ceres differentiates through it (ceres::Jet). No Ceres
+// header here: the same code runs the validation simulations in double.
+//
+// Rig (models::FlexibleJointRig through models::FlexibleJointDerivative), x = [q_load,
+// q_motor, q_load_dot, q_motor_dot], outputs [q_load, q_motor, tau_load] with
+// tau_load = k_s (q_motor/eta - q_load) + k_d (q_motor_dot/eta - q_load_dot) + offset.
+// Rigid axis (models::RigidAxis), x = [q, q_dot], output [q].
+#pragma once
+
+#include "src/models/flexible_joint_dynamics.h"
+#include "src/models/flexible_joint_rig.h"
+#include "src/models/rigid_axis.h"
+
+namespace ninatune::identification {
+
+struct ShootingConstants {
+  double gear_ratio = 1.0;
+  double coulomb_velocity = 0.05;
+};
+
+struct RigShootingModel {
+  static constexpr int kStateSize = 4;
+  static constexpr int kNumParameters = 9;
+  static constexpr int kNumOutputs = 3;
+  // Positions among the states (index into the outputs for their noise level).
+  static constexpr int kPositionStates = 2;
+
+  template <typename T>
+  static models::FlexibleJointRig<T> Rig(const T* p, const ShootingConstants& c) {
+    const models::RigParameters<T> parameters = models::RigParameters<T>::FromArray(p);
+    return models::FlexibleJointRig<T>(parameters, {c.gear_ratio, c.coulomb_velocity});
+  }
+
+  template <typename T>
+  static void Derivative(const models::FlexibleJointRig<T>& rig, const T* x, double input,
+                         T* x_dot) {
+    models::JointVector<T> torque(1), disturbance(1);
+    torque[0] = T(input);
+    disturbance[0] = T(0);
+    models::FlexibleJointDerivative(rig, x, torque, disturbance, x_dot);
+  }
+
+  template <typename T>
+  static void Outputs(const T* p, const ShootingConstants& c, const T* x, T* y) {
+    y[0] = x[0];
+    y[1] = x[1];
+    y[2] = p[3] * (x[1] / T(c.gear_ratio) - x[0]) + p[4] * (x[3] / T(c.gear_ratio) - x[2]) + p[8];
+  }
+};
+
+struct RigidAxisShootingModel {
+  static constexpr int kStateSize = 2;
+  static constexpr int kNumParameters = 4;
+  static constexpr int kNumOutputs = 1;
+  static constexpr int kPositionStates = 1;
+
+  template <typename T>
+  static models::RigidAxis<T> Rig(const T* p, const ShootingConstants& c) {
+    return models::RigidAxis<T>(models::RigidAxisParameters<T>::FromArray(p), c.coulomb_velocity);
+  }
+
+  template <typename T>
+  static void Derivative(const models::RigidAxis<T>& axis, const T* x, double input, T* x_dot) {
+    axis.Derivative(x, T(input), x_dot);
+  }
+
+  template <typename T>
+  static void Outputs(const T* /*p*/, const ShootingConstants& /*c*/, const T* x, T* y) {
+    y[0] = x[0];
+  }
+};
+
+// One classical RK4 step of length h under a held input.
+template <typename Model, typename Plant, typename T>
+void Rk4Step(const Plant& plant, double input, double h, T* x) {
+  constexpr int n = Model::kStateSize;
+  T k1[n], k2[n], k3[n], k4[n], tmp[n];
+  Model::Derivative(plant, x, input, k1);
+  for (int i = 0; i < n; ++i) tmp[i] = x[i] + T(0.5 * h) * k1[i];
+  Model::Derivative(plant, tmp, input, k2);
+  for (int i = 0; i < n; ++i) tmp[i] = x[i] + T(0.5 * h) * k2[i];
+  Model::Derivative(plant, tmp, input, k3);
+  for (int i = 0; i < n; ++i) tmp[i] = x[i] + T(h) * k3[i];
+  Model::Derivative(plant, tmp, input, k4);
+  for (int i = 0; i < n; ++i) {
+    x[i] += T(h / 6.0) * (k1[i] + T(2) * k2[i] + T(2) * k3[i] + k4[i]);
+  }
+}
+
+}  // namespace ninatune::identification

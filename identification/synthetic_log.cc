@@ -1,0 +1,155 @@
+#include "identification/synthetic_log.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "identification/shooting_model.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::identification {
+namespace {
+
+ExcitationSpec FromRoot(const io::YamlNode& root) {
+  ExcitationSpec e;
+  root.ExpectKeys({"excitation"});
+  const io::YamlNode x = root.Get("excitation");
+  x.ExpectKeys({"duration", "sample_time", "substeps", "set_point", "ramp_time", "controller",
+                "signal", "sensors"});
+  e.duration = x.GetDoubleOr("duration", e.duration, io::NumberRule::Positive());
+  e.sample_time = x.GetDoubleOr("sample_time", e.sample_time, io::NumberRule::Positive());
+  if (const auto s = x.Find("substeps")) e.substeps = s->AsInt(1, 1000);
+  e.set_point = x.GetDoubleOr("set_point", e.set_point, io::NumberRule::Between(-3.2, 3.2));
+  e.ramp_time = x.GetDoubleOr("ramp_time", e.ramp_time, io::NumberRule::NonNegative());
+  if (const auto c = x.Find("controller")) {
+    c->ExpectKeys({"kp", "kd"});
+    e.kp = c->GetDoubleOr("kp", e.kp, io::NumberRule::NonNegative());
+    e.kd = c->GetDoubleOr("kd", e.kd, io::NumberRule::NonNegative());
+  }
+  if (const auto s = x.Find("signal")) {
+    s->ExpectKeys({"type", "amplitude", "f_min", "f_max", "num_tones"});
+    e.chirp = s->Get("type").AsChoice({"multisine", "chirp"}) == "chirp";
+    e.amplitude = s->GetDoubleOr("amplitude", e.amplitude, io::NumberRule::NonNegative());
+    e.f_min = s->GetDoubleOr("f_min", e.f_min, io::NumberRule::Positive());
+    e.f_max = s->GetDoubleOr("f_max", e.f_max, io::NumberRule::Positive());
+    if (const auto n = s->Find("num_tones")) e.num_tones = n->AsInt(1, 10000);
+    if (!(e.f_min < e.f_max)) s->Fail("expected f_min < f_max");
+    if (e.f_max >= 0.5 / e.sample_time) s->Get("f_max").Fail("expected f_max below the Nyquist frequency");
+  }
+  if (const auto s = x.Find("sensors")) {
+    s->ExpectKeys({"load_encoder_counts", "motor_encoder_counts", "position_noise_std",
+                   "torque_sensor", "torque_sensor_std", "torque_sensor_offset"});
+    if (const auto n = s->Find("load_encoder_counts")) e.load_encoder_counts = n->AsInt(0);
+    if (const auto n = s->Find("motor_encoder_counts")) e.motor_encoder_counts = n->AsInt(0);
+    e.position_noise_std = s->GetDoubleOr("position_noise_std", 0.0, io::NumberRule::NonNegative());
+    e.torque_sensor = s->GetBoolOr("torque_sensor", e.torque_sensor);
+    e.torque_sensor_std = s->GetDoubleOr("torque_sensor_std", 0.0, io::NumberRule::NonNegative());
+    e.torque_sensor_offset = s->GetDoubleOr("torque_sensor_offset", 0.0);
+  }
+  return e;
+}
+
+double Quantise(double value, int counts) {
+  if (counts <= 0) return value;
+  const double step = 2.0 * std::numbers::pi / counts;
+  return std::round(value / step) * step;
+}
+
+}  // namespace
+
+ExcitationSpec LoadExcitationSpec(const std::string& path) {
+  return FromRoot(io::YamlNode::LoadFile(path));
+}
+
+ExcitationSpec ParseExcitationSpec(const std::string& text, const std::string& source_name) {
+  return FromRoot(io::YamlNode::Parse(text, source_name));
+}
+
+std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
+                             const ExcitationSpec& e, std::uint64_t seed,
+                             const std::string& header_comment) {
+  const models::RigParameters<double>& p = rig.parameters();
+  const double eta = rig.constants().gear_ratio;
+  const double h = e.sample_time;
+  const long n = std::lround(e.duration / h) + 1;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+
+  // Multisine with Schroeder phases, scaled to the requested peak.
+  std::vector<double> freqs;
+  for (int i = 0; i < e.num_tones; ++i) {
+    freqs.push_back(e.num_tones == 1 ? e.f_min
+                                     : e.f_min + (e.f_max - e.f_min) * i / (e.num_tones - 1.0));
+  }
+  const double excite_span = std::max(e.duration - e.ramp_time, h);
+  auto raw_signal = [&](double t) {
+    if (e.chirp) {
+      const double rate = (e.f_max - e.f_min) / excite_span;
+      return std::sin(2.0 * std::numbers::pi * (e.f_min * t + 0.5 * rate * t * t));
+    }
+    double u = 0.0;
+    for (int i = 0; i < e.num_tones; ++i) {
+      u += std::sin(2.0 * std::numbers::pi * freqs[i] * t -
+                    std::numbers::pi * i * (i + 1.0) / e.num_tones);
+    }
+    return u;
+  };
+  double peak = 0.0;
+  for (long k = 0; k < n; ++k) peak = std::max(peak, std::abs(raw_signal(k * h)));
+  const double gain = peak > 0.0 ? e.amplitude / peak : 0.0;
+  auto excitation = [&](double t) {
+    if (t < e.ramp_time) return 0.0;
+    // 0.5 s fade-in after the ramp, so the excitation does not start with a step.
+    const double fade = std::min(1.0, (t - e.ramp_time) / 0.5);
+    return fade * gain * raw_signal(t - e.ramp_time);
+  };
+  auto reference = [&](double t) {
+    if (e.ramp_time <= 0.0 || t >= e.ramp_time) return e.set_point;
+    const double s = t / e.ramp_time;
+    return e.set_point * s * s * (3.0 - 2.0 * s);
+  };
+
+  std::ostringstream out;
+  if (!header_comment.empty()) {
+    std::istringstream lines(header_comment);
+    std::string line;
+    while (std::getline(lines, line)) out << "# " << line << "\n";
+  }
+  out << "# gear_ratio: " << fmt::format("{}", eta) << "\n";
+  out << "# coulomb_velocity: " << fmt::format("{}", rig.constants().coulomb_velocity) << "\n";
+  out << "# seed: " << seed << "\n";
+  out << "t,q_load,q_motor,tau_motor" << (e.torque_sensor ? ",tau_load" : "") << "\n";
+
+  double x[4] = {0.0, 0.0, 0.0, 0.0};
+  double previous_motor = 0.0;
+  for (long k = 0; k < n; ++k) {
+    const double t = k * h;
+    const double q_meas =
+        Quantise(x[0], e.load_encoder_counts) + e.position_noise_std * normal(rng);
+    const double motor_meas =
+        Quantise(x[1], e.motor_encoder_counts) + e.position_noise_std * normal(rng);
+    const double velocity = k == 0 ? 0.0 : (motor_meas - previous_motor) / h;
+    previous_motor = motor_meas;
+    const double ref = reference(t);
+    const double gravity = p.g_load * std::sin(ref);
+    const double motor_ref = eta * (ref + gravity / p.k_s);
+    const double tau = e.kp * (motor_ref - motor_meas) - e.kd * velocity + gravity / eta +
+                       excitation(t);
+    const double tau_e = p.k_s * (x[1] / eta - x[0]) + p.k_d * (x[3] / eta - x[2]);
+    out << fmt::format("{:.10g},{:.8g},{:.8g},{:.8g}", t, q_meas, motor_meas, tau);
+    if (e.torque_sensor) {
+      const double sensor = tau_e + e.torque_sensor_offset + e.torque_sensor_std * normal(rng);
+      out << fmt::format(",{:.8g}", sensor);
+    }
+    out << "\n";
+    const double sub = h / e.substeps;
+    for (int s = 0; s < e.substeps; ++s) Rk4Step<RigShootingModel>(rig, tau, sub, x);
+  }
+  return out.str();
+}
+
+}  // namespace ninatune::identification

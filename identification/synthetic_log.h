@@ -1,0 +1,62 @@
+// Design of experiments and synthetic logs (`ninatune synth-log`): the rig is simulated in
+// closed loop under a stabilising motor-shaft PD controller (with gravity and spring-
+// deflection feedforward to a set point reached by a smooth ramp) plus a multisine or chirp
+// torque excitation; the controller runs every sample_time on the measured (quantised,
+// noisy) encoders, its velocity a backward difference, and holds its torque over the period
+// (zero-order hold). The plant is integrated with RK4 at sample_time / substeps.
+//
+// Logged per sample (DESIGN.md section 9): t, q_load, q_motor (quantised + noise),
+// tau_motor (the held command: what a drive logs), tau_load (true elastic torque + offset +
+// noise) when the torque sensor is on; metadata gear_ratio, coulomb_velocity, seed.
+//
+//   excitation:
+//     duration: 20.0            # s
+//     sample_time: 0.001        # s
+//     substeps: 10              # plant RK4 steps per sample
+//     set_point: 0.6            # rad, link
+//     ramp_time: 2.0            # s, smooth ramp from hanging (q = 0) to the set point
+//     controller: {kp: 2.0, kd: 0.05}   # N m/rad and N m s/rad at the motor shaft
+//     signal: {type: multisine, amplitude: 0.3, f_min: 0.2, f_max: 15, num_tones: 30}
+//                                        # or {type: chirp, amplitude, f_min, f_max}; N m, Hz
+//     sensors: {load_encoder_counts: 65536, motor_encoder_counts: 4096,
+//               position_noise_std: 0, torque_sensor: true, torque_sensor_std: 0.05,
+//               torque_sensor_offset: 0.15}
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "src/models/flexible_joint_rig.h"
+
+namespace ninatune::identification {
+
+struct ExcitationSpec {
+  double duration = 20.0;
+  double sample_time = 1e-3;
+  int substeps = 10;
+  double set_point = 0.6;
+  double ramp_time = 2.0;
+  double kp = 2.0;
+  double kd = 0.05;
+  bool chirp = false;
+  double amplitude = 0.3;
+  double f_min = 0.2;
+  double f_max = 15.0;
+  int num_tones = 30;
+  int load_encoder_counts = 0;
+  int motor_encoder_counts = 0;
+  double position_noise_std = 0.0;  // rad, both encoders (motor: motor shaft)
+  bool torque_sensor = true;
+  double torque_sensor_std = 0.0;
+  double torque_sensor_offset = 0.0;
+};
+
+ExcitationSpec LoadExcitationSpec(const std::string& path);
+ExcitationSpec ParseExcitationSpec(const std::string& text, const std::string& source_name);
+
+// The log as CSV text; `header_comment` lines are written first (each prefixed by "# ").
+std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
+                             const ExcitationSpec& excitation, std::uint64_t seed,
+                             const std::string& header_comment = "");
+
+}  // namespace ninatune::identification

@@ -1,0 +1,167 @@
+#include "identification/validation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "identification/shooting_model.h"
+
+namespace ninatune::identification {
+
+ChannelValidation CompareChannel(const std::string& name, std::vector<double> measured,
+                                 std::vector<double> simulated) {
+  ChannelValidation c;
+  c.name = name;
+  const std::size_t n = measured.size();
+  double mean = 0.0;
+  for (const double v : measured) mean += v;
+  mean /= static_cast<double>(n);
+  double err2 = 0.0, var2 = 0.0;
+  std::vector<double> e(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    e[i] = measured[i] - simulated[i];
+    err2 += e[i] * e[i];
+    var2 += (measured[i] - mean) * (measured[i] - mean);
+  }
+  c.fit_percent = var2 > 0.0 ? 100.0 * (1.0 - std::sqrt(err2 / var2)) : 0.0;
+  c.rmse = std::sqrt(err2 / static_cast<double>(n));
+  double e_mean = 0.0;
+  for (const double v : e) e_mean += v;
+  e_mean /= static_cast<double>(n);
+  double r0 = 0.0;
+  for (double& v : e) {
+    v -= e_mean;
+    r0 += v * v;
+  }
+  const double band = 1.96 / std::sqrt(static_cast<double>(n));
+  for (int lag = 1; lag <= 20; ++lag) {
+    double r = 0.0;
+    for (std::size_t i = static_cast<std::size_t>(lag); i < n; ++i) r += e[i] * e[i - lag];
+    if (r0 > 0.0 && std::abs(r / r0) > band) ++c.lags_outside;
+  }
+  c.white = c.lags_outside <= 1;
+  c.measured = std::move(measured);
+  c.simulated = std::move(simulated);
+  return c;
+}
+
+ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& f,
+                          const KnownConstants& constants, const std::vector<double>& p) {
+  ValidationResult result;
+  result.source = log.source;
+  const ShootingConstants c{constants.gear_ratio, constants.coulomb_velocity};
+  if (kind == ModelKind::kRig) {
+    const auto rig = RigShootingModel::Rig(p.data(), c);
+    double x[4] = {f.at("q_load")[0], f.at("q_motor")[0], f.at("q_load_dot")[0],
+                   f.at("q_motor_dot")[0]};
+    // Preprocessing drops two samples at each end: simulate from raw sample 2.
+    const std::size_t begin = 2, end = log.size() - 2;
+    std::vector<std::vector<double>> sim(3), meas(3);
+    const bool sensor = log.has("tau_load");
+    for (std::size_t k = begin; k < end; ++k) {
+      double y[3];
+      RigShootingModel::Outputs(p.data(), c, x, y);
+      result.time.push_back(log.at("t")[k]);
+      meas[0].push_back(log.at("q_load")[k]);
+      meas[1].push_back(log.at("q_motor")[k]);
+      if (sensor) meas[2].push_back(log.at("tau_load")[k]);
+      for (int i = 0; i < 3; ++i) sim[i].push_back(y[i]);
+      Rk4Step<RigShootingModel>(rig, log.at("tau_motor")[k], log.sample_time, x);
+    }
+    result.channels.push_back(CompareChannel("q_load", meas[0], sim[0]));
+    result.channels.push_back(CompareChannel("q_motor", meas[1], sim[1]));
+    if (sensor) result.channels.push_back(CompareChannel("tau_load", meas[2], sim[2]));
+  } else {
+    std::vector<double> meas, sim;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double v = f.at("q_dot")[i];
+      const double sign = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
+      sim.push_back(p[0] * f.at("q_ddot")[i] + p[1] * v + p[2] * sign + p[3]);
+      meas.push_back(f.at("tau")[i]);
+      result.time.push_back(f.at("t")[i]);
+    }
+    result.channels.push_back(CompareChannel("tau", meas, sim));
+  }
+  return result;
+}
+
+std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLog& log,
+                                            const KnownConstants& constants) {
+  std::vector<std::string> warnings;
+  auto stddev = [](const std::vector<double>& x) {
+    double mean = 0.0, sum = 0.0;
+    for (const double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    for (const double v : x) sum += (v - mean) * (v - mean);
+    return std::sqrt(sum / static_cast<double>(x.size()));
+  };
+  auto reversals = [](const std::vector<double>& v, double threshold) {
+    int count = 0, sign = 0;
+    for (const double x : v) {
+      const int s = x > threshold ? 1 : (x < -threshold ? -1 : 0);
+      if (s != 0 && sign != 0 && s != sign) ++count;
+      if (s != 0) sign = s;
+    }
+    return count;
+  };
+  const std::string position = kind == ModelKind::kRig ? "q_motor" : "q";
+  const double motion = stddev(log.at(position));
+  const double noise = log.noise_rms.at(position);
+  if (!(motion > 20.0 * noise) || motion < 1e-9) {
+    warnings.push_back(fmt::format(
+        "{}: no motion ({} varies by {:.3g}, its noise is {:.3g}): no parameter can be identified",
+        log.source, position, motion, noise));
+    return warnings;
+  }
+  const double speed = stddev(log.at(position + "_dot"));
+  if (reversals(log.at(position + "_dot"), 0.05 * speed) < 2) {
+    warnings.push_back(fmt::format(
+        "{}: the velocity does not change sign: {} cannot be separated from the offset and "
+        "viscous friction",
+        log.source, kind == ModelKind::kRig ? "tau_c_motor" : "F_c"));
+  }
+  if (kind == ModelKind::kRig) {
+    const auto& q = log.at("q_load");
+    std::vector<double> s(q.size()), delta(q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      s[i] = std::sin(q[i]);
+      delta[i] = log.at("q_motor")[i] / constants.gear_ratio - q[i];
+    }
+    if (stddev(s) < 0.01) {
+      warnings.push_back(fmt::format(
+          "{}: sin(q_load) hardly varies ({:.3g}): g_load is only seen as a constant torque",
+          log.source, stddev(s)));
+    }
+    if (stddev(log.at("q_load_ddot")) < 1e-3) {
+      warnings.push_back(fmt::format("{}: no load acceleration: J_load cannot be identified",
+                                     log.source));
+    }
+    if (stddev(delta) < 20.0 * log.noise_rms.at("q_load")) {
+      warnings.push_back(fmt::format(
+          "{}: the spring deflection is below the encoder noise: k_s and k_d cannot be identified",
+          log.source));
+    }
+  } else if (stddev(log.at("q_ddot")) < 1e-6) {
+    warnings.push_back(fmt::format("{}: no acceleration: M cannot be identified", log.source));
+  }
+  return warnings;
+}
+
+std::string ValidationCsv(const ValidationResult& result) {
+  std::string out = "t";
+  for (const ChannelValidation& c : result.channels) {
+    out += fmt::format(",{}_measured,{}_simulated", c.name, c.name);
+  }
+  out += "\n";
+  for (std::size_t i = 0; i < result.time.size(); ++i) {
+    out += fmt::format("{:.10g}", result.time[i]);
+    for (const ChannelValidation& c : result.channels) {
+      out += fmt::format(",{:.10g},{:.10g}", c.measured[i], c.simulated[i]);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace ninatune::identification

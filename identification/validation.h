@@ -1,0 +1,54 @@
+// Validation on held-out logs (DESIGN.md section 6.6) and the excitation check.
+//
+// Rig: the model is simulated from the log's measured motor torque (RK4 at the sample
+// period, zero-order hold), from the filtered state at the first sample, over the whole log
+// (a free-run simulation, no re-initialisation) and compared with q_load, q_motor and
+// tau_load. Rigid axis (no restoring force, so a free run drifts with the integrated
+// force error): the inverse model's force M q_ddot + F_v q_dot + F_c sign(q_dot) + offset on
+// the filtered validation data against the measured (filtered) force, the benchmark's own
+// cross-validation.
+//
+// Per channel: fit % = 100 (1 - ||y - y_hat|| / ||y - mean(y)||), RMSE, and whiteness: the
+// residual's normalised autocorrelation at lags 1..20 (in samples of the channel) against the
+// 95 % band +-1.96/sqrt(N); "white" when at most 1 lag of 20 falls outside.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "identification/experiment_log.h"
+#include "identification/preprocessing.h"
+
+namespace ninatune::identification {
+
+struct ChannelValidation {
+  std::string name;
+  double fit_percent = 0.0;
+  double rmse = 0.0;
+  int lags_outside = 0;  // of 20
+  bool white = false;
+  std::vector<double> measured, simulated;
+};
+
+struct ValidationResult {
+  std::string source;
+  std::vector<double> time;
+  std::vector<ChannelValidation> channels;
+};
+
+ChannelValidation CompareChannel(const std::string& name, std::vector<double> measured,
+                                 std::vector<double> simulated);
+
+// `parameters` in ParameterNames(kind) order.
+ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& filtered,
+                          const KnownConstants& constants, const std::vector<double>& parameters);
+
+// Warnings for parameters a log cannot identify (no motion, no acceleration, no velocity
+// reversal, no gravity-torque variation, no spring deflection).
+std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLog& log,
+                                            const KnownConstants& constants);
+
+// Writes DIR/<stem>_validation.csv: t, then <channel>_measured, <channel>_simulated.
+std::string ValidationCsv(const ValidationResult& result);
+
+}  // namespace ninatune::identification

@@ -1,0 +1,107 @@
+// ninatune identify --model rig|rigid_axis --log A.csv [--log B.csv ...] [--spec S.yaml]
+//                   [--validate C.csv ...] [--gear-ratio N] [--method output_error|equation_error]
+//                   --out plant.yaml [--report DIR]
+//
+// Identifies the plant from logs (identification/identify.h), writes the plant file
+// (DESIGN.md section 9) and prints the parameter table and the fit per log. With --report,
+// DIR/<log stem>_validation.csv holds measured and simulated channels of every validation
+// (or, without --validate, estimation) log for reports/plot_identification.py.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "identification/identify.h"
+#include "src/app/commands.h"
+#include "src/app/output_directory.h"
+#include "src/io/atomic_file.h"
+#include "src/io/plant_file.h"
+
+namespace ninatune::app {
+namespace {
+
+struct IdentifyArguments {
+  std::string model = "rig";
+  std::vector<std::string> logs, validate;
+  std::string spec, out, report, method;
+  double gear_ratio = 0.0;
+};
+
+void PrintFits(const char* title, const std::vector<identification::ValidationResult>& results) {
+  for (const auto& v : results) {
+    fmt::print("{} {}:", title, v.source);
+    for (const auto& c : v.channels) {
+      fmt::print("  {} fit {:.2f} %, RMSE {:.4g}, residual {}", c.name, c.fit_percent, c.rmse,
+                 c.white ? "white" : fmt::format("not white ({}/20 lags)", c.lags_outside));
+    }
+    fmt::print("\n");
+  }
+}
+
+int RunIdentify(const IdentifyArguments& args) {
+  identification::IdentifyOptions options;
+  options.model = args.model == "rig" ? identification::ModelKind::kRig
+                                      : identification::ModelKind::kRigidAxis;
+  options.logs = args.logs;
+  options.validation_logs = args.validate;
+  if (!args.spec.empty()) options.spec_path = args.spec;
+  if (args.gear_ratio > 0.0) options.gear_ratio = args.gear_ratio;
+  if (!args.method.empty()) options.output_error = args.method == "output_error";
+  if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");
+
+  const identification::IdentifyResult result = identification::Identify(options);
+  for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
+  io::WritePlantFile(args.out, result.plant);
+
+  fmt::print("model {}, {} log(s), method {}\n", args.model, args.logs.size(),
+             result.output_error_used ? "output error (multiple shooting)" : "equation error");
+  if (result.output_error_used) {
+    const auto& oe = result.output_error;
+    fmt::print("output error: {} after {} iterations, {} segments, cost {:.6g} -> {:.6g}\n",
+               identification::FitStatusName(oe.status), oe.iterations, oe.num_segments,
+               oe.initial_cost, oe.final_cost);
+  }
+  fmt::print("{}", identification::FormatParameterTable(result.parameters));
+  PrintFits("fit on estimation log", result.estimation_fit);
+  PrintFits("fit on validation log", result.validation);
+  if (!args.report.empty()) {
+    const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
+    for (const auto& v : shown) {
+      const std::filesystem::path path = std::filesystem::path(args.report) /
+          (std::filesystem::path(v.source).stem().string() + "_validation.csv");
+      io::WriteFileAtomically(path.string(), identification::ValidationCsv(v));
+      fmt::print("wrote {}\n", path.string());
+    }
+  }
+  fmt::print("wrote {} ({:.2f} s)\n", args.out, result.seconds);
+  if (result.output_error_used &&
+      result.output_error.status == identification::FitStatus::kFailed) {
+    fmt::print(stderr, "ninatune: the output-error fit failed: {}\n", result.output_error.message);
+    return 1;
+  }
+  return 0;
+}
+
+CommandRunner RegisterIdentify(CLI::App& app) {
+  auto args = std::make_shared<IdentifyArguments>();
+  CLI::App* cmd = app.add_subcommand("identify", "Identify the plant from recorded logs");
+  cmd->add_option("--model", args->model, "rig or rigid_axis")
+      ->check(CLI::IsMember({"rig", "rigid_axis"}))
+      ->capture_default_str();
+  cmd->add_option("--log", args->logs, "Estimation log (CSV); repeat for several")->required();
+  cmd->add_option("--validate", args->validate, "Held-out validation log (CSV); repeatable");
+  cmd->add_option("--spec", args->spec, "Experiment spec (YAML)");
+  cmd->add_option("--gear-ratio", args->gear_ratio, "Gear ratio eta (if not in logs or spec)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--method", args->method, "output_error or equation_error (default: the spec's)")
+      ->check(CLI::IsMember({"output_error", "equation_error"}));
+  cmd->add_option("--out", args->out, "Plant file to write (YAML)")->required();
+  cmd->add_option("--report", args->report, "Directory for validation traces (CSV)");
+  return [args] { return RunIdentify(*args); };
+}
+
+const CommandRegistration kRegistration{"identify", &RegisterIdentify};
+
+}  // namespace
+}  // namespace ninatune::app
