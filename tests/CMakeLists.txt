@@ -26,6 +26,7 @@ if(NINATUNE_BUILD_BENCHMARKS)
   file(GLOB NINATUNE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
   add_executable(ninatune_bench ${NINATUNE_BENCH_SOURCES})
   target_link_libraries(ninatune_bench PRIVATE
-    ninatune::io ninatune::simulation benchmark::benchmark ninatune_warnings)
+    ninatune::identification ninatune::tuners ninatune::io ninatune::simulation
+    benchmark::benchmark ninatune_warnings)
   target_compile_definitions(ninatune_bench PRIVATE NINATUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
