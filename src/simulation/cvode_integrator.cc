@@ -140,6 +140,13 @@ IntegratorStatus CvodeIntegrator::AdvanceTo(double t_out, double t_stop, double*
   Impl& s = *impl_;
   void* mem = s.memory.get();
   s.Check(CVodeSetStopTime(mem, std::max(t_stop, t_out)), "CVodeSetStopTime");
+  // options.max_steps bounds the whole run; CVODE's own limit is per call.
+  const long remaining = s.options.max_steps - counters().steps;
+  if (remaining <= 0) {
+    s.message = fmt::format("more than {} integrator steps", s.options.max_steps);
+    return IntegratorStatus::kTooMuchWork;
+  }
+  s.Check(CVodeSetMaxNumSteps(mem, remaining), "CVodeSetMaxNumSteps");
   sunrealtype t_reached = 0.0;
   const int flag = CVode(mem, t_out, s.state.get(), &t_reached, CV_NORMAL);
   const double* y = N_VGetArrayPointer(s.state.get());

@@ -15,9 +15,10 @@ namespace {
 
 using namespace ninatune;
 
-// The RK4 step: the largest of 1, 2, 2.5, 4, 5, 8, 10 us whose Section 6 run agrees with
-// CVODE at rtol 1e-8 to 1e-4 degrees in every load and motor angle (checked by
-// SimulatorTest.Rk4AgreesWithCvodeOnSection6 with this constant).
+// The RK4 step: of 1, 2, 2.5, 4, 5, 8, 10 us, 1-5 us agree with CVODE at rtol 1e-8 to
+// 1e-4 degrees in every load and motor angle (1.65e-5 deg, CVODE's own error) and 8 us does
+// not (1.9e-2 deg over 10 s). 4 us keeps a margin below the 5 us edge; it is the step
+// SimulatorTest.Rk4AgreesWithCvodeOnSection6 checks.
 constexpr double kSection6Rk4Step = 4e-6;
 
 struct Section6 {
