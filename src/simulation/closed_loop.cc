@@ -142,16 +142,17 @@ std::vector<double> ClosedLoop::InitialState() const {
   return x;
 }
 
-void ClosedLoop::Derivative(double t, const double* x, double* x_dot) const {
-  const controllers::LoadReference<double> reference = ReferenceAt(t);
-  const JointVector<double> disturbance = DisturbanceAt(t);
+void ClosedLoop::Derivative(double /*t*/, const double* x, double* x_dot, double input_time) const {
+  const controllers::LoadReference<double> reference = ReferenceAt(input_time);
+  const JointVector<double> disturbance = DisturbanceAt(input_time);
   controllers::CascadeOutputs<double> outputs;
   VisitPlant(plant_, [&](const auto& model) {
     LoopDerivative(model, controller_, reference, disturbance, x, x_dot, &outputs);
   });
 }
 
-void ClosedLoop::Jacobian(double t, const double* x, double* jacobian) const {
+void ClosedLoop::Jacobian(double /*t*/, const double* x, double* jacobian, double input_time) const {
+  const double t = input_time;
   const int size = state_size();
   std::array<JacobianDual, kMaxClosedLoopStates> xs, dx;
   for (int i = 0; i < size; ++i) {
@@ -174,10 +175,10 @@ void ClosedLoop::Jacobian(double t, const double* x, double* jacobian) const {
   }
 }
 
-void ClosedLoop::PlantDerivative(double t, const double* plant_x,
+void ClosedLoop::PlantDerivative(double input_time, const double* plant_x,
                                  const JointVector<double>& motor_torque, double* x_dot,
                                  models::FlexibleJointTerms<double>* terms) const {
-  const JointVector<double> disturbance = DisturbanceAt(t);
+  const JointVector<double> disturbance = DisturbanceAt(input_time);
   VisitPlant(plant_, [&](const auto& model) {
     models::FlexibleJointDerivative(model, plant_x, motor_torque, disturbance, x_dot, terms);
   });

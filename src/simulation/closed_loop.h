@@ -70,12 +70,19 @@ class ClosedLoop {
   models::JointVector<double> DisturbanceAt(double t) const;
 
   // Continuous mode: derivative and dense Jacobian (column-major) of the full state.
-  void Derivative(double t, const double* x, double* x_dot) const;
-  void Jacobian(double t, const double* x, double* jacobian) const;
+  // References and disturbances are taken at `input_time` (default t): an integrator step
+  // that ends on a discontinuity passes a time just before it, so the segment before a
+  // breakpoint never sees the value after it.
+  void Derivative(double t, const double* x, double* x_dot) const { Derivative(t, x, x_dot, t); }
+  void Derivative(double t, const double* x, double* x_dot, double input_time) const;
+  void Jacobian(double t, const double* x, double* jacobian, double input_time) const;
+  void Jacobian(double t, const double* x, double* jacobian) const { Jacobian(t, x, jacobian, t); }
 
-  // Plant alone under held motor torques (sampled mode); `terms` may be null.
-  void PlantDerivative(double t, const double* plant_x, const models::JointVector<double>& motor_torque,
-                       double* x_dot, models::FlexibleJointTerms<double>* terms) const;
+  // Plant alone under held motor torques (sampled mode); `terms` may be null. The
+  // disturbance is taken at `input_time`.
+  void PlantDerivative(double input_time, const double* plant_x,
+                       const models::JointVector<double>& motor_torque, double* x_dot,
+                       models::FlexibleJointTerms<double>* terms) const;
 
   // Continuous mode: what the trace records at (t, x).
   Observation ObserveContinuous(double t, const double* x) const;

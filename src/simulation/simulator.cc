@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <random>
 
 #include "src/core/input_error.h"
@@ -32,8 +33,16 @@ class GuardedSystem : public OdeSystem {
   GuardedSystem(const Stopwatch& clock, double budget) : clock_(clock), budget_(budget) {}
   bool budget_spent() const { return budget_spent_; }
   bool saw_non_finite() const { return saw_non_finite_; }
+  // The end of the current integration segment (the next discontinuity, or infinity).
+  void SetSegmentEnd(double t_end) { segment_end_ = t_end; }
 
  protected:
+  // Time at which references and disturbances are read: t itself, but just before the end
+  // of the segment when a step lands on it (its left limit).
+  double InputTime(double t) const {
+    return t < segment_end_ ? t : std::nextafter(segment_end_, -std::numeric_limits<double>::infinity());
+  }
+
   int Guard(const double* x_dot) {
     if (budget_ > 0.0 && (++calls_ & 63) == 0 && clock_.Seconds() > budget_) {
       budget_spent_ = true;
@@ -54,6 +63,7 @@ class GuardedSystem : public OdeSystem {
   long calls_ = 0;
   bool budget_spent_ = false;
   bool saw_non_finite_ = false;
+  double segment_end_ = std::numeric_limits<double>::infinity();
 };
 
 class ContinuousSystem : public GuardedSystem {
@@ -62,12 +72,12 @@ class ContinuousSystem : public GuardedSystem {
       : GuardedSystem(clock, budget), loop_(loop) {}
   int size() const override { return loop_.state_size(); }
   int Derivative(double t, const double* x, double* x_dot) override {
-    loop_.Derivative(t, x, x_dot);
+    loop_.Derivative(t, x, x_dot, InputTime(t));
     return Guard(x_dot);
   }
   bool HasJacobian() const override { return true; }
   int Jacobian(double t, const double* x, double* jacobian) override {
-    loop_.Jacobian(t, x, jacobian);
+    loop_.Jacobian(t, x, jacobian, InputTime(t));
     const int n = size() * size();
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(jacobian[i])) return 1;
@@ -87,7 +97,7 @@ class HeldTorqueSystem : public GuardedSystem {
   int size() const override { return loop_.plant_state_size(); }
   void Hold(const JointVector<double>& torque) { torque_ = torque; }
   int Derivative(double t, const double* x, double* x_dot) override {
-    loop_.PlantDerivative(t, x, torque_, x_dot, nullptr);
+    loop_.PlantDerivative(InputTime(t), x, torque_, x_dot, nullptr);
     return Guard(x_dot);
   }
 
@@ -226,21 +236,29 @@ bool OverStepLimit(const Integrator& integrator, const SimulationOptions& option
 // (a breakpoint at t_end itself included). Without a breakpoint ahead, the solver may step
 // past t_end up to `horizon` and interpolate back (a stop time at every output would cost
 // 3-7x the steps).
-IntegratorStatus AdvanceAcross(Integrator& integrator, const std::vector<double>& breakpoints,
-                               std::size_t* next, double t_end, double horizon, double* x) {
+IntegratorStatus AdvanceAcross(Integrator& integrator, GuardedSystem& system,
+                               const std::vector<double>& breakpoints, std::size_t* next,
+                               double t_end, double horizon, double* x) {
   constexpr double kSameTime = 1e-12;  // s
+  auto segment_end = [&] {
+    return *next < breakpoints.size() ? breakpoints[*next] : std::numeric_limits<double>::infinity();
+  };
   while (*next < breakpoints.size() && breakpoints[*next] < t_end - kSameTime) {
     const double t_break = breakpoints[(*next)++];
+    system.SetSegmentEnd(t_break);
     const IntegratorStatus status = integrator.AdvanceTo(t_break, t_break, x);
     if (status != IntegratorStatus::kOk) return status;
+    system.SetSegmentEnd(segment_end());
     integrator.Restart(t_break, x);
   }
+  system.SetSegmentEnd(segment_end());
   const bool break_at_end = *next < breakpoints.size() && breakpoints[*next] <= t_end + kSameTime;
   const double t_stop =
       *next < breakpoints.size() ? std::max(breakpoints[*next], t_end) : std::max(horizon, t_end);
   const IntegratorStatus status = integrator.AdvanceTo(t_end, break_at_end ? t_end : t_stop, x);
   if (status == IntegratorStatus::kOk && break_at_end) {
     ++*next;
+    system.SetSegmentEnd(segment_end());
     integrator.Restart(t_end, x);
   }
   return status;
@@ -261,7 +279,7 @@ void RunContinuous(const ClosedLoop& loop, const SimulationOptions& options, con
   const long outputs = std::lround(std::ceil(scenario.duration / scenario.output_period - 1e-9));
   for (long k = 1; k <= outputs; ++k) {
     const double t_out = std::min(static_cast<double>(k) * scenario.output_period, scenario.duration);
-    const IntegratorStatus status = AdvanceAcross(*integrator, breakpoints, &next_breakpoint, t_out,
+    const IntegratorStatus status = AdvanceAcross(*integrator, system, breakpoints, &next_breakpoint, t_out,
                                                    scenario.duration, x.data());
     result->counters = integrator->counters();
     if (status != IntegratorStatus::kOk) {
@@ -354,7 +372,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
     if (k > 0) integrator->Restart(t, plant_x.data());
     // The held torque changes at the next sample, so the solver must not step past it.
     const double t_next = static_cast<double>(k + 1) * period;
-    const IntegratorStatus status = AdvanceAcross(*integrator, breakpoints, &next_breakpoint,
+    const IntegratorStatus status = AdvanceAcross(*integrator, system, breakpoints, &next_breakpoint,
                                                   t_next, t_next, plant_x.data());
     result->counters = integrator->counters();
     if (status != IntegratorStatus::kOk) {

@@ -317,10 +317,9 @@ TEST(SimulatorTest, DisturbancePulseChangesTheTraceOnlyAfterFourSeconds) {
   }
 }
 
-// Disabled: CVODE's last step before a breakpoint ends on it (t_n + h rounds to t_stop), so
-// the right-hand side is evaluated at t = 4 s with the pulse already on, and the states at
-// 3.997-4.000 s differ by ~1e-9 rad (see the report that came with these tests).
-TEST(SimulatorTest, DISABLED_DisturbancePulseLeavesTheTraceBitIdenticalBeforeItStarts) {
+// CVODE's last step before a breakpoint ends on it (t_n + h rounds to t_stop); the
+// simulator then reads inputs at the left limit, so nothing of the pulse leaks before 4 s.
+TEST(SimulatorTest, DisturbancePulseLeavesTheTraceBitIdenticalBeforeItStarts) {
   const PulsePair runs = RunPulsePair();
   ASSERT_EQ(runs.with.trace.time, runs.without.trace.time);
   for (std::size_t k = 0; k <= 4000; ++k) {
