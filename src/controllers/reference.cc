@@ -65,20 +65,39 @@ Reference::Reference(const ReferenceSpec& spec, double duration) : spec_(spec) {
     filtered_.resize(steps + 1);
     double x = Raw(-std::numeric_limits<double>::min())[0];
     double v = 0.0;
-    auto accel = [&](double t, double xx, double vv) { return w * w * (Raw(t)[0] - xx) - 2.0 * w * vv; };
-    for (std::size_t k = 0; k <= steps; ++k) {
-      const double t = static_cast<double>(k) * kPrefilterStep;
-      const double a = accel(t, x, v);
-      // Third derivative: d/dt of the filter equation, with the raw reference's rate.
-      const double jerk = w * w * (Raw(t)[1] - v) - 2.0 * w * a;
-      filtered_[k] = {x, v, a, jerk};
-      const double h = kPrefilterStep;
-      const double k1x = v, k1v = a;
-      const double k2x = v + 0.5 * h * k1v, k2v = accel(t + 0.5 * h, x + 0.5 * h * k1x, k2x);
-      const double k3x = v + 0.5 * h * k2v, k3v = accel(t + 0.5 * h, x + 0.5 * h * k2x, k3x);
-      const double k4x = v + h * k3v, k4v = accel(t + h, x + h * k3x, k4x);
+    // RK4 over [t0, t1]; every stage reads the raw reference at or before t1's left limit,
+    // so a piece that ends on a discontinuity never sees the value after it.
+    auto piece = [&](double t0, double t1) {
+      const double left_of_end = std::nextafter(t1, -std::numeric_limits<double>::infinity());
+      auto accel = [&](double t, double xx, double vv) {
+        return w * w * (Raw(std::min(t, left_of_end))[0] - xx) - 2.0 * w * vv;
+      };
+      const double h = t1 - t0;
+      const double k1x = v, k1v = accel(t0, x, v);
+      const double k2x = v + 0.5 * h * k1v, k2v = accel(t0 + 0.5 * h, x + 0.5 * h * k1x, k2x);
+      const double k3x = v + 0.5 * h * k2v, k3v = accel(t0 + 0.5 * h, x + 0.5 * h * k2x, k3x);
+      const double k4x = v + h * k3v, k4v = accel(t1, x + h * k3x, k4x);
       x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
       v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    };
+    const std::vector<double> jumps = RawBreakpoints();
+    std::size_t next_jump = 0;
+    for (std::size_t k = 0; k <= steps; ++k) {
+      const double t = static_cast<double>(k) * kPrefilterStep;
+      const ReferenceSample raw = Raw(t);
+      const double a = w * w * (raw[0] - x) - 2.0 * w * v;
+      // Third derivative: d/dt of the filter equation, with the raw reference's rate.
+      const double jerk = w * w * (raw[1] - v) - 2.0 * w * a;
+      filtered_[k] = {x, v, a, jerk};
+      // Integrate to the next grid point, split at the raw reference's discontinuities.
+      const double t_next = static_cast<double>(k + 1) * kPrefilterStep;
+      double t_from = t;
+      while (next_jump < jumps.size() && jumps[next_jump] <= t_from) ++next_jump;
+      while (next_jump < jumps.size() && jumps[next_jump] < t_next) {
+        piece(t_from, jumps[next_jump]);
+        t_from = jumps[next_jump++];
+      }
+      piece(t_from, t_next);
     }
   }
 }
@@ -127,6 +146,10 @@ ReferenceSample Reference::At(double t) const {
 
 std::vector<double> Reference::Breakpoints() const {
   if (!filtered_.empty()) return {};
+  return RawBreakpoints();
+}
+
+std::vector<double> Reference::RawBreakpoints() const {
   if (const auto* step = std::get_if<StepReference>(&spec_.shape)) return {step->time};
   if (const auto* ramp = std::get_if<RampSwingReference>(&spec_.shape)) {
     return {ramp->ramp_start_time, ramp->SwitchTime()};

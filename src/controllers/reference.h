@@ -10,7 +10,8 @@
 //                central differences on the samples
 // An optional prefilter (critically damped, bandwidth w: r_f'' = w^2 (r - r_f) - 2 w r_f')
 // smooths steps and velocity jumps before they reach Eq. (51); it is integrated once,
-// before the simulation, on a fine grid (RK4, h = 1e-4 s) and then interpolated.
+// before the simulation, on a fine grid (RK4, h = 1e-4 s, steps split at the raw
+// reference's discontinuities) and then interpolated linearly.
 #pragma once
 
 #include <array>
@@ -85,6 +86,7 @@ class Reference {
 
  private:
   ReferenceSample Raw(double t) const;
+  std::vector<double> RawBreakpoints() const;
 
   ReferenceSpec spec_;
   // Prefiltered samples on a uniform grid (empty without prefilter).

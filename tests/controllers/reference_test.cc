@@ -219,11 +219,9 @@ TEST(ReferenceTest, PrefilteredStepFollowsTheCriticallyDampedResponse) {
   EXPECT_TRUE(r.Breakpoints().empty());
 }
 
-// Disabled, a known limitation: the prefilter is integrated on a 1e-4 s grid, so a jump of
-// the raw reference between grid points shifts the filtered response by up to one grid step
-// (errors about 6e-5 rad here). Making it exact needs the filter's closed-form update across
-// breakpoints.
-TEST(ReferenceTest, DISABLED_PrefilteredStepMatchesTheAnalyticResponseToOneMicroradian) {
+// The prefilter's RK4 steps split at the raw reference's jumps, so a step is filtered to
+// RK4 accuracy, not shifted by a fraction of the grid.
+TEST(ReferenceTest, PrefilteredStepMatchesTheAnalyticResponseToOneMicroradian) {
   const Reference r = Make(StepReference{0.0, 1.0, kStepTime}, 3.0, kBandwidth);
   for (double t : {0.0, 0.25, 0.5, 0.5123, 0.6, 0.73, 1.0, 1.4142, 2.0, 2.9}) {
     const ReferenceSample expected = CriticallyDampedStep(kBandwidth, t - kStepTime);
