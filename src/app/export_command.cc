@@ -1,0 +1,106 @@
+// ninatune export --gains G.yaml --format yaml|json|c-header|ros2 --out F [--force]
+//                 [--plant P.yaml [--problem Q.yaml] [--sample-time T]]
+//
+// Writes the gains as a controller configuration (tuners/export_formats.h), atomically, with a
+// provenance block. Export refuses gains that fail verification (exit 3) unless --force.
+// How export knows: with --plant it runs the full verification (as `ninatune verify`, same
+// options); without, it reads the gains file's `stability` block, which `tune` writes from its
+// re-check, and requires `holds: true` there. A file without a stability block (hand-written
+// gains, e.g. the paper's tables) is refused without --plant, since nothing vouches for it.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "src/app/commands.h"
+#include "src/core/input_error.h"
+#include "src/io/atomic_file.h"
+#include "src/io/gains_file.h"
+#include "src/io/text_file.h"
+#include "src/io/yaml_reader.h"
+#include "tuners/batch_evaluator.h"
+#include "tuners/export_formats.h"
+#include "tuners/verification.h"
+
+namespace ninatune::app {
+namespace {
+
+constexpr int kExitRefused = 3;
+
+struct ExportArguments {
+  std::string gains, format, out, plant, problem;
+  double sample_time = 0.0;
+  bool force = false;
+};
+
+// Empty when the gains may be exported, else why not.
+std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std::string* how) {
+  if (!args.plant.empty()) {
+    const tuners::TuningProblem problem =
+        args.problem.empty() ? tuners::DefaultVerificationProblem(args.plant, gains)
+                             : tuners::LoadTuningProblem(args.problem, args.plant);
+    const auto evaluator = tuners::MakeOpenMpEvaluator(0);
+    std::optional<double> tc;
+    if (args.sample_time > 0.0) tc = args.sample_time;
+    const tuners::VerificationReport r =
+        tuners::VerifyGains(problem, gains.controller, tc, *evaluator);
+    *how = "verified against " + args.plant + (r.holds ? ": holds" : ": FAILS");
+    std::string reasons;
+    for (const std::string& s : r.reasons) reasons += "\n  - " + s;
+    return r.holds ? "" : "verification fails:" + reasons;
+  }
+  if (gains.stability_yaml.empty()) {
+    *how = "no stability block";
+    return "the gains file has no `stability` block (written by `ninatune tune`); pass --plant "
+           "to verify it now, or --force";
+  }
+  const io::YamlNode stability = io::YamlNode::Parse(gains.stability_yaml, args.gains + " (stability)");
+  if (!stability.Has("holds") || !stability.Get("holds").AsBool()) {
+    *how = "stability block: fails";
+    return "the gains file's stability block says Theorem 2 does not hold (holds: false)";
+  }
+  *how = "stability block: holds";
+  return "";
+}
+
+int RunExport(const ExportArguments& args) {
+  const tuners::ExportFormat format = tuners::ParseExportFormat(args.format);
+  const io::GainsFile gains = io::LoadGainsFile(args.gains);
+  std::string how;
+  const std::string refusal = Refusal(args, gains, &how);
+  if (!refusal.empty()) {
+    if (!args.force) {
+      fmt::print(stderr, "ninatune: export refused: {}\n", refusal);
+      return kExitRefused;
+    }
+    fmt::print(stderr, "ninatune: warning: exporting anyway (--force): {}\n", refusal);
+    how += " (forced)";
+  }
+  tuners::ExportInfo info;
+  info.source_path = args.gains;
+  info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
+  info.toolkit_version = NINATUNE_VERSION;
+  info.verification = how;
+  io::WriteFileAtomically(args.out, tuners::FormatExport(gains, format, info));
+  fmt::print("exported {} as {} to {} ({})\n", args.gains, args.format, args.out, how);
+  return 0;
+}
+
+CommandRunner RegisterExport(CLI::App& app) {
+  auto args = std::make_shared<ExportArguments>();
+  CLI::App* cmd = app.add_subcommand("export", "Export verified gains to a controller config");
+  cmd->add_option("--gains", args->gains, "Gains file (YAML)")->required();
+  cmd->add_option("--format", args->format, "yaml, json, c-header or ros2")
+      ->required()
+      ->check(CLI::IsMember({"yaml", "json", "c-header", "ros2"}));
+  cmd->add_option("--out", args->out, "File to write")->required();
+  cmd->add_flag("--force", args->force, "Export even if verification fails");
+  cmd->add_option("--plant", args->plant, "Verify against this plant now (else: stability block)");
+  cmd->add_option("--problem", args->problem, "With --plant: the scenario set to verify on");
+  cmd->add_option("--sample-time", args->sample_time, "With --plant: deployment period T_c, s")
+      ->check(CLI::PositiveNumber);
+  return [args] { return RunExport(*args); };
+}
+
+const CommandRegistration kRegistration{"export", &RegisterExport};
+
+}  // namespace
+}  // namespace ninatune::app

@@ -1,0 +1,145 @@
+// ninatune tune --problem P.yaml [--plant plant.yaml] --out gains.yaml [--threads N] [--seed S]
+//               [--max-evals N] [--history H.jsonl] [--resume] [--quiet]
+//
+// Searches the NINA gains of a tuning problem (tuners/tuning_problem.h) under the Theorem-2
+// constraint (tuners/tuner.h), writes the gains file with its `stability` and `provenance`
+// blocks and prints a before/after table against the start gains. The history (default
+// <out>.history.jsonl) is the checkpoint: --resume replays it and continues. Exit 0 when the
+// result satisfies Theorem 2 on the re-check; 1 when no feasible gains were found (the file
+// is still written, marked `holds: false` / `status: infeasible`, so export refuses it).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "src/app/commands.h"
+#include "src/core/input_error.h"
+#include "src/io/gains_file.h"
+#include "tuners/batch_evaluator.h"
+#include "tuners/tuner.h"
+#include "tuners/tuning_problem.h"
+
+namespace ninatune::app {
+namespace {
+
+struct TuneArguments {
+  std::string problem, plant, out, history;
+  int threads = 0;
+  std::uint64_t seed = 0;
+  bool has_seed = false;
+  int max_evals = 0;
+  bool resume = false;
+  bool quiet = false;
+};
+
+void PrintTable(const tuners::TuningProblem& problem, const tuners::TuneResult& r) {
+  fmt::print("{:<22} {:>14} {:>14}\n", "gain", "start", "tuned");
+  for (const std::string& name : tuners::SubsystemNames(r.start_controller)) {
+    const auto* a = tuners::FindGains(r.start_controller, name);
+    const auto* b = tuners::FindGains(r.best_controller, name);
+    for (const auto& f : controllers::NinaGains<double>::Fields()) {
+      fmt::print("{:<22} {:>14.6g} {:>14.6g}\n", fmt::format("{}.{}", name, f.name),
+                 a->*(f.member), b->*(f.member));
+    }
+  }
+  fmt::print("\n{:<22} {:>14} {:>14}\n", "objective", "start", "tuned");
+  fmt::print("{:<22} {:>14.6g} {:>14.6g}\n", "aggregate", r.start_evaluation.cost,
+             r.best_evaluation.cost);
+  for (std::size_t s = 0; s < problem.scenarios.size(); ++s) {
+    const auto& so = r.start_evaluation.outcomes[s];
+    const auto& bo = r.best_evaluation.outcomes[s];
+    fmt::print("{:<22} {:>14} {:>14}\n", problem.scenarios[s].name,
+               fmt::format("{:.6g}{}", so.cost,
+                           so.status == simulation::SimulationStatus::kOk
+                               ? ""
+                               : std::string(" ") + simulation::StatusName(so.status)),
+               fmt::format("{:.6g}{}", bo.cost,
+                           bo.status == simulation::SimulationStatus::kOk
+                               ? ""
+                               : std::string(" ") + simulation::StatusName(bo.status)));
+    for (std::size_t k = 0; k < bo.max_abs_error_deg.size(); ++k) {
+      const std::string name = tuners::SubsystemNames(r.best_controller)[k];
+      if (name.rfind("load_", 0) != 0) continue;
+      fmt::print("{:<22} {:>14.4g} {:>14.4g}\n", "  max|e| " + name + " deg",
+                 so.max_abs_error_deg[k], bo.max_abs_error_deg[k]);
+    }
+  }
+  fmt::print("\n{:<10} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12} {:>6}\n", "Theorem 2", "K",
+             "K_min", "margin G", "W_s", "F_s", "|xi| bound", "holds");
+  const auto names = tuners::SubsystemNames(r.best_controller);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const tuners::Theorem2Check& c = r.best_evaluation.theorem2[k];
+    fmt::print("{:<10} {:>12.5g} {:>12.5g} {:>12.5g} {:>12.5g} {:>12.5g} {:>12.5g} {:>6}\n",
+               names[k], c.k, c.k_min, c.margin, c.bounds.alternating, c.bounds.steady,
+               c.ultimate_xi_bound, c.holds ? "yes" : "NO");
+  }
+}
+
+int RunTune(const TuneArguments& args) {
+  // Fail before the search, not after it, when the output cannot be written.
+  const std::filesystem::path out_dir = std::filesystem::path(args.out).parent_path();
+  if (!out_dir.empty() && !std::filesystem::is_directory(out_dir)) {
+    throw core::InputError(args.out, 0, "--out", "the directory " + out_dir.string() + " does not exist");
+  }
+  const tuners::TuningProblem problem = tuners::LoadTuningProblem(args.problem, args.plant);
+  tuners::TuneOptions options;
+  if (args.has_seed) options.seed = args.seed;
+  if (args.max_evals > 0) options.max_evals = args.max_evals;
+  options.history_path = args.history.empty() ? args.out + ".history.jsonl" : args.history;
+  options.resume = args.resume;
+  options.progress_stream = args.quiet ? nullptr : stderr;
+  const auto evaluator = tuners::MakeOpenMpEvaluator(args.threads);
+  const tuners::TuneResult result = tuners::Tune(problem, options, *evaluator);
+
+  io::GainsFile gains;
+  gains.controller = result.best_controller;
+  gains.stability_yaml = tuners::StabilityYaml(result.best_controller, result.best_evaluation,
+                                               problem.theorem2_margin);
+  gains.provenance_yaml = tuners::ProvenanceYaml(problem, result, NINATUNE_VERSION);
+  io::WriteGainsFile(args.out, gains);
+
+  fmt::print("tuned {} ({} decision variables, {} scenarios): {} evaluations ({} replayed), "
+             "{} simulations in {:.1f} s, stop: {}, seed {}\n",
+             args.problem, tuners::Dimension(problem), problem.scenarios.size(),
+             result.evaluations, result.replayed, result.simulations, result.wall_seconds,
+             result.stop_reason, result.seed);
+  const int live = result.evaluations - result.replayed;
+  fmt::print("search: {:.3f} s, {:.3f} evaluations/s at {} thread(s)\n", result.search_seconds,
+             result.search_seconds > 0.0 ? live / result.search_seconds : 0.0,
+             evaluator->threads());
+  PrintTable(problem, result);
+  fmt::print("wrote {} (history {})\n", args.out, options.history_path);
+  if (result.status != tuners::TuneStatus::kSuccess) {
+    fmt::print(stderr, "ninatune: tune FAILED: {}; {} is marked infeasible\n", result.message,
+               args.out);
+    return 1;
+  }
+  return 0;
+}
+
+CommandRunner RegisterTune(CLI::App& app) {
+  auto args = std::make_shared<TuneArguments>();
+  CLI::App* cmd = app.add_subcommand("tune", "Tune NINA gains under the Theorem-2 bound");
+  cmd->add_option("--problem", args->problem, "Tuning problem file (YAML)")->required();
+  cmd->add_option("--plant", args->plant, "Plant file (YAML); default: the problem's");
+  cmd->add_option("--out", args->out, "Gains file to write (YAML)")->required();
+  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option_function<std::uint64_t>(
+      "--seed", [args](const std::uint64_t& s) { args->seed = s; args->has_seed = true; },
+      "Seed (default: the problem's)");
+  cmd->add_option("--max-evals", args->max_evals, "Evaluation budget (default: the problem's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--history", args->history,
+                  "JSON-lines history and checkpoint (default: <out>.history.jsonl)");
+  cmd->add_flag("--resume", args->resume, "Replay the history, then continue");
+  cmd->add_flag("--quiet", args->quiet, "No progress lines");
+  return [args] { return RunTune(*args); };
+}
+
+const CommandRegistration kRegistration{"tune", &RegisterTune};
+
+}  // namespace
+}  // namespace ninatune::app

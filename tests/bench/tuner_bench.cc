@@ -1,0 +1,116 @@
+// Tuner benchmarks (DESIGN.md section 10): evaluations per second of `ninatune tune` at 1 and
+// 2 threads on configs/tune/two_link.yaml and their ratio (target >= 1.8x on 2 cores), and
+// the wall time of the shipped rig problem (target: under 2 minutes on 2 cores).
+//
+// ninatune_bench links only ninatune::io and ninatune::simulation (tests/CMakeLists.txt), not
+// ninatune::tuners, so these benchmarks run the ninatune executable as a user would and read
+// the figures it prints ("search: X s, Y evaluations/s at N thread(s)"). The executable is
+// $NINATUNE_BINARY, else <source>/build/src/app/ninatune.
+//
+//   build/tests/ninatune_bench --benchmark_filter='Tune'
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+namespace {
+
+std::string Binary() {
+  const char* env = std::getenv("NINATUNE_BINARY");
+  return env != nullptr ? env : std::string(NINATUNE_SOURCE_DIR) + "/build/src/app/ninatune";
+}
+
+struct TuneFigures {
+  bool ok = false;
+  double search_seconds = 0.0;
+  double evaluations_per_second = 0.0;
+  double wall_seconds = 0.0;
+  std::string output;
+};
+
+TuneFigures RunTune(const std::string& problem, int threads, int max_evals) {
+  const auto dir = std::filesystem::temp_directory_path() / "ninatune_tuner_bench";
+  std::filesystem::create_directories(dir);
+  std::string command = Binary() + " tune --quiet --problem " + std::string(NINATUNE_SOURCE_DIR) +
+                        "/" + problem + " --threads " + std::to_string(threads) + " --out " +
+                        (dir / "gains.yaml").string();
+  if (max_evals > 0) command += " --max-evals " + std::to_string(max_evals);
+  TuneFigures f;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return f;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) f.output += buffer.data();
+  pclose(pipe);
+  std::smatch m;
+  if (std::regex_search(f.output, m, std::regex(R"(search: ([0-9.]+) s, ([0-9.]+) evaluations/s)"))) {
+    f.search_seconds = std::stod(m[1]);
+    f.evaluations_per_second = std::stod(m[2]);
+    f.ok = true;
+  }
+  if (std::regex_search(f.output, m, std::regex(R"(simulations in ([0-9.]+) s)"))) {
+    f.wall_seconds = std::stod(m[1]);
+  }
+  return f;
+}
+
+// 16 evaluations: the start, the 12 Latin-hypercube points (one batch of 72 simulations)
+// and 3 ISRES evaluations (batches of 6 simulations, one per scenario).
+void BM_TuneTwoLinkEvaluationsPerSecond(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  TuneFigures f;
+  for (auto _ : state) {
+    f = RunTune("configs/tune/two_link.yaml", threads, 16);
+    if (!f.ok) {
+      state.SkipWithError(("tune failed: " + f.output).c_str());
+      return;
+    }
+    state.SetIterationTime(f.search_seconds);
+  }
+  state.counters["evals_per_s"] = f.evaluations_per_second;
+}
+BENCHMARK(BM_TuneTwoLinkEvaluationsPerSecond)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseManualTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+// Both thread counts back to back, and the ratio.
+void BM_TuneTwoLinkThreadSpeedup(benchmark::State& state) {
+  TuneFigures one, two;
+  for (auto _ : state) {
+    one = RunTune("configs/tune/two_link.yaml", 1, 16);
+    two = RunTune("configs/tune/two_link.yaml", 2, 16);
+    if (!one.ok || !two.ok) {
+      state.SkipWithError("tune failed");
+      return;
+    }
+    state.SetIterationTime(one.search_seconds + two.search_seconds);
+  }
+  state.counters["evals_per_s_1"] = one.evaluations_per_second;
+  state.counters["evals_per_s_2"] = two.evaluations_per_second;
+  state.counters["speedup"] = two.evaluations_per_second / one.evaluations_per_second;
+}
+BENCHMARK(BM_TuneTwoLinkThreadSpeedup)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+
+// The shipped rig problem with its own budget, at 2 threads.
+void BM_TuneRigProblemWallTime(benchmark::State& state) {
+  TuneFigures f;
+  for (auto _ : state) {
+    f = RunTune("configs/tune/rig.yaml", 2, 0);
+    if (!f.ok) {
+      state.SkipWithError("tune failed");
+      return;
+    }
+    state.SetIterationTime(f.wall_seconds);
+  }
+  state.counters["search_s"] = f.search_seconds;
+  state.counters["evals_per_s"] = f.evaluations_per_second;
+}
+BENCHMARK(BM_TuneRigProblemWallTime)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace

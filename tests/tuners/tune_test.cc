@@ -1,0 +1,217 @@
+// The tuner: problem-file validation, determinism at 1 and 2 threads, resume, and the
+// Theorem-2 constraint on an infeasible start.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "src/core/input_error.h"
+#include "src/io/gains_file.h"
+#include "tests/tuners/tuner_test_util.h"
+#include "tuners/batch_evaluator.h"
+#include "tuners/tuner.h"
+#include "tuners/tuning_problem.h"
+
+namespace ninatune::tuners {
+namespace {
+
+using testing::Source;
+using testing::TempDir;
+using testing::TinyProblemText;
+using testing::WriteText;
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Table2() { return Source("configs/gains/two_link_table2.yaml"); }
+
+// The tuned gains file as `tune` writes it, minus nothing: provenance holds no times.
+std::string GainsText(const TuningProblem& problem, const TuneResult& r) {
+  io::GainsFile g;
+  g.controller = r.best_controller;
+  g.stability_yaml = StabilityYaml(r.best_controller, r.best_evaluation, problem.theorem2_margin);
+  g.provenance_yaml = ProvenanceYaml(problem, r, "test");
+  return io::FormatGainsFile(g);
+}
+
+std::string ProblemError(const std::string& text) {
+  try {
+    ParseTuningProblem(text, "problem.yaml");
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(TuneProblemTest, ParsesTheTinyProblem) {
+  const TuningProblem p = ParseTuningProblem(TinyProblemText(Table2(), 10), "problem.yaml");
+  ASSERT_EQ(Dimension(p), 2);
+  EXPECT_EQ(p.scenarios.size(), 2u);
+  EXPECT_EQ(p.scenarios[1].name, "stiff");
+  EXPECT_EQ(p.scenarios[1].scenario.perturbation.stiffness_scale, 1.2);
+  EXPECT_EQ(p.scenarios[0].scenario.duration, 1.0);
+  EXPECT_EQ(p.scenarios[0].scenario.steady_state_start, 0.5);  // t_M1 moved inside the run
+  // Start: Table 2's K = 5, Lambda = 5 in log10.
+  const std::vector<double> x0 = StartDecision(p);
+  EXPECT_DOUBLE_EQ(x0[0], std::log10(5.0));
+  const controllers::ControllerConfig c = ApplyDecision(p, {1.0, 0.5});
+  EXPECT_DOUBLE_EQ(c.load[0].gains.K, 10.0);
+  EXPECT_DOUBLE_EQ(c.load[1].gains.K, 10.0);  // tied
+  EXPECT_DOUBLE_EQ(c.load[1].gains.Lambda, std::pow(10.0, 0.5));
+  EXPECT_DOUBLE_EQ(c.motor[0].gains.K, 10.0);  // fixed at Table 2
+}
+
+TEST(TuneProblemTest, EveryBadInputNamesTheKey) {
+  const std::string good = TinyProblemText(Table2(), 10);
+  EXPECT_NE(ProblemError(Replace(good, "bounds: [1, 50]", "bounds: [50, 1]")).find("lower < upper"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "bounds: [1, 50]", "bounds: [0, 50]")).find("bounds"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "{gain: K,", "{gain: Kp,")).find("unknown gain 'Kp'"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "[load_1, load_2], bounds: [1, 50]",
+                                 "[load_1, load_3], bounds: [1, 50]"))
+                .find("unknown subsystem 'load_3'"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "{gain: Lambda, subsystems: [load_1, load_2]",
+                                 "{gain: K, subsystems: [load_1]"))
+                .find("listed twice"),
+            std::string::npos);
+  const std::size_t s0 = good.find("  scenarios:\n");
+  const std::size_t s1 = good.find("  objective:");
+  const std::string no_scenarios = good.substr(0, s0) + "  scenarios: []\n" + good.substr(s1);
+  EXPECT_NE(ProblemError(no_scenarios).find("at least one scenario"), std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "mode: continuous", "mode: sampled")).find("sample_time"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "mode: continuous", "mode: continuous\n  colour: red"))
+                .find("colour"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "{itae: {weight: 1, scale: 0.01}, chattering: {weight: 0.01, scale: 100}}",
+                                 "{itae: {weight: 0}}"))
+                .find("weight > 0"),
+            std::string::npos);
+  // The error names the file and the line.
+  EXPECT_NE(ProblemError(Replace(good, "bounds: [1, 50]", "bounds: [50, 1]")).find("problem.yaml:"),
+            std::string::npos);
+}
+
+TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
+  const auto dir = TempDir("determinism");
+  const TuningProblem p = ParseTuningProblem(TinyProblemText(Table2(), 10), "problem.yaml");
+  TuneOptions o1;
+  o1.history_path = (dir / "h1.jsonl").string();
+  auto e1 = MakeOpenMpEvaluator(1);
+  const TuneResult r1 = Tune(p, o1, *e1);
+  TuneOptions o2;
+  o2.history_path = (dir / "h2.jsonl").string();
+  auto e2 = MakeOpenMpEvaluator(2);
+  const TuneResult r2 = Tune(p, o2, *e2);
+  EXPECT_GT(r1.evaluations, 5);
+  EXPECT_LE(r1.evaluations, 10);
+  EXPECT_TRUE(r1.stop_reason == "max_evals" || r1.stop_reason == "stages_done") << r1.stop_reason;
+  EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
+  EXPECT_EQ(ReadAll(o1.history_path), ReadAll(o2.history_path));
+  // One history line per evaluation, plus the header.
+  const std::string h = ReadAll(o1.history_path);
+  EXPECT_EQ(std::count(h.begin(), h.end(), '\n'), r1.evaluations + 1);
+  // A different seed explores differently.
+  TuneOptions o3;
+  o3.seed = 99;
+  const TuneResult r3 = Tune(p, o3, *e1);
+  EXPECT_NE(r3.best_x, r1.best_x);
+}
+
+TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
+  const auto dir = TempDir("resume");
+  const TuningProblem p = ParseTuningProblem(TinyProblemText(Table2(), 12), "problem.yaml");
+  auto evaluator = MakeOpenMpEvaluator(2);
+  TuneOptions full;
+  full.history_path = (dir / "full.jsonl").string();
+  const TuneResult uninterrupted = Tune(p, full, *evaluator);
+
+  // "Killed" after 7 evaluations, in the middle of writing the eighth line.
+  TuneOptions part;
+  part.history_path = (dir / "part.jsonl").string();
+  part.max_evals = 7;
+  const TuneResult first = Tune(p, part, *evaluator);
+  EXPECT_EQ(first.evaluations, 7);
+  { std::ofstream(part.history_path, std::ios::app) << "{\"eval\":7,\"stage\":\"is"; }
+
+  TuneOptions resume;
+  resume.history_path = part.history_path;
+  resume.resume = true;
+  const TuneResult resumed = Tune(p, resume, *evaluator);
+  EXPECT_EQ(resumed.replayed, 7);
+  EXPECT_EQ(resumed.evaluations, uninterrupted.evaluations);
+  EXPECT_EQ(resumed.best_x, uninterrupted.best_x);
+  EXPECT_EQ(GainsText(p, resumed), GainsText(p, uninterrupted));
+
+  // Resuming another problem's history is refused.
+  const TuningProblem other = ParseTuningProblem(TinyProblemText(Table2(), 12, "[2, 50]"), "problem.yaml");
+  EXPECT_THROW(Tune(other, resume, *evaluator), core::InputError);
+  TuneOptions no_history;
+  no_history.resume = true;
+  EXPECT_THROW(Tune(p, no_history, *evaluator), core::InputError);
+}
+
+std::string GainsWithLoadLeakage(const std::filesystem::path& dir, double a) {
+  io::GainsFile g = io::LoadGainsFile(Table2());
+  for (auto& s : g.controller.load) s.gains.A = a;
+  const std::string path = (dir / "start.yaml").string();
+  io::WriteGainsFile(path, g);
+  return path;
+}
+
+TEST(TuneConstraintTest, ViolatingStartEndsFeasibleOrReportsFailure) {
+  // A = 5 on the load side puts K_min above Table 2's K = 5. Raising K or B moves the loop's
+  // own nonlinearity (W_s, F_s) too, so whether 10 evaluations reach feasibility is the
+  // search's business; the contract is that the result is never a success unless the
+  // re-check holds for every subsystem.
+  const auto dir = TempDir("violating_start");
+  const TuningProblem p = ParseTuningProblem(
+      TinyProblemText(GainsWithLoadLeakage(dir, 5.0), 10, "[1, 1000]"), "problem.yaml");
+  auto evaluator = MakeOpenMpEvaluator(2);
+  const TuneResult r = Tune(p, TuneOptions{}, *evaluator);
+  EXPECT_FALSE(r.start_evaluation.feasible);
+  EXPECT_FALSE(r.start_evaluation.theorem2[0].holds);  // load_1
+  bool all_hold = r.best_evaluation.feasible;
+  for (const Theorem2Check& c : r.best_evaluation.theorem2) {
+    all_hold = all_hold && c.holds && c.k > (1.0 + p.theorem2_margin) * c.k_min;
+  }
+  if (r.status == TuneStatus::kSuccess) {
+    EXPECT_TRUE(all_hold);
+  } else {
+    EXPECT_FALSE(all_hold);
+    EXPECT_FALSE(r.message.empty());
+  }
+}
+
+TEST(TuneConstraintTest, UnreachableBoundIsReportedAsFailure) {
+  // A = 1e4: K_min is in the thousands, the K bounds stop at 50: nothing is feasible.
+  const auto dir = TempDir("unreachable");
+  const TuningProblem p = ParseTuningProblem(
+      TinyProblemText(GainsWithLoadLeakage(dir, 1e4), 6), "problem.yaml");
+  auto evaluator = MakeOpenMpEvaluator(2);
+  const TuneResult r = Tune(p, TuneOptions{}, *evaluator);
+  EXPECT_EQ(r.status, TuneStatus::kInfeasible);
+  EXPECT_FALSE(r.best_evaluation.feasible);
+  EXPECT_FALSE(r.message.empty());
+  const std::string stability = StabilityYaml(r.best_controller, r.best_evaluation, 0.1);
+  EXPECT_NE(stability.find("holds: false"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ninatune::tuners

@@ -1,0 +1,57 @@
+#include "tuners/batch_evaluator.h"
+
+#include <omp.h>
+
+#include <atomic>
+#include <exception>
+
+namespace ninatune::tuners {
+namespace {
+
+class OpenMpEvaluator final : public BatchEvaluator {
+ public:
+  explicit OpenMpEvaluator(int threads) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
+
+  std::vector<ScenarioOutcome> Evaluate(const TuningProblem& problem,
+                                        const std::vector<EvaluationJob>& jobs,
+                                        const std::function<void(long)>& on_job_done) override {
+    std::atomic<long> done{0};
+    std::vector<ScenarioOutcome> outcomes(jobs.size());
+    std::vector<std::exception_ptr> errors(jobs.size());
+    const long n = static_cast<long>(jobs.size());
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
+    for (long i = 0; i < n; ++i) {
+      try {
+        outcomes[i] = EvaluateScenario(problem, *jobs[i].controller, *jobs[i].scenario,
+                                       problem.simulation);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+      const long finished = ++done;
+      // Progress only from the calling (master) thread; never affects the outcomes.
+      if (on_job_done && omp_get_thread_num() == 0) {
+        try {
+          on_job_done(finished);
+        } catch (...) {
+        }
+      }
+    }
+    for (const std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
+    return outcomes;
+  }
+
+  int threads() const override { return threads_; }
+
+ private:
+  int threads_;
+};
+
+}  // namespace
+
+std::unique_ptr<BatchEvaluator> MakeOpenMpEvaluator(int threads) {
+  return std::make_unique<OpenMpEvaluator>(threads);
+}
+
+}  // namespace ninatune::tuners

@@ -1,0 +1,44 @@
+// Evaluation of a batch of (gains, scenario) pairs: the one seam between the search and the
+// hardware it runs on (DESIGN.md section 7). The tuner hands over a whole batch and gets the
+// outcomes back in the same order, so an MPI executor can replace the OpenMP one without the
+// search noticing.
+//
+// Threading model (STYLE.md habit 9): the ONE parallel level of ninatune's tuning is here,
+// over the jobs of a batch, i.e. over the scenarios of one candidate. The search (NLopt) runs
+// on the calling thread only, so NLopt's global random state (ISRES) is touched by one thread.
+// Each job simulates with its own CVODE memory (Simulate shares nothing). Outcomes are stored
+// by job index and reduced by the caller in job order, so the results are the same bytes for
+// any thread count.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "tuners/objective.h"
+
+namespace ninatune::tuners {
+
+struct EvaluationJob {
+  const controllers::ControllerConfig* controller = nullptr;
+  const TuningScenario* scenario = nullptr;
+};
+
+class BatchEvaluator {
+ public:
+  virtual ~BatchEvaluator() = default;
+  // One outcome per job, in job order. Never throws for a failed simulation (that is an
+  // outcome); an exception (bad input, out of memory) is rethrown on the calling thread.
+  // `on_job_done(jobs finished so far)` is called now and then from the calling thread while
+  // the batch runs (for progress lines; it must not influence results).
+  virtual std::vector<ScenarioOutcome> Evaluate(
+      const TuningProblem& problem, const std::vector<EvaluationJob>& jobs,
+      const std::function<void(long)>& on_job_done = {}) = 0;
+  virtual int threads() const = 0;
+};
+
+// OpenMP over the jobs (dynamic schedule, one job at a time). `threads` <= 0: OpenMP's
+// default. Thread safety: one Evaluate at a time per object.
+std::unique_ptr<BatchEvaluator> MakeOpenMpEvaluator(int threads);
+
+}  // namespace ninatune::tuners

@@ -1,0 +1,259 @@
+#include "tuners/export_formats.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "src/core/check.h"
+#include "src/core/input_error.h"
+#include "src/io/yaml_reader.h"
+#include "tuners/objective.h"
+#include "tuners/tuning_history.h"
+
+namespace ninatune::tuners {
+namespace {
+
+using io::FormatDouble;
+
+// A YAML value (carried-through block) as JSON: maps, lists, numbers, booleans, strings.
+std::string YamlToJson(const io::YamlNode& node) {
+  switch (node.kind()) {
+    case io::YamlNode::Kind::kNull:
+      return "null";
+    case io::YamlNode::Kind::kMap: {
+      std::string out = "{";
+      bool first = true;
+      for (const auto& [key, value] : node.Entries()) {
+        out += (first ? "" : ",") + JsonString(key) + ":" + YamlToJson(value);
+        first = false;
+      }
+      return out + "}";
+    }
+    case io::YamlNode::Kind::kList: {
+      std::string out = "[";
+      bool first = true;
+      for (const io::YamlNode& e : node.Elements()) {
+        out += (first ? "" : ",") + YamlToJson(e);
+        first = false;
+      }
+      return out + "]";
+    }
+    case io::YamlNode::Kind::kScalar:
+      break;
+  }
+  const std::string text = node.AsString();
+  if (text == "true" || text == "false") return text;
+  try {
+    return JsonNumber(node.AsDouble());
+  } catch (const core::InputError&) {
+    return JsonString(text);
+  }
+}
+
+std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
+                                 const char* format) {
+  std::string out = fmt::format(
+      "exported_by: {}\nexport_format: {}\nsource_gains: {}\nsource_hash: {}\nverification: {}\n",
+      io::QuoteYamlString("ninatune " + info.toolkit_version), format,
+      io::QuoteYamlString(info.source_path), io::QuoteYamlString(info.source_hash),
+      io::QuoteYamlString(info.verification));
+  if (!gains.provenance_yaml.empty()) out += "tuning:\n" + io::IndentYaml(gains.provenance_yaml, 2);
+  return out;
+}
+
+std::string JsonDoubles(const std::vector<double>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + JsonNumber(v[i]);
+  return out + "]";
+}
+
+std::string C17(double v) { return fmt::format("{:.17g}", v); }
+
+std::vector<double> Limits(const std::vector<double>& limits, int joints) {
+  std::vector<double> out(joints, 0.0);
+  for (int j = 0; j < joints && j < static_cast<int>(limits.size()); ++j) out[j] = limits[j];
+  return out;
+}
+
+const controllers::NinaSubsystem& Subsystem(const controllers::ControllerConfig& c,
+                                            const std::string& name) {
+  for (int j = 0; j < c.num_joints(); ++j) {
+    if (controllers::SubsystemName(false, j) == name) return c.load[j];
+    if (controllers::SubsystemName(true, j) == name) return c.motor[j];
+  }
+  throw core::InvariantError("export: unknown subsystem " + name);
+}
+
+std::string FormatJson(const io::GainsFile& g, const ExportInfo& info) {
+  const controllers::ControllerConfig& c = g.controller;
+  const int n = c.num_joints();
+  std::string out = "{\n  \"provenance\": ";
+  out += YamlToJson(io::YamlNode::Parse(ExportProvenanceYaml(g, info, "json"), "provenance"));
+  out += ",\n  \"stability\": ";
+  out += g.stability_yaml.empty() ? "null" : YamlToJson(io::YamlNode::Parse(g.stability_yaml, "stability"));
+  out += ",\n  \"controller\": {\n    \"type\": \"nina\",\n";
+  out += fmt::format("    \"sample_time\": {},\n",
+                     c.sample_time ? JsonNumber(*c.sample_time) : std::string("null"));
+  std::vector<double> ks, kd;
+  for (const auto& m : c.inverse_map) {
+    ks.push_back(m.k_s);
+    kd.push_back(m.k_d);
+  }
+  out += fmt::format("    \"inverse_map\": {{\"k_s\": {}, \"k_d\": {}}},\n", JsonDoubles(ks), JsonDoubles(kd));
+  out += fmt::format("    \"torque_limit\": {{\"load\": {}, \"motor\": {}}},\n",
+                     JsonDoubles(Limits(c.load_torque_limit, n)),
+                     JsonDoubles(Limits(c.motor_torque_limit, n)));
+  out += fmt::format("    \"conditional_integration\": {},\n",
+                     c.conditional_integration ? "true" : "false");
+  out += "    \"subsystems\": [\n";
+  const std::vector<std::string> names = SubsystemNames(c);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const controllers::NinaSubsystem& s = Subsystem(c, names[k]);
+    out += fmt::format(
+        "      {{\"name\": {}, \"theta_s\": {}, \"K\": {}, \"A\": {}, \"B\": {}, \"Lambda\": {}, "
+        "\"W_hat0\": {}, \"F_hat0\": {}}}{}\n",
+        JsonString(names[k]), JsonNumber(s.gains.theta_s), JsonNumber(s.gains.K),
+        JsonNumber(s.gains.A), JsonNumber(s.gains.B), JsonNumber(s.gains.Lambda),
+        JsonNumber(s.w_hat0), JsonNumber(s.fs_hat0), k + 1 < names.size() ? "," : "");
+  }
+  out += "    ]\n  }\n}\n";
+  return out;
+}
+
+std::string CComment(const std::string& yaml) {
+  std::string out;
+  std::size_t begin = 0;
+  while (begin < yaml.size()) {
+    std::size_t end = yaml.find('\n', begin);
+    if (end == std::string::npos) end = yaml.size();
+    std::string line = yaml.substr(begin, end - begin);
+    for (std::size_t p = line.find("*/"); p != std::string::npos; p = line.find("*/")) {
+      line.replace(p, 2, "* /");
+    }
+    out += " *   " + line + "\n";
+    begin = end + 1;
+  }
+  return out;
+}
+
+std::string FormatCHeader(const io::GainsFile& g, const ExportInfo& info) {
+  const controllers::ControllerConfig& c = g.controller;
+  const int n = c.num_joints();
+  std::string out = "/* NINA adaptive-controller gains, exported by ninatune (do not edit).\n *\n";
+  out += " * Per subsystem: tau = K xi + F_hat_s + W_hat sigma(xi), xi = Lambda e + e_dot,\n";
+  out += " * sigma = xi / (theta_s + |xi|); W_hat' = -A xi^2 W_hat + B sigma xi;\n";
+  out += " * F_hat_s' = -A xi^2 F_hat_s + B xi (paper Eq. (7), (18), (29), (30), (36)).\n";
+  out += " * Subsystems in the order load_1, motor_1, load_2, motor_2, ...; SI units, the\n";
+  out += " * motor side in motor-shaft units. Torque limit 0 = none.\n *\n * provenance:\n";
+  out += CComment(ExportProvenanceYaml(g, info, "c-header"));
+  if (!g.stability_yaml.empty()) out += " * stability:\n" + CComment(g.stability_yaml);
+  out += " */\n#ifndef NINATUNE_NINA_GAINS_H_\n#define NINATUNE_NINA_GAINS_H_\n\n";
+  out += fmt::format("#define NINA_GAINS_NUM_JOINTS {}\n#define NINA_GAINS_NUM_SUBSYSTEMS {}\n\n", n, 2 * n);
+  out += "typedef struct {\n  const char* name;\n  double theta_s; /* rad/s */\n  double K;\n"
+         "  double A;\n  double B;\n  double Lambda; /* 1/s */\n  double W_hat0; /* N m */\n"
+         "  double F_hat0; /* N m */\n} NinaSubsystemGains;\n\n";
+  out += "typedef struct {\n  int has_sample_time; /* 0: continuous-only gains */\n"
+         "  double sample_time; /* s */\n  int conditional_integration;\n"
+         "  double k_s[NINA_GAINS_NUM_JOINTS]; /* N m/rad, Eq. (51) */\n"
+         "  double k_d[NINA_GAINS_NUM_JOINTS]; /* N m s/rad */\n"
+         "  double load_torque_limit[NINA_GAINS_NUM_JOINTS]; /* N m, link side */\n"
+         "  double motor_torque_limit[NINA_GAINS_NUM_JOINTS]; /* N m, motor shaft */\n"
+         "  NinaSubsystemGains subsystems[NINA_GAINS_NUM_SUBSYSTEMS];\n} NinaGainsConfig;\n\n";
+  const auto list = [](const std::vector<double>& v) {
+    std::string s = "{";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + C17(v[i]);
+    return s + "}";
+  };
+  std::vector<double> ks, kd;
+  for (const auto& m : c.inverse_map) {
+    ks.push_back(m.k_s);
+    kd.push_back(m.k_d);
+  }
+  out += "static const NinaGainsConfig kNinaGains = {\n";
+  out += fmt::format("  {}, {}, {},\n", c.sample_time ? 1 : 0, C17(c.sample_time.value_or(0.0)),
+                     c.conditional_integration ? 1 : 0);
+  out += fmt::format("  {},\n  {},\n  {},\n  {},\n  {{\n", list(ks), list(kd),
+                     list(Limits(c.load_torque_limit, n)), list(Limits(c.motor_torque_limit, n)));
+  const std::vector<std::string> names = SubsystemNames(c);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const controllers::NinaSubsystem& s = Subsystem(c, names[k]);
+    out += fmt::format("    {{\"{}\", {}, {}, {}, {}, {}, {}, {}}}{}\n", names[k], C17(s.gains.theta_s),
+                       C17(s.gains.K), C17(s.gains.A), C17(s.gains.B), C17(s.gains.Lambda),
+                       C17(s.w_hat0), C17(s.fs_hat0), k + 1 < names.size() ? "," : "");
+  }
+  out += "  }\n};\n\n/* The gains (keeps kNinaGains referenced in every translation unit). */\n";
+  out += "static inline const NinaGainsConfig* NinaGains(void) { return &kNinaGains; }\n\n";
+  out += "#endif /* NINATUNE_NINA_GAINS_H_ */\n";
+  return out;
+}
+
+std::string FormatRos2(const io::GainsFile& g, const ExportInfo& info) {
+  const controllers::ControllerConfig& c = g.controller;
+  const int n = c.num_joints();
+  const auto list = [](const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatDouble(v[i]);
+    return s + "]";
+  };
+  std::string out = "# ros2_control-style parameters of a NINA controller, exported by ninatune.\n";
+  out += "nina_controller:\n  ros__parameters:\n";
+  out += "    provenance:\n" + io::IndentYaml(ExportProvenanceYaml(g, info, "ros2"), 6);
+  std::string joints;
+  for (int j = 0; j < n; ++j) joints += fmt::format("{}joint_{}", j ? ", " : "", j + 1);
+  out += "    joints: [" + joints + "]\n";
+  out += fmt::format("    sample_time: {}\n", FormatDouble(c.sample_time.value_or(0.0)));
+  out += fmt::format("    conditional_integration: {}\n", c.conditional_integration ? "true" : "false");
+  std::vector<double> ks, kd;
+  for (const auto& m : c.inverse_map) {
+    ks.push_back(m.k_s);
+    kd.push_back(m.k_d);
+  }
+  out += "    inverse_map:\n      k_s: " + list(ks) + "\n      k_d: " + list(kd) + "\n";
+  out += "    torque_limit:\n      load: " + list(Limits(c.load_torque_limit, n)) +
+         "\n      motor: " + list(Limits(c.motor_torque_limit, n)) + "\n";
+  const std::vector<std::string> names = SubsystemNames(c);
+  std::string subs;
+  for (std::size_t k = 0; k < names.size(); ++k) subs += (k ? ", " : "") + names[k];
+  out += "    subsystems: [" + subs + "]\n";
+  for (const std::string& name : names) {
+    const controllers::NinaSubsystem& s = Subsystem(c, name);
+    out += fmt::format(
+        "    {}:\n      theta_s: {}\n      K: {}\n      A: {}\n      B: {}\n      Lambda: {}\n"
+        "      W_hat0: {}\n      F_hat0: {}\n",
+        name, FormatDouble(s.gains.theta_s), FormatDouble(s.gains.K), FormatDouble(s.gains.A),
+        FormatDouble(s.gains.B), FormatDouble(s.gains.Lambda), FormatDouble(s.w_hat0),
+        FormatDouble(s.fs_hat0));
+  }
+  return out;
+}
+
+}  // namespace
+
+ExportFormat ParseExportFormat(const std::string& name) {
+  if (name == "yaml") return ExportFormat::kYaml;
+  if (name == "json") return ExportFormat::kJson;
+  if (name == "c-header") return ExportFormat::kCHeader;
+  if (name == "ros2") return ExportFormat::kRos2;
+  throw core::InputError("", 0, "--format",
+                         "expected yaml, json, c-header or ros2, found '" + name + "'");
+}
+
+std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info) {
+  switch (format) {
+    case ExportFormat::kYaml: {
+      io::GainsFile copy = gains;
+      copy.provenance_yaml = ExportProvenanceYaml(gains, info, "yaml");
+      return "# NINA gains exported by ninatune (DESIGN.md section 9 format).\n" +
+             io::FormatGainsFile(copy);
+    }
+    case ExportFormat::kJson:
+      return FormatJson(gains, info);
+    case ExportFormat::kCHeader:
+      return FormatCHeader(gains, info);
+    case ExportFormat::kRos2:
+      return FormatRos2(gains, info);
+  }
+  return "";
+}
+
+}  // namespace ninatune::tuners

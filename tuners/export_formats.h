@@ -1,0 +1,36 @@
+// Export of a gains file to a controller configuration (DESIGN.md section 8):
+//
+//   yaml       ninatune's own gains file (section 9), with the export provenance block
+//   json       {"provenance": {...}, "stability": {...}, "controller": {...}}
+//   c-header   a `static const` struct plus a static inline accessor; compiles with
+//              -Wall -Werror as C99 and as C++ (the accessor keeps the constant "used", so C's
+//              -Wunused-const-variable stays quiet); doubles as 17 significant digits
+//   ros2       ros2_control-style parameters YAML: <node>: {ros__parameters: {...}}
+//
+// Every format carries a provenance block (the gains file's own, plus what export adds: the
+// source file and its hash, the format, the Theorem-2 verdict it exported under) and writes
+// every double so that it reads back to the same bits (tested per format).
+// Thread safety: pure functions.
+#pragma once
+
+#include <string>
+
+#include "src/io/gains_file.h"
+
+namespace ninatune::tuners {
+
+enum class ExportFormat { kYaml, kJson, kCHeader, kRos2 };
+
+// "yaml", "json", "c-header", "ros2"; throws core::InputError for anything else.
+ExportFormat ParseExportFormat(const std::string& name);
+
+struct ExportInfo {
+  std::string source_path;       // the gains file exported
+  std::string source_hash;       // HashText of its contents
+  std::string toolkit_version;
+  std::string verification;      // e.g. "stability block: holds" or "forced"
+};
+
+std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info);
+
+}  // namespace ninatune::tuners

@@ -1,0 +1,533 @@
+#include "tuners/tuner.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <map>
+#include <nlopt.hpp>
+#include <numeric>
+
+#include "src/core/input_error.h"
+#include "src/io/gains_file.h"
+#include "src/io/yaml_reader.h"
+#include "tuners/tuning_history.h"
+
+namespace ninatune::tuners {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Thrown inside the evaluation when a budget is spent; turned into an NLopt forced stop.
+struct BudgetSpent {};
+
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t Next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double Uniform() { return (static_cast<double>(Next() >> 11) + 0.5) * 0x1.0p-53; }
+  std::uint64_t Below(std::uint64_t n) { return Next() % n; }
+};
+
+// Latin hypercube: `count` points, each dimension's strata permuted by Fisher-Yates.
+std::vector<std::vector<double>> LatinHypercube(int count, const std::vector<double>& lower,
+                                                const std::vector<double>& upper,
+                                                std::uint64_t seed) {
+  const std::size_t n = lower.size();
+  std::vector<std::vector<double>> points(count, std::vector<double>(n));
+  SplitMix64 rng{seed ^ 0x4C48535F53454544ULL};
+  for (std::size_t d = 0; d < n; ++d) {
+    std::vector<int> strata(count);
+    std::iota(strata.begin(), strata.end(), 0);
+    for (int i = count - 1; i > 0; --i) {
+      std::swap(strata[i], strata[rng.Below(static_cast<std::uint64_t>(i) + 1)]);
+    }
+    for (int i = 0; i < count; ++i) {
+      const double u = (strata[i] + rng.Uniform()) / count;
+      points[i][d] = lower[d] + u * (upper[d] - lower[d]);
+    }
+  }
+  return points;
+}
+
+double MaxViolation(const std::vector<double>& constraints) {
+  double v = -std::numeric_limits<double>::infinity();
+  for (const double c : constraints) v = std::max(v, c);
+  return constraints.empty() ? 0.0 : v;
+}
+
+struct PointRecord {
+  int index;
+  std::vector<double> x;
+  double cost;
+  bool feasible;
+  double violation;
+  std::vector<double> constraints;
+};
+
+// Feasible first (by cost), then infeasible by violation, then cost; earliest on ties.
+bool BetterPoint(const PointRecord& a, const PointRecord& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  if (!a.feasible && a.violation != b.violation) return a.violation < b.violation;
+  if (a.cost != b.cost) return a.cost < b.cost;
+  return a.index < b.index;
+}
+
+std::string FailureSummary(const FailureCounts& f) {
+  std::string out;
+  long total = 0;
+  for (std::size_t k = 1; k < f.size(); ++k) {
+    total += f[k];
+    if (f[k] > 0) {
+      out += fmt::format("{}{} {}", out.empty() ? "" : ", ", f[k],
+                         simulation::StatusName(static_cast<simulation::SimulationStatus>(k)));
+    }
+  }
+  return out.empty() ? "0" : fmt::format("{} ({})", total, out);
+}
+
+class Search {
+ public:
+  Search(const TuningProblem& problem, const TuneOptions& options, BatchEvaluator& evaluator)
+      : problem_(problem), options_(options), evaluator_(evaluator), start_(Clock::now()) {
+    max_evals_ = options.max_evals.value_or(problem.search.max_evals);
+    seed_ = options.seed.value_or(problem.search.seed);
+    labels_ = DecisionLabels(problem);
+    hash_ = ProblemHash(problem);
+    lower_ = LowerBounds(problem);
+    upper_ = UpperBounds(problem);
+    last_progress_ = start_;
+  }
+
+  TuneResult Run() {
+    if (options_.resume && options_.history_path.empty()) {
+      throw core::InputError("", 0, "--resume", "resuming needs the history file (--history)");
+    }
+    const HistoryHeader header{hash_, seed_, Dimension(problem_), max_evals_};
+    if (options_.resume) replay_ = ReadHistory(options_.history_path, header);
+    if (!options_.history_path.empty()) {
+      history_ = std::fopen(options_.history_path.c_str(), options_.resume ? "ab" : "wb");
+      if (history_ == nullptr) {
+        throw core::InputError(options_.history_path, 0, "--history", "cannot open for writing");
+      }
+      if (!options_.resume) WriteHistory(FormatHistoryHeader(header));
+    }
+    TuneResult result;
+    result.seed = seed_;
+    result.problem_hash = hash_;
+    result.start_x = StartDecision(problem_);
+    try {
+      EvaluateBatch({result.start_x}, "start");
+      if (problem_.search.lhs_points > 0) {
+        EvaluateBatch(LatinHypercube(problem_.search.lhs_points, lower_, upper_, seed_), "lhs");
+      }
+      if (problem_.search.global_algorithm == "isres" && problem_.search.global_evals > 0) {
+        GlobalStage();
+      }
+      if (problem_.search.local_algorithm != "none" && problem_.search.local_evals > 0) {
+        LocalStages();
+      }
+      stop_reason_ = "stages_done";
+    } catch (const BudgetSpent&) {
+    }
+    if (history_ != nullptr) std::fclose(history_);
+    history_ = nullptr;
+    Progress(true);
+    result.search_seconds = Seconds();
+
+    result.stop_reason = stop_reason_;
+    result.evaluations = static_cast<int>(points_.size());
+    result.replayed = replayed_;
+    result.simulations = simulations_;
+    result.failures = failures_;
+    result.start_controller = ApplyDecision(problem_, result.start_x);
+    result.start_evaluation = EvaluateController(problem_, result.start_controller, evaluator_);
+    const PointRecord* best = BestFeasible();
+    if (best == nullptr) {
+      result.status = TuneStatus::kInfeasible;
+      result.message = "no evaluated point satisfies every Theorem-2 constraint with every scenario finished";
+      // Report the least-violating point, clearly marked infeasible.
+      const PointRecord* least = &points_.front();
+      for (const PointRecord& p : points_) {
+        if (BetterPoint(p, *least)) least = &p;
+      }
+      best = least;
+    }
+    result.best_index = best->index;
+    result.best_x = best->x;
+    result.best_controller = ApplyDecision(problem_, best->x);
+    result.best_evaluation = EvaluateController(problem_, result.best_controller, evaluator_);
+    if (best->feasible) {
+      if (result.best_evaluation.feasible) {
+        result.status = TuneStatus::kSuccess;
+      } else {
+        result.status = TuneStatus::kInfeasible;
+        result.message = "the best point failed the Theorem-2 re-check";
+      }
+    }
+    result.wall_seconds = Seconds();
+    return result;
+  }
+
+ private:
+  double Seconds() const {
+    return std::chrono::duration<double>(Clock::now() - start_).count();
+  }
+
+  void WriteHistory(const std::string& line) {
+    std::fputs(line.c_str(), history_);
+    std::fflush(history_);
+  }
+
+  const PointRecord* BestFeasible() const {
+    const PointRecord* best = nullptr;
+    for (const PointRecord& p : points_) {
+      if (p.feasible && (best == nullptr || BetterPoint(p, *best))) best = &p;
+    }
+    return best;
+  }
+
+  // Evaluates points in order (truncated to the budget); returns one result per evaluated
+  // point. Throws BudgetSpent once the budget is spent and nothing could be evaluated.
+  std::vector<PointRecord> EvaluateBatch(const std::vector<std::vector<double>>& xs,
+                                         const std::string& stage) {
+    std::vector<PointRecord> out;
+    std::vector<std::vector<double>> live;
+    std::vector<std::size_t> live_slot;
+    for (const std::vector<double>& x : xs) {
+      if (static_cast<int>(points_.size() + live.size()) >= max_evals_) {
+        stop_reason_ = "max_evals";
+        break;
+      }
+      if (problem_.search.wall_time > 0.0 && Seconds() > problem_.search.wall_time) {
+        stop_reason_ = "wall_time";
+        break;
+      }
+      const std::size_t index = points_.size() + live.size();
+      if (live.empty() && index < replay_.size()) {
+        const RecordedEvaluation& r = replay_[index];
+        if (r.x != x) {
+          throw core::InputError(options_.history_path, static_cast<int>(index) + 2, "x",
+                                 "the resumed search asked for another point than the history "
+                                 "records (was the problem changed?)");
+        }
+        Record(x, r.cost, r.feasible, r.constraints, r.failures, r.simulations);
+        ++replayed_;
+        out.push_back(points_.back());
+        continue;
+      }
+      live.push_back(x);
+    }
+    if (!live.empty()) {
+      std::vector<controllers::ControllerConfig> controllers;
+      controllers.reserve(live.size());
+      for (const auto& x : live) controllers.push_back(ApplyDecision(problem_, x));
+      std::vector<EvaluationJob> jobs;
+      for (const auto& c : controllers) {
+        for (const TuningScenario& s : problem_.scenarios) jobs.push_back({&c, &s});
+      }
+      const long sims_before = simulations_;
+      std::vector<ScenarioOutcome> outcomes =
+          evaluator_.Evaluate(problem_, jobs, [this, sims_before](long finished) {
+            running_simulations_ = sims_before + finished;
+            Progress(false);
+          });
+      running_simulations_ = 0;
+      const std::size_t m = problem_.scenarios.size();
+      for (std::size_t i = 0; i < live.size(); ++i) {
+        std::vector<ScenarioOutcome> mine(std::make_move_iterator(outcomes.begin() + i * m),
+                                          std::make_move_iterator(outcomes.begin() + (i + 1) * m));
+        const CandidateEvaluation e = Aggregate(problem_, controllers[i], std::move(mine));
+        const int index = static_cast<int>(points_.size());
+        if (history_ != nullptr) {
+          WriteHistory(FormatHistoryLine(index, stage, live[i], labels_, e,
+                                         static_cast<long>(m)));
+        }
+        Record(live[i], e.cost, e.feasible, e.constraints, e.failures, static_cast<long>(m));
+        out.push_back(points_.back());
+      }
+    }
+    Progress(false);
+    if (out.empty()) throw BudgetSpent{};
+    return out;
+  }
+
+  void Record(const std::vector<double>& x, double cost, bool feasible,
+              const std::vector<double>& constraints, const FailureCounts& failures,
+              long simulations) {
+    points_.push_back({static_cast<int>(points_.size()), x, cost, feasible,
+                       MaxViolation(constraints), constraints});
+    memo_.emplace(x, points_.size() - 1);
+    last_constraints_ = constraints;
+    simulations_ += simulations;
+    for (std::size_t k = 0; k < failures_.size(); ++k) failures_[k] += failures[k];
+    const PointRecord* best = BestFeasible();
+    if (best != nullptr && best->index == points_.back().index) best_constraints_ = constraints;
+  }
+
+  void Progress(bool final_line) {
+    if (options_.progress_stream == nullptr) return;
+    const auto now = Clock::now();
+    if (!final_line && std::chrono::duration<double>(now - last_progress_).count() <
+                           options_.progress_period) {
+      return;
+    }
+    last_progress_ = now;
+    const double elapsed = Seconds();
+    const PointRecord* best = BestFeasible();
+    const int done = static_cast<int>(points_.size());
+    const int live_done = done - replayed_;
+    const double per_eval = live_done > 0 ? elapsed / live_done : 0.0;
+    double min_margin = std::numeric_limits<double>::quiet_NaN();
+    if (best != nullptr) {
+      // Relative margin G / K_min as (K - K_min)/K_min = -c K/K_min ... reported as -constraint
+      // (the slack of ((1+m) K_min - K)/K <= 0).
+      min_margin = std::numeric_limits<double>::infinity();
+      for (const double c : best_constraints_) min_margin = std::min(min_margin, -c);
+    }
+    fmt::print(options_.progress_stream,
+               "tune: {} evals {}/{} | sims {} | best {} | min slack {} | {:.1f} sims/s | failures {} | "
+               "{:.0f} s, ETA {:.0f} s\n",
+               final_line ? "done," : "", done, max_evals_,
+               std::max(simulations_, running_simulations_),
+               best ? fmt::format("{:.6g} (eval {})", best->cost, best->index)
+                    : std::string("none feasible"),
+               best ? fmt::format("{:.3g}", min_margin) : std::string("-"),
+               elapsed > 0.0
+                   ? static_cast<double>(std::max(simulations_, running_simulations_)) / elapsed
+                   : 0.0,
+               FailureSummary(failures_), elapsed,
+               std::max(0, max_evals_ - done) * per_eval);
+    std::fflush(options_.progress_stream);
+  }
+
+  // --- NLopt stages --------------------------------------------------------------------------
+  struct Callback {
+    Search* search;
+    nlopt::opt* opt;
+    const char* stage;
+    std::vector<double> last_x;
+    double last_cost = 0.0;
+    std::vector<double> last_constraints;
+    std::exception_ptr error;
+    bool budget_spent = false;
+  };
+
+  static bool EvaluateInto(Callback* cb, const double* x, unsigned n) {
+    std::vector<double> point(x, x + n);
+    if (point == cb->last_x) return true;
+    // A point evaluated before (ISRES re-proposes its initial x, COBYLA its start) is answered
+    // from memory: no simulation, no evaluation counted. Deterministic, and the same on resume.
+    if (const auto it = cb->search->memo_.find(point); it != cb->search->memo_.end()) {
+      const PointRecord& p = cb->search->points_[it->second];
+      cb->last_x = point;
+      cb->last_cost = p.cost;
+      cb->last_constraints = p.constraints;
+      return true;
+    }
+    try {
+      cb->search->EvaluateBatch({point}, cb->stage);
+      cb->last_x = point;
+      cb->last_cost = cb->search->points_.back().cost;
+      cb->last_constraints = cb->search->last_constraints_;
+      return true;
+    } catch (const BudgetSpent&) {
+      cb->budget_spent = true;
+    } catch (...) {
+      cb->error = std::current_exception();
+    }
+    cb->opt->force_stop();
+    return false;
+  }
+
+  static double Objective(unsigned n, const double* x, double* grad, void* data) {
+    (void)grad;  // derivative-free algorithms only
+    auto* cb = static_cast<Callback*>(data);
+    if (!EvaluateInto(cb, x, n)) return HUGE_VAL;
+    return cb->last_cost;
+  }
+
+  static void Constraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                          void* data) {
+    (void)grad;
+    auto* cb = static_cast<Callback*>(data);
+    if (!EvaluateInto(cb, x, n)) {
+      for (unsigned i = 0; i < m; ++i) result[i] = 1.0;
+      return;
+    }
+    for (unsigned i = 0; i < m; ++i) result[i] = cb->last_constraints[i];
+  }
+
+  void RunOptimizer(nlopt::opt* opt, std::vector<double> x, const char* stage) {
+    Callback cb{this, opt, stage, {}, 0.0, {}, nullptr, false};
+    const unsigned n = static_cast<unsigned>(x.size());
+    opt->set_lower_bounds(lower_);
+    opt->set_upper_bounds(upper_);
+    opt->set_min_objective(&Search::Objective, &cb);
+    const std::size_t m = problem_.scenarios.empty() ? 0 : 2 * problem_.start_gains.controller.load.size();
+    opt->add_inequality_mconstraint(&Search::Constraints, &cb, std::vector<double>(m, 0.0));
+    (void)n;
+    double f = 0.0;
+    try {
+      opt->optimize(x, f);
+    } catch (const nlopt::forced_stop&) {
+    } catch (const nlopt::roundoff_limited&) {
+    } catch (const std::runtime_error&) {
+      // NLopt's generic failure after a forced stop or an internal limit; our own records are
+      // the result, so nothing is lost.
+    }
+    if (cb.error) std::rethrow_exception(cb.error);
+    if (cb.budget_spent) throw BudgetSpent{};
+  }
+
+  void GlobalStage() {
+    const unsigned n = static_cast<unsigned>(lower_.size());
+    nlopt::srand(static_cast<unsigned long>(seed_));
+    nlopt::opt opt(nlopt::GN_ISRES, n);
+    opt.set_maxeval(problem_.search.global_evals);
+    if (problem_.search.global_population > 0) {
+      opt.set_population(static_cast<unsigned>(problem_.search.global_population));
+    }
+    const PointRecord* best = BestFeasible();
+    RunOptimizer(&opt, best ? best->x : points_.front().x, "isres");
+  }
+
+  void LocalStages() {
+    std::vector<PointRecord> ranked = points_;
+    std::sort(ranked.begin(), ranked.end(), BetterPoint);
+    std::vector<std::vector<double>> starts;
+    for (const PointRecord& p : ranked) {
+      if (static_cast<int>(starts.size()) >= problem_.search.local_starts) break;
+      if (std::find(starts.begin(), starts.end(), p.x) == starts.end()) starts.push_back(p.x);
+    }
+    const unsigned n = static_cast<unsigned>(lower_.size());
+    std::vector<double> step(n);
+    for (unsigned i = 0; i < n; ++i) step[i] = 0.1 * (upper_[i] - lower_[i]);
+    for (const std::vector<double>& x0 : starts) {
+      const std::string& algorithm = problem_.search.local_algorithm;
+      if (algorithm == "cobyla") {
+        nlopt::opt opt(nlopt::LN_COBYLA, n);
+        opt.set_maxeval(problem_.search.local_evals);
+        opt.set_initial_step(step);
+        opt.set_xtol_abs(1e-4);
+        RunOptimizer(&opt, x0, "cobyla");
+      } else {
+        nlopt::opt opt(nlopt::AUGLAG, n);
+        nlopt::opt local(algorithm == "bobyqa" ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, n);
+        local.set_xtol_abs(1e-4);
+        local.set_initial_step(step);
+        local.set_maxeval(problem_.search.local_evals);
+        opt.set_local_optimizer(local);
+        opt.set_maxeval(problem_.search.local_evals);
+        RunOptimizer(&opt, x0, algorithm == "bobyqa" ? "auglag_bobyqa" : "auglag_sbplx");
+      }
+    }
+  }
+
+  const TuningProblem& problem_;
+  const TuneOptions& options_;
+  BatchEvaluator& evaluator_;
+  Clock::time_point start_;
+  Clock::time_point last_progress_;
+  int max_evals_ = 0;
+  std::uint64_t seed_ = 0;
+  std::vector<std::string> labels_;
+  std::string hash_;
+  std::vector<double> lower_, upper_;
+  std::vector<RecordedEvaluation> replay_;
+  std::FILE* history_ = nullptr;
+  std::vector<PointRecord> points_;
+  std::map<std::vector<double>, std::size_t> memo_;  // x -> index in points_
+  std::vector<double> last_constraints_;
+  std::vector<double> best_constraints_;
+  long simulations_ = 0;
+  long running_simulations_ = 0;  // inside a batch, for the progress line only
+  FailureCounts failures_{};
+  int replayed_ = 0;
+  std::string stop_reason_ = "max_evals";
+};
+
+}  // namespace
+
+std::vector<std::string> DecisionLabels(const TuningProblem& problem) {
+  std::vector<std::string> labels;
+  for (const FreeGain& f : problem.free) {
+    std::string s;
+    for (const std::string& n : f.subsystems) s += (s.empty() ? "" : "+") + n;
+    labels.push_back(s + "." + f.gain);
+  }
+  return labels;
+}
+
+std::string ProblemHash(const TuningProblem& problem) {
+  return HashText(problem.text + "\n--plant--\n" + problem.plant_text + "\n--start--\n" +
+                  io::FormatGainsFile(problem.start_gains));
+}
+
+TuneResult Tune(const TuningProblem& problem, const TuneOptions& options,
+                BatchEvaluator& evaluator) {
+  Search search(problem, options, evaluator);
+  return search.Run();
+}
+
+CandidateEvaluation EvaluateController(const TuningProblem& problem,
+                                       const controllers::ControllerConfig& controller,
+                                       BatchEvaluator& evaluator) {
+  std::vector<EvaluationJob> jobs;
+  for (const TuningScenario& s : problem.scenarios) jobs.push_back({&controller, &s});
+  return Aggregate(problem, controller, evaluator.Evaluate(problem, jobs));
+}
+
+std::string StabilityYaml(const controllers::ControllerConfig& controller,
+                          const CandidateEvaluation& evaluation, double required_margin) {
+  std::string out = fmt::format("theorem: 2\nrequired_relative_margin: {}\nholds: {}\nsubsystems:\n",
+                                io::FormatDouble(required_margin),
+                                evaluation.feasible ? "true" : "false");
+  const std::vector<std::string> names = SubsystemNames(controller);
+  const auto num = [](double v) {
+    return std::isfinite(v) ? io::FormatDouble(v) : std::string(v > 0 ? ".inf" : "-.inf");
+  };
+  for (std::size_t k = 0; k < names.size() && k < evaluation.theorem2.size(); ++k) {
+    const Theorem2Check& c = evaluation.theorem2[k];
+    out += fmt::format(
+        "  - {{name: {}, K: {}, K_min: {}, margin: {}, W_s: {}, F_s: {}, xi_bound: {}, holds: {}}}\n",
+        names[k], num(c.k), num(c.k_min), num(c.margin), num(c.bounds.alternating),
+        num(c.bounds.steady), num(c.ultimate_xi_bound), c.holds ? "true" : "false");
+  }
+  return out;
+}
+
+std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
+                           const std::string& toolkit_version) {
+  return fmt::format(
+      "tool: ninatune tune\n"
+      "toolkit_version: {}\n"
+      "problem: {}\n"
+      "problem_hash: {}\n"
+      "plant: {}\n"
+      "plant_hash: {}\n"
+      "start_gains: {}\n"
+      "seed: {}\n"
+      "evaluations: {}\n"
+      "best_evaluation: {}\n"
+      "stop_reason: {}\n"
+      "objective: {}\n"
+      "start_objective: {}\n"
+      "status: {}\n",
+      io::QuoteYamlString(toolkit_version), io::QuoteYamlString(problem.source),
+      io::QuoteYamlString(result.problem_hash), io::QuoteYamlString(problem.plant_path),
+      io::QuoteYamlString(HashText(problem.plant_text)),
+      io::QuoteYamlString(problem.start_gains_path), result.seed, result.evaluations,
+      result.best_index, result.stop_reason, io::FormatDouble(result.best_evaluation.cost),
+      io::FormatDouble(result.start_evaluation.cost),
+      result.status == TuneStatus::kSuccess ? "success" : "infeasible");
+}
+
+}  // namespace ninatune::tuners

@@ -1,0 +1,105 @@
+// The tuner (DESIGN.md section 7): a seeded, deterministic multi-stage search over the log10
+// decision vector of a TuningProblem, with Theorem 2 as a hard constraint per subsystem.
+//
+// Stages, in order, all counted against one evaluation budget (search.max_evals):
+//   1. the start gains (the "before" of the report);
+//   2. search.lhs_points Latin-hypercube points (seeded; evaluated as one batch, so all
+//      (point, scenario) pairs run in parallel);
+//   3. global: NLopt ISRES (stochastic ranking handles the inequality constraints), seeded
+//      with nlopt::srand(seed), search.global_evals evaluations;
+//   4. local, from the search.local_starts best distinct points so far (feasible first, then
+//      least violation, then cost): COBYLA with the constraints, or BOBYQA / SBPLX under
+//      NLopt's AUGLAG (augmented Lagrangian for the constraints), search.local_evals each.
+// The result is the best FEASIBLE point evaluated (lowest cost, earliest on ties), whatever
+// NLopt returns. It is then simulated again and Theorem 2 re-checked; a result that fails the
+// re-check, or a run without any feasible point, has status kInfeasible, never kSuccess.
+//
+// Determinism: NLopt runs on the calling thread; parallelism is only inside the
+// BatchEvaluator. No decision depends on time, except the optional wall-time budget
+// (search.wall_time): it stops the search between evaluations, so when the evaluation budget
+// binds first the result is the same bytes at any speed and thread count; a run stopped by
+// wall time says so (stop_reason "wall_time") and is not reproducible. (The per-simulation
+// wall-clock budget of the problem's `simulation.budget` is a safety net of the same kind; it
+// is set far above any simulation's normal run time.)
+//
+// Checkpoint and resume: every evaluation is appended to the history (tuning_history.h) and
+// flushed. With `resume`, the recorded evaluations are replayed in order (the search asks for
+// the same x, and the answer comes from the file, bit for bit), then the run continues live,
+// so a killed run ends with the same result as an uninterrupted one.
+//
+// Progress: a line on `progress_stream` at most every `progress_period` seconds (and at the
+// end): evaluations, best cost, smallest Theorem-2 relative margin, simulations/s, failures
+// by kind, ETA. Printing depends on time; results never do.
+//
+// Thread safety: run one Tune at a time per process. NLopt's ISRES draws from NLopt's
+// process-wide random generator (seeded here with nlopt::srand), so two concurrent tunes
+// would interleave draws and lose determinism; everything else is per call.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tuners/batch_evaluator.h"
+#include "tuners/objective.h"
+#include "tuners/tuning_problem.h"
+
+namespace ninatune::tuners {
+
+struct TuneOptions {
+  std::optional<std::uint64_t> seed;  // overrides search.seed
+  std::optional<int> max_evals;       // overrides search.max_evals
+  std::string history_path;           // "" = no history (and no resume)
+  bool resume = false;                // replay history_path first
+  std::FILE* progress_stream = nullptr;  // nullptr = silent
+  double progress_period = 2.0;       // s
+};
+
+enum class TuneStatus { kSuccess, kInfeasible };
+
+struct TuneResult {
+  TuneStatus status = TuneStatus::kInfeasible;
+  std::string message;
+  std::string stop_reason;  // "stages_done", "max_evals" or "wall_time"
+  std::uint64_t seed = 0;
+  std::vector<double> start_x;
+  std::vector<double> best_x;
+  controllers::ControllerConfig start_controller;
+  controllers::ControllerConfig best_controller;
+  CandidateEvaluation start_evaluation;  // fresh
+  CandidateEvaluation best_evaluation;   // the re-check (fresh simulations)
+  int evaluations = 0;                   // including replayed ones
+  int replayed = 0;
+  int best_index = -1;
+  long simulations = 0;
+  FailureCounts failures{};
+  double search_seconds = 0.0;  // the search itself (without the final re-check)
+  double wall_seconds = 0.0;
+  std::string problem_hash;
+};
+
+// "load_1.K", or "load_1+load_2.B" for tied gains.
+std::vector<std::string> DecisionLabels(const TuningProblem& problem);
+
+// Hash of everything that determines the run (problem text, plant text, start gains).
+std::string ProblemHash(const TuningProblem& problem);
+
+// Throws core::InputError for bad options (e.g. resume without history).
+TuneResult Tune(const TuningProblem& problem, const TuneOptions& options,
+                BatchEvaluator& evaluator);
+
+// Evaluates one controller over the problem's scenario set (fresh simulations).
+CandidateEvaluation EvaluateController(const TuningProblem& problem,
+                                       const controllers::ControllerConfig& controller,
+                                       BatchEvaluator& evaluator);
+
+// The gains file's `stability` block (per subsystem K, K_min, margin, W_s, F_s, bound) and
+// `provenance` block as YAML maps.
+std::string StabilityYaml(const controllers::ControllerConfig& controller,
+                          const CandidateEvaluation& evaluation, double required_margin);
+std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
+                           const std::string& toolkit_version);
+
+}  // namespace ninatune::tuners

@@ -1,0 +1,60 @@
+// The JSON-lines history of a tuning run, which is also its checkpoint (DESIGN.md section 7).
+//
+// Line 1 is a header {"ninatune_history":1,"problem_hash":"...","seed":S,"dimension":n,...};
+// then one line per evaluation, written and flushed as soon as it is known:
+//
+//   {"eval":12,"stage":"isres","x":[...],"gains":{"load_1.K":...},"cost":...,
+//    "feasible":true,"constraints":[...],"scenario_costs":[...],"failures":[0,1,0,0,0],
+//    "simulations":3,"status":["ok","diverged",...],"k_min":[...],"margin":[...]}
+//
+// Every double is the shortest decimal that reads back as the same double, so a resumed run
+// replays the recorded evaluations bit for bit: the search is deterministic for a given
+// problem and seed, so it asks for the same x in the same order, is answered from the file
+// until the file runs out, and then continues live. Non-finite values are written as null
+// (only in the informational k_min and margin fields). A truncated last line (a run killed
+// while writing) is ignored.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "tuners/objective.h"
+
+namespace ninatune::tuners {
+
+// What replay needs from one recorded evaluation.
+struct RecordedEvaluation {
+  int index = 0;
+  std::vector<double> x;
+  double cost = 0.0;
+  bool feasible = false;
+  std::vector<double> constraints;
+  std::vector<double> scenario_costs;
+  FailureCounts failures{};
+  long simulations = 0;
+};
+
+struct HistoryHeader {
+  std::string problem_hash;
+  std::uint64_t seed = 0;
+  int dimension = 0;
+  int max_evals = 0;
+};
+
+std::string FormatHistoryHeader(const HistoryHeader& header);
+std::string FormatHistoryLine(int index, const std::string& stage, const std::vector<double>& x,
+                              const std::vector<std::string>& gain_labels,
+                              const CandidateEvaluation& evaluation, long simulations);
+
+// Reads a history file. Throws core::InputError naming the file and line when a complete line
+// does not parse, or when the header does not match `expected` (another problem or seed).
+std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
+                                            const HistoryHeader& expected);
+
+// JSON number text: shortest round-trip decimal, or null when not finite.
+std::string JsonNumber(double value);
+std::string JsonString(const std::string& text);
+
+}  // namespace ninatune::tuners

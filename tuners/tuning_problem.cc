@@ -1,0 +1,397 @@
+#include "tuners/tuning_problem.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "src/core/input_error.h"
+#include "src/io/scenario_file.h"
+#include "src/io/text_file.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::tuners {
+namespace {
+
+namespace fs = std::filesystem;
+using io::NumberRule;
+using io::YamlNode;
+
+std::string Resolve(const std::string& base_file, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_absolute()) return path;
+  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
+bool IsGainName(const std::string& name) {
+  for (const std::string_view n : controllers::NinaGains<double>::Names()) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+ObjectiveTerm ReadTerm(const YamlNode& node) {
+  node.ExpectKeys({"weight", "scale"});
+  ObjectiveTerm t;
+  t.weight = node.GetDoubleOr("weight", 0.0, NumberRule::NonNegative());
+  t.scale = node.GetDoubleOr("scale", 1.0, NumberRule::Positive());
+  return t;
+}
+
+void ReadObjective(const YamlNode& node, ObjectiveSpec* out) {
+  node.ExpectKeys({"aggregation", "terms", "failure_penalty"});
+  if (node.Has("aggregation")) {
+    out->aggregation = node.Get("aggregation").AsChoice({"mean", "worst"}) == "worst"
+                           ? Aggregation::kWorst
+                           : Aggregation::kMean;
+  }
+  out->failure_penalty = node.GetDoubleOr("failure_penalty", 1000.0, NumberRule::Positive());
+  const YamlNode terms = node.Get("terms");
+  terms.ExpectKeys({"itae", "ise", "max_error", "convergence_time", "chattering", "peak_torque",
+                    "estimation_error"});
+  const std::pair<const char*, ObjectiveTerm*> table[] = {
+      {"itae", &out->itae},
+      {"ise", &out->ise},
+      {"max_error", &out->max_error},
+      {"convergence_time", &out->convergence_time},
+      {"chattering", &out->chattering},
+      {"peak_torque", &out->peak_torque},
+      {"estimation_error", &out->estimation_error}};
+  double total = 0.0;
+  for (const auto& [key, term] : table) {
+    if (terms.Has(key)) *term = ReadTerm(terms.Get(key));
+    total += term->weight;
+  }
+  if (total <= 0.0) terms.Fail("expected at least one term with a weight > 0");
+}
+
+void ReadSearch(const YamlNode& node, SearchSpec* s) {
+  node.ExpectKeys({"seed", "max_evals", "wall_time", "lhs_points", "global", "local"});
+  if (node.Has("seed")) s->seed = node.Get("seed").AsUint64();
+  if (node.Has("max_evals")) s->max_evals = node.Get("max_evals").AsInt(1);
+  s->wall_time = node.GetDoubleOr("wall_time", 0.0, NumberRule::NonNegative());
+  if (node.Has("lhs_points")) s->lhs_points = node.Get("lhs_points").AsInt(0);
+  if (const auto g = node.Find("global")) {
+    g->ExpectKeys({"algorithm", "evals", "population"});
+    if (g->Has("algorithm")) s->global_algorithm = g->Get("algorithm").AsChoice({"isres", "none"});
+    if (g->Has("evals")) s->global_evals = g->Get("evals").AsInt(0);
+    if (g->Has("population")) s->global_population = g->Get("population").AsInt(0);
+  }
+  if (const auto l = node.Find("local")) {
+    l->ExpectKeys({"algorithm", "evals", "starts"});
+    if (l->Has("algorithm")) {
+      s->local_algorithm = l->Get("algorithm").AsChoice({"cobyla", "bobyqa", "sbplx", "none"});
+    }
+    if (l->Has("evals")) s->local_evals = l->Get("evals").AsInt(0);
+    if (l->Has("starts")) s->local_starts = l->Get("starts").AsInt(0);
+  }
+}
+
+// splitmix64: a tiny, portable, seeded generator (std distributions are not portable).
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t Next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double Uniform() { return (static_cast<double>(Next() >> 11) + 0.5) * 0x1.0p-53; }
+  double Normal() {  // Box-Muller, one value per call
+    const double u1 = Uniform();
+    const double u2 = Uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);
+  }
+};
+
+// Plants drawn from N(nominal, covariance) in parameter order; invalid draws are redrawn.
+std::vector<models::FlexiblePlant> SamplePlants(const io::PlantFile& file,
+                                                const models::FlexiblePlant& nominal, int count,
+                                                std::uint64_t seed, const YamlNode& where) {
+  const std::size_t n = file.covariance.size();
+  if (n == 0) where.Fail("covariance samples requested, but the plant file has no covariance");
+  // Cholesky with a tiny diagonal jitter (covariances from fits are often semidefinite).
+  std::vector<std::vector<double>> l(n, std::vector<double>(n, 0.0));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j <= i; ++j) {
+      double s = file.covariance[i][j];
+      for (std::size_t k = 0; k < j; ++k) s -= l[i][k] * l[j][k];
+      if (i == j) {
+        l[i][i] = std::sqrt(std::max(s, 0.0) + 1e-300);
+      } else {
+        l[i][j] = l[j][j] > 0.0 ? s / l[j][j] : 0.0;
+      }
+    }
+  }
+  SplitMix64 rng{seed};
+  std::vector<models::FlexiblePlant> out;
+  for (int draw = 0; draw < count; ++draw) {
+    for (int attempt = 0;; ++attempt) {
+      if (attempt == 100) where.Fail("100 covariance draws in a row gave invalid parameters");
+      std::vector<double> z(n);
+      for (double& v : z) v = rng.Normal();
+      auto perturb = [&](auto params) {
+        std::vector<double> values(params.Size());
+        params.ToArray(values.data());
+        for (std::size_t i = 0; i < n && i < values.size(); ++i) {
+          for (std::size_t k = 0; k <= i; ++k) values[i] += l[i][k] * z[k];
+        }
+        return decltype(params)::FromArray(values.data());
+      };
+      if (const auto* arm = std::get_if<models::TwoLinkFlexibleArm<double>>(&nominal)) {
+        const auto p = perturb(arm->parameters());
+        if (!models::ValidityProblems(p).empty()) continue;
+        out.emplace_back(models::TwoLinkFlexibleArm<double>(p, arm->link_inertia()));
+      } else {
+        const auto& rig = std::get<models::FlexibleJointRig<double>>(nominal);
+        const auto p = perturb(rig.parameters());
+        if (!models::ValidityProblems(p).empty()) continue;
+        out.emplace_back(models::FlexibleJointRig<double>(p, rig.constants()));
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string HashText(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+TuningProblem LoadTuningProblem(const std::string& path, const std::string& plant_override) {
+  return ParseTuningProblem(io::ReadTextFile(path), path, plant_override);
+}
+
+TuningProblem ParseTuningProblem(const std::string& text, const std::string& source_name,
+                                 const std::string& plant_override) {
+  TuningProblem p;
+  p.source = source_name;
+  p.text = text;
+  const YamlNode root = YamlNode::Parse(text, source_name);
+  root.ExpectKeys({"tuning"});
+  const YamlNode t = root.Get("tuning");
+  t.ExpectKeys({"plant", "start_gains", "mode", "sample_time", "free", "scenarios",
+                "covariance_samples", "objective", "theorem2", "search", "simulation"});
+
+  p.plant_path = plant_override.empty() ? Resolve(source_name, t.GetString("plant")) : plant_override;
+  p.plant_text = io::ReadTextFile(p.plant_path);
+  const io::PlantFile plant_file = io::LoadPlantFile(p.plant_path);
+  p.plant = io::FlexiblePlantOrThrow(plant_file, p.plant_path);
+  const int joints = models::NumJoints(p.plant);
+
+  p.start_gains_path = Resolve(source_name, t.GetString("start_gains"));
+  p.start_gains = io::LoadGainsFile(p.start_gains_path);
+  if (p.start_gains.controller.num_joints() != joints) {
+    t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
+                                          p.start_gains.controller.num_joints(), joints));
+  }
+
+  const std::string mode = t.Get("mode").AsChoice({"continuous", "sampled"});
+  p.mode = mode == "sampled" ? simulation::ControlMode::kSampled
+                             : simulation::ControlMode::kContinuous;
+  p.sample_time = t.FindDouble("sample_time", NumberRule::Positive());
+  if (p.mode == simulation::ControlMode::kSampled && !p.sample_time) {
+    t.Fail("mode 'sampled' needs a sample_time (the deployment period T_c)");
+  }
+  p.simulation.mode = p.mode;
+  if (p.sample_time) p.simulation.sample_time = *p.sample_time;
+  p.simulation.record_trace = true;
+  p.simulation.wall_clock_budget = 60.0;
+  if (const auto s = t.Find("simulation")) {
+    s->ExpectKeys({"rtol", "atol", "budget"});
+    p.simulation.integrator.relative_tolerance =
+        s->GetDoubleOr("rtol", p.simulation.integrator.relative_tolerance, NumberRule::Positive());
+    p.simulation.integrator.absolute_tolerance =
+        s->GetDoubleOr("atol", p.simulation.integrator.absolute_tolerance, NumberRule::Positive());
+    p.simulation.wall_clock_budget = s->GetDoubleOr("budget", 60.0, NumberRule::NonNegative());
+  }
+
+  // Free gains.
+  std::set<std::string> subsystem_names;
+  for (int j = 0; j < joints; ++j) {
+    subsystem_names.insert(controllers::SubsystemName(false, j));
+    subsystem_names.insert(controllers::SubsystemName(true, j));
+  }
+  std::set<std::pair<std::string, std::string>> seen;
+  const std::vector<YamlNode> free = t.Get("free").Elements();
+  if (free.empty()) t.Get("free").Fail("expected at least one free gain, found an empty list");
+  for (const YamlNode& f : free) {
+    f.ExpectKeys({"gain", "subsystems", "bounds"});
+    FreeGain g;
+    g.gain = f.GetString("gain");
+    if (!IsGainName(g.gain)) {
+      f.Get("gain").Fail(fmt::format("unknown gain '{}': expected theta_s, K, A, B or Lambda", g.gain));
+    }
+    const std::vector<YamlNode> subs = f.Get("subsystems").Elements();
+    if (subs.empty()) f.Get("subsystems").Fail("expected at least one subsystem name");
+    for (const YamlNode& s : subs) {
+      const std::string name = s.AsString();
+      if (!subsystem_names.count(name)) {
+        s.Fail(fmt::format("unknown subsystem '{}' for a plant with {} joint(s)", name, joints));
+      }
+      if (!seen.insert({name, g.gain}).second) {
+        s.Fail(fmt::format("gain {} of {} is listed twice", g.gain, name));
+      }
+      g.subsystems.push_back(name);
+    }
+    const std::vector<double> b = f.Get("bounds").AsDoubleList(NumberRule::Positive(), 2);
+    if (!(b[0] < b[1])) {
+      f.Get("bounds").Fail(fmt::format("expected [lower, upper] with lower < upper, found [{}, {}]",
+                                       io::FormatDouble(b[0]), io::FormatDouble(b[1])));
+    }
+    g.lower = b[0];
+    g.upper = b[1];
+    p.free.push_back(g);
+  }
+
+  // Scenario set.
+  std::vector<TuningScenario> base;
+  const YamlNode scenarios = t.Get("scenarios");
+  const std::vector<YamlNode> list = scenarios.Elements();
+  if (list.empty()) scenarios.Fail("expected at least one scenario, found an empty list");
+  for (const YamlNode& s : list) {
+    s.ExpectKeys({"file", "name", "plant", "duration", "load_scale", "stiffness_scale",
+                  "link_length_scale", "disturbances", "noise_seed"});
+    TuningScenario ts;
+    const std::string file = Resolve(source_name, s.GetString("file"));
+    ts.scenario = io::LoadScenarioFile(file);
+    ts.plant = p.plant;
+    if (s.Has("plant")) {
+      const std::string plant_path = Resolve(source_name, s.GetString("plant"));
+      ts.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
+      if (models::NumJoints(ts.plant) != joints) {
+        s.Get("plant").Fail("expected a plant with the same joints as the nominal plant");
+      }
+    }
+    if (const auto d = s.FindDouble("duration", NumberRule::Positive())) {
+      ts.scenario.duration = *d;
+      // A shortened run keeps its metric windows: t_M1, t_M2 at or beyond the new end move to
+      // half the run.
+      if (ts.scenario.steady_state_start >= *d) ts.scenario.steady_state_start = 0.5 * *d;
+      if (ts.scenario.estimation_steady_start >= *d) ts.scenario.estimation_steady_start = 0.5 * *d;
+    }
+    ts.scenario.perturbation.load_scale =
+        s.GetDoubleOr("load_scale", ts.scenario.perturbation.load_scale, NumberRule::Positive());
+    ts.scenario.perturbation.stiffness_scale = s.GetDoubleOr(
+        "stiffness_scale", ts.scenario.perturbation.stiffness_scale, NumberRule::Positive());
+    ts.scenario.perturbation.link_length_scale = s.GetDoubleOr(
+        "link_length_scale", ts.scenario.perturbation.link_length_scale, NumberRule::Positive());
+    if (const auto dl = s.Find("disturbances")) {
+      for (const YamlNode& d : dl->Elements()) {
+        d.ExpectKeys({"joint", "magnitude", "start", "stop"});
+        simulation::Disturbance dist;
+        dist.joint = d.Get("joint").AsInt(1, joints) - 1;
+        dist.magnitude = d.GetDouble("magnitude");
+        dist.start = d.GetDoubleOr("start", 0.0, NumberRule::NonNegative());
+        if (const auto stop = d.FindDouble("stop")) {
+          if (!(*stop > dist.start)) d.Get("stop").Fail("expected stop > start");
+          dist.stop = *stop;
+        }
+        ts.scenario.disturbances.push_back(dist);
+      }
+    }
+    if (s.Has("noise_seed")) ts.scenario.noise.seed = s.Get("noise_seed").AsUint64();
+    ts.name = s.GetStringOr("name", ts.scenario.name);
+    ts.scenario.name = ts.name;
+    io::CheckScenarioFitsPlant(ts.scenario, ts.plant, file);
+    base.push_back(std::move(ts));
+  }
+  p.scenarios = base;
+  if (const auto c = t.Find("covariance_samples")) {
+    c->ExpectKeys({"count", "seed"});
+    const int count = c->Get("count").AsInt(0, 1000);
+    const std::uint64_t seed = c->Has("seed") ? c->Get("seed").AsUint64() : 1;
+    if (count > 0) {
+      const auto plants = SamplePlants(plant_file, p.plant, count, seed, *c);
+      for (int k = 0; k < count; ++k) {
+        for (const TuningScenario& b : base) {
+          TuningScenario ts = b;
+          ts.plant = plants[k];
+          ts.name = fmt::format("{}_cov{}", b.name, k + 1);
+          ts.scenario.name = ts.name;
+          p.scenarios.push_back(std::move(ts));
+        }
+      }
+    }
+  }
+
+  ReadObjective(t.Get("objective"), &p.objective);
+  if (const auto th = t.Find("theorem2")) {
+    th->ExpectKeys({"margin", "window", "safety_factor"});
+    p.theorem2_margin = th->GetDoubleOr("margin", 0.1, NumberRule::NonNegative());
+    p.theorem2.window = th->GetDoubleOr("window", 0.1, NumberRule::Positive());
+    p.theorem2.safety_factor = th->GetDoubleOr("safety_factor", 1.0, NumberRule::Positive());
+  }
+  if (const auto s = t.Find("search")) ReadSearch(*s, &p.search);
+  return p;
+}
+
+controllers::NinaGains<double>* FindGains(controllers::ControllerConfig* config,
+                                          const std::string& name) {
+  for (int j = 0; j < config->num_joints(); ++j) {
+    if (controllers::SubsystemName(false, j) == name) return &config->load[j].gains;
+    if (controllers::SubsystemName(true, j) == name) return &config->motor[j].gains;
+  }
+  return nullptr;
+}
+
+const controllers::NinaGains<double>* FindGains(const controllers::ControllerConfig& config,
+                                                const std::string& name) {
+  return FindGains(const_cast<controllers::ControllerConfig*>(&config), name);
+}
+
+namespace {
+double* GainField(controllers::NinaGains<double>* g, const std::string& field) {
+  for (const auto& f : controllers::NinaGains<double>::Fields()) {
+    if (f.name == field) return &(g->*(f.member));
+  }
+  return nullptr;
+}
+}  // namespace
+
+controllers::ControllerConfig ApplyDecision(const TuningProblem& problem,
+                                            const std::vector<double>& x) {
+  controllers::ControllerConfig c = problem.start_gains.controller;
+  c.sample_time = problem.sample_time;
+  for (std::size_t i = 0; i < problem.free.size(); ++i) {
+    const double value = std::pow(10.0, x[i]);
+    for (const std::string& s : problem.free[i].subsystems) {
+      *GainField(FindGains(&c, s), problem.free[i].gain) = value;
+    }
+  }
+  return c;
+}
+
+std::vector<double> StartDecision(const TuningProblem& problem) {
+  controllers::ControllerConfig c = problem.start_gains.controller;
+  std::vector<double> x;
+  for (const FreeGain& f : problem.free) {
+    const double v = *GainField(FindGains(&c, f.subsystems.front()), f.gain);
+    const double lv = v > 0.0 ? std::log10(v) : std::log10(f.lower);
+    x.push_back(std::clamp(lv, std::log10(f.lower), std::log10(f.upper)));
+  }
+  return x;
+}
+
+std::vector<double> LowerBounds(const TuningProblem& problem) {
+  std::vector<double> b;
+  for (const FreeGain& f : problem.free) b.push_back(std::log10(f.lower));
+  return b;
+}
+
+std::vector<double> UpperBounds(const TuningProblem& problem) {
+  std::vector<double> b;
+  for (const FreeGain& f : problem.free) b.push_back(std::log10(f.upper));
+  return b;
+}
+
+}  // namespace ninatune::tuners

@@ -1,0 +1,161 @@
+// The tuning problem file (DESIGN.md section 7): what `ninatune tune` searches, over which
+// scenario set, for which objective, under which Theorem-2 margin, with which budget.
+//
+//   tuning:
+//     plant: ../plants/rig_2kg.yaml          # nominal plant (overridden by --plant)
+//     start_gains: ../gains/rig_table5.yaml  # starting point and template (inverse map,
+//                                            # torque limits, fixed gains)
+//     mode: sampled                          # continuous | sampled (how scenarios run)
+//     sample_time: 0.001                     # deployment T_c, s; required for sampled; written
+//                                            # to the tuned gains (omitted: continuous-only)
+//     free:                                  # the decision vector, searched in log10 space
+//       - {gain: K, subsystems: [load_1], bounds: [0.1, 100]}
+//       - {gain: B, subsystems: [load_1, load_2], bounds: [10, 1e4]}   # two names: tied
+//     scenarios:                             # the scenario set (at least one)
+//       - file: ../scenarios/section7_ramp_swing.yaml
+//         name: swing_4kg                    # optional; default: the scenario's own name
+//         plant: ../plants/rig_4kg.yaml      # optional; default: the nominal plant
+//         duration: 14.0                     # optional override, s
+//         load_scale: 1.0                    # optional perturbations (> 0)
+//         stiffness_scale: 1.0
+//         link_length_scale: 1.0
+//         disturbances: [{joint: 1, magnitude: 2.0, start: 12.0, stop: 12.5}]  # appended
+//         noise_seed: 7                      # optional: replaces the scenario's noise seed
+//     covariance_samples: {count: 0, seed: 1}  # optional: N plants drawn from the plant
+//                                            # file's covariance, each run on every scenario
+//     objective:
+//       aggregation: mean                    # mean | worst (over scenarios)
+//       terms:                               # weight and scale: term value / scale * weight
+//         itae: {weight: 1.0, scale: 0.01}   # load-side ITAE, rad s^2, summed over joints
+//         ise: ...                           # load-side ISE, rad^2 s
+//         max_error: ...                     # load-side max |e| after t_M1, deg
+//         convergence_time: ...              # load-side CTP, s
+//         chattering: ...                    # motor torque total variation per s, N m/s
+//         peak_torque: ...                   # motor-side peak |tau|, N m
+//         estimation_error: ...              # max |F - F_hat| after t_M2, all subsystems
+//       failure_penalty: 1000.0              # cost of a failed simulation (see objective.h)
+//     theorem2: {margin: 0.1, window: 0.1, safety_factor: 1.2}
+//     search:
+//       seed: 1
+//       max_evals: 200                       # total budget (binding budget: deterministic)
+//       wall_time: 0                         # s, 0 = none (a safety stop: see tuner.h)
+//       lhs_points: 8                        # seeded Latin-hypercube points
+//       global: {algorithm: isres, evals: 80, population: 0}   # isres | none
+//       local: {algorithm: cobyla, evals: 40, starts: 2}       # cobyla | bobyqa | sbplx
+//     simulation: {rtol: 1e-6, atol: 1e-8, budget: 60}        # budget: s per simulation
+//
+// Paths are relative to the problem file. Unknown keys, unknown gain or subsystem names, a
+// gain listed twice, inverted or non-positive bounds, an empty scenario set or free list are
+// core::InputError naming file, line and key.
+//
+// Thread safety: a TuningProblem is immutable after loading and read concurrently by the
+// evaluator's threads.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "src/io/gains_file.h"
+#include "src/io/plant_file.h"
+#include "src/models/plant.h"
+#include "src/simulation/scenario.h"
+#include "src/simulation/simulator.h"
+#include "tuners/theorem2_bound.h"
+
+namespace ninatune::tuners {
+
+// One decision variable: gain `gain` (a NinaGains field) of the listed subsystems (several:
+// tied), searched as log10 in [log10 lower, log10 upper].
+struct FreeGain {
+  std::string gain;
+  std::vector<std::string> subsystems;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+// One member of the scenario set: a scenario on a plant.
+struct TuningScenario {
+  std::string name;
+  models::FlexiblePlant plant;
+  simulation::Scenario scenario;
+};
+
+enum class Aggregation { kMean, kWorst };
+
+struct ObjectiveTerm {
+  double weight = 0.0;
+  double scale = 1.0;
+};
+
+struct ObjectiveSpec {
+  Aggregation aggregation = Aggregation::kMean;
+  ObjectiveTerm itae, ise, max_error, convergence_time, chattering, peak_torque,
+      estimation_error;
+  double failure_penalty = 1000.0;
+};
+
+struct SearchSpec {
+  std::uint64_t seed = 1;
+  int max_evals = 200;
+  double wall_time = 0.0;  // s, 0 = none
+  int lhs_points = 8;
+  std::string global_algorithm = "isres";  // isres | none
+  int global_evals = 80;
+  int global_population = 0;  // 0 = NLopt's default
+  std::string local_algorithm = "cobyla";  // cobyla | bobyqa | sbplx
+  int local_evals = 40;
+  int local_starts = 2;
+};
+
+struct TuningProblem {
+  std::string source;       // the problem file
+  std::string text;         // its contents (hashed into the provenance)
+  std::string plant_path;   // the nominal plant file actually used
+  std::string plant_text;
+  models::FlexiblePlant plant;
+  io::GainsFile start_gains;
+  std::string start_gains_path;
+  simulation::ControlMode mode = simulation::ControlMode::kContinuous;
+  std::optional<double> sample_time;  // deployment T_c
+  std::vector<FreeGain> free;
+  std::vector<TuningScenario> scenarios;
+  ObjectiveSpec objective;
+  double theorem2_margin = 0.1;
+  Theorem2Options theorem2;
+  SearchSpec search;
+  simulation::SimulationOptions simulation;  // mode, sample time, tolerances, budget
+};
+
+// Loads a problem file; `plant_override` (non-empty) replaces `tuning.plant` for every
+// scenario that does not name its own plant.
+TuningProblem LoadTuningProblem(const std::string& path, const std::string& plant_override = "");
+TuningProblem ParseTuningProblem(const std::string& text, const std::string& source_name,
+                                 const std::string& plant_override = "");
+
+// Number of decision variables.
+inline int Dimension(const TuningProblem& problem) {
+  return static_cast<int>(problem.free.size());
+}
+
+// The controller for the decision vector `x` (log10 of each free gain): the start gains
+// with the free gains replaced. The problem's sample_time becomes the controller's.
+controllers::ControllerConfig ApplyDecision(const TuningProblem& problem,
+                                            const std::vector<double>& x);
+// log10 of the start gains' values (the first subsystem of a tied group), clamped into the
+// bounds.
+std::vector<double> StartDecision(const TuningProblem& problem);
+// log10 bounds per variable.
+std::vector<double> LowerBounds(const TuningProblem& problem);
+std::vector<double> UpperBounds(const TuningProblem& problem);
+
+// A pointer to the gains of subsystem `name` in `config` (nullptr if no such subsystem).
+controllers::NinaGains<double>* FindGains(controllers::ControllerConfig* config,
+                                          const std::string& name);
+const controllers::NinaGains<double>* FindGains(const controllers::ControllerConfig& config,
+                                                const std::string& name);
+
+// 64-bit FNV-1a of `text`, as 16 hex digits (config hashes in provenance blocks).
+std::string HashText(const std::string& text);
+
+}  // namespace ninatune::tuners
