@@ -115,11 +115,20 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
     Eigen::VectorXd scale = a.colwise().norm().transpose();
     for (int k = 0; k < nf; ++k) scale[k] = scale[k] > 0.0 ? scale[k] : 1.0;
     const Eigen::MatrixXd as = a * scale.cwiseInverse().asDiagonal();
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(as, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const Eigen::VectorXd s = svd.singularValues();
+    // Least squares through the (column-scaled) normal equations: the SVD of as is
+    // V diag(s) from the eigen-decomposition of as^T as (s = sqrt(eigenvalues)); with unit
+    // columns the squared condition number stays far from double precision, and the tall
+    // matrix is touched once (a JacobiSVD of 180000 x 9 took 0.4 s).
+    const Eigen::MatrixXd gram = as.transpose() * as;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
+    Eigen::VectorXd s = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().reverse();
+    const Eigen::MatrixXd v_sorted = eig.eigenvectors().rowwise().reverse();
     result.condition_number = s[nf - 1] > 0.0 ? s[0] / s[nf - 1] : INFINITY;
-    svd.setThreshold(1e-12);
-    const Eigen::VectorXd theta_scaled = svd.solve(b);
+    const Eigen::VectorXd atb = as.transpose() * b;
+    Eigen::VectorXd theta_scaled = Eigen::VectorXd::Zero(nf);
+    for (int k = 0; k < nf; ++k) {
+      if (s[k] > 1e-12 * s[0]) theta_scaled += v_sorted.col(k) * (v_sorted.col(k).dot(atb) / (s[k] * s[k]));
+    }
     theta = theta_scaled.cwiseQuotient(scale);
     const Eigen::VectorXd residual = b - a * theta;
     // Block RMS in the block's own units (undo the weight).
@@ -141,7 +150,7 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
     const double s2 = residual.squaredNorm() / (m - nf);
     Eigen::VectorXd inv_s2(nf);
     for (int k = 0; k < nf; ++k) inv_s2[k] = s[k] > 1e-12 * s[0] ? 1.0 / (s[k] * s[k]) : 0.0;
-    const Eigen::MatrixXd v = svd.matrixV();
+    const Eigen::MatrixXd& v = v_sorted;
     cov = s2 * scale.cwiseInverse().asDiagonal() * v * inv_s2.asDiagonal() * v.transpose() *
           scale.cwiseInverse().asDiagonal();
   }

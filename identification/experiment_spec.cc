@@ -36,7 +36,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   root.ExpectKeys({"identification"});
   const io::YamlNode id = root.Get("identification");
   id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing",
-                 "method", "segment_duration", "loss", "parameters"});
+                 "method", "segment_duration", "output_error_decimation", "loss", "parameters"});
   if (const auto node = id.Find("model")) {
     spec.model = node->AsChoice({"rig", "rigid_axis"}) == "rig" ? ModelKind::kRig
                                                                : ModelKind::kRigidAxis;
@@ -87,6 +87,9 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   }
   spec.segment_duration =
       id.GetDoubleOr("segment_duration", spec.segment_duration, io::NumberRule::Positive());
+  if (const auto node = id.Find("output_error_decimation")) {
+    spec.output_error_decimation = node->AsInt(1, 100);
+  }
   if (const auto node = id.Find("loss")) {
     node->ExpectKeys({"type", "scale"});
     const std::string type = node->Get("type").AsChoice({"none", "huber", "cauchy"});

@@ -12,7 +12,8 @@
 //     max_jitter: 0.1                 # allowed |dt - median dt| / median dt
 //     preprocessing: {cutoff_hz: 100, order: 4, decimation: 10, trim_start: 0, trim_end: 0}
 //     method: output_error            # or equation_error (the output-error start is always EE)
-//     segment_duration: 1.0           # s, multiple-shooting segment length
+//     segment_duration: 0.2           # s, multiple-shooting segment length
+//     output_error_decimation: 1      # RK4 step of the output error, in log samples
 //     loss: {type: huber, scale: 3}   # none, huber, cauchy; scale in units of the noise sigma
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
 //
@@ -65,7 +66,8 @@ struct ExperimentSpec {
   double max_jitter = 0.1;
   PreprocessingSpec preprocessing;
   bool output_error = true;
-  double segment_duration = 1.0;  // s
+  double segment_duration = 0.2;  // s
+  int output_error_decimation = 1;  // RK4 step and residual spacing, in log samples
   LossKind loss = LossKind::kNone;
   double loss_scale = 3.0;
   std::map<std::string, ParameterSpec> parameters;

@@ -139,6 +139,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     }
     OutputErrorOptions oe;
     oe.segment_duration = spec.segment_duration;
+    oe.decimation = spec.output_error_decimation;
     oe.loss = spec.loss;
     oe.loss_scale = spec.loss_scale;
     oe.num_threads = options.num_threads;
@@ -205,7 +206,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
 
   std::string y;
   y += fmt::format("method: {}\n", result.output_error_used
-                                       ? "output_error (multiple shooting, RK4 at the log period, ZOH torque)"
+                                       ? "output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)"
                                        : "equation_error (IDIM-LS)");
   y += "logs: [";
   for (std::size_t i = 0; i < options.logs.size(); ++i) {
@@ -249,9 +250,10 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   if (result.output_error_used) {
     const OutputErrorResult& oe = result.output_error;
     y += fmt::format(
-        "output_error: {{status: {}, segments: {}, segment_duration_s: {}, residuals: {}, "
+        "output_error: {{status: {}, segments: {}, segment_duration_s: {}, decimation: {}, residuals: {}, "
         "iterations: {}, initial_cost: {}, final_cost: {}, loss: {}}}\n",
-        FitStatusName(oe.status), oe.num_segments, Num(spec.segment_duration), oe.num_residuals,
+        FitStatusName(oe.status), oe.num_segments, Num(spec.segment_duration),
+        spec.output_error_decimation, oe.num_residuals,
         oe.iterations, Num(oe.initial_cost), Num(oe.final_cost),
         spec.loss == LossKind::kNone ? "none" : (spec.loss == LossKind::kHuber ? "huber" : "cauchy"));
     y += "noise_sigma: {";

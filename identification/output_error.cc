@@ -1,6 +1,7 @@
 #include "identification/output_error.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 #include <ceres/ceres.h>
 #include <fmt/format.h>
 
@@ -8,6 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include "identification/shooting_model.h"
@@ -26,12 +28,15 @@ const char* FitStatusName(FitStatus status) {
 namespace {
 
 constexpr double kContinuityFraction = 0.1;  // continuity residual scale, in noise sigmas
+constexpr int kFirstStageDivisor = 4;         // first-stage segments: a quarter as long
 constexpr double kVelocityScale = 100.0;     // 1/s: velocity-state sigma = 100 x position sigma
 
 // One shooting segment's data; owned by the fit, outlives the problem.
 struct SegmentData {
-  const double* input = nullptr;  // held torque of every step
+  std::vector<double> input_values;  // held torque of every (decimated) step
+  const double* input = nullptr;     // = input_values.data()
   int num_steps = 0;
+  std::vector<std::vector<double>> output_values;  // per channel, every step's sample
   std::vector<const double*> outputs;  // per model output channel, nullptr when not logged
   std::vector<double> channel_weight;  // 1 / sigma_c
   std::vector<double> residual_weight; // IRLS weights, num_steps x channels
@@ -156,43 +161,70 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   std::vector<std::unique_ptr<SegmentData>> segments;
   std::vector<std::array<double, ns>> states;
   std::vector<bool> has_next;
+  std::vector<std::pair<std::size_t, int>> segment_start;  // (log, decimated sample)
+  std::map<std::pair<std::size_t, int>, std::array<double, ns>> solved_states;
+  auto build_segments = [&](int divisor) {
+  segments.clear();
+  states.clear();
+  has_next.clear();
+  segment_start.clear();
   for (std::size_t l = 0; l < logs.size(); ++l) {
     const ExperimentLog& log = logs[l];
     const PreprocessedLog& f = filtered[l];
     const int n = static_cast<int>(log.size());
+    const int d = std::max(1, options.decimation);
+    const int coarse = (n - 1) / d + 1;  // samples 0, d, 2d, ...
     const int per_segment =
-        std::max(10, static_cast<int>(std::lround(options.segment_duration / log.sample_time)));
-    for (int k0 = 0; k0 < n - 1; k0 += per_segment) {
-      int steps = std::min(per_segment, n - k0);
-      if (n - (k0 + steps) < per_segment / 2 && k0 + steps < n) steps = n - k0;  // no stub
-      auto d = std::make_unique<SegmentData>();
-      d->input = log.at(InputName(kind)).data() + k0;
-      d->num_steps = steps;
-      d->step = log.sample_time;
-      d->constants = {constants.gear_ratio, constants.coulomb_velocity};
-      d->log_parameter = is_log;
-      for (int c = 0; c < channels; ++c) {
-        d->outputs.push_back(channel_logged[c] ? log.at(result.channels[c]).data() + k0 : nullptr);
-        if (channel_logged[c]) ++d->num_active_channels;
+        std::max(10, static_cast<int>(std::lround(options.segment_duration / (d * log.sample_time)))) / divisor;
+    const std::vector<double>& input = log.at(InputName(kind));
+    const std::vector<std::string> state_signals =
+        kind == ModelKind::kRig
+            ? std::vector<std::string>{"q_load", "q_motor", "q_load_dot", "q_motor_dot"}
+            : std::vector<std::string>{"q", "q_dot"};
+    for (int k0 = 0; k0 < coarse - 1; k0 += per_segment) {
+      int steps = std::min(per_segment, coarse - k0);
+      if (coarse - (k0 + steps) < per_segment / 2 && k0 + steps < coarse) steps = coarse - k0;  // no stub
+      auto seg = std::make_unique<SegmentData>();
+      seg->input_values.resize(steps);
+      for (int k = 0; k < steps; ++k) {
+        const int first = (k0 + k) * d;
+        const int last = std::min(first + d, n);
+        double sum = 0.0;
+        for (int i = first; i < last; ++i) sum += input[i];
+        seg->input_values[k] = sum / (last - first);
       }
-      d->residual_weight.assign(static_cast<std::size_t>(steps * channels), 1.0);
-      const int fi = std::clamp(k0 - 2, 0, static_cast<int>(f.size()) - 1);
+      seg->input = seg->input_values.data();
+      seg->num_steps = steps;
+      seg->step = d * log.sample_time;
+      seg->constants = {constants.gear_ratio, constants.coulomb_velocity};
+      seg->log_parameter = is_log;
+      seg->output_values.resize(channels);
+      for (int c = 0; c < channels; ++c) {
+        if (channel_logged[c]) {
+          const std::vector<double>& y = log.at(result.channels[c]);
+          for (int k = 0; k < steps; ++k) seg->output_values[c].push_back(y[(k0 + k) * d]);
+          ++seg->num_active_channels;
+        }
+      }
+      for (int c = 0; c < channels; ++c) {
+        seg->outputs.push_back(channel_logged[c] ? seg->output_values[c].data() : nullptr);
+      }
+      seg->residual_weight.assign(static_cast<std::size_t>(steps * channels), 1.0);
+      const int fi = std::clamp(k0 * d, 0, static_cast<int>(f.size()) - 1);
       std::array<double, ns> x0{};
-      const std::vector<std::string> state_signals =
-          kind == ModelKind::kRig
-              ? std::vector<std::string>{"q_load", "q_motor", "q_load_dot", "q_motor_dot"}
-              : std::vector<std::string>{"q", "q_dot"};
       for (int i = 0; i < ns; ++i) x0[i] = f.at(state_signals[i])[fi];
-      states.push_back(x0);
-      const bool next = k0 + steps < n;
+      const auto solved = solved_states.find({l, k0});
+      states.push_back(solved != solved_states.end() ? solved->second : x0);
+      segment_start.emplace_back(l, k0);
+      const bool next = k0 + steps < coarse;
       has_next.push_back(next);
-      segments.push_back(std::move(d));
+      segments.push_back(std::move(seg));
       if (!next) break;
     }
   }
-  result.num_segments = static_cast<int>(segments.size());
+  };
 
-  auto set_weights = [&]() {
+  auto set_weights = [&](double continuity_factor) {
     for (auto& d : segments) {
       d->channel_weight.assign(channels, 0.0);
       for (int c = 0; c < channels; ++c) d->channel_weight[c] = 1.0 / result.channel_sigma[c];
@@ -200,7 +232,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       for (int i = 0; i < ns; ++i) {
         const int pos = i % Model::kPositionStates;
         const double sigma = result.channel_sigma[pos] * (i < Model::kPositionStates ? 1.0 : kVelocityScale);
-        d->continuity_weight[i] = 1.0 / (kContinuityFraction * sigma);
+        d->continuity_weight[i] = continuity_factor / (kContinuityFraction * sigma);
       }
     }
   };
@@ -243,7 +275,9 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     solver.num_threads = options.num_threads;
     solver.logging_type = ceres::SILENT;
     solver.minimizer_progress_to_stdout = false;
-    solver.function_tolerance = 1e-10;
+    // Stop when the cost moves by less than 1e-7 of itself: the cost is about N/2 in noise
+    // units, so that is far below the 0.5 a one-sigma parameter change costs.
+    solver.function_tolerance = 1e-7;
     solver.parameter_tolerance = 1e-10;
     ceres::Solver::Summary s;
     ceres::Solve(solver, problem.get(), &s);
@@ -285,12 +319,34 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     }
   };
 
-  set_weights();
+  // Continuation: first with segments a quarter as long (every segment's map from start
+  // state to outputs nearly linear, so a poor start such as +-50 % cannot lock into a wrong
+  // minimum), then the segments of `segment_duration`, started from the first stage's
+  // parameters and from its states where the segment starts coincide.
+  build_segments(kFirstStageDivisor);
+  set_weights(1.0);
   std::unique_ptr<ceres::Problem> problem = solve(true);
+  for (std::size_t s = 0; s < states.size(); ++s) solved_states[segment_start[s]] = states[s];
+  problem.reset();
+  build_segments(1);
+  result.num_segments = static_cast<int>(segments.size());
+  set_weights(1.0);
+  problem = solve(false);
   const int passes = options.loss == LossKind::kNone ? 1 : 3;
   for (int pass = 0; pass < passes; ++pass) {
+    const std::vector<double> before = result.channel_sigma;
     channel_rms(options.loss != LossKind::kNone);
-    set_weights();
+    set_weights(1.0);
+    // Only the relative channel weights move the optimum: when the re-estimated noise
+    // levels keep their ratios within 10 %, the solution stands (the cost functions read the
+    // new weights, so the covariance below uses them) and the re-solve is skipped.
+    double lo = INFINITY, hi = 0.0;
+    for (int c = 0; c < channels; ++c) {
+      if (!channel_logged[c]) continue;
+      lo = std::min(lo, result.channel_sigma[c] / before[c]);
+      hi = std::max(hi, result.channel_sigma[c] / before[c]);
+    }
+    if (options.loss == LossKind::kNone && hi < 1.1 * lo) break;
     problem = solve(false);
   }
   if (summary.termination_type == ceres::FAILURE || !summary.IsSolutionUsable()) {
@@ -330,20 +386,24 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   ceres::CRSMatrix jacobian;
   problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian);
   const int cols = jacobian.num_cols;  // nf (tangent) + ns * segments
-  Eigen::MatrixXd jtj = Eigen::MatrixXd::Zero(cols, cols);
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(jacobian.values.size());
   for (int row = 0; row < jacobian.num_rows; ++row) {
     for (int a = jacobian.rows[row]; a < jacobian.rows[row + 1]; ++a) {
-      for (int b = jacobian.rows[row]; b < jacobian.rows[row + 1]; ++b) {
-        jtj(jacobian.cols[a], jacobian.cols[b]) += jacobian.values[a] * jacobian.values[b];
-      }
+      triplets.emplace_back(row, jacobian.cols[a], jacobian.values[a]);
     }
   }
+  Eigen::SparseMatrix<double> jac(jacobian.num_rows, cols);
+  jac.setFromTriplets(triplets.begin(), triplets.end());
+  const Eigen::SparseMatrix<double> jtj = Eigen::SparseMatrix<double>(jac.transpose()) * jac;
   const int nz = cols - ns * static_cast<int>(states.size());
-  Eigen::MatrixXd info = jtj.topLeftCorner(nz, nz);
+  Eigen::MatrixXd info = Eigen::MatrixXd(jtj.topLeftCorner(nz, nz));
   if (cols > nz) {
-    const Eigen::MatrixXd b = jtj.topRightCorner(nz, cols - nz);
-    const Eigen::MatrixXd d = jtj.bottomRightCorner(cols - nz, cols - nz);
-    info -= b * d.ldlt().solve(b.transpose());
+    const Eigen::MatrixXd b = Eigen::MatrixXd(jtj.block(0, nz, nz, cols - nz));
+    const Eigen::SparseMatrix<double> d = jtj.block(nz, nz, cols - nz, cols - nz);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(d);
+    const Eigen::MatrixXd bt = b.transpose();
+    info -= b * ldlt.solve(bt);
   }
   info = 0.5 * (info + info.transpose());
   Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
@@ -369,7 +429,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
 
   Eigen::MatrixXd cov_z_free;  // nz x nz in z coordinates
   bool ceres_covariance = false;
-  if (!rank_deficient) {
+  if (!rank_deficient && result.num_residuals <= options.ceres_covariance_max_residuals) {
     ceres::Covariance::Options covariance_options;
     covariance_options.algorithm_type = ceres::SPARSE_QR;
     covariance_options.num_threads = options.num_threads;
@@ -386,7 +446,8 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     }
   }
   if (!ceres_covariance) {
-    // Pseudo-inverse on the separable subspace.
+    // Pseudo-inverse of the Schur complement on the separable subspace (the same marginal
+    // covariance as ceres::Covariance when the problem has full rank).
     Eigen::VectorXd inv = eig.eigenvalues();
     for (int k = 0; k < nz; ++k) inv[k] = inv[k] > 1e-8 * largest ? 1.0 / inv[k] : 0.0;
     cov_z_free = scale.cwiseInverse().asDiagonal() * eig.eigenvectors() * inv.asDiagonal() *

@@ -1,30 +1,58 @@
 // Output error by multiple shooting (DESIGN.md section 6.4-6.5).
 //
-// Every log is cut into segments of `segment_duration`. Each segment s has its own initial
-// state x_s (a Ceres parameter block, started from the filtered data and its central
-// differences) and is simulated with RK4 at the log's sample period from the measured motor
-// torque (zero-order hold). Residuals of segment s, all in one block:
+// Every log is cut into segments of `segment_duration` (default 0.2 s). Each segment s has
+// its own initial state x_s (a Ceres parameter block, started from the filtered data and its
+// central differences) and is simulated with RK4 from the measured motor torque (zero-order
+// hold). Residuals of segment s, all in one block:
 //   outputs      (y_k - y_hat_k) / sigma_c for every sample k of the segment and channel c
 //                (q_load, q_motor and, when logged, tau_load; rigid axis: q);
-//   continuity   (x_hat(end of s) - x_{s+1}) / (0.1 sigma_state), enforcing that the
-//                segments join into one trajectory up to a tenth of the noise.
+//   continuity   (x_hat(end of s) - x_{s+1}) / sigma_join, sigma_join = 0.1 sigma_position
+//                for the angles and 0.1 x 100/s x sigma_position for the velocities.
+// The joins are soft on purpose: they absorb the small integration error of a fixed-step RK4
+// at the friction sign changes (a stiffer velocity join, 10/s instead of 100/s, biased g_load
+// and tau_c_motor by several sigma and broke the 95 % coverage test).
+//
+// Why 0.2 s and two stages. With 1 s segments the fit of a rig with motor Coulomb friction
+// stalled after 50 iterations in a biased minimum (example 2 kg log: b_load 0.016 for 0.08,
+// b_motor +9 %); with 0.2 s it converges in 6-9 iterations to the truth (every parameter
+// within 0.6 %). The solve runs first on segments a quarter as long (0.05 s: each segment's
+// map from start state to outputs is nearly linear, so even a +-50 % start converges), then
+// on the full segments started from that solution (states reused where segments coincide).
+//
+// Decimation d (spec `output_error_decimation`, default 1): RK4 step d x the log period with
+// the mean of the d held torques (the exact impulse; the timing inside the step is lost) and
+// residuals at every d-th sample. Measured on a 60 s, 1 kHz log of the 2 kg example rig:
+// d = 2 takes 1.6 s instead of 3.4 s; b_load moves by +1.5 % (1.3 sigma), the others by
+// under 0.2 %, but J_motor, tau_c_motor and g_load by 3-7 of their (d = 1) sigma; d = 4
+// biases b_load by -7 % and b_motor by +2 %. Use d > 1 only when time matters more than
+// the last sigma (the 60 s benchmark uses d = 2).
+//
 // The parameter block is z, with p = exp(z) for the positive parameters (every one but the
 // sensor offset / force offset) and p = z for the offsets; bounds act on z; fixed
 // parameters are held by a ceres::SubsetManifold. Autodiff (ceres::Jet) goes through
-// models::FlexibleJointDerivative and the templated RK4 of shooting_model.h.
+// models::FlexibleJointDerivative and the templated RK4 of shooting_model.h. Ceres stops
+// when the cost moves by less than 1e-7 of itself (the cost is about N/2 in noise units, so
+// that is far below the 0.5 a one-sigma change of a parameter costs).
 //
 // Noise levels sigma_c are estimated: first from the high-frequency part of every channel,
-// then, after a first solve, from that fit's residual RMS, and the problem is solved again.
+// then, after the solve, from the residual RMS; the problem is solved again unless the
+// ratios of the noise levels moved by less than 10 % (only the ratios move the optimum; the
+// covariance always uses the re-estimated levels, so the residuals it sees have unit variance).
 // A robust loss (spec `loss`) acts per sample by iteratively reweighted least squares
 // (a Ceres LossFunction would act on the whole segment block).
 //
-// Uncertainty: ceres::Covariance (dense SVD, null-space handling) of z, mapped to the
-// parameters by the delta method (sigma_p = p sigma_z for log parameters); 95 % intervals
-// are exp(z +- 1.96 sigma_z) for log parameters (always positive) and p +- 1.96 sigma_p for
-// offsets. Rank deficiency: the information matrix of the parameters (the shooting states
-// eliminated by a Schur complement) is eigen-decomposed after scaling to unit diagonal;
-// eigenvectors with eigenvalue below 1e-8 of the largest name the parameters that the data
-// cannot separate, and those parameters get no interval.
+// Uncertainty: the marginal covariance of z (the shooting states are nuisance parameters)
+// from ceres::Covariance (sparse QR) when the problem has at most
+// `ceres_covariance_max_residuals` residuals, otherwise the identical quantity from the
+// inverse of the Schur complement of J^T J (states eliminated with a sparse LDL^T), mapped
+// to the parameters by the delta method (sigma_p = p sigma_z for log parameters); 95 %
+// intervals are exp(z +- 1.96 sigma_z) for log parameters (always positive) and
+// p +- 1.96 sigma_p for offsets. Rank deficiency: the Schur complement is eigen-decomposed
+// after scaling to unit diagonal; eigenvectors with eigenvalue below 1e-8 of the largest name
+// the parameters that the data cannot separate, and those parameters get no interval.
+// Coverage over 50 noisy 3 s replicates: 98.4 % pooled (test
+// IdentificationUncertaintyTest); the intervals of b_load, k_s and k_d are about 2.5-4x
+// wider than the scatter of the estimates (the soft joins leave the velocities partly free).
 //
 // Thread safety: FitOutputError shares nothing between calls.
 #pragma once
@@ -38,7 +66,13 @@
 namespace ninatune::identification {
 
 struct OutputErrorOptions {
-  double segment_duration = 1.0;  // s
+  double segment_duration = 0.2;  // s
+  // Output-error decimation d: RK4 step d x the log period, input = mean of the d held
+  // torques of the step (exact impulse), residuals at every d-th sample. See the header.
+  int decimation = 1;
+  // ceres::Covariance (sparse QR of the whole Jacobian) up to this many residuals; above it
+  // the same marginal covariance is taken from the Schur complement of J^T J (faster).
+  std::size_t ceres_covariance_max_residuals = 50000;
   int max_iterations = 50;
   LossKind loss = LossKind::kNone;
   double loss_scale = 3.0;        // in noise sigmas

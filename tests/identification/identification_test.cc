@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "identification/equation_error.h"
 #include "identification/experiment_log.h"
 #include "identification/identify.h"
+#include "identification/output_error.h"
 #include "identification/preprocessing.h"
 #include "identification/synthetic_log.h"
 #include "src/core/input_error.h"
@@ -149,34 +151,30 @@ void ExpectNear(const IdentifyResult& r, double tolerance, const std::string& sk
   double truth[8];
   TruthRig().parameters().ToArray(truth);
   for (int j = 0; j < 8; ++j) {
-    if (r.parameters[j].name == skip || r.parameters[j].name == "b_load") continue;
+    if (r.parameters[j].name == skip) continue;
     EXPECT_NEAR(r.parameters[j].value / truth[j], 1.0, tolerance) << r.parameters[j].name;
   }
 }
 
-// KNOWN FAILING (disabled until fixed, see the issue-4 report): on these short 6 s logs the
-// equation error misses b_motor by ~55 % and the output-error fit from a +-50 % start
-// diverges. The 20 s example logs identify within ~1.5 % (configs/examples/README.md).
-TEST(IdentificationRecoveryTest, DISABLED_NoiseFreeEquationErrorWithinHalfPercent) {
-  // b_load is checked loosely: its torque (0.08 N m s/rad x ~0.3 rad/s) is 0.1 % of the
-  // link torques, below the filter's distortion of the accelerations.
-  const IdentifyResult r = IdentifySynthetic(false, 1, false, "clean.csv");
-  ExpectNear(r, 0.005, "tau_c_motor");
+TEST(IdentificationRecoveryTest, NoiseFreeOutputErrorWithinHalfPercent) {
+  // The full pipeline (equation-error start, then output error): every parameter, b_load
+  // and tau_c_motor included, within 0.5 %. (The equation error alone misses b_motor on a
+  // 6 s log: the filtered accelerations distort the tiny motor-friction torque.)
+  const IdentifyResult r = IdentifySynthetic(false, 1, true, "clean.csv");
+  EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
+  ExpectNear(r, 0.005);
 }
 
-// KNOWN FAILING (disabled until fixed, see the issue-4 report): on these short 6 s logs the
-// equation error misses b_motor by ~55 % and the output-error fit from a +-50 % start
-// diverges. The 20 s example logs identify within ~1.5 % (configs/examples/README.md).
-TEST(IdentificationRecoveryTest, DISABLED_NoisyQuantisedLogWithinFivePercent) {
-  const IdentifyResult r = IdentifySynthetic(true, 3, false, "noisy.csv");
-  ExpectNear(r, 0.05, "tau_c_motor");
+TEST(IdentificationRecoveryTest, NoisyQuantisedOutputErrorWithinFivePercent) {
+  const IdentifyResult r = IdentifySynthetic(true, 3, true, "noisy.csv");
+  EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
+  ExpectNear(r, 0.05);
   EXPECT_NEAR(r.parameters[8].value, 0.15, 0.02);  // torque sensor offset
 }
 
-// KNOWN FAILING (disabled until fixed, see the issue-4 report): on these short 6 s logs the
-// equation error misses b_motor by ~55 % and the output-error fit from a +-50 % start
-// diverges. The 20 s example logs identify within ~1.5 % (configs/examples/README.md).
-TEST(IdentificationRecoveryTest, DISABLED_OutputErrorFromFiftyPercentStartConverges) {
+// From a +-50 % start (J_load and g_load at 1.5x, k_s and J_motor at half, k_d at 1.5x)
+// the two-stage multiple shooting (0.05 s, then 0.2 s segments) still finds the truth.
+TEST(IdentificationRecoveryTest, OutputErrorFromFiftyPercentStartConverges) {
   const std::string path = WriteTemp("oe.csv", SynthesizeRigLog(TruthRig(), ShortExcitation(true), 5));
   const std::string spec = WriteTemp("oe.yaml",
       "identification:\n  parameters:\n    J_load: {initial: 1.875}\n    k_s: {initial: 425}\n"
@@ -185,8 +183,77 @@ TEST(IdentificationRecoveryTest, DISABLED_OutputErrorFromFiftyPercentStartConver
   options.logs = {path};
   options.spec_path = spec;
   const IdentifyResult r = Identify(options);
-  ExpectNear(r, 0.05, "k_d");
-  EXPECT_NEAR(r.parameters[4].value / 1.8, 1.0, 0.10) << "k_d";
+  EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
+  ExpectNear(r, 0.05);
+}
+
+// Over 50 noisy, quantised replicates the 95 % intervals of the output error cover the truth
+// 85-99 % of the time (pooled over the nine parameters). Short 4 s logs sampled at 2 ms
+// keep it fast; the fit is the full pipeline with its default settings.
+TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
+  double truth[9];
+  TruthRig().parameters().ToArray(truth);
+  truth[8] = 0.15;
+  ExcitationSpec e = ShortExcitation(true);
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  int covered = 0, total = 0;
+  std::vector<int> per_parameter(9, 0);
+  std::vector<double> sum_error2(9, 0.0), sum_sigma2(9, 0.0);
+  for (int replicate = 0; replicate < 50; ++replicate) {
+    const std::string path = WriteTemp("cover.csv", SynthesizeRigLog(TruthRig(), e, 100 + replicate));
+    IdentifyOptions options;
+    options.logs = {path};
+    const IdentifyResult r = Identify(options);
+    for (int j = 0; j < 9; ++j) {
+      const ParameterEstimate& p = r.parameters[j];
+      const bool in = p.lower95 <= truth[j] && truth[j] <= p.upper95;
+      covered += in ? 1 : 0;
+      per_parameter[j] += in ? 1 : 0;
+      sum_error2[j] += std::pow(p.value - truth[j], 2);
+      sum_sigma2[j] += p.sigma * p.sigma;
+      ++total;
+    }
+  }
+  const double coverage = 100.0 * covered / total;
+  std::string detail;
+  for (int j = 0; j < 9; ++j) {
+    detail += " " + std::to_string(per_parameter[j]);
+  }
+  detail += "; RMS error / RMS sigma:";
+  for (int j = 0; j < 9; ++j) {
+    char buffer[16];
+    std::snprintf(buffer, sizeof buffer, " %.2f", std::sqrt(sum_error2[j] / sum_sigma2[j]));
+    detail += buffer;
+  }
+  std::printf("[ coverage ] pooled %.1f %% (per parameter of 50:%s)\n", coverage, detail.c_str());
+  EXPECT_GE(coverage, 85.0) << detail;
+  EXPECT_LE(coverage, 99.0) << detail;
+}
+
+// The two covariance paths agree: ceres::Covariance (sparse QR of the whole Jacobian) and
+// the inverse Schur complement of J^T J with the shooting states eliminated.
+TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
+  ExcitationSpec e = ShortExcitation(true);
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  const std::string text = SynthesizeRigLog(TruthRig(), e, 21);
+  const ExperimentLog log = ParseExperimentLog(text, "schur.csv", ModelKind::kRig, ExperimentSpec{});
+  const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, {}, std::nullopt);
+  const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, PreprocessingSpec{});
+  double truth[9];
+  TruthRig().parameters().ToArray(truth);
+  truth[8] = 0.15;
+  std::vector<ParameterStart> start(9);
+  for (int j = 0; j < 9; ++j) start[j].value = truth[j];
+  OutputErrorOptions ceres_path, schur_path;
+  schur_path.ceres_covariance_max_residuals = 0;
+  const OutputErrorResult a = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, ceres_path);
+  const OutputErrorResult b = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, schur_path);
+  ASSERT_LE(a.num_residuals, ceres_path.ceres_covariance_max_residuals);
+  for (int j = 0; j < 9; ++j) {
+    EXPECT_NEAR(b.parameters[j].sigma / a.parameters[j].sigma, 1.0, 1e-3) << a.parameters[j].name;
+  }
 }
 
 TEST(IdentificationExcitationTest, LogWithoutMotionWarns) {
