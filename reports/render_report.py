@@ -1,0 +1,427 @@
+#!/usr/bin/python3
+"""The report of `ninatune run` (issue 6): DIR/report/index.html, its Markdown twin report.md
+and the PNG figures beside them, from what the pipeline's stages wrote.
+
+    /usr/bin/python3 reports/render_report.py --run DIR --pipeline P.yaml --out OUT
+
+Reads DIR/identify/{identify.json,*_validation.csv,stage.json},
+DIR/tune/{tune.json,history.jsonl,trace_start.csv,trace_tuned.csv},
+DIR/verify/verification.json and DIR/export/{export.json,...}; writes into OUT (the report
+stage's work directory, renamed to DIR/report/ by `ninatune run`). The HTML is
+self-contained text (inline CSS, no scripts, no network): every figure is an
+<img src="name.png"> beside it, every other link points into DIR. A missing input is an
+error (exit 1), never a silently shorter report.
+Use /usr/bin/python3: it has Debian's matplotlib.
+"""
+import argparse
+import csv
+import html
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STAGES = ["identify", "tune", "verify", "export"]
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def read_csv(path, wanted=None):
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        index = {name: i for i, name in enumerate(header)}
+        names = [n for n in header if wanted is None or n in wanted]
+        columns = {n: [] for n in names}
+        for row in reader:
+            for n in names:
+                columns[n].append(float(row[index[n]]))
+    return columns
+
+
+def fmt(x, digits=5):
+    if x is None:
+        return "-"
+    if isinstance(x, bool):
+        return "yes" if x else "NO"
+    if isinstance(x, int):
+        return str(x)
+    if isinstance(x, float):
+        if math.isnan(x):
+            return "nan"
+        return f"{x:.{digits}g}"
+    return str(x)
+
+
+class Report:
+    """Builds the HTML and the Markdown side by side."""
+
+    def __init__(self):
+        self.html = []
+        self.md = []
+
+    def heading(self, text, level=2):
+        self.html.append(f"<h{level}>{html.escape(text)}</h{level}>")
+        self.md.append("#" * level + " " + text + "\n")
+
+    def para(self, text):
+        self.html.append(f"<p>{html.escape(text)}</p>")
+        self.md.append(text + "\n")
+
+    def bullets(self, items):
+        if not items:
+            return
+        self.html.append("<ul>" + "".join(f"<li>{html.escape(i)}</li>" for i in items) + "</ul>")
+        self.md.append("\n".join(f"- {i}" for i in items) + "\n")
+
+    def table(self, header, rows, classes=None):
+        h = ["<table><thead><tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in header) +
+             "</tr></thead><tbody>"]
+        for r, row in enumerate(rows):
+            cells = []
+            for c, cell in enumerate(row):
+                cls = classes[r][c] if classes else ""
+                attr = f' class="{cls}"' if cls else ""
+                cells.append(f"<td{attr}>{html.escape(fmt(cell))}</td>")
+            h.append("<tr>" + "".join(cells) + "</tr>")
+        h.append("</tbody></table>")
+        self.html.append("".join(h))
+        md = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+        for row in rows:
+            md.append("| " + " | ".join(fmt(c).replace("|", "\\|") for c in row) + " |")
+        self.md.append("\n".join(md) + "\n")
+
+    def figure(self, name, caption):
+        self.html.append(f'<figure><img src="{html.escape(name)}" alt="{html.escape(caption)}">'
+                         f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+        self.md.append(f"![{caption}]({name})\n")
+
+    def link(self, text, href):
+        self.html.append(f'<p><a href="{html.escape(href)}">{html.escape(text)}</a></p>')
+        self.md.append(f"[{text}]({href})\n")
+
+    def code(self, title, text):
+        self.html.append(f"<details><summary>{html.escape(title)}</summary>"
+                         f"<pre>{html.escape(text)}</pre></details>")
+        self.md.append(f"<details><summary>{title}</summary>\n\n```\n{text}\n```\n\n</details>\n")
+
+
+CSS = """
+body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:0.6em 0 1.2em}th,td{border:1px solid #bbb;padding:3px 8px;
+text-align:right;font-size:13px}th{background:#eee}td:first-child{text-align:left}
+img{max-width:100%;border:1px solid #ddd}figure{margin:1em 0}figcaption{font-size:13px;color:#555}
+pre{background:#f6f6f6;padding:8px;overflow-x:auto;font-size:12px}.bad{background:#f8c0c0}
+.good{background:#c8efc8}.hi{background:#ffe3a0}h2{border-bottom:1px solid #ccc;margin-top:1.6em}
+"""
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=90)
+    plt.close(fig)
+    return name
+
+
+def figure_validation(csv_path, out, name):
+    columns = read_csv(csv_path)
+    t = columns["t"]
+    channels = [k[: -len("_measured")] for k in columns if k.endswith("_measured")]
+    fig, axes = plt.subplots(len(channels), 1, figsize=(10, 2.4 * len(channels)), sharex=True,
+                             squeeze=False)
+    for ax, ch in zip(axes[:, 0], channels):
+        ax.plot(t, columns[ch + "_measured"], lw=0.8, label="measured")
+        ax.plot(t, columns[ch + "_simulated"], lw=0.8, ls="--", label="simulated")
+        ax.set_ylabel(ch)
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1, 0].set_xlabel("t (s)")
+    return save(fig, out, name)
+
+
+def figure_correlation(corr, out):
+    names, m = corr["names"], corr["matrix"]
+    fig, ax = plt.subplots(figsize=(6.5, 5.5))
+    im = ax.imshow([[v if v is not None else float("nan") for v in row] for row in m],
+                   cmap="RdBu_r", vmin=-1, vmax=1)
+    ax.set_xticks(range(len(names)), names, rotation=60, ha="right", fontsize=8)
+    ax.set_yticks(range(len(names)), names, fontsize=8)
+    fig.colorbar(im, ax=ax)
+    ax.set_title("correlation of the identified parameters")
+    return save(fig, out, "correlation.png")
+
+
+def figure_convergence(history_path, out):
+    evals, costs, best, best_so_far = [], [], [], float("inf")
+    with open(history_path) as f:
+        for line in f:
+            try:
+                rec = json.loads(line)
+            except ValueError:
+                continue
+            if "eval" not in rec:
+                continue
+            cost = rec.get("cost")
+            evals.append(rec["eval"])
+            costs.append(cost if cost is not None else float("nan"))
+            if rec.get("feasible") and cost is not None:
+                best_so_far = min(best_so_far, cost)
+            best.append(best_so_far if math.isfinite(best_so_far) else float("nan"))
+    fig, ax = plt.subplots(figsize=(10, 3.6))
+    ax.semilogy(evals, costs, ".", ms=4, alpha=0.5, label="evaluated cost")
+    ax.semilogy(evals, best, "-", lw=1.5, label="best feasible so far")
+    ax.set_xlabel("evaluation")
+    ax.set_ylabel("objective")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return save(fig, out, "convergence.png"), len(evals)
+
+
+def figure_traces(run, out, scenario):
+    wanted = {"t", "load_1.ref", "load_1.q", "load_1.e", "motor_1.tau"}
+    start = read_csv(os.path.join(run, "tune", "trace_start.csv"), wanted)
+    tuned = read_csv(os.path.join(run, "tune", "trace_tuned.csv"), wanted)
+    deg = 180.0 / math.pi
+    fig, axes = plt.subplots(2, 1, figsize=(10, 5.6), sharex=True)
+    axes[0].plot(tuned["t"], [v * deg for v in tuned["load_1.ref"]], "k", lw=0.8, label="reference")
+    axes[0].plot(start["t"], [v * deg for v in start["load_1.q"]], lw=0.8, label="start gains")
+    axes[0].plot(tuned["t"], [v * deg for v in tuned["load_1.q"]], lw=0.8, ls="--", label="tuned gains")
+    axes[0].set_ylabel("q_load (deg)")
+    axes[0].legend(fontsize=8)
+    axes[1].plot(start["t"], [v * deg for v in start["load_1.e"]], lw=0.8, label="start gains")
+    axes[1].plot(tuned["t"], [v * deg for v in tuned["load_1.e"]], lw=0.8, label="tuned gains")
+    axes[1].set_ylabel("tracking error (deg)")
+    axes[1].set_xlabel("t (s)")
+    lim = max([abs(v) * deg for v in tuned["load_1.e"]] + [1e-3]) * 3
+    axes[1].set_ylim(-lim, lim)
+    axes[1].legend(fontsize=8)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"tracking, scenario {scenario}")
+    tracking = save(fig, out, "tracking.png")
+    fig, ax = plt.subplots(figsize=(10, 3.2))
+    ax.plot(start["t"], start["motor_1.tau"], lw=0.6, label="start gains")
+    ax.plot(tuned["t"], tuned["motor_1.tau"], lw=0.6, label="tuned gains")
+    ax.set_ylabel("motor torque (N m)")
+    ax.set_xlabel("t (s)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return tracking, save(fig, out, "torque.png")
+
+
+def inverse_map_note(tune_inputs):
+    """The inverse map the pipeline put into the start gains (from the identified plant)."""
+    for line in tune_inputs.splitlines():
+        parts = line.split()
+        if parts[:1] == ["inverse_map"] and len(parts) == 3 and parts[1] != "-":
+            return (f", with the inverse map of Eq. (51) from the identified plant: "
+                    f"k_s = {fmt(float(parts[1]), 6)}, k_d = {fmt(float(parts[2]), 6)}")
+    return ""
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", required=True, help="the pipeline's output directory DIR")
+    parser.add_argument("--pipeline", required=True, help="the pipeline file")
+    parser.add_argument("--out", required=True, help="where to write index.html and figures")
+    args = parser.parse_args()
+    run, out = args.run, args.out
+    os.makedirs(out, exist_ok=True)
+    rel = os.path.relpath(run, os.path.join(run, "report"))  # links from DIR/report/ into DIR
+
+    def href(stage, name):
+        return os.path.join(rel, stage, name).replace(os.sep, "/")
+
+    ident = load_json(os.path.join(run, "identify", "identify.json"))
+    tune = load_json(os.path.join(run, "tune", "tune.json"))
+    verify = load_json(os.path.join(run, "verify", "verification.json"))
+    export = load_json(os.path.join(run, "export", "export.json"))
+    stamps = {s: load_json(os.path.join(run, s, "stage.json")) for s in STAGES}
+
+    r = Report()
+    r.heading("ninatune run report", 1)
+    r.para(f"Pipeline file {args.pipeline}, output directory {os.path.abspath(run)}, "
+           f"ninatune {stamps['identify'].get('toolkit_version', '?')}.")
+    r.table(["stage", "status", "seconds", "inputs hash", "outputs"],
+            [[s, stamps[s]["status"], stamps[s]["seconds"], stamps[s]["inputs_hash"],
+              len(stamps[s]["outputs"].splitlines())] for s in STAGES])
+
+    # --- identification -------------------------------------------------------------------
+    r.heading("1. Logs and their checks")
+    r.table(["role", "log", "rows", "duration (s)", "sample time (s)", "max jitter", "channels",
+             "content hash"],
+            [[l["role"], os.path.basename(l["path"]), l["rows"], l["duration"], l["sample_time"],
+              l["max_jitter"], " ".join(l["channels"]), l["hash"]] for l in ident["logs"]])
+    r.para("Checks passed on every log: " + "; ".join(ident["logs"][0]["checks"]) + ".")
+    meta = ident["logs"][0]["metadata"]
+    if meta:
+        r.para("Metadata of the first log: " + ", ".join(f"{k} = {v}" for k, v in meta.items()))
+    if ident["warnings"]:
+        r.para("Warnings:")
+        r.bullets(ident["warnings"])
+    else:
+        r.para("No excitation or data warnings.")
+
+    r.heading("2. Identified parameters")
+    oe = ident.get("output_error")
+    method = ident["method"].replace("_", " ")
+    if oe:
+        r.para(f"Method: {method} (multiple shooting, {oe['segments']} segments), "
+               f"{oe['status']} after {oe['iterations']} iterations, cost {fmt(oe['initial_cost'])}"
+               f" -> {fmt(oe['final_cost'])}; {fmt(ident['seconds'], 3)} s.")
+    else:
+        r.para(f"Method: {method}; {fmt(ident['seconds'], 3)} s.")
+    rows = []
+    for p in ident["parameters"]:
+        interval = "fixed" if p["fixed"] else (
+            f"[{fmt(p['lower95'], 6)}, {fmt(p['upper95'], 6)}]" if p["identifiable"]
+            else "not identifiable")
+        rows.append([p["name"], p["value"], p["sigma"], interval])
+    r.table(["parameter", "value", "1-sigma", "95 % interval"], rows)
+    corr = ident.get("correlation")
+    if corr:
+        names = corr["names"]
+        cls = [["" if i == j or v is None or abs(v) < 0.9 else "hi" for j, v in enumerate(row)]
+               for i, row in enumerate(corr["matrix"])]
+        r.para("Correlation matrix (|rho| >= 0.9 highlighted):")
+        r.table([""] + names,
+                [[names[i]] + [round(v, 3) if v is not None else None for v in row]
+                 for i, row in enumerate(corr["matrix"])],
+                [[""] + c for c in cls])
+        r.figure(figure_correlation(corr, out), "correlation matrix of the identified parameters")
+    if ident.get("not_separable"):
+        r.para("Not separable from these logs:")
+        r.bullets(ident["not_separable"])
+    r.link("identified plant file (plant.yaml)", href("identify", "plant.yaml"))
+
+    r.heading("3. Measured vs simulated")
+    r.table(["log", "role", "channel", "fit %", "RMSE", "residual"],
+            [[os.path.basename(f["source"]), f["role"], c["name"], round(c["fit_percent"], 3),
+              c["rmse"], "white" if c["white"] else f"not white ({c['lags_outside']}/20 lags)"]
+             for f in ident["fits"] for c in f["channels"]])
+    r.para("fit % = 100 (1 - ||y - y_hat|| / ||y - mean(y)||); the simulation is a free run "
+           "from the measured motor torque.")
+    for name in ident["validation_csv"]:
+        stem = name[: -len(".csv")]
+        fig = figure_validation(os.path.join(run, "identify", name), out, stem + ".png")
+        r.figure(fig, f"measured vs simulated, {stem}")
+
+    # --- tuning ---------------------------------------------------------------------------
+    r.heading("4. Tuning problem")
+    s = tune["search"]
+    r.bullets([
+        f"problem file: {tune['problem']} (hash {tune['problem_hash']})",
+        f"plant: {tune['plant']} (the identified plant)",
+        f"start gains: {tune['start_gains']}" + inverse_map_note(stamps["tune"]["inputs"]),
+        f"mode: {tune['mode']}" + (f", T_c = {fmt(tune['sample_time'])} s" if tune["sample_time"] else ""),
+        f"objective: {tune['aggregation']} over scenarios of " +
+        " + ".join(f"{t['weight']:g} * {t['name']} / {t['scale']:g}" for t in tune["terms"]) +
+        f"; failed simulation costs {fmt(tune['failure_penalty'])}",
+        f"Theorem 2: required relative margin {tune['theorem2']['margin']:g}, window "
+        f"{tune['theorem2']['window']:g} s, safety factor {tune['theorem2']['safety_factor']:g}",
+        f"search: seed {s['seed']}, budget {s['max_evals']} evaluations: {s['lhs_points']} LHS "
+        f"points, global {s['global']} ({s['global_evals']}), local {s['local']} "
+        f"({s['local_starts']} x {s['local_evals']})",
+    ])
+    r.table(["free gain", "lower", "upper", "start", "tuned"],
+            [[f["label"], f["lower"], f["upper"], f["start"], f["tuned"]] for f in tune["free"]])
+    r.para("Scenario set: " + ", ".join(f"{x['name']} ({fmt(x['duration'])} s)"
+                                         for x in tune["scenarios"]) + ".")
+
+    r.heading("5. Convergence")
+    fig, n = figure_convergence(os.path.join(run, "tune", "history.jsonl"), out)
+    r.para(f"{tune['status']}: {tune['evaluations']} evaluations, {tune['simulations']} "
+           f"simulations in {fmt(tune['wall_seconds'], 3)} s at {tune['threads']} thread(s), "
+           f"stop: {tune['stop_reason']}, best at evaluation {tune['best_index']}; failed "
+           f"simulations by kind {tune['failures'][1:]}." +
+           (f" {tune['message']}" if tune["message"] else ""))
+    r.figure(fig, "objective per evaluation and best feasible so far")
+    r.link("history (JSON lines)", href("tune", "history.jsonl"))
+
+    r.heading("6. Before and after")
+    names = list(tune["tuned_gains_values"].keys())
+    rows = []
+    for name in names:
+        for field, value in tune["tuned_gains_values"][name].items():
+            rows.append([f"{name}.{field}", tune["start_gains_values"][name][field], value])
+    r.table(["gain", "start", "tuned"], rows)
+    rows, cls = [], []
+    rows.append(["aggregate cost", tune["start_cost"], tune["tuned_cost"]])
+    cls.append(["", "", ""])
+    for x in tune["scenarios"]:
+        a, b = x["start"], x["tuned"]
+        rows.append([f"{x['name']}: cost", f"{fmt(a['cost'])} ({a['status']})",
+                     f"{fmt(b['cost'])} ({b['status']})"])
+        cls.append(["", "bad" if a["status"] != "ok" else "", "bad" if b["status"] != "ok" else ""])
+        for k, name in enumerate(names):
+            if name.startswith("load_") and k < len(b["max_abs_error_deg"]):
+                def err(o):
+                    ok = o["status"] == "ok" and k < len(o["max_abs_error_deg"])
+                    return o["max_abs_error_deg"][k] if ok else None  # none after a failure
+                rows.append([f"{x['name']}: max|e| {name} after t_M1 (deg)", err(a), err(b)])
+                cls.append(["", "", ""])
+    r.table(["metric", "start", "tuned"], rows, cls)
+    tracking, torque = figure_traces(run, out, tune["trace_scenario"])
+    r.figure(tracking, f"load angle and tracking error, start vs tuned gains ({tune['trace_scenario']})")
+    r.figure(torque, f"motor torque, start vs tuned gains ({tune['trace_scenario']})")
+
+    # --- verification ---------------------------------------------------------------------
+    r.heading("7. Theorem 2 and the sampled-mode check")
+    r.para(f"K_j > A_j (W_sj^2 + F_sj^2) / (4 B_j) with relative margin "
+           f"{verify['required_relative_margin']:g}; |xi_j| <= sqrt(W_sj theta_sj / G_j). "
+           f"Verdict: {'every condition holds' if verify['holds'] else 'FAILED'}.")
+    rows, cls = [], []
+    for v in verify["subsystems"]:
+        rows.append([v["name"], v["K"], v["K_min"], v["margin"], v["W_s"], v["F_s"], v["xi_bound"],
+                     v["max_abs_xi"], v["max_abs_xi_sampled"] if verify["sampled_checked"] else None,
+                     v["holds"]])
+        cls.append([""] * 9 + ["good" if v["holds"] else "bad"])
+    r.table(["subsystem", "K", "K_min", "margin G", "W_s", "F_s", "|xi| bound", "max|xi|",
+             "max|xi| at T_c", "holds"], rows, cls)
+    if verify["sampled_checked"]:
+        r.para(f"Sampled mode: the gains run as a digital controller at T_c = "
+               f"{fmt(verify['sample_time'])} s over the same scenarios:")
+    else:
+        r.para(f"Sampled check skipped: {verify['sampled_note']}")
+    r.table(["scenario", "mode", "status", "max|e| load after t_M1 (deg)"],
+            [[x["scenario"], x["mode"], x["status"], x["max_abs_load_error_deg"]]
+             for x in verify["scenarios"]],
+            [["", "", "good" if x["status"] == "ok" else "bad", ""] for x in verify["scenarios"]])
+    if verify["reasons"]:
+        r.bullets(verify["reasons"])
+
+    # --- export ---------------------------------------------------------------------------
+    r.heading("8. Exported files and provenance")
+    r.para(f"Source: {export['source']} (hash {export['source_hash']}); {export['verification']}; "
+           f"ninatune {export['toolkit_version']}.")
+    r.table(["format", "file", "bytes", "content hash"],
+            [[f["format"], f["file"], f["bytes"], f["hash"]] for f in export["files"]])
+    for f in export["files"]:
+        path = os.path.join(run, "export", f["file"])
+        with open(path) as fh:
+            text = fh.read()
+        r.link(f"{f['file']} ({f['format']})", href("export", f["file"]))
+        r.code(f"{f['file']}: contents with the provenance block", text)
+
+    page = ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+            "<title>ninatune run report</title><style>" + CSS + "</style></head><body>\n" +
+            "\n".join(r.html) + "\n</body></html>\n")
+    with open(os.path.join(out, "index.html"), "w") as f:
+        f.write(page)
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write("\n".join(r.md))
+    print(f"wrote index.html and report.md with "
+          f"{sum(1 for x in os.listdir(out) if x.endswith('.png'))} figures")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

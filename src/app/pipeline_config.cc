@@ -1,0 +1,81 @@
+#include "src/app/pipeline_config.h"
+
+#include <filesystem>
+
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// `path` relative to the directory of `base_file`, unless absolute.
+std::string Resolve(const std::string& base_file, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
+std::string ExistingFile(const io::YamlNode& node, const std::string& source) {
+  const std::string path = Resolve(source, node.AsString());
+  if (!fs::is_regular_file(path)) node.Fail("expected an existing file, found '" + path + "'");
+  return path;
+}
+
+std::vector<std::string> ExistingFiles(const io::YamlNode& node, const std::string& source) {
+  std::vector<std::string> paths;
+  for (const io::YamlNode& e : node.Elements()) paths.push_back(ExistingFile(e, source));
+  return paths;
+}
+
+}  // namespace
+
+PipelineConfig LoadPipelineConfig(const std::string& path) {
+  const io::YamlNode root = io::YamlNode::LoadFile(path);
+  root.ExpectKeys({"pipeline"});
+  const io::YamlNode p = root.Get("pipeline");
+  p.ExpectKeys({"identify", "tune", "verify", "export"});
+  PipelineConfig c;
+  c.source = path;
+
+  const io::YamlNode id = p.Get("identify");
+  id.ExpectKeys({"model", "logs", "validate", "spec", "method", "gear_ratio"});
+  if (id.Has("model")) c.model = id.Get("model").AsChoice({"rig", "rigid_axis"});
+  c.logs = ExistingFiles(id.Get("logs"), path);
+  if (c.logs.empty()) id.Get("logs").Fail("expected at least one estimation log");
+  if (id.Has("validate")) c.validation_logs = ExistingFiles(id.Get("validate"), path);
+  if (id.Has("spec")) c.spec = ExistingFile(id.Get("spec"), path);
+  if (id.Has("method")) c.method = id.Get("method").AsChoice({"output_error", "equation_error"});
+  c.gear_ratio = id.FindDouble("gear_ratio", io::NumberRule::Positive());
+
+  const io::YamlNode tune = p.Get("tune");
+  tune.ExpectKeys({"problem", "max_evals", "seed"});
+  c.tune_problem = ExistingFile(tune.Get("problem"), path);
+  if (tune.Has("max_evals")) c.max_evals = tune.Get("max_evals").AsInt(1);
+  if (tune.Has("seed")) c.seed = tune.Get("seed").AsUint64();
+
+  if (const auto v = p.Find("verify")) {
+    v->ExpectKeys({"problem", "sample_time"});
+    if (v->Has("problem")) c.verify_problem = ExistingFile(v->Get("problem"), path);
+    c.sample_time = v->FindDouble("sample_time", io::NumberRule::Positive());
+  }
+
+  c.export_formats = {"yaml"};
+  if (const auto e = p.Find("export")) {
+    e->ExpectKeys({"formats"});
+    if (e->Has("formats")) {
+      c.export_formats.clear();
+      for (const io::YamlNode& f : e->Get("formats").Elements()) {
+        const std::string name = f.AsChoice({"yaml", "json", "c-header", "ros2"});
+        for (const std::string& seen : c.export_formats) {
+          if (seen == name) f.Fail("the format '" + name + "' is listed twice");
+        }
+        c.export_formats.push_back(name);
+      }
+      if (c.export_formats.empty()) e->Get("formats").Fail("expected at least one format");
+    }
+  }
+  return c;
+}
+
+}  // namespace ninatune::app

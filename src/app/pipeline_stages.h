@@ -1,0 +1,52 @@
+// The stages of `ninatune run` (issue 6), in order: identify -> tune -> verify -> export ->
+// report. Each stage reads its inputs (the pipeline file's settings and the outputs of the
+// stages before it, at DIR/<stage>/) and writes its own outputs into a work directory, which
+// run_command.cc renames to DIR/<stage>/ when the stage succeeds.
+//
+//   identify  plant.yaml (DESIGN.md section 9), <log>_validation.csv, identify.json
+//   tune      gains.yaml, history.jsonl, trace_start.csv, trace_tuned.csv, tune.json
+//   verify    verification.json
+//   export    one file per format (gains.yaml, gains.json, ninatune_gains.h,
+//             gains_ros2.yaml) and export.json
+//   report    index.html, report.md and the PNG figures (reports/render_report.py)
+//
+// `inputs` returns a canonical text of everything the stage's result depends on (settings,
+// and the contents hash of every file it reads); run_command.cc hashes it to decide whether
+// the stage can be skipped. Both functions throw core::InputError for bad input (exit 2);
+// `run` returns the stage's exit code (DESIGN.md section 9: 1 failure, 3 bound violated).
+// Thread safety: one pipeline at a time per process (the tuner's NLopt seeding is global).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "src/app/pipeline_config.h"
+
+namespace ninatune::app {
+
+struct PipelineSettings {
+  std::string out_dir;  // DIR
+  int threads = 0;      // 0 = all
+  bool quiet = false;   // no tuner progress lines
+};
+
+struct PipelineStage {
+  std::string name;
+  std::function<std::string()> inputs;
+  std::function<int(const std::string& work_dir)> run;
+};
+
+std::vector<PipelineStage> PipelineStages(const PipelineConfig& config,
+                                          const PipelineSettings& settings);
+
+// "<relative path> <content hash>" per regular file under `dir` (sorted, recursive), except
+// the stage stamp `stage.json`: the content digest of a stage's outputs.
+std::string DirectoryDigest(const std::string& dir);
+
+// "<file name> <content hash>" of one file (throws core::InputError when it cannot be
+// read). The directory is left out on purpose: a moved or copied run with the same contents
+// is up to date.
+std::string FileDigest(const std::string& path);
+
+}  // namespace ninatune::app

@@ -1,0 +1,215 @@
+// ninatune run PIPELINE.yaml [--out DIR] [--force] [--threads N] [--quiet]
+//
+// The whole chain in one command (issue 6): identify -> plant file -> tune -> verify ->
+// export -> report, on the settings of a pipeline file (src/app/pipeline_config.h), each
+// stage writing DIR/<stage>/ (src/app/pipeline_stages.h). Default DIR: runs/<pipeline stem>.
+//
+// Skipping: every stage leaves DIR/<stage>/stage.json with the hash of its inputs (settings
+// plus the content hash of every file it reads) and of its outputs. A rerun skips a stage
+// whose input hash is unchanged and whose outputs are intact; --force reruns every stage.
+// Since the inputs of a stage are the contents of the files the stages before it wrote, a
+// stage that reruns and writes the same bytes does not invalidate what follows.
+//
+// Atomic stages: a stage runs into DIR/<stage>.partial/, renamed to DIR/<stage>/ when it
+// succeeds. A stage that fails stops the chain with its exit code (2 bad input, 1 failure,
+// 3 a violated bound) and a message naming the stage; its partial output stays in
+// DIR/<stage>/ with `"status": "failed"` in stage.json (so a rerun runs it again), and the
+// outputs of every later stage are removed, so nothing downstream is older than its inputs.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "src/app/commands.h"
+#include "src/app/output_directory.h"
+#include "src/app/pipeline_config.h"
+#include "src/app/pipeline_stages.h"
+#include "src/core/check.h"
+#include "src/core/input_error.h"
+#include "src/io/atomic_file.h"
+#include "src/io/text_file.h"
+#include "src/io/yaml_reader.h"
+#include "tuners/tuning_history.h"
+#include "tuners/tuning_problem.h"
+
+namespace ninatune::app {
+namespace {
+
+namespace fs = std::filesystem;
+using tuners::JsonString;
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+constexpr const char* kStamp = "stage.json";
+
+struct RunArguments {
+  std::string pipeline, out;
+  bool force = false;
+  bool quiet = false;
+  int threads = 0;
+};
+
+// The stamp's inputs_hash when DIR/<stage> holds a successful, intact run; "" otherwise.
+std::string RecordedInputsHash(const fs::path& stage_dir) {
+  const fs::path stamp = stage_dir / kStamp;
+  std::error_code ec;
+  if (!fs::is_regular_file(stamp, ec)) return "";
+  try {
+    // The stamp is JSON, which the YAML reader reads as flow-style YAML.
+    const io::YamlNode root = io::YamlNode::LoadFile(stamp.string());
+    if (root.GetString("status") != "ok") return "";
+    if (root.GetString("outputs_hash") != tuners::HashText(DirectoryDigest(stage_dir.string()))) {
+      return "";
+    }
+    return root.GetString("inputs_hash");
+  } catch (const core::InputError&) {
+    return "";  // a damaged stamp: run the stage again
+  }
+}
+
+void WriteStamp(const fs::path& stage_dir, const std::string& stage, const std::string& status,
+                const std::string& inputs, const std::string& inputs_hash, double seconds,
+                const std::string& message) {
+  const std::string outputs = DirectoryDigest(stage_dir.string());
+  io::WriteFileAtomically(
+      (stage_dir / kStamp).string(),
+      fmt::format("{{\"stage\": {}, \"status\": {}, \"toolkit_version\": {}, \"seconds\": {}, "
+                  "\"inputs_hash\": {}, \"outputs_hash\": {}, \"message\": {},\n"
+                  " \"inputs\": {},\n \"outputs\": {}}}\n",
+                  JsonString(stage), JsonString(status), JsonString(NINATUNE_VERSION),
+                  tuners::JsonNumber(seconds), JsonString(inputs_hash),
+                  JsonString(tuners::HashText(outputs)), JsonString(message), JsonString(inputs),
+                  JsonString(outputs)));
+}
+
+// Removes DIR/<stage> for the stages after `failed`, when they are ninatune's (stamped).
+void RemoveDownstream(const fs::path& out, const std::vector<PipelineStage>& stages,
+                      std::size_t failed) {
+  for (std::size_t k = failed + 1; k < stages.size(); ++k) {
+    const fs::path dir = out / stages[k].name;
+    std::error_code ec;
+    if (fs::is_regular_file(dir / kStamp, ec)) fs::remove_all(dir, ec);
+    fs::remove_all(out / (stages[k].name + ".partial"), ec);
+  }
+}
+
+double Since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int RunPipeline(const RunArguments& args) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const PipelineConfig config = LoadPipelineConfig(args.pipeline);
+  const std::string out_dir =
+      args.out.empty() ? (fs::path("runs") / fs::path(args.pipeline).stem()).string() : args.out;
+  PrepareOutputDirectory(out_dir, "--out");
+  const fs::path out(out_dir);
+  PipelineSettings settings;
+  settings.out_dir = out_dir;
+  settings.threads = args.threads;
+  settings.quiet = args.quiet;
+  const std::vector<PipelineStage> stages = PipelineStages(config, settings);
+
+  fmt::print("ninatune run {} -> {}{}\n", args.pipeline, out_dir, args.force ? " (--force)" : "");
+  int ran = 0;
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const PipelineStage& stage = stages[k];
+    const fs::path stage_dir = out / stage.name;
+    const fs::path work = out / (stage.name + ".partial");
+    const auto start = std::chrono::steady_clock::now();
+    fmt::print("[{}/{}] {}: ", k + 1, stages.size(), stage.name);
+    std::fflush(stdout);
+
+    int code = 0;
+    std::string why, inputs, inputs_hash;
+    bool started = false;
+    try {
+      inputs = stage.inputs();
+      inputs_hash = tuners::HashText(inputs + "toolkit " + NINATUNE_VERSION);
+      if (!args.force && RecordedInputsHash(stage_dir) == inputs_hash) {
+        fmt::print("inputs unchanged, skipped ({})\n", stage_dir.string());
+        continue;
+      }
+      fmt::print("running\n");
+      std::fflush(stdout);
+      std::error_code ec;
+      fs::remove_all(work, ec);
+      fs::create_directories(work);
+      started = true;
+      code = stage.run(work.string());
+      if (code != 0) why = "see the messages above";
+    } catch (const core::InputError& e) {
+      code = kExitBadInput;
+      why = e.what();
+    } catch (const std::exception& e) {
+      code = kExitFailure;
+      why = e.what();
+    }
+    std::fflush(stdout);
+    if (!started) fmt::print("\n");
+    std::fflush(stdout);
+
+    std::error_code ec;
+    fs::remove_all(stage_dir, ec);
+    if (started) {
+      fs::rename(work, stage_dir, ec);
+      if (ec) {
+        code = kExitFailure;
+        why = "cannot rename " + work.string() + " to " + stage_dir.string() + ": " + ec.message();
+      }
+    }
+    if (code != 0) {
+      fs::create_directories(stage_dir, ec);
+      if (!ec) WriteStamp(stage_dir, stage.name, "failed", inputs, inputs_hash, Since(start), why);
+      RemoveDownstream(out, stages, k);
+      fmt::print(stderr, "ninatune run: stage '{}' failed (exit {}): {}\n", stage.name, code, why);
+      fmt::print(stderr,
+                 "ninatune run: stopped after {} of {} stages; nothing downstream of "
+                 "'{}' was written\n",
+                 k, stages.size(), stage.name);
+      return code;
+    }
+    WriteStamp(stage_dir, stage.name, "ok", inputs, inputs_hash, Since(start), "");
+    ++ran;
+    fmt::print("[{}/{}] {}: done in {:.1f} s -> {}\n", k + 1, stages.size(), stage.name,
+               Since(start), stage_dir.string());
+  }
+
+  fmt::print("\npipeline done in {:.1f} s ({} stage(s) ran, {} skipped)\n", Since(wall_start), ran,
+             stages.size() - ran);
+  fmt::print("exported gains: {}\n", (out / "export").string());
+  std::vector<std::string> exported;
+  for (const auto& e : fs::directory_iterator(out / "export")) {
+    if (e.path().filename() != kStamp && e.path().filename() != "export.json") {
+      exported.push_back(e.path().string());
+    }
+  }
+  std::sort(exported.begin(), exported.end());
+  for (const std::string& path : exported) fmt::print("  {}\n", path);
+  fmt::print("report: {}\n", (out / "report" / "index.html").string());
+  return 0;
+}
+
+CommandRunner RegisterRun(CLI::App& app) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* cmd =
+      app.add_subcommand("run", "Run the whole chain: identify, tune, verify, export, report");
+  cmd->add_option("pipeline", args->pipeline,
+                  "Pipeline file (YAML), e.g. configs/pipeline/rig.yaml")
+      ->required();
+  cmd->add_option("--out", args->out, "Output directory (default: runs/<pipeline name>)");
+  cmd->add_flag("--force", args->force, "Rerun every stage, even when its inputs are unchanged");
+  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", args->quiet, "No tuner progress lines");
+  return [args] { return RunPipeline(*args); };
+}
+
+const CommandRegistration kRegistration{"run", &RegisterRun};
+
+}  // namespace
+}  // namespace ninatune::app

@@ -1,0 +1,235 @@
+// `ninatune run` end to end on a trimmed example (issue 6): the first 4 s of the example
+// estimation log and 3 s of the validation log, and the seconds-long tuning problem of
+// configs/pipeline/rig_tune_quick.yaml (6 evaluations on one 11 s scenario).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "tests/app/cli_runner.h"
+
+namespace ninatune {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::FreshDirectory;
+using testing::RunNinatune;
+using testing::SourcePath;
+
+// Comment lines, the header and the first `rows` samples of `from`.
+void WriteTrimmedLog(const std::string& from, const fs::path& to, int rows) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  std::string line;
+  int data = 0;
+  bool header_seen = false;
+  while (std::getline(in, line) && data < rows) {
+    if (!line.empty() && line[0] == '#') {
+      out << line << "\n";
+    } else if (!header_seen) {
+      header_seen = true;
+      out << line << "\n";
+    } else {
+      out << line << "\n";
+      ++data;
+    }
+  }
+}
+
+// A trimmed pipeline in `dir`: the short logs, then pipeline.yaml with the export `formats`
+// (to change one input between runs).
+fs::path WriteTrimmedPipeline(const fs::path& dir,
+                              const std::string& formats = "[yaml, c-header]") {
+  WriteTrimmedLog(SourcePath("configs/examples/rig_2kg_estimation.csv"), dir / "estimation.csv",
+                  4000);
+  WriteTrimmedLog(SourcePath("configs/examples/rig_2kg_validation.csv"), dir / "validation.csv",
+                  3000);
+  const fs::path pipeline = dir / "pipeline.yaml";
+  std::ofstream(pipeline) << "pipeline:\n"
+                          << "  identify:\n"
+                          << "    model: rig\n"
+                          << "    logs: [estimation.csv]\n"
+                          << "    validate: [validation.csv]\n"
+                          << "  tune:\n"
+                          << "    problem: " << SourcePath("configs/pipeline/rig_tune_quick.yaml")
+                          << "\n"
+                          << "    max_evals: 6\n"
+                          << "  verify: {}\n"
+                          << "  export:\n"
+                          << "    formats: " << formats << "\n";
+  return pipeline;
+}
+
+int CountOccurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1))
+    ++n;
+  return n;
+}
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// One trimmed run shared by the tests of the suite (each run costs a few seconds).
+class RunPipelineTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(FreshDirectory("run_pipeline"));
+    pipeline_ = new fs::path(WriteTrimmedPipeline(*dir_));
+    out_ = new fs::path(*dir_ / "out");
+    first_ = new testing::CliResult(
+        RunNinatune("run " + pipeline_->string() + " --out " + out_->string() + " --quiet"));
+  }
+  static void TearDownTestSuite() {
+    delete first_;
+    delete out_;
+    delete pipeline_;
+    delete dir_;
+  }
+  static fs::path* dir_;
+  static fs::path* pipeline_;
+  static fs::path* out_;
+  static testing::CliResult* first_;
+};
+
+fs::path* RunPipelineTest::dir_ = nullptr;
+fs::path* RunPipelineTest::pipeline_ = nullptr;
+fs::path* RunPipelineTest::out_ = nullptr;
+testing::CliResult* RunPipelineTest::first_ = nullptr;
+
+TEST_F(RunPipelineTest, TrimmedExampleProducesEveryStagesFiles) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const fs::path& out = *out_;
+  for (const char* file :
+       {"identify/plant.yaml", "identify/identify.json", "identify/validation_validation.csv",
+        "tune/gains.yaml", "tune/history.jsonl", "tune/tune.json", "tune/trace_start.csv",
+        "tune/trace_tuned.csv", "verify/verification.json", "export/gains.yaml",
+        "export/ninatune_gains.h", "export/export.json", "report/index.html", "report/report.md",
+        "report/convergence.png", "report/tracking.png", "report/torque.png",
+        "report/correlation.png", "report/validation_validation.png"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file << "\n" << first_->output;
+  }
+  for (const char* stage : {"identify", "tune", "verify", "export", "report"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / stage / "stage.json")) << stage;
+    EXPECT_FALSE(fs::exists(out / (std::string(stage) + ".partial"))) << stage;
+  }
+  // The plant file is the identified one, and the exported gains carry provenance.
+  EXPECT_NE(ReadAll(out / "identify/plant.yaml").find("identification"), std::string::npos);
+  EXPECT_NE(ReadAll(out / "export/gains.yaml").find("provenance"), std::string::npos);
+  EXPECT_NE(ReadAll(out / "export/ninatune_gains.h").find("static const"), std::string::npos);
+  // The end of the output says where the gains and the report are.
+  EXPECT_NE(first_->output.find("exported gains: " + (out / "export").string()), std::string::npos);
+  EXPECT_NE(first_->output.find("report: " + (out / "report" / "index.html").string()),
+            std::string::npos);
+}
+
+TEST_F(RunPipelineTest, UnchangedRerunSkipsEveryStageAndForceRerunsAll) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const fs::path gains = *out_ / "tune" / "gains.yaml";
+  const auto written = fs::last_write_time(gains);
+  const testing::CliResult again =
+      RunNinatune("run " + pipeline_->string() + " --out " + out_->string() + " --quiet");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(CountOccurrences(again.output, "inputs unchanged, skipped"), 5) << again.output;
+  EXPECT_NE(again.output.find("0 stage(s) ran, 5 skipped"), std::string::npos) << again.output;
+  EXPECT_EQ(fs::last_write_time(gains), written);
+
+  const testing::CliResult forced =
+      RunNinatune("run " + pipeline_->string() + " --out " + out_->string() + " --quiet --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_EQ(CountOccurrences(forced.output, "skipped ("), 0) << forced.output;
+  EXPECT_NE(forced.output.find("5 stage(s) ran, 0 skipped"), std::string::npos) << forced.output;
+}
+
+TEST_F(RunPipelineTest, ChangedExportSettingRerunsOnlyExportAndReport) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const fs::path dir = FreshDirectory("run_pipeline_changed");
+  fs::copy(*out_, dir / "out", fs::copy_options::recursive);
+  const fs::path pipeline = WriteTrimmedPipeline(dir, "[yaml, json]");
+  // Same log contents and problem: identify, tune and verify stay as they are.
+  const testing::CliResult r =
+      RunNinatune("run " + pipeline.string() + " --out " + (dir / "out").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("identify: inputs unchanged"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tune: inputs unchanged"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("export: running"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("report: running"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir / "out/export/gains.json"));
+  EXPECT_FALSE(fs::exists(dir / "out/export/ninatune_gains.h"));
+}
+
+TEST_F(RunPipelineTest, ReportReferencesOnlyFilesThatExist) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const fs::path report = *out_ / "report";
+  const std::string page = ReadAll(report / "index.html");
+  const std::regex reference(R"re((?:src|href)="([^"]+)")re");
+  std::set<std::string> images;
+  int count = 0;
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), reference);
+       it != std::sregex_iterator(); ++it) {
+    const std::string target = (*it)[1];
+    ASSERT_EQ(target.find("://"), std::string::npos) << "not self-contained: " << target;
+    EXPECT_TRUE(fs::is_regular_file(report / target)) << target;
+    if (target.ends_with(".png")) images.insert(target);
+    ++count;
+  }
+  EXPECT_GE(images.size(), 5u);
+  EXPECT_GT(count, 5);
+  // Every PNG beside the page is shown by it, and the Markdown twin shows the same figures.
+  const std::string markdown = ReadAll(report / "report.md");
+  for (const auto& e : fs::directory_iterator(report)) {
+    if (e.path().extension() != ".png") continue;
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(images.count(name), 1u) << name;
+    EXPECT_NE(markdown.find("](" + name + ")"), std::string::npos) << name;
+  }
+  for (const char* section :
+       {"Logs and their checks", "95 % interval", "Correlation matrix", "fit %", "Tuning problem",
+        "Convergence", "Before and after", "Theorem 2", "Sampled mode", "provenance"}) {
+    EXPECT_NE(page.find(section), std::string::npos) << section;
+    EXPECT_NE(markdown.find(section), std::string::npos) << section;
+  }
+}
+
+TEST(RunPipelineFailureTest, BrokenLogStopsAtIdentifyWithExit2AndWritesNothingDownstream) {
+  const fs::path dir = FreshDirectory("run_pipeline_broken");
+  const fs::path pipeline = WriteTrimmedPipeline(dir);
+  {
+    // Time goes backwards in row 3 of the estimation log.
+    std::ofstream(dir / "estimation.csv") << "# gear_ratio: 50\n"
+                                          << "t,q_load,q_motor,tau_motor,tau_load\n"
+                                          << "0,0,0,0,0\n0.001,0,0,0,0\n0.0005,0,0,0,0\n";
+  }
+  const fs::path out = dir / "out";
+  const testing::CliResult r =
+      RunNinatune("run " + pipeline.string() + " --out " + out.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("stage 'identify' failed (exit 2)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("estimation.csv"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "identify" / "plant.yaml"));
+  for (const char* stage : {"tune", "verify", "export", "report"}) {
+    EXPECT_FALSE(fs::exists(out / stage)) << stage;
+  }
+}
+
+TEST(RunPipelineFailureTest, BadPipelineFileIsExit2NamingTheKey) {
+  const fs::path dir = FreshDirectory("run_pipeline_bad_file");
+  std::ofstream(dir / "pipeline.yaml") << "pipeline:\n  identify: {logs: [missing.csv]}\n"
+                                          "  tune: {problem: x.yaml}\n";
+  const testing::CliResult r =
+      RunNinatune("run " + (dir / "pipeline.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("missing.csv"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "identify"));
+}
+
+}  // namespace
+}  // namespace ninatune
