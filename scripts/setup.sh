@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   # figures in reports/ (Debian's matplotlib, run with /usr/bin/python3)
   python3 python3-matplotlib python3-numpy
+  # the report's browser check (headless)
+  chromium
 )
 
 missing=()
