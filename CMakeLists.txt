@@ -80,6 +80,11 @@ add_subdirectory(identification)
 add_subdirectory(tuners)
 add_subdirectory(src/app)
 
+option(NINATUNE_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(NINATUNE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+
 if(NINATUNE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

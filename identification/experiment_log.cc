@@ -56,7 +56,7 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
   const io::NumericCsv csv = io::ParseNumericCsv(text, source_name, /*allow_non_finite=*/true);
   ExperimentLog log;
   log.source = source_name;
-  log.metadata = ReadMetadata(text);
+  log.metadata = ReadMetadata(std::string(io::StripUtf8Bom(text)));
   const std::size_t rows = csv.num_rows();
 
   auto column_for = [&](const std::string& signal) {

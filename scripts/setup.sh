@@ -14,6 +14,8 @@ packages=(
   python3 python3-matplotlib python3-numpy
   # the report's browser check (headless)
   chromium
+  # libFuzzer targets (scripts/fuzz.sh): clang with its sanitizer and fuzzer runtimes
+  clang libclang-rt-14-dev
 )
 
 missing=()

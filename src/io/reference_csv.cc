@@ -48,6 +48,12 @@ std::optional<double> ParseCell(std::string_view cell) {
 
 }  // namespace
 
+std::string_view StripUtf8Bom(std::string_view text) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
+  return text;
+}
+
 int NumericCsv::ColumnIndex(const std::string& name) const {
   const auto it = std::find(columns.begin(), columns.end(), name);
   return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
@@ -68,7 +74,8 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_na
                            bool allow_non_finite) {
   NumericCsv table;
   table.source = source_name;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheet exports write one) is not part of the first line.
+  std::istringstream in{std::string(StripUtf8Bom(text))};
   std::string raw;
   int line_number = 0;
   bool have_header = false;
@@ -77,6 +84,20 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_na
     const std::string_view line = Trim(raw);
     if (!have_header) {
       if (line.empty() || line.front() == '#') continue;
+      // A header without commas but with semicolons or tabs is another delimiter, not one
+      // column named "t;q_load;...": say so instead of failing on the first row.
+      if (line.find(',') == std::string_view::npos) {
+        for (const auto& [delimiter, name] : {std::pair<char, const char*>{';', "semicolons"},
+                                              std::pair<char, const char*>{'\t', "tabs"}}) {
+          if (line.find(delimiter) != std::string_view::npos) {
+            throw core::InputError(
+                source_name, line_number, "",
+                fmt::format("the header '{}' is separated by {}; expected comma-separated "
+                            "columns (export the file as CSV with ',' and '.' for decimals)",
+                            line, name));
+          }
+        }
+      }
       std::set<std::string> seen;
       for (const std::string_view cell : SplitCells(line)) {
         const std::string name(cell);

@@ -3,10 +3,12 @@
 //
 // Format: optional comment lines starting with '#' (and blank lines) before the header; one
 // header row of unique, non-empty column names; then rows of exactly as many comma-separated
-// numbers. Whitespace around cells is ignored; '\r\n' line ends are accepted.
+// numbers. Whitespace around cells is ignored; '\r\n' line ends and a leading UTF-8 byte-order
+// mark are accepted; a header separated by ';' or tabs is rejected as such.
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "src/controllers/reference.h"
@@ -32,6 +34,9 @@ NumericCsv ReadNumericCsv(const std::string& path, bool allow_non_finite = false
 // Same, from text; `source_name` stands for the file name in messages.
 NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_name,
                            bool allow_non_finite = false);
+
+// `text` without a leading UTF-8 byte-order mark (EF BB BF), if it has one.
+std::string_view StripUtf8Bom(std::string_view text);
 
 // A reference table from the columns `t` (s, strictly increasing, at least two rows) and
 // `column` (rad) of the CSV file `path`; other columns are ignored.

@@ -1,6 +1,7 @@
 #include "src/io/yaml_reader.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -156,6 +158,59 @@ YamlNode FromDocuments(std::vector<YAML::Node> documents, const std::string& fil
   return YamlNodeAccess::Make(documents[0], file, "", LineOf(documents[0].Mark(), 1));
 }
 
+// yaml-cpp 0.7's LoadAll loops forever, allocating, on a stray flow entry at document level
+// (",", "{a: 1}, b": jbeder/yaml-cpp#1040, fixed upstream by PR #1319 after 0.7): the parser
+// reports an empty document without consuming the token, again and again. This handler walks
+// the same events first and stops at the second document that starts where the previous one
+// did, which no real stream does. Found by tests/fuzz/yaml_loaders_fuzzer.
+class StuckParserGuard : public YAML::EventHandler {
+ public:
+  // The mark of the document start that repeated, once the parser is stuck.
+  const std::optional<YAML::Mark>& stuck_at() const { return stuck_at_; }
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (previous_ && previous_->pos == mark.pos && events_since_start_ <= 1) stuck_at_ = mark;
+    previous_ = mark;
+    events_since_start_ = 0;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { ++events_since_start_; }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { ++events_since_start_; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {
+    ++events_since_start_;
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    ++events_since_start_;
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    ++events_since_start_;
+  }
+  void OnMapEnd() override {}
+
+ private:
+  std::optional<YAML::Mark> previous_;
+  std::optional<YAML::Mark> stuck_at_;
+  int events_since_start_ = 0;
+};
+
+// Throws core::InputError where yaml-cpp would loop (see StuckParserGuard); other syntax
+// errors surface as YAML::Exception, as from LoadAll.
+void RejectInputsThatHangTheParser(const std::string& text, const std::string& source_name) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  StuckParserGuard guard;
+  while (parser.HandleNextDocument(guard)) {
+    if (guard.stuck_at()) {
+      throw core::InputError(source_name, LineOf(*guard.stuck_at(), 0), "",
+                             "YAML syntax error: unexpected ',' outside a flow collection "
+                             "([...] or {...})");
+    }
+  }
+}
+
 }  // namespace
 
 std::string NumberRule::Problem(double value) const {
@@ -199,6 +254,7 @@ YamlNode YamlNode::LoadFile(const std::string& path) {
 YamlNode YamlNode::Parse(const std::string& text, const std::string& source_name) {
   std::vector<YAML::Node> documents;
   try {
+    RejectInputsThatHangTheParser(text, source_name);
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw core::InputError(source_name, LineOf(e.mark, 0), "",

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz) with clang in build-fuzz/ and runs each for
+# SECONDS (default 60) on a scratch copy of its seed corpus. Prints the executions per
+# target; exits non-zero if any target crashed (the crashing input is copied to
+# tests/fuzz/crashers/<target>/, where tests/io/fuzz_regression_test.cc replays it).
+# Needs: clang, libclang-rt-14-dev (libFuzzer and the sanitizer runtimes).
+set -euo pipefail
+seconds="${1:-60}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${NINATUNE_FUZZ_BUILD_DIR:-${root}/build-fuzz}"
+targets=(rig_log yaml_loaders experiment_spec)
+
+CC=clang CXX=clang++ cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DNINATUNE_BUILD_FUZZERS=ON -DNINATUNE_BUILD_TESTS=OFF -DNINATUNE_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "${build}" --target "${targets[@]/%/_fuzzer}"
+
+work="$(mktemp -d)"
+trap 'rm -rf "${work}"' EXIT
+status=0
+total=0
+for target in "${targets[@]}"; do
+  corpus="${work}/${target}"
+  artifacts="${work}/${target}_artifacts/"
+  mkdir -p "${corpus}" "${artifacts}"
+  cp "${root}/tests/fuzz/corpus/${target}/"* "${corpus}/"
+  log="${work}/${target}.log"
+  set +e
+  (cd "${work}" && "${build}/tests/fuzz/${target}_fuzzer" "${corpus}" \
+     -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+     -artifact_prefix="${artifacts}" >"${log}" 2>&1)
+  rc=$?
+  set -e
+  runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "${log}" | grep -o '[0-9]*$' | tail -1)"
+  if [[ -z "${runs}" ]]; then
+    runs="$(grep -o '^#[0-9]*[[:space:]]*DONE' "${log}" | grep -o '[0-9]*' | tail -1)"
+  fi
+  runs="${runs:-0}"
+  total=$((total + runs))
+  if [[ ${rc} -ne 0 ]] || compgen -G "${artifacts}*" >/dev/null; then
+    status=1
+    mkdir -p "${root}/tests/fuzz/crashers/${target}"
+    cp "${artifacts}"* "${root}/tests/fuzz/crashers/${target}/" 2>/dev/null || true
+    echo "${target}: CRASH after ${runs} executions (exit ${rc}); input kept in tests/fuzz/crashers/${target}/"
+    grep -m1 -A20 -E 'ERROR: |runtime error|deadly signal|terminate called' "${log}" || tail -30 "${log}"
+  else
+    echo "${target}: ${runs} executions in ${seconds} s, no crash"
+  fi
+done
+echo "total: ${total} executions"
+exit "${status}"

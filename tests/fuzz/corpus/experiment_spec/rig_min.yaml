@@ -1,0 +1,2 @@
+identification:
+  model: rig

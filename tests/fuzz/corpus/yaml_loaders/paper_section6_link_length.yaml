@@ -1,0 +1,12 @@
+# The paper's Section 6.3, Figure 9: NINA on the Section 6 sinusoid with the arm's
+# link length scaled by 0.8, 1.0 and 1.2 (link_length_scale; the controller keeps its nominal gains and
+# its nominal k_s, k_d in Eq. (51)). CVODE at rtol 1e-6.
+# Regenerate: ninatune compare --config configs/paper/section6_link_length.yaml --out DIR
+compare:
+  name: section6_link_length
+  plant: ../plants/two_link_table1.yaml
+  scenario: ../scenarios/section6_sinusoid.yaml
+  integrator: {kind: cvode, rtol: 1.0e-6, atol: 1.0e-8}
+  sweep: {parameter: link_length_scale, values: [0.8, 1.0, 1.2]}
+  controllers:
+    - {name: nina, gains: ../gains/two_link_table2.yaml}
