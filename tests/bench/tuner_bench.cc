@@ -2,10 +2,9 @@
 // 2 threads on configs/tune/two_link.yaml and their ratio (target >= 1.8x on 2 cores), and
 // the wall time of the shipped rig problem (target: under 2 minutes on 2 cores).
 //
-// ninatune_bench links only ninatune::io and ninatune::simulation (tests/CMakeLists.txt), not
-// ninatune::tuners, so these benchmarks run the ninatune executable as a user would and read
-// the figures it prints ("search: X s, Y evaluations/s at N thread(s)"). The executable is
-// $NINATUNE_BINARY, else <source>/build/src/app/ninatune.
+// These benchmarks run the ninatune executable as a user would and read the figures it
+// prints ("search: X s, Y evaluations/s at N thread(s)"), so they measure the whole command.
+// The executable is $NINATUNE_BINARY, else <source>/build/src/app/ninatune.
 //
 //   build/tests/ninatune_bench --benchmark_filter='Tune'
 #include <benchmark/benchmark.h>
