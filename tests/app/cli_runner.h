@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace ninatune::testing {
 
@@ -33,9 +34,11 @@ inline std::string SourcePath(const std::string& relative) {
   return std::string(NINATUNE_SOURCE_DIR) + "/" + relative;
 }
 
-// A fresh, empty directory for one test.
+// A fresh, empty directory for one test. The process id keeps tests that ctest runs in
+// parallel (one process per test) out of each other's way.
 inline std::filesystem::path FreshDirectory(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ninatune_cli_" + name);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("ninatune_cli_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <string>
 
@@ -48,7 +49,7 @@ ExcitationSpec ShortExcitation(bool noisy) {
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("ninatune_id_" + name);
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("ninatune_id_" + name + "_" + std::to_string(getpid()));
   std::ofstream(path) << text;
   return path.string();
 }

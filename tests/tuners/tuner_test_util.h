@@ -2,6 +2,7 @@
 // 1 s scenarios, a handful of evaluations (tests are fast; speed is for benchmarks).
 #pragma once
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -13,7 +14,7 @@ inline std::string Source(const std::string& relative) {
 }
 
 inline std::filesystem::path TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("ninatune_tuners_" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("ninatune_tuners_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
