@@ -56,7 +56,10 @@ target_compile_options(ninatune_warnings INTERFACE
   $<$<BOOL:${NINATUNE_WERROR}>:-Werror>)
 if(NINATUNE_SANITIZE)
   target_compile_options(ninatune_warnings INTERFACE
-    -fsanitize=${NINATUNE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    -fsanitize=${NINATUNE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
+    # g++ 12 with sanitizers reports false -Wmaybe-uninitialized inside std::regex's
+    # std::function members (libstdc++ headers), which -Werror would turn into a failure.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(ninatune_warnings INTERFACE -fsanitize=${NINATUNE_SANITIZE})
 endif()
 
