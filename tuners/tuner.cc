@@ -15,6 +15,7 @@
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/tuning_history.h"
+#include "tuners/split_mix64.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -24,17 +25,6 @@ using Clock = std::chrono::steady_clock;
 // Thrown inside the evaluation when a budget is spent; turned into an NLopt forced stop.
 struct BudgetSpent {};
 
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t Next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double Uniform() { return (static_cast<double>(Next() >> 11) + 0.5) * 0x1.0p-53; }
-  std::uint64_t Below(std::uint64_t n) { return Next() % n; }
-};
 
 // Latin hypercube: `count` points, each dimension's strata permuted by Fisher-Yates.
 std::vector<std::vector<double>> LatinHypercube(int count, const std::vector<double>& lower,

@@ -11,6 +11,7 @@
 #include "src/io/scenario_file.h"
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
+#include "tuners/split_mix64.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -89,22 +90,6 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   }
 }
 
-// splitmix64: a tiny, portable, seeded generator (std distributions are not portable).
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t Next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double Uniform() { return (static_cast<double>(Next() >> 11) + 0.5) * 0x1.0p-53; }
-  double Normal() {  // Box-Muller, one value per call
-    const double u1 = Uniform();
-    const double u2 = Uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);
-  }
-};
 
 // Plants drawn from N(nominal, covariance) in parameter order; invalid draws are redrawn.
 std::vector<models::FlexiblePlant> SamplePlants(const io::PlantFile& file,
