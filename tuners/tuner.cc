@@ -83,6 +83,20 @@ std::string FailureSummary(const FailureCounts& f) {
   return out.empty() ? "0" : fmt::format("{} ({})", total, out);
 }
 
+std::string NloptResultName(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "stopval_reached";
+    case nlopt::FTOL_REACHED: return "ftol_reached";
+    case nlopt::XTOL_REACHED: return "xtol_reached";
+    case nlopt::MAXEVAL_REACHED: return "maxeval_reached";
+    case nlopt::MAXTIME_REACHED: return "maxtime_reached";
+    case nlopt::ROUNDOFF_LIMITED: return "roundoff_limited";
+    case nlopt::FORCED_STOP: return "forced_stop";
+    default: return "failure";
+  }
+}
+
 class Search {
  public:
   Search(const TuningProblem& problem, const TuneOptions& options, BatchEvaluator& evaluator)
@@ -137,6 +151,7 @@ class Search {
     result.replayed = replayed_;
     result.simulations = simulations_;
     result.failures = failures_;
+    result.optimizer_stops = optimizer_stops_;
     result.start_controller = ApplyDecision(problem_, result.start_x);
     result.start_evaluation = EvaluateController(problem_, result.start_controller, evaluator_);
     const PointRecord* best = BestFeasible();
@@ -365,14 +380,19 @@ class Search {
     opt->add_inequality_mconstraint(&Search::Constraints, &cb, std::vector<double>(m, 0.0));
     (void)n;
     double f = 0.0;
+    std::string outcome;
     try {
-      opt->optimize(x, f);
+      outcome = NloptResultName(opt->optimize(x, f));
     } catch (const nlopt::forced_stop&) {
+      outcome = "forced_stop";
     } catch (const nlopt::roundoff_limited&) {
+      outcome = "roundoff_limited";
     } catch (const std::runtime_error&) {
       // NLopt's generic failure after a forced stop or an internal limit; our own records are
       // the result, so nothing is lost.
+      outcome = "failure";
     }
+    optimizer_stops_.push_back(std::string(stage) + ": " + outcome);
     if (cb.error) std::rethrow_exception(cb.error);
     if (cb.budget_spent) throw BudgetSpent{};
   }
@@ -442,6 +462,7 @@ class Search {
   FailureCounts failures_{};
   int replayed_ = 0;
   std::string stop_reason_ = "max_evals";
+  std::vector<std::string> optimizer_stops_;
 };
 
 }  // namespace
@@ -496,6 +517,19 @@ std::string StabilityYaml(const controllers::ControllerConfig& controller,
 
 std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
                            const std::string& toolkit_version) {
+  // Typed numerical outcomes with counts: failed simulations by kind, NLopt stops by kind.
+  std::string failures = "{";
+  for (std::size_t k = 1; k < result.failures.size(); ++k) {
+    failures += fmt::format("{}{}: {}", k == 1 ? "" : ", ",
+                            simulation::StatusName(static_cast<simulation::SimulationStatus>(k)),
+                            result.failures[k]);
+  }
+  failures += "}";
+  std::string stops = "{";
+  for (const auto& [name, count] : CountOptimizerStops(result.optimizer_stops)) {
+    stops += fmt::format("{}{}: {}", stops.size() == 1 ? "" : ", ", name, count);
+  }
+  stops += "}";
   return fmt::format(
       "tool: ninatune tune\n"
       "toolkit_version: {}\n"
@@ -510,14 +544,27 @@ std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& resul
       "stop_reason: {}\n"
       "objective: {}\n"
       "start_objective: {}\n"
-      "status: {}\n",
+      "status: {}\n"
+      "simulations: {}\n"
+      "simulation_failures: {}\n"
+      "optimizer_stops: {}\n",
       io::QuoteYamlString(toolkit_version), io::QuoteYamlString(problem.source),
       io::QuoteYamlString(result.problem_hash), io::QuoteYamlString(problem.plant_path),
       io::QuoteYamlString(HashText(problem.plant_text)),
       io::QuoteYamlString(problem.start_gains_path), result.seed, result.evaluations,
       result.best_index, result.stop_reason, io::FormatDouble(result.best_evaluation.cost),
       io::FormatDouble(result.start_evaluation.cost),
-      result.status == TuneStatus::kSuccess ? "success" : "infeasible");
+      result.status == TuneStatus::kSuccess ? "success" : "infeasible", result.simulations,
+      failures, stops);
+}
+
+std::map<std::string, int> CountOptimizerStops(const std::vector<std::string>& stops) {
+  std::map<std::string, int> counts;
+  for (const std::string& s : stops) {
+    const std::size_t colon = s.find(": ");
+    ++counts[colon == std::string::npos ? s : s.substr(colon + 2)];
+  }
+  return counts;
 }
 
 }  // namespace ninatune::tuners

@@ -38,6 +38,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,11 @@ struct TuneResult {
   int best_index = -1;
   long simulations = 0;
   FailureCounts failures{};
+  // How each NLopt stage ended, in stage order: "isres: maxeval_reached",
+  // "cobyla: roundoff_limited", "cobyla: forced_stop" (our budget), "auglag_bobyqa: failure".
+  // A roundoff or failure stop loses nothing (the recorded points are the result) but is
+  // reported, with counts, in the summary and the provenance.
+  std::vector<std::string> optimizer_stops;
   double search_seconds = 0.0;  // the search itself (without the final re-check)
   double wall_seconds = 0.0;
   std::string problem_hash;
@@ -99,6 +105,9 @@ CandidateEvaluation EvaluateController(const TuningProblem& problem,
 // `provenance` block as YAML maps.
 std::string StabilityYaml(const controllers::ControllerConfig& controller,
                           const CandidateEvaluation& evaluation, double required_margin);
+// Counts of the optimizer stops by outcome ("maxeval_reached": 2, "roundoff_limited": 1).
+std::map<std::string, int> CountOptimizerStops(const std::vector<std::string>& stops);
+
 std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
                            const std::string& toolkit_version);
 

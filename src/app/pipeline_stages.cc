@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "identification/identify.h"
+#include "src/app/evaluator.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
@@ -258,7 +259,7 @@ int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::
   options.max_evals = c.max_evals;
   options.history_path = Path(work, "history.jsonl");
   options.progress_stream = s.quiet ? nullptr : stderr;
-  const auto evaluator = tuners::MakeOpenMpEvaluator(s.threads);
+  const auto evaluator = MakeEvaluator(s.threads);
   fmt::print("  {} decision variables, {} scenarios, budget {} evaluations, {} thread(s)\n",
              tuners::Dimension(problem), problem.scenarios.size(),
              c.max_evals ? *c.max_evals : problem.search.max_evals, evaluator->threads());
@@ -378,7 +379,7 @@ std::string VerifyInputs(const PipelineConfig& c, const PipelineSettings& s) {
 int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std::string& work) {
   const io::GainsFile gains = io::LoadGainsFile(GainsPath(s));
   const tuners::TuningProblem problem = VerifyProblem(c, s, gains);
-  const auto evaluator = tuners::MakeOpenMpEvaluator(s.threads);
+  const auto evaluator = MakeEvaluator(s.threads);
   const tuners::VerificationReport r =
       tuners::VerifyGains(problem, gains.controller, c.sample_time, *evaluator);
   io::WriteFileAtomically(Path(work, "verification.json"), tuners::VerificationJson(r));

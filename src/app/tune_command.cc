@@ -15,6 +15,7 @@
 #include <filesystem>
 
 #include "src/app/commands.h"
+#include "src/app/evaluator.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tuners/batch_evaluator.h"
@@ -90,7 +91,7 @@ int RunTune(const TuneArguments& args) {
   options.history_path = args.history.empty() ? args.out + ".history.jsonl" : args.history;
   options.resume = args.resume;
   options.progress_stream = args.quiet ? nullptr : stderr;
-  const auto evaluator = tuners::MakeOpenMpEvaluator(args.threads);
+  const auto evaluator = MakeEvaluator(args.threads);
   const tuners::TuneResult result = tuners::Tune(problem, options, *evaluator);
 
   io::GainsFile gains;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "src/app/commands.h"
+#include "src/app/evaluator.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
@@ -39,7 +40,7 @@ int RunVerify(const VerifyArguments& args) {
                                        args.plant, models::NumJoints(problem.plant),
                                        gains.controller.num_joints()));
   }
-  const auto evaluator = tuners::MakeOpenMpEvaluator(args.threads);
+  const auto evaluator = MakeEvaluator(args.threads);
   std::optional<double> tc;
   if (args.sample_time > 0.0) tc = args.sample_time;
   const tuners::VerificationReport r =
