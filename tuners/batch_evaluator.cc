@@ -14,13 +14,18 @@ class OpenMpEvaluator final : public BatchEvaluator {
 
   std::vector<ScenarioOutcome> Evaluate(const TuningProblem& problem,
                                         const std::vector<EvaluationJob>& jobs,
-                                        const std::function<void(long)>& on_job_done) override {
+                                        const std::function<void(long)>& on_job_done,
+                                        const std::atomic<bool>* cancel) override {
     std::atomic<long> done{0};
     std::vector<ScenarioOutcome> outcomes(jobs.size());
     std::vector<std::exception_ptr> errors(jobs.size());
     const long n = static_cast<long>(jobs.size());
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
     for (long i = 0; i < n; ++i) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
+        outcomes[i].cancelled = true;
+        continue;
+      }
       try {
         outcomes[i] = EvaluateScenario(problem, *jobs[i].controller, *jobs[i].scenario,
                                        problem.simulation);

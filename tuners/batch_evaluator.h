@@ -11,6 +11,7 @@
 // any thread count.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -31,10 +32,19 @@ class BatchEvaluator {
   // outcome); an exception (bad input, out of memory) is rethrown on the calling thread.
   // `on_job_done(jobs finished so far)` is called now and then from the calling thread while
   // the batch runs (for progress lines; it must not influence results).
+  // `cancel` (may be null; set from a signal handler): once it reads true, jobs not yet
+  // started are not run and come back with `cancelled` set; running jobs finish.
   virtual std::vector<ScenarioOutcome> Evaluate(
       const TuningProblem& problem, const std::vector<EvaluationJob>& jobs,
-      const std::function<void(long)>& on_job_done = {}) = 0;
+      const std::function<void(long)>& on_job_done = {},
+      const std::atomic<bool>* cancel = nullptr) = 0;
+  // Every process of the run gets the value of the output process (rank 0): the way a
+  // decision that depends on local state (wall time, a signal) stays the same everywhere.
+  // Without MPI: `value`.
+  virtual bool Agree(bool value) { return value; }
+  // OpenMP threads per process, and processes (MPI ranks; 1 without MPI).
   virtual int threads() const = 0;
+  virtual int processes() const { return 1; }
 };
 
 // OpenMP over the jobs (dynamic schedule, one job at a time). `threads` <= 0: OpenMP's

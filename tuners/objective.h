@@ -50,6 +50,7 @@ struct ScenarioOutcome {
   std::vector<double> max_abs_error_deg;  // max |e| after t_M1, deg
   double wall_seconds = 0.0;
   long steps = 0;
+  bool cancelled = false;  // not run: the batch was cancelled (BatchEvaluator::Evaluate)
 };
 
 // Runs one scenario and scores it. Pure: safe to call from several threads.

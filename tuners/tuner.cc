@@ -24,6 +24,8 @@ using Clock = std::chrono::steady_clock;
 
 // Thrown inside the evaluation when a budget is spent; turned into an NLopt forced stop.
 struct BudgetSpent {};
+// Thrown inside the evaluation when TuneOptions::stop was set; ends the search.
+struct Interrupted {};
 
 
 // Latin hypercube: `count` points, each dimension's strata permuted by Fisher-Yates.
@@ -140,6 +142,8 @@ class Search {
       }
       stop_reason_ = "stages_done";
     } catch (const BudgetSpent&) {
+    } catch (const Interrupted&) {
+      stop_reason_ = "interrupted";
     }
     if (history_ != nullptr) std::fclose(history_);
     history_ = nullptr;
@@ -152,6 +156,12 @@ class Search {
     result.simulations = simulations_;
     result.failures = failures_;
     result.optimizer_stops = optimizer_stops_;
+    if (stop_reason_ == "interrupted") {
+      result.status = TuneStatus::kInterrupted;
+      result.message = fmt::format("interrupted after {} evaluations", points_.size());
+      result.wall_seconds = Seconds();
+      return result;
+    }
     result.start_controller = ApplyDecision(problem_, result.start_x);
     result.start_evaluation = EvaluateController(problem_, result.start_controller, evaluator_);
     const PointRecord* best = BestFeasible();
@@ -205,13 +215,17 @@ class Search {
                                          const std::string& stage) {
     std::vector<PointRecord> out;
     std::vector<std::vector<double>> live;
-    std::vector<std::size_t> live_slot;
+    // Decisions from local state (a signal, the clock) go through Agree, so every process of
+    // a distributed run takes the same branch.
+    if (evaluator_.Agree(options_.stop != nullptr && options_.stop->load())) throw Interrupted{};
+    const bool out_of_time = problem_.search.wall_time > 0.0 &&
+                             evaluator_.Agree(Seconds() > problem_.search.wall_time);
     for (const std::vector<double>& x : xs) {
       if (static_cast<int>(points_.size() + live.size()) >= max_evals_) {
         stop_reason_ = "max_evals";
         break;
       }
-      if (problem_.search.wall_time > 0.0 && Seconds() > problem_.search.wall_time) {
+      if (out_of_time) {
         stop_reason_ = "wall_time";
         break;
       }
@@ -239,14 +253,24 @@ class Search {
         for (const TuningScenario& s : problem_.scenarios) jobs.push_back({&c, &s});
       }
       const long sims_before = simulations_;
-      std::vector<ScenarioOutcome> outcomes =
-          evaluator_.Evaluate(problem_, jobs, [this, sims_before](long finished) {
+      std::vector<ScenarioOutcome> outcomes = evaluator_.Evaluate(
+          problem_, jobs,
+          [this, sims_before](long finished) {
             running_simulations_ = sims_before + finished;
             Progress(false);
-          });
+          },
+          options_.stop);
       running_simulations_ = 0;
       const std::size_t m = problem_.scenarios.size();
-      for (std::size_t i = 0; i < live.size(); ++i) {
+      // A cancelled batch keeps its complete prefix of points (the history stays in order).
+      std::size_t complete = live.size();
+      for (std::size_t j = 0; j < outcomes.size(); ++j) {
+        if (outcomes[j].cancelled) {
+          complete = j / m;
+          break;
+        }
+      }
+      for (std::size_t i = 0; i < complete; ++i) {
         std::vector<ScenarioOutcome> mine(std::make_move_iterator(outcomes.begin() + i * m),
                                           std::make_move_iterator(outcomes.begin() + (i + 1) * m));
         const CandidateEvaluation e = Aggregate(problem_, controllers[i], std::move(mine));
@@ -258,6 +282,7 @@ class Search {
         Record(live[i], e.cost, e.feasible, e.constraints, e.failures, static_cast<long>(m));
         out.push_back(points_.back());
       }
+      if (complete < live.size()) throw Interrupted{};
     }
     Progress(false);
     if (out.empty()) throw BudgetSpent{};
@@ -323,6 +348,7 @@ class Search {
     std::vector<double> last_constraints;
     std::exception_ptr error;
     bool budget_spent = false;
+    bool interrupted = false;
   };
 
   static bool EvaluateInto(Callback* cb, const double* x, unsigned n) {
@@ -345,6 +371,8 @@ class Search {
       return true;
     } catch (const BudgetSpent&) {
       cb->budget_spent = true;
+    } catch (const Interrupted&) {
+      cb->interrupted = true;
     } catch (...) {
       cb->error = std::current_exception();
     }
@@ -371,7 +399,7 @@ class Search {
   }
 
   void RunOptimizer(nlopt::opt* opt, std::vector<double> x, const char* stage) {
-    Callback cb{this, opt, stage, {}, 0.0, {}, nullptr, false};
+    Callback cb{this, opt, stage, {}, 0.0, {}, nullptr, false, false};
     const unsigned n = static_cast<unsigned>(x.size());
     opt->set_lower_bounds(lower_);
     opt->set_upper_bounds(upper_);
@@ -394,6 +422,7 @@ class Search {
     }
     optimizer_stops_.push_back(std::string(stage) + ": " + outcome);
     if (cb.error) std::rethrow_exception(cb.error);
+    if (cb.interrupted) throw Interrupted{};
     if (cb.budget_spent) throw BudgetSpent{};
   }
 

@@ -36,6 +36,7 @@
 // would interleave draws and lose determinism; everything else is per call.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -56,14 +57,20 @@ struct TuneOptions {
   bool resume = false;                // replay history_path first
   std::FILE* progress_stream = nullptr;  // nullptr = silent
   double progress_period = 2.0;       // s
+  // Set (from a signal handler) to stop: simulations already running finish, every
+  // evaluation completed so far is in the history, nothing else is evaluated (the result
+  // has status kInterrupted and no re-check). May be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
-enum class TuneStatus { kSuccess, kInfeasible };
+// kInterrupted: stopped through TuneOptions::stop; best_* are not set, the history is the
+// result (resume it).
+enum class TuneStatus { kSuccess, kInfeasible, kInterrupted };
 
 struct TuneResult {
   TuneStatus status = TuneStatus::kInfeasible;
   std::string message;
-  std::string stop_reason;  // "stages_done", "max_evals" or "wall_time"
+  std::string stop_reason;  // "stages_done", "max_evals", "wall_time" or "interrupted"
   std::uint64_t seed = 0;
   std::vector<double> start_x;
   std::vector<double> best_x;

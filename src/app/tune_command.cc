@@ -7,6 +7,9 @@
 // <out>.history.jsonl) is the checkpoint: --resume replays it and continues. Exit 0 when the
 // result satisfies Theorem 2 on the re-check; 1 when no feasible gains were found (the file
 // is still written, marked `holds: false` / `status: infeasible`, so export refuses it).
+// SIGINT / SIGTERM stop the search cleanly (src/app/interrupt.h): the running simulations
+// finish, every finished evaluation is in the history, no gains file is written, the command
+// prints the --resume command line and exits 130 (the shell's code for an interrupt).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -16,6 +19,8 @@
 
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
+#include "src/app/interrupt.h"
+#include "src/app/output_directory.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tuners/batch_evaluator.h"
@@ -24,6 +29,8 @@
 
 namespace ninatune::app {
 namespace {
+
+constexpr int kExitInterrupted = 130;
 
 struct TuneArguments {
   std::string problem, plant, out, history;
@@ -34,6 +41,17 @@ struct TuneArguments {
   bool resume = false;
   bool quiet = false;
 };
+
+// The command line that continues this run from its checkpoint.
+std::string ResumeCommand(const TuneArguments& args, const std::string& history) {
+  std::string line = "ninatune tune --problem " + args.problem;
+  if (!args.plant.empty()) line += " --plant " + args.plant;
+  line += " --out " + args.out + " --history " + history;
+  if (args.has_seed) line += fmt::format(" --seed {}", args.seed);
+  if (args.max_evals > 0) line += fmt::format(" --max-evals {}", args.max_evals);
+  if (args.threads > 0) line += fmt::format(" --threads {}", args.threads);
+  return line + " --resume";
+}
 
 void PrintTable(const tuners::TuningProblem& problem, const tuners::TuneResult& r) {
   fmt::print("{:<22} {:>14} {:>14}\n", "gain", "start", "tuned");
@@ -80,19 +98,38 @@ void PrintTable(const tuners::TuningProblem& problem, const tuners::TuneResult& 
 
 int RunTune(const TuneArguments& args) {
   // Fail before the search, not after it, when the output cannot be written.
-  const std::filesystem::path out_dir = std::filesystem::path(args.out).parent_path();
-  if (!out_dir.empty() && !std::filesystem::is_directory(out_dir)) {
-    throw core::InputError(args.out, 0, "--out", "the directory " + out_dir.string() + " does not exist");
+  if (std::filesystem::is_directory(args.out)) {
+    throw core::InputError(args.out, 0, "--out", "expected a gains file path, found a directory");
   }
+  const std::filesystem::path out_dir = std::filesystem::path(args.out).parent_path();
+  if (!out_dir.empty() && !std::filesystem::exists(out_dir)) {
+    throw core::InputError(args.out, 0, "--out",
+                           "the directory " + out_dir.string() + " does not exist");
+  }
+  PrepareOutputDirectory(out_dir.empty() ? "." : out_dir.string(), "--out");
   const tuners::TuningProblem problem = tuners::LoadTuningProblem(args.problem, args.plant);
   tuners::TuneOptions options;
   if (args.has_seed) options.seed = args.seed;
   if (args.max_evals > 0) options.max_evals = args.max_evals;
   options.history_path = args.history.empty() ? args.out + ".history.jsonl" : args.history;
   options.resume = args.resume;
-  options.progress_stream = args.quiet ? nullptr : stderr;
+  options.progress_stream = args.quiet || !IsOutputProcess() ? nullptr : stderr;
   const auto evaluator = MakeEvaluator(args.threads);
+  const InterruptGuard interrupt;
+  options.stop = interrupt.flag();
   const tuners::TuneResult result = tuners::Tune(problem, options, *evaluator);
+  if (result.status == tuners::TuneStatus::kInterrupted) {
+    if (IsOutputProcess()) {
+      fmt::print(stderr,
+                 "ninatune: tune stopped by signal {}: {}; no gains file written.\n"
+                 "The checkpoint {} keeps every finished evaluation; continue with:\n"
+                 "  {}\n",
+                 interrupt.signal_number(), result.message, options.history_path,
+                 ResumeCommand(args, options.history_path));
+    }
+    return kExitInterrupted;
+  }
+  if (!IsOutputProcess()) return result.status == tuners::TuneStatus::kSuccess ? 0 : 1;
 
   io::GainsFile gains;
   gains.controller = result.best_controller;
