@@ -28,7 +28,49 @@ std::vector<std::string> ParameterNames(ModelKind kind) {
   return {"M", "F_v", "F_c", "offset"};
 }
 
+ParameterSign RequiredSign(ModelKind kind, const std::string& name) {
+  // The rig's rules are models::ValidityProblems(RigParameters): inertias, stiffness and the
+  // joint damping k_d (Eq. (51) divides by it) > 0; frictions and the gravity torque >= 0;
+  // the torque sensor's offset has either sign. The rigid axis: inertia M > 0, frictions
+  // >= 0, force offset either sign.
+  static const std::map<std::string, ParameterSign> kRig = {
+      {"J_load", ParameterSign::kPositive},      {"b_load", ParameterSign::kNonNegative},
+      {"g_load", ParameterSign::kNonNegative},   {"k_s", ParameterSign::kPositive},
+      {"k_d", ParameterSign::kPositive},         {"J_motor", ParameterSign::kPositive},
+      {"b_motor", ParameterSign::kNonNegative},  {"tau_c_motor", ParameterSign::kNonNegative},
+      {"tau_sensor_offset", ParameterSign::kAny}};
+  static const std::map<std::string, ParameterSign> kRigidAxis = {
+      {"M", ParameterSign::kPositive},
+      {"F_v", ParameterSign::kNonNegative},
+      {"F_c", ParameterSign::kNonNegative},
+      {"offset", ParameterSign::kAny}};
+  const auto& table = kind == ModelKind::kRig ? kRig : kRigidAxis;
+  const auto it = table.find(name);
+  return it == table.end() ? ParameterSign::kAny : it->second;
+}
+
 namespace {
+
+// `initial`, `lower` or `upper` of parameter `name` against the sign the model requires.
+// An upper bound must be > 0 even for a parameter that may be 0: [.., 0] leaves only 0,
+// which is `fixed: true` with `initial: 0`.
+void CheckParameterSign(const io::YamlNode& value, const std::string& name, ParameterSign sign,
+                        const std::string& field) {
+  const std::optional<io::YamlNode> node = value.Find(field);
+  if (!node || sign == ParameterSign::kAny) return;
+  const double v = node->AsDouble();
+  const bool strict = sign == ParameterSign::kPositive || field == "upper";
+  if (strict ? v > 0.0 : v >= 0.0) return;
+  const std::string why =
+      sign == ParameterSign::kPositive
+          ? fmt::format("{} must be positive for the model", name)
+          : fmt::format("{} may be 0 but not negative{}", name,
+                        field == "upper" ? "; an upper bound of 0 leaves only 0, write "
+                                           "{initial: 0, fixed: true} for that"
+                                         : "");
+  node->Fail(fmt::format("expected a number {} 0 ({}), found {}", strict ? ">" : ">=", why,
+                         io::FormatDouble(v)));
+}
 
 ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   ExperimentSpec spec;
@@ -103,6 +145,9 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
     node->ExpectKeys(names);
     for (const auto& [key, value] : node->Entries()) {
       value.ExpectKeys({"initial", "fixed", "lower", "upper"});
+      for (const char* field : {"initial", "lower", "upper"}) {
+        CheckParameterSign(value, key, RequiredSign(kind, key), field);
+      }
       ParameterSpec p;
       p.initial = value.FindDouble("initial");
       p.fixed = value.GetBoolOr("fixed", false);
@@ -113,7 +158,10 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
         value.Fail(fmt::format("expected lower < upper, found {} and {}", *p.lower, *p.upper));
       }
       if (p.initial && ((p.lower && *p.initial < *p.lower) || (p.upper && *p.initial > *p.upper))) {
-        value.Fail("'initial' lies outside [lower, upper]");
+        value.Get("initial").Fail(fmt::format(
+            "expected 'initial' within [lower, upper] = [{}, {}], found {}",
+            p.lower ? io::FormatDouble(*p.lower) : "-inf", p.upper ? io::FormatDouble(*p.upper) : "inf",
+            io::FormatDouble(*p.initial)));
       }
       spec.parameters[key] = p;
     }

@@ -77,6 +77,11 @@ struct ExperimentSpec {
 ExperimentSpec LoadExperimentSpec(const std::string& path);
 ExperimentSpec ParseExperimentSpec(const std::string& text, const std::string& source_name);
 
+// The sign a model parameter must have (and so its `initial`, `lower` and `upper` in a spec;
+// an `upper` must be > 0 also for kNonNegative). Agrees with models::ValidityProblems.
+enum class ParameterSign { kAny, kPositive, kNonNegative };
+ParameterSign RequiredSign(ModelKind kind, const std::string& name);
+
 // The model's signal names (required first, then optional) and parameter names.
 std::vector<std::string> RequiredSignals(ModelKind kind);
 std::vector<std::string> OptionalSignals(ModelKind kind);

@@ -20,12 +20,6 @@ namespace fs = std::filesystem;
 using io::NumberRule;
 using io::YamlNode;
 
-std::string Resolve(const std::string& base_file, const std::string& path) {
-  const fs::path p(path);
-  if (p.is_absolute()) return path;
-  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
-}
-
 bool IsGainName(const std::string& name) {
   for (const std::string_view n : controllers::NinaGains<double>::Names()) {
     if (n == name) return true;
@@ -167,13 +161,15 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
   t.ExpectKeys({"plant", "start_gains", "mode", "sample_time", "free", "scenarios",
                 "covariance_samples", "objective", "theorem2", "search", "simulation"});
 
-  p.plant_path = plant_override.empty() ? Resolve(source_name, t.GetString("plant")) : plant_override;
+  // Referenced files are checked where they are named (io::ReferencedFile: the key's line).
+  p.plant_path =
+      plant_override.empty() ? io::ReferencedFile(t.Get("plant"), "a plant file") : plant_override;
   p.plant_text = io::ReadTextFile(p.plant_path);
   const io::PlantFile plant_file = io::LoadPlantFile(p.plant_path);
   p.plant = io::FlexiblePlantOrThrow(plant_file, p.plant_path);
   const int joints = models::NumJoints(p.plant);
 
-  p.start_gains_path = Resolve(source_name, t.GetString("start_gains"));
+  p.start_gains_path = io::ReferencedFile(t.Get("start_gains"), "a gains file");
   p.start_gains = io::LoadGainsFile(p.start_gains_path);
   if (p.start_gains.controller.num_joints() != joints) {
     t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
@@ -247,11 +243,11 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
     s.ExpectKeys({"file", "name", "plant", "duration", "load_scale", "stiffness_scale",
                   "link_length_scale", "disturbances", "noise_seed"});
     TuningScenario ts;
-    const std::string file = Resolve(source_name, s.GetString("file"));
+    const std::string file = io::ReferencedFile(s.Get("file"), "a scenario file");
     ts.scenario = io::LoadScenarioFile(file);
     ts.plant = p.plant;
     if (s.Has("plant")) {
-      const std::string plant_path = Resolve(source_name, s.GetString("plant"));
+      const std::string plant_path = io::ReferencedFile(s.Get("plant"), "a plant file");
       ts.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
       if (models::NumJoints(ts.plant) != joints) {
         s.Get("plant").Fail("expected a plant with the same joints as the nominal plant");

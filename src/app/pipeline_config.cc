@@ -1,30 +1,17 @@
 #include "src/app/pipeline_config.h"
 
-#include <filesystem>
+#include <string_view>
 
 #include "src/io/yaml_reader.h"
 
 namespace ninatune::app {
 namespace {
 
-namespace fs = std::filesystem;
-
-// `path` relative to the directory of `base_file`, unless absolute.
-std::string Resolve(const std::string& base_file, const std::string& path) {
-  const fs::path p(path);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
-}
-
-std::string ExistingFile(const io::YamlNode& node, const std::string& source) {
-  const std::string path = Resolve(source, node.AsString());
-  if (!fs::is_regular_file(path)) node.Fail("expected an existing file, found '" + path + "'");
-  return path;
-}
-
-std::vector<std::string> ExistingFiles(const io::YamlNode& node, const std::string& source) {
+// The files a list names, each resolved against the pipeline file's directory and checked
+// now (io::ReferencedFile), so that a missing one is an error at its line before any stage.
+std::vector<std::string> ExistingFiles(const io::YamlNode& node, std::string_view what) {
   std::vector<std::string> paths;
-  for (const io::YamlNode& e : node.Elements()) paths.push_back(ExistingFile(e, source));
+  for (const io::YamlNode& e : node.Elements()) paths.push_back(io::ReferencedFile(e, what));
   return paths;
 }
 
@@ -41,22 +28,22 @@ PipelineConfig LoadPipelineConfig(const std::string& path) {
   const io::YamlNode id = p.Get("identify");
   id.ExpectKeys({"model", "logs", "validate", "spec", "method", "gear_ratio"});
   if (id.Has("model")) c.model = id.Get("model").AsChoice({"rig", "rigid_axis"});
-  c.logs = ExistingFiles(id.Get("logs"), path);
+  c.logs = ExistingFiles(id.Get("logs"), "a rig log (CSV)");
   if (c.logs.empty()) id.Get("logs").Fail("expected at least one estimation log");
-  if (id.Has("validate")) c.validation_logs = ExistingFiles(id.Get("validate"), path);
-  if (id.Has("spec")) c.spec = ExistingFile(id.Get("spec"), path);
+  if (id.Has("validate")) c.validation_logs = ExistingFiles(id.Get("validate"), "a rig log (CSV)");
+  if (id.Has("spec")) c.spec = io::ReferencedFile(id.Get("spec"), "an experiment spec (YAML)");
   if (id.Has("method")) c.method = id.Get("method").AsChoice({"output_error", "equation_error"});
   c.gear_ratio = id.FindDouble("gear_ratio", io::NumberRule::Positive());
 
   const io::YamlNode tune = p.Get("tune");
   tune.ExpectKeys({"problem", "max_evals", "seed"});
-  c.tune_problem = ExistingFile(tune.Get("problem"), path);
+  c.tune_problem = io::ReferencedFile(tune.Get("problem"), "a tuning problem (YAML)");
   if (tune.Has("max_evals")) c.max_evals = tune.Get("max_evals").AsInt(1);
   if (tune.Has("seed")) c.seed = tune.Get("seed").AsUint64();
 
   if (const auto v = p.Find("verify")) {
     v->ExpectKeys({"problem", "sample_time"});
-    if (v->Has("problem")) c.verify_problem = ExistingFile(v->Get("problem"), path);
+    if (v->Has("problem")) c.verify_problem = io::ReferencedFile(v->Get("problem"), "a tuning problem (YAML)");
     c.sample_time = v->FindDouble("sample_time", io::NumberRule::Positive());
   }
 

@@ -1,6 +1,5 @@
 #include "src/io/compare_file.h"
 
-#include <filesystem>
 #include <fmt/format.h>
 #include <set>
 
@@ -9,12 +8,6 @@
 
 namespace ninatune::io {
 namespace {
-
-std::string Resolve(const std::string& config_path, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return path;
-  return (std::filesystem::path(config_path).parent_path() / p).lexically_normal().string();
-}
 
 bool IsPlainName(const std::string& name) {
   if (name.empty()) return false;
@@ -34,8 +27,8 @@ CompareConfig LoadCompareFile(const std::string& path) {
                    "sweep", "recovery_tolerance_deg"});
   CompareConfig config;
   config.name = node.GetString("name");
-  config.plant_path = Resolve(path, node.GetString("plant"));
-  config.scenario_path = Resolve(path, node.GetString("scenario"));
+  config.plant_path = ReferencedFile(node.Get("plant"), "a plant file");
+  config.scenario_path = ReferencedFile(node.Get("scenario"), "a scenario file");
   const std::string mode = node.Has("mode") ? node.Get("mode").AsChoice({"continuous", "sampled"})
                                             : std::string("continuous");
   if (mode == "sampled") {
@@ -67,7 +60,7 @@ CompareConfig LoadCompareFile(const std::string& path) {
     if (!names.insert(run.name).second) {
       entry.Get("name").Fail(fmt::format("duplicate controller name '{}'", run.name));
     }
-    run.gains_path = Resolve(path, entry.GetString("gains"));
+    run.gains_path = ReferencedFile(entry.Get("gains"), "a gains file");
     config.controllers.push_back(run);
   }
   if (config.controllers.empty()) list.Fail("expected at least one controller, found none");

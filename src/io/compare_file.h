@@ -12,6 +12,9 @@
 //     sweep: {parameter: link_length_scale, values: [0.8, 1.0, 1.2]}   # optional
 //     recovery_tolerance_deg: 0.01   # optional; disturbance recovery band (step studies)
 //
+// Every file named here must exist when the config is loaded; a missing one is an error at
+// the line of its key (io::ReferencedFile).
+//
 // A sweep repeats every controller run with the scenario's plant perturbation `parameter`
 // (load_scale, link_length_scale or stiffness_scale) set to each value.
 #pragma once

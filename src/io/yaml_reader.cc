@@ -461,6 +461,24 @@ std::string YamlNode::ToYamlText() const {
   return emitter.c_str();
 }
 
+std::string ReferencedFile(const YamlNode& node, std::string_view what) {
+  namespace fs = std::filesystem;
+  const std::string written = node.AsString();
+  if (written.empty()) node.Fail(fmt::format("expected {}, found an empty path", what));
+  fs::path path(written);
+  if (!path.is_absolute()) path = fs::path(node.file()).parent_path() / path;
+  const std::string resolved = path.lexically_normal().string();
+  std::error_code error;
+  const fs::file_status status = fs::status(resolved, error);
+  if (!fs::exists(status)) {
+    node.Fail(fmt::format("expected {}; the file {} does not exist", what, resolved));
+  }
+  if (fs::is_directory(status)) {
+    node.Fail(fmt::format("expected {}; {} is a directory, not a file", what, resolved));
+  }
+  return resolved;
+}
+
 std::string FormatDouble(double value) {
   if (std::isnan(value)) return ".nan";
   if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";

@@ -132,6 +132,13 @@ class YamlNode {
   std::unique_ptr<Impl> impl_;
 };
 
+// The path of a file that a config names at `node` (a string, relative to the directory of
+// the config file `node.file()` unless absolute), resolved and normalised. Checks it at once,
+// so that a missing file is reported where it is named, not only at its own path:
+//   "<config>:<line>: '<key>': expected <what>; the file <resolved> does not exist"
+// (also when it is a directory). `what` reads like "a plant file".
+std::string ReferencedFile(const YamlNode& node, std::string_view what);
+
 // Number formatting shared by the YAML writers: the shortest text that reads back as the same
 // double (std::from_chars of FormatDouble(x) == x, bit for bit); `.inf`, `-.inf`, `.nan` for
 // non-finite values (which the reader then rejects).

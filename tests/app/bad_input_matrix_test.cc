@@ -231,6 +231,15 @@ TEST(BadInputSpecTest, SpecDefectsNameFileLineAndKey) {
               {"log.csv", "identification.preprocessing", "at least 50"}, out);
   ExpectExit2(Identify(dir, log, "--spec " + Write(dir / "model.yaml", "identification:\n  model: rigid_axis\n")),
               {"model.yaml", "identification.model", "rigid_axis"}, out);
+  ExpectExit2(spec("negative.yaml", "  parameters: {J_load: {initial: -1}}\n"),
+              {"negative.yaml:3:", "'identification.parameters.J_load.initial'", "> 0", "found -1"}, out);
+  ExpectExit2(spec("zero_bound.yaml", "  parameters:\n    k_s:\n      lower: 0\n"),
+              {"zero_bound.yaml:5:", "'identification.parameters.k_s.lower'", "> 0", "found 0"}, out);
+  ExpectExit2(spec("negative_friction.yaml", "  parameters: {b_motor: {initial: -1e-4, fixed: true}}\n"),
+              {"negative_friction.yaml:3:", "'identification.parameters.b_motor.initial'", ">= 0"}, out);
+  ExpectExit2(spec("outside.yaml", "  parameters: {k_s: {initial: 50, lower: 100, upper: 5000}}\n"),
+              {"outside.yaml:3:", "'identification.parameters.k_s.initial'", "within [lower, upper] = [100, 5000]"},
+              out);
 }
 
 // --- plant, gains, scenario (simulate) -------------------------------------------------------
@@ -299,8 +308,31 @@ TEST(BadInputProblemTest, ProblemAndCompareDefectsExitTwo) {
   auto tune = [&](const std::string& name, const std::string& text) {
     return RunNinatune("tune --quiet --problem " + Write(dir / name, text) + " --out " + gains_out.string());
   };
+  // A file named inside the problem: the problem's line and key, and the resolved path.
   ExpectExit2(tune("p_missing_plant.yaml", Replace(problem, "two_link_table1.yaml", "no_such_plant.yaml")),
-              {"no_such_plant.yaml", "does not exist"}, gains_out);
+              {"p_missing_plant.yaml:16:", "'tuning.plant'",
+               "the file " + SourcePath("configs/plants/no_such_plant.yaml") + " does not exist"},
+              gains_out);
+  ExpectExit2(tune("p_missing_gains.yaml", Replace(problem, "two_link_table2.yaml", "no_such_gains.yaml")),
+              {"p_missing_gains.yaml:17:", "'tuning.start_gains'",
+               "the file " + SourcePath("configs/gains/no_such_gains.yaml") + " does not exist"},
+              gains_out);
+  ExpectExit2(tune("p_missing_scenario.yaml",
+                   Replace(problem, "section6_step_impulse.yaml", "no_such_scenario.yaml")),
+              {"p_missing_scenario.yaml:40:", "'tuning.scenarios[5].file'",
+               "the file " + SourcePath("configs/scenarios/no_such_scenario.yaml") + " does not exist"},
+              gains_out);
+  ExpectExit2(tune("p_missing_scenario_plant.yaml",
+                   Replace(problem, "name: step_impulse,",
+                           "name: step_impulse, plant: sub/../plants/heavy.yaml,")),
+              {"p_missing_scenario_plant.yaml:40:", "'tuning.scenarios[5].plant'",
+               "the file " + (dir / "plants/heavy.yaml").string() + " does not exist"},
+              gains_out);
+  fs::create_directories(dir / "plant_folder.yaml");
+  ExpectExit2(tune("p_plant_directory.yaml",
+                   Replace(problem, SourcePath("configs/plants/two_link_table1.yaml"),
+                           (dir / "plant_folder.yaml").string())),
+              {"p_plant_directory.yaml:16:", "'tuning.plant'", "is a directory"}, gains_out);
   ExpectExit2(tune("p_type.yaml", Replace(problem, "max_evals: 120", "max_evals: many")),
               {"p_type.yaml:51:", "'tuning.search.max_evals'", "integer"}, gains_out);
   ExpectExit2(tune("p_empty.yaml", ""), {"p_empty.yaml", "empty"}, gains_out);
@@ -316,8 +348,133 @@ TEST(BadInputProblemTest, ProblemAndCompareDefectsExitTwo) {
   ExpectExit2(run_compare("c_step.yaml", Replace(compare, "rk4_step: 4.0e-6", "rk4_step: -4.0e-6")),
               {"c_step.yaml:13:", "'compare.integrator.rk4_step'", "> 0"}, compare_out);
   ExpectExit2(run_compare("c_gains.yaml", Replace(compare, "two_link_ftsmc.yaml", "missing_gains.yaml")),
-              // Open (BAD_INPUTS.md): the config's line is not named.
-              {"missing_gains.yaml", "does not exist"}, compare_out);
+              {"c_gains.yaml:16:", "'compare.controllers[1].gains'",
+               "the file " + SourcePath("configs/gains/missing_gains.yaml") + " does not exist"},
+              compare_out);
+  ExpectExit2(run_compare("c_plant.yaml", Replace(compare, "two_link_table1.yaml", "missing_plant.yaml")),
+              {"c_plant.yaml:10:", "'compare.plant'",
+               "the file " + SourcePath("configs/plants/missing_plant.yaml") + " does not exist"},
+              compare_out);
+  ExpectExit2(run_compare("c_scenario.yaml",
+                          Replace(compare, SourcePath("configs/scenarios/section6_sinusoid.yaml"),
+                                  "scenarios/sinusoid.yaml")),
+              {"c_scenario.yaml:11:", "'compare.scenario'",
+               "the file " + (dir / "scenarios/sinusoid.yaml").string() + " does not exist"},
+              compare_out);
+}
+
+// --- pipeline file (run) ----------------------------------------------------------------------
+
+// A valid pipeline file (the shape of configs/pipeline/rig_quick.yaml) with absolute paths:
+//  1 pipeline:             5     validate: [LOG]        9   verify: {}
+//  2   identify:           6   tune:                   10   export:
+//  3     model: rig        7     problem: PROBLEM      11     formats: [yaml, json]
+//  4     logs: [LOG]       8     max_evals: 6
+std::string PipelineText() {
+  const std::string log = SourcePath("configs/examples/rig_2kg_validation.csv");
+  const std::string problem = SourcePath("configs/pipeline/rig_tune_quick.yaml");
+  return "pipeline:\n  identify:\n    model: rig\n    logs: [" + log + "]\n    validate: [" + log +
+         "]\n  tune:\n    problem: " + problem + "\n    max_evals: 6\n  verify: {}\n  export:\n"
+         "    formats: [yaml, json]\n";
+}
+
+TEST(BadInputPipelineTest, FilesNamedInThePipelineAreCheckedAtTheirLine) {
+  const fs::path dir = FreshDirectory("bad_pipeline_files");
+  const fs::path out = dir / "out";
+  const std::string text = PipelineText();
+  const std::string log = SourcePath("configs/examples/rig_2kg_validation.csv");
+  const std::string problem = SourcePath("configs/pipeline/rig_tune_quick.yaml");
+  auto run = [&](const std::string& name, const std::string& body) {
+    return RunNinatune("run " + Write(dir / name, body) + " --out " + out.string());
+  };
+  ExpectExit2(run("log.yaml", Replace(text, "logs: [" + log, "logs: [logs/est.csv")),
+              {"log.yaml:4:", "'pipeline.identify.logs[0]'",
+               "the file " + (dir / "logs/est.csv").string() + " does not exist"},
+              out);
+  ExpectExit2(run("second_log.yaml", Replace(text, "logs: [" + log, "logs: [" + log + ", ../absent.csv")),
+              {"second_log.yaml:4:", "'pipeline.identify.logs[1]'",
+               "the file " + (dir.parent_path() / "absent.csv").string() + " does not exist"},
+              out);
+  ExpectExit2(run("validate.yaml", Replace(text, "validate: [" + log, "validate: [held_out.csv")),
+              {"validate.yaml:5:", "'pipeline.identify.validate[0]'", "held_out.csv does not exist"}, out);
+  ExpectExit2(run("spec.yaml", Replace(text, "    model: rig\n", "    model: rig\n    spec: spec/rig.yaml\n")),
+              {"spec.yaml:4:", "'pipeline.identify.spec'", (dir / "spec/rig.yaml").string() + " does not exist"},
+              out);
+  ExpectExit2(run("problem.yaml", Replace(text, "problem: " + problem, "problem: ./tune.yaml")),
+              {"problem.yaml:7:", "'pipeline.tune.problem'", (dir / "tune.yaml").string() + " does not exist"},
+              out);
+  ExpectExit2(run("verify.yaml", Replace(text, "verify: {}", "verify: {problem: verify_set.yaml}")),
+              {"verify.yaml:9:", "'pipeline.verify.problem'", "verify_set.yaml does not exist"}, out);
+  fs::create_directories(dir / "logs.csv");
+  ExpectExit2(run("folder.yaml", Replace(text, "logs: [" + log, "logs: [logs.csv")),
+              {"folder.yaml:4:", "'pipeline.identify.logs[0]'", (dir / "logs.csv").string() + " is a directory"},
+              out);
+  // The pipeline file itself: missing, a directory, empty.
+  ExpectExit2(RunNinatune("run " + (dir / "absent.yaml").string() + " --out " + out.string()),
+              {"absent.yaml", "does not exist"}, out);
+  fs::create_directories(dir / "pipeline_folder.yaml");
+  ExpectExit2(RunNinatune("run " + (dir / "pipeline_folder.yaml").string() + " --out " + out.string()),
+              {"pipeline_folder.yaml", "is a directory"}, out);
+  ExpectExit2(run("empty.yaml", "# nothing here\n"), {"empty.yaml", "empty"}, out);
+}
+
+TEST(BadInputPipelineTest, KeysTypesAndValuesNameTheLine) {
+  const fs::path dir = FreshDirectory("bad_pipeline_keys");
+  const fs::path out = dir / "out";
+  const std::string text = PipelineText();
+  auto run = [&](const std::string& name, const std::string& body) {
+    return RunNinatune("run " + Write(dir / name, body) + " --out " + out.string());
+  };
+  // Unknown keys, at the top and inside a stage, listing the allowed ones.
+  ExpectExit2(run("top.yaml", "pipelines:\n" + text.substr(text.find('\n') + 1)),
+              {"top.yaml:1:", "'pipelines'", "unknown key 'pipelines'", "allowed keys here: pipeline"}, out);
+  ExpectExit2(run("stage.yaml", Replace(text, "  verify: {}", "  verfy: {}")),
+              {"stage.yaml:9:", "'pipeline.verfy'", "unknown key 'verfy'", "identify, tune, verify, export"}, out);
+  ExpectExit2(run("inner.yaml", Replace(text, "max_evals: 6", "max_eval: 6")),
+              {"inner.yaml:8:", "'pipeline.tune.max_eval'", "unknown key", "max_evals"}, out);
+  // Missing required keys: a stage, the logs, the problem.
+  ExpectExit2(run("no_tune.yaml", text.substr(0, text.find("  tune:")) + "  verify: {}\n"),
+              {"no_tune.yaml:1:", "'pipeline.tune'", "missing required key"}, out);
+  ExpectExit2(run("no_logs.yaml",
+                  Replace(text, "    logs: [" + SourcePath("configs/examples/rig_2kg_validation.csv") + "]\n", "")),
+              {"no_logs.yaml:2:", "'pipeline.identify.logs'", "missing required key"}, out);
+  ExpectExit2(run("problem_missing.yaml",
+                  Replace(text, "    problem: " + SourcePath("configs/pipeline/rig_tune_quick.yaml") + "\n", "")),
+              {"problem_missing.yaml:6:", "'pipeline.tune.problem'", "missing required key"}, out);
+  // Wrong types.
+  ExpectExit2(run("evals_type.yaml", Replace(text, "max_evals: 6", "max_evals: many")),
+              {"evals_type.yaml:8:", "'pipeline.tune.max_evals'", "integer"}, out);
+  ExpectExit2(run("logs_type.yaml", Replace(Replace(text, "    logs: [", "    logs: {a: "), "]\n    validate", "}\n    validate")),
+              {"logs_type.yaml:4:", "'pipeline.identify.logs'", "list"}, out);
+  ExpectExit2(run("seed_type.yaml", Replace(text, "max_evals: 6", "seed: -3")),
+              {"seed_type.yaml:8:", "'pipeline.tune.seed'"}, out);
+  // Bad values.
+  ExpectExit2(run("model.yaml", Replace(text, "model: rig", "model: two_link")),
+              {"model.yaml:3:", "'pipeline.identify.model'", "rig, rigid_axis"}, out);
+  ExpectExit2(run("method.yaml", Replace(text, "    model: rig\n", "    model: rig\n    method: least_squares\n")),
+              {"method.yaml:4:", "'pipeline.identify.method'", "output_error, equation_error"}, out);
+  ExpectExit2(run("gear.yaml", Replace(text, "    model: rig\n", "    model: rig\n    gear_ratio: -50\n")),
+              {"gear.yaml:4:", "'pipeline.identify.gear_ratio'", "> 0"}, out);
+  ExpectExit2(run("evals_zero.yaml", Replace(text, "max_evals: 6", "max_evals: 0")),
+              {"evals_zero.yaml:8:", "'pipeline.tune.max_evals'"}, out);
+  ExpectExit2(run("sample_time.yaml", Replace(text, "verify: {}", "verify: {sample_time: -0.001}")),
+              {"sample_time.yaml:9:", "'pipeline.verify.sample_time'", "> 0"}, out);
+  ExpectExit2(run("sample_inf.yaml", Replace(text, "verify: {}", "verify: {sample_time: .inf}")),
+              {"sample_inf.yaml:9:", "'pipeline.verify.sample_time'", "finite"}, out);
+  ExpectExit2(run("format.yaml", Replace(text, "formats: [yaml, json]", "formats: [yaml, pdf]")),
+              {"format.yaml:11:", "'pipeline.export.formats[1]'", "c-header"}, out);
+  ExpectExit2(run("format_twice.yaml", Replace(text, "formats: [yaml, json]", "formats: [json, json]")),
+              {"format_twice.yaml:11:", "'pipeline.export.formats[1]'", "listed twice"}, out);
+  ExpectExit2(run("no_formats.yaml", Replace(text, "formats: [yaml, json]", "formats: []")),
+              {"no_formats.yaml:11:", "'pipeline.export.formats'", "at least one"}, out);
+  ExpectExit2(run("no_logs_listed.yaml",
+                  Replace(text, "logs: [" + SourcePath("configs/examples/rig_2kg_validation.csv") + "]", "logs: []")),
+              {"no_logs_listed.yaml:4:", "'pipeline.identify.logs'", "at least one"}, out);
+  // YAML defects, as for every YAML kind.
+  ExpectExit2(run("duplicate.yaml", Replace(text, "max_evals: 6", "max_evals: 6\n    max_evals: 7")),
+              {"duplicate.yaml:9:", "'pipeline.tune.max_evals'", "duplicate key"}, out);
+  ExpectExit2(run("syntax.yaml", Replace(text, "formats: [yaml, json]", "formats: [yaml, json")),
+              {"syntax.yaml:", "YAML syntax error"}, out);
 }
 
 }  // namespace

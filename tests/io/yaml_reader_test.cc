@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -205,6 +206,31 @@ TEST(YamlReaderTest, CarriedThroughBlocksReparseWhenNested) {
   EXPECT_EQ(block.GetString("note"), "two lines\nof text\n");
   EXPECT_EQ(QuoteYamlString("it's"), "'it''s'");
   EXPECT_EQ(Parse("n: " + QuoteYamlString("it's: #1") + "\n").GetString("n"), "it's: #1");
+}
+
+// A file named inside a config is resolved against the config's directory and, when it is
+// missing or a directory, reported at the config's line and key with the resolved path.
+TEST(YamlReaderTest, ReferencedFilesAreResolvedAndCheckedWhereTheyAreNamed) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir.path() / "configs" / "plants");
+  std::filesystem::create_directories(dir.path() / "configs" / "tune");
+  const std::string plant = dir.Write("configs/plants/p.yaml", "plant: {}\n");
+  const std::string config = dir.Write(
+      "configs/tune/problem.yaml",
+      "tuning:\n  plant: ../plants/p.yaml\n  gains: ../gains/absent.yaml\n  folder: ../plants\n"
+      "  absolute: " + plant + "\n  empty: ''\n");
+  const YamlNode root = YamlNode::Parse(testing::ReadText(config), config);
+  const YamlNode t = root.Get("tuning");
+  EXPECT_EQ(ReferencedFile(t.Get("plant"), "a plant file"), plant);
+  EXPECT_EQ(ReferencedFile(t.Get("absolute"), "a plant file"), plant);
+  const std::string absent = dir.File("configs/gains/absent.yaml");
+  EXPECT_TRUE(ThrowsInputError([&] { ReferencedFile(t.Get("gains"), "a gains file"); }, config, 3,
+                               "tuning.gains",
+                               "expected a gains file; the file " + absent + " does not exist"));
+  EXPECT_TRUE(ThrowsInputError([&] { ReferencedFile(t.Get("folder"), "a plant file"); }, config, 4,
+                               "tuning.folder", dir.File("configs/plants") + " is a directory"));
+  EXPECT_TRUE(ThrowsInputError([&] { ReferencedFile(t.Get("empty"), "a plant file"); }, config, 6,
+                               "tuning.empty", "empty path"));
 }
 
 }  // namespace
