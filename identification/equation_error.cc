@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -53,6 +55,16 @@ void BuildRigidAxis(const PreprocessedLog& log, Rows* rows) {
     rows->rhs.push_back(tau[i]);
     rows->block.push_back(0);
   }
+}
+
+// What each parameter's regressor column is, for the "column is zero" message.
+std::string RegressorName(ModelKind kind, int j) {
+  static const char* const kRig[] = {
+      "-q_load_ddot", "-q_load_dot", "-sin(q_load)", "the spring deflection q_motor/eta - q_load",
+      "the deflection rate", "q_motor_ddot", "q_motor_dot", "tanh(q_motor_dot / v_c)",
+      "the constant of the torque-sensor rows"};
+  static const char* const kRigid[] = {"q_ddot", "q_dot", "sign(q_dot)", "the constant 1"};
+  return kind == ModelKind::kRig ? kRig[j] : kRigid[j];
 }
 
 }  // namespace
@@ -113,7 +125,11 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
       for (int k = 0; k < nf; ++k) a(i, k) = w * rows.regressors[i][free[k]];
     }
     Eigen::VectorXd scale = a.colwise().norm().transpose();
-    for (int k = 0; k < nf; ++k) scale[k] = scale[k] > 0.0 ? scale[k] : 1.0;
+    std::vector<bool> zero_column(nf);
+    for (int k = 0; k < nf; ++k) {
+      zero_column[k] = !(scale[k] > 0.0);
+      scale[k] = zero_column[k] ? 1.0 : scale[k];
+    }
     const Eigen::MatrixXd as = a * scale.cwiseInverse().asDiagonal();
     // Least squares through the (column-scaled) normal equations: the SVD of as is
     // V diag(s) from the eigen-decomposition of as^T as (s = sqrt(eigenvalues)); with unit
@@ -124,6 +140,39 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
     Eigen::VectorXd s = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().reverse();
     const Eigen::MatrixXd v_sorted = eig.eigenvectors().rowwise().reverse();
     result.condition_number = s[nf - 1] > 0.0 ? s[0] / s[nf - 1] : INFINITY;
+    result.rank_deficiencies.clear();
+    for (int k = 0; k < nf; ++k) {
+      if (zero_column[k]) {
+        result.rank_deficiencies.push_back(
+            {{result.names[free[k]]},
+             fmt::format("its equation-error regressor ({}) is zero throughout",
+                         RegressorName(kind, free[k]))});
+      }
+    }
+    const double largest = eig.eigenvalues().maxCoeff();
+    for (int k = 0; k < nf; ++k) {
+      if (eig.eigenvalues()[k] > kEquationErrorRankTolerance * largest) continue;
+      const Eigen::VectorXd v = eig.eigenvectors().col(k);
+      RankDeficiency d;
+      std::vector<std::pair<double, std::string>> terms;
+      bool only_zero_columns = true;
+      for (int i = 0; i < nf; ++i) {
+        if (std::abs(v[i]) < 0.1) continue;
+        d.parameters.push_back(result.names[free[i]]);
+        terms.emplace_back(v[i], result.names[free[i]]);
+        only_zero_columns = only_zero_columns && zero_column[i];
+      }
+      const std::string combination = FormatCombination(terms);
+      if (only_zero_columns) continue;  // reported above, one parameter at a time
+      d.reason = d.parameters.size() == 1
+                     ? fmt::format("its equation-error regressor is (nearly) a combination of "
+                                   "the others (eigenvalue {:.2g} of the largest)",
+                                   eig.eigenvalues()[k] / largest)
+                     : fmt::format("their equation-error regressors are collinear (the scaled "
+                                   "combination {} is not seen)",
+                                   combination);
+      result.rank_deficiencies.push_back(std::move(d));
+    }
     const Eigen::VectorXd atb = as.transpose() * b;
     Eigen::VectorXd theta_scaled = Eigen::VectorXd::Zero(nf);
     for (int k = 0; k < nf; ++k) {
@@ -157,6 +206,12 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
   for (int k = 0; k < nf; ++k) {
     result.values[free[k]] = theta[k];
     result.sigma[free[k]] = std::sqrt(std::max(cov(k, k), 0.0));
+  }
+  for (const RankDeficiency& d : result.rank_deficiencies) {
+    for (const std::string& name : d.parameters) {
+      const auto it = std::find(result.names.begin(), result.names.end(), name);
+      result.sigma[it - result.names.begin()] = std::nan("");
+    }
   }
   return result;
 }

@@ -17,6 +17,15 @@
 // s^2 (A^T A)^-1 with s^2 = weighted RSS / (m - p); they assume white equation errors, which
 // filtered data are not, so they are optimistic (the output-error covariance is the one that
 // goes into the plant file).
+//
+// Rank: the column-scaled Gram matrix is eigen-decomposed anyway (see the .cc); directions with
+// an eigenvalue below kEquationErrorRankTolerance of the largest (singular value below 1e-4 of
+// the largest, the output error's threshold too) are what the data do not see. Each becomes a
+// RankDeficiency: a parameter whose regressor column is zero (a log without load acceleration
+// has a zero J_load column), or the parameters of a collinear combination (a rigid axis whose
+// velocity never changes sign: sign(q_dot) is the constant column of the offset). The least
+// squares take the minimum-norm solution on the rest; the deficient parameters' values are
+// meaningless and their sigma is reported as NaN.
 #pragma once
 
 #include <map>
@@ -24,6 +33,7 @@
 #include <vector>
 
 #include "identification/experiment_log.h"
+#include "identification/numerical_outcome.h"
 #include "identification/preprocessing.h"
 
 namespace ninatune::identification {
@@ -37,7 +47,12 @@ struct EquationErrorResult {
   std::size_t num_equations = 0;
   std::map<std::string, double> block_rms;  // equation block -> residual RMS (its units)
   double condition_number = 0.0;  // of the column-scaled regressor
+  std::vector<RankDeficiency> rank_deficiencies;  // empty: every estimated parameter is seen
 };
+
+// Eigenvalue ratio (smallest / largest of the column-scaled Gram matrix) below which a
+// direction counts as not seen by the data.
+inline constexpr double kEquationErrorRankTolerance = 1e-8;
 
 // `fixed`: parameter name -> value held fixed. `use_torque_sensor` is ignored for a rigid
 // axis and when a log has no tau_load.

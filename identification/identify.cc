@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
+#include "src/models/plant.h"
 
 namespace ninatune::identification {
 namespace {
@@ -46,7 +49,77 @@ std::string ChannelFits(const ValidationResult& v) {
   return "{" + out + "}";
 }
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+// The fit's own faults: a failed (or non-finite), unconverged fit, rank deficiency, covariance.
+void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
+                          std::vector<IdentificationFault>* faults) {
+  if (oe.status == FitStatus::kFailed) {
+    if (oe.non_finite_evaluations > 0) {
+      faults->push_back(
+          {FaultKind::kNonFiniteModel, {},
+           fmt::format("the output-error fit failed: {} of {} residual evaluations were not "
+                       "finite (the RK4 shooting of the model diverged); check the spec's "
+                       "initial values and output_error_decimation (Ceres: {})",
+                       oe.non_finite_evaluations, oe.residual_evaluations, oe.message)});
+    } else {
+      faults->push_back({FaultKind::kFitFailed, {},
+                         fmt::format("the output-error fit failed (Ceres: {})", oe.message)});
+    }
+    return;
+  }
+  if (oe.status == FitStatus::kNoConvergence) {
+    faults->push_back(
+        {FaultKind::kNoConvergence, {},
+         fmt::format("the output-error fit did not converge: its last solve stopped after {} "
+                     "iterations (Ceres: {})",
+                     oe.solves.empty() ? 0 : oe.solves.back().iterations, oe.message)});
+  }
+  for (const RankDeficiency& d : oe.rank_deficiencies) {
+    faults->push_back(NotIdentifiableFault(d, num_logs));
+  }
+  if (oe.covariance_failed) {
+    faults->push_back({FaultKind::kCovarianceFailed, {},
+                       "the covariance of the estimates could not be computed: " +
+                           oe.covariance_message});
+  }
+}
+
+std::string NumericalOutcomesYaml(const IdentifyResult& r) {
+  const std::array<int, kNumFaultKinds> counts = CountFaults(r.faults);
+  std::string y = "numerical_outcomes:\n  faults: {";
+  for (int k = 0; k < kNumFaultKinds; ++k) {
+    y += fmt::format("{}{}: {}", k ? ", " : "", FaultKindName(static_cast<FaultKind>(k)), counts[k]);
+  }
+  y += "}\n";
+  if (r.output_error_used) {
+    const OutputErrorResult& oe = r.output_error;
+    y += fmt::format("  residual_evaluations: {}\n  non_finite_evaluations: {}\n",
+                     oe.residual_evaluations, oe.non_finite_evaluations);
+    y += fmt::format("  covariance: {}\n", oe.covariance_method);
+    y += fmt::format("  at_zero: [{}]\n", fmt::join(oe.at_zero, ", "));
+    y += "  solves:\n";
+    for (const SolveRecord& s : oe.solves) {
+      y += fmt::format("    - {{stage: {}, termination: {}, iterations: {}}}\n",
+                       io::QuoteYamlString(s.stage), FitStatusName(s.termination), s.iterations);
+    }
+  }
+  y += fmt::format("  equation_error_condition_number: {}\n",
+                   Num(r.equation_error.condition_number));
+  return y;
+}
+
 }  // namespace
+
+std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
+  std::string out;
+  for (const IdentificationFault& f : faults) {
+    out += fmt::format("{}: {}\n", FaultKindName(f.kind), f.message);
+  }
+  return out;
+}
 
 std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters) {
   std::string out = fmt::format("{:<18} {:>13} {:>12} {:>29}\n", "parameter", "value", "1-sigma",
@@ -55,9 +128,12 @@ std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameter
     std::string sigma, interval;
     if (p.fixed) {
       sigma = "fixed";
+    } else if (p.at_zero) {
+      sigma = "n/a";
+      interval = "at zero (its lower limit)";
     } else if (!p.identifiable) {
       sigma = "n/a";
-      interval = "not separable";
+      interval = "not identifiable";
     } else {
       sigma = fmt::format("{:.4g}", p.sigma);
       interval = fmt::format("[{:.6g}, {:.6g}]", p.lower95, p.upper95);
@@ -100,6 +176,21 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     }
   }
   result.preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
+  result.output_error_used = options.output_error.value_or(spec.output_error);
+  std::vector<std::string> still;
+  for (const PreprocessedLog& p : result.preprocessed) {
+    if (std::string why = MotionProblem(kind, p); !why.empty()) still.push_back(std::move(why));
+  }
+  if (still.size() == result.preprocessed.size()) {
+    result.faults.push_back(
+        {FaultKind::kNoExcitation, {},
+         fmt::format("no parameter can be identified: no estimation log moves ({}); record a "
+                     "log with excitation (a multisine or chirp torque on top of the drive's "
+                     "set point, as `ninatune synth-log` simulates)",
+                     fmt::join(still, "; "))});
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
+  }
   PreprocessingSpec undecimated = pre;
   undecimated.decimation = 1;
   for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated));
@@ -119,7 +210,17 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
 
   std::vector<double> final_values = result.equation_error.values;
-  result.output_error_used = options.output_error.value_or(spec.output_error);
+  if (result.output_error_used) {
+    for (const RankDeficiency& d : result.equation_error.rank_deficiencies) {
+      result.warnings.push_back(fmt::format(
+          "the equation-error start cannot separate {}: {}; the output error decides",
+          JoinNames(d.parameters), d.reason));
+    }
+  } else {
+    for (const RankDeficiency& d : result.equation_error.rank_deficiencies) {
+      result.faults.push_back(NotIdentifiableFault(d, logs.size()));
+    }
+  }
   if (result.output_error_used) {
     std::vector<ParameterStart> start(names.size());
     for (std::size_t j = 0; j < names.size(); ++j) {
@@ -143,11 +244,14 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     oe.loss = spec.loss;
     oe.loss_scale = spec.loss_scale;
     oe.num_threads = options.num_threads;
+    oe.max_iterations = options.output_error_max_iterations;
     result.output_error = FitOutputError(kind, logs, filtered, result.constants, start, oe);
     result.parameters = result.output_error.parameters;
     for (std::size_t j = 0; j < names.size(); ++j) final_values[j] = result.parameters[j].value;
-    for (const std::string& s : result.output_error.not_separable) {
-      result.warnings.push_back("the data cannot separate " + s);
+    AddOutputErrorFaults(result.output_error, logs.size(), &result.faults);
+    for (const std::string& name : result.output_error.at_zero) {
+      result.warnings.push_back(fmt::format(
+          "the fit drove {} to zero, its lower limit: the data put it at 0 (no interval)", name));
     }
   } else {
     const EquationErrorResult& ee = result.equation_error;
@@ -159,8 +263,14 @@ IdentifyResult Identify(const IdentifyOptions& options) {
       e.sigma = ee.sigma[j];
       e.lower95 = e.value - 1.96 * e.sigma;
       e.upper95 = e.value + 1.96 * e.sigma;
+      e.identifiable = std::isfinite(e.sigma);
+      if (!e.identifiable) e.lower95 = -INFINITY, e.upper95 = INFINITY;
       result.parameters.push_back(e);
     }
+  }
+  if (!result.faults.empty()) {
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
   }
 
   for (std::size_t l = 0; l < logs.size(); ++l) {
@@ -172,6 +282,39 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     result.validation.push_back(Validate(
         kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre),
         result.constants, final_values));
+  }
+  for (const auto* set : {&result.estimation_fit, &result.validation}) {
+    for (const ValidationResult& v : *set) {
+      for (const ChannelValidation& c : v.channels) {
+        const auto bad = std::find_if(c.simulated.begin(), c.simulated.end(),
+                                      [](double x) { return !std::isfinite(x); });
+        if (bad == c.simulated.end()) continue;
+        const std::size_t at = static_cast<std::size_t>(bad - c.simulated.begin());
+        result.faults.push_back(
+            {FaultKind::kNonFiniteModel, {},
+             fmt::format("the identified model's simulation of {} is not finite from t = {:.4g} s "
+                         "on ({}): the estimates do not describe a stable plant",
+                         v.source, at < v.time.size() ? v.time[at] : 0.0, c.name)});
+        break;
+      }
+    }
+  }
+  if (kind == ModelKind::kRig) {
+    const auto problems =
+        models::ValidityProblems(models::RigParameters<double>::FromArray(final_values.data()));
+    if (!problems.empty()) {
+      result.warnings.push_back(fmt::format(
+          "the estimates are not a physical rig ({}): tune and simulate will refuse this plant "
+          "file; {}",
+          fmt::join(problems, "; "),
+          result.output_error_used
+              ? "check the spec's bounds"
+              : "the equation error has no sign constraints: try --method output_error"));
+    }
+  }
+  if (!result.faults.empty()) {
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
   }
 
   // The plant file.
@@ -287,6 +430,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
       y += fmt::format("    {}: {}\n", io::QuoteYamlString(v.source), ChannelFits(v));
     }
   }
+  y += NumericalOutcomesYaml(result);
   if (!result.warnings.empty()) {
     y += "warnings:\n";
     for (const std::string& w : result.warnings) y += "  - " + io::QuoteYamlString(w) + "\n";

@@ -6,6 +6,20 @@
 //
 // Bad input throws core::InputError (file, line, column or key). Deterministic: the same
 // logs, spec and options give the same plant file, byte for byte (single-threaded Ceres).
+//
+// Numerical outcomes (identification/numerical_outcome.h) are not thrown: they are the
+// result's `faults`. No estimation log with motion: no_excitation, and nothing is fitted. A
+// rank-deficient final method (the equation error when it is the method, else the output
+// error): one not_identifiable fault per direction the data do not see (an equation-error
+// deficiency under an output-error fit is only a warning: the output error decides). A
+// failed, unconverged or non-finite Ceres fit and a covariance that cannot be computed are
+// faults of their own kind, and so is an identified model whose free-run validation goes
+// non-finite (non_finite_model). A positive parameter the fit drives to zero is not a fault
+// (OutputErrorResult::at_zero, a warning); neither are estimates that break the model's
+// validity rules (a warning: a plant loader refuses them). With any fault the result has no
+// plant (and no validation when the fit itself faulted; its parameters are what the fit
+// reached, for the printed table); callers must not write a plant file then. The plant
+// file's identification block records the counts (numerical_outcomes).
 #pragma once
 
 #include <optional>
@@ -15,6 +29,7 @@
 #include "identification/equation_error.h"
 #include "identification/experiment_log.h"
 #include "identification/experiment_spec.h"
+#include "identification/numerical_outcome.h"
 #include "identification/output_error.h"
 #include "identification/validation.h"
 #include "src/io/plant_file.h"
@@ -29,6 +44,7 @@ struct IdentifyOptions {
   std::optional<double> gear_ratio;
   std::optional<bool> output_error;  // overrides the spec's method
   int num_threads = 1;
+  int output_error_max_iterations = 50;  // per Ceres solve
 };
 
 struct IdentifyResult {
@@ -42,9 +58,13 @@ struct IdentifyResult {
   OutputErrorResult output_error;
   std::vector<ParameterEstimate> parameters;  // the final estimates (OE or EE)
   std::vector<ValidationResult> estimation_fit, validation;
-  io::PlantFile plant;
+  io::PlantFile plant;  // only when faults is empty
+  std::vector<IdentificationFault> faults;
   double seconds = 0.0;
 };
+
+// The faults of `result` as lines "<kind>: <message>".
+std::string FormatFaults(const std::vector<IdentificationFault>& faults);
 
 IdentifyResult Identify(const IdentifyOptions& options);
 

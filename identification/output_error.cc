@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -30,6 +31,8 @@ namespace {
 constexpr double kContinuityFraction = 0.1;  // continuity residual scale, in noise sigmas
 constexpr int kFirstStageDivisor = 4;         // first-stage segments: a quarter as long
 constexpr double kVelocityScale = 100.0;     // 1/s: velocity-state sigma = 100 x position sigma
+// A positive parameter below this fraction of its start has been driven to zero by the fit.
+constexpr double kAtZeroFraction = 1e-6;
 
 // One shooting segment's data; owned by the fit, outlives the problem.
 struct SegmentData {
@@ -45,6 +48,10 @@ struct SegmentData {
   double step = 0.0;
   ShootingConstants constants;
   int num_active_channels = 0;
+  // Counters of the whole fit (owned by it; atomic because Ceres may evaluate blocks in
+  // parallel).
+  std::atomic<long>* evaluations = nullptr;
+  std::atomic<long>* non_finite = nullptr;
 };
 
 // Output and continuity residuals of one segment (see the header for the maths).
@@ -61,6 +68,12 @@ struct SegmentResidual {
       p[j] = data_->log_parameter[j] ? exp(z[j]) : z[j];
     }
     const auto plant = Model::Rig(p, data_->constants);
+    using std::isfinite;
+    if (data_->evaluations != nullptr) data_->evaluations->fetch_add(1, std::memory_order_relaxed);
+    auto not_finite = [this] {
+      if (data_->non_finite != nullptr) data_->non_finite->fetch_add(1, std::memory_order_relaxed);
+      return false;  // Ceres rejects the trial step
+    };
     T x[n];
     for (int i = 0; i < n; ++i) x[i] = x0[i];
     int r = 0;
@@ -74,11 +87,15 @@ struct SegmentResidual {
         residuals[r++] = T(w) * (T(data_->outputs[c][k]) - y[c]);
       }
       Rk4Step<Model>(plant, data_->input[k], data_->step, x);
-      using std::isfinite;
-      if (!isfinite(x[0]) || !isfinite(x[1])) return false;  // a trial step blew up
+      for (int i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) return not_finite();  // a trial step blew up
+      }
     }
     if (x_next != nullptr) {
       for (int i = 0; i < n; ++i) residuals[r++] = T(data_->continuity_weight[i]) * (x[i] - x_next[i]);
+    }
+    for (int i = 0; i < r; ++i) {
+      if (!isfinite(residuals[i])) return not_finite();
     }
     return true;
   }
@@ -127,7 +144,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   constexpr int ns = Model::kStateSize;
   const auto wall_start = std::chrono::steady_clock::now();
   // Ceres logs rejected (non-finite) trial steps as glog warnings; they are expected here.
-  FLAGS_minloglevel = std::max(FLAGS_minloglevel, 2);
+  FLAGS_minloglevel = std::max(FLAGS_minloglevel, 3);
   OutputErrorResult result;
   const std::vector<std::string> names = ParameterNames(kind);
   result.channels = ChannelNames(kind);
@@ -163,6 +180,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   std::vector<bool> has_next;
   std::vector<std::pair<std::size_t, int>> segment_start;  // (log, decimated sample)
   std::map<std::pair<std::size_t, int>, std::array<double, ns>> solved_states;
+  std::atomic<long> evaluations{0}, non_finite{0};
   auto build_segments = [&](int divisor) {
   segments.clear();
   states.clear();
@@ -198,6 +216,8 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       seg->step = d * log.sample_time;
       seg->constants = {constants.gear_ratio, constants.coulomb_velocity};
       seg->log_parameter = is_log;
+      seg->evaluations = &evaluations;
+      seg->non_finite = &non_finite;
       seg->output_values.resize(channels);
       for (int c = 0; c < channels; ++c) {
         if (channel_logged[c]) {
@@ -238,7 +258,13 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   };
 
   ceres::Solver::Summary summary;
-  auto solve = [&](bool first) {
+  auto termination = [](const ceres::Solver::Summary& s) {
+    if (s.termination_type == ceres::FAILURE || !s.IsSolutionUsable()) return FitStatus::kFailed;
+    return s.termination_type == ceres::CONVERGENCE ? FitStatus::kConverged
+                                                    : FitStatus::kNoConvergence;
+  };
+  auto solve = [&](const std::string& stage) {
+    const bool first = result.solves.empty();
     ceres::Problem::Options problem_options;
     problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
     auto problem = std::make_unique<ceres::Problem>(problem_options);
@@ -282,7 +308,9 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     ceres::Solver::Summary s;
     ceres::Solve(solver, problem.get(), &s);
     if (first) result.initial_cost = s.initial_cost;
-    result.iterations += static_cast<int>(s.iterations.size()) - 1;
+    const int iterations = std::max(0, static_cast<int>(s.iterations.size()) - 1);
+    result.iterations += iterations;
+    result.solves.push_back({stage, termination(s), iterations, s.message});
     summary = s;
     return problem;
   };
@@ -325,13 +353,13 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   // parameters and from its states where the segment starts coincide.
   build_segments(kFirstStageDivisor);
   set_weights(1.0);
-  std::unique_ptr<ceres::Problem> problem = solve(true);
+  std::unique_ptr<ceres::Problem> problem = solve("short segments");
   for (std::size_t s = 0; s < states.size(); ++s) solved_states[segment_start[s]] = states[s];
   problem.reset();
   build_segments(1);
   result.num_segments = static_cast<int>(segments.size());
   set_weights(1.0);
-  problem = solve(false);
+  problem = solve("full segments");
   const int passes = options.loss == LossKind::kNone ? 1 : 3;
   for (int pass = 0; pass < passes; ++pass) {
     const std::vector<double> before = result.channel_sigma;
@@ -347,15 +375,14 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       hi = std::max(hi, result.channel_sigma[c] / before[c]);
     }
     if (options.loss == LossKind::kNone && hi < 1.1 * lo) break;
-    problem = solve(false);
+    problem = solve(fmt::format("re-solve {}", pass + 1));
   }
-  if (summary.termination_type == ceres::FAILURE || !summary.IsSolutionUsable()) {
-    result.status = FitStatus::kFailed;
-  } else {
-    result.status = summary.termination_type == ceres::CONVERGENCE ? FitStatus::kConverged
-                                                                   : FitStatus::kNoConvergence;
-  }
+  result.status = termination(summary);
   result.message = summary.message;
+  auto take_counts = [&] {
+    result.residual_evaluations = evaluations.load();
+    result.non_finite_evaluations = non_finite.load();
+  };
   result.final_cost = summary.final_cost;
   result.num_residuals = static_cast<std::size_t>(summary.num_residuals);
 
@@ -371,6 +398,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     e.lower95 = e.upper95 = e.value;
   }
   if (!options.compute_covariance || result.status == FitStatus::kFailed) {
+    take_counts();
     result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   }
@@ -384,7 +412,21 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   evaluate.parameter_blocks.push_back(z.data());
   for (auto& x : states) evaluate.parameter_blocks.push_back(x.data());
   ceres::CRSMatrix jacobian;
-  problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian);
+  const bool evaluated = problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian);
+  auto covariance_failure = [&](const std::string& why) {
+    result.covariance_failed = true;
+    result.covariance_message = why;
+    for (int j = 0; j < np; ++j) {
+      if (start[j].fixed) continue;
+      result.parameters[j].sigma = std::nan("");
+      result.parameters[j].lower95 = -INFINITY;
+      result.parameters[j].upper95 = INFINITY;
+    }
+    take_counts();
+    result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
+  };
+  if (!evaluated) return covariance_failure("the Jacobian at the solution could not be evaluated (not finite)");
   const int cols = jacobian.num_cols;  // nf (tangent) + ns * segments
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(jacobian.values.size());
@@ -402,10 +444,14 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     const Eigen::MatrixXd b = Eigen::MatrixXd(jtj.block(0, nz, nz, cols - nz));
     const Eigen::SparseMatrix<double> d = jtj.block(nz, nz, cols - nz, cols - nz);
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(d);
+    if (ldlt.info() != Eigen::Success) {
+      return covariance_failure("the LDL^T factorisation of the shooting-state block failed");
+    }
     const Eigen::MatrixXd bt = b.transpose();
     info -= b * ldlt.solve(bt);
   }
   info = 0.5 * (info + info.transpose());
+  if (!info.allFinite()) return covariance_failure("the information matrix is not finite");
   Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
   const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
@@ -415,16 +461,42 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   for (int k = 0; k < nz; ++k) {
     if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
     rank_deficient = true;
-    std::string members, combination;
+    std::string members;
+    std::vector<std::pair<double, std::string>> terms;
+    RankDeficiency deficiency;
     const Eigen::VectorXd v = eig.eigenvectors().col(k);
     for (int i = 0; i < nz; ++i) {
       if (std::abs(v[i]) < 0.1) continue;
       separable[free[i]] = false;
+      deficiency.parameters.push_back(names[free[i]]);
       members += (members.empty() ? "" : ", ") + names[free[i]];
-      combination += fmt::format("{}{:.2f} {}", combination.empty() ? "" : " + ", v[i], names[free[i]]);
+      terms.emplace_back(v[i], names[free[i]]);
+    }
+    const std::string combination = FormatCombination(terms);
+    if (terms.size() == 1) {
+      // A positive parameter that the fit drove to zero: d/dz = p d/dp vanishes with p, so
+      // the direction is lost to the log parametrisation, not to the data, which put the
+      // parameter at its lower limit (Table 5's rig has no friction at all).
+      const auto it = std::find(names.begin(), names.end(), terms.front().second);
+      const int j = static_cast<int>(it - names.begin());
+      if (is_log[j] && p[j] < kAtZeroFraction * start[j].value) {
+        result.parameters[j].at_zero = true;
+        result.at_zero.push_back(names[j]);
+        continue;
+      }
     }
     result.not_separable.push_back(fmt::format("{} (the scaled combination {} is not seen)",
                                                members, combination));
+    deficiency.reason =
+        deficiency.parameters.size() == 1
+            ? fmt::format("no output depends on it (its output-error Jacobian column, with the "
+                          "shooting states eliminated, is zero or a combination of the others: "
+                          "eigenvalue {:.2g} of the largest)",
+                          eig.eigenvalues()[k] / largest)
+            : fmt::format("their output-error Jacobian columns are collinear (the scaled "
+                          "combination {} changes no output)",
+                          combination);
+    result.rank_deficiencies.push_back(std::move(deficiency));
   }
 
   Eigen::MatrixXd cov_z_free;  // nz x nz in z coordinates
@@ -443,6 +515,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
         for (int b = 0; b < nz; ++b) cov_z_free(a, b) = c(free[a], free[b]);
       }
       ceres_covariance = true;
+      result.covariance_method = "ceres_sparse_qr";
     }
   }
   if (!ceres_covariance) {
@@ -452,6 +525,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     for (int k = 0; k < nz; ++k) inv[k] = inv[k] > 1e-8 * largest ? 1.0 / inv[k] : 0.0;
     cov_z_free = scale.cwiseInverse().asDiagonal() * eig.eigenvectors() * inv.asDiagonal() *
                  eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
+    result.covariance_method = "schur_complement";
   }
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(np, np);
   for (int a = 0; a < nz; ++a) {
@@ -476,7 +550,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     e.identifiable = separable[j];
     if (!separable[j]) {
       e.sigma = std::nan("");
-      e.lower95 = -INFINITY;
+      e.lower95 = e.at_zero ? 0.0 : -INFINITY;
       e.upper95 = INFINITY;
       continue;
     }
@@ -490,6 +564,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       e.upper95 = e.value + 1.96 * e.sigma;
     }
   }
+  take_counts();
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

@@ -54,6 +54,16 @@
 // IdentificationUncertaintyTest); the intervals of b_load, k_s and k_d are about 2.5-4x
 // wider than the scatter of the estimates (the soft joins leave the velocities partly free).
 //
+// Numerical outcomes (identification/numerical_outcome.h): a segment whose RK4 states or
+// residuals are not finite returns false to Ceres (which rejects the trial step and shrinks
+// its trust region); every such evaluation is counted in non_finite_evaluations, of
+// residual_evaluations in all. Every Ceres solve is recorded (stage, termination,
+// iterations); the status is the last solve's. Rank deficiency of the Schur complement gives
+// rank_deficiencies (and the not_separable text), except for a positive parameter that the
+// fit drove to zero (its z-column vanishes with p = exp(z), so the rank is lost to the
+// parametrisation, not to the data): that one is listed in at_zero; a factorisation that fails or an
+// information matrix that is not finite sets covariance_failed instead of returning garbage.
+//
 // Thread safety: FitOutputError shares nothing between calls.
 #pragma once
 
@@ -61,6 +71,7 @@
 #include <vector>
 
 #include "identification/experiment_log.h"
+#include "identification/numerical_outcome.h"
 #include "identification/preprocessing.h"
 
 namespace ninatune::identification {
@@ -96,6 +107,17 @@ struct ParameterEstimate {
   double lower95 = 0.0, upper95 = 0.0;
   bool fixed = false;
   bool identifiable = true;
+  // The fit drove this positive parameter to zero (below 1e-6 of its start): the data put it
+  // at its lower limit; it has no sigma (identifiable = false) and the interval [0, inf).
+  bool at_zero = false;
+};
+
+// One Ceres solve of the fit: which stage, how it ended, after how many iterations.
+struct SolveRecord {
+  std::string stage;  // "short segments", "full segments", "re-solve 1", ...
+  FitStatus termination = FitStatus::kFailed;
+  int iterations = 0;
+  std::string message;  // Ceres's
 };
 
 struct OutputErrorResult {
@@ -105,6 +127,15 @@ struct OutputErrorResult {
   std::vector<std::vector<double>> covariance;     // physical units; empty if not computed
   std::vector<std::vector<double>> correlation;
   std::vector<std::string> not_separable;          // e.g. "b_load, k_d (0.71 b_load - 0.70 k_d)"
+  std::vector<RankDeficiency> rank_deficiencies;   // the same, structured
+  std::vector<std::string> at_zero;                // parameters driven to zero (not faults)
+  // "ceres_sparse_qr", "schur_complement" or "not_computed".
+  std::string covariance_method = "not_computed";
+  bool covariance_failed = false;
+  std::string covariance_message;                  // why, when it failed
+  std::vector<SolveRecord> solves;
+  long residual_evaluations = 0;                   // segment residual blocks evaluated
+  long non_finite_evaluations = 0;                 // of which not finite (rejected)
   std::vector<std::string> channels;               // output channel names
   std::vector<double> channel_sigma;               // estimated noise, channel units
   double initial_cost = 0.0, final_cost = 0.0;

@@ -86,16 +86,31 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
   return result;
 }
 
+namespace {
+
+double StandardDeviation(const std::vector<double>& x) {
+  double mean = 0.0, sum = 0.0;
+  for (const double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  for (const double v : x) sum += (v - mean) * (v - mean);
+  return std::sqrt(sum / static_cast<double>(x.size()));
+}
+
+}  // namespace
+
+std::string MotionProblem(ModelKind kind, const PreprocessedLog& log) {
+  const std::string position = kind == ModelKind::kRig ? "q_motor" : "q";
+  const double motion = StandardDeviation(log.at(position));
+  const double noise = log.noise_rms.at(position);
+  if (motion > 20.0 * noise && motion >= 1e-9) return "";
+  return fmt::format("{}: no motion ({} varies by {:.3g}, its noise is {:.3g})", log.source,
+                     position, motion, noise);
+}
+
 std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLog& log,
                                             const KnownConstants& constants) {
   std::vector<std::string> warnings;
-  auto stddev = [](const std::vector<double>& x) {
-    double mean = 0.0, sum = 0.0;
-    for (const double v : x) mean += v;
-    mean /= static_cast<double>(x.size());
-    for (const double v : x) sum += (v - mean) * (v - mean);
-    return std::sqrt(sum / static_cast<double>(x.size()));
-  };
+  auto stddev = [](const std::vector<double>& x) { return StandardDeviation(x); };
   auto reversals = [](const std::vector<double>& v, double threshold) {
     int count = 0, sign = 0;
     for (const double x : v) {
@@ -106,12 +121,8 @@ std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLo
     return count;
   };
   const std::string position = kind == ModelKind::kRig ? "q_motor" : "q";
-  const double motion = stddev(log.at(position));
-  const double noise = log.noise_rms.at(position);
-  if (!(motion > 20.0 * noise) || motion < 1e-9) {
-    warnings.push_back(fmt::format(
-        "{}: no motion ({} varies by {:.3g}, its noise is {:.3g}): no parameter can be identified",
-        log.source, position, motion, noise));
+  if (const std::string still = MotionProblem(kind, log); !still.empty()) {
+    warnings.push_back(still + ": no parameter can be identified");
     return warnings;
   }
   const double speed = stddev(log.at(position + "_dot"));

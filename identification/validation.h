@@ -43,6 +43,11 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
 ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& filtered,
                           const KnownConstants& constants, const std::vector<double>& parameters);
 
+// "" when the log moves (the spread of the motor position, q for a rigid axis, is above
+// 20 x its noise), else what it lacks: "<log>: no motion (q_motor varies by ..., its noise
+// is ...)".
+std::string MotionProblem(ModelKind kind, const PreprocessedLog& log);
+
 // Warnings for parameters a log cannot identify (no motion, no acceleration, no velocity
 // reversal, no gravity-torque variation, no spring deflection).
 std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLog& log,

@@ -6,15 +6,41 @@
 // (DESIGN.md section 9) and prints the parameter table and the fit per log. With --report,
 // DIR/<log stem>_validation.csv holds measured and simulated channels of every validation
 // (or, without --validate, estimation) log for reports/plot_identification.py.
+//
+// Exit codes (DESIGN.md section 9) and the numerical outcomes of identification/
+// numerical_outcome.h:
+//   0  identified. The plant file's identification block counts the numerical outcomes even
+//      then: residual evaluations and how many were not finite (rejected trial steps), every
+//      Ceres solve and how it ended, the covariance method.
+//   2  bad input, the user's to fix. The logs, spec or options are wrong (core::InputError
+//      naming file, line and key); the output location is unusable (--out a directory, its
+//      directory a file or not writable, --report not a writable directory: checked before
+//      the identification starts, so a long fit is never lost at the end); or the logs cannot
+//      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
+//      collinear regressor / Jacobian column, the message names the parameters, the reason
+//      and the remedy: fix one in the spec or record a log that excites it). Those two are
+//      properties of the data, not of the solver: rerunning cannot help, a better log or a
+//      fixed parameter does, which is what exit 2 tells a script.
+//   1  the fit failed on data that could identify the plant: fit_failed, no_convergence,
+//      non_finite_model (the model diverged in the shooting; the message gives how many
+//      residual evaluations were not finite), covariance_failed. A numerical failure, not a
+//      defect the log shows.
+// With any fault no plant file and no --report traces are written (a plant without a
+// converged fit and a covariance would look valid and not be); the parameters the fit
+// reached are printed with the faults, one line each: "ninatune identify: <kind>: <message>".
+// Data faults win when both kinds occur.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 
 #include "identification/identify.h"
 #include "src/app/commands.h"
+#include "src/app/identify_outcome.h"
 #include "src/app/output_directory.h"
+#include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/plant_file.h"
 
@@ -39,6 +65,18 @@ void PrintFits(const char* title, const std::vector<identification::ValidationRe
   }
 }
 
+// --out names a file in a directory that can be written (created when missing); checked
+// before the work starts.
+void PrepareOutputFile(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    throw core::InputError(path, 0, option, "expected a file to write, found a directory");
+  }
+  const fs::path parent = fs::path(path).parent_path();
+  PrepareOutputDirectory(parent.empty() ? "." : parent.string(), option);
+}
+
 int RunIdentify(const IdentifyArguments& args) {
   identification::IdentifyOptions options;
   options.model = args.model == "rig" ? identification::ModelKind::kRig
@@ -48,21 +86,31 @@ int RunIdentify(const IdentifyArguments& args) {
   if (!args.spec.empty()) options.spec_path = args.spec;
   if (args.gear_ratio > 0.0) options.gear_ratio = args.gear_ratio;
   if (!args.method.empty()) options.output_error = args.method == "output_error";
+  PrepareOutputFile(args.out, "--out");
   if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");
 
   const identification::IdentifyResult result = identification::Identify(options);
   for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
-  io::WritePlantFile(args.out, result.plant);
 
   fmt::print("model {}, {} log(s), method {}\n", args.model, args.logs.size(),
              result.output_error_used ? "output error (multiple shooting)" : "equation error");
-  if (result.output_error_used) {
+  if (result.output_error_used && !result.output_error.parameters.empty()) {
     const auto& oe = result.output_error;
     fmt::print("output error: {} after {} iterations, {} segments, cost {:.6g} -> {:.6g}\n",
                identification::FitStatusName(oe.status), oe.iterations, oe.num_segments,
                oe.initial_cost, oe.final_cost);
   }
-  fmt::print("{}", identification::FormatParameterTable(result.parameters));
+  if (!result.parameters.empty()) {
+    fmt::print("{}", identification::FormatParameterTable(result.parameters));
+  }
+  PrintNumericalOutcomes(stdout, result);
+  if (const int code = IdentifyExitCode(result); code != 0) {
+    std::fflush(stdout);
+    PrintFaults(result, "ninatune identify: ");
+    fmt::print(stderr, "ninatune identify: {} not written\n", args.out);
+    return code;
+  }
+  io::WritePlantFile(args.out, result.plant);
   PrintFits("fit on estimation log", result.estimation_fit);
   PrintFits("fit on validation log", result.validation);
   if (!args.report.empty()) {
@@ -75,11 +123,6 @@ int RunIdentify(const IdentifyArguments& args) {
     }
   }
   fmt::print("wrote {} ({:.2f} s)\n", args.out, result.seconds);
-  if (result.output_error_used &&
-      result.output_error.status == identification::FitStatus::kFailed) {
-    fmt::print(stderr, "ninatune: the output-error fit failed: {}\n", result.output_error.message);
-    return 1;
-  }
   return 0;
 }
 

@@ -1,7 +1,10 @@
 // Tests of identification/: log checks, constants, preprocessing, equation error and output
-// error on seeded synthetic logs, the excitation warning, and the EMPS benchmark.
+// error on seeded synthetic logs, the numerical faults (no excitation, not identifiable,
+// non-finite shooting, no convergence, unstable or invalid estimates, and the zero-friction
+// case that is not a fault), and the EMPS benchmark.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +34,21 @@ models::FlexibleJointRig<double> TruthRig() {
   p.J_motor = 5.2e-4;
   p.b_motor = 3e-4;
   p.tau_c_motor = 0.012;
+  return models::FlexibleJointRig<double>(p, {50.0, 0.05});
+}
+
+// The paper's Table 5 rig (2 kg load; no friction, configs/plants/rig_2kg.yaml) with the
+// given load inertia.
+models::FlexibleJointRig<double> Table5Rig(double j_load = 1.09) {
+  models::RigParameters<double> p;
+  p.J_load = j_load;
+  p.b_load = 0.0;
+  p.g_load = 15.12;
+  p.k_s = 927.0;
+  p.k_d = 1.54;
+  p.J_motor = 4.65e-4;
+  p.b_motor = 0.0;
+  p.tau_c_motor = 0.0;
   return models::FlexibleJointRig<double>(p, {50.0, 0.05});
 }
 
@@ -257,17 +275,220 @@ TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
   }
 }
 
-TEST(IdentificationExcitationTest, LogWithoutMotionWarns) {
+// A log without motion (no excitation, the rig hanging still) is a no_excitation fault: no
+// fit runs, no plant is made, and the fault is the data's (exit 2 in the CLI).
+TEST(IdentificationFaultTest, LogWithoutMotionIsNoExcitation) {
   ExcitationSpec e = ShortExcitation(true);
   e.amplitude = 0.0;
   e.set_point = 0.0;
   const std::string path = WriteTemp("still.csv", SynthesizeRigLog(TruthRig(), e, 1));
   IdentifyOptions options;
   options.logs = {path};
+  const IdentifyResult r = Identify(options);
+  ASSERT_EQ(r.faults.size(), 1u) << FormatFaults(r.faults);
+  EXPECT_EQ(r.faults[0].kind, FaultKind::kNoExcitation);
+  EXPECT_TRUE(IsDataFault(r.faults[0].kind));
+  EXPECT_NE(r.faults[0].message.find("no motion"), std::string::npos) << r.faults[0].message;
+  EXPECT_TRUE(r.parameters.empty());
+  EXPECT_TRUE(r.plant.identification_yaml.empty());
+  EXPECT_EQ(r.output_error.residual_evaluations, 0);  // nothing was fitted
+}
+
+// A rigid axis whose velocity never changes sign: sign(q_dot) is the constant column of the
+// offset, so F_c and offset are collinear, exactly in the equation error and to 1e-9 in the
+// output error (tanh(q_dot / v_c) = 1). q = v t + a sin(w t) with v > a w.
+std::string OneWayRigidAxisLog() {
+  const double mass = 2.0, viscous = 5.0, coulomb = 1.5, offset = 0.3;
+  const double v = 0.2, a = 0.01, w = 2.0 * M_PI * 1.5;
+  std::string text = "# coulomb_velocity: 0.001\nt,q,tau\n";
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * 1e-3;
+    const double q = v * t + a * std::sin(w * t), qd = v + a * w * std::cos(w * t);
+    const double qdd = -a * w * w * std::sin(w * t);
+    char row[128];
+    std::snprintf(row, sizeof row, "%.6f,%.9f,%.9f\n", t, q,
+                  mass * qdd + viscous * qd + coulomb * (qd > 0 ? 1.0 : -1.0) + offset);
+    text += row;
+  }
+  return text;
+}
+
+void ExpectCoulombAndOffsetNotIdentifiable(const IdentifyResult& r, const std::string& columns) {
+  ASSERT_EQ(r.faults.size(), 1u) << FormatFaults(r.faults);
+  const IdentificationFault& f = r.faults[0];
+  EXPECT_EQ(f.kind, FaultKind::kNotIdentifiable);
+  EXPECT_EQ(f.parameters, (std::vector<std::string>{"F_c", "offset"}));
+  EXPECT_NE(f.message.find("F_c, offset are not identifiable from this log"), std::string::npos)
+      << f.message;
+  EXPECT_NE(f.message.find(columns + " are collinear"), std::string::npos) << f.message;
+  EXPECT_TRUE(r.plant.identification_yaml.empty());
+}
+
+TEST(IdentificationFaultTest, CollinearColumnsAreNotIdentifiableInBothMethods) {
+  const std::string path = WriteTemp("oneway.csv", OneWayRigidAxisLog());
+  IdentifyOptions options;
+  options.model = ModelKind::kRigidAxis;
+  options.logs = {path};
+  options.output_error = false;
+  ExpectCoulombAndOffsetNotIdentifiable(Identify(options), "regressors");
+  options.output_error = true;
+  const IdentifyResult oe = Identify(options);
+  ExpectCoulombAndOffsetNotIdentifiable(oe, "Jacobian columns");
+  EXPECT_EQ(oe.output_error.status, FitStatus::kConverged);
+  EXPECT_GT(oe.output_error.residual_evaluations, 0);
+}
+
+// Fixing one of the pair in the spec makes the rest identifiable: M, F_v and the offset come
+// back from the noise-free log.
+TEST(IdentificationFaultTest, FixingOneOfACollinearPairRemovesTheFault) {
+  const std::string path = WriteTemp("oneway_fixed.csv", OneWayRigidAxisLog());
+  const std::string spec = WriteTemp(
+      "oneway_fixed.yaml",
+      "identification:\n  model: rigid_axis\n  method: equation_error\n"
+      "  parameters:\n    F_c: {initial: 1.5, fixed: true}\n");
+  IdentifyOptions options;
+  options.model = ModelKind::kRigidAxis;
+  options.logs = {path};
+  options.spec_path = spec;
+  const IdentifyResult r = Identify(options);
+  EXPECT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  ASSERT_EQ(r.parameters.size(), 4u);
+  EXPECT_NEAR(r.parameters[0].value, 2.0, 1e-3);   // M
+  EXPECT_NEAR(r.parameters[1].value, 5.0, 1e-2);   // F_v
+  EXPECT_NEAR(r.parameters[3].value, 0.3, 1e-2);   // offset
+  EXPECT_NE(r.plant.identification_yaml.find("not_identifiable: 0"), std::string::npos);
+}
+
+// A clamped link (an inertia of 1e9 kg m^2 that the drive cannot move: the quantised load
+// encoder reads 0 throughout): the link columns of the equation error are exactly zero.
+TEST(IdentificationFaultTest, ZeroRegressorColumnsNameTheirParameters) {
+  models::RigParameters<double> p = TruthRig().parameters();
+  p.J_load = 1e9;
+  const std::string path = WriteTemp(
+      "clamped.csv", SynthesizeRigLog(models::FlexibleJointRig<double>(p, {50.0, 0.05}),
+                                      ShortExcitation(true), 2));
+  IdentifyOptions options;
+  options.logs = {path};
   options.output_error = false;
   const IdentifyResult r = Identify(options);
-  ASSERT_FALSE(r.warnings.empty());
-  EXPECT_NE(r.warnings.front().find("no motion"), std::string::npos) << r.warnings.front();
+  std::vector<std::string> named;
+  for (const IdentificationFault& f : r.faults) {
+    EXPECT_EQ(f.kind, FaultKind::kNotIdentifiable) << f.message;
+    ASSERT_EQ(f.parameters.size(), 1u) << f.message;
+    EXPECT_NE(f.message.find("is zero throughout"), std::string::npos) << f.message;
+    named.push_back(f.parameters[0]);
+  }
+  EXPECT_EQ(named, (std::vector<std::string>{"J_load", "b_load", "g_load"})) << FormatFaults(r.faults);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_FALSE(r.parameters[j].identifiable);
+    EXPECT_TRUE(std::isnan(r.parameters[j].sigma));
+  }
+}
+
+// A start far too stiff for RK4 at the log's period (k_s = 1e9: h omega is about 28) makes the
+// shooting diverge at every trial: the fit fails, and the fault says why, with the count.
+TEST(IdentificationFaultTest, DivergingShootingIsNonFiniteModelWithCounts) {
+  ExcitationSpec e = ShortExcitation(true);
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  const std::string path = WriteTemp("stiff.csv", SynthesizeRigLog(TruthRig(), e, 3));
+  const std::string spec = WriteTemp(
+      "stiff.yaml", "identification:\n  parameters:\n    k_s: {initial: 1.0e9}\n");
+  IdentifyOptions options;
+  options.logs = {path};
+  options.spec_path = spec;
+  const IdentifyResult r = Identify(options);
+  ASSERT_EQ(r.faults.size(), 1u) << FormatFaults(r.faults);
+  EXPECT_EQ(r.faults[0].kind, FaultKind::kNonFiniteModel);
+  EXPECT_FALSE(IsDataFault(r.faults[0].kind));
+  EXPECT_EQ(r.output_error.status, FitStatus::kFailed);
+  EXPECT_GT(r.output_error.non_finite_evaluations, 0);
+  EXPECT_LE(r.output_error.non_finite_evaluations, r.output_error.residual_evaluations);
+  EXPECT_NE(r.faults[0].message.find(std::to_string(r.output_error.non_finite_evaluations) + " of " +
+                                     std::to_string(r.output_error.residual_evaluations)),
+            std::string::npos)
+      << r.faults[0].message;
+  EXPECT_TRUE(r.plant.identification_yaml.empty());
+}
+
+TEST(IdentificationFaultTest, IterationLimitIsNoConvergence) {
+  ExcitationSpec e = ShortExcitation(true);
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  const std::string path = WriteTemp("limit.csv", SynthesizeRigLog(TruthRig(), e, 4));
+  IdentifyOptions options;
+  options.logs = {path};
+  options.output_error_max_iterations = 1;
+  const IdentifyResult r = Identify(options);
+  ASSERT_FALSE(r.faults.empty());
+  EXPECT_EQ(r.faults[0].kind, FaultKind::kNoConvergence) << FormatFaults(r.faults);
+  EXPECT_EQ(r.output_error.status, FitStatus::kNoConvergence);
+  ASSERT_FALSE(r.output_error.solves.empty());
+  EXPECT_EQ(r.output_error.solves.back().termination, FitStatus::kNoConvergence);
+  EXPECT_EQ(r.output_error.solves.back().iterations, 1);
+}
+
+// An almost clamped link (J_load = 1e6: the load encoder moves by a few counts) gives the
+// unconstrained equation error negative inertias (a warning), and the identified model blows
+// up in its free-run validation (a non_finite_model fault): nothing is written.
+TEST(IdentificationFaultTest, UnstableEstimatesAreNonFiniteAndInvalid) {
+  ExcitationSpec e = ShortExcitation(true);
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  const std::string path = WriteTemp("stuck.csv", SynthesizeRigLog(Table5Rig(1e6), e, 2));
+  IdentifyOptions options;
+  options.logs = {path};
+  options.output_error = false;
+  const IdentifyResult r = Identify(options);
+  const auto counts = CountFaults(r.faults);
+  EXPECT_GE(counts[static_cast<int>(FaultKind::kNonFiniteModel)], 1) << FormatFaults(r.faults);
+  EXPECT_NE(r.faults[0].message.find("is not finite from t = "), std::string::npos)
+      << FormatFaults(r.faults);
+  EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("not a physical rig (J_load must be > 0") != std::string::npos;
+  }));
+  EXPECT_TRUE(r.plant.identification_yaml.empty());
+}
+
+// The paper's Table 5 rig has no friction: the fit drives tau_c_motor to zero, where its
+// log-parameter column vanishes. That is the data's answer (0), not a rank fault.
+TEST(IdentificationFaultTest, FrictionDrivenToZeroIsNotAFault) {
+  ExcitationSpec e = ShortExcitation(true);
+  e.duration = 4.0;
+  const std::string path = WriteTemp("table5.csv", SynthesizeRigLog(Table5Rig(), e, 3));
+  IdentifyOptions options;
+  options.logs = {path};
+  const IdentifyResult r = Identify(options);
+  EXPECT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  ASSERT_FALSE(r.output_error.at_zero.empty());
+  for (const std::string& name : r.output_error.at_zero) {
+    const auto it = std::find_if(r.parameters.begin(), r.parameters.end(),
+                                 [&](const ParameterEstimate& x) { return x.name == name; });
+    ASSERT_NE(it, r.parameters.end());
+    EXPECT_TRUE(it->at_zero);
+    EXPECT_LT(it->value, 1e-9) << name;
+    EXPECT_EQ(it->lower95, 0.0) << name;
+  }
+  EXPECT_NE(r.plant.identification_yaml.find("at_zero: [" + r.output_error.at_zero[0]),
+            std::string::npos)
+      << r.plant.identification_yaml;
+}
+
+// A converged fit still reports its counts in the plant file.
+TEST(IdentificationFaultTest, PlantFileRecordsTheNumericalOutcomes) {
+  const IdentifyResult r = IdentifySynthetic(true, 3, true, "counts.csv");
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  const OutputErrorResult& oe = r.output_error;
+  EXPECT_GT(oe.residual_evaluations, 0);
+  EXPECT_GE(oe.solves.size(), 2u);  // the short-segment and the full-segment stage
+  EXPECT_EQ(oe.solves.front().stage, "short segments");
+  const std::string& y = r.plant.identification_yaml;
+  EXPECT_NE(y.find("residual_evaluations: " + std::to_string(oe.residual_evaluations)),
+            std::string::npos) << y;
+  EXPECT_NE(y.find("non_finite_evaluations: " + std::to_string(oe.non_finite_evaluations)),
+            std::string::npos) << y;
+  EXPECT_NE(y.find("fit_failed: 0"), std::string::npos) << y;
+  EXPECT_NE(y.find("covariance: " + oe.covariance_method), std::string::npos) << y;
 }
 
 TEST(IdentificationSyntheticTest, SameSeedSameBytes) {
