@@ -5,6 +5,7 @@ and the PNG figures beside them, from what the pipeline's stages wrote.
     /usr/bin/python3 reports/render_report.py --run DIR --pipeline P.yaml --out OUT
 
 Reads DIR/identify/{identify.json,*_validation.csv,stage.json},
+DIR/{identify,tune,verify}/numerical_outcomes.json (the "Numerical outcomes" section),
 DIR/tune/{tune.json,history.jsonl,trace_start.csv,trace_tuned.csv},
 DIR/verify/verification.json and DIR/export/{export.json,...}; writes into OUT (the report
 stage's work directory, renamed to DIR/report/ by `ninatune run`). The HTML is
@@ -227,6 +228,39 @@ def inverse_map_note(tune_inputs):
     return ""
 
 
+def numerical_outcomes(r, outcomes):
+    """The counts of what went wrong numerically, stage by stage (issue 7)."""
+    r.heading("Numerical outcomes")
+    r.table(["stage", "summary"], [[s, o["summary"]] for s, o in outcomes.items()])
+    ident, tune, verify = outcomes["identify"], outcomes["tune"], outcomes["verify"]
+    r.table(["identification fault", "count"], [[k, v] for k, v in ident["faults"].items()],
+            [["", "bad" if v else ""] for v in ident["faults"].values()])
+    if ident["fault_list"]:
+        r.bullets([f"{f['kind']}: {f['message']}" for f in ident["fault_list"]])
+    if ident["method"] == "output_error":
+        r.para(f"Output error: {ident['non_finite_evaluations']} of {ident['residual_evaluations']} "
+               f"residual evaluations not finite (rejected trial steps); covariance from "
+               f"{ident['covariance']}; Ceres solves: " +
+               "; ".join(f"{x['stage']} {x['termination']} ({x['iterations']} iterations)"
+                         for x in ident["solves"]) + "." +
+               (f" Driven to zero (no interval): {', '.join(ident['at_zero'])}."
+                if ident["at_zero"] else ""))
+    r.table(["failed tuning simulations", "count"],
+            [[k, v] for k, v in tune["simulation_failures"].items()] +
+            [["all (of " + str(tune["simulations"]) + " simulations)", tune["failed_simulations"]]],
+            [["", "bad" if v else ""] for v in tune["simulation_failures"].values()] + [["", ""]])
+    r.table(["NLopt stage stop", "count"], [[k, v] for k, v in tune["optimizer_stops"].items()])
+    if tune["optimizer_stop_list"]:
+        r.para("NLopt stages in order: " + "; ".join(tune["optimizer_stop_list"]) +
+               f". The search stopped on {tune['stop_reason']}.")
+    r.table(["failed verification simulations", "count"],
+            [[k, v] for k, v in verify["failures"].items()] +
+            [["all (of " + str(verify["scenario_simulations"]) + ")", verify["failed"]]],
+            [["", "bad" if v else ""] for v in verify["failures"].values()] + [["", ""]])
+    if verify["failed_scenarios"]:
+        r.bullets([f"{x['scenario']} ({x['mode']}): {x['status']}" for x in verify["failed_scenarios"]])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--run", required=True, help="the pipeline's output directory DIR")
@@ -245,6 +279,8 @@ def main():
     verify = load_json(os.path.join(run, "verify", "verification.json"))
     export = load_json(os.path.join(run, "export", "export.json"))
     stamps = {s: load_json(os.path.join(run, s, "stage.json")) for s in STAGES}
+    outcomes = {s: load_json(os.path.join(run, s, "numerical_outcomes.json"))
+                for s in ("identify", "tune", "verify")}
 
     r = Report()
     r.heading("ninatune run report", 1)
@@ -253,6 +289,8 @@ def main():
     r.table(["stage", "status", "seconds", "inputs hash", "outputs"],
             [[s, stamps[s]["status"], stamps[s]["seconds"], stamps[s]["inputs_hash"],
               len(stamps[s]["outputs"].splitlines())] for s in STAGES])
+
+    numerical_outcomes(r, outcomes)
 
     # --- identification -------------------------------------------------------------------
     r.heading("1. Logs and their checks")
@@ -283,7 +321,7 @@ def main():
     for p in ident["parameters"]:
         interval = "fixed" if p["fixed"] else (
             f"[{fmt(p['lower95'], 6)}, {fmt(p['upper95'], 6)}]" if p["identifiable"]
-            else "not identifiable")
+            else "at zero (its lower limit)" if p.get("at_zero") else "not identifiable")
         rows.append([p["name"], p["value"], p["sigma"], interval])
     r.table(["parameter", "value", "1-sigma", "95 % interval"], rows)
     corr = ident.get("correlation")

@@ -8,10 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <tuple>
 #include <variant>
 
 #include "identification/identify.h"
 #include "src/app/evaluator.h"
+#include "src/app/identify_outcome.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
@@ -97,6 +100,73 @@ void AppendFitsJson(const std::string& role,
   }
 }
 
+// identify/numerical_outcomes.json: faults by kind and in full, the parameters that are not
+// identifiable, residual evaluations (and how many were not finite), the Ceres solves, the
+// covariance method, and a one-line summary.
+std::string IdentifyOutcomesJson(const identification::IdentifyResult& r) {
+  const auto counts = identification::CountFaults(r.faults);
+  std::string by_kind = "{";
+  for (int k = 0; k < identification::kNumFaultKinds; ++k) {
+    by_kind += fmt::format("{}{}:{}", k ? "," : "",
+                           JsonString(identification::FaultKindName(
+                               static_cast<identification::FaultKind>(k))),
+                           counts[k]);
+  }
+  by_kind += "}";
+  std::vector<std::string> not_identifiable;
+  for (const identification::IdentificationFault& f : r.faults) {
+    if (f.kind != identification::FaultKind::kNotIdentifiable) continue;
+    for (const std::string& p : f.parameters) {
+      if (std::find(not_identifiable.begin(), not_identifiable.end(), p) == not_identifiable.end())
+        not_identifiable.push_back(p);
+    }
+  }
+  const auto& oe = r.output_error;
+  std::string summary = fmt::format("{} fault(s)", r.faults.size());
+  for (int k = 0; k < identification::kNumFaultKinds; ++k) {
+    if (counts[k] > 0) {
+      summary += fmt::format(", {} {}", counts[k],
+                             identification::FaultKindName(static_cast<identification::FaultKind>(k)));
+    }
+  }
+  if (!not_identifiable.empty()) {
+    summary += fmt::format(" (not identifiable: {})", fmt::join(not_identifiable, ", "));
+  }
+  if (r.output_error_used) {
+    summary += fmt::format("; {} of {} residual evaluations not finite; {} Ceres solve(s)",
+                           oe.non_finite_evaluations, oe.residual_evaluations, oe.solves.size());
+    int unconverged = 0;
+    for (const auto& s : oe.solves) unconverged += s.termination != identification::FitStatus::kConverged;
+    if (unconverged > 0) summary += fmt::format(", {} not converged", unconverged);
+    summary += fmt::format("; covariance {}", oe.covariance_method);
+  }
+  return fmt::format(
+      "{{\"stage\":\"identify\",\"summary\":{},\"faults\":{},\"fault_list\":{},"
+      "\"not_identifiable\":{},\"method\":{},\"residual_evaluations\":{},"
+      "\"non_finite_evaluations\":{},\"solves\":{},\"covariance\":{},\"at_zero\":{},"
+      "\"equation_error_condition_number\":{}}}\n",
+      JsonString(summary), by_kind,
+      JsonList(r.faults,
+               [](const identification::IdentificationFault& f) {
+                 return fmt::format("{{\"kind\":{},\"parameters\":{},\"message\":{}}}",
+                                    JsonString(identification::FaultKindName(f.kind)),
+                                    JsonStrings(f.parameters), JsonString(f.message));
+               }),
+      JsonStrings(not_identifiable),
+      JsonString(r.output_error_used ? "output_error" : "equation_error"),
+      r.output_error_used ? oe.residual_evaluations : 0,
+      r.output_error_used ? oe.non_finite_evaluations : 0,
+      JsonList(oe.solves,
+               [](const identification::SolveRecord& s) {
+                 return fmt::format("{{\"stage\":{},\"termination\":{},\"iterations\":{}}}",
+                                    JsonString(s.stage),
+                                    JsonString(identification::FitStatusName(s.termination)),
+                                    s.iterations);
+               }),
+      JsonString(r.output_error_used ? oe.covariance_method : "equation_error"),
+      JsonStrings(oe.at_zero), JsonNumber(r.equation_error.condition_number));
+}
+
 int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
   identification::IdentifyOptions options;
   options.model =
@@ -109,7 +179,9 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
 
   const identification::IdentifyResult r = identification::Identify(options);
   for (const std::string& w : r.warnings) fmt::print(stderr, "  warning: {}\n", w);
-  io::WritePlantFile(Path(work, "plant.yaml"), r.plant);
+  io::WriteFileAtomically(Path(work, kNumericalOutcomesFile), IdentifyOutcomesJson(r));
+  const int code = IdentifyExitCode(r);
+  if (code == 0) io::WritePlantFile(Path(work, "plant.yaml"), r.plant);
 
   std::vector<std::string> csvs;
   const auto& shown = r.validation.empty() ? r.estimation_fit : r.validation;
@@ -140,7 +212,7 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
   AppendFitsJson("validation", r.validation, &fits);
   const std::string json = fmt::format(
       "{{\"model\":{},\"method\":{},\"seconds\":{},"
-      "\"output_error\":{},\"logs\":[{}],\"warnings\":{},\"parameters\":{},"
+      "\"output_error\":{},\"logs\":[{}],\"warnings\":{},\"faults\":{},\"parameters\":{},"
       "\"correlation\":{},\"not_separable\":{},\"fits\":[{}],\"validation_csv\":{}}}\n",
       JsonString(c.model), JsonString(r.output_error_used ? "output_error" : "equation_error"),
       JsonNumber(r.seconds),
@@ -152,30 +224,37 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
                         JsonNumber(oe.initial_cost), JsonNumber(oe.final_cost))
           : std::string("null"),
       fmt::join(logs, ","), JsonStrings(r.warnings),
+      JsonList(r.faults,
+               [](const identification::IdentificationFault& f) {
+                 return JsonString(std::string(identification::FaultKindName(f.kind)) + ": " +
+                                   f.message);
+               }),
       JsonList(r.parameters,
                [](const identification::ParameterEstimate& p) {
                  return fmt::format(
                      "{{\"name\":{},\"value\":{},\"sigma\":{},\"lower95\":{},\"upper95\":{},"
-                     "\"fixed\":{},\"identifiable\":{}}}",
+                     "\"fixed\":{},\"identifiable\":{},\"at_zero\":{}}}",
                      JsonString(p.name), JsonNumber(p.value), JsonNumber(p.sigma),
                      JsonNumber(p.lower95), JsonNumber(p.upper95), p.fixed ? "true" : "false",
-                     p.identifiable ? "true" : "false");
+                     p.identifiable ? "true" : "false", p.at_zero ? "true" : "false");
                }),
       correlation, JsonStrings(r.output_error_used ? oe.not_separable : std::vector<std::string>{}),
       fmt::join(fits, ","), JsonStrings(csvs));
   io::WriteFileAtomically(Path(work, "identify.json"), json);
 
-  fmt::print("{}", identification::FormatParameterTable(r.parameters));
+  if (!r.parameters.empty()) fmt::print("{}", identification::FormatParameterTable(r.parameters));
   for (const auto& v : r.validation) {
     fmt::print("  validation {}:", fs::path(v.source).filename().string());
     for (const auto& ch : v.channels) fmt::print(" {} fit {:.2f} %", ch.name, ch.fit_percent);
     fmt::print("\n");
   }
-  if (r.output_error_used && oe.status == identification::FitStatus::kFailed) {
-    fmt::print(stderr, "the output-error fit failed: {}\n", oe.message);
-    return kExitFailure;
+  PrintNumericalOutcomes(stdout, r, "  ");
+  if (code != 0) {
+    std::fflush(stdout);
+    PrintFaults(r, "  ");
+    fmt::print(stderr, "  no plant file written\n");
   }
-  return 0;
+  return code;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -250,6 +329,49 @@ std::string TuneInputs(const PipelineConfig& c, const PipelineSettings& s) {
                      map.empty() ? "-" : io::FormatDouble(map[0].k_d), c.tune_problem,
                      tuners::ProblemHash(problem), c.max_evals ? *c.max_evals : -1,
                      c.seed ? std::to_string(*c.seed) : std::string("-"));
+}
+
+// {"diverged": n, "solver_failed": n, "non_finite": n, "budget_exceeded": n} and the total.
+std::string FailuresJson(const tuners::FailureCounts& failures, long* total) {
+  std::string s = "{";
+  *total = 0;
+  for (std::size_t k = 1; k < failures.size(); ++k) {
+    s += fmt::format("{}{}:{}", k > 1 ? "," : "",
+                     JsonString(simulation::StatusName(static_cast<simulation::SimulationStatus>(k))),
+                     failures[k]);
+    *total += failures[k];
+  }
+  return s + "}";
+}
+
+// tune/numerical_outcomes.json: failed simulations of the search by kind, how each NLopt
+// stage ended (counted by outcome and in stage order), the search's stop reason.
+std::string TuneOutcomesJson(const tuners::TuneResult& r) {
+  long failed = 0;
+  const std::string failures = FailuresJson(r.failures, &failed);
+  std::string stops = "{", stop_text;
+  for (const auto& [name, count] : tuners::CountOptimizerStops(r.optimizer_stops)) {
+    stops += fmt::format("{}{}:{}", stops.size() > 1 ? "," : "", JsonString(name), count);
+    stop_text += fmt::format("{}{} {}", stop_text.empty() ? "" : ", ", name, count);
+  }
+  stops += "}";
+  std::string failure_text;
+  for (std::size_t k = 1; k < r.failures.size(); ++k) {
+    if (r.failures[k] == 0) continue;
+    failure_text += fmt::format("{}{} {}", failure_text.empty() ? "" : ", ",
+                                simulation::StatusName(static_cast<simulation::SimulationStatus>(k)),
+                                r.failures[k]);
+  }
+  const std::string summary = fmt::format(
+      "{} of {} simulations failed{}; NLopt stops: {}; search stop: {}", failed, r.simulations,
+      failure_text.empty() ? "" : " (" + failure_text + ")",
+      stop_text.empty() ? "none" : stop_text, r.stop_reason);
+  return fmt::format(
+      "{{\"stage\":\"tune\",\"summary\":{},\"simulations\":{},\"failed_simulations\":{},"
+      "\"simulation_failures\":{},\"optimizer_stops\":{},\"optimizer_stop_list\":{},"
+      "\"stop_reason\":{}}}\n",
+      JsonString(summary), r.simulations, failed, failures, stops,
+      JsonStrings(r.optimizer_stops), JsonString(r.stop_reason));
 }
 
 int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::string& work) {
@@ -344,6 +466,7 @@ int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::
       GainsJson(r.best_controller), Theorem2Json(names, r.start_evaluation.theorem2),
       Theorem2Json(names, r.best_evaluation.theorem2), JsonString(problem.scenarios.front().name));
   io::WriteFileAtomically(Path(work, "tune.json"), json);
+  io::WriteFileAtomically(Path(work, kNumericalOutcomesFile), TuneOutcomesJson(r));
 
   fmt::print("  {} evaluations, {} simulations in {:.1f} s, stop: {}; cost {:.6g} -> {:.6g}\n",
              r.evaluations, r.simulations, r.wall_seconds, r.stop_reason, r.start_evaluation.cost,
@@ -376,6 +499,36 @@ std::string VerifyInputs(const PipelineConfig& c, const PipelineSettings& s) {
                      c.sample_time ? io::FormatDouble(*c.sample_time) : std::string("-"));
 }
 
+// verify/numerical_outcomes.json: the simulations of the verification that did not finish,
+// per scenario and mode, and their count by kind.
+std::string VerifyOutcomesJson(const tuners::VerificationReport& r) {
+  std::map<std::string, int> by_kind;
+  for (std::size_t k = 1; k < std::tuple_size_v<tuners::FailureCounts>; ++k) {
+    by_kind[simulation::StatusName(static_cast<simulation::SimulationStatus>(k))] = 0;
+  }
+  std::vector<std::string> failed;
+  std::string text;
+  for (const tuners::ScenarioVerification& v : r.scenarios) {
+    if (v.status == "ok") continue;
+    ++by_kind[v.status];
+    failed.push_back(fmt::format("{{\"scenario\":{},\"mode\":{},\"status\":{}}}",
+                                 JsonString(v.scenario), JsonString(v.mode), JsonString(v.status)));
+    text += fmt::format("{}{} ({}): {}", text.empty() ? "" : ", ", v.scenario, v.mode, v.status);
+  }
+  std::string kinds = "{";
+  for (const auto& [kind, count] : by_kind) {
+    kinds += fmt::format("{}{}:{}", kinds.size() > 1 ? "," : "", JsonString(kind), count);
+  }
+  kinds += "}";
+  const std::string summary =
+      fmt::format("{} of {} scenario simulations failed{}", failed.size(), r.scenarios.size(),
+                  text.empty() ? "" : ": " + text);
+  return fmt::format(
+      "{{\"stage\":\"verify\",\"summary\":{},\"scenario_simulations\":{},\"failed\":{},"
+      "\"failures\":{},\"failed_scenarios\":[{}]}}\n",
+      JsonString(summary), r.scenarios.size(), failed.size(), kinds, fmt::join(failed, ","));
+}
+
 int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std::string& work) {
   const io::GainsFile gains = io::LoadGainsFile(GainsPath(s));
   const tuners::TuningProblem problem = VerifyProblem(c, s, gains);
@@ -383,6 +536,7 @@ int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std
   const tuners::VerificationReport r =
       tuners::VerifyGains(problem, gains.controller, c.sample_time, *evaluator);
   io::WriteFileAtomically(Path(work, "verification.json"), tuners::VerificationJson(r));
+  io::WriteFileAtomically(Path(work, kNumericalOutcomesFile), VerifyOutcomesJson(r));
   for (const tuners::SubsystemVerification& v : r.subsystems) {
     fmt::print(
         "  {:<8} K {:.5g} > K_min {:.5g} (margin {:.5g}); |xi| bound {:.4g}, seen {:.4g}{}"
@@ -512,6 +666,39 @@ std::string DirectoryDigest(const std::string& dir) {
   std::string text;
   for (const std::string& l : lines) text += l + "\n";
   return text;
+}
+
+std::string NumericalOutcomesJson(const std::string& out_dir) {
+  std::string s = "{";
+  for (const char* stage : kNumericalOutcomeStages) {
+    const fs::path file = fs::path(out_dir) / stage / kNumericalOutcomesFile;
+    std::error_code ec;
+    std::string text = "null";
+    if (fs::is_regular_file(file, ec)) {
+      text = io::ReadTextFile(file.string());
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    }
+    s += fmt::format("{}{}:{}", s.size() > 1 ? "," : "", JsonString(stage), text);
+  }
+  return s + "}";
+}
+
+std::string NumericalOutcomesSummary(const std::string& out_dir) {
+  std::string lines;
+  for (const char* stage : kNumericalOutcomeStages) {
+    const fs::path file = fs::path(out_dir) / stage / kNumericalOutcomesFile;
+    std::error_code ec;
+    std::string summary = "not run";
+    if (fs::is_regular_file(file, ec)) {
+      try {
+        summary = io::YamlNode::LoadFile(file.string()).Get("summary").AsString();
+      } catch (const core::InputError& e) {
+        summary = std::string("unreadable: ") + e.what();
+      }
+    }
+    lines += fmt::format("  {}: {}\n", stage, summary);
+  }
+  return lines;
 }
 
 std::vector<PipelineStage> PipelineStages(const PipelineConfig& c, const PipelineSettings& s) {

@@ -10,6 +10,16 @@
 //             gains_ros2.yaml) and export.json
 //   report    index.html, report.md and the PNG figures (reports/render_report.py)
 //
+// Numerical outcomes (issue 7): identify, tune and verify each also write
+// numerical_outcomes.json, one JSON object with a one-line "summary" and the counts:
+//   identify  faults by kind and in full, the parameters that are not identifiable, residual
+//             evaluations and how many were not finite, the Ceres solves, the covariance;
+//   tune      failed simulations by kind (TuneResult::failures), NLopt stage stops by outcome
+//             (tuners::CountOptimizerStops) and in order, the search's stop reason;
+//   verify    the scenario simulations that did not finish, per scenario and by kind.
+// A stage that fails after its work (identify with a fault) still writes its file, so the
+// run summary can say why.
+//
 // `inputs` returns a canonical text of everything the stage's result depends on (settings,
 // and the contents hash of every file it reads); run_command.cc hashes it to decide whether
 // the stage can be skipped. Both functions throw core::InputError for bad input (exit 2);
@@ -39,6 +49,16 @@ struct PipelineStage {
 
 std::vector<PipelineStage> PipelineStages(const PipelineConfig& config,
                                           const PipelineSettings& settings);
+
+inline constexpr const char* kNumericalOutcomesFile = "numerical_outcomes.json";
+inline constexpr const char* kNumericalOutcomeStages[] = {"identify", "tune", "verify"};
+
+// {"identify": <DIR/identify/numerical_outcomes.json> or null, "tune": ..., "verify": ...}.
+std::string NumericalOutcomesJson(const std::string& out_dir);
+
+// One line per stage of kNumericalOutcomeStages, "  <stage>: <summary>" ("not run" when the
+// stage left no file).
+std::string NumericalOutcomesSummary(const std::string& out_dir);
 
 // "<relative path> <content hash>" per regular file under `dir` (sorted, recursive), except
 // the stage stamp `stage.json`: the content digest of a stage's outputs.

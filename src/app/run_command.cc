@@ -15,6 +15,17 @@
 // 3 a violated bound) and a message naming the stage; its partial output stays in
 // DIR/<stage>/ with `"status": "failed"` in stage.json (so a rerun runs it again), and the
 // outputs of every later stage are removed, so nothing downstream is older than its inputs.
+//
+// Output location: DIR must be a directory that can be written, and no DIR/<stage> or
+// DIR/<stage>.partial may be a file; both are checked before the first stage runs (exit 2,
+// nothing written), so a long run is never lost to a bad --out at the end.
+//
+// The run summary: the last lines printed (also after a failed stage) list the numerical
+// outcomes of identify, tune and verify (pipeline_stages.h: identification faults, failed
+// simulations by kind, NLopt stops, failed verification scenarios), and DIR/summary.json
+// carries the same: the exit code, every stage's status (ran, skipped, failed, not_run) and
+// {"numerical_outcomes": {"identify": ..., "tune": ..., "verify": ...}} copied from the
+// stages' numerical_outcomes.json (which each stage.json also embeds).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -75,15 +86,56 @@ void WriteStamp(const fs::path& stage_dir, const std::string& stage, const std::
                 const std::string& inputs, const std::string& inputs_hash, double seconds,
                 const std::string& message) {
   const std::string outputs = DirectoryDigest(stage_dir.string());
+  std::string outcomes;
+  std::error_code ec;
+  if (fs::is_regular_file(stage_dir / kNumericalOutcomesFile, ec)) {
+    outcomes = io::ReadTextFile((stage_dir / kNumericalOutcomesFile).string());
+    while (!outcomes.empty() && outcomes.back() == '\n') outcomes.pop_back();
+    outcomes = ",\n \"numerical_outcomes\": " + outcomes;
+  }
   io::WriteFileAtomically(
       (stage_dir / kStamp).string(),
       fmt::format("{{\"stage\": {}, \"status\": {}, \"toolkit_version\": {}, \"seconds\": {}, "
                   "\"inputs_hash\": {}, \"outputs_hash\": {}, \"message\": {},\n"
-                  " \"inputs\": {},\n \"outputs\": {}}}\n",
+                  " \"inputs\": {},\n \"outputs\": {}{}}}\n",
                   JsonString(stage), JsonString(status), JsonString(NINATUNE_VERSION),
                   tuners::JsonNumber(seconds), JsonString(inputs_hash),
                   JsonString(tuners::HashText(outputs)), JsonString(message), JsonString(inputs),
-                  JsonString(outputs)));
+                  JsonString(outputs), outcomes));
+}
+
+// Exit 2 before any work when a stage directory of DIR is taken by a file.
+void CheckStageDirectories(const fs::path& out, const std::vector<PipelineStage>& stages) {
+  for (const PipelineStage& stage : stages) {
+    for (const fs::path& dir : {out / stage.name, out / (stage.name + ".partial")}) {
+      std::error_code ec;
+      if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+        throw core::InputError(dir.string(), 0, "--out",
+                               fmt::format("expected the '{}' stage directory, found a file; move "
+                                           "it away or choose another --out",
+                                           stage.name));
+      }
+    }
+  }
+}
+
+// DIR/summary.json and the printed numerical outcomes (see the file comment).
+void WriteSummary(const fs::path& out, const std::string& pipeline,
+                  const std::vector<PipelineStage>& stages,
+                  const std::vector<std::string>& stage_status, int exit_code) {
+  std::string list;
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    list += fmt::format("{}{{\"name\": {}, \"status\": {}}}", k ? ", " : "",
+                        JsonString(stages[k].name), JsonString(stage_status[k]));
+  }
+  io::WriteFileAtomically(
+      (out / "summary.json").string(),
+      fmt::format("{{\"pipeline\": {}, \"toolkit_version\": {}, \"exit_code\": {}, "
+                  "\"stages\": [{}],\n \"numerical_outcomes\": {}}}\n",
+                  JsonString(pipeline), JsonString(NINATUNE_VERSION), exit_code, list,
+                  NumericalOutcomesJson(out.string())));
+  fmt::print("numerical outcomes (also in {}):\n{}", (out / "summary.json").string(),
+             NumericalOutcomesSummary(out.string()));
 }
 
 // Removes DIR/<stage> for the stages after `failed`, when they are ninatune's (stamped).
@@ -113,6 +165,8 @@ int RunPipeline(const RunArguments& args) {
   settings.threads = args.threads;
   settings.quiet = args.quiet;
   const std::vector<PipelineStage> stages = PipelineStages(config, settings);
+  CheckStageDirectories(out, stages);
+  std::vector<std::string> stage_status(stages.size(), "not_run");
 
   fmt::print("ninatune run {} -> {}{}\n", args.pipeline, out_dir, args.force ? " (--force)" : "");
   int ran = 0;
@@ -132,6 +186,7 @@ int RunPipeline(const RunArguments& args) {
       inputs_hash = tuners::HashText(inputs + "toolkit " + NINATUNE_VERSION);
       if (!args.force && RecordedInputsHash(stage_dir) == inputs_hash) {
         fmt::print("inputs unchanged, skipped ({})\n", stage_dir.string());
+        stage_status[k] = "skipped";
         continue;
       }
       fmt::print("running\n");
@@ -171,9 +226,13 @@ int RunPipeline(const RunArguments& args) {
                  "ninatune run: stopped after {} of {} stages; nothing downstream of "
                  "'{}' was written\n",
                  k, stages.size(), stage.name);
+      stage_status[k] = "failed";
+      std::fflush(stderr);
+      WriteSummary(out, args.pipeline, stages, stage_status, code);
       return code;
     }
     WriteStamp(stage_dir, stage.name, "ok", inputs, inputs_hash, Since(start), "");
+    stage_status[k] = "ran";
     ++ran;
     fmt::print("[{}/{}] {}: done in {:.1f} s -> {}\n", k + 1, stages.size(), stage.name,
                Since(start), stage_dir.string());
@@ -191,6 +250,7 @@ int RunPipeline(const RunArguments& args) {
   std::sort(exported.begin(), exported.end());
   for (const std::string& path : exported) fmt::print("  {}\n", path);
   fmt::print("report: {}\n", (out / "report" / "index.html").string());
+  WriteSummary(out, args.pipeline, stages, stage_status, 0);
   return 0;
 }
 

@@ -193,10 +193,133 @@ TEST_F(RunPipelineTest, ReportReferencesOnlyFilesThatExist) {
   }
   for (const char* section :
        {"Logs and their checks", "95 % interval", "Correlation matrix", "fit %", "Tuning problem",
-        "Convergence", "Before and after", "Theorem 2", "Sampled mode", "provenance"}) {
+        "Convergence", "Before and after", "Theorem 2", "Sampled mode", "provenance",
+        "Numerical outcomes"}) {
     EXPECT_NE(page.find(section), std::string::npos) << section;
     EXPECT_NE(markdown.find(section), std::string::npos) << section;
   }
+}
+
+// The numerical outcomes of every stage reach the printed run summary, DIR/summary.json,
+// the stage stamps and the report, with the same counts.
+TEST_F(RunPipelineTest, NumericalOutcomesAreInTheSummaryTheStampsAndTheReport) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const fs::path& out = *out_;
+  const std::string summary = ReadAll(out / "summary.json");
+  EXPECT_NE(summary.find("\"exit_code\": 0"), std::string::npos) << summary;
+  for (const char* stage : {"identify", "tune", "verify"}) {
+    std::string outcomes = ReadAll(out / stage / "numerical_outcomes.json");
+    ASSERT_FALSE(outcomes.empty()) << stage;
+    outcomes.pop_back();  // the newline
+    EXPECT_NE(summary.find(outcomes), std::string::npos) << stage << "\n" << summary;
+    EXPECT_NE(ReadAll(out / stage / "stage.json").find("\"numerical_outcomes\": " + outcomes),
+              std::string::npos) << stage;
+    // The one-line summary is printed under "numerical outcomes".
+    const std::smatch line = [&] {
+      std::smatch m;
+      std::regex_search(outcomes, m, std::regex("\"summary\":\"([^\"]*)\""));
+      return m;
+    }();
+    ASSERT_EQ(line.size(), 2u) << outcomes;
+    EXPECT_NE(first_->output.find(std::string("  ") + stage + ": " + line[1].str()),
+              std::string::npos) << first_->output;
+  }
+  EXPECT_NE(first_->output.find("numerical outcomes (also in " + (out / "summary.json").string()),
+            std::string::npos) << first_->output;
+  // Tuning: failures by kind with every SimulationStatus but ok, and the NLopt stops counted
+  // as tuners::CountOptimizerStops counts the stage list of tune.json's provenance.
+  const std::string tune = ReadAll(out / "tune" / "numerical_outcomes.json");
+  for (const char* kind : {"diverged", "solver_failed", "non_finite", "budget_exceeded"}) {
+    EXPECT_NE(tune.find(std::string("\"") + kind + "\":"), std::string::npos) << kind << tune;
+  }
+  std::smatch stops;
+  ASSERT_TRUE(std::regex_search(tune, stops, std::regex("\"optimizer_stop_list\":\\[([^\\]]*)\\]")))
+      << tune;
+  std::smatch counted;
+  ASSERT_TRUE(std::regex_search(tune, counted, std::regex("\"optimizer_stops\":\\{([^}]*)\\}")));
+  int total = 0;
+  const std::string counts = counted[1].str();
+  const std::regex number(":([0-9]+)");
+  for (auto it = std::sregex_iterator(counts.begin(), counts.end(), number);
+       it != std::sregex_iterator(); ++it) {
+    total += std::stoi((*it)[1]);
+  }
+  // One count per NLopt stage; the list holds one JSON string per stage.
+  EXPECT_EQ(total, CountOccurrences(stops[1].str(), "\"") / 2) << tune;
+  // Identification: every fault kind counted (none here), the solves and the covariance.
+  const std::string ident = ReadAll(out / "identify" / "numerical_outcomes.json");
+  for (const char* kind : {"no_excitation", "not_identifiable", "fit_failed", "no_convergence",
+                           "non_finite_model", "covariance_failed"}) {
+    EXPECT_NE(ident.find(std::string("\"") + kind + "\":0"), std::string::npos) << kind << ident;
+  }
+  EXPECT_NE(ident.find("\"non_finite_evaluations\":"), std::string::npos) << ident;
+  // Verification: the failed scenario simulations (and their kinds).
+  const std::string verify = ReadAll(out / "verify" / "numerical_outcomes.json");
+  EXPECT_NE(verify.find("\"failed_scenarios\":["), std::string::npos) << verify;
+  // The report has the section, in both forms.
+  for (const char* file : {"report/index.html", "report/report.md"}) {
+    const std::string page = ReadAll(out / file);
+    EXPECT_NE(page.find("Numerical outcomes"), std::string::npos) << file;
+    EXPECT_NE(page.find("NLopt stage stop"), std::string::npos) << file;
+    EXPECT_NE(page.find("failed verification simulations"), std::string::npos) << file;
+    EXPECT_NE(page.find("identification fault"), std::string::npos) << file;
+  }
+}
+
+// A log without motion stops the run at identify with exit 2; the summary still counts the
+// fault, and the stages after it are "not_run".
+TEST(RunPipelineFailureTest, LogWithoutMotionStopsAtIdentifyAndTheSummaryCountsTheFault) {
+  const fs::path dir = FreshDirectory("run_pipeline_still");
+  const fs::path pipeline = WriteTrimmedPipeline(dir);
+  {
+    std::ofstream log(dir / "estimation.csv");
+    log << "# gear_ratio: 50\nt,q_load,q_motor,tau_motor,tau_load\n";
+    for (int i = 0; i < 400; ++i) log << i * 1e-3 << ",0,0,0,0.1\n";
+  }
+  const fs::path out = dir / "out";
+  const testing::CliResult r =
+      RunNinatune("run " + pipeline.string() + " --out " + out.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("stage 'identify' failed (exit 2)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no_excitation: no parameter can be identified"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("  identify: 1 fault(s), 1 no_excitation"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  tune: not run"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "identify" / "plant.yaml"));
+  const std::string summary = ReadAll(out / "summary.json");
+  EXPECT_NE(summary.find("\"exit_code\": 2"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"no_excitation\":1"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("{\"name\": \"identify\", \"status\": \"failed\"}"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("{\"name\": \"tune\", \"status\": \"not_run\"}"), std::string::npos);
+  EXPECT_NE(summary.find("\"tune\":null"), std::string::npos) << summary;
+  for (const char* stage : {"tune", "verify", "export", "report"}) {
+    EXPECT_FALSE(fs::exists(out / stage)) << stage;
+  }
+}
+
+// The output location is checked before the first stage: exit 2, and nothing written.
+TEST(RunPipelineFailureTest, UnusableOutputLocationExitsTwoBeforeAnyStage) {
+  const fs::path dir = FreshDirectory("run_pipeline_out");
+  const fs::path pipeline = WriteTrimmedPipeline(dir);
+  testing::CliResult r = RunNinatune("run " + pipeline.string() + " --out /proc/ninatune_run");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/proc/ninatune_run"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("[1/5]"), std::string::npos) << r.output;
+  std::ofstream(dir / "plain_file") << "x\n";
+  r = RunNinatune("run " + pipeline.string() + " --out " + (dir / "plain_file").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("expected a directory"), std::string::npos) << r.output;
+  // A file where a stage directory should be is not deleted to make room.
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "tune") << "my notes\n";
+  r = RunNinatune("run " + pipeline.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("expected the 'tune' stage directory, found a file"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("[1/5]"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadAll(dir / "out" / "tune"), "my notes\n");
+  EXPECT_FALSE(fs::exists(dir / "out" / "identify"));
 }
 
 TEST(RunPipelineFailureTest, BrokenLogStopsAtIdentifyWithExit2AndWritesNothingDownstream) {
