@@ -61,6 +61,14 @@ if(NINATUNE_SANITIZE)
     # std::function members (libstdc++ headers), which -Werror would turn into a failure.
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(ninatune_warnings INTERFACE -fsanitize=${NINATUNE_SANITIZE})
+  # TSan needs an OpenMP runtime it can see through: libomp with its Archer tool (clang, which
+  # find_package(OpenMP) then uses). g++'s libgomp is not instrumented, so TSan reports false
+  # races at its barriers. scripts/tsan.sh configures the clang build and runs it.
+  if(NINATUNE_SANITIZE MATCHES "thread" AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(WARNING "NINATUNE_SANITIZE=thread with ${CMAKE_CXX_COMPILER_ID}: libgomp is not "
+                    "TSan-aware and OpenMP regions will report false races; use clang "
+                    "(scripts/tsan.sh)")
+  endif()
 endif()
 
 # ninatune_layer(NAME [SOURCES ...] [DEPS ...]): one library per layer, alias ninatune::NAME.

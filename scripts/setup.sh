@@ -16,6 +16,9 @@ packages=(
   chromium
   # libFuzzer targets (scripts/fuzz.sh): clang with its sanitizer and fuzzer runtimes
   clang libclang-rt-14-dev
+  # ThreadSanitizer run (scripts/tsan.sh): LLVM's OpenMP runtime with its Archer tool, and
+  # llvm-symbolizer for readable stacks
+  libomp-14-dev llvm-14
 )
 
 missing=()
