@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <tuple>
+#include <utility>
 #include <variant>
 
 #include "identification/identify.h"
@@ -502,15 +502,22 @@ std::string VerifyInputs(const PipelineConfig& c, const PipelineSettings& s) {
 // verify/numerical_outcomes.json: the simulations of the verification that did not finish,
 // per scenario and mode, and their count by kind.
 std::string VerifyOutcomesJson(const tuners::VerificationReport& r) {
-  std::map<std::string, int> by_kind;
+  // In SimulationStatus order, as the tune stage's counts.
+  std::vector<std::pair<std::string, int>> by_kind;
   for (std::size_t k = 1; k < std::tuple_size_v<tuners::FailureCounts>; ++k) {
-    by_kind[simulation::StatusName(static_cast<simulation::SimulationStatus>(k))] = 0;
+    by_kind.emplace_back(simulation::StatusName(static_cast<simulation::SimulationStatus>(k)), 0);
   }
   std::vector<std::string> failed;
   std::string text;
   for (const tuners::ScenarioVerification& v : r.scenarios) {
     if (v.status == "ok") continue;
-    ++by_kind[v.status];
+    const auto kind = std::find_if(by_kind.begin(), by_kind.end(),
+                                   [&](const auto& entry) { return entry.first == v.status; });
+    if (kind != by_kind.end()) {
+      ++kind->second;
+    } else {
+      by_kind.emplace_back(v.status, 1);
+    }
     failed.push_back(fmt::format("{{\"scenario\":{},\"mode\":{},\"status\":{}}}",
                                  JsonString(v.scenario), JsonString(v.mode), JsonString(v.status)));
     text += fmt::format("{}{} ({}): {}", text.empty() ? "" : ", ", v.scenario, v.mode, v.status);

@@ -256,6 +256,7 @@ TEST_F(RunPipelineTest, NumericalOutcomesAreInTheSummaryTheStampsAndTheReport) {
   // Verification: the failed scenario simulations (and their kinds).
   const std::string verify = ReadAll(out / "verify" / "numerical_outcomes.json");
   EXPECT_NE(verify.find("\"failed_scenarios\":["), std::string::npos) << verify;
+  EXPECT_NE(verify.find("\"failures\":{\"diverged\":"), std::string::npos) << verify;  // enum order
   // The report has the section, in both forms.
   for (const char* file : {"report/index.html", "report/report.md"}) {
     const std::string page = ReadAll(out / file);
