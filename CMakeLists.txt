@@ -35,6 +35,14 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
+# MPI is optional: the MPI executor (tuners/mpi_evaluator.h) is built when it is found; the
+# single-process build does not need it.
+find_package(MPI COMPONENTS CXX QUIET)
+option(NINATUNE_MPI "Build the MPI executor (mpirun -np N ninatune tune|verify)" ${MPI_CXX_FOUND})
+if(NINATUNE_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "NINATUNE_MPI=ON, but CMake found no MPI for C++ (apt-get install libopenmpi-dev)")
+endif()
+message(STATUS "ninatune: MPI executor ${NINATUNE_MPI}")
 
 if(TARGET yaml-cpp::yaml-cpp)
   set(NINATUNE_YAML_TARGET yaml-cpp::yaml-cpp)

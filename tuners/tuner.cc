@@ -118,7 +118,7 @@ class Search {
     }
     const HistoryHeader header{hash_, seed_, Dimension(problem_), max_evals_};
     if (options_.resume) replay_ = ReadHistory(options_.history_path, header);
-    if (!options_.history_path.empty()) {
+    if (!options_.history_path.empty() && options_.write_history) {
       history_ = std::fopen(options_.history_path.c_str(), options_.resume ? "ab" : "wb");
       if (history_ == nullptr) {
         throw core::InputError(options_.history_path, 0, "--history", "cannot open for writing");

@@ -54,6 +54,7 @@ struct TuneOptions {
   std::optional<std::uint64_t> seed;  // overrides search.seed
   std::optional<int> max_evals;       // overrides search.max_evals
   std::string history_path;           // "" = no history (and no resume)
+  bool write_history = true;          // false: read it for resume, never write (MPI ranks > 0)
   bool resume = false;                // replay history_path first
   std::FILE* progress_stream = nullptr;  // nullptr = silent
   double progress_period = 2.0;       // s

@@ -3,7 +3,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
+#include <cstring>
 
 namespace ninatune::app {
 namespace {
@@ -12,6 +14,10 @@ namespace {
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+// The note, copied where the handler can write it without allocating.
+char g_note[4096];
+std::size_t g_note_length = 0;
 
 struct sigaction g_previous_int {};
 struct sigaction g_previous_term {};
@@ -22,14 +28,17 @@ extern "C" void OnStopSignal(int sig) {
   static constexpr char kMessage[] =
       "\nninatune: stopping after the running simulations (Ctrl-C again aborts; the checkpoint "
       "is kept either way)\n";
-  const ssize_t ignored = write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  ssize_t ignored = write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  if (g_note_length > 0) ignored = write(STDERR_FILENO, g_note, g_note_length);
   (void)ignored;
   signal(sig, SIG_DFL);
 }
 
 }  // namespace
 
-InterruptGuard::InterruptGuard() {
+InterruptGuard::InterruptGuard(const std::string& note) {
+  g_note_length = std::min(note.size(), sizeof g_note);
+  std::memcpy(g_note, note.data(), g_note_length);
   g_stop.store(false);
   g_signal.store(0);
   struct sigaction action {};

@@ -6,12 +6,15 @@
 #pragma once
 
 #include <atomic>
+#include <string>
 
 namespace ninatune::app {
 
 class InterruptGuard {
  public:
-  InterruptGuard();
+  // `note` (may be empty) is printed too when the signal arrives, e.g. how to resume; the
+  // process may not get the chance later (mpirun follows SIGTERM with SIGKILL).
+  explicit InterruptGuard(const std::string& note = "");
   ~InterruptGuard();
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;

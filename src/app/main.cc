@@ -8,6 +8,7 @@
 #include <string>
 
 #include "src/app/commands.h"
+#include "src/app/evaluator.h"
 #include "src/core/check.h"
 #include "src/core/input_error.h"
 
@@ -28,6 +29,7 @@ std::map<std::string, CommandRegistrar>& CommandRegistry() {
 }  // namespace ninatune::app
 
 int main(int argc, char** argv) {
+  ninatune::app::ProcessGroup group(&argc, &argv);
   CLI::App app{"ninatune: identify a flexible-joint rig, tune, verify and export NINA gains"};
   app.set_version_flag("--version", std::string("ninatune ") + NINATUNE_VERSION);
   app.require_subcommand(1);
@@ -50,17 +52,24 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  // Under MPI, errors of non-output ranks carry the rank (every rank may report the same).
+  const std::string who =
+      group.rank() == 0 ? std::string("ninatune") : fmt::format("ninatune[rank {}]", group.rank());
+  int code = kExitFailure;
   try {
-    for (const CLI::App* sub : app.get_subcommands()) return runners.at(sub)();
+    for (const CLI::App* sub : app.get_subcommands()) {
+      if (!group.RunsHere(sub->get_name())) return 0;
+      return runners.at(sub)();
+    }
   } catch (const ninatune::core::InputError& e) {
-    fmt::print(stderr, "ninatune: error: {}\n", e.what());
-    return kExitBadInput;
+    fmt::print(stderr, "{}: error: {}\n", who, e.what());
+    code = kExitBadInput;
   } catch (const ninatune::core::InvariantError& e) {
-    fmt::print(stderr, "ninatune: {}\n", e.what());
-    return kExitFailure;
+    fmt::print(stderr, "{}: {}\n", who, e.what());
   } catch (const std::exception& e) {
-    fmt::print(stderr, "ninatune: error: {}\n", e.what());
-    return kExitFailure;
+    fmt::print(stderr, "{}: error: {}\n", who, e.what());
   }
-  return kExitFailure;
+  // The other ranks of a distributed command may be waiting for this one.
+  group.AbortOthers(code);
+  return code;
 }

@@ -115,7 +115,12 @@ int RunTune(const TuneArguments& args) {
   options.resume = args.resume;
   options.progress_stream = args.quiet || !IsOutputProcess() ? nullptr : stderr;
   const auto evaluator = MakeEvaluator(args.threads);
-  const InterruptGuard interrupt;
+  options.write_history = IsOutputProcess();
+  const InterruptGuard interrupt(
+      IsOutputProcess() ? fmt::format("ninatune: the checkpoint {} keeps every finished "
+                                      "evaluation; continue with:\n  {}\n",
+                                      options.history_path, ResumeCommand(args, options.history_path))
+                        : std::string());
   options.stop = interrupt.flag();
   const tuners::TuneResult result = tuners::Tune(problem, options, *evaluator);
   if (result.status == tuners::TuneStatus::kInterrupted) {
@@ -144,9 +149,10 @@ int RunTune(const TuneArguments& args) {
              result.evaluations, result.replayed, result.simulations, result.wall_seconds,
              result.stop_reason, result.seed);
   const int live = result.evaluations - result.replayed;
-  fmt::print("search: {:.3f} s, {:.3f} evaluations/s at {} thread(s)\n", result.search_seconds,
+  fmt::print("search: {:.3f} s, {:.3f} evaluations/s at {} process(es) x {} thread(s)\n",
+             result.search_seconds,
              result.search_seconds > 0.0 ? live / result.search_seconds : 0.0,
-             evaluator->threads());
+             evaluator->processes(), evaluator->threads());
   PrintTable(problem, result);
   fmt::print("wrote {} (history {})\n", args.out, options.history_path);
   if (result.status != tuners::TuneStatus::kSuccess) {

@@ -46,7 +46,7 @@ std::string WriteProblem(const fs::path& dir) {
   std::string text = tuners::testing::TinyProblemText(
       tuners::testing::Source("configs/gains/two_link_table2.yaml"), 14);
   for (std::size_t at = text.find("duration: 1.0"); at != std::string::npos;
-       at = text.find("duration: 1.0", at)) {
+       at = text.find("duration: 1.0", at + 1)) {
     text.replace(at, 13, "duration: 4.0");
   }
   return tuners::testing::WriteText(dir / "problem.yaml", text);

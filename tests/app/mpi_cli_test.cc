@@ -1,0 +1,218 @@
+// `mpirun -np 2 ninatune tune|verify` (issue 8): two ranks give the same bytes as one process;
+// a rank killed mid-run ends the job with the checkpoint intact and the resume command
+// printed, and the run resumes with any number of processes; bad input is still exit 2.
+// Skipped, with the reason, when the build has no MPI or mpirun is not installed.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "tests/app/cli_runner.h"
+#include "tests/tuners/tuner_test_util.h"
+
+namespace ninatune::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+long CompleteLines(const fs::path& path) {
+  const std::string text = ReadAll(path);
+  return std::count(text.begin(), text.end(), '\n');
+}
+
+// Local ranks only (shared memory), as root where CI runs, more ranks than cores allowed.
+// OpenMPI's own allocations are still live at exit, so LeakSanitizer (ASan builds) is told
+// to ignore leaks in the MPI libraries only (tests/lsan_mpi.supp).
+std::string Mpirun(int ranks) {
+  return "LSAN_OPTIONS=suppressions=" + SourcePath("tests/lsan_mpi.supp") +
+         " mpirun --allow-run-as-root --oversubscribe --mca btl self,vader -np " +
+         std::to_string(ranks) + " ";
+}
+
+bool HaveMpirun() { return std::system("command -v mpirun > /dev/null 2>&1") == 0; }
+
+#define SKIP_WITHOUT_MPI()                                                         \
+  do {                                                                             \
+    if (!kBuiltWithMpi) GTEST_SKIP() << "built without MPI (NINATUNE_MPI=OFF)";    \
+    if (!HaveMpirun()) GTEST_SKIP() << "mpirun is not installed (openmpi-bin)";    \
+  } while (false)
+
+#ifdef NINATUNE_HAVE_MPI
+constexpr bool kBuiltWithMpi = true;
+#else
+constexpr bool kBuiltWithMpi = false;
+#endif
+
+// The tuner tests' tiny two-link problem with three scenarios (so two ranks split unevenly)
+// of `duration` seconds.
+std::string WriteProblem(const fs::path& dir, const std::string& duration, int max_evals) {
+  std::string text = tuners::testing::TinyProblemText(
+      tuners::testing::Source("configs/gains/two_link_table2.yaml"), max_evals);
+  const std::string soft = "    - {file: " +
+                           tuners::testing::Source("configs/scenarios/section6_sinusoid.yaml") +
+                           ", name: soft, duration: 1.0, stiffness_scale: 0.8}\n";
+  text.insert(text.find("  objective:"), soft);
+  for (std::size_t at = text.find("duration: 1.0"); at != std::string::npos;
+       at = text.find("duration: 1.0", at + 1)) {
+    text.replace(at, 13, "duration: " + duration);
+  }
+  return tuners::testing::WriteText(dir / "problem.yaml", text);
+}
+
+TEST(MpiTuneTest, TwoRanksWriteTheSameGainsAndHistoryAsOneProcess) {
+  SKIP_WITHOUT_MPI();
+  const fs::path dir = FreshDirectory("mpi_tune");
+  const std::string problem = WriteProblem(dir, "1.0", 14);
+  const std::string one = (dir / "one.yaml").string(), two = (dir / "two.yaml").string();
+  const CliResult single =
+      RunNinatune("tune --problem " + problem + " --out " + one + " --threads 2 --quiet");
+  ASSERT_EQ(single.exit_code, 0) << single.output;
+  const CliResult ranks = [&] {
+    const std::string command = Mpirun(2) + NINATUNE_BINARY + " tune --problem " + problem +
+                                " --out " + two + " --threads 1 2>&1";
+    CliResult r;
+    FILE* pipe = popen(command.c_str(), "r");
+    char buffer[4096];
+    while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+  }();
+  ASSERT_EQ(ranks.exit_code, 0) << ranks.output;
+  EXPECT_NE(ranks.output.find("at 2 process(es) x 1 thread(s)"), std::string::npos)
+      << ranks.output;
+  // Rank 0 alone prints: one results table, one progress summary.
+  const std::size_t table = ranks.output.find("Theorem 2 ");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_EQ(ranks.output.find("Theorem 2 ", table + 1), std::string::npos) << ranks.output;
+  EXPECT_EQ(ReadAll(two), ReadAll(one));
+  EXPECT_EQ(ReadAll(two + ".history.jsonl"), ReadAll(one + ".history.jsonl"));
+}
+
+std::string RunShell(const std::string& command, int* exit_code) {
+  std::string output;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  char buffer[4096];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return output;
+}
+
+// The pid of the process of MPI rank `rank` whose command line contains `marker`, or -1.
+pid_t FindRank(int rank, const std::string& marker) {
+  for (const fs::directory_entry& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string cmdline = ReadAll(e.path() / "cmdline");
+    if (cmdline.find(marker) == std::string::npos || cmdline.find("mpirun") != std::string::npos) {
+      continue;
+    }
+    const std::string env = ReadAll(e.path() / "environ");
+    const std::string want = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + '\0';
+    if (env.find(want) != std::string::npos) return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+TEST(MpiTuneTest, KilledRankEndsTheJobKeepsTheCheckpointAndAnyRankCountResumes) {
+  SKIP_WITHOUT_MPI();
+  const fs::path dir = FreshDirectory("mpi_kill");
+  const std::string problem = WriteProblem(dir, "4.0", 14);
+  const std::string ref = (dir / "ref.yaml").string();
+  const CliResult reference =
+      RunNinatune("tune --problem " + problem + " --out " + ref + " --threads 1 --quiet");
+  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+
+  // Two ranks; rank 1 is killed once a few evaluations are in the checkpoint.
+  const fs::path out = dir / "killed.yaml";
+  const fs::path history = dir / "killed.yaml.history.jsonl";
+  const fs::path log = dir / "killed.log";
+  const std::string command = Mpirun(2) + NINATUNE_BINARY + " tune --problem " + problem +
+                              " --out " + out.string() + " --threads 1 --quiet > " +
+                              log.string() + " 2>&1";
+  int job_status = 0;
+  std::thread job([&] { job_status = std::system(command.c_str()); });
+  pid_t victim = -1;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (victim < 0 || CompleteLines(history) < 5)) {
+    if (victim < 0) victim = FindRank(1, out.string());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_GT(victim, 0) << "rank 1 not found";
+  const long lines_at_kill = CompleteLines(history);
+  ASSERT_GE(lines_at_kill, 5) << ReadAll(log);
+  kill(victim, SIGKILL);
+  job.join();
+  ASSERT_TRUE(WIFEXITED(job_status));
+  EXPECT_NE(WEXITSTATUS(job_status), 0) << "a job that lost a rank must not succeed";
+  EXPECT_FALSE(fs::exists(out)) << "a gains file from a broken job";
+  const std::string text = ReadAll(log);
+  EXPECT_NE(text.find("exited on signal 9"), std::string::npos) << text;
+  EXPECT_NE(text.find("keeps every finished evaluation; continue with:"), std::string::npos)
+      << text;
+  const std::string history_text = ReadAll(history);
+  ASSERT_FALSE(history_text.empty());
+  EXPECT_EQ(history_text.back(), '\n') << "the checkpoint ends inside a line";
+  EXPECT_GE(CompleteLines(history), lines_at_kill);
+
+  // Resumed by a single process: the same gains as the run that was never broken.
+  const CliResult resumed = RunNinatune("tune --problem " + problem + " --out " + out.string() +
+                                        " --threads 1 --quiet --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(ReadAll(out), ReadAll(ref));
+}
+
+TEST(MpiTuneTest, TwoRanksResumeASingleProcessCheckpoint) {
+  SKIP_WITHOUT_MPI();
+  const fs::path dir = FreshDirectory("mpi_resume");
+  const std::string problem = WriteProblem(dir, "1.0", 14);
+  const std::string ref = (dir / "ref.yaml").string(), out = (dir / "part.yaml").string();
+  ASSERT_EQ(RunNinatune("tune --problem " + problem + " --out " + ref + " --quiet").exit_code, 0);
+  // A single-process run stopped by its budget after 6 evaluations, then continued by two
+  // ranks with the problem's own budget.
+  ASSERT_EQ(RunNinatune("tune --problem " + problem + " --out " + out + " --quiet --max-evals 6")
+                .exit_code,
+            0);
+  int code = -1;
+  const std::string output = RunShell(Mpirun(2) + NINATUNE_BINARY + " tune --problem " +
+                                          problem + " --out " + out + " --quiet --resume",
+                                      &code);
+  ASSERT_EQ(code, 0) << output;
+  EXPECT_NE(output.find("(6 replayed)"), std::string::npos) << output;
+  EXPECT_EQ(ReadAll(out), ReadAll(ref));
+}
+
+TEST(MpiTuneTest, BadInputIsStillExitTwoWithTheFileNamed) {
+  SKIP_WITHOUT_MPI();
+  const fs::path dir = FreshDirectory("mpi_bad");
+  int code = -1;
+  const std::string output = RunShell(Mpirun(2) + NINATUNE_BINARY + " tune --problem " +
+                                          (dir / "absent.yaml").string() + " --out " +
+                                          (dir / "g.yaml").string(),
+                                      &code);
+  EXPECT_EQ(code, 2) << output;
+  EXPECT_NE(output.find("absent.yaml: cannot read the file: it does not exist"),
+            std::string::npos)
+      << output;
+  EXPECT_FALSE(fs::exists(dir / "g.yaml"));
+}
+
+}  // namespace
+}  // namespace ninatune::testing
