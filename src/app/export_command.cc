@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "src/app/commands.h"
+#include "src/app/output_directory.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
@@ -64,6 +65,8 @@ std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std
 int RunExport(const ExportArguments& args) {
   const tuners::ExportFormat format = tuners::ParseExportFormat(args.format);
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
+  // A bad --out is exit 2 before the verification runs (and before a refusal, exit 3).
+  CheckOutputFile(args.out, "--out");
   std::string how;
   const std::string refusal = Refusal(args, gains, &how);
   if (!refusal.empty()) {

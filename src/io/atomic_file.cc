@@ -47,8 +47,23 @@ class TemporaryFile {
 };
 
 [[noreturn]] void Fail(const std::string& path, const std::string& what, int error) {
-  throw std::runtime_error(
-      fmt::format("{}: cannot write the file: {}: {}", path, what, ErrorText(error)));
+  const bool full = error == ENOSPC || error == EDQUOT;
+  throw std::runtime_error(fmt::format(
+      "{}: cannot write the file: {}: {}{}", path, what, ErrorText(error),
+      full ? " (the file system is full; the file was left as it was, nothing partial written)"
+           : ""));
+}
+
+// For messages: what a non-regular, non-directory file is.
+std::string SpecialFileKind(const std::filesystem::file_status& status) {
+  namespace fs = std::filesystem;
+  switch (status.type()) {
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
 }
 
 }  // namespace
@@ -72,8 +87,17 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
         path, 0, "",
         fmt::format("cannot write the file: '{}' is not a directory", directory.string()));
   }
-  if (fs::is_directory(fs::status(target, error))) {
+  const fs::file_status target_status = fs::status(target, error);
+  if (fs::is_directory(target_status)) {
     throw core::InputError(path, 0, "", "cannot write the file: the path is a directory");
+  }
+  // Renaming over a device or a FIFO would replace it (as root: /dev/null, /dev/full) by a
+  // regular file; refuse instead.
+  if (fs::exists(target_status) && !fs::is_regular_file(target_status)) {
+    throw core::InputError(path, 0, "",
+                           fmt::format("cannot write the file: the path is {}, expected a "
+                                       "regular file",
+                                       SpecialFileKind(target_status)));
   }
 
   const std::string pattern =

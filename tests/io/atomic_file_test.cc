@@ -112,6 +112,22 @@ TEST(AtomicFileTest, FailedWriteDoesNotClobberAndLeavesNoTemporaryFile) {
   EXPECT_EQ(dir.Entries(), std::vector<std::string>{"out.txt"});
 }
 
+// A FIFO (or a device such as /dev/null) at the target would be replaced by the rename;
+// it is refused and stays what it was, also behind a symbolic link.
+TEST(AtomicFileTest, NonRegularTargetIsRejectedAndKept) {
+  ScratchDir dir;
+  const std::string fifo = dir.File("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_TRUE(ThrowsInputError([&] { WriteFileAtomically(fifo, "x"); }, fifo, 0, "",
+                               "the path is a FIFO, expected a regular file"));
+  const std::string link = dir.File("link");
+  fs::create_symlink(fifo, link);
+  EXPECT_TRUE(ThrowsInputError([&] { WriteFileAtomically(link, "x"); }, link, 0, "", "a FIFO"));
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(dir.Entries(), (std::vector<std::string>{"link", "pipe"}));
+}
+
 TEST(AtomicFileTest, RelativePathInTheWorkingDirectory) {
   ScratchDir dir;
   struct RestoreWorkingDirectory {
