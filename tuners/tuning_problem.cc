@@ -11,7 +11,7 @@
 #include "src/io/scenario_file.h"
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
-#include "tuners/split_mix64.h"
+#include "tuners/plant_sampling.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -82,57 +82,6 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
     if (l->Has("evals")) s->local_evals = l->Get("evals").AsInt(0);
     if (l->Has("starts")) s->local_starts = l->Get("starts").AsInt(0);
   }
-}
-
-
-// Plants drawn from N(nominal, covariance) in parameter order; invalid draws are redrawn.
-std::vector<models::FlexiblePlant> SamplePlants(const io::PlantFile& file,
-                                                const models::FlexiblePlant& nominal, int count,
-                                                std::uint64_t seed, const YamlNode& where) {
-  const std::size_t n = file.covariance.size();
-  if (n == 0) where.Fail("covariance samples requested, but the plant file has no covariance");
-  // Cholesky with a tiny diagonal jitter (covariances from fits are often semidefinite).
-  std::vector<std::vector<double>> l(n, std::vector<double>(n, 0.0));
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j <= i; ++j) {
-      double s = file.covariance[i][j];
-      for (std::size_t k = 0; k < j; ++k) s -= l[i][k] * l[j][k];
-      if (i == j) {
-        l[i][i] = std::sqrt(std::max(s, 0.0) + 1e-300);
-      } else {
-        l[i][j] = l[j][j] > 0.0 ? s / l[j][j] : 0.0;
-      }
-    }
-  }
-  SplitMix64 rng{seed};
-  std::vector<models::FlexiblePlant> out;
-  for (int draw = 0; draw < count; ++draw) {
-    for (int attempt = 0;; ++attempt) {
-      if (attempt == 100) where.Fail("100 covariance draws in a row gave invalid parameters");
-      std::vector<double> z(n);
-      for (double& v : z) v = rng.Normal();
-      auto perturb = [&](auto params) {
-        std::vector<double> values(params.Size());
-        params.ToArray(values.data());
-        for (std::size_t i = 0; i < n && i < values.size(); ++i) {
-          for (std::size_t k = 0; k <= i; ++k) values[i] += l[i][k] * z[k];
-        }
-        return decltype(params)::FromArray(values.data());
-      };
-      if (const auto* arm = std::get_if<models::TwoLinkFlexibleArm<double>>(&nominal)) {
-        const auto p = perturb(arm->parameters());
-        if (!models::ValidityProblems(p).empty()) continue;
-        out.emplace_back(models::TwoLinkFlexibleArm<double>(p, arm->link_inertia()));
-      } else {
-        const auto& rig = std::get<models::FlexibleJointRig<double>>(nominal);
-        const auto p = perturb(rig.parameters());
-        if (!models::ValidityProblems(p).empty()) continue;
-        out.emplace_back(models::FlexibleJointRig<double>(p, rig.constants()));
-      }
-      break;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -292,11 +241,16 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
     const int count = c->Get("count").AsInt(0, 1000);
     const std::uint64_t seed = c->Has("seed") ? c->Get("seed").AsUint64() : 1;
     if (count > 0) {
-      const auto plants = SamplePlants(plant_file, p.plant, count, seed, *c);
+      if (plant_file.covariance.empty()) {
+        c->Fail(fmt::format("covariance samples requested, but the plant file {} has no covariance",
+                            p.plant_path));
+      }
+      const auto plants = SamplePlants(plant_file, count, seed, p.plant_path);
       for (int k = 0; k < count; ++k) {
         for (const TuningScenario& b : base) {
           TuningScenario ts = b;
           ts.plant = plants[k];
+          ts.covariance_sample = k + 1;
           ts.name = fmt::format("{}_cov{}", b.name, k + 1);
           ts.scenario.name = ts.name;
           p.scenarios.push_back(std::move(ts));

@@ -23,6 +23,7 @@
 //         noise_seed: 7                      # optional: replaces the scenario's noise seed
 //     covariance_samples: {count: 0, seed: 1}  # optional: N plants drawn from the plant
 //                                            # file's covariance, each run on every scenario
+//                                            # (samples 0 .. N-1 of tuners/plant_sampling.h)
 //     objective:
 //       aggregation: mean                    # mean | worst (over scenarios)
 //       terms:                               # weight and scale: term value / scale * weight
@@ -79,6 +80,9 @@ struct TuningScenario {
   std::string name;
   models::FlexiblePlant plant;
   simulation::Scenario scenario;
+  // 0: a scenario of the file (the base set); k >= 1: a base scenario run on covariance
+  // sample k (`covariance_samples`, drawn by tuners/plant_sampling.h).
+  int covariance_sample = 0;
 };
 
 enum class Aggregation { kMean, kWorst };
