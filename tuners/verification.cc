@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include "src/core/check.h"
+#include "src/core/input_error.h"
 #include "src/io/text_file.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_history.h"
@@ -63,27 +66,74 @@ TuningProblem DefaultVerificationProblem(const std::string& plant_path,
   return p;
 }
 
-VerificationReport VerifyGains(const TuningProblem& problem,
-                               const controllers::ControllerConfig& controller,
-                               std::optional<double> sample_time, BatchEvaluator& evaluator) {
+namespace {
+
+// How the sampled check at T_c runs.
+struct SampledPlan {
+  enum class Kind { kSkipped, kSameAsPrimary, kSeparate };
+  Kind kind = Kind::kSkipped;
+  double sample_time = 0.0;
+  std::string note;
+};
+
+SampledPlan PlanSampledCheck(const TuningProblem& problem,
+                             const controllers::ControllerConfig& controller,
+                             std::optional<double> sample_time) {
+  SampledPlan plan;
+  const std::optional<double> tc = sample_time ? sample_time : controller.sample_time;
+  if (!tc) {
+    plan.note =
+        "no --sample-time and no sample_time in the gains file: continuous-only gains, sampled "
+        "check skipped";
+  } else if (problem.mode == simulation::ControlMode::kSampled &&
+             *tc == problem.simulation.sample_time) {
+    plan.kind = SampledPlan::Kind::kSameAsPrimary;
+    plan.sample_time = *tc;
+    plan.note = "the scenario set already ran sampled at this T_c";
+  } else {
+    plan.kind = SampledPlan::Kind::kSeparate;
+    plan.sample_time = *tc;
+  }
+  return plan;
+}
+
+TuningProblem SampledProblem(const TuningProblem& problem, double sample_time) {
+  TuningProblem sampled = problem;
+  sampled.mode = simulation::ControlMode::kSampled;
+  sampled.simulation.mode = simulation::ControlMode::kSampled;
+  sampled.simulation.sample_time = sample_time;
+  return sampled;
+}
+
+bool AllFinished(const std::vector<ScenarioOutcome>& outcomes) {
+  for (const ScenarioOutcome& o : outcomes) {
+    if (o.status != simulation::SimulationStatus::kOk) return false;
+  }
+  return true;
+}
+
+// The checks of one scenario set: `primary` in the problem's mode, `sampled` at T_c when the
+// plan runs it separately (else null). `scenario_names[s]` names outcome s.
+VerificationReport Judge(const TuningProblem& problem,
+                         const std::vector<std::string>& scenario_names,
+                         const controllers::ControllerConfig& controller, const SampledPlan& plan,
+                         std::vector<ScenarioOutcome> primary,
+                         const std::vector<ScenarioOutcome>* sampled) {
   VerificationReport report;
   report.required_margin = problem.theorem2_margin;
   const std::vector<std::string> names = SubsystemNames(controller);
-  const bool primary_sampled = problem.mode == simulation::ControlMode::kSampled;
   const std::string primary_mode =
-      primary_sampled ? fmt::format("sampled T_c = {:g} s", problem.simulation.sample_time)
-                      : std::string("continuous");
-  const CandidateEvaluation primary = EvaluateController(problem, controller, evaluator);
+      problem.mode == simulation::ControlMode::kSampled
+          ? fmt::format("sampled T_c = {:g} s", problem.simulation.sample_time)
+          : std::string("continuous");
+  const bool all_finished = AllFinished(primary);
+  const CandidateEvaluation evaluation = Aggregate(problem, controller, std::move(primary));
   for (std::size_t k = 0; k < names.size(); ++k) {
     SubsystemVerification v;
     v.name = names[k];
-    v.theorem2 = primary.theorem2[k];
-    for (const ScenarioOutcome& o : primary.outcomes) {
+    v.theorem2 = evaluation.theorem2[k];
+    for (const ScenarioOutcome& o : evaluation.outcomes) {
       v.max_abs_xi = std::max(v.max_abs_xi, o.max_abs_xi_steady[k]);
-    }
-    bool all_finished = true;
-    for (const ScenarioOutcome& o : primary.outcomes) {
-      all_finished = all_finished && o.status == simulation::SimulationStatus::kOk;
     }
     if (!all_finished) {
       report.reasons.push_back(fmt::format(
@@ -92,17 +142,19 @@ VerificationReport VerifyGains(const TuningProblem& problem,
     } else if (!v.theorem2.holds) {
       report.reasons.push_back(fmt::format(
           "{}: Theorem 2 fails: K = {:.6g} is not above (1 + {:g}) K_min = {:.6g}", v.name,
-          v.theorem2.k, problem.theorem2_margin, (1.0 + problem.theorem2_margin) * v.theorem2.k_min));
+          v.theorem2.k, problem.theorem2_margin,
+          (1.0 + problem.theorem2_margin) * v.theorem2.k_min));
     } else if (!(v.max_abs_xi <= v.theorem2.ultimate_xi_bound)) {
       report.reasons.push_back(fmt::format("{}: largest |xi| after t_M1 {:.6g} exceeds the bound {:.6g}",
                                            v.name, v.max_abs_xi, v.theorem2.ultimate_xi_bound));
     }
     report.subsystems.push_back(v);
   }
-  const auto add_scenarios = [&](const CandidateEvaluation& e, const std::string& mode) {
-    for (std::size_t s = 0; s < e.outcomes.size(); ++s) {
-      const ScenarioOutcome& o = e.outcomes[s];
-      ScenarioVerification sv{problem.scenarios[s].name, mode, simulation::StatusName(o.status), 0.0};
+  const auto add_scenarios = [&](const std::vector<ScenarioOutcome>& outcomes,
+                                 const std::string& mode) {
+    for (std::size_t s = 0; s < outcomes.size(); ++s) {
+      const ScenarioOutcome& o = outcomes[s];
+      ScenarioVerification sv{scenario_names[s], mode, simulation::StatusName(o.status), 0.0};
       for (std::size_t k = 0; k < names.size(); ++k) {
         if (names[k].rfind("load_", 0) == 0) {
           sv.max_abs_load_error_deg = std::max(sv.max_abs_load_error_deg, o.max_abs_error_deg[k]);
@@ -115,42 +167,210 @@ VerificationReport VerifyGains(const TuningProblem& problem,
       report.scenarios.push_back(sv);
     }
   };
-  add_scenarios(primary, primary_mode);
+  add_scenarios(evaluation.outcomes, primary_mode);
 
-  const std::optional<double> tc = sample_time ? sample_time : controller.sample_time;
-  if (!tc) {
-    report.sampled_note =
-        "no --sample-time and no sample_time in the gains file: continuous-only gains, sampled "
-        "check skipped";
-  } else if (primary_sampled && *tc == problem.simulation.sample_time) {
+  report.sampled_note = plan.note;
+  if (plan.kind == SampledPlan::Kind::kSameAsPrimary) {
     report.sampled_checked = true;
-    report.sample_time = *tc;
+    report.sample_time = plan.sample_time;
     for (SubsystemVerification& v : report.subsystems) v.max_abs_xi_sampled = v.max_abs_xi;
-    report.sampled_note = "the scenario set already ran sampled at this T_c";
-  } else {
+  } else if (plan.kind == SampledPlan::Kind::kSeparate) {
+    NINATUNE_CHECK(sampled != nullptr, "the sampled runs of a separate sampled check");
     report.sampled_checked = true;
-    report.sample_time = *tc;
-    TuningProblem sampled = problem;
-    sampled.mode = simulation::ControlMode::kSampled;
-    sampled.simulation.mode = simulation::ControlMode::kSampled;
-    sampled.simulation.sample_time = *tc;
-    const CandidateEvaluation e = EvaluateController(sampled, controller, evaluator);
-    add_scenarios(e, fmt::format("sampled T_c = {:g} s", *tc));
+    report.sample_time = plan.sample_time;
+    add_scenarios(*sampled, fmt::format("sampled T_c = {:g} s", plan.sample_time));
+    const bool all_ok = AllFinished(*sampled);
     for (std::size_t k = 0; k < names.size(); ++k) {
       SubsystemVerification& v = report.subsystems[k];
-      for (const ScenarioOutcome& o : e.outcomes) {
+      for (const ScenarioOutcome& o : *sampled) {
         v.max_abs_xi_sampled = std::max(v.max_abs_xi_sampled, o.max_abs_xi_steady[k]);
       }
-      bool all_ok = true;
-      for (const ScenarioOutcome& o : e.outcomes) all_ok = all_ok && o.status == simulation::SimulationStatus::kOk;
       if (all_ok && v.theorem2.holds && !(v.max_abs_xi_sampled <= v.theorem2.ultimate_xi_bound)) {
         report.reasons.push_back(fmt::format(
             "{}: sampled at T_c = {:g} s, largest |xi| after t_M1 {:.6g} exceeds the bound {:.6g}",
-            v.name, *tc, v.max_abs_xi_sampled, v.theorem2.ultimate_xi_bound));
+            v.name, plan.sample_time, v.max_abs_xi_sampled, v.theorem2.ultimate_xi_bound));
       }
     }
   }
   report.holds = report.reasons.empty();
+  return report;
+}
+
+std::vector<EvaluationJob> JobsFor(const TuningProblem& problem,
+                                   const controllers::ControllerConfig& controller) {
+  std::vector<EvaluationJob> jobs;
+  for (const TuningScenario& s : problem.scenarios) jobs.push_back({&controller, &s});
+  return jobs;
+}
+
+// Nearest rank: the smallest value with at least q of the values at or below it.
+double Percentile(const std::vector<double>& sorted, double q) {
+  const std::size_t n = sorted.size();
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(n)));
+  return sorted[std::clamp<std::size_t>(rank, 1, n) - 1];
+}
+
+}  // namespace
+
+VerificationReport VerifyGains(const TuningProblem& problem,
+                               const controllers::ControllerConfig& controller,
+                               std::optional<double> sample_time, BatchEvaluator& evaluator) {
+  const SampledPlan plan = PlanSampledCheck(problem, controller, sample_time);
+  std::vector<std::string> scenario_names;
+  for (const TuningScenario& s : problem.scenarios) scenario_names.push_back(s.name);
+  std::vector<ScenarioOutcome> primary = evaluator.Evaluate(problem, JobsFor(problem, controller));
+  std::vector<ScenarioOutcome> sampled;
+  if (plan.kind == SampledPlan::Kind::kSeparate) {
+    const TuningProblem sampled_problem = SampledProblem(problem, plan.sample_time);
+    sampled = evaluator.Evaluate(sampled_problem, JobsFor(sampled_problem, controller));
+  }
+  return Judge(problem, scenario_names, controller, plan, std::move(primary), &sampled);
+}
+
+MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampler& sampler,
+                                  const controllers::ControllerConfig& controller,
+                                  const MonteCarloOptions& options, BatchEvaluator& evaluator) {
+  if (options.samples < 1) {
+    throw core::InputError("", 0, "--samples",
+                           fmt::format("expected a number of samples >= 1, found {}", options.samples));
+  }
+  MonteCarloReport report;
+  report.samples = options.samples;
+  report.seed = options.seed;
+  report.parameter_names = sampler.parameter_names();
+  report.subsystem_names = SubsystemNames(controller);
+  report.required_margin = problem.theorem2_margin;
+  const SampledPlan plan = PlanSampledCheck(problem, controller, options.sample_time);
+  report.sampled_checked = plan.kind != SampledPlan::Kind::kSkipped;
+  report.sample_time = plan.sample_time;
+  report.sampled_note = plan.note;
+
+  std::vector<const TuningScenario*> base;
+  for (const TuningScenario& s : problem.scenarios) {
+    if (s.covariance_sample == 0) {
+      base.push_back(&s);
+      report.base_scenarios.push_back(s.name);
+    }
+  }
+  NINATUNE_CHECK(!base.empty(), "a problem has at least one scenario of its own");
+  const int per_sample = static_cast<int>(base.size());
+  const int m = options.samples;
+  const int batch_samples = options.samples_per_batch > 0
+                                ? options.samples_per_batch
+                                : std::max(64, (m + 15) / 16);
+  const int passes = plan.kind == SampledPlan::Kind::kSeparate ? 2 : 1;
+  MonteCarloProgress progress;
+  progress.samples = m;
+  progress.simulations_total = static_cast<long>(m) * per_sample * passes;
+  const auto report_progress = [&] {
+    if (options.on_progress) options.on_progress(progress);
+  };
+
+  for (int first = 0; first < m; first += batch_samples) {
+    const int count = std::min(batch_samples, m - first);
+    // Every (sample, scenario) pair of the batch as one scenario set, sample-major.
+    TuningProblem batch = problem;
+    batch.scenarios.clear();
+    batch.scenarios.reserve(static_cast<std::size_t>(count) * base.size());
+    std::vector<SampleVerdict> verdicts(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i) {
+      verdicts[i].index = first + i;
+      verdicts[i].parameters = sampler.Parameters(first + i);
+      const models::FlexiblePlant plant = sampler.Plant(first + i);
+      for (const TuningScenario* s : base) {
+        TuningScenario ts = *s;
+        ts.plant = plant;
+        ts.covariance_sample = first + i + 1;
+        batch.scenarios.push_back(std::move(ts));
+      }
+    }
+    const long done_before = progress.simulations_done;
+    const auto on_job_done = [&](long jobs_done) {
+      progress.simulations_done = done_before + jobs_done;
+      report_progress();
+    };
+    std::vector<ScenarioOutcome> primary =
+        evaluator.Evaluate(batch, JobsFor(batch, controller), on_job_done);
+    ++report.batches;
+    progress.simulations_done = done_before + static_cast<long>(primary.size());
+    std::vector<ScenarioOutcome> sampled;
+    if (plan.kind == SampledPlan::Kind::kSeparate) {
+      const TuningProblem sampled_batch = SampledProblem(batch, plan.sample_time);
+      const long done_mid = progress.simulations_done;
+      sampled = evaluator.Evaluate(sampled_batch, JobsFor(sampled_batch, controller),
+                                   [&](long jobs_done) {
+                                     progress.simulations_done = done_mid + jobs_done;
+                                     report_progress();
+                                   });
+      ++report.batches;
+      progress.simulations_done = done_mid + static_cast<long>(sampled.size());
+    }
+    for (int i = 0; i < count; ++i) {
+      const auto slice = [&](const std::vector<ScenarioOutcome>& all) {
+        const auto begin = all.begin() + static_cast<std::ptrdiff_t>(i) * per_sample;
+        return std::vector<ScenarioOutcome>(begin, begin + per_sample);
+      };
+      const std::vector<ScenarioOutcome> sampled_slice =
+          passes == 2 ? slice(sampled) : std::vector<ScenarioOutcome>();
+      std::vector<ScenarioOutcome> primary_slice = slice(primary);
+      SampleVerdict& v = verdicts[i];
+      v.bounds_known = AllFinished(primary_slice);
+      const VerificationReport r = Judge(problem, report.base_scenarios, controller, plan,
+                                         std::move(primary_slice), &sampled_slice);
+      for (const SubsystemVerification& s : r.subsystems) {
+        v.k_over_k_min.push_back(!v.bounds_known ? std::numeric_limits<double>::quiet_NaN()
+                                 : s.theorem2.k_min > 0.0
+                                     ? s.theorem2.k / s.theorem2.k_min
+                                     : std::numeric_limits<double>::infinity());
+        v.xi_over_bound.push_back(s.max_abs_xi / s.theorem2.ultimate_xi_bound);
+        if (r.sampled_checked) {
+          v.xi_over_bound_sampled.push_back(s.max_abs_xi_sampled / s.theorem2.ultimate_xi_bound);
+        }
+      }
+      v.holds = r.holds;
+      v.reasons = r.reasons;
+      if (v.holds) {
+        ++report.holding;
+      } else {
+        report.failing.push_back(v.index);
+        ++progress.samples_failing;
+      }
+      report.verdicts.push_back(std::move(v));
+    }
+    progress.samples_judged = first + count;
+    report_progress();
+  }
+
+  // Worst relative margin (ties: the first subsystem, then the first sample) and the spread
+  // of K / K_min.
+  report.worst_relative_margin = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < report.subsystem_names.size(); ++k) {
+    KRatioSpread spread;
+    spread.name = report.subsystem_names[k];
+    std::vector<double> ratios;
+    for (const SampleVerdict& v : report.verdicts) {
+      if (!v.bounds_known) continue;
+      const double ratio = v.k_over_k_min[k];
+      ratios.push_back(ratio);
+      const double relative_margin = ratio - 1.0;
+      if (report.worst_sample < 0 || relative_margin < report.worst_relative_margin) {
+        report.worst_relative_margin = relative_margin;
+        report.worst_sample = v.index;
+        report.worst_subsystem = spread.name;
+      }
+    }
+    std::sort(ratios.begin(), ratios.end());
+    spread.count = static_cast<int>(ratios.size());
+    if (!ratios.empty()) {
+      spread.min = ratios.front();
+      spread.p05 = Percentile(ratios, 0.05);
+      spread.median = Percentile(ratios, 0.5);
+      spread.p95 = Percentile(ratios, 0.95);
+      spread.max = ratios.back();
+    }
+    report.k_over_k_min.push_back(spread);
+  }
+  report.holds = report.failing.empty();
   return report;
 }
 
@@ -185,6 +405,73 @@ std::string VerificationJson(const VerificationReport& r) {
     out += (i ? "," : "") + JsonString(r.reasons[i]);
   }
   return out + "]}\n";
+}
+
+namespace {
+
+std::string JsonNumbers(const std::vector<double>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + JsonNumber(values[i]);
+  return out + "]";
+}
+
+std::string JsonStrings(const std::vector<std::string>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + JsonString(values[i]);
+  return out + "]";
+}
+
+}  // namespace
+
+std::string MonteCarloJson(const VerificationReport& nominal, const MonteCarloReport& r) {
+  std::vector<std::string> reasons;
+  for (const std::string& reason : nominal.reasons) reasons.push_back("nominal: " + reason);
+  for (const SampleVerdict& v : r.verdicts) {
+    for (const std::string& reason : v.reasons) {
+      reasons.push_back(fmt::format("sample {}: {}", v.index, reason));
+    }
+  }
+  std::string nominal_json = VerificationJson(nominal);
+  while (!nominal_json.empty() && nominal_json.back() == '\n') nominal_json.pop_back();
+  std::string out = fmt::format("{{\"holds\":{},\"reasons\":{},\"nominal\":{},",
+                                nominal.holds && r.holds ? "true" : "false", JsonStrings(reasons),
+                                nominal_json);
+  out += fmt::format(
+      "\"monte_carlo\":{{\"holds\":{},\"samples\":{},\"seed\":{},\"holding\":{},\"failing\":[",
+      r.holds ? "true" : "false", r.samples, r.seed, r.holding);
+  for (std::size_t i = 0; i < r.failing.size(); ++i) out += fmt::format("{}{}", i ? "," : "", r.failing[i]);
+  out += fmt::format(
+      "],\"required_relative_margin\":{},\"worst_relative_margin\":{},\"worst_sample\":{},"
+      "\"worst_subsystem\":{},\"sampled_checked\":{},\"sample_time\":{},\"sampled_note\":{},"
+      "\"base_scenarios\":{},\"parameter_names\":{},\"subsystems\":{},\"k_over_k_min\":[",
+      JsonNumber(r.required_margin), JsonNumber(r.worst_relative_margin),
+      r.worst_sample >= 0 ? std::to_string(r.worst_sample) : std::string("null"),
+      r.worst_sample >= 0 ? JsonString(r.worst_subsystem) : std::string("null"),
+      r.sampled_checked ? "true" : "false",
+      r.sampled_checked ? JsonNumber(r.sample_time) : std::string("null"),
+      JsonString(r.sampled_note), JsonStrings(r.base_scenarios), JsonStrings(r.parameter_names),
+      JsonStrings(r.subsystem_names));
+  for (std::size_t k = 0; k < r.k_over_k_min.size(); ++k) {
+    const KRatioSpread& s = r.k_over_k_min[k];
+    const bool any = s.count > 0;
+    const auto num = [any](double v) { return any ? JsonNumber(v) : std::string("null"); };
+    out += fmt::format(
+        "{}{{\"name\":{},\"count\":{},\"min\":{},\"p05\":{},\"median\":{},\"p95\":{},\"max\":{}}}",
+        k ? "," : "", JsonString(s.name), s.count, num(s.min), num(s.p05), num(s.median),
+        num(s.p95), num(s.max));
+  }
+  out += "],\"verdicts\":[";
+  for (std::size_t i = 0; i < r.verdicts.size(); ++i) {
+    const SampleVerdict& v = r.verdicts[i];
+    out += fmt::format(
+        "{}{{\"index\":{},\"holds\":{},\"bounds_known\":{},\"parameters\":{},\"k_over_k_min\":{},"
+        "\"xi_over_bound\":{},\"xi_over_bound_sampled\":{},\"reasons\":{}}}",
+        i ? "," : "", v.index, v.holds ? "true" : "false", v.bounds_known ? "true" : "false",
+        JsonNumbers(v.parameters), JsonNumbers(v.k_over_k_min), JsonNumbers(v.xi_over_bound),
+        r.sampled_checked ? JsonNumbers(v.xi_over_bound_sampled) : std::string("null"),
+        JsonStrings(v.reasons));
+  }
+  return out + "]}}\n";
 }
 
 }  // namespace ninatune::tuners

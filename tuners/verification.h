@@ -11,15 +11,35 @@
 //     scenario (no divergence) and keep |xi| after t_M1 inside the bound. Without T_c this
 //     check is skipped and the report says so.
 // `holds` is true only when every check passed; `reasons` says what failed.
-// Thread safety: VerifyGains runs its simulations through the given evaluator; one call at a
-// time per evaluator.
+//
+// Monte Carlo verification (VerifyMonteCarlo, `verify --samples M`): the same checks, once
+// per plant drawn from the plant file's covariance (tuners/plant_sampling.h). Sample i runs
+// the problem's base scenario set (the scenarios that are not themselves covariance samples
+// of the problem), with its plant replaced by sample i on every scenario, as the problem's
+// `covariance_samples` does; K_min, the margin and the |xi| bound come from that sample's own
+// W_s, F_s. A sample holds when every run finished, Theorem 2 holds with the required margin
+// on every subsystem and |xi| after t_M1 stayed inside the bound (sampled at T_c too, when
+// T_c is known). The Monte Carlo verdict holds only when every sample holds.
+//
+// Determinism: the report is a pure function of the problem, the plant file, the gains, M
+// and the seed. Samples are simulated in batches of whole samples (every (sample, scenario)
+// pair of a batch in one BatchEvaluator::Evaluate call per mode); the batch size depends on M
+// only and no decision depends on time, so any executor (threads, MPI ranks) gives the same
+// bytes. The one exception is the simulator's own wall-clock budget per run (a safety stop,
+// reported as `budget_exceeded`).
+//
+// Thread safety: VerifyGains and VerifyMonteCarlo run their simulations through the given
+// evaluator; one call at a time per evaluator.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "tuners/batch_evaluator.h"
+#include "tuners/plant_sampling.h"
 #include "tuners/tuning_problem.h"
 
 namespace ninatune::tuners {
@@ -61,5 +81,82 @@ VerificationReport VerifyGains(const TuningProblem& problem,
 
 // The report as JSON (one object; numbers at full precision, non-finite as null).
 std::string VerificationJson(const VerificationReport& report);
+
+// What a Monte Carlo run has done so far (for progress lines; never feeds back).
+struct MonteCarloProgress {
+  long simulations_done = 0;
+  long simulations_total = 0;
+  int samples_judged = 0;   // samples of completed batches
+  int samples_failing = 0;  // among them
+  int samples = 0;
+};
+
+struct MonteCarloOptions {
+  int samples = 0;          // M >= 1
+  std::uint64_t seed = 1;   // of the plant draws (PlantSampler)
+  std::optional<double> sample_time;  // T_c, as in VerifyGains
+  // Samples per batch; 0: max(64, ceil(M / 16)), so a long run reports failures as it goes
+  // while a batch stays large enough to keep every worker busy. The verdicts do not depend on
+  // it (a test checks this).
+  int samples_per_batch = 0;
+  // Called on the calling thread after each batch and now and then while one runs.
+  std::function<void(const MonteCarloProgress&)> on_progress;
+};
+
+// The verdict on one sampled plant.
+struct SampleVerdict {
+  int index = 0;                  // sample index (0-based; PlantSampler::Plant(index))
+  bool holds = false;
+  bool bounds_known = false;      // every primary run finished: W_s, F_s established
+  std::vector<double> parameters; // the sample's plant parameters, in packing order
+  // Per subsystem (SubsystemNames order):
+  std::vector<double> k_over_k_min;           // +inf when K_min = 0; NaN when !bounds_known
+  std::vector<double> xi_over_bound;          // max |xi| after t_M1 / ultimate bound
+  std::vector<double> xi_over_bound_sampled;  // the same sampled at T_c (empty: not run)
+  std::vector<std::string> reasons;           // as VerificationReport::reasons
+};
+
+// Nearest-rank percentiles of K / K_min over the samples whose bounds are known.
+struct KRatioSpread {
+  std::string name;  // subsystem
+  int count = 0;
+  double min = 0.0, p05 = 0.0, median = 0.0, p95 = 0.0, max = 0.0;
+};
+
+struct MonteCarloReport {
+  int samples = 0;
+  std::uint64_t seed = 0;
+  std::vector<std::string> parameter_names;
+  std::vector<std::string> subsystem_names;
+  std::vector<std::string> base_scenarios;
+  double required_margin = 0.0;
+  bool sampled_checked = false;
+  double sample_time = 0.0;
+  std::string sampled_note;
+  int batches = 0;                 // BatchEvaluator::Evaluate calls
+  int holding = 0;
+  std::vector<int> failing;        // sample indices, ascending
+  // min over samples (bounds known) and subsystems of the relative margin G / K_min =
+  // K / K_min - 1 (Theorem 2 holds with margin m when it is >= m); NaN when no sample has
+  // known bounds, then worst_sample = -1.
+  double worst_relative_margin = 0.0;
+  int worst_sample = -1;
+  std::string worst_subsystem;
+  std::vector<KRatioSpread> k_over_k_min;
+  std::vector<SampleVerdict> verdicts;  // one per sample, by index
+  bool holds = false;
+};
+
+// `problem` supplies the base scenario set, mode and Theorem-2 settings; `sampler` the plants.
+// Throws core::InputError for options.samples < 1 or a sample the sampler cannot draw.
+MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampler& sampler,
+                                  const controllers::ControllerConfig& controller,
+                                  const MonteCarloOptions& options, BatchEvaluator& evaluator);
+
+// `verify --samples` as JSON: {"holds": nominal and every sample, "reasons": [...],
+// "nominal": VerificationJson(nominal), "monte_carlo": {..., "verdicts": [one per sample]}}.
+// Non-finite numbers are null: a null k_over_k_min is K_min = 0 (any K > 0 holds) when
+// bounds_known, else unknown W_s, F_s.
+std::string MonteCarloJson(const VerificationReport& nominal, const MonteCarloReport& report);
 
 }  // namespace ninatune::tuners
