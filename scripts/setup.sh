@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libsundials-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libbenchmark-dev
+  # the MPI executor and its tests (mpirun); libsundials-dev pulls these in as well
+  libopenmpi-dev openmpi-bin
   # figures in reports/ (Debian's matplotlib, run with /usr/bin/python3)
   python3 python3-matplotlib python3-numpy
   # the report's browser check (headless)

@@ -98,15 +98,7 @@ void PrintTable(const tuners::TuningProblem& problem, const tuners::TuneResult& 
 
 int RunTune(const TuneArguments& args) {
   // Fail before the search, not after it, when the output cannot be written.
-  if (std::filesystem::is_directory(args.out)) {
-    throw core::InputError(args.out, 0, "--out", "expected a gains file path, found a directory");
-  }
-  const std::filesystem::path out_dir = std::filesystem::path(args.out).parent_path();
-  if (!out_dir.empty() && !std::filesystem::exists(out_dir)) {
-    throw core::InputError(args.out, 0, "--out",
-                           "the directory " + out_dir.string() + " does not exist");
-  }
-  PrepareOutputDirectory(out_dir.empty() ? "." : out_dir.string(), "--out");
+  CheckOutputFile(args.out, "--out");
   const tuners::TuningProblem problem = tuners::LoadTuningProblem(args.problem, args.plant);
   tuners::TuneOptions options;
   if (args.has_seed) options.seed = args.seed;

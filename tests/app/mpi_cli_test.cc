@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <variant>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "src/io/plant_file.h"
 #include "tests/app/cli_runner.h"
 #include "tests/tuners/tuner_test_util.h"
 
@@ -197,6 +200,63 @@ TEST(MpiTuneTest, TwoRanksResumeASingleProcessCheckpoint) {
   ASSERT_EQ(code, 0) << output;
   EXPECT_NE(output.find("(6 replayed)"), std::string::npos) << output;
   EXPECT_EQ(ReadAll(out), ReadAll(ref));
+}
+
+// The 2 kg rig with a diagonal covariance (1-sigma = 5 % of J_load, g_load, k_s, k_d,
+// J_motor) and the ramp-and-swing shortened to 11 s.
+struct MonteCarloFiles {
+  std::string plant, problem;
+};
+
+MonteCarloFiles WriteMonteCarloFiles(const fs::path& dir) {
+  io::PlantFile file = io::LoadPlantFile(SourcePath("configs/plants/rig_2kg.yaml"));
+  const auto& rig = std::get<models::FlexibleJointRig<double>>(file.model);
+  std::vector<double> nominal(rig.parameters().Size());
+  rig.parameters().ToArray(nominal.data());
+  file.covariance.assign(nominal.size(), std::vector<double>(nominal.size(), 0.0));
+  for (const int i : {0, 2, 3, 4, 5}) file.covariance[i][i] = std::pow(0.05 * nominal[i], 2);
+  MonteCarloFiles f;
+  f.plant = (dir / "rig_cov.yaml").string();
+  io::WritePlantFile(f.plant, file);
+  f.problem = (dir / "problem.yaml").string();
+  std::ofstream(f.problem) << "tuning:\n"
+                              "  plant: " << f.plant << "\n"
+                              "  start_gains: " << SourcePath("configs/gains/rig_tuned.yaml") << "\n"
+                              "  mode: continuous\n"
+                              "  free:\n"
+                              "    - {gain: K, subsystems: [load_1], bounds: [0.1, 100]}\n"
+                              "  scenarios:\n"
+                              "    - {file: " << SourcePath("configs/scenarios/section7_ramp_swing.yaml")
+                           << ", duration: 11.0}\n"
+                              "  objective:\n"
+                              "    terms: {itae: {weight: 1, scale: 0.01}}\n"
+                              "  theorem2: {margin: 0.1, window: 0.1, safety_factor: 1.2}\n";
+  return f;
+}
+
+TEST(MpiVerifyTest, TwoRanksGiveTheSameMonteCarloVerdictsAsOneProcess) {
+  SKIP_WITHOUT_MPI();
+  const fs::path dir = FreshDirectory("mpi_verify");
+  const MonteCarloFiles f = WriteMonteCarloFiles(dir);
+  const std::string args = " verify --plant " + f.plant + " --gains " +
+                           SourcePath("configs/gains/rig_tuned.yaml") + " --problem " +
+                           f.problem + " --samples 7 --seed 5 --sample-time 0.001";
+  int single_code = -1, ranks_code = -1;
+  const std::string single = RunShell(std::string(NINATUNE_BINARY) + args + " --threads 2 --json " +
+                                          (dir / "one.json").string(),
+                                      &single_code);
+  const std::string ranks = RunShell(Mpirun(2) + NINATUNE_BINARY + args + " --threads 1 --json " +
+                                         (dir / "two.json").string(),
+                                     &ranks_code);
+  ASSERT_TRUE(single_code == 0 || single_code == 3) << single;
+  EXPECT_EQ(ranks_code, single_code) << ranks;
+  const std::string json = ReadAll(dir / "one.json");
+  ASSERT_NE(json.find("\"monte_carlo\""), std::string::npos) << json;
+  EXPECT_EQ(ReadAll(dir / "two.json"), json);
+  // The same verdict lines, printed once (by rank 0).
+  const std::size_t verdict = ranks.find("verify: ");
+  ASSERT_NE(verdict, std::string::npos) << ranks;
+  EXPECT_EQ(ranks.find("verify: ", verdict + 1), std::string::npos) << ranks;
 }
 
 TEST(MpiTuneTest, BadInputIsStillExitTwoWithTheFileNamed) {

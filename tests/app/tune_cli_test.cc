@@ -177,14 +177,14 @@ TEST(TuneOutputTest, UnusableOutputFailsBeforeAnyWork) {
   // A directory where the gains file should go.
   const CliResult to_dir = RunNinatune("tune --problem " + problem + " --out " + dir.string());
   EXPECT_EQ(to_dir.exit_code, 2) << to_dir.output;
-  EXPECT_NE(to_dir.output.find("'--out': expected a gains file path, found a directory"),
+  EXPECT_NE(to_dir.output.find("'--out': expected a regular file to write, found a directory"),
             std::string::npos)
       << to_dir.output;
   // A read-only file system (read-only for root too).
   const CliResult read_only =
       RunNinatune("tune --problem " + problem + " --out /proc/gains.yaml");
   EXPECT_EQ(read_only.exit_code, 2) << read_only.output;
-  EXPECT_NE(read_only.output.find("/proc: '--out': the directory is not writable"),
+  EXPECT_NE(read_only.output.find("'--out': the directory '/proc' is not writable"),
             std::string::npos)
       << read_only.output;
   EXPECT_EQ(read_only.output.find(" evals "), std::string::npos) << "the search started";
@@ -192,7 +192,7 @@ TEST(TuneOutputTest, UnusableOutputFailsBeforeAnyWork) {
   const CliResult under_file = RunNinatune("tune --problem " + problem + " --out " + problem +
                                            "/gains.yaml");
   EXPECT_EQ(under_file.exit_code, 2) << under_file.output;
-  EXPECT_NE(under_file.output.find("expected a directory, found a file"), std::string::npos)
+  EXPECT_NE(under_file.output.find("problem.yaml' is a file, not a directory"), std::string::npos)
       << under_file.output;
 }
 

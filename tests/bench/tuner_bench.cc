@@ -7,6 +7,7 @@
 // The executable is $NINATUNE_BINARY, else <source>/build/src/app/ninatune.
 //
 //   build/tests/ninatune_bench --benchmark_filter='Tune'
+//   build/tests/ninatune_bench --benchmark_filter='Scaling'   # threads vs MPI ranks
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -31,10 +32,12 @@ struct TuneFigures {
   std::string output;
 };
 
-TuneFigures RunTune(const std::string& problem, int threads, int max_evals) {
+// `launcher`: "" (one process) or an MPI launch prefix ("mpirun ... -np 2 ").
+TuneFigures RunTune(const std::string& problem, int threads, int max_evals,
+                    const std::string& launcher = "") {
   const auto dir = std::filesystem::temp_directory_path() / "ninatune_tuner_bench";
   std::filesystem::create_directories(dir);
-  std::string command = Binary() + " tune --quiet --problem " + std::string(NINATUNE_SOURCE_DIR) +
+  std::string command = launcher + Binary() + " tune --quiet --problem " + std::string(NINATUNE_SOURCE_DIR) +
                         "/" + problem + " --threads " + std::to_string(threads) + " --out " +
                         (dir / "gains.yaml").string();
   if (max_evals > 0) command += " --max-evals " + std::to_string(max_evals);
@@ -111,5 +114,36 @@ void BM_TuneRigProblemWallTime(benchmark::State& state) {
   state.counters["evals_per_s"] = f.evaluations_per_second;
 }
 BENCHMARK(BM_TuneRigProblemWallTime)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+
+// Side by side in one run (reports/scaling/README.md): 1 process x 1 thread, 1 process x 2
+// threads, 2 MPI ranks x 1 thread, the same 16 evaluations of the two-link problem. The
+// figure is the search's evaluations per second (the executable's own count; MPI start-up
+// is outside it), and the two speedups over 1 x 1.
+void BM_TuneScalingThreadsVsRanks(benchmark::State& state) {
+  const std::string mpirun =
+      "mpirun --allow-run-as-root --oversubscribe --mca btl self,vader -np 2 ";
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) {
+    state.SkipWithError("mpirun is not installed");
+    return;
+  }
+  TuneFigures serial, threads, ranks;
+  for (auto _ : state) {
+    serial = RunTune("configs/tune/two_link.yaml", 1, 16);
+    threads = RunTune("configs/tune/two_link.yaml", 2, 16);
+    ranks = RunTune("configs/tune/two_link.yaml", 1, 16, mpirun);
+    if (!serial.ok || !threads.ok || !ranks.ok) {
+      state.SkipWithError(("tune failed: " + ranks.output).c_str());
+      return;
+    }
+    state.SetIterationTime(serial.search_seconds + threads.search_seconds + ranks.search_seconds);
+  }
+  state.counters["evals_per_s_1x1"] = serial.evaluations_per_second;
+  state.counters["evals_per_s_1x2"] = threads.evaluations_per_second;
+  state.counters["evals_per_s_2x1"] = ranks.evaluations_per_second;
+  state.counters["speedup_threads"] = threads.evaluations_per_second / serial.evaluations_per_second;
+  state.counters["speedup_ranks"] = ranks.evaluations_per_second / serial.evaluations_per_second;
+  state.counters["s_per_eval_1x1"] = 1.0 / serial.evaluations_per_second;
+}
+BENCHMARK(BM_TuneScalingThreadsVsRanks)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
