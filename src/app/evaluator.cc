@@ -52,7 +52,8 @@ bool ProcessGroup::RunsHere(const std::string& command) {
   State().distributed_command = State().size > 1 && (command == "tune" || command == "verify");
   if (State().rank == 0) return true;
   if (!State().distributed_command) return false;
-  if (std::freopen("/dev/null", "w", stdout) == nullptr) return true;
+  // Rank 0 prints the results; a failed redirect only means duplicate output.
+  (void)std::freopen("/dev/null", "w", stdout);
   return true;
 }
 

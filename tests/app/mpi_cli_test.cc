@@ -262,6 +262,24 @@ TEST(MpiVerifyTest, TwoRanksGiveTheSameMonteCarloVerdictsAsOneProcess) {
   EXPECT_EQ(ranks.find("verify: ", verdict + 1), std::string::npos) << ranks;
 }
 
+TEST(MpiOtherCommandsTest, RunOnRankZeroOnly) {
+  SKIP_WITHOUT_MPI();
+  const fs::path dir = FreshDirectory("mpi_simulate");
+  int code = -1;
+  const std::string output =
+      RunShell(Mpirun(2) + NINATUNE_BINARY + " simulate --plant " +
+                   SourcePath("configs/plants/two_link_table1.yaml") + " --gains " +
+                   SourcePath("configs/gains/two_link_table2.yaml") + " --scenario " +
+                   SourcePath("configs/scenarios/section6_sinusoid.yaml") + " --out " +
+                   (dir / "sim").string(),
+               &code);
+  EXPECT_EQ(code, 0) << output;
+  const std::size_t wrote = output.find("wrote ");
+  ASSERT_NE(wrote, std::string::npos) << output;
+  EXPECT_EQ(output.find("wrote ", wrote + 1), std::string::npos) << "ran on more than one rank";
+  EXPECT_TRUE(fs::exists(dir / "sim" / "metrics.json"));
+}
+
 TEST(MpiTuneTest, BadInputIsStillExitTwoWithTheFileNamed) {
   SKIP_WITHOUT_MPI();
   const fs::path dir = FreshDirectory("mpi_bad");

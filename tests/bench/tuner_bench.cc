@@ -3,7 +3,8 @@
 // the wall time of the shipped rig problem (target: under 2 minutes on 2 cores).
 //
 // These benchmarks run the ninatune executable as a user would and read the figures it
-// prints ("search: X s, Y evaluations/s at N thread(s)"), so they measure the whole command.
+// prints ("search: X s, Y evaluations/s at P process(es) x N thread(s)"), so they measure the
+// whole command.
 // The executable is $NINATUNE_BINARY, else <source>/build/src/app/ninatune.
 //
 //   build/tests/ninatune_bench --benchmark_filter='Tune'
