@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <nlopt.hpp>
@@ -117,7 +118,22 @@ class Search {
       throw core::InputError("", 0, "--resume", "resuming needs the history file (--history)");
     }
     const HistoryHeader header{hash_, seed_, Dimension(problem_), max_evals_};
-    if (options_.resume) replay_ = ReadHistory(options_.history_path, header);
+    if (options_.resume) {
+      std::size_t complete_bytes = 0;
+      replay_ = ReadHistory(options_.history_path, header, &complete_bytes);
+      // A run killed while writing leaves a torn last line: cut it off, so that the next
+      // line starts on a line of its own.
+      if (options_.write_history) {
+        std::error_code ec;
+        if (std::filesystem::file_size(options_.history_path, ec) != complete_bytes) {
+          std::filesystem::resize_file(options_.history_path, complete_bytes, ec);
+          if (ec) {
+            throw core::InputError(options_.history_path, 0, "--history",
+                                   "cannot cut off the torn last line: " + ec.message());
+          }
+        }
+      }
+    }
     if (!options_.history_path.empty() && options_.write_history) {
       history_ = std::fopen(options_.history_path.c_str(), options_.resume ? "ab" : "wb");
       if (history_ == nullptr) {

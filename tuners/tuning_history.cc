@@ -146,7 +146,8 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
 }
 
 std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
-                                            const HistoryHeader& expected) {
+                                            const HistoryHeader& expected,
+                                            std::size_t* complete_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::InputError(path, 0, "--resume", "cannot open the history file to resume from");
   std::stringstream buffer;
@@ -192,6 +193,7 @@ std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
     out.push_back(std::move(e));
   }
   if (line_number == 0) throw core::InputError(path, 0, "", "empty history: nothing to resume");
+  if (complete_bytes != nullptr) *complete_bytes = begin;
   return out;
 }
 

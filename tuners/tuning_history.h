@@ -50,8 +50,11 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
 
 // Reads a history file. Throws core::InputError naming the file and line when a complete line
 // does not parse, or when the header does not match `expected` (another problem or seed).
+// `complete_bytes` (optional): the length of the file up to its last complete line, where
+// a resumed run must continue writing (after cutting off a torn last line).
 std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
-                                            const HistoryHeader& expected);
+                                            const HistoryHeader& expected,
+                                            std::size_t* complete_bytes = nullptr);
 
 // JSON number text: shortest round-trip decimal, or null when not finite.
 std::string JsonNumber(double value);

@@ -1,7 +1,11 @@
 #include "src/app/evaluator.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <string>
+
+#include "src/core/input_error.h"
 
 #ifdef NINATUNE_HAVE_MPI
 #include "tuners/mpi_evaluator.h"
@@ -17,6 +21,7 @@ struct GroupState {
   int rank = 0;
   int size = 1;
   bool distributed_command = false;  // the running command runs on every rank
+  std::string unsupported_launch;     // the launcher variable that says N > 1, without MPI
 };
 
 GroupState& State() {
@@ -36,6 +41,12 @@ ProcessGroup::ProcessGroup(int* argc, char*** argv) {
 #else
   (void)argc;
   (void)argv;
+  // Started by an MPI launcher as one of several processes, but built without MPI: every
+  // process would think it is the only one and write the same files.
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    const char* value = std::getenv(name);
+    if (value != nullptr && std::atoi(value) > 1) State().unsupported_launch = name;
+  }
 #endif
 }
 
@@ -49,6 +60,12 @@ int ProcessGroup::rank() const { return State().rank; }
 int ProcessGroup::size() const { return State().size; }
 
 bool ProcessGroup::RunsHere(const std::string& command) {
+  if (!State().unsupported_launch.empty()) {
+    throw core::InputError("", 0, State().unsupported_launch,
+                           "started as one of several MPI processes, but this ninatune was "
+                           "built without MPI (NINATUNE_MPI=OFF): run it as one process, or "
+                           "rebuild it with MPI");
+  }
   State().distributed_command = State().size > 1 && (command == "tune" || command == "verify");
   if (State().rank == 0) return true;
   if (!State().distributed_command) return false;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstring>
 
@@ -23,6 +24,7 @@ struct sigaction g_previous_int {};
 struct sigaction g_previous_term {};
 
 extern "C" void OnStopSignal(int sig) {
+  const int saved_errno = errno;  // write() may change it under the interrupted code
   g_signal.store(sig);
   g_stop.store(true);
   static constexpr char kMessage[] =
@@ -32,6 +34,7 @@ extern "C" void OnStopSignal(int sig) {
   if (g_note_length > 0) ignored = write(STDERR_FILENO, g_note, g_note_length);
   (void)ignored;
   signal(sig, SIG_DFL);
+  errno = saved_errno;
 }
 
 }  // namespace

@@ -158,6 +158,13 @@ TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
   EXPECT_EQ(resumed.evaluations, uninterrupted.evaluations);
   EXPECT_EQ(resumed.best_x, uninterrupted.best_x);
   EXPECT_EQ(GainsText(p, resumed), GainsText(p, uninterrupted));
+  // The torn line was cut off before the resumed run appended: after the header (which
+  // records the first run's --max-evals) the checkpoint is the uninterrupted run's, byte for
+  // byte.
+  const std::string resumed_history = ReadAll(resume.history_path);
+  const std::string full_history = ReadAll(full.history_path);
+  EXPECT_EQ(resumed_history.substr(resumed_history.find('\n')),
+            full_history.substr(full_history.find('\n')));
 
   // Resuming another problem's history is refused.
   const TuningProblem other = ParseTuningProblem(TinyProblemText(Table2(), 12, "[2, 50]"), "problem.yaml");
