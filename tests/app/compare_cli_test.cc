@@ -5,16 +5,14 @@
 #include <fstream>
 
 #include "tests/app/cli_runner.h"
+#include "tests/file_text.h"
 
 namespace ninatune::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using ninatune::testing::ReadAll;
 
 // A 0.3 s copy of the Section 6 scenario (metric windows from 0.15 s) in `dir`.
 void WriteShortScenario(const fs::path& dir) {

@@ -17,26 +17,19 @@
 #include <string>
 #include <thread>
 
-#include "src/io/plant_file.h"
 #include "tests/app/cli_runner.h"
+#include "tests/app/monte_carlo_files.h"
 #include "tests/tuners/tuner_test_util.h"
+#include "tests/file_text.h"
 
 namespace ninatune::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
-long CompleteLines(const fs::path& path) {
-  const std::string text = ReadAll(path);
-  return std::count(text.begin(), text.end(), '\n');
-}
+using ninatune::testing::CompleteLines;
 
 // Local ranks only (shared memory), as root where CI runs, more ranks than cores allowed.
 // In the ASan build, LeakSanitizer is off for the MPI processes only: Open MPI keeps
@@ -205,45 +198,13 @@ TEST(MpiTuneTest, TwoRanksResumeASingleProcessCheckpoint) {
   EXPECT_EQ(ReadAll(out), ReadAll(ref));
 }
 
-// The 2 kg rig with a diagonal covariance (1-sigma = 5 % of J_load, g_load, k_s, k_d,
-// J_motor) and the ramp-and-swing shortened to 11 s.
-struct MonteCarloFiles {
-  std::string plant, problem;
-};
-
-MonteCarloFiles WriteMonteCarloFiles(const fs::path& dir) {
-  io::PlantFile file = io::LoadPlantFile(SourcePath("configs/plants/rig_2kg.yaml"));
-  const auto& rig = std::get<models::FlexibleJointRig<double>>(file.model);
-  std::vector<double> nominal(rig.parameters().Size());
-  rig.parameters().ToArray(nominal.data());
-  file.covariance.assign(nominal.size(), std::vector<double>(nominal.size(), 0.0));
-  for (const int i : {0, 2, 3, 4, 5}) file.covariance[i][i] = std::pow(0.05 * nominal[i], 2);
-  MonteCarloFiles f;
-  f.plant = (dir / "rig_cov.yaml").string();
-  io::WritePlantFile(f.plant, file);
-  f.problem = (dir / "problem.yaml").string();
-  std::ofstream(f.problem) << "tuning:\n"
-                              "  plant: " << f.plant << "\n"
-                              "  start_gains: " << SourcePath("configs/gains/rig_tuned.yaml") << "\n"
-                              "  mode: continuous\n"
-                              "  free:\n"
-                              "    - {gain: K, subsystems: [load_1], bounds: [0.1, 100]}\n"
-                              "  scenarios:\n"
-                              "    - {file: " << SourcePath("configs/scenarios/section7_ramp_swing.yaml")
-                           << ", duration: 11.0}\n"
-                              "  objective:\n"
-                              "    terms: {itae: {weight: 1, scale: 0.01}}\n"
-                              "  theorem2: {margin: 0.1, window: 0.1, safety_factor: 1.2}\n";
-  return f;
-}
-
 TEST(MpiVerifyTest, TwoRanksGiveTheSameMonteCarloVerdictsAsOneProcess) {
   SKIP_WITHOUT_MPI();
   const fs::path dir = FreshDirectory("mpi_verify");
-  const MonteCarloFiles f = WriteMonteCarloFiles(dir);
-  const std::string args = " verify --plant " + f.plant + " --gains " +
+  const std::string plant = RigWithCovariance(dir, 0.05);
+  const std::string args = " verify --plant " + plant + " --gains " +
                            SourcePath("configs/gains/rig_tuned.yaml") + " --problem " +
-                           f.problem + " --samples 7 --seed 5 --sample-time 0.001";
+                           ShortProblem(dir, plant) + " --samples 7 --seed 5 --sample-time 0.001";
   int single_code = -1, ranks_code = -1;
   const std::string single = RunShell(std::string(NINATUNE_BINARY) + args + " --threads 2 --json " +
                                           (dir / "one.json").string(),

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tests/app/cli_runner.h"
+#include "tests/file_text.h"
 
 namespace ninatune {
 namespace {
@@ -24,12 +25,7 @@ using testing::SourcePath;
 
 constexpr const char* kChromium = "/usr/bin/chromium";
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
 void WriteTrimmedLog(const std::string& from, const fs::path& to, int rows) {
   std::ifstream in(from);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tests/app/cli_runner.h"
+#include "tests/file_text.h"
 
 namespace ninatune {
 namespace {
@@ -71,12 +72,7 @@ int CountOccurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
 // One trimmed run shared by the tests of the suite (each run costs a few seconds).
 class RunPipelineTest : public ::testing::Test {

@@ -20,6 +20,7 @@
 
 #include "tests/app/cli_runner.h"
 #include "tests/tuners/tuner_test_util.h"
+#include "tests/file_text.h"
 
 extern char** environ;
 
@@ -28,17 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
-long CompleteLines(const fs::path& path) {
-  const std::string text = ReadAll(path);
-  return std::count(text.begin(), text.end(), '\n');
-}
+using ninatune::testing::CompleteLines;
 
 // The tiny two-link problem of the tuner tests on 4 s scenarios, so that one evaluation takes
 // long enough (tens of milliseconds) for a kill to land between two history lines.

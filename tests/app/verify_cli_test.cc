@@ -9,6 +9,8 @@
 
 #include "src/io/plant_file.h"
 #include "tests/app/cli_runner.h"
+#include "tests/app/monte_carlo_files.h"
+#include "tests/file_text.h"
 
 namespace ninatune::app {
 namespace {
@@ -17,44 +19,10 @@ using testing::FreshDirectory;
 using testing::RunNinatune;
 using testing::SourcePath;
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
-// The 2 kg rig with a diagonal covariance (1-sigma = `fraction` of J_load, g_load, k_s, k_d,
-// J_motor), written to `dir`.
-std::string RigWithCovariance(const std::filesystem::path& dir, double fraction) {
-  io::PlantFile file = io::LoadPlantFile(SourcePath("configs/plants/rig_2kg.yaml"));
-  const auto& rig = std::get<models::FlexibleJointRig<double>>(file.model);
-  std::vector<double> nominal(rig.parameters().Size());
-  rig.parameters().ToArray(nominal.data());
-  file.covariance.assign(nominal.size(), std::vector<double>(nominal.size(), 0.0));
-  for (const int i : {0, 2, 3, 4, 5}) file.covariance[i][i] = std::pow(fraction * nominal[i], 2);
-  const std::string path = (dir / "rig_cov.yaml").string();
-  io::WritePlantFile(path, file);
-  return path;
-}
-
-// The ramp-and-swing shortened to 11 s (t_M1 = 10 s stays in the waving phase).
-std::string ShortProblem(const std::filesystem::path& dir, const std::string& plant) {
-  const std::string path = (dir / "problem.yaml").string();
-  std::ofstream(path) << "tuning:\n"
-                         "  plant: " << plant << "\n"
-                         "  start_gains: " << SourcePath("configs/gains/rig_tuned.yaml") << "\n"
-                         "  mode: continuous\n"
-                         "  free:\n"
-                         "    - {gain: K, subsystems: [load_1], bounds: [0.1, 100]}\n"
-                         "  scenarios:\n"
-                         "    - {file: " << SourcePath("configs/scenarios/section7_ramp_swing.yaml")
-                      << ", duration: 11.0}\n"
-                         "  objective:\n"
-                         "    terms: {itae: {weight: 1, scale: 0.01}}\n"
-                         "  theorem2: {margin: 0.1, window: 0.1, safety_factor: 1.2}\n";
-  return path;
-}
+using testing::RigWithCovariance;
+using testing::ShortProblem;
 
 const std::string kGains = SourcePath("configs/gains/rig_tuned.yaml");
 

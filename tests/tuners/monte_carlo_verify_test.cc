@@ -12,6 +12,7 @@
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/plant_file.h"
+#include "tests/rig_covariance.h"
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/batch_evaluator.h"
 #include "tuners/plant_sampling.h"
@@ -25,19 +26,7 @@ using testing::Source;
 
 const std::string kRigPath = Source("configs/plants/rig_2kg.yaml");
 
-// The rig with a diagonal covariance: 1-sigma = `fraction` of J_load, g_load, k_s, k_d,
-// J_motor (the zero-valued friction parameters get no spread).
-io::PlantFile RigWithCovariance(double fraction) {
-  io::PlantFile file = io::LoadPlantFile(kRigPath);
-  const auto& rig = std::get<models::FlexibleJointRig<double>>(file.model);
-  std::vector<double> nominal(rig.parameters().Size());
-  rig.parameters().ToArray(nominal.data());
-  file.covariance.assign(nominal.size(), std::vector<double>(nominal.size(), 0.0));
-  for (const int i : {0, 2, 3, 4, 5}) {
-    file.covariance[i][i] = fraction * fraction * nominal[i] * nominal[i];
-  }
-  return file;
-}
+using ninatune::testing::RigWithCovariance;
 
 // The rig's default verification set shortened to 11 s (t_M1 = 10 s: the waving phase).
 TuningProblem ShortRigProblem(const io::GainsFile& gains) {

@@ -14,6 +14,7 @@
 #include "tuners/batch_evaluator.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_problem.h"
+#include "tests/file_text.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -22,22 +23,11 @@ using testing::Source;
 using testing::TempDir;
 using testing::TinyProblemText;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
 long Lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 
-std::string GainsText(const TuningProblem& problem, const TuneResult& r) {
-  io::GainsFile g;
-  g.controller = r.best_controller;
-  g.stability_yaml = StabilityYaml(r.best_controller, r.best_evaluation, problem.theorem2_margin);
-  g.provenance_yaml = ProvenanceYaml(problem, r, "test");
-  return io::FormatGainsFile(g);
-}
+using testing::GainsText;
 
 // Runs the first `budget` jobs it is given (over all batches), then raises the stop flag the
 // way a signal would, in the middle of a batch, and passes it on.

@@ -13,6 +13,7 @@
 #include "tuners/batch_evaluator.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_problem.h"
+#include "tests/file_text.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -22,23 +23,11 @@ using testing::TempDir;
 using testing::TinyProblemText;
 using testing::WriteText;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
 std::string Table2() { return Source("configs/gains/two_link_table2.yaml"); }
 
-// The tuned gains file as `tune` writes it, minus nothing: provenance holds no times.
-std::string GainsText(const TuningProblem& problem, const TuneResult& r) {
-  io::GainsFile g;
-  g.controller = r.best_controller;
-  g.stability_yaml = StabilityYaml(r.best_controller, r.best_evaluation, problem.theorem2_margin);
-  g.provenance_yaml = ProvenanceYaml(problem, r, "test");
-  return io::FormatGainsFile(g);
-}
+using testing::GainsText;
 
 std::string ProblemError(const std::string& text) {
   try {

@@ -7,7 +7,20 @@
 #include <fstream>
 #include <string>
 
+#include "src/io/gains_file.h"
+#include "tuners/tuner.h"
+
 namespace ninatune::tuners::testing {
+
+// The tuned gains file as `tune` writes it (the provenance holds no times, so equal results
+// give equal bytes).
+inline std::string GainsText(const TuningProblem& problem, const TuneResult& r) {
+  io::GainsFile g;
+  g.controller = r.best_controller;
+  g.stability_yaml = StabilityYaml(r.best_controller, r.best_evaluation, problem.theorem2_margin);
+  g.provenance_yaml = ProvenanceYaml(problem, r, "test");
+  return io::FormatGainsFile(g);
+}
 
 inline std::string Source(const std::string& relative) {
   return std::string(NINATUNE_SOURCE_DIR) + "/" + relative;

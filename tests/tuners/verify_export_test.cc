@@ -16,6 +16,7 @@
 #include "src/io/yaml_reader.h"
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/export_formats.h"
+#include "tests/file_text.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -41,12 +42,7 @@ ShellRun Shell(const std::string& command) {
 
 ShellRun Ninatune(const std::string& args) { return Shell(std::string(NINATUNE_BINARY) + " " + args); }
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ninatune::testing::ReadAll;
 
 std::string Table2() { return Source("configs/gains/two_link_table2.yaml"); }
 std::string Arm() { return Source("configs/plants/two_link_table1.yaml"); }
