@@ -16,10 +16,10 @@ struct CliResult {
   std::string output;  // stdout and stderr
 };
 
-inline CliResult RunNinatune(const std::string& arguments) {
-  const std::string command = std::string(NINATUNE_BINARY) + " " + arguments + " 2>&1";
+// Runs a shell command line (stderr joined to stdout).
+inline CliResult RunCommand(const std::string& command_line) {
   CliResult result;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command_line + " 2>&1").c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
   while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
@@ -28,6 +28,10 @@ inline CliResult RunNinatune(const std::string& arguments) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+inline CliResult RunNinatune(const std::string& arguments) {
+  return RunCommand(std::string(NINATUNE_BINARY) + " " + arguments);
 }
 
 inline std::string SourcePath(const std::string& relative) {

@@ -81,17 +81,8 @@ TEST(MpiTuneTest, TwoRanksWriteTheSameGainsAndHistoryAsOneProcess) {
   const CliResult single =
       RunNinatune("tune --problem " + problem + " --out " + one + " --threads 2 --quiet");
   ASSERT_EQ(single.exit_code, 0) << single.output;
-  const CliResult ranks = [&] {
-    const std::string command = Mpirun(2) + NINATUNE_BINARY + " tune --problem " + problem +
-                                " --out " + two + " --threads 1 2>&1";
-    CliResult r;
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[4096];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-  }();
+  const CliResult ranks = RunCommand(Mpirun(2) + NINATUNE_BINARY + " tune --problem " + problem +
+                                     " --out " + two + " --threads 1");
   ASSERT_EQ(ranks.exit_code, 0) << ranks.output;
   EXPECT_NE(ranks.output.find("at 2 process(es) x 1 thread(s)"), std::string::npos)
       << ranks.output;
@@ -103,15 +94,6 @@ TEST(MpiTuneTest, TwoRanksWriteTheSameGainsAndHistoryAsOneProcess) {
   EXPECT_EQ(ReadAll(two + ".history.jsonl"), ReadAll(one + ".history.jsonl"));
 }
 
-std::string RunShell(const std::string& command, int* exit_code) {
-  std::string output;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  char buffer[4096];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return output;
-}
 
 // The pid of the process of MPI rank `rank` whose command line contains `marker`, or -1.
 pid_t FindRank(int rank, const std::string& marker) {
@@ -189,10 +171,10 @@ TEST(MpiTuneTest, TwoRanksResumeASingleProcessCheckpoint) {
   ASSERT_EQ(RunNinatune("tune --problem " + problem + " --out " + out + " --quiet --max-evals 6")
                 .exit_code,
             0);
-  int code = -1;
-  const std::string output = RunShell(Mpirun(2) + NINATUNE_BINARY + " tune --problem " +
-                                          problem + " --out " + out + " --quiet --resume",
-                                      &code);
+  const CliResult run = RunCommand(Mpirun(2) + NINATUNE_BINARY + " tune --problem " +
+                                          problem + " --out " + out + " --quiet --resume");
+  const std::string& output = run.output;
+  const int code = run.exit_code;
   ASSERT_EQ(code, 0) << output;
   EXPECT_NE(output.find("(6 replayed)"), std::string::npos) << output;
   EXPECT_EQ(ReadAll(out), ReadAll(ref));
@@ -202,38 +184,34 @@ TEST(MpiVerifyTest, TwoRanksGiveTheSameMonteCarloVerdictsAsOneProcess) {
   SKIP_WITHOUT_MPI();
   const fs::path dir = FreshDirectory("mpi_verify");
   const std::string plant = RigWithCovariance(dir, 0.05);
-  const std::string args = " verify --plant " + plant + " --gains " +
+  const std::string args = "verify --plant " + plant + " --gains " +
                            SourcePath("configs/gains/rig_tuned.yaml") + " --problem " +
                            ShortProblem(dir, plant) + " --samples 7 --seed 5 --sample-time 0.001";
-  int single_code = -1, ranks_code = -1;
-  const std::string single = RunShell(std::string(NINATUNE_BINARY) + args + " --threads 2 --json " +
-                                          (dir / "one.json").string(),
-                                      &single_code);
-  const std::string ranks = RunShell(Mpirun(2) + NINATUNE_BINARY + args + " --threads 1 --json " +
-                                         (dir / "two.json").string(),
-                                     &ranks_code);
-  ASSERT_TRUE(single_code == 0 || single_code == 3) << single;
-  EXPECT_EQ(ranks_code, single_code) << ranks;
+  const CliResult single =
+      RunNinatune(args + " --threads 2 --json " + (dir / "one.json").string());
+  const CliResult ranks = RunCommand(Mpirun(2) + NINATUNE_BINARY + " " + args + " --threads 1 --json " +
+                                     (dir / "two.json").string());
+  ASSERT_TRUE(single.exit_code == 0 || single.exit_code == 3) << single.output;
+  EXPECT_EQ(ranks.exit_code, single.exit_code) << ranks.output;
   const std::string json = ReadAll(dir / "one.json");
   ASSERT_NE(json.find("\"monte_carlo\""), std::string::npos) << json;
   EXPECT_EQ(ReadAll(dir / "two.json"), json);
   // The same verdict lines, printed once (by rank 0).
-  const std::size_t verdict = ranks.find("verify: ");
-  ASSERT_NE(verdict, std::string::npos) << ranks;
-  EXPECT_EQ(ranks.find("verify: ", verdict + 1), std::string::npos) << ranks;
+  const std::size_t verdict = ranks.output.find("verify: ");
+  ASSERT_NE(verdict, std::string::npos) << ranks.output;
+  EXPECT_EQ(ranks.output.find("verify: ", verdict + 1), std::string::npos) << ranks.output;
 }
 
 TEST(MpiOtherCommandsTest, RunOnRankZeroOnly) {
   SKIP_WITHOUT_MPI();
   const fs::path dir = FreshDirectory("mpi_simulate");
-  int code = -1;
-  const std::string output =
-      RunShell(Mpirun(2) + NINATUNE_BINARY + " simulate --plant " +
+  const CliResult run = RunCommand(Mpirun(2) + NINATUNE_BINARY + " simulate --plant " +
                    SourcePath("configs/plants/two_link_table1.yaml") + " --gains " +
                    SourcePath("configs/gains/two_link_table2.yaml") + " --scenario " +
                    SourcePath("configs/scenarios/section6_sinusoid.yaml") + " --out " +
-                   (dir / "sim").string(),
-               &code);
+                   (dir / "sim").string());
+  const std::string& output = run.output;
+  const int code = run.exit_code;
   EXPECT_EQ(code, 0) << output;
   const std::size_t wrote = output.find("wrote ");
   ASSERT_NE(wrote, std::string::npos) << output;
@@ -244,11 +222,11 @@ TEST(MpiOtherCommandsTest, RunOnRankZeroOnly) {
 TEST(MpiTuneTest, BadInputIsStillExitTwoWithTheFileNamed) {
   SKIP_WITHOUT_MPI();
   const fs::path dir = FreshDirectory("mpi_bad");
-  int code = -1;
-  const std::string output = RunShell(Mpirun(2) + NINATUNE_BINARY + " tune --problem " +
+  const CliResult run = RunCommand(Mpirun(2) + NINATUNE_BINARY + " tune --problem " +
                                           (dir / "absent.yaml").string() + " --out " +
-                                          (dir / "g.yaml").string(),
-                                      &code);
+                                          (dir / "g.yaml").string());
+  const std::string& output = run.output;
+  const int code = run.exit_code;
   EXPECT_EQ(code, 2) << output;
   EXPECT_NE(output.find("absent.yaml: cannot read the file: it does not exist"),
             std::string::npos)
