@@ -196,10 +196,15 @@ TEST(MpiVerifyTest, TwoRanksGiveTheSameMonteCarloVerdictsAsOneProcess) {
   const std::string json = ReadAll(dir / "one.json");
   ASSERT_NE(json.find("\"monte_carlo\""), std::string::npos) << json;
   EXPECT_EQ(ReadAll(dir / "two.json"), json);
-  // The same verdict lines, printed once (by rank 0).
-  const std::size_t verdict = ranks.output.find("verify: ");
-  ASSERT_NE(verdict, std::string::npos) << ranks.output;
-  EXPECT_EQ(ranks.output.find("verify: ", verdict + 1), std::string::npos) << ranks.output;
+  // The results, printed once (by rank 0): the Monte Carlo summary and the verdict line
+  // (progress lines, also rank 0's, may start with "verify: " too on a slow machine).
+  const std::string verdict = single.exit_code == 0 ? "verify: every condition holds"
+                                                    : "verify: FAILED";
+  for (const std::string& line : {std::string("Monte Carlo: 7 plant(s)"), verdict}) {
+    const std::size_t at = ranks.output.find(line);
+    ASSERT_NE(at, std::string::npos) << line << "\n" << ranks.output;
+    EXPECT_EQ(ranks.output.find(line, at + 1), std::string::npos) << line << "\n" << ranks.output;
+  }
 }
 
 TEST(MpiOtherCommandsTest, RunOnRankZeroOnly) {
