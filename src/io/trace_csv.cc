@@ -56,6 +56,13 @@ std::vector<Column> Columns(const Trace& trace) {
   for (std::size_t j = 0; j < trace.disturbance.size(); ++j) {
     AddSeries(&columns, fmt::format("dist_{}", j + 1), trace.disturbance[j], rows, false);
   }
+  // The reference derivatives handed to the load-side law, so that a trace can be replayed
+  // through an exported controller (tuners/c_controller_export.h).
+  for (const SubsystemTrace& s : trace.subsystems) {
+    if (s.motor_side || (s.ref_ddot.empty() && rows > 0)) continue;
+    AddSeries(&columns, s.name + ".ref_dot", s.ref_dot, rows, false);
+    AddSeries(&columns, s.name + ".ref_ddot", s.ref_ddot, rows, false);
+  }
   return columns;
 }
 
@@ -78,7 +85,7 @@ std::string FormatTraceCsv(const Trace& trace) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c > 0) out.push_back(',');
       if (columns[c].values != nullptr) {
-        fmt::format_to(std::back_inserter(out), "{:.10g}", (*columns[c].values)[k]);
+        fmt::format_to(std::back_inserter(out), "{}", (*columns[c].values)[k]);
       } else {
         out.push_back((*columns[c].flags)[k] != 0 ? '1' : '0');
       }

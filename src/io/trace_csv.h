@@ -8,9 +8,13 @@
 //     for every subsystem: <name>.W_hat, <name>.Fs_hat, <name>.saturated (0 or 1)
 //     tau_e_<j>  (elastic torque of joint j, from 1, link side)
 //     dist_<j>   (disturbance torque of joint j, link side)
+//     for every load subsystem: <name>.ref_dot, <name>.ref_ddot (the reference derivatives
+//       handed to the controller, rad/s and rad/s^2)
 //
-// Numbers use "%.10g" (10 significant digits: a trace is for plots and metrics, not for
-// bit-exact reloads).
+// Numbers are written in the shortest form that reads back to the same double (fmt's "{}"):
+// a sampled trace is replayed through the exported controller (tuners/c_controller_export.h),
+// whose velocity differences and gear ratio amplify any rounding of the positions (10
+// significant digits gave motor-torque differences of 1e-2 N m on the rig).
 #pragma once
 
 #include <string>

@@ -269,6 +269,7 @@ Observation ClosedLoop::Observe(double t, const double* plant_x,
     SubsystemObservation& load = obs.subsystems[2 * j];
     load.ref = reference.ref[j];
     load.ref_dot = reference.ref_dot[j];
+    load.ref_ddot = reference.ref_ddot[j];
     load.q = s.q[j];
     load.q_dot = s.q_dot[j];
     load.e = load.ref - load.q;
@@ -285,6 +286,7 @@ Observation ClosedLoop::Observe(double t, const double* plant_x,
     SubsystemObservation& motor = obs.subsystems[2 * j + 1];
     motor.ref = eta * out.beta_r[j];
     motor.ref_dot = eta * out.beta_r_dot[j];
+    motor.ref_ddot = eta * beta_r_ddot[j];
     motor.q = s.motor[j];
     motor.q_dot = s.motor_dot[j];
     motor.e = motor.ref - motor.q;

@@ -34,7 +34,7 @@ inline constexpr int kMaxClosedLoopStates = 48;
 
 // What the trace records of one subsystem at one time.
 struct SubsystemObservation {
-  double ref = 0, ref_dot = 0, q = 0, q_dot = 0, e = 0, xi = 0, tau = 0;
+  double ref = 0, ref_dot = 0, ref_ddot = 0, q = 0, q_dot = 0, e = 0, xi = 0, tau = 0;
   double F = 0, F_hat = 0, W_hat = 0, Fs_hat = 0;
   bool saturated = false;
 };

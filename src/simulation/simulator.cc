@@ -145,6 +145,7 @@ class TraceRecorder {
       SubsystemTrace& s = trace_.subsystems[i];
       s.ref.push_back(o.ref);
       s.ref_dot.push_back(o.ref_dot);
+      s.ref_ddot.push_back(o.ref_ddot);
       s.q.push_back(o.q);
       s.q_dot.push_back(o.q_dot);
       s.e.push_back(o.e);
@@ -361,6 +362,9 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
     const FlexibleJointState<double> measured = sensor.Measure(plant_x.data());
     controllers::CascadeOutputs<double> outputs;
     controller.Evaluate(loop.ReferenceAt(t), measured, state.data(), &outputs, state_dot.data());
+    if (options.external_motor_torque) {
+      options.external_motor_torque(t, measured, loop.ReferenceAt(t), &outputs.motor.torque);
+    }
     if (k % stride == 0) {
       const Observation obs = loop.ObserveSampled(t, plant_x.data(), outputs);
       if (!Accept(t, obs, options, result)) return;

@@ -11,6 +11,9 @@
 // up to that point is kept. Thread safety: Simulate() shares nothing between calls.
 #pragma once
 
+#include <functional>
+
+#include "src/controllers/cascade_controller.h"
 #include "src/controllers/controller_config.h"
 #include "src/models/plant.h"
 #include "src/simulation/integrator.h"
@@ -30,6 +33,15 @@ struct SimulationOptions {
   // ends the run as `diverged` (rad).
   double divergence_bound = 2.0 * 3.141592653589793;
   bool record_trace = true;          // false: keep only the status, counters and end time
+  // Sampled mode only, optional: an external controller (e.g. the exported C step of
+  // tuners/c_controller_export.h) that replaces the motor torques the plant is held at. It is
+  // called once per sample with the sample time, the measured signals and the load reference;
+  // the built-in controller still runs on the same measurements and its signals are recorded,
+  // but the recorded motor torque is the external one.
+  std::function<void(double t, const models::FlexibleJointState<double>& measured,
+                     const controllers::LoadReference<double>& reference,
+                     models::JointVector<double>* motor_torque)>
+      external_motor_torque;
 };
 
 // Applies the scenario's plant perturbation, then simulates. Options are validated

@@ -14,6 +14,7 @@ struct SubsystemTrace {
   int joint = 0;         // 0-based
   std::vector<double> ref;      // reference, rad
   std::vector<double> ref_dot;  // rad/s
+  std::vector<double> ref_ddot; // rad/s^2 (load side: what the controller is handed)
   std::vector<double> q;        // measured position (true state), rad
   std::vector<double> q_dot;    // rad/s
   std::vector<double> e;        // ref - q, rad

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/core/check.h"
@@ -78,6 +79,29 @@ TEST(TraceCsvTest, ExtraColumnsOnlyWhenRecorded) {
   EXPECT_EQ(names.back(), "motor_2.F_hat");
 }
 
+TEST(TraceCsvTest, LoadReferenceDerivativesFollowLastWhenRecorded) {
+  Trace trace = TwoJointTrace(2, true, true);
+  const std::vector<std::string> before = TraceColumnNames(trace);
+  for (SubsystemTrace& s : trace.subsystems) {
+    s.motor_side = s.name.starts_with("motor");
+    s.ref_ddot = {-3.0, -4.0};
+  }
+  const std::vector<std::string> names = TraceColumnNames(trace);
+  ASSERT_EQ(names.size(), before.size() + 4);
+  EXPECT_TRUE(std::equal(before.begin(), before.end(), names.begin()));
+  EXPECT_EQ(std::vector<std::string>(names.end() - 4, names.end()),
+            (std::vector<std::string>{"load_1.ref_dot", "load_1.ref_ddot", "load_2.ref_dot",
+                                      "load_2.ref_ddot"}));
+  ScratchDir dir;
+  const std::string path = dir.File("trace.csv");
+  WriteTraceCsv(path, trace);
+  const NumericCsv table = ReadTraceCsv(path);
+  EXPECT_EQ(table.Column("load_2.ref_dot"), (std::vector<double>{-1.0, -1.0}));
+  EXPECT_EQ(table.Column("load_1.ref_ddot"), (std::vector<double>{-3.0, -4.0}));
+  trace.subsystems[2].ref_ddot.pop_back();
+  EXPECT_THROW(FormatTraceCsv(trace), core::InvariantError);
+}
+
 TEST(TraceCsvTest, RowsFollowTheHeaderAndReadBack) {
   ScratchDir dir;
   Trace trace = TwoJointTrace(4, true, true);
@@ -94,8 +118,8 @@ TEST(TraceCsvTest, RowsFollowTheHeaderAndReadBack) {
   EXPECT_EQ(table.columns, TraceColumnNames(trace));
   ASSERT_EQ(table.num_rows(), 4u);
   EXPECT_EQ(table.Column("t")[3], 0.003);
-  EXPECT_EQ(table.Column("load_1.e")[2], 0.3333333333);  // 10 significant digits
-  EXPECT_EQ(table.Column("motor_2.F_hat")[3], -1.23456789e-7);
+  EXPECT_EQ(table.Column("load_1.e")[2], 1.0 / 3.0);  // every double reads back to its bits
+  EXPECT_EQ(table.Column("motor_2.F_hat")[3], -1.234567890123e-7);
   EXPECT_EQ(table.Column("load_2.saturated"), (std::vector<double>{0, 1, 0, 1}));
   EXPECT_EQ(table.Column("dist_2"), (std::vector<double>(4, 10.0)));
   EXPECT_EQ(table.Column("motor_1.q")[1], 11.2);
