@@ -50,6 +50,8 @@ std::string YamlToJson(const io::YamlNode& node) {
   }
 }
 
+}  // namespace
+
 std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
                                  const char* format) {
   std::string out = fmt::format(
@@ -60,6 +62,8 @@ std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& i
   if (!gains.provenance_yaml.empty()) out += "tuning:\n" + io::IndentYaml(gains.provenance_yaml, 2);
   return out;
 }
+
+namespace {
 
 std::string JsonDoubles(const std::vector<double>& v) {
   std::string out = "[";
@@ -120,6 +124,8 @@ std::string FormatJson(const io::GainsFile& g, const ExportInfo& info) {
   return out;
 }
 
+}  // namespace
+
 std::string CComment(const std::string& yaml) {
   std::string out;
   std::size_t begin = 0;
@@ -135,6 +141,8 @@ std::string CComment(const std::string& yaml) {
   }
   return out;
 }
+
+namespace {
 
 std::string FormatCHeader(const io::GainsFile& g, const ExportInfo& info) {
   const controllers::ControllerConfig& c = g.controller;

@@ -33,4 +33,12 @@ struct ExportInfo {
 
 std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info);
 
+// The provenance block of an exported file (YAML text): what export adds, then the gains
+// file's own provenance under `tuning:`. `format` names the export format.
+std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
+                                 const char* format);
+
+// A YAML text as the lines of a C block comment (" *   <line>\n"; a "*/" is broken up).
+std::string CComment(const std::string& yaml);
+
 }  // namespace ninatune::tuners

@@ -1,5 +1,7 @@
 // ninatune export --gains G.yaml --format yaml|json|c-header|ros2 --out F [--force]
 //                 [--plant P.yaml [--problem Q.yaml] [--sample-time T]]
+// ninatune export --gains G.yaml --format c-controller --out DIR (--plant P.yaml | --gear-ratio E)
+//                 [--symbol-prefix nina] [--force]
 //
 // Writes the gains as a controller configuration (tuners/export_formats.h), atomically, with a
 // provenance block. Export refuses gains that fail verification (exit 3) unless --force.
@@ -7,17 +9,23 @@
 // options); without, it reads the gains file's `stability` block, which `tune` writes from its
 // re-check, and requires `holds: true` there. A file without a stability block (hand-written
 // gains, e.g. the paper's tables) is refused without --plant, since nothing vouches for it.
+// c-controller writes DIR/ninatune_controller.{h,c} (tuners/c_controller_export.h); it needs
+// the gear ratios (from --plant, or --gear-ratio) and gains with a sample_time (exit 2).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
+#include "src/io/plant_file.h"
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/batch_evaluator.h"
+#include "tuners/c_controller_export.h"
 #include "tuners/export_formats.h"
 #include "tuners/verification.h"
 
@@ -29,6 +37,8 @@ constexpr int kExitRefused = 3;
 struct ExportArguments {
   std::string gains, format, out, plant, problem;
   double sample_time = 0.0;
+  std::vector<double> gear_ratio;         // c-controller without --plant
+  std::string symbol_prefix = "nina";     // c-controller
   bool force = false;
 };
 
@@ -62,7 +72,10 @@ std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std
   return "";
 }
 
+int RunExportCController(const ExportArguments& args);
+
 int RunExport(const ExportArguments& args) {
+  if (args.format == "c-controller") return RunExportCController(args);
   const tuners::ExportFormat format = tuners::ParseExportFormat(args.format);
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
   // A bad --out is exit 2 before the verification runs (and before a refusal, exit 3).
@@ -87,14 +100,81 @@ int RunExport(const ExportArguments& args) {
   return 0;
 }
 
+// The gear ratio per joint: the plant's (with --plant), else --gear-ratio.
+std::vector<double> GearRatios(const ExportArguments& args) {
+  if (args.plant.empty()) {
+    if (args.gear_ratio.empty()) {
+      throw core::InputError("", 0, "--gear-ratio",
+                             "the c-controller export needs the gear ratio of every joint (1 on "
+                             "a direct drive): pass --plant P.yaml or --gear-ratio ETA[,ETA...]");
+    }
+    return args.gear_ratio;
+  }
+  const models::FlexiblePlant plant =
+      io::FlexiblePlantOrThrow(io::LoadPlantFile(args.plant), args.plant);
+  const std::vector<double> ratios = models::GearRatiosOf(plant);
+  if (!args.gear_ratio.empty() && args.gear_ratio != ratios) {
+    throw core::InputError(args.plant, 0, "--gear-ratio", "differs from the plant's gear ratio");
+  }
+  return ratios;
+}
+
+// Nothing is written (the directory is not even created) unless the export goes ahead.
+int RunExportCController(const ExportArguments& args) {
+  const io::GainsFile gains = io::LoadGainsFile(args.gains);
+  tuners::ExportInfo info;
+  info.source_path = args.gains;
+  info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
+  info.toolkit_version = NINATUNE_VERSION;
+  tuners::CControllerOptions options;
+  options.gear_ratio = GearRatios(args);
+  options.symbol_prefix = args.symbol_prefix;
+  tuners::FormatCController(gains, options, info);  // bad input: exit 2 before verifying
+  std::error_code ec;
+  if (std::filesystem::exists(args.out, ec) && !std::filesystem::is_directory(args.out, ec)) {
+    throw core::InputError("", 0, "--out", "expected a directory, found a file: " + args.out);
+  }
+  std::string how;
+  const std::string refusal = Refusal(args, gains, &how);
+  if (!refusal.empty()) {
+    if (!args.force) {
+      fmt::print(stderr, "ninatune: export refused: {}\n", refusal);
+      return kExitRefused;
+    }
+    fmt::print(stderr, "ninatune: warning: exporting anyway (--force): {}\n", refusal);
+    how += " (forced)";
+  }
+  info.verification = how;
+  const tuners::CControllerFiles files = tuners::FormatCController(gains, options, info);
+  PrepareOutputDirectory(args.out, "--out");
+  const std::filesystem::path dir(args.out);
+  const std::string source = (dir / tuners::kCControllerSourceName).string();
+  io::WriteFileAtomically(source, files.source);
+  try {
+    io::WriteFileAtomically((dir / tuners::kCControllerHeaderName).string(), files.header);
+  } catch (...) {
+    std::filesystem::remove(source, ec);
+    throw;
+  }
+  fmt::print("exported {} as c-controller to {}/{{{}, {}}} ({})\n", args.gains, args.out,
+             tuners::kCControllerHeaderName, tuners::kCControllerSourceName, how);
+  return 0;
+}
+
 CommandRunner RegisterExport(CLI::App& app) {
   auto args = std::make_shared<ExportArguments>();
   CLI::App* cmd = app.add_subcommand("export", "Export verified gains to a controller config");
   cmd->add_option("--gains", args->gains, "Gains file (YAML)")->required();
-  cmd->add_option("--format", args->format, "yaml, json, c-header or ros2")
+  cmd->add_option("--format", args->format, "yaml, json, c-header, ros2 or c-controller")
       ->required()
-      ->check(CLI::IsMember({"yaml", "json", "c-header", "ros2"}));
-  cmd->add_option("--out", args->out, "File to write")->required();
+      ->check(CLI::IsMember({"yaml", "json", "c-header", "ros2", "c-controller"}));
+  cmd->add_option("--out", args->out, "File to write (c-controller: a directory)")->required();
+  cmd->add_option("--gear-ratio", args->gear_ratio,
+                  "c-controller without --plant: gear ratio per joint (comma-separated)")
+      ->delimiter(',');
+  cmd->add_option("--symbol-prefix", args->symbol_prefix,
+                  "c-controller: prefix of the C symbols (nina_step, NINA_NUM_JOINTS)")
+      ->capture_default_str();
   cmd->add_flag("--force", args->force, "Export even if verification fails");
   cmd->add_option("--plant", args->plant, "Verify against this plant now (else: stability block)");
   cmd->add_option("--problem", args->problem, "With --plant: the scenario set to verify on");

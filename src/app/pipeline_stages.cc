@@ -24,6 +24,7 @@
 #include "src/io/yaml_reader.h"
 #include "src/simulation/simulator.h"
 #include "tuners/batch_evaluator.h"
+#include "tuners/c_controller_export.h"
 #include "tuners/export_formats.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_history.h"
@@ -571,10 +572,30 @@ std::string ExportFileName(const std::string& format) {
   return "gains.yaml";
 }
 
+// The plant enters through its gear ratios (the c-controller export).
 std::string ExportInputs(const PipelineConfig& c, const PipelineSettings& s) {
-  return fmt::format("{}\n{}\nformats {}\nversion {}\n", FileDigest(GainsPath(s)),
+  return fmt::format("{}\n{}\n{}\nformats {}\nversion {}\n", FileDigest(GainsPath(s)),
                      FileDigest(Path(Path(s.out_dir, "verify"), "verification.json")),
-                     fmt::join(c.export_formats, ","), NINATUNE_VERSION);
+                     FileDigest(TunePlant(s)), fmt::join(c.export_formats, ","), NINATUNE_VERSION);
+}
+
+// Gains with a deployment period are also exported as the controller itself (C99 step
+// function, tuners/c_controller_export.h), with the identified plant's gear ratios.
+void ExportCController(const io::GainsFile& gains, const tuners::ExportInfo& info,
+                       const PipelineSettings& s, const std::string& work,
+                       std::vector<std::string>* files) {
+  if (!gains.controller.sample_time || gains.controller.type != controllers::ControllerType::kNina) return;
+  tuners::CControllerOptions options;
+  options.gear_ratio = models::GearRatiosOf(
+      io::FlexiblePlantOrThrow(io::LoadPlantFile(TunePlant(s)), TunePlant(s)));
+  const tuners::CControllerFiles c = tuners::FormatCController(gains, options, info);
+  for (const auto& [name, text] : {std::pair{tuners::kCControllerHeaderName, &c.header},
+                                   std::pair{tuners::kCControllerSourceName, &c.source}}) {
+    io::WriteFileAtomically(Path(work, name), *text);
+    files->push_back(fmt::format("{{\"format\":\"c-controller\",\"file\":{},\"hash\":{},\"bytes\":{}}}",
+                                 JsonString(name), JsonString(tuners::HashText(*text)), text->size()));
+    fmt::print("  c-controller -> {}\n", Path(Path(s.out_dir, "export"), name));
+  }
 }
 
 int RunExportStage(const PipelineConfig& c, const PipelineSettings& s, const std::string& work) {
@@ -595,6 +616,7 @@ int RunExportStage(const PipelineConfig& c, const PipelineSettings& s, const std
                                 JsonString(tuners::HashText(text)), text.size()));
     fmt::print("  {} -> {}\n", format, Path(Path(s.out_dir, "export"), name));
   }
+  ExportCController(gains, info, s, work, &files);
   io::WriteFileAtomically(
       Path(work, "export.json"),
       fmt::format("{{\"source\":{},\"source_hash\":{},\"verification\":{},\"toolkit_version\":{},"

@@ -17,6 +17,17 @@ inline int NumJoints(const FlexiblePlant& plant) {
   return std::visit([](const auto& model) { return model.num_joints(); }, plant);
 }
 
+// The gear ratio eta of every joint (motor-shaft angle / link-side motor angle; 1: direct).
+inline std::vector<double> GearRatiosOf(const FlexiblePlant& plant) {
+  return std::visit(
+      [](const auto& model) {
+        std::vector<double> ratios;
+        for (int j = 0; j < model.num_joints(); ++j) ratios.push_back(model.Motor(j).gear_ratio);
+        return ratios;
+      },
+      plant);
+}
+
 // Name used in plant files: two_link_flexible_arm or flexible_joint_rig.
 std::string ModelName(const FlexiblePlant& plant);
 

@@ -121,6 +121,14 @@ TEST_F(RunPipelineTest, TrimmedExampleProducesEveryStagesFiles) {
   EXPECT_NE(ReadAll(out / "identify/plant.yaml").find("identification"), std::string::npos);
   EXPECT_NE(ReadAll(out / "export/gains.yaml").find("provenance"), std::string::npos);
   EXPECT_NE(ReadAll(out / "export/ninatune_gains.h").find("static const"), std::string::npos);
+  // Sampled gains: the controller itself is exported too, and the report lists it beside them.
+  EXPECT_NE(ReadAll(out / "export/ninatune_controller.h").find("#define NINA_SAMPLE_TIME 0.001"),
+            std::string::npos);
+  EXPECT_NE(ReadAll(out / "export/ninatune_controller.c").find("void nina_step("), std::string::npos);
+  const std::string export_json = ReadAll(out / "export/export.json");
+  EXPECT_NE(export_json.find("\"format\":\"c-controller\",\"file\":\"ninatune_controller.c\""),
+            std::string::npos) << export_json;
+  EXPECT_NE(ReadAll(out / "report/report.md").find("ninatune_controller.h"), std::string::npos);
   // The end of the output says where the gains and the report are.
   EXPECT_NE(first_->output.find("exported gains: " + (out / "export").string()), std::string::npos);
   EXPECT_NE(first_->output.find("report: " + (out / "report" / "index.html").string()),
