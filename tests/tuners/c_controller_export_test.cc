@@ -165,6 +165,14 @@ TEST_F(CControllerExportCliTest, GearRatioComesFromThePlantWhenGiven) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--gear-ratio"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(Out()));
+  const testing::CliResult ok = RunNinatune(
+      "export --gains " + SourcePath("configs/gains/rig_tuned.yaml") + " --format c-controller --plant " +
+      SourcePath("configs/plants/rig_4kg.yaml") + " --out " + Out());
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  const std::string header = testing::ReadAll(dir_ / "controller/ninatune_controller.h");
+  EXPECT_NE(header.find("gear ratio per joint: 50\n"), std::string::npos);
+  EXPECT_NE(header.find("rig_4kg.yaml: holds'"), std::string::npos);
+  EXPECT_EQ(testing::ReadAll(dir_ / "controller/ninatune_controller.c"), RigFiles().source);
 }
 
 TEST_F(CControllerExportCliTest, RefusalsExitWithTheirCodeAndWriteNothing) {
