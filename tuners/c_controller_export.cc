@@ -24,6 +24,7 @@ extern "C" {
 /* The opaque state is this many doubles (a `double state[@P@_STATE_DOUBLES]` is aligned). */
 #define @P@_STATE_DOUBLES (1 + 7 * @P@_NUM_JOINTS)
 
+/* Reentrant: all mutable state is in the caller's buffer (one buffer per controller). */
 size_t @p@_state_size(void);             /* bytes of the opaque state */
 void   @p@_reset(void *state);           /* estimates to their initial values */
 /* One call per sample period; arrays of @P@_NUM_JOINTS. Velocities are backward differences
