@@ -195,7 +195,44 @@ void @p@_step(void *state, const double *q_load, const double *q_motor, const do
 }
 )";
 
-std::string C17(double v) { return fmt::format("{:.17g}", v); }
+// A C double literal that reads back to the same double: 17 significant digits, and always
+// a '.' or an exponent (`2` would make `1 / NINA_SAMPLE_TIME` integer division). Only finite
+// values reach here (CheckNumbers).
+std::string C17(double v) {
+  std::string text = fmt::format("{:.17g}", v);
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
+}
+
+// What the generated code divides by must be > 0, and everything it compiles in must be
+// finite (`inf` and `nan` are not C literals). The gains loader checks the same; this
+// guards callers that build a GainsFile themselves.
+void CheckNumbers(const controllers::ControllerConfig& c, const std::string& file) {
+  const auto require = [&](double v, bool positive, const std::string& key) {
+    if (!std::isfinite(v) || (positive && !(v > 0.0))) {
+      throw core::InputError(file, 0, key,
+                             fmt::format("the c-controller export needs a finite number{}, found {}",
+                                         positive ? " > 0" : "", v));
+    }
+  };
+  require(*c.sample_time, true, "controller.sample_time");
+  for (int j = 0; j < c.num_joints(); ++j) {
+    const std::string map = c.num_joints() > 1 ? fmt::format("controller.inverse_map[{}]", j)
+                                               : std::string("controller.inverse_map");
+    require(c.inverse_map[j].k_s, true, map + ".k_s");
+    require(c.inverse_map[j].k_d, true, map + ".k_d");
+    for (const auto& [side, s] : {std::pair{"load", &c.load[j]}, std::pair{"motor", &c.motor[j]}}) {
+      const std::string key = fmt::format("controller.subsystems[{}_{}].", side, j + 1);
+      require(s->gains.theta_s, true, key + "theta_s");
+      require(s->gains.K, false, key + "K");
+      require(s->gains.A, false, key + "A");
+      require(s->gains.B, false, key + "B");
+      require(s->gains.Lambda, false, key + "Lambda");
+      require(s->w_hat0, false, key + "W_hat0");
+      require(s->fs_hat0, false, key + "F_hat0");
+    }
+  }
+}
 
 void ReplaceAll(std::string* text, const std::string& from, const std::string& to) {
   for (std::size_t p = text->find(from); p != std::string::npos; p = text->find(from, p + to.size())) {
@@ -203,8 +240,11 @@ void ReplaceAll(std::string* text, const std::string& from, const std::string& t
   }
 }
 
+// A lower-case C identifier whose derived names (`<s>_step`, `<S>_NUM_JOINTS`) are not
+// reserved: no double underscore, no trailing underscore.
 bool IsCIdentifier(const std::string& s) {
   if (s.empty() || s.size() > 32 || !(s[0] >= 'a' && s[0] <= 'z')) return false;
+  if (s.back() == '_' || s.find("__") != std::string::npos) return false;
   for (char ch : s) {
     if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_')) return false;
   }
@@ -280,21 +320,23 @@ CControllerFiles FormatCController(const io::GainsFile& gains, const CController
                            "the c-controller export needs the sample period the gains were "
                            "verified at; these are continuous-only gains (no sample_time)");
   }
+  CheckNumbers(c, file);
+  // The gear ratios come from the command line or a plant file (the caller names which).
   if (static_cast<int>(options.gear_ratio.size()) != c.num_joints()) {
-    throw core::InputError(file, 0, "--gear-ratio",
+    throw core::InputError("", 0, "--gear-ratio",
                            fmt::format("expected one gear ratio per joint ({}), found {}",
                                        c.num_joints(), options.gear_ratio.size()));
   }
   for (double eta : options.gear_ratio) {
     if (!(eta > 0.0) || !std::isfinite(eta)) {
-      throw core::InputError(file, 0, "--gear-ratio",
+      throw core::InputError("", 0, "--gear-ratio",
                              fmt::format("expected positive finite gear ratios, found {}", eta));
     }
   }
   if (!IsCIdentifier(options.symbol_prefix)) {
     throw core::InputError("", 0, "--symbol-prefix",
                            "expected a lower-case C identifier ([a-z][a-z0-9_]*, at most 32 "
-                           "characters), found '" + options.symbol_prefix + "'");
+                           "characters, no double or trailing underscore), found '" + options.symbol_prefix + "'");
   }
   const std::string comment = HeaderComment(gains, options, info);
   CControllerFiles files;

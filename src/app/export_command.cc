@@ -101,7 +101,7 @@ int RunExport(const ExportArguments& args) {
 }
 
 // The gear ratio per joint: the plant's (with --plant), else --gear-ratio.
-std::vector<double> GearRatios(const ExportArguments& args) {
+std::vector<double> GearRatios(const ExportArguments& args, int gains_joints) {
   if (args.plant.empty()) {
     if (args.gear_ratio.empty()) {
       throw core::InputError("", 0, "--gear-ratio",
@@ -113,6 +113,11 @@ std::vector<double> GearRatios(const ExportArguments& args) {
   const models::FlexiblePlant plant =
       io::FlexiblePlantOrThrow(io::LoadPlantFile(args.plant), args.plant);
   const std::vector<double> ratios = models::GearRatiosOf(plant);
+  if (static_cast<int>(ratios.size()) != gains_joints) {
+    throw core::InputError(args.plant, 0, "joints",
+                           fmt::format("the plant has {} joint(s), the gains {} ({})", ratios.size(),
+                                       gains_joints, args.gains));
+  }
   if (!args.gear_ratio.empty() && args.gear_ratio != ratios) {
     throw core::InputError(args.plant, 0, "--gear-ratio", "differs from the plant's gear ratio");
   }
@@ -127,7 +132,15 @@ int RunExportCController(const ExportArguments& args) {
   info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
   info.toolkit_version = NINATUNE_VERSION;
   tuners::CControllerOptions options;
-  options.gear_ratio = GearRatios(args);
+  options.gear_ratio = GearRatios(args, gains.controller.num_joints());
+  // The step runs at the gains' sample_time; a verification at another period is not its own.
+  if (args.sample_time > 0.0 && gains.controller.sample_time &&
+      args.sample_time != *gains.controller.sample_time) {
+    throw core::InputError("", 0, "--sample-time",
+                           fmt::format("the exported step runs at the gains' sample_time ({} s), so "
+                                       "it is verified at that period only; found --sample-time {}",
+                                       *gains.controller.sample_time, args.sample_time));
+  }
   options.symbol_prefix = args.symbol_prefix;
   tuners::FormatCController(gains, options, info);  // bad input: exit 2 before verifying
   std::error_code ec;

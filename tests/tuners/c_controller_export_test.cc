@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -80,7 +81,7 @@ TEST(CControllerExportTest, HeaderCarriesProvenanceStabilityAndGearRatio) {
   EXPECT_TRUE(Contains(f.header, "source_hash: '0123456789abcdef'"));
   EXPECT_TRUE(Contains(f.header, "verification: 'stability block: holds'"));
   EXPECT_TRUE(Contains(f.header, " * stability:\n *   theorem: 2"));
-  EXPECT_TRUE(Contains(f.header, "gear ratio per joint: 50"));
+  EXPECT_TRUE(Contains(f.header, "gear ratio per joint: 50.0\n"));
   EXPECT_TRUE(Contains(f.header, "motor-shaft angle before the gear"));
 }
 
@@ -133,6 +134,67 @@ TEST(CControllerExportTest, RefusesWhatHasNoVerifiedDiscretisation) {
   }
 }
 
+// A whole-number period (sample_time: 1 or 2) must still be a double in the public macro:
+// `1 / NINA_SAMPLE_TIME` in the caller's code is integer division otherwise.
+TEST(CControllerExportTest, EveryNumberIsADoubleLiteralEvenWhenWhole) {
+  io::GainsFile g = RigGains();
+  g.controller.sample_time = 2.0;
+  g.controller.inverse_map[0].k_s = 927.0;
+  CControllerOptions o;
+  o.gear_ratio = {50.0};
+  const CControllerFiles f = FormatCController(g, o, Info());
+  EXPECT_TRUE(Contains(f.header, "#define NINA_SAMPLE_TIME 2.0 ")) << f.header;
+  EXPECT_TRUE(Contains(f.header, "gear ratio per joint: 50.0\n"));
+  EXPECT_TRUE(Contains(f.source, "927.0, 1.54, 50.0}")) << f.source;
+  const std::size_t table = f.source.find("kJoints[");
+  ASSERT_NE(table, std::string::npos);
+  const std::string joints = f.source.substr(table, f.source.find("};", table) - table);
+  EXPECT_FALSE(std::regex_search(joints, std::regex(R"([{ ]-?[0-9]+[,}])"))) << joints;
+}
+
+// The generator is a library function too: numbers the generated code divides by, or that
+// would print as `inf`/`nan` (not C), are refused by key even if the loader was bypassed.
+TEST(CControllerExportTest, RefusesNumbersThatAreNotFiniteOrThatTheStepDividesBy) {
+  CControllerOptions o;
+  o.gear_ratio = {50.0};
+  struct Bad {
+    const char* key;
+    void (*spoil)(io::GainsFile*);
+  };
+  const Bad bad[] = {
+      {"controller.subsystems[load_1].theta_s", [](io::GainsFile* g) { g->controller.load[0].gains.theta_s = 0.0; }},
+      {"controller.subsystems[motor_1].K", [](io::GainsFile* g) { g->controller.motor[0].gains.K = NAN; }},
+      {"controller.subsystems[load_1].B", [](io::GainsFile* g) { g->controller.load[0].gains.B = INFINITY; }},
+      {"controller.subsystems[motor_1].W_hat0", [](io::GainsFile* g) { g->controller.motor[0].w_hat0 = NAN; }},
+      {"controller.inverse_map.k_s", [](io::GainsFile* g) { g->controller.inverse_map[0].k_s = 0.0; }},
+      {"controller.inverse_map.k_d", [](io::GainsFile* g) { g->controller.inverse_map[0].k_d = -1.0; }},
+      {"controller.sample_time", [](io::GainsFile* g) { g->controller.sample_time = INFINITY; }},
+  };
+  for (const Bad& b : bad) {
+    io::GainsFile g = RigGains();
+    b.spoil(&g);
+    try {
+      FormatCController(g, o, Info());
+      ADD_FAILURE() << b.key << " accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(e.key(), b.key);
+    }
+  }
+}
+
+// Prefixes that are C identifiers but give reserved names (`a__step`; C++ reserves every
+// identifier with a double underscore, and the header is for C++ too).
+TEST(CControllerExportTest, RefusesPrefixesThatGiveReservedNames) {
+  CControllerOptions o;
+  o.gear_ratio = {50.0};
+  for (const char* prefix : {"a_", "a__b", "rig_"}) {
+    o.symbol_prefix = prefix;
+    EXPECT_THROW(FormatCController(RigGains(), o, Info()), core::InputError) << prefix;
+  }
+  o.symbol_prefix = "rig_2";
+  EXPECT_NO_THROW(FormatCController(RigGains(), o, Info()));
+}
+
 // --- through the executable -----------------------------------------------------------
 
 class CControllerExportCliTest : public ::testing::Test {
@@ -170,7 +232,7 @@ TEST_F(CControllerExportCliTest, GearRatioComesFromThePlantWhenGiven) {
       SourcePath("configs/plants/rig_4kg.yaml") + " --out " + Out());
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   const std::string header = testing::ReadAll(dir_ / "controller/ninatune_controller.h");
-  EXPECT_NE(header.find("gear ratio per joint: 50\n"), std::string::npos);
+  EXPECT_NE(header.find("gear ratio per joint: 50.0\n"), std::string::npos);
   EXPECT_NE(header.find("rig_4kg.yaml: holds'"), std::string::npos);
   EXPECT_EQ(testing::ReadAll(dir_ / "controller/ninatune_controller.c"), RigFiles().source);
 }
@@ -195,6 +257,14 @@ TEST_F(CControllerExportCliTest, RefusalsExitWithTheirCodeAndWriteNothing) {
       {"--gains " + rig + " --gear-ratio 50 --symbol-prefix 9lives", 2, "--symbol-prefix"},
       {"--gains " + SourcePath("configs/gains/two_link_ftsmc.yaml") + " --gear-ratio 1,1", 2,
        "controller.type"},
+      // Verifying at another period than the one compiled in would not verify the export.
+      {"--gains " + rig + " --plant " + SourcePath("configs/plants/rig_2kg.yaml") +
+           " --sample-time 0.0005", 2, "'--sample-time': the exported step runs at the gains' sample_time (0.001 s)"},
+      {"--gains " + rig + " --gear-ratio 50 --sample-time 0.002", 2, "'--sample-time'"},
+      // A plant with another joint count names the plant, not a --gear-ratio never given.
+      {"--gains " + rig + " --plant " + SourcePath("configs/plants/two_link_table1.yaml"), 2,
+       "two_link_table1.yaml: 'joints': the plant has 2 joint(s), the gains 1"},
+      {"--gains " + rig + " --gear-ratio 50 --symbol-prefix rig_", 2, "--symbol-prefix"},
   };
   for (const Refusal& f : refusals) {
     const testing::CliResult r = RunNinatune("export --format c-controller --out " + Out() + " " + f.arguments);
