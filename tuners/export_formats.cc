@@ -136,6 +136,10 @@ std::string CComment(const std::string& yaml) {
     for (std::size_t p = line.find("*/"); p != std::string::npos; p = line.find("*/")) {
       line.replace(p, 2, "* /");
     }
+    // "/*" inside a comment is a -Wcomment error under -Wall -Werror (a path like 'runs/*/').
+    for (std::size_t p = line.find("/*"); p != std::string::npos; p = line.find("/*")) {
+      line.replace(p, 2, "/ *");
+    }
     out += " *   " + line + "\n";
     begin = end + 1;
   }

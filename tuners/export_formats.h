@@ -38,7 +38,7 @@ std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const 
 std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
                                  const char* format);
 
-// A YAML text as the lines of a C block comment (" *   <line>\n"; a "*/" is broken up).
+// A YAML text as the lines of a C block comment (" *   <line>\n"; "*/" and "/*" are broken up).
 std::string CComment(const std::string& yaml);
 
 }  // namespace ninatune::tuners

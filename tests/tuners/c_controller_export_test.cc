@@ -195,6 +195,21 @@ TEST(CControllerExportTest, RefusesPrefixesThatGiveReservedNames) {
   EXPECT_NO_THROW(FormatCController(RigGains(), o, Info()));
 }
 
+// A gains path with "*/" would end the header comment early, and one with "/*" is an error
+// under -Wall -Werror ("/*" within comment): neither may reach the comment as it is.
+TEST(CControllerExportTest, PathsWithCommentMarkersStayInsideOneComment) {
+  ExportInfo info = Info();
+  info.source_path = "/data/run/*/x*/gains.yaml";
+  CControllerOptions o;
+  o.gear_ratio = {50.0};
+  const CControllerFiles f = FormatCController(RigGains(), o, info);
+  const std::size_t end = f.header.find("*/");
+  ASSERT_NE(end, std::string::npos);
+  const std::string comment = f.header.substr(0, end);
+  EXPECT_EQ(comment.find("/*", 1), std::string::npos) << comment;
+  EXPECT_TRUE(Contains(comment, "source_gains: '/data/run/ * /x* /gains.yaml'")) << comment;
+}
+
 // --- through the executable -----------------------------------------------------------
 
 class CControllerExportCliTest : public ::testing::Test {
