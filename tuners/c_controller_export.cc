@@ -21,15 +21,29 @@ extern "C" {
 
 #define @P@_NUM_JOINTS @joints@
 #define @P@_SAMPLE_TIME @sample_time@ /* s: the period it was verified at */
-/* The opaque state is this many doubles (a `double state[@P@_STATE_DOUBLES]` is aligned). */
-#define @P@_STATE_DOUBLES (1 + 7 * @P@_NUM_JOINTS)
+/* The opaque state is this many doubles. Any buffer of @p@_state_size() bytes will do: it is
+ * copied byte-wise, so it need not be aligned (a `double state[@P@_STATE_DOUBLES]`, malloc or
+ * an offset into a char array all work). Call @p@_reset on it before the first step. */
+#define @P@_STATE_DOUBLES (2 + 8 * @P@_NUM_JOINTS)
 
-/* Reentrant: all mutable state is in the caller's buffer (one buffer per controller). */
+/* What @p@_step returns. On anything but @P@_STEP_OK the step is refused: tau_motor is set to
+ * the torques of the last accepted step (0 before the first one), the estimates, beta_r and the
+ * previous positions stay as they were, and the next accepted step differences the positions
+ * over the whole gap (and is still the first if no step was accepted since @p@_reset). The
+ * controller holds; when to give up (a lost encoder, a broken trajectory) is the caller's
+ * decision, e.g. its safe stop after a few refused periods in a row. */
+#define @P@_STEP_OK 0
+#define @P@_STEP_INPUT_NOT_FINITE 1  /* a NaN or infinite q_load, q_motor, ref, ref_dot (or velocity) */
+#define @P@_STEP_RESULT_NOT_FINITE 2 /* finite inputs overflowed to a non-finite torque or estimate */
+
+/* Reentrant: all mutable state is in the caller's buffer (one buffer per controller); two
+ * threads may step two buffers at once, not one. */
 size_t @p@_state_size(void);             /* bytes of the opaque state */
 void   @p@_reset(void *state);           /* estimates to their initial values */
 /* One call per sample period; arrays of @P@_NUM_JOINTS. Velocities are backward differences
- * of the positions over @P@_SAMPLE_TIME (zero on the first call after @p@_reset). */
-void   @p@_step(void *state,
+ * of the positions over @P@_SAMPLE_TIME (zero on the first call after @p@_reset). ref_ddot is
+ * not used by NINA (nor checked). Returns @P@_STEP_OK or why the step was refused. */
+int    @p@_step(void *state,
                 const double *q_load,    /* measured link angles, rad */
                 const double *q_motor,   /* measured motor-shaft angles, rad (before the gear) */
                 const double *ref,       /* link reference alpha_r, rad */
@@ -38,7 +52,7 @@ void   @p@_step(void *state,
                 double *tau_motor);      /* motor-shaft torques to hold, N m (limited) */
 /* The same step with measured velocities (rad/s, motor shaft for q_motor_dot) instead of
  * position differences. */
-void   @p@_step_with_velocity(void *state,
+int    @p@_step_with_velocity(void *state,
                 const double *q_load, const double *q_motor,
                 const double *q_load_dot, const double *q_motor_dot,
                 const double *ref, const double *ref_dot, const double *ref_ddot,
@@ -81,17 +95,38 @@ static const double kSampleTime = @P@_SAMPLE_TIME;
 static const NinaJoint kJoints[@P@_NUM_JOINTS] = {
 @joint_table@};
 
-/* State layout: [0] 0 before the first step, 1 after; per joint j from 1 + 7 j:
- * W_hat, F_hat_s of the load law, W_hat, F_hat_s of the motor law, beta_r (rad, link side),
- * and the previous q_load, q_motor (for the velocity differences). */
-enum { kStarted = 0, kJointBase = 1, kPerJoint = 7 };
-enum { kLoadW = 0, kLoadF = 1, kMotorW = 2, kMotorF = 3, kBetaR = 4, kPrevLoad = 5, kPrevMotor = 6 };
+/* State layout (doubles): [0] 0 before the first accepted step, 1 after; [1] the sample
+ * periods refused since the last accepted step; per joint j from 2 + 8 j: W_hat, F_hat_s of
+ * the load law, W_hat, F_hat_s of the motor law, beta_r (rad, link side), the previous q_load,
+ * q_motor (for the velocity differences), the last torque given out (held on a refusal).
+ * The caller's buffer is only ever copied byte-wise, so it needs no alignment. */
+enum { kStarted = 0, kRefused = 1, kJointBase = 2, kPerJoint = 8 };
+enum {
+  kLoadW = 0, kLoadF = 1, kMotorW = 2, kMotorF = 3, kBetaR = 4, kPrevLoad = 5, kPrevMotor = 6,
+  kLastTorque = 7
+};
+enum { kStateDoubles = kJointBase + kPerJoint * @P@_NUM_JOINTS };
 
 typedef struct {
   double torque;      /* after the limit, N m */
   double w_hat_dot;   /* dW_hat/dt, held by conditional integration */
   double fs_hat_dot;  /* dF_hat_s/dt */
 } LawOutput;
+
+static void CopyBytes(void *to, const void *from, size_t bytes) {
+  unsigned char *t = (unsigned char *)to;
+  const unsigned char *f = (const unsigned char *)from;
+  size_t i;
+  for (i = 0; i < bytes; ++i) t[i] = f[i];
+}
+
+static int AllFinite(const double *v, int n) {
+  int i;
+  for (i = 0; i < n; ++i) {
+    if (!isfinite(v[i])) return 0;
+  }
+  return 1;
+}
 
 /* Eq. (7), (18), (36), (29)-(30); conditional integration while the output is clipped. */
 static LawOutput EvaluateLaw(const NinaLaw *g, double e, double e_dot, double w_hat,
@@ -127,9 +162,10 @@ static LawOutput EvaluateLaw(const NinaLaw *g, double e, double e_dot, double w_
 size_t @p@_state_size(void) { return sizeof(double) * (size_t)@P@_STATE_DOUBLES; }
 
 void @p@_reset(void *state) {
-  double *s = (double *)state;
+  double s[kStateDoubles];
   int j;
   s[kStarted] = 0.0;
+  s[kRefused] = 0.0;
   for (j = 0; j < @P@_NUM_JOINTS; ++j) {
     double *x = s + kJointBase + kPerJoint * j;
     x[kLoadW] = kJoints[j].load.W_hat0;
@@ -139,17 +175,17 @@ void @p@_reset(void *state) {
     x[kBetaR] = 0.0;
     x[kPrevLoad] = 0.0;
     x[kPrevMotor] = 0.0;
+    x[kLastTorque] = 0.0;
   }
+  CopyBytes(state, s, sizeof s);
 }
 
-void @p@_step_with_velocity(void *state, const double *q_load, const double *q_motor,
-                            const double *q_load_dot, const double *q_motor_dot,
-                            const double *ref, const double *ref_dot, const double *ref_ddot,
-                            double *tau_motor) {
-  double *s = (double *)state;
+/* One period of every joint on the state copy s; the torques go to tau. */
+static void StepJoints(double *s, const double *q_load, const double *q_motor,
+                       const double *q_load_dot, const double *q_motor_dot, const double *ref,
+                       const double *ref_dot, double *tau) {
   const int first = s[kStarted] == 0.0;
   int j;
-  (void)ref_ddot; /* NINA's laws do not use the reference acceleration */
   for (j = 0; j < @P@_NUM_JOINTS; ++j) {
     const NinaJoint *joint = &kJoints[j];
     double *x = s + kJointBase + kPerJoint * j;
@@ -164,7 +200,7 @@ void @p@_step_with_velocity(void *state, const double *q_load, const double *q_m
     beta_r_dot = -(joint->k_s / joint->k_d) * beta_r + input;
     motor = EvaluateLaw(&joint->motor, joint->gear_ratio * beta_r - q_motor[j],
                         joint->gear_ratio * beta_r_dot - q_motor_dot[j], x[kMotorW], x[kMotorF]);
-    tau_motor[j] = motor.torque;
+    tau[j] = motor.torque;
     /* Advance one period: forward Euler for the estimates, exact ZOH for Eq. (51). */
     x[kLoadW] += kSampleTime * load.w_hat_dot;
     x[kLoadF] += kSampleTime * load.fs_hat_dot;
@@ -175,23 +211,69 @@ void @p@_step_with_velocity(void *state, const double *q_load, const double *q_m
     x[kBetaR] = decay * beta_r + (1.0 - decay) * input / a;
     x[kPrevLoad] = q_load[j];
     x[kPrevMotor] = q_motor[j];
+    x[kLastTorque] = tau[j];
   }
   s[kStarted] = 1.0;
+  s[kRefused] = 0.0;
 }
 
-void @p@_step(void *state, const double *q_load, const double *q_motor, const double *ref,
-              const double *ref_dot, const double *ref_ddot, double *tau_motor) {
-  const double *s = (const double *)state;
-  const int first = s[kStarted] == 0.0;
-  double q_load_dot[@P@_NUM_JOINTS], q_motor_dot[@P@_NUM_JOINTS];
+/* Steps the state s (the caller's, as a copy) unless the step must be refused; writes the new
+ * torques, or on a refusal the held ones, to tau_motor and the state back to the buffer. */
+static int StepOrHold(void *state, double *s, int status, const double *q_load,
+                      const double *q_motor, const double *q_load_dot, const double *q_motor_dot,
+                      const double *ref, const double *ref_dot, double *tau_motor) {
+  double tau[@P@_NUM_JOINTS];
   int j;
+  if (status == @P@_STEP_OK) {
+    StepJoints(s, q_load, q_motor, q_load_dot, q_motor_dot, ref, ref_dot, tau);
+    if (!AllFinite(tau, @P@_NUM_JOINTS) || !AllFinite(s, kStateDoubles)) {
+      status = @P@_STEP_RESULT_NOT_FINITE;
+    }
+  }
+  if (status != @P@_STEP_OK) {
+    CopyBytes(s, state, sizeof(double) * kStateDoubles); /* as it was */
+    s[kRefused] += 1.0;
+    for (j = 0; j < @P@_NUM_JOINTS; ++j) tau[j] = s[kJointBase + kPerJoint * j + kLastTorque];
+  }
+  for (j = 0; j < @P@_NUM_JOINTS; ++j) tau_motor[j] = tau[j];
+  CopyBytes(state, s, sizeof(double) * kStateDoubles);
+  return status;
+}
+
+int @p@_step_with_velocity(void *state, const double *q_load, const double *q_motor,
+                           const double *q_load_dot, const double *q_motor_dot,
+                           const double *ref, const double *ref_dot, const double *ref_ddot,
+                           double *tau_motor) {
+  double s[kStateDoubles];
+  const int n = @P@_NUM_JOINTS;
+  const int finite = AllFinite(q_load, n) && AllFinite(q_motor, n) && AllFinite(q_load_dot, n) &&
+                     AllFinite(q_motor_dot, n) && AllFinite(ref, n) && AllFinite(ref_dot, n);
+  (void)ref_ddot; /* NINA's laws do not use the reference acceleration */
+  CopyBytes(s, state, sizeof s);
+  return StepOrHold(state, s, finite ? @P@_STEP_OK : @P@_STEP_INPUT_NOT_FINITE, q_load, q_motor,
+                    q_load_dot, q_motor_dot, ref, ref_dot, tau_motor);
+}
+
+int @p@_step(void *state, const double *q_load, const double *q_motor, const double *ref,
+             const double *ref_dot, const double *ref_ddot, double *tau_motor) {
+  double s[kStateDoubles];
+  double q_load_dot[@P@_NUM_JOINTS], q_motor_dot[@P@_NUM_JOINTS];
+  const int n = @P@_NUM_JOINTS;
+  const int finite = AllFinite(q_load, n) && AllFinite(q_motor, n) && AllFinite(ref, n) &&
+                     AllFinite(ref_dot, n);
+  int first, j;
+  double span;
+  (void)ref_ddot;
+  CopyBytes(s, state, sizeof s);
+  first = s[kStarted] == 0.0;
+  span = (1.0 + s[kRefused]) * kSampleTime; /* back to the last accepted sample */
   for (j = 0; j < @P@_NUM_JOINTS; ++j) {
     const double *x = s + kJointBase + kPerJoint * j;
-    q_load_dot[j] = first ? 0.0 : (q_load[j] - x[kPrevLoad]) / kSampleTime;
-    q_motor_dot[j] = first ? 0.0 : (q_motor[j] - x[kPrevMotor]) / kSampleTime;
+    q_load_dot[j] = first ? 0.0 : (q_load[j] - x[kPrevLoad]) / span;
+    q_motor_dot[j] = first ? 0.0 : (q_motor[j] - x[kPrevMotor]) / span;
   }
-  @p@_step_with_velocity(state, q_load, q_motor, q_load_dot, q_motor_dot, ref, ref_dot, ref_ddot,
-                         tau_motor);
+  return StepOrHold(state, s, finite ? @P@_STEP_OK : @P@_STEP_INPUT_NOT_FINITE, q_load, q_motor,
+                    q_load_dot, q_motor_dot, ref, ref_dot, tau_motor);
 }
 )";
 

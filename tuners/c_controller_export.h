@@ -17,6 +17,11 @@
 // velocities, which is the simulator's default (`velocity_source: state`). The arithmetic is
 // written in the same order as the C++ controller, so both give the same doubles (tested to
 // 1e-9 relative by tests/tuners/c_controller_replay_test.cc).
+// What the simulator never sees: a NaN or infinite measurement or reference, or a result that
+// overflows, makes the step return a non-zero <P>_STEP_* code and hold the last torques with
+// the state untouched (the next accepted step differences over the whole gap), instead of
+// giving out NaN and keeping it in the estimates forever. The caller's state buffer is copied
+// byte-wise, so it needs no alignment (tests/tuners/c_controller_driver.c checks both).
 //
 // The gear ratio per joint is not part of a gains file (it is a plant constant), so the caller
 // passes it (from the plant file or the command line). `symbol_prefix` renames the public

@@ -55,7 +55,7 @@ def main():
     lib.nina_reset.argtypes = [ctypes.c_void_p]
     vec = ctypes.POINTER(ctypes.c_double)
     lib.nina_step.argtypes = [ctypes.c_void_p, vec, vec, vec, vec, vec, vec]
-    lib.nina_step.restype = None
+    lib.nina_step.restype = ctypes.c_int
     state = (ctypes.c_double * (lib.nina_state_size() // ctypes.sizeof(ctypes.c_double)))()
     lib.nina_reset(state)
 
@@ -70,7 +70,11 @@ def main():
         ref[0] = col["load_1.ref"][k]
         ref_dot[0] = col["load_1.ref_dot"][k]
         ref_ddot[0] = col["load_1.ref_ddot"][k]
-        lib.nina_step(state, q_load, q_motor, ref, ref_dot, ref_ddot, tau)
+        status = lib.nina_step(state, q_load, q_motor, ref, ref_dot, ref_ddot, tau)
+        if status != 0:
+            print(f"t = {col['t'][k]:.3f} s: nina_step refused the sample ({status})",
+                  file=sys.stderr)
+            return 1
         error = abs(tau[0] - expected[k])
         if error > worst:
             worst, worst_k = error, k

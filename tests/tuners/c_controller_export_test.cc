@@ -54,14 +54,15 @@ TEST(CControllerExportTest, HeaderHasTheInterfaceOfIssue17) {
   EXPECT_TRUE(Contains(f.header, "#define NINA_SAMPLE_TIME 0.001 "));
   EXPECT_TRUE(Contains(f.header, "size_t nina_state_size(void);"));
   EXPECT_TRUE(Contains(f.header, "void   nina_reset(void *state);"));
-  // The declaration of nina_step without its comments, whitespace collapsed.
-  const std::size_t begin = f.header.find("void   nina_step(");
+  // The declaration of nina_step without its comments, whitespace collapsed. It returns a
+  // status (NINA_STEP_OK or why the step was refused); a call that ignores it reads as before.
+  const std::size_t begin = f.header.find("int    nina_step(");
   ASSERT_NE(begin, std::string::npos);
   std::string declaration = f.header.substr(begin, f.header.find(';', begin) + 1 - begin);
   declaration = std::regex_replace(declaration, std::regex(R"(/\*[^*]*\*/)"), " ");
   declaration = std::regex_replace(declaration, std::regex(R"(\s+)"), " ");
   EXPECT_EQ(declaration,
-            "void nina_step(void *state, const double *q_load, const double *q_motor, "
+            "int nina_step(void *state, const double *q_load, const double *q_motor, "
             "const double *ref, const double *ref_dot, const double *ref_ddot, "
             "double *tau_motor);");
   EXPECT_TRUE(Contains(f.header, "extern \"C\""));
@@ -108,7 +109,7 @@ TEST(CControllerExportTest, PrefixRenamesEveryPublicSymbolAndTheDefaultKeepsNina
     EXPECT_TRUE(Contains(rig.header, name)) << name;
   }
   EXPECT_FALSE(std::regex_search(rig.header + rig.source, std::regex(R"(\bnina_|\bNINA_)")));
-  EXPECT_TRUE(Contains(RigFiles().source, "void nina_step_with_velocity("));
+  EXPECT_TRUE(Contains(RigFiles().source, "int nina_step_with_velocity("));
 }
 
 TEST(CControllerExportTest, RefusesWhatHasNoVerifiedDiscretisation) {

@@ -43,16 +43,17 @@ struct CController {
   double sample_time;
   std::size_t (*state_size)();
   void (*reset)(void*);
-  void (*step)(void*, const double*, const double*, const double*, const double*, const double*,
-               double*);
-  void (*step_with_velocity)(void*, const double*, const double*, const double*, const double*,
-                             const double*, const double*, const double*, double*);
+  int (*step)(void*, const double*, const double*, const double*, const double*, const double*,
+              double*);
+  int (*step_with_velocity)(void*, const double*, const double*, const double*, const double*,
+                            const double*, const double*, const double*, double*);
+  int ok;  // <P>_STEP_OK
 };
 
 const CController kRig{RIG_NUM_JOINTS, RIG_SAMPLE_TIME, rig_state_size, rig_reset, rig_step,
-                       rig_step_with_velocity};
+                       rig_step_with_velocity, RIG_STEP_OK};
 const CController kArm{ARM_NUM_JOINTS, ARM_SAMPLE_TIME, arm_state_size, arm_reset, arm_step,
-                       arm_step_with_velocity};
+                       arm_step_with_velocity, ARM_STEP_OK};
 
 // The measured signals of one sample, in the C interface's arrays.
 struct Inputs {
@@ -69,21 +70,23 @@ class CStepper {
     EXPECT_EQ(c.state_size() % sizeof(double), 0u);
     c_.reset(state_.data());
   }
+  // Every step of a simulated run is accepted (no refusal holds a torque behind the test).
   void Step(const Inputs& in, double* tau) {
-    if (difference_) {
-      c_.step(state_.data(), in.q_load.data(), in.q_motor.data(), in.ref.data(), in.ref_dot.data(),
-              in.ref_ddot.data(), tau);
-    } else {
-      c_.step_with_velocity(state_.data(), in.q_load.data(), in.q_motor.data(),
-                            in.q_load_dot.data(), in.q_motor_dot.data(), in.ref.data(),
-                            in.ref_dot.data(), in.ref_ddot.data(), tau);
-    }
+    const int status =
+        difference_
+            ? c_.step(state_.data(), in.q_load.data(), in.q_motor.data(), in.ref.data(),
+                      in.ref_dot.data(), in.ref_ddot.data(), tau)
+            : c_.step_with_velocity(state_.data(), in.q_load.data(), in.q_motor.data(),
+                                    in.q_load_dot.data(), in.q_motor_dot.data(), in.ref.data(),
+                                    in.ref_dot.data(), in.ref_ddot.data(), tau);
+    if (status != c_.ok && refused_++ < 5) ADD_FAILURE() << "step refused: " << status;
   }
 
  private:
   const CController& c_;
   bool difference_;
   std::vector<double> state_;
+  long refused_ = 0;
 };
 
 struct Case {
