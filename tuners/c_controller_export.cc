@@ -379,6 +379,10 @@ std::string HeaderComment(const io::GainsFile& g, const CControllerOptions& opti
   out += " * " + Upper(p) + "_SAMPLE_TIME s), the encoder frames (q_load the link angle, 0 = hanging\n";
   out += " * down on the rig; q_motor the motor-shaft angle before the gear, same direction), and\n";
   out += " * the reference derivatives (ref_dot, ref_ddot the exact derivatives of ref).\n *\n";
+  out += " * Velocities: " + p + "_step differences the positions, " + p + "_step_with_velocity takes\n";
+  out += " * measured ones. The verification below holds for the velocity source its scenarios used\n";
+  out += " * (measured velocities unless they say `velocity_source: difference`): on an encoder-only\n";
+  out += " * rig, verify with such a scenario before deploying " + p + "_step.\n *\n";
   out += " * gear ratio per joint:";
   for (double eta : options.gear_ratio) out += " " + C17(eta);
   out += "\n *\n * provenance:\n" + CComment(ExportProvenanceYaml(g, info, "c-controller"));

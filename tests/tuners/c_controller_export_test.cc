@@ -84,6 +84,8 @@ TEST(CControllerExportTest, HeaderCarriesProvenanceStabilityAndGearRatio) {
   EXPECT_TRUE(Contains(f.header, " * stability:\n *   theorem: 2"));
   EXPECT_TRUE(Contains(f.header, "gear ratio per joint: 50.0\n"));
   EXPECT_TRUE(Contains(f.header, "motor-shaft angle before the gear"));
+  // A verification with measured velocities does not vouch for the differencing nina_step.
+  EXPECT_TRUE(Contains(f.header, "holds for the velocity source its scenarios used"));
 }
 
 TEST(CControllerExportTest, EveryGainIsWrittenToReadBackToTheSameDouble) {
