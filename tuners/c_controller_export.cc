@@ -22,7 +22,7 @@ extern "C" {
 #define @P@_NUM_JOINTS @joints@
 #define @P@_SAMPLE_TIME @sample_time@ /* s: the period it was verified at */
 /* The opaque state is this many doubles. Any buffer of @p@_state_size() bytes will do: it is
- * copied byte-wise, so it need not be aligned (a `double state[@P@_STATE_DOUBLES]`, malloc or
+ * copied with memcpy, so it need not be aligned (a `double state[@P@_STATE_DOUBLES]`, malloc or
  * an offset into a char array all work). Call @p@_reset on it before the first step. */
 #define @P@_STATE_DOUBLES (2 + 8 * @P@_NUM_JOINTS)
 
@@ -33,8 +33,8 @@ extern "C" {
  * controller holds; when to give up (a lost encoder, a broken trajectory) is the caller's
  * decision, e.g. its safe stop after a few refused periods in a row. */
 #define @P@_STEP_OK 0
-#define @P@_STEP_INPUT_NOT_FINITE 1  /* a NaN or infinite q_load, q_motor, ref, ref_dot (or velocity) */
-#define @P@_STEP_RESULT_NOT_FINITE 2 /* finite inputs overflowed to a non-finite torque or estimate */
+#define @P@_STEP_INPUT_NOT_FINITE 1  /* NaN/inf in q_load, q_motor, ref, ref_dot (or a velocity) */
+#define @P@_STEP_RESULT_NOT_FINITE 2 /* finite inputs overflowed (torque or estimate not finite) */
 
 /* Reentrant: all mutable state is in the caller's buffer (one buffer per controller); two
  * threads may step two buffers at once, not one. */
@@ -70,6 +70,7 @@ int    @p@_step_with_velocity(void *state,
 constexpr const char* kSourceTemplate = R"(#include "ninatune_controller.h"
 
 #include <math.h>
+#include <string.h> /* memcpy only: GCC and clang need it even freestanding */
 
 typedef struct {
   double theta_s;      /* rad/s */
@@ -99,7 +100,7 @@ static const NinaJoint kJoints[@P@_NUM_JOINTS] = {
  * periods refused since the last accepted step; per joint j from 2 + 8 j: W_hat, F_hat_s of
  * the load law, W_hat, F_hat_s of the motor law, beta_r (rad, link side), the previous q_load,
  * q_motor (for the velocity differences), the last torque given out (held on a refusal).
- * The caller's buffer is only ever copied byte-wise, so it needs no alignment. */
+ * The caller's buffer is only ever memcpy'd, so it needs no alignment. */
 enum { kStarted = 0, kRefused = 1, kJointBase = 2, kPerJoint = 8 };
 enum {
   kLoadW = 0, kLoadF = 1, kMotorW = 2, kMotorF = 3, kBetaR = 4, kPrevLoad = 5, kPrevMotor = 6,
@@ -112,13 +113,6 @@ typedef struct {
   double w_hat_dot;   /* dW_hat/dt, held by conditional integration */
   double fs_hat_dot;  /* dF_hat_s/dt */
 } LawOutput;
-
-static void CopyBytes(void *to, const void *from, size_t bytes) {
-  unsigned char *t = (unsigned char *)to;
-  const unsigned char *f = (const unsigned char *)from;
-  size_t i;
-  for (i = 0; i < bytes; ++i) t[i] = f[i];
-}
 
 static int AllFinite(const double *v, int n) {
   int i;
@@ -177,7 +171,7 @@ void @p@_reset(void *state) {
     x[kPrevMotor] = 0.0;
     x[kLastTorque] = 0.0;
   }
-  CopyBytes(state, s, sizeof s);
+  memcpy(state, s, sizeof s);
 }
 
 /* One period of every joint on the state copy s; the torques go to tau. */
@@ -231,12 +225,12 @@ static int StepOrHold(void *state, double *s, int status, const double *q_load,
     }
   }
   if (status != @P@_STEP_OK) {
-    CopyBytes(s, state, sizeof(double) * kStateDoubles); /* as it was */
+    memcpy(s, state, sizeof(double) * kStateDoubles); /* as it was */
     s[kRefused] += 1.0;
     for (j = 0; j < @P@_NUM_JOINTS; ++j) tau[j] = s[kJointBase + kPerJoint * j + kLastTorque];
   }
   for (j = 0; j < @P@_NUM_JOINTS; ++j) tau_motor[j] = tau[j];
-  CopyBytes(state, s, sizeof(double) * kStateDoubles);
+  memcpy(state, s, sizeof(double) * kStateDoubles);
   return status;
 }
 
@@ -249,7 +243,7 @@ int @p@_step_with_velocity(void *state, const double *q_load, const double *q_mo
   const int finite = AllFinite(q_load, n) && AllFinite(q_motor, n) && AllFinite(q_load_dot, n) &&
                      AllFinite(q_motor_dot, n) && AllFinite(ref, n) && AllFinite(ref_dot, n);
   (void)ref_ddot; /* NINA's laws do not use the reference acceleration */
-  CopyBytes(s, state, sizeof s);
+  memcpy(s, state, sizeof s);
   return StepOrHold(state, s, finite ? @P@_STEP_OK : @P@_STEP_INPUT_NOT_FINITE, q_load, q_motor,
                     q_load_dot, q_motor_dot, ref, ref_dot, tau_motor);
 }
@@ -264,7 +258,7 @@ int @p@_step(void *state, const double *q_load, const double *q_motor, const dou
   int first, j;
   double span;
   (void)ref_ddot;
-  CopyBytes(s, state, sizeof s);
+  memcpy(s, state, sizeof s);
   first = s[kStarted] == 0.0;
   span = (1.0 + s[kRefused]) * kSampleTime; /* back to the last accepted sample */
   for (j = 0; j < @P@_NUM_JOINTS; ++j) {
@@ -369,7 +363,7 @@ std::string HeaderComment(const io::GainsFile& g, const CControllerOptions& opti
   const std::string& p = options.symbol_prefix;
   std::string out = "/* The NINA cascade controller these gains were verified with, exported by\n";
   out += " * ninatune (do not edit): the same digital controller as `ninatune simulate --mode\n";
-  out += " * sampled`, in C99 with libm only, no allocation and no mutable globals.\n *\n";
+  out += " * sampled`, in C99 with libm (and memcpy) only, no allocation, no mutable globals.\n *\n";
   out += " * Per sample period, per joint: the load law (paper Eq. (7), (18), (36)) on the link\n";
   out += " * angle gives tau_alpha; Eq. (51), updated by its exact zero-order-hold solution, turns it\n";
   out += " * into the motor reference beta_r (beta_r(0) = alpha(0) + tau_alpha(0)/k_s on the first\n";

@@ -1,7 +1,7 @@
 // Export of NINA gains as the controller itself (issue 17): a dependency-free C99 step
-// function (libm only, no allocation, no mutable globals) that is the same digital controller
-// as the simulator's sampled mode (src/simulation/simulator.h), written as two files,
-// ninatune_controller.h and ninatune_controller.c.
+// function (libm and memcpy only, no allocation, no mutable globals) that is the same
+// digital controller as the simulator's sampled mode (src/simulation/simulator.h), written as
+// two files, ninatune_controller.h and ninatune_controller.c.
 //
 // What the generated step computes, once per sample period T_c (cascade_controller.h):
 //   load law    Eq. (7), (18), (36) on the link angle: tau_alpha, saturated at the load limit;
@@ -21,7 +21,7 @@
 // overflows, makes the step return a non-zero <P>_STEP_* code and hold the last torques with
 // the state untouched (the next accepted step differences over the whole gap), instead of
 // giving out NaN and keeping it in the estimates forever. The caller's state buffer is copied
-// byte-wise, so it needs no alignment (tests/tuners/c_controller_driver.c checks both).
+// with memcpy, so it needs no alignment (tests/tuners/c_controller_driver.c checks both).
 //
 // The gear ratio per joint is not part of a gains file (it is a plant constant), so the caller
 // passes it (from the plant file or the command line). `symbol_prefix` renames the public

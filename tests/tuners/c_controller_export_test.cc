@@ -66,7 +66,14 @@ TEST(CControllerExportTest, HeaderHasTheInterfaceOfIssue17) {
             "const double *ref, const double *ref_dot, const double *ref_ddot, "
             "double *tau_motor);");
   EXPECT_TRUE(Contains(f.header, "extern \"C\""));
-  EXPECT_TRUE(Contains(f.source, "#include <math.h>"));
+  // The system headers: libm's, and string.h for memcpy (which GCC and clang require even
+  // freestanding); nothing else.
+  std::string includes;
+  const std::regex include(R"(#include <[^>]+>)");
+  for (std::sregex_iterator i(f.source.begin(), f.source.end(), include), end; i != end; ++i) {
+    includes += i->str() + " ";
+  }
+  EXPECT_EQ(includes, "#include <math.h> #include <string.h> ");
   // No allocation, no mutable file-scope data, nothing but libm.
   for (const char* banned : {"malloc", "calloc", "free(", "#include <stdlib.h>", "#include <stdio.h>"}) {
     EXPECT_FALSE(Contains(f.source, banned)) << banned;
