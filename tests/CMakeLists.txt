@@ -82,6 +82,6 @@ if(NINATUNE_BUILD_BENCHMARKS)
   add_executable(ninatune_bench ${NINATUNE_BENCH_SOURCES})
   target_link_libraries(ninatune_bench PRIVATE
     ninatune::identification ninatune::tuners ninatune::io ninatune::simulation
-    benchmark::benchmark ninatune_warnings)
+    ninatune_c_controllers benchmark::benchmark ninatune_warnings)
   target_compile_definitions(ninatune_bench PRIVATE NINATUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
