@@ -124,7 +124,7 @@ TEST_F(RunPipelineTest, TrimmedExampleProducesEveryStagesFiles) {
   // Sampled gains: the controller itself is exported too, and the report lists it beside them.
   EXPECT_NE(ReadAll(out / "export/ninatune_controller.h").find("#define NINA_SAMPLE_TIME 0.001"),
             std::string::npos);
-  EXPECT_NE(ReadAll(out / "export/ninatune_controller.c").find("void nina_step("), std::string::npos);
+  EXPECT_NE(ReadAll(out / "export/ninatune_controller.c").find("int nina_step("), std::string::npos);
   const std::string export_json = ReadAll(out / "export/export.json");
   EXPECT_NE(export_json.find("\"format\":\"c-controller\",\"file\":\"ninatune_controller.c\""),
             std::string::npos) << export_json;
