@@ -15,6 +15,7 @@
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
+#include "tuners/stability_block.h"
 #include "tuners/tuning_history.h"
 #include "tuners/split_mix64.h"
 
@@ -546,6 +547,7 @@ std::string StabilityYaml(const controllers::ControllerConfig& controller,
   std::string out = fmt::format("theorem: 2\nrequired_relative_margin: {}\nholds: {}\nsubsystems:\n",
                                 io::FormatDouble(required_margin),
                                 evaluation.feasible ? "true" : "false");
+  out.insert(out.find("subsystems:\n"), StabilityBindingYaml(controller));
   const std::vector<std::string> names = SubsystemNames(controller);
   const auto num = [](double v) {
     return std::isfinite(v) ? io::FormatDouble(v) : std::string(v > 0 ? ".inf" : "-.inf");

@@ -19,6 +19,7 @@
 #include "src/io/yaml_reader.h"
 #include "tuners/batch_evaluator.h"
 #include "tuners/export_formats.h"
+#include "tuners/stability_block.h"
 #include "tuners/verification.h"
 
 namespace ninatune::app {
@@ -31,6 +32,17 @@ struct ExportArguments {
   double sample_time = 0.0;
   bool force = false;
 };
+
+std::string StaleBlockMessage(const tuners::StabilityBlockCheck& check) {
+  std::string out = "the gains file's stability block was not computed for these gains:";
+  if (!check.has_hash) {
+    out += "\n  - the block has no gains_hash, so nothing binds it to these gains (written by an "
+           "older ninatune, or by hand)";
+  }
+  for (const std::string& c : check.changes) out += "\n  - changed: " + c;
+  for (const std::string& v : check.violations) out += "\n  - " + v;
+  return out + "\n  (re-run `ninatune tune`, or pass --plant to verify the gains now)";
+}
 
 // Empty when the gains may be exported, else why not.
 std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std::string* how) {
@@ -53,12 +65,16 @@ std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std
     return "the gains file has no `stability` block (written by `ninatune tune`); pass --plant "
            "to verify it now, or --force";
   }
-  const io::YamlNode stability = io::YamlNode::Parse(gains.stability_yaml, args.gains + " (stability)");
-  if (!stability.Has("holds") || !stability.Get("holds").AsBool()) {
+  const tuners::StabilityBlockCheck check = tuners::CheckStabilityBlock(gains, args.gains);
+  if (!check.claims_holds) {
     *how = "stability block: fails";
     return "the gains file's stability block says Theorem 2 does not hold (holds: false)";
   }
-  *how = "stability block: holds";
+  if (!check.Valid()) {
+    *how = "stability block: does not match the gains";
+    return StaleBlockMessage(check);
+  }
+  *how = "stability block: holds (gains_hash matches, Theorem 2 re-evaluated)";
   return "";
 }
 
@@ -82,7 +98,15 @@ int RunExport(const ExportArguments& args) {
   info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
   info.toolkit_version = NINATUNE_VERSION;
   info.verification = how;
-  io::WriteFileAtomically(args.out, tuners::FormatExport(gains, format, info));
+  // Verified now (--plant): a stability block that does not describe these gains is not
+  // carried into the export, where it would read as the gains' margins.
+  io::GainsFile exported = gains;
+  if (!args.plant.empty() && !gains.stability_yaml.empty() &&
+      !tuners::CheckStabilityBlock(gains, args.gains).Valid()) {
+    exported.stability_yaml.clear();
+    info.verification += "; the file's stale stability block left out";
+  }
+  io::WriteFileAtomically(args.out, tuners::FormatExport(exported, format, info));
   fmt::print("exported {} as {} to {} ({})\n", args.gains, args.format, args.out, how);
   return 0;
 }

@@ -37,6 +37,7 @@
 #include "src/io/plant_file.h"
 #include "tuners/batch_evaluator.h"
 #include "tuners/plant_sampling.h"
+#include "tuners/stability_block.h"
 #include "tuners/verification.h"
 
 namespace ninatune::app {
@@ -135,6 +136,22 @@ int RunVerify(const VerifyArguments& args) {
                                        args.plant, models::NumJoints(problem.plant),
                                        gains.controller.num_joints()));
   }
+  // A stability block that no longer describes the gains (edited by hand after tune) fails
+  // verification: the file would otherwise carry margins its gains do not have.
+  std::vector<std::string> block_reasons;
+  const tuners::StabilityBlockCheck block = tuners::CheckStabilityBlock(gains, args.gains);
+  if (block.has_block && block.claims_holds && !block.has_hash) {
+    fmt::print(stderr, "ninatune: note: the stability block of {} has no gains_hash (nothing binds "
+               "it to these gains; `export` refuses it without --plant)\n", args.gains);
+  }
+  if (block.has_block && block.claims_holds && (!block.changes.empty() || !block.violations.empty())) {
+    for (const std::string& c : block.changes) {
+      block_reasons.push_back("stability block of " + args.gains + " is stale: changed " + c);
+    }
+    for (const std::string& v : block.violations) {
+      block_reasons.push_back("stability block of " + args.gains + ": " + v);
+    }
+  }
   // Bad input (no covariance, no directory for the report) is reported before any simulation.
   if (!args.json.empty()) CheckOutputFile(args.json, "--json");
   std::optional<tuners::PlantSampler> sampler;
@@ -143,8 +160,11 @@ int RunVerify(const VerifyArguments& args) {
   const bool output = IsOutputProcess();
   std::optional<double> tc;
   if (args.sample_time > 0.0) tc = args.sample_time;
-  const tuners::VerificationReport r =
-      tuners::VerifyGains(problem, gains.controller, tc, *evaluator);
+  tuners::VerificationReport r = tuners::VerifyGains(problem, gains.controller, tc, *evaluator);
+  if (!block_reasons.empty()) {
+    r.holds = false;
+    r.reasons.insert(r.reasons.end(), block_reasons.begin(), block_reasons.end());
+  }
 
   if (output) {
     fmt::print("verify {} on {} ({} scenario(s), {}; required relative margin {:g})\n", args.gains,
