@@ -7,12 +7,31 @@
 namespace ninatune::core {
 namespace {
 
+// what() is a C string: a NUL byte from the input (a UTF-16 log, a NUL in a cell) would cut
+// the message there. NUL and the other control bytes (but line feed and tab) are written as
+// \0 or \xNN instead.
+std::string EscapeControlBytes(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte == 0) {
+      out += "\\0";
+    } else if ((byte < 0x20 && c != '\n' && c != '\t') || byte == 0x7f) {
+      out += fmt::format("\\x{:02x}", byte);
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::string Compose(const std::string& file, int line, const std::string& key,
                     const std::string& message) {
   std::string where;
   if (!file.empty()) where = line > 0 ? fmt::format("{}:{}: ", file, line) : file + ": ";
   if (!key.empty()) where += fmt::format("'{}': ", key);
-  return where + message;
+  return EscapeControlBytes(where + message);
 }
 
 }  // namespace

@@ -119,11 +119,30 @@ std::string DescribeNode(const YAML::Node& node) {
   return fmt::format("the string '{}'", text);
 }
 
+// Counts the nodes a walk visits, aliases expanded: yaml-cpp shares an aliased node, so
+// loading an alias bomb (a: &a [x, x], b: &b [*a, *a], ...: 552 bytes, 2^30 nodes) is cheap,
+// but every walk of the tree (this key check, emitting a carried block) expands it.
+struct NodeBudget {
+  std::size_t left;
+  std::size_t limit;
+  void Spend(const std::string& file, int line) {
+    if (left-- == 0) {
+      throw core::InputError(
+          file, line, "",
+          fmt::format("the document expands to more than {} YAML nodes (aliases '*' repeat the "
+                      "node they name); {}",
+                      limit, DescribeLimit(MaxYamlNodes())));
+    }
+  }
+};
+
 // Rejects repeated and non-scalar keys anywhere in the document.
-void CheckKeys(const YAML::Node& node, const std::string& file, const std::string& path) {
+void CheckKeys(const YAML::Node& node, const std::string& file, const std::string& path,
+               NodeBudget* budget) {
+  budget->Spend(file, LineOf(node.Mark(), 0));
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      CheckKeys(node[i], file, fmt::format("{}[{}]", path, i));
+      CheckKeys(node[i], file, fmt::format("{}[{}]", path, i), budget);
     }
   } else if (node.IsMap()) {
     std::set<std::string> seen;
@@ -140,7 +159,7 @@ void CheckKeys(const YAML::Node& node, const std::string& file, const std::strin
         throw core::InputError(file, line, child,
                                "duplicate key (each key may appear only once in a map)");
       }
-      CheckKeys(it->second, file, child);
+      CheckKeys(it->second, file, child, budget);
     }
   }
 }
@@ -154,7 +173,9 @@ YamlNode FromDocuments(std::vector<YAML::Node> documents, const std::string& fil
         file, LineOf(documents[1].Mark(), 0), "",
         fmt::format("expected one YAML document, found {} (separated by '---')", documents.size()));
   }
-  CheckKeys(documents[0], file, "");
+  const std::size_t limit = MaxYamlNodes().value;
+  NodeBudget budget{limit, limit};
+  CheckKeys(documents[0], file, "", &budget);
   return YamlNodeAccess::Make(documents[0], file, "", LineOf(documents[0].Mark(), 1));
 }
 
@@ -168,25 +189,37 @@ class StuckParserGuard : public YAML::EventHandler {
   // The mark of the document start that repeated, once the parser is stuck.
   const std::optional<YAML::Mark>& stuck_at() const { return stuck_at_; }
 
+  // Events seen (nodes before alias expansion), to stop a huge document before it is built.
+  std::size_t events() const { return events_; }
+
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (previous_ && previous_->pos == mark.pos && events_since_start_ <= 1) stuck_at_ = mark;
     previous_ = mark;
     events_since_start_ = 0;
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override { ++events_since_start_; }
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { ++events_since_start_; }
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {
+    ++events_since_start_;
+    ++events_;
+  }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {
+    ++events_since_start_;
+    ++events_;
+  }
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {
     ++events_since_start_;
+    ++events_;
   }
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
     ++events_since_start_;
+    ++events_;
   }
   void OnSequenceEnd() override {}
   void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {
     ++events_since_start_;
+    ++events_;
   }
   void OnMapEnd() override {}
 
@@ -194,6 +227,7 @@ class StuckParserGuard : public YAML::EventHandler {
   std::optional<YAML::Mark> previous_;
   std::optional<YAML::Mark> stuck_at_;
   int events_since_start_ = 0;
+  std::size_t events_ = 0;
 };
 
 // Throws core::InputError where yaml-cpp would loop (see StuckParserGuard); other syntax
@@ -202,7 +236,13 @@ void RejectInputsThatHangTheParser(const std::string& text, const std::string& s
   std::istringstream in(text);
   YAML::Parser parser(in);
   StuckParserGuard guard;
+  const InputLimit nodes = MaxYamlNodes();
   while (parser.HandleNextDocument(guard)) {
+    if (guard.events() > nodes.value) {
+      throw core::InputError(source_name, 0, "",
+                             fmt::format("the document has more than {} YAML nodes; {}",
+                                         nodes.value, DescribeLimit(nodes)));
+    }
     if (guard.stuck_at()) {
       throw core::InputError(source_name, LineOf(*guard.stuck_at(), 0), "",
                              "YAML syntax error: unexpected ',' outside a flow collection "
@@ -246,12 +286,17 @@ YamlNode& YamlNode::operator=(YamlNode&&) noexcept = default;
 YamlNode::~YamlNode() = default;
 
 YamlNode YamlNode::LoadFile(const std::string& path) {
-  const std::string text = ReadTextFile(path);
+  const std::string text = ReadTextFile(path, MaxYamlBytes());
   if (text.empty()) throw core::InputError(path, 0, "", "the file is empty (expected a YAML document)");
   return Parse(text, path);
 }
 
 YamlNode YamlNode::Parse(const std::string& text, const std::string& source_name) {
+  if (const InputLimit limit = MaxYamlBytes(); text.size() > limit.value) {
+    throw core::InputError(source_name, 0, "",
+                           fmt::format("the YAML document is too large: {} bytes; {}",
+                                       text.size(), DescribeLimit(limit)));
+  }
   std::vector<YAML::Node> documents;
   try {
     RejectInputsThatHangTheParser(text, source_name);
