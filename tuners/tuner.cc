@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <stdexcept>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -162,7 +165,11 @@ class Search {
     } catch (const Interrupted&) {
       stop_reason_ = "interrupted";
     }
-    if (history_ != nullptr) std::fclose(history_);
+    if (history_ != nullptr && std::fclose(history_) != 0) {
+      history_ = nullptr;
+      throw std::runtime_error(fmt::format("{}: cannot write the tuning history: closing failed: {}",
+                                           options_.history_path, std::strerror(errno)));
+    }
     history_ = nullptr;
     Progress(true);
     result.search_seconds = Seconds();
@@ -213,9 +220,16 @@ class Search {
     return std::chrono::duration<double>(Clock::now() - start_).count();
   }
 
+  // Every write and flush is checked: a checkpoint that silently is not there (--history
+  // /dev/full, a full disk) is a failure (exit 1) naming the file, not a success.
   void WriteHistory(const std::string& line) {
-    std::fputs(line.c_str(), history_);
-    std::fflush(history_);
+    if (std::fputs(line.c_str(), history_) == EOF || std::fflush(history_) != 0) {
+      const int error = errno;
+      std::fclose(history_);
+      history_ = nullptr;
+      throw std::runtime_error(fmt::format("{}: cannot write the tuning history: {}",
+                                           options_.history_path, std::strerror(error)));
+    }
   }
 
   const PointRecord* BestFeasible() const {

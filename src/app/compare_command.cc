@@ -20,6 +20,7 @@
 
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/compare_file.h"
@@ -215,8 +216,21 @@ int RunCompare(const CompareArguments& args) {
                                          gains.back().controller.num_joints()));
     }
   }
-  PrepareOutputDirectory(args.out, "--out");
   const fs::path out(args.out);
+  {
+    std::vector<NamedPath> inputs = {{"--config", args.config}, {"compare.plant", config.plant_path},
+                                     {"compare.scenario", config.scenario_path}};
+    std::vector<NamedPath> files, trees;
+    for (const char* name : {"table3.md", "table4.md", "effort.md", "step.md", "sweep.md", "compare.json"}) {
+      files.push_back({"--out", (out / name).string()});
+    }
+    for (const io::CompareRun& run : config.controllers) {
+      inputs.push_back({"compare.controllers.gains", run.gains_path});
+      trees.push_back({"--out", (out / run.name).string()});
+    }
+    CheckNoPathCollisions(inputs, files, trees);
+  }
+  PrepareOutputDirectory(args.out, "--out");
 
   std::vector<double> values = {0.0};
   if (config.sweep) values = config.sweep->values;

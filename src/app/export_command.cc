@@ -12,6 +12,7 @@
 
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
@@ -83,6 +84,8 @@ int RunExport(const ExportArguments& args) {
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
   // A bad --out is exit 2 before the verification runs (and before a refusal, exit 3).
   CheckOutputFile(args.out, "--out");
+  CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
+                        {{"--out", args.out}});
   std::string how;
   const std::string refusal = Refusal(args, gains, &how);
   if (!refusal.empty()) {

@@ -40,6 +40,7 @@
 #include "src/app/commands.h"
 #include "src/app/identify_outcome.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/plant_file.h"
@@ -77,6 +78,13 @@ void PrepareOutputFile(const std::string& path, const std::string& option) {
   PrepareOutputDirectory(parent.empty() ? "." : parent.string(), option);
 }
 
+// The validation trace of `log` in the --report directory.
+std::string ReportPath(const std::string& report, const std::string& log) {
+  return (std::filesystem::path(report) /
+          (std::filesystem::path(log).stem().string() + "_validation.csv"))
+      .string();
+}
+
 int RunIdentify(const IdentifyArguments& args) {
   identification::IdentifyOptions options;
   options.model = args.model == "rig" ? identification::ModelKind::kRig
@@ -86,6 +94,18 @@ int RunIdentify(const IdentifyArguments& args) {
   if (!args.spec.empty()) options.spec_path = args.spec;
   if (args.gear_ratio > 0.0) options.gear_ratio = args.gear_ratio;
   if (!args.method.empty()) options.output_error = args.method == "output_error";
+  {
+    std::vector<NamedPath> inputs = {{"--spec", args.spec}};
+    for (const std::string& log : args.logs) inputs.push_back({"--log", log});
+    for (const std::string& log : args.validate) inputs.push_back({"--validate", log});
+    std::vector<NamedPath> outputs = {{"--out", args.out}};
+    if (!args.report.empty()) {
+      for (const std::string& log : args.validate.empty() ? args.logs : args.validate) {
+        outputs.push_back({"--report", ReportPath(args.report, log)});
+      }
+    }
+    CheckNoPathCollisions(inputs, outputs);
+  }
   PrepareOutputFile(args.out, "--out");
   if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");
 
@@ -116,10 +136,9 @@ int RunIdentify(const IdentifyArguments& args) {
   if (!args.report.empty()) {
     const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
     for (const auto& v : shown) {
-      const std::filesystem::path path = std::filesystem::path(args.report) /
-          (std::filesystem::path(v.source).stem().string() + "_validation.csv");
-      io::WriteFileAtomically(path.string(), identification::ValidationCsv(v));
-      fmt::print("wrote {}\n", path.string());
+      const std::string path = ReportPath(args.report, v.source);
+      io::WriteFileAtomically(path, identification::ValidationCsv(v));
+      fmt::print("wrote {}\n", path);
     }
   }
   fmt::print("wrote {} ({:.2f} s)\n", args.out, result.seconds);

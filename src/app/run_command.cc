@@ -37,6 +37,7 @@
 
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/app/pipeline_config.h"
 #include "src/app/pipeline_stages.h"
 #include "src/core/check.h"
@@ -158,6 +159,16 @@ int RunPipeline(const RunArguments& args) {
   const PipelineConfig config = LoadPipelineConfig(args.pipeline);
   const std::string out_dir =
       args.out.empty() ? (fs::path("runs") / fs::path(args.pipeline).stem()).string() : args.out;
+  {
+    std::vector<NamedPath> inputs = {{"pipeline", args.pipeline}, {"pipeline.identify.spec", config.spec},
+                                     {"pipeline.tune.problem", config.tune_problem},
+                                     {"pipeline.verify.problem", config.verify_problem}};
+    for (const std::string& log : config.logs) inputs.push_back({"pipeline.identify.logs", log});
+    for (const std::string& log : config.validation_logs) {
+      inputs.push_back({"pipeline.identify.validate", log});
+    }
+    CheckNoPathCollisions(inputs, {}, {{"--out", out_dir}});
+  }
   PrepareOutputDirectory(out_dir, "--out");
   const fs::path out(out_dir);
   PipelineSettings settings;

@@ -14,6 +14,7 @@
 
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/metrics_json.h"
@@ -82,6 +83,9 @@ int RunSimulate(const SimulateArguments& args) {
                              "sampled mode needs --sample-time or a sample_time in the gains file");
     }
   }
+  const std::filesystem::path out(args.out);
+  CheckNoPathCollisions({{"--plant", args.plant}, {"--gains", args.gains}, {"--scenario", args.scenario}},
+                        {{"--out", (out / "trace.csv").string()}, {"--out", (out / "metrics.json").string()}});
   PrepareOutputDirectory(args.out, "--out");
 
   const simulation::SimulationResult result =
@@ -92,7 +96,6 @@ int RunSimulate(const SimulateArguments& args) {
   const metrics::TraceMetrics metrics = metrics::ComputeTraceMetrics(
       result.trace, metric_options, controllers::ControllerTypeName(gains.controller.type),
       scenario.name, simulation::StatusName(result.status));
-  const std::filesystem::path out(args.out);
   io::WriteTraceCsv((out / "trace.csv").string(), result.trace);
   io::WriteMetricsJson((out / "metrics.json").string(), metrics);
 

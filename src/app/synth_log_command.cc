@@ -12,6 +12,7 @@
 #include "identification/synthetic_log.h"
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/plant_file.h"
@@ -35,6 +36,7 @@ int RunSynthLog(const SynthLogArguments& args) {
   const identification::ExcitationSpec excitation =
       identification::LoadExcitationSpec(args.excitation);
   CheckOutputFile(args.out, "--out");  // before the simulation, not after it
+  CheckNoPathCollisions({{"--plant", args.plant}, {"--excitation", args.excitation}}, {{"--out", args.out}});
   const std::string header = fmt::format(
       "ninatune synth-log --plant {} --excitation {} --seed {}", args.plant, args.excitation, args.seed);
   io::WriteFileAtomically(args.out,

@@ -16,11 +16,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
 #include "src/app/interrupt.h"
 #include "src/app/output_directory.h"
+#include "src/app/output_lock.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tuners/batch_evaluator.h"
@@ -39,6 +42,7 @@ struct TuneArguments {
   bool has_seed = false;
   int max_evals = 0;
   bool resume = false;
+  bool force = false;
   bool quiet = false;
 };
 
@@ -105,6 +109,19 @@ int RunTune(const TuneArguments& args) {
   if (args.max_evals > 0) options.max_evals = args.max_evals;
   options.history_path = args.history.empty() ? args.out + ".history.jsonl" : args.history;
   options.resume = args.resume;
+  CheckNoPathCollisions({{"--problem", args.problem}, {"--plant", args.plant}},
+                        {{"--out", args.out}, {"--history", options.history_path}});
+  // One tune per output at a time; the lock covers the gains file and its history.
+  std::optional<OutputLock> lock;
+  if (IsOutputProcess()) lock.emplace(args.out, "--out");
+  std::error_code ec;
+  if (!args.resume && !args.force && std::filesystem::file_size(options.history_path, ec) > 0 && !ec) {
+    throw core::InputError(
+        options.history_path, 0, "--history",
+        "the history of an earlier run exists and a new run would truncate it; pass --resume to "
+        "continue that run, --force to start over (the old history is lost), or another "
+        "--history");
+  }
   options.progress_stream = args.quiet || !IsOutputProcess() ? nullptr : stderr;
   const auto evaluator = MakeEvaluator(args.threads);
   options.write_history = IsOutputProcess();
@@ -171,6 +188,7 @@ CommandRunner RegisterTune(CLI::App& app) {
   cmd->add_option("--history", args->history,
                   "JSON-lines history and checkpoint (default: <out>.history.jsonl)");
   cmd->add_flag("--resume", args->resume, "Replay the history, then continue");
+  cmd->add_flag("--force", args->force, "Start over even if the history of an earlier run exists");
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
   return [args] { return RunTune(*args); };
 }

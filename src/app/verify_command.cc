@@ -31,6 +31,7 @@
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
@@ -154,6 +155,8 @@ int RunVerify(const VerifyArguments& args) {
   }
   // Bad input (no covariance, no directory for the report) is reported before any simulation.
   if (!args.json.empty()) CheckOutputFile(args.json, "--json");
+  CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
+                        {{"--json", args.json}});
   std::optional<tuners::PlantSampler> sampler;
   if (args.samples > 0) sampler.emplace(io::LoadPlantFile(args.plant), args.plant, args.seed);
   const auto evaluator = MakeEvaluator(args.threads);

@@ -1,0 +1,109 @@
+#include "src/app/path_collision.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "src/core/input_error.h"
+#include "src/io/text_file.h"
+
+namespace ninatune::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A path as the file system sees it: the inode when the file exists, else the resolved
+// parent directory plus the name.
+struct Resolved {
+  NamedPath named;
+  std::optional<io::FileIdentity> identity;
+  std::string resolved;
+};
+
+std::string ResolveMissing(const std::string& path) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  const fs::path parent = fs::weakly_canonical(absolute.parent_path(), ec);
+  return (ec ? absolute.lexically_normal() : parent / absolute.filename()).string();
+}
+
+Resolved Resolve(const NamedPath& named) {
+  Resolved r{named, io::IdentifyFile(named.path), ""};
+  r.resolved = r.identity ? r.identity->resolved : ResolveMissing(named.path);
+  return r;
+}
+
+bool SameFile(const Resolved& a, const Resolved& b) {
+  if (a.identity && b.identity) {
+    return a.identity->device == b.identity->device && a.identity->inode == b.identity->inode;
+  }
+  return a.resolved == b.resolved;
+}
+
+bool Under(const std::string& path, const std::string& dir) {
+  const fs::path p(path);
+  const fs::path d(dir);
+  auto pi = p.begin();
+  for (auto di = d.begin(); di != d.end(); ++di, ++pi) {
+    if (di->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *di) return false;
+  }
+  return pi != p.end();
+}
+
+std::string Name(const NamedPath& p) {
+  return p.option.empty() ? fmt::format("'{}'", p.path) : fmt::format("{} '{}'", p.option, p.path);
+}
+
+}  // namespace
+
+void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
+                           const std::vector<NamedPath>& outputs,
+                           const std::vector<NamedPath>& output_trees) {
+  std::vector<Resolved> in;
+  for (const NamedPath& p : inputs) {
+    if (!p.path.empty()) in.push_back(Resolve(p));
+  }
+  for (const io::FileIdentity& f : io::FilesRead()) {
+    in.push_back({{"an input file", f.resolved}, f, f.resolved});
+  }
+  std::vector<Resolved> out;
+  for (const NamedPath& p : outputs) {
+    if (p.path.empty()) continue;
+    const Resolved o = Resolve(p);
+    for (const Resolved& i : in) {
+      if (SameFile(o, i)) {
+        throw core::InputError(
+            p.path, 0, p.option,
+            fmt::format("the output is the same file as the input {}; writing it would destroy "
+                        "the input (choose another output path)",
+                        Name(i.named)));
+      }
+    }
+    for (const Resolved& other : out) {
+      if (SameFile(o, other)) {
+        throw core::InputError(p.path, 0, p.option,
+                               fmt::format("the output is the same file as the output {}; one "
+                                           "would overwrite the other",
+                                           Name(other.named)));
+      }
+    }
+    out.push_back(o);
+  }
+  for (const NamedPath& tree : output_trees) {
+    if (tree.path.empty()) continue;
+    const std::string dir = Resolve(tree).resolved;
+    for (const Resolved& i : in) {
+      if (Under(i.resolved, dir)) {
+        throw core::InputError(
+            tree.path, 0, tree.option,
+            fmt::format("the input {} lies inside the output directory '{}', whose files this "
+                        "command rewrites (choose another output directory)",
+                        Name(i.named), dir));
+      }
+    }
+  }
+}
+
+}  // namespace ninatune::app

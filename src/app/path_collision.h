@@ -1,0 +1,31 @@
+// The one path-collision check of the CLI: before any work, every command hands it the files
+// it will write, and it refuses (core::InputError, exit 2) any output that is the same file as
+// one of the command's inputs or as another of its outputs. Without it, `export --gains G
+// --out G`, `tune --history H --out H` or `verify --gains G --json G` overwrote the input.
+//
+// "The same file" is decided by the file system, not by the strings: two existing paths are
+// the same file when they have the same device and inode (hard links, symbolic links,
+// `./a/../g.yaml`); an output that does not exist yet is compared by its resolved parent
+// directory plus its name. The inputs are the ones named (options, files a config names) plus
+// every file the command has read so far (io::FilesRead), so a plant named inside a tuning
+// problem is protected as well as one given on the command line.
+//
+// A directory output (`run --out D`) protects its whole tree: no input may lie under it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ninatune::app {
+
+struct NamedPath {
+  std::string option;  // "--out", "--history", "tuning.plant", ...
+  std::string path;
+};
+
+// Throws core::InputError naming both options and paths at the first collision.
+void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
+                           const std::vector<NamedPath>& outputs,
+                           const std::vector<NamedPath>& output_trees = {});
+
+}  // namespace ninatune::app
