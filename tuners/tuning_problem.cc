@@ -8,6 +8,7 @@
 #include <set>
 
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/scenario_file.h"
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
@@ -208,6 +209,23 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
       // half the run.
       if (ts.scenario.steady_state_start >= *d) ts.scenario.steady_state_start = 0.5 * *d;
       if (ts.scenario.estimation_steady_start >= *d) ts.scenario.estimation_steady_start = 0.5 * *d;
+    }
+    // The scenario's time grid against the (possibly shortened) duration and T_c: a T_c
+    // longer than the run gave objective 0 and `holds: true` from no controller update.
+    const YamlNode& span_node = s.Has("duration") ? s.Get("duration") : s.Get("file");
+    if (const std::string problem =
+            core::PeriodProblem(ts.scenario.output_period, ts.scenario.duration,
+                                core::GridKind::kSamples, "output period");
+        !problem.empty()) {
+      span_node.Fail(problem);
+    }
+    if (p.sample_time) {
+      if (const std::string problem = core::PeriodProblem(*p.sample_time, ts.scenario.duration,
+                                                          core::GridKind::kSteps, "sample time");
+          !problem.empty()) {
+        t.Get("sample_time").Fail(fmt::format("scenario {} ({} s): {}", s.key_path(),
+                                              io::FormatDouble(ts.scenario.duration), problem));
+      }
     }
     ts.scenario.perturbation.load_scale =
         s.GetDoubleOr("load_scale", ts.scenario.perturbation.load_scale, NumberRule::Positive());

@@ -22,6 +22,7 @@
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
 #include "src/io/compare_file.h"
 #include "src/io/gains_file.h"
@@ -206,6 +207,22 @@ int RunCompare(const CompareArguments& args) {
   const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, config.plant_path);
   const simulation::Scenario scenario = io::LoadScenarioFile(config.scenario_path);
   io::CheckScenarioFitsPlant(scenario, plant, config.scenario_path);
+  // The time grid against the scenario (core/time_grid.h), before any simulation.
+  if (config.options.mode == simulation::ControlMode::kSampled) {
+    if (const std::string p = core::PeriodProblem(config.options.sample_time, scenario.duration,
+                                                  core::GridKind::kSteps, "sample time");
+        !p.empty()) {
+      throw core::InputError(args.config, 0, "compare.sample_time", p);
+    }
+  }
+  if (config.options.integrator.kind == simulation::IntegratorKind::kRk4) {
+    if (const std::string p = core::PeriodProblem(config.options.integrator.rk4_step,
+                                                  scenario.duration, core::GridKind::kSteps,
+                                                  "RK4 step");
+        !p.empty()) {
+      throw core::InputError(args.config, 0, "compare.integrator.rk4_step", p);
+    }
+  }
   const int joints = models::NumJoints(plant);
   std::vector<io::GainsFile> gains;
   for (const io::CompareRun& run : config.controllers) {

@@ -10,10 +10,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
 #include "src/io/text_file.h"
@@ -27,6 +29,23 @@ namespace ninatune::app {
 namespace {
 
 constexpr int kExitRefused = 3;
+
+// --sample-time (else the gains' sample_time) against every scenario of the set
+// (core/time_grid.h): a T_c longer than a run gives no controller update and an empty "ok".
+void CheckSampleTimeFits(const tuners::TuningProblem& problem, double flag,
+                         const io::GainsFile& gains) {
+  const std::optional<double> tc =
+      flag > 0.0 ? std::optional<double>(flag) : gains.controller.sample_time;
+  if (!tc) return;
+  for (const tuners::TuningScenario& s : problem.scenarios) {
+    if (const std::string p =
+            core::PeriodProblem(*tc, s.scenario.duration, core::GridKind::kSteps, "sample time");
+        !p.empty()) {
+      throw core::InputError("", 0, flag > 0.0 ? "--sample-time" : "controller.sample_time",
+                             fmt::format("scenario {} ({:g} s): {}", s.name, s.scenario.duration, p));
+    }
+  }
+}
 
 struct ExportArguments {
   std::string gains, format, out, plant, problem;
@@ -51,6 +70,7 @@ std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std
     const tuners::TuningProblem problem =
         args.problem.empty() ? tuners::DefaultVerificationProblem(args.plant, gains)
                              : tuners::LoadTuningProblem(args.problem, args.plant);
+  CheckSampleTimeFits(problem, args.sample_time, gains);
     const auto evaluator = tuners::MakeOpenMpEvaluator(0);
     std::optional<double> tc;
     if (args.sample_time > 0.0) tc = args.sample_time;
@@ -126,7 +146,7 @@ CommandRunner RegisterExport(CLI::App& app) {
   cmd->add_option("--plant", args->plant, "Verify against this plant now (else: stability block)");
   cmd->add_option("--problem", args->problem, "With --plant: the scenario set to verify on");
   cmd->add_option("--sample-time", args->sample_time, "With --plant: deployment period T_c, s")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive());
   return [args] { return RunExport(*args); };
 }
 

@@ -37,6 +37,7 @@
 #include <optional>
 
 #include "identification/identify.h"
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/identify_outcome.h"
 #include "src/app/output_directory.h"
@@ -155,7 +156,7 @@ CommandRunner RegisterIdentify(CLI::App& app) {
   cmd->add_option("--validate", args->validate, "Held-out validation log (CSV); repeatable");
   cmd->add_option("--spec", args->spec, "Experiment spec (YAML)");
   cmd->add_option("--gear-ratio", args->gear_ratio, "Gear ratio eta (if not in logs or spec)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive());
   cmd->add_option("--method", args->method, "output_error or equation_error (default: the spec's)")
       ->check(CLI::IsMember({"output_error", "equation_error"}));
   cmd->add_option("--out", args->out, "Plant file to write (YAML)")->required();

@@ -12,10 +12,12 @@
 #include <filesystem>
 #include <numbers>
 
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/gains_file.h"
 #include "src/io/metrics_json.h"
 #include "src/io/plant_file.h"
@@ -83,6 +85,22 @@ int RunSimulate(const SimulateArguments& args) {
                              "sampled mode needs --sample-time or a sample_time in the gains file");
     }
   }
+  // The time grid of this run (core/time_grid.h), before any work.
+  if (options.mode == simulation::ControlMode::kSampled) {
+    const std::string where = args.sample_time > 0.0 ? "--sample-time" : "controller.sample_time";
+    if (const std::string p = core::PeriodProblem(options.sample_time, scenario.duration,
+                                                  core::GridKind::kSteps, "sample time");
+        !p.empty()) {
+      throw core::InputError(args.sample_time > 0.0 ? "" : args.gains, 0, where, p);
+    }
+  }
+  if (options.integrator.kind == simulation::IntegratorKind::kRk4) {
+    if (const std::string p = core::PeriodProblem(options.integrator.rk4_step, scenario.duration,
+                                                  core::GridKind::kSteps, "RK4 step");
+        !p.empty()) {
+      throw core::InputError("", 0, "--rk4-step", p);
+    }
+  }
   const std::filesystem::path out(args.out);
   CheckNoPathCollisions({{"--plant", args.plant}, {"--gains", args.gains}, {"--scenario", args.scenario}},
                         {{"--out", (out / "trace.csv").string()}, {"--out", (out / "metrics.json").string()}});
@@ -130,7 +148,7 @@ CommandRunner RegisterSimulate(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sample-time", args->sample_time,
                   "Controller period T_c in s (sampled mode; default: the gains file's)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive());
   cmd->add_option("--integrator", args->integrator, "cvode or rk4")
       ->check(CLI::IsMember({"cvode", "rk4"}))
       ->capture_default_str();
@@ -139,16 +157,16 @@ CommandRunner RegisterSimulate(CLI::App& app) {
       ->check(CLI::IsMember({"difference", "analytic"}))
       ->capture_default_str();
   cmd->add_option("--rk4-step", args->rk4_step, "RK4 step in s")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive())
       ->capture_default_str();
   cmd->add_option("--rtol", args->relative_tolerance, "CVODE relative tolerance")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive())
       ->capture_default_str();
   cmd->add_option("--atol", args->absolute_tolerance, "CVODE absolute tolerance")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive())
       ->capture_default_str();
   cmd->add_option("--budget", args->budget, "Wall-clock budget in s (0: none)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(FiniteNonNegative())
       ->capture_default_str();
   return [args] { return RunSimulate(*args); };
 }

@@ -14,6 +14,7 @@
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
 #include "src/io/plant_file.h"
 
@@ -35,6 +36,12 @@ int RunSynthLog(const SynthLogArguments& args) {
   }
   const identification::ExcitationSpec excitation =
       identification::LoadExcitationSpec(args.excitation);
+  // The log's time grid (core/time_grid.h): a 1e9 s excitation ran until killed.
+  if (const std::string p = core::PeriodProblem(excitation.sample_time, excitation.duration,
+                                                core::GridKind::kSamples, "sampling time");
+      !p.empty()) {
+    throw core::InputError(args.excitation, 0, "excitation.sample_time", p);
+  }
   CheckOutputFile(args.out, "--out");  // before the simulation, not after it
   CheckNoPathCollisions({{"--plant", args.plant}, {"--excitation", args.excitation}}, {{"--out", args.out}});
   const std::string header = fmt::format(

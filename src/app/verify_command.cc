@@ -26,13 +26,16 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
 #include "src/io/plant_file.h"
@@ -46,6 +49,36 @@ namespace {
 
 constexpr int kExitBoundViolated = 3;
 constexpr int kFailingSamplesPrinted = 20;  // the rest are in the --json report
+
+// --sample-time (else the gains' sample_time) against every scenario of the set
+// (core/time_grid.h): a T_c longer than a run gives no controller update and an empty "ok".
+void CheckSampleTimeFits(const tuners::TuningProblem& problem, double flag,
+                         const io::GainsFile& gains) {
+  const std::optional<double> tc =
+      flag > 0.0 ? std::optional<double>(flag) : gains.controller.sample_time;
+  if (!tc) return;
+  for (const tuners::TuningScenario& s : problem.scenarios) {
+    if (const std::string p =
+            core::PeriodProblem(*tc, s.scenario.duration, core::GridKind::kSteps, "sample time");
+        !p.empty()) {
+      throw core::InputError("", 0, flag > 0.0 ? "--sample-time" : "controller.sample_time",
+                             fmt::format("scenario {} ({:g} s): {}", s.name, s.scenario.duration, p));
+    }
+  }
+}
+
+// The largest --samples: 100,000 (a verdict each), or NINATUNE_MAX_MC_SAMPLES.
+double MaxMonteCarloSamples() {
+  const char* text = std::getenv("NINATUNE_MAX_MC_SAMPLES");
+  if (text == nullptr || *text == '\0') return 1e5;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (*end != '\0' || !(value >= 1.0)) {
+    throw core::InputError("", 0, "NINATUNE_MAX_MC_SAMPLES",
+                           fmt::format("expected a number >= 1, found '{}'", text));
+  }
+  return value;
+}
 
 struct VerifyArguments {
   std::string plant, gains, problem, json;
@@ -137,6 +170,7 @@ int RunVerify(const VerifyArguments& args) {
                                        args.plant, models::NumJoints(problem.plant),
                                        gains.controller.num_joints()));
   }
+  CheckSampleTimeFits(problem, args.sample_time, gains);
   // A stability block that no longer describes the gains (edited by hand after tune) fails
   // verification: the file would otherwise carry margins its gains do not have.
   std::vector<std::string> block_reasons;
@@ -157,6 +191,14 @@ int RunVerify(const VerifyArguments& args) {
   if (!args.json.empty()) CheckOutputFile(args.json, "--json");
   CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
                         {{"--json", args.json}});
+  // Each sample is a full verification (its verdict kept for the report): 10^9 of them ended
+  // in std::bad_alloc. Checked before anything is allocated.
+  if (const double limit = MaxMonteCarloSamples(); args.samples > limit) {
+    throw core::InputError("", 0, "--samples",
+                           fmt::format("{} samples is above the limit of {:.0f} (set "
+                                       "NINATUNE_MAX_MC_SAMPLES=<count> to raise it)",
+                                       args.samples, limit));
+  }
   std::optional<tuners::PlantSampler> sampler;
   if (args.samples > 0) sampler.emplace(io::LoadPlantFile(args.plant), args.plant, args.seed);
   const auto evaluator = MakeEvaluator(args.threads);
@@ -232,7 +274,7 @@ CommandRunner RegisterVerify(CLI::App& app) {
   cmd->add_option("--gains", args->gains, "Gains file (YAML)")->required();
   cmd->add_option("--problem", args->problem, "Tuning problem whose scenario set to use");
   cmd->add_option("--sample-time", args->sample_time, "Deployment period T_c, s")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive());
   CLI::Option* samples =
       cmd->add_option("--samples", args->samples,
                       "Monte Carlo: also verify M plants drawn from the plant file's covariance")

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
 #include "src/io/reference_csv.h"
 #include "src/io/yaml_reader.h"
@@ -164,8 +165,16 @@ Scenario ReadScenario(const YamlNode& root) {
   s.duration = node.GetDouble("duration", kPositive);
   const NumberRule within = NumberRule::Between(0.0, s.duration);
   if (const auto period = node.Find("output_period")) {
-    s.output_period =
-        period->AsDouble(NumberRule{NumberRule::Sign::kPositive, std::nullopt, s.duration});
+    s.output_period = period->AsDouble(kPositive);
+    if (const std::string problem = core::PeriodProblem(s.output_period, s.duration,
+                                                        core::GridKind::kSamples, "output period");
+        !problem.empty()) {
+      period->Fail(problem);
+    }
+  } else if (const std::string problem = core::PeriodProblem(
+                 s.output_period, s.duration, core::GridKind::kSamples, "output period");
+             !problem.empty()) {
+    node.Get("duration").Fail(problem + " (the default output_period)");
   }
   s.steady_state_start = node.GetDoubleOr("steady_state_start", s.steady_state_start, within);
   s.estimation_steady_start =

@@ -1,0 +1,38 @@
+// Validators of numeric command-line flags. CLI11's PositiveNumber lets `nan` through (NaN <= 0
+// is false), after which `--sample-time nan` was silently ignored; these reject every
+// non-finite value (nan, inf, 1e999) with the flag's name (exit 2).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace ninatune::app {
+
+namespace cli_checks_detail {
+inline CLI::Validator FiniteNumber(bool zero_allowed) {
+  return CLI::Validator(
+      [zero_allowed](std::string& value) -> std::string {
+        double number = 0.0;
+        const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
+        if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(number)) {
+          return "expected a finite number, found '" + value + "'";
+        }
+        if (number < 0.0 || (!zero_allowed && number == 0.0)) {
+          return std::string("expected a number ") + (zero_allowed ? ">= 0" : "> 0") +
+                 ", found " + value;
+        }
+        return std::string();
+      },
+      zero_allowed ? "FINITE >= 0" : "FINITE > 0");
+}
+}  // namespace cli_checks_detail
+
+// A finite number > 0 (periods, steps, tolerances, ratios).
+inline CLI::Validator FinitePositive() { return cli_checks_detail::FiniteNumber(false); }
+// A finite number >= 0 (a budget where 0 means none).
+inline CLI::Validator FiniteNonNegative() { return cli_checks_detail::FiniteNumber(true); }
+
+}  // namespace ninatune::app
