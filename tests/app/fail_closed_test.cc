@@ -1,0 +1,360 @@
+// Fail closed (issue 16): well-formed but wrong inputs, colliding paths, degenerate numbers,
+// resource limits and write errors, through the real executable. Every case checks the exit
+// code, what the message names, and that no input was modified and no output claimed.
+#include <gtest/gtest.h>
+#include <sys/file.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "src/io/gains_file.h"
+#include "tests/app/cli_runner.h"
+#include "tests/file_text.h"
+#include "tuners/stability_block.h"
+
+namespace ninatune {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::FreshDirectory;
+using testing::ReadAll;
+using testing::RunCommand;
+using testing::RunNinatune;
+using testing::SourcePath;
+
+std::string Q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+void Write(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// `text` with the first `from` replaced by `to` (which must be there).
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+const std::string kRigTuned = SourcePath("configs/gains/rig_tuned.yaml");
+const std::string kRigPlant = SourcePath("configs/plants/rig_2kg.yaml");
+const std::string kArm = SourcePath("configs/plants/two_link_table1.yaml");
+const std::string kTable2 = SourcePath("configs/gains/two_link_table2.yaml");
+const std::string kSinusoid = SourcePath("configs/scenarios/section6_sinusoid.yaml");
+const std::string kLoadK = "K: 4.8945691392724555, A: 7.735228744673825e-07";
+
+// A tiny continuous tuning problem on the two-link arm (a few evaluations, 1 s runs).
+std::string TinyProblem(const std::string& extra = "", double duration = 1.0) {
+  return "tuning:\n  plant: " + kArm + "\n  start_gains: " + kTable2 +
+         "\n  mode: continuous\n" + extra +
+         "  free:\n    - {gain: K, subsystems: [load_1, load_2], bounds: [1, 50]}\n"
+         "  scenarios:\n    - {file: " + kSinusoid + ", duration: " + std::to_string(duration) +
+         "}\n  objective:\n    terms: {itae: {weight: 1, scale: 0.01}}\n"
+         "  search: {seed: 3, max_evals: 3, lhs_points: 1, global: {evals: 1, population: 4}, "
+         "local: {evals: 1, starts: 1}}\n";
+}
+
+// --- class 1: the stability block is bound to its gains ----------------------------------
+
+TEST(FailClosedStabilityTest, ShippedTunedGainsCarryABoundBlock) {
+  for (const std::string name : {"rig_tuned", "two_link_tuned"}) {
+    const io::GainsFile g = io::LoadGainsFile(SourcePath("configs/gains/" + name + ".yaml"));
+    const tuners::StabilityBlockCheck c = tuners::CheckStabilityBlock(g, name);
+    EXPECT_TRUE(c.Valid()) << name << (c.changes.empty() ? "" : c.changes[0])
+                           << (c.violations.empty() ? "" : c.violations[0]);
+  }
+}
+
+TEST(FailClosedStabilityTest, KLoweredByHandIsRefusedNamingTheGainAndBothValues) {
+  const fs::path dir = FreshDirectory("stale_k");
+  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), kLoadK, "K: 1e-6, A: 7.735228744673825e-07"));
+  const auto r = RunNinatune("export --gains " + Q(dir / "g.yaml") + " --format c-header --out " +
+                             Q(dir / "g.h"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("load_1.K: 4.8945691392724555 in the stability block, 1e-06 in the file"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Theorem 2 (37) fails"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "g.h"));
+  // --force exports, and says so.
+  const auto forced = RunNinatune("export --gains " + Q(dir / "g.yaml") +
+                                  " --format json --out " + Q(dir / "g.json") + " --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_NE(ReadAll(dir / "g.json").find("(forced)"), std::string::npos);
+}
+
+TEST(FailClosedStabilityTest, BRaisedToDblMaxIsRefusedThoughTheInequalityWouldHold) {
+  const fs::path dir = FreshDirectory("stale_b");
+  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), "B: 455.70574156345236, Lambda",
+                                "B: 1.7976931348623157e308, Lambda"));
+  const auto r = RunNinatune("export --gains " + Q(dir / "g.yaml") + " --format yaml --out " +
+                             Q(dir / "out.yaml"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("load_1.B: 455.70574156345236 in the stability block, "
+                          "1.7976931348623157e+308 in the file"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("gains_hash"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out.yaml"));
+}
+
+TEST(FailClosedStabilityTest, BlockWithoutHashOrWithAChangedLimitIsRefused) {
+  const fs::path dir = FreshDirectory("stale_hash");
+  const std::string text = ReadAll(kRigTuned);
+  Write(dir / "nohash.yaml", Replace(text, "  gains_hash: 'b93abb618e305376'\n", ""));
+  auto r = RunNinatune("export --gains " + Q(dir / "nohash.yaml") + " --format json --out " +
+                       Q(dir / "a.json"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("no gains_hash"), std::string::npos) << r.output;
+  // A changed torque limit is no gain of a subsystem; the hash still catches it.
+  Write(dir / "limit.yaml", Replace(text, "torque_limit: {motor: 6}", "torque_limit: {motor: 600}"));
+  r = RunNinatune("export --gains " + Q(dir / "limit.yaml") + " --format json --out " +
+                  Q(dir / "b.json"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("torque_limit"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "a.json") || fs::exists(dir / "b.json"));
+}
+
+TEST(FailClosedStabilityTest, VerifyFailsOnAStaleBlockEvenWhenTheFreshCheckHolds) {
+  const fs::path dir = FreshDirectory("stale_verify");
+  // K raised: the gains themselves are still safe, but the block no longer describes them.
+  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), kLoadK, "K: 5, A: 7.735228744673825e-07"));
+  const auto r = RunNinatune("verify --plant " + kRigPlant + " --gains " + Q(dir / "g.yaml") +
+                             " --json " + Q(dir / "v.json") + " --threads 2");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("is stale: changed load_1.K: 4.8945691392724555 in the stability block, 5 "
+                          "in the file"),
+            std::string::npos) << r.output;
+  EXPECT_NE(ReadAll(dir / "v.json").find("\"holds\":false"), std::string::npos);
+}
+
+TEST(FailClosedStabilityTest, TuneWritesABlockThatExportAcceptsAndReadsBack) {
+  const fs::path dir = FreshDirectory("tune_bound");
+  Write(dir / "p.yaml", TinyProblem());
+  const auto t = RunNinatune("tune --problem " + Q(dir / "p.yaml") + " --out " +
+                             Q(dir / "g.yaml") + " --quiet --threads 2");
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const io::GainsFile g = io::LoadGainsFile((dir / "g.yaml").string());
+  EXPECT_NE(g.stability_yaml.find("gains_hash"), std::string::npos) << g.stability_yaml;
+  EXPECT_NE(g.stability_yaml.find(tuners::ControllerHash(g.controller)), std::string::npos)
+      << g.stability_yaml;
+  EXPECT_TRUE(tuners::CheckStabilityBlock(g, "g.yaml").Valid());
+  // yaml export -> read back by ninatune's reader -> exported again (the block still binds).
+  auto r = RunNinatune("export --gains " + Q(dir / "g.yaml") + " --format yaml --out " +
+                       Q(dir / "e.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = RunNinatune("export --gains " + Q(dir / "e.yaml") + " --format json --out " +
+                  Q(dir / "e.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// --- class 2: no output is an input ---------------------------------------------------------
+
+struct Collision {
+  std::string arguments;
+  std::vector<fs::path> inputs;  // must keep their bytes
+  std::string message;
+};
+
+TEST(FailClosedPathTest, NoSubcommandWritesOverAnInput) {
+  const fs::path d = FreshDirectory("collide");
+  const std::string log = SourcePath("configs/examples/rig_2kg_estimation.csv");
+  fs::copy_file(log, d / "log.csv");
+  fs::create_hard_link(d / "log.csv", d / "hard.csv");
+  fs::copy_file(kRigPlant, d / "plant.yaml");
+  fs::copy_file(kRigTuned, d / "gains.yaml");
+  fs::create_symlink(d / "gains.yaml", d / "link.yaml");
+  fs::create_directories(d / "sub");
+  Write(d / "problem.yaml", TinyProblem());
+  // A tuning problem whose plant is the --out target (protected though named only inside it).
+  fs::copy_file(kArm, d / "arm.yaml");
+  Write(d / "problem_arm.yaml", Replace(TinyProblem(), kArm, (d / "arm.yaml").string()));
+  fs::create_directories(d / "sim");
+  fs::copy_file(kTable2, d / "sim" / "trace.csv");
+  fs::create_directories(d / "cmp" / "nina");
+  fs::copy_file(kTable2, d / "cmp" / "nina" / "g.yaml");
+  Write(d / "compare.yaml", "compare:\n  name: c\n  plant: " + kArm + "\n  scenario: " + kSinusoid +
+                                "\n  controllers:\n    - {name: nina, gains: cmp/nina/g.yaml}\n");
+  Write(d / "pipe.yaml", "pipeline:\n  identify:\n    model: rig\n    logs: [" +
+                            (d / "log.csv").string() + "]\n  tune:\n    problem: " +
+                            SourcePath("configs/pipeline/rig_tune_quick.yaml") +
+                            "\n  verify: {}\n  export:\n    formats: [yaml]\n");
+  const std::string excitation = SourcePath("configs/excitation/chirp_validation.yaml");
+  const std::vector<Collision> cases = {
+      {"identify --log " + Q(d / "log.csv") + " --out " + Q(d / "log.csv"), {d / "log.csv"}, "--log"},
+      {"identify --log " + Q(d / "log.csv") + " --out " + Q(d / "hard.csv"), {d / "log.csv"}, "--log"},
+      {"synth-log --plant " + Q(d / "plant.yaml") + " --excitation " + excitation + " --out " +
+           Q(d / "sub" / ".." / "plant.yaml"),
+       {d / "plant.yaml"}, "--plant"},
+      {"simulate --plant " + kArm + " --gains " + Q(d / "sim" / "trace.csv") + " --scenario " +
+           kSinusoid + " --out " + Q(d / "sim"),
+       {d / "sim" / "trace.csv"}, "--gains"},
+      {"compare --config " + Q(d / "compare.yaml") + " --out " + Q(d / "cmp") + " --no-figures",
+       {d / "cmp" / "nina" / "g.yaml"}, "inside the output directory"},
+      {"tune --problem " + Q(d / "problem.yaml") + " --out " + Q(d / "problem.yaml"),
+       {d / "problem.yaml"}, "--problem"},
+      {"tune --problem " + Q(d / "problem_arm.yaml") + " --out " + Q(d / "arm.yaml"),
+       {d / "arm.yaml"}, "an input file"},
+      {"tune --problem " + Q(d / "problem.yaml") + " --out " + Q(d / "h.yaml") + " --history " +
+           Q(d / "h.yaml"),
+       {}, "--history"},
+      {"verify --plant " + kRigPlant + " --gains " + Q(d / "gains.yaml") + " --json " +
+           Q(d / "link.yaml"),
+       {d / "gains.yaml"}, "--json"},
+      {"export --gains " + Q(d / "gains.yaml") + " --format yaml --out " + Q(d / "." / "gains.yaml"),
+       {d / "gains.yaml"}, "--out"},
+      {"run " + Q(d / "pipe.yaml") + " --out " + Q(d), {d / "pipe.yaml", d / "log.csv"},
+       "inside the output directory"},
+  };
+  std::map<fs::path, std::string> before;
+  for (const auto& c : cases) {
+    for (const fs::path& p : c.inputs) before[p] = ReadAll(p);
+  }
+  for (const Collision& c : cases) {
+    const auto r = RunNinatune(c.arguments);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+    for (const fs::path& p : c.inputs) EXPECT_EQ(ReadAll(p), before[p]) << p << " changed by " << c.arguments;
+  }
+  EXPECT_FALSE(fs::exists(d / "h.yaml"));
+  EXPECT_FALSE(fs::exists(d / "identify"));
+}
+
+// --- class 3: degenerate durations, periods and steps --------------------------------------
+
+TEST(FailClosedTimeGridTest, DegenerateNumbersAreExitTwoNamingTheKeyOrFlag) {
+  const fs::path d = FreshDirectory("grid");
+  Write(d / "tiny_period.yaml", Replace(ReadAll(kSinusoid), "output_period: 0.001", "output_period: 5e-324"));
+  Write(d / "fine_period.yaml", Replace(ReadAll(kSinusoid), "output_period: 0.001", "output_period: 1e-12"));
+  Write(d / "slow.yaml", TinyProblem("  sample_time: 5\n", 2.0));
+  const std::string sim = "simulate --plant " + kArm + " --gains " + kTable2 + " --out " + Q(d / "o");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {sim + " --scenario " + kSinusoid + " --mode sampled --sample-time nan", "--sample-time"},
+      {sim + " --scenario " + kSinusoid + " --mode sampled --sample-time 1e-300", "NINATUNE_MAX_STEPS"},
+      {sim + " --scenario " + kSinusoid + " --mode sampled --sample-time 100", "shorter than the 10 s"},
+      {sim + " --scenario " + kSinusoid + " --integrator rk4 --rk4-step 1e-300", "'--rk4-step'"},
+      {sim + " --scenario " + kSinusoid + " --budget nan", "--budget"},
+      {sim + " --scenario " + kSinusoid + " --rtol inf", "--rtol"},
+      {sim + " --scenario " + Q(d / "tiny_period.yaml"), "'scenario.output_period'"},
+      {sim + " --scenario " + Q(d / "fine_period.yaml"), "NINATUNE_MAX_SAMPLES"},
+      {"tune --problem " + Q(d / "slow.yaml") + " --out " + Q(d / "g.yaml"), "'tuning.sample_time'"},
+      {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --sample-time 50",
+       "shorter than the 20 s"},
+      {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --samples 1000000000",
+       "NINATUNE_MAX_MC_SAMPLES"},
+  };
+  for (const auto& [arguments, key] : cases) {
+    const auto r = RunNinatune(arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(key), std::string::npos) << arguments << "\n" << r.output;
+    EXPECT_EQ(r.output.find("status ok"), std::string::npos) << arguments;
+  }
+  EXPECT_FALSE(fs::exists(d / "o"));
+  EXPECT_FALSE(fs::exists(d / "g.yaml"));
+}
+
+// --- class 4: limits before allocating; pipes read to the end ------------------------------
+
+TEST(FailClosedLimitTest, YamlAliasBombIsRejectedQuicklyNamingTheLimit) {
+  const fs::path d = FreshDirectory("bomb");
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 9; ++i) {
+    const std::string p = "*a" + std::to_string(i - 1);
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + p;
+    for (int k = 0; k < 8; ++k) bomb += "," + p;
+    bomb += "]\n";
+  }
+  ASSERT_LT(bomb.size(), 600u);
+  Write(d / "bomb.yaml", bomb);
+  // 9^10 nodes once expanded; `timeout` turns a hang into a failure instead of a stuck suite.
+  const auto r = RunCommand("timeout 20 " + std::string(NINATUNE_BINARY) + " simulate --plant " +
+                            Q(d / "bomb.yaml") + " --gains " + kTable2 + " --scenario " +
+                            kSinusoid + " --out " + Q(d / "o"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("NINATUNE_MAX_YAML_NODES"), std::string::npos) << r.output;
+}
+
+TEST(FailClosedLimitTest, FileSizeLimitsAreCheckedBeforeReadingAndNameTheVariable) {
+  const fs::path d = FreshDirectory("size");
+  Write(d / "big.yaml", "# " + std::string(5 << 20, 'x') + "\nplant: 1\n");
+  auto r = RunNinatune("simulate --plant " + Q(d / "big.yaml") + " --gains " + kTable2 +
+                       " --scenario " + kSinusoid + " --out " + Q(d / "o"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("NINATUNE_MAX_YAML_MB"), std::string::npos) << r.output;
+  Write(d / "log.csv", std::string(3 << 20, '#'));
+  r = RunCommand("NINATUNE_MAX_INPUT_MB=2 " + std::string(NINATUNE_BINARY) + " identify --log " +
+                 Q(d / "log.csv") + " --out " + Q(d / "p.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("the limit is 2 MiB (set NINATUNE_MAX_INPUT_MB"), std::string::npos)
+      << r.output;
+  // A pipe has no size: it is read to its end (and bounded the same way).
+  r = RunCommand("cat " + kRigTuned + " | " + std::string(NINATUNE_BINARY) +
+                 " export --gains /dev/stdin --format json --out " + Q(d / "g.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(ReadAll(d / "g.json").find("\"load_1\""), std::string::npos);
+  r = RunCommand("head -c 3000000 /dev/zero | NINATUNE_MAX_YAML_MB=1 " + std::string(NINATUNE_BINARY) +
+                 " export --gains /dev/stdin --format json --out " + Q(d / "z.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("more than 1048576 bytes"), std::string::npos) << r.output;
+}
+
+// --- class 5: write errors -------------------------------------------------------------------
+
+TEST(FailClosedWriteTest, HistoryToDevFullIsExitOneAndNothingClaimsItWasWritten) {
+  const fs::path d = FreshDirectory("full");
+  Write(d / "p.yaml", TinyProblem());
+  const auto r = RunNinatune("tune --problem " + Q(d / "p.yaml") + " --out " + Q(d / "g.yaml") +
+                             " --history /dev/full --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("/dev/full: cannot write the tuning history"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("wrote"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "g.yaml"));
+}
+
+// --- class 8: the weak ones ------------------------------------------------------------------
+
+TEST(FailClosedWeakTest, RerunWithoutResumeKeepsTheHistoryAndASecondTuneIsLockedOut) {
+  const fs::path d = FreshDirectory("rerun");
+  Write(d / "p.yaml", TinyProblem());
+  const std::string tune = "tune --problem " + Q(d / "p.yaml") + " --out " + Q(d / "g.yaml") +
+                           " --quiet --threads 2";
+  ASSERT_EQ(RunNinatune(tune).exit_code, 0);
+  const fs::path history = d / "g.yaml.history.jsonl";
+  const std::string kept = ReadAll(history);
+  auto r = RunNinatune(tune);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadAll(history), kept);
+  EXPECT_EQ(RunNinatune(tune + " --force").exit_code, 0);
+  EXPECT_FALSE(fs::exists(d / "g.yaml.lock"));  // released and removed
+  // Another process holds the lock of this --out: refused, nothing touched.
+  const int fd = ::open((d / "g.yaml.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+  const std::string gains = ReadAll(d / "g.yaml");
+  r = RunNinatune(tune + " --force");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("another ninatune process is writing this output"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(ReadAll(d / "g.yaml"), gains);
+  ::close(fd);
+}
+
+TEST(FailClosedWeakTest, NulBytesInAnInputAreShownEscapedNotCutOff) {
+  const fs::path d = FreshDirectory("nul");
+  std::string log = ReadAll(SourcePath("configs/examples/rig_2kg_estimation.csv"));
+  const std::size_t row = log.find('\n', log.find("\n0") + 1);  // some data row
+  log.insert(row + 1, std::string("1\0002,3,4,5,6\n", 12));
+  Write(d / "nul.csv", log);
+  const auto r = RunNinatune("identify --log " + Q(d / "nul.csv") + " --out " + Q(d / "p.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("\\0"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\0'), std::string::npos);
+  EXPECT_FALSE(fs::exists(d / "p.yaml"));
+}
+
+}  // namespace
+}  // namespace ninatune
