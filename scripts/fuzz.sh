@@ -8,7 +8,7 @@ set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${NINATUNE_FUZZ_BUILD_DIR:-${root}/build-fuzz}"
-targets=(rig_log yaml_loaders experiment_spec)
+targets=(rig_log yaml_loaders experiment_spec scenario tuning_problem export_input)
 
 CC=clang CXX=clang++ cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DNINATUNE_BUILD_FUZZERS=ON -DNINATUNE_BUILD_TESTS=OFF -DNINATUNE_BUILD_BENCHMARKS=OFF >/dev/null

@@ -15,6 +15,7 @@
 #include "identification/identify.h"
 #include "src/app/evaluator.h"
 #include "src/app/identify_outcome.h"
+#include "src/app/interrupt.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
@@ -34,6 +35,9 @@ namespace ninatune::app {
 namespace {
 
 namespace fs = std::filesystem;
+// The saved history of an interrupted tune stage, in the run's directory.
+constexpr const char* kTuneCheckpoint = "tune.checkpoint.jsonl";
+constexpr int kExitInterrupted = 130;
 using tuners::JsonNumber;
 using tuners::JsonString;
 
@@ -381,12 +385,50 @@ int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::
   options.max_evals = c.max_evals;
   options.history_path = Path(work, "history.jsonl");
   options.progress_stream = s.quiet ? nullptr : stderr;
+  // Ctrl-C keeps the finished evaluations: the history is saved beside the stage
+  // directories (the next run clears tune.partial) and the next run resumes from it.
+  const std::string checkpoint = Path(s.out_dir, kTuneCheckpoint);
+  std::error_code ec;
+  if (fs::is_regular_file(checkpoint, ec)) {
+    fs::copy_file(checkpoint, options.history_path, fs::copy_options::overwrite_existing, ec);
+    if (!ec) {
+      options.resume = true;
+      fmt::print("  resuming from the checkpoint {} of an interrupted run\n", checkpoint);
+    }
+  }
+  const InterruptGuard interrupt(fmt::format(
+      "ninatune run: stopping the tune stage; its finished evaluations are kept in {} and the "
+      "next `ninatune run` resumes from them\n",
+      checkpoint));
+  options.stop = interrupt.flag();
   const auto evaluator = MakeEvaluator(s.threads);
   fmt::print("  {} decision variables, {} scenarios, budget {} evaluations, {} thread(s)\n",
              tuners::Dimension(problem), problem.scenarios.size(),
              c.max_evals ? *c.max_evals : problem.search.max_evals, evaluator->threads());
   std::fflush(stdout);
-  const tuners::TuneResult r = tuners::Tune(problem, options, *evaluator);
+  tuners::TuneResult r;
+  try {
+    r = tuners::Tune(problem, options, *evaluator);
+  } catch (const core::InputError& e) {
+    if (!options.resume) throw;
+    // The checkpoint belongs to another problem or seed (the pipeline changed): start over.
+    fmt::print("  the checkpoint does not fit this problem ({}); starting over\n", e.what());
+    fs::remove(checkpoint, ec);
+    fs::remove(options.history_path, ec);
+    options.resume = false;
+    r = tuners::Tune(problem, options, *evaluator);
+  }
+  if (r.status == tuners::TuneStatus::kInterrupted) {
+    fs::copy_file(options.history_path, checkpoint, fs::copy_options::overwrite_existing, ec);
+    if (ec) {
+      throw std::runtime_error(fmt::format("{}: cannot save the tuning checkpoint: {}", checkpoint,
+                                           ec.message()));
+    }
+    fmt::print(stderr, "  tune interrupted ({}); {} evaluations kept in {}\n", r.message,
+               r.evaluations, checkpoint);
+    return kExitInterrupted;
+  }
+  fs::remove(checkpoint, ec);
 
   io::GainsFile gains;
   gains.controller = r.best_controller;

@@ -115,7 +115,9 @@ int RunTune(const TuneArguments& args) {
   std::optional<OutputLock> lock;
   if (IsOutputProcess()) lock.emplace(args.out, "--out");
   std::error_code ec;
-  if (!args.resume && !args.force && std::filesystem::file_size(options.history_path, ec) > 0 && !ec) {
+  // Only the output process writes the history (the others see it appear as it is written).
+  if (IsOutputProcess() && !args.resume && !args.force &&
+      std::filesystem::file_size(options.history_path, ec) > 0 && !ec) {
     throw core::InputError(
         options.history_path, 0, "--history",
         "the history of an earlier run exists and a new run would truncate it; pass --resume to "

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -66,6 +67,24 @@ std::string SpecialFileKind(const std::filesystem::file_status& status) {
   }
 }
 
+// A writer killed by SIGKILL (or a power cut) between creating its temporary file and the
+// rename leaves `.<name>.tmp.XXXXXX` behind. Writes of one file take milliseconds, so such a
+// temporary older than an hour is an orphan: the next write of the same target removes it.
+void RemoveStaleTemporaries(const std::filesystem::path& directory, const std::string& name) {
+  namespace fs = std::filesystem;
+  const std::string prefix = "." + name + ".tmp.";
+  std::error_code ec;
+  const auto now = fs::file_time_type::clock::now();
+  for (fs::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string entry = it->path().filename().string();
+    if (entry.size() != prefix.size() + 6 || entry.compare(0, prefix.size(), prefix) != 0) continue;
+    std::error_code entry_error;
+    if (!it->is_regular_file(entry_error) || entry_error) continue;
+    const auto written = fs::last_write_time(it->path(), entry_error);
+    if (!entry_error && now - written > std::chrono::hours(1)) fs::remove(it->path(), entry_error);
+  }
+}
+
 }  // namespace
 
 void WriteFileAtomically(const std::string& path, std::string_view contents) {
@@ -100,6 +119,7 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
                                        SpecialFileKind(target_status)));
   }
 
+  RemoveStaleTemporaries(directory, target.filename().string());
   const std::string pattern =
       (directory / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
   std::vector<char> name(pattern.begin(), pattern.end());

@@ -6,7 +6,8 @@
 // directory (so the rename stays on one file system), which is flushed with fsync, given the
 // target's permissions (an existing target's mode is kept; a new file gets 0644), renamed over
 // the target (atomic on POSIX), and the directory is fsync'ed so the rename survives a crash.
-// On any failure the temporary file is removed and the old target is untouched. A symbolic
+// On any failure the temporary file is removed and the old target is untouched. A temporary
+// of the same target older than an hour (its writer was killed) is removed by the next write. A symbolic
 // link at the target is replaced by a regular file (rename does not follow links). A target
 // that is a device, FIFO or socket (also through a link) is refused, since the rename would
 // replace it: `--out /dev/null` as root must not remove /dev/null.

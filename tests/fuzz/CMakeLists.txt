@@ -1,5 +1,5 @@
-# libFuzzer targets for the input loaders (issue 7): rig_log_fuzzer, yaml_loaders_fuzzer,
-# experiment_spec_fuzzer. Added by the top-level CMakeLists.txt when NINATUNE_BUILD_FUZZERS is
+# libFuzzer targets for the input loaders (issues 7, 16): rig_log_fuzzer, yaml_loaders_fuzzer,
+# experiment_spec_fuzzer, scenario_fuzzer, tuning_problem_fuzzer, export_input_fuzzer. Added by the top-level CMakeLists.txt when NINATUNE_BUILD_FUZZERS is
 # ON (independently of NINATUNE_BUILD_TESTS). clang only: libFuzzer is part of clang's
 # compiler-rt (Debian: libclang-rt-14-dev). scripts/fuzz.sh configures, builds and runs them.
 #
@@ -19,7 +19,7 @@ target_compile_options(ninatune_warnings INTERFACE
   -fno-omit-frame-pointer -fno-sanitize-recover=all)
 target_link_options(ninatune_warnings INTERFACE -fsanitize=${NINATUNE_FUZZ_SANITIZERS})
 
-foreach(fuzzer rig_log yaml_loaders experiment_spec)
+foreach(fuzzer rig_log yaml_loaders experiment_spec scenario tuning_problem export_input)
   add_executable(${fuzzer}_fuzzer ${CMAKE_CURRENT_SOURCE_DIR}/${fuzzer}_fuzzer.cc)
   target_link_libraries(${fuzzer}_fuzzer PRIVATE
     ninatune::identification ninatune::tuners ninatune::io ninatune_warnings)
@@ -28,4 +28,5 @@ foreach(fuzzer rig_log yaml_loaders experiment_spec)
   target_compile_definitions(${fuzzer}_fuzzer PRIVATE NINATUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
-add_custom_target(ninatune_fuzzers DEPENDS rig_log_fuzzer yaml_loaders_fuzzer experiment_spec_fuzzer)
+add_custom_target(ninatune_fuzzers DEPENDS rig_log_fuzzer yaml_loaders_fuzzer experiment_spec_fuzzer
+  scenario_fuzzer tuning_problem_fuzzer export_input_fuzzer)

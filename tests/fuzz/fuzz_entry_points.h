@@ -10,7 +10,13 @@
 //   yaml_loaders     first byte selects the loader (plant, gains, scenario, tuning problem,
 //                    compare config), the rest is the YAML text;
 //   experiment_spec  the spec text; a spec that loads is then applied to a fixed small log,
-//                    so the column mapping, scales and ranges are exercised too.
+//                    so the column mapping, scales and ranges are exercised too;
+//   scenario         a scenario file; one that loads is written by FormatScenarioFile and
+//                    must load again (a writer whose output its reader refuses is a bug);
+//   tuning_problem   a tuning problem (time grids of its scenarios against sample_time);
+//   export_input     a gains file as `export` reads it: parsed, its stability block checked
+//                    against the gains (tuners/stability_block.h), exported in every format;
+//                    the yaml export must load again with the same stability verdict.
 // The tuning problem is parsed as if it were a file in configs/tune/ of the source tree, so
 // that the relative plant/gains/scenario paths of the seed files resolve. The compare config
 // has only a path-based loader: the bytes go to one temporary file per process.
@@ -19,6 +25,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -32,6 +39,8 @@
 #include "src/io/plant_file.h"
 #include "src/io/reference_csv.h"
 #include "src/io/scenario_file.h"
+#include "tuners/export_formats.h"
+#include "tuners/stability_block.h"
 #include "tuners/tuning_problem.h"
 
 namespace ninatune::fuzz {
@@ -120,6 +129,60 @@ inline void RunExperimentSpec(std::string_view bytes) {
         spec.model.value_or(identification::ModelKind::kRig);
     identification::ParseExperimentLog(FixedRigLog(), "fuzz_log.csv", kind, spec);
   } catch (const core::InputError&) {
+  }
+}
+
+// A writer's output that its own reader refuses: escapes as a non-InputError (a finding).
+[[noreturn]] inline void ReadBackFailed(const std::string& what, const core::InputError& e) {
+  throw std::logic_error(what + " does not read back: " + e.what());
+}
+
+inline void RunScenario(std::string_view bytes) {
+  simulation::Scenario scenario;
+  try {
+    scenario = io::ParseScenarioFile(std::string(bytes),
+                                     SourceDir() + "/configs/scenarios/fuzz_scenario.yaml");
+  } catch (const core::InputError&) {
+    return;
+  }
+  try {
+    io::ParseScenarioFile(io::FormatScenarioFile(scenario),
+                          SourceDir() + "/configs/scenarios/fuzz_written.yaml");
+  } catch (const core::InputError& e) {
+    ReadBackFailed("FormatScenarioFile", e);
+  }
+}
+
+inline void RunTuningProblem(std::string_view bytes) {
+  try {
+    tuners::ParseTuningProblem(std::string(bytes), SourceDir() + "/configs/tune/fuzz_problem.yaml");
+  } catch (const core::InputError&) {
+  }
+}
+
+inline void RunExportInput(std::string_view bytes) {
+  io::GainsFile gains;
+  bool valid = false;
+  try {
+    gains = io::ParseGainsFile(std::string(bytes), "fuzz_gains.yaml");
+    valid = tuners::CheckStabilityBlock(gains, "fuzz_gains.yaml").Valid();
+  } catch (const core::InputError&) {
+    return;
+  }
+  if (gains.controller.type != controllers::ControllerType::kNina) return;  // export is NINA's
+  const tuners::ExportInfo info{"fuzz_gains.yaml", "0000000000000000", "fuzz", "fuzz"};
+  for (const tuners::ExportFormat format :
+       {tuners::ExportFormat::kJson, tuners::ExportFormat::kCHeader, tuners::ExportFormat::kRos2}) {
+    tuners::FormatExport(gains, format, info);
+  }
+  const std::string yaml = tuners::FormatExport(gains, tuners::ExportFormat::kYaml, info);
+  try {
+    const io::GainsFile back = io::ParseGainsFile(yaml, "fuzz_export.yaml");
+    if (tuners::CheckStabilityBlock(back, "fuzz_export.yaml").Valid() != valid) {
+      throw std::logic_error("the yaml export changed the stability verdict");
+    }
+  } catch (const core::InputError& e) {
+    ReadBackFailed("the yaml export", e);
   }
 }
 

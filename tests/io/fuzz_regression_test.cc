@@ -23,7 +23,12 @@ namespace fs = std::filesystem;
 
 const std::vector<std::pair<std::string, std::function<void(std::string_view)>>>& Targets() {
   static const std::vector<std::pair<std::string, std::function<void(std::string_view)>>> targets =
-      {{"rig_log", RunRigLog}, {"yaml_loaders", RunYamlLoaders}, {"experiment_spec", RunExperimentSpec}};
+      {{"rig_log", RunRigLog},
+       {"yaml_loaders", RunYamlLoaders},
+       {"experiment_spec", RunExperimentSpec},
+       {"scenario", RunScenario},
+       {"tuning_problem", RunTuningProblem},
+       {"export_input", RunExportInput}};
   return targets;
 }
 

@@ -320,7 +320,7 @@ TEST(ScenarioFileTest, BadValuesAreRejectedWithLineAndKey) {
                                "dir/scen.yaml", 1, "scenario.duration", "missing required key"));
   EXPECT_TRUE(ThrowsInputError(
       [] { Parse(Replace(kBase, "  duration: 2.0\n", "  duration: 2.0\n  output_period: 3\n")); },
-      "dir/scen.yaml", 3, "scenario.output_period", "expected a number > 0 (at most 2), found 3"));
+      "dir/scen.yaml", 3, "scenario.output_period", "expected the output period to be shorter than the 2 s it divides, found 3 s"));
   EXPECT_TRUE(ThrowsInputError(
       [] {
         Parse(Replace(kBase, "  duration: 2.0\n", "  duration: 2.0\n  steady_state_start: 3\n"));

@@ -16,6 +16,7 @@
 #include "src/io/yaml_reader.h"
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/export_formats.h"
+#include "tuners/stability_block.h"
 #include "tests/file_text.h"
 
 namespace ninatune::tuners {
@@ -58,7 +59,11 @@ io::GainsFile AwkwardGains() {
   g.controller.motor[1].fs_hat0 = -1e-300;
   g.controller.load_torque_limit = {0.0, 123.456};
   g.controller.motor_torque_limit = {6.0, 6.0};
-  g.stability_yaml = "theorem: 2\nholds: true\n";
+  // A block bound to these gains (tuners/stability_block.h) whose W_s, F_s leave K_min = 0.
+  g.stability_yaml = "theorem: 2\nholds: true\n" + StabilityBindingYaml(g.controller) + "subsystems:\n";
+  for (const std::string& name : SubsystemNames(g.controller)) {
+    g.stability_yaml += "  - {name: " + name + ", W_s: 0, F_s: 0}\n";
+  }
   g.provenance_yaml = "tool: test\nseed: 7\n";
   return g;
 }
@@ -198,10 +203,11 @@ TEST(ExportCliTest, RefusesUnverifiedGainsUnlessForced) {
   // All four formats from a file that holds.
   io::WriteGainsFile((dir / "good.yaml").string(), AwkwardGains());
   for (const std::string f : {"yaml", "json", "c-header", "ros2"}) {
+    // (Not good.yaml: exporting over its own input is refused, see tests/BAD_INPUTS.md.)
     r = Ninatune("export --gains " + (dir / "good.yaml").string() + " --format " + f + " --out " +
-                 (dir / ("good." + f)).string());
+                 (dir / ("exported." + f)).string());
     EXPECT_EQ(r.exit_code, 0) << f << r.output;
-    EXPECT_NE(ReadAll((dir / ("good." + f)).string()).find("source_hash"), std::string::npos) << f;
+    EXPECT_NE(ReadAll((dir / ("exported." + f)).string()).find("source_hash"), std::string::npos) << f;
   }
 }
 
