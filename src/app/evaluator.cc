@@ -1,9 +1,12 @@
 #include "src/app/evaluator.h"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "src/core/input_error.h"
 
@@ -89,6 +92,15 @@ void ProcessGroup::AbortOthers(int code) const {
 bool IsOutputProcess() { return State().rank == 0; }
 
 std::unique_ptr<tuners::BatchEvaluator> MakeEvaluator(int threads) {
+  // libgomp crashed (SIGSEGV) when asked for 100000 threads; far more than any machine has
+  // cores is a typo, not a request.
+  constexpr int kMaxThreads = 1024;
+  if (threads > kMaxThreads) {
+    throw core::InputError("", 0, "--threads",
+                           fmt::format("expected at most {} threads (this machine has {} hardware "
+                                       "threads), found {}",
+                                       kMaxThreads, std::thread::hardware_concurrency(), threads));
+  }
 #ifdef NINATUNE_HAVE_MPI
   if (State().distributed_command) return tuners::mpi::MakeMpiEvaluator(threads);
 #endif

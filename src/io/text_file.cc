@@ -66,7 +66,7 @@ struct Descriptor {
 }  // namespace
 
 InputLimit MaxInputBytes() {
-  return {FromEnvironment("NINATUNE_MAX_INPUT_MB", 512 * kMiB, kMiB), "NINATUNE_MAX_INPUT_MB", "MB"};
+  return {FromEnvironment("NINATUNE_MAX_INPUT_MB", 256 * kMiB, kMiB), "NINATUNE_MAX_INPUT_MB", "MB"};
 }
 InputLimit MaxYamlBytes() {
   return {FromEnvironment("NINATUNE_MAX_YAML_MB", 4 * kMiB, kMiB), "NINATUNE_MAX_YAML_MB", "MB"};

@@ -27,7 +27,7 @@ struct InputLimit {
   const char* unit = "";      // "MB" (value in bytes, variable in MiB) or "" (a count)
 };
 
-// Any input file (logs, traces): 512 MiB; NINATUNE_MAX_INPUT_MB.
+// Any input file (logs, traces): 256 MiB (parsed, ~1 GB at most); NINATUNE_MAX_INPUT_MB.
 InputLimit MaxInputBytes();
 // A YAML document: 4 MiB (yaml-cpp needs ~100 bytes of memory per byte); NINATUNE_MAX_YAML_MB.
 InputLimit MaxYamlBytes();

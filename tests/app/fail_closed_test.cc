@@ -12,6 +12,8 @@
 #include <string>
 
 #include "src/io/gains_file.h"
+#include "src/io/metrics_json.h"
+#include "src/io/trace_csv.h"
 #include "tests/app/cli_runner.h"
 #include "tests/file_text.h"
 #include "tuners/stability_block.h"
@@ -244,6 +246,9 @@ TEST(FailClosedTimeGridTest, DegenerateNumbersAreExitTwoNamingTheKeyOrFlag) {
        "shorter than the 20 s"},
       {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --samples 1000000000",
        "NINATUNE_MAX_MC_SAMPLES"},
+      // libgomp crashed (SIGSEGV) on this one.
+      {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --threads 100000",
+       "expected at most 1024 threads"},
   };
   for (const auto& [arguments, key] : cases) {
     const auto r = RunNinatune(arguments);
@@ -354,6 +359,49 @@ TEST(FailClosedWeakTest, NulBytesInAnInputAreShownEscapedNotCutOff) {
   EXPECT_NE(r.output.find("\\0"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find('\0'), std::string::npos);
   EXPECT_FALSE(fs::exists(d / "p.yaml"));
+}
+
+// --- class 6: what ninatune writes, ninatune reads ------------------------------------------
+
+TEST(FailClosedReadBackTest, OutputsUnderAUnicodePathWithExtremeGainsReadBack) {
+  const fs::path d = FreshDirectory("readback") / "r\u00e9sultats \u2014 \U0001F600";
+  fs::create_directories(d);
+  // Extreme but valid gains: tiny and huge adaptation gains, a tiny filter corner.
+  io::GainsFile g = io::LoadGainsFile(kTable2);
+  g.controller.load[0].gains.A = 5e-324;
+  g.controller.load[0].gains.B = 1.7976931348623157e308;
+  g.controller.motor[1].gains.theta_s = 1e-300;
+  g.controller.load[1].fs_hat0 = -0.0;
+  io::WriteGainsFile((d / "g\u00e4ins.yaml").string(), g);
+  Write(d / "short.yaml",
+        Replace(Replace(Replace(ReadAll(kSinusoid), "duration: 10.0", "duration: 0.2"),
+                        "steady_state_start: 4.0", "steady_state_start: 0.1"),
+                "estimation_steady_start: 4.0", "estimation_steady_start: 0.1"));
+  auto r = RunNinatune("simulate --plant " + kArm + " --gains " + Q(d / "g\u00e4ins.yaml") +
+                       " --scenario " + Q(d / "short.yaml") + " --out " + Q(d / "sim"));
+  // B * sigma * xi overflows at once: exit 1, the run marked non_finite, and both files of
+  // the failed run still read back (a trace with its header and no rows).
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const io::NumericCsv trace = io::ReadTraceCsv((d / "sim" / "trace.csv").string());
+  EXPECT_EQ(trace.columns.front(), "t");
+  EXPECT_EQ(io::ReadMetricsJson((d / "sim" / "metrics.json").string()).status, "non_finite");
+  // The gains file reads back bit for bit; its yaml export reads back as the same controller.
+  const io::GainsFile back = io::LoadGainsFile((d / "g\u00e4ins.yaml").string());
+  EXPECT_EQ(io::FormatGainsFile(back), io::FormatGainsFile(g));
+  r = RunNinatune("export --gains " + Q(d / "g\u00e4ins.yaml") + " --format yaml --out " +
+                  Q(d / "\u00e9xport.yaml") + " --force");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const io::GainsFile exported = io::LoadGainsFile((d / "\u00e9xport.yaml").string());
+  EXPECT_EQ(io::FormatGainsFile({exported.controller, "", ""}),
+            io::FormatGainsFile({g.controller, "", ""}));
+  // A tuned file and its history under the same path: read back by ninatune (resume).
+  Write(d / "p.yaml", TinyProblem());
+  const std::string tune = "tune --problem " + Q(d / "p.yaml") + " --out " + Q(d / "t\u00fcned.yaml") +
+                           " --quiet --threads 2";
+  ASSERT_EQ(RunNinatune(tune).exit_code, 0);
+  EXPECT_NO_THROW(io::LoadGainsFile((d / "t\u00fcned.yaml").string()));
+  r = RunNinatune(tune + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 }  // namespace
