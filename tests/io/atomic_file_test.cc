@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <stdexcept>
@@ -32,6 +33,25 @@ TEST(AtomicFileTest, WritesAndReplacesWithoutLeavingTemporaryFiles) {
   EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
                 fs::perms::others_read);
+}
+
+// A writer killed by SIGKILL leaves its temporary; the next write of the same file removes
+// such orphans once they are older than an hour, and leaves fresh ones (a concurrent writer)
+// and other files' temporaries alone.
+TEST(AtomicFileTest, StaleTemporariesOfTheTargetAreRemovedByTheNextWrite) {
+  ScratchDir dir;
+  const std::string stale = dir.File(".out.json.tmp.AbC123");
+  const std::string fresh = dir.File(".out.json.tmp.XyZ789");
+  const std::string other = dir.File(".other.json.tmp.AbC123");
+  for (const std::string& p : {stale, fresh, other}) WriteFileAtomically(p, "partial");
+  const auto two_hours_ago = fs::file_time_type::clock::now() - std::chrono::hours(2);
+  fs::last_write_time(stale, two_hours_ago);
+  fs::last_write_time(other, two_hours_ago);
+  WriteFileAtomically(dir.File("out.json"), "{}\n");
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(fresh));
+  EXPECT_TRUE(fs::exists(other));
+  EXPECT_EQ(ReadText(dir.File("out.json")), "{}\n");
 }
 
 TEST(AtomicFileTest, KeepsThePermissionsOfAnExistingFile) {
