@@ -5,8 +5,12 @@
 // provenance block. Export refuses gains that fail verification (exit 3) unless --force.
 // How export knows: with --plant it runs the full verification (as `ninatune verify`, same
 // options); without, it reads the gains file's `stability` block, which `tune` writes from its
-// re-check, and requires `holds: true` there. A file without a stability block (hand-written
-// gains, e.g. the paper's tables) is refused without --plant, since nothing vouches for it.
+// re-check, and requires `holds: true` there, a `gains_hash` matching the file's gains and
+// Theorem 2 re-evaluated from the block's W_s, F_s against them (tuners/stability_block.h): a
+// block that no longer describes the gains (edited by hand after tune) is refused, naming
+// each changed gain. A file without a stability block (hand-written gains, e.g. the paper's
+// tables) is refused without --plant, since nothing vouches for it. Every output is checked
+// against the inputs first (path_collision.h).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 

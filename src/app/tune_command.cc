@@ -1,5 +1,5 @@
 // ninatune tune --problem P.yaml [--plant plant.yaml] --out gains.yaml [--threads N] [--seed S]
-//               [--max-evals N] [--history H.jsonl] [--resume] [--quiet]
+//               [--max-evals N] [--history H.jsonl] [--resume] [--force] [--quiet]
 //
 // Searches the NINA gains of a tuning problem (tuners/tuning_problem.h) under the Theorem-2
 // constraint (tuners/tuner.h), writes the gains file with its `stability` and `provenance`
@@ -10,6 +10,9 @@
 // SIGINT / SIGTERM stop the search cleanly (src/app/interrupt.h): the running simulations
 // finish, every finished evaluation is in the history, no gains file is written, the command
 // prints the --resume command line and exits 130 (the shell's code for an interrupt).
+// An existing history is never truncated silently: without --resume it is exit 2 unless
+// --force. Two tunes on one --out exclude each other (output_lock.h); outputs equal to an
+// input are refused (path_collision.h); history write errors are exit 1 naming the file.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 

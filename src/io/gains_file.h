@@ -14,7 +14,8 @@
 //       - {name: load_1, theta_s: 1.125, K: 0.135, A: 1.8e-4, B: 1.25e5, Lambda: 26.5}
 //       - {name: motor_1, theta_s: 0.03, K: 0.01, A: 1.0e-6, B: 1.0e5, Lambda: 200}
 //   provenance: {...}   # optional map, carried through verbatim (tool version, hashes, seed)
-//   stability: {...}    # optional map, carried through verbatim (Theorem-2 margins)
+//   stability: {...}    # optional map, carried through verbatim (Theorem-2 margins; bound to
+//                       # the gains by its gains_hash, see tuners/stability_block.h)
 //
 // Gains are NinaGains<double>::Fields() (theta_s, K, Lambda > 0; A, B >= 0). A subsystem may
 // also give its initial adaptive estimates: `W_hat0` (W_hat(0), N m) and `F_hat0`, the initial
