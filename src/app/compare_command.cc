@@ -201,18 +201,15 @@ std::string PlotScript() {
   return std::string(NINATUNE_SOURCE_DIR) + "/reports/plot_compare.py";
 }
 
-int RunCompare(const CompareArguments& args) {
-  const io::CompareConfig config = io::LoadCompareFile(args.config);
-  const io::PlantFile plant_file = io::LoadPlantFile(config.plant_path);
-  const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, config.plant_path);
-  const simulation::Scenario scenario = io::LoadScenarioFile(config.scenario_path);
-  io::CheckScenarioFitsPlant(scenario, plant, config.scenario_path);
-  // The time grid against the scenario (core/time_grid.h), before any simulation.
+// Before any simulation: the time grid against the scenario (core/time_grid.h) and no output
+// equal to an input (path_collision.h; a run directory may not hold an input either).
+void CheckCompareBeforeWork(const std::string& config_path, const io::CompareConfig& config,
+                            const simulation::Scenario& scenario, const fs::path& out) {
   if (config.options.mode == simulation::ControlMode::kSampled) {
     if (const std::string p = core::PeriodProblem(config.options.sample_time, scenario.duration,
                                                   core::GridKind::kSteps, "sample time");
         !p.empty()) {
-      throw core::InputError(args.config, 0, "compare.sample_time", p);
+      throw core::InputError(config_path, 0, "compare.sample_time", p);
     }
   }
   if (config.options.integrator.kind == simulation::IntegratorKind::kRk4) {
@@ -220,9 +217,28 @@ int RunCompare(const CompareArguments& args) {
                                                   scenario.duration, core::GridKind::kSteps,
                                                   "RK4 step");
         !p.empty()) {
-      throw core::InputError(args.config, 0, "compare.integrator.rk4_step", p);
+      throw core::InputError(config_path, 0, "compare.integrator.rk4_step", p);
     }
   }
+  std::vector<NamedPath> inputs = {{"--config", config_path}, {"compare.plant", config.plant_path},
+                                   {"compare.scenario", config.scenario_path}};
+  std::vector<NamedPath> files, trees;
+  for (const char* name : {"table3.md", "table4.md", "effort.md", "step.md", "sweep.md", "compare.json"}) {
+    files.push_back({"--out", (out / name).string()});
+  }
+  for (const io::CompareRun& run : config.controllers) {
+    inputs.push_back({"compare.controllers.gains", run.gains_path});
+    trees.push_back({"--out", (out / run.name).string()});
+  }
+  CheckNoPathCollisions(inputs, files, trees);
+}
+
+int RunCompare(const CompareArguments& args) {
+  const io::CompareConfig config = io::LoadCompareFile(args.config);
+  const io::PlantFile plant_file = io::LoadPlantFile(config.plant_path);
+  const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, config.plant_path);
+  const simulation::Scenario scenario = io::LoadScenarioFile(config.scenario_path);
+  io::CheckScenarioFitsPlant(scenario, plant, config.scenario_path);
   const int joints = models::NumJoints(plant);
   std::vector<io::GainsFile> gains;
   for (const io::CompareRun& run : config.controllers) {
@@ -234,19 +250,7 @@ int RunCompare(const CompareArguments& args) {
     }
   }
   const fs::path out(args.out);
-  {
-    std::vector<NamedPath> inputs = {{"--config", args.config}, {"compare.plant", config.plant_path},
-                                     {"compare.scenario", config.scenario_path}};
-    std::vector<NamedPath> files, trees;
-    for (const char* name : {"table3.md", "table4.md", "effort.md", "step.md", "sweep.md", "compare.json"}) {
-      files.push_back({"--out", (out / name).string()});
-    }
-    for (const io::CompareRun& run : config.controllers) {
-      inputs.push_back({"compare.controllers.gains", run.gains_path});
-      trees.push_back({"--out", (out / run.name).string()});
-    }
-    CheckNoPathCollisions(inputs, files, trees);
-  }
+  CheckCompareBeforeWork(args.config, config, scenario, out);
   PrepareOutputDirectory(args.out, "--out");
 
   std::vector<double> values = {0.0};

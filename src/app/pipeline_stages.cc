@@ -378,21 +378,17 @@ std::string TuneOutcomesJson(const tuners::TuneResult& r) {
       JsonStrings(r.optimizer_stops), JsonString(r.stop_reason));
 }
 
-int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::string& work) {
-  const tuners::TuningProblem problem = PipelineTuningProblem(c, s);
-  tuners::TuneOptions options;
-  options.seed = c.seed;
-  options.max_evals = c.max_evals;
-  options.history_path = Path(work, "history.jsonl");
-  options.progress_stream = s.quiet ? nullptr : stderr;
-  // Ctrl-C keeps the finished evaluations: the history is saved beside the stage
-  // directories (the next run clears tune.partial) and the next run resumes from it.
-  const std::string checkpoint = Path(s.out_dir, kTuneCheckpoint);
+// Tune with the run's checkpoint: Ctrl-C keeps the finished evaluations, saved beside the
+// stage directories (the next run clears tune.partial), and the next run resumes from them.
+// Returns the result; an interrupted one has its history saved to `checkpoint`.
+tuners::TuneResult TuneWithCheckpoint(const tuners::TuningProblem& problem,
+                                      const std::string& checkpoint, tuners::TuneOptions* options,
+                                      tuners::BatchEvaluator& evaluator) {
   std::error_code ec;
   if (fs::is_regular_file(checkpoint, ec)) {
-    fs::copy_file(checkpoint, options.history_path, fs::copy_options::overwrite_existing, ec);
+    fs::copy_file(checkpoint, options->history_path, fs::copy_options::overwrite_existing, ec);
     if (!ec) {
-      options.resume = true;
+      options->resume = true;
       fmt::print("  resuming from the checkpoint {} of an interrupted run\n", checkpoint);
     }
   }
@@ -400,35 +396,48 @@ int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::
       "ninatune run: stopping the tune stage; its finished evaluations are kept in {} and the "
       "next `ninatune run` resumes from them\n",
       checkpoint));
-  options.stop = interrupt.flag();
-  const auto evaluator = MakeEvaluator(s.threads);
-  fmt::print("  {} decision variables, {} scenarios, budget {} evaluations, {} thread(s)\n",
-             tuners::Dimension(problem), problem.scenarios.size(),
-             c.max_evals ? *c.max_evals : problem.search.max_evals, evaluator->threads());
-  std::fflush(stdout);
+  options->stop = interrupt.flag();
   tuners::TuneResult r;
   try {
-    r = tuners::Tune(problem, options, *evaluator);
+    r = tuners::Tune(problem, *options, evaluator);
   } catch (const core::InputError& e) {
-    if (!options.resume) throw;
+    if (!options->resume) throw;
     // The checkpoint belongs to another problem or seed (the pipeline changed): start over.
     fmt::print("  the checkpoint does not fit this problem ({}); starting over\n", e.what());
     fs::remove(checkpoint, ec);
-    fs::remove(options.history_path, ec);
-    options.resume = false;
-    r = tuners::Tune(problem, options, *evaluator);
+    fs::remove(options->history_path, ec);
+    options->resume = false;
+    r = tuners::Tune(problem, *options, evaluator);
   }
   if (r.status == tuners::TuneStatus::kInterrupted) {
-    fs::copy_file(options.history_path, checkpoint, fs::copy_options::overwrite_existing, ec);
+    fs::copy_file(options->history_path, checkpoint, fs::copy_options::overwrite_existing, ec);
     if (ec) {
       throw std::runtime_error(fmt::format("{}: cannot save the tuning checkpoint: {}", checkpoint,
                                            ec.message()));
     }
     fmt::print(stderr, "  tune interrupted ({}); {} evaluations kept in {}\n", r.message,
                r.evaluations, checkpoint);
-    return kExitInterrupted;
+    return r;
   }
   fs::remove(checkpoint, ec);
+  return r;
+}
+
+int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::string& work) {
+  const tuners::TuningProblem problem = PipelineTuningProblem(c, s);
+  tuners::TuneOptions options;
+  options.seed = c.seed;
+  options.max_evals = c.max_evals;
+  options.history_path = Path(work, "history.jsonl");
+  options.progress_stream = s.quiet ? nullptr : stderr;
+  const auto evaluator = MakeEvaluator(s.threads);
+  fmt::print("  {} decision variables, {} scenarios, budget {} evaluations, {} thread(s)\n",
+             tuners::Dimension(problem), problem.scenarios.size(),
+             c.max_evals ? *c.max_evals : problem.search.max_evals, evaluator->threads());
+  std::fflush(stdout);
+  const tuners::TuneResult r = TuneWithCheckpoint(problem, Path(s.out_dir, kTuneCheckpoint),
+                                                  &options, *evaluator);
+  if (r.status == tuners::TuneStatus::kInterrupted) return kExitInterrupted;
 
   io::GainsFile gains;
   gains.controller = r.best_controller;

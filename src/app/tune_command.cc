@@ -113,7 +113,9 @@ int RunTune(const TuneArguments& args) {
   options.history_path = args.history.empty() ? args.out + ".history.jsonl" : args.history;
   options.resume = args.resume;
   CheckNoPathCollisions({{"--problem", args.problem}, {"--plant", args.plant}},
-                        {{"--out", args.out}, {"--history", options.history_path}});
+                        {{"--out", args.out},
+                         {"--history", options.history_path},
+                         {"the lock of --out", args.out + ".lock"}});
   // One tune per output at a time; the lock covers the gains file and its history.
   std::optional<OutputLock> lock;
   if (IsOutputProcess()) lock.emplace(args.out, "--out");
