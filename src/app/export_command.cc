@@ -7,8 +7,12 @@
 // provenance block. Export refuses gains that fail verification (exit 3) unless --force.
 // How export knows: with --plant it runs the full verification (as `ninatune verify`, same
 // options); without, it reads the gains file's `stability` block, which `tune` writes from its
-// re-check, and requires `holds: true` there. A file without a stability block (hand-written
-// gains, e.g. the paper's tables) is refused without --plant, since nothing vouches for it.
+// re-check, and requires `holds: true` there, a `gains_hash` matching the file's gains and
+// Theorem 2 re-evaluated from the block's W_s, F_s against them (tuners/stability_block.h): a
+// block that no longer describes the gains (edited by hand after tune) is refused, naming
+// each changed gain. A file without a stability block (hand-written gains, e.g. the paper's
+// tables) is refused without --plant, since nothing vouches for it. Every output is checked
+// against the inputs first (path_collision.h).
 // c-controller writes DIR/ninatune_controller.{h,c} (tuners/c_controller_export.h); it needs
 // the gear ratios (from --plant, or --gear-ratio) and gains with a sample_time (exit 2).
 #include <CLI/CLI.hpp>
@@ -16,9 +20,12 @@
 
 #include <filesystem>
 
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
+#include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gains_file.h"
 #include "src/io/plant_file.h"
@@ -27,12 +34,30 @@
 #include "tuners/batch_evaluator.h"
 #include "tuners/c_controller_export.h"
 #include "tuners/export_formats.h"
+#include "tuners/stability_block.h"
 #include "tuners/verification.h"
 
 namespace ninatune::app {
 namespace {
 
 constexpr int kExitRefused = 3;
+
+// --sample-time (else the gains' sample_time) against every scenario of the set
+// (core/time_grid.h): a T_c longer than a run gives no controller update and an empty "ok".
+void CheckSampleTimeFits(const tuners::TuningProblem& problem, double flag,
+                         const io::GainsFile& gains) {
+  const std::optional<double> tc =
+      flag > 0.0 ? std::optional<double>(flag) : gains.controller.sample_time;
+  if (!tc) return;
+  for (const tuners::TuningScenario& s : problem.scenarios) {
+    if (const std::string p =
+            core::PeriodProblem(*tc, s.scenario.duration, core::GridKind::kSteps, "sample time");
+        !p.empty()) {
+      throw core::InputError("", 0, flag > 0.0 ? "--sample-time" : "controller.sample_time",
+                             fmt::format("scenario {} ({:g} s): {}", s.name, s.scenario.duration, p));
+    }
+  }
+}
 
 struct ExportArguments {
   std::string gains, format, out, plant, problem;
@@ -42,12 +67,24 @@ struct ExportArguments {
   bool force = false;
 };
 
+std::string StaleBlockMessage(const tuners::StabilityBlockCheck& check) {
+  std::string out = "the gains file's stability block was not computed for these gains:";
+  if (!check.has_hash) {
+    out += "\n  - the block has no gains_hash, so nothing binds it to these gains (written by an "
+           "older ninatune, or by hand)";
+  }
+  for (const std::string& c : check.changes) out += "\n  - changed: " + c;
+  for (const std::string& v : check.violations) out += "\n  - " + v;
+  return out + "\n  (re-run `ninatune tune`, or pass --plant to verify the gains now)";
+}
+
 // Empty when the gains may be exported, else why not.
 std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std::string* how) {
   if (!args.plant.empty()) {
     const tuners::TuningProblem problem =
         args.problem.empty() ? tuners::DefaultVerificationProblem(args.plant, gains)
                              : tuners::LoadTuningProblem(args.problem, args.plant);
+    CheckSampleTimeFits(problem, args.sample_time, gains);
     const auto evaluator = tuners::MakeOpenMpEvaluator(0);
     std::optional<double> tc;
     if (args.sample_time > 0.0) tc = args.sample_time;
@@ -63,12 +100,16 @@ std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std
     return "the gains file has no `stability` block (written by `ninatune tune`); pass --plant "
            "to verify it now, or --force";
   }
-  const io::YamlNode stability = io::YamlNode::Parse(gains.stability_yaml, args.gains + " (stability)");
-  if (!stability.Has("holds") || !stability.Get("holds").AsBool()) {
+  const tuners::StabilityBlockCheck check = tuners::CheckStabilityBlock(gains, args.gains);
+  if (!check.claims_holds) {
     *how = "stability block: fails";
     return "the gains file's stability block says Theorem 2 does not hold (holds: false)";
   }
-  *how = "stability block: holds";
+  if (!check.Valid()) {
+    *how = "stability block: does not match the gains";
+    return StaleBlockMessage(check);
+  }
+  *how = "stability block: holds (gains_hash matches, Theorem 2 re-evaluated)";
   return "";
 }
 
@@ -80,6 +121,8 @@ int RunExport(const ExportArguments& args) {
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
   // A bad --out is exit 2 before the verification runs (and before a refusal, exit 3).
   CheckOutputFile(args.out, "--out");
+  CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
+                        {{"--out", args.out}});
   std::string how;
   const std::string refusal = Refusal(args, gains, &how);
   if (!refusal.empty()) {
@@ -95,7 +138,15 @@ int RunExport(const ExportArguments& args) {
   info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
   info.toolkit_version = NINATUNE_VERSION;
   info.verification = how;
-  io::WriteFileAtomically(args.out, tuners::FormatExport(gains, format, info));
+  // Verified now (--plant): a stability block that does not describe these gains is not
+  // carried into the export, where it would read as the gains' margins.
+  io::GainsFile exported = gains;
+  if (!args.plant.empty() && !gains.stability_yaml.empty() &&
+      !tuners::CheckStabilityBlock(gains, args.gains).Valid()) {
+    exported.stability_yaml.clear();
+    info.verification += "; the file's stale stability block left out";
+  }
+  io::WriteFileAtomically(args.out, tuners::FormatExport(exported, format, info));
   fmt::print("exported {} as {} to {} ({})\n", args.gains, args.format, args.out, how);
   return 0;
 }
@@ -192,7 +243,7 @@ CommandRunner RegisterExport(CLI::App& app) {
   cmd->add_option("--plant", args->plant, "Verify against this plant now (else: stability block)");
   cmd->add_option("--problem", args->problem, "With --plant: the scenario set to verify on");
   cmd->add_option("--sample-time", args->sample_time, "With --plant: deployment period T_c, s")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive());
   return [args] { return RunExport(*args); };
 }
 

@@ -1,5 +1,5 @@
 // ninatune tune --problem P.yaml [--plant plant.yaml] --out gains.yaml [--threads N] [--seed S]
-//               [--max-evals N] [--history H.jsonl] [--resume] [--quiet]
+//               [--max-evals N] [--history H.jsonl] [--resume] [--force] [--quiet]
 //
 // Searches the NINA gains of a tuning problem (tuners/tuning_problem.h) under the Theorem-2
 // constraint (tuners/tuner.h), writes the gains file with its `stability` and `provenance`
@@ -10,17 +10,23 @@
 // SIGINT / SIGTERM stop the search cleanly (src/app/interrupt.h): the running simulations
 // finish, every finished evaluation is in the history, no gains file is written, the command
 // prints the --resume command line and exits 130 (the shell's code for an interrupt).
+// An existing history is never truncated silently: without --resume it is exit 2 unless
+// --force. Two tunes on one --out exclude each other (output_lock.h); outputs equal to an
+// input are refused (path_collision.h); history write errors are exit 1 naming the file.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
 #include "src/app/interrupt.h"
 #include "src/app/output_directory.h"
+#include "src/app/output_lock.h"
+#include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tuners/batch_evaluator.h"
@@ -39,6 +45,7 @@ struct TuneArguments {
   bool has_seed = false;
   int max_evals = 0;
   bool resume = false;
+  bool force = false;
   bool quiet = false;
 };
 
@@ -105,6 +112,23 @@ int RunTune(const TuneArguments& args) {
   if (args.max_evals > 0) options.max_evals = args.max_evals;
   options.history_path = args.history.empty() ? args.out + ".history.jsonl" : args.history;
   options.resume = args.resume;
+  CheckNoPathCollisions({{"--problem", args.problem}, {"--plant", args.plant}},
+                        {{"--out", args.out},
+                         {"--history", options.history_path},
+                         {"the lock of --out", args.out + ".lock"}});
+  // One tune per output at a time; the lock covers the gains file and its history.
+  std::optional<OutputLock> lock;
+  if (IsOutputProcess()) lock.emplace(args.out, "--out");
+  std::error_code ec;
+  // Only the output process writes the history (the others see it appear as it is written).
+  if (IsOutputProcess() && !args.resume && !args.force &&
+      std::filesystem::file_size(options.history_path, ec) > 0 && !ec) {
+    throw core::InputError(
+        options.history_path, 0, "--history",
+        "the history of an earlier run exists and a new run would truncate it; pass --resume to "
+        "continue that run, --force to start over (the old history is lost), or another "
+        "--history");
+  }
   options.progress_stream = args.quiet || !IsOutputProcess() ? nullptr : stderr;
   const auto evaluator = MakeEvaluator(args.threads);
   options.write_history = IsOutputProcess();
@@ -171,6 +195,7 @@ CommandRunner RegisterTune(CLI::App& app) {
   cmd->add_option("--history", args->history,
                   "JSON-lines history and checkpoint (default: <out>.history.jsonl)");
   cmd->add_flag("--resume", args->resume, "Replay the history, then continue");
+  cmd->add_flag("--force", args->force, "Start over even if the history of an earlier run exists");
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
   return [args] { return RunTune(*args); };
 }
