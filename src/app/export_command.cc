@@ -198,6 +198,11 @@ int RunExportCController(const ExportArguments& args) {
   if (std::filesystem::exists(args.out, ec) && !std::filesystem::is_directory(args.out, ec)) {
     throw core::InputError("", 0, "--out", "expected a directory, found a file: " + args.out);
   }
+  const std::filesystem::path out_dir(args.out);
+  CheckNoPathCollisions(
+      {{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
+      {{"--out", (out_dir / tuners::kCControllerHeaderName).string()},
+       {"--out", (out_dir / tuners::kCControllerSourceName).string()}});
   std::string how;
   const std::string refusal = Refusal(args, gains, &how);
   if (!refusal.empty()) {

@@ -310,5 +310,20 @@ TEST_F(CControllerExportCliTest, RefusalsExitWithTheirCodeAndWriteNothing) {
             std::string::npos);
 }
 
+TEST_F(CControllerExportCliTest, AGainsFileInTheOutputDirectoryUnderAnOutputNameIsNotOverwritten) {
+  // The outputs are DIR/ninatune_controller.{h,c}: an input at one of those paths (here the
+  // gains file itself) is a collision, exit 2 before any work, and the input is untouched.
+  fs::create_directories(Out());
+  const fs::path gains = fs::path(Out()) / "ninatune_controller.h";
+  fs::copy_file(SourcePath("configs/gains/rig_tuned.yaml"), gains);
+  const std::string before = testing::ReadAll(gains);
+  const testing::CliResult r = RunNinatune("export --format c-controller --gear-ratio 50 --gains " +
+                                           gains.string() + " --out " + Out());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--gains"), std::string::npos) << r.output;
+  EXPECT_EQ(testing::ReadAll(gains), before);
+  EXPECT_FALSE(fs::exists(fs::path(Out()) / "ninatune_controller.c"));
+}
+
 }  // namespace
 }  // namespace ninatune::tuners
