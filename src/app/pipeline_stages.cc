@@ -390,6 +390,7 @@ tuners::TuneResult TuneWithCheckpoint(const tuners::TuningProblem& problem,
     if (!ec) {
       options->resume = true;
       fmt::print("  resuming from the checkpoint {} of an interrupted run\n", checkpoint);
+      std::fflush(stdout);
     }
   }
   const InterruptGuard interrupt(fmt::format(
