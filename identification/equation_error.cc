@@ -69,9 +69,11 @@ std::string RegressorName(ModelKind kind, int j) {
 
 }  // namespace
 
-EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
-                                     const KnownConstants& constants, bool use_torque_sensor,
-                                     const std::map<std::string, double>& fixed) {
+namespace {
+
+EquationErrorResult SolveEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
+                                       const KnownConstants& constants, bool use_torque_sensor,
+                                       const std::map<std::string, double>& fixed) {
   EquationErrorResult result;
   result.names = ParameterNames(kind);
   const int p = static_cast<int>(result.names.size());
@@ -211,6 +213,48 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
     for (const std::string& name : d.parameters) {
       const auto it = std::find(result.names.begin(), result.names.end(), name);
       result.sigma[it - result.names.begin()] = std::nan("");
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
+                                     const KnownConstants& constants, bool use_torque_sensor,
+                                     const std::map<std::string, double>& fixed) {
+  // Sign constraints by an active set: the most negative (in sigmas) of the parameters that
+  // may be 0 but not negative is held at 0 and the rest re-solved, until none is negative.
+  std::map<std::string, double> held = fixed;
+  std::vector<std::string> at_bound;
+  EquationErrorResult result;
+  for (;;) {
+    result = SolveEquationError(logs, kind, constants, use_torque_sensor, held);
+    int worst = -1;
+    double worst_score = 0.0;
+    for (std::size_t j = 0; j < result.names.size(); ++j) {
+      if (!result.estimated[j] || RequiredSign(kind, result.names[j]) != ParameterSign::kNonNegative) {
+        continue;
+      }
+      if (!(result.values[j] < 0.0)) continue;
+      const double score = result.sigma[j] > 0.0 && std::isfinite(result.sigma[j])
+                               ? result.values[j] / result.sigma[j]
+                               : -INFINITY;
+      if (worst < 0 || score < worst_score) worst = static_cast<int>(j), worst_score = score;
+    }
+    if (worst < 0) break;
+    held[result.names[worst]] = 0.0;
+    at_bound.push_back(result.names[worst]);
+  }
+  result.at_bound = at_bound;
+  for (const std::string& name : at_bound) {
+    const auto it = std::find(result.names.begin(), result.names.end(), name);
+    result.estimated[static_cast<std::size_t>(it - result.names.begin())] = true;
+  }
+  for (std::size_t j = 0; j < result.names.size(); ++j) {
+    if (result.estimated[j] && RequiredSign(kind, result.names[j]) == ParameterSign::kPositive &&
+        !(result.values[j] > 0.0)) {
+      result.not_positive.push_back(result.names[j]);
     }
   }
   return result;

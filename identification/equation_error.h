@@ -18,6 +18,11 @@
 // filtered data are not, so they are optimistic (the output-error covariance is the one that
 // goes into the plant file).
 //
+// Signs: the parameters that may be 0 but not negative are constrained (an active set holds
+// the most negative at 0 and re-solves until none is negative, listed in at_bound); a
+// parameter that must be positive and comes out <= 0 is listed in not_positive (no
+// constraint can make a log show a positive inertia: the caller rejects the estimate).
+//
 // Rank: the column-scaled Gram matrix is eigen-decomposed anyway (see the .cc); directions with
 // an eigenvalue below kEquationErrorRankTolerance of the largest (singular value below 1e-4 of
 // the largest, the output error's threshold too) are what the data do not see. Each becomes a
@@ -48,6 +53,11 @@ struct EquationErrorResult {
   std::map<std::string, double> block_rms;  // equation block -> residual RMS (its units)
   double condition_number = 0.0;  // of the column-scaled regressor
   std::vector<RankDeficiency> rank_deficiencies;  // empty: every estimated parameter is seen
+  // Parameters that may be 0 but not negative (RequiredSign kNonNegative) which the
+  // unconstrained least squares put below 0: held at 0 (sigma 0) and the rest re-solved.
+  std::vector<std::string> at_bound;
+  // Parameters that must be positive and came out <= 0: no physical rig; the caller fails.
+  std::vector<std::string> not_positive;
 };
 
 // Eigenvalue ratio (smallest / largest of the column-scaled Gram matrix) below which a

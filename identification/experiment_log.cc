@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "src/core/input_error.h"
 #include "src/io/reference_csv.h"
 #include "src/io/text_file.h"
+#include "src/io/yaml_reader.h"
 
 namespace ninatune::identification {
 namespace {
@@ -43,7 +45,8 @@ std::map<std::string, std::string> ReadMetadata(const std::string& text) {
 
 std::pair<double, double> DefaultRange(const std::string& signal) {
   if (signal == "t") return {-1e9, 1e9};
-  if (signal == "q_load" || signal == "q") return {-100.0, 100.0};
+  if (signal == "q_load") return {-4.0 * std::numbers::pi, 4.0 * std::numbers::pi};
+  if (signal == "q") return {-100.0, 100.0};
   if (signal == "q_motor") return {-1e4, 1e4};
   if (signal == "tau_motor") return {-1e3, 1e3};
   return {-1e5, 1e5};  // tau_load, tau (force)
@@ -86,11 +89,24 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
       }
       values[r] = mapping.scale * raw[r];
       if (values[r] < lo || values[r] > hi) {
+        std::string hint;
+        if (signal == "q_load" || signal == "q_motor") {
+          hint = fmt::format(
+              "; if column '{}' is in degrees, set identification.columns.{}.scale: "
+              "0.017453292519943295 (rad per degree){}",
+              mapping.column, signal,
+              signal == "q_motor" ? " times the gear ratio if it is link-side" : "");
+        } else if (signal == "tau_motor" || signal == "tau_load") {
+          hint = fmt::format("; if column '{}' is not in N m (mN m, per mille of the rated "
+                             "torque, or the torque on the other side of the gear), set "
+                             "identification.columns.{}.scale",
+                             mapping.column, signal);
+        }
         throw core::InputError(
             source_name, csv.row_lines[r], mapping.column,
             fmt::format("{} = {} is outside the plausible range [{}, {}] of '{}' (set "
-                        "identification.ranges.{} in the spec if it is right)",
-                        signal, values[r], lo, hi, signal, signal));
+                        "identification.ranges.{} in the spec if it is right){}",
+                        signal, values[r], lo, hi, signal, signal, hint));
       }
     }
     log.signals[signal] = std::move(values);
@@ -116,6 +132,14 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
   std::vector<double> sorted = dt;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   log.sample_time = sorted[sorted.size() / 2];
+  if (!(log.sample_time >= 1e-6 && log.sample_time <= 0.05)) {
+    throw core::InputError(
+        source_name, 0, time_column,
+        fmt::format("the median sampling period is {} (in the time column's units), not a "
+                    "plausible period in s for a joint (1 us to 50 ms); if column '{}' is in "
+                    "ms, set identification.columns.t.scale: 0.001 in the spec",
+                    io::FormatDouble(log.sample_time), time_column));
+  }
   for (std::size_t r = 1; r < rows; ++r) {
     const double jitter = std::abs(dt[r - 1] - log.sample_time) / log.sample_time;
     log.max_jitter = std::max(log.max_jitter, jitter);
@@ -152,6 +176,69 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
 
 ExperimentLog LoadExperimentLog(const std::string& path, ModelKind kind, const ExperimentSpec& spec) {
   return ParseExperimentLog(io::ReadTextFile(path), path, kind, spec);
+}
+
+void CheckUnitsAndFrame(ModelKind kind, const ExperimentLog& log, const KnownConstants& constants,
+                        const ExperimentSpec& spec) {
+  if (kind != ModelKind::kRig) return;
+  const std::vector<double>& q = log.at("q_load");
+  const std::vector<double>& m = log.at("q_motor");
+  const std::size_t n = q.size();
+  double mq = 0.0, mm = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mq += q[i], mm += m[i];
+  mq /= n, mm /= n;
+  double sqq = 0.0, sqm = 0.0, smm = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sqq += (q[i] - mq) * (q[i] - mq);
+    sqm += (q[i] - mq) * (m[i] - mm);
+    smm += (m[i] - mm) * (m[i] - mm);
+  }
+  // Too little link motion to compare (the excitation checks say so later), or a link that
+  // does not follow the motor closely (a soft joint, a clamped link): the spring, not the
+  // units, sets the ratio then.
+  if (!(std::sqrt(sqq / n) > 1e-4) || !(smm > 0.0)) return;
+  if (sqm * sqm / (sqq * smm) < 0.9) return;
+  const double eta = constants.gear_ratio;
+  const double ratio = sqm / sqq / eta;  // 1 when q_motor / eta follows q_load
+  if (ratio > 0.8 && ratio < 1.25) return;
+  auto near = [&](double target) { return ratio > 0.95 * target && ratio < 1.05 * target; };
+  auto scale_of = [&](const std::string& signal) {
+    const auto it = spec.columns.find(signal);
+    return it == spec.columns.end() ? 1.0 : it->second.scale;
+  };
+  const std::string motor_column =
+      spec.columns.count("q_motor") ? spec.columns.at("q_motor").column : "q_motor";
+  std::string why;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  if (near(kDeg) || near(1.0 / kDeg)) {
+    why = fmt::format("one encoder is in degrees and the other in radians: set "
+                      "identification.columns.{}.scale: 0.017453292519943295",
+                      near(kDeg) ? "q_motor" : "q_load");
+  } else if (near(1.0 / eta)) {
+    why = fmt::format("q_motor looks like a link-side angle (motor angle / gear ratio): set "
+                      "identification.columns.q_motor.scale: {} (the gear ratio)",
+                      io::FormatDouble(scale_of("q_motor") * eta));
+  } else if (near(eta)) {
+    why = "q_load looks like a motor-side angle, or the gear ratio is applied twice: check "
+          "identification.columns.q_load.scale and identification.constants.gear_ratio";
+  } else if (ratio < 0.0) {
+    why = fmt::format("the encoders count in opposite directions: set "
+                      "identification.columns.q_motor.scale: {} (or q_load's)",
+                      io::FormatDouble(-scale_of("q_motor")));
+  } else {
+    why = fmt::format("the data say a gear ratio of about {:.4g}: check "
+                      "identification.constants.gear_ratio (or the '# gear_ratio' line, "
+                      "--gear-ratio) and the scales in identification.columns",
+                      ratio * eta);
+  }
+  throw core::InputError(
+      log.source, 0, motor_column,
+      fmt::format("q_motor / gear_ratio does not follow q_load: their ratio is {:.4g} (gear "
+                  "ratio {} from {}), expected about 1; {}",
+                  ratio, io::FormatDouble(eta), constants.origin.count("gear_ratio")
+                                                   ? constants.origin.at("gear_ratio")
+                                                   : std::string("default"),
+                  why));
 }
 
 KnownConstants ResolveConstants(ModelKind kind, const std::vector<ExperimentLog>& logs,

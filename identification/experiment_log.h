@@ -7,7 +7,9 @@
 // Checks, each failure a core::InputError naming the file, the 1-based line (row) and the
 // column: required columns present; every cell finite; time strictly increasing; sampling
 // uniform to within `max_jitter` of the median period; every signal inside its plausible
-// range; at least 50 samples after trimming.
+// range (a link angle beyond two turns is taken for degrees: the message says which scale to
+// set); a sampling period between 1 us and 50 ms (a time column in ms is the usual cause);
+// at least 50 samples after trimming.
 //
 // Known constants (gear ratio, Coulomb velocity) come from three places: the log's metadata,
 // the spec's `constants`, the command line. Two places that disagree are an error naming
@@ -43,6 +45,14 @@ struct KnownConstants {
   double coulomb_velocity = 0.05; // v_c of tanh(v / v_c)
   std::map<std::string, std::string> origin;  // constant -> where it came from
 };
+
+// Unit and frame checks before any fit; each failure is a core::InputError naming the log,
+// the column and the spec key to change. Rig: the slope of q_motor against q_load must be
+// near the gear ratio (a slope near 1 means q_motor is in link-side units, near 1/eta^2 or
+// eta^2 a gear ratio applied twice or missing, near 57.3 or 1/57.3 one encoder in degrees,
+// negative a reversed encoder, anything else a wrong gear ratio).
+void CheckUnitsAndFrame(ModelKind kind, const ExperimentLog& log, const KnownConstants& constants,
+                        const ExperimentSpec& spec);
 
 // Resolves the constants from the logs' metadata, the spec and the command line.
 KnownConstants ResolveConstants(ModelKind kind, const std::vector<ExperimentLog>& logs,

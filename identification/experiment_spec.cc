@@ -78,7 +78,11 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   root.ExpectKeys({"identification"});
   const io::YamlNode id = root.Get("identification");
   id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing",
-                 "method", "segment_duration", "output_error_decimation", "loss", "parameters"});
+                 "method", "segment_duration", "output_error_decimation", "loss", "parameters",
+                 "min_fit_percent", "max_iterations"});
+  spec.min_fit_percent = id.GetDoubleOr("min_fit_percent", spec.min_fit_percent,
+                                        io::NumberRule::Between(-1e9, 100.0));
+  if (const auto node = id.Find("max_iterations")) spec.max_iterations = node->AsInt(1, 100000);
   if (const auto node = id.Find("model")) {
     spec.model = node->AsChoice({"rig", "rigid_axis"}) == "rig" ? ModelKind::kRig
                                                                : ModelKind::kRigidAxis;

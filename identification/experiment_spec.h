@@ -16,6 +16,8 @@
 //     output_error_decimation: 1      # RK4 step of the output error, in log samples
 //     loss: {type: huber, scale: 3}   # none, huber, cauchy; scale in units of the noise sigma
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
+//     min_fit_percent: 50             # reject a plant whose validation free-run fit is below
+//     max_iterations: 50              # per output-error Ceres solve
 //
 // Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
 // Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
@@ -71,6 +73,9 @@ struct ExperimentSpec {
   LossKind loss = LossKind::kNone;
   double loss_scale = 3.0;
   std::map<std::string, ParameterSpec> parameters;
+  // A plant whose free-run fit of a position channel is below this is rejected.
+  double min_fit_percent = 50.0;
+  int max_iterations = 50;  // per Ceres solve of the output error
 };
 
 // Reads and validates a spec. Throws core::InputError (file, line, key).

@@ -111,6 +111,40 @@ std::string NumericalOutcomesYaml(const IdentifyResult& r) {
   return y;
 }
 
+void ApplyOverrides(const IdentifyOptions& o, ExperimentSpec* spec) {
+  if (o.output_error_max_iterations) spec->max_iterations = *o.output_error_max_iterations;
+  if (o.segment_duration) spec->segment_duration = *o.segment_duration;
+  if (o.cutoff_hz) spec->preprocessing.cutoff_hz = *o.cutoff_hz;
+  if (o.decimation) spec->preprocessing.decimation = *o.decimation;
+  if (o.output_error_decimation) spec->output_error_decimation = *o.output_error_decimation;
+  if (o.min_fit_percent) spec->min_fit_percent = *o.min_fit_percent;
+}
+
+// The free-run fit of every position channel of the validation logs (the estimation logs
+// when there are none) against min_fit_percent: one validation_rejected fault for the lot.
+void CheckValidationFit(IdentifyResult* r) {
+  const bool held_out = !r->validation.empty();
+  const std::vector<ValidationResult>& set = held_out ? r->validation : r->estimation_fit;
+  std::vector<std::string> low;
+  for (const ValidationResult& v : set) {
+    for (const ChannelValidation& c : v.channels) {
+      if (c.name == "tau_load") continue;  // a torque channel: its noise may dominate
+      if (c.fit_percent >= r->spec.min_fit_percent) continue;
+      low.push_back(fmt::format("{} {:.4g} %", c.name, c.fit_percent));
+      low.back() += " on " + v.source;
+    }
+  }
+  if (low.empty()) return;
+  r->faults.push_back(
+      {FaultKind::kValidationRejected, {},
+       fmt::format("the identified plant's free-run fit on the {} log(s) is below "
+                   "min_fit_percent {} % (identification.min_fit_percent in the spec, or "
+                   "--min-fit-percent): {}; the model does not reproduce the log (check the "
+                   "channel delays, units and the fit's warnings)",
+                   held_out ? "validation" : "estimation", Num(r->spec.min_fit_percent),
+                   JoinNames(low))});
+}
+
 }  // namespace
 
 std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
@@ -148,6 +182,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   IdentifyResult result;
   if (options.logs.empty()) throw core::InputError("--log", 0, "", "give at least one --log");
   if (options.spec_path) result.spec = LoadExperimentSpec(*options.spec_path);
+  ApplyOverrides(options, &result.spec);
   const ExperimentSpec& spec = result.spec;
   const ModelKind kind = options.model;
   if (spec.model && *spec.model != kind) {
@@ -163,6 +198,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   std::vector<ExperimentLog> all = logs;
   all.insert(all.end(), validation_logs.begin(), validation_logs.end());
   result.constants = ResolveConstants(kind, all, spec, options.gear_ratio);
+  for (const ExperimentLog& log : all) CheckUnitsAndFrame(kind, log, result.constants, spec);
 
   // Preprocessing: one cut-off for all logs (the first log's, unless the spec gives one), so
   // that every log is filtered alike.
@@ -220,6 +256,22 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     for (const RankDeficiency& d : result.equation_error.rank_deficiencies) {
       result.faults.push_back(NotIdentifiableFault(d, logs.size()));
     }
+    for (const std::string& name : result.equation_error.at_bound) {
+      result.warnings.push_back(fmt::format(
+          "the equation error put {} below 0: held at 0, its lower limit (no interval)", name));
+    }
+    // A rank-deficient fit's values are meaningless: its not_identifiable faults say why.
+    if (result.equation_error.rank_deficiencies.empty() &&
+        !result.equation_error.not_positive.empty()) {
+      result.faults.push_back(
+          {FaultKind::kNotPhysical, result.equation_error.not_positive,
+           fmt::format("the equation error gives {} <= 0, which no rig has (the log does not "
+                       "show {}: too short, too little excitation, or a unit or delay problem); "
+                       "use --method output_error (positive by construction), record a longer "
+                       "log with excitation, or fix the parameter in the spec",
+                       JoinNames(result.equation_error.not_positive),
+                       result.equation_error.not_positive.size() == 1 ? "it" : "them")});
+    }
   }
   if (result.output_error_used) {
     std::vector<ParameterStart> start(names.size());
@@ -231,6 +283,10 @@ IdentifyResult Identify(const IdentifyOptions& options) {
         start[j].fixed = it->second.fixed;
         start[j].lower = it->second.lower;
         start[j].upper = it->second.upper;
+      }
+      if (start[j].fixed) {  // exactly the spec's value, no floor
+        start[j].value = v;
+        continue;
       }
       if (!IsOffset(names[j]) && !(v > StartFloor(names[j]))) v = StartFloor(names[j]);
       if (!std::isfinite(v)) v = IsOffset(names[j]) ? 0.0 : StartFloor(names[j]);
@@ -244,7 +300,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     oe.loss = spec.loss;
     oe.loss_scale = spec.loss_scale;
     oe.num_threads = options.num_threads;
-    oe.max_iterations = options.output_error_max_iterations;
+    oe.max_iterations = spec.max_iterations;
     result.output_error = FitOutputError(kind, logs, filtered, result.constants, start, oe);
     result.parameters = result.output_error.parameters;
     for (std::size_t j = 0; j < names.size(); ++j) final_values[j] = result.parameters[j].value;
@@ -265,6 +321,14 @@ IdentifyResult Identify(const IdentifyOptions& options) {
       e.upper95 = e.value + 1.96 * e.sigma;
       e.identifiable = std::isfinite(e.sigma);
       if (!e.identifiable) e.lower95 = -INFINITY, e.upper95 = INFINITY;
+      if (std::find(ee.at_bound.begin(), ee.at_bound.end(), e.name) != ee.at_bound.end()) {
+        e.fixed = false;
+        e.at_zero = true;
+        e.identifiable = false;
+        e.sigma = std::nan("");
+        e.lower95 = 0.0;
+        e.upper95 = INFINITY;
+      }
       result.parameters.push_back(e);
     }
   }
@@ -303,16 +367,17 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     const auto problems =
         models::ValidityProblems(models::RigParameters<double>::FromArray(final_values.data()));
     if (!problems.empty()) {
-      result.warnings.push_back(fmt::format(
-          "the estimates are not a physical rig ({}): tune and simulate will refuse this plant "
-          "file; {}",
-          fmt::join(problems, "; "),
-          result.output_error_used
-              ? "check the spec's bounds"
-              : "the equation error has no sign constraints: try --method output_error"));
+      result.faults.push_back(
+          {FaultKind::kNotPhysical, {},
+           fmt::format("the estimates are not a physical rig ({}); check the spec's fixed "
+                       "values and bounds",
+                       fmt::join(problems, "; "))});
     }
   }
-  if (!result.faults.empty()) {
+  if (result.faults.empty()) CheckValidationFit(&result);
+  const bool rejected = result.faults.size() == 1 &&
+                        result.faults.front().kind == FaultKind::kValidationRejected;
+  if (!result.faults.empty() && !rejected) {
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   }
@@ -420,14 +485,17 @@ IdentifyResult Identify(const IdentifyOptions& options) {
                      Num(off.value), std::isfinite(off.sigma) ? Num(off.sigma) : ".nan",
                      off.fixed ? "false" : "true");
   }
+  // Lists, not maps keyed by the log: the same log may be given twice.
+  y += fmt::format("min_fit_percent: {}\n", Num(spec.min_fit_percent));
   y += "fit:\n  estimation:\n";
   for (const ValidationResult& v : result.estimation_fit) {
-    y += fmt::format("    {}: {}\n", io::QuoteYamlString(v.source), ChannelFits(v));
+    y += fmt::format("    - {{log: {}, channels: {}}}\n", io::QuoteYamlString(v.source), ChannelFits(v));
   }
   if (!result.validation.empty()) {
     y += "  validation:\n";
     for (const ValidationResult& v : result.validation) {
-      y += fmt::format("    {}: {}\n", io::QuoteYamlString(v.source), ChannelFits(v));
+      y += fmt::format("    - {{log: {}, channels: {}}}\n", io::QuoteYamlString(v.source),
+                       ChannelFits(v));
     }
   }
   y += NumericalOutcomesYaml(result);
@@ -436,6 +504,10 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     for (const std::string& w : result.warnings) y += "  - " + io::QuoteYamlString(w) + "\n";
   }
   plant.identification_yaml = y;
+  if (rejected) {
+    result.rejected_plant = std::move(result.plant);
+    result.plant = io::PlantFile{};
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

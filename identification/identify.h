@@ -44,7 +44,13 @@ struct IdentifyOptions {
   std::optional<double> gear_ratio;
   std::optional<bool> output_error;  // overrides the spec's method
   int num_threads = 1;
-  int output_error_max_iterations = 50;  // per Ceres solve
+  // Command-line overrides of the spec (absent: the spec's value or its default).
+  std::optional<int> output_error_max_iterations;  // per Ceres solve
+  std::optional<double> segment_duration;          // s
+  std::optional<double> cutoff_hz;
+  std::optional<int> decimation;                   // equation error
+  std::optional<int> output_error_decimation;
+  std::optional<double> min_fit_percent;
 };
 
 struct IdentifyResult {
@@ -59,6 +65,9 @@ struct IdentifyResult {
   std::vector<ParameterEstimate> parameters;  // the final estimates (OE or EE)
   std::vector<ValidationResult> estimation_fit, validation;
   io::PlantFile plant;  // only when faults is empty
+  // The plant a validation_rejected fault (the only fault) kept from being the result, for
+  // inspection (the CLI writes it as <out>.rejected.yaml).
+  std::optional<io::PlantFile> rejected_plant;
   std::vector<IdentificationFault> faults;
   double seconds = 0.0;
 };

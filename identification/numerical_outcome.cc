@@ -13,6 +13,8 @@ const char* FaultKindName(FaultKind kind) {
     case FaultKind::kNoConvergence: return "no_convergence";
     case FaultKind::kNonFiniteModel: return "non_finite_model";
     case FaultKind::kCovarianceFailed: return "covariance_failed";
+    case FaultKind::kNotPhysical: return "not_physical";
+    case FaultKind::kValidationRejected: return "validation_rejected";
   }
   return "fit_failed";
 }

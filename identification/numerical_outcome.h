@@ -16,12 +16,14 @@
 //                     The free-run validation simulation of the identified model going
 //                     non-finite is this kind too (the estimates are not a stable plant);
 //   covariance_failed the covariance could not be computed for a reason other than rank (a
-//                     failed factorisation or a non-finite information matrix).
-// Estimates that break the model's validity rules (models::ValidityProblems: a negative
-// friction from the unconstrained equation error on a short log) are a warning, not a fault:
-// the bad-input matrix accepts 0.3 s logs identified that way (tests/app/
-// bad_input_matrix_test.cc), and a plant loader refuses such a file with the key named.
-//
+//                     failed factorisation or a non-finite information matrix);
+//   not_physical      the estimates break the model's validity rules (an inertia, stiffness
+//                     or damping <= 0 from the equation error, whose non-negative frictions
+//                     are constrained but whose positive parameters cannot be);
+//   validation_rejected the identified plant's free-run fit of a position channel on the
+//                     validation logs (the estimation logs when none is given) is below the
+//                     spec's min_fit_percent: the plant exists but is not written as the
+//                     result (the CLI writes it beside, as <out>.rejected.yaml).
 // IsDataFault says which of these are the logs' fault (no_excitation, not_identifiable: the
 // remedy is another log or a fixed parameter) rather than a numerical failure of the fit.
 // The CLI maps the former to exit 2 and the latter to exit 1 (src/app/identify_command.cc).
@@ -41,8 +43,10 @@ enum class FaultKind {
   kNoConvergence,
   kNonFiniteModel,
   kCovarianceFailed,
+  kNotPhysical,
+  kValidationRejected,
 };
-inline constexpr int kNumFaultKinds = 6;
+inline constexpr int kNumFaultKinds = 8;
 
 // "no_excitation", "not_identifiable", "fit_failed", "no_convergence", "non_finite_model",
 // "covariance_failed".

@@ -156,9 +156,11 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   }
   if (kind == ModelKind::kRig && !channel_logged[2]) start[8].fixed = true;  // offset unseen
 
+  // Log parameters: the positive ones (RequiredSign not kAny) that the fit moves. A fixed
+  // parameter is held at exactly its given value, so it stays linear (0 has no logarithm).
   std::array<bool, 9> is_log{};
   for (int j = 0; j < np; ++j) {
-    is_log[j] = names[j] != "tau_sensor_offset" && names[j] != "offset";
+    is_log[j] = !start[j].fixed && RequiredSign(kind, names[j]) != ParameterSign::kAny;
   }
   std::array<double, np> z{};
   for (int j = 0; j < np; ++j) {
@@ -385,6 +387,21 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   };
   result.final_cost = summary.final_cost;
   result.num_residuals = static_cast<std::size_t>(summary.num_residuals);
+  // A cost of 0 or a non-finite cost is no fit, whatever Ceres's termination says: the noise
+  // of a real log never fits exactly, and a start whose shooting cost is not finite (an
+  // unstable equation-error start) leaves nothing to converge from.
+  if (!std::isfinite(result.initial_cost) || !std::isfinite(result.final_cost) ||
+      !(result.final_cost > 0.0)) {
+    result.status = FitStatus::kFailed;
+    result.message = fmt::format(
+        "the shooting cost went from {:.6g} to {:.6g}, which is not a fit (a cost of 0 or not "
+        "finite is what a start that makes the model unstable at the RK4 step of {:.3g} s "
+        "gives, e.g. an equation-error start on a log with channel delays: give initial "
+        "values in the spec or a smaller output_error_decimation); Ceres: {}",
+        result.initial_cost, result.final_cost,
+        std::max(1, options.decimation) * (logs.empty() ? 0.0 : logs.front().sample_time),
+        summary.message);
+  }
 
   // Physical values.
   std::array<double, np> p{};

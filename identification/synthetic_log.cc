@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -42,13 +44,20 @@ ExcitationSpec FromRoot(const io::YamlNode& root) {
   }
   if (const auto s = x.Find("sensors")) {
     s->ExpectKeys({"load_encoder_counts", "motor_encoder_counts", "position_noise_std",
-                   "torque_sensor", "torque_sensor_std", "torque_sensor_offset"});
+                   "torque_sensor", "torque_sensor_std", "torque_sensor_offset", "q_load_delay",
+                   "q_motor_delay", "tau_motor_delay", "tau_load_delay", "q_load_offset"});
     if (const auto n = s->Find("load_encoder_counts")) e.load_encoder_counts = n->AsInt(0);
     if (const auto n = s->Find("motor_encoder_counts")) e.motor_encoder_counts = n->AsInt(0);
     e.position_noise_std = s->GetDoubleOr("position_noise_std", 0.0, io::NumberRule::NonNegative());
     e.torque_sensor = s->GetBoolOr("torque_sensor", e.torque_sensor);
     e.torque_sensor_std = s->GetDoubleOr("torque_sensor_std", 0.0, io::NumberRule::NonNegative());
     e.torque_sensor_offset = s->GetDoubleOr("torque_sensor_offset", 0.0);
+    const io::NumberRule delay = io::NumberRule::Between(0.0, 1.0);
+    e.q_load_delay = s->GetDoubleOr("q_load_delay", 0.0, delay);
+    e.q_motor_delay = s->GetDoubleOr("q_motor_delay", 0.0, delay);
+    e.tau_motor_delay = s->GetDoubleOr("tau_motor_delay", 0.0, delay);
+    e.tau_load_delay = s->GetDoubleOr("tau_load_delay", 0.0, delay);
+    e.q_load_offset = s->GetDoubleOr("q_load_offset", 0.0, io::NumberRule::Between(-1.0, 1.0));
   }
   return e;
 }
@@ -126,12 +135,36 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
 
   double x[4] = {0.0, 0.0, 0.0, 0.0};
   double previous_motor = 0.0;
+  // The true state at every substep so far (for delayed channels) and the held commands.
+  const double sub = h / e.substeps;
+  std::vector<std::array<double, 4>> history = {{0.0, 0.0, 0.0, 0.0}};
+  std::vector<double> commands;
+  // Angle `i` (0 load, 1 motor) at time t <= now, by cubic Hermite between substeps.
+  auto angle_at = [&](int i, double t) {
+    if (t <= 0.0) return history.front()[i];
+    const double u = t / sub;
+    const std::size_t j = std::min(static_cast<std::size_t>(u), history.size() - 2);
+    const double s = u - j;
+    const auto& a = history[j];
+    const auto& b = history[j + 1];
+    const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+    const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+    return h00 * a[i] + h10 * sub * a[i + 2] + h01 * b[i] + h11 * sub * b[i + 2];
+  };
+  auto command_at = [&](double t) {  // the held command at time t (0 before the start)
+    if (t < -1e-12) return 0.0;
+    const long j = std::min(static_cast<long>(std::floor(t / h + 1e-9)), static_cast<long>(commands.size()) - 1);
+    return j < 0 ? 0.0 : commands[static_cast<std::size_t>(j)];
+  };
+  std::vector<double> elastic;  // true elastic torque at every sample
   for (long k = 0; k < n; ++k) {
     const double t = k * h;
-    const double q_meas =
-        Quantise(x[0], e.load_encoder_counts) + e.position_noise_std * normal(rng);
+    const double q_true = e.q_load_delay > 0.0 ? angle_at(0, t - e.q_load_delay) : x[0];
+    const double motor_true = e.q_motor_delay > 0.0 ? angle_at(1, t - e.q_motor_delay) : x[1];
+    const double q_meas = Quantise(q_true, e.load_encoder_counts) + e.q_load_offset +
+                          e.position_noise_std * normal(rng);
     const double motor_meas =
-        Quantise(x[1], e.motor_encoder_counts) + e.position_noise_std * normal(rng);
+        Quantise(motor_true, e.motor_encoder_counts) + e.position_noise_std * normal(rng);
     const double velocity = k == 0 ? 0.0 : (motor_meas - previous_motor) / h;
     previous_motor = motor_meas;
     const double ref = reference(t);
@@ -139,15 +172,21 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
     const double motor_ref = eta * (ref + gravity / p.k_s);
     const double tau = e.kp * (motor_ref - motor_meas) - e.kd * velocity + gravity / eta +
                        excitation(t);
-    const double tau_e = p.k_s * (x[1] / eta - x[0]) + p.k_d * (x[3] / eta - x[2]);
-    out << fmt::format("{:.10g},{:.8g},{:.8g},{:.8g}", t, q_meas, motor_meas, tau);
+    elastic.push_back(p.k_s * (x[1] / eta - x[0]) + p.k_d * (x[3] / eta - x[2]));
+    commands.push_back(tau);
+    const double tau_logged = e.tau_motor_delay > 0.0 ? command_at(t - e.tau_motor_delay) : tau;
+    out << fmt::format("{:.10g},{:.8g},{:.8g},{:.8g}", t, q_meas, motor_meas, tau_logged);
     if (e.torque_sensor) {
+      const long back = std::lround(e.tau_load_delay / h);  // whole samples
+      const double tau_e = k - back >= 0 ? elastic[static_cast<std::size_t>(k - back)] : elastic.front();
       const double sensor = tau_e + e.torque_sensor_offset + e.torque_sensor_std * normal(rng);
       out << fmt::format(",{:.8g}", sensor);
     }
     out << "\n";
-    const double sub = h / e.substeps;
-    for (int s = 0; s < e.substeps; ++s) Rk4Step<RigShootingModel>(rig, tau, sub, x);
+    for (int s = 0; s < e.substeps; ++s) {
+      Rk4Step<RigShootingModel>(rig, tau, sub, x);
+      history.push_back({x[0], x[1], x[2], x[3]});
+    }
   }
   return out.str();
 }

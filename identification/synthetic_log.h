@@ -20,7 +20,15 @@
 //                                        # or {type: chirp, amplitude, f_min, f_max}; N m, Hz
 //     sensors: {load_encoder_counts: 65536, motor_encoder_counts: 4096,
 //               position_noise_std: 0, torque_sensor: true, torque_sensor_std: 0.05,
-//               torque_sensor_offset: 0.15}
+//               torque_sensor_offset: 0.15,
+//               q_load_delay: 0.0027,        # s: the channel is sampled this much late
+//               q_motor_delay: 0, tau_motor_delay: 0, tau_load_delay: 0,
+//               q_load_offset: 0.0012}       # rad: load-encoder zero offset
+//
+// Sensor defects of real rigs: a channel delay d logs the channel's value at t - d (encoders:
+// the true angle then, interpolated from the plant's substeps by cubic Hermite; torques: the
+// held command then, so a torque delay acts in whole periods of the zero-order hold); the
+// load-encoder offset is added to every q_load sample; `torque_sensor: false` drops tau_load.
 #pragma once
 
 #include <cstdint>
@@ -49,6 +57,8 @@ struct ExcitationSpec {
   bool torque_sensor = true;
   double torque_sensor_std = 0.0;
   double torque_sensor_offset = 0.0;
+  double q_load_delay = 0.0, q_motor_delay = 0.0, tau_motor_delay = 0.0, tau_load_delay = 0.0;
+  double q_load_offset = 0.0;
 };
 
 ExcitationSpec LoadExcitationSpec(const std::string& path);

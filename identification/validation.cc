@@ -126,11 +126,18 @@ std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLo
     return warnings;
   }
   const double speed = stddev(log.at(position + "_dot"));
-  if (reversals(log.at(position + "_dot"), 0.05 * speed) < 2) {
+  const int sign_changes = reversals(log.at(position + "_dot"), 0.05 * speed);
+  const char* coulomb = kind == ModelKind::kRig ? "tau_c_motor" : "F_c";
+  if (sign_changes == 0) {
     warnings.push_back(fmt::format(
         "{}: the velocity does not change sign: {} cannot be separated from the offset and "
         "viscous friction",
-        log.source, kind == ModelKind::kRig ? "tau_c_motor" : "F_c"));
+        log.source, coulomb));
+  } else if (sign_changes == 1) {
+    warnings.push_back(fmt::format(
+        "{}: the velocity changes sign only once: {} is seen at a single reversal, so it is "
+        "poorly separated from the offset and viscous friction",
+        log.source, coulomb));
   }
   if (kind == ModelKind::kRig) {
     const auto& q = log.at("q_load");

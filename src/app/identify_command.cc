@@ -1,5 +1,7 @@
 // ninatune identify --model rig|rigid_axis --log A.csv [--log B.csv ...] [--spec S.yaml]
 //                   [--validate C.csv ...] [--gear-ratio N] [--method output_error|equation_error]
+//                   [--max-iterations N] [--segment-duration S] [--cutoff-hz F]
+//                   [--decimation N] [--output-error-decimation N] [--min-fit-percent P]
 //                   --out plant.yaml [--report DIR]
 //
 // Identifies the plant from logs (identification/identify.h), writes the plant file
@@ -23,8 +25,10 @@
 //      fixed parameter does, which is what exit 2 tells a script.
 //   1  the fit failed on data that could identify the plant: fit_failed, no_convergence,
 //      non_finite_model (the model diverged in the shooting; the message gives how many
-//      residual evaluations were not finite), covariance_failed. A numerical failure, not a
-//      defect the log shows.
+//      residual evaluations were not finite), covariance_failed, not_physical (estimates no
+//      rig has), validation_rejected (the free-run fit of a position channel is below
+//      min_fit_percent: the plant is written beside --out as <out>.rejected.yaml, clearly
+//      named, for inspection, never as --out).
 // With any fault no plant file and no --report traces are written (a plant without a
 // converged fit and a covariance would look valid and not be); the parameters the fit
 // reached are printed with the faults, one line each: "ninatune identify: <kind>: <message>".
@@ -52,7 +56,17 @@ struct IdentifyArguments {
   std::vector<std::string> logs, validate;
   std::string spec, out, report, method;
   double gear_ratio = 0.0;
+  std::optional<int> max_iterations, decimation, output_error_decimation;
+  std::optional<double> segment_duration, cutoff_hz, min_fit_percent;
 };
+
+// <out> without its .yaml/.yml extension + ".rejected.yaml".
+std::string RejectedPath(const std::string& out) {
+  std::filesystem::path path(out);
+  const std::string ext = path.extension().string();
+  if (ext == ".yaml" || ext == ".yml") path.replace_extension();
+  return path.string() + ".rejected.yaml";
+}
 
 void PrintFits(const char* title, const std::vector<identification::ValidationResult>& results) {
   for (const auto& v : results) {
@@ -86,6 +100,12 @@ int RunIdentify(const IdentifyArguments& args) {
   if (!args.spec.empty()) options.spec_path = args.spec;
   if (args.gear_ratio > 0.0) options.gear_ratio = args.gear_ratio;
   if (!args.method.empty()) options.output_error = args.method == "output_error";
+  options.output_error_max_iterations = args.max_iterations;
+  options.decimation = args.decimation;
+  options.output_error_decimation = args.output_error_decimation;
+  options.segment_duration = args.segment_duration;
+  options.cutoff_hz = args.cutoff_hz;
+  options.min_fit_percent = args.min_fit_percent;
   PrepareOutputFile(args.out, "--out");
   if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");
 
@@ -96,6 +116,7 @@ int RunIdentify(const IdentifyArguments& args) {
              result.output_error_used ? "output error (multiple shooting)" : "equation error");
   if (result.output_error_used && !result.output_error.parameters.empty()) {
     const auto& oe = result.output_error;
+    // The status is the fit's own (a cost of 0 or not finite is `failed`, never `converged`).
     fmt::print("output error: {} after {} iterations, {} segments, cost {:.6g} -> {:.6g}\n",
                identification::FitStatusName(oe.status), oe.iterations, oe.num_segments,
                oe.initial_cost, oe.final_cost);
@@ -108,6 +129,14 @@ int RunIdentify(const IdentifyArguments& args) {
     std::fflush(stdout);
     PrintFaults(result, "ninatune identify: ");
     fmt::print(stderr, "ninatune identify: {} not written\n", args.out);
+    if (result.rejected_plant) {
+      PrintFits("fit on estimation log", result.estimation_fit);
+      PrintFits("fit on validation log", result.validation);
+      const std::string rejected = RejectedPath(args.out);
+      io::WritePlantFile(rejected, *result.rejected_plant);
+      fmt::print(stderr, "ninatune identify: the rejected plant is in {} (for inspection; not "
+                         "a result)\n", rejected);
+    }
     return code;
   }
   io::WritePlantFile(args.out, result.plant);
@@ -141,6 +170,25 @@ CommandRunner RegisterIdentify(CLI::App& app) {
       ->check(CLI::IsMember({"output_error", "equation_error"}));
   cmd->add_option("--out", args->out, "Plant file to write (YAML)")->required();
   cmd->add_option("--report", args->report, "Directory for validation traces (CSV)");
+  cmd->add_option("--max-iterations", args->max_iterations,
+                  "Output error: iterations per Ceres solve (spec max_iterations, default 50)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--segment-duration", args->segment_duration,
+                  "Output error: shooting segment length, s (spec segment_duration)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--cutoff-hz", args->cutoff_hz,
+                  "Low-pass cut-off, Hz (spec preprocessing.cutoff_hz; default: from the data)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--decimation", args->decimation,
+                  "Equation error: keep one sample in N (spec preprocessing.decimation)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--output-error-decimation", args->output_error_decimation,
+                  "Output error: RK4 step in log samples (spec output_error_decimation)")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--min-fit-percent", args->min_fit_percent,
+                  "Reject a plant whose free-run validation fit is below this (spec "
+                  "min_fit_percent, default 50)")
+      ->check(CLI::Range(-1e9, 100.0));
   return [args] { return RunIdentify(*args); };
 }
 

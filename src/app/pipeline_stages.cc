@@ -182,6 +182,9 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
   io::WriteFileAtomically(Path(work, kNumericalOutcomesFile), IdentifyOutcomesJson(r));
   const int code = IdentifyExitCode(r);
   if (code == 0) io::WritePlantFile(Path(work, "plant.yaml"), r.plant);
+  if (r.rejected_plant) {  // for inspection only; tune reads plant.yaml, which is absent
+    io::WritePlantFile(Path(work, "plant.rejected.yaml"), *r.rejected_plant);
+  }
 
   std::vector<std::string> csvs;
   const auto& shown = r.validation.empty() ? r.estimation_fit : r.validation;

@@ -429,9 +429,9 @@ TEST(IdentificationFaultTest, IterationLimitIsNoConvergence) {
 }
 
 // An almost clamped link (J_load = 1e6: the load encoder moves by a few counts) gives the
-// unconstrained equation error negative inertias (a warning), and the identified model blows
-// up in its free-run validation (a non_finite_model fault): nothing is written.
-TEST(IdentificationFaultTest, UnstableEstimatesAreNonFiniteAndInvalid) {
+// unconstrained equation error a negative inertia: that is a not_physical fault naming it
+// (it was a warning, and the plant file was written), and nothing is written.
+TEST(IdentificationFaultTest, UnstableEstimatesAreNotPhysical) {
   ExcitationSpec e = ShortExcitation(true);
   e.duration = 3.0;
   e.ramp_time = 0.5;
@@ -440,14 +440,17 @@ TEST(IdentificationFaultTest, UnstableEstimatesAreNonFiniteAndInvalid) {
   options.logs = {path};
   options.output_error = false;
   const IdentifyResult r = Identify(options);
+  ASSERT_FALSE(r.faults.empty());
   const auto counts = CountFaults(r.faults);
-  EXPECT_GE(counts[static_cast<int>(FaultKind::kNonFiniteModel)], 1) << FormatFaults(r.faults);
-  EXPECT_NE(r.faults[0].message.find("is not finite from t = "), std::string::npos)
-      << FormatFaults(r.faults);
-  EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
-    return w.find("not a physical rig (J_load must be > 0") != std::string::npos;
-  }));
+  EXPECT_EQ(counts[static_cast<int>(FaultKind::kNotPhysical)], 1) << FormatFaults(r.faults);
+  const IdentificationFault& f = *std::find_if(r.faults.begin(), r.faults.end(), [](const auto& x) {
+    return x.kind == FaultKind::kNotPhysical;
+  });
+  EXPECT_NE(std::find(f.parameters.begin(), f.parameters.end(), "J_load"), f.parameters.end())
+      << f.message;
+  EXPECT_NE(f.message.find("--method output_error"), std::string::npos) << f.message;
   EXPECT_TRUE(r.plant.identification_yaml.empty());
+  EXPECT_FALSE(r.rejected_plant.has_value());
 }
 
 // The paper's Table 5 rig has no friction: the fit drives tau_c_motor to zero, where its

@@ -1,0 +1,66 @@
+// A plant that fails its free-run validation fit (identification.min_fit_percent) is not a
+// result: `identify` exits 1 without --out and writes the plant beside it, named as
+// rejected; `run` stops at identify, before tune (issue 12).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "tests/app/cli_runner.h"
+
+namespace ninatune::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The first `lines` lines of a shipped example log.
+void CopyHead(const std::string& from, const fs::path& to, int lines) {
+  std::ifstream in(SourcePath(from));
+  std::ofstream out(to);
+  std::string line;
+  for (int n = 0; n < lines && std::getline(in, line); ++n) out << line << "\n";
+}
+
+TEST(IdentifyRejectionCliTest, BelowMinFitExitsOneAndWritesOnlyTheRejectedPlant) {
+  const fs::path dir = FreshDirectory("identify_rejected");
+  CopyHead("configs/examples/rig_2kg_validation.csv", dir / "log.csv", 2000);
+  const std::string base = "identify --model rig --method equation_error --log " +
+                           (dir / "log.csv").string() + " --out " + (dir / "plant.yaml").string();
+  CliResult r = RunNinatune(base + " --min-fit-percent 99.999");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("validation_rejected: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("identification.min_fit_percent"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "plant.yaml"));
+  EXPECT_TRUE(fs::exists(dir / "plant.rejected.yaml"));
+  EXPECT_NE(r.output.find("plant.rejected.yaml (for inspection; not a result)"), std::string::npos)
+      << r.output;
+  // The same log at the default threshold is a result.
+  fs::remove(dir / "plant.rejected.yaml");
+  r = RunNinatune(base);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "plant.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "plant.rejected.yaml"));
+}
+
+TEST(IdentifyRejectionCliTest, RunStopsBeforeTune) {
+  const fs::path dir = FreshDirectory("run_rejected");
+  CopyHead("configs/examples/rig_2kg_estimation.csv", dir / "estimation.csv", 2000);
+  std::ofstream(dir / "spec.yaml") << "identification:\n  min_fit_percent: 99.999\n";
+  std::ofstream(dir / "pipeline.yaml")
+      << "pipeline:\n  identify:\n    model: rig\n    method: equation_error\n"
+      << "    logs: [estimation.csv]\n    spec: spec.yaml\n"
+      << "  tune:\n    problem: " << SourcePath("configs/pipeline/rig_tune_quick.yaml") << "\n"
+      << "    max_evals: 2\n  verify: {}\n";
+  const fs::path out = dir / "out";
+  const CliResult r = RunNinatune("run " + (dir / "pipeline.yaml").string() + " --out " +
+                                  out.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("stage 'identify' failed (exit 1)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  tune: not run"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "identify" / "plant.yaml"));
+  EXPECT_TRUE(fs::exists(out / "identify" / "plant.rejected.yaml"));
+  EXPECT_FALSE(fs::exists(out / "tune"));
+}
+
+}  // namespace
+}  // namespace ninatune::testing
