@@ -79,7 +79,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   const io::YamlNode id = root.Get("identification");
   id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing",
                  "method", "segment_duration", "output_error_decimation", "loss", "parameters",
-                 "min_fit_percent", "max_iterations"});
+                 "min_fit_percent", "max_iterations", "alignment"});
   spec.min_fit_percent = id.GetDoubleOr("min_fit_percent", spec.min_fit_percent,
                                         io::NumberRule::Between(-1e9, 100.0));
   if (const auto node = id.Find("max_iterations")) spec.max_iterations = node->AsInt(1, 100000);
@@ -88,6 +88,19 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
                                                                : ModelKind::kRigidAxis;
   }
   const ModelKind kind = spec.model.value_or(ModelKind::kRig);
+  if (const auto node = id.Find("alignment")) {
+    if (node->IsScalar()) {
+      spec.alignment = node->AsChoice({"auto", "off"}) == "auto" ? AlignmentMode::kAuto
+                                                                 : AlignmentMode::kOff;
+    } else {
+      if (kind != ModelKind::kRig) node->Fail("channel delays are for the rig model only");
+      node->ExpectKeys({"q_load", "tau_motor", "tau_load"});
+      spec.alignment = AlignmentMode::kGiven;
+      for (const auto& [key, value] : node->Entries()) {
+        spec.given_delays[key] = value.AsDouble(io::NumberRule::Between(-1.0, 1.0));
+      }
+    }
+  }
   std::vector<std::string> signals = RequiredSignals(kind);
   for (const std::string& s : OptionalSignals(kind)) signals.push_back(s);
   if (const auto node = id.Find("constants")) {

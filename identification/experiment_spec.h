@@ -18,6 +18,8 @@
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
 //     min_fit_percent: 50             # reject a plant whose validation free-run fit is below
 //     max_iterations: 50              # per output-error Ceres solve
+//     alignment: auto                 # channel delays: auto, off, or {q_load: 0.0027, ...} (s,
+//                                     # positive = the channel lags q_motor)
 //
 // Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
 // Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
@@ -59,6 +61,10 @@ struct PreprocessingSpec {
 
 enum class LossKind { kNone, kHuber, kCauchy };
 
+// Channel delays against q_motor (identification/alignment.h): estimated (auto, the
+// default), none (off), or given in s (the channels not given: 0).
+enum class AlignmentMode { kAuto, kOff, kGiven };
+
 struct ExperimentSpec {
   std::string source;                      // spec file, "" when none was given
   std::optional<ModelKind> model;
@@ -76,6 +82,8 @@ struct ExperimentSpec {
   // A plant whose free-run fit of a position channel is below this is rejected.
   double min_fit_percent = 50.0;
   int max_iterations = 50;  // per Ceres solve of the output error
+  AlignmentMode alignment = AlignmentMode::kAuto;
+  std::map<std::string, double> given_delays;  // s, for kGiven
 };
 
 // Reads and validates a spec. Throws core::InputError (file, line, key).

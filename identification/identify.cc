@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "identification/alignment.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
 #include "src/models/plant.h"
@@ -145,6 +146,59 @@ void CheckValidationFit(IdentifyResult* r) {
                    JoinNames(low))});
 }
 
+// Channel delays (alignment.h): resolved from the spec (estimated by default), then undone
+// in every log; the equation-error logs are preprocessed again when a delay is not 0.
+void AlignChannels(ModelKind kind, const PreprocessingSpec& pre, std::vector<ExperimentLog>* logs,
+                   std::vector<ExperimentLog>* validation_logs, IdentifyResult* r) {
+  const ExperimentSpec& spec = r->spec;
+  const std::vector<std::string> channels = AlignedChannels(kind, *logs);
+  if (channels.empty()) return;
+  std::map<std::string, double> fixed;
+  for (const auto& [name, p] : spec.parameters) {
+    if (p.fixed) fixed[name] = *p.initial;
+  }
+  if (spec.alignment == AlignmentMode::kAuto) {
+    r->delays = EstimateDelays(kind, *logs, r->constants, pre, fixed);
+  } else {
+    for (const std::string& c : channels) {
+      const auto it = spec.given_delays.find(c);
+      r->delays.push_back({c, it == spec.given_delays.end() ? 0.0 : it->second, 0.0,
+                           spec.alignment == AlignmentMode::kOff ? "off" : "spec"});
+    }
+  }
+  const bool any = std::any_of(r->delays.begin(), r->delays.end(),
+                               [](const ChannelDelay& d) { return d.seconds != 0.0; });
+  if (!any) return;
+  for (ExperimentLog& log : *logs) log = AdvanceChannels(log, r->delays);
+  for (ExperimentLog& log : *validation_logs) log = AdvanceChannels(log, r->delays);
+  const double joint_mode = r->preprocessed.front().joint_mode_hz;
+  r->preprocessed.clear();
+  for (const ExperimentLog& log : *logs) {
+    r->preprocessed.push_back(Preprocess(log, kind, pre, r->constants.gear_ratio));
+  }
+  r->preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
+  r->preprocessed.front().joint_mode_hz = joint_mode;
+}
+
+std::string DelaysYaml(const std::vector<ChannelDelay>& delays) {
+  if (delays.empty()) return "";
+  std::string values, sigmas, estimates;
+  for (const ChannelDelay& d : delays) {
+    values += fmt::format("{}{}: {}", values.empty() ? "" : ", ", d.channel, Num(d.seconds));
+    estimates += fmt::format("{}{}: {{estimate: {}, applied: {}}}", estimates.empty() ? "" : ", ",
+                             d.channel, Num(d.estimated), d.applied ? "true" : "false");
+    sigmas += fmt::format("{}{}: {}", sigmas.empty() ? "" : ", ", d.channel,
+                          std::isfinite(d.sigma) ? Num(d.sigma) : ".inf");
+  }
+  std::string y = fmt::format("alignment: {}\nchannel_delays: {{{}}}\nchannel_delays_sigma: {{{}}}\n",
+                              delays.front().origin, values, sigmas);
+  if (delays.front().origin == "estimated") {
+    y += "channel_delay_rule: 'an estimate below half a sample period is not applied'\n";
+    y += fmt::format("channel_delay_estimates: {{{}}}\n", estimates);
+  }
+  return y;
+}
+
 }  // namespace
 
 std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
@@ -205,7 +259,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   PreprocessingSpec pre = spec.preprocessing;
   std::vector<PreprocessedLog> filtered;  // no decimation: shooting starts, validation
   for (const ExperimentLog& log : logs) {
-    result.preprocessed.push_back(Preprocess(log, kind, pre));
+    result.preprocessed.push_back(Preprocess(log, kind, pre, result.constants.gear_ratio));
     if (!pre.cutoff_hz) pre.cutoff_hz = result.preprocessed.front().cutoff_hz;
     for (const std::string& w : ExcitationWarnings(kind, result.preprocessed.back(), result.constants)) {
       result.warnings.push_back(w);
@@ -227,9 +281,10 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   }
+  AlignChannels(kind, pre, &logs, &validation_logs, &result);
   PreprocessingSpec undecimated = pre;
   undecimated.decimation = 1;
-  for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated));
+  for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated, result.constants.gear_ratio));
 
   // Equation error.
   const std::vector<std::string> names = ParameterNames(kind);
@@ -344,7 +399,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
   for (const ExperimentLog& log : validation_logs) {
     result.validation.push_back(Validate(
-        kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre),
+        kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre, result.constants.gear_ratio),
         result.constants, final_values));
   }
   for (const auto* set : {&result.estimation_fit, &result.validation}) {
@@ -443,8 +498,14 @@ IdentifyResult Identify(const IdentifyOptions& options) {
       "cutoff_hz: {}, cutoff_from: {}, derivatives: central differences, decimation: {}, "
       "trim_start_s: {}, trim_end_s: {}}}\n",
       p0.order, Num(p0.cutoff_hz),
-      spec.preprocessing.cutoff_hz ? "spec" : "'data: 2 x the 95 % energy frequency of the position increments'",
+      spec.preprocessing.cutoff_hz
+          ? std::string("spec")
+          : io::QuoteYamlString(fmt::format(
+                "data: 2 x the 95 % energy frequency of the position increments, at least 2 x "
+                "the joint mode seen in the deflection ({} Hz)",
+                Num(p0.joint_mode_hz))),
       p0.decimation, Num(spec.preprocessing.trim_start), Num(spec.preprocessing.trim_end));
+  y += DelaysYaml(result.delays);
   y += "equation_error:\n";
   y += fmt::format("  {}: {{values: {}, sigma: {}}}\n",
                    result.equation_error.used_torque_sensor ? "with_torque_sensor" : "values",

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "identification/alignment.h"
 #include "identification/equation_error.h"
 #include "identification/experiment_log.h"
 #include "identification/experiment_spec.h"
@@ -58,6 +59,7 @@ struct IdentifyResult {
   KnownConstants constants;
   std::vector<PreprocessedLog> preprocessed;  // as configured (decimated): equation error
   std::vector<std::string> warnings;
+  std::vector<ChannelDelay> delays;  // against q_motor, undone before the fits (rig)
   EquationErrorResult equation_error;               // with the sensor when logged
   std::optional<EquationErrorResult> equation_error_without_sensor;
   bool output_error_used = false;

@@ -78,14 +78,17 @@ std::vector<double> CentralDifference(const std::vector<double>& x, double sampl
   return d;
 }
 
-double CutoffFromData(const std::vector<double>& x, double sample_time) {
+namespace {
+
+constexpr int kBins = 200;
+
+// Goertzel power of the increments of x in kBins bins up to fs / 4.
+std::vector<double> IncrementPower(const std::vector<double>& x, double sample_time) {
   const double fs = 1.0 / sample_time;
   const std::size_t n = x.size();
   std::vector<double> dx(n - 1);
   for (std::size_t i = 1; i < n; ++i) dx[i - 1] = x[i] - x[i - 1];
-  constexpr int kBins = 200;
   std::vector<double> power(kBins);
-  double total = 0.0;
   for (int b = 0; b < kBins; ++b) {
     const double f = (b + 0.5) / kBins * 0.25 * fs;
     const double w = 2.0 * std::numbers::pi * f * sample_time;
@@ -97,8 +100,39 @@ double CutoffFromData(const std::vector<double>& x, double sample_time) {
       s1 = s0;
     }
     power[b] = s1 * s1 + s2 * s2 - coeff * s1 * s2;
-    total += power[b];
   }
+  return power;
+}
+
+}  // namespace
+
+double JointModeFromData(const std::vector<double>& deflection, double sample_time) {
+  const double fs = 1.0 / sample_time;
+  const std::vector<double> power = IncrementPower(deflection, sample_time);
+  std::vector<double> smooth(kBins, 0.0);
+  for (int b = 0; b < kBins; ++b) {
+    int count = 0;
+    for (int k = std::max(0, b - 2); k <= std::min(kBins - 1, b + 2); ++k) smooth[b] += power[k], ++count;
+    smooth[b] /= count;
+  }
+  std::vector<double> sorted = smooth;
+  std::nth_element(sorted.begin(), sorted.begin() + kBins / 2, sorted.end());
+  const double median = sorted[kBins / 2];
+  int best = -1;
+  for (int b = 0; b < kBins; ++b) {
+    const double f = (b + 0.5) / kBins * 0.25 * fs;
+    if (f < 1.0) continue;  // the quasi-static deflection (gravity, slow motion)
+    if (best < 0 || smooth[b] > smooth[best]) best = b;
+  }
+  if (best < 0 || !(smooth[best] > 4.0 * median)) return 0.0;
+  return (best + 0.5) / kBins * 0.25 * fs;
+}
+
+double CutoffFromData(const std::vector<double>& x, double sample_time) {
+  const double fs = 1.0 / sample_time;
+  const std::vector<double> power = IncrementPower(x, sample_time);
+  double total = 0.0;
+  for (const double p : power) total += p;
   double cumulative = 0.0, f99 = 0.25 * fs;
   for (int b = 0; b < kBins; ++b) {
     cumulative += power[b];
@@ -110,7 +144,20 @@ double CutoffFromData(const std::vector<double>& x, double sample_time) {
   return std::clamp(2.0 * f99, 0.01 * fs, 0.1 * fs);
 }
 
-PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec) {
+namespace {
+
+std::vector<double> Deflection(const ExperimentLog& log, double gear_ratio) {
+  const std::vector<double>& q = log.at("q_load");
+  const std::vector<double>& m = log.at("q_motor");
+  std::vector<double> d(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) d[i] = m[i] / gear_ratio - q[i];
+  return d;
+}
+
+}  // namespace
+
+PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec,
+                           double gear_ratio) {
   PreprocessedLog out;
   out.source = log.source;
   out.order = spec.order;
@@ -121,6 +168,11 @@ PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const Prepr
     out.cutoff_hz = *spec.cutoff_hz;
   } else {
     out.cutoff_hz = CutoffFromData(log.at(position), h);
+    if (kind == ModelKind::kRig) {
+      // The filter must pass the joint mode, or the equation error sees no spring.
+      out.joint_mode_hz = JointModeFromData(Deflection(log, gear_ratio), h);
+      out.cutoff_hz = std::max(out.cutoff_hz, std::min(2.0 * out.joint_mode_hz, 0.2 / h));
+    }
     out.cutoff_from_data = true;
   }
   out.cutoff_hz = std::min(out.cutoff_hz, 0.45 / h);

@@ -8,6 +8,9 @@
 //              energy of the motor-position increments lies (Goertzel bins up to f_s / 4),
 //              clamped to [0.01 f_s, 0.1 f_s] (encoder quantisation is white, so a higher
 //              cut-off lets acceleration noise bias the inertias of the equation error);
+//              rig: raised to 2 x the joint mode seen in the deflection's spectrum (at most
+//              0.2 f_s), so the filter passes the spring (the KUKA logs: 4 ms samples, a
+//              2.5 Hz clamp far below their ~17 Hz mode);
 //   derivative central differences on the filtered signal, one-sided at the ends;
 //   parallel   every channel (torques too) goes through the same zero-phase filter, so the
 //              linear equations stay consistent (IDIM-LS "parallel filtering");
@@ -32,11 +35,16 @@ std::vector<double> CentralDifference(const std::vector<double>& x, double sampl
 // 2 x the 95 % energy frequency of the increments of `x`, clamped (see the file comment).
 double CutoffFromData(const std::vector<double>& x, double sample_time);
 
+// The frequency of the clear peak (4 x the median, above 1 Hz) of the increment spectrum of
+// the spring deflection q_motor/eta - q_load: the joint mode; 0 when there is no clear peak.
+double JointModeFromData(const std::vector<double>& deflection, double sample_time);
+
 struct PreprocessedLog {
   std::string source;
   double sample_time = 0.0;  // s, after decimation
   double cutoff_hz = 0.0;
   bool cutoff_from_data = false;
+  double joint_mode_hz = 0.0;  // from the data (rig, cut-off from the data), 0: none seen
   int order = 4;
   int decimation = 1;
   // Filtered signals and their derivatives: for every position signal s: s, s_dot, s_ddot;
@@ -49,6 +57,8 @@ struct PreprocessedLog {
   const std::vector<double>& at(const std::string& s) const { return signals.at(s); }
 };
 
-PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec);
+// `gear_ratio`: the rig's (for the deflection, whose joint mode the automatic cut-off passes).
+PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec,
+                           double gear_ratio = 1.0);
 
 }  // namespace ninatune::identification

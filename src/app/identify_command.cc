@@ -121,6 +121,19 @@ int RunIdentify(const IdentifyArguments& args) {
                identification::FitStatusName(oe.status), oe.iterations, oe.num_segments,
                oe.initial_cost, oe.final_cost);
   }
+  if (!result.delays.empty()) {
+    std::string line;
+    for (const auto& d : result.delays) {
+      line += fmt::format("  {} {:.3f} ms", d.channel, 1e3 * d.seconds);
+      if (d.origin == "estimated") {
+        line += d.applied ? fmt::format(" (sigma {:.2g} ms)", 1e3 * d.sigma)
+                          : fmt::format(" (estimate {:.3f} ms, below half a sample: not applied)",
+                                        1e3 * d.estimated);
+      }
+    }
+    fmt::print("channel delays against q_motor ({}, positive = lags):{}\n",
+               result.delays.front().origin, line);
+  }
   if (!result.parameters.empty()) {
     fmt::print("{}", identification::FormatParameterTable(result.parameters));
   }

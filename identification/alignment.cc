@@ -1,0 +1,175 @@
+#include "identification/alignment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "identification/equation_error.h"
+
+namespace ninatune::identification {
+namespace {
+
+constexpr int kGridSamples = 8;     // whole-sample grid: +-8 samples
+constexpr int kMaxRowsPerLog = 2000;  // equation-error rows per log while searching
+constexpr int kMargin = kGridSamples + 4;
+
+bool IsAngle(const std::string& channel) { return channel.rfind("q_", 0) == 0; }
+
+// x at fractional index u (clamped to the ends): Catmull-Rom or linear.
+double At(const std::vector<double>& x, double u, bool cubic) {
+  const long n = static_cast<long>(x.size());
+  if (u <= 0.0) return x.front();
+  if (u >= n - 1) return x.back();
+  const long i = static_cast<long>(std::floor(u));
+  const double s = u - i;
+  auto v = [&](long k) { return x[static_cast<std::size_t>(std::clamp(k, 0L, n - 1))]; };
+  if (!cubic) return (1.0 - s) * v(i) + s * v(i + 1);
+  const double p0 = v(i - 1), p1 = v(i), p2 = v(i + 1), p3 = v(i + 2);
+  return p1 + 0.5 * s * (p2 - p0 + s * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + s * (3.0 * (p1 - p2) + p3 - p0)));
+}
+
+// The equation error's profile log-likelihood sum_b n_b log(rms_b) for the given delays (in
+// samples) on the filtered logs.
+double Objective(const std::vector<PreprocessedLog>& filtered, const KnownConstants& constants,
+                 const std::map<std::string, double>& fixed, const std::map<std::string, double>& shift) {
+  std::vector<PreprocessedLog> rows;
+  for (const PreprocessedLog& f : filtered) {
+    const long n = static_cast<long>(f.size());
+    const long stride = std::max(1L, (n - 2 * kMargin) / kMaxRowsPerLog);
+    PreprocessedLog s;
+    s.source = f.source;
+    s.sample_time = f.sample_time * stride;
+    for (const auto& [name, values] : f.signals) {
+      std::string channel = name;
+      for (const char* suffix : {"_ddot", "_dot"}) {
+        const std::string sfx = suffix;
+        if (channel.size() > sfx.size() && channel.compare(channel.size() - sfx.size(), sfx.size(), sfx) == 0) {
+          channel = channel.substr(0, channel.size() - sfx.size());
+          break;
+        }
+      }
+      const auto it = shift.find(channel);
+      double d = it == shift.end() ? 0.0 : it->second;
+      // The motor torque is held over each period (zero-order hold): the torque acting at
+      // t_k, which the accelerations there see, is the mean of the commands before and after
+      // t_k, i.e. the logged sequence half a sample later.
+      if (channel == "tau_motor") d -= 0.5;
+      std::vector<double> kept;
+      for (long i = kMargin; i < n - kMargin; i += stride) {
+        kept.push_back(d == 0.0 ? values[static_cast<std::size_t>(i)]
+                                : At(values, static_cast<double>(i) + d, IsAngle(channel)));
+      }
+      s.signals[name] = std::move(kept);
+    }
+    rows.push_back(std::move(s));
+  }
+  const EquationErrorResult r = FitEquationError(rows, ModelKind::kRig, constants, true, fixed);
+  double objective = 0.0;
+  for (const auto& [block, rms] : r.block_rms) {
+    objective += static_cast<double>(r.num_equations) * std::log(std::max(rms, 1e-300));
+  }
+  return objective;
+}
+
+// Golden-section minimum of f on [a, b].
+double GoldenSection(const std::function<double(double)>& f, double a, double b, double tol) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = f(c), fd = f(d);
+  while (b - a > tol) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc;
+      c = b - g * (b - a);
+      fc = f(c);
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + g * (b - a);
+      fd = f(d);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace
+
+std::vector<std::string> AlignedChannels(ModelKind kind, const std::vector<ExperimentLog>& logs) {
+  if (kind != ModelKind::kRig) return {};
+  std::vector<std::string> channels = {"q_load", "tau_motor"};
+  bool sensor = !logs.empty();
+  for (const ExperimentLog& log : logs) sensor = sensor && log.has("tau_load");
+  if (sensor) channels.push_back("tau_load");
+  return channels;
+}
+
+ExperimentLog AdvanceChannels(const ExperimentLog& log, const std::vector<ChannelDelay>& delays) {
+  ExperimentLog out = log;
+  for (const ChannelDelay& d : delays) {
+    if (d.seconds == 0.0 || !log.has(d.channel)) continue;
+    const std::vector<double>& x = log.at(d.channel);
+    std::vector<double>& y = out.signals[d.channel];
+    const double shift = d.seconds / log.sample_time;
+    for (std::size_t i = 0; i < x.size(); ++i) y[i] = At(x, static_cast<double>(i) + shift, IsAngle(d.channel));
+  }
+  return out;
+}
+
+std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<ExperimentLog>& logs,
+                                         const KnownConstants& constants,
+                                         const PreprocessingSpec& pre,
+                                         const std::map<std::string, double>& fixed) {
+  const std::vector<std::string> channels = AlignedChannels(kind, logs);
+  std::vector<ChannelDelay> result;
+  if (channels.empty()) return result;
+  PreprocessingSpec undecimated = pre;
+  undecimated.decimation = 1;
+  std::vector<PreprocessedLog> filtered;
+  for (const ExperimentLog& log : logs) {
+    filtered.push_back(Preprocess(log, kind, undecimated, constants.gear_ratio));
+  }
+  std::map<std::string, double> shift;  // samples
+  for (const std::string& c : channels) shift[c] = 0.0;
+  auto objective_of = [&](const std::string& channel, double d) {
+    std::map<std::string, double> trial = shift;
+    trial[channel] = d;
+    return Objective(filtered, constants, fixed, trial);
+  };
+  for (int round = 0; round < 3; ++round) {
+    for (const std::string& c : channels) {
+      double best = shift[c];
+      if (round == 0) {
+        double best_value = INFINITY;
+        for (int k = -kGridSamples; k <= kGridSamples; ++k) {
+          const double v = objective_of(c, k);
+          if (v < best_value) best_value = v, best = k;
+        }
+      }
+      const double half = round == 0 ? 1.0 : (round == 1 ? 2.0 : 0.5);
+      shift[c] = GoldenSection([&](double d) { return objective_of(c, d); }, best - half,
+                               best + half, 1e-2);
+    }
+  }
+  const double h = logs.front().sample_time;
+  const long n = static_cast<long>(filtered.front().size());
+  const double stride = std::max(1L, (n - 2 * kMargin) / kMaxRowsPerLog);
+  const double correlation_samples = std::max(1.0, 1.0 / (2.0 * filtered.front().cutoff_hz * h));
+  for (const std::string& c : channels) {
+    constexpr double kStep = 0.25;  // samples
+    const double l0 = objective_of(c, shift[c]);
+    const double curvature =
+        (objective_of(c, shift[c] + kStep) - 2.0 * l0 + objective_of(c, shift[c] - kStep)) /
+        (kStep * kStep);
+    ChannelDelay d;
+    d.channel = c;
+    d.estimated = shift[c] * h;
+    d.applied = std::abs(shift[c]) >= 0.5;
+    d.seconds = d.applied ? d.estimated : 0.0;
+    d.sigma = curvature > 0.0
+                  ? h * std::sqrt(1.0 / curvature * std::max(1.0, correlation_samples / stride))
+                  : INFINITY;
+    d.origin = "estimated";
+    result.push_back(d);
+  }
+  return result;
+}
+
+}  // namespace ninatune::identification

@@ -1,0 +1,134 @@
+// Channel delays (issue 12): synth-log injects delays, encoder offsets and drops the torque
+// sensor; identify estimates the delays by default (identification/alignment.h), undoes
+// them before fitting and records them in the plant file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "identification/alignment.h"
+#include "identification/experiment_log.h"
+#include "identification/identify.h"
+#include "identification/synthetic_log.h"
+#include "src/io/plant_file.h"
+
+namespace ninatune::identification {
+namespace {
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("ninatune_al_" + std::to_string(getpid()) + "_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// The 2 kg truth rig (configs/identification/rig_2kg_truth.yaml).
+models::FlexibleJointRig<double> Truth() {
+  return std::get<models::FlexibleJointRig<double>>(
+      io::LoadPlantFile(std::string(NINATUNE_SOURCE_DIR) + "/configs/identification/rig_2kg_truth.yaml")
+          .model);
+}
+
+ExcitationSpec Defects(double duration, bool chirp) {
+  ExcitationSpec e;
+  e.duration = duration;
+  e.chirp = chirp;
+  if (chirp) e.f_max = 12.0;
+  e.load_encoder_counts = 65536;
+  e.motor_encoder_counts = 4096;
+  e.torque_sensor = false;
+  return e;
+}
+
+ExperimentLog Parse(const std::string& text) {
+  return ParseExperimentLog(text, "log.csv", ModelKind::kRig, ExperimentSpec{});
+}
+
+TEST(AlignmentSynthLogTest, InjectsDelaysOffsetsAndDropsTheSensor) {
+  ExcitationSpec e;
+  e.duration = 4.0;
+  const ExperimentLog plain = Parse(SynthesizeRigLog(Truth(), e, 1));
+  e.q_load_delay = 0.002;  // two samples: a substep instant, so the angle is exact
+  e.q_load_offset = 0.0012;
+  e.tau_motor_delay = 0.003;
+  e.torque_sensor = false;
+  const ExperimentLog defect = Parse(SynthesizeRigLog(Truth(), e, 1));
+  EXPECT_TRUE(plain.has("tau_load"));
+  EXPECT_FALSE(defect.has("tau_load"));
+  // The encoders do not feed back the load angle, so the motion is the same; the channels
+  // are the plain ones, 2 and 3 samples late, plus the offset.
+  for (std::size_t k = 3; k < plain.size(); k += 97) {
+    EXPECT_NEAR(defect.at("q_load")[k], plain.at("q_load")[k - 2] + 0.0012, 1e-7) << k;
+    EXPECT_EQ(defect.at("q_motor")[k], plain.at("q_motor")[k]) << k;
+    EXPECT_EQ(defect.at("tau_motor")[k], plain.at("tau_motor")[k - 3]) << k;
+  }
+}
+
+TEST(AlignmentTest, AdvanceUndoesAWholeSampleDelayExactly) {
+  ExperimentLog log;
+  log.sample_time = 1e-3;
+  std::vector<double> t(100), q(100);
+  for (int i = 0; i < 100; ++i) t[i] = i * 1e-3, q[i] = std::sin(0.05 * i);
+  log.signals = {{"t", t}, {"q_load", q}};
+  const ExperimentLog out = AdvanceChannels(log, {{"q_load", 0.003, 0.0, "spec"}});
+  for (int i = 0; i < 97; ++i) EXPECT_DOUBLE_EQ(out.at("q_load")[i], q[i + 3]);
+  EXPECT_DOUBLE_EQ(out.at("q_load")[99], q[99]);  // the end is held
+}
+
+// The issue's done-when: a log with the link encoder 2.7 ms late and no torque sensor;
+// default settings find the delay within 0.2 ms and recover J_load, g_load, k_s within 2 %,
+// J_motor within 3 %, k_d within 10 %, with a free-run fit >= 95 % on a held-out chirp log
+// with the same defect. (b_load is not asserted: a q_load delay d and b_load trade at
+// k_s d = b_load, see reports/identification_defects/README.md.)
+TEST(AlignmentIdentifyTest, DefaultSettingsFindTheLoadEncoderDelay) {
+  ExcitationSpec e = Defects(10.0, false);
+  e.q_load_delay = 0.0027;
+  ExcitationSpec v = Defects(10.0, true);
+  v.q_load_delay = 0.0027;
+  IdentifyOptions options;
+  options.logs = {WriteTemp("delay_est.csv", SynthesizeRigLog(Truth(), e, 3))};
+  options.validation_logs = {WriteTemp("delay_val.csv", SynthesizeRigLog(Truth(), v, 4))};
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  ASSERT_EQ(r.delays.size(), 2u);
+  EXPECT_EQ(r.delays[0].channel, "q_load");
+  EXPECT_EQ(r.delays[0].origin, "estimated");
+  EXPECT_NEAR(r.delays[0].seconds, 0.0027, 2e-4);
+  EXPECT_NEAR(r.delays[1].estimated, 0.0, 5e-4) << "tau_motor";  // below half a sample: 0
+  EXPECT_EQ(r.delays[1].seconds, 0.0) << "tau_motor";
+  const models::RigParameters<double> truth = Truth().parameters();
+  EXPECT_NEAR(r.parameters[0].value / truth.J_load, 1.0, 0.02);
+  EXPECT_NEAR(r.parameters[2].value / truth.g_load, 1.0, 0.02);
+  EXPECT_NEAR(r.parameters[3].value / truth.k_s, 1.0, 0.02);
+  EXPECT_NEAR(r.parameters[4].value / truth.k_d, 1.0, 0.10);
+  EXPECT_NEAR(r.parameters[5].value / truth.J_motor, 1.0, 0.03);
+  for (const ChannelValidation& c : r.validation.at(0).channels) EXPECT_GE(c.fit_percent, 95.0) << c.name;
+  EXPECT_NE(r.plant.identification_yaml.find("channel_delays: {q_load: "), std::string::npos);
+  EXPECT_NE(r.plant.identification_yaml.find("alignment: estimated"), std::string::npos);
+}
+
+TEST(AlignmentIdentifyTest, OffAndGivenDelaysAreUsedAsSaid) {
+  ExcitationSpec e = Defects(4.0, false);
+  e.q_load_delay = 0.0027;
+  IdentifyOptions options;
+  options.logs = {WriteTemp("delay_given.csv", SynthesizeRigLog(Truth(), e, 5))};
+  options.output_error = false;
+  options.spec_path = WriteTemp("given.yaml", "identification:\n  alignment: {q_load: 0.0027}\n");
+  IdentifyResult r = Identify(options);
+  ASSERT_EQ(r.delays.size(), 2u);
+  EXPECT_EQ(r.delays[0].seconds, 0.0027);
+  EXPECT_EQ(r.delays[0].origin, "spec");
+  EXPECT_EQ(r.delays[1].seconds, 0.0);
+  options.spec_path = WriteTemp("off.yaml", "identification:\n  alignment: off\n");
+  r = Identify(options);
+  ASSERT_EQ(r.delays.size(), 2u);
+  EXPECT_EQ(r.delays[0].seconds, 0.0);
+  EXPECT_EQ(r.delays[0].origin, "off");
+}
+
+}  // namespace
+}  // namespace ninatune::identification
