@@ -9,7 +9,7 @@
 namespace ninatune::identification {
 namespace {
 
-constexpr int kGridSamples = 8;     // whole-sample grid: +-8 samples
+constexpr int kGridSamples = 8;     // the search range: +-8 samples
 constexpr int kMaxRowsPerLog = 2000;  // equation-error rows per log while searching
 constexpr int kMargin = kGridSamples + 4;
 
@@ -90,6 +90,43 @@ double GoldenSection(const std::function<double(double)>& f, double a, double b,
   return 0.5 * (a + b);
 }
 
+// A stiff joint: the link follows the motor to within 0.5 % of its motion (the KUKA axes: the
+// deflection is near the encoder resolution). The equation error's link row is then mostly
+// noise and model error, and q_load's delay is the one that makes the deflection smallest.
+bool Stiff(const std::vector<PreprocessedLog>& filtered, double gear_ratio) {
+  double motion = 0.0, deflection = 0.0;
+  for (const PreprocessedLog& f : filtered) {
+    const std::vector<double>& q = f.at("q_load");
+    const std::vector<double>& m = f.at("q_motor");
+    double mq = 0.0, md = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i) mq += q[i], md += m[i] / gear_ratio - q[i];
+    mq /= q.size(), md /= q.size();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      motion += (q[i] - mq) * (q[i] - mq);
+      deflection += std::pow(m[i] / gear_ratio - q[i] - md, 2);
+    }
+  }
+  return deflection < 0.005 * 0.005 * motion;
+}
+
+// Variance of the deflection q_motor/eta - q_load(t + d), d in samples, over the logs.
+double DeflectionObjective(const std::vector<PreprocessedLog>& filtered, double gear_ratio, double d) {
+  double total = 0.0;
+  for (const PreprocessedLog& f : filtered) {
+    const std::vector<double>& q = f.at("q_load");
+    const std::vector<double>& m = f.at("q_motor");
+    const long n = static_cast<long>(q.size());
+    double sum = 0.0, sum2 = 0.0;
+    long count = 0;
+    for (long i = kMargin; i < n - kMargin; ++i) {
+      const double delta = m[static_cast<std::size_t>(i)] / gear_ratio - At(q, static_cast<double>(i) + d, true);
+      sum += delta, sum2 += delta * delta, ++count;
+    }
+    total += count * std::log(std::max(sum2 / count - (sum / count) * (sum / count), 1e-300));
+  }
+  return 0.5 * total;
+}
+
 }  // namespace
 
 std::vector<std::string> AlignedChannels(ModelKind kind, const std::vector<ExperimentLog>& logs) {
@@ -128,7 +165,9 @@ std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<Exper
   }
   std::map<std::string, double> shift;  // samples
   for (const std::string& c : channels) shift[c] = 0.0;
+  const bool stiff = Stiff(filtered, constants.gear_ratio);
   auto objective_of = [&](const std::string& channel, double d) {
+    if (stiff && channel == "q_load") return DeflectionObjective(filtered, constants.gear_ratio, d);
     std::map<std::string, double> trial = shift;
     trial[channel] = d;
     return Objective(filtered, constants, fixed, trial);
@@ -144,8 +183,9 @@ std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<Exper
         }
       }
       const double half = round == 0 ? 1.0 : (round == 1 ? 2.0 : 0.5);
-      shift[c] = GoldenSection([&](double d) { return objective_of(c, d); }, best - half,
-                               best + half, 1e-2);
+      const double lo = std::max(best - half, -static_cast<double>(kGridSamples));
+      const double hi = std::min(best + half, static_cast<double>(kGridSamples));
+      shift[c] = GoldenSection([&](double d) { return objective_of(c, d); }, lo, hi, 1e-2);
     }
   }
   const double h = logs.front().sample_time;
@@ -161,7 +201,10 @@ std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<Exper
     ChannelDelay d;
     d.channel = c;
     d.estimated = shift[c] * h;
-    d.applied = std::abs(shift[c]) >= 0.5;
+    // At the end of the search range: not resolved (model error, not a delay, decides it).
+    d.at_limit = std::abs(shift[c]) > kGridSamples - 0.05;
+    d.applied = std::abs(shift[c]) >= 0.5 && !d.at_limit;
+    d.method = stiff && c == "q_load" ? "smallest deflection" : "equation error";
     d.seconds = d.applied ? d.estimated : 0.0;
     d.sigma = curvature > 0.0
                   ? h * std::sqrt(1.0 / curvature * std::max(1.0, correlation_samples / stride))

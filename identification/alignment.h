@@ -14,6 +14,11 @@
 // channels' delays are coupled, golden-section searches within +-2 and then +-0.5 samples),
 // on at most 2000 rows per log. The
 // filtered signals are shifted (filtering commutes with the shift), so the filter runs once.
+// A stiff joint (the deflection's RMS below 0.5 % of the link motion's, as on the KUKA
+// axes; the 2 kg synthetic rig, about 2 %, is not):
+// the link row of the equation error is mostly noise and unmodelled dynamics there, so
+// q_load's delay is the one that minimises the deflection's variance instead. An estimate at
+// the end of the +-8-sample range is not resolved (at_limit) and not applied.
 // The motor torque is a held command: in the equation error the torque acting at t_k is the
 // mean of the commands before and after t_k (the logged sequence half a sample late), so a
 // zero-order-hold log without delay has tau_motor delay 0, as the output error (which holds
@@ -49,6 +54,8 @@ struct ChannelDelay {
   std::string origin;      // "estimated", "spec", "off"
   double estimated = 0.0;  // s, the estimate (estimated delays only)
   bool applied = true;     // false: an estimate below half a sample, not applied
+  bool at_limit = false;   // the estimate is at the end of the search range: not applied
+  std::string method;      // "equation error" or "smallest deflection" (estimated only)
 };
 
 // The channels whose delay the rig's alignment handles (tau_load only when every log has it).

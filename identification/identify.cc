@@ -162,9 +162,20 @@ void AlignChannels(ModelKind kind, const PreprocessingSpec& pre, std::vector<Exp
   } else {
     for (const std::string& c : channels) {
       const auto it = spec.given_delays.find(c);
-      r->delays.push_back({c, it == spec.given_delays.end() ? 0.0 : it->second, 0.0,
-                           spec.alignment == AlignmentMode::kOff ? "off" : "spec"});
+      ChannelDelay d;
+      d.channel = c;
+      d.seconds = it == spec.given_delays.end() ? 0.0 : it->second;
+      d.origin = spec.alignment == AlignmentMode::kOff ? "off" : "spec";
+      r->delays.push_back(d);
     }
+  }
+  for (const ChannelDelay& d : r->delays) {
+    if (!d.at_limit) continue;
+    r->warnings.push_back(fmt::format(
+        "the delay of {} is not resolved: its estimate ({:.3g} ms, {}) is at the end of the "
+        "search range of +-8 samples, so model error rather than timing decides it; not "
+        "applied (give it in the spec: identification.alignment: {{{}: <s>}})",
+        d.channel, 1e3 * d.estimated, d.method, d.channel));
   }
   const bool any = std::any_of(r->delays.begin(), r->delays.end(),
                                [](const ChannelDelay& d) { return d.seconds != 0.0; });
@@ -185,8 +196,10 @@ std::string DelaysYaml(const std::vector<ChannelDelay>& delays) {
   std::string values, sigmas, estimates;
   for (const ChannelDelay& d : delays) {
     values += fmt::format("{}{}: {}", values.empty() ? "" : ", ", d.channel, Num(d.seconds));
-    estimates += fmt::format("{}{}: {{estimate: {}, applied: {}}}", estimates.empty() ? "" : ", ",
-                             d.channel, Num(d.estimated), d.applied ? "true" : "false");
+    estimates += fmt::format("{}{}: {{estimate: {}, applied: {}, at_limit: {}, method: {}}}",
+                             estimates.empty() ? "" : ", ", d.channel, Num(d.estimated),
+                             d.applied ? "true" : "false", d.at_limit ? "true" : "false",
+                             io::QuoteYamlString(d.method));
     sigmas += fmt::format("{}{}: {}", sigmas.empty() ? "" : ", ", d.channel,
                           std::isfinite(d.sigma) ? Num(d.sigma) : ".inf");
   }

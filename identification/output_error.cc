@@ -414,6 +414,14 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     e.fixed = start[j].fixed;
     e.lower95 = e.upper95 = e.value;
   }
+  if (result.status == FitStatus::kFailed) {  // the values it reached, without intervals
+    for (ParameterEstimate& e : result.parameters) {
+      if (e.fixed) continue;
+      e.sigma = std::nan("");
+      e.lower95 = -INFINITY;
+      e.upper95 = INFINITY;
+    }
+  }
   if (!options.compute_covariance || result.status == FitStatus::kFailed) {
     take_counts();
     result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

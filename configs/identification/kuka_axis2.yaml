@@ -5,6 +5,7 @@
 # configuration-dependent inertia, gravity and coupling are not in this model.
 identification:
   model: rig
+  max_iterations: 200
   constants: {gear_ratio: 267.42857142857144, coulomb_velocity: 0.005654}
   columns:
     t: {column: t_s}

@@ -5,6 +5,7 @@
 # configuration-dependent inertia, gravity and coupling are not in this model.
 identification:
   model: rig
+  max_iterations: 200
   constants: {gear_ratio: 252.33333333333334, coulomb_velocity: 0.0250182}
   columns:
     t: {column: t_s}

@@ -126,9 +126,12 @@ int RunIdentify(const IdentifyArguments& args) {
     for (const auto& d : result.delays) {
       line += fmt::format("  {} {:.3f} ms", d.channel, 1e3 * d.seconds);
       if (d.origin == "estimated") {
-        line += d.applied ? fmt::format(" (sigma {:.2g} ms)", 1e3 * d.sigma)
-                          : fmt::format(" (estimate {:.3f} ms, below half a sample: not applied)",
-                                        1e3 * d.estimated);
+        if (d.applied) {
+          line += fmt::format(" (sigma {:.2g} ms, {})", 1e3 * d.sigma, d.method);
+        } else {
+          line += fmt::format(" (estimate {:.3f} ms, {}: not applied)", 1e3 * d.estimated,
+                              d.at_limit ? "at the search limit" : "below half a sample");
+        }
       }
     }
     fmt::print("channel delays against q_motor ({}, positive = lags):{}\n",

@@ -74,7 +74,7 @@ TEST(AlignmentTest, AdvanceUndoesAWholeSampleDelayExactly) {
   std::vector<double> t(100), q(100);
   for (int i = 0; i < 100; ++i) t[i] = i * 1e-3, q[i] = std::sin(0.05 * i);
   log.signals = {{"t", t}, {"q_load", q}};
-  const ExperimentLog out = AdvanceChannels(log, {{"q_load", 0.003, 0.0, "spec"}});
+  const ExperimentLog out = AdvanceChannels(log, {ChannelDelay{"q_load", 0.003, 0.0, "spec", 0.003, true, false, ""}});
   for (int i = 0; i < 97; ++i) EXPECT_DOUBLE_EQ(out.at("q_load")[i], q[i + 3]);
   EXPECT_DOUBLE_EQ(out.at("q_load")[99], q[99]);  // the end is held
 }

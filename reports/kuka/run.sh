@@ -1,0 +1,27 @@
+#!/bin/sh
+# The KUKA KR300 R2500 ultra recordings (../shared/datasets/kuka_kr300/, axes 2 and 3,
+# recordings A, B, C) through `ninatune identify` with the specs
+# configs/identification/kuka_axis{2,3}.yaml (default settings otherwise: channel delays
+# estimated, output error), one run per axis and recording. Writes
+# reports/kuka/out/<axis>_<rec>.txt (the printed result) and the plant file or its rejected
+# copy beside it, then prints a summary table. README.md quotes these files.
+#
+#   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
+set -u
+BIN=${1:-build/src/app/ninatune}
+HERE=$(dirname "$0")
+DATA=${2:-$HERE/../../../shared/datasets/kuka_kr300}
+OUT=$HERE/out
+mkdir -p "$OUT"
+for axis in 2 3; do
+  for rec in A B C; do
+    timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
+      --spec "$HERE/../../configs/identification/kuka_axis$axis.yaml" \
+      --out "$OUT/axis${axis}_$rec.yaml" > "$OUT/axis${axis}_$rec.txt" 2>&1
+    echo "exit $?" >> "$OUT/axis${axis}_$rec.txt"
+  done
+done
+for f in "$OUT"/axis*_?.txt; do
+  echo "== $(basename "$f" .txt)"
+  grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|fit on|exit)|identify: [a-z_]+:" "$f"
+done
