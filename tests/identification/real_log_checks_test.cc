@@ -236,5 +236,30 @@ TEST(RealLogUnitsTest, ReversedEncoderIsNamed) {
   EXPECT_NE(msg.find("identification.columns.q_motor.scale: -1"), std::string::npos) << msg;
 }
 
+// Iterations, segment length, cut-off and decimation come from the spec (and the command
+// line, which overrides it: IdentifyOptions); output error stopped at 50 iterations,
+// settable nowhere.
+TEST(RealLogLimitsTest, SpecLimitsReachTheFit) {
+  const std::string log = WriteTemp("limits.csv", SynthesizeRigLog(Rig(15.12), Short(), 6));
+  IdentifyOptions options;
+  options.logs = {log};
+  options.spec_path = WriteTemp("limits.yaml",
+                                "identification:\n  max_iterations: 1\n  segment_duration: 0.1\n"
+                                "  preprocessing: {cutoff_hz: 42, decimation: 2}\n");
+  IdentifyResult r = Identify(options);
+  ASSERT_FALSE(r.output_error.solves.empty());
+  EXPECT_EQ(r.output_error.solves.front().iterations, 1);
+  EXPECT_EQ(r.output_error.status, FitStatus::kNoConvergence);
+  EXPECT_EQ(r.preprocessed.front().cutoff_hz, 42.0);
+  EXPECT_EQ(r.preprocessed.front().decimation, 2);
+  EXPECT_NEAR(r.output_error.num_segments, 3.0 / 0.1, 2.0);
+  // The command line wins over the spec.
+  options.output_error_max_iterations = 200;
+  options.cutoff_hz = 30.0;
+  r = Identify(options);
+  EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
+  EXPECT_EQ(r.preprocessed.front().cutoff_hz, 30.0);
+}
+
 }  // namespace
 }  // namespace ninatune::identification
