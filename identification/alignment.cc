@@ -10,7 +10,7 @@ namespace ninatune::identification {
 namespace {
 
 constexpr int kGridSamples = 8;     // the search range: +-8 samples
-constexpr int kMaxRowsPerLog = 2000;  // equation-error rows per log while searching
+constexpr int kMaxRowsPerLog = 1000;  // equation-error rows per log while searching
 constexpr int kMargin = kGridSamples + 4;
 
 bool IsAngle(const std::string& channel) { return channel.rfind("q_", 0) == 0; }
@@ -185,7 +185,7 @@ std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<Exper
       const double half = round == 0 ? 1.0 : (round == 1 ? 2.0 : 0.5);
       const double lo = std::max(best - half, -static_cast<double>(kGridSamples));
       const double hi = std::min(best + half, static_cast<double>(kGridSamples));
-      shift[c] = GoldenSection([&](double d) { return objective_of(c, d); }, lo, hi, 1e-2);
+      shift[c] = GoldenSection([&](double d) { return objective_of(c, d); }, lo, hi, 2e-2);
     }
   }
   const double h = logs.front().sample_time;

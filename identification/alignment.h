@@ -10,9 +10,9 @@
 // its profile log-likelihood with one unknown noise level per equation block,
 //   L(d) = sum_b n_b log(rms_b(d)),
 // minimised channel by channel (a grid of whole samples over +-8 samples, then a golden-
-// section search to 1e-2 of a sample within +-1 sample of the best; then, since the
+// section search to 2e-2 of a sample within +-1 sample of the best; then, since the
 // channels' delays are coupled, golden-section searches within +-2 and then +-0.5 samples),
-// on at most 2000 rows per log. The
+// on at most 1000 rows per log. The
 // filtered signals are shifted (filtering commutes with the shift), so the filter runs once.
 // A stiff joint (the deflection's RMS below 0.5 % of the link motion's, as on the KUKA
 // axes; the 2 kg synthetic rig, about 2 %, is not):

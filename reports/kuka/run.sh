@@ -13,6 +13,7 @@ HERE=$(dirname "$0")
 DATA=${2:-$HERE/../../../shared/datasets/kuka_kr300}
 OUT=$HERE/out
 mkdir -p "$OUT"
+rm -f "$OUT"/*.yaml "$OUT"/*.txt  # no stale plant or rejected file from an earlier run
 for axis in 2 3; do
   for rec in A B C; do
     timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
