@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "identification/alignment.h"
 #include "identification/equation_error.h"
 #include "identification/experiment_log.h"
 #include "identification/experiment_spec.h"
@@ -44,7 +45,13 @@ struct IdentifyOptions {
   std::optional<double> gear_ratio;
   std::optional<bool> output_error;  // overrides the spec's method
   int num_threads = 1;
-  int output_error_max_iterations = 50;  // per Ceres solve
+  // Command-line overrides of the spec (absent: the spec's value or its default).
+  std::optional<int> output_error_max_iterations;  // per Ceres solve
+  std::optional<double> segment_duration;          // s
+  std::optional<double> cutoff_hz;
+  std::optional<int> decimation;                   // equation error
+  std::optional<int> output_error_decimation;
+  std::optional<double> min_fit_percent;
 };
 
 struct IdentifyResult {
@@ -52,6 +59,7 @@ struct IdentifyResult {
   KnownConstants constants;
   std::vector<PreprocessedLog> preprocessed;  // as configured (decimated): equation error
   std::vector<std::string> warnings;
+  std::vector<ChannelDelay> delays;  // against q_motor, undone before the fits (rig)
   EquationErrorResult equation_error;               // with the sensor when logged
   std::optional<EquationErrorResult> equation_error_without_sensor;
   bool output_error_used = false;
@@ -59,6 +67,9 @@ struct IdentifyResult {
   std::vector<ParameterEstimate> parameters;  // the final estimates (OE or EE)
   std::vector<ValidationResult> estimation_fit, validation;
   io::PlantFile plant;  // only when faults is empty
+  // The plant a validation_rejected fault (the only fault) kept from being the result, for
+  // inspection (the CLI writes it as <out>.rejected.yaml).
+  std::optional<io::PlantFile> rejected_plant;
   std::vector<IdentificationFault> faults;
   double seconds = 0.0;
 };

@@ -35,4 +35,20 @@ inline CLI::Validator FinitePositive() { return cli_checks_detail::FiniteNumber(
 // A finite number >= 0 (a budget where 0 means none).
 inline CLI::Validator FiniteNonNegative() { return cli_checks_detail::FiniteNumber(true); }
 
+// A finite number in [lower, upper] (CLI::Range lets `nan` through as well).
+inline CLI::Validator FiniteInRange(double lower, double upper) {
+  return CLI::Validator(
+      [lower, upper](std::string& value) -> std::string {
+        double number = 0.0;
+        const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
+        if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(number) ||
+            number < lower || number > upper) {
+          return "expected a finite number in [" + std::to_string(lower) + ", " +
+                 std::to_string(upper) + "], found '" + value + "'";
+        }
+        return std::string();
+      },
+      "FINITE in range");
+}
+
 }  // namespace ninatune::app
