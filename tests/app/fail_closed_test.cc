@@ -246,6 +246,10 @@ TEST(FailClosedTimeGridTest, DegenerateNumbersAreExitTwoNamingTheKeyOrFlag) {
        "shorter than the 20 s"},
       {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --samples 1000000000",
        "NINATUNE_MAX_MC_SAMPLES"},
+      {"identify --model rig --log " + SourcePath("configs/examples/rig_2kg_estimation.csv") +
+           " --out " + Q(d / "p.yaml") + " --cutoff-hz nan", "--cutoff-hz"},
+      {"identify --model rig --log " + SourcePath("configs/examples/rig_2kg_estimation.csv") +
+           " --out " + Q(d / "p.yaml") + " --min-fit-percent nan", "--min-fit-percent"},
       // libgomp crashed (SIGSEGV) on this one.
       {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --threads 100000",
        "expected at most 1024 threads"},
@@ -258,6 +262,7 @@ TEST(FailClosedTimeGridTest, DegenerateNumbersAreExitTwoNamingTheKeyOrFlag) {
   }
   EXPECT_FALSE(fs::exists(d / "o"));
   EXPECT_FALSE(fs::exists(d / "g.yaml"));
+  EXPECT_FALSE(fs::exists(d / "p.yaml"));
 }
 
 // --- class 4: limits before allocating; pipes read to the end ------------------------------
