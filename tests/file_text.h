@@ -23,4 +23,17 @@ inline long CompleteLines(const std::filesystem::path& path) {
   return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
 }
 
+// A tuning history with the value of every "wall_seconds" key emptied: the one field whose
+// bytes differ between two runs of the same search (tuners/tuning_history.h).
+inline std::string WithoutWallTimes(std::string text) {
+  const std::string key = "\"wall_seconds\":[";
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at)) {
+    at += key.size();
+    const std::size_t end = text.find(']', at);
+    if (end == std::string::npos) break;
+    text.erase(at, end - at);
+  }
+  return text;
+}
+
 }  // namespace ninatune::testing

@@ -49,7 +49,14 @@ struct ScenarioOutcome {
   std::vector<double> max_abs_xi_steady;  // max |xi| after t_M1, rad/s
   std::vector<double> max_abs_error_deg;  // max |e| after t_M1, deg
   double wall_seconds = 0.0;
+  // Integrator work of the simulation (simulation::SolverCounters), so that a slow candidate
+  // can be told apart from a slow machine: steps, error-test failures, Jacobian evaluations,
+  // right-hand-side calls, nonlinear-solver convergence failures.
   long steps = 0;
+  long error_test_failures = 0;
+  long jacobian_evaluations = 0;
+  long rhs_evaluations = 0;
+  long nonlinear_failures = 0;
   bool cancelled = false;  // not run: the batch was cancelled (BatchEvaluator::Evaluate)
 };
 

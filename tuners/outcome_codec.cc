@@ -57,7 +57,10 @@ void EncodeOutcome(const ScenarioOutcome& o, std::vector<std::uint8_t>* bytes) {
   PutDoubles(o.max_abs_xi_steady, bytes);
   PutDoubles(o.max_abs_error_deg, bytes);
   Put(o.wall_seconds, bytes);
-  Put<std::int64_t>(o.steps, bytes);
+  for (const long c : {o.steps, o.error_test_failures, o.jacobian_evaluations, o.rhs_evaluations,
+                       o.nonlinear_failures}) {
+    Put<std::int64_t>(c, bytes);
+  }
 }
 
 ScenarioOutcome DecodeOutcome(const std::vector<std::uint8_t>& bytes, std::size_t* offset) {
@@ -82,7 +85,10 @@ ScenarioOutcome DecodeOutcome(const std::vector<std::uint8_t>& bytes, std::size_
   o.max_abs_xi_steady = GetDoubles(bytes, offset);
   o.max_abs_error_deg = GetDoubles(bytes, offset);
   o.wall_seconds = Get<double>(bytes, offset);
-  o.steps = static_cast<long>(Get<std::int64_t>(bytes, offset));
+  for (long* c : {&o.steps, &o.error_test_failures, &o.jacobian_evaluations, &o.rhs_evaluations,
+                  &o.nonlinear_failures}) {
+    *c = static_cast<long>(Get<std::int64_t>(bytes, offset));
+  }
   return o;
 }
 

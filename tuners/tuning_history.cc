@@ -87,6 +87,28 @@ class LineReader {
   int line_number_;
 };
 
+// The per-simulation work keys of an evaluation line (in scenario order), after the others.
+std::string WorkCounters(const std::vector<ScenarioOutcome>& outcomes) {
+  const auto list = [&outcomes](auto field) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      if (i > 0) out += ",";
+      out += fmt::format("{}", field(outcomes[i]));
+    }
+    return out + "]";
+  };
+  std::vector<double> wall;
+  for (const ScenarioOutcome& o : outcomes) wall.push_back(o.wall_seconds);
+  return fmt::format(
+      ",\"steps\":{},\"error_test_failures\":{},\"jacobians\":{},\"rhs\":{},"
+      "\"nonlinear_failures\":{},\"wall_seconds\":{}",
+      list([](const ScenarioOutcome& o) { return o.steps; }),
+      list([](const ScenarioOutcome& o) { return o.error_test_failures; }),
+      list([](const ScenarioOutcome& o) { return o.jacobian_evaluations; }),
+      list([](const ScenarioOutcome& o) { return o.rhs_evaluations; }),
+      list([](const ScenarioOutcome& o) { return o.nonlinear_failures; }), NumberList(wall));
+}
+
 }  // namespace
 
 std::string JsonNumber(double value) {
@@ -139,10 +161,11 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
   return fmt::format(
       "{{\"eval\":{},\"stage\":{},\"x\":{},\"gains\":{},\"cost\":{},\"feasible\":{},"
       "\"constraints\":{},\"scenario_costs\":{},\"failures\":{},\"simulations\":{},"
-      "\"status\":{},\"k_min\":{},\"margin\":{}}}\n",
+      "\"status\":{},\"k_min\":{},\"margin\":{}{}}}\n",
       index, JsonString(stage), NumberList(x), gains, JsonNumber(e.cost),
       e.feasible ? "true" : "false", NumberList(e.constraints), NumberList(e.scenario_costs),
-      NumberList(failures), simulations, status, NumberList(k_min), NumberList(margin));
+      NumberList(failures), simulations, status, NumberList(k_min), NumberList(margin),
+      WorkCounters(e.outcomes));
 }
 
 std::vector<RecordedEvaluation> ReadHistory(const std::string& path,

@@ -5,7 +5,14 @@
 //
 //   {"eval":12,"stage":"isres","x":[...],"gains":{"load_1.K":...},"cost":...,
 //    "feasible":true,"constraints":[...],"scenario_costs":[...],"failures":[0,1,0,0,0],
-//    "simulations":3,"status":["ok","diverged",...],"k_min":[...],"margin":[...]}
+//    "simulations":3,"status":["ok","diverged",...],"k_min":[...],"margin":[...],
+//    "steps":[...],"error_test_failures":[...],"jacobians":[...],"rhs":[...],
+//    "nonlinear_failures":[...],"wall_seconds":[...]}
+//
+// The last six keys are the integrator's work per simulation, in scenario order (so a slow
+// candidate shows as a slow candidate); they are informational and not read back. All but
+// `wall_seconds` are deterministic; `wall_seconds` (the simulation's wall time in seconds)
+// is the one value of the file that differs between two runs of the same command.
 //
 // Every double is the shortest decimal that reads back as the same double, so a resumed run
 // replays the recorded evaluations bit for bit: the search is deterministic for a given

@@ -28,6 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using ninatune::testing::ReadAll;
+using ninatune::testing::WithoutWallTimes;
 
 using ninatune::testing::CompleteLines;
 
@@ -91,7 +92,8 @@ TEST(MpiTuneTest, TwoRanksWriteTheSameGainsAndHistoryAsOneProcess) {
   ASSERT_NE(table, std::string::npos);
   EXPECT_EQ(ranks.output.find("Theorem 2 ", table + 1), std::string::npos) << ranks.output;
   EXPECT_EQ(ReadAll(two), ReadAll(one));
-  EXPECT_EQ(ReadAll(two + ".history.jsonl"), ReadAll(one + ".history.jsonl"));
+  EXPECT_EQ(WithoutWallTimes(ReadAll(two + ".history.jsonl")),
+            WithoutWallTimes(ReadAll(one + ".history.jsonl")));
 }
 
 

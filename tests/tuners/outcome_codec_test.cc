@@ -24,6 +24,10 @@ ScenarioOutcome Example() {
   o.max_abs_error_deg = {std::numeric_limits<double>::quiet_NaN()};
   o.wall_seconds = 0.125;
   o.steps = 1234567890123L;
+  o.error_test_failures = 570809;
+  o.jacobian_evaluations = 22036;
+  o.rhs_evaluations = 2758574;
+  o.nonlinear_failures = 41;
   o.cancelled = true;
   return o;
 }
@@ -58,6 +62,10 @@ TEST(OutcomeCodecTest, RoundTripIsBitExact) {
   EXPECT_EQ(Bits(a2.max_abs_error_deg[0]), Bits(a.max_abs_error_deg[0]));  // NaN payload too
   EXPECT_EQ(Bits(a2.wall_seconds), Bits(a.wall_seconds));
   EXPECT_EQ(a2.steps, a.steps);
+  EXPECT_EQ(a2.error_test_failures, a.error_test_failures);
+  EXPECT_EQ(a2.jacobian_evaluations, a.jacobian_evaluations);
+  EXPECT_EQ(a2.rhs_evaluations, a.rhs_evaluations);
+  EXPECT_EQ(a2.nonlinear_failures, a.nonlinear_failures);
 
   EXPECT_EQ(b2.status, simulation::SimulationStatus::kOk);
   EXPECT_FALSE(b2.cancelled);

@@ -24,6 +24,7 @@ using testing::TempDir;
 using testing::TinyProblemText;
 
 using ninatune::testing::ReadAll;
+using ninatune::testing::WithoutWallTimes;
 
 long Lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 
@@ -86,10 +87,10 @@ TEST(TuneInterruptTest, StopInsideABatchKeepsTheFinishedPrefixAndResumesToTheSam
   EXPECT_EQ(stopped.status, TuneStatus::kInterrupted);
   EXPECT_EQ(stopped.stop_reason, "interrupted");
   EXPECT_EQ(stopped.evaluations, 2);  // start + the complete LHS point
-  const std::string head = ReadAll(part.history_path);
+  const std::string head = WithoutWallTimes(ReadAll(part.history_path));
   EXPECT_EQ(Lines(head), 1 + 2);
   // The history of the stopped run is the uninterrupted history's prefix, byte for byte.
-  const std::string all = ReadAll(full.history_path);
+  const std::string all = WithoutWallTimes(ReadAll(full.history_path));
   EXPECT_EQ(all.substr(0, head.size()), head);
 
   TuneOptions resume;
@@ -99,7 +100,7 @@ TEST(TuneInterruptTest, StopInsideABatchKeepsTheFinishedPrefixAndResumesToTheSam
   EXPECT_EQ(resumed.replayed, 2);
   EXPECT_EQ(resumed.status, TuneStatus::kSuccess);
   EXPECT_EQ(GainsText(p, resumed), GainsText(p, uninterrupted));
-  EXPECT_EQ(ReadAll(part.history_path), all);
+  EXPECT_EQ(WithoutWallTimes(ReadAll(part.history_path)), all);
 }
 
 TEST(TuneInterruptTest, StopBeforeTheFirstEvaluationEvaluatesNothing) {

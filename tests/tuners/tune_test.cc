@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "src/core/input_error.h"
@@ -24,6 +25,7 @@ using testing::TinyProblemText;
 using testing::WriteText;
 
 using ninatune::testing::ReadAll;
+using ninatune::testing::WithoutWallTimes;
 
 std::string Table2() { return Source("configs/gains/two_link_table2.yaml"); }
 
@@ -112,10 +114,18 @@ TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
   EXPECT_LE(r1.evaluations, 10);
   EXPECT_TRUE(r1.stop_reason == "max_evals" || r1.stop_reason == "stages_done") << r1.stop_reason;
   EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
-  EXPECT_EQ(ReadAll(o1.history_path), ReadAll(o2.history_path));
+  // Every byte but the wall times (the work counters included) is the same at 1 and 2 threads.
+  EXPECT_EQ(WithoutWallTimes(ReadAll(o1.history_path)), WithoutWallTimes(ReadAll(o2.history_path)));
   // One history line per evaluation, plus the header.
   const std::string h = ReadAll(o1.history_path);
   EXPECT_EQ(std::count(h.begin(), h.end(), '\n'), r1.evaluations + 1);
+  // Every evaluation line ends with the work of each of its two simulations.
+  const std::string line1 = h.substr(h.find('\n') + 1, h.find('\n', h.find('\n') + 1) - h.find('\n'));
+  const std::regex work(
+      R"("margin":\[[^\]]*\],"steps":\[[1-9][0-9]*,[1-9][0-9]*\],"error_test_failures":\[[0-9]+,[0-9]+\],)"
+      R"("jacobians":\[[1-9][0-9]*,[1-9][0-9]*\],"rhs":\[[1-9][0-9]*,[1-9][0-9]*\],)"
+      R"("nonlinear_failures":\[[0-9]+,[0-9]+\],"wall_seconds":\[[0-9.e-]+,[0-9.e-]+\]\}\n$)");
+  EXPECT_TRUE(std::regex_search(line1, work)) << line1;
   // A different seed explores differently.
   TuneOptions o3;
   o3.seed = 99;
@@ -150,8 +160,8 @@ TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
   // The torn line was cut off before the resumed run appended: after the header (which
   // records the first run's --max-evals) the checkpoint is the uninterrupted run's, byte for
   // byte.
-  const std::string resumed_history = ReadAll(resume.history_path);
-  const std::string full_history = ReadAll(full.history_path);
+  const std::string resumed_history = WithoutWallTimes(ReadAll(resume.history_path));
+  const std::string full_history = WithoutWallTimes(ReadAll(full.history_path));
   EXPECT_EQ(resumed_history.substr(resumed_history.find('\n')),
             full_history.substr(full_history.find('\n')));
 
