@@ -125,6 +125,9 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem* system, const IntegratorOptions& opt
           "CVodeSStolerances");
   s.Check(CVodeSetMaxNumSteps(mem, std::max(1L, options.max_steps)), "CVodeSetMaxNumSteps");
   s.Check(CVodeSetMaxOrd(mem, std::clamp(options.max_order, 1, 5)), "CVodeSetMaxOrd");
+  if (options.max_step_growth > 1.0) {
+    s.Check(CVodeSetEtaMax(mem, options.max_step_growth), "CVodeSetEtaMax");
+  }
   s.matrix.reset(SUNDenseMatrix(n, n, s.context.get()));
   s.solver.reset(SUNLinSol_Dense(s.state.get(), s.matrix.get(), s.context.get()));
   NINATUNE_CHECK(s.matrix != nullptr && s.solver != nullptr, "dense linear solver setup failed");

@@ -25,6 +25,16 @@ struct IntegratorOptions {
   // (tests/bench, BM_Section6Continuous_CVODE*), although it agrees with central differences
   // to 1e-7 (tests/simulation/closed_loop_test.cc).
   bool analytic_jacobian = false;
+  // Largest factor by which CVODE may grow the step from one step to the next (its default
+  // is 10). 1.5 because of the closed loops whose motor loop is stiff and slaved to the load
+  // side through a high gain (tuning candidates with a small motor theta_s and a large
+  // adapted W_hat: eigenvalues near -1.9e6 1/s): there the order-1 error estimate misses the
+  // motor-velocity error at the step h and sees it at 10 h, so every 10x attempt fails, falls
+  // back to h, and the failure every other step keeps CVODE from ever raising the order
+  // (1.14e6 steps, half of them failed, for one 10 s run). Growing by at most 1.5x a step
+  // lets the order rise: 11.7k steps for that run; the Table 2 run is unchanged in cost
+  // (BM_Section6Continuous_CVODE, tests/bench/section6_bench.cc).
+  double max_step_growth = 1.5;
   double rk4_step = 2e-6;          // s
 };
 
