@@ -127,6 +127,10 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem* system, const IntegratorOptions& opt
   s.Check(CVodeSetMaxOrd(mem, std::clamp(options.max_order, 1, 5)), "CVodeSetMaxOrd");
   if (options.max_step_growth > 1.0) {
     s.Check(CVodeSetEtaMax(mem, options.max_step_growth), "CVodeSetEtaMax");
+    // With the growth capped, a stiff candidate can need more than CVODE's 7 error-test
+    // failures in one step to get through a fast transient (seed-5 LHS point 8: 7 failures at
+    // h = 1.3e-7 s ended the run as solver_failed; with 20 it finishes, as it did before).
+    s.Check(CVodeSetMaxErrTestFails(mem, 20), "CVodeSetMaxErrTestFails");
   }
   s.matrix.reset(SUNDenseMatrix(n, n, s.context.get()));
   s.solver.reset(SUNLinSol_Dense(s.state.get(), s.matrix.get(), s.context.get()));
