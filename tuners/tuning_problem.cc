@@ -295,12 +295,18 @@ double* GainField(controllers::NinaGains<double>* g, const std::string& field) {
 
 controllers::ControllerConfig ApplyDecision(const TuningProblem& problem,
                                             const std::vector<double>& x) {
+  std::vector<double> values(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) values[i] = std::pow(10.0, x[i]);
+  return ApplyGainValues(problem, values);
+}
+
+controllers::ControllerConfig ApplyGainValues(const TuningProblem& problem,
+                                              const std::vector<double>& values) {
   controllers::ControllerConfig c = problem.start_gains.controller;
   c.sample_time = problem.sample_time;
   for (std::size_t i = 0; i < problem.free.size(); ++i) {
-    const double value = std::pow(10.0, x[i]);
     for (const std::string& s : problem.free[i].subsystems) {
-      *GainField(FindGains(&c, s), problem.free[i].gain) = value;
+      *GainField(FindGains(&c, s), problem.free[i].gain) = values[i];
     }
   }
   return c;

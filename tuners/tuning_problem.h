@@ -146,6 +146,11 @@ inline int Dimension(const TuningProblem& problem) {
 // with the free gains replaced. The problem's sample_time becomes the controller's.
 controllers::ControllerConfig ApplyDecision(const TuningProblem& problem,
                                             const std::vector<double>& x);
+// The same with the free gains' values themselves (one per FreeGain, gain units): what
+// ApplyDecision does with 10^x, so `ninatune evaluate` given a history's "gains" builds the
+// very controller `tune` evaluated.
+controllers::ControllerConfig ApplyGainValues(const TuningProblem& problem,
+                                              const std::vector<double>& values);
 // log10 of the start gains' values (the first subsystem of a tied group), clamped into the
 // bounds.
 std::vector<double> StartDecision(const TuningProblem& problem);

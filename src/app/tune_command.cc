@@ -1,5 +1,10 @@
 // ninatune tune --problem P.yaml [--plant plant.yaml] --out gains.yaml [--threads N] [--seed S]
 //               [--max-evals N] [--history H.jsonl] [--resume] [--quiet]
+// ninatune tune --problem P.yaml --print-space
+//
+// --print-space prints the free variables as JSON in the order `tune` searches them, named as
+// in the history (tuners/search_space.h), and runs nothing: with `ninatune evaluate` the ask
+// and tell of another optimiser.
 //
 // Searches the NINA gains of a tuning problem (tuners/tuning_problem.h) under the Theorem-2
 // constraint (tuners/tuner.h), writes the gains file with its `stability` and `provenance`
@@ -24,6 +29,7 @@
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tuners/batch_evaluator.h"
+#include "tuners/search_space.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_problem.h"
 
@@ -40,6 +46,7 @@ struct TuneArguments {
   int max_evals = 0;
   bool resume = false;
   bool quiet = false;
+  bool print_space = false;
 };
 
 // The command line that continues this run from its checkpoint.
@@ -97,6 +104,12 @@ void PrintTable(const tuners::TuningProblem& problem, const tuners::TuneResult& 
 }
 
 int RunTune(const TuneArguments& args) {
+  if (args.print_space) {
+    const tuners::TuningProblem problem = tuners::LoadTuningProblem(args.problem, args.plant);
+    std::fputs(tuners::SearchSpaceJson(problem).c_str(), stdout);
+    return 0;
+  }
+  if (args.out.empty()) throw core::InputError("", 0, "--out", "required (the gains file to write)");
   // Fail before the search, not after it, when the output cannot be written.
   CheckOutputFile(args.out, "--out");
   const tuners::TuningProblem problem = tuners::LoadTuningProblem(args.problem, args.plant);
@@ -160,7 +173,9 @@ CommandRunner RegisterTune(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("tune", "Tune NINA gains under the Theorem-2 bound");
   cmd->add_option("--problem", args->problem, "Tuning problem file (YAML)")->required();
   cmd->add_option("--plant", args->plant, "Plant file (YAML); default: the problem's");
-  cmd->add_option("--out", args->out, "Gains file to write (YAML)")->required();
+  cmd->add_option("--out", args->out, "Gains file to write (YAML); required unless --print-space");
+  cmd->add_flag("--print-space", args->print_space,
+                "Print the free variables (JSON) in search order and exit");
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option_function<std::uint64_t>(
