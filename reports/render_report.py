@@ -429,6 +429,20 @@ def main():
                f"{fmt(verify['sample_time'])} s over the same scenarios:")
     else:
         r.para(f"Sampled check skipped: {verify['sampled_note']}")
+    rate = verify.get("max_safe_sample_time_search")
+    if rate is not None:
+        if rate["known"] and rate["max_safe_sample_time"] is not None:
+            tail = (f"; {fmt(rate['first_unsafe_sample_time'])} s fails "
+                    f"({100 * rate['relative_resolution']:g} % resolution)"
+                    if rate["first_unsafe_sample_time"] is not None else f" ({rate['note']})")
+            own = (f", {rate['own_margin']:.3g}x the deployment T_c"
+                   if rate["own_margin"] is not None else "")
+            r.para(f"Slowest safe sample rate: T_c up to {fmt(rate['max_safe_sample_time'])} s "
+                   f"(at least {1 / rate['max_safe_sample_time']:.4g} Hz) finishes every scenario "
+                   f"with |xi| inside the Theorem-2 bound{tail}{own}; "
+                   f"{len(rate['trials'])} bisection trials.")
+        else:
+            r.para(f"Slowest safe sample rate: none found ({rate['note']}).")
     r.table(["scenario", "mode", "status", "max|e| load after t_M1 (deg)"],
             [[x["scenario"], x["mode"], x["status"], x["max_abs_load_error_deg"]]
              for x in verify["scenarios"]],

@@ -57,6 +57,14 @@ std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& i
       io::QuoteYamlString("ninatune " + info.toolkit_version), format,
       io::QuoteYamlString(info.source_path), io::QuoteYamlString(info.source_hash),
       io::QuoteYamlString(info.verification));
+  // The slowest safe sample rate, from the stability block (`tune` writes it).
+  if (!gains.stability_yaml.empty()) {
+    const io::YamlNode stability = io::YamlNode::Parse(gains.stability_yaml, "stability");
+    if (stability.Has("max_safe_sample_time")) {
+      const io::YamlNode t = stability.Get("max_safe_sample_time");
+      out += "max_safe_sample_time: " + (t.IsNull() ? std::string("null") : t.AsString()) + "\n";
+    }
+  }
   if (!gains.provenance_yaml.empty()) out += "tuning:\n" + io::IndentYaml(gains.provenance_yaml, 2);
   return out;
 }

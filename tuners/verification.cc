@@ -193,6 +193,7 @@ VerificationReport Judge(const TuningProblem& problem,
     }
   }
   report.holds = report.reasons.empty();
+  report.bounds_known = all_finished;
   return report;
 }
 
@@ -374,9 +375,24 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
   return report;
 }
 
+std::vector<double> UltimateXiBounds(const VerificationReport& report) {
+  std::vector<double> bounds;
+  for (const SubsystemVerification& v : report.subsystems) {
+    bounds.push_back(report.bounds_known ? v.theorem2.ultimate_xi_bound
+                                         : std::numeric_limits<double>::infinity());
+  }
+  return bounds;
+}
+
 std::string VerificationJson(const VerificationReport& r) {
   std::string out = fmt::format("{{\"holds\":{},\"required_relative_margin\":{},", r.holds ? "true" : "false",
                                 JsonNumber(r.required_margin));
+  if (r.sample_rate) {
+    out += fmt::format("\"max_safe_sample_time\":{},\"max_safe_sample_time_search\":{},",
+                       r.sample_rate->known ? JsonNumber(r.sample_rate->max_safe_sample_time)
+                                            : std::string("null"),
+                       SampleRateJson(*r.sample_rate));
+  }
   out += fmt::format("\"sampled_checked\":{},\"sample_time\":{},\"sampled_note\":{},",
                      r.sampled_checked ? "true" : "false",
                      r.sampled_checked ? JsonNumber(r.sample_time) : std::string("null"),

@@ -40,6 +40,7 @@
 
 #include "tuners/batch_evaluator.h"
 #include "tuners/plant_sampling.h"
+#include "tuners/sample_rate.h"
 #include "tuners/tuning_problem.h"
 
 namespace ninatune::tuners {
@@ -67,7 +68,16 @@ struct VerificationReport {
   double required_margin = 0.0;
   bool holds = false;
   std::vector<std::string> reasons;
+  bool bounds_known = false;  // every primary run finished: W_s, F_s and the |xi| bounds hold
+  // The slowest safe sample rate (sample_rate.h), when searched (`verify` does; not part of
+  // `holds`). VerificationJson writes it as "max_safe_sample_time" (s, null when unknown) and
+  // "max_safe_sample_time_search" (the trials).
+  std::optional<SampleRateResult> sample_rate;
 };
+
+// The report's ultimate |xi| bounds per subsystem, +inf where there is none (G <= 0) and
+// everywhere when a primary run did not finish: the input of FindMaxSafeSampleTime.
+std::vector<double> UltimateXiBounds(const VerificationReport& report);
 
 // A problem whose only use is verification: `plant`, `controller` as the start gains, the
 // default scenario set of the plant, Theorem-2 settings as given.

@@ -391,7 +391,8 @@ int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::
   io::GainsFile gains;
   gains.controller = r.best_controller;
   gains.stability_yaml =
-      tuners::StabilityYaml(r.best_controller, r.best_evaluation, problem.theorem2_margin);
+      tuners::StabilityYaml(r.best_controller, r.best_evaluation, problem.theorem2_margin) +
+      tuners::TunedSampleRateYaml(problem, r, *evaluator);
   gains.provenance_yaml = tuners::ProvenanceYaml(problem, r, NINATUNE_VERSION);
   io::WriteGainsFile(Path(work, "gains.yaml"), gains);
   WriteTrace(problem, r.start_controller, Path(work, "trace_start.csv"));
@@ -540,8 +541,15 @@ int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std
   const io::GainsFile gains = io::LoadGainsFile(GainsPath(s));
   const tuners::TuningProblem problem = VerifyProblem(c, s, gains);
   const auto evaluator = MakeEvaluator(s.threads);
-  const tuners::VerificationReport r =
+  tuners::VerificationReport r =
       tuners::VerifyGains(problem, gains.controller, c.sample_time, *evaluator);
+  controllers::ControllerConfig deployed = gains.controller;
+  if (c.sample_time) deployed.sample_time = c.sample_time;
+  // As `verify` does by default: searched when a deployment T_c is known.
+  if (deployed.sample_time) {
+    r.sample_rate = tuners::FindMaxSafeSampleTime(problem, deployed,
+                                                  tuners::UltimateXiBounds(r), *evaluator);
+  }
   io::WriteFileAtomically(Path(work, "verification.json"), tuners::VerificationJson(r));
   io::WriteFileAtomically(Path(work, kNumericalOutcomesFile), VerifyOutcomesJson(r));
   for (const tuners::SubsystemVerification& v : r.subsystems) {
@@ -554,6 +562,7 @@ int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std
         v.theorem2.holds ? "holds" : "FAILS");
   }
   if (!r.sampled_checked) fmt::print("  sampled check skipped: {}\n", r.sampled_note);
+  if (r.sample_rate) fmt::print("  {}\n", tuners::SampleRateSummary(*r.sample_rate));
   if (!r.holds) {
     for (const std::string& reason : r.reasons) fmt::print(stderr, "  - {}\n", reason);
     return kExitBoundViolated;

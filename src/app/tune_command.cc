@@ -2,6 +2,9 @@
 //               [--max-evals N] [--history H.jsonl] [--resume] [--quiet]
 // ninatune tune --problem P.yaml --print-space
 //
+// After the search, the slowest safe sample rate of the result (tuners/sample_rate.h) goes
+// into the stability block as `max_safe_sample_time` (for a sampled problem; a
+// continuous-only problem writes null and the reason: `verify --sample-rate on` searches it).
 // --print-space prints the free variables as JSON in the order `tune` searches them, named as
 // in the history (tuners/search_space.h), and runs nothing: with `ninatune evaluate` the ask
 // and tell of another optimiser.
@@ -29,6 +32,7 @@
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tuners/batch_evaluator.h"
+#include "tuners/sample_rate.h"
 #include "tuners/search_space.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_problem.h"
@@ -139,12 +143,15 @@ int RunTune(const TuneArguments& args) {
     }
     return kExitInterrupted;
   }
+  // Every process runs the sample-rate search (its simulations are split over them).
+  const std::string rate_yaml = tuners::TunedSampleRateYaml(problem, result, *evaluator);
   if (!IsOutputProcess()) return result.status == tuners::TuneStatus::kSuccess ? 0 : 1;
 
   io::GainsFile gains;
   gains.controller = result.best_controller;
   gains.stability_yaml = tuners::StabilityYaml(result.best_controller, result.best_evaluation,
-                                               problem.theorem2_margin);
+                                               problem.theorem2_margin) +
+                         rate_yaml;
   gains.provenance_yaml = tuners::ProvenanceYaml(problem, result, NINATUNE_VERSION);
   io::WriteGainsFile(args.out, gains);
 
@@ -159,6 +166,7 @@ int RunTune(const TuneArguments& args) {
              result.search_seconds > 0.0 ? live / result.search_seconds : 0.0,
              evaluator->processes(), evaluator->threads());
   PrintTable(problem, result);
+  fmt::print("\nstability: {}", rate_yaml);
   fmt::print("wrote {} (history {})\n", args.out, options.history_path);
   if (result.status != tuners::TuneStatus::kSuccess) {
     fmt::print(stderr, "ninatune: tune FAILED: {}; {} is marked infeasible\n", result.message,

@@ -1,11 +1,21 @@
 // ninatune verify --plant P.yaml --gains G.yaml [--problem X.yaml] [--sample-time T]
 //                 [--samples M [--seed S]] [--json R.json] [--threads N]
+//                 [--sample-rate auto|on|off]
 //
 // Checks gains against Theorem 2 on a scenario set (the problem's, else the plant's default
 // set) and runs them as a sampled controller at the deployment T_c (--sample-time, else the
 // gains' sample_time, else the sampled check is skipped and the output says so); see
 // tuners/verification.h. Prints per subsystem K, K_min, margin G, W_s, F_s, the ultimate
 // bound on |xi| and the largest |xi| seen after t_M1.
+//
+// It also searches the slowest safe sample rate (tuners/sample_rate.h): the largest T_c at
+// which the sampled loop still finishes every scenario of the set with |xi| inside the
+// Theorem-2 bound, by bracketing and bisection in log T_c to 5 % (`max_safe_sample_time`
+// in --json, with the trials), and its ratio to the deployment T_c. It informs; the exit
+// code does not depend on it (the sampled check at T_c does). --sample-rate auto (default)
+// searches when a deployment T_c is known (--sample-time or the gains' sample_time); `on`
+// also for continuous-only gains (whose search may run down to microsecond periods: slow),
+// `off` never.
 //
 // --samples M (>= 1) adds a Monte Carlo verification: M plants drawn from the plant file's
 // `covariance` (seed --seed, default 1; sample i depends only on the seed and i, so M = 10
@@ -51,6 +61,7 @@ struct VerifyArguments {
   int threads = 0;
   int samples = 0;  // 0: no Monte Carlo verification
   std::uint64_t seed = 1;
+  std::string sample_rate = "auto";  // auto | on | off
 };
 
 // A progress line on stderr at most every 2 s; printing only, never feeds back.
@@ -143,8 +154,14 @@ int RunVerify(const VerifyArguments& args) {
   const bool output = IsOutputProcess();
   std::optional<double> tc;
   if (args.sample_time > 0.0) tc = args.sample_time;
-  const tuners::VerificationReport r =
-      tuners::VerifyGains(problem, gains.controller, tc, *evaluator);
+  tuners::VerificationReport r = tuners::VerifyGains(problem, gains.controller, tc, *evaluator);
+  // The slowest safe sample rate, measured against the deployment T_c when one is given.
+  controllers::ControllerConfig deployed = gains.controller;
+  if (tc) deployed.sample_time = tc;
+  if (args.sample_rate == "on" || (args.sample_rate == "auto" && deployed.sample_time)) {
+    r.sample_rate = tuners::FindMaxSafeSampleTime(problem, deployed, tuners::UltimateXiBounds(r),
+                                                  *evaluator);
+  }
 
   if (output) {
     fmt::print("verify {} on {} ({} scenario(s), {}; required relative margin {:g})\n", args.gains,
@@ -166,6 +183,10 @@ int RunVerify(const VerifyArguments& args) {
                  s.max_abs_load_error_deg);
     }
     if (!r.sampled_checked) fmt::print("\nsampled check: skipped ({})\n", r.sampled_note);
+    fmt::print("\n{}\n", r.sample_rate ? tuners::SampleRateSummary(*r.sample_rate)
+                                         : std::string("slowest safe sample rate: not searched "
+                                                       "(continuous-only gains; --sample-rate on "
+                                                       "searches it, down to 1 us periods: slow)"));
     std::fflush(stdout);
   }
 
@@ -224,6 +245,9 @@ CommandRunner RegisterVerify(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of the Monte Carlo plant draws (default 1)")
       ->needs(samples);
   cmd->add_option("--json", args->json, "Write the report as JSON");
+  cmd->add_option("--sample-rate", args->sample_rate,
+                  "Search the slowest safe sample rate: auto (when a T_c is known), on, off")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all)")
       ->check(CLI::NonNegativeNumber);
   return [args] { return RunVerify(*args); };

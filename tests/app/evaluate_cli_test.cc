@@ -189,6 +189,10 @@ TEST(EvaluateCliTest, GainsFileIsEvaluatedAsTuneDoes) {
   }();
   EXPECT_EQ(Field(tuned.output, "cost"), objective);
   EXPECT_EQ(Field(tuned.output, "in_bounds"), "true");
+  // A continuous-only problem: the stability block says the slowest rate was not searched.
+  EXPECT_NE(ReadAll((dir / "tuned.yaml").string())
+                .find("  max_safe_sample_time: null  # continuous-only problem: not searched"),
+            std::string::npos);
   // A gain the problem keeps fixed must match the start gains.
   std::string text = ReadAll((dir / "tuned.yaml").string());
   const std::string changed = std::regex_replace(text, std::regex("theta_s: 6\\b"), "theta_s: 7",
@@ -205,6 +209,29 @@ TEST(EvaluateCliTest, GainsFileIsEvaluatedAsTuneDoes) {
   EXPECT_EQ(fixed.output.find("\"cost\""), std::string::npos);
   // Neither or both of --gains and --stdin.
   EXPECT_EQ(RunNinatune("evaluate --problem " + run.problem).exit_code, 2);
+}
+
+TEST(VerifySampleRateCliTest, JsonCarriesTheSlowestSafeSamplePeriod) {
+  // The rig's tuned gains run at 1 kHz: verify searches the slowest safe rate by default.
+  const fs::path dir = FreshDirectory("verify_rate");
+  const std::string json = (dir / "v.json").string();
+  const CliResult r = RunNinatune("verify --plant " + SourcePath("configs/plants/rig_2kg.yaml") +
+                                  " --gains " + SourcePath("configs/gains/rig_tuned.yaml") +
+                                  " --threads 2 --json " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("max safe T_c = "), std::string::npos) << r.output;
+  const std::string text = ReadAll(json);
+  const std::string value = Field(text, "max_safe_sample_time");
+  ASSERT_NE(value, "null") << text;
+  EXPECT_GE(std::stod(value), 1e-3);  // verify's own check holds at the gains' 1 ms
+  EXPECT_NE(text.find("\"max_safe_sample_time_search\":{\"known\":true"), std::string::npos);
+  // Off on request: no key.
+  const CliResult off = RunNinatune("verify --plant " + SourcePath("configs/plants/rig_2kg.yaml") +
+                                    " --gains " + SourcePath("configs/gains/rig_tuned.yaml") +
+                                    " --sample-rate off --json " + json);
+  ASSERT_EQ(off.exit_code, 0) << off.output;
+  EXPECT_EQ(ReadAll(json).find("max_safe_sample_time"), std::string::npos);
+  EXPECT_EQ(RunNinatune("verify --plant x --gains y --sample-rate sometimes").exit_code, 2);
 }
 
 }  // namespace

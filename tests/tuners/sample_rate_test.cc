@@ -1,0 +1,108 @@
+// The slowest safe sample rate (tuners/sample_rate.h): the bisection brackets the period at
+// which verify's own sampled check flips, to the stated resolution, deterministically; a
+// loop unsafe at every period tried has none; without a Theorem-2 bound nothing is claimed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "src/core/input_error.h"
+#include "tests/file_text.h"
+#include "tests/tuners/tuner_test_util.h"
+#include "tuners/batch_evaluator.h"
+#include "tuners/sample_rate.h"
+#include "tuners/verification.h"
+
+namespace ninatune::tuners {
+namespace {
+
+using testing::Source;
+
+TuningProblem RigFromTunedGains() {
+  const std::string path = Source("configs/tune/rig.yaml");
+  std::string text = ninatune::testing::ReadAll(path);
+  const std::size_t at = text.find("start_gains: ");
+  text.replace(at, text.find('\n', at) - at, "start_gains: ../gains/rig_tuned.yaml");
+  return ParseTuningProblem(text, path);
+}
+
+TEST(SampleRateTest, BisectionBracketsWhereVerifysSampledCheckFlips) {
+  const TuningProblem problem = RigFromTunedGains();
+  const controllers::ControllerConfig& gains = problem.start_gains.controller;
+  auto evaluator = MakeOpenMpEvaluator(2);
+  const VerificationReport report = VerifyGains(problem, gains, std::nullopt, *evaluator);
+  ASSERT_TRUE(report.holds);
+  const SampleRateResult r =
+      FindMaxSafeSampleTime(problem, gains, UltimateXiBounds(report), *evaluator);
+  ASSERT_TRUE(r.known) << r.note;
+  ASSERT_TRUE(std::isfinite(r.max_safe_sample_time));
+  ASSERT_TRUE(std::isfinite(r.first_unsafe_sample_time));
+  EXPECT_LT(r.max_safe_sample_time, r.first_unsafe_sample_time);
+  EXPECT_LE(r.first_unsafe_sample_time / r.max_safe_sample_time, 1.0 + r.relative_resolution);
+  EXPECT_EQ(r.relative_resolution, 0.05);
+  // The gains run at 1 ms: verify's sampled check holds there, so the answer is at least it.
+  EXPECT_GE(r.max_safe_sample_time, 1e-3);
+  EXPECT_EQ(r.own_margin, r.max_safe_sample_time / 1e-3);
+  EXPECT_EQ(r.simulations, static_cast<long>(r.trials.size() * problem.scenarios.size()));
+  // Verify's own sampled check agrees at both ends of the bracket.
+  const VerificationReport at_safe =
+      VerifyGains(problem, gains, r.max_safe_sample_time, *evaluator);
+  EXPECT_TRUE(at_safe.holds) << (at_safe.reasons.empty() ? "" : at_safe.reasons.front());
+  const VerificationReport at_unsafe =
+      VerifyGains(problem, gains, r.first_unsafe_sample_time, *evaluator);
+  EXPECT_FALSE(at_unsafe.holds);
+  // The same trials at one thread.
+  auto one = MakeOpenMpEvaluator(1);
+  EXPECT_EQ(SampleRateJson(FindMaxSafeSampleTime(problem, gains, UltimateXiBounds(report), *one)),
+            SampleRateJson(r));
+}
+
+TEST(SampleRateTest, UnsafeAtEveryPeriodTriedHasNoSafeRate) {
+  // Table 2 diverges within milliseconds when sampled slower than ~0.1 ms (DESIGN.md section
+  // 3): with the search floored at 0.1 ms, every trial fails.
+  const TuningProblem problem = ParseTuningProblem(
+      testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
+  const controllers::ControllerConfig& gains = problem.start_gains.controller;
+  auto evaluator = MakeOpenMpEvaluator(2);
+  const VerificationReport report = VerifyGains(problem, gains, std::nullopt, *evaluator);
+  SampleRateOptions options;
+  options.shortest = 1e-4;
+  const SampleRateResult r =
+      FindMaxSafeSampleTime(problem, gains, UltimateXiBounds(report), *evaluator, options);
+  EXPECT_TRUE(r.known);
+  EXPECT_TRUE(std::isnan(r.max_safe_sample_time));
+  EXPECT_EQ(r.first_unsafe_sample_time, 1e-4);
+  ASSERT_EQ(r.trials.size(), 3u);  // 1 ms (no own sample_time), 0.25 ms, the floor
+  EXPECT_EQ(r.trials[0].sample_time, 1e-3);
+  EXPECT_EQ(r.trials[1].sample_time, 2.5e-4);
+  for (const SampleRateTrial& t : r.trials) {
+    EXPECT_FALSE(t.safe);
+    EXPECT_FALSE(t.reason.empty());
+  }
+  EXPECT_FALSE(r.own_sample_time.has_value());
+  EXPECT_TRUE(std::isnan(r.own_margin));
+  EXPECT_NE(SampleRateYaml(r).find("max_safe_sample_time: null  # unsafe at every T_c tried"),
+            std::string::npos)
+      << SampleRateYaml(r);
+}
+
+TEST(SampleRateTest, NoTheorem2BoundClaimsNothing) {
+  const TuningProblem problem = ParseTuningProblem(
+      testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
+  auto evaluator = MakeOpenMpEvaluator(1);
+  const std::vector<double> none(4, std::numeric_limits<double>::infinity());
+  const SampleRateResult r =
+      FindMaxSafeSampleTime(problem, problem.start_gains.controller, none, *evaluator);
+  EXPECT_FALSE(r.known);
+  EXPECT_TRUE(r.trials.empty());
+  EXPECT_NE(r.note.find("no Theorem-2 bound on load_1"), std::string::npos) << r.note;
+  EXPECT_EQ(SampleRateYaml(r).rfind("max_safe_sample_time: null  # unknown: ", 0), 0u);
+  SampleRateOptions bad;
+  bad.relative_resolution = 0.0;
+  EXPECT_THROW(FindMaxSafeSampleTime(problem, problem.start_gains.controller, none, *evaluator, bad),
+               core::InputError);
+}
+
+}  // namespace
+}  // namespace ninatune::tuners
