@@ -14,6 +14,8 @@ packages=(
   libopenmpi-dev openmpi-bin
   # figures in reports/ (Debian's matplotlib, run with /usr/bin/python3)
   python3 python3-matplotlib python3-numpy
+  # the tuner benchmark against Optuna's samplers (reports/tuner_benchmark/; not the build)
+  python3-optuna
   # the report's browser check (headless)
   chromium
   # libFuzzer targets (scripts/fuzz.sh): clang with its sanitizer and fuzzer runtimes

@@ -37,6 +37,10 @@ Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig
   }
   long& max_steps = sampled.simulation.integrator.max_steps;
   max_steps = std::max(max_steps, max_steps + static_cast<long>(20.0 * longest_run / sample_time));
+  // The per-run wall-clock budget is sized for the problem's own runs; a run at a short
+  // period does proportionally more work (samples), so its budget grows with the rate
+  // beyond 1 kHz. The step cap above bounds the work either way.
+  sampled.simulation.wall_clock_budget *= std::max(1.0, 1e-3 / sample_time);
   controllers::ControllerConfig c = controller;
   c.sample_time = sample_time;
   std::vector<EvaluationJob> jobs;

@@ -18,7 +18,8 @@
 // once its sampling is too slow shows; the trials are listed so a user can see it.
 //
 // Each trial lets the integrator take 20 steps per sample on top of the problem's step cap
-// (the cap counts the whole run, and a short period restarts the solver at every sample).
+// (the cap counts the whole run, and a short period restarts the solver at every sample),
+// and scales the per-run wall-clock budget by the rate beyond 1 kHz (1e-3 s / T_c).
 // A run stopped by the simulator's wall-clock budget says nothing about stability: the
 // search stops there and the result is undetermined (`known` false, with a note). So is a
 // set whose Theorem-2 bound does not exist (G_j <= 0 or W_s, F_s unknown).
