@@ -156,8 +156,16 @@ SampleRateResult FindMaxSafeSampleTime(const TuningProblem& problem,
   return r;
 }
 
+SampleRateOptions AutoSampleRateOptions(double sample_time) {
+  SampleRateOptions options;
+  options.shortest = std::max(options.shortest, sample_time / kAutoSearchDepth);
+  return options;
+}
+
 SampleRateResult TunedSampleRate(const TuningProblem& problem, const TuneResult& result,
-                                 BatchEvaluator& evaluator, const SampleRateOptions& options) {
+                                 BatchEvaluator& evaluator) {
+  const SampleRateOptions options =
+      AutoSampleRateOptions(problem.sample_time.value_or(SampleRateOptions().first_guess));
   const CandidateEvaluation& e = result.best_evaluation;
   long failed = 0;
   for (const long f : e.failures) failed += f;

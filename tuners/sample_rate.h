@@ -39,6 +39,11 @@
 
 namespace ninatune::tuners {
 
+// How far below the deployment period `auto` searches (verify's default, tune, the run
+// pipeline): 16x the deployment rate, two bracketing steps; a loop unsafe there needs a much
+// faster controller anyway, and a search down to microseconds costs minutes per trial.
+inline constexpr double kAutoSearchDepth = 16.0;
+
 struct SampleRateOptions {
   double relative_resolution = 0.05;  // stop at first_unsafe / max_safe <= 1 + this
   double shortest = 1e-6;             // s, the fastest rate tried (1 MHz)
@@ -78,10 +83,13 @@ SampleRateResult FindMaxSafeSampleTime(const TuningProblem& problem,
                                        const SampleRateOptions& options = {});
 
 // The search for `tune`'s result, against the bounds of its re-check (none when a run of the
-// re-check failed): what `tune` writes into the gains file's stability block.
+// re-check failed), down to sample_time / kAutoSearchDepth: what `tune` writes into the
+// gains file's stability block.
 SampleRateResult TunedSampleRate(const TuningProblem& problem, const TuneResult& result,
-                                 BatchEvaluator& evaluator,
-                                 const SampleRateOptions& options = {});
+                                 BatchEvaluator& evaluator);
+// Options of an `auto` search for gains deployed at `sample_time`: shortest = sample_time /
+// kAutoSearchDepth (at least the default 1 us).
+SampleRateOptions AutoSampleRateOptions(double sample_time);
 // The stability-block line `tune` writes: SampleRateYaml(TunedSampleRate(...)) for a sampled
 // problem (the deployment T_c is known); for a continuous-only problem, whose search may run
 // down to microsecond periods, `max_safe_sample_time: null` with the reason (`verify

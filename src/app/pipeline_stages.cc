@@ -547,8 +547,9 @@ int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std
   if (c.sample_time) deployed.sample_time = c.sample_time;
   // As `verify` does by default: searched when a deployment T_c is known.
   if (deployed.sample_time) {
-    r.sample_rate = tuners::FindMaxSafeSampleTime(problem, deployed,
-                                                  tuners::UltimateXiBounds(r), *evaluator);
+    r.sample_rate = tuners::FindMaxSafeSampleTime(
+        problem, deployed, tuners::UltimateXiBounds(r), *evaluator,
+        tuners::AutoSampleRateOptions(*deployed.sample_time));
   }
   io::WriteFileAtomically(Path(work, "verification.json"), tuners::VerificationJson(r));
   io::WriteFileAtomically(Path(work, kNumericalOutcomesFile), VerifyOutcomesJson(r));

@@ -13,9 +13,9 @@
 // Theorem-2 bound, by bracketing and bisection in log T_c to 5 % (`max_safe_sample_time`
 // in --json, with the trials), and its ratio to the deployment T_c. It informs; the exit
 // code does not depend on it (the sampled check at T_c does). --sample-rate auto (default)
-// searches when a deployment T_c is known (--sample-time or the gains' sample_time); `on`
-// also for continuous-only gains (whose search may run down to microsecond periods: slow),
-// `off` never.
+// searches when a deployment T_c is known (--sample-time or the gains' sample_time), down to
+// T_c / 16; `on` searches down to 1 us, also for continuous-only gains (slow: minutes per
+// trial at microsecond periods), `off` never.
 //
 // --samples M (>= 1) adds a Monte Carlo verification: M plants drawn from the plant file's
 // `covariance` (seed --seed, default 1; sample i depends only on the seed and i, so M = 10
@@ -158,9 +158,13 @@ int RunVerify(const VerifyArguments& args) {
   // The slowest safe sample rate, measured against the deployment T_c when one is given.
   controllers::ControllerConfig deployed = gains.controller;
   if (tc) deployed.sample_time = tc;
-  if (args.sample_rate == "on" || (args.sample_rate == "auto" && deployed.sample_time)) {
+  if (args.sample_rate == "on") {
     r.sample_rate = tuners::FindMaxSafeSampleTime(problem, deployed, tuners::UltimateXiBounds(r),
                                                   *evaluator);
+  } else if (args.sample_rate == "auto" && deployed.sample_time) {
+    r.sample_rate = tuners::FindMaxSafeSampleTime(
+        problem, deployed, tuners::UltimateXiBounds(r), *evaluator,
+        tuners::AutoSampleRateOptions(*deployed.sample_time));
   }
 
   if (output) {
