@@ -1,5 +1,13 @@
 // ninatune tune --problem P.yaml [--plant plant.yaml] --out gains.yaml [--threads N] [--seed S]
 //               [--max-evals N] [--history H.jsonl] [--resume] [--force] [--quiet]
+// ninatune tune --problem P.yaml --print-space
+//
+// After the search, the slowest safe sample rate of the result (tuners/sample_rate.h) goes
+// into the stability block as `max_safe_sample_time` (for a sampled problem; a
+// continuous-only problem writes null and the reason: `verify --sample-rate on` searches it).
+// --print-space prints the free variables as JSON in the order `tune` searches them, named as
+// in the history (tuners/search_space.h), and runs nothing: with `ninatune evaluate` the ask
+// and tell of another optimiser.
 //
 // Searches the NINA gains of a tuning problem (tuners/tuning_problem.h) under the Theorem-2
 // constraint (tuners/tuner.h), writes the gains file with its `stability` and `provenance`
@@ -30,6 +38,8 @@
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tuners/batch_evaluator.h"
+#include "tuners/sample_rate.h"
+#include "tuners/search_space.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_problem.h"
 
@@ -47,6 +57,7 @@ struct TuneArguments {
   bool resume = false;
   bool force = false;
   bool quiet = false;
+  bool print_space = false;
 };
 
 // The command line that continues this run from its checkpoint.
@@ -104,6 +115,12 @@ void PrintTable(const tuners::TuningProblem& problem, const tuners::TuneResult& 
 }
 
 int RunTune(const TuneArguments& args) {
+  if (args.print_space) {
+    const tuners::TuningProblem problem = tuners::LoadTuningProblem(args.problem, args.plant);
+    std::fputs(tuners::SearchSpaceJson(problem).c_str(), stdout);
+    return 0;
+  }
+  if (args.out.empty()) throw core::InputError("", 0, "--out", "required (the gains file to write)");
   // Fail before the search, not after it, when the output cannot be written.
   CheckOutputFile(args.out, "--out");
   const tuners::TuningProblem problem = tuners::LoadTuningProblem(args.problem, args.plant);
@@ -150,12 +167,15 @@ int RunTune(const TuneArguments& args) {
     }
     return kExitInterrupted;
   }
+  // Every process runs the sample-rate search (its simulations are split over them).
+  const std::string rate_yaml = tuners::TunedSampleRateYaml(problem, result, *evaluator);
   if (!IsOutputProcess()) return result.status == tuners::TuneStatus::kSuccess ? 0 : 1;
 
   io::GainsFile gains;
   gains.controller = result.best_controller;
   gains.stability_yaml = tuners::StabilityYaml(result.best_controller, result.best_evaluation,
-                                               problem.theorem2_margin);
+                                               problem.theorem2_margin) +
+                         rate_yaml;
   gains.provenance_yaml = tuners::ProvenanceYaml(problem, result, NINATUNE_VERSION);
   io::WriteGainsFile(args.out, gains);
 
@@ -170,6 +190,7 @@ int RunTune(const TuneArguments& args) {
              result.search_seconds > 0.0 ? live / result.search_seconds : 0.0,
              evaluator->processes(), evaluator->threads());
   PrintTable(problem, result);
+  fmt::print("\nstability: {}", rate_yaml);
   fmt::print("wrote {} (history {})\n", args.out, options.history_path);
   if (result.status != tuners::TuneStatus::kSuccess) {
     fmt::print(stderr, "ninatune: tune FAILED: {}; {} is marked infeasible\n", result.message,
@@ -184,7 +205,9 @@ CommandRunner RegisterTune(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("tune", "Tune NINA gains under the Theorem-2 bound");
   cmd->add_option("--problem", args->problem, "Tuning problem file (YAML)")->required();
   cmd->add_option("--plant", args->plant, "Plant file (YAML); default: the problem's");
-  cmd->add_option("--out", args->out, "Gains file to write (YAML)")->required();
+  cmd->add_option("--out", args->out, "Gains file to write (YAML); required unless --print-space");
+  cmd->add_flag("--print-space", args->print_space,
+                "Print the free variables (JSON) in search order and exit");
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option_function<std::uint64_t>(
