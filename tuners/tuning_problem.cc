@@ -353,4 +353,16 @@ std::vector<double> UpperBounds(const TuningProblem& problem) {
   return b;
 }
 
+void CheckSampleTimeFitsScenarios(const TuningProblem& problem, double sample_time,
+                                  const std::string& key) {
+  for (const TuningScenario& s : problem.scenarios) {
+    if (const std::string p = core::PeriodProblem(sample_time, s.scenario.duration,
+                                                  core::GridKind::kSteps, "sample time");
+        !p.empty()) {
+      throw core::InputError("", 0, key,
+                             fmt::format("scenario {} ({:g} s): {}", s.name, s.scenario.duration, p));
+    }
+  }
+}
+
 }  // namespace ninatune::tuners

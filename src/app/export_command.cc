@@ -24,6 +24,7 @@
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
+#include "src/app/sample_time_check.h"
 #include "src/core/input_error.h"
 #include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
@@ -41,23 +42,6 @@ namespace ninatune::app {
 namespace {
 
 constexpr int kExitRefused = 3;
-
-// --sample-time (else the gains' sample_time) against every scenario of the set
-// (core/time_grid.h): a T_c longer than a run gives no controller update and an empty "ok".
-void CheckSampleTimeFits(const tuners::TuningProblem& problem, double flag,
-                         const io::GainsFile& gains) {
-  const std::optional<double> tc =
-      flag > 0.0 ? std::optional<double>(flag) : gains.controller.sample_time;
-  if (!tc) return;
-  for (const tuners::TuningScenario& s : problem.scenarios) {
-    if (const std::string p =
-            core::PeriodProblem(*tc, s.scenario.duration, core::GridKind::kSteps, "sample time");
-        !p.empty()) {
-      throw core::InputError("", 0, flag > 0.0 ? "--sample-time" : "controller.sample_time",
-                             fmt::format("scenario {} ({:g} s): {}", s.name, s.scenario.duration, p));
-    }
-  }
-}
 
 struct ExportArguments {
   std::string gains, format, out, plant, problem;
@@ -113,6 +97,20 @@ std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std
   return "";
 }
 
+// False (after printing why) when the export is refused; with --force a refusal is a warning
+// and `how` says the export was forced.
+bool Vouched(const ExportArguments& args, const io::GainsFile& gains, std::string* how) {
+  const std::string refusal = Refusal(args, gains, how);
+  if (refusal.empty()) return true;
+  if (!args.force) {
+    fmt::print(stderr, "ninatune: export refused: {}\n", refusal);
+    return false;
+  }
+  fmt::print(stderr, "ninatune: warning: exporting anyway (--force): {}\n", refusal);
+  *how += " (forced)";
+  return true;
+}
+
 int RunExportCController(const ExportArguments& args);
 
 int RunExport(const ExportArguments& args) {
@@ -124,15 +122,7 @@ int RunExport(const ExportArguments& args) {
   CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
                         {{"--out", args.out}});
   std::string how;
-  const std::string refusal = Refusal(args, gains, &how);
-  if (!refusal.empty()) {
-    if (!args.force) {
-      fmt::print(stderr, "ninatune: export refused: {}\n", refusal);
-      return kExitRefused;
-    }
-    fmt::print(stderr, "ninatune: warning: exporting anyway (--force): {}\n", refusal);
-    how += " (forced)";
-  }
+  if (!Vouched(args, gains, &how)) return kExitRefused;
   tuners::ExportInfo info;
   info.source_path = args.gains;
   info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
@@ -204,15 +194,7 @@ int RunExportCController(const ExportArguments& args) {
       {{"--out", (out_dir / tuners::kCControllerHeaderName).string()},
        {"--out", (out_dir / tuners::kCControllerSourceName).string()}});
   std::string how;
-  const std::string refusal = Refusal(args, gains, &how);
-  if (!refusal.empty()) {
-    if (!args.force) {
-      fmt::print(stderr, "ninatune: export refused: {}\n", refusal);
-      return kExitRefused;
-    }
-    fmt::print(stderr, "ninatune: warning: exporting anyway (--force): {}\n", refusal);
-    how += " (forced)";
-  }
+  if (!Vouched(args, gains, &how)) return kExitRefused;
   info.verification = how;
   const tuners::CControllerFiles files = tuners::FormatCController(gains, options, info);
   PrepareOutputDirectory(args.out, "--out");

@@ -44,6 +44,7 @@
 #include "src/app/evaluator.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
+#include "src/app/sample_time_check.h"
 #include "src/core/input_error.h"
 #include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
@@ -59,23 +60,6 @@ namespace {
 
 constexpr int kExitBoundViolated = 3;
 constexpr int kFailingSamplesPrinted = 20;  // the rest are in the --json report
-
-// --sample-time (else the gains' sample_time) against every scenario of the set
-// (core/time_grid.h): a T_c longer than a run gives no controller update and an empty "ok".
-void CheckSampleTimeFits(const tuners::TuningProblem& problem, double flag,
-                         const io::GainsFile& gains) {
-  const std::optional<double> tc =
-      flag > 0.0 ? std::optional<double>(flag) : gains.controller.sample_time;
-  if (!tc) return;
-  for (const tuners::TuningScenario& s : problem.scenarios) {
-    if (const std::string p =
-            core::PeriodProblem(*tc, s.scenario.duration, core::GridKind::kSteps, "sample time");
-        !p.empty()) {
-      throw core::InputError("", 0, flag > 0.0 ? "--sample-time" : "controller.sample_time",
-                             fmt::format("scenario {} ({:g} s): {}", s.name, s.scenario.duration, p));
-    }
-  }
-}
 
 // The largest --samples: 100,000 (a verdict each), or NINATUNE_MAX_MC_SAMPLES.
 double MaxMonteCarloSamples() {
