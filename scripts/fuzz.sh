@@ -14,6 +14,12 @@ CC=clang CXX=clang++ cmake -S "${root}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYP
   -DNINATUNE_BUILD_FUZZERS=ON -DNINATUNE_BUILD_TESTS=OFF -DNINATUNE_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "${build}" --target "${targets[@]/%/_fuzzer}"
 
+# The YAML node budget (src/io/text_file.h) is lowered for the fuzz run: an alias bomb is then
+# refused after 1e5 nodes instead of 1e6, which under the fuzzer's instrumentation is the
+# difference between 0.4 s and 4 s per input (a mutated bomb near the 10 s -timeout would be
+# reported as a hang). The refusal path is the same; only the count differs.
+export NINATUNE_MAX_YAML_NODES="${NINATUNE_MAX_YAML_NODES:-100000}"
+
 work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 status=0
