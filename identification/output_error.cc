@@ -533,12 +533,14 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     ceres::Covariance covariance(covariance_options);
     std::vector<std::pair<const double*, const double*>> blocks = {{z.data(), z.data()}};
     if (covariance.Compute(blocks, problem.get())) {
-      Eigen::Matrix<double, np, np, Eigen::RowMajor> c;
-      covariance.GetCovarianceBlock(z.data(), z.data(), c.data());
-      cov_z_free.resize(nz, nz);
-      for (int a = 0; a < nz; ++a) {
-        for (int b = 0; b < nz; ++b) cov_z_free(a, b) = c(free[a], free[b]);
-      }
+      // In the tangent space of the SubsetManifold: the free coordinates, in ascending order
+      // (= `free`). The ambient-space variant lifts through the manifold's Jacobian in
+      // matrices that libceres.a allocates with its own Eigen alignment settings and this
+      // binary may free with another's (AddressSanitizer: bad-free); nothing here needs the
+      // zero rows of the fixed coordinates.
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(nz, nz);
+      covariance.GetCovarianceBlockInTangentSpace(z.data(), z.data(), c.data());
+      cov_z_free = c;
       ceres_covariance = true;
       result.covariance_method = "ceres_sparse_qr";
     }
