@@ -136,13 +136,25 @@ struct NodeBudget {
   }
 };
 
-// Rejects repeated and non-scalar keys anywhere in the document.
+[[noreturn]] void ThrowTooDeep(const std::string& file, int line) {
+  throw core::InputError(
+      file, line, "",
+      fmt::format("the document nests deeper than {} levels of lists and maps (or an alias '*' "
+                  "names a node that contains it)",
+                  kMaxYamlDepth));
+}
+
+// Rejects repeated and non-scalar keys anywhere in the document, and cycles: yaml-cpp builds
+// `a: &x [*x]` as a list that contains itself, so the walk is bounded by depth as well.
 void CheckKeys(const YAML::Node& node, const std::string& file, const std::string& path,
-               NodeBudget* budget) {
+               int depth, NodeBudget* budget) {
   budget->Spend(file, LineOf(node.Mark(), 0));
+  if ((node.IsSequence() || node.IsMap()) && depth >= kMaxYamlDepth) {
+    ThrowTooDeep(file, LineOf(node.Mark(), 0));
+  }
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      CheckKeys(node[i], file, fmt::format("{}[{}]", path, i), budget);
+      CheckKeys(node[i], file, fmt::format("{}[{}]", path, i), depth + 1, budget);
     }
   } else if (node.IsMap()) {
     std::set<std::string> seen;
@@ -159,7 +171,7 @@ void CheckKeys(const YAML::Node& node, const std::string& file, const std::strin
         throw core::InputError(file, line, child,
                                "duplicate key (each key may appear only once in a map)");
       }
-      CheckKeys(it->second, file, child, budget);
+      CheckKeys(it->second, file, child, depth + 1, budget);
     }
   }
 }
@@ -175,7 +187,7 @@ YamlNode FromDocuments(std::vector<YAML::Node> documents, const std::string& fil
   }
   const std::size_t limit = MaxYamlNodes().value;
   NodeBudget budget{limit, limit};
-  CheckKeys(documents[0], file, "", &budget);
+  CheckKeys(documents[0], file, "", 0, &budget);
   return YamlNodeAccess::Make(documents[0], file, "", LineOf(documents[0].Mark(), 1));
 }
 
@@ -184,8 +196,13 @@ YamlNode FromDocuments(std::vector<YAML::Node> documents, const std::string& fil
 // reports an empty document without consuming the token, again and again. This handler walks
 // the same events first and stops at the second document that starts where the previous one
 // did, which no real stream does. Found by tests/fuzz/yaml_loaders_fuzzer.
+//
+// It also stops a document nested deeper than kMaxYamlDepth as the events arrive, before
+// yaml-cpp's own recursion (its limit is 2000 frames) or the tree walks go that deep.
 class StuckParserGuard : public YAML::EventHandler {
  public:
+  explicit StuckParserGuard(std::string source_name) : source_name_(std::move(source_name)) {}
+
   // The mark of the document start that repeated, once the parser is stuck.
   const std::optional<YAML::Mark>& stuck_at() const { return stuck_at_; }
 
@@ -210,20 +227,26 @@ class StuckParserGuard : public YAML::EventHandler {
     ++events_since_start_;
     ++events_;
   }
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
-    ++events_since_start_;
-    ++events_;
+    Enter(mark);
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {
-    ++events_since_start_;
-    ++events_;
+    Enter(mark);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { --depth_; }
 
  private:
+  void Enter(const YAML::Mark& mark) {
+    ++events_since_start_;
+    ++events_;
+    if (++depth_ > kMaxYamlDepth) ThrowTooDeep(source_name_, LineOf(mark, 0));
+  }
+
+  std::string source_name_;
+  int depth_ = 0;
   std::optional<YAML::Mark> previous_;
   std::optional<YAML::Mark> stuck_at_;
   int events_since_start_ = 0;
@@ -235,7 +258,7 @@ class StuckParserGuard : public YAML::EventHandler {
 void RejectInputsThatHangTheParser(const std::string& text, const std::string& source_name) {
   std::istringstream in(text);
   YAML::Parser parser(in);
-  StuckParserGuard guard;
+  StuckParserGuard guard(source_name);
   const InputLimit nodes = MaxYamlNodes();
   while (parser.HandleNextDocument(guard)) {
     if (guard.events() > nodes.value) {

@@ -14,7 +14,9 @@
 //   - booleans are `true`/`false` (also `True`, `TRUE`, `False`, `FALSE`), not yes/no/on/off;
 //   - unknown keys are rejected by ExpectKeys, which lists the allowed ones;
 //   - an explicit null (`key:` with nothing after it, or `~`) is not "absent": it is a value
-//     of the wrong type wherever one is expected.
+//     of the wrong type wherever one is expected;
+//   - lists and maps nest at most kMaxYamlDepth deep, and an alias may not name a node that
+//     contains it (a cycle).
 //
 // yaml-cpp stays inside yaml_reader.cc (STYLE.md habit 1): YamlNode is an opaque handle.
 // Thread safety: a YamlNode is an immutable view; copies share the parsed document, which is
@@ -32,6 +34,9 @@
 #include <vector>
 
 namespace ninatune::io {
+
+// The deepest nesting of lists and maps a document may have; ninatune's own files use 6.
+inline constexpr int kMaxYamlDepth = 64;
 
 // What a number must satisfy besides being finite. Bounds are inclusive.
 struct NumberRule {

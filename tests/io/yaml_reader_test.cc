@@ -62,6 +62,28 @@ TEST(YamlReaderTest, NonScalarKeysAndSeveralDocumentsAreRejected) {
                                "expected one YAML document, found 2"));
 }
 
+// An alias inside the node it names makes a cycle (yaml-cpp builds it); deep nesting makes a
+// walk as deep. Either is refused at a stated depth, not followed until the stack runs out
+// (the scenario fuzzer's stack overflow under AddressSanitizer).
+TEST(YamlReaderTest, CyclicAliasIsRejectedNotFollowed) {
+  for (const char* text : {"a: &x [*x]\n", "a: &x {b: *x}\n", "- &x [1, [2, *x]]\n"}) {
+    SCOPED_TRACE(text);
+    EXPECT_TRUE(ThrowsInputError([&] { Parse(text); }, "test.yaml", 1, "", "nests deeper than"));
+  }
+}
+
+TEST(YamlReaderTest, NestingDepthIsLimitedAndNamed) {
+  const auto nested = [](int depth) {
+    return "a: " + std::string(static_cast<std::size_t>(depth), '[') + "1" +
+           std::string(static_cast<std::size_t>(depth), ']') + "\n";
+  };
+  EXPECT_NO_THROW(Parse(nested(kMaxYamlDepth - 2)));
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(nested(kMaxYamlDepth + 1)); }, "test.yaml", 1, "",
+                               "nests deeper than"));
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(nested(100000)); }, "test.yaml", 1, "",
+                               "nests deeper than"));
+}
+
 TEST(YamlReaderTest, UnknownKeyIsNamedWithTheAllowedKeys) {
   const YamlNode root = Parse("plant:\n  model: x\n  colour: red\n");
   const YamlNode plant = root.Get("plant");

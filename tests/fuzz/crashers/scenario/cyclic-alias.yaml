@@ -1,0 +1,2 @@
+name: cyc
+duration: &x [*x]
