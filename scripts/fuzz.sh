@@ -42,6 +42,19 @@ for target in "${targets[@]}"; do
   fi
   runs="${runs:-0}"
   total=$((total + runs))
+  # A slow-unit artifact with exit 0 is an input libFuzzer saw take longer than 10 s once; on a
+  # loaded machine that can be the machine. Each is replayed alone under the same 10 s limit:
+  # one that finishes is reported and dropped, one that does not stays a failure.
+  if [[ ${rc} -eq 0 ]]; then
+    for slow in "${artifacts}"slow-unit-*; do
+      [[ -e "${slow}" ]] || continue
+      start_ns="$(date +%s%N)"
+      if timeout 10 "${build}/tests/fuzz/${target}_fuzzer" -runs=1 "${slow}" >/dev/null 2>&1; then
+        echo "${target}: $(basename "${slow}") replays alone in $(( ($(date +%s%N) - start_ns) / 1000000 )) ms (slow only under load; dropped)"
+        rm -f "${slow}"
+      fi
+    done
+  fi
   if [[ ${rc} -ne 0 ]] || compgen -G "${artifacts}*" >/dev/null; then
     status=1
     mkdir -p "${root}/tests/fuzz/crashers/${target}"
