@@ -4,20 +4,29 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "src/core/input_error.h"
+#include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
 
 namespace ninatune::tuners {
 namespace {
 
-std::string NumberList(const std::vector<double>& values) {
+// A number the resumed run replays (cost, constraints, scenario costs): JSON has no
+// infinity, and null would not read back, so a non-finite value is written as Python's json
+// writes it (Infinity, -Infinity, NaN), which Python's json and the reader below read back.
+std::string ReplayedNumber(double value) {
+  if (std::isfinite(value)) return io::FormatDouble(value);
+  if (std::isnan(value)) return "NaN";
+  return value > 0.0 ? "Infinity" : "-Infinity";
+}
+
+std::string NumberList(const std::vector<double>& values,
+                       std::string (*format)(double) = &JsonNumber) {
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i > 0) out += ",";
-    out += JsonNumber(values[i]);
+    out += format(values[i]);
   }
   return out + "]";
 }
@@ -112,7 +121,9 @@ std::string WorkCounters(const std::vector<ScenarioOutcome>& outcomes) {
 }  // namespace
 
 std::string JsonNumber(double value) {
-  return std::isfinite(value) ? io::FormatDouble(value) : "null";
+  if (!std::isfinite(value)) return "null";
+  // JSON readers take `-0` for the integer 0 (nlohmann-json does): -0.0 keeps the sign.
+  return value == 0.0 && std::signbit(value) ? "-0.0" : io::FormatDouble(value);
 }
 
 std::string JsonString(const std::string& text) {
@@ -162,8 +173,9 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
       "{{\"eval\":{},\"stage\":{},\"x\":{},\"gains\":{},\"cost\":{},\"feasible\":{},"
       "\"constraints\":{},\"scenario_costs\":{},\"failures\":{},\"simulations\":{},"
       "\"status\":{},\"k_min\":{},\"margin\":{}{}}}\n",
-      index, JsonString(stage), NumberList(x), gains, JsonNumber(e.cost),
-      e.feasible ? "true" : "false", NumberList(e.constraints), NumberList(e.scenario_costs),
+      index, JsonString(stage), NumberList(x), gains, ReplayedNumber(e.cost),
+      e.feasible ? "true" : "false", NumberList(e.constraints, &ReplayedNumber),
+      NumberList(e.scenario_costs, &ReplayedNumber),
       NumberList(failures), simulations, status, NumberList(k_min), NumberList(margin),
       WorkCounters(e.outcomes));
 }
@@ -171,11 +183,17 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
 std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
                                             const HistoryHeader& expected,
                                             std::size_t* complete_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(path, 0, "--resume", "cannot open the history file to resume from");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // The one bounded reader (src/io/text_file.h): a history above NINATUNE_MAX_INPUT_MB is
+  // refused by its size before it is read, naming the limit and how to raise it.
+  std::string text;
+  try {
+    text = io::ReadTextFile(path);
+  } catch (const core::InputError& e) {
+    std::string what = e.what();
+    if (what.rfind(path + ": ", 0) == 0) what.erase(0, path.size() + 2);
+    throw core::InputError(path, 0, "--resume",
+                           fmt::format("cannot resume from this tuning history: {}", what));
+  }
   std::vector<RecordedEvaluation> out;
   std::size_t begin = 0;
   int line_number = 0;
@@ -200,6 +218,12 @@ std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
     RecordedEvaluation e;
     e.index = static_cast<int>(r.Number("eval"));
     e.x = r.Numbers("x");
+    if (static_cast<int>(e.x.size()) != expected.dimension) {
+      throw core::InputError(path, line_number, "x",
+                             fmt::format("expected {} values (the problem's decision variables), "
+                                         "found {}",
+                                         expected.dimension, e.x.size()));
+    }
     e.cost = r.Number("cost");
     e.feasible = r.Bool("feasible");
     e.constraints = r.Numbers("constraints");

@@ -18,8 +18,13 @@
 // replays the recorded evaluations bit for bit: the search is deterministic for a given
 // problem and seed, so it asks for the same x in the same order, is answered from the file
 // until the file runs out, and then continues live. Non-finite values are written as null
-// (only in the informational k_min and margin fields). A truncated last line (a run killed
-// while writing) is ignored.
+// in the informational k_min and margin fields; in the replayed cost, constraints and
+// scenario_costs (an overflowing objective or constraint of an extreme but valid problem) as
+// Infinity, -Infinity or NaN, as Python's json writes and reads them, so that they replay
+// exactly. A truncated last line (a run killed while writing) is ignored.
+//
+// Read back through the one bounded reader (io::ReadTextFile): a history above
+// NINATUNE_MAX_INPUT_MB (256 MiB) is refused by its size before it is read.
 #pragma once
 
 #include <cstdint>
@@ -56,14 +61,16 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
                               const CandidateEvaluation& evaluation, long simulations);
 
 // Reads a history file. Throws core::InputError naming the file and line when a complete line
-// does not parse, or when the header does not match `expected` (another problem or seed).
+// does not parse, when its decision vector is not `expected.dimension` long, or when the
+// header does not match `expected` (another problem or seed); naming the file, `--resume`
+// and the limit when the file is above the input limit.
 // `complete_bytes` (optional): the length of the file up to its last complete line, where
 // a resumed run must continue writing (after cutting off a torn last line).
 std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
                                             const HistoryHeader& expected,
                                             std::size_t* complete_bytes = nullptr);
 
-// JSON number text: shortest round-trip decimal, or null when not finite.
+// JSON number text: shortest round-trip decimal (-0 as -0.0), or null when not finite.
 std::string JsonNumber(double value);
 std::string JsonString(const std::string& text);
 
