@@ -70,6 +70,14 @@ double Quantise(double value, int counts) {
 
 }  // namespace
 
+long DelayWindowSubsteps(const ExcitationSpec& e) {
+  // A delayed sample at t reads substep floor((t - d) / sub), at least (d / sub + 1) before
+  // the newest; the margin covers the rounding of t / sub against k * substeps.
+  const double sub = e.sample_time / e.substeps;
+  const double longest = std::max(e.q_load_delay, e.q_motor_delay);
+  return static_cast<long>(std::ceil(longest / sub)) + e.substeps + 4;
+}
+
 ExcitationSpec LoadExcitationSpec(const std::string& path) {
   return FromRoot(io::YamlNode::LoadFile(path));
 }
@@ -135,18 +143,24 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
 
   double x[4] = {0.0, 0.0, 0.0, 0.0};
   double previous_motor = 0.0;
-  // The true state at every substep so far (for delayed channels) and the held commands.
+  // The true state at the substeps of the last DelayWindowSubsteps(e) (for delayed
+  // channels; the older ones are dropped, so memory does not grow with the log) and the
+  // held commands. `history[0]` is substep `dropped`.
   const double sub = h / e.substeps;
-  std::vector<std::array<double, 4>> history = {{0.0, 0.0, 0.0, 0.0}};
+  const std::array<double, 4> initial = {0.0, 0.0, 0.0, 0.0};
+  std::vector<std::array<double, 4>> history = {initial};
+  std::size_t dropped = 0;
+  const bool keep_history = e.q_load_delay > 0.0 || e.q_motor_delay > 0.0;
+  const std::size_t window = static_cast<std::size_t>(DelayWindowSubsteps(e));
   std::vector<double> commands;
   // Angle `i` (0 load, 1 motor) at time t <= now, by cubic Hermite between substeps.
   auto angle_at = [&](int i, double t) {
-    if (t <= 0.0) return history.front()[i];
+    if (t <= 0.0) return initial[i];
     const double u = t / sub;
-    const std::size_t j = std::min(static_cast<std::size_t>(u), history.size() - 2);
+    const std::size_t j = std::min(static_cast<std::size_t>(u), dropped + history.size() - 2);
     const double s = u - j;
-    const auto& a = history[j];
-    const auto& b = history[j + 1];
+    const auto& a = history[j - dropped];
+    const auto& b = history[j - dropped + 1];
     const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
     const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
     return h00 * a[i] + h10 * sub * a[i + 2] + h01 * b[i] + h11 * sub * b[i + 2];
@@ -185,7 +199,12 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
     out << "\n";
     for (int s = 0; s < e.substeps; ++s) {
       Rk4Step<RigShootingModel>(rig, tau, sub, x);
-      history.push_back({x[0], x[1], x[2], x[3]});
+      if (keep_history) history.push_back({x[0], x[1], x[2], x[3]});
+    }
+    if (history.size() > 2 * window) {
+      const std::size_t drop = history.size() - window;
+      history.erase(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(drop));
+      dropped += drop;
     }
   }
   return out.str();

@@ -64,6 +64,13 @@ struct ExcitationSpec {
 ExcitationSpec LoadExcitationSpec(const std::string& path);
 ExcitationSpec ParseExcitationSpec(const std::string& text, const std::string& source_name);
 
+// How many RK4 substeps of plant state the log keeps for its delayed encoder channels (32
+// bytes each): the longest encoder delay over the substep, plus a margin. The work of a log is
+// (duration / sample_time) * substeps RK4 steps and, for a multisine, as many samples times
+// num_tones sines (twice); synth-log checks all three against the stated limits
+// (core/time_grid.h) before it starts.
+long DelayWindowSubsteps(const ExcitationSpec& excitation);
+
 // The log as CSV text; `header_comment` lines are written first (each prefixed by "# ").
 std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
                              const ExcitationSpec& excitation, std::uint64_t seed,
