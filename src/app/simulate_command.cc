@@ -1,6 +1,12 @@
 // ninatune simulate --plant P.yaml --gains G.yaml --scenario S.yaml [--mode continuous|sampled]
 //                   [--sample-time T] [--integrator cvode|rk4] [--jacobian difference|analytic]
-//                   [--rk4-step H] [--rtol R] [--atol A] [--budget S] --out DIR
+//                   [--rk4-step H] [--rtol R] [--atol A] [--max-steps N] [--budget S] --out DIR
+//
+// Work is bounded before it starts: RK4 steps (duration / --rk4-step) and controller updates
+// (duration / T_c) within NINATUNE_MAX_STEPS; CVODE takes at most --max-steps steps in the
+// whole run (default 2,000,000, itself at most NINATUNE_MAX_STEPS), and a sampled run, which
+// restarts CVODE at every sample, is refused when it has more samples than that. A run that
+// reaches --max-steps ends as solver_failed, its message naming the flag (exit 1).
 //
 // Writes DIR/trace.csv and DIR/metrics.json and prints a metrics table. A simulation that
 // ends early (diverged, solver_failed, non_finite, budget_exceeded) still writes both files,
@@ -39,6 +45,7 @@ struct SimulateArguments {
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
   double budget = 0.0;
+  long max_steps = simulation::IntegratorOptions{}.max_steps;
 };
 
 void PrintMetricsTable(const metrics::TraceMetrics& m) {
@@ -50,6 +57,32 @@ void PrintMetricsTable(const metrics::TraceMetrics& m) {
                name, fmt::format("[{:.4f}, {:.4f}]", s.ssp_deg.first, s.ssp_deg.second),
                s.ctp_s, fmt::format("[{:.4g}, {:.4g}]", s.sse.first, s.sse.second), s.cte_s,
                s.rms_deg, s.max_abs_deg, s.peak_tau, s.tau_tv_per_s);
+  }
+}
+
+// The CVODE step limit of the run (--max-steps), before any work.
+void CheckCvodeSteps(const SimulateArguments& args, const simulation::SimulationOptions& options,
+                     double duration) {
+  const double limit = core::GridLimit(core::GridKind::kSteps);
+  if (static_cast<double>(args.max_steps) > limit) {
+    throw core::InputError("", 0, "--max-steps",
+                           fmt::format("expected at most {:.0f} steps, found {} (set "
+                                       "NINATUNE_MAX_STEPS=<count> to raise the limit)",
+                                       limit, args.max_steps));
+  }
+  if (options.integrator.kind != simulation::IntegratorKind::kCvode ||
+      options.mode != simulation::ControlMode::kSampled) {
+    return;
+  }
+  // Sampled mode restarts CVODE at every sample: at least one step per sample.
+  const double samples = std::floor(duration / options.sample_time + 1e-9);
+  if (samples > static_cast<double>(args.max_steps)) {
+    throw core::InputError(
+        "", 0, args.sample_time > 0.0 ? "--sample-time" : "--max-steps",
+        fmt::format("sampled mode restarts CVODE at each of the {:.3g} samples (T_c = {:g} s over "
+                    "{:g} s), at least one step each, more than the {} CVODE steps of --max-steps; "
+                    "raise --max-steps or the sample time",
+                    samples, options.sample_time, duration, args.max_steps));
   }
 }
 
@@ -73,6 +106,7 @@ int RunSimulate(const SimulateArguments& args) {
   options.integrator.analytic_jacobian = args.jacobian == "analytic";
   options.integrator.relative_tolerance = args.relative_tolerance;
   options.integrator.absolute_tolerance = args.absolute_tolerance;
+  options.integrator.max_steps = args.max_steps;
   options.wall_clock_budget = args.budget;
   if (args.mode == "sampled") {
     options.mode = simulation::ControlMode::kSampled;
@@ -101,6 +135,7 @@ int RunSimulate(const SimulateArguments& args) {
       throw core::InputError("", 0, "--rk4-step", p);
     }
   }
+  CheckCvodeSteps(args, options, scenario.duration);
   const std::filesystem::path out(args.out);
   CheckNoPathCollisions({{"--plant", args.plant}, {"--gains", args.gains}, {"--scenario", args.scenario}},
                         {{"--out", (out / "trace.csv").string()}, {"--out", (out / "metrics.json").string()}});
@@ -129,8 +164,14 @@ int RunSimulate(const SimulateArguments& args) {
   PrintMetricsTable(metrics);
   fmt::print("wrote {} and {}\n", (out / "trace.csv").string(), (out / "metrics.json").string());
   if (result.status != simulation::SimulationStatus::kOk) {
-    fmt::print(stderr, "ninatune: simulation ended early: {}: {}\n",
-               simulation::StatusName(result.status), result.message);
+    const bool step_limit = options.integrator.kind == simulation::IntegratorKind::kCvode &&
+                            result.counters.steps >= options.integrator.max_steps;
+    fmt::print(stderr, "ninatune: simulation ended early: {}: {}{}\n",
+               simulation::StatusName(result.status), result.message,
+               step_limit ? fmt::format(" (the CVODE step limit of the run, --max-steps {}; raise it "
+                                        "up to NINATUNE_MAX_STEPS)",
+                                        options.integrator.max_steps)
+                          : std::string());
     return 1;
   }
   return 0;
@@ -164,6 +205,10 @@ CommandRunner RegisterSimulate(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--atol", args->absolute_tolerance, "CVODE absolute tolerance")
       ->check(FinitePositive())
+      ->capture_default_str();
+  cmd->add_option("--max-steps", args->max_steps,
+                  "CVODE steps of the whole run (at most NINATUNE_MAX_STEPS)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--budget", args->budget, "Wall-clock budget in s (0: none)")
       ->check(FiniteNonNegative())

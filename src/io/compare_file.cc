@@ -4,6 +4,7 @@
 #include <set>
 
 #include "src/core/check.h"
+#include "src/core/time_grid.h"
 #include "src/io/yaml_reader.h"
 
 namespace ninatune::io {
@@ -45,7 +46,16 @@ CompareConfig LoadCompareFile(const std::string& path) {
     o.rk4_step = integrator->GetDoubleOr("rk4_step", o.rk4_step, NumberRule::Positive());
     o.relative_tolerance = integrator->GetDoubleOr("rtol", o.relative_tolerance, NumberRule::Positive());
     o.absolute_tolerance = integrator->GetDoubleOr("atol", o.absolute_tolerance, NumberRule::Positive());
-    if (const auto steps = integrator->Find("max_steps")) o.max_steps = steps->AsInt(1);
+    if (const auto steps = integrator->Find("max_steps")) {
+      // CVODE steps of one run; bounded like every step count (core/time_grid.h).
+      o.max_steps = steps->AsInt(1);
+      const double limit = core::GridLimit(core::GridKind::kSteps);
+      if (static_cast<double>(o.max_steps) > limit) {
+        steps->Fail(fmt::format("expected at most {:.0f} steps, found {} (set NINATUNE_MAX_STEPS=<count> "
+                                "to raise the limit)",
+                                limit, o.max_steps));
+      }
+    }
   }
   const YamlNode list = node.Get("controllers");
   std::set<std::string> names;
