@@ -79,7 +79,11 @@ std::string JsonDoubles(const std::vector<double>& v) {
   return out + "]";
 }
 
-std::string C17(double v) { return fmt::format("{:.17g}", v); }
+// 17 significant digits read back to the same double; -0 is written as the double literal
+// -0.0 (the integer `-0` is 0, and would initialise the double as +0).
+std::string C17(double v) {
+  return v == 0.0 && std::signbit(v) ? std::string("-0.0") : fmt::format("{:.17g}", v);
+}
 
 std::vector<double> Limits(const std::vector<double>& limits, int joints) {
   std::vector<double> out(joints, 0.0);

@@ -97,6 +97,20 @@ std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std
   return "";
 }
 
+// The gains and the hash of the very bytes they were parsed from: read once, so that a file
+// edited while export verifies (or a pipe, which reads empty the second time) cannot give the
+// export a source_hash of other contents than the gains it carries.
+struct GainsSource {
+  io::GainsFile gains;
+  std::string hash;
+};
+
+GainsSource ReadGainsSource(const std::string& path) {
+  const std::string text = io::ReadTextFile(path, io::MaxYamlBytes());
+  if (text.empty()) throw core::InputError(path, 0, "", "the file is empty (expected a YAML document)");
+  return {io::ParseGainsFile(text, path), tuners::HashText(text)};
+}
+
 // False (after printing why) when the export is refused; with --force a refusal is a warning
 // and `how` says the export was forced.
 bool Vouched(const ExportArguments& args, const io::GainsFile& gains, std::string* how) {
@@ -116,7 +130,8 @@ int RunExportCController(const ExportArguments& args);
 int RunExport(const ExportArguments& args) {
   if (args.format == "c-controller") return RunExportCController(args);
   const tuners::ExportFormat format = tuners::ParseExportFormat(args.format);
-  const io::GainsFile gains = io::LoadGainsFile(args.gains);
+  const GainsSource source = ReadGainsSource(args.gains);
+  const io::GainsFile& gains = source.gains;
   // A bad --out is exit 2 before the verification runs (and before a refusal, exit 3).
   CheckOutputFile(args.out, "--out");
   CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
@@ -125,7 +140,7 @@ int RunExport(const ExportArguments& args) {
   if (!Vouched(args, gains, &how)) return kExitRefused;
   tuners::ExportInfo info;
   info.source_path = args.gains;
-  info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
+  info.source_hash = source.hash;
   info.toolkit_version = NINATUNE_VERSION;
   info.verification = how;
   // Verified now (--plant): a stability block that does not describe these gains is not
@@ -167,10 +182,11 @@ std::vector<double> GearRatios(const ExportArguments& args, int gains_joints) {
 
 // Nothing is written (the directory is not even created) unless the export goes ahead.
 int RunExportCController(const ExportArguments& args) {
-  const io::GainsFile gains = io::LoadGainsFile(args.gains);
+  const GainsSource read = ReadGainsSource(args.gains);
+  const io::GainsFile& gains = read.gains;
   tuners::ExportInfo info;
   info.source_path = args.gains;
-  info.source_hash = tuners::HashText(io::ReadTextFile(args.gains));
+  info.source_hash = read.hash;
   info.toolkit_version = NINATUNE_VERSION;
   tuners::CControllerOptions options;
   options.gear_ratio = GearRatios(args, gains.controller.num_joints());

@@ -7,14 +7,29 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <filesystem>
 #include <system_error>
 
 #include "src/core/input_error.h"
 
 namespace ninatune::app {
 
+namespace {
+
+// The lock of the file the path names, not of the string: `./g.yaml`, `sub/../g.yaml` and a
+// symbolic link to g.yaml all lock `<dir>/g.yaml.lock`.
+std::string LockPath(const std::string& output) {
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(output, ec);
+  if (ec) return output + ".lock";
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(absolute, ec);
+  return (ec ? absolute.lexically_normal() : resolved).string() + ".lock";
+}
+
+}  // namespace
+
 OutputLock::OutputLock(const std::string& output, const std::string& option)
-    : path_(output + ".lock") {
+    : path_(LockPath(output)) {
   // The holder unlinks the file on release, so a lock taken on a file that has meanwhile been
   // unlinked (or replaced) is no lock: check after locking that the path still names it.
   for (int attempt = 0; attempt < 100; ++attempt) {

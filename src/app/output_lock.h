@@ -2,7 +2,8 @@
 // same output (two `tune --out G` at once) do not both report success: the second is refused
 // (exit 2) while the first runs. The lock is flock(2) on `<output>.lock` beside the output,
 // removed again by the holder; a lock left by a killed process is free again (the kernel drops
-// flock locks with the process), so it never needs cleaning by hand.
+// flock locks with the process), so it never needs cleaning by hand. The lock is of the file
+// the path resolves to (symbolic links, `./`, `..` resolved), not of the string.
 #pragma once
 
 #include <string>

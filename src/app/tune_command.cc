@@ -132,10 +132,15 @@ int RunTune(const TuneArguments& args) {
   CheckNoPathCollisions({{"--problem", args.problem}, {"--plant", args.plant}},
                         {{"--out", args.out},
                          {"--history", options.history_path},
-                         {"the lock of --out", args.out + ".lock"}});
-  // One tune per output at a time; the lock covers the gains file and its history.
-  std::optional<OutputLock> lock;
-  if (IsOutputProcess()) lock.emplace(args.out, "--out");
+                         {"the lock of --out", args.out + ".lock"},
+                         {"the lock of --history", options.history_path + ".lock"}});
+  // One tune per output at a time, and one per history: two tunes with other --out but one
+  // --history would interleave their evaluations in one checkpoint.
+  std::optional<OutputLock> lock, history_lock;
+  if (IsOutputProcess()) {
+    lock.emplace(args.out, "--out");
+    history_lock.emplace(options.history_path, "--history");
+  }
   std::error_code ec;
   // Only the output process writes the history (the others see it appear as it is written).
   if (IsOutputProcess() && !args.resume && !args.force &&
