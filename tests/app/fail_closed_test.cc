@@ -17,6 +17,7 @@
 #include "tests/app/cli_runner.h"
 #include "tests/file_text.h"
 #include "tuners/stability_block.h"
+#include "tuners/tuning_problem.h"
 
 namespace ninatune {
 namespace {
@@ -310,6 +311,60 @@ TEST(FailClosedLimitTest, FileSizeLimitsAreCheckedBeforeReadingAndNameTheVariabl
   EXPECT_NE(r.output.find("more than 1048576 bytes"), std::string::npos) << r.output;
 }
 
+TEST(FailClosedLimitTest, StepAndWorkLimitsAreCheckedBeforeAnyWorkNamingTheLimit) {
+  const fs::path d = FreshDirectory("work_limits");
+  const auto excitation = [&](const std::string& name, const std::string& body) {
+    Write(d / name, "excitation:\n" + body);
+    return "synth-log --plant " + kRigPlant + " --excitation " + Q(d / name) + " --out " + Q(d / "log.csv");
+  };
+  const std::string sim = "simulate --plant " + kArm + " --gains " + kTable2 + " --scenario " +
+                          kSinusoid + " --out " + Q(d / "o");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      // 2e6 samples (within the sample limit) at 1000 RK4 substeps each: 2e9 steps.
+      {excitation("substeps.yaml", "  duration: 2000\n  sample_time: 0.001\n  substeps: 1000\n"),
+       "'excitation.substeps': the RK4 substep (sample_time / substeps) 1e-06 s over 2000 s gives "
+       "2e+09 steps; the limit is 100000000 steps"},
+      // 1e5 samples times 10,000 tones, twice: 2e9 sines.
+      {excitation("tones.yaml", "  duration: 100\n  signal: {type: multisine, amplitude: 0.3, f_min: 0.2, "
+                                "f_max: 15, num_tones: 10000}\n"),
+       "'excitation.signal.num_tones': 10000 tones over 1e+05 samples are 2e+09 sine evaluations"},
+      // A 1 s encoder delay at 1e-7 s substeps kept 1e7 plant states (the whole run, before).
+      {excitation("delay.yaml", "  duration: 5\n  sample_time: 0.00001\n  substeps: 100\n"
+                                "  sensors: {q_load_delay: 1.0}\n"),
+       "'excitation.sensors.q_load_delay': an encoder delay of 1 s at RK4 substeps of 1e-07 s keeps 1e+07 "
+       "plant states; the limit is 2000000 samples"},
+      {sim + " --max-steps 1000000000", "'--max-steps': expected at most 100000000 steps"},
+      // Sampled mode restarts CVODE at every sample: 1e7 samples cannot fit 2e6 steps.
+      {sim + " --mode sampled --sample-time 1e-6", "'--sample-time': sampled mode restarts CVODE at each of the 1e+07 samples"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    const auto r = RunCommand("timeout 20 " + std::string(NINATUNE_BINARY) + " " + arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << arguments << "\n" << r.output;
+  }
+  EXPECT_FALSE(fs::exists(d / "log.csv"));
+  EXPECT_FALSE(fs::exists(d / "o"));
+  // A compare config may not lift the CVODE limit past NINATUNE_MAX_STEPS either.
+  Write(d / "compare.yaml", "compare:\n  name: c\n  plant: " + kArm + "\n  scenario: " + kSinusoid +
+                                "\n  integrator: {kind: cvode, max_steps: 2000000000}\n  controllers:\n"
+                                "    - {name: nina, gains: " + kTable2 + "}\n");
+  const auto r = RunNinatune("compare --config " + Q(d / "compare.yaml") + " --out " + Q(d / "c") + " --no-figures");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("compare.yaml:5: 'compare.integrator.max_steps': expected at most 100000000 steps"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "c"));
+}
+
+TEST(FailClosedLimitTest, ARunThatReachesTheCvodeStepLimitIsExitOneNamingTheFlag) {
+  const fs::path d = FreshDirectory("cvode_limit");
+  const auto r = RunNinatune("simulate --plant " + kArm + " --gains " + kTable2 + " --scenario " + kSinusoid +
+                             " --out " + Q(d / "o") + " --max-steps 200");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("status solver_failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the CVODE step limit of the run, --max-steps 200"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("status ok"), std::string::npos) << r.output;
+}
+
 // --- class 5: write errors -------------------------------------------------------------------
 
 TEST(FailClosedWriteTest, HistoryToDevFullIsExitOneAndNothingClaimsItWasWritten) {
@@ -351,6 +406,46 @@ TEST(FailClosedWeakTest, RerunWithoutResumeKeepsTheHistoryAndASecondTuneIsLocked
       << r.output;
   EXPECT_EQ(ReadAll(d / "g.yaml"), gains);
   ::close(fd);
+}
+
+// The lock is of the file, not of the string, and covers the history: two tunes with other
+// --out but one --history interleaved their evaluations in one checkpoint; `./g.yaml` or a
+// symbolic link to g.yaml took another lock than g.yaml.
+TEST(FailClosedWeakTest, TheTuneLockCoversTheHistoryAndEverySpellingOfTheOutput) {
+  const fs::path d = FreshDirectory("lock_history");
+  Write(d / "p.yaml", TinyProblem());
+  Write(d / "g.yaml", "placeholder\n");
+  fs::create_symlink(d / "g.yaml", d / "link.yaml");
+  fs::create_directories(d / "sub");
+  const auto held = [&](const fs::path& lock, const std::string& arguments, const std::string& option) {
+    const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+    const auto r = RunNinatune("tune --problem " + Q(d / "p.yaml") + " --quiet --threads 1 " + arguments);
+    ::close(fd);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find("'" + option + "': another ninatune process is writing this output"),
+              std::string::npos) << arguments << "\n" << r.output;
+  };
+  held(d / "shared.jsonl.lock", "--out " + Q(d / "a.yaml") + " --history " + Q(d / "shared.jsonl"), "--history");
+  held(d / "g.yaml.lock", "--out " + Q(d / "link.yaml") + " --force", "--out");
+  held(d / "g.yaml.lock", "--out " + Q(d / "sub" / ".." / "g.yaml") + " --force", "--out");
+  EXPECT_FALSE(fs::exists(d / "a.yaml"));
+  EXPECT_FALSE(fs::exists(d / "shared.jsonl"));
+  EXPECT_EQ(ReadAll(d / "g.yaml"), "placeholder\n");
+}
+
+// Export hashed the gains file a second time after verifying: a file edited meanwhile gave a
+// source_hash of other bytes than the gains exported, and a pipe (read empty the second time)
+// the hash of nothing.
+TEST(FailClosedWeakTest, ExportHashesTheBytesItExportedNotASecondRead) {
+  const fs::path d = FreshDirectory("export_hash");
+  const std::string hash = tuners::HashText(ReadAll(kRigTuned));
+  const auto r = RunCommand("cat " + kRigTuned + " | " + std::string(NINATUNE_BINARY) +
+                            " export --gains /dev/stdin --format yaml --out " + Q(d / "g.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(ReadAll(d / "g.yaml").find("source_hash: '" + hash + "'"), std::string::npos)
+      << hash << "\n" << ReadAll(d / "g.yaml");
 }
 
 TEST(FailClosedWeakTest, NulBytesInAnInputAreShownEscapedNotCutOff) {

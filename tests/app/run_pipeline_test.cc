@@ -10,6 +10,12 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "src/io/gains_file.h"
+#include "src/io/plant_file.h"
+#include "src/io/reference_csv.h"
+#include "src/io/yaml_reader.h"
 #include "tests/app/cli_runner.h"
 #include "tests/file_text.h"
 
@@ -78,7 +84,8 @@ using ninatune::testing::ReadAll;
 class RunPipelineTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(FreshDirectory("run_pipeline"));
+    // A non-ASCII directory name: every file below must still be written and read back.
+    dir_ = new fs::path(FreshDirectory("run_pipeline_\u00e9t\u00e9_\u6e2c\u8a66"));
     pipeline_ = new fs::path(WriteTrimmedPipeline(*dir_));
     out_ = new fs::path(*dir_ / "out");
     first_ = new testing::CliResult(
@@ -133,6 +140,49 @@ TEST_F(RunPipelineTest, TrimmedExampleProducesEveryStagesFiles) {
   EXPECT_NE(first_->output.find("exported gains: " + (out / "export").string()), std::string::npos);
   EXPECT_NE(first_->output.find("report: " + (out / "report" / "index.html").string()),
             std::string::npos);
+}
+
+// Every file the run writes that is data (not a figure or a page) reads back through
+// ninatune's own readers: YAML through io::YamlNode (plants and gains through their loaders),
+// CSV through io::ReadNumericCsv, JSON and JSON lines through nlohmann-json (the JSON library
+// of src/io), the C header through the compiler; and the identified plant and the exported
+// gains go through `ninatune verify` again.
+TEST_F(RunPipelineTest, EveryDataFileItWritesReadsBackThroughNinatunesReaders) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const fs::path& out = *out_;
+  int read = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path& p = entry.path();
+    const std::string ext = p.extension().string();
+    SCOPED_TRACE(p.string());
+    if (ext == ".yaml") {
+      EXPECT_NO_THROW(io::YamlNode::LoadFile(p.string()));
+    } else if (ext == ".csv") {
+      EXPECT_NO_THROW(io::ReadNumericCsv(p.string()));
+    } else if (ext == ".json") {
+      EXPECT_TRUE(nlohmann::json::accept(ReadAll(p)));
+    } else if (ext == ".jsonl") {
+      std::istringstream lines(ReadAll(p));
+      for (std::string line; std::getline(lines, line);) {
+        EXPECT_TRUE(nlohmann::json::accept(line)) << line;
+      }
+    } else if (ext == ".h" || ext == ".c") {
+      const auto cc = testing::RunCommand("cc -std=c99 -Wall -Wextra -Werror -pedantic -fsyntax-only -x c " +
+                                          p.string());
+      EXPECT_EQ(cc.exit_code, 0) << cc.output;
+    } else {
+      continue;  // figures, pages, the report's markdown
+    }
+    ++read;
+  }
+  EXPECT_GE(read, 15);
+  EXPECT_NO_THROW(io::LoadPlantFile((out / "identify/plant.yaml").string()));
+  EXPECT_NO_THROW(io::LoadGainsFile((out / "tune/gains.yaml").string()));
+  EXPECT_NO_THROW(io::LoadGainsFile((out / "export/gains.yaml").string()));
+  const auto verify = RunNinatune("verify --plant " + (out / "identify/plant.yaml").string() +
+                                  " --gains " + (out / "export/gains.yaml").string() + " --threads 2");
+  EXPECT_EQ(verify.exit_code, 0) << verify.output;
 }
 
 TEST_F(RunPipelineTest, UnchangedRerunSkipsEveryStageAndForceRerunsAll) {
