@@ -60,6 +60,15 @@ class LineReader {
     if (end == std::string::npos) Fail(key, "unterminated string");
     return line_.substr(pos + 1, end - pos - 1);
   }
+  // A whole number as written (a seed up to 2^64 - 1 does not survive a trip through double).
+  std::uint64_t Unsigned(const std::string& key) const {
+    const std::size_t pos = ValueStart(key);
+    std::uint64_t value = 0;
+    const char* begin = line_.data() + pos;
+    const auto [ptr, ec] = std::from_chars(begin, line_.data() + line_.size(), value);
+    if (ec != std::errc() || ptr == begin) Fail(key, "expected a whole number");
+    return value;
+  }
   std::vector<double> Numbers(const std::string& key) const {
     std::size_t pos = ValueStart(key);
     if (line_[pos] != '[') Fail(key, "expected a list");
@@ -209,7 +218,7 @@ std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
         throw core::InputError(path, 1, "problem_hash",
                                "the history belongs to another problem file (or plant); cannot resume");
       }
-      if (static_cast<std::uint64_t>(r.Number("seed")) != expected.seed ||
+      if (r.Unsigned("seed") != expected.seed ||
           static_cast<int>(r.Number("dimension")) != expected.dimension) {
         throw core::InputError(path, 1, "seed", "the history was written with another seed; cannot resume");
       }

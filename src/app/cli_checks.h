@@ -7,6 +7,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace ninatune::app {
@@ -49,6 +50,21 @@ inline CLI::Validator FiniteInRange(double lower, double upper) {
         return std::string();
       },
       "FINITE in range");
+}
+
+// A whole number in [0, 2^64 - 1] written in decimal digits (seeds). CLI11 2.1 read `-1` as
+// 2^64 - 1 and `18446744073709551616` (2^64) as 2^64 - 1, silently: another seed than given.
+inline CLI::Validator UnsignedInteger() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        std::uint64_t number = 0;
+        const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
+        if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
+          return "expected a whole number in [0, 18446744073709551615], found '" + value + "'";
+        }
+        return std::string();
+      },
+      "UINT64");
 }
 
 }  // namespace ninatune::app

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "identification/synthetic_log.h"
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
@@ -91,7 +92,7 @@ CommandRunner RegisterSynthLog(CLI::App& app) {
   cmd->add_option("--plant", args->plant, "Plant file (YAML, flexible_joint_rig)")->required();
   cmd->add_option("--excitation", args->excitation, "Excitation experiment (YAML)")->required();
   cmd->add_option("--out", args->out, "Log to write (CSV)")->required();
-  cmd->add_option("--seed", args->seed, "Noise seed")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Noise seed")->check(UnsignedInteger())->capture_default_str();
   return [args] { return RunSynthLog(*args); };
 }
 

@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
 #include "src/app/interrupt.h"
@@ -217,7 +218,8 @@ CommandRunner RegisterTune(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option_function<std::uint64_t>(
       "--seed", [args](const std::uint64_t& s) { args->seed = s; args->has_seed = true; },
-      "Seed (default: the problem's)");
+      "Seed (default: the problem's)")
+      ->check(UnsignedInteger());
   cmd->add_option("--max-evals", args->max_evals, "Evaluation budget (default: the problem's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--history", args->history,

@@ -297,6 +297,7 @@ CommandRunner RegisterVerify(CLI::App& app) {
               },
               "INT >= 1"));
   cmd->add_option("--seed", args->seed, "Seed of the Monte Carlo plant draws (default 1)")
+      ->check(UnsignedInteger())
       ->needs(samples);
   cmd->add_option("--json", args->json, "Write the report as JSON");
   cmd->add_option("--sample-rate", args->sample_rate,

@@ -251,6 +251,14 @@ TEST(FailClosedTimeGridTest, DegenerateNumbersAreExitTwoNamingTheKeyOrFlag) {
            " --out " + Q(d / "p.yaml") + " --cutoff-hz nan", "--cutoff-hz"},
       {"identify --model rig --log " + SourcePath("configs/examples/rig_2kg_estimation.csv") +
            " --out " + Q(d / "p.yaml") + " --min-fit-percent nan", "--min-fit-percent"},
+      // CLI11 read -1 and 2^64 as the seed 2^64 - 1 and ran on with it.
+      {"tune --problem " + Q(d / "slow.yaml") + " --out " + Q(d / "g.yaml") + " --seed -1", "--seed"},
+      {"tune --problem " + Q(d / "slow.yaml") + " --out " + Q(d / "g.yaml") +
+           " --seed 18446744073709551616", "expected a whole number in [0, 18446744073709551615]"},
+      {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --samples 2 --seed -5", "--seed"},
+      {"synth-log --plant " + kRigPlant + " --excitation " +
+           SourcePath("configs/excitation/chirp_validation.yaml") + " --out " + Q(d / "log.csv") +
+           " --seed 1e3", "--seed"},
       // libgomp crashed (SIGSEGV) on this one.
       {"verify --plant " + kRigPlant + " --gains " + kRigTuned + " --threads 100000",
        "expected at most 1024 threads"},
@@ -264,6 +272,7 @@ TEST(FailClosedTimeGridTest, DegenerateNumbersAreExitTwoNamingTheKeyOrFlag) {
   EXPECT_FALSE(fs::exists(d / "o"));
   EXPECT_FALSE(fs::exists(d / "g.yaml"));
   EXPECT_FALSE(fs::exists(d / "p.yaml"));
+  EXPECT_FALSE(fs::exists(d / "log.csv"));
 }
 
 // --- class 4: limits before allocating; pipes read to the end ------------------------------

@@ -78,6 +78,19 @@ TEST(TuningHistoryTest, WrittenLinesReadBackValueForValue) {
   EXPECT_EQ(back[2].cost, -std::numeric_limits<double>::infinity());
 }
 
+// The seed was read back through a double: a history of seed 2^64 - 1 (or any seed above
+// 2^53) could not be resumed ("written with another seed"), and the cast was undefined.
+TEST(TuningHistoryTest, EverySeedReadsBack) {
+  const fs::path dir = testing::FreshDirectory("history_seed");
+  for (const std::uint64_t seed : {std::uint64_t{0}, (std::uint64_t{1} << 53) + 1,
+                                   std::numeric_limits<std::uint64_t>::max()}) {
+    const HistoryHeader header{"abc123", seed, 2, 10};
+    Write(dir / "h.jsonl", FormatHistoryHeader(header));
+    EXPECT_EQ(ReadError(dir / "h.jsonl", header), "") << seed;
+    EXPECT_NE(ReadError(dir / "h.jsonl", {"abc123", seed - 1, 2, 10}), "") << seed;
+  }
+}
+
 TEST(TuningHistoryTest, AHistoryAboveTheInputLimitIsRefusedByItsSizeNamingTheVariable) {
   const fs::path dir = testing::FreshDirectory("history_limit");
   std::string text = FormatHistoryHeader(kHeader);
