@@ -33,6 +33,11 @@ std::vector<std::pair<std::string, double>> ParseGainsRequest(const std::string&
     request = nlohmann::json::parse(line, callback);
   } catch (const nlohmann::json::parse_error& e) {
     fail("", fmt::format("not a JSON object ({})", e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond a double (1e999) is out_of_range, not a parse_error: it ended the
+    // whole stream (exit 1) instead of this line.
+    fail("", fmt::format("expected finite numbers; a number is outside the range of a double ({})",
+                         e.what()));
   }
   if (!request.is_object()) fail("", "expected a JSON object {\"gains\": {...}}");
   for (const auto& [key, value] : request.items()) {

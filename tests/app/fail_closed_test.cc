@@ -444,6 +444,19 @@ TEST(FailClosedWeakTest, TheTuneLockCoversTheHistoryAndEverySpellingOfTheOutput)
   EXPECT_EQ(ReadAll(d / "g.yaml"), "placeholder\n");
 }
 
+// A number beyond a double in an evaluate request line (nlohmann's out_of_range, not a parse
+// error) ended the whole stream with exit 1 and a raw library message.
+TEST(FailClosedWeakTest, AnOverflowingNumberInARequestIsThatLinesErrorAndTheStreamGoesOn) {
+  const auto r = RunCommand("printf '%s\\n%s\\n' '{\"gains\":{\"load_1.K\":1e999}}' '{}' | " +
+                            std::string(NINATUNE_BINARY) + " evaluate --problem " +
+                            SourcePath("configs/tune/rig.yaml") + " --stdin");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("{\"error\":\"problem " + SourcePath("configs/tune/rig.yaml") +
+                          ": <stdin>:1: expected finite numbers; a number is outside the range of a double"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("<stdin>:2:"), std::string::npos) << r.output;
+}
+
 // Export hashed the gains file a second time after verifying: a file edited meanwhile gave a
 // source_hash of other bytes than the gains exported, and a pipe (read empty the second time)
 // the hash of nothing.
