@@ -106,4 +106,17 @@ void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
   }
 }
 
+void CheckDistinctInputs(const std::vector<NamedPath>& first, const std::vector<NamedPath>& second,
+                         const std::string& why) {
+  for (const NamedPath& a : first) {
+    if (a.path.empty()) continue;
+    const Resolved ra = Resolve(a);
+    for (const NamedPath& b : second) {
+      if (b.path.empty() || !SameFile(ra, Resolve(b))) continue;
+      throw core::InputError(a.path, 0, a.option,
+                             fmt::format("the same file as {}; {}", Name(b), why));
+    }
+  }
+}
+
 }  // namespace ninatune::app

@@ -28,4 +28,10 @@ void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
                            const std::vector<NamedPath>& outputs,
                            const std::vector<NamedPath>& output_trees = {});
 
+// Throws core::InputError naming both when a file of `first` is the same file (as above) as
+// one of `second`: two roles that must not share a file, e.g. `identify --log L --validate L`,
+// a "validation" on the data the fit was made on. `why` ends the message.
+void CheckDistinctInputs(const std::vector<NamedPath>& first, const std::vector<NamedPath>& second,
+                         const std::string& why);
+
 }  // namespace ninatune::app

@@ -223,6 +223,13 @@ TEST(FailClosedPathTest, NoSubcommandWritesOverAnInput) {
   }
   EXPECT_FALSE(fs::exists(d / "h.yaml"));
   EXPECT_FALSE(fs::exists(d / "identify"));
+  // The estimation log as its own validation log (here through a hard link): the fit of
+  // 99.97 % was reported as a validation. Refused before any work.
+  const auto r = RunNinatune("identify --model rig --log " + Q(d / "log.csv") + " --validate " +
+                             Q(d / "hard.csv") + " --out " + Q(d / "p.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("'--validate': the same file as --log"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "p.yaml"));
 }
 
 // --- class 3: degenerate durations, periods and steps --------------------------------------
