@@ -114,8 +114,10 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
   // Referenced files are checked where they are named (io::ReferencedFile: the key's line).
   p.plant_path =
       plant_override.empty() ? io::ReferencedFile(t.Get("plant"), "a plant file") : plant_override;
+  // One read: the plant hashed into the provenance is the plant loaded (an edit between two
+  // reads would tune one plant under another's hash).
   p.plant_text = io::ReadTextFile(p.plant_path);
-  const io::PlantFile plant_file = io::LoadPlantFile(p.plant_path);
+  const io::PlantFile plant_file = io::ParsePlantFile(p.plant_text, p.plant_path);
   p.plant = io::FlexiblePlantOrThrow(plant_file, p.plant_path);
   const int joints = models::NumJoints(p.plant);
 

@@ -54,7 +54,7 @@ TuningProblem DefaultVerificationProblem(const std::string& plant_path,
   p.source = "(default verification set)";
   p.plant_path = plant_path;
   p.plant_text = io::ReadTextFile(plant_path);
-  p.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
+  p.plant = io::FlexiblePlantOrThrow(io::ParsePlantFile(p.plant_text, plant_path), plant_path);
   p.start_gains = gains;
   p.mode = simulation::ControlMode::kContinuous;
   p.simulation.mode = p.mode;

@@ -26,6 +26,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <istream>
 #include <string>
 
 #include "src/app/commands.h"
@@ -33,6 +34,7 @@
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/gains_request.h"
+#include "src/io/text_file.h"
 #include "tuners/search_space.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_problem.h"
@@ -55,6 +57,26 @@ std::string Evaluate(const tuners::TuningProblem& problem, const std::vector<dou
                                 tuners::InBounds(problem, values));
 }
 
+// One line of `in` into `line` (without its '\n'); false at the end of the stream. A line
+// longer than `limit` is not kept: the rest of it is skipped and `too_long` set, so an endless
+// stream without a newline costs the limit, not all the memory.
+bool ReadBoundedLine(std::istream& in, const io::InputLimit& limit, std::string* line,
+                     bool* too_long) {
+  line->clear();
+  *too_long = false;
+  std::istream::int_type c = in.get();
+  if (c == std::istream::traits_type::eof()) return false;
+  for (; c != std::istream::traits_type::eof() && c != '\n'; c = in.get()) {
+    if (line->size() < limit.value) {
+      line->push_back(static_cast<char>(c));
+    } else {
+      *too_long = true;
+    }
+  }
+  if (*too_long) line->clear();
+  return true;
+}
+
 int RunEvaluate(const EvaluateArguments& args) {
   if (args.stdin_requests == !args.gains.empty()) {
     throw core::InputError("", 0, "--gains/--stdin", "expected exactly one of --gains G.yaml and --stdin");
@@ -70,9 +92,15 @@ int RunEvaluate(const EvaluateArguments& args) {
   }
   bool any_bad = false;
   std::string line;
-  for (int number = 1; std::getline(std::cin, line); ++number) {
+  bool too_long = false;
+  const io::InputLimit limit = io::MaxInputBytes();
+  for (int number = 1; ReadBoundedLine(std::cin, limit, &line, &too_long); ++number) {
     std::string answer;
     try {
+      if (too_long) {
+        throw core::InputError("<stdin>", number, "",
+                               fmt::format("the request line is too long; {}", io::DescribeLimit(limit)));
+      }
       const auto named = io::ParseGainsRequest(line, "<stdin>", number);
       answer = Evaluate(problem,
                         tuners::FreeValuesFromNames(problem, named, "<stdin>", number),

@@ -129,9 +129,7 @@ int RunIdentify(const IdentifyArguments& args) {
     std::vector<NamedPath> estimation, validation;
     for (const std::string& log : args.logs) estimation.push_back({"--log", log});
     for (const std::string& log : args.validate) validation.push_back({"--validate", log});
-    CheckDistinctInputs(validation, estimation,
-                        "a validation on the log the fit was made on validates nothing (give a "
-                        "held-out log)");
+    CheckValidationLogsAreHeldOut(validation, estimation);
   }
   PrepareOutputFile(args.out, "--out");
   if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");

@@ -119,4 +119,11 @@ void CheckDistinctInputs(const std::vector<NamedPath>& first, const std::vector<
   }
 }
 
+void CheckValidationLogsAreHeldOut(const std::vector<NamedPath>& validation,
+                                   const std::vector<NamedPath>& estimation) {
+  CheckDistinctInputs(validation, estimation,
+                      "a validation on the log the fit was made on validates nothing (give a "
+                      "held-out log)");
+}
+
 }  // namespace ninatune::app

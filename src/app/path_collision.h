@@ -34,4 +34,9 @@ void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
 void CheckDistinctInputs(const std::vector<NamedPath>& first, const std::vector<NamedPath>& second,
                          const std::string& why);
 
+// CheckDistinctInputs for identification: no validation log may be one of the estimation logs
+// (`identify --log/--validate`, `run`'s pipeline.identify.logs/validate).
+void CheckValidationLogsAreHeldOut(const std::vector<NamedPath>& validation,
+                                   const std::vector<NamedPath>& estimation);
+
 }  // namespace ninatune::app

@@ -168,6 +168,12 @@ int RunPipeline(const RunArguments& args) {
       inputs.push_back({"pipeline.identify.validate", log});
     }
     CheckNoPathCollisions(inputs, {}, {{"--out", out_dir}});
+    std::vector<NamedPath> estimation, validation;
+    for (const std::string& log : config.logs) estimation.push_back({"pipeline.identify.logs", log});
+    for (const std::string& log : config.validation_logs) {
+      validation.push_back({"pipeline.identify.validate", log});
+    }
+    CheckValidationLogsAreHeldOut(validation, estimation);
   }
   PrepareOutputDirectory(out_dir, "--out");
   const fs::path out(out_dir);

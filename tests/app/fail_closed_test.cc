@@ -230,6 +230,18 @@ TEST(FailClosedPathTest, NoSubcommandWritesOverAnInput) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("'--validate': the same file as --log"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "p.yaml"));
+  // The same through run's pipeline file: refused before the identify stage starts.
+  Write(d / "pipe_validate.yaml", "pipeline:\n  identify:\n    model: rig\n    logs: [" +
+                                      (d / "log.csv").string() + "]\n    validate: [" +
+                                      (d / "hard.csv").string() + "]\n  tune:\n    problem: " +
+                                      SourcePath("configs/pipeline/rig_tune_quick.yaml") +
+                                      "\n  verify: {}\n  export:\n    formats: [yaml]\n");
+  const auto run = RunNinatune("run " + Q(d / "pipe_validate.yaml") + " --out " + Q(d / "run_out"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("'pipeline.identify.validate': the same file as pipeline.identify.logs"),
+            std::string::npos)
+      << run.output;
+  EXPECT_FALSE(fs::exists(d / "run_out" / "identify"));
 }
 
 // --- class 3: degenerate durations, periods and steps --------------------------------------
@@ -462,6 +474,19 @@ TEST(FailClosedWeakTest, AnOverflowingNumberInARequestIsThatLinesErrorAndTheStre
                           ": <stdin>:1: expected finite numbers; a number is outside the range of a double"),
             std::string::npos) << r.output;
   EXPECT_NE(r.output.find("<stdin>:2:"), std::string::npos) << r.output;
+}
+
+// A request line has the input limit: an endless line is refused when it passes the limit
+// and skipped to its end, and the stream goes on (its memory is the limit, not the line).
+TEST(FailClosedWeakTest, ARequestLineLongerThanTheInputLimitIsThatLinesErrorAndTheStreamGoesOn) {
+  const auto r = RunCommand("{ head -c 3000000 /dev/zero | tr '\\0' ' '; printf '\\n{}\\n'; } | "
+                            "NINATUNE_MAX_INPUT_MB=1 " + std::string(NINATUNE_BINARY) +
+                            " evaluate --problem " + SourcePath("configs/tune/rig.yaml") + " --stdin");
+  EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 2000);
+  EXPECT_NE(r.output.find("<stdin>:1: the request line is too long; the limit is 1 MiB (set "
+                          "NINATUNE_MAX_INPUT_MB="),
+            std::string::npos) << r.output.substr(0, 2000);
+  EXPECT_NE(r.output.find("<stdin>:2:"), std::string::npos) << r.output.substr(0, 2000);
 }
 
 // Export hashed the gains file a second time after verifying: a file edited meanwhile gave a
