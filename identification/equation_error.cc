@@ -12,14 +12,23 @@
 namespace ninatune::identification {
 namespace {
 
+constexpr int kStiffness = 3;   // k_s in ParameterNames(kRig)
+constexpr int kLoadOffset = 9;  // q_load_offset
+
 struct Rows {
   std::vector<std::vector<double>> regressors;  // one row per equation, full parameter width
   std::vector<double> rhs;
   std::vector<int> block;
 };
 
-void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, Rows* rows) {
+// `offset`: the load encoder's zero offset when it is fixed (folded into the deflection,
+// column 9 zero); NaN: estimated, as the constant spring torque k_s q_load_offset (column 9).
+void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, double offset,
+              Rows* rows) {
   const double eta = c.gear_ratio;
+  const bool estimate_offset = std::isnan(offset);
+  const double folded = estimate_offset ? 0.0 : offset;
+  const double one = estimate_offset ? 1.0 : 0.0;
   const auto& q = log.at("q_load");
   const auto& qd = log.at("q_load_dot");
   const auto& qdd = log.at("q_load_ddot");
@@ -28,17 +37,19 @@ void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, 
   const auto& mdd = log.at("q_motor_ddot");
   const auto& tau = log.at("tau_motor");
   for (std::size_t i = 0; i < log.size(); ++i) {
-    const double delta = m[i] / eta - q[i];
+    // The true deflection is the measured one plus the offset (measured q_load = q_load +
+    // q_load_offset); the gravity term keeps the measured angle (the offset is mrad).
+    const double delta = m[i] / eta - q[i] + folded;
     const double delta_dot = md[i] / eta - qd[i];
-    rows->regressors.push_back({-qdd[i], -qd[i], -std::sin(q[i]), delta, delta_dot, 0, 0, 0, 0});
+    rows->regressors.push_back({-qdd[i], -qd[i], -std::sin(q[i]), delta, delta_dot, 0, 0, 0, 0, one});
     rows->rhs.push_back(0.0);
     rows->block.push_back(0);
     rows->regressors.push_back({0, 0, 0, delta / eta, delta_dot / eta, mdd[i], md[i],
-                                std::tanh(md[i] / c.coulomb_velocity), 0});
+                                std::tanh(md[i] / c.coulomb_velocity), 0, one / eta});
     rows->rhs.push_back(tau[i]);
     rows->block.push_back(1);
     if (sensor) {
-      rows->regressors.push_back({0, 0, 0, delta, delta_dot, 0, 0, 0, 1});
+      rows->regressors.push_back({0, 0, 0, delta, delta_dot, 0, 0, 0, 1, one});
       rows->rhs.push_back(log.at("tau_load")[i]);
       rows->block.push_back(2);
     }
@@ -62,7 +73,9 @@ std::string RegressorName(ModelKind kind, int j) {
   static const char* const kRig[] = {
       "-q_load_ddot", "-q_load_dot", "-sin(q_load)", "the spring deflection q_motor/eta - q_load",
       "the deflection rate", "q_motor_ddot", "q_motor_dot", "tanh(q_motor_dot / v_c)",
-      "the constant of the torque-sensor rows"};
+      "the constant of the torque-sensor rows",
+      "the constant spring torque k_s q_load_offset (1 in the link and sensor rows, 1/eta in "
+      "the motor rows)"};
   static const char* const kRigid[] = {"q_ddot", "q_dot", "sign(q_dot)", "the constant 1"};
   return kind == ModelKind::kRig ? kRig[j] : kRigid[j];
 }
@@ -82,9 +95,11 @@ EquationErrorResult SolveEquationError(const std::vector<PreprocessedLog>& logs,
   result.used_torque_sensor = sensor;
 
   Rows rows;
+  const auto fixed_offset = fixed.find("q_load_offset");
+  const double offset = fixed_offset == fixed.end() ? std::nan("") : fixed_offset->second;
   for (const PreprocessedLog& log : logs) {
     if (kind == ModelKind::kRig) {
-      BuildRig(log, constants, sensor, &rows);
+      BuildRig(log, constants, sensor, offset, &rows);
     } else {
       BuildRigidAxis(log, &rows);
     }
@@ -208,6 +223,14 @@ EquationErrorResult SolveEquationError(const std::vector<PreprocessedLog>& logs,
   for (int k = 0; k < nf; ++k) {
     result.values[free[k]] = theta[k];
     result.sigma[free[k]] = std::sqrt(std::max(cov(k, k), 0.0));
+  }
+  if (kind == ModelKind::kRig && result.estimated[kLoadOffset]) {
+    // Column 9 is k_s q_load_offset: the offset is that over k_s (its sigma with k_s taken
+    // as known; no physical k_s, no offset).
+    const double k_s = result.values[kStiffness];
+    const bool physical = k_s > 0.0;
+    result.values[kLoadOffset] = physical ? result.values[kLoadOffset] / k_s : std::nan("");
+    result.sigma[kLoadOffset] = physical ? result.sigma[kLoadOffset] / k_s : std::nan("");
   }
   for (const RankDeficiency& d : result.rank_deficiencies) {
     for (const std::string& name : d.parameters) {

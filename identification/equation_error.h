@@ -2,11 +2,15 @@
 // the parameters once the filtered angles, velocities, accelerations and torques are known.
 //
 // Rig, with delta = q_motor/eta - q_load (spring deflection on the link side), theta =
-// [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset]:
-//   link    0         = -J_load q_ddot - b_load q_dot - g_load sin q + k_s delta + k_d delta_dot
+// [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset,
+// q_load_offset], and c = k_s q_load_offset (the measured deflection is the true one less
+// the load encoder's zero offset):
+//   link    0         = -J_load q_ddot - b_load q_dot - g_load sin q + k_s delta + k_d delta_dot + c
 //   motor   tau_motor = J_motor qm_ddot + b_motor qm_dot + tau_c tanh(qm_dot/v_c)
-//                       + (k_s delta + k_d delta_dot) / eta
-//   sensor  tau_load  = k_s delta + k_d delta_dot + tau_sensor_offset     (when logged)
+//                       + (k_s delta + k_d delta_dot + c) / eta
+//   sensor  tau_load  = k_s delta + k_d delta_dot + c + tau_sensor_offset     (when logged)
+// c is the regression's coefficient; q_load_offset = c / k_s is reported (sigma with k_s as
+// known). A fixed q_load_offset is added to delta instead.
 // The link equation alone fixes only ratios; the motor (and sensor) rows fix the scale.
 // Without the sensor the offset does not enter and is reported as not identified.
 // Rigid axis: tau = M q_ddot + F_v q_dot + F_c sign(q_dot) + offset.

@@ -22,8 +22,9 @@ std::vector<std::string> OptionalSignals(ModelKind kind) {
 
 std::vector<std::string> ParameterNames(ModelKind kind) {
   if (kind == ModelKind::kRig) {
-    return {"J_load", "b_load",  "g_load",      "k_s",
-            "k_d",    "J_motor", "b_motor", "tau_c_motor", "tau_sensor_offset"};
+    return {"J_load",  "b_load",  "g_load",      "k_s",
+            "k_d",     "J_motor", "b_motor",     "tau_c_motor",
+            "tau_sensor_offset",  "q_load_offset"};
   }
   return {"M", "F_v", "F_c", "offset"};
 }
@@ -31,14 +32,14 @@ std::vector<std::string> ParameterNames(ModelKind kind) {
 ParameterSign RequiredSign(ModelKind kind, const std::string& name) {
   // The rig's rules are models::ValidityProblems(RigParameters): inertias, stiffness and the
   // joint damping k_d (Eq. (51) divides by it) > 0; frictions and the gravity torque >= 0;
-  // the torque sensor's offset has either sign. The rigid axis: inertia M > 0, frictions
+  // the sensor offsets (torque sensor, load-encoder zero) have either sign. The rigid axis: inertia M > 0, frictions
   // >= 0, force offset either sign.
   static const std::map<std::string, ParameterSign> kRig = {
       {"J_load", ParameterSign::kPositive},      {"b_load", ParameterSign::kNonNegative},
       {"g_load", ParameterSign::kNonNegative},   {"k_s", ParameterSign::kPositive},
       {"k_d", ParameterSign::kPositive},         {"J_motor", ParameterSign::kPositive},
       {"b_motor", ParameterSign::kNonNegative},  {"tau_c_motor", ParameterSign::kNonNegative},
-      {"tau_sensor_offset", ParameterSign::kAny}};
+      {"tau_sensor_offset", ParameterSign::kAny}, {"q_load_offset", ParameterSign::kAny}};
   static const std::map<std::string, ParameterSign> kRigidAxis = {
       {"M", ParameterSign::kPositive},
       {"F_v", ParameterSign::kNonNegative},

@@ -23,7 +23,8 @@
 //
 // Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
 // Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
-// tau_sensor_offset; rigid_axis M, F_v, F_c, offset.
+// tau_sensor_offset, q_load_offset (the load encoder's zero against q_motor/eta: measured
+// q_load = q_load + q_load_offset); rigid_axis M, F_v, F_c, offset.
 #pragma once
 
 #include <map>

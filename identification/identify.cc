@@ -28,9 +28,31 @@ double StartFloor(const std::string& name) {
   return 1e-3;  // M, F_v, F_c
 }
 
-bool IsOffset(const std::string& name) { return name == "tau_sensor_offset" || name == "offset"; }
+bool IsOffset(const std::string& name) {
+  return name == "tau_sensor_offset" || name == "q_load_offset" || name == "offset";
+}
 
 std::string Num(double v) { return io::FormatDouble(v); }
+
+// The rig's sensor offsets, ParameterNames(kRig) index -> sensor (channel) name.
+constexpr std::array<std::pair<std::size_t, const char*>, 2> kSensorOffsets = {
+    {{9, "q_load"}, {8, "tau_load"}}};
+
+// plant.identification.sensor_offsets (values, channel units: rad, N m), their 1-sigma and
+// whether each was estimated (a fixed or unseen offset: sigma 0).
+std::string SensorOffsetsYaml(const std::vector<ParameterEstimate>& parameters) {
+  std::string values, sigmas, estimated;
+  for (const auto& [index, channel] : kSensorOffsets) {
+    const ParameterEstimate& e = parameters[index];
+    const char* sep = values.empty() ? "" : ", ";
+    values += fmt::format("{}{}: {}", sep, channel, Num(e.value));
+    sigmas += fmt::format("{}{}: {}", sep, channel, std::isfinite(e.sigma) ? Num(e.sigma) : ".nan");
+    estimated += fmt::format("{}{}: {}", sep, channel, e.fixed ? "false" : "true");
+  }
+  return fmt::format("sensor_offsets: {{{}}}\nsensor_offsets_sigma: {{{}}}\n"
+                     "sensor_offsets_estimated: {{{}}}\n",
+                     values, sigmas, estimated);
+}
 
 std::string ParameterMap(const std::vector<std::string>& names, const std::vector<double>& values) {
   std::string out = "{";
@@ -558,6 +580,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     y += fmt::format("torque_sensor_offset: {{value: {}, sigma: {}, estimated: {}}}\n",
                      Num(off.value), std::isfinite(off.sigma) ? Num(off.sigma) : ".nan",
                      off.fixed ? "false" : "true");
+    y += SensorOffsetsYaml(result.parameters);
   }
   // Lists, not maps keyed by the log: the same log may be given twice.
   y += fmt::format("min_fit_percent: {}\n", Num(spec.min_fit_percent));

@@ -44,7 +44,7 @@ struct SegmentData {
   std::vector<double> channel_weight;  // 1 / sigma_c
   std::vector<double> residual_weight; // IRLS weights, num_steps x channels
   std::vector<double> continuity_weight;
-  std::array<bool, 9> log_parameter{};
+  std::array<bool, RigShootingModel::kNumParameters> log_parameter{};
   double step = 0.0;
   ShootingConstants constants;
   int num_active_channels = 0;
@@ -158,7 +158,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
 
   // Log parameters: the positive ones (RequiredSign not kAny) that the fit moves. A fixed
   // parameter is held at exactly its given value, so it stays linear (0 has no logarithm).
-  std::array<bool, 9> is_log{};
+  std::array<bool, RigShootingModel::kNumParameters> is_log{};
   for (int j = 0; j < np; ++j) {
     is_log[j] = !start[j].fixed && RequiredSign(kind, names[j]) != ParameterSign::kAny;
   }
@@ -235,6 +235,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       const int fi = std::clamp(k0 * d, 0, static_cast<int>(f.size()) - 1);
       std::array<double, ns> x0{};
       for (int i = 0; i < ns; ++i) x0[i] = f.at(state_signals[i])[fi];
+      if (kind == ModelKind::kRig) x0[0] -= start[RigShootingModel::kLoadEncoderOffset].value;
       const auto solved = solved_states.find({l, k0});
       states.push_back(solved != solved_states.end() ? solved->second : x0);
       segment_start.emplace_back(l, k0);
@@ -498,17 +499,22 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       terms.emplace_back(v[i], names[free[i]]);
     }
     const std::string combination = FormatCombination(terms);
-    if (terms.size() == 1) {
-      // A positive parameter that the fit drove to zero: d/dz = p d/dp vanishes with p, so
-      // the direction is lost to the log parametrisation, not to the data, which put the
-      // parameter at its lower limit (Table 5's rig has no friction at all).
-      const auto it = std::find(names.begin(), names.end(), terms.front().second);
-      const int j = static_cast<int>(it - names.begin());
-      if (is_log[j] && p[j] < kAtZeroFraction * start[j].value) {
+    // Positive parameters that the fit drove to zero: d/dz = p d/dp vanishes with p, so the
+    // direction is lost to the log parametrisation, not to the data, which put them at their
+    // lower limit (Table 5's rig has no friction at all). Two of them at zero span a
+    // degenerate null space whose eigenvectors mix them: every member at zero is the test.
+    const bool all_at_zero = std::all_of(terms.begin(), terms.end(), [&](const auto& term) {
+      const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
+      return is_log[j] && p[j] < kAtZeroFraction * start[j].value;
+    });
+    if (all_at_zero) {
+      for (const auto& term : terms) {
+        const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
+        if (result.parameters[j].at_zero) continue;
         result.parameters[j].at_zero = true;
         result.at_zero.push_back(names[j]);
-        continue;
       }
+      continue;
     }
     result.not_separable.push_back(fmt::format("{} (the scaled combination {} is not seen)",
                                                members, combination));

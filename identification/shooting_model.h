@@ -5,8 +5,10 @@
 // header here: the same code runs the validation simulations in double.
 //
 // Rig (models::FlexibleJointRig through models::FlexibleJointDerivative), x = [q_load,
-// q_motor, q_load_dot, q_motor_dot], outputs [q_load, q_motor, tau_load] with
-// tau_load = k_s (q_motor/eta - q_load) + k_d (q_motor_dot/eta - q_load_dot) + offset.
+// q_motor, q_load_dot, q_motor_dot], outputs [q_load + q_load_offset, q_motor, tau_load] with
+// tau_load = k_s (q_motor/eta - q_load) + k_d (q_motor_dot/eta - q_load_dot) + tau_sensor_offset:
+// the load encoder's zero offset is a property of the sensor, so the spring and gravity see
+// the true q_load (the state) and only the measurement carries it.
 // Rigid axis (models::RigidAxis), x = [q, q_dot], output [q].
 #pragma once
 
@@ -23,8 +25,9 @@ struct ShootingConstants {
 
 struct RigShootingModel {
   static constexpr int kStateSize = 4;
-  static constexpr int kNumParameters = 9;
+  static constexpr int kNumParameters = 10;
   static constexpr int kNumOutputs = 3;
+  static constexpr int kLoadEncoderOffset = 9;  // index of q_load_offset
   // Positions among the states (index into the outputs for their noise level).
   static constexpr int kPositionStates = 2;
 
@@ -45,7 +48,7 @@ struct RigShootingModel {
 
   template <typename T>
   static void Outputs(const T* p, const ShootingConstants& c, const T* x, T* y) {
-    y[0] = x[0];
+    y[0] = x[0] + p[kLoadEncoderOffset];
     y[1] = x[1];
     y[2] = p[3] * (x[1] / T(c.gear_ratio) - x[0]) + p[4] * (x[3] / T(c.gear_ratio) - x[2]) + p[8];
   }

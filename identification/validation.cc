@@ -53,7 +53,8 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
   const ShootingConstants c{constants.gear_ratio, constants.coulomb_velocity};
   if (kind == ModelKind::kRig) {
     const auto rig = RigShootingModel::Rig(p.data(), c);
-    double x[4] = {f.at("q_load")[0], f.at("q_motor")[0], f.at("q_load_dot")[0],
+    // The state is the true load angle: the measured one less the encoder's zero offset.
+    double x[4] = {f.at("q_load")[0] - p[RigShootingModel::kLoadEncoderOffset], f.at("q_motor")[0], f.at("q_load_dot")[0],
                    f.at("q_motor_dot")[0]};
     // Preprocessing drops two samples at each end: simulate from raw sample 2.
     const std::size_t begin = 2, end = log.size() - 2;

@@ -23,10 +23,12 @@ q_load 4 ms|q_load_delay: 0.004|0.004|0
 q_motor 3 ms|q_motor_delay: 0.003|-0.003|-0.003
 tau_motor 2 ms|tau_motor_delay: 0.002|0|0.002
 q_load 2.7 ms, tau 1 ms|q_load_delay: 0.0027, tau_motor_delay: 0.001|0.0027|0.001
+offset 1.2 mrad|q_load_offset: 0.0012|0|0
+q_load 2.7 ms, offset 1.2 mrad|q_load_delay: 0.0027, q_load_offset: 0.0012|0.0027|0
 CASES
 
-printf '| case | q_load delay found (truth) ms | tau_motor delay found (truth) ms | J_load | g_load | k_s | J_motor | k_d | b_load | b_motor | validation fit q_load / q_motor %% | exit |\n'
-printf '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n'
+printf '| case | q_load delay found (truth) ms | tau_motor delay found (truth) ms | q_load offset found (1-sigma) mrad | J_load | g_load | k_s | J_motor | k_d | b_load | b_motor | validation fit q_load / q_motor %% | exit |\n'
+printf '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n'
 while IFS='|' read -r name sensors dq dt; do
   for kind in estimation validation; do
     if [ $kind = estimation ]; then
@@ -53,9 +55,10 @@ YAML
             truth["k_d"] = 1.8; truth["J_motor"] = 5.2e-4; truth["b_motor"] = 3e-4 }
     /^channel delays/ { for (i = 1; i <= NF; ++i) { if ($i == "q_load") q = $(i + 1); if ($i == "tau_motor") t = $(i + 1) } }
     ($1 in truth) && NF >= 2 { value[$1] = $2 }
+    $1 == "q_load_offset" { offset = sprintf("%.4f (%.2g)", 1000 * $2, 1000 * $3) }
     /^fit on validation log/ { for (i = 1; i <= NF; ++i) if ($i == "fit" && $(i + 1) ~ /^[-0-9]/) fits = fits (fits == "" ? "" : " / ") $(i + 1) }
     END {
-      row = sprintf("| %s | %s (%g) | %s (%g) |", name, q, dq * 1000, t, dt * 1000);
+      row = sprintf("| %s | %s (%g) | %s (%g) | %s |", name, q, dq * 1000, t, dt * 1000, offset);
       for (k = 1; k <= 7; ++k) { p = order[k]; row = row sprintf(" %+.2f %% |", 100 * (value[p] / truth[p] - 1)) }
       print row sprintf(" %s | %d |", fits, code) }' "$WORK/out.txt"
 done < "$WORK/cases"

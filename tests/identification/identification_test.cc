@@ -207,24 +207,25 @@ TEST(IdentificationRecoveryTest, OutputErrorFromFiftyPercentStartConverges) {
 }
 
 // Over 50 noisy, quantised replicates the 95 % intervals of the output error cover the truth
-// 85-99 % of the time (pooled over the nine parameters). Short 4 s logs sampled at 2 ms
+// 85-99 % of the time (pooled over the ten parameters, the load encoder's zero offset included). Short 4 s logs sampled at 2 ms
 // keep it fast; the fit is the full pipeline with its default settings.
 TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
-  double truth[9];
+  double truth[10];
   TruthRig().parameters().ToArray(truth);
   truth[8] = 0.15;
+  truth[9] = 0.0;  // q_load_offset: the generator's encoders share their zero
   ExcitationSpec e = ShortExcitation(true);
   e.duration = 3.0;
   e.ramp_time = 0.5;
   int covered = 0, total = 0;
-  std::vector<int> per_parameter(9, 0);
-  std::vector<double> sum_error2(9, 0.0), sum_sigma2(9, 0.0);
+  std::vector<int> per_parameter(10, 0);
+  std::vector<double> sum_error2(10, 0.0), sum_sigma2(10, 0.0);
   for (int replicate = 0; replicate < 50; ++replicate) {
     const std::string path = WriteTemp("cover.csv", SynthesizeRigLog(TruthRig(), e, 100 + replicate));
     IdentifyOptions options;
     options.logs = {path};
     const IdentifyResult r = Identify(options);
-    for (int j = 0; j < 9; ++j) {
+    for (int j = 0; j < 10; ++j) {
       const ParameterEstimate& p = r.parameters[j];
       const bool in = p.lower95 <= truth[j] && truth[j] <= p.upper95;
       covered += in ? 1 : 0;
@@ -236,11 +237,11 @@ TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
   }
   const double coverage = 100.0 * covered / total;
   std::string detail;
-  for (int j = 0; j < 9; ++j) {
+  for (int j = 0; j < 10; ++j) {
     detail += " " + std::to_string(per_parameter[j]);
   }
   detail += "; RMS error / RMS sigma:";
-  for (int j = 0; j < 9; ++j) {
+  for (int j = 0; j < 10; ++j) {
     char buffer[16];
     std::snprintf(buffer, sizeof buffer, " %.2f", std::sqrt(sum_error2[j] / sum_sigma2[j]));
     detail += buffer;
@@ -260,17 +261,18 @@ TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
   const ExperimentLog log = ParseExperimentLog(text, "schur.csv", ModelKind::kRig, ExperimentSpec{});
   const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, {}, std::nullopt);
   const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, PreprocessingSpec{});
-  double truth[9];
+  double truth[10];
   TruthRig().parameters().ToArray(truth);
   truth[8] = 0.15;
-  std::vector<ParameterStart> start(9);
-  for (int j = 0; j < 9; ++j) start[j].value = truth[j];
+  truth[9] = 0.0;
+  std::vector<ParameterStart> start(10);
+  for (int j = 0; j < 10; ++j) start[j].value = truth[j];
   OutputErrorOptions ceres_path, schur_path;
   schur_path.ceres_covariance_max_residuals = 0;
   const OutputErrorResult a = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, ceres_path);
   const OutputErrorResult b = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, schur_path);
   ASSERT_LE(a.num_residuals, ceres_path.ceres_covariance_max_residuals);
-  for (int j = 0; j < 9; ++j) {
+  for (int j = 0; j < 10; ++j) {
     EXPECT_NEAR(b.parameters[j].sigma / a.parameters[j].sigma, 1.0, 1e-3) << a.parameters[j].name;
   }
 }
