@@ -162,7 +162,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
     const std::vector<std::string> names = ParameterNames(kind);
     node->ExpectKeys(names);
     for (const auto& [key, value] : node->Entries()) {
-      value.ExpectKeys({"initial", "fixed", "lower", "upper"});
+      value.ExpectKeys({"initial", "fixed", "lower", "upper", "prior"});
       for (const char* field : {"initial", "lower", "upper"}) {
         CheckParameterSign(value, key, RequiredSign(kind, key), field);
       }
@@ -172,6 +172,19 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
       p.lower = value.FindDouble("lower");
       p.upper = value.FindDouble("upper");
       if (p.fixed && !p.initial) value.Fail("a fixed parameter needs an 'initial' value");
+      if (const auto prior = value.Find("prior")) {
+        prior->ExpectKeys({"mean", "sigma"});
+        if (!prior->Find("mean") || !prior->Find("sigma")) {
+          prior->Fail("a prior needs both 'mean' and 'sigma' (parameter units)");
+        }
+        CheckParameterSign(*prior, key, RequiredSign(kind, key), "mean");
+        if (p.fixed) {
+          prior->Fail("a fixed parameter has no prior: drop 'fixed: true' to let the data and "
+                      "the prior decide it, or drop the prior");
+        }
+        p.prior = PriorSpec{prior->Get("mean").AsDouble(),
+                            prior->Get("sigma").AsDouble(io::NumberRule::Positive())};
+      }
       if (p.lower && p.upper && !(*p.lower < *p.upper)) {
         value.Fail(fmt::format("expected lower < upper, found {} and {}", *p.lower, *p.upper));
       }
@@ -182,6 +195,14 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
             io::FormatDouble(*p.initial)));
       }
       spec.parameters[key] = p;
+    }
+    if (!spec.output_error) {
+      for (const auto& [key, value] : node->Entries()) {
+        if (const auto prior = value.Find("prior")) {
+          prior->Fail("a prior acts in the output error only (method: output_error, the "
+                      "default); the equation error has no prior residual");
+        }
+      }
     }
   }
   return spec;

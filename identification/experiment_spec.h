@@ -16,6 +16,7 @@
 //     output_error_decimation: 1      # RK4 step of the output error, in log samples
 //     loss: {type: huber, scale: 3}   # none, huber, cauchy; scale in units of the noise sigma
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
+//     parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}   # a datasheet value (MAP)
 //     min_fit_percent: 50             # reject a plant whose validation free-run fit is below
 //     max_iterations: 50              # per output-error Ceres solve
 //     alignment: auto                 # channel delays: auto, off, or {q_load: 0.0027, ...} (s,
@@ -45,8 +46,16 @@ struct ColumnMapping {
   double scale = 1.0;  // signal = scale * column value
 };
 
+// A Gaussian prior on a parameter (MAP: one residual (p - mean) / sigma in the output error),
+// parameter units.
+struct PriorSpec {
+  double mean = 0.0;
+  double sigma = 1.0;  // > 0
+};
+
 struct ParameterSpec {
   std::optional<double> initial;  // overrides the equation-error start
+  std::optional<PriorSpec> prior;  // output error only; not with fixed
   bool fixed = false;             // held at `initial` (required when fixed)
   std::optional<double> lower;    // bounds, parameter units
   std::optional<double> upper;

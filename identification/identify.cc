@@ -234,7 +234,44 @@ std::string DelaysYaml(const std::vector<ChannelDelay>& delays) {
   return y;
 }
 
+// plant.identification.priors (per parameter with a prior: mean, sigma, the posterior sigma
+// and posterior / prior sigma, how much the data narrowed it) and not_identifiable (the
+// parameters the data alone do not see, which their prior decides).
+std::string PriorsYaml(const ExperimentSpec& spec, const IdentifyResult& r) {
+  std::string priors, listed;
+  for (const ParameterEstimate& e : r.parameters) {
+    const auto it = spec.parameters.find(e.name);
+    if (it == spec.parameters.end() || !it->second.prior) continue;
+    const PriorSpec& prior = *it->second.prior;
+    const std::string posterior = std::isfinite(e.sigma) ? Num(e.sigma) : ".nan";
+    const std::string ratio = std::isfinite(e.sigma) ? Num(e.sigma / prior.sigma) : ".nan";
+    priors += fmt::format("  {}: {{mean: {}, sigma: {}, posterior_sigma: {}, posterior_over_prior_sigma: {}}}\n",
+                          e.name, Num(prior.mean), Num(prior.sigma), posterior, ratio);
+  }
+  for (const RankDeficiency& d : r.output_error.decided_by_prior) {
+    for (const std::string& name : d.parameters) {
+      listed += fmt::format("  - {{parameter: {}, decided_by: prior, reason: {}}}\n", name,
+                            io::QuoteYamlString(d.reason));
+    }
+  }
+  std::string y = priors.empty() ? "" : "priors:\n" + priors;
+  y += listed.empty() ? "not_identifiable: []\n" : "not_identifiable:\n" + listed;
+  return y;
+}
+
 }  // namespace
+
+std::string FormatPriors(const IdentifyResult& result) {
+  std::string out;
+  for (const ParameterEstimate& e : result.parameters) {
+    const auto it = result.spec.parameters.find(e.name);
+    if (it == result.spec.parameters.end() || !it->second.prior || !std::isfinite(e.sigma)) continue;
+    out += fmt::format("prior {}: mean {:.6g}, sigma {:.4g}; posterior {:.6g}, sigma {:.4g} ({:.3g} of the prior's)\n",
+                       e.name, it->second.prior->mean, it->second.prior->sigma, e.value, e.sigma,
+                       e.sigma / it->second.prior->sigma);
+  }
+  return out;
+}
 
 std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
   std::string out;
@@ -302,6 +339,14 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
   result.preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
   result.output_error_used = options.output_error.value_or(spec.output_error);
+  if (!result.output_error_used) {
+    for (const auto& [name, p] : spec.parameters) {
+      if (!p.prior) continue;
+      throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
+                             "a prior acts in the output error only; --method equation_error "
+                             "has no prior residual (drop the prior or use the output error)");
+    }
+  }
   std::vector<std::string> still;
   for (const PreprocessedLog& p : result.preprocessed) {
     if (std::string why = MotionProblem(kind, p); !why.empty()) still.push_back(std::move(why));
@@ -378,6 +423,19 @@ IdentifyResult Identify(const IdentifyOptions& options) {
         start[j].value = v;
         continue;
       }
+      if (it != spec.parameters.end() && it->second.prior) {
+        start[j].prior = it->second.prior;
+        // A start the equation error cannot give (deficient, not positive) is the prior's mean.
+        const bool deficient = std::any_of(
+            result.equation_error.rank_deficiencies.begin(), result.equation_error.rank_deficiencies.end(),
+            [&](const RankDeficiency& d) {
+              return std::find(d.parameters.begin(), d.parameters.end(), names[j]) != d.parameters.end();
+            });
+        if (!it->second.initial && (deficient || !std::isfinite(v) ||
+                                    (!IsOffset(names[j]) && !(v > StartFloor(names[j]))))) {
+          v = it->second.prior->mean;
+        }
+      }
       if (!IsOffset(names[j]) && !(v > StartFloor(names[j]))) v = StartFloor(names[j]);
       if (!std::isfinite(v)) v = IsOffset(names[j]) ? 0.0 : StartFloor(names[j]);
       if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
@@ -395,6 +453,11 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     result.parameters = result.output_error.parameters;
     for (std::size_t j = 0; j < names.size(); ++j) final_values[j] = result.parameters[j].value;
     AddOutputErrorFaults(result.output_error, logs.size(), &result.faults);
+    for (const RankDeficiency& d : result.output_error.decided_by_prior) {
+      result.warnings.push_back(fmt::format("{} {} not identifiable from {}: {}",
+                                            JoinNames(d.parameters), d.parameters.size() == 1 ? "is" : "are",
+                                            logs.size() == 1 ? "this log" : "these logs", d.reason));
+    }
     for (const std::string& name : result.output_error.at_zero) {
       result.warnings.push_back(fmt::format(
           "the fit drove {} to zero, its lower limit: the data put it at 0 (no interval)", name));
@@ -582,6 +645,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
                      off.fixed ? "false" : "true");
     y += SensorOffsetsYaml(result.parameters);
   }
+  y += PriorsYaml(spec, result);
   // Lists, not maps keyed by the log: the same log may be given twice.
   y += fmt::format("min_fit_percent: {}\n", Num(spec.min_fit_percent));
   y += "fit:\n  estimation:\n";

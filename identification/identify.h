@@ -79,6 +79,10 @@ std::string FormatFaults(const std::vector<IdentificationFault>& faults);
 
 IdentifyResult Identify(const IdentifyOptions& options);
 
+// One line per parameter with a prior: its mean and sigma, the posterior value and sigma and
+// their ratio (how much the data narrowed it); "" without priors.
+std::string FormatPriors(const IdentifyResult& result);
+
 // The printed table: parameter, value, 1-sigma, 95 % interval.
 std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters);
 

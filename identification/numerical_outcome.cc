@@ -47,12 +47,14 @@ IdentificationFault NotIdentifiableFault(const RankDeficiency& deficiency, std::
   fault.parameters = deficiency.parameters;
   const bool one = deficiency.parameters.size() == 1;
   fault.message = fmt::format(
-      "{} {} not identifiable from {}: {}; fix {} in the spec (parameters: {{{}: {{initial: "
-      "<value>, fixed: true}}}}) or record a log that excites {}",
+      "{} {} not identifiable from {}: {}; record a log that excites {}, or give {} a prior "
+      "(parameters: {{{}: {{prior: {{mean: <value>, sigma: <value>}}}}}}: a datasheet value) "
+      "or fix it (parameters: {{{}: {{initial: <value>, fixed: true}}}})",
       fmt::join(deficiency.parameters, ", "), one ? "is" : "are",
-      num_logs == 1 ? "this log" : "these logs", deficiency.reason, one ? "it" : "one of them",
+      num_logs == 1 ? "this log" : "these logs", deficiency.reason, one ? "it" : "them",
+      one ? "it" : "one of them",
       deficiency.parameters.empty() ? std::string("name") : deficiency.parameters.front(),
-      one ? "it" : "them");
+      deficiency.parameters.empty() ? std::string("name") : deficiency.parameters.front());
   return fault;
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Sparse>
 #include <ceres/ceres.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -128,12 +129,71 @@ struct SegmentResidual {
   const SegmentData* data_;
 };
 
+// The Gaussian prior of parameter j: (p - mean) / sigma, p = exp(z_j) for a log parameter.
+template <int kNumParameters>
+struct PriorResidual {
+  int j = 0;
+  bool log = false;
+  double mean = 0.0, sigma = 1.0;
+  template <typename T>
+  bool operator()(const T* z, T* residual) const {
+    using std::exp;
+    const T p = log ? exp(z[j]) : z[j];
+    residual[0] = (p - T(mean)) / T(sigma);
+    return true;
+  }
+};
+
 std::vector<std::string> ChannelNames(ModelKind kind) {
   if (kind == ModelKind::kRig) return {"q_load", "q_motor", "tau_load"};
   return {"q"};
 }
 
 std::string InputName(ModelKind kind) { return kind == ModelKind::kRig ? "tau_motor" : "tau"; }
+
+// The directions that the data alone do not see and a prior decides (see the header): the
+// rank test of `info` (free parameters, z coordinates) with the priors taken off.
+template <std::size_t NL, std::size_t NP>
+void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& free,
+                        const std::vector<std::string>& names,
+                        const std::vector<ParameterStart>& start, const std::array<bool, NL>& is_log,
+                        const std::array<double, NP>& p, OutputErrorResult* result) {
+  const int nz = static_cast<int>(free.size());
+  Eigen::MatrixXd data = info;
+  bool any = false;
+  for (int k = 0; k < nz; ++k) {
+    const ParameterStart& s = start[free[k]];
+    if (!s.prior) continue;
+    const double slope = (is_log[free[k]] ? p[free[k]] : 1.0) / s.prior->sigma;
+    data(k, k) -= slope * slope;
+    any = true;
+  }
+  if (!any) return;
+  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::MatrixXd normalised =
+      scale.cwiseInverse().asDiagonal() * data * scale.cwiseInverse().asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  const double largest = eig.eigenvalues().maxCoeff();
+  for (int k = 0; k < nz; ++k) {
+    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
+    RankDeficiency d;
+    std::vector<std::pair<double, std::string>> terms;
+    std::vector<std::string> with_prior;
+    for (int i = 0; i < nz; ++i) {
+      if (std::abs(eig.eigenvectors()(i, k)) < 0.1) continue;
+      d.parameters.push_back(names[free[i]]);
+      terms.emplace_back(eig.eigenvectors()(i, k), names[free[i]]);
+      if (start[free[i]].prior) with_prior.push_back(names[free[i]]);
+    }
+    if (with_prior.empty()) continue;  // the posterior test finds it: a fault
+    d.reason = fmt::format(
+        "the data alone do not see {} (the scaled combination {}: eigenvalue {:.2g} of the "
+        "largest without the priors); the prior on {} decides it",
+        d.parameters.size() == 1 ? "it" : "them", FormatCombination(terms),
+        std::max(eig.eigenvalues()[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
+    result->decided_by_prior.push_back(std::move(d));
+  }
+}
 
 template <typename Model>
 OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
@@ -278,6 +338,13 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       } else {
         problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data());
       }
+    }
+    for (int j = 0; j < np; ++j) {
+      if (!start[j].prior || start[j].fixed) continue;
+      problem->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<PriorResidual<np>, 1, np>(
+              new PriorResidual<np>{j, is_log[j], start[j].prior->mean, start[j].prior->sigma}),
+          nullptr, z.data());
     }
     std::vector<int> fixed;
     for (int j = 0; j < np; ++j) {
@@ -478,9 +545,13 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   }
   info = 0.5 * (info + info.transpose());
   if (!info.allFinite()) return covariance_failure("the information matrix is not finite");
+  FindDecidedByPrior(info, free, names, start, is_log, p, &result);
   Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
   const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) {
+    return covariance_failure("the eigen-decomposition of the scaled information matrix failed");
+  }
   const double largest = eig.eigenvalues().maxCoeff();
   std::vector<bool> separable(np, true);
   bool rank_deficient = false;

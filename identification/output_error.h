@@ -64,6 +64,12 @@
 // parametrisation, not to the data): that one is listed in at_zero; a factorisation that fails or an
 // information matrix that is not finite sets covariance_failed instead of returning garbage.
 //
+// Priors (spec `prior: {mean, sigma}`): one residual (p - mean) / sigma per parameter with a
+// prior, in every solve; the covariance is then the posterior one. The rank test runs twice:
+// on the posterior information (its deficiencies are faults) and on the data's alone (with
+// the priors' (dp/dz / sigma)^2 taken off the diagonal); a direction the data do not see
+// but the posterior does is listed in decided_by_prior.
+//
 // Thread safety: FitOutputError shares nothing between calls.
 #pragma once
 
@@ -95,6 +101,7 @@ struct ParameterStart {
   double value = 0.0;
   bool fixed = false;
   std::optional<double> lower, upper;
+  std::optional<PriorSpec> prior;  // a Gaussian prior residual (p - mean) / sigma (MAP)
 };
 
 enum class FitStatus { kConverged, kNoConvergence, kFailed };
@@ -129,6 +136,10 @@ struct OutputErrorResult {
   std::vector<std::string> not_separable;          // e.g. "b_load, k_d (0.71 b_load - 0.70 k_d)"
   std::vector<RankDeficiency> rank_deficiencies;   // the same, structured
   std::vector<std::string> at_zero;                // parameters driven to zero (not faults)
+  // Directions the data alone do not see (the same test as rank_deficiencies, on the
+  // information matrix without the prior residuals) that a prior on one of their members
+  // decides: not faults, the plant file lists them (not_identifiable).
+  std::vector<RankDeficiency> decided_by_prior;
   // "ceres_sparse_qr", "schur_complement" or "not_computed".
   std::string covariance_method = "not_computed";
   bool covariance_failed = false;

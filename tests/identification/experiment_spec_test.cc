@@ -109,3 +109,41 @@ TEST(ExperimentSpecTest, BoundsMustBeOrderedAndHoldTheInitialValue) {
 
 }  // namespace
 }  // namespace ninatune::identification
+
+namespace ninatune::identification {
+namespace {
+
+// Priors (MAP, issue 12): `prior: {mean, sigma}` per parameter, in parameter units; the
+// mean obeys the parameter's sign rule, sigma > 0; a fixed parameter has no prior (the
+// value is given, not believed); the equation error has no prior residual.
+TEST(ExperimentSpecPriorTest, PriorsAreReadAndCheckedAtTheirKey) {
+  const ExperimentSpec spec = Parse("rig", "k_s", "{prior: {mean: 4.6e6, sigma: 2.3e6}}");
+  ASSERT_TRUE(spec.parameters.at("k_s").prior.has_value());
+  EXPECT_EQ(spec.parameters.at("k_s").prior->mean, 4.6e6);
+  EXPECT_EQ(spec.parameters.at("k_s").prior->sigma, 2.3e6);
+  EXPECT_FALSE(Parse("rig", "k_s", "{initial: 900}").parameters.at("k_s").prior.has_value());
+  const std::string key = "identification.parameters.k_s.prior";
+  EXPECT_TRUE(ThrowsInputError([] { Parse("rig", "k_s", "{prior: {mean: 900, sigma: 0}}"); },
+                               "spec.yaml", 3, key + ".sigma", "> 0"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("rig", "k_s", "{prior: {mean: -900, sigma: 10}}"); },
+                               "spec.yaml", 3, key + ".mean", "k_s must be positive"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("rig", "k_s", "{prior: {mean: 900}}"); }, "spec.yaml",
+                               3, key, "sigma"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("rig", "k_s", "{prior: {mean: 900, sigma: 9, x: 1}}"); },
+                               "spec.yaml", 3, key + ".x", "unknown key 'x'"));
+  EXPECT_TRUE(ThrowsInputError(
+      [] { Parse("rig", "k_s", "{initial: 900, fixed: true, prior: {mean: 900, sigma: 90}}"); },
+      "spec.yaml", 3, key, "fixed"));
+  EXPECT_TRUE(ThrowsInputError(
+      [] {
+        ParseExperimentSpec("identification:\n  parameters:\n    k_s: {prior: {mean: 900, sigma: 90}}\n"
+                            "  method: equation_error\n", "spec.yaml");
+      },
+      "spec.yaml", 3, key, "output_error"));
+  // Either sign for an offset.
+  EXPECT_EQ(Parse("rig", "q_load_offset", "{prior: {mean: -1e-3, sigma: 1e-3}}")
+                .parameters.at("q_load_offset").prior->mean, -1e-3);
+}
+
+}  // namespace
+}  // namespace ninatune::identification

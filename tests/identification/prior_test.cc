@@ -1,0 +1,161 @@
+// Priors (MAP, issue 12): `parameters: {<name>: {prior: {mean, sigma}}}` adds the residual
+// (p - mean) / sigma to the output error. The posterior is checked against the exact linear-
+// Gaussian answer; a prior decides a direction the log cannot show (listed in
+// plant.identification.not_identifiable, with posterior / prior sigma in `priors`), and a
+// parameter the log cannot show without a prior stays a not_identifiable fault that names
+// both remedies.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <unistd.h>
+
+#include "identification/identify.h"
+#include "identification/synthetic_log.h"
+#include "src/core/input_error.h"
+#include "src/io/plant_file.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::identification {
+namespace {
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("ninatune_pr_" + std::to_string(getpid()) + "_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+const ParameterEstimate& Find(const std::vector<ParameterEstimate>& p, const std::string& name) {
+  const auto it = std::find_if(p.begin(), p.end(), [&](const ParameterEstimate& e) { return e.name == name; });
+  EXPECT_NE(it, p.end()) << name;
+  return *it;
+}
+
+models::FlexibleJointRig<double> Truth() {
+  return std::get<models::FlexibleJointRig<double>>(
+      io::LoadPlantFile(std::string(NINATUNE_SOURCE_DIR) + "/configs/identification/rig_2kg_truth.yaml")
+          .model);
+}
+
+std::string RigLog(const std::string& name) {
+  ExcitationSpec e;
+  e.duration = 4.0;
+  e.ramp_time = 0.5;
+  e.load_encoder_counts = 65536;
+  e.motor_encoder_counts = 4096;
+  e.torque_sensor = false;
+  return WriteTemp(name, SynthesizeRigLog(Truth(), e, 7));
+}
+
+// With a Gaussian prior N(m, s^2) on one coordinate of a (locally) Gaussian likelihood with
+// marginal N(p, sigma^2), the posterior marginal is exactly sigma_post^2 = sigma^2 s^2 /
+// (sigma^2 + s^2) and mean p + sigma^2 / (sigma^2 + s^2) (m - p) (Sherman-Morrison on the
+// information matrix). With s = sigma and m = p + 2 sigma: sigma / sqrt(2) and p + sigma.
+TEST(PriorTest, PosteriorIsTheLinearGaussianOne) {
+  IdentifyOptions options;
+  options.logs = {RigLog("map.csv")};
+  const IdentifyResult data = Identify(options);
+  ASSERT_TRUE(data.faults.empty()) << FormatFaults(data.faults);
+  const ParameterEstimate k = Find(data.parameters, "k_s");
+  ASSERT_GT(k.sigma, 0.0);
+  char spec[256];
+  std::snprintf(spec, sizeof spec, "identification:\n  parameters: {k_s: {prior: {mean: %.17g, sigma: %.17g}}}\n",
+                k.value + 2.0 * k.sigma, k.sigma);
+  options.spec_path = WriteTemp("map.yaml", spec);
+  const IdentifyResult map = Identify(options);
+  ASSERT_TRUE(map.faults.empty()) << FormatFaults(map.faults);
+  const ParameterEstimate& post = Find(map.parameters, "k_s");
+  EXPECT_NEAR(post.sigma / (k.sigma / std::sqrt(2.0)), 1.0, 0.05);
+  EXPECT_NEAR((post.value - k.value) / k.sigma, 1.0, 0.2);
+  const io::YamlNode y = io::YamlNode::Parse(map.plant.identification_yaml, "plant");
+  const io::YamlNode prior = y.Get("priors").Get("k_s");
+  EXPECT_EQ(prior.Get("sigma").AsDouble(), k.sigma);
+  EXPECT_NEAR(prior.Get("posterior_over_prior_sigma").AsDouble(), 1.0 / std::sqrt(2.0), 0.05);
+  EXPECT_TRUE(y.Get("not_identifiable").Elements().empty());  // the data see k_s
+  EXPECT_NE(FormatPriors(map).find("prior k_s"), std::string::npos);
+}
+
+// A rigid axis whose velocity never changes sign: F_c and the force offset are collinear
+// (identification_test.cc). Without a prior: a not_identifiable fault naming the log, a prior
+// and fixing as remedies. With a prior on F_c: a plant, F_c and offset listed as decided by
+// the prior, F_c's posterior that of its prior, and M from the data.
+// With encoder noise (1e-5 rad, deterministic). On a much cleaner log (1e-6 rad) the data's
+// information along the seen directions is so large that this prior falls below the rank
+// test's resolution (1e-8 of the largest eigenvalue) and the fault stays.
+std::string OneWayRigidAxisLog() {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 1e-5);
+  const double mass = 2.0, viscous = 5.0, coulomb = 1.5, offset = 0.3;
+  const double v = 0.2, a = 0.01, w = 2.0 * M_PI * 1.5;
+  std::string text = "# coulomb_velocity: 0.001\nt,q,tau\n";
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * 1e-3;
+    const double q = v * t + a * std::sin(w * t), qd = v + a * w * std::cos(w * t);
+    const double qdd = -a * w * w * std::sin(w * t);
+    char row[128];
+    std::snprintf(row, sizeof row, "%.6f,%.9f,%.9f\n", t, q + noise(rng),
+                  mass * qdd + viscous * qd + coulomb * (qd > 0 ? 1.0 : -1.0) + offset);
+    text += row;
+  }
+  return text;
+}
+
+TEST(PriorTest, APriorDecidesWhatTheLogCannotShow) {
+  IdentifyOptions options;
+  options.model = ModelKind::kRigidAxis;
+  options.logs = {WriteTemp("oneway.csv", OneWayRigidAxisLog())};
+  const IdentifyResult none = Identify(options);
+  ASSERT_EQ(none.faults.size(), 1u) << FormatFaults(none.faults);
+  EXPECT_EQ(none.faults[0].kind, FaultKind::kNotIdentifiable);
+  EXPECT_TRUE(IsDataFault(none.faults[0].kind));  // exit 2
+  EXPECT_NE(none.faults[0].message.find("record a log that excites them"), std::string::npos)
+      << none.faults[0].message;
+  EXPECT_NE(none.faults[0].message.find("{F_c: {prior: {mean: <value>, sigma: <value>}}}"),
+            std::string::npos)
+      << none.faults[0].message;
+
+  options.spec_path = WriteTemp("oneway_prior.yaml",
+                                "identification:\n  model: rigid_axis\n  parameters: {F_c: {prior: {mean: 1.4, sigma: 0.1}}}\n");
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  const ParameterEstimate& f_c = Find(r.parameters, "F_c");
+  const ParameterEstimate& off = Find(r.parameters, "offset");
+  EXPECT_NEAR(f_c.value, 1.4, 1e-3);           // the data say nothing about F_c alone
+  EXPECT_NEAR(f_c.sigma / 0.1, 1.0, 1e-2);     // so the posterior is the prior
+  EXPECT_TRUE(std::isfinite(off.sigma));
+  EXPECT_NEAR(Find(r.parameters, "M").value, 2.0, 0.01);
+  ASSERT_EQ(r.output_error.decided_by_prior.size(), 1u);
+  const io::YamlNode y = io::YamlNode::Parse(r.plant.identification_yaml, "plant");
+  const std::vector<io::YamlNode> listed = y.Get("not_identifiable").Elements();
+  ASSERT_EQ(listed.size(), 2u);
+  EXPECT_EQ(listed[0].Get("parameter").AsString(), "F_c");
+  EXPECT_EQ(listed[1].Get("parameter").AsString(), "offset");
+  EXPECT_EQ(listed[0].Get("decided_by").AsString(), "prior");
+  EXPECT_NEAR(y.Get("priors").Get("F_c").Get("posterior_over_prior_sigma").AsDouble(), 1.0, 1e-2);
+  EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("the prior on F_c decides it") != std::string::npos;
+  }));
+}
+
+TEST(PriorTest, TheEquationErrorRefusesAPriorNamingTheKey) {
+  IdentifyOptions options;
+  options.logs = {RigLog("ee_prior.csv")};
+  options.output_error = false;
+  options.spec_path = WriteTemp("ee_prior.yaml",
+                                "identification:\n  parameters: {k_s: {prior: {mean: 900, sigma: 90}}}\n");
+  try {
+    Identify(options);
+    ADD_FAILURE() << "no InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("identification.parameters.k_s.prior"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ninatune::identification
