@@ -71,6 +71,9 @@ struct IdentifyResult {
   // inspection (the CLI writes it as <out>.rejected.yaml).
   std::optional<io::PlantFile> rejected_plant;
   std::vector<IdentificationFault> faults;
+  // k_s and/or k_d when the spring deflection is below the load encoder's step and their
+  // priors decide them (the output error's decided_by_prior then starts with it).
+  std::optional<RankDeficiency> spring_decided_by_prior;
   double seconds = 0.0;
 };
 

@@ -130,7 +130,8 @@ TEST(IdentifyCliTest, UnidentifiableParameterExitsTwoNamingItAndTheRemedyWorks) 
   EXPECT_NE(r.output.find("ninatune identify: not_identifiable: F_c, offset are not identifiable "
                           "from this log: their equation-error regressors are collinear"),
             std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("fix one of them in the spec"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("or fix it (parameters: {F_c: {initial: <value>, fixed: true}})"),
+            std::string::npos) << r.output;
   EXPECT_NE(r.output.find("not identifiable"), std::string::npos) << r.output;  // the table
   EXPECT_FALSE(fs::exists(dir / "p.yaml"));
   // The remedy the message gives: fix one of the two in the spec.

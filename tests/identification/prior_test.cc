@@ -159,3 +159,52 @@ TEST(PriorTest, TheEquationErrorRefusesAPriorNamingTheKey) {
 
 }  // namespace
 }  // namespace ninatune::identification
+
+namespace ninatune::identification {
+namespace {
+
+// A joint so stiff (k_s 1e8 N m/rad) that the deflection (~1e-7 rad) is far below the 16-bit
+// load encoder's step (9.6e-5 rad): the fit cannot see the spring, and the fault says so with
+// the numbers (the deflection's RMS against the encoder's step).
+TEST(NotIdentifiableTest, AnInvisibleSpringNamesTheDeflectionAgainstTheEncoderStep) {
+  models::RigParameters<double> p = Truth().parameters();
+  p.k_s = 1e8;
+  p.k_d = 2e3;
+  ExcitationSpec e;
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  e.load_encoder_counts = 65536;
+  e.motor_encoder_counts = 4096;
+  e.torque_sensor = false;
+  IdentifyOptions options;
+  options.logs = {WriteTemp("stiff.csv", SynthesizeRigLog(models::FlexibleJointRig<double>(p, {50.0, 0.05}), e, 9))};
+  const IdentifyResult r = Identify(options);
+  std::string all = FormatFaults(r.faults);
+  for (const std::string& w : r.warnings) all += w + "\n";
+  const auto it = std::find_if(r.faults.begin(), r.faults.end(),
+                               [](const IdentificationFault& f) { return f.kind == FaultKind::kNotIdentifiable; });
+  ASSERT_NE(it, r.faults.end()) << all;
+  EXPECT_EQ(r.faults.size(), 1u) << all;  // before any fit
+  EXPECT_EQ(it->parameters, (std::vector<std::string>{"k_s", "k_d"}));
+  EXPECT_NE(it->message.find("k_s, k_d are not identifiable from this log: the spring deflection "
+                             "q_motor/eta - q_load (RMS "),
+            std::string::npos)
+      << it->message;
+  EXPECT_NE(it->message.find("is below the load encoder's resolution (9.6e-05 rad"), std::string::npos)
+      << it->message;
+  EXPECT_NE(it->message.find("give one of them a prior"), std::string::npos) << it->message;
+  EXPECT_EQ(r.output_error.residual_evaluations, 0);
+
+  // With priors on both the fit runs, and k_s and k_d are listed as decided by their priors.
+  options.spec_path = WriteTemp("stiff.yaml",
+                                "identification:\n  parameters: {k_s: {prior: {mean: 1e8, sigma: 3e7}}, "
+                                "k_d: {prior: {mean: 2e3, sigma: 1e3}}}\n");
+  const IdentifyResult with = Identify(options);
+  ASSERT_TRUE(with.spring_decided_by_prior.has_value());
+  EXPECT_EQ(with.spring_decided_by_prior->parameters, (std::vector<std::string>{"k_s", "k_d"}));
+  ASSERT_FALSE(with.output_error.decided_by_prior.empty());
+  EXPECT_EQ(with.output_error.decided_by_prior.front().parameters, (std::vector<std::string>{"k_s", "k_d"}));
+}
+
+}  // namespace
+}  // namespace ninatune::identification

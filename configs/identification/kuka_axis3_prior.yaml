@@ -1,0 +1,17 @@
+# KUKA KR300 R2500 ultra, axis 3, as a single flexible joint, with a stiffness prior (the
+# issue's datasheet-scale value k_s ~ N(4.6e6, 2.3e6^2) N m/rad: no stiffness is published
+# for this robot, see reports/kuka/README.md) (../shared/datasets/kuka_kr300/,
+# reports/kuka/README.md). The export gives angles in degrees, the motor angle already
+# divided by the gear ratio (link-side units); the motor torque is at the motor shaft.
+# Gear ratio 757/3 (the data authors' value). The other five axes move at once: their
+# configuration-dependent inertia, gravity and coupling are not in this model.
+identification:
+  parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}
+  model: rig
+  max_iterations: 200
+  constants: {gear_ratio: 252.33333333333334, coulomb_velocity: 0.0250182}
+  columns:
+    t: {column: t_s}
+    q_load: {column: act_pos_se_deg_3, scale: 0.017453292519943295}
+    q_motor: {column: act_pos_mot_deg_3, scale: 4.404047479199025}
+    tau_motor: {column: act_torque_abs_nm_3}
