@@ -14,15 +14,18 @@ DATA=${2:-$HERE/../../../shared/datasets/kuka_kr300}
 OUT=$HERE/out
 mkdir -p "$OUT"
 rm -f "$OUT"/*.yaml "$OUT"/*.txt  # no stale plant or rejected file from an earlier run
-for axis in 2 3; do
-  for rec in A B C; do
-    timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
-      --spec "$HERE/../../configs/identification/kuka_axis$axis.yaml" \
-      --out "$OUT/axis${axis}_$rec.yaml" > "$OUT/axis${axis}_$rec.txt" 2>&1
-    echo "exit $?" >> "$OUT/axis${axis}_$rec.txt"
+# Each axis twice: the spec as it is, and with the stiffness prior (kuka_axis<N>_prior.yaml).
+for variant in "" _prior; do
+  for axis in 2 3; do
+    for rec in A B C; do
+      timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
+        --spec "$HERE/../../configs/identification/kuka_axis$axis$variant.yaml" \
+        --out "$OUT/axis${axis}_$rec$variant.yaml" > "$OUT/axis${axis}_$rec$variant.txt" 2>&1
+      echo "exit $?" >> "$OUT/axis${axis}_$rec$variant.txt"
+    done
   done
 done
-for f in "$OUT"/axis*_?.txt; do
+for f in "$OUT"/axis*.txt; do
   echo "== $(basename "$f" .txt)"
-  grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|fit on|exit)|identify: [a-z_]+:" "$f"
+  grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|q_load_offset|prior|fit on|exit)|identify: [a-z_]+:" "$f"
 done
