@@ -73,7 +73,11 @@ TEST(PriorTest, PosteriorIsTheLinearGaussianOne) {
   const ParameterEstimate& post = Find(map.parameters, "k_s");
   EXPECT_NEAR(post.sigma / (k.sigma / std::sqrt(2.0)), 1.0, 0.05);
   EXPECT_NEAR((post.value - k.value) / k.sigma, 1.0, 0.2);
-  const io::YamlNode y = io::YamlNode::Parse(map.plant.identification_yaml, "plant");
+  // Written and read back as simulate and tune read it (the identification block is
+  // carried verbatim).
+  const std::string path = WriteTemp("map_plant.yaml", "");
+  io::WritePlantFile(path, map.plant);
+  const io::YamlNode y = io::YamlNode::Parse(io::LoadPlantFile(path).identification_yaml, path);
   const io::YamlNode prior = y.Get("priors").Get("k_s");
   EXPECT_EQ(prior.Get("sigma").AsDouble(), k.sigma);
   EXPECT_NEAR(prior.Get("posterior_over_prior_sigma").AsDouble(), 1.0 / std::sqrt(2.0), 0.05);
