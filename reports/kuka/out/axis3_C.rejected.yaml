@@ -53,6 +53,7 @@ plant:
     sensor_offsets: {q_load: 7.948192547352028e-05, tau_load: 0}
     sensor_offsets_sigma: {q_load: 0.0019218575441607116, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
+    not_identifiable: []
     min_fit_percent: 50
     fit:
       estimation:
