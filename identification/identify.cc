@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "identification/alignment.h"
+#include "identification/identifiability.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
 #include "src/models/plant.h"
@@ -33,26 +34,6 @@ bool IsOffset(const std::string& name) {
 }
 
 std::string Num(double v) { return io::FormatDouble(v); }
-
-// The rig's sensor offsets, ParameterNames(kRig) index -> sensor (channel) name.
-constexpr std::array<std::pair<std::size_t, const char*>, 2> kSensorOffsets = {
-    {{9, "q_load"}, {8, "tau_load"}}};
-
-// plant.identification.sensor_offsets (values, channel units: rad, N m), their 1-sigma and
-// whether each was estimated (a fixed or unseen offset: sigma 0).
-std::string SensorOffsetsYaml(const std::vector<ParameterEstimate>& parameters) {
-  std::string values, sigmas, estimated;
-  for (const auto& [index, channel] : kSensorOffsets) {
-    const ParameterEstimate& e = parameters[index];
-    const char* sep = values.empty() ? "" : ", ";
-    values += fmt::format("{}{}: {}", sep, channel, Num(e.value));
-    sigmas += fmt::format("{}{}: {}", sep, channel, std::isfinite(e.sigma) ? Num(e.sigma) : ".nan");
-    estimated += fmt::format("{}{}: {}", sep, channel, e.fixed ? "false" : "true");
-  }
-  return fmt::format("sensor_offsets: {{{}}}\nsensor_offsets_sigma: {{{}}}\n"
-                     "sensor_offsets_estimated: {{{}}}\n",
-                     values, sigmas, estimated);
-}
 
 std::string ParameterMap(const std::vector<std::string>& names, const std::vector<double>& values) {
   std::string out = "{";
@@ -232,108 +213,6 @@ std::string DelaysYaml(const std::vector<ChannelDelay>& delays) {
     y += fmt::format("channel_delay_estimates: {{{}}}\n", estimates);
   }
   return y;
-}
-
-// plant.identification.priors (per parameter with a prior: mean, sigma, the posterior sigma
-// and posterior / prior sigma, how much the data narrowed it) and not_identifiable (the
-// parameters the data alone do not see, which their prior decides).
-std::string PriorsYaml(const ExperimentSpec& spec, const IdentifyResult& r) {
-  std::string priors, listed;
-  for (const ParameterEstimate& e : r.parameters) {
-    const auto it = spec.parameters.find(e.name);
-    if (it == spec.parameters.end() || !it->second.prior) continue;
-    const PriorSpec& prior = *it->second.prior;
-    const std::string posterior = std::isfinite(e.sigma) ? Num(e.sigma) : ".nan";
-    const std::string ratio = std::isfinite(e.sigma) ? Num(e.sigma / prior.sigma) : ".nan";
-    priors += fmt::format("  {}: {{mean: {}, sigma: {}, posterior_sigma: {}, posterior_over_prior_sigma: {}}}\n",
-                          e.name, Num(prior.mean), Num(prior.sigma), posterior, ratio);
-  }
-  for (const RankDeficiency& d : r.output_error.decided_by_prior) {
-    for (const std::string& name : d.parameters) {
-      listed += fmt::format("  - {{parameter: {}, decided_by: prior, reason: {}}}\n", name,
-                            io::QuoteYamlString(d.reason));
-    }
-  }
-  std::string y = priors.empty() ? "" : "priors:\n" + priors;
-  y += listed.empty() ? "not_identifiable: []\n" : "not_identifiable:\n" + listed;
-  return y;
-}
-
-// What the logs show of the spring: the RMS of the deflection q_motor/eta - q_load about its
-// mean (filtered) and the load encoder's resolution (its smallest non-zero step, raw log).
-struct DeflectionStats {
-  double rms = 0.0;
-  double encoder_step = INFINITY;
-};
-
-DeflectionStats Deflection(const std::vector<ExperimentLog>& logs,
-                           const std::vector<PreprocessedLog>& filtered, double gear_ratio) {
-  double sum = 0.0, sum2 = 0.0, count = 0.0;
-  DeflectionStats stats;
-  for (const PreprocessedLog& f : filtered) {
-    const std::vector<double>& q = f.at("q_load");
-    const std::vector<double>& m = f.at("q_motor");
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      const double d = m[i] / gear_ratio - q[i];
-      sum += d, sum2 += d * d, count += 1.0;
-    }
-  }
-  for (const ExperimentLog& log : logs) {
-    const std::vector<double>& q = log.at("q_load");
-    for (std::size_t i = 1; i < q.size(); ++i) {
-      const double step = std::abs(q[i] - q[i - 1]);
-      if (step > 0.0) stats.encoder_step = std::min(stats.encoder_step, step);
-    }
-  }
-  if (count > 0.0) stats.rms = std::sqrt(std::max(sum2 / count - (sum / count) * (sum / count), 0.0));
-  return stats;
-}
-
-std::string DeflectionNote(const std::vector<ExperimentLog>& logs,
-                           const std::vector<PreprocessedLog>& filtered, double gear_ratio) {
-  const DeflectionStats d = Deflection(logs, filtered, gear_ratio);
-  return fmt::format("; the spring deflection q_motor/eta - q_load varies by RMS {:.2g} rad, {:.3g} "
-                     "times the load encoder's smallest step ({:.2g} rad)",
-                     d.rms, d.rms / d.encoder_step, d.encoder_step);
-}
-
-// A spring deflection below the load encoder's step: k_s and k_d are not seen. Without a
-// prior (or a fixed value) on each, a not_identifiable fault before any fit; with them, the
-// priors decide and the plant file lists them.
-void CheckSpringVisible(const std::vector<ExperimentLog>& logs,
-                        const std::vector<PreprocessedLog>& filtered, IdentifyResult* r) {
-  const DeflectionStats d = Deflection(logs, filtered, r->constants.gear_ratio);
-  // A load encoder that never moves is the equation error's zero columns, named there.
-  if (!std::isfinite(d.encoder_step) || !(d.rms < d.encoder_step)) return;
-  RankDeficiency unseen, decided;
-  const std::string reason = fmt::format(
-      "the spring deflection q_motor/eta - q_load (RMS {:.2g} rad about its mean) is below the "
-      "load encoder's resolution ({:.2g} rad, its smallest step in the log)",
-      d.rms, d.encoder_step);
-  for (const char* name : {"k_s", "k_d"}) {
-    const auto it = r->spec.parameters.find(name);
-    if (it != r->spec.parameters.end() && it->second.fixed) continue;
-    const bool prior = it != r->spec.parameters.end() && it->second.prior.has_value();
-    (prior ? decided : unseen).parameters.push_back(name);
-  }
-  if (!unseen.parameters.empty()) {
-    unseen.reason = reason;
-    r->faults.push_back(NotIdentifiableFault(unseen, logs.size()));
-  } else if (!decided.parameters.empty()) {
-    decided.reason = reason + "; the prior decides " + (decided.parameters.size() == 1 ? "it" : "them");
-    r->spring_decided_by_prior = decided;
-  }
-}
-
-void AddDeflectionNotes(const std::vector<ExperimentLog>& logs,
-                        const std::vector<PreprocessedLog>& filtered, double gear_ratio,
-                        std::vector<RankDeficiency>* deficiencies) {
-  for (RankDeficiency& d : *deficiencies) {
-    const bool spring = std::any_of(d.parameters.begin(), d.parameters.end(), [](const std::string& n) {
-      return n == "k_s" || n == "k_d";
-    });
-    if (spring) d.reason += DeflectionNote(logs, filtered, gear_ratio);
-  }
 }
 
 }  // namespace
