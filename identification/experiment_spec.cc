@@ -22,8 +22,9 @@ std::vector<std::string> OptionalSignals(ModelKind kind) {
 
 std::vector<std::string> ParameterNames(ModelKind kind) {
   if (kind == ModelKind::kRig) {
-    return {"J_load", "b_load",  "g_load",      "k_s",
-            "k_d",    "J_motor", "b_motor", "tau_c_motor", "tau_sensor_offset"};
+    return {"J_load",  "b_load",  "g_load",      "k_s",
+            "k_d",     "J_motor", "b_motor",     "tau_c_motor",
+            "tau_sensor_offset",  "q_load_offset"};
   }
   return {"M", "F_v", "F_c", "offset"};
 }
@@ -31,14 +32,14 @@ std::vector<std::string> ParameterNames(ModelKind kind) {
 ParameterSign RequiredSign(ModelKind kind, const std::string& name) {
   // The rig's rules are models::ValidityProblems(RigParameters): inertias, stiffness and the
   // joint damping k_d (Eq. (51) divides by it) > 0; frictions and the gravity torque >= 0;
-  // the torque sensor's offset has either sign. The rigid axis: inertia M > 0, frictions
+  // the sensor offsets (torque sensor, load-encoder zero) have either sign. The rigid axis: inertia M > 0, frictions
   // >= 0, force offset either sign.
   static const std::map<std::string, ParameterSign> kRig = {
       {"J_load", ParameterSign::kPositive},      {"b_load", ParameterSign::kNonNegative},
       {"g_load", ParameterSign::kNonNegative},   {"k_s", ParameterSign::kPositive},
       {"k_d", ParameterSign::kPositive},         {"J_motor", ParameterSign::kPositive},
       {"b_motor", ParameterSign::kNonNegative},  {"tau_c_motor", ParameterSign::kNonNegative},
-      {"tau_sensor_offset", ParameterSign::kAny}};
+      {"tau_sensor_offset", ParameterSign::kAny}, {"q_load_offset", ParameterSign::kAny}};
   static const std::map<std::string, ParameterSign> kRigidAxis = {
       {"M", ParameterSign::kPositive},
       {"F_v", ParameterSign::kNonNegative},
@@ -161,7 +162,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
     const std::vector<std::string> names = ParameterNames(kind);
     node->ExpectKeys(names);
     for (const auto& [key, value] : node->Entries()) {
-      value.ExpectKeys({"initial", "fixed", "lower", "upper"});
+      value.ExpectKeys({"initial", "fixed", "lower", "upper", "prior"});
       for (const char* field : {"initial", "lower", "upper"}) {
         CheckParameterSign(value, key, RequiredSign(kind, key), field);
       }
@@ -171,6 +172,19 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
       p.lower = value.FindDouble("lower");
       p.upper = value.FindDouble("upper");
       if (p.fixed && !p.initial) value.Fail("a fixed parameter needs an 'initial' value");
+      if (const auto prior = value.Find("prior")) {
+        prior->ExpectKeys({"mean", "sigma"});
+        if (!prior->Find("mean") || !prior->Find("sigma")) {
+          prior->Fail("a prior needs both 'mean' and 'sigma' (parameter units)");
+        }
+        CheckParameterSign(*prior, key, RequiredSign(kind, key), "mean");
+        if (p.fixed) {
+          prior->Fail("a fixed parameter has no prior: drop 'fixed: true' to let the data and "
+                      "the prior decide it, or drop the prior");
+        }
+        p.prior = PriorSpec{prior->Get("mean").AsDouble(),
+                            prior->Get("sigma").AsDouble(io::NumberRule::Positive())};
+      }
       if (p.lower && p.upper && !(*p.lower < *p.upper)) {
         value.Fail(fmt::format("expected lower < upper, found {} and {}", *p.lower, *p.upper));
       }
@@ -181,6 +195,14 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
             io::FormatDouble(*p.initial)));
       }
       spec.parameters[key] = p;
+    }
+    if (!spec.output_error) {
+      for (const auto& [key, value] : node->Entries()) {
+        if (const auto prior = value.Find("prior")) {
+          prior->Fail("a prior acts in the output error only (method: output_error, the "
+                      "default); the equation error has no prior residual");
+        }
+      }
     }
   }
   return spec;

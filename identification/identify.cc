@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "identification/alignment.h"
+#include "identification/identifiability.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
 #include "src/models/plant.h"
@@ -28,7 +29,9 @@ double StartFloor(const std::string& name) {
   return 1e-3;  // M, F_v, F_c
 }
 
-bool IsOffset(const std::string& name) { return name == "tau_sensor_offset" || name == "offset"; }
+bool IsOffset(const std::string& name) {
+  return name == "tau_sensor_offset" || name == "q_load_offset" || name == "offset";
+}
 
 std::string Num(double v) { return io::FormatDouble(v); }
 
@@ -214,6 +217,18 @@ std::string DelaysYaml(const std::vector<ChannelDelay>& delays) {
 
 }  // namespace
 
+std::string FormatPriors(const IdentifyResult& result) {
+  std::string out;
+  for (const ParameterEstimate& e : result.parameters) {
+    const auto it = result.spec.parameters.find(e.name);
+    if (it == result.spec.parameters.end() || !it->second.prior || !std::isfinite(e.sigma)) continue;
+    out += fmt::format("prior {}: mean {:.6g}, sigma {:.4g}; posterior {:.6g}, sigma {:.4g} ({:.3g} of the prior's)\n",
+                       e.name, it->second.prior->mean, it->second.prior->sigma, e.value, e.sigma,
+                       e.sigma / it->second.prior->sigma);
+  }
+  return out;
+}
+
 std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
   std::string out;
   for (const IdentificationFault& f : faults) {
@@ -280,6 +295,14 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
   result.preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
   result.output_error_used = options.output_error.value_or(spec.output_error);
+  if (!result.output_error_used) {
+    for (const auto& [name, p] : spec.parameters) {
+      if (!p.prior) continue;
+      throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
+                             "a prior acts in the output error only; --method equation_error "
+                             "has no prior residual (drop the prior or use the output error)");
+    }
+  }
   std::vector<std::string> still;
   for (const PreprocessedLog& p : result.preprocessed) {
     if (std::string why = MotionProblem(kind, p); !why.empty()) still.push_back(std::move(why));
@@ -298,6 +321,11 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   PreprocessingSpec undecimated = pre;
   undecimated.decimation = 1;
   for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated, result.constants.gear_ratio));
+  if (kind == ModelKind::kRig) CheckSpringVisible(logs, filtered, &result);
+  if (!result.faults.empty()) {
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
+  }
 
   // Equation error.
   const std::vector<std::string> names = ParameterNames(kind);
@@ -356,6 +384,19 @@ IdentifyResult Identify(const IdentifyOptions& options) {
         start[j].value = v;
         continue;
       }
+      if (it != spec.parameters.end() && it->second.prior) {
+        start[j].prior = it->second.prior;
+        // A start the equation error cannot give (deficient, not positive) is the prior's mean.
+        const bool deficient = std::any_of(
+            result.equation_error.rank_deficiencies.begin(), result.equation_error.rank_deficiencies.end(),
+            [&](const RankDeficiency& d) {
+              return std::find(d.parameters.begin(), d.parameters.end(), names[j]) != d.parameters.end();
+            });
+        if (!it->second.initial && (deficient || !std::isfinite(v) ||
+                                    (!IsOffset(names[j]) && !(v > StartFloor(names[j]))))) {
+          v = it->second.prior->mean;
+        }
+      }
       if (!IsOffset(names[j]) && !(v > StartFloor(names[j]))) v = StartFloor(names[j]);
       if (!std::isfinite(v)) v = IsOffset(names[j]) ? 0.0 : StartFloor(names[j]);
       if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
@@ -370,9 +411,31 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     oe.num_threads = options.num_threads;
     oe.max_iterations = spec.max_iterations;
     result.output_error = FitOutputError(kind, logs, filtered, result.constants, start, oe);
+    if (kind == ModelKind::kRig) {
+      AddDeflectionNotes(logs, filtered, result.constants.gear_ratio, &result.output_error.rank_deficiencies);
+      AddDeflectionNotes(logs, filtered, result.constants.gear_ratio, &result.output_error.decided_by_prior);
+    }
+    if (result.spring_decided_by_prior) {
+      // The spring is below the encoder's resolution: its priors decide it whatever the
+      // (numerical) rank says; listed once.
+      std::vector<RankDeficiency>& decided = result.output_error.decided_by_prior;
+      for (RankDeficiency& d : decided) {
+        std::erase_if(d.parameters, [&](const std::string& n) {
+          const auto& listed = result.spring_decided_by_prior->parameters;
+          return std::find(listed.begin(), listed.end(), n) != listed.end();
+        });
+      }
+      std::erase_if(decided, [](const RankDeficiency& d) { return d.parameters.empty(); });
+      decided.insert(decided.begin(), *result.spring_decided_by_prior);
+    }
     result.parameters = result.output_error.parameters;
     for (std::size_t j = 0; j < names.size(); ++j) final_values[j] = result.parameters[j].value;
     AddOutputErrorFaults(result.output_error, logs.size(), &result.faults);
+    for (const RankDeficiency& d : result.output_error.decided_by_prior) {
+      result.warnings.push_back(fmt::format("{} {} not identifiable from {}: {}",
+                                            JoinNames(d.parameters), d.parameters.size() == 1 ? "is" : "are",
+                                            logs.size() == 1 ? "this log" : "these logs", d.reason));
+    }
     for (const std::string& name : result.output_error.at_zero) {
       result.warnings.push_back(fmt::format(
           "the fit drove {} to zero, its lower limit: the data put it at 0 (no interval)", name));
@@ -558,7 +621,9 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     y += fmt::format("torque_sensor_offset: {{value: {}, sigma: {}, estimated: {}}}\n",
                      Num(off.value), std::isfinite(off.sigma) ? Num(off.sigma) : ".nan",
                      off.fixed ? "false" : "true");
+    y += SensorOffsetsYaml(result.parameters);
   }
+  y += PriorsYaml(spec, result);
   // Lists, not maps keyed by the log: the same log may be given twice.
   y += fmt::format("min_fit_percent: {}\n", Num(spec.min_fit_percent));
   y += "fit:\n  estimation:\n";

@@ -71,6 +71,9 @@ struct IdentifyResult {
   // inspection (the CLI writes it as <out>.rejected.yaml).
   std::optional<io::PlantFile> rejected_plant;
   std::vector<IdentificationFault> faults;
+  // k_s and/or k_d when the spring deflection is below the load encoder's step and their
+  // priors decide them (the output error's decided_by_prior then starts with it).
+  std::optional<RankDeficiency> spring_decided_by_prior;
   double seconds = 0.0;
 };
 
@@ -78,6 +81,10 @@ struct IdentifyResult {
 std::string FormatFaults(const std::vector<IdentificationFault>& faults);
 
 IdentifyResult Identify(const IdentifyOptions& options);
+
+// One line per parameter with a prior: its mean and sigma, the posterior value and sigma and
+// their ratio (how much the data narrowed it); "" without priors.
+std::string FormatPriors(const IdentifyResult& result);
 
 // The printed table: parameter, value, 1-sigma, 95 % interval.
 std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters);

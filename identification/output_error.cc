@@ -4,6 +4,7 @@
 #include <Eigen/Sparse>
 #include <ceres/ceres.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -44,7 +45,7 @@ struct SegmentData {
   std::vector<double> channel_weight;  // 1 / sigma_c
   std::vector<double> residual_weight; // IRLS weights, num_steps x channels
   std::vector<double> continuity_weight;
-  std::array<bool, 9> log_parameter{};
+  std::array<bool, RigShootingModel::kNumParameters> log_parameter{};
   double step = 0.0;
   ShootingConstants constants;
   int num_active_channels = 0;
@@ -128,12 +129,71 @@ struct SegmentResidual {
   const SegmentData* data_;
 };
 
+// The Gaussian prior of parameter j: (p - mean) / sigma, p = exp(z_j) for a log parameter.
+template <int kNumParameters>
+struct PriorResidual {
+  int j = 0;
+  bool log = false;
+  double mean = 0.0, sigma = 1.0;
+  template <typename T>
+  bool operator()(const T* z, T* residual) const {
+    using std::exp;
+    const T p = log ? exp(z[j]) : z[j];
+    residual[0] = (p - T(mean)) / T(sigma);
+    return true;
+  }
+};
+
 std::vector<std::string> ChannelNames(ModelKind kind) {
   if (kind == ModelKind::kRig) return {"q_load", "q_motor", "tau_load"};
   return {"q"};
 }
 
 std::string InputName(ModelKind kind) { return kind == ModelKind::kRig ? "tau_motor" : "tau"; }
+
+// The directions that the data alone do not see and a prior decides (see the header): the
+// rank test of `info` (free parameters, z coordinates) with the priors taken off.
+template <std::size_t NL, std::size_t NP>
+void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& free,
+                        const std::vector<std::string>& names,
+                        const std::vector<ParameterStart>& start, const std::array<bool, NL>& is_log,
+                        const std::array<double, NP>& p, OutputErrorResult* result) {
+  const int nz = static_cast<int>(free.size());
+  Eigen::MatrixXd data = info;
+  bool any = false;
+  for (int k = 0; k < nz; ++k) {
+    const ParameterStart& s = start[free[k]];
+    if (!s.prior) continue;
+    const double slope = (is_log[free[k]] ? p[free[k]] : 1.0) / s.prior->sigma;
+    data(k, k) -= slope * slope;
+    any = true;
+  }
+  if (!any) return;
+  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::MatrixXd normalised =
+      scale.cwiseInverse().asDiagonal() * data * scale.cwiseInverse().asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  const double largest = eig.eigenvalues().maxCoeff();
+  for (int k = 0; k < nz; ++k) {
+    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
+    RankDeficiency d;
+    std::vector<std::pair<double, std::string>> terms;
+    std::vector<std::string> with_prior;
+    for (int i = 0; i < nz; ++i) {
+      if (std::abs(eig.eigenvectors()(i, k)) < 0.1) continue;
+      d.parameters.push_back(names[free[i]]);
+      terms.emplace_back(eig.eigenvectors()(i, k), names[free[i]]);
+      if (start[free[i]].prior) with_prior.push_back(names[free[i]]);
+    }
+    if (with_prior.empty()) continue;  // the posterior test finds it: a fault
+    d.reason = fmt::format(
+        "the data alone do not see {} (the scaled combination {}: eigenvalue {:.2g} of the "
+        "largest without the priors); the prior on {} decides it",
+        d.parameters.size() == 1 ? "it" : "them", FormatCombination(terms),
+        std::max(eig.eigenvalues()[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
+    result->decided_by_prior.push_back(std::move(d));
+  }
+}
 
 template <typename Model>
 OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
@@ -158,7 +218,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
 
   // Log parameters: the positive ones (RequiredSign not kAny) that the fit moves. A fixed
   // parameter is held at exactly its given value, so it stays linear (0 has no logarithm).
-  std::array<bool, 9> is_log{};
+  std::array<bool, RigShootingModel::kNumParameters> is_log{};
   for (int j = 0; j < np; ++j) {
     is_log[j] = !start[j].fixed && RequiredSign(kind, names[j]) != ParameterSign::kAny;
   }
@@ -235,6 +295,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       const int fi = std::clamp(k0 * d, 0, static_cast<int>(f.size()) - 1);
       std::array<double, ns> x0{};
       for (int i = 0; i < ns; ++i) x0[i] = f.at(state_signals[i])[fi];
+      if (kind == ModelKind::kRig) x0[0] -= start[RigShootingModel::kLoadEncoderOffset].value;
       const auto solved = solved_states.find({l, k0});
       states.push_back(solved != solved_states.end() ? solved->second : x0);
       segment_start.emplace_back(l, k0);
@@ -277,6 +338,13 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       } else {
         problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data());
       }
+    }
+    for (int j = 0; j < np; ++j) {
+      if (!start[j].prior || start[j].fixed) continue;
+      problem->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<PriorResidual<np>, 1, np>(
+              new PriorResidual<np>{j, is_log[j], start[j].prior->mean, start[j].prior->sigma}),
+          nullptr, z.data());
     }
     std::vector<int> fixed;
     for (int j = 0; j < np; ++j) {
@@ -477,9 +545,13 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   }
   info = 0.5 * (info + info.transpose());
   if (!info.allFinite()) return covariance_failure("the information matrix is not finite");
+  FindDecidedByPrior(info, free, names, start, is_log, p, &result);
   Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
   const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) {
+    return covariance_failure("the eigen-decomposition of the scaled information matrix failed");
+  }
   const double largest = eig.eigenvalues().maxCoeff();
   std::vector<bool> separable(np, true);
   bool rank_deficient = false;
@@ -498,17 +570,22 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       terms.emplace_back(v[i], names[free[i]]);
     }
     const std::string combination = FormatCombination(terms);
-    if (terms.size() == 1) {
-      // A positive parameter that the fit drove to zero: d/dz = p d/dp vanishes with p, so
-      // the direction is lost to the log parametrisation, not to the data, which put the
-      // parameter at its lower limit (Table 5's rig has no friction at all).
-      const auto it = std::find(names.begin(), names.end(), terms.front().second);
-      const int j = static_cast<int>(it - names.begin());
-      if (is_log[j] && p[j] < kAtZeroFraction * start[j].value) {
+    // Positive parameters that the fit drove to zero: d/dz = p d/dp vanishes with p, so the
+    // direction is lost to the log parametrisation, not to the data, which put them at their
+    // lower limit (Table 5's rig has no friction at all). Two of them at zero span a
+    // degenerate null space whose eigenvectors mix them: every member at zero is the test.
+    const bool all_at_zero = std::all_of(terms.begin(), terms.end(), [&](const auto& term) {
+      const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
+      return is_log[j] && p[j] < kAtZeroFraction * start[j].value;
+    });
+    if (all_at_zero) {
+      for (const auto& term : terms) {
+        const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
+        if (result.parameters[j].at_zero) continue;
         result.parameters[j].at_zero = true;
         result.at_zero.push_back(names[j]);
-        continue;
       }
+      continue;
     }
     result.not_separable.push_back(fmt::format("{} (the scaled combination {} is not seen)",
                                                members, combination));
