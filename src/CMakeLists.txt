@@ -11,7 +11,7 @@ ninatune_layer(controllers
   DEPS ninatune::models)
 
 ninatune_layer(simulation
-  SOURCES simulation/cvode_integrator.cc simulation/rk4_integrator.cc
+  SOURCES simulation/cvode_integrator.cc simulation/rk4_integrator.cc simulation/dormand_prince_integrator.cc
           simulation/closed_loop.cc simulation/simulator.cc simulation/open_loop_plant.cc
   DEPS ninatune::controllers)
 target_link_libraries(ninatune_simulation PRIVATE SUNDIALS::cvode)

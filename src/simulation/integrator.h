@@ -1,6 +1,7 @@
-// Integrators of an OdeSystem: CVODE (BDF, dense direct solver; cvode_integrator.h) and a
+// Integrators of an OdeSystem: CVODE (BDF, dense direct solver; cvode_integrator.h), a
 // fixed-step classical RK4 (rk4_integrator.h), the independent cross-check and the paper's
-// own integrator. Both advance the state to an output time and restart at a discontinuity.
+// own integrator, and Dormand-Prince 5(4) for the sampled plant (dormand_prince_integrator.h).
+// Each advances the state to an output time and restarts at a discontinuity.
 #pragma once
 
 #include <memory>
@@ -12,6 +13,15 @@
 namespace ninatune::simulation {
 
 enum class IntegratorKind { kCvode, kRk4 };
+
+// Sampled mode, with `kind` kCvode: how the plant is integrated between two samples.
+//   kAuto   Dormand-Prince 5(4) (dormand_prince_integrator.h) when the plant's Jacobian
+//           eigenvalues at the initial state let it take steps of a whole sample period
+//           (spectral radius x T_c within its stability region), else CVODE. The plant under
+//           a held torque is smooth over the period; CVODE would restart every sample.
+//   kCvode  CVODE, restarted at every sample.
+// The tolerances below apply to either.
+enum class SampledPlantIntegrator { kAuto, kCvode };
 
 struct IntegratorOptions {
   IntegratorKind kind = IntegratorKind::kCvode;
@@ -36,6 +46,7 @@ struct IntegratorOptions {
   // (BM_Section6Continuous_CVODE, tests/bench/section6_bench.cc).
   double max_step_growth = 1.5;
   double rk4_step = 2e-6;          // s
+  SampledPlantIntegrator sampled_plant = SampledPlantIntegrator::kAuto;
 };
 
 enum class IntegratorStatus { kOk, kSolverFailed, kRhsFailed, kRhsFatal, kTooMuchWork };

@@ -6,9 +6,11 @@
 #include <fmt/format.h>
 #include <limits>
 #include <random>
+#include <Eigen/Eigenvalues>
 
 #include "src/core/input_error.h"
 #include "src/simulation/closed_loop.h"
+#include "src/simulation/dormand_prince_integrator.h"
 
 namespace ninatune::simulation {
 namespace {
@@ -338,6 +340,42 @@ class Sensor {
   FlexibleJointState<double> previous_;
 };
 
+// Largest |lambda| T_c at which the sampled plant goes to Dormand-Prince 5(4): its stability
+// region reaches about 3.3 along the negative real axis and 3.3 along the imaginary one, so
+// within 3 a whole period is one stable step and the step is limited by accuracy alone.
+constexpr double kExplicitSpectralLimit = 3.0;
+
+// Spectral radius of the plant's Jacobian d x_dot / d x at `x` under the held torque
+// (central differences, step sqrt(eps) relative).
+double PlantSpectralRadius(HeldTorqueSystem& system, const double* x) {
+  const int n = system.size();
+  Eigen::MatrixXd jacobian(n, n);
+  std::vector<double> probe(x, x + n), plus(n), minus(n);
+  for (int j = 0; j < n; ++j) {
+    const double h = 1.5e-8 * std::max(1.0, std::abs(x[j]));
+    probe[j] = x[j] + h;
+    system.Derivative(0.0, probe.data(), plus.data());
+    probe[j] = x[j] - h;
+    system.Derivative(0.0, probe.data(), minus.data());
+    probe[j] = x[j];
+    for (int i = 0; i < n; ++i) jacobian(i, j) = (plus[i] - minus[i]) / (2.0 * h);
+  }
+  if (!jacobian.allFinite()) return std::numeric_limits<double>::infinity();
+  return jacobian.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// The plant integrator of the sampled loop (IntegratorOptions::sampled_plant).
+std::unique_ptr<Integrator> MakeSampledPlantIntegrator(HeldTorqueSystem& system,
+                                                       const SimulationOptions& options,
+                                                       const double* plant_x) {
+  const IntegratorOptions& o = options.integrator;
+  if (o.kind == IntegratorKind::kCvode && o.sampled_plant == SampledPlantIntegrator::kAuto &&
+      PlantSpectralRadius(system, plant_x) * options.sample_time <= kExplicitSpectralLimit) {
+    return std::make_unique<DormandPrinceIntegrator>(&system, o, 0.0, plant_x);
+  }
+  return MakeIntegrator(&system, o, 0.0, plant_x);
+}
+
 void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,
                 TraceRecorder* recorder, SimulationResult* result) {
   const Scenario& scenario = loop.scenario();
@@ -349,8 +387,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   std::vector<double> state(initial.begin() + plant_size, initial.end());
   std::vector<double> state_dot(state.size(), 0.0);
   HeldTorqueSystem system(loop, clock, options.wall_clock_budget);
-  std::unique_ptr<Integrator> integrator =
-      MakeIntegrator(&system, options.integrator, 0.0, plant_x.data());
+  std::unique_ptr<Integrator> integrator = MakeSampledPlantIntegrator(system, options, plant_x.data());
   const std::vector<double> breakpoints = loop.Breakpoints();
   std::size_t next_breakpoint = 0;
   Sensor sensor(scenario.noise, loop.num_joints(), period);

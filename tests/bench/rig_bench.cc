@@ -1,0 +1,92 @@
+// The rig's sampled loop against its continuous run (issue 13): the shipped rig gains
+// (configs/gains/rig_tuned.yaml, 1 kHz, 6 N m limit) on the 20 s Section 7.2 ramp-and-swing
+// with the 2 kg plant, the trace recorded at 1 ms as the tuner records it. One benchmark
+// runs the continuous loop and the sampled loop alternately (side by side, so the other
+// load on the machine disturbs both alike), takes the median of each and prints the ratio
+// sampled / continuous (target <= 0.5) with the integrator counters of both.
+//
+//   build/tests/ninatune_bench --benchmark_filter=Rig
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "src/io/gains_file.h"
+#include "src/io/plant_file.h"
+#include "src/io/scenario_file.h"
+#include "src/simulation/simulator.h"
+
+namespace {
+
+using namespace ninatune;
+
+struct Rig {
+  models::FlexiblePlant plant;
+  controllers::ControllerConfig controller;
+  simulation::Scenario scenario;
+};
+
+const Rig& Setup() {
+  static const Rig setup = [] {
+    const std::string root = NINATUNE_SOURCE_DIR;
+    const io::PlantFile plant = io::LoadPlantFile(root + "/configs/plants/rig_2kg.yaml");
+    return Rig{io::FlexiblePlantOrThrow(plant, "rig_2kg.yaml"),
+               io::LoadGainsFile(root + "/configs/gains/rig_tuned.yaml").controller,
+               io::LoadScenarioFile(root + "/configs/scenarios/section7_ramp_swing.yaml")};
+  }();
+  return setup;
+}
+
+simulation::SimulationOptions Continuous() { return {}; }
+
+simulation::SimulationOptions Sampled() {
+  simulation::SimulationOptions options;
+  options.mode = simulation::ControlMode::kSampled;
+  options.sample_time = *Setup().controller.sample_time;
+  return options;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void Report(benchmark::State& state, const std::string& prefix, const simulation::SimulationResult& r) {
+  state.counters[prefix + "steps"] = static_cast<double>(r.counters.steps);
+  state.counters[prefix + "rhs"] = static_cast<double>(r.counters.rhs_evaluations);
+  state.counters[prefix + "jacobians"] = static_cast<double>(r.counters.jacobian_evaluations);
+  state.counters[prefix + "err_fails"] = static_cast<double>(r.counters.error_test_failures);
+}
+
+// Alternates the two runs `kPairs` times per iteration; the iteration time is the sampled
+// median, the counters carry both medians and their ratio.
+void CompareSampledWithContinuous(benchmark::State& state, const simulation::SimulationOptions& sampled) {
+  constexpr int kPairs = 5;
+  const Rig& rig = Setup();
+  std::vector<double> continuous_s, sampled_s;
+  simulation::SimulationResult c, s;
+  for (auto _ : state) {
+    for (int i = 0; i < kPairs; ++i) {
+      c = simulation::Simulate(rig.plant, rig.controller, rig.scenario, Continuous());
+      continuous_s.push_back(c.wall_seconds);
+      s = simulation::Simulate(rig.plant, rig.controller, rig.scenario, sampled);
+      sampled_s.push_back(s.wall_seconds);
+    }
+    state.SetIterationTime(Median(sampled_s));
+  }
+  if (c.status != simulation::SimulationStatus::kOk || s.status != simulation::SimulationStatus::kOk) {
+    state.SkipWithError("a rig run did not finish");
+    return;
+  }
+  state.counters["continuous_ms"] = 1e3 * Median(continuous_s);
+  state.counters["sampled_ms"] = 1e3 * Median(sampled_s);
+  state.counters["ratio"] = Median(sampled_s) / Median(continuous_s);
+  Report(state, "c_", c);
+  Report(state, "s_", s);
+}
+
+void BM_RigSampledVsContinuous(benchmark::State& state) { CompareSampledWithContinuous(state, Sampled()); }
+BENCHMARK(BM_RigSampledVsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
