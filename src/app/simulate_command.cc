@@ -1,5 +1,6 @@
 // ninatune simulate --plant P.yaml --gains G.yaml --scenario S.yaml [--mode continuous|sampled]
-//                   [--sample-time T] [--integrator cvode|rk4] [--jacobian difference|analytic]
+//                   [--sample-time T] [--integrator cvode|rk4] [--sampled-integrator auto|cvode]
+//                   [--jacobian difference|analytic]
 //                   [--rk4-step H] [--rtol R] [--atol A] [--budget S] --out DIR
 //
 // Writes DIR/trace.csv and DIR/metrics.json and prints a metrics table. A simulation that
@@ -34,6 +35,7 @@ struct SimulateArguments {
   std::string mode = "continuous";
   std::string integrator = "cvode";
   std::string jacobian = "difference";
+  std::string sampled_integrator = "auto";
   double sample_time = 0.0;
   double rk4_step = 2e-6;
   double relative_tolerance = 1e-6;
@@ -71,6 +73,9 @@ int RunSimulate(const SimulateArguments& args) {
       args.integrator == "rk4" ? simulation::IntegratorKind::kRk4 : simulation::IntegratorKind::kCvode;
   options.integrator.rk4_step = args.rk4_step;
   options.integrator.analytic_jacobian = args.jacobian == "analytic";
+  options.integrator.sampled_plant = args.sampled_integrator == "cvode"
+                                         ? simulation::SampledPlantIntegrator::kCvode
+                                         : simulation::SampledPlantIntegrator::kAuto;
   options.integrator.relative_tolerance = args.relative_tolerance;
   options.integrator.absolute_tolerance = args.absolute_tolerance;
   options.wall_clock_budget = args.budget;
@@ -155,6 +160,12 @@ CommandRunner RegisterSimulate(CLI::App& app) {
   cmd->add_option("--jacobian", args->jacobian,
                   "CVODE Jacobian: difference (quotients) or analytic (autodiff)")
       ->check(CLI::IsMember({"difference", "analytic"}))
+      ->capture_default_str();
+  cmd->add_option("--sampled-integrator", args->sampled_integrator,
+                  "Sampled mode with cvode: the plant between samples by auto (Dormand-Prince "
+                  "5(4) when the plant's eigenvalues allow a period-long step, else CVODE) or "
+                  "cvode (restarted every sample)")
+      ->check(CLI::IsMember({"auto", "cvode"}))
       ->capture_default_str();
   cmd->add_option("--rk4-step", args->rk4_step, "RK4 step in s")
       ->check(FinitePositive())

@@ -3,9 +3,10 @@
 // with the 2 kg plant, the trace recorded at 1 ms as the tuner records it. One benchmark
 // runs the continuous loop and the sampled loop alternately (side by side, so the other
 // load on the machine disturbs both alike), takes the median of each and prints the ratio
-// sampled / continuous (target <= 0.5) with the integrator counters of both.
+// sampled / continuous (target <= 0.5) with the integrator counters of both; a second pair
+// runs the sampled plant on CVODE instead of Dormand-Prince 5(4).
 //
-//   build/tests/ninatune_bench --benchmark_filter=Rig
+//   build/tests/ninatune_bench --benchmark_filter='RigSampled'
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -88,5 +89,14 @@ void CompareSampledWithContinuous(benchmark::State& state, const simulation::Sim
 
 void BM_RigSampledVsContinuous(benchmark::State& state) { CompareSampledWithContinuous(state, Sampled()); }
 BENCHMARK(BM_RigSampledVsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The same pair with the sampled plant on CVODE, restarted every period (the integrator of
+// the sampled loop before Dormand-Prince; --sampled-integrator cvode).
+void BM_RigSampledCvodeVsContinuous(benchmark::State& state) {
+  simulation::SimulationOptions options = Sampled();
+  options.integrator.sampled_plant = simulation::SampledPlantIntegrator::kCvode;
+  CompareSampledWithContinuous(state, options);
+}
+BENCHMARK(BM_RigSampledCvodeVsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

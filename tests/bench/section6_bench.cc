@@ -1,6 +1,7 @@
 // Benchmarks of the Section 6 closed loop (two-link arm, Table 2 gains, the 10 s sinusoid):
 // CVODE continuous (difference-quotient Jacobian, the default, and the exact one), the paper's fixed-step RK4,
-// and the sampled controller at T_c = 0.1 ms. Run: build/tests/ninatune_bench
+// and the sampled controller at T_c = 0.1 ms (plant by Dormand-Prince, the default, and by
+// CVODE restarted every period). Run: build/tests/ninatune_bench
 // (README "Benchmarks"). Solver counters are reported beside the times.
 #include <benchmark/benchmark.h>
 
@@ -74,17 +75,26 @@ void BM_Section6Continuous_RK4(benchmark::State& state) {
   Run(state, options);
 }
 
-void BM_Section6Sampled_CVODE(benchmark::State& state) {
+void BM_Section6Sampled(benchmark::State& state) {
   simulation::SimulationOptions options;
   options.mode = simulation::ControlMode::kSampled;
   options.sample_time = 1e-4;
   Run(state, options);
 }
 
+void BM_Section6Sampled_CVODEPlant(benchmark::State& state) {
+  simulation::SimulationOptions options;
+  options.mode = simulation::ControlMode::kSampled;
+  options.sample_time = 1e-4;
+  options.integrator.sampled_plant = simulation::SampledPlantIntegrator::kCvode;
+  Run(state, options);
+}
+
 BENCHMARK(BM_Section6Continuous_CVODE)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Continuous_CVODE_AnalyticJacobian)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Continuous_RK4)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK(BM_Section6Sampled_CVODE)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Section6Sampled)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Section6Sampled_CVODEPlant)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
 
