@@ -36,8 +36,10 @@ class MpiEvaluator final : public BatchEvaluator {
                                         const std::function<void(long)>& on_job_done,
                                         const std::atomic<bool>* cancel) override {
     const long n = static_cast<long>(jobs.size());
+    // Every rank computes the same assignment: the estimates come from gathered outcomes.
+    const std::vector<std::vector<long>> assigned = AssignLongestFirst(costs_, jobs, size_);
     std::vector<EvaluationJob> mine;
-    for (long i = rank_; i < n; i += size_) mine.push_back(jobs[i]);
+    for (long i : assigned[static_cast<std::size_t>(rank_)]) mine.push_back(jobs[i]);
 
     // This rank's share: [error flag][error text][outcomes...].
     std::vector<std::uint8_t> bytes;
@@ -87,8 +89,9 @@ class MpiEvaluator final : public BatchEvaluator {
         if (error) std::rethrow_exception(error);  // this rank's own, with its type
         throw std::runtime_error("rank " + std::to_string(r) + ": " + DecodeText(all, &at));
       }
-      for (long i = r; i < n; i += size_) outcomes[i] = DecodeOutcome(all, &at);
+      for (long i : assigned[static_cast<std::size_t>(r)]) outcomes[i] = DecodeOutcome(all, &at);
     }
+    costs_.Record(jobs, outcomes);
     return outcomes;
   }
 
@@ -103,6 +106,7 @@ class MpiEvaluator final : public BatchEvaluator {
 
  private:
   std::unique_ptr<BatchEvaluator> local_;
+  JobCostModel costs_;
   int rank_ = 0;
   int size_ = 1;
 };
