@@ -13,7 +13,6 @@
 
 #include <atomic>
 #include <functional>
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -48,34 +47,8 @@ class BatchEvaluator {
   virtual int processes() const { return 1; }
 };
 
-// Longest-first order of a batch's jobs: each job's cost is estimated by the wall time its
-// scenario took in the last batch that ran it (ScenarioOutcome::wall_seconds), a scenario not
-// seen yet by the largest estimate known (all alike without any). The order only decides where and
-// when a job runs, never its outcome, which stays at its job index: results are the same
-// bytes for any order. Executors that split a batch between processes record the gathered
-// outcomes, so every process holds the same estimates and computes the same assignment.
-// Not thread-safe: one per executor, used from its calling thread.
-class JobCostModel {
- public:
-  std::vector<double> Estimates(const std::vector<EvaluationJob>& jobs) const;
-  // Job indices, most expensive first (ties: lower index first).
-  std::vector<long> LongestFirst(const std::vector<EvaluationJob>& jobs) const;
-  // Learns from a finished batch (cancelled jobs are skipped).
-  void Record(const std::vector<EvaluationJob>& jobs, const std::vector<ScenarioOutcome>& outcomes);
-
- private:
-  std::map<const TuningScenario*, double> seconds_;
-};
-
-// Longest-processing-time assignment of the jobs to `workers`: in LongestFirst order, each
-// job goes to the worker with the least estimated work so far (ties: the lowest worker).
-// Returns the job indices of each worker, each list in the order it was filled.
-std::vector<std::vector<long>> AssignLongestFirst(const JobCostModel& model,
-                                                  const std::vector<EvaluationJob>& jobs,
-                                                  int workers);
-
-// OpenMP over the jobs, longest first (JobCostModel), dynamic schedule, one job at a time.
-// `threads` <= 0: OpenMP's default. Thread safety: one Evaluate at a time per object.
+// OpenMP over the jobs (dynamic schedule, one job at a time). `threads` <= 0: OpenMP's
+// default. Thread safety: one Evaluate at a time per object.
 std::unique_ptr<BatchEvaluator> MakeOpenMpEvaluator(int threads);
 
 }  // namespace ninatune::tuners

@@ -2,11 +2,11 @@
 //
 // Model: every rank runs the same command on the same inputs, so every rank runs the same
 // deterministic search (NLopt is cheap next to one simulation); only the batches are split.
-// In each BatchEvaluator::Evaluate the jobs are dealt to the ranks longest first, each to the
-// rank with the least estimated work (AssignLongestFirst: estimates from the wall times of
-// the previous batches, which every rank has received, so every rank computes the same
-// split; each rank may use OpenMP threads over its share), and every rank gets every outcome
-// back (MPI_Allgatherv of the bit-exact encoding, tuners/outcome_codec.h), placed by job index. The search therefore sees
+// In each BatchEvaluator::Evaluate the ranks take the batch's jobs dynamically from a shared
+// counter on rank 0 (MPI one-sided fetch-and-add; as many at a time as a rank has OpenMP
+// threads), so a rank that drew cheap candidates takes more of them; every rank gets every
+// outcome back (MPI_Allgatherv of the job index and the bit-exact encoding,
+// tuners/outcome_codec.h), placed by job index. The search therefore sees
 // the same numbers in the same order as a single process and takes the same decisions; the
 // few decisions that depend on local state (wall time, a stop signal) go through Agree (rank
 // 0's value is broadcast). Rank 0 alone prints progress and writes files (the checkpoint is

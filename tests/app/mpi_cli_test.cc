@@ -94,6 +94,14 @@ TEST(MpiTuneTest, TwoRanksWriteTheSameGainsAndHistoryAsOneProcess) {
   EXPECT_EQ(ReadAll(two), ReadAll(one));
   EXPECT_EQ(WithoutWallTimes(ReadAll(two + ".history.jsonl")),
             WithoutWallTimes(ReadAll(one + ".history.jsonl")));
+  // Two threads per rank: each rank takes two jobs at a time from the shared counter.
+  const std::string four = (dir / "four.yaml").string();
+  const CliResult wide = RunCommand(Mpirun(2) + NINATUNE_BINARY + " tune --problem " + problem +
+                                    " --out " + four + " --threads 2 --quiet");
+  ASSERT_EQ(wide.exit_code, 0) << wide.output;
+  EXPECT_EQ(ReadAll(four), ReadAll(one));
+  EXPECT_EQ(WithoutWallTimes(ReadAll(four + ".history.jsonl")),
+            WithoutWallTimes(ReadAll(one + ".history.jsonl")));
 }
 
 

@@ -1,11 +1,14 @@
 // Benchmarks of the Section 6 closed loop (two-link arm, Table 2 gains, the 10 s sinusoid):
 // CVODE continuous (difference-quotient Jacobian, the default, and the exact one), the paper's fixed-step RK4,
 // and the sampled controller at T_c = 0.1 ms (plant by Dormand-Prince, the default, and by
-// CVODE restarted every period). Run: build/tests/ninatune_bench
+// CVODE restarted every period), and CVODE against RK4 side by side with their ratio
+// (BM_Section6CvodeVsRk4). Run: build/tests/ninatune_bench
 // (README "Benchmarks"). Solver counters are reported beside the times.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "src/io/gains_file.h"
 #include "src/io/plant_file.h"
@@ -90,10 +93,43 @@ void BM_Section6Sampled_CVODEPlant(benchmark::State& state) {
   Run(state, options);
 }
 
+// CVODE and RK4 side by side on the same run (one RK4 run between CVODE runs, so the load of
+// the machine weighs on both alike): the iteration time is CVODE's median, `ratio` is RK4's
+// time over CVODE's.
+void BM_Section6CvodeVsRk4(benchmark::State& state) {
+  const Section6& s = Setup();
+  simulation::SimulationOptions cvode;
+  simulation::SimulationOptions rk4;
+  rk4.integrator.kind = simulation::IntegratorKind::kRk4;
+  rk4.integrator.rk4_step = kSection6Rk4Step;
+  std::vector<double> cvode_s, rk4_s;
+  bool ok = true;
+  for (auto _ : state) {
+    for (int i = 0; i < 3; ++i) {
+      const simulation::SimulationResult a = simulation::Simulate(s.plant, s.controller, s.scenario, cvode);
+      const simulation::SimulationResult b = simulation::Simulate(s.plant, s.controller, s.scenario, rk4);
+      ok = ok && a.status == simulation::SimulationStatus::kOk && b.status == simulation::SimulationStatus::kOk;
+      cvode_s.push_back(a.wall_seconds);
+      rk4_s.push_back(b.wall_seconds);
+    }
+    std::sort(cvode_s.begin(), cvode_s.end());
+    std::sort(rk4_s.begin(), rk4_s.end());
+    state.SetIterationTime(cvode_s[1]);
+  }
+  if (!ok) {
+    state.SkipWithError("a Section 6 run did not finish");
+    return;
+  }
+  state.counters["cvode_ms"] = 1e3 * cvode_s[1];
+  state.counters["rk4_ms"] = 1e3 * rk4_s[1];
+  state.counters["ratio"] = rk4_s[1] / cvode_s[1];
+}
+
 BENCHMARK(BM_Section6Continuous_CVODE)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Continuous_CVODE_AnalyticJacobian)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Continuous_RK4)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Sampled)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Section6CvodeVsRk4)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Section6Sampled_CVODEPlant)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -39,7 +39,7 @@ TuneFigures RunTune(const std::string& problem, int threads, int max_evals,
   const auto dir = std::filesystem::temp_directory_path() / "ninatune_tuner_bench";
   std::filesystem::create_directories(dir);
   std::string command = launcher + Binary() + " tune --quiet --problem " + std::string(NINATUNE_SOURCE_DIR) +
-                        "/" + problem + " --threads " + std::to_string(threads) + " --out " +
+                        "/" + problem + " --threads " + std::to_string(threads) + " --force --out " +
                         (dir / "gains.yaml").string();
   if (max_evals > 0) command += " --max-evals " + std::to_string(max_evals);
   TuneFigures f;
