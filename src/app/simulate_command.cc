@@ -1,12 +1,13 @@
 // ninatune simulate --plant P.yaml --gains G.yaml --scenario S.yaml [--mode continuous|sampled]
-//                   [--sample-time T] [--integrator cvode|rk4] [--jacobian difference|analytic]
-//                   [--rk4-step H] [--rtol R] [--atol A] [--max-steps N] [--budget S] --out DIR
+//                   [--sample-time T] [--integrator cvode|rk4] [--sampled-integrator auto|cvode]
+//                   [--jacobian difference|analytic] [--rk4-step H] [--rtol R] [--atol A]
+//                   [--max-steps N] [--budget S] --out DIR
 //
 // Work is bounded before it starts: RK4 steps (duration / --rk4-step) and controller updates
-// (duration / T_c) within NINATUNE_MAX_STEPS; CVODE takes at most --max-steps steps in the
-// whole run (default 2,000,000, itself at most NINATUNE_MAX_STEPS), and a sampled run, which
-// restarts CVODE at every sample, is refused when it has more samples than that. A run that
-// reaches --max-steps ends as solver_failed, its message naming the flag (exit 1).
+// (duration / T_c) within NINATUNE_MAX_STEPS; the plant integrator takes at most --max-steps
+// steps in the whole run (default 2,000,000, itself at most NINATUNE_MAX_STEPS), and a sampled
+// run, which restarts it at every sample, is refused when it has more samples than that. A run
+// that reaches --max-steps ends as solver_failed, its message naming the flag (exit 1).
 //
 // Writes DIR/trace.csv and DIR/metrics.json and prints a metrics table. A simulation that
 // ends early (diverged, solver_failed, non_finite, budget_exceeded) still writes both files,
@@ -40,6 +41,7 @@ struct SimulateArguments {
   std::string mode = "continuous";
   std::string integrator = "cvode";
   std::string jacobian = "difference";
+  std::string sampled_integrator = "auto";
   double sample_time = 0.0;
   double rk4_step = 2e-6;
   double relative_tolerance = 1e-6;
@@ -104,6 +106,9 @@ int RunSimulate(const SimulateArguments& args) {
       args.integrator == "rk4" ? simulation::IntegratorKind::kRk4 : simulation::IntegratorKind::kCvode;
   options.integrator.rk4_step = args.rk4_step;
   options.integrator.analytic_jacobian = args.jacobian == "analytic";
+  options.integrator.sampled_plant = args.sampled_integrator == "cvode"
+                                         ? simulation::SampledPlantIntegrator::kCvode
+                                         : simulation::SampledPlantIntegrator::kAuto;
   options.integrator.relative_tolerance = args.relative_tolerance;
   options.integrator.absolute_tolerance = args.absolute_tolerance;
   options.integrator.max_steps = args.max_steps;
@@ -196,6 +201,12 @@ CommandRunner RegisterSimulate(CLI::App& app) {
   cmd->add_option("--jacobian", args->jacobian,
                   "CVODE Jacobian: difference (quotients) or analytic (autodiff)")
       ->check(CLI::IsMember({"difference", "analytic"}))
+      ->capture_default_str();
+  cmd->add_option("--sampled-integrator", args->sampled_integrator,
+                  "Sampled mode with cvode: the plant between samples by auto (Dormand-Prince "
+                  "5(4) when the plant's eigenvalues allow a period-long step, else CVODE) or "
+                  "cvode (restarted every sample)")
+      ->check(CLI::IsMember({"auto", "cvode"}))
       ->capture_default_str();
   cmd->add_option("--rk4-step", args->rk4_step, "RK4 step in s")
       ->check(FinitePositive())
