@@ -18,6 +18,7 @@
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
+#include "tuners/cma_es.h"
 #include "tuners/stability_block.h"
 #include "tuners/tuning_history.h"
 #include "tuners/split_mix64.h"
@@ -53,6 +54,14 @@ std::vector<std::vector<double>> LatinHypercube(int count, const std::vector<dou
   }
   return points;
 }
+
+}  // namespace
+
+double PenalisedCost(double cost, bool feasible, double violation, double failure_penalty) {
+  return feasible ? cost : cost + failure_penalty * (1.0 + std::max(0.0, violation));
+}
+
+namespace {
 
 double MaxViolation(const std::vector<double>& constraints) {
   double v = -std::numeric_limits<double>::infinity();
@@ -154,7 +163,7 @@ class Search {
       if (problem_.search.lhs_points > 0) {
         EvaluateBatch(LatinHypercube(problem_.search.lhs_points, lower_, upper_, seed_), "lhs");
       }
-      if (problem_.search.global_algorithm == "isres" && problem_.search.global_evals > 0) {
+      if (problem_.search.global_algorithm != "none" && problem_.search.global_evals > 0) {
         GlobalStage();
       }
       if (problem_.search.local_algorithm != "none" && problem_.search.local_evals > 0) {
@@ -376,6 +385,7 @@ class Search {
     const char* stage;
     std::vector<double> last_x;
     double last_cost = 0.0;
+    bool last_feasible = false;
     std::vector<double> last_constraints;
     std::exception_ptr error;
     bool budget_spent = false;
@@ -391,6 +401,7 @@ class Search {
       const PointRecord& p = cb->search->points_[it->second];
       cb->last_x = point;
       cb->last_cost = p.cost;
+      cb->last_feasible = p.feasible;
       cb->last_constraints = p.constraints;
       return true;
     }
@@ -398,6 +409,7 @@ class Search {
       cb->search->EvaluateBatch({point}, cb->stage);
       cb->last_x = point;
       cb->last_cost = cb->search->points_.back().cost;
+      cb->last_feasible = cb->search->points_.back().feasible;
       cb->last_constraints = cb->search->last_constraints_;
       return true;
     } catch (const BudgetSpent&) {
@@ -418,6 +430,14 @@ class Search {
     return cb->last_cost;
   }
 
+  static double PenalisedObjective(unsigned n, const double* x, double* grad, void* data) {
+    (void)grad;
+    auto* cb = static_cast<Callback*>(data);
+    if (!EvaluateInto(cb, x, n)) return HUGE_VAL;
+    return PenalisedCost(cb->last_cost, cb->last_feasible, MaxViolation(cb->last_constraints),
+                         cb->search->problem_.objective.failure_penalty);
+  }
+
   static void Constraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
                           void* data) {
     (void)grad;
@@ -429,15 +449,21 @@ class Search {
     for (unsigned i = 0; i < m; ++i) result[i] = cb->last_constraints[i];
   }
 
-  void RunOptimizer(nlopt::opt* opt, std::vector<double> x, const char* stage) {
-    Callback cb{this, opt, stage, {}, 0.0, {}, nullptr, false, false};
-    const unsigned n = static_cast<unsigned>(x.size());
+  enum class ConstraintHandling { kNative, kPenalty };
+
+  void RunOptimizer(nlopt::opt* opt, std::vector<double> x, const std::string& stage,
+                    ConstraintHandling handling) {
+    Callback cb{this, opt, stage.c_str(), {}, 0.0, false, {}, nullptr, false, false};
     opt->set_lower_bounds(lower_);
     opt->set_upper_bounds(upper_);
-    opt->set_min_objective(&Search::Objective, &cb);
-    const std::size_t m = problem_.scenarios.empty() ? 0 : 2 * problem_.start_gains.controller.load.size();
-    opt->add_inequality_mconstraint(&Search::Constraints, &cb, std::vector<double>(m, 0.0));
-    (void)n;
+    if (handling == ConstraintHandling::kPenalty) {
+      opt->set_min_objective(&Search::PenalisedObjective, &cb);
+    } else {
+      opt->set_min_objective(&Search::Objective, &cb);
+      const std::size_t m =
+          problem_.scenarios.empty() ? 0 : 2 * problem_.start_gains.controller.load.size();
+      opt->add_inequality_mconstraint(&Search::Constraints, &cb, std::vector<double>(m, 0.0));
+    }
     double f = 0.0;
     std::string outcome;
     try {
@@ -451,22 +477,65 @@ class Search {
       // the result, so nothing is lost.
       outcome = "failure";
     }
-    optimizer_stops_.push_back(std::string(stage) + ": " + outcome);
+    optimizer_stops_.push_back(stage + ": " + outcome);
     if (cb.error) std::rethrow_exception(cb.error);
     if (cb.interrupted) throw Interrupted{};
     if (cb.budget_spent) throw BudgetSpent{};
   }
 
+  // CMA-ES from the best point so far (or the box's centre), in the unit cube of the log10 box, one generation per
+  // batch (its points run in parallel), ranked by the penalised cost.
+  void CmaesStage() {
+    const std::size_t n = lower_.size();
+    std::vector<PointRecord> now = points_;
+    const std::vector<double>& from = std::min_element(now.begin(), now.end(), BetterPoint)->x;
+    std::vector<double> mean(n);
+    const bool centre = problem_.search.global_from == "centre";
+    for (std::size_t i = 0; i < n; ++i) {
+      mean[i] = centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]);
+    }
+    CmaEs cma(mean, problem_.search.global_sigma, problem_.search.global_population, seed_);
+    const int last = static_cast<int>(points_.size()) + problem_.search.global_evals;
+    while (static_cast<int>(points_.size()) < last) {
+      std::vector<std::vector<double>> xs = cma.Ask();
+      if (static_cast<int>(points_.size() + xs.size()) > last) break;  // no partial generation
+      for (std::vector<double>& u : xs) {
+        for (std::size_t i = 0; i < n; ++i) u[i] = lower_[i] + u[i] * (upper_[i] - lower_[i]);
+      }
+      const std::vector<PointRecord> got = EvaluateBatch(xs, "cmaes");
+      if (got.size() < xs.size()) throw BudgetSpent{};
+      std::vector<double> fitness;
+      for (const PointRecord& p : got) {
+        fitness.push_back(PenalisedCost(p.cost, p.feasible, p.violation,
+                                        problem_.objective.failure_penalty));
+      }
+      cma.Tell(fitness);
+    }
+    optimizer_stops_.push_back("cmaes: maxeval_reached");
+  }
+
+  // ISRES handles the constraints itself (stochastic ranking); CRS2-LM and ESCH know bounds
+  // only and search the penalised cost.
   void GlobalStage() {
+    if (problem_.search.global_algorithm == "cmaes") {
+      CmaesStage();
+      return;
+    }
     const unsigned n = static_cast<unsigned>(lower_.size());
+    const std::string& algorithm = problem_.search.global_algorithm;
     nlopt::srand(static_cast<unsigned long>(seed_));
-    nlopt::opt opt(nlopt::GN_ISRES, n);
+    nlopt::opt opt(algorithm == "isres"     ? nlopt::GN_ISRES
+                   : algorithm == "crs2_lm" ? nlopt::GN_CRS2_LM
+                                            : nlopt::GN_ESCH,
+                   n);
     opt.set_maxeval(problem_.search.global_evals);
     if (problem_.search.global_population > 0) {
       opt.set_population(static_cast<unsigned>(problem_.search.global_population));
     }
     const PointRecord* best = BestFeasible();
-    RunOptimizer(&opt, best ? best->x : points_.front().x, "isres");
+    RunOptimizer(&opt, best ? best->x : points_.front().x, algorithm,
+                 algorithm == "isres" ? ConstraintHandling::kNative
+                                      : ConstraintHandling::kPenalty);
   }
 
   void LocalStages() {
@@ -477,28 +546,44 @@ class Search {
       if (static_cast<int>(starts.size()) >= problem_.search.local_starts) break;
       if (std::find(starts.begin(), starts.end(), p.x) == starts.end()) starts.push_back(p.x);
     }
+    double step = problem_.search.local_step;
+    for (const std::vector<double>& x0 : starts) LocalRun(x0, step);
+    // Restarts from the best point so far, each with half the previous initial step: a
+    // local method that converged (or stalled) looks again closer in.
+    for (int k = 0; k < problem_.search.local_restarts; ++k) {
+      step *= 0.5;
+      std::vector<PointRecord> now = points_;
+      LocalRun(std::min_element(now.begin(), now.end(), BetterPoint)->x, step);
+    }
+  }
+
+  void LocalRun(const std::vector<double>& x0, double step_fraction) {
     const unsigned n = static_cast<unsigned>(lower_.size());
     std::vector<double> step(n);
-    for (unsigned i = 0; i < n; ++i) step[i] = 0.1 * (upper_[i] - lower_[i]);
-    for (const std::vector<double>& x0 : starts) {
-      const std::string& algorithm = problem_.search.local_algorithm;
-      if (algorithm == "cobyla") {
-        nlopt::opt opt(nlopt::LN_COBYLA, n);
-        opt.set_maxeval(problem_.search.local_evals);
-        opt.set_initial_step(step);
-        opt.set_xtol_abs(1e-4);
-        RunOptimizer(&opt, x0, "cobyla");
-      } else {
-        nlopt::opt opt(nlopt::AUGLAG, n);
-        nlopt::opt local(algorithm == "bobyqa" ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, n);
-        local.set_xtol_abs(1e-4);
-        local.set_initial_step(step);
-        local.set_maxeval(problem_.search.local_evals);
-        opt.set_local_optimizer(local);
-        opt.set_maxeval(problem_.search.local_evals);
-        RunOptimizer(&opt, x0, algorithm == "bobyqa" ? "auglag_bobyqa" : "auglag_sbplx");
-      }
+    for (unsigned i = 0; i < n; ++i) step[i] = step_fraction * (upper_[i] - lower_[i]);
+    const std::string& algorithm = problem_.search.local_algorithm;
+    const nlopt::algorithm local_id = algorithm == "cobyla"   ? nlopt::LN_COBYLA
+                                      : algorithm == "bobyqa" ? nlopt::LN_BOBYQA
+                                      : algorithm == "sbplx"  ? nlopt::LN_SBPLX
+                                                              : nlopt::LN_NELDERMEAD;
+    if (problem_.search.local_constraints == "penalty" || algorithm == "cobyla") {
+      nlopt::opt opt(local_id, n);
+      opt.set_maxeval(problem_.search.local_evals);
+      opt.set_initial_step(step);
+      opt.set_xtol_abs(1e-4);
+      const bool penalty = problem_.search.local_constraints == "penalty";
+      RunOptimizer(&opt, x0, penalty ? algorithm + "_penalty" : algorithm,
+                   penalty ? ConstraintHandling::kPenalty : ConstraintHandling::kNative);
+      return;
     }
+    nlopt::opt opt(nlopt::AUGLAG, n);
+    nlopt::opt local(local_id, n);
+    local.set_xtol_abs(1e-4);
+    local.set_initial_step(step);
+    local.set_maxeval(problem_.search.local_evals);
+    opt.set_local_optimizer(local);
+    opt.set_maxeval(problem_.search.local_evals);
+    RunOptimizer(&opt, x0, "auglag_" + algorithm, ConstraintHandling::kNative);
   }
 
   const TuningProblem& problem_;
@@ -554,78 +639,6 @@ CandidateEvaluation EvaluateController(const TuningProblem& problem,
   std::vector<EvaluationJob> jobs;
   for (const TuningScenario& s : problem.scenarios) jobs.push_back({&controller, &s});
   return Aggregate(problem, controller, evaluator.Evaluate(problem, jobs));
-}
-
-std::string StabilityYaml(const controllers::ControllerConfig& controller,
-                          const CandidateEvaluation& evaluation, double required_margin) {
-  std::string out = fmt::format("theorem: 2\nrequired_relative_margin: {}\nholds: {}\nsubsystems:\n",
-                                io::FormatDouble(required_margin),
-                                evaluation.feasible ? "true" : "false");
-  out.insert(out.find("subsystems:\n"), StabilityBindingYaml(controller));
-  const std::vector<std::string> names = SubsystemNames(controller);
-  const auto num = [](double v) {
-    return std::isfinite(v) ? io::FormatDouble(v) : std::string(v > 0 ? ".inf" : "-.inf");
-  };
-  for (std::size_t k = 0; k < names.size() && k < evaluation.theorem2.size(); ++k) {
-    const Theorem2Check& c = evaluation.theorem2[k];
-    out += fmt::format(
-        "  - {{name: {}, K: {}, K_min: {}, margin: {}, W_s: {}, F_s: {}, xi_bound: {}, holds: {}}}\n",
-        names[k], num(c.k), num(c.k_min), num(c.margin), num(c.bounds.alternating),
-        num(c.bounds.steady), num(c.ultimate_xi_bound), c.holds ? "true" : "false");
-  }
-  return out;
-}
-
-std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
-                           const std::string& toolkit_version) {
-  // Typed numerical outcomes with counts: failed simulations by kind, NLopt stops by kind.
-  std::string failures = "{";
-  for (std::size_t k = 1; k < result.failures.size(); ++k) {
-    failures += fmt::format("{}{}: {}", k == 1 ? "" : ", ",
-                            simulation::StatusName(static_cast<simulation::SimulationStatus>(k)),
-                            result.failures[k]);
-  }
-  failures += "}";
-  std::string stops = "{";
-  for (const auto& [name, count] : CountOptimizerStops(result.optimizer_stops)) {
-    stops += fmt::format("{}{}: {}", stops.size() == 1 ? "" : ", ", name, count);
-  }
-  stops += "}";
-  return fmt::format(
-      "tool: ninatune tune\n"
-      "toolkit_version: {}\n"
-      "problem: {}\n"
-      "problem_hash: {}\n"
-      "plant: {}\n"
-      "plant_hash: {}\n"
-      "start_gains: {}\n"
-      "seed: {}\n"
-      "evaluations: {}\n"
-      "best_evaluation: {}\n"
-      "stop_reason: {}\n"
-      "objective: {}\n"
-      "start_objective: {}\n"
-      "status: {}\n"
-      "simulations: {}\n"
-      "simulation_failures: {}\n"
-      "optimizer_stops: {}\n",
-      io::QuoteYamlString(toolkit_version), io::QuoteYamlString(problem.source),
-      io::QuoteYamlString(result.problem_hash), io::QuoteYamlString(problem.plant_path),
-      io::QuoteYamlString(HashText(problem.plant_text)),
-      io::QuoteYamlString(problem.start_gains_path), result.seed, result.evaluations,
-      result.best_index, result.stop_reason, io::FormatDouble(result.best_evaluation.cost),
-      io::FormatDouble(result.start_evaluation.cost),
-      result.status == TuneStatus::kSuccess ? "success" : "infeasible", result.simulations,
-      failures, stops);
-}
-
-std::map<std::string, int> CountOptimizerStops(const std::vector<std::string>& stops) {
-  std::map<std::string, int> counts;
-  for (const std::string& s : stops) {
-    const std::size_t colon = s.find(": ");
-    ++counts[colon == std::string::npos ? s : s.substr(colon + 2)];
-  }
-  return counts;
 }
 
 }  // namespace ninatune::tuners

@@ -5,11 +5,16 @@
 //   1. the start gains (the "before" of the report);
 //   2. search.lhs_points Latin-hypercube points (seeded; evaluated as one batch, so all
 //      (point, scenario) pairs run in parallel);
-//   3. global: NLopt ISRES (stochastic ranking handles the inequality constraints), seeded
-//      with nlopt::srand(seed), search.global_evals evaluations;
+//   3. global, search.global_evals evaluations: CMA-ES (cma_es.h) from the best point so
+//      far, one generation per batch, ranked by PenalisedCost; or NLopt ISRES (stochastic
+//      ranking handles the inequality constraints); or NLopt CRS2-LM / ESCH on the penalised
+//      cost. The stochastic ones are seeded from the seed (nlopt::srand for NLopt's);
 //   4. local, from the search.local_starts best distinct points so far (feasible first, then
-//      least violation, then cost): COBYLA with the constraints, or BOBYQA / SBPLX under
-//      NLopt's AUGLAG (augmented Lagrangian for the constraints), search.local_evals each.
+//      least violation, then cost): COBYLA with the constraints, or BOBYQA / SBPLX /
+//      Nelder-Mead under NLopt's AUGLAG (augmented Lagrangian for the constraints), or any of
+//      them on the penalised cost (`constraints: penalty`), search.local_evals each, the
+//      initial step search.local_step of each log10 range; then search.local_restarts more
+//      runs from the best point so far, the step halved each time.
 // The result is the best FEASIBLE point evaluated (lowest cost, earliest on ties), whatever
 // NLopt returns. It is then simulated again and Theorem 2 re-checked; a result that fails the
 // re-check, or a run without any feasible point, has status kInfeasible, never kSuccess.
@@ -93,6 +98,12 @@ struct TuneResult {
   double wall_seconds = 0.0;
   std::string problem_hash;
 };
+
+// The single number the bound-only NLopt stages (CRS2-LM, ESCH, a local stage with
+// `constraints: penalty`) minimise: the cost when feasible, else cost + failure_penalty
+// (1 + max(0, worst constraint)), so every infeasible point ranks below every feasible one
+// and a smaller violation ranks better.
+double PenalisedCost(double cost, bool feasible, double violation, double failure_penalty);
 
 // "load_1.K", or "load_1+load_2.B" for tied gains.
 std::vector<std::string> DecisionLabels(const TuningProblem& problem);

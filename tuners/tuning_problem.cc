@@ -70,18 +70,35 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   s->wall_time = node.GetDoubleOr("wall_time", 0.0, NumberRule::NonNegative());
   if (node.Has("lhs_points")) s->lhs_points = node.Get("lhs_points").AsInt(0);
   if (const auto g = node.Find("global")) {
-    g->ExpectKeys({"algorithm", "evals", "population"});
-    if (g->Has("algorithm")) s->global_algorithm = g->Get("algorithm").AsChoice({"isres", "none"});
+    g->ExpectKeys({"algorithm", "evals", "population", "sigma", "from"});
+    if (g->Has("from")) s->global_from = g->Get("from").AsChoice({"best", "centre"});
+    if (g->Has("algorithm")) {
+      s->global_algorithm =
+          g->Get("algorithm").AsChoice({"isres", "cmaes", "crs2_lm", "esch", "none"});
+    }
+    if (g->Has("sigma")) {
+      s->global_sigma = g->Get("sigma").AsDouble(NumberRule::Positive());
+      if (s->global_sigma > 1.0) g->Get("sigma").Fail("expected a fraction of the range in (0, 1]");
+    }
     if (g->Has("evals")) s->global_evals = g->Get("evals").AsInt(0);
     if (g->Has("population")) s->global_population = g->Get("population").AsInt(0);
   }
   if (const auto l = node.Find("local")) {
-    l->ExpectKeys({"algorithm", "evals", "starts"});
+    l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step"});
     if (l->Has("algorithm")) {
-      s->local_algorithm = l->Get("algorithm").AsChoice({"cobyla", "bobyqa", "sbplx", "none"});
+      s->local_algorithm = l->Get("algorithm").AsChoice(
+          {"cobyla", "bobyqa", "sbplx", "neldermead", "none"});
     }
     if (l->Has("evals")) s->local_evals = l->Get("evals").AsInt(0);
     if (l->Has("starts")) s->local_starts = l->Get("starts").AsInt(0);
+    if (l->Has("constraints")) {
+      s->local_constraints = l->Get("constraints").AsChoice({"native", "penalty"});
+    }
+    if (l->Has("restarts")) s->local_restarts = l->Get("restarts").AsInt(0);
+    if (l->Has("step")) {
+      s->local_step = l->Get("step").AsDouble(NumberRule::Positive());
+      if (s->local_step > 1.0) l->Get("step").Fail("expected a fraction of the range in (0, 1]");
+    }
   }
 }
 

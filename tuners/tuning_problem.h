@@ -41,8 +41,10 @@
 //       max_evals: 200                       # total budget (binding budget: deterministic)
 //       wall_time: 0                         # s, 0 = none (a safety stop: see tuner.h)
 //       lhs_points: 8                        # seeded Latin-hypercube points
-//       global: {algorithm: isres, evals: 80, population: 0}   # isres | none
-//       local: {algorithm: cobyla, evals: 40, starts: 2}       # cobyla | bobyqa | sbplx
+//       global: {algorithm: isres, evals: 80, population: 0,   # isres | cmaes | crs2_lm |
+//                sigma: 0.2, from: best}                       # esch | none; best | centre
+//       local: {algorithm: cobyla, evals: 40, starts: 2,       # cobyla | bobyqa | sbplx |
+//               constraints: native, restarts: 0, step: 0.1}   # neldermead | none
 //     simulation: {rtol: 1e-6, atol: 1e-8, budget: 60}        # budget: s per simulation
 //
 // Paths are relative to the problem file. Unknown keys, unknown gain or subsystem names, a
@@ -104,12 +106,23 @@ struct SearchSpec {
   int max_evals = 200;
   double wall_time = 0.0;  // s, 0 = none
   int lhs_points = 8;
-  std::string global_algorithm = "isres";  // isres | none
+  std::string global_algorithm = "isres";  // isres | cmaes | crs2_lm | esch | none
   int global_evals = 80;
-  int global_population = 0;  // 0 = NLopt's default
-  std::string local_algorithm = "cobyla";  // cobyla | bobyqa | sbplx
+  int global_population = 0;  // 0 = the algorithm's default
+  double global_sigma = 0.2;  // cmaes: initial step, as a fraction of each log10 range
+  // cmaes: where its mean starts: "best" (the best point so far) or "centre" (of the box).
+  std::string global_from = "best";
+  std::string local_algorithm = "cobyla";  // cobyla | bobyqa | sbplx | neldermead | none
   int local_evals = 40;
   int local_starts = 2;
+  // How the local stage meets the Theorem-2 constraints: "native" (COBYLA's own; BOBYQA,
+  // SBPLX and Nelder-Mead under NLopt's AUGLAG) or "penalty" (any of them on the penalised
+  // cost of PenalisedCost, bound constraints only).
+  std::string local_constraints = "native";
+  // After the starts: this many more local runs from the best point so far, the initial step
+  // halved each time (0 = none).
+  int local_restarts = 0;
+  double local_step = 0.1;  // initial step, as a fraction of each variable's log10 range
 };
 
 struct TuningProblem {

@@ -5,6 +5,7 @@
 // shipped tuned gains (feasible and good, so the search must not hand back anything worse).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -62,6 +63,69 @@ void ExpectBestOfHistory(const TuningProblem& problem, int max_evals, const std:
   // Never worse than the start (evaluated first, so a feasible start bounds the result).
   EXPECT_LE(r.best_evaluation.cost, r.start_evaluation.cost);
   EXPECT_EQ(r.start_evaluation.cost, history.front().cost);
+}
+
+// The shipped search with every stage shrunk to a few evaluations, so that each of them
+// (Latin hypercube, the global stage, every local start and restart) runs and the result
+// must still be the best feasible point of the whole history, never worse than the start
+// (the shipped tuned gains) nor than the best point before the local stage.
+TuningProblem ShrunkSearch(TuningProblem p, int* max_evals) {
+  p.search.lhs_points = 3;
+  // CMA-ES evaluates whole generations: two of four points.
+  if (p.search.global_algorithm == "cmaes") p.search.global_population = 4;
+  p.search.global_evals = p.search.global_algorithm == "none" ? 0 : 8;
+  p.search.local_evals = 5;
+  p.search.local_starts = std::min(p.search.local_starts, 2);
+  p.search.local_restarts = std::min(p.search.local_restarts, 1);
+  *max_evals = 1 + p.search.lhs_points + p.search.global_evals +
+               p.search.local_evals * (p.search.local_starts + p.search.local_restarts);
+  return p;
+}
+
+void ExpectEveryStageRan(const TuningProblem& problem, const std::string& history_path,
+                         const TuneResult& r) {
+  const std::string h = ninatune::testing::ReadAll(history_path);
+  std::vector<std::string> stages = {"\"stage\":\"start\"", "\"stage\":\"lhs\""};
+  if (problem.search.global_algorithm != "none") {
+    stages.push_back("\"stage\":\"" + problem.search.global_algorithm + "\"");
+  }
+  for (const std::string& s : stages) EXPECT_NE(h.find(s), std::string::npos) << s;
+  // One optimizer stop per NLopt run: the global stage, each local start and restart.
+  EXPECT_EQ(static_cast<int>(r.optimizer_stops.size()),
+            (problem.search.global_algorithm != "none" ? 1 : 0) + problem.search.local_starts +
+                problem.search.local_restarts);
+}
+
+TEST(TuneResultTest, RigEveryStageOfTheShippedSearchKeepsTheBest) {
+  int max_evals = 0;
+  // From the shipped tuned gains (feasible), so that the bound is the start itself.
+  const TuningProblem p =
+      ShrunkSearch(Shipped("configs/tune/rig.yaml", "../gains/rig_tuned.yaml"), &max_evals);
+  const auto dir = TempDir("result_rig_stages");
+  TuneOptions options;
+  options.max_evals = max_evals;
+  options.history_path = (dir / "h.jsonl").string();
+  auto evaluator = MakeOpenMpEvaluator(2);
+  const TuneResult r = Tune(p, options, *evaluator);
+  ExpectEveryStageRan(p, options.history_path, r);
+  const std::vector<RecordedEvaluation> history =
+      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p), max_evals});
+  double best = std::numeric_limits<double>::infinity();
+  for (const RecordedEvaluation& e : history) {
+    if (e.feasible) best = std::min(best, e.cost);
+  }
+  ASSERT_TRUE(std::isfinite(best));
+  EXPECT_EQ(r.status, TuneStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.best_evaluation.cost, best);
+  EXPECT_LE(r.best_evaluation.cost, r.start_evaluation.cost);
+  // The local stage, started from the best point so far, never ends above it: the best
+  // after the local runs is at most the best before them.
+  double before_local = std::numeric_limits<double>::infinity();
+  const int local_from = 1 + p.search.lhs_points + p.search.global_evals;
+  for (const RecordedEvaluation& e : history) {
+    if (e.feasible && e.index < local_from) before_local = std::min(before_local, e.cost);
+  }
+  EXPECT_LE(best, before_local);
 }
 
 TEST(TuneResultTest, RigFromItsOwnStartIsTheBestFeasiblePoint) {

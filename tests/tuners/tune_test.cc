@@ -99,6 +99,48 @@ TEST(TuneProblemTest, EveryBadInputNamesTheKey) {
             std::string::npos);
 }
 
+TEST(TuneProblemTest, SearchStrategyKeys) {
+  const std::string good = TinyProblemText(Table2(), 10);
+  const std::string local = "local: {evals: 4, starts: 1}";
+  const TuningProblem p = ParseTuningProblem(
+      Replace(Replace(good, local,
+                      "local: {algorithm: bobyqa, evals: 4, starts: 1, constraints: penalty, "
+                      "restarts: 2, step: 0.05}"),
+              "global: {evals: 4, population: 4}", "global: {algorithm: crs2_lm, evals: 4}"),
+      "problem.yaml");
+  EXPECT_EQ(p.search.global_algorithm, "crs2_lm");
+  EXPECT_EQ(p.search.local_algorithm, "bobyqa");
+  EXPECT_EQ(p.search.local_constraints, "penalty");
+  EXPECT_EQ(p.search.local_restarts, 2);
+  EXPECT_EQ(p.search.local_step, 0.05);
+  EXPECT_NE(ProblemError(Replace(good, local, "local: {constraints: soft}"))
+                .find("expected one of native, penalty"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, local, "local: {step: 2}")).find("search.local.step"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, local, "local: {restarts: -1}")).find("restarts"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
+                                 "global: {algorithm: cmaes, sigma: 0}"))
+                .find("search.global.sigma"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
+                                 "global: {algorithm: de}"))
+                .find("expected one of isres, cmaes, crs2_lm, esch, none"),
+            std::string::npos);
+}
+
+// The number the bound-only stages minimise: feasible points by their cost, every
+// infeasible one above every feasible one (feasible costs stay below the failure penalty),
+// the smaller violation first.
+TEST(TuneSearchTest, PenalisedCostRanksInfeasibleBelowFeasible) {
+  EXPECT_EQ(PenalisedCost(2.5, true, 0.3, 1000.0), 2.5);
+  EXPECT_EQ(PenalisedCost(2.5, false, -0.1, 1000.0), 1002.5);  // a failed run, bound holds
+  EXPECT_EQ(PenalisedCost(2.5, false, 0.5, 1000.0), 1502.5);
+  EXPECT_LT(PenalisedCost(0.1, false, 0.2, 1000.0), PenalisedCost(0.1, false, 0.3, 1000.0));
+  EXPECT_GT(PenalisedCost(0.0, false, 0.0, 1000.0), PenalisedCost(999.0, true, 0.0, 1000.0));
+}
+
 TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
   const auto dir = TempDir("determinism");
   const TuningProblem p = ParseTuningProblem(TinyProblemText(Table2(), 10), "problem.yaml");

@@ -1,0 +1,77 @@
+#include "tuners/cma_es.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace ninatune::tuners {
+
+CmaEs::CmaEs(const std::vector<double>& mean, double sigma, int population, std::uint64_t seed)
+    : n_(static_cast<int>(mean.size())), sigma_(sigma), rng_{seed ^ 0x434D41455353454EULL} {
+  if (n_ < 1 || !(sigma > 0.0)) throw std::invalid_argument("CmaEs: empty mean or sigma <= 0");
+  const double n = n_;
+  lambda_ = population > 1 ? population : 4 + static_cast<int>(std::floor(3.0 * std::log(n)));
+  mu_ = lambda_ / 2;
+  weights_.resize(mu_);
+  for (int i = 0; i < mu_; ++i) weights_[i] = std::log(mu_ + 0.5) - std::log(i + 1.0);
+  weights_ /= weights_.sum();
+  mueff_ = 1.0 / weights_.squaredNorm();
+  cc_ = (4.0 + mueff_ / n) / (n + 4.0 + 2.0 * mueff_ / n);
+  cs_ = (mueff_ + 2.0) / (n + mueff_ + 5.0);
+  c1_ = 2.0 / ((n + 1.3) * (n + 1.3) + mueff_);
+  cmu_ = std::min(1.0 - c1_, 2.0 * (mueff_ - 2.0 + 1.0 / mueff_) / ((n + 2.0) * (n + 2.0) + mueff_));
+  damps_ = 1.0 + 2.0 * std::max(0.0, std::sqrt((mueff_ - 1.0) / (n + 1.0)) - 1.0) + cs_;
+  chi_n_ = std::sqrt(n) * (1.0 - 1.0 / (4.0 * n) + 1.0 / (21.0 * n * n));
+  mean_ = Eigen::Map<const Eigen::VectorXd>(mean.data(), n_);
+  pc_ = Eigen::VectorXd::Zero(n_);
+  ps_ = Eigen::VectorXd::Zero(n_);
+  d_ = Eigen::VectorXd::Ones(n_);
+  c_ = Eigen::MatrixXd::Identity(n_, n_);
+  b_ = Eigen::MatrixXd::Identity(n_, n_);
+}
+
+std::vector<std::vector<double>> CmaEs::Ask() {
+  asked_.clear();
+  std::vector<std::vector<double>> out;
+  for (int k = 0; k < lambda_; ++k) {
+    Eigen::VectorXd z(n_);
+    for (int i = 0; i < n_; ++i) z[i] = rng_.Normal();
+    Eigen::VectorXd x = mean_ + sigma_ * (b_ * d_.cwiseProduct(z));
+    for (int i = 0; i < n_; ++i) x[i] = std::clamp(x[i], 0.0, 1.0);
+    asked_.push_back(x);
+    out.emplace_back(x.data(), x.data() + n_);
+  }
+  return out;
+}
+
+void CmaEs::Tell(const std::vector<double>& fitness) {
+  if (fitness.size() != asked_.size()) throw std::invalid_argument("CmaEs::Tell: size");
+  std::vector<int> order(fitness.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return fitness[a] < fitness[b]; });
+  const Eigen::VectorXd old_mean = mean_;
+  Eigen::MatrixXd y(n_, mu_);
+  for (int i = 0; i < mu_; ++i) y.col(i) = (asked_[order[i]] - old_mean) / sigma_;
+  const Eigen::VectorXd y_w = y * weights_;
+  mean_ = old_mean + sigma_ * y_w;
+  // C^(-1/2) y_w = B D^-1 B^T y_w.
+  const Eigen::VectorXd c_inv_sqrt_y = b_ * (b_.transpose() * y_w).cwiseQuotient(d_);
+  ps_ = (1.0 - cs_) * ps_ + std::sqrt(cs_ * (2.0 - cs_) * mueff_) * c_inv_sqrt_y;
+  ++generation_;
+  const double ps_norm = ps_.norm() / std::sqrt(1.0 - std::pow(1.0 - cs_, 2.0 * generation_));
+  const bool hsig = ps_norm / chi_n_ < 1.4 + 2.0 / (n_ + 1.0);
+  pc_ = (1.0 - cc_) * pc_ + (hsig ? std::sqrt(cc_ * (2.0 - cc_) * mueff_) : 0.0) * y_w;
+  const double delta = hsig ? 0.0 : cc_ * (2.0 - cc_);
+  c_ = (1.0 - c1_ - cmu_) * c_ + c1_ * (pc_ * pc_.transpose() + delta * c_) +
+       cmu_ * y * weights_.asDiagonal() * y.transpose();
+  sigma_ *= std::exp((cs_ / damps_) * (ps_.norm() / chi_n_ - 1.0));
+  sigma_ = std::min(sigma_, 1.0);  // a step beyond the cube's side explores nothing new
+  c_ = 0.5 * (c_ + c_.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(c_);
+  b_ = eigen.eigenvectors();
+  d_ = eigen.eigenvalues().cwiseMax(1e-20).cwiseSqrt();
+}
+
+}  // namespace ninatune::tuners
