@@ -19,6 +19,7 @@ pipeline:
     validate: [../examples/rig_2kg_validation.csv]
   tune:
     problem: rig_tune.yaml     # its `plant` is replaced by identify/plant.yaml
-  verify: {}                   # the plant's default scenario set, sampled at the gains' T_c
+  verify:                      # encoder velocities at 1 kHz, full 20 s, as the rig runs
+    problem: rig_verify.yaml
   export:
     formats: [yaml, json, c-header, ros2]

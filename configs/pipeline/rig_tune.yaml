@@ -3,7 +3,8 @@
 # identify/plant.yaml): the heavier-load case is the identified plant with load_scale 1.6
 # (the 4 kg end load has about 1.6 times the 2 kg inertia and gravity torque) instead of
 # Table 5's 4 kg plant file, and one extra plant drawn from the identification covariance
-# runs every scenario. Same objective, bounds and budget as configs/tune/rig.yaml.
+# runs every scenario. Same objective, bounds, budget and encoder-difference velocities as
+# configs/tune/rig.yaml.
 tuning:
   plant: ../plants/rig_2kg.yaml
   start_gains: ../gains/rig_table5.yaml
@@ -21,10 +22,10 @@ tuning:
     - {gain: B,       subsystems: [motor_1], bounds: [1.0e-3, 1.0e2]}
     - {gain: Lambda,  subsystems: [motor_1], bounds: [1.0, 500.0]}
   scenarios:
-    - {file: ../scenarios/section7_ramp_swing.yaml, name: swing_nominal, duration: 16.0}
-    - {file: ../scenarios/section7_ramp_swing.yaml, name: swing_heavy, duration: 16.0,
+    - {file: ../scenarios/section7_ramp_swing_encoders.yaml, name: swing_nominal, duration: 16.0}
+    - {file: ../scenarios/section7_ramp_swing_encoders.yaml, name: swing_heavy, duration: 16.0,
        load_scale: 1.6}
-    - {file: ../scenarios/section7_ramp_swing.yaml, name: swing_disturbed, duration: 16.0,
+    - {file: ../scenarios/section7_ramp_swing_encoders.yaml, name: swing_disturbed, duration: 16.0,
        disturbances: [{joint: 1, magnitude: 5.0, start: 12.0, stop: 12.5}]}
   covariance_samples: {count: 1, seed: 1}
   objective:

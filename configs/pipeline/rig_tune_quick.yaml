@@ -9,7 +9,7 @@ tuning:
     - {gain: K,       subsystems: [load_1], bounds: [0.1, 200.0]}
     - {gain: Lambda,  subsystems: [load_1], bounds: [1.0, 100.0]}
   scenarios:
-    - {file: ../scenarios/section7_ramp_swing.yaml, name: swing_nominal, duration: 11.0}
+    - {file: ../scenarios/section7_ramp_swing_encoders.yaml, name: swing_nominal, duration: 11.0}
   objective:
     aggregation: worst
     terms:

@@ -1,10 +1,13 @@
 # Tuning problem: the single-joint rig of the paper's Section 7 as a real rig runs it, a
 # 1 kHz digital controller (T_c = 1 ms, zero-order hold) with the 6 N m motor torque limit of
-# the start gains file (an assumption, DESIGN.md section 3) and conditional integration.
+# the start gains file (an assumption, DESIGN.md section 3) and conditional integration, that
+# forms its velocities from the encoders (backward differences of consecutive samples,
+# section7_ramp_swing_encoders.yaml), as the exported C controller's nina_step does: gains
+# tuned with measured velocities can diverge on such a rig.
 # Scenario set: the Section 7.2 ramp-and-swing at 2 kg and at 4 kg end load (Table 5 plants),
 # and the 2 kg case with a 5 N m link-side disturbance pulse during the swing. The runs are
-# cut at 16 s for speed (the swing phase from 10 s holds 4.8 periods of 0.8 Hz); `verify`
-# checks the full 20 s scenario.
+# cut at 16 s for speed (the swing phase from 10 s holds 4.8 periods of 0.8 Hz); `verify
+# --problem rig_verify.yaml` checks the same set over the full 20 s.
 # Start: the paper's Table 5 gains, clamped into the bounds. They diverge at 1 kHz (their
 # motor-side adaptation gain B = 1e5 against J_motor = 4.65e-4 kg m^2 puts an adaptive pole
 # far beyond the 1 kHz sampling), so the search starts from a failed point and must find
@@ -31,10 +34,10 @@ tuning:
     - {gain: B,       subsystems: [motor_1], bounds: [1.0e-3, 1.0e2]}
     - {gain: Lambda,  subsystems: [motor_1], bounds: [1.0, 500.0]}
   scenarios:
-    - {file: ../scenarios/section7_ramp_swing.yaml, name: swing_2kg, duration: 16.0}
-    - {file: ../scenarios/section7_ramp_swing.yaml, name: swing_4kg, duration: 16.0,
+    - {file: ../scenarios/section7_ramp_swing_encoders.yaml, name: swing_2kg, duration: 16.0}
+    - {file: ../scenarios/section7_ramp_swing_encoders.yaml, name: swing_4kg, duration: 16.0,
        plant: ../plants/rig_4kg.yaml}
-    - {file: ../scenarios/section7_ramp_swing.yaml, name: swing_2kg_disturbed, duration: 16.0,
+    - {file: ../scenarios/section7_ramp_swing_encoders.yaml, name: swing_2kg_disturbed, duration: 16.0,
        disturbances: [{joint: 1, magnitude: 5.0, start: 12.0, stop: 12.5}]}
   objective:
     aggregation: worst
@@ -47,7 +50,7 @@ tuning:
   search:
     seed: 1
     max_evals: 200
-    lhs_points: 40
-    global: {algorithm: isres, evals: 80, population: 20}
-    local: {algorithm: cobyla, evals: 40, starts: 2}
+    lhs_points: 0
+    global: {algorithm: cmaes, evals: 160, population: 10, sigma: 0.167, from: centre}
+    local: {algorithm: cobyla, evals: 39, starts: 1, step: 0.05}
   simulation: {budget: 60.0}
