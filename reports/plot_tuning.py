@@ -66,7 +66,7 @@ def main():
     fig, ax = plt.subplots(figsize=(8, 4))
     for plant in ("rig_2kg", "rig_4kg"):
         rows = simulate(args.binary, c(f"plants/{plant}.yaml"), c("gains/rig_tuned.yaml"),
-                        c("scenarios/section7_ramp_swing.yaml"), os.path.join(tmp, plant),
+                        c("scenarios/section7_ramp_swing_encoders.yaml"), os.path.join(tmp, plant),
                         sampled=True)
         ax.plot(column(rows, "t"), column(rows, "load_1.e", deg), label=plant, lw=0.8)
     for y in (0.25, -0.25):
@@ -77,7 +77,7 @@ def main():
     ax.set_ylabel("load error (deg)")
     ax.grid(True, lw=0.3)
     ax.legend(loc="upper right")
-    ax.set_title("Rig, rig_tuned.yaml at 1 kHz, 6 N m limit: ramp-and-swing (0.25 deg dashed)")
+    ax.set_title("Rig, rig_tuned.yaml at 1 kHz, 6 N m, encoder velocities: ramp-and-swing (0.25 deg dashed)")
     fig.tight_layout()
     fig.savefig(os.path.join(ROOT, "reports/tuning/rig_swing_error.png"), dpi=110)
 
