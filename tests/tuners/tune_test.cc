@@ -175,6 +175,26 @@ TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
   EXPECT_NE(r3.best_x, r1.best_x);
 }
 
+TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
+  const auto dir = TempDir("determinism_cmaes");
+  const TuningProblem p = ParseTuningProblem(
+      Replace(Replace(TinyProblemText(Table2(), 16), "global: {evals: 4, population: 4}",
+                      "global: {algorithm: cmaes, evals: 8, population: 4, from: centre}"),
+              "local: {evals: 4, starts: 1}", "local: {evals: 2, starts: 1, restarts: 1}"),
+      "problem.yaml");
+  TuneOptions o1;
+  o1.history_path = (dir / "h1.jsonl").string();
+  auto e1 = MakeOpenMpEvaluator(1);
+  const TuneResult r1 = Tune(p, o1, *e1);
+  TuneOptions o2;
+  o2.history_path = (dir / "h2.jsonl").string();
+  auto e2 = MakeOpenMpEvaluator(2);
+  const TuneResult r2 = Tune(p, o2, *e2);
+  EXPECT_NE(ReadAll(o1.history_path).find("\"stage\":\"cmaes\""), std::string::npos);
+  EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
+  EXPECT_EQ(WithoutWallTimes(ReadAll(o1.history_path)), WithoutWallTimes(ReadAll(o2.history_path)));
+}
+
 TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
   const auto dir = TempDir("resume");
   const TuningProblem p = ParseTuningProblem(TinyProblemText(Table2(), 12), "problem.yaml");
