@@ -11,8 +11,17 @@
 namespace ninatune::tuners {
 namespace {
 
-TEST(ExportSampleRateTest, EveryFormatCarriesMaxSafeSampleTime) {
+// The shipped gains' stability block without its own max_safe_sample_time line.
+io::GainsFile WithoutSampleRate() {
   io::GainsFile gains = io::LoadGainsFile(testing::Source("configs/gains/rig_tuned.yaml"));
+  std::string& s = gains.stability_yaml;
+  const std::size_t at = s.find("max_safe_sample_time:");
+  if (at != std::string::npos) s.erase(s.rfind('\n', at) + 1, s.find('\n', at) - s.rfind('\n', at));
+  return gains;
+}
+
+TEST(ExportSampleRateTest, EveryFormatCarriesMaxSafeSampleTime) {
+  io::GainsFile gains = WithoutSampleRate();
   gains.stability_yaml += "\nmax_safe_sample_time: 0.00125  # s; 0.0013 s fails (5 % resolution)\n";
   ExportInfo info;
   info.source_path = "rig_tuned.yaml";
@@ -25,7 +34,7 @@ TEST(ExportSampleRateTest, EveryFormatCarriesMaxSafeSampleTime) {
     EXPECT_NE(text.find(key), std::string::npos) << format << "\n" << text;
   }
   // Unknown (null) stays null, never a number.
-  io::GainsFile unknown = io::LoadGainsFile(testing::Source("configs/gains/rig_tuned.yaml"));
+  io::GainsFile unknown = WithoutSampleRate();
   unknown.stability_yaml += "\nmax_safe_sample_time: null  # unknown: no bound\n";
   EXPECT_NE(FormatExport(unknown, ParseExportFormat("json"), info)
                 .find("\"max_safe_sample_time\":null"),

@@ -35,10 +35,11 @@ TuningProblem ShortRigProblem(const io::GainsFile& gains) {
   return p;
 }
 
-// rig_tuned with motor_1's adaptation gain A raised so that K / K_min of the nominal plant is
+// The earlier shipped rig gains (tests/tuners/rig_gains_measured_velocities.yaml) with
+// motor_1's adaptation gain A raised so that K / K_min of the nominal plant is
 // `ratio` (K_min is proportional to A), and no sample_time (no sampled check: faster).
 io::GainsFile GainsWithMotorRatio(double ratio, BatchEvaluator& evaluator) {
-  io::GainsFile g = io::LoadGainsFile(Source("configs/gains/rig_tuned.yaml"));
+  io::GainsFile g = io::LoadGainsFile(Source("tests/tuners/rig_gains_measured_velocities.yaml"));
   g.controller.sample_time.reset();
   const VerificationReport r = VerifyGains(ShortRigProblem(g), g.controller, {}, evaluator);
   const Theorem2Check& motor = r.subsystems[1].theorem2;
