@@ -99,6 +99,48 @@ TEST(TuneProblemTest, EveryBadInputNamesTheKey) {
             std::string::npos);
 }
 
+TEST(TuneProblemTest, SearchStrategyKeys) {
+  const std::string good = TinyProblemText(Table2(), 10);
+  const std::string local = "local: {evals: 4, starts: 1}";
+  const TuningProblem p = ParseTuningProblem(
+      Replace(Replace(good, local,
+                      "local: {algorithm: bobyqa, evals: 4, starts: 1, constraints: penalty, "
+                      "restarts: 2, step: 0.05}"),
+              "global: {evals: 4, population: 4}", "global: {algorithm: crs2_lm, evals: 4}"),
+      "problem.yaml");
+  EXPECT_EQ(p.search.global_algorithm, "crs2_lm");
+  EXPECT_EQ(p.search.local_algorithm, "bobyqa");
+  EXPECT_EQ(p.search.local_constraints, "penalty");
+  EXPECT_EQ(p.search.local_restarts, 2);
+  EXPECT_EQ(p.search.local_step, 0.05);
+  EXPECT_NE(ProblemError(Replace(good, local, "local: {constraints: soft}"))
+                .find("expected one of native, penalty"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, local, "local: {step: 2}")).find("search.local.step"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, local, "local: {restarts: -1}")).find("restarts"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
+                                 "global: {algorithm: cmaes, sigma: 0}"))
+                .find("search.global.sigma"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
+                                 "global: {algorithm: de}"))
+                .find("expected one of isres, cmaes, crs2_lm, esch, none"),
+            std::string::npos);
+}
+
+// The number the bound-only stages minimise: feasible points by their cost, every
+// infeasible one above every feasible one (feasible costs stay below the failure penalty),
+// the smaller violation first.
+TEST(TuneSearchTest, PenalisedCostRanksInfeasibleBelowFeasible) {
+  EXPECT_EQ(PenalisedCost(2.5, true, 0.3, 1000.0), 2.5);
+  EXPECT_EQ(PenalisedCost(2.5, false, -0.1, 1000.0), 1002.5);  // a failed run, bound holds
+  EXPECT_EQ(PenalisedCost(2.5, false, 0.5, 1000.0), 1502.5);
+  EXPECT_LT(PenalisedCost(0.1, false, 0.2, 1000.0), PenalisedCost(0.1, false, 0.3, 1000.0));
+  EXPECT_GT(PenalisedCost(0.0, false, 0.0, 1000.0), PenalisedCost(999.0, true, 0.0, 1000.0));
+}
+
 TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
   const auto dir = TempDir("determinism");
   const TuningProblem p = ParseTuningProblem(TinyProblemText(Table2(), 10), "problem.yaml");
@@ -131,6 +173,26 @@ TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
   o3.seed = 99;
   const TuneResult r3 = Tune(p, o3, *e1);
   EXPECT_NE(r3.best_x, r1.best_x);
+}
+
+TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
+  const auto dir = TempDir("determinism_cmaes");
+  const TuningProblem p = ParseTuningProblem(
+      Replace(Replace(TinyProblemText(Table2(), 16), "global: {evals: 4, population: 4}",
+                      "global: {algorithm: cmaes, evals: 8, population: 4, from: centre}"),
+              "local: {evals: 4, starts: 1}", "local: {evals: 2, starts: 1, restarts: 1}"),
+      "problem.yaml");
+  TuneOptions o1;
+  o1.history_path = (dir / "h1.jsonl").string();
+  auto e1 = MakeOpenMpEvaluator(1);
+  const TuneResult r1 = Tune(p, o1, *e1);
+  TuneOptions o2;
+  o2.history_path = (dir / "h2.jsonl").string();
+  auto e2 = MakeOpenMpEvaluator(2);
+  const TuneResult r2 = Tune(p, o2, *e2);
+  EXPECT_NE(ReadAll(o1.history_path).find("\"stage\":\"cmaes\""), std::string::npos);
+  EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
+  EXPECT_EQ(WithoutWallTimes(ReadAll(o1.history_path)), WithoutWallTimes(ReadAll(o2.history_path)));
 }
 
 TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
