@@ -6,20 +6,20 @@ controller:
   torque_limit: {motor: 6}  # N m; 0 or absent = no limit
   conditional_integration: true
   subsystems:
-    - {name: load_1, theta_s: 0.630995426508496, K: 2.977083398760433, A: 3.0780830459558366e-05, B: 570.4126905786977, Lambda: 33.28804850907353}
-    - {name: motor_1, theta_s: 3.3120385316374703, K: 0.1344689311708554, A: 5.327968143757686e-09, B: 0.0633470867697924, Lambda: 81.14061636871698}
+    - {name: load_1, theta_s: 0.25296851020737077, K: 1.2965746930124447, A: 0.002891930444984263, B: 317.71036197745735, Lambda: 26.010123820802068}
+    - {name: motor_1, theta_s: 9.999999999999993, K: 0.0027523602380392343, A: 1.0432623789264883e-10, B: 0.4570382875693481, Lambda: 148.56655964598414}
 stability:
   theorem: 2
   required_relative_margin: 0.1
   holds: true
-  gains_hash: 'b1cda6106bcc30f1'
+  gains_hash: 'afce6544fca583b1'
   computed_for:
-    load_1: {theta_s: 0.630995426508496, K: 2.977083398760433, A: 3.0780830459558366e-05, B: 570.4126905786977, Lambda: 33.28804850907353}
-    motor_1: {theta_s: 3.3120385316374703, K: 0.1344689311708554, A: 5.327968143757686e-09, B: 0.0633470867697924, Lambda: 81.14061636871698}
+    load_1: {theta_s: 0.25296851020737077, K: 1.2965746930124447, A: 0.002891930444984263, B: 317.71036197745735, Lambda: 26.010123820802068}
+    motor_1: {theta_s: 9.999999999999993, K: 0.0027523602380392343, A: 1.0432623789264883e-10, B: 0.4570382875693481, Lambda: 148.56655964598414}
   subsystems:
-    - {name: load_1, K: 2.977083398760433, K_min: 0.0004930128951053619, margin: 2.9765903858653275, W_s: 184.44728860967714, F_s: 50.240682843837654, xi_bound: 6.253018392546451, holds: true}
-    - {name: motor_1, K: 0.1344689311708554, K_min: 0.004266522510622045, margin: 0.13020240866023336, W_s: 448.69688979978315, F_s: 39.73725928300025, xi_bound: 106.83528445259766, holds: true}
-  max_safe_sample_time: 0.0016817928305074292  # s; 0.001756 s fails (5 % resolution)
+    - {name: load_1, K: 1.2965746930124447, K_min: 0.050533444922046755, margin: 1.246041248090398, W_s: 140.99201303625372, F_s: 48.24801370504155, xi_bound: 5.350129295056824, holds: true}
+    - {name: motor_1, K: 0.0027523602380392343, K_min: 3.825291664924046e-06, margin: 0.00274853494637431, W_s: 255.91746761478421, F_s: 39.223292581625174, xi_bound: 964.9378302965569, holds: true}
+  max_safe_sample_time: 0.0012968395546510097  # s; 0.001354 s fails (5 % resolution)
 provenance:
   tool: ninatune tune
   toolkit_version: '0.1.0'
@@ -30,11 +30,11 @@ provenance:
   start_gains: 'configs/gains/rig_table5.yaml'
   seed: 1
   evaluations: 199
-  best_evaluation: 162
+  best_evaluation: 193
   stop_reason: stages_done
-  objective: 0.8840050722985108
+  objective: 0.6723804762535228
   start_objective: 1809.25
   status: success
   simulations: 597
-  simulation_failures: {diverged: 129, solver_failed: 0, non_finite: 0, budget_exceeded: 0}
+  simulation_failures: {diverged: 115, solver_failed: 0, non_finite: 0, budget_exceeded: 0}
   optimizer_stops: {maxeval_reached: 2}

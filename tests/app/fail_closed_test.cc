@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <string>
 
 #include "src/io/gains_file.h"
@@ -48,7 +49,25 @@ const std::string kRigPlant = SourcePath("configs/plants/rig_2kg.yaml");
 const std::string kArm = SourcePath("configs/plants/two_link_table1.yaml");
 const std::string kTable2 = SourcePath("configs/gains/two_link_table2.yaml");
 const std::string kSinusoid = SourcePath("configs/scenarios/section6_sinusoid.yaml");
-const std::string kLoadK = "K: 2.977083398760433, A: 3.0780830459558366e-05";
+// The shipped rig gains' load_1 K, A, B and gains_hash as the file writes them (the tests
+// below edit that text), read from the file so that a re-tune does not break the tests.
+struct ShippedRigText {
+  std::string k, a, b, hash;
+};
+const ShippedRigText& RigText() {
+  static const ShippedRigText text = [] {
+    const std::string file = ReadAll(kRigTuned);
+    std::smatch m;
+    ShippedRigText t;
+    const std::regex load(R"(\{name: load_1, theta_s: [^,]+, K: ([^,]+), A: ([^,]+), B: ([^,]+), Lambda)");
+    if (std::regex_search(file, m, load)) t = {m[1], m[2], m[3], ""};
+    const std::regex hash(R"(gains_hash: '([0-9a-f]+)')");
+    if (std::regex_search(file, m, hash)) t.hash = m[1];
+    return t;
+  }();
+  return text;
+}
+std::string LoadKAndA(const std::string& k) { return "K: " + k + ", A: " + RigText().a; }
 
 // A tiny continuous tuning problem on the two-link arm (a few evaluations, 1 s runs).
 std::string TinyProblem(const std::string& extra = "", double duration = 1.0) {
@@ -74,11 +93,11 @@ TEST(FailClosedStabilityTest, ShippedTunedGainsCarryABoundBlock) {
 
 TEST(FailClosedStabilityTest, KLoweredByHandIsRefusedNamingTheGainAndBothValues) {
   const fs::path dir = FreshDirectory("stale_k");
-  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), kLoadK, "K: 1e-6, A: 3.0780830459558366e-05"));
+  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), LoadKAndA(RigText().k), LoadKAndA("1e-6")));
   const auto r = RunNinatune("export --gains " + Q(dir / "g.yaml") + " --format c-header --out " +
                              Q(dir / "g.h"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("load_1.K: 2.977083398760433 in the stability block, 1e-06 in the file"),
+  EXPECT_NE(r.output.find("load_1.K: " + RigText().k + " in the stability block, 1e-06 in the file"),
             std::string::npos) << r.output;
   EXPECT_NE(r.output.find("Theorem 2 (37) fails"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "g.h"));
@@ -91,12 +110,12 @@ TEST(FailClosedStabilityTest, KLoweredByHandIsRefusedNamingTheGainAndBothValues)
 
 TEST(FailClosedStabilityTest, BRaisedToDblMaxIsRefusedThoughTheInequalityWouldHold) {
   const fs::path dir = FreshDirectory("stale_b");
-  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), "B: 570.4126905786977, Lambda",
+  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), "B: " + RigText().b + ", Lambda",
                                 "B: 1.7976931348623157e308, Lambda"));
   const auto r = RunNinatune("export --gains " + Q(dir / "g.yaml") + " --format yaml --out " +
                              Q(dir / "out.yaml"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("load_1.B: 570.4126905786977 in the stability block, "
+  EXPECT_NE(r.output.find("load_1.B: " + RigText().b + " in the stability block, "
                           "1.7976931348623157e+308 in the file"),
             std::string::npos) << r.output;
   EXPECT_NE(r.output.find("gains_hash"), std::string::npos) << r.output;
@@ -106,7 +125,7 @@ TEST(FailClosedStabilityTest, BRaisedToDblMaxIsRefusedThoughTheInequalityWouldHo
 TEST(FailClosedStabilityTest, BlockWithoutHashOrWithAChangedLimitIsRefused) {
   const fs::path dir = FreshDirectory("stale_hash");
   const std::string text = ReadAll(kRigTuned);
-  Write(dir / "nohash.yaml", Replace(text, "  gains_hash: 'b1cda6106bcc30f1'\n", ""));
+  Write(dir / "nohash.yaml", Replace(text, "  gains_hash: '" + RigText().hash + "'\n", ""));
   auto r = RunNinatune("export --gains " + Q(dir / "nohash.yaml") + " --format json --out " +
                        Q(dir / "a.json"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
@@ -123,12 +142,12 @@ TEST(FailClosedStabilityTest, BlockWithoutHashOrWithAChangedLimitIsRefused) {
 TEST(FailClosedStabilityTest, VerifyFailsOnAStaleBlockEvenWhenTheFreshCheckHolds) {
   const fs::path dir = FreshDirectory("stale_verify");
   // K raised: the gains themselves are still safe, but the block no longer describes them.
-  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), kLoadK, "K: 5, A: 3.0780830459558366e-05"));
+  Write(dir / "g.yaml", Replace(ReadAll(kRigTuned), LoadKAndA(RigText().k), LoadKAndA("5")));
   const auto r = RunNinatune("verify --plant " + kRigPlant + " --gains " + Q(dir / "g.yaml") +
                              " --json " + Q(dir / "v.json") + " --threads 2");
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("is stale: changed load_1.K: 2.977083398760433 in the stability block, 5 "
-                          "in the file"),
+  EXPECT_NE(r.output.find("is stale: changed load_1.K: " + RigText().k +
+                          " in the stability block, 5 in the file"),
             std::string::npos) << r.output;
   EXPECT_NE(ReadAll(dir / "v.json").find("\"holds\":false"), std::string::npos);
 }

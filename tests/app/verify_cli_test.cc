@@ -25,6 +25,9 @@ using testing::RigWithCovariance;
 using testing::ShortProblem;
 
 const std::string kGains = SourcePath("configs/gains/rig_tuned.yaml");
+// Fixed gains for the divergence cases (the earlier shipped rig gains, measured velocities):
+// at T_c = 20 ms their loop diverges on every plant, whatever the shipped file now holds.
+const std::string kDivergingAt20ms = SourcePath("tests/tuners/rig_gains_measured_velocities.yaml");
 
 TEST(VerifyCliTest, SamplesWithoutCovarianceIsBadInputNamingThePlantFileAndKey) {
   const std::string plant = SourcePath("configs/plants/rig_2kg.yaml");
@@ -93,7 +96,7 @@ TEST(VerifyCliTest, FailingSamplesExitWith3AndAreListed) {
   // At T_c = 20 ms the rig's loop diverges, on the nominal plant and on every sample.
   const std::string out = (dir / "r.json").string();
   const testing::CliResult r =
-      RunNinatune("verify --plant " + plant + " --gains " + kGains + " --problem " + problem +
+      RunNinatune("verify --plant " + plant + " --gains " + kDivergingAt20ms + " --problem " + problem +
                   " --samples 2 --sample-time 0.02 --json " + out);
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("failing samples (2): 0, 1"), std::string::npos) << r.output;

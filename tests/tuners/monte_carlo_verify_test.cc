@@ -106,10 +106,11 @@ TEST(MonteCarloVerifyTest, VerdictFlipsWhenTheCovarianceIsWideEnough) {
   EXPECT_LE(motor.median, motor.max);
 }
 
-// A run that does not finish fails its sample: at T_c = 20 ms the rig's loop diverges.
+// A run that does not finish fails its sample: at T_c = 20 ms the loop of the earlier rig
+// gains diverges.
 TEST(MonteCarloVerifyTest, ASampleWhoseRunDivergesFails) {
   const auto evaluator = MakeOpenMpEvaluator(2);
-  io::GainsFile gains = io::LoadGainsFile(Source("configs/gains/rig_tuned.yaml"));
+  io::GainsFile gains = io::LoadGainsFile(Source("tests/tuners/rig_gains_measured_velocities.yaml"));
   const MonteCarloReport r = RunMonteCarlo(RigWithCovariance(0.02), gains, 2, *evaluator, 0, 0.02);
   EXPECT_TRUE(r.sampled_checked);
   EXPECT_FALSE(r.holds);
