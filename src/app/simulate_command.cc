@@ -42,6 +42,7 @@ struct SimulateArguments {
   std::string integrator = "cvode";
   std::string jacobian = "difference";
   std::string sampled_integrator = "auto";
+  bool sampled_integrator_given = false;
   double sample_time = 0.0;
   double rk4_step = 2e-6;
   double relative_tolerance = 1e-6;
@@ -88,7 +89,22 @@ void CheckCvodeSteps(const SimulateArguments& args, const simulation::Simulation
   }
 }
 
+// Flags of sampled mode given to a continuous run would be silently ignored: refused instead.
+void CheckSampledOnlyFlags(const SimulateArguments& args) {
+  if (args.mode == "sampled") return;
+  const char* flag = args.sample_time > 0.0           ? "--sample-time"
+                     : args.sampled_integrator_given ? "--sampled-integrator"
+                                                     : nullptr;
+  if (flag != nullptr) {
+    throw core::InputError("", 0, flag,
+                           fmt::format("applies to --mode sampled only; this run is --mode {} "
+                                       "(add --mode sampled, or drop {})",
+                                       args.mode, flag));
+  }
+}
+
 int RunSimulate(const SimulateArguments& args) {
+  CheckSampledOnlyFlags(args);
   const io::PlantFile plant_file = io::LoadPlantFile(args.plant);
   const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, args.plant);
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
@@ -207,6 +223,7 @@ CommandRunner RegisterSimulate(CLI::App& app) {
                   "5(4) when the plant's eigenvalues allow a period-long step, else CVODE) or "
                   "cvode (restarted every sample)")
       ->check(CLI::IsMember({"auto", "cvode"}))
+      ->each([args](const std::string&) { args->sampled_integrator_given = true; })
       ->capture_default_str();
   cmd->add_option("--rk4-step", args->rk4_step, "RK4 step in s")
       ->check(FinitePositive())

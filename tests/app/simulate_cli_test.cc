@@ -79,6 +79,29 @@ TEST(SimulateCliTest, UnknownModeIsUsageError) {
   EXPECT_NE(r.output.find("--mode"), std::string::npos) << r.output;
 }
 
+// --sample-time and --sampled-integrator mean nothing to a continuous run: refused (exit 2,
+// naming the flag, nothing written) rather than silently ignored.
+TEST(SimulateCliTest, SampledModeFlagsOnAContinuousRunAreRefused) {
+  const fs::path dir = FreshDirectory("sampled_flags");
+  for (const std::string flag : {"--sample-time 0.002", "--sampled-integrator cvode"}) {
+    const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2() + " " +
+                                    ShortScenario(dir, 0.1) + " " + flag + " --out " +
+                                    (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << flag << "\n" << r.output;
+    EXPECT_NE(r.output.find("'" + flag.substr(0, flag.find(' ')) +
+                            "': applies to --mode sampled only; this run is --mode continuous"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));
+  }
+  // With --mode sampled both are accepted.
+  const CliResult ok = RunNinatune("simulate " + Arm() + " " + Table2() + " " +
+                                   ShortScenario(dir, 0.1) +
+                                   " --mode sampled --sample-time 0.0001 --sampled-integrator cvode"
+                                   " --out " + (dir / "out").string());
+  EXPECT_NE(ok.exit_code, 2) << ok.output;
+}
+
 TEST(SimulateCliTest, MissingPlantFileNamesTheFile) {
   const fs::path dir = FreshDirectory("missing");
   const CliResult r = RunNinatune("simulate --plant " + (dir / "nope.yaml").string() + " " + Table2() +
