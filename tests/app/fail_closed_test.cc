@@ -536,22 +536,25 @@ TEST(FailClosedWeakTest, NulBytesInAnInputAreShownEscapedNotCutOff) {
 
 TEST(FailClosedWeakTest, CtrlCDuringRunKeepsTheTuningEvaluations) {
   const fs::path d = FreshDirectory("run_interrupt");
-  // Starts `run`, waits for the tune stage (and `wait_for` in its log), lets it evaluate for a
-  // few seconds, sends SIGINT to that process (by its id) and prints its exit code.
-  const auto interrupted = [&](const std::string& log, const std::string& wait_for) {
+  // Starts `run`, waits for the tune stage (and `wait_for` in its log), lets it evaluate for
+  // `seconds`, sends SIGINT to that process (by its id) and prints its exit code. The whole
+  // rig tuning takes about 20 s at one thread: the first run is stopped after 4 s, the resumed
+  // one half a second after it says so, well before either could finish.
+  const auto interrupted = [&](const std::string& log, const std::string& wait_for,
+                               const std::string& seconds) {
     return RunCommand(
         std::string(NINATUNE_BINARY) + " run " + SourcePath("configs/pipeline/rig.yaml") +
         " --out " + Q(d / "out") + " --threads 1 --quiet > " + Q(d / log) + " 2>&1 & pid=$!; i=0; " +
-        "while ! grep -q '" + wait_for + "' " + Q(d / log) + " && [ $i -lt 1200 ]; do sleep 0.25; " +
-        "i=$((i+1)); done; sleep 8; kill -INT $pid; wait $pid; echo exit=$?");
+        "while ! grep -q '" + wait_for + "' " + Q(d / log) + " && [ $i -lt 6000 ]; do sleep 0.05; " +
+        "i=$((i+1)); done; sleep " + seconds + "; kill -INT $pid; wait $pid; echo exit=$?");
   };
-  const auto first = interrupted("first.log", "tune: running");
+  const auto first = interrupted("first.log", "tune: running", "4");
   EXPECT_NE(first.output.find("exit=130"), std::string::npos) << first.output << ReadAll(d / "first.log");
   const fs::path checkpoint = d / "out" / "tune.checkpoint.jsonl";
   ASSERT_TRUE(fs::exists(checkpoint)) << ReadAll(d / "first.log");
   const long kept = testing::CompleteLines(checkpoint) - 1;  // less the header
   EXPECT_GE(kept, 1) << ReadAll(checkpoint);
-  const auto second = interrupted("second.log", "resuming from the checkpoint");
+  const auto second = interrupted("second.log", "resuming from the checkpoint", "0.5");
   EXPECT_NE(second.output.find("exit=130"), std::string::npos) << second.output;
   EXPECT_NE(ReadAll(d / "second.log").find("resuming from the checkpoint"), std::string::npos);
   EXPECT_GE(testing::CompleteLines(checkpoint) - 1, kept);
