@@ -23,6 +23,7 @@
 #include "src/simulation/integrator.h"
 #include "src/simulation/open_loop_plant.h"
 #include "src/simulation/rk4_integrator.h"
+#include "tests/simulation/failing_system.h"
 
 namespace ninatune::simulation {
 namespace {
@@ -319,18 +320,7 @@ TEST(CvodeIntegratorTest, StepLimitGivesTooMuchWork) {
 }
 
 TEST(Rk4IntegratorTest, RightHandSideFailuresAreReported) {
-  class Failing : public OdeSystem {
-   public:
-    explicit Failing(int code) : code_(code) {}
-    int size() const override { return 1; }
-    int Derivative(double t, const double* x, double* x_dot) override {
-      x_dot[0] = -x[0];
-      return t > 0.1 ? code_ : 0;
-    }
-
-   private:
-    int code_;
-  };
+  using Failing = testing::FailingAfterTenthSecond;
   const double x0 = 1.0;
   double x = 0.0;
   Failing fatal(-1), recoverable(1);
