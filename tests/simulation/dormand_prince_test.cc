@@ -17,6 +17,7 @@
 #include "src/simulation/open_loop_plant.h"
 #include "src/simulation/simulator.h"
 #include "tests/simulation/failing_system.h"
+#include "tests/simulation/two_mass_spring.h"
 
 namespace ninatune::simulation {
 namespace {
@@ -24,27 +25,12 @@ namespace {
 constexpr double kDeflection = 0.01;  // rad, initial spring deflection (link side)
 constexpr double kEta = 50.0;
 
-models::FlexibleJointRig<double> TwoMassSpring() {
-  models::RigParameters<double> p;
-  p.g_load = 0.0;
-  p.b_load = 0.0;
-  p.b_motor = 0.0;
-  p.k_d = 0.0;
-  p.tau_c_motor = 0.0;
-  return models::FlexibleJointRig<double>(p, models::RigConstants{});
-}
+using testing::TwoMassSpring;
 
-// [q, qm, q_dot, qm_dot] of the undamped two-mass spring from q = 0, theta = d0, at rest
-// (derivation in integrators_test.cc).
+// [q, qm, q_dot, qm_dot] of the undamped two-mass spring from q = 0, theta = d0, at rest.
 std::vector<double> Exact(double t) {
-  const models::RigParameters<double> p = TwoMassSpring().parameters();
-  const double j_link = p.J_load, j_motor = kEta * kEta * p.J_motor, total = j_link + j_motor;
-  const double omega = std::sqrt(p.k_s * (1.0 / j_link + 1.0 / j_motor));
-  const double centre = j_motor * kDeflection / total;
-  const double d = kDeflection * std::cos(omega * t);
-  const double d_dot = -kDeflection * omega * std::sin(omega * t);
-  return {centre - j_motor / total * d, kEta * (centre + j_link / total * d),
-          -j_motor / total * d_dot, kEta * j_link / total * d_dot};
+  static const testing::TwoMassSolution solution(TwoMassSpring(), kDeflection);
+  return solution.At(t, kDeflection, kEta);
 }
 
 IntegratorOptions Tolerances(double rtol, double atol) {
