@@ -63,8 +63,8 @@ void PrintMetricsTable(const metrics::TraceMetrics& m) {
   }
 }
 
-// The CVODE step limit of the run (--max-steps), before any work.
-void CheckCvodeSteps(const SimulateArguments& args, const simulation::SimulationOptions& options,
+// The integrator step limit of the run (--max-steps), before any work.
+void CheckIntegratorSteps(const SimulateArguments& args, const simulation::SimulationOptions& options,
                      double duration) {
   const double limit = core::GridLimit(core::GridKind::kSteps);
   if (static_cast<double>(args.max_steps) > limit) {
@@ -77,13 +77,15 @@ void CheckCvodeSteps(const SimulateArguments& args, const simulation::Simulation
       options.mode != simulation::ControlMode::kSampled) {
     return;
   }
-  // Sampled mode restarts CVODE at every sample: at least one step per sample.
+  // Sampled mode restarts the plant integrator (CVODE or Dormand-Prince) at every sample: at
+  // least one step per sample.
   const double samples = std::floor(duration / options.sample_time + 1e-9);
   if (samples > static_cast<double>(args.max_steps)) {
     throw core::InputError(
         "", 0, args.sample_time > 0.0 ? "--sample-time" : "--max-steps",
-        fmt::format("sampled mode restarts CVODE at each of the {:.3g} samples (T_c = {:g} s over "
-                    "{:g} s), at least one step each, more than the {} CVODE steps of --max-steps; "
+        fmt::format("sampled mode restarts the plant integrator at each of the {:.3g} samples "
+                    "(T_c = {:g} s over {:g} s), at least one step each, more than the {} steps of "
+                    "--max-steps; "
                     "raise --max-steps or the sample time",
                     samples, options.sample_time, duration, args.max_steps));
   }
@@ -156,7 +158,7 @@ int RunSimulate(const SimulateArguments& args) {
       throw core::InputError("", 0, "--rk4-step", p);
     }
   }
-  CheckCvodeSteps(args, options, scenario.duration);
+  CheckIntegratorSteps(args, options, scenario.duration);
   const std::filesystem::path out(args.out);
   CheckNoPathCollisions({{"--plant", args.plant}, {"--gains", args.gains}, {"--scenario", args.scenario}},
                         {{"--out", (out / "trace.csv").string()}, {"--out", (out / "metrics.json").string()}});
@@ -189,7 +191,7 @@ int RunSimulate(const SimulateArguments& args) {
                             result.counters.steps >= options.integrator.max_steps;
     fmt::print(stderr, "ninatune: simulation ended early: {}: {}{}\n",
                simulation::StatusName(result.status), result.message,
-               step_limit ? fmt::format(" (the CVODE step limit of the run, --max-steps {}; raise it "
+               step_limit ? fmt::format(" (the integrator step limit of the run, --max-steps {}; raise it "
                                         "up to NINATUNE_MAX_STEPS)",
                                         options.integrator.max_steps)
                           : std::string());

@@ -381,8 +381,9 @@ TEST(FailClosedLimitTest, StepAndWorkLimitsAreCheckedBeforeAnyWorkNamingTheLimit
        "'excitation.sensors.q_load_delay': an encoder delay of 1 s at RK4 substeps of 1e-07 s keeps 1e+07 "
        "plant states; the limit is 2000000 samples"},
       {sim + " --max-steps 1000000000", "'--max-steps': expected at most 100000000 steps"},
-      // Sampled mode restarts CVODE at every sample: 1e7 samples cannot fit 2e6 steps.
-      {sim + " --mode sampled --sample-time 1e-6", "'--sample-time': sampled mode restarts CVODE at each of the 1e+07 samples"},
+      // Sampled mode restarts the plant integrator at every sample: 1e7 samples cannot fit 2e6 steps.
+      {sim + " --mode sampled --sample-time 1e-6",
+       "'--sample-time': sampled mode restarts the plant integrator at each of the 1e+07 samples"},
   };
   for (const auto& [arguments, message] : cases) {
     const auto r = RunCommand("timeout 20 " + std::string(NINATUNE_BINARY) + " " + arguments);
@@ -408,7 +409,7 @@ TEST(FailClosedLimitTest, ARunThatReachesTheCvodeStepLimitIsExitOneNamingTheFlag
                              " --out " + Q(d / "o") + " --max-steps 200");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("status solver_failed"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("the CVODE step limit of the run, --max-steps 200"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the integrator step limit of the run, --max-steps 200"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("status ok"), std::string::npos) << r.output;
 }
 
