@@ -7,7 +7,7 @@ file(GLOB_RECURSE NINATUNE_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 list(FILTER NINATUNE_TEST_SOURCES EXCLUDE REGEX "/bench/")
 
-# The exported C controller (issue 17): the built `ninatune export --format c-controller`
+# The exported C controller: the built `ninatune export --format c-controller`
 # writes it at build time from the shipped gains, and the tests compile what it wrote. C is
 # enabled here only (the product is C++; the export is C99). Directories under
 # build/tests/c_controller/: `rig` and `arm` (symbol prefixes rig_, arm_, linked side by side

@@ -1,4 +1,4 @@
-// Export of NINA gains as the controller itself (issue 17): a dependency-free C99 step
+// Export of NINA gains as the controller itself: a dependency-free C99 step
 // function (libm and memcpy only, no allocation, no mutable globals) that is the same
 // digital controller as the simulator's sampled mode (src/simulation/simulator.h), written as
 // two files, ninatune_controller.h and ninatune_controller.c.
@@ -26,7 +26,7 @@
 // The gear ratio per joint is not part of a gains file (it is a plant constant), so the caller
 // passes it (from the plant file or the command line). `symbol_prefix` renames the public
 // symbols (`nina_step` -> `<prefix>_step`, `NINA_NUM_JOINTS` -> `<PREFIX>_NUM_JOINTS`) so that
-// two exported controllers can live in one binary; the default gives the names of issue 17.
+// two exported controllers can live in one binary; the default gives the `nina_` names.
 // Thread safety: pure functions.
 #pragma once
 

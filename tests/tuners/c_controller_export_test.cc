@@ -48,7 +48,7 @@ bool Contains(const std::string& text, const std::string& what) {
   return text.find(what) != std::string::npos;
 }
 
-TEST(CControllerExportTest, HeaderHasTheInterfaceOfIssue17) {
+TEST(CControllerExportTest, HeaderHasTheDocumentedStepInterface) {
   const CControllerFiles f = RigFiles();
   EXPECT_TRUE(Contains(f.header, "#define NINA_NUM_JOINTS 1\n"));
   EXPECT_TRUE(Contains(f.header, "#define NINA_SAMPLE_TIME 0.001 "));

@@ -1,4 +1,4 @@
-// The exported C controller is the simulator's sampled-mode controller (issue 17).
+// The exported C controller is the simulator's sampled-mode controller.
 //
 // The build runs `ninatune export --format c-controller` on the shipped rig gains
 // (configs/gains/rig_tuned.yaml, gear ratio 50, symbols rig_*) and on the two-joint sampled
@@ -200,10 +200,11 @@ void ReplayAll(const CController& c, const io::GainsFile& gains, const std::vect
   ASSERT_EQ(c.sample_time, *gains.controller.sample_time);
   long saturated = 0;
   for (const Case& k : cases) {
-    // A run that ends early (the rig's 4 kg swing diverges with differenced velocities at
-    // 9.4 s) keeps its trace up to the end, and the controllers must agree on all of it.
+    // The shipped gains run every shipped scenario to its end: the comparison covers the
+    // whole run, not the prefix before a divergence.
     const simulation::SimulationResult r = SimulateSampled(k, gains);
     ASSERT_GT(r.trace.time.size(), 1000u) << k.name << ": " << r.message;
+    EXPECT_EQ(r.status, simulation::SimulationStatus::kOk) << k.name << ": " << r.message;
     const ReplayCount count = Replay(c, r.trace, DifferenceVelocities(k.scenario), k.name);
     saturated += count.saturated;
     std::printf("%-44s %-8s %7ld torques, %7ld bitwise equal, %5ld at the limit\n", k.name.c_str(),
