@@ -1,0 +1,55 @@
+// Heteroskedasticity- and autocorrelation-consistent (HAC) long-run covariance of score
+// series, the "meat" of the sandwich covariance of a least-squares fit whose residuals are
+// not white (identification/output_error.h, `uncertainty: hac`).
+//
+// A least-squares estimate theta = argmin 1/2 sum_k |r_k(theta)|^2 with Jacobian rows J_k has,
+// to first order, Cov(theta) = H^-1 S H^-1 with H = sum_k J_k^T J_k and S the long-run
+// covariance of the scores g_k = J_k^T r_k (k the time index, all residuals of one instant
+// summed). With white unit-variance residuals S = H and the covariance is H^-1 (the "white"
+// estimate); with correlated residuals (model mismatch: every real log) S is larger, and H^-1
+// is too narrow.
+//
+// S is estimated by Newey and West (1987): S = G_0 + sum_{l=1}^{L} w_l (G_l + G_l^T),
+// G_l = sum_k g_k g_{k-l}^T, with the Bartlett weights w_l = 1 - l / (L + 1) (positive semi-
+// definite by construction). The bandwidth L comes from the data by Andrews' (1991) AR(1)
+// plug-in for the Bartlett kernel: each score component a is fitted by an AR(1) (rho_a,
+// innovation variance s_a^2), alpha = sum_a 4 rho_a^2 s_a^4 / ((1 - rho_a)^6 (1 + rho_a)^2) /
+// sum_a s_a^4 / (1 - rho_a)^4, L = 1.1447 (alpha T)^(1/3), T the number of instants; rho is
+// clipped to 0.99 and L to [0, T/2] (a bandwidth near T/2 says the series is too short for
+// its correlation: the estimate is then a lower bound).
+//
+// Several series (one per log) are independent of each other: their G_l add, lags never cross
+// a series boundary, and one bandwidth is chosen from all of them (the AR(1) fits pool the
+// lag-0 and lag-1 products).
+//
+// Thread safety: pure functions.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <optional>
+#include <vector>
+
+namespace ninatune::identification {
+
+struct LongRunCovarianceOptions {
+  // Lags of the Bartlett kernel; absent: Andrews' AR(1) plug-in (see the header).
+  std::optional<int> bandwidth;
+  double max_rho = 0.99;
+};
+
+struct LongRunCovariance {
+  Eigen::MatrixXd meat;  // S, p x p
+  int bandwidth = 0;     // L, in instants
+  double mean_rho = 0.0;  // the score components' AR(1) coefficients, averaged (a diagnostic)
+};
+
+// `series`: one matrix per independent series, rows the instants in time order, columns the p
+// score components. Every matrix must have the same number of columns.
+LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& series,
+                                            const LongRunCovarianceOptions& options = {});
+
+// The sandwich bread * S * bread (bread = H^-1, symmetric), symmetrised.
+Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat);
+
+}  // namespace ninatune::identification
