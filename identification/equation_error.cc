@@ -36,12 +36,16 @@ void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, 
   const auto& md = log.at("q_motor_dot");
   const auto& mdd = log.at("q_motor_ddot");
   const auto& tau = log.at("tau_motor");
+  // Chebyshev decimation: sin(q_load) decimated as a column (preprocessing.h).
+  const auto sin_it = log.signals.find("q_load_sin");
+  const std::vector<double>* sin_q = sin_it == log.signals.end() ? nullptr : &sin_it->second;
   for (std::size_t i = 0; i < log.size(); ++i) {
     // The true deflection is the measured one plus the offset (measured q_load = q_load +
     // q_load_offset); the gravity term keeps the measured angle (the offset is mrad).
     const double delta = m[i] / eta - q[i] + folded;
     const double delta_dot = md[i] / eta - qd[i];
-    rows->regressors.push_back({-qdd[i], -qd[i], -std::sin(q[i]), delta, delta_dot, 0, 0, 0, 0, one});
+    const double gravity = sin_q != nullptr ? (*sin_q)[i] : std::sin(q[i]);
+    rows->regressors.push_back({-qdd[i], -qd[i], -gravity, delta, delta_dot, 0, 0, 0, 0, one});
     rows->rhs.push_back(0.0);
     rows->block.push_back(0);
     rows->regressors.push_back({0, 0, 0, delta / eta, delta_dot / eta, mdd[i], md[i],
@@ -60,9 +64,14 @@ void BuildRigidAxis(const PreprocessedLog& log, Rows* rows) {
   const auto& qd = log.at("q_dot");
   const auto& qdd = log.at("q_ddot");
   const auto& tau = log.at("tau");
+  // Chebyshev decimation: sign(q_dot) decimated as a column (preprocessing.h).
+  const auto sign_it = log.signals.find("q_dot_sign");
+  const auto constant_it = log.signals.find("constant");
   for (std::size_t i = 0; i < log.size(); ++i) {
-    const double sign = qd[i] > 0.0 ? 1.0 : (qd[i] < 0.0 ? -1.0 : 0.0);
-    rows->regressors.push_back({qdd[i], qd[i], sign, 1.0});
+    const double one = constant_it != log.signals.end() ? constant_it->second[i] : 1.0;
+    const double sign = sign_it != log.signals.end() ? sign_it->second[i]
+                                                     : (qd[i] > 0.0 ? 1.0 : (qd[i] < 0.0 ? -1.0 : 0.0));
+    rows->regressors.push_back({qdd[i], qd[i], sign, one});
     rows->rhs.push_back(tau[i]);
     rows->block.push_back(0);
   }

@@ -10,6 +10,10 @@ const char* ModelKindName(ModelKind kind) {
   return kind == ModelKind::kRig ? "rig" : "rigid_axis";
 }
 
+const char* UncertaintyMethodName(UncertaintyMethod method) {
+  return method == UncertaintyMethod::kHac ? "hac" : "white";
+}
+
 std::vector<std::string> RequiredSignals(ModelKind kind) {
   if (kind == ModelKind::kRig) return {"t", "q_load", "q_motor", "tau_motor"};
   return {"t", "q", "tau"};
@@ -80,7 +84,11 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   const io::YamlNode id = root.Get("identification");
   id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing",
                  "method", "segment_duration", "output_error_decimation", "loss", "parameters",
-                 "min_fit_percent", "max_iterations", "alignment"});
+                 "min_fit_percent", "max_iterations", "alignment", "uncertainty"});
+  if (const auto node = id.Find("uncertainty")) {
+    spec.uncertainty = node->AsChoice({"hac", "white"}) == "hac" ? UncertaintyMethod::kHac
+                                                                 : UncertaintyMethod::kWhite;
+  }
   spec.min_fit_percent = id.GetDoubleOr("min_fit_percent", spec.min_fit_percent,
                                         io::NumberRule::Between(-1e9, 100.0));
   if (const auto node = id.Find("max_iterations")) spec.max_iterations = node->AsInt(1, 100000);
@@ -131,7 +139,12 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   }
   spec.max_jitter = id.GetDoubleOr("max_jitter", spec.max_jitter, io::NumberRule::Positive());
   if (const auto node = id.Find("preprocessing")) {
-    node->ExpectKeys({"cutoff_hz", "order", "decimation", "trim_start", "trim_end"});
+    node->ExpectKeys({"cutoff_hz", "order", "decimation", "decimation_filter", "trim_start", "trim_end"});
+    if (const auto f = node->Find("decimation_filter")) {
+      spec.preprocessing.decimation_filter = f->AsChoice({"none", "chebyshev"}) == "chebyshev"
+                                                 ? DecimationFilter::kChebyshev
+                                                 : DecimationFilter::kNone;
+    }
     spec.preprocessing.cutoff_hz = node->FindDouble("cutoff_hz", io::NumberRule::Positive());
     if (const auto order = node->Find("order")) {
       spec.preprocessing.order = order->AsInt(2, 8);

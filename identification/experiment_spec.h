@@ -10,11 +10,13 @@
 //       tau: {column: vir_V, scale: 35.15065188248547}
 //     ranges: {q_load: [-10, 10]}     # plausible range of a signal, model units
 //     max_jitter: 0.1                 # allowed |dt - median dt| / median dt
-//     preprocessing: {cutoff_hz: 100, order: 4, decimation: 10, trim_start: 0, trim_end: 0}
+//     preprocessing: {cutoff_hz: 100, order: 4, decimation: 10, trim_start: 0, trim_end: 0,
+//                     decimation_filter: chebyshev}   # or none (default): see preprocessing.h
 //     method: output_error            # or equation_error (the output-error start is always EE)
 //     segment_duration: 0.2           # s, multiple-shooting segment length
 //     output_error_decimation: 1      # RK4 step of the output error, in log samples
 //     loss: {type: huber, scale: 3}   # none, huber, cauchy; scale in units of the noise sigma
+//     uncertainty: hac                # or white: how the output error's intervals are made
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
 //     parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}   # a datasheet value (MAP)
 //     min_fit_percent: 50             # reject a plant whose validation free-run fit is below
@@ -61,15 +63,29 @@ struct ParameterSpec {
   std::optional<double> upper;
 };
 
+// How the equation error's signals are decimated (identification/preprocessing.h): every
+// d-th sample of the low-passed signals, or MATLAB's `decimate` (an 8th-order Chebyshev type
+// I anti-alias filter, zero phase, then every d-th sample): the IDIM-LS benchmarks' own
+// "parallel decimation" of the regressor columns and torques.
+enum class DecimationFilter { kNone, kChebyshev };
+
 struct PreprocessingSpec {
   std::optional<double> cutoff_hz;  // zero-phase low-pass cut-off; absent: chosen from data
   int order = 4;                    // Butterworth order (even: cascaded biquads)
   int decimation = 1;               // keep one sample in `decimation` (equation error)
+  DecimationFilter decimation_filter = DecimationFilter::kNone;
   double trim_start = 0.0;          // s dropped at the start of every log
   double trim_end = 0.0;            // s dropped at the end
 };
 
 enum class LossKind { kNone, kHuber, kCauchy };
+
+// How the output error's intervals are made (identification/output_error.h): the sandwich
+// with a HAC (Newey-West, Bartlett) estimate of the scores' long-run covariance, honest when
+// the residuals are not white (the default), or the inverse information matrix, which
+// assumes white residuals.
+enum class UncertaintyMethod { kHac, kWhite };
+const char* UncertaintyMethodName(UncertaintyMethod method);
 
 // Channel delays against q_motor (identification/alignment.h): estimated (auto, the
 // default), none (off), or given in s (the channels not given: 0).
@@ -88,6 +104,7 @@ struct ExperimentSpec {
   int output_error_decimation = 1;  // RK4 step and residual spacing, in log samples
   LossKind loss = LossKind::kNone;
   double loss_scale = 3.0;
+  UncertaintyMethod uncertainty = UncertaintyMethod::kHac;
   std::map<std::string, ParameterSpec> parameters;
   // A plant whose free-run fit of a position channel is below this is rejected.
   double min_fit_percent = 50.0;

@@ -115,6 +115,22 @@ std::string NumericalOutcomesYaml(const IdentifyResult& r) {
   return y;
 }
 
+// How the output error's intervals were made (identification/output_error.h): the method
+// and, for hac, the Bartlett bandwidth and how much wider than the white intervals they are.
+std::string UncertaintyYaml(const OutputErrorResult& oe, double step) {
+  if (oe.uncertainty == UncertaintyMethod::kWhite) return "uncertainty: {method: white}\n";
+  std::vector<std::string> ratios;
+  for (const ParameterEstimate& e : oe.parameters) {
+    if (e.fixed || !std::isfinite(e.sigma) || !(e.white_sigma > 0.0)) continue;
+    ratios.push_back(fmt::format("{}: {}", e.name, Num(std::round(e.sigma / e.white_sigma * 1e3) / 1e3)));
+  }
+  return fmt::format(
+      "uncertainty: {{method: hac, kernel: bartlett, bandwidth_samples: {}, bandwidth_s: {}, "
+      "score_rho: {}, sigma_over_white: {{{}}}}}\n",
+      oe.hac_bandwidth, Num(oe.hac_bandwidth * step), Num(std::round(oe.hac_score_rho * 1e4) / 1e4),
+      fmt::join(ratios, ", "));
+}
+
 void ApplyOverrides(const IdentifyOptions& o, ExperimentSpec* spec) {
   if (o.output_error_max_iterations) spec->max_iterations = *o.output_error_max_iterations;
   if (o.segment_duration) spec->segment_duration = *o.segment_duration;
@@ -410,6 +426,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     oe.loss_scale = spec.loss_scale;
     oe.num_threads = options.num_threads;
     oe.max_iterations = spec.max_iterations;
+    oe.uncertainty = spec.uncertainty;
     result.output_error = FitOutputError(kind, logs, filtered, result.constants, start, oe);
     if (kind == ModelKind::kRig) {
       AddDeflectionNotes(logs, filtered, result.constants.gear_ratio, &result.output_error.rank_deficiencies);
@@ -601,6 +618,9 @@ IdentifyResult Identify(const IdentifyOptions& options) {
         spec.output_error_decimation, oe.num_residuals,
         oe.iterations, Num(oe.initial_cost), Num(oe.final_cost),
         spec.loss == LossKind::kNone ? "none" : (spec.loss == LossKind::kHuber ? "huber" : "cauchy"));
+    if (oe.covariance_method != "not_computed") {
+      y += UncertaintyYaml(oe, spec.output_error_decimation * logs.front().sample_time);
+    }
     y += "noise_sigma: {";
     for (std::size_t c = 0; c < oe.channels.size(); ++c) {
       y += fmt::format("{}{}: {}", c ? ", " : "", oe.channels[c], Num(oe.channel_sigma[c]));

@@ -14,7 +14,9 @@
 #include <map>
 #include <memory>
 
+#include "identification/long_run_covariance.h"
 #include "identification/shooting_model.h"
+#include "identification/shooting_scores.h"
 
 namespace ninatune::identification {
 
@@ -326,25 +328,26 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     return s.termination_type == ceres::CONVERGENCE ? FitStatus::kConverged
                                                     : FitStatus::kNoConvergence;
   };
+  std::vector<ceres::ResidualBlockId> segment_blocks, prior_blocks;  // of the last solve
   auto solve = [&](const std::string& stage) {
     const bool first = result.solves.empty();
+    segment_blocks.clear();
+    prior_blocks.clear();
     ceres::Problem::Options problem_options;
     problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
     auto problem = std::make_unique<ceres::Problem>(problem_options);
     for (std::size_t s = 0; s < segments.size(); ++s) {
       ceres::CostFunction* cost = SegmentResidual<Model>::Create(segments[s].get(), has_next[s]);
-      if (has_next[s]) {
-        problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data(), states[s + 1].data());
-      } else {
-        problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data());
-      }
+      segment_blocks.push_back(
+          has_next[s] ? problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data(), states[s + 1].data())
+                      : problem->AddResidualBlock(cost, nullptr, z.data(), states[s].data()));
     }
     for (int j = 0; j < np; ++j) {
       if (!start[j].prior || start[j].fixed) continue;
-      problem->AddResidualBlock(
+      prior_blocks.push_back(problem->AddResidualBlock(
           new ceres::AutoDiffCostFunction<PriorResidual<np>, 1, np>(
               new PriorResidual<np>{j, is_log[j], start[j].prior->mean, start[j].prior->sigma}),
-          nullptr, z.data());
+          nullptr, z.data()));
     }
     std::vector<int> fixed;
     for (int j = 0; j < np; ++j) {
@@ -485,7 +488,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   if (result.status == FitStatus::kFailed) {  // the values it reached, without intervals
     for (ParameterEstimate& e : result.parameters) {
       if (e.fixed) continue;
-      e.sigma = std::nan("");
+      e.sigma = e.white_sigma = std::nan("");
       e.lower95 = -INFINITY;
       e.upper95 = INFINITY;
     }
@@ -504,14 +507,17 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   ceres::Problem::EvaluateOptions evaluate;
   evaluate.parameter_blocks.push_back(z.data());
   for (auto& x : states) evaluate.parameter_blocks.push_back(x.data());
+  evaluate.residual_blocks = segment_blocks;  // segments first, in order: the score layout
+  evaluate.residual_blocks.insert(evaluate.residual_blocks.end(), prior_blocks.begin(), prior_blocks.end());
   ceres::CRSMatrix jacobian;
-  const bool evaluated = problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian);
+  std::vector<double> residuals;
+  const bool evaluated = problem->Evaluate(evaluate, nullptr, &residuals, nullptr, &jacobian);
   auto covariance_failure = [&](const std::string& why) {
     result.covariance_failed = true;
     result.covariance_message = why;
     for (int j = 0; j < np; ++j) {
       if (start[j].fixed) continue;
-      result.parameters[j].sigma = std::nan("");
+      result.parameters[j].sigma = result.parameters[j].white_sigma = std::nan("");
       result.parameters[j].lower95 = -INFINITY;
       result.parameters[j].upper95 = INFINITY;
     }
@@ -533,6 +539,7 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   const Eigen::SparseMatrix<double> jtj = Eigen::SparseMatrix<double>(jac.transpose()) * jac;
   const int nz = cols - ns * static_cast<int>(states.size());
   Eigen::MatrixXd info = Eigen::MatrixXd(jtj.topLeftCorner(nz, nz));
+  Eigen::MatrixXd state_projection;  // D^-1 B^T: the states' least-squares response to z
   if (cols > nz) {
     const Eigen::MatrixXd b = Eigen::MatrixXd(jtj.block(0, nz, nz, cols - nz));
     const Eigen::SparseMatrix<double> d = jtj.block(nz, nz, cols - nz, cols - nz);
@@ -541,7 +548,8 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
       return covariance_failure("the LDL^T factorisation of the shooting-state block failed");
     }
     const Eigen::MatrixXd bt = b.transpose();
-    info -= b * ldlt.solve(bt);
+    state_projection = ldlt.solve(bt);
+    info -= b * state_projection;
   }
   info = 0.5 * (info + info.transpose());
   if (!info.allFinite()) return covariance_failure("the information matrix is not finite");
@@ -631,6 +639,30 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
                  eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
     result.covariance_method = "schur_complement";
   }
+  const Eigen::VectorXd white_variance = cov_z_free.diagonal();
+  if (options.uncertainty == UncertaintyMethod::kHac) {
+    // Sandwich: Cov = Schur^-1 S Schur^-1, S the HAC long-run covariance of the profile
+    // scores plus the priors' information (a prior is one independent observation).
+    std::vector<ShootingBlockLayout> layout;
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      layout.push_back({segment_start[s].first, segment_start[s].second, segments[s]->num_steps,
+                        segments[s]->num_active_channels, has_next[s] ? ns : 0});
+    }
+    const ShootingScores scores = ShootingScoreSeries(jac, residuals, state_projection, nz, layout, logs.size());
+    const LongRunCovariance meat = EstimateLongRunCovariance(scores.series);
+    Eigen::MatrixXd s = meat.meat + scores.join_information;
+    for (int k = 0; k < nz; ++k) {
+      const ParameterStart& ps = start[free[k]];
+      if (!ps.prior) continue;
+      const double slope = (is_log[free[k]] ? p[free[k]] : 1.0) / ps.prior->sigma;
+      s(k, k) += slope * slope;
+    }
+    cov_z_free = SandwichCovariance(cov_z_free, s);
+    if (!cov_z_free.allFinite()) return covariance_failure("the sandwich covariance is not finite");
+    result.uncertainty = UncertaintyMethod::kHac;
+    result.hac_bandwidth = meat.bandwidth;
+    result.hac_score_rho = meat.mean_rho;
+  }
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(np, np);
   for (int a = 0; a < nz; ++a) {
     for (int b = 0; b < nz; ++b) {
@@ -653,13 +685,14 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     ParameterEstimate& e = result.parameters[j];
     e.identifiable = separable[j];
     if (!separable[j]) {
-      e.sigma = std::nan("");
+      e.sigma = e.white_sigma = std::nan("");
       e.lower95 = e.at_zero ? 0.0 : -INFINITY;
       e.upper95 = INFINITY;
       continue;
     }
     const double sigma_z = std::sqrt(std::max(cov_z_free(k, k), 0.0));
     e.sigma = std::sqrt(std::max(cov(j, j), 0.0));
+    e.white_sigma = (is_log[j] ? p[j] : 1.0) * std::sqrt(std::max(white_variance[k], 0.0));
     if (is_log[j]) {
       e.lower95 = std::exp(z[j] - 1.96 * sigma_z);
       e.upper95 = std::exp(z[j] + 1.96 * sigma_z);

@@ -54,6 +54,22 @@
 // IdentificationUncertaintyTest); the intervals of b_load, k_s and k_d are about 2.5-4x
 // wider than the scatter of the estimates (the soft joins leave the velocities partly free).
 //
+// Non-white residuals (`uncertainty: hac`, the default; `white` gives the covariance above
+// alone). The covariance above is the inverse information Schur^-1, right only when the
+// output residuals are white with the estimated sigma; under model mismatch they are not
+// (every real log). The default is the sandwich Schur^-1 S Schur^-1 (the z block of
+// H^-1 S_full H^-1 with the states profiled out): S is the Newey-West (Bartlett) long-run
+// covariance of the profile scores sum_c Jtilde_{k,c}^T r_{k,c} per instant k
+// (identification/shooting_scores.h, identification/long_run_covariance.h; bandwidth by
+// Andrews' AR(1) plug-in, lags within a log only), plus the information of the joins and of
+// the priors, taken as pseudo-observations with their stated sigma. With white residuals it
+// is the inverse information again (sigma_over_white 0.83-1.0 on model-exact logs); with
+// correlated residuals it is wider (1.1-12x on the logs of
+// reports/identification_uncertainty/). It measures the variance that correlated residuals
+// add, not the bias of a model that lacks a term: see that report for what it covers.
+// The delta method and the intervals are as above, from the sandwich; ParameterEstimate
+// keeps the white sigma beside it (white_sigma).
+//
 // Numerical outcomes (identification/numerical_outcome.h): a segment whose RK4 states or
 // residuals are not finite returns false to Ceres (which rejects the trial step and shrinks
 // its trust region); every such evaluation is counted in non_finite_evaluations, of
@@ -95,6 +111,9 @@ struct OutputErrorOptions {
   double loss_scale = 3.0;        // in noise sigmas
   int num_threads = 1;
   bool compute_covariance = true;
+  // kHac: sandwich covariance with a Newey-West long-run covariance of the profile scores
+  // (see the header); kWhite: the inverse information matrix (white residuals assumed).
+  UncertaintyMethod uncertainty = UncertaintyMethod::kHac;
 };
 
 struct ParameterStart {
@@ -112,6 +131,9 @@ struct ParameterEstimate {
   double value = 0.0;
   double sigma = 0.0;        // 1-sigma; 0 for fixed, NaN for not identifiable
   double lower95 = 0.0, upper95 = 0.0;
+  // The white-residual 1-sigma (inverse information), beside `sigma` when that is the HAC
+  // one; NaN where sigma is.
+  double white_sigma = 0.0;
   bool fixed = false;
   bool identifiable = true;
   // The fit drove this positive parameter to zero (below 1e-6 of its start): the data put it
@@ -142,6 +164,12 @@ struct OutputErrorResult {
   std::vector<RankDeficiency> decided_by_prior;
   // "ceres_sparse_qr", "schur_complement" or "not_computed".
   std::string covariance_method = "not_computed";
+  // How the intervals were made (OutputErrorOptions::uncertainty) and, for kHac, the
+  // Bartlett bandwidth (instants of the decimated log) and the mean AR(1) coefficient of
+  // the score components that chose it.
+  UncertaintyMethod uncertainty = UncertaintyMethod::kWhite;
+  int hac_bandwidth = 0;
+  double hac_score_rho = 0.0;
   bool covariance_failed = false;
   std::string covariance_message;                  // why, when it failed
   std::vector<SolveRecord> solves;

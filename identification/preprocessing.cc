@@ -46,16 +46,12 @@ void RunSections(const std::vector<Biquad>& sections, std::vector<double>* x) {
   }
 }
 
-}  // namespace
-
-std::vector<double> ZeroPhaseLowPass(const std::vector<double>& x, double sample_time,
-                                     double cutoff_hz, int order) {
-  NINATUNE_CHECK(x.size() >= 2 && cutoff_hz > 0.0 && cutoff_hz < 0.5 / sample_time,
-                 "ZeroPhaseLowPass: bad signal or cut-off");
-  const std::vector<Biquad> sections = ButterworthSections(sample_time, cutoff_hz, order);
+// Zero-phase run of unit-DC-gain `sections` (times `gain` per pass) over x padded by odd
+// reflection over `pad` samples at each end.
+std::vector<double> ZeroPhase(const std::vector<Biquad>& sections, double gain, std::size_t pad,
+                              const std::vector<double>& x) {
   const std::size_t n = x.size();
-  const std::size_t pad = std::min<std::size_t>(
-      n - 1, static_cast<std::size_t>(std::ceil(6.0 / (cutoff_hz * sample_time))));
+  pad = std::min(pad, n - 1);
   std::vector<double> y;
   y.reserve(n + 2 * pad);
   for (std::size_t i = pad; i >= 1; --i) y.push_back(2.0 * x[0] - x[i]);
@@ -65,8 +61,58 @@ std::vector<double> ZeroPhaseLowPass(const std::vector<double>& x, double sample
   std::reverse(y.begin(), y.end());
   RunSections(sections, &y);
   std::reverse(y.begin(), y.end());
-  return std::vector<double>(y.begin() + static_cast<long>(pad),
-                             y.begin() + static_cast<long>(pad + n));
+  const double g = gain * gain;
+  std::vector<double> out(y.begin() + static_cast<long>(pad), y.begin() + static_cast<long>(pad + n));
+  if (g != 1.0) {
+    for (double& v : out) v *= g;
+  }
+  return out;
+}
+
+// Chebyshev type I low-pass of even `order`, `ripple_db` passband ripple, passband edge
+// `edge` (fraction of the Nyquist frequency): the analog prototype's conjugate pole pairs,
+// pre-warped, through the bilinear transform, one unit-DC-gain biquad per pair; the overall
+// gain 10^(-ripple/20) (an even order starts at the bottom of the ripple) is returned apart.
+std::vector<Biquad> ChebyshevSections(int order, double ripple_db, double edge, double* gain) {
+  const double epsilon = std::sqrt(std::pow(10.0, ripple_db / 10.0) - 1.0);
+  const double mu = std::asinh(1.0 / epsilon) / order;
+  const double warped = 2.0 * std::tan(std::numbers::pi * edge / 2.0);  // s = 2 (z - 1) / (z + 1)
+  std::vector<Biquad> sections;
+  for (int k = 1; k <= order / 2; ++k) {
+    const double theta = (2 * k - 1) * std::numbers::pi / (2.0 * order);
+    const double re = -std::sinh(mu) * std::sin(theta) * warped;
+    const double im = std::cosh(mu) * std::cos(theta) * warped;
+    const double sigma = -re, w2 = re * re + im * im;  // s^2 + 2 sigma s + w2
+    const double a0 = 4.0 + 4.0 * sigma + w2;
+    sections.push_back({w2 / a0, 2.0 * w2 / a0, w2 / a0, (2.0 * w2 - 8.0) / a0, (4.0 - 4.0 * sigma + w2) / a0});
+  }
+  *gain = std::pow(10.0, -ripple_db / 20.0);
+  return sections;
+}
+
+}  // namespace
+
+std::vector<double> ChebyshevDecimate(const std::vector<double>& x, int decimation) {
+  if (decimation <= 1 || x.size() < 2) return x;
+  double gain = 1.0;
+  const std::vector<Biquad> sections = ChebyshevSections(8, 0.05, 0.8 / decimation, &gain);
+  const std::vector<double> y = ZeroPhase(sections, gain, 24, x);  // 3 x (filter length - 1)
+  const std::size_t n = x.size(), d = static_cast<std::size_t>(decimation);
+  const std::size_t kept = (n + d - 1) / d;
+  const std::size_t first = d - (d * kept - n) - 1;  // MATLAB's nbeg, 0-based
+  std::vector<double> out;
+  out.reserve(kept);
+  for (std::size_t i = first; i < n; i += d) out.push_back(y[i]);
+  return out;
+}
+
+std::vector<double> ZeroPhaseLowPass(const std::vector<double>& x, double sample_time,
+                                     double cutoff_hz, int order) {
+  NINATUNE_CHECK(x.size() >= 2 && cutoff_hz > 0.0 && cutoff_hz < 0.5 / sample_time,
+                 "ZeroPhaseLowPass: bad signal or cut-off");
+  const std::vector<Biquad> sections = ButterworthSections(sample_time, cutoff_hz, order);
+  const auto pad = static_cast<std::size_t>(std::ceil(6.0 / (cutoff_hz * sample_time)));
+  return ZeroPhase(sections, 1.0, pad, x);
 }
 
 std::vector<double> CentralDifference(const std::vector<double>& x, double sample_time) {
@@ -201,14 +247,40 @@ PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const Prepr
     full["tau"] = filter("tau");
   }
   full["t"] = log.at("t");
-  // Drop two samples at each end (one-sided second differences), then decimate.
   const std::size_t n = log.size();
-  for (auto& [name, values] : full) {
-    std::vector<double> kept;
-    for (std::size_t i = 2; i + 2 < n; i += static_cast<std::size_t>(spec.decimation)) {
-      kept.push_back(values[i]);
+  if (spec.decimation_filter == DecimationFilter::kChebyshev && spec.decimation > 1 && n > 4) {
+    // The nonlinear regressor columns, decimated as columns (see the file comment).
+    if (kind == ModelKind::kRig) {
+      std::vector<double>& v = full["q_load_sin"];
+      for (const double q : full.at("q_load")) v.push_back(std::sin(q));
+    } else {
+      std::vector<double>& v = full["q_dot_sign"];
+      for (const double q : full.at("q_dot")) v.push_back(q > 0.0 ? 1.0 : (q < 0.0 ? -1.0 : 0.0));
+      full["constant"].assign(n, 1.0);
     }
-    out.signals[name] = std::move(kept);
+    // Drop two samples at each end (one-sided second differences), then decimate; t is
+    // picked at the same samples, not filtered.
+    const std::size_t d = static_cast<std::size_t>(spec.decimation);
+    for (auto& [name, values] : full) {
+      const std::vector<double> inner(values.begin() + 2, values.end() - 2);
+      if (name != "t") {
+        out.signals[name] = ChebyshevDecimate(inner, spec.decimation);
+        continue;
+      }
+      const std::size_t kept = (inner.size() + d - 1) / d;
+      for (std::size_t i = d - (d * kept - inner.size()) - 1; i < inner.size(); i += d) {
+        out.signals[name].push_back(inner[i]);
+      }
+    }
+  } else {
+    // Drop two samples at each end (one-sided second differences), then decimate.
+    for (auto& [name, values] : full) {
+      std::vector<double> kept;
+      for (std::size_t i = 2; i + 2 < n; i += static_cast<std::size_t>(spec.decimation)) {
+        kept.push_back(values[i]);
+      }
+      out.signals[name] = std::move(kept);
+    }
   }
   out.sample_time = h * spec.decimation;
   return out;

@@ -14,7 +14,20 @@
 //   derivative central differences on the filtered signal, one-sided at the ends;
 //   parallel   every channel (torques too) goes through the same zero-phase filter, so the
 //              linear equations stay consistent (IDIM-LS "parallel filtering");
-//   decimation keep every d-th sample after filtering.
+//   decimation keep every d-th sample after filtering (`decimation_filter: none`, the
+//              default), or (`chebyshev`) MATLAB's decimate(x, d), as the IDIM-LS benchmarks'
+//              scripts do it (EMPS, Janot et al. 2019): every signal (the low-passed angles,
+//              their differences, the torques) goes through an 8th-order Chebyshev type I
+//              low-pass (0.05 dB ripple, edge 0.8 of the decimated Nyquist frequency), run
+//              forward and backward (ends padded by odd reflection over 24 samples, each pass
+//              started at steady state, as MATLAB's filtfilt), and samples nbeg, nbeg + d, ...
+//              are kept, nbeg chosen so that the last sample is one of them (MATLAB's
+//              choice). The nonlinear regressor columns are decimated as columns, not
+//              recomputed from decimated signals: `q_dot_sign` = decimate(sign(q_dot)) and
+//              `constant` = decimate(1) (rigid axis: the offset's column; the filter's DC gain
+//              is 10^(-0.05/20) per pass, so it is 0.9886, as in the benchmark's script), and
+//              `q_load_sin` = decimate(sin(q_load)) (rig); the rig's tanh(q_motor_dot / v_c)
+//              stays a function of the decimated velocity, its constants stay 1.
 #pragma once
 
 #include <map>
@@ -28,6 +41,9 @@ namespace ninatune::identification {
 // Zero-phase Butterworth low-pass of `x` sampled every `sample_time` s.
 std::vector<double> ZeroPhaseLowPass(const std::vector<double>& x, double sample_time,
                                      double cutoff_hz, int order);
+
+// MATLAB's decimate(x, d) (see the file comment); d = 1 returns x.
+std::vector<double> ChebyshevDecimate(const std::vector<double>& x, int decimation);
 
 // Central differences (one-sided at both ends).
 std::vector<double> CentralDifference(const std::vector<double>& x, double sample_time);

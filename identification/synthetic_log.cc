@@ -21,7 +21,7 @@ ExcitationSpec FromRoot(const io::YamlNode& root) {
   root.ExpectKeys({"excitation"});
   const io::YamlNode x = root.Get("excitation");
   x.ExpectKeys({"duration", "sample_time", "substeps", "set_point", "ramp_time", "controller",
-                "signal", "sensors"});
+                "signal", "sensors", "unmodelled"});
   e.duration = x.GetDoubleOr("duration", e.duration, io::NumberRule::Positive());
   e.sample_time = x.GetDoubleOr("sample_time", e.sample_time, io::NumberRule::Positive());
   if (const auto s = x.Find("substeps")) e.substeps = s->AsInt(1, 1000);
@@ -59,8 +59,34 @@ ExcitationSpec FromRoot(const io::YamlNode& root) {
     e.tau_load_delay = s->GetDoubleOr("tau_load_delay", 0.0, delay);
     e.q_load_offset = s->GetDoubleOr("q_load_offset", 0.0, io::NumberRule::Between(-1.0, 1.0));
   }
+  if (const auto u = x.Find("unmodelled")) {
+    u->ExpectKeys({"load_coulomb", "cogging_amplitude", "cogging_periods", "q_load_ripple",
+                   "q_load_ripple_periods"});
+    e.q_load_ripple = u->GetDoubleOr("q_load_ripple", 0.0, io::NumberRule::Between(0.0, 0.1));
+    if (const auto n = u->Find("q_load_ripple_periods")) e.q_load_ripple_periods = n->AsInt(1, 1000000);
+    e.load_coulomb = u->GetDoubleOr("load_coulomb", 0.0, io::NumberRule::NonNegative());
+    e.cogging_amplitude = u->GetDoubleOr("cogging_amplitude", 0.0, io::NumberRule::NonNegative());
+    if (const auto n = u->Find("cogging_periods")) e.cogging_periods = n->AsInt(1, 10000);
+  }
   return e;
 }
+
+// The simulated plant: the rig plus the unmodelled effects of the spec (see the header).
+struct UnmodelledPlant {
+  const models::FlexibleJointRig<double>* rig = nullptr;
+  double load_coulomb = 0.0, coulomb_velocity = 0.05;
+  double cogging_amplitude = 0.0, cogging_periods = 6.0, cogging_phase = 0.0;
+};
+
+struct UnmodelledModel {
+  static constexpr int kStateSize = 4;
+  static void Derivative(const UnmodelledPlant& plant, const double* x, double input, double* x_dot) {
+    models::JointVector<double> torque(1), disturbance(1);
+    torque[0] = input + plant.cogging_amplitude * std::sin(plant.cogging_periods * x[1] + plant.cogging_phase);
+    disturbance[0] = -plant.load_coulomb * std::tanh(x[2] / plant.coulomb_velocity);
+    models::FlexibleJointDerivative(*plant.rig, x, torque, disturbance, x_dot);
+  }
+};
 
 double Quantise(double value, int counts) {
   if (counts <= 0) return value;
@@ -95,6 +121,14 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
   const long n = std::lround(e.duration / h) + 1;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
+  UnmodelledPlant plant{&rig, e.load_coulomb, rig.constants().coulomb_velocity,
+                        e.cogging_amplitude, static_cast<double>(e.cogging_periods), 0.0};
+  // The phases of the cogging and the encoder ripple, from their own stream (the noise of a
+  // log stays as without them).
+  std::mt19937_64 phase_rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
+  plant.cogging_phase = phase(phase_rng);
+  const double ripple_phase = phase(phase_rng);
 
   // Multisine with Schroeder phases, scaled to the requested peak.
   std::vector<double> freqs;
@@ -175,7 +209,10 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
     const double t = k * h;
     const double q_true = e.q_load_delay > 0.0 ? angle_at(0, t - e.q_load_delay) : x[0];
     const double motor_true = e.q_motor_delay > 0.0 ? angle_at(1, t - e.q_motor_delay) : x[1];
-    const double q_meas = Quantise(q_true, e.load_encoder_counts) + e.q_load_offset +
+    const double ripple = e.q_load_ripple > 0.0
+                              ? e.q_load_ripple * std::sin(e.q_load_ripple_periods * q_true + ripple_phase)
+                              : 0.0;
+    const double q_meas = Quantise(q_true + ripple, e.load_encoder_counts) + e.q_load_offset +
                           e.position_noise_std * normal(rng);
     const double motor_meas =
         Quantise(motor_true, e.motor_encoder_counts) + e.position_noise_std * normal(rng);
@@ -198,7 +235,7 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
     }
     out << "\n";
     for (int s = 0; s < e.substeps; ++s) {
-      Rk4Step<RigShootingModel>(rig, tau, sub, x);
+      Rk4Step<UnmodelledModel>(plant, tau, sub, x);
       if (keep_history) history.push_back({x[0], x[1], x[2], x[3]});
     }
     if (history.size() > 2 * window) {

@@ -24,11 +24,26 @@
 //               q_load_delay: 0.0027,        # s: the channel is sampled this much late
 //               q_motor_delay: 0, tau_motor_delay: 0, tau_load_delay: 0,
 //               q_load_offset: 0.0012}       # rad: load-encoder zero offset
+//     unmodelled: {load_coulomb: 0.05,          # N m: link Coulomb friction (tanh, coulomb_velocity)
+//                  cogging_amplitude: 0.005,    # N m at the motor shaft: torque ripple
+//                  cogging_periods: 6,          #   A sin(n q_motor + phi) per motor revolution
+//                  q_load_ripple: 2e-5,         # rad: load-encoder interpolation error
+//                  q_load_ripple_periods: 512}  #   A sin(n q_load + phi) per revolution
 //
 // Sensor defects of real rigs: a channel delay d logs the channel's value at t - d (encoders:
 // the true angle then, interpolated from the plant's substeps by cubic Hermite; torques: the
 // held command then, so a torque delay acts in whole periods of the zero-order hold); the
 // load-encoder offset is added to every q_load sample; `torque_sensor: false` drops tau_load.
+//
+// Unmodelled effects (absent from the identified model, so its residuals are not white): a
+// link-side Coulomb friction tau_c tanh(q_load_dot / coulomb_velocity) (a systematic
+// mismatch: the same on every seed) and a motor cogging torque A sin(n q_motor + phi) whose
+// phase phi is drawn from the seed (from its own random stream: the noise of a log does not
+// change when cogging is switched on), as it differs between drives of one type. The
+// elastic torque logged as tau_load is unchanged by either. A load-encoder interpolation
+// error A sin(n q_load + phi), phi drawn from the seed like the cogging phase (the
+// sub-division error of an incremental encoder, periodic in the angle): a coloured
+// measurement error that the controller (on q_motor) does not see.
 #pragma once
 
 #include <cstdint>
@@ -59,6 +74,11 @@ struct ExcitationSpec {
   double torque_sensor_offset = 0.0;
   double q_load_delay = 0.0, q_motor_delay = 0.0, tau_motor_delay = 0.0, tau_load_delay = 0.0;
   double q_load_offset = 0.0;
+  double load_coulomb = 0.0;       // N m
+  double cogging_amplitude = 0.0;  // N m, motor shaft
+  int cogging_periods = 6;         // per motor revolution
+  double q_load_ripple = 0.0;      // rad
+  int q_load_ripple_periods = 512;  // per revolution
 };
 
 ExcitationSpec LoadExcitationSpec(const std::string& path);

@@ -11,6 +11,6 @@ identification:
     q: {column: qm_m}
     tau: {column: vir_V, scale: 35.15065188248547}
   ranges: {q: [-0.5, 0.5], tau: [-400, 400]}
-  preprocessing: {cutoff_hz: 100, order: 4, decimation: 10}
+  preprocessing: {cutoff_hz: 100, order: 4, decimation: 10, decimation_filter: chebyshev}
   method: equation_error
   segment_duration: 0.5

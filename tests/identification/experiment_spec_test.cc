@@ -145,5 +145,26 @@ TEST(ExperimentSpecPriorTest, PriorsAreReadAndCheckedAtTheirKey) {
                 .parameters.at("q_load_offset").prior->mean, -1e-3);
 }
 
+// `uncertainty` chooses the output error's intervals: hac (the default) or white; anything
+// else is an input error at its line naming the choices. `decimation_filter` likewise.
+TEST(ExperimentSpecTest, UncertaintyAndDecimationFilterAreChoices) {
+  EXPECT_EQ(ParseExperimentSpec("identification: {}\n", "spec.yaml").uncertainty, UncertaintyMethod::kHac);
+  EXPECT_EQ(ParseExperimentSpec("identification:\n  uncertainty: white\n", "spec.yaml").uncertainty,
+            UncertaintyMethod::kWhite);
+  EXPECT_EQ(ParseExperimentSpec("identification:\n  uncertainty: hac\n", "spec.yaml").uncertainty,
+            UncertaintyMethod::kHac);
+  EXPECT_TRUE(ThrowsInputError(
+      [] { ParseExperimentSpec("identification:\n  uncertainty: bootstrap\n", "spec.yaml"); },
+      "spec.yaml", 2, "identification.uncertainty", "hac"));
+  EXPECT_EQ(ParseExperimentSpec("identification: {}\n", "spec.yaml").preprocessing.decimation_filter,
+            DecimationFilter::kNone);
+  EXPECT_EQ(ParseExperimentSpec("identification:\n  preprocessing: {decimation: 10, decimation_filter: chebyshev}\n",
+                                "spec.yaml").preprocessing.decimation_filter,
+            DecimationFilter::kChebyshev);
+  EXPECT_TRUE(ThrowsInputError(
+      [] { ParseExperimentSpec("identification:\n  preprocessing: {decimation_filter: fir}\n", "spec.yaml"); },
+      "spec.yaml", 2, "identification.preprocessing.decimation_filter", "chebyshev"));
+}
+
 }  // namespace
 }  // namespace ninatune::identification

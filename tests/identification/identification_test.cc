@@ -150,6 +150,41 @@ TEST(IdentificationLogTest, ConstantsConflictAndMissingAreErrors) {
   }
 }
 
+// MATLAB's decimate(x, 10): 8th-order Chebyshev I, 0.05 dB ripple, edge 0.08 of the Nyquist
+// frequency, zero phase (the ripple counts twice: -0.1 dB at the edge, a DC gain of
+// 10^(-0.1/20)); the samples kept end with the last one; a tone in the band that would
+// alias (0.1 of the Nyquist frequency, the decimated Nyquist) is down by 46 dB.
+TEST(IdentificationPreprocessingTest, ChebyshevDecimateIsMatlabsDecimate) {
+  const std::size_t n = 4003;
+  std::vector<double> constant(n, 2.0), slow(n), fast(n), index(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Peaks on kept samples (2 + 10 k) so that the kept samples' peak is the amplitude.
+    slow[i] = std::cos(M_PI * 0.01 * (i - 2.0));  // 0.01 of Nyquist: passband
+    fast[i] = std::cos(M_PI * 0.1 * (i - 2.0));
+    index[i] = static_cast<double>(i);
+  }
+  const std::vector<double> c = ChebyshevDecimate(constant, 10);
+  ASSERT_EQ(c.size(), 401u);  // ceil(4003 / 10)
+  for (const double v : c) EXPECT_NEAR(v, 2.0 * std::pow(10.0, -0.1 / 20.0), 1e-9);
+  // Kept samples 2, 12, ..., 4002 (MATLAB's nbeg = 3, 1-based): a ramp comes out as its
+  // indices (times the DC gain); a sample off would be 1 off (the ends' start-up transient
+  // stays below 0.25 from the tenth kept sample on).
+  const std::vector<double> r = ChebyshevDecimate(index, 10);
+  for (std::size_t k = 10; k + 10 < r.size(); ++k) {
+    EXPECT_NEAR(r[k] / std::pow(10.0, -0.1 / 20.0), 2.0 + 10.0 * k, 0.25);
+  }
+  const std::vector<double> s = ChebyshevDecimate(slow, 10);
+  const std::vector<double> f = ChebyshevDecimate(fast, 10);
+  double slow_peak = 0.0, fast_peak = 0.0;
+  for (std::size_t k = 60; k + 60 < s.size(); ++k) {  // away from the ends
+    slow_peak = std::max(slow_peak, std::abs(s[k]));
+    fast_peak = std::max(fast_peak, std::abs(f[k]));
+  }
+  EXPECT_NEAR(20.0 * std::log10(slow_peak), -0.0295, 0.005);
+  EXPECT_LT(20.0 * std::log10(fast_peak), -45.0);
+  EXPECT_GT(20.0 * std::log10(fast_peak), -48.0);
+}
+
 TEST(IdentificationPreprocessingTest, ZeroPhaseFilterHasNoLag) {
   std::vector<double> x(2000);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(2.0 * M_PI * 2.0 * i * 1e-3);
@@ -275,6 +310,46 @@ TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
   for (int j = 0; j < 10; ++j) {
     EXPECT_NEAR(b.parameters[j].sigma / a.parameters[j].sigma, 1.0, 1e-3) << a.parameters[j].name;
   }
+}
+
+// `uncertainty: white` is the inverse information alone (sigma = white_sigma); the default
+// sandwich (hac) of the same fit keeps that as white_sigma and, on a model-exact log (white
+// residuals but for quantisation), stays within a factor 0.5-1.5 of it. The plant file
+// records the method.
+TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded) {
+  ExcitationSpec e = ShortExcitation(true);
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  const std::string text = SynthesizeRigLog(TruthRig(), e, 31);
+  const ExperimentLog log = ParseExperimentLog(text, "hac.csv", ModelKind::kRig, ExperimentSpec{});
+  const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, {}, std::nullopt);
+  const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, PreprocessingSpec{});
+  double truth[10];
+  TruthRig().parameters().ToArray(truth);
+  truth[8] = 0.15;
+  truth[9] = 0.0;
+  std::vector<ParameterStart> start(10);
+  for (int j = 0; j < 10; ++j) start[j].value = truth[j];
+  OutputErrorOptions white_options, hac_options;
+  white_options.uncertainty = UncertaintyMethod::kWhite;
+  const OutputErrorResult white = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, white_options);
+  const OutputErrorResult hac = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, hac_options);
+  EXPECT_EQ(white.uncertainty, UncertaintyMethod::kWhite);
+  EXPECT_EQ(hac.uncertainty, UncertaintyMethod::kHac);
+  for (int j = 0; j < 10; ++j) {
+    const std::string& name = white.parameters[j].name;
+    EXPECT_NEAR(white.parameters[j].white_sigma / white.parameters[j].sigma, 1.0, 1e-12) << name;
+    EXPECT_NEAR(hac.parameters[j].white_sigma / white.parameters[j].sigma, 1.0, 1e-9) << name;
+    EXPECT_GT(hac.parameters[j].sigma / white.parameters[j].sigma, 0.5) << name;
+    EXPECT_LT(hac.parameters[j].sigma / white.parameters[j].sigma, 1.5) << name;
+  }
+  const std::string path = WriteTemp("hac_id.csv", text);
+  IdentifyOptions options;
+  options.logs = {path};
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  EXPECT_NE(r.plant.identification_yaml.find("uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: "),
+            std::string::npos) << r.plant.identification_yaml;
 }
 
 // A log without motion (no excitation, the rig hanging still) is a no_excitation fault: no
@@ -516,13 +591,18 @@ TEST(IdentificationEmpsTest, MatchesPublishedIdimLs) {
   options.logs = {dir + "/emps_estimation.csv"};
   options.spec_path = std::string(NINATUNE_SOURCE_DIR) + "/configs/identification/emps.yaml";
   const IdentifyResult r = Identify(options);
-  // Published IDIM-LS (EMPS_Description.pdf): value and standard deviation. Our filter chain
-  // differs (Butterworth parallel filter, no Chebyshev decimation filter), so we allow 2.5
-  // published sigma.
+  // Published IDIM-LS (EMPS_Description.pdf, Section 3.4): value and standard deviation.
+  // The spec reproduces the benchmark's filter chain (Butterworth 100 Hz, central
+  // differences, MATLAB's decimate by 10 of every regressor column and of the force): M
+  // within 0.1 % (0.004 % now; 0.21 % with plain every-10th-sample decimation) and every
+  // parameter within half a published sigma (the Butterworth's end padding and the filtered
+  // force are what still differ).
   const double published[4][2] = {{95.1089, 0.1085}, {203.5034, 1.1460}, {20.3935, 0.1012},
                                   {-3.1648, 0.0444}};
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  EXPECT_NEAR(r.parameters[0].value / published[0][0], 1.0, 1e-3);
   for (int j = 0; j < 4; ++j) {
-    EXPECT_NEAR(r.parameters[j].value, published[j][0], 2.5 * published[j][1]) << r.parameters[j].name;
+    EXPECT_NEAR(r.parameters[j].value, published[j][0], 0.5 * published[j][1]) << r.parameters[j].name;
   }
 }
 
