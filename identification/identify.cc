@@ -127,7 +127,7 @@ std::string UncertaintyYaml(const OutputErrorResult& oe, double step) {
   return fmt::format(
       "uncertainty: {{method: hac, kernel: bartlett, bandwidth_samples: {}, bandwidth_s: {}, "
       "score_rho: {}, sigma_over_white: {{{}}}}}\n",
-      oe.hac_bandwidth, Num(oe.hac_bandwidth * step), Num(std::round(oe.hac_score_rho * 1e4) / 1e4),
+      oe.hac_bandwidth, Num(std::round(oe.hac_bandwidth * step * 1e9) / 1e9), Num(std::round(oe.hac_score_rho * 1e4) / 1e4),
       fmt::join(ratios, ", "));
 }
 

@@ -15,6 +15,7 @@
 #include "identification/identify.h"
 #include "identification/synthetic_log.h"
 #include "src/io/plant_file.h"
+#include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
 namespace {
@@ -66,6 +67,57 @@ TEST(AlignmentSynthLogTest, InjectsDelaysOffsetsAndDropsTheSensor) {
     EXPECT_EQ(defect.at("q_motor")[k], plain.at("q_motor")[k]) << k;
     EXPECT_EQ(defect.at("tau_motor")[k], plain.at("tau_motor")[k - 3]) << k;
   }
+}
+
+// The unmodelled effects of synth-log: off, the log is the plain one byte for byte (the
+// phases come from their own random stream); the load-encoder ripple changes only q_load
+// (the controller runs on q_motor) by at most its amplitude plus a quantum; cogging and link
+// Coulomb friction change the motion; the keys are checked at their line.
+TEST(AlignmentSynthLogTest, InjectsUnmodelledEffects) {
+  ExcitationSpec e;
+  e.duration = 3.0;
+  e.load_encoder_counts = 65536;
+  const std::string plain_text = SynthesizeRigLog(Truth(), e, 1);
+  ExcitationSpec zero = e;
+  zero.cogging_periods = 48;
+  EXPECT_EQ(SynthesizeRigLog(Truth(), zero, 1), plain_text);
+  const ExperimentLog plain = Parse(plain_text);
+  ExcitationSpec ripple = e;
+  ripple.q_load_ripple = 5e-5;
+  const ExperimentLog rippled = Parse(SynthesizeRigLog(Truth(), ripple, 1));
+  const double quantum = 2.0 * M_PI / 65536;
+  double largest = 0.0;
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    EXPECT_EQ(rippled.at("q_motor")[k], plain.at("q_motor")[k]) << k;
+    largest = std::max(largest, std::abs(rippled.at("q_load")[k] - plain.at("q_load")[k]));
+  }
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LE(largest, 5e-5 + quantum + 1e-12);
+  for (const auto& [amplitude, coulomb] : {std::pair{0.002, 0.0}, std::pair{0.0, 0.05}}) {
+    ExcitationSpec u = e;
+    u.cogging_amplitude = amplitude;
+    u.load_coulomb = coulomb;
+    const ExperimentLog moved = Parse(SynthesizeRigLog(Truth(), u, 1));
+    double motor = 0.0;
+    for (std::size_t k = 0; k < plain.size(); ++k) {
+      motor = std::max(motor, std::abs(moved.at("q_motor")[k] - plain.at("q_motor")[k]));
+    }
+    EXPECT_GT(motor, 0.0) << amplitude << " " << coulomb;
+  }
+  const ExcitationSpec parsed = ParseExcitationSpec(
+      "excitation:\n  unmodelled: {load_coulomb: 0.02, cogging_amplitude: 0.001, cogging_periods: 48,\n"
+      "               q_load_ripple: 2.0e-5, q_load_ripple_periods: 512}\n", "e.yaml");
+  EXPECT_EQ(parsed.load_coulomb, 0.02);
+  EXPECT_EQ(parsed.cogging_amplitude, 0.001);
+  EXPECT_EQ(parsed.cogging_periods, 48);
+  EXPECT_EQ(parsed.q_load_ripple, 2.0e-5);
+  EXPECT_EQ(parsed.q_load_ripple_periods, 512);
+  EXPECT_TRUE(io::testing::ThrowsInputError(
+      [] { ParseExcitationSpec("excitation:\n  unmodelled: {stribeck: 1}\n", "e.yaml"); }, "e.yaml", 2,
+      "excitation.unmodelled.stribeck", "allowed keys here: load_coulomb"));
+  EXPECT_TRUE(io::testing::ThrowsInputError(
+      [] { ParseExcitationSpec("excitation:\n  unmodelled: {load_coulomb: -1}\n", "e.yaml"); }, "e.yaml", 2,
+      "excitation.unmodelled.load_coulomb", ">= 0"));
 }
 
 TEST(AlignmentTest, AdvanceUndoesAWholeSampleDelayExactly) {
