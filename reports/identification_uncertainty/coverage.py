@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""Coverage of the output error's 95 % intervals on synthetic logs with an unmodelled effect.
+
+For every replicate (seed), `ninatune synth-log` simulates the 2 kg truth rig
+(configs/identification/rig_2kg_truth.yaml) under the estimation multisine with quantised
+encoders, a noisy torque sensor and the unmodelled effect of the case (identification/
+synthetic_log.h: `unmodelled: {load_coulomb, cogging_amplitude, cogging_periods}`), and
+`ninatune identify` fits it with its default settings (`uncertainty: hac`). The plant file's
+`identification.uncertainty.sigma_over_white` gives the white-residual sigma beside the HAC
+one, so both intervals come from one fit: HAC = the printed 95 % interval; white = the same
+centre with sigma / ratio (for the positive parameters exp(log p +- 1.96 sigma_z), as the fit
+makes them). A parameter counts as covered when its interval holds the truth.
+
+    /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
+        [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--values]
+
+Prints one markdown table row per case and parameter group; exits 0.
+"""
+import argparse
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+TRUTH = {"J_load": 1.25, "b_load": 0.08, "g_load": 16.5, "k_s": 850.0, "k_d": 1.8,
+         "J_motor": 5.2e-4, "b_motor": 3.0e-4, "tau_c_motor": 0.012,
+         "tau_sensor_offset": 0.15, "q_load_offset": 0.0}
+OFFSETS = {"tau_sensor_offset", "q_load_offset"}
+CASES = {
+    "none": "",
+    "cogging_0.5mNm": "  unmodelled: {cogging_amplitude: 0.0005, cogging_periods: 48}",
+    "cogging_1mNm": "  unmodelled: {cogging_amplitude: 0.001, cogging_periods: 48}",
+    "cogging_2mNm": "  unmodelled: {cogging_amplitude: 0.002, cogging_periods: 48}",
+    "ripple_20urad": "  unmodelled: {q_load_ripple: 2.0e-5, q_load_ripple_periods: 512}",
+    "ripple_50urad": "  unmodelled: {q_load_ripple: 5.0e-5, q_load_ripple_periods: 512}",
+    "load_coulomb_5mNm": "  unmodelled: {load_coulomb: 0.005}",
+    "load_coulomb_20mNm": "  unmodelled: {load_coulomb: 0.02}",
+}
+
+
+def run_replicate(binary, work, case, seed, duration):
+    spec = os.path.join(work, "excitation.yaml")
+    with open(spec, "w") as f:
+        f.write(f"""excitation:
+  duration: {duration}
+  ramp_time: 1.0
+  substeps: 4
+  signal: {{type: multisine, amplitude: 0.3, f_min: 0.2, f_max: 15.0, num_tones: 30}}
+  sensors: {{load_encoder_counts: 65536, motor_encoder_counts: 4096, torque_sensor_std: 0.05,
+            torque_sensor_offset: 0.15}}
+{CASES[case]}
+""")
+    log = os.path.join(work, "log.csv")
+    plant = os.path.join(work, "plant.yaml")
+    subprocess.run([binary, "synth-log", "--plant", os.path.join(ROOT, "configs/identification/rig_2kg_truth.yaml"),
+                    "--excitation", spec, "--out", log, "--seed", str(seed)], check=True,
+                   stdout=subprocess.DEVNULL)
+    out = subprocess.run([binary, "identify", "--model", "rig", "--log", log, "--out", plant],
+                         capture_output=True, text=True)
+    if out.returncode != 0 or not os.path.exists(plant):
+        return None
+    rows = {}
+    for line in out.stdout.splitlines():
+        m = re.match(r"^(\w+)\s+(\S+)\s+(\S+)\s+\[(\S+), (\S+)\]$", line.strip())
+        if m and m.group(1) in TRUTH:
+            rows[m.group(1)] = [float(m.group(i)) for i in range(2, 6)]
+    text = open(plant).read()
+    m = re.search(r"sigma_over_white: \{([^}]*)\}", text)
+    ratio = {}
+    if m:
+        for item in m.group(1).split(","):
+            k, v = item.split(":")
+            ratio[k.strip()] = float(v)
+    os.remove(plant)
+    return rows, ratio
+
+
+def white_interval(name, value, sigma, ratio):
+    s = sigma / ratio
+    if name in OFFSETS:
+        return value - 1.96 * s, value + 1.96 * s
+    sz = s / value
+    return value * math.exp(-1.96 * sz), value * math.exp(1.96 * sz)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--bin", default=os.path.join(ROOT, "build/src/app/ninatune"))
+    parser.add_argument("--replicates", type=int, default=40)
+    parser.add_argument("--case", action="append", choices=sorted(CASES))
+    parser.add_argument("--duration", type=float, default=6.0)
+    parser.add_argument("--first-seed", type=int, default=1000)
+    parser.add_argument("--values", action="store_true",
+                        help="print every replicate's estimates and HAC sigmas on stderr")
+    args = parser.parse_args()
+    cases = args.case or ["none", "ripple_50urad", "cogging_1mNm", "load_coulomb_5mNm"]
+    print("| case | replicates | HAC coverage % (pooled) | white coverage % (pooled) | "
+          "HAC covered per parameter | white covered per parameter | median sigma HAC / white |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    with tempfile.TemporaryDirectory() as work:
+        for case in cases:
+            hac = {k: 0 for k in TRUTH}
+            white = {k: 0 for k in TRUTH}
+            ratios = []
+            done = 0
+            for r in range(args.replicates):
+                result = run_replicate(args.bin, work, case, args.first_seed + r, args.duration)
+                if result is None:
+                    print(f"# {case} seed {args.first_seed + r}: identify failed", file=sys.stderr)
+                    continue
+                rows, ratio = result
+                done += 1
+                if args.values:
+                    print(f"# {case} seed {args.first_seed + r}: " +
+                          " ".join(f"{k} {rows[k][0]:.6g} +- {rows[k][1]:.2g}" for k in TRUTH),
+                          file=sys.stderr)
+                for name, truth in TRUTH.items():
+                    value, sigma, lo, hi = rows[name]
+                    hac[name] += lo <= truth <= hi
+                    wl, wh = white_interval(name, value, sigma, ratio.get(name, 1.0))
+                    white[name] += wl <= truth <= wh
+                    ratios.append(ratio.get(name, 1.0))
+            n = done * len(TRUTH)
+            ratios.sort()
+            per = lambda d: ", ".join(f"{k} {v}" for k, v in d.items())
+            print(f"| {case} | {done} | {100.0 * sum(hac.values()) / max(n, 1):.1f} | "
+                  f"{100.0 * sum(white.values()) / max(n, 1):.1f} | {per(hac)} | {per(white)} | "
+                  f"{ratios[len(ratios) // 2] if ratios else float('nan'):.2f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
