@@ -14,9 +14,8 @@
 #include <map>
 #include <memory>
 
-#include "identification/long_run_covariance.h"
+#include "identification/output_error_covariance.h"
 #include "identification/shooting_model.h"
-#include "identification/shooting_scores.h"
 
 namespace ninatune::identification {
 
@@ -34,8 +33,6 @@ namespace {
 constexpr double kContinuityFraction = 0.1;  // continuity residual scale, in noise sigmas
 constexpr int kFirstStageDivisor = 4;         // first-stage segments: a quarter as long
 constexpr double kVelocityScale = 100.0;     // 1/s: velocity-state sigma = 100 x position sigma
-// A positive parameter below this fraction of its start has been driven to zero by the fit.
-constexpr double kAtZeroFraction = 1e-6;
 
 // One shooting segment's data; owned by the fit, outlives the problem.
 struct SegmentData {
@@ -152,50 +149,6 @@ std::vector<std::string> ChannelNames(ModelKind kind) {
 }
 
 std::string InputName(ModelKind kind) { return kind == ModelKind::kRig ? "tau_motor" : "tau"; }
-
-// The directions that the data alone do not see and a prior decides (see the header): the
-// rank test of `info` (free parameters, z coordinates) with the priors taken off.
-template <std::size_t NL, std::size_t NP>
-void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& free,
-                        const std::vector<std::string>& names,
-                        const std::vector<ParameterStart>& start, const std::array<bool, NL>& is_log,
-                        const std::array<double, NP>& p, OutputErrorResult* result) {
-  const int nz = static_cast<int>(free.size());
-  Eigen::MatrixXd data = info;
-  bool any = false;
-  for (int k = 0; k < nz; ++k) {
-    const ParameterStart& s = start[free[k]];
-    if (!s.prior) continue;
-    const double slope = (is_log[free[k]] ? p[free[k]] : 1.0) / s.prior->sigma;
-    data(k, k) -= slope * slope;
-    any = true;
-  }
-  if (!any) return;
-  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
-  const Eigen::MatrixXd normalised =
-      scale.cwiseInverse().asDiagonal() * data * scale.cwiseInverse().asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
-  const double largest = eig.eigenvalues().maxCoeff();
-  for (int k = 0; k < nz; ++k) {
-    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
-    RankDeficiency d;
-    std::vector<std::pair<double, std::string>> terms;
-    std::vector<std::string> with_prior;
-    for (int i = 0; i < nz; ++i) {
-      if (std::abs(eig.eigenvectors()(i, k)) < 0.1) continue;
-      d.parameters.push_back(names[free[i]]);
-      terms.emplace_back(eig.eigenvectors()(i, k), names[free[i]]);
-      if (start[free[i]].prior) with_prior.push_back(names[free[i]]);
-    }
-    if (with_prior.empty()) continue;  // the posterior test finds it: a fault
-    d.reason = fmt::format(
-        "the data alone do not see {} (the scaled combination {}: eigenvalue {:.2g} of the "
-        "largest without the priors); the prior on {} decides it",
-        d.parameters.size() == 1 ? "it" : "them", FormatCombination(terms),
-        std::max(eig.eigenvalues()[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
-    result->decided_by_prior.push_back(std::move(d));
-  }
-}
 
 template <typename Model>
 OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
@@ -499,208 +452,57 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     return result;
   }
 
-  // Information matrix of the free parameters with the states eliminated (Schur).
-  std::vector<int> free;
-  for (int j = 0; j < np; ++j) {
-    if (!start[j].fixed) free.push_back(j);
-  }
+  // The covariance step (identification/output_error_covariance.h) on the Jacobian and the
+  // residuals at the solution: segments first, in order (the score layout), then the priors.
   ceres::Problem::EvaluateOptions evaluate;
   evaluate.parameter_blocks.push_back(z.data());
   for (auto& x : states) evaluate.parameter_blocks.push_back(x.data());
-  evaluate.residual_blocks = segment_blocks;  // segments first, in order: the score layout
+  evaluate.residual_blocks = segment_blocks;
   evaluate.residual_blocks.insert(evaluate.residual_blocks.end(), prior_blocks.begin(), prior_blocks.end());
-  ceres::CRSMatrix jacobian;
-  std::vector<double> residuals;
-  const bool evaluated = problem->Evaluate(evaluate, nullptr, &residuals, nullptr, &jacobian);
-  auto covariance_failure = [&](const std::string& why) {
-    result.covariance_failed = true;
-    result.covariance_message = why;
-    for (int j = 0; j < np; ++j) {
-      if (start[j].fixed) continue;
-      result.parameters[j].sigma = result.parameters[j].white_sigma = std::nan("");
-      result.parameters[j].lower95 = -INFINITY;
-      result.parameters[j].upper95 = INFINITY;
+  ceres::CRSMatrix crs;
+  CovarianceStep step;
+  step.evaluated = problem->Evaluate(evaluate, nullptr, &step.residuals, nullptr, &crs);
+  if (step.evaluated) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(crs.values.size());
+    for (int row = 0; row < crs.num_rows; ++row) {
+      for (int a = crs.rows[row]; a < crs.rows[row + 1]; ++a) triplets.emplace_back(row, crs.cols[a], crs.values[a]);
     }
-    take_counts();
-    result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return result;
-  };
-  if (!evaluated) return covariance_failure("the Jacobian at the solution could not be evaluated (not finite)");
-  const int cols = jacobian.num_cols;  // nf (tangent) + ns * segments
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(jacobian.values.size());
-  for (int row = 0; row < jacobian.num_rows; ++row) {
-    for (int a = jacobian.rows[row]; a < jacobian.rows[row + 1]; ++a) {
-      triplets.emplace_back(row, jacobian.cols[a], jacobian.values[a]);
-    }
+    step.jacobian.resize(crs.num_rows, crs.num_cols);
+    step.jacobian.setFromTriplets(triplets.begin(), triplets.end());
   }
-  Eigen::SparseMatrix<double> jac(jacobian.num_rows, cols);
-  jac.setFromTriplets(triplets.begin(), triplets.end());
-  const Eigen::SparseMatrix<double> jtj = Eigen::SparseMatrix<double>(jac.transpose()) * jac;
-  const int nz = cols - ns * static_cast<int>(states.size());
-  Eigen::MatrixXd info = Eigen::MatrixXd(jtj.topLeftCorner(nz, nz));
-  Eigen::MatrixXd state_projection;  // D^-1 B^T: the states' least-squares response to z
-  if (cols > nz) {
-    const Eigen::MatrixXd b = Eigen::MatrixXd(jtj.block(0, nz, nz, cols - nz));
-    const Eigen::SparseMatrix<double> d = jtj.block(nz, nz, cols - nz, cols - nz);
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(d);
-    if (ldlt.info() != Eigen::Success) {
-      return covariance_failure("the LDL^T factorisation of the shooting-state block failed");
-    }
-    const Eigen::MatrixXd bt = b.transpose();
-    state_projection = ldlt.solve(bt);
-    info -= b * state_projection;
+  step.num_states = static_cast<int>(states.size());
+  step.state_size = ns;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    step.layout.push_back({segment_start[s].first, segment_start[s].second, segments[s]->num_steps,
+                           segments[s]->num_active_channels, has_next[s] ? ns : 0});
   }
-  info = 0.5 * (info + info.transpose());
-  if (!info.allFinite()) return covariance_failure("the information matrix is not finite");
-  FindDecidedByPrior(info, free, names, start, is_log, p, &result);
-  Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
-  const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
-  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) {
-    return covariance_failure("the eigen-decomposition of the scaled information matrix failed");
-  }
-  const double largest = eig.eigenvalues().maxCoeff();
-  std::vector<bool> separable(np, true);
-  bool rank_deficient = false;
-  for (int k = 0; k < nz; ++k) {
-    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
-    rank_deficient = true;
-    std::string members;
-    std::vector<std::pair<double, std::string>> terms;
-    RankDeficiency deficiency;
-    const Eigen::VectorXd v = eig.eigenvectors().col(k);
-    for (int i = 0; i < nz; ++i) {
-      if (std::abs(v[i]) < 0.1) continue;
-      separable[free[i]] = false;
-      deficiency.parameters.push_back(names[free[i]]);
-      members += (members.empty() ? "" : ", ") + names[free[i]];
-      terms.emplace_back(v[i], names[free[i]]);
-    }
-    const std::string combination = FormatCombination(terms);
-    // Positive parameters that the fit drove to zero: d/dz = p d/dp vanishes with p, so the
-    // direction is lost to the log parametrisation, not to the data, which put them at their
-    // lower limit (Table 5's rig has no friction at all). Two of them at zero span a
-    // degenerate null space whose eigenvectors mix them: every member at zero is the test.
-    const bool all_at_zero = std::all_of(terms.begin(), terms.end(), [&](const auto& term) {
-      const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
-      return is_log[j] && p[j] < kAtZeroFraction * start[j].value;
-    });
-    if (all_at_zero) {
-      for (const auto& term : terms) {
-        const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
-        if (result.parameters[j].at_zero) continue;
-        result.parameters[j].at_zero = true;
-        result.at_zero.push_back(names[j]);
-      }
-      continue;
-    }
-    result.not_separable.push_back(fmt::format("{} (the scaled combination {} is not seen)",
-                                               members, combination));
-    deficiency.reason =
-        deficiency.parameters.size() == 1
-            ? fmt::format("no output depends on it (its output-error Jacobian column, with the "
-                          "shooting states eliminated, is zero or a combination of the others: "
-                          "eigenvalue {:.2g} of the largest)",
-                          eig.eigenvalues()[k] / largest)
-            : fmt::format("their output-error Jacobian columns are collinear (the scaled "
-                          "combination {} changes no output)",
-                          combination);
-    result.rank_deficiencies.push_back(std::move(deficiency));
-  }
-
-  Eigen::MatrixXd cov_z_free;  // nz x nz in z coordinates
-  bool ceres_covariance = false;
-  if (!rank_deficient && result.num_residuals <= options.ceres_covariance_max_residuals) {
-    ceres::Covariance::Options covariance_options;
-    covariance_options.algorithm_type = ceres::SPARSE_QR;
-    covariance_options.num_threads = options.num_threads;
-    ceres::Covariance covariance(covariance_options);
-    std::vector<std::pair<const double*, const double*>> blocks = {{z.data(), z.data()}};
-    if (covariance.Compute(blocks, problem.get())) {
-      // In the tangent space of the SubsetManifold: the free coordinates, in ascending order
-      // (= `free`). The ambient-space variant lifts through the manifold's Jacobian in
-      // matrices that libceres.a allocates with its own Eigen alignment settings and this
-      // binary may free with another's (AddressSanitizer: bad-free); nothing here needs the
-      // zero rows of the fixed coordinates.
+  step.num_logs = logs.size();
+  step.names = names;
+  step.start = start;
+  step.z.assign(z.begin(), z.end());
+  step.values.assign(p.begin(), p.end());
+  for (int j = 0; j < np; ++j) step.is_log.push_back(is_log[j]);
+  if (result.num_residuals <= options.ceres_covariance_max_residuals) {
+    // ceres::Covariance (sparse QR of the whole Jacobian), in the tangent space of the
+    // SubsetManifold: the free coordinates, in ascending order. The ambient-space variant
+    // lifts through the manifold's Jacobian in matrices that libceres.a allocates with its
+    // own Eigen alignment settings and this binary may free with another's
+    // (AddressSanitizer: bad-free); nothing here needs the zero rows of the fixed coordinates.
+    step.sparse_qr_covariance = [&](int nz, Eigen::MatrixXd* out) {
+      ceres::Covariance::Options covariance_options;
+      covariance_options.algorithm_type = ceres::SPARSE_QR;
+      covariance_options.num_threads = options.num_threads;
+      ceres::Covariance covariance(covariance_options);
+      std::vector<std::pair<const double*, const double*>> blocks = {{z.data(), z.data()}};
+      if (!covariance.Compute(blocks, problem.get())) return false;
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(nz, nz);
       covariance.GetCovarianceBlockInTangentSpace(z.data(), z.data(), c.data());
-      cov_z_free = c;
-      ceres_covariance = true;
-      result.covariance_method = "ceres_sparse_qr";
-    }
+      *out = c;
+      return true;
+    };
   }
-  if (!ceres_covariance) {
-    // Pseudo-inverse of the Schur complement on the separable subspace (the same marginal
-    // covariance as ceres::Covariance when the problem has full rank).
-    Eigen::VectorXd inv = eig.eigenvalues();
-    for (int k = 0; k < nz; ++k) inv[k] = inv[k] > 1e-8 * largest ? 1.0 / inv[k] : 0.0;
-    cov_z_free = scale.cwiseInverse().asDiagonal() * eig.eigenvectors() * inv.asDiagonal() *
-                 eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
-    result.covariance_method = "schur_complement";
-  }
-  const Eigen::VectorXd white_variance = cov_z_free.diagonal();
-  if (options.uncertainty == UncertaintyMethod::kHac) {
-    // Sandwich: Cov = Schur^-1 S Schur^-1, S the HAC long-run covariance of the profile
-    // scores plus the priors' information (a prior is one independent observation).
-    std::vector<ShootingBlockLayout> layout;
-    for (std::size_t s = 0; s < segments.size(); ++s) {
-      layout.push_back({segment_start[s].first, segment_start[s].second, segments[s]->num_steps,
-                        segments[s]->num_active_channels, has_next[s] ? ns : 0});
-    }
-    const ShootingScores scores = ShootingScoreSeries(jac, residuals, state_projection, nz, layout, logs.size());
-    const LongRunCovariance meat = EstimateLongRunCovariance(scores.series);
-    Eigen::MatrixXd s = meat.meat + scores.join_information;
-    for (int k = 0; k < nz; ++k) {
-      const ParameterStart& ps = start[free[k]];
-      if (!ps.prior) continue;
-      const double slope = (is_log[free[k]] ? p[free[k]] : 1.0) / ps.prior->sigma;
-      s(k, k) += slope * slope;
-    }
-    cov_z_free = SandwichCovariance(cov_z_free, s);
-    if (!cov_z_free.allFinite()) return covariance_failure("the sandwich covariance is not finite");
-    result.uncertainty = UncertaintyMethod::kHac;
-    result.hac_bandwidth = meat.bandwidth;
-    result.hac_score_rho = meat.mean_rho;
-  }
-  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(np, np);
-  for (int a = 0; a < nz; ++a) {
-    for (int b = 0; b < nz; ++b) {
-      const double da = is_log[free[a]] ? p[free[a]] : 1.0;
-      const double db = is_log[free[b]] ? p[free[b]] : 1.0;
-      cov(free[a], free[b]) = da * db * cov_z_free(a, b);
-    }
-  }
-  result.covariance.assign(np, std::vector<double>(np, 0.0));
-  result.correlation.assign(np, std::vector<double>(np, 0.0));
-  for (int a = 0; a < np; ++a) {
-    for (int b = 0; b < np; ++b) {
-      result.covariance[a][b] = cov(a, b);
-      const double denom = std::sqrt(cov(a, a) * cov(b, b));
-      result.correlation[a][b] = a == b ? 1.0 : (denom > 0.0 ? cov(a, b) / denom : 0.0);
-    }
-  }
-  for (int k = 0; k < nz; ++k) {
-    const int j = free[k];
-    ParameterEstimate& e = result.parameters[j];
-    e.identifiable = separable[j];
-    if (!separable[j]) {
-      e.sigma = e.white_sigma = std::nan("");
-      e.lower95 = e.at_zero ? 0.0 : -INFINITY;
-      e.upper95 = INFINITY;
-      continue;
-    }
-    const double sigma_z = std::sqrt(std::max(cov_z_free(k, k), 0.0));
-    e.sigma = std::sqrt(std::max(cov(j, j), 0.0));
-    e.white_sigma = (is_log[j] ? p[j] : 1.0) * std::sqrt(std::max(white_variance[k], 0.0));
-    if (is_log[j]) {
-      e.lower95 = std::exp(z[j] - 1.96 * sigma_z);
-      e.upper95 = std::exp(z[j] + 1.96 * sigma_z);
-    } else {
-      e.lower95 = e.value - 1.96 * e.sigma;
-      e.upper95 = e.value + 1.96 * e.sigma;
-    }
-  }
+  ComputeCovariance(step, options.uncertainty, &result);
   take_counts();
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -68,7 +68,9 @@
 // reports/identification_uncertainty/). It measures the variance that correlated residuals
 // add, not the bias of a model that lacks a term: see that report for what it covers.
 // The delta method and the intervals are as above, from the sandwich; ParameterEstimate
-// keeps the white sigma beside it (white_sigma).
+// keeps the white sigma beside it (white_sigma). The covariance step (Schur information,
+// rank test, white and sandwich covariance, intervals) is identification/
+// output_error_covariance.h; this file builds and solves the shooting problem.
 //
 // Numerical outcomes (identification/numerical_outcome.h): a segment whose RK4 states or
 // residuals are not finite returns false to Ceres (which rejects the trial step and shrinks

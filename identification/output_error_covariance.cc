@@ -1,0 +1,265 @@
+#include "identification/output_error_covariance.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "identification/long_run_covariance.h"
+
+namespace ninatune::identification {
+namespace {
+
+// A positive parameter below this fraction of its start has been driven to zero by the fit.
+constexpr double kAtZeroFraction = 1e-6;
+
+// The directions that the data alone do not see and a prior decides (see the header): the
+// rank test of `info` (free parameters, z coordinates) with the priors taken off.
+void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& free,
+                        const std::vector<std::string>& names,
+                        const std::vector<ParameterStart>& start, const std::vector<bool>& is_log,
+                        const std::vector<double>& p, OutputErrorResult* result) {
+  const int nz = static_cast<int>(free.size());
+  Eigen::MatrixXd data = info;
+  bool any = false;
+  for (int k = 0; k < nz; ++k) {
+    const ParameterStart& s = start[free[k]];
+    if (!s.prior) continue;
+    const double slope = (is_log[free[k]] ? p[free[k]] : 1.0) / s.prior->sigma;
+    data(k, k) -= slope * slope;
+    any = true;
+  }
+  if (!any) return;
+  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::MatrixXd normalised =
+      scale.cwiseInverse().asDiagonal() * data * scale.cwiseInverse().asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  const double largest = eig.eigenvalues().maxCoeff();
+  for (int k = 0; k < nz; ++k) {
+    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
+    RankDeficiency d;
+    std::vector<std::pair<double, std::string>> terms;
+    std::vector<std::string> with_prior;
+    for (int i = 0; i < nz; ++i) {
+      if (std::abs(eig.eigenvectors()(i, k)) < 0.1) continue;
+      d.parameters.push_back(names[free[i]]);
+      terms.emplace_back(eig.eigenvectors()(i, k), names[free[i]]);
+      if (start[free[i]].prior) with_prior.push_back(names[free[i]]);
+    }
+    if (with_prior.empty()) continue;  // the posterior test finds it: a fault
+    d.reason = fmt::format(
+        "the data alone do not see {} (the scaled combination {}: eigenvalue {:.2g} of the "
+        "largest without the priors); the prior on {} decides it",
+        d.parameters.size() == 1 ? "it" : "them", FormatCombination(terms),
+        std::max(eig.eigenvalues()[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
+    result->decided_by_prior.push_back(std::move(d));
+  }
+}
+
+// The free parameters' information with the states eliminated, and D^-1 B^T (the states'
+// least-squares response to z; empty without states). False: the LDL^T of D failed.
+bool SchurInformation(const Eigen::SparseMatrix<double>& jac, int nz, Eigen::MatrixXd* info,
+                      Eigen::MatrixXd* state_projection) {
+  const Eigen::Index cols = jac.cols();
+  const Eigen::SparseMatrix<double> jtj = Eigen::SparseMatrix<double>(jac.transpose()) * jac;
+  *info = Eigen::MatrixXd(jtj.topLeftCorner(nz, nz));
+  if (cols > nz) {
+    const Eigen::MatrixXd b = Eigen::MatrixXd(jtj.block(0, nz, nz, cols - nz));
+    const Eigen::SparseMatrix<double> d = jtj.block(nz, nz, cols - nz, cols - nz);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(d);
+    if (ldlt.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd bt = b.transpose();
+    *state_projection = ldlt.solve(bt);
+    *info -= b * *state_projection;
+  }
+  *info = 0.5 * (*info + info->transpose());
+  return true;
+}
+
+// The rank test of the scaled information (see output_error.h): the separable parameters;
+// fills not_separable, rank_deficiencies and at_zero.
+std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free,
+                           const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig,
+                           OutputErrorResult* out) {
+  const int nz = static_cast<int>(free.size());
+  const std::vector<std::string>& names = c.names;
+  const std::vector<bool>& is_log = c.is_log;
+  const std::vector<double>& p = c.values;
+  const std::vector<ParameterStart>& start = c.start;
+  OutputErrorResult& result = *out;
+  const double largest = eig.eigenvalues().maxCoeff();
+  std::vector<bool> separable(names.size(), true);
+  for (int k = 0; k < nz; ++k) {
+    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
+    std::string members;
+    std::vector<std::pair<double, std::string>> terms;
+    RankDeficiency deficiency;
+    const Eigen::VectorXd v = eig.eigenvectors().col(k);
+    for (int i = 0; i < nz; ++i) {
+      if (std::abs(v[i]) < 0.1) continue;
+      separable[free[i]] = false;
+      deficiency.parameters.push_back(names[free[i]]);
+      members += (members.empty() ? "" : ", ") + names[free[i]];
+      terms.emplace_back(v[i], names[free[i]]);
+    }
+    const std::string combination = FormatCombination(terms);
+    // Positive parameters that the fit drove to zero: d/dz = p d/dp vanishes with p, so the
+    // direction is lost to the log parametrisation, not to the data, which put them at their
+    // lower limit (Table 5's rig has no friction at all). Two of them at zero span a
+    // degenerate null space whose eigenvectors mix them: every member at zero is the test.
+    const bool all_at_zero = std::all_of(terms.begin(), terms.end(), [&](const auto& term) {
+      const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
+      return is_log[j] && p[j] < kAtZeroFraction * start[j].value;
+    });
+    if (all_at_zero) {
+      for (const auto& term : terms) {
+        const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
+        if (result.parameters[j].at_zero) continue;
+        result.parameters[j].at_zero = true;
+        result.at_zero.push_back(names[j]);
+      }
+      continue;
+    }
+    result.not_separable.push_back(fmt::format("{} (the scaled combination {} is not seen)",
+                                               members, combination));
+    deficiency.reason =
+        deficiency.parameters.size() == 1
+            ? fmt::format("no output depends on it (its output-error Jacobian column, with the "
+                          "shooting states eliminated, is zero or a combination of the others: "
+                          "eigenvalue {:.2g} of the largest)",
+                          eig.eigenvalues()[k] / largest)
+            : fmt::format("their output-error Jacobian columns are collinear (the scaled "
+                          "combination {} changes no output)",
+                          combination);
+    result.rank_deficiencies.push_back(std::move(deficiency));
+  }
+
+  return separable;
+}
+
+// The delta method from z to the parameters, the correlation, and the free parameters'
+// sigmas and intervals (see output_error.h).
+void WriteIntervals(const CovarianceStep& c, const std::vector<int>& free,
+                    const std::vector<bool>& separable, const Eigen::MatrixXd& cov_z_free,
+                    const Eigen::VectorXd& white_variance, OutputErrorResult* out) {
+  const int np = static_cast<int>(c.names.size());
+  const int nz = static_cast<int>(free.size());
+  const std::vector<bool>& is_log = c.is_log;
+  const std::vector<double>& p = c.values;
+  const std::vector<double>& z = c.z;
+  OutputErrorResult& result = *out;
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(np, np);
+  for (int a = 0; a < nz; ++a) {
+    for (int b = 0; b < nz; ++b) {
+      const double da = is_log[free[a]] ? p[free[a]] : 1.0;
+      const double db = is_log[free[b]] ? p[free[b]] : 1.0;
+      cov(free[a], free[b]) = da * db * cov_z_free(a, b);
+    }
+  }
+  result.covariance.assign(np, std::vector<double>(np, 0.0));
+  result.correlation.assign(np, std::vector<double>(np, 0.0));
+  for (int a = 0; a < np; ++a) {
+    for (int b = 0; b < np; ++b) {
+      result.covariance[a][b] = cov(a, b);
+      const double denom = std::sqrt(cov(a, a) * cov(b, b));
+      result.correlation[a][b] = a == b ? 1.0 : (denom > 0.0 ? cov(a, b) / denom : 0.0);
+    }
+  }
+  for (int k = 0; k < nz; ++k) {
+    const int j = free[k];
+    ParameterEstimate& e = result.parameters[j];
+    e.identifiable = separable[j];
+    if (!separable[j]) {
+      e.sigma = e.white_sigma = std::nan("");
+      e.lower95 = e.at_zero ? 0.0 : -INFINITY;
+      e.upper95 = INFINITY;
+      continue;
+    }
+    const double sigma_z = std::sqrt(std::max(cov_z_free(k, k), 0.0));
+    e.sigma = std::sqrt(std::max(cov(j, j), 0.0));
+    e.white_sigma = (is_log[j] ? p[j] : 1.0) * std::sqrt(std::max(white_variance[k], 0.0));
+    if (is_log[j]) {
+      e.lower95 = std::exp(z[j] - 1.96 * sigma_z);
+      e.upper95 = std::exp(z[j] + 1.96 * sigma_z);
+    } else {
+      e.lower95 = e.value - 1.96 * e.sigma;
+      e.upper95 = e.value + 1.96 * e.sigma;
+    }
+  }
+}
+
+}  // namespace
+
+void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, OutputErrorResult* out) {
+  OutputErrorResult& result = *out;
+  const int np = static_cast<int>(c.names.size());
+  const std::vector<ParameterStart>& start = c.start;
+  std::vector<int> free;
+  for (int j = 0; j < np; ++j) {
+    if (!start[j].fixed) free.push_back(j);
+  }
+  auto fail = [&](const std::string& why) {
+    result.covariance_failed = true;
+    result.covariance_message = why;
+    for (int j = 0; j < np; ++j) {
+      if (start[j].fixed) continue;
+      result.parameters[j].sigma = result.parameters[j].white_sigma = std::nan("");
+      result.parameters[j].lower95 = -INFINITY;
+      result.parameters[j].upper95 = INFINITY;
+    }
+  };
+  if (!c.evaluated) return fail("the Jacobian at the solution could not be evaluated (not finite)");
+  const int nz = static_cast<int>(c.jacobian.cols()) - c.state_size * c.num_states;
+  Eigen::MatrixXd info, state_projection;
+  if (!SchurInformation(c.jacobian, nz, &info, &state_projection)) {
+    return fail("the LDL^T factorisation of the shooting-state block failed");
+  }
+  if (!info.allFinite()) return fail("the information matrix is not finite");
+  FindDecidedByPrior(info, free, c.names, start, c.is_log, c.values, &result);
+  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
+  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) {
+    return fail("the eigen-decomposition of the scaled information matrix failed");
+  }
+  const double largest = eig.eigenvalues().maxCoeff();
+  bool rank_deficient = false;
+  for (int k = 0; k < nz; ++k) rank_deficient = rank_deficient || !(eig.eigenvalues()[k] > 1e-8 * largest);
+  const std::vector<bool> separable = RankTest(c, free, eig, &result);
+  Eigen::MatrixXd cov_z_free;  // nz x nz in z coordinates
+  if (!rank_deficient && c.sparse_qr_covariance && c.sparse_qr_covariance(nz, &cov_z_free)) {
+    result.covariance_method = "ceres_sparse_qr";
+  } else {
+    // Pseudo-inverse of the Schur complement on the separable subspace (the same marginal
+    // covariance as ceres::Covariance when the problem has full rank).
+    Eigen::VectorXd inv = eig.eigenvalues();
+    for (int k = 0; k < nz; ++k) inv[k] = inv[k] > 1e-8 * largest ? 1.0 / inv[k] : 0.0;
+    cov_z_free = scale.cwiseInverse().asDiagonal() * eig.eigenvectors() * inv.asDiagonal() *
+                 eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
+    result.covariance_method = "schur_complement";
+  }
+  const Eigen::VectorXd white_variance = cov_z_free.diagonal();
+  if (method == UncertaintyMethod::kHac) {
+    // Sandwich: Cov = Schur^-1 S Schur^-1, S the HAC long-run covariance of the profile
+    // scores plus the joins' and the priors' information (pseudo-observations).
+    const ShootingScores scores =
+        ShootingScoreSeries(c.jacobian, c.residuals, state_projection, nz, c.layout, c.num_logs);
+    const LongRunCovariance meat = EstimateLongRunCovariance(scores.series);
+    Eigen::MatrixXd s = meat.meat + scores.join_information;
+    for (int k = 0; k < nz; ++k) {
+      const ParameterStart& ps = start[free[k]];
+      if (!ps.prior) continue;
+      const double slope = (c.is_log[free[k]] ? c.values[free[k]] : 1.0) / ps.prior->sigma;
+      s(k, k) += slope * slope;
+    }
+    cov_z_free = SandwichCovariance(cov_z_free, s);
+    if (!cov_z_free.allFinite()) return fail("the sandwich covariance is not finite");
+    result.uncertainty = UncertaintyMethod::kHac;
+    result.hac_bandwidth = meat.bandwidth;
+    result.hac_score_rho = meat.mean_rho;
+  }
+  WriteIntervals(c, free, separable, cov_z_free, white_variance, &result);
+}
+
+}  // namespace ninatune::identification
