@@ -13,13 +13,13 @@ plant:
     b_motor: 0.011683551511656655  # N m s/rad
     tau_c_motor: 2.985913344957647  # N m
   uncertainty:  # 1-sigma
-    J_load: 435.4601124758025
-    b_load: 1539.7428724769452
-    k_s: 385455.8803081968
-    k_d: 60943.389703467416
-    J_motor: 0.006293780666059674
-    b_motor: 0.021446296789763203
-    tau_c_motor: 0.24812093277765862
+    J_load: 705.9565541913998
+    b_load: 3676.5110369156223
+    k_s: 1112734.938277634
+    k_d: 341973.0024836814
+    J_motor: 0.02072781164968454
+    b_motor: 0.05101139763130295
+    tau_c_motor: 1.120059964794472
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv']
@@ -36,25 +36,26 @@ plant:
     equation_error:
       values: {values: {J_load: 59.63946512214391, b_load: 1.5368936396284756, g_load: 0, k_s: 1443487.6880867076, k_d: 116.89967192894815, J_motor: 0.025625261565870732, b_motor: 0.04013229076366928, tau_c_motor: 0.9730533670745304, tau_sensor_offset: 0, q_load_offset: -0.0006350797291038992}, sigma: {J_load: 15.524750596139633, b_load: 74.55930464950268, g_load: 0, k_s: 146523.28712932122, k_d: 2104.498513642569, J_motor: 0.0006347192569971444, b_motor: 0.001796015731675571, tau_c_motor: 0.11648799699427252, tau_sensor_offset: 0, q_load_offset: 1.279885497920448e-05}}
     output_error: {status: converged, segments: 50, segment_duration_s: 0.2, decimation: 1, residuals: 5199, iterations: 464, initial_cost: 14336454276.109531, final_cost: 4021.9283321306316, loss: none}
+    uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: 297, bandwidth_s: 1.188, score_rho: 0.9777, sigma_over_white: {J_load: 1.621, b_load: 2.388, k_s: 2.887, k_d: 5.611, J_motor: 3.293, b_motor: 2.379, tau_c_motor: 4.514, q_load_offset: 3.431}}
     noise_sigma: {q_load: 0.0028773195008616483, q_motor: 0.1911858123010689, tau_load: 1}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset]
     correlation:
-      - [1, -0.0627, 0, -0.1233, -0.0425, -0.8807, 0.0493, 0.0398, 0, -0.1996]
-      - [-0.0627, 1, 0, -0.184, 0.028, 0.039, -0.9799, -0.0243, 0, -0.1814]
+      - [1, 0.1588, 0, -0.2127, 0.121, 0.1396, -0.235, 0.072, 0, -0.3623]
+      - [0.1588, 1, 0, -0.1073, 0.6339, 0.5475, -0.9323, -0.0063, 0, -0.57]
       - [0, 0, 1, 0, 0, 0, 0, 0, 0, 0]
-      - [-0.1233, -0.184, 0, 1, 0.4144, 0.2634, 0.1697, 0.1103, 0, 0.8568]
-      - [-0.0425, 0.028, 0, 0.4144, 1, 0.3367, -0.0651, 0.2966, 0, 0.1302]
-      - [-0.8807, 0.039, 0, 0.2634, 0.3367, 1, -0.0243, -0.0692, 0, 0.2499]
-      - [0.0493, -0.9799, 0, 0.1697, -0.0651, -0.0243, 1, -0.1099, 0, 0.18]
-      - [0.0398, -0.0243, 0, 0.1103, 0.2966, -0.0692, -0.1099, 1, 0, 0.0115]
+      - [-0.2127, -0.1073, 0, 1, 0.3951, 0.4186, 0.152, 0.1119, 0, 0.6961]
+      - [0.121, 0.6339, 0, 0.3951, 1, 0.853, -0.6813, 0.2937, 0, -0.366]
+      - [0.1396, 0.5475, 0, 0.4186, 0.853, 1, -0.5803, -0.024, 0, -0.2322]
+      - [-0.235, -0.9323, 0, 0.152, -0.6813, -0.5803, 1, -0.0779, 0, 0.6792]
+      - [0.072, -0.0063, 0, 0.1119, 0.2937, -0.024, -0.0779, 1, 0, -0.1353]
       - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0]
-      - [-0.1996, -0.1814, 0, 0.8568, 0.1302, 0.2499, 0.18, 0.0115, 0, 1]
+      - [-0.3623, -0.57, 0, 0.6961, -0.366, -0.2322, 0.6792, -0.1353, 0, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
     sensor_offsets: {q_load: -0.001994158350024581, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.00023666761606607405, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.0008119733273585153, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
     priors:
-      k_s: {mean: 4600000, sigma: 2300000, posterior_sigma: 385455.8803081968, posterior_over_prior_sigma: 0.1675895131774769}
+      k_s: {mean: 4600000, sigma: 2300000, posterior_sigma: 1112734.938277634, posterior_over_prior_sigma: 0.48379779925114524}
     not_identifiable: []
     min_fit_percent: 50
     fit:

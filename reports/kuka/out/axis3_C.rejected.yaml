@@ -13,13 +13,13 @@ plant:
     b_motor: 1.2878873236520585e-19  # N m s/rad
     tau_c_motor: 4.236542326276362  # N m
   uncertainty:  # 1-sigma
-    J_load: 128.00520573978716
-    g_load: 419.3985931088645
-    k_s: 830554.6958940191
-    k_d: 39937.21734303735
-    J_motor: 0.0031039154394803636
-    b_motor: 0.003562329753749463
-    tau_c_motor: 0.17741047046708097
+    J_load: 416.2085355846942
+    g_load: 2492.3941931901672
+    k_s: 3096603.9293665616
+    k_d: 196119.3658344654
+    J_motor: 0.021429838048529933
+    b_motor: 0.018712264220942944
+    tau_c_motor: 0.823994054009036
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv']
@@ -36,22 +36,23 @@ plant:
     equation_error:
       values: {values: {J_load: 1154.5081805035713, b_load: 0, g_load: 11547.419989970716, k_s: -3778889.331639201, k_d: 299.1490907958567, J_motor: 0.029110888543016685, b_motor: 0, tau_c_motor: 2.6213376300522153, tau_sensor_offset: 0, q_load_offset: .nan}, sigma: {J_load: 56.99384175284938, b_load: 0, g_load: 194.7975589963358, k_s: 310937.08544296044, k_d: 6559.562012257623, J_motor: 0.0010282022338593847, b_motor: 0, tau_c_motor: 0.07963733417987146, tau_sensor_offset: 0, q_load_offset: .nan}}
     output_error: {status: converged, segments: 50, segment_duration_s: 0.2, decimation: 1, residuals: 5198, iterations: 285, initial_cost: 94731958379.1712, final_cost: 1400837594.096132, loss: none}
+    uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: 333, bandwidth_s: 1.332, score_rho: 0.976, sigma_over_white: {J_load: 3.251, g_load: 5.943, k_s: 3.728, k_d: 4.911, J_motor: 6.904, b_motor: 5.253, tau_c_motor: 4.645, q_load_offset: 3.767}}
     noise_sigma: {q_load: 0.0003361859361882658, q_motor: 0.08632874277660209, tau_load: 1}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset]
     correlation:
-      - [1, 0, 0.4831, -0.4373, 0.9463, -0.1722, -0.0885, 0.1379, 0, -0.438]
+      - [1, 0, 0.8156, -0.5097, 0.9424, 0.6128, -0.1448, 0.3748, 0, -0.5174]
       - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0]
-      - [0.4831, 0, 1, -0.8995, 0.6862, 0.6944, -0.0334, 0.1611, 0, -0.9036]
-      - [-0.4373, 0, -0.8995, 1, -0.6211, -0.6346, 0.1057, -0.2331, 0, 0.9994]
-      - [0.9463, 0, 0.6862, -0.6211, 1, 0.1231, -0.0605, 0.1429, 0, -0.6229]
-      - [-0.1722, 0, 0.6944, -0.6346, 0.1231, 1, 0.0902, 0.0234, 0, -0.6382]
-      - [-0.0885, 0, -0.0334, 0.1057, -0.0605, 0.0902, 1, -0.8398, 0, 0.1044]
-      - [0.1379, 0, 0.1611, -0.2331, 0.1429, 0.0234, -0.8398, 1, 0, -0.2322]
+      - [0.8156, 0, 1, -0.76, 0.9208, 0.882, 0.1895, 0.0994, 0, -0.7693]
+      - [-0.5097, 0, -0.76, 1, -0.5743, -0.5789, -0.0833, -0.0318, 0, 0.9998]
+      - [0.9424, 0, 0.9208, -0.5743, 1, 0.8376, -0.0181, 0.3194, 0, -0.583]
+      - [0.6128, 0, 0.882, -0.5789, 0.8376, 1, 0.2152, 0.1158, 0, -0.5869]
+      - [-0.1448, 0, 0.1895, -0.0833, -0.0181, 0.2152, 1, -0.8, 0, -0.0926]
+      - [0.3748, 0, 0.0994, -0.0318, 0.3194, 0.1158, -0.8, 1, 0, -0.0268]
       - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0]
-      - [-0.438, 0, -0.9036, 0.9994, -0.6229, -0.6382, 0.1044, -0.2322, 0, 1]
+      - [-0.5174, 0, -0.7693, 0.9998, -0.583, -0.5869, -0.0926, -0.0268, 0, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
     sensor_offsets: {q_load: 7.948192547352028e-05, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.0019218575441607116, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.007240560012358328, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
     not_identifiable: []
     min_fit_percent: 50

@@ -13,13 +13,13 @@ plant:
     b_motor: 7.115383776704781e-22  # N m s/rad
     tau_c_motor: 2.417165287382909  # N m
   uncertainty:  # 1-sigma
-    J_load: 79.63692843641914
-    g_load: 267.3928082513856
-    k_s: 543542.2087291874
-    k_d: 34458.86832961575
-    J_motor: 0.0024102073072335387
-    b_motor: 0.004153814050049542
-    tau_c_motor: 0.2116075135511078
+    J_load: 290.53029699335514
+    g_load: 1861.125599500278
+    k_s: 1486474.4553525166
+    k_d: 146446.05180598557
+    J_motor: 0.01874694894182769
+    b_motor: 0.01635018808984628
+    tau_c_motor: 0.8487281856494068
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv']
@@ -36,25 +36,26 @@ plant:
     equation_error:
       values: {values: {J_load: 1154.5081805035713, b_load: 0, g_load: 11547.419989970716, k_s: -3778889.331639201, k_d: 299.1490907958567, J_motor: 0.029110888543016685, b_motor: 0, tau_c_motor: 2.6213376300522153, tau_sensor_offset: 0, q_load_offset: .nan}, sigma: {J_load: 56.99384175284938, b_load: 0, g_load: 194.7975589963358, k_s: 310937.08544296044, k_d: 6559.562012257623, J_motor: 0.0010282022338593847, b_motor: 0, tau_c_motor: 0.07963733417987146, tau_sensor_offset: 0, q_load_offset: .nan}}
     output_error: {status: converged, segments: 50, segment_duration_s: 0.2, decimation: 1, residuals: 5199, iterations: 336, initial_cost: 164401722321.55334, final_cost: 1327655208.152806, loss: none}
+    uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: 143, bandwidth_s: 0.572, score_rho: 0.9738, sigma_over_white: {J_load: 3.648, g_load: 6.96, k_s: 2.735, k_d: 4.25, J_motor: 7.778, b_motor: 3.936, tau_c_motor: 4.011, q_load_offset: 2.805}}
     noise_sigma: {q_load: 0.00034908454719190886, q_motor: 0.08764392638937692, tau_load: 1}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset]
     correlation:
-      - [1, 0, 0.4786, -0.4079, 0.9874, -0.1411, -0.0168, 0.0117, 0, -0.4127]
+      - [1, 0, 0.804, -0.3167, 0.9694, 0.484, -0.0752, 0.0143, 0, -0.3502]
       - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0]
-      - [0.4786, 0, 1, -0.6654, 0.5677, 0.5984, -0.002, -0.0117, 0, -0.6801]
-      - [-0.4079, 0, -0.6654, 1, -0.4568, -0.3985, 0.0135, -0.0007, 0, 0.9986]
-      - [0.9874, 0, 0.5677, -0.4568, 1, 0.0027, -0.0118, 0.0045, 0, -0.4631]
-      - [-0.1411, 0, 0.5984, -0.3985, 0.0027, 1, 0.0017, -0.0125, 0, -0.4078]
-      - [-0.0168, 0, -0.002, 0.0135, -0.0118, 0.0017, 1, -0.8632, 0, 0.0134]
-      - [0.0117, 0, -0.0117, -0.0007, 0.0045, -0.0125, -0.8632, 1, 0, -0.0006]
+      - [0.804, 0, 1, -0.6106, 0.9012, 0.7917, -0.0952, 0.0493, 0, -0.6448]
+      - [-0.3167, 0, -0.6106, 1, -0.4316, -0.4905, 0.0743, 0.034, 0, 0.9987]
+      - [0.9694, 0, 0.9012, -0.4316, 1, 0.6769, -0.0878, 0.0367, 0, -0.4654]
+      - [0.484, 0, 0.7917, -0.4905, 0.6769, 1, -0.1468, 0.1298, 0, -0.5113]
+      - [-0.0752, 0, -0.0952, 0.0743, -0.0878, -0.1468, 1, -0.6596, 0, 0.0686]
+      - [0.0143, 0, 0.0493, 0.034, 0.0367, 0.1298, -0.6596, 1, 0, 0.0342]
       - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0]
-      - [-0.4127, 0, -0.6801, 0.9986, -0.4631, -0.4078, 0.0134, -0.0006, 0, 1]
+      - [-0.3502, 0, -0.6448, 0.9987, -0.4654, -0.5113, 0.0686, 0.0342, 0, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
     sensor_offsets: {q_load: 0.00039631980611818437, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.0009240617649730113, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.0025920004125184657, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
     priors:
-      k_s: {mean: 4600000, sigma: 2300000, posterior_sigma: 543542.2087291874, posterior_over_prior_sigma: 0.23632269944747278}
+      k_s: {mean: 4600000, sigma: 2300000, posterior_sigma: 1486474.4553525166, posterior_over_prior_sigma: 0.6462932414576159}
     not_identifiable: []
     min_fit_percent: 50
     fit:
