@@ -8,8 +8,10 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <vector>
 #include <fmt/format.h>
 
 #include "src/core/check.h"
@@ -59,6 +61,8 @@ struct CvodeIntegrator::Impl {
   MemoryPtr memory;
   SolverCounters accumulated;  // counters of runs before the last restart
   std::string message;
+  std::vector<StepRecord> step_log;
+  VectorPtr local_errors, weights;  // for the step log
 
   // Setup-time failures are bugs (bad options are validated before), so they throw.
   void Check(int flag, const char* call) const {
@@ -80,6 +84,55 @@ struct CvodeIntegrator::Impl {
                            void* user_data) {
     auto* self = static_cast<Impl*>(user_data);
     self->message = fmt::format("{} {} ({}): {}", module, function, FlagName(code), msg);
+  }
+
+  // CV_NORMAL to t_out, one step at a time with a StepRecord of each (the same steps: CV_NORMAL
+  // also steps until it passes t_out, then interpolates).
+  int StepToLogged(double t_out, sunrealtype* t_reached) {
+    void* mem = memory.get();
+    CVodeGetCurrentTime(mem, t_reached);
+    long nst = 0;
+    CVodeGetNumSteps(mem, &nst);
+    if (nst > 0 && *t_reached >= t_out) {
+      const int flag = CVodeGetDky(mem, t_out, 0, state.get());
+      *t_reached = t_out;
+      return flag;
+    }
+    const long max_steps = std::max(1L, options.max_steps - accumulated.steps - nst);
+    for (long k = 0; k < max_steps; ++k) {
+      long failures_before = 0;
+      CVodeGetNumErrTestFails(mem, &failures_before);
+      const int flag = CVode(mem, t_out, state.get(), t_reached, CV_ONE_STEP);
+      if (flag < 0) return flag;
+      Record(failures_before);
+      if (flag == CV_TSTOP_RETURN || *t_reached >= t_out) {
+        return *t_reached > t_out ? CVodeGetDky(mem, t_out, 0, state.get()) : flag;
+      }
+    }
+    return CV_TOO_MUCH_WORK;
+  }
+
+  void Record(long failures_before) {
+    void* mem = memory.get();
+    StepRecord r;
+    CVodeGetCurrentTime(mem, &r.t);
+    CVodeGetLastStep(mem, &r.h);
+    CVodeGetLastOrder(mem, &r.order);
+    long failures = 0;
+    CVodeGetNumErrTestFails(mem, &failures);
+    r.error_test_failures = failures - failures_before;
+    CVodeGetEstLocalErrors(mem, local_errors.get());
+    CVodeGetErrWeights(mem, weights.get());
+    const double* e = N_VGetArrayPointer(local_errors.get());
+    const double* w = N_VGetArrayPointer(weights.get());
+    for (int i = 0; i < system->size(); ++i) {
+      const double weighted = std::abs(e[i] * w[i]);
+      if (weighted > r.dominant_weighted_error) {
+        r.dominant_weighted_error = weighted;
+        r.dominant_state = i;
+      }
+    }
+    step_log.push_back(r);
   }
 
   SolverCounters Current() const {
@@ -121,8 +174,20 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem* system, const IntegratorOptions& opt
   s.Check(CVodeSetErrHandlerFn(mem, &Impl::ErrorHandler, &s), "CVodeSetErrHandlerFn");
   s.Check(CVodeInit(mem, &Impl::Rhs, t0, s.state.get()), "CVodeInit");
   s.Check(CVodeSetUserData(mem, &s), "CVodeSetUserData");
-  s.Check(CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance),
-          "CVodeSStolerances");
+  std::vector<double> scales(n, 1.0);
+  if (system->AbsoluteToleranceScales(scales.data())) {
+    VectorPtr tolerances(N_VNew_Serial(n, s.context.get()));
+    NINATUNE_CHECK(tolerances != nullptr, "N_VNew_Serial failed");
+    double* a = N_VGetArrayPointer(tolerances.get());
+    for (sunindextype i = 0; i < n; ++i) a[i] = options.absolute_tolerance * scales[i];
+    // CVODE keeps its own copy of the vector (and keeps it over CVodeReInit).
+    s.Check(CVodeSVtolerances(mem, options.relative_tolerance, tolerances.get()), "CVodeSVtolerances");
+  } else {
+    s.Check(CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance),
+            "CVodeSStolerances");
+  }
+  s.Check(CVodeSetNonlinConvCoef(mem, options.nonlinear_convergence_coefficient),
+          "CVodeSetNonlinConvCoef");
   s.Check(CVodeSetMaxNumSteps(mem, std::max(1L, options.max_steps)), "CVodeSetMaxNumSteps");
   s.Check(CVodeSetMaxOrd(mem, std::clamp(options.max_order, 1, 5)), "CVodeSetMaxOrd");
   if (options.max_step_growth > 1.0) {
@@ -138,6 +203,11 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem* system, const IntegratorOptions& opt
   s.Check(CVodeSetLinearSolver(mem, s.solver.get(), s.matrix.get()), "CVodeSetLinearSolver");
   if (options.analytic_jacobian && system->HasJacobian()) {
     s.Check(CVodeSetJacFn(mem, &Impl::Jac), "CVodeSetJacFn");
+  }
+  if (options.record_steps) {
+    s.local_errors.reset(N_VNew_Serial(n, s.context.get()));
+    s.weights.reset(N_VNew_Serial(n, s.context.get()));
+    NINATUNE_CHECK(s.local_errors != nullptr && s.weights != nullptr, "N_VNew_Serial failed");
   }
 }
 
@@ -155,7 +225,8 @@ IntegratorStatus CvodeIntegrator::AdvanceTo(double t_out, double t_stop, double*
   }
   s.Check(CVodeSetMaxNumSteps(mem, remaining), "CVodeSetMaxNumSteps");
   sunrealtype t_reached = 0.0;
-  const int flag = CVode(mem, t_out, s.state.get(), &t_reached, CV_NORMAL);
+  const int flag = s.options.record_steps ? s.StepToLogged(t_out, &t_reached)
+                                          : CVode(mem, t_out, s.state.get(), &t_reached, CV_NORMAL);
   const double* y = N_VGetArrayPointer(s.state.get());
   std::copy(y, y + s.system->size(), x);
   if (flag >= 0) return IntegratorStatus::kOk;
@@ -203,6 +274,8 @@ SolverCounters CvodeIntegrator::counters() const {
 }
 
 std::string CvodeIntegrator::last_message() const { return impl_->message; }
+
+std::vector<StepRecord> CvodeIntegrator::TakeStepLog() { return std::move(impl_->step_log); }
 
 std::unique_ptr<Integrator> MakeIntegrator(OdeSystem* system, const IntegratorOptions& options,
                                            double t0, const double* x0) {

@@ -1,7 +1,9 @@
 // The one adapter to SUNDIALS CVODE (no SUNDIALS type leaves cvode_integrator.cc).
 //
 // Solver setup: BDF (CV_BDF) with Newton iteration and the dense direct linear solver
-// (SUNDenseMatrix + SUNLinSol_Dense); scalar relative/absolute tolerances; the system's
+// (SUNDenseMatrix + SUNLinSol_Dense); a scalar relative tolerance and the absolute one
+// scalar or per state (OdeSystem::AbsoluteToleranceScales); the Newton convergence
+// coefficient of IntegratorOptions; the system's
 // analytic Jacobian when it has one (OdeSystem::HasJacobian), else CVODE's difference
 // quotients. Output by interpolation (CV_NORMAL to each output time); a stop time only at
 // discontinuities, where the caller restarts the solver (CVodeReInit keeps the linear
@@ -28,6 +30,7 @@ class CvodeIntegrator : public Integrator {
   void Restart(double t, const double* x) override;
   SolverCounters counters() const override;
   std::string last_message() const override;
+  std::vector<StepRecord> TakeStepLog() override;
 
  private:
   struct Impl;

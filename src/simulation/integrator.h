@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "src/simulation/ode_system.h"
 #include "src/simulation/trace.h"
@@ -45,6 +46,26 @@ struct IntegratorOptions {
   // lets the order rise: 11.7k steps for that run; the Table 2 run is unchanged in cost
   // (BM_Section6Continuous_CVODE, tests/bench/section6_bench.cc).
   double max_step_growth = 1.5;
+  // CVODE's coefficient of the Newton convergence test (CVodeSetNonlinConvCoef; CVODE's
+  // default is 0.1): a step's Newton iteration stops when its estimated remaining error is
+  // below this fraction of the local error tolerance. 0.01 because of the stiff motor
+  // velocity of the continuous loop (eigenvalues -1e4 to -7e5 1/s as W_hat adapts): whatever
+  // the iteration leaves in that stiff component, the next step's error estimate (corrector
+  // minus an extrapolating predictor) sees multiplied by about |h lambda|, so at 0.1 the
+  // residue alone failed the error test (Table 2 run: 96 % of its failures in the motor
+  // velocities, none of them tied to the kinks of |xi|; reports/simulation_benchmark).
+  double nonlinear_convergence_coefficient = 0.01;
+  // Continuous mode: the absolute tolerance of each motor velocity is absolute_tolerance
+  // times this times the gear ratio (motor-shaft units), 1e-6 rad/s on the two-link arm,
+  // i.e. rtol times a 1 rad/s velocity. The motor velocity is the stiff state slaved to the
+  // motor loop: an error in it decays at the loop's rate (|lambda| >= 1e4 1/s) and moves the
+  // motor angle by about error / |lambda|, so 1e-8 rad/s there bought no accuracy in any
+  // angle and cost steps (measured against runs at rtol 1e-11: the angles are as accurate as
+  // with the scalar tolerance; SimulatorTest.ContinuousSettingsKeepTheAnglesAccurate).
+  double motor_velocity_tolerance_scale = 100.0;
+  // CVODE: keep a StepRecord of every accepted step (Integrator::TakeStepLog; the steps are
+  // the same as without it). For diagnosis: memory grows with the steps.
+  bool record_steps = false;
   double rk4_step = 2e-6;          // s
   SampledPlantIntegrator sampled_plant = SampledPlantIntegrator::kAuto;
 };
@@ -61,6 +82,8 @@ class Integrator {
   virtual void Restart(double t, const double* x) = 0;
   virtual SolverCounters counters() const = 0;
   virtual std::string last_message() const = 0;
+  // The steps recorded so far (IntegratorOptions::record_steps), moved out.
+  virtual std::vector<StepRecord> TakeStepLog() { return {}; }
 };
 
 std::unique_ptr<Integrator> MakeIntegrator(OdeSystem* system, const IntegratorOptions& options,

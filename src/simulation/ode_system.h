@@ -15,6 +15,9 @@ class OdeSystem {
   // has none (the integrator then uses difference quotients).
   virtual bool HasJacobian() const { return false; }
   virtual int Jacobian(double /*t*/, const double* /*x*/, double* /*jacobian*/) { return -1; }
+  // Per-state factors of the absolute tolerance (size() of them); false if every state takes
+  // the scalar tolerance as it is.
+  virtual bool AbsoluteToleranceScales(double* /*scales*/) const { return false; }
 };
 
 }  // namespace ninatune::simulation

@@ -70,8 +70,11 @@ class GuardedSystem : public OdeSystem {
 
 class ContinuousSystem : public GuardedSystem {
  public:
-  ContinuousSystem(const ClosedLoop& loop, const Stopwatch& clock, double budget)
-      : GuardedSystem(clock, budget), loop_(loop) {}
+  ContinuousSystem(const ClosedLoop& loop, const Stopwatch& clock, double budget,
+                   double motor_velocity_tolerance_scale)
+      : GuardedSystem(clock, budget),
+        loop_(loop),
+        motor_velocity_tolerance_scale_(motor_velocity_tolerance_scale) {}
   int size() const override { return loop_.state_size(); }
   int Derivative(double t, const double* x, double* x_dot) override {
     loop_.Derivative(t, x, x_dot, InputTime(t));
@@ -86,9 +89,20 @@ class ContinuousSystem : public GuardedSystem {
     }
     return 0;
   }
+  // IntegratorOptions::motor_velocity_tolerance_scale on the motor velocities (plant state
+  // 3n + j, motor-shaft units), 1 elsewhere.
+  bool AbsoluteToleranceScales(double* scales) const override {
+    const int n = loop_.num_joints();
+    std::fill(scales, scales + size(), 1.0);
+    for (int j = 0; j < n; ++j) {
+      scales[3 * n + j] = motor_velocity_tolerance_scale_ * loop_.controller().gear_ratio(j);
+    }
+    return true;
+  }
 
  private:
   const ClosedLoop& loop_;
+  double motor_velocity_tolerance_scale_;
 };
 
 // The plant alone under the held motor torques of one sample period.
@@ -119,6 +133,8 @@ void ValidateOptions(const SimulationOptions& o, const Scenario& s) {
   positive(o.integrator.relative_tolerance, "relative_tolerance");
   positive(o.integrator.absolute_tolerance, "absolute_tolerance");
   positive(o.divergence_bound, "divergence_bound");
+  positive(o.integrator.nonlinear_convergence_coefficient, "nonlinear_convergence_coefficient");
+  positive(o.integrator.motor_velocity_tolerance_scale, "motor_velocity_tolerance_scale");
   if (o.integrator.kind == IntegratorKind::kRk4) positive(o.integrator.rk4_step, "rk4_step");
   if (o.mode == ControlMode::kSampled) positive(o.sample_time, "sample_time");
 }
@@ -267,12 +283,11 @@ IntegratorStatus AdvanceAcross(Integrator& integrator, GuardedSystem& system,
   return status;
 }
 
-void RunContinuous(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,
-                   TraceRecorder* recorder, SimulationResult* result) {
+// The continuous run from the initial state `x` to the end or the first failure.
+void IntegrateContinuous(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,
+                         ContinuousSystem& system, Integrator& integrator, std::vector<double>& x,
+                         TraceRecorder* recorder, SimulationResult* result) {
   const Scenario& scenario = loop.scenario();
-  std::vector<double> x = loop.InitialState();
-  ContinuousSystem system(loop, clock, options.wall_clock_budget);
-  std::unique_ptr<Integrator> integrator = MakeIntegrator(&system, options.integrator, 0.0, x.data());
   const std::vector<double> breakpoints = loop.Breakpoints();
   std::size_t next_breakpoint = 0;
 
@@ -282,19 +297,29 @@ void RunContinuous(const ClosedLoop& loop, const SimulationOptions& options, con
   const long outputs = std::lround(std::ceil(scenario.duration / scenario.output_period - 1e-9));
   for (long k = 1; k <= outputs; ++k) {
     const double t_out = std::min(static_cast<double>(k) * scenario.output_period, scenario.duration);
-    const IntegratorStatus status = AdvanceAcross(*integrator, system, breakpoints, &next_breakpoint, t_out,
-                                                   scenario.duration, x.data());
-    result->counters = integrator->counters();
+    const IntegratorStatus status = AdvanceAcross(integrator, system, breakpoints, &next_breakpoint, t_out,
+                                                  scenario.duration, x.data());
+    result->counters = integrator.counters();
     if (status != IntegratorStatus::kOk) {
-      Fail(status, system, *integrator, result);
+      Fail(status, system, integrator, result);
       return;
     }
     result->end_time = t_out;
     obs = loop.ObserveContinuous(t_out, x.data());
     if (!Accept(t_out, obs, options, result)) return;
     recorder->Record(t_out, obs);
-    if (OverBudget(clock, options, result) || OverStepLimit(*integrator, options, result)) return;
+    if (OverBudget(clock, options, result) || OverStepLimit(integrator, options, result)) return;
   }
+}
+
+void RunContinuous(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,
+                   TraceRecorder* recorder, SimulationResult* result) {
+  std::vector<double> x = loop.InitialState();
+  ContinuousSystem system(loop, clock, options.wall_clock_budget,
+                          options.integrator.motor_velocity_tolerance_scale);
+  std::unique_ptr<Integrator> integrator = MakeIntegrator(&system, options.integrator, 0.0, x.data());
+  IntegrateContinuous(loop, options, clock, system, *integrator, x, recorder, result);
+  result->step_log = integrator->TakeStepLog();
 }
 
 // Sampled measurements: noise, encoder quantisation and the velocity estimate.

@@ -58,12 +58,26 @@ struct SolverCounters {
   long restarts = 0;
 };
 
+// One accepted CVODE step (IntegratorOptions::record_steps): where it ended, its size and
+// order, how many error-test failures it took to get there, and the state whose weighted
+// local-error estimate |e_i| / (rtol |x_i| + atol_i) was the largest (CVodeGetEstLocalErrors,
+// CVodeGetErrWeights).
+struct StepRecord {
+  double t = 0.0;     // s, end of the step
+  double h = 0.0;     // s
+  int order = 0;
+  long error_test_failures = 0;  // failed attempts before this step was accepted
+  int dominant_state = 0;        // index into the integrated state
+  double dominant_weighted_error = 0.0;
+};
+
 struct SimulationResult {
   SimulationStatus status = SimulationStatus::kOk;
   std::string message;       // why a simulation ended early; empty when ok
   double end_time = 0.0;     // s, last time reached
   Trace trace;               // up to end_time
   SolverCounters counters;
+  std::vector<StepRecord> step_log;  // with IntegratorOptions::record_steps (CVODE), else empty
   double wall_seconds = 0.0;
 };
 

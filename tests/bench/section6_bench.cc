@@ -2,7 +2,8 @@
 // CVODE continuous (difference-quotient Jacobian, the default, and the exact one), the paper's fixed-step RK4,
 // and the sampled controller at T_c = 0.1 ms (plant by Dormand-Prince, the default, and by
 // CVODE restarted every period), and CVODE against RK4 side by side with their ratio
-// (BM_Section6CvodeVsRk4). Run: build/tests/ninatune_bench
+// (BM_Section6CvodeVsRk4), and where the error-test failures are (BM_Section6ErrorTestFailureMap).
+// Run: build/tests/ninatune_bench
 // (README "Benchmarks"). Solver counters are reported beside the times.
 #include <benchmark/benchmark.h>
 
@@ -125,11 +126,66 @@ void BM_Section6CvodeVsRk4(benchmark::State& state) {
   state.counters["ratio"] = rk4_s[1] / cvode_s[1];
 }
 
+// Where the error-test failures of the continuous Table 2 run are (issue 13), with CVODE's
+// default Newton coefficient and one scalar absolute tolerance ("before") and with the
+// defaults: the share of failures whose largest weighted local error is a motor velocity
+// (states 6, 7), the share before t = 2.5 s (the transient in which W_hat adapts and the
+// motor loop's eigenvalue falls from -1.5e4 to -3.5e5 1/s), and the share within 2 ms of a
+// zero crossing of any subsystem's xi (the kink of |xi| in sigma; crossings from the 1 ms
+// trace).
+void ReportFailureMap(benchmark::State& state, const simulation::SimulationResult& r, const std::string& tag) {
+  std::vector<double> crossings;
+  for (const simulation::SubsystemTrace& s : r.trace.subsystems) {
+    for (std::size_t k = 1; k < s.xi.size(); ++k) {
+      if ((s.xi[k] > 0.0) != (s.xi[k - 1] > 0.0)) crossings.push_back(r.trace.time[k]);
+    }
+  }
+  std::sort(crossings.begin(), crossings.end());
+  double failures = 0, motor_velocity = 0, early = 0, near_kink = 0;
+  for (const simulation::StepRecord& step : r.step_log) {
+    if (step.error_test_failures == 0) continue;
+    const double n = static_cast<double>(step.error_test_failures);
+    failures += n;
+    if (step.dominant_state == 6 || step.dominant_state == 7) motor_velocity += n;
+    if (step.t < 2.5) early += n;
+    const auto it = std::lower_bound(crossings.begin(), crossings.end(), step.t - 2e-3);
+    if (it != crossings.end() && *it <= step.t + 2e-3) near_kink += n;
+  }
+  state.counters[tag + "steps"] = static_cast<double>(r.counters.steps);
+  state.counters[tag + "etf"] = failures;
+  state.counters[tag + "etf_motor_velocity"] = motor_velocity / failures;
+  state.counters[tag + "etf_before_2.5s"] = early / failures;
+  state.counters[tag + "etf_near_xi_zero"] = near_kink / failures;
+  state.counters[tag + "xi_zero_crossings"] = static_cast<double>(crossings.size());
+}
+
+void BM_Section6ErrorTestFailureMap(benchmark::State& state) {
+  const Section6& s = Setup();
+  simulation::SimulationOptions before;
+  before.integrator.record_steps = true;
+  before.integrator.nonlinear_convergence_coefficient = 0.1;
+  before.integrator.motor_velocity_tolerance_scale = 1.0;
+  simulation::SimulationOptions now;
+  now.integrator.record_steps = true;
+  simulation::SimulationResult a, b;
+  for (auto _ : state) {
+    a = simulation::Simulate(s.plant, s.controller, s.scenario, before);
+    b = simulation::Simulate(s.plant, s.controller, s.scenario, now);
+  }
+  if (a.status != simulation::SimulationStatus::kOk || b.status != simulation::SimulationStatus::kOk) {
+    state.SkipWithError("a Section 6 run did not finish");
+    return;
+  }
+  ReportFailureMap(state, a, "before_");
+  ReportFailureMap(state, b, "now_");
+}
+
 BENCHMARK(BM_Section6Continuous_CVODE)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Continuous_CVODE_AnalyticJacobian)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Continuous_RK4)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6Sampled)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Section6CvodeVsRk4)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Section6ErrorTestFailureMap)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Section6Sampled_CVODEPlant)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
