@@ -155,12 +155,12 @@ def run_ninatune(binary, out_dir):
 
 
 def run_bench(bench):
-    """CPU and real seconds per simulation of BM_Section6Continuous_CVODE, and its counters."""
-    done = subprocess.run([bench, "--benchmark_filter=BM_Section6Continuous_CVODE$", "--benchmark_repetitions=1",
-                           "--benchmark_format=json"], cwd=ROOT, capture_output=True, text=True)
-    if done.returncode != 0:
-        sys.exit(f"{bench} failed ({done.returncode}): {done.stderr}")
-    row = [b for b in json.loads(done.stdout)["benchmarks"] if b.get("run_type") == "iteration"][0]
+    """CPU and real seconds per simulation of BM_Section6Continuous_CVODE (its median of 5)."""
+    done = subprocess.run([bench, "--benchmark_filter=BM_Section6Continuous_CVODE/", "--benchmark_format=json"],
+                          cwd=ROOT, capture_output=True, text=True)
+    if done.returncode != 0 or not done.stdout.strip():
+        sys.exit(f"{bench} failed ({done.returncode}): {done.stdout} {done.stderr}")
+    row = [b for b in json.loads(done.stdout)["benchmarks"] if b.get("aggregate_name") == "median"][0]
     scale = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1.0}[row["time_unit"]]
     return row["cpu_time"] * scale, row["real_time"] * scale
 
@@ -208,7 +208,7 @@ def main():
           f"{statistics.median(nt_cpu):.4f} s CPU (whole process), "
           f"{statistics.median(nt_wall):.4f} s simulation wall")
     if have_bench:
-        print(f"ninatune_bench BM_Section6Continuous_CVODE: median of {args.repeats}: "
+        print(f"ninatune_bench BM_Section6Continuous_CVODE (median of 5), median of {args.repeats}: "
               f"{statistics.median(bench_cpu):.4f} s CPU, {statistics.median(bench_wall):.4f} s wall per simulation")
     print(f"same problem: max |angle difference| at t = {t_end:g} s over load_1, load_2, motor_1, "
           f"motor_2: {difference:.2e} rad")
