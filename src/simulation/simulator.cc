@@ -413,6 +413,12 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   std::vector<double> state_dot(state.size(), 0.0);
   HeldTorqueSystem system(loop, clock, options.wall_clock_budget);
   std::unique_ptr<Integrator> integrator = MakeSampledPlantIntegrator(system, options, plant_x.data());
+  // The step log (IntegratorOptions::record_steps) on every way out of the loop.
+  struct TakeStepLogAtExit {
+    Integrator& integrator;
+    SimulationResult* result;
+    ~TakeStepLogAtExit() { result->step_log = integrator.TakeStepLog(); }
+  } take_step_log{*integrator, result};
   const std::vector<double> breakpoints = loop.Breakpoints();
   std::size_t next_breakpoint = 0;
   Sensor sensor(scenario.noise, loop.num_joints(), period);

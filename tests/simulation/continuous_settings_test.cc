@@ -3,7 +3,8 @@
 // slowest candidates of `tune --problem configs/tune/two_link.yaml --max-evals 13 --seed 5`
 // they cut the integrator's work (counts, not times), and the angles stay as accurate as
 // with CVODE's default Newton coefficient and one scalar absolute tolerance, measured against
-// runs at rtol 1e-10.
+// runs at rtol 1e-10. And the step log (IntegratorOptions::record_steps) in both modes:
+// one record per step, the same run as without it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -128,6 +129,29 @@ TEST(ContinuousSettingsTest, RecordingTheStepsDoesNotChangeTheRun) {
   }
   EXPECT_EQ(failures, r.counters.error_test_failures);
   EXPECT_NEAR(t, 2.0, 1e-9);
+}
+
+TEST(ContinuousSettingsTest, SampledPlantOnCvodeRecordsItsStepsToo) {
+  Scenario shorter = Sinusoid();
+  shorter.duration = 0.05;
+  SimulationOptions o;
+  o.mode = ControlMode::kSampled;
+  o.sample_time = 1e-4;
+  o.integrator.sampled_plant = SampledPlantIntegrator::kCvode;
+  const SimulationResult plain = Simulate(Arm(), Table2(), shorter, o);
+  o.integrator.record_steps = true;
+  const SimulationResult r = Simulate(Arm(), Table2(), shorter, o);
+  ASSERT_EQ(r.status, SimulationStatus::kOk) << r.message;
+  EXPECT_EQ(r.counters.steps, plain.counters.steps);
+  EXPECT_EQ(r.counters.rhs_evaluations, plain.counters.rhs_evaluations);
+  ASSERT_EQ(static_cast<long>(r.step_log.size()), r.counters.steps);
+  long failures = 0;
+  for (const StepRecord& step : r.step_log) {
+    failures += step.error_test_failures;
+    EXPECT_LT(step.dominant_state, 8);  // the plant alone
+  }
+  EXPECT_EQ(failures, r.counters.error_test_failures);
+  EXPECT_NEAR(r.step_log.back().t, 0.05, 1e-9);
 }
 
 TEST(ContinuousSettingsTest, Table2AnglesAreAsAccurateAsWithTheScalarTolerance) {
