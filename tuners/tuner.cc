@@ -494,7 +494,16 @@ class Search {
     for (std::size_t i = 0; i < n; ++i) {
       mean[i] = centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]);
     }
-    CmaEs cma(mean, problem_.search.global_sigma, problem_.search.global_population, seed_);
+    // sigma_of shortest: the same step in log10 units in every coordinate, sigma times the
+    // shortest range.
+    std::vector<double> scales;
+    if (problem_.search.global_sigma_of == "shortest") {
+      double shortest = INFINITY;
+      for (std::size_t i = 0; i < n; ++i) shortest = std::min(shortest, upper_[i] - lower_[i]);
+      for (std::size_t i = 0; i < n; ++i) scales.push_back(shortest / (upper_[i] - lower_[i]));
+    }
+    CmaEs cma(mean, problem_.search.global_sigma, problem_.search.global_population, seed_,
+              scales, problem_.search.global_resamples);
     const int last = static_cast<int>(points_.size()) + problem_.search.global_evals;
     while (static_cast<int>(points_.size()) < last) {
       std::vector<std::vector<double>> xs = cma.Ask();

@@ -70,8 +70,12 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   s->wall_time = node.GetDoubleOr("wall_time", 0.0, NumberRule::NonNegative());
   if (node.Has("lhs_points")) s->lhs_points = node.Get("lhs_points").AsInt(0);
   if (const auto g = node.Find("global")) {
-    g->ExpectKeys({"algorithm", "evals", "population", "sigma", "from"});
+    g->ExpectKeys(
+        {"algorithm", "evals", "population", "sigma", "sigma_of", "resamples", "from"});
     if (g->Has("from")) s->global_from = g->Get("from").AsChoice({"best", "centre"});
+    if (g->Has("sigma_of")) {
+      s->global_sigma_of = g->Get("sigma_of").AsChoice({"each", "shortest"});
+    }
     if (g->Has("algorithm")) {
       s->global_algorithm =
           g->Get("algorithm").AsChoice({"isres", "cmaes", "crs2_lm", "esch", "none"});
@@ -82,6 +86,7 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
     }
     if (g->Has("evals")) s->global_evals = g->Get("evals").AsInt(0);
     if (g->Has("population")) s->global_population = g->Get("population").AsInt(0);
+    if (g->Has("resamples")) s->global_resamples = g->Get("resamples").AsInt(0);
   }
   if (const auto l = node.Find("local")) {
     l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step"});

@@ -42,7 +42,8 @@
 //       wall_time: 0                         # s, 0 = none (a safety stop: see tuner.h)
 //       lhs_points: 8                        # seeded Latin-hypercube points
 //       global: {algorithm: isres, evals: 80, population: 0,   # isres | cmaes | crs2_lm |
-//                sigma: 0.2, from: best}                       # esch | none; best | centre
+//                sigma: 0.2, sigma_of: each, resamples: 0,     # esch | none;
+//                from: best}                                   # each | shortest; best | centre
 //       local: {algorithm: cobyla, evals: 40, starts: 2,       # cobyla | bobyqa | sbplx |
 //               constraints: native, restarts: 0, step: 0.1}   # neldermead | none
 //     simulation: {rtol: 1e-6, atol: 1e-8, budget: 60}        # budget: s per simulation
@@ -109,7 +110,12 @@ struct SearchSpec {
   std::string global_algorithm = "isres";  // isres | cmaes | crs2_lm | esch | none
   int global_evals = 80;
   int global_population = 0;  // 0 = the algorithm's default
-  double global_sigma = 0.2;  // cmaes: initial step, as a fraction of each log10 range
+  double global_sigma = 0.2;  // cmaes: initial step, as a fraction of a log10 range
+  // cmaes: of which range: "each" (every variable's own) or "shortest" (the shortest log10
+  // range, the same step in decades for every variable, as Optuna's CmaEsSampler does).
+  std::string global_sigma_of = "each";
+  // cmaes: a sample outside the box is drawn again up to this many times, then clamped.
+  int global_resamples = 0;
   // cmaes: where its mean starts: "best" (the best point so far) or "centre" (of the box).
   std::string global_from = "best";
   std::string local_algorithm = "cobyla";  // cobyla | bobyqa | sbplx | neldermead | none

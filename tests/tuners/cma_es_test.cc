@@ -2,7 +2,9 @@
 // the unit cube, ranks by order only, and the same seed gives the same points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -47,6 +49,22 @@ TEST(CmaEsTest, ConvergesOnAnIllConditionedEllipsoid) {
   EXPECT_LT(best, 1e-8 * start);
 }
 
+// The 10-D ellipsoid of condition 1e6 (axis scales 1 .. 1e3) from the cube's centre, with the
+// tuner's population and step, over 3000 evaluations: the python `cmaes` library (0.9, which
+// Optuna's CmaEsSampler drives) reaches a median of 1.0e-3 over seeds 1-11 there. Without the
+// negative weights of active CMA (the tutorial's default) this implementation's median over
+// seeds 1-5 was 0.31 (per seed 0.31, 0.082, 0.55, 0.0062, 0.71): the covariance learnt the
+// ellipsoid's shape too slowly.
+TEST(CmaEsTest, LearnsA10DEllipsoidAsFastAsTheReferenceImplementation) {
+  std::vector<double> best;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    CmaEs cma(std::vector<double>(10, 0.5), 0.167, 10, seed);
+    best.push_back(Minimise(&cma, 300, &Ellipsoid));
+  }
+  std::sort(best.begin(), best.end());
+  EXPECT_LT(best[2], 0.02) << "median of the best values over seeds 1-5";
+}
+
 // The minimum on the cube's face (x_0 = 0): clamped samples still lead there.
 double Corner(const std::vector<double>& x) {
   double f = x[0];
@@ -82,7 +100,38 @@ TEST(CmaEsTest, SameSeedSamePointsAndOnlyTheOrderMatters) {
   EXPECT_EQ(a.sigma(), b.sigma());
 }
 
+// Per-coordinate scales: the first generation spreads sigma * scale_i along coordinate i.
+TEST(CmaEsTest, ScalesSetTheInitialSpreadOfEachCoordinate) {
+  CmaEs cma({0.5, 0.5}, 0.1, 400, 3, {1.0, 0.1});
+  double s0 = 0.0, s1 = 0.0;
+  for (const std::vector<double>& x : cma.Ask()) {
+    s0 += (x[0] - 0.5) * (x[0] - 0.5);
+    s1 += (x[1] - 0.5) * (x[1] - 0.5);
+  }
+  EXPECT_NEAR(std::sqrt(s0 / 400), 0.1, 0.01);
+  EXPECT_NEAR(std::sqrt(s1 / 400), 0.01, 0.001);
+}
+
+// Near a corner of the cube, clamping puts many samples on its faces; drawing again keeps
+// them inside (a point that is feasible once in three draws is never clamped here).
+int OnTheFaces(CmaEs* cma) {
+  int on = 0;
+  for (const std::vector<double>& x : cma->Ask()) {
+    for (const double v : x) on += v == 0.0 || v == 1.0;
+  }
+  return on;
+}
+
+TEST(CmaEsTest, ResamplingKeepsSamplesOffTheFaces) {
+  CmaEs clamped({0.02, 0.02}, 0.1, 100, 7);
+  CmaEs resampled({0.02, 0.02}, 0.1, 100, 7, {}, 100);
+  EXPECT_GT(OnTheFaces(&clamped), 40);
+  EXPECT_EQ(OnTheFaces(&resampled), 0);
+}
+
 TEST(CmaEsTest, RefusesBadArguments) {
+  EXPECT_THROW(CmaEs({0.5, 0.5}, 0.2, 0, 1, {1.0}), std::invalid_argument);
+  EXPECT_THROW(CmaEs({0.5, 0.5}, 0.2, 0, 1, {1.0, 0.0}), std::invalid_argument);
   EXPECT_THROW(CmaEs({}, 0.2, 0, 1), std::invalid_argument);
   EXPECT_THROW(CmaEs({0.5}, 0.0, 0, 1), std::invalid_argument);
   CmaEs cma({0.5, 0.5}, 0.2, 4, 1);

@@ -124,6 +124,22 @@ TEST(TuneProblemTest, SearchStrategyKeys) {
                                  "global: {algorithm: cmaes, sigma: 0}"))
                 .find("search.global.sigma"),
             std::string::npos);
+  const TuningProblem cma = ParseTuningProblem(
+      Replace(good, "global: {evals: 4, population: 4}",
+              "global: {algorithm: cmaes, sigma_of: shortest, resamples: 30}"),
+      "problem.yaml");
+  EXPECT_EQ(cma.search.global_sigma_of, "shortest");
+  EXPECT_EQ(cma.search.global_resamples, 30);
+  EXPECT_EQ(p.search.global_sigma_of, "each");
+  EXPECT_EQ(p.search.global_resamples, 0);
+  EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
+                                 "global: {algorithm: cmaes, sigma_of: longest}"))
+                .find("expected one of each, shortest"),
+            std::string::npos);
+  EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
+                                 "global: {resamples: -1}"))
+                .find("resamples"),
+            std::string::npos);
   EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
                                  "global: {algorithm: de}"))
                 .find("expected one of isres, cmaes, crs2_lm, esch, none"),
