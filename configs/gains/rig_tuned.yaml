@@ -6,35 +6,35 @@ controller:
   torque_limit: {motor: 6}  # N m; 0 or absent = no limit
   conditional_integration: true
   subsystems:
-    - {name: load_1, theta_s: 0.25296851020737077, K: 1.2965746930124447, A: 0.002891930444984263, B: 317.71036197745735, Lambda: 26.010123820802068}
-    - {name: motor_1, theta_s: 9.999999999999993, K: 0.0027523602380392343, A: 1.0432623789264883e-10, B: 0.4570382875693481, Lambda: 148.56655964598414}
+    - {name: load_1, theta_s: 0.5641324169323123, K: 2.2559126323571497, A: 1.5602777009890155e-06, B: 331.66075594271587, Lambda: 41.93380776187949}
+    - {name: motor_1, theta_s: 4.819744513344693, K: 0.11894057031344633, A: 1.2022363599175685e-08, B: 0.2755909754593097, Lambda: 28.342841265534616}
 stability:
   theorem: 2
   required_relative_margin: 0.1
   holds: true
-  gains_hash: 'afce6544fca583b1'
+  gains_hash: '02c53bb9e4bedd3e'
   computed_for:
-    load_1: {theta_s: 0.25296851020737077, K: 1.2965746930124447, A: 0.002891930444984263, B: 317.71036197745735, Lambda: 26.010123820802068}
-    motor_1: {theta_s: 9.999999999999993, K: 0.0027523602380392343, A: 1.0432623789264883e-10, B: 0.4570382875693481, Lambda: 148.56655964598414}
+    load_1: {theta_s: 0.5641324169323123, K: 2.2559126323571497, A: 1.5602777009890155e-06, B: 331.66075594271587, Lambda: 41.93380776187949}
+    motor_1: {theta_s: 4.819744513344693, K: 0.11894057031344633, A: 1.2022363599175685e-08, B: 0.2755909754593097, Lambda: 28.342841265534616}
   subsystems:
-    - {name: load_1, K: 1.2965746930124447, K_min: 0.050533444922046755, margin: 1.246041248090398, W_s: 140.99201303625372, F_s: 48.24801370504155, xi_bound: 5.350129295056824, holds: true}
-    - {name: motor_1, K: 0.0027523602380392343, K_min: 3.825291664924046e-06, margin: 0.00274853494637431, W_s: 255.91746761478421, F_s: 39.223292581625174, xi_bound: 964.9378302965569, holds: true}
-  max_safe_sample_time: 0.0012968395546510097  # s; 0.001354 s fails (5 % resolution)
+    - {name: load_1, K: 2.2559126323571497, K_min: 7.339468872444043e-05, margin: 2.2558392376684253, W_s: 235.81781627984788, F_s: 82.42928472721982, xi_bound: 7.679355303456942, holds: true}
+    - {name: motor_1, K: 0.11894057031344633, K_min: 0.002773539792596783, margin: 0.11616703052084955, W_s: 500.82287472769207, F_s: 59.07633397224049, xi_bound: 144.1493349911296, holds: true}
+  max_safe_sample_time: 0.0010905077326652578  # s; 0.001139 s fails (5 % resolution)
 provenance:
   tool: ninatune tune
   toolkit_version: '0.1.0'
   problem: 'configs/tune/rig.yaml'
-  problem_hash: '2305318895ac1f19'
+  problem_hash: 'c96ce5b0a76fed52'
   plant: 'configs/plants/rig_2kg.yaml'
   plant_hash: '7f097d64b940ae0c'
   start_gains: 'configs/gains/rig_table5.yaml'
   seed: 1
-  evaluations: 199
-  best_evaluation: 193
+  evaluations: 200
+  best_evaluation: 199
   stop_reason: stages_done
-  objective: 0.6723804762535228
+  objective: 0.7835584545871752
   start_objective: 1809.25
   status: success
-  simulations: 597
-  simulation_failures: {diverged: 115, solver_failed: 0, non_finite: 0, budget_exceeded: 0}
+  simulations: 600
+  simulation_failures: {diverged: 121, solver_failed: 0, non_finite: 0, budget_exceeded: 0}
   optimizer_stops: {maxeval_reached: 2}

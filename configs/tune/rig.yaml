@@ -51,6 +51,9 @@ tuning:
     seed: 1
     max_evals: 200
     lhs_points: 0
-    global: {algorithm: cmaes, evals: 160, population: 10, sigma: 0.167, from: centre}
-    local: {algorithm: cobyla, evals: 39, starts: 1, step: 0.05}
+    # CMA-ES from the box centre, population 6, initial step 1/6 of the shortest log10 range
+    # in every variable; then COBYLA from the best point (reports/tuner_benchmark/).
+    global: {algorithm: cmaes, evals: 162, population: 6, sigma: 0.167, sigma_of: shortest,
+             from: centre}
+    local: {algorithm: cobyla, evals: 37, starts: 1, step: 0.05}
   simulation: {budget: 60.0}
