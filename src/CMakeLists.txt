@@ -1,7 +1,7 @@
 # The core layers. Third-party headers stay in their room: SUNDIALS only in
 # simulation/cvode_integrator.cc, yaml-cpp/nlohmann-json only in io/, CLI11 only in app/.
 ninatune_layer(core
-  SOURCES core/input_error.cc core/time_grid.cc
+  SOURCES core/input_error.cc core/time_grid.cc core/hash.cc
   DEPS Eigen3::Eigen fmt::fmt)
 
 ninatune_layer(models SOURCES models/plant.cc DEPS ninatune::core)
@@ -23,7 +23,7 @@ ninatune_layer(metrics
 ninatune_layer(io
   SOURCES io/yaml_reader.cc io/plant_file.cc io/gains_file.cc io/scenario_file.cc
           io/trace_csv.cc io/metrics_json.cc io/atomic_file.cc io/reference_csv.cc io/text_file.cc io/compare_file.cc
-          io/gains_request.cc
+          io/gains_request.cc io/json_value.cc
   DEPS ninatune::metrics)
 target_link_libraries(ninatune_io PRIVATE ${NINATUNE_YAML_TARGET} nlohmann_json::nlohmann_json)
 

@@ -6,6 +6,7 @@
 
 #include "src/core/check.h"
 #include "src/core/input_error.h"
+#include "src/io/json_value.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/objective.h"
 #include "tuners/tuning_history.h"
@@ -24,7 +25,7 @@ std::string YamlToJson(const io::YamlNode& node) {
       std::string out = "{";
       bool first = true;
       for (const auto& [key, value] : node.Entries()) {
-        out += (first ? "" : ",") + JsonString(key) + ":" + YamlToJson(value);
+        out += (first ? "" : ",") + io::JsonString(key) + ":" + YamlToJson(value);
         first = false;
       }
       return out + "}";
@@ -44,9 +45,23 @@ std::string YamlToJson(const io::YamlNode& node) {
   const std::string text = node.AsString();
   if (text == "true" || text == "false") return text;
   try {
-    return JsonNumber(node.AsDouble());
+    return io::JsonNumber(node.AsDouble());
   } catch (const core::InputError&) {
-    return JsonString(text);
+    return io::JsonString(text);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// A carried-through number spelled as a real (io::FormatReal; ROS 2 types by spelling), any
+// other scalar as written.
+std::string RealText(const io::YamlNode& node) {
+  try {
+    return io::FormatReal(node.AsDouble());
+  } catch (const core::InputError&) {
+    return node.AsString();
   }
 }
 
@@ -64,7 +79,7 @@ std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& i
     const io::YamlNode stability = io::YamlNode::Parse(gains.stability_yaml, "stability");
     if (stability.Has("max_safe_sample_time")) {
       const io::YamlNode t = stability.Get("max_safe_sample_time");
-      out += "max_safe_sample_time: " + (t.IsNull() ? std::string("null") : t.AsString()) + "\n";
+      out += "max_safe_sample_time: " + (t.IsNull() ? std::string("null") : RealText(t)) + "\n";
     }
   }
   if (!gains.provenance_yaml.empty()) out += "tuning:\n" + io::IndentYaml(gains.provenance_yaml, 2);
@@ -75,7 +90,7 @@ namespace {
 
 std::string JsonDoubles(const std::vector<double>& v) {
   std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + JsonNumber(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + io::JsonNumber(v[i]);
   return out + "]";
 }
 
@@ -109,7 +124,7 @@ std::string FormatJson(const io::GainsFile& g, const ExportInfo& info) {
   out += g.stability_yaml.empty() ? "null" : YamlToJson(io::YamlNode::Parse(g.stability_yaml, "stability"));
   out += ",\n  \"controller\": {\n    \"type\": \"nina\",\n";
   out += fmt::format("    \"sample_time\": {},\n",
-                     c.sample_time ? JsonNumber(*c.sample_time) : std::string("null"));
+                     c.sample_time ? io::JsonNumber(*c.sample_time) : std::string("null"));
   std::vector<double> ks, kd;
   for (const auto& m : c.inverse_map) {
     ks.push_back(m.k_s);
@@ -128,9 +143,9 @@ std::string FormatJson(const io::GainsFile& g, const ExportInfo& info) {
     out += fmt::format(
         "      {{\"name\": {}, \"theta_s\": {}, \"K\": {}, \"A\": {}, \"B\": {}, \"Lambda\": {}, "
         "\"W_hat0\": {}, \"F_hat0\": {}}}{}\n",
-        JsonString(names[k]), JsonNumber(s.gains.theta_s), JsonNumber(s.gains.K),
-        JsonNumber(s.gains.A), JsonNumber(s.gains.B), JsonNumber(s.gains.Lambda),
-        JsonNumber(s.w_hat0), JsonNumber(s.fs_hat0), k + 1 < names.size() ? "," : "");
+        io::JsonString(names[k]), io::JsonNumber(s.gains.theta_s), io::JsonNumber(s.gains.K),
+        io::JsonNumber(s.gains.A), io::JsonNumber(s.gains.B), io::JsonNumber(s.gains.Lambda),
+        io::JsonNumber(s.w_hat0), io::JsonNumber(s.fs_hat0), k + 1 < names.size() ? "," : "");
   }
   out += "    ]\n  }\n}\n";
   return out;
@@ -216,7 +231,7 @@ std::string FormatRos2(const io::GainsFile& g, const ExportInfo& info) {
   const int n = c.num_joints();
   const auto list = [](const std::vector<double>& v) {
     std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatDouble(v[i]);
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + io::FormatReal(v[i]);
     return s + "]";
   };
   std::string out = "# ros2_control-style parameters of a NINA controller, exported by ninatune.\n";
@@ -225,7 +240,7 @@ std::string FormatRos2(const io::GainsFile& g, const ExportInfo& info) {
   std::string joints;
   for (int j = 0; j < n; ++j) joints += fmt::format("{}joint_{}", j ? ", " : "", j + 1);
   out += "    joints: [" + joints + "]\n";
-  out += fmt::format("    sample_time: {}\n", FormatDouble(c.sample_time.value_or(0.0)));
+  out += fmt::format("    sample_time: {}\n", io::FormatReal(c.sample_time.value_or(0.0)));
   out += fmt::format("    conditional_integration: {}\n", c.conditional_integration ? "true" : "false");
   std::vector<double> ks, kd;
   for (const auto& m : c.inverse_map) {
@@ -244,9 +259,9 @@ std::string FormatRos2(const io::GainsFile& g, const ExportInfo& info) {
     out += fmt::format(
         "    {}:\n      theta_s: {}\n      K: {}\n      A: {}\n      B: {}\n      Lambda: {}\n"
         "      W_hat0: {}\n      F_hat0: {}\n",
-        name, FormatDouble(s.gains.theta_s), FormatDouble(s.gains.K), FormatDouble(s.gains.A),
-        FormatDouble(s.gains.B), FormatDouble(s.gains.Lambda), FormatDouble(s.w_hat0),
-        FormatDouble(s.fs_hat0));
+        name, io::FormatReal(s.gains.theta_s), io::FormatReal(s.gains.K), io::FormatReal(s.gains.A),
+        io::FormatReal(s.gains.B), io::FormatReal(s.gains.Lambda), io::FormatReal(s.w_hat0),
+        io::FormatReal(s.fs_hat0));
   }
   return out;
 }

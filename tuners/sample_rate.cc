@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "src/core/input_error.h"
+#include "src/io/json_value.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/objective.h"
 #include "tuners/tuning_history.h"
@@ -201,24 +202,6 @@ std::string SampleRateSummary(const SampleRateResult& r) {
     out += ", the gains have no sample_time (continuous-only)";
   }
   return out + fmt::format("; {} trial(s), {} simulation(s)", r.trials.size(), r.simulations);
-}
-
-std::string SampleRateJson(const SampleRateResult& r) {
-  std::string trials = "[";
-  for (std::size_t i = 0; i < r.trials.size(); ++i) {
-    trials += fmt::format("{}{{\"sample_time\":{},\"safe\":{},\"reason\":{}}}", i ? "," : "",
-                          JsonNumber(r.trials[i].sample_time), r.trials[i].safe ? "true" : "false",
-                          JsonString(r.trials[i].reason));
-  }
-  trials += "]";
-  return fmt::format(
-      "{{\"known\":{},\"max_safe_sample_time\":{},\"first_unsafe_sample_time\":{},"
-      "\"relative_resolution\":{},\"own_sample_time\":{},\"own_margin\":{},\"note\":{},"
-      "\"simulations\":{},\"trials\":{}}}",
-      r.known ? "true" : "false", JsonNumber(r.max_safe_sample_time),
-      JsonNumber(r.first_unsafe_sample_time), JsonNumber(r.relative_resolution),
-      r.own_sample_time ? JsonNumber(*r.own_sample_time) : std::string("null"),
-      JsonNumber(r.own_margin), JsonString(r.note), r.simulations, trials);
 }
 
 std::string SampleRateYaml(const SampleRateResult& r) {

@@ -100,8 +100,8 @@ std::string TunedSampleRateYaml(const TuningProblem& problem, const TuneResult& 
 // One line for people: "max safe T_c = 0.00213 s (>= 470 Hz; next tried 0.00224 s fails),
 // 2.1x the gains' own 0.001 s" or why it is unknown.
 std::string SampleRateSummary(const SampleRateResult& result);
-// The JSON object of `verify --json`'s "max_safe_sample_time_search" (trials included).
-std::string SampleRateJson(const SampleRateResult& result);
+// The JSON object of `verify --json`'s "max_safe_sample_time_search" (trials included):
+// SampleRateJson (tuners/result_json.h).
 // The gains file's stability-block line: `max_safe_sample_time: <s>  # <first unsafe T_c and
 // the resolution>`, or `null` with the reason as the comment when there is none.
 std::string SampleRateYaml(const SampleRateResult& result);

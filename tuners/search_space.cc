@@ -6,6 +6,7 @@
 #include <map>
 
 #include "src/core/input_error.h"
+#include "src/io/json_value.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_history.h"
@@ -29,7 +30,7 @@ bool IsGainField(const std::string& field) {
 
 std::string NumberList(const std::vector<double>& values) {
   std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + JsonNumber(values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + io::JsonNumber(values[i]);
   return out + "]";
 }
 
@@ -61,8 +62,8 @@ std::string SearchSpaceJson(const TuningProblem& problem) {
   const std::vector<FreeVariable> space = SearchSpace(problem);
   for (std::size_t i = 0; i < space.size(); ++i) {
     out += fmt::format("{}\n  {{\"name\": {}, \"lower\": {}, \"upper\": {}, \"log\": {}}}",
-                       i ? "," : "", JsonString(space[i].name), JsonNumber(space[i].lower),
-                       JsonNumber(space[i].upper), space[i].log ? "true" : "false");
+                       i ? "," : "", io::JsonString(space[i].name), io::JsonNumber(space[i].lower),
+                       io::JsonNumber(space[i].upper), space[i].log ? "true" : "false");
   }
   return out + "\n]\n";
 }
@@ -170,12 +171,12 @@ std::string EvaluationJson(const CandidateEvaluation& e, bool in_bounds) {
   return fmt::format(
       "{{\"cost\":{},\"feasible\":{},\"in_bounds\":{},\"constraints\":{},\"scenario_costs\":{},"
       "\"simulations\":{},\"failures\":{}}}\n",
-      JsonNumber(e.cost), e.feasible ? "true" : "false", in_bounds ? "true" : "false",
+      io::JsonNumber(e.cost), e.feasible ? "true" : "false", in_bounds ? "true" : "false",
       NumberList(e.constraints), NumberList(e.scenario_costs), e.outcomes.size(), failures);
 }
 
 std::string EvaluationErrorJson(const std::string& message) {
-  return "{\"error\":" + JsonString(message) + "}\n";
+  return "{\"error\":" + io::JsonString(message) + "}\n";
 }
 
 }  // namespace ninatune::tuners

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "src/core/hash.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/objective.h"
 #include "tuners/theorem2_bound.h"
@@ -95,7 +96,7 @@ void Reevaluate(const io::YamlNode& block, const controllers::ControllerConfig& 
 }  // namespace
 
 std::string ControllerHash(const controllers::ControllerConfig& controller) {
-  return HashText(io::FormatGainsFile({controller, "", ""}));
+  return core::HashText(io::FormatGainsFile({controller, "", ""}));
 }
 
 std::string StabilityBindingYaml(const controllers::ControllerConfig& controller) {

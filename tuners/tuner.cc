@@ -5,23 +5,24 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstring>
-#include <stdexcept>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <nlopt.hpp>
 #include <numeric>
+#include <stdexcept>
 
+#include "src/core/hash.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/cma_es.h"
+#include "tuners/split_mix64.h"
 #include "tuners/stability_block.h"
 #include "tuners/tuning_history.h"
-#include "tuners/split_mix64.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -623,8 +624,8 @@ std::vector<std::string> DecisionLabels(const TuningProblem& problem) {
 }
 
 std::string ProblemHash(const TuningProblem& problem) {
-  return HashText(problem.text + "\n--plant--\n" + problem.plant_text + "\n--start--\n" +
-                  io::FormatGainsFile(problem.start_gains));
+  return core::HashText(problem.text + "\n--plant--\n" + problem.plant_text + "\n--start--\n" +
+                        io::FormatGainsFile(problem.start_gains));
 }
 
 TuneResult Tune(const TuningProblem& problem, const TuneOptions& options,

@@ -130,4 +130,11 @@ std::map<std::string, int> CountOptimizerStops(const std::vector<std::string>& s
 std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
                            const std::string& toolkit_version);
 
+// The gains file `tune` writes (DESIGN.md section 9), also the `run` pipeline's tune stage:
+// the tuned controller, the stability block (StabilityYaml of the re-check, then
+// `sample_rate_yaml`, TunedSampleRateYaml's line) and the provenance block.
+io::GainsFile TunedGainsFile(const TuningProblem& problem, const TuneResult& result,
+                             const std::string& sample_rate_yaml,
+                             const std::string& toolkit_version);
+
 }  // namespace ninatune::tuners

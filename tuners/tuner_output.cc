@@ -5,8 +5,10 @@
 #include <map>
 #include <string>
 
+#include "src/core/hash.h"
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
+#include "tuners/result_json.h"
 #include "tuners/stability_block.h"
 #include "tuners/tuner.h"
 
@@ -24,10 +26,11 @@ std::string StabilityYaml(const controllers::ControllerConfig& controller,
   };
   for (std::size_t k = 0; k < names.size() && k < evaluation.theorem2.size(); ++k) {
     const Theorem2Check& c = evaluation.theorem2[k];
-    out += fmt::format(
-        "  - {{name: {}, K: {}, K_min: {}, margin: {}, W_s: {}, F_s: {}, xi_bound: {}, holds: {}}}\n",
-        names[k], num(c.k), num(c.k_min), num(c.margin), num(c.bounds.alternating),
-        num(c.bounds.steady), num(c.ultimate_xi_bound), c.holds ? "true" : "false");
+    out += "  - {name: " + names[k];
+    for (const Theorem2Field& field : kTheorem2Fields) {
+      out += fmt::format(", {}: {}", field.key, num(field.value(c)));
+    }
+    out += fmt::format(", holds: {}}}\n", c.holds ? "true" : "false");
   }
   return out;
 }
@@ -36,10 +39,8 @@ std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& resul
                            const std::string& toolkit_version) {
   // Typed numerical outcomes with counts: failed simulations by kind, NLopt stops by kind.
   std::string failures = "{";
-  for (std::size_t k = 1; k < result.failures.size(); ++k) {
-    failures += fmt::format("{}{}: {}", k == 1 ? "" : ", ",
-                            simulation::StatusName(static_cast<simulation::SimulationStatus>(k)),
-                            result.failures[k]);
+  for (const auto& [kind, count] : FailuresByKind(result.failures)) {
+    failures += fmt::format("{}{}: {}", failures.size() == 1 ? "" : ", ", kind, count);
   }
   failures += "}";
   std::string stops = "{";
@@ -67,12 +68,24 @@ std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& resul
       "optimizer_stops: {}\n",
       io::QuoteYamlString(toolkit_version), io::QuoteYamlString(problem.source),
       io::QuoteYamlString(result.problem_hash), io::QuoteYamlString(problem.plant_path),
-      io::QuoteYamlString(HashText(problem.plant_text)),
+      io::QuoteYamlString(core::HashText(problem.plant_text)),
       io::QuoteYamlString(problem.start_gains_path), result.seed, result.evaluations,
-      result.best_index, result.stop_reason, io::FormatDouble(result.best_evaluation.cost),
-      io::FormatDouble(result.start_evaluation.cost),
+      result.best_index, result.stop_reason, io::FormatReal(result.best_evaluation.cost),
+      io::FormatReal(result.start_evaluation.cost),
       result.status == TuneStatus::kSuccess ? "success" : "infeasible", result.simulations,
       failures, stops);
+}
+
+io::GainsFile TunedGainsFile(const TuningProblem& problem, const TuneResult& result,
+                             const std::string& sample_rate_yaml,
+                             const std::string& toolkit_version) {
+  io::GainsFile gains;
+  gains.controller = result.best_controller;
+  gains.stability_yaml =
+      StabilityYaml(result.best_controller, result.best_evaluation, problem.theorem2_margin) +
+      sample_rate_yaml;
+  gains.provenance_yaml = ProvenanceYaml(problem, result, toolkit_version);
+  return gains;
 }
 
 std::map<std::string, int> CountOptimizerStops(const std::vector<std::string>& stops) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "src/core/input_error.h"
+#include "src/io/json_value.h"
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
 
@@ -22,7 +23,7 @@ std::string ReplayedNumber(double value) {
 }
 
 std::string NumberList(const std::vector<double>& values,
-                       std::string (*format)(double) = &JsonNumber) {
+                       std::string (*format)(double) = &io::JsonNumber) {
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i > 0) out += ",";
@@ -129,32 +130,11 @@ std::string WorkCounters(const std::vector<ScenarioOutcome>& outcomes) {
 
 }  // namespace
 
-std::string JsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  // JSON readers take `-0` for the integer 0 (nlohmann-json does): -0.0 keeps the sign.
-  return value == 0.0 && std::signbit(value) ? "-0.0" : io::FormatDouble(value);
-}
-
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string FormatHistoryHeader(const HistoryHeader& h) {
   return fmt::format(
       "{{\"ninatune_history\":1,\"problem_hash\":{},\"seed\":{},\"dimension\":{},"
       "\"max_evals\":{}}}\n",
-      JsonString(h.problem_hash), h.seed, h.dimension, h.max_evals);
+      io::JsonString(h.problem_hash), h.seed, h.dimension, h.max_evals);
 }
 
 std::string FormatHistoryLine(int index, const std::string& stage, const std::vector<double>& x,
@@ -163,14 +143,14 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
   std::string gains = "{";
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (i > 0) gains += ",";
-    gains += JsonString(gain_labels[i]) + ":" + JsonNumber(std::pow(10.0, x[i]));
+    gains += io::JsonString(gain_labels[i]) + ":" + io::JsonNumber(std::pow(10.0, x[i]));
   }
   gains += "}";
   std::string status = "[";
   std::vector<double> k_min, margin;
   for (std::size_t i = 0; i < e.outcomes.size(); ++i) {
     if (i > 0) status += ",";
-    status += JsonString(simulation::StatusName(e.outcomes[i].status));
+    status += io::JsonString(simulation::StatusName(e.outcomes[i].status));
   }
   status += "]";
   for (const Theorem2Check& c : e.theorem2) {
@@ -182,11 +162,10 @@ std::string FormatHistoryLine(int index, const std::string& stage, const std::ve
       "{{\"eval\":{},\"stage\":{},\"x\":{},\"gains\":{},\"cost\":{},\"feasible\":{},"
       "\"constraints\":{},\"scenario_costs\":{},\"failures\":{},\"simulations\":{},"
       "\"status\":{},\"k_min\":{},\"margin\":{}{}}}\n",
-      index, JsonString(stage), NumberList(x), gains, ReplayedNumber(e.cost),
+      index, io::JsonString(stage), NumberList(x), gains, ReplayedNumber(e.cost),
       e.feasible ? "true" : "false", NumberList(e.constraints, &ReplayedNumber),
-      NumberList(e.scenario_costs, &ReplayedNumber),
-      NumberList(failures), simulations, status, NumberList(k_min), NumberList(margin),
-      WorkCounters(e.outcomes));
+      NumberList(e.scenario_costs, &ReplayedNumber), NumberList(failures), simulations, status,
+      NumberList(k_min), NumberList(margin), WorkCounters(e.outcomes));
 }
 
 std::vector<RecordedEvaluation> ReadHistory(const std::string& path,

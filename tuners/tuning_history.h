@@ -70,8 +70,4 @@ std::vector<RecordedEvaluation> ReadHistory(const std::string& path,
                                             const HistoryHeader& expected,
                                             std::size_t* complete_bytes = nullptr);
 
-// JSON number text: shortest round-trip decimal (-0 as -0.0), or null when not finite.
-std::string JsonNumber(double value);
-std::string JsonString(const std::string& text);
-
 }  // namespace ninatune::tuners

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <type_traits>
+#include <variant>
 
 #include "src/core/input_error.h"
 #include "src/core/time_grid.h"
@@ -104,13 +106,18 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
 
 }  // namespace
 
-std::string HashText(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return fmt::format("{:016x}", h);
+std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant) {
+  return std::visit(
+      [](const auto& model) -> std::vector<controllers::InverseMap> {
+        const auto& q = model.parameters();
+        if constexpr (std::is_same_v<std::decay_t<decltype(model)>,
+                                     models::FlexibleJointRig<double>>) {
+          return {{q.k_s, q.k_d}};
+        } else {
+          return {{q.k_s1, q.k_d1}, {q.k_s2, q.k_d2}};
+        }
+      },
+      plant);
 }
 
 TuningProblem LoadTuningProblem(const std::string& path, const std::string& plant_override) {
@@ -125,8 +132,9 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
   const YamlNode root = YamlNode::Parse(text, source_name);
   root.ExpectKeys({"tuning"});
   const YamlNode t = root.Get("tuning");
-  t.ExpectKeys({"plant", "start_gains", "mode", "sample_time", "free", "scenarios",
-                "covariance_samples", "objective", "theorem2", "search", "simulation"});
+  t.ExpectKeys({"plant", "start_gains", "start_inverse_map", "mode", "sample_time", "free",
+                "scenarios", "covariance_samples", "objective", "theorem2", "search",
+                "simulation"});
 
   // Referenced files are checked where they are named (io::ReferencedFile: the key's line).
   p.plant_path =
@@ -143,6 +151,13 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
   if (p.start_gains.controller.num_joints() != joints) {
     t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
                                           p.start_gains.controller.num_joints(), joints));
+  }
+  if (t.Has("start_inverse_map") &&
+      t.Get("start_inverse_map").AsChoice({"plant", "start_gains"}) == "start_gains") {
+    p.inverse_map_source = InverseMapSource::kStartGains;
+  }
+  if (p.inverse_map_source == InverseMapSource::kPlant) {
+    p.start_gains.controller.inverse_map = PlantInverseMap(p.plant);
   }
 
   const std::string mode = t.Get("mode").AsChoice({"continuous", "sampled"});

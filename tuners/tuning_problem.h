@@ -5,6 +5,8 @@
 //     plant: ../plants/rig_2kg.yaml          # nominal plant (overridden by --plant)
 //     start_gains: ../gains/rig_table5.yaml  # starting point and template (inverse map,
 //                                            # torque limits, fixed gains)
+//     start_inverse_map: plant               # plant | start_gains (default plant): where the
+//                                            # k_s, k_d of Eq. (51) come from (see below)
 //     mode: sampled                          # continuous | sampled (how scenarios run)
 //     sample_time: 0.001                     # deployment T_c, s; required for sampled; written
 //                                            # to the tuned gains (omitted: continuous-only)
@@ -46,6 +48,12 @@
 //       local: {algorithm: cobyla, evals: 40, starts: 2,       # cobyla | bobyqa | sbplx |
 //               constraints: native, restarts: 0, step: 0.1}   # neldermead | none
 //     simulation: {rtol: 1e-6, atol: 1e-8, budget: 60}        # budget: s per simulation
+//
+// start_inverse_map: the motor reference of Eq. (51) inverts the joint spring with k_s and k_d.
+// `plant` (the default) takes them from the nominal plant (per joint: the rig's k_s, k_d; the
+// arm's k_s1, k_d1, k_s2, k_d2), so gains tuned for an identified plant (`tune --plant`, the
+// tune stage of `run`, both through this one option) carry its stiffness and damping, not the
+// template's; `start_gains` keeps the start gains file's inverse_map as written.
 //
 // Paths are relative to the problem file. Unknown keys, unknown gain or subsystem names, a
 // gain listed twice, inverted or non-positive bounds, an empty scenario set or free list are
@@ -125,14 +133,21 @@ struct SearchSpec {
   double local_step = 0.1;  // initial step, as a fraction of each variable's log10 range
 };
 
+// Where the start gains' inverse map (Eq. (51)) comes from: the `start_inverse_map` key.
+enum class InverseMapSource { kPlant, kStartGains };
+
+// The plant's k_s, k_d per joint (link side), the inverse map of Eq. (51).
+std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant);
+
 struct TuningProblem {
   std::string source;       // the problem file
   std::string text;         // its contents (hashed into the provenance)
   std::string plant_path;   // the nominal plant file actually used
   std::string plant_text;
   models::FlexiblePlant plant;
-  io::GainsFile start_gains;
+  io::GainsFile start_gains;  // with the inverse map of `inverse_map_source` applied
   std::string start_gains_path;
+  InverseMapSource inverse_map_source = InverseMapSource::kPlant;
   simulation::ControlMode mode = simulation::ControlMode::kContinuous;
   std::optional<double> sample_time;  // deployment T_c
   std::vector<FreeGain> free;
@@ -182,8 +197,5 @@ controllers::NinaGains<double>* FindGains(controllers::ControllerConfig* config,
                                           const std::string& name);
 const controllers::NinaGains<double>* FindGains(const controllers::ControllerConfig& config,
                                                 const std::string& name);
-
-// 64-bit FNV-1a of `text`, as 16 hex digits (config hashes in provenance blocks).
-std::string HashText(const std::string& text);
 
 }  // namespace ninatune::tuners

@@ -9,6 +9,7 @@
 
 #include "src/core/check.h"
 #include "src/core/input_error.h"
+#include "src/io/json_value.h"
 #include "src/io/text_file.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_history.h"
@@ -154,7 +155,7 @@ VerificationReport Judge(const TuningProblem& problem,
                                  const std::string& mode) {
     for (std::size_t s = 0; s < outcomes.size(); ++s) {
       const ScenarioOutcome& o = outcomes[s];
-      ScenarioVerification sv{scenario_names[s], mode, simulation::StatusName(o.status), 0.0};
+      ScenarioVerification sv{scenario_names[s], mode, o.status, 0.0};
       for (std::size_t k = 0; k < names.size(); ++k) {
         if (names[k].rfind("load_", 0) == 0) {
           sv.max_abs_load_error_deg = std::max(sv.max_abs_load_error_deg, o.max_abs_error_deg[k]);
@@ -162,7 +163,7 @@ VerificationReport Judge(const TuningProblem& problem,
       }
       if (o.status != simulation::SimulationStatus::kOk) {
         report.reasons.push_back(fmt::format("scenario {} ({}): {} at t = {:.4g} s", sv.scenario,
-                                             mode, sv.status, o.end_time));
+                                             mode, simulation::StatusName(sv.status), o.end_time));
       }
       report.scenarios.push_back(sv);
     }
@@ -382,112 +383,6 @@ std::vector<double> UltimateXiBounds(const VerificationReport& report) {
                                          : std::numeric_limits<double>::infinity());
   }
   return bounds;
-}
-
-std::string VerificationJson(const VerificationReport& r) {
-  std::string out = fmt::format("{{\"holds\":{},\"required_relative_margin\":{},", r.holds ? "true" : "false",
-                                JsonNumber(r.required_margin));
-  if (r.sample_rate) {
-    out += fmt::format("\"max_safe_sample_time\":{},\"max_safe_sample_time_search\":{},",
-                       r.sample_rate->known ? JsonNumber(r.sample_rate->max_safe_sample_time)
-                                            : std::string("null"),
-                       SampleRateJson(*r.sample_rate));
-  }
-  out += fmt::format("\"sampled_checked\":{},\"sample_time\":{},\"sampled_note\":{},",
-                     r.sampled_checked ? "true" : "false",
-                     r.sampled_checked ? JsonNumber(r.sample_time) : std::string("null"),
-                     JsonString(r.sampled_note));
-  out += "\"subsystems\":[";
-  for (std::size_t k = 0; k < r.subsystems.size(); ++k) {
-    const SubsystemVerification& v = r.subsystems[k];
-    out += fmt::format(
-        "{}{{\"name\":{},\"K\":{},\"K_min\":{},\"margin\":{},\"W_s\":{},\"F_s\":{},"
-        "\"xi_bound\":{},\"max_abs_xi\":{},\"max_abs_xi_sampled\":{},\"holds\":{}}}",
-        k ? "," : "", JsonString(v.name), JsonNumber(v.theorem2.k), JsonNumber(v.theorem2.k_min),
-        JsonNumber(v.theorem2.margin), JsonNumber(v.theorem2.bounds.alternating),
-        JsonNumber(v.theorem2.bounds.steady), JsonNumber(v.theorem2.ultimate_xi_bound),
-        JsonNumber(v.max_abs_xi), JsonNumber(v.max_abs_xi_sampled),
-        v.theorem2.holds ? "true" : "false");
-  }
-  out += "],\"scenarios\":[";
-  for (std::size_t s = 0; s < r.scenarios.size(); ++s) {
-    const ScenarioVerification& v = r.scenarios[s];
-    out += fmt::format("{}{{\"scenario\":{},\"mode\":{},\"status\":{},\"max_abs_load_error_deg\":{}}}",
-                       s ? "," : "", JsonString(v.scenario), JsonString(v.mode),
-                       JsonString(v.status), JsonNumber(v.max_abs_load_error_deg));
-  }
-  out += "],\"reasons\":[";
-  for (std::size_t i = 0; i < r.reasons.size(); ++i) {
-    out += (i ? "," : "") + JsonString(r.reasons[i]);
-  }
-  return out + "]}\n";
-}
-
-namespace {
-
-std::string JsonNumbers(const std::vector<double>& values) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + JsonNumber(values[i]);
-  return out + "]";
-}
-
-std::string JsonStrings(const std::vector<std::string>& values) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + JsonString(values[i]);
-  return out + "]";
-}
-
-}  // namespace
-
-std::string MonteCarloJson(const VerificationReport& nominal, const MonteCarloReport& r) {
-  std::vector<std::string> reasons;
-  for (const std::string& reason : nominal.reasons) reasons.push_back("nominal: " + reason);
-  for (const SampleVerdict& v : r.verdicts) {
-    for (const std::string& reason : v.reasons) {
-      reasons.push_back(fmt::format("sample {}: {}", v.index, reason));
-    }
-  }
-  std::string nominal_json = VerificationJson(nominal);
-  while (!nominal_json.empty() && nominal_json.back() == '\n') nominal_json.pop_back();
-  std::string out = fmt::format("{{\"holds\":{},\"reasons\":{},\"nominal\":{},",
-                                nominal.holds && r.holds ? "true" : "false", JsonStrings(reasons),
-                                nominal_json);
-  out += fmt::format(
-      "\"monte_carlo\":{{\"holds\":{},\"samples\":{},\"seed\":{},\"holding\":{},\"failing\":[",
-      r.holds ? "true" : "false", r.samples, r.seed, r.holding);
-  for (std::size_t i = 0; i < r.failing.size(); ++i) out += fmt::format("{}{}", i ? "," : "", r.failing[i]);
-  out += fmt::format(
-      "],\"required_relative_margin\":{},\"worst_relative_margin\":{},\"worst_sample\":{},"
-      "\"worst_subsystem\":{},\"sampled_checked\":{},\"sample_time\":{},\"sampled_note\":{},"
-      "\"base_scenarios\":{},\"parameter_names\":{},\"subsystems\":{},\"k_over_k_min\":[",
-      JsonNumber(r.required_margin), JsonNumber(r.worst_relative_margin),
-      r.worst_sample >= 0 ? std::to_string(r.worst_sample) : std::string("null"),
-      r.worst_sample >= 0 ? JsonString(r.worst_subsystem) : std::string("null"),
-      r.sampled_checked ? "true" : "false",
-      r.sampled_checked ? JsonNumber(r.sample_time) : std::string("null"),
-      JsonString(r.sampled_note), JsonStrings(r.base_scenarios), JsonStrings(r.parameter_names),
-      JsonStrings(r.subsystem_names));
-  for (std::size_t k = 0; k < r.k_over_k_min.size(); ++k) {
-    const KRatioSpread& s = r.k_over_k_min[k];
-    const bool any = s.count > 0;
-    const auto num = [any](double v) { return any ? JsonNumber(v) : std::string("null"); };
-    out += fmt::format(
-        "{}{{\"name\":{},\"count\":{},\"min\":{},\"p05\":{},\"median\":{},\"p95\":{},\"max\":{}}}",
-        k ? "," : "", JsonString(s.name), s.count, num(s.min), num(s.p05), num(s.median),
-        num(s.p95), num(s.max));
-  }
-  out += "],\"verdicts\":[";
-  for (std::size_t i = 0; i < r.verdicts.size(); ++i) {
-    const SampleVerdict& v = r.verdicts[i];
-    out += fmt::format(
-        "{}{{\"index\":{},\"holds\":{},\"bounds_known\":{},\"parameters\":{},\"k_over_k_min\":{},"
-        "\"xi_over_bound\":{},\"xi_over_bound_sampled\":{},\"reasons\":{}}}",
-        i ? "," : "", v.index, v.holds ? "true" : "false", v.bounds_known ? "true" : "false",
-        JsonNumbers(v.parameters), JsonNumbers(v.k_over_k_min), JsonNumbers(v.xi_over_bound),
-        r.sampled_checked ? JsonNumbers(v.xi_over_bound_sampled) : std::string("null"),
-        JsonStrings(v.reasons));
-  }
-  return out + "]}}\n";
 }
 
 }  // namespace ninatune::tuners

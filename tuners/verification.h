@@ -55,7 +55,7 @@ struct SubsystemVerification {
 struct ScenarioVerification {
   std::string scenario;
   std::string mode;      // "continuous" or "sampled T_c = ..."
-  std::string status;    // simulation::StatusName
+  simulation::SimulationStatus status = simulation::SimulationStatus::kOk;  // files: StatusName
   double max_abs_load_error_deg = 0.0;  // after t_M1, largest over the joints
 };
 
@@ -89,8 +89,7 @@ VerificationReport VerifyGains(const TuningProblem& problem,
                                const controllers::ControllerConfig& controller,
                                std::optional<double> sample_time, BatchEvaluator& evaluator);
 
-// The report as JSON (one object; numbers at full precision, non-finite as null).
-std::string VerificationJson(const VerificationReport& report);
+// The report as JSON: VerificationJson (tuners/result_json.h).
 
 // What a Monte Carlo run has done so far (for progress lines; never feeds back).
 struct MonteCarloProgress {
@@ -163,10 +162,9 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
                                   const controllers::ControllerConfig& controller,
                                   const MonteCarloOptions& options, BatchEvaluator& evaluator);
 
-// `verify --samples` as JSON: {"holds": nominal and every sample, "reasons": [...],
-// "nominal": VerificationJson(nominal), "monte_carlo": {..., "verdicts": [one per sample]}}.
-// Non-finite numbers are null: a null k_over_k_min is K_min = 0 (any K > 0 holds) when
-// bounds_known, else unknown W_s, F_s.
-std::string MonteCarloJson(const VerificationReport& nominal, const MonteCarloReport& report);
+// `verify --samples` as JSON: MonteCarloJson (tuners/result_json.h): {"holds": nominal and
+// every sample, "reasons": [...], "nominal": VerificationJson(nominal), "monte_carlo": {...,
+// "verdicts": [one per sample]}}. Non-finite numbers are null: a null k_over_k_min is
+// K_min = 0 (any K > 0 holds) when bounds_known, else unknown W_s, F_s.
 
 }  // namespace ninatune::tuners

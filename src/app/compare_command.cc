@@ -19,6 +19,7 @@
 #include <numbers>
 
 #include "src/app/commands.h"
+#include "src/app/exit_codes.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
@@ -108,20 +109,6 @@ std::string EffortTable(const std::vector<RunResult>& runs, int joints) {
   return out;
 }
 
-// Time after `edge` until |e| stays within `tolerance` (rad) up to `until`; NaN if never.
-double RecoveryTime(const std::vector<double>& t, const std::vector<double>& e, double edge,
-                    double until, double tolerance) {
-  double last_outside = edge;
-  bool any = false;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    if (t[k] < edge || t[k] >= until) continue;
-    any = true;
-    if (std::abs(e[k]) > tolerance) last_outside = t[k];
-  }
-  if (!any || last_outside >= until - 1e-9) return std::nan("");
-  return last_outside - edge;
-}
-
 std::string Seconds(double v) { return std::isnan(v) ? std::string("not reached") : fmt::format("{:.3f}", v); }
 
 std::string StepTable(const std::vector<RunResult>& runs, const simulation::Scenario& scenario,
@@ -146,15 +133,17 @@ std::string StepTable(const std::vector<RunResult>& runs, const simulation::Scen
       const simulation::SubsystemTrace* load = trace.Find(controllers::SubsystemName(false, static_cast<int>(j)));
       if (load == nullptr || trace.time.empty()) continue;
       const metrics::StepMetrics s = metrics::ComputeStepMetrics(trace.time, load->q, step.initial, step.final, step.time);
-      double holding = 0.0;
-      for (std::size_t k = 0; k < trace.time.size(); ++k) {
-        if (trace.time[k] >= first_edge - 1.0 && trace.time[k] < first_edge) holding = std::max(holding, std::abs(load->e[k]));
-      }
+      // The holding error: the second before the first disturbance.
+      const double holding =
+          metrics::HoldingError(trace.time, load->e, first_edge - 1.0, first_edge);
       out += fmt::format("| {} | {} | {} | {} | {:.2f} | {:.3g} |", run.controller, j + 1, Seconds(s.rise_time_s),
                          Seconds(s.settling_time_s), s.overshoot_percent, holding * kDeg);
       for (std::size_t k = 0; k < edges.size(); ++k) {
         const double until = k + 1 < edges.size() ? edges[k + 1] : scenario.duration + 1e-9;
-        out += " " + Seconds(RecoveryTime(trace.time, load->e, edges[k], until, tolerance_deg / kDeg)) + " |";
+        out += " " +
+               Seconds(metrics::RecoveryTime(trace.time, load->e, edges[k], until,
+                                             tolerance_deg / kDeg)) +
+               " |";
       }
       out += "\n";
     }
@@ -330,7 +319,7 @@ int RunCompare(const CompareArguments& args) {
     const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", PlotScript(), out.string());
     if (std::system(command.c_str()) != 0) {
       fmt::print(stderr, "ninatune: figures failed ({}); the tables are written\n", command);
-      return 1;
+      return kExitFailure;
     }
   }
   for (const char* file : {"table3.md", "table4.md", "effort.md", "step.md", "sweep.md"}) {

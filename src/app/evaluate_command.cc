@@ -31,6 +31,7 @@
 
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
+#include "src/app/exit_codes.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/gains_request.h"
@@ -41,8 +42,6 @@
 
 namespace ninatune::app {
 namespace {
-
-constexpr int kExitBadInput = 2;
 
 struct EvaluateArguments {
   std::string problem, plant, gains;

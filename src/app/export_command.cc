@@ -22,9 +22,11 @@
 
 #include "src/app/cli_checks.h"
 #include "src/app/commands.h"
+#include "src/app/exit_codes.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/app/sample_time_check.h"
+#include "src/core/hash.h"
 #include "src/core/input_error.h"
 #include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
@@ -40,8 +42,6 @@
 
 namespace ninatune::app {
 namespace {
-
-constexpr int kExitRefused = 3;
 
 struct ExportArguments {
   std::string gains, format, out, plant, problem;
@@ -108,7 +108,7 @@ struct GainsSource {
 GainsSource ReadGainsSource(const std::string& path) {
   const std::string text = io::ReadTextFile(path, io::MaxYamlBytes());
   if (text.empty()) throw core::InputError(path, 0, "", "the file is empty (expected a YAML document)");
-  return {io::ParseGainsFile(text, path), tuners::HashText(text)};
+  return {io::ParseGainsFile(text, path), core::HashText(text)};
 }
 
 // False (after printing why) when the export is refused; with --force a refusal is a warning
@@ -137,7 +137,7 @@ int RunExport(const ExportArguments& args) {
   CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
                         {{"--out", args.out}});
   std::string how;
-  if (!Vouched(args, gains, &how)) return kExitRefused;
+  if (!Vouched(args, gains, &how)) return kExitVerificationFailed;
   tuners::ExportInfo info;
   info.source_path = args.gains;
   info.source_hash = source.hash;
@@ -210,7 +210,7 @@ int RunExportCController(const ExportArguments& args) {
       {{"--out", (out_dir / tuners::kCControllerHeaderName).string()},
        {"--out", (out_dir / tuners::kCControllerSourceName).string()}});
   std::string how;
-  if (!Vouched(args, gains, &how)) return kExitRefused;
+  if (!Vouched(args, gains, &how)) return kExitVerificationFailed;
   info.verification = how;
   const tuners::CControllerFiles files = tuners::FormatCController(gains, options, info);
   PrepareOutputDirectory(args.out, "--out");

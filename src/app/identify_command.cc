@@ -102,8 +102,7 @@ std::string ReportPath(const std::string& report, const std::string& log) {
 
 int RunIdentify(const IdentifyArguments& args) {
   identification::IdentifyOptions options;
-  options.model = args.model == "rig" ? identification::ModelKind::kRig
-                                      : identification::ModelKind::kRigidAxis;
+  options.model = ModelKindFromName(args.model);
   options.logs = args.logs;
   options.validation_logs = args.validate;
   if (!args.spec.empty()) options.spec_path = args.spec;

@@ -9,16 +9,23 @@
 #include <string>
 
 #include "identification/identify.h"
+#include "src/app/exit_codes.h"
 
 namespace ninatune::app {
+
+// The model of `identify --model` and the pipeline's `identify.model` (both parsed as the
+// choice rig | rigid_axis before they get here).
+inline identification::ModelKind ModelKindFromName(const std::string& name) {
+  return name == "rig" ? identification::ModelKind::kRig : identification::ModelKind::kRigidAxis;
+}
 
 // 0 without faults; 2 when a fault is the data's (no_excitation, not_identifiable); else 1.
 inline int IdentifyExitCode(const identification::IdentifyResult& result) {
   if (result.faults.empty()) return 0;
   for (const identification::IdentificationFault& f : result.faults) {
-    if (identification::IsDataFault(f.kind)) return 2;
+    if (identification::IsDataFault(f.kind)) return kExitBadInput;
   }
-  return 1;
+  return kExitFailure;
 }
 
 // One line of counts on `out`: non-finite evaluations, solves and how they ended, the

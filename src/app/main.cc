@@ -9,15 +9,9 @@
 
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
+#include "src/app/exit_codes.h"
 #include "src/core/check.h"
 #include "src/core/input_error.h"
-
-namespace {
-
-constexpr int kExitFailure = 1;
-constexpr int kExitBadInput = 2;
-
-}  // namespace
 
 namespace ninatune::app {
 
@@ -49,13 +43,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return kExitBadInput;
+    return ninatune::app::kExitBadInput;
   }
 
   // Under MPI, errors of non-output ranks carry the rank (every rank may report the same).
   const std::string who =
       group.rank() == 0 ? std::string("ninatune") : fmt::format("ninatune[rank {}]", group.rank());
-  int code = kExitFailure;
+  int code = ninatune::app::kExitFailure;
   try {
     for (const CLI::App* sub : app.get_subcommands()) {
       if (!group.RunsHere(sub->get_name())) return 0;
@@ -63,7 +57,7 @@ int main(int argc, char** argv) {
     }
   } catch (const ninatune::core::InputError& e) {
     fmt::print(stderr, "{}: error: {}\n", who, e.what());
-    code = kExitBadInput;
+    code = ninatune::app::kExitBadInput;
   } catch (const ninatune::core::InvariantError& e) {
     fmt::print(stderr, "{}: {}\n", who, e.what());
   } catch (const std::exception& e) {

@@ -36,13 +36,16 @@
 #include <vector>
 
 #include "src/app/commands.h"
+#include "src/app/exit_codes.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/app/pipeline_config.h"
 #include "src/app/pipeline_stages.h"
 #include "src/core/check.h"
+#include "src/core/hash.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
+#include "src/io/json_value.h"
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/tuning_history.h"
@@ -52,10 +55,8 @@ namespace ninatune::app {
 namespace {
 
 namespace fs = std::filesystem;
-using tuners::JsonString;
+using io::JsonString;
 
-constexpr int kExitFailure = 1;
-constexpr int kExitBadInput = 2;
 constexpr const char* kStamp = "stage.json";
 
 struct RunArguments {
@@ -64,6 +65,35 @@ struct RunArguments {
   bool quiet = false;
   int threads = 0;
 };
+
+// What to do after stage `stage` failed with `code` (printed after the failure line). A
+// rerun skips the stages that finished, so every advice ends in rerunning the pipeline.
+std::string NextStep(const std::string& stage, int code, const std::string& pipeline) {
+  const std::string rerun =
+      fmt::format("then rerun `ninatune run {}` (finished stages are skipped)", pipeline);
+  if (code == kExitInterrupted)
+    return "rerun `ninatune run " + pipeline + "`: the tune stage resumes from its checkpoint";
+  if (code == kExitBadInput) return "correct the input named above, " + rerun;
+  if (stage == "identify") {
+    return "see identify/numerical_outcomes.json for the fault; record a log with more excitation "
+           "or "
+           "set identify.method, " +
+           rerun;
+  }
+  if (stage == "tune") {
+    return "no gains satisfy Theorem 2: widen the free gains' bounds, raise tune.max_evals or "
+           "lower the "
+           "problem's theorem2.margin, " +
+           rerun;
+  }
+  if (stage == "verify" && code == kExitVerificationFailed) {
+    return "do not deploy these gains: a Theorem-2 bound is violated on the identified plant (the "
+           "reasons "
+           "above, verify/verification.json); retune with a larger theorem2.margin or budget, " +
+           rerun;
+  }
+  return "see the message above, " + rerun;
+}
 
 // The stamp's inputs_hash when DIR/<stage> holds a successful, intact run; "" otherwise.
 std::string RecordedInputsHash(const fs::path& stage_dir) {
@@ -74,7 +104,7 @@ std::string RecordedInputsHash(const fs::path& stage_dir) {
     // The stamp is JSON, which the YAML reader reads as flow-style YAML.
     const io::YamlNode root = io::YamlNode::LoadFile(stamp.string());
     if (root.GetString("status") != "ok") return "";
-    if (root.GetString("outputs_hash") != tuners::HashText(DirectoryDigest(stage_dir.string()))) {
+    if (root.GetString("outputs_hash") != core::HashText(DirectoryDigest(stage_dir.string()))) {
       return "";
     }
     return root.GetString("inputs_hash");
@@ -100,8 +130,8 @@ void WriteStamp(const fs::path& stage_dir, const std::string& stage, const std::
                   "\"inputs_hash\": {}, \"outputs_hash\": {}, \"message\": {},\n"
                   " \"inputs\": {},\n \"outputs\": {}{}}}\n",
                   JsonString(stage), JsonString(status), JsonString(NINATUNE_VERSION),
-                  tuners::JsonNumber(seconds), JsonString(inputs_hash),
-                  JsonString(tuners::HashText(outputs)), JsonString(message), JsonString(inputs),
+                  io::JsonNumber(seconds), JsonString(inputs_hash),
+                  JsonString(core::HashText(outputs)), JsonString(message), JsonString(inputs),
                   JsonString(outputs), outcomes));
 }
 
@@ -200,7 +230,7 @@ int RunPipeline(const RunArguments& args) {
     bool started = false;
     try {
       inputs = stage.inputs();
-      inputs_hash = tuners::HashText(inputs + "toolkit " + NINATUNE_VERSION);
+      inputs_hash = core::HashText(inputs + "toolkit " + NINATUNE_VERSION);
       if (!args.force && RecordedInputsHash(stage_dir) == inputs_hash) {
         fmt::print("inputs unchanged, skipped ({})\n", stage_dir.string());
         stage_status[k] = "skipped";
@@ -239,6 +269,7 @@ int RunPipeline(const RunArguments& args) {
       if (!ec) WriteStamp(stage_dir, stage.name, "failed", inputs, inputs_hash, Since(start), why);
       RemoveDownstream(out, stages, k);
       fmt::print(stderr, "ninatune run: stage '{}' failed (exit {}): {}\n", stage.name, code, why);
+      fmt::print(stderr, "ninatune run: next: {}\n", NextStep(stage.name, code, args.pipeline));
       fmt::print(stderr,
                  "ninatune run: stopped after {} of {} stages; nothing downstream of "
                  "'{}' was written\n",

@@ -21,6 +21,7 @@
 
 #include "src/app/cli_checks.h"
 #include "src/app/commands.h"
+#include "src/app/exit_codes.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
@@ -195,7 +196,7 @@ int RunSimulate(const SimulateArguments& args) {
                                         "up to NINATUNE_MAX_STEPS)",
                                         options.integrator.max_steps)
                           : std::string());
-    return 1;
+    return kExitFailure;
   }
   return 0;
 }

@@ -32,6 +32,7 @@
 #include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
+#include "src/app/exit_codes.h"
 #include "src/app/interrupt.h"
 #include "src/app/output_directory.h"
 #include "src/app/output_lock.h"
@@ -46,8 +47,6 @@
 
 namespace ninatune::app {
 namespace {
-
-constexpr int kExitInterrupted = 130;
 
 struct TuneArguments {
   std::string problem, plant, out, history;
@@ -177,13 +176,8 @@ int RunTune(const TuneArguments& args) {
   const std::string rate_yaml = tuners::TunedSampleRateYaml(problem, result, *evaluator);
   if (!IsOutputProcess()) return result.status == tuners::TuneStatus::kSuccess ? 0 : 1;
 
-  io::GainsFile gains;
-  gains.controller = result.best_controller;
-  gains.stability_yaml = tuners::StabilityYaml(result.best_controller, result.best_evaluation,
-                                               problem.theorem2_margin) +
-                         rate_yaml;
-  gains.provenance_yaml = tuners::ProvenanceYaml(problem, result, NINATUNE_VERSION);
-  io::WriteGainsFile(args.out, gains);
+  io::WriteGainsFile(args.out,
+                     tuners::TunedGainsFile(problem, result, rate_yaml, NINATUNE_VERSION));
 
   fmt::print("tuned {} ({} decision variables, {} scenarios): {} evaluations ({} replayed), "
              "{} simulations in {:.1f} s, stop: {}, seed {}\n",
@@ -201,7 +195,7 @@ int RunTune(const TuneArguments& args) {
   if (result.status != tuners::TuneStatus::kSuccess) {
     fmt::print(stderr, "ninatune: tune FAILED: {}; {} is marked infeasible\n", result.message,
                args.out);
-    return 1;
+    return kExitFailure;
   }
   return 0;
 }

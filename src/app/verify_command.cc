@@ -42,6 +42,7 @@
 #include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
+#include "src/app/exit_codes.h"
 #include "src/app/output_directory.h"
 #include "src/app/path_collision.h"
 #include "src/app/sample_time_check.h"
@@ -52,13 +53,13 @@
 #include "src/io/plant_file.h"
 #include "tuners/batch_evaluator.h"
 #include "tuners/plant_sampling.h"
+#include "tuners/result_json.h"
 #include "tuners/stability_block.h"
 #include "tuners/verification.h"
 
 namespace ninatune::app {
 namespace {
 
-constexpr int kExitBoundViolated = 3;
 constexpr int kFailingSamplesPrinted = 20;  // the rest are in the --json report
 
 // The largest --samples: 100,000 (a verdict each), or NINATUNE_MAX_MC_SAMPLES.
@@ -233,8 +234,8 @@ int RunVerify(const VerifyArguments& args) {
     }
     fmt::print("\n{:<28} {:<24} {:<14} {:>16}\n", "scenario", "mode", "status", "max|e| load deg");
     for (const tuners::ScenarioVerification& s : r.scenarios) {
-      fmt::print("{:<28} {:<24} {:<14} {:>16.4g}\n", s.scenario, s.mode, s.status,
-                 s.max_abs_load_error_deg);
+      fmt::print("{:<28} {:<24} {:<14} {:>16.4g}\n", s.scenario, s.mode,
+                 simulation::StatusName(s.status), s.max_abs_load_error_deg);
     }
     if (!r.sampled_checked) fmt::print("\nsampled check: skipped ({})\n", r.sampled_note);
     fmt::print("\n{}\n", r.sample_rate ? tuners::SampleRateSummary(*r.sample_rate)
@@ -259,7 +260,7 @@ int RunVerify(const VerifyArguments& args) {
     json = tuners::MonteCarloJson(r, *mc);
     if (output) PrintMonteCarlo(args, *mc);
   }
-  if (!output) return holds ? 0 : kExitBoundViolated;
+  if (!output) return holds ? 0 : kExitVerificationFailed;
   if (!args.json.empty()) io::WriteFileAtomically(args.json, json);
   if (!holds) {
     fmt::print("\nverify: FAILED\n");
@@ -270,7 +271,7 @@ int RunVerify(const VerifyArguments& args) {
       fmt::print("  - Monte Carlo: {} of {} sample(s) fail (listed above)\n", mc->failing.size(),
                  mc->samples);
     }
-    return kExitBoundViolated;
+    return kExitVerificationFailed;
   }
   fmt::print("\nverify: every condition holds{}\n",
              mc ? fmt::format(" (nominal and {} sampled plant(s))", mc->samples) : std::string());

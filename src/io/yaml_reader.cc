@@ -553,6 +553,14 @@ std::string FormatDouble(double value) {
   return fmt::format("{}", value);
 }
 
+std::string FormatReal(double value) {
+  std::string text = FormatDouble(value);
+  if (!std::isfinite(value) || text.find('.') != std::string::npos) return text;
+  const std::size_t exponent = text.find_first_of("eE");
+  text.insert(exponent == std::string::npos ? text.size() : exponent, ".0");
+  return text;
+}
+
 std::string QuoteYamlString(std::string_view text) {
   std::string out = "'";
   for (const char c : text) {

@@ -149,6 +149,13 @@ std::string ReferencedFile(const YamlNode& node, std::string_view what);
 // non-finite values (which the reader then rejects).
 std::string FormatDouble(double value);
 
+// FormatDouble, always spelled as a real: a finite value whose shortest text has neither a
+// decimal point nor an exponent gets ".0" (0 -> 0.0, 6 -> 6.0), and an exponent gets a
+// mantissa with a point (1e+20 -> 1.0e+20). The value reads back bit for bit, and a reader
+// that types plain scalars by their spelling (ROS 2's parameter parser, YAML 1.1) sees a
+// double, never an integer.
+std::string FormatReal(double value);
+
 // `text` as a single-quoted YAML scalar ('it''s'), safe for any name.
 std::string QuoteYamlString(std::string_view text);
 

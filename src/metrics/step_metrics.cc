@@ -79,4 +79,26 @@ StepMetrics ComputeStepMetrics(const std::vector<double>& time, const std::vecto
   return metrics;
 }
 
+double RecoveryTime(const std::vector<double>& time, const std::vector<double>& error, double edge,
+                    double until, double tolerance) {
+  double last_outside = edge;
+  bool any = false;
+  for (std::size_t k = 0; k < time.size() && k < error.size(); ++k) {
+    if (time[k] < edge || time[k] >= until) continue;
+    any = true;
+    if (std::abs(error[k]) > tolerance) last_outside = time[k];
+  }
+  if (!any || last_outside >= until - 1e-9) return std::nan("");
+  return last_outside - edge;
+}
+
+double HoldingError(const std::vector<double>& time, const std::vector<double>& error, double from,
+                    double to) {
+  double holding = 0.0;
+  for (std::size_t k = 0; k < time.size() && k < error.size(); ++k) {
+    if (time[k] >= from && time[k] < to) holding = std::max(holding, std::abs(error[k]));
+  }
+  return holding;
+}
+
 }  // namespace ninatune::metrics

@@ -35,4 +35,17 @@ StepMetrics ComputeStepMetrics(const std::vector<double>& time, const std::vecto
                                double initial, double final, double step_time,
                                double settling_fraction = 0.02);
 
+// Disturbance recovery (Figure 8): the time after `edge` (a disturbance switching on or off)
+// until |error| stays within `tolerance` (same unit as error) up to `until`, over the samples
+// with edge <= t < until: (the last such sample outside) - edge, 0 when none is outside.
+// NaN ("not reached") when no sample lies in [edge, until) or the last sample outside is
+// within 1e-9 s of `until` (`compare` passes the next edge, or the end of the run + 1e-9 s so
+// that a run still outside at its last sample never recovered). `time` is increasing.
+double RecoveryTime(const std::vector<double>& time, const std::vector<double>& error, double edge,
+                    double until, double tolerance);
+
+// Holding error: max |error| over the samples with from <= t < to (0 when there are none).
+double HoldingError(const std::vector<double>& time, const std::vector<double>& error, double from,
+                    double to);
+
 }  // namespace ninatune::metrics

@@ -12,6 +12,7 @@
 #include <regex>
 #include <string>
 
+#include "src/core/hash.h"
 #include "src/io/gains_file.h"
 #include "src/io/metrics_json.h"
 #include "src/io/trace_csv.h"
@@ -514,7 +515,7 @@ TEST(FailClosedWeakTest, ARequestLineLongerThanTheInputLimitIsThatLinesErrorAndT
 // the hash of nothing.
 TEST(FailClosedWeakTest, ExportHashesTheBytesItExportedNotASecondRead) {
   const fs::path d = FreshDirectory("export_hash");
-  const std::string hash = tuners::HashText(ReadAll(kRigTuned));
+  const std::string hash = core::HashText(ReadAll(kRigTuned));
   const auto r = RunCommand("cat " + kRigTuned + " | " + std::string(NINATUNE_BINARY) +
                             " export --gains /dev/stdin --format yaml --out " + Q(d / "g.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -231,7 +231,19 @@ TEST(MpiOtherCommandsTest, RunOnRankZeroOnly) {
   const std::size_t wrote = output.find("wrote ");
   ASSERT_NE(wrote, std::string::npos) << output;
   EXPECT_EQ(output.find("wrote ", wrote + 1), std::string::npos) << "ran on more than one rank";
-  EXPECT_TRUE(fs::exists(dir / "sim" / "metrics.json"));
+  // The files are those of the same command without MPI, byte for byte.
+  const CliResult alone =
+      RunNinatune("simulate --plant " + SourcePath("configs/plants/two_link_table1.yaml") +
+                  " --gains " + SourcePath("configs/gains/two_link_table2.yaml") + " --scenario " +
+                  SourcePath("configs/scenarios/section6_sinusoid.yaml") + " --out " +
+                  (dir / "alone").string());
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  for (const char* file : {"metrics.json", "trace.csv"}) {
+    const std::string text = ReadAll(dir / "sim" / file);
+    EXPECT_FALSE(text.empty()) << file;
+    EXPECT_EQ(text, ReadAll(dir / "alone" / file)) << file;
+  }
+  EXPECT_NE(ReadAll(dir / "sim" / "metrics.json").find("\"status\": \"ok\""), std::string::npos);
 }
 
 TEST(MpiTuneTest, BadInputIsStillExitTwoWithTheFileNamed) {

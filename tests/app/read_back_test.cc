@@ -18,6 +18,7 @@
 #include "src/io/yaml_reader.h"
 #include "tests/app/cli_runner.h"
 #include "tests/file_text.h"
+#include "tests/tuners/ros2_parameter_types.h"
 
 namespace ninatune {
 namespace {
@@ -147,6 +148,10 @@ TEST_P(ExportReadBackTest, ExtremeValuesAndManyJointsReadBackBitForBit) {
     const auto r = Export(out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const io::YamlNode p = io::YamlNode::LoadFile(out.string()).Get("nina_controller").Get("ros__parameters");
+    // ROS 2 types parameters by their spelling: the zero load limits, the 6 N m motor limits
+    // and 5e-324 must read as doubles (0.0, 6.0, 5.0e-324), not as integers.
+    EXPECT_EQ(testing::RealsNotSpelledAsReals(p), std::vector<std::string>{});
+    EXPECT_EQ(p.Get("torque_limit").Get("load").Elements()[0].AsString(), "0.0");
     for (const io::YamlNode& name : p.Get("subsystems").Elements()) {
       const io::YamlNode s = p.Get(name.AsString());
       back.insert(back.end(), {s.GetDouble("theta_s"), s.GetDouble("K"), s.GetDouble("A"),

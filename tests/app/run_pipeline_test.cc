@@ -9,9 +9,11 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
+#include "src/core/hash.h"
 #include "src/io/gains_file.h"
 #include "src/io/plant_file.h"
 #include "src/io/reference_csv.h"
@@ -124,9 +126,62 @@ TEST_F(RunPipelineTest, TrimmedExampleProducesEveryStagesFiles) {
     EXPECT_TRUE(fs::is_regular_file(out / stage / "stage.json")) << stage;
     EXPECT_FALSE(fs::exists(out / (std::string(stage) + ".partial"))) << stage;
   }
-  // The plant file is the identified one, and the exported gains carry provenance.
-  EXPECT_NE(ReadAll(out / "identify/plant.yaml").find("identification"), std::string::npos);
-  EXPECT_NE(ReadAll(out / "export/gains.yaml").find("provenance"), std::string::npos);
+  // The files agree with each other: the identified plant is the one identify.json lists,
+  // the tuned gains are the ones tune.json records and the verification checked, the exports
+  // are the tuned gains, and export.json's hashes are those of the files.
+  const io::PlantFile plant = io::LoadPlantFile((out / "identify/plant.yaml").string());
+  const nlohmann::json identify = nlohmann::json::parse(ReadAll(out / "identify/identify.json"));
+  EXPECT_EQ(identify["model"], "rig");
+  ASSERT_FALSE(identify["parameters"].empty());
+  const models::FlexiblePlant model = io::FlexiblePlantOrThrow(plant, "plant");
+  const auto* rig = std::get_if<models::FlexibleJointRig<double>>(&model);
+  ASSERT_NE(rig, nullptr);
+  for (const nlohmann::json& p : identify["parameters"]) {
+    if (p["name"] == "k_s") {
+      EXPECT_EQ(p["value"].get<double>(), rig->parameters().k_s);
+    } else if (p["name"] == "k_d") {
+      EXPECT_EQ(p["value"].get<double>(), rig->parameters().k_d);
+    }
+  }
+  const io::GainsFile tuned = io::LoadGainsFile((out / "tune/gains.yaml").string());
+  // Eq. (51)'s inverse map carries the identified stiffness and damping.
+  ASSERT_EQ(tuned.controller.inverse_map.size(), 1u);
+  EXPECT_EQ(tuned.controller.inverse_map[0].k_s, rig->parameters().k_s);
+  EXPECT_EQ(tuned.controller.inverse_map[0].k_d, rig->parameters().k_d);
+  const nlohmann::json tune = nlohmann::json::parse(ReadAll(out / "tune/tune.json"));
+  EXPECT_EQ(tune["status"], "success");
+  EXPECT_EQ(tune["search"]["max_evals"], 6);  // the pipeline's budget
+  EXPECT_GE(tune["evaluations"].get<int>(), 1);
+  EXPECT_LE(tune["evaluations"].get<int>(), 6);
+  EXPECT_EQ(tune["tuned_gains_values"]["load_1"]["K"].get<double>(),
+            tuned.controller.load[0].gains.K);
+  EXPECT_EQ(tune["tuned_gains_values"]["motor_1"]["B"].get<double>(),
+            tuned.controller.motor[0].gains.B);
+  int history_lines = 0;
+  std::istringstream history(ReadAll(out / "tune/history.jsonl"));
+  for (std::string line; std::getline(history, line);)
+    history_lines += line.find("\"eval\":") != std::string::npos;
+  EXPECT_EQ(history_lines, tune["evaluations"].get<int>());
+  const nlohmann::json verification =
+      nlohmann::json::parse(ReadAll(out / "verify/verification.json"));
+  EXPECT_TRUE(verification["holds"].get<bool>());
+  ASSERT_EQ(verification["subsystems"].size(), 2u);
+  EXPECT_EQ(verification["subsystems"][0]["name"], "load_1");
+  EXPECT_EQ(verification["subsystems"][0]["K"].get<double>(), tuned.controller.load[0].gains.K);
+  EXPECT_GT(verification["subsystems"][0]["K"].get<double>(),
+            verification["subsystems"][0]["K_min"].get<double>());
+  const io::GainsFile exported = io::LoadGainsFile((out / "export/gains.yaml").string());
+  EXPECT_EQ(io::FormatGainsFile({exported.controller, "", ""}),
+            io::FormatGainsFile({tuned.controller, "", ""}));
+  EXPECT_NE(exported.provenance_yaml.find("source_hash"), std::string::npos);
+  const nlohmann::json manifest = nlohmann::json::parse(ReadAll(out / "export/export.json"));
+  ASSERT_EQ(manifest["files"].size(), 4u);  // yaml, c-header, the controller's .h and .c
+  for (const nlohmann::json& f : manifest["files"]) {
+    const std::string text = ReadAll(out / "export" / f["file"].get<std::string>());
+    EXPECT_EQ(f["bytes"].get<std::size_t>(), text.size()) << f.dump();
+    EXPECT_EQ(f["hash"], core::HashText(text)) << f.dump();
+  }
+  EXPECT_EQ(manifest["source_hash"], core::HashText(ReadAll(out / "tune/gains.yaml")));
   EXPECT_NE(ReadAll(out / "export/ninatune_gains.h").find("static const"), std::string::npos);
   // Sampled gains: the controller itself is exported too, and the report lists it beside them.
   EXPECT_NE(ReadAll(out / "export/ninatune_controller.h").find("#define NINA_SAMPLE_TIME 0.001"),
@@ -183,6 +238,33 @@ TEST_F(RunPipelineTest, EveryDataFileItWritesReadsBackThroughNinatunesReaders) {
   const auto verify = RunNinatune("verify --plant " + (out / "identify/plant.yaml").string() +
                                   " --gains " + (out / "export/gains.yaml").string() + " --threads 2");
   EXPECT_EQ(verify.exit_code, 0) << verify.output;
+}
+
+// `run` and the single commands cannot drift apart: `identify`, `tune --plant` and `verify`
+// on the same inputs write the same bytes as the run's stages (the tuning problem puts the
+// identified k_s, k_d into Eq. (51) for both: tuners/tuning_problem.h, start_inverse_map).
+TEST_F(RunPipelineTest, SingleCommandsWriteTheStagesBytesFromTheSameInputs) {
+  ASSERT_EQ(first_->exit_code, 0) << first_->output;
+  const fs::path& out = *out_;
+  const fs::path single = FreshDirectory("run_pipeline_single");
+  const std::string plant = (out / "identify/plant.yaml").string();
+  const auto identify = RunNinatune(
+      "identify --model rig --log " + (*dir_ / "estimation.csv").string() + " --validate " +
+      (*dir_ / "validation.csv").string() + " --out " + (single / "plant.yaml").string());
+  ASSERT_EQ(identify.exit_code, 0) << identify.output;
+  EXPECT_EQ(ReadAll(single / "plant.yaml"), ReadAll(out / "identify/plant.yaml"));
+  const auto tune = RunNinatune(
+      "tune --quiet --problem " + SourcePath("configs/pipeline/rig_tune_quick.yaml") + " --plant " +
+      plant + " --max-evals 6 --threads 1 --out " + (single / "gains.yaml").string());
+  ASSERT_EQ(tune.exit_code, 0) << tune.output;
+  EXPECT_EQ(ReadAll(single / "gains.yaml"), ReadAll(out / "tune/gains.yaml"));
+  EXPECT_EQ(testing::WithoutWallTimes(ReadAll(single / "gains.yaml.history.jsonl")),
+            testing::WithoutWallTimes(ReadAll(out / "tune/history.jsonl")));
+  const auto verify =
+      RunNinatune("verify --plant " + plant + " --gains " + (out / "tune/gains.yaml").string() +
+                  " --threads 1 --json " + (single / "verification.json").string());
+  ASSERT_EQ(verify.exit_code, 0) << verify.output;
+  EXPECT_EQ(ReadAll(single / "verification.json"), ReadAll(out / "verify/verification.json"));
 }
 
 TEST_F(RunPipelineTest, UnchangedRerunSkipsEveryStageAndForceRerunsAll) {
@@ -340,6 +422,11 @@ TEST(RunPipelineFailureTest, LogWithoutMotionStopsAtIdentifyAndTheSummaryCountsT
       << r.output;
   EXPECT_NE(r.output.find("  identify: 1 fault(s), 1 no_excitation"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("  tune: not run"), std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find("ninatune run: next: correct the input named above, then rerun `ninatune run " +
+                    pipeline.string() + "`"),
+      std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(out / "identify" / "plant.yaml"));
   const std::string summary = ReadAll(out / "summary.json");
   EXPECT_NE(summary.find("\"exit_code\": 2"), std::string::npos) << summary;

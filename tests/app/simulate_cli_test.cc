@@ -3,8 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
+#include "src/io/gains_file.h"
+#include "src/io/metrics_json.h"
+#include "src/io/plant_file.h"
+#include "src/io/scenario_file.h"
+#include "src/io/trace_csv.h"
+#include "src/simulation/simulator.h"
 #include "tests/app/cli_runner.h"
+#include "tests/file_text.h"
 
 namespace ninatune::testing {
 namespace {
@@ -51,6 +59,65 @@ TEST(SimulateCliTest, WritesTraceAndMetricsAndPrintsTable) {
   std::ifstream metrics(dir / "out" / "metrics.json");
   std::string json((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("\"status\": \"ok\""), std::string::npos) << json;
+}
+
+// What `simulate` writes is what the library computes: the same plant, gains, scenario and
+// integrator through simulation::Simulate and metrics::ComputeTraceMetrics give the same
+// bytes of trace.csv and metrics.json; and metrics.json has every key of DESIGN.md section 9
+// for every subsystem, with the values the metrics reader reads back.
+TEST(SimulateCliTest, TraceAndMetricsAreTheLibrarySimulationsBytes) {
+  const fs::path dir = FreshDirectory("library");
+  const std::string scenario_arg = ShortScenario(dir, 0.2);
+  const CliResult r =
+      RunNinatune("simulate " + Arm() + " " + Table2() + " " + scenario_arg +
+                  " --integrator rk4 --rk4-step 1e-5 --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(
+      io::LoadPlantFile(SourcePath("configs/plants/two_link_table1.yaml")), "plant");
+  const io::GainsFile gains = io::LoadGainsFile(SourcePath("configs/gains/two_link_table2.yaml"));
+  const simulation::Scenario scenario = io::LoadScenarioFile((dir / "short.yaml").string());
+  simulation::SimulationOptions options;
+  options.integrator.kind = simulation::IntegratorKind::kRk4;
+  options.integrator.rk4_step = 1e-5;
+  const simulation::SimulationResult result =
+      simulation::Simulate(plant, gains.controller, scenario, options);
+  ASSERT_EQ(result.status, simulation::SimulationStatus::kOk) << result.message;
+  metrics::MetricsOptions metric_options;
+  metric_options.steady_state_start = scenario.steady_state_start;
+  metric_options.estimation_steady_start = scenario.estimation_steady_start;
+  const metrics::TraceMetrics expected =
+      metrics::ComputeTraceMetrics(result.trace, metric_options, "nina", scenario.name, "ok");
+
+  EXPECT_EQ(ReadAll(dir / "out" / "trace.csv"), io::FormatTraceCsv(result.trace));
+  const std::string json = ReadAll(dir / "out" / "metrics.json");
+  EXPECT_EQ(json, io::FormatMetricsJson(expected));
+
+  const nlohmann::json j = nlohmann::json::parse(json);
+  EXPECT_EQ(j["controller"], "nina");
+  EXPECT_EQ(j["scenario"], scenario.name);
+  EXPECT_EQ(j["status"], "ok");
+  ASSERT_EQ(j["subsystems"].size(), 4u) << json;
+  for (const char* name : {"load_1", "motor_1", "load_2", "motor_2"}) {
+    const nlohmann::json& m = j["subsystems"][name];
+    for (const char* key : {"ssp_deg", "ctp_s", "sse", "cte_s", "rms_deg", "max_abs_deg", "iae",
+                            "ise", "itae", "peak_tau", "tau_tv_per_s", "saturated_s"}) {
+      EXPECT_TRUE(m.contains(key)) << name << "." << key;
+    }
+    const metrics::SubsystemMetrics& e = expected.subsystems.at(name);
+    EXPECT_EQ(m["max_abs_deg"].get<double>(), e.max_abs_deg) << name;
+    EXPECT_EQ(m["peak_tau"].get<double>(), e.peak_tau) << name;
+    EXPECT_GT(m["peak_tau"].get<double>(), 0.0) << name;  // the controller acts
+  }
+  // The trace: one row per output time over the whole scenario, every subsystem's columns.
+  const io::NumericCsv trace = io::ReadTraceCsv((dir / "out" / "trace.csv").string());
+  EXPECT_EQ(trace.Column("t").size(), result.trace.time.size());
+  EXPECT_DOUBLE_EQ(trace.Column("t").back(), scenario.duration);
+  for (const char* column : {"load_1.e", "motor_2.tau", "load_2.F_hat"}) {
+    EXPECT_EQ(trace.Column(column).size(), result.trace.time.size()) << column;
+  }
+  // The printed table carries the file's numbers.
+  EXPECT_NE(r.output.find("status ok"), std::string::npos) << r.output;
 }
 
 TEST(SimulateCliTest, DivergingSampledRunWritesBothFilesAndExitsOne) {

@@ -1,8 +1,12 @@
 // FT-SMC and RBFN (reconstructed baselines) against hand-computed values, and every
 // controller through one contract suite.
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "src/controllers/cascade_controller.h"
 #include "src/controllers/ftsmc_side.h"
@@ -206,6 +210,77 @@ TEST_P(ControllerContractTest, OutputsAreFiniteAndEstimatesExposed) {
   }
   EXPECT_TRUE(any_estimate) << "non-zero adaptive states must show in F_hat";
   for (double d : state_dot) EXPECT_TRUE(std::isfinite(d));
+}
+
+// One scalar template for double and ceres::Jet (STYLE.md habit 3), as the models are checked:
+// the cascade evaluated on Jets gives the double values (to 4 ulp, as the models: the Jet
+// arithmetic rounds differently), and the Jet derivatives of the
+// torques and of the controller-state rates with respect to the measured state match
+// central differences. The state is away from the laws' non-smooth points (s = 0 of the
+// super-twisting sqrt, the boundary layer, the RBFN's input clipping at +-2 normalised
+// units: q_load,1 = 0.1 would put its first input exactly there), where differences resolve
+// the slope.
+TEST_P(ControllerContractTest, JetValuesEqualDoubleAndDerivativesMatchCentralDifferences) {
+  constexpr int kStates = 8;  // q, q_motor, q_dot, q_motor_dot of two joints
+  using Jet = ceres::Jet<double, kStates>;
+  const CascadeController controller(Config(GetParam()), {1.0, 1.0});
+  LoadReference<double> reference;
+  reference.ref = models::JointVector<double>::Constant(2, 0.5);
+  reference.ref_dot = models::JointVector<double>::Constant(2, 1.0);
+  reference.ref_ddot = models::JointVector<double>::Constant(2, -2.0);
+  const std::array<double, kStates> x = {0.2, -0.2, 0.12, -0.18, 0.3, 0.1, 0.2, -0.1};
+  std::vector<double> state(controller.num_states(), 0.0);
+  controller.InitialState(reference, models::FlexibleJointState<double>::FromArray(2, x.data()),
+                          state.data());
+  for (std::size_t i = 0; i < state.size(); ++i) state[i] += 0.01 * static_cast<double>(i + 1);
+
+  // Torques and state rates of the double evaluation at `at`.
+  const auto evaluate = [&](const std::array<double, kStates>& at) {
+    CascadeOutputs<double> out;
+    std::vector<double> state_dot(state.size(), 0.0);
+    controller.Evaluate(reference, models::FlexibleJointState<double>::FromArray(2, at.data()),
+                        state.data(), &out, state_dot.data());
+    std::vector<double> f = {out.load.torque[0], out.load.torque[1], out.motor.torque[0],
+                             out.motor.torque[1]};
+    f.insert(f.end(), state_dot.begin(), state_dot.end());
+    return f;
+  };
+  LoadReference<Jet> reference_jet;
+  reference_jet.ref = reference.ref.cast<Jet>();
+  reference_jet.ref_dot = reference.ref_dot.cast<Jet>();
+  reference_jet.ref_ddot = reference.ref_ddot.cast<Jet>();
+  std::array<Jet, kStates> xj;
+  for (int i = 0; i < kStates; ++i) xj[i] = Jet(x[i], i);
+  const std::vector<Jet> state_jet(state.begin(), state.end());
+  std::vector<Jet> state_dot_jet(state.size(), Jet(0.0));
+  CascadeOutputs<Jet> out_jet;
+  controller.Evaluate(reference_jet, models::FlexibleJointState<Jet>::FromArray(2, xj.data()),
+                      state_jet.data(), &out_jet, state_dot_jet.data());
+  std::vector<Jet> fj = {out_jet.load.torque[0], out_jet.load.torque[1], out_jet.motor.torque[0],
+                         out_jet.motor.torque[1]};
+  fj.insert(fj.end(), state_dot_jet.begin(), state_dot_jet.end());
+
+  const std::vector<double> f = evaluate(x);
+  ASSERT_EQ(fj.size(), f.size());
+  for (std::size_t row = 0; row < f.size(); ++row) EXPECT_DOUBLE_EQ(fj[row].a, f[row]) << row;
+  int nonzero = 0;
+  for (int col = 0; col < kStates; ++col) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[col]));
+    std::array<double, kStates> plus = x, minus = x;
+    plus[col] += h;
+    minus[col] -= h;
+    const std::vector<double> f_plus = evaluate(plus), f_minus = evaluate(minus);
+    for (std::size_t row = 0; row < f.size(); ++row) {
+      const double fd = (f_plus[row] - f_minus[row]) / (2.0 * h);
+      // The difference's own error: truncation (1e-6 relative) plus the rounding of f,
+      // eps |f| / h, which dominates for the RBFN's weight rates (|f| ~ 1e5 with Gamma = 1000).
+      const double roundoff = 4.0 * std::numeric_limits<double>::epsilon() * std::abs(f[row]) / h;
+      EXPECT_NEAR(fj[row].v[col], fd, 1e-6 * std::max(1.0, std::abs(fd)) + roundoff)
+          << "output " << row << ", state " << col << ", value " << f[row];
+      nonzero += fj[row].v[col] != 0.0;
+    }
+  }
+  EXPECT_GT(nonzero, 8);  // the torques depend on the measured state
 }
 
 INSTANTIATE_TEST_SUITE_P(AllControllers, ControllerContractTest,

@@ -215,6 +215,34 @@ TEST(YamlReaderTest, FormatDoubleRoundTripsBitForBit) {
   EXPECT_EQ(FormatDouble(std::numeric_limits<double>::quiet_NaN()), ".nan");
 }
 
+// FormatReal: the same double back, always with a decimal point (a real to readers that type
+// scalars by their spelling), and the shortest text otherwise.
+TEST(YamlReaderTest, FormatRealSpellsEveryNumberAsARealAndRoundTrips) {
+  std::mt19937_64 random(20240602);
+  std::vector<double> values = {
+      0.0, -0.0, 1.0, 6.0, -12.0, 1e20, 5e-324, 1e-300, 0.1, 927.0, 1.7976931348623157e308, 1e-5};
+  for (int i = 0; i < 2000; ++i) {
+    const double v = std::bit_cast<double>(random());
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  for (const double v : values) {
+    const std::string text = FormatReal(v);
+    EXPECT_NE(text.find('.'), std::string::npos) << text;
+    const YamlNode node = Parse("x: " + text + "\n");
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(node.GetDouble("x")), std::bit_cast<std::uint64_t>(v))
+        << text;
+  }
+  EXPECT_EQ(FormatReal(0.0), "0.0");
+  EXPECT_EQ(FormatReal(-0.0), "-0.0");
+  EXPECT_EQ(FormatReal(6.0), "6.0");
+  EXPECT_EQ(FormatReal(1e20), "1.0e+20");
+  EXPECT_EQ(FormatReal(5e-324), "5.0e-324");
+  EXPECT_EQ(FormatReal(0.25), "0.25");
+  EXPECT_EQ(FormatReal(1.5e-7), "1.5e-07");
+  EXPECT_EQ(FormatReal(std::numeric_limits<double>::infinity()), ".inf");
+  EXPECT_EQ(FormatReal(-std::numeric_limits<double>::infinity()), "-.inf");
+}
+
 TEST(YamlReaderTest, CarriedThroughBlocksReparseWhenNested) {
   const YamlNode root = Parse(
       "identification:\n  logs: [run1.csv, 'run 2.csv']\n  fit:\n    q_load: 93.5\n"

@@ -180,3 +180,36 @@ TEST(StepMetricsTest, DegenerateInputsGiveNaNTimesAndNoOvershoot) {
 
 }  // namespace
 }  // namespace ninatune::metrics
+
+namespace ninatune::metrics {
+namespace {
+
+// e(t) = 0.5 exp(-(t - 1) / 0.1) after a disturbance edge at t = 1 s on a 1 ms grid: it stays
+// within 0.01 from t = 1 + 0.1 ln 50 = 1.391 s on, so the recovery time is the last sample
+// outside, 0.391 s (to the grid).
+TEST(RecoveryTimeTest, ExponentialDecayRecoversWhenItEntersTheBand) {
+  std::vector<double> t, e;
+  for (int k = 0; k <= 3000; ++k) {
+    t.push_back(k * 1e-3);
+    e.push_back(t.back() < 1.0 ? 0.0 : 0.5 * std::exp(-(t.back() - 1.0) / 0.1));
+  }
+  const double recovery = RecoveryTime(t, e, 1.0, 3.0, 0.01);
+  EXPECT_NEAR(recovery, 0.1 * std::log(50.0), 1e-3);
+  EXPECT_LE(recovery, 0.1 * std::log(50.0));
+  // Inside the band throughout: 0; never back inside before `until`: NaN; no samples: NaN.
+  EXPECT_EQ(RecoveryTime(t, e, 2.0, 3.0, 0.01), 0.0);
+  EXPECT_TRUE(std::isnan(RecoveryTime(t, e, 1.0, 1.2 + 5e-10, 0.01)));  // outside at t = 1.2
+  EXPECT_NEAR(RecoveryTime(t, e, 1.0, 1.2, 0.01), 0.199, 1e-12);        // the window ends first
+  EXPECT_TRUE(std::isnan(RecoveryTime(t, e, 5.0, 6.0, 0.01)));
+}
+
+TEST(HoldingErrorTest, IsTheLargestAbsoluteErrorInTheWindow) {
+  const std::vector<double> t = {0.0, 0.5, 1.0, 1.5, 2.0};
+  const std::vector<double> e = {9.0, -0.3, 0.2, -0.7, 9.0};
+  EXPECT_EQ(HoldingError(t, e, 0.5, 2.0), 0.7);  // [0.5, 2.0): the end is left out
+  EXPECT_EQ(HoldingError(t, e, 0.5, 1.5), 0.3);
+  EXPECT_EQ(HoldingError(t, e, 3.0, 4.0), 0.0);
+}
+
+}  // namespace
+}  // namespace ninatune::metrics

@@ -16,6 +16,7 @@
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/batch_evaluator.h"
 #include "tuners/plant_sampling.h"
+#include "tuners/result_json.h"
 #include "tuners/tuning_problem.h"
 #include "tuners/verification.h"
 

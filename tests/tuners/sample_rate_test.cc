@@ -1,6 +1,8 @@
 // The slowest safe sample rate (tuners/sample_rate.h): the bisection brackets the period at
 // which verify's own sampled check flips, to the stated resolution, deterministically; a
 // loop unsafe at every period tried has none; without a Theorem-2 bound nothing is claimed.
+#include "tuners/sample_rate.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,7 @@
 #include "tests/file_text.h"
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/batch_evaluator.h"
-#include "tuners/sample_rate.h"
+#include "tuners/result_json.h"
 #include "tuners/verification.h"
 
 namespace ninatune::tuners {

@@ -14,6 +14,7 @@
 
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
+#include "tests/tuners/ros2_parameter_types.h"
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/export_formats.h"
 #include "tuners/stability_block.h"
@@ -130,6 +131,56 @@ TEST(ExportFormatTest, Ros2ReadsBackBitForBit) {
   EXPECT_EQ(p.GetDouble("sample_time"), *g.controller.sample_time);
   EXPECT_EQ(p.Get("torque_limit").Get("load").AsDoubleList()[1], 123.456);
   EXPECT_EQ(p.Get("provenance").GetString("source_hash"), "0123456789abcdef");
+}
+
+// ROS 2 types parameters by their spelling: every real of the export must read as a double
+// (0.0, [6.0], 1.0e-05), not as an integer, also when its value is a whole number; and it
+// still reads back to the same double.
+TEST(ExportFormatTest, Ros2WritesEveryRealAsADouble) {
+  for (const bool with_period : {true, false}) {
+    io::GainsFile g = AwkwardGains();
+    if (!with_period) g.controller.sample_time.reset();  // exported as sample_time: 0.0
+    g.controller.load[0].gains.K = 2.0;
+    g.controller.motor[0].w_hat0 = 0.0;
+    g.controller.inverse_map[0].k_s = 1e20;
+    g.stability_yaml += "max_safe_sample_time: 1e-05\n";
+    const std::string text = FormatExport(g, ExportFormat::kRos2, Info());
+    const io::YamlNode p =
+        io::YamlNode::Parse(text, "ros2.yaml").Get("nina_controller").Get("ros__parameters");
+    EXPECT_EQ(::ninatune::testing::RealsNotSpelledAsReals(p), std::vector<std::string>{}) << text;
+    EXPECT_EQ(p.Get("sample_time").AsString(), with_period ? io::FormatDouble(1e-4 / 3.0) : "0.0");
+    EXPECT_EQ(p.Get("torque_limit").Get("load").Elements()[0].AsString(), "0.0");
+    EXPECT_EQ(p.Get("torque_limit").Get("motor").Elements()[1].AsString(), "6.0");
+    EXPECT_EQ(p.Get("load_1").Get("K").AsString(), "2.0");
+    EXPECT_EQ(p.Get("inverse_map").Get("k_s").Elements()[0].AsString(), "1.0e+20");
+    EXPECT_EQ(p.Get("provenance").Get("max_safe_sample_time").AsString(), "1.0e-05");
+    // The spelling changes the type, never the value.
+    EXPECT_EQ(p.Get("inverse_map").Get("k_s").AsDoubleList()[0], 1e20);
+    EXPECT_EQ(p.Get("provenance").GetDouble("max_safe_sample_time"), 1e-5);
+    EXPECT_EQ(p.Get("motor_2").GetDouble("F_hat0"), -1e-300);
+    EXPECT_EQ(::ninatune::testing::Ros2ScalarType(p.Get("conditional_integration").AsString()),
+              ::ninatune::testing::Ros2Type::kBool);
+  }
+}
+
+// The type rules themselves: integers stay integers, so the check above can fail.
+TEST(ExportFormatTest, Ros2TypeRulesTellIntegersFromDoubles) {
+  using ::ninatune::testing::IsRealSpelling;
+  using ::ninatune::testing::Ros2ScalarType;
+  using ::ninatune::testing::Ros2Type;
+  EXPECT_EQ(Ros2ScalarType("0"), Ros2Type::kInteger);
+  EXPECT_EQ(Ros2ScalarType("6"), Ros2Type::kInteger);
+  EXPECT_EQ(Ros2ScalarType("-12"), Ros2Type::kInteger);
+  EXPECT_EQ(Ros2ScalarType("0.0"), Ros2Type::kDouble);
+  EXPECT_EQ(Ros2ScalarType("1e-05"), Ros2Type::kDouble);
+  EXPECT_EQ(Ros2ScalarType(".inf"), Ros2Type::kDouble);
+  EXPECT_EQ(Ros2ScalarType("true"), Ros2Type::kBool);
+  EXPECT_EQ(Ros2ScalarType("load_1"), Ros2Type::kString);
+  EXPECT_FALSE(IsRealSpelling("6"));
+  EXPECT_FALSE(IsRealSpelling("1e-05"));  // a YAML 1.1 reader takes it for a string
+  EXPECT_TRUE(IsRealSpelling("1.0e-05"));
+  EXPECT_TRUE(IsRealSpelling("-0.0"));
+  EXPECT_TRUE(IsRealSpelling("-.inf"));
 }
 
 TEST(ExportFormatTest, CHeaderCompilesAsC99AndCxxAndReadsBack) {
