@@ -12,7 +12,12 @@ stage's work directory, renamed to DIR/report/ by `ninatune run`). The HTML is
 self-contained text (inline CSS, no scripts, no network): every figure is an
 <img src="name.png"> beside it, every other link points into DIR. A missing input is an
 error (exit 1), never a silently shorter report.
-Use /usr/bin/python3: it has Debian's matplotlib.
+The page opens with the answer (section "The answer"): whether the gains may be deployed (the
+verification's verdict), the deployable gains, the controller rate they were verified at and
+the largest safe period the verification found, how well they track (the largest load error
+after t_M1 of every verification run against the paper's Section 7 experiment, 0.25 deg, and
+the peak motor torque of the tuned trace) and what to do next; the numbers behind it follow.
+Use /usr/bin/python3: it has Debian's matplotlib and PyYAML (python3-yaml).
 """
 import argparse
 import csv
@@ -23,11 +28,13 @@ import os
 import sys
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 STAGES = ["identify", "tune", "verify", "export"]
+PAPER_MAX_ERROR_DEG = 0.25  # the paper's Section 7 rig experiment: largest tracking error
 
 
 def load_json(path):
@@ -73,9 +80,16 @@ class Report:
         self.html.append(f"<h{level}>{html.escape(text)}</h{level}>")
         self.md.append("#" * level + " " + text + "\n")
 
-    def para(self, text):
-        self.html.append(f"<p>{html.escape(text)}</p>")
-        self.md.append(text + "\n")
+    def para(self, text, element_id=None, cls=None):
+        attrs = (f' id="{element_id}"' if element_id else "") + (f' class="{cls}"' if cls else "")
+        self.html.append(f"<p{attrs}>{html.escape(text)}</p>")
+        self.md.append(("**" + text + "**" if cls else text) + "\n")
+
+    def open_block(self, element_id):
+        self.html.append(f'<section id="{element_id}">')
+
+    def close_block(self):
+        self.html.append("</section>")
 
     def bullets(self, items):
         if not items:
@@ -83,8 +97,9 @@ class Report:
         self.html.append("<ul>" + "".join(f"<li>{html.escape(i)}</li>" for i in items) + "</ul>")
         self.md.append("\n".join(f"- {i}" for i in items) + "\n")
 
-    def table(self, header, rows, classes=None):
-        h = ["<table><thead><tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in header) +
+    def table(self, header, rows, classes=None, element_id=None):
+        attr_id = f' id="{element_id}"' if element_id else ""
+        h = [f"<table{attr_id}><thead><tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in header) +
              "</tr></thead><tbody>"]
         for r, row in enumerate(rows):
             cells = []
@@ -122,6 +137,8 @@ text-align:right;font-size:13px}th{background:#eee}td:first-child{text-align:lef
 img{max-width:100%;border:1px solid #ddd}figure{margin:1em 0}figcaption{font-size:13px;color:#555}
 pre{background:#f6f6f6;padding:8px;overflow-x:auto;font-size:12px}.bad{background:#f8c0c0}
 .good{background:#c8efc8}.hi{background:#ffe3a0}h2{border-bottom:1px solid #ccc;margin-top:1.6em}
+#answer{border:2px solid #888;padding:0.2em 1em 0.6em;margin:0.8em 0 1.6em}#answer h2{margin-top:0.4em}
+#answer table{margin:0.3em 0 0.6em}p.verdict{font-size:18px;font-weight:bold;padding:6px 10px}
 """
 
 
@@ -228,6 +245,114 @@ def inverse_map_note(tune_inputs):
     return ""
 
 
+def identification_block(run):
+    """The plant file's identification block (DESIGN.md section 9), {} when it has none."""
+    with open(os.path.join(run, "identify", "plant.yaml")) as f:
+        plant = yaml.safe_load(f)
+    return (plant.get("plant") or {}).get("identification") or {}
+
+
+def peak_abs(run, column):
+    """max |column| of the tuned trace (None when the trace does not have it)."""
+    trace = read_csv(os.path.join(run, "tune", "trace_tuned.csv"), {column})
+    values = trace.get(column)
+    return max(abs(v) for v in values) if values else None
+
+
+def next_steps(verify, rate, tune, ident, errors, sample_time):
+    """What to do next, from the verdict and the numbers (most important first)."""
+    steps = []
+    if not verify["holds"]:
+        steps.append("Do not deploy: " + "; ".join(verify["reasons"]) + ". Retune with a larger "
+                     "theorem2 margin or budget, or check the identified plant.")
+    if not verify["sampled_checked"]:
+        steps.append(f"The gains were not checked as a digital controller ({verify['sampled_note']}): "
+                     "run `ninatune verify --sample-time T_c` at your controller period.")
+    if rate is not None and rate.get("own_margin") is not None and rate["own_margin"] < 1:
+        steps.append("The deployment period is longer than the largest safe period: run the "
+                     "controller faster or retune for this rate.")
+    too_large = [f"{name} ({mode})" for name, mode, e in errors
+                 if e is None or e > PAPER_MAX_ERROR_DEG]
+    if too_large:
+        steps.append(f"Tracking error above the paper's {PAPER_MAX_ERROR_DEG:g} deg on "
+                     f"{', '.join(too_large)}: retune with a larger tune.max_evals or a heavier "
+                     "max_error weight.")
+    if tune["failures"][1:] and sum(tune["failures"][1:]) > 0:
+        steps.append(f"{sum(tune['failures'][1:])} of {tune['simulations']} tuning simulations "
+                     "ended early (section 5); the result used fresh, finished runs, nothing to do "
+                     "unless most failed.")
+    if ident["warnings"]:
+        steps.append(f"{len(ident['warnings'])} identification warning(s) (section 1): check the logs "
+                     "before trusting the plant.")
+    if verify["holds"] and not too_large:
+        steps.append("Deploy the exported gains (section 8)" +
+                     (f" at T_c = {fmt(sample_time)} s; the C controller export runs at that period."
+                      if sample_time else "."))
+    return steps
+
+
+def answer(r, run, tune, verify, export, ident):
+    """The first screen: can these gains be deployed, at what rate, how well do they track."""
+    gains = load_json(os.path.join(run, "tune", "tune.json"))["tuned_gains_values"]
+    with open(os.path.join(run, "tune", "gains.yaml")) as f:
+        controller = yaml.safe_load(f)["controller"]
+    sample_time = controller.get("sample_time")
+    rate = verify.get("max_safe_sample_time_search")
+    r.open_block("answer")
+    r.heading("The answer")
+    holds = verify["holds"]
+    finished = sum(1 for x in verify["scenarios"] if x["status"] == "ok")
+    r.para(("Deploy: YES. " if holds else "Deploy: NO. ") +
+           (f"Theorem 2 holds on every subsystem with relative margin >= "
+            f"{verify['required_relative_margin']:g}, and {finished} of {len(verify['scenarios'])} "
+            "verification runs finished." if holds else "; ".join(verify["reasons"])),
+           element_id="verdict", cls="verdict " + ("good" if holds else "bad"))
+    fields = ["theta_s", "K", "A", "B", "Lambda"]
+    im = controller.get("inverse_map") or {}
+    im = im if isinstance(im, dict) else (im[0] if im else {})
+    r.table(["deployable gains"] + fields,
+            [[name] + [values[k] for k in fields] for name, values in gains.items()],
+            element_id="deploy-gains")
+    r.para(f"Inverse map of Eq. (51): k_s = {fmt(im.get('k_s'), 6)} N m/rad, "
+           f"k_d = {fmt(im.get('k_d'), 6)} N m s/rad. Files: " +
+           ", ".join(f["file"] for f in export["files"]) + " (section 8).")
+    if sample_time:
+        text = (f"Controller rate: T_c = {fmt(sample_time)} s ({1 / sample_time:.4g} Hz), the "
+                "sample_time of the gains file; " +
+                (f"verified as a digital controller at T_c = {fmt(verify['sample_time'])} s"
+                 if verify["sampled_checked"] else "NOT verified as a digital controller") + ". ")
+    else:
+        text = "Controller rate: the gains have no sample_time (continuous-time only). "
+    if rate is not None and rate["known"] and rate["max_safe_sample_time"] is not None:
+        text += (f"Largest safe period: {fmt(rate['max_safe_sample_time'])} s "
+                 f"(at least {1 / rate['max_safe_sample_time']:.4g} Hz)" +
+                 (f", {rate['own_margin']:.3g}x T_c." if rate["own_margin"] is not None else "."))
+    elif rate is not None:
+        text += f"Largest safe period: unknown ({rate['note']})."
+    else:
+        text += "Largest safe period: not searched."
+    r.para(text, element_id="rate")
+    errors = [(x["scenario"], x["mode"], x["max_abs_load_error_deg"] if x["status"] == "ok" else None)
+              for x in verify["scenarios"]]
+    r.table(["verification run", "mode", "max|e| load after t_M1 (deg)",
+             f"paper Section 7: {PAPER_MAX_ERROR_DEG:g} deg"],
+            [[name, mode, e, "-" if e is None else ("within" if e <= PAPER_MAX_ERROR_DEG else "ABOVE")]
+             for name, mode, e in errors],
+            [["", "", "", "bad" if e is None or e > PAPER_MAX_ERROR_DEG else "good"]
+             for _, _, e in errors], element_id="tracking")
+    peak = peak_abs(run, "motor_1.tau")
+    limits = (controller.get("torque_limit") or {}).get("motor")
+    limit = limits[0] if isinstance(limits, list) and limits else limits
+    saturates = bool(limit) and peak is not None and peak >= limit * (1 - 1e-9)
+    r.para(f"Peak motor torque: {fmt(peak, 4)} N m on {tune['trace_scenario']} with the tuned gains"
+           + (f" (limit {fmt(limit, 4)} N m{': the command reaches it and saturates' if saturates else ''})."
+              if limit else ".") +
+           " Figures in section 6.", element_id="torque")
+    r.heading("What to do next", 3)
+    r.bullets(next_steps(verify, rate, tune, ident, errors, sample_time))
+    r.close_block()
+
+
 def numerical_outcomes(r, outcomes):
     """The counts of what went wrong numerically, stage by stage (issue 7)."""
     r.heading("Numerical outcomes")
@@ -284,6 +409,8 @@ def main():
 
     r = Report()
     r.heading("ninatune run report", 1)
+    answer(r, run, tune, verify, export, ident)
+    r.heading("Run")
     r.para(f"Pipeline file {args.pipeline}, output directory {os.path.abspath(run)}, "
            f"ninatune {stamps['identify'].get('toolkit_version', '?')}.")
     r.table(["stage", "status", "seconds", "inputs hash", "outputs"],
@@ -338,6 +465,26 @@ def main():
     if ident.get("not_separable"):
         r.para("Not separable from these logs:")
         r.bullets(ident["not_separable"])
+    block = identification_block(run)
+    delays = block.get("channel_delays") or {}
+    if delays:
+        sigma = block.get("channel_delays_sigma") or {}
+        estimates = block.get("channel_delay_estimates") or {}
+        r.para(f"Channel delays against q_motor (alignment: {block.get('alignment', '-')}; "
+               f"{block.get('channel_delay_rule', '')}):")
+        r.table(["channel", "delay applied (s)", "1-sigma (s)", "estimate (s)", "applied"],
+                [[ch, d, sigma.get(ch), (estimates.get(ch) or {}).get("estimate"),
+                  (estimates.get(ch) or {}).get("applied", True)] for ch, d in delays.items()],
+                element_id="channel-delays")
+    offsets = block.get("sensor_offsets") or {}
+    if offsets:
+        sigma = block.get("sensor_offsets_sigma") or {}
+        estimated = block.get("sensor_offsets_estimated") or {}
+        r.para("Sensor offsets (subtracted from the logged signal before the fits):")
+        r.table(["sensor", "offset", "1-sigma", "unit", "estimated"],
+                [[ch, v, sigma.get(ch), "N m" if ch.startswith("tau") else "rad",
+                  estimated.get(ch)] for ch, v in offsets.items()],
+                element_id="sensor-offsets")
     r.link("identified plant file (plant.yaml)", href("identify", "plant.yaml"))
 
     r.heading("3. Measured vs simulated")

@@ -13,7 +13,7 @@ packages=(
   # the MPI executor and its tests (mpirun); libsundials-dev pulls these in as well
   libopenmpi-dev openmpi-bin
   # figures in reports/ (Debian's matplotlib, run with /usr/bin/python3)
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy python3-yaml
   # the tuner benchmark against Optuna's samplers (reports/tuner_benchmark/; not the build)
   python3-optuna
   # the report's browser check (headless)

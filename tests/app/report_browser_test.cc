@@ -4,6 +4,7 @@
 // the browser (checked by a copy of the page with a small load-time script that lists every
 // image whose naturalWidth is 0), or when the page shows an error (Chromium's error page, a
 // Python traceback). Skipped, with the reason, where /usr/bin/chromium is absent.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,16 +52,14 @@ testing::CliResult Shell(const std::string& command) {
 }
 
 std::string ChromiumCommand(const fs::path& profile, const std::string& action,
-                            const fs::path& page) {
+                            const fs::path& page, const std::string& window = "1200,3000") {
   return std::string("timeout 120 ") + kChromium +
          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
          " --disable-background-networking --disable-component-update --disable-sync"
          " --disable-default-apps --disable-extensions --mute-audio"
          " --user-data-dir=" +
-         profile.string() +
-         " --window-size=1200,3000"
-         " --virtual-time-budget=10000 " +
-         action + " file://" + page.string();
+         profile.string() + " --window-size=" + window + " --virtual-time-budget=10000 " + action +
+         " file://" + page.string();
 }
 
 TEST(ReportBrowserTest, ReportRendersInHeadlessChromiumWithEveryImage) {
@@ -135,6 +134,72 @@ TEST(ReportBrowserTest, ReportRendersInHeadlessChromiumWithEveryImage) {
   for (const char* error : {"ERR_FILE_NOT_FOUND", "ERR_ACCESS_DENIED", "neterror", "Traceback"}) {
     EXPECT_EQ(dom.output.find(error), std::string::npos) << error;
   }
+
+  // The first screen (a 1200 x 900 window) answers the user's question: the verdict, the
+  // deployable gains, the rate they were verified at and the largest safe period, the tracking
+  // error against the paper's 0.25 deg and the peak torque, with what to do next; the browser
+  // reports which of these elements lie entirely inside the window, and their text.
+  const fs::path first = report / "first_screen_check.html";
+  std::string first_probe = page;
+  first_probe.insert(
+      first_probe.rfind("</body>"),
+      "<script>window.addEventListener('load',function(){var ids=['verdict','deploy-gains',"
+      "'rate','tracking','torque','answer'];var out=[];for(var i=0;i<ids.length;i++){"
+      "var e=document.getElementById(ids[i]);out.push(ids[i]+'='+(e&&e.getBoundingClientRect()"
+      ".bottom<=window.innerHeight?'in':'out'));}var d=document.createElement('pre');"
+      "d.id='ninatune-first-screen';d.textContent='FIRST-SCREEN '+out.join(' ');"
+      "document.body.appendChild(d);});</script>");
+  std::ofstream(first) << first_probe;
+  const testing::CliResult fit =
+      Shell(ChromiumCommand(dir / "profile_first", "--dump-dom", first, "1200,900"));
+  fs::remove(first);
+  ASSERT_EQ(fit.exit_code, 0) << fit.output;
+  EXPECT_NE(fit.output.find("FIRST-SCREEN verdict=in deploy-gains=in rate=in tracking=in torque=in "
+                            "answer=in"),
+            std::string::npos)
+      << fit.output.substr(fit.output.find("FIRST-SCREEN") == std::string::npos
+                               ? 0
+                               : fit.output.find("FIRST-SCREEN"),
+                           300);
+  // What the first screen says is what the run's files say.
+  const std::regex verdict(
+      R"re(<p id="verdict" class="verdict good">Deploy: YES\. Theorem 2 holds)re");
+  EXPECT_TRUE(std::regex_search(page, verdict)) << page.substr(0, 3000);
+  const std::string verification = ReadAll(out / "verify" / "verification.json");
+  std::smatch safe;
+  ASSERT_TRUE(std::regex_search(verification, safe,
+                                std::regex(R"re("max_safe_sample_time":([0-9.e+-]+))re")))
+      << verification;
+  const std::size_t rate = page.find("<p id=\"rate\">");
+  ASSERT_NE(rate, std::string::npos);
+  const std::string rate_text = page.substr(rate, page.find("</p>", rate) - rate);
+  EXPECT_NE(
+      rate_text.find("T_c = 0.001 s (1000 Hz), the sample_time of the gains file; verified as a "
+                     "digital controller at T_c = 0.001 s"),
+      std::string::npos)
+      << rate_text;
+  EXPECT_NE(rate_text.find(fmt::format("Largest safe period: {:.5g} s", std::stod(safe[1].str()))),
+            std::string::npos)
+      << rate_text << "\n"
+      << safe[1];
+  const std::size_t tracking = page.find("<table id=\"tracking\">");
+  ASSERT_NE(tracking, std::string::npos);
+  const std::string tracking_table =
+      page.substr(tracking, page.find("</table>", tracking) - tracking);
+  EXPECT_NE(tracking_table.find("paper Section 7: 0.25 deg"), std::string::npos) << tracking_table;
+  EXPECT_NE(tracking_table.find("sampled T_c = 0.001 s"), std::string::npos) << tracking_table;
+  EXPECT_NE(page.find("What to do next"), std::string::npos);
+  // The identification section shows the plant file's channel delays and sensor offsets.
+  EXPECT_NE(page.find("<table id=\"channel-delays\">"), std::string::npos);
+  EXPECT_NE(page.find("<table id=\"sensor-offsets\">"), std::string::npos);
+  // And a screenshot of just that first screen.
+  const fs::path first_shot = dir / "first_screen.png";
+  const testing::CliResult shot_first =
+      Shell("cd " + dir.string() + " && " +
+            ChromiumCommand(dir / "profile_first_shot", "--screenshot=" + first_shot.string(),
+                            report / "index.html", "1200,900"));
+  ASSERT_EQ(shot_first.exit_code, 0) << shot_first.output;
+  EXPECT_GT(fs::file_size(first_shot), 20000u) << "a near-empty first screen";
 }
 
 }  // namespace
