@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -97,6 +98,38 @@ TEST(TuneProblemTest, EveryBadInputNamesTheKey) {
   // The error names the file and the line.
   EXPECT_NE(ProblemError(Replace(good, "bounds: [1, 50]", "bounds: [50, 1]")).find("problem.yaml:"),
             std::string::npos);
+}
+
+// Eq. (51)'s k_s, k_d in the start gains: the nominal plant's by default (so `tune --plant`
+// on an identified plant and the tune stage of `run` tune the same problem), the start gains
+// file's with `start_inverse_map: start_gains`; anything else names the key.
+TEST(TuneProblemTest, StartInverseMapComesFromThePlantUnlessTheProblemKeepsTheGains) {
+  const auto dir = TempDir("inverse_map");
+  std::ifstream in(Source("configs/plants/two_link_table1.yaml"));
+  const std::string plant_text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string stiffer = testing::WriteText(
+      dir / "stiffer.yaml", Replace(Replace(plant_text, "k_s1: 120.0", "k_s1: 150.0"), "k_d2: 3.69e-2",
+                                    "k_d2: 4.5e-2"));
+  const std::string good = Replace(TinyProblemText(Table2(), 10),
+                                   Source("configs/plants/two_link_table1.yaml"), stiffer);
+  const TuningProblem from_plant = ParseTuningProblem(good, "problem.yaml");
+  EXPECT_EQ(from_plant.inverse_map_source, InverseMapSource::kPlant);
+  ASSERT_EQ(from_plant.start_gains.controller.inverse_map.size(), 2u);
+  EXPECT_EQ(from_plant.start_gains.controller.inverse_map[0].k_s, 150.0);
+  EXPECT_EQ(from_plant.start_gains.controller.inverse_map[1].k_d, 4.5e-2);
+  EXPECT_EQ(from_plant.start_gains.controller.inverse_map[1].k_s, 100.0);
+
+  const TuningProblem kept = ParseTuningProblem(
+      Replace(good, "  mode: continuous\n", "  mode: continuous\n  start_inverse_map: start_gains\n"),
+      "problem.yaml");
+  EXPECT_EQ(kept.inverse_map_source, InverseMapSource::kStartGains);
+  EXPECT_EQ(kept.start_gains.controller.inverse_map[0].k_s, 120.0);  // Table 2's, as written
+  EXPECT_EQ(kept.start_gains.controller.inverse_map[1].k_d, 3.69e-2);
+
+  const std::string error = ProblemError(
+      Replace(good, "  mode: continuous\n", "  mode: continuous\n  start_inverse_map: identified\n"));
+  EXPECT_NE(error.find("start_inverse_map"), std::string::npos) << error;
+  EXPECT_NE(error.find("identified"), std::string::npos) << error;
 }
 
 TEST(TuneProblemTest, SearchStrategyKeys) {
