@@ -94,6 +94,27 @@ double Quantise(double value, int counts) {
   return std::round(value / step) * step;
 }
 
+// A fixed-step RK4 that is too coarse for the closed loop (an excitation controller or an
+// unmodelled friction too stiff for the substep) grows without bound instead of failing: the
+// log would hold angles of 1e290 rad or NaN. No experiment turns a rig's link or motor shaft
+// by more than kMaxExperimentAngle rad (1,600 turns), so beyond it the run has diverged.
+constexpr double kMaxExperimentAngle = 1.0e4;
+
+void CheckBounded(const double (&x)[4], double eta, double t, double substep) {
+  const bool finite = std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]) &&
+                      std::isfinite(x[3]);
+  if (finite && std::abs(x[0]) <= kMaxExperimentAngle &&
+      std::abs(x[1] / eta) <= kMaxExperimentAngle) {
+    return;
+  }
+  throw ExperimentDiverged(fmt::format(
+      "the experiment's simulation diverged by t = {:g} s (link angle {:g} rad, motor angle {:g} "
+      "rad at the load side): the RK4 substep of {:g} s is too coarse for the closed loop; raise "
+      "excitation.substeps or lower excitation.controller's gains or excitation.unmodelled's "
+      "forces; no log written",
+      t, x[0], x[1] / eta, substep));
+}
+
 }  // namespace
 
 long DelayWindowSubsteps(const ExcitationSpec& e) {
@@ -238,6 +259,7 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
       Rk4Step<UnmodelledModel>(plant, tau, sub, x);
       if (keep_history) history.push_back({x[0], x[1], x[2], x[3]});
     }
+    CheckBounded(x, eta, t + h, sub);
     if (history.size() > 2 * window) {
       const std::size_t drop = history.size() - window;
       history.erase(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(drop));

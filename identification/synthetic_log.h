@@ -47,6 +47,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "src/models/flexible_joint_rig.h"
@@ -91,7 +92,14 @@ ExcitationSpec ParseExcitationSpec(const std::string& text, const std::string& s
 // (core/time_grid.h) before it starts.
 long DelayWindowSubsteps(const ExcitationSpec& excitation);
 
+// The experiment's simulation left every bound an experiment can have (SynthesizeRigLog).
+class ExperimentDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The log as CSV text; `header_comment` lines are written first (each prefixed by "# ").
+// Throws ExperimentDiverged when the fixed-step simulation diverges.
 std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
                              const ExcitationSpec& excitation, std::uint64_t seed,
                              const std::string& header_comment = "");

@@ -80,8 +80,13 @@ int RunSynthLog(const SynthLogArguments& args) {
   CheckNoPathCollisions({{"--plant", args.plant}, {"--excitation", args.excitation}}, {{"--out", args.out}});
   const std::string header = fmt::format(
       "ninatune synth-log --plant {} --excitation {} --seed {}", args.plant, args.excitation, args.seed);
-  io::WriteFileAtomically(args.out,
-                          identification::SynthesizeRigLog(*rig, excitation, args.seed, header));
+  std::string log;
+  try {
+    log = identification::SynthesizeRigLog(*rig, excitation, args.seed, header);
+  } catch (const identification::ExperimentDiverged& e) {
+    throw identification::ExperimentDiverged(fmt::format("{}: {}", args.excitation, e.what()));
+  }
+  io::WriteFileAtomically(args.out, log);
   fmt::print("wrote {} ({:g} s at {:g} s)\n", args.out, excitation.duration, excitation.sample_time);
   return 0;
 }

@@ -414,6 +414,27 @@ TEST(FailClosedLimitTest, ARunThatReachesTheCvodeStepLimitIsExitOneNamingTheFlag
   EXPECT_EQ(r.output.find("status ok"), std::string::npos) << r.output;
 }
 
+// A fixed-step RK4 too coarse for the experiment's closed loop grows without bound: synth-log
+// wrote logs of NaN (a stiff excitation controller) or of 1e290 rad (a huge unmodelled
+// friction) and exited 0. Now it is exit 1, naming the cause, and nothing is written.
+TEST(FailClosedLimitTest, ASynthLogWhoseSimulationDivergesIsExitOneAndWritesNoLog) {
+  const fs::path d = FreshDirectory("synth_diverges");
+  const std::map<std::string, std::string> excitations = {
+      {"stiff_controller", "excitation:\n  duration: 2.0\n  controller: {kp: 1.0e9, kd: 0.05}\n"},
+      {"huge_friction", "excitation:\n  duration: 2.0\n  unmodelled: {load_coulomb: 1.0e300}\n"}};
+  for (const auto& [name, text] : excitations) {
+    const fs::path spec = d / (name + ".yaml");
+    std::ofstream(spec) << text;
+    const auto r = RunNinatune("synth-log --plant " + kRigPlant + " --excitation " + Q(spec) +
+                               " --out " + Q(d / (name + ".csv")));
+    EXPECT_EQ(r.exit_code, 1) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(name + ".yaml: the experiment's simulation diverged by t = "), std::string::npos)
+        << name << ": " << r.output;
+    EXPECT_NE(r.output.find("raise excitation.substeps"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / (name + ".csv"))) << name;
+  }
+}
+
 // --- class 5: write errors -------------------------------------------------------------------
 
 TEST(FailClosedWriteTest, HistoryToDevFullIsExitOneAndNothingClaimsItWasWritten) {
