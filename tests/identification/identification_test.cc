@@ -286,26 +286,46 @@ TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
   EXPECT_LE(coverage, 99.0) << detail;
 }
 
-// The two covariance paths agree: ceres::Covariance (sparse QR of the whole Jacobian) and
-// the inverse Schur complement of J^T J with the shooting states eliminated.
-TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
+// A 3 s noisy log of the truth rig, preprocessed, with the output error started at the truth
+// (sensor offset 0.15 N m, no encoder offset): the inputs of the covariance tests.
+struct TruthFitInputs {
+  std::string text;
+  ExperimentLog log;
+  KnownConstants constants;
+  PreprocessedLog filtered;
+  std::vector<ParameterStart> start;
+
+  OutputErrorResult Fit(const OutputErrorOptions& options) const {
+    return FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, options);
+  }
+};
+
+TruthFitInputs ShortTruthFitInputs(std::uint64_t seed, const std::string& name) {
   ExcitationSpec e = ShortExcitation(true);
   e.duration = 3.0;
   e.ramp_time = 0.5;
-  const std::string text = SynthesizeRigLog(TruthRig(), e, 21);
-  const ExperimentLog log = ParseExperimentLog(text, "schur.csv", ModelKind::kRig, ExperimentSpec{});
-  const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, {}, std::nullopt);
-  const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, PreprocessingSpec{});
+  TruthFitInputs in;
+  in.text = SynthesizeRigLog(TruthRig(), e, seed);
+  in.log = ParseExperimentLog(in.text, name, ModelKind::kRig, ExperimentSpec{});
+  in.constants = ResolveConstants(ModelKind::kRig, {in.log}, {}, std::nullopt);
+  in.filtered = Preprocess(in.log, ModelKind::kRig, PreprocessingSpec{});
   double truth[10];
   TruthRig().parameters().ToArray(truth);
   truth[8] = 0.15;
   truth[9] = 0.0;
-  std::vector<ParameterStart> start(10);
-  for (int j = 0; j < 10; ++j) start[j].value = truth[j];
+  in.start.resize(10);
+  for (int j = 0; j < 10; ++j) in.start[j].value = truth[j];
+  return in;
+}
+
+// The two covariance paths agree: ceres::Covariance (sparse QR of the whole Jacobian) and
+// the inverse Schur complement of J^T J with the shooting states eliminated.
+TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
+  const TruthFitInputs in = ShortTruthFitInputs(21, "schur.csv");
   OutputErrorOptions ceres_path, schur_path;
   schur_path.ceres_covariance_max_residuals = 0;
-  const OutputErrorResult a = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, ceres_path);
-  const OutputErrorResult b = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, schur_path);
+  const OutputErrorResult a = in.Fit(ceres_path);
+  const OutputErrorResult b = in.Fit(schur_path);
   ASSERT_LE(a.num_residuals, ceres_path.ceres_covariance_max_residuals);
   for (int j = 0; j < 10; ++j) {
     EXPECT_NEAR(b.parameters[j].sigma / a.parameters[j].sigma, 1.0, 1e-3) << a.parameters[j].name;
@@ -317,23 +337,11 @@ TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
 // residuals but for quantisation), stays within a factor 0.5-1.5 of it. The plant file
 // records the method.
 TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded) {
-  ExcitationSpec e = ShortExcitation(true);
-  e.duration = 3.0;
-  e.ramp_time = 0.5;
-  const std::string text = SynthesizeRigLog(TruthRig(), e, 31);
-  const ExperimentLog log = ParseExperimentLog(text, "hac.csv", ModelKind::kRig, ExperimentSpec{});
-  const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, {}, std::nullopt);
-  const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, PreprocessingSpec{});
-  double truth[10];
-  TruthRig().parameters().ToArray(truth);
-  truth[8] = 0.15;
-  truth[9] = 0.0;
-  std::vector<ParameterStart> start(10);
-  for (int j = 0; j < 10; ++j) start[j].value = truth[j];
+  const TruthFitInputs in = ShortTruthFitInputs(31, "hac.csv");
   OutputErrorOptions white_options, hac_options;
   white_options.uncertainty = UncertaintyMethod::kWhite;
-  const OutputErrorResult white = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, white_options);
-  const OutputErrorResult hac = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, hac_options);
+  const OutputErrorResult white = in.Fit(white_options);
+  const OutputErrorResult hac = in.Fit(hac_options);
   EXPECT_EQ(white.uncertainty, UncertaintyMethod::kWhite);
   EXPECT_EQ(hac.uncertainty, UncertaintyMethod::kHac);
   for (int j = 0; j < 10; ++j) {
@@ -343,7 +351,7 @@ TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded
     EXPECT_GT(hac.parameters[j].sigma / white.parameters[j].sigma, 0.5) << name;
     EXPECT_LT(hac.parameters[j].sigma / white.parameters[j].sigma, 1.5) << name;
   }
-  const std::string path = WriteTemp("hac_id.csv", text);
+  const std::string path = WriteTemp("hac_id.csv", in.text);
   IdentifyOptions options;
   options.logs = {path};
   const IdentifyResult r = Identify(options);
