@@ -161,7 +161,7 @@ std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<Exper
   undecimated.decimation = 1;
   std::vector<PreprocessedLog> filtered;
   for (const ExperimentLog& log : logs) {
-    filtered.push_back(Preprocess(log, kind, undecimated, constants.gear_ratio));
+    filtered.push_back(Preprocess(log, kind, undecimated, constants));
   }
   std::map<std::string, double> shift;  // samples
   for (const std::string& c : channels) shift[c] = 0.0;

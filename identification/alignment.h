@@ -27,12 +27,17 @@
 // row spacing / the residual's correlation length), a white-residual estimate widened for the
 // filter's correlation; a rough figure, reported as such.
 //
+// The equation error's Coulomb column is the filtered tanh of the velocity, as the filtered
+// torque holds it (preprocessing.h); with tanh of the filtered velocity instead, the
+// mismatch at every velocity reversal moved the torque delay by +0.28 ms on the 2 kg
+// synthetic rig (reports/identification_defects/README.md).
 // Resolution: an estimated delay below half a sample period in magnitude is reported but not
 // applied (applied = false, seconds = 0): on logs without delays the estimate is biased by
-// up to a quarter of a sample (1 kHz synthetic logs: q_load +0.10 ms, tau_motor -0.21 to
-// -0.24 ms; the equation error's Coulomb term of the filtered velocity and the trade of a
-// q_load delay d against b_load, k_s d = b_load, move it), and undoing such a bias costs the
-// output error more than it gains (95 % coverage fell from 98 % to 14 % when applied).
+// a fraction of a sample (1 kHz synthetic logs with 16/12-bit encoders: q_load +0.04 ms, the
+// trade of a q_load delay d against b_load, k_s d = b_load, and the encoders' quantisation
+// move it; tau_motor +0.005 ms), and undoing such a bias cost the output error more than it
+// gained (95 % coverage fell from 98 % to 14 % when applied, with the larger biases before
+// the Coulomb column was filtered).
 //
 // `alignment: off`: no delays. `alignment: {q_load: 0.0027}`: the given delays (s), the
 // others 0. Rigid axis: no alignment (one position channel).

@@ -36,6 +36,7 @@ void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, 
   const auto& md = log.at("q_motor_dot");
   const auto& mdd = log.at("q_motor_ddot");
   const auto& tau = log.at("tau_motor");
+  const auto& coulomb = log.at("q_motor_coulomb");  // the filtered tanh(qm_dot / v_c)
   // Chebyshev decimation: sin(q_load) decimated as a column (preprocessing.h).
   const auto sin_it = log.signals.find("q_load_sin");
   const std::vector<double>* sin_q = sin_it == log.signals.end() ? nullptr : &sin_it->second;
@@ -49,7 +50,7 @@ void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, 
     rows->rhs.push_back(0.0);
     rows->block.push_back(0);
     rows->regressors.push_back({0, 0, 0, delta / eta, delta_dot / eta, mdd[i], md[i],
-                                std::tanh(md[i] / c.coulomb_velocity), 0, one / eta});
+                                coulomb[i], 0, one / eta});
     rows->rhs.push_back(tau[i]);
     rows->block.push_back(1);
     if (sensor) {

@@ -9,6 +9,8 @@
 //   motor   tau_motor = J_motor qm_ddot + b_motor qm_dot + tau_c tanh(qm_dot/v_c)
 //                       + (k_s delta + k_d delta_dot + c) / eta
 //   sensor  tau_load  = k_s delta + k_d delta_dot + c + tau_sensor_offset     (when logged)
+// (the tanh column is the low-passed tanh of the filtered velocity, q_motor_coulomb: the
+// friction goes through the torque's filter, preprocessing.h)
 // c is the regression's coefficient; q_load_offset = c / k_s is reported (sigma with k_s as
 // known). A fixed q_load_offset is added to delta instead.
 // The link equation alone fixes only ratios; the motor (and sensor) rows fix the scale.

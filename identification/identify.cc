@@ -147,7 +147,7 @@ void AlignChannels(ModelKind kind, const PreprocessingSpec& pre, std::vector<Exp
   const double joint_mode = r->preprocessed.front().joint_mode_hz;
   r->preprocessed.clear();
   for (const ExperimentLog& log : *logs) {
-    r->preprocessed.push_back(Preprocess(log, kind, pre, r->constants.gear_ratio));
+    r->preprocessed.push_back(Preprocess(log, kind, pre, r->constants));
   }
   r->preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
   r->preprocessed.front().joint_mode_hz = joint_mode;
@@ -225,7 +225,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   PreprocessingSpec pre = spec.preprocessing;
   std::vector<PreprocessedLog> filtered;  // no decimation: shooting starts, validation
   for (const ExperimentLog& log : logs) {
-    result.preprocessed.push_back(Preprocess(log, kind, pre, result.constants.gear_ratio));
+    result.preprocessed.push_back(Preprocess(log, kind, pre, result.constants));
     if (!pre.cutoff_hz) pre.cutoff_hz = result.preprocessed.front().cutoff_hz;
     for (const std::string& w : ExcitationWarnings(kind, result.preprocessed.back(), result.constants)) {
       result.warnings.push_back(w);
@@ -258,7 +258,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   AlignChannels(kind, pre, &logs, &validation_logs, &result);
   PreprocessingSpec undecimated = pre;
   undecimated.decimation = 1;
-  for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated, result.constants.gear_ratio));
+  for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated, result.constants));
   if (kind == ModelKind::kRig) CheckSpringVisible(logs, filtered, &result);
   if (!result.faults.empty()) {
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -414,7 +414,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
   for (const ExperimentLog& log : validation_logs) {
     result.validation.push_back(Validate(
-        kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre, result.constants.gear_ratio),
+        kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre, result.constants),
         result.constants, final_values));
   }
   for (const auto* set : {&result.estimation_fit, &result.validation}) {

@@ -203,7 +203,7 @@ std::vector<double> Deflection(const ExperimentLog& log, double gear_ratio) {
 }  // namespace
 
 PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec,
-                           double gear_ratio) {
+                           const KnownConstants& constants) {
   PreprocessedLog out;
   out.source = log.source;
   out.order = spec.order;
@@ -216,7 +216,7 @@ PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const Prepr
     out.cutoff_hz = CutoffFromData(log.at(position), h);
     if (kind == ModelKind::kRig) {
       // The filter must pass the joint mode, or the equation error sees no spring.
-      out.joint_mode_hz = JointModeFromData(Deflection(log, gear_ratio), h);
+      out.joint_mode_hz = JointModeFromData(Deflection(log, constants.gear_ratio), h);
       out.cutoff_hz = std::max(out.cutoff_hz, std::min(2.0 * out.joint_mode_hz, 0.2 / h));
     }
     out.cutoff_from_data = true;
@@ -242,6 +242,10 @@ PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const Prepr
     position_signal("q_motor");
     full["tau_motor"] = filter("tau_motor");
     if (log.has("tau_load")) full["tau_load"] = filter("tau_load");
+    // The Coulomb column through the same filter as the torque (see the file comment).
+    std::vector<double> coulomb;
+    for (const double v : full.at("q_motor_dot")) coulomb.push_back(std::tanh(v / constants.coulomb_velocity));
+    full["q_motor_coulomb"] = ZeroPhaseLowPass(coulomb, h, out.cutoff_hz, spec.order);
   } else {
     position_signal("q");
     full["tau"] = filter("tau");

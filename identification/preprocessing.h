@@ -13,7 +13,13 @@
 //              2.5 Hz clamp far below their ~17 Hz mode);
 //   derivative central differences on the filtered signal, one-sided at the ends;
 //   parallel   every channel (torques too) goes through the same zero-phase filter, so the
-//              linear equations stay consistent (IDIM-LS "parallel filtering");
+//              linear equations stay consistent (IDIM-LS "parallel filtering"); so does the
+//              rig's nonlinear Coulomb column: `q_motor_coulomb` = lowpass(tanh(q_motor_dot /
+//              v_c)) of the filtered velocity, not tanh of the filtered velocity. The
+//              filtered torque is the filtered friction, and tanh of a filtered velocity
+//              switches sharply where the filtered friction turns smoothly: on the 2 kg rig
+//              (tau_c_motor 0.012 N m) that mismatch biased the delay search's torque delay by
+//              +0.28 ms (reports/identification_defects/README.md);
 //   decimation keep every d-th sample after filtering (`decimation_filter: none`, the
 //              default), or (`chebyshev`) MATLAB's decimate(x, d), as the IDIM-LS benchmarks'
 //              scripts do it (EMPS, Janot et al. 2019): every signal (the low-passed angles,
@@ -26,8 +32,8 @@
 //              recomputed from decimated signals: `q_dot_sign` = decimate(sign(q_dot)) and
 //              `constant` = decimate(1) (rigid axis: the offset's column; the filter's DC gain
 //              is 10^(-0.05/20) per pass, so it is 0.9886, as in the benchmark's script), and
-//              `q_load_sin` = decimate(sin(q_load)) (rig); the rig's tanh(q_motor_dot / v_c)
-//              stays a function of the decimated velocity, its constants stay 1.
+//              `q_load_sin` = decimate(sin(q_load)) (rig); the rig's q_motor_coulomb is
+//              decimated like the torques, its constants stay 1.
 #pragma once
 
 #include <map>
@@ -64,7 +70,8 @@ struct PreprocessedLog {
   int order = 4;
   int decimation = 1;
   // Filtered signals and their derivatives: for every position signal s: s, s_dot, s_ddot;
-  // torques: filtered values. Rig: q_load*, q_motor*, tau_motor, tau_load (if logged);
+  // torques: filtered values. Rig: q_load*, q_motor*, tau_motor, tau_load (if logged),
+  // q_motor_coulomb (the filtered tanh(q_motor_dot / v_c), see the file comment);
   // rigid axis: q*, tau.
   std::map<std::string, std::vector<double>> signals;
   // Noise level of every raw channel: RMS of (raw - filtered), before decimation.
@@ -73,8 +80,9 @@ struct PreprocessedLog {
   const std::vector<double>& at(const std::string& s) const { return signals.at(s); }
 };
 
-// `gear_ratio`: the rig's (for the deflection, whose joint mode the automatic cut-off passes).
+// `constants`: the rig's gear ratio (for the deflection, whose joint mode the automatic
+// cut-off passes) and Coulomb velocity (for the q_motor_coulomb column).
 PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const PreprocessingSpec& spec,
-                           double gear_ratio = 1.0);
+                           const KnownConstants& constants = {});
 
 }  // namespace ninatune::identification

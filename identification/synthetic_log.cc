@@ -220,11 +220,11 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
     const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
     return h00 * a[i] + h10 * sub * a[i + 2] + h01 * b[i] + h11 * sub * b[i + 2];
   };
-  auto command_at = [&](double t) {  // the held command at time t (0 before the start)
-    if (t < -1e-12) return 0.0;
-    const long j = std::min(static_cast<long>(std::floor(t / h + 1e-9)), static_cast<long>(commands.size()) - 1);
-    return j < 0 ? 0.0 : commands[static_cast<std::size_t>(j)];
-  };
+  // A tau_motor delay d logs each command ceil(d / h) periods late and the motor applies it
+  // ceil(d / h) h - d after it is computed (0 for whole periods): the logged channel lags the
+  // applied torque by d (see the header).
+  const long held_periods = std::lround(std::ceil(e.tau_motor_delay / h - 1e-9));
+  const double latency = std::max(0.0, held_periods * h - e.tau_motor_delay);
   std::vector<double> elastic;  // true elastic torque at every sample
   for (long k = 0; k < n; ++k) {
     const double t = k * h;
@@ -246,7 +246,9 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
                        excitation(t);
     elastic.push_back(p.k_s * (x[1] / eta - x[0]) + p.k_d * (x[3] / eta - x[2]));
     commands.push_back(tau);
-    const double tau_logged = e.tau_motor_delay > 0.0 ? command_at(t - e.tau_motor_delay) : tau;
+    // The command computed held_periods before (0 before the start).
+    const double tau_logged =
+        k >= held_periods ? commands[static_cast<std::size_t>(k - held_periods)] : 0.0;
     out << fmt::format("{:.10g},{:.8g},{:.8g},{:.8g}", t, q_meas, motor_meas, tau_logged);
     if (e.torque_sensor) {
       const long back = std::lround(e.tau_load_delay / h);  // whole samples
@@ -255,8 +257,19 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
       out << fmt::format(",{:.8g}", sensor);
     }
     out << "\n";
+    // The motor applies the command `latency` after t (see the header): the previous one
+    // acts until then, the substep that holds the switch is split there.
+    const double applied_before = k > 0 ? commands[commands.size() - 2] : 0.0;
     for (int s = 0; s < e.substeps; ++s) {
-      Rk4Step<UnmodelledModel>(plant, tau, sub, x);
+      const double start = s * sub, end = (s + 1) * sub;
+      if (latency >= end) {
+        Rk4Step<UnmodelledModel>(plant, applied_before, sub, x);
+      } else if (latency > start) {
+        Rk4Step<UnmodelledModel>(plant, applied_before, latency - start, x);
+        Rk4Step<UnmodelledModel>(plant, tau, end - latency, x);
+      } else {
+        Rk4Step<UnmodelledModel>(plant, tau, sub, x);
+      }
       if (keep_history) history.push_back({x[0], x[1], x[2], x[3]});
     }
     CheckBounded(x, eta, t + h, sub);

@@ -31,9 +31,16 @@
 //                  q_load_ripple_periods: 512}  #   A sin(n q_load + phi) per revolution
 //
 // Sensor defects of real rigs: a channel delay d logs the channel's value at t - d (encoders:
-// the true angle then, interpolated from the plant's substeps by cubic Hermite; torques: the
-// held command then, so a torque delay acts in whole periods of the zero-order hold); the
-// load-encoder offset is added to every q_load sample; `torque_sensor: false` drops tau_load.
+// the true angle then, interpolated from the plant's substeps by cubic Hermite; tau_load: the
+// elastic torque d / h samples, rounded, before). tau_motor: the logged channel lags the
+// torque the motor applies by d, to a fraction of a period: the log holds each command
+// M = ceil(d / h) periods after it was computed, and the motor applies it M h - d after it
+// was computed (the previous command acts until then; the RK4 substep that holds the switch
+// is split there). With d = 2.7 ms at 1 kHz a command computed at t is applied from t + 0.3
+// ms and logged at t + 3 ms; a whole number of periods is the plain hold, logged late (before
+// the latency existed, a torque delay acted in whole periods only: 2.7 ms logged the same as
+// 3 ms). The load-encoder offset is added to every q_load sample; `torque_sensor: false` drops
+// tau_load.
 //
 // Unmodelled effects (absent from the identified model, so its residuals are not white): a
 // link-side Coulomb friction tau_c tanh(q_load_dot / coulomb_velocity) (a systematic

@@ -22,6 +22,7 @@ q_load 2.7 ms|q_load_delay: 0.0027|0.0027|0
 q_load 4 ms|q_load_delay: 0.004|0.004|0
 q_motor 3 ms|q_motor_delay: 0.003|-0.003|-0.003
 tau_motor 2 ms|tau_motor_delay: 0.002|0|0.002
+tau_motor 2.7 ms|tau_motor_delay: 0.0027|0|0.0027
 q_load 2.7 ms, tau 1 ms|q_load_delay: 0.0027, tau_motor_delay: 0.001|0.0027|0.001
 offset 1.2 mrad|q_load_offset: 0.0012|0|0
 q_load 2.7 ms, offset 1.2 mrad|q_load_delay: 0.0027, q_load_offset: 0.0012|0.0027|0

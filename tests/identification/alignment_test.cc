@@ -3,16 +3,19 @@
 // them before fitting and records them in the plant file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "identification/alignment.h"
 #include "identification/experiment_log.h"
 #include "identification/identify.h"
+#include "identification/preprocessing.h"
 #include "identification/synthetic_log.h"
 #include "src/io/plant_file.h"
 #include "tests/io/io_test_util.h"
@@ -69,6 +72,24 @@ TEST(AlignmentSynthLogTest, InjectsDelaysOffsetsAndDropsTheSensor) {
   }
 }
 
+// A torque delay of a fraction of a period: the log holds each command ceil(d / h) periods
+// late and the motor applies it ceil(d / h) h - d after it was computed, so the logged channel
+// lags the applied torque by d. Before, the log of a 2.7 ms delay was the 3 ms one byte for
+// byte (the delay acted in whole periods only).
+TEST(AlignmentSynthLogTest, AFractionalTorqueDelayDelaysTheLogAgainstTheAppliedTorque) {
+  ExcitationSpec e;
+  e.duration = 3.0;
+  e.tau_motor_delay = 0.003;
+  const ExperimentLog whole = Parse(SynthesizeRigLog(Truth(), e, 1));
+  e.tau_motor_delay = 0.0027;
+  const ExperimentLog fraction = Parse(SynthesizeRigLog(Truth(), e, 1));
+  double motion = 0.0;
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    motion = std::max(motion, std::abs(fraction.at("q_motor")[k] - whole.at("q_motor")[k]));
+  }
+  EXPECT_GT(motion, 1e-4);  // the 0.3 ms latency of the applied torque moves the motor
+}
+
 // The unmodelled effects of synth-log: off, the log is the plain one byte for byte (the
 // phases come from their own random stream); the load-encoder ripple changes only q_load
 // (the controller runs on q_motor) by at most its amplitude plus a quantum; cogging and link
@@ -118,6 +139,33 @@ TEST(AlignmentSynthLogTest, InjectsUnmodelledEffects) {
   EXPECT_TRUE(io::testing::ThrowsInputError(
       [] { ParseExcitationSpec("excitation:\n  unmodelled: {load_coulomb: -1}\n", "e.yaml"); }, "e.yaml", 2,
       "excitation.unmodelled.load_coulomb", ">= 0"));
+}
+
+// Sub-sample delays on 10 s logs with the sensor defects (no torque sensor, 16/12-bit
+// encoders), within the 0.2 ms. Before, the torque delay came out 0.28 ms late on
+// every log: the equation error's Coulomb column was tanh of the filtered velocity, not the
+// filtered tanh the filtered torque holds (preprocessing.h); and synth-log's 2.7 ms torque
+// delay was 3 ms (whole periods), so no estimate could have found 2.7.
+TEST(AlignmentTest, EstimatesSubSampleTorqueAndEncoderDelays) {
+  struct Case {
+    double q_load, tau_motor;
+  };
+  for (const Case c : {Case{0.0, 0.0027}, Case{0.001, 0.0013}}) {
+    ExcitationSpec e = Defects(10.0, false);
+    e.q_load_delay = c.q_load;
+    e.tau_motor_delay = c.tau_motor;
+    const std::vector<ExperimentLog> logs = {Parse(SynthesizeRigLog(Truth(), e, 3))};
+    const KnownConstants constants = ResolveConstants(ModelKind::kRig, logs, ExperimentSpec{}, std::nullopt);
+    PreprocessingSpec pre;
+    pre.cutoff_hz = Preprocess(logs.front(), ModelKind::kRig, pre, constants).cutoff_hz;
+    const std::vector<ChannelDelay> d = EstimateDelays(ModelKind::kRig, logs, constants, pre, {});
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_EQ(d[0].channel, "q_load");
+    EXPECT_NEAR(d[0].estimated, c.q_load, 2e-4) << c.tau_motor;
+    EXPECT_EQ(d[1].channel, "tau_motor");
+    EXPECT_NEAR(d[1].estimated, c.tau_motor, 2e-4) << c.tau_motor;
+    EXPECT_TRUE(d[1].applied);
+  }
 }
 
 TEST(AlignmentTest, AdvanceUndoesAWholeSampleDelayExactly) {

@@ -79,7 +79,7 @@ TEST(SensorOffsetEquationErrorTest, RecoversTheOffsetFromTheConstantSpringTorque
   const ExperimentLog log = ParseExperimentLog(SynthesizeRigLog(Truth(), Defects(10.0, false, 0.0), 3),
                                                "offset.csv", ModelKind::kRig, ExperimentSpec{});
   const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, ExperimentSpec{}, 50.0);
-  const PreprocessedLog f = Preprocess(log, ModelKind::kRig, PreprocessingSpec{}, constants.gear_ratio);
+  const PreprocessedLog f = Preprocess(log, ModelKind::kRig, PreprocessingSpec{}, constants);
   const EquationErrorResult ee = FitEquationError({f}, ModelKind::kRig, constants, true, {});
   ASSERT_TRUE(ee.estimated[9]);
   EXPECT_NEAR(ee.values[9], kOffset, 0.1 * kOffset);
