@@ -63,7 +63,7 @@ double Objective(const std::vector<PreprocessedLog>& filtered, const KnownConsta
     }
     rows.push_back(std::move(s));
   }
-  const EquationErrorResult r = FitEquationError(rows, ModelKind::kRig, constants, true, fixed);
+  const EquationErrorResult r = FitEquationError(rows, ModelKind::kRig, constants, TorqueSensorRows::kUse, fixed);
   double objective = 0.0;
   for (const auto& [block, rms] : r.block_rms) {
     objective += static_cast<double>(r.num_equations) * std::log(std::max(rms, 1e-300));

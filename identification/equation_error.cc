@@ -95,12 +95,12 @@ std::string RegressorName(ModelKind kind, int j) {
 namespace {
 
 EquationErrorResult SolveEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
-                                       const KnownConstants& constants, bool use_torque_sensor,
+                                       const KnownConstants& constants, TorqueSensorRows sensor_rows,
                                        const std::map<std::string, double>& fixed) {
   EquationErrorResult result;
   result.names = ParameterNames(kind);
   const int p = static_cast<int>(result.names.size());
-  bool sensor = kind == ModelKind::kRig && use_torque_sensor;
+  bool sensor = kind == ModelKind::kRig && sensor_rows == TorqueSensorRows::kUse;
   for (const PreprocessedLog& log : logs) sensor = sensor && log.signals.count("tau_load") > 0;
   result.used_torque_sensor = sensor;
 
@@ -254,7 +254,7 @@ EquationErrorResult SolveEquationError(const std::vector<PreprocessedLog>& logs,
 }  // namespace
 
 EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
-                                     const KnownConstants& constants, bool use_torque_sensor,
+                                     const KnownConstants& constants, TorqueSensorRows sensor_rows,
                                      const std::map<std::string, double>& fixed) {
   // Sign constraints by an active set: the most negative (in sigmas) of the parameters that
   // may be 0 but not negative is held at 0 and the rest re-solved, until none is negative.
@@ -262,7 +262,7 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
   std::vector<std::string> at_bound;
   EquationErrorResult result;
   for (;;) {
-    result = SolveEquationError(logs, kind, constants, use_torque_sensor, held);
+    result = SolveEquationError(logs, kind, constants, sensor_rows, held);
     int worst = -1;
     double worst_score = 0.0;
     for (std::size_t j = 0; j < result.names.size(); ++j) {

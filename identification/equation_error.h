@@ -70,10 +70,15 @@ struct EquationErrorResult {
 // direction counts as not seen by the data.
 inline constexpr double kEquationErrorRankTolerance = 1e-8;
 
-// `fixed`: parameter name -> value held fixed. `use_torque_sensor` is ignored for a rigid
-// axis and when a log has no tau_load.
+// Whether the rig's torque-sensor rows (tau_load) enter the regression.
+enum class TorqueSensorRows {
+  kUse,     // when every log has tau_load (ignored for a rigid axis)
+  kIgnore,  // the motor and link rows only (the fit without the sensor, for comparison)
+};
+
+// `fixed`: parameter name -> value held fixed.
 EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
-                                     const KnownConstants& constants, bool use_torque_sensor,
+                                     const KnownConstants& constants, TorqueSensorRows sensor_rows,
                                      const std::map<std::string, double>& fixed);
 
 }  // namespace ninatune::identification

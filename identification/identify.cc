@@ -273,10 +273,10 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
   bool have_sensor = kind == ModelKind::kRig;
   for (const ExperimentLog& log : logs) have_sensor = have_sensor && log.has("tau_load");
-  result.equation_error = FitEquationError(result.preprocessed, kind, result.constants, true, fixed);
+  result.equation_error = FitEquationError(result.preprocessed, kind, result.constants, TorqueSensorRows::kUse, fixed);
   if (have_sensor) {
     result.equation_error_without_sensor =
-        FitEquationError(result.preprocessed, kind, result.constants, false, fixed);
+        FitEquationError(result.preprocessed, kind, result.constants, TorqueSensorRows::kIgnore, fixed);
   }
 
   std::vector<double> final_values = result.equation_error.values;

@@ -80,12 +80,12 @@ TEST(SensorOffsetEquationErrorTest, RecoversTheOffsetFromTheConstantSpringTorque
                                                "offset.csv", ModelKind::kRig, ExperimentSpec{});
   const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, ExperimentSpec{}, 50.0);
   const PreprocessedLog f = Preprocess(log, ModelKind::kRig, PreprocessingSpec{}, constants);
-  const EquationErrorResult ee = FitEquationError({f}, ModelKind::kRig, constants, true, {});
+  const EquationErrorResult ee = FitEquationError({f}, ModelKind::kRig, constants, TorqueSensorRows::kUse, {});
   ASSERT_TRUE(ee.estimated[9]);
   EXPECT_NEAR(ee.values[9], kOffset, 0.1 * kOffset);
   // Fixed: exactly the given value, folded into the deflection.
   const EquationErrorResult fixed =
-      FitEquationError({f}, ModelKind::kRig, constants, true, {{"q_load_offset", kOffset}});
+      FitEquationError({f}, ModelKind::kRig, constants, TorqueSensorRows::kUse, {{"q_load_offset", kOffset}});
   EXPECT_FALSE(fixed.estimated[9]);
   EXPECT_EQ(fixed.values[9], kOffset);
   EXPECT_NEAR(fixed.values[3] / Truth().parameters().k_s, 1.0, 0.05);
