@@ -149,15 +149,15 @@ JsonValue TuneOutcomesJson(const TuneResult& r) {
   const std::string summary =
       fmt::format("{} of {} simulations failed{}; NLopt stops: {}; search stop: {}", failed,
                   r.simulations, failure_text.empty() ? "" : " (" + failure_text + ")",
-                  stop_text.empty() ? "none" : stop_text, r.stop_reason);
+                  stop_text.empty() ? "none" : stop_text, StopReasonName(r.stop_reason));
   return Object{{"stage", "tune"},
                 {"summary", summary},
                 {"simulations", r.simulations},
                 {"failed_simulations", failed},
                 {"simulation_failures", FailuresJson(r.failures)},
                 {"optimizer_stops", std::move(stops)},
-                {"optimizer_stop_list", r.optimizer_stops},
-                {"stop_reason", r.stop_reason}};
+                {"optimizer_stop_list", OptimizerStopTexts(r.optimizer_stops)},
+                {"stop_reason", StopReasonName(r.stop_reason)}};
 }
 
 JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int max_evals,
@@ -182,14 +182,14 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                 {"search", Object{{"seed", r.seed},
                                   {"max_evals", max_evals},
                                   {"lhs_points", search.lhs_points},
-                                  {"global", search.global_algorithm},
+                                  {"global", GlobalAlgorithmName(search.global_algorithm)},
                                   {"global_evals", search.global_evals},
-                                  {"local", search.local_algorithm},
+                                  {"local", LocalAlgorithmName(search.local_algorithm)},
                                   {"local_evals", search.local_evals},
                                   {"local_starts", search.local_starts}}},
                 {"status", r.status == TuneStatus::kSuccess ? "success" : "infeasible"},
                 {"message", r.message},
-                {"stop_reason", r.stop_reason},
+                {"stop_reason", StopReasonName(r.stop_reason)},
                 {"evaluations", r.evaluations},
                 {"best_index", r.best_index},
                 {"simulations", r.simulations},

@@ -15,6 +15,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "src/core/check.h"
 #include "src/core/hash.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
@@ -100,18 +101,42 @@ std::string FailureSummary(const FailureCounts& f) {
   return out.empty() ? "0" : fmt::format("{} ({})", total, out);
 }
 
-std::string NloptResultName(nlopt::result r) {
+OptimizerOutcome OutcomeOf(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval_reached";
-    case nlopt::FTOL_REACHED: return "ftol_reached";
-    case nlopt::XTOL_REACHED: return "xtol_reached";
-    case nlopt::MAXEVAL_REACHED: return "maxeval_reached";
-    case nlopt::MAXTIME_REACHED: return "maxtime_reached";
-    case nlopt::ROUNDOFF_LIMITED: return "roundoff_limited";
-    case nlopt::FORCED_STOP: return "forced_stop";
-    default: return "failure";
+    case nlopt::SUCCESS: return OptimizerOutcome::kSuccess;
+    case nlopt::STOPVAL_REACHED: return OptimizerOutcome::kStopvalReached;
+    case nlopt::FTOL_REACHED: return OptimizerOutcome::kFtolReached;
+    case nlopt::XTOL_REACHED: return OptimizerOutcome::kXtolReached;
+    case nlopt::MAXEVAL_REACHED: return OptimizerOutcome::kMaxevalReached;
+    case nlopt::MAXTIME_REACHED: return OptimizerOutcome::kMaxtimeReached;
+    case nlopt::ROUNDOFF_LIMITED: return OptimizerOutcome::kRoundoffLimited;
+    case nlopt::FORCED_STOP: return OptimizerOutcome::kForcedStop;
+    default: return OptimizerOutcome::kFailure;
   }
+}
+
+nlopt::algorithm GlobalAlgorithmId(GlobalAlgorithm algorithm) {
+  switch (algorithm) {
+    case GlobalAlgorithm::kIsres: return nlopt::GN_ISRES;
+    case GlobalAlgorithm::kCrs2Lm: return nlopt::GN_CRS2_LM;
+    case GlobalAlgorithm::kEsch: return nlopt::GN_ESCH;
+    case GlobalAlgorithm::kCmaes:
+    case GlobalAlgorithm::kNone: break;
+  }
+  NINATUNE_CHECK(false, "CMA-ES and 'none' are not NLopt algorithms");
+  return nlopt::NUM_ALGORITHMS;
+}
+
+nlopt::algorithm LocalAlgorithmId(LocalAlgorithm algorithm) {
+  switch (algorithm) {
+    case LocalAlgorithm::kCobyla: return nlopt::LN_COBYLA;
+    case LocalAlgorithm::kBobyqa: return nlopt::LN_BOBYQA;
+    case LocalAlgorithm::kSbplx: return nlopt::LN_SBPLX;
+    case LocalAlgorithm::kNelderMead: return nlopt::LN_NELDERMEAD;
+    case LocalAlgorithm::kNone: break;
+  }
+  NINATUNE_CHECK(false, "'none' is not an NLopt algorithm");
+  return nlopt::NUM_ALGORITHMS;
 }
 
 class Search {
@@ -164,16 +189,18 @@ class Search {
       if (problem_.search.lhs_points > 0) {
         EvaluateBatch(LatinHypercube(problem_.search.lhs_points, lower_, upper_, seed_), "lhs");
       }
-      if (problem_.search.global_algorithm != "none" && problem_.search.global_evals > 0) {
+      if (problem_.search.global_algorithm != GlobalAlgorithm::kNone &&
+          problem_.search.global_evals > 0) {
         GlobalStage();
       }
-      if (problem_.search.local_algorithm != "none" && problem_.search.local_evals > 0) {
+      if (problem_.search.local_algorithm != LocalAlgorithm::kNone &&
+          problem_.search.local_evals > 0) {
         LocalStages();
       }
-      stop_reason_ = "stages_done";
+      stop_reason_ = StopReason::kStagesDone;
     } catch (const BudgetSpent&) {
     } catch (const Interrupted&) {
-      stop_reason_ = "interrupted";
+      stop_reason_ = StopReason::kInterrupted;
     }
     if (history_ != nullptr && std::fclose(history_) != 0) {
       history_ = nullptr;
@@ -190,7 +217,7 @@ class Search {
     result.simulations = simulations_;
     result.failures = failures_;
     result.optimizer_stops = optimizer_stops_;
-    if (stop_reason_ == "interrupted") {
+    if (stop_reason_ == StopReason::kInterrupted) {
       result.status = TuneStatus::kInterrupted;
       result.message = fmt::format("interrupted after {} evaluations", points_.size());
       result.wall_seconds = Seconds();
@@ -263,11 +290,11 @@ class Search {
                              evaluator_.Agree(Seconds() > problem_.search.wall_time);
     for (const std::vector<double>& x : xs) {
       if (static_cast<int>(points_.size() + live.size()) >= max_evals_) {
-        stop_reason_ = "max_evals";
+        stop_reason_ = StopReason::kMaxEvals;
         break;
       }
       if (out_of_time) {
-        stop_reason_ = "wall_time";
+        stop_reason_ = StopReason::kWallTime;
         break;
       }
       const std::size_t index = points_.size() + live.size();
@@ -466,19 +493,19 @@ class Search {
       opt->add_inequality_mconstraint(&Search::Constraints, &cb, std::vector<double>(m, 0.0));
     }
     double f = 0.0;
-    std::string outcome;
+    OptimizerOutcome outcome = OptimizerOutcome::kFailure;
     try {
-      outcome = NloptResultName(opt->optimize(x, f));
+      outcome = OutcomeOf(opt->optimize(x, f));
     } catch (const nlopt::forced_stop&) {
-      outcome = "forced_stop";
+      outcome = OptimizerOutcome::kForcedStop;
     } catch (const nlopt::roundoff_limited&) {
-      outcome = "roundoff_limited";
+      outcome = OptimizerOutcome::kRoundoffLimited;
     } catch (const std::runtime_error&) {
       // NLopt's generic failure after a forced stop or an internal limit; our own records are
       // the result, so nothing is lost.
-      outcome = "failure";
+      outcome = OptimizerOutcome::kFailure;
     }
-    optimizer_stops_.push_back(stage + ": " + outcome);
+    optimizer_stops_.push_back({stage, outcome});
     if (cb.error) std::rethrow_exception(cb.error);
     if (cb.interrupted) throw Interrupted{};
     if (cb.budget_spent) throw BudgetSpent{};
@@ -491,14 +518,14 @@ class Search {
     std::vector<PointRecord> now = points_;
     const std::vector<double>& from = std::min_element(now.begin(), now.end(), BetterPoint)->x;
     std::vector<double> mean(n);
-    const bool centre = problem_.search.global_from == "centre";
+    const bool centre = problem_.search.global_from == CmaesStart::kCentre;
     for (std::size_t i = 0; i < n; ++i) {
       mean[i] = centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]);
     }
     // sigma_of shortest: the same step in log10 units in every coordinate, sigma times the
     // shortest range.
     std::vector<double> scales;
-    if (problem_.search.global_sigma_of == "shortest") {
+    if (problem_.search.global_sigma_of == SigmaOf::kShortest) {
       double shortest = INFINITY;
       for (std::size_t i = 0; i < n; ++i) shortest = std::min(shortest, upper_[i] - lower_[i]);
       for (std::size_t i = 0; i < n; ++i) scales.push_back(shortest / (upper_[i] - lower_[i]));
@@ -512,7 +539,8 @@ class Search {
       for (std::vector<double>& u : xs) {
         for (std::size_t i = 0; i < n; ++i) u[i] = lower_[i] + u[i] * (upper_[i] - lower_[i]);
       }
-      const std::vector<PointRecord> got = EvaluateBatch(xs, "cmaes");
+      const std::vector<PointRecord> got =
+          EvaluateBatch(xs, std::string(GlobalAlgorithmName(GlobalAlgorithm::kCmaes)));
       if (got.size() < xs.size()) throw BudgetSpent{};
       std::vector<double> fitness;
       for (const PointRecord& p : got) {
@@ -521,31 +549,30 @@ class Search {
       }
       cma.Tell(fitness);
     }
-    optimizer_stops_.push_back("cmaes: maxeval_reached");
+    optimizer_stops_.push_back({std::string(GlobalAlgorithmName(GlobalAlgorithm::kCmaes)),
+                                OptimizerOutcome::kMaxevalReached});
   }
 
   // ISRES handles the constraints itself (stochastic ranking); CRS2-LM and ESCH know bounds
   // only and search the penalised cost.
   void GlobalStage() {
-    if (problem_.search.global_algorithm == "cmaes") {
+    const GlobalAlgorithm algorithm = problem_.search.global_algorithm;
+    if (algorithm == GlobalAlgorithm::kCmaes) {
       CmaesStage();
       return;
     }
     const unsigned n = static_cast<unsigned>(lower_.size());
-    const std::string& algorithm = problem_.search.global_algorithm;
     nlopt::srand(static_cast<unsigned long>(seed_));
-    nlopt::opt opt(algorithm == "isres"     ? nlopt::GN_ISRES
-                   : algorithm == "crs2_lm" ? nlopt::GN_CRS2_LM
-                                            : nlopt::GN_ESCH,
-                   n);
+    nlopt::opt opt(GlobalAlgorithmId(algorithm), n);
     opt.set_maxeval(problem_.search.global_evals);
     if (problem_.search.global_population > 0) {
       opt.set_population(static_cast<unsigned>(problem_.search.global_population));
     }
     const PointRecord* best = BestFeasible();
-    RunOptimizer(&opt, best ? best->x : points_.front().x, algorithm,
-                 algorithm == "isres" ? ConstraintHandling::kNative
-                                      : ConstraintHandling::kPenalty);
+    RunOptimizer(&opt, best ? best->x : points_.front().x,
+                 std::string(GlobalAlgorithmName(algorithm)),
+                 algorithm == GlobalAlgorithm::kIsres ? ConstraintHandling::kNative
+                                                      : ConstraintHandling::kPenalty);
   }
 
   void LocalStages() {
@@ -571,18 +598,17 @@ class Search {
     const unsigned n = static_cast<unsigned>(lower_.size());
     std::vector<double> step(n);
     for (unsigned i = 0; i < n; ++i) step[i] = step_fraction * (upper_[i] - lower_[i]);
-    const std::string& algorithm = problem_.search.local_algorithm;
-    const nlopt::algorithm local_id = algorithm == "cobyla"   ? nlopt::LN_COBYLA
-                                      : algorithm == "bobyqa" ? nlopt::LN_BOBYQA
-                                      : algorithm == "sbplx"  ? nlopt::LN_SBPLX
-                                                              : nlopt::LN_NELDERMEAD;
-    if (problem_.search.local_constraints == "penalty" || algorithm == "cobyla") {
+    const LocalAlgorithm algorithm = problem_.search.local_algorithm;
+    const std::string name(LocalAlgorithmName(algorithm));
+    const nlopt::algorithm local_id = LocalAlgorithmId(algorithm);
+    const bool penalty = problem_.search.local_constraints == LocalConstraints::kPenalty;
+    // COBYLA takes the constraints itself; the others are wrapped in AUGLAG below.
+    if (penalty || algorithm == LocalAlgorithm::kCobyla) {
       nlopt::opt opt(local_id, n);
       opt.set_maxeval(problem_.search.local_evals);
       opt.set_initial_step(step);
       opt.set_xtol_abs(1e-4);
-      const bool penalty = problem_.search.local_constraints == "penalty";
-      RunOptimizer(&opt, x0, penalty ? algorithm + "_penalty" : algorithm,
+      RunOptimizer(&opt, x0, penalty ? name + "_penalty" : name,
                    penalty ? ConstraintHandling::kPenalty : ConstraintHandling::kNative);
       return;
     }
@@ -593,7 +619,7 @@ class Search {
     local.set_maxeval(problem_.search.local_evals);
     opt.set_local_optimizer(local);
     opt.set_maxeval(problem_.search.local_evals);
-    RunOptimizer(&opt, x0, "auglag_" + algorithm, ConstraintHandling::kNative);
+    RunOptimizer(&opt, x0, "auglag_" + name, ConstraintHandling::kNative);
   }
 
   const TuningProblem& problem_;
@@ -616,8 +642,8 @@ class Search {
   long running_simulations_ = 0;  // inside a batch, for the progress line only
   FailureCounts failures_{};
   int replayed_ = 0;
-  std::string stop_reason_ = "max_evals";
-  std::vector<std::string> optimizer_stops_;
+  StopReason stop_reason_ = StopReason::kMaxEvals;
+  std::vector<OptimizerStop> optimizer_stops_;
 };
 
 }  // namespace

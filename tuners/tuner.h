@@ -23,7 +23,7 @@
 // BatchEvaluator. No decision depends on time, except the optional wall-time budget
 // (search.wall_time): it stops the search between evaluations, so when the evaluation budget
 // binds first the result is the same bytes at any speed and thread count; a run stopped by
-// wall time says so (stop_reason "wall_time") and is not reproducible. (The per-simulation
+// wall time says so (StopReason::kWallTime) and is not reproducible. (The per-simulation
 // wall-clock budget of the problem's `simulation.budget` is a safety net of the same kind; it
 // is set far above any simulation's normal run time.)
 //
@@ -47,6 +47,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tuners/batch_evaluator.h"
@@ -73,10 +74,36 @@ struct TuneOptions {
 // result (resume it).
 enum class TuneStatus { kSuccess, kInfeasible, kInterrupted };
 
+// Why the search ended: every stage ran (kStagesDone), the evaluation budget (kMaxEvals) or
+// the wall-time budget (kWallTime) was spent, or TuneOptions::stop was set (kInterrupted).
+enum class StopReason { kStagesDone, kMaxEvals, kWallTime, kInterrupted };
+// "stages_done", "max_evals", "wall_time", "interrupted" (the provenance's stop_reason).
+std::string_view StopReasonName(StopReason reason);
+
+// How one optimiser run ended, as NLopt's nlopt::result says (CMA-ES, ours, only ever ends
+// at its evaluation limit: kMaxevalReached). kForcedStop: our budget or an interrupt ended
+// it; kFailure: NLopt's generic failure.
+enum class OptimizerOutcome {
+  kSuccess, kStopvalReached, kFtolReached, kXtolReached, kMaxevalReached, kMaxtimeReached,
+  kRoundoffLimited, kForcedStop, kFailure
+};
+// "success", "stopval_reached", ..., "forced_stop", "failure" (NLopt's names, lower case).
+std::string_view OptimizerOutcomeName(OptimizerOutcome outcome);
+
+// One optimiser run: its stage, as the history names it ("isres", "cmaes", "cobyla",
+// "cobyla_penalty", "auglag_bobyqa"), and how it ended.
+struct OptimizerStop {
+  std::string stage;
+  OptimizerOutcome outcome = OptimizerOutcome::kFailure;
+  bool operator==(const OptimizerStop&) const = default;
+};
+// "isres: maxeval_reached" (the provenance's stage list).
+std::string OptimizerStopText(const OptimizerStop& stop);
+
 struct TuneResult {
   TuneStatus status = TuneStatus::kInfeasible;
   std::string message;
-  std::string stop_reason;  // "stages_done", "max_evals", "wall_time" or "interrupted"
+  StopReason stop_reason = StopReason::kMaxEvals;
   std::uint64_t seed = 0;
   std::vector<double> start_x;
   std::vector<double> best_x;
@@ -89,11 +116,11 @@ struct TuneResult {
   int best_index = -1;
   long simulations = 0;
   FailureCounts failures{};
-  // How each NLopt stage ended, in stage order: "isres: maxeval_reached",
-  // "cobyla: roundoff_limited", "cobyla: forced_stop" (our budget), "auglag_bobyqa: failure".
-  // A roundoff or failure stop loses nothing (the recorded points are the result) but is
-  // reported, with counts, in the summary and the provenance.
-  std::vector<std::string> optimizer_stops;
+  // How each optimiser run ended, in stage order (isres: maxeval_reached, cobyla:
+  // roundoff_limited, cobyla: forced_stop (our budget), auglag_bobyqa: failure). A roundoff
+  // or failure stop loses nothing (the recorded points are the result) but is reported, with
+  // counts, in the summary and the provenance.
+  std::vector<OptimizerStop> optimizer_stops;
   double search_seconds = 0.0;  // the search itself (without the final re-check)
   double wall_seconds = 0.0;
   std::string problem_hash;
@@ -124,8 +151,11 @@ CandidateEvaluation EvaluateController(const TuningProblem& problem,
 // `provenance` block as YAML maps.
 std::string StabilityYaml(const controllers::ControllerConfig& controller,
                           const CandidateEvaluation& evaluation, double required_margin);
-// Counts of the optimizer stops by outcome ("maxeval_reached": 2, "roundoff_limited": 1).
-std::map<std::string, int> CountOptimizerStops(const std::vector<std::string>& stops);
+// Counts of the optimizer stops by outcome, keyed (and so ordered) by the outcome's name
+// ("maxeval_reached": 2, "roundoff_limited": 1).
+std::map<std::string, int> CountOptimizerStops(const std::vector<OptimizerStop>& stops);
+// OptimizerStopText of each stop, in order.
+std::vector<std::string> OptimizerStopTexts(const std::vector<OptimizerStop>& stops);
 
 std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
                            const std::string& toolkit_version);

@@ -70,7 +70,8 @@ std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& resul
       io::QuoteYamlString(result.problem_hash), io::QuoteYamlString(problem.plant_path),
       io::QuoteYamlString(core::HashText(problem.plant_text)),
       io::QuoteYamlString(problem.start_gains_path), result.seed, result.evaluations,
-      result.best_index, result.stop_reason, io::FormatReal(result.best_evaluation.cost),
+      result.best_index, StopReasonName(result.stop_reason),
+      io::FormatReal(result.best_evaluation.cost),
       io::FormatReal(result.start_evaluation.cost),
       result.status == TuneStatus::kSuccess ? "success" : "infeasible", result.simulations,
       failures, stops);
@@ -88,12 +89,44 @@ io::GainsFile TunedGainsFile(const TuningProblem& problem, const TuneResult& res
   return gains;
 }
 
-std::map<std::string, int> CountOptimizerStops(const std::vector<std::string>& stops) {
-  std::map<std::string, int> counts;
-  for (const std::string& s : stops) {
-    const std::size_t colon = s.find(": ");
-    ++counts[colon == std::string::npos ? s : s.substr(colon + 2)];
+std::string_view StopReasonName(StopReason reason) {
+  switch (reason) {
+    case StopReason::kStagesDone: return "stages_done";
+    case StopReason::kMaxEvals: return "max_evals";
+    case StopReason::kWallTime: return "wall_time";
+    case StopReason::kInterrupted: return "interrupted";
   }
+  return "unknown";
+}
+
+std::string_view OptimizerOutcomeName(OptimizerOutcome outcome) {
+  switch (outcome) {
+    case OptimizerOutcome::kSuccess: return "success";
+    case OptimizerOutcome::kStopvalReached: return "stopval_reached";
+    case OptimizerOutcome::kFtolReached: return "ftol_reached";
+    case OptimizerOutcome::kXtolReached: return "xtol_reached";
+    case OptimizerOutcome::kMaxevalReached: return "maxeval_reached";
+    case OptimizerOutcome::kMaxtimeReached: return "maxtime_reached";
+    case OptimizerOutcome::kRoundoffLimited: return "roundoff_limited";
+    case OptimizerOutcome::kForcedStop: return "forced_stop";
+    case OptimizerOutcome::kFailure: return "failure";
+  }
+  return "unknown";
+}
+
+std::string OptimizerStopText(const OptimizerStop& stop) {
+  return fmt::format("{}: {}", stop.stage, OptimizerOutcomeName(stop.outcome));
+}
+
+std::vector<std::string> OptimizerStopTexts(const std::vector<OptimizerStop>& stops) {
+  std::vector<std::string> texts;
+  for (const OptimizerStop& s : stops) texts.push_back(OptimizerStopText(s));
+  return texts;
+}
+
+std::map<std::string, int> CountOptimizerStops(const std::vector<OptimizerStop>& stops) {
+  std::map<std::string, int> counts;
+  for (const OptimizerStop& s : stops) ++counts[std::string(OptimizerOutcomeName(s.outcome))];
   return counts;
 }
 

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "src/core/check.h"
 #include "src/core/input_error.h"
 #include "src/core/time_grid.h"
 #include "src/io/scenario_file.h"
@@ -28,6 +29,19 @@ bool IsGainName(const std::string& name) {
     if (n == name) return true;
   }
   return false;
+}
+
+// The enum whose name (in `names`, enum order) the node holds.
+template <typename Enum, std::size_t N>
+Enum ReadChoice(const YamlNode& node, const std::array<std::string_view, N>& names) {
+  return static_cast<Enum>(node.AsChoiceIndex(names));
+}
+
+template <typename Enum, std::size_t N>
+std::string_view NameIn(const std::array<std::string_view, N>& names, Enum value) {
+  const auto index = static_cast<std::size_t>(value);
+  NINATUNE_CHECK(index < N, "an enum value has a name");
+  return names[index];
 }
 
 ObjectiveTerm ReadTerm(const YamlNode& node) {
@@ -74,13 +88,13 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   if (const auto g = node.Find("global")) {
     g->ExpectKeys(
         {"algorithm", "evals", "population", "sigma", "sigma_of", "resamples", "from"});
-    if (g->Has("from")) s->global_from = g->Get("from").AsChoice({"best", "centre"});
+    if (g->Has("from")) s->global_from = ReadChoice<CmaesStart>(g->Get("from"), kCmaesStartNames);
     if (g->Has("sigma_of")) {
-      s->global_sigma_of = g->Get("sigma_of").AsChoice({"each", "shortest"});
+      s->global_sigma_of = ReadChoice<SigmaOf>(g->Get("sigma_of"), kSigmaOfNames);
     }
     if (g->Has("algorithm")) {
       s->global_algorithm =
-          g->Get("algorithm").AsChoice({"isres", "cmaes", "crs2_lm", "esch", "none"});
+          ReadChoice<GlobalAlgorithm>(g->Get("algorithm"), kGlobalAlgorithmNames);
     }
     if (g->Has("sigma")) {
       s->global_sigma = g->Get("sigma").AsDouble(NumberRule::Positive());
@@ -93,13 +107,13 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   if (const auto l = node.Find("local")) {
     l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step"});
     if (l->Has("algorithm")) {
-      s->local_algorithm = l->Get("algorithm").AsChoice(
-          {"cobyla", "bobyqa", "sbplx", "neldermead", "none"});
+      s->local_algorithm = ReadChoice<LocalAlgorithm>(l->Get("algorithm"), kLocalAlgorithmNames);
     }
     if (l->Has("evals")) s->local_evals = l->Get("evals").AsInt(0);
     if (l->Has("starts")) s->local_starts = l->Get("starts").AsInt(0);
     if (l->Has("constraints")) {
-      s->local_constraints = l->Get("constraints").AsChoice({"native", "penalty"});
+      s->local_constraints =
+          ReadChoice<LocalConstraints>(l->Get("constraints"), kLocalConstraintsNames);
     }
     if (l->Has("restarts")) s->local_restarts = l->Get("restarts").AsInt(0);
     if (l->Has("step")) {
@@ -110,6 +124,26 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
 }
 
 }  // namespace
+
+// Every enum value has its name, in enum order (the last value closes each table).
+static_assert(kGlobalAlgorithmNames.size() == static_cast<std::size_t>(GlobalAlgorithm::kNone) + 1);
+static_assert(kLocalAlgorithmNames.size() == static_cast<std::size_t>(LocalAlgorithm::kNone) + 1);
+static_assert(kLocalConstraintsNames.size() ==
+              static_cast<std::size_t>(LocalConstraints::kPenalty) + 1);
+static_assert(kSigmaOfNames.size() == static_cast<std::size_t>(SigmaOf::kShortest) + 1);
+static_assert(kCmaesStartNames.size() == static_cast<std::size_t>(CmaesStart::kCentre) + 1);
+
+std::string_view GlobalAlgorithmName(GlobalAlgorithm algorithm) {
+  return NameIn(kGlobalAlgorithmNames, algorithm);
+}
+std::string_view LocalAlgorithmName(LocalAlgorithm algorithm) {
+  return NameIn(kLocalAlgorithmNames, algorithm);
+}
+std::string_view LocalConstraintsName(LocalConstraints constraints) {
+  return NameIn(kLocalConstraintsNames, constraints);
+}
+std::string_view SigmaOfName(SigmaOf sigma_of) { return NameIn(kSigmaOfNames, sigma_of); }
+std::string_view CmaesStartName(CmaesStart start) { return NameIn(kCmaesStartNames, start); }
 
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant) {
   return std::visit(

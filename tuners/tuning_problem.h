@@ -64,8 +64,10 @@
 // evaluator's threads.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "src/io/gains_file.h"
@@ -110,29 +112,53 @@ struct ObjectiveSpec {
   double failure_penalty = 1000.0;
 };
 
+// The search's choices (`search.global`, `search.local`), parsed once from the problem file
+// into these enums. Each k<Name> table lists the file's words in enum order: the parser reads
+// them (io::YamlNode::AsChoiceIndex) and every file that names a choice (the history's
+// stages, the provenance, tune.json) writes them through the *Name functions.
+enum class GlobalAlgorithm { kIsres, kCmaes, kCrs2Lm, kEsch, kNone };
+inline constexpr std::array<std::string_view, 5> kGlobalAlgorithmNames = {
+    "isres", "cmaes", "crs2_lm", "esch", "none"};
+enum class LocalAlgorithm { kCobyla, kBobyqa, kSbplx, kNelderMead, kNone };
+inline constexpr std::array<std::string_view, 5> kLocalAlgorithmNames = {
+    "cobyla", "bobyqa", "sbplx", "neldermead", "none"};
+// How the local stage meets the Theorem-2 constraints: kNative (COBYLA's own; BOBYQA, SBPLX
+// and Nelder-Mead under NLopt's AUGLAG) or kPenalty (any of them on the penalised cost of
+// PenalisedCost, bound constraints only).
+enum class LocalConstraints { kNative, kPenalty };
+inline constexpr std::array<std::string_view, 2> kLocalConstraintsNames = {"native", "penalty"};
+// CMA-ES: of which range its initial step is a fraction: kEach (every variable's own) or
+// kShortest (the shortest log10 range, the same step in decades for every variable, as
+// Optuna's CmaEsSampler does).
+enum class SigmaOf { kEach, kShortest };
+inline constexpr std::array<std::string_view, 2> kSigmaOfNames = {"each", "shortest"};
+// CMA-ES: where its mean starts: kBest (the best point so far) or kCentre (of the box).
+enum class CmaesStart { kBest, kCentre };
+inline constexpr std::array<std::string_view, 2> kCmaesStartNames = {"best", "centre"};
+
+std::string_view GlobalAlgorithmName(GlobalAlgorithm algorithm);
+std::string_view LocalAlgorithmName(LocalAlgorithm algorithm);
+std::string_view LocalConstraintsName(LocalConstraints constraints);
+std::string_view SigmaOfName(SigmaOf sigma_of);
+std::string_view CmaesStartName(CmaesStart start);
+
 struct SearchSpec {
   std::uint64_t seed = 1;
   int max_evals = 200;
   double wall_time = 0.0;  // s, 0 = none
   int lhs_points = 8;
-  std::string global_algorithm = "isres";  // isres | cmaes | crs2_lm | esch | none
+  GlobalAlgorithm global_algorithm = GlobalAlgorithm::kIsres;
   int global_evals = 80;
   int global_population = 0;  // 0 = the algorithm's default
   double global_sigma = 0.2;  // cmaes: initial step, as a fraction of a log10 range
-  // cmaes: of which range: "each" (every variable's own) or "shortest" (the shortest log10
-  // range, the same step in decades for every variable, as Optuna's CmaEsSampler does).
-  std::string global_sigma_of = "each";
+  SigmaOf global_sigma_of = SigmaOf::kEach;  // cmaes
   // cmaes: a sample outside the box is drawn again up to this many times, then clamped.
   int global_resamples = 0;
-  // cmaes: where its mean starts: "best" (the best point so far) or "centre" (of the box).
-  std::string global_from = "best";
-  std::string local_algorithm = "cobyla";  // cobyla | bobyqa | sbplx | neldermead | none
+  CmaesStart global_from = CmaesStart::kBest;  // cmaes
+  LocalAlgorithm local_algorithm = LocalAlgorithm::kCobyla;
   int local_evals = 40;
   int local_starts = 2;
-  // How the local stage meets the Theorem-2 constraints: "native" (COBYLA's own; BOBYQA,
-  // SBPLX and Nelder-Mead under NLopt's AUGLAG) or "penalty" (any of them on the penalised
-  // cost of PenalisedCost, bound constraints only).
-  std::string local_constraints = "native";
+  LocalConstraints local_constraints = LocalConstraints::kNative;
   // After the starts: this many more local runs from the best point so far, the initial step
   // halved each time (0 = none).
   int local_restarts = 0;

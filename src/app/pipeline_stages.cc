@@ -212,8 +212,8 @@ int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::
   WriteJson(Path(work, kNumericalOutcomesFile), tuners::TuneOutcomesJson(r));
 
   fmt::print("  {} evaluations, {} simulations in {:.1f} s, stop: {}; cost {:.6g} -> {:.6g}\n",
-             r.evaluations, r.simulations, r.wall_seconds, r.stop_reason, r.start_evaluation.cost,
-             r.best_evaluation.cost);
+             r.evaluations, r.simulations, r.wall_seconds, tuners::StopReasonName(r.stop_reason),
+             r.start_evaluation.cost, r.best_evaluation.cost);
   if (r.status != tuners::TuneStatus::kSuccess) {
     fmt::print(stderr, "no gains satisfy Theorem 2: {}\n", r.message);
     return kExitFailure;

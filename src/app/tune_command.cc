@@ -183,7 +183,7 @@ int RunTune(const TuneArguments& args) {
              "{} simulations in {:.1f} s, stop: {}, seed {}\n",
              args.problem, tuners::Dimension(problem), problem.scenarios.size(),
              result.evaluations, result.replayed, result.simulations, result.wall_seconds,
-             result.stop_reason, result.seed);
+             tuners::StopReasonName(result.stop_reason), result.seed);
   const int live = result.evaluations - result.replayed;
   fmt::print("search: {:.3f} s, {:.3f} evaluations/s at {} process(es) x {} thread(s)\n",
              result.search_seconds,

@@ -476,12 +476,11 @@ std::string YamlNode::AsString() const {
   return impl_->node.Scalar();
 }
 
-std::string YamlNode::AsChoice(std::initializer_list<std::string_view> choices) const {
-  std::vector<std::string> names(choices.begin(), choices.end());
-  if (IsScalar()) {
-    const std::string& text = impl_->node.Scalar();
-    if (std::find(names.begin(), names.end(), text) != names.end()) return text;
-  }
+std::size_t YamlNode::AsChoiceIndex(std::span<const std::string_view> choices) const {
+  const std::vector<std::string> names(choices.begin(), choices.end());
+  const auto it = IsScalar() ? std::find(names.begin(), names.end(), impl_->node.Scalar())
+                             : names.end();
+  if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
   Fail(fmt::format("expected one of {}, found {}", JoinQuoted(names), Describe()));
 }
 

@@ -29,6 +29,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -112,7 +113,12 @@ class YamlNode {
   bool AsBool() const;
   std::string AsString() const;  // any scalar, as written (quoted or not); not null
   // One of `choices`; otherwise an error listing them.
-  std::string AsChoice(std::initializer_list<std::string_view> choices) const;
+  std::string AsChoice(std::initializer_list<std::string_view> choices) const {
+    return std::string(choices.begin()[AsChoiceIndex({choices.begin(), choices.size()})]);
+  }
+  // The same, as the index of the match in `choices` (an enum's table of names, so the file's
+  // word is turned into the enum once, here).
+  std::size_t AsChoiceIndex(std::span<const std::string_view> choices) const;
   // A list of numbers; `size`, when given, is the required length.
   std::vector<double> AsDoubleList(const NumberRule& rule = {},
                                    std::optional<std::size_t> size = std::nullopt) const;

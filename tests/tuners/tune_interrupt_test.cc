@@ -85,7 +85,7 @@ TEST(TuneInterruptTest, StopInsideABatchKeepsTheFinishedPrefixAndResumesToTheSam
   part.stop = &stop;
   const TuneResult stopped = Tune(p, part, stopping);
   EXPECT_EQ(stopped.status, TuneStatus::kInterrupted);
-  EXPECT_EQ(stopped.stop_reason, "interrupted");
+  EXPECT_EQ(stopped.stop_reason, StopReason::kInterrupted);
   EXPECT_EQ(stopped.evaluations, 2);  // start + the complete LHS point
   const std::string head = WithoutWallTimes(ReadAll(part.history_path));
   EXPECT_EQ(Lines(head), 1 + 2);
@@ -126,8 +126,8 @@ TEST(TuneOutcomeCountsTest, ProvenanceCountsFailuresAndOptimizerStopsByKind) {
   const TuneResult r = Tune(p, TuneOptions{}, *evaluator);
   // Tiny problem: ISRES and one COBYLA start both run, each to its own evaluation limit.
   ASSERT_EQ(r.optimizer_stops.size(), 2u);
-  EXPECT_EQ(r.optimizer_stops[0].rfind("isres: ", 0), 0u) << r.optimizer_stops[0];
-  EXPECT_EQ(r.optimizer_stops[1].rfind("cobyla: ", 0), 0u) << r.optimizer_stops[1];
+  EXPECT_EQ(r.optimizer_stops[0].stage, "isres") << OptimizerStopText(r.optimizer_stops[0]);
+  EXPECT_EQ(r.optimizer_stops[1].stage, "cobyla") << OptimizerStopText(r.optimizer_stops[1]);
   const std::map<std::string, int> counts = CountOptimizerStops(r.optimizer_stops);
   int total = 0;
   std::string expected = "optimizer_stops: {";
@@ -147,9 +147,37 @@ TEST(TuneOutcomeCountsTest, ProvenanceCountsFailuresAndOptimizerStopsByKind) {
                 ", budget_exceeded: " + std::to_string(r.failures[4]) + "}\n"),
             std::string::npos)
       << provenance;
-  EXPECT_EQ(CountOptimizerStops({"isres: maxeval_reached", "cobyla: roundoff_limited",
-                                 "cobyla: roundoff_limited"}),
+  const std::vector<OptimizerStop> stops = {{"isres", OptimizerOutcome::kMaxevalReached},
+                                             {"cobyla", OptimizerOutcome::kRoundoffLimited},
+                                             {"cobyla", OptimizerOutcome::kRoundoffLimited}};
+  EXPECT_EQ(CountOptimizerStops(stops),
             (std::map<std::string, int>{{"maxeval_reached", 1}, {"roundoff_limited", 2}}));
+  // The stage list of the provenance and tune.json, written as before the outcomes were typed.
+  EXPECT_EQ(OptimizerStopTexts(stops),
+            (std::vector<std::string>{"isres: maxeval_reached", "cobyla: roundoff_limited",
+                                      "cobyla: roundoff_limited"}));
+}
+
+// The words the provenance, tune.json and the summaries write for the typed stop reasons
+// and optimiser outcomes (NLopt's own names for its results).
+TEST(TuneOutcomeCountsTest, StopReasonsAndOptimizerOutcomesKeepTheirFileWords) {
+  EXPECT_EQ(StopReasonName(StopReason::kStagesDone), "stages_done");
+  EXPECT_EQ(StopReasonName(StopReason::kMaxEvals), "max_evals");
+  EXPECT_EQ(StopReasonName(StopReason::kWallTime), "wall_time");
+  EXPECT_EQ(StopReasonName(StopReason::kInterrupted), "interrupted");
+  const std::vector<std::pair<OptimizerOutcome, std::string_view>> outcomes = {
+      {OptimizerOutcome::kSuccess, "success"},
+      {OptimizerOutcome::kStopvalReached, "stopval_reached"},
+      {OptimizerOutcome::kFtolReached, "ftol_reached"},
+      {OptimizerOutcome::kXtolReached, "xtol_reached"},
+      {OptimizerOutcome::kMaxevalReached, "maxeval_reached"},
+      {OptimizerOutcome::kMaxtimeReached, "maxtime_reached"},
+      {OptimizerOutcome::kRoundoffLimited, "roundoff_limited"},
+      {OptimizerOutcome::kForcedStop, "forced_stop"},
+      {OptimizerOutcome::kFailure, "failure"}};
+  for (const auto& [outcome, name] : outcomes) EXPECT_EQ(OptimizerOutcomeName(outcome), name);
+  EXPECT_EQ(OptimizerStopText({"auglag_bobyqa", OptimizerOutcome::kFailure}),
+            "auglag_bobyqa: failure");
 }
 
 }  // namespace

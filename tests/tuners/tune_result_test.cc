@@ -72,8 +72,8 @@ void ExpectBestOfHistory(const TuningProblem& problem, int max_evals, const std:
 TuningProblem ShrunkSearch(TuningProblem p, int* max_evals) {
   p.search.lhs_points = 3;
   // CMA-ES evaluates whole generations: two of four points.
-  if (p.search.global_algorithm == "cmaes") p.search.global_population = 4;
-  p.search.global_evals = p.search.global_algorithm == "none" ? 0 : 8;
+  if (p.search.global_algorithm == GlobalAlgorithm::kCmaes) p.search.global_population = 4;
+  p.search.global_evals = p.search.global_algorithm == GlobalAlgorithm::kNone ? 0 : 8;
   p.search.local_evals = 5;
   p.search.local_starts = std::min(p.search.local_starts, 2);
   p.search.local_restarts = std::min(p.search.local_restarts, 1);
@@ -86,14 +86,15 @@ void ExpectEveryStageRan(const TuningProblem& problem, const std::string& histor
                          const TuneResult& r) {
   const std::string h = ninatune::testing::ReadAll(history_path);
   std::vector<std::string> stages = {"\"stage\":\"start\"", "\"stage\":\"lhs\""};
-  if (problem.search.global_algorithm != "none") {
-    stages.push_back("\"stage\":\"" + problem.search.global_algorithm + "\"");
+  if (problem.search.global_algorithm != GlobalAlgorithm::kNone) {
+    stages.push_back("\"stage\":\"" +
+                     std::string(GlobalAlgorithmName(problem.search.global_algorithm)) + "\"");
   }
   for (const std::string& s : stages) EXPECT_NE(h.find(s), std::string::npos) << s;
   // One optimizer stop per NLopt run: the global stage, each local start and restart.
   EXPECT_EQ(static_cast<int>(r.optimizer_stops.size()),
-            (problem.search.global_algorithm != "none" ? 1 : 0) + problem.search.local_starts +
-                problem.search.local_restarts);
+            (problem.search.global_algorithm != GlobalAlgorithm::kNone ? 1 : 0) +
+                problem.search.local_starts + problem.search.local_restarts);
 }
 
 TEST(TuneResultTest, RigEveryStageOfTheShippedSearchKeepsTheBest) {

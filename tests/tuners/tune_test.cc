@@ -141,9 +141,9 @@ TEST(TuneProblemTest, SearchStrategyKeys) {
                       "restarts: 2, step: 0.05}"),
               "global: {evals: 4, population: 4}", "global: {algorithm: crs2_lm, evals: 4}"),
       "problem.yaml");
-  EXPECT_EQ(p.search.global_algorithm, "crs2_lm");
-  EXPECT_EQ(p.search.local_algorithm, "bobyqa");
-  EXPECT_EQ(p.search.local_constraints, "penalty");
+  EXPECT_EQ(p.search.global_algorithm, GlobalAlgorithm::kCrs2Lm);
+  EXPECT_EQ(p.search.local_algorithm, LocalAlgorithm::kBobyqa);
+  EXPECT_EQ(p.search.local_constraints, LocalConstraints::kPenalty);
   EXPECT_EQ(p.search.local_restarts, 2);
   EXPECT_EQ(p.search.local_step, 0.05);
   EXPECT_NE(ProblemError(Replace(good, local, "local: {constraints: soft}"))
@@ -161,9 +161,9 @@ TEST(TuneProblemTest, SearchStrategyKeys) {
       Replace(good, "global: {evals: 4, population: 4}",
               "global: {algorithm: cmaes, sigma_of: shortest, resamples: 30}"),
       "problem.yaml");
-  EXPECT_EQ(cma.search.global_sigma_of, "shortest");
+  EXPECT_EQ(cma.search.global_sigma_of, SigmaOf::kShortest);
   EXPECT_EQ(cma.search.global_resamples, 30);
-  EXPECT_EQ(p.search.global_sigma_of, "each");
+  EXPECT_EQ(p.search.global_sigma_of, SigmaOf::kEach);
   EXPECT_EQ(p.search.global_resamples, 0);
   EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
                                  "global: {algorithm: cmaes, sigma_of: longest}"))
@@ -177,6 +177,46 @@ TEST(TuneProblemTest, SearchStrategyKeys) {
                                  "global: {algorithm: de}"))
                 .find("expected one of isres, cmaes, crs2_lm, esch, none"),
             std::string::npos);
+}
+
+// Every word the problem file accepts for a search choice is parsed into its enum once, and
+// that enum writes the same word back (the history's stages, the provenance and tune.json
+// name the choices through these *Name functions).
+TEST(TuneProblemTest, SearchChoicesParseToEnumsThatWriteTheirWordsBack) {
+  const std::string good = TinyProblemText(Table2(), 10);
+  const std::string global = "global: {evals: 4, population: 4}";
+  const std::string local = "local: {evals: 4, starts: 1}";
+  const auto parse = [&](const std::string& g, const std::string& l) {
+    return ParseTuningProblem(Replace(Replace(good, global, g), local, l), "problem.yaml").search;
+  };
+  for (const std::string_view name : kGlobalAlgorithmNames) {
+    const SearchSpec s = parse("global: {algorithm: " + std::string(name) + ", evals: 4}", local);
+    EXPECT_EQ(GlobalAlgorithmName(s.global_algorithm), name);
+  }
+  for (const std::string_view name : kLocalAlgorithmNames) {
+    const SearchSpec s = parse(global, "local: {algorithm: " + std::string(name) + "}");
+    EXPECT_EQ(LocalAlgorithmName(s.local_algorithm), name);
+  }
+  for (const std::string_view name : kLocalConstraintsNames) {
+    const SearchSpec s = parse(global, "local: {constraints: " + std::string(name) + "}");
+    EXPECT_EQ(LocalConstraintsName(s.local_constraints), name);
+  }
+  for (const std::string_view name : kSigmaOfNames) {
+    const SearchSpec s = parse("global: {algorithm: cmaes, sigma_of: " + std::string(name) + "}",
+                               local);
+    EXPECT_EQ(SigmaOfName(s.global_sigma_of), name);
+  }
+  for (const std::string_view name : kCmaesStartNames) {
+    const SearchSpec s =
+        parse("global: {algorithm: cmaes, from: " + std::string(name) + "}", local);
+    EXPECT_EQ(CmaesStartName(s.global_from), name);
+  }
+  const SearchSpec s = parse("global: {algorithm: esch, from: centre}",
+                             "local: {algorithm: neldermead, constraints: penalty}");
+  EXPECT_EQ(s.global_algorithm, GlobalAlgorithm::kEsch);
+  EXPECT_EQ(s.global_from, CmaesStart::kCentre);
+  EXPECT_EQ(s.local_algorithm, LocalAlgorithm::kNelderMead);
+  EXPECT_EQ(s.local_constraints, LocalConstraints::kPenalty);
 }
 
 // The number the bound-only stages minimise: feasible points by their cost, every
@@ -203,7 +243,9 @@ TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
   const TuneResult r2 = Tune(p, o2, *e2);
   EXPECT_GT(r1.evaluations, 5);
   EXPECT_LE(r1.evaluations, 10);
-  EXPECT_TRUE(r1.stop_reason == "max_evals" || r1.stop_reason == "stages_done") << r1.stop_reason;
+  EXPECT_TRUE(r1.stop_reason == StopReason::kMaxEvals ||
+              r1.stop_reason == StopReason::kStagesDone)
+      << StopReasonName(r1.stop_reason);
   EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
   // Every byte but the wall times (the work counters included) is the same at 1 and 2 threads.
   EXPECT_EQ(WithoutWallTimes(ReadAll(o1.history_path)), WithoutWallTimes(ReadAll(o2.history_path)));
