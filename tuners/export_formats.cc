@@ -109,8 +109,10 @@ std::vector<double> Limits(const std::vector<double>& limits, int joints) {
 const controllers::NinaSubsystem& Subsystem(const controllers::ControllerConfig& c,
                                             const std::string& name) {
   for (int j = 0; j < c.num_joints(); ++j) {
-    if (controllers::SubsystemName(false, j) == name) return c.load[j];
-    if (controllers::SubsystemName(true, j) == name) return c.motor[j];
+    if (controllers::SubsystemName(controllers::SubsystemSide::kLoad, j) == name) return c.load[j];
+    if (controllers::SubsystemName(controllers::SubsystemSide::kMotor, j) == name) {
+      return c.motor[j];
+    }
   }
   throw core::InvariantError("export: unknown subsystem " + name);
 }

@@ -13,8 +13,9 @@ namespace ninatune::tuners {
 std::vector<std::string> SubsystemNames(const controllers::ControllerConfig& controller) {
   std::vector<std::string> names;
   for (int j = 0; j < controller.num_joints(); ++j) {
-    names.push_back(controllers::SubsystemName(false, j));
-    names.push_back(controllers::SubsystemName(true, j));
+    for (const controllers::SubsystemSide side : controllers::kSubsystemSides) {
+      names.push_back(controllers::SubsystemName(side, j));
+    }
   }
   return names;
 }

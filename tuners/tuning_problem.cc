@@ -222,8 +222,9 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
   // Free gains.
   std::set<std::string> subsystem_names;
   for (int j = 0; j < joints; ++j) {
-    subsystem_names.insert(controllers::SubsystemName(false, j));
-    subsystem_names.insert(controllers::SubsystemName(true, j));
+    for (const controllers::SubsystemSide side : controllers::kSubsystemSides) {
+      subsystem_names.insert(controllers::SubsystemName(side, j));
+    }
   }
   std::set<std::pair<std::string, std::string>> seen;
   const std::vector<YamlNode> free = t.Get("free").Elements();
@@ -364,8 +365,12 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
 controllers::NinaGains<double>* FindGains(controllers::ControllerConfig* config,
                                           const std::string& name) {
   for (int j = 0; j < config->num_joints(); ++j) {
-    if (controllers::SubsystemName(false, j) == name) return &config->load[j].gains;
-    if (controllers::SubsystemName(true, j) == name) return &config->motor[j].gains;
+    if (controllers::SubsystemName(controllers::SubsystemSide::kLoad, j) == name) {
+      return &config->load[j].gains;
+    }
+    if (controllers::SubsystemName(controllers::SubsystemSide::kMotor, j) == name) {
+      return &config->motor[j].gains;
+    }
   }
   return nullptr;
 }

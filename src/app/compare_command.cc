@@ -40,6 +40,7 @@ namespace ninatune::app {
 namespace {
 
 namespace fs = std::filesystem;
+using controllers::SubsystemSide;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct CompareArguments {
@@ -67,13 +68,14 @@ std::string SideTable(const std::vector<RunResult>& runs, int joints, bool estim
   out += " average (s) |\n|---|---|";
   for (int k = 0; k < 2 * joints + 1; ++k) out += "---|";
   out += "\n";
-  for (const bool motor : {false, true}) {
+  for (const SubsystemSide side : controllers::kSubsystemSides) {
     for (const RunResult& run : runs) {
-      out += fmt::format("| {} | {} |", motor ? "motor" : "link", run.controller);
+      out += fmt::format("| {} | {} |", side == SubsystemSide::kMotor ? "motor" : "link",
+                         run.controller);
       double sum = 0.0;
       std::string times;
       for (int j = 0; j < joints; ++j) {
-        const auto it = run.metrics.subsystems.find(controllers::SubsystemName(motor, j));
+        const auto it = run.metrics.subsystems.find(controllers::SubsystemName(side, j));
         if (it == run.metrics.subsystems.end()) {
           out += " - |";
           times += " - |";
@@ -97,8 +99,8 @@ std::string EffortTable(const std::vector<RunResult>& runs, int joints) {
       "saturated (s) |\n|---|---|---|---|---|\n";
   for (const RunResult& run : runs) {
     for (int j = 0; j < joints; ++j) {
-      for (const bool motor : {false, true}) {
-        const std::string name = controllers::SubsystemName(motor, j);
+      for (const SubsystemSide side : controllers::kSubsystemSides) {
+        const std::string name = controllers::SubsystemName(side, j);
         const auto it = run.metrics.subsystems.find(name);
         if (it == run.metrics.subsystems.end()) continue;
         out += fmt::format("| {} | {} | {:.4g} | {:.4g} | {:.3f} |\n", run.controller, name,
@@ -130,7 +132,8 @@ std::string StepTable(const std::vector<RunResult>& runs, const simulation::Scen
     const simulation::Trace& trace = run.simulation.trace;
     for (std::size_t j = 0; j < scenario.reference.size(); ++j) {
       const auto& step = std::get<controllers::StepReference>(scenario.reference[j].shape);
-      const simulation::SubsystemTrace* load = trace.Find(controllers::SubsystemName(false, static_cast<int>(j)));
+      const simulation::SubsystemTrace* load =
+          trace.Find(controllers::SubsystemName(SubsystemSide::kLoad, static_cast<int>(j)));
       if (load == nullptr || trace.time.empty()) continue;
       const metrics::StepMetrics s = metrics::ComputeStepMetrics(trace.time, load->q, step.initial, step.final, step.time);
       // The holding error: the second before the first disturbance.
@@ -163,20 +166,20 @@ std::string SweepTable(const std::vector<RunResult>& runs, const std::string& pa
   out += "\n";
   for (const RunResult& run : runs) {
     out += fmt::format("| {:g} | {} | {} |", run.sweep_value, run.controller, run.metrics.status);
-    auto get = [&](bool motor, int j) -> const metrics::SubsystemMetrics* {
-      const auto it = run.metrics.subsystems.find(controllers::SubsystemName(motor, j));
+    auto get = [&](SubsystemSide side, int j) -> const metrics::SubsystemMetrics* {
+      const auto it = run.metrics.subsystems.find(controllers::SubsystemName(side, j));
       return it == run.metrics.subsystems.end() ? nullptr : &it->second;
     };
     for (int j = 0; j < joints; ++j) {
-      const auto* m = get(false, j);
+      const auto* m = get(SubsystemSide::kLoad, j);
       out += m ? fmt::format(" {} | {:.2f} |", Band(m->ssp_deg, 3), m->ctp_s) : std::string(" - | - |");
     }
     for (int j = 0; j < joints; ++j) {
-      const auto* m = get(true, j);
+      const auto* m = get(SubsystemSide::kMotor, j);
       out += m ? " " + Band(m->ssp_deg, 3) + " |" : std::string(" - |");
     }
     for (int j = 0; j < joints; ++j) {
-      const auto* m = get(false, j);
+      const auto* m = get(SubsystemSide::kLoad, j);
       out += m ? " " + Band(m->sse, 3) + " |" : std::string(" - |");
     }
     out += "\n";

@@ -52,8 +52,8 @@ class CascadeController {
   CascadeController(const ControllerConfig& config, std::vector<double> gear_ratio)
       : config_(config),
         gear_ratio_(std::move(gear_ratio)),
-        load_(MakeSide(config, false)),
-        motor_(MakeSide(config, true)) {
+        load_(MakeSide(config, SubsystemSide::kLoad)),
+        motor_(MakeSide(config, SubsystemSide::kMotor)) {
     NINATUNE_CHECK(static_cast<int>(gear_ratio_.size()) == config.num_joints(),
                    "one gear ratio per joint");
     NINATUNE_CHECK(static_cast<int>(config.inverse_map.size()) == config.num_joints(),
@@ -66,8 +66,9 @@ class CascadeController {
   int num_states() const { return load_states() + motor_states() + num_joints(); }
   int beta_offset() const { return load_states() + motor_states(); }
   // Lambda of the synthetic error of a subsystem (for the true nonlinearity F).
-  double lambda(bool motor_side, int joint) const {
-    return std::visit([joint](const auto& l) { return l.lambda(joint); }, motor_side ? motor_ : load_);
+  double lambda(SubsystemSide side, int joint) const {
+    return std::visit([joint](const auto& l) { return l.lambda(joint); },
+                      side == SubsystemSide::kMotor ? motor_ : load_);
   }
   const ControllerConfig& config() const { return config_; }
   double gear_ratio(int joint) const { return gear_ratio_[joint]; }
@@ -141,7 +142,8 @@ class CascadeController {
   }
 
  private:
-  static SideLaw MakeSide(const ControllerConfig& c, bool motor_side) {
+  static SideLaw MakeSide(const ControllerConfig& c, SubsystemSide side) {
+    const bool motor_side = side == SubsystemSide::kMotor;
     const std::vector<double>& limit = motor_side ? c.motor_torque_limit : c.load_torque_limit;
     switch (c.type) {
       case ControllerType::kFtSmc:

@@ -11,8 +11,8 @@ const char* ControllerTypeName(ControllerType type) {
   return "unknown";
 }
 
-std::string SubsystemName(bool motor_side, int joint) {
-  return (motor_side ? "motor_" : "load_") + std::to_string(joint + 1);
+std::string SubsystemName(SubsystemSide side, int joint) {
+  return (side == SubsystemSide::kMotor ? "motor_" : "load_") + std::to_string(joint + 1);
 }
 
 }  // namespace ninatune::controllers

@@ -3,6 +3,7 @@
 // Immutable once loaded; simulations keep their own state.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,7 +60,14 @@ struct ControllerConfig {
   }
 };
 
+// The two subsystems of a joint's cascade: the link side (load_j, the load's position loop)
+// and the motor side (motor_j, the motor's tracking of the reference beta_r).
+enum class SubsystemSide { kLoad, kMotor };
+// Both, in the order the gains file and every per-subsystem list give them (load_j, motor_j).
+inline constexpr std::array<SubsystemSide, 2> kSubsystemSides = {SubsystemSide::kLoad,
+                                                                 SubsystemSide::kMotor};
+
 // "load_1", "motor_2", ... (joint index from 0 here, from 1 in the name).
-std::string SubsystemName(bool motor_side, int joint);
+std::string SubsystemName(SubsystemSide side, int joint);
 
 }  // namespace ninatune::controllers

@@ -34,15 +34,17 @@ NumberRule GainRule(std::string_view name) {
   return name == "A" || name == "B" ? NumberRule::NonNegative() : NumberRule::Positive();
 }
 
-// "load_3" -> {false, 2}; nullopt for anything else.
-std::optional<std::pair<bool, int>> ParseSubsystemName(const std::string& name) {
+using controllers::SubsystemSide;
+
+// "load_3" -> {kLoad, 2}; nullopt for anything else.
+std::optional<std::pair<SubsystemSide, int>> ParseSubsystemName(const std::string& name) {
   std::string_view rest;
-  bool motor = false;
+  SubsystemSide side = SubsystemSide::kLoad;
   if (name.rfind("load_", 0) == 0) {
     rest = std::string_view(name).substr(5);
   } else if (name.rfind("motor_", 0) == 0) {
     rest = std::string_view(name).substr(6);
-    motor = true;
+    side = SubsystemSide::kMotor;
   } else {
     return std::nullopt;
   }
@@ -51,7 +53,7 @@ std::optional<std::pair<bool, int>> ParseSubsystemName(const std::string& name) 
   if (error != std::errc() || end != rest.data() + rest.size() || joint < 1 || rest[0] == '0') {
     return std::nullopt;
   }
-  return std::make_pair(motor, joint - 1);
+  return std::make_pair(side, joint - 1);
 }
 
 std::vector<std::string> SubsystemKeys(controllers::ControllerType type) {
@@ -225,7 +227,7 @@ GainsFile ReadGains(const YamlNode& root) {
   const std::vector<YamlNode> entries = list.Elements();
   if (entries.empty()) list.Fail("expected at least the subsystems load_1 and motor_1, found none");
   const std::vector<std::string> keys = SubsystemKeys(config.type);
-  std::map<std::pair<bool, int>, YamlNode> by_name;
+  std::map<std::pair<SubsystemSide, int>, YamlNode> by_name;
   int num_joints = 0;
   for (const YamlNode& entry : entries) {
     entry.ExpectKeys(keys);
@@ -246,16 +248,16 @@ GainsFile ReadGains(const YamlNode& root) {
     num_joints = std::max(num_joints, parsed->second + 1);
   }
   for (int j = 0; j < num_joints; ++j) {
-    for (const bool motor : {false, true}) {
-      if (by_name.count({motor, j}) == 0) {
+    for (const SubsystemSide side : controllers::kSubsystemSides) {
+      if (by_name.count({side, j}) == 0) {
         list.Fail(
             fmt::format("missing subsystem '{}': every joint 1..{} needs both load_j and "
                         "motor_j",
-                        controllers::SubsystemName(motor, j), num_joints));
+                        controllers::SubsystemName(side, j), num_joints));
       }
     }
-    const YamlNode& load = by_name.at({false, j});
-    const YamlNode& motor = by_name.at({true, j});
+    const YamlNode& load = by_name.at({SubsystemSide::kLoad, j});
+    const YamlNode& motor = by_name.at({SubsystemSide::kMotor, j});
     switch (config.type) {
       case controllers::ControllerType::kNina:
         config.load.push_back(ReadSubsystem(load));
@@ -405,8 +407,9 @@ std::string FormatGainsFile(const GainsFile& gains) {
   }
   out += "  subsystems:\n";
   for (std::size_t j = 0; j < joints; ++j) {
-    const std::string load = controllers::SubsystemName(false, static_cast<int>(j));
-    const std::string motor = controllers::SubsystemName(true, static_cast<int>(j));
+    const std::string load = controllers::SubsystemName(SubsystemSide::kLoad, static_cast<int>(j));
+    const std::string motor =
+        controllers::SubsystemName(SubsystemSide::kMotor, static_cast<int>(j));
     switch (config.type) {
       case controllers::ControllerType::kNina:
         out += FormatSubsystem(load, config.load[j]) + FormatSubsystem(motor, config.motor[j]);

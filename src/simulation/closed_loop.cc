@@ -251,7 +251,7 @@ Observation ClosedLoop::Observe(double t, const double* plant_x,
   // Load side, as vectors over the joints (M couples them).
   JointVector<double> xi_load(n), xi_dot_load(n);
   for (int j = 0; j < n; ++j) {
-    const double lambda = controller_.lambda(false, j);
+    const double lambda = controller_.lambda(controllers::SubsystemSide::kLoad, j);
     const double e = reference.ref[j] - s.q[j];
     const double e_dot = reference.ref_dot[j] - s.q_dot[j];
     xi_load[j] = lambda * e + e_dot;
@@ -282,7 +282,7 @@ Observation ClosedLoop::Observe(double t, const double* plant_x,
     load.saturated = out.load.saturation[j] != 0;
 
     const double eta = controller_.gear_ratio(j);
-    const double lambda = controller_.lambda(true, j);
+    const double lambda = controller_.lambda(controllers::SubsystemSide::kMotor, j);
     SubsystemObservation& motor = obs.subsystems[2 * j + 1];
     motor.ref = eta * out.beta_r[j];
     motor.ref_dot = eta * out.beta_r_dot[j];

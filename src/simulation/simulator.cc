@@ -143,10 +143,10 @@ class TraceRecorder {
  public:
   TraceRecorder(int num_joints, bool enabled) : enabled_(enabled) {
     for (int j = 0; j < num_joints; ++j) {
-      for (bool motor : {false, true}) {
+      for (const controllers::SubsystemSide side : controllers::kSubsystemSides) {
         SubsystemTrace s;
-        s.name = controllers::SubsystemName(motor, j);
-        s.motor_side = motor;
+        s.name = controllers::SubsystemName(side, j);
+        s.motor_side = side == controllers::SubsystemSide::kMotor;
         s.joint = j;
         trace_.subsystems.push_back(s);
       }

@@ -206,7 +206,7 @@ TEST_P(ControllerContractTest, OutputsAreFiniteAndEstimatesExposed) {
     EXPECT_TRUE(std::isfinite(out.load.torque[j]) && std::isfinite(out.motor.torque[j]));
     EXPECT_TRUE(std::isfinite(out.load.f_hat[j]) && std::isfinite(out.motor.f_hat[j]));
     any_estimate = any_estimate || out.load.f_hat[j] != 0.0 || out.motor.f_hat[j] != 0.0;
-    EXPECT_GT(controller.lambda(false, j), 0.0);
+    EXPECT_GT(controller.lambda(SubsystemSide::kLoad, j), 0.0);
   }
   EXPECT_TRUE(any_estimate) << "non-zero adaptive states must show in F_hat";
   for (double d : state_dot) EXPECT_TRUE(std::isfinite(d));

@@ -191,5 +191,20 @@ TEST(CascadeControllerTest, ZeroErrorAndZeroEstimatesGiveZeroLoadTorque) {
   EXPECT_EQ(out.load.torque[0], 0.25);
 }
 
+// The subsystem names every file uses: the side as a word, the joint counted from 1, load
+// before motor (kSubsystemSides is the order of the gains file and of every per-subsystem list).
+TEST(CascadeControllerTest, SubsystemNamesSayTheSideAndTheJointFromOne) {
+  EXPECT_EQ(SubsystemName(SubsystemSide::kLoad, 0), "load_1");
+  EXPECT_EQ(SubsystemName(SubsystemSide::kMotor, 0), "motor_1");
+  EXPECT_EQ(SubsystemName(SubsystemSide::kMotor, 1), "motor_2");
+  EXPECT_EQ(kSubsystemSides[0], SubsystemSide::kLoad);
+  EXPECT_EQ(kSubsystemSides[1], SubsystemSide::kMotor);
+  // lambda() of a side is that side's gains (Table 5: Lambda 26.5 link side, 200 motor side).
+  const CascadeController c(RigTable5(), {kEta});
+  EXPECT_EQ(c.lambda(SubsystemSide::kLoad, 0), RigTable5().load[0].gains.Lambda);
+  EXPECT_EQ(c.lambda(SubsystemSide::kMotor, 0), RigTable5().motor[0].gains.Lambda);
+  EXPECT_NE(c.lambda(SubsystemSide::kLoad, 0), c.lambda(SubsystemSide::kMotor, 0));
+}
+
 }  // namespace
 }  // namespace ninatune::controllers
