@@ -163,42 +163,11 @@ TuningProblem LoadTuningProblem(const std::string& path, const std::string& plan
   return ParseTuningProblem(io::ReadTextFile(path), path, plant_override);
 }
 
-TuningProblem ParseTuningProblem(const std::string& text, const std::string& source_name,
-                                 const std::string& plant_override) {
-  TuningProblem p;
-  p.source = source_name;
-  p.text = text;
-  const YamlNode root = YamlNode::Parse(text, source_name);
-  root.ExpectKeys({"tuning"});
-  const YamlNode t = root.Get("tuning");
-  t.ExpectKeys({"plant", "start_gains", "start_inverse_map", "mode", "sample_time", "free",
-                "scenarios", "covariance_samples", "objective", "theorem2", "search",
-                "simulation"});
+namespace {
 
-  // Referenced files are checked where they are named (io::ReferencedFile: the key's line).
-  p.plant_path =
-      plant_override.empty() ? io::ReferencedFile(t.Get("plant"), "a plant file") : plant_override;
-  // One read: the plant hashed into the provenance is the plant loaded (an edit between two
-  // reads would tune one plant under another's hash).
-  p.plant_text = io::ReadTextFile(p.plant_path);
-  const io::PlantFile plant_file = io::ParsePlantFile(p.plant_text, p.plant_path);
-  p.plant = io::FlexiblePlantOrThrow(plant_file, p.plant_path);
-  const int joints = models::NumJoints(p.plant);
-
-  p.start_gains_path = io::ReferencedFile(t.Get("start_gains"), "a gains file");
-  p.start_gains = io::LoadGainsFile(p.start_gains_path);
-  if (p.start_gains.controller.num_joints() != joints) {
-    t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
-                                          p.start_gains.controller.num_joints(), joints));
-  }
-  if (t.Has("start_inverse_map") &&
-      t.Get("start_inverse_map").AsChoice({"plant", "start_gains"}) == "start_gains") {
-    p.inverse_map_source = InverseMapSource::kStartGains;
-  }
-  if (p.inverse_map_source == InverseMapSource::kPlant) {
-    p.start_gains.controller.inverse_map = PlantInverseMap(p.plant);
-  }
-
+// mode, sample_time and the simulation block (integrator tolerances, per-run budget).
+void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
+  TuningProblem& p = *problem;
   const std::string mode = t.Get("mode").AsChoice({"continuous", "sampled"});
   p.mode = mode == "sampled" ? simulation::ControlMode::kSampled
                              : simulation::ControlMode::kContinuous;
@@ -218,8 +187,11 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
         s->GetDoubleOr("atol", p.simulation.integrator.absolute_tolerance, NumberRule::Positive());
     p.simulation.wall_clock_budget = s->GetDoubleOr("budget", 60.0, NumberRule::NonNegative());
   }
+}
 
-  // Free gains.
+// The free list: gain names, subsystem names of a plant with `joints` joints, bounds.
+void ReadFreeGains(const YamlNode& t, int joints, TuningProblem* problem) {
+  TuningProblem& p = *problem;
   std::set<std::string> subsystem_names;
   for (int j = 0; j < joints; ++j) {
     for (const controllers::SubsystemSide side : controllers::kSubsystemSides) {
@@ -257,77 +229,81 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
     g.upper = b[1];
     p.free.push_back(g);
   }
+}
 
-  // Scenario set.
-  std::vector<TuningScenario> base;
-  const YamlNode scenarios = t.Get("scenarios");
-  const std::vector<YamlNode> list = scenarios.Elements();
-  if (list.empty()) scenarios.Fail("expected at least one scenario, found an empty list");
-  for (const YamlNode& s : list) {
-    s.ExpectKeys({"file", "name", "plant", "duration", "load_scale", "stiffness_scale",
-                  "link_length_scale", "disturbances", "noise_seed"});
-    TuningScenario ts;
-    const std::string file = io::ReferencedFile(s.Get("file"), "a scenario file");
-    ts.scenario = io::LoadScenarioFile(file);
-    ts.plant = p.plant;
-    if (s.Has("plant")) {
-      const std::string plant_path = io::ReferencedFile(s.Get("plant"), "a plant file");
-      ts.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
-      if (models::NumJoints(ts.plant) != joints) {
-        s.Get("plant").Fail("expected a plant with the same joints as the nominal plant");
-      }
+// One member of the scenario set (`s`, an element of `scenarios`) on the nominal plant
+// unless it names its own, with its overrides checked against the (possibly shortened) run.
+TuningScenario ReadScenario(const YamlNode& s, const YamlNode& t, const TuningProblem& p,
+                            int joints) {
+  s.ExpectKeys({"file", "name", "plant", "duration", "load_scale", "stiffness_scale",
+                "link_length_scale", "disturbances", "noise_seed"});
+  TuningScenario ts;
+  const std::string file = io::ReferencedFile(s.Get("file"), "a scenario file");
+  ts.scenario = io::LoadScenarioFile(file);
+  ts.plant = p.plant;
+  if (s.Has("plant")) {
+    const std::string plant_path = io::ReferencedFile(s.Get("plant"), "a plant file");
+    ts.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
+    if (models::NumJoints(ts.plant) != joints) {
+      s.Get("plant").Fail("expected a plant with the same joints as the nominal plant");
     }
-    if (const auto d = s.FindDouble("duration", NumberRule::Positive())) {
-      ts.scenario.duration = *d;
-      // A shortened run keeps its metric windows: t_M1, t_M2 at or beyond the new end move to
-      // half the run.
-      if (ts.scenario.steady_state_start >= *d) ts.scenario.steady_state_start = 0.5 * *d;
-      if (ts.scenario.estimation_steady_start >= *d) ts.scenario.estimation_steady_start = 0.5 * *d;
-    }
-    // The scenario's time grid against the (possibly shortened) duration and T_c: a T_c
-    // longer than the run gave objective 0 and `holds: true` from no controller update.
-    const YamlNode& span_node = s.Has("duration") ? s.Get("duration") : s.Get("file");
-    if (const std::string problem =
-            core::PeriodProblem(ts.scenario.output_period, ts.scenario.duration,
-                                core::GridKind::kSamples, "output period");
-        !problem.empty()) {
-      span_node.Fail(problem);
-    }
-    if (p.sample_time) {
-      if (const std::string problem = core::PeriodProblem(*p.sample_time, ts.scenario.duration,
-                                                          core::GridKind::kSteps, "sample time");
-          !problem.empty()) {
-        t.Get("sample_time").Fail(fmt::format("scenario {} ({} s): {}", s.key_path(),
-                                              io::FormatDouble(ts.scenario.duration), problem));
-      }
-    }
-    ts.scenario.perturbation.load_scale =
-        s.GetDoubleOr("load_scale", ts.scenario.perturbation.load_scale, NumberRule::Positive());
-    ts.scenario.perturbation.stiffness_scale = s.GetDoubleOr(
-        "stiffness_scale", ts.scenario.perturbation.stiffness_scale, NumberRule::Positive());
-    ts.scenario.perturbation.link_length_scale = s.GetDoubleOr(
-        "link_length_scale", ts.scenario.perturbation.link_length_scale, NumberRule::Positive());
-    if (const auto dl = s.Find("disturbances")) {
-      for (const YamlNode& d : dl->Elements()) {
-        d.ExpectKeys({"joint", "magnitude", "start", "stop"});
-        simulation::Disturbance dist;
-        dist.joint = d.Get("joint").AsInt(1, joints) - 1;
-        dist.magnitude = d.GetDouble("magnitude");
-        dist.start = d.GetDoubleOr("start", 0.0, NumberRule::NonNegative());
-        if (const auto stop = d.FindDouble("stop")) {
-          if (!(*stop > dist.start)) d.Get("stop").Fail("expected stop > start");
-          dist.stop = *stop;
-        }
-        ts.scenario.disturbances.push_back(dist);
-      }
-    }
-    if (s.Has("noise_seed")) ts.scenario.noise.seed = s.Get("noise_seed").AsUint64();
-    ts.name = s.GetStringOr("name", ts.scenario.name);
-    ts.scenario.name = ts.name;
-    io::CheckScenarioFitsPlant(ts.scenario, ts.plant, file);
-    base.push_back(std::move(ts));
   }
-  p.scenarios = base;
+  if (const auto d = s.FindDouble("duration", NumberRule::Positive())) {
+    ts.scenario.duration = *d;
+    // A shortened run keeps its metric windows: t_M1, t_M2 at or beyond the new end move to
+    // half the run.
+    if (ts.scenario.steady_state_start >= *d) ts.scenario.steady_state_start = 0.5 * *d;
+    if (ts.scenario.estimation_steady_start >= *d) ts.scenario.estimation_steady_start = 0.5 * *d;
+  }
+  // The scenario's time grid against the (possibly shortened) duration and T_c: a T_c
+  // longer than the run gave objective 0 and `holds: true` from no controller update.
+  const YamlNode& span_node = s.Has("duration") ? s.Get("duration") : s.Get("file");
+  if (const std::string problem =
+          core::PeriodProblem(ts.scenario.output_period, ts.scenario.duration,
+                              core::GridKind::kSamples, "output period");
+      !problem.empty()) {
+    span_node.Fail(problem);
+  }
+  if (p.sample_time) {
+    if (const std::string problem = core::PeriodProblem(*p.sample_time, ts.scenario.duration,
+                                                        core::GridKind::kSteps, "sample time");
+        !problem.empty()) {
+      t.Get("sample_time").Fail(fmt::format("scenario {} ({} s): {}", s.key_path(),
+                                            io::FormatDouble(ts.scenario.duration), problem));
+    }
+  }
+  ts.scenario.perturbation.load_scale =
+      s.GetDoubleOr("load_scale", ts.scenario.perturbation.load_scale, NumberRule::Positive());
+  ts.scenario.perturbation.stiffness_scale = s.GetDoubleOr(
+      "stiffness_scale", ts.scenario.perturbation.stiffness_scale, NumberRule::Positive());
+  ts.scenario.perturbation.link_length_scale = s.GetDoubleOr(
+      "link_length_scale", ts.scenario.perturbation.link_length_scale, NumberRule::Positive());
+  if (const auto dl = s.Find("disturbances")) {
+    for (const YamlNode& d : dl->Elements()) {
+      d.ExpectKeys({"joint", "magnitude", "start", "stop"});
+      simulation::Disturbance dist;
+      dist.joint = d.Get("joint").AsInt(1, joints) - 1;
+      dist.magnitude = d.GetDouble("magnitude");
+      dist.start = d.GetDoubleOr("start", 0.0, NumberRule::NonNegative());
+      if (const auto stop = d.FindDouble("stop")) {
+        if (!(*stop > dist.start)) d.Get("stop").Fail("expected stop > start");
+        dist.stop = *stop;
+      }
+      ts.scenario.disturbances.push_back(dist);
+    }
+  }
+  if (s.Has("noise_seed")) ts.scenario.noise.seed = s.Get("noise_seed").AsUint64();
+  ts.name = s.GetStringOr("name", ts.scenario.name);
+  ts.scenario.name = ts.name;
+  io::CheckScenarioFitsPlant(ts.scenario, ts.plant, file);
+  return ts;
+}
+
+// `covariance_samples`: every base scenario again on each of the N plants drawn from the
+// plant file's covariance (appended after the base set, sample-major).
+void ReadCovarianceSamples(const YamlNode& t, const io::PlantFile& plant_file,
+                           const std::vector<TuningScenario>& base, TuningProblem* problem) {
+  TuningProblem& p = *problem;
   if (const auto c = t.Find("covariance_samples")) {
     c->ExpectKeys({"count", "seed"});
     const int count = c->Get("count").AsInt(0, 1000);
@@ -350,14 +326,68 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
       }
     }
   }
+}
 
-  ReadObjective(t.Get("objective"), &p.objective);
+void ReadTheorem2(const YamlNode& t, TuningProblem* p) {
   if (const auto th = t.Find("theorem2")) {
     th->ExpectKeys({"margin", "window", "safety_factor"});
-    p.theorem2_margin = th->GetDoubleOr("margin", 0.1, NumberRule::NonNegative());
-    p.theorem2.window = th->GetDoubleOr("window", 0.1, NumberRule::Positive());
-    p.theorem2.safety_factor = th->GetDoubleOr("safety_factor", 1.0, NumberRule::Positive());
+    p->theorem2_margin = th->GetDoubleOr("margin", 0.1, NumberRule::NonNegative());
+    p->theorem2.window = th->GetDoubleOr("window", 0.1, NumberRule::Positive());
+    p->theorem2.safety_factor = th->GetDoubleOr("safety_factor", 1.0, NumberRule::Positive());
   }
+}
+
+}  // namespace
+
+TuningProblem ParseTuningProblem(const std::string& text, const std::string& source_name,
+                                 const std::string& plant_override) {
+  TuningProblem p;
+  p.source = source_name;
+  p.text = text;
+  const YamlNode root = YamlNode::Parse(text, source_name);
+  root.ExpectKeys({"tuning"});
+  const YamlNode t = root.Get("tuning");
+  t.ExpectKeys({"plant", "start_gains", "start_inverse_map", "mode", "sample_time", "free",
+                "scenarios", "covariance_samples", "objective", "theorem2", "search",
+                "simulation"});
+
+  // Referenced files are checked where they are named (io::ReferencedFile: the key's line).
+  p.plant_path =
+      plant_override.empty() ? io::ReferencedFile(t.Get("plant"), "a plant file") : plant_override;
+  // One read: the plant hashed into the provenance is the plant loaded (an edit between two
+  // reads would tune one plant under another's hash).
+  p.plant_text = io::ReadTextFile(p.plant_path);
+  const io::PlantFile plant_file = io::ParsePlantFile(p.plant_text, p.plant_path);
+  p.plant = io::FlexiblePlantOrThrow(plant_file, p.plant_path);
+  const int joints = models::NumJoints(p.plant);
+
+  p.start_gains_path = io::ReferencedFile(t.Get("start_gains"), "a gains file");
+  p.start_gains = io::LoadGainsFile(p.start_gains_path);
+  if (p.start_gains.controller.num_joints() != joints) {
+    t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
+                                          p.start_gains.controller.num_joints(), joints));
+  }
+  if (t.Has("start_inverse_map") &&
+      t.Get("start_inverse_map").AsChoice({"plant", "start_gains"}) == "start_gains") {
+    p.inverse_map_source = InverseMapSource::kStartGains;
+  }
+  if (p.inverse_map_source == InverseMapSource::kPlant) {
+    p.start_gains.controller.inverse_map = PlantInverseMap(p.plant);
+  }
+
+  ReadModeAndSimulation(t, &p);
+  ReadFreeGains(t, joints, &p);
+
+  // Scenario set.
+  std::vector<TuningScenario> base;
+  const YamlNode scenarios = t.Get("scenarios");
+  const std::vector<YamlNode> list = scenarios.Elements();
+  if (list.empty()) scenarios.Fail("expected at least one scenario, found an empty list");
+  for (const YamlNode& s : list) base.push_back(ReadScenario(s, t, p, joints));
+  p.scenarios = base;
+  ReadCovarianceSamples(t, plant_file, base, &p);
+  ReadObjective(t.Get("objective"), &p.objective);
+  ReadTheorem2(t, &p);
   if (const auto s = t.Find("search")) ReadSearch(*s, &p.search);
   return p;
 }
