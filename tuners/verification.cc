@@ -212,6 +212,78 @@ double Percentile(const std::vector<double>& sorted, double q) {
   return sorted[std::clamp<std::size_t>(rank, 1, n) - 1];
 }
 
+// Every (sample, scenario) pair of samples first .. first + count - 1 as one scenario set,
+// sample-major, and one verdict per sample with its index and parameters filled in.
+TuningProblem BatchProblem(const TuningProblem& problem, const PlantSampler& sampler,
+                           const std::vector<const TuningScenario*>& base, int first, int count,
+                           std::vector<SampleVerdict>* verdicts) {
+  TuningProblem batch = problem;
+  batch.scenarios.clear();
+  batch.scenarios.reserve(static_cast<std::size_t>(count) * base.size());
+  verdicts->assign(static_cast<std::size_t>(count), SampleVerdict{});
+  for (int i = 0; i < count; ++i) {
+    (*verdicts)[i].index = first + i;
+    (*verdicts)[i].parameters = sampler.Parameters(first + i);
+    const models::FlexiblePlant plant = sampler.Plant(first + i);
+    for (const TuningScenario* s : base) {
+      TuningScenario ts = *s;
+      ts.plant = plant;
+      ts.covariance_sample = first + i + 1;
+      batch.scenarios.push_back(std::move(ts));
+    }
+  }
+  return batch;
+}
+
+// The sample's K / K_min (NaN when a run did not finish, infinite for K_min = 0) and its
+// |xi| against the ultimate bound, per subsystem, from its verification `r`.
+void AddMarginRatios(const VerificationReport& r, SampleVerdict* verdict) {
+  SampleVerdict& v = *verdict;
+  for (const SubsystemVerification& s : r.subsystems) {
+    v.k_over_k_min.push_back(!v.bounds_known ? std::numeric_limits<double>::quiet_NaN()
+                             : s.theorem2.k_min > 0.0
+                                 ? s.theorem2.k / s.theorem2.k_min
+                                 : std::numeric_limits<double>::infinity());
+    v.xi_over_bound.push_back(s.max_abs_xi / s.theorem2.ultimate_xi_bound);
+    if (r.sampled_checked) {
+      v.xi_over_bound_sampled.push_back(s.max_abs_xi_sampled / s.theorem2.ultimate_xi_bound);
+    }
+  }
+}
+
+// Worst relative margin (ties: the first subsystem, then the first sample) and the spread
+// of K / K_min over the samples whose bounds are known.
+void SummariseKRatios(MonteCarloReport* monte_carlo) {
+  MonteCarloReport& report = *monte_carlo;
+  report.worst_relative_margin = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < report.subsystem_names.size(); ++k) {
+    KRatioSpread spread;
+    spread.name = report.subsystem_names[k];
+    std::vector<double> ratios;
+    for (const SampleVerdict& v : report.verdicts) {
+      if (!v.bounds_known) continue;
+      const double ratio = v.k_over_k_min[k];
+      ratios.push_back(ratio);
+      const double relative_margin = ratio - 1.0;
+      if (report.worst_sample < 0 || relative_margin < report.worst_relative_margin) {
+        report.worst_relative_margin = relative_margin;
+        report.worst_sample = v.index;
+        report.worst_subsystem = spread.name;
+      }
+    }
+    std::sort(ratios.begin(), ratios.end());
+    spread.count = static_cast<int>(ratios.size());
+    if (!ratios.empty()) {
+      spread.min = ratios.front();
+      spread.p05 = Percentile(ratios, 0.05);
+      spread.median = Percentile(ratios, 0.5);
+      spread.p95 = Percentile(ratios, 0.95);
+      spread.max = ratios.back();
+    }
+    report.k_over_k_min.push_back(spread);
+  }
+}
+
 }  // namespace
 
 VerificationReport VerifyGains(const TuningProblem& problem,
@@ -270,22 +342,8 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
 
   for (int first = 0; first < m; first += batch_samples) {
     const int count = std::min(batch_samples, m - first);
-    // Every (sample, scenario) pair of the batch as one scenario set, sample-major.
-    TuningProblem batch = problem;
-    batch.scenarios.clear();
-    batch.scenarios.reserve(static_cast<std::size_t>(count) * base.size());
-    std::vector<SampleVerdict> verdicts(static_cast<std::size_t>(count));
-    for (int i = 0; i < count; ++i) {
-      verdicts[i].index = first + i;
-      verdicts[i].parameters = sampler.Parameters(first + i);
-      const models::FlexiblePlant plant = sampler.Plant(first + i);
-      for (const TuningScenario* s : base) {
-        TuningScenario ts = *s;
-        ts.plant = plant;
-        ts.covariance_sample = first + i + 1;
-        batch.scenarios.push_back(std::move(ts));
-      }
-    }
+    std::vector<SampleVerdict> verdicts;
+    const TuningProblem batch = BatchProblem(problem, sampler, base, first, count, &verdicts);
     const long done_before = progress.simulations_done;
     const auto on_job_done = [&](long jobs_done) {
       progress.simulations_done = done_before + jobs_done;
@@ -319,16 +377,7 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
       v.bounds_known = AllFinished(primary_slice);
       const VerificationReport r = Judge(problem, report.base_scenarios, controller, plan,
                                          std::move(primary_slice), &sampled_slice);
-      for (const SubsystemVerification& s : r.subsystems) {
-        v.k_over_k_min.push_back(!v.bounds_known ? std::numeric_limits<double>::quiet_NaN()
-                                 : s.theorem2.k_min > 0.0
-                                     ? s.theorem2.k / s.theorem2.k_min
-                                     : std::numeric_limits<double>::infinity());
-        v.xi_over_bound.push_back(s.max_abs_xi / s.theorem2.ultimate_xi_bound);
-        if (r.sampled_checked) {
-          v.xi_over_bound_sampled.push_back(s.max_abs_xi_sampled / s.theorem2.ultimate_xi_bound);
-        }
-      }
+      AddMarginRatios(r, &v);
       v.holds = r.holds;
       v.reasons = r.reasons;
       if (v.holds) {
@@ -343,35 +392,7 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
     report_progress();
   }
 
-  // Worst relative margin (ties: the first subsystem, then the first sample) and the spread
-  // of K / K_min.
-  report.worst_relative_margin = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t k = 0; k < report.subsystem_names.size(); ++k) {
-    KRatioSpread spread;
-    spread.name = report.subsystem_names[k];
-    std::vector<double> ratios;
-    for (const SampleVerdict& v : report.verdicts) {
-      if (!v.bounds_known) continue;
-      const double ratio = v.k_over_k_min[k];
-      ratios.push_back(ratio);
-      const double relative_margin = ratio - 1.0;
-      if (report.worst_sample < 0 || relative_margin < report.worst_relative_margin) {
-        report.worst_relative_margin = relative_margin;
-        report.worst_sample = v.index;
-        report.worst_subsystem = spread.name;
-      }
-    }
-    std::sort(ratios.begin(), ratios.end());
-    spread.count = static_cast<int>(ratios.size());
-    if (!ratios.empty()) {
-      spread.min = ratios.front();
-      spread.p05 = Percentile(ratios, 0.05);
-      spread.median = Percentile(ratios, 0.5);
-      spread.p95 = Percentile(ratios, 0.95);
-      spread.max = ratios.back();
-    }
-    report.k_over_k_min.push_back(spread);
-  }
+  SummariseKRatios(&report);
   report.holds = report.failing.empty();
   return report;
 }
