@@ -12,7 +12,6 @@
 #include <limits>
 #include <map>
 #include <nlopt.hpp>
-#include <numeric>
 #include <stdexcept>
 
 #include "src/core/check.h"
@@ -21,7 +20,8 @@
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/cma_es.h"
-#include "tuners/split_mix64.h"
+#include "tuners/nlopt_choices.h"
+#include "tuners/search_points.h"
 #include "tuners/stability_block.h"
 #include "tuners/tuning_history.h"
 
@@ -35,28 +35,6 @@ struct BudgetSpent {};
 // Thrown inside the evaluation when TuneOptions::stop was set; ends the search.
 struct Interrupted {};
 
-
-// Latin hypercube: `count` points, each dimension's strata permuted by Fisher-Yates.
-std::vector<std::vector<double>> LatinHypercube(int count, const std::vector<double>& lower,
-                                                const std::vector<double>& upper,
-                                                std::uint64_t seed) {
-  const std::size_t n = lower.size();
-  std::vector<std::vector<double>> points(count, std::vector<double>(n));
-  SplitMix64 rng{seed ^ 0x4C48535F53454544ULL};
-  for (std::size_t d = 0; d < n; ++d) {
-    std::vector<int> strata(count);
-    std::iota(strata.begin(), strata.end(), 0);
-    for (int i = count - 1; i > 0; --i) {
-      std::swap(strata[i], strata[rng.Below(static_cast<std::uint64_t>(i) + 1)]);
-    }
-    for (int i = 0; i < count; ++i) {
-      const double u = (strata[i] + rng.Uniform()) / count;
-      points[i][d] = lower[d] + u * (upper[d] - lower[d]);
-    }
-  }
-  return points;
-}
-
 }  // namespace
 
 double PenalisedCost(double cost, bool feasible, double violation, double failure_penalty) {
@@ -64,80 +42,6 @@ double PenalisedCost(double cost, bool feasible, double violation, double failur
 }
 
 namespace {
-
-double MaxViolation(const std::vector<double>& constraints) {
-  double v = -std::numeric_limits<double>::infinity();
-  for (const double c : constraints) v = std::max(v, c);
-  return constraints.empty() ? 0.0 : v;
-}
-
-struct PointRecord {
-  int index;
-  std::vector<double> x;
-  double cost;
-  bool feasible;
-  double violation;
-  std::vector<double> constraints;
-};
-
-// Feasible first (by cost), then infeasible by violation, then cost; earliest on ties.
-bool BetterPoint(const PointRecord& a, const PointRecord& b) {
-  if (a.feasible != b.feasible) return a.feasible;
-  if (!a.feasible && a.violation != b.violation) return a.violation < b.violation;
-  if (a.cost != b.cost) return a.cost < b.cost;
-  return a.index < b.index;
-}
-
-std::string FailureSummary(const FailureCounts& f) {
-  std::string out;
-  long total = 0;
-  for (std::size_t k = 1; k < f.size(); ++k) {
-    total += f[k];
-    if (f[k] > 0) {
-      out += fmt::format("{}{} {}", out.empty() ? "" : ", ", f[k],
-                         simulation::StatusName(static_cast<simulation::SimulationStatus>(k)));
-    }
-  }
-  return out.empty() ? "0" : fmt::format("{} ({})", total, out);
-}
-
-OptimizerOutcome OutcomeOf(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS: return OptimizerOutcome::kSuccess;
-    case nlopt::STOPVAL_REACHED: return OptimizerOutcome::kStopvalReached;
-    case nlopt::FTOL_REACHED: return OptimizerOutcome::kFtolReached;
-    case nlopt::XTOL_REACHED: return OptimizerOutcome::kXtolReached;
-    case nlopt::MAXEVAL_REACHED: return OptimizerOutcome::kMaxevalReached;
-    case nlopt::MAXTIME_REACHED: return OptimizerOutcome::kMaxtimeReached;
-    case nlopt::ROUNDOFF_LIMITED: return OptimizerOutcome::kRoundoffLimited;
-    case nlopt::FORCED_STOP: return OptimizerOutcome::kForcedStop;
-    default: return OptimizerOutcome::kFailure;
-  }
-}
-
-nlopt::algorithm GlobalAlgorithmId(GlobalAlgorithm algorithm) {
-  switch (algorithm) {
-    case GlobalAlgorithm::kIsres: return nlopt::GN_ISRES;
-    case GlobalAlgorithm::kCrs2Lm: return nlopt::GN_CRS2_LM;
-    case GlobalAlgorithm::kEsch: return nlopt::GN_ESCH;
-    case GlobalAlgorithm::kCmaes:
-    case GlobalAlgorithm::kNone: break;
-  }
-  NINATUNE_CHECK(false, "CMA-ES and 'none' are not NLopt algorithms");
-  return nlopt::NUM_ALGORITHMS;
-}
-
-nlopt::algorithm LocalAlgorithmId(LocalAlgorithm algorithm) {
-  switch (algorithm) {
-    case LocalAlgorithm::kCobyla: return nlopt::LN_COBYLA;
-    case LocalAlgorithm::kBobyqa: return nlopt::LN_BOBYQA;
-    case LocalAlgorithm::kSbplx: return nlopt::LN_SBPLX;
-    case LocalAlgorithm::kNelderMead: return nlopt::LN_NELDERMEAD;
-    case LocalAlgorithm::kNone: break;
-  }
-  NINATUNE_CHECK(false, "'none' is not an NLopt algorithm");
-  return nlopt::NUM_ALGORITHMS;
-}
 
 class Search {
  public:
