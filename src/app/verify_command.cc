@@ -155,6 +155,58 @@ void PrintMonteCarlo(const VerifyArguments& args, const tuners::MonteCarloReport
   }
 }
 
+// A stability block that no longer describes the gains (edited by hand after tune) fails
+// verification: the file would otherwise carry margins its gains do not have. The reasons
+// (none for a block that matches, or no block); a note on stderr for a block without hash.
+std::vector<std::string> StaleBlockReasons(const io::GainsFile& gains,
+                                           const std::string& gains_path) {
+  std::vector<std::string> block_reasons;
+  const tuners::StabilityBlockCheck block = tuners::CheckStabilityBlock(gains, gains_path);
+  if (block.has_block && block.claims_holds && !block.has_hash) {
+    fmt::print(stderr, "ninatune: note: the stability block of {} has no gains_hash (nothing binds "
+               "it to these gains; `export` refuses it without --plant)\n", gains_path);
+  }
+  if (block.has_block && block.claims_holds && (!block.changes.empty() || !block.violations.empty())) {
+    for (const std::string& c : block.changes) {
+      block_reasons.push_back("stability block of " + gains_path + " is stale: changed " + c);
+    }
+    for (const std::string& v : block.violations) {
+      block_reasons.push_back("stability block of " + gains_path + ": " + v);
+    }
+  }
+  return block_reasons;
+}
+
+// The nominal verification's tables: per subsystem, per scenario, the sampled check and the
+// sample-rate summary.
+void PrintNominal(const VerifyArguments& args, const tuners::TuningProblem& problem,
+                  const tuners::VerificationReport& r) {
+  fmt::print("verify {} on {} ({} scenario(s), {}; required relative margin {:g})\n", args.gains,
+             args.plant, problem.scenarios.size(), problem.source, r.required_margin);
+  fmt::print("{:<9} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>6}\n",
+             "subsystem", "K", "K_min", "margin G", "W_s", "F_s", "|xi| bound", "max|xi|",
+             "max|xi| Tc", "holds");
+  for (const tuners::SubsystemVerification& v : r.subsystems) {
+    fmt::print("{:<9} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11} {:>6}\n",
+               v.name, v.theorem2.k, v.theorem2.k_min, v.theorem2.margin,
+               v.theorem2.bounds.alternating, v.theorem2.bounds.steady,
+               v.theorem2.ultimate_xi_bound, v.max_abs_xi,
+               r.sampled_checked ? fmt::format("{:.5g}", v.max_abs_xi_sampled) : std::string("-"),
+               v.theorem2.holds ? "yes" : "NO");
+  }
+  fmt::print("\n{:<28} {:<24} {:<14} {:>16}\n", "scenario", "mode", "status", "max|e| load deg");
+  for (const tuners::ScenarioVerification& s : r.scenarios) {
+    fmt::print("{:<28} {:<24} {:<14} {:>16.4g}\n", s.scenario, s.mode,
+               simulation::StatusName(s.status), s.max_abs_load_error_deg);
+  }
+  if (!r.sampled_checked) fmt::print("\nsampled check: skipped ({})\n", r.sampled_note);
+  fmt::print("\n{}\n", r.sample_rate ? tuners::SampleRateSummary(*r.sample_rate)
+                                       : std::string("slowest safe sample rate: not searched "
+                                                     "(continuous-only gains; --sample-rate on "
+                                                     "searches it, down to 1 us periods: slow)"));
+  std::fflush(stdout);
+}
+
 int RunVerify(const VerifyArguments& args) {
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
   const tuners::TuningProblem problem =
@@ -167,22 +219,7 @@ int RunVerify(const VerifyArguments& args) {
                                        gains.controller.num_joints()));
   }
   CheckSampleTimeFits(problem, args.sample_time, gains);
-  // A stability block that no longer describes the gains (edited by hand after tune) fails
-  // verification: the file would otherwise carry margins its gains do not have.
-  std::vector<std::string> block_reasons;
-  const tuners::StabilityBlockCheck block = tuners::CheckStabilityBlock(gains, args.gains);
-  if (block.has_block && block.claims_holds && !block.has_hash) {
-    fmt::print(stderr, "ninatune: note: the stability block of {} has no gains_hash (nothing binds "
-               "it to these gains; `export` refuses it without --plant)\n", args.gains);
-  }
-  if (block.has_block && block.claims_holds && (!block.changes.empty() || !block.violations.empty())) {
-    for (const std::string& c : block.changes) {
-      block_reasons.push_back("stability block of " + args.gains + " is stale: changed " + c);
-    }
-    for (const std::string& v : block.violations) {
-      block_reasons.push_back("stability block of " + args.gains + ": " + v);
-    }
-  }
+  const std::vector<std::string> block_reasons = StaleBlockReasons(gains, args.gains);
   // Bad input (no covariance, no directory for the report) is reported before any simulation.
   if (!args.json.empty()) CheckOutputFile(args.json, "--json");
   CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
@@ -218,32 +255,7 @@ int RunVerify(const VerifyArguments& args) {
         tuners::AutoSampleRateOptions(*deployed.sample_time));
   }
 
-  if (output) {
-    fmt::print("verify {} on {} ({} scenario(s), {}; required relative margin {:g})\n", args.gains,
-               args.plant, problem.scenarios.size(), problem.source, r.required_margin);
-    fmt::print("{:<9} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>6}\n",
-               "subsystem", "K", "K_min", "margin G", "W_s", "F_s", "|xi| bound", "max|xi|",
-               "max|xi| Tc", "holds");
-    for (const tuners::SubsystemVerification& v : r.subsystems) {
-      fmt::print("{:<9} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11} {:>6}\n",
-                 v.name, v.theorem2.k, v.theorem2.k_min, v.theorem2.margin,
-                 v.theorem2.bounds.alternating, v.theorem2.bounds.steady,
-                 v.theorem2.ultimate_xi_bound, v.max_abs_xi,
-                 r.sampled_checked ? fmt::format("{:.5g}", v.max_abs_xi_sampled) : std::string("-"),
-                 v.theorem2.holds ? "yes" : "NO");
-    }
-    fmt::print("\n{:<28} {:<24} {:<14} {:>16}\n", "scenario", "mode", "status", "max|e| load deg");
-    for (const tuners::ScenarioVerification& s : r.scenarios) {
-      fmt::print("{:<28} {:<24} {:<14} {:>16.4g}\n", s.scenario, s.mode,
-                 simulation::StatusName(s.status), s.max_abs_load_error_deg);
-    }
-    if (!r.sampled_checked) fmt::print("\nsampled check: skipped ({})\n", r.sampled_note);
-    fmt::print("\n{}\n", r.sample_rate ? tuners::SampleRateSummary(*r.sample_rate)
-                                         : std::string("slowest safe sample rate: not searched "
-                                                       "(continuous-only gains; --sample-rate on "
-                                                       "searches it, down to 1 us periods: slow)"));
-    std::fflush(stdout);
-  }
+  if (output) PrintNominal(args, problem, r);
 
   bool holds = r.holds;
   std::string json = tuners::VerificationJson(r);
