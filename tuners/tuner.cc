@@ -12,15 +12,16 @@
 #include <limits>
 #include <map>
 #include <nlopt.hpp>
-#include <numeric>
 #include <stdexcept>
 
+#include "src/core/check.h"
 #include "src/core/hash.h"
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/cma_es.h"
-#include "tuners/split_mix64.h"
+#include "tuners/nlopt_choices.h"
+#include "tuners/search_points.h"
 #include "tuners/stability_block.h"
 #include "tuners/tuning_history.h"
 
@@ -34,28 +35,6 @@ struct BudgetSpent {};
 // Thrown inside the evaluation when TuneOptions::stop was set; ends the search.
 struct Interrupted {};
 
-
-// Latin hypercube: `count` points, each dimension's strata permuted by Fisher-Yates.
-std::vector<std::vector<double>> LatinHypercube(int count, const std::vector<double>& lower,
-                                                const std::vector<double>& upper,
-                                                std::uint64_t seed) {
-  const std::size_t n = lower.size();
-  std::vector<std::vector<double>> points(count, std::vector<double>(n));
-  SplitMix64 rng{seed ^ 0x4C48535F53454544ULL};
-  for (std::size_t d = 0; d < n; ++d) {
-    std::vector<int> strata(count);
-    std::iota(strata.begin(), strata.end(), 0);
-    for (int i = count - 1; i > 0; --i) {
-      std::swap(strata[i], strata[rng.Below(static_cast<std::uint64_t>(i) + 1)]);
-    }
-    for (int i = 0; i < count; ++i) {
-      const double u = (strata[i] + rng.Uniform()) / count;
-      points[i][d] = lower[d] + u * (upper[d] - lower[d]);
-    }
-  }
-  return points;
-}
-
 }  // namespace
 
 double PenalisedCost(double cost, bool feasible, double violation, double failure_penalty) {
@@ -63,56 +42,6 @@ double PenalisedCost(double cost, bool feasible, double violation, double failur
 }
 
 namespace {
-
-double MaxViolation(const std::vector<double>& constraints) {
-  double v = -std::numeric_limits<double>::infinity();
-  for (const double c : constraints) v = std::max(v, c);
-  return constraints.empty() ? 0.0 : v;
-}
-
-struct PointRecord {
-  int index;
-  std::vector<double> x;
-  double cost;
-  bool feasible;
-  double violation;
-  std::vector<double> constraints;
-};
-
-// Feasible first (by cost), then infeasible by violation, then cost; earliest on ties.
-bool BetterPoint(const PointRecord& a, const PointRecord& b) {
-  if (a.feasible != b.feasible) return a.feasible;
-  if (!a.feasible && a.violation != b.violation) return a.violation < b.violation;
-  if (a.cost != b.cost) return a.cost < b.cost;
-  return a.index < b.index;
-}
-
-std::string FailureSummary(const FailureCounts& f) {
-  std::string out;
-  long total = 0;
-  for (std::size_t k = 1; k < f.size(); ++k) {
-    total += f[k];
-    if (f[k] > 0) {
-      out += fmt::format("{}{} {}", out.empty() ? "" : ", ", f[k],
-                         simulation::StatusName(static_cast<simulation::SimulationStatus>(k)));
-    }
-  }
-  return out.empty() ? "0" : fmt::format("{} ({})", total, out);
-}
-
-std::string NloptResultName(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval_reached";
-    case nlopt::FTOL_REACHED: return "ftol_reached";
-    case nlopt::XTOL_REACHED: return "xtol_reached";
-    case nlopt::MAXEVAL_REACHED: return "maxeval_reached";
-    case nlopt::MAXTIME_REACHED: return "maxtime_reached";
-    case nlopt::ROUNDOFF_LIMITED: return "roundoff_limited";
-    case nlopt::FORCED_STOP: return "forced_stop";
-    default: return "failure";
-  }
-}
 
 class Search {
  public:
@@ -164,16 +93,18 @@ class Search {
       if (problem_.search.lhs_points > 0) {
         EvaluateBatch(LatinHypercube(problem_.search.lhs_points, lower_, upper_, seed_), "lhs");
       }
-      if (problem_.search.global_algorithm != "none" && problem_.search.global_evals > 0) {
+      if (problem_.search.global_algorithm != GlobalAlgorithm::kNone &&
+          problem_.search.global_evals > 0) {
         GlobalStage();
       }
-      if (problem_.search.local_algorithm != "none" && problem_.search.local_evals > 0) {
+      if (problem_.search.local_algorithm != LocalAlgorithm::kNone &&
+          problem_.search.local_evals > 0) {
         LocalStages();
       }
-      stop_reason_ = "stages_done";
+      stop_reason_ = StopReason::kStagesDone;
     } catch (const BudgetSpent&) {
     } catch (const Interrupted&) {
-      stop_reason_ = "interrupted";
+      stop_reason_ = StopReason::kInterrupted;
     }
     if (history_ != nullptr && std::fclose(history_) != 0) {
       history_ = nullptr;
@@ -190,7 +121,7 @@ class Search {
     result.simulations = simulations_;
     result.failures = failures_;
     result.optimizer_stops = optimizer_stops_;
-    if (stop_reason_ == "interrupted") {
+    if (stop_reason_ == StopReason::kInterrupted) {
       result.status = TuneStatus::kInterrupted;
       result.message = fmt::format("interrupted after {} evaluations", points_.size());
       result.wall_seconds = Seconds();
@@ -263,11 +194,11 @@ class Search {
                              evaluator_.Agree(Seconds() > problem_.search.wall_time);
     for (const std::vector<double>& x : xs) {
       if (static_cast<int>(points_.size() + live.size()) >= max_evals_) {
-        stop_reason_ = "max_evals";
+        stop_reason_ = StopReason::kMaxEvals;
         break;
       }
       if (out_of_time) {
-        stop_reason_ = "wall_time";
+        stop_reason_ = StopReason::kWallTime;
         break;
       }
       const std::size_t index = points_.size() + live.size();
@@ -466,19 +397,19 @@ class Search {
       opt->add_inequality_mconstraint(&Search::Constraints, &cb, std::vector<double>(m, 0.0));
     }
     double f = 0.0;
-    std::string outcome;
+    OptimizerOutcome outcome = OptimizerOutcome::kFailure;
     try {
-      outcome = NloptResultName(opt->optimize(x, f));
+      outcome = OutcomeOf(opt->optimize(x, f));
     } catch (const nlopt::forced_stop&) {
-      outcome = "forced_stop";
+      outcome = OptimizerOutcome::kForcedStop;
     } catch (const nlopt::roundoff_limited&) {
-      outcome = "roundoff_limited";
+      outcome = OptimizerOutcome::kRoundoffLimited;
     } catch (const std::runtime_error&) {
       // NLopt's generic failure after a forced stop or an internal limit; our own records are
       // the result, so nothing is lost.
-      outcome = "failure";
+      outcome = OptimizerOutcome::kFailure;
     }
-    optimizer_stops_.push_back(stage + ": " + outcome);
+    optimizer_stops_.push_back({stage, outcome});
     if (cb.error) std::rethrow_exception(cb.error);
     if (cb.interrupted) throw Interrupted{};
     if (cb.budget_spent) throw BudgetSpent{};
@@ -491,14 +422,14 @@ class Search {
     std::vector<PointRecord> now = points_;
     const std::vector<double>& from = std::min_element(now.begin(), now.end(), BetterPoint)->x;
     std::vector<double> mean(n);
-    const bool centre = problem_.search.global_from == "centre";
+    const bool centre = problem_.search.global_from == CmaesStart::kCentre;
     for (std::size_t i = 0; i < n; ++i) {
       mean[i] = centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]);
     }
     // sigma_of shortest: the same step in log10 units in every coordinate, sigma times the
     // shortest range.
     std::vector<double> scales;
-    if (problem_.search.global_sigma_of == "shortest") {
+    if (problem_.search.global_sigma_of == SigmaOf::kShortest) {
       double shortest = INFINITY;
       for (std::size_t i = 0; i < n; ++i) shortest = std::min(shortest, upper_[i] - lower_[i]);
       for (std::size_t i = 0; i < n; ++i) scales.push_back(shortest / (upper_[i] - lower_[i]));
@@ -512,7 +443,8 @@ class Search {
       for (std::vector<double>& u : xs) {
         for (std::size_t i = 0; i < n; ++i) u[i] = lower_[i] + u[i] * (upper_[i] - lower_[i]);
       }
-      const std::vector<PointRecord> got = EvaluateBatch(xs, "cmaes");
+      const std::vector<PointRecord> got =
+          EvaluateBatch(xs, std::string(GlobalAlgorithmName(GlobalAlgorithm::kCmaes)));
       if (got.size() < xs.size()) throw BudgetSpent{};
       std::vector<double> fitness;
       for (const PointRecord& p : got) {
@@ -521,31 +453,30 @@ class Search {
       }
       cma.Tell(fitness);
     }
-    optimizer_stops_.push_back("cmaes: maxeval_reached");
+    optimizer_stops_.push_back({std::string(GlobalAlgorithmName(GlobalAlgorithm::kCmaes)),
+                                OptimizerOutcome::kMaxevalReached});
   }
 
   // ISRES handles the constraints itself (stochastic ranking); CRS2-LM and ESCH know bounds
   // only and search the penalised cost.
   void GlobalStage() {
-    if (problem_.search.global_algorithm == "cmaes") {
+    const GlobalAlgorithm algorithm = problem_.search.global_algorithm;
+    if (algorithm == GlobalAlgorithm::kCmaes) {
       CmaesStage();
       return;
     }
     const unsigned n = static_cast<unsigned>(lower_.size());
-    const std::string& algorithm = problem_.search.global_algorithm;
     nlopt::srand(static_cast<unsigned long>(seed_));
-    nlopt::opt opt(algorithm == "isres"     ? nlopt::GN_ISRES
-                   : algorithm == "crs2_lm" ? nlopt::GN_CRS2_LM
-                                            : nlopt::GN_ESCH,
-                   n);
+    nlopt::opt opt(GlobalAlgorithmId(algorithm), n);
     opt.set_maxeval(problem_.search.global_evals);
     if (problem_.search.global_population > 0) {
       opt.set_population(static_cast<unsigned>(problem_.search.global_population));
     }
     const PointRecord* best = BestFeasible();
-    RunOptimizer(&opt, best ? best->x : points_.front().x, algorithm,
-                 algorithm == "isres" ? ConstraintHandling::kNative
-                                      : ConstraintHandling::kPenalty);
+    RunOptimizer(&opt, best ? best->x : points_.front().x,
+                 std::string(GlobalAlgorithmName(algorithm)),
+                 algorithm == GlobalAlgorithm::kIsres ? ConstraintHandling::kNative
+                                                      : ConstraintHandling::kPenalty);
   }
 
   void LocalStages() {
@@ -571,18 +502,17 @@ class Search {
     const unsigned n = static_cast<unsigned>(lower_.size());
     std::vector<double> step(n);
     for (unsigned i = 0; i < n; ++i) step[i] = step_fraction * (upper_[i] - lower_[i]);
-    const std::string& algorithm = problem_.search.local_algorithm;
-    const nlopt::algorithm local_id = algorithm == "cobyla"   ? nlopt::LN_COBYLA
-                                      : algorithm == "bobyqa" ? nlopt::LN_BOBYQA
-                                      : algorithm == "sbplx"  ? nlopt::LN_SBPLX
-                                                              : nlopt::LN_NELDERMEAD;
-    if (problem_.search.local_constraints == "penalty" || algorithm == "cobyla") {
+    const LocalAlgorithm algorithm = problem_.search.local_algorithm;
+    const std::string name(LocalAlgorithmName(algorithm));
+    const nlopt::algorithm local_id = LocalAlgorithmId(algorithm);
+    const bool penalty = problem_.search.local_constraints == LocalConstraints::kPenalty;
+    // COBYLA takes the constraints itself; the others are wrapped in AUGLAG below.
+    if (penalty || algorithm == LocalAlgorithm::kCobyla) {
       nlopt::opt opt(local_id, n);
       opt.set_maxeval(problem_.search.local_evals);
       opt.set_initial_step(step);
       opt.set_xtol_abs(1e-4);
-      const bool penalty = problem_.search.local_constraints == "penalty";
-      RunOptimizer(&opt, x0, penalty ? algorithm + "_penalty" : algorithm,
+      RunOptimizer(&opt, x0, penalty ? name + "_penalty" : name,
                    penalty ? ConstraintHandling::kPenalty : ConstraintHandling::kNative);
       return;
     }
@@ -593,7 +523,7 @@ class Search {
     local.set_maxeval(problem_.search.local_evals);
     opt.set_local_optimizer(local);
     opt.set_maxeval(problem_.search.local_evals);
-    RunOptimizer(&opt, x0, "auglag_" + algorithm, ConstraintHandling::kNative);
+    RunOptimizer(&opt, x0, "auglag_" + name, ConstraintHandling::kNative);
   }
 
   const TuningProblem& problem_;
@@ -616,8 +546,8 @@ class Search {
   long running_simulations_ = 0;  // inside a batch, for the progress line only
   FailureCounts failures_{};
   int replayed_ = 0;
-  std::string stop_reason_ = "max_evals";
-  std::vector<std::string> optimizer_stops_;
+  StopReason stop_reason_ = StopReason::kMaxEvals;
+  std::vector<OptimizerStop> optimizer_stops_;
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "src/core/check.h"
 #include "src/core/input_error.h"
 #include "src/core/time_grid.h"
 #include "src/io/scenario_file.h"
@@ -28,6 +29,19 @@ bool IsGainName(const std::string& name) {
     if (n == name) return true;
   }
   return false;
+}
+
+// The enum whose name (in `names`, enum order) the node holds.
+template <typename Enum, std::size_t N>
+Enum ReadChoice(const YamlNode& node, const std::array<std::string_view, N>& names) {
+  return static_cast<Enum>(node.AsChoiceIndex(names));
+}
+
+template <typename Enum, std::size_t N>
+std::string_view NameIn(const std::array<std::string_view, N>& names, Enum value) {
+  const auto index = static_cast<std::size_t>(value);
+  NINATUNE_CHECK(index < N, "an enum value has a name");
+  return names[index];
 }
 
 ObjectiveTerm ReadTerm(const YamlNode& node) {
@@ -74,13 +88,13 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   if (const auto g = node.Find("global")) {
     g->ExpectKeys(
         {"algorithm", "evals", "population", "sigma", "sigma_of", "resamples", "from"});
-    if (g->Has("from")) s->global_from = g->Get("from").AsChoice({"best", "centre"});
+    if (g->Has("from")) s->global_from = ReadChoice<CmaesStart>(g->Get("from"), kCmaesStartNames);
     if (g->Has("sigma_of")) {
-      s->global_sigma_of = g->Get("sigma_of").AsChoice({"each", "shortest"});
+      s->global_sigma_of = ReadChoice<SigmaOf>(g->Get("sigma_of"), kSigmaOfNames);
     }
     if (g->Has("algorithm")) {
       s->global_algorithm =
-          g->Get("algorithm").AsChoice({"isres", "cmaes", "crs2_lm", "esch", "none"});
+          ReadChoice<GlobalAlgorithm>(g->Get("algorithm"), kGlobalAlgorithmNames);
     }
     if (g->Has("sigma")) {
       s->global_sigma = g->Get("sigma").AsDouble(NumberRule::Positive());
@@ -93,13 +107,13 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   if (const auto l = node.Find("local")) {
     l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step"});
     if (l->Has("algorithm")) {
-      s->local_algorithm = l->Get("algorithm").AsChoice(
-          {"cobyla", "bobyqa", "sbplx", "neldermead", "none"});
+      s->local_algorithm = ReadChoice<LocalAlgorithm>(l->Get("algorithm"), kLocalAlgorithmNames);
     }
     if (l->Has("evals")) s->local_evals = l->Get("evals").AsInt(0);
     if (l->Has("starts")) s->local_starts = l->Get("starts").AsInt(0);
     if (l->Has("constraints")) {
-      s->local_constraints = l->Get("constraints").AsChoice({"native", "penalty"});
+      s->local_constraints =
+          ReadChoice<LocalConstraints>(l->Get("constraints"), kLocalConstraintsNames);
     }
     if (l->Has("restarts")) s->local_restarts = l->Get("restarts").AsInt(0);
     if (l->Has("step")) {
@@ -110,6 +124,26 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
 }
 
 }  // namespace
+
+// Every enum value has its name, in enum order (the last value closes each table).
+static_assert(kGlobalAlgorithmNames.size() == static_cast<std::size_t>(GlobalAlgorithm::kNone) + 1);
+static_assert(kLocalAlgorithmNames.size() == static_cast<std::size_t>(LocalAlgorithm::kNone) + 1);
+static_assert(kLocalConstraintsNames.size() ==
+              static_cast<std::size_t>(LocalConstraints::kPenalty) + 1);
+static_assert(kSigmaOfNames.size() == static_cast<std::size_t>(SigmaOf::kShortest) + 1);
+static_assert(kCmaesStartNames.size() == static_cast<std::size_t>(CmaesStart::kCentre) + 1);
+
+std::string_view GlobalAlgorithmName(GlobalAlgorithm algorithm) {
+  return NameIn(kGlobalAlgorithmNames, algorithm);
+}
+std::string_view LocalAlgorithmName(LocalAlgorithm algorithm) {
+  return NameIn(kLocalAlgorithmNames, algorithm);
+}
+std::string_view LocalConstraintsName(LocalConstraints constraints) {
+  return NameIn(kLocalConstraintsNames, constraints);
+}
+std::string_view SigmaOfName(SigmaOf sigma_of) { return NameIn(kSigmaOfNames, sigma_of); }
+std::string_view CmaesStartName(CmaesStart start) { return NameIn(kCmaesStartNames, start); }
 
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant) {
   return std::visit(
@@ -128,6 +162,182 @@ std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant
 TuningProblem LoadTuningProblem(const std::string& path, const std::string& plant_override) {
   return ParseTuningProblem(io::ReadTextFile(path), path, plant_override);
 }
+
+namespace {
+
+// mode, sample_time and the simulation block (integrator tolerances, per-run budget).
+void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
+  TuningProblem& p = *problem;
+  const std::string mode = t.Get("mode").AsChoice({"continuous", "sampled"});
+  p.mode = mode == "sampled" ? simulation::ControlMode::kSampled
+                             : simulation::ControlMode::kContinuous;
+  p.sample_time = t.FindDouble("sample_time", NumberRule::Positive());
+  if (p.mode == simulation::ControlMode::kSampled && !p.sample_time) {
+    t.Fail("mode 'sampled' needs a sample_time (the deployment period T_c)");
+  }
+  p.simulation.mode = p.mode;
+  if (p.sample_time) p.simulation.sample_time = *p.sample_time;
+  p.simulation.record_trace = true;
+  p.simulation.wall_clock_budget = 60.0;
+  if (const auto s = t.Find("simulation")) {
+    s->ExpectKeys({"rtol", "atol", "budget"});
+    p.simulation.integrator.relative_tolerance =
+        s->GetDoubleOr("rtol", p.simulation.integrator.relative_tolerance, NumberRule::Positive());
+    p.simulation.integrator.absolute_tolerance =
+        s->GetDoubleOr("atol", p.simulation.integrator.absolute_tolerance, NumberRule::Positive());
+    p.simulation.wall_clock_budget = s->GetDoubleOr("budget", 60.0, NumberRule::NonNegative());
+  }
+}
+
+// The free list: gain names, subsystem names of a plant with `joints` joints, bounds.
+void ReadFreeGains(const YamlNode& t, int joints, TuningProblem* problem) {
+  TuningProblem& p = *problem;
+  std::set<std::string> subsystem_names;
+  for (int j = 0; j < joints; ++j) {
+    for (const controllers::SubsystemSide side : controllers::kSubsystemSides) {
+      subsystem_names.insert(controllers::SubsystemName(side, j));
+    }
+  }
+  std::set<std::pair<std::string, std::string>> seen;
+  const std::vector<YamlNode> free = t.Get("free").Elements();
+  if (free.empty()) t.Get("free").Fail("expected at least one free gain, found an empty list");
+  for (const YamlNode& f : free) {
+    f.ExpectKeys({"gain", "subsystems", "bounds"});
+    FreeGain g;
+    g.gain = f.GetString("gain");
+    if (!IsGainName(g.gain)) {
+      f.Get("gain").Fail(fmt::format("unknown gain '{}': expected theta_s, K, A, B or Lambda", g.gain));
+    }
+    const std::vector<YamlNode> subs = f.Get("subsystems").Elements();
+    if (subs.empty()) f.Get("subsystems").Fail("expected at least one subsystem name");
+    for (const YamlNode& s : subs) {
+      const std::string name = s.AsString();
+      if (!subsystem_names.count(name)) {
+        s.Fail(fmt::format("unknown subsystem '{}' for a plant with {} joint(s)", name, joints));
+      }
+      if (!seen.insert({name, g.gain}).second) {
+        s.Fail(fmt::format("gain {} of {} is listed twice", g.gain, name));
+      }
+      g.subsystems.push_back(name);
+    }
+    const std::vector<double> b = f.Get("bounds").AsDoubleList(NumberRule::Positive(), 2);
+    if (!(b[0] < b[1])) {
+      f.Get("bounds").Fail(fmt::format("expected [lower, upper] with lower < upper, found [{}, {}]",
+                                       io::FormatDouble(b[0]), io::FormatDouble(b[1])));
+    }
+    g.lower = b[0];
+    g.upper = b[1];
+    p.free.push_back(g);
+  }
+}
+
+// One member of the scenario set (`s`, an element of `scenarios`) on the nominal plant
+// unless it names its own, with its overrides checked against the (possibly shortened) run.
+TuningScenario ReadScenario(const YamlNode& s, const YamlNode& t, const TuningProblem& p,
+                            int joints) {
+  s.ExpectKeys({"file", "name", "plant", "duration", "load_scale", "stiffness_scale",
+                "link_length_scale", "disturbances", "noise_seed"});
+  TuningScenario ts;
+  const std::string file = io::ReferencedFile(s.Get("file"), "a scenario file");
+  ts.scenario = io::LoadScenarioFile(file);
+  ts.plant = p.plant;
+  if (s.Has("plant")) {
+    const std::string plant_path = io::ReferencedFile(s.Get("plant"), "a plant file");
+    ts.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
+    if (models::NumJoints(ts.plant) != joints) {
+      s.Get("plant").Fail("expected a plant with the same joints as the nominal plant");
+    }
+  }
+  if (const auto d = s.FindDouble("duration", NumberRule::Positive())) {
+    ts.scenario.duration = *d;
+    // A shortened run keeps its metric windows: t_M1, t_M2 at or beyond the new end move to
+    // half the run.
+    if (ts.scenario.steady_state_start >= *d) ts.scenario.steady_state_start = 0.5 * *d;
+    if (ts.scenario.estimation_steady_start >= *d) ts.scenario.estimation_steady_start = 0.5 * *d;
+  }
+  // The scenario's time grid against the (possibly shortened) duration and T_c: a T_c
+  // longer than the run gave objective 0 and `holds: true` from no controller update.
+  const YamlNode& span_node = s.Has("duration") ? s.Get("duration") : s.Get("file");
+  if (const std::string problem =
+          core::PeriodProblem(ts.scenario.output_period, ts.scenario.duration,
+                              core::GridKind::kSamples, "output period");
+      !problem.empty()) {
+    span_node.Fail(problem);
+  }
+  if (p.sample_time) {
+    if (const std::string problem = core::PeriodProblem(*p.sample_time, ts.scenario.duration,
+                                                        core::GridKind::kSteps, "sample time");
+        !problem.empty()) {
+      t.Get("sample_time").Fail(fmt::format("scenario {} ({} s): {}", s.key_path(),
+                                            io::FormatDouble(ts.scenario.duration), problem));
+    }
+  }
+  ts.scenario.perturbation.load_scale =
+      s.GetDoubleOr("load_scale", ts.scenario.perturbation.load_scale, NumberRule::Positive());
+  ts.scenario.perturbation.stiffness_scale = s.GetDoubleOr(
+      "stiffness_scale", ts.scenario.perturbation.stiffness_scale, NumberRule::Positive());
+  ts.scenario.perturbation.link_length_scale = s.GetDoubleOr(
+      "link_length_scale", ts.scenario.perturbation.link_length_scale, NumberRule::Positive());
+  if (const auto dl = s.Find("disturbances")) {
+    for (const YamlNode& d : dl->Elements()) {
+      d.ExpectKeys({"joint", "magnitude", "start", "stop"});
+      simulation::Disturbance dist;
+      dist.joint = d.Get("joint").AsInt(1, joints) - 1;
+      dist.magnitude = d.GetDouble("magnitude");
+      dist.start = d.GetDoubleOr("start", 0.0, NumberRule::NonNegative());
+      if (const auto stop = d.FindDouble("stop")) {
+        if (!(*stop > dist.start)) d.Get("stop").Fail("expected stop > start");
+        dist.stop = *stop;
+      }
+      ts.scenario.disturbances.push_back(dist);
+    }
+  }
+  if (s.Has("noise_seed")) ts.scenario.noise.seed = s.Get("noise_seed").AsUint64();
+  ts.name = s.GetStringOr("name", ts.scenario.name);
+  ts.scenario.name = ts.name;
+  io::CheckScenarioFitsPlant(ts.scenario, ts.plant, file);
+  return ts;
+}
+
+// `covariance_samples`: every base scenario again on each of the N plants drawn from the
+// plant file's covariance (appended after the base set, sample-major).
+void ReadCovarianceSamples(const YamlNode& t, const io::PlantFile& plant_file,
+                           const std::vector<TuningScenario>& base, TuningProblem* problem) {
+  TuningProblem& p = *problem;
+  if (const auto c = t.Find("covariance_samples")) {
+    c->ExpectKeys({"count", "seed"});
+    const int count = c->Get("count").AsInt(0, 1000);
+    const std::uint64_t seed = c->Has("seed") ? c->Get("seed").AsUint64() : 1;
+    if (count > 0) {
+      if (plant_file.covariance.empty()) {
+        c->Fail(fmt::format("covariance samples requested, but the plant file {} has no covariance",
+                            p.plant_path));
+      }
+      const auto plants = SamplePlants(plant_file, count, seed, p.plant_path);
+      for (int k = 0; k < count; ++k) {
+        for (const TuningScenario& b : base) {
+          TuningScenario ts = b;
+          ts.plant = plants[k];
+          ts.covariance_sample = k + 1;
+          ts.name = fmt::format("{}_cov{}", b.name, k + 1);
+          ts.scenario.name = ts.name;
+          p.scenarios.push_back(std::move(ts));
+        }
+      }
+    }
+  }
+}
+
+void ReadTheorem2(const YamlNode& t, TuningProblem* p) {
+  if (const auto th = t.Find("theorem2")) {
+    th->ExpectKeys({"margin", "window", "safety_factor"});
+    p->theorem2_margin = th->GetDoubleOr("margin", 0.1, NumberRule::NonNegative());
+    p->theorem2.window = th->GetDoubleOr("window", 0.1, NumberRule::Positive());
+    p->theorem2.safety_factor = th->GetDoubleOr("safety_factor", 1.0, NumberRule::Positive());
+  }
+}
+
+}  // namespace
 
 TuningProblem ParseTuningProblem(const std::string& text, const std::string& source_name,
                                  const std::string& plant_override) {
@@ -165,164 +375,19 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
     p.start_gains.controller.inverse_map = PlantInverseMap(p.plant);
   }
 
-  const std::string mode = t.Get("mode").AsChoice({"continuous", "sampled"});
-  p.mode = mode == "sampled" ? simulation::ControlMode::kSampled
-                             : simulation::ControlMode::kContinuous;
-  p.sample_time = t.FindDouble("sample_time", NumberRule::Positive());
-  if (p.mode == simulation::ControlMode::kSampled && !p.sample_time) {
-    t.Fail("mode 'sampled' needs a sample_time (the deployment period T_c)");
-  }
-  p.simulation.mode = p.mode;
-  if (p.sample_time) p.simulation.sample_time = *p.sample_time;
-  p.simulation.record_trace = true;
-  p.simulation.wall_clock_budget = 60.0;
-  if (const auto s = t.Find("simulation")) {
-    s->ExpectKeys({"rtol", "atol", "budget"});
-    p.simulation.integrator.relative_tolerance =
-        s->GetDoubleOr("rtol", p.simulation.integrator.relative_tolerance, NumberRule::Positive());
-    p.simulation.integrator.absolute_tolerance =
-        s->GetDoubleOr("atol", p.simulation.integrator.absolute_tolerance, NumberRule::Positive());
-    p.simulation.wall_clock_budget = s->GetDoubleOr("budget", 60.0, NumberRule::NonNegative());
-  }
-
-  // Free gains.
-  std::set<std::string> subsystem_names;
-  for (int j = 0; j < joints; ++j) {
-    subsystem_names.insert(controllers::SubsystemName(false, j));
-    subsystem_names.insert(controllers::SubsystemName(true, j));
-  }
-  std::set<std::pair<std::string, std::string>> seen;
-  const std::vector<YamlNode> free = t.Get("free").Elements();
-  if (free.empty()) t.Get("free").Fail("expected at least one free gain, found an empty list");
-  for (const YamlNode& f : free) {
-    f.ExpectKeys({"gain", "subsystems", "bounds"});
-    FreeGain g;
-    g.gain = f.GetString("gain");
-    if (!IsGainName(g.gain)) {
-      f.Get("gain").Fail(fmt::format("unknown gain '{}': expected theta_s, K, A, B or Lambda", g.gain));
-    }
-    const std::vector<YamlNode> subs = f.Get("subsystems").Elements();
-    if (subs.empty()) f.Get("subsystems").Fail("expected at least one subsystem name");
-    for (const YamlNode& s : subs) {
-      const std::string name = s.AsString();
-      if (!subsystem_names.count(name)) {
-        s.Fail(fmt::format("unknown subsystem '{}' for a plant with {} joint(s)", name, joints));
-      }
-      if (!seen.insert({name, g.gain}).second) {
-        s.Fail(fmt::format("gain {} of {} is listed twice", g.gain, name));
-      }
-      g.subsystems.push_back(name);
-    }
-    const std::vector<double> b = f.Get("bounds").AsDoubleList(NumberRule::Positive(), 2);
-    if (!(b[0] < b[1])) {
-      f.Get("bounds").Fail(fmt::format("expected [lower, upper] with lower < upper, found [{}, {}]",
-                                       io::FormatDouble(b[0]), io::FormatDouble(b[1])));
-    }
-    g.lower = b[0];
-    g.upper = b[1];
-    p.free.push_back(g);
-  }
+  ReadModeAndSimulation(t, &p);
+  ReadFreeGains(t, joints, &p);
 
   // Scenario set.
   std::vector<TuningScenario> base;
   const YamlNode scenarios = t.Get("scenarios");
   const std::vector<YamlNode> list = scenarios.Elements();
   if (list.empty()) scenarios.Fail("expected at least one scenario, found an empty list");
-  for (const YamlNode& s : list) {
-    s.ExpectKeys({"file", "name", "plant", "duration", "load_scale", "stiffness_scale",
-                  "link_length_scale", "disturbances", "noise_seed"});
-    TuningScenario ts;
-    const std::string file = io::ReferencedFile(s.Get("file"), "a scenario file");
-    ts.scenario = io::LoadScenarioFile(file);
-    ts.plant = p.plant;
-    if (s.Has("plant")) {
-      const std::string plant_path = io::ReferencedFile(s.Get("plant"), "a plant file");
-      ts.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
-      if (models::NumJoints(ts.plant) != joints) {
-        s.Get("plant").Fail("expected a plant with the same joints as the nominal plant");
-      }
-    }
-    if (const auto d = s.FindDouble("duration", NumberRule::Positive())) {
-      ts.scenario.duration = *d;
-      // A shortened run keeps its metric windows: t_M1, t_M2 at or beyond the new end move to
-      // half the run.
-      if (ts.scenario.steady_state_start >= *d) ts.scenario.steady_state_start = 0.5 * *d;
-      if (ts.scenario.estimation_steady_start >= *d) ts.scenario.estimation_steady_start = 0.5 * *d;
-    }
-    // The scenario's time grid against the (possibly shortened) duration and T_c: a T_c
-    // longer than the run gave objective 0 and `holds: true` from no controller update.
-    const YamlNode& span_node = s.Has("duration") ? s.Get("duration") : s.Get("file");
-    if (const std::string problem =
-            core::PeriodProblem(ts.scenario.output_period, ts.scenario.duration,
-                                core::GridKind::kSamples, "output period");
-        !problem.empty()) {
-      span_node.Fail(problem);
-    }
-    if (p.sample_time) {
-      if (const std::string problem = core::PeriodProblem(*p.sample_time, ts.scenario.duration,
-                                                          core::GridKind::kSteps, "sample time");
-          !problem.empty()) {
-        t.Get("sample_time").Fail(fmt::format("scenario {} ({} s): {}", s.key_path(),
-                                              io::FormatDouble(ts.scenario.duration), problem));
-      }
-    }
-    ts.scenario.perturbation.load_scale =
-        s.GetDoubleOr("load_scale", ts.scenario.perturbation.load_scale, NumberRule::Positive());
-    ts.scenario.perturbation.stiffness_scale = s.GetDoubleOr(
-        "stiffness_scale", ts.scenario.perturbation.stiffness_scale, NumberRule::Positive());
-    ts.scenario.perturbation.link_length_scale = s.GetDoubleOr(
-        "link_length_scale", ts.scenario.perturbation.link_length_scale, NumberRule::Positive());
-    if (const auto dl = s.Find("disturbances")) {
-      for (const YamlNode& d : dl->Elements()) {
-        d.ExpectKeys({"joint", "magnitude", "start", "stop"});
-        simulation::Disturbance dist;
-        dist.joint = d.Get("joint").AsInt(1, joints) - 1;
-        dist.magnitude = d.GetDouble("magnitude");
-        dist.start = d.GetDoubleOr("start", 0.0, NumberRule::NonNegative());
-        if (const auto stop = d.FindDouble("stop")) {
-          if (!(*stop > dist.start)) d.Get("stop").Fail("expected stop > start");
-          dist.stop = *stop;
-        }
-        ts.scenario.disturbances.push_back(dist);
-      }
-    }
-    if (s.Has("noise_seed")) ts.scenario.noise.seed = s.Get("noise_seed").AsUint64();
-    ts.name = s.GetStringOr("name", ts.scenario.name);
-    ts.scenario.name = ts.name;
-    io::CheckScenarioFitsPlant(ts.scenario, ts.plant, file);
-    base.push_back(std::move(ts));
-  }
+  for (const YamlNode& s : list) base.push_back(ReadScenario(s, t, p, joints));
   p.scenarios = base;
-  if (const auto c = t.Find("covariance_samples")) {
-    c->ExpectKeys({"count", "seed"});
-    const int count = c->Get("count").AsInt(0, 1000);
-    const std::uint64_t seed = c->Has("seed") ? c->Get("seed").AsUint64() : 1;
-    if (count > 0) {
-      if (plant_file.covariance.empty()) {
-        c->Fail(fmt::format("covariance samples requested, but the plant file {} has no covariance",
-                            p.plant_path));
-      }
-      const auto plants = SamplePlants(plant_file, count, seed, p.plant_path);
-      for (int k = 0; k < count; ++k) {
-        for (const TuningScenario& b : base) {
-          TuningScenario ts = b;
-          ts.plant = plants[k];
-          ts.covariance_sample = k + 1;
-          ts.name = fmt::format("{}_cov{}", b.name, k + 1);
-          ts.scenario.name = ts.name;
-          p.scenarios.push_back(std::move(ts));
-        }
-      }
-    }
-  }
-
+  ReadCovarianceSamples(t, plant_file, base, &p);
   ReadObjective(t.Get("objective"), &p.objective);
-  if (const auto th = t.Find("theorem2")) {
-    th->ExpectKeys({"margin", "window", "safety_factor"});
-    p.theorem2_margin = th->GetDoubleOr("margin", 0.1, NumberRule::NonNegative());
-    p.theorem2.window = th->GetDoubleOr("window", 0.1, NumberRule::Positive());
-    p.theorem2.safety_factor = th->GetDoubleOr("safety_factor", 1.0, NumberRule::Positive());
-  }
+  ReadTheorem2(t, &p);
   if (const auto s = t.Find("search")) ReadSearch(*s, &p.search);
   return p;
 }
@@ -330,8 +395,12 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
 controllers::NinaGains<double>* FindGains(controllers::ControllerConfig* config,
                                           const std::string& name) {
   for (int j = 0; j < config->num_joints(); ++j) {
-    if (controllers::SubsystemName(false, j) == name) return &config->load[j].gains;
-    if (controllers::SubsystemName(true, j) == name) return &config->motor[j].gains;
+    if (controllers::SubsystemName(controllers::SubsystemSide::kLoad, j) == name) {
+      return &config->load[j].gains;
+    }
+    if (controllers::SubsystemName(controllers::SubsystemSide::kMotor, j) == name) {
+      return &config->motor[j].gains;
+    }
   }
   return nullptr;
 }
