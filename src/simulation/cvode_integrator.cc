@@ -49,6 +49,307 @@ std::string FlagName(long flag) {
   return result;
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// Compiled kernels (IntegratorOptions::cvode_kernels == kCompiled).
+//
+// Debian 12's libsundials_cvode 6.4.1 is built without optimisation (its functions keep every
+// local on the stack), so on an 18-state loop the serial N_Vector operations, the dense
+// matrix operations and the dense LU spent more instructions than the right-hand side: for
+// the Section 6 run 170M of the 322M instructions of the simulation (callgrind; dense solve
+// 9.2k instructions for an 18x18 system, one linear sum of 18 doubles 450). The functions
+// below replace those entries of the ops tables. Each performs the same floating-point
+// operations in the same order as the serial/dense implementation it replaces, including
+// its special cases (a linear sum with a coefficient of 1 or -1 is an add or a subtract,
+// N_VScale by 1 is a copy, ...) and the fall-backs CVODE uses when fused operations are
+// absent, so results are bit-identical (CvodeIntegratorTest.CompiledKernelsGiveTheSameBits).
+// Nothing is vectorised across a sum: every reduction adds in index order.
+
+sunindextype Length(N_Vector v) { return NV_LENGTH_S(v); }
+double* Data(N_Vector v) { return NV_DATA_S(v); }
+
+// y <- a x + y, with a = 1 and a = -1 as an add and a subtract.
+void Axpy(double a, const double* x, double* y, sunindextype n) {
+  if (a == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) y[i] += x[i];
+  } else if (a == -1.0) {
+    for (sunindextype i = 0; i < n; ++i) y[i] -= x[i];
+  } else {
+    for (sunindextype i = 0; i < n; ++i) y[i] += a * x[i];
+  }
+}
+
+void LinearSum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
+  const sunindextype n = Length(x);
+  const double* xd = Data(x);
+  const double* yd = Data(y);
+  double* zd = Data(z);
+  if (b == 1.0 && z == y) return Axpy(a, xd, Data(y), n);
+  if (a == 1.0 && z == x) return Axpy(b, yd, Data(x), n);
+  if (a == 1.0 && b == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
+    return;
+  }
+  if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
+    const double* plus = a == 1.0 ? xd : yd;
+    const double* minus = a == 1.0 ? yd : xd;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = plus[i] - minus[i];
+    return;
+  }
+  if (a == 1.0 || b == 1.0) {  // z = c v + w, w the vector with coefficient 1
+    const double c = a == 1.0 ? b : a;
+    const double* v = a == 1.0 ? yd : xd;
+    const double* w = a == 1.0 ? xd : yd;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = (c * v[i]) + w[i];
+    return;
+  }
+  if (a == -1.0 || b == -1.0) {  // z = c v - w, w the vector with coefficient -1
+    const double c = a == -1.0 ? b : a;
+    const double* v = a == -1.0 ? yd : xd;
+    const double* w = a == -1.0 ? xd : yd;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = (c * v[i]) - w[i];
+    return;
+  }
+  if (a == b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+    return;
+  }
+  if (a == -b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+    return;
+  }
+  for (sunindextype i = 0; i < n; ++i) zd[i] = (a * xd[i]) + (b * yd[i]);
+}
+
+void Scale(double c, N_Vector x, N_Vector z) {
+  const sunindextype n = Length(x);
+  const double* xd = Data(x);
+  double* zd = Data(z);
+  if (z == x) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] *= c;
+  } else if (c == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i];
+  } else if (c == -1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = -xd[i];
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
+  }
+}
+
+void Const(double c, N_Vector z) { std::fill(Data(z), Data(z) + Length(z), c); }
+
+void Prod(N_Vector x, N_Vector y, N_Vector z) {
+  const double *xd = Data(x), *yd = Data(y);
+  double* zd = Data(z);
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) zd[i] = xd[i] * yd[i];
+}
+
+void Div(N_Vector x, N_Vector y, N_Vector z) {
+  const double *xd = Data(x), *yd = Data(y);
+  double* zd = Data(z);
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) zd[i] = xd[i] / yd[i];
+}
+
+void Abs(N_Vector x, N_Vector z) {
+  const double* xd = Data(x);
+  double* zd = Data(z);
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) zd[i] = std::abs(xd[i]);
+}
+
+void Inv(N_Vector x, N_Vector z) {
+  const double* xd = Data(x);
+  double* zd = Data(z);
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) zd[i] = 1.0 / xd[i];
+}
+
+void AddConst(N_Vector x, double b, N_Vector z) {
+  const double* xd = Data(x);
+  double* zd = Data(z);
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) zd[i] = xd[i] + b;
+}
+
+double MaxNorm(N_Vector x) {
+  const double* xd = Data(x);
+  double max = 0.0;
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+    if (std::abs(xd[i]) > max) max = std::abs(xd[i]);
+  }
+  return max;
+}
+
+double WeightedSquareSum(N_Vector x, N_Vector w) {
+  const double *xd = Data(x), *wd = Data(w);
+  double sum = 0.0;
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+    const double product = xd[i] * wd[i];
+    sum += product * product;
+  }
+  return sum;
+}
+
+double WrmsNorm(N_Vector x, N_Vector w) {
+  const double mean = WeightedSquareSum(x, w) / static_cast<double>(Length(x));
+  return mean <= 0.0 ? 0.0 : std::sqrt(mean);
+}
+
+double Min(N_Vector x) {
+  const double* xd = Data(x);
+  double min = xd[0];
+  for (sunindextype i = 1, n = Length(x); i < n; ++i) {
+    if (xd[i] < min) min = xd[i];
+  }
+  return min;
+}
+
+void Compare(double c, N_Vector x, N_Vector z) {
+  const double* xd = Data(x);
+  double* zd = Data(z);
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
+}
+
+sunbooleantype InvTest(N_Vector x, N_Vector z) {
+  const double* xd = Data(x);
+  double* zd = Data(z);
+  sunbooleantype no_zero = SUNTRUE;
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+    if (xd[i] == 0.0) {
+      no_zero = SUNFALSE;
+    } else {
+      zd[i] = 1.0 / xd[i];
+    }
+  }
+  return no_zero;
+}
+
+// Vectors cloned from this one (N_VClone copies the ops table) inherit these.
+void UseCompiledKernels(N_Vector v) {
+  N_Vector_Ops ops = v->ops;
+  ops->nvlinearsum = &LinearSum;
+  ops->nvscale = &Scale;
+  ops->nvconst = &Const;
+  ops->nvprod = &Prod;
+  ops->nvdiv = &Div;
+  ops->nvabs = &Abs;
+  ops->nvinv = &Inv;
+  ops->nvaddconst = &AddConst;
+  ops->nvmaxnorm = &MaxNorm;
+  ops->nvmaxnormlocal = &MaxNorm;
+  ops->nvwrmsnorm = &WrmsNorm;
+  ops->nvwsqrsumlocal = &WeightedSquareSum;
+  ops->nvmin = &Min;
+  ops->nvminlocal = &Min;
+  ops->nvcompare = &Compare;
+  ops->nvinvtest = &InvTest;
+  ops->nvinvtestlocal = &InvTest;
+}
+
+int MatrixZero(SUNMatrix a) {
+  std::fill(SM_DATA_D(a), SM_DATA_D(a) + SM_LDATA_D(a), 0.0);
+  return SUNMAT_SUCCESS;
+}
+
+int MatrixCopy(SUNMatrix from, SUNMatrix to) {
+  if (SM_ROWS_D(from) != SM_ROWS_D(to) || SM_COLUMNS_D(from) != SM_COLUMNS_D(to)) return 1;
+  std::copy(SM_DATA_D(from), SM_DATA_D(from) + SM_LDATA_D(from), SM_DATA_D(to));
+  return SUNMAT_SUCCESS;
+}
+
+// A <- c A + I (the diagonal scaled, then 1 added: two roundings, as the library does).
+int MatrixScaleAddIdentity(double c, SUNMatrix a) {
+  const sunindextype rows = SM_ROWS_D(a);
+  for (sunindextype j = 0; j < SM_COLUMNS_D(a); ++j) {
+    double* column = SM_COLUMN_D(a, j);
+    for (sunindextype i = 0; i < rows; ++i) column[i] *= c;
+    if (j < rows) column[j] += 1.0;
+  }
+  return SUNMAT_SUCCESS;
+}
+
+void UseCompiledKernels(SUNMatrix a);
+
+// CVODE clones the system matrix to keep the Jacobian; the clone gets the same kernels.
+SUNMatrix MatrixClone(SUNMatrix a) {
+  SUNMatrix b = SUNMatClone_Dense(a);
+  if (b != nullptr) UseCompiledKernels(b);
+  return b;
+}
+
+void UseCompiledKernels(SUNMatrix a) {
+  a->ops->zero = &MatrixZero;
+  a->ops->copy = &MatrixCopy;
+  a->ops->scaleaddi = &MatrixScaleAddIdentity;
+  a->ops->clone = &MatrixClone;
+}
+
+// LU factorisation with partial (row) pivoting in place, column-major columns `a`: the
+// pivot is the first largest |a(i,k)|, rows are swapped across all columns, the column
+// below the pivot is scaled by 1/pivot and each later column j updated by
+// a(i,j) -= a(k,j) a(i,k) unless a(k,j) is 0. Returns 0, or k+1 at a zero pivot in step k.
+sunindextype FactorLu(double** a, sunindextype m, sunindextype n, sunindextype* pivots) {
+  for (sunindextype k = 0; k < n; ++k) {
+    double* column_k = a[k];
+    sunindextype pivot = k;
+    for (sunindextype i = k + 1; i < m; ++i) {
+      if (std::abs(column_k[i]) > std::abs(column_k[pivot])) pivot = i;
+    }
+    pivots[k] = pivot;
+    if (column_k[pivot] == 0.0) return k + 1;
+    if (pivot != k) {
+      for (sunindextype j = 0; j < n; ++j) std::swap(a[j][pivot], a[j][k]);
+    }
+    const double inverse = 1.0 / column_k[k];
+    for (sunindextype i = k + 1; i < m; ++i) column_k[i] *= inverse;
+    for (sunindextype j = k + 1; j < n; ++j) {
+      double* column_j = a[j];
+      const double a_kj = column_j[k];
+      if (a_kj == 0.0) continue;
+      for (sunindextype i = k + 1; i < m; ++i) column_j[i] -= a_kj * column_k[i];
+    }
+  }
+  return 0;
+}
+
+// Solves with the factors of FactorLu: the pivots applied to b in order, then L y = b
+// (unit diagonal) forwards and U x = y backwards, each column's update after its division.
+void SolveLu(double** a, sunindextype n, const sunindextype* pivots, double* b) {
+  for (sunindextype k = 0; k < n; ++k) {
+    if (pivots[k] != k) std::swap(b[k], b[pivots[k]]);
+  }
+  for (sunindextype k = 0; k + 1 < n; ++k) {
+    const double* column_k = a[k];
+    for (sunindextype i = k + 1; i < n; ++i) b[i] -= column_k[i] * b[k];
+  }
+  for (sunindextype k = n - 1; k > 0; --k) {
+    const double* column_k = a[k];
+    b[k] /= column_k[k];
+    for (sunindextype i = 0; i < k; ++i) b[i] -= column_k[i] * b[k];
+  }
+  b[0] /= a[0][0];
+}
+
+SUNLinearSolverContent_Dense DenseContent(SUNLinearSolver s) {
+  return static_cast<SUNLinearSolverContent_Dense>(s->content);
+}
+
+int LinearSetup(SUNLinearSolver s, SUNMatrix a) {
+  SUNLinearSolverContent_Dense content = DenseContent(s);
+  content->last_flag = FactorLu(SM_COLS_D(a), SM_ROWS_D(a), SM_COLUMNS_D(a), content->pivots);
+  return content->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+}
+
+int LinearSolve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, double /*tol*/) {
+  SUNLinearSolverContent_Dense content = DenseContent(s);
+  N_VScale(1.0, b, x);
+  SolveLu(SM_COLS_D(a), SM_COLUMNS_D(a), content->pivots, Data(x));
+  content->last_flag = SUNLS_SUCCESS;
+  return SUNLS_SUCCESS;
+}
+
+void UseCompiledKernels(SUNLinearSolver s) {
+  s->ops->setup = &LinearSetup;
+  s->ops->solve = &LinearSolve;
+}
+
 }  // namespace
 
 struct CvodeIntegrator::Impl {
@@ -168,6 +469,9 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem* system, const IntegratorOptions& opt
   s.state.reset(N_VNew_Serial(n, s.context.get()));
   NINATUNE_CHECK(s.state != nullptr, "N_VNew_Serial failed");
   std::copy(x0, x0 + n, N_VGetArrayPointer(s.state.get()));
+  const bool compiled = options.cvode_kernels == CvodeKernels::kCompiled;
+  // Before CVodeInit: CVODE clones its work vectors from this one.
+  if (compiled) UseCompiledKernels(s.state.get());
   s.memory.reset(CVodeCreate(CV_BDF, s.context.get()));
   NINATUNE_CHECK(s.memory != nullptr, "CVodeCreate failed");
   void* mem = s.memory.get();
@@ -176,8 +480,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem* system, const IntegratorOptions& opt
   s.Check(CVodeSetUserData(mem, &s), "CVodeSetUserData");
   std::vector<double> scales(n, 1.0);
   if (system->AbsoluteToleranceScales(scales.data())) {
-    VectorPtr tolerances(N_VNew_Serial(n, s.context.get()));
-    NINATUNE_CHECK(tolerances != nullptr, "N_VNew_Serial failed");
+    VectorPtr tolerances(N_VClone(s.state.get()));
+    NINATUNE_CHECK(tolerances != nullptr, "N_VClone failed");
     double* a = N_VGetArrayPointer(tolerances.get());
     for (sunindextype i = 0; i < n; ++i) a[i] = options.absolute_tolerance * scales[i];
     // CVODE keeps its own copy of the vector (and keeps it over CVodeReInit).
@@ -200,6 +504,10 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem* system, const IntegratorOptions& opt
   s.matrix.reset(SUNDenseMatrix(n, n, s.context.get()));
   s.solver.reset(SUNLinSol_Dense(s.state.get(), s.matrix.get(), s.context.get()));
   NINATUNE_CHECK(s.matrix != nullptr && s.solver != nullptr, "dense linear solver setup failed");
+  if (compiled) {
+    UseCompiledKernels(s.matrix.get());
+    UseCompiledKernels(s.solver.get());
+  }
   s.Check(CVodeSetLinearSolver(mem, s.solver.get(), s.matrix.get()), "CVodeSetLinearSolver");
   if (options.analytic_jacobian && system->HasJacobian()) {
     s.Check(CVodeSetJacFn(mem, &Impl::Jac), "CVodeSetJacFn");
@@ -218,7 +526,9 @@ IntegratorStatus CvodeIntegrator::AdvanceTo(double t_out, double t_stop, double*
   void* mem = s.memory.get();
   s.Check(CVodeSetStopTime(mem, std::max(t_stop, t_out)), "CVodeSetStopTime");
   // options.max_steps bounds the whole run; CVODE's own limit is per call.
-  const long remaining = s.options.max_steps - counters().steps;
+  long steps_since_restart = 0;
+  CVodeGetNumSteps(mem, &steps_since_restart);
+  const long remaining = s.options.max_steps - s.accumulated.steps - steps_since_restart;
   if (remaining <= 0) {
     s.message = fmt::format("more than {} integrator steps", s.options.max_steps);
     return IntegratorStatus::kTooMuchWork;

@@ -24,6 +24,14 @@ enum class IntegratorKind { kCvode, kRk4 };
 // The tolerances below apply to either.
 enum class SampledPlantIntegrator { kAuto, kCvode };
 
+// Where CVODE's serial vector, dense-matrix and dense-LU operations run:
+//   kCompiled  the adapter's own copies (cvode_integrator.cc), compiled with ninatune: the
+//              same floating-point operations in the same order, so the same bits, at about
+//              a third of the instructions of the Section 6 run (Debian 12's libsundials is
+//              built without optimisation; reports/simulation_benchmark).
+//   kLibrary   the library's own, as shipped (for checking the above).
+enum class CvodeKernels { kCompiled, kLibrary };
+
 struct IntegratorOptions {
   IntegratorKind kind = IntegratorKind::kCvode;
   double relative_tolerance = 1e-6;
@@ -66,6 +74,7 @@ struct IntegratorOptions {
   // CVODE: keep a StepRecord of every accepted step (Integrator::TakeStepLog; the steps are
   // the same as without it). For diagnosis: memory grows with the steps.
   bool record_steps = false;
+  CvodeKernels cvode_kernels = CvodeKernels::kCompiled;
   double rk4_step = 2e-6;          // s
   SampledPlantIntegrator sampled_plant = SampledPlantIntegrator::kAuto;
 };
