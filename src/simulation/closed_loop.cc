@@ -31,15 +31,17 @@ controllers::LoadReference<T> Promote(const controllers::LoadReference<double>& 
 }
 
 // The full continuous-mode right-hand side for a model and scalar type.
+// `terms` (may be null) receives the plant's terms at x under the controller's torque.
 template <typename Model, typename T>
 void LoopDerivative(const Model& model, const controllers::CascadeController& controller,
                     const controllers::LoadReference<T>& reference,
                     const JointVector<T>& disturbance, const T* x, T* x_dot,
-                    controllers::CascadeOutputs<T>* outputs) {
+                    controllers::CascadeOutputs<T>* outputs,
+                    models::FlexibleJointTerms<T>* terms = nullptr) {
   const int n = model.num_joints();
   const FlexibleJointState<T> s = FlexibleJointState<T>::FromArray(n, x);
   controller.Evaluate(reference, s, x + 4 * n, outputs, x_dot + 4 * n);
-  models::FlexibleJointDerivative(model, x, outputs->motor.torque, disturbance, x_dot);
+  models::FlexibleJointDerivative(model, x, outputs->motor.torque, disturbance, x_dot, terms);
 }
 
 template <typename F>
@@ -187,9 +189,16 @@ void ClosedLoop::PlantDerivative(double input_time, const double* plant_x,
 Observation ClosedLoop::ObserveContinuous(double t, const double* x) const {
   const int n = num_joints_;
   const int size = state_size();
-  // Pass 1 (double): state derivative and outputs.
+  // Pass 1 (double): state derivative, outputs and the plant's terms, as Derivative computes
+  // them (what the trace records is what the integrator saw).
   std::array<double, kMaxClosedLoopStates> x_dot{};
-  Derivative(t, x, x_dot.data());
+  const controllers::LoadReference<double> reference_now = ReferenceAt(t);
+  const JointVector<double> disturbance = DisturbanceAt(t);
+  controllers::CascadeOutputs<double> out;
+  models::FlexibleJointTerms<double> terms;
+  VisitPlant(plant_, [&](const auto& model) {
+    LoopDerivative(model, controller_, reference_now, disturbance, x, x_dot.data(), &out, &terms);
+  });
   // Pass 2 (dual along x_dot): tau_alpha_dot for beta_r_ddot.
   std::array<TimeDual, kMaxClosedLoopStates> xs{};
   for (int i = 0; i < size; ++i) {
@@ -213,10 +222,6 @@ Observation ClosedLoop::ObserveContinuous(double t, const double* x) const {
   controllers::CascadeOutputs<TimeDual> dual;
   controller_.Evaluate(reference, s, xs.data() + plant_state_size(), &dual,
                        static_cast<TimeDual*>(nullptr));
-  // Double outputs (the values of the dual pass are the double values).
-  controllers::CascadeOutputs<double> out;
-  controller_.Evaluate(ReferenceAt(t), FlexibleJointState<double>::FromArray(n, x),
-                       x + plant_state_size(), &out, static_cast<double*>(nullptr));
   JointVector<double> beta_r_ddot(n);
   for (int j = 0; j < n; ++j) {
     const controllers::InverseMap& map = controller_.config().inverse_map[j];
@@ -226,7 +231,7 @@ Observation ClosedLoop::ObserveContinuous(double t, const double* x) const {
     const double input_dot = (tau_alpha_dot + map.k_s * x[2 * n + j]) / map.k_d + x_dot[2 * n + j];
     beta_r_ddot[j] = -map.k_s / map.k_d * out.beta_r_dot[j] + input_dot;
   }
-  return Observe(t, x, out, beta_r_ddot);
+  return Observe(x, out, beta_r_ddot, reference_now, disturbance, terms);
 }
 
 Observation ClosedLoop::ObserveSampled(double t, const double* plant_x,
@@ -236,17 +241,19 @@ Observation ClosedLoop::ObserveSampled(double t, const double* plant_x,
     const controllers::InverseMap& map = controller_.config().inverse_map[j];
     beta_r_ddot[j] = -map.k_s / map.k_d * outputs.beta_r_dot[j];
   }
-  return Observe(t, plant_x, outputs, beta_r_ddot);
-}
-
-Observation ClosedLoop::Observe(double t, const double* plant_x,
-                                const controllers::CascadeOutputs<double>& out,
-                                const JointVector<double>& beta_r_ddot) const {
-  const int n = num_joints_;
-  const controllers::LoadReference<double> reference = ReferenceAt(t);
   models::FlexibleJointTerms<double> terms;
   std::array<double, 4 * models::kMaxJoints> plant_dot{};
-  PlantDerivative(t, plant_x, out.motor.torque, plant_dot.data(), &terms);
+  PlantDerivative(t, plant_x, outputs.motor.torque, plant_dot.data(), &terms);
+  return Observe(plant_x, outputs, beta_r_ddot, ReferenceAt(t), DisturbanceAt(t), terms);
+}
+
+Observation ClosedLoop::Observe(const double* plant_x,
+                                const controllers::CascadeOutputs<double>& out,
+                                const JointVector<double>& beta_r_ddot,
+                                const controllers::LoadReference<double>& reference,
+                                const JointVector<double>& disturbance,
+                                const models::FlexibleJointTerms<double>& terms) const {
+  const int n = num_joints_;
   const FlexibleJointState<double> s = FlexibleJointState<double>::FromArray(n, plant_x);
   // Load side, as vectors over the joints (M couples them).
   JointVector<double> xi_load(n), xi_dot_load(n);
@@ -263,7 +270,6 @@ Observation ClosedLoop::Observe(double t, const double* plant_x,
   Observation obs;
   obs.subsystems.resize(2 * n);
   obs.elastic_torque.assign(terms.elastic_torque.data(), terms.elastic_torque.data() + n);
-  const JointVector<double> disturbance = DisturbanceAt(t);
   obs.disturbance.assign(disturbance.data(), disturbance.data() + n);
   for (int j = 0; j < n; ++j) {
     SubsystemObservation& load = obs.subsystems[2 * j];

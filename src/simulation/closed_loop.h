@@ -92,8 +92,13 @@ class ClosedLoop {
                              const controllers::CascadeOutputs<double>& outputs) const;
 
  private:
-  Observation Observe(double t, const double* plant_x, const controllers::CascadeOutputs<double>& out,
-                      const models::JointVector<double>& beta_r_ddot) const;
+  // The record from the controller's outputs, the reference and disturbance at t and
+  // the plant's terms under the outputs' motor torque.
+  Observation Observe(const double* plant_x, const controllers::CascadeOutputs<double>& out,
+                      const models::JointVector<double>& beta_r_ddot,
+                      const controllers::LoadReference<double>& reference,
+                      const models::JointVector<double>& disturbance,
+                      const models::FlexibleJointTerms<double>& terms) const;
 
   models::FlexiblePlant plant_;
   controllers::CascadeController controller_;

@@ -155,6 +155,21 @@ class TraceRecorder {
     trace_.disturbance.resize(num_joints);
   }
 
+  // Room for `records` records, so that recording never moves the series.
+  void Reserve(std::size_t records) {
+    if (!enabled_) return;
+    trace_.time.reserve(records);
+    for (SubsystemTrace& s : trace_.subsystems) {
+      for (std::vector<double>* v : {&s.ref, &s.ref_dot, &s.ref_ddot, &s.q, &s.q_dot, &s.e, &s.xi, &s.tau,
+                                     &s.F, &s.F_hat, &s.W_hat, &s.Fs_hat}) {
+        v->reserve(records);
+      }
+      s.saturated.reserve(records);
+    }
+    for (std::vector<double>& v : trace_.elastic_torque) v.reserve(records);
+    for (std::vector<double>& v : trace_.disturbance) v.reserve(records);
+  }
+
   void Record(double t, const Observation& obs) {
     if (!enabled_) return;
     trace_.time.push_back(t);
@@ -240,10 +255,10 @@ bool OverBudget(const Stopwatch& clock, const SimulationOptions& options, Simula
   return false;
 }
 
-bool OverStepLimit(const Integrator& integrator, const SimulationOptions& options,
-                   SimulationResult* result) {
+// `result->counters` are the integrator's, as of the last output.
+bool OverStepLimit(const SimulationOptions& options, SimulationResult* result) {
   if (options.integrator.kind == IntegratorKind::kCvode &&
-      integrator.counters().steps > options.integrator.max_steps) {
+      result->counters.steps > options.integrator.max_steps) {
     result->status = SimulationStatus::kSolverFailed;
     result->message = fmt::format("more than {} integrator steps", options.integrator.max_steps);
     return true;
@@ -295,6 +310,7 @@ void IntegrateContinuous(const ClosedLoop& loop, const SimulationOptions& option
   if (!Accept(0.0, obs, options, result)) return;
   recorder->Record(0.0, obs);
   const long outputs = std::lround(std::ceil(scenario.duration / scenario.output_period - 1e-9));
+  recorder->Reserve(static_cast<std::size_t>(outputs) + 1);
   for (long k = 1; k <= outputs; ++k) {
     const double t_out = std::min(static_cast<double>(k) * scenario.output_period, scenario.duration);
     const IntegratorStatus status = AdvanceAcross(integrator, system, breakpoints, &next_breakpoint, t_out,
@@ -308,7 +324,7 @@ void IntegrateContinuous(const ClosedLoop& loop, const SimulationOptions& option
     obs = loop.ObserveContinuous(t_out, x.data());
     if (!Accept(t_out, obs, options, result)) return;
     recorder->Record(t_out, obs);
-    if (OverBudget(clock, options, result) || OverStepLimit(integrator, options, result)) return;
+    if (OverBudget(clock, options, result) || OverStepLimit(options, result)) return;
   }
 }
 
@@ -424,6 +440,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   Sensor sensor(scenario.noise, loop.num_joints(), period);
   const long stride = std::max(1L, std::lround(scenario.output_period / period));
   const long samples = static_cast<long>(std::floor(scenario.duration / period + 1e-9));
+  recorder->Reserve(static_cast<std::size_t>(samples / stride) + 1);
 
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * period;
@@ -452,7 +469,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
       return;
     }
     controller.Advance(outputs, state_dot.data(), period, state.data());
-    if (OverBudget(clock, options, result) || OverStepLimit(*integrator, options, result)) return;
+    if (OverBudget(clock, options, result) || OverStepLimit(options, result)) return;
   }
 }
 
