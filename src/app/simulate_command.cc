@@ -1,7 +1,8 @@
 // ninatune simulate --plant P.yaml --gains G.yaml --scenario S.yaml [--mode continuous|sampled]
 //                   [--sample-time T] [--integrator cvode|rk4] [--sampled-integrator auto|cvode]
 //                   [--jacobian difference|analytic] [--rk4-step H] [--rtol R] [--atol A]
-//                   [--max-steps N] [--budget S] --out DIR
+//                   [--max-steps N] [--newton-coefficient C] [--motor-velocity-atol-scale F]
+//                   [--budget S] --out DIR
 //
 // Work is bounded before it starts: RK4 steps (duration / --rk4-step) and controller updates
 // (duration / T_c) within NINATUNE_MAX_STEPS; the plant integrator takes at most --max-steps
@@ -50,6 +51,8 @@ struct SimulateArguments {
   double absolute_tolerance = 1e-8;
   double budget = 0.0;
   long max_steps = simulation::IntegratorOptions{}.max_steps;
+  double newton_coefficient = simulation::IntegratorOptions{}.nonlinear_convergence_coefficient;
+  double motor_velocity_atol_scale = simulation::IntegratorOptions{}.motor_velocity_tolerance_scale;
 };
 
 void PrintMetricsTable(const metrics::TraceMetrics& m) {
@@ -131,6 +134,8 @@ int RunSimulate(const SimulateArguments& args) {
   options.integrator.relative_tolerance = args.relative_tolerance;
   options.integrator.absolute_tolerance = args.absolute_tolerance;
   options.integrator.max_steps = args.max_steps;
+  options.integrator.nonlinear_convergence_coefficient = args.newton_coefficient;
+  options.integrator.motor_velocity_tolerance_scale = args.motor_velocity_atol_scale;
   options.wall_clock_budget = args.budget;
   if (args.mode == "sampled") {
     options.mode = simulation::ControlMode::kSampled;
@@ -240,6 +245,15 @@ CommandRunner RegisterSimulate(CLI::App& app) {
   cmd->add_option("--max-steps", args->max_steps,
                   "CVODE steps of the whole run (at most NINATUNE_MAX_STEPS)")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--newton-coefficient", args->newton_coefficient,
+                  "CVODE Newton convergence coefficient (CVodeSetNonlinConvCoef; CVODE's own default is 0.1)")
+      ->check(FinitePositive())
+      ->capture_default_str();
+  cmd->add_option("--motor-velocity-atol-scale", args->motor_velocity_atol_scale,
+                  "Continuous mode: the motor velocities' absolute tolerance is atol times this times the gear ratio "
+                  "(1: the scalar atol everywhere)")
+      ->check(FinitePositive())
       ->capture_default_str();
   cmd->add_option("--budget", args->budget, "Wall-clock budget in s (0: none)")
       ->check(FiniteNonNegative())

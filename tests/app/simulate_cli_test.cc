@@ -2,6 +2,8 @@
 // messages that name the file and key.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -118,6 +120,41 @@ TEST(SimulateCliTest, TraceAndMetricsAreTheLibrarySimulationsBytes) {
   }
   // The printed table carries the file's numbers.
   EXPECT_NE(r.output.find("status ok"), std::string::npos) << r.output;
+}
+
+// --newton-coefficient and --motor-velocity-atol-scale reach the integrator: CVODE's own
+// coefficient (0.1) with one scalar tolerance is the run before those settings, with the
+// integrator's counts of the library run with the same options; a value that is not a
+// positive finite number is a usage error naming the flag.
+TEST(SimulateCliTest, CvodeSettingsFlagsReachTheIntegrator) {
+  const fs::path dir = FreshDirectory("cvode_settings");
+  const std::string scenario_arg = ShortScenario(dir, 1.0);
+  const CliResult r = RunNinatune("simulate " + Arm() + " " + Table2() + " " + scenario_arg +
+                                  " --newton-coefficient 0.1 --motor-velocity-atol-scale 1 --out " +
+                                  (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(
+      io::LoadPlantFile(SourcePath("configs/plants/two_link_table1.yaml")), "plant");
+  const io::GainsFile gains = io::LoadGainsFile(SourcePath("configs/gains/two_link_table2.yaml"));
+  const simulation::Scenario scenario = io::LoadScenarioFile((dir / "short.yaml").string());
+  simulation::SimulationOptions before;
+  before.integrator.nonlinear_convergence_coefficient = 0.1;
+  before.integrator.motor_velocity_tolerance_scale = 1.0;
+  const simulation::SimulationResult old_settings = simulation::Simulate(plant, gains.controller, scenario, before);
+  const simulation::SimulationResult defaults =
+      simulation::Simulate(plant, gains.controller, scenario, simulation::SimulationOptions{});
+  ASSERT_NE(old_settings.counters.steps, defaults.counters.steps);
+  EXPECT_NE(r.output.find(fmt::format("integrator: {} steps", old_settings.counters.steps)), std::string::npos)
+      << r.output;
+  EXPECT_EQ(ReadAll(dir / "out" / "trace.csv"), io::FormatTraceCsv(old_settings.trace));
+  for (const std::string bad : {"--newton-coefficient 0", "--newton-coefficient -0.1", "--newton-coefficient nan",
+                                "--motor-velocity-atol-scale 0", "--motor-velocity-atol-scale inf"}) {
+    const CliResult refused = RunNinatune("simulate " + Arm() + " " + Table2() + " " + scenario_arg + " " + bad +
+                                          " --out " + (dir / "bad").string());
+    EXPECT_EQ(refused.exit_code, 2) << bad << "\n" << refused.output;
+    EXPECT_NE(refused.output.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << "\n" << refused.output;
+    EXPECT_FALSE(fs::exists(dir / "bad" / "trace.csv")) << bad;
+  }
 }
 
 TEST(SimulateCliTest, DivergingSampledRunWritesBothFilesAndExitsOne) {
