@@ -186,7 +186,7 @@ void ClosedLoop::PlantDerivative(double input_time, const double* plant_x,
   });
 }
 
-Observation ClosedLoop::ObserveContinuous(double t, const double* x) const {
+void ClosedLoop::ObserveContinuous(double t, const double* x, Observation* obs) const {
   const int n = num_joints_;
   const int size = state_size();
   // Pass 1 (double): state derivative, outputs and the plant's terms, as Derivative computes
@@ -231,11 +231,11 @@ Observation ClosedLoop::ObserveContinuous(double t, const double* x) const {
     const double input_dot = (tau_alpha_dot + map.k_s * x[2 * n + j]) / map.k_d + x_dot[2 * n + j];
     beta_r_ddot[j] = -map.k_s / map.k_d * out.beta_r_dot[j] + input_dot;
   }
-  return Observe(x, out, beta_r_ddot, reference_now, disturbance, terms);
+  Observe(x, out, beta_r_ddot, reference_now, disturbance, terms, obs);
 }
 
-Observation ClosedLoop::ObserveSampled(double t, const double* plant_x,
-                                       const controllers::CascadeOutputs<double>& outputs) const {
+void ClosedLoop::ObserveSampled(double t, const double* plant_x, const controllers::LoadReference<double>& reference,
+                                const controllers::CascadeOutputs<double>& outputs, Observation* obs) const {
   JointVector<double> beta_r_ddot(num_joints_);
   for (int j = 0; j < num_joints_; ++j) {
     const controllers::InverseMap& map = controller_.config().inverse_map[j];
@@ -244,15 +244,14 @@ Observation ClosedLoop::ObserveSampled(double t, const double* plant_x,
   models::FlexibleJointTerms<double> terms;
   std::array<double, 4 * models::kMaxJoints> plant_dot{};
   PlantDerivative(t, plant_x, outputs.motor.torque, plant_dot.data(), &terms);
-  return Observe(plant_x, outputs, beta_r_ddot, ReferenceAt(t), DisturbanceAt(t), terms);
+  Observe(plant_x, outputs, beta_r_ddot, reference, DisturbanceAt(t), terms, obs);
 }
 
-Observation ClosedLoop::Observe(const double* plant_x,
-                                const controllers::CascadeOutputs<double>& out,
-                                const JointVector<double>& beta_r_ddot,
-                                const controllers::LoadReference<double>& reference,
-                                const JointVector<double>& disturbance,
-                                const models::FlexibleJointTerms<double>& terms) const {
+void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutputs<double>& out,
+                         const JointVector<double>& beta_r_ddot,
+                         const controllers::LoadReference<double>& reference,
+                         const JointVector<double>& disturbance,
+                         const models::FlexibleJointTerms<double>& terms, Observation* record) const {
   const int n = num_joints_;
   const FlexibleJointState<double> s = FlexibleJointState<double>::FromArray(n, plant_x);
   // Load side, as vectors over the joints (M couples them).
@@ -267,8 +266,10 @@ Observation ClosedLoop::Observe(const double* plant_x,
   const JointVector<double> f_load =
       out.load.torque + terms.mass * xi_dot_load + 0.5 * terms.mass_dot * xi_load;
 
-  Observation obs;
+  Observation& obs = *record;
   obs.subsystems.resize(2 * n);
+  obs.max_load_error = 0.0;
+  obs.max_motor_error = 0.0;
   obs.elastic_torque.assign(terms.elastic_torque.data(), terms.elastic_torque.data() + n);
   obs.disturbance.assign(disturbance.data(), disturbance.data() + n);
   for (int j = 0; j < n; ++j) {
@@ -310,7 +311,6 @@ Observation ClosedLoop::Observe(const double* plant_x,
     obs.max_load_error = std::max(obs.max_load_error, std::abs(load.e));
     obs.max_motor_error = std::max(obs.max_motor_error, std::abs(motor.e) / eta);
   }
-  return obs;
 }
 
 }  // namespace ninatune::simulation

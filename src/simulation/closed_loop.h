@@ -84,21 +84,23 @@ class ClosedLoop {
                        const models::JointVector<double>& motor_torque, double* x_dot,
                        models::FlexibleJointTerms<double>* terms) const;
 
-  // Continuous mode: what the trace records at (t, x).
-  Observation ObserveContinuous(double t, const double* x) const;
-  // Sampled mode: the record at a sample instant, given the controller's outputs for this
-  // sample (computed from measured signals) and the true plant state.
-  Observation ObserveSampled(double t, const double* plant_x,
-                             const controllers::CascadeOutputs<double>& outputs) const;
+  // Continuous mode: what the trace records at (t, x), into `obs` (whose storage is reused
+  // from one record to the next).
+  void ObserveContinuous(double t, const double* x, Observation* obs) const;
+  // Sampled mode: the record at a sample instant, given the load reference at t, the
+  // controller's outputs for this sample (computed from measured signals) and the true plant
+  // state.
+  void ObserveSampled(double t, const double* plant_x, const controllers::LoadReference<double>& reference,
+                      const controllers::CascadeOutputs<double>& outputs, Observation* obs) const;
 
  private:
   // The record from the controller's outputs, the reference and disturbance at t and
   // the plant's terms under the outputs' motor torque.
-  Observation Observe(const double* plant_x, const controllers::CascadeOutputs<double>& out,
-                      const models::JointVector<double>& beta_r_ddot,
-                      const controllers::LoadReference<double>& reference,
-                      const models::JointVector<double>& disturbance,
-                      const models::FlexibleJointTerms<double>& terms) const;
+  void Observe(const double* plant_x, const controllers::CascadeOutputs<double>& out,
+               const models::JointVector<double>& beta_r_ddot,
+               const controllers::LoadReference<double>& reference,
+               const models::JointVector<double>& disturbance,
+               const models::FlexibleJointTerms<double>& terms, Observation* obs) const;
 
   models::FlexiblePlant plant_;
   controllers::CascadeController controller_;

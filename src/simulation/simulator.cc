@@ -306,7 +306,8 @@ void IntegrateContinuous(const ClosedLoop& loop, const SimulationOptions& option
   const std::vector<double> breakpoints = loop.Breakpoints();
   std::size_t next_breakpoint = 0;
 
-  Observation obs = loop.ObserveContinuous(0.0, x.data());
+  Observation obs;
+  loop.ObserveContinuous(0.0, x.data(), &obs);
   if (!Accept(0.0, obs, options, result)) return;
   recorder->Record(0.0, obs);
   const long outputs = std::lround(std::ceil(scenario.duration / scenario.output_period - 1e-9));
@@ -321,7 +322,7 @@ void IntegrateContinuous(const ClosedLoop& loop, const SimulationOptions& option
       return;
     }
     result->end_time = t_out;
-    obs = loop.ObserveContinuous(t_out, x.data());
+    loop.ObserveContinuous(t_out, x.data(), &obs);
     if (!Accept(t_out, obs, options, result)) return;
     recorder->Record(t_out, obs);
     if (OverBudget(clock, options, result) || OverStepLimit(options, result)) return;
@@ -442,16 +443,18 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   const long samples = static_cast<long>(std::floor(scenario.duration / period + 1e-9));
   recorder->Reserve(static_cast<std::size_t>(samples / stride) + 1);
 
+  Observation obs;
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * period;
     const FlexibleJointState<double> measured = sensor.Measure(plant_x.data());
+    const controllers::LoadReference<double> reference = loop.ReferenceAt(t);
     controllers::CascadeOutputs<double> outputs;
-    controller.Evaluate(loop.ReferenceAt(t), measured, state.data(), &outputs, state_dot.data());
+    controller.Evaluate(reference, measured, state.data(), &outputs, state_dot.data());
     if (options.external_motor_torque) {
-      options.external_motor_torque(t, measured, loop.ReferenceAt(t), &outputs.motor.torque);
+      options.external_motor_torque(t, measured, reference, &outputs.motor.torque);
     }
     if (k % stride == 0) {
-      const Observation obs = loop.ObserveSampled(t, plant_x.data(), outputs);
+      loop.ObserveSampled(t, plant_x.data(), reference, outputs, &obs);
       if (!Accept(t, obs, options, result)) return;
       recorder->Record(t, obs);
     }
