@@ -8,7 +8,9 @@
 // quotients. Output by interpolation (CV_NORMAL to each output time); a stop time only at
 // discontinuities, where the caller restarts the solver (CVodeReInit keeps the linear
 // solver). Every SUNDIALS return code goes through one check; diagnostics go into
-// last_message(), never to stderr.
+// last_message(), never to stderr. The serial vector, dense-matrix and dense-LU kernels are
+// by default the adapter's own compiled copies, bit-identical to the library's
+// (IntegratorOptions::cvode_kernels; Debian's library is built without optimisation).
 //
 // Thread safety: one CvodeIntegrator per simulation; instances share nothing.
 #pragma once

@@ -39,8 +39,8 @@ struct IntegratorOptions {
   long max_steps = 2'000'000;      // integrator steps over the whole simulation
   int max_order = 5;               // BDF order cap (5 is CVODE's maximum)
   // Use OdeSystem::Jacobian (exact, forward-mode autodiff) instead of CVODE's difference
-  // quotients. Off by default: on the Section 6 run the two now cost the same (2.9k steps,
-  // 45 ms CPU each; tests/bench, BM_Section6Continuous_CVODE*; the exact one once took 3.6x
+  // quotients. Off by default: on the Section 6 run the two now cost the same (2.9k steps
+  // each; tests/bench, BM_Section6Continuous_CVODE*; the exact one once took 3.6x
   // the steps, before the step-growth cap); it agrees with central differences to 1e-7
   // (tests/simulation/closed_loop_test.cc).
   bool analytic_jacobian = false;
