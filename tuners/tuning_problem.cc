@@ -180,11 +180,16 @@ void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
   p.simulation.record_trace = true;
   p.simulation.wall_clock_budget = 60.0;
   if (const auto s = t.Find("simulation")) {
-    s->ExpectKeys({"rtol", "atol", "budget"});
-    p.simulation.integrator.relative_tolerance =
-        s->GetDoubleOr("rtol", p.simulation.integrator.relative_tolerance, NumberRule::Positive());
-    p.simulation.integrator.absolute_tolerance =
-        s->GetDoubleOr("atol", p.simulation.integrator.absolute_tolerance, NumberRule::Positive());
+    s->ExpectKeys({"rtol", "atol", "newton_coefficient", "motor_velocity_atol_scale", "budget"});
+    simulation::IntegratorOptions& integrator = p.simulation.integrator;
+    integrator.relative_tolerance = s->GetDoubleOr("rtol", integrator.relative_tolerance, NumberRule::Positive());
+    integrator.absolute_tolerance = s->GetDoubleOr("atol", integrator.absolute_tolerance, NumberRule::Positive());
+    // The continuous-mode CVODE settings of IntegratorOptions (simulate's --newton-coefficient
+    // and --motor-velocity-atol-scale).
+    integrator.nonlinear_convergence_coefficient =
+        s->GetDoubleOr("newton_coefficient", integrator.nonlinear_convergence_coefficient, NumberRule::Positive());
+    integrator.motor_velocity_tolerance_scale = s->GetDoubleOr(
+        "motor_velocity_atol_scale", integrator.motor_velocity_tolerance_scale, NumberRule::Positive());
     p.simulation.wall_clock_budget = s->GetDoubleOr("budget", 60.0, NumberRule::NonNegative());
   }
 }

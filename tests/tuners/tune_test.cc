@@ -100,6 +100,30 @@ TEST(TuneProblemTest, EveryBadInputNamesTheKey) {
             std::string::npos);
 }
 
+// The `simulation:` section reaches the integrator options, the continuous-mode CVODE
+// settings included; a non-positive value names its key.
+TEST(TuneProblemTest, SimulationSectionSetsTheIntegratorOptions) {
+  const std::string good = TinyProblemText(Table2(), 10);
+  const std::string with_settings =
+      Replace(good, "mode: continuous",
+              "mode: continuous\n  simulation: {rtol: 1e-7, newton_coefficient: 0.1, motor_velocity_atol_scale: 1}");
+  const TuningProblem p = ParseTuningProblem(with_settings, "problem.yaml");
+  EXPECT_EQ(p.simulation.integrator.relative_tolerance, 1e-7);
+  EXPECT_EQ(p.simulation.integrator.nonlinear_convergence_coefficient, 0.1);
+  EXPECT_EQ(p.simulation.integrator.motor_velocity_tolerance_scale, 1.0);
+  const TuningProblem defaults = ParseTuningProblem(good, "problem.yaml");
+  EXPECT_EQ(defaults.simulation.integrator.nonlinear_convergence_coefficient,
+            simulation::IntegratorOptions{}.nonlinear_convergence_coefficient);
+  EXPECT_EQ(defaults.simulation.integrator.motor_velocity_tolerance_scale,
+            simulation::IntegratorOptions{}.motor_velocity_tolerance_scale);
+  for (const std::string bad : {"newton_coefficient: 0", "newton_coefficient: -1", "motor_velocity_atol_scale: 0",
+                                "motor_velocity_atol_scale: .nan"}) {
+    const std::string error =
+        ProblemError(Replace(good, "mode: continuous", "mode: continuous\n  simulation: {" + bad + "}"));
+    EXPECT_NE(error.find(bad.substr(0, bad.find(':'))), std::string::npos) << bad << ": " << error;
+  }
+}
+
 // Eq. (51)'s k_s, k_d in the start gains: the nominal plant's by default (so `tune --plant`
 // on an identified plant and the tune stage of `run` tune the same problem), the start gains
 // file's with `start_inverse_map: start_gains`; anything else names the key.
