@@ -46,15 +46,15 @@ void BuildRig(const PreprocessedLog& log, const KnownConstants& c, bool sensor, 
     const double delta = m[i] / eta - q[i] + folded;
     const double delta_dot = md[i] / eta - qd[i];
     const double gravity = sin_q != nullptr ? (*sin_q)[i] : std::sin(q[i]);
-    rows->regressors.push_back({-qdd[i], -qd[i], -gravity, delta, delta_dot, 0, 0, 0, 0, one});
+    rows->regressors.push_back({-qdd[i], -qd[i], -gravity, delta, delta_dot, 0, 0, 0, 0, one, -1});
     rows->rhs.push_back(0.0);
     rows->block.push_back(0);
     rows->regressors.push_back({0, 0, 0, delta / eta, delta_dot / eta, mdd[i], md[i],
-                                coulomb[i], 0, one / eta});
+                                coulomb[i], 0, one / eta, 0});
     rows->rhs.push_back(tau[i]);
     rows->block.push_back(1);
     if (sensor) {
-      rows->regressors.push_back({0, 0, 0, delta, delta_dot, 0, 0, 0, 1, one});
+      rows->regressors.push_back({0, 0, 0, delta, delta_dot, 0, 0, 0, 1, one, 0});
       rows->rhs.push_back(log.at("tau_load")[i]);
       rows->block.push_back(2);
     }
@@ -85,7 +85,8 @@ std::string RegressorName(ModelKind kind, int j) {
       "the deflection rate", "q_motor_ddot", "q_motor_dot", "tanh(q_motor_dot / v_c)",
       "the constant of the torque-sensor rows",
       "the constant spring torque k_s q_load_offset (1 in the link and sensor rows, 1/eta in "
-      "the motor rows)"};
+      "the motor rows)",
+      "the constant link torque (-1 in the link rows)"};
   static const char* const kRigid[] = {"q_ddot", "q_dot", "sign(q_dot)", "the constant 1"};
   return kind == ModelKind::kRig ? kRig[j] : kRigid[j];
 }

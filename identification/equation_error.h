@@ -3,9 +3,10 @@
 //
 // Rig, with delta = q_motor/eta - q_load (spring deflection on the link side), theta =
 // [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset,
-// q_load_offset], and c = k_s q_load_offset (the measured deflection is the true one less
-// the load encoder's zero offset):
-//   link    0         = -J_load q_ddot - b_load q_dot - g_load sin q + k_s delta + k_d delta_dot + c
+// q_load_offset, tau_load_bias], and c = k_s q_load_offset (the measured deflection is the
+// true one less the load encoder's zero offset):
+//   link    0         = -J_load q_ddot - b_load q_dot - g_load sin q - tau_load_bias
+//                       + k_s delta + k_d delta_dot + c
 //   motor   tau_motor = J_motor qm_ddot + b_motor qm_dot + tau_c tanh(qm_dot/v_c)
 //                       + (k_s delta + k_d delta_dot + c) / eta
 //   sensor  tau_load  = k_s delta + k_d delta_dot + c + tau_sensor_offset     (when logged)

@@ -28,7 +28,7 @@ std::vector<std::string> ParameterNames(ModelKind kind) {
   if (kind == ModelKind::kRig) {
     return {"J_load",  "b_load",  "g_load",      "k_s",
             "k_d",     "J_motor", "b_motor",     "tau_c_motor",
-            "tau_sensor_offset",  "q_load_offset"};
+            "tau_sensor_offset",  "q_load_offset", "tau_load_bias"};
   }
   return {"M", "F_v", "F_c", "offset"};
 }
@@ -43,7 +43,8 @@ ParameterSign RequiredSign(ModelKind kind, const std::string& name) {
       {"g_load", ParameterSign::kNonNegative},   {"k_s", ParameterSign::kPositive},
       {"k_d", ParameterSign::kPositive},         {"J_motor", ParameterSign::kPositive},
       {"b_motor", ParameterSign::kNonNegative},  {"tau_c_motor", ParameterSign::kNonNegative},
-      {"tau_sensor_offset", ParameterSign::kAny}, {"q_load_offset", ParameterSign::kAny}};
+      {"tau_sensor_offset", ParameterSign::kAny}, {"q_load_offset", ParameterSign::kAny},
+      {"tau_load_bias", ParameterSign::kAny}};
   static const std::map<std::string, ParameterSign> kRigidAxis = {
       {"M", ParameterSign::kPositive},
       {"F_v", ParameterSign::kNonNegative},
@@ -84,7 +85,10 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   const io::YamlNode id = root.Get("identification");
   id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing",
                  "method", "segment_duration", "output_error_decimation", "loss", "parameters",
-                 "min_fit_percent", "max_iterations", "alignment", "uncertainty"});
+                 "min_fit_percent", "max_iterations", "alignment", "uncertainty", "load_bias",
+                 "validation_horizon"});
+  spec.validation_horizon =
+      id.GetDoubleOr("validation_horizon", spec.validation_horizon, io::NumberRule::Positive());
   if (const auto node = id.Find("uncertainty")) {
     spec.uncertainty = node->AsChoice({"hac", "white"}) == "hac" ? UncertaintyMethod::kHac
                                                                  : UncertaintyMethod::kWhite;
@@ -109,6 +113,11 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
         spec.given_delays[key] = value.AsDouble(io::NumberRule::Between(-1.0, 1.0));
       }
     }
+  }
+  if (const auto node = id.Find("load_bias")) {
+    if (kind != ModelKind::kRig) node->Fail("the constant link torque is for the rig model only");
+    spec.load_bias = node->AsChoice({"off", "estimate"}) == "estimate" ? LoadBias::kEstimate
+                                                                       : LoadBias::kOff;
   }
   std::vector<std::string> signals = RequiredSignals(kind);
   for (const std::string& s : OptionalSignals(kind)) signals.push_back(s);
@@ -209,6 +218,10 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
       }
       spec.parameters[key] = p;
     }
+    if (const auto bias = node->Find("tau_load_bias"); bias && spec.load_bias == LoadBias::kOff) {
+      bias->Fail("tau_load_bias is held at 0 unless the spec says `load_bias: estimate` "
+                 "(identification.load_bias)");
+    }
     if (!spec.output_error) {
       for (const auto& [key, value] : node->Entries()) {
         if (const auto prior = value.Find("prior")) {
@@ -222,6 +235,14 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
 }
 
 }  // namespace
+
+void HoldSwitchedOffParameters(ModelKind kind, ExperimentSpec* spec) {
+  if (kind != ModelKind::kRig || spec->load_bias != LoadBias::kOff) return;
+  ParameterSpec held;
+  held.initial = 0.0;
+  held.fixed = true;
+  spec->parameters["tau_load_bias"] = held;
+}
 
 ExperimentSpec LoadExperimentSpec(const std::string& path) {
   return FromRoot(io::YamlNode::LoadFile(path), path);

@@ -20,14 +20,21 @@
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
 //     parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}   # a datasheet value (MAP)
 //     min_fit_percent: 50             # reject a plant whose validation free-run fit is below
+//     validation_horizon: 0.5         # s: free runs restarted every 0.5 s (default: one run
+//                                     # over the whole log), identification/validation.h
 //     max_iterations: 50              # per output-error Ceres solve
+//     load_bias: off                  # or estimate: the constant link torque tau_load_bias
 //     alignment: auto                 # channel delays: auto, off, or {q_load: 0.0027, ...} (s,
 //                                     # positive = the channel lags q_motor)
 //
 // Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
 // Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
 // tau_sensor_offset, q_load_offset (the load encoder's zero against q_motor/eta: measured
-// q_load = q_load + q_load_offset); rigid_axis M, F_v, F_c, offset.
+// q_load = q_load + q_load_offset), tau_load_bias (a constant link-side torque, N m:
+// J_load q_ddot + b_load q_dot + g_load sin q + tau_load_bias = tau_e; the gravity torque at
+// q = 0 of a link that does not hang at its encoder's zero, and a direction-independent
+// friction torque; `load_bias: off`, the default, holds it at 0: the rig of DESIGN.md hangs
+// at q = 0); rigid_axis M, F_v, F_c, offset.
 #pragma once
 
 #include <map>
@@ -91,6 +98,12 @@ const char* UncertaintyMethodName(UncertaintyMethod method);
 // default), none (off), or given in s (the channels not given: 0).
 enum class AlignmentMode { kAuto, kOff, kGiven };
 
+// The rig's constant link torque tau_load_bias: held at 0 (kOff, the default: the rig of
+// DESIGN.md hangs at its encoder's zero) or estimated (kEstimate: an arm axis whose encoder
+// zero is not where it hangs, e.g. reports/kuka/). HoldSwitchedOffParameters puts
+// {initial: 0, fixed: true} into `parameters` for kOff.
+enum class LoadBias { kOff, kEstimate };
+
 struct ExperimentSpec {
   std::string source;                      // spec file, "" when none was given
   std::optional<ModelKind> model;
@@ -108,14 +121,22 @@ struct ExperimentSpec {
   std::map<std::string, ParameterSpec> parameters;
   // A plant whose free-run fit of a position channel is below this is rejected.
   double min_fit_percent = 50.0;
+  // s; 0: the validation free run goes over the whole log; > 0: restarted every horizon
+  // from the filtered state (closed-loop logs of an axis without restoring force).
+  double validation_horizon = 0.0;
   int max_iterations = 50;  // per Ceres solve of the output error
   AlignmentMode alignment = AlignmentMode::kAuto;
+  LoadBias load_bias = LoadBias::kOff;
   std::map<std::string, double> given_delays;  // s, for kGiven
 };
 
 // Reads and validates a spec. Throws core::InputError (file, line, key).
 ExperimentSpec LoadExperimentSpec(const std::string& path);
 ExperimentSpec ParseExperimentSpec(const std::string& text, const std::string& source_name);
+
+// Holds the parameters of model terms the spec switches off (`load_bias: off`: tau_load_bias
+// fixed at 0) in spec->parameters; the fits then see them as any fixed parameter.
+void HoldSwitchedOffParameters(ModelKind kind, ExperimentSpec* spec);
 
 // The sign a model parameter must have (and so its `initial`, `lower` and `upper` in a spec;
 // an `upper` must be > 0 also for kNonNegative). Agrees with models::ValidityProblems.

@@ -185,10 +185,14 @@ std::string IdentificationYaml(const IdentifyOptions& options, const IdentifyRes
                      Num(off.value), std::isfinite(off.sigma) ? Num(off.sigma) : ".nan",
                      off.fixed ? "false" : "true");
     y += SensorOffsetsYaml(result.parameters);
+    const ParameterEstimate& bias = result.parameters[10];  // tau_load_bias, link side
+    y += fmt::format("load_bias: {{value: {}, sigma: {}, estimated: {}}}\n", Num(bias.value),
+                     std::isfinite(bias.sigma) ? Num(bias.sigma) : ".nan", bias.fixed ? "false" : "true");
   }
   y += PriorsYaml(spec, result);
   // Lists, not maps keyed by the log: the same log may be given twice.
   y += fmt::format("min_fit_percent: {}\n", Num(spec.min_fit_percent));
+  if (spec.validation_horizon > 0.0) y += fmt::format("validation_horizon_s: {}\n", Num(spec.validation_horizon));
   y += "fit:\n  estimation:\n";
   for (const ValidationResult& v : result.estimation_fit) {
     y += fmt::format("    - {{log: {}, channels: {}}}\n", io::QuoteYamlString(v.source), ChannelFits(v));

@@ -31,7 +31,8 @@ double StartFloor(const std::string& name) {
 }
 
 bool IsOffset(const std::string& name) {
-  return name == "tau_sensor_offset" || name == "q_load_offset" || name == "offset";
+  return name == "tau_sensor_offset" || name == "q_load_offset" || name == "tau_load_bias" ||
+         name == "offset";
 }
 
 std::string Num(double v) { return io::FormatDouble(v); }
@@ -100,10 +101,13 @@ void CheckValidationFit(IdentifyResult* r) {
   if (low.empty()) return;
   r->faults.push_back(
       {FaultKind::kValidationRejected, {},
-       fmt::format("the identified plant's free-run fit on the {} log(s) is below "
+       fmt::format("the identified plant's free-run fit{} on the {} log(s) is below "
                    "min_fit_percent {} % (identification.min_fit_percent in the spec, or "
                    "--min-fit-percent): {}; the model does not reproduce the log (check the "
                    "channel delays, units and the fit's warnings)",
+                   r->spec.validation_horizon > 0.0
+                       ? fmt::format(" over {} s windows (validation_horizon)", Num(r->spec.validation_horizon))
+                       : "",
                    held_out ? "validation" : "estimation", Num(r->spec.min_fit_percent),
                    JoinNames(low))});
 }
@@ -203,6 +207,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   if (options.logs.empty()) throw core::InputError("--log", 0, "", "give at least one --log");
   if (options.spec_path) result.spec = LoadExperimentSpec(*options.spec_path);
   ApplyOverrides(options, &result.spec);
+  HoldSwitchedOffParameters(options.model, &result.spec);
   const ExperimentSpec& spec = result.spec;
   const ModelKind kind = options.model;
   if (spec.model && *spec.model != kind) {
@@ -410,12 +415,12 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   for (std::size_t l = 0; l < logs.size(); ++l) {
     result.estimation_fit.push_back(Validate(
         kind, logs[l], kind == ModelKind::kRig ? filtered[l] : result.preprocessed[l],
-        result.constants, final_values));
+        result.constants, final_values, spec.validation_horizon));
   }
   for (const ExperimentLog& log : validation_logs) {
     result.validation.push_back(Validate(
         kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre, result.constants),
-        result.constants, final_values));
+        result.constants, final_values, spec.validation_horizon));
   }
   for (const auto* set : {&result.estimation_fit, &result.validation}) {
     for (const ValidationResult& v : *set) {

@@ -5,7 +5,10 @@
 // header here: the same code runs the validation simulations in double.
 //
 // Rig (models::FlexibleJointRig through models::FlexibleJointDerivative), x = [q_load,
-// q_motor, q_load_dot, q_motor_dot], outputs [q_load + q_load_offset, q_motor, tau_load] with
+// q_motor, q_load_dot, q_motor_dot], the link driven also by the constant link torque
+// tau_load_bias (parameter 10: J_load q_ddot + b_load q_dot + g_load sin q + tau_load_bias =
+// tau_e, i.e. a link-side disturbance -tau_load_bias; 0 and fixed unless the spec says
+// `load_bias: estimate`, see experiment_spec.h), outputs [q_load + q_load_offset, q_motor, tau_load] with
 // tau_load = k_s (q_motor/eta - q_load) + k_d (q_motor_dot/eta - q_load_dot) + tau_sensor_offset:
 // the load encoder's zero offset is a property of the sensor, so the spring and gravity see
 // the true q_load (the state) and only the measurement carries it.
@@ -25,25 +28,33 @@ struct ShootingConstants {
 
 struct RigShootingModel {
   static constexpr int kStateSize = 4;
-  static constexpr int kNumParameters = 10;
+  static constexpr int kNumParameters = 11;
   static constexpr int kNumOutputs = 3;
   static constexpr int kLoadEncoderOffset = 9;  // index of q_load_offset
+  static constexpr int kLoadBias = 10;          // index of tau_load_bias
   // Positions among the states (index into the outputs for their noise level).
   static constexpr int kPositionStates = 2;
 
+  // The rig and the constant link torque it carries.
   template <typename T>
-  static models::FlexibleJointRig<T> Rig(const T* p, const ShootingConstants& c) {
+  struct Plant {
+    models::FlexibleJointRig<T> rig;
+    T load_bias;  // tau_load_bias, N m (link side)
+  };
+
+  template <typename T>
+  static Plant<T> Rig(const T* p, const ShootingConstants& c) {
     const models::RigParameters<T> parameters = models::RigParameters<T>::FromArray(p);
-    return models::FlexibleJointRig<T>(parameters, {c.gear_ratio, c.coulomb_velocity});
+    return {models::FlexibleJointRig<T>(parameters, {c.gear_ratio, c.coulomb_velocity}),
+            p[kLoadBias]};
   }
 
   template <typename T>
-  static void Derivative(const models::FlexibleJointRig<T>& rig, const T* x, double input,
-                         T* x_dot) {
+  static void Derivative(const Plant<T>& plant, const T* x, double input, T* x_dot) {
     models::JointVector<T> torque(1), disturbance(1);
     torque[0] = T(input);
-    disturbance[0] = T(0);
-    models::FlexibleJointDerivative(rig, x, torque, disturbance, x_dot);
+    disturbance[0] = -plant.load_bias;
+    models::FlexibleJointDerivative(plant.rig, x, torque, disturbance, x_dot);
   }
 
   template <typename T>

@@ -61,7 +61,8 @@ ExcitationSpec FromRoot(const io::YamlNode& root) {
   }
   if (const auto u = x.Find("unmodelled")) {
     u->ExpectKeys({"load_coulomb", "cogging_amplitude", "cogging_periods", "q_load_ripple",
-                   "q_load_ripple_periods"});
+                   "q_load_ripple_periods", "load_bias"});
+    e.load_bias = u->GetDoubleOr("load_bias", 0.0, io::NumberRule::Between(-1e6, 1e6));
     e.q_load_ripple = u->GetDoubleOr("q_load_ripple", 0.0, io::NumberRule::Between(0.0, 0.1));
     if (const auto n = u->Find("q_load_ripple_periods")) e.q_load_ripple_periods = n->AsInt(1, 1000000);
     e.load_coulomb = u->GetDoubleOr("load_coulomb", 0.0, io::NumberRule::NonNegative());
@@ -75,6 +76,7 @@ ExcitationSpec FromRoot(const io::YamlNode& root) {
 struct UnmodelledPlant {
   const models::FlexibleJointRig<double>* rig = nullptr;
   double load_coulomb = 0.0, coulomb_velocity = 0.05;
+  double load_bias = 0.0;  // N m, link side
   double cogging_amplitude = 0.0, cogging_periods = 6.0, cogging_phase = 0.0;
 };
 
@@ -83,7 +85,7 @@ struct UnmodelledModel {
   static void Derivative(const UnmodelledPlant& plant, const double* x, double input, double* x_dot) {
     models::JointVector<double> torque(1), disturbance(1);
     torque[0] = input + plant.cogging_amplitude * std::sin(plant.cogging_periods * x[1] + plant.cogging_phase);
-    disturbance[0] = -plant.load_coulomb * std::tanh(x[2] / plant.coulomb_velocity);
+    disturbance[0] = -plant.load_coulomb * std::tanh(x[2] / plant.coulomb_velocity) - plant.load_bias;
     models::FlexibleJointDerivative(*plant.rig, x, torque, disturbance, x_dot);
   }
 };
@@ -142,7 +144,7 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
   const long n = std::lround(e.duration / h) + 1;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  UnmodelledPlant plant{&rig, e.load_coulomb, rig.constants().coulomb_velocity,
+  UnmodelledPlant plant{&rig, e.load_coulomb, rig.constants().coulomb_velocity, e.load_bias,
                         e.cogging_amplitude, static_cast<double>(e.cogging_periods), 0.0};
   // The phases of the cogging and the encoder ripple, from their own stream (the noise of a
   // log stays as without them).

@@ -28,7 +28,9 @@
 //                  cogging_amplitude: 0.005,    # N m at the motor shaft: torque ripple
 //                  cogging_periods: 6,          #   A sin(n q_motor + phi) per motor revolution
 //                  q_load_ripple: 2e-5,         # rad: load-encoder interpolation error
-//                  q_load_ripple_periods: 512}  #   A sin(n q_load + phi) per revolution
+//                  q_load_ripple_periods: 512,  #   A sin(n q_load + phi) per revolution
+//                  load_bias: 2.0}              # N m: a constant link torque (the model's
+//                                               #   tau_load_bias, with `load_bias: estimate`)
 //
 // Sensor defects of real rigs: a channel delay d logs the channel's value at t - d (encoders:
 // the true angle then, interpolated from the plant's substeps by cubic Hermite; tau_load: the
@@ -83,6 +85,7 @@ struct ExcitationSpec {
   double q_load_delay = 0.0, q_motor_delay = 0.0, tau_motor_delay = 0.0, tau_load_delay = 0.0;
   double q_load_offset = 0.0;
   double load_coulomb = 0.0;       // N m
+  double load_bias = 0.0;          // N m, constant link torque (J q_ddot + ... + load_bias = tau_e)
   double cogging_amplitude = 0.0;  // N m, motor shaft
   int cogging_periods = 6;         // per motor revolution
   double q_load_ripple = 0.0;      // rad

@@ -10,7 +10,7 @@
 namespace ninatune::identification {
 
 ChannelValidation CompareChannel(const std::string& name, std::vector<double> measured,
-                                 std::vector<double> simulated) {
+                                 std::vector<double> simulated, const std::vector<double>& reference) {
   ChannelValidation c;
   c.name = name;
   const std::size_t n = measured.size();
@@ -22,7 +22,8 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
   for (std::size_t i = 0; i < n; ++i) {
     e[i] = measured[i] - simulated[i];
     err2 += e[i] * e[i];
-    var2 += (measured[i] - mean) * (measured[i] - mean);
+    const double ref = reference.empty() ? mean : reference[i];
+    var2 += (measured[i] - ref) * (measured[i] - ref);
   }
   c.fit_percent = var2 > 0.0 ? 100.0 * (1.0 - std::sqrt(err2 / var2)) : 0.0;
   c.rmse = std::sqrt(err2 / static_cast<double>(n));
@@ -47,20 +48,39 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
 }
 
 ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& f,
-                          const KnownConstants& constants, const std::vector<double>& p) {
+                          const KnownConstants& constants, const std::vector<double>& p,
+                          double horizon) {
   ValidationResult result;
   result.source = log.source;
+  result.horizon = horizon;
   const ShootingConstants c{constants.gear_ratio, constants.coulomb_velocity};
   if (kind == ModelKind::kRig) {
     const auto rig = RigShootingModel::Rig(p.data(), c);
-    // The state is the true load angle: the measured one less the encoder's zero offset.
-    double x[4] = {f.at("q_load")[0] - p[RigShootingModel::kLoadEncoderOffset], f.at("q_motor")[0], f.at("q_load_dot")[0],
-                   f.at("q_motor_dot")[0]};
     // Preprocessing drops two samples at each end: simulate from raw sample 2.
     const std::size_t begin = 2, end = log.size() - 2;
-    std::vector<std::vector<double>> sim(3), meas(3);
+    const std::size_t window =
+        horizon > 0.0 ? std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(horizon / log.sample_time)))
+                      : end - begin;
+    double x[4];
+    std::size_t start = begin;
+    std::vector<std::vector<double>> sim(3), meas(3), ref(2);
     const bool sensor = log.has("tau_load");
     for (std::size_t k = begin; k < end; ++k) {
+      if ((k - begin) % window == 0) {  // (re)start from the filtered state
+        start = k;
+        const std::size_t i = std::min(k, f.size() - 1);
+        // The state is the true load angle: the measured one less the encoder's zero offset.
+        x[0] = f.at("q_load")[i] - p[RigShootingModel::kLoadEncoderOffset];
+        x[1] = f.at("q_motor")[i];
+        x[2] = f.at("q_load_dot")[i];
+        x[3] = f.at("q_motor_dot")[i];
+      }
+      if (horizon > 0.0) {  // the constant-velocity extrapolation from the window's start
+        const std::size_t i = std::min(start, f.size() - 1);
+        const double dt = log.at("t")[k] - log.at("t")[start];
+        ref[0].push_back(f.at("q_load")[i] + f.at("q_load_dot")[i] * dt);
+        ref[1].push_back(f.at("q_motor")[i] + f.at("q_motor_dot")[i] * dt);
+      }
       double y[3];
       RigShootingModel::Outputs(p.data(), c, x, y);
       result.time.push_back(log.at("t")[k]);
@@ -70,8 +90,8 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
       for (int i = 0; i < 3; ++i) sim[i].push_back(y[i]);
       Rk4Step<RigShootingModel>(rig, log.at("tau_motor")[k], log.sample_time, x);
     }
-    result.channels.push_back(CompareChannel("q_load", meas[0], sim[0]));
-    result.channels.push_back(CompareChannel("q_motor", meas[1], sim[1]));
+    result.channels.push_back(CompareChannel("q_load", meas[0], sim[0], ref[0]));
+    result.channels.push_back(CompareChannel("q_motor", meas[1], sim[1], ref[1]));
     if (sensor) result.channels.push_back(CompareChannel("tau_load", meas[2], sim[2]));
   } else {
     std::vector<double> meas, sim;

@@ -8,6 +8,15 @@
 // the filtered validation data against the measured (filtered) force, the benchmark's own
 // cross-validation.
 //
+// Closed-loop logs of a rig without a restoring force (an arm axis held by its drive) cannot
+// be reproduced by a free run over the whole log: the measured torque's error against the
+// model integrates twice. `horizon` > 0 (spec `validation_horizon`, s) restarts the
+// simulation from the filtered state every `horizon` and measures each window against what
+// the state alone predicts: fit % = 100 (1 - ||y - y_hat|| / ||y - y_cv||), y_cv the
+// constant-velocity extrapolation y(t0) + y_dot(t0) (t - t0) from the window's start, so a
+// model scores above 0 only where its torque, spring and friction explain the motion beyond
+// the start's momentum (the rig's angles; tau_load keeps the mean as its reference).
+//
 // Per channel: fit % = 100 (1 - ||y - y_hat|| / ||y - mean(y)||), RMSE, and whiteness: the
 // residual's normalised autocorrelation at lags 1..20 (in samples of the channel) against the
 // 95 % band +-1.96/sqrt(N); "white" when at most 1 lag of 20 falls outside.
@@ -32,16 +41,21 @@ struct ChannelValidation {
 
 struct ValidationResult {
   std::string source;
+  double horizon = 0.0;  // s; 0: one free run over the whole log
   std::vector<double> time;
   std::vector<ChannelValidation> channels;
 };
 
+// `reference`: what ||y - reference|| normalises the error by (empty: the mean of y).
 ChannelValidation CompareChannel(const std::string& name, std::vector<double> measured,
-                                 std::vector<double> simulated);
+                                 std::vector<double> simulated,
+                                 const std::vector<double>& reference = {});
 
-// `parameters` in ParameterNames(kind) order.
+// `parameters` in ParameterNames(kind) order; `horizon` (s, rig only): 0 for one free run
+// over the whole log, else restarts every `horizon` (see above).
 ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& filtered,
-                          const KnownConstants& constants, const std::vector<double>& parameters);
+                          const KnownConstants& constants, const std::vector<double>& parameters,
+                          double horizon = 0.0);
 
 // "" when the log moves (the spread of the motor position, q for a rigid axis, is above
 // 20 x its noise), else what it lacks: "<log>: no motion (q_motor varies by ..., its noise

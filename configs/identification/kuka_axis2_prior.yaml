@@ -8,7 +8,13 @@
 identification:
   parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}
   model: rig
-  max_iterations: 200
+  max_iterations: 1000
+  # The link's gravity torque at the encoder's zero and the friction asymmetry: a constant
+  # link torque of about -2e3 N m that g_load sin q cannot give (reports/kuka/README.md).
+  load_bias: estimate
+  # A closed-loop log of an axis held by its drive: free runs restarted every 0.5 s
+  # (about 9 periods of the ~18 Hz joint mode), identification/validation.h.
+  validation_horizon: 0.5
   constants: {gear_ratio: 267.42857142857144, coulomb_velocity: 0.005654}
   columns:
     t: {column: t_s}

@@ -5,7 +5,13 @@
 # configuration-dependent inertia, gravity and coupling are not in this model.
 identification:
   model: rig
-  max_iterations: 200
+  max_iterations: 1000
+  # The link's gravity torque at the encoder's zero and the friction asymmetry: a constant
+  # link torque of about -2e3 N m that g_load sin q cannot give (reports/kuka/README.md).
+  load_bias: estimate
+  # A closed-loop log of an axis held by its drive: free runs restarted every 0.5 s
+  # (about 9 periods of the ~18 Hz joint mode), identification/validation.h.
+  validation_horizon: 0.5
   constants: {gear_ratio: 252.33333333333334, coulomb_velocity: 0.0250182}
   columns:
     t: {column: t_s}

@@ -72,7 +72,8 @@ std::string RejectedPath(const std::string& out) {
 
 void PrintFits(const char* title, const std::vector<identification::ValidationResult>& results) {
   for (const auto& v : results) {
-    fmt::print("{} {}:", title, v.source);
+    fmt::print("{} {}{}:", title, v.source,
+               v.horizon > 0.0 ? fmt::format(" (free runs over {:.3g} s windows)", v.horizon) : "");
     for (const auto& c : v.channels) {
       fmt::print("  {} fit {:.2f} %, RMSE {:.4g}, residual {}", c.name, c.fit_percent, c.rmse,
                  c.white ? "white" : fmt::format("not white ({}/20 lags)", c.lags_outside));

@@ -309,12 +309,14 @@ TruthFitInputs ShortTruthFitInputs(std::uint64_t seed, const std::string& name) 
   in.log = ParseExperimentLog(in.text, name, ModelKind::kRig, ExperimentSpec{});
   in.constants = ResolveConstants(ModelKind::kRig, {in.log}, {}, std::nullopt);
   in.filtered = Preprocess(in.log, ModelKind::kRig, PreprocessingSpec{});
-  double truth[10];
+  double truth[11];
   TruthRig().parameters().ToArray(truth);
   truth[8] = 0.15;
   truth[9] = 0.0;
-  in.start.resize(10);
-  for (int j = 0; j < 10; ++j) in.start[j].value = truth[j];
+  truth[10] = 0.0;  // tau_load_bias: the truth rig hangs at q = 0 (held, as load_bias: off)
+  in.start.resize(11);
+  for (int j = 0; j < 11; ++j) in.start[j].value = truth[j];
+  in.start[10].fixed = true;
   return in;
 }
 

@@ -62,7 +62,7 @@ const ParameterEstimate& Find(const std::vector<ParameterEstimate>& p, const std
 
 TEST(SensorOffsetContractTest, TheSpecNamesTheLoadEncoderOffsetWithEitherSign) {
   const std::vector<std::string> names = ParameterNames(ModelKind::kRig);
-  ASSERT_EQ(names.size(), 10u);
+  ASSERT_EQ(names.size(), 11u);
   EXPECT_EQ(names[8], "tau_sensor_offset");  // the old order is kept (plant covariance)
   EXPECT_EQ(names[9], "q_load_offset");
   EXPECT_EQ(RequiredSign(ModelKind::kRig, "q_load_offset"), ParameterSign::kAny);

@@ -1,0 +1,81 @@
+// The validation free run restarted every `validation_horizon` (identification/validation.h):
+// each window is measured against the constant-velocity extrapolation from its start, so the
+// true plant scores near 100 % and a wrong inertia scores clearly less; horizon 0 is the one
+// free run over the whole log, as before.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "identification/experiment_log.h"
+#include "identification/experiment_spec.h"
+#include "identification/preprocessing.h"
+#include "identification/synthetic_log.h"
+#include "identification/validation.h"
+#include "src/io/plant_file.h"
+
+namespace ninatune::identification {
+namespace {
+
+struct Inputs {
+  ExperimentLog log;
+  KnownConstants constants;
+  PreprocessedLog filtered;
+  std::vector<double> truth;
+};
+
+Inputs TruthInputs() {
+  const auto rig = std::get<models::FlexibleJointRig<double>>(
+      io::LoadPlantFile(std::string(NINATUNE_SOURCE_DIR) + "/configs/identification/rig_2kg_truth.yaml").model);
+  ExcitationSpec e;
+  e.duration = 4.0;
+  e.ramp_time = 0.5;
+  e.load_encoder_counts = 65536;
+  e.motor_encoder_counts = 4096;
+  Inputs in;
+  in.log = ParseExperimentLog(SynthesizeRigLog(rig, e, 21), "horizon.csv", ModelKind::kRig, ExperimentSpec{});
+  in.constants = ResolveConstants(ModelKind::kRig, {in.log}, ExperimentSpec{}, std::nullopt);
+  in.filtered = Preprocess(in.log, ModelKind::kRig, PreprocessingSpec{}, in.constants);
+  in.truth.assign(11, 0.0);
+  rig.parameters().ToArray(in.truth.data());
+  return in;
+}
+
+double Fit(const ValidationResult& v, const std::string& channel) {
+  for (const ChannelValidation& c : v.channels) {
+    if (c.name == channel) return c.fit_percent;
+  }
+  ADD_FAILURE() << channel;
+  return 0.0;
+}
+
+TEST(ValidationHorizonTest, WindowsScoreTheTruthHighAndAWrongInertiaLow) {
+  const Inputs in = TruthInputs();
+  const ValidationResult truth = Validate(ModelKind::kRig, in.log, in.filtered, in.constants, in.truth, 0.5);
+  EXPECT_EQ(truth.horizon, 0.5);
+  std::vector<double> wrong = in.truth;
+  wrong[0] *= 1.5;  // J_load
+  const ValidationResult off = Validate(ModelKind::kRig, in.log, in.filtered, in.constants, wrong, 0.5);
+  for (const char* channel : {"q_load", "q_motor"}) {
+    EXPECT_GE(Fit(truth, channel), 90.0) << channel;
+    EXPECT_LT(Fit(off, channel), Fit(truth, channel) - 10.0) << channel;  // 98 against 82-84 %
+  }
+}
+
+TEST(ValidationHorizonTest, ZeroIsTheFreeRunOverTheWholeLog) {
+  const Inputs in = TruthInputs();
+  const ValidationResult whole = Validate(ModelKind::kRig, in.log, in.filtered, in.constants, in.truth);
+  const ValidationResult zero = Validate(ModelKind::kRig, in.log, in.filtered, in.constants, in.truth, 0.0);
+  ASSERT_EQ(whole.channels.size(), zero.channels.size());
+  for (std::size_t c = 0; c < whole.channels.size(); ++c) {
+    EXPECT_EQ(whole.channels[c].fit_percent, zero.channels[c].fit_percent);
+    EXPECT_EQ(whole.channels[c].simulated, zero.channels[c].simulated);
+  }
+  EXPECT_EQ(zero.horizon, 0.0);
+  // A spec key, positive seconds.
+  EXPECT_EQ(ParseExperimentSpec("identification:\n  validation_horizon: 0.5\n", "h.yaml").validation_horizon, 0.5);
+  EXPECT_ANY_THROW(ParseExperimentSpec("identification:\n  validation_horizon: -1\n", "h.yaml"));
+}
+
+}  // namespace
+}  // namespace ninatune::identification
