@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Why the KUKA axes need a constant link torque: the rigid torque balance of each axis,
+eta tau_motor = J q_ddot + f_v q_dot + f_c tanh(f_b q_dot) + f_c2 tanh(100 q_dot) + gravity,
+fitted by least squares with three gravity forms (standard library only, no numpy):
+  g sin q            the rig model's single gravity term (load_bias: off),
+  g sin q + c        with the constant link torque tau_load_bias (load_bias: estimate),
+  a sin q + b cos q  a gravity whose zero is not the encoder's.
+Angles from the motor encoder (link-side units), 20 Hz zero-phase Butterworth (2nd order,
+forward and backward), central differences; the first and last 0.1 s dropped. The fit % is
+100 (1 - rms(residual) / rms(eta tau_motor - mean)).
+
+    /usr/bin/python3 reports/kuka/rigid_regression.py [../shared/datasets/kuka_kr300]
+"""
+import csv
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "../../../shared/datasets/kuka_kr300")
+GEAR = {2: 1872 / 7, 3: 757 / 3}
+F_B = {2: 47299.0, 3: 10086.0}  # the data authors' tanh velocity scale, s/rad
+H, FS = 0.004, 250.0
+
+
+def load(rec):
+    with open(os.path.join(DATA, f"kuka_{rec}_axes23.csv")) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def lowpass(x, fc):
+    w = math.tan(math.pi * fc / FS)
+    k, q = w * w, math.sqrt(2.0)
+    a0 = 1 + q * w + k
+    b0, b1, b2 = k / a0, 2 * k / a0, k / a0
+    a1, a2 = 2 * (k - 1) / a0, (1 - q * w + k) / a0
+    y, x1, x2, y1, y2 = [], x[0], x[0], x[0], x[0]
+    for v in x:
+        o = b0 * v + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2
+        x2, x1, y2, y1 = x1, v, y1, o
+        y.append(o)
+    return y
+
+
+def filtfilt(x, fc):
+    return lowpass(lowpass(x, fc)[::-1], fc)[::-1]
+
+
+def diff(x):
+    n = len(x)
+    return [(x[min(i + 1, n - 1)] - x[max(i - 1, 0)]) / ((min(i + 1, n - 1) - max(i - 1, 0)) * H) for i in range(n)]
+
+
+def lstsq(cols, y):
+    """Least squares by modified Gram-Schmidt; returns (coefficients, residual rms)."""
+    m = len(cols)
+    q = [list(c) for c in cols]
+    r = [[0.0] * m for _ in range(m)]
+    for j in range(m):
+        for i in range(j):
+            r[i][j] = sum(a * b for a, b in zip(q[i], q[j]))
+            q[j] = [a - r[i][j] * b for a, b in zip(q[j], q[i])]
+        r[j][j] = math.sqrt(sum(a * a for a in q[j]))
+        q[j] = [a / r[j][j] for a in q[j]]
+    qty = [sum(a * b for a, b in zip(q[j], y)) for j in range(m)]
+    x = [0.0] * m
+    for j in reversed(range(m)):
+        x[j] = (qty[j] - sum(r[j][k] * x[k] for k in range(j + 1, m))) / r[j][j]
+    res = [yi - sum(x[j] * cols[j][i] for j in range(m)) for i, yi in enumerate(y)]
+    return x, math.sqrt(sum(v * v for v in res) / len(y))
+
+
+print("| axis | rec. | q range (deg) | fit % g sin q | fit % g sin q + c | c (N m, link) | residual RMS with c (N m) | fit % a sin q + b cos q | J (kg m^2) with c |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+for axis in (2, 3):
+    for rec in "ABC":
+        d = load(rec)
+        eta = GEAR[axis]
+        q = [math.radians(v) for v in d[f"act_pos_se_deg_{axis}"]]
+        qm = [math.radians(v) for v in d[f"act_pos_mot_deg_{axis}"]]
+        tau = filtfilt([v * eta for v in d[f"act_torque_abs_nm_{axis}"]], 20.0)
+        v = diff(filtfilt(qm, 20.0))
+        a = diff(v)
+        keep = slice(25, -25)
+        y = tau[keep]
+        vk, qk = v[keep], q[keep]
+        base = [a[keep], vk, [math.tanh(F_B[axis] * s) for s in vk], [math.tanh(100.0 * s) for s in vk]]
+        sin_q = [math.sin(x) for x in qk]
+        mean = sum(y) / len(y)
+        spread = math.sqrt(sum((t - mean) ** 2 for t in y) / len(y))
+        fit = lambda rms: 100.0 * (1.0 - rms / spread)
+        _, r0 = lstsq(base + [sin_q], y)
+        x1, r1 = lstsq(base + [sin_q, [1.0] * len(y)], y)
+        _, r2 = lstsq(base + [sin_q, [math.cos(x) for x in qk]], y)
+        span = math.degrees(max(q) - min(q))
+        print(f"| {axis} | {rec} | {span:.1f} | {fit(r0):.1f} | {fit(r1):.1f} | {x1[-1]:.0f} | {r1:.0f} | {fit(r2):.1f} | {x1[0]:.0f} |")
