@@ -24,35 +24,40 @@ std::vector<std::string> OptionalSignals(ModelKind kind) {
   return {};
 }
 
+const std::vector<ParameterInfo>& ParameterTable(ModelKind kind) {
+  // The rig's signs are models::ValidityProblems(RigParameters): inertias, stiffness and the
+  // joint damping k_d (Eq. (51) divides by it) > 0; frictions and the gravity torque >= 0;
+  // the sensor offsets (torque sensor, load-encoder zero) and the constant link torque have
+  // either sign. The rigid axis: inertia M > 0, frictions >= 0, force offset either sign.
+  // Start floors: the smallest output-error start (an equation-error value below it, or not
+  // finite, starts there), about 1e-3 of the example rig's values.
+  using S = ParameterSign;
+  static const std::vector<ParameterInfo> kRig = {
+      {"J_load", S::kPositive, 1e-3, true},        {"b_load", S::kNonNegative, 1e-4, true},
+      {"g_load", S::kNonNegative, 1e-2, true},     {"k_s", S::kPositive, 1.0, true},
+      {"k_d", S::kPositive, 1e-3, true},           {"J_motor", S::kPositive, 1e-6, true},
+      {"b_motor", S::kNonNegative, 1e-7, true},    {"tau_c_motor", S::kNonNegative, 1e-5, true},
+      {"tau_sensor_offset", S::kAny, 0.0, false},  {"q_load_offset", S::kAny, 0.0, false},
+      {"tau_load_bias", S::kAny, 0.0, false}};
+  static const std::vector<ParameterInfo> kRigidAxis = {
+      {"M", S::kPositive, 1e-3, true},
+      {"F_v", S::kNonNegative, 1e-3, true},
+      {"F_c", S::kNonNegative, 1e-3, true},
+      {"offset", S::kAny, 0.0, false}};
+  return kind == ModelKind::kRig ? kRig : kRigidAxis;
+}
+
 std::vector<std::string> ParameterNames(ModelKind kind) {
-  if (kind == ModelKind::kRig) {
-    return {"J_load",  "b_load",  "g_load",      "k_s",
-            "k_d",     "J_motor", "b_motor",     "tau_c_motor",
-            "tau_sensor_offset",  "q_load_offset", "tau_load_bias"};
-  }
-  return {"M", "F_v", "F_c", "offset"};
+  std::vector<std::string> names;
+  for (const ParameterInfo& p : ParameterTable(kind)) names.push_back(p.name);
+  return names;
 }
 
 ParameterSign RequiredSign(ModelKind kind, const std::string& name) {
-  // The rig's rules are models::ValidityProblems(RigParameters): inertias, stiffness and the
-  // joint damping k_d (Eq. (51) divides by it) > 0; frictions and the gravity torque >= 0;
-  // the sensor offsets (torque sensor, load-encoder zero) have either sign. The rigid axis: inertia M > 0, frictions
-  // >= 0, force offset either sign.
-  static const std::map<std::string, ParameterSign> kRig = {
-      {"J_load", ParameterSign::kPositive},      {"b_load", ParameterSign::kNonNegative},
-      {"g_load", ParameterSign::kNonNegative},   {"k_s", ParameterSign::kPositive},
-      {"k_d", ParameterSign::kPositive},         {"J_motor", ParameterSign::kPositive},
-      {"b_motor", ParameterSign::kNonNegative},  {"tau_c_motor", ParameterSign::kNonNegative},
-      {"tau_sensor_offset", ParameterSign::kAny}, {"q_load_offset", ParameterSign::kAny},
-      {"tau_load_bias", ParameterSign::kAny}};
-  static const std::map<std::string, ParameterSign> kRigidAxis = {
-      {"M", ParameterSign::kPositive},
-      {"F_v", ParameterSign::kNonNegative},
-      {"F_c", ParameterSign::kNonNegative},
-      {"offset", ParameterSign::kAny}};
-  const auto& table = kind == ModelKind::kRig ? kRig : kRigidAxis;
-  const auto it = table.find(name);
-  return it == table.end() ? ParameterSign::kAny : it->second;
+  for (const ParameterInfo& p : ParameterTable(kind)) {
+    if (p.name == name) return p.sign;
+  }
+  return ParameterSign::kAny;
 }
 
 namespace {

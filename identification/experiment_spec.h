@@ -143,6 +143,18 @@ void HoldSwitchedOffParameters(ModelKind kind, ExperimentSpec* spec);
 enum class ParameterSign { kAny, kPositive, kNonNegative };
 ParameterSign RequiredSign(ModelKind kind, const std::string& name);
 
+// One row of a model's parameter table (ParameterNames order): the sign the parameter must
+// have, the smallest output-error start, and whether the output error fits its logarithm
+// (p = exp(z): the positive parameters, which stay positive in every step; the offsets
+// of either sign are fitted linearly).
+struct ParameterInfo {
+  std::string name;
+  ParameterSign sign = ParameterSign::kAny;
+  double start_floor = 0.0;  // parameter units; 0 for the offsets (no floor)
+  bool log_scaled = false;
+};
+const std::vector<ParameterInfo>& ParameterTable(ModelKind kind);
+
 // The model's signal names (required first, then optional) and parameter names.
 std::vector<std::string> RequiredSignals(ModelKind kind);
 std::vector<std::string> OptionalSignals(ModelKind kind);

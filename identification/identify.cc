@@ -18,23 +18,6 @@
 namespace ninatune::identification {
 namespace {
 
-double StartFloor(const std::string& name) {
-  if (name == "J_load") return 1e-3;
-  if (name == "b_load") return 1e-4;
-  if (name == "g_load") return 1e-2;
-  if (name == "k_s") return 1.0;
-  if (name == "k_d") return 1e-3;
-  if (name == "J_motor") return 1e-6;
-  if (name == "b_motor") return 1e-7;
-  if (name == "tau_c_motor") return 1e-5;
-  return 1e-3;  // M, F_v, F_c
-}
-
-bool IsOffset(const std::string& name) {
-  return name == "tau_sensor_offset" || name == "q_load_offset" || name == "tau_load_bias" ||
-         name == "offset";
-}
-
 std::string Num(double v) { return io::FormatDouble(v); }
 
 std::string JoinNames(const std::vector<std::string>& names) {
@@ -314,7 +297,12 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
   if (result.output_error_used) {
     std::vector<ParameterStart> start(names.size());
+    const std::vector<ParameterInfo>& table = ParameterTable(kind);
     for (std::size_t j = 0; j < names.size(); ++j) {
+      // The offsets (either sign) have no floor; the positive parameters start at least at
+      // their table floor.
+      const bool offset = table[j].sign == ParameterSign::kAny;
+      const double floor = table[j].start_floor;
       double v = result.equation_error.values[j];
       const auto it = spec.parameters.find(names[j]);
       if (it != spec.parameters.end()) {
@@ -336,12 +324,12 @@ IdentifyResult Identify(const IdentifyOptions& options) {
               return std::find(d.parameters.begin(), d.parameters.end(), names[j]) != d.parameters.end();
             });
         if (!it->second.initial && (deficient || !std::isfinite(v) ||
-                                    (!IsOffset(names[j]) && !(v > StartFloor(names[j]))))) {
+                                    (!offset && !(v > floor)))) {
           v = it->second.prior->mean;
         }
       }
-      if (!IsOffset(names[j]) && !(v > StartFloor(names[j]))) v = StartFloor(names[j]);
-      if (!std::isfinite(v)) v = IsOffset(names[j]) ? 0.0 : StartFloor(names[j]);
+      if (!offset && !(v > floor)) v = floor;
+      if (!std::isfinite(v)) v = offset ? 0.0 : floor;
       if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
       if (start[j].upper && v > *start[j].upper) v = *start[j].upper;
       start[j].value = v;

@@ -171,12 +171,12 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
   }
   if (kind == ModelKind::kRig && !channel_logged[2]) start[8].fixed = true;  // offset unseen
 
-  // Log parameters: the positive ones (RequiredSign not kAny) that the fit moves. A fixed
-  // parameter is held at exactly its given value, so it stays linear (0 has no logarithm).
+  // Log parameters: those the parameter table marks log_scaled (the positive ones) that the
+  // fit moves. A fixed parameter is held at exactly its given value, so it stays linear (0
+  // has no logarithm).
+  const std::vector<ParameterInfo>& table = ParameterTable(kind);
   std::array<bool, RigShootingModel::kNumParameters> is_log{};
-  for (int j = 0; j < np; ++j) {
-    is_log[j] = !start[j].fixed && RequiredSign(kind, names[j]) != ParameterSign::kAny;
-  }
+  for (int j = 0; j < np; ++j) is_log[j] = !start[j].fixed && table[j].log_scaled;
   std::array<double, np> z{};
   for (int j = 0; j < np; ++j) {
     z[j] = is_log[j] ? std::log(start[j].value) : start[j].value;
