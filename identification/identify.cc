@@ -18,22 +18,6 @@
 namespace ninatune::identification {
 namespace {
 
-double StartFloor(const std::string& name) {
-  if (name == "J_load") return 1e-3;
-  if (name == "b_load") return 1e-4;
-  if (name == "g_load") return 1e-2;
-  if (name == "k_s") return 1.0;
-  if (name == "k_d") return 1e-3;
-  if (name == "J_motor") return 1e-6;
-  if (name == "b_motor") return 1e-7;
-  if (name == "tau_c_motor") return 1e-5;
-  return 1e-3;  // M, F_v, F_c
-}
-
-bool IsOffset(const std::string& name) {
-  return name == "tau_sensor_offset" || name == "q_load_offset" || name == "offset";
-}
-
 std::string Num(double v) { return io::FormatDouble(v); }
 
 std::string JoinNames(const std::vector<std::string>& names) {
@@ -100,10 +84,13 @@ void CheckValidationFit(IdentifyResult* r) {
   if (low.empty()) return;
   r->faults.push_back(
       {FaultKind::kValidationRejected, {},
-       fmt::format("the identified plant's free-run fit on the {} log(s) is below "
+       fmt::format("the identified plant's free-run fit{} on the {} log(s) is below "
                    "min_fit_percent {} % (identification.min_fit_percent in the spec, or "
                    "--min-fit-percent): {}; the model does not reproduce the log (check the "
                    "channel delays, units and the fit's warnings)",
+                   r->spec.validation_horizon > 0.0
+                       ? fmt::format(" over {} s windows (validation_horizon)", Num(r->spec.validation_horizon))
+                       : "",
                    held_out ? "validation" : "estimation", Num(r->spec.min_fit_percent),
                    JoinNames(low))});
 }
@@ -203,6 +190,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   if (options.logs.empty()) throw core::InputError("--log", 0, "", "give at least one --log");
   if (options.spec_path) result.spec = LoadExperimentSpec(*options.spec_path);
   ApplyOverrides(options, &result.spec);
+  HoldSwitchedOffParameters(options.model, &result.spec);
   const ExperimentSpec& spec = result.spec;
   const ModelKind kind = options.model;
   if (spec.model && *spec.model != kind) {
@@ -309,7 +297,12 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   }
   if (result.output_error_used) {
     std::vector<ParameterStart> start(names.size());
+    const std::vector<ParameterInfo>& table = ParameterTable(kind);
     for (std::size_t j = 0; j < names.size(); ++j) {
+      // The offsets (either sign) have no floor; the positive parameters start at least at
+      // their table floor.
+      const bool offset = table[j].sign == ParameterSign::kAny;
+      const double floor = table[j].start_floor;
       double v = result.equation_error.values[j];
       const auto it = spec.parameters.find(names[j]);
       if (it != spec.parameters.end()) {
@@ -331,12 +324,12 @@ IdentifyResult Identify(const IdentifyOptions& options) {
               return std::find(d.parameters.begin(), d.parameters.end(), names[j]) != d.parameters.end();
             });
         if (!it->second.initial && (deficient || !std::isfinite(v) ||
-                                    (!IsOffset(names[j]) && !(v > StartFloor(names[j]))))) {
+                                    (!offset && !(v > floor)))) {
           v = it->second.prior->mean;
         }
       }
-      if (!IsOffset(names[j]) && !(v > StartFloor(names[j]))) v = StartFloor(names[j]);
-      if (!std::isfinite(v)) v = IsOffset(names[j]) ? 0.0 : StartFloor(names[j]);
+      if (!offset && !(v > floor)) v = floor;
+      if (!std::isfinite(v)) v = offset ? 0.0 : floor;
       if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
       if (start[j].upper && v > *start[j].upper) v = *start[j].upper;
       start[j].value = v;
@@ -410,12 +403,12 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   for (std::size_t l = 0; l < logs.size(); ++l) {
     result.estimation_fit.push_back(Validate(
         kind, logs[l], kind == ModelKind::kRig ? filtered[l] : result.preprocessed[l],
-        result.constants, final_values));
+        result.constants, final_values, spec.validation_horizon));
   }
   for (const ExperimentLog& log : validation_logs) {
     result.validation.push_back(Validate(
         kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre, result.constants),
-        result.constants, final_values));
+        result.constants, final_values, spec.validation_horizon));
   }
   for (const auto* set : {&result.estimation_fit, &result.validation}) {
     for (const ValidationResult& v : *set) {
