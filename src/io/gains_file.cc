@@ -13,6 +13,7 @@
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 
 namespace ninatune::io {
 namespace {
@@ -24,6 +25,7 @@ using controllers::NinaSubsystem;
 using controllers::FtSmcGains;
 using controllers::FtSmcOptions;
 using controllers::RbfnOptions;
+using Object = JsonValue::Object;
 
 constexpr std::string_view kWHat0 = "W_hat0";
 constexpr std::string_view kFHat0 = "F_hat0";
@@ -291,56 +293,112 @@ GainsFile ReadGains(const YamlNode& root) {
 
 bool IsPositiveZero(double value) { return value == 0.0 && !std::signbit(value); }
 
-std::string FormatLimit(const std::vector<double>& limits) {
+// One number when equal for all joints, else a flow list of one per joint.
+JsonValue LimitValue(const std::vector<double>& limits) {
   if (std::adjacent_find(limits.begin(), limits.end(), std::not_equal_to<>()) == limits.end()) {
-    return FormatDouble(limits.front());
+    return limits.front();
   }
-  std::string cells;
-  for (const double value : limits) cells += (cells.empty() ? "" : ", ") + FormatDouble(value);
-  return "[" + cells + "]";
+  return JsonValue(limits).Flow();
 }
 
-std::string FormatFtSmcSubsystem(const std::string& name, const FtSmcGains<double>& g) {
-  std::string out = fmt::format("    - {{name: {}", name);
-  for (const auto& field : FtSmcGains<double>::Fields()) {
-    out += fmt::format(", {}: {}", field.name, FormatDouble(g.*(field.member)));
-  }
-  return out + "}\n";
+// One subsystem's flow map: its name, then `fields` of `gains` in table order.
+template <typename Gains>
+JsonValue SubsystemValue(const std::string& name, const Gains& gains) {
+  JsonValue out(Object{{"name", name}});
+  for (const auto& field : Gains::Fields()) out.Set(std::string(field.name), gains.*(field.member));
+  return std::move(out).Flow();
 }
 
-std::string FormatRbfnSubsystem(const std::string& name, const controllers::RbfnJointGains& g) {
-  return fmt::format("    - {{name: {}, Lambda: {}, K: {}}}\n", name, FormatDouble(g.Lambda),
-                     FormatDouble(g.K));
+JsonValue NinaSubsystemValue(const std::string& name, const NinaSubsystem& subsystem) {
+  JsonValue out = SubsystemValue(name, subsystem.gains);
+  if (!IsPositiveZero(subsystem.fs_hat0)) out.Set(std::string(kFHat0), subsystem.fs_hat0);
+  if (!IsPositiveZero(subsystem.w_hat0)) out.Set(std::string(kWHat0), subsystem.w_hat0);
+  return out;
 }
 
-std::string FormatFtSmcOptions(const FtSmcOptions& o) {
-  return fmt::format("{{boundary_layer: {}, reference_shaping: {}, differentiator_lipschitz: {}}}",
-                     FormatDouble(o.boundary_layer), FormatDouble(o.reference_shaping),
-                     FormatDouble(o.differentiator_lipschitz));
+JsonValue RbfnSubsystemValue(const std::string& name, const controllers::RbfnJointGains& g) {
+  return JsonValue(Object{{"name", name}, {"Lambda", g.Lambda}, {"K", g.K}}).Flow();
 }
 
-std::string FormatRbfnOptions(const RbfnOptions& o) {
-  return fmt::format(
-      "{{units: {}, width: {}, gamma: {}, kappa: {}, input_scale: [{}, {}, {}, {}], "
-      "ref_ddot_filter: {}}}",
-      o.units, FormatDouble(o.width), FormatDouble(o.gamma), FormatDouble(o.kappa),
-      FormatDouble(o.input_scale[0]), FormatDouble(o.input_scale[1]),
-      FormatDouble(o.input_scale[2]), FormatDouble(o.input_scale[3]),
-      FormatDouble(o.ref_ddot_filter));
+JsonValue FtSmcOptionsValue(const FtSmcOptions& o) {
+  return JsonValue(Object{{"boundary_layer", o.boundary_layer},
+                          {"reference_shaping", o.reference_shaping},
+                          {"differentiator_lipschitz", o.differentiator_lipschitz}})
+      .Flow();
 }
 
-std::string FormatSubsystem(const std::string& name, const NinaSubsystem& subsystem) {
-  std::string out = fmt::format("    - {{name: {}", name);
-  for (const auto& field : NinaGains<double>::Fields()) {
-    out += fmt::format(", {}: {}", field.name, FormatDouble(subsystem.gains.*(field.member)));
+JsonValue RbfnOptionsValue(const RbfnOptions& o) {
+  const std::vector<double> input_scale(o.input_scale.begin(), o.input_scale.end());
+  return JsonValue(Object{{"units", o.units},
+                          {"width", o.width},
+                          {"gamma", o.gamma},
+                          {"kappa", o.kappa},
+                          {"input_scale", JsonValue(input_scale).Flow()},
+                          {"ref_ddot_filter", o.ref_ddot_filter}})
+      .Flow();
+}
+
+JsonValue SidesValue(JsonValue load, JsonValue motor) {
+  return Object{{"load", std::move(load)}, {"motor", std::move(motor)}};
+}
+
+JsonValue SubsystemsValue(const ControllerConfig& config) {
+  JsonValue list = JsonValue::EmptyArray();
+  for (std::size_t j = 0; j < static_cast<std::size_t>(config.num_joints()); ++j) {
+    const int joint = static_cast<int>(j);
+    const std::string load = controllers::SubsystemName(SubsystemSide::kLoad, joint);
+    const std::string motor = controllers::SubsystemName(SubsystemSide::kMotor, joint);
+    switch (config.type) {
+      case controllers::ControllerType::kNina:
+        list.Append(NinaSubsystemValue(load, config.load[j]));
+        list.Append(NinaSubsystemValue(motor, config.motor[j]));
+        break;
+      case controllers::ControllerType::kFtSmc:
+        list.Append(SubsystemValue(load, config.ftsmc_load[j]));
+        list.Append(SubsystemValue(motor, config.ftsmc_motor[j]));
+        break;
+      case controllers::ControllerType::kRbfn:
+        list.Append(RbfnSubsystemValue(load, config.rbfn_load[j]));
+        list.Append(RbfnSubsystemValue(motor, config.rbfn_motor[j]));
+        break;
+    }
   }
-  if (!IsPositiveZero(subsystem.fs_hat0)) {
-    out += fmt::format(", {}: {}", kFHat0, FormatDouble(subsystem.fs_hat0));
+  return list;
+}
+
+// The `controller` map (the field order is the file's).
+JsonValue ControllerValue(const ControllerConfig& config) {
+  const auto inverse_map = [](const InverseMap& m) {
+    return JsonValue(Object{{"k_s", m.k_s}, {"k_d", m.k_d}}).Flow();
+  };
+  JsonValue out(Object{{"type", controllers::ControllerTypeName(config.type)}});
+  if (config.sample_time) out.Set("sample_time", JsonValue(*config.sample_time).Comment("s"));
+  if (config.num_joints() == 1) {
+    out.Set("inverse_map", inverse_map(config.inverse_map[0]));
+  } else {
+    out.Set("inverse_map", JsonArrayOf(config.inverse_map, inverse_map).Comment("per joint"));
   }
-  if (!IsPositiveZero(subsystem.w_hat0)) {
-    out += fmt::format(", {}: {}", kWHat0, FormatDouble(subsystem.w_hat0));
+  auto limited = [](const std::vector<double>& limits) {
+    return std::any_of(limits.begin(), limits.end(), [](double v) { return !IsPositiveZero(v); });
+  };
+  JsonValue limits = JsonValue::EmptyObject();
+  if (limited(config.load_torque_limit)) limits.Set("load", LimitValue(config.load_torque_limit));
+  if (limited(config.motor_torque_limit)) {
+    limits.Set("motor", LimitValue(config.motor_torque_limit));
   }
-  return out + "}\n";
+  if (!std::get<Object>(limits.storage()).empty()) {
+    out.Set("torque_limit", std::move(limits).Flow().Comment("N m; 0 or absent = no limit"));
+  }
+  out.Set("conditional_integration", config.conditional_integration);
+  if (config.type == controllers::ControllerType::kFtSmc) {
+    out.Set("ftsmc", SidesValue(FtSmcOptionsValue(config.ftsmc_load_options),
+                                FtSmcOptionsValue(config.ftsmc_motor_options)));
+  } else if (config.type == controllers::ControllerType::kRbfn) {
+    out.Set("rbfn", SidesValue(RbfnOptionsValue(config.rbfn_load_options),
+                               RbfnOptionsValue(config.rbfn_motor_options)));
+  }
+  out.Set("subsystems", SubsystemsValue(config));
+  return out;
 }
 
 }  // namespace
@@ -366,73 +424,14 @@ std::string FormatGainsFile(const GainsFile& gains) {
       (config.load_torque_limit.empty() || config.load_torque_limit.size() == joints) &&
           (config.motor_torque_limit.empty() || config.motor_torque_limit.size() == joints),
       "torque limits must be empty or have one entry per joint");
-
-  std::string out = "# Controller gains (ninatune gains file, DESIGN.md section 9).\n";
-  out += fmt::format("controller:\n  type: {}\n", controllers::ControllerTypeName(config.type));
-  if (config.sample_time) {
-    out += fmt::format("  sample_time: {}  # s\n", FormatDouble(*config.sample_time));
-  }
-  auto inverse_map = [](const InverseMap& m) {
-    return fmt::format("{{k_s: {}, k_d: {}}}", FormatDouble(m.k_s), FormatDouble(m.k_d));
-  };
-  if (n == 1) {
-    out += fmt::format("  inverse_map: {}\n", inverse_map(config.inverse_map[0]));
-  } else {
-    out += "  inverse_map:  # per joint\n";
-    for (const InverseMap& m : config.inverse_map) out += fmt::format("    - {}\n", inverse_map(m));
-  }
-  auto limited = [](const std::vector<double>& limits) {
-    return std::any_of(limits.begin(), limits.end(), [](double v) { return !IsPositiveZero(v); });
-  };
-  const bool load_limited = limited(config.load_torque_limit);
-  const bool motor_limited = limited(config.motor_torque_limit);
-  if (load_limited || motor_limited) {
-    std::string parts;
-    if (load_limited) parts = "load: " + FormatLimit(config.load_torque_limit);
-    if (motor_limited) {
-      parts += (parts.empty() ? "" : ", ") + ("motor: " + FormatLimit(config.motor_torque_limit));
-    }
-    out += fmt::format("  torque_limit: {{{}}}  # N m; 0 or absent = no limit\n", parts);
-  }
-  out += fmt::format("  conditional_integration: {}\n",
-                     config.conditional_integration ? "true" : "false");
-  if (config.type == controllers::ControllerType::kFtSmc) {
-    out += fmt::format("  ftsmc:\n    load: {}\n    motor: {}\n",
-                       FormatFtSmcOptions(config.ftsmc_load_options),
-                       FormatFtSmcOptions(config.ftsmc_motor_options));
-  } else if (config.type == controllers::ControllerType::kRbfn) {
-    out += fmt::format("  rbfn:\n    load: {}\n    motor: {}\n",
-                       FormatRbfnOptions(config.rbfn_load_options),
-                       FormatRbfnOptions(config.rbfn_motor_options));
-  }
-  out += "  subsystems:\n";
-  for (std::size_t j = 0; j < joints; ++j) {
-    const std::string load = controllers::SubsystemName(SubsystemSide::kLoad, static_cast<int>(j));
-    const std::string motor =
-        controllers::SubsystemName(SubsystemSide::kMotor, static_cast<int>(j));
-    switch (config.type) {
-      case controllers::ControllerType::kNina:
-        out += FormatSubsystem(load, config.load[j]) + FormatSubsystem(motor, config.motor[j]);
-        break;
-      case controllers::ControllerType::kFtSmc:
-        out += FormatFtSmcSubsystem(load, config.ftsmc_load[j]) +
-               FormatFtSmcSubsystem(motor, config.ftsmc_motor[j]);
-        break;
-      case controllers::ControllerType::kRbfn:
-        out += FormatRbfnSubsystem(load, config.rbfn_load[j]) +
-               FormatRbfnSubsystem(motor, config.rbfn_motor[j]);
-        break;
-    }
-  }
+  JsonValue document(Object{{"controller", ControllerValue(config)}});
   if (!gains.stability_yaml.empty()) {
-    CheckYamlMapText(gains.stability_yaml, "GainsFile::stability_yaml");
-    out += "stability:\n" + IndentYaml(gains.stability_yaml, 2);
+    document.Set("stability", JsonValue::CarriedYaml(gains.stability_yaml));
   }
   if (!gains.provenance_yaml.empty()) {
-    CheckYamlMapText(gains.provenance_yaml, "GainsFile::provenance_yaml");
-    out += "provenance:\n" + IndentYaml(gains.provenance_yaml, 2);
+    document.Set("provenance", JsonValue::CarriedYaml(gains.provenance_yaml));
   }
-  return out;
+  return "# Controller gains (ninatune gains file, DESIGN.md section 9).\n" + FormatYaml(document);
 }
 
 void WriteGainsFile(const std::string& path, const GainsFile& gains) {

@@ -14,6 +14,8 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json ToNlohmann(const JsonValue& value) {
+  NINATUNE_CHECK(value.style() != JsonValue::Style::kCarriedYaml,
+                 "a carried-through YAML block has no JSON form");
   return std::visit(
       [](const auto& v) -> Json {
         using V = std::decay_t<decltype(v)>;

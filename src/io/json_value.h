@@ -15,6 +15,13 @@
 // JsonString and JsonNumber are the same spellings for the few writers that build one line by
 // hand for speed or bit-exact replay (the tuning history's JSON lines, tuners/tuning_history.h),
 // where a double is the shortest decimal of io::FormatDouble (-0 as -0.0, non-finite as null).
+// The same value is the document of the YAML writer (src/io/yaml_writer.h), which reads three
+// presentation marks that JSON ignores: Flow() (a map or list written on one line, `{a: 1}`),
+// Quoted() (a string always single-quoted), Real() (a number always spelled as a real, 6.0),
+// and Comment() (a `# ...` after the value, or after the key of a block map or list).
+// CarriedYaml(text) holds a YAML map carried through as text (a block read from a file and
+// written back unchanged, e.g. a gains file's provenance): the YAML writer nests it as a block
+// map; it has no JSON form (FormatJson throws core::InvariantError).
 // Thread safety: values, no shared state.
 #pragma once
 
@@ -60,6 +67,11 @@ class JsonValue {
   JsonValue(const std::vector<std::string>& values);
 
   static JsonValue EmptyObject() { return JsonValue(Object{}); }
+  static JsonValue CarriedYaml(std::string map_text) {
+    JsonValue value(std::move(map_text));
+    value.style_ = Style::kCarriedYaml;
+    return value;
+  }
   static JsonValue EmptyArray() { return JsonValue(Array{}); }
 
   bool IsNull() const { return std::holds_alternative<std::monostate>(value_); }
@@ -72,12 +84,24 @@ class JsonValue {
   // Array: appends (core::InvariantError for a value that is not an array).
   JsonValue& Append(JsonValue value);
 
+  // YAML presentation (see the file comment); each returns *this for chaining.
+  enum class Style : std::uint8_t { kDefault, kFlow, kQuoted, kReal, kCarriedYaml };
+  JsonValue& Flow() & { style_ = Style::kFlow; return *this; }
+  JsonValue&& Flow() && { style_ = Style::kFlow; return std::move(*this); }
+  JsonValue&& Quoted() && { style_ = Style::kQuoted; return std::move(*this); }
+  JsonValue&& Real() && { style_ = Style::kReal; return std::move(*this); }
+  JsonValue&& Comment(std::string text) && { comment_ = std::move(text); return std::move(*this); }
+  Style style() const { return style_; }
+  const std::string& comment() const { return comment_; }
+
   using Storage = std::variant<std::monostate, bool, std::int64_t, std::uint64_t, double,
                                std::string, Array, Object>;
   const Storage& storage() const { return value_; }
 
  private:
   Storage value_;
+  Style style_ = Style::kDefault;
+  std::string comment_;
 };
 
 // One JSON array of `items`, each through `to_json` (a field table's ToJson).

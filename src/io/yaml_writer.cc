@@ -1,0 +1,166 @@
+#include "src/io/yaml_writer.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <string>
+
+#include "src/core/check.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::io {
+namespace {
+
+using Style = JsonValue::Style;
+
+bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+// A plain scalar that a YAML reader would take for a null, a boolean or a number.
+bool ReadsAsNonString(std::string_view text) {
+  static constexpr std::array<std::string_view, 16> kWords = {
+      "null", "~", "true", "false", "yes", "no", "on", "off", "y", "n",
+      ".inf", "+.inf", "-.inf", ".nan", "0x", "0o"};
+  for (const std::string_view word : kWords) {
+    if (EqualsIgnoringCase(text, word)) return true;
+  }
+  if (text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'o')) return true;
+  std::string_view number = text;
+  if (!number.empty() && number.front() == '+') number.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
+  return error == std::errc() && end == number.data() + number.size();
+}
+
+std::string Scalar(const JsonValue& value, bool in_flow) {
+  return std::visit(
+      [&](const auto& v) -> std::string {
+        using V = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<V, std::monostate>) {
+          return "null";
+        } else if constexpr (std::is_same_v<V, bool>) {
+          return v ? "true" : "false";
+        } else if constexpr (std::is_same_v<V, double>) {
+          return value.style() == Style::kReal ? FormatReal(v) : FormatDouble(v);
+        } else if constexpr (std::is_same_v<V, std::string>) {
+          return value.style() != Style::kQuoted && IsPlainYamlScalar(v, in_flow)
+                     ? v
+                     : QuoteYamlString(v);
+        } else if constexpr (std::is_same_v<V, JsonValue::Array> ||
+                             std::is_same_v<V, JsonValue::Object>) {
+          NINATUNE_CHECK(false, "Scalar of a map or list");
+          return {};
+        } else {
+          return fmt::format("{}", v);
+        }
+      },
+      value.storage());
+}
+
+// `value` on one line; its own comment is the caller's, a nested one is an error.
+std::string FlowText(const JsonValue& value) {
+  NINATUNE_CHECK(value.style() != Style::kCarriedYaml, "a carried YAML block inside a flow value");
+  if (const auto* elements = std::get_if<JsonValue::Array>(&value.storage())) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < elements->size(); ++i) {
+      NINATUNE_CHECK((*elements)[i].comment().empty(), "a comment inside a flow value");
+      out += (i ? ", " : "") + FlowText((*elements)[i]);
+    }
+    return out + "]";
+  }
+  if (const auto* fields = std::get_if<JsonValue::Object>(&value.storage())) {
+    std::string out = "{";
+    for (std::size_t i = 0; i < fields->size(); ++i) {
+      const auto& [key, field] = (*fields)[i];
+      NINATUNE_CHECK(field.comment().empty(), "a comment inside a flow value");
+      out += (i ? ", " : "") + Scalar(JsonValue(key), true) + ": " + FlowText(field);
+    }
+    return out + "}";
+  }
+  return Scalar(value, true);
+}
+
+// A map or list with entries written one a line (not Flow(), not empty).
+bool IsBlock(const JsonValue& value) {
+  if (value.style() == Style::kCarriedYaml) return true;
+  if (value.style() == Style::kFlow) return false;
+  if (const auto* elements = std::get_if<JsonValue::Array>(&value.storage())) {
+    return !elements->empty();
+  }
+  if (const auto* fields = std::get_if<JsonValue::Object>(&value.storage())) return !fields->empty();
+  return false;
+}
+
+std::string CommentText(const JsonValue& value) {
+  return value.comment().empty() ? "" : "  # " + value.comment();
+}
+
+void WriteBlock(const JsonValue& value, int indent, std::string* out);
+
+// `value` after `prefix` ("key:" or "-"): on the same line, or nested below it.
+void WriteEntry(const std::string& prefix, const JsonValue& value, int indent, std::string* out) {
+  const std::string pad(static_cast<std::size_t>(indent), ' ');
+  if (!IsBlock(value)) {
+    *out += pad + prefix + " " + FlowText(value) + CommentText(value) + "\n";
+    return;
+  }
+  if (prefix == "-" && value.IsObject() && value.comment().empty()) {
+    // A map in a list: its first key on the dash's line.
+    std::string nested;
+    WriteBlock(value, indent + 2, &nested);
+    *out += pad + "- " + nested.substr(static_cast<std::size_t>(indent) + 2);
+    return;
+  }
+  *out += pad + prefix + CommentText(value) + "\n";
+  WriteBlock(value, indent + 2, out);
+}
+
+void WriteBlock(const JsonValue& value, int indent, std::string* out) {
+  if (value.style() == Style::kCarriedYaml) {
+    const std::string& text = std::get<std::string>(value.storage());
+    CheckYamlMapText(text, "a carried YAML block");
+    *out += IndentYaml(text, indent);
+  } else if (const auto* elements = std::get_if<JsonValue::Array>(&value.storage())) {
+    for (const JsonValue& element : *elements) WriteEntry("-", element, indent, out);
+  } else {
+    for (const auto& [key, field] : std::get<JsonValue::Object>(value.storage())) {
+      WriteEntry(Scalar(JsonValue(key), false) + ":", field, indent, out);
+    }
+  }
+}
+
+}  // namespace
+
+bool IsPlainYamlScalar(std::string_view text, bool in_flow) {
+  if (text.empty() || text.front() == ' ' || text.back() == ' ' || text.back() == ':') {
+    return false;
+  }
+  if (std::string_view("-?:,[]{}#&*!|>'\"%@`").find(text.front()) != std::string_view::npos) {
+    return false;
+  }
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
+    if (in_flow && std::string_view(",[]{}").find(c) != std::string_view::npos) return false;
+  }
+  if (text.find(": ") != std::string_view::npos || text.find(" #") != std::string_view::npos) {
+    return false;
+  }
+  return !ReadsAsNonString(text);
+}
+
+std::string FormatYaml(const JsonValue& document) {
+  NINATUNE_CHECK(document.IsObject() || document.style() == Style::kCarriedYaml,
+                 "a YAML document is a map");
+  std::string out;
+  WriteBlock(document, 0, &out);
+  return out;
+}
+
+}  // namespace ninatune::io
