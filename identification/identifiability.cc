@@ -10,54 +10,6 @@
 #include "src/io/yaml_reader.h"
 
 namespace ninatune::identification {
-namespace {
-
-std::string Num(double v) { return io::FormatDouble(v); }
-
-// The rig's sensor offsets, ParameterNames(kRig) index -> sensor (channel) name.
-constexpr std::array<std::pair<std::size_t, const char*>, 2> kSensorOffsets = {
-    {{9, "q_load"}, {8, "tau_load"}}};
-
-}  // namespace
-
-std::string SensorOffsetsYaml(const std::vector<ParameterEstimate>& parameters) {
-  std::string values, sigmas, estimated;
-  for (const auto& [index, channel] : kSensorOffsets) {
-    const ParameterEstimate& e = parameters[index];
-    const char* sep = values.empty() ? "" : ", ";
-    values += fmt::format("{}{}: {}", sep, channel, Num(e.value));
-    sigmas += fmt::format("{}{}: {}", sep, channel, std::isfinite(e.sigma) ? Num(e.sigma) : ".nan");
-    estimated += fmt::format("{}{}: {}", sep, channel, e.fixed ? "false" : "true");
-  }
-  return fmt::format("sensor_offsets: {{{}}}\nsensor_offsets_sigma: {{{}}}\n"
-                     "sensor_offsets_estimated: {{{}}}\n",
-                     values, sigmas, estimated);
-}
-
-// plant.identification.priors (per parameter with a prior: mean, sigma, the posterior sigma
-// and posterior / prior sigma, how much the data narrowed it) and not_identifiable (the
-// parameters the data alone do not see, which their prior decides).
-std::string PriorsYaml(const ExperimentSpec& spec, const IdentifyResult& r) {
-  std::string priors, listed;
-  for (const ParameterEstimate& e : r.parameters) {
-    const auto it = spec.parameters.find(e.name);
-    if (it == spec.parameters.end() || !it->second.prior) continue;
-    const PriorSpec& prior = *it->second.prior;
-    const std::string posterior = std::isfinite(e.sigma) ? Num(e.sigma) : ".nan";
-    const std::string ratio = std::isfinite(e.sigma) ? Num(e.sigma / prior.sigma) : ".nan";
-    priors += fmt::format("  {}: {{mean: {}, sigma: {}, posterior_sigma: {}, posterior_over_prior_sigma: {}}}\n",
-                          e.name, Num(prior.mean), Num(prior.sigma), posterior, ratio);
-  }
-  for (const RankDeficiency& d : r.output_error.decided_by_prior) {
-    for (const std::string& name : d.parameters) {
-      listed += fmt::format("  - {{parameter: {}, decided_by: prior, reason: {}}}\n", name,
-                            io::QuoteYamlString(d.reason));
-    }
-  }
-  std::string y = priors.empty() ? "" : "priors:\n" + priors;
-  y += listed.empty() ? "not_identifiable: []\n" : "not_identifiable:\n" + listed;
-  return y;
-}
 
 DeflectionStats Deflection(const std::vector<ExperimentLog>& logs,
                            const std::vector<PreprocessedLog>& filtered, double gear_ratio) {

@@ -1,8 +1,8 @@
-// What the logs can and cannot show, and the plant-file records of it (issue 12): the spring
-// against the load encoder's resolution (a deflection below the encoder's smallest step is a
-// not_identifiable fault for k_s and k_d before any fit, unless priors decide them), the
-// directions that a prior decides, and the identification block's `sensor_offsets`,
-// `priors` and `not_identifiable` entries.
+// What the logs can and cannot show: the spring against the load encoder's resolution (a
+// deflection below the encoder's smallest step is a not_identifiable fault for k_s and k_d
+// before any fit, unless priors decide them) and the directions that a prior decides. The
+// plant file's records of it (`sensor_offsets`, `priors`, `not_identifiable`) are written by
+// identification_yaml.h.
 #pragma once
 
 #include <string>
@@ -11,15 +11,6 @@
 #include "identification/identify.h"
 
 namespace ninatune::identification {
-
-// plant.identification.sensor_offsets {q_load (rad), tau_load (N m)}, sensor_offsets_sigma
-// and sensor_offsets_estimated (a fixed or unseen offset: false, sigma 0). Rig parameters.
-std::string SensorOffsetsYaml(const std::vector<ParameterEstimate>& parameters);
-
-// plant.identification.priors (per parameter with a prior: mean, sigma, the posterior sigma
-// and posterior / prior sigma) and not_identifiable (the parameters the data alone do not
-// see, which their prior decides; [] when none).
-std::string PriorsYaml(const ExperimentSpec& spec, const IdentifyResult& r);
 
 // The spring deflection q_motor/eta - q_load of the (filtered) logs: its RMS about the mean
 // and the load encoder's resolution (the smallest non-zero step of the raw q_load).

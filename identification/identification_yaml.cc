@@ -1,211 +1,295 @@
 #include "identification/identification_yaml.h"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 
-#include "identification/identifiability.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 
 namespace ninatune::identification {
 namespace {
 
-std::string Num(double v) { return io::FormatDouble(v); }
+using io::JsonValue;
+using Object = JsonValue::Object;
 
-std::string ParameterMap(const std::vector<std::string>& names, const std::vector<double>& values) {
-  std::string out = "{";
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    out += fmt::format("{}{}: {}", i ? ", " : "", names[i], Num(values[i]));
-  }
-  return out + "}";
+// The rig's sensor offsets, ParameterNames(kRig) index -> sensor (channel) name.
+constexpr std::array<std::pair<std::size_t, const char*>, 2> kSensorOffsets = {
+    {{9, "q_load"}, {8, "tau_load"}}};
+
+// `value` rounded to `scale` (1e4: four decimals), as the block writes ratios and fits.
+double Rounded(double value, double scale) { return std::round(value * scale) / scale; }
+
+// A sigma of the block: a non-finite one is written as `fallback` (.nan or .inf).
+double SigmaOr(double sigma, double fallback) { return std::isfinite(sigma) ? sigma : fallback; }
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+JsonValue Quoted(const std::string& text) { return JsonValue(text).Quoted(); }
+
+JsonValue QuotedList(const std::vector<std::string>& texts) {
+  return io::JsonArrayOf(texts, Quoted).Flow();
 }
 
-std::string ChannelFits(const ValidationResult& v) {
-  std::string out;
-  for (const ChannelValidation& c : v.channels) {
-    out += fmt::format("{}{}: {{fit_percent: {}, rmse: {}, white: {}, lags_outside: {}}}",
-                       out.empty() ? "" : ", ", c.name, Num(std::round(c.fit_percent * 1e4) / 1e4),
-                       Num(c.rmse), c.white ? "true" : "false", c.lags_outside);
-  }
-  return "{" + out + "}";
+JsonValue ParameterMap(const std::vector<std::string>& names, const std::vector<double>& values) {
+  JsonValue out = JsonValue::EmptyObject();
+  for (std::size_t i = 0; i < names.size(); ++i) out.Set(names[i], values[i]);
+  return std::move(out).Flow();
 }
 
-std::string NumericalOutcomesYaml(const IdentifyResult& r) {
+JsonValue FitsList(const std::vector<ValidationResult>& results) {
+  return io::JsonArrayOf(results, [](const ValidationResult& v) {
+    JsonValue channels = JsonValue::EmptyObject();
+    for (const ChannelValidation& c : v.channels) {
+      channels.Set(c.name, Object{{"fit_percent", Rounded(c.fit_percent, 1e4)},
+                                  {"rmse", c.rmse},
+                                  {"white", c.white},
+                                  {"lags_outside", c.lags_outside}});
+    }
+    return JsonValue(Object{{"log", Quoted(v.source)}, {"channels", std::move(channels)}}).Flow();
+  });
+}
+
+JsonValue NumericalOutcomes(const IdentifyResult& r) {
   const std::array<int, kNumFaultKinds> counts = CountFaults(r.faults);
-  std::string y = "numerical_outcomes:\n  faults: {";
+  JsonValue faults = JsonValue::EmptyObject();
   for (int k = 0; k < kNumFaultKinds; ++k) {
-    y += fmt::format("{}{}: {}", k ? ", " : "", FaultKindName(static_cast<FaultKind>(k)), counts[k]);
+    faults.Set(FaultKindName(static_cast<FaultKind>(k)), counts[k]);
   }
-  y += "}\n";
+  JsonValue out(Object{{"faults", std::move(faults).Flow()}});
   if (r.output_error_used) {
     const OutputErrorResult& oe = r.output_error;
-    y += fmt::format("  residual_evaluations: {}\n  non_finite_evaluations: {}\n",
-                     oe.residual_evaluations, oe.non_finite_evaluations);
-    y += fmt::format("  covariance: {}\n", oe.covariance_method);
-    y += fmt::format("  at_zero: [{}]\n", fmt::join(oe.at_zero, ", "));
-    y += "  solves:\n";
-    for (const SolveRecord& s : oe.solves) {
-      y += fmt::format("    - {{stage: {}, termination: {}, iterations: {}}}\n",
-                       io::QuoteYamlString(s.stage), FitStatusName(s.termination), s.iterations);
-    }
+    out.Set("residual_evaluations", oe.residual_evaluations);
+    out.Set("non_finite_evaluations", oe.non_finite_evaluations);
+    out.Set("covariance", oe.covariance_method);
+    out.Set("at_zero", JsonValue(oe.at_zero).Flow());
+    out.Set("solves", io::JsonArrayOf(oe.solves, [](const SolveRecord& s) {
+              return JsonValue(Object{{"stage", Quoted(s.stage)},
+                                      {"termination", FitStatusName(s.termination)},
+                                      {"iterations", s.iterations}})
+                  .Flow();
+            }));
   }
-  y += fmt::format("  equation_error_condition_number: {}\n",
-                   Num(r.equation_error.condition_number));
-  return y;
+  out.Set("equation_error_condition_number", r.equation_error.condition_number);
+  return out;
 }
 
 // How the output error's intervals were made (identification/output_error.h): the method
 // and, for hac, the Bartlett bandwidth and how much wider than the white intervals they are.
-std::string UncertaintyYaml(const OutputErrorResult& oe, double step) {
-  if (oe.uncertainty == UncertaintyMethod::kWhite) return "uncertainty: {method: white}\n";
-  std::vector<std::string> ratios;
+JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
+  if (oe.uncertainty == UncertaintyMethod::kWhite) {
+    return JsonValue(Object{{"method", "white"}}).Flow();
+  }
+  JsonValue ratios = JsonValue::EmptyObject();
   for (const ParameterEstimate& e : oe.parameters) {
     if (e.fixed || !std::isfinite(e.sigma) || !(e.white_sigma > 0.0)) continue;
-    ratios.push_back(fmt::format("{}: {}", e.name, Num(std::round(e.sigma / e.white_sigma * 1e3) / 1e3)));
+    ratios.Set(e.name, Rounded(e.sigma / e.white_sigma, 1e3));
   }
-  return fmt::format(
-      "uncertainty: {{method: hac, kernel: bartlett, bandwidth_samples: {}, bandwidth_s: {}, "
-      "score_rho: {}, sigma_over_white: {{{}}}}}\n",
-      oe.hac_bandwidth, Num(std::round(oe.hac_bandwidth * step * 1e9) / 1e9), Num(std::round(oe.hac_score_rho * 1e4) / 1e4),
-      fmt::join(ratios, ", "));
+  return JsonValue(Object{{"method", "hac"},
+                          {"kernel", "bartlett"},
+                          {"bandwidth_samples", oe.hac_bandwidth},
+                          {"bandwidth_s", Rounded(oe.hac_bandwidth * step, 1e9)},
+                          {"score_rho", Rounded(oe.hac_score_rho, 1e4)},
+                          {"sigma_over_white", std::move(ratios)}})
+      .Flow();
 }
 
-std::string DelaysYaml(const std::vector<ChannelDelay>& delays) {
-  if (delays.empty()) return "";
-  std::string values, sigmas, estimates;
+// alignment, channel_delays (s), their sigma and, for estimated delays, the rule and the
+// estimates; nothing without delays.
+void AddDelays(const std::vector<ChannelDelay>& delays, JsonValue* out) {
+  if (delays.empty()) return;
+  JsonValue values = JsonValue::EmptyObject();
+  JsonValue sigmas = JsonValue::EmptyObject();
+  JsonValue estimates = JsonValue::EmptyObject();
   for (const ChannelDelay& d : delays) {
-    values += fmt::format("{}{}: {}", values.empty() ? "" : ", ", d.channel, Num(d.seconds));
-    estimates += fmt::format("{}{}: {{estimate: {}, applied: {}, at_limit: {}, method: {}}}",
-                             estimates.empty() ? "" : ", ", d.channel, Num(d.estimated),
-                             d.applied ? "true" : "false", d.at_limit ? "true" : "false",
-                             io::QuoteYamlString(d.method));
-    sigmas += fmt::format("{}{}: {}", sigmas.empty() ? "" : ", ", d.channel,
-                          std::isfinite(d.sigma) ? Num(d.sigma) : ".inf");
+    values.Set(d.channel, d.seconds);
+    estimates.Set(d.channel, Object{{"estimate", d.estimated},
+                                    {"applied", d.applied},
+                                    {"at_limit", d.at_limit},
+                                    {"method", Quoted(d.method)}});
+    sigmas.Set(d.channel, SigmaOr(d.sigma, kInf));
   }
-  std::string y = fmt::format("alignment: {}\nchannel_delays: {{{}}}\nchannel_delays_sigma: {{{}}}\n",
-                              delays.front().origin, values, sigmas);
+  out->Set("alignment", delays.front().origin);
+  out->Set("channel_delays", std::move(values).Flow());
+  out->Set("channel_delays_sigma", std::move(sigmas).Flow());
   if (delays.front().origin == "estimated") {
-    y += "channel_delay_rule: 'an estimate below half a sample period is not applied'\n";
-    y += fmt::format("channel_delay_estimates: {{{}}}\n", estimates);
+    out->Set("channel_delay_rule", Quoted("an estimate below half a sample period is not applied"));
+    out->Set("channel_delay_estimates", std::move(estimates).Flow());
   }
-  return y;
+}
+
+JsonValue Preprocessing(const ExperimentSpec& spec, const PreprocessedLog& p0) {
+  JsonValue out(Object{{"low_pass", "zero-phase Butterworth (forward-backward)"},
+                       {"order", p0.order},
+                       {"cutoff_hz", p0.cutoff_hz}});
+  out.Set("cutoff_from",
+          spec.preprocessing.cutoff_hz
+              ? JsonValue("spec")
+              : Quoted(fmt::format("data: 2 x the 95 % energy frequency of the position "
+                                   "increments, at least 2 x the joint mode seen in the "
+                                   "deflection ({} Hz)",
+                                   io::FormatDouble(p0.joint_mode_hz))));
+  out.Set("derivatives", "central differences");
+  out.Set("decimation", p0.decimation);
+  if (spec.preprocessing.decimation_filter == DecimationFilter::kChebyshev) {
+    out.Set("decimation_filter",
+            Quoted("chebyshev (MATLAB decimate: 8th-order Chebyshev I, 0.05 dB, zero phase)"));
+  }
+  out.Set("trim_start_s", spec.preprocessing.trim_start);
+  out.Set("trim_end_s", spec.preprocessing.trim_end);
+  return std::move(out).Flow();
+}
+
+JsonValue EquationError(const std::vector<std::string>& names, const IdentifyResult& result) {
+  const auto fit = [&](const EquationErrorResult& e) {
+    return JsonValue(
+               Object{{"values", ParameterMap(names, e.values)}, {"sigma", ParameterMap(names, e.sigma)}})
+        .Flow();
+  };
+  JsonValue out(Object{
+      {result.equation_error.used_torque_sensor ? "with_torque_sensor" : "values",
+       fit(result.equation_error)}});
+  if (result.equation_error_without_sensor) {
+    out.Set("without_torque_sensor", fit(*result.equation_error_without_sensor));
+  }
+  return out;
+}
+
+const char* LossName(LossKind loss) {
+  return loss == LossKind::kNone ? "none" : (loss == LossKind::kHuber ? "huber" : "cauchy");
+}
+
+// output_error, uncertainty, noise_sigma, parameter_order, correlation.
+void AddOutputError(const ExperimentSpec& spec, const std::vector<std::string>& names,
+                    const OutputErrorResult& oe, double log_sample_time, JsonValue* out) {
+  out->Set("output_error", JsonValue(Object{{"status", FitStatusName(oe.status)},
+                                            {"segments", oe.num_segments},
+                                            {"segment_duration_s", spec.segment_duration},
+                                            {"decimation", spec.output_error_decimation},
+                                            {"residuals", oe.num_residuals},
+                                            {"iterations", oe.iterations},
+                                            {"initial_cost", oe.initial_cost},
+                                            {"final_cost", oe.final_cost},
+                                            {"loss", LossName(spec.loss)}})
+                               .Flow());
+  if (oe.covariance_method != "not_computed") {
+    out->Set("uncertainty", Uncertainty(oe, spec.output_error_decimation * log_sample_time));
+  }
+  JsonValue noise = JsonValue::EmptyObject();
+  for (std::size_t c = 0; c < oe.channels.size(); ++c) noise.Set(oe.channels[c], oe.channel_sigma[c]);
+  out->Set("noise_sigma", std::move(noise).Flow());
+  out->Set("parameter_order", JsonValue(names).Flow());
+  if (!oe.correlation.empty()) {
+    out->Set("correlation", io::JsonArrayOf(oe.correlation, [](const std::vector<double>& row) {
+               JsonValue cells = JsonValue::EmptyArray();
+               for (const double v : row) cells.Append(Rounded(v, 1e4));
+               return std::move(cells).Flow();
+             }));
+  }
+}
+
+// torque_sensor_offset and sensor_offsets {q_load (rad), tau_load (N m)},
+// sensor_offsets_sigma and sensor_offsets_estimated (a fixed or unseen offset: false,
+// sigma 0). Rig parameters.
+void AddSensorOffsets(const std::vector<ParameterEstimate>& parameters, JsonValue* out) {
+  const ParameterEstimate& off = parameters[8];
+  out->Set("torque_sensor_offset", JsonValue(Object{{"value", off.value},
+                                                    {"sigma", SigmaOr(off.sigma, kNan)},
+                                                    {"estimated", !off.fixed}})
+                                       .Flow());
+  JsonValue values = JsonValue::EmptyObject();
+  JsonValue sigmas = JsonValue::EmptyObject();
+  JsonValue estimated = JsonValue::EmptyObject();
+  for (const auto& [index, channel] : kSensorOffsets) {
+    const ParameterEstimate& e = parameters[index];
+    values.Set(channel, e.value);
+    sigmas.Set(channel, SigmaOr(e.sigma, kNan));
+    estimated.Set(channel, !e.fixed);
+  }
+  out->Set("sensor_offsets", std::move(values).Flow());
+  out->Set("sensor_offsets_sigma", std::move(sigmas).Flow());
+  out->Set("sensor_offsets_estimated", std::move(estimated).Flow());
+}
+
+// priors (per parameter with a prior: mean, sigma, the posterior sigma and posterior / prior
+// sigma, how much the data narrowed it) and not_identifiable (the parameters the data alone
+// do not see, which their prior decides; [] when none).
+void AddPriors(const ExperimentSpec& spec, const IdentifyResult& r, JsonValue* out) {
+  JsonValue priors = JsonValue::EmptyObject();
+  for (const ParameterEstimate& e : r.parameters) {
+    const auto it = spec.parameters.find(e.name);
+    if (it == spec.parameters.end() || !it->second.prior) continue;
+    const PriorSpec& prior = *it->second.prior;
+    priors.Set(e.name, JsonValue(Object{{"mean", prior.mean},
+                                        {"sigma", prior.sigma},
+                                        {"posterior_sigma", SigmaOr(e.sigma, kNan)},
+                                        {"posterior_over_prior_sigma",
+                                         SigmaOr(e.sigma, kNan) / prior.sigma}})
+                           .Flow());
+  }
+  JsonValue listed = JsonValue::EmptyArray();
+  for (const RankDeficiency& d : r.output_error.decided_by_prior) {
+    for (const std::string& name : d.parameters) {
+      listed.Append(JsonValue(Object{{"parameter", name},
+                                     {"decided_by", "prior"},
+                                     {"reason", Quoted(d.reason)}})
+                        .Flow());
+    }
+  }
+  if (!std::get<Object>(priors.storage()).empty()) out->Set("priors", std::move(priors));
+  out->Set("not_identifiable", std::move(listed));
 }
 
 }  // namespace
 
-std::string IdentificationYaml(const IdentifyOptions& options, const IdentifyResult& result,
-                               double log_sample_time) {
+io::JsonValue IdentificationBlock(const IdentifyOptions& options, const IdentifyResult& result,
+                                  double log_sample_time) {
   const ExperimentSpec& spec = result.spec;
   const ModelKind kind = options.model;
   const std::vector<std::string> names = ParameterNames(kind);
-  std::string y;
-  y += fmt::format("method: {}\n", result.output_error_used
-                                       ? "output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)"
-                                       : "equation_error (IDIM-LS)");
-  y += "logs: [";
-  for (std::size_t i = 0; i < options.logs.size(); ++i) {
-    y += (i ? ", " : "") + io::QuoteYamlString(options.logs[i]);
-  }
-  y += "]\n";
-  if (!options.validation_logs.empty()) {
-    y += "validation_logs: [";
-    for (std::size_t i = 0; i < options.validation_logs.size(); ++i) {
-      y += (i ? ", " : "") + io::QuoteYamlString(options.validation_logs[i]);
-    }
-    y += "]\n";
-  }
-  if (options.spec_path) y += "spec: " + io::QuoteYamlString(*options.spec_path) + "\n";
-  y += "constants:\n";
+  JsonValue y(Object{
+      {"method", result.output_error_used
+                     ? "output_error (multiple shooting in two stages, segment_duration / 4 then "
+                       "segment_duration; RK4 at decimation x the log period, ZOH torque)"
+                     : "equation_error (IDIM-LS)"},
+      {"logs", QuotedList(options.logs)}});
+  if (!options.validation_logs.empty()) y.Set("validation_logs", QuotedList(options.validation_logs));
+  if (options.spec_path) y.Set("spec", Quoted(*options.spec_path));
+  const auto constant = [&](const char* name, double value) {
+    return JsonValue(Object{{"value", value}, {"from", Quoted(result.constants.origin.at(name))}})
+        .Flow();
+  };
+  JsonValue constants = JsonValue::EmptyObject();
   if (kind == ModelKind::kRig) {
-    y += fmt::format("  gear_ratio: {{value: {}, from: {}}}\n", Num(result.constants.gear_ratio),
-                     io::QuoteYamlString(result.constants.origin.at("gear_ratio")));
+    constants.Set("gear_ratio", constant("gear_ratio", result.constants.gear_ratio));
   }
-  y += fmt::format("  coulomb_velocity: {{value: {}, from: {}}}\n",
-                   Num(result.constants.coulomb_velocity),
-                   io::QuoteYamlString(result.constants.origin.at("coulomb_velocity")));
-  const PreprocessedLog& p0 = result.preprocessed.front();
-  y += fmt::format(
-      "preprocessing: {{low_pass: zero-phase Butterworth (forward-backward), order: {}, "
-      "cutoff_hz: {}, cutoff_from: {}, derivatives: central differences, decimation: {}{}, "
-      "trim_start_s: {}, trim_end_s: {}}}\n",
-      p0.order, Num(p0.cutoff_hz),
-      spec.preprocessing.cutoff_hz
-          ? std::string("spec")
-          : io::QuoteYamlString(fmt::format(
-                "data: 2 x the 95 % energy frequency of the position increments, at least 2 x "
-                "the joint mode seen in the deflection ({} Hz)",
-                Num(p0.joint_mode_hz))),
-      p0.decimation,
-      spec.preprocessing.decimation_filter == DecimationFilter::kChebyshev
-          ? ", decimation_filter: 'chebyshev (MATLAB decimate: 8th-order Chebyshev I, 0.05 dB, zero phase)'"
-          : "",
-      Num(spec.preprocessing.trim_start), Num(spec.preprocessing.trim_end));
-  y += DelaysYaml(result.delays);
-  y += "equation_error:\n";
-  y += fmt::format("  {}: {{values: {}, sigma: {}}}\n",
-                   result.equation_error.used_torque_sensor ? "with_torque_sensor" : "values",
-                   ParameterMap(names, result.equation_error.values),
-                   ParameterMap(names, result.equation_error.sigma));
-  if (result.equation_error_without_sensor) {
-    y += fmt::format("  without_torque_sensor: {{values: {}, sigma: {}}}\n",
-                     ParameterMap(names, result.equation_error_without_sensor->values),
-                     ParameterMap(names, result.equation_error_without_sensor->sigma));
-  }
+  constants.Set("coulomb_velocity", constant("coulomb_velocity", result.constants.coulomb_velocity));
+  y.Set("constants", std::move(constants));
+  y.Set("preprocessing", Preprocessing(spec, result.preprocessed.front()));
+  AddDelays(result.delays, &y);
+  y.Set("equation_error", EquationError(names, result));
   if (result.output_error_used) {
-    const OutputErrorResult& oe = result.output_error;
-    y += fmt::format(
-        "output_error: {{status: {}, segments: {}, segment_duration_s: {}, decimation: {}, residuals: {}, "
-        "iterations: {}, initial_cost: {}, final_cost: {}, loss: {}}}\n",
-        FitStatusName(oe.status), oe.num_segments, Num(spec.segment_duration),
-        spec.output_error_decimation, oe.num_residuals,
-        oe.iterations, Num(oe.initial_cost), Num(oe.final_cost),
-        spec.loss == LossKind::kNone ? "none" : (spec.loss == LossKind::kHuber ? "huber" : "cauchy"));
-    if (oe.covariance_method != "not_computed") {
-      y += UncertaintyYaml(oe, spec.output_error_decimation * log_sample_time);
-    }
-    y += "noise_sigma: {";
-    for (std::size_t c = 0; c < oe.channels.size(); ++c) {
-      y += fmt::format("{}{}: {}", c ? ", " : "", oe.channels[c], Num(oe.channel_sigma[c]));
-    }
-    y += "}\n";
-    y += fmt::format("parameter_order: [{}]\n", fmt::join(names, ", "));
-    if (!oe.correlation.empty()) {
-      y += "correlation:\n";
-      for (const auto& row : oe.correlation) {
-        std::vector<std::string> cells;
-        for (const double v : row) cells.push_back(Num(std::round(v * 1e4) / 1e4));
-        y += fmt::format("  - [{}]\n", fmt::join(cells, ", "));
-      }
-    }
+    AddOutputError(spec, names, result.output_error, log_sample_time, &y);
   }
-  if (kind == ModelKind::kRig) {
-    const ParameterEstimate& off = result.parameters[8];
-    y += fmt::format("torque_sensor_offset: {{value: {}, sigma: {}, estimated: {}}}\n",
-                     Num(off.value), std::isfinite(off.sigma) ? Num(off.sigma) : ".nan",
-                     off.fixed ? "false" : "true");
-    y += SensorOffsetsYaml(result.parameters);
-  }
-  y += PriorsYaml(spec, result);
+  if (kind == ModelKind::kRig) AddSensorOffsets(result.parameters, &y);
+  AddPriors(spec, result, &y);
   // Lists, not maps keyed by the log: the same log may be given twice.
-  y += fmt::format("min_fit_percent: {}\n", Num(spec.min_fit_percent));
-  y += "fit:\n  estimation:\n";
-  for (const ValidationResult& v : result.estimation_fit) {
-    y += fmt::format("    - {{log: {}, channels: {}}}\n", io::QuoteYamlString(v.source), ChannelFits(v));
-  }
-  if (!result.validation.empty()) {
-    y += "  validation:\n";
-    for (const ValidationResult& v : result.validation) {
-      y += fmt::format("    - {{log: {}, channels: {}}}\n", io::QuoteYamlString(v.source),
-                       ChannelFits(v));
-    }
-  }
-  y += NumericalOutcomesYaml(result);
-  if (!result.warnings.empty()) {
-    y += "warnings:\n";
-    for (const std::string& w : result.warnings) y += "  - " + io::QuoteYamlString(w) + "\n";
-  }
+  y.Set("min_fit_percent", spec.min_fit_percent);
+  JsonValue fit(Object{{"estimation", FitsList(result.estimation_fit)}});
+  if (!result.validation.empty()) fit.Set("validation", FitsList(result.validation));
+  y.Set("fit", std::move(fit));
+  y.Set("numerical_outcomes", NumericalOutcomes(result));
+  if (!result.warnings.empty()) y.Set("warnings", io::JsonArrayOf(result.warnings, Quoted));
   return y;
+}
+
+std::string IdentificationYaml(const IdentifyOptions& options, const IdentifyResult& result,
+                               double log_sample_time) {
+  return io::FormatYaml(IdentificationBlock(options, result, log_sample_time));
 }
 
 }  // namespace ninatune::identification

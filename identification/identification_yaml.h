@@ -1,7 +1,8 @@
 // The `identification` block of the plant file (DESIGN.md section 9): the provenance of an
 // identification (method, logs, spec, constants, preprocessing, channel delays, both fits'
 // values, noise levels, uncertainty method, correlation, sensor offsets, priors, validation
-// fits, numerical outcomes, warnings) as YAML text, from the result of Identify.
+// fits, numerical outcomes, warnings), from the result of Identify: one field table that
+// builds an io::JsonValue document, written by the one YAML writer (src/io/yaml_writer.h).
 //
 // Thread safety: pure function.
 #pragma once
@@ -9,10 +10,14 @@
 #include <string>
 
 #include "identification/identify.h"
+#include "src/io/json_value.h"
 
 namespace ninatune::identification {
 
 // `log_sample_time`: the first estimation log's sample period (the HAC bandwidth in s).
+io::JsonValue IdentificationBlock(const IdentifyOptions& options, const IdentifyResult& result,
+                                  double log_sample_time);
+// The block as YAML text (io::FormatYaml of IdentificationBlock).
 std::string IdentificationYaml(const IdentifyOptions& options, const IdentifyResult& result,
                                double log_sample_time);
 

@@ -2,7 +2,8 @@
 # Writes every output file of the shipped commands into OUT, for a byte comparison of two
 # builds (a change of a writer must not change a file):
 #
-#   scripts/output_bytes.sh OLD_BINARY /tmp/before && scripts/output_bytes.sh build/src/app/ninatune /tmp/after
+#   scripts/output_bytes.sh OLD_BINARY /tmp/out && mv /tmp/out /tmp/before
+#   scripts/output_bytes.sh build/src/app/ninatune /tmp/out && mv /tmp/out /tmp/after
 #   diff -r /tmp/before /tmp/after
 #
 # Commands: simulate (continuous and sampled), identify on the example logs (both methods,
@@ -21,7 +22,7 @@ run() {  # name, command...
   "$@" > "$OUT/$name.log" 2>&1
   echo "exit $?" >> "$OUT/$name.log"
 }
-run simulate_cont "$BIN" simulate --plant configs/plants/rig_2kg.yaml --gains configs/gains/rig_table5.yaml \
+run simulate_cont "$BIN" simulate --plant configs/plants/rig_2kg.yaml --gains configs/gains/rig_tuned.yaml \
   --scenario configs/scenarios/section7_ramp_swing.yaml --out "$OUT/simulate_cont"
 run simulate_sampled "$BIN" simulate --plant configs/plants/two_link_table1.yaml --gains configs/gains/two_link_table2_sampled.yaml \
   --scenario configs/scenarios/section6_sinusoid.yaml --mode sampled --out "$OUT/simulate_sampled"
@@ -29,7 +30,7 @@ run identify_oe "$BIN" identify --model rig --log configs/examples/rig_2kg_estim
   --validate configs/examples/rig_2kg_validation.csv --out "$OUT/identify_oe/plant.yaml" --report "$OUT/identify_oe/report"
 run identify_ee "$BIN" identify --model rig --log configs/examples/rig_4kg_estimation.csv --method equation_error \
   --out "$OUT/identify_ee/plant.yaml"
-mkdir -p "$OUT/tune"
+mkdir -p "$OUT/tune" "$OUT/export"
 run tune "$BIN" tune --problem configs/tune/rig.yaml --plant "$OUT/identify_oe/plant.yaml" --out "$OUT/tune/gains.yaml" \
   --threads 1 --max-evals 6 --quiet
 run verify "$BIN" verify --plant "$OUT/identify_oe/plant.yaml" --gains "$OUT/tune/gains.yaml" --json "$OUT/verify.json" \
@@ -45,5 +46,6 @@ run export_c_controller "$BIN" export --gains configs/gains/rig_tuned.yaml --for
 if [ "${SKIP_PIPELINE:-0}" != 1 ]; then
   run pipeline "$BIN" run configs/pipeline/rig.yaml --out "$OUT/pipeline" --quiet
 fi
-# Wall times are not part of a file's bytes to compare.
-sed -i -E 's/[0-9]+(\.[0-9]+)? ?(s|ms)\b/<time>/g' "$OUT"/*.log
+# Wall times are not part of a file's bytes to compare (the logs, the history's wall_seconds).
+find "$OUT" -name '*.jsonl' -exec sed -i -E 's/"wall_seconds":\[[^]]*\]/"wall_seconds":<time>/' {} +
+sed -i -E -e "s|$OUT|<OUT>|g" -e 's/[0-9]+(\.[0-9]+)? ?(s|ms|evaluations\/s)\b/<time>/g' "$OUT"/*.log

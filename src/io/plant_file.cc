@@ -10,6 +10,7 @@
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 
 namespace ninatune::io {
 namespace {
@@ -176,13 +177,14 @@ PlantFile ReadPlant(const YamlNode& root) {
   return result;
 }
 
+// The `parameters` map: the model's Fields() table, each value with its unit as a comment.
 template <typename Params>
-void FormatParameters(const Params& parameters, std::string* out) {
-  *out += "  parameters:\n";
+JsonValue ParametersValue(const Params& parameters) {
+  JsonValue out = JsonValue::EmptyObject();
   for (const auto& field : Params::Fields()) {
-    *out += fmt::format("    {}: {}  # {}\n", field.name, FormatDouble(parameters.*(field.member)),
-                        field.unit);
+    out.Set(std::string(field.name), JsonValue(parameters.*(field.member)).Comment(std::string(field.unit)));
   }
+  return out;
 }
 
 }  // namespace
@@ -210,52 +212,50 @@ PlantFile ParsePlantFile(const std::string& text, const std::string& source_name
 }
 
 std::string FormatPlantFile(const PlantFile& plant) {
-  std::string out = "# Plant model (ninatune plant file, DESIGN.md section 9).\nplant:\n";
-  out += fmt::format("  model: {}\n", PlantModelName(plant.model));
+  JsonValue out(JsonValue::Object{{"model", PlantModelName(plant.model)}});
   if (const auto* arm = std::get_if<models::TwoLinkFlexibleArm<double>>(&plant.model)) {
-    out += fmt::format(
-        "  link_inertia: {}\n",
-        arm->link_inertia() == models::LinkInertia::kUniformRod ? kUniformRod : kPointMass);
-    FormatParameters(arm->parameters(), &out);
+    out.Set("link_inertia", arm->link_inertia() == models::LinkInertia::kUniformRod ? kUniformRod
+                                                                                     : kPointMass);
+    out.Set("parameters", ParametersValue(arm->parameters()));
   } else if (const auto* rig = std::get_if<models::FlexibleJointRig<double>>(&plant.model)) {
-    out += fmt::format("  gear_ratio: {}\n", FormatDouble(rig->constants().gear_ratio));
-    out += fmt::format("  coulomb_velocity: {}  # rad/s on the motor shaft\n",
-                       FormatDouble(rig->constants().coulomb_velocity));
-    FormatParameters(rig->parameters(), &out);
+    out.Set("gear_ratio", rig->constants().gear_ratio);
+    out.Set("coulomb_velocity",
+            JsonValue(rig->constants().coulomb_velocity).Comment("rad/s on the motor shaft"));
+    out.Set("parameters", ParametersValue(rig->parameters()));
   } else {
     const auto& axis = std::get<models::RigidAxis<double>>(plant.model);
-    out += fmt::format("  coulomb_velocity: {}\n", FormatDouble(axis.coulomb_velocity()));
-    FormatParameters(axis.parameters(), &out);
+    out.Set("coulomb_velocity", axis.coulomb_velocity());
+    out.Set("parameters", ParametersValue(axis.parameters()));
   }
 
   const std::vector<std::string> names = PlantParameterNames(plant.model);
   if (!plant.uncertainty.empty()) {
-    out += "  uncertainty:  # 1-sigma\n";
     for (const auto& [name, sigma] : plant.uncertainty) {
       NINATUNE_CHECK(std::find(names.begin(), names.end(), name) != names.end(),
                      fmt::format("uncertainty of unknown parameter '{}'", name));
     }
+    JsonValue uncertainty = JsonValue::EmptyObject();
     for (const std::string& name : names) {
       if (const auto it = plant.uncertainty.find(name); it != plant.uncertainty.end()) {
-        out += fmt::format("    {}: {}\n", name, FormatDouble(it->second));
+        uncertainty.Set(name, it->second);
       }
     }
+    out.Set("uncertainty", std::move(uncertainty).Comment("1-sigma"));
   }
   if (!plant.covariance.empty()) {
     NINATUNE_CHECK(plant.covariance.size() == names.size(), "covariance must be n x n");
-    out += fmt::format("  covariance:  # parameter order: {}\n", Join(names));
+    JsonValue rows = JsonValue::EmptyArray();
     for (const std::vector<double>& row : plant.covariance) {
       NINATUNE_CHECK(row.size() == names.size(), "covariance must be n x n");
-      std::string cells;
-      for (const double value : row) cells += (cells.empty() ? "" : ", ") + FormatDouble(value);
-      out += fmt::format("    - [{}]\n", cells);
+      rows.Append(JsonValue(row).Flow());
     }
+    out.Set("covariance", std::move(rows).Comment("parameter order: " + Join(names)));
   }
   if (!plant.identification_yaml.empty()) {
-    CheckYamlMapText(plant.identification_yaml, "PlantFile::identification_yaml");
-    out += "  identification:\n" + IndentYaml(plant.identification_yaml, 4);
+    out.Set("identification", JsonValue::CarriedYaml(plant.identification_yaml));
   }
-  return out;
+  return "# Plant model (ninatune plant file, DESIGN.md section 9).\n" +
+         FormatYaml(JsonValue(JsonValue::Object{{"plant", std::move(out)}}));
 }
 
 void WritePlantFile(const std::string& path, const PlantFile& plant) {

@@ -108,7 +108,9 @@ void WriteBlock(const JsonValue& value, int indent, std::string* out);
 void WriteEntry(const std::string& prefix, const JsonValue& value, int indent, std::string* out) {
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   if (!IsBlock(value)) {
-    *out += pad + prefix + " " + FlowText(value) + CommentText(value) + "\n";
+    const bool scalar = !value.IsObject() && !value.IsArray();
+    *out += pad + prefix + " " + (scalar ? Scalar(value, false) : FlowText(value)) +
+            CommentText(value) + "\n";
     return;
   }
   if (prefix == "-" && value.IsObject() && value.comment().empty()) {
