@@ -8,6 +8,7 @@
 #include "src/core/input_error.h"
 #include "src/io/json_value.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 #include "tuners/objective.h"
 #include "tuners/tuning_history.h"
 
@@ -57,9 +58,9 @@ namespace {
 
 // A carried-through number spelled as a real (io::FormatReal; ROS 2 types by spelling), any
 // other scalar as written.
-std::string RealText(const io::YamlNode& node) {
+io::JsonValue RealValue(const io::YamlNode& node) {
   try {
-    return io::FormatReal(node.AsDouble());
+    return io::JsonValue(node.AsDouble()).Real();
   } catch (const core::InputError&) {
     return node.AsString();
   }
@@ -67,23 +68,31 @@ std::string RealText(const io::YamlNode& node) {
 
 }  // namespace
 
-std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
-                                 const char* format) {
-  std::string out = fmt::format(
-      "exported_by: {}\nexport_format: {}\nsource_gains: {}\nsource_hash: {}\nverification: {}\n",
-      io::QuoteYamlString("ninatune " + info.toolkit_version), format,
-      io::QuoteYamlString(info.source_path), io::QuoteYamlString(info.source_hash),
-      io::QuoteYamlString(info.verification));
+io::JsonValue ExportProvenance(const io::GainsFile& gains, const ExportInfo& info,
+                               const char* format) {
+  const auto quoted = [](std::string text) { return io::JsonValue(std::move(text)).Quoted(); };
+  io::JsonValue out(io::JsonValue::Object{{"exported_by", quoted("ninatune " + info.toolkit_version)},
+                                          {"export_format", format},
+                                          {"source_gains", quoted(info.source_path)},
+                                          {"source_hash", quoted(info.source_hash)},
+                                          {"verification", quoted(info.verification)}});
   // The slowest safe sample rate, from the stability block (`tune` writes it).
   if (!gains.stability_yaml.empty()) {
     const io::YamlNode stability = io::YamlNode::Parse(gains.stability_yaml, "stability");
     if (stability.Has("max_safe_sample_time")) {
       const io::YamlNode t = stability.Get("max_safe_sample_time");
-      out += "max_safe_sample_time: " + (t.IsNull() ? std::string("null") : RealText(t)) + "\n";
+      out.Set("max_safe_sample_time", t.IsNull() ? io::JsonValue() : RealValue(t));
     }
   }
-  if (!gains.provenance_yaml.empty()) out += "tuning:\n" + io::IndentYaml(gains.provenance_yaml, 2);
+  if (!gains.provenance_yaml.empty()) {
+    out.Set("tuning", io::JsonValue::CarriedYaml(gains.provenance_yaml));
+  }
   return out;
+}
+
+std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
+                                 const char* format) {
+  return io::FormatYaml(ExportProvenance(gains, info, format));
 }
 
 namespace {
@@ -228,44 +237,44 @@ std::string FormatCHeader(const io::GainsFile& g, const ExportInfo& info) {
   return out;
 }
 
+io::JsonValue Reals(const std::vector<double>& values) {
+  return io::JsonArrayOf(values, [](double v) { return io::JsonValue(v).Real(); }).Flow();
+}
+
 std::string FormatRos2(const io::GainsFile& g, const ExportInfo& info) {
   const controllers::ControllerConfig& c = g.controller;
   const int n = c.num_joints();
-  const auto list = [](const std::vector<double>& v) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + io::FormatReal(v[i]);
-    return s + "]";
-  };
-  std::string out = "# ros2_control-style parameters of a NINA controller, exported by ninatune.\n";
-  out += "nina_controller:\n  ros__parameters:\n";
-  out += "    provenance:\n" + io::IndentYaml(ExportProvenanceYaml(g, info, "ros2"), 6);
-  std::string joints;
-  for (int j = 0; j < n; ++j) joints += fmt::format("{}joint_{}", j ? ", " : "", j + 1);
-  out += "    joints: [" + joints + "]\n";
-  out += fmt::format("    sample_time: {}\n", io::FormatReal(c.sample_time.value_or(0.0)));
-  out += fmt::format("    conditional_integration: {}\n", c.conditional_integration ? "true" : "false");
+  using Object = io::JsonValue::Object;
+  std::vector<std::string> joints;
+  for (int j = 0; j < n; ++j) joints.push_back(fmt::format("joint_{}", j + 1));
   std::vector<double> ks, kd;
   for (const auto& m : c.inverse_map) {
     ks.push_back(m.k_s);
     kd.push_back(m.k_d);
   }
-  out += "    inverse_map:\n      k_s: " + list(ks) + "\n      k_d: " + list(kd) + "\n";
-  out += "    torque_limit:\n      load: " + list(Limits(c.load_torque_limit, n)) +
-         "\n      motor: " + list(Limits(c.motor_torque_limit, n)) + "\n";
   const std::vector<std::string> names = SubsystemNames(c);
-  std::string subs;
-  for (std::size_t k = 0; k < names.size(); ++k) subs += (k ? ", " : "") + names[k];
-  out += "    subsystems: [" + subs + "]\n";
+  io::JsonValue parameters(Object{
+      {"provenance", ExportProvenance(g, info, "ros2")},
+      {"joints", io::JsonValue(joints).Flow()},
+      {"sample_time", io::JsonValue(c.sample_time.value_or(0.0)).Real()},
+      {"conditional_integration", c.conditional_integration},
+      {"inverse_map", Object{{"k_s", Reals(ks)}, {"k_d", Reals(kd)}}},
+      {"torque_limit", Object{{"load", Reals(Limits(c.load_torque_limit, n))},
+                              {"motor", Reals(Limits(c.motor_torque_limit, n))}}},
+      {"subsystems", io::JsonValue(names).Flow()}});
   for (const std::string& name : names) {
     const controllers::NinaSubsystem& s = Subsystem(c, name);
-    out += fmt::format(
-        "    {}:\n      theta_s: {}\n      K: {}\n      A: {}\n      B: {}\n      Lambda: {}\n"
-        "      W_hat0: {}\n      F_hat0: {}\n",
-        name, io::FormatReal(s.gains.theta_s), io::FormatReal(s.gains.K), io::FormatReal(s.gains.A),
-        io::FormatReal(s.gains.B), io::FormatReal(s.gains.Lambda), io::FormatReal(s.w_hat0),
-        io::FormatReal(s.fs_hat0));
+    io::JsonValue fields = io::JsonValue::EmptyObject();
+    for (const auto& field : controllers::NinaGains<double>::Fields()) {
+      fields.Set(std::string(field.name), io::JsonValue(s.gains.*(field.member)).Real());
+    }
+    fields.Set("W_hat0", io::JsonValue(s.w_hat0).Real());
+    fields.Set("F_hat0", io::JsonValue(s.fs_hat0).Real());
+    parameters.Set(name, std::move(fields));
   }
-  return out;
+  return "# ros2_control-style parameters of a NINA controller, exported by ninatune.\n" +
+         io::FormatYaml(io::JsonValue(
+             Object{{"nina_controller", Object{{"ros__parameters", std::move(parameters)}}}}));
 }
 
 }  // namespace
@@ -280,6 +289,17 @@ ExportFormat ParseExportFormat(const std::string& name) {
 }
 
 std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info) {
+  // The json, c-header and ros2 layouts hold NINA's gains (theta_s, K, A, B, Lambda per
+  // subsystem); the yaml export is the gains file itself and carries any controller.
+  if (format != ExportFormat::kYaml && gains.controller.type != controllers::ControllerType::kNina) {
+    throw core::InputError(info.source_path, 0, "controller.type",
+                           fmt::format("the {} export is for NINA gains, found '{}' (export "
+                                       "--format yaml carries any controller)",
+                                       format == ExportFormat::kJson      ? "json"
+                                       : format == ExportFormat::kCHeader ? "c-header"
+                                                                          : "ros2",
+                                       controllers::ControllerTypeName(gains.controller.type)));
+  }
   switch (format) {
     case ExportFormat::kYaml: {
       io::GainsFile copy = gains;

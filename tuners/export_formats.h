@@ -16,6 +16,7 @@
 #include <string>
 
 #include "src/io/gains_file.h"
+#include "src/io/json_value.h"
 
 namespace ninatune::tuners {
 
@@ -33,8 +34,11 @@ struct ExportInfo {
 
 std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info);
 
-// The provenance block of an exported file (YAML text): what export adds, then the gains
-// file's own provenance under `tuning:`. `format` names the export format.
+// The provenance block of an exported file: what export adds, then the gains file's own
+// provenance under `tuning:`. `format` names the export format.
+io::JsonValue ExportProvenance(const io::GainsFile& gains, const ExportInfo& info,
+                               const char* format);
+// The same as YAML text (io::FormatYaml).
 std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
                                  const char* format);
 

@@ -187,7 +187,7 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                                   {"local", LocalAlgorithmName(search.local_algorithm)},
                                   {"local_evals", search.local_evals},
                                   {"local_starts", search.local_starts}}},
-                {"status", r.status == TuneStatus::kSuccess ? "success" : "infeasible"},
+                {"status", TuneStatusName(r.status)},
                 {"message", r.message},
                 {"stop_reason", StopReasonName(r.stop_reason)},
                 {"evaluations", r.evaluations},

@@ -8,6 +8,7 @@
 #include "src/core/input_error.h"
 #include "src/io/json_value.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 #include "tuners/objective.h"
 #include "tuners/tuning_history.h"
 
@@ -180,8 +181,10 @@ SampleRateResult TunedSampleRate(const TuningProblem& problem, const TuneResult&
 std::string TunedSampleRateYaml(const TuningProblem& problem, const TuneResult& result,
                                 BatchEvaluator& evaluator) {
   if (!problem.sample_time) {
-    return "max_safe_sample_time: null  # continuous-only problem: not searched (`verify "
-           "--sample-rate on` searches it)\n";
+    return io::FormatYaml(io::JsonValue(io::JsonValue::Object{
+        {"max_safe_sample_time",
+         io::JsonValue().Comment(
+             "continuous-only problem: not searched (`verify --sample-rate on` searches it)")}}));
   }
   return SampleRateYaml(TunedSampleRate(problem, result, evaluator));
 }
@@ -206,7 +209,7 @@ std::string SampleRateSummary(const SampleRateResult& r) {
 
 std::string SampleRateYaml(const SampleRateResult& r) {
   const bool found = r.known && std::isfinite(r.max_safe_sample_time);
-  const std::string value = found ? io::FormatDouble(r.max_safe_sample_time) : "null";
+  io::JsonValue value = found ? io::JsonValue(r.max_safe_sample_time) : io::JsonValue();
   std::string comment;
   if (!found) {
     comment = r.known ? r.note : "unknown: " + r.note;
@@ -219,7 +222,8 @@ std::string SampleRateYaml(const SampleRateResult& r) {
   for (char& c : comment) {
     if (c == '\n') c = ' ';
   }
-  return "max_safe_sample_time: " + value + "  # " + comment + "\n";
+  return io::FormatYaml(io::JsonValue(io::JsonValue::Object{
+      {"max_safe_sample_time", std::move(value).Comment(std::move(comment))}}));
 }
 
 }  // namespace ninatune::tuners

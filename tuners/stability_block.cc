@@ -18,12 +18,13 @@ namespace {
 
 using controllers::NinaGains;
 
-// A number of the block as written by StabilityYaml (`.inf` allowed, it reads as +inf).
+// A number of the block as written by StabilityYaml (`.inf`, `-.inf` and `.nan` allowed).
 double BlockNumber(const io::YamlNode& node, std::string_view key) {
   const io::YamlNode value = node.Get(key);
   const std::string text = value.IsScalar() ? value.AsString() : std::string();
   if (text == ".inf" || text == "+.inf") return std::numeric_limits<double>::infinity();
   if (text == "-.inf") return -std::numeric_limits<double>::infinity();
+  if (text == ".nan") return std::numeric_limits<double>::quiet_NaN();
   return value.AsDouble();
 }
 
@@ -99,20 +100,19 @@ std::string ControllerHash(const controllers::ControllerConfig& controller) {
   return core::HashText(io::FormatGainsFile({controller, "", ""}));
 }
 
-std::string StabilityBindingYaml(const controllers::ControllerConfig& controller) {
-  std::string out = fmt::format("gains_hash: {}\n", io::QuoteYamlString(ControllerHash(controller)));
-  if (controller.type != controllers::ControllerType::kNina) return out;
-  out += "computed_for:\n";
+void AddStabilityBinding(const controllers::ControllerConfig& controller, io::JsonValue* block) {
+  block->Set("gains_hash", io::JsonValue(ControllerHash(controller)).Quoted());
+  if (controller.type != controllers::ControllerType::kNina) return;
+  io::JsonValue computed_for = io::JsonValue::EmptyObject();
   for (const std::string& name : SubsystemNames(controller)) {
     const NinaGains<double>* g = FindGains(controller, name);
-    std::string fields;
+    io::JsonValue fields = io::JsonValue::EmptyObject();
     for (const auto& field : NinaGains<double>::Fields()) {
-      fields += fmt::format("{}{}: {}", fields.empty() ? "" : ", ", field.name,
-                            io::FormatDouble(g->*(field.member)));
+      fields.Set(std::string(field.name), g->*(field.member));
     }
-    out += fmt::format("  {}: {{{}}}\n", name, fields);
+    computed_for.Set(name, std::move(fields).Flow());
   }
-  return out;
+  block->Set("computed_for", std::move(computed_for));
 }
 
 StabilityBlockCheck CheckStabilityBlock(const io::GainsFile& gains, const std::string& source) {

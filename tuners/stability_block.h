@@ -25,14 +25,15 @@
 
 #include "src/controllers/controller_config.h"
 #include "src/io/gains_file.h"
+#include "src/io/json_value.h"
 
 namespace ninatune::tuners {
 
 // HashText of FormatGainsFile of the controller alone.
 std::string ControllerHash(const controllers::ControllerConfig& controller);
 
-// The `gains_hash` and `computed_for` entries of the stability block (YAML map lines).
-std::string StabilityBindingYaml(const controllers::ControllerConfig& controller);
+// Sets the `gains_hash` and `computed_for` entries of the stability block `block` (a map).
+void AddStabilityBinding(const controllers::ControllerConfig& controller, io::JsonValue* block);
 
 struct StabilityBlockCheck {
   bool has_block = false;

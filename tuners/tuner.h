@@ -79,6 +79,8 @@ enum class TuneStatus { kSuccess, kInfeasible, kInterrupted };
 enum class StopReason { kStagesDone, kMaxEvals, kWallTime, kInterrupted };
 // "stages_done", "max_evals", "wall_time", "interrupted" (the provenance's stop_reason).
 std::string_view StopReasonName(StopReason reason);
+// "success", "infeasible", "interrupted": the one spelling of a tune's status in its files.
+std::string_view TuneStatusName(TuneStatus status);
 
 // How one optimiser run ended, as NLopt's nlopt::result says (CMA-ES, ours, only ever ends
 // at its evaluation limit: kMaxevalReached). kForcedStop: our budget or an interrupt ended

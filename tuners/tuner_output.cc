@@ -8,6 +8,7 @@
 #include "src/core/hash.h"
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 #include "tuners/result_json.h"
 #include "tuners/stability_block.h"
 #include "tuners/tuner.h"
@@ -16,65 +17,55 @@ namespace ninatune::tuners {
 
 std::string StabilityYaml(const controllers::ControllerConfig& controller,
                           const CandidateEvaluation& evaluation, double required_margin) {
-  std::string out = fmt::format("theorem: 2\nrequired_relative_margin: {}\nholds: {}\nsubsystems:\n",
-                                io::FormatDouble(required_margin),
-                                evaluation.feasible ? "true" : "false");
-  out.insert(out.find("subsystems:\n"), StabilityBindingYaml(controller));
+  io::JsonValue block(io::JsonValue::Object{{"theorem", 2},
+                                            {"required_relative_margin", required_margin},
+                                            {"holds", evaluation.feasible}});
+  AddStabilityBinding(controller, &block);
   const std::vector<std::string> names = SubsystemNames(controller);
-  const auto num = [](double v) {
-    return std::isfinite(v) ? io::FormatDouble(v) : std::string(v > 0 ? ".inf" : "-.inf");
-  };
+  io::JsonValue subsystems = io::JsonValue::EmptyArray();
   for (std::size_t k = 0; k < names.size() && k < evaluation.theorem2.size(); ++k) {
-    const Theorem2Check& c = evaluation.theorem2[k];
-    out += "  - {name: " + names[k];
-    for (const Theorem2Field& field : kTheorem2Fields) {
-      out += fmt::format(", {}: {}", field.key, num(field.value(c)));
-    }
-    out += fmt::format(", holds: {}}}\n", c.holds ? "true" : "false");
+    subsystems.Append(Theorem2Json(names[k], evaluation.theorem2[k]).Flow());
   }
-  return out;
+  block.Set("subsystems", std::move(subsystems));
+  return io::FormatYaml(block);
 }
+
+namespace {
+
+// {name: count, ...} on one line, in the order given.
+template <typename Counts>
+io::JsonValue CountsValue(const Counts& counts) {
+  io::JsonValue out = io::JsonValue::EmptyObject();
+  for (const auto& [name, count] : counts) out.Set(std::string(name), count);
+  return std::move(out).Flow();
+}
+
+io::JsonValue Quoted(const std::string& text) { return io::JsonValue(text).Quoted(); }
+
+}  // namespace
 
 std::string ProvenanceYaml(const TuningProblem& problem, const TuneResult& result,
                            const std::string& toolkit_version) {
   // Typed numerical outcomes with counts: failed simulations by kind, NLopt stops by kind.
-  std::string failures = "{";
-  for (const auto& [kind, count] : FailuresByKind(result.failures)) {
-    failures += fmt::format("{}{}: {}", failures.size() == 1 ? "" : ", ", kind, count);
-  }
-  failures += "}";
-  std::string stops = "{";
-  for (const auto& [name, count] : CountOptimizerStops(result.optimizer_stops)) {
-    stops += fmt::format("{}{}: {}", stops.size() == 1 ? "" : ", ", name, count);
-  }
-  stops += "}";
-  return fmt::format(
-      "tool: ninatune tune\n"
-      "toolkit_version: {}\n"
-      "problem: {}\n"
-      "problem_hash: {}\n"
-      "plant: {}\n"
-      "plant_hash: {}\n"
-      "start_gains: {}\n"
-      "seed: {}\n"
-      "evaluations: {}\n"
-      "best_evaluation: {}\n"
-      "stop_reason: {}\n"
-      "objective: {}\n"
-      "start_objective: {}\n"
-      "status: {}\n"
-      "simulations: {}\n"
-      "simulation_failures: {}\n"
-      "optimizer_stops: {}\n",
-      io::QuoteYamlString(toolkit_version), io::QuoteYamlString(problem.source),
-      io::QuoteYamlString(result.problem_hash), io::QuoteYamlString(problem.plant_path),
-      io::QuoteYamlString(core::HashText(problem.plant_text)),
-      io::QuoteYamlString(problem.start_gains_path), result.seed, result.evaluations,
-      result.best_index, StopReasonName(result.stop_reason),
-      io::FormatReal(result.best_evaluation.cost),
-      io::FormatReal(result.start_evaluation.cost),
-      result.status == TuneStatus::kSuccess ? "success" : "infeasible", result.simulations,
-      failures, stops);
+  const io::JsonValue provenance(io::JsonValue::Object{
+      {"tool", "ninatune tune"},
+      {"toolkit_version", Quoted(toolkit_version)},
+      {"problem", Quoted(problem.source)},
+      {"problem_hash", Quoted(result.problem_hash)},
+      {"plant", Quoted(problem.plant_path)},
+      {"plant_hash", Quoted(core::HashText(problem.plant_text))},
+      {"start_gains", Quoted(problem.start_gains_path)},
+      {"seed", result.seed},
+      {"evaluations", result.evaluations},
+      {"best_evaluation", result.best_index},
+      {"stop_reason", StopReasonName(result.stop_reason)},
+      {"objective", io::JsonValue(result.best_evaluation.cost).Real()},
+      {"start_objective", io::JsonValue(result.start_evaluation.cost).Real()},
+      {"status", TuneStatusName(result.status)},
+      {"simulations", result.simulations},
+      {"simulation_failures", CountsValue(FailuresByKind(result.failures))},
+      {"optimizer_stops", CountsValue(CountOptimizerStops(result.optimizer_stops))}});
+  return io::FormatYaml(provenance);
 }
 
 io::GainsFile TunedGainsFile(const TuningProblem& problem, const TuneResult& result,
@@ -95,6 +86,15 @@ std::string_view StopReasonName(StopReason reason) {
     case StopReason::kMaxEvals: return "max_evals";
     case StopReason::kWallTime: return "wall_time";
     case StopReason::kInterrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+std::string_view TuneStatusName(TuneStatus status) {
+  switch (status) {
+    case TuneStatus::kSuccess: return "success";
+    case TuneStatus::kInfeasible: return "infeasible";
+    case TuneStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

@@ -98,8 +98,12 @@ bool IsBlock(const JsonValue& value) {
   return false;
 }
 
+// A comment stays on its line: line breaks in it become spaces.
 std::string CommentText(const JsonValue& value) {
-  return value.comment().empty() ? "" : "  # " + value.comment();
+  if (value.comment().empty()) return "";
+  std::string text = value.comment();
+  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  return "  # " + text;
 }
 
 void WriteBlock(const JsonValue& value, int indent, std::string* out);

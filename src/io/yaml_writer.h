@@ -16,7 +16,8 @@
 // Layout: the root is a block map; a map or list is written in block style (one entry a line,
 // nested 2 spaces, list items `- ` nested under their key) unless marked Flow() or empty
 // (`{}`, `[]`); inside a flow value everything is flow. A Comment() follows its value after
-// two spaces (`key: value  # comment`), or the key of a block map or list (`key:  # comment`).
+// two spaces (`key: value  # comment`), or the key of a block map or list (`key:  # comment`);
+// a line break in a comment is written as a space.
 // Scalars: null, true/false, integers as integers, a double as io::FormatDouble's shortest text
 // that reads back bit for bit (`.inf`, `-.inf`, `.nan` for non-finite values), or
 // io::FormatReal's when marked Real(); a string plain when it reads back as the same string
