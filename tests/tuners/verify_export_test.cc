@@ -14,6 +14,7 @@
 
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 #include "tests/tuners/ros2_parameter_types.h"
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/export_formats.h"
@@ -61,10 +62,14 @@ io::GainsFile AwkwardGains() {
   g.controller.load_torque_limit = {0.0, 123.456};
   g.controller.motor_torque_limit = {6.0, 6.0};
   // A block bound to these gains (tuners/stability_block.h) whose W_s, F_s leave K_min = 0.
-  g.stability_yaml = "theorem: 2\nholds: true\n" + StabilityBindingYaml(g.controller) + "subsystems:\n";
+  io::JsonValue block(io::JsonValue::Object{{"theorem", 2}, {"holds", true}});
+  AddStabilityBinding(g.controller, &block);
+  io::JsonValue subsystems = io::JsonValue::EmptyArray();
   for (const std::string& name : SubsystemNames(g.controller)) {
-    g.stability_yaml += "  - {name: " + name + ", W_s: 0, F_s: 0}\n";
+    subsystems.Append(io::JsonValue(io::JsonValue::Object{{"name", name}, {"W_s", 0}, {"F_s", 0}}).Flow());
   }
+  block.Set("subsystems", std::move(subsystems));
+  g.stability_yaml = io::FormatYaml(block);
   g.provenance_yaml = "tool: test\nseed: 7\n";
   return g;
 }
@@ -259,6 +264,28 @@ TEST(ExportCliTest, RefusesUnverifiedGainsUnlessForced) {
                  (dir / ("exported." + f)).string());
     EXPECT_EQ(r.exit_code, 0) << f << r.output;
     EXPECT_NE(ReadAll((dir / ("exported." + f)).string()).find("source_hash"), std::string::npos) << f;
+  }
+}
+
+// The json, c-header and ros2 layouts hold NINA gains: FT-SMC and RBFN gains exit 2 naming
+// controller.type (they crashed the export before), and nothing is written; yaml carries them.
+TEST(ExportCliTest, NonNinaGainsExitWith2ExceptAsYaml) {
+  const auto dir = TempDir("export_non_nina");
+  for (const std::string gains : {"configs/gains/two_link_ftsmc.yaml", "configs/gains/two_link_rbfn.yaml"}) {
+    const std::string source = Source(gains);
+    for (const std::string f : {"json", "c-header", "ros2"}) {
+      const std::string out = (dir / ("out." + f)).string();
+      const ShellRun r = Ninatune("export --gains " + source + " --format " + f + " --out " + out + " --force");
+      EXPECT_EQ(r.exit_code, 2) << gains << " " << f << r.output;
+      EXPECT_NE(r.output.find("'controller.type': the " + f + " export is for NINA gains"),
+                std::string::npos)
+          << r.output;
+      EXPECT_FALSE(std::filesystem::exists(out)) << f;
+    }
+    const std::string out = (dir / "out.yaml").string();
+    const ShellRun r = Ninatune("export --gains " + source + " --format yaml --out " + out + " --force");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(io::LoadGainsFile(out).controller.type, io::LoadGainsFile(source).controller.type);
   }
 }
 
