@@ -46,6 +46,9 @@ run export_c_controller "$BIN" export --gains configs/gains/rig_tuned.yaml --for
 if [ "${SKIP_PIPELINE:-0}" != 1 ]; then
   run pipeline "$BIN" run configs/pipeline/rig.yaml --out "$OUT/pipeline" --quiet
 fi
-# Wall times are not part of a file's bytes to compare (the logs, the history's wall_seconds).
+# Wall times are not part of a file's bytes to compare (the logs, the history's wall_seconds,
+# the "...seconds" keys of the JSON files); the report's stage table and method line keep
+# theirs, so report/index.html and report.md differ by those numbers only.
+find "$OUT" -name '*.json' -exec sed -i -E 's/"([a-z_]*seconds)": ?[-+0-9.eE]+/"\1":<time>/g' {} +
 find "$OUT" -name '*.jsonl' -exec sed -i -E 's/"wall_seconds":\[[^]]*\]/"wall_seconds":<time>/' {} +
 sed -i -E -e "s|$OUT|<OUT>|g" -e 's/[0-9]+(\.[0-9]+)? ?(s|ms|evaluations\/s)\b/<time>/g' "$OUT"/*.log
