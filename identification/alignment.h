@@ -1,4 +1,4 @@
-// Channel delays (issue 12): real rigs sample their channels at different instants (the
+// Channel delays: real rigs sample their channels at different instants (the
 // KUKA link encoder lags the motor encoder by about 3 ms). Every channel's delay is taken
 // against q_motor (positive = the channel lags q_motor) and undone before any fit by
 // advancing the channel: x'(t) = x(t + d), cubic (Catmull-Rom) interpolation for angles,

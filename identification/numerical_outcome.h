@@ -1,4 +1,4 @@
-// The numerical outcomes of an identification (issue 7): what can go wrong after the logs
+// The numerical outcomes of an identification: what can go wrong after the logs
 // have passed their checks, as typed faults instead of crashes or silent garbage.
 //
 //   no_excitation     no estimation log moves (the motor-position spread is below 20 x its

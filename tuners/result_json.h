@@ -1,4 +1,4 @@
-// The field tables of the result types that leave tuners/ (issue 15): Theorem 2 checks,
+// The field tables of the result types that leave tuners/: Theorem 2 checks,
 // failed-simulation counts, scenario outcomes, the tune's record and numerical outcomes, the
 // sample-rate search, the verification and Monte Carlo reports. Each type has one field list,
 // turned into an io::JsonValue here and written by the one JSON writer (src/io/json_value.h);

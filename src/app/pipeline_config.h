@@ -1,4 +1,4 @@
-// The pipeline file of `ninatune run` (issue 6): which logs to identify from, which tuning
+// The pipeline file of `ninatune run`: which logs to identify from, which tuning
 // problem to solve on the identified plant, how to verify and what to export.
 //
 //   pipeline:

@@ -1,4 +1,4 @@
-// The stages of `ninatune run` (issue 6), in order: identify -> tune -> verify -> export ->
+// The stages of `ninatune run`, in order: identify -> tune -> verify -> export ->
 // report. Each stage reads its inputs (the pipeline file's settings and the outputs of the
 // stages before it, at DIR/<stage>/) and writes its own outputs into a work directory, which
 // run_command.cc renames to DIR/<stage>/ when the stage succeeds.
@@ -10,7 +10,7 @@
 //             gains_ros2.yaml) and export.json
 //   report    index.html, report.md and the PNG figures (reports/render_report.py)
 //
-// Numerical outcomes (issue 7): identify, tune and verify each also write
+// Numerical outcomes: identify, tune and verify each also write
 // numerical_outcomes.json, one JSON object with a one-line "summary" and the counts:
 //   identify  faults by kind and in full, the parameters that are not identifiable, residual
 //             evaluations and how many were not finite, the Ceres solves, the covariance;

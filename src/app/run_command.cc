@@ -1,6 +1,6 @@
 // ninatune run PIPELINE.yaml [--out DIR] [--force] [--threads N] [--quiet]
 //
-// The whole chain in one command (issue 6): identify -> plant file -> tune -> verify ->
+// The whole chain in one command: identify -> plant file -> tune -> verify ->
 // export -> report, on the settings of a pipeline file (src/app/pipeline_config.h), each
 // stage writing DIR/<stage>/ (src/app/pipeline_stages.h). Default DIR: runs/<pipeline stem>.
 //

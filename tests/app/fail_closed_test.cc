@@ -1,4 +1,4 @@
-// Fail closed (issue 16): well-formed but wrong inputs, colliding paths, degenerate numbers,
+// Fail closed: well-formed but wrong inputs, colliding paths, degenerate numbers,
 // resource limits and write errors, through the real executable. Every case checks the exit
 // code, what the message names, and that no input was modified and no output claimed.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // A plant that fails its free-run validation fit (identification.min_fit_percent) is not a
 // result: `identify` exits 1 without --out and writes the plant beside it, named as
-// rejected; `run` stops at identify, before tune (issue 12).
+// rejected; `run` stops at identify, before tune.
 #include <gtest/gtest.h>
 
 #include <fstream>

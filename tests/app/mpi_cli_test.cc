@@ -1,4 +1,4 @@
-// `mpirun -np 2 ninatune tune|verify` (issue 8): two ranks give the same bytes as one process;
+// `mpirun -np 2 ninatune tune|verify`: two ranks give the same bytes as one process;
 // a rank killed mid-run ends the job with the checkpoint intact and the resume command
 // printed, and the run resumes with any number of processes; bad input is still exit 2.
 // Skipped, with the reason, when the build has no MPI or mpirun is not installed.

@@ -1,4 +1,4 @@
-// What ninatune writes, ninatune reads (issue 16, class 6): every export format, written by the
+// What ninatune writes, ninatune reads (class 6 of tests/BAD_INPUTS.md): every export format, written by the
 // real executable under a directory whose name has spaces and non-ASCII letters, from gains
 // with extreme but valid values (5e-324, DBL_MAX, 1e300, 1e-300, -0) and many joints (12),
 // is read back by the project's own readers (io::LoadGainsFile for yaml, nlohmann-json — the

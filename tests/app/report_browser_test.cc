@@ -1,4 +1,4 @@
-// The report of `ninatune run` opened in a real browser (issue 6): headless Chromium (Debian's
+// The report of `ninatune run` opened in a real browser: headless Chromium (Debian's
 // `chromium`) loads DIR/report/index.html from disk, takes a screenshot and dumps the DOM.
 // The test fails when an <img> of the page is missing on disk, is not a PNG, does not load in
 // the browser (checked by a copy of the page with a small load-time script that lists every

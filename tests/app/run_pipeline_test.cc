@@ -1,4 +1,4 @@
-// `ninatune run` end to end on a trimmed example (issue 6): the first 4 s of the example
+// `ninatune run` end to end on a trimmed example: the first 4 s of the example
 // estimation log and 3 s of the validation log, and the seconds-long tuning problem of
 // configs/pipeline/rig_tune_quick.yaml (6 evaluations on one 11 s scenario).
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Schedules of a tuning run's batches, replayed from its history (issue 13, "Balance").
+"""Schedules of a tuning run's batches, replayed from its history.
 
 Reads a JSON-lines history of `ninatune tune` (each evaluation ends with the `wall_seconds`
 of its simulations, in scenario order), groups the evaluations into the batches the tuner

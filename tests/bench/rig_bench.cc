@@ -1,4 +1,4 @@
-// The rig's sampled loop against its continuous run (issue 13): the shipped rig gains
+// The rig's sampled loop against its continuous run: the shipped rig gains
 // (configs/gains/rig_tuned.yaml, 1 kHz, 6 N m limit) on the 20 s Section 7.2 ramp-and-swing
 // with the 2 kg plant, the trace recorded at 1 ms as the tuner records it. One benchmark
 // runs the continuous loop and the sampled loop alternately (side by side, so the other

@@ -126,7 +126,7 @@ void BM_Section6CvodeVsRk4(benchmark::State& state) {
   state.counters["ratio"] = rk4_s[1] / cvode_s[1];
 }
 
-// Where the error-test failures of the continuous Table 2 run are (issue 13), with CVODE's
+// Where the error-test failures of the continuous Table 2 run are, with CVODE's
 // default Newton coefficient and one scalar absolute tolerance ("before") and with the
 // defaults: the share of failures whose largest weighted local error is a motor velocity
 // (states 6, 7), the share before t = 2.5 s (the transient in which W_hat adapts and the

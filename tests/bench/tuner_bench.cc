@@ -176,7 +176,7 @@ std::vector<double> HistoryNumbers(const std::string& path, const std::string& k
 }
 
 // One 10 s Section 6 simulation, Table 2 gains, continuous CVODE, trace recorded (the unit of
-// issue 13's targets); returns its wall seconds and steps.
+// the benchmark's targets); returns its wall seconds and steps.
 std::pair<double, long> Table2Simulation() {
   const std::string root = NINATUNE_SOURCE_DIR;
   static const auto plant = ninatune::io::FlexiblePlantOrThrow(
@@ -188,7 +188,7 @@ std::pair<double, long> Table2Simulation() {
   return {r.wall_seconds, r.counters.steps};
 }
 
-// Issue 13's tuning run: `tune --problem configs/tune/two_link.yaml --max-evals 13 --seed 5
+// The benchmark's tuning run: `tune --problem configs/tune/two_link.yaml --max-evals 13 --seed 5
 // --threads 2` (the start and the 12 Latin-hypercube points, 78 simulations of 6 s) against
 // one 10 s Table-2 simulation, side by side: the simulation runs 5 times before and 5 times
 // after the tuning and its median is the unit. `ratio` is the tuning's simulations wall time

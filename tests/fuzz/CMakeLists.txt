@@ -1,4 +1,4 @@
-# libFuzzer targets for the input loaders (issues 7, 16): rig_log_fuzzer, yaml_loaders_fuzzer,
+# libFuzzer targets for the input loaders: rig_log_fuzzer, yaml_loaders_fuzzer,
 # experiment_spec_fuzzer, scenario_fuzzer, tuning_problem_fuzzer, export_input_fuzzer. Added by the top-level CMakeLists.txt when NINATUNE_BUILD_FUZZERS is
 # ON (independently of NINATUNE_BUILD_TESTS). clang only: libFuzzer is part of clang's
 # compiler-rt (Debian: libclang-rt-14-dev). scripts/fuzz.sh configures, builds and runs them.

@@ -1,4 +1,4 @@
-// Channel delays (issue 12): synth-log injects delays, encoder offsets and drops the torque
+// Channel delays: synth-log injects delays, encoder offsets and drops the torque
 // sensor; identify estimates the delays by default (identification/alignment.h), undoes
 // them before fitting and records them in the plant file.
 #include <gtest/gtest.h>
@@ -142,7 +142,7 @@ TEST(AlignmentSynthLogTest, InjectsUnmodelledEffects) {
 }
 
 // Sub-sample delays on 10 s logs with the sensor defects (no torque sensor, 16/12-bit
-// encoders), within the issue's 0.2 ms. Before, the torque delay came out 0.28 ms late on
+// encoders), within the 0.2 ms required. Before, the torque delay came out 0.28 ms late on
 // every log: the equation error's Coulomb column was tanh of the filtered velocity, not the
 // filtered tanh the filtered torque holds (preprocessing.h); and synth-log's 2.7 ms torque
 // delay was 3 ms (whole periods), so no estimate could have found 2.7.
@@ -179,7 +179,7 @@ TEST(AlignmentTest, AdvanceUndoesAWholeSampleDelayExactly) {
   EXPECT_DOUBLE_EQ(out.at("q_load")[99], q[99]);  // the end is held
 }
 
-// The issue's done-when: a log with the link encoder 2.7 ms late and no torque sensor;
+// The acceptance case: a log with the link encoder 2.7 ms late and no torque sensor;
 // default settings find the delay within 0.2 ms and recover J_load, g_load, k_s within 2 %,
 // J_motor within 3 %, k_d within 10 %, with a free-run fit >= 95 % on a held-out chirp log
 // with the same defect. (b_load is not asserted: a q_load delay d and b_load trade at

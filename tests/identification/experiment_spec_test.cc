@@ -113,7 +113,7 @@ TEST(ExperimentSpecTest, BoundsMustBeOrderedAndHoldTheInitialValue) {
 namespace ninatune::identification {
 namespace {
 
-// Priors (MAP, issue 12): `prior: {mean, sigma}` per parameter, in parameter units; the
+// Priors (MAP): `prior: {mean, sigma}` per parameter, in parameter units; the
 // mean obeys the parameter's sign rule, sigma > 0; a fixed parameter has no prior (the
 // value is given, not believed); the equation error has no prior residual.
 TEST(ExperimentSpecPriorTest, PriorsAreReadAndCheckedAtTheirKey) {

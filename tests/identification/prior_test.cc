@@ -1,4 +1,4 @@
-// Priors (MAP, issue 12): `parameters: {<name>: {prior: {mean, sigma}}}` adds the residual
+// Priors (MAP): `parameters: {<name>: {prior: {mean, sigma}}}` adds the residual
 // (p - mean) / sigma to the output error. The posterior is checked against the exact linear-
 // Gaussian answer; a prior decides a direction the log cannot show (listed in
 // plant.identification.not_identifiable, with posterior / prior sigma in `priors`), and a

@@ -1,4 +1,4 @@
-// Identification on logs with the defects of real rigs (issue 12): no silent garbage (fixed
+// Identification on logs with the defects of real rigs: no silent garbage (fixed
 // means fixed, positive stays positive, no "converged" without a fit, a plant that fails its
 // validation fit is rejected, true warnings, no duplicate keys in the plant file) and the
 // unit and frame checks before fitting, each naming the spec key to change.

@@ -1,4 +1,4 @@
-// The load encoder's zero offset as an identified sensor parameter (issue 12):
+// The load encoder's zero offset as an identified sensor parameter:
 // `q_load_offset` in the spec's parameter table, in the equation error (as the constant spring
 // torque k_s q_load_offset), in the output error (measured q_load = state + offset), in the
 // validation simulation, and in the plant file as plant.identification.sensor_offsets.
@@ -23,7 +23,7 @@
 namespace ninatune::identification {
 namespace {
 
-constexpr double kOffset = 0.0012;  // rad, the issue's synthetic defect
+constexpr double kOffset = 0.0012;  // rad, the synthetic defect
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
@@ -91,7 +91,7 @@ TEST(SensorOffsetEquationErrorTest, RecoversTheOffsetFromTheConstantSpringTorque
   EXPECT_NEAR(fixed.values[3] / Truth().parameters().k_s, 1.0, 0.05);
 }
 
-// The issue's synthetic defect log (load encoder 2.7 ms late, zero offset 1.2 mrad, no
+// The synthetic defect log (load encoder 2.7 ms late, zero offset 1.2 mrad, no
 // torque sensor) with default settings: the delay is found within 0.2 ms, the offset within
 // 2 %, and the done-when recoveries hold. (Before the offset was a parameter, the 20 s log of
 // reports/identification_defects gave J_load +9 %, k_s +12 % and a q_load delay of 1.55 ms.)
