@@ -7,6 +7,7 @@
 #include <limits>
 #include <utility>
 
+#include "identification/identification_record.h"
 #include "src/io/yaml_reader.h"
 #include "src/io/yaml_writer.h"
 
@@ -55,24 +56,14 @@ JsonValue FitsList(const std::vector<ValidationResult>& results) {
 }
 
 JsonValue NumericalOutcomes(const IdentifyResult& r) {
-  const std::array<int, kNumFaultKinds> counts = CountFaults(r.faults);
-  JsonValue faults = JsonValue::EmptyObject();
-  for (int k = 0; k < kNumFaultKinds; ++k) {
-    faults.Set(FaultKindName(static_cast<FaultKind>(k)), counts[k]);
-  }
-  JsonValue out(Object{{"faults", std::move(faults).Flow()}});
+  JsonValue out(Object{{"faults", FaultCountsJson(r.faults)}});
   if (r.output_error_used) {
     const OutputErrorResult& oe = r.output_error;
     out.Set("residual_evaluations", oe.residual_evaluations);
     out.Set("non_finite_evaluations", oe.non_finite_evaluations);
     out.Set("covariance", oe.covariance_method);
     out.Set("at_zero", JsonValue(oe.at_zero).Flow());
-    out.Set("solves", io::JsonArrayOf(oe.solves, [](const SolveRecord& s) {
-              return JsonValue(Object{{"stage", Quoted(s.stage)},
-                                      {"termination", FitStatusName(s.termination)},
-                                      {"iterations", s.iterations}})
-                  .Flow();
-            }));
+    out.Set("solves", io::JsonArrayOf(oe.solves, SolveRecordJson));
   }
   out.Set("equation_error_condition_number", r.equation_error.condition_number);
   return out;

@@ -12,11 +12,11 @@
 #include <utility>
 #include <variant>
 
+#include "identification/identification_record.h"
 #include "identification/identify.h"
 #include "src/app/evaluator.h"
 #include "src/app/exit_codes.h"
 #include "src/app/identify_outcome.h"
-#include "src/app/identify_record.h"
 #include "src/app/interrupt.h"
 #include "src/core/hash.h"
 #include "src/core/input_error.h"
@@ -68,7 +68,7 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
 
   const identification::IdentifyResult r = identification::Identify(options);
   for (const std::string& w : r.warnings) fmt::print(stderr, "  warning: {}\n", w);
-  WriteJson(Path(work, kNumericalOutcomesFile), IdentifyOutcomesJson(r));
+  WriteJson(Path(work, kNumericalOutcomesFile), identification::IdentifyOutcomesJson(r));
   const int code = IdentifyExitCode(r);
   if (code == 0) io::WritePlantFile(Path(work, "plant.yaml"), r.plant);
   if (r.rejected_plant) {  // for inspection only; tune reads plant.yaml, which is absent
@@ -84,11 +84,11 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
   }
   io::JsonValue logs = io::JsonValue::EmptyArray();
   for (const std::string& l : c.logs)
-    logs.Append(IdentifyLogJson("estimation", l, options.model, r.spec));
+    logs.Append(identification::IdentifyLogJson("estimation", l, options.model, r.spec));
   for (const std::string& l : c.validation_logs) {
-    logs.Append(IdentifyLogJson("validation", l, options.model, r.spec));
+    logs.Append(identification::IdentifyLogJson("validation", l, options.model, r.spec));
   }
-  WriteJson(Path(work, "identify.json"), IdentifyRecordJson(c.model, r, std::move(logs), csvs));
+  WriteJson(Path(work, "identify.json"), identification::IdentifyRecordJson(c.model, r, std::move(logs), csvs));
 
   if (!r.parameters.empty()) fmt::print("{}", identification::FormatParameterTable(r.parameters));
   for (const auto& v : r.validation) {

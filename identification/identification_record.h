@@ -1,10 +1,9 @@
-// The files the identify stage of `ninatune run` writes about an identification
-// (pipeline_stages.h): identify/identify.json and identify/numerical_outcomes.json, as
-// io::JsonValue field tables for the one JSON writer (src/io/json_value.h).
-//
-// They describe identification::IdentifyResult and would sit beside it in identification/;
-// they are here until that layer's own results issue moves them (the keys are a file format:
-// DESIGN.md section 9, read by reports/render_report.py).
+// The field tables of an identification's JSON records: identify/identify.json and
+// identify/numerical_outcomes.json of `ninatune run` (src/app/pipeline_stages.h), as
+// io::JsonValue documents for the one JSON writer (src/io/json_value.h). The plant file's
+// YAML block is identification_yaml.h. The keys are a file format (DESIGN.md section 9,
+// read by reports/render_report.py).
+// Thread safety: pure functions (IdentifyLogJson reads its log file).
 #pragma once
 
 #include <string>
@@ -13,28 +12,34 @@
 #include "identification/identify.h"
 #include "src/io/json_value.h"
 
-namespace ninatune::app {
+namespace ninatune::identification {
+
+// The field tables both records and the plant file's block use (io::JsonValue marks are
+// YAML presentation; JSON ignores them): the fault count per kind {<FaultKindName>: n, ...}
+// (flow) and one Ceres solve {"stage" (quoted), "termination", "iterations"} (flow).
+io::JsonValue FaultCountsJson(const std::vector<IdentificationFault>& faults);
+io::JsonValue SolveRecordJson(const SolveRecord& solve);
 
 // identify/numerical_outcomes.json: {"stage": "identify", "summary", "faults" (by kind),
 // "fault_list": [{"kind", "parameters", "message"}], "not_identifiable", "method",
 // "residual_evaluations", "non_finite_evaluations", "solves": [{"stage", "termination",
 // "iterations"}], "covariance", "at_zero", "equation_error_condition_number"}.
-io::JsonValue IdentifyOutcomesJson(const identification::IdentifyResult& result);
+io::JsonValue IdentifyOutcomesJson(const IdentifyResult& result);
 
 // One log of the identification: {"role", "path", "hash", "rows", "duration", "sample_time",
 // "max_jitter", "channels", "metadata", "checks"}. Reads the log once (its text is hashed and
-// parsed); throws core::InputError as identification::LoadExperimentLog does.
+// parsed); throws core::InputError as LoadExperimentLog does.
 io::JsonValue IdentifyLogJson(const std::string& role, const std::string& path,
-                              identification::ModelKind kind,
-                              const identification::ExperimentSpec& spec);
+                              ModelKind kind,
+                              const ExperimentSpec& spec);
 
 // identify/identify.json: {"model", "method", "seconds", "output_error" (null for the
 // equation error), "logs" (IdentifyLogJson), "warnings", "faults", "parameters": [{"name",
 // "value", "sigma", "lower95", "upper95", "fixed", "identifiable", "at_zero"}], "correlation"
 // ({"names", "matrix"} or null), "not_separable", "fits": [{"role", "source", "channels":
 // [{"name", "fit_percent", "rmse", "white", "lags_outside"}]}], "validation_csv"}.
-io::JsonValue IdentifyRecordJson(const std::string& model, const identification::IdentifyResult& r,
+io::JsonValue IdentifyRecordJson(const std::string& model, const IdentifyResult& r,
                                  io::JsonValue logs,
                                  const std::vector<std::string>& validation_csvs);
 
-}  // namespace ninatune::app
+}  // namespace ninatune::identification

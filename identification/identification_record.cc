@@ -1,4 +1,4 @@
-#include "src/app/identify_record.h"
+#include "identification/identification_record.h"
 
 #include <fmt/format.h>
 
@@ -8,12 +8,12 @@
 #include "src/core/hash.h"
 #include "src/io/text_file.h"
 
-namespace ninatune::app {
+namespace ninatune::identification {
 namespace {
 
 using io::JsonValue;
 using Object = io::JsonValue::Object;
-namespace id = identification;
+namespace id = ::ninatune::identification;
 
 const char* MethodName(const id::IdentifyResult& r) {
   return r.output_error_used ? "output_error" : "equation_error";
@@ -75,18 +75,29 @@ void AppendFitsJson(const std::string& role, const std::vector<id::ValidationRes
 
 }  // namespace
 
-JsonValue IdentifyOutcomesJson(const id::IdentifyResult& r) {
-  const auto counts = id::CountFaults(r.faults);
+JsonValue FaultCountsJson(const std::vector<id::IdentificationFault>& faults) {
+  const auto counts = id::CountFaults(faults);
   JsonValue by_kind = JsonValue::EmptyObject();
   for (int k = 0; k < id::kNumFaultKinds; ++k) {
     by_kind.Set(id::FaultKindName(static_cast<id::FaultKind>(k)), counts[k]);
   }
+  return std::move(by_kind).Flow();
+}
+
+JsonValue SolveRecordJson(const id::SolveRecord& s) {
+  return JsonValue(Object{{"stage", JsonValue(s.stage).Quoted()},
+                          {"termination", id::FitStatusName(s.termination)},
+                          {"iterations", s.iterations}})
+      .Flow();
+}
+
+JsonValue IdentifyOutcomesJson(const id::IdentifyResult& r) {
   const std::vector<std::string> not_identifiable = NotIdentifiable(r.faults);
   const id::OutputErrorResult& oe = r.output_error;
   return Object{
       {"stage", "identify"},
       {"summary", OutcomesSummary(r, not_identifiable)},
-      {"faults", std::move(by_kind)},
+      {"faults", FaultCountsJson(r.faults)},
       {"fault_list", io::JsonArrayOf(r.faults,
                                      [](const id::IdentificationFault& f) {
                                        return JsonValue(Object{{"kind", id::FaultKindName(f.kind)},
@@ -97,13 +108,7 @@ JsonValue IdentifyOutcomesJson(const id::IdentifyResult& r) {
       {"method", MethodName(r)},
       {"residual_evaluations", r.output_error_used ? oe.residual_evaluations : 0},
       {"non_finite_evaluations", r.output_error_used ? oe.non_finite_evaluations : 0},
-      {"solves", io::JsonArrayOf(oe.solves,
-                                 [](const id::SolveRecord& s) {
-                                   return JsonValue(
-                                       Object{{"stage", s.stage},
-                                              {"termination", id::FitStatusName(s.termination)},
-                                              {"iterations", s.iterations}});
-                                 })},
+      {"solves", io::JsonArrayOf(oe.solves, SolveRecordJson)},
       {"covariance", r.output_error_used ? oe.covariance_method : std::string("equation_error")},
       {"at_zero", oe.at_zero},
       {"equation_error_condition_number", r.equation_error.condition_number}};
@@ -186,4 +191,4 @@ JsonValue IdentifyRecordJson(const std::string& model, const id::IdentifyResult&
       {"validation_csv", validation_csvs}};
 }
 
-}  // namespace ninatune::app
+}  // namespace ninatune::identification
