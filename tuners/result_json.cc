@@ -18,10 +18,6 @@ using Object = io::JsonValue::Object;
 // A number that is written only when `known` (null otherwise).
 JsonValue KnownOrNull(bool known, double value) { return known ? JsonValue(value) : JsonValue(); }
 
-const char* ModeName(simulation::ControlMode mode) {
-  return mode == simulation::ControlMode::kSampled ? "sampled" : "continuous";
-}
-
 // The objective's terms with a weight, in the problem file's order.
 JsonValue ObjectiveTermsJson(const ObjectiveSpec& o) {
   const std::array<std::pair<const char*, ObjectiveTerm>, 7> all_terms{
@@ -171,9 +167,9 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                 {"problem_hash", r.problem_hash},
                 {"plant", problem.plant_path},
                 {"start_gains", problem.start_gains_path},
-                {"mode", ModeName(problem.mode)},
+                {"mode", ControlModeName(problem.mode())},
                 {"sample_time", problem.sample_time},
-                {"aggregation", o.aggregation == Aggregation::kWorst ? "worst" : "mean"},
+                {"aggregation", AggregationName(o.aggregation)},
                 {"terms", ObjectiveTermsJson(o)},
                 {"failure_penalty", o.failure_penalty},
                 {"theorem2", Object{{"margin", problem.theorem2_margin},

@@ -26,7 +26,6 @@ Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig
                const std::vector<double>& xi_bounds, double sample_time,
                BatchEvaluator& evaluator, long* simulations) {
   TuningProblem sampled = problem;
-  sampled.mode = simulation::ControlMode::kSampled;
   sampled.simulation.mode = simulation::ControlMode::kSampled;
   sampled.simulation.sample_time = sample_time;
   // The integrator's step cap is for the whole run; a short period restarts the solver at

@@ -55,9 +55,7 @@ ObjectiveTerm ReadTerm(const YamlNode& node) {
 void ReadObjective(const YamlNode& node, ObjectiveSpec* out) {
   node.ExpectKeys({"aggregation", "terms", "failure_penalty"});
   if (node.Has("aggregation")) {
-    out->aggregation = node.Get("aggregation").AsChoice({"mean", "worst"}) == "worst"
-                           ? Aggregation::kWorst
-                           : Aggregation::kMean;
+    out->aggregation = ReadChoice<Aggregation>(node.Get("aggregation"), kAggregationNames);
   }
   out->failure_penalty = node.GetDoubleOr("failure_penalty", 1000.0, NumberRule::Positive());
   const YamlNode terms = node.Get("terms");
@@ -144,6 +142,15 @@ std::string_view LocalConstraintsName(LocalConstraints constraints) {
 }
 std::string_view SigmaOfName(SigmaOf sigma_of) { return NameIn(kSigmaOfNames, sigma_of); }
 std::string_view CmaesStartName(CmaesStart start) { return NameIn(kCmaesStartNames, start); }
+std::string_view AggregationName(Aggregation aggregation) {
+  return NameIn(kAggregationNames, aggregation);
+}
+std::string_view ControlModeName(simulation::ControlMode mode) {
+  return NameIn(kControlModeNames, mode);
+}
+std::string_view InverseMapSourceName(InverseMapSource source) {
+  return NameIn(kInverseMapSourceNames, source);
+}
 
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant) {
   return std::visit(
@@ -168,14 +175,11 @@ namespace {
 // mode, sample_time and the simulation block (integrator tolerances, per-run budget).
 void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
   TuningProblem& p = *problem;
-  const std::string mode = t.Get("mode").AsChoice({"continuous", "sampled"});
-  p.mode = mode == "sampled" ? simulation::ControlMode::kSampled
-                             : simulation::ControlMode::kContinuous;
+  p.simulation.mode = ReadChoice<simulation::ControlMode>(t.Get("mode"), kControlModeNames);
   p.sample_time = t.FindDouble("sample_time", NumberRule::Positive());
-  if (p.mode == simulation::ControlMode::kSampled && !p.sample_time) {
+  if (p.mode() == simulation::ControlMode::kSampled && !p.sample_time) {
     t.Fail("mode 'sampled' needs a sample_time (the deployment period T_c)");
   }
-  p.simulation.mode = p.mode;
   if (p.sample_time) p.simulation.sample_time = *p.sample_time;
   p.simulation.record_trace = true;
   p.simulation.wall_clock_budget = 60.0;
@@ -367,9 +371,9 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
     t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
                                           p.start_gains.controller.num_joints(), joints));
   }
-  if (t.Has("start_inverse_map") &&
-      t.Get("start_inverse_map").AsChoice({"plant", "start_gains"}) == "start_gains") {
-    p.inverse_map_source = InverseMapSource::kStartGains;
+  if (t.Has("start_inverse_map")) {
+    p.inverse_map_source =
+        ReadChoice<InverseMapSource>(t.Get("start_inverse_map"), kInverseMapSourceNames);
   }
   if (p.inverse_map_source == InverseMapSource::kPlant) {
     p.start_gains.controller.inverse_map = PlantInverseMap(p.plant);

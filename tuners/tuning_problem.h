@@ -98,7 +98,12 @@ struct TuningScenario {
   int covariance_sample = 0;
 };
 
+// Over the scenario set: the mean cost or the worst one (`objective.aggregation`).
 enum class Aggregation { kMean, kWorst };
+inline constexpr std::array<std::string_view, 2> kAggregationNames = {"mean", "worst"};
+// `mode`: the words of simulation::ControlMode, in its order.
+inline constexpr std::array<std::string_view, 2> kControlModeNames = {"continuous", "sampled"};
+static_assert(static_cast<int>(simulation::ControlMode::kSampled) == 1);
 
 struct ObjectiveTerm {
   double weight = 0.0;
@@ -167,6 +172,12 @@ struct SearchSpec {
 
 // Where the start gains' inverse map (Eq. (51)) comes from: the `start_inverse_map` key.
 enum class InverseMapSource { kPlant, kStartGains };
+inline constexpr std::array<std::string_view, 2> kInverseMapSourceNames = {"plant",
+                                                                          "start_gains"};
+
+std::string_view AggregationName(Aggregation aggregation);
+std::string_view ControlModeName(simulation::ControlMode mode);
+std::string_view InverseMapSourceName(InverseMapSource source);
 
 // The plant's k_s, k_d per joint (link side), the inverse map of Eq. (51).
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant);
@@ -180,8 +191,10 @@ struct TuningProblem {
   io::GainsFile start_gains;  // with the inverse map of `inverse_map_source` applied
   std::string start_gains_path;
   InverseMapSource inverse_map_source = InverseMapSource::kPlant;
-  simulation::ControlMode mode = simulation::ControlMode::kContinuous;
-  std::optional<double> sample_time;  // deployment T_c
+  // The deployment period T_c (`sample_time`): required in sampled mode, where the scenarios
+  // run at it (simulation.sample_time); optional in continuous mode (the rate the gains are
+  // written for and the sample-rate search starts from).
+  std::optional<double> sample_time;
   std::vector<FreeGain> free;
   std::vector<TuningScenario> scenarios;
   ObjectiveSpec objective;
@@ -189,6 +202,9 @@ struct TuningProblem {
   Theorem2Options theorem2;
   SearchSpec search;
   simulation::SimulationOptions simulation;  // mode, sample time, tolerances, budget
+
+  // How the scenarios run (`mode`): stored once, in simulation.mode.
+  simulation::ControlMode mode() const { return simulation.mode; }
 };
 
 // Loads a problem file; `plant_override` (non-empty) replaces `tuning.plant` for every

@@ -57,8 +57,7 @@ TuningProblem DefaultVerificationProblem(const std::string& plant_path,
   p.plant_text = io::ReadTextFile(plant_path);
   p.plant = io::FlexiblePlantOrThrow(io::ParsePlantFile(p.plant_text, plant_path), plant_path);
   p.start_gains = gains;
-  p.mode = simulation::ControlMode::kContinuous;
-  p.simulation.mode = p.mode;
+  p.simulation.mode = simulation::ControlMode::kContinuous;
   p.simulation.record_trace = true;
   p.simulation.wall_clock_budget = 120.0;
   p.scenarios.push_back({"", p.plant, DefaultScenario(p.plant)});
@@ -86,7 +85,7 @@ SampledPlan PlanSampledCheck(const TuningProblem& problem,
     plan.note =
         "no --sample-time and no sample_time in the gains file: continuous-only gains, sampled "
         "check skipped";
-  } else if (problem.mode == simulation::ControlMode::kSampled &&
+  } else if (problem.mode() == simulation::ControlMode::kSampled &&
              *tc == problem.simulation.sample_time) {
     plan.kind = SampledPlan::Kind::kSameAsPrimary;
     plan.sample_time = *tc;
@@ -100,7 +99,6 @@ SampledPlan PlanSampledCheck(const TuningProblem& problem,
 
 TuningProblem SampledProblem(const TuningProblem& problem, double sample_time) {
   TuningProblem sampled = problem;
-  sampled.mode = simulation::ControlMode::kSampled;
   sampled.simulation.mode = simulation::ControlMode::kSampled;
   sampled.simulation.sample_time = sample_time;
   return sampled;
@@ -124,7 +122,7 @@ VerificationReport Judge(const TuningProblem& problem,
   report.required_margin = problem.theorem2_margin;
   const std::vector<std::string> names = SubsystemNames(controller);
   const std::string primary_mode =
-      problem.mode == simulation::ControlMode::kSampled
+      problem.mode() == simulation::ControlMode::kSampled
           ? fmt::format("sampled T_c = {:g} s", problem.simulation.sample_time)
           : std::string("continuous");
   const bool all_finished = AllFinished(primary);
@@ -198,10 +196,10 @@ VerificationReport Judge(const TuningProblem& problem,
   return report;
 }
 
-std::vector<EvaluationJob> JobsFor(const TuningProblem& problem,
+std::vector<EvaluationJob> JobsFor(const std::vector<TuningScenario>& scenarios,
                                    const controllers::ControllerConfig& controller) {
   std::vector<EvaluationJob> jobs;
-  for (const TuningScenario& s : problem.scenarios) jobs.push_back({&controller, &s});
+  for (const TuningScenario& s : scenarios) jobs.push_back({&controller, &s});
   return jobs;
 }
 
@@ -213,13 +211,14 @@ double Percentile(const std::vector<double>& sorted, double q) {
 }
 
 // Every (sample, scenario) pair of samples first .. first + count - 1 as one scenario set,
-// sample-major, and one verdict per sample with its index and parameters filled in.
-TuningProblem BatchProblem(const TuningProblem& problem, const PlantSampler& sampler,
-                           const std::vector<const TuningScenario*>& base, int first, int count,
-                           std::vector<SampleVerdict>* verdicts) {
-  TuningProblem batch = problem;
-  batch.scenarios.clear();
-  batch.scenarios.reserve(static_cast<std::size_t>(count) * base.size());
+// sample-major, and one verdict per sample with its index and parameters filled in. Only the
+// scenarios are built per batch; the problem's settings are shared by every batch.
+std::vector<TuningScenario> BatchScenarios(const PlantSampler& sampler,
+                                           const std::vector<const TuningScenario*>& base,
+                                           int first, int count,
+                                           std::vector<SampleVerdict>* verdicts) {
+  std::vector<TuningScenario> batch;
+  batch.reserve(static_cast<std::size_t>(count) * base.size());
   verdicts->assign(static_cast<std::size_t>(count), SampleVerdict{});
   for (int i = 0; i < count; ++i) {
     (*verdicts)[i].index = first + i;
@@ -229,7 +228,7 @@ TuningProblem BatchProblem(const TuningProblem& problem, const PlantSampler& sam
       TuningScenario ts = *s;
       ts.plant = plant;
       ts.covariance_sample = first + i + 1;
-      batch.scenarios.push_back(std::move(ts));
+      batch.push_back(std::move(ts));
     }
   }
   return batch;
@@ -292,11 +291,11 @@ VerificationReport VerifyGains(const TuningProblem& problem,
   const SampledPlan plan = PlanSampledCheck(problem, controller, sample_time);
   std::vector<std::string> scenario_names;
   for (const TuningScenario& s : problem.scenarios) scenario_names.push_back(s.name);
-  std::vector<ScenarioOutcome> primary = evaluator.Evaluate(problem, JobsFor(problem, controller));
+  std::vector<ScenarioOutcome> primary = evaluator.Evaluate(problem, JobsFor(problem.scenarios, controller));
   std::vector<ScenarioOutcome> sampled;
   if (plan.kind == SampledPlan::Kind::kSeparate) {
     const TuningProblem sampled_problem = SampledProblem(problem, plan.sample_time);
-    sampled = evaluator.Evaluate(sampled_problem, JobsFor(sampled_problem, controller));
+    sampled = evaluator.Evaluate(sampled_problem, JobsFor(problem.scenarios, controller));
   }
   return Judge(problem, scenario_names, controller, plan, std::move(primary), &sampled);
 }
@@ -340,24 +339,28 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
     if (options.on_progress) options.on_progress(progress);
   };
 
+  // The settings of the sampled pass at T_c, made once for every batch.
+  const std::optional<TuningProblem> sampled_problem =
+      plan.kind == SampledPlan::Kind::kSeparate
+          ? std::optional<TuningProblem>(SampledProblem(problem, plan.sample_time))
+          : std::nullopt;
   for (int first = 0; first < m; first += batch_samples) {
     const int count = std::min(batch_samples, m - first);
     std::vector<SampleVerdict> verdicts;
-    const TuningProblem batch = BatchProblem(problem, sampler, base, first, count, &verdicts);
+    const std::vector<TuningScenario> batch = BatchScenarios(sampler, base, first, count, &verdicts);
     const long done_before = progress.simulations_done;
     const auto on_job_done = [&](long jobs_done) {
       progress.simulations_done = done_before + jobs_done;
       report_progress();
     };
     std::vector<ScenarioOutcome> primary =
-        evaluator.Evaluate(batch, JobsFor(batch, controller), on_job_done);
+        evaluator.Evaluate(problem, JobsFor(batch, controller), on_job_done);
     ++report.batches;
     progress.simulations_done = done_before + static_cast<long>(primary.size());
     std::vector<ScenarioOutcome> sampled;
-    if (plan.kind == SampledPlan::Kind::kSeparate) {
-      const TuningProblem sampled_batch = SampledProblem(batch, plan.sample_time);
+    if (sampled_problem) {
       const long done_mid = progress.simulations_done;
-      sampled = evaluator.Evaluate(sampled_batch, JobsFor(sampled_batch, controller),
+      sampled = evaluator.Evaluate(*sampled_problem, JobsFor(batch, controller),
                                    [&](long jobs_done) {
                                      progress.simulations_done = done_mid + jobs_done;
                                      report_progress();
