@@ -163,10 +163,10 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
   const std::vector<std::string> names = SubsystemNames(r.best_controller);
   const JsonValue::Array failures(r.failures.begin(),
                                   r.failures.end());  // counts, SimulationStatus order
-  return Object{{"problem", problem.source},
+  return Object{{"problem", problem.files.source},
                 {"problem_hash", r.problem_hash},
-                {"plant", problem.plant_path},
-                {"start_gains", problem.start_gains_path},
+                {"plant", problem.files.plant_path},
+                {"start_gains", problem.files.start_gains_path},
                 {"mode", ControlModeName(problem.mode())},
                 {"sample_time", problem.sample_time},
                 {"aggregation", AggregationName(o.aggregation)},

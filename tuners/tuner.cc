@@ -563,8 +563,8 @@ std::vector<std::string> DecisionLabels(const TuningProblem& problem) {
 }
 
 std::string ProblemHash(const TuningProblem& problem) {
-  return core::HashText(problem.text + "\n--plant--\n" + problem.plant_text + "\n--start--\n" +
-                        io::FormatGainsFile(problem.start_gains));
+  return core::HashText(problem.files.text + "\n--plant--\n" + problem.files.plant_text +
+                        "\n--start--\n" + io::FormatGainsFile(problem.start_gains));
 }
 
 TuneResult Tune(const TuningProblem& problem, const TuneOptions& options,

@@ -315,9 +315,9 @@ void ReadCovarianceSamples(const YamlNode& t, const io::PlantFile& plant_file,
     if (count > 0) {
       if (plant_file.covariance.empty()) {
         c->Fail(fmt::format("covariance samples requested, but the plant file {} has no covariance",
-                            p.plant_path));
+                            p.files.plant_path));
       }
-      const auto plants = SamplePlants(plant_file, count, seed, p.plant_path);
+      const auto plants = SamplePlants(plant_file, count, seed, p.files.plant_path);
       for (int k = 0; k < count; ++k) {
         for (const TuningScenario& b : base) {
           TuningScenario ts = b;
@@ -346,8 +346,8 @@ void ReadTheorem2(const YamlNode& t, TuningProblem* p) {
 TuningProblem ParseTuningProblem(const std::string& text, const std::string& source_name,
                                  const std::string& plant_override) {
   TuningProblem p;
-  p.source = source_name;
-  p.text = text;
+  p.files.source = source_name;
+  p.files.text = text;
   const YamlNode root = YamlNode::Parse(text, source_name);
   root.ExpectKeys({"tuning"});
   const YamlNode t = root.Get("tuning");
@@ -356,17 +356,17 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
                 "simulation"});
 
   // Referenced files are checked where they are named (io::ReferencedFile: the key's line).
-  p.plant_path =
+  p.files.plant_path =
       plant_override.empty() ? io::ReferencedFile(t.Get("plant"), "a plant file") : plant_override;
   // One read: the plant hashed into the provenance is the plant loaded (an edit between two
   // reads would tune one plant under another's hash).
-  p.plant_text = io::ReadTextFile(p.plant_path);
-  const io::PlantFile plant_file = io::ParsePlantFile(p.plant_text, p.plant_path);
-  p.plant = io::FlexiblePlantOrThrow(plant_file, p.plant_path);
+  p.files.plant_text = io::ReadTextFile(p.files.plant_path);
+  const io::PlantFile plant_file = io::ParsePlantFile(p.files.plant_text, p.files.plant_path);
+  p.plant = io::FlexiblePlantOrThrow(plant_file, p.files.plant_path);
   const int joints = models::NumJoints(p.plant);
 
-  p.start_gains_path = io::ReferencedFile(t.Get("start_gains"), "a gains file");
-  p.start_gains = io::LoadGainsFile(p.start_gains_path);
+  p.files.start_gains_path = io::ReferencedFile(t.Get("start_gains"), "a gains file");
+  p.start_gains = io::LoadGainsFile(p.files.start_gains_path);
   if (p.start_gains.controller.num_joints() != joints) {
     t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
                                           p.start_gains.controller.num_joints(), joints));

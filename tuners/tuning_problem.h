@@ -182,14 +182,24 @@ std::string_view InverseMapSourceName(InverseMapSource source);
 // The plant's k_s, k_d per joint (link side), the inverse map of Eq. (51).
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant);
 
+// The files a problem was read from, as read: their paths for the provenance and their
+// bytes for its hashes (the problem hash, tuner.h; the plant hash). Nothing is parsed from
+// here again.
+struct ProblemFiles {
+  std::string source;      // the problem file
+  std::string text;        // its contents
+  std::string plant_path;  // the nominal plant file actually used
+  std::string plant_text;  // its contents
+  std::string start_gains_path;
+};
+
+// A tuning problem (the file's schema above): what is tuned (plant, start gains, free gains),
+// on which scenario set, against which objective and bound, by which search, with which
+// simulation settings; `files` records where it came from.
 struct TuningProblem {
-  std::string source;       // the problem file
-  std::string text;         // its contents (hashed into the provenance)
-  std::string plant_path;   // the nominal plant file actually used
-  std::string plant_text;
+  ProblemFiles files;
   models::FlexiblePlant plant;
   io::GainsFile start_gains;  // with the inverse map of `inverse_map_source` applied
-  std::string start_gains_path;
   InverseMapSource inverse_map_source = InverseMapSource::kPlant;
   // The deployment period T_c (`sample_time`): required in sampled mode, where the scenarios
   // run at it (simulation.sample_time); optional in continuous mode (the rate the gains are

@@ -52,10 +52,10 @@ simulation::Scenario DefaultScenario(const models::FlexiblePlant& plant) {
 TuningProblem DefaultVerificationProblem(const std::string& plant_path,
                                          const io::GainsFile& gains) {
   TuningProblem p;
-  p.source = "(default verification set)";
-  p.plant_path = plant_path;
-  p.plant_text = io::ReadTextFile(plant_path);
-  p.plant = io::FlexiblePlantOrThrow(io::ParsePlantFile(p.plant_text, plant_path), plant_path);
+  p.files.source = "(default verification set)";
+  p.files.plant_path = plant_path;
+  p.files.plant_text = io::ReadTextFile(plant_path);
+  p.plant = io::FlexiblePlantOrThrow(io::ParsePlantFile(p.files.plant_text, plant_path), plant_path);
   p.start_gains = gains;
   p.simulation.mode = simulation::ControlMode::kContinuous;
   p.simulation.record_trace = true;

@@ -238,7 +238,7 @@ std::string VerifyInputs(const PipelineConfig& c, const PipelineSettings& s) {
   const io::GainsFile gains = io::LoadGainsFile(GainsPath(s));
   const tuners::TuningProblem problem = VerifyProblem(c, s, gains);
   return fmt::format("{}\n{}\nproblem {} {}\nsample_time {}\n", FileDigest(GainsPath(s)),
-                     FileDigest(TunePlant(s)), problem.source, core::HashText(problem.text),
+                     FileDigest(TunePlant(s)), problem.files.source, core::HashText(problem.files.text),
                      c.sample_time ? io::FormatDouble(*c.sample_time) : std::string("-"));
 }
 

@@ -182,7 +182,7 @@ std::vector<std::string> StaleBlockReasons(const io::GainsFile& gains,
 void PrintNominal(const VerifyArguments& args, const tuners::TuningProblem& problem,
                   const tuners::VerificationReport& r) {
   fmt::print("verify {} on {} ({} scenario(s), {}; required relative margin {:g})\n", args.gains,
-             args.plant, problem.scenarios.size(), problem.source, r.required_margin);
+             args.plant, problem.scenarios.size(), problem.files.source, r.required_margin);
   fmt::print("{:<9} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>6}\n",
              "subsystem", "K", "K_min", "margin G", "W_s", "F_s", "|xi| bound", "max|xi|",
              "max|xi| Tc", "holds");
