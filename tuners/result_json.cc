@@ -18,10 +18,6 @@ using Object = io::JsonValue::Object;
 // A number that is written only when `known` (null otherwise).
 JsonValue KnownOrNull(bool known, double value) { return known ? JsonValue(value) : JsonValue(); }
 
-const char* ModeName(simulation::ControlMode mode) {
-  return mode == simulation::ControlMode::kSampled ? "sampled" : "continuous";
-}
-
 // The objective's terms with a weight, in the problem file's order.
 JsonValue ObjectiveTermsJson(const ObjectiveSpec& o) {
   const std::array<std::pair<const char*, ObjectiveTerm>, 7> all_terms{
@@ -167,13 +163,13 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
   const std::vector<std::string> names = SubsystemNames(r.best_controller);
   const JsonValue::Array failures(r.failures.begin(),
                                   r.failures.end());  // counts, SimulationStatus order
-  return Object{{"problem", problem.source},
+  return Object{{"problem", problem.files.source},
                 {"problem_hash", r.problem_hash},
-                {"plant", problem.plant_path},
-                {"start_gains", problem.start_gains_path},
-                {"mode", ModeName(problem.mode)},
+                {"plant", problem.files.plant_path},
+                {"start_gains", problem.files.start_gains_path},
+                {"mode", ControlModeName(problem.mode())},
                 {"sample_time", problem.sample_time},
-                {"aggregation", o.aggregation == Aggregation::kWorst ? "worst" : "mean"},
+                {"aggregation", AggregationName(o.aggregation)},
                 {"terms", ObjectiveTermsJson(o)},
                 {"failure_penalty", o.failure_penalty},
                 {"theorem2", Object{{"margin", problem.theorem2_margin},
@@ -187,7 +183,7 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                                   {"local", LocalAlgorithmName(search.local_algorithm)},
                                   {"local_evals", search.local_evals},
                                   {"local_starts", search.local_starts}}},
-                {"status", r.status == TuneStatus::kSuccess ? "success" : "infeasible"},
+                {"status", TuneStatusName(r.status)},
                 {"message", r.message},
                 {"stop_reason", StopReasonName(r.stop_reason)},
                 {"evaluations", r.evaluations},

@@ -98,7 +98,12 @@ struct TuningScenario {
   int covariance_sample = 0;
 };
 
+// Over the scenario set: the mean cost or the worst one (`objective.aggregation`).
 enum class Aggregation { kMean, kWorst };
+inline constexpr std::array<std::string_view, 2> kAggregationNames = {"mean", "worst"};
+// `mode`: the words of simulation::ControlMode, in its order.
+inline constexpr std::array<std::string_view, 2> kControlModeNames = {"continuous", "sampled"};
+static_assert(static_cast<int>(simulation::ControlMode::kSampled) == 1);
 
 struct ObjectiveTerm {
   double weight = 0.0;
@@ -167,21 +172,39 @@ struct SearchSpec {
 
 // Where the start gains' inverse map (Eq. (51)) comes from: the `start_inverse_map` key.
 enum class InverseMapSource { kPlant, kStartGains };
+inline constexpr std::array<std::string_view, 2> kInverseMapSourceNames = {"plant",
+                                                                          "start_gains"};
+
+std::string_view AggregationName(Aggregation aggregation);
+std::string_view ControlModeName(simulation::ControlMode mode);
+std::string_view InverseMapSourceName(InverseMapSource source);
 
 // The plant's k_s, k_d per joint (link side), the inverse map of Eq. (51).
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant);
 
+// The files a problem was read from, as read: their paths for the provenance and their
+// bytes for its hashes (the problem hash, tuner.h; the plant hash). Nothing is parsed from
+// here again.
+struct ProblemFiles {
+  std::string source;      // the problem file
+  std::string text;        // its contents
+  std::string plant_path;  // the nominal plant file actually used
+  std::string plant_text;  // its contents
+  std::string start_gains_path;
+};
+
+// A tuning problem (the file's schema above): what is tuned (plant, start gains, free gains),
+// on which scenario set, against which objective and bound, by which search, with which
+// simulation settings; `files` records where it came from.
 struct TuningProblem {
-  std::string source;       // the problem file
-  std::string text;         // its contents (hashed into the provenance)
-  std::string plant_path;   // the nominal plant file actually used
-  std::string plant_text;
+  ProblemFiles files;
   models::FlexiblePlant plant;
   io::GainsFile start_gains;  // with the inverse map of `inverse_map_source` applied
-  std::string start_gains_path;
   InverseMapSource inverse_map_source = InverseMapSource::kPlant;
-  simulation::ControlMode mode = simulation::ControlMode::kContinuous;
-  std::optional<double> sample_time;  // deployment T_c
+  // The deployment period T_c (`sample_time`): required in sampled mode, where the scenarios
+  // run at it (simulation.sample_time); optional in continuous mode (the rate the gains are
+  // written for and the sample-rate search starts from).
+  std::optional<double> sample_time;
   std::vector<FreeGain> free;
   std::vector<TuningScenario> scenarios;
   ObjectiveSpec objective;
@@ -189,6 +212,9 @@ struct TuningProblem {
   Theorem2Options theorem2;
   SearchSpec search;
   simulation::SimulationOptions simulation;  // mode, sample time, tolerances, budget
+
+  // How the scenarios run (`mode`): stored once, in simulation.mode.
+  simulation::ControlMode mode() const { return simulation.mode; }
 };
 
 // Loads a problem file; `plant_override` (non-empty) replaces `tuning.plant` for every
