@@ -59,6 +59,12 @@ CmaEs::CmaEs(const std::vector<double>& mean, double sigma, int population, std:
   b_ = Eigen::MatrixXd::Identity(n_, n_);
 }
 
+std::vector<double> CmaEs::StandardDeviations() const {
+  std::vector<double> out(n_);
+  for (int i = 0; i < n_; ++i) out[i] = sigma_ * std::sqrt(c_(i, i));
+  return out;
+}
+
 std::vector<std::vector<double>> CmaEs::Ask() {
   asked_.clear();
   std::vector<std::vector<double>> out;

@@ -33,6 +33,8 @@ class CmaEs {
 
   int population() const { return lambda_; }
   double sigma() const { return sigma_; }
+  // The search distribution's standard deviation of each coordinate, sigma sqrt(C_ii).
+  std::vector<double> StandardDeviations() const;
   // The next generation: `population()` points in [0, 1]^n.
   std::vector<std::vector<double>> Ask();
   // Fitness of the points of the last Ask, in their order (as many as were asked).

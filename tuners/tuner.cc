@@ -452,6 +452,7 @@ class Search {
                                         problem_.objective.failure_penalty));
       }
       cma.Tell(fitness);
+      cmaes_deviations_ = cma.StandardDeviations();
     }
     optimizer_stops_.push_back({std::string(GlobalAlgorithmName(GlobalAlgorithm::kCmaes)),
                                 OptimizerOutcome::kMaxevalReached});
@@ -501,7 +502,16 @@ class Search {
   void LocalRun(const std::vector<double>& x0, double step_fraction) {
     const unsigned n = static_cast<unsigned>(lower_.size());
     std::vector<double> step(n);
-    for (unsigned i = 0; i < n; ++i) step[i] = step_fraction * (upper_[i] - lower_[i]);
+    const bool from_cmaes = problem_.search.local_step_of == LocalStepOf::kCmaes &&
+                            cmaes_deviations_.size() == n;
+    for (unsigned i = 0; i < n; ++i) {
+      // A restart halves either step (step_fraction / local_step is 1, 1/2, 1/4, ...).
+      const double fraction =
+          from_cmaes ? std::min(step_fraction, cmaes_deviations_[i] * step_fraction /
+                                                   problem_.search.local_step)
+                     : step_fraction;
+      step[i] = fraction * (upper_[i] - lower_[i]);
+    }
     const LocalAlgorithm algorithm = problem_.search.local_algorithm;
     const std::string name(LocalAlgorithmName(algorithm));
     const nlopt::algorithm local_id = LocalAlgorithmId(algorithm);
@@ -542,6 +552,9 @@ class Search {
   std::map<std::vector<double>, std::size_t> memo_;  // x -> index in points_
   std::vector<double> last_constraints_;
   std::vector<double> best_constraints_;
+  // The CMA-ES stage's last standard deviation of each variable, as a fraction of its
+  // range (empty before or without a CMA-ES stage): the local step of `step_of: cmaes`.
+  std::vector<double> cmaes_deviations_;
   long simulations_ = 0;
   long running_simulations_ = 0;  // inside a batch, for the progress line only
   FailureCounts failures_{};

@@ -13,8 +13,10 @@
 //      least violation, then cost): COBYLA with the constraints, or BOBYQA / SBPLX /
 //      Nelder-Mead under NLopt's AUGLAG (augmented Lagrangian for the constraints), or any of
 //      them on the penalised cost (`constraints: penalty`), search.local_evals each, the
-//      initial step search.local_step of each log10 range; then search.local_restarts more
-//      runs from the best point so far, the step halved each time.
+//      initial step search.local_step of each log10 range (`step_of: cmaes`: the CMA-ES
+//      stage's final standard deviation of each variable, at most that: a trust region of
+//      the size the global stage last searched at); then search.local_restarts more runs
+//      from the best point so far, the step halved each time.
 // The result is the best FEASIBLE point evaluated (lowest cost, earliest on ties), whatever
 // NLopt returns. It is then simulated again and Theorem 2 re-checked; a result that fails the
 // re-check, or a run without any feasible point, has status kInfeasible, never kSuccess.

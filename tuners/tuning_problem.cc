@@ -105,7 +105,7 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
     if (g->Has("resamples")) s->global_resamples = g->Get("resamples").AsInt(0);
   }
   if (const auto l = node.Find("local")) {
-    l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step"});
+    l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step", "step_of"});
     if (l->Has("algorithm")) {
       s->local_algorithm = ReadChoice<LocalAlgorithm>(l->Get("algorithm"), kLocalAlgorithmNames);
     }
@@ -114,6 +114,9 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
     if (l->Has("constraints")) {
       s->local_constraints =
           ReadChoice<LocalConstraints>(l->Get("constraints"), kLocalConstraintsNames);
+    }
+    if (l->Has("step_of")) {
+      s->local_step_of = ReadChoice<LocalStepOf>(l->Get("step_of"), kLocalStepOfNames);
     }
     if (l->Has("restarts")) s->local_restarts = l->Get("restarts").AsInt(0);
     if (l->Has("step")) {
@@ -132,6 +135,7 @@ static_assert(kLocalConstraintsNames.size() ==
               static_cast<std::size_t>(LocalConstraints::kPenalty) + 1);
 static_assert(kSigmaOfNames.size() == static_cast<std::size_t>(SigmaOf::kShortest) + 1);
 static_assert(kCmaesStartNames.size() == static_cast<std::size_t>(CmaesStart::kCentre) + 1);
+static_assert(kLocalStepOfNames.size() == static_cast<std::size_t>(LocalStepOf::kCmaes) + 1);
 
 std::string_view GlobalAlgorithmName(GlobalAlgorithm algorithm) {
   return NameIn(kGlobalAlgorithmNames, algorithm);
@@ -143,6 +147,7 @@ std::string_view LocalConstraintsName(LocalConstraints constraints) {
   return NameIn(kLocalConstraintsNames, constraints);
 }
 std::string_view SigmaOfName(SigmaOf sigma_of) { return NameIn(kSigmaOfNames, sigma_of); }
+std::string_view LocalStepOfName(LocalStepOf step_of) { return NameIn(kLocalStepOfNames, step_of); }
 std::string_view CmaesStartName(CmaesStart start) { return NameIn(kCmaesStartNames, start); }
 
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant) {

@@ -47,7 +47,8 @@
 //                sigma: 0.2, sigma_of: each, resamples: 0,     # esch | none;
 //                from: best}                                   # each | shortest; best | centre
 //       local: {algorithm: cobyla, evals: 40, starts: 2,       # cobyla | bobyqa | sbplx |
-//               constraints: native, restarts: 0, step: 0.1}   # neldermead | none
+//               constraints: native, restarts: 0, step: 0.1,   # neldermead | none
+//               step_of: range}                                # range | cmaes
 //     simulation: {rtol: 1e-6, atol: 1e-8, budget: 60}        # budget: s per simulation
 //
 // start_inverse_map: the motor reference of Eq. (51) inverts the joint spring with k_s and k_d.
@@ -135,12 +136,18 @@ inline constexpr std::array<std::string_view, 2> kSigmaOfNames = {"each", "short
 // CMA-ES: where its mean starts: kBest (the best point so far) or kCentre (of the box).
 enum class CmaesStart { kBest, kCentre };
 inline constexpr std::array<std::string_view, 2> kCmaesStartNames = {"best", "centre"};
+// The local stage's initial step (its trust region): kRange (`step` times each variable's
+// log10 range) or kCmaes (the CMA-ES stage's final standard deviation of each variable,
+// sigma sqrt(C_ii), at most `step` times the range; kRange when no CMA-ES stage ran).
+enum class LocalStepOf { kRange, kCmaes };
+inline constexpr std::array<std::string_view, 2> kLocalStepOfNames = {"range", "cmaes"};
 
 std::string_view GlobalAlgorithmName(GlobalAlgorithm algorithm);
 std::string_view LocalAlgorithmName(LocalAlgorithm algorithm);
 std::string_view LocalConstraintsName(LocalConstraints constraints);
 std::string_view SigmaOfName(SigmaOf sigma_of);
 std::string_view CmaesStartName(CmaesStart start);
+std::string_view LocalStepOfName(LocalStepOf step_of);
 
 struct SearchSpec {
   std::uint64_t seed = 1;
@@ -163,6 +170,7 @@ struct SearchSpec {
   // halved each time (0 = none).
   int local_restarts = 0;
   double local_step = 0.1;  // initial step, as a fraction of each variable's log10 range
+  LocalStepOf local_step_of = LocalStepOf::kRange;
 };
 
 // Where the start gains' inverse map (Eq. (51)) comes from: the `start_inverse_map` key.

@@ -17,9 +17,11 @@ log10 space from numpy's seeded generator.
 Usage (Debian's python3-optuna 3.1 and python3-matplotlib; the runs are CPU heavy, so nice):
   nice -n 10 /usr/bin/python3 reports/tuner_benchmark/benchmark.py \\
       --problem configs/tune/rig.yaml --budget 200 --seeds 1 2 3 --out results_rig.json
-Results accumulate: a (method, seed) already in --out is not run again.
+Results accumulate: a (method, seed) already in --out is not run again. `--jobs N` runs N
+(method, seed) pairs at a time (use --threads 1 then); the results are the same at any N.
 """
 import argparse
+import concurrent.futures
 import json
 import math
 import os
@@ -130,7 +132,8 @@ def main():
     parser.add_argument("--budget", type=int, required=True)
     parser.add_argument("--seeds", type=int, nargs="+", required=True)
     parser.add_argument("--methods", nargs="+", default=METHODS, choices=METHODS)
-    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--threads", type=int, default=2, help="threads per evaluation")
+    parser.add_argument("--jobs", type=int, default=1, help="(method, seed) runs at a time")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
     results = {}
@@ -141,26 +144,34 @@ def main():
         sys.exit(f"{args.out} holds another problem or budget")
     results.update({"problem": args.problem, "budget": args.budget})
     runs = results.setdefault("runs", {})
-    for seed in args.seeds:
-        for method in args.methods:
+    todo = [(method, seed) for seed in args.seeds for method in args.methods
+            if f"{method}/{seed}" not in runs]
+
+    def run(job):
+        method, seed = job
+        if method == "ninatune":
+            return run_ninatune(args.problem, args.budget, seed, args.threads)
+        if method == "random":
+            return run_random(args.problem, args.budget, seed, args.threads)
+        return run_optuna(args.problem, args.budget, seed, args.threads, method.split("_")[1])
+
+    # --jobs N runs N (method, seed) pairs at a time; every run is deterministic on its own,
+    # so the results do not depend on N (only the order of the lines printed does).
+    with concurrent.futures.ThreadPoolExecutor(max(1, args.jobs)) as pool:
+        futures = {pool.submit(run, job): job for job in todo}
+        for future in concurrent.futures.as_completed(futures):
+            method, seed = futures[future]
             key = f"{method}/{seed}"
-            if key in runs:
-                continue
-            if method == "ninatune":
-                trace = run_ninatune(args.problem, args.budget, seed, args.threads)
-            elif method == "random":
-                trace = run_random(args.problem, args.budget, seed, args.threads)
-            else:
-                trace = run_optuna(args.problem, args.budget, seed, args.threads,
-                                   method.split("_")[1])
+            trace = future.result()
             runs[key] = {"cost": [c for c, _ in trace], "feasible": [f for _, f in trace]}
             final = best_feasible(trace)[-1] if trace else math.inf
             print(f"{args.problem} {key}: {len(trace)} evaluations, best feasible {final:.6g}",
                   flush=True)
+            results["runs"] = dict(sorted(runs.items()))
             with open(args.out + ".tmp", "w") as f:
                 json.dump(results, f)
             os.replace(args.out + ".tmp", args.out)
-
+            runs = results["runs"]
 
 if __name__ == "__main__":
     main()

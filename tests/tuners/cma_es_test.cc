@@ -112,6 +112,25 @@ TEST(CmaEsTest, ScalesSetTheInitialSpreadOfEachCoordinate) {
   EXPECT_NEAR(std::sqrt(s1 / 400), 0.01, 0.001);
 }
 
+// The spread the local stage's `step_of: cmaes` takes: sigma sqrt(C_ii), at the start
+// sigma times each coordinate's scale.
+TEST(CmaEsTest, StandardDeviationsAreSigmaTimesTheRootOfTheDiagonal) {
+  CmaEs cma({0.5, 0.5}, 0.1, 8, 3, {1.0, 0.1});
+  EXPECT_NEAR(cma.StandardDeviations()[0], 0.1, 1e-15);
+  EXPECT_NEAR(cma.StandardDeviations()[1], 0.01, 1e-15);
+  // On a sphere centred off the mean, the spread shrinks as the mean closes in.
+  for (int g = 0; g < 60; ++g) {
+    std::vector<double> f;
+    for (const std::vector<double>& x : cma.Ask()) {
+      f.push_back((x[0] - 0.3) * (x[0] - 0.3) + (x[1] - 0.6) * (x[1] - 0.6));
+    }
+    cma.Tell(f);
+  }
+  EXPECT_LT(cma.StandardDeviations()[0], 0.01);
+  EXPECT_GT(cma.StandardDeviations()[0], 0.0);
+  EXPECT_LT(cma.StandardDeviations()[1], 0.01);
+}
+
 // Near a corner of the cube, clamping puts many samples on its faces; drawing again keeps
 // them inside (a point that is feasible once in three draws is never clamped here).
 int OnTheFaces(CmaEs* cma) {

@@ -169,6 +169,10 @@ TEST(TuneProblemTest, SearchStrategyKeys) {
                                  "global: {algorithm: cmaes, sigma_of: longest}"))
                 .find("expected one of each, shortest"),
             std::string::npos);
+  EXPECT_EQ(p.search.local_step_of, LocalStepOf::kRange);
+  EXPECT_NE(ProblemError(Replace(good, local, "local: {step_of: sigma}"))
+                .find("expected one of range, cmaes"),
+            std::string::npos);
   EXPECT_NE(ProblemError(Replace(good, "global: {evals: 4, population: 4}",
                                  "global: {resamples: -1}"))
                 .find("resamples"),
@@ -205,6 +209,10 @@ TEST(TuneProblemTest, SearchChoicesParseToEnumsThatWriteTheirWordsBack) {
     const SearchSpec s = parse("global: {algorithm: cmaes, sigma_of: " + std::string(name) + "}",
                                local);
     EXPECT_EQ(SigmaOfName(s.global_sigma_of), name);
+  }
+  for (const std::string_view name : kLocalStepOfNames) {
+    const SearchSpec s = parse(global, "local: {step_of: " + std::string(name) + "}");
+    EXPECT_EQ(LocalStepOfName(s.local_step_of), name);
   }
   for (const std::string_view name : kCmaesStartNames) {
     const SearchSpec s =
@@ -271,7 +279,8 @@ TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
   const TuningProblem p = ParseTuningProblem(
       Replace(Replace(TinyProblemText(Table2(), 16), "global: {evals: 4, population: 4}",
                       "global: {algorithm: cmaes, evals: 8, population: 4, from: centre}"),
-              "local: {evals: 4, starts: 1}", "local: {evals: 2, starts: 1, restarts: 1}"),
+              "local: {evals: 4, starts: 1}",
+              "local: {evals: 2, starts: 1, restarts: 1, step_of: cmaes}"),
       "problem.yaml");
   TuneOptions o1;
   o1.history_path = (dir / "h1.jsonl").string();
