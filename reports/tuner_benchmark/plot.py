@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-LABELS = {"ninatune": "ninatune default (CMA-ES + COBYLA)", "optuna_cmaes": "Optuna CMA-ES",
+LABELS = {"ninatune": "ninatune default search", "optuna_cmaes": "Optuna CMA-ES",
           "optuna_tpe": "Optuna TPE", "random": "random search"}
 
 
