@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "src/core/check.h"
 #include "src/io/yaml_reader.h"
@@ -88,6 +90,24 @@ TEST(YamlWriterTest, RoundTripsThroughTheStrictReader) {
   EXPECT_EQ(numbers[2], 2.5e300);
   EXPECT_EQ(root.Get("nested").Get("deep").Get("a").AsInt(), 1);
   EXPECT_EQ(root.Get("nested").GetString("text"), "#not a comment");
+}
+
+// A line break inside single quotes folds to a space (YAML 1.2, 7.3.2): a log named
+// "new\nline.csv" came back as "new line.csv". Control characters go double-quoted.
+TEST(YamlWriterTest, ControlCharactersReadBackAsTheSameBytes) {
+  const std::vector<std::string> texts = {"new\nline.csv", "two\n\nbreaks", "tab\tinside",
+                                          "end\r", std::string("nul\0x", 5), "\x01\x1f\x7f",
+                                          "back\\slash \"q\" \n it's"};
+  for (const std::string& text : texts) {
+    const JsonValue document(Object{{"block", text}, {"flow", JsonValue(Object{{"n", text}}).Flow()},
+                                    {"quoted", JsonValue(text).Quoted()}});
+    const std::string written = FormatYaml(document);
+    const YamlNode root = YamlNode::Parse(written, "written.yaml");
+    EXPECT_EQ(root.GetString("block"), text) << written;
+    EXPECT_EQ(root.Get("flow").GetString("n"), text) << written;
+    EXPECT_EQ(root.GetString("quoted"), text) << written;
+    EXPECT_EQ(YamlNode::Parse("n: " + QuoteYamlString(text) + "\n", "q.yaml").GetString("n"), text);
+  }
 }
 
 TEST(YamlWriterTest, NestsCarriedBlocksAndWritesMapsInLists) {
