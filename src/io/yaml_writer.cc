@@ -39,6 +39,52 @@ bool ReadsAsNonString(std::string_view text) {
   return error == std::errc() && end == number.data() + number.size();
 }
 
+// The length of the UTF-8 sequence at `text[i]`, 0 if it is not one (RFC 3629: no overlong
+// forms, no surrogates, nothing above U+10FFFF).
+std::size_t Utf8SequenceLength(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size() || byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return length;
+}
+
+// YAML is Unicode: a byte that is not UTF-8 (a Latin-1 file name) becomes U+FFFD, as in
+// FormatJson.
+std::string ValidUtf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = Utf8SequenceLength(text, i);
+    if (length == 0) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    } else {
+      out.append(text.substr(i, length));
+      i += length;
+    }
+  }
+  return out;
+}
+
 std::string Scalar(const JsonValue& value, bool in_flow) {
   return std::visit(
       [&](const auto& v) -> std::string {
@@ -50,9 +96,10 @@ std::string Scalar(const JsonValue& value, bool in_flow) {
         } else if constexpr (std::is_same_v<V, double>) {
           return value.style() == Style::kReal ? FormatReal(v) : FormatDouble(v);
         } else if constexpr (std::is_same_v<V, std::string>) {
-          return value.style() != Style::kQuoted && IsPlainYamlScalar(v, in_flow)
-                     ? v
-                     : QuoteYamlString(v);
+          const std::string text = ValidUtf8(v);
+          return value.style() != Style::kQuoted && IsPlainYamlScalar(text, in_flow)
+                     ? text
+                     : QuoteYamlString(text);
         } else if constexpr (std::is_same_v<V, JsonValue::Array> ||
                              std::is_same_v<V, JsonValue::Object>) {
           NINATUNE_CHECK(false, "Scalar of a map or list");
@@ -101,7 +148,7 @@ bool IsBlock(const JsonValue& value) {
 // A comment stays on its line: line breaks in it become spaces.
 std::string CommentText(const JsonValue& value) {
   if (value.comment().empty()) return "";
-  std::string text = value.comment();
+  std::string text = ValidUtf8(value.comment());
   std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   return "  # " + text;
 }

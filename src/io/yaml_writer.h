@@ -21,8 +21,9 @@
 // Scalars: null, true/false, integers as integers, a double as io::FormatDouble's shortest text
 // that reads back bit for bit (`.inf`, `-.inf`, `.nan` for non-finite values), or
 // io::FormatReal's when marked Real(); a string plain when it reads back as the same string
-// in its place (block or flow), else single-quoted (io::QuoteYamlString), and always quoted
-// when marked Quoted(). A CarriedYaml block is nested as written (io::IndentYaml).
+// in its place (block or flow), else quoted (io::QuoteYamlString), and always quoted when
+// marked Quoted(); bytes that are not UTF-8 (in strings, keys and comments) are written as
+// U+FFFD, as FormatJson writes them, so that the file is YAML. A CarriedYaml block is nested as written (io::IndentYaml).
 // Thread safety: pure functions.
 #pragma once
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src/core/check.h"
@@ -107,6 +108,26 @@ TEST(YamlWriterTest, ControlCharactersReadBackAsTheSameBytes) {
     EXPECT_EQ(root.Get("flow").GetString("n"), text) << written;
     EXPECT_EQ(root.GetString("quoted"), text) << written;
     EXPECT_EQ(YamlNode::Parse("n: " + QuoteYamlString(text) + "\n", "q.yaml").GetString("n"), text);
+  }
+}
+
+// YAML is Unicode: a log path with a byte that is not UTF-8 made a plant file that Python's
+// yaml.safe_load refused ("unacceptable character #x00ff"). Such bytes are written as U+FFFD,
+// as the JSON writer does; valid UTF-8 (accents, CJK, emoji) is kept as it is.
+TEST(YamlWriterTest, BytesThatAreNotUtf8AreWrittenAsTheReplacementCharacter) {
+  const std::string replacement = "\xEF\xBF\xBD";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"a\xff" "b.csv", "a" + replacement + "b.csv"},
+      {"cut\xE2\x82", "cut" + replacement + replacement},
+      {"over\xC0\xAF", "over" + replacement + replacement},
+      {"surrogate\xED\xA0\x80", "surrogate" + replacement + replacement + replacement},
+      {"\xff: key", replacement + ": key"},
+      {"\xC3\xA9\xE6\xB8\xAC\xF0\x9F\x98\x80 ok", "\xC3\xA9\xE6\xB8\xAC\xF0\x9F\x98\x80 ok"}};
+  for (const auto& [text, expected] : cases) {
+    const std::string written = FormatYaml(JsonValue(Object{{"log", text}, {text, 1}}));
+    const YamlNode root = YamlNode::Parse(written, "written.yaml");
+    EXPECT_EQ(root.GetString("log"), expected) << written;
+    EXPECT_EQ(root.Get(expected).AsInt(), 1) << written;
   }
 }
 
