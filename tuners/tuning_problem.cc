@@ -377,6 +377,12 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
 
   p.files.start_gains_path = io::ReferencedFile(t.Get("start_gains"), "a gains file");
   p.start_gains = io::LoadGainsFile(p.files.start_gains_path);
+  if (p.start_gains.controller.type != controllers::ControllerType::kNina) {
+    // Theorem 2, the tuner's constraint, bounds NINA gains only.
+    t.Get("start_gains").Fail(fmt::format(
+        "expected NINA gains (the tuner's constraint, Theorem 2, bounds NINA gains), found '{}' in {}",
+        controllers::ControllerTypeName(p.start_gains.controller.type), p.files.start_gains_path));
+  }
   if (p.start_gains.controller.num_joints() != joints) {
     t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
                                           p.start_gains.controller.num_joints(), joints));

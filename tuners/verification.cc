@@ -49,6 +49,14 @@ simulation::Scenario DefaultScenario(const models::FlexiblePlant& plant) {
 
 }  // namespace
 
+void RequireNinaGains(const controllers::ControllerConfig& controller, const std::string& source) {
+  if (controller.type == controllers::ControllerType::kNina) return;
+  throw core::InputError(source, 0, "controller.type",
+                         fmt::format("verification checks Theorem 2, a bound on NINA gains; found "
+                                     "'{}' (simulate and compare run any controller)",
+                                     controllers::ControllerTypeName(controller.type)));
+}
+
 TuningProblem DefaultVerificationProblem(const std::string& plant_path,
                                          const io::GainsFile& gains) {
   TuningProblem p;

@@ -79,6 +79,10 @@ struct VerificationReport {
 // everywhere when a primary run did not finish: the input of FindMaxSafeSampleTime.
 std::vector<double> UltimateXiBounds(const VerificationReport& report);
 
+// Theorem 2 bounds NINA's gains (theta_s, K, A, B, Lambda): other controllers cannot be
+// verified or tuned. Throws core::InputError at `source`, key controller.type, otherwise.
+void RequireNinaGains(const controllers::ControllerConfig& controller, const std::string& source);
+
 // A problem whose only use is verification: `plant`, `controller` as the start gains, the
 // default scenario set of the plant, Theorem-2 settings as given.
 TuningProblem DefaultVerificationProblem(const std::string& plant_path,

@@ -65,6 +65,7 @@ std::string StaleBlockMessage(const tuners::StabilityBlockCheck& check) {
 // Empty when the gains may be exported, else why not.
 std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std::string* how) {
   if (!args.plant.empty()) {
+    tuners::RequireNinaGains(gains.controller, args.gains);
     const tuners::TuningProblem problem =
         args.problem.empty() ? tuners::DefaultVerificationProblem(args.plant, gains)
                              : tuners::LoadTuningProblem(args.problem, args.plant);

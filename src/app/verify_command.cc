@@ -209,6 +209,7 @@ void PrintNominal(const VerifyArguments& args, const tuners::TuningProblem& prob
 
 int RunVerify(const VerifyArguments& args) {
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
+  tuners::RequireNinaGains(gains.controller, args.gains);
   const tuners::TuningProblem problem =
       args.problem.empty() ? tuners::DefaultVerificationProblem(args.plant, gains)
                            : tuners::LoadTuningProblem(args.problem, args.plant);

@@ -289,6 +289,43 @@ TEST(ExportCliTest, NonNinaGainsExitWith2ExceptAsYaml) {
   }
 }
 
+// Theorem 2 bounds NINA's gains: verify, export --plant and tune with FT-SMC or RBFN gains
+// were SIGSEGV (the Theorem-2 check dereferenced the missing NINA gains). Now exit 2 naming
+// the file and controller.type, before any simulation, nothing written.
+TEST(VerifyCliTest, NonNinaGainsExitWith2InVerifyExportAndTune) {
+  const auto dir = TempDir("verify_non_nina");
+  for (const std::string name : {"ftsmc", "rbfn"}) {
+    const std::string gains = Source("configs/gains/two_link_" + name + ".yaml");
+    const std::string type = "found '" + name + "'";
+    ShellRun r = Ninatune("verify --plant " + Arm() + " --gains " + gains);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(gains + ": 'controller.type'"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(type), std::string::npos) << r.output;
+    const std::string out = (dir / "out.json").string();
+    r = Ninatune("export --gains " + gains + " --format yaml --out " + out + " --plant " + Arm());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(gains + ": 'controller.type'"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    std::string problem = ReadAll(Source("configs/tune/two_link.yaml"));
+    for (const std::string key : {"plant: ../plants/", "start_gains: ../gains/two_link_table2.yaml", "file: ../"}) {
+      std::string with = key;
+      with.replace(with.find(".."), 2, Source("configs"));
+      if (key.find("start_gains") != std::string::npos) with = "start_gains: " + gains;
+      for (std::size_t at = problem.find(key); at != std::string::npos; at = problem.find(key, at + with.size())) {
+        problem.replace(at, key.size(), with);
+      }
+    }
+    const std::string problem_path = (dir / "problem.yaml").string();
+    std::ofstream(problem_path) << problem;
+    const std::string tuned = (dir / "tuned.yaml").string();
+    r = Ninatune("tune --problem " + problem_path + " --out " + tuned + " --max-evals 2 --threads 1 --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("'tuning.start_gains'"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(type), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(tuned));
+  }
+}
+
 TEST(VerifyCliTest, GainsBuiltToViolateTheBoundExitWith3) {
   const auto dir = TempDir("verify_violate");
   io::GainsFile g = io::LoadGainsFile(Table2());
