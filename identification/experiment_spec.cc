@@ -94,6 +94,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
                  "validation_horizon"});
   spec.validation_horizon =
       id.GetDoubleOr("validation_horizon", spec.validation_horizon, io::NumberRule::Positive());
+  if (const auto node = id.Find("validation_horizon")) spec.validation_horizon_line = node->line();
   if (const auto node = id.Find("uncertainty")) {
     spec.uncertainty = node->AsChoice({"hac", "white"}) == "hac" ? UncertaintyMethod::kHac
                                                                  : UncertaintyMethod::kWhite;

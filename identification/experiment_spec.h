@@ -124,6 +124,7 @@ struct ExperimentSpec {
   // s; 0: the validation free run goes over the whole log; > 0: restarted every horizon
   // from the filtered state (closed-loop logs of an axis without restoring force).
   double validation_horizon = 0.0;
+  int validation_horizon_line = 0;  // its line in the spec, for the check against the logs' period
   int max_iterations = 50;  // per Ceres solve of the output error
   AlignmentMode alignment = AlignmentMode::kAuto;
   LoadBias load_bias = LoadBias::kOff;

@@ -207,6 +207,14 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   all.insert(all.end(), validation_logs.begin(), validation_logs.end());
   result.constants = ResolveConstants(kind, all, spec, options.gear_ratio);
   for (const ExperimentLog& log : all) CheckUnitsAndFrame(kind, log, result.constants, spec);
+  for (const ExperimentLog& log : all) {
+    // The free-run windows are whole samples, at least two.
+    if (spec.validation_horizon > 0.0 && spec.validation_horizon < 2.0 * log.sample_time) {
+      throw core::InputError(spec.source, spec.validation_horizon_line, "identification.validation_horizon",
+                             fmt::format("expected at least two sample periods of {} ({:.6g} s), found {} s",
+                                         log.source, 2.0 * log.sample_time, Num(spec.validation_horizon)));
+    }
+  }
 
   // Preprocessing: one cut-off for all logs (the first log's, unless the spec gives one), so
   // that every log is filtered alike.

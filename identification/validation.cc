@@ -58,9 +58,12 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
     const auto rig = RigShootingModel::Rig(p.data(), c);
     // Preprocessing drops two samples at each end: simulate from raw sample 2.
     const std::size_t begin = 2, end = log.size() - 2;
+    // A horizon as long as the log or longer (1e300 s) is the one window over the whole log.
+    const double samples = horizon / log.sample_time;
     const std::size_t window =
-        horizon > 0.0 ? std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(horizon / log.sample_time)))
-                      : end - begin;
+        horizon > 0.0 && samples < static_cast<double>(end - begin)
+            ? std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(samples)))
+            : end - begin;
     double x[4];
     std::size_t start = begin;
     std::vector<std::vector<double>> sim(3), meas(3), ref(2);

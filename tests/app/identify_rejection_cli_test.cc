@@ -42,6 +42,32 @@ TEST(IdentifyRejectionCliTest, BelowMinFitExitsOneAndWritesOnlyTheRejectedPlant)
   EXPECT_FALSE(fs::exists(dir / "plant.rejected.yaml"));
 }
 
+// The windows are whole samples: a validation_horizon under two sample periods (1e-300 s,
+// 0.0005 s on a 1 ms log) was run as 2-sample windows and a correct plant rejected (exit 1,
+// "over 1e-300 s windows"); now exit 2 naming the key and the log's period. A horizon longer
+// than the log (1e300 s) is the one window over the whole log.
+TEST(IdentifyRejectionCliTest, AValidationHorizonUnderTwoSamplesIsBadInput) {
+  const fs::path dir = FreshDirectory("identify_horizon");
+  CopyHead("configs/examples/rig_2kg_validation.csv", dir / "log.csv", 2000);
+  for (const std::string horizon : {"1e-300", "0.0005", "1e300"}) {
+    const fs::path spec = dir / "spec.yaml";
+    std::ofstream(spec) << "identification:\n  validation_horizon: " << horizon << "\n";
+    fs::remove(dir / "plant.yaml");
+    const CliResult r = RunNinatune("identify --model rig --method equation_error --log " +
+                                    (dir / "log.csv").string() + " --spec " + spec.string() +
+                                    " --out " + (dir / "plant.yaml").string());
+    if (horizon == "1e300") {
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      continue;
+    }
+    EXPECT_EQ(r.exit_code, 2) << horizon << r.output;
+    EXPECT_NE(r.output.find("spec.yaml:2: 'identification.validation_horizon'"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("0.002 s"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "plant.yaml"));
+  }
+}
+
 TEST(IdentifyRejectionCliTest, RunStopsBeforeTune) {
   const fs::path dir = FreshDirectory("run_rejected");
   CopyHead("configs/examples/rig_2kg_estimation.csv", dir / "estimation.csv", 2000);
