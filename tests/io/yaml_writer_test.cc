@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "src/core/check.h"
 #include "src/io/yaml_reader.h"
@@ -88,6 +91,44 @@ TEST(YamlWriterTest, RoundTripsThroughTheStrictReader) {
   EXPECT_EQ(numbers[2], 2.5e300);
   EXPECT_EQ(root.Get("nested").Get("deep").Get("a").AsInt(), 1);
   EXPECT_EQ(root.Get("nested").GetString("text"), "#not a comment");
+}
+
+// A line break inside single quotes folds to a space (YAML 1.2, 7.3.2): a log named
+// "new\nline.csv" came back as "new line.csv". Control characters go double-quoted.
+TEST(YamlWriterTest, ControlCharactersReadBackAsTheSameBytes) {
+  const std::vector<std::string> texts = {"new\nline.csv", "two\n\nbreaks", "tab\tinside",
+                                          "end\r", std::string("nul\0x", 5), "\x01\x1f\x7f",
+                                          "back\\slash \"q\" \n it's"};
+  for (const std::string& text : texts) {
+    const JsonValue document(Object{{"block", text}, {"flow", JsonValue(Object{{"n", text}}).Flow()},
+                                    {"quoted", JsonValue(text).Quoted()}});
+    const std::string written = FormatYaml(document);
+    const YamlNode root = YamlNode::Parse(written, "written.yaml");
+    EXPECT_EQ(root.GetString("block"), text) << written;
+    EXPECT_EQ(root.Get("flow").GetString("n"), text) << written;
+    EXPECT_EQ(root.GetString("quoted"), text) << written;
+    EXPECT_EQ(YamlNode::Parse("n: " + QuoteYamlString(text) + "\n", "q.yaml").GetString("n"), text);
+  }
+}
+
+// YAML is Unicode: a log path with a byte that is not UTF-8 made a plant file that Python's
+// yaml.safe_load refused ("unacceptable character #x00ff"). Such bytes are written as U+FFFD,
+// as the JSON writer does; valid UTF-8 (accents, CJK, emoji) is kept as it is.
+TEST(YamlWriterTest, BytesThatAreNotUtf8AreWrittenAsTheReplacementCharacter) {
+  const std::string replacement = "\xEF\xBF\xBD";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"a\xff" "b.csv", "a" + replacement + "b.csv"},
+      {"cut\xE2\x82", "cut" + replacement + replacement},
+      {"over\xC0\xAF", "over" + replacement + replacement},
+      {"surrogate\xED\xA0\x80", "surrogate" + replacement + replacement + replacement},
+      {"\xff: key", replacement + ": key"},
+      {"\xC3\xA9\xE6\xB8\xAC\xF0\x9F\x98\x80 ok", "\xC3\xA9\xE6\xB8\xAC\xF0\x9F\x98\x80 ok"}};
+  for (const auto& [text, expected] : cases) {
+    const std::string written = FormatYaml(JsonValue(Object{{"log", text}, {text, 1}}));
+    const YamlNode root = YamlNode::Parse(written, "written.yaml");
+    EXPECT_EQ(root.GetString("log"), expected) << written;
+    EXPECT_EQ(root.Get(expected).AsInt(), 1) << written;
+  }
 }
 
 TEST(YamlWriterTest, NestsCarriedBlocksAndWritesMapsInLists) {
