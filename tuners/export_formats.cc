@@ -288,11 +288,11 @@ ExportFormat ParseExportFormat(const std::string& name) {
                          "expected yaml, json, c-header or ros2, found '" + name + "'");
 }
 
-std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info) {
+void RequireExportable(const io::GainsFile& gains, ExportFormat format, const std::string& source) {
   // The json, c-header and ros2 layouts hold NINA's gains (theta_s, K, A, B, Lambda per
   // subsystem); the yaml export is the gains file itself and carries any controller.
   if (format != ExportFormat::kYaml && gains.controller.type != controllers::ControllerType::kNina) {
-    throw core::InputError(info.source_path, 0, "controller.type",
+    throw core::InputError(source, 0, "controller.type",
                            fmt::format("the {} export is for NINA gains, found '{}' (export "
                                        "--format yaml carries any controller)",
                                        format == ExportFormat::kJson      ? "json"
@@ -300,6 +300,10 @@ std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const 
                                                                           : "ros2",
                                        controllers::ControllerTypeName(gains.controller.type)));
   }
+}
+
+std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info) {
+  RequireExportable(gains, format, info.source_path);
   switch (format) {
     case ExportFormat::kYaml: {
       io::GainsFile copy = gains;

@@ -32,6 +32,10 @@ struct ExportInfo {
   std::string verification;      // e.g. "stability block: holds" or "forced"
 };
 
+// InputError (exit 2, naming `controller.type` in `source`) unless `format` can hold the
+// gains' controller: json, c-header and ros2 hold NINA gains only, yaml any controller.
+void RequireExportable(const io::GainsFile& gains, ExportFormat format, const std::string& source);
+
 std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const ExportInfo& info);
 
 // The provenance block of an exported file: what export adds, then the gains file's own

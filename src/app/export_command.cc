@@ -133,7 +133,9 @@ int RunExport(const ExportArguments& args) {
   const tuners::ExportFormat format = tuners::ParseExportFormat(args.format);
   const GainsSource source = ReadGainsSource(args.gains);
   const io::GainsFile& gains = source.gains;
-  // A bad --out is exit 2 before the verification runs (and before a refusal, exit 3).
+  // Gains the format cannot hold, and a bad --out, are exit 2 before the verification runs
+  // (and before a refusal, exit 3).
+  tuners::RequireExportable(gains, format, args.gains);
   CheckOutputFile(args.out, "--out");
   CheckNoPathCollisions({{"--gains", args.gains}, {"--plant", args.plant}, {"--problem", args.problem}},
                         {{"--out", args.out}});

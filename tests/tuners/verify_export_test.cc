@@ -273,14 +273,18 @@ TEST(ExportCliTest, NonNinaGainsExitWith2ExceptAsYaml) {
   const auto dir = TempDir("export_non_nina");
   for (const std::string gains : {"configs/gains/two_link_ftsmc.yaml", "configs/gains/two_link_rbfn.yaml"}) {
     const std::string source = Source(gains);
+    // With or without --force: the format cannot hold the gains (exit 2), which is not the
+    // refusal of unverified gains (exit 3) that --force overrides.
     for (const std::string f : {"json", "c-header", "ros2"}) {
-      const std::string out = (dir / ("out." + f)).string();
-      const ShellRun r = Ninatune("export --gains " + source + " --format " + f + " --out " + out + " --force");
-      EXPECT_EQ(r.exit_code, 2) << gains << " " << f << r.output;
-      EXPECT_NE(r.output.find("'controller.type': the " + f + " export is for NINA gains"),
-                std::string::npos)
-          << r.output;
-      EXPECT_FALSE(std::filesystem::exists(out)) << f;
+      for (const std::string force : {" --force", ""}) {
+        const std::string out = (dir / ("out." + f)).string();
+        const ShellRun r = Ninatune("export --gains " + source + " --format " + f + " --out " + out + force);
+        EXPECT_EQ(r.exit_code, 2) << gains << " " << f << force << r.output;
+        EXPECT_NE(r.output.find("'controller.type': the " + f + " export is for NINA gains"),
+                  std::string::npos)
+            << r.output;
+        EXPECT_FALSE(std::filesystem::exists(out)) << f;
+      }
     }
     const std::string out = (dir / "out.yaml").string();
     const ShellRun r = Ninatune("export --gains " + source + " --format yaml --out " + out + " --force");
