@@ -12,7 +12,7 @@ class OpenMpEvaluator final : public BatchEvaluator {
  public:
   explicit OpenMpEvaluator(int threads) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
 
-  std::vector<ScenarioOutcome> Evaluate(const TuningProblem& problem,
+  std::vector<ScenarioOutcome> Evaluate(const EvaluationSettings& settings,
                                         const std::vector<EvaluationJob>& jobs,
                                         const std::function<void(long)>& on_job_done,
                                         const std::atomic<bool>* cancel) override {
@@ -27,8 +27,7 @@ class OpenMpEvaluator final : public BatchEvaluator {
         continue;
       }
       try {
-        outcomes[i] = EvaluateScenario(problem, *jobs[i].controller, *jobs[i].scenario,
-                                       problem.simulation);
+        outcomes[i] = EvaluateScenario(settings, *jobs[i].controller, *jobs[i].scenario);
       } catch (...) {
         errors[i] = std::current_exception();
       }

@@ -28,14 +28,15 @@ struct EvaluationJob {
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;
-  // One outcome per job, in job order. Never throws for a failed simulation (that is an
+  // One outcome per job, in job order, each run and scored under `settings` (the scenarios
+  // come with the jobs). Never throws for a failed simulation (that is an
   // outcome); an exception (bad input, out of memory) is rethrown on the calling thread.
   // `on_job_done(jobs finished so far)` is called now and then from the calling thread while
   // the batch runs (for progress lines; it must not influence results).
   // `cancel` (may be null; set from a signal handler): once it reads true, jobs not yet
   // started are not run and come back with `cancelled` set; running jobs finish.
   virtual std::vector<ScenarioOutcome> Evaluate(
-      const TuningProblem& problem, const std::vector<EvaluationJob>& jobs,
+      const EvaluationSettings& settings, const std::vector<EvaluationJob>& jobs,
       const std::function<void(long)>& on_job_done = {},
       const std::atomic<bool>* cancel = nullptr) = 0;
   // Every process of the run gets the value of the output process (rank 0): the way a

@@ -32,7 +32,7 @@ class MpiEvaluator final : public BatchEvaluator {
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
   }
 
-  std::vector<ScenarioOutcome> Evaluate(const TuningProblem& problem,
+  std::vector<ScenarioOutcome> Evaluate(const EvaluationSettings& settings,
                                         const std::vector<EvaluationJob>& jobs,
                                         const std::function<void(long)>& on_job_done,
                                         const std::atomic<bool>* cancel) override {
@@ -43,7 +43,7 @@ class MpiEvaluator final : public BatchEvaluator {
     std::vector<long> indices;
     std::vector<ScenarioOutcome> local;
     try {
-      ClaimAndRun(problem, jobs, on_job_done, cancel, &indices, &local);
+      ClaimAndRun(settings, jobs, on_job_done, cancel, &indices, &local);
     } catch (const std::exception& e) {
       error = std::current_exception();
       bytes.push_back(1);
@@ -118,7 +118,7 @@ class MpiEvaluator final : public BatchEvaluator {
   // fetch-and-add, passive target; only this thread calls MPI), as many at a time as this
   // rank has threads, until none is left. Which rank runs a job changes from run to run;
   // its outcome does not (it is placed by job index).
-  void ClaimAndRun(const TuningProblem& problem, const std::vector<EvaluationJob>& jobs,
+  void ClaimAndRun(const EvaluationSettings& settings, const std::vector<EvaluationJob>& jobs,
                    const std::function<void(long)>& on_job_done, const std::atomic<bool>* cancel,
                    std::vector<long>* indices, std::vector<ScenarioOutcome>* outcomes) {
     const long n = static_cast<long>(jobs.size());
@@ -150,7 +150,7 @@ class MpiEvaluator final : public BatchEvaluator {
       try {
         // Progress from this rank's jobs, scaled to the whole batch (an estimate for the line).
         const std::vector<ScenarioOutcome> done = local_->Evaluate(
-            problem, batch,
+            settings, batch,
             [&](long k) {
               if (on_job_done) on_job_done(std::min(n, (finished + k) * size_));
             },

@@ -37,12 +37,15 @@ double MaxAbsAfter(const std::vector<double>& time, const std::vector<double>& a
 
 }  // namespace
 
-ScenarioOutcome EvaluateScenario(const TuningProblem& problem,
+EvaluationSettings EvaluationSettingsOf(const TuningProblem& problem) {
+  return {problem.simulation, problem.objective, problem.theorem2_margin, problem.theorem2};
+}
+
+ScenarioOutcome EvaluateScenario(const EvaluationSettings& settings,
                                  const controllers::ControllerConfig& controller,
-                                 const TuningScenario& scenario,
-                                 const simulation::SimulationOptions& options) {
+                                 const TuningScenario& scenario) {
   const simulation::SimulationResult result =
-      simulation::Simulate(scenario.plant, controller, scenario.scenario, options);
+      simulation::Simulate(scenario.plant, controller, scenario.scenario, settings.simulation);
   ScenarioOutcome out;
   out.status = result.status;
   out.end_time = result.end_time;
@@ -57,7 +60,7 @@ ScenarioOutcome EvaluateScenario(const TuningProblem& problem,
   metrics::MetricsOptions metric_options;
   metric_options.steady_state_start = sc.steady_state_start;
   metric_options.estimation_steady_start = sc.estimation_steady_start;
-  const ObjectiveSpec& o = problem.objective;
+  const ObjectiveSpec& o = settings.objective;
   double cost = 0.0;
   const auto add = [&cost](const ObjectiveTerm& term, double value) {
     if (term.weight > 0.0) cost += term.weight * value / term.scale;
@@ -71,7 +74,7 @@ ScenarioOutcome EvaluateScenario(const TuningProblem& problem,
       out.max_abs_error_deg.push_back(0.0);
       continue;
     }
-    out.bounds.push_back(EstimateNonlinearityBounds(time, s->F, problem.theorem2));
+    out.bounds.push_back(EstimateNonlinearityBounds(time, s->F, settings.theorem2));
     out.max_abs_xi_steady.push_back(MaxAbsAfter(time, s->xi, nullptr, sc.steady_state_start));
     out.max_abs_error_deg.push_back(MaxAbsAfter(time, s->e, nullptr, sc.steady_state_start) *
                                     180.0 / std::numbers::pi);
@@ -100,7 +103,7 @@ ScenarioOutcome EvaluateScenario(const TuningProblem& problem,
   return out;
 }
 
-CandidateEvaluation Aggregate(const TuningProblem& problem,
+CandidateEvaluation Aggregate(const EvaluationSettings& settings,
                               const controllers::ControllerConfig& controller,
                               std::vector<ScenarioOutcome> outcomes) {
   CandidateEvaluation c;
@@ -122,13 +125,13 @@ CandidateEvaluation Aggregate(const TuningProblem& problem,
       merged[k] = MergeBounds(merged[k], o.bounds[k]);
     }
   }
-  c.cost = problem.objective.aggregation == Aggregation::kWorst
+  c.cost = settings.objective.aggregation == Aggregation::kWorst
                ? worst
                : sum / static_cast<double>(std::max<std::size_t>(outcomes.size(), 1));
   bool holds = all_ok;
   for (std::size_t k = 0; k < names.size(); ++k) {
     const Theorem2Check check =
-        CheckTheorem2(*FindGains(controller, names[k]), merged[k], problem.theorem2_margin);
+        CheckTheorem2(*FindGains(controller, names[k]), merged[k], settings.theorem2_margin);
     Theorem2Check reported = check;
     // Without every run finished, W_s and F_s are unknown: the bound is not established.
     if (!all_ok) reported.holds = false;

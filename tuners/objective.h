@@ -60,11 +60,24 @@ struct ScenarioOutcome {
   bool cancelled = false;  // not run: the batch was cancelled (BatchEvaluator::Evaluate)
 };
 
+// What evaluating a (gains, scenario) pair needs beyond the pair: how the scenario runs and
+// how its run is scored. A tuning problem has one (EvaluationSettingsOf); verification builds
+// its own (tuners/verification.h), and a sampled check or a sample-rate trial is a copy with
+// `simulation` changed. Small plain data: copying it copies no scenario or plant.
+struct EvaluationSettings {
+  simulation::SimulationOptions simulation;  // mode, T_c, tolerances, budget
+  ObjectiveSpec objective;                   // terms, aggregation, failure penalty
+  double theorem2_margin = 0.1;              // the margin m of Aggregate's constraints
+  Theorem2Options theorem2;                  // how W_s, F_s are estimated from a run
+};
+
+// The settings of `problem`'s own runs.
+EvaluationSettings EvaluationSettingsOf(const TuningProblem& problem);
+
 // Runs one scenario and scores it. Pure: safe to call from several threads.
-ScenarioOutcome EvaluateScenario(const TuningProblem& problem,
+ScenarioOutcome EvaluateScenario(const EvaluationSettings& settings,
                                  const controllers::ControllerConfig& controller,
-                                 const TuningScenario& scenario,
-                                 const simulation::SimulationOptions& options);
+                                 const TuningScenario& scenario);
 
 // Number of failed simulations, by kind (index = SimulationStatus, 0 = ok is unused).
 using FailureCounts = std::array<long, 5>;
@@ -80,7 +93,7 @@ struct CandidateEvaluation {
 };
 
 // Aggregates the outcomes of one candidate (in scenario order).
-CandidateEvaluation Aggregate(const TuningProblem& problem,
+CandidateEvaluation Aggregate(const EvaluationSettings& settings,
                               const controllers::ControllerConfig& controller,
                               std::vector<ScenarioOutcome> outcomes);
 

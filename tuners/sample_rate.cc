@@ -22,10 +22,11 @@ struct Trial {
   std::string reason;
 };
 
-Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig& controller,
+Trial RunTrial(const std::vector<TuningScenario>& scenarios, const EvaluationSettings& settings,
+               const controllers::ControllerConfig& controller,
                const std::vector<double>& xi_bounds, double sample_time,
                BatchEvaluator& evaluator, long* simulations) {
-  TuningProblem sampled = problem;
+  EvaluationSettings sampled = settings;
   sampled.simulation.mode = simulation::ControlMode::kSampled;
   sampled.simulation.sample_time = sample_time;
   // The integrator's step cap is for the whole run; a short period restarts the solver at
@@ -33,7 +34,7 @@ Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig
   // hitting it would read as a solver failure of the loop. The wall-clock budget still
   // bounds every run (and ends the search as undetermined).
   double longest_run = 0.0;
-  for (const TuningScenario& s : sampled.scenarios) {
+  for (const TuningScenario& s : scenarios) {
     longest_run = std::max(longest_run, s.scenario.duration);
   }
   long& max_steps = sampled.simulation.integrator.max_steps;
@@ -45,7 +46,7 @@ Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig
   controllers::ControllerConfig c = controller;
   c.sample_time = sample_time;
   std::vector<EvaluationJob> jobs;
-  for (const TuningScenario& s : sampled.scenarios) jobs.push_back({&c, &s});
+  for (const TuningScenario& s : scenarios) jobs.push_back({&c, &s});
   const std::vector<ScenarioOutcome> outcomes = evaluator.Evaluate(sampled, jobs);
   *simulations += static_cast<long>(outcomes.size());
   for (std::size_t s = 0; s < outcomes.size(); ++s) {
@@ -53,12 +54,12 @@ Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig
     if (o.status == simulation::SimulationStatus::kBudgetExceeded) {
       // Too slow to tell: not a verdict on the loop.
       return {TrialVerdict::kUndetermined,
-              fmt::format("scenario {}: budget_exceeded at t = {:.4g} s", sampled.scenarios[s].name,
+              fmt::format("scenario {}: budget_exceeded at t = {:.4g} s", scenarios[s].name,
                           o.end_time)};
     }
     if (o.status != simulation::SimulationStatus::kOk) {
       return {TrialVerdict::kUnsafe,
-              fmt::format("scenario {}: {} at t = {:.4g} s", sampled.scenarios[s].name,
+              fmt::format("scenario {}: {} at t = {:.4g} s", scenarios[s].name,
                           simulation::StatusName(o.status), o.end_time)};
     }
   }
@@ -69,7 +70,7 @@ Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig
       if (!(xi <= xi_bounds[k])) {
         return {TrialVerdict::kUnsafe,
                 fmt::format("{}: |xi| after t_M1 {:.4g} exceeds the bound {:.4g} (scenario {})",
-                            names[k], xi, xi_bounds[k], sampled.scenarios[s].name)};
+                            names[k], xi, xi_bounds[k], scenarios[s].name)};
       }
     }
   }
@@ -78,7 +79,8 @@ Trial RunTrial(const TuningProblem& problem, const controllers::ControllerConfig
 
 }  // namespace
 
-SampleRateResult FindMaxSafeSampleTime(const TuningProblem& problem,
+SampleRateResult FindMaxSafeSampleTime(const std::vector<TuningScenario>& scenarios,
+                                       const EvaluationSettings& settings,
                                        const controllers::ControllerConfig& controller,
                                        const std::vector<double>& xi_bounds,
                                        BatchEvaluator& evaluator,
@@ -103,7 +105,8 @@ SampleRateResult FindMaxSafeSampleTime(const TuningProblem& problem,
   }
   // Returns false when the trial was undetermined (the search ends there).
   const auto trial = [&](double t, bool* safe) {
-    const Trial v = RunTrial(problem, controller, xi_bounds, t, evaluator, &r.simulations);
+    const Trial v =
+        RunTrial(scenarios, settings, controller, xi_bounds, t, evaluator, &r.simulations);
     r.trials.push_back({t, v.verdict == TrialVerdict::kSafe, v.reason});
     if (v.verdict == TrialVerdict::kUndetermined) {
       r.note = fmt::format("sampled at T_c = {:g} s, {} (too slow to tell)", t, v.reason);
@@ -174,7 +177,8 @@ SampleRateResult TunedSampleRate(const TuningProblem& problem, const TuneResult&
   for (const Theorem2Check& c : e.theorem2) {
     bounds.push_back(failed == 0 ? c.ultimate_xi_bound : std::numeric_limits<double>::infinity());
   }
-  return FindMaxSafeSampleTime(problem, result.best_controller, bounds, evaluator, options);
+  return FindMaxSafeSampleTime(problem.scenarios, EvaluationSettingsOf(problem),
+                               result.best_controller, bounds, evaluator, options);
 }
 
 std::string TunedSampleRateYaml(const TuningProblem& problem, const TuneResult& result,

@@ -74,9 +74,11 @@ struct SampleRateResult {
   long simulations = 0;
 };
 
-// `problem` supplies the scenario set; `xi_bounds[k]` the Theorem-2 ultimate bound of
+// Each trial runs `scenarios` under `settings` made sampled at the trial's T_c (the step cap
+// and wall-clock budget grown as above); `xi_bounds[k]` is the Theorem-2 ultimate bound of
 // subsystem k (SubsystemNames order). Throws core::InputError for bad options.
-SampleRateResult FindMaxSafeSampleTime(const TuningProblem& problem,
+SampleRateResult FindMaxSafeSampleTime(const std::vector<TuningScenario>& scenarios,
+                                       const EvaluationSettings& settings,
                                        const controllers::ControllerConfig& controller,
                                        const std::vector<double>& xi_bounds,
                                        BatchEvaluator& evaluator,

@@ -46,7 +46,11 @@ namespace {
 class Search {
  public:
   Search(const TuningProblem& problem, const TuneOptions& options, BatchEvaluator& evaluator)
-      : problem_(problem), options_(options), evaluator_(evaluator), start_(Clock::now()) {
+      : problem_(problem),
+        settings_(EvaluationSettingsOf(problem)),
+        options_(options),
+        evaluator_(evaluator),
+        start_(Clock::now()) {
     max_evals_ = options.max_evals.value_or(problem.search.max_evals);
     seed_ = options.seed.value_or(problem.search.seed);
     labels_ = DecisionLabels(problem);
@@ -226,7 +230,7 @@ class Search {
       }
       const long sims_before = simulations_;
       std::vector<ScenarioOutcome> outcomes = evaluator_.Evaluate(
-          problem_, jobs,
+          settings_, jobs,
           [this, sims_before](long finished) {
             running_simulations_ = sims_before + finished;
             Progress(false);
@@ -245,7 +249,7 @@ class Search {
       for (std::size_t i = 0; i < complete; ++i) {
         std::vector<ScenarioOutcome> mine(std::make_move_iterator(outcomes.begin() + i * m),
                                           std::make_move_iterator(outcomes.begin() + (i + 1) * m));
-        const CandidateEvaluation e = Aggregate(problem_, controllers[i], std::move(mine));
+        const CandidateEvaluation e = Aggregate(settings_, controllers[i], std::move(mine));
         const int index = static_cast<int>(points_.size());
         if (history_ != nullptr) {
           WriteHistory(FormatHistoryLine(index, stage, live[i], labels_, e,
@@ -537,6 +541,7 @@ class Search {
   }
 
   const TuningProblem& problem_;
+  const EvaluationSettings settings_;  // of problem_, for every batch
   const TuneOptions& options_;
   BatchEvaluator& evaluator_;
   Clock::time_point start_;
@@ -591,7 +596,8 @@ CandidateEvaluation EvaluateController(const TuningProblem& problem,
                                        BatchEvaluator& evaluator) {
   std::vector<EvaluationJob> jobs;
   for (const TuningScenario& s : problem.scenarios) jobs.push_back({&controller, &s});
-  return Aggregate(problem, controller, evaluator.Evaluate(problem, jobs));
+  const EvaluationSettings settings = EvaluationSettingsOf(problem);
+  return Aggregate(settings, controller, evaluator.Evaluate(settings, jobs));
 }
 
 }  // namespace ninatune::tuners

@@ -475,9 +475,9 @@ std::vector<double> UpperBounds(const TuningProblem& problem) {
   return b;
 }
 
-void CheckSampleTimeFitsScenarios(const TuningProblem& problem, double sample_time,
-                                  const std::string& key) {
-  for (const TuningScenario& s : problem.scenarios) {
+void CheckSampleTimeFitsScenarios(const std::vector<TuningScenario>& scenarios,
+                                  double sample_time, const std::string& key) {
+  for (const TuningScenario& s : scenarios) {
     if (const std::string p = core::PeriodProblem(sample_time, s.scenario.duration,
                                                   core::GridKind::kSteps, "sample time");
         !p.empty()) {

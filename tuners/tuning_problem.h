@@ -232,10 +232,11 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
                                  const std::string& plant_override = "");
 
 // Throws core::InputError (naming `key`) when the controller period `sample_time` does not fit
-// every scenario of the set (core/time_grid.h): a T_c longer than a run gives no controller
-// update and an empty "ok". `verify` and `export` check --sample-time or the gains' own.
-void CheckSampleTimeFitsScenarios(const TuningProblem& problem, double sample_time,
-                                  const std::string& key);
+// every scenario of `scenarios` (core/time_grid.h): a T_c longer than a run gives no
+// controller update and an empty "ok". `verify` and `export` check --sample-time or the gains'
+// own.
+void CheckSampleTimeFitsScenarios(const std::vector<TuningScenario>& scenarios,
+                                  double sample_time, const std::string& key);
 
 // Number of decision variables.
 inline int Dimension(const TuningProblem& problem) {

@@ -49,21 +49,28 @@ simulation::Scenario DefaultScenario(const models::FlexiblePlant& plant) {
 
 }  // namespace
 
-TuningProblem DefaultVerificationProblem(const std::string& plant_path,
-                                         const io::GainsFile& gains) {
-  TuningProblem p;
-  p.files.source = "(default verification set)";
-  p.files.plant_path = plant_path;
-  p.files.plant_text = io::ReadTextFile(plant_path);
-  p.plant = io::FlexiblePlantOrThrow(io::ParsePlantFile(p.files.plant_text, plant_path), plant_path);
-  p.start_gains = gains;
-  p.simulation.mode = simulation::ControlMode::kContinuous;
-  p.simulation.record_trace = true;
-  p.simulation.wall_clock_budget = 120.0;
-  p.scenarios.push_back({"", p.plant, DefaultScenario(p.plant)});
-  p.scenarios.back().name = p.scenarios.back().scenario.name;
-  p.objective.itae.weight = 1.0;
-  return p;
+VerificationSet DefaultVerificationSet(const std::string& plant_path) {
+  VerificationSet set;
+  set.source = "(default verification set)";
+  set.plant = io::FlexiblePlantOrThrow(
+      io::ParsePlantFile(io::ReadTextFile(plant_path), plant_path), plant_path);
+  set.settings.simulation.mode = simulation::ControlMode::kContinuous;
+  set.settings.simulation.record_trace = true;
+  set.settings.simulation.wall_clock_budget = 120.0;
+  set.settings.objective.itae.weight = 1.0;
+  set.scenarios.push_back({"", set.plant, DefaultScenario(set.plant)});
+  set.scenarios.back().name = set.scenarios.back().scenario.name;
+  return set;
+}
+
+VerificationSet VerificationSetOf(TuningProblem problem) {
+  VerificationSet set;
+  set.source = std::move(problem.files.source);
+  set.source_text = std::move(problem.files.text);
+  set.settings = EvaluationSettingsOf(problem);
+  set.plant = std::move(problem.plant);
+  set.scenarios = std::move(problem.scenarios);
+  return set;
 }
 
 namespace {
@@ -76,7 +83,7 @@ struct SampledPlan {
   std::string note;
 };
 
-SampledPlan PlanSampledCheck(const TuningProblem& problem,
+SampledPlan PlanSampledCheck(const EvaluationSettings& settings,
                              const controllers::ControllerConfig& controller,
                              std::optional<double> sample_time) {
   SampledPlan plan;
@@ -85,8 +92,8 @@ SampledPlan PlanSampledCheck(const TuningProblem& problem,
     plan.note =
         "no --sample-time and no sample_time in the gains file: continuous-only gains, sampled "
         "check skipped";
-  } else if (problem.mode() == simulation::ControlMode::kSampled &&
-             *tc == problem.simulation.sample_time) {
+  } else if (settings.simulation.mode == simulation::ControlMode::kSampled &&
+             *tc == settings.simulation.sample_time) {
     plan.kind = SampledPlan::Kind::kSameAsPrimary;
     plan.sample_time = *tc;
     plan.note = "the scenario set already ran sampled at this T_c";
@@ -97,8 +104,9 @@ SampledPlan PlanSampledCheck(const TuningProblem& problem,
   return plan;
 }
 
-TuningProblem SampledProblem(const TuningProblem& problem, double sample_time) {
-  TuningProblem sampled = problem;
+// The settings of the sampled check at T_c: `settings` run as a sampled controller.
+EvaluationSettings SampledSettings(const EvaluationSettings& settings, double sample_time) {
+  EvaluationSettings sampled = settings;
   sampled.simulation.mode = simulation::ControlMode::kSampled;
   sampled.simulation.sample_time = sample_time;
   return sampled;
@@ -111,22 +119,22 @@ bool AllFinished(const std::vector<ScenarioOutcome>& outcomes) {
   return true;
 }
 
-// The checks of one scenario set: `primary` in the problem's mode, `sampled` at T_c when the
+// The checks of one scenario set: `primary` in the settings' mode, `sampled` at T_c when the
 // plan runs it separately (else null). `scenario_names[s]` names outcome s.
-VerificationReport Judge(const TuningProblem& problem,
+VerificationReport Judge(const EvaluationSettings& settings,
                          const std::vector<std::string>& scenario_names,
                          const controllers::ControllerConfig& controller, const SampledPlan& plan,
                          std::vector<ScenarioOutcome> primary,
                          const std::vector<ScenarioOutcome>* sampled) {
   VerificationReport report;
-  report.required_margin = problem.theorem2_margin;
+  report.required_margin = settings.theorem2_margin;
   const std::vector<std::string> names = SubsystemNames(controller);
   const std::string primary_mode =
-      problem.mode() == simulation::ControlMode::kSampled
-          ? fmt::format("sampled T_c = {:g} s", problem.simulation.sample_time)
+      settings.simulation.mode == simulation::ControlMode::kSampled
+          ? fmt::format("sampled T_c = {:g} s", settings.simulation.sample_time)
           : std::string("continuous");
   const bool all_finished = AllFinished(primary);
-  const CandidateEvaluation evaluation = Aggregate(problem, controller, std::move(primary));
+  const CandidateEvaluation evaluation = Aggregate(settings, controller, std::move(primary));
   for (std::size_t k = 0; k < names.size(); ++k) {
     SubsystemVerification v;
     v.name = names[k];
@@ -141,8 +149,8 @@ VerificationReport Judge(const TuningProblem& problem,
     } else if (!v.theorem2.holds) {
       report.reasons.push_back(fmt::format(
           "{}: Theorem 2 fails: K = {:.6g} is not above (1 + {:g}) K_min = {:.6g}", v.name,
-          v.theorem2.k, problem.theorem2_margin,
-          (1.0 + problem.theorem2_margin) * v.theorem2.k_min));
+          v.theorem2.k, settings.theorem2_margin,
+          (1.0 + settings.theorem2_margin) * v.theorem2.k_min));
     } else if (!(v.max_abs_xi <= v.theorem2.ultimate_xi_bound)) {
       report.reasons.push_back(fmt::format("{}: largest |xi| after t_M1 {:.6g} exceeds the bound {:.6g}",
                                            v.name, v.max_abs_xi, v.theorem2.ultimate_xi_bound));
@@ -212,7 +220,7 @@ double Percentile(const std::vector<double>& sorted, double q) {
 
 // Every (sample, scenario) pair of samples first .. first + count - 1 as one scenario set,
 // sample-major, and one verdict per sample with its index and parameters filled in. Only the
-// scenarios are built per batch; the problem's settings are shared by every batch.
+// scenarios are built per batch; the set's settings are shared by every batch.
 std::vector<TuningScenario> BatchScenarios(const PlantSampler& sampler,
                                            const std::vector<const TuningScenario*>& base,
                                            int first, int count,
@@ -285,22 +293,23 @@ void SummariseKRatios(MonteCarloReport* monte_carlo) {
 
 }  // namespace
 
-VerificationReport VerifyGains(const TuningProblem& problem,
+VerificationReport VerifyGains(const VerificationSet& set,
                                const controllers::ControllerConfig& controller,
                                std::optional<double> sample_time, BatchEvaluator& evaluator) {
-  const SampledPlan plan = PlanSampledCheck(problem, controller, sample_time);
+  const SampledPlan plan = PlanSampledCheck(set.settings, controller, sample_time);
   std::vector<std::string> scenario_names;
-  for (const TuningScenario& s : problem.scenarios) scenario_names.push_back(s.name);
-  std::vector<ScenarioOutcome> primary = evaluator.Evaluate(problem, JobsFor(problem.scenarios, controller));
+  for (const TuningScenario& s : set.scenarios) scenario_names.push_back(s.name);
+  std::vector<ScenarioOutcome> primary =
+      evaluator.Evaluate(set.settings, JobsFor(set.scenarios, controller));
   std::vector<ScenarioOutcome> sampled;
   if (plan.kind == SampledPlan::Kind::kSeparate) {
-    const TuningProblem sampled_problem = SampledProblem(problem, plan.sample_time);
-    sampled = evaluator.Evaluate(sampled_problem, JobsFor(problem.scenarios, controller));
+    sampled = evaluator.Evaluate(SampledSettings(set.settings, plan.sample_time),
+                                 JobsFor(set.scenarios, controller));
   }
-  return Judge(problem, scenario_names, controller, plan, std::move(primary), &sampled);
+  return Judge(set.settings, scenario_names, controller, plan, std::move(primary), &sampled);
 }
 
-MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampler& sampler,
+MonteCarloReport VerifyMonteCarlo(const VerificationSet& set, const PlantSampler& sampler,
                                   const controllers::ControllerConfig& controller,
                                   const MonteCarloOptions& options, BatchEvaluator& evaluator) {
   if (options.samples < 1) {
@@ -312,20 +321,20 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
   report.seed = options.seed;
   report.parameter_names = sampler.parameter_names();
   report.subsystem_names = SubsystemNames(controller);
-  report.required_margin = problem.theorem2_margin;
-  const SampledPlan plan = PlanSampledCheck(problem, controller, options.sample_time);
+  report.required_margin = set.settings.theorem2_margin;
+  const SampledPlan plan = PlanSampledCheck(set.settings, controller, options.sample_time);
   report.sampled_checked = plan.kind != SampledPlan::Kind::kSkipped;
   report.sample_time = plan.sample_time;
   report.sampled_note = plan.note;
 
   std::vector<const TuningScenario*> base;
-  for (const TuningScenario& s : problem.scenarios) {
+  for (const TuningScenario& s : set.scenarios) {
     if (s.covariance_sample == 0) {
       base.push_back(&s);
       report.base_scenarios.push_back(s.name);
     }
   }
-  NINATUNE_CHECK(!base.empty(), "a problem has at least one scenario of its own");
+  NINATUNE_CHECK(!base.empty(), "a scenario set has at least one scenario of its own");
   const int per_sample = static_cast<int>(base.size());
   const int m = options.samples;
   const int batch_samples = options.samples_per_batch > 0
@@ -340,9 +349,9 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
   };
 
   // The settings of the sampled pass at T_c, made once for every batch.
-  const std::optional<TuningProblem> sampled_problem =
+  const std::optional<EvaluationSettings> sampled_settings =
       plan.kind == SampledPlan::Kind::kSeparate
-          ? std::optional<TuningProblem>(SampledProblem(problem, plan.sample_time))
+          ? std::optional<EvaluationSettings>(SampledSettings(set.settings, plan.sample_time))
           : std::nullopt;
   for (int first = 0; first < m; first += batch_samples) {
     const int count = std::min(batch_samples, m - first);
@@ -354,13 +363,13 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
       report_progress();
     };
     std::vector<ScenarioOutcome> primary =
-        evaluator.Evaluate(problem, JobsFor(batch, controller), on_job_done);
+        evaluator.Evaluate(set.settings, JobsFor(batch, controller), on_job_done);
     ++report.batches;
     progress.simulations_done = done_before + static_cast<long>(primary.size());
     std::vector<ScenarioOutcome> sampled;
-    if (sampled_problem) {
+    if (sampled_settings) {
       const long done_mid = progress.simulations_done;
-      sampled = evaluator.Evaluate(*sampled_problem, JobsFor(batch, controller),
+      sampled = evaluator.Evaluate(*sampled_settings, JobsFor(batch, controller),
                                    [&](long jobs_done) {
                                      progress.simulations_done = done_mid + jobs_done;
                                      report_progress();
@@ -378,7 +387,7 @@ MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampl
       std::vector<ScenarioOutcome> primary_slice = slice(primary);
       SampleVerdict& v = verdicts[i];
       v.bounds_known = AllFinished(primary_slice);
-      const VerificationReport r = Judge(problem, report.base_scenarios, controller, plan,
+      const VerificationReport r = Judge(set.settings, report.base_scenarios, controller, plan,
                                          std::move(primary_slice), &sampled_slice);
       AddMarginRatios(r, &v);
       v.holds = r.holds;

@@ -2,7 +2,7 @@
 //
 //  1. The scenario set (a tuning problem's, or the default set of the plant: the Section 6.2
 //     sinusoid for the two-link arm, the Section 7.2 ramp-and-swing at the plant's load for
-//     the rig) is simulated in the problem's mode (continuous by default: Theorem 2 is a
+//     the rig) is simulated in the set's mode (continuous by default: Theorem 2 is a
 //     continuous-time result). W_s, F_s come from those runs (theorem2_bound.h), giving per
 //     subsystem K_min, the margin G and the ultimate bound on |xi|; the largest |xi| seen
 //     after t_M1 must stay inside that bound.
@@ -79,13 +79,25 @@ struct VerificationReport {
 // everywhere when a primary run did not finish: the input of FindMaxSafeSampleTime.
 std::vector<double> UltimateXiBounds(const VerificationReport& report);
 
-// A problem whose only use is verification: `plant`, `controller` as the start gains, the
-// default scenario set of the plant, Theorem-2 settings as given.
-TuningProblem DefaultVerificationProblem(const std::string& plant_path,
-                                         const io::GainsFile& gains);
+// What verification runs: a scenario set, how its runs are simulated and scored (mode,
+// tolerances, budget, the Theorem-2 margin and estimation), the nominal plant, and where the
+// set came from. Either a tuning problem's (VerificationSetOf) or the plant's default set.
+struct VerificationSet {
+  std::string source;       // the problem file, or "(default verification set)"
+  std::string source_text;  // its contents, for hashes (empty for the default set)
+  models::FlexiblePlant plant;  // the nominal plant
+  std::vector<TuningScenario> scenarios;
+  EvaluationSettings settings;
+};
 
-// `problem` supplies the scenario set, mode and Theorem-2 settings; `controller` the gains.
-VerificationReport VerifyGains(const TuningProblem& problem,
+// The default set of the plant file `plant_path` (above): its one scenario, continuous,
+// traces recorded, 120 s per run, the default Theorem-2 margin and estimation.
+VerificationSet DefaultVerificationSet(const std::string& plant_path);
+// A tuning problem's scenario set and settings (moved out of `problem`).
+VerificationSet VerificationSetOf(TuningProblem problem);
+
+// `set` supplies the scenario set, mode and Theorem-2 settings; `controller` the gains.
+VerificationReport VerifyGains(const VerificationSet& set,
                                const controllers::ControllerConfig& controller,
                                std::optional<double> sample_time, BatchEvaluator& evaluator);
 
@@ -156,9 +168,9 @@ struct MonteCarloReport {
   bool holds = false;
 };
 
-// `problem` supplies the base scenario set, mode and Theorem-2 settings; `sampler` the plants.
+// `set` supplies the base scenario set, mode and Theorem-2 settings; `sampler` the plants.
 // Throws core::InputError for options.samples < 1 or a sample the sampler cannot draw.
-MonteCarloReport VerifyMonteCarlo(const TuningProblem& problem, const PlantSampler& sampler,
+MonteCarloReport VerifyMonteCarlo(const VerificationSet& set, const PlantSampler& sampler,
                                   const controllers::ControllerConfig& controller,
                                   const MonteCarloOptions& options, BatchEvaluator& evaluator);
 

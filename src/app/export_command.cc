@@ -65,15 +65,16 @@ std::string StaleBlockMessage(const tuners::StabilityBlockCheck& check) {
 // Empty when the gains may be exported, else why not.
 std::string Refusal(const ExportArguments& args, const io::GainsFile& gains, std::string* how) {
   if (!args.plant.empty()) {
-    const tuners::TuningProblem problem =
-        args.problem.empty() ? tuners::DefaultVerificationProblem(args.plant, gains)
-                             : tuners::LoadTuningProblem(args.problem, args.plant);
-    CheckSampleTimeFits(problem, args.sample_time, gains);
+    const tuners::VerificationSet set =
+        args.problem.empty()
+            ? tuners::DefaultVerificationSet(args.plant)
+            : tuners::VerificationSetOf(tuners::LoadTuningProblem(args.problem, args.plant));
+    CheckSampleTimeFits(set, args.sample_time, gains);
     const auto evaluator = tuners::MakeOpenMpEvaluator(0);
     std::optional<double> tc;
     if (args.sample_time > 0.0) tc = args.sample_time;
     const tuners::VerificationReport r =
-        tuners::VerifyGains(problem, gains.controller, tc, *evaluator);
+        tuners::VerifyGains(set, gains.controller, tc, *evaluator);
     *how = "verified against " + args.plant + (r.holds ? ": holds" : ": FAILS");
     std::string reasons;
     for (const std::string& s : r.reasons) reasons += "\n  - " + s;

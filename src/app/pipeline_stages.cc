@@ -228,32 +228,31 @@ std::string GainsPath(const PipelineSettings& s) {
   return Path(Path(s.out_dir, "tune"), "gains.yaml");
 }
 
-tuners::TuningProblem VerifyProblem(const PipelineConfig& c, const PipelineSettings& s,
-                                    const io::GainsFile& gains) {
-  return c.verify_problem.empty() ? tuners::DefaultVerificationProblem(TunePlant(s), gains)
-                                  : tuners::LoadTuningProblem(c.verify_problem, TunePlant(s));
+tuners::VerificationSet VerifySet(const PipelineConfig& c, const PipelineSettings& s) {
+  return c.verify_problem.empty()
+             ? tuners::DefaultVerificationSet(TunePlant(s))
+             : tuners::VerificationSetOf(tuners::LoadTuningProblem(c.verify_problem, TunePlant(s)));
 }
 
 std::string VerifyInputs(const PipelineConfig& c, const PipelineSettings& s) {
-  const io::GainsFile gains = io::LoadGainsFile(GainsPath(s));
-  const tuners::TuningProblem problem = VerifyProblem(c, s, gains);
+  const tuners::VerificationSet set = VerifySet(c, s);
   return fmt::format("{}\n{}\nproblem {} {}\nsample_time {}\n", FileDigest(GainsPath(s)),
-                     FileDigest(TunePlant(s)), problem.files.source, core::HashText(problem.files.text),
+                     FileDigest(TunePlant(s)), set.source, core::HashText(set.source_text),
                      c.sample_time ? io::FormatDouble(*c.sample_time) : std::string("-"));
 }
 
 int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std::string& work) {
   const io::GainsFile gains = io::LoadGainsFile(GainsPath(s));
-  const tuners::TuningProblem problem = VerifyProblem(c, s, gains);
+  const tuners::VerificationSet set = VerifySet(c, s);
   const auto evaluator = MakeEvaluator(s.threads);
   tuners::VerificationReport r =
-      tuners::VerifyGains(problem, gains.controller, c.sample_time, *evaluator);
+      tuners::VerifyGains(set, gains.controller, c.sample_time, *evaluator);
   controllers::ControllerConfig deployed = gains.controller;
   if (c.sample_time) deployed.sample_time = c.sample_time;
   // As `verify` does by default: searched when a deployment T_c is known.
   if (deployed.sample_time) {
     r.sample_rate = tuners::FindMaxSafeSampleTime(
-        problem, deployed, tuners::UltimateXiBounds(r), *evaluator,
+        set.scenarios, set.settings, deployed, tuners::UltimateXiBounds(r), *evaluator,
         tuners::AutoSampleRateOptions(*deployed.sample_time));
   }
   io::WriteFileAtomically(Path(work, "verification.json"), tuners::VerificationJson(r));

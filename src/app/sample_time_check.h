@@ -3,16 +3,16 @@
 #pragma once
 
 #include "src/io/gains_file.h"
-#include "tuners/tuning_problem.h"
+#include "tuners/verification.h"
 
 namespace ninatune::app {
 
-inline void CheckSampleTimeFits(const tuners::TuningProblem& problem, double flag,
+inline void CheckSampleTimeFits(const tuners::VerificationSet& set, double flag,
                                 const io::GainsFile& gains) {
   if (flag > 0.0) {
-    tuners::CheckSampleTimeFitsScenarios(problem, flag, "--sample-time");
+    tuners::CheckSampleTimeFitsScenarios(set.scenarios, flag, "--sample-time");
   } else if (gains.controller.sample_time) {
-    tuners::CheckSampleTimeFitsScenarios(problem, *gains.controller.sample_time,
+    tuners::CheckSampleTimeFitsScenarios(set.scenarios, *gains.controller.sample_time,
                                          "controller.sample_time");
   }
 }

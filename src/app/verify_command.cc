@@ -179,10 +179,10 @@ std::vector<std::string> StaleBlockReasons(const io::GainsFile& gains,
 
 // The nominal verification's tables: per subsystem, per scenario, the sampled check and the
 // sample-rate summary.
-void PrintNominal(const VerifyArguments& args, const tuners::TuningProblem& problem,
+void PrintNominal(const VerifyArguments& args, const tuners::VerificationSet& set,
                   const tuners::VerificationReport& r) {
   fmt::print("verify {} on {} ({} scenario(s), {}; required relative margin {:g})\n", args.gains,
-             args.plant, problem.scenarios.size(), problem.files.source, r.required_margin);
+             args.plant, set.scenarios.size(), set.source, r.required_margin);
   fmt::print("{:<9} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>6}\n",
              "subsystem", "K", "K_min", "margin G", "W_s", "F_s", "|xi| bound", "max|xi|",
              "max|xi| Tc", "holds");
@@ -209,16 +209,17 @@ void PrintNominal(const VerifyArguments& args, const tuners::TuningProblem& prob
 
 int RunVerify(const VerifyArguments& args) {
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
-  const tuners::TuningProblem problem =
-      args.problem.empty() ? tuners::DefaultVerificationProblem(args.plant, gains)
-                           : tuners::LoadTuningProblem(args.problem, args.plant);
-  if (gains.controller.num_joints() != models::NumJoints(problem.plant)) {
+  const tuners::VerificationSet set =
+      args.problem.empty()
+          ? tuners::DefaultVerificationSet(args.plant)
+          : tuners::VerificationSetOf(tuners::LoadTuningProblem(args.problem, args.plant));
+  if (gains.controller.num_joints() != models::NumJoints(set.plant)) {
     throw core::InputError(args.gains, 0, "controller.subsystems",
                            fmt::format("the plant {} has {} joint(s), the gains give {}",
-                                       args.plant, models::NumJoints(problem.plant),
+                                       args.plant, models::NumJoints(set.plant),
                                        gains.controller.num_joints()));
   }
-  CheckSampleTimeFits(problem, args.sample_time, gains);
+  CheckSampleTimeFits(set, args.sample_time, gains);
   const std::vector<std::string> block_reasons = StaleBlockReasons(gains, args.gains);
   // Bad input (no covariance, no directory for the report) is reported before any simulation.
   if (!args.json.empty()) CheckOutputFile(args.json, "--json");
@@ -238,7 +239,7 @@ int RunVerify(const VerifyArguments& args) {
   const bool output = IsOutputProcess();
   std::optional<double> tc;
   if (args.sample_time > 0.0) tc = args.sample_time;
-  tuners::VerificationReport r = tuners::VerifyGains(problem, gains.controller, tc, *evaluator);
+  tuners::VerificationReport r = tuners::VerifyGains(set, gains.controller, tc, *evaluator);
   if (!block_reasons.empty()) {
     r.holds = false;
     r.reasons.insert(r.reasons.end(), block_reasons.begin(), block_reasons.end());
@@ -247,15 +248,15 @@ int RunVerify(const VerifyArguments& args) {
   controllers::ControllerConfig deployed = gains.controller;
   if (tc) deployed.sample_time = tc;
   if (args.sample_rate == "on") {
-    r.sample_rate = tuners::FindMaxSafeSampleTime(problem, deployed, tuners::UltimateXiBounds(r),
-                                                  *evaluator);
+    r.sample_rate = tuners::FindMaxSafeSampleTime(set.scenarios, set.settings, deployed,
+                                                  tuners::UltimateXiBounds(r), *evaluator);
   } else if (args.sample_rate == "auto" && deployed.sample_time) {
     r.sample_rate = tuners::FindMaxSafeSampleTime(
-        problem, deployed, tuners::UltimateXiBounds(r), *evaluator,
+        set.scenarios, set.settings, deployed, tuners::UltimateXiBounds(r), *evaluator,
         tuners::AutoSampleRateOptions(*deployed.sample_time));
   }
 
-  if (output) PrintNominal(args, problem, r);
+  if (output) PrintNominal(args, set, r);
 
   bool holds = r.holds;
   std::string json = tuners::VerificationJson(r);
@@ -267,7 +268,7 @@ int RunVerify(const VerifyArguments& args) {
     options.sample_time = tc;
     ProgressPrinter progress;
     if (output) options.on_progress = [&progress](const tuners::MonteCarloProgress& p) { progress(p); };
-    mc = tuners::VerifyMonteCarlo(problem, *sampler, gains.controller, options, *evaluator);
+    mc = tuners::VerifyMonteCarlo(set, *sampler, gains.controller, options, *evaluator);
     holds = holds && mc->holds;
     json = tuners::MonteCarloJson(r, *mc);
     if (output) PrintMonteCarlo(args, *mc);

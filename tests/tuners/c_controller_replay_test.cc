@@ -119,14 +119,14 @@ Case FromFile(const std::string& name, const std::string& plant, const std::stri
 
 // The rig: the tuning problem's scenario set (the 2 kg and 4 kg swings, the disturbed swing),
 // the verification set of each plant, and the encoder-only swing at both loads.
-std::vector<Case> RigCases(const io::GainsFile& gains) {
+std::vector<Case> RigCases() {
   std::vector<Case> cases;
   for (const TuningScenario& s : LoadTuningProblem(Source("configs/tune/rig.yaml")).scenarios) {
     cases.push_back({"tune/" + s.name, s.plant, s.scenario});
   }
   for (const char* load : {"2kg", "4kg"}) {
     const std::string plant = std::string("configs/plants/rig_") + load + ".yaml";
-    for (const TuningScenario& s : DefaultVerificationProblem(Source(plant), gains).scenarios) {
+    for (const TuningScenario& s : DefaultVerificationSet(Source(plant)).scenarios) {
       cases.push_back({std::string("verify/") + load + "/" + s.name, s.plant, s.scenario});
     }
     cases.push_back(FromFile(std::string("encoders/") + load, plant,
@@ -219,7 +219,7 @@ void ReplayAll(const CController& c, const io::GainsFile& gains, const std::vect
 
 TEST(CControllerReplayTest, RigGainsGiveTheSimulatorsTorquesOnEveryShippedRigScenario) {
   const io::GainsFile gains = io::LoadGainsFile(Source("configs/gains/rig_tuned.yaml"));
-  ReplayAll(kRig, gains, RigCases(gains), /*expect_saturation=*/true);
+  ReplayAll(kRig, gains, RigCases(), /*expect_saturation=*/true);
 }
 
 TEST(CControllerReplayTest, TwoJointGainsGiveTheSimulatorsTorques) {

@@ -30,10 +30,10 @@ const std::string kRigPath = Source("configs/plants/rig_2kg.yaml");
 using ninatune::testing::RigWithCovariance;
 
 // The rig's default verification set shortened to 11 s (t_M1 = 10 s: the waving phase).
-TuningProblem ShortRigProblem(const io::GainsFile& gains) {
-  TuningProblem p = DefaultVerificationProblem(kRigPath, gains);
-  p.scenarios.front().scenario.duration = 11.0;
-  return p;
+VerificationSet ShortRigSet() {
+  VerificationSet set = DefaultVerificationSet(kRigPath);
+  set.scenarios.front().scenario.duration = 11.0;
+  return set;
 }
 
 // The earlier shipped rig gains (tests/tuners/rig_gains_measured_velocities.yaml) with
@@ -42,7 +42,7 @@ TuningProblem ShortRigProblem(const io::GainsFile& gains) {
 io::GainsFile GainsWithMotorRatio(double ratio, BatchEvaluator& evaluator) {
   io::GainsFile g = io::LoadGainsFile(Source("tests/tuners/rig_gains_measured_velocities.yaml"));
   g.controller.sample_time.reset();
-  const VerificationReport r = VerifyGains(ShortRigProblem(g), g.controller, {}, evaluator);
+  const VerificationReport r = VerifyGains(ShortRigSet(), g.controller, {}, evaluator);
   const Theorem2Check& motor = r.subsystems[1].theorem2;
   g.controller.motor[0].gains.A *= motor.k / motor.k_min / ratio;
   return g;
@@ -57,7 +57,7 @@ MonteCarloReport RunMonteCarlo(const io::PlantFile& file, const io::GainsFile& g
   options.sample_time = sample_time;
   options.samples_per_batch = samples_per_batch;
   const PlantSampler sampler(file, kRigPath, options.seed);
-  return VerifyMonteCarlo(ShortRigProblem(gains), sampler, gains.controller, options, evaluator);
+  return VerifyMonteCarlo(ShortRigSet(), sampler, gains.controller, options, evaluator);
 }
 
 // Zero covariance: every sample is the nominal plant, so every verdict is the nominal one;
@@ -67,7 +67,7 @@ TEST(MonteCarloVerifyTest, VerdictFlipsWhenTheCovarianceIsWideEnough) {
   const auto evaluator = MakeOpenMpEvaluator(2);
   const io::GainsFile gains = GainsWithMotorRatio(1.15, *evaluator);
   const VerificationReport nominal =
-      VerifyGains(ShortRigProblem(gains), gains.controller, {}, *evaluator);
+      VerifyGains(ShortRigSet(), gains.controller, {}, *evaluator);
   ASSERT_TRUE(nominal.holds) << (nominal.reasons.empty() ? "" : nominal.reasons.front());
   const double nominal_ratio = nominal.subsystems[1].theorem2.k / nominal.subsystems[1].theorem2.k_min;
   EXPECT_NEAR(nominal_ratio, 1.15, 0.01);
@@ -132,7 +132,7 @@ TEST(MonteCarloVerifyTest, JsonIsTheSameAtOneAndTwoThreadsAndAnyBatchSize) {
   const io::PlantFile file = RigWithCovariance(0.05);
   const auto one = MakeOpenMpEvaluator(1);
   const auto two = MakeOpenMpEvaluator(2);
-  const VerificationReport nominal = VerifyGains(ShortRigProblem(gains), gains.controller, {}, *one);
+  const VerificationReport nominal = VerifyGains(ShortRigSet(), gains.controller, {}, *one);
   const MonteCarloReport a = RunMonteCarlo(file, gains, 3, *one);
   const MonteCarloReport b = RunMonteCarlo(file, gains, 3, *two);
   const MonteCarloReport c = RunMonteCarlo(file, gains, 3, *two, 2);

@@ -32,11 +32,13 @@ TuningProblem RigFromTunedGains() {
 TEST(SampleRateTest, BisectionBracketsWhereVerifysSampledCheckFlips) {
   const TuningProblem problem = RigFromTunedGains();
   const controllers::ControllerConfig& gains = problem.start_gains.controller;
+  const VerificationSet set = VerificationSetOf(problem);
   auto evaluator = MakeOpenMpEvaluator(2);
-  const VerificationReport report = VerifyGains(problem, gains, std::nullopt, *evaluator);
+  const VerificationReport report = VerifyGains(set, gains, std::nullopt, *evaluator);
   ASSERT_TRUE(report.holds);
   const SampleRateResult r =
-      FindMaxSafeSampleTime(problem, gains, UltimateXiBounds(report), *evaluator);
+      FindMaxSafeSampleTime(set.scenarios, set.settings, gains, UltimateXiBounds(report),
+                            *evaluator);
   ASSERT_TRUE(r.known) << r.note;
   ASSERT_TRUE(std::isfinite(r.max_safe_sample_time));
   ASSERT_TRUE(std::isfinite(r.first_unsafe_sample_time));
@@ -49,14 +51,15 @@ TEST(SampleRateTest, BisectionBracketsWhereVerifysSampledCheckFlips) {
   EXPECT_EQ(r.simulations, static_cast<long>(r.trials.size() * problem.scenarios.size()));
   // Verify's own sampled check agrees at both ends of the bracket.
   const VerificationReport at_safe =
-      VerifyGains(problem, gains, r.max_safe_sample_time, *evaluator);
+      VerifyGains(set, gains, r.max_safe_sample_time, *evaluator);
   EXPECT_TRUE(at_safe.holds) << (at_safe.reasons.empty() ? "" : at_safe.reasons.front());
   const VerificationReport at_unsafe =
-      VerifyGains(problem, gains, r.first_unsafe_sample_time, *evaluator);
+      VerifyGains(set, gains, r.first_unsafe_sample_time, *evaluator);
   EXPECT_FALSE(at_unsafe.holds);
   // The same trials at one thread.
   auto one = MakeOpenMpEvaluator(1);
-  EXPECT_EQ(SampleRateJson(FindMaxSafeSampleTime(problem, gains, UltimateXiBounds(report), *one)),
+  EXPECT_EQ(SampleRateJson(FindMaxSafeSampleTime(set.scenarios, set.settings, gains,
+                                                 UltimateXiBounds(report), *one)),
             SampleRateJson(r));
 }
 
@@ -66,12 +69,14 @@ TEST(SampleRateTest, UnsafeAtEveryPeriodTriedHasNoSafeRate) {
   const TuningProblem problem = ParseTuningProblem(
       testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
   const controllers::ControllerConfig& gains = problem.start_gains.controller;
+  const VerificationSet set = VerificationSetOf(problem);
   auto evaluator = MakeOpenMpEvaluator(2);
-  const VerificationReport report = VerifyGains(problem, gains, std::nullopt, *evaluator);
+  const VerificationReport report = VerifyGains(set, gains, std::nullopt, *evaluator);
   SampleRateOptions options;
   options.shortest = 1e-4;
   const SampleRateResult r =
-      FindMaxSafeSampleTime(problem, gains, UltimateXiBounds(report), *evaluator, options);
+      FindMaxSafeSampleTime(set.scenarios, set.settings, gains, UltimateXiBounds(report),
+                            *evaluator, options);
   EXPECT_TRUE(r.known);
   EXPECT_TRUE(std::isnan(r.max_safe_sample_time));
   EXPECT_EQ(r.first_unsafe_sample_time, 1e-4);
@@ -95,14 +100,16 @@ TEST(SampleRateTest, NoTheorem2BoundClaimsNothing) {
   auto evaluator = MakeOpenMpEvaluator(1);
   const std::vector<double> none(4, std::numeric_limits<double>::infinity());
   const SampleRateResult r =
-      FindMaxSafeSampleTime(problem, problem.start_gains.controller, none, *evaluator);
+      FindMaxSafeSampleTime(problem.scenarios, EvaluationSettingsOf(problem),
+                            problem.start_gains.controller, none, *evaluator);
   EXPECT_FALSE(r.known);
   EXPECT_TRUE(r.trials.empty());
   EXPECT_NE(r.note.find("no Theorem-2 bound on load_1"), std::string::npos) << r.note;
   EXPECT_EQ(SampleRateYaml(r).rfind("max_safe_sample_time: null  # unknown: ", 0), 0u);
   SampleRateOptions bad;
   bad.relative_resolution = 0.0;
-  EXPECT_THROW(FindMaxSafeSampleTime(problem, problem.start_gains.controller, none, *evaluator, bad),
+  EXPECT_THROW(FindMaxSafeSampleTime(problem.scenarios, EvaluationSettingsOf(problem),
+                                     problem.start_gains.controller, none, *evaluator, bad),
                core::InputError);
 }
 

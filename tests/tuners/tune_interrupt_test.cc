@@ -37,20 +37,20 @@ class StopAfterJobs final : public BatchEvaluator {
   StopAfterJobs(long budget, std::atomic<bool>* stop)
       : inner_(MakeOpenMpEvaluator(2)), budget_(budget), stop_(stop) {}
 
-  std::vector<ScenarioOutcome> Evaluate(const TuningProblem& problem,
+  std::vector<ScenarioOutcome> Evaluate(const EvaluationSettings& settings,
                                         const std::vector<EvaluationJob>& jobs,
                                         const std::function<void(long)>& on_job_done,
                                         const std::atomic<bool>* cancel) override {
     EXPECT_EQ(cancel, stop_);
     const long allowed = std::clamp(budget_ - started_, 0L, static_cast<long>(jobs.size()));
     std::vector<EvaluationJob> head(jobs.begin(), jobs.begin() + allowed);
-    std::vector<ScenarioOutcome> out = inner_->Evaluate(problem, head, on_job_done, nullptr);
+    std::vector<ScenarioOutcome> out = inner_->Evaluate(settings, head, on_job_done, nullptr);
     started_ += allowed;
     if (allowed < static_cast<long>(jobs.size())) {
       stop_->store(true);
       // The rest of the batch was never started: the real evaluator marks it so.
       std::vector<ScenarioOutcome> rest = inner_->Evaluate(
-          problem, std::vector<EvaluationJob>(jobs.begin() + allowed, jobs.end()), {}, cancel);
+          settings, std::vector<EvaluationJob>(jobs.begin() + allowed, jobs.end()), {}, cancel);
       for (const ScenarioOutcome& o : rest) EXPECT_TRUE(o.cancelled);
       out.insert(out.end(), rest.begin(), rest.end());
     }
