@@ -38,7 +38,8 @@ double MaxAbsAfter(const std::vector<double>& time, const std::vector<double>& a
 }  // namespace
 
 EvaluationSettings EvaluationSettingsOf(const TuningProblem& problem) {
-  return {problem.simulation, problem.objective, problem.theorem2_margin, problem.theorem2};
+  return {SimulationOptionsOf(problem), problem.objective, problem.theorem2_margin,
+          problem.theorem2};
 }
 
 ScenarioOutcome EvaluateScenario(const EvaluationSettings& settings,

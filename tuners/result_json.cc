@@ -167,7 +167,7 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                 {"problem_hash", r.problem_hash},
                 {"plant", problem.files.plant_path},
                 {"start_gains", problem.files.start_gains_path},
-                {"mode", ControlModeName(problem.mode())},
+                {"mode", ControlModeName(problem.mode)},
                 {"sample_time", problem.sample_time},
                 {"aggregation", AggregationName(o.aggregation)},
                 {"terms", ObjectiveTermsJson(o)},

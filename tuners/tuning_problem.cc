@@ -171,6 +171,16 @@ std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant
       plant);
 }
 
+simulation::SimulationOptions SimulationOptionsOf(const TuningProblem& problem) {
+  simulation::SimulationOptions options;
+  options.mode = problem.mode;
+  if (problem.sample_time) options.sample_time = *problem.sample_time;
+  options.integrator = problem.integrator;
+  options.wall_clock_budget = problem.run_budget;
+  options.record_trace = true;
+  return options;
+}
+
 TuningProblem LoadTuningProblem(const std::string& path, const std::string& plant_override) {
   return ParseTuningProblem(io::ReadTextFile(path), path, plant_override);
 }
@@ -180,17 +190,14 @@ namespace {
 // mode, sample_time and the simulation block (integrator tolerances, per-run budget).
 void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
   TuningProblem& p = *problem;
-  p.simulation.mode = ReadChoice<simulation::ControlMode>(t.Get("mode"), kControlModeNames);
+  p.mode = ReadChoice<simulation::ControlMode>(t.Get("mode"), kControlModeNames);
   p.sample_time = t.FindDouble("sample_time", NumberRule::Positive());
-  if (p.mode() == simulation::ControlMode::kSampled && !p.sample_time) {
+  if (p.mode == simulation::ControlMode::kSampled && !p.sample_time) {
     t.Fail("mode 'sampled' needs a sample_time (the deployment period T_c)");
   }
-  if (p.sample_time) p.simulation.sample_time = *p.sample_time;
-  p.simulation.record_trace = true;
-  p.simulation.wall_clock_budget = 60.0;
   if (const auto s = t.Find("simulation")) {
     s->ExpectKeys({"rtol", "atol", "newton_coefficient", "motor_velocity_atol_scale", "budget"});
-    simulation::IntegratorOptions& integrator = p.simulation.integrator;
+    simulation::IntegratorOptions& integrator = p.integrator;
     integrator.relative_tolerance = s->GetDoubleOr("rtol", integrator.relative_tolerance, NumberRule::Positive());
     integrator.absolute_tolerance = s->GetDoubleOr("atol", integrator.absolute_tolerance, NumberRule::Positive());
     // The continuous-mode CVODE settings of IntegratorOptions (simulate's --newton-coefficient
@@ -199,7 +206,7 @@ void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
         s->GetDoubleOr("newton_coefficient", integrator.nonlinear_convergence_coefficient, NumberRule::Positive());
     integrator.motor_velocity_tolerance_scale = s->GetDoubleOr(
         "motor_velocity_atol_scale", integrator.motor_velocity_tolerance_scale, NumberRule::Positive());
-    p.simulation.wall_clock_budget = s->GetDoubleOr("budget", 60.0, NumberRule::NonNegative());
+    p.run_budget = s->GetDoubleOr("budget", p.run_budget, NumberRule::NonNegative());
   }
 }
 

@@ -209,9 +209,12 @@ struct TuningProblem {
   models::FlexiblePlant plant;
   io::GainsFile start_gains;  // with the inverse map of `inverse_map_source` applied
   InverseMapSource inverse_map_source = InverseMapSource::kPlant;
-  // The deployment period T_c (`sample_time`): required in sampled mode, where the scenarios
-  // run at it (simulation.sample_time); optional in continuous mode (the rate the gains are
-  // written for and the sample-rate search starts from).
+  // How the scenarios run (`mode`).
+  simulation::ControlMode mode = simulation::ControlMode::kContinuous;
+  // The deployment period T_c (`sample_time`), s: the problem's one sample time. Required in
+  // sampled mode, where the scenarios run at it; optional in continuous mode (the rate the
+  // gains are written for and the sample-rate search starts from). SimulationOptionsOf puts
+  // it into the simulator's options; nothing else holds a copy.
   std::optional<double> sample_time;
   std::vector<FreeGain> free;
   std::vector<TuningScenario> scenarios;
@@ -219,11 +222,15 @@ struct TuningProblem {
   double theorem2_margin = 0.1;
   Theorem2Options theorem2;
   SearchSpec search;
-  simulation::SimulationOptions simulation;  // mode, sample time, tolerances, budget
-
-  // How the scenarios run (`mode`): stored once, in simulation.mode.
-  simulation::ControlMode mode() const { return simulation.mode; }
+  // The `simulation` block: integrator tolerances and the wall-clock budget of one run (s,
+  // 0 = none).
+  simulation::IntegratorOptions integrator;
+  double run_budget = 60.0;
 };
+
+// The simulator's options for the problem's runs: `mode`, T_c = `sample_time` (sampled mode),
+// `integrator`, `run_budget`, traces recorded.
+simulation::SimulationOptions SimulationOptionsOf(const TuningProblem& problem);
 
 // Loads a problem file; `plant_override` (non-empty) replaces `tuning.plant` for every
 // scenario that does not name its own plant.

@@ -112,7 +112,7 @@ void WriteTrace(const tuners::TuningProblem& problem, const controllers::Control
                 const std::string& path) {
   const tuners::TuningScenario& s = problem.scenarios.front();
   const simulation::SimulationResult r =
-      simulation::Simulate(s.plant, gains, s.scenario, problem.simulation);
+      simulation::Simulate(s.plant, gains, s.scenario, tuners::SimulationOptionsOf(problem));
   io::WriteTraceCsv(path, r.trace);
 }
 

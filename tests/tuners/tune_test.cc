@@ -108,13 +108,13 @@ TEST(TuneProblemTest, SimulationSectionSetsTheIntegratorOptions) {
       Replace(good, "mode: continuous",
               "mode: continuous\n  simulation: {rtol: 1e-7, newton_coefficient: 0.1, motor_velocity_atol_scale: 1}");
   const TuningProblem p = ParseTuningProblem(with_settings, "problem.yaml");
-  EXPECT_EQ(p.simulation.integrator.relative_tolerance, 1e-7);
-  EXPECT_EQ(p.simulation.integrator.nonlinear_convergence_coefficient, 0.1);
-  EXPECT_EQ(p.simulation.integrator.motor_velocity_tolerance_scale, 1.0);
+  EXPECT_EQ(p.integrator.relative_tolerance, 1e-7);
+  EXPECT_EQ(p.integrator.nonlinear_convergence_coefficient, 0.1);
+  EXPECT_EQ(p.integrator.motor_velocity_tolerance_scale, 1.0);
   const TuningProblem defaults = ParseTuningProblem(good, "problem.yaml");
-  EXPECT_EQ(defaults.simulation.integrator.nonlinear_convergence_coefficient,
+  EXPECT_EQ(defaults.integrator.nonlinear_convergence_coefficient,
             simulation::IntegratorOptions{}.nonlinear_convergence_coefficient);
-  EXPECT_EQ(defaults.simulation.integrator.motor_velocity_tolerance_scale,
+  EXPECT_EQ(defaults.integrator.motor_velocity_tolerance_scale,
             simulation::IntegratorOptions{}.motor_velocity_tolerance_scale);
   for (const std::string bad : {"newton_coefficient: 0", "newton_coefficient: -1", "motor_velocity_atol_scale: 0",
                                 "motor_velocity_atol_scale: .nan"}) {
