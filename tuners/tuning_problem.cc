@@ -151,7 +151,7 @@ std::string_view AggregationName(Aggregation aggregation) {
   return NameIn(kAggregationNames, aggregation);
 }
 std::string_view ControlModeName(simulation::ControlMode mode) {
-  return NameIn(kControlModeNames, mode);
+  return NameIn(simulation::kControlModeNames, mode);
 }
 std::string_view InverseMapSourceName(InverseMapSource source) {
   return NameIn(kInverseMapSourceNames, source);
@@ -190,7 +190,7 @@ namespace {
 // mode, sample_time and the simulation block (integrator tolerances, per-run budget).
 void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
   TuningProblem& p = *problem;
-  p.mode = ReadChoice<simulation::ControlMode>(t.Get("mode"), kControlModeNames);
+  p.mode = ReadChoice<simulation::ControlMode>(t.Get("mode"), simulation::kControlModeNames);
   p.sample_time = t.FindDouble("sample_time", NumberRule::Positive());
   if (p.mode == simulation::ControlMode::kSampled && !p.sample_time) {
     t.Fail("mode 'sampled' needs a sample_time (the deployment period T_c)");

@@ -102,9 +102,6 @@ struct TuningScenario {
 // Over the scenario set: the mean cost or the worst one (`objective.aggregation`).
 enum class Aggregation { kMean, kWorst };
 inline constexpr std::array<std::string_view, 2> kAggregationNames = {"mean", "worst"};
-// `mode`: the words of simulation::ControlMode, in its order.
-inline constexpr std::array<std::string_view, 2> kControlModeNames = {"continuous", "sampled"};
-static_assert(static_cast<int>(simulation::ControlMode::kSampled) == 1);
 
 struct ObjectiveTerm {
   double weight = 0.0;

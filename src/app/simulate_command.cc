@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -95,9 +96,16 @@ void CheckIntegratorSteps(const SimulateArguments& args, const simulation::Simul
   }
 }
 
+// --mode as the enum, parsed once (CLI11 has checked it is a word of kControlModeNames).
+simulation::ControlMode ModeOf(const SimulateArguments& args) {
+  const auto& names = simulation::kControlModeNames;
+  return static_cast<simulation::ControlMode>(
+      std::find(names.begin(), names.end(), args.mode) - names.begin());
+}
+
 // Flags of sampled mode given to a continuous run would be silently ignored: refused instead.
-void CheckSampledOnlyFlags(const SimulateArguments& args) {
-  if (args.mode == "sampled") return;
+void CheckSampledOnlyFlags(const SimulateArguments& args, simulation::ControlMode mode) {
+  if (mode == simulation::ControlMode::kSampled) return;
   const char* flag = args.sample_time > 0.0           ? "--sample-time"
                      : args.sampled_integrator_given ? "--sampled-integrator"
                                                      : nullptr;
@@ -110,7 +118,8 @@ void CheckSampledOnlyFlags(const SimulateArguments& args) {
 }
 
 int RunSimulate(const SimulateArguments& args) {
-  CheckSampledOnlyFlags(args);
+  const simulation::ControlMode mode = ModeOf(args);
+  CheckSampledOnlyFlags(args, mode);
   const io::PlantFile plant_file = io::LoadPlantFile(args.plant);
   const models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, args.plant);
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
@@ -137,8 +146,8 @@ int RunSimulate(const SimulateArguments& args) {
   options.integrator.nonlinear_convergence_coefficient = args.newton_coefficient;
   options.integrator.motor_velocity_tolerance_scale = args.motor_velocity_atol_scale;
   options.wall_clock_budget = args.budget;
-  if (args.mode == "sampled") {
-    options.mode = simulation::ControlMode::kSampled;
+  options.mode = mode;
+  if (mode == simulation::ControlMode::kSampled) {
     if (args.sample_time > 0.0) {
       options.sample_time = args.sample_time;
     } else if (gains.controller.sample_time) {
@@ -214,7 +223,8 @@ CommandRunner RegisterSimulate(CLI::App& app) {
   cmd->add_option("--scenario", args->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--out", args->out, "Output directory for trace.csv and metrics.json")->required();
   cmd->add_option("--mode", args->mode, "continuous or sampled")
-      ->check(CLI::IsMember({"continuous", "sampled"}))
+      ->check(CLI::IsMember(std::vector<std::string>(simulation::kControlModeNames.begin(),
+                                                     simulation::kControlModeNames.end())))
       ->capture_default_str();
   cmd->add_option("--sample-time", args->sample_time,
                   "Controller period T_c in s (sampled mode; default: the gains file's)")

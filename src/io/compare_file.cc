@@ -30,10 +30,11 @@ CompareConfig LoadCompareFile(const std::string& path) {
   config.name = node.GetString("name");
   config.plant_path = ReferencedFile(node.Get("plant"), "a plant file");
   config.scenario_path = ReferencedFile(node.Get("scenario"), "a scenario file");
-  const std::string mode = node.Has("mode") ? node.Get("mode").AsChoice({"continuous", "sampled"})
-                                            : std::string("continuous");
-  if (mode == "sampled") {
-    config.options.mode = simulation::ControlMode::kSampled;
+  if (node.Has("mode")) {
+    config.options.mode = static_cast<simulation::ControlMode>(
+        node.Get("mode").AsChoiceIndex(simulation::kControlModeNames));
+  }
+  if (config.options.mode == simulation::ControlMode::kSampled) {
     config.options.sample_time = node.GetDouble("sample_time", NumberRule::Positive());
   } else if (node.Has("sample_time")) {
     node.Get("sample_time").Fail("sample_time is only used with mode: sampled");

@@ -13,7 +13,9 @@
 // up to that point is kept. Thread safety: Simulate() shares nothing between calls.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <string_view>
 
 #include "src/controllers/cascade_controller.h"
 #include "src/controllers/controller_config.h"
@@ -25,6 +27,10 @@
 namespace ninatune::simulation {
 
 enum class ControlMode { kContinuous, kSampled };
+// The words of ControlMode in files and flags (`mode: sampled`, `--mode sampled`), in enum
+// order: every reader of a mode word parses it through this table, once.
+inline constexpr std::array<std::string_view, 2> kControlModeNames = {"continuous", "sampled"};
+static_assert(static_cast<int>(ControlMode::kSampled) == 1);
 
 struct SimulationOptions {
   ControlMode mode = ControlMode::kContinuous;
