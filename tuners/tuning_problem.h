@@ -102,9 +102,6 @@ struct TuningScenario {
 // Over the scenario set: the mean cost or the worst one (`objective.aggregation`).
 enum class Aggregation { kMean, kWorst };
 inline constexpr std::array<std::string_view, 2> kAggregationNames = {"mean", "worst"};
-// `mode`: the words of simulation::ControlMode, in its order.
-inline constexpr std::array<std::string_view, 2> kControlModeNames = {"continuous", "sampled"};
-static_assert(static_cast<int>(simulation::ControlMode::kSampled) == 1);
 
 struct ObjectiveTerm {
   double weight = 0.0;
@@ -209,9 +206,12 @@ struct TuningProblem {
   models::FlexiblePlant plant;
   io::GainsFile start_gains;  // with the inverse map of `inverse_map_source` applied
   InverseMapSource inverse_map_source = InverseMapSource::kPlant;
-  // The deployment period T_c (`sample_time`): required in sampled mode, where the scenarios
-  // run at it (simulation.sample_time); optional in continuous mode (the rate the gains are
-  // written for and the sample-rate search starts from).
+  // How the scenarios run (`mode`).
+  simulation::ControlMode mode = simulation::ControlMode::kContinuous;
+  // The deployment period T_c (`sample_time`), s: the problem's one sample time. Required in
+  // sampled mode, where the scenarios run at it; optional in continuous mode (the rate the
+  // gains are written for and the sample-rate search starts from). SimulationOptionsOf puts
+  // it into the simulator's options; nothing else holds a copy.
   std::optional<double> sample_time;
   std::vector<FreeGain> free;
   std::vector<TuningScenario> scenarios;
@@ -219,11 +219,15 @@ struct TuningProblem {
   double theorem2_margin = 0.1;
   Theorem2Options theorem2;
   SearchSpec search;
-  simulation::SimulationOptions simulation;  // mode, sample time, tolerances, budget
-
-  // How the scenarios run (`mode`): stored once, in simulation.mode.
-  simulation::ControlMode mode() const { return simulation.mode; }
+  // The `simulation` block: integrator tolerances and the wall-clock budget of one run (s,
+  // 0 = none).
+  simulation::IntegratorOptions integrator;
+  double run_budget = 60.0;
 };
+
+// The simulator's options for the problem's runs: `mode`, T_c = `sample_time` (sampled mode),
+// `integrator`, `run_budget`, traces recorded.
+simulation::SimulationOptions SimulationOptionsOf(const TuningProblem& problem);
 
 // Loads a problem file; `plant_override` (non-empty) replaces `tuning.plant` for every
 // scenario that does not name its own plant.
@@ -232,10 +236,11 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
                                  const std::string& plant_override = "");
 
 // Throws core::InputError (naming `key`) when the controller period `sample_time` does not fit
-// every scenario of the set (core/time_grid.h): a T_c longer than a run gives no controller
-// update and an empty "ok". `verify` and `export` check --sample-time or the gains' own.
-void CheckSampleTimeFitsScenarios(const TuningProblem& problem, double sample_time,
-                                  const std::string& key);
+// every scenario of `scenarios` (core/time_grid.h): a T_c longer than a run gives no
+// controller update and an empty "ok". `verify` and `export` check --sample-time or the gains'
+// own.
+void CheckSampleTimeFitsScenarios(const std::vector<TuningScenario>& scenarios,
+                                  double sample_time, const std::string& key);
 
 // Number of decision variables.
 inline int Dimension(const TuningProblem& problem) {
