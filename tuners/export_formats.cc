@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 
 #include "src/core/check.h"
 #include "src/core/input_error.h"
@@ -15,40 +17,39 @@
 namespace ninatune::tuners {
 namespace {
 
-using io::FormatDouble;
 
-// A YAML value (carried-through block) as JSON: maps, lists, numbers, booleans, strings.
-std::string YamlToJson(const io::YamlNode& node) {
+// A YAML value (carried-through block) as a JSON document value: maps, lists, numbers,
+// booleans, strings.
+io::JsonValue YamlToJsonValue(const io::YamlNode& node) {
   switch (node.kind()) {
     case io::YamlNode::Kind::kNull:
-      return "null";
+      return io::JsonValue();
     case io::YamlNode::Kind::kMap: {
-      std::string out = "{";
-      bool first = true;
-      for (const auto& [key, value] : node.Entries()) {
-        out += (first ? "" : ",") + io::JsonString(key) + ":" + YamlToJson(value);
-        first = false;
-      }
-      return out + "}";
+      io::JsonValue out = io::JsonValue::EmptyObject();
+      for (const auto& [key, value] : node.Entries()) out.Set(key, YamlToJsonValue(value));
+      return out;
     }
     case io::YamlNode::Kind::kList: {
-      std::string out = "[";
-      bool first = true;
-      for (const io::YamlNode& e : node.Elements()) {
-        out += (first ? "" : ",") + YamlToJson(e);
-        first = false;
-      }
-      return out + "]";
+      io::JsonValue out = io::JsonValue::EmptyArray();
+      for (const io::YamlNode& e : node.Elements()) out.Append(YamlToJsonValue(e));
+      return out;
     }
     case io::YamlNode::Kind::kScalar:
       break;
   }
   const std::string text = node.AsString();
-  if (text == "true" || text == "false") return text;
+  if (text == "true" || text == "false") return text == "true";
+  // Whole numbers as written (a seed, a count); any other number as a double.
+  std::int64_t whole = 0;
+  const char* end = text.data() + text.size();
+  if (const auto [at, error] = std::from_chars(text.data(), end, whole);
+      error == std::errc() && at == end) {
+    return whole;
+  }
   try {
-    return io::JsonNumber(node.AsDouble());
+    return node.AsDouble();
   } catch (const core::InputError&) {
-    return io::JsonString(text);
+    return text;
   }
 }
 
@@ -97,12 +98,6 @@ std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& i
 
 namespace {
 
-std::string JsonDoubles(const std::vector<double>& v) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + io::JsonNumber(v[i]);
-  return out + "]";
-}
-
 // 17 significant digits read back to the same double; -0 is written as the double literal
 // -0.0 (the integer `-0` is 0, and would initialise the double as +0).
 std::string C17(double v) {
@@ -127,39 +122,41 @@ const controllers::NinaSubsystem& Subsystem(const controllers::ControllerConfig&
 }
 
 std::string FormatJson(const io::GainsFile& g, const ExportInfo& info) {
+  using Object = io::JsonValue::Object;
   const controllers::ControllerConfig& c = g.controller;
   const int n = c.num_joints();
-  std::string out = "{\n  \"provenance\": ";
-  out += YamlToJson(io::YamlNode::Parse(ExportProvenanceYaml(g, info, "json"), "provenance"));
-  out += ",\n  \"stability\": ";
-  out += g.stability_yaml.empty() ? "null" : YamlToJson(io::YamlNode::Parse(g.stability_yaml, "stability"));
-  out += ",\n  \"controller\": {\n    \"type\": \"nina\",\n";
-  out += fmt::format("    \"sample_time\": {},\n",
-                     c.sample_time ? io::JsonNumber(*c.sample_time) : std::string("null"));
   std::vector<double> ks, kd;
   for (const auto& m : c.inverse_map) {
     ks.push_back(m.k_s);
     kd.push_back(m.k_d);
   }
-  out += fmt::format("    \"inverse_map\": {{\"k_s\": {}, \"k_d\": {}}},\n", JsonDoubles(ks), JsonDoubles(kd));
-  out += fmt::format("    \"torque_limit\": {{\"load\": {}, \"motor\": {}}},\n",
-                     JsonDoubles(Limits(c.load_torque_limit, n)),
-                     JsonDoubles(Limits(c.motor_torque_limit, n)));
-  out += fmt::format("    \"conditional_integration\": {},\n",
-                     c.conditional_integration ? "true" : "false");
-  out += "    \"subsystems\": [\n";
-  const std::vector<std::string> names = SubsystemNames(c);
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    const controllers::NinaSubsystem& s = Subsystem(c, names[k]);
-    out += fmt::format(
-        "      {{\"name\": {}, \"theta_s\": {}, \"K\": {}, \"A\": {}, \"B\": {}, \"Lambda\": {}, "
-        "\"W_hat0\": {}, \"F_hat0\": {}}}{}\n",
-        io::JsonString(names[k]), io::JsonNumber(s.gains.theta_s), io::JsonNumber(s.gains.K),
-        io::JsonNumber(s.gains.A), io::JsonNumber(s.gains.B), io::JsonNumber(s.gains.Lambda),
-        io::JsonNumber(s.w_hat0), io::JsonNumber(s.fs_hat0), k + 1 < names.size() ? "," : "");
+  io::JsonValue subsystems = io::JsonValue::EmptyArray();
+  for (const std::string& name : SubsystemNames(c)) {
+    const controllers::NinaSubsystem& s = Subsystem(c, name);
+    subsystems.Append(Object{{"name", name},
+                             {"theta_s", s.gains.theta_s},
+                             {"K", s.gains.K},
+                             {"A", s.gains.A},
+                             {"B", s.gains.B},
+                             {"Lambda", s.gains.Lambda},
+                             {"W_hat0", s.w_hat0},
+                             {"F_hat0", s.fs_hat0}});
   }
-  out += "    ]\n  }\n}\n";
-  return out;
+  const io::JsonValue document(Object{
+      {"provenance",
+       YamlToJsonValue(io::YamlNode::Parse(ExportProvenanceYaml(g, info, "json"), "provenance"))},
+      {"stability", g.stability_yaml.empty()
+                        ? io::JsonValue()
+                        : YamlToJsonValue(io::YamlNode::Parse(g.stability_yaml, "stability"))},
+      {"controller",
+       Object{{"type", "nina"},
+              {"sample_time", c.sample_time},
+              {"inverse_map", Object{{"k_s", ks}, {"k_d", kd}}},
+              {"torque_limit", Object{{"load", Limits(c.load_torque_limit, n)},
+                                      {"motor", Limits(c.motor_torque_limit, n)}}},
+              {"conditional_integration", c.conditional_integration},
+              {"subsystems", std::move(subsystems)}}}});
+  return io::FormatJson(document, 2) + "\n";
 }
 
 }  // namespace

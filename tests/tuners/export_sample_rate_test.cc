@@ -29,7 +29,7 @@ TEST(ExportSampleRateTest, EveryFormatCarriesMaxSafeSampleTime) {
   info.verification = "stability block: holds";
   for (const char* format : {"yaml", "json", "c-header", "ros2"}) {
     const std::string text = FormatExport(gains, ParseExportFormat(format), info);
-    const std::string key = std::string(format) == "json" ? "\"max_safe_sample_time\":0.00125"
+    const std::string key = std::string(format) == "json" ? "\"max_safe_sample_time\": 0.00125"
                                                           : "max_safe_sample_time: 0.00125";
     EXPECT_NE(text.find(key), std::string::npos) << format << "\n" << text;
   }
@@ -37,7 +37,7 @@ TEST(ExportSampleRateTest, EveryFormatCarriesMaxSafeSampleTime) {
   io::GainsFile unknown = WithoutSampleRate();
   unknown.stability_yaml += "\nmax_safe_sample_time: null  # unknown: no bound\n";
   EXPECT_NE(FormatExport(unknown, ParseExportFormat("json"), info)
-                .find("\"max_safe_sample_time\":null"),
+                .find("\"max_safe_sample_time\": null"),
             std::string::npos);
 }
 

@@ -119,6 +119,9 @@ TEST(ExportFormatTest, JsonReadsBackBitForBit) {
   EXPECT_EQ(j["controller"]["torque_limit"]["load"][1].get<double>(), 123.456);
   EXPECT_EQ(j["controller"]["inverse_map"]["k_d"][0].get<double>(), 6.79e-2);
   EXPECT_EQ(j["provenance"]["tuning"]["seed"].get<double>(), 7.0);
+  // A carried whole number (a seed, a count) stays an integer; the gains are doubles.
+  EXPECT_TRUE(j["provenance"]["tuning"]["seed"].is_number_integer());
+  EXPECT_TRUE(j["controller"]["subsystems"][0]["K"].is_number_float());
   EXPECT_TRUE(j["stability"]["holds"].get<bool>());
 }
 
