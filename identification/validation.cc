@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "identification/shooting_model.h"
+#include "src/core/check.h"
 
 namespace ninatune::identification {
 
@@ -56,8 +57,10 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
   const ShootingConstants c{constants.gear_ratio, constants.coulomb_velocity};
   if (kind == ModelKind::kRig) {
     const auto rig = RigShootingModel::Rig(p.data(), c);
-    // Preprocessing drops two samples at each end: simulate from raw sample 2.
+    // Preprocessing drops two samples at each end: simulate from raw sample 2, where the
+    // (undecimated) filtered log's index 0 is.
     const std::size_t begin = 2, end = log.size() - 2;
+    NINATUNE_CHECK(f.size() == end - begin, "validation needs the undecimated filtered log");
     // A horizon as long as the log or longer (1e300 s) is the one window over the whole log.
     const double samples = horizon / log.sample_time;
     const std::size_t window =
@@ -71,7 +74,7 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
     for (std::size_t k = begin; k < end; ++k) {
       if ((k - begin) % window == 0) {  // (re)start from the filtered state
         start = k;
-        const std::size_t i = std::min(k, f.size() - 1);
+        const std::size_t i = k - begin;  // the filtered log starts at raw sample `begin`
         // The state is the true load angle: the measured one less the encoder's zero offset.
         x[0] = f.at("q_load")[i] - p[RigShootingModel::kLoadEncoderOffset];
         x[1] = f.at("q_motor")[i];
@@ -79,7 +82,7 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
         x[3] = f.at("q_motor_dot")[i];
       }
       if (horizon > 0.0) {  // the constant-velocity extrapolation from the window's start
-        const std::size_t i = std::min(start, f.size() - 1);
+        const std::size_t i = start - begin;
         const double dt = log.at("t")[k] - log.at("t")[start];
         ref[0].push_back(f.at("q_load")[i] + f.at("q_load_dot")[i] * dt);
         ref[1].push_back(f.at("q_motor")[i] + f.at("q_motor_dot")[i] * dt);

@@ -58,4 +58,17 @@ std::string FailureSummary(const FailureCounts& f) {
   return out.empty() ? "0" : fmt::format("{} ({})", total, out);
 }
 
+std::vector<double> LocalSteps(const std::vector<double>& lower, const std::vector<double>& upper,
+                               double step_fraction, double step,
+                               const std::vector<double>& deviations) {
+  const bool from_cmaes = !deviations.empty() && deviations.size() == lower.size();
+  std::vector<double> out(lower.size());
+  for (std::size_t i = 0; i < lower.size(); ++i) {
+    const double fraction =
+        from_cmaes ? std::min(step_fraction, deviations[i] * step_fraction / step) : step_fraction;
+    out[i] = fraction * (upper[i] - lower[i]);
+  }
+  return out;
+}
+
 }  // namespace ninatune::tuners

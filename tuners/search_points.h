@@ -33,6 +33,14 @@ std::vector<std::vector<double>> LatinHypercube(int count, const std::vector<dou
                                                 const std::vector<double>& upper,
                                                 std::uint64_t seed);
 
+// The local stage's initial step per variable: `step_fraction` of each range (the problem's
+// `local.step`, halved for each restart: `step_fraction / step` is 1, 1/2, 1/4, ...), or with
+// the CMA-ES stage's final standard deviations (`deviations`, fractions of each range; empty,
+// or a size other than the box's, for none) at most that deviation times the same factor.
+std::vector<double> LocalSteps(const std::vector<double>& lower, const std::vector<double>& upper,
+                               double step_fraction, double step,
+                               const std::vector<double>& deviations);
+
 // "0", or "3 (2 diverged, 1 budget_exceeded)": the failed simulations by kind, for the
 // progress line.
 std::string FailureSummary(const FailureCounts& failures);

@@ -505,17 +505,10 @@ class Search {
 
   void LocalRun(const std::vector<double>& x0, double step_fraction) {
     const unsigned n = static_cast<unsigned>(lower_.size());
-    std::vector<double> step(n);
-    const bool from_cmaes = problem_.search.local_step_of == LocalStepOf::kCmaes &&
-                            cmaes_deviations_.size() == n;
-    for (unsigned i = 0; i < n; ++i) {
-      // A restart halves either step (step_fraction / local_step is 1, 1/2, 1/4, ...).
-      const double fraction =
-          from_cmaes ? std::min(step_fraction, cmaes_deviations_[i] * step_fraction /
-                                                   problem_.search.local_step)
-                     : step_fraction;
-      step[i] = fraction * (upper_[i] - lower_[i]);
-    }
+    const std::vector<double> step = LocalSteps(
+        lower_, upper_, step_fraction, problem_.search.local_step,
+        problem_.search.local_step_of == LocalStepOf::kCmaes ? cmaes_deviations_
+                                                             : std::vector<double>{});
     const LocalAlgorithm algorithm = problem_.search.local_algorithm;
     const std::string name(LocalAlgorithmName(algorithm));
     const nlopt::algorithm local_id = LocalAlgorithmId(algorithm);

@@ -11,6 +11,7 @@
 #include "src/io/atomic_file.h"
 #include "src/io/reference_csv.h"
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 
 namespace ninatune::io {
 namespace {

@@ -560,36 +560,6 @@ std::string FormatReal(double value) {
   return text;
 }
 
-std::string QuoteYamlString(std::string_view text) {
-  // Single quotes fold a line break to a space and cannot hold other control characters:
-  // such text goes double-quoted, with escapes.
-  const auto is_control = [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; };
-  if (std::any_of(text.begin(), text.end(), is_control)) {
-    std::string out = "\"";
-    for (const char c : text) {
-      if (c == '"' || c == '\\') {
-        out += '\\';
-        out += c;
-      } else if (c == '\n') {
-        out += "\\n";
-      } else if (c == '\t') {
-        out += "\\t";
-      } else if (is_control(c)) {
-        out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
-      } else {
-        out += c;
-      }
-    }
-    return out + "\"";
-  }
-  std::string out = "'";
-  for (const char c : text) {
-    out += c;
-    if (c == '\'') out += '\'';
-  }
-  return out + "'";
-}
-
 std::string IndentYaml(const std::string& text, int spaces) {
   const std::string pad(static_cast<std::size_t>(spaces), ' ');
   std::string out;

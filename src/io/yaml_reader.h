@@ -162,10 +162,6 @@ std::string FormatDouble(double value);
 // double, never an integer.
 std::string FormatReal(double value);
 
-// `text` as a single-quoted YAML scalar ('it''s'), or double-quoted with escapes when it holds a
-// line break or another control character ("new\nline.csv"); reads back as the same bytes.
-std::string QuoteYamlString(std::string_view text);
-
 // Indents every non-empty line of `text` by `spaces` (to nest a carried-through YAML block).
 std::string IndentYaml(const std::string& text, int spaces);
 

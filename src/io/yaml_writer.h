@@ -34,6 +34,10 @@
 
 namespace ninatune::io {
 
+// `text` as a single-quoted YAML scalar ('it''s'), or double-quoted with escapes when it holds a
+// line break or another control character ("new\nline.csv"); reads back as the same bytes.
+std::string QuoteYamlString(std::string_view text);
+
 // The document as YAML text ending in a newline. `document` must be an object;
 // core::InvariantError otherwise, or for a comment inside a flow value.
 std::string FormatYaml(const JsonValue& document);

@@ -4,6 +4,7 @@
 // free run over the whole log, as before.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,23 @@ TEST(ValidationHorizonTest, WindowsScoreTheTruthHighAndAWrongInertiaLow) {
   for (const char* channel : {"q_load", "q_motor"}) {
     EXPECT_GE(Fit(truth, channel), 90.0) << channel;
     EXPECT_LT(Fit(off, channel), Fit(truth, channel) - 10.0) << channel;  // 98 against 82-84 %
+  }
+}
+
+// Each window starts from the filtered state at its own first sample (the filtered log's
+// index 0 is raw sample 2): the simulated angle there is the filtered measurement.
+TEST(ValidationHorizonTest, EveryWindowStartsFromTheFilteredStateAtItsFirstSample) {
+  const Inputs in = TruthInputs();
+  for (const double horizon : {0.0, 0.5}) {
+    const ValidationResult v = Validate(ModelKind::kRig, in.log, in.filtered, in.constants, in.truth, horizon);
+    ASSERT_EQ(v.time.size(), in.filtered.size());
+    const std::size_t window =
+        horizon > 0.0 ? static_cast<std::size_t>(std::lround(horizon / in.log.sample_time)) : v.time.size();
+    for (std::size_t j = 0; j < v.time.size(); j += window) {
+      EXPECT_EQ(v.time[j], in.filtered.at("t")[j]) << j;
+      EXPECT_DOUBLE_EQ(v.channels[0].simulated[j], in.filtered.at("q_load")[j]) << horizon << " " << j;
+      EXPECT_DOUBLE_EQ(v.channels[1].simulated[j], in.filtered.at("q_motor")[j]) << horizon << " " << j;
+    }
   }
 }
 

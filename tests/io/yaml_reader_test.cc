@@ -1,4 +1,5 @@
 #include "src/io/yaml_reader.h"
+#include "src/io/yaml_writer.h"
 
 #include <gtest/gtest.h>
 
