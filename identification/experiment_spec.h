@@ -121,8 +121,9 @@ struct ExperimentSpec {
   std::map<std::string, ParameterSpec> parameters;
   // A plant whose free-run fit of a position channel is below this is rejected.
   double min_fit_percent = 50.0;
-  // s; 0: the validation free run goes over the whole log; > 0: restarted every horizon
-  // from the filtered state (closed-loop logs of an axis without restoring force).
+  // s; 0 (the default when the key is absent; a given value must be positive): the validation
+  // free run goes over the whole log; > 0: restarted every horizon from the filtered state
+  // (closed-loop logs of an axis without restoring force).
   double validation_horizon = 0.0;
   int validation_horizon_line = 0;  // its line in the spec, for the check against the logs' period
   int max_iterations = 50;  // per Ceres solve of the output error

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "identification/identification_record.h"
+#include "identification/shooting_model.h"
 #include "src/io/yaml_reader.h"
 #include "src/io/yaml_writer.h"
 
@@ -268,7 +269,7 @@ io::JsonValue IdentificationBlock(const IdentifyOptions& options, const Identify
   }
   if (kind == ModelKind::kRig) {
     AddSensorOffsets(result.parameters, &y);
-    const ParameterEstimate& bias = result.parameters[10];  // tau_load_bias, link side
+    const ParameterEstimate& bias = result.parameters[RigShootingModel::kLoadBias];  // link side
     y.Set("load_bias", JsonValue(Object{{"value", bias.value},
                                         {"sigma", SigmaOr(bias.sigma, kNan)},
                                         {"estimated", !bias.fixed}})

@@ -49,7 +49,8 @@
 //       local: {algorithm: cobyla, evals: 40, starts: 2,       # cobyla | bobyqa | sbplx |
 //               constraints: native, restarts: 0, step: 0.1,   # neldermead | none
 //               step_of: range}                                # range | cmaes
-//     simulation: {rtol: 1e-6, atol: 1e-8, budget: 60}        # budget: s per simulation
+//     simulation: {rtol: 1e-6, atol: 1e-8, budget: 60,        # budget: s per simulation
+//                  newton_coefficient: 0.01, motor_velocity_atol_scale: 100}  # continuous CVODE
 //
 // start_inverse_map: the motor reference of Eq. (51) inverts the joint spring with k_s and k_d.
 // `plant` (the default) takes them from the nominal plant (per joint: the rig's k_s, k_d; the

@@ -62,7 +62,8 @@ std::string FlagName(long flag) {
 // operations in the same order as the serial/dense implementation it replaces, including
 // its special cases (a linear sum with a coefficient of 1 or -1 is an add or a subtract,
 // N_VScale by 1 is a copy, ...) and the fall-backs CVODE uses when fused operations are
-// absent, so results are bit-identical (CvodeIntegratorTest.CompiledKernelsGiveTheSameBits).
+// absent, so results are bit-identical (CvodeKernelsTest.CompiledKernelsGiveTheSameBits*). The file is compiled with
+// -ffp-contract=off (src/CMakeLists.txt) so that no a * x + y becomes a fused multiply-add.
 // Nothing is vectorised across a sum: every reduction adds in index order.
 
 sunindextype Length(N_Vector v) { return NV_LENGTH_S(v); }
@@ -249,7 +250,7 @@ int MatrixZero(SUNMatrix a) {
 }
 
 int MatrixCopy(SUNMatrix from, SUNMatrix to) {
-  if (SM_ROWS_D(from) != SM_ROWS_D(to) || SM_COLUMNS_D(from) != SM_COLUMNS_D(to)) return 1;
+  if (SM_ROWS_D(from) != SM_ROWS_D(to) || SM_COLUMNS_D(from) != SM_COLUMNS_D(to)) return SUNMAT_ILL_INPUT;
   std::copy(SM_DATA_D(from), SM_DATA_D(from) + SM_LDATA_D(from), SM_DATA_D(to));
   return SUNMAT_SUCCESS;
 }
@@ -527,7 +528,7 @@ IntegratorStatus CvodeIntegrator::AdvanceTo(double t_out, double t_stop, double*
   s.Check(CVodeSetStopTime(mem, std::max(t_stop, t_out)), "CVodeSetStopTime");
   // options.max_steps bounds the whole run; CVODE's own limit is per call.
   long steps_since_restart = 0;
-  CVodeGetNumSteps(mem, &steps_since_restart);
+  s.Check(CVodeGetNumSteps(mem, &steps_since_restart), "CVodeGetNumSteps");
   const long remaining = s.options.max_steps - s.accumulated.steps - steps_since_restart;
   if (remaining <= 0) {
     s.message = fmt::format("more than {} integrator steps", s.options.max_steps);

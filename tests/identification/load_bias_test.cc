@@ -50,7 +50,11 @@ std::string BiasedLog(double duration, std::uint64_t seed) {
 
 const ParameterEstimate& Find(const std::vector<ParameterEstimate>& p, const std::string& name) {
   const auto it = std::find_if(p.begin(), p.end(), [&](const ParameterEstimate& e) { return e.name == name; });
-  EXPECT_NE(it, p.end()) << name;
+  if (it == p.end()) {
+    ADD_FAILURE() << name;
+    static const ParameterEstimate kMissing{};
+    return kMissing;
+  }
   return *it;
 }
 

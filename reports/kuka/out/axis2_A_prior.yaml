@@ -73,7 +73,7 @@ plant:
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 66.9541, rmse: 0.007772721022757413, white: false, lags_outside: 20}, q_motor: {fit_percent: 69.2516, rmse: 1.980655890250575, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 69.6497, rmse: 0.00765238135555936, white: false, lags_outside: 20}, q_motor: {fit_percent: 70.5876, rmse: 1.940513800106623, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
       residual_evaluations: 206035
