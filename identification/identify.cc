@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "identification/alignment.h"
 #include "identification/identifiability.h"
@@ -95,19 +96,110 @@ void CheckValidationFit(IdentifyResult* r) {
                    JoinNames(low))});
 }
 
-// Channel delays (alignment.h): resolved from the spec (estimated by default), then undone
-// in every log; the equation-error logs are preprocessed again when a delay is not 0.
-void AlignChannels(ModelKind kind, const PreprocessingSpec& pre, std::vector<ExperimentLog>* logs,
-                   std::vector<ExperimentLog>* validation_logs, IdentifyResult* r) {
-  const ExperimentSpec& spec = r->spec;
-  const std::vector<std::string> channels = AlignedChannels(kind, *logs);
-  if (channels.empty()) return;
+// The logs of one identification as its steps hand them on.
+struct IdentifyLogs {
+  std::vector<ExperimentLog> estimation, validation;  // channel delays undone once aligned
+  PreprocessingSpec pre;  // the spec's, with the first estimation log's cut-off
+  PreprocessingSpec undecimated;  // `pre` without decimation: shooting starts, validation
+  std::vector<PreprocessedLog> filtered;  // the estimation logs under `undecimated`
+};
+
+std::map<std::string, double> FixedValues(const ExperimentSpec& spec) {
   std::map<std::string, double> fixed;
   for (const auto& [name, p] : spec.parameters) {
     if (p.fixed) fixed[name] = *p.initial;
   }
+  return fixed;
+}
+
+// Loading and checking: the spec (with the command line's overrides), every log, the known
+// constants, the unit and frame checks, and the validation horizon against every log's period.
+IdentifyLogs LoadAndCheckLogs(const IdentifyOptions& options, IdentifyResult* result) {
+  if (options.logs.empty()) throw core::InputError("--log", 0, "", "give at least one --log");
+  if (options.spec_path) result->spec = LoadExperimentSpec(*options.spec_path);
+  ApplyOverrides(options, &result->spec);
+  HoldSwitchedOffParameters(options.model, &result->spec);
+  const ExperimentSpec& spec = result->spec;
+  const ModelKind kind = options.model;
+  if (spec.model && *spec.model != kind) {
+    throw core::InputError(spec.source, 0, "identification.model",
+                           fmt::format("the spec is for the {} model, --model says {}",
+                                       ModelKindName(*spec.model), ModelKindName(kind)));
+  }
+  IdentifyLogs logs;
+  for (const std::string& path : options.logs) {
+    logs.estimation.push_back(LoadExperimentLog(path, kind, spec));
+  }
+  for (const std::string& path : options.validation_logs) {
+    logs.validation.push_back(LoadExperimentLog(path, kind, spec));
+  }
+  std::vector<ExperimentLog> all = logs.estimation;
+  all.insert(all.end(), logs.validation.begin(), logs.validation.end());
+  result->constants = ResolveConstants(kind, all, spec, options.gear_ratio);
+  for (const ExperimentLog& log : all) CheckUnitsAndFrame(kind, log, result->constants, spec);
+  for (const ExperimentLog& log : all) {
+    // The free-run windows are whole samples, at least two.
+    if (spec.validation_horizon > 0.0 && spec.validation_horizon < 2.0 * log.sample_time) {
+      throw core::InputError(
+          spec.source, spec.validation_horizon_line, "identification.validation_horizon",
+          fmt::format("expected at least two sample periods of {} ({:.6g} s), found {} s",
+                      log.source, 2.0 * log.sample_time, Num(spec.validation_horizon)));
+    }
+  }
+  return logs;
+}
+
+// Preprocessing: one cut-off for all logs (the first log's, unless the spec gives one), so
+// that every log is filtered alike; the excitation warnings of every estimation log.
+void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult* result) {
+  logs->pre = result->spec.preprocessing;
+  for (const ExperimentLog& log : logs->estimation) {
+    result->preprocessed.push_back(Preprocess(log, kind, logs->pre, result->constants));
+    if (!logs->pre.cutoff_hz) logs->pre.cutoff_hz = result->preprocessed.front().cutoff_hz;
+    for (const std::string& w :
+         ExcitationWarnings(kind, result->preprocessed.back(), result->constants)) {
+      result->warnings.push_back(w);
+    }
+  }
+  result->preprocessed.front().cutoff_from_data = !result->spec.preprocessing.cutoff_hz.has_value();
+}
+
+// The method: the command line's, else the spec's. A prior acts in the output error only.
+void ChooseMethod(const IdentifyOptions& options, IdentifyResult* result) {
+  const ExperimentSpec& spec = result->spec;
+  result->output_error_used = options.output_error.value_or(spec.output_error);
+  if (result->output_error_used) return;
+  for (const auto& [name, p] : spec.parameters) {
+    if (!p.prior) continue;
+    throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
+                           "a prior acts in the output error only; --method equation_error "
+                           "has no prior residual (drop the prior or use the output error)");
+  }
+}
+
+// A no_excitation fault when no estimation log moves: nothing can be fitted then.
+void CheckExcitation(ModelKind kind, IdentifyResult* result) {
+  std::vector<std::string> still;
+  for (const PreprocessedLog& p : result->preprocessed) {
+    if (std::string why = MotionProblem(kind, p); !why.empty()) still.push_back(std::move(why));
+  }
+  if (still.size() < result->preprocessed.size()) return;
+  result->faults.push_back(
+      {FaultKind::kNoExcitation, {},
+       fmt::format("no parameter can be identified: no estimation log moves ({}); record a "
+                   "log with excitation (a multisine or chirp torque on top of the drive's "
+                   "set point, as `ninatune synth-log` simulates)",
+                   fmt::join(still, "; "))});
+}
+
+// Channel delays (alignment.h): resolved from the spec (estimated by default), then undone
+// in every log; the equation-error logs are preprocessed again when a delay is not 0.
+void AlignChannels(ModelKind kind, IdentifyLogs* logs, IdentifyResult* r) {
+  const ExperimentSpec& spec = r->spec;
+  const std::vector<std::string> channels = AlignedChannels(kind, logs->estimation);
+  if (channels.empty()) return;
   if (spec.alignment == AlignmentMode::kAuto) {
-    r->delays = EstimateDelays(kind, *logs, r->constants, pre, fixed);
+    r->delays = EstimateDelays(kind, logs->estimation, r->constants, logs->pre, FixedValues(spec));
   } else {
     for (const std::string& c : channels) {
       const auto it = spec.given_delays.find(c);
@@ -129,303 +221,220 @@ void AlignChannels(ModelKind kind, const PreprocessingSpec& pre, std::vector<Exp
   const bool any = std::any_of(r->delays.begin(), r->delays.end(),
                                [](const ChannelDelay& d) { return d.seconds != 0.0; });
   if (!any) return;
-  for (ExperimentLog& log : *logs) log = AdvanceChannels(log, r->delays);
-  for (ExperimentLog& log : *validation_logs) log = AdvanceChannels(log, r->delays);
+  for (ExperimentLog& log : logs->estimation) log = AdvanceChannels(log, r->delays);
+  for (ExperimentLog& log : logs->validation) log = AdvanceChannels(log, r->delays);
   const double joint_mode = r->preprocessed.front().joint_mode_hz;
   r->preprocessed.clear();
-  for (const ExperimentLog& log : *logs) {
-    r->preprocessed.push_back(Preprocess(log, kind, pre, r->constants));
+  for (const ExperimentLog& log : logs->estimation) {
+    r->preprocessed.push_back(Preprocess(log, kind, logs->pre, r->constants));
   }
   r->preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
   r->preprocessed.front().joint_mode_hz = joint_mode;
 }
 
-}  // namespace
-
-std::string FormatPriors(const IdentifyResult& result) {
-  std::string out;
-  for (const ParameterEstimate& e : result.parameters) {
-    const auto it = result.spec.parameters.find(e.name);
-    if (it == result.spec.parameters.end() || !it->second.prior || !std::isfinite(e.sigma)) continue;
-    out += fmt::format("prior {}: mean {:.6g}, sigma {:.4g}; posterior {:.6g}, sigma {:.4g} ({:.3g} of the prior's)\n",
-                       e.name, it->second.prior->mean, it->second.prior->sigma, e.value, e.sigma,
-                       e.sigma / it->second.prior->sigma);
+// The estimation logs filtered without decimation (the shooting starts, the validation) and,
+// for the rig, the spring deflection against the load encoder's resolution.
+void FilterForShooting(ModelKind kind, IdentifyLogs* logs, IdentifyResult* result) {
+  logs->undecimated = logs->pre;
+  logs->undecimated.decimation = 1;
+  for (const ExperimentLog& log : logs->estimation) {
+    logs->filtered.push_back(Preprocess(log, kind, logs->undecimated, result->constants));
   }
-  return out;
+  if (kind == ModelKind::kRig) CheckSpringVisible(logs->estimation, logs->filtered, result);
 }
 
-std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
-  std::string out;
-  for (const IdentificationFault& f : faults) {
-    out += fmt::format("{}: {}\n", FaultKindName(f.kind), f.message);
+// The equation error's outcomes when it is the method: a not_identifiable fault per
+// deficiency, a warning per parameter held at 0, and a not_physical fault for a positive
+// parameter at or below 0 (unless a deficiency already explains the values).
+void AddEquationErrorFaults(std::size_t num_logs, IdentifyResult* result) {
+  const EquationErrorResult& ee = result->equation_error;
+  for (const RankDeficiency& d : ee.rank_deficiencies) {
+    result->faults.push_back(NotIdentifiableFault(d, num_logs));
   }
-  return out;
+  for (const std::string& name : ee.at_bound) {
+    result->warnings.push_back(fmt::format(
+        "the equation error put {} below 0: held at 0, its lower limit (no interval)", name));
+  }
+  // A rank-deficient fit's values are meaningless: its not_identifiable faults say why.
+  if (!ee.rank_deficiencies.empty() || ee.not_positive.empty()) return;
+  result->faults.push_back(
+      {FaultKind::kNotPhysical, ee.not_positive,
+       fmt::format("the equation error gives {} <= 0, which no rig has (the log does not "
+                   "show {}: too short, too little excitation, or a unit or delay problem); "
+                   "use --method output_error (positive by construction), record a longer "
+                   "log with excitation, or fix the parameter in the spec",
+                   JoinNames(ee.not_positive), ee.not_positive.size() == 1 ? "it" : "them")});
 }
 
-std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters) {
-  std::string out = fmt::format("{:<18} {:>13} {:>12} {:>29}\n", "parameter", "value", "1-sigma",
-                                "95 % interval");
-  for (const ParameterEstimate& p : parameters) {
-    std::string sigma, interval;
-    if (p.fixed) {
-      sigma = "fixed";
-    } else if (p.at_zero) {
-      sigma = "n/a";
-      interval = "at zero (its lower limit)";
-    } else if (!p.identifiable) {
-      sigma = "n/a";
-      interval = "not identifiable";
-    } else {
-      sigma = fmt::format("{:.4g}", p.sigma);
-      interval = fmt::format("[{:.6g}, {:.6g}]", p.lower95, p.upper95);
-    }
-    out += fmt::format("{:<18} {:>13.6g} {:>12} {:>29}\n", p.name, p.value, sigma, interval);
-  }
-  return out;
-}
-
-IdentifyResult Identify(const IdentifyOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  IdentifyResult result;
-  if (options.logs.empty()) throw core::InputError("--log", 0, "", "give at least one --log");
-  if (options.spec_path) result.spec = LoadExperimentSpec(*options.spec_path);
-  ApplyOverrides(options, &result.spec);
-  HoldSwitchedOffParameters(options.model, &result.spec);
-  const ExperimentSpec& spec = result.spec;
-  const ModelKind kind = options.model;
-  if (spec.model && *spec.model != kind) {
-    throw core::InputError(spec.source, 0, "identification.model",
-                           fmt::format("the spec is for the {} model, --model says {}",
-                                       ModelKindName(*spec.model), ModelKindName(kind)));
-  }
-  std::vector<ExperimentLog> logs, validation_logs;
-  for (const std::string& path : options.logs) logs.push_back(LoadExperimentLog(path, kind, spec));
-  for (const std::string& path : options.validation_logs) {
-    validation_logs.push_back(LoadExperimentLog(path, kind, spec));
-  }
-  std::vector<ExperimentLog> all = logs;
-  all.insert(all.end(), validation_logs.begin(), validation_logs.end());
-  result.constants = ResolveConstants(kind, all, spec, options.gear_ratio);
-  for (const ExperimentLog& log : all) CheckUnitsAndFrame(kind, log, result.constants, spec);
-  for (const ExperimentLog& log : all) {
-    // The free-run windows are whole samples, at least two.
-    if (spec.validation_horizon > 0.0 && spec.validation_horizon < 2.0 * log.sample_time) {
-      throw core::InputError(spec.source, spec.validation_horizon_line, "identification.validation_horizon",
-                             fmt::format("expected at least two sample periods of {} ({:.6g} s), found {} s",
-                                         log.source, 2.0 * log.sample_time, Num(spec.validation_horizon)));
-    }
-  }
-
-  // Preprocessing: one cut-off for all logs (the first log's, unless the spec gives one), so
-  // that every log is filtered alike.
-  PreprocessingSpec pre = spec.preprocessing;
-  std::vector<PreprocessedLog> filtered;  // no decimation: shooting starts, validation
-  for (const ExperimentLog& log : logs) {
-    result.preprocessed.push_back(Preprocess(log, kind, pre, result.constants));
-    if (!pre.cutoff_hz) pre.cutoff_hz = result.preprocessed.front().cutoff_hz;
-    for (const std::string& w : ExcitationWarnings(kind, result.preprocessed.back(), result.constants)) {
-      result.warnings.push_back(w);
-    }
-  }
-  result.preprocessed.front().cutoff_from_data = !spec.preprocessing.cutoff_hz.has_value();
-  result.output_error_used = options.output_error.value_or(spec.output_error);
-  if (!result.output_error_used) {
-    for (const auto& [name, p] : spec.parameters) {
-      if (!p.prior) continue;
-      throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
-                             "a prior acts in the output error only; --method equation_error "
-                             "has no prior residual (drop the prior or use the output error)");
-    }
-  }
-  std::vector<std::string> still;
-  for (const PreprocessedLog& p : result.preprocessed) {
-    if (std::string why = MotionProblem(kind, p); !why.empty()) still.push_back(std::move(why));
-  }
-  if (still.size() == result.preprocessed.size()) {
-    result.faults.push_back(
-        {FaultKind::kNoExcitation, {},
-         fmt::format("no parameter can be identified: no estimation log moves ({}); record a "
-                     "log with excitation (a multisine or chirp torque on top of the drive's "
-                     "set point, as `ninatune synth-log` simulates)",
-                     fmt::join(still, "; "))});
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return result;
-  }
-  AlignChannels(kind, pre, &logs, &validation_logs, &result);
-  PreprocessingSpec undecimated = pre;
-  undecimated.decimation = 1;
-  for (const ExperimentLog& log : logs) filtered.push_back(Preprocess(log, kind, undecimated, result.constants));
-  if (kind == ModelKind::kRig) CheckSpringVisible(logs, filtered, &result);
-  if (!result.faults.empty()) {
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return result;
-  }
-
-  // Equation error.
-  const std::vector<std::string> names = ParameterNames(kind);
-  std::map<std::string, double> fixed;
-  for (const auto& [name, p] : spec.parameters) {
-    if (p.fixed) fixed[name] = *p.initial;
-  }
+// The equation error, with the torque sensor when every log has it (and then without it, for
+// comparison). Under the output error its deficiencies are warnings (the output error
+// decides); as the method, its outcomes are faults (AddEquationErrorFaults).
+void RunEquationError(ModelKind kind, const IdentifyLogs& logs, IdentifyResult* result) {
+  const std::map<std::string, double> fixed = FixedValues(result->spec);
   bool have_sensor = kind == ModelKind::kRig;
-  for (const ExperimentLog& log : logs) have_sensor = have_sensor && log.has("tau_load");
-  result.equation_error = FitEquationError(result.preprocessed, kind, result.constants, TorqueSensorRows::kUse, fixed);
+  for (const ExperimentLog& log : logs.estimation) have_sensor = have_sensor && log.has("tau_load");
+  result->equation_error = FitEquationError(result->preprocessed, kind, result->constants,
+                                            TorqueSensorRows::kUse, fixed);
   if (have_sensor) {
-    result.equation_error_without_sensor =
-        FitEquationError(result.preprocessed, kind, result.constants, TorqueSensorRows::kIgnore, fixed);
+    result->equation_error_without_sensor = FitEquationError(
+        result->preprocessed, kind, result->constants, TorqueSensorRows::kIgnore, fixed);
   }
+  if (!result->output_error_used) {
+    AddEquationErrorFaults(logs.estimation.size(), result);
+    return;
+  }
+  for (const RankDeficiency& d : result->equation_error.rank_deficiencies) {
+    result->warnings.push_back(
+        fmt::format("the equation-error start cannot separate {}: {}; the output error decides",
+                    JoinNames(d.parameters), d.reason));
+  }
+}
 
-  std::vector<double> final_values = result.equation_error.values;
-  if (result.output_error_used) {
-    for (const RankDeficiency& d : result.equation_error.rank_deficiencies) {
-      result.warnings.push_back(fmt::format(
-          "the equation-error start cannot separate {}: {}; the output error decides",
-          JoinNames(d.parameters), d.reason));
+// The output error's start of every parameter: the spec's `initial`, else the equation
+// error's value (the prior's mean where the equation error cannot give one: deficient, not
+// finite or not positive), at least the table's floor for a positive parameter, within the
+// spec's bounds; a fixed parameter exactly at its given value.
+std::vector<ParameterStart> OutputErrorStart(ModelKind kind, const ExperimentSpec& spec,
+                                             const EquationErrorResult& ee) {
+  const std::vector<std::string> names = ParameterNames(kind);
+  const std::vector<ParameterInfo>& table = ParameterTable(kind);
+  std::vector<ParameterStart> start(names.size());
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    // The offsets (either sign) have no floor; the positive parameters start at least at
+    // their table floor.
+    const bool offset = table[j].sign == ParameterSign::kAny;
+    const double floor = table[j].start_floor;
+    double v = ee.values[j];
+    const auto it = spec.parameters.find(names[j]);
+    if (it != spec.parameters.end()) {
+      if (it->second.initial) v = *it->second.initial;
+      start[j].fixed = it->second.fixed;
+      start[j].lower = it->second.lower;
+      start[j].upper = it->second.upper;
     }
-  } else {
-    for (const RankDeficiency& d : result.equation_error.rank_deficiencies) {
-      result.faults.push_back(NotIdentifiableFault(d, logs.size()));
-    }
-    for (const std::string& name : result.equation_error.at_bound) {
-      result.warnings.push_back(fmt::format(
-          "the equation error put {} below 0: held at 0, its lower limit (no interval)", name));
-    }
-    // A rank-deficient fit's values are meaningless: its not_identifiable faults say why.
-    if (result.equation_error.rank_deficiencies.empty() &&
-        !result.equation_error.not_positive.empty()) {
-      result.faults.push_back(
-          {FaultKind::kNotPhysical, result.equation_error.not_positive,
-           fmt::format("the equation error gives {} <= 0, which no rig has (the log does not "
-                       "show {}: too short, too little excitation, or a unit or delay problem); "
-                       "use --method output_error (positive by construction), record a longer "
-                       "log with excitation, or fix the parameter in the spec",
-                       JoinNames(result.equation_error.not_positive),
-                       result.equation_error.not_positive.size() == 1 ? "it" : "them")});
-    }
-  }
-  if (result.output_error_used) {
-    std::vector<ParameterStart> start(names.size());
-    const std::vector<ParameterInfo>& table = ParameterTable(kind);
-    for (std::size_t j = 0; j < names.size(); ++j) {
-      // The offsets (either sign) have no floor; the positive parameters start at least at
-      // their table floor.
-      const bool offset = table[j].sign == ParameterSign::kAny;
-      const double floor = table[j].start_floor;
-      double v = result.equation_error.values[j];
-      const auto it = spec.parameters.find(names[j]);
-      if (it != spec.parameters.end()) {
-        if (it->second.initial) v = *it->second.initial;
-        start[j].fixed = it->second.fixed;
-        start[j].lower = it->second.lower;
-        start[j].upper = it->second.upper;
-      }
-      if (start[j].fixed) {  // exactly the spec's value, no floor
-        start[j].value = v;
-        continue;
-      }
-      if (it != spec.parameters.end() && it->second.prior) {
-        start[j].prior = it->second.prior;
-        // A start the equation error cannot give (deficient, not positive) is the prior's mean.
-        const bool deficient = std::any_of(
-            result.equation_error.rank_deficiencies.begin(), result.equation_error.rank_deficiencies.end(),
-            [&](const RankDeficiency& d) {
-              return std::find(d.parameters.begin(), d.parameters.end(), names[j]) != d.parameters.end();
-            });
-        if (!it->second.initial && (deficient || !std::isfinite(v) ||
-                                    (!offset && !(v > floor)))) {
-          v = it->second.prior->mean;
-        }
-      }
-      if (!offset && !(v > floor)) v = floor;
-      if (!std::isfinite(v)) v = offset ? 0.0 : floor;
-      if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
-      if (start[j].upper && v > *start[j].upper) v = *start[j].upper;
+    if (start[j].fixed) {  // exactly the spec's value, no floor
       start[j].value = v;
+      continue;
     }
-    OutputErrorOptions oe;
-    oe.segment_duration = spec.segment_duration;
-    oe.decimation = spec.output_error_decimation;
-    oe.loss = spec.loss;
-    oe.loss_scale = spec.loss_scale;
-    oe.num_threads = options.num_threads;
-    oe.max_iterations = spec.max_iterations;
-    oe.uncertainty = spec.uncertainty;
-    result.output_error = FitOutputError(kind, logs, filtered, result.constants, start, oe);
-    if (kind == ModelKind::kRig) {
-      AddDeflectionNotes(logs, filtered, result.constants.gear_ratio, &result.output_error.rank_deficiencies);
-      AddDeflectionNotes(logs, filtered, result.constants.gear_ratio, &result.output_error.decided_by_prior);
-    }
-    if (result.spring_decided_by_prior) {
-      // The spring is below the encoder's resolution: its priors decide it whatever the
-      // (numerical) rank says; listed once.
-      std::vector<RankDeficiency>& decided = result.output_error.decided_by_prior;
-      for (RankDeficiency& d : decided) {
-        std::erase_if(d.parameters, [&](const std::string& n) {
-          const auto& listed = result.spring_decided_by_prior->parameters;
-          return std::find(listed.begin(), listed.end(), n) != listed.end();
-        });
+    if (it != spec.parameters.end() && it->second.prior) {
+      start[j].prior = it->second.prior;
+      // A start the equation error cannot give (deficient, not positive) is the prior's mean.
+      const bool deficient = std::any_of(
+          ee.rank_deficiencies.begin(), ee.rank_deficiencies.end(), [&](const RankDeficiency& d) {
+            return std::find(d.parameters.begin(), d.parameters.end(), names[j]) !=
+                   d.parameters.end();
+          });
+      if (!it->second.initial && (deficient || !std::isfinite(v) || (!offset && !(v > floor)))) {
+        v = it->second.prior->mean;
       }
-      std::erase_if(decided, [](const RankDeficiency& d) { return d.parameters.empty(); });
-      decided.insert(decided.begin(), *result.spring_decided_by_prior);
     }
-    result.parameters = result.output_error.parameters;
-    for (std::size_t j = 0; j < names.size(); ++j) final_values[j] = result.parameters[j].value;
-    AddOutputErrorFaults(result.output_error, logs.size(), &result.faults);
-    for (const RankDeficiency& d : result.output_error.decided_by_prior) {
-      result.warnings.push_back(fmt::format("{} {} not identifiable from {}: {}",
-                                            JoinNames(d.parameters), d.parameters.size() == 1 ? "is" : "are",
-                                            logs.size() == 1 ? "this log" : "these logs", d.reason));
-    }
-    for (const std::string& name : result.output_error.at_zero) {
-      result.warnings.push_back(fmt::format(
-          "the fit drove {} to zero, its lower limit: the data put it at 0 (no interval)", name));
-    }
-  } else {
-    const EquationErrorResult& ee = result.equation_error;
-    for (std::size_t j = 0; j < names.size(); ++j) {
-      ParameterEstimate e;
-      e.name = names[j];
-      e.value = ee.values[j];
-      e.fixed = !ee.estimated[j];
-      e.sigma = ee.sigma[j];
-      e.lower95 = e.value - 1.96 * e.sigma;
-      e.upper95 = e.value + 1.96 * e.sigma;
-      e.identifiable = std::isfinite(e.sigma);
-      if (!e.identifiable) e.lower95 = -INFINITY, e.upper95 = INFINITY;
-      if (std::find(ee.at_bound.begin(), ee.at_bound.end(), e.name) != ee.at_bound.end()) {
-        e.fixed = false;
-        e.at_zero = true;
-        e.identifiable = false;
-        e.sigma = std::nan("");
-        e.lower95 = 0.0;
-        e.upper95 = INFINITY;
-      }
-      result.parameters.push_back(e);
-    }
+    if (!offset && !(v > floor)) v = floor;
+    if (!std::isfinite(v)) v = offset ? 0.0 : floor;
+    if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
+    if (start[j].upper && v > *start[j].upper) v = *start[j].upper;
+    start[j].value = v;
   }
-  if (!result.faults.empty()) {
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return result;
-  }
+  return start;
+}
 
-  for (std::size_t l = 0; l < logs.size(); ++l) {
-    result.estimation_fit.push_back(Validate(
-        kind, logs[l], kind == ModelKind::kRig ? filtered[l] : result.preprocessed[l],
-        result.constants, final_values, spec.validation_horizon));
+// The spring below the encoder's resolution: its priors decide k_s and/or k_d whatever the
+// (numerical) rank says; listed once, first among the output error's decided_by_prior.
+void ListSpringDecidedByPrior(IdentifyResult* result) {
+  if (!result->spring_decided_by_prior) return;
+  const std::vector<std::string>& listed = result->spring_decided_by_prior->parameters;
+  std::vector<RankDeficiency>& decided = result->output_error.decided_by_prior;
+  for (RankDeficiency& d : decided) {
+    std::erase_if(d.parameters, [&](const std::string& n) {
+      return std::find(listed.begin(), listed.end(), n) != listed.end();
+    });
   }
-  for (const ExperimentLog& log : validation_logs) {
-    result.validation.push_back(Validate(
-        kind, log, Preprocess(log, kind, kind == ModelKind::kRig ? undecimated : pre, result.constants),
-        result.constants, final_values, spec.validation_horizon));
+  std::erase_if(decided, [](const RankDeficiency& d) { return d.parameters.empty(); });
+  decided.insert(decided.begin(), *result->spring_decided_by_prior);
+}
+
+// The output error from OutputErrorStart, its faults (AddOutputErrorFaults) and its warnings
+// (what a prior decides, what the fit drove to zero); its estimates are the result's.
+void RunOutputError(const IdentifyOptions& options, const IdentifyLogs& logs,
+                    IdentifyResult* result) {
+  const ModelKind kind = options.model;
+  const ExperimentSpec& spec = result->spec;
+  OutputErrorOptions oe;
+  oe.segment_duration = spec.segment_duration;
+  oe.decimation = spec.output_error_decimation;
+  oe.loss = spec.loss;
+  oe.loss_scale = spec.loss_scale;
+  oe.num_threads = options.num_threads;
+  oe.max_iterations = spec.max_iterations;
+  oe.uncertainty = spec.uncertainty;
+  result->output_error = FitOutputError(kind, logs.estimation, logs.filtered, result->constants,
+                                        OutputErrorStart(kind, spec, result->equation_error), oe);
+  OutputErrorResult& fit = result->output_error;
+  if (kind == ModelKind::kRig) {
+    const double eta = result->constants.gear_ratio;
+    AddDeflectionNotes(logs.estimation, logs.filtered, eta, &fit.rank_deficiencies);
+    AddDeflectionNotes(logs.estimation, logs.filtered, eta, &fit.decided_by_prior);
   }
-  for (const auto* set : {&result.estimation_fit, &result.validation}) {
+  ListSpringDecidedByPrior(result);
+  result->parameters = fit.parameters;
+  const std::size_t num_logs = logs.estimation.size();
+  AddOutputErrorFaults(fit, num_logs, &result->faults);
+  for (const RankDeficiency& d : fit.decided_by_prior) {
+    result->warnings.push_back(fmt::format("{} {} not identifiable from {}: {}",
+                                           JoinNames(d.parameters),
+                                           d.parameters.size() == 1 ? "is" : "are",
+                                           num_logs == 1 ? "this log" : "these logs", d.reason));
+  }
+  for (const std::string& name : fit.at_zero) {
+    result->warnings.push_back(fmt::format(
+        "the fit drove {} to zero, its lower limit: the data put it at 0 (no interval)", name));
+  }
+}
+
+// The equation error's values as the final estimates (95 % intervals of +-1.96 sigma; a
+// parameter held at 0 is at_zero, without an interval).
+std::vector<ParameterEstimate> EquationErrorEstimates(const EquationErrorResult& ee) {
+  std::vector<ParameterEstimate> estimates;
+  for (std::size_t j = 0; j < ee.names.size(); ++j) {
+    ParameterEstimate e;
+    e.name = ee.names[j];
+    e.value = ee.values[j];
+    e.fixed = !ee.estimated[j];
+    e.sigma = ee.sigma[j];
+    e.lower95 = e.value - 1.96 * e.sigma;
+    e.upper95 = e.value + 1.96 * e.sigma;
+    e.identifiable = std::isfinite(e.sigma);
+    if (!e.identifiable) e.lower95 = -INFINITY, e.upper95 = INFINITY;
+    if (std::find(ee.at_bound.begin(), ee.at_bound.end(), e.name) != ee.at_bound.end()) {
+      e.fixed = false;
+      e.at_zero = true;
+      e.identifiable = false;
+      e.sigma = std::nan("");
+      e.lower95 = 0.0;
+      e.upper95 = INFINITY;
+    }
+    estimates.push_back(e);
+  }
+  return estimates;
+}
+
+// The final values in ParameterNames(kind) order.
+std::vector<double> FinalValues(ModelKind kind, const IdentifyResult& result) {
+  std::vector<double> values(ParameterNames(kind).size());
+  for (std::size_t j = 0; j < values.size(); ++j) values[j] = result.parameters[j].value;
+  return values;
+}
+
+// A non_finite_model fault for every validation channel (estimation and held-out logs) whose
+// simulation leaves the finite numbers, at its first such sample; one per log.
+void AddNonFiniteSimulationFaults(IdentifyResult* result) {
+  for (const auto* set : {&result->estimation_fit, &result->validation}) {
     for (const ValidationResult& v : *set) {
       for (const ChannelValidation& c : v.channels) {
         const auto bad = std::find_if(c.simulated.begin(), c.simulated.end(),
                                       [](double x) { return !std::isfinite(x); });
         if (bad == c.simulated.end()) continue;
         const std::size_t at = static_cast<std::size_t>(bad - c.simulated.begin());
-        result.faults.push_back(
+        result->faults.push_back(
             {FaultKind::kNonFiniteModel, {},
              fmt::format("the identified model's simulation of {} is not finite from t = {:.4g} s "
                          "on ({}): the estimates do not describe a stable plant",
@@ -434,35 +443,57 @@ IdentifyResult Identify(const IdentifyOptions& options) {
       }
     }
   }
+}
+
+// Validation and the acceptance gate: the free-run fit of the identified model on every
+// estimation and held-out log (the rig from the undecimated filtered state), the model's own
+// faults (non-finite simulation, not a physical rig), then, when there are none, the fit
+// against min_fit_percent (CheckValidationFit).
+void ValidateEstimates(ModelKind kind, const IdentifyLogs& logs, const std::vector<double>& values,
+                       IdentifyResult* result) {
+  const ExperimentSpec& spec = result->spec;
+  for (std::size_t l = 0; l < logs.estimation.size(); ++l) {
+    result->estimation_fit.push_back(
+        Validate(kind, logs.estimation[l],
+                 kind == ModelKind::kRig ? logs.filtered[l] : result->preprocessed[l],
+                 result->constants, values, spec.validation_horizon));
+  }
+  const PreprocessingSpec& validation_pre = kind == ModelKind::kRig ? logs.undecimated : logs.pre;
+  for (const ExperimentLog& log : logs.validation) {
+    result->validation.push_back(Validate(kind, log,
+                                          Preprocess(log, kind, validation_pre, result->constants),
+                                          result->constants, values, spec.validation_horizon));
+  }
+  AddNonFiniteSimulationFaults(result);
   if (kind == ModelKind::kRig) {
     const auto problems =
-        models::ValidityProblems(models::RigParameters<double>::FromArray(final_values.data()));
+        models::ValidityProblems(models::RigParameters<double>::FromArray(values.data()));
     if (!problems.empty()) {
-      result.faults.push_back(
+      result->faults.push_back(
           {FaultKind::kNotPhysical, {},
            fmt::format("the estimates are not a physical rig ({}); check the spec's fixed "
                        "values and bounds",
                        fmt::join(problems, "; "))});
     }
   }
-  if (result.faults.empty()) CheckValidationFit(&result);
-  const bool rejected = result.faults.size() == 1 &&
-                        result.faults.front().kind == FaultKind::kValidationRejected;
-  if (!result.faults.empty() && !rejected) {
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return result;
-  }
+  if (result->faults.empty()) CheckValidationFit(result);
+}
 
-  // The plant file.
-  io::PlantFile& plant = result.plant;
+// The plant file: the model of the final values, the 1-sigma of every identified plant
+// parameter, their covariance (symmetrised) when every plant parameter has one, and the
+// identification block (identification_yaml.h) written through the one YAML writer.
+io::PlantFile PlantFromEstimates(const IdentifyOptions& options, const IdentifyResult& result,
+                                 const std::vector<double>& values, double log_sample_time) {
+  const ModelKind kind = options.model;
+  io::PlantFile plant;
   if (kind == ModelKind::kRig) {
-    const models::RigParameters<double> p = models::RigParameters<double>::FromArray(final_values.data());
+    const models::RigParameters<double> p = models::RigParameters<double>::FromArray(values.data());
     plant.model = models::FlexibleJointRig<double>(
         p, models::RigConstants{result.constants.gear_ratio, result.constants.coulomb_velocity});
   } else {
-    plant.model = models::RigidAxis<double>(
-        models::RigidAxisParameters<double>::FromArray(final_values.data()),
-        result.constants.coulomb_velocity);
+    plant.model =
+        models::RigidAxis<double>(models::RigidAxisParameters<double>::FromArray(values.data()),
+                                  result.constants.coulomb_velocity);
   }
   const std::size_t plant_size = kind == ModelKind::kRig ? 8 : 4;
   for (std::size_t j = 0; j < plant_size; ++j) {
@@ -474,21 +505,58 @@ IdentifyResult Identify(const IdentifyOptions& options) {
     covariance_ok = result.parameters[j].identifiable;
   }
   if (covariance_ok) {
+    const std::vector<std::vector<double>>& c = result.output_error.covariance;
     plant.covariance.assign(plant_size, std::vector<double>(plant_size));
     for (std::size_t a = 0; a < plant_size; ++a) {
-      for (std::size_t b = 0; b < plant_size; ++b) {
-        plant.covariance[a][b] = 0.5 * (result.output_error.covariance[a][b] +
-                                        result.output_error.covariance[b][a]);
-      }
+      for (std::size_t b = 0; b < plant_size; ++b)
+        plant.covariance[a][b] = 0.5 * (c[a][b] + c[b][a]);
     }
   }
+  plant.identification_yaml = IdentificationYaml(options, result, log_sample_time);
+  return plant;
+}
 
-  plant.identification_yaml = IdentificationYaml(options, result, logs.front().sample_time);
-  if (rejected) {
-    result.rejected_plant = std::move(result.plant);
-    result.plant = io::PlantFile{};
+// The steps of Identify (identify.h); each returns early, without a plant, on a fault.
+void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
+  const ModelKind kind = options.model;
+  IdentifyLogs logs = LoadAndCheckLogs(options, result);
+  PreprocessEstimationLogs(kind, &logs, result);
+  ChooseMethod(options, result);
+  CheckExcitation(kind, result);
+  if (!result->faults.empty()) return;
+  AlignChannels(kind, &logs, result);
+  FilterForShooting(kind, &logs, result);
+  if (!result->faults.empty()) return;
+
+  RunEquationError(kind, logs, result);
+  if (result->output_error_used) {
+    RunOutputError(options, logs, result);
+  } else {
+    result->parameters = EquationErrorEstimates(result->equation_error);
   }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (!result->faults.empty()) return;
+
+  const std::vector<double> values = FinalValues(kind, *result);
+  ValidateEstimates(kind, logs, values, result);
+  const bool rejected =
+      result->faults.size() == 1 && result->faults.front().kind == FaultKind::kValidationRejected;
+  if (!result->faults.empty() && !rejected) return;
+  io::PlantFile plant =
+      PlantFromEstimates(options, *result, values, logs.estimation.front().sample_time);
+  if (rejected) {
+    result->rejected_plant = std::move(plant);
+  } else {
+    result->plant = std::move(plant);
+  }
+}
+}  // namespace
+
+IdentifyResult Identify(const IdentifyOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  IdentifyResult result;
+  RunIdentification(options, &result);
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

@@ -3,6 +3,11 @@
 // equation error (with and without the torque sensor), output error from the equation-
 // error start, uncertainty, validation on the estimation and the held-out logs, and the
 // plant file (DESIGN.md section 9) with an `identification` block that records every step.
+// identify.cc runs them as named steps, in this order: LoadAndCheckLogs,
+// PreprocessEstimationLogs, ChooseMethod, CheckExcitation, AlignChannels, FilterForShooting,
+// RunEquationError, RunOutputError (or EquationErrorEstimates), ValidateEstimates (with the
+// min_fit_percent gate) and PlantFromEstimates (the block is a document of the one YAML
+// writer, identification_yaml.h). The printed texts below are in identify_text.cc.
 //
 // Bad input throws core::InputError (file, line, column or key). Deterministic: the same
 // logs, spec and options give the same plant file, byte for byte (single-threaded Ceres).

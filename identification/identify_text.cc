@@ -1,0 +1,58 @@
+// The printed texts of an identification (identify.h): the priors, the faults and the
+// parameter table.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "identification/identify.h"
+
+namespace ninatune::identification {
+
+std::string FormatPriors(const IdentifyResult& result) {
+  std::string out;
+  for (const ParameterEstimate& e : result.parameters) {
+    const auto it = result.spec.parameters.find(e.name);
+    if (it == result.spec.parameters.end() || !it->second.prior || !std::isfinite(e.sigma))
+      continue;
+    out += fmt::format(
+        "prior {}: mean {:.6g}, sigma {:.4g}; posterior {:.6g}, sigma {:.4g} ({:.3g} of the "
+        "prior's)\n",
+        e.name, it->second.prior->mean, it->second.prior->sigma, e.value, e.sigma,
+        e.sigma / it->second.prior->sigma);
+  }
+  return out;
+}
+
+std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
+  std::string out;
+  for (const IdentificationFault& f : faults) {
+    out += fmt::format("{}: {}\n", FaultKindName(f.kind), f.message);
+  }
+  return out;
+}
+
+std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters) {
+  std::string out = fmt::format("{:<18} {:>13} {:>12} {:>29}\n", "parameter", "value", "1-sigma",
+                                "95 % interval");
+  for (const ParameterEstimate& p : parameters) {
+    std::string sigma, interval;
+    if (p.fixed) {
+      sigma = "fixed";
+    } else if (p.at_zero) {
+      sigma = "n/a";
+      interval = "at zero (its lower limit)";
+    } else if (!p.identifiable) {
+      sigma = "n/a";
+      interval = "not identifiable";
+    } else {
+      sigma = fmt::format("{:.4g}", p.sigma);
+      interval = fmt::format("[{:.6g}, {:.6g}]", p.lower95, p.upper95);
+    }
+    out += fmt::format("{:<18} {:>13.6g} {:>12} {:>29}\n", p.name, p.value, sigma, interval);
+  }
+  return out;
+}
+
+}  // namespace ninatune::identification
