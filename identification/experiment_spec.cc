@@ -83,54 +83,44 @@ void CheckParameterSign(const io::YamlNode& value, const std::string& name, Para
                          io::FormatDouble(v)));
 }
 
-ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
-  ExperimentSpec spec;
-  spec.source = source;
-  root.ExpectKeys({"identification"});
-  const io::YamlNode id = root.Get("identification");
-  id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing",
-                 "method", "segment_duration", "output_error_decimation", "loss", "parameters",
-                 "min_fit_percent", "max_iterations", "alignment", "uncertainty", "load_bias",
-                 "validation_horizon"});
-  spec.validation_horizon =
-      id.GetDoubleOr("validation_horizon", spec.validation_horizon, io::NumberRule::Positive());
-  if (const auto node = id.Find("validation_horizon")) spec.validation_horizon_line = node->line();
+// validation_horizon (and its line), uncertainty, min_fit_percent, max_iterations.
+void ReadValidationAndLimits(const io::YamlNode& id, ExperimentSpec* spec) {
+  spec->validation_horizon =
+      id.GetDoubleOr("validation_horizon", spec->validation_horizon, io::NumberRule::Positive());
+  if (const auto node = id.Find("validation_horizon")) spec->validation_horizon_line = node->line();
   if (const auto node = id.Find("uncertainty")) {
-    spec.uncertainty = node->AsChoice({"hac", "white"}) == "hac" ? UncertaintyMethod::kHac
-                                                                 : UncertaintyMethod::kWhite;
+    spec->uncertainty = node->AsChoice({"hac", "white"}) == "hac" ? UncertaintyMethod::kHac
+                                                                  : UncertaintyMethod::kWhite;
   }
-  spec.min_fit_percent = id.GetDoubleOr("min_fit_percent", spec.min_fit_percent,
-                                        io::NumberRule::Between(-1e9, 100.0));
-  if (const auto node = id.Find("max_iterations")) spec.max_iterations = node->AsInt(1, 100000);
-  if (const auto node = id.Find("model")) {
-    spec.model = node->AsChoice({"rig", "rigid_axis"}) == "rig" ? ModelKind::kRig
-                                                               : ModelKind::kRigidAxis;
+  spec->min_fit_percent = id.GetDoubleOr("min_fit_percent", spec->min_fit_percent,
+                                         io::NumberRule::Between(-1e9, 100.0));
+  if (const auto node = id.Find("max_iterations")) spec->max_iterations = node->AsInt(1, 100000);
+}
+
+// alignment: auto, off, or the given delays {q_load, tau_motor, tau_load} (s, rig only).
+void ReadAlignment(const io::YamlNode& id, ModelKind kind, ExperimentSpec* spec) {
+  const auto node = id.Find("alignment");
+  if (!node) return;
+  if (node->IsScalar()) {
+    spec->alignment =
+        node->AsChoice({"auto", "off"}) == "auto" ? AlignmentMode::kAuto : AlignmentMode::kOff;
+    return;
   }
-  const ModelKind kind = spec.model.value_or(ModelKind::kRig);
-  if (const auto node = id.Find("alignment")) {
-    if (node->IsScalar()) {
-      spec.alignment = node->AsChoice({"auto", "off"}) == "auto" ? AlignmentMode::kAuto
-                                                                 : AlignmentMode::kOff;
-    } else {
-      if (kind != ModelKind::kRig) node->Fail("channel delays are for the rig model only");
-      node->ExpectKeys({"q_load", "tau_motor", "tau_load"});
-      spec.alignment = AlignmentMode::kGiven;
-      for (const auto& [key, value] : node->Entries()) {
-        spec.given_delays[key] = value.AsDouble(io::NumberRule::Between(-1.0, 1.0));
-      }
-    }
+  if (kind != ModelKind::kRig) node->Fail("channel delays are for the rig model only");
+  node->ExpectKeys({"q_load", "tau_motor", "tau_load"});
+  spec->alignment = AlignmentMode::kGiven;
+  for (const auto& [key, value] : node->Entries()) {
+    spec->given_delays[key] = value.AsDouble(io::NumberRule::Between(-1.0, 1.0));
   }
-  if (const auto node = id.Find("load_bias")) {
-    if (kind != ModelKind::kRig) node->Fail("the constant link torque is for the rig model only");
-    spec.load_bias = node->AsChoice({"off", "estimate"}) == "estimate" ? LoadBias::kEstimate
-                                                                       : LoadBias::kOff;
-  }
-  std::vector<std::string> signals = RequiredSignals(kind);
-  for (const std::string& s : OptionalSignals(kind)) signals.push_back(s);
+}
+
+// constants, columns and ranges: how the logs map onto the model's `signals`.
+void ReadSignals(const io::YamlNode& id, const std::vector<std::string>& signals,
+                 ExperimentSpec* spec) {
   if (const auto node = id.Find("constants")) {
     node->ExpectKeys({"gear_ratio", "coulomb_velocity"});
     for (const auto& [key, value] : node->Entries()) {
-      spec.constants[key] = value.AsDouble(io::NumberRule::Positive());
+      spec->constants[key] = value.AsDouble(io::NumberRule::Positive());
     }
   }
   if (const auto node = id.Find("columns")) {
@@ -141,7 +131,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
       mapping.column = value.GetString("column");
       mapping.scale = value.GetDoubleOr("scale", 1.0);
       if (mapping.scale == 0.0) value.Get("scale").Fail("expected a non-zero scale, found 0");
-      spec.columns[key] = mapping;
+      spec->columns[key] = mapping;
     }
   }
   if (const auto node = id.Find("ranges")) {
@@ -149,94 +139,141 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
     for (const auto& [key, value] : node->Entries()) {
       const std::vector<double> range = value.AsDoubleList({}, 2);
       if (!(range[0] < range[1])) value.Fail("expected [lower, upper] with lower < upper");
-      spec.ranges[key] = {range[0], range[1]};
+      spec->ranges[key] = {range[0], range[1]};
     }
   }
-  spec.max_jitter = id.GetDoubleOr("max_jitter", spec.max_jitter, io::NumberRule::Positive());
-  if (const auto node = id.Find("preprocessing")) {
-    node->ExpectKeys({"cutoff_hz", "order", "decimation", "decimation_filter", "trim_start", "trim_end"});
-    if (const auto f = node->Find("decimation_filter")) {
-      spec.preprocessing.decimation_filter = f->AsChoice({"none", "chebyshev"}) == "chebyshev"
-                                                 ? DecimationFilter::kChebyshev
-                                                 : DecimationFilter::kNone;
-    }
-    spec.preprocessing.cutoff_hz = node->FindDouble("cutoff_hz", io::NumberRule::Positive());
-    if (const auto order = node->Find("order")) {
-      spec.preprocessing.order = order->AsInt(2, 8);
-      if (spec.preprocessing.order % 2 != 0) order->Fail("expected an even order (2, 4, 6, 8)");
-    }
-    if (const auto d = node->Find("decimation")) spec.preprocessing.decimation = d->AsInt(1, 1000);
-    spec.preprocessing.trim_start =
-        node->GetDoubleOr("trim_start", 0.0, io::NumberRule::NonNegative());
-    spec.preprocessing.trim_end = node->GetDoubleOr("trim_end", 0.0, io::NumberRule::NonNegative());
+}
+
+PreprocessingSpec ReadPreprocessing(const io::YamlNode& node) {
+  PreprocessingSpec pre;
+  node.ExpectKeys(
+      {"cutoff_hz", "order", "decimation", "decimation_filter", "trim_start", "trim_end"});
+  if (const auto f = node.Find("decimation_filter")) {
+    pre.decimation_filter = f->AsChoice({"none", "chebyshev"}) == "chebyshev"
+                                ? DecimationFilter::kChebyshev
+                                : DecimationFilter::kNone;
   }
+  pre.cutoff_hz = node.FindDouble("cutoff_hz", io::NumberRule::Positive());
+  if (const auto order = node.Find("order")) {
+    pre.order = order->AsInt(2, 8);
+    if (pre.order % 2 != 0) order->Fail("expected an even order (2, 4, 6, 8)");
+  }
+  if (const auto d = node.Find("decimation")) pre.decimation = d->AsInt(1, 1000);
+  pre.trim_start = node.GetDoubleOr("trim_start", 0.0, io::NumberRule::NonNegative());
+  pre.trim_end = node.GetDoubleOr("trim_end", 0.0, io::NumberRule::NonNegative());
+  return pre;
+}
+
+// method, segment_duration, output_error_decimation, loss.
+void ReadMethod(const io::YamlNode& id, ExperimentSpec* spec) {
   if (const auto node = id.Find("method")) {
-    spec.output_error = node->AsChoice({"output_error", "equation_error"}) == "output_error";
+    spec->output_error = node->AsChoice({"output_error", "equation_error"}) == "output_error";
   }
-  spec.segment_duration =
-      id.GetDoubleOr("segment_duration", spec.segment_duration, io::NumberRule::Positive());
+  spec->segment_duration =
+      id.GetDoubleOr("segment_duration", spec->segment_duration, io::NumberRule::Positive());
   if (const auto node = id.Find("output_error_decimation")) {
-    spec.output_error_decimation = node->AsInt(1, 100);
+    spec->output_error_decimation = node->AsInt(1, 100);
   }
   if (const auto node = id.Find("loss")) {
     node->ExpectKeys({"type", "scale"});
     const std::string type = node->Get("type").AsChoice({"none", "huber", "cauchy"});
-    spec.loss = type == "none" ? LossKind::kNone
-                : type == "huber" ? LossKind::kHuber
-                                  : LossKind::kCauchy;
-    spec.loss_scale = node->GetDoubleOr("scale", spec.loss_scale, io::NumberRule::Positive());
+    spec->loss = type == "none"    ? LossKind::kNone
+                 : type == "huber" ? LossKind::kHuber
+                                   : LossKind::kCauchy;
+    spec->loss_scale = node->GetDoubleOr("scale", spec->loss_scale, io::NumberRule::Positive());
   }
-  if (const auto node = id.Find("parameters")) {
-    const std::vector<std::string> names = ParameterNames(kind);
-    node->ExpectKeys(names);
-    for (const auto& [key, value] : node->Entries()) {
-      value.ExpectKeys({"initial", "fixed", "lower", "upper", "prior"});
-      for (const char* field : {"initial", "lower", "upper"}) {
-        CheckParameterSign(value, key, RequiredSign(kind, key), field);
-      }
-      ParameterSpec p;
-      p.initial = value.FindDouble("initial");
-      p.fixed = value.GetBoolOr("fixed", false);
-      p.lower = value.FindDouble("lower");
-      p.upper = value.FindDouble("upper");
-      if (p.fixed && !p.initial) value.Fail("a fixed parameter needs an 'initial' value");
-      if (const auto prior = value.Find("prior")) {
-        prior->ExpectKeys({"mean", "sigma"});
-        if (!prior->Find("mean") || !prior->Find("sigma")) {
-          prior->Fail("a prior needs both 'mean' and 'sigma' (parameter units)");
-        }
-        CheckParameterSign(*prior, key, RequiredSign(kind, key), "mean");
-        if (p.fixed) {
-          prior->Fail("a fixed parameter has no prior: drop 'fixed: true' to let the data and "
-                      "the prior decide it, or drop the prior");
-        }
-        p.prior = PriorSpec{prior->Get("mean").AsDouble(),
-                            prior->Get("sigma").AsDouble(io::NumberRule::Positive())};
-      }
-      if (p.lower && p.upper && !(*p.lower < *p.upper)) {
-        value.Fail(fmt::format("expected lower < upper, found {} and {}", *p.lower, *p.upper));
-      }
-      if (p.initial && ((p.lower && *p.initial < *p.lower) || (p.upper && *p.initial > *p.upper))) {
-        value.Get("initial").Fail(fmt::format(
-            "expected 'initial' within [lower, upper] = [{}, {}], found {}",
-            p.lower ? io::FormatDouble(*p.lower) : "-inf", p.upper ? io::FormatDouble(*p.upper) : "inf",
-            io::FormatDouble(*p.initial)));
-      }
-      spec.parameters[key] = p;
+}
+
+// One entry of `parameters`: initial, fixed, lower, upper and prior of parameter `name`,
+// each against the parameter's sign rule, the bounds ordered and holding `initial`.
+ParameterSpec ReadParameter(const io::YamlNode& value, const std::string& name, ModelKind kind) {
+  value.ExpectKeys({"initial", "fixed", "lower", "upper", "prior"});
+  const ParameterSign sign = RequiredSign(kind, name);
+  for (const char* field : {"initial", "lower", "upper"})
+    CheckParameterSign(value, name, sign, field);
+  ParameterSpec p;
+  p.initial = value.FindDouble("initial");
+  p.fixed = value.GetBoolOr("fixed", false);
+  p.lower = value.FindDouble("lower");
+  p.upper = value.FindDouble("upper");
+  if (p.fixed && !p.initial) value.Fail("a fixed parameter needs an 'initial' value");
+  if (const auto prior = value.Find("prior")) {
+    prior->ExpectKeys({"mean", "sigma"});
+    if (!prior->Find("mean") || !prior->Find("sigma")) {
+      prior->Fail("a prior needs both 'mean' and 'sigma' (parameter units)");
     }
-    if (const auto bias = node->Find("tau_load_bias"); bias && spec.load_bias == LoadBias::kOff) {
-      bias->Fail("tau_load_bias is held at 0 unless the spec says `load_bias: estimate` "
-                 "(identification.load_bias)");
+    CheckParameterSign(*prior, name, sign, "mean");
+    if (p.fixed) {
+      prior->Fail(
+          "a fixed parameter has no prior: drop 'fixed: true' to let the data and "
+          "the prior decide it, or drop the prior");
     }
-    if (!spec.output_error) {
-      for (const auto& [key, value] : node->Entries()) {
-        if (const auto prior = value.Find("prior")) {
-          prior->Fail("a prior acts in the output error only (method: output_error, the "
-                      "default); the equation error has no prior residual");
-        }
-      }
+    p.prior = PriorSpec{prior->Get("mean").AsDouble(),
+                        prior->Get("sigma").AsDouble(io::NumberRule::Positive())};
+  }
+  if (p.lower && p.upper && !(*p.lower < *p.upper)) {
+    value.Fail(fmt::format("expected lower < upper, found {} and {}", *p.lower, *p.upper));
+  }
+  if (p.initial && ((p.lower && *p.initial < *p.lower) || (p.upper && *p.initial > *p.upper))) {
+    value.Get("initial").Fail(
+        fmt::format("expected 'initial' within [lower, upper] = [{}, {}], found {}",
+                    p.lower ? io::FormatDouble(*p.lower) : "-inf",
+                    p.upper ? io::FormatDouble(*p.upper) : "inf", io::FormatDouble(*p.initial)));
+  }
+  return p;
+}
+
+// parameters: every entry (ReadParameter), then the rules across the spec: tau_load_bias
+// only with `load_bias: estimate`, a prior only with the output error.
+void ReadParameters(const io::YamlNode& node, ModelKind kind, ExperimentSpec* spec) {
+  node.ExpectKeys(ParameterNames(kind));
+  for (const auto& [key, value] : node.Entries())
+    spec->parameters[key] = ReadParameter(value, key, kind);
+  if (const auto bias = node.Find("tau_load_bias"); bias && spec->load_bias == LoadBias::kOff) {
+    bias->Fail(
+        "tau_load_bias is held at 0 unless the spec says `load_bias: estimate` "
+        "(identification.load_bias)");
+  }
+  if (spec->output_error) return;
+  for (const auto& [key, value] : node.Entries()) {
+    if (const auto prior = value.Find("prior")) {
+      prior->Fail(
+          "a prior acts in the output error only (method: output_error, the "
+          "default); the equation error has no prior residual");
     }
   }
+}
+
+// The keys are read in this order, so that of two bad values the first named here is the one
+// reported.
+ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
+  ExperimentSpec spec;
+  spec.source = source;
+  root.ExpectKeys({"identification"});
+  const io::YamlNode id = root.Get("identification");
+  id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing", "method",
+                 "segment_duration", "output_error_decimation", "loss", "parameters",
+                 "min_fit_percent", "max_iterations", "alignment", "uncertainty", "load_bias",
+                 "validation_horizon"});
+  ReadValidationAndLimits(id, &spec);
+  if (const auto node = id.Find("model")) {
+    spec.model =
+        node->AsChoice({"rig", "rigid_axis"}) == "rig" ? ModelKind::kRig : ModelKind::kRigidAxis;
+  }
+  const ModelKind kind = spec.model.value_or(ModelKind::kRig);
+  ReadAlignment(id, kind, &spec);
+  if (const auto node = id.Find("load_bias")) {
+    if (kind != ModelKind::kRig) node->Fail("the constant link torque is for the rig model only");
+    spec.load_bias =
+        node->AsChoice({"off", "estimate"}) == "estimate" ? LoadBias::kEstimate : LoadBias::kOff;
+  }
+  std::vector<std::string> signals = RequiredSignals(kind);
+  for (const std::string& s : OptionalSignals(kind)) signals.push_back(s);
+  ReadSignals(id, signals, &spec);
+  spec.max_jitter = id.GetDoubleOr("max_jitter", spec.max_jitter, io::NumberRule::Positive());
+  if (const auto node = id.Find("preprocessing")) spec.preprocessing = ReadPreprocessing(*node);
+  ReadMethod(id, &spec);
+  if (const auto node = id.Find("parameters")) ReadParameters(*node, kind, &spec);
   return spec;
 }
 

@@ -1,11 +1,14 @@
 // Tests of identification/experiment_spec: the `parameters` block's values against the sign
 // each model parameter must have, bounds and `initial` within them, every error at the
-// file, line and key of the offending value.
+// file, line and key of the offending value; every step of the reader (limits, alignment,
+// signals, preprocessing, method, parameters) with its keys and its errors.
 #include "identification/experiment_spec.h"
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
+#include <utility>
 
 #include "src/io/yaml_reader.h"
 #include "src/models/flexible_joint_rig.h"
@@ -164,6 +167,145 @@ TEST(ExperimentSpecTest, UncertaintyAndDecimationFilterAreChoices) {
   EXPECT_TRUE(ThrowsInputError(
       [] { ParseExperimentSpec("identification:\n  preprocessing: {decimation_filter: fir}\n", "spec.yaml"); },
       "spec.yaml", 2, "identification.preprocessing.decimation_filter", "chebyshev"));
+}
+
+}  // namespace
+}  // namespace ninatune::identification
+
+namespace ninatune::identification {
+namespace {
+
+// Every key the spec reader knows, each read by its step (limits, alignment, signals,
+// preprocessing, method, parameters): a value that differs from the default arrives.
+TEST(ExperimentSpecStepTest, EveryStepReadsItsKeys) {
+  const ExperimentSpec spec = ParseExperimentSpec(
+      "identification:\n"
+      "  model: rig\n"
+      "  validation_horizon: 0.5\n"
+      "  uncertainty: white\n"
+      "  min_fit_percent: 80\n"
+      "  max_iterations: 77\n"
+      "  alignment: {q_load: 0.0027, tau_motor: -0.001}\n"
+      "  load_bias: estimate\n"
+      "  constants: {gear_ratio: 50, coulomb_velocity: 0.02}\n"
+      "  columns: {q_motor: {column: enc_m, scale: -1}}\n"
+      "  ranges: {q_load: [-2, 3]}\n"
+      "  max_jitter: 0.2\n"
+      "  preprocessing: {cutoff_hz: 40, order: 6, decimation: 5, decimation_filter: chebyshev,\n"
+      "                  trim_start: 0.25, trim_end: 0.5}\n"
+      "  method: output_error\n"
+      "  segment_duration: 0.3\n"
+      "  output_error_decimation: 2\n"
+      "  loss: {type: cauchy, scale: 2}\n"
+      "  parameters: {k_s: {initial: 900, lower: 100, upper: 5000,\n"
+      "                    prior: {mean: 850, sigma: 85}},\n"
+      "               tau_load_bias: {initial: 1.5}, b_load: {initial: 0, fixed: true}}\n",
+      "all.yaml");
+  EXPECT_EQ(spec.source, "all.yaml");
+  EXPECT_EQ(spec.model, ModelKind::kRig);
+  EXPECT_EQ(spec.validation_horizon, 0.5);
+  EXPECT_EQ(spec.validation_horizon_line, 3);
+  EXPECT_EQ(spec.uncertainty, UncertaintyMethod::kWhite);
+  EXPECT_EQ(spec.min_fit_percent, 80.0);
+  EXPECT_EQ(spec.max_iterations, 77);
+  EXPECT_EQ(spec.alignment, AlignmentMode::kGiven);
+  EXPECT_EQ(spec.given_delays,
+            (std::map<std::string, double>{{"q_load", 0.0027}, {"tau_motor", -0.001}}));
+  EXPECT_EQ(spec.load_bias, LoadBias::kEstimate);
+  EXPECT_EQ(spec.constants,
+            (std::map<std::string, double>{{"gear_ratio", 50.0}, {"coulomb_velocity", 0.02}}));
+  ASSERT_EQ(spec.columns.count("q_motor"), 1u);
+  EXPECT_EQ(spec.columns.at("q_motor").column, "enc_m");
+  EXPECT_EQ(spec.columns.at("q_motor").scale, -1.0);
+  EXPECT_EQ(spec.ranges.at("q_load"), (std::pair<double, double>{-2.0, 3.0}));
+  EXPECT_EQ(spec.max_jitter, 0.2);
+  EXPECT_EQ(spec.preprocessing.cutoff_hz, 40.0);
+  EXPECT_EQ(spec.preprocessing.order, 6);
+  EXPECT_EQ(spec.preprocessing.decimation, 5);
+  EXPECT_EQ(spec.preprocessing.decimation_filter, DecimationFilter::kChebyshev);
+  EXPECT_EQ(spec.preprocessing.trim_start, 0.25);
+  EXPECT_EQ(spec.preprocessing.trim_end, 0.5);
+  EXPECT_TRUE(spec.output_error);
+  EXPECT_EQ(spec.segment_duration, 0.3);
+  EXPECT_EQ(spec.output_error_decimation, 2);
+  EXPECT_EQ(spec.loss, LossKind::kCauchy);
+  EXPECT_EQ(spec.loss_scale, 2.0);
+  const ParameterSpec& k_s = spec.parameters.at("k_s");
+  EXPECT_EQ(k_s.initial, 900.0);
+  EXPECT_EQ(k_s.lower, 100.0);
+  EXPECT_EQ(k_s.upper, 5000.0);
+  ASSERT_TRUE(k_s.prior.has_value());
+  EXPECT_EQ(k_s.prior->mean, 850.0);
+  EXPECT_EQ(k_s.prior->sigma, 85.0);
+  EXPECT_FALSE(k_s.fixed);
+  EXPECT_EQ(spec.parameters.at("tau_load_bias").initial, 1.5);
+  EXPECT_TRUE(spec.parameters.at("b_load").fixed);
+  EXPECT_EQ(spec.parameters.at("b_load").initial, 0.0);
+  // The scalar alignments and the equation error.
+  EXPECT_EQ(ParseExperimentSpec("identification: {alignment: off}\n", "s.yaml").alignment,
+            AlignmentMode::kOff);
+  EXPECT_EQ(ParseExperimentSpec("identification: {alignment: auto}\n", "s.yaml").alignment,
+            AlignmentMode::kAuto);
+  EXPECT_FALSE(
+      ParseExperimentSpec("identification: {method: equation_error}\n", "s.yaml").output_error);
+  EXPECT_EQ(ParseExperimentSpec("identification: {loss: {type: huber}}\n", "s.yaml").loss,
+            LossKind::kHuber);
+}
+
+// Each step's own checks name the file, the line and the key of the value they refuse.
+TEST(ExperimentSpecStepTest, EachStepNamesTheKeyOfTheValueItRefuses) {
+  const auto parse = [](const std::string& body) {
+    return [body] { ParseExperimentSpec("identification:\n" + body, "bad.yaml"); };
+  };
+  const std::string id = "identification.";
+  // Limits.
+  EXPECT_TRUE(
+      ThrowsInputError(parse("  max_iterations: 0\n"), "bad.yaml", 2, id + "max_iterations", "1"));
+  EXPECT_TRUE(ThrowsInputError(parse("  min_fit_percent: 101\n"), "bad.yaml", 2,
+                               id + "min_fit_percent", "100"));
+  EXPECT_TRUE(ThrowsInputError(parse("  validation_horizon: 0\n"), "bad.yaml", 2,
+                               id + "validation_horizon", "> 0"));
+  // Alignment: given delays for the rig only, within +-1 s, of known channels.
+  EXPECT_TRUE(ThrowsInputError(parse("  model: rigid_axis\n  alignment: {q_load: 0.001}\n"),
+                               "bad.yaml", 3, id + "alignment", "rig model only"));
+  EXPECT_TRUE(ThrowsInputError(parse("  alignment: {q_load: 2}\n"), "bad.yaml", 2,
+                               id + "alignment.q_load", "found 2"));
+  EXPECT_TRUE(ThrowsInputError(parse("  alignment: {q_motor: 0.001}\n"), "bad.yaml", 2,
+                               id + "alignment.q_motor", "unknown key 'q_motor'"));
+  EXPECT_TRUE(
+      ThrowsInputError(parse("  alignment: late\n"), "bad.yaml", 2, id + "alignment", "auto"));
+  EXPECT_TRUE(ThrowsInputError(parse("  model: rigid_axis\n  load_bias: estimate\n"), "bad.yaml", 3,
+                               id + "load_bias", "rig model only"));
+  // Signals: the columns and ranges of the model's own signals, a non-zero scale.
+  EXPECT_TRUE(ThrowsInputError(parse("  columns: {q_load: {column: enc, scale: 0}}\n"), "bad.yaml",
+                               2, id + "columns.q_load.scale", "non-zero scale"));
+  EXPECT_TRUE(ThrowsInputError(parse("  model: rigid_axis\n  columns: {q_load: {column: enc}}\n"),
+                               "bad.yaml", 3, id + "columns.q_load", "unknown key 'q_load'"));
+  EXPECT_TRUE(ThrowsInputError(parse("  ranges: {tau_motor: [5, 5]}\n"), "bad.yaml", 2,
+                               id + "ranges.tau_motor", "lower < upper"));
+  EXPECT_TRUE(ThrowsInputError(parse("  constants: {gear_ratio: -50}\n"), "bad.yaml", 2,
+                               id + "constants.gear_ratio", "> 0"));
+  // Preprocessing.
+  EXPECT_TRUE(ThrowsInputError(parse("  preprocessing: {order: 3}\n"), "bad.yaml", 2,
+                               id + "preprocessing.order", "even order"));
+  EXPECT_TRUE(ThrowsInputError(parse("  preprocessing: {decimation: 0}\n"), "bad.yaml", 2,
+                               id + "preprocessing.decimation", "1"));
+  EXPECT_TRUE(ThrowsInputError(parse("  preprocessing: {trim_end: -1}\n"), "bad.yaml", 2,
+                               id + "preprocessing.trim_end", ">= 0"));
+  // Method.
+  EXPECT_TRUE(ThrowsInputError(parse("  method: least_squares\n"), "bad.yaml", 2, id + "method",
+                               "output_error"));
+  EXPECT_TRUE(ThrowsInputError(parse("  loss: {type: tukey}\n"), "bad.yaml", 2, id + "loss.type",
+                               "cauchy"));
+  EXPECT_TRUE(ThrowsInputError(parse("  output_error_decimation: 101\n"), "bad.yaml", 2,
+                               id + "output_error_decimation", "100"));
+  // Parameters: the rules across the spec.
+  EXPECT_TRUE(ThrowsInputError(parse("  parameters: {k_s: {fixed: true}}\n"), "bad.yaml", 2,
+                               id + "parameters.k_s", "needs an 'initial'"));
+  EXPECT_TRUE(ThrowsInputError(parse("  parameters: {tau_load_bias: {initial: 1}}\n"), "bad.yaml",
+                               2, id + "parameters.tau_load_bias", "load_bias: estimate"));
+  EXPECT_TRUE(ThrowsInputError(parse("  parameters: {M: {initial: 1}}\n"), "bad.yaml", 2,
+                               id + "parameters.M", "unknown key 'M'"));
 }
 
 }  // namespace
