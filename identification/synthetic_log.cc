@@ -117,6 +117,171 @@ void CheckBounded(const double (&x)[4], double eta, double t, double substep) {
       t, x[0], x[1] / eta, substep));
 }
 
+// The excitation torque and the set-point reference of a spec (see the header): a multisine
+// with Schroeder phases or a chirp, scaled to the requested peak over the log's `n` samples and
+// faded in over 0.5 s after the ramp; the reference a smooth ramp from 0 to the set point.
+class ExcitationSignal {
+ public:
+  ExcitationSignal(const ExcitationSpec& e, long n)
+      : e_(e), excite_span_(std::max(e.duration - e.ramp_time, e.sample_time)) {
+    for (int i = 0; i < e.num_tones; ++i) {
+      freqs_.push_back(e.num_tones == 1 ? e.f_min
+                                        : e.f_min + (e.f_max - e.f_min) * i / (e.num_tones - 1.0));
+    }
+    const double h = e.sample_time;
+    double peak = 0.0;
+    for (long k = 0; k < n; ++k) peak = std::max(peak, std::abs(Raw(k * h)));
+    gain_ = peak > 0.0 ? e.amplitude / peak : 0.0;
+  }
+
+  double Torque(double t) const {
+    if (t < e_.ramp_time) return 0.0;
+    // 0.5 s fade-in after the ramp, so the excitation does not start with a step.
+    const double fade = std::min(1.0, (t - e_.ramp_time) / 0.5);
+    return fade * gain_ * Raw(t - e_.ramp_time);
+  }
+
+  double Reference(double t) const {
+    if (e_.ramp_time <= 0.0 || t >= e_.ramp_time) return e_.set_point;
+    const double s = t / e_.ramp_time;
+    return e_.set_point * s * s * (3.0 - 2.0 * s);
+  }
+
+ private:
+  // The unscaled signal, peak about 1 (chirp) or num_tones (multisine).
+  double Raw(double t) const {
+    if (e_.chirp) {
+      const double rate = (e_.f_max - e_.f_min) / excite_span_;
+      return std::sin(2.0 * std::numbers::pi * (e_.f_min * t + 0.5 * rate * t * t));
+    }
+    double u = 0.0;
+    for (int i = 0; i < e_.num_tones; ++i) {
+      u += std::sin(2.0 * std::numbers::pi * freqs_[i] * t -
+                    std::numbers::pi * i * (i + 1.0) / e_.num_tones);
+    }
+    return u;
+  }
+
+  const ExcitationSpec& e_;
+  double excite_span_;
+  std::vector<double> freqs_;
+  double gain_ = 0.0;
+};
+
+// The true state at the RK4 substeps of the last DelayWindowSubsteps(e), for the delayed
+// encoder channels (the older ones are dropped, so memory does not grow with the log); kept
+// only when an encoder is delayed. history_[0] is substep dropped_.
+class SubstepHistory {
+ public:
+  explicit SubstepHistory(const ExcitationSpec& e)
+      : sub_(e.sample_time / e.substeps),
+        keep_(e.q_load_delay > 0.0 || e.q_motor_delay > 0.0),
+        window_(static_cast<std::size_t>(DelayWindowSubsteps(e))) {}
+
+  void Record(const double (&x)[4]) {
+    if (keep_) history_.push_back({x[0], x[1], x[2], x[3]});
+  }
+
+  // Drops all but the window once twice the window is held.
+  void Trim() {
+    if (history_.size() <= 2 * window_) return;
+    const std::size_t drop = history_.size() - window_;
+    history_.erase(history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(drop));
+    dropped_ += drop;
+  }
+
+  // Angle `i` (0 load, 1 motor) at time t <= now, by cubic Hermite between substeps.
+  double AngleAt(int i, double t) const {
+    if (t <= 0.0) return kInitial[i];
+    const double u = t / sub_;
+    const std::size_t j = std::min(static_cast<std::size_t>(u), dropped_ + history_.size() - 2);
+    const double s = u - j;
+    const auto& a = history_[j - dropped_];
+    const auto& b = history_[j - dropped_ + 1];
+    const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+    const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+    return h00 * a[i] + h10 * sub_ * a[i + 2] + h01 * b[i] + h11 * sub_ * b[i + 2];
+  }
+
+ private:
+  static constexpr std::array<double, 4> kInitial = {0.0, 0.0, 0.0, 0.0};
+  double sub_;
+  bool keep_;
+  std::size_t window_;
+  std::vector<std::array<double, 4>> history_ = {kInitial};
+  std::size_t dropped_ = 0;
+};
+
+// The metadata comment lines and the column header.
+void WriteHeader(const models::FlexibleJointRig<double>& rig, const ExcitationSpec& e,
+                 std::uint64_t seed, const std::string& header_comment, std::ostringstream* out) {
+  if (!header_comment.empty()) {
+    std::istringstream lines(header_comment);
+    std::string line;
+    while (std::getline(lines, line)) *out << "# " << line << "\n";
+  }
+  *out << "# gear_ratio: " << fmt::format("{}", rig.constants().gear_ratio) << "\n";
+  *out << "# coulomb_velocity: " << fmt::format("{}", rig.constants().coulomb_velocity) << "\n";
+  *out << "# seed: " << seed << "\n";
+  *out << "t,q_load,q_motor,tau_motor" << (e.torque_sensor ? ",tau_load" : "") << "\n";
+}
+
+struct EncoderReadings {
+  double q_load = 0.0;
+  double q_motor = 0.0;
+};
+
+// The encoders at sample time t: the true angles (at t - delay for a delayed channel), the
+// load encoder's ripple, both quantised, the load encoder's zero offset and the noise (load
+// first, from `rng`).
+EncoderReadings ReadEncoders(const ExcitationSpec& e, double t, const double (&x)[4],
+                             const SubstepHistory& history, double ripple_phase,
+                             std::mt19937_64* rng, std::normal_distribution<double>* normal) {
+  const double q_true = e.q_load_delay > 0.0 ? history.AngleAt(0, t - e.q_load_delay) : x[0];
+  const double motor_true = e.q_motor_delay > 0.0 ? history.AngleAt(1, t - e.q_motor_delay) : x[1];
+  const double ripple =
+      e.q_load_ripple > 0.0
+          ? e.q_load_ripple * std::sin(e.q_load_ripple_periods * q_true + ripple_phase)
+          : 0.0;
+  EncoderReadings r;
+  r.q_load = Quantise(q_true + ripple, e.load_encoder_counts) + e.q_load_offset +
+             e.position_noise_std * (*normal)(*rng);
+  r.q_motor = Quantise(motor_true, e.motor_encoder_counts) + e.position_noise_std * (*normal)(*rng);
+  return r;
+}
+
+// The excitation controller's command at t (see the header): PD on the measured motor angle
+// towards the reference, with gravity and spring-deflection feedforward, plus the excitation.
+double Command(const ExcitationSpec& e, const models::FlexibleJointRig<double>& rig,
+               const ExcitationSignal& signal, double t, double motor_meas, double velocity) {
+  const models::RigParameters<double>& p = rig.parameters();
+  const double eta = rig.constants().gear_ratio;
+  const double ref = signal.Reference(t);
+  const double gravity = p.g_load * std::sin(ref);
+  const double motor_ref = eta * (ref + gravity / p.k_s);
+  return e.kp * (motor_ref - motor_meas) - e.kd * velocity + gravity / eta + signal.Torque(t);
+}
+
+// One sample period of the plant: the motor applies the new command `tau` `latency` after
+// the sample (the previous one, `applied_before`, acts until then; the substep that holds the
+// switch is split there); every substep's state into `history`.
+void AdvancePeriod(const UnmodelledPlant& plant, const ExcitationSpec& e, double latency,
+                   double applied_before, double tau, double (&x)[4], SubstepHistory* history) {
+  const double sub = e.sample_time / e.substeps;
+  for (int s = 0; s < e.substeps; ++s) {
+    const double start = s * sub, end = (s + 1) * sub;
+    if (latency >= end) {
+      Rk4Step<UnmodelledModel>(plant, applied_before, sub, x);
+    } else if (latency > start) {
+      Rk4Step<UnmodelledModel>(plant, applied_before, latency - start, x);
+      Rk4Step<UnmodelledModel>(plant, tau, end - latency, x);
+    } else {
+      Rk4Step<UnmodelledModel>(plant, tau, sub, x);
+    }
+    history->Record(x);
+  }
+}
+
 }  // namespace
 
 long DelayWindowSubsteps(const ExcitationSpec& e) {
@@ -135,9 +300,8 @@ ExcitationSpec ParseExcitationSpec(const std::string& text, const std::string& s
   return FromRoot(io::YamlNode::Parse(text, source_name));
 }
 
-std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
-                             const ExcitationSpec& e, std::uint64_t seed,
-                             const std::string& header_comment) {
+std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig, const ExcitationSpec& e,
+                             std::uint64_t seed, const std::string& header_comment) {
   const models::RigParameters<double>& p = rig.parameters();
   const double eta = rig.constants().gear_ratio;
   const double h = e.sample_time;
@@ -152,76 +316,14 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
   plant.cogging_phase = phase(phase_rng);
   const double ripple_phase = phase(phase_rng);
-
-  // Multisine with Schroeder phases, scaled to the requested peak.
-  std::vector<double> freqs;
-  for (int i = 0; i < e.num_tones; ++i) {
-    freqs.push_back(e.num_tones == 1 ? e.f_min
-                                     : e.f_min + (e.f_max - e.f_min) * i / (e.num_tones - 1.0));
-  }
-  const double excite_span = std::max(e.duration - e.ramp_time, h);
-  auto raw_signal = [&](double t) {
-    if (e.chirp) {
-      const double rate = (e.f_max - e.f_min) / excite_span;
-      return std::sin(2.0 * std::numbers::pi * (e.f_min * t + 0.5 * rate * t * t));
-    }
-    double u = 0.0;
-    for (int i = 0; i < e.num_tones; ++i) {
-      u += std::sin(2.0 * std::numbers::pi * freqs[i] * t -
-                    std::numbers::pi * i * (i + 1.0) / e.num_tones);
-    }
-    return u;
-  };
-  double peak = 0.0;
-  for (long k = 0; k < n; ++k) peak = std::max(peak, std::abs(raw_signal(k * h)));
-  const double gain = peak > 0.0 ? e.amplitude / peak : 0.0;
-  auto excitation = [&](double t) {
-    if (t < e.ramp_time) return 0.0;
-    // 0.5 s fade-in after the ramp, so the excitation does not start with a step.
-    const double fade = std::min(1.0, (t - e.ramp_time) / 0.5);
-    return fade * gain * raw_signal(t - e.ramp_time);
-  };
-  auto reference = [&](double t) {
-    if (e.ramp_time <= 0.0 || t >= e.ramp_time) return e.set_point;
-    const double s = t / e.ramp_time;
-    return e.set_point * s * s * (3.0 - 2.0 * s);
-  };
+  const ExcitationSignal signal(e, n);
 
   std::ostringstream out;
-  if (!header_comment.empty()) {
-    std::istringstream lines(header_comment);
-    std::string line;
-    while (std::getline(lines, line)) out << "# " << line << "\n";
-  }
-  out << "# gear_ratio: " << fmt::format("{}", eta) << "\n";
-  out << "# coulomb_velocity: " << fmt::format("{}", rig.constants().coulomb_velocity) << "\n";
-  out << "# seed: " << seed << "\n";
-  out << "t,q_load,q_motor,tau_motor" << (e.torque_sensor ? ",tau_load" : "") << "\n";
-
+  WriteHeader(rig, e, seed, header_comment, &out);
   double x[4] = {0.0, 0.0, 0.0, 0.0};
   double previous_motor = 0.0;
-  // The true state at the substeps of the last DelayWindowSubsteps(e) (for delayed
-  // channels; the older ones are dropped, so memory does not grow with the log) and the
-  // held commands. `history[0]` is substep `dropped`.
-  const double sub = h / e.substeps;
-  const std::array<double, 4> initial = {0.0, 0.0, 0.0, 0.0};
-  std::vector<std::array<double, 4>> history = {initial};
-  std::size_t dropped = 0;
-  const bool keep_history = e.q_load_delay > 0.0 || e.q_motor_delay > 0.0;
-  const std::size_t window = static_cast<std::size_t>(DelayWindowSubsteps(e));
-  std::vector<double> commands;
-  // Angle `i` (0 load, 1 motor) at time t <= now, by cubic Hermite between substeps.
-  auto angle_at = [&](int i, double t) {
-    if (t <= 0.0) return initial[i];
-    const double u = t / sub;
-    const std::size_t j = std::min(static_cast<std::size_t>(u), dropped + history.size() - 2);
-    const double s = u - j;
-    const auto& a = history[j - dropped];
-    const auto& b = history[j - dropped + 1];
-    const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
-    const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
-    return h00 * a[i] + h10 * sub * a[i + 2] + h01 * b[i] + h11 * sub * b[i + 2];
-  };
+  SubstepHistory history(e);
+  std::vector<double> commands;  // every sample's computed command
   // A tau_motor delay d logs each command ceil(d / h) periods late and the motor applies it
   // ceil(d / h) h - d after it is computed (0 for whole periods): the logged channel lags the
   // applied torque by d (see the header).
@@ -230,56 +332,28 @@ std::string SynthesizeRigLog(const models::FlexibleJointRig<double>& rig,
   std::vector<double> elastic;  // true elastic torque at every sample
   for (long k = 0; k < n; ++k) {
     const double t = k * h;
-    const double q_true = e.q_load_delay > 0.0 ? angle_at(0, t - e.q_load_delay) : x[0];
-    const double motor_true = e.q_motor_delay > 0.0 ? angle_at(1, t - e.q_motor_delay) : x[1];
-    const double ripple = e.q_load_ripple > 0.0
-                              ? e.q_load_ripple * std::sin(e.q_load_ripple_periods * q_true + ripple_phase)
-                              : 0.0;
-    const double q_meas = Quantise(q_true + ripple, e.load_encoder_counts) + e.q_load_offset +
-                          e.position_noise_std * normal(rng);
-    const double motor_meas =
-        Quantise(motor_true, e.motor_encoder_counts) + e.position_noise_std * normal(rng);
-    const double velocity = k == 0 ? 0.0 : (motor_meas - previous_motor) / h;
-    previous_motor = motor_meas;
-    const double ref = reference(t);
-    const double gravity = p.g_load * std::sin(ref);
-    const double motor_ref = eta * (ref + gravity / p.k_s);
-    const double tau = e.kp * (motor_ref - motor_meas) - e.kd * velocity + gravity / eta +
-                       excitation(t);
+    const EncoderReadings meas = ReadEncoders(e, t, x, history, ripple_phase, &rng, &normal);
+    const double velocity = k == 0 ? 0.0 : (meas.q_motor - previous_motor) / h;
+    previous_motor = meas.q_motor;
+    const double tau = Command(e, rig, signal, t, meas.q_motor, velocity);
     elastic.push_back(p.k_s * (x[1] / eta - x[0]) + p.k_d * (x[3] / eta - x[2]));
     commands.push_back(tau);
     // The command computed held_periods before (0 before the start).
     const double tau_logged =
         k >= held_periods ? commands[static_cast<std::size_t>(k - held_periods)] : 0.0;
-    out << fmt::format("{:.10g},{:.8g},{:.8g},{:.8g}", t, q_meas, motor_meas, tau_logged);
+    out << fmt::format("{:.10g},{:.8g},{:.8g},{:.8g}", t, meas.q_load, meas.q_motor, tau_logged);
     if (e.torque_sensor) {
       const long back = std::lround(e.tau_load_delay / h);  // whole samples
-      const double tau_e = k - back >= 0 ? elastic[static_cast<std::size_t>(k - back)] : elastic.front();
+      const double tau_e =
+          k - back >= 0 ? elastic[static_cast<std::size_t>(k - back)] : elastic.front();
       const double sensor = tau_e + e.torque_sensor_offset + e.torque_sensor_std * normal(rng);
       out << fmt::format(",{:.8g}", sensor);
     }
     out << "\n";
-    // The motor applies the command `latency` after t (see the header): the previous one
-    // acts until then, the substep that holds the switch is split there.
     const double applied_before = k > 0 ? commands[commands.size() - 2] : 0.0;
-    for (int s = 0; s < e.substeps; ++s) {
-      const double start = s * sub, end = (s + 1) * sub;
-      if (latency >= end) {
-        Rk4Step<UnmodelledModel>(plant, applied_before, sub, x);
-      } else if (latency > start) {
-        Rk4Step<UnmodelledModel>(plant, applied_before, latency - start, x);
-        Rk4Step<UnmodelledModel>(plant, tau, end - latency, x);
-      } else {
-        Rk4Step<UnmodelledModel>(plant, tau, sub, x);
-      }
-      if (keep_history) history.push_back({x[0], x[1], x[2], x[3]});
-    }
-    CheckBounded(x, eta, t + h, sub);
-    if (history.size() > 2 * window) {
-      const std::size_t drop = history.size() - window;
-      history.erase(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(drop));
-      dropped += drop;
-    }
+    AdvancePeriod(plant, e, latency, applied_before, tau, x, &history);
+    CheckBounded(x, eta, t + h, h / e.substeps);
+    history.Trim();
   }
   return out.str();
 }
