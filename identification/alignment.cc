@@ -13,17 +13,22 @@ constexpr int kGridSamples = 8;     // the search range: +-8 samples
 constexpr int kMaxRowsPerLog = 1000;  // equation-error rows per log while searching
 constexpr int kMargin = kGridSamples + 4;
 
-bool IsAngle(const std::string& channel) { return channel.rfind("q_", 0) == 0; }
+enum class Interpolation { kLinear, kCubic };
+
+// The angles (q_*) are interpolated by cubics, the torques by lines.
+Interpolation InterpolationOf(const std::string& channel) {
+  return channel.rfind("q_", 0) == 0 ? Interpolation::kCubic : Interpolation::kLinear;
+}
 
 // x at fractional index u (clamped to the ends): Catmull-Rom or linear.
-double At(const std::vector<double>& x, double u, bool cubic) {
+double At(const std::vector<double>& x, double u, Interpolation interpolation) {
   const long n = static_cast<long>(x.size());
   if (u <= 0.0) return x.front();
   if (u >= n - 1) return x.back();
   const long i = static_cast<long>(std::floor(u));
   const double s = u - i;
   auto v = [&](long k) { return x[static_cast<std::size_t>(std::clamp(k, 0L, n - 1))]; };
-  if (!cubic) return (1.0 - s) * v(i) + s * v(i + 1);
+  if (interpolation == Interpolation::kLinear) return (1.0 - s) * v(i) + s * v(i + 1);
   const double p0 = v(i - 1), p1 = v(i), p2 = v(i + 1), p3 = v(i + 2);
   return p1 + 0.5 * s * (p2 - p0 + s * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + s * (3.0 * (p1 - p2) + p3 - p0)));
 }
@@ -57,7 +62,7 @@ double Objective(const std::vector<PreprocessedLog>& filtered, const KnownConsta
       std::vector<double> kept;
       for (long i = kMargin; i < n - kMargin; i += stride) {
         kept.push_back(d == 0.0 ? values[static_cast<std::size_t>(i)]
-                                : At(values, static_cast<double>(i) + d, IsAngle(channel)));
+                                : At(values, static_cast<double>(i) + d, InterpolationOf(channel)));
       }
       s.signals[name] = std::move(kept);
     }
@@ -119,7 +124,8 @@ double DeflectionObjective(const std::vector<PreprocessedLog>& filtered, double 
     double sum = 0.0, sum2 = 0.0;
     long count = 0;
     for (long i = kMargin; i < n - kMargin; ++i) {
-      const double delta = m[static_cast<std::size_t>(i)] / gear_ratio - At(q, static_cast<double>(i) + d, true);
+      const double delta = m[static_cast<std::size_t>(i)] / gear_ratio -
+                           At(q, static_cast<double>(i) + d, Interpolation::kCubic);
       sum += delta, sum2 += delta * delta, ++count;
     }
     total += count * std::log(std::max(sum2 / count - (sum / count) * (sum / count), 1e-300));
@@ -145,7 +151,9 @@ ExperimentLog AdvanceChannels(const ExperimentLog& log, const std::vector<Channe
     const std::vector<double>& x = log.at(d.channel);
     std::vector<double>& y = out.signals[d.channel];
     const double shift = d.seconds / log.sample_time;
-    for (std::size_t i = 0; i < x.size(); ++i) y[i] = At(x, static_cast<double>(i) + shift, IsAngle(d.channel));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      y[i] = At(x, static_cast<double>(i) + shift, InterpolationOf(d.channel));
+    }
   }
   return out;
 }

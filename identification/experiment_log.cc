@@ -17,6 +17,9 @@ namespace {
 
 constexpr std::size_t kMinimumSamples = 50;
 
+// A log column (or a known constant) that must be there, or one that may be absent.
+enum class Presence { kRequired, kOptional };
+
 std::string Trim(const std::string& s) {
   const auto begin = s.find_first_not_of(" \t\r");
   if (begin == std::string::npos) return "";
@@ -66,11 +69,11 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
     const auto it = spec.columns.find(signal);
     return it == spec.columns.end() ? ColumnMapping{signal, 1.0} : it->second;
   };
-  auto load_signal = [&](const std::string& signal, bool required) {
+  auto load_signal = [&](const std::string& signal, Presence presence) {
     const ColumnMapping mapping = column_for(signal);
     const int index = csv.ColumnIndex(mapping.column);
     if (index < 0) {
-      if (!required) return;
+      if (presence == Presence::kOptional) return;
       std::string have;
       for (const std::string& c : csv.columns) have += (have.empty() ? "" : ", ") + c;
       throw core::InputError(
@@ -111,8 +114,8 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
     }
     log.signals[signal] = std::move(values);
   };
-  for (const std::string& s : RequiredSignals(kind)) load_signal(s, true);
-  for (const std::string& s : OptionalSignals(kind)) load_signal(s, false);
+  for (const std::string& s : RequiredSignals(kind)) load_signal(s, Presence::kRequired);
+  for (const std::string& s : OptionalSignals(kind)) load_signal(s, Presence::kOptional);
 
   if (rows < kMinimumSamples) {
     throw core::InputError(source_name, 0, "",
@@ -246,7 +249,7 @@ KnownConstants ResolveConstants(ModelKind kind, const std::vector<ExperimentLog>
                                 std::optional<double> command_line_gear_ratio) {
   KnownConstants constants;
   auto resolve = [&](const std::string& key, std::optional<double> command_line,
-                     const std::string& flag, bool required, double fallback) {
+                     const std::string& flag, Presence presence, double fallback) {
     std::optional<double> value;
     std::string origin;
     auto offer = [&](double v, const std::string& where) {
@@ -280,7 +283,7 @@ KnownConstants ResolveConstants(ModelKind kind, const std::vector<ExperimentLog>
     }
     if (command_line) offer(*command_line, flag);
     if (!value) {
-      if (required) {
+      if (presence == Presence::kRequired) {
         throw core::InputError(
             logs.empty() ? "" : logs.front().source, 0, key,
             fmt::format("the {} is not known: give it as a '# {}: <value>' line in the log, as "
@@ -294,15 +297,18 @@ KnownConstants ResolveConstants(ModelKind kind, const std::vector<ExperimentLog>
     return *value;
   };
   if (kind == ModelKind::kRig) {
-    constants.gear_ratio = resolve("gear_ratio", command_line_gear_ratio, "--gear-ratio", true, 1.0);
-    constants.coulomb_velocity = resolve("coulomb_velocity", std::nullopt, "", false, 0.05);
+    constants.gear_ratio =
+        resolve("gear_ratio", command_line_gear_ratio, "--gear-ratio", Presence::kRequired, 1.0);
+    constants.coulomb_velocity =
+        resolve("coulomb_velocity", std::nullopt, "", Presence::kOptional, 0.05);
   } else {
     if (command_line_gear_ratio) {
       throw core::InputError("--gear-ratio", 0, "gear_ratio",
                              "the rigid_axis model has no gear ratio");
     }
     constants.gear_ratio = 1.0;
-    constants.coulomb_velocity = resolve("coulomb_velocity", std::nullopt, "", false, 1e-3);
+    constants.coulomb_velocity =
+        resolve("coulomb_velocity", std::nullopt, "", Presence::kOptional, 1e-3);
   }
   return constants;
 }

@@ -37,11 +37,13 @@ models::FlexibleJointRig<double> Truth() {
           .model);
 }
 
-ExcitationSpec Defects(double duration, bool chirp) {
+enum class Signal { kMultisine, kChirp };
+
+ExcitationSpec Defects(double duration, Signal signal) {
   ExcitationSpec e;
   e.duration = duration;
-  e.chirp = chirp;
-  if (chirp) e.f_max = 12.0;
+  e.chirp = signal == Signal::kChirp;
+  if (e.chirp) e.f_max = 12.0;
   e.load_encoder_counts = 65536;
   e.motor_encoder_counts = 4096;
   e.torque_sensor = false;
@@ -151,7 +153,7 @@ TEST(AlignmentTest, EstimatesSubSampleTorqueAndEncoderDelays) {
     double q_load, tau_motor;
   };
   for (const Case c : {Case{0.0, 0.0027}, Case{0.001, 0.0013}}) {
-    ExcitationSpec e = Defects(10.0, false);
+    ExcitationSpec e = Defects(10.0, Signal::kMultisine);
     e.q_load_delay = c.q_load;
     e.tau_motor_delay = c.tau_motor;
     const std::vector<ExperimentLog> logs = {Parse(SynthesizeRigLog(Truth(), e, 3))};
@@ -185,9 +187,9 @@ TEST(AlignmentTest, AdvanceUndoesAWholeSampleDelayExactly) {
 // with the same defect. (b_load is not asserted: a q_load delay d and b_load trade at
 // k_s d = b_load, see reports/identification_defects/README.md.)
 TEST(AlignmentIdentifyTest, DefaultSettingsFindTheLoadEncoderDelay) {
-  ExcitationSpec e = Defects(10.0, false);
+  ExcitationSpec e = Defects(10.0, Signal::kMultisine);
   e.q_load_delay = 0.0027;
-  ExcitationSpec v = Defects(10.0, true);
+  ExcitationSpec v = Defects(10.0, Signal::kChirp);
   v.q_load_delay = 0.0027;
   IdentifyOptions options;
   options.logs = {WriteTemp("delay_est.csv", SynthesizeRigLog(Truth(), e, 3))};
@@ -212,7 +214,7 @@ TEST(AlignmentIdentifyTest, DefaultSettingsFindTheLoadEncoderDelay) {
 }
 
 TEST(AlignmentIdentifyTest, OffAndGivenDelaysAreUsedAsSaid) {
-  ExcitationSpec e = Defects(4.0, false);
+  ExcitationSpec e = Defects(4.0, Signal::kMultisine);
   e.q_load_delay = 0.0027;
   IdentifyOptions options;
   options.logs = {WriteTemp("delay_given.csv", SynthesizeRigLog(Truth(), e, 5))};

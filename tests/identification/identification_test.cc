@@ -52,12 +52,16 @@ models::FlexibleJointRig<double> Table5Rig(double j_load = 1.09) {
   return models::FlexibleJointRig<double>(p, {50.0, 0.05});
 }
 
-ExcitationSpec ShortExcitation(bool noisy) {
+// The sensors of a synthetic log: exact, or quantised encoders and a noisy, offset torque
+// sensor.
+enum class Sensors { kExact, kReal };
+
+ExcitationSpec ShortExcitation(Sensors sensors) {
   ExcitationSpec e;
   e.duration = 6.0;
   e.ramp_time = 1.0;
   e.substeps = 4;
-  if (noisy) {
+  if (sensors == Sensors::kReal) {
     e.load_encoder_counts = 65536;
     e.motor_encoder_counts = 4096;
     e.torque_sensor_std = 0.05;
@@ -192,12 +196,11 @@ TEST(IdentificationPreprocessingTest, ZeroPhaseFilterHasNoLag) {
   for (std::size_t i = 200; i < 1800; ++i) EXPECT_NEAR(y[i], x[i], 1e-4);
 }
 
-IdentifyResult IdentifySynthetic(bool noisy, std::uint64_t seed, bool output_error,
-                                 const std::string& name) {
-  const std::string path = WriteTemp(name, SynthesizeRigLog(TruthRig(), ShortExcitation(noisy), seed));
+IdentifyResult IdentifySynthetic(Sensors sensors, std::uint64_t seed, const std::string& name) {
+  const std::string path = WriteTemp(name, SynthesizeRigLog(TruthRig(), ShortExcitation(sensors), seed));
   IdentifyOptions options;
   options.logs = {path};
-  options.output_error = output_error;
+  options.output_error = true;
   return Identify(options);
 }
 
@@ -214,13 +217,13 @@ TEST(IdentificationRecoveryTest, NoiseFreeOutputErrorWithinHalfPercent) {
   // The full pipeline (equation-error start, then output error): every parameter, b_load
   // and tau_c_motor included, within 0.5 %. (The equation error alone misses b_motor on a
   // 6 s log: the filtered accelerations distort the tiny motor-friction torque.)
-  const IdentifyResult r = IdentifySynthetic(false, 1, true, "clean.csv");
+  const IdentifyResult r = IdentifySynthetic(Sensors::kExact, 1, "clean.csv");
   EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
   ExpectNear(r, 0.005);
 }
 
 TEST(IdentificationRecoveryTest, NoisyQuantisedOutputErrorWithinFivePercent) {
-  const IdentifyResult r = IdentifySynthetic(true, 3, true, "noisy.csv");
+  const IdentifyResult r = IdentifySynthetic(Sensors::kReal, 3, "noisy.csv");
   EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
   ExpectNear(r, 0.05);
   EXPECT_NEAR(r.parameters[8].value, 0.15, 0.02);  // torque sensor offset
@@ -229,7 +232,7 @@ TEST(IdentificationRecoveryTest, NoisyQuantisedOutputErrorWithinFivePercent) {
 // From a +-50 % start (J_load and g_load at 1.5x, k_s and J_motor at half, k_d at 1.5x)
 // the two-stage multiple shooting (0.05 s, then 0.2 s segments) still finds the truth.
 TEST(IdentificationRecoveryTest, OutputErrorFromFiftyPercentStartConverges) {
-  const std::string path = WriteTemp("oe.csv", SynthesizeRigLog(TruthRig(), ShortExcitation(true), 5));
+  const std::string path = WriteTemp("oe.csv", SynthesizeRigLog(TruthRig(), ShortExcitation(Sensors::kReal), 5));
   const std::string spec = WriteTemp("oe.yaml",
       "identification:\n  parameters:\n    J_load: {initial: 1.875}\n    k_s: {initial: 425}\n"
       "    g_load: {initial: 24.75}\n    J_motor: {initial: 2.6e-4}\n    k_d: {initial: 2.7}\n");
@@ -249,7 +252,7 @@ TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
   TruthRig().parameters().ToArray(truth);
   truth[8] = 0.15;
   truth[9] = 0.0;  // q_load_offset: the generator's encoders share their zero
-  ExcitationSpec e = ShortExcitation(true);
+  ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
   int covered = 0, total = 0;
@@ -301,7 +304,7 @@ struct TruthFitInputs {
 };
 
 TruthFitInputs ShortTruthFitInputs(std::uint64_t seed, const std::string& name) {
-  ExcitationSpec e = ShortExcitation(true);
+  ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
   TruthFitInputs in;
@@ -365,7 +368,7 @@ TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded
 // A log without motion (no excitation, the rig hanging still) is a no_excitation fault: no
 // fit runs, no plant is made, and the fault is the data's (exit 2 in the CLI).
 TEST(IdentificationFaultTest, LogWithoutMotionIsNoExcitation) {
-  ExcitationSpec e = ShortExcitation(true);
+  ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.amplitude = 0.0;
   e.set_point = 0.0;
   const std::string path = WriteTemp("still.csv", SynthesizeRigLog(TruthRig(), e, 1));
@@ -453,7 +456,7 @@ TEST(IdentificationFaultTest, ZeroRegressorColumnsNameTheirParameters) {
   p.J_load = 1e9;
   const std::string path = WriteTemp(
       "clamped.csv", SynthesizeRigLog(models::FlexibleJointRig<double>(p, {50.0, 0.05}),
-                                      ShortExcitation(true), 2));
+                                      ShortExcitation(Sensors::kReal), 2));
   IdentifyOptions options;
   options.logs = {path};
   options.output_error = false;
@@ -475,7 +478,7 @@ TEST(IdentificationFaultTest, ZeroRegressorColumnsNameTheirParameters) {
 // A start far too stiff for RK4 at the log's period (k_s = 1e9: h omega is about 28) makes the
 // shooting diverge at every trial: the fit fails, and the fault says why, with the count.
 TEST(IdentificationFaultTest, DivergingShootingIsNonFiniteModelWithCounts) {
-  ExcitationSpec e = ShortExcitation(true);
+  ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
   const std::string path = WriteTemp("stiff.csv", SynthesizeRigLog(TruthRig(), e, 3));
@@ -499,7 +502,7 @@ TEST(IdentificationFaultTest, DivergingShootingIsNonFiniteModelWithCounts) {
 }
 
 TEST(IdentificationFaultTest, IterationLimitIsNoConvergence) {
-  ExcitationSpec e = ShortExcitation(true);
+  ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
   const std::string path = WriteTemp("limit.csv", SynthesizeRigLog(TruthRig(), e, 4));
@@ -519,7 +522,7 @@ TEST(IdentificationFaultTest, IterationLimitIsNoConvergence) {
 // unconstrained equation error a negative inertia: that is a not_physical fault naming it
 // (it was a warning, and the plant file was written), and nothing is written.
 TEST(IdentificationFaultTest, UnstableEstimatesAreNotPhysical) {
-  ExcitationSpec e = ShortExcitation(true);
+  ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
   const std::string path = WriteTemp("stuck.csv", SynthesizeRigLog(Table5Rig(1e6), e, 2));
@@ -543,7 +546,7 @@ TEST(IdentificationFaultTest, UnstableEstimatesAreNotPhysical) {
 // The paper's Table 5 rig has no friction: the fit drives tau_c_motor to zero, where its
 // log-parameter column vanishes. That is the data's answer (0), not a rank fault.
 TEST(IdentificationFaultTest, FrictionDrivenToZeroIsNotAFault) {
-  ExcitationSpec e = ShortExcitation(true);
+  ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 4.0;
   const std::string path = WriteTemp("table5.csv", SynthesizeRigLog(Table5Rig(), e, 3));
   IdentifyOptions options;
@@ -566,7 +569,7 @@ TEST(IdentificationFaultTest, FrictionDrivenToZeroIsNotAFault) {
 
 // A converged fit still reports its counts in the plant file.
 TEST(IdentificationFaultTest, PlantFileRecordsTheNumericalOutcomes) {
-  const IdentifyResult r = IdentifySynthetic(true, 3, true, "counts.csv");
+  const IdentifyResult r = IdentifySynthetic(Sensors::kReal, 3, "counts.csv");
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   const OutputErrorResult& oe = r.output_error;
   EXPECT_GT(oe.residual_evaluations, 0);
@@ -582,10 +585,10 @@ TEST(IdentificationFaultTest, PlantFileRecordsTheNumericalOutcomes) {
 }
 
 TEST(IdentificationSyntheticTest, SameSeedSameBytes) {
-  EXPECT_EQ(SynthesizeRigLog(TruthRig(), ShortExcitation(true), 7),
-            SynthesizeRigLog(TruthRig(), ShortExcitation(true), 7));
-  EXPECT_NE(SynthesizeRigLog(TruthRig(), ShortExcitation(true), 7),
-            SynthesizeRigLog(TruthRig(), ShortExcitation(true), 8));
+  EXPECT_EQ(SynthesizeRigLog(TruthRig(), ShortExcitation(Sensors::kReal), 7),
+            SynthesizeRigLog(TruthRig(), ShortExcitation(Sensors::kReal), 7));
+  EXPECT_NE(SynthesizeRigLog(TruthRig(), ShortExcitation(Sensors::kReal), 7),
+            SynthesizeRigLog(TruthRig(), ShortExcitation(Sensors::kReal), 8));
 }
 
 std::string SharedDir() {

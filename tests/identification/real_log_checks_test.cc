@@ -55,14 +55,17 @@ ExcitationSpec Short() {
 }
 
 // The first `lines` lines of a shipped example log, each through `edit` (data lines only).
+// Whether the log keeps its `# gear_ratio` metadata line.
+enum class GearRatioLine { kKeep, kDrop };
+
 template <typename Edit>
-std::string ExampleLog(int lines, Edit edit, bool keep_gear_ratio = true) {
+std::string ExampleLog(int lines, Edit edit, GearRatioLine gear_ratio = GearRatioLine::kKeep) {
   std::ifstream in(std::string(NINATUNE_SOURCE_DIR) + "/configs/examples/rig_2kg_validation.csv");
   std::string line, out;
   bool header_seen = false;
   for (int n = 0; n < lines && std::getline(in, line); ++n) {
     if (!line.empty() && line[0] == '#') {
-      if (keep_gear_ratio || line.rfind("# gear_ratio", 0) != 0) out += line + "\n";
+      if (gear_ratio == GearRatioLine::kKeep || line.rfind("# gear_ratio", 0) != 0) out += line + "\n";
       continue;
     }
     if (!header_seen) {
@@ -225,7 +228,7 @@ TEST(RealLogUnitsTest, OneEncoderInDegreesIsNamed) {
 }
 
 TEST(RealLogUnitsTest, WrongGearRatioIsNamedWithTheDataValue) {
-  const std::string msg = IdentifyError(ExampleLog(400, [](std::vector<double>*) {}, false),
+  const std::string msg = IdentifyError(ExampleLog(400, [](std::vector<double>*) {}, GearRatioLine::kDrop),
                                         "identification:\n  constants: {gear_ratio: 120}\n");
   EXPECT_NE(msg.find("gear ratio of about 5"), std::string::npos) << msg;  // 50, to 4 digits
   EXPECT_NE(msg.find("identification.constants.gear_ratio"), std::string::npos) << msg;

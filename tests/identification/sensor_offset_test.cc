@@ -41,11 +41,13 @@ models::FlexibleJointRig<double> Truth() {
 }
 
 // The defect generator's sensors (16/12-bit encoders, no torque sensor) with the offset.
-ExcitationSpec Defects(double duration, bool chirp, double q_load_delay) {
+enum class Signal { kMultisine, kChirp };
+
+ExcitationSpec Defects(double duration, Signal signal, double q_load_delay) {
   ExcitationSpec e;
   e.duration = duration;
-  e.chirp = chirp;
-  if (chirp) e.f_max = 12.0;
+  e.chirp = signal == Signal::kChirp;
+  if (e.chirp) e.f_max = 12.0;
   e.load_encoder_counts = 65536;
   e.motor_encoder_counts = 4096;
   e.torque_sensor = false;
@@ -76,7 +78,7 @@ TEST(SensorOffsetContractTest, TheSpecNamesTheLoadEncoderOffsetWithEitherSign) {
 // zero offset is a constant spring torque k_s x 1.2e-3 = 1.0 N m that the link row cannot
 // explain. Now the regression has the column and gives the offset.
 TEST(SensorOffsetEquationErrorTest, RecoversTheOffsetFromTheConstantSpringTorque) {
-  const ExperimentLog log = ParseExperimentLog(SynthesizeRigLog(Truth(), Defects(10.0, false, 0.0), 3),
+  const ExperimentLog log = ParseExperimentLog(SynthesizeRigLog(Truth(), Defects(10.0, Signal::kMultisine, 0.0), 3),
                                                "offset.csv", ModelKind::kRig, ExperimentSpec{});
   const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, ExperimentSpec{}, 50.0);
   const PreprocessedLog f = Preprocess(log, ModelKind::kRig, PreprocessingSpec{}, constants);
@@ -99,8 +101,8 @@ TEST(SensorOffsetEquationErrorTest, RecoversTheOffsetFromTheConstantSpringTorque
 // the white-residual covariance does not see (0.9e-6 rad of 1.2e-3, sigma 0.7e-6).
 TEST(SensorOffsetIdentifyTest, DefaultSettingsRecoverTheOffsetOnTheDefectLog) {
   IdentifyOptions options;
-  options.logs = {WriteTemp("defect_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, false, 0.0027), 3))};
-  options.validation_logs = {WriteTemp("defect_val.csv", SynthesizeRigLog(Truth(), Defects(10.0, true, 0.0027), 4))};
+  options.logs = {WriteTemp("defect_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kMultisine, 0.0027), 3))};
+  options.validation_logs = {WriteTemp("defect_val.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kChirp, 0.0027), 4))};
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   ASSERT_FALSE(r.delays.empty());
@@ -122,7 +124,7 @@ TEST(SensorOffsetIdentifyTest, DefaultSettingsRecoverTheOffsetOnTheDefectLog) {
 // (before, the unmodelled 1 N m constant spring torque pulled g_load and the link states).
 TEST(SensorOffsetIdentifyTest, IntervalsCoverTheTruthWhenTheOffsetIsTheOnlyDefect) {
   IdentifyOptions options;
-  options.logs = {WriteTemp("offset_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, false, 0.0), 3))};
+  options.logs = {WriteTemp("offset_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kMultisine, 0.0), 3))};
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   const models::RigParameters<double> t = Truth().parameters();
@@ -143,7 +145,7 @@ TEST(SensorOffsetIdentifyTest, IntervalsCoverTheTruthWhenTheOffsetIsTheOnlyDefec
 // back by LoadPlantFile (what simulate and tune load); a fixed offset is exactly the spec's.
 TEST(SensorOffsetPlantFileTest, OffsetsAreWrittenAndReadBack) {
   IdentifyOptions options;
-  options.logs = {WriteTemp("plant_est.csv", SynthesizeRigLog(Truth(), Defects(4.0, false, 0.0), 5))};
+  options.logs = {WriteTemp("plant_est.csv", SynthesizeRigLog(Truth(), Defects(4.0, Signal::kMultisine, 0.0), 5))};
   options.output_error = false;
   options.spec_path = WriteTemp("fixed.yaml",
                                 "identification:\n  parameters: {q_load_offset: {initial: 0.0012, fixed: true}}\n");
