@@ -28,7 +28,48 @@ constexpr double kE[7] = {71.0 / 57600.0,      0.0,         -71.0 / 16695.0, 71.
 constexpr double kSafety = 0.9;
 constexpr double kMinFactor = 0.2;
 constexpr double kMaxFactor = 5.0;
+// Below this error norm kSafety err^(-1/5) exceeds kMaxFactor (0.9 x 1.8e-4^(-1/5) = 5.05).
+constexpr double kLargestGrowthError = 1.8e-4;
 constexpr int kMaxRhsRetries = 20;  // consecutive non-finite right-hand sides in one step
+
+// Stage S's point x + h sum_j kA[S][j] k_j, and the error estimate h sum_j kE[j] k_j, with
+// the coefficient index a template argument, so that each sum is unrolled over constant
+// coefficients. Every term (the zero coefficients included) is added in index order to a
+// sum that starts at 0.0, as plain loops over j would do: the same bits.
+template <int S, int J>
+double StageSumFrom(const double* const* k, int i, double sum) {
+  if constexpr (J == S) {
+    return sum;
+  } else {
+    return StageSumFrom<S, J + 1>(k, i, sum + kA[S][J] * k[J][i]);
+  }
+}
+
+template <int J>
+double ErrorSumFrom(const double* const* k, int i, double sum) {
+  if constexpr (J == 7) {
+    return sum;
+  } else {
+    return ErrorSumFrom<J + 1>(k, i, sum + kE[J] * k[J][i]);
+  }
+}
+
+template <int S>
+void StagePoint(const double* x, const double* const* k, double h, int n, double* point) {
+  for (int i = 0; i < n; ++i) point[i] = x[i] + h * StageSumFrom<S, 0>(k, i, 0.0);
+}
+
+// Stage s's point (1 <= s <= 6).
+void StagePoint(int s, const double* x, const double* const* k, double h, int n, double* point) {
+  switch (s) {
+    case 1: return StagePoint<1>(x, k, h, n, point);
+    case 2: return StagePoint<2>(x, k, h, n, point);
+    case 3: return StagePoint<3>(x, k, h, n, point);
+    case 4: return StagePoint<4>(x, k, h, n, point);
+    case 5: return StagePoint<5>(x, k, h, n, point);
+    default: return StagePoint<6>(x, k, h, n, point);
+  }
+}
 
 }  // namespace
 
@@ -62,21 +103,15 @@ int DormandPrinceIntegrator::Attempt(double h, double t_end) {
     if (const int flag = rhs(t_, x_.data(), k_[0].data()); flag != 0) return flag;
     first_stage_valid_ = true;
   }
+  std::array<const double*, kStages> k;
+  for (int s = 0; s < kStages; ++s) k[s] = k_[s].data();
   for (int s = 1; s < kStages; ++s) {
     double* point = s == kStages - 1 ? x_new_.data() : tmp_.data();
-    for (int i = 0; i < n; ++i) {
-      double sum = 0.0;
-      for (int j = 0; j < s; ++j) sum += kA[s][j] * k_[j][i];
-      point[i] = x_[i] + h * sum;
-    }
+    StagePoint(s, x_.data(), k.data(), h, n, point);
     const double t = kC[s] == 1.0 ? t_end : t_ + kC[s] * h;
     if (const int flag = rhs(t, point, k_[s].data()); flag != 0) return flag;
   }
-  for (int i = 0; i < n; ++i) {
-    double sum = 0.0;
-    for (int j = 0; j < kStages; ++j) sum += kE[j] * k_[j][i];
-    error_[i] = h * sum;
-  }
+  for (int i = 0; i < n; ++i) error_[i] = h * ErrorSumFrom<0>(k.data(), i, 0.0);
   return 0;
 }
 
@@ -148,7 +183,8 @@ IntegratorStatus DormandPrinceIntegrator::Step(double t_out, double /*t_stop*/) 
     t_ = lands ? t_out : t_ + h;
     std::swap(x_, x_new_);
     std::swap(k_[0], k_[kStages - 1]);  // first same as last
-    double factor = err > 0.0 ? kSafety * std::pow(err, -0.2) : kMaxFactor;
+    // At or below kLargestGrowthError the factor is clamped to kMaxFactor anyway: no pow.
+    double factor = err > kLargestGrowthError ? kSafety * std::pow(err, -0.2) : kMaxFactor;
     factor = std::clamp(factor, kMinFactor, rejected ? 1.0 : kMaxFactor);
     h_ = h * factor;
     rejected = rhs_rejected = false;

@@ -50,7 +50,8 @@ class GuardedSystem : public OdeSystem {
       budget_spent_ = true;
       return -1;
     }
-    for (int i = 0; i < size(); ++i) {
+    const int n = size();
+    for (int i = 0; i < n; ++i) {
       if (!std::isfinite(x_dot[i])) {
         saw_non_finite_ = true;
         return 1;
