@@ -160,11 +160,13 @@ std::pair<double, double> LargestDifference(const SimulationResult& a, const Sim
 
 TEST(SampledPlantIntegratorTest, RigAtOneKilohertzAgreesWithConvergedCvodeToAMicroradian) {
   // The reference is CVODE at rtol 1e-10, atol 1e-12 (its result moves by 3e-9 rad from
-  // 1e-10 to 1e-11). CVODE at the default 1e-6 / 1e-8 is itself 7.3e-5 rad (load) and
-  // 5.4e-4 rad (motor, link side) away from it, at the switch near 8.3 s where the motor
-  // torque saturates: restarted every period at order 1, it spends its error budget in
-  // the first steps of each period. Dormand-Prince at the same tolerances is within 3.2e-7
-  // (load) and 7.8e-7 rad (motor).
+  // 1e-10 to 1e-11). CVODE at the default 1e-6 / 1e-8 is itself 2.5e-4 rad (load) and
+  // 1.6e-3 rad (motor, link side) away from it (7.3e-5 and 5.4e-4 before its Newton
+  // coefficient went to 0.01), at the switch near 8.3 s where the motor torque saturates:
+  // restarted every period at order 1, it spends its error budget in the first steps of
+  // each period. Dormand-Prince at the same tolerances is within 2.0e-8 (load) and 1.0e-7
+  // rad (motor). A third-order pair fails this test: Bogacki-Shampine 3(2) at the default
+  // tolerances is 9.2e-6 / 4.6e-5 rad away (reports/simulation_benchmark).
   const SampledRig rig = LoadRig();
   const SimulationResult reference = RunSampled(rig, SampledPlantIntegrator::kCvode, 1e-10, 1e-12);
   const SimulationResult cvode = RunSampled(rig, SampledPlantIntegrator::kCvode);
