@@ -35,6 +35,8 @@ class CmaEs {
   double sigma() const { return sigma_; }
   // The search distribution's standard deviation of each coordinate, sigma sqrt(C_ii).
   std::vector<double> StandardDeviations() const;
+  // The search distribution's mean, in [0, 1]^n up to the clamping of the samples.
+  std::vector<double> Mean() const { return {mean_.data(), mean_.data() + n_}; }
   // The next generation: `population()` points in [0, 1]^n.
   std::vector<std::vector<double>> Ask();
   // Fitness of the points of the last Ask, in their order (as many as were asked).

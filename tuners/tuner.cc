@@ -21,6 +21,7 @@
 #include "src/io/yaml_reader.h"
 #include "tuners/cma_es.h"
 #include "tuners/nlopt_choices.h"
+#include "tuners/search_cmaes.h"
 #include "tuners/search_points.h"
 #include "tuners/stability_block.h"
 #include "tuners/tuning_history.h"
@@ -419,47 +420,50 @@ class Search {
     if (cb.budget_spent) throw BudgetSpent{};
   }
 
-  // CMA-ES from the best point so far (or the box's centre), in the unit cube of the log10 box, one generation per
-  // batch (its points run in parallel), ranked by the penalised cost.
+  // CMA-ES from the best point so far (or the box's centre), in the unit cube of the log10
+  // box, one generation per batch (its points run in parallel), ranked by the penalised cost;
+  // a run that stalls restarts from the best point (search_cmaes.h; `global.restarts`).
   void CmaesStage() {
     const std::size_t n = lower_.size();
-    std::vector<PointRecord> now = points_;
-    const std::vector<double>& from = std::min_element(now.begin(), now.end(), BetterPoint)->x;
-    std::vector<double> mean(n);
-    const bool centre = problem_.search.global_from == CmaesStart::kCentre;
+    const SearchSpec& search = problem_.search;
+    const std::vector<double> from =
+        std::min_element(points_.begin(), points_.end(), BetterPoint)->x;
+    CmaesRunSettings run{std::vector<double>(n), search.global_sigma, search.global_population,
+                         seed_, {}, search.global_resamples, search.global_restarts,
+                         search.global_stall, search.global_growth};
+    const bool centre = search.global_from == CmaesStart::kCentre;
     for (std::size_t i = 0; i < n; ++i) {
-      mean[i] = centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]);
+      run.mean[i] = centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]);
     }
-    // sigma_of shortest: the same step in log10 units in every coordinate, sigma times the
-    // shortest range.
-    std::vector<double> scales;
-    if (problem_.search.global_sigma_of == SigmaOf::kShortest) {
+    // sigma_of shortest: the same log10 step in every coordinate, sigma times the shortest range.
+    if (search.global_sigma_of == SigmaOf::kShortest) {
       double shortest = INFINITY;
       for (std::size_t i = 0; i < n; ++i) shortest = std::min(shortest, upper_[i] - lower_[i]);
-      for (std::size_t i = 0; i < n; ++i) scales.push_back(shortest / (upper_[i] - lower_[i]));
+      for (std::size_t i = 0; i < n; ++i) run.scales.push_back(shortest / (upper_[i] - lower_[i]));
     }
-    CmaEs cma(mean, problem_.search.global_sigma, problem_.search.global_population, seed_,
-              scales, problem_.search.global_resamples);
-    const int last = static_cast<int>(points_.size()) + problem_.search.global_evals;
+    RestartingCmaEs cma(std::move(run));
+    std::string stage(GlobalAlgorithmName(GlobalAlgorithm::kCmaes));
+    const int last = static_cast<int>(points_.size()) + search.global_evals;
     while (static_cast<int>(points_.size()) < last) {
       std::vector<std::vector<double>> xs = cma.Ask();
       if (static_cast<int>(points_.size() + xs.size()) > last) break;  // no partial generation
       for (std::vector<double>& u : xs) {
         for (std::size_t i = 0; i < n; ++i) u[i] = lower_[i] + u[i] * (upper_[i] - lower_[i]);
       }
-      const std::vector<PointRecord> got =
-          EvaluateBatch(xs, std::string(GlobalAlgorithmName(GlobalAlgorithm::kCmaes)));
+      const std::vector<PointRecord> got = EvaluateBatch(xs, stage);
       if (got.size() < xs.size()) throw BudgetSpent{};
       std::vector<double> fitness;
       for (const PointRecord& p : got) {
         fitness.push_back(PenalisedCost(p.cost, p.feasible, p.violation,
                                         problem_.objective.failure_penalty));
       }
-      cma.Tell(fitness);
+      if (cma.Tell(fitness, last - static_cast<int>(points_.size()))) {
+        optimizer_stops_.push_back({stage, OptimizerOutcome::kFtolReached});  // it stalled
+        stage = "cmaes_restart";
+      }
       cmaes_deviations_ = cma.StandardDeviations();
     }
-    optimizer_stops_.push_back({std::string(GlobalAlgorithmName(GlobalAlgorithm::kCmaes)),
-                                OptimizerOutcome::kMaxevalReached});
+    optimizer_stops_.push_back({stage, OptimizerOutcome::kMaxevalReached});
   }
 
   // ISRES handles the constraints itself (stochastic ranking); CRS2-LM and ESCH know bounds

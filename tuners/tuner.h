@@ -6,9 +6,10 @@
 //   2. search.lhs_points Latin-hypercube points (seeded; evaluated as one batch, so all
 //      (point, scenario) pairs run in parallel);
 //   3. global, search.global_evals evaluations: CMA-ES (cma_es.h) from the best point so
-//      far, one generation per batch, ranked by PenalisedCost; or NLopt ISRES (stochastic
-//      ranking handles the inequality constraints); or NLopt CRS2-LM / ESCH on the penalised
-//      cost. The stochastic ones are seeded from the seed (nlopt::srand for NLopt's);
+//      far, one generation per batch, ranked by PenalisedCost, a run that stalls restarted
+//      from its best point (search_cmaes.h; history stage "cmaes_restart"); or NLopt ISRES
+//      (stochastic ranking handles the inequality constraints); or NLopt CRS2-LM / ESCH on
+//      the penalised cost. The stochastic ones are seeded from the seed (nlopt::srand for NLopt's);
 //   4. local, from the search.local_starts best distinct points so far (feasible first, then
 //      least violation, then cost): COBYLA with the constraints, or BOBYQA / SBPLX /
 //      Nelder-Mead under NLopt's AUGLAG (augmented Lagrangian for the constraints), or any of

@@ -85,7 +85,8 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
   if (node.Has("lhs_points")) s->lhs_points = node.Get("lhs_points").AsInt(0);
   if (const auto g = node.Find("global")) {
     g->ExpectKeys(
-        {"algorithm", "evals", "population", "sigma", "sigma_of", "resamples", "from"});
+        {"algorithm", "evals", "population", "sigma", "sigma_of", "resamples", "from",
+         "restarts", "stall", "growth"});
     if (g->Has("from")) s->global_from = ReadChoice<CmaesStart>(g->Get("from"), kCmaesStartNames);
     if (g->Has("sigma_of")) {
       s->global_sigma_of = ReadChoice<SigmaOf>(g->Get("sigma_of"), kSigmaOfNames);
@@ -101,6 +102,9 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
     if (g->Has("evals")) s->global_evals = g->Get("evals").AsInt(0);
     if (g->Has("population")) s->global_population = g->Get("population").AsInt(0);
     if (g->Has("resamples")) s->global_resamples = g->Get("resamples").AsInt(0);
+    if (g->Has("restarts")) s->global_restarts = g->Get("restarts").AsInt(0);
+    if (g->Has("stall")) s->global_stall = g->Get("stall").AsInt(1);
+    if (g->Has("growth")) s->global_growth = g->Get("growth").AsInt(1);
   }
   if (const auto l = node.Find("local")) {
     l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step", "step_of"});

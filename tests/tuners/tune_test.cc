@@ -2,6 +2,8 @@
 // Theorem-2 constraint on an infeasible start.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/batch_evaluator.h"
 #include "tuners/tuner.h"
+#include "tuners/tuning_history.h"
 #include "tuners/tuning_problem.h"
 #include "tests/file_text.h"
 
@@ -317,6 +320,49 @@ TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
   EXPECT_NE(ReadAll(o1.history_path).find("\"stage\":\"cmaes\""), std::string::npos);
   EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
   EXPECT_EQ(WithoutWallTimes(ReadAll(o1.history_path)), WithoutWallTimes(ReadAll(o2.history_path)));
+}
+
+// A CMA-ES run that stalls restarts from its best point (`global.restarts`, `stall`; here
+// after one generation without improvement): the history names the restarted run's points,
+// the stalled run's stop says so, and the result is still the best feasible point evaluated,
+// never worse than the start.
+TEST(TuneSearchTest, CmaEsRestartsOnAStallAndTheResultIsTheBestEvaluatedPoint) {
+  const auto dir = TempDir("cmaes_restart");
+  const int max_evals = 1 + 3 + 24;
+  const TuningProblem p = ParseTuningProblem(
+      Replace(Replace(TinyProblemText(Table2(), max_evals), "global: {evals: 4, population: 4}",
+                      "global: {algorithm: cmaes, evals: 24, population: 4, from: centre, "
+                      "restarts: 2, stall: 1, growth: 1}"),
+              "local: {evals: 4, starts: 1}", "local: {algorithm: none}"),
+      "problem.yaml");
+  EXPECT_EQ(p.search.global_restarts, 2);
+  EXPECT_EQ(p.search.global_stall, 1);
+  TuneOptions options;
+  options.history_path = (dir / "h.jsonl").string();
+  auto evaluator = MakeOpenMpEvaluator(2);
+  const TuneResult r = Tune(p, options, *evaluator);
+  const std::string h = ReadAll(options.history_path);
+  EXPECT_NE(h.find("\"stage\":\"cmaes_restart\""), std::string::npos);
+  ASSERT_GE(r.optimizer_stops.size(), 2u);
+  EXPECT_EQ(OptimizerStopText(r.optimizer_stops.front()), "cmaes: ftol_reached");
+  EXPECT_EQ(OptimizerStopText(r.optimizer_stops.back()), "cmaes_restart: maxeval_reached");
+  const std::vector<RecordedEvaluation> history =
+      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p), max_evals});
+  ASSERT_EQ(static_cast<int>(history.size()), max_evals);
+  double best = INFINITY;
+  for (const RecordedEvaluation& e : history) {
+    if (e.feasible) best = std::min(best, e.cost);
+  }
+  ASSERT_EQ(r.status, TuneStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.best_evaluation.cost, best);
+  EXPECT_LE(r.best_evaluation.cost, r.start_evaluation.cost);
+  const std::string text = TinyProblemText(Table2(), max_evals);
+  for (const char* bad : {"stall: 0", "restarts: -1", "growth: 0"}) {
+    const std::string error = ProblemError(Replace(text, "global: {evals: 4, population: 4}",
+                                                   std::string("global: {evals: 4, ") + bad + "}"));
+    EXPECT_NE(error.find(std::string(bad).substr(0, std::string(bad).find(':'))), std::string::npos)
+        << bad << ": " << error;
+  }
 }
 
 TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
