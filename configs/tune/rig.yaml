@@ -52,8 +52,9 @@ tuning:
     max_evals: 200
     lhs_points: 0
     # CMA-ES from the box centre, population 6, initial step 1/6 of the shortest log10 range
-    # in every variable; then COBYLA from the best point (reports/tuner_benchmark/).
+    # in every variable, a run whose best has not improved for 5 generations restarted from
+    # its best point (at most twice); then COBYLA from the best point (reports/tuner_benchmark/).
     global: {algorithm: cmaes, evals: 162, population: 6, sigma: 0.167, sigma_of: shortest,
-             from: centre}
+             from: centre, restarts: 2, stall: 5, growth: 1}
     local: {algorithm: cobyla, evals: 37, starts: 1, step: 0.05}
   simulation: {budget: 60.0}
