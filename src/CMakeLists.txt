@@ -16,8 +16,10 @@ ninatune_layer(simulation
   DEPS ninatune::controllers)
 target_link_libraries(ninatune_simulation PRIVATE SUNDIALS::cvode)
 # The adapter's compiled CVODE kernels repeat the library's operations in its order, for the
-# same bits: no a * x + y may become a fused multiply-add on a target that has one.
-set_source_files_properties(simulation/cvode_integrator.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# same bits, and Dormand-Prince's unrolled stage sums keep the loop's order: no a * x + y may
+# become a fused multiply-add on a target that has one.
+set_source_files_properties(simulation/cvode_integrator.cc simulation/dormand_prince_integrator.cc
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 ninatune_layer(metrics
   SOURCES metrics/tracking_metrics.cc metrics/step_metrics.cc
