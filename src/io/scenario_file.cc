@@ -220,44 +220,49 @@ std::string List(const std::vector<double>& values) {
   return "[" + cells + "]";
 }
 
-std::string FormatReference(const ReferenceSpec& spec) {
-  std::string out = std::visit(
-      [](const auto& shape) -> std::string {
-        using S = std::decay_t<decltype(shape)>;
-        const auto f = [](double v) { return FormatDouble(v); };
-        if constexpr (std::is_same_v<S, SinusoidReference>) {
-          return fmt::format(
-              "{{type: sinusoid, offset: {}, amplitude: {}, angular_frequency: {}, "
-              "phase: {}",
-              f(shape.offset), f(shape.amplitude), f(shape.angular_frequency), f(shape.phase));
-        } else if constexpr (std::is_same_v<S, StepReference>) {
-          return fmt::format("{{type: step, initial: {}, final: {}, time: {}", f(shape.initial),
-                             f(shape.final), f(shape.time));
-        } else if constexpr (std::is_same_v<S, RampSwingReference>) {
-          return fmt::format(
-              "{{type: ramp_swing, start: {}, ramp_start_time: {}, rate: {}, "
-              "target: {}, amplitude: {}, frequency: {}",
-              f(shape.start), f(shape.ramp_start_time), f(shape.rate), f(shape.target),
-              f(shape.amplitude), f(shape.frequency));
-        } else if constexpr (std::is_same_v<S, MultisineReference>) {
-          std::string components;
-          for (const MultisineComponent& c : shape.components) {
-            components += fmt::format("{}{{amplitude: {}, frequency: {}, phase: {}}}",
-                                      components.empty() ? "" : ", ", f(c.amplitude),
-                                      f(c.frequency), f(c.phase));
-          }
-          return fmt::format("{{type: multisine, offset: {}, components: [{}]", f(shape.offset),
-                             components);
-        } else {
-          return fmt::format("{{type: table, time: {}, value: {}", List(shape.time),
-                             List(shape.value));
-        }
-      },
-      spec.shape);
-  if (spec.prefilter_bandwidth != 0.0 || std::signbit(spec.prefilter_bandwidth)) {
-    out += fmt::format(", prefilter_bandwidth: {}", FormatDouble(spec.prefilter_bandwidth));
+// The fields of each reference shape, in the file's order, without the braces.
+std::string ShapeFields(const SinusoidReference& shape) {
+  return fmt::format("type: sinusoid, offset: {}, amplitude: {}, angular_frequency: {}, phase: {}",
+                     FormatDouble(shape.offset), FormatDouble(shape.amplitude),
+                     FormatDouble(shape.angular_frequency), FormatDouble(shape.phase));
+}
+
+std::string ShapeFields(const StepReference& shape) {
+  return fmt::format("type: step, initial: {}, final: {}, time: {}", FormatDouble(shape.initial),
+                     FormatDouble(shape.final), FormatDouble(shape.time));
+}
+
+std::string ShapeFields(const RampSwingReference& shape) {
+  return fmt::format(
+      "type: ramp_swing, start: {}, ramp_start_time: {}, rate: {}, target: {}, amplitude: {}, "
+      "frequency: {}",
+      FormatDouble(shape.start), FormatDouble(shape.ramp_start_time), FormatDouble(shape.rate),
+      FormatDouble(shape.target), FormatDouble(shape.amplitude), FormatDouble(shape.frequency));
+}
+
+std::string ShapeFields(const MultisineReference& shape) {
+  std::string components;
+  for (const MultisineComponent& c : shape.components) {
+    components += fmt::format("{}{{amplitude: {}, frequency: {}, phase: {}}}",
+                              components.empty() ? "" : ", ", FormatDouble(c.amplitude),
+                              FormatDouble(c.frequency), FormatDouble(c.phase));
   }
-  return out + "}";
+  return fmt::format("type: multisine, offset: {}, components: [{}]", FormatDouble(shape.offset),
+                     components);
+}
+
+std::string ShapeFields(const TableReference& shape) {
+  return fmt::format("type: table, time: {}, value: {}", List(shape.time), List(shape.value));
+}
+
+// One reference entry as a flow map: the shape's fields, then the prefilter when set.
+std::string FormatReference(const ReferenceSpec& spec) {
+  std::string fields =
+      std::visit([](const auto& shape) { return ShapeFields(shape); }, spec.shape);
+  if (spec.prefilter_bandwidth != 0.0 || std::signbit(spec.prefilter_bandwidth)) {
+    fields += fmt::format(", prefilter_bandwidth: {}", FormatDouble(spec.prefilter_bandwidth));
+  }
+  return "{" + fields + "}";
 }
 
 [[noreturn]] void FailFit(const std::string& file, const std::string& key,
