@@ -61,7 +61,11 @@ std::string Band(std::pair<double, double> band, int digits) {
 }
 
 // Table 3 / Table 4 layout: rows side x controller, columns joint bands, joint times, average.
-std::string SideTable(const std::vector<RunResult>& runs, int joints, bool estimation) {
+// Which of the paper's two tables: tracking (Table 3: SSP, CTP) or estimation (Table 4: SSE, CTE).
+enum class SideTableKind { kTracking, kEstimation };
+
+std::string SideTable(const std::vector<RunResult>& runs, int joints, SideTableKind kind) {
+  const bool estimation = kind == SideTableKind::kEstimation;
   std::string out = estimation ? "| side | controller |" : "| side | controller |";
   for (int j = 1; j <= joints; ++j) out += fmt::format(" {} joint {} |", estimation ? "SSE (N m)" : "SSP (deg)", j);
   for (int j = 1; j <= joints; ++j) out += fmt::format(" {} joint {} (s) |", estimation ? "CTE" : "CTP", j);
@@ -287,10 +291,10 @@ int RunCompare(const CompareArguments& args) {
   if (!config.sweep) {
     io::WriteFileAtomically((out / "table3.md").string(),
                             header + "# Tracking performance (like the paper's Table 3)\n\n" +
-                                SideTable(runs, joints, false));
+                                SideTable(runs, joints, SideTableKind::kTracking));
     io::WriteFileAtomically((out / "table4.md").string(),
                             header + "# Nonlinearity estimation (like the paper's Table 4)\n\n" +
-                                SideTable(runs, joints, true));
+                                SideTable(runs, joints, SideTableKind::kEstimation));
     io::WriteFileAtomically((out / "effort.md").string(),
                             header + "# Control effort (Figure 7: chattering)\n\n" + EffortTable(runs, joints));
     const bool steps = std::all_of(scenario.reference.begin(), scenario.reference.end(), [](const auto& r) {

@@ -20,9 +20,12 @@ struct Column {
   const std::vector<unsigned char>* flags = nullptr;
 };
 
+// A column every trace has, or one that only some traces record (left out when empty).
+enum class Presence { kRequired, kOptional };
+
 void AddSeries(std::vector<Column>* columns, std::string name, const std::vector<double>& values,
-               std::size_t rows, bool required) {
-  if (values.empty() && !required && rows > 0) return;
+               std::size_t rows, Presence presence) {
+  if (values.empty() && presence == Presence::kOptional && rows > 0) return;
   NINATUNE_CHECK(values.size() == rows, fmt::format("trace column {} has {} values for {} times",
                                                     name, values.size(), rows));
   columns->push_back({std::move(name), &values, nullptr});
@@ -31,18 +34,18 @@ void AddSeries(std::vector<Column>* columns, std::string name, const std::vector
 std::vector<Column> Columns(const Trace& trace) {
   const std::size_t rows = trace.time.size();
   std::vector<Column> columns;
-  AddSeries(&columns, "t", trace.time, rows, true);
+  AddSeries(&columns, "t", trace.time, rows, Presence::kRequired);
   for (const SubsystemTrace& s : trace.subsystems) {
     const std::pair<const char*, const std::vector<double>*> series[] = {
         {"ref", &s.ref}, {"q", &s.q}, {"e", &s.e},        {"xi", &s.xi},
         {"tau", &s.tau}, {"F", &s.F}, {"F_hat", &s.F_hat}};
     for (const auto& [suffix, values] : series) {
-      AddSeries(&columns, fmt::format("{}.{}", s.name, suffix), *values, rows, true);
+      AddSeries(&columns, fmt::format("{}.{}", s.name, suffix), *values, rows, Presence::kRequired);
     }
   }
   for (const SubsystemTrace& s : trace.subsystems) {
-    AddSeries(&columns, s.name + ".W_hat", s.W_hat, rows, false);
-    AddSeries(&columns, s.name + ".Fs_hat", s.Fs_hat, rows, false);
+    AddSeries(&columns, s.name + ".W_hat", s.W_hat, rows, Presence::kOptional);
+    AddSeries(&columns, s.name + ".Fs_hat", s.Fs_hat, rows, Presence::kOptional);
     if (!s.saturated.empty() || rows == 0) {
       NINATUNE_CHECK(s.saturated.size() == rows,
                      fmt::format("trace column {}.saturated has {} values for {} times", s.name,
@@ -51,17 +54,17 @@ std::vector<Column> Columns(const Trace& trace) {
     }
   }
   for (std::size_t j = 0; j < trace.elastic_torque.size(); ++j) {
-    AddSeries(&columns, fmt::format("tau_e_{}", j + 1), trace.elastic_torque[j], rows, false);
+    AddSeries(&columns, fmt::format("tau_e_{}", j + 1), trace.elastic_torque[j], rows, Presence::kOptional);
   }
   for (std::size_t j = 0; j < trace.disturbance.size(); ++j) {
-    AddSeries(&columns, fmt::format("dist_{}", j + 1), trace.disturbance[j], rows, false);
+    AddSeries(&columns, fmt::format("dist_{}", j + 1), trace.disturbance[j], rows, Presence::kOptional);
   }
   // The reference derivatives handed to the load-side law, so that a trace can be replayed
   // through an exported controller (tuners/c_controller_export.h).
   for (const SubsystemTrace& s : trace.subsystems) {
     if (s.motor_side || (s.ref_ddot.empty() && rows > 0)) continue;
-    AddSeries(&columns, s.name + ".ref_dot", s.ref_dot, rows, false);
-    AddSeries(&columns, s.name + ".ref_ddot", s.ref_ddot, rows, false);
+    AddSeries(&columns, s.name + ".ref_dot", s.ref_dot, rows, Presence::kOptional);
+    AddSeries(&columns, s.name + ".ref_ddot", s.ref_ddot, rows, Presence::kOptional);
   }
   return columns;
 }

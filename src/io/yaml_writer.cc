@@ -116,7 +116,7 @@ std::string ValidUtf8(std::string_view text) {
   return out;
 }
 
-std::string Scalar(const JsonValue& value, bool in_flow) {
+std::string Scalar(const JsonValue& value, YamlContext context) {
   return std::visit(
       [&](const auto& v) -> std::string {
         using V = std::decay_t<decltype(v)>;
@@ -128,7 +128,7 @@ std::string Scalar(const JsonValue& value, bool in_flow) {
           return value.style() == Style::kReal ? FormatReal(v) : FormatDouble(v);
         } else if constexpr (std::is_same_v<V, std::string>) {
           const std::string text = ValidUtf8(v);
-          return value.style() != Style::kQuoted && IsPlainYamlScalar(text, in_flow)
+          return value.style() != Style::kQuoted && IsPlainYamlScalar(text, context)
                      ? text
                      : QuoteYamlString(text);
         } else if constexpr (std::is_same_v<V, JsonValue::Array> ||
@@ -158,11 +158,11 @@ std::string FlowText(const JsonValue& value) {
     for (std::size_t i = 0; i < fields->size(); ++i) {
       const auto& [key, field] = (*fields)[i];
       NINATUNE_CHECK(field.comment().empty(), "a comment inside a flow value");
-      out += (i ? ", " : "") + Scalar(JsonValue(key), true) + ": " + FlowText(field);
+      out += (i ? ", " : "") + Scalar(JsonValue(key), YamlContext::kFlow) + ": " + FlowText(field);
     }
     return out + "}";
   }
-  return Scalar(value, true);
+  return Scalar(value, YamlContext::kFlow);
 }
 
 // A map or list with entries written one a line (not Flow(), not empty).
@@ -191,7 +191,7 @@ void WriteEntry(const std::string& prefix, const JsonValue& value, int indent, s
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   if (!IsBlock(value)) {
     const bool scalar = !value.IsObject() && !value.IsArray();
-    *out += pad + prefix + " " + (scalar ? Scalar(value, false) : FlowText(value)) +
+    *out += pad + prefix + " " + (scalar ? Scalar(value, YamlContext::kBlock) : FlowText(value)) +
             CommentText(value) + "\n";
     return;
   }
@@ -215,14 +215,14 @@ void WriteBlock(const JsonValue& value, int indent, std::string* out) {
     for (const JsonValue& element : *elements) WriteEntry("-", element, indent, out);
   } else {
     for (const auto& [key, field] : std::get<JsonValue::Object>(value.storage())) {
-      WriteEntry(Scalar(JsonValue(key), false) + ":", field, indent, out);
+      WriteEntry(Scalar(JsonValue(key), YamlContext::kBlock) + ":", field, indent, out);
     }
   }
 }
 
 }  // namespace
 
-bool IsPlainYamlScalar(std::string_view text, bool in_flow) {
+bool IsPlainYamlScalar(std::string_view text, YamlContext context) {
   if (text.empty() || text.front() == ' ' || text.back() == ' ' || text.back() == ':') {
     return false;
   }
@@ -231,7 +231,7 @@ bool IsPlainYamlScalar(std::string_view text, bool in_flow) {
   }
   for (const char c : text) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
-    if (in_flow && std::string_view(",[]{}").find(c) != std::string_view::npos) return false;
+    if (context == YamlContext::kFlow && std::string_view(",[]{}").find(c) != std::string_view::npos) return false;
   }
   if (text.find(": ") != std::string_view::npos || text.find(" #") != std::string_view::npos) {
     return false;

@@ -42,8 +42,11 @@ std::string QuoteYamlString(std::string_view text);
 // core::InvariantError otherwise, or for a comment inside a flow value.
 std::string FormatYaml(const JsonValue& document);
 
-// True when `text` can be written as a plain scalar and read back as the same string, in a
-// block (`in_flow` false) or inside a flow map or list (`in_flow` true).
-bool IsPlainYamlScalar(std::string_view text, bool in_flow);
+// Where a scalar stands: in a block, or inside a flow map or list (where , [ ] { } end it).
+enum class YamlContext { kBlock, kFlow };
+
+// True when `text` can be written as a plain scalar and read back as the same string in
+// `context`.
+bool IsPlainYamlScalar(std::string_view text, YamlContext context);
 
 }  // namespace ninatune::io

@@ -156,15 +156,15 @@ TEST(YamlWriterTest, RejectsWhatYamlCannotHold) {
 }
 
 TEST(YamlWriterTest, PlainScalarRuleFollowsTheContext) {
-  EXPECT_TRUE(IsPlainYamlScalar("load_1", true));
-  EXPECT_TRUE(IsPlainYamlScalar("a, b", false));
-  EXPECT_FALSE(IsPlainYamlScalar("a, b", true));
-  EXPECT_FALSE(IsPlainYamlScalar("", false));
-  EXPECT_FALSE(IsPlainYamlScalar("-x", false));
-  EXPECT_FALSE(IsPlainYamlScalar("null", false));
-  EXPECT_FALSE(IsPlainYamlScalar("1e5", false));
-  EXPECT_FALSE(IsPlainYamlScalar("two\nlines", false));
-  EXPECT_FALSE(IsPlainYamlScalar("x #y", false));
+  EXPECT_TRUE(IsPlainYamlScalar("load_1", YamlContext::kFlow));
+  EXPECT_TRUE(IsPlainYamlScalar("a, b", YamlContext::kBlock));
+  EXPECT_FALSE(IsPlainYamlScalar("a, b", YamlContext::kFlow));
+  EXPECT_FALSE(IsPlainYamlScalar("", YamlContext::kBlock));
+  EXPECT_FALSE(IsPlainYamlScalar("-x", YamlContext::kBlock));
+  EXPECT_FALSE(IsPlainYamlScalar("null", YamlContext::kBlock));
+  EXPECT_FALSE(IsPlainYamlScalar("1e5", YamlContext::kBlock));
+  EXPECT_FALSE(IsPlainYamlScalar("two\nlines", YamlContext::kBlock));
+  EXPECT_FALSE(IsPlainYamlScalar("x #y", YamlContext::kBlock));
 }
 
 }  // namespace
