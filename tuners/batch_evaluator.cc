@@ -54,6 +54,14 @@ class OpenMpEvaluator final : public BatchEvaluator {
 
 }  // namespace
 
+std::vector<EvaluationJob> JobsFor(const std::vector<TuningScenario>& scenarios,
+                                   const controllers::ControllerConfig& controller) {
+  std::vector<EvaluationJob> jobs;
+  jobs.reserve(scenarios.size());
+  for (const TuningScenario& s : scenarios) jobs.push_back({&controller, &s});
+  return jobs;
+}
+
 std::unique_ptr<BatchEvaluator> MakeOpenMpEvaluator(int threads) {
   return std::make_unique<OpenMpEvaluator>(threads);
 }

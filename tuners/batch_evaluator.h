@@ -25,6 +25,11 @@ struct EvaluationJob {
   const TuningScenario* scenario = nullptr;
 };
 
+// One job per scenario of `scenarios`, in order, all with `controller` (which, like the
+// scenarios, must outlive the jobs).
+std::vector<EvaluationJob> JobsFor(const std::vector<TuningScenario>& scenarios,
+                                   const controllers::ControllerConfig& controller);
+
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;

@@ -284,28 +284,30 @@ std::string C17(double v) {
 // finite (`inf` and `nan` are not C literals). The gains loader checks the same; this
 // guards callers that build a GainsFile themselves.
 void CheckNumbers(const controllers::ControllerConfig& c, const std::string& file) {
-  const auto require = [&](double v, bool positive, const std::string& key) {
+  enum class Range { kPositive, kAnyFinite };
+  const auto require = [&](double v, Range range, const std::string& key) {
+    const bool positive = range == Range::kPositive;
     if (!std::isfinite(v) || (positive && !(v > 0.0))) {
       throw core::InputError(file, 0, key,
                              fmt::format("the c-controller export needs a finite number{}, found {}",
                                          positive ? " > 0" : "", v));
     }
   };
-  require(*c.sample_time, true, "controller.sample_time");
+  require(*c.sample_time, Range::kPositive, "controller.sample_time");
   for (int j = 0; j < c.num_joints(); ++j) {
     const std::string map = c.num_joints() > 1 ? fmt::format("controller.inverse_map[{}]", j)
                                                : std::string("controller.inverse_map");
-    require(c.inverse_map[j].k_s, true, map + ".k_s");
-    require(c.inverse_map[j].k_d, true, map + ".k_d");
+    require(c.inverse_map[j].k_s, Range::kPositive, map + ".k_s");
+    require(c.inverse_map[j].k_d, Range::kPositive, map + ".k_d");
     for (const auto& [side, s] : {std::pair{"load", &c.load[j]}, std::pair{"motor", &c.motor[j]}}) {
       const std::string key = fmt::format("controller.subsystems[{}_{}].", side, j + 1);
-      require(s->gains.theta_s, true, key + "theta_s");
-      require(s->gains.K, false, key + "K");
-      require(s->gains.A, false, key + "A");
-      require(s->gains.B, false, key + "B");
-      require(s->gains.Lambda, false, key + "Lambda");
-      require(s->w_hat0, false, key + "W_hat0");
-      require(s->fs_hat0, false, key + "F_hat0");
+      require(s->gains.theta_s, Range::kPositive, key + "theta_s");
+      require(s->gains.K, Range::kAnyFinite, key + "K");
+      require(s->gains.A, Range::kAnyFinite, key + "A");
+      require(s->gains.B, Range::kAnyFinite, key + "B");
+      require(s->gains.Lambda, Range::kAnyFinite, key + "Lambda");
+      require(s->w_hat0, Range::kAnyFinite, key + "W_hat0");
+      require(s->fs_hat0, Range::kAnyFinite, key + "F_hat0");
     }
   }
 }
@@ -379,7 +381,7 @@ std::string HeaderComment(const io::GainsFile& g, const CControllerOptions& opti
   out += " * rig, verify with such a scenario before deploying " + p + "_step.\n *\n";
   out += " * gear ratio per joint:";
   for (double eta : options.gear_ratio) out += " " + C17(eta);
-  out += "\n *\n * provenance:\n" + CComment(ExportProvenanceYaml(g, info, "c-controller"));
+  out += "\n *\n * provenance:\n" + CComment(ExportProvenanceYaml(g, info, kCControllerFormatName));
   if (!g.stability_yaml.empty()) out += " * stability:\n" + CComment(g.stability_yaml);
   return out + " */\n";
 }

@@ -70,7 +70,7 @@ io::JsonValue RealValue(const io::YamlNode& node) {
 }  // namespace
 
 io::JsonValue ExportProvenance(const io::GainsFile& gains, const ExportInfo& info,
-                               const char* format) {
+                               std::string_view format) {
   const auto quoted = [](std::string text) { return io::JsonValue(std::move(text)).Quoted(); };
   io::JsonValue out(io::JsonValue::Object{{"exported_by", quoted("ninatune " + info.toolkit_version)},
                                           {"export_format", format},
@@ -92,7 +92,7 @@ io::JsonValue ExportProvenance(const io::GainsFile& gains, const ExportInfo& inf
 }
 
 std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
-                                 const char* format) {
+                                 std::string_view format) {
   return io::FormatYaml(ExportProvenance(gains, info, format));
 }
 
@@ -144,7 +144,7 @@ std::string FormatJson(const io::GainsFile& g, const ExportInfo& info) {
   }
   const io::JsonValue document(Object{
       {"provenance",
-       YamlToJsonValue(io::YamlNode::Parse(ExportProvenanceYaml(g, info, "json"), "provenance"))},
+       YamlToJsonValue(io::YamlNode::Parse(ExportProvenanceYaml(g, info, ExportFormatName(ExportFormat::kJson)), "provenance"))},
       {"stability", g.stability_yaml.empty()
                         ? io::JsonValue()
                         : YamlToJsonValue(io::YamlNode::Parse(g.stability_yaml, "stability"))},
@@ -192,7 +192,7 @@ std::string FormatCHeader(const io::GainsFile& g, const ExportInfo& info) {
   out += " * F_hat_s' = -A xi^2 F_hat_s + B xi (paper Eq. (7), (18), (29), (30), (36)).\n";
   out += " * Subsystems in the order load_1, motor_1, load_2, motor_2, ...; SI units, the\n";
   out += " * motor side in motor-shaft units. Torque limit 0 = none.\n *\n * provenance:\n";
-  out += CComment(ExportProvenanceYaml(g, info, "c-header"));
+  out += CComment(ExportProvenanceYaml(g, info, ExportFormatName(ExportFormat::kCHeader)));
   if (!g.stability_yaml.empty()) out += " * stability:\n" + CComment(g.stability_yaml);
   out += " */\n#ifndef NINATUNE_NINA_GAINS_H_\n#define NINATUNE_NINA_GAINS_H_\n\n";
   out += fmt::format("#define NINA_GAINS_NUM_JOINTS {}\n#define NINA_GAINS_NUM_SUBSYSTEMS {}\n\n", n, 2 * n);
@@ -251,7 +251,7 @@ std::string FormatRos2(const io::GainsFile& g, const ExportInfo& info) {
   }
   const std::vector<std::string> names = SubsystemNames(c);
   io::JsonValue parameters(Object{
-      {"provenance", ExportProvenance(g, info, "ros2")},
+      {"provenance", ExportProvenance(g, info, ExportFormatName(ExportFormat::kRos2))},
       {"joints", io::JsonValue(joints).Flow()},
       {"sample_time", io::JsonValue(c.sample_time.value_or(0.0)).Real()},
       {"conditional_integration", c.conditional_integration},
@@ -276,13 +276,27 @@ std::string FormatRos2(const io::GainsFile& g, const ExportInfo& info) {
 
 }  // namespace
 
+std::string_view ExportFormatName(ExportFormat format) {
+  const auto index = static_cast<std::size_t>(format);
+  NINATUNE_CHECK(index < kExportFormatNames.size(), "an export format has a name");
+  return kExportFormatNames[index];
+}
+
+std::string ChoiceList(std::span<const std::string_view> names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
 ExportFormat ParseExportFormat(const std::string& name) {
-  if (name == "yaml") return ExportFormat::kYaml;
-  if (name == "json") return ExportFormat::kJson;
-  if (name == "c-header") return ExportFormat::kCHeader;
-  if (name == "ros2") return ExportFormat::kRos2;
+  for (std::size_t i = 0; i < kExportFormatNames.size(); ++i) {
+    if (kExportFormatNames[i] == name) return static_cast<ExportFormat>(i);
+  }
   throw core::InputError("", 0, "--format",
-                         "expected yaml, json, c-header or ros2, found '" + name + "'");
+                         "expected " + ChoiceList(kExportFormatNames) + ", found '" + name + "'");
 }
 
 void RequireExportable(const io::GainsFile& gains, ExportFormat format, const std::string& source) {
@@ -292,9 +306,7 @@ void RequireExportable(const io::GainsFile& gains, ExportFormat format, const st
     throw core::InputError(source, 0, "controller.type",
                            fmt::format("the {} export is for NINA gains, found '{}' (export "
                                        "--format yaml carries any controller)",
-                                       format == ExportFormat::kJson      ? "json"
-                                       : format == ExportFormat::kCHeader ? "c-header"
-                                                                          : "ros2",
+                                       ExportFormatName(format),
                                        controllers::ControllerTypeName(gains.controller.type)));
   }
 }
@@ -304,7 +316,7 @@ std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const 
   switch (format) {
     case ExportFormat::kYaml: {
       io::GainsFile copy = gains;
-      copy.provenance_yaml = ExportProvenanceYaml(gains, info, "yaml");
+      copy.provenance_yaml = ExportProvenanceYaml(gains, info, ExportFormatName(ExportFormat::kYaml));
       return "# NINA gains exported by ninatune (DESIGN.md section 9 format).\n" +
              io::FormatGainsFile(copy);
     }

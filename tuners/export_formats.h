@@ -13,7 +13,10 @@
 // Thread safety: pure functions.
 #pragma once
 
+#include <array>
+#include <span>
 #include <string>
+#include <string_view>
 
 #include "src/io/gains_file.h"
 #include "src/io/json_value.h"
@@ -21,8 +24,19 @@
 namespace ninatune::tuners {
 
 enum class ExportFormat { kYaml, kJson, kCHeader, kRos2 };
+// The one table of the formats' names, in enum order: `export --format` and its help, the
+// pipeline's `export.formats`, the messages and the provenance blocks all spell them from here.
+inline constexpr std::array<std::string_view, 4> kExportFormatNames = {"yaml", "json",
+                                                                      "c-header", "ros2"};
+// The controller itself as C99 (tuners/c_controller_export.h): two files in a directory, so
+// not an ExportFormat, but `export --format` takes it after the file formats.
+inline constexpr std::string_view kCControllerFormatName = "c-controller";
 
-// "yaml", "json", "c-header", "ros2"; throws core::InputError for anything else.
+std::string_view ExportFormatName(ExportFormat format);
+// `names` as a list for a message or a help text: "yaml, json, c-header or ros2".
+std::string ChoiceList(std::span<const std::string_view> names);
+
+// One of kExportFormatNames; throws core::InputError (key --format) for anything else.
 ExportFormat ParseExportFormat(const std::string& name);
 
 struct ExportInfo {
@@ -41,10 +55,10 @@ std::string FormatExport(const io::GainsFile& gains, ExportFormat format, const 
 // The provenance block of an exported file: what export adds, then the gains file's own
 // provenance under `tuning:`. `format` names the export format.
 io::JsonValue ExportProvenance(const io::GainsFile& gains, const ExportInfo& info,
-                               const char* format);
+                               std::string_view format);
 // The same as YAML text (io::FormatYaml).
 std::string ExportProvenanceYaml(const io::GainsFile& gains, const ExportInfo& info,
-                                 const char* format);
+                                 std::string_view format);
 
 // A YAML text as the lines of a C block comment (" *   <line>\n"; "*/" and "/*" are broken up).
 std::string CComment(const std::string& yaml);

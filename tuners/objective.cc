@@ -38,8 +38,7 @@ double MaxAbsAfter(const std::vector<double>& time, const std::vector<double>& a
 }  // namespace
 
 EvaluationSettings EvaluationSettingsOf(const TuningProblem& problem) {
-  return {SimulationOptionsOf(problem), problem.objective, problem.theorem2_margin,
-          problem.theorem2};
+  return {SimulationOptionsOf(problem.runs), problem.objective};
 }
 
 ScenarioOutcome EvaluateScenario(const EvaluationSettings& settings,
@@ -75,7 +74,7 @@ ScenarioOutcome EvaluateScenario(const EvaluationSettings& settings,
       out.max_abs_error_deg.push_back(0.0);
       continue;
     }
-    out.bounds.push_back(EstimateNonlinearityBounds(time, s->F, settings.theorem2));
+    out.bounds.push_back(EstimateNonlinearityBounds(time, s->F, settings.objective.theorem2));
     out.max_abs_xi_steady.push_back(MaxAbsAfter(time, s->xi, nullptr, sc.steady_state_start));
     out.max_abs_error_deg.push_back(MaxAbsAfter(time, s->e, nullptr, sc.steady_state_start) *
                                     180.0 / std::numbers::pi);
@@ -131,8 +130,8 @@ CandidateEvaluation Aggregate(const EvaluationSettings& settings,
                : sum / static_cast<double>(std::max<std::size_t>(outcomes.size(), 1));
   bool holds = all_ok;
   for (std::size_t k = 0; k < names.size(); ++k) {
-    const Theorem2Check check =
-        CheckTheorem2(*FindGains(controller, names[k]), merged[k], settings.theorem2_margin);
+    const Theorem2Check check = CheckTheorem2(*FindGains(controller, names[k]), merged[k],
+                                              settings.objective.theorem2_margin);
     Theorem2Check reported = check;
     // Without every run finished, W_s and F_s are unknown: the bound is not established.
     if (!all_ok) reported.holds = false;

@@ -66,12 +66,12 @@ struct ScenarioOutcome {
 // `simulation` changed. Small plain data: copying it copies no scenario or plant.
 struct EvaluationSettings {
   simulation::SimulationOptions simulation;  // mode, T_c, tolerances, budget
-  ObjectiveSpec objective;                   // terms, aggregation, failure penalty
-  double theorem2_margin = 0.1;              // the margin m of Aggregate's constraints
-  Theorem2Options theorem2;                  // how W_s, F_s are estimated from a run
+  // Terms, aggregation, failure penalty; the Theorem-2 margin m of Aggregate's constraints and
+  // how W_s, F_s are estimated from a run.
+  ObjectiveSpec objective;
 };
 
-// The settings of `problem`'s own runs.
+// The settings of `problem`'s own runs: its `runs` and `objective`.
 EvaluationSettings EvaluationSettingsOf(const TuningProblem& problem);
 
 // Runs one scenario and scores it. Pure: safe to call from several threads.

@@ -20,26 +20,22 @@ JsonValue KnownOrNull(bool known, double value) { return known ? JsonValue(value
 
 // The objective's terms with a weight, in the problem file's order.
 JsonValue ObjectiveTermsJson(const ObjectiveSpec& o) {
-  const std::array<std::pair<const char*, ObjectiveTerm>, 7> all_terms{
-      {{"itae", o.itae},
-       {"ise", o.ise},
-       {"max_error", o.max_error},
-       {"convergence_time", o.convergence_time},
-       {"chattering", o.chattering},
-       {"peak_torque", o.peak_torque},
-       {"estimation_error", o.estimation_error}}};
   JsonValue terms = JsonValue::EmptyArray();
-  for (const auto& [name, term] : all_terms) {
+  for (const ObjectiveTermField& field : kObjectiveTermFields) {
+    const ObjectiveTerm& term = o.*field.member;
     if (term.weight == 0.0) continue;
-    terms.Append(Object{{"name", name}, {"weight", term.weight}, {"scale", term.scale}});
+    terms.Append(Object{{"name", std::string(field.key)},
+                        {"weight", term.weight},
+                        {"scale", term.scale}});
   }
   return terms;
 }
 
 // The free gains: bounds, start and tuned values (the search runs on log10 of each).
 JsonValue FreeGainsJson(const TuningProblem& problem, const TuneResult& r) {
-  const std::vector<std::string> labels = DecisionLabels(problem);
-  const std::vector<double> lower = LowerBounds(problem), upper = UpperBounds(problem);
+  const std::vector<std::string> labels = DecisionLabels(problem.decision);
+  const std::vector<double> lower = LowerBounds(problem.decision),
+                            upper = UpperBounds(problem.decision);
   JsonValue free = JsonValue::EmptyArray();
   for (std::size_t i = 0; i < labels.size(); ++i) {
     free.Append(Object{{"label", labels[i]},
@@ -56,9 +52,10 @@ JsonValue ScenariosJson(const TuningProblem& problem, const TuneResult& r) {
     return k < e.outcomes.size() ? ScenarioOutcomeJson(e.outcomes[k]) : JsonValue();
   };
   JsonValue scenarios = JsonValue::EmptyArray();
-  for (std::size_t k = 0; k < problem.scenarios.size(); ++k) {
-    scenarios.Append(Object{{"name", problem.scenarios[k].name},
-                            {"duration", problem.scenarios[k].scenario.duration},
+  const std::vector<TuningScenario>& set = problem.set.scenarios;
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    scenarios.Append(Object{{"name", set[k].name},
+                            {"duration", set[k].scenario.duration},
                             {"start", outcome(r.start_evaluation, k)},
                             {"tuned", outcome(r.best_evaluation, k)}});
   }
@@ -167,14 +164,14 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                 {"problem_hash", r.problem_hash},
                 {"plant", problem.files.plant_path},
                 {"start_gains", problem.files.start_gains_path},
-                {"mode", ControlModeName(problem.mode)},
-                {"sample_time", problem.sample_time},
+                {"mode", ControlModeName(problem.runs.mode)},
+                {"sample_time", problem.runs.sample_time},
                 {"aggregation", AggregationName(o.aggregation)},
                 {"terms", ObjectiveTermsJson(o)},
                 {"failure_penalty", o.failure_penalty},
-                {"theorem2", Object{{"margin", problem.theorem2_margin},
-                                    {"window", problem.theorem2.window},
-                                    {"safety_factor", problem.theorem2.safety_factor}}},
+                {"theorem2", Object{{"margin", o.theorem2_margin},
+                                    {"window", o.theorem2.window},
+                                    {"safety_factor", o.theorem2.safety_factor}}},
                 {"search", Object{{"seed", r.seed},
                                   {"max_evals", max_evals},
                                   {"lhs_points", search.lhs_points},
@@ -202,7 +199,7 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                 {"tuned_gains_values", GainsValuesJson(r.best_controller)},
                 {"theorem2_start", Theorem2ListJson(names, r.start_evaluation.theorem2)},
                 {"theorem2_tuned", Theorem2ListJson(names, r.best_evaluation.theorem2)},
-                {"trace_scenario", problem.scenarios.front().name}};
+                {"trace_scenario", problem.set.scenarios.front().name}};
 }
 
 JsonValue SampleRateJsonValue(const SampleRateResult& r) {

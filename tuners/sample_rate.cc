@@ -169,7 +169,7 @@ SampleRateOptions AutoSampleRateOptions(double sample_time) {
 SampleRateResult TunedSampleRate(const TuningProblem& problem, const TuneResult& result,
                                  BatchEvaluator& evaluator) {
   const SampleRateOptions options =
-      AutoSampleRateOptions(problem.sample_time.value_or(SampleRateOptions().first_guess));
+      AutoSampleRateOptions(problem.runs.sample_time.value_or(SampleRateOptions().first_guess));
   const CandidateEvaluation& e = result.best_evaluation;
   long failed = 0;
   for (const long f : e.failures) failed += f;
@@ -177,13 +177,13 @@ SampleRateResult TunedSampleRate(const TuningProblem& problem, const TuneResult&
   for (const Theorem2Check& c : e.theorem2) {
     bounds.push_back(failed == 0 ? c.ultimate_xi_bound : std::numeric_limits<double>::infinity());
   }
-  return FindMaxSafeSampleTime(problem.scenarios, EvaluationSettingsOf(problem),
+  return FindMaxSafeSampleTime(problem.set.scenarios, EvaluationSettingsOf(problem),
                                result.best_controller, bounds, evaluator, options);
 }
 
 std::string TunedSampleRateYaml(const TuningProblem& problem, const TuneResult& result,
                                 BatchEvaluator& evaluator) {
-  if (!problem.sample_time) {
+  if (!problem.runs.sample_time) {
     return io::FormatYaml(io::JsonValue(io::JsonValue::Object{
         {"max_safe_sample_time",
          io::JsonValue().Comment(

@@ -37,9 +37,9 @@ std::string NumberList(const std::vector<double>& values) {
 // The free variable, if any, that sets gain `field` of subsystem `subsystem`.
 int FreeIndexOf(const TuningProblem& problem, const std::string& subsystem,
                 const std::string& field) {
-  for (std::size_t i = 0; i < problem.free.size(); ++i) {
-    if (problem.free[i].gain != field) continue;
-    for (const std::string& s : problem.free[i].subsystems) {
+  for (std::size_t i = 0; i < problem.decision.free.size(); ++i) {
+    if (problem.decision.free[i].gain != field) continue;
+    for (const std::string& s : problem.decision.free[i].subsystems) {
       if (s == subsystem) return static_cast<int>(i);
     }
   }
@@ -49,10 +49,10 @@ int FreeIndexOf(const TuningProblem& problem, const std::string& subsystem,
 }  // namespace
 
 std::vector<FreeVariable> SearchSpace(const TuningProblem& problem) {
-  const std::vector<std::string> labels = DecisionLabels(problem);
+  const std::vector<std::string> labels = DecisionLabels(problem.decision);
   std::vector<FreeVariable> out;
-  for (std::size_t i = 0; i < problem.free.size(); ++i) {
-    out.push_back({labels[i], problem.free[i].lower, problem.free[i].upper, true});
+  for (std::size_t i = 0; i < problem.decision.free.size(); ++i) {
+    out.push_back({labels[i], problem.decision.free[i].lower, problem.decision.free[i].upper, true});
   }
   return out;
 }
@@ -71,7 +71,7 @@ std::string SearchSpaceJson(const TuningProblem& problem) {
 std::vector<double> FreeValuesFromNames(const TuningProblem& problem,
                                         const std::vector<std::pair<std::string, double>>& named,
                                         const std::string& source, int line) {
-  const std::vector<std::string> labels = DecisionLabels(problem);
+  const std::vector<std::string> labels = DecisionLabels(problem.decision);
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < labels.size(); ++i) index[labels[i]] = i;
   std::vector<double> values(labels.size(), 0.0);
@@ -85,7 +85,7 @@ std::vector<double> FreeValuesFromNames(const TuningProblem& problem,
         const std::string subsystem = name.substr(0, dot), field = name.substr(dot + 1);
         const int k = FreeIndexOf(problem, subsystem, field);
         const controllers::NinaGains<double>* g =
-            FindGains(problem.start_gains.controller, subsystem);
+            FindGains(problem.decision.start_gains.controller, subsystem);
         if (k >= 0) {
           hint = fmt::format("tied with other subsystems: name it '{}'", labels[k]);
         } else if (g != nullptr && IsGainField(field)) {
@@ -115,15 +115,15 @@ std::vector<double> FreeValuesFromNames(const TuningProblem& problem,
 std::vector<double> FreeValuesFromGainsFile(const TuningProblem& problem,
                                             const io::GainsFile& gains, const std::string& path) {
   const controllers::ControllerConfig& c = gains.controller;
-  const controllers::ControllerConfig& start = problem.start_gains.controller;
+  const controllers::ControllerConfig& start = problem.decision.start_gains.controller;
   if (c.num_joints() != start.num_joints()) {
     throw core::InputError(path, 0, "controller.subsystems",
                            fmt::format("the problem's gains have {} joint(s), the file {}",
                                        start.num_joints(), c.num_joints()));
   }
-  std::vector<double> values(problem.free.size(), 0.0);
-  for (std::size_t i = 0; i < problem.free.size(); ++i) {
-    const FreeGain& f = problem.free[i];
+  std::vector<double> values(problem.decision.free.size(), 0.0);
+  for (std::size_t i = 0; i < problem.decision.free.size(); ++i) {
+    const FreeGain& f = problem.decision.free[i];
     values[i] = GainValue(*FindGains(c, f.subsystems.front()), f.gain);
     for (const std::string& s : f.subsystems) {
       const double v = GainValue(*FindGains(c, s), f.gain);
@@ -131,7 +131,7 @@ std::vector<double> FreeValuesFromGainsFile(const TuningProblem& problem,
         throw core::InputError(
             path, 0, s + "." + f.gain,
             fmt::format("the problem ties this gain over {}, but the file gives {} and {}",
-                        DecisionLabels(problem)[i].substr(0, DecisionLabels(problem)[i].rfind('.')),
+                        DecisionLabels(problem.decision)[i].substr(0, DecisionLabels(problem.decision)[i].rfind('.')),
                         io::FormatDouble(values[i]), io::FormatDouble(v)));
       }
     }
@@ -154,8 +154,8 @@ std::vector<double> FreeValuesFromGainsFile(const TuningProblem& problem,
 }
 
 bool InBounds(const TuningProblem& problem, const std::vector<double>& values) {
-  for (std::size_t i = 0; i < problem.free.size() && i < values.size(); ++i) {
-    if (!(values[i] >= problem.free[i].lower && values[i] <= problem.free[i].upper)) return false;
+  for (std::size_t i = 0; i < problem.decision.free.size() && i < values.size(); ++i) {
+    if (!(values[i] >= problem.decision.free[i].lower && values[i] <= problem.decision.free[i].upper)) return false;
   }
   return true;
 }

@@ -53,10 +53,10 @@ class Search {
         start_(Clock::now()) {
     max_evals_ = options.max_evals.value_or(problem.search.max_evals);
     seed_ = options.seed.value_or(problem.search.seed);
-    labels_ = DecisionLabels(problem);
+    labels_ = DecisionLabels(problem.decision);
     hash_ = ProblemHash(problem);
-    lower_ = LowerBounds(problem);
-    upper_ = UpperBounds(problem);
+    lower_ = LowerBounds(problem.decision);
+    upper_ = UpperBounds(problem.decision);
     last_progress_ = start_;
   }
 
@@ -64,7 +64,7 @@ class Search {
     if (options_.resume && options_.history_path.empty()) {
       throw core::InputError("", 0, "--resume", "resuming needs the history file (--history)");
     }
-    const HistoryHeader header{hash_, seed_, Dimension(problem_), max_evals_};
+    const HistoryHeader header{hash_, seed_, Dimension(problem_.decision), max_evals_};
     if (options_.resume) {
       std::size_t complete_bytes = 0;
       replay_ = ReadHistory(options_.history_path, header, &complete_bytes);
@@ -91,7 +91,7 @@ class Search {
     TuneResult result;
     result.seed = seed_;
     result.problem_hash = hash_;
-    result.start_x = StartDecision(problem_);
+    result.start_x = StartDecision(problem_.decision);
     try {
       EvaluateBatch({result.start_x}, "start");
       if (problem_.search.lhs_points > 0) {
@@ -116,7 +116,7 @@ class Search {
                                            options_.history_path, std::strerror(errno)));
     }
     history_ = nullptr;
-    Progress(true);
+    Progress(ProgressLine::kFinal);
     result.search_seconds = Seconds();
 
     result.stop_reason = stop_reason_;
@@ -226,18 +226,18 @@ class Search {
       for (const auto& x : live) controllers.push_back(ApplyDecision(problem_, x));
       std::vector<EvaluationJob> jobs;
       for (const auto& c : controllers) {
-        for (const TuningScenario& s : problem_.scenarios) jobs.push_back({&c, &s});
+        for (const TuningScenario& s : problem_.set.scenarios) jobs.push_back({&c, &s});
       }
       const long sims_before = simulations_;
       std::vector<ScenarioOutcome> outcomes = evaluator_.Evaluate(
           settings_, jobs,
           [this, sims_before](long finished) {
             running_simulations_ = sims_before + finished;
-            Progress(false);
+            Progress(ProgressLine::kWhenDue);
           },
           options_.stop);
       running_simulations_ = 0;
-      const std::size_t m = problem_.scenarios.size();
+      const std::size_t m = problem_.set.scenarios.size();
       // A cancelled batch keeps its complete prefix of points (the history stays in order).
       std::size_t complete = live.size();
       for (std::size_t j = 0; j < outcomes.size(); ++j) {
@@ -260,7 +260,7 @@ class Search {
       }
       if (complete < live.size()) throw Interrupted{};
     }
-    Progress(false);
+    Progress(ProgressLine::kWhenDue);
     if (out.empty()) throw BudgetSpent{};
     return out;
   }
@@ -278,7 +278,11 @@ class Search {
     if (best != nullptr && best->index == points_.back().index) best_constraints_ = constraints;
   }
 
-  void Progress(bool final_line) {
+  // The closing line, or a line when the progress period has passed since the last one.
+  enum class ProgressLine { kFinal, kWhenDue };
+
+  void Progress(ProgressLine line) {
+    const bool final_line = line == ProgressLine::kFinal;
     if (options_.progress_stream == nullptr) return;
     const auto now = Clock::now();
     if (!final_line && std::chrono::duration<double>(now - last_progress_).count() <
@@ -396,8 +400,9 @@ class Search {
       opt->set_min_objective(&Search::PenalisedObjective, &cb);
     } else {
       opt->set_min_objective(&Search::Objective, &cb);
-      const std::size_t m =
-          problem_.scenarios.empty() ? 0 : 2 * problem_.start_gains.controller.load.size();
+      const std::size_t m = problem_.set.scenarios.empty()
+                                ? 0
+                                : 2 * problem_.decision.start_gains.controller.load.size();
       opt->add_inequality_mconstraint(&Search::Constraints, &cb, std::vector<double>(m, 0.0));
     }
     double f = 0.0;
@@ -563,9 +568,9 @@ class Search {
 
 }  // namespace
 
-std::vector<std::string> DecisionLabels(const TuningProblem& problem) {
+std::vector<std::string> DecisionLabels(const DecisionSpace& decision) {
   std::vector<std::string> labels;
-  for (const FreeGain& f : problem.free) {
+  for (const FreeGain& f : decision.free) {
     std::string s;
     for (const std::string& n : f.subsystems) s += (s.empty() ? "" : "+") + n;
     labels.push_back(s + "." + f.gain);
@@ -575,7 +580,7 @@ std::vector<std::string> DecisionLabels(const TuningProblem& problem) {
 
 std::string ProblemHash(const TuningProblem& problem) {
   return core::HashText(problem.files.text + "\n--plant--\n" + problem.files.plant_text +
-                        "\n--start--\n" + io::FormatGainsFile(problem.start_gains));
+                        "\n--start--\n" + io::FormatGainsFile(problem.decision.start_gains));
 }
 
 TuneResult Tune(const TuningProblem& problem, const TuneOptions& options,
@@ -587,10 +592,9 @@ TuneResult Tune(const TuningProblem& problem, const TuneOptions& options,
 CandidateEvaluation EvaluateController(const TuningProblem& problem,
                                        const controllers::ControllerConfig& controller,
                                        BatchEvaluator& evaluator) {
-  std::vector<EvaluationJob> jobs;
-  for (const TuningScenario& s : problem.scenarios) jobs.push_back({&controller, &s});
   const EvaluationSettings settings = EvaluationSettingsOf(problem);
-  return Aggregate(settings, controller, evaluator.Evaluate(settings, jobs));
+  return Aggregate(settings, controller,
+                   evaluator.Evaluate(settings, JobsFor(problem.set.scenarios, controller)));
 }
 
 }  // namespace ninatune::tuners

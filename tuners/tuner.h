@@ -137,7 +137,7 @@ struct TuneResult {
 double PenalisedCost(double cost, bool feasible, double violation, double failure_penalty);
 
 // "load_1.K", or "load_1+load_2.B" for tied gains.
-std::vector<std::string> DecisionLabels(const TuningProblem& problem);
+std::vector<std::string> DecisionLabels(const DecisionSpace& decision);
 
 // Hash of everything that determines the run (problem text, plant text, start gains).
 std::string ProblemHash(const TuningProblem& problem);

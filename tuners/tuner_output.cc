@@ -73,9 +73,9 @@ io::GainsFile TunedGainsFile(const TuningProblem& problem, const TuneResult& res
                              const std::string& toolkit_version) {
   io::GainsFile gains;
   gains.controller = result.best_controller;
-  gains.stability_yaml =
-      StabilityYaml(result.best_controller, result.best_evaluation, problem.theorem2_margin) +
-      sample_rate_yaml;
+  gains.stability_yaml = StabilityYaml(result.best_controller, result.best_evaluation,
+                                       problem.objective.theorem2_margin) +
+                         sample_rate_yaml;
   gains.provenance_yaml = ProvenanceYaml(problem, result, toolkit_version);
   return gains;
 }

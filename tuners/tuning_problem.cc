@@ -52,29 +52,33 @@ ObjectiveTerm ReadTerm(const YamlNode& node) {
   return t;
 }
 
-void ReadObjective(const YamlNode& node, ObjectiveSpec* out) {
+// The `objective` block (terms, aggregation, failure penalty) and the `theorem2` block.
+ObjectiveSpec ReadObjective(const YamlNode& t) {
+  ObjectiveSpec out;
+  const YamlNode node = t.Get("objective");
   node.ExpectKeys({"aggregation", "terms", "failure_penalty"});
   if (node.Has("aggregation")) {
-    out->aggregation = ReadChoice<Aggregation>(node.Get("aggregation"), kAggregationNames);
+    out.aggregation = ReadChoice<Aggregation>(node.Get("aggregation"), kAggregationNames);
   }
-  out->failure_penalty = node.GetDoubleOr("failure_penalty", 1000.0, NumberRule::Positive());
+  out.failure_penalty = node.GetDoubleOr("failure_penalty", 1000.0, NumberRule::Positive());
   const YamlNode terms = node.Get("terms");
-  terms.ExpectKeys({"itae", "ise", "max_error", "convergence_time", "chattering", "peak_torque",
-                    "estimation_error"});
-  const std::pair<const char*, ObjectiveTerm*> table[] = {
-      {"itae", &out->itae},
-      {"ise", &out->ise},
-      {"max_error", &out->max_error},
-      {"convergence_time", &out->convergence_time},
-      {"chattering", &out->chattering},
-      {"peak_torque", &out->peak_torque},
-      {"estimation_error", &out->estimation_error}};
+  std::vector<std::string> keys;
+  for (const ObjectiveTermField& field : kObjectiveTermFields) keys.emplace_back(field.key);
+  terms.ExpectKeys(keys);
   double total = 0.0;
-  for (const auto& [key, term] : table) {
-    if (terms.Has(key)) *term = ReadTerm(terms.Get(key));
-    total += term->weight;
+  for (const ObjectiveTermField& field : kObjectiveTermFields) {
+    ObjectiveTerm& term = out.*field.member;
+    if (terms.Has(field.key)) term = ReadTerm(terms.Get(field.key));
+    total += term.weight;
   }
   if (total <= 0.0) terms.Fail("expected at least one term with a weight > 0");
+  if (const auto th = t.Find("theorem2")) {
+    th->ExpectKeys({"margin", "window", "safety_factor"});
+    out.theorem2_margin = th->GetDoubleOr("margin", 0.1, NumberRule::NonNegative());
+    out.theorem2.window = th->GetDoubleOr("window", 0.1, NumberRule::Positive());
+    out.theorem2.safety_factor = th->GetDoubleOr("safety_factor", 1.0, NumberRule::Positive());
+  }
+  return out;
 }
 
 void ReadSearch(const YamlNode& node, SearchSpec* s) {
@@ -171,12 +175,12 @@ std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant
       plant);
 }
 
-simulation::SimulationOptions SimulationOptionsOf(const TuningProblem& problem) {
+simulation::SimulationOptions SimulationOptionsOf(const RunSettings& runs) {
   simulation::SimulationOptions options;
-  options.mode = problem.mode;
-  if (problem.sample_time) options.sample_time = *problem.sample_time;
-  options.integrator = problem.integrator;
-  options.wall_clock_budget = problem.run_budget;
+  options.mode = runs.mode;
+  if (runs.sample_time) options.sample_time = *runs.sample_time;
+  options.integrator = runs.integrator;
+  options.wall_clock_budget = runs.budget;
   options.record_trace = true;
   return options;
 }
@@ -188,8 +192,8 @@ TuningProblem LoadTuningProblem(const std::string& path, const std::string& plan
 namespace {
 
 // mode, sample_time and the simulation block (integrator tolerances, per-run budget).
-void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
-  TuningProblem& p = *problem;
+RunSettings ReadRunSettings(const YamlNode& t) {
+  RunSettings p;
   p.mode = ReadChoice<simulation::ControlMode>(t.Get("mode"), simulation::kControlModeNames);
   p.sample_time = t.FindDouble("sample_time", NumberRule::Positive());
   if (p.mode == simulation::ControlMode::kSampled && !p.sample_time) {
@@ -206,13 +210,14 @@ void ReadModeAndSimulation(const YamlNode& t, TuningProblem* problem) {
         s->GetDoubleOr("newton_coefficient", integrator.nonlinear_convergence_coefficient, NumberRule::Positive());
     integrator.motor_velocity_tolerance_scale = s->GetDoubleOr(
         "motor_velocity_atol_scale", integrator.motor_velocity_tolerance_scale, NumberRule::Positive());
-    p.run_budget = s->GetDoubleOr("budget", p.run_budget, NumberRule::NonNegative());
+    p.budget = s->GetDoubleOr("budget", p.budget, NumberRule::NonNegative());
   }
+  return p;
 }
 
 // The free list: gain names, subsystem names of a plant with `joints` joints, bounds.
-void ReadFreeGains(const YamlNode& t, int joints, TuningProblem* problem) {
-  TuningProblem& p = *problem;
+std::vector<FreeGain> ReadFreeGains(const YamlNode& t, int joints) {
+  std::vector<FreeGain> out;
   std::set<std::string> subsystem_names;
   for (int j = 0; j < joints; ++j) {
     for (const controllers::SubsystemSide side : controllers::kSubsystemSides) {
@@ -248,20 +253,22 @@ void ReadFreeGains(const YamlNode& t, int joints, TuningProblem* problem) {
     }
     g.lower = b[0];
     g.upper = b[1];
-    p.free.push_back(g);
+    out.push_back(g);
   }
+  return out;
 }
 
 // One member of the scenario set (`s`, an element of `scenarios`) on the nominal plant
 // unless it names its own, with its overrides checked against the (possibly shortened) run.
-TuningScenario ReadScenario(const YamlNode& s, const YamlNode& t, const TuningProblem& p,
-                            int joints) {
+TuningScenario ReadScenario(const YamlNode& s, const YamlNode& t,
+                            const models::FlexiblePlant& nominal, const RunSettings& runs) {
+  const int joints = models::NumJoints(nominal);
   s.ExpectKeys({"file", "name", "plant", "duration", "load_scale", "stiffness_scale",
                 "link_length_scale", "disturbances", "noise_seed"});
   TuningScenario ts;
   const std::string file = io::ReferencedFile(s.Get("file"), "a scenario file");
   ts.scenario = io::LoadScenarioFile(file);
-  ts.plant = p.plant;
+  ts.plant = nominal;
   if (s.Has("plant")) {
     const std::string plant_path = io::ReferencedFile(s.Get("plant"), "a plant file");
     ts.plant = io::FlexiblePlantOrThrow(io::LoadPlantFile(plant_path), plant_path);
@@ -285,8 +292,8 @@ TuningScenario ReadScenario(const YamlNode& s, const YamlNode& t, const TuningPr
       !problem.empty()) {
     span_node.Fail(problem);
   }
-  if (p.sample_time) {
-    if (const std::string problem = core::PeriodProblem(*p.sample_time, ts.scenario.duration,
+  if (runs.sample_time) {
+    if (const std::string problem = core::PeriodProblem(*runs.sample_time, ts.scenario.duration,
                                                         core::GridKind::kSteps, "sample time");
         !problem.empty()) {
       t.Get("sample_time").Fail(fmt::format("scenario {} ({} s): {}", s.key_path(),
@@ -323,8 +330,8 @@ TuningScenario ReadScenario(const YamlNode& s, const YamlNode& t, const TuningPr
 // `covariance_samples`: every base scenario again on each of the N plants drawn from the
 // plant file's covariance (appended after the base set, sample-major).
 void ReadCovarianceSamples(const YamlNode& t, const io::PlantFile& plant_file,
-                           const std::vector<TuningScenario>& base, TuningProblem* problem) {
-  TuningProblem& p = *problem;
+                           const std::string& plant_path, ScenarioSet* set) {
+  const std::vector<TuningScenario> base = set->scenarios;
   if (const auto c = t.Find("covariance_samples")) {
     c->ExpectKeys({"count", "seed"});
     const int count = c->Get("count").AsInt(0, 1000);
@@ -332,9 +339,9 @@ void ReadCovarianceSamples(const YamlNode& t, const io::PlantFile& plant_file,
     if (count > 0) {
       if (plant_file.covariance.empty()) {
         c->Fail(fmt::format("covariance samples requested, but the plant file {} has no covariance",
-                            p.files.plant_path));
+                            plant_path));
       }
-      const auto plants = SamplePlants(plant_file, count, seed, p.files.plant_path);
+      const auto plants = SamplePlants(plant_file, count, seed, plant_path);
       for (int k = 0; k < count; ++k) {
         for (const TuningScenario& b : base) {
           TuningScenario ts = b;
@@ -342,20 +349,52 @@ void ReadCovarianceSamples(const YamlNode& t, const io::PlantFile& plant_file,
           ts.covariance_sample = k + 1;
           ts.name = fmt::format("{}_cov{}", b.name, k + 1);
           ts.scenario.name = ts.name;
-          p.scenarios.push_back(std::move(ts));
+          set->scenarios.push_back(std::move(ts));
         }
       }
     }
   }
 }
 
-void ReadTheorem2(const YamlNode& t, TuningProblem* p) {
-  if (const auto th = t.Find("theorem2")) {
-    th->ExpectKeys({"margin", "window", "safety_factor"});
-    p->theorem2_margin = th->GetDoubleOr("margin", 0.1, NumberRule::NonNegative());
-    p->theorem2.window = th->GetDoubleOr("window", 0.1, NumberRule::Positive());
-    p->theorem2.safety_factor = th->GetDoubleOr("safety_factor", 1.0, NumberRule::Positive());
+// The start gains (checked against the nominal plant) with the inverse map of
+// `start_inverse_map`; the free list is read later, in the file's order of checks.
+DecisionSpace ReadStartGains(const YamlNode& t, const models::FlexiblePlant& plant,
+                             const std::string& start_gains_path) {
+  DecisionSpace d;
+  const int joints = models::NumJoints(plant);
+  d.start_gains = io::LoadGainsFile(start_gains_path);
+  if (d.start_gains.controller.type != controllers::ControllerType::kNina) {
+    // Theorem 2, the tuner's constraint, bounds NINA gains only.
+    t.Get("start_gains").Fail(fmt::format(
+        "expected NINA gains (the tuner's constraint, Theorem 2, bounds NINA gains), found '{}' in {}",
+        controllers::ControllerTypeName(d.start_gains.controller.type), start_gains_path));
   }
+  if (d.start_gains.controller.num_joints() != joints) {
+    t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
+                                          d.start_gains.controller.num_joints(), joints));
+  }
+  if (t.Has("start_inverse_map")) {
+    d.inverse_map_source =
+        ReadChoice<InverseMapSource>(t.Get("start_inverse_map"), kInverseMapSourceNames);
+  }
+  if (d.inverse_map_source == InverseMapSource::kPlant) {
+    d.start_gains.controller.inverse_map = PlantInverseMap(plant);
+  }
+  return d;
+}
+
+// The scenario set: every listed scenario (at least one), then the covariance samples.
+ScenarioSet ReadScenarioSet(const YamlNode& t, const io::PlantFile& plant_file,
+                            models::FlexiblePlant plant, const RunSettings& runs,
+                            const std::string& plant_path) {
+  ScenarioSet set;
+  set.plant = std::move(plant);
+  const YamlNode scenarios = t.Get("scenarios");
+  const std::vector<YamlNode> list = scenarios.Elements();
+  if (list.empty()) scenarios.Fail("expected at least one scenario, found an empty list");
+  for (const YamlNode& s : list) set.scenarios.push_back(ReadScenario(s, t, set.plant, runs));
+  ReadCovarianceSamples(t, plant_file, plant_path, &set);
+  return set;
 }
 
 }  // namespace
@@ -379,42 +418,14 @@ TuningProblem ParseTuningProblem(const std::string& text, const std::string& sou
   // reads would tune one plant under another's hash).
   p.files.plant_text = io::ReadTextFile(p.files.plant_path);
   const io::PlantFile plant_file = io::ParsePlantFile(p.files.plant_text, p.files.plant_path);
-  p.plant = io::FlexiblePlantOrThrow(plant_file, p.files.plant_path);
-  const int joints = models::NumJoints(p.plant);
+  models::FlexiblePlant plant = io::FlexiblePlantOrThrow(plant_file, p.files.plant_path);
 
   p.files.start_gains_path = io::ReferencedFile(t.Get("start_gains"), "a gains file");
-  p.start_gains = io::LoadGainsFile(p.files.start_gains_path);
-  if (p.start_gains.controller.type != controllers::ControllerType::kNina) {
-    // Theorem 2, the tuner's constraint, bounds NINA gains only.
-    t.Get("start_gains").Fail(fmt::format(
-        "expected NINA gains (the tuner's constraint, Theorem 2, bounds NINA gains), found '{}' in {}",
-        controllers::ControllerTypeName(p.start_gains.controller.type), p.files.start_gains_path));
-  }
-  if (p.start_gains.controller.num_joints() != joints) {
-    t.Get("start_gains").Fail(fmt::format("the gains have {} joint(s), the plant {}",
-                                          p.start_gains.controller.num_joints(), joints));
-  }
-  if (t.Has("start_inverse_map")) {
-    p.inverse_map_source =
-        ReadChoice<InverseMapSource>(t.Get("start_inverse_map"), kInverseMapSourceNames);
-  }
-  if (p.inverse_map_source == InverseMapSource::kPlant) {
-    p.start_gains.controller.inverse_map = PlantInverseMap(p.plant);
-  }
-
-  ReadModeAndSimulation(t, &p);
-  ReadFreeGains(t, joints, &p);
-
-  // Scenario set.
-  std::vector<TuningScenario> base;
-  const YamlNode scenarios = t.Get("scenarios");
-  const std::vector<YamlNode> list = scenarios.Elements();
-  if (list.empty()) scenarios.Fail("expected at least one scenario, found an empty list");
-  for (const YamlNode& s : list) base.push_back(ReadScenario(s, t, p, joints));
-  p.scenarios = base;
-  ReadCovarianceSamples(t, plant_file, base, &p);
-  ReadObjective(t.Get("objective"), &p.objective);
-  ReadTheorem2(t, &p);
+  p.decision = ReadStartGains(t, plant, p.files.start_gains_path);
+  p.runs = ReadRunSettings(t);
+  p.decision.free = ReadFreeGains(t, models::NumJoints(plant));
+  p.set = ReadScenarioSet(t, plant_file, std::move(plant), p.runs, p.files.plant_path);
+  p.objective = ReadObjective(t);
   if (const auto s = t.Find("search")) ReadSearch(*s, &p.search);
   return p;
 }
@@ -455,20 +466,21 @@ controllers::ControllerConfig ApplyDecision(const TuningProblem& problem,
 
 controllers::ControllerConfig ApplyGainValues(const TuningProblem& problem,
                                               const std::vector<double>& values) {
-  controllers::ControllerConfig c = problem.start_gains.controller;
-  c.sample_time = problem.sample_time;
-  for (std::size_t i = 0; i < problem.free.size(); ++i) {
-    for (const std::string& s : problem.free[i].subsystems) {
-      *GainField(FindGains(&c, s), problem.free[i].gain) = values[i];
+  const std::vector<FreeGain>& free = problem.decision.free;
+  controllers::ControllerConfig c = problem.decision.start_gains.controller;
+  c.sample_time = problem.runs.sample_time;
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    for (const std::string& s : free[i].subsystems) {
+      *GainField(FindGains(&c, s), free[i].gain) = values[i];
     }
   }
   return c;
 }
 
-std::vector<double> StartDecision(const TuningProblem& problem) {
-  controllers::ControllerConfig c = problem.start_gains.controller;
+std::vector<double> StartDecision(const DecisionSpace& decision) {
+  controllers::ControllerConfig c = decision.start_gains.controller;
   std::vector<double> x;
-  for (const FreeGain& f : problem.free) {
+  for (const FreeGain& f : decision.free) {
     const double v = *GainField(FindGains(&c, f.subsystems.front()), f.gain);
     const double lv = v > 0.0 ? std::log10(v) : std::log10(f.lower);
     x.push_back(std::clamp(lv, std::log10(f.lower), std::log10(f.upper)));
@@ -476,15 +488,15 @@ std::vector<double> StartDecision(const TuningProblem& problem) {
   return x;
 }
 
-std::vector<double> LowerBounds(const TuningProblem& problem) {
+std::vector<double> LowerBounds(const DecisionSpace& decision) {
   std::vector<double> b;
-  for (const FreeGain& f : problem.free) b.push_back(std::log10(f.lower));
+  for (const FreeGain& f : decision.free) b.push_back(std::log10(f.lower));
   return b;
 }
 
-std::vector<double> UpperBounds(const TuningProblem& problem) {
+std::vector<double> UpperBounds(const DecisionSpace& decision) {
   std::vector<double> b;
-  for (const FreeGain& f : problem.free) b.push_back(std::log10(f.upper));
+  for (const FreeGain& f : decision.free) b.push_back(std::log10(f.upper));
   return b;
 }
 

@@ -68,6 +68,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -109,12 +110,32 @@ struct ObjectiveTerm {
   double scale = 1.0;
 };
 
+// The objective (`objective` and `theorem2`): the cost of a candidate over the scenario set
+// and its constraint, Theorem 2 with margin m on every subsystem.
 struct ObjectiveSpec {
   Aggregation aggregation = Aggregation::kMean;
   ObjectiveTerm itae, ise, max_error, convergence_time, chattering, peak_torque,
       estimation_error;
   double failure_penalty = 1000.0;
+  double theorem2_margin = 0.1;  // m (`theorem2.margin`)
+  Theorem2Options theorem2;      // how W_s, F_s are estimated from a run
 };
+
+// The objective's terms in the problem file's order: the file key and the member. The
+// parser reads them and tune.json writes them from this one table.
+struct ObjectiveTermField {
+  std::string_view key;
+  ObjectiveTerm ObjectiveSpec::*member;
+};
+inline constexpr std::array<ObjectiveTermField, 7> kObjectiveTermFields = {{
+    {"itae", &ObjectiveSpec::itae},
+    {"ise", &ObjectiveSpec::ise},
+    {"max_error", &ObjectiveSpec::max_error},
+    {"convergence_time", &ObjectiveSpec::convergence_time},
+    {"chattering", &ObjectiveSpec::chattering},
+    {"peak_torque", &ObjectiveSpec::peak_torque},
+    {"estimation_error", &ObjectiveSpec::estimation_error},
+}};
 
 // The search's choices (`search.global`, `search.local`), parsed once from the problem file
 // into these enums. Each k<Name> table lists the file's words in enum order: the parser reads
@@ -188,9 +209,9 @@ std::string_view InverseMapSourceName(InverseMapSource source);
 // The plant's k_s, k_d per joint (link side), the inverse map of Eq. (51).
 std::vector<controllers::InverseMap> PlantInverseMap(const models::FlexiblePlant& plant);
 
-// The files a problem was read from, as read: their paths for the provenance and their
-// bytes for its hashes (the problem hash, tuner.h; the plant hash). Nothing is parsed from
-// here again.
+// The provenance: the files a problem was read from, as read: their paths for the provenance
+// and their bytes for its hashes (the problem hash, tuner.h; the plant hash). Nothing is
+// parsed from here again.
 struct ProblemFiles {
   std::string source;      // the problem file
   std::string text;        // its contents
@@ -199,36 +220,50 @@ struct ProblemFiles {
   std::string start_gains_path;
 };
 
-// A tuning problem (the file's schema above): what is tuned (plant, start gains, free gains),
-// on which scenario set, against which objective and bound, by which search, with which
-// simulation settings; `files` records where it came from.
-struct TuningProblem {
-  ProblemFiles files;
-  models::FlexiblePlant plant;
+// What is searched (`start_gains`, `start_inverse_map`, `free`): the start gains, the template
+// every candidate is built from, and the free gains that make up the decision vector.
+struct DecisionSpace {
   io::GainsFile start_gains;  // with the inverse map of `inverse_map_source` applied
   InverseMapSource inverse_map_source = InverseMapSource::kPlant;
-  // How the scenarios run (`mode`).
+  std::vector<FreeGain> free;
+};
+
+// The scenario set (`scenarios`, `covariance_samples`): the nominal plant and every
+// (scenario, plant) pair a candidate runs on, the covariance samples after the base set.
+struct ScenarioSet {
+  models::FlexiblePlant plant;  // the nominal plant
+  std::vector<TuningScenario> scenarios;
+};
+
+// How every run of the set is simulated (`mode`, `sample_time`, `simulation`).
+struct RunSettings {
   simulation::ControlMode mode = simulation::ControlMode::kContinuous;
   // The deployment period T_c (`sample_time`), s: the problem's one sample time. Required in
   // sampled mode, where the scenarios run at it; optional in continuous mode (the rate the
   // gains are written for and the sample-rate search starts from). SimulationOptionsOf puts
-  // it into the simulator's options; nothing else holds a copy.
+  // it into the simulator's options, ApplyGainValues into the candidates; nothing else holds
+  // a copy.
   std::optional<double> sample_time;
-  std::vector<FreeGain> free;
-  std::vector<TuningScenario> scenarios;
+  simulation::IntegratorOptions integrator;  // `simulation.rtol`, `atol`, ...
+  double budget = 60.0;  // `simulation.budget`: wall clock of one run, s (0 = none)
+};
+
+// A tuning problem (the file's schema above), composed of what it is: where it came from,
+// what is searched, on which scenario set, how the runs are simulated, against which
+// objective, by which search. Each part is parsed once; code that needs one part takes that
+// part (Search reads `search`, EvaluationSettingsOf `runs` and `objective`, ...).
+struct TuningProblem {
+  ProblemFiles files;
+  DecisionSpace decision;
+  ScenarioSet set;
+  RunSettings runs;
   ObjectiveSpec objective;
-  double theorem2_margin = 0.1;
-  Theorem2Options theorem2;
   SearchSpec search;
-  // The `simulation` block: integrator tolerances and the wall-clock budget of one run (s,
-  // 0 = none).
-  simulation::IntegratorOptions integrator;
-  double run_budget = 60.0;
 };
 
 // The simulator's options for the problem's runs: `mode`, T_c = `sample_time` (sampled mode),
-// `integrator`, `run_budget`, traces recorded.
-simulation::SimulationOptions SimulationOptionsOf(const TuningProblem& problem);
+// `integrator`, `budget`, traces recorded.
+simulation::SimulationOptions SimulationOptionsOf(const RunSettings& runs);
 
 // Loads a problem file; `plant_override` (non-empty) replaces `tuning.plant` for every
 // scenario that does not name its own plant.
@@ -244,12 +279,12 @@ void CheckSampleTimeFitsScenarios(const std::vector<TuningScenario>& scenarios,
                                   double sample_time, const std::string& key);
 
 // Number of decision variables.
-inline int Dimension(const TuningProblem& problem) {
-  return static_cast<int>(problem.free.size());
+inline int Dimension(const DecisionSpace& decision) {
+  return static_cast<int>(decision.free.size());
 }
 
 // The controller for the decision vector `x` (log10 of each free gain): the start gains
-// with the free gains replaced. The problem's sample_time becomes the controller's.
+// with the free gains replaced. The problem's sample_time (`runs`) becomes the controller's.
 controllers::ControllerConfig ApplyDecision(const TuningProblem& problem,
                                             const std::vector<double>& x);
 // The same with the free gains' values themselves (one per FreeGain, gain units): what
@@ -259,10 +294,10 @@ controllers::ControllerConfig ApplyGainValues(const TuningProblem& problem,
                                               const std::vector<double>& values);
 // log10 of the start gains' values (the first subsystem of a tied group), clamped into the
 // bounds.
-std::vector<double> StartDecision(const TuningProblem& problem);
+std::vector<double> StartDecision(const DecisionSpace& decision);
 // log10 bounds per variable.
-std::vector<double> LowerBounds(const TuningProblem& problem);
-std::vector<double> UpperBounds(const TuningProblem& problem);
+std::vector<double> LowerBounds(const DecisionSpace& decision);
+std::vector<double> UpperBounds(const DecisionSpace& decision);
 
 // A pointer to the gains of subsystem `name` in `config` (nullptr if no such subsystem).
 controllers::NinaGains<double>* FindGains(controllers::ControllerConfig* config,

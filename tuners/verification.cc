@@ -76,8 +76,8 @@ VerificationSet VerificationSetOf(TuningProblem problem) {
   set.source = std::move(problem.files.source);
   set.source_text = std::move(problem.files.text);
   set.settings = EvaluationSettingsOf(problem);
-  set.plant = std::move(problem.plant);
-  set.scenarios = std::move(problem.scenarios);
+  set.plant = std::move(problem.set.plant);
+  set.scenarios = std::move(problem.set.scenarios);
   return set;
 }
 
@@ -135,7 +135,7 @@ VerificationReport Judge(const EvaluationSettings& settings,
                          std::vector<ScenarioOutcome> primary,
                          const std::vector<ScenarioOutcome>* sampled) {
   VerificationReport report;
-  report.required_margin = settings.theorem2_margin;
+  report.required_margin = settings.objective.theorem2_margin;
   const std::vector<std::string> names = SubsystemNames(controller);
   const std::string primary_mode =
       settings.simulation.mode == simulation::ControlMode::kSampled
@@ -157,8 +157,8 @@ VerificationReport Judge(const EvaluationSettings& settings,
     } else if (!v.theorem2.holds) {
       report.reasons.push_back(fmt::format(
           "{}: Theorem 2 fails: K = {:.6g} is not above (1 + {:g}) K_min = {:.6g}", v.name,
-          v.theorem2.k, settings.theorem2_margin,
-          (1.0 + settings.theorem2_margin) * v.theorem2.k_min));
+          v.theorem2.k, settings.objective.theorem2_margin,
+          (1.0 + settings.objective.theorem2_margin) * v.theorem2.k_min));
     } else if (!(v.max_abs_xi <= v.theorem2.ultimate_xi_bound)) {
       report.reasons.push_back(fmt::format("{}: largest |xi| after t_M1 {:.6g} exceeds the bound {:.6g}",
                                            v.name, v.max_abs_xi, v.theorem2.ultimate_xi_bound));
@@ -210,13 +210,6 @@ VerificationReport Judge(const EvaluationSettings& settings,
   report.holds = report.reasons.empty();
   report.bounds_known = all_finished;
   return report;
-}
-
-std::vector<EvaluationJob> JobsFor(const std::vector<TuningScenario>& scenarios,
-                                   const controllers::ControllerConfig& controller) {
-  std::vector<EvaluationJob> jobs;
-  for (const TuningScenario& s : scenarios) jobs.push_back({&controller, &s});
-  return jobs;
 }
 
 // Nearest rank: the smallest value with at least q of the values at or below it.
@@ -329,7 +322,7 @@ MonteCarloReport VerifyMonteCarlo(const VerificationSet& set, const PlantSampler
   report.seed = options.seed;
   report.parameter_names = sampler.parameter_names();
   report.subsystem_names = SubsystemNames(controller);
-  report.required_margin = set.settings.theorem2_margin;
+  report.required_margin = set.settings.objective.theorem2_margin;
   const SampledPlan plan = PlanSampledCheck(set.settings, controller, options.sample_time);
   report.sampled_checked = plan.kind != SampledPlan::Kind::kSkipped;
   report.sample_time = plan.sample_time;
@@ -415,6 +408,28 @@ MonteCarloReport VerifyMonteCarlo(const VerificationSet& set, const PlantSampler
   SummariseKRatios(&report);
   report.holds = report.failing.empty();
   return report;
+}
+
+std::optional<SampleRateResult> SearchSampleRate(const VerificationSet& set,
+                                                 const controllers::ControllerConfig& controller,
+                                                 std::optional<double> sample_time,
+                                                 const VerificationReport& report,
+                                                 SampleRateSearch search,
+                                                 BatchEvaluator& evaluator) {
+  controllers::ControllerConfig deployed = controller;
+  if (sample_time) deployed.sample_time = sample_time;
+  switch (search) {
+    case SampleRateSearch::kOn:
+      return FindMaxSafeSampleTime(set.scenarios, set.settings, deployed, UltimateXiBounds(report),
+                                   evaluator);
+    case SampleRateSearch::kAuto:
+      if (!deployed.sample_time) return std::nullopt;
+      return FindMaxSafeSampleTime(set.scenarios, set.settings, deployed, UltimateXiBounds(report),
+                                   evaluator, AutoSampleRateOptions(*deployed.sample_time));
+    case SampleRateSearch::kOff:
+      break;
+  }
+  return std::nullopt;
 }
 
 std::vector<double> UltimateXiBounds(const VerificationReport& report) {

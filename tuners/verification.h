@@ -32,10 +32,12 @@
 // evaluator; one call at a time per evaluator.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tuners/batch_evaluator.h"
@@ -104,6 +106,23 @@ VerificationSet VerificationSetOf(TuningProblem problem);
 VerificationReport VerifyGains(const VerificationSet& set,
                                const controllers::ControllerConfig& controller,
                                std::optional<double> sample_time, BatchEvaluator& evaluator);
+
+// Whether to search the slowest safe sample rate (`verify --sample-rate`): kAuto when a
+// deployment T_c is known (given, else the gains'), kOn always (a continuous-only search may
+// run down to 1 us periods: slow), kOff never. kSampleRateSearchNames in enum order.
+enum class SampleRateSearch { kAuto, kOn, kOff };
+inline constexpr std::array<std::string_view, 3> kSampleRateSearchNames = {"auto", "on", "off"};
+
+// The slowest safe sample rate of `controller` deployed at `sample_time` (else its own), on
+// `set`, against the |xi| bounds of its verification `report` (FindMaxSafeSampleTime; an
+// kAuto search with AutoSampleRateOptions); nullopt when `search` says not to search. What
+// `verify` and the verify stage of `run` both report as `max_safe_sample_time`.
+std::optional<SampleRateResult> SearchSampleRate(const VerificationSet& set,
+                                                 const controllers::ControllerConfig& controller,
+                                                 std::optional<double> sample_time,
+                                                 const VerificationReport& report,
+                                                 SampleRateSearch search,
+                                                 BatchEvaluator& evaluator);
 
 // The report as JSON: VerificationJson (tuners/result_json.h).
 

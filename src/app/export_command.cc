@@ -130,7 +130,7 @@ bool Vouched(const ExportArguments& args, const io::GainsFile& gains, std::strin
 int RunExportCController(const ExportArguments& args);
 
 int RunExport(const ExportArguments& args) {
-  if (args.format == "c-controller") return RunExportCController(args);
+  if (args.format == tuners::kCControllerFormatName) return RunExportCController(args);
   const tuners::ExportFormat format = tuners::ParseExportFormat(args.format);
   const GainsSource source = ReadGainsSource(args.gains);
   const io::GainsFile& gains = source.gains;
@@ -236,9 +236,12 @@ CommandRunner RegisterExport(CLI::App& app) {
   auto args = std::make_shared<ExportArguments>();
   CLI::App* cmd = app.add_subcommand("export", "Export verified gains to a controller config");
   cmd->add_option("--gains", args->gains, "Gains file (YAML)")->required();
-  cmd->add_option("--format", args->format, "yaml, json, c-header, ros2 or c-controller")
+  std::vector<std::string_view> formats(tuners::kExportFormatNames.begin(),
+                                        tuners::kExportFormatNames.end());
+  formats.push_back(tuners::kCControllerFormatName);
+  cmd->add_option("--format", args->format, tuners::ChoiceList(formats))
       ->required()
-      ->check(CLI::IsMember({"yaml", "json", "c-header", "ros2", "c-controller"}));
+      ->check(CLI::IsMember(std::vector<std::string>(formats.begin(), formats.end())));
   cmd->add_option("--out", args->out, "File to write (c-controller: a directory)")->required();
   cmd->add_option("--gear-ratio", args->gear_ratio,
                   "c-controller without --plant: gear ratio per joint (comma-separated)")

@@ -1,5 +1,7 @@
 #include "src/app/pipeline_config.h"
 
+#include <fmt/format.h>
+
 #include <string_view>
 
 #include "src/io/yaml_reader.h"
@@ -47,17 +49,20 @@ PipelineConfig LoadPipelineConfig(const std::string& path) {
     c.sample_time = v->FindDouble("sample_time", io::NumberRule::Positive());
   }
 
-  c.export_formats = {"yaml"};
+  c.export_formats = {tuners::ExportFormat::kYaml};
   if (const auto e = p.Find("export")) {
     e->ExpectKeys({"formats"});
     if (e->Has("formats")) {
       c.export_formats.clear();
       for (const io::YamlNode& f : e->Get("formats").Elements()) {
-        const std::string name = f.AsChoice({"yaml", "json", "c-header", "ros2"});
-        for (const std::string& seen : c.export_formats) {
-          if (seen == name) f.Fail("the format '" + name + "' is listed twice");
+        const auto format =
+            static_cast<tuners::ExportFormat>(f.AsChoiceIndex(tuners::kExportFormatNames));
+        for (const tuners::ExportFormat seen : c.export_formats) {
+          if (seen == format) {
+            f.Fail(fmt::format("the format '{}' is listed twice", tuners::ExportFormatName(format)));
+          }
         }
-        c.export_formats.push_back(name);
+        c.export_formats.push_back(format);
       }
       if (c.export_formats.empty()) e->Get("formats").Fail("expected at least one format");
     }

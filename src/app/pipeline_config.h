@@ -29,6 +29,8 @@
 #include <string>
 #include <vector>
 
+#include "tuners/export_formats.h"
+
 namespace ninatune::app {
 
 struct PipelineConfig {
@@ -47,7 +49,7 @@ struct PipelineConfig {
   std::string verify_problem;  // "" = the plant's default set
   std::optional<double> sample_time;
   // export
-  std::vector<std::string> export_formats;
+  std::vector<tuners::ExportFormat> export_formats;
 };
 
 PipelineConfig LoadPipelineConfig(const std::string& path);

@@ -110,9 +110,9 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
 
 void WriteTrace(const tuners::TuningProblem& problem, const controllers::ControllerConfig& gains,
                 const std::string& path) {
-  const tuners::TuningScenario& s = problem.scenarios.front();
+  const tuners::TuningScenario& s = problem.set.scenarios.front();
   const simulation::SimulationResult r =
-      simulation::Simulate(s.plant, gains, s.scenario, tuners::SimulationOptionsOf(problem));
+      simulation::Simulate(s.plant, gains, s.scenario, tuners::SimulationOptionsOf(problem.runs));
   io::WriteTraceCsv(path, r.trace);
 }
 
@@ -129,7 +129,7 @@ tuners::TuningProblem PipelineTuningProblem(const PipelineConfig& c, const Pipel
 
 std::string TuneInputs(const PipelineConfig& c, const PipelineSettings& s) {
   const tuners::TuningProblem problem = PipelineTuningProblem(c, s);
-  const auto& map = problem.start_gains.controller.inverse_map;
+  const auto& map = problem.decision.start_gains.controller.inverse_map;
   return fmt::format("inverse_map {} {}\nproblem {}\nproblem_hash {}\nmax_evals {}\nseed {}\n",
                      map.empty() ? "-" : io::FormatDouble(map[0].k_s),
                      map.empty() ? "-" : io::FormatDouble(map[0].k_d), c.tune_problem,
@@ -192,7 +192,7 @@ int RunTuneStage(const PipelineConfig& c, const PipelineSettings& s, const std::
   options.progress_stream = s.quiet ? nullptr : stderr;
   const auto evaluator = MakeEvaluator(s.threads);
   fmt::print("  {} decision variables, {} scenarios, budget {} evaluations, {} thread(s)\n",
-             tuners::Dimension(problem), problem.scenarios.size(),
+             tuners::Dimension(problem.decision), problem.set.scenarios.size(),
              c.max_evals ? *c.max_evals : problem.search.max_evals, evaluator->threads());
   std::fflush(stdout);
   const tuners::TuneResult r = TuneWithCheckpoint(problem, Path(s.out_dir, kTuneCheckpoint),
@@ -247,14 +247,9 @@ int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std
   const auto evaluator = MakeEvaluator(s.threads);
   tuners::VerificationReport r =
       tuners::VerifyGains(set, gains.controller, c.sample_time, *evaluator);
-  controllers::ControllerConfig deployed = gains.controller;
-  if (c.sample_time) deployed.sample_time = c.sample_time;
   // As `verify` does by default: searched when a deployment T_c is known.
-  if (deployed.sample_time) {
-    r.sample_rate = tuners::FindMaxSafeSampleTime(
-        set.scenarios, set.settings, deployed, tuners::UltimateXiBounds(r), *evaluator,
-        tuners::AutoSampleRateOptions(*deployed.sample_time));
-  }
+  r.sample_rate = tuners::SearchSampleRate(set, gains.controller, c.sample_time, r,
+                                           tuners::SampleRateSearch::kAuto, *evaluator);
   io::WriteFileAtomically(Path(work, "verification.json"), tuners::VerificationJson(r));
   WriteJson(Path(work, kNumericalOutcomesFile), tuners::VerifyOutcomesJson(r));
   for (const tuners::SubsystemVerification& v : r.subsystems) {
@@ -278,22 +273,38 @@ int RunVerifyStage(const PipelineConfig& c, const PipelineSettings& s, const std
 // ---------------------------------------------------------------------------------------
 // export
 
-std::string ExportFileName(const std::string& format) {
-  if (format == "json") return "gains.json";
-  if (format == "c-header") return "ninatune_gains.h";
-  if (format == "ros2") return "gains_ros2.yaml";
+std::string ExportFileName(tuners::ExportFormat format) {
+  switch (format) {
+    case tuners::ExportFormat::kYaml:
+      break;
+    case tuners::ExportFormat::kJson:
+      return "gains.json";
+    case tuners::ExportFormat::kCHeader:
+      return "ninatune_gains.h";
+    case tuners::ExportFormat::kRos2:
+      return "gains_ros2.yaml";
+  }
   return "gains.yaml";
+}
+
+std::vector<std::string_view> ExportFormatNames(const PipelineConfig& c) {
+  std::vector<std::string_view> names;
+  for (const tuners::ExportFormat format : c.export_formats) {
+    names.push_back(tuners::ExportFormatName(format));
+  }
+  return names;
 }
 
 // The plant enters through its gear ratios (the c-controller export).
 std::string ExportInputs(const PipelineConfig& c, const PipelineSettings& s) {
   return fmt::format("{}\n{}\n{}\nformats {}\nversion {}\n", FileDigest(GainsPath(s)),
                      FileDigest(Path(Path(s.out_dir, "verify"), "verification.json")),
-                     FileDigest(TunePlant(s)), fmt::join(c.export_formats, ","), NINATUNE_VERSION);
+                     FileDigest(TunePlant(s)), fmt::join(ExportFormatNames(c), ","),
+                     NINATUNE_VERSION);
 }
 
 // export.json's record of one written file: {"format", "file", "hash", "bytes"}.
-io::JsonValue ExportedFileJson(const std::string& format, const std::string& name,
+io::JsonValue ExportedFileJson(std::string_view format, const std::string& name,
                                const std::string& text) {
   return io::JsonValue::Object{
       {"format", format}, {"file", name}, {"hash", core::HashText(text)}, {"bytes", text.size()}};
@@ -311,7 +322,7 @@ void ExportCController(const io::GainsFile& gains, const tuners::ExportInfo& inf
   for (const auto& [name, text] : {std::pair{tuners::kCControllerHeaderName, &c.header},
                                    std::pair{tuners::kCControllerSourceName, &c.source}}) {
     io::WriteFileAtomically(Path(work, name), *text);
-    files->Append(ExportedFileJson("c-controller", name, *text));
+    files->Append(ExportedFileJson(tuners::kCControllerFormatName, name, *text));
     fmt::print("  c-controller -> {}\n", Path(Path(s.out_dir, "export"), name));
   }
 }
@@ -325,12 +336,12 @@ int RunExportStage(const PipelineConfig& c, const PipelineSettings& s, const std
   info.toolkit_version = NINATUNE_VERSION;
   info.verification = "verified by `ninatune run` against " + TunePlant(s) + ": holds";
   io::JsonValue files = io::JsonValue::EmptyArray();
-  for (const std::string& format : c.export_formats) {
+  for (const tuners::ExportFormat format : c.export_formats) {
     const std::string name = ExportFileName(format);
-    const std::string text = tuners::FormatExport(gains, tuners::ParseExportFormat(format), info);
+    const std::string text = tuners::FormatExport(gains, format, info);
     io::WriteFileAtomically(Path(work, name), text);
-    files.Append(ExportedFileJson(format, name, text));
-    fmt::print("  {} -> {}\n", format, Path(Path(s.out_dir, "export"), name));
+    files.Append(ExportedFileJson(tuners::ExportFormatName(format), name, text));
+    fmt::print("  {} -> {}\n", tuners::ExportFormatName(format), Path(Path(s.out_dir, "export"), name));
   }
   ExportCController(gains, info, s, work, &files);
   WriteJson(Path(work, "export.json"),

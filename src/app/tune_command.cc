@@ -84,10 +84,10 @@ void PrintTable(const tuners::TuningProblem& problem, const tuners::TuneResult& 
   fmt::print("\n{:<22} {:>14} {:>14}\n", "objective", "start", "tuned");
   fmt::print("{:<22} {:>14.6g} {:>14.6g}\n", "aggregate", r.start_evaluation.cost,
              r.best_evaluation.cost);
-  for (std::size_t s = 0; s < problem.scenarios.size(); ++s) {
+  for (std::size_t s = 0; s < problem.set.scenarios.size(); ++s) {
     const auto& so = r.start_evaluation.outcomes[s];
     const auto& bo = r.best_evaluation.outcomes[s];
-    fmt::print("{:<22} {:>14} {:>14}\n", problem.scenarios[s].name,
+    fmt::print("{:<22} {:>14} {:>14}\n", problem.set.scenarios[s].name,
                fmt::format("{:.6g}{}", so.cost,
                            so.status == simulation::SimulationStatus::kOk
                                ? ""
@@ -181,7 +181,7 @@ int RunTune(const TuneArguments& args) {
 
   fmt::print("tuned {} ({} decision variables, {} scenarios): {} evaluations ({} replayed), "
              "{} simulations in {:.1f} s, stop: {}, seed {}\n",
-             args.problem, tuners::Dimension(problem), problem.scenarios.size(),
+             args.problem, tuners::Dimension(problem.decision), problem.set.scenarios.size(),
              result.evaluations, result.replayed, result.simulations, result.wall_seconds,
              tuners::StopReasonName(result.stop_reason), result.seed);
   const int live = result.evaluations - result.replayed;

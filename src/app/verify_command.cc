@@ -33,6 +33,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -81,7 +82,7 @@ struct VerifyArguments {
   int threads = 0;
   int samples = 0;  // 0: no Monte Carlo verification
   std::uint64_t seed = 1;
-  std::string sample_rate = "auto";  // auto | on | off
+  std::string sample_rate = "auto";  // a word of tuners::kSampleRateSearchNames
 };
 
 // A progress line on stderr at most every 2 s; printing only, never feeds back.
@@ -207,6 +208,13 @@ void PrintNominal(const VerifyArguments& args, const tuners::VerificationSet& se
   std::fflush(stdout);
 }
 
+// --sample-rate as the enum, parsed once (CLI11 has checked it is a word of the table).
+tuners::SampleRateSearch SampleRateSearchOf(const VerifyArguments& args) {
+  const auto& names = tuners::kSampleRateSearchNames;
+  return static_cast<tuners::SampleRateSearch>(
+      std::find(names.begin(), names.end(), args.sample_rate) - names.begin());
+}
+
 int RunVerify(const VerifyArguments& args) {
   const io::GainsFile gains = io::LoadGainsFile(args.gains);
   tuners::RequireNinaGains(gains.controller, args.gains);
@@ -246,16 +254,8 @@ int RunVerify(const VerifyArguments& args) {
     r.reasons.insert(r.reasons.end(), block_reasons.begin(), block_reasons.end());
   }
   // The slowest safe sample rate, measured against the deployment T_c when one is given.
-  controllers::ControllerConfig deployed = gains.controller;
-  if (tc) deployed.sample_time = tc;
-  if (args.sample_rate == "on") {
-    r.sample_rate = tuners::FindMaxSafeSampleTime(set.scenarios, set.settings, deployed,
-                                                  tuners::UltimateXiBounds(r), *evaluator);
-  } else if (args.sample_rate == "auto" && deployed.sample_time) {
-    r.sample_rate = tuners::FindMaxSafeSampleTime(
-        set.scenarios, set.settings, deployed, tuners::UltimateXiBounds(r), *evaluator,
-        tuners::AutoSampleRateOptions(*deployed.sample_time));
-  }
+  r.sample_rate =
+      tuners::SearchSampleRate(set, gains.controller, tc, r, SampleRateSearchOf(args), *evaluator);
 
   if (output) PrintNominal(args, set, r);
 
@@ -317,7 +317,8 @@ CommandRunner RegisterVerify(CLI::App& app) {
   cmd->add_option("--json", args->json, "Write the report as JSON");
   cmd->add_option("--sample-rate", args->sample_rate,
                   "Search the slowest safe sample rate: auto (when a T_c is known), on, off")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
+      ->check(CLI::IsMember(std::vector<std::string>(tuners::kSampleRateSearchNames.begin(),
+                                                     tuners::kSampleRateSearchNames.end())));
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all)")
       ->check(CLI::NonNegativeNumber);
   return [args] { return RunVerify(*args); };

@@ -121,7 +121,7 @@ Case FromFile(const std::string& name, const std::string& plant, const std::stri
 // the verification set of each plant, and the encoder-only swing at both loads.
 std::vector<Case> RigCases() {
   std::vector<Case> cases;
-  for (const TuningScenario& s : LoadTuningProblem(Source("configs/tune/rig.yaml")).scenarios) {
+  for (const TuningScenario& s : LoadTuningProblem(Source("configs/tune/rig.yaml")).set.scenarios) {
     cases.push_back({"tune/" + s.name, s.plant, s.scenario});
   }
   for (const char* load : {"2kg", "4kg"}) {

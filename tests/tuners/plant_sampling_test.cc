@@ -182,16 +182,16 @@ TEST(PlantSamplingTest, TuningProblemCovarianceSamplesAreTheSamplersSamples) {
       "  objective:\n"
       "    terms: {itae: {weight: 1, scale: 0.01}}\n";
   const TuningProblem p = ParseTuningProblem(text, (dir / "problem.yaml").string());
-  ASSERT_EQ(p.scenarios.size(), 8u);
+  ASSERT_EQ(p.set.scenarios.size(), 8u);
   const PlantSampler sampler(io::LoadPlantFile(plant), plant, 9);
-  for (std::size_t s = 0; s < p.scenarios.size(); ++s) {
-    const int k = p.scenarios[s].covariance_sample;
+  for (std::size_t s = 0; s < p.set.scenarios.size(); ++s) {
+    const int k = p.set.scenarios[s].covariance_sample;
     EXPECT_EQ(k, s < 2 ? 0 : 1 + static_cast<int>(s - 2) / 2) << s;
     if (k == 0) continue;
-    const auto& rig = std::get<models::FlexibleJointRig<double>>(p.scenarios[s].plant);
+    const auto& rig = std::get<models::FlexibleJointRig<double>>(p.set.scenarios[s].plant);
     std::vector<double> values(rig.parameters().Size());
     rig.parameters().ToArray(values.data());
-    EXPECT_EQ(values, sampler.Parameters(k - 1)) << p.scenarios[s].name;
+    EXPECT_EQ(values, sampler.Parameters(k - 1)) << p.set.scenarios[s].name;
   }
   // Without a covariance in the plant file: the problem's key and the plant file are named.
   std::string bare = text;

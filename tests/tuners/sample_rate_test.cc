@@ -31,7 +31,7 @@ TuningProblem RigFromTunedGains() {
 
 TEST(SampleRateTest, BisectionBracketsWhereVerifysSampledCheckFlips) {
   const TuningProblem problem = RigFromTunedGains();
-  const controllers::ControllerConfig& gains = problem.start_gains.controller;
+  const controllers::ControllerConfig& gains = problem.decision.start_gains.controller;
   const VerificationSet set = VerificationSetOf(problem);
   auto evaluator = MakeOpenMpEvaluator(2);
   const VerificationReport report = VerifyGains(set, gains, std::nullopt, *evaluator);
@@ -48,7 +48,7 @@ TEST(SampleRateTest, BisectionBracketsWhereVerifysSampledCheckFlips) {
   // The gains run at 1 ms: verify's sampled check holds there, so the answer is at least it.
   EXPECT_GE(r.max_safe_sample_time, 1e-3);
   EXPECT_EQ(r.own_margin, r.max_safe_sample_time / 1e-3);
-  EXPECT_EQ(r.simulations, static_cast<long>(r.trials.size() * problem.scenarios.size()));
+  EXPECT_EQ(r.simulations, static_cast<long>(r.trials.size() * problem.set.scenarios.size()));
   // Verify's own sampled check agrees at both ends of the bracket.
   const VerificationReport at_safe =
       VerifyGains(set, gains, r.max_safe_sample_time, *evaluator);
@@ -68,7 +68,7 @@ TEST(SampleRateTest, UnsafeAtEveryPeriodTriedHasNoSafeRate) {
   // 3): with the search floored at 0.1 ms, every trial fails.
   const TuningProblem problem = ParseTuningProblem(
       testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
-  const controllers::ControllerConfig& gains = problem.start_gains.controller;
+  const controllers::ControllerConfig& gains = problem.decision.start_gains.controller;
   const VerificationSet set = VerificationSetOf(problem);
   auto evaluator = MakeOpenMpEvaluator(2);
   const VerificationReport report = VerifyGains(set, gains, std::nullopt, *evaluator);
@@ -94,22 +94,48 @@ TEST(SampleRateTest, UnsafeAtEveryPeriodTriedHasNoSafeRate) {
       << SampleRateYaml(r);
 }
 
+// verify and the verify stage of `run` search through SearchSampleRate: off and auto without
+// a known T_c search nothing; auto with a T_c is the AutoSampleRateOptions search of the gains
+// deployed at that T_c.
+TEST(SampleRateTest, SearchSampleRateIsTheAutoSearchAtTheDeploymentPeriod) {
+  const TuningProblem problem = ParseTuningProblem(
+      testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
+  const controllers::ControllerConfig& gains = problem.decision.start_gains.controller;
+  ASSERT_FALSE(gains.sample_time.has_value());
+  const VerificationSet set = VerificationSetOf(problem);
+  auto evaluator = MakeOpenMpEvaluator(2);
+  const VerificationReport report = VerifyGains(set, gains, std::nullopt, *evaluator);
+  EXPECT_FALSE(SearchSampleRate(set, gains, 1e-3, report, SampleRateSearch::kOff, *evaluator));
+  EXPECT_FALSE(
+      SearchSampleRate(set, gains, std::nullopt, report, SampleRateSearch::kAuto, *evaluator));
+  const std::optional<SampleRateResult> searched =
+      SearchSampleRate(set, gains, 1e-3, report, SampleRateSearch::kAuto, *evaluator);
+  ASSERT_TRUE(searched.has_value());
+  EXPECT_EQ(searched->own_sample_time, 1e-3);
+  controllers::ControllerConfig deployed = gains;
+  deployed.sample_time = 1e-3;
+  EXPECT_EQ(SampleRateJson(*searched),
+            SampleRateJson(FindMaxSafeSampleTime(set.scenarios, set.settings, deployed,
+                                                 UltimateXiBounds(report), *evaluator,
+                                                 AutoSampleRateOptions(1e-3))));
+}
+
 TEST(SampleRateTest, NoTheorem2BoundClaimsNothing) {
   const TuningProblem problem = ParseTuningProblem(
       testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
   auto evaluator = MakeOpenMpEvaluator(1);
   const std::vector<double> none(4, std::numeric_limits<double>::infinity());
   const SampleRateResult r =
-      FindMaxSafeSampleTime(problem.scenarios, EvaluationSettingsOf(problem),
-                            problem.start_gains.controller, none, *evaluator);
+      FindMaxSafeSampleTime(problem.set.scenarios, EvaluationSettingsOf(problem),
+                            problem.decision.start_gains.controller, none, *evaluator);
   EXPECT_FALSE(r.known);
   EXPECT_TRUE(r.trials.empty());
   EXPECT_NE(r.note.find("no Theorem-2 bound on load_1"), std::string::npos) << r.note;
   EXPECT_EQ(SampleRateYaml(r).rfind("max_safe_sample_time: null  # unknown: ", 0), 0u);
   SampleRateOptions bad;
   bad.relative_resolution = 0.0;
-  EXPECT_THROW(FindMaxSafeSampleTime(problem.scenarios, EvaluationSettingsOf(problem),
-                                     problem.start_gains.controller, none, *evaluator, bad),
+  EXPECT_THROW(FindMaxSafeSampleTime(problem.set.scenarios, EvaluationSettingsOf(problem),
+                                     problem.decision.start_gains.controller, none, *evaluator, bad),
                core::InputError);
 }
 

@@ -69,7 +69,7 @@ TEST(TuneInterruptTest, StopInsideABatchKeepsTheFinishedPrefixAndResumesToTheSam
   const auto dir = TempDir("interrupt");
   const TuningProblem p = ParseTuningProblem(
       TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 12), "problem.yaml");
-  ASSERT_EQ(p.scenarios.size(), 2u);
+  ASSERT_EQ(p.set.scenarios.size(), 2u);
   auto evaluator = MakeOpenMpEvaluator(2);
   TuneOptions full;
   full.history_path = (dir / "full.jsonl").string();

@@ -44,7 +44,7 @@ void ExpectBestOfHistory(const TuningProblem& problem, int max_evals, const std:
   auto evaluator = MakeOpenMpEvaluator(2);
   const TuneResult r = Tune(problem, options, *evaluator);
   const std::vector<RecordedEvaluation> history =
-      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(problem), max_evals});
+      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(problem.decision), max_evals});
   ASSERT_EQ(static_cast<int>(history.size()), r.evaluations);
   double best = std::numeric_limits<double>::infinity();
   int best_index = -1;
@@ -110,7 +110,7 @@ TEST(TuneResultTest, RigEveryStageOfTheShippedSearchKeepsTheBest) {
   const TuneResult r = Tune(p, options, *evaluator);
   ExpectEveryStageRan(p, options.history_path, r);
   const std::vector<RecordedEvaluation> history =
-      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p), max_evals});
+      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p.decision), max_evals});
   double best = std::numeric_limits<double>::infinity();
   for (const RecordedEvaluation& e : history) {
     if (e.feasible) best = std::min(best, e.cost);

@@ -8,11 +8,13 @@
 #include <iterator>
 #include <regex>
 #include <sstream>
+#include <variant>
 
 #include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "tests/tuners/tuner_test_util.h"
 #include "tuners/batch_evaluator.h"
+#include "tuners/objective.h"
 #include "tuners/tuner.h"
 #include "tuners/tuning_problem.h"
 #include "tests/file_text.h"
@@ -50,20 +52,52 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 TEST(TuneProblemTest, ParsesTheTinyProblem) {
   const TuningProblem p = ParseTuningProblem(TinyProblemText(Table2(), 10), "problem.yaml");
-  ASSERT_EQ(Dimension(p), 2);
-  EXPECT_EQ(p.scenarios.size(), 2u);
-  EXPECT_EQ(p.scenarios[1].name, "stiff");
-  EXPECT_EQ(p.scenarios[1].scenario.perturbation.stiffness_scale, 1.2);
-  EXPECT_EQ(p.scenarios[0].scenario.duration, 1.0);
-  EXPECT_EQ(p.scenarios[0].scenario.steady_state_start, 0.5);  // t_M1 moved inside the run
+  ASSERT_EQ(Dimension(p.decision), 2);
+  EXPECT_EQ(p.set.scenarios.size(), 2u);
+  EXPECT_EQ(p.set.scenarios[1].name, "stiff");
+  EXPECT_EQ(p.set.scenarios[1].scenario.perturbation.stiffness_scale, 1.2);
+  EXPECT_EQ(p.set.scenarios[0].scenario.duration, 1.0);
+  EXPECT_EQ(p.set.scenarios[0].scenario.steady_state_start, 0.5);  // t_M1 moved inside the run
   // Start: Table 2's K = 5, Lambda = 5 in log10.
-  const std::vector<double> x0 = StartDecision(p);
+  const std::vector<double> x0 = StartDecision(p.decision);
   EXPECT_DOUBLE_EQ(x0[0], std::log10(5.0));
   const controllers::ControllerConfig c = ApplyDecision(p, {1.0, 0.5});
   EXPECT_DOUBLE_EQ(c.load[0].gains.K, 10.0);
   EXPECT_DOUBLE_EQ(c.load[1].gains.K, 10.0);  // tied
   EXPECT_DOUBLE_EQ(c.load[1].gains.Lambda, std::pow(10.0, 0.5));
   EXPECT_DOUBLE_EQ(c.motor[0].gains.K, 10.0);  // fixed at Table 2
+}
+
+// The problem is composed of its parts, each read from its own keys: the objective holds the
+// `theorem2` block too, the run settings the mode and the simulation block, and the settings
+// every scenario is evaluated under are those two parts.
+TEST(TuneProblemTest, EachPartHoldsItsOwnKeys) {
+  const std::string text = Replace(TinyProblemText(Table2(), 10), "  mode: continuous\n",
+                                   "  mode: continuous\n  sample_time: 0.002\n"
+                                   "  simulation: {budget: 30}\n");
+  const TuningProblem p = ParseTuningProblem(text, "problem.yaml");
+  EXPECT_EQ(p.files.source, "problem.yaml");
+  EXPECT_EQ(p.files.text, text);
+  EXPECT_EQ(p.decision.free.size(), 2u);
+  EXPECT_EQ(p.decision.free[1].gain, "Lambda");
+  EXPECT_EQ(p.decision.start_gains.controller.num_joints(), 2);
+  EXPECT_TRUE(std::holds_alternative<models::TwoLinkFlexibleArm<double>>(p.set.plant));
+  EXPECT_EQ(p.runs.mode, simulation::ControlMode::kContinuous);
+  EXPECT_EQ(p.runs.sample_time, 0.002);
+  EXPECT_EQ(p.runs.budget, 30.0);
+  EXPECT_EQ(p.objective.itae.weight, 1.0);
+  EXPECT_EQ(p.objective.chattering.scale, 100.0);
+  EXPECT_EQ(p.objective.theorem2_margin, 0.1);
+  EXPECT_EQ(p.objective.theorem2.safety_factor, 1.2);
+  EXPECT_EQ(p.search.seed, 3u);
+  const EvaluationSettings settings = EvaluationSettingsOf(p);
+  EXPECT_EQ(settings.simulation.mode, simulation::ControlMode::kContinuous);
+  EXPECT_EQ(settings.simulation.sample_time, 0.002);
+  EXPECT_EQ(settings.simulation.wall_clock_budget, 30.0);
+  EXPECT_EQ(settings.objective.theorem2.safety_factor, 1.2);
+  EXPECT_EQ(settings.objective.chattering.weight, 0.01);
+  // The one sample time reaches the candidates as their controller period.
+  EXPECT_EQ(ApplyDecision(p, StartDecision(p.decision)).sample_time, 0.002);
 }
 
 TEST(TuneProblemTest, EveryBadInputNamesTheKey) {
@@ -108,13 +142,13 @@ TEST(TuneProblemTest, SimulationSectionSetsTheIntegratorOptions) {
       Replace(good, "mode: continuous",
               "mode: continuous\n  simulation: {rtol: 1e-7, newton_coefficient: 0.1, motor_velocity_atol_scale: 1}");
   const TuningProblem p = ParseTuningProblem(with_settings, "problem.yaml");
-  EXPECT_EQ(p.integrator.relative_tolerance, 1e-7);
-  EXPECT_EQ(p.integrator.nonlinear_convergence_coefficient, 0.1);
-  EXPECT_EQ(p.integrator.motor_velocity_tolerance_scale, 1.0);
+  EXPECT_EQ(p.runs.integrator.relative_tolerance, 1e-7);
+  EXPECT_EQ(p.runs.integrator.nonlinear_convergence_coefficient, 0.1);
+  EXPECT_EQ(p.runs.integrator.motor_velocity_tolerance_scale, 1.0);
   const TuningProblem defaults = ParseTuningProblem(good, "problem.yaml");
-  EXPECT_EQ(defaults.integrator.nonlinear_convergence_coefficient,
+  EXPECT_EQ(defaults.runs.integrator.nonlinear_convergence_coefficient,
             simulation::IntegratorOptions{}.nonlinear_convergence_coefficient);
-  EXPECT_EQ(defaults.integrator.motor_velocity_tolerance_scale,
+  EXPECT_EQ(defaults.runs.integrator.motor_velocity_tolerance_scale,
             simulation::IntegratorOptions{}.motor_velocity_tolerance_scale);
   for (const std::string bad : {"newton_coefficient: 0", "newton_coefficient: -1", "motor_velocity_atol_scale: 0",
                                 "motor_velocity_atol_scale: .nan"}) {
@@ -137,18 +171,18 @@ TEST(TuneProblemTest, StartInverseMapComesFromThePlantUnlessTheProblemKeepsTheGa
   const std::string good = Replace(TinyProblemText(Table2(), 10),
                                    Source("configs/plants/two_link_table1.yaml"), stiffer);
   const TuningProblem from_plant = ParseTuningProblem(good, "problem.yaml");
-  EXPECT_EQ(from_plant.inverse_map_source, InverseMapSource::kPlant);
-  ASSERT_EQ(from_plant.start_gains.controller.inverse_map.size(), 2u);
-  EXPECT_EQ(from_plant.start_gains.controller.inverse_map[0].k_s, 150.0);
-  EXPECT_EQ(from_plant.start_gains.controller.inverse_map[1].k_d, 4.5e-2);
-  EXPECT_EQ(from_plant.start_gains.controller.inverse_map[1].k_s, 100.0);
+  EXPECT_EQ(from_plant.decision.inverse_map_source, InverseMapSource::kPlant);
+  ASSERT_EQ(from_plant.decision.start_gains.controller.inverse_map.size(), 2u);
+  EXPECT_EQ(from_plant.decision.start_gains.controller.inverse_map[0].k_s, 150.0);
+  EXPECT_EQ(from_plant.decision.start_gains.controller.inverse_map[1].k_d, 4.5e-2);
+  EXPECT_EQ(from_plant.decision.start_gains.controller.inverse_map[1].k_s, 100.0);
 
   const TuningProblem kept = ParseTuningProblem(
       Replace(good, "  mode: continuous\n", "  mode: continuous\n  start_inverse_map: start_gains\n"),
       "problem.yaml");
-  EXPECT_EQ(kept.inverse_map_source, InverseMapSource::kStartGains);
-  EXPECT_EQ(kept.start_gains.controller.inverse_map[0].k_s, 120.0);  // Table 2's, as written
-  EXPECT_EQ(kept.start_gains.controller.inverse_map[1].k_d, 3.69e-2);
+  EXPECT_EQ(kept.decision.inverse_map_source, InverseMapSource::kStartGains);
+  EXPECT_EQ(kept.decision.start_gains.controller.inverse_map[0].k_s, 120.0);  // Table 2's, as written
+  EXPECT_EQ(kept.decision.start_gains.controller.inverse_map[1].k_d, 3.69e-2);
 
   const std::string error = ProblemError(
       Replace(good, "  mode: continuous\n", "  mode: continuous\n  start_inverse_map: identified\n"));
@@ -381,7 +415,7 @@ TEST(TuneConstraintTest, ViolatingStartEndsFeasibleOrReportsFailure) {
   EXPECT_FALSE(r.start_evaluation.theorem2[0].holds);  // load_1
   bool all_hold = r.best_evaluation.feasible;
   for (const Theorem2Check& c : r.best_evaluation.theorem2) {
-    all_hold = all_hold && c.holds && c.k > (1.0 + p.theorem2_margin) * c.k_min;
+    all_hold = all_hold && c.holds && c.k > (1.0 + p.objective.theorem2_margin) * c.k_min;
   }
   if (r.status == TuneStatus::kSuccess) {
     EXPECT_TRUE(all_hold);

@@ -17,7 +17,7 @@ namespace ninatune::tuners::testing {
 inline std::string GainsText(const TuningProblem& problem, const TuneResult& r) {
   io::GainsFile g;
   g.controller = r.best_controller;
-  g.stability_yaml = StabilityYaml(r.best_controller, r.best_evaluation, problem.theorem2_margin);
+  g.stability_yaml = StabilityYaml(r.best_controller, r.best_evaluation, problem.objective.theorem2_margin);
   g.provenance_yaml = ProvenanceYaml(problem, r, "test");
   return io::FormatGainsFile(g);
 }

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "src/core/input_error.h"
 #include "src/io/gains_file.h"
 #include "src/io/yaml_reader.h"
 #include "src/io/yaml_writer.h"
@@ -94,6 +95,25 @@ void ExpectSameController(const controllers::ControllerConfig& a,
 }
 
 ExportInfo Info() { return {"awkward.yaml", "0123456789abcdef", "test", "stability block: holds"}; }
+
+// One table names the formats: every name parses to its format and back, and the message of
+// an unknown one lists them all.
+TEST(ExportFormatTest, EveryFormatNameParsesToItsFormatAndBack) {
+  for (std::size_t i = 0; i < kExportFormatNames.size(); ++i) {
+    const auto format = static_cast<ExportFormat>(i);
+    EXPECT_EQ(ParseExportFormat(std::string(kExportFormatNames[i])), format);
+    EXPECT_EQ(ExportFormatName(format), kExportFormatNames[i]);
+  }
+  EXPECT_EQ(ChoiceList(kExportFormatNames), "yaml, json, c-header or ros2");
+  try {
+    ParseExportFormat(std::string(kCControllerFormatName));
+    ADD_FAILURE() << "c-controller is not a single-file format";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected yaml, json, c-header or ros2, found 'c-controller'"),
+              std::string::npos)
+        << e.what();
+  }
+}
 
 TEST(ExportFormatTest, YamlReadsBackBitForBit) {
   const io::GainsFile g = AwkwardGains();
