@@ -70,7 +70,11 @@
 // The delta method and the intervals are as above, from the sandwich; ParameterEstimate
 // keeps the white sigma beside it (white_sigma). The covariance step (Schur information,
 // rank test, white and sandwich covariance, intervals) is identification/
-// output_error_covariance.h; this file builds and solves the shooting problem.
+// output_error_covariance.h; output_error.cc builds and solves the shooting problem in named
+// steps: ShootingProblem (the parameter block z, the segments with their start states and
+// the residuals of identification/output_error_residuals.h, the noise levels), its
+// continuation (short segments, full segments, re-solves with re-estimated noise levels),
+// then the covariance step on the last solve.
 //
 // Numerical outcomes (identification/numerical_outcome.h): a segment whose RK4 states or
 // residuals are not finite returns false to Ceres (which rejects the trial step and shrinks
