@@ -443,6 +443,7 @@ CovarianceStep ShootingProblem<Model>::CovarianceInput() {
   step.z.assign(z_.begin(), z_.end());
   for (const ParameterEstimate& e : result_.parameters) step.values.push_back(e.value);
   for (int j = 0; j < np; ++j) step.is_log.push_back(is_log_[j]);
+  for (const ParameterInfo& row : ParameterTable(kind_)) step.sign.push_back(row.sign);
   if (result_.num_residuals <= options_.ceres_covariance_max_residuals) {
     // ceres::Covariance (sparse QR of the whole Jacobian), in the tangent space of the
     // SubsetManifold: the free coordinates, in ascending order. The ambient-space variant

@@ -44,7 +44,7 @@
 // Uncertainty: the marginal covariance of z (the shooting states are nuisance parameters)
 // from ceres::Covariance (sparse QR) when the problem has at most
 // `ceres_covariance_max_residuals` residuals, otherwise the identical quantity from the
-// inverse of the Schur complement of J^T J (states eliminated with a sparse LDL^T), mapped
+// inverse of the Schur complement of J^T J (states by LDL^T, QR if D is ill-conditioned), mapped
 // to the parameters by the delta method (sigma_p = p sigma_z for log parameters); 95 %
 // intervals are exp(z +- 1.96 sigma_z) for log parameters (always positive) and
 // p +- 1.96 sigma_p for offsets. Rank deficiency: the Schur complement is eigen-decomposed
@@ -83,8 +83,8 @@
 // iterations); the status is the last solve's. Rank deficiency of the Schur complement gives
 // rank_deficiencies (and the not_separable text), except for a positive parameter that the
 // fit drove to zero (its z-column vanishes with p = exp(z), so the rank is lost to the
-// parametrisation, not to the data): that one is listed in at_zero; a factorisation that fails or an
-// information matrix that is not finite sets covariance_failed instead of returning garbage.
+// parametrisation, not to the data): listed in at_zero (and, if it must be > 0, k_d, a rank
+// deficiency); an elimination that fails or a non-finite information sets covariance_failed.
 //
 // Priors (spec `prior: {mean, sigma}`): one residual (p - mean) / sigma per parameter with a
 // prior, in every solve; the covariance is then the posterior one. The rank test runs twice:

@@ -1,5 +1,7 @@
 #include "identification/output_error_covariance.h"
 
+#include <Eigen/SparseQR>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -13,6 +15,10 @@ namespace {
 
 // A positive parameter below this fraction of its start has been driven to zero by the fit.
 constexpr double kAtZeroFraction = 1e-6;
+// The LDL^T of the shooting-state block D = J_x^T J_x is used while every pivot keeps more
+// than this fraction of its diagonal entry: fewer than ten of the sixteen digits cancelled
+// (a pivot d_i = D_ii - what the earlier states explain; invariant to the states' scaling).
+constexpr double kPivotFraction = 1e-10;
 
 // The directions that the data alone do not see and a prior decides (see the header): the
 // rank test of `info` (free parameters, z coordinates) with the priors taken off.
@@ -57,10 +63,44 @@ void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& fre
   }
 }
 
+// How the shooting states were eliminated from the information (SchurInformation).
+enum class StateElimination { kLdlt, kQr };
+
+// The free parameters' information with the states eliminated by a QR factorisation of the
+// state columns, each scaled to unit norm (the states in units of their own information):
+// info = (Q2^T J_z)^T (Q2^T J_z), Q2 the orthogonal complement of the states' columns, and
+// D^-1 B^T = J_x^+ J_z. The same quantities as the LDL^T of D = J_x^T J_x in exact
+// arithmetic, without squaring the condition number of J_x. False: the QR failed.
+bool SchurInformationByQr(const Eigen::SparseMatrix<double>& jac, int nz, Eigen::MatrixXd* info,
+                          Eigen::MatrixXd* state_projection) {
+  const Eigen::Index states = jac.cols() - nz;
+  Eigen::SparseMatrix<double> jx = jac.rightCols(states);
+  Eigen::VectorXd inverse_norm(states);
+  for (Eigen::Index k = 0; k < states; ++k) {
+    const double norm = jx.col(k).norm();
+    inverse_norm[k] = norm > 0.0 ? 1.0 / norm : 1.0;
+  }
+  jx = jx * inverse_norm.asDiagonal();
+  jx.makeCompressed();
+  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr(jx);
+  if (qr.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd jz = Eigen::MatrixXd(jac.leftCols(nz));
+  const Eigen::MatrixXd rotated = qr.matrixQ().adjoint() * jz;
+  const Eigen::MatrixXd orthogonal = rotated.bottomRows(jac.rows() - qr.rank());
+  *info = orthogonal.transpose() * orthogonal;
+  const Eigen::MatrixXd scaled_projection = qr.solve(jz);
+  *state_projection = inverse_norm.asDiagonal() * scaled_projection;
+  return info->allFinite() && state_projection->allFinite();
+}
+
 // The free parameters' information with the states eliminated, and D^-1 B^T (the states'
-// least-squares response to z; empty without states). False: the LDL^T of D failed.
+// least-squares response to z; empty without states). By the LDL^T of D = J_x^T J_x while
+// every pivot keeps kPivotFraction of its diagonal entry; past that (or with a pivot that is
+// not positive, which a sum of squares cannot have), D has lost the digits that the
+// elimination needs (its condition is the square of J_x's), and the QR of the unit-scaled
+// state columns does it instead. False: both failed.
 bool SchurInformation(const Eigen::SparseMatrix<double>& jac, int nz, Eigen::MatrixXd* info,
-                      Eigen::MatrixXd* state_projection) {
+                      Eigen::MatrixXd* state_projection, StateElimination* elimination) {
   const Eigen::Index cols = jac.cols();
   const Eigen::SparseMatrix<double> jtj = Eigen::SparseMatrix<double>(jac.transpose()) * jac;
   *info = Eigen::MatrixXd(jtj.topLeftCorner(nz, nz));
@@ -68,7 +108,18 @@ bool SchurInformation(const Eigen::SparseMatrix<double>& jac, int nz, Eigen::Mat
     const Eigen::MatrixXd b = Eigen::MatrixXd(jtj.block(0, nz, nz, cols - nz));
     const Eigen::SparseMatrix<double> d = jtj.block(nz, nz, cols - nz, cols - nz);
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(d);
-    if (ldlt.info() != Eigen::Success) return false;
+    bool reliable = ldlt.info() == Eigen::Success;
+    for (Eigen::Index i = 0; reliable && i < d.rows(); ++i) {
+      // The pivot of state i (vectorD is in the fill-reducing order) against its diagonal.
+      const double pivot = ldlt.vectorD()[ldlt.permutationP().indices()[i]];
+      reliable = pivot > kPivotFraction * d.coeff(i, i);
+    }
+    if (!reliable) {
+      *elimination = StateElimination::kQr;
+      if (!SchurInformationByQr(jac, nz, info, state_projection)) return false;
+      *info = 0.5 * (*info + info->transpose());
+      return true;
+    }
     const Eigen::MatrixXd bt = b.transpose();
     *state_projection = ldlt.solve(bt);
     *info -= b * *state_projection;
@@ -118,6 +169,18 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
         if (result.parameters[j].at_zero) continue;
         result.parameters[j].at_zero = true;
         result.at_zero.push_back(names[j]);
+        // At zero is the data's answer for a parameter that may be 0 (friction); for one
+        // that must be > 0 (an inertia, the spring, the joint damping) it is no plant: the
+        // log does not give it.
+        if (c.sign[j] == ParameterSign::kPositive) {
+          result.rank_deficiencies.push_back(
+              {{names[j]},
+               fmt::format("the fit drove it to zero ({:.3g}, below {:.0e} of its start {:.6g}), "
+                           "its lower limit, and a rig needs {} > 0: the log does not separate "
+                           "{} from the other terms of the model (or a term the model lacks "
+                           "takes its place)",
+                           p[j], kAtZeroFraction, start[j].value, names[j], names[j])});
+        }
       }
       continue;
     }
@@ -212,8 +275,11 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   if (!c.evaluated) return fail("the Jacobian at the solution could not be evaluated (not finite)");
   const int nz = static_cast<int>(c.jacobian.cols()) - c.state_size * c.num_states;
   Eigen::MatrixXd info, state_projection;
-  if (!SchurInformation(c.jacobian, nz, &info, &state_projection)) {
-    return fail("the LDL^T factorisation of the shooting-state block failed");
+  StateElimination elimination = StateElimination::kLdlt;
+  if (!SchurInformation(c.jacobian, nz, &info, &state_projection, &elimination)) {
+    return fail("the elimination of the shooting states failed (a pivot of the LDL^T of "
+                "J_x^T J_x below 1e-10 of its diagonal entry, and the QR of the unit-scaled "
+                "state columns not finite)");
   }
   if (!info.allFinite()) return fail("the information matrix is not finite");
   FindDecidedByPrior(info, free, c.names, start, c.is_log, c.values, &result);
@@ -237,7 +303,8 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
     for (int k = 0; k < nz; ++k) inv[k] = inv[k] > 1e-8 * largest ? 1.0 / inv[k] : 0.0;
     cov_z_free = scale.cwiseInverse().asDiagonal() * eig.eigenvectors() * inv.asDiagonal() *
                  eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
-    result.covariance_method = "schur_complement";
+    result.covariance_method =
+        elimination == StateElimination::kQr ? "schur_complement_qr" : "schur_complement";
   }
   const Eigen::VectorXd white_variance = cov_z_free.diagonal();
   if (method == UncertaintyMethod::kHac) {

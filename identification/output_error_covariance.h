@@ -1,8 +1,9 @@
 // The covariance step of the output error (identification/output_error.h, "Uncertainty" and
 // "Numerical outcomes"), apart from the shooting problem: from the Jacobian and residuals at
 // the solution, the information of the free parameters with the shooting states eliminated
-// (Schur complement), its rank test (not_separable, rank_deficiencies, at_zero,
-// decided_by_prior), the white covariance (ceres::Covariance through a callback, or the
+// (Schur complement: the LDL^T of the state block, or the QR of its unit-scaled columns when
+// that block is too ill-conditioned for the normal equations), its rank test (not_separable,
+// rank_deficiencies, at_zero, decided_by_prior), the white covariance (ceres::Covariance through a callback, or the
 // pseudo-inverse of the Schur complement), the sandwich (HAC) covariance, and the parameters'
 // sigmas and 95 % intervals. No Ceres header here: the caller evaluates the problem.
 //
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "identification/experiment_spec.h"
 #include "identification/output_error.h"
 #include "identification/shooting_scores.h"
 
@@ -36,6 +38,9 @@ struct CovarianceStep {
   std::vector<double> z;              // the solution, fit coordinates
   std::vector<double> values;         // the solution, physical
   std::vector<bool> is_log;           // p = exp(z)
+  // The sign each parameter must have (ParameterTable): a kPositive one driven to zero is a
+  // rank deficiency (not identifiable), a kNonNegative one at zero is only at_zero.
+  std::vector<ParameterSign> sign;
   // The marginal covariance of the free parameters by ceres::Covariance (sparse QR), or empty
   // (too many residuals): the pseudo-inverse of the Schur complement is used instead.
   std::function<bool(int free_parameters, Eigen::MatrixXd* covariance)> sparse_qr_covariance;

@@ -1,0 +1,111 @@
+// The covariance step of the output error (identification/output_error_covariance.h) on
+// Jacobians built by hand: a shooting-state block too ill-conditioned for the normal
+// equations, and a positive parameter that the fit drove to zero.
+#include <gtest/gtest.h>
+
+#include <Eigen/Sparse>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "identification/output_error_covariance.h"
+
+namespace ninatune::identification {
+namespace {
+
+Eigen::SparseMatrix<double> Sparse(const Eigen::MatrixXd& dense) { return dense.sparseView(0.0, 0.0); }
+
+// One free parameter z (offset-like: linear, value 0) and two shooting states whose columns
+// are 1e14 times longer than the parameter's (the sensitivity of a segment's outputs to its
+// start state through RK4 steps that are unstable at the Coulomb slope: on the KUKA logs
+// h tau_c / (v_c J_motor) is about 35 at 4 ms) and, scaled to unit length, 1e-8 apart. J_x
+// has full rank (condition about 1e8), but D = J_x^T J_x (condition 1e16) rounds to a
+// singular matrix (1e28 + 1e12 = 1e28), so its LDL^T has a zero pivot. The states span c1 =
+// (1e14, 1, 0, 0) and e3, so with them eliminated z keeps only the rows (1, -1e14, 0, 0) and
+// e2 of J_z = (1, 0, 1, 5): information 1 + 1 / (1 + 1e28), sigma 1 (the e3 component, 25 of
+// information, is the states').
+CovarianceStep IllConditionedStates() {
+  Eigen::MatrixXd j(4, 3);
+  j << 1.0, 1e14, 1e14,
+       0.0, 1.0, 1.0,
+       1.0, 0.0, 0.0,
+       5.0, 0.0, 1e6;
+  CovarianceStep step;
+  step.evaluated = true;
+  step.jacobian = Sparse(j);
+  step.residuals = {0.1, -0.2, 0.3, -0.1};
+  step.num_states = 1;
+  step.state_size = 2;
+  step.layout = {{0, 0, 4, 1, 0}};
+  step.num_logs = 1;
+  step.names = {"q_load_offset"};
+  step.start = {ParameterStart{}};
+  step.z = {0.0};
+  step.values = {0.0};
+  step.is_log = {false};
+  step.sign = {ParameterSign::kAny};
+  return step;
+}
+
+TEST(OutputErrorCovarianceTest, EliminatesAnIllConditionedStateBlockWithoutTheNormalEquations) {
+  OutputErrorResult result;
+  result.parameters.resize(1);
+  result.parameters[0].name = "q_load_offset";
+  ComputeCovariance(IllConditionedStates(), UncertaintyMethod::kWhite, &result);
+  ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
+  ASSERT_TRUE(result.parameters[0].identifiable);
+  EXPECT_NEAR(result.parameters[0].sigma, 1.0, 1e-9);
+  EXPECT_NEAR(result.parameters[0].lower95, -1.96, 1e-8);
+  EXPECT_NEAR(result.parameters[0].upper95, 1.96, 1e-8);
+}
+
+// The sandwich uses the states' least-squares response D^-1 B^T as well: on the same block
+// it is finite and its white part is the same sigma.
+TEST(OutputErrorCovarianceTest, SandwichOnAnIllConditionedStateBlockIsFinite) {
+  OutputErrorResult result;
+  result.parameters.resize(1);
+  result.parameters[0].name = "q_load_offset";
+  ComputeCovariance(IllConditionedStates(), UncertaintyMethod::kHac, &result);
+  ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
+  EXPECT_TRUE(std::isfinite(result.parameters[0].sigma));
+  EXPECT_NEAR(result.parameters[0].white_sigma, 1.0, 1e-9);
+}
+
+// Three rig parameters without states: J_load seen, b_load (may be 0) and k_d (must be > 0)
+// driven to 1e-12 of their start, their columns (d/dz = p d/dp) zero. b_load at zero is the
+// data's answer (at_zero, no fault); k_d at zero is no rig: a rank deficiency naming it, so
+// that identify ends with a not_identifiable fault and its remedies, not a plant check.
+TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifiable) {
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3, 3);
+  j(0, 0) = 2.0;
+  j(1, 0) = 1.0;
+  CovarianceStep step;
+  step.evaluated = true;
+  step.jacobian = Sparse(j);
+  step.residuals = {0.1, -0.2, 0.3};
+  step.layout = {{0, 0, 3, 1, 0}};
+  step.num_logs = 1;
+  step.names = {"J_load", "b_load", "k_d"};
+  step.start.assign(3, ParameterStart{});
+  for (ParameterStart& s : step.start) s.value = 1.0;
+  step.values = {1.0, 1e-12, 1e-12};
+  step.z = {0.0, std::log(1e-12), std::log(1e-12)};
+  step.is_log = {true, true, true};
+  step.sign = {ParameterSign::kPositive, ParameterSign::kNonNegative, ParameterSign::kPositive};
+  OutputErrorResult result;
+  result.parameters.resize(3);
+  for (int k = 0; k < 3; ++k) result.parameters[k].name = step.names[k], result.parameters[k].value = step.values[k];
+  ComputeCovariance(step, UncertaintyMethod::kWhite, &result);
+  ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
+  EXPECT_EQ(result.at_zero, (std::vector<std::string>{"b_load", "k_d"}));
+  ASSERT_EQ(result.rank_deficiencies.size(), 1u);
+  EXPECT_EQ(result.rank_deficiencies[0].parameters, std::vector<std::string>{"k_d"});
+  EXPECT_NE(result.rank_deficiencies[0].reason.find("k_d > 0"), std::string::npos)
+      << result.rank_deficiencies[0].reason;
+  EXPECT_TRUE(result.parameters[0].identifiable);
+  EXPECT_FALSE(result.parameters[2].identifiable);
+}
+
+}  // namespace
+}  // namespace ninatune::identification
