@@ -169,18 +169,6 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
         if (result.parameters[j].at_zero) continue;
         result.parameters[j].at_zero = true;
         result.at_zero.push_back(names[j]);
-        // At zero is the data's answer for a parameter that may be 0 (friction); for one
-        // that must be > 0 (an inertia, the spring, the joint damping) it is no plant: the
-        // log does not give it.
-        if (c.sign[j] == ParameterSign::kPositive) {
-          result.rank_deficiencies.push_back(
-              {{names[j]},
-               fmt::format("the fit drove it to zero ({:.3g}, below {:.0e} of its start {:.6g}), "
-                           "its lower limit, and a rig needs {} > 0: the log does not separate "
-                           "{} from the other terms of the model (or a term the model lacks "
-                           "takes its place)",
-                           p[j], kAtZeroFraction, start[j].value, names[j], names[j])});
-        }
       }
       continue;
     }
@@ -197,7 +185,25 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
                           combination);
     result.rank_deficiencies.push_back(std::move(deficiency));
   }
-
+  // At zero is the data's answer for a parameter that may be 0 (friction); one that must be
+  // > 0 (an inertia, the spring, the joint damping) driven below kAtZeroFraction of its start
+  // is no plant, whether or not its (scaled) column still shows in the rank test: the log
+  // does not give it.
+  for (int k = 0; k < nz; ++k) {
+    const int j = free[k];
+    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || !(p[j] < kAtZeroFraction * start[j].value)) continue;
+    separable[j] = false;
+    if (!result.parameters[j].at_zero) {
+      result.parameters[j].at_zero = true;
+      result.at_zero.push_back(names[j]);
+    }
+    result.rank_deficiencies.push_back(
+        {{names[j]},
+         fmt::format("the fit drove it to zero ({:.3g}, below {:.0e} of its start {:.6g}), its "
+                     "lower limit, and a rig needs {} > 0: the log does not separate {} from "
+                     "the other terms of the model (or a term the model lacks takes its place)",
+                     p[j], kAtZeroFraction, start[j].value, names[j], names[j])});
+  }
   return separable;
 }
 

@@ -73,13 +73,16 @@ TEST(OutputErrorCovarianceTest, SandwichOnAnIllConditionedStateBlockIsFinite) {
 }
 
 // Three rig parameters without states: J_load seen, b_load (may be 0) and k_d (must be > 0)
-// driven to 1e-12 of their start, their columns (d/dz = p d/dp) zero. b_load at zero is the
-// data's answer (at_zero, no fault); k_d at zero is no rig: a rank deficiency naming it, so
-// that identify ends with a not_identifiable fault and its remedies, not a plant check.
+// driven to 1e-12 of their start; b_load's column (d/dz = p d/dp) is zero, k_d's is 1e-12,
+// which the rank test of the unit-diagonal information does not see as deficient. b_load at
+// zero is the data's answer (at_zero, no fault); k_d at zero is no rig: a rank deficiency
+// naming it, so that identify ends with a not_identifiable fault and its remedies (the KUKA
+// axis 3 C log with the k_s prior gave a plant with k_d = 6.8e-17 before).
 TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifiable) {
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3, 3);
   j(0, 0) = 2.0;
   j(1, 0) = 1.0;
+  j(2, 2) = 1e-12;  // k_d's column d/dz = p d/dp: small, yet a direction of its own
   CovarianceStep step;
   step.evaluated = true;
   step.jacobian = Sparse(j);
