@@ -381,7 +381,7 @@ TEST(TuneSearchTest, CmaEsRestartsOnAStallAndTheResultIsTheBestEvaluatedPoint) {
   EXPECT_EQ(OptimizerStopText(r.optimizer_stops.front()), "cmaes: ftol_reached");
   EXPECT_EQ(OptimizerStopText(r.optimizer_stops.back()), "cmaes_restart: maxeval_reached");
   const std::vector<RecordedEvaluation> history =
-      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p), max_evals});
+      ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p.decision), max_evals});
   ASSERT_EQ(static_cast<int>(history.size()), max_evals);
   double best = INFINITY;
   for (const RecordedEvaluation& e : history) {
