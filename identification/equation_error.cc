@@ -294,6 +294,9 @@ EquationErrorResult SolveEquationError(const std::vector<PreprocessedLog>& logs,
   result.num_equations = static_cast<std::size_t>(m);
   NINATUNE_CHECK(m > nf, "FitEquationError: fewer equations than parameters");
 
+  // Nothing free (every parameter fixed, or only the sensor offset free and no sensor rows):
+  // the fixed values are the result; a pass over no columns would index an empty spectrum.
+  if (nf == 0) return result;
   std::vector<double> weight(kNumBlocks, 1.0);
   if (kind == ModelKind::kRig) weight[1] = constants.gear_ratio;  // motor rows in shaft units
   PassResult pass;

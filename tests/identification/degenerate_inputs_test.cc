@@ -1,0 +1,81 @@
+// Degenerate but well-formed inputs to the identification steps: a spec that fixes every
+// parameter.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "identification/identify.h"
+#include "identification/synthetic_log.h"
+#include "tests/io/io_test_util.h"
+
+namespace ninatune::identification {
+namespace {
+
+models::FlexibleJointRig<double> TruthRig() {
+  models::RigParameters<double> p;
+  p.J_load = 1.25;
+  p.b_load = 0.08;
+  p.g_load = 16.5;
+  p.k_s = 850.0;
+  p.k_d = 1.8;
+  p.J_motor = 5.2e-4;
+  p.b_motor = 3e-4;
+  p.tau_c_motor = 0.012;
+  return models::FlexibleJointRig<double>(p, {50.0, 0.05});
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("ninatune_degenerate_" + std::to_string(getpid()) + "_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+constexpr const char* kEveryParameterFixed =
+    "    J_load: {initial: 1.25, fixed: true}\n    b_load: {initial: 0.08, fixed: true}\n"
+    "    g_load: {initial: 16.5, fixed: true}\n    k_s: {initial: 850, fixed: true}\n"
+    "    k_d: {initial: 1.8, fixed: true}\n    J_motor: {initial: 5.2e-4, fixed: true}\n"
+    "    b_motor: {initial: 3e-4, fixed: true}\n    tau_c_motor: {initial: 0.012, fixed: true}\n"
+    "    tau_sensor_offset: {initial: 0.15, fixed: true}\n"
+    "    q_load_offset: {initial: 0, fixed: true}\n";
+
+std::string TruthLog() {
+  ExcitationSpec e;
+  e.duration = 6.0;
+  e.ramp_time = 1.0;
+  e.substeps = 4;
+  e.load_encoder_counts = 65536;
+  e.motor_encoder_counts = 4096;
+  e.torque_sensor_std = 0.05;
+  e.torque_sensor_offset = 0.15;
+  return WriteTemp("truth.csv", SynthesizeRigLog(TruthRig(), e, 3));
+}
+
+// Every parameter fixed (a plant to check against a log): the equation error has no free
+// column. It indexed the spectrum of an empty Gram matrix (SIGSEGV, first in the delay
+// estimate that runs it); now the fixed values are its result.
+TEST(DegenerateIdentificationTest, EveryParameterFixedGivesTheFixedValues) {
+  IdentifyOptions options;
+  options.logs = {TruthLog()};
+  options.spec_path = WriteTemp(
+      "all_fixed.yaml",
+      std::string("identification:\n  method: equation_error\n  parameters:\n") +
+          kEveryParameterFixed);
+  const IdentifyResult r = Identify(options);
+  EXPECT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  const std::vector<double> fixed = {1.25, 0.08, 16.5, 850.0, 1.8, 5.2e-4,
+                                     3e-4, 0.012, 0.15, 0.0,   0.0};
+  ASSERT_EQ(r.parameters.size(), fixed.size());
+  for (std::size_t j = 0; j < fixed.size(); ++j) {
+    EXPECT_EQ(r.parameters[j].value, fixed[j]) << r.parameters[j].name;
+    EXPECT_TRUE(r.parameters[j].fixed) << r.parameters[j].name;
+  }
+  EXPECT_TRUE(r.equation_error.rank_deficiencies.empty());
+}
+
+}  // namespace
+}  // namespace ninatune::identification
