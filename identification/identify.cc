@@ -168,7 +168,14 @@ void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult
 void ChooseMethod(const IdentifyOptions& options, IdentifyResult* result) {
   const ExperimentSpec& spec = result->spec;
   result->output_error_used = options.output_error.value_or(spec.output_error);
-  if (result->output_error_used) return;
+  if (result->output_error_used) {
+    const std::map<std::string, double> fixed = FixedValues(spec);
+    if (fixed.size() < ParameterNames(options.model).size()) return;
+    throw core::InputError(spec.source, 0, "identification.parameters",
+                           "every parameter is fixed, so the output error has nothing to fit; "
+                           "free one, or check the fixed plant against the logs with "
+                           "--method equation_error");
+  }
   for (const auto& [name, p] : spec.parameters) {
     if (!p.prior) continue;
     throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",

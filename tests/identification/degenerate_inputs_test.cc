@@ -77,5 +77,18 @@ TEST(DegenerateIdentificationTest, EveryParameterFixedGivesTheFixedValues) {
   EXPECT_TRUE(r.equation_error.rank_deficiencies.empty());
 }
 
+// The same spec under the output error (the default): nothing to fit. It crashed in the
+// covariance of no free parameter; now exit 2 naming the key, before any work.
+TEST(DegenerateIdentificationTest, EveryParameterFixedIsBadInputForTheOutputError) {
+  IdentifyOptions options;
+  options.logs = {TruthLog()};
+  const std::string spec = WriteTemp(
+      "all_fixed_oe.yaml", std::string("identification:\n  parameters:\n") + kEveryParameterFixed);
+  options.spec_path = spec;
+  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
+                                            "identification.parameters",
+                                            "the output error has nothing to fit"));
+}
+
 }  // namespace
 }  // namespace ninatune::identification
