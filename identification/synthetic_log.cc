@@ -40,7 +40,17 @@ ExcitationSpec FromRoot(const io::YamlNode& root) {
     e.f_max = s->GetDoubleOr("f_max", e.f_max, io::NumberRule::Positive());
     if (const auto n = s->Find("num_tones")) e.num_tones = n->AsInt(1, 10000);
     if (!(e.f_min < e.f_max)) s->Fail("expected f_min < f_max");
-    if (e.f_max >= 0.5 / e.sample_time) s->Get("f_max").Fail("expected f_max below the Nyquist frequency");
+  }
+  if (e.f_max >= 0.5 / e.sample_time) {
+    // Named where the value comes from: f_max when given, else the sample time that makes
+    // the default f_max alias.
+    const auto s = x.Find("signal");
+    const auto f_max = s ? s->Find("f_max") : std::nullopt;
+    const io::YamlNode at = f_max ? *f_max : x.Get("sample_time");
+    at.Fail(fmt::format("expected the signal's f_max ({:g} Hz{}) below the Nyquist frequency "
+                        "{:g} Hz of sample_time {:g} s",
+                        e.f_max, f_max ? "" : ", the default", 0.5 / e.sample_time,
+                        e.sample_time));
   }
   if (const auto s = x.Find("sensors")) {
     s->ExpectKeys({"load_encoder_counts", "motor_encoder_counts", "position_noise_std",

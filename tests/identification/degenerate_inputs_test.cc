@@ -1,5 +1,5 @@
 // Degenerate but well-formed inputs to the identification steps: a spec that fixes every
-// parameter.
+// parameter, an excitation whose signal aliases at its sample time.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,6 +88,30 @@ TEST(DegenerateIdentificationTest, EveryParameterFixedIsBadInputForTheOutputErro
   EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
                                             "identification.parameters",
                                             "the output error has nothing to fit"));
+}
+
+// An f_max at or above the Nyquist frequency of the sample time: named at f_max when the spec
+// gives it, else at the sample time that makes the default 15 Hz alias. Before, a signal
+// block without f_max failed "missing required key 'f_max'", and without a signal block the
+// aliased excitation was simulated.
+TEST(DegenerateExcitationTest, AnAliasedSignalIsNamedWhereItsFrequencyComesFrom) {
+  EXPECT_TRUE(io::testing::ThrowsInputError(
+      [] { ParseExcitationSpec("excitation:\n  sample_time: 0.04\n", "e.yaml"); }, "e.yaml", 2,
+      "excitation.sample_time", "f_max (15 Hz, the default) below the Nyquist frequency 12.5 Hz"));
+  EXPECT_TRUE(io::testing::ThrowsInputError(
+      [] {
+        ParseExcitationSpec("excitation:\n  sample_time: 0.04\n  signal: {type: chirp}\n", "e.yaml");
+      },
+      "e.yaml", 2, "excitation.sample_time", "the default"));
+  EXPECT_TRUE(io::testing::ThrowsInputError(
+      [] {
+        ParseExcitationSpec("excitation:\n  signal: {type: chirp, f_min: 1, f_max: 500}\n", "e.yaml");
+      },
+      "e.yaml", 2, "excitation.signal.f_max", "f_max (500 Hz) below the Nyquist frequency 500 Hz"));
+  EXPECT_EQ(ParseExcitationSpec("excitation:\n  sample_time: 0.02\n  signal: {type: chirp, f_max: 20}\n",
+                                "e.yaml")
+                .f_max,
+            20.0);
 }
 
 }  // namespace
