@@ -7,8 +7,9 @@
 namespace ninatune::tuners {
 
 RestartingCmaEs::RestartingCmaEs(CmaesRunSettings settings) : settings_(std::move(settings)) {
-  if (settings_.restarts < 0 || settings_.stall < 0 || settings_.growth < 1) {
-    throw std::invalid_argument("RestartingCmaEs: restarts, stall < 0 or growth < 1");
+  if (settings_.restarts < 0 || settings_.stall < 0 || settings_.growth < 1 ||
+      settings_.growth > kMaxCmaesGrowth) {
+    throw std::invalid_argument("RestartingCmaEs: restarts, stall < 0 or growth outside [1, 16]");
   }
   StartRun(settings_.mean, settings_.population);
 }
@@ -46,13 +47,16 @@ bool RestartingCmaEs::Tell(const std::vector<double>& fitness, int remaining) {
   } else {
     ++stalled_for_;
   }
-  const int next_population = run_->population() * settings_.growth;
+  // In 64 bits: a population times the growth need not fit into an int, and then no budget
+  // has room for it.
+  const std::int64_t next_population =
+      static_cast<std::int64_t>(run_->population()) * settings_.growth;
   if (settings_.stall == 0 || stalled_for_ < settings_.stall ||
       restarts_done_ >= settings_.restarts || remaining < next_population) {
     return false;
   }
   ++restarts_done_;
-  StartRun(best_x_, next_population);
+  StartRun(best_x_, static_cast<int>(next_population));
   return true;
 }
 

@@ -30,6 +30,10 @@
 
 namespace ninatune::tuners {
 
+// The largest population factor per restart (`global.growth`): 16 already takes a default
+// population of 10 to 2560 after two restarts.
+inline constexpr int kMaxCmaesGrowth = 16;
+
 struct CmaesRunSettings {
   std::vector<double> mean;    // the first run's, in [0, 1]^n
   double sigma = 0.2;          // every run's initial step (fraction of the cube's side)
@@ -39,7 +43,7 @@ struct CmaesRunSettings {
   int max_resamples = 0;
   int restarts = 0;            // at most this many restarts (0 = one run, plain CMA-ES)
   int stall = 0;               // generations without improvement that end a run (0 = never)
-  int growth = 1;              // population factor per restart (>= 1)
+  int growth = 1;              // population factor per restart, 1..kMaxCmaesGrowth
 };
 
 class RestartingCmaEs {

@@ -16,6 +16,7 @@
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
 #include "tuners/plant_sampling.h"
+#include "tuners/search_cmaes.h"
 
 namespace ninatune::tuners {
 namespace {
@@ -104,7 +105,7 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
     if (g->Has("resamples")) s->global_resamples = g->Get("resamples").AsInt(0);
     if (g->Has("restarts")) s->global_restarts = g->Get("restarts").AsInt(0);
     if (g->Has("stall")) s->global_stall = g->Get("stall").AsInt(1);
-    if (g->Has("growth")) s->global_growth = g->Get("growth").AsInt(1);
+    if (g->Has("growth")) s->global_growth = g->Get("growth").AsInt(1, kMaxCmaesGrowth);
   }
   if (const auto l = node.Find("local")) {
     l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step", "step_of"});

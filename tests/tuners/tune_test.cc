@@ -357,12 +357,19 @@ TEST(TuneSearchTest, CmaEsRestartsOnAStallAndTheResultIsTheBestEvaluatedPoint) {
   EXPECT_EQ(r.best_evaluation.cost, best);
   EXPECT_LE(r.best_evaluation.cost, r.start_evaluation.cost);
   const std::string text = TinyProblemText(Table2(), max_evals);
-  for (const char* bad : {"stall: 0", "restarts: -1", "growth: 0"}) {
-    const std::string error = ProblemError(Replace(text, "global: {evals: 4, population: 4}",
-                                                   std::string("global: {evals: 4, ") + bad + "}"));
+  for (const char* bad :
+       {"stall: 0", "restarts: -1", "growth: 0", "growth: 17", "growth: 1000000000"}) {
+    const std::string error =
+        ProblemError(Replace(text, "global: {evals: 4, population: 4}",
+                             std::string("global: {algorithm: cmaes, evals: 4, ") + bad + "}"));
     EXPECT_NE(error.find(std::string(bad).substr(0, std::string(bad).find(':'))), std::string::npos)
         << bad << ": " << error;
+    EXPECT_NE(error.find("problem.yaml:"), std::string::npos) << bad << ": " << error;
   }
+  EXPECT_NE(ProblemError(Replace(text, "global: {evals: 4, population: 4}",
+                                 "global: {algorithm: cmaes, evals: 4, growth: 17}"))
+                .find("[1, 16]"),
+            std::string::npos);
 }
 
 TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
