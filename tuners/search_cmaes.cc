@@ -51,7 +51,9 @@ bool RestartingCmaEs::Tell(const std::vector<double>& fitness, int remaining) {
   // has room for it.
   const std::int64_t next_population =
       static_cast<std::int64_t>(run_->population()) * settings_.growth;
-  if (settings_.stall == 0 || stalled_for_ < settings_.stall ||
+  // Without a finite value told yet there is no best point to restart from (every point
+  // failed): the run goes on until one is found.
+  if (best_x_.empty() || settings_.stall == 0 || stalled_for_ < settings_.stall ||
       restarts_done_ >= settings_.restarts || remaining < next_population) {
     return false;
   }

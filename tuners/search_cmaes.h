@@ -3,7 +3,8 @@
 //
 // Stall: the run's best fitness has not improved (strictly) for `stall` consecutive
 // generations. A stalled run with restarts left, and with room in the remaining budget for
-// one generation of the next run, is ended; the next run starts at the best point of all the
+// one generation of the next run, is ended, unless no finite fitness has been told yet (no
+// best point: the run goes on until one is seen); the next run starts at the best point of all the
 // runs so far (lowest fitness, earliest on ties) with the initial step and scales, its
 // population `growth` times the previous one (IPOP's increase with growth 2; growth 1 keeps
 // it), its normals seeded from the seed and the run's number. Without restarts left, or

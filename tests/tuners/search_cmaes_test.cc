@@ -147,5 +147,27 @@ TEST(RestartingCmaEsTest, RefusesBadSettings) {
   EXPECT_THROW(cma.Tell({1.0}, 10), std::invalid_argument);
 }
 
+// A search that has seen no finite value (every point failed: +inf or NaN) has no best point
+// to restart from: the stalled run goes on, and restarts once a finite value was told.
+TEST(RestartingCmaEsTest, NoRestartBeforeAFiniteValueWasTold) {
+  RestartingCmaEs cma(Settings(1, 1, 2));
+  for (int g = 0; g < 4; ++g) {
+    const std::vector<std::vector<double>> xs = cma.Ask();
+    std::vector<double> fitness(xs.size(), INFINITY);
+    fitness[1] = NAN;
+    EXPECT_FALSE(cma.Tell(fitness, 1000)) << "generation " << g;
+  }
+  EXPECT_EQ(cma.restarts_done(), 0);
+  EXPECT_TRUE(cma.best_x().empty());
+  std::vector<std::vector<double>> xs = cma.Ask();
+  std::vector<double> fitness(xs.size(), INFINITY);
+  fitness[3] = 2.0;
+  EXPECT_FALSE(cma.Tell(fitness, 1000));  // an improvement, not a stall
+  xs = cma.Ask();
+  EXPECT_TRUE(cma.Tell(std::vector<double>(xs.size(), INFINITY), 1000));
+  EXPECT_EQ(cma.population(), 12);
+  EXPECT_EQ(cma.best_fitness(), 2.0);
+}
+
 }  // namespace
 }  // namespace ninatune::tuners
