@@ -4,11 +4,14 @@
 // Stall: the run's best fitness has not improved (strictly) for `stall` consecutive
 // generations. A stalled run with restarts left, and with room in the remaining budget for
 // one generation of the next run, is ended, unless no finite fitness has been told yet (no
-// best point: the run goes on until one is seen); the next run starts at the best point of all the
-// runs so far (lowest fitness, earliest on ties) with the initial step and scales, its
-// population `growth` times the previous one (IPOP's increase with growth 2; growth 1 keeps
-// it), its normals seeded from the seed and the run's number. Without restarts left, or
-// without room, the stalled run goes on: no evaluation is ever left unused by a restart.
+// best point: the run goes on until one is seen); the next run starts at the best point of
+// all the runs so far (lowest fitness, earliest on ties) with the initial step and scales,
+// its population `growth` times the previous one (IPOP's increase with growth 2; growth 1
+// keeps it), its normals seeded from the seed and the run's number. Without restarts left,
+// or without room, the stalled run goes on. The caller spends whole generations only, so
+// what is left after the last one that fits stays unused; with growth > 1 a restart can make
+// that rest larger (18 left, population 6, growth 2: the restart's first generation takes
+// 12 and 6 stay unused, where the stalled run would have spent all 18).
 // A restart only moves where the next points are drawn: every point asked is evaluated and
 // recorded by the caller, so the search's result (its best evaluated point) can only get
 // better or stay.
@@ -55,7 +58,7 @@ class RestartingCmaEs {
   std::vector<std::vector<double>> Ask();
   // Fitness of the points of the last Ask, in their order. `remaining` is the number of
   // evaluations the stage has left after this generation: a restart happens only when the
-  // next run's first generation fits into it. Returns true when this call started a restart
+  // next run's first generation fits into it (the rest after it may be left unused). Returns true when this call started a restart
   // (the next Ask is the new run's).
   bool Tell(const std::vector<double>& fitness, int remaining);
 

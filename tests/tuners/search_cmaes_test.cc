@@ -1,7 +1,8 @@
 // The CMA-ES stage with restarts (tuners/search_cmaes.h): a run restarts exactly when its best
 // has not improved for `stall` generations, from the best point so far, with the population
-// grown; never without room in the budget; without restarts it is plain CMA-ES point for
-// point; and the best it reports is the best point it was told.
+// grown; never without room in the budget for one generation (the rest may stay unused);
+// without restarts it is plain CMA-ES point for point; and the best it reports is the best
+// point it was told.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -167,6 +168,20 @@ TEST(RestartingCmaEsTest, NoRestartBeforeAFiniteValueWasTold) {
   EXPECT_TRUE(cma.Tell(std::vector<double>(xs.size(), INFINITY), 1000));
   EXPECT_EQ(cma.population(), 12);
   EXPECT_EQ(cma.best_fitness(), 2.0);
+}
+
+// The exact rule for the budget: a restart needs room for one generation of the grown
+// population; what is left after the stage's last whole generation stays unused. With 18
+// evaluations left, population 6 and growth 2 the restart happens, its first generation
+// takes 12, and the 6 left are fewer than a generation of 12.
+TEST(RestartingCmaEsTest, RestartWithRoomForOneGrownGenerationLeavesTheRestUnused) {
+  RestartingCmaEs cma(Settings(1, 1, 2));
+  cma.Ask();
+  EXPECT_FALSE(cma.Tell(std::vector<double>(6, 1.0), 100));
+  cma.Ask();
+  EXPECT_TRUE(cma.Tell(std::vector<double>(6, 1.0), 18));
+  EXPECT_EQ(cma.Ask().size(), 12u);
+  EXPECT_GT(cma.population(), 18 - 12);
 }
 
 }  // namespace
