@@ -458,7 +458,7 @@ class Search {
                                         problem_.objective.failure_penalty));
       }
       if (cma.Tell(fitness, last - static_cast<int>(points_.size()))) {
-        optimizer_stops_.push_back({stage, OptimizerOutcome::kFtolReached});  // it stalled
+        optimizer_stops_.push_back({stage, OptimizerOutcome::kStalled});
         stage = "cmaes_restart";
       }
       cmaes_deviations_ = cma.StandardDeviations();

@@ -85,18 +85,20 @@ std::string_view StopReasonName(StopReason reason);
 // "success", "infeasible", "interrupted": the one spelling of a tune's status in its files.
 std::string_view TuneStatusName(TuneStatus status);
 
-// How one optimiser run ended, as NLopt's nlopt::result says (CMA-ES, ours, only ever ends
-// at its evaluation limit: kMaxevalReached). kForcedStop: our budget or an interrupt ended
-// it; kFailure: NLopt's generic failure.
+// How one optimiser run ended, as NLopt's nlopt::result says. CMA-ES (ours) ends at its
+// evaluation limit (kMaxevalReached) or, with restarts, stalled and replaced by a restart
+// (kStalled, search_cmaes.h; not an NLopt result). kForcedStop: our budget or an interrupt
+// ended it; kFailure: NLopt's generic failure.
 enum class OptimizerOutcome {
   kSuccess, kStopvalReached, kFtolReached, kXtolReached, kMaxevalReached, kMaxtimeReached,
-  kRoundoffLimited, kForcedStop, kFailure
+  kRoundoffLimited, kForcedStop, kFailure, kStalled
 };
-// "success", "stopval_reached", ..., "forced_stop", "failure" (NLopt's names, lower case).
+// "success", "stopval_reached", ..., "forced_stop", "failure" (NLopt's names, lower case),
+// "stalled".
 std::string_view OptimizerOutcomeName(OptimizerOutcome outcome);
 
-// One optimiser run: its stage, as the history names it ("isres", "cmaes", "cobyla",
-// "cobyla_penalty", "auglag_bobyqa"), and how it ended.
+// One optimiser run: its stage, as the history names it ("isres", "cmaes", "cmaes_restart",
+// "cobyla", "cobyla_penalty", "auglag_bobyqa"), and how it ended.
 struct OptimizerStop {
   std::string stage;
   OptimizerOutcome outcome = OptimizerOutcome::kFailure;

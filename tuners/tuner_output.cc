@@ -110,6 +110,7 @@ std::string_view OptimizerOutcomeName(OptimizerOutcome outcome) {
     case OptimizerOutcome::kRoundoffLimited: return "roundoff_limited";
     case OptimizerOutcome::kForcedStop: return "forced_stop";
     case OptimizerOutcome::kFailure: return "failure";
+    case OptimizerOutcome::kStalled: return "stalled";
   }
   return "unknown";
 }

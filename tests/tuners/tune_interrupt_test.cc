@@ -174,7 +174,8 @@ TEST(TuneOutcomeCountsTest, StopReasonsAndOptimizerOutcomesKeepTheirFileWords) {
       {OptimizerOutcome::kMaxtimeReached, "maxtime_reached"},
       {OptimizerOutcome::kRoundoffLimited, "roundoff_limited"},
       {OptimizerOutcome::kForcedStop, "forced_stop"},
-      {OptimizerOutcome::kFailure, "failure"}};
+      {OptimizerOutcome::kFailure, "failure"},
+      {OptimizerOutcome::kStalled, "stalled"}};
   for (const auto& [outcome, name] : outcomes) EXPECT_EQ(OptimizerOutcomeName(outcome), name);
   EXPECT_EQ(OptimizerStopText({"auglag_bobyqa", OptimizerOutcome::kFailure}),
             "auglag_bobyqa: failure");

@@ -344,7 +344,7 @@ TEST(TuneSearchTest, CmaEsRestartsOnAStallAndTheResultIsTheBestEvaluatedPoint) {
   const std::string h = ReadAll(options.history_path);
   EXPECT_NE(h.find("\"stage\":\"cmaes_restart\""), std::string::npos);
   ASSERT_GE(r.optimizer_stops.size(), 2u);
-  EXPECT_EQ(OptimizerStopText(r.optimizer_stops.front()), "cmaes: ftol_reached");
+  EXPECT_EQ(OptimizerStopText(r.optimizer_stops.front()), "cmaes: stalled");
   EXPECT_EQ(OptimizerStopText(r.optimizer_stops.back()), "cmaes_restart: maxeval_reached");
   const std::vector<RecordedEvaluation> history =
       ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p), max_evals});
