@@ -39,11 +39,11 @@ namespace ninatune::tuners {
 inline constexpr int kMaxCmaesGrowth = 16;
 
 struct CmaesRunSettings {
-  std::vector<double> mean;    // the first run's, in [0, 1]^n
+  std::vector<double> mean{};  // the first run's, in [0, 1]^n
   double sigma = 0.2;          // every run's initial step (fraction of the cube's side)
   int population = 0;          // the first run's lambda (0 = CMA-ES's default)
   std::uint64_t seed = 1;
-  std::vector<double> scales;  // as CmaEs's (empty = all 1)
+  std::vector<double> scales{};  // as CmaEs's (empty = all 1)
   int max_resamples = 0;
   int restarts = 0;            // at most this many restarts (0 = one run, plain CMA-ES)
   int stall = 0;               // generations without improvement that end a run (0 = never)

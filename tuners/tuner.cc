@@ -420,20 +420,20 @@ class Search {
     if (cb.budget_spent) throw BudgetSpent{};
   }
 
-  // CMA-ES from the best point so far (or the box's centre), in the unit cube of the log10
-  // box, one generation per batch (its points run in parallel), ranked by the penalised cost;
-  // a run that stalls restarts from the best point (search_cmaes.h; `global.restarts`).
+  // CMA-ES from the best point so far (or the box's centre) in the log10 box's unit cube, a
+  // generation per batch, ranked by the penalised cost; restarts: search_cmaes.h.
   void CmaesStage() {
     const std::size_t n = lower_.size();
     const SearchSpec& search = problem_.search;
     const std::vector<double> from =
         std::min_element(points_.begin(), points_.end(), BetterPoint)->x;
-    CmaesRunSettings run{std::vector<double>(n), search.global_sigma, search.global_population,
-                         seed_, {}, search.global_resamples, search.global_restarts,
-                         search.global_stall, search.global_growth};
+    CmaesRunSettings run{.sigma = search.global_sigma, .population = search.global_population,
+                         .seed = seed_, .max_resamples = search.global_resamples,
+                         .restarts = search.global_restarts, .stall = search.global_stall,
+                         .growth = search.global_growth};
     const bool centre = search.global_from == CmaesStart::kCentre;
     for (std::size_t i = 0; i < n; ++i) {
-      run.mean[i] = centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]);
+      run.mean.push_back(centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]));
     }
     // sigma_of shortest: the same log10 step in every coordinate, sigma times the shortest range.
     if (search.global_sigma_of == SigmaOf::kShortest) {
