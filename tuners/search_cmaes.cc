@@ -7,9 +7,10 @@
 namespace ninatune::tuners {
 
 RestartingCmaEs::RestartingCmaEs(CmaesRunSettings settings) : settings_(std::move(settings)) {
-  if (settings_.restarts < 0 || settings_.stall < 0 || settings_.growth < 1 ||
+  if (settings_.restarts < 0 || settings_.stall < 1 || settings_.growth < 1 ||
       settings_.growth > kMaxCmaesGrowth) {
-    throw std::invalid_argument("RestartingCmaEs: restarts, stall < 0 or growth outside [1, 16]");
+    throw std::invalid_argument(
+        "RestartingCmaEs: restarts < 0, stall < 1 or growth outside [1, 16]");
   }
   StartRun(settings_.mean, settings_.population);
 }
@@ -53,7 +54,7 @@ bool RestartingCmaEs::Tell(const std::vector<double>& fitness, int remaining) {
       static_cast<std::int64_t>(run_->population()) * settings_.growth;
   // Without a finite value told yet there is no best point to restart from (every point
   // failed): the run goes on until one is found.
-  if (best_x_.empty() || settings_.stall == 0 || stalled_for_ < settings_.stall ||
+  if (best_x_.empty() || stalled_for_ < settings_.stall ||
       restarts_done_ >= settings_.restarts || remaining < next_population) {
     return false;
   }

@@ -46,7 +46,7 @@ struct CmaesRunSettings {
   std::vector<double> scales{};  // as CmaEs's (empty = all 1)
   int max_resamples = 0;
   int restarts = 0;            // at most this many restarts (0 = one run, plain CMA-ES)
-  int stall = 0;               // generations without improvement that end a run (0 = never)
+  int stall = 10;              // generations without improvement that end a run (>= 1)
   int growth = 1;              // population factor per restart, 1..kMaxCmaesGrowth
 };
 

@@ -106,6 +106,11 @@ void ReadSearch(const YamlNode& node, SearchSpec* s) {
     if (g->Has("restarts")) s->global_restarts = g->Get("restarts").AsInt(0);
     if (g->Has("stall")) s->global_stall = g->Get("stall").AsInt(1);
     if (g->Has("growth")) s->global_growth = g->Get("growth").AsInt(1, kMaxCmaesGrowth);
+    for (const char* key : {"restarts", "stall", "growth"}) {
+      if (g->Has(key) && s->global_algorithm != GlobalAlgorithm::kCmaes) {
+        g->Get(key).Fail("restarts a CMA-ES run: only with `algorithm: cmaes`");
+      }
+    }
   }
   if (const auto l = node.Find("local")) {
     l->ExpectKeys({"algorithm", "evals", "starts", "constraints", "restarts", "step", "step_of"});

@@ -45,7 +45,8 @@
 //       lhs_points: 8                        # seeded Latin-hypercube points
 //       global: {algorithm: isres, evals: 80, population: 0,   # isres | cmaes | crs2_lm |
 //                sigma: 0.2, sigma_of: each, resamples: 0,     # esch | none;
-//                from: best, restarts: 0, stall: 10, growth: 1} # each | shortest; best | centre
+//                from: best}                                   # each | shortest; best | centre
+//       # with algorithm: cmaes also restarts: 0, stall: 10, growth: 1 (refused otherwise)
 //       local: {algorithm: cobyla, evals: 40, starts: 2,       # cobyla | bobyqa | sbplx |
 //               constraints: native, restarts: 0, step: 0.1,   # neldermead | none
 //               step_of: range}                                # range | cmaes
@@ -165,9 +166,10 @@ struct SearchSpec {
   // cmaes: a sample outside the box is drawn again up to this many times, then clamped.
   int global_resamples = 0;
   CmaesStart global_from = CmaesStart::kBest;  // cmaes
-  // cmaes: a run whose best has not improved for global_stall generations restarts from the
-  // best point, its population global_growth times larger, at most global_restarts times
-  // (search_cmaes.h; 0 restarts = one run).
+  // cmaes: a run whose best has not improved for global_stall generations (>= 1, default
+  // 10) restarts from the best point, its population global_growth (1..16) times larger, at
+  // most global_restarts (>= 0) times (search_cmaes.h; 0 restarts = one run). The three keys
+  // apply to `algorithm: cmaes` only; with another algorithm the reader refuses them.
   int global_restarts = 0;
   int global_stall = 10;
   int global_growth = 1;

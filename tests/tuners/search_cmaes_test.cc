@@ -141,6 +141,7 @@ TEST(RestartingCmaEsTest, RefusesBadSettings) {
   EXPECT_THROW(RestartingCmaEs(Settings(-1, 3, 1)), std::invalid_argument);
   EXPECT_THROW(RestartingCmaEs(Settings(1, -1, 1)), std::invalid_argument);
   EXPECT_THROW(RestartingCmaEs(Settings(1, 3, 0)), std::invalid_argument);
+  EXPECT_THROW(RestartingCmaEs(Settings(1, 0, 1)), std::invalid_argument);
   EXPECT_THROW(RestartingCmaEs(Settings(1, 3, kMaxCmaesGrowth + 1)), std::invalid_argument);
   EXPECT_THROW(RestartingCmaEs(Settings(1, 3, 1000000000)), std::invalid_argument);
   RestartingCmaEs cma(Settings(1, 3, 1));

@@ -370,6 +370,15 @@ TEST(TuneSearchTest, CmaEsRestartsOnAStallAndTheResultIsTheBestEvaluatedPoint) {
                                  "global: {algorithm: cmaes, evals: 4, growth: 17}"))
                 .find("[1, 16]"),
             std::string::npos);
+  // The restart keys belong to CMA-ES: with another global algorithm they are refused.
+  for (const char* key : {"restarts: 1", "stall: 5", "growth: 2"}) {
+    const std::string error =
+        ProblemError(Replace(text, "global: {evals: 4, population: 4}",
+                             std::string("global: {algorithm: isres, evals: 4, ") + key + "}"));
+    EXPECT_NE(error.find(std::string(key).substr(0, std::string(key).find(':'))),
+              std::string::npos) << key << ": " << error;
+    EXPECT_NE(error.find("cmaes"), std::string::npos) << key << ": " << error;
+  }
 }
 
 TEST(TuneResumeTest, InterruptedRunResumesToTheSameGains) {
