@@ -304,8 +304,9 @@ TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
 TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
   const auto dir = TempDir("determinism_cmaes");
   const TuningProblem p = ParseTuningProblem(
-      Replace(Replace(TinyProblemText(Table2(), 16), "global: {evals: 4, population: 4}",
-                      "global: {algorithm: cmaes, evals: 8, population: 4, from: centre}"),
+      Replace(Replace(TinyProblemText(Table2(), 24), "global: {evals: 4, population: 4}",
+                      "global: {algorithm: cmaes, evals: 16, population: 4, from: centre, "
+                      "restarts: 2, stall: 1}"),
               "local: {evals: 4, starts: 1}",
               "local: {evals: 2, starts: 1, restarts: 1, step_of: cmaes}"),
       "problem.yaml");
@@ -318,6 +319,7 @@ TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
   auto e2 = MakeOpenMpEvaluator(2);
   const TuneResult r2 = Tune(p, o2, *e2);
   EXPECT_NE(ReadAll(o1.history_path).find("\"stage\":\"cmaes\""), std::string::npos);
+  EXPECT_NE(ReadAll(o1.history_path).find("\"stage\":\"cmaes_restart\""), std::string::npos);
   EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
   EXPECT_EQ(WithoutWallTimes(ReadAll(o1.history_path)), WithoutWallTimes(ReadAll(o2.history_path)));
 }
