@@ -1,7 +1,8 @@
 // The CMA-ES stage with restarts (tuners/search_cmaes.h): a run restarts exactly when its best
 // has not improved for `stall` generations, from the best point so far, with the population
-// grown; never without room in the budget; without restarts it is plain CMA-ES point for
-// point; and the best it reports is the best point it was told.
+// grown; never without room in the budget for one generation (the rest may stay unused);
+// without restarts it is plain CMA-ES point for point; and the best it reports is the best
+// point it was told.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -140,9 +141,48 @@ TEST(RestartingCmaEsTest, RefusesBadSettings) {
   EXPECT_THROW(RestartingCmaEs(Settings(-1, 3, 1)), std::invalid_argument);
   EXPECT_THROW(RestartingCmaEs(Settings(1, -1, 1)), std::invalid_argument);
   EXPECT_THROW(RestartingCmaEs(Settings(1, 3, 0)), std::invalid_argument);
+  EXPECT_THROW(RestartingCmaEs(Settings(1, 0, 1)), std::invalid_argument);
+  EXPECT_THROW(RestartingCmaEs(Settings(1, 3, kMaxCmaesGrowth + 1)), std::invalid_argument);
+  EXPECT_THROW(RestartingCmaEs(Settings(1, 3, 1000000000)), std::invalid_argument);
   RestartingCmaEs cma(Settings(1, 3, 1));
   cma.Ask();
   EXPECT_THROW(cma.Tell({1.0}, 10), std::invalid_argument);
+}
+
+// A search that has seen no finite value (every point failed: +inf or NaN) has no best point
+// to restart from: the stalled run goes on, and restarts once a finite value was told.
+TEST(RestartingCmaEsTest, NoRestartBeforeAFiniteValueWasTold) {
+  RestartingCmaEs cma(Settings(1, 1, 2));
+  for (int g = 0; g < 4; ++g) {
+    const std::vector<std::vector<double>> xs = cma.Ask();
+    std::vector<double> fitness(xs.size(), INFINITY);
+    fitness[1] = NAN;
+    EXPECT_FALSE(cma.Tell(fitness, 1000)) << "generation " << g;
+  }
+  EXPECT_EQ(cma.restarts_done(), 0);
+  EXPECT_TRUE(cma.best_x().empty());
+  std::vector<std::vector<double>> xs = cma.Ask();
+  std::vector<double> fitness(xs.size(), INFINITY);
+  fitness[3] = 2.0;
+  EXPECT_FALSE(cma.Tell(fitness, 1000));  // an improvement, not a stall
+  xs = cma.Ask();
+  EXPECT_TRUE(cma.Tell(std::vector<double>(xs.size(), INFINITY), 1000));
+  EXPECT_EQ(cma.population(), 12);
+  EXPECT_EQ(cma.best_fitness(), 2.0);
+}
+
+// The exact rule for the budget: a restart needs room for one generation of the grown
+// population; what is left after the stage's last whole generation stays unused. With 18
+// evaluations left, population 6 and growth 2 the restart happens, its first generation
+// takes 12, and the 6 left are fewer than a generation of 12.
+TEST(RestartingCmaEsTest, RestartWithRoomForOneGrownGenerationLeavesTheRestUnused) {
+  RestartingCmaEs cma(Settings(1, 1, 2));
+  cma.Ask();
+  EXPECT_FALSE(cma.Tell(std::vector<double>(6, 1.0), 100));
+  cma.Ask();
+  EXPECT_TRUE(cma.Tell(std::vector<double>(6, 1.0), 18));
+  EXPECT_EQ(cma.Ask().size(), 12u);
+  EXPECT_GT(cma.population(), 18 - 12);
 }
 
 }  // namespace

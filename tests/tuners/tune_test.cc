@@ -338,8 +338,9 @@ TEST(TuneDeterminismTest, SameBytesAtOneAndTwoThreads) {
 TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
   const auto dir = TempDir("determinism_cmaes");
   const TuningProblem p = ParseTuningProblem(
-      Replace(Replace(TinyProblemText(Table2(), 16), "global: {evals: 4, population: 4}",
-                      "global: {algorithm: cmaes, evals: 8, population: 4, from: centre}"),
+      Replace(Replace(TinyProblemText(Table2(), 24), "global: {evals: 4, population: 4}",
+                      "global: {algorithm: cmaes, evals: 16, population: 4, from: centre, "
+                      "restarts: 2, stall: 1}"),
               "local: {evals: 4, starts: 1}",
               "local: {evals: 2, starts: 1, restarts: 1, step_of: cmaes}"),
       "problem.yaml");
@@ -352,6 +353,7 @@ TEST(TuneDeterminismTest, CmaEsAndRestartsGiveTheSameBytesAtOneAndTwoThreads) {
   auto e2 = MakeOpenMpEvaluator(2);
   const TuneResult r2 = Tune(p, o2, *e2);
   EXPECT_NE(ReadAll(o1.history_path).find("\"stage\":\"cmaes\""), std::string::npos);
+  EXPECT_NE(ReadAll(o1.history_path).find("\"stage\":\"cmaes_restart\""), std::string::npos);
   EXPECT_EQ(GainsText(p, r1), GainsText(p, r2));
   EXPECT_EQ(WithoutWallTimes(ReadAll(o1.history_path)), WithoutWallTimes(ReadAll(o2.history_path)));
 }
@@ -378,7 +380,7 @@ TEST(TuneSearchTest, CmaEsRestartsOnAStallAndTheResultIsTheBestEvaluatedPoint) {
   const std::string h = ReadAll(options.history_path);
   EXPECT_NE(h.find("\"stage\":\"cmaes_restart\""), std::string::npos);
   ASSERT_GE(r.optimizer_stops.size(), 2u);
-  EXPECT_EQ(OptimizerStopText(r.optimizer_stops.front()), "cmaes: ftol_reached");
+  EXPECT_EQ(OptimizerStopText(r.optimizer_stops.front()), "cmaes: stalled");
   EXPECT_EQ(OptimizerStopText(r.optimizer_stops.back()), "cmaes_restart: maxeval_reached");
   const std::vector<RecordedEvaluation> history =
       ReadHistory(options.history_path, {r.problem_hash, r.seed, Dimension(p.decision), max_evals});
@@ -391,11 +393,27 @@ TEST(TuneSearchTest, CmaEsRestartsOnAStallAndTheResultIsTheBestEvaluatedPoint) {
   EXPECT_EQ(r.best_evaluation.cost, best);
   EXPECT_LE(r.best_evaluation.cost, r.start_evaluation.cost);
   const std::string text = TinyProblemText(Table2(), max_evals);
-  for (const char* bad : {"stall: 0", "restarts: -1", "growth: 0"}) {
-    const std::string error = ProblemError(Replace(text, "global: {evals: 4, population: 4}",
-                                                   std::string("global: {evals: 4, ") + bad + "}"));
+  for (const char* bad :
+       {"stall: 0", "restarts: -1", "growth: 0", "growth: 17", "growth: 1000000000"}) {
+    const std::string error =
+        ProblemError(Replace(text, "global: {evals: 4, population: 4}",
+                             std::string("global: {algorithm: cmaes, evals: 4, ") + bad + "}"));
     EXPECT_NE(error.find(std::string(bad).substr(0, std::string(bad).find(':'))), std::string::npos)
         << bad << ": " << error;
+    EXPECT_NE(error.find("problem.yaml:"), std::string::npos) << bad << ": " << error;
+  }
+  EXPECT_NE(ProblemError(Replace(text, "global: {evals: 4, population: 4}",
+                                 "global: {algorithm: cmaes, evals: 4, growth: 17}"))
+                .find("[1, 16]"),
+            std::string::npos);
+  // The restart keys belong to CMA-ES: with another global algorithm they are refused.
+  for (const char* key : {"restarts: 1", "stall: 5", "growth: 2"}) {
+    const std::string error =
+        ProblemError(Replace(text, "global: {evals: 4, population: 4}",
+                             std::string("global: {algorithm: isres, evals: 4, ") + key + "}"));
+    EXPECT_NE(error.find(std::string(key).substr(0, std::string(key).find(':'))),
+              std::string::npos) << key << ": " << error;
+    EXPECT_NE(error.find("cmaes"), std::string::npos) << key << ": " << error;
   }
 }
 
