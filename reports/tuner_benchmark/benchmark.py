@@ -126,6 +126,14 @@ def best_feasible(trace):
     return out
 
 
+def run_job(problem, budget, threads, method, seed):
+    if method == "ninatune":
+        return run_ninatune(problem, budget, seed, threads)
+    if method == "random":
+        return run_random(problem, budget, seed, threads)
+    return run_optuna(problem, budget, seed, threads, method.split("_")[1])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--problem", required=True)
@@ -147,18 +155,14 @@ def main():
     todo = [(method, seed) for seed in args.seeds for method in args.methods
             if f"{method}/{seed}" not in runs]
 
-    def run(job):
-        method, seed = job
-        if method == "ninatune":
-            return run_ninatune(args.problem, args.budget, seed, args.threads)
-        if method == "random":
-            return run_random(args.problem, args.budget, seed, args.threads)
-        return run_optuna(args.problem, args.budget, seed, args.threads, method.split("_")[1])
-
-    # --jobs N runs N (method, seed) pairs at a time; every run is deterministic on its own,
-    # so the results do not depend on N (only the order of the lines printed does).
-    with concurrent.futures.ThreadPoolExecutor(max(1, args.jobs)) as pool:
-        futures = {pool.submit(run, job): job for job in todo}
+    # --jobs N runs N (method, seed) pairs at a time, each in a process of its own: Optuna's
+    # samplers are not deterministic when two studies share a process's threads (seed 7 of
+    # Optuna CMA-ES gave another trial 31), so only separate processes keep every run
+    # deterministic on its own and the results independent of N (only the order of the
+    # lines printed changes).
+    with concurrent.futures.ProcessPoolExecutor(max(1, args.jobs)) as pool:
+        futures = {pool.submit(run_job, args.problem, args.budget, args.threads, method, seed):
+                   (method, seed) for method, seed in todo}
         for future in concurrent.futures.as_completed(futures):
             method, seed = futures[future]
             key = f"{method}/{seed}"
