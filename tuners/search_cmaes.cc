@@ -1,6 +1,7 @@
 #include "tuners/search_cmaes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -61,6 +62,15 @@ bool RestartingCmaEs::Tell(const std::vector<double>& fitness, int remaining) {
   ++restarts_done_;
   StartRun(best_x_, static_cast<int>(next_population));
   return true;
+}
+
+std::vector<double> ShortestRangeScales(const std::vector<double>& lower,
+                                        const std::vector<double>& upper) {
+  double shortest = INFINITY;
+  for (std::size_t i = 0; i < lower.size(); ++i) shortest = std::min(shortest, upper[i] - lower[i]);
+  std::vector<double> scales;
+  for (std::size_t i = 0; i < lower.size(); ++i) scales.push_back(shortest / (upper[i] - lower[i]));
+  return scales;
 }
 
 }  // namespace ninatune::tuners

@@ -87,4 +87,9 @@ class RestartingCmaEs {
   double best_fitness_ = std::numeric_limits<double>::infinity();
 };
 
+// `sigma_of: shortest`: per-variable scales of the unit cube that give every coordinate the
+// same step in log10 units, sigma times the shortest range (upper - lower, in log10).
+std::vector<double> ShortestRangeScales(const std::vector<double>& lower,
+                                        const std::vector<double>& upper);
+
 }  // namespace ninatune::tuners

@@ -440,12 +440,7 @@ class Search {
     for (std::size_t i = 0; i < n; ++i) {
       run.mean.push_back(centre ? 0.5 : (from[i] - lower_[i]) / (upper_[i] - lower_[i]));
     }
-    // sigma_of shortest: the same log10 step in every coordinate, sigma times the shortest range.
-    if (search.global_sigma_of == SigmaOf::kShortest) {
-      double shortest = INFINITY;
-      for (std::size_t i = 0; i < n; ++i) shortest = std::min(shortest, upper_[i] - lower_[i]);
-      for (std::size_t i = 0; i < n; ++i) run.scales.push_back(shortest / (upper_[i] - lower_[i]));
-    }
+    if (search.global_sigma_of == SigmaOf::kShortest) run.scales = ShortestRangeScales(lower_, upper_);
     RestartingCmaEs cma(std::move(run));
     std::string stage(GlobalAlgorithmName(GlobalAlgorithm::kCmaes));
     const int last = static_cast<int>(points_.size()) + search.global_evals;
