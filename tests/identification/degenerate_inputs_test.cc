@@ -11,22 +11,10 @@
 #include "identification/identify.h"
 #include "identification/synthetic_log.h"
 #include "tests/io/io_test_util.h"
+#include "tests/identification/truth_rig.h"
 
 namespace ninatune::identification {
 namespace {
-
-models::FlexibleJointRig<double> TruthRig() {
-  models::RigParameters<double> p;
-  p.J_load = 1.25;
-  p.b_load = 0.08;
-  p.g_load = 16.5;
-  p.k_s = 850.0;
-  p.k_d = 1.8;
-  p.J_motor = 5.2e-4;
-  p.b_motor = 3e-4;
-  p.tau_c_motor = 0.012;
-  return models::FlexibleJointRig<double>(p, {50.0, 0.05});
-}
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /

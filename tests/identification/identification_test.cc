@@ -20,22 +20,10 @@
 #include "identification/preprocessing.h"
 #include "identification/synthetic_log.h"
 #include "src/core/input_error.h"
+#include "tests/identification/truth_rig.h"
 
 namespace ninatune::identification {
 namespace {
-
-models::FlexibleJointRig<double> TruthRig() {
-  models::RigParameters<double> p;
-  p.J_load = 1.25;
-  p.b_load = 0.08;
-  p.g_load = 16.5;
-  p.k_s = 850.0;
-  p.k_d = 1.8;
-  p.J_motor = 5.2e-4;
-  p.b_motor = 3e-4;
-  p.tau_c_motor = 0.012;
-  return models::FlexibleJointRig<double>(p, {50.0, 0.05});
-}
 
 // The paper's Table 5 rig (2 kg load; no friction, configs/plants/rig_2kg.yaml) with the
 // given load inertia.
