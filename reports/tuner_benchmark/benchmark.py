@@ -18,7 +18,8 @@ Usage (Debian's python3-optuna 3.1 and python3-matplotlib; the runs are CPU heav
   nice -n 10 /usr/bin/python3 reports/tuner_benchmark/benchmark.py \\
       --problem configs/tune/rig.yaml --budget 200 --seeds 1 2 3 --out results_rig.json
 Results accumulate: a (method, seed) already in --out is not run again. `--jobs N` runs N
-(method, seed) pairs at a time (use --threads 1 then); the results are the same at any N.
+(method, seed) pairs at a time (use --threads 1 then); ninatune's, TPE's and random search's
+results are the same at any N, Optuna CMA-ES's not always (README.md: use --jobs 1 for it).
 """
 import argparse
 import concurrent.futures
