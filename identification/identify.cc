@@ -165,16 +165,26 @@ void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult
 }
 
 // The method: the command line's, else the spec's. A prior acts in the output error only.
-void ChooseMethod(const IdentifyOptions& options, IdentifyResult* result) {
+// The output error needs a free parameter: besides the spec's fixed ones, it holds the rig's
+// tau_sensor_offset when a log has no tau_load column (output_error.cc).
+void ChooseMethod(const IdentifyOptions& options, const IdentifyLogs& logs,
+                  IdentifyResult* result) {
   const ExperimentSpec& spec = result->spec;
   result->output_error_used = options.output_error.value_or(spec.output_error);
   if (result->output_error_used) {
-    const std::map<std::string, double> fixed = FixedValues(spec);
+    std::map<std::string, double> fixed = FixedValues(spec);
+    const bool sensor_logged = std::all_of(logs.estimation.begin(), logs.estimation.end(),
+                                           [](const ExperimentLog& l) { return l.has("tau_load"); });
+    const bool offset_held = options.model == ModelKind::kRig && !sensor_logged;
+    if (offset_held) fixed.emplace("tau_sensor_offset", 0.0);
     if (fixed.size() < ParameterNames(options.model).size()) return;
     throw core::InputError(spec.source, 0, "identification.parameters",
-                           "every parameter is fixed, so the output error has nothing to fit; "
-                           "free one, or check the fixed plant against the logs with "
-                           "--method equation_error");
+                           fmt::format("every parameter is fixed{}, so the output error has "
+                                       "nothing to fit; free one, or check the fixed plant "
+                                       "against the logs with --method equation_error",
+                                       offset_held ? " (tau_sensor_offset is held: the logs "
+                                                     "have no tau_load column)"
+                                                   : ""));
   }
   for (const auto& [name, p] : spec.parameters) {
     if (!p.prior) continue;
@@ -528,7 +538,7 @@ void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
   const ModelKind kind = options.model;
   IdentifyLogs logs = LoadAndCheckLogs(options, result);
   PreprocessEstimationLogs(kind, &logs, result);
-  ChooseMethod(options, result);
+  ChooseMethod(options, logs, result);
   CheckExcitation(kind, result);
   if (!result->faults.empty()) return;
   AlignChannels(kind, &logs, result);

@@ -268,6 +268,7 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   for (int j = 0; j < np; ++j) {
     if (!start[j].fixed) free.push_back(j);
   }
+  if (free.empty()) return;  // nothing was fitted: no interval to compute
   auto fail = [&](const std::string& why) {
     result.covariance_failed = true;
     result.covariance_message = why;

@@ -31,8 +31,11 @@ constexpr const char* kEveryParameterFixed =
     "    tau_sensor_offset: {initial: 0.15, fixed: true}\n"
     "    q_load_offset: {initial: 0, fixed: true}\n";
 
-std::string TruthLog() {
+enum class TorqueSensor { kLogged, kAbsent };
+
+std::string TruthLog(TorqueSensor sensor = TorqueSensor::kLogged) {
   ExcitationSpec e;
+  e.torque_sensor = sensor == TorqueSensor::kLogged;
   e.duration = 6.0;
   e.ramp_time = 1.0;
   e.substeps = 4;
@@ -40,7 +43,8 @@ std::string TruthLog() {
   e.motor_encoder_counts = 4096;
   e.torque_sensor_std = 0.05;
   e.torque_sensor_offset = 0.15;
-  return WriteTemp("truth.csv", SynthesizeRigLog(TruthRig(), e, 3));
+  return WriteTemp(sensor == TorqueSensor::kLogged ? "truth.csv" : "truth_no_sensor.csv",
+                   SynthesizeRigLog(TruthRig(), e, 3));
 }
 
 // Every parameter fixed (a plant to check against a log): the equation error has no free
@@ -76,6 +80,24 @@ TEST(DegenerateIdentificationTest, EveryParameterFixedIsBadInputForTheOutputErro
   EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
                                             "identification.parameters",
                                             "the output error has nothing to fit"));
+}
+
+// A rig without a joint-torque sensor: the fit holds tau_sensor_offset itself, so a spec that
+// fixes every other parameter leaves nothing to fit either. It passed the check above (which
+// counted the spec's fixed parameters only) and crashed in the covariance step.
+TEST(DegenerateIdentificationTest, EveryOtherParameterFixedWithoutTorqueSensorIsBadInput) {
+  std::string fixed = kEveryParameterFixed;
+  const std::string offset_line = "    tau_sensor_offset: {initial: 0.15, fixed: true}\n";
+  ASSERT_NE(fixed.find(offset_line), std::string::npos);
+  fixed.erase(fixed.find(offset_line), offset_line.size());
+  IdentifyOptions options;
+  options.logs = {TruthLog(TorqueSensor::kAbsent)};
+  const std::string spec = WriteTemp(
+      "all_but_offset_fixed.yaml", std::string("identification:\n  parameters:\n") + fixed);
+  options.spec_path = spec;
+  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
+                                            "identification.parameters",
+                                            "tau_sensor_offset is held"));
 }
 
 // An f_max at or above the Nyquist frequency of the sample time: named at f_max when the spec
