@@ -188,10 +188,13 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
   // At zero is the data's answer for a parameter that may be 0 (friction); one that must be
   // > 0 (an inertia, the spring, the joint damping) driven below kAtZeroFraction of its start
   // is no plant, whether or not its (scaled) column still shows in the rank test: the log
-  // does not give it.
+  // does not give it. A parameter with a prior is the prior's to decide (FindDecidedByPrior).
   for (int k = 0; k < nz; ++k) {
     const int j = free[k];
-    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || !(p[j] < kAtZeroFraction * start[j].value)) continue;
+    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || start[j].prior ||
+        !(p[j] < kAtZeroFraction * start[j].value)) {
+      continue;
+    }
     separable[j] = false;
     if (!result.parameters[j].at_zero) {
       result.parameters[j].at_zero = true;
@@ -284,9 +287,10 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   Eigen::MatrixXd info, state_projection;
   StateElimination elimination = StateElimination::kLdlt;
   if (!SchurInformation(c.jacobian, nz, &info, &state_projection, &elimination)) {
-    return fail("the elimination of the shooting states failed (a pivot of the LDL^T of "
-                "J_x^T J_x below 1e-10 of its diagonal entry, and the QR of the unit-scaled "
-                "state columns not finite)");
+    return fail(fmt::format("the elimination of the shooting states failed (a pivot of the "
+                            "LDL^T of J_x^T J_x below {:.0e} of its diagonal entry, and the QR "
+                            "of the unit-scaled state columns failed or was not finite)",
+                            kPivotFraction));
   }
   if (!info.allFinite()) return fail("the information matrix is not finite");
   FindDecidedByPrior(info, free, c.names, start, c.is_log, c.values, &result);

@@ -110,5 +110,37 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifi
   EXPECT_FALSE(result.parameters[2].identifiable);
 }
 
+// The same fit with a prior on k_d: the prior decides it, so the driven-to-zero rule does not
+// name it (a spec's prior is the documented remedy for what the log does not give).
+TEST(OutputErrorCovarianceTest, APositiveParameterWithAPriorIsNotNamedByTheDrivenToZeroRule) {
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(4, 3);
+  j(0, 0) = 2.0;
+  j(1, 0) = 1.0;
+  j(2, 2) = 1e-12;
+  j(3, 2) = 1e-12 / 0.5;  // the prior's residual row (p - mean) / sigma, in z = log p
+  CovarianceStep step;
+  step.evaluated = true;
+  step.jacobian = Sparse(j);
+  step.residuals = {0.1, -0.2, 0.3, -2.0};
+  step.layout = {{0, 0, 3, 1, 0}};
+  step.num_logs = 1;
+  step.names = {"J_load", "b_load", "k_d"};
+  step.start.assign(3, ParameterStart{});
+  for (ParameterStart& s : step.start) s.value = 1.0;
+  step.start[2].prior = PriorSpec{1.0, 0.5};
+  step.values = {1.0, 1e-12, 1e-12};
+  step.z = {0.0, std::log(1e-12), std::log(1e-12)};
+  step.is_log = {true, true, true};
+  step.sign = {ParameterSign::kPositive, ParameterSign::kNonNegative, ParameterSign::kPositive};
+  OutputErrorResult result;
+  result.parameters.resize(3);
+  for (int k = 0; k < 3; ++k) result.parameters[k].name = step.names[k], result.parameters[k].value = step.values[k];
+  ComputeCovariance(step, UncertaintyMethod::kWhite, &result);
+  ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
+  for (const RankDeficiency& d : result.rank_deficiencies) {
+    EXPECT_EQ(d.reason.find("k_d > 0"), std::string::npos) << d.reason;
+  }
+}
+
 }  // namespace
 }  // namespace ninatune::identification
