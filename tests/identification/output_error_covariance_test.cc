@@ -78,20 +78,28 @@ TEST(OutputErrorCovarianceTest, SandwichOnAnIllConditionedStateBlockIsFinite) {
 // zero is the data's answer (at_zero, no fault); k_d at zero is no rig: a rank deficiency
 // naming it, so that identify ends with a not_identifiable fault and its remedies (the KUKA
 // axis 3 C log with the k_s prior gave a plant with k_d = 6.8e-17 before).
-TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifiable) {
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3, 3);
+enum class KdPrior { kNone, kGiven };
+
+// J_load seen, b_load and k_d at 1e-12 of their start of 1; with KdPrior::kGiven a prior on
+// k_d (mean 1, sigma 0.5) and its residual row (p - mean) / sigma in z = log p.
+OutputErrorResult DrivenToZeroCovariance(KdPrior prior) {
+  const bool with_prior = prior == KdPrior::kGiven;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(with_prior ? 4 : 3, 3);
   j(0, 0) = 2.0;
   j(1, 0) = 1.0;
   j(2, 2) = 1e-12;  // k_d's column d/dz = p d/dp: small, yet a direction of its own
+  if (with_prior) j(3, 2) = 1e-12 / 0.5;
   CovarianceStep step;
   step.evaluated = true;
   step.jacobian = Sparse(j);
   step.residuals = {0.1, -0.2, 0.3};
+  if (with_prior) step.residuals.push_back(-2.0);
   step.layout = {{0, 0, 3, 1, 0}};
   step.num_logs = 1;
   step.names = {"J_load", "b_load", "k_d"};
   step.start.assign(3, ParameterStart{});
   for (ParameterStart& s : step.start) s.value = 1.0;
+  if (with_prior) step.start[2].prior = PriorSpec{1.0, 0.5};
   step.values = {1.0, 1e-12, 1e-12};
   step.z = {0.0, std::log(1e-12), std::log(1e-12)};
   step.is_log = {true, true, true};
@@ -100,6 +108,11 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifi
   result.parameters.resize(3);
   for (int k = 0; k < 3; ++k) result.parameters[k].name = step.names[k], result.parameters[k].value = step.values[k];
   ComputeCovariance(step, UncertaintyMethod::kWhite, &result);
+  return result;
+}
+
+TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifiable) {
+  const OutputErrorResult result = DrivenToZeroCovariance(KdPrior::kNone);
   ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
   EXPECT_EQ(result.at_zero, (std::vector<std::string>{"b_load", "k_d"}));
   ASSERT_EQ(result.rank_deficiencies.size(), 1u);
@@ -113,29 +126,7 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifi
 // The same fit with a prior on k_d: the prior decides it, so the driven-to-zero rule does not
 // name it (a spec's prior is the documented remedy for what the log does not give).
 TEST(OutputErrorCovarianceTest, APositiveParameterWithAPriorIsNotNamedByTheDrivenToZeroRule) {
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(4, 3);
-  j(0, 0) = 2.0;
-  j(1, 0) = 1.0;
-  j(2, 2) = 1e-12;
-  j(3, 2) = 1e-12 / 0.5;  // the prior's residual row (p - mean) / sigma, in z = log p
-  CovarianceStep step;
-  step.evaluated = true;
-  step.jacobian = Sparse(j);
-  step.residuals = {0.1, -0.2, 0.3, -2.0};
-  step.layout = {{0, 0, 3, 1, 0}};
-  step.num_logs = 1;
-  step.names = {"J_load", "b_load", "k_d"};
-  step.start.assign(3, ParameterStart{});
-  for (ParameterStart& s : step.start) s.value = 1.0;
-  step.start[2].prior = PriorSpec{1.0, 0.5};
-  step.values = {1.0, 1e-12, 1e-12};
-  step.z = {0.0, std::log(1e-12), std::log(1e-12)};
-  step.is_log = {true, true, true};
-  step.sign = {ParameterSign::kPositive, ParameterSign::kNonNegative, ParameterSign::kPositive};
-  OutputErrorResult result;
-  result.parameters.resize(3);
-  for (int k = 0; k < 3; ++k) result.parameters[k].name = step.names[k], result.parameters[k].value = step.values[k];
-  ComputeCovariance(step, UncertaintyMethod::kWhite, &result);
+  const OutputErrorResult result = DrivenToZeroCovariance(KdPrior::kGiven);
   ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
   for (const RankDeficiency& d : result.rank_deficiencies) {
     EXPECT_EQ(d.reason.find("k_d > 0"), std::string::npos) << d.reason;
