@@ -2,10 +2,7 @@
 // parameter, an excitation whose signal aliases at its sample time.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "identification/identify.h"
@@ -15,13 +12,6 @@
 
 namespace ninatune::identification {
 namespace {
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("ninatune_degenerate_" + std::to_string(getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 constexpr const char* kEveryParameterFixed =
     "    J_load: {initial: 1.25, fixed: true}\n    b_load: {initial: 0.08, fixed: true}\n"
@@ -33,7 +23,8 @@ constexpr const char* kEveryParameterFixed =
 
 enum class TorqueSensor { kLogged, kAbsent };
 
-std::string TruthLog(TorqueSensor sensor = TorqueSensor::kLogged) {
+std::string TruthLog(const io::testing::ScratchDir& dir,
+                     TorqueSensor sensor = TorqueSensor::kLogged) {
   ExcitationSpec e;
   e.torque_sensor = sensor == TorqueSensor::kLogged;
   e.duration = 6.0;
@@ -43,7 +34,7 @@ std::string TruthLog(TorqueSensor sensor = TorqueSensor::kLogged) {
   e.motor_encoder_counts = 4096;
   e.torque_sensor_std = 0.05;
   e.torque_sensor_offset = 0.15;
-  return WriteTemp(sensor == TorqueSensor::kLogged ? "truth.csv" : "truth_no_sensor.csv",
+  return dir.Write(sensor == TorqueSensor::kLogged ? "truth.csv" : "truth_no_sensor.csv",
                    SynthesizeRigLog(TruthRig(), e, 3));
 }
 
@@ -51,9 +42,10 @@ std::string TruthLog(TorqueSensor sensor = TorqueSensor::kLogged) {
 // column. It indexed the spectrum of an empty Gram matrix (SIGSEGV, first in the delay
 // estimate that runs it); now the fixed values are its result.
 TEST(DegenerateIdentificationTest, EveryParameterFixedGivesTheFixedValues) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {TruthLog()};
-  options.spec_path = WriteTemp(
+  options.logs = {TruthLog(dir)};
+  options.spec_path = dir.Write(
       "all_fixed.yaml",
       std::string("identification:\n  method: equation_error\n  parameters:\n") +
           kEveryParameterFixed);
@@ -72,9 +64,10 @@ TEST(DegenerateIdentificationTest, EveryParameterFixedGivesTheFixedValues) {
 // The same spec under the output error (the default): nothing to fit. It crashed in the
 // covariance of no free parameter; now exit 2 naming the key, before any work.
 TEST(DegenerateIdentificationTest, EveryParameterFixedIsBadInputForTheOutputError) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {TruthLog()};
-  const std::string spec = WriteTemp(
+  options.logs = {TruthLog(dir)};
+  const std::string spec = dir.Write(
       "all_fixed_oe.yaml", std::string("identification:\n  parameters:\n") + kEveryParameterFixed);
   options.spec_path = spec;
   EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
@@ -86,13 +79,14 @@ TEST(DegenerateIdentificationTest, EveryParameterFixedIsBadInputForTheOutputErro
 // fixes every other parameter leaves nothing to fit either. It passed the check above (which
 // counted the spec's fixed parameters only) and crashed in the covariance step.
 TEST(DegenerateIdentificationTest, EveryOtherParameterFixedWithoutTorqueSensorIsBadInput) {
+  const io::testing::ScratchDir dir;
   std::string fixed = kEveryParameterFixed;
   const std::string offset_line = "    tau_sensor_offset: {initial: 0.15, fixed: true}\n";
   ASSERT_NE(fixed.find(offset_line), std::string::npos);
   fixed.erase(fixed.find(offset_line), offset_line.size());
   IdentifyOptions options;
-  options.logs = {TruthLog(TorqueSensor::kAbsent)};
-  const std::string spec = WriteTemp(
+  options.logs = {TruthLog(dir, TorqueSensor::kAbsent)};
+  const std::string spec = dir.Write(
       "all_but_offset_fixed.yaml", std::string("identification:\n  parameters:\n") + fixed);
   options.spec_path = spec;
   EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
