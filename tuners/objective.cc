@@ -50,11 +50,7 @@ ScenarioOutcome EvaluateScenario(const EvaluationSettings& settings,
   out.status = result.status;
   out.end_time = result.end_time;
   out.wall_seconds = result.wall_seconds;
-  out.steps = result.counters.steps;
-  out.error_test_failures = result.counters.error_test_failures;
-  out.jacobian_evaluations = result.counters.jacobian_evaluations;
-  out.rhs_evaluations = result.counters.rhs_evaluations;
-  out.nonlinear_failures = result.counters.nonlinear_failures;
+  out.counters = result.counters;
   const std::vector<std::string> names = SubsystemNames(controller);
   const simulation::Scenario& sc = scenario.scenario;
   metrics::MetricsOptions metric_options;

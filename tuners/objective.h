@@ -25,6 +25,7 @@
 #pragma once
 
 #include <array>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -49,16 +50,30 @@ struct ScenarioOutcome {
   std::vector<double> max_abs_xi_steady;  // max |xi| after t_M1, rad/s
   std::vector<double> max_abs_error_deg;  // max |e| after t_M1, deg
   double wall_seconds = 0.0;
-  // Integrator work of the simulation (simulation::SolverCounters), so that a slow candidate
-  // can be told apart from a slow machine: steps, error-test failures, Jacobian evaluations,
-  // right-hand-side calls, nonlinear-solver convergence failures.
-  long steps = 0;
-  long error_test_failures = 0;
-  long jacobian_evaluations = 0;
-  long rhs_evaluations = 0;
-  long nonlinear_failures = 0;
+  // Integrator work of the simulation, so that a slow candidate can be told apart from a slow
+  // machine (the tuning history writes the kSolverCounterFields with a history key).
+  simulation::SolverCounters counters;
   bool cancelled = false;  // not run: the batch was cancelled (BatchEvaluator::Evaluate)
 };
+
+// The integrator counters of a SolverCounters: every member once, in the order the tuning
+// history writes them (`history_key`; nullptr: not in the history) and the outcome codec sends
+// them.
+struct SolverCounterField {
+  const char* history_key;
+  long simulation::SolverCounters::*member;
+};
+inline constexpr SolverCounterField kSolverCounterFields[] = {
+    {"steps", &simulation::SolverCounters::steps},
+    {"error_test_failures", &simulation::SolverCounters::error_test_failures},
+    {"jacobians", &simulation::SolverCounters::jacobian_evaluations},
+    {"rhs", &simulation::SolverCounters::rhs_evaluations},
+    {"nonlinear_failures", &simulation::SolverCounters::nonlinear_failures},
+    {nullptr, &simulation::SolverCounters::linear_setups},
+    {nullptr, &simulation::SolverCounters::restarts},
+};
+static_assert(sizeof(simulation::SolverCounters) == std::size(kSolverCounterFields) * sizeof(long),
+              "kSolverCounterFields lists every member of SolverCounters");
 
 // What evaluating a (gains, scenario) pair needs beyond the pair: how the scenario runs and
 // how its run is scored. A tuning problem has one (EvaluationSettingsOf); verification builds

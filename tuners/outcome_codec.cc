@@ -57,9 +57,8 @@ void EncodeOutcome(const ScenarioOutcome& o, std::vector<std::uint8_t>* bytes) {
   PutDoubles(o.max_abs_xi_steady, bytes);
   PutDoubles(o.max_abs_error_deg, bytes);
   Put(o.wall_seconds, bytes);
-  for (const long c : {o.steps, o.error_test_failures, o.jacobian_evaluations, o.rhs_evaluations,
-                       o.nonlinear_failures}) {
-    Put<std::int64_t>(c, bytes);
+  for (const SolverCounterField& field : kSolverCounterFields) {
+    Put<std::int64_t>(o.counters.*field.member, bytes);
   }
 }
 
@@ -85,9 +84,8 @@ ScenarioOutcome DecodeOutcome(const std::vector<std::uint8_t>& bytes, std::size_
   o.max_abs_xi_steady = GetDoubles(bytes, offset);
   o.max_abs_error_deg = GetDoubles(bytes, offset);
   o.wall_seconds = Get<double>(bytes, offset);
-  for (long* c : {&o.steps, &o.error_test_failures, &o.jacobian_evaluations, &o.rhs_evaluations,
-                  &o.nonlinear_failures}) {
-    *c = static_cast<long>(Get<std::int64_t>(bytes, offset));
+  for (const SolverCounterField& field : kSolverCounterFields) {
+    o.counters.*field.member = static_cast<long>(Get<std::int64_t>(bytes, offset));
   }
   return o;
 }

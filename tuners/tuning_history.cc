@@ -106,26 +106,21 @@ class LineReader {
   int line_number_;
 };
 
-// The per-simulation work keys of an evaluation line (in scenario order), after the others.
+// The per-simulation work keys of an evaluation line (in scenario order), after the others:
+// the counters with a history key (kSolverCounterFields order), then "wall_seconds".
 std::string WorkCounters(const std::vector<ScenarioOutcome>& outcomes) {
-  const auto list = [&outcomes](auto field) {
-    std::string out = "[";
+  std::string out;
+  for (const SolverCounterField& field : kSolverCounterFields) {
+    if (field.history_key == nullptr) continue;
+    out += fmt::format(",\"{}\":[", field.history_key);
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      if (i > 0) out += ",";
-      out += fmt::format("{}", field(outcomes[i]));
+      out += fmt::format("{}{}", i > 0 ? "," : "", outcomes[i].counters.*field.member);
     }
-    return out + "]";
-  };
+    out += "]";
+  }
   std::vector<double> wall;
   for (const ScenarioOutcome& o : outcomes) wall.push_back(o.wall_seconds);
-  return fmt::format(
-      ",\"steps\":{},\"error_test_failures\":{},\"jacobians\":{},\"rhs\":{},"
-      "\"nonlinear_failures\":{},\"wall_seconds\":{}",
-      list([](const ScenarioOutcome& o) { return o.steps; }),
-      list([](const ScenarioOutcome& o) { return o.error_test_failures; }),
-      list([](const ScenarioOutcome& o) { return o.jacobian_evaluations; }),
-      list([](const ScenarioOutcome& o) { return o.rhs_evaluations; }),
-      list([](const ScenarioOutcome& o) { return o.nonlinear_failures; }), NumberList(wall));
+  return out + fmt::format(",\"wall_seconds\":{}", NumberList(wall));
 }
 
 }  // namespace

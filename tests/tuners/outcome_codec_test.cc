@@ -23,11 +23,13 @@ ScenarioOutcome Example() {
   o.max_abs_xi_steady = {std::numeric_limits<double>::infinity(), 2.5};
   o.max_abs_error_deg = {std::numeric_limits<double>::quiet_NaN()};
   o.wall_seconds = 0.125;
-  o.steps = 1234567890123L;
-  o.error_test_failures = 570809;
-  o.jacobian_evaluations = 22036;
-  o.rhs_evaluations = 2758574;
-  o.nonlinear_failures = 41;
+  o.counters.steps = 1234567890123L;
+  o.counters.rhs_evaluations = 2758574;
+  o.counters.jacobian_evaluations = 22036;
+  o.counters.linear_setups = 98765;
+  o.counters.error_test_failures = 570809;
+  o.counters.nonlinear_failures = 41;
+  o.counters.restarts = 3;
   o.cancelled = true;
   return o;
 }
@@ -61,11 +63,13 @@ TEST(OutcomeCodecTest, RoundTripIsBitExact) {
   ASSERT_EQ(a2.max_abs_error_deg.size(), 1u);
   EXPECT_EQ(Bits(a2.max_abs_error_deg[0]), Bits(a.max_abs_error_deg[0]));  // NaN payload too
   EXPECT_EQ(Bits(a2.wall_seconds), Bits(a.wall_seconds));
-  EXPECT_EQ(a2.steps, a.steps);
-  EXPECT_EQ(a2.error_test_failures, a.error_test_failures);
-  EXPECT_EQ(a2.jacobian_evaluations, a.jacobian_evaluations);
-  EXPECT_EQ(a2.rhs_evaluations, a.rhs_evaluations);
-  EXPECT_EQ(a2.nonlinear_failures, a.nonlinear_failures);
+  EXPECT_EQ(a2.counters.steps, a.counters.steps);
+  EXPECT_EQ(a2.counters.rhs_evaluations, a.counters.rhs_evaluations);
+  EXPECT_EQ(a2.counters.jacobian_evaluations, a.counters.jacobian_evaluations);
+  EXPECT_EQ(a2.counters.linear_setups, a.counters.linear_setups);
+  EXPECT_EQ(a2.counters.error_test_failures, a.counters.error_test_failures);
+  EXPECT_EQ(a2.counters.nonlinear_failures, a.counters.nonlinear_failures);
+  EXPECT_EQ(a2.counters.restarts, a.counters.restarts);
 
   EXPECT_EQ(b2.status, simulation::SimulationStatus::kOk);
   EXPECT_FALSE(b2.cancelled);
