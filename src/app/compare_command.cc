@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "src/app/commands.h"
 #include "src/app/exit_codes.h"
@@ -119,39 +120,21 @@ std::string Seconds(double v) { return std::isnan(v) ? std::string("not reached"
 
 std::string StepTable(const std::vector<RunResult>& runs, const simulation::Scenario& scenario,
                       double tolerance_deg) {
-  std::vector<double> edges;
-  for (const simulation::Disturbance& d : scenario.disturbances) {
-    edges.push_back(d.start);
-    if (std::isfinite(d.stop)) edges.push_back(d.stop);
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const std::vector<double> edges = metrics::DisturbanceEdges(scenario);
   std::string out = "| controller | joint | rise (s) | settling 2 % (s) | overshoot (%) | holding max abs(e) before the first disturbance (deg) |";
   for (double edge : edges) out += fmt::format(" recovery after {:g} s (s) |", edge);
   out += "\n|---|---|---|---|---|---|";
   for (std::size_t k = 0; k < edges.size(); ++k) out += "---|";
   out += "\n";
-  const double first_edge = edges.empty() ? scenario.duration : edges.front();
   for (const RunResult& run : runs) {
-    const simulation::Trace& trace = run.simulation.trace;
     for (std::size_t j = 0; j < scenario.reference.size(); ++j) {
-      const auto& step = std::get<controllers::StepReference>(scenario.reference[j].shape);
-      const simulation::SubsystemTrace* load =
-          trace.Find(controllers::SubsystemName(SubsystemSide::kLoad, static_cast<int>(j)));
-      if (load == nullptr || trace.time.empty()) continue;
-      const metrics::StepMetrics s = metrics::ComputeStepMetrics(trace.time, load->q, step.initial, step.final, step.time);
-      // The holding error: the second before the first disturbance.
-      const double holding =
-          metrics::HoldingError(trace.time, load->e, first_edge - 1.0, first_edge);
+      const std::optional<metrics::DisturbanceStepResponse> r = metrics::ComputeDisturbanceStepResponse(
+          run.simulation.trace, scenario, static_cast<int>(j), tolerance_deg / kDeg);
+      if (!r) continue;
+      const metrics::StepMetrics& s = r->step;
       out += fmt::format("| {} | {} | {} | {} | {:.2f} | {:.3g} |", run.controller, j + 1, Seconds(s.rise_time_s),
-                         Seconds(s.settling_time_s), s.overshoot_percent, holding * kDeg);
-      for (std::size_t k = 0; k < edges.size(); ++k) {
-        const double until = k + 1 < edges.size() ? edges[k + 1] : scenario.duration + 1e-9;
-        out += " " +
-               Seconds(metrics::RecoveryTime(trace.time, load->e, edges[k], until,
-                                             tolerance_deg / kDeg)) +
-               " |";
-      }
+                         Seconds(s.settling_time_s), s.overshoot_percent, r->holding_error * kDeg);
+      for (const double recovery : r->recovery_times) out += " " + Seconds(recovery) + " |";
       out += "\n";
     }
   }

@@ -5,6 +5,9 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <variant>
+
+#include "src/controllers/controller_config.h"
 
 namespace ninatune::metrics {
 namespace {
@@ -99,6 +102,38 @@ double HoldingError(const std::vector<double>& time, const std::vector<double>& 
     if (time[k] >= from && time[k] < to) holding = std::max(holding, std::abs(error[k]));
   }
   return holding;
+}
+
+std::vector<double> DisturbanceEdges(const simulation::Scenario& scenario) {
+  std::vector<double> edges;
+  for (const simulation::Disturbance& d : scenario.disturbances) {
+    edges.push_back(d.start);
+    if (std::isfinite(d.stop)) edges.push_back(d.stop);
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+std::optional<DisturbanceStepResponse> ComputeDisturbanceStepResponse(
+    const simulation::Trace& trace, const simulation::Scenario& scenario, int joint,
+    double tolerance) {
+  if (joint < 0 || static_cast<std::size_t>(joint) >= scenario.reference.size()) return std::nullopt;
+  const auto* step =
+      std::get_if<controllers::StepReference>(&scenario.reference[static_cast<std::size_t>(joint)].shape);
+  const simulation::SubsystemTrace* load =
+      trace.Find(controllers::SubsystemName(controllers::SubsystemSide::kLoad, joint));
+  if (step == nullptr || load == nullptr || trace.time.empty()) return std::nullopt;
+  const std::vector<double> edges = DisturbanceEdges(scenario);
+  const double first_edge = edges.empty() ? scenario.duration : edges.front();
+  DisturbanceStepResponse out;
+  out.step = ComputeStepMetrics(trace.time, load->q, step->initial, step->final, step->time);
+  out.holding_error = HoldingError(trace.time, load->e, first_edge - 1.0, first_edge);
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const double until = k + 1 < edges.size() ? edges[k + 1] : scenario.duration + 1e-9;
+    out.recovery_times.push_back(RecoveryTime(trace.time, load->e, edges[k], until, tolerance));
+  }
+  return out;
 }
 
 }  // namespace ninatune::metrics

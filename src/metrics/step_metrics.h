@@ -21,7 +21,11 @@
 // Thread safety: a pure function; safe to call concurrently.
 #pragma once
 
+#include <optional>
 #include <vector>
+
+#include "src/simulation/scenario.h"
+#include "src/simulation/trace.h"
 
 namespace ninatune::metrics {
 
@@ -47,5 +51,27 @@ double RecoveryTime(const std::vector<double>& time, const std::vector<double>& 
 // Holding error: max |error| over the samples with from <= t < to (0 when there are none).
 double HoldingError(const std::vector<double>& time, const std::vector<double>& error, double from,
                     double to);
+
+// The disturbance edges of `scenario`: every disturbance's start and finite stop, increasing,
+// each time once.
+std::vector<double> DisturbanceEdges(const simulation::Scenario& scenario);
+
+// Figure 8 for one joint of a run whose reference is a step: the step metrics of the load
+// position, the holding error over the second before the first disturbance edge (before the
+// end of the run when there is none), and the recovery after each edge of DisturbanceEdges,
+// until the next edge or the end of the run (RecoveryTime with `until` = the next edge, or
+// the duration + 1e-9 s for the last edge).
+struct DisturbanceStepResponse {
+  StepMetrics step;
+  double holding_error = 0.0;          // max |e| in [first edge - 1 s, first edge), rad
+  std::vector<double> recovery_times;  // s, one per edge (NaN: not reached)
+};
+
+// Of joint `joint` (0-based) of `trace`, a run of `scenario`; `tolerance` is in rad. Nothing
+// when the joint's reference is not a step, the trace has no samples or no load subsystem
+// of that joint.
+std::optional<DisturbanceStepResponse> ComputeDisturbanceStepResponse(
+    const simulation::Trace& trace, const simulation::Scenario& scenario, int joint,
+    double tolerance);
 
 }  // namespace ninatune::metrics

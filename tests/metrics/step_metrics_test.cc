@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -209,6 +210,66 @@ TEST(HoldingErrorTest, IsTheLargestAbsoluteErrorInTheWindow) {
   EXPECT_EQ(HoldingError(t, e, 0.5, 2.0), 0.7);  // [0.5, 2.0): the end is left out
   EXPECT_EQ(HoldingError(t, e, 0.5, 1.5), 0.3);
   EXPECT_EQ(HoldingError(t, e, 3.0, 4.0), 0.0);
+}
+
+// A step run with a disturbance on [2, 3) s and another from 3 s on: the edges 2 and 3 (3 once),
+// the holding error over [1, 2) s, the recovery after each edge until the next one or the end.
+TEST(DisturbanceStepResponseTest, EdgesHoldingWindowAndRecoveriesOfAStepRun) {
+  simulation::Scenario scenario;
+  scenario.duration = 5.0;
+  scenario.reference = {{controllers::StepReference{0.0, 1.0, 0.5}, 0.0},
+                        {controllers::RampSwingReference{}, 0.0}};
+  scenario.disturbances = {{0, 1.0, 3.0}, {0, 2.0, 2.0, 3.0}, {1, -1.0, 3.0}};
+  EXPECT_EQ(DisturbanceEdges(scenario), (std::vector<double>{2.0, 3.0}));
+
+  simulation::Trace trace;
+  trace.time = UniformTime(0.0, 5.0, 0.01);
+  simulation::SubsystemTrace load;
+  load.name = "load_1";
+  load.q = Sample(trace.time, [](double t) { return t < 0.5 ? 0.0 : 1.0 - std::exp(-(t - 0.5) / 0.1); });
+  load.e = Sample(trace.time, [](double t) {
+    if (t < 1.0) return 0.5;                        // before the window: left out
+    if (t < 2.0) return t > 1.195 && t < 1.205 ? -0.004 : 0.001;  // holding: 0.004 at 1.2 s
+    if (t < 2.395) return 0.05;                     // outside 0.01 until 2.39 s
+    if (t < 3.0) return 0.001;
+    if (t < 3.995) return -0.05;                    // outside until 3.99 s
+    return 0.001;
+  });
+  trace.subsystems = {load};
+  const std::optional<DisturbanceStepResponse> r =
+      ComputeDisturbanceStepResponse(trace, scenario, 0, 0.01);
+  ASSERT_TRUE(r.has_value());
+  const StepMetrics direct = ComputeStepMetrics(trace.time, load.q, 0.0, 1.0, 0.5);
+  EXPECT_EQ(r->step.rise_time_s, direct.rise_time_s);
+  EXPECT_NEAR(r->step.rise_time_s, 0.1 * std::log(9.0), 2e-3);
+  EXPECT_EQ(r->step.settling_time_s, direct.settling_time_s);
+  EXPECT_EQ(r->step.overshoot_percent, direct.overshoot_percent);
+  EXPECT_EQ(r->holding_error, 0.004);
+  ASSERT_EQ(r->recovery_times.size(), 2u);
+  EXPECT_NEAR(r->recovery_times[0], 0.39, 1e-12);
+  EXPECT_NEAR(r->recovery_times[1], 0.99, 1e-12);
+
+  // Still outside at the last sample: never recovered from the last edge.
+  simulation::Trace stuck = trace;
+  stuck.subsystems[0].e.back() = 0.05;
+  EXPECT_TRUE(std::isnan(ComputeDisturbanceStepResponse(stuck, scenario, 0, 0.01)->recovery_times[1]));
+
+  // Without disturbances: no edges, the holding window is the last second of the run.
+  simulation::Scenario calm = scenario;
+  calm.disturbances.clear();
+  EXPECT_TRUE(DisturbanceEdges(calm).empty());
+  stuck.subsystems[0].e[450] = -0.007;  // t = 4.5 s
+  const std::optional<DisturbanceStepResponse> c = ComputeDisturbanceStepResponse(stuck, calm, 0, 0.01);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_TRUE(c->recovery_times.empty());
+  EXPECT_EQ(c->holding_error, 0.007);  // [4, 5): the sample at 5 s is left out
+
+  // Not a step, no such joint, no load trace: nothing.
+  EXPECT_FALSE(ComputeDisturbanceStepResponse(trace, scenario, 1, 0.01).has_value());
+  EXPECT_FALSE(ComputeDisturbanceStepResponse(trace, scenario, 2, 0.01).has_value());
+  simulation::Trace motor_only = trace;
+  motor_only.subsystems[0].name = "motor_1";
+  EXPECT_FALSE(ComputeDisturbanceStepResponse(motor_only, scenario, 0, 0.01).has_value());
 }
 
 }  // namespace
