@@ -64,6 +64,12 @@ JsonValue ScenariosJson(const TuningProblem& problem, const TuneResult& r) {
 
 }  // namespace
 
+JsonValue SearchJson(const SearchSpec& search) {
+  JsonValue out = JsonValue::EmptyObject();
+  for (const SearchField& field : kSearchFields) out.Set(field.key, field.value(search));
+  return out;
+}
+
 JsonValue Theorem2Json(const std::string& name, const Theorem2Check& check, Object extra) {
   JsonValue out(Object{{"name", name}});
   for (const Theorem2Field& field : kTheorem2Fields) out.Set(field.key, field.value(check));
@@ -156,7 +162,9 @@ JsonValue TuneOutcomesJson(const TuneResult& r) {
 JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int max_evals,
                          int threads) {
   const ObjectiveSpec& o = problem.objective;
-  const SearchSpec& search = problem.search;
+  SearchSpec search = problem.search;  // with the seed and budget of the run
+  search.seed = r.seed;
+  search.max_evals = max_evals;
   const std::vector<std::string> names = SubsystemNames(r.best_controller);
   const JsonValue::Array failures(r.failures.begin(),
                                   r.failures.end());  // counts, SimulationStatus order
@@ -172,14 +180,7 @@ JsonValue TuneRecordJson(const TuningProblem& problem, const TuneResult& r, int 
                 {"theorem2", Object{{"margin", o.theorem2_margin},
                                     {"window", o.theorem2.window},
                                     {"safety_factor", o.theorem2.safety_factor}}},
-                {"search", Object{{"seed", r.seed},
-                                  {"max_evals", max_evals},
-                                  {"lhs_points", search.lhs_points},
-                                  {"global", GlobalAlgorithmName(search.global_algorithm)},
-                                  {"global_evals", search.global_evals},
-                                  {"local", LocalAlgorithmName(search.local_algorithm)},
-                                  {"local_evals", search.local_evals},
-                                  {"local_starts", search.local_starts}}},
+                {"search", SearchJson(search)},
                 {"status", TuneStatusName(r.status)},
                 {"message", r.message},
                 {"stop_reason", StopReasonName(r.stop_reason)},

@@ -1,7 +1,8 @@
 // The field tables of the result types that leave tuners/: Theorem 2 checks,
-// failed-simulation counts, scenario outcomes, the tune's record and numerical outcomes, the
-// sample-rate search, the verification and Monte Carlo reports. Each type has one field list,
-// turned into an io::JsonValue here and written by the one JSON writer (src/io/json_value.h);
+// failed-simulation counts, scenario outcomes, the search settings, the tune's record and
+// numerical outcomes, the sample-rate search, the verification and Monte Carlo reports. Each
+// type has one field list, turned into an io::JsonValue here and written by the one JSON
+// writer (src/io/json_value.h);
 // the gains file's YAML stability block reads the same Theorem 2 table (kTheorem2Fields).
 //
 // The files they make (keys as listed per function; DESIGN.md section 9):
@@ -37,6 +38,26 @@ inline constexpr Theorem2Field kTheorem2Fields[] = {
     {"F_s", [](const Theorem2Check& c) { return c.bounds.steady; }},
     {"xi_bound", [](const Theorem2Check& c) { return c.ultimate_xi_bound; }},
 };
+
+// The search settings a tune records (SearchSpec, tuning_problem.h): tune.json's "search"
+// object, in this order. The seed and budget are the ones the run used (the command line's
+// --seed and --max-evals override the problem file's).
+struct SearchField {
+  const char* key;
+  io::JsonValue (*value)(const SearchSpec&);
+};
+inline constexpr SearchField kSearchFields[] = {
+    {"seed", [](const SearchSpec& s) { return io::JsonValue(s.seed); }},
+    {"max_evals", [](const SearchSpec& s) { return io::JsonValue(s.max_evals); }},
+    {"lhs_points", [](const SearchSpec& s) { return io::JsonValue(s.lhs_points); }},
+    {"global", [](const SearchSpec& s) { return io::JsonValue(GlobalAlgorithmName(s.global_algorithm)); }},
+    {"global_evals", [](const SearchSpec& s) { return io::JsonValue(s.global_evals); }},
+    {"local", [](const SearchSpec& s) { return io::JsonValue(LocalAlgorithmName(s.local_algorithm)); }},
+    {"local_evals", [](const SearchSpec& s) { return io::JsonValue(s.local_evals); }},
+    {"local_starts", [](const SearchSpec& s) { return io::JsonValue(s.local_starts); }},
+};
+// {kSearchFields...}.
+io::JsonValue SearchJson(const SearchSpec& search);
 
 // {"name", "K", "K_min", "margin", "W_s", "F_s", "xi_bound", <extra...>, "holds"}.
 io::JsonValue Theorem2Json(const std::string& name, const Theorem2Check& check,
