@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "src/core/input_error.h"
@@ -28,6 +29,18 @@ TuningProblem RigFromTunedGains() {
   text.replace(at, text.find('\n', at) - at, "start_gains: ../gains/rig_tuned.yaml");
   return ParseTuningProblem(text, path);
 }
+
+// The Table 2 gains on the tiny two-link problem (continuous, no sample_time of their own),
+// verified continuous: the bounds every search of these gains checks against.
+struct Table2Verified {
+  TuningProblem problem = ParseTuningProblem(
+      testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
+  VerificationSet set = VerificationSetOf(problem);
+  std::unique_ptr<BatchEvaluator> evaluator = MakeOpenMpEvaluator(2);
+  VerificationReport report = VerifyGains(set, gains(), std::nullopt, *evaluator);
+
+  const controllers::ControllerConfig& gains() const { return problem.decision.start_gains.controller; }
+};
 
 TEST(SampleRateTest, BisectionBracketsWhereVerifysSampledCheckFlips) {
   const TuningProblem problem = RigFromTunedGains();
@@ -66,12 +79,11 @@ TEST(SampleRateTest, BisectionBracketsWhereVerifysSampledCheckFlips) {
 TEST(SampleRateTest, UnsafeAtEveryPeriodTriedHasNoSafeRate) {
   // Table 2 diverges within milliseconds when sampled slower than ~0.1 ms (DESIGN.md section
   // 3): with the search floored at 0.1 ms, every trial fails.
-  const TuningProblem problem = ParseTuningProblem(
-      testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
-  const controllers::ControllerConfig& gains = problem.decision.start_gains.controller;
-  const VerificationSet set = VerificationSetOf(problem);
-  auto evaluator = MakeOpenMpEvaluator(2);
-  const VerificationReport report = VerifyGains(set, gains, std::nullopt, *evaluator);
+  const Table2Verified t2;
+  const controllers::ControllerConfig& gains = t2.gains();
+  const VerificationSet& set = t2.set;
+  const VerificationReport& report = t2.report;
+  BatchEvaluator* evaluator = t2.evaluator.get();
   SampleRateOptions options;
   options.shortest = 1e-4;
   const SampleRateResult r =
@@ -98,26 +110,59 @@ TEST(SampleRateTest, UnsafeAtEveryPeriodTriedHasNoSafeRate) {
 // a known T_c search nothing; auto with a T_c is the AutoSampleRateOptions search of the gains
 // deployed at that T_c.
 TEST(SampleRateTest, SearchSampleRateIsTheAutoSearchAtTheDeploymentPeriod) {
-  const TuningProblem problem = ParseTuningProblem(
-      testing::TinyProblemText(Source("configs/gains/two_link_table2.yaml"), 2), "problem.yaml");
-  const controllers::ControllerConfig& gains = problem.decision.start_gains.controller;
+  const Table2Verified t2;
+  const controllers::ControllerConfig& gains = t2.gains();
+  const VerificationSet& set = t2.set;
+  const VerificationReport& report = t2.report;
+  BatchEvaluator* evaluator = t2.evaluator.get();
   ASSERT_FALSE(gains.sample_time.has_value());
-  const VerificationSet set = VerificationSetOf(problem);
-  auto evaluator = MakeOpenMpEvaluator(2);
-  const VerificationReport report = VerifyGains(set, gains, std::nullopt, *evaluator);
   EXPECT_FALSE(SearchSampleRate(set, gains, 1e-3, report, SampleRateSearch::kOff, *evaluator));
   EXPECT_FALSE(
       SearchSampleRate(set, gains, std::nullopt, report, SampleRateSearch::kAuto, *evaluator));
+  // The auto search's floor: kAutoSearchDepth (16) times faster than the deployment rate,
+  // never below the default 1 us.
+  EXPECT_EQ(kAutoSearchDepth, 16.0);
+  EXPECT_EQ(AutoSampleRateOptions(1e-3).shortest, 6.25e-5);
+  EXPECT_EQ(AutoSampleRateOptions(1e-5).shortest, SampleRateOptions().shortest);
+  EXPECT_EQ(AutoSampleRateOptions(1e-3).relative_resolution, SampleRateOptions().relative_resolution);
   const std::optional<SampleRateResult> searched =
       SearchSampleRate(set, gains, 1e-3, report, SampleRateSearch::kAuto, *evaluator);
   ASSERT_TRUE(searched.has_value());
   EXPECT_EQ(searched->own_sample_time, 1e-3);
+  // Started at the deployment period, and no trial faster than the floor.
+  ASSERT_FALSE(searched->trials.empty());
+  EXPECT_EQ(searched->trials.front().sample_time, 1e-3);
+  for (const SampleRateTrial& t : searched->trials) EXPECT_GE(t.sample_time, 6.25e-5);
   controllers::ControllerConfig deployed = gains;
   deployed.sample_time = 1e-3;
   EXPECT_EQ(SampleRateJson(*searched),
             SampleRateJson(FindMaxSafeSampleTime(set.scenarios, set.settings, deployed,
                                                  UltimateXiBounds(report), *evaluator,
                                                  AutoSampleRateOptions(1e-3))));
+}
+
+// A run stopped by its wall-clock budget says nothing about the loop: the search ends at that
+// trial, undetermined, and claims no rate (not "unsafe at every period").
+TEST(SampleRateTest, AWallClockBudgetStopLeavesTheRateUnknown) {
+  const Table2Verified t2;
+  const controllers::ControllerConfig& gains = t2.gains();
+  const VerificationSet& set = t2.set;
+  const VerificationReport& report = t2.report;
+  BatchEvaluator* evaluator = t2.evaluator.get();
+  EvaluationSettings starved = set.settings;
+  starved.simulation.wall_clock_budget = 1e-9;  // s: every run exceeds it at once
+  const SampleRateResult r = FindMaxSafeSampleTime(set.scenarios, starved, gains,
+                                                   UltimateXiBounds(report), *evaluator);
+  EXPECT_FALSE(r.known);
+  ASSERT_EQ(r.trials.size(), 1u);
+  EXPECT_EQ(r.trials[0].sample_time, 1e-3);
+  EXPECT_FALSE(r.trials[0].safe);
+  EXPECT_NE(r.trials[0].reason.find("budget_exceeded"), std::string::npos) << r.trials[0].reason;
+  EXPECT_NE(r.note.find("too slow to tell"), std::string::npos) << r.note;
+  EXPECT_TRUE(std::isnan(r.max_safe_sample_time));
+  EXPECT_TRUE(std::isnan(r.first_unsafe_sample_time));
+  EXPECT_EQ(SampleRateYaml(r).rfind("max_safe_sample_time: null  # unknown: ", 0), 0u)
+      << SampleRateYaml(r);
 }
 
 TEST(SampleRateTest, NoTheorem2BoundClaimsNothing) {
