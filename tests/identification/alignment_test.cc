@@ -5,11 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "identification/alignment.h"
@@ -22,13 +18,6 @@
 
 namespace ninatune::identification {
 namespace {
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("ninatune_al_" + std::to_string(getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 // The 2 kg truth rig (configs/identification/rig_2kg_truth.yaml).
 models::FlexibleJointRig<double> Truth() {
@@ -187,13 +176,14 @@ TEST(AlignmentTest, AdvanceUndoesAWholeSampleDelayExactly) {
 // with the same defect. (b_load is not asserted: a q_load delay d and b_load trade at
 // k_s d = b_load, see reports/identification_defects/README.md.)
 TEST(AlignmentIdentifyTest, DefaultSettingsFindTheLoadEncoderDelay) {
+  const io::testing::ScratchDir dir;
   ExcitationSpec e = Defects(10.0, Signal::kMultisine);
   e.q_load_delay = 0.0027;
   ExcitationSpec v = Defects(10.0, Signal::kChirp);
   v.q_load_delay = 0.0027;
   IdentifyOptions options;
-  options.logs = {WriteTemp("delay_est.csv", SynthesizeRigLog(Truth(), e, 3))};
-  options.validation_logs = {WriteTemp("delay_val.csv", SynthesizeRigLog(Truth(), v, 4))};
+  options.logs = {dir.Write("delay_est.csv", SynthesizeRigLog(Truth(), e, 3))};
+  options.validation_logs = {dir.Write("delay_val.csv", SynthesizeRigLog(Truth(), v, 4))};
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   ASSERT_EQ(r.delays.size(), 2u);
@@ -214,18 +204,19 @@ TEST(AlignmentIdentifyTest, DefaultSettingsFindTheLoadEncoderDelay) {
 }
 
 TEST(AlignmentIdentifyTest, OffAndGivenDelaysAreUsedAsSaid) {
+  const io::testing::ScratchDir dir;
   ExcitationSpec e = Defects(4.0, Signal::kMultisine);
   e.q_load_delay = 0.0027;
   IdentifyOptions options;
-  options.logs = {WriteTemp("delay_given.csv", SynthesizeRigLog(Truth(), e, 5))};
+  options.logs = {dir.Write("delay_given.csv", SynthesizeRigLog(Truth(), e, 5))};
   options.output_error = false;
-  options.spec_path = WriteTemp("given.yaml", "identification:\n  alignment: {q_load: 0.0027}\n");
+  options.spec_path = dir.Write("given.yaml", "identification:\n  alignment: {q_load: 0.0027}\n");
   IdentifyResult r = Identify(options);
   ASSERT_EQ(r.delays.size(), 2u);
   EXPECT_EQ(r.delays[0].seconds, 0.0027);
   EXPECT_EQ(r.delays[0].origin, "spec");
   EXPECT_EQ(r.delays[1].seconds, 0.0);
-  options.spec_path = WriteTemp("off.yaml", "identification:\n  alignment: off\n");
+  options.spec_path = dir.Write("off.yaml", "identification:\n  alignment: off\n");
   r = Identify(options);
   ASSERT_EQ(r.delays.size(), 2u);
   EXPECT_EQ(r.delays[0].seconds, 0.0);

@@ -9,8 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
-#include <fstream>
 #include <string>
 
 #include "identification/equation_error.h"
@@ -21,6 +19,7 @@
 #include "identification/synthetic_log.h"
 #include "src/core/input_error.h"
 #include "tests/identification/truth_rig.h"
+#include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
 namespace {
@@ -56,12 +55,6 @@ ExcitationSpec ShortExcitation(Sensors sensors) {
     e.torque_sensor_offset = 0.15;
   }
   return e;
-}
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("ninatune_id_" + name + "_" + std::to_string(getpid()));
-  std::ofstream(path) << text;
-  return path.string();
 }
 
 std::string ExpectInputError(const std::string& text) {
@@ -184,8 +177,8 @@ TEST(IdentificationPreprocessingTest, ZeroPhaseFilterHasNoLag) {
   for (std::size_t i = 200; i < 1800; ++i) EXPECT_NEAR(y[i], x[i], 1e-4);
 }
 
-IdentifyResult IdentifySynthetic(Sensors sensors, std::uint64_t seed, const std::string& name) {
-  const std::string path = WriteTemp(name, SynthesizeRigLog(TruthRig(), ShortExcitation(sensors), seed));
+IdentifyResult IdentifySynthetic(const io::testing::ScratchDir& dir, Sensors sensors, std::uint64_t seed, const std::string& name) {
+  const std::string path = dir.Write(name, SynthesizeRigLog(TruthRig(), ShortExcitation(sensors), seed));
   IdentifyOptions options;
   options.logs = {path};
   options.output_error = true;
@@ -205,13 +198,15 @@ TEST(IdentificationRecoveryTest, NoiseFreeOutputErrorWithinHalfPercent) {
   // The full pipeline (equation-error start, then output error): every parameter, b_load
   // and tau_c_motor included, within 0.5 %. (The equation error alone misses b_motor on a
   // 6 s log: the filtered accelerations distort the tiny motor-friction torque.)
-  const IdentifyResult r = IdentifySynthetic(Sensors::kExact, 1, "clean.csv");
+  const io::testing::ScratchDir dir;
+  const IdentifyResult r = IdentifySynthetic(dir, Sensors::kExact, 1, "clean.csv");
   EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
   ExpectNear(r, 0.005);
 }
 
 TEST(IdentificationRecoveryTest, NoisyQuantisedOutputErrorWithinFivePercent) {
-  const IdentifyResult r = IdentifySynthetic(Sensors::kReal, 3, "noisy.csv");
+  const io::testing::ScratchDir dir;
+  const IdentifyResult r = IdentifySynthetic(dir, Sensors::kReal, 3, "noisy.csv");
   EXPECT_EQ(r.output_error.status, FitStatus::kConverged) << r.output_error.message;
   ExpectNear(r, 0.05);
   EXPECT_NEAR(r.parameters[8].value, 0.15, 0.02);  // torque sensor offset
@@ -220,8 +215,9 @@ TEST(IdentificationRecoveryTest, NoisyQuantisedOutputErrorWithinFivePercent) {
 // From a +-50 % start (J_load and g_load at 1.5x, k_s and J_motor at half, k_d at 1.5x)
 // the two-stage multiple shooting (0.05 s, then 0.2 s segments) still finds the truth.
 TEST(IdentificationRecoveryTest, OutputErrorFromFiftyPercentStartConverges) {
-  const std::string path = WriteTemp("oe.csv", SynthesizeRigLog(TruthRig(), ShortExcitation(Sensors::kReal), 5));
-  const std::string spec = WriteTemp("oe.yaml",
+  const io::testing::ScratchDir dir;
+  const std::string path = dir.Write("oe.csv", SynthesizeRigLog(TruthRig(), ShortExcitation(Sensors::kReal), 5));
+  const std::string spec = dir.Write("oe.yaml",
       "identification:\n  parameters:\n    J_load: {initial: 1.875}\n    k_s: {initial: 425}\n"
       "    g_load: {initial: 24.75}\n    J_motor: {initial: 2.6e-4}\n    k_d: {initial: 2.7}\n");
   IdentifyOptions options;
@@ -236,6 +232,7 @@ TEST(IdentificationRecoveryTest, OutputErrorFromFiftyPercentStartConverges) {
 // 85-99 % of the time (pooled over the ten parameters, the load encoder's zero offset included). Short 4 s logs sampled at 2 ms
 // keep it fast; the fit is the full pipeline with its default settings.
 TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
+  const io::testing::ScratchDir dir;
   double truth[10];
   TruthRig().parameters().ToArray(truth);
   truth[8] = 0.15;
@@ -247,7 +244,7 @@ TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
   std::vector<int> per_parameter(10, 0);
   std::vector<double> sum_error2(10, 0.0), sum_sigma2(10, 0.0);
   for (int replicate = 0; replicate < 50; ++replicate) {
-    const std::string path = WriteTemp("cover.csv", SynthesizeRigLog(TruthRig(), e, 100 + replicate));
+    const std::string path = dir.Write("cover.csv", SynthesizeRigLog(TruthRig(), e, 100 + replicate));
     IdentifyOptions options;
     options.logs = {path};
     const IdentifyResult r = Identify(options);
@@ -330,6 +327,7 @@ TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {
 // residuals but for quantisation), stays within a factor 0.5-1.5 of it. The plant file
 // records the method.
 TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded) {
+  const io::testing::ScratchDir dir;
   const TruthFitInputs in = ShortTruthFitInputs(31, "hac.csv");
   OutputErrorOptions white_options, hac_options;
   white_options.uncertainty = UncertaintyMethod::kWhite;
@@ -344,7 +342,7 @@ TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded
     EXPECT_GT(hac.parameters[j].sigma / white.parameters[j].sigma, 0.5) << name;
     EXPECT_LT(hac.parameters[j].sigma / white.parameters[j].sigma, 1.5) << name;
   }
-  const std::string path = WriteTemp("hac_id.csv", in.text);
+  const std::string path = dir.Write("hac_id.csv", in.text);
   IdentifyOptions options;
   options.logs = {path};
   const IdentifyResult r = Identify(options);
@@ -356,10 +354,11 @@ TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded
 // A log without motion (no excitation, the rig hanging still) is a no_excitation fault: no
 // fit runs, no plant is made, and the fault is the data's (exit 2 in the CLI).
 TEST(IdentificationFaultTest, LogWithoutMotionIsNoExcitation) {
+  const io::testing::ScratchDir dir;
   ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.amplitude = 0.0;
   e.set_point = 0.0;
-  const std::string path = WriteTemp("still.csv", SynthesizeRigLog(TruthRig(), e, 1));
+  const std::string path = dir.Write("still.csv", SynthesizeRigLog(TruthRig(), e, 1));
   IdentifyOptions options;
   options.logs = {path};
   const IdentifyResult r = Identify(options);
@@ -403,7 +402,8 @@ void ExpectCoulombAndOffsetNotIdentifiable(const IdentifyResult& r, const std::s
 }
 
 TEST(IdentificationFaultTest, CollinearColumnsAreNotIdentifiableInBothMethods) {
-  const std::string path = WriteTemp("oneway.csv", OneWayRigidAxisLog());
+  const io::testing::ScratchDir dir;
+  const std::string path = dir.Write("oneway.csv", OneWayRigidAxisLog());
   IdentifyOptions options;
   options.model = ModelKind::kRigidAxis;
   options.logs = {path};
@@ -419,8 +419,9 @@ TEST(IdentificationFaultTest, CollinearColumnsAreNotIdentifiableInBothMethods) {
 // Fixing one of the pair in the spec makes the rest identifiable: M, F_v and the offset come
 // back from the noise-free log.
 TEST(IdentificationFaultTest, FixingOneOfACollinearPairRemovesTheFault) {
-  const std::string path = WriteTemp("oneway_fixed.csv", OneWayRigidAxisLog());
-  const std::string spec = WriteTemp(
+  const io::testing::ScratchDir dir;
+  const std::string path = dir.Write("oneway_fixed.csv", OneWayRigidAxisLog());
+  const std::string spec = dir.Write(
       "oneway_fixed.yaml",
       "identification:\n  model: rigid_axis\n  method: equation_error\n"
       "  parameters:\n    F_c: {initial: 1.5, fixed: true}\n");
@@ -440,9 +441,10 @@ TEST(IdentificationFaultTest, FixingOneOfACollinearPairRemovesTheFault) {
 // A clamped link (an inertia of 1e9 kg m^2 that the drive cannot move: the quantised load
 // encoder reads 0 throughout): the link columns of the equation error are exactly zero.
 TEST(IdentificationFaultTest, ZeroRegressorColumnsNameTheirParameters) {
+  const io::testing::ScratchDir dir;
   models::RigParameters<double> p = TruthRig().parameters();
   p.J_load = 1e9;
-  const std::string path = WriteTemp(
+  const std::string path = dir.Write(
       "clamped.csv", SynthesizeRigLog(models::FlexibleJointRig<double>(p, {50.0, 0.05}),
                                       ShortExcitation(Sensors::kReal), 2));
   IdentifyOptions options;
@@ -466,11 +468,12 @@ TEST(IdentificationFaultTest, ZeroRegressorColumnsNameTheirParameters) {
 // A start far too stiff for RK4 at the log's period (k_s = 1e9: h omega is about 28) makes the
 // shooting diverge at every trial: the fit fails, and the fault says why, with the count.
 TEST(IdentificationFaultTest, DivergingShootingIsNonFiniteModelWithCounts) {
+  const io::testing::ScratchDir dir;
   ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
-  const std::string path = WriteTemp("stiff.csv", SynthesizeRigLog(TruthRig(), e, 3));
-  const std::string spec = WriteTemp(
+  const std::string path = dir.Write("stiff.csv", SynthesizeRigLog(TruthRig(), e, 3));
+  const std::string spec = dir.Write(
       "stiff.yaml", "identification:\n  parameters:\n    k_s: {initial: 1.0e9}\n");
   IdentifyOptions options;
   options.logs = {path};
@@ -490,10 +493,11 @@ TEST(IdentificationFaultTest, DivergingShootingIsNonFiniteModelWithCounts) {
 }
 
 TEST(IdentificationFaultTest, IterationLimitIsNoConvergence) {
+  const io::testing::ScratchDir dir;
   ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
-  const std::string path = WriteTemp("limit.csv", SynthesizeRigLog(TruthRig(), e, 4));
+  const std::string path = dir.Write("limit.csv", SynthesizeRigLog(TruthRig(), e, 4));
   IdentifyOptions options;
   options.logs = {path};
   options.output_error_max_iterations = 1;
@@ -510,10 +514,11 @@ TEST(IdentificationFaultTest, IterationLimitIsNoConvergence) {
 // unconstrained equation error a negative inertia: that is a not_physical fault naming it
 // (it was a warning, and the plant file was written), and nothing is written.
 TEST(IdentificationFaultTest, UnstableEstimatesAreNotPhysical) {
+  const io::testing::ScratchDir dir;
   ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 3.0;
   e.ramp_time = 0.5;
-  const std::string path = WriteTemp("stuck.csv", SynthesizeRigLog(Table5Rig(1e6), e, 2));
+  const std::string path = dir.Write("stuck.csv", SynthesizeRigLog(Table5Rig(1e6), e, 2));
   IdentifyOptions options;
   options.logs = {path};
   options.output_error = false;
@@ -534,9 +539,10 @@ TEST(IdentificationFaultTest, UnstableEstimatesAreNotPhysical) {
 // The paper's Table 5 rig has no friction: the fit drives tau_c_motor to zero, where its
 // log-parameter column vanishes. That is the data's answer (0), not a rank fault.
 TEST(IdentificationFaultTest, FrictionDrivenToZeroIsNotAFault) {
+  const io::testing::ScratchDir dir;
   ExcitationSpec e = ShortExcitation(Sensors::kReal);
   e.duration = 4.0;
-  const std::string path = WriteTemp("table5.csv", SynthesizeRigLog(Table5Rig(), e, 3));
+  const std::string path = dir.Write("table5.csv", SynthesizeRigLog(Table5Rig(), e, 3));
   IdentifyOptions options;
   options.logs = {path};
   const IdentifyResult r = Identify(options);
@@ -557,7 +563,8 @@ TEST(IdentificationFaultTest, FrictionDrivenToZeroIsNotAFault) {
 
 // A converged fit still reports its counts in the plant file.
 TEST(IdentificationFaultTest, PlantFileRecordsTheNumericalOutcomes) {
-  const IdentifyResult r = IdentifySynthetic(Sensors::kReal, 3, "counts.csv");
+  const io::testing::ScratchDir dir;
+  const IdentifyResult r = IdentifySynthetic(dir, Sensors::kReal, 3, "counts.csv");
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   const OutputErrorResult& oe = r.output_error;
   EXPECT_GT(oe.residual_evaluations, 0);

@@ -8,10 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "identification/experiment_spec.h"
 #include "identification/identify.h"
@@ -19,18 +16,12 @@
 #include "src/core/input_error.h"
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
+#include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
 namespace {
 
 constexpr double kBias = 2.0;  // N m at the link, against g_load = 16.5 N m
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("ninatune_lb_" + std::to_string(getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 models::FlexibleJointRig<double> Truth() {
   return std::get<models::FlexibleJointRig<double>>(
@@ -99,7 +90,8 @@ TEST(LoadBiasSpecTest, BadSwitchesNameTheKey) {
 // takes the constant as part of g_load sin q around the set point of 0.6 rad); with
 // `load_bias: estimate` the fit recovers the done-when figures and the torque.
 TEST(LoadBiasIdentifyTest, RecoversAConstantLinkTorqueThatTheDefaultModelCannotTake) {
-  const std::string log = WriteTemp("bias.csv", BiasedLog(10.0, 11));
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("bias.csv", BiasedLog(10.0, 11));
   IdentifyOptions without;
   without.logs = {log};
   const IdentifyResult r0 = Identify(without);
@@ -111,7 +103,7 @@ TEST(LoadBiasIdentifyTest, RecoversAConstantLinkTorqueThatTheDefaultModelCannotT
   EXPECT_FALSE(r0.faults.empty());
 
   IdentifyOptions with = without;
-  with.spec_path = WriteTemp("estimate.yaml", "identification:\n  load_bias: estimate\n");
+  with.spec_path = dir.Write("estimate.yaml", "identification:\n  load_bias: estimate\n");
   const IdentifyResult r = Identify(with);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   EXPECT_NEAR(RelativeError(r, "J_load", t.J_load), 0.0, 0.02);
@@ -137,8 +129,9 @@ TEST(LoadBiasIdentifyTest, RecoversAConstantLinkTorqueThatTheDefaultModelCannotT
 
 // Default (`load_bias: off`): exactly 0 and fixed, whatever the data.
 TEST(LoadBiasIdentifyTest, OffIsExactlyZero) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {WriteTemp("off.csv", BiasedLog(3.0, 12))};
+  options.logs = {dir.Write("off.csv", BiasedLog(3.0, 12))};
   options.output_error = false;
   const IdentifyResult r = Identify(options);
   const ParameterEstimate& bias = Find(r.parameters, "tau_load_bias");

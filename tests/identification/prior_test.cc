@@ -9,27 +9,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <random>
 #include <string>
-#include <unistd.h>
 
 #include "identification/identify.h"
 #include "identification/synthetic_log.h"
 #include "src/core/input_error.h"
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
+#include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
 namespace {
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("ninatune_pr_" + std::to_string(getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 const ParameterEstimate& Find(const std::vector<ParameterEstimate>& p, const std::string& name) {
   const auto it = std::find_if(p.begin(), p.end(), [&](const ParameterEstimate& e) { return e.name == name; });
@@ -43,14 +34,14 @@ models::FlexibleJointRig<double> Truth() {
           .model);
 }
 
-std::string RigLog(const std::string& name) {
+std::string RigLog(const io::testing::ScratchDir& dir, const std::string& name) {
   ExcitationSpec e;
   e.duration = 4.0;
   e.ramp_time = 0.5;
   e.load_encoder_counts = 65536;
   e.motor_encoder_counts = 4096;
   e.torque_sensor = false;
-  return WriteTemp(name, SynthesizeRigLog(Truth(), e, 7));
+  return dir.Write(name, SynthesizeRigLog(Truth(), e, 7));
 }
 
 // With a Gaussian prior N(m, s^2) on one coordinate of a (locally) Gaussian likelihood with
@@ -58,8 +49,9 @@ std::string RigLog(const std::string& name) {
 // (sigma^2 + s^2) and mean p + sigma^2 / (sigma^2 + s^2) (m - p) (Sherman-Morrison on the
 // information matrix). With s = sigma and m = p + 2 sigma: sigma / sqrt(2) and p + sigma.
 TEST(PriorTest, PosteriorIsTheLinearGaussianOne) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {RigLog("map.csv")};
+  options.logs = {RigLog(dir, "map.csv")};
   const IdentifyResult data = Identify(options);
   ASSERT_TRUE(data.faults.empty()) << FormatFaults(data.faults);
   const ParameterEstimate k = Find(data.parameters, "k_s");
@@ -67,7 +59,7 @@ TEST(PriorTest, PosteriorIsTheLinearGaussianOne) {
   char spec[256];
   std::snprintf(spec, sizeof spec, "identification:\n  parameters: {k_s: {prior: {mean: %.17g, sigma: %.17g}}}\n",
                 k.value + 2.0 * k.sigma, k.sigma);
-  options.spec_path = WriteTemp("map.yaml", spec);
+  options.spec_path = dir.Write("map.yaml", spec);
   const IdentifyResult map = Identify(options);
   ASSERT_TRUE(map.faults.empty()) << FormatFaults(map.faults);
   const ParameterEstimate& post = Find(map.parameters, "k_s");
@@ -75,7 +67,7 @@ TEST(PriorTest, PosteriorIsTheLinearGaussianOne) {
   EXPECT_NEAR((post.value - k.value) / k.sigma, 1.0, 0.2);
   // Written and read back as simulate and tune read it (the identification block is
   // carried verbatim).
-  const std::string path = WriteTemp("map_plant.yaml", "");
+  const std::string path = dir.Write("map_plant.yaml", "");
   io::WritePlantFile(path, map.plant);
   const io::YamlNode y = io::YamlNode::Parse(io::LoadPlantFile(path).identification_yaml, path);
   const io::YamlNode prior = y.Get("priors").Get("k_s");
@@ -111,9 +103,10 @@ std::string OneWayRigidAxisLog() {
 }
 
 TEST(PriorTest, APriorDecidesWhatTheLogCannotShow) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
   options.model = ModelKind::kRigidAxis;
-  options.logs = {WriteTemp("oneway.csv", OneWayRigidAxisLog())};
+  options.logs = {dir.Write("oneway.csv", OneWayRigidAxisLog())};
   const IdentifyResult none = Identify(options);
   ASSERT_EQ(none.faults.size(), 1u) << FormatFaults(none.faults);
   EXPECT_EQ(none.faults[0].kind, FaultKind::kNotIdentifiable);
@@ -124,7 +117,7 @@ TEST(PriorTest, APriorDecidesWhatTheLogCannotShow) {
             std::string::npos)
       << none.faults[0].message;
 
-  options.spec_path = WriteTemp("oneway_prior.yaml",
+  options.spec_path = dir.Write("oneway_prior.yaml",
                                 "identification:\n  model: rigid_axis\n  parameters: {F_c: {prior: {mean: 1.4, sigma: 0.1}}}\n");
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
@@ -148,10 +141,11 @@ TEST(PriorTest, APriorDecidesWhatTheLogCannotShow) {
 }
 
 TEST(PriorTest, TheEquationErrorRefusesAPriorNamingTheKey) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {RigLog("ee_prior.csv")};
+  options.logs = {RigLog(dir, "ee_prior.csv")};
   options.output_error = false;
-  options.spec_path = WriteTemp("ee_prior.yaml",
+  options.spec_path = dir.Write("ee_prior.yaml",
                                 "identification:\n  parameters: {k_s: {prior: {mean: 900, sigma: 90}}}\n");
   try {
     Identify(options);
@@ -171,6 +165,7 @@ namespace {
 // load encoder's step (9.6e-5 rad): the fit cannot see the spring, and the fault says so with
 // the numbers (the deflection's RMS against the encoder's step).
 TEST(NotIdentifiableTest, AnInvisibleSpringNamesTheDeflectionAgainstTheEncoderStep) {
+  const io::testing::ScratchDir dir;
   models::RigParameters<double> p = Truth().parameters();
   p.k_s = 1e8;
   p.k_d = 2e3;
@@ -181,7 +176,7 @@ TEST(NotIdentifiableTest, AnInvisibleSpringNamesTheDeflectionAgainstTheEncoderSt
   e.motor_encoder_counts = 4096;
   e.torque_sensor = false;
   IdentifyOptions options;
-  options.logs = {WriteTemp("stiff.csv", SynthesizeRigLog(models::FlexibleJointRig<double>(p, {50.0, 0.05}), e, 9))};
+  options.logs = {dir.Write("stiff.csv", SynthesizeRigLog(models::FlexibleJointRig<double>(p, {50.0, 0.05}), e, 9))};
   const IdentifyResult r = Identify(options);
   std::string all = FormatFaults(r.faults);
   for (const std::string& w : r.warnings) all += w + "\n";
@@ -200,7 +195,7 @@ TEST(NotIdentifiableTest, AnInvisibleSpringNamesTheDeflectionAgainstTheEncoderSt
   EXPECT_EQ(r.output_error.residual_evaluations, 0);
 
   // With priors on both the fit runs, and k_s and k_d are listed as decided by their priors.
-  options.spec_path = WriteTemp("stiff.yaml",
+  options.spec_path = dir.Write("stiff.yaml",
                                 "identification:\n  parameters: {k_s: {prior: {mean: 1e8, sigma: 3e7}}, "
                                 "k_d: {prior: {mean: 2e3, sigma: 1e3}}}\n");
   const IdentifyResult with = Identify(options);

@@ -6,10 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "identification/equation_error.h"
 #include "identification/experiment_log.h"
@@ -19,18 +16,12 @@
 #include "identification/synthetic_log.h"
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
+#include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
 namespace {
 
 constexpr double kOffset = 0.0012;  // rad, the synthetic defect
-
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("ninatune_so_" + std::to_string(getpid()) + "_" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 std::string TruthPath() {
   return std::string(NINATUNE_SOURCE_DIR) + "/configs/identification/rig_2kg_truth.yaml";
@@ -100,9 +91,10 @@ TEST(SensorOffsetEquationErrorTest, RecoversTheOffsetFromTheConstantSpringTorque
 // Its interval is not asserted: the residual delay error (+0.1 ms) is a model mismatch that
 // the white-residual covariance does not see (0.9e-6 rad of 1.2e-3, sigma 0.7e-6).
 TEST(SensorOffsetIdentifyTest, DefaultSettingsRecoverTheOffsetOnTheDefectLog) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {WriteTemp("defect_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kMultisine, 0.0027), 3))};
-  options.validation_logs = {WriteTemp("defect_val.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kChirp, 0.0027), 4))};
+  options.logs = {dir.Write("defect_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kMultisine, 0.0027), 3))};
+  options.validation_logs = {dir.Write("defect_val.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kChirp, 0.0027), 4))};
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   ASSERT_FALSE(r.delays.empty());
@@ -123,8 +115,9 @@ TEST(SensorOffsetIdentifyTest, DefaultSettingsRecoverTheOffsetOnTheDefectLog) {
 // With the offset the only defect, every free parameter's 95 % interval covers its truth
 // (before, the unmodelled 1 N m constant spring torque pulled g_load and the link states).
 TEST(SensorOffsetIdentifyTest, IntervalsCoverTheTruthWhenTheOffsetIsTheOnlyDefect) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {WriteTemp("offset_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kMultisine, 0.0), 3))};
+  options.logs = {dir.Write("offset_est.csv", SynthesizeRigLog(Truth(), Defects(10.0, Signal::kMultisine, 0.0), 3))};
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   const models::RigParameters<double> t = Truth().parameters();
@@ -144,15 +137,16 @@ TEST(SensorOffsetIdentifyTest, IntervalsCoverTheTruthWhenTheOffsetIsTheOnlyDefec
 // with their sigma and whether each was estimated, written through WritePlantFile and read
 // back by LoadPlantFile (what simulate and tune load); a fixed offset is exactly the spec's.
 TEST(SensorOffsetPlantFileTest, OffsetsAreWrittenAndReadBack) {
+  const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {WriteTemp("plant_est.csv", SynthesizeRigLog(Truth(), Defects(4.0, Signal::kMultisine, 0.0), 5))};
+  options.logs = {dir.Write("plant_est.csv", SynthesizeRigLog(Truth(), Defects(4.0, Signal::kMultisine, 0.0), 5))};
   options.output_error = false;
-  options.spec_path = WriteTemp("fixed.yaml",
+  options.spec_path = dir.Write("fixed.yaml",
                                 "identification:\n  parameters: {q_load_offset: {initial: 0.0012, fixed: true}}\n");
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   EXPECT_EQ(Find(r.parameters, "q_load_offset").value, kOffset);
-  const std::string path = WriteTemp("plant.yaml", "");
+  const std::string path = dir.Write("plant.yaml", "");
   io::WritePlantFile(path, r.plant);
   const io::PlantFile back = io::LoadPlantFile(path);
   const io::YamlNode doc = io::YamlNode::Parse(back.identification_yaml, path);
