@@ -19,6 +19,7 @@
 #include "identification/synthetic_log.h"
 #include "src/core/input_error.h"
 #include "tests/identification/truth_rig.h"
+#include "tests/identification/one_way_axis_log.h"
 #include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
@@ -371,25 +372,6 @@ TEST(IdentificationFaultTest, LogWithoutMotionIsNoExcitation) {
   EXPECT_EQ(r.output_error.residual_evaluations, 0);  // nothing was fitted
 }
 
-// A rigid axis whose velocity never changes sign: sign(q_dot) is the constant column of the
-// offset, so F_c and offset are collinear, exactly in the equation error and to 1e-9 in the
-// output error (tanh(q_dot / v_c) = 1). q = v t + a sin(w t) with v > a w.
-std::string OneWayRigidAxisLog() {
-  const double mass = 2.0, viscous = 5.0, coulomb = 1.5, offset = 0.3;
-  const double v = 0.2, a = 0.01, w = 2.0 * M_PI * 1.5;
-  std::string text = "# coulomb_velocity: 0.001\nt,q,tau\n";
-  for (int i = 0; i < 3000; ++i) {
-    const double t = i * 1e-3;
-    const double q = v * t + a * std::sin(w * t), qd = v + a * w * std::cos(w * t);
-    const double qdd = -a * w * w * std::sin(w * t);
-    char row[128];
-    std::snprintf(row, sizeof row, "%.6f,%.9f,%.9f\n", t, q,
-                  mass * qdd + viscous * qd + coulomb * (qd > 0 ? 1.0 : -1.0) + offset);
-    text += row;
-  }
-  return text;
-}
-
 void ExpectCoulombAndOffsetNotIdentifiable(const IdentifyResult& r, const std::string& columns) {
   ASSERT_EQ(r.faults.size(), 1u) << FormatFaults(r.faults);
   const IdentificationFault& f = r.faults[0];
@@ -403,7 +385,7 @@ void ExpectCoulombAndOffsetNotIdentifiable(const IdentifyResult& r, const std::s
 
 TEST(IdentificationFaultTest, CollinearColumnsAreNotIdentifiableInBothMethods) {
   const io::testing::ScratchDir dir;
-  const std::string path = dir.Write("oneway.csv", OneWayRigidAxisLog());
+  const std::string path = dir.Write("oneway.csv", testing::OneWayRigidAxisLog());
   IdentifyOptions options;
   options.model = ModelKind::kRigidAxis;
   options.logs = {path};
@@ -420,7 +402,7 @@ TEST(IdentificationFaultTest, CollinearColumnsAreNotIdentifiableInBothMethods) {
 // back from the noise-free log.
 TEST(IdentificationFaultTest, FixingOneOfACollinearPairRemovesTheFault) {
   const io::testing::ScratchDir dir;
-  const std::string path = dir.Write("oneway_fixed.csv", OneWayRigidAxisLog());
+  const std::string path = dir.Write("oneway_fixed.csv", testing::OneWayRigidAxisLog());
   const std::string spec = dir.Write(
       "oneway_fixed.yaml",
       "identification:\n  model: rigid_axis\n  method: equation_error\n"

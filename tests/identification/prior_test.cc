@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <string>
 
 #include "identification/identify.h"
@@ -17,6 +16,7 @@
 #include "src/core/input_error.h"
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
+#include "tests/identification/one_way_axis_log.h"
 #include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
@@ -78,35 +78,17 @@ TEST(PriorTest, PosteriorIsTheLinearGaussianOne) {
 }
 
 // A rigid axis whose velocity never changes sign: F_c and the force offset are collinear
-// (identification_test.cc). Without a prior: a not_identifiable fault naming the log, a prior
+// (one_way_axis_log.h). Without a prior: a not_identifiable fault naming the log, a prior
 // and fixing as remedies. With a prior on F_c: a plant, F_c and offset listed as decided by
 // the prior, F_c's posterior that of its prior, and M from the data.
 // With encoder noise (1e-5 rad, deterministic). On a much cleaner log (1e-6 rad) the data's
 // information along the seen directions is so large that this prior falls below the rank
 // test's resolution (1e-8 of the largest eigenvalue) and the fault stays.
-std::string OneWayRigidAxisLog() {
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> noise(0.0, 1e-5);
-  const double mass = 2.0, viscous = 5.0, coulomb = 1.5, offset = 0.3;
-  const double v = 0.2, a = 0.01, w = 2.0 * M_PI * 1.5;
-  std::string text = "# coulomb_velocity: 0.001\nt,q,tau\n";
-  for (int i = 0; i < 3000; ++i) {
-    const double t = i * 1e-3;
-    const double q = v * t + a * std::sin(w * t), qd = v + a * w * std::cos(w * t);
-    const double qdd = -a * w * w * std::sin(w * t);
-    char row[128];
-    std::snprintf(row, sizeof row, "%.6f,%.9f,%.9f\n", t, q + noise(rng),
-                  mass * qdd + viscous * qd + coulomb * (qd > 0 ? 1.0 : -1.0) + offset);
-    text += row;
-  }
-  return text;
-}
-
 TEST(PriorTest, APriorDecidesWhatTheLogCannotShow) {
   const io::testing::ScratchDir dir;
   IdentifyOptions options;
   options.model = ModelKind::kRigidAxis;
-  options.logs = {dir.Write("oneway.csv", OneWayRigidAxisLog())};
+  options.logs = {dir.Write("oneway.csv", testing::OneWayRigidAxisLog(1e-5))};
   const IdentifyResult none = Identify(options);
   ASSERT_EQ(none.faults.size(), 1u) << FormatFaults(none.faults);
   EXPECT_EQ(none.faults[0].kind, FaultKind::kNotIdentifiable);
