@@ -152,15 +152,10 @@ class FtSmcSide {
       }
       const T nu = x[0];
       const T raw = T(g.K) * s + T(g.k1) * SmoothedSqrtSig(s, eps) + nu;
-      const double limit = j < static_cast<int>(torque_limit_.size()) ? torque_limit_[j] : 0.0;
-      out->error[j] = in.ref[j] - in.position[j];
-      out->xi[j] = s;
-      out->raw_torque[j] = raw;
-      out->torque[j] = core::Saturate(raw, limit);
-      out->saturation[j] = core::SaturationDirection(raw, limit);
-      out->f_hat[j] = nu;
-      out->w_hat[j] = T(0);
-      out->fs_hat[j] = nu;
+      SetJointResult(j,
+                     {.error = in.ref[j] - in.position[j], .xi = s, .raw_torque = raw, .f_hat = nu,
+                      .fs_hat = nu},
+                     torque_limit_, out);
       if (dx != nullptr) {
         T nu_dot = T(g.k2) * SmoothedSign(s, eps);
         // Conditional integration (DESIGN.md section 3) as for NINA.

@@ -42,15 +42,10 @@ class NinaSide {
       const T w_hat = state[kNinaStateCount * j + kWHat];
       const T fs_hat = state[kNinaStateCount * j + kFsHat];
       NinaOutput<T> law = EvaluateNina(subsystems_[j].gains, e, e_dot, w_hat, fs_hat);
-      const double limit = j < static_cast<int>(torque_limit_.size()) ? torque_limit_[j] : 0.0;
-      out->error[j] = e;
-      out->xi[j] = law.xi;
-      out->raw_torque[j] = law.torque;
-      out->torque[j] = core::Saturate(law.torque, limit);
-      out->saturation[j] = core::SaturationDirection(law.torque, limit);
-      out->f_hat[j] = law.f_hat;
-      out->w_hat[j] = w_hat;
-      out->fs_hat[j] = fs_hat;
+      SetJointResult(j,
+                     {.error = e, .xi = law.xi, .raw_torque = law.torque, .f_hat = law.f_hat,
+                      .w_hat = w_hat, .fs_hat = fs_hat},
+                     torque_limit_, out);
       if (conditional_integration_) HoldNinaIntegration(out->saturation[j], &law);
       if (state_dot != nullptr) {
         state_dot[kNinaStateCount * j + kWHat] = law.w_hat_dot;

@@ -115,15 +115,8 @@ class RbfnSide {
       T f_hat = T(0);
       for (int i = 0; i < m; ++i) f_hat += state[i * n + j] * h[i];
       const T raw = T(gains_[j].K) * zeta + f_hat;
-      const double limit = j < static_cast<int>(torque_limit_.size()) ? torque_limit_[j] : 0.0;
-      out->error[j] = e;
-      out->xi[j] = zeta;
-      out->raw_torque[j] = raw;
-      out->torque[j] = core::Saturate(raw, limit);
-      out->saturation[j] = core::SaturationDirection(raw, limit);
-      out->f_hat[j] = f_hat;
-      out->w_hat[j] = T(0);
-      out->fs_hat[j] = T(0);
+      SetJointResult(j, {.error = e, .xi = zeta, .raw_torque = raw, .f_hat = f_hat}, torque_limit_,
+                     out);
       zeta_norm2 += zeta * zeta;
     }
     if (state_dot == nullptr) return;

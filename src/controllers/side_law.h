@@ -3,7 +3,9 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
+#include "src/core/smooth.h"
 #include "src/models/joint_types.h"
 
 namespace ninatune::controllers {
@@ -34,6 +36,29 @@ void ResizeSideResult(int n, SideResult<T>* out) {
   out->f_hat.resize(n);
   out->w_hat.resize(n);
   out->fs_hat.resize(n);
+}
+
+// What one joint's law computed, before saturation.
+template <typename T>
+struct JointLawValues {
+  T error, xi, raw_torque, f_hat;
+  T w_hat = T(0), fs_hat = T(0);  // NINA's two estimates (zero for other laws)
+};
+
+// Records joint j of `out`: the law's values, and its torque saturated at the joint's limit
+// (torque_limits[j]; 0 or no entry: none) with the direction it was clipped in.
+template <typename T>
+void SetJointResult(int j, const JointLawValues<T>& law, const std::vector<double>& torque_limits,
+                    SideResult<T>* out) {
+  const double limit = j < static_cast<int>(torque_limits.size()) ? torque_limits[j] : 0.0;
+  out->error[j] = law.error;
+  out->xi[j] = law.xi;
+  out->raw_torque[j] = law.raw_torque;
+  out->torque[j] = core::Saturate(law.raw_torque, limit);
+  out->saturation[j] = core::SaturationDirection(law.raw_torque, limit);
+  out->f_hat[j] = law.f_hat;
+  out->w_hat[j] = law.w_hat;
+  out->fs_hat[j] = law.fs_hat;
 }
 
 }  // namespace ninatune::controllers
