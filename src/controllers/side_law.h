@@ -42,11 +42,11 @@ void ResizeSideResult(int n, SideResult<T>* out) {
 template <typename T>
 struct JointLawValues {
   T error, xi, raw_torque, f_hat;
-  T w_hat = T(0), fs_hat = T(0);  // NINA's two estimates (zero for other laws)
+  T w_hat = T(0), fs_hat = T(0);  // NINA's two estimates; FT-SMC records its nu as fs_hat
 };
 
 // Records joint j of `out`: the law's values, and its torque saturated at the joint's limit
-// (torque_limits[j]; 0 or no entry: none) with the direction it was clipped in.
+// (torque_limits[j]; no entry, or a limit core::Saturate takes as none: 0, negative, NaN, infinite) with the direction it was clipped in.
 template <typename T>
 void SetJointResult(int j, const JointLawValues<T>& law, const std::vector<double>& torque_limits,
                     SideResult<T>* out) {

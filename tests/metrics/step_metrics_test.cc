@@ -264,9 +264,19 @@ TEST(DisturbanceStepResponseTest, EdgesHoldingWindowAndRecoveriesOfAStepRun) {
   EXPECT_TRUE(c->recovery_times.empty());
   EXPECT_EQ(c->holding_error, 0.007);  // [4, 5): the sample at 5 s is left out
 
-  // Not a step, no such joint, no load trace: nothing.
-  EXPECT_FALSE(ComputeDisturbanceStepResponse(trace, scenario, 1, 0.01).has_value());
+  // Not a step (joint 2 has its load trace, so only its reference can refuse it), no such
+  // joint, no load trace, an empty trace: nothing.
+  simulation::Trace two_joints = trace;
+  two_joints.subsystems.push_back(load);
+  two_joints.subsystems.back().name = "load_2";
+  ASSERT_TRUE(ComputeDisturbanceStepResponse(two_joints, scenario, 0, 0.01).has_value());
+  EXPECT_FALSE(ComputeDisturbanceStepResponse(two_joints, scenario, 1, 0.01).has_value());
   EXPECT_FALSE(ComputeDisturbanceStepResponse(trace, scenario, 2, 0.01).has_value());
+  simulation::Trace empty = trace;
+  empty.time.clear();
+  empty.subsystems[0].q.clear();
+  empty.subsystems[0].e.clear();
+  EXPECT_FALSE(ComputeDisturbanceStepResponse(empty, scenario, 0, 0.01).has_value());
   simulation::Trace motor_only = trace;
   motor_only.subsystems[0].name = "motor_1";
   EXPECT_FALSE(ComputeDisturbanceStepResponse(motor_only, scenario, 0, 0.01).has_value());
