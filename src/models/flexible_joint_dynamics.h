@@ -16,6 +16,8 @@
 // Motor(j); it holds no state.
 #pragma once
 
+#include <type_traits>
+
 #include "src/core/smooth.h"
 #include "src/models/joint_types.h"
 
@@ -65,6 +67,16 @@ struct FlexibleJointState {
   }
 };
 
+// True for a double that is exactly zero; false for every other scalar type.
+template <typename T>
+bool IsPlainZero(const T& value) {
+  if constexpr (std::is_same_v<T, double>) {
+    return value == 0.0;
+  } else {
+    return false;
+  }
+}
+
 template <typename Model, typename T>
 JointVector<T> ElasticTorque(const Model& model, const FlexibleJointState<T>& s) {
   const int n = model.num_joints();
@@ -101,8 +113,13 @@ void EvaluateFlexibleJoint(const Model& model, const FlexibleJointState<T>& s,
   out->motor_ddot.resize(n);
   for (int j = 0; j < n; ++j) {
     const MotorSide<T> m = model.Motor(j);
-    const T friction = m.viscous_friction * s.motor_dot[j] +
-                       m.coulomb_friction * core::SmoothSign(s.motor_dot[j], m.coulomb_velocity);
+    T friction = m.viscous_friction * s.motor_dot[j];
+    // A Coulomb coefficient of exactly zero adds a signed zero of the viscous term's sign,
+    // which leaves the sum as it is: its tanh is skipped. Only for plain doubles: a
+    // derivative type may carry a derivative of a zero coefficient.
+    if (!IsPlainZero(m.coulomb_friction)) {
+      friction = friction + m.coulomb_friction * core::SmoothSign(s.motor_dot[j], m.coulomb_velocity);
+    }
     out->motor_ddot[j] =
         (motor_torque[j] - friction - out->elastic_torque[j] / T(m.gear_ratio)) / m.inertia;
   }
