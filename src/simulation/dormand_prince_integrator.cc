@@ -54,20 +54,31 @@ double ErrorSumFrom(const double* const* k, int i, double sum) {
   }
 }
 
-template <int S>
+// Stage S's point for a state of N components (N a template argument where the caller
+// knows it: the loops unroll, and the compiler may pair components in vector registers;
+// every component is still computed by the same operations in the same order).
+template <int S, int N>
 void StagePoint(const double* x, const double* const* k, double h, int n, double* point) {
-  for (int i = 0; i < n; ++i) point[i] = x[i] + h * StageSumFrom<S, 0>(k, i, 0.0);
+  const int size = N > 0 ? N : n;
+  for (int i = 0; i < size; ++i) point[i] = x[i] + h * StageSumFrom<S, 0>(k, i, 0.0);
+}
+
+template <int N>
+void ErrorEstimate(const double* const* k, double h, int n, double* error) {
+  const int size = N > 0 ? N : n;
+  for (int i = 0; i < size; ++i) error[i] = h * ErrorSumFrom<0>(k, i, 0.0);
 }
 
 // Stage s's point (1 <= s <= 6).
+template <int N>
 void StagePoint(int s, const double* x, const double* const* k, double h, int n, double* point) {
   switch (s) {
-    case 1: return StagePoint<1>(x, k, h, n, point);
-    case 2: return StagePoint<2>(x, k, h, n, point);
-    case 3: return StagePoint<3>(x, k, h, n, point);
-    case 4: return StagePoint<4>(x, k, h, n, point);
-    case 5: return StagePoint<5>(x, k, h, n, point);
-    default: return StagePoint<6>(x, k, h, n, point);
+    case 1: return StagePoint<1, N>(x, k, h, n, point);
+    case 2: return StagePoint<2, N>(x, k, h, n, point);
+    case 3: return StagePoint<3, N>(x, k, h, n, point);
+    case 4: return StagePoint<4, N>(x, k, h, n, point);
+    case 5: return StagePoint<5, N>(x, k, h, n, point);
+    default: return StagePoint<6, N>(x, k, h, n, point);
   }
 }
 
@@ -94,6 +105,16 @@ void DormandPrinceIntegrator::Restart(double t, const double* x) {
 }
 
 int DormandPrinceIntegrator::Attempt(double h, double t_end) {
+  // The state sizes of the shipped plants (4 per joint) with the size fixed at compile time.
+  switch (system_->size()) {
+    case 4: return AttemptOfSize<4>(h, t_end);
+    case 8: return AttemptOfSize<8>(h, t_end);
+    default: return AttemptOfSize<0>(h, t_end);
+  }
+}
+
+template <int N>
+int DormandPrinceIntegrator::AttemptOfSize(double h, double t_end) {
   const int n = system_->size();
   auto rhs = [&](double t, const double* state, double* out) {
     ++counters_.rhs_evaluations;
@@ -107,11 +128,11 @@ int DormandPrinceIntegrator::Attempt(double h, double t_end) {
   for (int s = 0; s < kStages; ++s) k[s] = k_[s].data();
   for (int s = 1; s < kStages; ++s) {
     double* point = s == kStages - 1 ? x_new_.data() : tmp_.data();
-    StagePoint(s, x_.data(), k.data(), h, n, point);
+    StagePoint<N>(s, x_.data(), k.data(), h, n, point);
     const double t = kC[s] == 1.0 ? t_end : t_ + kC[s] * h;
     if (const int flag = rhs(t, point, k_[s].data()); flag != 0) return flag;
   }
-  for (int i = 0; i < n; ++i) error_[i] = h * ErrorSumFrom<0>(k.data(), i, 0.0);
+  ErrorEstimate<N>(k.data(), h, n, error_.data());
   return 0;
 }
 

@@ -46,6 +46,9 @@ class DormandPrinceIntegrator : public Integrator {
   // One attempted step of size h from (t_, x_) to t_end (= t_ + h, or the output time a
   // landing step ends on); 0, or the right-hand side's failure flag.
   int Attempt(double h, double t_end);
+  // Attempt for a state of N components (0: the size known at run time only).
+  template <int N>
+  int AttemptOfSize(double h, double t_end);
   double ErrorNorm() const;
 
   OdeSystem* system_;
