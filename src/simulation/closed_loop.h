@@ -59,6 +59,8 @@ class ClosedLoop {
   int state_size() const { return plant_state_size() + controller_.num_states(); }
   const controllers::CascadeController& controller() const { return controller_; }
   const Scenario& scenario() const { return scenario_; }
+  // The (perturbed) plant the loop simulates.
+  const models::FlexiblePlant& plant() const { return plant_; }
 
   // Plant at the scenario's initial condition, controller initialised from it.
   std::vector<double> InitialState() const;
@@ -89,9 +91,11 @@ class ClosedLoop {
   void ObserveContinuous(double t, const double* x, Observation* obs) const;
   // Sampled mode: the record at a sample instant, given the load reference at t, the
   // controller's outputs for this sample (computed from measured signals) and the true plant
-  // state.
+  // state. `plant_dot` (plant_state_size()) receives PlantDerivative(t, plant_x,
+  // outputs.motor.torque), which the record is made of.
   void ObserveSampled(double t, const double* plant_x, const controllers::LoadReference<double>& reference,
-                      const controllers::CascadeOutputs<double>& outputs, Observation* obs) const;
+                      const controllers::CascadeOutputs<double>& outputs, Observation* obs,
+                      double* plant_dot) const;
 
  private:
   // The record from the controller's outputs, the reference and disturbance at t and

@@ -104,6 +104,11 @@ void DormandPrinceIntegrator::Restart(double t, const double* x) {
   ++counters_.restarts;
 }
 
+void DormandPrinceIntegrator::ProvideDerivative(const double* x_dot) {
+  std::copy(x_dot, x_dot + system_->size(), k_[0].begin());
+  first_stage_valid_ = true;
+}
+
 int DormandPrinceIntegrator::Attempt(double h, double t_end) {
   // The state sizes of the shipped plants (4 per joint) with the size fixed at compile time.
   switch (system_->size()) {

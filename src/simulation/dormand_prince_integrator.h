@@ -36,6 +36,8 @@ class DormandPrinceIntegrator : public Integrator {
   // Restarts at (t, x) after a discontinuity: the first stage is re-evaluated, the step
   // size is kept.
   void Restart(double t, const double* x) override;
+  // Takes `x_dot` as the first stage at (t, x) (not counted among rhs_evaluations).
+  void ProvideDerivative(const double* x_dot) override;
   SolverCounters counters() const override { return counters_; }
   std::string last_message() const override { return message_; }
 

@@ -89,6 +89,11 @@ class Integrator {
   virtual IntegratorStatus AdvanceTo(double t_out, double t_stop, double* x) = 0;
   // Restarts at (t, x) after a discontinuity of the right-hand side.
   virtual void Restart(double t, const double* x) = 0;
+  // The state derivative at the current time and state under the current right-hand side,
+  // already evaluated by the caller: a one-step method takes it as its next step's first
+  // stage instead of evaluating it again; the others ignore it. `x_dot` must be finite and
+  // exactly what the system's Derivative() would return there.
+  virtual void ProvideDerivative(const double* /*x_dot*/) {}
   virtual SolverCounters counters() const = 0;
   virtual std::string last_message() const = 0;
   // The steps recorded so far (IntegratorOptions::record_steps), moved out.

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <memory>
 #include <random>
+#include <type_traits>
+#include <variant>
 #include <Eigen/Eigenvalues>
 
 #include "src/core/input_error.h"
@@ -113,15 +116,47 @@ class HeldTorqueSystem : public GuardedSystem {
       : GuardedSystem(clock, budget), loop_(loop), torque_(JointVector<double>::Zero(loop.num_joints())) {}
   int size() const override { return loop_.plant_state_size(); }
   void Hold(const JointVector<double>& torque) { torque_ = torque; }
+
+ protected:
+  const ClosedLoop& loop_;
+  JointVector<double> torque_;
+};
+
+// ... of one model type, whose right-hand side it calls directly: what
+// ClosedLoop::PlantDerivative computes, without the dispatch over the plant variant at
+// every evaluation, and without looking the disturbance up when the scenario has none.
+template <typename Model>
+class HeldTorqueSystemOf final : public HeldTorqueSystem {
+ public:
+  HeldTorqueSystemOf(const ClosedLoop& loop, const Model& model, const Stopwatch& clock, double budget)
+      : HeldTorqueSystem(loop, clock, budget),
+        model_(model),
+        undisturbed_(loop.scenario().disturbances.empty()),
+        zero_(JointVector<double>::Zero(loop.num_joints())) {}
   int Derivative(double t, const double* x, double* x_dot) override {
-    loop_.PlantDerivative(InputTime(t), x, torque_, x_dot, nullptr);
+    if (undisturbed_) {
+      models::FlexibleJointDerivative(model_, x, torque_, zero_, x_dot);
+    } else {
+      models::FlexibleJointDerivative(model_, x, torque_, loop_.DisturbanceAt(InputTime(t)), x_dot);
+    }
     return Guard(x_dot);
   }
 
  private:
-  const ClosedLoop& loop_;
-  JointVector<double> torque_;
+  const Model& model_;
+  bool undisturbed_;               // no disturbance: DisturbanceAt is zero at every time
+  JointVector<double> zero_;
 };
+
+std::unique_ptr<HeldTorqueSystem> MakeHeldTorqueSystem(const ClosedLoop& loop, const Stopwatch& clock,
+                                                       double budget) {
+  return std::visit(
+      [&](const auto& model) -> std::unique_ptr<HeldTorqueSystem> {
+        using Model = std::decay_t<decltype(model)>;
+        return std::make_unique<HeldTorqueSystemOf<Model>>(loop, model, clock, budget);
+      },
+      loop.plant());
+}
 
 void ValidateOptions(const SimulationOptions& o, const Scenario& s) {
   auto positive = [](double v, const char* key) {
@@ -429,7 +464,8 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   std::vector<double> plant_x(initial.begin(), initial.begin() + plant_size);
   std::vector<double> state(initial.begin() + plant_size, initial.end());
   std::vector<double> state_dot(state.size(), 0.0);
-  HeldTorqueSystem system(loop, clock, options.wall_clock_budget);
+  const std::unique_ptr<HeldTorqueSystem> held = MakeHeldTorqueSystem(loop, clock, options.wall_clock_budget);
+  HeldTorqueSystem& system = *held;
   std::unique_ptr<Integrator> integrator = MakeSampledPlantIntegrator(system, options, plant_x.data());
   // The step log (IntegratorOptions::record_steps) on every way out of the loop.
   struct TakeStepLogAtExit {
@@ -445,6 +481,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   recorder->Reserve(static_cast<std::size_t>(samples / stride) + 1);
 
   Observation obs;
+  std::vector<double> plant_dot(plant_size);
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * period;
     const FlexibleJointState<double> measured = sensor.Measure(plant_x.data());
@@ -454,8 +491,9 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
     if (options.external_motor_torque) {
       options.external_motor_torque(t, measured, reference, &outputs.motor.torque);
     }
-    if (k % stride == 0) {
-      loop.ObserveSampled(t, plant_x.data(), reference, outputs, &obs);
+    const bool observed = k % stride == 0;
+    if (observed) {
+      loop.ObserveSampled(t, plant_x.data(), reference, outputs, &obs, plant_dot.data());
       if (!Accept(t, obs, options, result)) return;
       recorder->Record(t, obs);
     }
@@ -463,6 +501,11 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
     if (k == samples) break;
     system.Hold(outputs.motor.torque);
     if (k > 0) integrator->Restart(t, plant_x.data());
+    // The record's plant derivative is the period's first stage: the same state, held
+    // torque and input time (t lies before the segment's end; the breakpoint at t, if any,
+    // was passed at the end of the last period). Accept() has seen it finite: the lumped
+    // nonlinearities F are made of its accelerations.
+    if (observed) integrator->ProvideDerivative(plant_dot.data());
     // The held torque changes at the next sample, so the solver must not step past it.
     const double t_next = static_cast<double>(k + 1) * period;
     const IntegratorStatus status = AdvanceAcross(*integrator, system, breakpoints, &next_breakpoint,
