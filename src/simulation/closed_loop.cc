@@ -270,9 +270,13 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
   obs.subsystems.resize(2 * n);
   obs.max_load_error = 0.0;
   obs.max_motor_error = 0.0;
-  obs.elastic_torque.assign(terms.elastic_torque.data(), terms.elastic_torque.data() + n);
-  obs.disturbance.assign(disturbance.data(), disturbance.data() + n);
+  // Copied joint by joint in the loop below: as one-joint assign() calls they were two
+  // library memcpy calls per record.
+  obs.elastic_torque.resize(n);
+  obs.disturbance.resize(n);
   for (int j = 0; j < n; ++j) {
+    obs.elastic_torque[j] = terms.elastic_torque[j];
+    obs.disturbance[j] = disturbance[j];
     SubsystemObservation& load = obs.subsystems[2 * j];
     load.ref = reference.ref[j];
     load.ref_dot = reference.ref_dot[j];
