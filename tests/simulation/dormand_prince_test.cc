@@ -97,6 +97,30 @@ TEST(DormandPrinceIntegratorTest, RestartKeepsTheStepSize) {
   EXPECT_LE(c.rhs_evaluations, 7 * (c.steps + c.error_test_failures));
 }
 
+TEST(DormandPrinceIntegratorTest, AProvidedDerivativeReplacesTheFirstStageBitForBit) {
+  // The sampled loop hands the trace record's plant derivative to the integrator after each
+  // restart: the run must be the same to the bit as one that evaluates it itself, at one
+  // evaluation less a restart.
+  OpenLoopPlant plant(TwoMassSpring());
+  const std::vector<double> x0 = Exact(0.0);
+  DormandPrinceIntegrator evaluating(&plant, Tolerances(1e-6, 1e-8), 0.0, x0.data());
+  DormandPrinceIntegrator provided(&plant, Tolerances(1e-6, 1e-8), 0.0, x0.data());
+  constexpr int kPeriods = 200;
+  std::vector<double> x(4), y(4), y_dot(4);
+  for (int k = 1; k <= kPeriods; ++k) {
+    const double t = 1e-3 * k;
+    ASSERT_EQ(evaluating.AdvanceTo(t, t, x.data()), IntegratorStatus::kOk);
+    ASSERT_EQ(provided.AdvanceTo(t, t, y.data()), IntegratorStatus::kOk);
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(x[i], y[i]) << "t = " << t << ", state " << i;
+    evaluating.Restart(t, x.data());
+    provided.Restart(t, y.data());
+    ASSERT_EQ(plant.Derivative(t, y.data(), y_dot.data()), 0);
+    provided.ProvideDerivative(y_dot.data());
+  }
+  EXPECT_EQ(provided.counters().steps, evaluating.counters().steps);
+  EXPECT_EQ(provided.counters().rhs_evaluations, evaluating.counters().rhs_evaluations - (kPeriods - 1));
+}
+
 TEST(DormandPrinceIntegratorTest, RightHandSideFailuresAndTheStepLimitAreReported) {
   using Failing = testing::FailingAfterTenthSecond;
   const double x0 = 1.0;
