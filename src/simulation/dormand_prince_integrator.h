@@ -36,6 +36,8 @@ class DormandPrinceIntegrator : public Integrator {
   // Restarts at (t, x) after a discontinuity: the first stage is re-evaluated, the step
   // size is kept.
   void Restart(double t, const double* x) override;
+  // Takes `x_dot` as the first stage at (t, x) (not counted among rhs_evaluations).
+  void ProvideDerivative(const double* x_dot) override;
   SolverCounters counters() const override { return counters_; }
   std::string last_message() const override { return message_; }
 
@@ -46,6 +48,9 @@ class DormandPrinceIntegrator : public Integrator {
   // One attempted step of size h from (t_, x_) to t_end (= t_ + h, or the output time a
   // landing step ends on); 0, or the right-hand side's failure flag.
   int Attempt(double h, double t_end);
+  // Attempt for a state of N components (0: the size known at run time only).
+  template <int N>
+  int AttemptOfSize(double h, double t_end);
   double ErrorNorm() const;
 
   OdeSystem* system_;
