@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 
 #include "src/core/input_error.h"
 #include "src/io/reference_csv.h"
@@ -55,10 +56,43 @@ std::pair<double, double> DefaultRange(const std::string& signal) {
   return {-1e5, 1e5};  // tau_load, tau (force)
 }
 
+// Rows that are neither empty nor comments, less the header: the data rows, counted before
+// the conversion so that a log far too large is refused at once (a 2e6-row log took 11 s and
+// 390 MB to convert before the limit was checked).
+std::size_t CountDataRows(std::string_view text) {
+  std::size_t rows = 0;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::size_t first = begin;
+    while (first < end && (text[first] == ' ' || text[first] == '\t' || text[first] == '\r')) ++first;
+    if (first < end && text[first] != '#') ++rows;
+    begin = end + 1;
+  }
+  return rows > 0 ? rows - 1 : 0;
+}
+
+// The log's size against max_samples (the spec's key or --max-samples).
+void CheckSampleLimit(std::size_t rows, const std::string& source_name, const ExperimentSpec& spec) {
+  if (rows <= static_cast<std::size_t>(spec.max_samples)) return;
+  const SpecKeyLocation limit = LocateSpecKey(spec, "max_samples");
+  throw core::InputError(
+      source_name, 0, limit.key,
+      fmt::format("the log has {} samples, more than the limit of {} ({}{}; default "
+                  "{}): identification needs far fewer (a 60 s log at 1 kHz has "
+                  "60000, and the fit's time and memory grow with the rows); keep every "
+                  "n-th row of the log, trim it, or raise the limit",
+                  rows, spec.max_samples, limit.key,
+                  limit.line > 0 ? fmt::format(" at {}:{}", limit.file, limit.line) : "",
+                  ExperimentSpec{}.max_samples));
+}
+
 }  // namespace
 
 ExperimentLog ParseExperimentLog(const std::string& text, const std::string& source_name,
                                  ModelKind kind, const ExperimentSpec& spec) {
+  CheckSampleLimit(CountDataRows(io::StripUtf8Bom(text)), source_name, spec);
   const io::NumericCsv csv = io::ParseNumericCsv(text, source_name, /*allow_non_finite=*/true);
   ExperimentLog log;
   log.source = source_name;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "src/io/yaml_reader.h"
 
 namespace ninatune::identification {
@@ -83,6 +85,26 @@ void CheckParameterSign(const io::YamlNode& value, const std::string& name, Para
                          io::FormatDouble(v)));
 }
 
+// A column's scale: a unit factor, so its magnitude within [1e-9, 1e9] (rad per encoder
+// count of a 32-bit encoder is 1.5e-9; a gear ratio, counts per revolution or mN m per N m
+// stay far inside); negative only for an angle or torque counted the other way round (the
+// frame check's remedy), never for the time.
+void CheckScale(const io::YamlNode& node, const std::string& signal, double scale) {
+  constexpr double kSmallest = 1e-9, kLargest = 1e9;
+  if (signal == "t" && !(scale > 0.0)) {
+    node.Fail(fmt::format("expected a positive time scale (s per unit of the time column), "
+                          "found {}", io::FormatDouble(scale)));
+  }
+  if (scale == 0.0) {
+    node.Fail("expected a non-zero scale (a unit factor: signal = scale x column), found 0");
+  }
+  const double magnitude = std::abs(scale);
+  if (magnitude >= kSmallest && magnitude <= kLargest) return;
+  node.Fail(fmt::format("expected a unit factor of magnitude within [{:g}, {:g}] (signal = "
+                        "scale x column), found {}",
+                        kSmallest, kLargest, io::FormatDouble(scale)));
+}
+
 // validation_horizon (and its line), uncertainty, min_fit_percent, max_iterations.
 void ReadValidationAndLimits(const io::YamlNode& id, ExperimentSpec* spec) {
   spec->validation_horizon =
@@ -95,6 +117,13 @@ void ReadValidationAndLimits(const io::YamlNode& id, ExperimentSpec* spec) {
   spec->min_fit_percent = id.GetDoubleOr("min_fit_percent", spec->min_fit_percent,
                                          io::NumberRule::Between(-1e9, 100.0));
   if (const auto node = id.Find("max_iterations")) spec->max_iterations = node->AsInt(1, 100000);
+  if (const auto node = id.Find("max_samples")) {
+    spec->max_samples = node->AsInt(50, 1000000000);
+    spec->key_lines["max_samples"] = node->line();
+  }
+  if (const auto node = id.Find("shooting_substeps")) {
+    spec->shooting_substeps = node->IsScalar() && node->AsString() == "auto" ? 0 : node->AsInt(1, 1000);
+  }
 }
 
 // alignment: auto, off, or the given delays {q_load, tau_motor, tau_load} (s, rig only).
@@ -111,6 +140,7 @@ void ReadAlignment(const io::YamlNode& id, ModelKind kind, ExperimentSpec* spec)
   spec->alignment = AlignmentMode::kGiven;
   for (const auto& [key, value] : node->Entries()) {
     spec->given_delays[key] = value.AsDouble(io::NumberRule::Between(-1.0, 1.0));
+    spec->key_lines["alignment." + key] = value.line();
   }
 }
 
@@ -130,7 +160,7 @@ void ReadSignals(const io::YamlNode& id, const std::vector<std::string>& signals
       ColumnMapping mapping;
       mapping.column = value.GetString("column");
       mapping.scale = value.GetDoubleOr("scale", 1.0);
-      if (mapping.scale == 0.0) value.Get("scale").Fail("expected a non-zero scale, found 0");
+      if (const auto scale = value.Find("scale")) CheckScale(*scale, key, mapping.scale);
       spec->columns[key] = mapping;
     }
   }
@@ -144,7 +174,7 @@ void ReadSignals(const io::YamlNode& id, const std::vector<std::string>& signals
   }
 }
 
-PreprocessingSpec ReadPreprocessing(const io::YamlNode& node) {
+PreprocessingSpec ReadPreprocessing(const io::YamlNode& node, ExperimentSpec* spec) {
   PreprocessingSpec pre;
   node.ExpectKeys(
       {"cutoff_hz", "order", "decimation", "decimation_filter", "trim_start", "trim_end"});
@@ -154,6 +184,7 @@ PreprocessingSpec ReadPreprocessing(const io::YamlNode& node) {
                                 : DecimationFilter::kNone;
   }
   pre.cutoff_hz = node.FindDouble("cutoff_hz", io::NumberRule::Positive());
+  if (const auto c = node.Find("cutoff_hz")) spec->key_lines["preprocessing.cutoff_hz"] = c->line();
   if (const auto order = node.Find("order")) {
     pre.order = order->AsInt(2, 8);
     if (pre.order % 2 != 0) order->Fail("expected an even order (2, 4, 6, 8)");
@@ -254,7 +285,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing", "method",
                  "segment_duration", "output_error_decimation", "loss", "parameters",
                  "min_fit_percent", "max_iterations", "alignment", "uncertainty", "load_bias",
-                 "validation_horizon"});
+                 "validation_horizon", "max_samples", "shooting_substeps"});
   ReadValidationAndLimits(id, &spec);
   if (const auto node = id.Find("model")) {
     spec.model =
@@ -271,7 +302,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   for (const std::string& s : OptionalSignals(kind)) signals.push_back(s);
   ReadSignals(id, signals, &spec);
   spec.max_jitter = id.GetDoubleOr("max_jitter", spec.max_jitter, io::NumberRule::Positive());
-  if (const auto node = id.Find("preprocessing")) spec.preprocessing = ReadPreprocessing(*node);
+  if (const auto node = id.Find("preprocessing")) spec.preprocessing = ReadPreprocessing(*node, &spec);
   ReadMethod(id, &spec);
   if (const auto node = id.Find("parameters")) ReadParameters(*node, kind, &spec);
   return spec;
@@ -285,6 +316,14 @@ void HoldSwitchedOffParameters(ModelKind kind, ExperimentSpec* spec) {
   held.initial = 0.0;
   held.fixed = true;
   spec->parameters["tau_load_bias"] = held;
+}
+
+SpecKeyLocation LocateSpecKey(const ExperimentSpec& spec, const std::string& key) {
+  if (const auto flag = spec.key_flags.find(key); flag != spec.key_flags.end()) {
+    return {flag->second, 0, flag->second};
+  }
+  const auto line = spec.key_lines.find(key);
+  return {spec.source, line == spec.key_lines.end() ? 0 : line->second, "identification." + key};
 }
 
 ExperimentSpec LoadExperimentSpec(const std::string& path) {

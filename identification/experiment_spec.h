@@ -26,6 +26,8 @@
 //     load_bias: off                  # or estimate: the constant link torque tau_load_bias
 //     alignment: auto                 # channel delays: auto, off, or {q_load: 0.0027, ...} (s,
 //                                     # positive = the channel lags q_motor)
+//     max_samples: 200000             # a longer log is refused up front (--max-samples)
+//     shooting_substeps: auto         # or N: RK4 sub-steps of the output error's step
 //
 // Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
 // Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
@@ -130,7 +132,26 @@ struct ExperimentSpec {
   AlignmentMode alignment = AlignmentMode::kAuto;
   LoadBias load_bias = LoadBias::kOff;
   std::map<std::string, double> given_delays;  // s, for kGiven
+  // A log with more rows than this is refused before any fitting (a 60 s, 1 kHz log has
+  // 60,000; identification needs no more): decimate the log or raise the limit.
+  int max_samples = 200000;
+  // RK4 sub-steps per output-error step (output_error.h): 0 = auto (chosen from the start
+  // values so that the step is stable in the Coulomb band; 1 wherever one step is stable).
+  int shooting_substeps = 0;
+  // The line of a key checked against the logs ("preprocessing.cutoff_hz",
+  // "alignment.q_load", "max_samples"), and the command-line flag that overrode a key.
+  std::map<std::string, int> key_lines;
+  std::map<std::string, std::string> key_flags;
 };
+
+// "<file>:<line>: 'identification.<key>'" parts of a message about `key` (or the flag that
+// set it): the file, the line and the key to name in a core::InputError.
+struct SpecKeyLocation {
+  std::string file;
+  int line = 0;
+  std::string key;
+};
+SpecKeyLocation LocateSpecKey(const ExperimentSpec& spec, const std::string& key);
 
 // Reads and validates a spec. Throws core::InputError (file, line, key).
 ExperimentSpec LoadExperimentSpec(const std::string& path);

@@ -158,16 +158,22 @@ const char* LossName(LossKind loss) {
 // output_error, uncertainty, noise_sigma, parameter_order, correlation.
 void AddOutputError(const ExperimentSpec& spec, const std::vector<std::string>& names,
                     const OutputErrorResult& oe, double log_sample_time, JsonValue* out) {
-  out->Set("output_error", JsonValue(Object{{"status", FitStatusName(oe.status)},
-                                            {"segments", oe.num_segments},
-                                            {"segment_duration_s", spec.segment_duration},
-                                            {"decimation", spec.output_error_decimation},
-                                            {"residuals", oe.num_residuals},
-                                            {"iterations", oe.iterations},
-                                            {"initial_cost", oe.initial_cost},
-                                            {"final_cost", oe.final_cost},
-                                            {"loss", LossName(spec.loss)}})
-                               .Flow());
+  JsonValue fit(Object{{"status", FitStatusName(oe.status)},
+                       {"segments", oe.num_segments},
+                       {"segment_duration_s", spec.segment_duration},
+                       {"decimation", spec.output_error_decimation},
+                       {"residuals", oe.num_residuals},
+                       {"iterations", oe.iterations},
+                       {"initial_cost", oe.initial_cost},
+                       {"final_cost", oe.final_cost},
+                       {"loss", LossName(spec.loss)}});
+  // Only where one RK4 step was unstable at the start (or the spec set it): every plant of
+  // one step per sample reads as before.
+  if (oe.substeps > 1 || spec.shooting_substeps > 0) {
+    fit.Set("rk4_substeps", oe.substeps);
+    fit.Set("step_stiffness", oe.step_stiffness);
+  }
+  out->Set("output_error", std::move(fit).Flow());
   if (oe.covariance_method != "not_computed") {
     out->Set("uncertainty", Uncertainty(oe, spec.output_error_decimation * log_sample_time));
   }

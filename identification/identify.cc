@@ -12,6 +12,8 @@
 #include "identification/alignment.h"
 #include "identification/identifiability.h"
 #include "identification/identification_yaml.h"
+#include "identification/shooting_model.h"
+#include "identification/spec_log_checks.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
 #include "src/models/plant.h"
@@ -62,7 +64,14 @@ void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
 void ApplyOverrides(const IdentifyOptions& o, ExperimentSpec* spec) {
   if (o.output_error_max_iterations) spec->max_iterations = *o.output_error_max_iterations;
   if (o.segment_duration) spec->segment_duration = *o.segment_duration;
-  if (o.cutoff_hz) spec->preprocessing.cutoff_hz = *o.cutoff_hz;
+  if (o.cutoff_hz) {
+    spec->preprocessing.cutoff_hz = *o.cutoff_hz;
+    spec->key_flags["preprocessing.cutoff_hz"] = "--cutoff-hz";
+  }
+  if (o.max_samples) {
+    spec->max_samples = *o.max_samples;
+    spec->key_flags["max_samples"] = "--max-samples";
+  }
   if (o.decimation) spec->preprocessing.decimation = *o.decimation;
   if (o.output_error_decimation) spec->output_error_decimation = *o.output_error_decimation;
   if (o.min_fit_percent) spec->min_fit_percent = *o.min_fit_percent;
@@ -136,6 +145,7 @@ IdentifyLogs LoadAndCheckLogs(const IdentifyOptions& options, IdentifyResult* re
   std::vector<ExperimentLog> all = logs.estimation;
   all.insert(all.end(), logs.validation.begin(), logs.validation.end());
   result->constants = ResolveConstants(kind, all, spec, options.gear_ratio);
+  CheckSpecAgainstLogs(spec, all);
   for (const ExperimentLog& log : all) CheckUnitsAndFrame(kind, log, result->constants, spec);
   for (const ExperimentLog& log : all) {
     // The free-run windows are whole samples, at least two.
@@ -383,6 +393,7 @@ void RunOutputError(const IdentifyOptions& options, const IdentifyLogs& logs,
   oe.num_threads = options.num_threads;
   oe.max_iterations = spec.max_iterations;
   oe.uncertainty = spec.uncertainty;
+  oe.substeps = spec.shooting_substeps;
   result->output_error = FitOutputError(kind, logs.estimation, logs.filtered, result->constants,
                                         OutputErrorStart(kind, spec, result->equation_error), oe);
   OutputErrorResult& fit = result->output_error;
@@ -469,17 +480,27 @@ void AddNonFiniteSimulationFaults(IdentifyResult* result) {
 void ValidateEstimates(ModelKind kind, const IdentifyLogs& logs, const std::vector<double>& values,
                        IdentifyResult* result) {
   const ExperimentSpec& spec = result->spec;
+  // The identified plant simulated as the fit simulated it: RK4 sub-steps where one step of
+  // the log period is unstable (the spec's count, else StableSubsteps at the estimates).
+  auto substeps = [&](const ExperimentLog& log) {
+    if (kind != ModelKind::kRig) return 1;
+    if (spec.shooting_substeps > 0) return spec.shooting_substeps;
+    const ShootingConstants c{result->constants.gear_ratio, result->constants.coulomb_velocity};
+    return StableSubsteps<RigShootingModel>(values.data(), c, log.sample_time);
+  };
   for (std::size_t l = 0; l < logs.estimation.size(); ++l) {
     result->estimation_fit.push_back(
         Validate(kind, logs.estimation[l],
                  kind == ModelKind::kRig ? logs.filtered[l] : result->preprocessed[l],
-                 result->constants, values, spec.validation_horizon));
+                 result->constants, values, spec.validation_horizon,
+                 substeps(logs.estimation[l])));
   }
   const PreprocessingSpec& validation_pre = kind == ModelKind::kRig ? logs.undecimated : logs.pre;
   for (const ExperimentLog& log : logs.validation) {
     result->validation.push_back(Validate(kind, log,
                                           Preprocess(log, kind, validation_pre, result->constants),
-                                          result->constants, values, spec.validation_horizon));
+                                          result->constants, values, spec.validation_horizon,
+                                          substeps(log)));
   }
   AddNonFiniteSimulationFaults(result);
   if (kind == ModelKind::kRig) {
@@ -541,6 +562,17 @@ void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
   ChooseMethod(options, logs, result);
   CheckExcitation(kind, result);
   if (!result->faults.empty()) return;
+  {
+    std::vector<ExperimentLog> all = logs.estimation;
+    all.insert(all.end(), logs.validation.begin(), logs.validation.end());
+    CheckEncodersMove(kind, result->spec, result->constants, all);
+  }
+  if (result->output_error_used) {
+    if (auto fault = StillLoadEncoderFault(kind, result->spec, logs.estimation)) {
+      result->faults.push_back(std::move(*fault));
+      return;
+    }
+  }
   AlignChannels(kind, &logs, result);
   FilterForShooting(kind, &logs, result);
   if (!result->faults.empty()) return;

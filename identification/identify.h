@@ -57,6 +57,7 @@ struct IdentifyOptions {
   std::optional<int> decimation;                   // equation error
   std::optional<int> output_error_decimation;
   std::optional<double> min_fit_percent;
+  std::optional<int> max_samples;                  // rows per log (spec max_samples)
 };
 
 struct IdentifyResult {

@@ -89,6 +89,17 @@ class ShootingProblem {
   static FitStatus Termination(const ceres::Solver::Summary& s);
   std::unique_ptr<SegmentData> MakeSegment(std::size_t log, int k0, int steps);
   void AddPriorsBoundsAndFixed(ceres::Problem* problem);
+  // The RK4 sub-steps of every segment: the spec's, or StableSubsteps at the start values
+  // (the stiffest log step), fixed for the whole fit so that the cost stays smooth.
+  void ChooseSubsteps();
+
+ public:
+  // RK4 sub-steps that StableSubsteps asks for at the current values (the solution of the
+  // last solve), and setting them on every segment for the solves that follow.
+  int SubstepsAtCurrentValues() const;
+  void SetSubsteps(int substeps);
+
+ private:
 
   ModelKind kind_;
   const std::vector<ExperimentLog>& logs_;
@@ -135,6 +146,7 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
   // has no logarithm).
   const std::vector<ParameterInfo>& table = ParameterTable(kind);
   for (int j = 0; j < np; ++j) is_log_[j] = !start_[j].fixed && table[j].log_scaled;
+  ChooseSubsteps();
   for (int j = 0; j < np; ++j) {
     z_[j] = is_log_[j] ? std::log(start_[j].value) : start_[j].value;
   }
@@ -147,6 +159,34 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
     for (const PreprocessedLog& f : filtered) sum += std::pow(f.noise_rms.at(result_.channels[c]), 2);
     result_.channel_sigma[c] = std::max(std::sqrt(sum / filtered.size()), 1e-9);
   }
+}
+
+template <typename Model>
+void ShootingProblem<Model>::ChooseSubsteps() {
+  double values[np];
+  for (int j = 0; j < np; ++j) values[j] = start_[j].value;
+  const ShootingConstants c{constants_.gear_ratio, constants_.coulomb_velocity};
+  double h = 0.0;
+  for (const ExperimentLog& log : logs_) h = std::max(h, std::max(1, options_.decimation) * log.sample_time);
+  result_.step_stiffness = h * Model::StiffestSlope(values, c);
+  result_.substeps = options_.substeps > 0 ? options_.substeps : StableSubsteps<Model>(values, c, h);
+}
+
+template <typename Model>
+int ShootingProblem<Model>::SubstepsAtCurrentValues() const {
+  double values[np];
+  for (int j = 0; j < np; ++j) values[j] = is_log_[j] ? std::exp(z_[j]) : z_[j];
+  const ShootingConstants c{constants_.gear_ratio, constants_.coulomb_velocity};
+  double h = 0.0;
+  for (const ExperimentLog& log : logs_) h = std::max(h, std::max(1, options_.decimation) * log.sample_time);
+  result_.step_stiffness = h * Model::StiffestSlope(values, c);
+  return StableSubsteps<Model>(values, c, h);
+}
+
+template <typename Model>
+void ShootingProblem<Model>::SetSubsteps(int substeps) {
+  result_.substeps = substeps;
+  for (auto& seg : segments_) seg->substeps = substeps;
 }
 
 // Segment of `steps` decimated steps of log `l` from decimated sample k0: inputs (mean of the
@@ -169,6 +209,7 @@ std::unique_ptr<SegmentData> ShootingProblem<Model>::MakeSegment(std::size_t l, 
   seg->input = seg->input_values.data();
   seg->num_steps = steps;
   seg->step = d * log.sample_time;
+  seg->substeps = result_.substeps;
   seg->constants = {constants_.gear_ratio, constants_.coulomb_velocity};
   seg->log_parameter = is_log_;
   seg->evaluations = &evaluations_;
@@ -496,6 +537,20 @@ void SolveWithContinuation(const OutputErrorOptions& options, ShootingProblem<Mo
     if (!robust && shooting->NoiseRatiosKept(before)) break;
     shooting->Solve(fmt::format("re-solve {}", pass + 1));
   }
+  // A fit that started where one RK4 step is stable can end where it is not (inside the
+  // Coulomb band the friction slope tau_c / (v_c J_motor) grows as the fit finds the
+  // friction): then once more from that solution with the sub-steps it needs, fixed for
+  // that solve. With a count from the spec, or a solution still stable, nothing changes.
+  if (options.substeps > 0 || result->solves.back().termination == FitStatus::kFailed) return;
+  const int needed = shooting->SubstepsAtCurrentValues();
+  if (needed <= result->substeps) return;
+  shooting->SetSubsteps(needed);
+  const std::string stage = fmt::format("re-solve with {} RK4 sub-steps", needed);
+  shooting->Solve(stage);
+  const std::vector<double> before = result->channel_sigma;
+  shooting->UpdateNoiseLevels(WeightUpdate::kNoiseLevels);
+  shooting->SetWeights();
+  if (!robust && !shooting->NoiseRatiosKept(before)) shooting->Solve(stage + ", noise levels");
 }
 
 template <typename Model>

@@ -27,6 +27,18 @@
 // biases b_load by -7 % and b_motor by +2 %. Use d > 1 only when time matters more than
 // the last sigma (the 60 s benchmark uses d = 2).
 //
+// RK4 sub-steps (spec `shooting_substeps`, default auto). Inside the Coulomb band
+// |qm_dot| < v_c the motor friction's slope tau_c / v_c over J_motor makes h lambda of one
+// RK4 step large (35-43 on the KUKA logs at 4 ms, reports/kuka/), far outside RK4's
+// stability interval on the real axis (2.785): the shooting amplifies the state
+// sensitivities there. Auto: n from StableSubsteps (shooting_model.h) at the start values,
+// 1 wherever one step is stable (every log of the example rig, EMPS and the defect logs, so
+// their results are unchanged); n is fixed during a solve so the cost stays smooth. A fit
+// that ends where one step is unstable (the friction grew during the fit) is solved once
+// more from its solution with the n that solution needs ("re-solve with n RK4 sub-steps"),
+// and the validation simulates the plant with the same rule. A count from the spec is used
+// for every solve.
+//
 // The parameter block is z, with p = exp(z) for the positive parameters (every one but the
 // sensor offset / force offset) and p = z for the offsets; bounds act on z; fixed
 // parameters are held by a ceres::SubsetManifold. Autodiff (ceres::Jet) goes through
@@ -120,6 +132,10 @@ struct OutputErrorOptions {
   // kHac: sandwich covariance with a Newey-West long-run covariance of the profile scores
   // (see the header); kWhite: the inverse information matrix (white residuals assumed).
   UncertaintyMethod uncertainty = UncertaintyMethod::kHac;
+  // RK4 sub-steps per step (spec shooting_substeps): 0 chooses them from the start values
+  // (StableSubsteps in shooting_model.h: 1 unless one RK4 step is unstable in the Coulomb
+  // band), fixed for the whole fit.
+  int substeps = 0;
 };
 
 struct ParameterStart {
@@ -186,6 +202,8 @@ struct OutputErrorResult {
   double initial_cost = 0.0, final_cost = 0.0;
   int iterations = 0;
   int num_segments = 0;
+  int substeps = 1;             // RK4 sub-steps of each step (OutputErrorOptions::substeps)
+  double step_stiffness = 0.0;  // h lambda of one step at the start (StiffestSlope)
   std::size_t num_residuals = 0;
   double solve_seconds = 0.0;
 };

@@ -37,6 +37,7 @@ struct SegmentData {
   std::vector<double> continuity_weight;
   std::array<bool, RigShootingModel::kNumParameters> log_parameter{};
   double step = 0.0;
+  int substeps = 1;  // RK4 sub-steps of `step` (StableSubsteps), fixed during a fit
   ShootingConstants constants;
   int num_active_channels = 0;
   SegmentJoin join = SegmentJoin::kLast;
@@ -78,7 +79,7 @@ struct SegmentResidual {
         const double w = data_->channel_weight[c] * data_->residual_weight[k * channels + c];
         residuals[r++] = T(w) * (T(data_->outputs[c][k]) - y[c]);
       }
-      Rk4Step<Model>(plant, data_->input[k], data_->step, x);
+      Rk4Substeps<Model>(plant, data_->input[k], data_->step, data_->substeps, x);
       for (int i = 0; i < n; ++i) {
         if (!isfinite(x[i])) return not_finite();  // a trial step blew up
       }

@@ -15,6 +15,9 @@
 // Rigid axis (models::RigidAxis), x = [q, q_dot], output [q].
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "src/models/flexible_joint_dynamics.h"
 #include "src/models/flexible_joint_rig.h"
 #include "src/models/rigid_axis.h"
@@ -57,6 +60,16 @@ struct RigShootingModel {
     models::FlexibleJointDerivative(plant.rig, x, torque, disturbance, x_dot);
   }
 
+  // The stiffest slope of a velocity's own derivative, 1/s: the motor's
+  // (b_motor + tau_c_motor / v_c + k_d / eta^2) / J_motor (tau_c tanh(v / v_c) has the slope
+  // tau_c / v_c inside the Coulomb band) or the link's (b_load + k_d) / J_load.
+  static double StiffestSlope(const double* p, const ShootingConstants& c) {
+    const double eta2 = c.gear_ratio * c.gear_ratio;
+    const double motor = (p[6] + p[7] / c.coulomb_velocity + p[4] / eta2) / p[5];
+    const double load = (p[1] + p[4]) / p[0];
+    return std::max(motor, load);
+  }
+
   template <typename T>
   static void Outputs(const T* p, const ShootingConstants& c, const T* x, T* y) {
     y[0] = x[0] + p[kLoadEncoderOffset];
@@ -81,6 +94,11 @@ struct RigidAxisShootingModel {
     axis.Derivative(x, T(input), x_dot);
   }
 
+  // (F_v + F_c / v_c) / M, 1/s (see RigShootingModel::StiffestSlope).
+  static double StiffestSlope(const double* p, const ShootingConstants& c) {
+    return (p[1] + p[2] / c.coulomb_velocity) / p[0];
+  }
+
   template <typename T>
   static void Outputs(const T* /*p*/, const ShootingConstants& /*c*/, const T* x, T* y) {
     y[0] = x[0];
@@ -102,6 +120,28 @@ void Rk4Step(const Plant& plant, double input, double h, T* x) {
   for (int i = 0; i < n; ++i) {
     x[i] += T(h / 6.0) * (k1[i] + T(2) * k2[i] + T(2) * k3[i] + k4[i]);
   }
+}
+
+// RK4 sub-steps of a step h: 1 while h lambda (lambda = Model::StiffestSlope) is inside
+// RK4's stability interval on the negative real axis (2.785), else enough that each
+// sub-step has h lambda / n <= 2 (a margin for the parameters moving during a fit); at most
+// kMaxSubsteps. A slope that is not finite (a zero inertia) gives 1: the fit's own checks
+// name that start.
+inline constexpr double kRk4RealStabilityLimit = 2.785;
+inline constexpr double kSubstepTarget = 2.0;
+inline constexpr int kMaxSubsteps = 1000;
+template <typename Model>
+int StableSubsteps(const double* p, const ShootingConstants& c, double h) {
+  const double h_lambda = h * Model::StiffestSlope(p, c);
+  if (!(h_lambda > kRk4RealStabilityLimit) || !std::isfinite(h_lambda)) return 1;
+  return static_cast<int>(std::min<double>(kMaxSubsteps, std::ceil(h_lambda / kSubstepTarget)));
+}
+
+// `substeps` RK4 steps of h / substeps under the held input (one step of h for 1).
+template <typename Model, typename Plant, typename T>
+void Rk4Substeps(const Plant& plant, double input, double h, int substeps, T* x) {
+  const double sub = h / substeps;
+  for (int s = 0; s < substeps; ++s) Rk4Step<Model>(plant, input, sub, x);
 }
 
 }  // namespace ninatune::identification

@@ -50,7 +50,7 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
 
 ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& f,
                           const KnownConstants& constants, const std::vector<double>& p,
-                          double horizon) {
+                          double horizon, int substeps) {
   ValidationResult result;
   result.source = log.source;
   result.horizon = horizon;
@@ -94,7 +94,7 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
       meas[1].push_back(log.at("q_motor")[k]);
       if (sensor) meas[2].push_back(log.at("tau_load")[k]);
       for (int i = 0; i < 3; ++i) sim[i].push_back(y[i]);
-      Rk4Step<RigShootingModel>(rig, log.at("tau_motor")[k], log.sample_time, x);
+      Rk4Substeps<RigShootingModel>(rig, log.at("tau_motor")[k], log.sample_time, substeps, x);
     }
     result.channels.push_back(CompareChannel("q_load", meas[0], sim[0], ref[0]));
     result.channels.push_back(CompareChannel("q_motor", meas[1], sim[1], ref[1]));

@@ -52,10 +52,11 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
                                  const std::vector<double>& reference = {});
 
 // `parameters` in ParameterNames(kind) order; `horizon` (s, rig only): 0 for one free run
-// over the whole log, else restarts every `horizon` (see above).
+// over the whole log, else restarts every `horizon` (see above). `substeps`: RK4 sub-steps
+// of each log period (StableSubsteps in shooting_model.h; 1 where one step is stable).
 ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& filtered,
                           const KnownConstants& constants, const std::vector<double>& parameters,
-                          double horizon = 0.0);
+                          double horizon = 0.0, int substeps = 1);
 
 // "" when the log moves (the spread of the motor position, q for a rigid axis, is above
 // 20 x its noise), else what it lacks: "<log>: no motion (q_motor varies by ..., its noise

@@ -2,6 +2,7 @@
 //                   [--validate C.csv ...] [--gear-ratio N] [--method output_error|equation_error]
 //                   [--max-iterations N] [--segment-duration S] [--cutoff-hz F]
 //                   [--decimation N] [--output-error-decimation N] [--min-fit-percent P]
+//                   [--max-samples N]
 //                   --out plant.yaml [--report DIR]
 //
 // Identifies the plant from logs (identification/identify.h), writes the plant file
@@ -17,7 +18,8 @@
 //   2  bad input, the user's to fix. The logs, spec or options are wrong (core::InputError
 //      naming file, line and key); the output location is unusable (--out a directory, its
 //      directory a file or not writable, --report not a writable directory: checked before
-//      the identification starts, so a long fit is never lost at the end); or the logs cannot
+//      the identification starts, so a long fit is never lost at the end; missing directories
+//      are created only when a file is written, so a failure leaves none); or the logs cannot
 //      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
 //      collinear regressor / Jacobian column, the message names the parameters, the reason
 //      and the remedy: fix one in the spec or record a log that excites it). Those two are
@@ -58,7 +60,7 @@ struct IdentifyArguments {
   std::vector<std::string> logs, validate;
   std::string spec, out, report, method;
   double gear_ratio = 0.0;
-  std::optional<int> max_iterations, decimation, output_error_decimation;
+  std::optional<int> max_iterations, decimation, output_error_decimation, max_samples;
   std::optional<double> segment_duration, cutoff_hz, min_fit_percent;
 };
 
@@ -82,15 +84,49 @@ void PrintFits(const char* title, const std::vector<identification::ValidationRe
   }
 }
 
-// --out names a file in a directory that can be written (created when missing); checked
-// before the work starts.
-void PrepareOutputFile(const std::string& path, const std::string& option) {
+// The nearest existing directory on the way to `dir` ("." for a relative path with no
+// existing part); what is there when it is not a directory is refused by the caller.
+std::filesystem::path NearestExisting(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::path up = dir; !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up, ec)) return up;
+    if (up == up.parent_path()) break;
+  }
+  return ".";
+}
+
+// Checks before the work starts that the directory `dir` exists and can be written, or that
+// it can be created: its nearest existing ancestor is a writable directory. Creates nothing,
+// so a failed identification leaves no empty directories behind (CreateOutputDirectory
+// makes them when a result is written).
+void CheckOutputDirectory(const std::string& dir, const std::string& path,
+                          const std::string& option) {
+  namespace fs = std::filesystem;
+  const fs::path existing = NearestExisting(dir);
+  std::error_code ec;
+  if (existing != fs::path(dir) && !fs::is_directory(existing, ec)) {
+    throw core::InputError(path, 0, option,
+                           fmt::format("cannot create the directory: '{}' is a file, not a "
+                                       "directory", existing.string()));
+  }
+  PrepareOutputDirectory(existing.string(), option);  // exists: checks, creates nothing
+}
+
+// --out names a file whose directory exists and can be written, or can be created.
+void CheckOutputFileLocation(const std::string& path, const std::string& option) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     throw core::InputError(path, 0, option, "expected a file to write, found a directory");
   }
   const fs::path parent = fs::path(path).parent_path();
+  CheckOutputDirectory(parent.empty() ? "." : parent.string(), path, option);
+}
+
+// Creates the directory of the file `path` (checked before by CheckOutputFileLocation).
+void CreateParentDirectory(const std::string& path, const std::string& option) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   PrepareOutputDirectory(parent.empty() ? "." : parent.string(), option);
 }
 
@@ -115,6 +151,7 @@ int RunIdentify(const IdentifyArguments& args) {
   options.segment_duration = args.segment_duration;
   options.cutoff_hz = args.cutoff_hz;
   options.min_fit_percent = args.min_fit_percent;
+  options.max_samples = args.max_samples;
   {
     std::vector<NamedPath> inputs = {{"--spec", args.spec}};
     for (const std::string& log : args.logs) inputs.push_back({"--log", log});
@@ -131,8 +168,8 @@ int RunIdentify(const IdentifyArguments& args) {
     for (const std::string& log : args.validate) validation.push_back({"--validate", log});
     CheckValidationLogsAreHeldOut(validation, estimation);
   }
-  PrepareOutputFile(args.out, "--out");
-  if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");
+  CheckOutputFileLocation(args.out, "--out");
+  if (!args.report.empty()) CheckOutputDirectory(args.report, args.report, "--report");
 
   const identification::IdentifyResult result = identification::Identify(options);
   for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
@@ -145,6 +182,12 @@ int RunIdentify(const IdentifyArguments& args) {
     fmt::print("output error: {} after {} iterations, {} segments, cost {:.6g} -> {:.6g}\n",
                identification::FitStatusName(oe.status), oe.iterations, oe.num_segments,
                oe.initial_cost, oe.final_cost);
+    if (oe.substeps > 1) {
+      fmt::print("output error: RK4 in {} sub-steps per step (one step had h lambda {:.3g}, "
+                 "beyond RK4's stability limit 2.785: the friction slope in the Coulomb "
+                 "band)\n",
+                 oe.substeps, oe.step_stiffness);
+    }
   }
   if (!result.delays.empty()) {
     std::string line;
@@ -175,16 +218,19 @@ int RunIdentify(const IdentifyArguments& args) {
       PrintFits("fit on estimation log", result.estimation_fit);
       PrintFits("fit on validation log", result.validation);
       const std::string rejected = RejectedPath(args.out);
+      CreateParentDirectory(rejected, "--out");
       io::WritePlantFile(rejected, *result.rejected_plant);
       fmt::print(stderr, "ninatune identify: the rejected plant is in {} (for inspection; not "
                          "a result)\n", rejected);
     }
     return code;
   }
+  CreateParentDirectory(args.out, "--out");
   io::WritePlantFile(args.out, result.plant);
   PrintFits("fit on estimation log", result.estimation_fit);
   PrintFits("fit on validation log", result.validation);
   if (!args.report.empty()) {
+    PrepareOutputDirectory(args.report, "--report");
     const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
     for (const auto& v : shown) {
       const std::string path = ReportPath(args.report, v.source);
@@ -230,6 +276,9 @@ CommandRunner RegisterIdentify(CLI::App& app) {
                   "Reject a plant whose free-run validation fit is below this (spec "
                   "min_fit_percent, default 50)")
       ->check(FiniteInRange(-1e9, 100.0));
+  cmd->add_option("--max-samples", args->max_samples,
+                  "Refuse a log with more rows than this (spec max_samples, default 200000)")
+      ->check(CLI::Range(50, 1000000000));
   return [args] { return RunIdentify(*args); };
 }
 

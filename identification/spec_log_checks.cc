@@ -1,0 +1,126 @@
+#include "identification/spec_log_checks.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/core/input_error.h"
+#include "src/io/yaml_reader.h"
+
+namespace ninatune::identification {
+namespace {
+
+std::string Num(double v) { return io::FormatDouble(v); }
+
+double Duration(const ExperimentLog& log) {
+  return static_cast<double>(log.size() - 1) * log.sample_time;
+}
+
+[[noreturn]] void FailAt(const ExperimentSpec& spec, const std::string& key,
+                         const std::string& message) {
+  const SpecKeyLocation at = LocateSpecKey(spec, key);
+  throw core::InputError(at.file, at.line, at.key, message);
+}
+
+// Samples at which `x` differs from the sample before.
+int Changes(const std::vector<double>& x) {
+  int changes = 0;
+  for (std::size_t i = 1; i < x.size(); ++i) changes += x[i] != x[i - 1] ? 1 : 0;
+  return changes;
+}
+
+double Span(const std::vector<double>& x) {
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return *hi - *lo;
+}
+
+std::string ColumnOf(const ExperimentSpec& spec, const std::string& signal) {
+  const auto it = spec.columns.find(signal);
+  return it == spec.columns.end() ? signal : it->second.column;
+}
+
+}  // namespace
+
+void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs) {
+  for (const ExperimentLog& log : logs) {
+    const double duration = Duration(log);
+    if (spec.alignment == AlignmentMode::kGiven) {
+      for (const auto& [channel, delay] : spec.given_delays) {
+        if (std::abs(delay) < 0.25 * duration) continue;
+        FailAt(spec, "alignment." + channel,
+               fmt::format("a delay of {} s shifts {} by {:.0f} samples of the {}-sample log {} "
+                           "({:.6g} s): expected |delay| below a quarter of the log ({:.6g} s); over "
+                           "the rest the channel would be its edge sample (channel delays of "
+                           "a rig are milliseconds; `alignment: auto` estimates them)",
+                           Num(delay), channel, std::abs(delay) / log.sample_time, log.size(),
+                           log.source, duration, 0.25 * duration));
+      }
+    }
+    if (!spec.preprocessing.cutoff_hz) continue;
+    const double cutoff = *spec.preprocessing.cutoff_hz;
+    const double nyquist = 0.5 / log.sample_time;
+    if (cutoff > nyquist) {
+      FailAt(spec, "preprocessing.cutoff_hz",
+             fmt::format("a low-pass cut-off of {} Hz is above the Nyquist frequency of {} "
+                         "({:.6g} Hz at {:.6g} s sampling); expected a cut-off below it (leave "
+                         "it out to choose it from the data)",
+                         Num(cutoff), log.source, nyquist, log.sample_time));
+    }
+    if (cutoff < 1.0 / duration) {
+      FailAt(spec, "preprocessing.cutoff_hz",
+             fmt::format("a low-pass cut-off of {} Hz is below the frequency resolution of {} "
+                         "(1 / {:.6g} s = {:.6g} Hz): it leaves nothing of the log but its "
+                         "mean; expected a cut-off above the joint's mode (leave it out to "
+                         "choose it from the data)",
+                         Num(cutoff), log.source, duration, 1.0 / duration));
+    }
+  }
+}
+
+void CheckEncodersMove(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                       const std::vector<ExperimentLog>& logs) {
+  if (kind != ModelKind::kRig) return;
+  for (const ExperimentLog& log : logs) {
+    const int motor = Changes(log.at("q_motor"));
+    if (motor >= kMinimumEncoderChanges || Changes(log.at("q_load")) < kMinimumEncoderChanges) {
+      continue;
+    }
+    // A held motor lets the link move by the spring's deflection only.
+    const double travel = Span(log.at("q_load"));
+    if (!(travel > kDeadEncoderTravel)) continue;
+    const std::string column = ColumnOf(spec, "q_motor");
+    throw core::InputError(
+        log.source, 0, column,
+        fmt::format("a dead encoder: column '{}' (q_motor) changes in {} of {} samples while "
+                    "q_load travels {:.3g} rad, more than a joint's spring deflects ({} rad; "
+                    "gear ratio {}); expected at least {} changes of the driven motor's "
+                    "encoder (check the wiring, the encoder and the column mapped in "
+                    "identification.columns.q_motor)",
+                    column, motor, log.size(), travel, Num(kDeadEncoderTravel),
+                    Num(constants.gear_ratio), kMinimumEncoderChanges));
+  }
+}
+
+std::optional<IdentificationFault> StillLoadEncoderFault(ModelKind kind, const ExperimentSpec& spec,
+                                                         const std::vector<ExperimentLog>& logs) {
+  if (kind != ModelKind::kRig) return std::nullopt;
+  for (const ExperimentLog& log : logs) {
+    const int load = Changes(log.at("q_load"));
+    const int motor = Changes(log.at("q_motor"));
+    if (load >= kMinimumEncoderChanges || motor < kMinimumEncoderChanges) continue;
+    const std::string column = ColumnOf(spec, "q_load");
+    return IdentificationFault{
+        FaultKind::kNotIdentifiable,
+        {"J_load", "b_load", "g_load"},
+        fmt::format("{}: column '{}' (q_load) changes in {} of {} samples while q_motor changes "
+                    "in {}: a dead load encoder or a clamped link, and the link's J_load, "
+                    "b_load and g_load cannot be identified from it; check the encoder, its "
+                    "wiring and identification.columns.q_load, or fix J_load, b_load and "
+                    "g_load in the spec (identification.parameters) for a clamped link",
+                    log.source, column, load, log.size(), motor)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace ninatune::identification

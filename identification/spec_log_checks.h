@@ -1,0 +1,46 @@
+// Spec values checked against the logs before any fitting: values that are legal numbers
+// but turn the logs into garbage that only the fit would find (and then name its own fault,
+// not the key). Each failure is a core::InputError (exit 2) naming the spec file, line and
+// key (or the command-line flag that set it) and the log:
+//   - a given channel delay (alignment: {q_load: <s>}) of at least a quarter of a log: the
+//     advanced channel would be its edge sample over that part of the log;
+//   - a low-pass cut-off (preprocessing.cutoff_hz, --cutoff-hz) above the Nyquist frequency
+//     of a log, or below its frequency resolution 1 / duration (nothing but the mean is
+//     left);
+//   - a dead motor encoder: q_motor changing in fewer than kMinimumEncoderChanges samples
+//     while q_load travels more than kDeadEncoderTravel (rad), more than a joint's spring
+//     deflects (a held motor lets the link move by the deflection only).
+// A load encoder that does not change while the motor moves is a dead encoder or a clamped
+// link, which the data cannot tell apart: StillLoadEncoderFault names it as not_identifiable
+// (J_load, b_load, g_load; exit 2) before the output error; the equation error names the same
+// parameters by its zero columns. A log in which neither encoder moves is no_excitation.
+// The size limit (max_samples, --max-samples) is checked while a log is read
+// (experiment_log.h), before the rows are converted.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "identification/experiment_log.h"
+#include "identification/experiment_spec.h"
+#include "identification/numerical_outcome.h"
+
+namespace ninatune::identification {
+
+inline constexpr int kMinimumEncoderChanges = 10;
+inline constexpr double kDeadEncoderTravel = 0.2;  // rad, link side
+
+// Given delays and the cut-off against every log (estimation and validation).
+void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs);
+
+// Dead encoders of the rig (no check for the rigid axis: its one position not moving is
+// no_excitation).
+void CheckEncodersMove(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                       const std::vector<ExperimentLog>& logs);
+
+// The first estimation log whose load encoder is still while its motor moves, as a
+// not_identifiable fault; none for the rigid axis.
+std::optional<IdentificationFault> StillLoadEncoderFault(ModelKind kind, const ExperimentSpec& spec,
+                                                         const std::vector<ExperimentLog>& logs);
+
+}  // namespace ninatune::identification

@@ -1,0 +1,71 @@
+// `identify --out a/b/plant.yaml` where a/b does not exist: the location is checked before
+// the identification (the nearest existing directory must be writable), the directories are
+// created only when a file is written. A failed identification created them up front and
+// left them behind, empty.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "identification/synthetic_log.h"
+#include "tests/app/cli_runner.h"
+#include "tests/identification/truth_rig.h"
+
+namespace ninatune::identification {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::FreshDirectory;
+using testing::RunNinatune;
+
+std::string WriteLog(const fs::path& path, double amplitude) {
+  ExcitationSpec e;
+  e.duration = 3.0;
+  e.ramp_time = 0.5;
+  e.substeps = 4;
+  e.amplitude = amplitude;
+  if (amplitude == 0.0) e.set_point = 0.0;
+  std::ofstream(path) << SynthesizeRigLog(TruthRig(), e, 7);
+  return path.string();
+}
+
+TEST(IdentifyOutputDirectoryTest, AFailedIdentificationLeavesNoDirectoriesBehind) {
+  const fs::path dir = FreshDirectory("identify_out_dirs");
+  const std::string still = WriteLog(dir / "still.csv", 0.0);
+  const fs::path out = dir / "a" / "b" / "plant.yaml";
+  const testing::CliResult r = RunNinatune("identify --model rig --log " + still + " --out " +
+                                           out.string() + " --report " + (dir / "r" / "s").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no_excitation"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "a")) << "the failed identification left " << (dir / "a");
+  EXPECT_FALSE(fs::exists(dir / "r")) << "the failed identification left " << (dir / "r");
+
+  // A location that cannot be created is still refused before the work, naming --out.
+  std::ofstream(dir / "file") << "x\n";
+  const std::string under_file = (dir / "file" / "b" / "plant.yaml").string();
+  const testing::CliResult bad =
+      RunNinatune("identify --model rig --log " + still + " --out " + under_file);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find(under_file + ": '--out': cannot create the directory: '" +
+                            (dir / "file").string() + "' is a file, not a directory"),
+            std::string::npos) << bad.output;
+  EXPECT_EQ(bad.output.find("no_excitation"), std::string::npos) << "identified before checking --out";
+  fs::remove_all(dir);
+}
+
+TEST(IdentifyOutputDirectoryTest, TheDirectoriesAreCreatedWhenThePlantIsWritten) {
+  const fs::path dir = FreshDirectory("identify_out_dirs_ok");
+  const std::string log = WriteLog(dir / "log.csv", 0.5);
+  const fs::path out = dir / "a" / "b" / "plant.yaml";
+  const testing::CliResult r = RunNinatune("identify --model rig --method equation_error --log " +
+                                           log + " --out " + out.string() + " --report " +
+                                           (dir / "r" / "s").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out)) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir / "r" / "s" / "log_validation.csv")) << r.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ninatune::identification

@@ -1,0 +1,192 @@
+// Spec values and logs that are legal but would turn the identification into garbage, named
+// at their key before any fitting (identification/spec_log_checks.h, experiment_log.h,
+// experiment_spec.h): a given delay as long as the log, a cut-off outside the log's band, a
+// column scale of no unit, a dead encoder, a log far larger than identification needs. Each
+// of these used to reach the fit, which then named its own fault (not_identifiable,
+// no_convergence, non_finite_model) or, for the size, ran for minutes.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "identification/identify.h"
+#include "identification/synthetic_log.h"
+#include "tests/identification/truth_rig.h"
+#include "tests/io/io_test_util.h"
+
+namespace ninatune::identification {
+namespace {
+
+using io::testing::ThrowsInputError;
+
+// A 2 s, 1 kHz log of the truth rig (2001 rows).
+std::string ShortLog() {
+  ExcitationSpec e;
+  e.duration = 2.0;
+  e.ramp_time = 0.5;
+  e.substeps = 4;
+  e.load_encoder_counts = 65536;
+  e.motor_encoder_counts = 4096;
+  return SynthesizeRigLog(TruthRig(), e, 5);
+}
+
+// `log` with column `name` replaced: every data row's cell by `cell(row index)`, the header's
+// name by `header` (the same name when empty).
+template <typename Cell>
+std::string ReplaceColumn(const std::string& log, const std::string& name, Cell cell,
+                          const std::string& header = "") {
+  std::istringstream in(log);
+  std::ostringstream out;
+  std::string line;
+  int column = -1, row = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') {
+      out << line << '\n';
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream split(line);
+    for (std::string c; std::getline(split, c, ',');) cells.push_back(c);
+    if (column < 0) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i] == name) column = static_cast<int>(i);
+      }
+      if (column >= 0 && !header.empty()) cells[static_cast<std::size_t>(column)] = header;
+    } else {
+      cells[static_cast<std::size_t>(column)] = cell(row++);
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
+    out << '\n';
+  }
+  return out.str();
+}
+
+IdentifyOptions OptionsFor(const std::string& log, const std::string& spec = "") {
+  IdentifyOptions options;
+  options.logs = {log};
+  if (!spec.empty()) options.spec_path = spec;
+  return options;
+}
+
+// A given delay of 0.9 s on a 2 s log: the advanced channel was its last sample for half
+// the log (the fit then ended in not_identifiable / no_convergence). Now exit 2 at the key.
+TEST(SpecLogChecksTest, AGivenDelayOfAQuarterOfTheLogIsNamedAtItsKey) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("log.csv", ShortLog());
+  const std::string spec =
+      dir.Write("delay.yaml", "identification:\n  alignment:\n    q_load: 0.9\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 3,
+                               "identification.alignment.q_load",
+                               "expected |delay| below a quarter of the log (0.5 s)"));
+  const std::string negative =
+      dir.Write("negative.yaml", "identification:\n  alignment: {tau_motor: -0.6}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, negative)); }, negative, 2,
+                               "identification.alignment.tau_motor", "shifts tau_motor by 600 samples"));
+  const std::string nan = dir.Write("nan.yaml", "identification:\n  alignment: {q_load: .nan}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, nan)); }, nan, 2,
+                               "identification.alignment.q_load", "finite"));
+}
+
+// A cut-off of 1e-300 Hz left the mean of the log (no_excitation blamed the log); 600 Hz at
+// 1 kHz was silently clamped to 450 Hz. Now both are exit 2 at the key, or at the flag.
+TEST(SpecLogChecksTest, ACutoffOutsideTheLogsBandIsNamedAtItsKeyOrFlag) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("log.csv", ShortLog());
+  const std::string tiny = dir.Write(
+      "tiny.yaml", "identification:\n  preprocessing:\n    order: 4\n    cutoff_hz: 1e-300\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, tiny)); }, tiny, 4,
+                               "identification.preprocessing.cutoff_hz",
+                               "below the frequency resolution of " + log + " (1 / 2 s = 0.5 Hz)"));
+  const std::string high =
+      dir.Write("high.yaml", "identification:\n  preprocessing: {cutoff_hz: 600}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, high)); }, high, 2,
+                               "identification.preprocessing.cutoff_hz",
+                               "above the Nyquist frequency of " + log + " (500 Hz"));
+  IdentifyOptions flag = OptionsFor(log, high);
+  flag.cutoff_hz = 0.1;
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(flag); }, "--cutoff-hz", 0, "--cutoff-hz",
+                               "a low-pass cut-off of 0.1 Hz is below the frequency resolution"));
+}
+
+// A scale of 0, 1e-300 or 1e300 is no unit factor (0 and 1e-300 made the signal vanish, the
+// fit ended in not_identifiable or non_finite_model); a time scale must be positive. A
+// negative angle or torque scale stays legal: it is the frame check's remedy for an encoder
+// counting the other way round.
+TEST(SpecLogChecksTest, AColumnScaleThatIsNoUnitFactorIsNamedAtItsLine) {
+  auto spec = [](const std::string& mapping) {
+    return "identification:\n  columns:\n    " + mapping + "\n";
+  };
+  auto throws = [&](const std::string& mapping, const std::string& key, const std::string& what) {
+    return ThrowsInputError([&] { ParseExperimentSpec(spec(mapping), "s.yaml"); }, "s.yaml", 3,
+                            key, what);
+  };
+  EXPECT_TRUE(throws("q_load: {column: enc, scale: 0}", "identification.columns.q_load.scale",
+                     "expected a non-zero scale"));
+  EXPECT_TRUE(throws("q_load: {column: enc, scale: 1e-300}", "identification.columns.q_load.scale",
+                     "expected a unit factor of magnitude within [1e-09, 1e+09]"));
+  EXPECT_TRUE(throws("tau_motor: {column: u, scale: -1e300}",
+                     "identification.columns.tau_motor.scale", "found -1e+300"));
+  EXPECT_TRUE(throws("t: {column: time, scale: -0.001}", "identification.columns.t.scale",
+                     "expected a positive time scale"));
+  EXPECT_TRUE(throws("q_load: {column: enc, scale: .inf}", "identification.columns.q_load.scale",
+                     "finite"));
+  EXPECT_NO_THROW(ParseExperimentSpec(spec("q_motor: {column: enc, scale: -1}"), "s.yaml"));
+  EXPECT_NO_THROW(ParseExperimentSpec(spec("q_load: {column: enc, scale: 1.5e-9}"), "s.yaml"));
+}
+
+// A motor encoder that changes in 3 samples of 2001 while the link travels 0.5 rad: the fit
+// used to take the joint for a spring. Now exit 2 naming the column before any fit.
+TEST(SpecLogChecksTest, ADeadMotorEncoderIsNamedBeforeAnyFit) {
+  const io::testing::ScratchDir dir;
+  const std::string few = dir.Write("few.csv", ReplaceColumn(ShortLog(), "q_motor", [](int row) {
+                                      return row < 500 ? "0" : (row < 1000 ? "0.1" : (row < 1500 ? "0.2" : "0.3"));
+                                    }));
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(few)); }, few, 0, "q_motor",
+                               "a dead encoder: column 'q_motor' (q_motor) changes in 3 of 2001 "
+                               "samples while q_load travels"));
+}
+
+// A load encoder that is constant while the motor moves (a dead encoder, or a clamped link:
+// the data cannot tell them apart) ran the output error into no_convergence after 50
+// iterations. Now a not_identifiable fault of the link's parameters, naming the column and
+// the spec keys, before any fit (the equation error names them by its zero columns,
+// IdentificationFaultTest.ZeroRegressorColumnsNameTheirParameters).
+TEST(SpecLogChecksTest, AStillLoadEncoderIsNamedBeforeTheOutputError) {
+  const io::testing::ScratchDir dir;
+  const std::string renamed = dir.Write(
+      "renamed.csv", ReplaceColumn(ShortLog(), "q_load", [](int) { return "0.25"; }, "link_enc"));
+  const std::string spec =
+      dir.Write("map.yaml", "identification:\n  columns: {q_load: {column: link_enc}}\n");
+  const IdentifyResult r = Identify(OptionsFor(renamed, spec));
+  ASSERT_EQ(r.faults.size(), 1u) << FormatFaults(r.faults);
+  EXPECT_EQ(r.faults[0].kind, FaultKind::kNotIdentifiable);
+  EXPECT_EQ(r.faults[0].parameters, (std::vector<std::string>{"J_load", "b_load", "g_load"}));
+  EXPECT_NE(r.faults[0].message.find(renamed + ": column 'link_enc' (q_load) changes in 0 of 2001 "
+                                     "samples while q_motor changes in"),
+            std::string::npos) << r.faults[0].message;
+  EXPECT_NE(r.faults[0].message.find("identification.columns.q_load"), std::string::npos);
+  EXPECT_EQ(r.output_error.residual_evaluations, 0);  // nothing was fitted
+  EXPECT_TRUE(r.plant.identification_yaml.empty());
+}
+
+// A log with more rows than max_samples is refused when it is read, before anything is
+// fitted (2e6 rows ran for more than 300 s and 2.2 GB); the limit is a spec key and a flag.
+TEST(SpecLogChecksTest, ALogAboveTheSampleLimitIsRefusedWhenRead) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("log.csv", ShortLog());
+  const std::string spec = dir.Write("limit.yaml", "identification:\n  max_samples: 2000\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, log, 0,
+                               "identification.max_samples",
+                               "the log has 2001 samples, more than the limit of 2000 "
+                               "(identification.max_samples at " + spec + ":2; default 200000)"));
+  IdentifyOptions flag = OptionsFor(log, spec);
+  flag.max_samples = 1000;
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(flag); }, log, 0, "--max-samples",
+                               "more than the limit of 1000 (--max-samples; default 200000)"));
+  const ExperimentSpec defaults = ParseExperimentSpec("identification:\n  max_jitter: 0.1\n", "d.yaml");
+  EXPECT_EQ(defaults.max_samples, 200000);
+}
+
+}  // namespace
+}  // namespace ninatune::identification
