@@ -93,13 +93,6 @@ class ShootingProblem {
   // (the stiffest log step), fixed for the whole fit so that the cost stays smooth.
   void ChooseSubsteps();
 
- public:
-  // RK4 sub-steps that StableSubsteps asks for at the current values (the solution of the
-  // last solve), and setting them on every segment for the solves that follow.
-  int SubstepsAtCurrentValues() const;
-  void SetSubsteps(int substeps);
-
- private:
 
   ModelKind kind_;
   const std::vector<ExperimentLog>& logs_;
@@ -170,23 +163,6 @@ void ShootingProblem<Model>::ChooseSubsteps() {
   for (const ExperimentLog& log : logs_) h = std::max(h, std::max(1, options_.decimation) * log.sample_time);
   result_.step_stiffness = h * Model::StiffestSlope(values, c);
   result_.substeps = options_.substeps > 0 ? options_.substeps : StableSubsteps<Model>(values, c, h);
-}
-
-template <typename Model>
-int ShootingProblem<Model>::SubstepsAtCurrentValues() const {
-  double values[np];
-  for (int j = 0; j < np; ++j) values[j] = is_log_[j] ? std::exp(z_[j]) : z_[j];
-  const ShootingConstants c{constants_.gear_ratio, constants_.coulomb_velocity};
-  double h = 0.0;
-  for (const ExperimentLog& log : logs_) h = std::max(h, std::max(1, options_.decimation) * log.sample_time);
-  result_.step_stiffness = h * Model::StiffestSlope(values, c);
-  return StableSubsteps<Model>(values, c, h);
-}
-
-template <typename Model>
-void ShootingProblem<Model>::SetSubsteps(int substeps) {
-  result_.substeps = substeps;
-  for (auto& seg : segments_) seg->substeps = substeps;
 }
 
 // Segment of `steps` decimated steps of log `l` from decimated sample k0: inputs (mean of the
@@ -537,20 +513,6 @@ void SolveWithContinuation(const OutputErrorOptions& options, ShootingProblem<Mo
     if (!robust && shooting->NoiseRatiosKept(before)) break;
     shooting->Solve(fmt::format("re-solve {}", pass + 1));
   }
-  // A fit that started where one RK4 step is stable can end where it is not (inside the
-  // Coulomb band the friction slope tau_c / (v_c J_motor) grows as the fit finds the
-  // friction): then once more from that solution with the sub-steps it needs, fixed for
-  // that solve. With a count from the spec, or a solution still stable, nothing changes.
-  if (options.substeps > 0 || result->solves.back().termination == FitStatus::kFailed) return;
-  const int needed = shooting->SubstepsAtCurrentValues();
-  if (needed <= result->substeps) return;
-  shooting->SetSubsteps(needed);
-  const std::string stage = fmt::format("re-solve with {} RK4 sub-steps", needed);
-  shooting->Solve(stage);
-  const std::vector<double> before = result->channel_sigma;
-  shooting->UpdateNoiseLevels(WeightUpdate::kNoiseLevels);
-  shooting->SetWeights();
-  if (!robust && !shooting->NoiseRatiosKept(before)) shooting->Solve(stage + ", noise levels");
 }
 
 template <typename Model>

@@ -33,11 +33,14 @@
 // stability interval on the real axis (2.785): the shooting amplifies the state
 // sensitivities there. Auto: n from StableSubsteps (shooting_model.h) at the start values,
 // 1 wherever one step is stable (every log of the example rig, EMPS and the defect logs, so
-// their results are unchanged); n is fixed during a solve so the cost stays smooth. A fit
-// that ends where one step is unstable (the friction grew during the fit) is solved once
-// more from its solution with the n that solution needs ("re-solve with n RK4 sub-steps"),
-// and the validation simulates the plant with the same rule. A count from the spec is used
-// for every solve.
+// their results are unchanged); n is fixed for the whole fit so the cost stays smooth. A
+// count from the spec is used as given. The validation simulates the identified plant with
+// StableSubsteps at the estimates (or the spec's count). Measured on the KUKA logs
+// (reports/kuka/README.md): every equation-error start is stable at 4 ms (n = 1); the
+// friction slope grows during the fit, so a fit that needs sub-steps at its solution is
+// not sub-stepped by auto (a re-solve from the solution with the n it needs, about 20,
+// did not finish within 600 s on axis 2 A); `shooting_substeps: <n>` sets them for the
+// whole fit.
 //
 // The parameter block is z, with p = exp(z) for the positive parameters (every one but the
 // sensor offset / force offset) and p = z for the offsets; bounds act on z; fixed
