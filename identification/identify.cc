@@ -12,7 +12,6 @@
 #include "identification/alignment.h"
 #include "identification/identifiability.h"
 #include "identification/identification_yaml.h"
-#include "identification/shooting_model.h"
 #include "identification/spec_log_checks.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
@@ -480,13 +479,8 @@ void AddNonFiniteSimulationFaults(IdentifyResult* result) {
 void ValidateEstimates(ModelKind kind, const IdentifyLogs& logs, const std::vector<double>& values,
                        IdentifyResult* result) {
   const ExperimentSpec& spec = result->spec;
-  // The identified plant simulated as the fit simulated it: RK4 sub-steps where one step of
-  // the log period is unstable (the spec's count, else StableSubsteps at the estimates).
   auto substeps = [&](const ExperimentLog& log) {
-    if (kind != ModelKind::kRig) return 1;
-    if (spec.shooting_substeps > 0) return spec.shooting_substeps;
-    const ShootingConstants c{result->constants.gear_ratio, result->constants.coulomb_velocity};
-    return StableSubsteps<RigShootingModel>(values.data(), c, log.sample_time);
+    return ValidationSubsteps(kind, spec.shooting_substeps, result->constants, values, log.sample_time);
   };
   for (std::size_t l = 0; l < logs.estimation.size(); ++l) {
     result->estimation_fit.push_back(
@@ -562,17 +556,8 @@ void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
   ChooseMethod(options, logs, result);
   CheckExcitation(kind, result);
   if (!result->faults.empty()) return;
-  {
-    std::vector<ExperimentLog> all = logs.estimation;
-    all.insert(all.end(), logs.validation.begin(), logs.validation.end());
-    CheckEncodersMove(kind, result->spec, result->constants, all);
-  }
-  if (result->output_error_used) {
-    if (auto fault = StillLoadEncoderFault(kind, result->spec, logs.estimation)) {
-      result->faults.push_back(std::move(*fault));
-      return;
-    }
-  }
+  auto still = CheckEncoders(kind, result->spec, result->constants, logs.estimation, logs.validation);
+  if (still && result->output_error_used) return result->faults.push_back(std::move(*still));
   AlignChannels(kind, &logs, result);
   FilterForShooting(kind, &logs, result);
   if (!result->faults.empty()) return;

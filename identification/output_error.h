@@ -36,11 +36,9 @@
 // their results are unchanged); n is fixed for the whole fit so the cost stays smooth. A
 // count from the spec is used as given. The validation simulates the identified plant with
 // StableSubsteps at the estimates (or the spec's count). Measured on the KUKA logs
-// (reports/kuka/README.md): every equation-error start is stable at 4 ms (n = 1); the
-// friction slope grows during the fit, so a fit that needs sub-steps at its solution is
-// not sub-stepped by auto (a re-solve from the solution with the n it needs, about 20,
-// did not finish within 600 s on axis 2 A); `shooting_substeps: <n>` sets them for the
-// whole fit.
+// (reports/kuka/README.md): the equation-error start of axis 2 A already has h lambda 44 at
+// 4 ms, so auto picks 22 sub-steps and every residual evaluation costs about 22x; the
+// KUKA specs hold `shooting_substeps: 1` so that their runs stay within run.sh's 600 s.
 //
 // The parameter block is z, with p = exp(z) for the positive parameters (every one but the
 // sensor offset / force offset) and p = z for the offsets; bounds act on z; fixed

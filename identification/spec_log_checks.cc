@@ -78,9 +78,11 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
   }
 }
 
-void CheckEncodersMove(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
-                       const std::vector<ExperimentLog>& logs) {
-  if (kind != ModelKind::kRig) return;
+namespace {
+
+// A dead motor encoder in any of `logs`: a core::InputError.
+void CheckMotorEncoders(const ExperimentSpec& spec, const KnownConstants& constants,
+                        const std::vector<ExperimentLog>& logs) {
   for (const ExperimentLog& log : logs) {
     const int motor = Changes(log.at("q_motor"));
     if (motor >= kMinimumEncoderChanges || Changes(log.at("q_load")) < kMinimumEncoderChanges) {
@@ -102,10 +104,16 @@ void CheckEncodersMove(ModelKind kind, const ExperimentSpec& spec, const KnownCo
   }
 }
 
-std::optional<IdentificationFault> StillLoadEncoderFault(ModelKind kind, const ExperimentSpec& spec,
-                                                         const std::vector<ExperimentLog>& logs) {
+}  // namespace
+
+std::optional<IdentificationFault> CheckEncoders(ModelKind kind, const ExperimentSpec& spec,
+                                                 const KnownConstants& constants,
+                                                 const std::vector<ExperimentLog>& estimation,
+                                                 const std::vector<ExperimentLog>& validation) {
   if (kind != ModelKind::kRig) return std::nullopt;
-  for (const ExperimentLog& log : logs) {
+  CheckMotorEncoders(spec, constants, estimation);
+  CheckMotorEncoders(spec, constants, validation);
+  for (const ExperimentLog& log : estimation) {
     const int load = Changes(log.at("q_load"));
     const int motor = Changes(log.at("q_motor"));
     if (load >= kMinimumEncoderChanges || motor < kMinimumEncoderChanges) continue;

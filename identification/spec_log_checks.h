@@ -11,7 +11,7 @@
 //     while q_load travels more than kDeadEncoderTravel (rad), more than a joint's spring
 //     deflects (a held motor lets the link move by the deflection only).
 // A load encoder that does not change while the motor moves is a dead encoder or a clamped
-// link, which the data cannot tell apart: StillLoadEncoderFault names it as not_identifiable
+// link, which the data cannot tell apart: CheckEncoders returns it as not_identifiable
 // (J_load, b_load, g_load; exit 2) before the output error; the equation error names the same
 // parameters by its zero columns. A log in which neither encoder moves is no_excitation.
 // The size limit (max_samples, --max-samples) is checked while a log is read
@@ -33,14 +33,13 @@ inline constexpr double kDeadEncoderTravel = 0.2;  // rad, link side
 // Given delays and the cut-off against every log (estimation and validation).
 void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs);
 
-// Dead encoders of the rig (no check for the rigid axis: its one position not moving is
-// no_excitation).
-void CheckEncodersMove(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
-                       const std::vector<ExperimentLog>& logs);
-
-// The first estimation log whose load encoder is still while its motor moves, as a
-// not_identifiable fault; none for the rigid axis.
-std::optional<IdentificationFault> StillLoadEncoderFault(ModelKind kind, const ExperimentSpec& spec,
-                                                         const std::vector<ExperimentLog>& logs);
+// The encoders of every log (rig only): throws for a dead motor encoder in any log, and
+// returns the first estimation log whose load encoder is still while its motor moves as a
+// not_identifiable fault (the output error's; the equation error names the same by its
+// zero columns).
+std::optional<IdentificationFault> CheckEncoders(ModelKind kind, const ExperimentSpec& spec,
+                                                 const KnownConstants& constants,
+                                                 const std::vector<ExperimentLog>& estimation,
+                                                 const std::vector<ExperimentLog>& validation);
 
 }  // namespace ninatune::identification

@@ -48,6 +48,14 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
   return c;
 }
 
+int ValidationSubsteps(ModelKind kind, int given, const KnownConstants& constants,
+                       const std::vector<double>& parameters, double sample_time) {
+  if (kind != ModelKind::kRig) return 1;
+  if (given > 0) return given;
+  const ShootingConstants c{constants.gear_ratio, constants.coulomb_velocity};
+  return StableSubsteps<RigShootingModel>(parameters.data(), c, sample_time);
+}
+
 ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& f,
                           const KnownConstants& constants, const std::vector<double>& p,
                           double horizon, int substeps) {
