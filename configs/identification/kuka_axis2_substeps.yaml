@@ -1,0 +1,25 @@
+# KUKA KR300 R2500 ultra, axis 2, as a single flexible joint, the output error sub-stepped
+# (../shared/datasets/kuka_kr300/, reports/kuka/README.md). The export gives angles in
+# degrees, the motor angle already divided by the gear ratio (link-side units); the motor
+# torque is at the motor shaft.
+# Gear ratio 1872/7 (the data authors' value). The other five axes move at once: their
+# configuration-dependent inertia, gravity and coupling are not in this model.
+identification:
+  model: rig
+  max_iterations: 1000
+  # 20 RK4 sub-steps of 0.2 ms per 4 ms sample: h lambda 44 / 20 = 2.2 at the equation-error
+  # start, inside RK4's stability interval in the Coulomb band (reports/kuka/README.md,
+  # "Sub-stepped shooting"; about 10 min a run).
+  shooting_substeps: 20
+  # The link's gravity torque at the encoder's zero and the friction asymmetry: a constant
+  # link torque of about -2e3 N m that g_load sin q cannot give (reports/kuka/README.md).
+  load_bias: estimate
+  # A closed-loop log of an axis held by its drive: free runs restarted every 0.5 s
+  # (about 9 periods of the ~18 Hz joint mode), identification/validation.h.
+  validation_horizon: 0.5
+  constants: {gear_ratio: 267.42857142857144, coulomb_velocity: 0.005654}
+  columns:
+    t: {column: t_s}
+    q_load: {column: act_pos_se_deg_2, scale: 0.017453292519943295}
+    q_motor: {column: act_pos_mot_deg_2, scale: 4.667509085333407}
+    tau_motor: {column: act_torque_abs_nm_2}
