@@ -89,6 +89,10 @@ class ShootingProblem {
   static FitStatus Termination(const ceres::Solver::Summary& s);
   std::unique_ptr<SegmentData> MakeSegment(std::size_t log, int k0, int steps);
   void AddPriorsBoundsAndFixed(ceres::Problem* problem);
+  // The RK4 sub-steps of every segment: the spec's, or StableSubsteps at the start values
+  // (the stiffest log step), fixed for the whole fit so that the cost stays smooth.
+  void ChooseSubsteps();
+
 
   ModelKind kind_;
   const std::vector<ExperimentLog>& logs_;
@@ -135,6 +139,7 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
   // has no logarithm).
   const std::vector<ParameterInfo>& table = ParameterTable(kind);
   for (int j = 0; j < np; ++j) is_log_[j] = !start_[j].fixed && table[j].log_scaled;
+  ChooseSubsteps();
   for (int j = 0; j < np; ++j) {
     z_[j] = is_log_[j] ? std::log(start_[j].value) : start_[j].value;
   }
@@ -147,6 +152,17 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
     for (const PreprocessedLog& f : filtered) sum += std::pow(f.noise_rms.at(result_.channels[c]), 2);
     result_.channel_sigma[c] = std::max(std::sqrt(sum / filtered.size()), 1e-9);
   }
+}
+
+template <typename Model>
+void ShootingProblem<Model>::ChooseSubsteps() {
+  double values[np];
+  for (int j = 0; j < np; ++j) values[j] = start_[j].value;
+  const ShootingConstants c{constants_.gear_ratio, constants_.coulomb_velocity};
+  double h = 0.0;
+  for (const ExperimentLog& log : logs_) h = std::max(h, std::max(1, options_.decimation) * log.sample_time);
+  result_.step_stiffness = h * Model::StiffestSlope(values, c);
+  result_.substeps = options_.substeps > 0 ? options_.substeps : StableSubsteps<Model>(values, c, h);
 }
 
 // Segment of `steps` decimated steps of log `l` from decimated sample k0: inputs (mean of the
@@ -169,6 +185,7 @@ std::unique_ptr<SegmentData> ShootingProblem<Model>::MakeSegment(std::size_t l, 
   seg->input = seg->input_values.data();
   seg->num_steps = steps;
   seg->step = d * log.sample_time;
+  seg->substeps = result_.substeps;
   seg->constants = {constants_.gear_ratio, constants_.coulomb_velocity};
   seg->log_parameter = is_log_;
   seg->evaluations = &evaluations_;
