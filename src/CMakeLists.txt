@@ -17,8 +17,11 @@ ninatune_layer(simulation
 target_link_libraries(ninatune_simulation PRIVATE SUNDIALS::cvode)
 # The adapter's compiled CVODE kernels repeat the library's operations in its order, for the
 # same bits, and Dormand-Prince's unrolled stage sums keep the loop's order: no a * x + y may
-# become a fused multiply-add on a target that has one.
+# become a fused multiply-add on a target that has one. The sampled loop hands the trace
+# record's plant derivative (closed_loop.cc) to Dormand-Prince as the first stage that
+# simulator.cc would evaluate: both copies of the model must compile to the same operations.
 set_source_files_properties(simulation/cvode_integrator.cc simulation/dormand_prince_integrator.cc
+                            simulation/closed_loop.cc simulation/simulator.cc
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 ninatune_layer(metrics

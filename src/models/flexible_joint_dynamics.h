@@ -67,11 +67,15 @@ struct FlexibleJointState {
   }
 };
 
-// True for a double that is exactly zero; false for every other scalar type.
+// True when a Coulomb term with coefficient `coulomb` cannot change the friction sum
+// viscous * v + coulomb * tanh(v / v_c) for any v: a double that is exactly zero with the sign
+// bit of `viscous` (the two zero products then carry the same sign, so the sum is the viscous
+// product's bits). False for every other scalar type: a derivative type may carry a derivative
+// of a zero coefficient.
 template <typename T>
-bool IsPlainZero(const T& value) {
+bool CoulombTermVanishes(const T& coulomb, const T& viscous) {
   if constexpr (std::is_same_v<T, double>) {
-    return value == 0.0;
+    return coulomb == 0.0 && std::signbit(coulomb) == std::signbit(viscous);
   } else {
     return false;
   }
@@ -114,10 +118,8 @@ void EvaluateFlexibleJoint(const Model& model, const FlexibleJointState<T>& s,
   for (int j = 0; j < n; ++j) {
     const MotorSide<T> m = model.Motor(j);
     T friction = m.viscous_friction * s.motor_dot[j];
-    // A Coulomb coefficient of exactly zero adds a signed zero of the viscous term's sign,
-    // which leaves the sum as it is: its tanh is skipped. Only for plain doubles: a
-    // derivative type may carry a derivative of a zero coefficient.
-    if (!IsPlainZero(m.coulomb_friction)) {
+    // A Coulomb term that cannot change the sum (CoulombTermVanishes) skips its tanh.
+    if (!CoulombTermVanishes(m.coulomb_friction, m.viscous_friction)) {
       friction = friction + m.coulomb_friction * core::SmoothSign(s.motor_dot[j], m.coulomb_velocity);
     }
     out->motor_ddot[j] =

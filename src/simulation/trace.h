@@ -50,6 +50,8 @@ const char* StatusName(SimulationStatus status);
 // Work counters of the integrator, summed over restarts.
 struct SolverCounters {
   long steps = 0;
+  // Right-hand sides the integrator evaluated itself: in the sampled loop a first stage
+  // handed over from the trace record (Integrator::ProvideDerivative) is not counted.
   long rhs_evaluations = 0;
   long jacobian_evaluations = 0;
   long linear_setups = 0;

@@ -23,10 +23,10 @@ using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
 
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-void ExpectSkippedTermKeepsTheBits(double b_motor, double motor_torque) {
+void ExpectSkippedTermKeepsTheBits(double b_motor, double tau_c_motor, double motor_torque) {
   RigParameters<double> p;
   p.b_motor = b_motor;
-  p.tau_c_motor = 0.0;
+  p.tau_c_motor = tau_c_motor;
   const FlexibleJointRig<double> rig(p, RigConstants{});
   const auto rig_dual = rig.cast<Dual>();
   JointVector<double> torque(1), disturbance(1);
@@ -49,15 +49,19 @@ void ExpectSkippedTermKeepsTheBits(double b_motor, double motor_torque) {
     FlexibleJointDerivative(rig_dual, xd.data(), torque_dual, disturbance_dual, xd_dot.data());
     for (int i = 0; i < 4; ++i) {
       EXPECT_TRUE(SameBits(x_dot[i], xd_dot[i].value()))
-          << "x_dot[" << i << "] at qm_dot = " << motor_dot << ", b_motor = " << b_motor
+          << "x_dot[" << i << "] at qm_dot = " << motor_dot << ", b_motor = " << b_motor << ", tau_c_motor = " << tau_c_motor
           << ", torque = " << motor_torque << ": " << x_dot[i] << " against " << xd_dot[i].value();
     }
   }
 }
 
 TEST(CoulombTermTest, AZeroCoefficientSkipsItsTanhWithTheSameBits) {
-  for (const double b_motor : {0.0, 1.2e-3}) {
-    for (const double torque : {0.0, -0.0, 0.7}) ExpectSkippedTermKeepsTheBits(b_motor, torque);
+  // Zeros of either sign in both coefficients: a -0.0 that a plant file may hold must not
+  // turn the friction's +0 into -0 (the skip is taken only when the two zeros agree in sign).
+  for (const double b_motor : {0.0, -0.0, 1.2e-3}) {
+    for (const double tau_c_motor : {0.0, -0.0}) {
+      for (const double torque : {0.0, -0.0, 0.7}) ExpectSkippedTermKeepsTheBits(b_motor, tau_c_motor, torque);
+    }
   }
 }
 
