@@ -84,13 +84,15 @@ void PrintFits(const char* title, const std::vector<identification::ValidationRe
   }
 }
 
-// The nearest existing directory on the way to `dir` ("." for a relative path with no
-// existing part); what is there when it is not a directory is refused by the caller.
+// The nearest existing entry on the way to `dir` ("." for a relative path with no existing
+// part); what is there when it is not a directory is refused by the caller. A symbolic link
+// counts as existing even when its target is missing (fs::exists follows it and walked past a
+// dangling link, which create_directories then failed on after the plant was written).
 std::filesystem::path NearestExisting(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   for (fs::path up = dir; !up.empty(); up = up.parent_path()) {
-    if (fs::exists(up, ec)) return up;
+    if (fs::exists(fs::symlink_status(up, ec))) return up;
     if (up == up.parent_path()) break;
   }
   return ".";
@@ -105,6 +107,11 @@ void CheckOutputDirectory(const std::string& dir, const std::string& path,
   namespace fs = std::filesystem;
   const fs::path existing = NearestExisting(dir);
   std::error_code ec;
+  if (!fs::exists(fs::status(existing, ec))) {
+    throw core::InputError(path, 0, option,
+                           fmt::format("cannot create the directory: '{}' is a symbolic link "
+                                       "to a missing target", existing.string()));
+  }
   if (existing != fs::path(dir) && !fs::is_directory(existing, ec)) {
     throw core::InputError(path, 0, option,
                            fmt::format("cannot create the directory: '{}' is a file, not a "
@@ -135,6 +142,28 @@ std::string ReportPath(const std::string& report, const std::string& log) {
   return (std::filesystem::path(report) /
           (std::filesystem::path(log).stem().string() + "_validation.csv"))
       .string();
+}
+
+// Writes the --report traces; when one fails, removes the plant and the traces written so
+// far before the error propagates, so a failed run leaves no output set that looks valid.
+void WriteReportTraces(const IdentifyArguments& args,
+                       const identification::IdentifyResult& result) {
+  const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
+  std::vector<std::string> written;
+  try {
+    for (const auto& v : shown) {
+      const std::string path = ReportPath(args.report, v.source);
+      io::WriteFileAtomically(path, identification::ValidationCsv(v));
+      written.push_back(path);
+    }
+  } catch (...) {
+    std::error_code ec;
+    for (const std::string& path : written) std::filesystem::remove(path, ec);
+    std::filesystem::remove(args.out, ec);
+    fmt::print(stderr, "ninatune identify: {} removed again (a --report trace failed)\n", args.out);
+    throw;
+  }
+  for (const std::string& path : written) fmt::print("wrote {}\n", path);
 }
 
 int RunIdentify(const IdentifyArguments& args) {
@@ -225,19 +254,14 @@ int RunIdentify(const IdentifyArguments& args) {
     }
     return code;
   }
+  // Every directory first, then the files: a directory that cannot be made after all leaves
+  // no plant behind; a trace that cannot be written takes the plant and the traces with it.
   CreateParentDirectory(args.out, "--out");
+  if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");
   io::WritePlantFile(args.out, result.plant);
   PrintFits("fit on estimation log", result.estimation_fit);
   PrintFits("fit on validation log", result.validation);
-  if (!args.report.empty()) {
-    PrepareOutputDirectory(args.report, "--report");
-    const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
-    for (const auto& v : shown) {
-      const std::string path = ReportPath(args.report, v.source);
-      io::WriteFileAtomically(path, identification::ValidationCsv(v));
-      fmt::print("wrote {}\n", path);
-    }
-  }
+  if (!args.report.empty()) WriteReportTraces(args, result);
   fmt::print("wrote {} ({:.2f} s)\n", args.out, result.seconds);
   return 0;
 }

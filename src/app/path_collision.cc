@@ -56,6 +56,16 @@ std::string Name(const NamedPath& p) {
   return p.option.empty() ? fmt::format("'{}'", p.path) : fmt::format("{} '{}'", p.option, p.path);
 }
 
+// Refuses the output `inner` when it lies inside the output file `outer`: `outer` would have
+// to be a directory and a file at once (`identify --out a/c.yaml --report a/c.yaml`).
+void CheckNotInsideFile(const Resolved& inner, const Resolved& outer) {
+  if (!Under(inner.resolved, outer.resolved)) return;
+  throw core::InputError(inner.named.path, 0, inner.named.option,
+                         fmt::format("the output lies inside the output file {}, which would "
+                                     "have to be a directory as well (choose paths apart)",
+                                     Name(outer.named)));
+}
+
 }  // namespace
 
 void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
@@ -88,12 +98,24 @@ void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
                                            "would overwrite the other",
                                            Name(other.named)));
       }
+      CheckNotInsideFile(o, other);
+      CheckNotInsideFile(other, o);
     }
     out.push_back(o);
   }
   for (const NamedPath& tree : output_trees) {
     if (tree.path.empty()) continue;
-    const std::string dir = Resolve(tree).resolved;
+    const Resolved resolved_tree = Resolve(tree);
+    for (const Resolved& file : out) {
+      if (resolved_tree.resolved == file.resolved) {
+        throw core::InputError(tree.path, 0, tree.option,
+                               fmt::format("the output directory is the output file {}; it "
+                                           "cannot be both (choose another path)",
+                                           Name(file.named)));
+      }
+      CheckNotInsideFile(resolved_tree, file);
+    }
+    const std::string dir = resolved_tree.resolved;
     for (const Resolved& i : in) {
       if (Under(i.resolved, dir)) {
         throw core::InputError(

@@ -10,6 +10,10 @@
 // every file the command has read so far (io::FilesRead), so a plant named inside a tuning
 // problem is protected as well as one given on the command line.
 //
+// No output may lie inside another output file (`--out a/c.yaml --report a/c.yaml`: the traces
+// a/c.yaml/<log>_validation.csv would need the plant file to be a directory), and no output
+// file may be, or contain, an output directory.
+//
 // A directory output (`run --out D`) protects its whole tree: no input may lie under it.
 #pragma once
 
