@@ -1,6 +1,12 @@
 // Validators of numeric command-line flags. CLI11's PositiveNumber lets `nan` through (NaN <= 0
 // is false), after which `--sample-time nan` was silently ignored; these reject every
 // non-finite value (nan, inf, 1e999) with the flag's name (exit 2).
+//
+// Integer flags are decimal only: CLI11 2.1 converts integers with strtoll(..., 0), which read
+// `--max-samples 0100` as 64 (octal) and `0x7d0` as 2000 (hex). RequireDecimalIntegers puts
+// DecimalInteger in front of every integer flag of every command: an optional sign and the
+// digits 0-9, read in base 10 (leading zeros are decimal: `0100` is 100); anything else is
+// refused with the flag's name (exit 2).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -65,6 +71,35 @@ inline CLI::Validator UnsignedInteger() {
         return std::string();
       },
       "UINT64");
+}
+
+// Rewrites a whole number in decimal digits (optional + or -, leading zeros allowed) to the
+// form CLI11 cannot misread (no leading zeros, no +); refuses anything else (0x10, 1e3, 1.0).
+inline CLI::Validator DecimalInteger() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const std::size_t digits = !value.empty() && (value[0] == '+' || value[0] == '-') ? 1 : 0;
+        if (digits == value.size() ||
+            value.find_first_not_of("0123456789", digits) != std::string::npos) {
+          return "expected a whole number in decimal digits (no hex, octal or exponent), "
+                 "found '" + value + "'";
+        }
+        const std::size_t first = value.find_first_not_of('0', digits);
+        const std::string sign = value[0] == '-' ? "-" : "";
+        value = first == std::string::npos ? "0" : sign + value.substr(first);
+        return std::string();
+      },
+      "");
+}
+
+// Applies DecimalInteger, before any other check, to every integer option of `app` and of
+// its subcommands (CLI11 names their types INT or UINT).
+inline void RequireDecimalIntegers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();
+    if (type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0) option->transform(DecimalInteger());
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) RequireDecimalIntegers(*sub);
 }
 
 }  // namespace ninatune::app

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/evaluator.h"
 #include "src/app/exit_codes.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     ninatune::app::CommandRunner runner = registrar(app);
     runners[app.get_subcommand(name)] = std::move(runner);
   }
+  ninatune::app::RequireDecimalIntegers(app);
 
   try {
     app.parse(argc, argv);
