@@ -74,6 +74,15 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_na
                            bool allow_non_finite) {
   NumericCsv table;
   table.source = source_name;
+  // CR-only line endings (classic Mac OS) are refused by name rather than read: every line
+  // would be one, and a file whose first line is a comment read as empty.
+  if (const std::size_t end = text.find_first_of("\r\n");
+      end != std::string::npos && text[end] == '\r' &&
+      (end + 1 == text.size() || text[end + 1] != '\n')) {
+    throw core::InputError(source_name, 1, "",
+                           "the file uses CR-only line endings (classic Mac OS); expected LF "
+                           "or CRLF (convert it, e.g. tr '\\r' '\\n' < in.csv > out.csv)");
+  }
   // A UTF-8 byte-order mark (spreadsheet exports write one) is not part of the first line.
   std::istringstream in{std::string(StripUtf8Bom(text))};
   std::string raw;

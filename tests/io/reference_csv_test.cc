@@ -68,5 +68,16 @@ TEST(ReferenceCsvTest, ReferenceNeedsStrictlyIncreasingTimeAndTwoRows) {
       ThrowsInputError([&] { ReadNumericCsv(directory); }, directory, 0, "", "is a directory"));
 }
 
+// A CR-only file (classic Mac OS) was read as one line: a leading comment made it "empty".
+// Refused by name, on line 1; CRLF (the last line without an ending too) is still read.
+TEST(ReferenceCsvTest, CrOnlyLineEndingsAreRefusedByName) {
+  EXPECT_TRUE(ThrowsInputError([] { ParseNumericCsv("# rig log\rt,r\r0,1\r1,2\r", "mac.csv"); },
+                               "mac.csv", 1, "", "CR-only line endings"));
+  EXPECT_TRUE(ThrowsInputError([] { ParseNumericCsv("t,r\r0,1\r", "mac.csv"); }, "mac.csv", 1, "",
+                               "CR-only line endings"));
+  const NumericCsv crlf = ParseNumericCsv("# rig log\r\nt,r\r\n0,1\r\n1,2", "dos.csv");
+  EXPECT_EQ(crlf.Column("r"), (std::vector<double>{1, 2}));
+}
+
 }  // namespace
 }  // namespace ninatune::io
