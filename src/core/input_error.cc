@@ -30,7 +30,8 @@ std::string Compose(const std::string& file, int line, const std::string& key,
                     const std::string& message) {
   std::string where;
   if (!file.empty()) where = line > 0 ? fmt::format("{}:{}: ", file, line) : file + ": ";
-  if (!key.empty()) where += fmt::format("'{}': ", key);
+  // A flag stands for both (file "--cutoff-hz", key "--cutoff-hz"): named once.
+  if (!key.empty() && key != file) where += fmt::format("'{}': ", key);
   return EscapeControlBytes(where + message);
 }
 
