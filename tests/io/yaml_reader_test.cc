@@ -154,6 +154,18 @@ TEST(YamlReaderTest, NumberRulesSayWhatWasExpected) {
   EXPECT_FALSE(root.FindDouble("absent").has_value());
 }
 
+// Integers are decimal, as on the command line: a leading zero is not octal, and hex or
+// octal prefixes (yaml-cpp's own conversion reads 010 as 8 and 0x10 as 16) are refused.
+TEST(YamlReaderTest, IntegersAreDecimalOnly) {
+  const YamlNode root = Parse("lead: 010\nhex: 0x10\noct: 0o10\n");
+  EXPECT_EQ(root.Get("lead").AsInt(), 10);
+  EXPECT_EQ(root.Get("lead").AsUint64(), 10u);
+  EXPECT_TRUE(ThrowsInputError([&] { root.Get("hex").AsInt(); }, "test.yaml", 2, "hex",
+                               "expected an integer, found the string '0x10'"));
+  EXPECT_TRUE(ThrowsInputError([&] { root.Get("oct").AsUint64(); }, "test.yaml", 3, "oct",
+                               "expected a non-negative integer, found the string '0o10'"));
+}
+
 TEST(YamlReaderTest, IntegersBooleansStringsAndChoices) {
   const YamlNode root = Parse(
       "n: 12\nfrac: 1.5\nneg: -3\nseed: 18446744073709551615\nyes_word: yes\nflag: false\n"
