@@ -17,7 +17,8 @@
 //      Ceres solve and how it ended, the covariance method.
 //   2  bad input, the user's to fix. The logs, spec or options are wrong (core::InputError
 //      naming file, line and key); the output location is unusable (--out a directory, its
-//      directory a file or not writable, --report not a writable directory: checked before
+//      directory a file or not writable, --report not a writable directory, a dangling link
+//      on the way to either, one path given as both or one inside the other: checked before
 //      the identification starts, so a long fit is never lost at the end; missing directories
 //      are created only when a file is written, so a failure leaves none); or the logs cannot
 //      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
