@@ -47,7 +47,11 @@ TEST(VerifyCliTest, ZeroNegativeOrMissingSampleCountsAreRejected) {
         RunNinatune("verify --plant " + plant + " --gains " + kGains + " --samples " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("--samples"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("expected a number of samples >= 1"), std::string::npos) << r.output;
+    // A word is refused by the decimal check every integer flag has, before the count's own.
+    EXPECT_NE(r.output.find(bad == "two" ? "--samples: expected a whole number in decimal digits"
+                                         : "expected a number of samples >= 1"),
+              std::string::npos)
+        << r.output;
   }
   const testing::CliResult seed_alone =
       RunNinatune("verify --plant " + plant + " --gains " + kGains + " --seed 3");

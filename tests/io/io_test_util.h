@@ -98,7 +98,13 @@ inline ::testing::AssertionResult ThrowsInputError(const std::function<void()>& 
     if (line > 0 && !Contains(what, ":" + std::to_string(line) + ":")) {
       problems << " what() lacks the line;";
     }
-    if (!key.empty() && !Contains(what, "'" + key + "'")) problems << " what() lacks the key;";
+    // A key that is its file (a flag: "--cutoff-hz") is named once, as the file.
+    if (!key.empty() && key != file && !Contains(what, "'" + key + "'")) {
+      problems << " what() lacks the key;";
+    }
+    if (!key.empty() && key == file && Contains(what, "'" + key + "'")) {
+      problems << " what() names the flag twice;";
+    }
     if (problems.str().empty()) return ::testing::AssertionSuccess() << what;
     return ::testing::AssertionFailure() << problems.str() << " in: " << what;
   } catch (const std::exception& e) {
