@@ -123,6 +123,7 @@ void ReadValidationAndLimits(const io::YamlNode& id, ExperimentSpec* spec) {
   }
   if (const auto node = id.Find("shooting_substeps")) {
     spec->shooting_substeps = node->IsScalar() && node->AsString() == "auto" ? 0 : node->AsInt(1, 1000);
+    spec->key_lines["shooting_substeps"] = node->line();
   }
 }
 

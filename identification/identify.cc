@@ -4,14 +4,15 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "identification/alignment.h"
 #include "identification/identifiability.h"
 #include "identification/identification_yaml.h"
+#include "identification/shooting_substeps.h"
 #include "identification/spec_log_checks.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
@@ -354,7 +355,7 @@ std::vector<ParameterStart> OutputErrorStart(ModelKind kind, const ExperimentSpe
         v = it->second.prior->mean;
       }
     }
-    if (!offset && !(v > floor)) v = floor;
+    if (!offset && !(v > floor)) start[j].below_floor = std::exchange(v, floor);
     if (!std::isfinite(v)) v = offset ? 0.0 : floor;
     if (start[j].lower && v < *start[j].lower) v = *start[j].lower;
     if (start[j].upper && v > *start[j].upper) v = *start[j].upper;
@@ -392,9 +393,11 @@ void RunOutputError(const IdentifyOptions& options, const IdentifyLogs& logs,
   oe.num_threads = options.num_threads;
   oe.max_iterations = spec.max_iterations;
   oe.uncertainty = spec.uncertainty;
-  oe.substeps = spec.shooting_substeps;
+  oe.substeps = spec.shooting_substeps;  // 0: auto, decided here from the start
+  const std::vector<ParameterStart> start = OutputErrorStart(kind, spec, result->equation_error);
+  oe.substeps = DecideShootingSubsteps(kind, spec, logs.estimation, result->constants, start, oe);
   result->output_error = FitOutputError(kind, logs.estimation, logs.filtered, result->constants,
-                                        OutputErrorStart(kind, spec, result->equation_error), oe);
+                                        start, oe);
   OutputErrorResult& fit = result->output_error;
   if (kind == ModelKind::kRig) {
     const double eta = result->constants.gear_ratio;
@@ -479,8 +482,10 @@ void AddNonFiniteSimulationFaults(IdentifyResult* result) {
 void ValidateEstimates(ModelKind kind, const IdentifyLogs& logs, const std::vector<double>& values,
                        IdentifyResult* result) {
   const ExperimentSpec& spec = result->spec;
-  auto substeps = [&](const ExperimentLog& log) {
-    return ValidationSubsteps(kind, spec.shooting_substeps, result->constants, values, log.sample_time);
+  auto substeps = [&](const ExperimentLog& log) {  // the fit's, so the fit % is the fitted model's
+    return result->output_error_used ? result->output_error.substeps
+                                     : ValidationSubsteps(kind, spec.shooting_substeps,
+                                                          result->constants, values, log.sample_time);
   };
   for (std::size_t l = 0; l < logs.estimation.size(); ++l) {
     result->estimation_fit.push_back(
@@ -589,8 +594,7 @@ IdentifyResult Identify(const IdentifyOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   IdentifyResult result;
   RunIdentification(options, &result);
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

@@ -17,6 +17,7 @@
 #include "identification/output_error_covariance.h"
 #include "identification/output_error_residuals.h"
 #include "identification/shooting_model.h"
+#include "identification/shooting_substeps.h"
 
 namespace ninatune::identification {
 
@@ -89,8 +90,8 @@ class ShootingProblem {
   static FitStatus Termination(const ceres::Solver::Summary& s);
   std::unique_ptr<SegmentData> MakeSegment(std::size_t log, int k0, int steps);
   void AddPriorsBoundsAndFixed(ceres::Problem* problem);
-  // The RK4 sub-steps of every segment: the spec's, or StableSubsteps at the start values
-  // (the stiffest log step), fixed for the whole fit so that the cost stays smooth.
+  // The RK4 sub-steps of every segment (ChooseShootingSubsteps), fixed for the whole fit so
+  // that the cost stays smooth.
   void ChooseSubsteps();
 
 
@@ -156,13 +157,9 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
 
 template <typename Model>
 void ShootingProblem<Model>::ChooseSubsteps() {
-  double values[np];
-  for (int j = 0; j < np; ++j) values[j] = start_[j].value;
-  const ShootingConstants c{constants_.gear_ratio, constants_.coulomb_velocity};
-  double h = 0.0;
-  for (const ExperimentLog& log : logs_) h = std::max(h, std::max(1, options_.decimation) * log.sample_time);
-  result_.step_stiffness = h * Model::StiffestSlope(values, c);
-  result_.substeps = options_.substeps > 0 ? options_.substeps : StableSubsteps<Model>(values, c, h);
+  const SubstepChoice choice = ChooseShootingSubsteps(kind_, logs_, constants_, start_, options_);
+  result_.step_stiffness = choice.step_stiffness;
+  result_.substeps = choice.substeps;
 }
 
 // Segment of `steps` decimated steps of log `l` from decimated sample k0: inputs (mean of the

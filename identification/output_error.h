@@ -144,6 +144,9 @@ struct ParameterStart {
   bool fixed = false;
   std::optional<double> lower, upper;
   std::optional<PriorSpec> prior;  // a Gaussian prior residual (p - mean) / sigma (MAP)
+  // The value the start was raised from to the parameter's floor (an equation-error value
+  // that is not positive, or not finite); empty when the start is not a floor.
+  std::optional<double> below_floor;
 };
 
 enum class FitStatus { kConverged, kNoConvergence, kFailed };
