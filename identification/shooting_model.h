@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "src/models/flexible_joint_dynamics.h"
 #include "src/models/flexible_joint_rig.h"
@@ -137,9 +138,11 @@ int StableSubsteps(const double* p, const ShootingConstants& c, double h) {
   return static_cast<int>(std::min<double>(kMaxSubsteps, std::ceil(h_lambda / kSubstepTarget)));
 }
 
-// `substeps` RK4 steps of h / substeps under the held input (one step of h for 1).
+// `substeps` RK4 steps of h / substeps under the held input (one step of h for 1); a count
+// below 1 is a programming error (std::logic_error), not a zero-length step.
 template <typename Model, typename Plant, typename T>
 void Rk4Substeps(const Plant& plant, double input, double h, int substeps, T* x) {
+  if (substeps <= 0) throw std::logic_error("Rk4Substeps: substeps must be at least 1");
   const double sub = h / substeps;
   for (int s = 0; s < substeps; ++s) Rk4Step<Model>(plant, input, sub, x);
 }

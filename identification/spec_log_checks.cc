@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "src/core/input_error.h"
@@ -13,8 +14,11 @@ namespace {
 
 std::string Num(double v) { return io::FormatDouble(v); }
 
+// The time the log spans, first to last sample (not size x the median period: a log of
+// 1.999 s sampled at 1 ms must refuse a delay of exactly 1.999 / 4 s).
 double Duration(const ExperimentLog& log) {
-  return static_cast<double>(log.size() - 1) * log.sample_time;
+  const std::vector<double>& t = log.at("t");
+  return t.back() - t.front();
 }
 
 [[noreturn]] void FailAt(const ExperimentSpec& spec, const std::string& key,
@@ -35,6 +39,8 @@ double Span(const std::vector<double>& x) {
   return *hi - *lo;
 }
 
+constexpr std::array<const char*, 3> kLinkParameters = {"J_load", "b_load", "g_load"};
+
 std::string ColumnOf(const ExperimentSpec& spec, const std::string& signal) {
   const auto it = spec.columns.find(signal);
   return it == spec.columns.end() ? signal : it->second.column;
@@ -47,6 +53,13 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
     const double duration = Duration(log);
     if (spec.alignment == AlignmentMode::kGiven) {
       for (const auto& [channel, delay] : spec.given_delays) {
+        if (!log.has(channel)) {
+          FailAt(spec, "alignment." + channel,
+                 fmt::format("a delay of {} s for {}, but the log {} has no {} channel; expected "
+                             "delays only for logged channels (remove the key, or map the "
+                             "column in identification.columns.{})",
+                             Num(delay), channel, log.source, channel, channel));
+        }
         if (std::abs(delay) < 0.25 * duration) continue;
         FailAt(spec, "alignment." + channel,
                fmt::format("a delay of {} s shifts {} by {:.0f} samples of the {}-sample log {} "
@@ -113,6 +126,13 @@ std::optional<IdentificationFault> CheckEncoders(ModelKind kind, const Experimen
   if (kind != ModelKind::kRig) return std::nullopt;
   CheckMotorEncoders(spec, constants, estimation);
   CheckMotorEncoders(spec, constants, validation);
+  // A clamped link whose J_load, b_load and g_load the spec decides (fixed or a prior)
+  // leaves the fit nothing to identify from q_load.
+  const bool link_decided = std::all_of(kLinkParameters.begin(), kLinkParameters.end(), [&](const char* n) {
+    const auto it = spec.parameters.find(n);
+    return it != spec.parameters.end() && (it->second.fixed || it->second.prior);
+  });
+  if (link_decided) return std::nullopt;
   for (const ExperimentLog& log : estimation) {
     const int load = Changes(log.at("q_load"));
     const int motor = Changes(log.at("q_motor"));
@@ -125,7 +145,8 @@ std::optional<IdentificationFault> CheckEncoders(ModelKind kind, const Experimen
                     "in {}: a dead load encoder or a clamped link, and the link's J_load, "
                     "b_load and g_load cannot be identified from it; check the encoder, its "
                     "wiring and identification.columns.q_load, or fix J_load, b_load and "
-                    "g_load in the spec (identification.parameters) for a clamped link",
+                    "g_load (or give them priors) in the spec (identification.parameters) for "
+                    "a clamped link",
                     log.source, column, load, log.size(), motor)};
   }
   return std::nullopt;

@@ -36,7 +36,8 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
 // The encoders of every log (rig only): throws for a dead motor encoder in any log, and
 // returns the first estimation log whose load encoder is still while its motor moves as a
 // not_identifiable fault (the output error's; the equation error names the same by its
-// zero columns).
+// zero columns); nothing when the spec fixes J_load, b_load and g_load or gives each a prior
+// (then the link is the spec's, and a clamped link is a valid experiment).
 std::optional<IdentificationFault> CheckEncoders(ModelKind kind, const ExperimentSpec& spec,
                                                  const KnownConstants& constants,
                                                  const std::vector<ExperimentLog>& estimation,

@@ -51,14 +51,15 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
                                  std::vector<double> simulated,
                                  const std::vector<double>& reference = {});
 
-// `parameters` in ParameterNames(kind) order; `horizon` (s, rig only): 0 for one free run
-// over the whole log, else restarts every `horizon` (see above). `substeps`: RK4 sub-steps
-// of each log period (StableSubsteps in shooting_model.h; 1 where one step is stable).
-// The RK4 sub-steps of the rig's validation: the spec's count (`given` > 0), else
-// StableSubsteps (shooting_model.h) at the estimates; 1 for the rigid axis.
+// The RK4 sub-steps of the rig's validation when no output error ran: the spec's count
+// (`given` > 0), else StableSubsteps (shooting_model.h) at the estimates; 1 for the rigid
+// axis. After an output error the validation uses the fit's own count.
 int ValidationSubsteps(ModelKind kind, int given, const KnownConstants& constants,
                        const std::vector<double>& parameters, double sample_time);
 
+// `parameters` in ParameterNames(kind) order; `horizon` (s, rig only): 0 for one free run
+// over the whole log, else restarts every `horizon` (see above). `substeps`: RK4 sub-steps
+// of each log period (the fit's; 1 where one step is stable).
 ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const PreprocessedLog& filtered,
                           const KnownConstants& constants, const std::vector<double>& parameters,
                           double horizon = 0.0, int substeps = 1);
