@@ -29,13 +29,13 @@
 //
 // RK4 sub-steps (spec `shooting_substeps`, default auto). Inside the Coulomb band
 // |qm_dot| < v_c the motor friction's slope tau_c / v_c over J_motor makes h lambda of one
-// RK4 step large (35-43 on the KUKA logs at 4 ms, reports/kuka/), far outside RK4's
+// RK4 step large (30-60 at the axis 2 KUKA starts at 4 ms, reports/kuka/), far outside RK4's
 // stability interval on the real axis (2.785): the shooting amplifies the state
 // sensitivities there. Auto: n from StableSubsteps (shooting_model.h) at the start values,
 // 1 wherever one step is stable (every log of the example rig, EMPS and the defect logs, so
-// their results are unchanged); n is fixed for the whole fit so the cost stays smooth. A
-// count from the spec is used as given. The validation simulates the identified plant with
-// StableSubsteps at the estimates (or the spec's count). Measured on the KUKA logs
+// their results are unchanged) or where the start is not physical; n is fixed for the fit so
+// the cost stays smooth; a spec's count is used as given; the work is bounded and announced
+// before the fit (shooting_substeps.h); the validation uses the fit's n. On the KUKA logs
 // (reports/kuka/README.md): the equation-error start of axis 2 A already has h lambda 44 at
 // 4 ms, so auto picks 22 sub-steps and every residual evaluation costs about 22x; the
 // KUKA specs hold `shooting_substeps: 1` so that their runs stay within run.sh's 600 s.

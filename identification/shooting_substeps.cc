@@ -14,15 +14,16 @@ namespace ninatune::identification {
 namespace {
 
 // "" when the start's stiffest slope means something, else what is not physical about it:
-// a slope parameter raised to its floor from the equation error's value (J_motor = -3e-5
-// became 1e-6, whose slope then asked for the cap of sub-steps), or a plant that is not
+// an inertia the slopes divide by raised to its floor from the equation error's value
+// (J_motor = -1.5e-3 became 1e-6, whose slope then asked for the cap of sub-steps; a floored
+// damping or friction only lowers a slope and is no problem here), or a plant that is not
 // physical (a fixed negative value).
 std::string StartProblem(ModelKind kind, const std::vector<ParameterStart>& start) {
   const std::vector<std::string> names = ParameterNames(kind);
   const bool rig = kind == ModelKind::kRig;
-  // The parameters of StiffestSlope (shooting_model.h).
-  const std::vector<std::size_t> slope = rig ? std::vector<std::size_t>{0, 1, 4, 5, 6, 7}
-                                             : std::vector<std::size_t>{0, 1, 2};
+  // The denominators of StiffestSlope (shooting_model.h): J_load, J_motor; M.
+  const std::vector<std::size_t> slope = rig ? std::vector<std::size_t>{0, 5}
+                                             : std::vector<std::size_t>{0};
   std::vector<std::string> problems;
   for (const std::size_t j : slope) {
     if (start[j].below_floor) {

@@ -62,6 +62,7 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
   ValidationResult result;
   result.source = log.source;
   result.horizon = horizon;
+  result.substeps = substeps;
   const ShootingConstants c{constants.gear_ratio, constants.coulomb_velocity};
   if (kind == ModelKind::kRig) {
     const auto rig = RigShootingModel::Rig(p.data(), c);

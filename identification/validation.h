@@ -42,6 +42,7 @@ struct ChannelValidation {
 struct ValidationResult {
   std::string source;
   double horizon = 0.0;  // s; 0: one free run over the whole log
+  int substeps = 1;      // RK4 sub-steps of each log period (the fit's, after an output error)
   std::vector<double> time;
   std::vector<ChannelValidation> channels;
 };

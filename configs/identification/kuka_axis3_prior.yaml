@@ -9,9 +9,9 @@ identification:
   parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}
   model: rig
   max_iterations: 1000
-  # One RK4 step per 4 ms sample, as before: `auto` picks about 22 sub-steps here (h lambda
-  # 44 at the equation-error start, the Coulomb band), which makes one run take longer than
-  # run.sh's 600 s (reports/kuka/README.md).
+  # One RK4 step per 4 ms sample, as before: `auto` picks 9 / 4 / 8 sub-steps on recordings
+  # A / B / C here (h lambda 17 / 6.95 / 14.9 at the equation-error start, the Coulomb band;
+  # v_c is 4.4x axis 2's), each evaluation about that many times dearer (reports/kuka/README.md).
   shooting_substeps: 1
   # The link's gravity torque at the encoder's zero and the friction asymmetry: a constant
   # link torque of about -2e3 N m that g_load sin q cannot give (reports/kuka/README.md).

@@ -6,8 +6,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "identification/experiment_spec.h"
+#include "identification/identify.h"
 #include "identification/shooting_model.h"
+#include "identification/shooting_substeps.h"
+#include "identification/synthetic_log.h"
+#include "identification/validation.h"
+#include "tests/identification/truth_rig.h"
 #include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
@@ -65,6 +74,115 @@ TEST(ShootingSubstepsTest, SubstepsKeepTheCoulombBandStable) {
   Rk4Substeps<RigShootingModel>(plant, 3.0, 4e-3, 1, a);
   Rk4Step<RigShootingModel>(plant, 3.0, 4e-3, b);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(a[i], b[i]);
+}
+
+std::vector<ParameterStart> StartOf(const double (&p)[11]) {
+  std::vector<ParameterStart> start(11);
+  for (int j = 0; j < 11; ++j) start[j].value = p[j];
+  return start;
+}
+
+// A 4 ms log of `rows` samples (only its size and period matter to the choice).
+ExperimentLog LogOf(int rows) {
+  ExperimentLog log;
+  log.sample_time = 4e-3;
+  log.signals["t"].assign(static_cast<std::size_t>(rows), 0.0);
+  return log;
+}
+
+// The equation error's J_motor of -1.5e-3 (a torque column scaled 1e-9) was raised to its
+// floor 1e-6, whose slope made auto pick the cap of 1000 sub-steps and the fit ran for
+// minutes in silence. Now a floored slope parameter says what the start is and takes 1.
+TEST(ShootingSubstepsTest, AStartRaisedToAFloorDoesNotChooseTheCount) {
+  KnownConstants constants;
+  constants.gear_ratio = kKukaConstants.gear_ratio;
+  constants.coulomb_velocity = kKukaConstants.coulomb_velocity;
+  const std::vector<ExperimentLog> logs = {LogOf(2500)};
+  std::vector<ParameterStart> start = StartOf(kKuka);
+  const OutputErrorOptions automatic;
+  const SubstepChoice physical = ChooseShootingSubsteps(ModelKind::kRig, logs, constants, start, automatic);
+  EXPECT_EQ(physical.substeps, 22);
+  EXPECT_EQ(physical.steps_per_evaluation, 22.0 * 2500);
+  EXPECT_EQ(physical.start_problem, "");
+  const std::string note = SubstepNote(ExperimentSpec{}, physical);
+  EXPECT_NE(note.find("RK4 in 22 sub-steps per step (auto; one step has h lambda 43.3"), std::string::npos) << note;
+  EXPECT_NE(note.find("costs about 22 times"), std::string::npos) << note;
+  EXPECT_NE(note.find("identification.shooting_substeps"), std::string::npos) << note;
+
+  start[5].value = 1e-6;
+  start[5].below_floor = -1.5e-3;
+  const SubstepChoice floored = ChooseShootingSubsteps(ModelKind::kRig, logs, constants, start, automatic);
+  EXPECT_EQ(floored.substeps, 1);
+  EXPECT_NE(floored.start_problem.find("J_motor = -0.0015 from the equation error, raised to 1e-06"),
+            std::string::npos) << floored.start_problem;
+  EXPECT_NE(SubstepNote(ExperimentSpec{}, floored).find("using 1"), std::string::npos);
+  OutputErrorOptions given;
+  given.substeps = 7;  // the spec's count is the spec's, whatever the start
+  EXPECT_EQ(ChooseShootingSubsteps(ModelKind::kRig, logs, constants, start, given).substeps, 7);
+}
+
+// `shooting_substeps: 1000` was accepted on any log; now the work of one evaluation
+// (decimated samples x sub-steps) is bounded before the fit, at the key.
+TEST(ShootingSubstepsTest, TheWorkOfAnEvaluationIsBoundedBeforeTheFit) {
+  SubstepChoice choice;
+  choice.substeps = 250;
+  choice.steps_per_evaluation = 250.0 * 2000;
+  EXPECT_NO_THROW(CheckShootingWork(ExperimentSpec{}, choice));
+  choice.steps_per_evaluation = 250.0 * 2001;
+  EXPECT_TRUE(io::testing::ThrowsInputError([&] { CheckShootingWork(ExperimentSpec{}, choice); },
+                                            "", 0, "identification.shooting_substeps",
+                                            "the limit is 500000"));
+  choice.substeps = 1;  // one step is never refused (max_samples bounds the log)
+  choice.steps_per_evaluation = 2e6;
+  EXPECT_NO_THROW(CheckShootingWork(ExperimentSpec{}, choice));
+
+  const io::testing::ScratchDir dir;
+  ExcitationSpec e;
+  e.duration = 2.0;
+  e.ramp_time = 0.5;
+  e.substeps = 4;
+  IdentifyOptions options;
+  options.logs = {dir.Write("log.csv", SynthesizeRigLog(TruthRig(), e, 5))};
+  options.spec_path = dir.Write("s.yaml", "identification:\n  shooting_substeps: 1000\n");
+  EXPECT_TRUE(io::testing::ThrowsInputError(
+      [&] { Identify(options); }, *options.spec_path, 2, "identification.shooting_substeps",
+      "at the start values) over 2001 decimated samples are 2e+06 RK4 steps per evaluation of "
+      "the output error; the limit is 500000"));
+}
+
+TEST(ShootingSubstepsTest, ACountBelowOneIsALogicError) {
+  const auto plant = RigShootingModel::Rig(kTruth, kTruthConstants);
+  double x[4] = {0.0, 0.0, 0.0, 0.0};
+  EXPECT_THROW(Rk4Substeps<RigShootingModel>(plant, 1.0, 1e-3, 0, x), std::logic_error);
+}
+
+// The validation used StableSubsteps at the estimates while the fit used the count of its
+// start: the fit % then described another discretisation than the fitted one. A J_motor
+// start 40x below the truth (h lambda 13.8 at 1 ms: auto takes 7) converges where one step
+// is stable; the validation keeps the fit's 7, and the plant file records it.
+TEST(ShootingSubstepsTest, TheValidationUsesTheFitsCount) {
+  const io::testing::ScratchDir dir;
+  ExcitationSpec e;
+  e.duration = 2.0;
+  e.ramp_time = 0.5;
+  e.substeps = 4;
+  IdentifyOptions options;
+  options.logs = {dir.Write("log.csv", SynthesizeRigLog(TruthRig(), e, 5))};
+  options.spec_path =
+      dir.Write("s.yaml", "identification:\n  parameters: {J_motor: {initial: 1.3e-5}}\n");
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.output_error_used);
+  const int n = r.output_error.substeps;
+  EXPECT_GT(n, 1);  // the start's h lambda (13.8) asks for sub-steps
+  std::vector<double> estimates;
+  for (const ParameterEstimate& p : r.parameters) estimates.push_back(p.value);
+  // ... the estimates' do not: the validation used to take this count.
+  EXPECT_EQ(ValidationSubsteps(ModelKind::kRig, 0, r.constants, estimates, 1e-3), 1);
+  ASSERT_EQ(r.estimation_fit.size(), 1u);
+  EXPECT_EQ(r.estimation_fit[0].substeps, n);
+  const io::PlantFile& plant = r.faults.empty() || !r.rejected_plant ? r.plant : *r.rejected_plant;
+  EXPECT_NE(plant.identification_yaml.find("rk4_substeps: " + std::to_string(n)), std::string::npos)
+      << FormatFaults(r.faults);
 }
 
 TEST(ShootingSubstepsTest, TheSpecKeyIsAutoOrACount) {

@@ -6,6 +6,7 @@
 // no_convergence, non_finite_model) or, for the size, ran for minutes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,6 +63,37 @@ std::string ReplaceColumn(const std::string& log, const std::string& name, Cell 
   return out.str();
 }
 
+// `log` without its last data row.
+std::string DropLastRow(const std::string& log) {
+  const std::size_t end = log.find_last_of('\n', log.size() - 2);
+  return log.substr(0, end + 1);
+}
+
+// `log` without column `name`.
+std::string RemoveColumn(const std::string& log, const std::string& name) {
+  std::istringstream in(log);
+  std::ostringstream out;
+  int column = -1;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') {
+      out << line << '\n';
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream split(line);
+    for (std::string c; std::getline(split, c, ',');) cells.push_back(c);
+    if (column < 0) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i] == name) column = static_cast<int>(i);
+      }
+    }
+    cells.erase(cells.begin() + column);
+    for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
+    out << '\n';
+  }
+  return out.str();
+}
+
 IdentifyOptions OptionsFor(const std::string& log, const std::string& spec = "") {
   IdentifyOptions options;
   options.logs = {log};
@@ -86,6 +118,28 @@ TEST(SpecLogChecksTest, AGivenDelayOfAQuarterOfTheLogIsNamedAtItsKey) {
   const std::string nan = dir.Write("nan.yaml", "identification:\n  alignment: {q_load: .nan}\n");
   EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, nan)); }, nan, 2,
                                "identification.alignment.q_load", "finite"));
+}
+
+// A 1.999 s log (2000 rows at 1 ms): a delay of exactly 1.999 / 4 s was accepted, the
+// bound having been (rows - 1) x the median period, a few ulps above the time span.
+TEST(SpecLogChecksTest, ADelayOfExactlyAQuarterOfTheLogsSpanIsRefused) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("log.csv", DropLastRow(ShortLog()));
+  const std::string spec = dir.Write("q.yaml", "identification:\n  alignment: {q_load: 0.49975}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 2,
+                               "identification.alignment.q_load",
+                               "of the 2000-sample log " + log + " (1.999 s): expected |delay| below "
+                               "a quarter of the log (0.49975 s)"));
+}
+
+// A delay for tau_load on a log without that channel was silently dropped.
+TEST(SpecLogChecksTest, ADelayForAChannelTheLogLacksIsRefused) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("notl.csv", RemoveColumn(ShortLog(), "tau_load"));
+  const std::string spec = dir.Write("tl.yaml", "identification:\n  alignment: {tau_load: 0.001}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 2,
+                               "identification.alignment.tau_load",
+                               "the log " + log + " has no tau_load channel"));
 }
 
 // A cut-off of 1e-300 Hz left the mean of the log (no_excitation blamed the log); 600 Hz at
@@ -168,6 +222,31 @@ TEST(SpecLogChecksTest, AStillLoadEncoderIsNamedBeforeTheOutputError) {
   EXPECT_NE(r.faults[0].message.find("identification.columns.q_load"), std::string::npos);
   EXPECT_EQ(r.output_error.residual_evaluations, 0);  // nothing was fitted
   EXPECT_TRUE(r.plant.identification_yaml.empty());
+}
+
+// The still load encoder's remedy, "fix J_load, b_load and g_load" (or priors), used to give
+// the same fault. Now the spec deciding all three lets the fit run; two of three do not.
+TEST(SpecLogChecksTest, AStillLoadEncoderIsNoFaultWhenTheSpecDecidesTheLink) {
+  const io::testing::ScratchDir dir;
+  const std::string still =
+      dir.Write("still.csv", ReplaceColumn(ShortLog(), "q_load", [](int) { return "0.25"; }));
+  const std::string two = "identification:\n  parameters:\n"
+                          "    J_load: {initial: 1.25, fixed: true}\n"
+                          "    b_load: {initial: 0.08, fixed: true}\n";
+  const std::string spec_two = dir.Write("two.yaml", two);
+  const std::string spec_all =
+      dir.Write("all.yaml", two + "    g_load: {prior: {mean: 16.5, sigma: 1.0}}\n");
+  auto still_fault = [](const IdentifyResult& r) {
+    return std::any_of(r.faults.begin(), r.faults.end(), [](const IdentificationFault& f) {
+      return f.kind == FaultKind::kNotIdentifiable &&
+             f.message.find("(q_load) changes in 0 of 2001 samples") != std::string::npos;
+    });
+  };
+  const IdentifyResult partly = Identify(OptionsFor(still, spec_two));
+  EXPECT_TRUE(still_fault(partly)) << FormatFaults(partly.faults);
+  const IdentifyResult decided = Identify(OptionsFor(still, spec_all));
+  EXPECT_FALSE(still_fault(decided)) << FormatFaults(decided.faults);
+  EXPECT_GT(decided.output_error.residual_evaluations, 0);  // the fit ran
 }
 
 // A log with more rows than max_samples is refused when it is read, before anything is
