@@ -396,8 +396,7 @@ void RunOutputError(const IdentifyOptions& options, const IdentifyLogs& logs,
   oe.substeps = spec.shooting_substeps;  // 0: auto, decided here from the start
   const std::vector<ParameterStart> start = OutputErrorStart(kind, spec, result->equation_error);
   oe.substeps = DecideShootingSubsteps(kind, spec, logs.estimation, result->constants, start, oe);
-  result->output_error = FitOutputError(kind, logs.estimation, logs.filtered, result->constants,
-                                        start, oe);
+  result->output_error = FitOutputError(kind, logs.estimation, logs.filtered, result->constants, start, oe);
   OutputErrorResult& fit = result->output_error;
   if (kind == ModelKind::kRig) {
     const double eta = result->constants.gear_ratio;

@@ -14,26 +14,28 @@ namespace ninatune::identification {
 namespace {
 
 // "" when the start's stiffest slope means something, else what is not physical about it:
-// an inertia the slopes divide by raised to its floor from the equation error's value
-// (J_motor = -1.5e-3 became 1e-6, whose slope then asked for the cap of sub-steps; a floored
-// damping or friction only lowers a slope and is no problem here), or a plant that is not
-// physical (a fixed negative value).
-std::string StartProblem(ModelKind kind, const std::vector<ParameterStart>& start) {
-  const std::vector<std::string> names = ParameterNames(kind);
-  const bool rig = kind == ModelKind::kRig;
-  // The denominators of StiffestSlope (shooting_model.h): J_load, J_motor; M.
-  const std::vector<std::size_t> slope = rig ? std::vector<std::size_t>{0, 5}
-                                             : std::vector<std::size_t>{0};
+// an inertia the slopes divide by, raised to its floor from the equation error's value, that
+// raises the count (J_motor = -1.5e-3 became 1e-6, whose slope then asked for the cap of
+// sub-steps; a floored inertia whose slope is not the stiffest, or a floored damping, does
+// not), or a plant that is not physical (a fixed negative value).
+template <typename Model>
+std::string StartProblem(const std::vector<ParameterStart>& start, const std::vector<std::size_t>& inertias,
+                         const std::vector<std::string>& names, const ShootingConstants& c, double h) {
+  std::vector<double> p, without;
+  for (const ParameterStart& s : start) p.push_back(s.value);
+  without = p;
+  for (const std::size_t j : inertias) {
+    if (start[j].below_floor) without[j] = INFINITY;  // that slope left out
+  }
   std::vector<std::string> problems;
-  for (const std::size_t j : slope) {
-    if (start[j].below_floor) {
+  if (StableSubsteps<Model>(without.data(), c, h) < StableSubsteps<Model>(p.data(), c, h)) {
+    for (const std::size_t j : inertias) {
+      if (!start[j].below_floor) continue;
       problems.push_back(fmt::format("{} = {:g} from the equation error, raised to {:g}", names[j],
                                      *start[j].below_floor, start[j].value));
     }
   }
-  std::vector<double> p;
-  for (const ParameterStart& s : start) p.push_back(s.value);
-  if (rig) {
+  if (names.size() == RigShootingModel::kNumParameters) {
     for (const std::string& q : models::ValidityProblems(models::RigParameters<double>::FromArray(p.data()))) {
       problems.push_back(q);
     }
@@ -65,7 +67,9 @@ SubstepChoice ChooseShootingSubsteps(ModelKind kind, const std::vector<Experimen
   if (options.substeps > 0) {
     choice.substeps = options.substeps;
   } else {
-    choice.start_problem = StartProblem(kind, start);
+    const std::vector<std::string> names = ParameterNames(kind);
+    choice.start_problem = rig ? StartProblem<RigShootingModel>(start, {0, 5}, names, c, h)
+                               : StartProblem<RigidAxisShootingModel>(start, {0}, names, c, h);
     if (choice.start_problem.empty()) {
       choice.substeps = rig ? StableSubsteps<RigShootingModel>(values.data(), c, h)
                             : StableSubsteps<RigidAxisShootingModel>(values.data(), c, h);
