@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ThreadSanitizer run of the parallel tuner tests (issue 7).
+# ThreadSanitizer run of the parallel tuner tests.
 # Usage: scripts/tsan.sh [BUILD_DIR]   (default: build-tsan)
 #
 # What runs: every test that drives tuners/batch_evaluator.cc (OpenMP `parallel for` over

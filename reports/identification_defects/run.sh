@@ -1,5 +1,5 @@
 #!/bin/sh
-# Synthetic-defect recoveries (issue 12): `synth-log` of the 2 kg truth rig
+# Synthetic-defect recoveries: `synth-log` of the 2 kg truth rig
 # (configs/identification/rig_2kg_truth.yaml) with real-rig sensor defects (channel delays,
 # no torque sensor), then `identify` with default settings (alignment: auto) on the
 # estimation log and a held-out chirp log with the same defects. Prints one table row per case:

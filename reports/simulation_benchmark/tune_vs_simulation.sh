@@ -7,8 +7,8 @@
 # Per binary: 5 `simulate` runs of the Section 6 sinusoid with the Table 2 gains, then
 # `tune --problem configs/tune/two_link.yaml --max-evals 13 --seed 5 --threads 2`, then 5
 # more `simulate` runs; the unit is the median simulation wall time that `simulate` prints.
-# Printed: the tuning's simulations wall time ("78 simulations in X s") over the unit (issue
-# target <= 60), the slowest simulation of the history over the unit (target <= 10), and in
+# Printed: the tuning's simulations wall time ("78 simulations in X s") over the unit
+# (target <= 60), the slowest simulation of the history over the unit (target <= 10), and in
 # integrator steps, which load on the machine does not move: the history's total and largest
 # over the Table-2 run's steps. (The in-process benchmark of the same is
 # `build/tests/ninatune_bench --benchmark_filter=TwoLinkSeed5`.)

@@ -1,4 +1,4 @@
-// The rig's constant link torque tau_load_bias (issue 12, the KUKA axes): the spec switch
+// The rig's constant link torque tau_load_bias (the KUKA axes): the spec switch
 // `load_bias: off | estimate` (default off: held at exactly 0), the parameter in the
 // equation error (a constant column of the link rows), in the output error and the
 // validation simulation (a link-side disturbance -tau_load_bias), and in the plant file
