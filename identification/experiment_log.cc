@@ -170,12 +170,19 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   log.sample_time = sorted[sorted.size() / 2];
   if (!(log.sample_time >= 1e-6 && log.sample_time <= 0.05)) {
+    const double t_scale = column_for("t").scale;
+    const std::string remedy =
+        t_scale == 1.0
+            ? fmt::format("if column '{}' is in ms, set identification.columns.t.scale: 0.001 in "
+                          "the spec", time_column)
+            : fmt::format("the spec scales column '{}' by identification.columns.t.scale: {} "
+                          "(seconds = scale x column); check that factor against the column's "
+                          "unit", time_column, io::FormatDouble(t_scale));
     throw core::InputError(
         source_name, 0, time_column,
-        fmt::format("the median sampling period is {} (in the time column's units), not a "
-                    "plausible period in s for a joint (1 us to 50 ms); if column '{}' is in "
-                    "ms, set identification.columns.t.scale: 0.001 in the spec",
-                    io::FormatDouble(log.sample_time), time_column));
+        fmt::format("the median sampling period is {} s after scaling, not a plausible period "
+                    "for a joint (1 us to 50 ms); {}",
+                    io::FormatDouble(log.sample_time), remedy));
   }
   for (std::size_t r = 1; r < rows; ++r) {
     const double jitter = std::abs(dt[r - 1] - log.sample_time) / log.sample_time;

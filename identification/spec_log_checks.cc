@@ -27,6 +27,12 @@ double Duration(const ExperimentLog& log) {
   throw core::InputError(at.file, at.line, at.key, message);
 }
 
+// How to let the data choose `key` again: drop the flag that set it, or leave the spec key out.
+std::string LeaveOut(const ExperimentSpec& spec, const std::string& key) {
+  const SpecKeyLocation at = LocateSpecKey(spec, key);
+  return at.line == 0 && at.key == at.file ? "drop " + at.key : "leave " + at.key + " out";
+}
+
 // Samples at which `x` differs from the sample before.
 int Changes(const std::vector<double>& x) {
   int changes = 0;
@@ -76,17 +82,19 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
     if (cutoff > nyquist) {
       FailAt(spec, "preprocessing.cutoff_hz",
              fmt::format("a low-pass cut-off of {} Hz is above the Nyquist frequency of {} "
-                         "({:.6g} Hz at {:.6g} s sampling); expected a cut-off below it (leave "
-                         "it out to choose it from the data)",
-                         Num(cutoff), log.source, nyquist, log.sample_time));
+                         "({:.6g} Hz at {:.6g} s sampling); expected a cut-off below it ({} to "
+                         "choose it from the data)",
+                         Num(cutoff), log.source, nyquist, log.sample_time,
+                         LeaveOut(spec, "preprocessing.cutoff_hz")));
     }
     if (cutoff < 1.0 / duration) {
       FailAt(spec, "preprocessing.cutoff_hz",
              fmt::format("a low-pass cut-off of {} Hz is below the frequency resolution of {} "
                          "(1 / {:.6g} s = {:.6g} Hz): it leaves nothing of the log but its "
-                         "mean; expected a cut-off above the joint's mode (leave it out to "
-                         "choose it from the data)",
-                         Num(cutoff), log.source, duration, 1.0 / duration));
+                         "mean; expected a cut-off above the joint's mode ({} to choose it "
+                         "from the data)",
+                         Num(cutoff), log.source, duration, 1.0 / duration,
+                         LeaveOut(spec, "preprocessing.cutoff_hz")));
     }
   }
 }

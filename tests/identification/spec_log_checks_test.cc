@@ -161,6 +161,25 @@ TEST(SpecLogChecksTest, ACutoffOutsideTheLogsBandIsNamedAtItsKeyOrFlag) {
   flag.cutoff_hz = 0.1;
   EXPECT_TRUE(ThrowsInputError([&] { Identify(flag); }, "--cutoff-hz", 0, "--cutoff-hz",
                                "a low-pass cut-off of 0.1 Hz is below the frequency resolution"));
+  // The remedy names what set the cut-off: the flag, or the spec key.
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(flag); }, "--cutoff-hz", 0, "--cutoff-hz",
+                               "(drop --cutoff-hz to choose it from the data)"));
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, high)); }, high, 2,
+                               "identification.preprocessing.cutoff_hz",
+                               "(leave identification.preprocessing.cutoff_hz out to choose it"));
+}
+
+// A time scale that makes the sampling period implausible: the message names the scale the
+// spec set, not the advice for a millisecond column with no scale.
+TEST(SpecLogChecksTest, AnImplausibleScaledPeriodNamesTheTimeScaleThatWasSet) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("log.csv", ShortLog());
+  const std::string spec =
+      dir.Write("t.yaml", "identification:\n  columns:\n    t: {column: t, scale: 1e-9}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, log, 0, "t",
+                               "s after scaling, not a plausible period for a joint"));
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, log, 0, "t",
+                               "the spec scales column 't' by identification.columns.t.scale: 1e-09"));
 }
 
 // A scale of 0, 1e-300 or 1e300 is no unit factor (0 and 1e-300 made the signal vanish, the
