@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,6 +47,14 @@ inline std::filesystem::path FreshDirectory(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// The first `lines` lines of a shipped file (SourcePath(from)) written to `to`.
+inline void CopyHead(const std::string& from, const std::filesystem::path& to, int lines) {
+  std::ifstream in(SourcePath(from));
+  std::ofstream out(to);
+  std::string line;
+  for (int n = 0; n < lines && std::getline(in, line); ++n) out << line << "\n";
 }
 
 }  // namespace ninatune::testing

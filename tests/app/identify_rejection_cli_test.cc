@@ -13,14 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The first `lines` lines of a shipped example log.
-void CopyHead(const std::string& from, const fs::path& to, int lines) {
-  std::ifstream in(SourcePath(from));
-  std::ofstream out(to);
-  std::string line;
-  for (int n = 0; n < lines && std::getline(in, line); ++n) out << line << "\n";
-}
-
 TEST(IdentifyRejectionCliTest, BelowMinFitExitsOneAndWritesOnlyTheRejectedPlant) {
   const fs::path dir = FreshDirectory("identify_rejected");
   CopyHead("configs/examples/rig_2kg_validation.csv", dir / "log.csv", 2000);

@@ -15,14 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The first `lines` lines of a shipped example log.
-void CopyHead(const std::string& from, const fs::path& to, int lines) {
-  std::ifstream in(SourcePath(from));
-  std::ofstream out(to);
-  std::string line;
-  for (int n = 0; n < lines && std::getline(in, line); ++n) out << line << "\n";
-}
-
 std::string IdentifyBase(const fs::path& dir) {
   return "identify --model rig --method equation_error --log " + (dir / "log.csv").string() +
          " --validate " + (dir / "val.csv").string();

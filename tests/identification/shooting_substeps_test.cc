@@ -76,6 +76,15 @@ TEST(ShootingSubstepsTest, SubstepsKeepTheCoulombBandStable) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(a[i], b[i]);
 }
 
+// A 2 s log of the truth rig under the default excitation (0.5 s ramp), seed 5.
+std::string TwoSecondTruthLog() {
+  ExcitationSpec e;
+  e.duration = 2.0;
+  e.ramp_time = 0.5;
+  e.substeps = 4;
+  return SynthesizeRigLog(TruthRig(), e, 5);
+}
+
 std::vector<ParameterStart> StartOf(const double (&p)[11]) {
   std::vector<ParameterStart> start(11);
   for (int j = 0; j < 11; ++j) start[j].value = p[j];
@@ -137,12 +146,8 @@ TEST(ShootingSubstepsTest, TheWorkOfAnEvaluationIsBoundedBeforeTheFit) {
   EXPECT_NO_THROW(CheckShootingWork(ExperimentSpec{}, choice));
 
   const io::testing::ScratchDir dir;
-  ExcitationSpec e;
-  e.duration = 2.0;
-  e.ramp_time = 0.5;
-  e.substeps = 4;
   IdentifyOptions options;
-  options.logs = {dir.Write("log.csv", SynthesizeRigLog(TruthRig(), e, 5))};
+  options.logs = {dir.Write("log.csv", TwoSecondTruthLog())};
   options.spec_path = dir.Write("s.yaml", "identification:\n  shooting_substeps: 1000\n");
   EXPECT_TRUE(io::testing::ThrowsInputError(
       [&] { Identify(options); }, *options.spec_path, 2, "identification.shooting_substeps",
@@ -162,12 +167,8 @@ TEST(ShootingSubstepsTest, ACountBelowOneIsALogicError) {
 // is stable; the validation keeps the fit's 7, and the plant file records it.
 TEST(ShootingSubstepsTest, TheValidationUsesTheFitsCount) {
   const io::testing::ScratchDir dir;
-  ExcitationSpec e;
-  e.duration = 2.0;
-  e.ramp_time = 0.5;
-  e.substeps = 4;
   IdentifyOptions options;
-  options.logs = {dir.Write("log.csv", SynthesizeRigLog(TruthRig(), e, 5))};
+  options.logs = {dir.Write("log.csv", TwoSecondTruthLog())};
   options.spec_path =
       dir.Write("s.yaml", "identification:\n  parameters: {J_motor: {initial: 1.3e-5}}\n");
   const IdentifyResult r = Identify(options);

@@ -32,16 +32,17 @@ std::string ShortLog() {
   return SynthesizeRigLog(TruthRig(), e, 5);
 }
 
-// `log` with column `name` replaced: every data row's cell by `cell(row index)`, the header's
-// name by `header` (the same name when empty).
-template <typename Cell>
-std::string ReplaceColumn(const std::string& log, const std::string& name, Cell cell,
-                          const std::string& header = "") {
+// `log` with its header row and every data row split into cells and passed through
+// `edit(&cells, column, row)`: `column` is the index of column `name` in the header (which
+// must have it), `row` is -1 for the header and counts the data rows from 0. Comment and
+// blank lines are kept as they are.
+template <typename Edit>
+std::string EditRows(const std::string& log, const std::string& name, Edit edit) {
   std::istringstream in(log);
   std::ostringstream out;
-  std::string line;
-  int column = -1, row = 0;
-  while (std::getline(in, line)) {
+  std::size_t column = 0;
+  int row = -1;
+  for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') {
       out << line << '\n';
       continue;
@@ -49,18 +50,31 @@ std::string ReplaceColumn(const std::string& log, const std::string& name, Cell 
     std::vector<std::string> cells;
     std::stringstream split(line);
     for (std::string c; std::getline(split, c, ',');) cells.push_back(c);
-    if (column < 0) {
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i] == name) column = static_cast<int>(i);
-      }
-      if (column >= 0 && !header.empty()) cells[static_cast<std::size_t>(column)] = header;
-    } else {
-      cells[static_cast<std::size_t>(column)] = cell(row++);
+    if (row < 0) {
+      const auto at = std::find(cells.begin(), cells.end(), name);
+      EXPECT_NE(at, cells.end()) << "no column " << name;
+      if (at == cells.end()) return log;
+      column = static_cast<std::size_t>(at - cells.begin());
     }
+    edit(&cells, column, row++);
     for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
     out << '\n';
   }
   return out.str();
+}
+
+// `log` with column `name` replaced: every data row's cell by `cell(row index)`, the header's
+// name by `header` (the same name when empty).
+template <typename Cell>
+std::string ReplaceColumn(const std::string& log, const std::string& name, Cell cell,
+                          const std::string& header = "") {
+  return EditRows(log, name, [&](std::vector<std::string>* cells, std::size_t column, int row) {
+    if (row >= 0) {
+      (*cells)[column] = cell(row);
+    } else if (!header.empty()) {
+      (*cells)[column] = header;
+    }
+  });
 }
 
 // `log` without its last data row.
@@ -71,27 +85,9 @@ std::string DropLastRow(const std::string& log) {
 
 // `log` without column `name`.
 std::string RemoveColumn(const std::string& log, const std::string& name) {
-  std::istringstream in(log);
-  std::ostringstream out;
-  int column = -1;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') {
-      out << line << '\n';
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream split(line);
-    for (std::string c; std::getline(split, c, ',');) cells.push_back(c);
-    if (column < 0) {
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i] == name) column = static_cast<int>(i);
-      }
-    }
-    cells.erase(cells.begin() + column);
-    for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
-    out << '\n';
-  }
-  return out.str();
+  return EditRows(log, name, [](std::vector<std::string>* cells, std::size_t column, int) {
+    cells->erase(cells->begin() + static_cast<std::ptrdiff_t>(column));
+  });
 }
 
 IdentifyOptions OptionsFor(const std::string& log, const std::string& spec = "") {
