@@ -8,8 +8,17 @@
 #include <string>
 
 #include "tests/app/cli_runner.h"
+#include "tests/file_text.h"
 
 namespace ninatune::testing::fail_closed {
+
+// What the tests use of the CLI runner, so that `using namespace testing::fail_closed` is all
+// a test file needs.
+using testing::FreshDirectory;
+using testing::ReadAll;
+using testing::RunCommand;
+using testing::RunNinatune;
+using testing::SourcePath;
 
 inline std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 

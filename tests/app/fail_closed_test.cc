@@ -26,12 +26,7 @@ namespace ninatune {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::FreshDirectory;
-using testing::ReadAll;
-using testing::RunCommand;
-using testing::RunNinatune;
-using testing::SourcePath;
-using namespace testing::fail_closed;
+using namespace testing::fail_closed;  // and the CLI runner (fail_closed_helpers.h)
 
 // The shipped rig gains' load_1 K, A, B and gains_hash as the file writes them (the tests
 // below edit that text), read from the file so that a re-tune does not break the tests.

@@ -27,12 +27,7 @@ namespace ninatune {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::FreshDirectory;
-using testing::ReadAll;
-using testing::RunCommand;
-using testing::RunNinatune;
-using testing::SourcePath;
-using namespace testing::fail_closed;
+using namespace testing::fail_closed;  // and the CLI runner (fail_closed_helpers.h)
 
 // --- class 8: the weak ones ------------------------------------------------------------------
 
