@@ -81,14 +81,29 @@ bool CoulombTermVanishes(const T& coulomb, const T& viscous) {
   }
 }
 
+// tau_e of one joint: k_s (qm/eta - q) + k_d (qm_dot/eta - q_dot).
+template <typename T>
+T JointElasticTorque(const MotorSide<T>& m, const T& q, const T& motor, const T& q_dot, const T& motor_dot) {
+  return m.stiffness * (motor / T(m.gear_ratio) - q) + m.damping * (motor_dot / T(m.gear_ratio) - q_dot);
+}
+
+// qm_ddot of one joint from the motor-shaft balance under motor torque `torque`.
+template <typename T>
+T MotorAcceleration(const MotorSide<T>& m, const T& motor_dot, const T& torque, const T& elastic_torque) {
+  T friction = m.viscous_friction * motor_dot;
+  // A Coulomb term that cannot change the sum (CoulombTermVanishes) skips its tanh.
+  if (!CoulombTermVanishes(m.coulomb_friction, m.viscous_friction)) {
+    friction = friction + m.coulomb_friction * core::SmoothSign(motor_dot, m.coulomb_velocity);
+  }
+  return (torque - friction - elastic_torque / T(m.gear_ratio)) / m.inertia;
+}
+
 template <typename Model, typename T>
 JointVector<T> ElasticTorque(const Model& model, const FlexibleJointState<T>& s) {
   const int n = model.num_joints();
   JointVector<T> tau_e(n);
   for (int j = 0; j < n; ++j) {
-    const MotorSide<T> m = model.Motor(j);
-    tau_e[j] = m.stiffness * (s.motor[j] / T(m.gear_ratio) - s.q[j]) +
-               m.damping * (s.motor_dot[j] / T(m.gear_ratio) - s.q_dot[j]);
+    tau_e[j] = JointElasticTorque(model.Motor(j), s.q[j], s.motor[j], s.q_dot[j], s.motor_dot[j]);
   }
   return tau_e;
 }
@@ -116,15 +131,54 @@ void EvaluateFlexibleJoint(const Model& model, const FlexibleJointState<T>& s,
   }
   out->motor_ddot.resize(n);
   for (int j = 0; j < n; ++j) {
-    const MotorSide<T> m = model.Motor(j);
-    T friction = m.viscous_friction * s.motor_dot[j];
-    // A Coulomb term that cannot change the sum (CoulombTermVanishes) skips its tanh.
-    if (!CoulombTermVanishes(m.coulomb_friction, m.viscous_friction)) {
-      friction = friction + m.coulomb_friction * core::SmoothSign(s.motor_dot[j], m.coulomb_velocity);
-    }
-    out->motor_ddot[j] =
-        (motor_torque[j] - friction - out->elastic_torque[j] / T(m.gear_ratio)) / m.inertia;
+    out->motor_ddot[j] = MotorAcceleration(model.Motor(j), s.motor_dot[j], motor_torque[j], out->elastic_torque[j]);
   }
+}
+
+// A model of one joint that also gives its link side as scalars, the inertia LinkInertia()
+// and the bias LinkBias(q, q_dot) (what LinkTerms puts into its 1x1 and one-element
+// results). FlexibleJointDerivative then evaluates it without the joint-space vectors.
+template <typename Model>
+concept ScalarJointModel = Model::num_joints() == 1 && requires(const Model& model) {
+  model.LinkInertia();
+  model.LinkBias(model.LinkInertia(), model.LinkInertia());
+};
+
+// What EvaluateFlexibleJoint gives for a ScalarJointModel, as scalars.
+template <typename T>
+struct ScalarJointTerms {
+  T bias, elastic_torque, q_ddot, motor_ddot;
+};
+
+// EvaluateFlexibleJoint of a ScalarJointModel at the flat state x, in scalars: the same
+// operations in the same order, so the same bits.
+template <typename Model, typename T>
+ScalarJointTerms<T> EvaluateScalarJoint(const Model& model, const T* x, const T& motor_torque,
+                                        const T& link_disturbance) {
+  const MotorSide<T> m = model.Motor(0);
+  ScalarJointTerms<T> terms;
+  terms.bias = model.LinkBias(x[0], x[2]);
+  terms.elastic_torque = JointElasticTorque(m, x[0], x[1], x[2], x[3]);
+  terms.q_ddot = (terms.elastic_torque + link_disturbance - terms.bias) / model.LinkInertia();
+  terms.motor_ddot = MotorAcceleration(m, x[3], motor_torque, terms.elastic_torque);
+  return terms;
+}
+
+// The joint-space form of a ScalarJointModel's terms.
+template <typename Model, typename T>
+void SetJointSpaceTerms(const Model& model, const ScalarJointTerms<T>& scalar, FlexibleJointTerms<T>* terms) {
+  terms->mass.resize(1, 1);
+  terms->mass(0, 0) = model.LinkInertia();
+  terms->mass_dot.resize(1, 1);
+  terms->mass_dot(0, 0) = T(0);
+  terms->bias.resize(1);
+  terms->bias[0] = scalar.bias;
+  terms->elastic_torque.resize(1);
+  terms->elastic_torque[0] = scalar.elastic_torque;
+  terms->q_ddot.resize(1);
+  terms->q_ddot[0] = scalar.q_ddot;
+  terms->motor_ddot.resize(1);
+  terms->motor_ddot[0] = scalar.motor_ddot;
 }
 
 // x_dot = f(x, u, d) in the flat layout [q, qm, q_dot, qm_dot].
@@ -132,6 +186,16 @@ template <typename Model, typename T>
 void FlexibleJointDerivative(const Model& model, const T* x, const JointVector<T>& motor_torque,
                              const JointVector<T>& link_disturbance, T* x_dot,
                              FlexibleJointTerms<T>* terms_out = nullptr) {
+  if constexpr (ScalarJointModel<Model>) {
+    const ScalarJointTerms<T> terms = EvaluateScalarJoint(model, x, motor_torque[0], link_disturbance[0]);
+    const T q_dot = x[2], motor_dot = x[3];  // x_dot may be x
+    x_dot[0] = q_dot;
+    x_dot[1] = motor_dot;
+    x_dot[2] = terms.q_ddot;
+    x_dot[3] = terms.motor_ddot;
+    if (terms_out != nullptr) SetJointSpaceTerms(model, terms, terms_out);
+    return;
+  }
   const int n = model.num_joints();
   const FlexibleJointState<T> s = FlexibleJointState<T>::FromArray(n, x);
   FlexibleJointTerms<T> terms;

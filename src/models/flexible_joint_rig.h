@@ -70,13 +70,19 @@ class FlexibleJointRig {
 
   void LinkTerms(const JointVector<T>& q, const JointVector<T>& q_dot, JointMatrix<T>* mass,
                  JointMatrix<T>* mass_dot, JointVector<T>* bias) const {
-    using std::sin;
     mass->resize(1, 1);
-    (*mass)(0, 0) = parameters_.J_load;
+    (*mass)(0, 0) = LinkInertia();
     mass_dot->resize(1, 1);
     (*mass_dot)(0, 0) = T(0);
     bias->resize(1);
-    (*bias)[0] = parameters_.b_load * q_dot[0] + parameters_.g_load * sin(q[0]);
+    (*bias)[0] = LinkBias(q[0], q_dot[0]);
+  }
+  // The link side as scalars (models::ScalarJointModel): M = J_load, bias = b_load q_dot +
+  // g_load sin q.
+  const T& LinkInertia() const { return parameters_.J_load; }
+  T LinkBias(const T& q, const T& q_dot) const {
+    using std::sin;
+    return parameters_.b_load * q_dot + parameters_.g_load * sin(q);
   }
 
   T PotentialEnergy(const JointVector<T>& q) const {

@@ -253,18 +253,31 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
                          const JointVector<double>& disturbance,
                          const models::FlexibleJointTerms<double>& terms, Observation* record) const {
   const int n = num_joints_;
-  const FlexibleJointState<double> s = FlexibleJointState<double>::FromArray(n, plant_x);
-  // Load side, as vectors over the joints (M couples them).
-  JointVector<double> xi_load(n), xi_dot_load(n);
+  const double* q = plant_x;  // the flat layout [q, qm, q_dot, qm_dot]
+  const double* motor_q = plant_x + n;
+  const double* q_dot = plant_x + 2 * n;
+  const double* motor_dot = plant_x + 3 * n;
+  // Load side, over the joints (M couples them).
+  std::array<double, models::kMaxJoints> xi_load{}, xi_dot_load{};
   for (int j = 0; j < n; ++j) {
     const double lambda = controller_.lambda(controllers::SubsystemSide::kLoad, j);
-    const double e = reference.ref[j] - s.q[j];
-    const double e_dot = reference.ref_dot[j] - s.q_dot[j];
+    const double e = reference.ref[j] - q[j];
+    const double e_dot = reference.ref_dot[j] - q_dot[j];
     xi_load[j] = lambda * e + e_dot;
     xi_dot_load[j] = lambda * e_dot + reference.ref_ddot[j] - terms.q_ddot[j];
   }
-  const JointVector<double> f_load =
-      out.load.torque + terms.mass * xi_dot_load + 0.5 * terms.mass_dot * xi_load;
+  // F = tau + M xi_dot + (1/2) M_dot xi, row j, with the sums in the order Eigen's small
+  // products take (over k, then the factor 1/2): the bits of the joint-space expression.
+  std::array<double, models::kMaxJoints> f_load{};
+  for (int j = 0; j < n; ++j) {
+    double m_xi_dot = terms.mass(j, 0) * xi_dot_load[0];
+    double m_dot_xi = terms.mass_dot(j, 0) * xi_load[0];
+    for (int k = 1; k < n; ++k) {
+      m_xi_dot += terms.mass(j, k) * xi_dot_load[k];
+      m_dot_xi += terms.mass_dot(j, k) * xi_load[k];
+    }
+    f_load[j] = out.load.torque[j] + m_xi_dot + 0.5 * m_dot_xi;
+  }
 
   Observation& obs = *record;
   obs.subsystems.resize(2 * n);
@@ -281,8 +294,8 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
     load.ref = reference.ref[j];
     load.ref_dot = reference.ref_dot[j];
     load.ref_ddot = reference.ref_ddot[j];
-    load.q = s.q[j];
-    load.q_dot = s.q_dot[j];
+    load.q = q[j];
+    load.q_dot = q_dot[j];
     load.e = load.ref - load.q;
     load.xi = xi_load[j];
     load.tau = out.load.torque[j];
@@ -298,8 +311,8 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
     motor.ref = eta * out.beta_r[j];
     motor.ref_dot = eta * out.beta_r_dot[j];
     motor.ref_ddot = eta * beta_r_ddot[j];
-    motor.q = s.motor[j];
-    motor.q_dot = s.motor_dot[j];
+    motor.q = motor_q[j];
+    motor.q_dot = motor_dot[j];
     motor.e = motor.ref - motor.q;
     const double e_dot = motor.ref_dot - motor.q_dot;
     motor.xi = lambda * motor.e + e_dot;

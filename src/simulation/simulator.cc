@@ -48,12 +48,12 @@ class GuardedSystem : public OdeSystem {
     return t < segment_end_ ? t : std::nextafter(segment_end_, -std::numeric_limits<double>::infinity());
   }
 
-  int Guard(const double* x_dot) {
+  // `n` = size(), which a caller that knows it at compile time passes as a constant.
+  int Guard(const double* x_dot, int n) {
     if (budget_ > 0.0 && (++calls_ & 63) == 0 && clock_.Seconds() > budget_) {
       budget_spent_ = true;
       return -1;
     }
-    const int n = size();
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(x_dot[i])) {
         saw_non_finite_ = true;
@@ -82,7 +82,7 @@ class ContinuousSystem : public GuardedSystem {
   int size() const override { return loop_.state_size(); }
   int Derivative(double t, const double* x, double* x_dot) override {
     loop_.Derivative(t, x, x_dot, InputTime(t));
-    return Guard(x_dot);
+    return Guard(x_dot, size());
   }
   bool HasJacobian() const override { return true; }
   int Jacobian(double t, const double* x, double* jacobian) override {
@@ -139,7 +139,7 @@ class HeldTorqueSystemOf final : public HeldTorqueSystem {
     } else {
       models::FlexibleJointDerivative(model_, x, torque_, loop_.DisturbanceAt(InputTime(t)), x_dot);
     }
-    return Guard(x_dot);
+    return Guard(x_dot, 4 * Model::num_joints());
   }
 
  private:
