@@ -104,15 +104,14 @@ class CascadeController {
   void Evaluate(const LoadReference<T>& reference, const models::FlexibleJointState<T>& measured,
                 const T* state, CascadeOutputs<T>* out, T* state_dot) const {
     const int n = num_joints();
-    std::visit([&](const auto& l) { l.Evaluate(LoadSignals(reference, measured), state, &out->load, state_dot); },
-               load_);
+    const SideSignalsView<T> load_in{reference.ref, reference.ref_dot, reference.ref_ddot, measured.q,
+                                     measured.q_dot};
+    std::visit([&](const auto& l) { l.Evaluate(load_in, state, &out->load, state_dot); }, load_);
     out->beta_r.resize(n);
     out->beta_r_dot.resize(n);
     out->beta_input.resize(n);
-    SideSignals<T> motor_in;
-    motor_in.ref.resize(n);
-    motor_in.ref_dot.resize(n);
-    motor_in.ref_ddot.setZero(n);  // not available to a model-free motor law
+    models::JointVector<T> motor_ref(n), motor_ref_dot(n);
+    const models::JointVector<T> motor_ref_ddot = models::JointVector<T>::Zero(n);  // not available to a model-free motor law
     for (int j = 0; j < n; ++j) {
       const InverseMap& map = config_.inverse_map[j];
       const T beta_r = state[beta_offset() + j];
@@ -120,12 +119,11 @@ class CascadeController {
       out->beta_r[j] = beta_r;
       out->beta_input[j] = input;
       out->beta_r_dot[j] = MotorReferenceRate(map, beta_r, input);
-      motor_in.ref[j] = T(gear_ratio_[j]) * beta_r;
-      motor_in.ref_dot[j] = T(gear_ratio_[j]) * out->beta_r_dot[j];
+      motor_ref[j] = T(gear_ratio_[j]) * beta_r;
+      motor_ref_dot[j] = T(gear_ratio_[j]) * out->beta_r_dot[j];
       if (state_dot != nullptr) state_dot[beta_offset() + j] = out->beta_r_dot[j];
     }
-    motor_in.position = measured.motor;
-    motor_in.velocity = measured.motor_dot;
+    const SideSignalsView<T> motor_in{motor_ref, motor_ref_dot, motor_ref_ddot, measured.motor, measured.motor_dot};
     T* motor_dot = state_dot == nullptr ? nullptr : state_dot + load_states();
     std::visit([&](const auto& l) { l.Evaluate(motor_in, state + load_states(), &out->motor, motor_dot); },
                motor_);

@@ -109,8 +109,8 @@ class FtSmcSide {
     }
   }
 
-  template <typename T>
-  void Evaluate(const SideSignals<T>& in, const T* state, SideResult<T>* out, T* state_dot) const {
+  template <typename Signals, typename T>
+  void Evaluate(const Signals& in, const T* state, SideResult<T>* out, T* state_dot) const {
     const int n = num_joints();
     ResizeSideResult(n, out);
     const double eps = options_.boundary_layer;

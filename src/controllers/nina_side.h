@@ -32,8 +32,8 @@ class NinaSide {
 
   // Evaluates every joint's law; writes the adaptive-state derivatives to `state_dot`
   // (may be null when only the outputs are wanted).
-  template <typename T>
-  void Evaluate(const SideSignals<T>& in, const T* state, SideResult<T>* out, T* state_dot) const {
+  template <typename Signals, typename T>
+  void Evaluate(const Signals& in, const T* state, SideResult<T>* out, T* state_dot) const {
     const int n = num_joints();
     ResizeSideResult(n, out);
     for (int j = 0; j < n; ++j) {

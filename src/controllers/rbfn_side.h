@@ -66,8 +66,8 @@ class RbfnSide {
   }
 
   // Hidden-layer outputs h (size m) at the normalised inputs of `in`.
-  template <typename T>
-  void Hidden(const SideSignals<T>& in, const models::JointVector<T>& r_ddot, T* h) const {
+  template <typename Signals, typename T>
+  void Hidden(const Signals& in, const models::JointVector<T>& r_ddot, T* h) const {
     using std::exp;
     const int n = num_joints();
     const int m = options_.units;
@@ -93,8 +93,8 @@ class RbfnSide {
     for (int i = 0; i < m; ++i) h[i] = exp(-dist2[i] / T(two_b2));
   }
 
-  template <typename T>
-  void Evaluate(const SideSignals<T>& in, const T* state, SideResult<T>* out, T* state_dot) const {
+  template <typename Signals, typename T>
+  void Evaluate(const Signals& in, const T* state, SideResult<T>* out, T* state_dot) const {
     const int n = num_joints();
     const int m = options_.units;
     ResizeSideResult(n, out);

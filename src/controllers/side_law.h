@@ -16,6 +16,17 @@ struct SideSignals {
   models::JointVector<T> position, velocity;      // measured
 };
 
+// The same signals held by reference, which the cascade passes at every evaluation instead
+// of copying its vectors; a side law's Evaluate reads either.
+template <typename T>
+struct SideSignalsView {
+  const models::JointVector<T>& ref;
+  const models::JointVector<T>& ref_dot;
+  const models::JointVector<T>& ref_ddot;
+  const models::JointVector<T>& position;
+  const models::JointVector<T>& velocity;
+};
+
 template <typename T>
 struct SideResult {
   models::JointVector<T> error;         // e = r - y
