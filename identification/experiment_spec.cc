@@ -161,7 +161,10 @@ void ReadSignals(const io::YamlNode& id, const std::vector<std::string>& signals
       ColumnMapping mapping;
       mapping.column = value.GetString("column");
       mapping.scale = value.GetDoubleOr("scale", 1.0);
-      if (const auto scale = value.Find("scale")) CheckScale(*scale, key, mapping.scale);
+      if (const auto scale = value.Find("scale")) {
+        CheckScale(*scale, key, mapping.scale);
+        spec->key_lines["columns." + key + ".scale"] = scale->line();
+      }
       spec->columns[key] = mapping;
     }
   }

@@ -139,7 +139,8 @@ struct ExperimentSpec {
   // values so that the step is stable in the Coulomb band; 1 wherever one step is stable).
   int shooting_substeps = 0;
   // The line of a key checked against the logs ("preprocessing.cutoff_hz",
-  // "alignment.q_load", "max_samples"), and the command-line flag that overrode a key.
+  // "alignment.q_load", "max_samples", "columns.tau_motor.scale"), and the command-line flag
+  // that overrode a key.
   std::map<std::string, int> key_lines;
   std::map<std::string, std::string> key_flags;
 };

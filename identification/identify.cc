@@ -165,6 +165,7 @@ void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult
   logs->pre = result->spec.preprocessing;
   for (const ExperimentLog& log : logs->estimation) {
     result->preprocessed.push_back(Preprocess(log, kind, logs->pre, result->constants));
+    CheckTorqueSign(kind, result->spec, result->constants, result->preprocessed.back());
     if (!logs->pre.cutoff_hz) logs->pre.cutoff_hz = result->preprocessed.front().cutoff_hz;
     for (const std::string& w :
          ExcitationWarnings(kind, result->preprocessed.back(), result->constants)) {
@@ -172,6 +173,7 @@ void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult
     }
   }
   result->preprocessed.front().cutoff_from_data = !result->spec.preprocessing.cutoff_hz.has_value();
+  CheckTorqueSigns(kind, result->spec, logs->pre, result->constants, logs->validation);
 }
 
 // The method: the command line's, else the spec's. A prior acts in the output error only.
@@ -565,7 +567,6 @@ void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
   AlignChannels(kind, &logs, result);
   FilterForShooting(kind, &logs, result);
   if (!result->faults.empty()) return;
-
   RunEquationError(kind, logs, result);
   if (result->output_error_used) {
     RunOutputError(options, logs, result);
@@ -573,7 +574,6 @@ void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
     result->parameters = EquationErrorEstimates(result->equation_error);
   }
   if (!result->faults.empty()) return;
-
   const std::vector<double> values = FinalValues(kind, *result);
   ValidateEstimates(kind, logs, values, result);
   const bool rejected =

@@ -1,5 +1,6 @@
 #include "identification/spec_log_checks.h"
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -96,6 +97,81 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
                          Num(cutoff), log.source, duration, 1.0 / duration,
                          LeaveOut(spec, "preprocessing.cutoff_hz")));
     }
+  }
+}
+
+double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
+                                     double gear_ratio) {
+  const bool rig = kind == ModelKind::kRig;
+  const std::string position = rig ? "q_motor" : "q";
+  const std::vector<double>& a = log.at(position + "_ddot");
+  const std::vector<double>& v = log.at(position + "_dot");
+  const std::vector<double>& tau = log.at(rig ? "tau_motor" : "tau");
+  const Eigen::Index n = static_cast<Eigen::Index>(a.size());
+  // The other terms: velocity, Coulomb column, a constant; rig: sin q_load, q_load_dot, the
+  // deflection and its rate.
+  Eigen::MatrixXd others(n, rig ? 7 : 3);
+  Eigen::MatrixXd y(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    others(i, 0) = v[k];
+    others(i, 1) = rig ? log.at("q_motor_coulomb")[k] : (v[k] > 0.0) - (v[k] < 0.0);
+    others(i, 2) = 1.0;
+    y(i, 0) = a[k];
+    y(i, 1) = tau[k];
+  }
+  if (rig) {
+    const std::vector<double>& q = log.at("q_load");
+    const std::vector<double>& q_dot = log.at("q_load_dot");
+    const std::vector<double>& m = log.at("q_motor");
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      others(i, 3) = std::sin(q[k]);
+      others(i, 4) = q_dot[k];
+      others(i, 5) = m[k] / gear_ratio - q[k];
+      others(i, 6) = v[k] / gear_ratio - q_dot[k];
+    }
+  }
+  // Both residuals after the other terms; their correlation is the partial correlation.
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(others);
+  const Eigen::MatrixXd r = y - others * qr.solve(y);
+  const double aa = r.col(0).squaredNorm(), tt = r.col(1).squaredNorm();
+  if (!(aa > 0.0) || !(tt > 0.0)) return 0.0;
+  const double c = r.col(0).dot(r.col(1)) / std::sqrt(aa * tt);
+  return std::isfinite(c) ? c : 0.0;
+}
+
+void CheckTorqueSign(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                     const PreprocessedLog& log) {
+  const double c = TorqueAccelerationCorrelation(kind, log, constants.gear_ratio);
+  if (!(c < -kInvertedTorqueCorrelation)) return;
+  const std::string signal = kind == ModelKind::kRig ? "tau_motor" : "tau";
+  const auto it = spec.columns.find(signal);
+  const double scale = it == spec.columns.end() ? 1.0 : it->second.scale;
+  const std::string column = ColumnOf(spec, signal);
+  const std::string what = fmt::format(
+      "the motor torque of {} opposes the motion it drives: column '{}' ({} = {} x column) "
+      "correlates with the motor acceleration at {:.3f} given friction{} (a correctly signed "
+      "log: positive; inverted: below -{}); a sign or frame error of the torque, not of the fit",
+      log.source, column, signal, Num(scale), c, kind == ModelKind::kRig ? " and gravity" : "",
+      Num(kInvertedTorqueCorrelation));
+  const std::string key = "columns." + signal + ".scale";
+  if (spec.key_lines.count(key) > 0) {
+    FailAt(spec, key, fmt::format("{}; expected identification.{}: {} (this scale inverts a "
+                                  "torque the log has with the motion's sign)",
+                                  what, key, Num(-scale)));
+  }
+  throw core::InputError(
+      log.source, 0, column,
+      fmt::format("{}; set identification.columns.{}: {{column: {}, scale: {}}} in the spec "
+                  "(the torque logged with the opposite sign)",
+                  what, signal, column, Num(-scale)));
+}
+
+void CheckTorqueSigns(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
+                      const KnownConstants& constants, const std::vector<ExperimentLog>& logs) {
+  for (const ExperimentLog& log : logs) {
+    CheckTorqueSign(kind, spec, constants, Preprocess(log, kind, pre, constants));
   }
 }
 

@@ -14,6 +14,10 @@
 // link, which the data cannot tell apart: CheckEncoders returns it as not_identifiable
 // (J_load, b_load, g_load; exit 2) before the output error; the equation error names the same
 // parameters by its zero columns. A log in which neither encoder moves is no_excitation.
+// A motor torque whose sign is inverted against the motion it drives (a scale of -1 too many
+// or too few, a drive that logs the reaction torque) is a core::InputError at the column's
+// scale key (CheckTorqueSign) before the delays and fits, which would otherwise end in a
+// fault that names neither (no_convergence, non_finite_model, not_physical).
 // The size limit (max_samples, --max-samples) is checked while a log is read
 // (experiment_log.h), before the rows are converted.
 #pragma once
@@ -24,6 +28,7 @@
 #include "identification/experiment_log.h"
 #include "identification/experiment_spec.h"
 #include "identification/numerical_outcome.h"
+#include "identification/preprocessing.h"
 
 namespace ninatune::identification {
 
@@ -32,6 +37,34 @@ inline constexpr double kDeadEncoderTravel = 0.2;  // rad, link side
 
 // Given delays and the cut-off against every log (estimation and validation).
 void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs);
+
+// The partial correlation of the motor torque (rig: tau_motor, rigid axis: tau) with the
+// motor acceleration, given the other terms of the motor's balance (DESIGN.md section 2):
+// velocity, Coulomb column and a constant, and for the rig the spring deflection
+// q_motor / eta - q_load and its rate (the joint torque), sin q_load and q_load_dot (what of
+// the link's gravity and friction reaches the motor when the deflection is below the
+// encoder's resolution). The motor inertia is positive, so a correctly signed log correlates
+// positively, an inverted one by exactly the opposite amount (the balance is linear in the
+// torque). In [-1, 1]; 0 when the acceleration is nothing beyond the other terms.
+double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
+                                     double gear_ratio);
+
+// Below -kInvertedTorqueCorrelation the torque is taken as inverted. Correctly signed, the
+// KUKA recordings correlate at +0.25 (axis 3, B) to +0.83 (axis 2, B), EMPS at +0.998, the
+// example and synthetic-defect rig logs (delays, offsets, no torque sensor) at +0.98 to
+// +0.9996, the test suite's short and clamped logs at +0.79 or more; inverted, each gives
+// the opposite value. So a correct log passes by at least 0.35, an inverted one is caught by
+// at least 0.15; a log whose torque the balance does not explain (|correlation| < 0.1, a
+// log without motion: 0) is left to the fits and their faults.
+inline constexpr double kInvertedTorqueCorrelation = 0.1;
+
+// Throws a core::InputError naming the torque column and its scale key (the spec's line when
+// the spec sets the scale) when `log`'s torque is inverted (see above).
+void CheckTorqueSign(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                     const PreprocessedLog& log);
+// The same for logs not yet preprocessed (the held-out validation logs), filtered by `pre`.
+void CheckTorqueSigns(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
+                      const KnownConstants& constants, const std::vector<ExperimentLog>& logs);
 
 // The encoders of every log (rig only): throws for a dead motor encoder in any log, and
 // returns the first estimation log whose load encoder is still while its motor moves as a

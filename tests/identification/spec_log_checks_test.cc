@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "identification/identify.h"
+#include "identification/spec_log_checks.h"
 #include "identification/synthetic_log.h"
 #include "tests/identification/truth_rig.h"
 #include "tests/io/io_test_util.h"
@@ -280,6 +281,83 @@ TEST(SpecLogChecksTest, ALogAboveTheSampleLimitIsRefusedWhenRead) {
                                "more than the limit of 1000 (--max-samples; default 200000)"));
   const ExperimentSpec defaults = ParseExperimentSpec("identification:\n  max_jitter: 0.1\n", "d.yaml");
   EXPECT_EQ(defaults.max_samples, 200000);
+}
+
+// `log` with the sign of every cell of column `name` flipped in the text (exact: -(-x) = x).
+std::string NegateColumn(const std::string& log, const std::string& name) {
+  return EditRows(log, name, [](std::vector<std::string>* cells, std::size_t column, int row) {
+    std::string& cell = (*cells)[column];
+    if (row >= 0) cell = cell.starts_with('-') ? cell.substr(1) : "-" + cell;
+  });
+}
+
+// A scale of -1 on a correctly signed motor torque (or a log whose drive records the torque
+// with the opposite sign) ran the fit into no_convergence or non_finite_model, which named
+// neither the column nor the key. Now exit 2 before any fit, at the scale's line when the
+// spec sets it, else at the log's column with the scale to set.
+TEST(SpecLogChecksTest, AnInvertedMotorTorqueIsNamedAtItsScaleKeyBeforeAnyFit) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("log.csv", ShortLog());
+  const std::string spec = dir.Write(
+      "neg.yaml", "identification:\n  columns:\n    tau_motor: {column: tau_motor, scale: -1}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 3,
+                               "identification.columns.tau_motor.scale",
+                               "the motor torque of " + log + " opposes the motion it drives"));
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 3,
+                               "identification.columns.tau_motor.scale",
+                               "expected identification.columns.tau_motor.scale: 1 "));
+  const std::string renamed = dir.Write(
+      "renamed.csv", EditRows(NegateColumn(ShortLog(), "tau_motor"), "tau_motor",
+                              [](std::vector<std::string>* cells, std::size_t column, int row) {
+                                if (row < 0) (*cells)[column] = "drive_nm";
+                              }));
+  const std::string map = dir.Write(
+      "map.yaml", "identification:\n  columns: {tau_motor: {column: drive_nm}}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(renamed, map)); }, renamed, 0, "drive_nm",
+                               "set identification.columns.tau_motor: {column: drive_nm, "
+                               "scale: -1} in the spec"));
+  // A held-out log is checked too: the same spec inverts the validation log's torque.
+  IdentifyOptions held_out = OptionsFor(log, spec);
+  held_out.logs = {dir.Write("inv.csv", NegateColumn(ShortLog(), "tau_motor"))};
+  held_out.validation_logs = {log};
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(held_out); }, spec, 3,
+                               "identification.columns.tau_motor.scale",
+                               "the motor torque of " + log + " opposes"));
+}
+
+// The correlation the check reads: clearly positive on a correctly signed log, exactly the
+// opposite on the inverted one (the balance is linear in the torque).
+TEST(SpecLogChecksTest, TheTorqueCorrelationOfAnInvertedLogIsTheOpposite) {
+  const ExperimentSpec spec;
+  const KnownConstants constants{50.0, 0.05, {}};
+  auto correlation = [&](const std::string& text) {
+    const ExperimentLog log = ParseExperimentLog(text, "log.csv", ModelKind::kRig, spec);
+    return TorqueAccelerationCorrelation(
+        ModelKind::kRig, Preprocess(log, ModelKind::kRig, spec.preprocessing, constants), 50.0);
+  };
+  const double right = correlation(ShortLog());
+  EXPECT_GT(right, 0.5);
+  EXPECT_DOUBLE_EQ(correlation(NegateColumn(ShortLog(), "tau_motor")), -right);
+}
+
+// A log whose torque is recorded inverted, with the scale of -1 that corrects it, identifies
+// exactly as the correctly signed log does (the scaled samples are the same numbers).
+TEST(SpecLogChecksTest, AnInvertedTorqueWithScaleMinusOneFitsAsTheRightlySignedLog) {
+  const io::testing::ScratchDir dir;
+  const std::string right = dir.Write("right.csv", ShortLog());
+  const std::string inverted = dir.Write("inverted.csv", NegateColumn(ShortLog(), "tau_motor"));
+  const std::string spec = dir.Write(
+      "neg.yaml", "identification:\n  columns:\n    tau_motor: {column: tau_motor, scale: -1}\n");
+  const IdentifyResult a = Identify(OptionsFor(right));
+  const IdentifyResult b = Identify(OptionsFor(inverted, spec));
+  ASSERT_TRUE(a.faults.empty()) << FormatFaults(a.faults);
+  ASSERT_TRUE(b.faults.empty()) << FormatFaults(b.faults);
+  ASSERT_EQ(a.parameters.size(), b.parameters.size());
+  for (std::size_t j = 0; j < a.parameters.size(); ++j) {
+    EXPECT_EQ(a.parameters[j].value, b.parameters[j].value) << a.parameters[j].name;
+    EXPECT_EQ(a.parameters[j].sigma, b.parameters[j].sigma) << a.parameters[j].name;
+  }
+  EXPECT_EQ(a.output_error.final_cost, b.output_error.final_cost);
 }
 
 }  // namespace
