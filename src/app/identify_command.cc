@@ -38,7 +38,9 @@
 // Data faults win when both kinds occur.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -132,11 +134,52 @@ void CheckOutputFileLocation(const std::string& path, const std::string& option)
   CheckOutputDirectory(parent.empty() ? "." : parent.string(), path, option);
 }
 
-// Creates the directory of the file `path` (checked before by CheckOutputFileLocation).
-void CreateParentDirectory(const std::string& path, const std::string& option) {
+// A file to be written whose directory exists already: a directory, FIFO or device in its
+// place is refused now, before the fit, not when it is written after it.
+void CheckPlacedOutputFile(const std::string& path, const std::string& option) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  PrepareOutputDirectory(parent.empty() ? "." : parent.string(), option);
+  std::error_code ec;
+  if (std::filesystem::is_directory(parent.empty() ? "." : parent, ec)) CheckOutputFile(path, option);
 }
+
+// What one identify run creates: Discard removes its files, then the directories it made
+// (deepest first; one that holds anything else stays), so a write that fails after the fit
+// (a full disk, a path taken meanwhile) leaves no plant that looks valid and no empty
+// directories.
+class CreatedOutputs {
+ public:
+  // Creates the directory of the file `path` (checked before by CheckOutputFileLocation).
+  void DirectoryOf(const std::string& path, const std::string& option) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    Directory(parent.empty() ? "." : parent.string(), option);
+  }
+  void Directory(const std::string& dir, const std::string& option) {
+    std::error_code ec;
+    for (std::filesystem::path up = dir; !up.empty() && !std::filesystem::exists(up, ec);
+         up = up.parent_path()) {
+      directories_.push_back(up);
+      if (up == up.parent_path()) break;
+    }
+    PrepareOutputDirectory(dir, option);
+  }
+  void File(const std::string& path) { files_.push_back(path); }
+  void Discard() {
+    std::error_code ec;
+    for (const std::string& path : files_) std::filesystem::remove(path, ec);
+    std::sort(directories_.begin(), directories_.end(), [](const auto& a, const auto& b) {
+      return a.string().size() > b.string().size();
+    });
+    for (const std::filesystem::path& dir : directories_) std::filesystem::remove(dir, ec);
+    if (!files_.empty()) {
+      fmt::print(stderr, "ninatune identify: {} removed again (a later output failed)\n",
+                 fmt::join(files_, ", "));
+    }
+  }
+
+ private:
+  std::vector<std::string> files_;
+  std::vector<std::filesystem::path> directories_;
+};
 
 // The validation trace of `log` in the --report directory.
 std::string ReportPath(const std::string& report, const std::string& log) {
@@ -145,26 +188,37 @@ std::string ReportPath(const std::string& report, const std::string& log) {
       .string();
 }
 
-// Writes the --report traces; when one fails, removes the plant and the traces written so
-// far before the error propagates, so a failed run leaves no output set that looks valid.
-void WriteReportTraces(const IdentifyArguments& args,
-                       const identification::IdentifyResult& result) {
+// Writes the --report traces (a failure propagates; RunIdentify discards what was written).
+void WriteReportTraces(const IdentifyArguments& args, const identification::IdentifyResult& result,
+                       CreatedOutputs* created) {
   const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
   std::vector<std::string> written;
-  try {
-    for (const auto& v : shown) {
-      const std::string path = ReportPath(args.report, v.source);
-      io::WriteFileAtomically(path, identification::ValidationCsv(v));
-      written.push_back(path);
-    }
-  } catch (...) {
-    std::error_code ec;
-    for (const std::string& path : written) std::filesystem::remove(path, ec);
-    std::filesystem::remove(args.out, ec);
-    fmt::print(stderr, "ninatune identify: {} removed again (a --report trace failed)\n", args.out);
-    throw;
+  for (const auto& v : shown) {
+    const std::string path = ReportPath(args.report, v.source);
+    io::WriteFileAtomically(path, identification::ValidationCsv(v));
+    created->File(path);
+    written.push_back(path);
   }
   for (const std::string& path : written) fmt::print("wrote {}\n", path);
+}
+
+// Writes the plant, the fits and the --report traces; when a write fails, removes what this
+// run created (CreatedOutputs) before the error propagates.
+void WriteOutputs(const IdentifyArguments& args, const identification::IdentifyResult& result) {
+  CreatedOutputs created;
+  try {
+    // Every directory first, then the files.
+    created.DirectoryOf(args.out, "--out");
+    if (!args.report.empty()) created.Directory(args.report, "--report");
+    io::WritePlantFile(args.out, result.plant);
+    created.File(args.out);
+    PrintFits("fit on estimation log", result.estimation_fit);
+    PrintFits("fit on validation log", result.validation);
+    if (!args.report.empty()) WriteReportTraces(args, result, &created);
+  } catch (...) {
+    created.Discard();
+    throw;
+  }
 }
 
 int RunIdentify(const IdentifyArguments& args) {
@@ -199,7 +253,13 @@ int RunIdentify(const IdentifyArguments& args) {
     CheckValidationLogsAreHeldOut(validation, estimation);
   }
   CheckOutputFileLocation(args.out, "--out");
-  if (!args.report.empty()) CheckOutputDirectory(args.report, args.report, "--report");
+  CheckPlacedOutputFile(RejectedPath(args.out), "--out");
+  if (!args.report.empty()) {
+    CheckOutputDirectory(args.report, args.report, "--report");
+    for (const std::string& log : args.validate.empty() ? args.logs : args.validate) {
+      CheckPlacedOutputFile(ReportPath(args.report, log), "--report");
+    }
+  }
 
   const identification::IdentifyResult result = identification::Identify(options);
   for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
@@ -248,21 +308,20 @@ int RunIdentify(const IdentifyArguments& args) {
       PrintFits("fit on estimation log", result.estimation_fit);
       PrintFits("fit on validation log", result.validation);
       const std::string rejected = RejectedPath(args.out);
-      CreateParentDirectory(rejected, "--out");
-      io::WritePlantFile(rejected, *result.rejected_plant);
+      CreatedOutputs created;
+      try {
+        created.DirectoryOf(rejected, "--out");
+        io::WritePlantFile(rejected, *result.rejected_plant);
+      } catch (...) {
+        created.Discard();
+        throw;
+      }
       fmt::print(stderr, "ninatune identify: the rejected plant is in {} (for inspection; not "
                          "a result)\n", rejected);
     }
     return code;
   }
-  // Every directory first, then the files: a directory that cannot be made after all leaves
-  // no plant behind; a trace that cannot be written takes the plant and the traces with it.
-  CreateParentDirectory(args.out, "--out");
-  if (!args.report.empty()) PrepareOutputDirectory(args.report, "--report");
-  io::WritePlantFile(args.out, result.plant);
-  PrintFits("fit on estimation log", result.estimation_fit);
-  PrintFits("fit on validation log", result.validation);
-  if (!args.report.empty()) WriteReportTraces(args, result);
+  WriteOutputs(args, result);
   fmt::print("wrote {} ({:.2f} s)\n", args.out, result.seconds);
   return 0;
 }

@@ -67,5 +67,35 @@ TEST(IdentifyOutputDirectoryTest, TheDirectoriesAreCreatedWhenThePlantIsWritten)
   fs::remove_all(dir);
 }
 
+// A --report trace path (or <out>.rejected.yaml) that is a directory used to fail only after
+// the fit and the plant were written: the plant was removed again, but the directories made
+// for --out stayed behind, empty. Now the path is refused before the fit, naming the option.
+TEST(IdentifyOutputDirectoryTest, AnOutputPathTakenByADirectoryIsRefusedBeforeTheFit) {
+  const fs::path dir = FreshDirectory("identify_out_taken");
+  const std::string log = WriteLog(dir / "log.csv", 0.5);
+  fs::create_directories(dir / "r" / "log_validation.csv");
+  const fs::path out = dir / "a" / "b" / "plant.yaml";
+  const testing::CliResult r =
+      RunNinatune("identify --model rig --method equation_error --log " + log + " --out " +
+                  out.string() + " --report " + (dir / "r").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir / "r" / "log_validation.csv").string() +
+                          ": '--report': expected a regular file to write, found a directory"),
+            std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("parameter "), std::string::npos) << "identified before the check";
+  EXPECT_FALSE(fs::exists(dir / "a")) << "the failed run left " << (dir / "a");
+
+  fs::create_directories(dir / "plant.rejected.yaml");
+  const testing::CliResult rejected = RunNinatune(
+      "identify --model rig --method equation_error --log " + log + " --out " +
+      (dir / "plant.yaml").string());
+  EXPECT_EQ(rejected.exit_code, 2) << rejected.output;
+  EXPECT_NE(rejected.output.find("plant.rejected.yaml: '--out': expected a regular file to "
+                                 "write, found a directory"),
+            std::string::npos) << rejected.output;
+  EXPECT_FALSE(fs::exists(dir / "plant.yaml"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ninatune::identification
