@@ -272,12 +272,8 @@ int RunIdentify(const IdentifyArguments& args) {
     fmt::print("output error: {} after {} iterations, {} segments, cost {:.6g} -> {:.6g}\n",
                identification::FitStatusName(oe.status), oe.iterations, oe.num_segments,
                oe.initial_cost, oe.final_cost);
-    if (oe.substeps > 1) {
-      fmt::print("output error: RK4 in {} sub-steps per step (one step had h lambda {:.3g}, "
-                 "beyond RK4's stability limit 2.785: the friction slope in the Coulomb "
-                 "band)\n",
-                 oe.substeps, oe.step_stiffness);
-    }
+    // The sub-step count was printed with its h lambda before the solve (stderr) and is in
+    // the plant file as rk4_substeps: not repeated here.
   }
   if (!result.delays.empty()) {
     std::string line;

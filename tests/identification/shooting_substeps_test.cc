@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <stdexcept>
 #include <string>
@@ -16,6 +19,7 @@
 #include "identification/shooting_substeps.h"
 #include "identification/synthetic_log.h"
 #include "identification/validation.h"
+#include "tests/app/cli_runner.h"
 #include "tests/identification/truth_rig.h"
 #include "tests/io/io_test_util.h"
 
@@ -184,6 +188,34 @@ TEST(ShootingSubstepsTest, TheValidationUsesTheFitsCount) {
   const io::PlantFile& plant = r.faults.empty() || !r.rejected_plant ? r.plant : *r.rejected_plant;
   EXPECT_NE(plant.identification_yaml.find("rk4_substeps: " + std::to_string(n)), std::string::npos)
       << FormatFaults(r.faults);
+}
+
+// With auto choosing n > 1, the note came twice: from the library on stderr before the solve
+// and again from the command after the fit (stdout). Now once, before the solve.
+TEST(ShootingSubstepsTest, TheSubstepNoteIsPrintedOnce) {
+  const std::filesystem::path dir = testing::FreshDirectory("substep_note");
+  std::ofstream(dir / "log.csv") << TwoSecondTruthLog();
+  std::ofstream(dir / "s.yaml") << "identification:\n  parameters: {J_motor: {initial: 1.3e-5}}\n";
+  const std::string err = (dir / "stderr.txt").string();
+  const testing::CliResult r = testing::RunCommand(
+      "(" + std::string(NINATUNE_BINARY) + " identify --model rig --log " + (dir / "log.csv").string() +
+      " --spec " + (dir / "s.yaml").string() + " --out " + (dir / "p.yaml").string() + " 2> " + err + ")");
+  std::ifstream in(err);
+  const std::string notes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto count = [](const std::string& text) {
+    int n = 0;
+    for (std::size_t at = text.find("sub-steps per step"); at != std::string::npos;
+         at = text.find("sub-steps per step", at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(count(notes), 1) << notes;
+  EXPECT_NE(notes.find("output error: RK4 in 7 sub-steps per step (auto; one step has h lambda"),
+            std::string::npos) << notes;
+  EXPECT_EQ(count(r.output), 0) << r.output;  // stdout: not repeated after the fit
+  EXPECT_NE(r.output.find("output error: "), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ShootingSubstepsTest, TheSpecKeyIsAutoOrACount) {
