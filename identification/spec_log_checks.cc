@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 
+#include "identification/validation.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
 
@@ -141,11 +142,22 @@ double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
   return std::isfinite(c) ? c : 0.0;
 }
 
-void CheckTorqueSign(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
-                     const PreprocessedLog& log) {
+void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                      const ExperimentLog& raw, const PreprocessedLog& log) {
+  const std::string signal = kind == ModelKind::kRig ? "tau_motor" : "tau";
+  if (const int changes = Changes(raw.at(signal));
+      changes < kMinimumEncoderChanges && MotionProblem(kind, log).empty()) {
+    const std::string position = kind == ModelKind::kRig ? "q_motor" : "q";
+    throw core::InputError(
+        raw.source, 0, ColumnOf(spec, signal),
+        fmt::format("a dead torque channel: column '{}' ({}) changes in {} of {} samples while "
+                    "{} moves; the motion of an unpowered joint shows only ratios of the "
+                    "parameters; expected the drive's torque (check the channel and the column "
+                    "mapped in identification.columns.{})",
+                    ColumnOf(spec, signal), signal, changes, raw.size(), position, signal));
+  }
   const double c = TorqueAccelerationCorrelation(kind, log, constants.gear_ratio);
   if (!(c < -kInvertedTorqueCorrelation)) return;
-  const std::string signal = kind == ModelKind::kRig ? "tau_motor" : "tau";
   const auto it = spec.columns.find(signal);
   const double scale = it == spec.columns.end() ? 1.0 : it->second.scale;
   const std::string column = ColumnOf(spec, signal);
@@ -168,10 +180,10 @@ void CheckTorqueSign(ModelKind kind, const ExperimentSpec& spec, const KnownCons
                   what, signal, column, Num(-scale)));
 }
 
-void CheckTorqueSigns(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
-                      const KnownConstants& constants, const std::vector<ExperimentLog>& logs) {
+void CheckMotorTorques(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
+                       const KnownConstants& constants, const std::vector<ExperimentLog>& logs) {
   for (const ExperimentLog& log : logs) {
-    CheckTorqueSign(kind, spec, constants, Preprocess(log, kind, pre, constants));
+    CheckMotorTorque(kind, spec, constants, log, Preprocess(log, kind, pre, constants));
   }
 }
 

@@ -16,8 +16,10 @@
 // parameters by its zero columns. A log in which neither encoder moves is no_excitation.
 // A motor torque whose sign is inverted against the motion it drives (a scale of -1 too many
 // or too few, a drive that logs the reaction torque) is a core::InputError at the column's
-// scale key (CheckTorqueSign) before the delays and fits, which would otherwise end in a
-// fault that names neither (no_convergence, non_finite_model, not_physical).
+// scale key (CheckMotorTorque) before the delays and fits, which would otherwise end in a
+// fault that names neither (no_convergence, non_finite_model, not_physical); so is a motor
+// torque column that stays constant while the motor moves (a dead channel, the wrong column:
+// the motion of an unpowered joint shows only ratios of the parameters).
 // The size limit (max_samples, --max-samples) is checked while a log is read
 // (experiment_log.h), before the rows are converted.
 #pragma once
@@ -58,13 +60,16 @@ double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
 // log without motion: 0) is left to the fits and their faults.
 inline constexpr double kInvertedTorqueCorrelation = 0.1;
 
-// Throws a core::InputError naming the torque column and its scale key (the spec's line when
-// the spec sets the scale) when `log`'s torque is inverted (see above).
-void CheckTorqueSign(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
-                     const PreprocessedLog& log);
+// Throws a core::InputError naming the torque column when the motor moves (MotionProblem of
+// `filtered` is empty) while the torque column of `raw` changes in fewer than
+// kMinimumEncoderChanges samples, and naming the column and its scale key (the spec's line
+// when the spec sets the scale) when the torque is inverted (see above). `filtered` is `raw`
+// preprocessed.
+void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                      const ExperimentLog& raw, const PreprocessedLog& filtered);
 // The same for logs not yet preprocessed (the held-out validation logs), filtered by `pre`.
-void CheckTorqueSigns(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
-                      const KnownConstants& constants, const std::vector<ExperimentLog>& logs);
+void CheckMotorTorques(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
+                       const KnownConstants& constants, const std::vector<ExperimentLog>& logs);
 
 // The encoders of every log (rig only): throws for a dead motor encoder in any log, and
 // returns the first estimation log whose load encoder is still while its motor moves as a

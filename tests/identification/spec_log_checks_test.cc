@@ -325,6 +325,18 @@ TEST(SpecLogChecksTest, AnInvertedMotorTorqueIsNamedAtItsScaleKeyBeforeAnyFit) {
                                "the motor torque of " + log + " opposes"));
 }
 
+// A motor torque column that is constant while the motor moves (a dead drive channel, the
+// wrong column) ran the output error into no_convergence after 150 iterations, naming
+// neither. Now exit 2 naming the column before any fit.
+TEST(SpecLogChecksTest, AConstantMotorTorqueWhileTheMotorMovesIsNamedBeforeAnyFit) {
+  const io::testing::ScratchDir dir;
+  const std::string dead =
+      dir.Write("dead.csv", ReplaceColumn(ShortLog(), "tau_motor", [](int) { return "0"; }));
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(dead)); }, dead, 0, "tau_motor",
+                               "a dead torque channel: column 'tau_motor' (tau_motor) changes in "
+                               "0 of 2001 samples while q_motor moves"));
+}
+
 // The correlation the check reads: clearly positive on a correctly signed log, exactly the
 // opposite on the inverted one (the balance is linear in the torque).
 TEST(SpecLogChecksTest, TheTorqueCorrelationOfAnInvertedLogIsTheOpposite) {
