@@ -101,25 +101,62 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
   }
 }
 
+namespace {
+
+// The correlation of `a` and `tau` after both are regressed on the columns of `others`.
+double PartialCorrelation(const Eigen::MatrixXd& others, const std::vector<double>& a,
+                          const std::vector<double>& tau) {
+  Eigen::MatrixXd y(others.rows(), 2);
+  for (Eigen::Index i = 0; i < others.rows(); ++i) {
+    y(i, 0) = a[static_cast<std::size_t>(i)];
+    y(i, 1) = tau[static_cast<std::size_t>(i)];
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(others);
+  const Eigen::MatrixXd r = y - others * qr.solve(y);
+  const double aa = r.col(0).squaredNorm(), tt = r.col(1).squaredNorm();
+  if (!(aa > 0.0) || !(tt > 0.0)) return 0.0;
+  const double c = r.col(0).dot(r.col(1)) / std::sqrt(aa * tt);
+  return std::isfinite(c) ? c : 0.0;
+}
+
+// The InputError for the inverted torque `signal` of `source`: at the scale's line when the
+// spec sets it (the scale is the error), else at the log's column (the log is inverted).
+[[noreturn]] void FailInverted(const ExperimentSpec& spec, const std::string& source,
+                               const std::string& signal, const std::string& what) {
+  const auto it = spec.columns.find(signal);
+  const double scale = it == spec.columns.end() ? 1.0 : it->second.scale;
+  const std::string column = ColumnOf(spec, signal);
+  const std::string found = fmt::format("{}: column '{}' ({} = {} x column) {}", source, column,
+                                        signal, Num(scale), what);
+  const std::string key = "columns." + signal + ".scale";
+  if (spec.key_lines.count(key) > 0) {
+    FailAt(spec, key, fmt::format("{}; expected identification.{}: {} (this scale inverts a "
+                                  "torque the log has with the motion's sign)",
+                                  found, key, Num(-scale)));
+  }
+  throw core::InputError(
+      source, 0, column,
+      fmt::format("{}; set identification.columns.{}: {{column: {}, scale: {}}} in the spec "
+                  "(the torque logged with the opposite sign)",
+                  found, signal, column, Num(-scale)));
+}
+
+}  // namespace
+
 double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
                                      double gear_ratio) {
   const bool rig = kind == ModelKind::kRig;
   const std::string position = rig ? "q_motor" : "q";
-  const std::vector<double>& a = log.at(position + "_ddot");
   const std::vector<double>& v = log.at(position + "_dot");
-  const std::vector<double>& tau = log.at(rig ? "tau_motor" : "tau");
-  const Eigen::Index n = static_cast<Eigen::Index>(a.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(v.size());
   // The other terms: velocity, Coulomb column, a constant; rig: sin q_load, q_load_dot, the
   // deflection and its rate.
   Eigen::MatrixXd others(n, rig ? 7 : 3);
-  Eigen::MatrixXd y(n, 2);
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     others(i, 0) = v[k];
     others(i, 1) = rig ? log.at("q_motor_coulomb")[k] : (v[k] > 0.0) - (v[k] < 0.0);
     others(i, 2) = 1.0;
-    y(i, 0) = a[k];
-    y(i, 1) = tau[k];
   }
   if (rig) {
     const std::vector<double>& q = log.at("q_load");
@@ -133,13 +170,21 @@ double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
       others(i, 6) = v[k] / gear_ratio - q_dot[k];
     }
   }
-  // Both residuals after the other terms; their correlation is the partial correlation.
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(others);
-  const Eigen::MatrixXd r = y - others * qr.solve(y);
-  const double aa = r.col(0).squaredNorm(), tt = r.col(1).squaredNorm();
-  if (!(aa > 0.0) || !(tt > 0.0)) return 0.0;
-  const double c = r.col(0).dot(r.col(1)) / std::sqrt(aa * tt);
-  return std::isfinite(c) ? c : 0.0;
+  return PartialCorrelation(others, log.at(position + "_ddot"), log.at(rig ? "tau_motor" : "tau"));
+}
+
+double LinkTorqueCorrelation(const PreprocessedLog& log) {
+  const std::vector<double>& v = log.at("q_load_dot");
+  const std::vector<double>& q = log.at("q_load");
+  const Eigen::Index n = static_cast<Eigen::Index>(v.size());
+  Eigen::MatrixXd others(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    others(i, 0) = v[k];
+    others(i, 1) = std::sin(q[k]);
+    others(i, 2) = 1.0;
+  }
+  return PartialCorrelation(others, log.at("q_load_ddot"), log.at("tau_load"));
 }
 
 void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
@@ -157,27 +202,25 @@ void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownCon
                     ColumnOf(spec, signal), signal, changes, raw.size(), position, signal));
   }
   const double c = TorqueAccelerationCorrelation(kind, log, constants.gear_ratio);
-  if (!(c < -kInvertedTorqueCorrelation)) return;
-  const auto it = spec.columns.find(signal);
-  const double scale = it == spec.columns.end() ? 1.0 : it->second.scale;
-  const std::string column = ColumnOf(spec, signal);
-  const std::string what = fmt::format(
-      "the motor torque of {} opposes the motion it drives: column '{}' ({} = {} x column) "
-      "correlates with the motor acceleration at {:.3f} given friction{} (a correctly signed "
-      "log: positive; inverted: below -{}); a sign or frame error of the torque, not of the fit",
-      log.source, column, signal, Num(scale), c, kind == ModelKind::kRig ? " and gravity" : "",
-      Num(kInvertedTorqueCorrelation));
-  const std::string key = "columns." + signal + ".scale";
-  if (spec.key_lines.count(key) > 0) {
-    FailAt(spec, key, fmt::format("{}; expected identification.{}: {} (this scale inverts a "
-                                  "torque the log has with the motion's sign)",
-                                  what, key, Num(-scale)));
+  if (c < -kInvertedTorqueCorrelation) {
+    FailInverted(spec, raw.source, signal,
+                 fmt::format("opposes the motion it drives: the motor torque correlates "
+                             "with the motor acceleration at {:.3f} given friction{} (a correctly "
+                             "signed log: positive; inverted: below -{}); a sign or frame error "
+                             "of the torque, not of the fit",
+                             c, kind == ModelKind::kRig ? ", gravity and the spring" : "",
+                             Num(kInvertedTorqueCorrelation)));
   }
-  throw core::InputError(
-      log.source, 0, column,
-      fmt::format("{}; set identification.columns.{}: {{column: {}, scale: {}}} in the spec "
-                  "(the torque logged with the opposite sign)",
-                  what, signal, column, Num(-scale)));
+  if (kind != ModelKind::kRig || !log.signals.count("tau_load")) return;
+  const double link = LinkTorqueCorrelation(log);
+  if (link < -kInvertedTorqueCorrelation) {
+    FailInverted(spec, raw.source, "tau_load",
+                 fmt::format("opposes the link's motion: the joint torque correlates with "
+                             "the link acceleration at {:.3f} given link friction and gravity (a "
+                             "correctly signed sensor: positive; inverted: below -{}); a sign "
+                             "error of the torque sensor, not of the fit",
+                             link, Num(kInvertedTorqueCorrelation)));
+  }
 }
 
 void CheckMotorTorques(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,

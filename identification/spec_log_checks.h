@@ -19,7 +19,8 @@
 // scale key (CheckMotorTorque) before the delays and fits, which would otherwise end in a
 // fault that names neither (no_convergence, non_finite_model, not_physical); so is a motor
 // torque column that stays constant while the motor moves (a dead channel, the wrong column:
-// the motion of an unpowered joint shows only ratios of the parameters).
+// the motion of an unpowered joint shows only ratios of the parameters); and a joint torque
+// sensor (tau_load) inverted against the link's motion.
 // The size limit (max_samples, --max-samples) is checked while a log is read
 // (experiment_log.h), before the rows are converted.
 #pragma once
@@ -51,6 +52,12 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
 double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
                                      double gear_ratio);
 
+// The same for the rig's joint torque sensor (tau_load = tau_e): its partial correlation
+// with the link acceleration given q_load_dot, sin q_load and a constant (the link's balance
+// J_load q_ddot + b_load q_dot + g_load sin q = tau_e). The example logs: +0.999 or more;
+// the test suite's moving logs +0.968 or more; a clamped or still link about 0 (|c| < 0.003).
+double LinkTorqueCorrelation(const PreprocessedLog& log);
+
 // Below -kInvertedTorqueCorrelation the torque is taken as inverted. Correctly signed, the
 // KUKA recordings correlate at +0.25 (axis 3, B) to +0.83 (axis 2, B), EMPS at +0.998, the
 // example and synthetic-defect rig logs (delays, offsets, no torque sensor) at +0.98 to
@@ -63,8 +70,8 @@ inline constexpr double kInvertedTorqueCorrelation = 0.1;
 // Throws a core::InputError naming the torque column when the motor moves (MotionProblem of
 // `filtered` is empty) while the torque column of `raw` changes in fewer than
 // kMinimumEncoderChanges samples, and naming the column and its scale key (the spec's line
-// when the spec sets the scale) when the torque is inverted (see above). `filtered` is `raw`
-// preprocessed.
+// when the spec sets the scale) when the motor torque or the rig's tau_load is inverted (see
+// above). `filtered` is `raw` preprocessed.
 void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
                       const ExperimentLog& raw, const PreprocessedLog& filtered);
 // The same for logs not yet preprocessed (the held-out validation logs), filtered by `pre`.

@@ -302,7 +302,8 @@ TEST(SpecLogChecksTest, AnInvertedMotorTorqueIsNamedAtItsScaleKeyBeforeAnyFit) {
       "neg.yaml", "identification:\n  columns:\n    tau_motor: {column: tau_motor, scale: -1}\n");
   EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 3,
                                "identification.columns.tau_motor.scale",
-                               "the motor torque of " + log + " opposes the motion it drives"));
+                               log + ": column 'tau_motor' (tau_motor = -1 x column) opposes the "
+                               "motion it drives"));
   EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 3,
                                "identification.columns.tau_motor.scale",
                                "expected identification.columns.tau_motor.scale: 1 "));
@@ -322,7 +323,23 @@ TEST(SpecLogChecksTest, AnInvertedMotorTorqueIsNamedAtItsScaleKeyBeforeAnyFit) {
   held_out.validation_logs = {log};
   EXPECT_TRUE(ThrowsInputError([&] { Identify(held_out); }, spec, 3,
                                "identification.columns.tau_motor.scale",
-                               "the motor torque of " + log + " opposes"));
+                               log + ": column 'tau_motor' (tau_motor = -1 x column) opposes"));
+}
+
+// An inverted joint torque sensor (tau_load scale -1) ended in not_identifiable faults of
+// J_load, g_load, k_s and k_d, pointing away from the sensor. Now exit 2 at the scale's line.
+TEST(SpecLogChecksTest, AnInvertedTorqueSensorIsNamedAtItsScaleKeyBeforeAnyFit) {
+  const io::testing::ScratchDir dir;
+  const std::string log = dir.Write("log.csv", ShortLog());
+  const std::string spec = dir.Write(
+      "tl.yaml", "identification:\n  columns: {tau_load: {column: tau_load, scale: -1}}\n");
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 2,
+                               "identification.columns.tau_load.scale",
+                               log + ": column 'tau_load' (tau_load = -1 x column) opposes the "
+                               "link's motion"));
+  const std::string inverted = dir.Write("inverted.csv", NegateColumn(ShortLog(), "tau_load"));
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(inverted)); }, inverted, 0, "tau_load",
+                               "set identification.columns.tau_load: {column: tau_load, scale: -1}"));
 }
 
 // A motor torque column that is constant while the motor moves (a dead drive channel, the
