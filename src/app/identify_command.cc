@@ -18,9 +18,11 @@
 //   2  bad input, the user's to fix. The logs, spec or options are wrong (core::InputError
 //      naming file, line and key); the output location is unusable (--out a directory, its
 //      directory a file or not writable, --report not a writable directory, a dangling link
-//      on the way to either, one path given as both or one inside the other: checked before
-//      the identification starts, so a long fit is never lost at the end; missing directories
-//      are created only when a file is written, so a failure leaves none); or the logs cannot
+//      on the way to either, one path given as both or one inside the other, a report trace
+//      or <out>.rejected.yaml that is a directory: checked before the identification starts,
+//      so a long fit is never lost at the end; missing directories are created only when a
+//      file is written, and a write that fails after the fit anyway removes the files and
+//      the directories the run created, so a failure leaves none); or the logs cannot
 //      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
 //      collinear regressor / Jacobian column, the message names the parameters, the reason
 //      and the remedy: fix one in the spec or record a log that excites it). Those two are
@@ -188,7 +190,7 @@ std::string ReportPath(const std::string& report, const std::string& log) {
       .string();
 }
 
-// Writes the --report traces (a failure propagates; RunIdentify discards what was written).
+// Writes the --report traces (a failure propagates; WriteOutputs discards what was written).
 void WriteReportTraces(const IdentifyArguments& args, const identification::IdentifyResult& result,
                        CreatedOutputs* created) {
   const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
