@@ -130,9 +130,12 @@ double PartialCorrelation(const Eigen::MatrixXd& others, const std::vector<doubl
                                         signal, Num(scale), what);
   const std::string key = "columns." + signal + ".scale";
   if (spec.key_lines.count(key) > 0) {
-    FailAt(spec, key, fmt::format("{}; expected identification.{}: {} (this scale inverts a "
-                                  "torque the log has with the motion's sign)",
-                                  found, key, Num(-scale)));
+    FailAt(spec, key, fmt::format("{}; expected identification.{}: {} ({})", found, key,
+                                  Num(-scale),
+                                  scale < 0.0 ? "this scale inverts a torque the log has with "
+                                                "the motion's sign"
+                                              : "the column counts the torque the other way "
+                                                "round"));
   }
   throw core::InputError(
       source, 0, column,

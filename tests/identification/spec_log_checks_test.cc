@@ -317,6 +317,14 @@ TEST(SpecLogChecksTest, AnInvertedMotorTorqueIsNamedAtItsScaleKeyBeforeAnyFit) {
   EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(renamed, map)); }, renamed, 0, "drive_nm",
                                "set identification.columns.tau_motor: {column: drive_nm, "
                                "scale: -1} in the spec"));
+  // A positive scale the spec sets on an inverted column: the column is the cause.
+  const std::string scaled = dir.Write(
+      "scaled.yaml", "identification:\n  columns: {tau_motor: {column: tau_motor, scale: 2}}\n");
+  const std::string inverted = dir.Write("inverted.csv", NegateColumn(ShortLog(), "tau_motor"));
+  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(inverted, scaled)); }, scaled, 2,
+                               "identification.columns.tau_motor.scale",
+                               "expected identification.columns.tau_motor.scale: -2 (the column "
+                               "counts the torque the other way round)"));
   // A held-out log is checked too: the same spec inverts the validation log's torque.
   IdentifyOptions held_out = OptionsFor(log, spec);
   held_out.logs = {dir.Write("inv.csv", NegateColumn(ShortLog(), "tau_motor"))};
