@@ -1,11 +1,13 @@
 #include "identification/spec_log_checks.h"
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "identification/validation.h"
 #include "src/core/input_error.h"
 #include "src/io/yaml_reader.h"
 
@@ -96,6 +98,138 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
                          Num(cutoff), log.source, duration, 1.0 / duration,
                          LeaveOut(spec, "preprocessing.cutoff_hz")));
     }
+  }
+}
+
+namespace {
+
+// The correlation of `a` and `tau` after both are regressed on the columns of `others`.
+double PartialCorrelation(const Eigen::MatrixXd& others, const std::vector<double>& a,
+                          const std::vector<double>& tau) {
+  Eigen::MatrixXd y(others.rows(), 2);
+  for (Eigen::Index i = 0; i < others.rows(); ++i) {
+    y(i, 0) = a[static_cast<std::size_t>(i)];
+    y(i, 1) = tau[static_cast<std::size_t>(i)];
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(others);
+  const Eigen::MatrixXd r = y - others * qr.solve(y);
+  const double aa = r.col(0).squaredNorm(), tt = r.col(1).squaredNorm();
+  if (!(aa > 0.0) || !(tt > 0.0)) return 0.0;
+  const double c = r.col(0).dot(r.col(1)) / std::sqrt(aa * tt);
+  return std::isfinite(c) ? c : 0.0;
+}
+
+// The InputError for the inverted torque `signal` of `source`: at the scale's line when the
+// spec sets it (the scale is the error), else at the log's column (the log is inverted).
+[[noreturn]] void FailInverted(const ExperimentSpec& spec, const std::string& source,
+                               const std::string& signal, const std::string& what) {
+  const auto it = spec.columns.find(signal);
+  const double scale = it == spec.columns.end() ? 1.0 : it->second.scale;
+  const std::string column = ColumnOf(spec, signal);
+  const std::string found = fmt::format("{}: column '{}' ({} = {} x column) {}", source, column,
+                                        signal, Num(scale), what);
+  const std::string key = "columns." + signal + ".scale";
+  if (spec.key_lines.count(key) > 0) {
+    FailAt(spec, key, fmt::format("{}; expected identification.{}: {} ({})", found, key,
+                                  Num(-scale),
+                                  scale < 0.0 ? "this scale inverts a torque the log has with "
+                                                "the motion's sign"
+                                              : "the column counts the torque the other way "
+                                                "round"));
+  }
+  throw core::InputError(
+      source, 0, column,
+      fmt::format("{}; set identification.columns.{}: {{column: {}, scale: {}}} in the spec "
+                  "(the torque logged with the opposite sign)",
+                  found, signal, column, Num(-scale)));
+}
+
+}  // namespace
+
+double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
+                                     double gear_ratio) {
+  const bool rig = kind == ModelKind::kRig;
+  const std::string position = rig ? "q_motor" : "q";
+  const std::vector<double>& v = log.at(position + "_dot");
+  const Eigen::Index n = static_cast<Eigen::Index>(v.size());
+  // The other terms: velocity, Coulomb column, a constant; rig: sin q_load, q_load_dot, the
+  // deflection and its rate.
+  Eigen::MatrixXd others(n, rig ? 7 : 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    others(i, 0) = v[k];
+    others(i, 1) = rig ? log.at("q_motor_coulomb")[k] : (v[k] > 0.0) - (v[k] < 0.0);
+    others(i, 2) = 1.0;
+  }
+  if (rig) {
+    const std::vector<double>& q = log.at("q_load");
+    const std::vector<double>& q_dot = log.at("q_load_dot");
+    const std::vector<double>& m = log.at("q_motor");
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      others(i, 3) = std::sin(q[k]);
+      others(i, 4) = q_dot[k];
+      others(i, 5) = m[k] / gear_ratio - q[k];
+      others(i, 6) = v[k] / gear_ratio - q_dot[k];
+    }
+  }
+  return PartialCorrelation(others, log.at(position + "_ddot"), log.at(rig ? "tau_motor" : "tau"));
+}
+
+double LinkTorqueCorrelation(const PreprocessedLog& log) {
+  const std::vector<double>& v = log.at("q_load_dot");
+  const std::vector<double>& q = log.at("q_load");
+  const Eigen::Index n = static_cast<Eigen::Index>(v.size());
+  Eigen::MatrixXd others(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    others(i, 0) = v[k];
+    others(i, 1) = std::sin(q[k]);
+    others(i, 2) = 1.0;
+  }
+  return PartialCorrelation(others, log.at("q_load_ddot"), log.at("tau_load"));
+}
+
+void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                      const ExperimentLog& raw, const PreprocessedLog& log) {
+  const std::string signal = kind == ModelKind::kRig ? "tau_motor" : "tau";
+  if (const int changes = Changes(raw.at(signal));
+      changes < kMinimumEncoderChanges && MotionProblem(kind, log).empty()) {
+    const std::string position = kind == ModelKind::kRig ? "q_motor" : "q";
+    throw core::InputError(
+        raw.source, 0, ColumnOf(spec, signal),
+        fmt::format("a dead torque channel: column '{}' ({}) changes in {} of {} samples while "
+                    "{} moves; the motion of an unpowered joint shows only ratios of the "
+                    "parameters; expected the drive's torque (check the channel and the column "
+                    "mapped in identification.columns.{})",
+                    ColumnOf(spec, signal), signal, changes, raw.size(), position, signal));
+  }
+  const double c = TorqueAccelerationCorrelation(kind, log, constants.gear_ratio);
+  if (c < -kInvertedTorqueCorrelation) {
+    FailInverted(spec, raw.source, signal,
+                 fmt::format("opposes the motion it drives: the motor torque correlates "
+                             "with the motor acceleration at {:.3f} given friction{} (a correctly "
+                             "signed log: positive; inverted: below -{}); a sign or frame error "
+                             "of the torque, not of the fit",
+                             c, kind == ModelKind::kRig ? ", gravity and the spring" : "",
+                             Num(kInvertedTorqueCorrelation)));
+  }
+  if (kind != ModelKind::kRig || !log.signals.count("tau_load")) return;
+  const double link = LinkTorqueCorrelation(log);
+  if (link < -kInvertedTorqueCorrelation) {
+    FailInverted(spec, raw.source, "tau_load",
+                 fmt::format("opposes the link's motion: the joint torque correlates with "
+                             "the link acceleration at {:.3f} given link friction and gravity (a "
+                             "correctly signed sensor: positive; inverted: below -{}); a sign "
+                             "error of the torque sensor, not of the fit",
+                             link, Num(kInvertedTorqueCorrelation)));
+  }
+}
+
+void CheckMotorTorques(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
+                       const KnownConstants& constants, const std::vector<ExperimentLog>& logs) {
+  for (const ExperimentLog& log : logs) {
+    CheckMotorTorque(kind, spec, constants, log, Preprocess(log, kind, pre, constants));
   }
 }
 
