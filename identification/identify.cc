@@ -165,7 +165,6 @@ void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult
   logs->pre = result->spec.preprocessing;
   for (const ExperimentLog& log : logs->estimation) {
     result->preprocessed.push_back(Preprocess(log, kind, logs->pre, result->constants));
-    CheckMotorTorque(kind, result->spec, result->constants, log, result->preprocessed.back());
     if (!logs->pre.cutoff_hz) logs->pre.cutoff_hz = result->preprocessed.front().cutoff_hz;
     for (const std::string& w :
          ExcitationWarnings(kind, result->preprocessed.back(), result->constants)) {
@@ -173,7 +172,8 @@ void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult
     }
   }
   result->preprocessed.front().cutoff_from_data = !result->spec.preprocessing.cutoff_hz.has_value();
-  CheckMotorTorques(kind, result->spec, logs->pre, result->constants, logs->validation);
+  CheckTorqueChannels(kind, result->spec, result->constants, logs->estimation, result->preprocessed,
+                      logs->validation, logs->pre, &result->warnings);
 }
 
 // The method: the command line's, else the spec's. A prior acts in the output error only.

@@ -119,29 +119,22 @@ double PartialCorrelation(const Eigen::MatrixXd& others, const std::vector<doubl
   return std::isfinite(c) ? c : 0.0;
 }
 
-// The InputError for the inverted torque `signal` of `source`: at the scale's line when the
-// spec sets it (the scale is the error), else at the log's column (the log is inverted).
-[[noreturn]] void FailInverted(const ExperimentSpec& spec, const std::string& source,
-                               const std::string& signal, const std::string& what) {
+// The warning for the torque `signal` of `source` that correlates negatively with the
+// acceleration it drives (`what`), naming the scale that would invert it.
+std::string InvertedWarning(const ExperimentSpec& spec, const std::string& source,
+                            const std::string& signal, const std::string& what) {
   const auto it = spec.columns.find(signal);
   const double scale = it == spec.columns.end() ? 1.0 : it->second.scale;
   const std::string column = ColumnOf(spec, signal);
-  const std::string found = fmt::format("{}: column '{}' ({} = {} x column) {}", source, column,
-                                        signal, Num(scale), what);
   const std::string key = "columns." + signal + ".scale";
-  if (spec.key_lines.count(key) > 0) {
-    FailAt(spec, key, fmt::format("{}; expected identification.{}: {} ({})", found, key,
-                                  Num(-scale),
-                                  scale < 0.0 ? "this scale inverts a torque the log has with "
-                                                "the motion's sign"
-                                              : "the column counts the torque the other way "
-                                                "round"));
-  }
-  throw core::InputError(
-      source, 0, column,
-      fmt::format("{}; set identification.columns.{}: {{column: {}, scale: {}}} in the spec "
-                  "(the torque logged with the opposite sign)",
-                  found, signal, column, Num(-scale)));
+  const auto line = spec.key_lines.find(key);
+  const std::string set_by =
+      line == spec.key_lines.end() ? "" : fmt::format(" (set at {}:{})", spec.source, line->second);
+  return fmt::format(
+      "{}: column '{}' ({} = {} x column{}) {}; a torque logged with the opposite sign does "
+      "this, and so can a stretch of a closed-loop log where the feedback opposes a "
+      "disturbance; if the fit fails, try identification.{}: {}",
+      source, column, signal, Num(scale), set_by, what, key, Num(-scale));
 }
 
 }  // namespace
@@ -190,47 +183,53 @@ double LinkTorqueCorrelation(const PreprocessedLog& log) {
   return PartialCorrelation(others, log.at("q_load_ddot"), log.at("tau_load"));
 }
 
-void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
-                      const ExperimentLog& raw, const PreprocessedLog& log) {
+std::vector<std::string> CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec,
+                                          const KnownConstants& constants, const ExperimentLog& raw,
+                                          const PreprocessedLog& log) {
   const std::string signal = kind == ModelKind::kRig ? "tau_motor" : "tau";
-  if (const int changes = Changes(raw.at(signal));
-      changes < kMinimumEncoderChanges && MotionProblem(kind, log).empty()) {
+  // Without motion there is no balance to read (MotionProblem names it later).
+  if (!MotionProblem(kind, log).empty()) return {};
+  if (const int changes = Changes(raw.at(signal)); changes == 0) {
     const std::string position = kind == ModelKind::kRig ? "q_motor" : "q";
     throw core::InputError(
         raw.source, 0, ColumnOf(spec, signal),
-        fmt::format("a dead torque channel: column '{}' ({}) changes in {} of {} samples while "
-                    "{} moves; the motion of an unpowered joint shows only ratios of the "
+        fmt::format("a dead torque channel: column '{}' ({}) is constant over its {} samples "
+                    "while {} moves; the motion of an unpowered joint shows only ratios of the "
                     "parameters; expected the drive's torque (check the channel and the column "
                     "mapped in identification.columns.{})",
-                    ColumnOf(spec, signal), signal, changes, raw.size(), position, signal));
+                    ColumnOf(spec, signal), signal, raw.size(), position, signal));
   }
+  std::vector<std::string> warnings;
   const double c = TorqueAccelerationCorrelation(kind, log, constants.gear_ratio);
   if (c < -kInvertedTorqueCorrelation) {
-    FailInverted(spec, raw.source, signal,
-                 fmt::format("opposes the motion it drives: the motor torque correlates "
-                             "with the motor acceleration at {:.3f} given friction{} (a correctly "
-                             "signed log: positive; inverted: below -{}); a sign or frame error "
-                             "of the torque, not of the fit",
-                             c, kind == ModelKind::kRig ? ", gravity and the spring" : "",
-                             Num(kInvertedTorqueCorrelation)));
+    warnings.push_back(InvertedWarning(
+        spec, raw.source, signal,
+        fmt::format("correlates with the motor acceleration at {:.3f} given friction{}",
+                    c, kind == ModelKind::kRig ? ", gravity and the spring" : "")));
   }
-  if (kind != ModelKind::kRig || !log.signals.count("tau_load")) return;
+  if (kind != ModelKind::kRig || !log.signals.count("tau_load")) return warnings;
   const double link = LinkTorqueCorrelation(log);
   if (link < -kInvertedTorqueCorrelation) {
-    FailInverted(spec, raw.source, "tau_load",
-                 fmt::format("opposes the link's motion: the joint torque correlates with "
-                             "the link acceleration at {:.3f} given link friction and gravity (a "
-                             "correctly signed sensor: positive; inverted: below -{}); a sign "
-                             "error of the torque sensor, not of the fit",
-                             link, Num(kInvertedTorqueCorrelation)));
+    warnings.push_back(InvertedWarning(
+        spec, raw.source, "tau_load",
+        fmt::format("correlates with the link acceleration at {:.3f} given link friction and "
+                    "gravity", link)));
   }
+  return warnings;
 }
 
-void CheckMotorTorques(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
-                       const KnownConstants& constants, const std::vector<ExperimentLog>& logs) {
-  for (const ExperimentLog& log : logs) {
-    CheckMotorTorque(kind, spec, constants, log, Preprocess(log, kind, pre, constants));
-  }
+void CheckTorqueChannels(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                         const std::vector<ExperimentLog>& estimation,
+                         const std::vector<PreprocessedLog>& preprocessed,
+                         const std::vector<ExperimentLog>& validation, const PreprocessingSpec& pre,
+                         std::vector<std::string>* warnings) {
+  auto add = [&](const ExperimentLog& raw, const PreprocessedLog& filtered) {
+    for (std::string& w : CheckMotorTorque(kind, spec, constants, raw, filtered)) {
+      warnings->push_back(std::move(w));
+    }
+  };
+  for (std::size_t i = 0; i < estimation.size(); ++i) add(estimation[i], preprocessed[i]);
+  for (const ExperimentLog& log : validation) add(log, Preprocess(log, kind, pre, constants));
 }
 
 namespace {

@@ -58,25 +58,32 @@ double TorqueAccelerationCorrelation(ModelKind kind, const PreprocessedLog& log,
 // the test suite's moving logs +0.968 or more; a clamped or still link about 0 (|c| < 0.003).
 double LinkTorqueCorrelation(const PreprocessedLog& log);
 
-// Below -kInvertedTorqueCorrelation the torque is taken as inverted. Correctly signed, the
-// KUKA recordings correlate at +0.25 (axis 3, B) to +0.83 (axis 2, B), EMPS at +0.998, the
-// example and synthetic-defect rig logs (delays, offsets, no torque sensor) at +0.98 to
-// +0.9996, the test suite's short and clamped logs at +0.79 or more; inverted, each gives
-// the opposite value. So a correct log passes by at least 0.35, an inverted one is caught by
-// at least 0.15; a log whose torque the balance does not explain (|correlation| < 0.1, a
-// log without motion: 0) is left to the fits and their faults.
+// Below -kInvertedTorqueCorrelation the torque is suspected of being inverted: a warning
+// naming the scale that would invert it, never a refusal. Correctly signed, the whole KUKA
+// recordings correlate at +0.25 (axis 3, B) to +0.83 (axis 2, B), EMPS at +0.998, the example
+// and synthetic-defect rig logs at +0.98 to +0.9996; inverted, each gives the opposite value.
+// But stretches of correctly signed closed-loop logs correlate negatively too (the first 5 s
+// of KUKA axis 3 A: -0.18; rows 1000-1300 of configs/examples/rig_2kg_estimation.csv: -0.99),
+// where the feedback torque opposes a disturbance, so the sign alone cannot refuse a log.
 inline constexpr double kInvertedTorqueCorrelation = 0.1;
 
-// Throws a core::InputError naming the torque column when the motor moves (MotionProblem of
-// `filtered` is empty) while the torque column of `raw` changes in fewer than
-// kMinimumEncoderChanges samples, and naming the column and its scale key (the spec's line
-// when the spec sets the scale) when the motor torque or the rig's tau_load is inverted (see
-// above). `filtered` is `raw` preprocessed.
-void CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
-                      const ExperimentLog& raw, const PreprocessedLog& filtered);
-// The same for logs not yet preprocessed (the held-out validation logs), filtered by `pre`.
-void CheckMotorTorques(ModelKind kind, const ExperimentSpec& spec, const PreprocessingSpec& pre,
-                       const KnownConstants& constants, const std::vector<ExperimentLog>& logs);
+// For a log whose motor moves (MotionProblem of `filtered` is empty): throws a
+// core::InputError naming the torque column when it is constant over the log (a dead
+// channel), and returns a warning for the motor torque or the rig's tau_load when it
+// correlates below -kInvertedTorqueCorrelation (see above). `filtered` is `raw`
+// preprocessed.
+std::vector<std::string> CheckMotorTorque(ModelKind kind, const ExperimentSpec& spec,
+                                          const KnownConstants& constants,
+                                          const ExperimentLog& raw,
+                                          const PreprocessedLog& filtered);
+// CheckMotorTorque of every estimation log (`preprocessed`, in the same order) and every
+// held-out validation log (preprocessed by `pre` here), its warnings appended to
+// `warnings`.
+void CheckTorqueChannels(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
+                         const std::vector<ExperimentLog>& estimation,
+                         const std::vector<PreprocessedLog>& preprocessed,
+                         const std::vector<ExperimentLog>& validation, const PreprocessingSpec& pre,
+                         std::vector<std::string>* warnings);
 
 // The encoders of every log (rig only): throws for a dead motor encoder in any log, and
 // returns the first estimation log whose load encoder is still while its motor moves as a

@@ -22,7 +22,9 @@
 //      or <out>.rejected.yaml that is a directory: checked before the identification starts,
 //      so a long fit is never lost at the end; missing directories are created only when a
 //      file is written, and a write that fails after the fit anyway removes the files and
-//      the directories the run created, so a failure leaves none); or the logs cannot
+//      the directories the run created; the plant is written last, so a failed report
+//      write leaves an earlier plant at --out as it was, though a report trace it
+//      replaced is gone); or the logs cannot
 //      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
 //      collinear regressor / Jacobian column, the message names the parameters, the reason
 //      and the remedy: fix one in the spec or record a log that excites it). Those two are
@@ -43,6 +45,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <iterator>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -168,9 +171,14 @@ class CreatedOutputs {
   void Discard() {
     std::error_code ec;
     for (const std::string& path : files_) std::filesystem::remove(path, ec);
-    std::sort(directories_.begin(), directories_.end(), [](const auto& a, const auto& b) {
-      return a.string().size() > b.string().size();
-    });
+    // Deepest first, by components of the absolute path (two spellings of one tree agree).
+    auto depth = [](const std::filesystem::path& p) {
+      std::error_code absolute_ec;
+      const std::filesystem::path a = std::filesystem::absolute(p, absolute_ec).lexically_normal();
+      return std::distance(a.begin(), a.end());
+    };
+    std::sort(directories_.begin(), directories_.end(),
+              [&](const auto& a, const auto& b) { return depth(a) > depth(b); });
     for (const std::filesystem::path& dir : directories_) std::filesystem::remove(dir, ec);
     if (!files_.empty()) {
       fmt::print(stderr, "ninatune identify: {} removed again (a later output failed)\n",
@@ -204,7 +212,7 @@ void WriteReportTraces(const IdentifyArguments& args, const identification::Iden
   for (const std::string& path : written) fmt::print("wrote {}\n", path);
 }
 
-// Writes the plant, the fits and the --report traces; when a write fails, removes what this
+// Writes the --report traces, the plant and the fits; when a write fails, removes what this
 // run created (CreatedOutputs) before the error propagates.
 void WriteOutputs(const IdentifyArguments& args, const identification::IdentifyResult& result) {
   CreatedOutputs created;
@@ -212,11 +220,12 @@ void WriteOutputs(const IdentifyArguments& args, const identification::IdentifyR
     // Every directory first, then the files.
     created.DirectoryOf(args.out, "--out");
     if (!args.report.empty()) created.Directory(args.report, "--report");
+    // The report traces before the plant: a failed trace write leaves --out untouched.
+    if (!args.report.empty()) WriteReportTraces(args, result, &created);
     io::WritePlantFile(args.out, result.plant);
     created.File(args.out);
     PrintFits("fit on estimation log", result.estimation_fit);
     PrintFits("fit on validation log", result.validation);
-    if (!args.report.empty()) WriteReportTraces(args, result, &created);
   } catch (...) {
     created.Discard();
     throw;

@@ -15,6 +15,7 @@
 #include "identification/spec_log_checks.h"
 #include "identification/synthetic_log.h"
 #include "tests/identification/truth_rig.h"
+#include "src/io/text_file.h"
 #include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
@@ -291,75 +292,82 @@ std::string NegateColumn(const std::string& log, const std::string& name) {
   });
 }
 
-// A scale of -1 on a correctly signed motor torque (or a log whose drive records the torque
-// with the opposite sign) ran the fit into no_convergence or non_finite_model, which named
-// neither the column nor the key. Now exit 2 before any fit, at the scale's line when the
-// spec sets it, else at the log's column with the scale to set.
-TEST(SpecLogChecksTest, AnInvertedMotorTorqueIsNamedAtItsScaleKeyBeforeAnyFit) {
-  const io::testing::ScratchDir dir;
-  const std::string log = dir.Write("log.csv", ShortLog());
-  const std::string spec = dir.Write(
-      "neg.yaml", "identification:\n  columns:\n    tau_motor: {column: tau_motor, scale: -1}\n");
-  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 3,
-                               "identification.columns.tau_motor.scale",
-                               log + ": column 'tau_motor' (tau_motor = -1 x column) opposes the "
-                               "motion it drives"));
-  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 3,
-                               "identification.columns.tau_motor.scale",
-                               "expected identification.columns.tau_motor.scale: 1 "));
-  const std::string renamed = dir.Write(
-      "renamed.csv", EditRows(NegateColumn(ShortLog(), "tau_motor"), "tau_motor",
-                              [](std::vector<std::string>* cells, std::size_t column, int row) {
-                                if (row < 0) (*cells)[column] = "drive_nm";
-                              }));
-  const std::string map = dir.Write(
-      "map.yaml", "identification:\n  columns: {tau_motor: {column: drive_nm}}\n");
-  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(renamed, map)); }, renamed, 0, "drive_nm",
-                               "set identification.columns.tau_motor: {column: drive_nm, "
-                               "scale: -1} in the spec"));
-  // A positive scale the spec sets on an inverted column: the column is the cause.
-  const std::string scaled = dir.Write(
-      "scaled.yaml", "identification:\n  columns: {tau_motor: {column: tau_motor, scale: 2}}\n");
-  const std::string inverted = dir.Write("inverted.csv", NegateColumn(ShortLog(), "tau_motor"));
-  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(inverted, scaled)); }, scaled, 2,
-                               "identification.columns.tau_motor.scale",
-                               "expected identification.columns.tau_motor.scale: -2 (the column "
-                               "counts the torque the other way round)"));
-  // A held-out log is checked too: the same spec inverts the validation log's torque.
-  IdentifyOptions held_out = OptionsFor(log, spec);
-  held_out.logs = {dir.Write("inv.csv", NegateColumn(ShortLog(), "tau_motor"))};
-  held_out.validation_logs = {log};
-  EXPECT_TRUE(ThrowsInputError([&] { Identify(held_out); }, spec, 3,
-                               "identification.columns.tau_motor.scale",
-                               log + ": column 'tau_motor' (tau_motor = -1 x column) opposes"));
+// The torque checks of one rig log as identify runs them (CheckMotorTorque on the log
+// preprocessed with the spec's settings).
+std::vector<std::string> TorqueWarnings(const std::string& text, const ExperimentSpec& spec) {
+  const KnownConstants constants{50.0, 0.05, {}};
+  const ExperimentLog log = ParseExperimentLog(text, "log.csv", ModelKind::kRig, spec);
+  return CheckMotorTorque(ModelKind::kRig, spec, constants, log,
+                          Preprocess(log, ModelKind::kRig, spec.preprocessing, constants));
 }
 
-// An inverted joint torque sensor (tau_load scale -1) ended in not_identifiable faults of
-// J_load, g_load, k_s and k_d, pointing away from the sensor. Now exit 2 at the scale's line.
-TEST(SpecLogChecksTest, AnInvertedTorqueSensorIsNamedAtItsScaleKeyBeforeAnyFit) {
-  const io::testing::ScratchDir dir;
-  const std::string log = dir.Write("log.csv", ShortLog());
-  const std::string spec = dir.Write(
-      "tl.yaml", "identification:\n  columns: {tau_load: {column: tau_load, scale: -1}}\n");
-  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(log, spec)); }, spec, 2,
-                               "identification.columns.tau_load.scale",
-                               log + ": column 'tau_load' (tau_load = -1 x column) opposes the "
-                               "link's motion"));
-  const std::string inverted = dir.Write("inverted.csv", NegateColumn(ShortLog(), "tau_load"));
-  EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(inverted)); }, inverted, 0, "tau_load",
-                               "set identification.columns.tau_load: {column: tau_load, scale: -1}"));
+bool AnyContains(const std::vector<std::string>& warnings, const std::string& part) {
+  return std::any_of(warnings.begin(), warnings.end(),
+                     [&](const std::string& w) { return w.find(part) != std::string::npos; });
+}
+
+// A scale of -1 on a correctly signed motor torque ran the fit into no_convergence or
+// non_finite_model, which named neither the column nor the key. The sign is now read before
+// the fit and a negative correlation is a warning naming the scale that inverts it, not a
+// refusal: stretches of correctly signed closed-loop logs correlate negatively too (below).
+TEST(SpecLogChecksTest, AnInvertedMotorTorqueIsWarnedWithTheScaleThatInvertsIt) {
+  ExperimentSpec spec;
+  EXPECT_TRUE(TorqueWarnings(ShortLog(), spec).empty());
+  const std::vector<std::string> inverted = TorqueWarnings(NegateColumn(ShortLog(), "tau_motor"), spec);
+  ASSERT_EQ(inverted.size(), 1u);
+  EXPECT_TRUE(AnyContains(inverted, "log.csv: column 'tau_motor' (tau_motor = 1 x column) "
+                                    "correlates with the motor acceleration at -"))
+      << inverted[0];
+  EXPECT_TRUE(AnyContains(inverted, "try identification.columns.tau_motor.scale: -1")) << inverted[0];
+  spec.columns["tau_motor"] = ColumnMapping{"tau_motor", -2.0};
+  spec.source = "s.yaml";
+  spec.key_lines["columns.tau_motor.scale"] = 3;
+  const std::vector<std::string> scaled = TorqueWarnings(ShortLog(), spec);
+  EXPECT_TRUE(AnyContains(scaled, "(tau_motor = -2 x column (set at s.yaml:3))")) << scaled.at(0);
+  EXPECT_TRUE(AnyContains(scaled, "try identification.columns.tau_motor.scale: 2")) << scaled.at(0);
+}
+
+TEST(SpecLogChecksTest, AnInvertedTorqueSensorIsWarnedWithTheScaleThatInvertsIt) {
+  const ExperimentSpec spec;
+  const std::vector<std::string> warnings = TorqueWarnings(NegateColumn(ShortLog(), "tau_load"), spec);
+  EXPECT_TRUE(AnyContains(warnings, "column 'tau_load' (tau_load = 1 x column) correlates with "
+                                    "the link acceleration at -"));
+  EXPECT_FALSE(AnyContains(warnings, "tau_motor"));
+}
+
+// A correctly signed stretch of a closed-loop log whose torque correlates negatively with the
+// acceleration (the feedback against a disturbance): identify must not refuse it.
+TEST(SpecLogChecksTest, ACorrectlySignedStretchThatCorrelatesNegativelyIsNotRefused) {
+  const std::string text = io::ReadTextFile(std::string(NINATUNE_SOURCE_DIR) +
+                                            "/configs/examples/rig_2kg_estimation.csv");
+  std::istringstream in(text);
+  std::string line, stretch;
+  for (int row = 0; std::getline(in, line); ++row) {
+    if (line.starts_with('#')) continue;
+    if (stretch.empty() || (row >= 1000 && row <= 1300)) stretch += line + "\n";
+  }
+  const ExperimentSpec spec;
+  std::vector<std::string> warnings;
+  EXPECT_NO_THROW(warnings = TorqueWarnings(stretch, spec));
+  EXPECT_TRUE(AnyContains(warnings, "correlates with the motor acceleration at -"))
+      << "the stretch no longer correlates negatively: pick another to keep this test meaningful";
 }
 
 // A motor torque column that is constant while the motor moves (a dead drive channel, the
 // wrong column) ran the output error into no_convergence after 150 iterations, naming
-// neither. Now exit 2 naming the column before any fit.
+// neither. Now exit 2 naming the column before any fit; a torque that switches a few times
+// (bang-bang) is not dead.
 TEST(SpecLogChecksTest, AConstantMotorTorqueWhileTheMotorMovesIsNamedBeforeAnyFit) {
   const io::testing::ScratchDir dir;
   const std::string dead =
       dir.Write("dead.csv", ReplaceColumn(ShortLog(), "tau_motor", [](int) { return "0"; }));
   EXPECT_TRUE(ThrowsInputError([&] { Identify(OptionsFor(dead)); }, dead, 0, "tau_motor",
-                               "a dead torque channel: column 'tau_motor' (tau_motor) changes in "
-                               "0 of 2001 samples while q_motor moves"));
+                               "a dead torque channel: column 'tau_motor' (tau_motor) is constant "
+                               "over its 2001 samples while q_motor moves"));
+  const std::string switching = ReplaceColumn(ShortLog(), "tau_motor", [](int row) {
+    return (row / 400) % 2 == 0 ? "0.5" : "-0.5";
+  });
+  EXPECT_NO_THROW(TorqueWarnings(switching, ExperimentSpec{}));
 }
 
 // The correlation the check reads: clearly positive on a correctly signed log, exactly the
