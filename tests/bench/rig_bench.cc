@@ -99,4 +99,15 @@ void BM_RigSampledCvodeVsContinuous(benchmark::State& state) {
 }
 BENCHMARK(BM_RigSampledCvodeVsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// The same pair with one classical RK4 step a period (`--integrator rk4 --rk4-step T_c`):
+// the cost of the cheapest method that stays within 1e-6 rad on the link side
+// (reports/simulation_benchmark/sampled_accuracy.sh); it has no error estimate.
+void BM_RigSampledRk4VsContinuous(benchmark::State& state) {
+  simulation::SimulationOptions options = Sampled();
+  options.integrator.kind = simulation::IntegratorKind::kRk4;
+  options.integrator.rk4_step = options.sample_time;
+  CompareSampledWithContinuous(state, options);
+}
+BENCHMARK(BM_RigSampledRk4VsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
