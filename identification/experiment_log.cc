@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -88,115 +89,116 @@ void CheckSampleLimit(std::size_t rows, const std::string& source_name, const Ex
                   ExperimentSpec{}.max_samples));
 }
 
-}  // namespace
+ColumnMapping ColumnFor(const ExperimentSpec& spec, const std::string& signal) {
+  const auto it = spec.columns.find(signal);
+  return it == spec.columns.end() ? ColumnMapping{signal, 1.0} : it->second;
+}
 
-ExperimentLog ParseExperimentLog(const std::string& text, const std::string& source_name,
-                                 ModelKind kind, const ExperimentSpec& spec) {
-  CheckSampleLimit(CountDataRows(io::StripUtf8Bom(text)), source_name, spec);
-  const io::NumericCsv csv = io::ParseNumericCsv(text, source_name, /*allow_non_finite=*/true);
-  ExperimentLog log;
-  log.source = source_name;
-  log.metadata = ReadMetadata(std::string(io::StripUtf8Bom(text)));
-  const std::size_t rows = csv.num_rows();
-
-  auto column_for = [&](const std::string& signal) {
-    const auto it = spec.columns.find(signal);
-    return it == spec.columns.end() ? ColumnMapping{signal, 1.0} : it->second;
-  };
-  auto load_signal = [&](const std::string& signal, Presence presence) {
-    const ColumnMapping mapping = column_for(signal);
-    const int index = csv.ColumnIndex(mapping.column);
-    if (index < 0) {
-      if (presence == Presence::kOptional) return;
-      std::string have;
-      for (const std::string& c : csv.columns) have += (have.empty() ? "" : ", ") + c;
-      throw core::InputError(
-          source_name, 0, mapping.column,
-          fmt::format("required column '{}' (model signal '{}' of the {} model) is missing; the "
-                      "header has: {}; map other names in the spec's identification.columns",
-                      mapping.column, signal, ModelKindName(kind), have));
-    }
-    const std::vector<double>& raw = csv.data[static_cast<std::size_t>(index)];
-    const auto [lo, hi] = spec.ranges.count(signal) ? spec.ranges.at(signal) : DefaultRange(signal);
-    std::vector<double> values(rows);
-    for (std::size_t r = 0; r < rows; ++r) {
-      if (!std::isfinite(raw[r])) {
-        throw core::InputError(source_name, csv.row_lines[r], mapping.column,
-                               fmt::format("expected a finite number, found {}", raw[r]));
-      }
-      values[r] = mapping.scale * raw[r];
-      if (values[r] < lo || values[r] > hi) {
-        std::string hint;
-        if (signal == "q_load" || signal == "q_motor") {
-          hint = fmt::format(
-              "; if column '{}' is in degrees, set identification.columns.{}.scale: "
-              "0.017453292519943295 (rad per degree){}",
-              mapping.column, signal,
-              signal == "q_motor" ? " times the gear ratio if it is link-side" : "");
-        } else if (signal == "tau_motor" || signal == "tau_load") {
-          hint = fmt::format("; if column '{}' is not in N m (mN m, per mille of the rated "
-                             "torque, or the torque on the other side of the gear), set "
-                             "identification.columns.{}.scale",
-                             mapping.column, signal);
-        }
-        throw core::InputError(
-            source_name, csv.row_lines[r], mapping.column,
-            fmt::format("{} = {} is outside the plausible range [{}, {}] of '{}' (set "
-                        "identification.ranges.{} in the spec if it is right){}",
-                        signal, values[r], lo, hi, signal, signal, hint));
-      }
-    }
-    log.signals[signal] = std::move(values);
-  };
-  for (const std::string& s : RequiredSignals(kind)) load_signal(s, Presence::kRequired);
-  for (const std::string& s : OptionalSignals(kind)) load_signal(s, Presence::kOptional);
-
-  if (rows < kMinimumSamples) {
-    throw core::InputError(source_name, 0, "",
-                           fmt::format("expected at least {} samples, found {}", kMinimumSamples, rows));
+// What to set when a signal's value is implausible: the unit its column may be in.
+std::string RangeHint(const std::string& signal, const std::string& column) {
+  if (signal == "q_load" || signal == "q_motor") {
+    return fmt::format(
+        "; if column '{}' is in degrees, set identification.columns.{}.scale: "
+        "0.017453292519943295 (rad per degree){}",
+        column, signal, signal == "q_motor" ? " times the gear ratio if it is link-side" : "");
   }
-  const std::string time_column = column_for("t").column;
-  const std::vector<double>& t = log.signals["t"];
+  if (signal == "tau_motor" || signal == "tau_load") {
+    return fmt::format("; if column '{}' is not in N m (mN m, per mille of the rated "
+                       "torque, or the torque on the other side of the gear), set "
+                       "identification.columns.{}.scale",
+                       column, signal);
+  }
+  return "";
+}
+
+// One model signal from its column, scaled and checked finite and within its plausible range;
+// nothing when the column is absent and the signal optional.
+std::optional<std::vector<double>> ReadSignal(const io::NumericCsv& csv, const std::string& source_name,
+                                              ModelKind kind, const ExperimentSpec& spec,
+                                              const std::string& signal, Presence presence) {
+  const ColumnMapping mapping = ColumnFor(spec, signal);
+  const int index = csv.ColumnIndex(mapping.column);
+  if (index < 0) {
+    if (presence == Presence::kOptional) return std::nullopt;
+    std::string have;
+    for (const std::string& c : csv.columns) have += (have.empty() ? "" : ", ") + c;
+    throw core::InputError(
+        source_name, 0, mapping.column,
+        fmt::format("required column '{}' (model signal '{}' of the {} model) is missing; the "
+                    "header has: {}; map other names in the spec's identification.columns",
+                    mapping.column, signal, ModelKindName(kind), have));
+  }
+  const std::vector<double>& raw = csv.data[static_cast<std::size_t>(index)];
+  const auto [lo, hi] = spec.ranges.count(signal) ? spec.ranges.at(signal) : DefaultRange(signal);
+  const std::size_t rows = csv.num_rows();
+  std::vector<double> values(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    if (!std::isfinite(raw[r])) {
+      throw core::InputError(source_name, csv.row_lines[r], mapping.column,
+                             fmt::format("expected a finite number, found {}", raw[r]));
+    }
+    values[r] = mapping.scale * raw[r];
+    if (values[r] < lo || values[r] > hi) {
+      throw core::InputError(
+          source_name, csv.row_lines[r], mapping.column,
+          fmt::format("{} = {} is outside the plausible range [{}, {}] of '{}' (set "
+                      "identification.ranges.{} in the spec if it is right){}",
+                      signal, values[r], lo, hi, signal, signal, RangeHint(signal, mapping.column)));
+    }
+  }
+  return values;
+}
+
+// The sampling period (the median step) of the time signal, checked strictly increasing, of a
+// plausible size and uniform within max_jitter; sets log->sample_time and log->max_jitter.
+void CheckSampling(const io::NumericCsv& csv, const std::string& source_name, const ExperimentSpec& spec,
+                   ExperimentLog* log) {
+  const ColumnMapping time = ColumnFor(spec, "t");
+  const std::vector<double>& t = log->signals.at("t");
+  const std::size_t rows = t.size();
   std::vector<double> dt(rows - 1);
   for (std::size_t r = 1; r < rows; ++r) {
     dt[r - 1] = t[r] - t[r - 1];
     if (!(dt[r - 1] > 0.0)) {
-      throw core::InputError(source_name, csv.row_lines[r], time_column,
+      throw core::InputError(source_name, csv.row_lines[r], time.column,
                              fmt::format("time must increase strictly: {} follows {} (line {})",
                                          t[r], t[r - 1], csv.row_lines[r - 1]));
     }
   }
   std::vector<double> sorted = dt;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  log.sample_time = sorted[sorted.size() / 2];
-  if (!(log.sample_time >= 1e-6 && log.sample_time <= 0.05)) {
-    const double t_scale = column_for("t").scale;
+  log->sample_time = sorted[sorted.size() / 2];
+  if (!(log->sample_time >= 1e-6 && log->sample_time <= 0.05)) {
     const std::string remedy =
-        t_scale == 1.0
+        time.scale == 1.0
             ? fmt::format("if column '{}' is in ms, set identification.columns.t.scale: 0.001 in "
-                          "the spec", time_column)
+                          "the spec", time.column)
             : fmt::format("the spec scales column '{}' by identification.columns.t.scale: {} "
                           "(seconds = scale x column); check that factor against the column's "
-                          "unit", time_column, io::FormatDouble(t_scale));
+                          "unit", time.column, io::FormatDouble(time.scale));
     throw core::InputError(
-        source_name, 0, time_column,
+        source_name, 0, time.column,
         fmt::format("the median sampling period is {} s after scaling, not a plausible period "
                     "for a joint (1 us to 50 ms); {}",
-                    io::FormatDouble(log.sample_time), remedy));
+                    io::FormatDouble(log->sample_time), remedy));
   }
   for (std::size_t r = 1; r < rows; ++r) {
-    const double jitter = std::abs(dt[r - 1] - log.sample_time) / log.sample_time;
-    log.max_jitter = std::max(log.max_jitter, jitter);
+    const double jitter = std::abs(dt[r - 1] - log->sample_time) / log->sample_time;
+    log->max_jitter = std::max(log->max_jitter, jitter);
     if (jitter > spec.max_jitter) {
       throw core::InputError(
-          source_name, csv.row_lines[r], time_column,
+          source_name, csv.row_lines[r], time.column,
           fmt::format("sampling is not uniform: step {} s against the median {} s ({:.1f} % off, "
                       "allowed {:.1f} %: identification.max_jitter)",
-                      dt[r - 1], log.sample_time, 100.0 * jitter, 100.0 * spec.max_jitter));
+                      dt[r - 1], log->sample_time, 100.0 * jitter, 100.0 * spec.max_jitter));
     }
   }
+}
 
-  // Trimming (recorded by the caller from the spec).
+// The spec's trimming (recorded by the caller), leaving at least kMinimumSamples.
+void TrimLog(const std::string& source_name, const ExperimentSpec& spec, ExperimentLog* log) {
+  const std::vector<double>& t = log->signals.at("t");
+  const std::size_t rows = t.size();
   const double t_begin = t.front() + spec.preprocessing.trim_start;
   const double t_end = t.back() - spec.preprocessing.trim_end;
   std::size_t first = 0, last = rows;
@@ -210,11 +212,37 @@ ExperimentLog ParseExperimentLog(const std::string& text, const std::string& sou
                                        last - first, kMinimumSamples));
   }
   if (first > 0 || last < rows) {
-    for (auto& [name, values] : log.signals) {
+    for (auto& [name, values] : log->signals) {
       values = std::vector<double>(values.begin() + static_cast<long>(first),
                                    values.begin() + static_cast<long>(last));
     }
   }
+}
+
+}  // namespace
+
+ExperimentLog ParseExperimentLog(const std::string& text, const std::string& source_name,
+                                 ModelKind kind, const ExperimentSpec& spec) {
+  CheckSampleLimit(CountDataRows(io::StripUtf8Bom(text)), source_name, spec);
+  const io::NumericCsv csv = io::ParseNumericCsv(text, source_name, /*allow_non_finite=*/true);
+  ExperimentLog log;
+  log.source = source_name;
+  log.metadata = ReadMetadata(std::string(io::StripUtf8Bom(text)));
+  for (const std::string& s : RequiredSignals(kind)) {
+    log.signals[s] = *ReadSignal(csv, source_name, kind, spec, s, Presence::kRequired);
+  }
+  for (const std::string& s : OptionalSignals(kind)) {
+    if (auto values = ReadSignal(csv, source_name, kind, spec, s, Presence::kOptional)) {
+      log.signals[s] = std::move(*values);
+    }
+  }
+  if (csv.num_rows() < kMinimumSamples) {
+    throw core::InputError(source_name, 0, "",
+                           fmt::format("expected at least {} samples, found {}", kMinimumSamples,
+                                       csv.num_rows()));
+  }
+  CheckSampling(csv, source_name, spec, &log);
+  TrimLog(source_name, spec, &log);
   return log;
 }
 
