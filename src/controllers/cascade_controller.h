@@ -111,7 +111,8 @@ class CascadeController {
     out->beta_r_dot.resize(n);
     out->beta_input.resize(n);
     models::JointVector<T> motor_ref(n), motor_ref_dot(n);
-    const models::JointVector<T> motor_ref_ddot = models::JointVector<T>::Zero(n);  // not available to a model-free motor law
+    // The motor reference's acceleration is not available to a model-free motor law.
+    const models::JointVector<T> motor_ref_ddot = models::JointVector<T>::Zero(n);
     for (int j = 0; j < n; ++j) {
       const InverseMap& map = config_.inverse_map[j];
       const T beta_r = state[beta_offset() + j];
@@ -123,7 +124,8 @@ class CascadeController {
       motor_ref_dot[j] = T(gear_ratio_[j]) * out->beta_r_dot[j];
       if (state_dot != nullptr) state_dot[beta_offset() + j] = out->beta_r_dot[j];
     }
-    const SideSignalsView<T> motor_in{motor_ref, motor_ref_dot, motor_ref_ddot, measured.motor, measured.motor_dot};
+    const SideSignalsView<T> motor_in{motor_ref, motor_ref_dot, motor_ref_ddot, measured.motor,
+                                      measured.motor_dot};
     T* motor_dot = state_dot == nullptr ? nullptr : state_dot + load_states();
     std::visit([&](const auto& l) { l.Evaluate(motor_in, state + load_states(), &out->motor, motor_dot); },
                motor_);

@@ -83,13 +83,16 @@ bool CoulombTermVanishes(const T& coulomb, const T& viscous) {
 
 // tau_e of one joint: k_s (qm/eta - q) + k_d (qm_dot/eta - q_dot).
 template <typename T>
-T JointElasticTorque(const MotorSide<T>& m, const T& q, const T& motor, const T& q_dot, const T& motor_dot) {
-  return m.stiffness * (motor / T(m.gear_ratio) - q) + m.damping * (motor_dot / T(m.gear_ratio) - q_dot);
+T JointElasticTorque(const MotorSide<T>& m, const T& q, const T& motor, const T& q_dot,
+                     const T& motor_dot) {
+  return m.stiffness * (motor / T(m.gear_ratio) - q) +
+         m.damping * (motor_dot / T(m.gear_ratio) - q_dot);
 }
 
 // qm_ddot of one joint from the motor-shaft balance under motor torque `torque`.
 template <typename T>
-T MotorAcceleration(const MotorSide<T>& m, const T& motor_dot, const T& torque, const T& elastic_torque) {
+T MotorAcceleration(const MotorSide<T>& m, const T& motor_dot, const T& torque,
+                    const T& elastic_torque) {
   T friction = m.viscous_friction * motor_dot;
   // A Coulomb term that cannot change the sum (CoulombTermVanishes) skips its tanh.
   if (!CoulombTermVanishes(m.coulomb_friction, m.viscous_friction)) {
@@ -131,13 +134,15 @@ void EvaluateFlexibleJoint(const Model& model, const FlexibleJointState<T>& s,
   }
   out->motor_ddot.resize(n);
   for (int j = 0; j < n; ++j) {
-    out->motor_ddot[j] = MotorAcceleration(model.Motor(j), s.motor_dot[j], motor_torque[j], out->elastic_torque[j]);
+    out->motor_ddot[j] =
+        MotorAcceleration(model.Motor(j), s.motor_dot[j], motor_torque[j], out->elastic_torque[j]);
   }
 }
 
 // A model of one joint that also gives its link side as scalars, the inertia LinkInertia()
 // and the bias LinkBias(q, q_dot) (what LinkTerms puts into its 1x1 and one-element
-// results). FlexibleJointDerivative then evaluates it without the joint-space vectors.
+// results). FlexibleJointDerivative then evaluates it without the joint-space vectors. An
+// inertia that takes no argument is constant, so its M_dot is zero (SetJointSpaceTerms).
 template <typename Model>
 concept ScalarJointModel = Model::num_joints() == 1 && requires(const Model& model) {
   model.LinkInertia();
@@ -166,7 +171,8 @@ ScalarJointTerms<T> EvaluateScalarJoint(const Model& model, const T* x, const T&
 
 // The joint-space form of a ScalarJointModel's terms.
 template <typename Model, typename T>
-void SetJointSpaceTerms(const Model& model, const ScalarJointTerms<T>& scalar, FlexibleJointTerms<T>* terms) {
+void SetJointSpaceTerms(const Model& model, const ScalarJointTerms<T>& scalar,
+                        FlexibleJointTerms<T>* terms) {
   terms->mass.resize(1, 1);
   terms->mass(0, 0) = model.LinkInertia();
   terms->mass_dot.resize(1, 1);
@@ -187,26 +193,27 @@ void FlexibleJointDerivative(const Model& model, const T* x, const JointVector<T
                              const JointVector<T>& link_disturbance, T* x_dot,
                              FlexibleJointTerms<T>* terms_out = nullptr) {
   if constexpr (ScalarJointModel<Model>) {
-    const ScalarJointTerms<T> terms = EvaluateScalarJoint(model, x, motor_torque[0], link_disturbance[0]);
+    const ScalarJointTerms<T> terms =
+        EvaluateScalarJoint(model, x, motor_torque[0], link_disturbance[0]);
     const T q_dot = x[2], motor_dot = x[3];  // x_dot may be x
     x_dot[0] = q_dot;
     x_dot[1] = motor_dot;
     x_dot[2] = terms.q_ddot;
     x_dot[3] = terms.motor_ddot;
     if (terms_out != nullptr) SetJointSpaceTerms(model, terms, terms_out);
-    return;
+  } else {
+    const int n = model.num_joints();
+    const FlexibleJointState<T> s = FlexibleJointState<T>::FromArray(n, x);
+    FlexibleJointTerms<T> terms;
+    EvaluateFlexibleJoint(model, s, motor_torque, link_disturbance, &terms);
+    for (int j = 0; j < n; ++j) {
+      x_dot[j] = s.q_dot[j];
+      x_dot[n + j] = s.motor_dot[j];
+      x_dot[2 * n + j] = terms.q_ddot[j];
+      x_dot[3 * n + j] = terms.motor_ddot[j];
+    }
+    if (terms_out != nullptr) *terms_out = terms;
   }
-  const int n = model.num_joints();
-  const FlexibleJointState<T> s = FlexibleJointState<T>::FromArray(n, x);
-  FlexibleJointTerms<T> terms;
-  EvaluateFlexibleJoint(model, s, motor_torque, link_disturbance, &terms);
-  for (int j = 0; j < n; ++j) {
-    x_dot[j] = s.q_dot[j];
-    x_dot[n + j] = s.motor_dot[j];
-    x_dot[2 * n + j] = terms.q_ddot[j];
-    x_dot[3 * n + j] = terms.motor_ddot[j];
-  }
-  if (terms_out != nullptr) *terms_out = terms;
 }
 
 // Total mechanical energy (kinetic + gravity + spring), J. Conserved when every damping and

@@ -257,8 +257,8 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
   const double* motor_q = plant_x + n;
   const double* q_dot = plant_x + 2 * n;
   const double* motor_dot = plant_x + 3 * n;
-  // Load side, over the joints (M couples them).
-  std::array<double, models::kMaxJoints> xi_load{}, xi_dot_load{};
+  // Load side, as vectors over the joints (M couples them).
+  JointVector<double> xi_load(n), xi_dot_load(n);
   for (int j = 0; j < n; ++j) {
     const double lambda = controller_.lambda(controllers::SubsystemSide::kLoad, j);
     const double e = reference.ref[j] - q[j];
@@ -266,18 +266,10 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
     xi_load[j] = lambda * e + e_dot;
     xi_dot_load[j] = lambda * e_dot + reference.ref_ddot[j] - terms.q_ddot[j];
   }
-  // F = tau + M xi_dot + (1/2) M_dot xi, row j, with the sums in the order Eigen's small
-  // products take (over k, then the factor 1/2): the bits of the joint-space expression.
-  std::array<double, models::kMaxJoints> f_load{};
-  for (int j = 0; j < n; ++j) {
-    double m_xi_dot = terms.mass(j, 0) * xi_dot_load[0];
-    double m_dot_xi = terms.mass_dot(j, 0) * xi_load[0];
-    for (int k = 1; k < n; ++k) {
-      m_xi_dot += terms.mass(j, k) * xi_dot_load[k];
-      m_dot_xi += terms.mass_dot(j, k) * xi_load[k];
-    }
-    f_load[j] = out.load.torque[j] + m_xi_dot + 0.5 * m_dot_xi;
-  }
+  // Eigen's own evaluation of the products (its order of the terms and of the factor 1/2,
+  // signed zeros included, which hand-written sums do not reproduce for two joints).
+  const JointVector<double> f_load =
+      out.load.torque + terms.mass * xi_dot_load + 0.5 * terms.mass_dot * xi_load;
 
   Observation& obs = *record;
   obs.subsystems.resize(2 * n);

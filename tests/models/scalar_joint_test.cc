@@ -1,16 +1,23 @@
 // The scalar path of FlexibleJointDerivative (models::ScalarJointModel: the rig without its
 // joint-space vectors, what the sampled loop's plant and the identification's shooting
 // evaluate) against the joint-space path that the same rig takes when seen only through
-// LinkTerms: every derivative bit for bit, signs of zero included, in double and in
-// ceres::Jet (value and every partial), over states of both signs, the Coulomb term on
-// and skipped, with and without a disturbance; and a derivative written over its own state.
+// LinkTerms: every derivative bit for bit, signs of zero, infinities and NaN included, in
+// double, ceres::Jet (value and every partial) and Eigen's forward-mode scalar (the
+// continuous loop's Jacobian), over states of both signs, near the spring's equilibrium
+// (where the elastic torque, the bias and the disturbance are of one size, so that an order
+// of their sum shows), the Coulomb term on and skipped, with and without a disturbance; and a
+// derivative written over its own state. Both paths share the per-joint formulas
+// (JointElasticTorque, MotorAcceleration, LinkBias), which the closed-form tests check.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstring>
+#include <cmath>
+#include <limits>
 #include <random>
-#include <vector>
+#include <string>
 #include <ceres/jet.h>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "src/models/flexible_joint_dynamics.h"
 #include "src/models/flexible_joint_rig.h"
@@ -35,7 +42,13 @@ static_assert(ScalarJointModel<FlexibleJointRig<double>>);
 static_assert(ScalarJointModel<FlexibleJointRig<ceres::Jet<double, 3>>>);
 static_assert(!ScalarJointModel<JointSpaceRig<double>>);
 
+using Dual = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool SameBits(const Dual& a, const Dual& b) {
+  return SameBits(a.value(), b.value()) && SameBits(a.derivatives()[0], b.derivatives()[0]) &&
+         SameBits(a.derivatives()[1], b.derivatives()[1]);
+}
 template <int N>
 bool SameBits(const ceres::Jet<double, N>& a, const ceres::Jet<double, N>& b) {
   for (int i = 0; i < N; ++i) {
@@ -97,13 +110,68 @@ TEST(ScalarJointTest, TheScalarPathGivesTheJointSpaceBitsInDouble) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);
   for (const double tau_c : {0.0, -0.0, 0.04}) {
-    const FlexibleJointRig<double> rig(Parameters(rng, tau_c), RigConstants{});
-    for (int k = 0; k < 200; ++k) {
-      const std::array<double, 4> x = {2.0 * n(rng), 100.0 * n(rng), 3.0 * n(rng), k % 7 == 0 ? -0.0 : 50.0 * n(rng)};
+    const RigParameters<double> p = Parameters(rng, tau_c);
+    const FlexibleJointRig<double> rig(p, RigConstants{});
+    const double eta = RigConstants{}.gear_ratio;
+    for (int k = 0; k < 400; ++k) {
+      const double q = 2.0 * n(rng);
+      // Every other state near the spring's equilibrium: a deflection of 1e-12-1e-6 rad
+      // makes the elastic torque as small as the bias and the disturbance.
+      const double motor = k % 2 == 0 ? eta * (q + std::pow(10.0, -6.0 - 6.0 * std::abs(n(rng)) / 3.0))
+                                      : 100.0 * n(rng);
+      const std::array<double, 4> x = {q, motor, 3.0 * n(rng), k % 7 == 0 ? -0.0 : 50.0 * n(rng)};
       const double torque = k % 5 == 0 ? 0.0 : 2.0 * n(rng);
-      const double disturbance = k % 2 == 0 ? 0.0 : n(rng);
-      ExpectSameDerivative(rig, x, torque, disturbance, "case " + std::to_string(k) + ", tau_c " + std::to_string(tau_c));
+      const double disturbance = k % 3 == 0 ? 0.0 : 1e-3 * n(rng);
+      ExpectSameDerivative(rig, x, torque, disturbance,
+                           "case " + std::to_string(k) + ", tau_c " + std::to_string(tau_c));
     }
+  }
+}
+
+TEST(ScalarJointTest, TheScalarPathGivesTheJointSpaceBitsAtZerosInfinitiesAndNan) {
+  RigParameters<double> p;
+  p.b_load = 0.0;
+  const FlexibleJointRig<double> rig(p, RigConstants{});
+  const double eta = RigConstants{}.gear_ratio;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // An elastic torque of 1 N m against a bias and a disturbance of 1e-16 N m: the order of
+  // the three terms decides the last bit of q_ddot.
+  const double q_small = 1e-17;
+  const double motor_unit = eta * (1.0 / p.k_s + q_small);
+  const std::array<std::array<double, 4>, 7> states = {{{q_small, motor_unit, 0.0, 0.0},
+                                                        {0.0, 0.0, 0.0, 0.0},
+                                                        {-0.0, -0.0, -0.0, -0.0},
+                                                        {0.0, -0.0, 0.0, -0.0},
+                                                        {inf, 1.0, 0.0, 0.0},
+                                                        {0.1, nan, 0.0, 1.0},
+                                                        {0.1, 5.0, -inf, inf}}};
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    for (const double torque : {0.0, -0.0, 1.0, inf}) {
+      for (const double disturbance : {0.0, -0.0, 1e-16, nan}) {
+        ExpectSameDerivative(rig, states[i], torque, disturbance,
+                             "state " + std::to_string(i) + ", torque " + std::to_string(torque) +
+                                 ", disturbance " + std::to_string(disturbance));
+      }
+    }
+  }
+}
+
+TEST(ScalarJointTest, TheScalarPathGivesTheJointSpaceBitsInForwardModeScalars) {
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const FlexibleJointRig<Dual> rig = FlexibleJointRig<double>(Parameters(rng, 0.04), RigConstants{}).cast<Dual>();
+  for (int k = 0; k < 100; ++k) {
+    std::array<Dual, 4> x;
+    for (int i = 0; i < 4; ++i) {
+      x[i] = Dual(n(rng) * (i == 1 ? 50.0 : 1.0));
+      x[i].derivatives() = Eigen::Vector2d(n(rng), n(rng));  // a direction in the state
+    }
+    Dual torque(n(rng));
+    torque.derivatives() = Eigen::Vector2d(0.0, 1.0);
+    Dual disturbance(k % 2 == 0 ? 0.0 : n(rng));
+    disturbance.derivatives().setZero();
+    ExpectSameDerivative(rig, x, torque, disturbance, "dual case " + std::to_string(k));
   }
 }
 
