@@ -45,9 +45,9 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <iterator>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <optional>
 
 #include "identification/identify.h"
@@ -191,6 +191,19 @@ class CreatedOutputs {
   std::vector<std::filesystem::path> directories_;
 };
 
+// Runs `write` (given the run's CreatedOutputs); when it throws, discards what it created
+// before the error propagates.
+template <typename Write>
+void WriteOrDiscard(Write write) {
+  CreatedOutputs created;
+  try {
+    write(&created);
+  } catch (...) {
+    created.Discard();
+    throw;
+  }
+}
+
 // The validation trace of `log` in the --report directory.
 std::string ReportPath(const std::string& report, const std::string& log) {
   return (std::filesystem::path(report) /
@@ -215,21 +228,17 @@ void WriteReportTraces(const IdentifyArguments& args, const identification::Iden
 // Writes the --report traces, the plant and the fits; when a write fails, removes what this
 // run created (CreatedOutputs) before the error propagates.
 void WriteOutputs(const IdentifyArguments& args, const identification::IdentifyResult& result) {
-  CreatedOutputs created;
-  try {
+  WriteOrDiscard([&](CreatedOutputs* created) {
     // Every directory first, then the files.
-    created.DirectoryOf(args.out, "--out");
-    if (!args.report.empty()) created.Directory(args.report, "--report");
+    created->DirectoryOf(args.out, "--out");
+    if (!args.report.empty()) created->Directory(args.report, "--report");
     // The report traces before the plant: a failed trace write leaves --out untouched.
-    if (!args.report.empty()) WriteReportTraces(args, result, &created);
+    if (!args.report.empty()) WriteReportTraces(args, result, created);
     io::WritePlantFile(args.out, result.plant);
-    created.File(args.out);
+    created->File(args.out);
     PrintFits("fit on estimation log", result.estimation_fit);
     PrintFits("fit on validation log", result.validation);
-  } catch (...) {
-    created.Discard();
-    throw;
-  }
+  });
 }
 
 int RunIdentify(const IdentifyArguments& args) {
@@ -315,14 +324,10 @@ int RunIdentify(const IdentifyArguments& args) {
       PrintFits("fit on estimation log", result.estimation_fit);
       PrintFits("fit on validation log", result.validation);
       const std::string rejected = RejectedPath(args.out);
-      CreatedOutputs created;
-      try {
-        created.DirectoryOf(rejected, "--out");
+      WriteOrDiscard([&](CreatedOutputs* created) {
+        created->DirectoryOf(rejected, "--out");
         io::WritePlantFile(rejected, *result.rejected_plant);
-      } catch (...) {
-        created.Discard();
-        throw;
-      }
+      });
       fmt::print(stderr, "ninatune identify: the rejected plant is in {} (for inspection; not "
                          "a result)\n", rejected);
     }
