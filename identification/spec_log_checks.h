@@ -14,13 +14,13 @@
 // link, which the data cannot tell apart: CheckEncoders returns it as not_identifiable
 // (J_load, b_load, g_load; exit 2) before the output error; the equation error names the same
 // parameters by its zero columns. A log in which neither encoder moves is no_excitation.
-// A motor torque whose sign is inverted against the motion it drives (a scale of -1 too many
-// or too few, a drive that logs the reaction torque) is a core::InputError at the column's
-// scale key (CheckMotorTorque) before the delays and fits, which would otherwise end in a
-// fault that names neither (no_convergence, non_finite_model, not_physical); so is a motor
-// torque column that stays constant while the motor moves (a dead channel, the wrong column:
-// the motion of an unpowered joint shows only ratios of the parameters); and a joint torque
-// sensor (tau_load) inverted against the link's motion.
+// A motor torque column that stays constant while the motor moves (a dead channel, the wrong
+// column: the motion of an unpowered joint shows only ratios of the parameters) is a
+// core::InputError naming it (CheckMotorTorque) before the delays and fits. A motor torque,
+// or a joint torque sensor (tau_load), that correlates negatively with the acceleration it
+// drives (a scale of -1 too many or too few, a drive that logs the reaction torque) is a
+// warning naming the column's scale key, not an error: correctly signed stretches of
+// closed-loop logs do it too (kInvertedTorqueCorrelation).
 // The size limit (max_samples, --max-samples) is checked while a log is read
 // (experiment_log.h), before the rows are converted.
 #pragma once
