@@ -1,7 +1,7 @@
 # The core layers. Third-party headers stay in their room: SUNDIALS only in
 # simulation/cvode_integrator.cc, yaml-cpp/nlohmann-json only in io/, CLI11 only in app/.
 ninatune_layer(core
-  SOURCES core/input_error.cc core/time_grid.cc core/hash.cc
+  SOURCES core/input_error.cc core/time_grid.cc core/hash.cc core/memory_policy.cc
   DEPS Eigen3::Eigen fmt::fmt)
 
 ninatune_layer(models SOURCES models/plant.cc DEPS ninatune::core)

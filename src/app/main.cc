@@ -13,6 +13,7 @@
 #include "src/app/exit_codes.h"
 #include "src/core/check.h"
 #include "src/core/input_error.h"
+#include "src/core/memory_policy.h"
 
 namespace ninatune::app {
 
@@ -24,6 +25,8 @@ std::map<std::string, CommandRegistrar>& CommandRegistry() {
 }  // namespace ninatune::app
 
 int main(int argc, char** argv) {
+  // Before anything allocates or starts a thread (core/memory_policy.h says why).
+  ninatune::core::KeepFreedMemoryForReuse();
   ninatune::app::ProcessGroup group(&argc, &argv);
   CLI::App app{"ninatune: identify a flexible-joint rig, tune, verify and export NINA gains"};
   app.set_version_flag("--version", std::string("ninatune ") + NINATUNE_VERSION);

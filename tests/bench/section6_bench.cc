@@ -189,5 +189,3 @@ BENCHMARK(BM_Section6ErrorTestFailureMap)->Iterations(1)->Unit(benchmark::kMilli
 BENCHMARK(BM_Section6Sampled_CVODEPlant)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
-
-BENCHMARK_MAIN();

@@ -1,0 +1,55 @@
+#include "src/core/memory_policy.h"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <unistd.h>
+
+namespace ninatune::core {
+namespace {
+
+long MinorPageFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+// Allocates `bytes`, writes every byte (the way a trace is filled) and frees it; returns the
+// page faults the writing took.
+long FaultsToFill(std::size_t bytes) {
+  char* block = static_cast<char*>(std::malloc(bytes));
+  EXPECT_NE(block, nullptr);
+  const long before = MinorPageFaults();
+  std::memset(block, 1, bytes);
+  const long faults = MinorPageFaults() - before;
+  // The block is read back so that the writes cannot be dropped.
+  EXPECT_EQ(block[bytes - 1], 1);
+  std::free(block);
+  return faults;
+}
+
+// A trace-sized block freed and allocated again is written without taking its pages from the
+// system again: that is the whole point of the policy (with glibc's defaults the second fill
+// faults in every page, about 1,100 for this size).
+TEST(MemoryPolicyTest, AFreedTraceSizedBlockIsReusedWithoutPageFaults) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers replace the allocator";
+#else
+  ASSERT_TRUE(KeepFreedMemoryForReuse());
+  // The rig's 20 s trace at 1 ms: 28 series of 20,001 doubles.
+  constexpr std::size_t kTraceBytes = 28 * 20001 * sizeof(double);
+  const long pages = static_cast<long>(kTraceBytes / static_cast<std::size_t>(sysconf(_SC_PAGESIZE)));
+  FaultsToFill(kTraceBytes);  // the first fill takes its pages from the system
+  EXPECT_LT(FaultsToFill(kTraceBytes), pages / 20);
+  // ... and so does a block of one series, which glibc would map on its own.
+  constexpr std::size_t kSeriesBytes = 20001 * sizeof(double);
+  FaultsToFill(kSeriesBytes);
+  EXPECT_LT(FaultsToFill(kSeriesBytes), 4);
+#endif
+}
+
+}  // namespace
+}  // namespace ninatune::core
