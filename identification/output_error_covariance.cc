@@ -188,11 +188,13 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
   // At zero is the data's answer for a parameter that may be 0 (friction); one that must be
   // > 0 (an inertia, the spring, the joint damping) driven below kAtZeroFraction of its start
   // is no plant, whether or not its (scaled) column still shows in the rank test: the log
-  // does not give it. A parameter with a prior is the prior's to decide (FindDecidedByPrior).
+  // does not give it. A prior does not change that: a Gaussian prior on p costs at most
+  // (mean / sigma)^2 / 2 at p = 0, and in z = log p its pull p (p - mean) / sigma^2 vanishes
+  // with p, so a parameter at zero despite its prior is where the data (or a term the model
+  // lacks) put it, not where the prior decided.
   for (int k = 0; k < nz; ++k) {
     const int j = free[k];
-    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || start[j].prior ||
-        !(p[j] < kAtZeroFraction * start[j].value)) {
+    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || !(p[j] < kAtZeroFraction * start[j].value)) {
       continue;
     }
     separable[j] = false;
@@ -200,12 +202,17 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
       result.parameters[j].at_zero = true;
       result.at_zero.push_back(names[j]);
     }
+    const std::string against_prior =
+        start[j].prior ? fmt::format(", despite its prior (mean {:.6g}, sigma {:.6g}: a Gaussian prior "
+                                     "cannot hold it away from zero)",
+                                     start[j].prior->mean, start[j].prior->sigma)
+                       : "";
     result.rank_deficiencies.push_back(
         {{names[j]},
          fmt::format("the fit drove it to zero ({:.3g}, below {:.0e} of its start {:.6g}), its "
-                     "lower limit, and a rig needs {} > 0: the log does not separate {} from "
+                     "lower limit{}, and a rig needs {} > 0: the log does not separate {} from "
                      "the other terms of the model (or a term the model lacks takes its place)",
-                     p[j], kAtZeroFraction, start[j].value, names[j], names[j])});
+                     p[j], kAtZeroFraction, start[j].value, against_prior, names[j], names[j])});
   }
   return separable;
 }

@@ -5,6 +5,7 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -123,14 +124,20 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifi
   EXPECT_FALSE(result.parameters[2].identifiable);
 }
 
-// The same fit with a prior on k_d: the prior decides it, so the driven-to-zero rule does not
-// name it (a spec's prior is the documented remedy for what the log does not give).
-TEST(OutputErrorCovarianceTest, APositiveParameterWithAPriorIsNotNamedByTheDrivenToZeroRule) {
+// The same fit with a prior on k_d (mean 1, sigma 0.5) that left it at 1e-12, two prior sigmas
+// below the mean: the prior did not decide it (at zero it costs only 2 sigma, and in log p its
+// pull vanishes), so it is named as without a prior, and the reason says the prior was there.
+// (A KUKA recording fitted with a damping prior of 2000 +- 2000 N m s/rad ended at k_d 8e-36
+// and was written as a plant before.)
+TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroDespiteItsPriorIsNamed) {
   const OutputErrorResult result = DrivenToZeroCovariance(KdPrior::kGiven);
   ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
-  for (const RankDeficiency& d : result.rank_deficiencies) {
-    EXPECT_EQ(d.reason.find("k_d > 0"), std::string::npos) << d.reason;
-  }
+  const auto named = std::find_if(result.rank_deficiencies.begin(), result.rank_deficiencies.end(),
+                                  [](const RankDeficiency& d) { return d.reason.find("k_d > 0") != std::string::npos; });
+  ASSERT_NE(named, result.rank_deficiencies.end());
+  EXPECT_EQ(named->parameters, std::vector<std::string>{"k_d"});
+  EXPECT_NE(named->reason.find(", despite its prior (mean 1, sigma 0.5: "), std::string::npos) << named->reason;
+  EXPECT_FALSE(result.parameters[2].identifiable);
 }
 
 }  // namespace
