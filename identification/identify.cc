@@ -378,7 +378,14 @@ void ListSpringDecidedByPrior(IdentifyResult* result) {
     });
   }
   std::erase_if(decided, [](const RankDeficiency& d) { return d.parameters.empty(); });
-  decided.insert(decided.begin(), *result->spring_decided_by_prior);
+  // A spring parameter the fit drove to zero is a fault (output_error_covariance.cc), whatever
+  // its prior: not listed as decided by it.
+  RankDeficiency spring = *result->spring_decided_by_prior;
+  const std::vector<std::string>& at_zero = result->output_error.at_zero;
+  std::erase_if(spring.parameters, [&](const std::string& n) {
+    return std::find(at_zero.begin(), at_zero.end(), n) != at_zero.end();
+  });
+  if (!spring.parameters.empty()) decided.insert(decided.begin(), std::move(spring));
 }
 
 // The output error from OutputErrorStart, its faults (AddOutputErrorFaults) and its warnings

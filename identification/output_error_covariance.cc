@@ -13,8 +13,18 @@
 namespace ninatune::identification {
 namespace {
 
-// A positive parameter below this fraction of its start has been driven to zero by the fit.
+// A positive parameter below this fraction of its start (or of its prior's mean, if that is
+// smaller) has been driven to zero by the fit.
 constexpr double kAtZeroFraction = 1e-6;
+
+// What "driven to zero" is measured against: the start, or the prior's mean where that is
+// smaller (a start far above the prior's mean must not make the prior's own value look like
+// zero).
+double AtZeroReference(const ParameterStart& s) {
+  return s.prior ? std::min(s.value, s.prior->mean) : s.value;
+}
+
+bool AtZero(const ParameterStart& s, double value) { return value < kAtZeroFraction * AtZeroReference(s); }
 // The LDL^T of the shooting-state block D = J_x^T J_x is used while every pivot keeps more
 // than this fraction of its diagonal entry: fewer than ten of the sixteen digits cancelled
 // (a pivot d_i = D_ii - what the earlier states explain; invariant to the states' scaling).
@@ -161,7 +171,7 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
     // degenerate null space whose eigenvectors mix them: every member at zero is the test.
     const bool all_at_zero = std::all_of(terms.begin(), terms.end(), [&](const auto& term) {
       const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
-      return is_log[j] && p[j] < kAtZeroFraction * start[j].value;
+      return is_log[j] && AtZero(start[j], p[j]);
     });
     if (all_at_zero) {
       for (const auto& term : terms) {
@@ -194,25 +204,31 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
   // lacks) put it, not where the prior decided.
   for (int k = 0; k < nz; ++k) {
     const int j = free[k];
-    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || !(p[j] < kAtZeroFraction * start[j].value)) {
-      continue;
-    }
+    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || !AtZero(start[j], p[j])) continue;
     separable[j] = false;
     if (!result.parameters[j].at_zero) {
       result.parameters[j].at_zero = true;
       result.at_zero.push_back(names[j]);
     }
+    const std::optional<PriorSpec>& prior = start[j].prior;
+    const bool below_prior_mean = prior && prior->mean < start[j].value;
+    const std::string reference =
+        fmt::format("{} {:.6g}", below_prior_mean ? "its prior's mean" : "its start", AtZeroReference(start[j]));
     const std::string against_prior =
-        start[j].prior ? fmt::format(", despite its prior (mean {:.6g}, sigma {:.6g}: a Gaussian prior "
-                                     "cannot hold it away from zero)",
-                                     start[j].prior->mean, start[j].prior->sigma)
-                       : "";
+        prior ? fmt::format(", despite its prior (mean {:.6g}, sigma {:.6g}, which costs only {:.3g} at zero; "
+                            "a prior whose sigma is well below its mean holds it)",
+                            prior->mean, prior->sigma, 0.5 * (prior->mean / prior->sigma) * (prior->mean / prior->sigma))
+              : "";
     result.rank_deficiencies.push_back(
         {{names[j]},
-         fmt::format("the fit drove it to zero ({:.3g}, below {:.0e} of its start {:.6g}), its "
-                     "lower limit{}, and a rig needs {} > 0: the log does not separate {} from "
-                     "the other terms of the model (or a term the model lacks takes its place)",
-                     p[j], kAtZeroFraction, start[j].value, against_prior, names[j], names[j])});
+         fmt::format("the fit drove it to zero ({:.3g}, below {:.0e} of {}), its lower limit{}, and "
+                     "a rig needs {} > 0: the log does not separate {} from the other terms of the "
+                     "model (or a term the model lacks takes its place)",
+                     p[j], kAtZeroFraction, reference, against_prior, names[j], names[j])});
+    // Not decided by its prior, then (FindDecidedByPrior's rank test cannot tell: at p -> 0 the
+    // data's and the prior's information in z = log p both scale as p^2).
+    for (RankDeficiency& d : result.decided_by_prior) std::erase(d.parameters, names[j]);
+    std::erase_if(result.decided_by_prior, [](const RankDeficiency& d) { return d.parameters.empty(); });
   }
   return separable;
 }

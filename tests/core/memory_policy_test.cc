@@ -34,8 +34,17 @@ long FaultsToFill(std::size_t bytes) {
 // A trace-sized block freed and allocated again is written without taking its pages from the
 // system again: that is the whole point of the policy (with glibc's defaults the second fill
 // faults in every page, about 1,100 for this size).
-TEST(MemoryPolicyTest, AFreedTraceSizedBlockIsReusedWithoutPageFaults) {
+#if defined(__has_feature)  // clang's way to tell a sanitizer build (gcc defines the macros below)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define NINATUNE_SANITIZED_ALLOCATOR 1
+#endif
+#endif
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define NINATUNE_SANITIZED_ALLOCATOR 1
+#endif
+
+TEST(MemoryPolicyTest, AFreedTraceSizedBlockIsReusedWithoutPageFaults) {
+#if defined(NINATUNE_SANITIZED_ALLOCATOR)
   GTEST_SKIP() << "the sanitizers replace the allocator";
 #else
   ASSERT_TRUE(KeepFreedMemoryForReuse());

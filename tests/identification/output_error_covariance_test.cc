@@ -81,28 +81,30 @@ TEST(OutputErrorCovarianceTest, SandwichOnAnIllConditionedStateBlockIsFinite) {
 // axis 3 C log with the k_s prior gave a plant with k_d = 6.8e-17 before).
 enum class KdPrior { kNone, kGiven };
 
-// J_load seen, b_load and k_d at 1e-12 of their start of 1; with KdPrior::kGiven a prior on
-// k_d (mean 1, sigma 0.5) and its residual row (p - mean) / sigma in z = log p.
-OutputErrorResult DrivenToZeroCovariance(KdPrior prior) {
+// J_load seen, b_load and k_d at 1e-12 of their start of 1 (k_d at `kd`, from `kd_start`);
+// with KdPrior::kGiven a prior on k_d (mean 1, sigma 0.5) and its residual row
+// (p - mean) / sigma in z = log p.
+OutputErrorResult DrivenToZeroCovariance(KdPrior prior, double kd = 1e-12, double kd_start = 1.0) {
   const bool with_prior = prior == KdPrior::kGiven;
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(with_prior ? 4 : 3, 3);
   j(0, 0) = 2.0;
   j(1, 0) = 1.0;
   j(2, 2) = 1e-12;  // k_d's column d/dz = p d/dp: small, yet a direction of its own
-  if (with_prior) j(3, 2) = 1e-12 / 0.5;
+  if (with_prior) j(3, 2) = kd / 0.5;
   CovarianceStep step;
   step.evaluated = true;
   step.jacobian = Sparse(j);
   step.residuals = {0.1, -0.2, 0.3};
-  if (with_prior) step.residuals.push_back(-2.0);
+  if (with_prior) step.residuals.push_back((kd - 1.0) / 0.5);
   step.layout = {{0, 0, 3, 1, 0}};
   step.num_logs = 1;
   step.names = {"J_load", "b_load", "k_d"};
   step.start.assign(3, ParameterStart{});
   for (ParameterStart& s : step.start) s.value = 1.0;
+  step.start[2].value = kd_start;
   if (with_prior) step.start[2].prior = PriorSpec{1.0, 0.5};
-  step.values = {1.0, 1e-12, 1e-12};
-  step.z = {0.0, std::log(1e-12), std::log(1e-12)};
+  step.values = {1.0, 1e-12, kd};
+  step.z = {0.0, std::log(1e-12), std::log(kd)};
   step.is_log = {true, true, true};
   step.sign = {ParameterSign::kPositive, ParameterSign::kNonNegative, ParameterSign::kPositive};
   OutputErrorResult result;
@@ -125,7 +127,7 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifi
 }
 
 // The same fit with a prior on k_d (mean 1, sigma 0.5) that left it at 1e-12, two prior sigmas
-// below the mean: the prior did not decide it (at zero it costs only 2 sigma, and in log p its
+// below the mean: the prior did not decide it (zero is only two sigma away, a cost of 2, and in log p its
 // pull vanishes), so it is named as without a prior, and the reason says the prior was there.
 // (A KUKA recording fitted with a damping prior of 2000 +- 2000 N m s/rad ended at k_d 8e-36
 // and was written as a plant before.)
@@ -136,8 +138,26 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroDespiteItsPriorIsN
                                   [](const RankDeficiency& d) { return d.reason.find("k_d > 0") != std::string::npos; });
   ASSERT_NE(named, result.rank_deficiencies.end());
   EXPECT_EQ(named->parameters, std::vector<std::string>{"k_d"});
-  EXPECT_NE(named->reason.find(", despite its prior (mean 1, sigma 0.5: "), std::string::npos) << named->reason;
+  EXPECT_NE(named->reason.find(", despite its prior (mean 1, sigma 0.5, which costs only 2 at zero"),
+            std::string::npos)
+      << named->reason;
   EXPECT_FALSE(result.parameters[2].identifiable);
+  // ... and not also listed as decided by its prior.
+  for (const RankDeficiency& d : result.decided_by_prior) {
+    EXPECT_EQ(std::count(d.parameters.begin(), d.parameters.end(), "k_d"), 0) << d.reason;
+  }
+}
+
+// A parameter at its prior's mean is not at zero, however far above it its start was (an
+// equation-error start of 1.46e6 N m s/rad against a prior of 1 +- 0.5, the data blind to it):
+// "driven to zero" is measured against the smaller of the two.
+TEST(OutputErrorCovarianceTest, APositiveParameterAtItsPriorMeanFarBelowItsStartIsNotAtZero) {
+  const OutputErrorResult result = DrivenToZeroCovariance(KdPrior::kGiven, 1.0, 1.46e6);
+  ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
+  EXPECT_EQ(std::count(result.at_zero.begin(), result.at_zero.end(), "k_d"), 0);
+  for (const RankDeficiency& d : result.rank_deficiencies) {
+    EXPECT_EQ(d.reason.find("k_d > 0"), std::string::npos) << d.reason;
+  }
 }
 
 }  // namespace
