@@ -21,10 +21,10 @@
 //      on the way to either, one path given as both or one inside the other, a report trace
 //      or <out>.rejected.yaml that is a directory: checked before the identification starts,
 //      so a long fit is never lost at the end; missing directories are created only when a
-//      file is written, and a write that fails after the fit anyway removes the files and
-//      the directories the run created; the plant is written last, so a failed report
-//      write leaves an earlier plant at --out as it was, though a report trace it
-//      replaced is gone); or the logs cannot
+//      file is written; the report traces and the plant are replaced together or not at
+//      all (io::AtomicFileSet: each written to a temporary beside it, then all renamed), so
+//      a write that fails after the fit anyway leaves every earlier trace and plant as it
+//      was and removes the directories the run created); or the logs cannot
 //      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
 //      collinear regressor / Jacobian column, the message names the parameters, the reason
 //      and the remedy: fix one in the spec or record a log that excites it). Those two are
@@ -49,6 +49,9 @@
 #include <filesystem>
 #include <iterator>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "identification/identify.h"
 #include "src/app/cli_checks.h"
@@ -147,11 +150,11 @@ void CheckPlacedOutputFile(const std::string& path, const std::string& option) {
   if (std::filesystem::is_directory(parent.empty() ? "." : parent, ec)) CheckOutputFile(path, option);
 }
 
-// What one identify run creates: Discard removes its files, then the directories it made
-// (deepest first; one that holds anything else stays), so a write that fails after the fit
-// (a full disk, a path taken meanwhile) leaves no plant that looks valid and no empty
-// directories.
-class CreatedOutputs {
+// The directories one identify run creates: Discard removes them (deepest first; one that
+// holds anything else stays), so a write that fails after the fit (a full disk, a path taken
+// meanwhile) leaves no empty directories. The files themselves are replaced together or not
+// at all (io::AtomicFileSet): a failure before the commit leaves every earlier file as it was.
+class CreatedDirectories {
  public:
   // Creates the directory of the file `path` (checked before by CheckOutputFileLocation).
   void DirectoryOf(const std::string& path, const std::string& option) {
@@ -167,10 +170,8 @@ class CreatedOutputs {
     }
     PrepareOutputDirectory(dir, option);
   }
-  void File(const std::string& path) { files_.push_back(path); }
   void Discard() {
     std::error_code ec;
-    for (const std::string& path : files_) std::filesystem::remove(path, ec);
     // Deepest first, by components of the absolute path (two spellings of one tree agree).
     auto depth = [](const std::filesystem::path& p) {
       std::error_code absolute_ec;
@@ -180,24 +181,25 @@ class CreatedOutputs {
     std::sort(directories_.begin(), directories_.end(),
               [&](const auto& a, const auto& b) { return depth(a) > depth(b); });
     for (const std::filesystem::path& dir : directories_) std::filesystem::remove(dir, ec);
-    if (!files_.empty()) {
-      fmt::print(stderr, "ninatune identify: {} removed again (a later output failed)\n",
-                 fmt::join(files_, ", "));
-    }
   }
 
  private:
-  std::vector<std::string> files_;
   std::vector<std::filesystem::path> directories_;
 };
 
-// Runs `write` (given the run's CreatedOutputs); when it throws, discards what it created
-// before the error propagates.
+// Runs `write` with the run's CreatedDirectories and an io::AtomicFileSet to stage its files
+// in, then commits them. When `write` or the commit throws, the temporaries are removed
+// (the set goes first) and then the directories the run created, before the error
+// propagates: every file that was there before stays as it was. A rename failing during the
+// commit (see io/atomic_file.h) leaves the files renamed before it new and the others old,
+// and the error names both.
 template <typename Write>
 void WriteOrDiscard(Write write) {
-  CreatedOutputs created;
+  CreatedDirectories created;
   try {
-    write(&created);
+    io::AtomicFileSet files;
+    write(&created, &files);
+    files.Commit();
   } catch (...) {
     created.Discard();
     throw;
@@ -211,34 +213,32 @@ std::string ReportPath(const std::string& report, const std::string& log) {
       .string();
 }
 
-// Writes the --report traces (a failure propagates; WriteOutputs discards what was written).
-void WriteReportTraces(const IdentifyArguments& args, const identification::IdentifyResult& result,
-                       CreatedOutputs* created) {
+// The --report traces and their paths, in the order written.
+std::vector<std::pair<std::string, std::string>> ReportTraces(
+    const IdentifyArguments& args, const identification::IdentifyResult& result) {
   const auto& shown = result.validation.empty() ? result.estimation_fit : result.validation;
-  std::vector<std::string> written;
+  std::vector<std::pair<std::string, std::string>> traces;
   for (const auto& v : shown) {
-    const std::string path = ReportPath(args.report, v.source);
-    io::WriteFileAtomically(path, identification::ValidationCsv(v));
-    created->File(path);
-    written.push_back(path);
+    traces.emplace_back(ReportPath(args.report, v.source), identification::ValidationCsv(v));
   }
-  for (const std::string& path : written) fmt::print("wrote {}\n", path);
+  return traces;
 }
 
-// Writes the --report traces, the plant and the fits; when a write fails, removes what this
-// run created (CreatedOutputs) before the error propagates.
+// Writes the --report traces and the plant, all or none (WriteOrDiscard), then prints the
+// fits.
 void WriteOutputs(const IdentifyArguments& args, const identification::IdentifyResult& result) {
-  WriteOrDiscard([&](CreatedOutputs* created) {
+  std::vector<std::pair<std::string, std::string>> traces;
+  if (!args.report.empty()) traces = ReportTraces(args, result);
+  WriteOrDiscard([&](CreatedDirectories* created, io::AtomicFileSet* files) {
     // Every directory first, then the files.
     created->DirectoryOf(args.out, "--out");
     if (!args.report.empty()) created->Directory(args.report, "--report");
-    // The report traces before the plant: a failed trace write leaves --out untouched.
-    if (!args.report.empty()) WriteReportTraces(args, result, created);
-    io::WritePlantFile(args.out, result.plant);
-    created->File(args.out);
-    PrintFits("fit on estimation log", result.estimation_fit);
-    PrintFits("fit on validation log", result.validation);
+    for (const auto& [path, text] : traces) files->Stage(path, text);
+    files->Stage(args.out, io::FormatPlantFile(result.plant));
   });
+  for (const auto& trace : traces) fmt::print("wrote {}\n", trace.first);
+  PrintFits("fit on estimation log", result.estimation_fit);
+  PrintFits("fit on validation log", result.validation);
 }
 
 int RunIdentify(const IdentifyArguments& args) {
@@ -324,9 +324,9 @@ int RunIdentify(const IdentifyArguments& args) {
       PrintFits("fit on estimation log", result.estimation_fit);
       PrintFits("fit on validation log", result.validation);
       const std::string rejected = RejectedPath(args.out);
-      WriteOrDiscard([&](CreatedOutputs* created) {
+      WriteOrDiscard([&](CreatedDirectories* created, io::AtomicFileSet* files) {
         created->DirectoryOf(rejected, "--out");
-        io::WritePlantFile(rejected, *result.rejected_plant);
+        files->Stage(rejected, io::FormatPlantFile(*result.rejected_plant));
       });
       fmt::print(stderr, "ninatune identify: the rejected plant is in {} (for inspection; not "
                          "a result)\n", rejected);

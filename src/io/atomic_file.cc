@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
@@ -19,7 +20,7 @@ namespace {
 
 std::string ErrorText(int error) { return std::generic_category().message(error); }
 
-// Owns the temporary file until it has been renamed over the target.
+// Owns the temporary file until it has been written completely.
 class TemporaryFile {
  public:
   TemporaryFile(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
@@ -27,7 +28,7 @@ class TemporaryFile {
   TemporaryFile& operator=(const TemporaryFile&) = delete;
   ~TemporaryFile() {
     if (fd_ >= 0) ::close(fd_);
-    if (!committed_) ::unlink(name_.c_str());
+    if (!kept_) ::unlink(name_.c_str());
   }
 
   int fd() const { return fd_; }
@@ -39,12 +40,13 @@ class TemporaryFile {
     fd_ = -1;
     return result == 0 ? 0 : errno;
   }
-  void Commit() { committed_ = true; }
+  // The file stays when this object goes (its name is handed on).
+  void Keep() { kept_ = true; }
 
  private:
   int fd_;
   std::string name_;
-  bool committed_ = false;
+  bool kept_ = false;
 };
 
 [[noreturn]] void Fail(const std::string& path, const std::string& what, int error) {
@@ -85,9 +87,9 @@ void RemoveStaleTemporaries(const std::filesystem::path& directory, const std::s
   }
 }
 
-}  // namespace
-
-void WriteFileAtomically(const std::string& path, std::string_view contents) {
+// The directory of `path`, after checking that `path` can be written: it names a file, its
+// directory exists, and it is not a directory or a device, FIFO or socket.
+std::filesystem::path CheckTarget(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (path.empty() || !target.has_filename()) {
@@ -118,10 +120,16 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
                                        "regular file",
                                        SpecialFileKind(target_status)));
   }
+  return directory;
+}
 
-  RemoveStaleTemporaries(directory, target.filename().string());
-  const std::string pattern =
-      (directory / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+// Writes `contents` to a new temporary beside `path` in `directory`, with the target's
+// permissions, fsynced and closed; returns its name. On failure nothing is left.
+std::string WriteTemporary(const std::string& path, const std::filesystem::path& directory,
+                           std::string_view contents) {
+  const std::string filename = std::filesystem::path(path).filename().string();
+  RemoveStaleTemporaries(directory, filename);
+  const std::string pattern = (directory / ("." + filename + ".tmp.XXXXXX")).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = ::mkostemp(name.data(), O_CLOEXEC);
@@ -159,17 +167,60 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
   if (const int close_error = temporary.Close(); close_error != 0) {
     Fail(path, "closing the temporary file failed", close_error);
   }
-  if (::rename(temporary.name().c_str(), path.c_str()) != 0) {
-    Fail(path, fmt::format("renaming '{}' over it failed", temporary.name()), errno);
-  }
-  temporary.Commit();
+  temporary.Keep();
+  return temporary.name();
+}
 
-  // Make the rename durable. Best effort: the new file is already complete and in place.
-  const int directory_fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (directory_fd >= 0) {
-    ::fsync(directory_fd);
-    ::close(directory_fd);
+}  // namespace
+
+AtomicFileSet::~AtomicFileSet() {
+  for (std::size_t i = renamed_; i < staged_.size(); ++i) ::unlink(staged_[i].temporary.c_str());
+}
+
+void AtomicFileSet::Stage(const std::string& path, std::string_view contents) {
+  if (committed_) throw std::logic_error("AtomicFileSet::Stage after Commit: " + path);
+  const std::filesystem::path directory = CheckTarget(path);
+  std::string temporary = WriteTemporary(path, directory, contents);
+  staged_.push_back({path, std::move(temporary), directory.string()});
+}
+
+void AtomicFileSet::Commit() {
+  committed_ = true;
+  for (; renamed_ < staged_.size(); ++renamed_) {
+    const Staged& s = staged_[renamed_];
+    if (::rename(s.temporary.c_str(), s.path.c_str()) == 0) continue;
+    const int rename_error = errno;
+    std::string replaced, kept;
+    for (std::size_t i = 0; i < staged_.size(); ++i) {
+      std::string& list = i < renamed_ ? replaced : kept;
+      list += (list.empty() ? "" : ", ") + staged_[i].path;
+    }
+    // The destructor removes the temporaries from this one on.
+    Fail(s.path,
+         fmt::format("renaming '{}' over it failed{}", s.temporary,
+                     staged_.size() == 1
+                         ? std::string()
+                         : fmt::format(" (already replaced: {}; left as they were: {})",
+                                       replaced.empty() ? "none" : replaced, kept)),
+         rename_error);
   }
+  // Make the renames durable. Best effort: the new files are already complete and in place.
+  std::vector<std::string> synced;
+  for (const Staged& s : staged_) {
+    if (std::find(synced.begin(), synced.end(), s.directory) != synced.end()) continue;
+    synced.push_back(s.directory);
+    const int directory_fd = ::open(s.directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (directory_fd >= 0) {
+      ::fsync(directory_fd);
+      ::close(directory_fd);
+    }
+  }
+}
+
+void WriteFileAtomically(const std::string& path, std::string_view contents) {
+  AtomicFileSet file;
+  file.Stage(path, contents);
+  file.Commit();
 }
 
 }  // namespace ninatune::io

@@ -12,12 +12,25 @@
 // that is a device, FIFO or socket (also through a link) is refused, since the rename would
 // replace it: `--out /dev/null` as root must not remove /dev/null.
 //
+// Several files replaced together (AtomicFileSet): every file is first written to its
+// temporary beside its target and fsynced (Stage); only when all of them were written are
+// they renamed over their targets, in the order staged (Commit). A failure before the commit
+// (an unwritable directory, a full disk) removes every temporary and leaves every target as
+// it was, byte for byte. What can still go wrong is a rename failing during the commit
+// (EIO, a directory replaced or made read-only meanwhile): renames do not fail for lack of
+// space or of permission in a directory where the temporary was just created, so this is
+// rare, but it cannot be undone atomically. The targets renamed before it then hold their
+// new contents, the failed one and the later ones keep their old contents, their
+// temporaries are removed, and the error names both groups.
+//
 // Thread safety: safe to call concurrently for different paths; concurrent writers of the same
-// path each succeed atomically and the last rename wins.
+// path each succeed atomically and the last rename wins. One AtomicFileSet is used by one
+// thread.
 #pragma once
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ninatune::io {
 
@@ -26,5 +39,34 @@ namespace ninatune::io {
 // directory or another non-regular file; std::runtime_error (naming the path and the system error) for any other I/O
 // failure (disk full, ...).
 void WriteFileAtomically(const std::string& path, std::string_view contents);
+
+// Files replaced together or not at all (see above). Stage throws what WriteFileAtomically
+// throws, before any target changed; the set's destructor removes every temporary not yet
+// renamed, so a set abandoned by an exception leaves the targets as they were.
+class AtomicFileSet {
+ public:
+  AtomicFileSet() = default;
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+  ~AtomicFileSet();
+
+  // Writes `contents` to a fsynced temporary beside `path`; `path` itself is not touched.
+  // std::logic_error after Commit.
+  void Stage(const std::string& path, std::string_view contents);
+  // Renames every staged temporary over its target, in the order staged, then fsyncs their
+  // directories. A failed rename throws std::runtime_error naming the targets already
+  // replaced and those left as they were (whose temporaries are removed).
+  void Commit();
+
+ private:
+  struct Staged {
+    std::string path;
+    std::string temporary;
+    std::string directory;
+  };
+  std::vector<Staged> staged_;
+  std::size_t renamed_ = 0;  // staged_[0, renamed_) are in place
+  bool committed_ = false;
+};
 
 }  // namespace ninatune::io

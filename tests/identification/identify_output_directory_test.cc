@@ -4,9 +4,12 @@
 // left them behind, empty.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "identification/synthetic_log.h"
 #include "tests/app/cli_runner.h"
@@ -94,6 +97,48 @@ TEST(IdentifyOutputDirectoryTest, AnOutputPathTakenByADirectoryIsRefusedBeforeTh
                                  "write, found a directory"),
             std::string::npos) << rejected.output;
   EXPECT_FALSE(fs::exists(dir / "plant.yaml"));
+  fs::remove_all(dir);
+}
+
+std::string ReadBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::vector<std::string> EntriesOf(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The report traces and the plant are replaced together or not at all. A later run whose
+// plant cannot be written after the fit (its name, 253 bytes, is legal, but its temporary
+// `.<name>.tmp.XXXXXX` is longer than a file name may be) replaced the earlier run's trace
+// and then removed it; now the earlier trace and plant stay byte for byte, and no temporary
+// is left in either directory.
+TEST(IdentifyOutputDirectoryTest, AFailedLaterWriteLeavesTheEarlierTraceAndPlantAsTheyWere) {
+  const fs::path dir = FreshDirectory("identify_out_all_or_none");
+  const std::string log = WriteLog(dir / "log.csv", 0.5);
+  const fs::path out = dir / "d" / "plant.yaml";
+  const fs::path trace = dir / "r" / "log_validation.csv";
+  const std::string command =
+      "identify --model rig --method equation_error --log " + log + " --report " +
+      (dir / "r").string() + " --out ";
+  const testing::CliResult first = RunNinatune(command + out.string());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string trace_bytes = ReadBytes(trace), plant_bytes = ReadBytes(out);
+  ASSERT_FALSE(trace_bytes.empty());
+  ASSERT_FALSE(plant_bytes.empty());
+
+  const fs::path unwritable = dir / "d" / (std::string(248, 'p') + ".yaml");
+  const testing::CliResult second = RunNinatune(command + unwritable.string());
+  EXPECT_NE(second.exit_code, 0) << second.output;
+  EXPECT_NE(second.output.find("cannot write the file"), std::string::npos) << second.output;
+  EXPECT_EQ(ReadBytes(trace), trace_bytes) << "the earlier trace was replaced or removed";
+  EXPECT_EQ(ReadBytes(out), plant_bytes);
+  EXPECT_EQ(EntriesOf(dir / "r"), std::vector<std::string>{"log_validation.csv"});
+  EXPECT_EQ(EntriesOf(dir / "d"), std::vector<std::string>{"plant.yaml"});
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -158,6 +159,74 @@ TEST(AtomicFileTest, RelativePathInTheWorkingDirectory) {
   EXPECT_NO_THROW(WriteFileAtomically("relative.txt", "here"));
   EXPECT_EQ(ReadText(dir.File("relative.txt")), "here");
   EXPECT_TRUE(ThrowsInputError([] { WriteFileAtomically("", "x"); }, "", 0, "", "names no file"));
+}
+
+// Names of the entries of `dir`, sorted.
+std::vector<std::string> EntriesOf(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The outputs of one run (an identification's report traces, then its plant) are replaced
+// together or not at all: when a later output cannot be written (its directory is a regular
+// file, which binds root too), an earlier run's trace and plant stay byte for byte, and no
+// temporary is left beside them.
+TEST(AtomicFileSetTest, AFailingLaterOutputLeavesEveryEarlierFileAsItWas) {
+  ScratchDir dir;
+  fs::create_directories(dir.path() / "report");
+  const std::string trace = dir.Write("report/log_validation.csv", "t,q_load\n0,1\n");
+  const std::string plant = dir.Write("plant.yaml", "plant: {model: old}\n");
+  dir.Write("blocker", "a file, not a directory\n");
+  const std::string unwritable = dir.File("blocker/other_validation.csv");
+  {
+    AtomicFileSet outputs;
+    outputs.Stage(trace, "t,q_load\n0,2\n");
+    outputs.Stage(plant, "plant: {model: new}\n");
+    EXPECT_TRUE(ThrowsInputError([&] { outputs.Stage(unwritable, "x"); }, unwritable, 0, "",
+                                 "is not a directory"));
+  }
+  EXPECT_EQ(ReadText(trace), "t,q_load\n0,1\n");
+  EXPECT_EQ(ReadText(plant), "plant: {model: old}\n");
+  EXPECT_EQ(dir.Entries(), (std::vector<std::string>{"blocker", "plant.yaml", "report"}));
+  EXPECT_EQ(EntriesOf(dir.path() / "report"), std::vector<std::string>{"log_validation.csv"});
+}
+
+// Until Commit every destination keeps its old bytes and its new contents wait, fsynced, in
+// a temporary beside it; Commit renames them all; a set destroyed without Commit removes them.
+TEST(AtomicFileSetTest, NothingIsReplacedBeforeTheCommitAndEverythingAtIt) {
+  ScratchDir dir;
+  fs::create_directories(dir.path() / "report");
+  const std::string trace = dir.Write("report/log_validation.csv", "old trace");
+  const std::string plant = dir.File("plant.yaml");  // new
+  {
+    AtomicFileSet outputs;
+    outputs.Stage(trace, "new trace");
+    outputs.Stage(plant, "new plant");
+    EXPECT_EQ(ReadText(trace), "old trace");
+    EXPECT_FALSE(fs::exists(plant));
+    const std::vector<std::string> report = EntriesOf(dir.path() / "report");
+    ASSERT_EQ(report.size(), 2u);
+    EXPECT_EQ(report[0].rfind(".log_validation.csv.tmp.", 0), 0u) << report[0];
+    const std::vector<std::string> top = dir.Entries();
+    ASSERT_EQ(top.size(), 2u);
+    EXPECT_EQ(top[0].rfind(".plant.yaml.tmp.", 0), 0u) << top[0];
+    EXPECT_EQ(ReadText(dir.File(top[0])), "new plant");
+  }
+  EXPECT_EQ(ReadText(trace), "old trace");
+  EXPECT_EQ(dir.Entries(), (std::vector<std::string>{"report"}));
+  EXPECT_EQ(EntriesOf(dir.path() / "report"), std::vector<std::string>{"log_validation.csv"});
+
+  AtomicFileSet outputs;
+  outputs.Stage(trace, "new trace");
+  outputs.Stage(plant, "new plant");
+  outputs.Commit();
+  EXPECT_EQ(ReadText(trace), "new trace");
+  EXPECT_EQ(ReadText(plant), "new plant");
+  EXPECT_EQ(dir.Entries(), (std::vector<std::string>{"plant.yaml", "report"}));
+  EXPECT_EQ(EntriesOf(dir.path() / "report"), std::vector<std::string>{"log_validation.csv"});
+  EXPECT_THROW(outputs.Stage(plant, "again"), std::logic_error);
 }
 
 }  // namespace
