@@ -13,6 +13,7 @@
 #include "src/io/reference_csv.h"
 #include "src/io/text_file.h"
 #include "src/io/yaml_reader.h"
+#include "src/models/plant.h"
 
 namespace ninatune::identification {
 namespace {
@@ -339,8 +340,17 @@ KnownConstants ResolveConstants(ModelKind kind, const std::vector<ExperimentLog>
       try {
         std::size_t used = 0;
         v = std::stod(it->second, &used);
-        if (used != it->second.size() || !(v > 0.0) || !std::isfinite(v)) throw std::exception();
+        if (used != it->second.size()) throw std::exception();
       } catch (const std::exception&) {
+        v = std::nan("");
+      }
+      if (key == "coulomb_velocity") {
+        if (const std::string problem = models::CoulombVelocityProblem(v, it->second);
+            !problem.empty()) {
+          throw core::InputError(log.source, 0, key,
+                                 fmt::format("metadata '# {}: {}': {}", key, it->second, problem));
+        }
+      } else if (!(v > 0.0) || !std::isfinite(v)) {
         throw core::InputError(log.source, 0, key,
                                fmt::format("metadata '# {}: {}' is not a positive number", key,
                                            it->second));

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
 
 namespace ninatune::identification {
@@ -151,7 +152,8 @@ void ReadSignals(const io::YamlNode& id, const std::vector<std::string>& signals
   if (const auto node = id.Find("constants")) {
     node->ExpectKeys({"gear_ratio", "coulomb_velocity"});
     for (const auto& [key, value] : node->Entries()) {
-      spec->constants[key] = value.AsDouble(io::NumberRule::Positive());
+      spec->constants[key] = key == "coulomb_velocity" ? io::ReadCoulombVelocity(value)
+                                                       : value.AsDouble(io::NumberRule::Positive());
     }
   }
   if (const auto node = id.Find("columns")) {

@@ -127,6 +127,31 @@ std::vector<std::vector<double>> ReadCovariance(const YamlNode& node,
   return covariance;
 }
 
+}  // namespace
+
+double ReadCoulombVelocity(const YamlNode& node) {
+  std::optional<double> value;
+  try {
+    value = node.AsDouble();
+  } catch (const core::InputError&) {
+    // A NaN, an infinity or a word: refused below with the range.
+  }
+  std::string written = value ? FormatDouble(*value) : "a non-number";
+  if (!value) {
+    try {
+      written = "'" + node.AsString() + "'";
+    } catch (const core::InputError&) {
+      // A list or a map: "a non-number" says enough.
+    }
+  }
+  const std::string problem =
+      models::CoulombVelocityProblem(value.value_or(std::nan("")), written);
+  if (!problem.empty()) node.Fail(problem);
+  return *value;
+}
+
+namespace {
+
 PlantFile ReadPlant(const YamlNode& root) {
   root.ExpectKeys({"plant"});
   const YamlNode plant = root.Get("plant");
@@ -154,13 +179,15 @@ PlantFile ReadPlant(const YamlNode& root) {
   } else if (model == kRig) {
     models::RigConstants constants;
     constants.gear_ratio = plant.GetDouble("gear_ratio", NumberRule::Positive());
-    constants.coulomb_velocity =
-        plant.GetDoubleOr("coulomb_velocity", constants.coulomb_velocity, NumberRule::Positive());
+    if (const auto node = plant.Find("coulomb_velocity")) {
+      constants.coulomb_velocity = ReadCoulombVelocity(*node);
+    }
     result.model = models::FlexibleJointRig<double>(
         ReadParameters<models::RigParameters<double>>(parameters, model), constants);
   } else {
-    const double coulomb_velocity = plant.GetDoubleOr(
-        "coulomb_velocity", models::RigidAxis<double>().coulomb_velocity(), NumberRule::Positive());
+    const auto node = plant.Find("coulomb_velocity");
+    const double coulomb_velocity =
+        node ? ReadCoulombVelocity(*node) : models::RigidAxis<double>().coulomb_velocity();
     result.model = models::RigidAxis<double>(
         ReadParameters<models::RigidAxisParameters<double>>(parameters, model), coulomb_velocity);
   }

@@ -56,6 +56,12 @@ void WritePlantFile(const std::string& path, const PlantFile& plant);
 
 // The simulatable plant; a rigid_axis (no joint flexibility, no NINA cascade) is an
 // InputError naming `file` and the key `plant.model`.
+class YamlNode;
+// A `coulomb_velocity` value (a plant file's, a spec's identification.constants), refused at
+// its line and key unless a number in the range of models::CoulombVelocityProblem (a NaN or
+// a word too: the message gives the range).
+double ReadCoulombVelocity(const YamlNode& node);
+
 models::FlexiblePlant FlexiblePlantOrThrow(const PlantFile& plant, const std::string& file);
 
 }  // namespace ninatune::io

@@ -27,6 +27,16 @@ std::vector<std::string> CheckSigns(const Params& p, std::initializer_list<std::
 
 }  // namespace
 
+std::string CoulombVelocityProblem(double value, const std::string& written) {
+  if (value >= kMinCoulombVelocity && value <= kMaxCoulombVelocity) return "";
+  return fmt::format(
+      "expected a number in [{}, {}] (rad/s on the motor shaft; m/s on a rigid axis), found {}: "
+      "the width v_c of the Coulomb friction's tanh(v / v_c); below {} it is a step that makes "
+      "the model stiff, above {} it is linear over every speed a drive reaches (viscous, not "
+      "Coulomb, friction)",
+      kMinCoulombVelocity, kMaxCoulombVelocity, written, kMinCoulombVelocity, kMaxCoulombVelocity);
+}
+
 std::string ModelName(const FlexiblePlant& plant) {
   return std::holds_alternative<TwoLinkFlexibleArm<double>>(plant) ? "two_link_flexible_arm"
                                                                     : "flexible_joint_rig";

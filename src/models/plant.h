@@ -44,6 +44,22 @@ struct PlantPerturbation {
 
 FlexiblePlant Perturb(const FlexiblePlant& plant, const PlantPerturbation& perturbation);
 
+// The accepted range of a Coulomb velocity v_c, the width of the smooth sign tanh(v / v_c) of
+// the Coulomb friction (rad/s on a rig's motor shaft, m/s on a rigid axis; defaults 0.05 and
+// 1e-3). Below 1e-6 the transition is narrower than any logged velocity resolves (one count
+// of a 24-bit encoder in a 1 ms sample is 4e-4 rad/s), so it is a step, and its slope
+// F_c / v_c makes the model stiff (at 1e-300 the RK4 sub-steps exceeded any limit). Above
+// 1e3 it is linear over every speed a drive reaches (10,000 rpm is 1047 rad/s), so the
+// Coulomb term turns into viscous friction and tau_c cannot be told from b (at 1e300 no
+// output depended on it).
+inline constexpr double kMinCoulombVelocity = 1e-6;
+inline constexpr double kMaxCoulombVelocity = 1e3;
+
+// Empty when `value` is a Coulomb velocity in that range; else "expected a number in
+// [1e-06, 1000] ..., found <written>" with the reason. `written` is the value as given (a
+// NaN or a word included).
+std::string CoulombVelocityProblem(double value, const std::string& written);
+
 // Physical-validity problems of a parameter set (empty when valid): inertias, masses,
 // lengths and stiffness must be positive and finite; frictions and dampings non-negative.
 std::vector<std::string> ValidityProblems(const TwoLinkParameters<double>& p);

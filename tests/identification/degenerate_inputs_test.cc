@@ -118,5 +118,25 @@ TEST(DegenerateExcitationTest, AnAliasedSignalIsNamedWhereItsFrequencyComesFrom)
             20.0);
 }
 
+// A log's `# coulomb_velocity:` line outside the accepted range is refused naming the log
+// and the key, with the range (it reached the fit and was named only through its effect).
+TEST(DegenerateIdentificationTest, AnExtremeCoulombVelocityInTheLogIsRefusedAtItsKey) {
+  io::testing::ScratchDir dir;
+  const std::string text = io::testing::ReadText(TruthLog(dir));
+  const std::string line = "# coulomb_velocity: 0.05\n";
+  ASSERT_NE(text.find(line), std::string::npos);
+  for (const std::string value : {"1e-300", "1e300", "0", "nan"}) {
+    std::string bad = text;
+    bad.replace(bad.find(line), line.size(), "# coulomb_velocity: " + value + "\n");
+    EXPECT_TRUE(io::testing::ThrowsInputError(
+        [&] {
+          const ExperimentLog log = ParseExperimentLog(bad, "cv.csv", ModelKind::kRig, {});
+          ResolveConstants(ModelKind::kRig, {log}, {}, std::nullopt);
+        },
+        "cv.csv", 0, "coulomb_velocity", "in [1e-06, 1000]"))
+        << value;
+  }
+}
+
 }  // namespace
 }  // namespace ninatune::identification

@@ -308,5 +308,27 @@ TEST(ExperimentSpecStepTest, EachStepNamesTheKeyOfTheValueItRefuses) {
                                id + "parameters.M", "unknown key 'M'"));
 }
 
+// An extreme coulomb_velocity was read and reported only through its effect (1e-300: the
+// sub-step limit; 1e300: tau_c_motor not identifiable). It is refused at its key, with the
+// accepted range.
+TEST(ExperimentSpecTest, AnExtremeCoulombVelocityIsRefusedAtItsKeyWithTheRange) {
+  const std::string key = "identification.constants.coulomb_velocity";
+  for (const std::string value : {"0", "-0.05", "1e-300", "1e300", ".nan", "9e-7", "1001"}) {
+    EXPECT_TRUE(ThrowsInputError(
+        [&] {
+          ParseExperimentSpec("identification:\n  constants: {coulomb_velocity: " + value + "}\n",
+                              "cv.yaml");
+        },
+        "cv.yaml", 2, key, "expected a number in [1e-06, 1000]"))
+        << value;
+  }
+  for (const double accepted : {1e-6, 0.05, 1e3}) {
+    const ExperimentSpec spec = ParseExperimentSpec(
+        "identification:\n  constants: {coulomb_velocity: " + io::FormatDouble(accepted) + "}\n",
+        "cv.yaml");
+    EXPECT_EQ(spec.constants.at("coulomb_velocity"), accepted);
+  }
+}
+
 }  // namespace
 }  // namespace ninatune::identification

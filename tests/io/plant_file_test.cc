@@ -293,5 +293,25 @@ TEST(PlantFileTest, MissingFileAndBrokenDocumentsAreInputErrors) {
                                "expected a map of 'key: value' entries, found null"));
 }
 
+// An extreme coulomb_velocity in a plant file is refused at its key with the accepted range
+// (it was read and made the simulation stiff, or the Coulomb friction linear).
+TEST(PlantFileTest, AnExtremeCoulombVelocityIsRefusedAtItsKeyWithTheRange) {
+  for (const std::string value : {"0", "-1", "1e-300", "1e300", ".nan"}) {
+    EXPECT_TRUE(ThrowsInputError(
+        [&] { Parse(Replace(kRigText, "  gear_ratio: 50\n", "  gear_ratio: 50\n  coulomb_velocity: " + value + "\n")); },
+        "plant.yaml", 4, "plant.coulomb_velocity", "expected a number in [1e-06, 1000]"))
+        << value;
+  }
+  const std::string axis =
+      "plant:\n  model: rigid_axis\n  coulomb_velocity: 1e300\n  parameters: {M: 95, F_v: 200, "
+      "F_c: 20, offset: 0}\n";
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(axis); }, "plant.yaml", 3, "plant.coulomb_velocity",
+                               "expected a number in [1e-06, 1000]"));
+  const PlantFile rig = Parse(
+      Replace(kRigText, "  gear_ratio: 50\n", "  gear_ratio: 50\n  coulomb_velocity: 0.02\n"));
+  EXPECT_EQ(std::get<models::FlexibleJointRig<double>>(rig.model).constants().coulomb_velocity,
+            0.02);
+}
+
 }  // namespace
 }  // namespace ninatune::io
