@@ -6,7 +6,6 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <string_view>
 
 #include "src/core/input_error.h"
@@ -30,13 +29,14 @@ std::string Trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
-// `# key: value` lines before the header.
-std::map<std::string, std::string> ReadMetadata(const std::string& text) {
+// `# key: value` lines before the header (read from a view: the log's text is not copied).
+std::map<std::string, std::string> ReadMetadata(std::string_view text) {
   std::map<std::string, std::string> metadata;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const std::string trimmed = Trim(line);
+  for (std::size_t begin = 0; begin < text.size();) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string trimmed = Trim(std::string(text.substr(begin, end - begin)));
+    begin = end + 1;
     if (trimmed.empty()) continue;
     if (trimmed[0] != '#') break;
     const std::string body = Trim(trimmed.substr(1));
@@ -225,10 +225,17 @@ void TrimLog(const std::string& source_name, const ExperimentSpec& spec, Experim
 ExperimentLog ParseExperimentLog(const std::string& text, const std::string& source_name,
                                  ModelKind kind, const ExperimentSpec& spec) {
   CheckSampleLimit(CountDataRows(io::StripUtf8Bom(text)), source_name, spec);
-  const io::NumericCsv csv = io::ParseNumericCsv(text, source_name, /*allow_non_finite=*/true);
+  // Only the columns the model's signals map to are kept: the memory follows them, not the
+  // width of the log (20,000 unmapped columns of 2000 rows took 568 MB when all were kept).
+  std::vector<std::string> used;
+  for (const auto& signals : {RequiredSignals(kind), OptionalSignals(kind)}) {
+    for (const std::string& s : signals) used.push_back(ColumnFor(spec, s).column);
+  }
+  const io::NumericCsv csv =
+      io::ParseNumericCsv(text, source_name, /*allow_non_finite=*/true, used);
   ExperimentLog log;
   log.source = source_name;
-  log.metadata = ReadMetadata(std::string(io::StripUtf8Bom(text)));
+  log.metadata = ReadMetadata(io::StripUtf8Bom(text));
   for (const std::string& s : RequiredSignals(kind)) {
     log.signals[s] = *ReadSignal(csv, source_name, kind, spec, s, Presence::kRequired);
   }

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <string_view>
 
 #include "src/core/input_error.h"
@@ -71,7 +70,8 @@ const std::vector<double>& NumericCsv::Column(const std::string& name) const {
 }
 
 NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_name,
-                           bool allow_non_finite) {
+                           bool allow_non_finite,
+                           const std::optional<std::vector<std::string>>& keep) {
   NumericCsv table;
   table.source = source_name;
   // CR-only line endings (classic Mac OS) are refused by name rather than read: every line
@@ -84,13 +84,17 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_na
                            "or CRLF (convert it, e.g. tr '\\r' '\\n' < in.csv > out.csv)");
   }
   // A UTF-8 byte-order mark (spreadsheet exports write one) is not part of the first line.
-  std::istringstream in{std::string(StripUtf8Bom(text))};
-  std::string raw;
+  // The lines are views into the text: no copy of a file that may be large.
+  const std::string_view body = StripUtf8Bom(text);
+  std::vector<char> stored;  // per column: kept in `data`
   int line_number = 0;
   bool have_header = false;
-  while (std::getline(in, raw)) {
+  for (std::size_t begin = 0; begin < body.size();) {
+    std::size_t end = body.find('\n', begin);
+    if (end == std::string_view::npos) end = body.size();
+    const std::string_view line = Trim(body.substr(begin, end - begin));
+    begin = end + 1;
     ++line_number;
-    const std::string_view line = Trim(raw);
     if (!have_header) {
       if (line.empty() || line.front() == '#') continue;
       // A header without commas but with semicolons or tabs is another delimiter, not one
@@ -121,6 +125,9 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_na
         table.columns.push_back(name);
       }
       table.data.resize(table.columns.size());
+      for (const std::string& name : table.columns) {
+        stored.push_back(!keep || std::find(keep->begin(), keep->end(), name) != keep->end());
+      }
       have_header = true;
       continue;
     }
@@ -139,7 +146,7 @@ NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_na
                                fmt::format("expected a {}number, found '{}'",
                                            allow_non_finite ? "" : "finite ", cells[c]));
       }
-      table.data[c].push_back(*value);
+      if (stored[c]) table.data[c].push_back(*value);
     }
     table.row_lines.push_back(line_number);
   }

@@ -7,6 +7,7 @@
 // mark are accepted; a header separated by ';' or tabs is rejected as such.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,9 +32,13 @@ struct NumericCsv {
 // Reads a numeric CSV file. Throws core::InputError naming the file, the line and the column.
 // Cells must be finite unless `allow_non_finite` (then nan, inf, -inf are read as such).
 NumericCsv ReadNumericCsv(const std::string& path, bool allow_non_finite = false);
-// Same, from text; `source_name` stands for the file name in messages.
+// Same, from text; `source_name` stands for the file name in messages. With `keep`, only the
+// columns it names are stored in `data` (the others' entries stay empty; their cells are
+// still checked to be numbers), so the memory follows the columns used, not the width of the
+// file (an experiment log of 20,000 columns of which the model reads five).
 NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_name,
-                           bool allow_non_finite = false);
+                           bool allow_non_finite = false,
+                           const std::optional<std::vector<std::string>>& keep = std::nullopt);
 
 // `text` without a leading UTF-8 byte-order mark (EF BB BF), if it has one.
 std::string_view StripUtf8Bom(std::string_view text);

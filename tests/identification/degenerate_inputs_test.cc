@@ -138,5 +138,27 @@ TEST(DegenerateIdentificationTest, AnExtremeCoulombVelocityInTheLogIsRefusedAtIt
   }
 }
 
+// A log with many columns no signal maps to reads as the same log without them: the unmapped
+// columns are checked but not kept, and the kept ones include every mapped signal.
+TEST(DegenerateIdentificationTest, ManyUnmappedColumnsReadAsTheLogWithoutThem) {
+  io::testing::ScratchDir dir;
+  const std::string text = io::testing::ReadText(TruthLog(dir));
+  const std::size_t header = text.find("t,q_load");
+  ASSERT_NE(header, std::string::npos);
+  std::string wide = text.substr(0, header);
+  std::string extra_names, extra_cells;
+  for (int k = 0; k < 500; ++k) extra_names += ",x" + std::to_string(k), extra_cells += ",0";
+  for (std::size_t begin = header; begin < text.size();) {
+    const std::size_t end = text.find('\n', begin);
+    wide += text.substr(begin, end - begin) + (begin == header ? extra_names : extra_cells) + "\n";
+    begin = end + 1;
+  }
+  const ExperimentLog narrow_log = ParseExperimentLog(text, "n.csv", ModelKind::kRig, {});
+  const ExperimentLog wide_log = ParseExperimentLog(wide, "n.csv", ModelKind::kRig, {});
+  EXPECT_EQ(wide_log.signals, narrow_log.signals);
+  EXPECT_EQ(wide_log.metadata, narrow_log.metadata);
+  EXPECT_EQ(wide_log.sample_time, narrow_log.sample_time);
+}
+
 }  // namespace
 }  // namespace ninatune::identification

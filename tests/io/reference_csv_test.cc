@@ -79,5 +79,27 @@ TEST(ReferenceCsvTest, CrOnlyLineEndingsAreRefusedByName) {
   EXPECT_EQ(crlf.Column("r"), (std::vector<double>{1, 2}));
 }
 
+// With `keep`, only the named columns are stored (a log of 20,000 columns took 568 MB when all
+// were): the others' data stay empty, yet their cells are still checked, at their line and
+// column, and the kept ones read as without `keep`.
+TEST(ReferenceCsvTest, OnlyTheKeptColumnsAreStoredAndTheOthersStillChecked) {
+  const std::string text = "# log\nt,unused,r,other\n0,5,1.5,7\n1e-3,6,-2,8\n";
+  const NumericCsv all = ParseNumericCsv(text, "wide.csv");
+  const NumericCsv kept =
+      ParseNumericCsv(text, "wide.csv", false, std::vector<std::string>{"t", "r", "absent"});
+  EXPECT_EQ(kept.columns, all.columns);
+  EXPECT_EQ(kept.row_lines, all.row_lines);
+  EXPECT_EQ(kept.Column("t"), all.Column("t"));
+  EXPECT_EQ(kept.Column("r"), all.Column("r"));
+  EXPECT_TRUE(kept.Column("unused").empty());
+  EXPECT_TRUE(kept.Column("other").empty());
+  EXPECT_EQ(all.Column("other"), (std::vector<double>{7, 8}));
+  EXPECT_TRUE(ThrowsInputError(
+      [] {
+        ParseNumericCsv("t,unused\n0,1\n1,abc\n", "wide.csv", false, std::vector<std::string>{"t"});
+      },
+      "wide.csv", 3, "unused", "expected a finite number, found 'abc'"));
+}
+
 }  // namespace
 }  // namespace ninatune::io
