@@ -27,40 +27,6 @@ std::string JoinNames(const std::vector<std::string>& names) {
   return fmt::format("{}", fmt::join(names, ", "));
 }
 
-// The fit's own faults: a failed (or non-finite), unconverged fit, rank deficiency, covariance.
-void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
-                          std::vector<IdentificationFault>* faults) {
-  if (oe.status == FitStatus::kFailed) {
-    if (oe.non_finite_evaluations > 0) {
-      faults->push_back(
-          {FaultKind::kNonFiniteModel, {},
-           fmt::format("the output-error fit failed: {} of {} residual evaluations were not "
-                       "finite (the RK4 shooting of the model diverged); check the spec's "
-                       "initial values and output_error_decimation (Ceres: {})",
-                       oe.non_finite_evaluations, oe.residual_evaluations, oe.message)});
-    } else {
-      faults->push_back({FaultKind::kFitFailed, {},
-                         fmt::format("the output-error fit failed (Ceres: {})", oe.message)});
-    }
-    return;
-  }
-  if (oe.status == FitStatus::kNoConvergence) {
-    faults->push_back(
-        {FaultKind::kNoConvergence, {},
-         fmt::format("the output-error fit did not converge: its last solve stopped after {} "
-                     "iterations (Ceres: {})",
-                     oe.solves.empty() ? 0 : oe.solves.back().iterations, oe.message)});
-  }
-  for (const RankDeficiency& d : oe.rank_deficiencies) {
-    faults->push_back(NotIdentifiableFault(d, num_logs));
-  }
-  if (oe.covariance_failed) {
-    faults->push_back({FaultKind::kCovarianceFailed, {},
-                       "the covariance of the estimates could not be computed: " +
-                           oe.covariance_message});
-  }
-}
-
 void ApplyOverrides(const IdentifyOptions& o, ExperimentSpec* spec) {
   if (o.output_error_max_iterations) spec->max_iterations = *o.output_error_max_iterations;
   if (o.segment_duration) spec->segment_duration = *o.segment_duration;
@@ -111,6 +77,9 @@ struct IdentifyLogs {
   PreprocessingSpec pre;  // the spec's, with the first estimation log's cut-off
   PreprocessingSpec undecimated;  // `pre` without decimation: shooting starts, validation
   std::vector<PreprocessedLog> filtered;  // the estimation logs under `undecimated`
+  // The validation logs under `pre`, for the torque checks and, while no channel delay has
+  // changed the logs, for the validation (empty once one has).
+  std::vector<PreprocessedLog> validation_filtered;
 };
 
 std::map<std::string, double> FixedValues(const ExperimentSpec& spec) {
@@ -172,8 +141,11 @@ void PreprocessEstimationLogs(ModelKind kind, IdentifyLogs* logs, IdentifyResult
     }
   }
   result->preprocessed.front().cutoff_from_data = !result->spec.preprocessing.cutoff_hz.has_value();
+  for (const ExperimentLog& log : logs->validation) {
+    logs->validation_filtered.push_back(Preprocess(log, kind, logs->pre, result->constants));
+  }
   CheckTorqueChannels(kind, result->spec, result->constants, logs->estimation, result->preprocessed,
-                      logs->validation, logs->pre, &result->warnings);
+                      logs->validation, logs->validation_filtered, &result->warnings);
 }
 
 // The method: the command line's, else the spec's. A prior acts in the output error only.
@@ -252,6 +224,7 @@ void AlignChannels(ModelKind kind, IdentifyLogs* logs, IdentifyResult* r) {
   if (!any) return;
   for (ExperimentLog& log : logs->estimation) log = AdvanceChannels(log, r->delays);
   for (ExperimentLog& log : logs->validation) log = AdvanceChannels(log, r->delays);
+  logs->validation_filtered.clear();  // of the logs before the delays were undone
   const double joint_mode = r->preprocessed.front().joint_mode_hz;
   r->preprocessed.clear();
   for (const ExperimentLog& log : logs->estimation) {
@@ -496,9 +469,15 @@ void ValidateEstimates(ModelKind kind, const IdentifyLogs& logs, const std::vect
                  substeps(logs.estimation[l])));
   }
   const PreprocessingSpec& validation_pre = kind == ModelKind::kRig ? logs.undecimated : logs.pre;
-  for (const ExperimentLog& log : logs.validation) {
-    result->validation.push_back(Validate(kind, log,
-                                          Preprocess(log, kind, validation_pre, result->constants),
+  // The torque checks' preprocessing is this one when no delay changed the logs and
+  // `undecimated` is `pre` (decimation 1, the default): reused, the same bytes.
+  const bool reuse = !logs.validation_filtered.empty() &&
+                     (kind != ModelKind::kRig || logs.pre.decimation == 1);
+  for (std::size_t l = 0; l < logs.validation.size(); ++l) {
+    const ExperimentLog& log = logs.validation[l];
+    const PreprocessedLog filtered_now =
+        reuse ? PreprocessedLog{} : Preprocess(log, kind, validation_pre, result->constants);
+    result->validation.push_back(Validate(kind, log, reuse ? logs.validation_filtered[l] : filtered_now,
                                           result->constants, values, spec.validation_horizon,
                                           substeps(log)));
   }

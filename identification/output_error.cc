@@ -544,4 +544,37 @@ OutputErrorResult FitOutputError(ModelKind kind, const std::vector<ExperimentLog
   return Fit<RigidAxisShootingModel>(kind, logs, filtered, constants, start, options);
 }
 
+void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
+                          std::vector<IdentificationFault>* faults) {
+  if (oe.status == FitStatus::kFailed) {
+    if (oe.non_finite_evaluations > 0) {
+      faults->push_back(
+          {FaultKind::kNonFiniteModel, {},
+           fmt::format("the output-error fit failed: {} of {} residual evaluations were not "
+                       "finite (the RK4 shooting of the model diverged); check the spec's "
+                       "initial values and output_error_decimation (Ceres: {})",
+                       oe.non_finite_evaluations, oe.residual_evaluations, oe.message)});
+    } else {
+      faults->push_back({FaultKind::kFitFailed, {},
+                         fmt::format("the output-error fit failed (Ceres: {})", oe.message)});
+    }
+    return;
+  }
+  if (oe.status == FitStatus::kNoConvergence) {
+    faults->push_back(
+        {FaultKind::kNoConvergence, {},
+         fmt::format("the output-error fit did not converge: its last solve stopped after {} "
+                     "iterations (Ceres: {})",
+                     oe.solves.empty() ? 0 : oe.solves.back().iterations, oe.message)});
+  }
+  for (const RankDeficiency& d : oe.rank_deficiencies) {
+    faults->push_back(NotIdentifiableFault(d, num_logs));
+  }
+  if (oe.covariance_failed) {
+    faults->push_back({FaultKind::kCovarianceFailed, {},
+                       "the covariance of the estimates could not be computed: " +
+                           oe.covariance_message});
+  }
+}
+
 }  // namespace ninatune::identification

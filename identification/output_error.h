@@ -221,4 +221,9 @@ OutputErrorResult FitOutputError(ModelKind kind, const std::vector<ExperimentLog
                                  const std::vector<ParameterStart>& start,
                                  const OutputErrorOptions& options);
 
+// The fit's own faults, appended to `faults`: a failed (or non-finite), unconverged fit,
+// each rank deficiency (not_identifiable, over `num_logs` logs), a failed covariance.
+void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
+                          std::vector<IdentificationFault>* faults);
+
 }  // namespace ninatune::identification

@@ -221,7 +221,8 @@ std::vector<std::string> CheckMotorTorque(ModelKind kind, const ExperimentSpec& 
 void CheckTorqueChannels(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
                          const std::vector<ExperimentLog>& estimation,
                          const std::vector<PreprocessedLog>& preprocessed,
-                         const std::vector<ExperimentLog>& validation, const PreprocessingSpec& pre,
+                         const std::vector<ExperimentLog>& validation,
+                         const std::vector<PreprocessedLog>& validation_preprocessed,
                          std::vector<std::string>* warnings) {
   auto add = [&](const ExperimentLog& raw, const PreprocessedLog& filtered) {
     for (std::string& w : CheckMotorTorque(kind, spec, constants, raw, filtered)) {
@@ -229,7 +230,7 @@ void CheckTorqueChannels(ModelKind kind, const ExperimentSpec& spec, const Known
     }
   };
   for (std::size_t i = 0; i < estimation.size(); ++i) add(estimation[i], preprocessed[i]);
-  for (const ExperimentLog& log : validation) add(log, Preprocess(log, kind, pre, constants));
+  for (std::size_t i = 0; i < validation.size(); ++i) add(validation[i], validation_preprocessed[i]);
 }
 
 namespace {

@@ -77,12 +77,13 @@ std::vector<std::string> CheckMotorTorque(ModelKind kind, const ExperimentSpec& 
                                           const ExperimentLog& raw,
                                           const PreprocessedLog& filtered);
 // CheckMotorTorque of every estimation log (`preprocessed`, in the same order) and every
-// held-out validation log (preprocessed by `pre` here), its warnings appended to
-// `warnings`.
+// held-out validation log (`validation_preprocessed`, in the same order), its warnings
+// appended to `warnings`.
 void CheckTorqueChannels(ModelKind kind, const ExperimentSpec& spec, const KnownConstants& constants,
                          const std::vector<ExperimentLog>& estimation,
                          const std::vector<PreprocessedLog>& preprocessed,
-                         const std::vector<ExperimentLog>& validation, const PreprocessingSpec& pre,
+                         const std::vector<ExperimentLog>& validation,
+                         const std::vector<PreprocessedLog>& validation_preprocessed,
                          std::vector<std::string>* warnings);
 
 // The encoders of every log (rig only): throws for a dead motor encoder in any log, and
