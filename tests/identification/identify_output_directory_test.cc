@@ -115,8 +115,8 @@ std::vector<std::string> EntriesOf(const fs::path& dir) {
 // The report traces and the plant are replaced together or not at all. A later run whose
 // plant cannot be written after the fit (its name, 253 bytes, is legal, but its temporary
 // `.<name>.tmp.XXXXXX` is longer than a file name may be) replaced the earlier run's trace
-// and then removed it; now the earlier trace and plant stay byte for byte, and no temporary
-// is left in either directory.
+// and then removed it; now the earlier trace and plant stay byte for byte (the second run's
+// log differs, so would its trace), and no temporary is left in either directory.
 TEST(IdentifyOutputDirectoryTest, AFailedLaterWriteLeavesTheEarlierTraceAndPlantAsTheyWere) {
   const fs::path dir = FreshDirectory("identify_out_all_or_none");
   const std::string log = WriteLog(dir / "log.csv", 0.5);
@@ -131,6 +131,8 @@ TEST(IdentifyOutputDirectoryTest, AFailedLaterWriteLeavesTheEarlierTraceAndPlant
   ASSERT_FALSE(trace_bytes.empty());
   ASSERT_FALSE(plant_bytes.empty());
 
+  // Another recording under the same name: a trace replaced early would differ.
+  WriteLog(dir / "log.csv", 0.4);
   const fs::path unwritable = dir / "d" / (std::string(248, 'p') + ".yaml");
   const testing::CliResult second = RunNinatune(command + unwritable.string());
   EXPECT_NE(second.exit_code, 0) << second.output;
