@@ -118,5 +118,47 @@ TEST(DegenerateExcitationTest, AnAliasedSignalIsNamedWhereItsFrequencyComesFrom)
             20.0);
 }
 
+// A log's `# coulomb_velocity:` line outside the accepted range is refused naming the log
+// and the key, with the range (it reached the fit and was named only through its effect).
+TEST(DegenerateIdentificationTest, AnExtremeCoulombVelocityInTheLogIsRefusedAtItsKey) {
+  io::testing::ScratchDir dir;
+  const std::string text = io::testing::ReadText(TruthLog(dir));
+  const std::string line = "# coulomb_velocity: 0.05\n";
+  ASSERT_NE(text.find(line), std::string::npos);
+  for (const std::string value : {"1e-300", "1e300", "0", "nan"}) {
+    std::string bad = text;
+    bad.replace(bad.find(line), line.size(), "# coulomb_velocity: " + value + "\n");
+    EXPECT_TRUE(io::testing::ThrowsInputError(
+        [&] {
+          const ExperimentLog log = ParseExperimentLog(bad, "cv.csv", ModelKind::kRig, {});
+          ResolveConstants(ModelKind::kRig, {log}, {}, std::nullopt);
+        },
+        "cv.csv", 0, "coulomb_velocity", "in [1e-06, 1000]"))
+        << value;
+  }
+}
+
+// A log with many columns no signal maps to reads as the same log without them: the unmapped
+// columns are checked but not kept, and the kept ones include every mapped signal.
+TEST(DegenerateIdentificationTest, ManyUnmappedColumnsReadAsTheLogWithoutThem) {
+  io::testing::ScratchDir dir;
+  const std::string text = io::testing::ReadText(TruthLog(dir));
+  const std::size_t header = text.find("t,q_load");
+  ASSERT_NE(header, std::string::npos);
+  std::string wide = text.substr(0, header);
+  std::string extra_names, extra_cells;
+  for (int k = 0; k < 500; ++k) extra_names += ",x" + std::to_string(k), extra_cells += ",0";
+  for (std::size_t begin = header; begin < text.size();) {
+    const std::size_t end = text.find('\n', begin);
+    wide += text.substr(begin, end - begin) + (begin == header ? extra_names : extra_cells) + "\n";
+    begin = end + 1;
+  }
+  const ExperimentLog narrow_log = ParseExperimentLog(text, "n.csv", ModelKind::kRig, {});
+  const ExperimentLog wide_log = ParseExperimentLog(wide, "n.csv", ModelKind::kRig, {});
+  EXPECT_EQ(wide_log.signals, narrow_log.signals);
+  EXPECT_EQ(wide_log.metadata, narrow_log.metadata);
+  EXPECT_EQ(wide_log.sample_time, narrow_log.sample_time);
+}
+
 }  // namespace
 }  // namespace ninatune::identification
