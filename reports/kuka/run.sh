@@ -14,8 +14,9 @@ DATA=${2:-$HERE/../../../shared/datasets/kuka_kr300}
 OUT=$HERE/out
 mkdir -p "$OUT"
 rm -f "$OUT"/*.yaml "$OUT"/*.txt  # no stale plant or rejected file from an earlier run
-# Each axis twice: the spec as it is, and with the stiffness prior (kuka_axis<N>_prior.yaml).
-for variant in "" _prior; do
+# Each axis three times: the spec as it is, with the stiffness prior (kuka_axis<N>_prior.yaml),
+# and with a damping prior as well (kuka_axis<N>_damping_prior.yaml).
+for variant in "" _prior _damping_prior; do
   for axis in 2 3; do
     for rec in A B C; do
       timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
