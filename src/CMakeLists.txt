@@ -12,15 +12,19 @@ ninatune_layer(controllers
 
 ninatune_layer(simulation
   SOURCES simulation/cvode_integrator.cc simulation/rk4_integrator.cc simulation/dormand_prince_integrator.cc
+          simulation/embedded_runge_kutta.cc simulation/rk43_integrator.cc
           simulation/closed_loop.cc simulation/simulator.cc simulation/open_loop_plant.cc
   DEPS ninatune::controllers)
 target_link_libraries(ninatune_simulation PRIVATE SUNDIALS::cvode)
 # The adapter's compiled CVODE kernels repeat the library's operations in its order, for the
-# same bits, and Dormand-Prince's unrolled stage sums keep the loop's order: no a * x + y may
-# become a fused multiply-add on a target that has one. The sampled loop hands the trace
-# record's plant derivative (closed_loop.cc) to Dormand-Prince as the first stage that
+# same bits, and Dormand-Prince's unrolled stage sums keep the loop's order, RK4(3)'s the
+# operations of the fixed-step RK4: no a * x + y may become a fused multiply-add on a target
+# that has one. The sampled loop hands the trace record's plant derivative (closed_loop.cc)
+# to the embedded Runge-Kutta pairs as the first stage that
 # simulator.cc would evaluate: both copies of the model must compile to the same operations.
 set_source_files_properties(simulation/cvode_integrator.cc simulation/dormand_prince_integrator.cc
+                            simulation/embedded_runge_kutta.cc simulation/rk43_integrator.cc
+                            simulation/rk4_integrator.cc
                             simulation/closed_loop.cc simulation/simulator.cc
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 

@@ -14,7 +14,9 @@ cd "$ROOT"
 RUN=(simulate --plant configs/plants/rig_2kg.yaml --gains configs/gains/rig_tuned.yaml
      --scenario configs/scenarios/section7_ramp_swing.yaml --mode sampled)
 "$BIN" "${RUN[@]}" --sampled-integrator cvode --rtol 1e-12 --atol 1e-14 --out "$OUT/converged" > /dev/null
-"$BIN" "${RUN[@]}" --out "$OUT/dormand_prince" > /dev/null
+"$BIN" "${RUN[@]}" --out "$OUT/auto" > /dev/null
+"$BIN" "${RUN[@]}" --sampled-integrator rk43 --out "$OUT/rk43" > /dev/null
+"$BIN" "${RUN[@]}" --sampled-integrator dormand-prince --out "$OUT/dormand_prince" > /dev/null
 "$BIN" "${RUN[@]}" --sampled-integrator cvode --out "$OUT/cvode_default" > /dev/null
 "$BIN" "${RUN[@]}" --integrator rk4 --rk4-step 0.001 --out "$OUT/rk4_one_step" > /dev/null
 "$BIN" "${RUN[@]}" --integrator rk4 --rk4-step 0.0005 --out "$OUT/rk4_two_steps" > /dev/null
@@ -27,7 +29,9 @@ def trace(name):
 ref = trace("converged")
 print("| plant integrator | load, max abs diff (rad) | motor shaft (rad) | motor, link side (rad) | motor torque (N m) |")
 print("|---|---:|---:|---:|---:|")
-for name, label in [("dormand_prince", "Dormand-Prince 5(4), default (1e-6 / 1e-8)"),
+for name, label in [("auto", "auto, the default (1e-6 / 1e-8)"),
+                    ("rk43", "RK4(3), `--sampled-integrator rk43` (1e-6 / 1e-8)"),
+                    ("dormand_prince", "Dormand-Prince 5(4), `--sampled-integrator dormand-prince` (1e-6 / 1e-8)"),
                     ("cvode_default", "CVODE restarted each period, default tolerances"),
                     ("rk4_one_step", "RK4, one 1 ms step a period (4 evaluations, no error estimate)"),
                     ("rk4_two_steps", "RK4, two 0.5 ms steps a period (8 evaluations)")]:

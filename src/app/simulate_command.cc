@@ -1,6 +1,6 @@
 // ninatune simulate --plant P.yaml --gains G.yaml --scenario S.yaml [--mode continuous|sampled]
-//                   [--sample-time T] [--integrator cvode|rk4] [--sampled-integrator auto|cvode]
-//                   [--jacobian difference|analytic] [--rk4-step H] [--rtol R] [--atol A]
+//                   [--sample-time T] [--integrator cvode|rk4]
+//                   [--sampled-integrator auto|rk43|dormand-prince|cvode] [--jacobian difference|analytic] [--rk4-step H] [--rtol R] [--atol A]
 //                   [--max-steps N] [--newton-coefficient C] [--motor-velocity-atol-scale F]
 //                   [--budget S] --out DIR
 //
@@ -103,6 +103,14 @@ simulation::ControlMode ModeOf(const SimulateArguments& args) {
       std::find(names.begin(), names.end(), args.mode) - names.begin());
 }
 
+// --sampled-integrator as the enum (CLI11 has checked it is one of these words).
+simulation::SampledPlantIntegrator SampledPlantIntegratorOf(const std::string& name) {
+  if (name == "rk43") return simulation::SampledPlantIntegrator::kRk43;
+  if (name == "dormand-prince") return simulation::SampledPlantIntegrator::kDormandPrince;
+  if (name == "cvode") return simulation::SampledPlantIntegrator::kCvode;
+  return simulation::SampledPlantIntegrator::kAuto;
+}
+
 // Flags of sampled mode given to a continuous run would be silently ignored: refused instead.
 void CheckSampledOnlyFlags(const SimulateArguments& args, simulation::ControlMode mode) {
   if (mode == simulation::ControlMode::kSampled) return;
@@ -137,9 +145,7 @@ int RunSimulate(const SimulateArguments& args) {
       args.integrator == "rk4" ? simulation::IntegratorKind::kRk4 : simulation::IntegratorKind::kCvode;
   options.integrator.rk4_step = args.rk4_step;
   options.integrator.analytic_jacobian = args.jacobian == "analytic";
-  options.integrator.sampled_plant = args.sampled_integrator == "cvode"
-                                         ? simulation::SampledPlantIntegrator::kCvode
-                                         : simulation::SampledPlantIntegrator::kAuto;
+  options.integrator.sampled_plant = SampledPlantIntegratorOf(args.sampled_integrator);
   options.integrator.relative_tolerance = args.relative_tolerance;
   options.integrator.absolute_tolerance = args.absolute_tolerance;
   options.integrator.max_steps = args.max_steps;
@@ -237,10 +243,11 @@ CommandRunner RegisterSimulate(CLI::App& app) {
       ->check(CLI::IsMember({"difference", "analytic"}))
       ->capture_default_str();
   cmd->add_option("--sampled-integrator", args->sampled_integrator,
-                  "Sampled mode with cvode: the plant between samples by auto (Dormand-Prince "
-                  "5(4) when the plant's eigenvalues allow a period-long step, else CVODE) or "
-                  "cvode (restarted every sample)")
-      ->check(CLI::IsMember({"auto", "cvode"}))
+                  "Sampled mode with cvode: the plant between samples by auto (from the "
+                  "plant's eigenvalues: RK4(3) where one step spans a period, else "
+                  "Dormand-Prince 5(4) where a period-long step is stable, else CVODE), rk43, "
+                  "dormand-prince or cvode (restarted every sample)")
+      ->check(CLI::IsMember({"auto", "rk43", "dormand-prince", "cvode"}))
       ->each([args](const std::string&) { args->sampled_integrator_given = true; })
       ->capture_default_str();
   cmd->add_option("--rk4-step", args->rk4_step, "RK4 step in s")

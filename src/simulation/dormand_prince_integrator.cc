@@ -1,11 +1,6 @@
 #include "src/simulation/dormand_prince_integrator.h"
 
-#include <algorithm>
-#include <cmath>
-#include <fmt/format.h>
-#include <limits>
-
-#include "src/core/check.h"
+#include <array>
 
 namespace ninatune::simulation {
 namespace {
@@ -25,12 +20,8 @@ constexpr double kA[7][6] = {
 constexpr double kE[7] = {71.0 / 57600.0,      0.0,         -71.0 / 16695.0, 71.0 / 1920.0,
                           -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0};
 
-constexpr double kSafety = 0.9;
-constexpr double kMinFactor = 0.2;
-constexpr double kMaxFactor = 5.0;
-// Below this error norm kSafety err^(-1/5) exceeds kMaxFactor (0.9 x 1.8e-4^(-1/5) = 5.05).
+// Below this error norm 0.9 err^(-1/5) exceeds the growth cap 5 (0.9 x 1.8e-4^(-1/5) = 5.05).
 constexpr double kLargestGrowthError = 1.8e-4;
-constexpr int kMaxRhsRetries = 20;  // consecutive non-finite right-hand sides in one step
 
 // Stage S's point x + h sum_j kA[S][j] k_j, and the error estimate h sum_j kE[j] k_j, with
 // the coefficient index a template argument, so that each sum is unrolled over constant
@@ -86,28 +77,7 @@ void StagePoint(int s, const double* x, const double* const* k, double h, int n,
 
 DormandPrinceIntegrator::DormandPrinceIntegrator(OdeSystem* system, const IntegratorOptions& options,
                                                  double t0, const double* x0)
-    : system_(system), options_(options), t_(t0) {
-  NINATUNE_CHECK(options.relative_tolerance > 0.0 && options.absolute_tolerance > 0.0,
-                 "tolerances must be positive");
-  const int n = system_->size();
-  x_.assign(x0, x0 + n);
-  x_new_.resize(n);
-  error_.resize(n);
-  tmp_.resize(n);
-  for (std::vector<double>& k : k_) k.resize(n);
-}
-
-void DormandPrinceIntegrator::Restart(double t, const double* x) {
-  t_ = t;
-  std::copy(x, x + system_->size(), x_.begin());
-  first_stage_valid_ = false;
-  ++counters_.restarts;
-}
-
-void DormandPrinceIntegrator::ProvideDerivative(const double* x_dot) {
-  std::copy(x_dot, x_dot + system_->size(), k_[0].begin());
-  first_stage_valid_ = true;
-}
+    : EmbeddedRungeKuttaIntegrator(system, options, t0, x0, Pair{kStages, 4, kLargestGrowthError}) {}
 
 int DormandPrinceIntegrator::Attempt(double h, double t_end) {
   // The state sizes of the shipped plants (4 per joint) with the size fixed at compile time.
@@ -121,102 +91,17 @@ int DormandPrinceIntegrator::Attempt(double h, double t_end) {
 template <int N>
 int DormandPrinceIntegrator::AttemptOfSize(double h, double t_end) {
   const int n = system_->size();
-  auto rhs = [&](double t, const double* state, double* out) {
-    ++counters_.rhs_evaluations;
-    return system_->Derivative(t, state, out);
-  };
-  if (!first_stage_valid_) {
-    if (const int flag = rhs(t_, x_.data(), k_[0].data()); flag != 0) return flag;
-    first_stage_valid_ = true;
-  }
+  if (const int flag = FirstStage(); flag != 0) return flag;
   std::array<const double*, kStages> k;
   for (int s = 0; s < kStages; ++s) k[s] = k_[s].data();
   for (int s = 1; s < kStages; ++s) {
     double* point = s == kStages - 1 ? x_new_.data() : tmp_.data();
     StagePoint<N>(s, x_.data(), k.data(), h, n, point);
     const double t = kC[s] == 1.0 ? t_end : t_ + kC[s] * h;
-    if (const int flag = rhs(t, point, k_[s].data()); flag != 0) return flag;
+    if (const int flag = Rhs(t, point, k_[s].data()); flag != 0) return flag;
   }
   ErrorEstimate<N>(k.data(), h, n, error_.data());
   return 0;
-}
-
-double DormandPrinceIntegrator::ErrorNorm() const {
-  const int n = system_->size();
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double scale = options_.relative_tolerance * std::max(std::abs(x_[i]), std::abs(x_new_[i])) +
-                         options_.absolute_tolerance;
-    const double e = error_[i] / scale;
-    sum += e * e;
-  }
-  return std::sqrt(sum / n);
-}
-
-IntegratorStatus DormandPrinceIntegrator::AdvanceTo(double t_out, double t_stop, double* x) {
-  const IntegratorStatus status = Step(t_out, t_stop);
-  // Like CVODE, the state reached is handed back on failure too (the trace ends there).
-  std::copy(x_.begin(), x_.end(), x);
-  return status;
-}
-
-IntegratorStatus DormandPrinceIntegrator::Step(double t_out, double /*t_stop*/) {
-  int rhs_retries = 0;
-  bool rejected = false;       // the current step was rejected at least once
-  bool rhs_rejected = false;   // ... last because its right-hand side was not finite
-  while (t_out - t_ > 1e-12) {
-    if (counters_.steps >= options_.max_steps) {
-      message_ = fmt::format("more than {} integrator steps", options_.max_steps);
-      return IntegratorStatus::kTooMuchWork;
-    }
-    const double remaining = t_out - t_;
-    // The first step tries the whole interval; a step within 10 % of the rest lands on t_out.
-    double h = h_ > 0.0 ? h_ : remaining;
-    const bool lands = t_ + 1.1 * h >= t_out;
-    if (lands) h = remaining;
-    if (h <= 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_))) {
-      message_ = fmt::format("at t = {:.6g} s: step size {:.3g} s too small{}", t_, h,
-                             rhs_rejected ? " (right-hand side not finite)" : "");
-      return rhs_rejected ? IntegratorStatus::kRhsFailed : IntegratorStatus::kSolverFailed;
-    }
-    // The last stage of a landing step is evaluated at t_out itself.
-    const int flag = Attempt(h, lands ? t_out : t_ + h);
-    if (flag < 0) {
-      message_ = fmt::format("at t = {:.6g} s: right-hand side failed", t_);
-      return IntegratorStatus::kRhsFatal;
-    }
-    if (flag > 0) {
-      ++counters_.error_test_failures;
-      if (++rhs_retries > kMaxRhsRetries) {
-        message_ = fmt::format("at t = {:.6g} s: right-hand side not finite", t_);
-        return IntegratorStatus::kRhsFailed;
-      }
-      h_ = 0.25 * h;
-      rejected = rhs_rejected = true;
-      continue;
-    }
-    rhs_retries = 0;
-    const double err = ErrorNorm();
-    if (!(err <= 1.0)) {
-      ++counters_.error_test_failures;
-      const double factor = std::isfinite(err) ? kSafety * std::pow(err, -0.2) : kMinFactor;
-      h_ = h * std::clamp(factor, kMinFactor, 1.0);
-      rejected = true;
-      rhs_rejected = false;
-      continue;
-    }
-    ++counters_.steps;
-    t_ = lands ? t_out : t_ + h;
-    std::swap(x_, x_new_);
-    std::swap(k_[0], k_[kStages - 1]);  // first same as last
-    // At or below kLargestGrowthError the factor is clamped to kMaxFactor anyway: no pow.
-    double factor = err > kLargestGrowthError ? kSafety * std::pow(err, -0.2) : kMaxFactor;
-    factor = std::clamp(factor, kMinFactor, rejected ? 1.0 : kMaxFactor);
-    h_ = h * factor;
-    rejected = rhs_rejected = false;
-  }
-  t_ = t_out;
-  return IntegratorStatus::kOk;
 }
 
 }  // namespace ninatune::simulation

@@ -9,59 +9,28 @@
 // Jacobians for the rig's 20 s run at 1 kHz). A one-step method has no history to lose: a
 // restart keeps its step size (the warm start), and only the first stage is re-evaluated.
 //
-// Error control as CVODE's: the weighted RMS norm with weights 1/(rtol |x_i| + atol) (|x_i|
-// the larger of the step's start and end), a step accepted when the norm is <= 1; the next
-// step h (0.9 err^(-1/5)), clamped to [0.2 h, 5 h] (at most h after a rejection). Steps land
-// exactly on every output time (AdvanceTo ignores t_stop beyond t_out: it never steps past
-// t_out). A recoverable right-hand-side failure (non-finite) counts as a rejection and
-// quarters the step; a fatal one ends the call.
+// Step-size control, landing on output times, rejections and the handling of a non-finite
+// right-hand side: embedded_runge_kutta.h (the estimate's order q = 4). Seven stages, the
+// last first same as last: 6 new evaluations a step.
 //
-// Counters: `steps` accepted steps, `error_test_failures` rejected ones, `rhs_evaluations`;
-// no Jacobians or linear setups. Thread safety: one instance per simulation.
+// Thread safety: one instance per simulation.
 #pragma once
 
-#include <array>
-#include <vector>
-
-#include "src/simulation/integrator.h"
+#include "src/simulation/embedded_runge_kutta.h"
 
 namespace ninatune::simulation {
 
-class DormandPrinceIntegrator : public Integrator {
+class DormandPrinceIntegrator : public EmbeddedRungeKuttaIntegrator {
  public:
+  static constexpr int kStages = 7;
   DormandPrinceIntegrator(OdeSystem* system, const IntegratorOptions& options, double t0,
                           const double* x0);
 
-  IntegratorStatus AdvanceTo(double t_out, double t_stop, double* x) override;
-  // Restarts at (t, x) after a discontinuity: the first stage is re-evaluated, the step
-  // size is kept.
-  void Restart(double t, const double* x) override;
-  // Takes `x_dot` as the first stage at (t, x) (not counted among rhs_evaluations).
-  void ProvideDerivative(const double* x_dot) override;
-  SolverCounters counters() const override { return counters_; }
-  std::string last_message() const override { return message_; }
-
  private:
-  static constexpr int kStages = 7;
-  // Steps from t_ to t_out (AdvanceTo without the copy-out).
-  IntegratorStatus Step(double t_out, double t_stop);
-  // One attempted step of size h from (t_, x_) to t_end (= t_ + h, or the output time a
-  // landing step ends on); 0, or the right-hand side's failure flag.
-  int Attempt(double h, double t_end);
+  int Attempt(double h, double t_end) override;
   // Attempt for a state of N components (0: the size known at run time only).
   template <int N>
   int AttemptOfSize(double h, double t_end);
-  double ErrorNorm() const;
-
-  OdeSystem* system_;
-  IntegratorOptions options_;
-  double t_;
-  double h_ = 0.0;            // the next step to try; 0: not yet chosen
-  bool first_stage_valid_ = false;
-  std::vector<double> x_, x_new_, error_, tmp_;
-  std::array<std::vector<double>, kStages> k_;
-  SolverCounters counters_;
-  std::string message_;
 };
 
 }  // namespace ninatune::simulation

@@ -1,6 +1,7 @@
 // Integrators of an OdeSystem: CVODE (BDF, dense direct solver; cvode_integrator.h), a
 // fixed-step classical RK4 (rk4_integrator.h), the independent cross-check and the paper's
-// own integrator, and Dormand-Prince 5(4) for the sampled plant (dormand_prince_integrator.h).
+// own integrator, and for the sampled plant the embedded pairs Dormand-Prince 5(4)
+// (dormand_prince_integrator.h) and RK4(3) (rk43_integrator.h).
 // Each advances the state to an output time and restarts at a discontinuity.
 #pragma once
 
@@ -15,14 +16,18 @@ namespace ninatune::simulation {
 
 enum class IntegratorKind { kCvode, kRk4 };
 
-// Sampled mode, with `kind` kCvode: how the plant is integrated between two samples.
-//   kAuto   Dormand-Prince 5(4) (dormand_prince_integrator.h) when the plant's Jacobian
-//           eigenvalues at the initial state let it take steps of a whole sample period
-//           (spectral radius x T_c within its stability region), else CVODE. The plant under
-//           a held torque is smooth over the period; CVODE would restart every sample.
-//   kCvode  CVODE, restarted at every sample.
-// The tolerances below apply to either.
-enum class SampledPlantIntegrator { kAuto, kCvode };
+// Sampled mode, with `kind` kCvode: how the plant is integrated between two samples. The
+// plant under a held torque is smooth over the period; CVODE would restart every sample.
+//   kAuto           from the spectral radius rho of the plant's Jacobian at the initial
+//                   state: RK4(3) (rk43_integrator.h) when rho T_c <= (72 rtol)^(1/4), where
+//                   its error estimate (|rho T_c|^4 / 72 of a mode) lets one step span the
+//                   period; else Dormand-Prince 5(4) (dormand_prince_integrator.h) when
+//                   rho T_c <= 3 (within its stability region); else CVODE.
+//   kCvode          CVODE, restarted at every sample.
+//   kDormandPrince  Dormand-Prince 5(4), whatever the eigenvalues.
+//   kRk43           RK4(3), whatever the eigenvalues.
+// The tolerances below apply to each.
+enum class SampledPlantIntegrator { kAuto, kCvode, kDormandPrince, kRk43 };
 
 // Where CVODE's serial vector, dense-matrix and dense-LU operations run:
 //   kCompiled  the adapter's own copies (cvode_integrator.cc), compiled with ninatune: the

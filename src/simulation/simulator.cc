@@ -14,6 +14,7 @@
 #include "src/core/input_error.h"
 #include "src/simulation/closed_loop.h"
 #include "src/simulation/dormand_prince_integrator.h"
+#include "src/simulation/rk43_integrator.h"
 
 namespace ninatune::simulation {
 namespace {
@@ -423,6 +424,13 @@ class Sensor {
 // within 3 a whole period is one stable step and the step is limited by accuracy alone.
 constexpr double kExplicitSpectralLimit = 3.0;
 
+// Largest |lambda| T_c at which the sampled plant goes to RK4(3) (rk43_integrator.h), at
+// relative tolerance `rtol`: its error estimate of a period-long step on a mode z = lambda T_c
+// is about |z|^4 / 72 of the mode, within rtol while |z| <= (72 rtol)^(1/4) (0.092 at the
+// default 1e-6; the rig's 2 kg plant is at 0.045 at 1 kHz). Beyond it RK4(3) would need two
+// steps a period, 8 evaluations, where Dormand-Prince takes one of 6.
+double Rk43SpectralLimit(double rtol) { return std::pow(72.0 * rtol, 0.25); }
+
 // Spectral radius of the plant's Jacobian d x_dot / d x at `x` under the held torque
 // (central differences, step sqrt(eps) relative).
 double PlantSpectralRadius(HeldTorqueSystem& system, const double* x) {
@@ -447,11 +455,19 @@ std::unique_ptr<Integrator> MakeSampledPlantIntegrator(HeldTorqueSystem& system,
                                                        const SimulationOptions& options,
                                                        const double* plant_x) {
   const IntegratorOptions& o = options.integrator;
-  if (o.kind == IntegratorKind::kCvode && o.sampled_plant == SampledPlantIntegrator::kAuto &&
-      PlantSpectralRadius(system, plant_x) * options.sample_time <= kExplicitSpectralLimit) {
-    return std::make_unique<DormandPrinceIntegrator>(&system, o, 0.0, plant_x);
+  SampledPlantIntegrator method = o.kind == IntegratorKind::kCvode ? o.sampled_plant : SampledPlantIntegrator::kCvode;
+  if (method == SampledPlantIntegrator::kAuto) {
+    const double z = PlantSpectralRadius(system, plant_x) * options.sample_time;
+    method = z <= Rk43SpectralLimit(o.relative_tolerance) ? SampledPlantIntegrator::kRk43
+             : z <= kExplicitSpectralLimit                ? SampledPlantIntegrator::kDormandPrince
+                                                          : SampledPlantIntegrator::kCvode;
   }
-  return MakeIntegrator(&system, o, 0.0, plant_x);
+  switch (method) {
+    case SampledPlantIntegrator::kRk43: return std::make_unique<Rk43Integrator>(&system, o, 0.0, plant_x);
+    case SampledPlantIntegrator::kDormandPrince:
+      return std::make_unique<DormandPrinceIntegrator>(&system, o, 0.0, plant_x);
+    default: return MakeIntegrator(&system, o, 0.0, plant_x);
+  }
 }
 
 void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,

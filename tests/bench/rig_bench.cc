@@ -3,8 +3,10 @@
 // with the 2 kg plant, the trace recorded at 1 ms as the tuner records it. One benchmark
 // runs the continuous loop and the sampled loop alternately (side by side, so the other
 // load on the machine disturbs both alike), takes the median of each and prints the ratio
-// sampled / continuous (target <= 0.5) with the integrator counters of both; a second pair
-// runs the sampled plant on CVODE instead of Dormand-Prince 5(4).
+// sampled / continuous (target <= 0.5) with the integrator counters of both. The first pair
+// is the default (--sampled-integrator auto, which takes RK4(3) for this plant); the others
+// run the sampled plant on Dormand-Prince 5(4), on CVODE, on one fixed RK4 step a period and
+// on RK4(3) named explicitly.
 //
 //   build/tests/ninatune_bench --benchmark_filter='RigSampled'
 #include <benchmark/benchmark.h>
@@ -99,6 +101,15 @@ void BM_RigSampledCvodeVsContinuous(benchmark::State& state) {
 }
 BENCHMARK(BM_RigSampledCvodeVsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// The same pair with the sampled plant on Dormand-Prince 5(4) (--sampled-integrator
+// dormand-prince; the default before RK4(3)): 6 new evaluations a period.
+void BM_RigSampledDormandPrinceVsContinuous(benchmark::State& state) {
+  simulation::SimulationOptions options = Sampled();
+  options.integrator.sampled_plant = simulation::SampledPlantIntegrator::kDormandPrince;
+  CompareSampledWithContinuous(state, options);
+}
+BENCHMARK(BM_RigSampledDormandPrinceVsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
 // The same pair with one classical RK4 step a period (`--integrator rk4 --rk4-step T_c`):
 // the cost of the cheapest method that stays within 1e-6 rad on the link side
 // (reports/simulation_benchmark/sampled_accuracy.sh); it has no error estimate.
@@ -109,5 +120,14 @@ void BM_RigSampledRk4VsContinuous(benchmark::State& state) {
   CompareSampledWithContinuous(state, options);
 }
 BENCHMARK(BM_RigSampledRk4VsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// The same pair with RK4(3) (--sampled-integrator rk43): RK4's step with an error estimate,
+// 4 new evaluations a period (the first stage is the sample's derivative).
+void BM_RigSampledRk43VsContinuous(benchmark::State& state) {
+  simulation::SimulationOptions options = Sampled();
+  options.integrator.sampled_plant = simulation::SampledPlantIntegrator::kRk43;
+  CompareSampledWithContinuous(state, options);
+}
+BENCHMARK(BM_RigSampledRk43VsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
