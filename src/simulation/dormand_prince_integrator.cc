@@ -80,17 +80,12 @@ DormandPrinceIntegrator::DormandPrinceIntegrator(OdeSystem* system, const Integr
     : EmbeddedRungeKuttaIntegrator(system, options, t0, x0, Pair{kStages, 4, kLargestGrowthError}) {}
 
 int DormandPrinceIntegrator::Attempt(double h, double t_end) {
-  // The state sizes of the shipped plants (4 per joint) with the size fixed at compile time.
-  switch (system_->size()) {
-    case 4: return AttemptOfSize<4>(h, t_end);
-    case 8: return AttemptOfSize<8>(h, t_end);
-    default: return AttemptOfSize<0>(h, t_end);
-  }
+  return WithStateSize([&](auto size) { return AttemptOfSize<decltype(size)::value>(h, t_end); });
 }
 
 template <int N>
 int DormandPrinceIntegrator::AttemptOfSize(double h, double t_end) {
-  const int n = system_->size();
+  const int n = n_;
   if (const int flag = FirstStage(); flag != 0) return flag;
   std::array<const double*, kStages> k;
   for (int s = 0; s < kStages; ++s) k[s] = k_[s].data();

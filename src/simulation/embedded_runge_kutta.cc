@@ -21,6 +21,7 @@ EmbeddedRungeKuttaIntegrator::EmbeddedRungeKuttaIntegrator(OdeSystem* system,
                                                            const IntegratorOptions& options, double t0,
                                                            const double* x0, Pair pair)
     : system_(system),
+      n_(system->size()),
       t_(t0),
       options_(options),
       exponent_(-1.0 / (pair.estimate_order + 1)),
@@ -29,23 +30,22 @@ EmbeddedRungeKuttaIntegrator::EmbeddedRungeKuttaIntegrator(OdeSystem* system,
                  "tolerances must be positive");
   NINATUNE_CHECK(kSafety * std::pow(pair.largest_growth_error, exponent_) >= kMaxFactor,
                  "largest_growth_error too large for the growth cap");
-  const int n = system_->size();
-  x_.assign(x0, x0 + n);
-  x_new_.resize(n);
-  error_.resize(n);
-  tmp_.resize(n);
-  k_.assign(pair.stages, std::vector<double>(n));
+  x_.assign(x0, x0 + n_);
+  x_new_.resize(n_);
+  error_.resize(n_);
+  tmp_.resize(n_);
+  k_.assign(pair.stages, std::vector<double>(n_));
 }
 
 void EmbeddedRungeKuttaIntegrator::Restart(double t, const double* x) {
   t_ = t;
-  std::copy(x, x + system_->size(), x_.begin());
+  std::copy(x, x + n_, x_.begin());
   first_stage_valid_ = false;
   ++counters_.restarts;
 }
 
 void EmbeddedRungeKuttaIntegrator::ProvideDerivative(const double* x_dot) {
-  std::copy(x_dot, x_dot + system_->size(), k_[0].begin());
+  std::copy(x_dot, x_dot + n_, k_[0].begin());
   first_stage_valid_ = true;
 }
 
@@ -57,15 +57,14 @@ int EmbeddedRungeKuttaIntegrator::FirstStage() {
 }
 
 double EmbeddedRungeKuttaIntegrator::ErrorNorm() const {
-  const int n = system_->size();
   double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n_; ++i) {
     const double scale = options_.relative_tolerance * std::max(std::abs(x_[i]), std::abs(x_new_[i])) +
                          options_.absolute_tolerance;
     const double e = error_[i] / scale;
     sum += e * e;
   }
-  return std::sqrt(sum / n);
+  return std::sqrt(sum / n_);
 }
 
 double EmbeddedRungeKuttaIntegrator::GrowthFactor(double err, bool rejected) const {

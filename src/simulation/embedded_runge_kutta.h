@@ -22,6 +22,7 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "src/simulation/integrator.h"
@@ -57,6 +58,16 @@ class EmbeddedRungeKuttaIntegrator : public Integrator {
   // !first_stage_valid_; the last stage at (t_end, x_new_)). 0, or the right-hand side's
   // failure flag.
   virtual int Attempt(double h, double t_end) = 0;
+  // body(std::integral_constant<int, N>) with N the state size where it is one of the
+  // shipped plants' (4 per joint), else 0: for stage loops unrolled at compile time.
+  template <typename Body>
+  int WithStateSize(Body&& body) const {
+    switch (n_) {
+      case 4: return body(std::integral_constant<int, 4>{});
+      case 8: return body(std::integral_constant<int, 8>{});
+      default: return body(std::integral_constant<int, 0>{});
+    }
+  }
   // The system's derivative, counted.
   int Rhs(double t, const double* x, double* x_dot) {
     ++counters_.rhs_evaluations;
@@ -66,6 +77,7 @@ class EmbeddedRungeKuttaIntegrator : public Integrator {
   int FirstStage();
 
   OdeSystem* system_;
+  const int n_;                   // system_->size()
   double t_;
   std::vector<double> x_, x_new_, error_, tmp_;
   std::vector<std::vector<double>> k_;

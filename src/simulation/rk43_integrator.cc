@@ -20,17 +20,12 @@ Rk43Integrator::Rk43Integrator(OdeSystem* system, const IntegratorOptions& optio
     : EmbeddedRungeKuttaIntegrator(system, options, t0, x0, Pair{kStages, 3, kLargestGrowthError}) {}
 
 int Rk43Integrator::Attempt(double h, double t_end) {
-  // The state sizes of the shipped plants (4 per joint) with the size fixed at compile time.
-  switch (system_->size()) {
-    case 4: return AttemptOfSize<4>(h, t_end);
-    case 8: return AttemptOfSize<8>(h, t_end);
-    default: return AttemptOfSize<0>(h, t_end);
-  }
+  return WithStateSize([&](auto size) { return AttemptOfSize<decltype(size)::value>(h, t_end); });
 }
 
 template <int N>
 int Rk43Integrator::AttemptOfSize(double h, double t_end) {
-  const int n = system_->size();
+  const int n = n_;
   const int size = N > 0 ? N : n;
   if (const int flag = FirstStage(); flag != 0) return flag;
   const double* x = x_.data();

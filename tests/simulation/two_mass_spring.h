@@ -12,10 +12,12 @@
 //   d(t) = d0 cos(omega t),   q = c - J_M/(J_L + J_M) d,   theta = c + J_L/(J_L + J_M) d.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "src/models/flexible_joint_rig.h"
+#include "src/simulation/integrator.h"
 
 namespace ninatune::simulation::testing {
 
@@ -49,5 +51,29 @@ struct TwoMassSolution {
     return {q, eta * theta, q_dot, eta * theta_dot};
   }
 };
+
+// The integrator tests' case: d0 = 0.01 rad (link side), eta = 50.
+constexpr double kTestDeflection = 0.01;
+constexpr double kTestGearRatio = 50.0;
+
+// [q, qm, q_dot, qm_dot] at t of the test case.
+inline std::vector<double> TwoMassExact(double t) {
+  static const TwoMassSolution solution(TwoMassSpring(), kTestDeflection);
+  return solution.At(t, kTestDeflection, kTestGearRatio);
+}
+
+// Error of q and of qm / eta relative to d0 at t.
+inline double TwoMassRelativeError(const std::vector<double>& x, double t) {
+  const std::vector<double> e = TwoMassExact(t);
+  return std::max(std::abs(x[0] - e[0]) / kTestDeflection,
+                  std::abs(x[1] - e[1]) / (kTestGearRatio * kTestDeflection));
+}
+
+inline IntegratorOptions WithTolerances(double rtol, double atol) {
+  IntegratorOptions o;
+  o.relative_tolerance = rtol;
+  o.absolute_tolerance = atol;
+  return o;
+}
 
 }  // namespace ninatune::simulation::testing
