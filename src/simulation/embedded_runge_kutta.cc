@@ -57,8 +57,14 @@ int EmbeddedRungeKuttaIntegrator::FirstStage() {
 }
 
 double EmbeddedRungeKuttaIntegrator::ErrorNorm() const {
+  return WithStateSize([&](auto size) { return ErrorNormOfSize<decltype(size)::value>(); });
+}
+
+template <int N>
+double EmbeddedRungeKuttaIntegrator::ErrorNormOfSize() const {
+  const int size = N > 0 ? N : n_;
   double sum = 0.0;
-  for (int i = 0; i < n_; ++i) {
+  for (int i = 0; i < size; ++i) {
     const double scale = options_.relative_tolerance * std::max(std::abs(x_[i]), std::abs(x_new_[i])) +
                          options_.absolute_tolerance;
     const double e = error_[i] / scale;

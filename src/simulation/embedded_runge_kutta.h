@@ -61,7 +61,7 @@ class EmbeddedRungeKuttaIntegrator : public Integrator {
   // body(std::integral_constant<int, N>) with N the state size where it is one of the
   // shipped plants' (4 per joint), else 0: for stage loops unrolled at compile time.
   template <typename Body>
-  int WithStateSize(Body&& body) const {
+  auto WithStateSize(Body&& body) const {
     switch (n_) {
       case 4: return body(std::integral_constant<int, 4>{});
       case 8: return body(std::integral_constant<int, 8>{});
@@ -86,6 +86,9 @@ class EmbeddedRungeKuttaIntegrator : public Integrator {
   // Steps from t_ to t_out (AdvanceTo without the copy-out).
   IntegratorStatus Step(double t_out);
   double ErrorNorm() const;
+  // ErrorNorm for a state of N components (0: n_).
+  template <int N>
+  double ErrorNormOfSize() const;
   // The factor of the next step after an accepted step of error norm `err` <= 1.
   double GrowthFactor(double err, bool rejected) const;
 
