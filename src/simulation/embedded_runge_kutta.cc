@@ -70,7 +70,9 @@ double EmbeddedRungeKuttaIntegrator::ErrorNormOfSize() const {
     const double e = error_[i] / scale;
     sum += e * e;
   }
-  return std::sqrt(sum / n_);
+  // For N = 4 or 8, 1/N is a power of two: sum * (1/N) is sum / N to the bit, without a
+  // division.
+  return std::sqrt(N > 0 ? sum * (1.0 / N) : sum / n_);
 }
 
 double EmbeddedRungeKuttaIntegrator::GrowthFactor(double err, bool rejected) const {
