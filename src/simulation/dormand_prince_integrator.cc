@@ -77,11 +77,7 @@ void StagePoint(int s, const double* x, const double* const* k, double h, int n,
 
 DormandPrinceIntegrator::DormandPrinceIntegrator(OdeSystem* system, const IntegratorOptions& options,
                                                  double t0, const double* x0)
-    : EmbeddedRungeKuttaIntegrator(system, options, t0, x0, Pair{kStages, 4, kLargestGrowthError}) {}
-
-int DormandPrinceIntegrator::Attempt(double h, double t_end) {
-  return WithStateSize([&](auto size) { return AttemptOfSize<decltype(size)::value>(h, t_end); });
-}
+    : EmbeddedPairOfSize(system, options, t0, x0, Pair{kStages, 4, kLargestGrowthError}) {}
 
 template <int N>
 int DormandPrinceIntegrator::AttemptOfSize(double h, double t_end) {

@@ -20,15 +20,16 @@
 
 namespace ninatune::simulation {
 
-class DormandPrinceIntegrator : public EmbeddedRungeKuttaIntegrator {
+class DormandPrinceIntegrator : public EmbeddedPairOfSize<DormandPrinceIntegrator> {
  public:
   static constexpr int kStages = 7;
   DormandPrinceIntegrator(OdeSystem* system, const IntegratorOptions& options, double t0,
                           const double* x0);
 
  private:
-  int Attempt(double h, double t_end) override;
-  // Attempt for a state of N components (0: the size known at run time only).
+  friend class EmbeddedPairOfSize<DormandPrinceIntegrator>;
+  // The attempted step (EmbeddedRungeKuttaIntegrator::Attempt) for a state of N components
+  // (0: the size known at run time only).
   template <int N>
   int AttemptOfSize(double h, double t_end);
 };

@@ -101,4 +101,19 @@ class EmbeddedRungeKuttaIntegrator : public Integrator {
   std::string message_;
 };
 
+// A pair whose attempted step is Derived::AttemptOfSize<N>(h, t_end), N the state size where
+// WithStateSize fixes it at compile time (Derived befriends this class).
+template <typename Derived>
+class EmbeddedPairOfSize : public EmbeddedRungeKuttaIntegrator {
+ protected:
+  using EmbeddedRungeKuttaIntegrator::EmbeddedRungeKuttaIntegrator;
+
+ private:
+  int Attempt(double h, double t_end) final {
+    return WithStateSize([&](auto size) {
+      return static_cast<Derived*>(this)->template AttemptOfSize<decltype(size)::value>(h, t_end);
+    });
+  }
+};
+
 }  // namespace ninatune::simulation

@@ -18,14 +18,18 @@ enum class IntegratorKind { kCvode, kRk4 };
 
 // Sampled mode, with `kind` kCvode: how the plant is integrated between two samples. The
 // plant under a held torque is smooth over the period; CVODE would restart every sample.
-//   kAuto           from the spectral radius rho of the plant's Jacobian at the initial
-//                   state: RK4(3) (rk43_integrator.h) when rho T_c <= (72 rtol)^(1/4), where
-//                   its error estimate (|rho T_c|^4 / 72 of a mode) lets one step span the
-//                   period; else Dormand-Prince 5(4) (dormand_prince_integrator.h) when
-//                   rho T_c <= 3 (within its stability region); else CVODE.
+//   kAuto           Dormand-Prince 5(4) (dormand_prince_integrator.h) when the plant's
+//                   Jacobian eigenvalues at the initial state let it take steps of a whole
+//                   sample period (spectral radius x T_c within its stability region), else
+//                   CVODE.
 //   kCvode          CVODE, restarted at every sample.
 //   kDormandPrince  Dormand-Prince 5(4), whatever the eigenvalues.
-//   kRk43           RK4(3), whatever the eigenvalues.
+//   kRk43           RK4(3) (rk43_integrator.h), whatever the eigenvalues: 4 new evaluations
+//                   a period where Dormand-Prince takes 6, while one step spans the period
+//                   (about while spectral radius x T_c <= (72 rtol)^(1/4), 0.092 at rtol
+//                   1e-6; the rig at 1 kHz: 0.045). Not auto's choice: on the rig it costs
+//                   0.52-0.54x the continuous run against the 0.5x it was to reach
+//                   (reports/simulation_benchmark).
 // The tolerances below apply to each.
 enum class SampledPlantIntegrator { kAuto, kCvode, kDormandPrince, kRk43 };
 

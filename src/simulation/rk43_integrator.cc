@@ -17,11 +17,7 @@ void Offset(const double* x, double a, double h, const double* k, int n, double*
 
 Rk43Integrator::Rk43Integrator(OdeSystem* system, const IntegratorOptions& options, double t0,
                                const double* x0)
-    : EmbeddedRungeKuttaIntegrator(system, options, t0, x0, Pair{kStages, 3, kLargestGrowthError}) {}
-
-int Rk43Integrator::Attempt(double h, double t_end) {
-  return WithStateSize([&](auto size) { return AttemptOfSize<decltype(size)::value>(h, t_end); });
-}
+    : EmbeddedPairOfSize(system, options, t0, x0, Pair{kStages, 3, kLargestGrowthError}) {}
 
 template <int N>
 int Rk43Integrator::AttemptOfSize(double h, double t_end) {

@@ -424,13 +424,6 @@ class Sensor {
 // within 3 a whole period is one stable step and the step is limited by accuracy alone.
 constexpr double kExplicitSpectralLimit = 3.0;
 
-// Largest |lambda| T_c at which the sampled plant goes to RK4(3) (rk43_integrator.h), at
-// relative tolerance `rtol`: its error estimate of a period-long step on a mode z = lambda T_c
-// is about |z|^4 / 72 of the mode, within rtol while |z| <= (72 rtol)^(1/4) (0.092 at the
-// default 1e-6; the rig's 2 kg plant is at 0.045 at 1 kHz). Beyond it RK4(3) would need two
-// steps a period, 8 evaluations, where Dormand-Prince takes one of 6.
-double Rk43SpectralLimit(double rtol) { return std::pow(72.0 * rtol, 0.25); }
-
 // Spectral radius of the plant's Jacobian d x_dot / d x at `x` under the held torque
 // (central differences, step sqrt(eps) relative).
 double PlantSpectralRadius(HeldTorqueSystem& system, const double* x) {
@@ -457,10 +450,9 @@ std::unique_ptr<Integrator> MakeSampledPlantIntegrator(HeldTorqueSystem& system,
   const IntegratorOptions& o = options.integrator;
   SampledPlantIntegrator method = o.kind == IntegratorKind::kCvode ? o.sampled_plant : SampledPlantIntegrator::kCvode;
   if (method == SampledPlantIntegrator::kAuto) {
-    const double z = PlantSpectralRadius(system, plant_x) * options.sample_time;
-    method = z <= Rk43SpectralLimit(o.relative_tolerance) ? SampledPlantIntegrator::kRk43
-             : z <= kExplicitSpectralLimit                ? SampledPlantIntegrator::kDormandPrince
-                                                          : SampledPlantIntegrator::kCvode;
+    method = PlantSpectralRadius(system, plant_x) * options.sample_time <= kExplicitSpectralLimit
+                 ? SampledPlantIntegrator::kDormandPrince
+                 : SampledPlantIntegrator::kCvode;
   }
   switch (method) {
     case SampledPlantIntegrator::kRk43: return std::make_unique<Rk43Integrator>(&system, o, 0.0, plant_x);

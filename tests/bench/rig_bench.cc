@@ -4,9 +4,9 @@
 // runs the continuous loop and the sampled loop alternately (side by side, so the other
 // load on the machine disturbs both alike), takes the median of each and prints the ratio
 // sampled / continuous (target <= 0.5) with the integrator counters of both. The first pair
-// is the default (--sampled-integrator auto, which takes RK4(3) for this plant); the others
-// run the sampled plant on Dormand-Prince 5(4), on CVODE, on one fixed RK4 step a period and
-// on RK4(3) named explicitly.
+// is the default (--sampled-integrator auto: Dormand-Prince 5(4) for this plant); the others
+// run the sampled plant on CVODE, on Dormand-Prince named explicitly, on one fixed RK4 step a
+// period and on RK4(3).
 //
 //   build/tests/ninatune_bench --benchmark_filter='RigSampled'
 #include <benchmark/benchmark.h>
@@ -101,8 +101,8 @@ void BM_RigSampledCvodeVsContinuous(benchmark::State& state) {
 }
 BENCHMARK(BM_RigSampledCvodeVsContinuous)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// The same pair with the sampled plant on Dormand-Prince 5(4) (--sampled-integrator
-// dormand-prince; the default before RK4(3)): 6 new evaluations a period.
+// The same pair with the sampled plant on Dormand-Prince 5(4) named (--sampled-integrator
+// dormand-prince; what auto takes here): 6 new evaluations a period.
 void BM_RigSampledDormandPrinceVsContinuous(benchmark::State& state) {
   simulation::SimulationOptions options = Sampled();
   options.integrator.sampled_plant = simulation::SampledPlantIntegrator::kDormandPrince;

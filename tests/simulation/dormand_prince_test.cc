@@ -1,9 +1,8 @@
 // Dormand-Prince 5(4) (dormand_prince_integrator.h) against the analytic two-mass spring of
 // integrators_test.cc (what it shares with RK4(3): embedded_pairs_test.cc), and the sampled
-// loop it runs (with RK4(3), the
-// default for the rig): on the rig's 1 kHz ramp-and-swing each must give the converged CVODE
-// trajectory to 1e-6 rad at a fraction of the work, and a plant too stiff for a period-long
-// explicit step must stay with CVODE.
+// loop it runs by default (and RK4(3), named): on the rig's 1 kHz ramp-and-swing each must
+// give the converged CVODE trajectory to 1e-6 rad at a fraction of the work, and a plant too
+// stiff for a period-long explicit step must stay with CVODE.
 #include "src/simulation/dormand_prince_integrator.h"
 
 #include <gtest/gtest.h>
@@ -118,39 +117,39 @@ TEST(SampledPlantIntegratorTest, RigAtOneKilohertzAgreesWithConvergedCvodeToAMic
   // coefficient went to 0.01), at the switch near 8.3 s where the motor torque saturates:
   // restarted every period at order 1, it spends its error budget in the first steps of
   // each period. Dormand-Prince at the same tolerances is within 2.0e-8 (load) and 1.0e-7
-  // rad (motor); RK4(3), the default here (auto), within 1.4e-7 and 7.1e-7 (one step a
-  // period: what one fixed RK4 step gives). A third-order pair fails this test:
+  // rad (motor); RK4(3) (`rk43`) within 1.4e-7 and 7.1e-7 (one step a period: what one
+  // fixed RK4 step gives). A third-order pair fails this test:
   // Bogacki-Shampine 3(2) at the default tolerances is 9.2e-6 / 4.6e-5 rad away
   // (reports/simulation_benchmark).
   const SampledRig rig = LoadRig();
   const SimulationResult reference = RunSampled(rig, SampledPlantIntegrator::kCvode, 1e-10, 1e-12);
   const SimulationResult cvode = RunSampled(rig, SampledPlantIntegrator::kCvode);
   const SimulationResult automatic = RunSampled(rig, SampledPlantIntegrator::kAuto);
-  const SimulationResult dormand_prince = RunSampled(rig, SampledPlantIntegrator::kDormandPrince);
-  for (const SimulationResult* r : {&reference, &cvode, &automatic, &dormand_prince}) {
+  const SimulationResult rk43 = RunSampled(rig, SampledPlantIntegrator::kRk43);
+  for (const SimulationResult* r : {&reference, &cvode, &automatic, &rk43}) {
     ASSERT_EQ(r->status, SimulationStatus::kOk) << r->message;
     ASSERT_EQ(r->trace.time.size(), reference.trace.time.size());
   }
   // The rig's plant (eigenvalues |lambda| <= 45 1/s) takes one explicit step per period
   // (20,000 periods) with no Jacobians, where CVODE took 87.6k steps.
   EXPECT_GT(cvode.counters.jacobian_evaluations, 1000);
-  for (const SimulationResult* r : {&automatic, &dormand_prince}) {
+  for (const SimulationResult* r : {&automatic, &rk43}) {
     EXPECT_EQ(r->counters.jacobian_evaluations, 0);
     EXPECT_LT(r->counters.steps, 21000);
     EXPECT_LT(r->counters.rhs_evaluations, cvode.counters.rhs_evaluations / 2);
   }
-  EXPECT_EQ(dormand_prince.counters.rhs_evaluations, 6 * dormand_prince.counters.steps);
-  EXPECT_LT(automatic.counters.rhs_evaluations, 4.1 * 20000);
+  EXPECT_EQ(automatic.counters.rhs_evaluations, 6 * automatic.counters.steps);
+  EXPECT_LT(rk43.counters.rhs_evaluations, 4.1 * 20000);
   const auto [load, motor] = LargestDifference(automatic, reference);
-  const auto [dp_load, dp_motor] = LargestDifference(dormand_prince, reference);
+  const auto [rk_load, rk_motor] = LargestDifference(rk43, reference);
   const auto [cvode_load, cvode_motor] = LargestDifference(cvode, reference);
-  std::printf("to converged CVODE: auto (RK4(3)) load %.3g rad, motor %.3g rad; Dormand-Prince load "
+  std::printf("to converged CVODE: Dormand-Prince (auto) load %.3g rad, motor %.3g rad; RK4(3) load "
               "%.3g rad, motor %.3g rad; CVODE at the default tolerances load %.3g rad, motor %.3g rad\n",
-              load, motor, dp_load, dp_motor, cvode_load, cvode_motor);
+              load, motor, rk_load, rk_motor, cvode_load, cvode_motor);
   EXPECT_LT(load, 1e-6);
   EXPECT_LT(motor, 1e-6);
-  EXPECT_LT(dp_load, 1e-6);
-  EXPECT_LT(dp_motor, 1e-6);
+  EXPECT_LT(rk_load, 1e-6);
+  EXPECT_LT(rk_motor, 1e-6);
 }
 
 void ExpectSameRun(const SimulationResult& a, const SimulationResult& b) {
@@ -162,19 +161,19 @@ void ExpectSameRun(const SimulationResult& a, const SimulationResult& b) {
   EXPECT_EQ(a.counters.rhs_evaluations, b.counters.rhs_evaluations);
 }
 
-TEST(SampledPlantIntegratorTest, AutoTakesRk43WhereOneStepSpansThePeriodElseDormandPrince) {
-  // The rig's 2 kg plant at 1 kHz: rho T_c = 0.045, within (72 rtol)^(1/4) = 0.092 at the
-  // default rtol 1e-6 (RK4(3), about one step and 4 new evaluations a period), beyond the
-  // 0.0092 of rtol 1e-10 (Dormand-Prince, 6 a period).
+TEST(SampledPlantIntegratorTest, AutoTakesDormandPrinceAndRk43TakesOneStepAPeriod) {
+  // The rig's 2 kg plant at 1 kHz (rho T_c = 0.045): auto is Dormand-Prince to the bit (6
+  // new evaluations a step); RK4(3) by name takes about one step a period with 4.
   SampledRig rig = LoadRig();
   rig.scenario.duration = 2.0;
   const SimulationResult automatic = RunSampled(rig, SampledPlantIntegrator::kAuto);
-  ExpectSameRun(automatic, RunSampled(rig, SampledPlantIntegrator::kRk43));
-  EXPECT_LT(automatic.counters.steps, 2020);
-  EXPECT_LT(automatic.counters.rhs_evaluations, 4 * 2020);
-  const SimulationResult tight = RunSampled(rig, SampledPlantIntegrator::kAuto, 1e-10, 1e-12);
-  ExpectSameRun(tight, RunSampled(rig, SampledPlantIntegrator::kDormandPrince, 1e-10, 1e-12));
-  EXPECT_GE(tight.counters.rhs_evaluations, 6 * tight.counters.steps);
+  ExpectSameRun(automatic, RunSampled(rig, SampledPlantIntegrator::kDormandPrince));
+  EXPECT_GE(automatic.counters.rhs_evaluations, 6 * automatic.counters.steps);
+  const SimulationResult rk43 = RunSampled(rig, SampledPlantIntegrator::kRk43);
+  ASSERT_EQ(rk43.status, SimulationStatus::kOk) << rk43.message;
+  EXPECT_LT(rk43.counters.steps, 2020);
+  EXPECT_LT(rk43.counters.rhs_evaluations, 4 * 2020);
+  EXPECT_EQ(rk43.counters.jacobian_evaluations, 0);
 }
 
 TEST(SampledPlantIntegratorTest, AStiffPlantStaysWithCvode) {

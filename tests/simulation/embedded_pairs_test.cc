@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src/simulation/dormand_prince_integrator.h"
@@ -65,23 +66,29 @@ void ExpectSameRuns(Pair& first, Pair& second, OdeSystem& plant, int outputs, Se
   }
 }
 
+// The two runs of ExpectSameRuns on the two-mass spring at rtol 1e-6, atol 1e-8; their
+// counters.
+template <typename Pair>
+std::pair<SolverCounters, SolverCounters> SameRunsCounters(int outputs, SecondRun mode) {
+  OpenLoopPlant plant(TwoMassSpring());
+  const std::vector<double> x0 = TwoMassExact(0.0);
+  Pair first(&plant, WithTolerances(1e-6, 1e-8), 0.0, x0.data());
+  Pair second(&plant, WithTolerances(1e-6, 1e-8), 0.0, x0.data());
+  ExpectSameRuns(first, second, plant, outputs, mode);
+  return {first.counters(), second.counters()};
+}
+
 TYPED_TEST(EmbeddedPairTest, TheLastStageIsTheNextFirstStageBitForBit) {
   // First same as last: the run that carries f(t + h, x_new) into the next step is, to the
   // bit, the run that evaluates the first stage afresh after a restart at every output (a
   // restart keeps the step size).
-  OpenLoopPlant plant(TwoMassSpring());
-  const std::vector<double> x0 = TwoMassExact(0.0);
-  TypeParam carrying(&plant, WithTolerances(1e-6, 1e-8), 0.0, x0.data());
-  TypeParam restarting(&plant, WithTolerances(1e-6, 1e-8), 0.0, x0.data());
   constexpr int kOutputs = 100;
-  ExpectSameRuns(carrying, restarting, plant, kOutputs, SecondRun::kRestartsAndEvaluates);
+  const auto [c, r] = SameRunsCounters<TypeParam>(kOutputs, SecondRun::kRestartsAndEvaluates);
   // Without restarts: one first stage, then stages - 1 new evaluations per attempted step.
-  const SolverCounters c = carrying.counters();
   EXPECT_EQ(c.rhs_evaluations, 1 + (TypeParam::kStages - 1) * (c.steps + c.error_test_failures));
   EXPECT_EQ(c.restarts, 0);
   EXPECT_EQ(c.jacobian_evaluations, 0);
   EXPECT_EQ(c.linear_setups, 0);
-  const SolverCounters r = restarting.counters();
   EXPECT_EQ(r.restarts, kOutputs);
   EXPECT_EQ(r.steps, c.steps);
   EXPECT_EQ(r.rhs_evaluations, c.rhs_evaluations + kOutputs - 1);  // the last restart evaluates nothing
@@ -91,17 +98,13 @@ TYPED_TEST(EmbeddedPairTest, AProvidedDerivativeReplacesTheFirstStageBitForBit) 
   // The sampled loop hands the trace record's plant derivative to the integrator after each
   // restart: the run must be the same to the bit as one that evaluates it itself, at one
   // evaluation less a restart.
-  OpenLoopPlant plant(TwoMassSpring());
-  const std::vector<double> x0 = TwoMassExact(0.0);
-  TypeParam evaluating(&plant, WithTolerances(1e-6, 1e-8), 0.0, x0.data());
-  TypeParam provided(&plant, WithTolerances(1e-6, 1e-8), 0.0, x0.data());
   constexpr int kPeriods = 200;
-  ExpectSameRuns(evaluating, provided, plant, kPeriods, SecondRun::kRestartsAndIsProvided);
-  EXPECT_EQ(provided.counters().steps, evaluating.counters().steps);
-  EXPECT_EQ(provided.counters().rhs_evaluations, evaluating.counters().rhs_evaluations - (kPeriods - 1));
+  const auto [evaluating, provided] = SameRunsCounters<TypeParam>(kPeriods, SecondRun::kRestartsAndIsProvided);
+  EXPECT_EQ(provided.steps, evaluating.steps);
+  EXPECT_EQ(provided.rhs_evaluations, evaluating.rhs_evaluations - (kPeriods - 1));
   // One step a period after the first (h lambda = 0.04).
-  EXPECT_LE(provided.counters().steps, kPeriods + 3);
-  EXPECT_EQ(provided.counters().restarts, kPeriods);
+  EXPECT_LE(provided.steps, kPeriods + 3);
+  EXPECT_EQ(provided.restarts, kPeriods);
 }
 
 TYPED_TEST(EmbeddedPairTest, RightHandSideFailuresAndTheStepLimitAreReported) {

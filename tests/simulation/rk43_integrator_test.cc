@@ -18,23 +18,18 @@
 namespace ninatune::simulation {
 namespace {
 
-using testing::TwoMassExact;
-using testing::TwoMassRelativeError;
-using testing::TwoMassSpring;
-using testing::WithTolerances;
-
 // Steps of exactly h (outputs every h, a tolerance no step fails) to t = 1 s; the largest
 // error at the outputs.
 double FixedStepError(double h) {
-  OpenLoopPlant plant(TwoMassSpring());
-  const std::vector<double> x0 = TwoMassExact(0.0);
-  Rk43Integrator rk(&plant, WithTolerances(1e3, 1e3), 0.0, x0.data());
+  OpenLoopPlant plant(testing::TwoMassSpring());
+  const std::vector<double> x0 = testing::TwoMassExact(0.0);
+  Rk43Integrator rk(&plant, testing::WithTolerances(1e3, 1e3), 0.0, x0.data());
   std::vector<double> x(4);
   const int steps = static_cast<int>(std::lround(1.0 / h));
   double worst = 0.0;
   for (int k = 1; k <= steps; ++k) {
     EXPECT_EQ(rk.AdvanceTo(k * h, k * h, x.data()), IntegratorStatus::kOk);
-    worst = std::max(worst, TwoMassRelativeError(x, k * h));
+    worst = std::max(worst, testing::TwoMassRelativeError(x, k * h));
   }
   EXPECT_EQ(rk.counters().steps, steps);
   EXPECT_EQ(rk.counters().error_test_failures, 0);
@@ -51,10 +46,10 @@ TEST(Rk43IntegratorTest, IsOfFourthOrder) {
 
 TEST(Rk43IntegratorTest, OneAcceptedStepIsClassicalRk4BitForBit) {
   // Dyadic step and output times: the fixed-step RK4 takes the same h.
-  OpenLoopPlant plant(TwoMassSpring());
-  const std::vector<double> x0 = TwoMassExact(0.0);
+  OpenLoopPlant plant(testing::TwoMassSpring());
+  const std::vector<double> x0 = testing::TwoMassExact(0.0);
   constexpr double kStep = 1.0 / 1024.0;
-  Rk43Integrator rk43(&plant, WithTolerances(1e-6, 1e-8), 0.0, x0.data());
+  Rk43Integrator rk43(&plant, testing::WithTolerances(1e-6, 1e-8), 0.0, x0.data());
   Rk4Integrator rk4(&plant, kStep, 0.0, x0.data());
   std::vector<double> x(4), y(4);
   for (int k = 1; k <= 256; ++k) {
@@ -69,20 +64,20 @@ TEST(Rk43IntegratorTest, TheErrorEstimateRejectsATooLargeStepAndTheResultMeetsTh
   // The first step tries the whole 0.1 s (h lambda = 4, outside RK4's stability region):
   // the estimate must reject it and the steps that follow must be accurate to about rtol
   // per step.
-  OpenLoopPlant plant(TwoMassSpring());
-  const std::vector<double> x0 = TwoMassExact(0.0);
-  Rk43Integrator rk(&plant, WithTolerances(1e-8, 1e-10), 0.0, x0.data());
+  OpenLoopPlant plant(testing::TwoMassSpring());
+  const std::vector<double> x0 = testing::TwoMassExact(0.0);
+  Rk43Integrator rk(&plant, testing::WithTolerances(1e-8, 1e-10), 0.0, x0.data());
   std::vector<double> x(4);
   ASSERT_EQ(rk.AdvanceTo(0.1, 0.1, x.data()), IntegratorStatus::kOk);
   EXPECT_GE(rk.counters().error_test_failures, 1);
   EXPECT_GT(rk.counters().steps, 10);
-  EXPECT_LT(TwoMassRelativeError(x, 0.1), 1e-6);
+  EXPECT_LT(testing::TwoMassRelativeError(x, 0.1), 1e-6);
   // Tighter tolerance, more steps, smaller error.
-  Rk43Integrator tight(&plant, WithTolerances(1e-11, 1e-13), 0.0, x0.data());
+  Rk43Integrator tight(&plant, testing::WithTolerances(1e-11, 1e-13), 0.0, x0.data());
   std::vector<double> y(4);
   ASSERT_EQ(tight.AdvanceTo(0.1, 0.1, y.data()), IntegratorStatus::kOk);
   EXPECT_GT(tight.counters().steps, rk.counters().steps);
-  EXPECT_LT(TwoMassRelativeError(y, 0.1), 1e-2 * TwoMassRelativeError(x, 0.1));
+  EXPECT_LT(testing::TwoMassRelativeError(y, 0.1), 1e-2 * testing::TwoMassRelativeError(x, 0.1));
 }
 
 }  // namespace
