@@ -1,6 +1,7 @@
 // ninatune simulate --plant P.yaml --gains G.yaml --scenario S.yaml [--mode continuous|sampled]
 //                   [--sample-time T] [--integrator cvode|rk4]
-//                   [--sampled-integrator auto|rk43|dormand-prince|cvode] [--jacobian difference|analytic] [--rk4-step H] [--rtol R] [--atol A]
+//                   [--sampled-integrator auto|rk43|dormand-prince|cvode]
+//                   [--jacobian difference|analytic] [--rk4-step H] [--rtol R] [--atol A]
 //                   [--max-steps N] [--newton-coefficient C] [--motor-velocity-atol-scale F]
 //                   [--budget S] --out DIR
 //

@@ -28,8 +28,8 @@ enum class IntegratorKind { kCvode, kRk4 };
 //                   a period where Dormand-Prince takes 6, while one step spans the period
 //                   (about while spectral radius x T_c <= (72 rtol)^(1/4), 0.092 at rtol
 //                   1e-6; the rig at 1 kHz: 0.045). Not auto's choice: on the rig it costs
-//                   0.52-0.54x the continuous run against the 0.5x it was to reach
-//                   (reports/simulation_benchmark).
+//                   0.52x the continuous run (Dormand-Prince 0.64x) against the 0.5x it was
+//                   to reach (reports/simulation_benchmark).
 // The tolerances below apply to each.
 enum class SampledPlantIntegrator { kAuto, kCvode, kDormandPrince, kRk43 };
 

@@ -448,7 +448,9 @@ std::unique_ptr<Integrator> MakeSampledPlantIntegrator(HeldTorqueSystem& system,
                                                        const SimulationOptions& options,
                                                        const double* plant_x) {
   const IntegratorOptions& o = options.integrator;
-  SampledPlantIntegrator method = o.kind == IntegratorKind::kCvode ? o.sampled_plant : SampledPlantIntegrator::kCvode;
+  // With `kind` kRk4 the fixed-step RK4 of MakeIntegrator, whatever sampled_plant says.
+  SampledPlantIntegrator method =
+      o.kind == IntegratorKind::kCvode ? o.sampled_plant : SampledPlantIntegrator::kCvode;
   if (method == SampledPlantIntegrator::kAuto) {
     method = PlantSpectralRadius(system, plant_x) * options.sample_time <= kExplicitSpectralLimit
                  ? SampledPlantIntegrator::kDormandPrince
