@@ -14,6 +14,7 @@
 #include "src/core/input_error.h"
 #include "src/simulation/closed_loop.h"
 #include "src/simulation/dormand_prince_integrator.h"
+#include "src/simulation/rk43_integrator.h"
 
 namespace ninatune::simulation {
 namespace {
@@ -447,11 +448,20 @@ std::unique_ptr<Integrator> MakeSampledPlantIntegrator(HeldTorqueSystem& system,
                                                        const SimulationOptions& options,
                                                        const double* plant_x) {
   const IntegratorOptions& o = options.integrator;
-  if (o.kind == IntegratorKind::kCvode && o.sampled_plant == SampledPlantIntegrator::kAuto &&
-      PlantSpectralRadius(system, plant_x) * options.sample_time <= kExplicitSpectralLimit) {
-    return std::make_unique<DormandPrinceIntegrator>(&system, o, 0.0, plant_x);
+  // With `kind` kRk4 the fixed-step RK4 of MakeIntegrator, whatever sampled_plant says.
+  SampledPlantIntegrator method =
+      o.kind == IntegratorKind::kCvode ? o.sampled_plant : SampledPlantIntegrator::kCvode;
+  if (method == SampledPlantIntegrator::kAuto) {
+    method = PlantSpectralRadius(system, plant_x) * options.sample_time <= kExplicitSpectralLimit
+                 ? SampledPlantIntegrator::kDormandPrince
+                 : SampledPlantIntegrator::kCvode;
   }
-  return MakeIntegrator(&system, o, 0.0, plant_x);
+  switch (method) {
+    case SampledPlantIntegrator::kRk43: return std::make_unique<Rk43Integrator>(&system, o, 0.0, plant_x);
+    case SampledPlantIntegrator::kDormandPrince:
+      return std::make_unique<DormandPrinceIntegrator>(&system, o, 0.0, plant_x);
+    default: return MakeIntegrator(&system, o, 0.0, plant_x);
+  }
 }
 
 void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const Stopwatch& clock,
