@@ -134,6 +134,7 @@ void CheckOutputDirectory(const std::string& dir, const std::string& path,
 // --out names a file whose directory exists and can be written, or can be created.
 void CheckOutputFileLocation(const std::string& path, const std::string& option) {
   namespace fs = std::filesystem;
+  io::CheckTargetName(path, option);
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     throw core::InputError(path, 0, option, "expected a file to write, found a directory");
@@ -142,9 +143,10 @@ void CheckOutputFileLocation(const std::string& path, const std::string& option)
   CheckOutputDirectory(parent.empty() ? "." : parent.string(), path, option);
 }
 
-// A file to be written whose directory exists already: a directory, FIFO or device in its
-// place is refused now, before the fit, not when it is written after it.
+// A file to be written: a name too long for the file system is refused now, before the fit,
+// and, when its directory exists already, a directory, FIFO or device in its place too.
 void CheckPlacedOutputFile(const std::string& path, const std::string& option) {
+  io::CheckTargetName(path, option);
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (std::filesystem::is_directory(parent.empty() ? "." : parent, ec)) CheckOutputFile(path, option);
@@ -192,9 +194,12 @@ class CreatedDirectories {
 // (the set goes first) and then the directories the run created, before the error
 // propagates: every file that was there before stays as it was. A rename failing during the
 // commit (see io/atomic_file.h) leaves the files renamed before it new and the others old,
-// and the error names both.
+// and the error names both. SIGINT, SIGTERM and SIGHUP are deferred meanwhile
+// (io::DeferredTerminationSignals) and take effect once the files are committed or the
+// temporaries and directories removed: a signal never leaves temporaries or half the set.
 template <typename Write>
 void WriteOrDiscard(Write write) {
+  const io::DeferredTerminationSignals deferred;  // goes last, after the cleanup
   CreatedDirectories created;
   try {
     io::AtomicFileSet files;

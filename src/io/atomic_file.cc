@@ -2,13 +2,19 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <climits>
+#include <csignal>
+#include <cstdint>
 #include <filesystem>
+#include <iterator>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
@@ -69,17 +75,45 @@ std::string SpecialFileKind(const std::filesystem::file_status& status) {
   }
 }
 
+// The longest file name `directory` takes (pathconf _PC_NAME_MAX; 0: no limit known).
+std::size_t NameMax(const std::filesystem::path& directory) {
+  const long limit = ::pathconf(directory.c_str(), _PC_NAME_MAX);
+  return limit > 0 ? static_cast<std::size_t>(limit) : 0;
+}
+
+// FNV-1a, 32 bits: the same on every build, so a shortened temporary name is reproducible.
+std::uint32_t NameHash(const std::string& name) {
+  std::uint32_t hash = 2166136261u;
+  for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
+  return hash;
+}
+
+constexpr std::size_t kUniqueSuffix = 6;  // mkostemp's XXXXXX
+
+// The temporaries of the file `name` in `directory` are `<prefix>XXXXXX`, prefix
+// `.<name>.tmp.`; when that would be longer than the directory's NAME_MAX, the name is cut:
+// `.<start of name>~<8 hex of a hash of the whole name>.tmp.` (mkostemp keeps it unique). The
+// writer and RemoveStaleTemporaries both use this.
+std::string TemporaryPrefix(const std::filesystem::path& directory, const std::string& name) {
+  std::string prefix = "." + name + ".tmp.";
+  const std::size_t limit = NameMax(directory);
+  if (limit == 0 || prefix.size() + kUniqueSuffix <= limit) return prefix;
+  const std::string tail = fmt::format("~{:08x}.tmp.", NameHash(name));
+  const std::size_t fixed = 1 + tail.size() + kUniqueSuffix;
+  const std::size_t keep = limit > fixed ? std::min(name.size(), limit - fixed) : 0;
+  return "." + name.substr(0, keep) + tail;
+}
+
 // A writer killed by SIGKILL (or a power cut) between creating its temporary file and the
-// rename leaves `.<name>.tmp.XXXXXX` behind. Writes of one file take milliseconds, so such a
+// rename leaves `<prefix>XXXXXX` behind. Writes of one file take milliseconds, so such a
 // temporary older than an hour is an orphan: the next write of the same target removes it.
-void RemoveStaleTemporaries(const std::filesystem::path& directory, const std::string& name) {
+void RemoveStaleTemporaries(const std::filesystem::path& directory, const std::string& prefix) {
   namespace fs = std::filesystem;
-  const std::string prefix = "." + name + ".tmp.";
   std::error_code ec;
   const auto now = fs::file_time_type::clock::now();
   for (fs::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string entry = it->path().filename().string();
-    if (entry.size() != prefix.size() + 6 || entry.compare(0, prefix.size(), prefix) != 0) continue;
+    if (entry.size() != prefix.size() + kUniqueSuffix || entry.compare(0, prefix.size(), prefix) != 0) continue;
     std::error_code entry_error;
     if (!it->is_regular_file(entry_error) || entry_error) continue;
     const auto written = fs::last_write_time(it->path(), entry_error);
@@ -95,6 +129,7 @@ std::filesystem::path CheckTarget(const std::string& path) {
   if (path.empty() || !target.has_filename()) {
     throw core::InputError(path, 0, "", "cannot write the file: the path names no file");
   }
+  CheckTargetName(path, "");
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code error;
   const fs::file_status directory_status = fs::status(directory, error);
@@ -128,8 +163,9 @@ std::filesystem::path CheckTarget(const std::string& path) {
 std::string WriteTemporary(const std::string& path, const std::filesystem::path& directory,
                            std::string_view contents) {
   const std::string filename = std::filesystem::path(path).filename().string();
-  RemoveStaleTemporaries(directory, filename);
-  const std::string pattern = (directory / ("." + filename + ".tmp.XXXXXX")).string();
+  const std::string prefix = TemporaryPrefix(directory, filename);
+  RemoveStaleTemporaries(directory, prefix);
+  const std::string pattern = (directory / (prefix + "XXXXXX")).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = ::mkostemp(name.data(), O_CLOEXEC);
@@ -173,6 +209,74 @@ std::string WriteTemporary(const std::string& path, const std::filesystem::path&
 
 }  // namespace
 
+void CheckTargetName(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path.size() >= PATH_MAX) {
+    throw core::InputError(path, 0, option,
+                           fmt::format("cannot write the file: the path is {} bytes long, the "
+                                       "system's limit is {} (PATH_MAX)",
+                                       path.size(), PATH_MAX - 1));
+  }
+  // The limit of the nearest existing directory on the way (the one the others would be in).
+  fs::path existing = fs::path(path).parent_path();
+  std::error_code ec;
+  while (!existing.empty() && !fs::is_directory(existing, ec)) existing = existing.parent_path();
+  const std::size_t limit = NameMax(existing.empty() ? fs::path(".") : existing);
+  if (limit == 0) return;
+  for (const fs::path& component : fs::path(path)) {
+    const std::string name = component.string();
+    if (name.size() <= limit) continue;
+    throw core::InputError(path, 0, option,
+                           fmt::format("cannot write the file: the name '{}...' is {} bytes "
+                                       "long, the file system's limit is {} (NAME_MAX)",
+                                       name.substr(0, 40), name.size(), limit));
+  }
+}
+
+namespace {
+
+constexpr int kTerminationSignals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr std::size_t kNumTerminationSignals = std::size(kTerminationSignals);
+
+// Written from the handler: lock-free atomics only (async-signal-safe).
+std::atomic<int> g_deferred_signal{0};
+std::atomic<bool> g_deferring{false};
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<bool>::is_always_lock_free);
+struct sigaction g_previous_actions[kNumTerminationSignals] {};
+
+extern "C" void RecordTerminationSignal(int sig) {
+  int none = 0;
+  g_deferred_signal.compare_exchange_strong(none, sig);  // the first one is delivered later
+}
+
+}  // namespace
+
+DeferredTerminationSignals::DeferredTerminationSignals() {
+  if (g_deferring.exchange(true)) return;  // an outer guard delivers
+  owner_ = true;
+  g_deferred_signal.store(0);
+  struct sigaction record {};
+  record.sa_handler = &RecordTerminationSignal;
+  sigemptyset(&record.sa_mask);
+  for (const int sig : kTerminationSignals) sigaddset(&record.sa_mask, sig);
+  record.sa_flags = SA_RESTART;
+  for (std::size_t i = 0; i < kNumTerminationSignals; ++i) {
+    ::sigaction(kTerminationSignals[i], &record, &g_previous_actions[i]);
+  }
+}
+
+DeferredTerminationSignals::~DeferredTerminationSignals() {
+  if (!owner_) return;
+  for (std::size_t i = 0; i < kNumTerminationSignals; ++i) {
+    ::sigaction(kTerminationSignals[i], &g_previous_actions[i], nullptr);
+  }
+  const int deferred = g_deferred_signal.exchange(0);
+  g_deferring.store(false);
+  // With the previous action back: by default the process ends with the signal now; an
+  // ignored one stays ignored, a handler (a command's clean stop) runs.
+  if (deferred != 0) ::raise(deferred);
+}
+
 AtomicFileSet::~AtomicFileSet() {
   for (std::size_t i = renamed_; i < staged_.size(); ++i) ::unlink(staged_[i].temporary.c_str());
 }
@@ -180,8 +284,12 @@ AtomicFileSet::~AtomicFileSet() {
 void AtomicFileSet::Stage(const std::string& path, std::string_view contents) {
   if (committed_) throw std::logic_error("AtomicFileSet::Stage after Commit: " + path);
   const std::filesystem::path directory = CheckTarget(path);
-  std::string temporary = WriteTemporary(path, directory, contents);
-  staged_.push_back({path, std::move(temporary), directory.string()});
+  // Room first: a push_back throwing after the temporary was written would leak it.
+  // Entry and room first: nothing that can throw comes after the temporary was written.
+  Staged entry{path, "", directory.string()};
+  staged_.reserve(staged_.size() + 1);
+  entry.temporary = WriteTemporary(path, directory, contents);
+  staged_.push_back(std::move(entry));
 }
 
 void AtomicFileSet::Commit() {
@@ -195,10 +303,14 @@ void AtomicFileSet::Commit() {
       std::string& list = i < renamed_ ? replaced : kept;
       list += (list.empty() ? "" : ", ") + staged_[i].path;
     }
-    // The destructor removes the temporaries from this one on.
-    Fail(s.path,
-         fmt::format("renaming '{}' over it failed{}", s.temporary,
-                     staged_.size() == 1
+    // The temporaries from this one on go now, not only when the set does.
+    const std::string failed_path = s.path, failed_temporary = s.temporary;
+    for (std::size_t i = renamed_; i < staged_.size(); ++i) ::unlink(staged_[i].temporary.c_str());
+    const std::size_t num_staged = staged_.size();
+    staged_.resize(renamed_);
+    Fail(failed_path,
+         fmt::format("renaming '{}' over it failed{}", failed_temporary,
+                     num_staged == 1
                          ? std::string()
                          : fmt::format(" (already replaced: {}; left as they were: {})",
                                        replaced.empty() ? "none" : replaced, kept)),

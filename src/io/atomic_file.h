@@ -23,6 +23,15 @@
 // new contents, the failed one and the later ones keep their old contents, their
 // temporaries are removed, and the error names both groups.
 //
+// Termination signals (DeferredTerminationSignals): a SIGINT, SIGTERM or SIGHUP arriving
+// while a set is staged or committed would end the process with temporaries left and, between
+// two renames, half the set replaced. A caller holds DeferredTerminationSignals from the first
+// Stage until the set was committed or destroyed; the signal then takes its effect.
+//
+// Temporary names: `.<name>.tmp.XXXXXX`, or, when that would exceed the directory's NAME_MAX,
+// `.<start of name>~<8 hex of a hash of name>.tmp.XXXXXX`. CheckTargetName refuses a name the
+// file system cannot hold at all, before any work that produces the file.
+//
 // Thread safety: safe to call concurrently for different paths; concurrent writers of the same
 // path each succeed atomically and the last rename wins. One AtomicFileSet is used by one
 // thread.
@@ -39,6 +48,27 @@ namespace ninatune::io {
 // directory or another non-regular file; std::runtime_error (naming the path and the system error) for any other I/O
 // failure (disk full, ...).
 void WriteFileAtomically(const std::string& path, std::string_view contents);
+
+// Throws core::InputError (naming `path` and `option`) when `path` is longer than PATH_MAX or
+// one of its components longer than the NAME_MAX of the nearest existing directory on the way
+// (pathconf): such a file can never be written, so commands call this before their work.
+void CheckTargetName(const std::string& path, const std::string& option);
+
+// While one lives, SIGINT, SIGTERM and SIGHUP only record themselves. Its destructor restores
+// the previous actions and raises the first recorded signal again, which then does what it
+// would have done (by default: ends the process with that signal). A guard constructed while
+// another lives does nothing (the outer one delivers). Process-wide state: construct and
+// destroy it on one thread.
+class DeferredTerminationSignals {
+ public:
+  DeferredTerminationSignals();
+  ~DeferredTerminationSignals();
+  DeferredTerminationSignals(const DeferredTerminationSignals&) = delete;
+  DeferredTerminationSignals& operator=(const DeferredTerminationSignals&) = delete;
+
+ private:
+  bool owner_ = false;
+};
 
 // Files replaced together or not at all (see above). Stage throws what WriteFileAtomically
 // throws, before any target changed; the set's destructor removes every temporary not yet

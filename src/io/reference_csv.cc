@@ -9,6 +9,7 @@
 #include <fstream>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 
 #include "src/core/input_error.h"
@@ -66,7 +67,15 @@ const std::vector<double>& NumericCsv::Column(const std::string& name) const {
     throw core::InputError(source, 1, name,
                            fmt::format("missing column '{}'; the file has: {}", name, have));
   }
-  return data[static_cast<std::size_t>(index)];
+  const std::vector<double>& column = data[static_cast<std::size_t>(index)];
+  // A column the parse was told not to keep (ParseNumericCsv's `keep`) has no data: reading it
+  // is the caller's error, not an empty column.
+  if (column.size() != num_rows()) {
+    throw std::logic_error(fmt::format("{}: column '{}' was not kept when the file was read "
+                                       "({} rows, {} stored)",
+                                       source, name, num_rows(), column.size()));
+  }
+  return column;
 }
 
 NumericCsv ParseNumericCsv(const std::string& text, const std::string& source_name,

@@ -24,7 +24,8 @@ struct NumericCsv {
 
   // Index of `name` in `columns`, or -1.
   int ColumnIndex(const std::string& name) const;
-  // The column `name`; a missing column is a core::InputError naming the file and the column.
+  // The column `name`; a missing column is a core::InputError naming the file and the column,
+  // one that exists but was not kept (ParseNumericCsv's `keep`) a std::logic_error.
   const std::vector<double>& Column(const std::string& name) const;
   std::size_t num_rows() const { return row_lines.size(); }
 };

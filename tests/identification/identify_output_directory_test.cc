@@ -3,6 +3,7 @@
 // created only when a file is written. A failed identification created them up front and
 // left them behind, empty.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -112,35 +113,97 @@ std::vector<std::string> EntriesOf(const fs::path& dir) {
   return names;
 }
 
+// A log of `duration` seconds (one row per millisecond).
+std::string WriteLongLog(const fs::path& path, double amplitude, double duration) {
+  ExcitationSpec e;
+  e.duration = duration;
+  e.ramp_time = 0.5;
+  e.substeps = 4;
+  e.amplitude = amplitude;
+  std::ofstream(path) << SynthesizeRigLog(TruthRig(), e, 11);
+  return path.string();
+}
+
 // The report traces and the plant are replaced together or not at all. A later run whose
-// plant cannot be written after the fit (its name, 253 bytes, is legal, but its temporary
-// `.<name>.tmp.XXXXXX` is longer than a file name may be) replaced the earlier run's trace
-// and then removed it; now the earlier trace and plant stay byte for byte (the second run's
-// log differs, so would its trace), and no temporary is left in either directory.
+// second trace cannot be written after the fit (the shell's file size limit lies between the
+// sizes of the two traces: File too large) replaced the earlier run's first trace and then
+// removed it; now both earlier traces and the plant stay byte for byte (the second run's logs
+// differ, so would its traces), and no temporary is left in either directory.
 TEST(IdentifyOutputDirectoryTest, AFailedLaterWriteLeavesTheEarlierTraceAndPlantAsTheyWere) {
   const fs::path dir = FreshDirectory("identify_out_all_or_none");
   const std::string log = WriteLog(dir / "log.csv", 0.5);
+  const auto write_validation_logs = [&](double amplitude) {
+    WriteLongLog(dir / "a_short.csv", amplitude, 3.0);
+    WriteLongLog(dir / "b_long.csv", amplitude, 10.0);
+  };
+  write_validation_logs(0.45);
   const fs::path out = dir / "d" / "plant.yaml";
-  const fs::path trace = dir / "r" / "log_validation.csv";
-  const std::string command =
-      "identify --model rig --method equation_error --log " + log + " --report " +
-      (dir / "r").string() + " --out ";
-  const testing::CliResult first = RunNinatune(command + out.string());
+  const fs::path short_trace = dir / "r" / "a_short_validation.csv";
+  const fs::path long_trace = dir / "r" / "b_long_validation.csv";
+  const std::string arguments =
+      " identify --model rig --method equation_error --min-fit-percent -1e9 --log " + log +
+      " --validate " + (dir / "a_short.csv").string() + " --validate " +
+      (dir / "b_long.csv").string() + " --report " + (dir / "r").string() + " --out " +
+      out.string();
+  const testing::CliResult first = RunNinatune(arguments);
   ASSERT_EQ(first.exit_code, 0) << first.output;
-  const std::string trace_bytes = ReadBytes(trace), plant_bytes = ReadBytes(out);
-  ASSERT_FALSE(trace_bytes.empty());
+  const std::string short_bytes = ReadBytes(short_trace), long_bytes = ReadBytes(long_trace);
+  const std::string plant_bytes = ReadBytes(out);
   ASSERT_FALSE(plant_bytes.empty());
+  ASSERT_LT(plant_bytes.size(), short_bytes.size());
+  ASSERT_LT(2 * short_bytes.size(), long_bytes.size());
 
-  // Another recording under the same name: a trace replaced early would differ.
-  WriteLog(dir / "log.csv", 0.4);
-  const fs::path unwritable = dir / "d" / (std::string(248, 'p') + ".yaml");
-  const testing::CliResult second = RunNinatune(command + unwritable.string());
+  // Other recordings under the same names: a trace replaced early would differ. The limit
+  // (512-byte blocks) lets the short trace and the plant through, not the long trace.
+  write_validation_logs(0.4);
+  const std::size_t blocks = (short_bytes.size() + long_bytes.size()) / 2 / 512;
+  const testing::CliResult second = testing::RunCommand(
+      "sh -c \"trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; " + NINATUNE_BINARY +
+      arguments + "\"");
   EXPECT_NE(second.exit_code, 0) << second.output;
-  EXPECT_NE(second.output.find("cannot write the file"), std::string::npos) << second.output;
-  EXPECT_EQ(ReadBytes(trace), trace_bytes) << "the earlier trace was replaced or removed";
+  EXPECT_NE(second.output.find("File too large"), std::string::npos) << second.output;
+  EXPECT_EQ(ReadBytes(short_trace), short_bytes) << "the earlier trace was replaced or removed";
+  EXPECT_EQ(ReadBytes(long_trace), long_bytes);
   EXPECT_EQ(ReadBytes(out), plant_bytes);
-  EXPECT_EQ(EntriesOf(dir / "r"), std::vector<std::string>{"log_validation.csv"});
+  EXPECT_EQ(EntriesOf(dir / "r"),
+            (std::vector<std::string>{"a_short_validation.csv", "b_long_validation.csv"}));
   EXPECT_EQ(EntriesOf(dir / "d"), std::vector<std::string>{"plant.yaml"});
+  fs::remove_all(dir);
+}
+
+// Names against the file system's limits: a plant name of NAME_MAX - 10 bytes is legal (so
+// is its `<stem>.rejected.yaml`) and written, through a shortened temporary beside it (it
+// failed after the fit with "File name too long"); a 305-byte one, or a --validate log whose
+// trace name `<stem>_validation.csv` is too long, can never be written and is exit 2 before
+// the fit, naming the option, nothing created.
+TEST(IdentifyOutputDirectoryTest, NamesTooLongForTheFileSystemAreRefusedBeforeTheFit) {
+  const fs::path dir = FreshDirectory("identify_out_long_names");
+  const std::string log = WriteLog(dir / "log.csv", 0.5);
+  const std::string command = "identify --model rig --method equation_error --log " + log;
+  const std::size_t name_max = static_cast<std::size_t>(::pathconf(dir.c_str(), _PC_NAME_MAX));
+  const fs::path legal = dir / "d" / (std::string(name_max - 10 - 5, 'p') + ".yaml");
+  const testing::CliResult written = RunNinatune(command + " --out " + legal.string());
+  EXPECT_EQ(written.exit_code, 0) << written.output;
+  EXPECT_EQ(EntriesOf(dir / "d"), std::vector<std::string>{legal.filename().string()});
+
+  const fs::path too_long = dir / "e" / (std::string(300, 'p') + ".yaml");
+  const testing::CliResult refused = RunNinatune(command + " --out " + too_long.string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("'--out'"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("(NAME_MAX)"), std::string::npos) << refused.output;
+  EXPECT_EQ(refused.output.find("model rig"), std::string::npos) << "the fit ran";
+
+  const std::string long_log = WriteLog(dir / (std::string(name_max - 12, 'v') + ".csv"), 0.45);
+  const testing::CliResult trace = RunNinatune(command + " --validate " + long_log + " --report " +
+                                               (dir / "r").string() + " --out " +
+                                               (dir / "plant.yaml").string());
+  EXPECT_EQ(trace.exit_code, 2) << trace.output;
+  EXPECT_NE(trace.output.find("'--report'"), std::string::npos) << trace.output;
+  EXPECT_NE(trace.output.find("(NAME_MAX)"), std::string::npos) << trace.output;
+  EXPECT_EQ(trace.output.find("model rig"), std::string::npos) << "the fit ran";
+  EXPECT_FALSE(fs::exists(dir / "e"));
+  EXPECT_FALSE(fs::exists(dir / "r"));
+  EXPECT_FALSE(fs::exists(dir / "plant.yaml"));
   fs::remove_all(dir);
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "tests/io/io_test_util.h"
 
@@ -91,8 +93,20 @@ TEST(ReferenceCsvTest, OnlyTheKeptColumnsAreStoredAndTheOthersStillChecked) {
   EXPECT_EQ(kept.row_lines, all.row_lines);
   EXPECT_EQ(kept.Column("t"), all.Column("t"));
   EXPECT_EQ(kept.Column("r"), all.Column("r"));
-  EXPECT_TRUE(kept.Column("unused").empty());
-  EXPECT_TRUE(kept.Column("other").empty());
+  EXPECT_TRUE(kept.data[1].empty());
+  EXPECT_TRUE(kept.data[3].empty());
+  // A column not kept has no data: reading it is an error naming it, never an empty column
+  // beside num_rows() rows.
+  for (const std::string name : {"unused", "other"}) {
+    try {
+      (void)kept.Column(name);
+      ADD_FAILURE() << "Column(\"" << name << "\") returned for a column not kept";
+    } catch (const std::logic_error& e) {
+      EXPECT_NE(std::string(e.what()).find("column '" + name + "' was not kept"),
+                std::string::npos)
+          << e.what();
+    }
+  }
   EXPECT_EQ(all.Column("other"), (std::vector<double>{7, 8}));
   EXPECT_TRUE(ThrowsInputError(
       [] {
