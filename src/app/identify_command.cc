@@ -19,12 +19,14 @@
 //      naming file, line and key); the output location is unusable (--out a directory, its
 //      directory a file or not writable, --report not a writable directory, a dangling link
 //      on the way to either, one path given as both or one inside the other, a report trace
-//      or <out>.rejected.yaml that is a directory: checked before the identification starts,
+//      or <out>.rejected.yaml that is a directory, a name of one of them longer than the
+//      file system holds (NAME_MAX, PATH_MAX): checked before the identification starts,
 //      so a long fit is never lost at the end; missing directories are created only when a
 //      file is written; the report traces and the plant are replaced together or not at
 //      all (io::AtomicFileSet: each written to a temporary beside it, then all renamed), so
 //      a write that fails after the fit anyway leaves every earlier trace and plant as it
-//      was and removes the directories the run created); or the logs cannot
+//      was and removes the directories the run created; SIGINT, SIGTERM and SIGHUP wait
+//      until the set was committed or removed); or the logs cannot
 //      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
 //      collinear regressor / Jacobian column, the message names the parameters, the reason
 //      and the remedy: fix one in the spec or record a log that excites it). Those two are
