@@ -19,12 +19,14 @@
 //      naming file, line and key); the output location is unusable (--out a directory, its
 //      directory a file or not writable, --report not a writable directory, a dangling link
 //      on the way to either, one path given as both or one inside the other, a report trace
-//      or <out>.rejected.yaml that is a directory: checked before the identification starts,
+//      or <out>.rejected.yaml that is a directory, a name of one of them longer than the
+//      file system holds (NAME_MAX, PATH_MAX): checked before the identification starts,
 //      so a long fit is never lost at the end; missing directories are created only when a
 //      file is written; the report traces and the plant are replaced together or not at
 //      all (io::AtomicFileSet: each written to a temporary beside it, then all renamed), so
 //      a write that fails after the fit anyway leaves every earlier trace and plant as it
-//      was and removes the directories the run created); or the logs cannot
+//      was and removes the directories the run created; SIGINT, SIGTERM and SIGHUP wait
+//      until the set was committed or removed); or the logs cannot
 //      identify the parameters: no_excitation (no log moves) and not_identifiable (a zero or
 //      collinear regressor / Jacobian column, the message names the parameters, the reason
 //      and the remedy: fix one in the spec or record a log that excites it). Those two are
@@ -134,6 +136,7 @@ void CheckOutputDirectory(const std::string& dir, const std::string& path,
 // --out names a file whose directory exists and can be written, or can be created.
 void CheckOutputFileLocation(const std::string& path, const std::string& option) {
   namespace fs = std::filesystem;
+  io::CheckTargetName(path, option);
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     throw core::InputError(path, 0, option, "expected a file to write, found a directory");
@@ -142,9 +145,10 @@ void CheckOutputFileLocation(const std::string& path, const std::string& option)
   CheckOutputDirectory(parent.empty() ? "." : parent.string(), path, option);
 }
 
-// A file to be written whose directory exists already: a directory, FIFO or device in its
-// place is refused now, before the fit, not when it is written after it.
+// A file to be written: a name too long for the file system is refused now, before the fit,
+// and, when its directory exists already, a directory, FIFO or device in its place too.
 void CheckPlacedOutputFile(const std::string& path, const std::string& option) {
+  io::CheckTargetName(path, option);
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (std::filesystem::is_directory(parent.empty() ? "." : parent, ec)) CheckOutputFile(path, option);
@@ -192,9 +196,12 @@ class CreatedDirectories {
 // (the set goes first) and then the directories the run created, before the error
 // propagates: every file that was there before stays as it was. A rename failing during the
 // commit (see io/atomic_file.h) leaves the files renamed before it new and the others old,
-// and the error names both.
+// and the error names both. SIGINT, SIGTERM and SIGHUP are deferred meanwhile
+// (io::DeferredTerminationSignals) and take effect once the files are committed or the
+// temporaries and directories removed: a signal never leaves temporaries or half the set.
 template <typename Write>
 void WriteOrDiscard(Write write) {
+  const io::DeferredTerminationSignals deferred;  // goes last, after the cleanup
   CreatedDirectories created;
   try {
     io::AtomicFileSet files;
