@@ -83,8 +83,8 @@ void CheckIntegratorSteps(const SimulateArguments& args, const simulation::Simul
       options.mode != simulation::ControlMode::kSampled) {
     return;
   }
-  // Sampled mode restarts the plant integrator (CVODE or Dormand-Prince) at every sample: at
-  // least one step per sample.
+  // Sampled mode restarts the plant integrator (CVODE, Dormand-Prince or RK4(3)) at every
+  // sample: at least one step per sample.
   const double samples = std::floor(duration / options.sample_time + 1e-9);
   if (samples > static_cast<double>(args.max_steps)) {
     throw core::InputError(
@@ -113,8 +113,19 @@ simulation::SampledPlantIntegrator SampledPlantIntegratorOf(const std::string& n
 }
 
 // Flags of sampled mode given to a continuous run would be silently ignored: refused instead.
+// So would a named plant integrator of the sampled loop under --integrator rk4 (the fixed
+// step then integrates the plant).
 void CheckSampledOnlyFlags(const SimulateArguments& args, simulation::ControlMode mode) {
-  if (mode == simulation::ControlMode::kSampled) return;
+  if (mode == simulation::ControlMode::kSampled) {
+    if (args.integrator == "rk4" && args.sampled_integrator != "auto") {
+      throw core::InputError("", 0, "--sampled-integrator",
+                             fmt::format("'{}' applies to --integrator cvode only; with --integrator rk4 "
+                                         "the plant is integrated by the fixed RK4 step (drop "
+                                         "--sampled-integrator, or drop --integrator rk4)",
+                                         args.sampled_integrator));
+    }
+    return;
+  }
   const char* flag = args.sample_time > 0.0           ? "--sample-time"
                      : args.sampled_integrator_given ? "--sampled-integrator"
                                                      : nullptr;

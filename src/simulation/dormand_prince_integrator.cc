@@ -95,4 +95,10 @@ int DormandPrinceIntegrator::AttemptOfSize(double h, double t_end) {
   return 0;
 }
 
+// The sizes EmbeddedPairOfSize::Attempt (inline in the header, so compiled wherever the
+// class's virtual table is) calls, instantiated here where the definition is.
+template int DormandPrinceIntegrator::AttemptOfSize<0>(double, double);
+template int DormandPrinceIntegrator::AttemptOfSize<4>(double, double);
+template int DormandPrinceIntegrator::AttemptOfSize<8>(double, double);
+
 }  // namespace ninatune::simulation

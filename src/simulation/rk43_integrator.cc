@@ -46,4 +46,10 @@ int Rk43Integrator::AttemptOfSize(double h, double t_end) {
   return 0;
 }
 
+// The sizes EmbeddedPairOfSize::Attempt (inline in the header, so compiled wherever the
+// class's virtual table is) calls, instantiated here where the definition is.
+template int Rk43Integrator::AttemptOfSize<0>(double, double);
+template int Rk43Integrator::AttemptOfSize<4>(double, double);
+template int Rk43Integrator::AttemptOfSize<8>(double, double);
+
 }  // namespace ninatune::simulation

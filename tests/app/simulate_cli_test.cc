@@ -206,6 +206,24 @@ TEST(SimulateCliTest, SampledModeFlagsOnAContinuousRunAreRefused) {
   EXPECT_NE(ok.exit_code, 2) << ok.output;
 }
 
+// A named plant integrator of the sampled loop under --integrator rk4 would be ignored (the
+// fixed step integrates the plant): refused, naming the flag; `auto` is accepted.
+TEST(SimulateCliTest, ANamedSampledIntegratorWithTheFixedRk4IsRefused) {
+  const fs::path dir = FreshDirectory("sampled_rk4");
+  const std::string base = "simulate " + Arm() + " " + Table2() + " " + ShortScenario(dir, 0.01) +
+                           " --mode sampled --sample-time 0.0001 --integrator rk4 --rk4-step 0.0001";
+  for (const std::string name : {"rk43", "dormand-prince", "cvode"}) {
+    const CliResult r = RunNinatune(base + " --sampled-integrator " + name + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.output;
+    EXPECT_NE(r.output.find("'--sampled-integrator': '" + name + "' applies to --integrator cvode only"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "trace.csv"));
+  }
+  const CliResult ok = RunNinatune(base + " --sampled-integrator auto --out " + (dir / "out").string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
 TEST(SimulateCliTest, MissingPlantFileNamesTheFile) {
   const fs::path dir = FreshDirectory("missing");
   const CliResult r = RunNinatune("simulate --plant " + (dir / "nope.yaml").string() + " " + Table2() +

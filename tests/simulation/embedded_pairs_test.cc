@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -31,6 +32,12 @@ class EmbeddedPairTest : public ::testing::Test {};
 using Pairs = ::testing::Types<DormandPrinceIntegrator, Rk43Integrator>;
 TYPED_TEST_SUITE(EmbeddedPairTest, Pairs);
 
+// The largest error at the outputs of LandsExactlyOnEveryOutputTime (rtol 1e-9): Dormand-Prince
+// 5(4) within 1e-8 of the deflection, as its test had it before the pairs shared it; RK4(3),
+// a fourth-order solution controlled by a third-order estimate, within 1e-7.
+template <typename Pair>
+constexpr double kLandingError = std::is_same_v<Pair, DormandPrinceIntegrator> ? 1e-8 : 1e-7;
+
 TYPED_TEST(EmbeddedPairTest, LandsExactlyOnEveryOutputTime) {
   OpenLoopPlant plant(TwoMassSpring());
   const std::vector<double> x0 = TwoMassExact(0.0);
@@ -39,7 +46,7 @@ TYPED_TEST(EmbeddedPairTest, LandsExactlyOnEveryOutputTime) {
   std::vector<double> x(4);
   for (double t : {1e-4, 0.0370001, 0.1, 0.3333333, 0.5}) {
     ASSERT_EQ(pair.AdvanceTo(t, t, x.data()), IntegratorStatus::kOk);
-    EXPECT_LT(TwoMassRelativeError(x, t), 1e-6) << "t = " << t;
+    EXPECT_LT(TwoMassRelativeError(x, t), kLandingError<TypeParam>) << "t = " << t;
   }
 }
 

@@ -36,6 +36,53 @@ double FixedStepError(double h) {
   return worst;
 }
 
+// y' = lambda y: one RK4(3) step of z = h lambda estimates its error as z^4/72 - z^5/144 times
+// y (h (k4 - k5) / 6 with k5 = lambda y_1, y_1 = (1 + z + z^2/2 + z^3/6 + z^4/24) y).
+class Decay final : public OdeSystem {
+ public:
+  explicit Decay(double lambda) : lambda_(lambda) {}
+  int size() const override { return 1; }
+  int Derivative(double /*t*/, const double* x, double* x_dot) override {
+    x_dot[0] = lambda_ * x[0];
+    return 0;
+  }
+
+ private:
+  double lambda_;
+};
+
+double Rk4Amplification(double z) { return 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0; }
+
+// The estimate's scale and the step control's exponent: a step of z = -0.1 from y = 1 is
+// accepted when rtol is 10 % above z^4/72 - z^5/144 (the scale rtol max(|y|, |y_1|) is rtol
+// there), rejected when 10 % below; the retry takes h 0.9 err^(-1/4), the exponent of a
+// third-order estimate, and a second step lands on t_out.
+TEST(Rk43IntegratorTest, TheEstimateIsTheThirdOrderCompanionsAndTheRetryUsesItsExponent) {
+  Decay decay(-1.0);
+  constexpr double kH = 0.1;
+  const double z = -kH;
+  const double estimate = z * z * z * z / 72.0 - z * z * z * z * z / 144.0;
+  const double y0 = 1.0;
+  double y = 0.0;
+  Rk43Integrator accepted(&decay, testing::WithTolerances(1.1 * estimate, 1e-300), 0.0, &y0);
+  ASSERT_EQ(accepted.AdvanceTo(kH, kH, &y), IntegratorStatus::kOk);
+  EXPECT_EQ(accepted.counters().steps, 1);
+  EXPECT_EQ(accepted.counters().error_test_failures, 0);
+  EXPECT_NEAR(y, Rk4Amplification(z), 1e-15);
+
+  Rk43Integrator rejected(&decay, testing::WithTolerances(0.9 * estimate, 1e-300), 0.0, &y0);
+  ASSERT_EQ(rejected.AdvanceTo(kH, kH, &y), IntegratorStatus::kOk);
+  EXPECT_EQ(rejected.counters().error_test_failures, 1);
+  EXPECT_EQ(rejected.counters().steps, 2);
+  const double h1 = kH * 0.9 * std::pow(1.0 / 0.9, -0.25);
+  const double expected = Rk4Amplification(-h1) * Rk4Amplification(-(kH - h1));
+  EXPECT_NEAR(y, expected, 1e-14);
+  // With a fifth-order exponent (-1/5) the first step would be 0.0881 instead of 0.0877, and
+  // y 1.1e-9 away, far outside the tolerance above.
+  const double h1_fifth = kH * 0.9 * std::pow(1.0 / 0.9, -0.2);
+  EXPECT_GT(std::abs(Rk4Amplification(-h1_fifth) * Rk4Amplification(-(kH - h1_fifth)) - expected), 1e-12);
+}
+
 TEST(Rk43IntegratorTest, IsOfFourthOrder) {
   // h lambda = 0.08 and 0.04: halving h divides a fourth-order global error by 16.
   const double coarse = FixedStepError(1.0 / 512.0);
