@@ -207,6 +207,12 @@ void WriteOrDiscard(Write write) {
     io::AtomicFileSet files;
     write(&created, &files);
     files.Commit();
+  } catch (const std::exception& e) {
+    created.Discard();
+    // A deferred signal ends the process as the guard goes, before main() could print why
+    // the write failed (which files a failed commit already replaced): printed here.
+    if (deferred.pending()) fmt::print(stderr, "ninatune identify: error: {}\n", e.what());
+    throw;
   } catch (...) {
     created.Discard();
     throw;

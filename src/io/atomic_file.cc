@@ -13,6 +13,7 @@
 #include <climits>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <iterator>
 #include <stdexcept>
@@ -100,7 +101,9 @@ std::string TemporaryPrefix(const std::filesystem::path& directory, const std::s
   if (limit == 0 || prefix.size() + kUniqueSuffix <= limit) return prefix;
   const std::string tail = fmt::format("~{:08x}.tmp.", NameHash(name));
   const std::size_t fixed = 1 + tail.size() + kUniqueSuffix;
-  const std::size_t keep = limit > fixed ? std::min(name.size(), limit - fixed) : 0;
+  std::size_t keep = limit > fixed ? std::min(name.size(), limit - fixed) : 0;
+  // Not inside a UTF-8 sequence (file systems that require valid UTF-8 names refuse that).
+  while (keep > 0 && keep < name.size() && (static_cast<unsigned char>(name[keep]) & 0xC0) == 0x80) --keep;
   return "." + name.substr(0, keep) + tail;
 }
 
@@ -211,11 +214,15 @@ std::string WriteTemporary(const std::string& path, const std::filesystem::path&
 
 void CheckTargetName(const std::string& path, const std::string& option) {
   namespace fs = std::filesystem;
-  if (path.size() >= PATH_MAX) {
+  // The temporary beside it, `.<name>.tmp.XXXXXX`, is this much longer (or, cut for NAME_MAX,
+  // shorter): the path that must fit.
+  constexpr std::size_t kTemporaryExtra = 1 + 5 + kUniqueSuffix;
+  if (path.size() + kTemporaryExtra >= PATH_MAX) {
     throw core::InputError(path, 0, option,
-                           fmt::format("cannot write the file: the path is {} bytes long, the "
-                                       "system's limit is {} (PATH_MAX)",
-                                       path.size(), PATH_MAX - 1));
+                           fmt::format("cannot write the file: the path is {} bytes long, and its "
+                                       "temporary beside it {} more; the system's limit is {} "
+                                       "(PATH_MAX)",
+                                       path.size(), kTemporaryExtra, PATH_MAX - 1));
   }
   // The limit of the nearest existing directory on the way (the one the others would be in).
   fs::path existing = fs::path(path).parent_path();
@@ -238,15 +245,17 @@ namespace {
 constexpr int kTerminationSignals[] = {SIGINT, SIGTERM, SIGHUP};
 constexpr std::size_t kNumTerminationSignals = std::size(kTerminationSignals);
 
-// Written from the handler: lock-free atomics only (async-signal-safe).
-std::atomic<int> g_deferred_signal{0};
+// Written from the handler: lock-free atomics only (async-signal-safe). One flag a signal, so
+// that a second, different signal is not lost (an ignored SIGINT, then a SIGTERM).
+std::atomic<bool> g_pending[kNumTerminationSignals]{};
 std::atomic<bool> g_deferring{false};
-static_assert(std::atomic<int>::is_always_lock_free && std::atomic<bool>::is_always_lock_free);
+static_assert(std::atomic<bool>::is_always_lock_free);
 struct sigaction g_previous_actions[kNumTerminationSignals] {};
 
 extern "C" void RecordTerminationSignal(int sig) {
-  int none = 0;
-  g_deferred_signal.compare_exchange_strong(none, sig);  // the first one is delivered later
+  for (std::size_t i = 0; i < kNumTerminationSignals; ++i) {
+    if (kTerminationSignals[i] == sig) g_pending[i].store(true);
+  }
 }
 
 }  // namespace
@@ -254,7 +263,7 @@ extern "C" void RecordTerminationSignal(int sig) {
 DeferredTerminationSignals::DeferredTerminationSignals() {
   if (g_deferring.exchange(true)) return;  // an outer guard delivers
   owner_ = true;
-  g_deferred_signal.store(0);
+  for (std::atomic<bool>& pending : g_pending) pending.store(false);
   struct sigaction record {};
   record.sa_handler = &RecordTerminationSignal;
   sigemptyset(&record.sa_mask);
@@ -265,16 +274,35 @@ DeferredTerminationSignals::DeferredTerminationSignals() {
   }
 }
 
+bool DeferredTerminationSignals::pending() const {
+  for (const std::atomic<bool>& p : g_pending) {
+    if (p.load()) return true;
+  }
+  return false;
+}
+
 DeferredTerminationSignals::~DeferredTerminationSignals() {
   if (!owner_) return;
+  // The three are blocked while the actions are put back, so that one arriving meanwhile
+  // is either recorded (and raised below) or left pending for the previous action.
+  sigset_t blocked, previous_mask;
+  sigemptyset(&blocked);
+  for (const int sig : kTerminationSignals) sigaddset(&blocked, sig);
+  ::pthread_sigmask(SIG_BLOCK, &blocked, &previous_mask);
   for (std::size_t i = 0; i < kNumTerminationSignals; ++i) {
     ::sigaction(kTerminationSignals[i], &g_previous_actions[i], nullptr);
   }
-  const int deferred = g_deferred_signal.exchange(0);
+  bool raised[kNumTerminationSignals];
+  for (std::size_t i = 0; i < kNumTerminationSignals; ++i) raised[i] = g_pending[i].exchange(false);
   g_deferring.store(false);
-  // With the previous action back: by default the process ends with the signal now; an
-  // ignored one stays ignored, a handler (a command's clean stop) runs.
-  if (deferred != 0) ::raise(deferred);
+  // What was printed before the process may end with the signal.
+  std::fflush(nullptr);
+  // With the previous actions back: by default the process ends with the signal once it is
+  // unblocked; an ignored one stays ignored, a handler (a command's clean stop) runs.
+  for (std::size_t i = 0; i < kNumTerminationSignals; ++i) {
+    if (raised[i]) ::raise(kTerminationSignals[i]);
+  }
+  ::pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
 }
 
 AtomicFileSet::~AtomicFileSet() {
@@ -284,7 +312,6 @@ AtomicFileSet::~AtomicFileSet() {
 void AtomicFileSet::Stage(const std::string& path, std::string_view contents) {
   if (committed_) throw std::logic_error("AtomicFileSet::Stage after Commit: " + path);
   const std::filesystem::path directory = CheckTarget(path);
-  // Room first: a push_back throwing after the temporary was written would leak it.
   // Entry and room first: nothing that can throw comes after the temporary was written.
   Staged entry{path, "", directory.string()};
   staged_.reserve(staged_.size() + 1);

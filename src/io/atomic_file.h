@@ -65,6 +65,8 @@ class DeferredTerminationSignals {
   ~DeferredTerminationSignals();
   DeferredTerminationSignals(const DeferredTerminationSignals&) = delete;
   DeferredTerminationSignals& operator=(const DeferredTerminationSignals&) = delete;
+  // A signal arrived since the (outermost) guard began: it takes effect when the guard goes.
+  bool pending() const;
 
  private:
   bool owner_ = false;

@@ -103,6 +103,13 @@ TEST(AtomicFileSetTest, NamesTheFileSystemCannotHoldAreRefusedUpFront) {
   while (deep.size() < PATH_MAX) deep += "/" + std::string(100, 'p');
   EXPECT_TRUE(ThrowsInputError([&] { CheckTargetName(deep, "--out"); }, deep, 0, "--out",
                                "(PATH_MAX)"));
+  // A path that fits PATH_MAX but whose temporary beside it (12 bytes longer) would not.
+  std::string near = dir.path().string();
+  while (near.size() + 101 < PATH_MAX - 8) near += "/" + std::string(100, 'p');
+  near += "/" + std::string(PATH_MAX - 8 - near.size() - 1, 'f');
+  ASSERT_EQ(near.size(), static_cast<std::size_t>(PATH_MAX - 8));
+  EXPECT_TRUE(ThrowsInputError([&] { CheckTargetName(near, "--out"); }, near, 0, "--out",
+                               "its temporary beside it 12 more"));
   EXPECT_TRUE(ThrowsInputError([&] { WriteFileAtomically(long_file, "x"); }, long_file, 0, "",
                                "(NAME_MAX)"));
   EXPECT_TRUE(dir.Entries().empty());
@@ -166,6 +173,41 @@ TEST(DeferredTerminationSignalsTest, WithTheDefaultActionTheProcessEndsAfterTheG
     ASSERT_TRUE(WIFSIGNALED(status)) << "signal " << sig << ", status " << status;
     EXPECT_EQ(WTERMSIG(status), sig);
   }
+}
+
+// Runs `body` in a child process; its wait status.
+template <typename Body>
+int StatusOfChild(Body body) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    body();
+    ::_exit(0);
+  }
+  int status = 0;
+  EXPECT_EQ(::waitpid(child, &status, 0), child);
+  return status;
+}
+
+// Every signal that arrived is delivered, not only the first: an ignored SIGINT (a background
+// job's) and then a SIGTERM end the process with SIGTERM; an ignored one alone stays ignored.
+TEST(DeferredTerminationSignalsTest, EverySignalIsDeliveredAndAnIgnoredOneStaysIgnored) {
+  const int both = StatusOfChild([] {
+    ::signal(SIGINT, SIG_IGN);
+    ::signal(SIGTERM, SIG_DFL);
+    const DeferredTerminationSignals deferred;
+    ::raise(SIGINT);
+    ::raise(SIGTERM);
+    if (!deferred.pending()) ::_exit(4);
+  });
+  ASSERT_TRUE(WIFSIGNALED(both)) << "status " << both;
+  EXPECT_EQ(WTERMSIG(both), SIGTERM);
+  const int ignored = StatusOfChild([] {
+    ::signal(SIGINT, SIG_IGN);
+    const DeferredTerminationSignals deferred;
+    ::raise(SIGINT);
+  });
+  ASSERT_TRUE(WIFEXITED(ignored)) << "status " << ignored;
+  EXPECT_EQ(WEXITSTATUS(ignored), 0);
 }
 
 }  // namespace
