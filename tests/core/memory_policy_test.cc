@@ -11,7 +11,8 @@
 namespace ninatune::core {
 namespace {
 
-long MinorPageFaults() {
+// (Unused in the sanitizer builds, which skip the test below.)
+[[maybe_unused]] long MinorPageFaults() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_minflt;
@@ -19,7 +20,7 @@ long MinorPageFaults() {
 
 // Allocates `bytes`, writes every byte (the way a trace is filled) and frees it; returns the
 // page faults the writing took.
-long FaultsToFill(std::size_t bytes) {
+[[maybe_unused]] long FaultsToFill(std::size_t bytes) {
   char* block = static_cast<char*>(std::malloc(bytes));
   EXPECT_NE(block, nullptr);
   const long before = MinorPageFaults();
