@@ -12,7 +12,6 @@
 #include <chrono>
 #include <climits>
 #include <csignal>
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iterator>
@@ -20,6 +19,7 @@
 #include <system_error>
 #include <vector>
 
+#include "src/core/hash.h"
 #include "src/core/input_error.h"
 
 namespace ninatune::io {
@@ -82,13 +82,6 @@ std::size_t NameMax(const std::filesystem::path& directory) {
   return limit > 0 ? static_cast<std::size_t>(limit) : 0;
 }
 
-// FNV-1a, 32 bits: the same on every build, so a shortened temporary name is reproducible.
-std::uint32_t NameHash(const std::string& name) {
-  std::uint32_t hash = 2166136261u;
-  for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 16777619u;
-  return hash;
-}
-
 constexpr std::size_t kUniqueSuffix = 6;  // mkostemp's XXXXXX
 
 // The temporaries of the file `name` in `directory` are `<prefix>XXXXXX`, prefix
@@ -99,7 +92,8 @@ std::string TemporaryPrefix(const std::filesystem::path& directory, const std::s
   std::string prefix = "." + name + ".tmp.";
   const std::size_t limit = NameMax(directory);
   if (limit == 0 || prefix.size() + kUniqueSuffix <= limit) return prefix;
-  const std::string tail = fmt::format("~{:08x}.tmp.", NameHash(name));
+  // The project's content hash (the same on every build), its first 8 hex digits.
+  const std::string tail = "~" + core::HashText(name).substr(0, 8) + ".tmp.";
   const std::size_t fixed = 1 + tail.size() + kUniqueSuffix;
   std::size_t keep = limit > fixed ? std::min(name.size(), limit - fixed) : 0;
   // Not inside a UTF-8 sequence (file systems that require valid UTF-8 names refuse that).
