@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <iterator>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -21,13 +23,40 @@ namespace {
 
 constexpr auto kPollInterval = std::chrono::milliseconds(50);
 
+// The first directory on the way to `directory` (not `directory` itself) that its writer
+// cannot search (no x permission), "" when every one can. Checked from the top, so the one
+// found is the one without the permission, not one below it.
+std::string UnsearchableParent(const std::string& directory) {
+  const std::filesystem::path path(directory);
+  std::filesystem::path prefix;
+  for (auto it = path.begin(); it != path.end(); ++it) {
+    if (std::next(it) == path.end()) break;  // the directory itself: read, not searched
+    prefix /= *it;
+    if (it->empty()) continue;  // the "" of a trailing slash
+    if (::faccessat(AT_FDCWD, prefix.c_str(), X_OK, AT_EACCESS) != 0 && errno == EACCES) {
+      return prefix.string();
+    }
+  }
+  return "";
+}
+
 // The directory's own descriptor, read-only: flock needs no more, and nothing is created.
-// -1 with errno EACCES or EPERM for a directory its writer may not read (mode 0333): such a
-// directory is written unlocked (see the header); any other failure is core::InputError.
+// -1 for a directory its writer may not read (mode 0333: EACCES or EPERM from the directory
+// itself): such a directory is written unlocked (see the header); any other failure,
+// also EACCES from a directory on the way that cannot be searched, is core::InputError.
 int OpenDirectory(const std::string& directory) {
   const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) {
     const int error = errno;
+    const std::string blocked = error == EACCES ? UnsearchableParent(directory) : "";
+    if (!blocked.empty()) {
+      throw core::InputError(directory, 0, "",
+                             fmt::format("cannot lock the directory for writing: the directory "
+                                         "'{}' on its path cannot be searched (no x "
+                                         "permission), so nothing can be written there "
+                                         "(nothing was replaced)",
+                                         blocked));
+    }
     if (error == EACCES || error == EPERM) return -1;
     throw core::InputError(directory, 0, "",
                            fmt::format("cannot lock the directory for writing: opening it "
@@ -116,6 +145,40 @@ DirectoryLock::DirectoryLock(const std::string& directory, LockWait wait)
 
 DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
+void CreatedDirectories::CreateAndStage(
+    const std::string& directory, const std::vector<std::pair<std::string, std::string>>& files,
+    AtomicFileSet* set) {
+  namespace fs = std::filesystem;
+  const DirectoryLock lock(root_, LockWait::kUntilHeld);
+  // Under the lock no other ninatune creates or removes these, so what is missing now is
+  // what this call creates.
+  std::vector<std::string> missing;
+  std::error_code ec;
+  for (fs::path up = directory; !up.empty() && !fs::exists(up, ec); up = up.parent_path()) {
+    missing.push_back(up.string());
+    if (up == up.parent_path()) break;
+  }
+  fs::create_directories(directory);
+  created_.insert(created_.end(), missing.rbegin(), missing.rend());
+  for (const auto& [name, contents] : files) {
+    set->Stage((fs::path(directory) / name).string(), contents);
+  }
+}
+
+void CreatedDirectories::RemoveEmpty() noexcept {
+  if (created_.empty()) return;
+  try {
+    const DirectoryLock lock(root_, LockWait::kUntilHeld);
+    // rmdir removes an empty directory and nothing else: one holding another writer's
+    // files (ENOTEMPTY), one already gone (ENOENT) or a file put there meanwhile (ENOTDIR)
+    // is left as it is.
+    for (auto it = created_.rbegin(); it != created_.rend(); ++it) ::rmdir(it->c_str());
+  } catch (const std::exception&) {
+    // The lock could not be had: the directories stay (see the header).
+  }
+  created_.clear();
 }
 
 }  // namespace ninatune::io

@@ -10,11 +10,13 @@
 // spelling of it ("d", "d/.", a symbolic link to d) is one lock. It ends when the descriptor
 // closes, also when its holder is killed (SIGKILL, a crash), so nothing stale is ever left.
 // A directory that does not exist or is not a directory (ENOENT, ENOTDIR, ...) is
-// core::InputError naming it (exit 2, nothing replaced). One its writer may write into but
-// not read (mode 0333: open() fails with EACCES or EPERM) is written unlocked, with a
-// warning, as where locking is not supported (below): such a directory took ninatune's
-// files before it had locks, and an O_PATH descriptor, which needs no read permission, is
-// no way round, since flock on one fails with EBADF.
+// core::InputError naming it (exit 2, nothing replaced), and so is one below a directory
+// that cannot be searched (no x permission: open() fails with EACCES on the way), naming
+// that directory: nothing can be written there. One its writer may write into but not read
+// (mode 0333: open() of the directory itself fails with EACCES or EPERM) is written
+// unlocked, with a warning, as where locking is not supported (below): such a directory
+// took ninatune's files before it had locks, and an O_PATH descriptor, which needs no read
+// permission, is no way round, since flock on one fails with EBADF.
 //
 // Waiting: a non-blocking attempt first; when another process holds the lock, the message
 // "ninatune: waiting for another ninatune writing <directory>" on stderr and then a wait
@@ -42,8 +44,12 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ninatune::io {
+
+class AtomicFileSet;
 
 enum class LockWait { kUntilHeld, kNoWait };
 
@@ -63,6 +69,41 @@ class DirectoryLock {
  private:
   int fd_ = -1;
   State state_ = State::kBusy;
+};
+
+// The directories a command creates for its outputs inside an existing `root` (compare's
+// DIR/<controller>/ and DIR/<controller>/<parameter>_<value>/), removed again, those still
+// empty, when the command fails, so that a failed command leaves no new empty directory.
+//
+// Two commands writing into one root at once (two `compare --out DIR`) would race: one
+// removing an empty directory it created while the other, which found it (or created it
+// too), is about to stage its first file there, whose write then fails after the work. So
+// both happen under the root's DirectoryLock: CreateAndStage creates a directory and stages
+// its files in it before it lets go, and a directory with a staged temporary is not empty,
+// so RemoveEmpty (rmdir: an empty directory or nothing) leaves it; a removal that goes first
+// is followed by the writer's creating the directory again. Only directories are removed,
+// never a file that took a directory's name meanwhile.
+class CreatedDirectories {
+ public:
+  explicit CreatedDirectories(std::string root) : root_(std::move(root)) {}
+  CreatedDirectories(const CreatedDirectories&) = delete;
+  CreatedDirectories& operator=(const CreatedDirectories&) = delete;
+
+  // Under the root's lock (waiting for it as LockWait::kUntilHeld does): creates `directory`
+  // (inside the root) and the missing directories above it, recording those it created,
+  // then stages `files` (name in `directory`, contents) in `set`. Throws what
+  // DirectoryLock, create_directories and AtomicFileSet::Stage throw.
+  void CreateAndStage(const std::string& directory,
+                      const std::vector<std::pair<std::string, std::string>>& files,
+                      AtomicFileSet* set);
+  // Under the root's lock: removes the recorded directories that are empty, deepest first.
+  // Best effort, never throws: when the lock cannot be had (the root is gone; a termination
+  // signal while waiting), the directories stay.
+  void RemoveEmpty() noexcept;
+
+ private:
+  std::string root_;
+  std::vector<std::string> created_;  // in the order created (a parent before its children)
 };
 
 }  // namespace ninatune::io

@@ -194,27 +194,34 @@ TEST(DirectoryLockTest, TwoProcessesCommittingOneDirectoryEndWithOneWritersCompl
   EXPECT_EQ(TemporariesIn(dir.path()), 0);
 }
 
-// A SIGTERM while a commit waits for the lock (the writer holds DeferredTerminationSignals,
-// as every command does) ends the wait: nothing replaced, no temporary left, and the process
-// then ends with the signal.
-TEST(DirectoryLockTest, ATerminationSignalEndsTheWaitWithNothingReplaced) {
-  ScratchDir dir;
-  for (const std::string& name : kNames) dir.Write(name, "old " + name);
-  const Child child = ForkChild([&](int ready) {
-    ::signal(SIGTERM, SIG_DFL);
+// A child that, with `action` set for `sig` and termination signals deferred (as every
+// command has them), stages "new" over every file of kNames in `dir` and commits. Exit 0
+// when committed with no signal pending, 6 committed with one pending, 5 when the commit
+// threw (with the guard gone by then, a signal whose action is the default has ended the
+// process first).
+Child ForkDeferringCommitter(const ScratchDir& dir, int sig, void (*action)(int)) {
+  return ForkChild([&dir, sig, action](int ready) {
+    ::signal(sig, action);
     try {
       const DeferredTerminationSignals deferred;
       AtomicFileSet set;
       for (const std::string& name : kNames) set.Stage(dir.File(name), "new " + name);
       if (::write(ready, "s", 1) != 1) ::_exit(3);
       set.Commit();
-      ::_exit(5);  // committed while the lock was held
+      ::_exit(deferred.pending() ? 6 : 0);
     } catch (const std::runtime_error&) {
-      // The guard went with the try block: the signal should have ended the process.
-      ::_exit(6);
+      ::_exit(5);
     }
-    ::_exit(7);
   });
+}
+
+// A SIGTERM while a commit waits for the lock (the writer holds DeferredTerminationSignals,
+// as every command does) ends the wait: nothing replaced, no temporary left, and the process
+// then ends with the signal.
+TEST(DirectoryLockTest, ATerminationSignalEndsTheWaitWithNothingReplaced) {
+  ScratchDir dir;
+  for (const std::string& name : kNames) dir.Write(name, "old " + name);
+  const Child child = ForkDeferringCommitter(dir, SIGTERM, SIG_DFL);
   ASSERT_GT(child.pid, 0);
   const DirectoryLock held(dir.path().string(), LockWait::kUntilHeld);
   StartAndWaitStaged(child);
@@ -234,19 +241,7 @@ TEST(DirectoryLockTest, ATerminationSignalEndsTheWaitWithNothingReplaced) {
 TEST(DirectoryLockTest, AnIgnoredSignalDoesNotEndTheWait) {
   ScratchDir dir;
   for (const std::string& name : kNames) dir.Write(name, "old " + name);
-  const Child child = ForkChild([&](int ready) {
-    ::signal(SIGHUP, SIG_IGN);
-    try {
-      const DeferredTerminationSignals deferred;
-      AtomicFileSet set;
-      for (const std::string& name : kNames) set.Stage(dir.File(name), "new " + name);
-      if (::write(ready, "s", 1) != 1) ::_exit(3);
-      set.Commit();
-      ::_exit(deferred.pending() ? 6 : 0);
-    } catch (const std::runtime_error&) {
-      ::_exit(5);  // the wait ended by the ignored signal
-    }
-  });
+  const Child child = ForkDeferringCommitter(dir, SIGHUP, SIG_IGN);
   ASSERT_GT(child.pid, 0);
   auto held = std::make_unique<DirectoryLock>(dir.path().string(), LockWait::kUntilHeld);
   StartAndWaitStaged(child);
@@ -257,15 +252,18 @@ TEST(DirectoryLockTest, AnIgnoredSignalDoesNotEndTheWait) {
   int status = 0;
   ASSERT_EQ(::waitpid(child.pid, &status, 0), child.pid);
   ASSERT_TRUE(WIFEXITED(status)) << status;
-  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0);  // 5: the wait ended by the ignored signal
   for (const std::string& name : kNames) EXPECT_EQ(ReadText(dir.File(name)), "new " + name);
   EXPECT_EQ(TemporariesIn(dir.path()), 0);
 }
 
 // A directory that does not exist or is a file is core::InputError naming it (exit 2). One
 // its writer may write into but not read (mode 0333: the commit's open() fails with EACCES)
-// is written unlocked, with a warning: the set is committed whole. The tests run as root,
-// whom permissions do not stop, so that part runs in a child that has become "nobody".
+// is written unlocked, with a warning: the set is committed whole. One below a directory its
+// writer cannot search (mode 0700, another's: open() fails with EACCES too) is not
+// "unreadable": it is core::InputError naming the directory that cannot be searched. The
+// tests run as root, whom permissions do not stop, so those parts run in a child that has
+// become "nobody".
 TEST(DirectoryLockTest, AMissingDirectoryIsRefusedByNameAndAnUnreadableOneWrittenUnlocked) {
   ScratchDir dir;
   const std::string file = dir.Write("file", "x");
@@ -279,6 +277,9 @@ TEST(DirectoryLockTest, AMissingDirectoryIsRefusedByNameAndAnUnreadableOneWritte
   std::ofstream(unreadable / "a.md") << "old a";
   ASSERT_EQ(::chmod(dir.path().c_str(), 0755), 0);
   ASSERT_EQ(::chmod(unreadable.c_str(), 0333), 0);
+  const fs::path closed = dir.path() / "closed";
+  fs::create_directories(closed / "inner");
+  ASSERT_EQ(::chmod(closed.c_str(), 0700), 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -289,6 +290,12 @@ TEST(DirectoryLockTest, AMissingDirectoryIsRefusedByNameAndAnUnreadableOneWritte
       if (lock.state() != DirectoryLock::State::kUnsupported) ::_exit(4);
     } catch (...) {
       ::_exit(5);
+    }
+    if (!ThrowsInputError(
+            [&] { DirectoryLock lock((closed / "inner").string(), LockWait::kNoWait); },
+            (closed / "inner").string(), 0, "",
+            "the directory '" + closed.string() + "' on its path cannot be searched")) {
+      ::_exit(7);
     }
     try {
       AtomicFileSet set;
@@ -304,6 +311,7 @@ TEST(DirectoryLockTest, AMissingDirectoryIsRefusedByNameAndAnUnreadableOneWritte
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFEXITED(status)) << status;
   if (WEXITSTATUS(status) == 3) GTEST_SKIP() << "cannot run as the user nobody here";
+  EXPECT_NE(WEXITSTATUS(status), 7) << "a directory below an unsearchable one taken as unreadable";
   EXPECT_EQ(WEXITSTATUS(status), 0) << "the unreadable directory was not written unlocked";
   ASSERT_EQ(::chmod(unreadable.c_str(), 0755), 0);
   EXPECT_EQ(ReadText((unreadable / "a.md").string()), "new a");
@@ -346,6 +354,56 @@ TEST(DirectoryLockTest, ACommittedSetLeavesExactlyItsFilesInTheDirectory) {
   ASSERT_EQ(::waitpid(child.pid, &status, 0), child.pid);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
   EXPECT_EQ(dir.Entries(), (std::vector<std::string>{"a.md", "c.md", "one.md", "sub"}));
+}
+
+// Two commands into one root: one that failed removes the empty directory it created
+// (CreatedDirectories::RemoveEmpty) while another, holding the root's lock, is about to
+// stage its first file there (CreateAndStage holds the lock from creating the directory
+// until its files are staged). The removal waits for the lock, then finds the directory
+// holding the other's temporary and leaves it: the other's commit writes into it. Without
+// the lock, the child would remove the directory at once, under the writer.
+TEST(DirectoryLockTest, AnEmptyCreatedDirectoryIsRemovedOnlyUnderTheRootsLock) {
+  ScratchDir root;
+  const fs::path created = root.path() / "nina" / "stiffness_scale_0.8";
+  int removal[2];
+  ASSERT_EQ(::pipe(removal), 0);
+  const Child child = ForkChild([&](int ready) {
+    try {
+      CreatedDirectories directories(root.path().string());
+      {
+        AtomicFileSet set;  // abandoned: its temporaries go, the directories stay empty
+        directories.CreateAndStage(created.string(), {{"trace.csv", "first"}}, &set);
+      }
+      if (::write(ready, "c", 1) != 1) ::_exit(3);
+      char c = 0;
+      if (::read(removal[0], &c, 1) != 1) ::_exit(3);
+      directories.RemoveEmpty();
+    } catch (...) {
+      ::_exit(4);
+    }
+  });
+  ASSERT_GT(child.pid, 0);
+  ASSERT_EQ(::write(child.go, "g", 1), 1);
+  char c = 0;
+  ASSERT_EQ(::read(child.ready, &c, 1), 1);  // created, staged, abandoned: empty now
+  ASSERT_TRUE(fs::is_empty(created));
+  // The other writer: the root's lock, then its file staged in the directory it found.
+  auto held = std::make_unique<DirectoryLock>(root.path().string(), LockWait::kUntilHeld);
+  ASSERT_EQ(::write(removal[1], "r", 1), 1);  // the removal starts now
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_TRUE(fs::is_directory(created)) << "removed under the writer holding the lock";
+  AtomicFileSet set;
+  set.Stage((created / "trace.csv").string(), "second");
+  int status = 0;
+  EXPECT_EQ(::waitpid(child.pid, &status, WNOHANG), 0) << "the removal did not wait";
+  held.reset();  // the removal goes now and meets the staged temporary
+  ASSERT_EQ(::waitpid(child.pid, &status, 0), child.pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  ASSERT_TRUE(fs::is_directory(created));
+  set.Commit();
+  EXPECT_EQ(ReadText((created / "trace.csv").string()), "second");
+  ::close(removal[0]);
+  ::close(removal[1]);
 }
 
 }  // namespace
