@@ -23,13 +23,16 @@
 // replaced) or, during the commit, take effect after it. The figures are drawn after the
 // commit from the committed files, outside the set.
 #include <CLI/CLI.hpp>
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
 #include <optional>
+#include <system_error>
 
 #include "src/app/commands.h"
 #include "src/app/exit_codes.h"
@@ -39,6 +42,7 @@
 #include "src/core/time_grid.h"
 #include "src/io/atomic_file.h"
 #include "src/io/compare_file.h"
+#include "src/io/directory_lock.h"
 #include "src/io/gains_file.h"
 #include "src/io/metrics_json.h"
 #include "src/io/plant_file.h"
@@ -192,8 +196,56 @@ std::string PlotScript() {
   return std::string(NINATUNE_SOURCE_DIR) + "/reports/plot_compare.py";
 }
 
-// Before any simulation: the time grid against the scenario (core/time_grid.h) and no output
-// equal to an input (path_collision.h; a run directory may not hold an input either).
+// The directory (relative to DIR) of a controller's run: DIR/<controller>, or with a sweep
+// DIR/<controller>/<parameter>_<value> for each value.
+std::string RunDirectory(const io::CompareConfig& config, const std::string& controller,
+                         double value) {
+  return config.sweep
+             ? controller + "/" + io::SweepDirectoryName(config.sweep->parameter, value)
+             : controller;
+}
+
+// The values a comparison runs every controller at: the sweep's, or one (0, unused).
+std::vector<double> RunValues(const io::CompareConfig& config) {
+  return config.sweep ? config.sweep->values : std::vector<double>{0.0};
+}
+
+// A run's directory DIR/`directory` that would fail its files after the work: a file (or a
+// FIFO, ...) where it or a directory above it goes, a directory or non-regular file at its
+// trace.csv or metrics.json, or, where it is still to be created, a nearest existing
+// directory that is not writable. Exit 2 naming the path before the first simulation.
+void CheckRunDirectory(const fs::path& out, const std::string& directory,
+                       const std::string& controller) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return;  // DIR itself: PrepareOutputDirectory
+  fs::path existing = out;
+  for (const fs::path& part : fs::path(directory)) {
+    const fs::path next = existing / part;
+    const fs::file_status status = fs::status(next, ec);
+    if (!fs::exists(status)) break;
+    if (!fs::is_directory(status)) {
+      throw core::InputError(next.string(), 0, "--out",
+                             fmt::format("expected a directory of the '{}' controller's runs, "
+                                         "found a file; move it away or choose another --out",
+                                         controller));
+    }
+    existing = next;
+  }
+  if (existing == out / directory) {
+    for (const char* name : {"trace.csv", "metrics.json"}) {
+      CheckOutputFile((existing / name).string(), "--out");  // not a directory, writable
+    }
+  } else if (::faccessat(AT_FDCWD, existing.c_str(), W_OK | X_OK, AT_EACCESS) != 0) {
+    throw core::InputError((out / directory).string(), 0, "--out",
+                           fmt::format("cannot create the directory: '{}' is not writable ({})",
+                                       existing.string(),
+                                       std::generic_category().message(errno)));
+  }
+}
+
+// Before any simulation: the time grid against the scenario (core/time_grid.h), no output
+// equal to an input (path_collision.h; a run directory may not hold an input either) and
+// every run directory, each sweep value's too, where its files can be written.
 void CheckCompareBeforeWork(const std::string& config_path, const io::CompareConfig& config,
                             const simulation::Scenario& scenario, const fs::path& out) {
   if (config.options.mode == simulation::ControlMode::kSampled) {
@@ -220,13 +272,8 @@ void CheckCompareBeforeWork(const std::string& config_path, const io::CompareCon
   for (const io::CompareRun& run : config.controllers) {
     inputs.push_back({"compare.controllers.gains", run.gains_path});
     trees.push_back({"--out", (out / run.name).string()});
-    // A file where a controller's directory goes would fail its first trace, after the work.
-    std::error_code ec;
-    if (fs::exists(out / run.name, ec) && !fs::is_directory(out / run.name, ec)) {
-      throw core::InputError((out / run.name).string(), 0, "--out",
-                             fmt::format("expected the '{}' controller's directory, found a "
-                                         "file; move it away or choose another --out",
-                                         run.name));
+    for (const double value : RunValues(config)) {
+      CheckRunDirectory(out, RunDirectory(config, run.name, value), run.name);
     }
   }
   CheckNoPathCollisions(inputs, files, trees);
@@ -277,28 +324,9 @@ void StageTablesAndManifest(const std::string& config_path, const io::CompareCon
   set->Stage((out / "compare.json").string(), manifest);
 }
 
-// Creates `dir` and the missing directories above it, each added to *created (deepest last).
-void CreateDirectory(const fs::path& dir, std::vector<fs::path>* created) {
-  std::vector<fs::path> missing;
-  std::error_code ec;
-  for (fs::path up = dir; !up.empty() && !fs::exists(up, ec); up = up.parent_path()) {
-    missing.push_back(up);
-    if (up == up.parent_path()) break;
-  }
-  fs::create_directories(dir);
-  created->insert(created->end(), missing.rbegin(), missing.rend());
-}
-
-// Removes the directories of `created` that are still empty, deepest first: a comparison that
-// did not commit leaves no new empty DIR/<controller> behind.
-void RemoveCreatedDirectories(const std::vector<fs::path>& created) {
-  std::error_code ec;
-  for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);
-}
-
 // Simulates every controller (per sweep value) and stages its trace.csv and metrics.json in
-// `set`, creating the directories they go into (added to *created); clears *all_ok when a run
-// ends early. Throws when a termination signal is deferred.
+// `set`, creating the directories they go into (recorded in *created, io/directory_lock.h);
+// clears *all_ok when a run ends early. Throws when a termination signal is deferred.
 std::vector<RunResult> SimulateAndStage(const io::CompareConfig& config,
                                         const models::FlexiblePlant& plant,
                                         const simulation::Scenario& scenario,
@@ -306,22 +334,19 @@ std::vector<RunResult> SimulateAndStage(const io::CompareConfig& config,
                                         const fs::path& out,
                                         const io::DeferredTerminationSignals& deferred,
                                         io::AtomicFileSet* set,
-                                        std::vector<fs::path>* created, bool* all_ok) {
-  std::vector<double> values = {0.0};
-  if (config.sweep) values = config.sweep->values;
+                                        io::CreatedDirectories* created, bool* all_ok) {
   std::vector<RunResult> runs;
   metrics::MetricsOptions metric_options;
   metric_options.steady_state_start = scenario.steady_state_start;
   metric_options.estimation_steady_start = scenario.estimation_steady_start;
-  for (const double value : values) {
+  for (const double value : RunValues(config)) {
     simulation::Scenario s = scenario;
     if (config.sweep) io::ApplySweepValue(config.sweep->parameter, value, &s);
     for (std::size_t c = 0; c < config.controllers.size(); ++c) {
       RunResult run;
       run.controller = config.controllers[c].name;
       run.sweep_value = value;
-      run.directory = config.sweep ? fmt::format("{}/{}_{:g}", run.controller, config.sweep->parameter, value)
-                                   : run.controller;
+      run.directory = RunDirectory(config, run.controller, value);
       if (deferred.pending()) {
         fmt::print(stderr, "compare: interrupted before {}; nothing in {} was replaced\n",
                    run.controller, out.string());
@@ -338,11 +363,10 @@ std::vector<RunResult> SimulateAndStage(const io::CompareConfig& config,
         fmt::print(stderr, "compare: {} ended early: {}: {}\n", run.controller,
                    simulation::StatusName(run.simulation.status), run.simulation.message);
       }
-      CreateDirectory(out / run.directory, created);
-      set->Stage((out / run.directory / "trace.csv").string(),
-                 io::FormatTraceCsv(run.simulation.trace));
-      set->Stage((out / run.directory / "metrics.json").string(),
-                 io::FormatMetricsJson(run.metrics));
+      created->CreateAndStage((out / run.directory).string(),
+                              {{"trace.csv", io::FormatTraceCsv(run.simulation.trace)},
+                               {"metrics.json", io::FormatMetricsJson(run.metrics)}},
+                              set);
       fmt::print(stderr, "compare: {} done in {:.2f} s ({})\n", run.controller, run.simulation.wall_seconds,
                  run.metrics.status);
       // Keep only what the tables need beyond the files (traces of sweeps can be large).
@@ -375,7 +399,7 @@ int RunCompare(const CompareArguments& args) {
   PrepareOutputDirectory(args.out, "--out");
 
   bool all_ok = true;
-  std::vector<fs::path> created;
+  io::CreatedDirectories created(out.string());
   {
     // Every file of the comparison is staged as it is computed and committed at the end, all
     // together (see the file comment); a termination signal meanwhile stops the comparison
@@ -388,7 +412,7 @@ int RunCompare(const CompareArguments& args) {
       StageTablesAndManifest(args.config, config, scenario, runs, joints, out, &set);
       set.Commit();
     } catch (...) {
-      RemoveCreatedDirectories(created);  // the set's temporaries are gone by now
+      created.RemoveEmpty();  // the set's temporaries are gone by now
       throw;
     }
   }  // a deferred signal takes its effect here

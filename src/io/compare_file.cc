@@ -82,11 +82,24 @@ CompareConfig LoadCompareFile(const std::string& path) {
     const YamlNode values = sweep->Get("values");
     s.values = values.AsDoubleList(NumberRule::Positive());
     if (s.values.empty()) values.Fail("expected at least one value, found none");
+    std::set<std::string> directories;
+    for (const double value : s.values) {
+      const std::string directory = SweepDirectoryName(s.parameter, value);
+      if (!directories.insert(directory).second) {
+        values.Fail(fmt::format("two values name the run directory '{}' ({:.17g} and one "
+                                "before it: the name keeps six significant digits)",
+                                directory, value));
+      }
+    }
     config.sweep = s;
   }
   config.recovery_tolerance_deg =
       node.GetDoubleOr("recovery_tolerance_deg", config.recovery_tolerance_deg, NumberRule::Positive());
   return config;
+}
+
+std::string SweepDirectoryName(const std::string& parameter, double value) {
+  return fmt::format("{}_{:g}", parameter, value);
 }
 
 void ApplySweepValue(const std::string& parameter, double value, simulation::Scenario* scenario) {

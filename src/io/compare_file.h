@@ -16,7 +16,10 @@
 // the line of its key (io::ReferencedFile).
 //
 // A sweep repeats every controller run with the scenario's plant perturbation `parameter`
-// (load_scale, link_length_scale or stiffness_scale) set to each value.
+// (load_scale, link_length_scale or stiffness_scale) set to each value, each value's runs in
+// DIR/<controller>/<parameter>_<value> (SweepDirectoryName); two values that name one
+// directory (0.8 twice, or 1 and 1.0000001: the name has six significant digits) are an
+// error at the line of `values`.
 #pragma once
 
 #include <optional>
@@ -48,6 +51,10 @@ struct CompareConfig {
 };
 
 CompareConfig LoadCompareFile(const std::string& path);
+
+// The directory of a sweep value's run under its controller's: "<parameter>_<value>", the
+// value with {:g} (six significant digits), e.g. "stiffness_scale_0.8".
+std::string SweepDirectoryName(const std::string& parameter, double value);
 
 // Sets the perturbation named by a sweep on a scenario.
 void ApplySweepValue(const std::string& parameter, double value, simulation::Scenario* scenario);

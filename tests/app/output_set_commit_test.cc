@@ -86,8 +86,9 @@ TEST(OutputSetCommitTest, ACControllerExportWhoseHeaderFailsLeavesTheEarlierSour
   fs::remove_all(dir);
 }
 
-// A 0.2 s two-link comparison of NINA and FT-SMC, its config at `config`.
-void WriteCompareConfig(const fs::path& config) {
+// A 0.2 s two-link comparison of NINA and FT-SMC, its config at `config`, with `extra` lines
+// (e.g. a sweep) at its end.
+void WriteCompareConfig(const fs::path& config, const std::string& extra = "") {
   std::string scenario = ReadAll(SourcePath("configs/scenarios/section6_sinusoid.yaml"));
   for (const auto& [key, value] :
        std::vector<std::pair<std::string, std::string>>{{"duration", "0.2"},
@@ -105,7 +106,7 @@ void WriteCompareConfig(const fs::path& config) {
                         << "    - {name: nina, gains: "
                         << SourcePath("configs/gains/two_link_table2.yaml")
                         << "}\n    - {name: ftsmc, gains: "
-                        << SourcePath("configs/gains/two_link_ftsmc.yaml") << "}\n";
+                        << SourcePath("configs/gains/two_link_ftsmc.yaml") << "}\n" << extra;
 }
 
 // A file where a controller's directory goes (DIR/ftsmc) is exit 2 naming it before the
@@ -122,6 +123,46 @@ TEST(OutputSetCommitTest, ACompareWithAFileAtAControllersDirectoryFailsBeforeThe
   EXPECT_NE(result.output.find((out / "ftsmc").string()), std::string::npos) << result.output;
   EXPECT_EQ(result.output.find("compare: nina"), std::string::npos) << "simulated first";
   EXPECT_FALSE(fs::exists(out / "nina"));
+  fs::remove_all(dir);
+}
+
+// A sweep's run directories are checked before the work like the controllers' own: a file
+// at the last value's directory of the last controller (DIR/ftsmc/stiffness_scale_1.2), a
+// directory at the first value's trace.csv, two values that name one directory are each
+// exit 2 naming the path (or the key) before the first simulation, and nothing is created.
+TEST(OutputSetCommitTest, ASweepWhoseLaterRunDirectoryIsTakenFailsBeforeTheWork) {
+  const fs::path dir = FreshDirectory("output_set_compare_sweep");
+  const fs::path out = dir / "out";
+  const std::string command =
+      "compare --no-figures --config " + (dir / "config.yaml").string() + " --out " + out.string();
+  WriteCompareConfig(dir / "config.yaml",
+                     "  sweep: {parameter: stiffness_scale, values: [0.8, 1.2]}\n");
+  fs::create_directories(out / "ftsmc");
+  std::ofstream(out / "ftsmc" / "stiffness_scale_1.2") << "not a directory";
+  const CliResult file = RunNinatune(command);
+  EXPECT_EQ(file.exit_code, 2) << file.output;
+  EXPECT_NE(file.output.find((out / "ftsmc" / "stiffness_scale_1.2").string()), std::string::npos)
+      << file.output;
+  EXPECT_EQ(file.output.find("compare: nina"), std::string::npos) << "simulated first";
+  EXPECT_FALSE(fs::exists(out / "nina"));
+
+  fs::remove_all(out);
+  fs::create_directories(out / "nina" / "stiffness_scale_0.8" / "trace.csv");
+  const CliResult trace = RunNinatune(command);
+  EXPECT_EQ(trace.exit_code, 2) << trace.output;
+  EXPECT_NE(trace.output.find((out / "nina" / "stiffness_scale_0.8" / "trace.csv").string()),
+            std::string::npos)
+      << trace.output;
+  EXPECT_EQ(trace.output.find("compare: nina"), std::string::npos) << "simulated first";
+
+  fs::remove_all(out);
+  WriteCompareConfig(dir / "config.yaml",
+                     "  sweep: {parameter: stiffness_scale, values: [1, 1.0000001]}\n");
+  const CliResult same = RunNinatune(command);
+  EXPECT_EQ(same.exit_code, 2) << same.output;
+  EXPECT_NE(same.output.find("compare.sweep.values"), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("stiffness_scale_1'"), std::string::npos) << same.output;
+  EXPECT_FALSE(fs::exists(out));
   fs::remove_all(dir);
 }
 
