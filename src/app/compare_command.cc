@@ -20,8 +20,12 @@
 // renames into (io/directory_lock.h: a flock on DIR and on each DIR/<controller> itself),
 // so two comparisons into one DIR leave one comparison's complete set. SIGINT, SIGTERM and
 // SIGHUP stop the comparison before its next simulation (the temporaries removed, nothing
-// replaced) or, during the commit, take effect after it. The figures are drawn after the
-// commit from the committed files, outside the set.
+// replaced) or, during the commit, take effect after it. Every run directory (each sweep
+// value's too) is checked before the first simulation; those the comparison creates are
+// created, and removed again when it fails and they are still empty, under DIR's lock
+// (io::CreatedDirectories), so that two comparisons into a new DIR cannot remove a
+// directory from under each other. The figures are drawn after the commit from the
+// committed files, outside the set.
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <fmt/format.h>

@@ -68,8 +68,9 @@ StageFiles NewStageFiles() {
 // `run` holds the lock of DIR itself for the whole pipeline (run_command.cc), and since every
 // `run` takes DIR's lock before it writes the stage directories inside it, no other run writes
 // this one meanwhile (a flock is of one directory, not of those inside it, so this relies on
-// no other command writing DIR/<stage>.partial). SIGINT, SIGTERM and SIGHUP wait until the
-// files are committed or discarded.
+// no other command writing DIR/<stage>.partial). Where DIR's lock could not be taken (DIR
+// of mode 0333, or no flock: `run` warned) there is no such exclusion, here either. SIGINT,
+// SIGTERM and SIGHUP wait until the files are committed or discarded.
 void CommitStageFiles(const std::string& work, const StageFiles& files) {
   const io::DeferredTerminationSignals deferred;
   io::AtomicFileSet set(io::CommitLock::kNone);

@@ -39,7 +39,9 @@
 // prints "waiting for another ninatune writing DIR" and starts when the first has finished
 // (then skipping every stage the first left current). The lock covers the whole run, not
 // each commit, because the stages of two runs would otherwise share DIR/<stage>.partial/ while
-// they work, not only when they commit.
+// they work, not only when they commit. Where the lock cannot be had (a DIR of mode 0333,
+// writable but not readable; a file system without flock) a warning says so and the run
+// goes on without this exclusion.
 //
 // Output location: DIR must be a directory that can be written, and no DIR/<stage> or
 // DIR/<stage>.partial may be a file; both are checked before the first stage runs (exit 2,
@@ -163,6 +165,11 @@ std::vector<std::string> ReadStamps(const fs::path& out, const std::vector<Pipel
 bool StageIsCurrent(const fs::path& stage_dir, const std::string& stamp,
                     const std::string& inputs_hash) {
   if (RecordedInputsHash(stage_dir, stamp) != inputs_hash) return false;
+  // The stamp put back has the same bytes and a new mtime. Nothing reads the mtime: the skip
+  // decision is the stamp's inputs_hash against the content hashes of the inputs, and its
+  // outputs_hash against DirectoryDigest (content hashes; stage.json itself is left out of
+  // the digest, so a later stage's inputs do not change either); the report prints the
+  // stamp's "seconds", not a file time. So it is not preserved (utimensat).
   if (ReadStamp(stage_dir) != stamp) io::WriteFileAtomically((stage_dir / kStamp).string(), stamp);
   return true;
 }
@@ -264,29 +271,37 @@ double Since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Before any work: no input of the pipeline under DIR, no validation log among the logs.
+void CheckPipelinePaths(const PipelineConfig& config, const std::string& pipeline,
+                        const std::string& out_dir) {
+  std::vector<NamedPath> inputs = {{"pipeline", pipeline}, {"pipeline.identify.spec", config.spec},
+                                   {"pipeline.tune.problem", config.tune_problem},
+                                   {"pipeline.verify.problem", config.verify_problem}};
+  for (const std::string& log : config.logs) inputs.push_back({"pipeline.identify.logs", log});
+  for (const std::string& log : config.validation_logs) {
+    inputs.push_back({"pipeline.identify.validate", log});
+  }
+  CheckNoPathCollisions(inputs, {}, {{"--out", out_dir}});
+  std::vector<NamedPath> estimation, validation;
+  for (const std::string& log : config.logs) estimation.push_back({"pipeline.identify.logs", log});
+  for (const std::string& log : config.validation_logs) {
+    validation.push_back({"pipeline.identify.validate", log});
+  }
+  CheckValidationLogsAreHeldOut(validation, estimation);
+}
+
 int RunPipeline(const RunArguments& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   const PipelineConfig config = LoadPipelineConfig(args.pipeline);
   const std::string out_dir =
       args.out.empty() ? (fs::path("runs") / fs::path(args.pipeline).stem()).string() : args.out;
-  {
-    std::vector<NamedPath> inputs = {{"pipeline", args.pipeline}, {"pipeline.identify.spec", config.spec},
-                                     {"pipeline.tune.problem", config.tune_problem},
-                                     {"pipeline.verify.problem", config.verify_problem}};
-    for (const std::string& log : config.logs) inputs.push_back({"pipeline.identify.logs", log});
-    for (const std::string& log : config.validation_logs) {
-      inputs.push_back({"pipeline.identify.validate", log});
-    }
-    CheckNoPathCollisions(inputs, {}, {{"--out", out_dir}});
-    std::vector<NamedPath> estimation, validation;
-    for (const std::string& log : config.logs) estimation.push_back({"pipeline.identify.logs", log});
-    for (const std::string& log : config.validation_logs) {
-      validation.push_back({"pipeline.identify.validate", log});
-    }
-    CheckValidationLogsAreHeldOut(validation, estimation);
-  }
+  CheckPipelinePaths(config, args.pipeline, out_dir);
   PrepareOutputDirectory(out_dir, "--out");
-  const io::DirectoryLock lock(out_dir, io::LockWait::kUntilHeld);  // see the file comment
+  // See the file comment. On a --out its user may write but not read (mode 0333) the lock
+  // cannot be taken (the directory cannot be opened): DirectoryLock warns and the run goes
+  // on unlocked, so two runs on such a DIR are not kept apart: they can share and remove
+  // each other's DIR/<stage>.partial/ and interleave their stages' files.
+  const io::DirectoryLock lock(out_dir, io::LockWait::kUntilHeld);
   const fs::path out(out_dir);
   PipelineSettings settings;
   settings.out_dir = out_dir;
