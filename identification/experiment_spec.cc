@@ -14,7 +14,12 @@ const char* ModelKindName(ModelKind kind) {
 }
 
 const char* UncertaintyMethodName(UncertaintyMethod method) {
-  return method == UncertaintyMethod::kHac ? "hac" : "white";
+  switch (method) {
+    case UncertaintyMethod::kHac: return "hac";
+    case UncertaintyMethod::kWhite: return "white";
+    case UncertaintyMethod::kHacAndLogs: return "hac_and_logs";
+  }
+  return "hac";
 }
 
 std::vector<std::string> RequiredSignals(ModelKind kind) {
@@ -113,8 +118,10 @@ void ReadValidationAndLimits(const io::YamlNode& id, ExperimentSpec* spec) {
       id.GetDoubleOr("validation_horizon", spec->validation_horizon, io::NumberRule::Positive());
   if (const auto node = id.Find("validation_horizon")) spec->validation_horizon_line = node->line();
   if (const auto node = id.Find("uncertainty")) {
-    spec->uncertainty = node->AsChoice({"hac", "white"}) == "hac" ? UncertaintyMethod::kHac
-                                                                  : UncertaintyMethod::kWhite;
+    const std::string choice = node->AsChoice({"hac_and_logs", "hac", "white"});
+    spec->uncertainty = choice == "hac"     ? UncertaintyMethod::kHac
+                        : choice == "white" ? UncertaintyMethod::kWhite
+                                            : UncertaintyMethod::kHacAndLogs;
   }
   spec->min_fit_percent = id.GetDoubleOr("min_fit_percent", spec->min_fit_percent,
                                          io::NumberRule::Between(-1e9, 100.0));

@@ -16,7 +16,8 @@
 //     segment_duration: 0.2           # s, multiple-shooting segment length
 //     output_error_decimation: 1      # RK4 step of the output error, in log samples
 //     loss: {type: huber, scale: 3}   # none, huber, cauchy; scale in units of the noise sigma
-//     uncertainty: hac                # or white: how the output error's intervals are made
+//     uncertainty: hac_and_logs       # or hac, white: how the output error's intervals are
+//                                     # made (see UncertaintyMethod)
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
 //     parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}   # a datasheet value (MAP)
 //     min_fit_percent: 50             # reject a plant whose validation free-run fit is below
@@ -93,9 +94,11 @@ enum class LossKind { kNone, kHuber, kCauchy };
 
 // How the output error's intervals are made (identification/output_error.h): the sandwich
 // with a HAC (Newey-West, Bartlett) estimate of the scores' long-run covariance, honest when
-// the residuals are not white (the default), or the inverse information matrix, which
-// assumes white residuals.
-enum class UncertaintyMethod { kHac, kWhite };
+// the residuals are not white (kHac, `hac`); that and, when the fit has two or more
+// estimation logs, the cluster-robust sandwich over the logs, the wider of the two per
+// parameter (kHacAndLogs, `hac_and_logs`, the default: with one log it is kHac, byte for
+// byte); or the inverse information matrix, which assumes white residuals (kWhite, `white`).
+enum class UncertaintyMethod { kHac, kWhite, kHacAndLogs };
 const char* UncertaintyMethodName(UncertaintyMethod method);
 
 // Channel delays against q_motor (identification/alignment.h): estimated (auto, the
@@ -121,7 +124,7 @@ struct ExperimentSpec {
   int output_error_decimation = 1;  // RK4 step and residual spacing, in log samples
   LossKind loss = LossKind::kNone;
   double loss_scale = 3.0;
-  UncertaintyMethod uncertainty = UncertaintyMethod::kHac;
+  UncertaintyMethod uncertainty = UncertaintyMethod::kHacAndLogs;
   std::map<std::string, ParameterSpec> parameters;
   // A plant whose free-run fit of a position channel is below this is rejected.
   double min_fit_percent = 50.0;

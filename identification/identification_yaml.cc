@@ -71,23 +71,36 @@ JsonValue NumericalOutcomes(const IdentifyResult& r) {
 }
 
 // How the output error's intervals were made (identification/output_error.h): the method
-// and, for hac, the Bartlett bandwidth and how much wider than the white intervals they are.
+// and, for hac, the Bartlett bandwidth and how much wider than the white intervals they are;
+// for hac_and_logs (two or more logs) also the number of logs, the Student-t quantile of the
+// cluster intervals, and the cluster sigma over the HAC one (sigma_over_white stays the HAC
+// sigma's; the interval is the wider of 1.96 sigma_hac and t sigma_logs).
 JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
   if (oe.uncertainty == UncertaintyMethod::kWhite) {
     return JsonValue(Object{{"method", "white"}}).Flow();
   }
+  const bool over_logs = oe.uncertainty == UncertaintyMethod::kHacAndLogs;
   JsonValue ratios = JsonValue::EmptyObject();
+  JsonValue logs_ratios = JsonValue::EmptyObject();
   for (const ParameterEstimate& e : oe.parameters) {
     if (e.fixed || !std::isfinite(e.sigma) || !(e.white_sigma > 0.0)) continue;
-    ratios.Set(e.name, Rounded(e.sigma / e.white_sigma, 1e3));
+    const double hac = over_logs ? e.hac_sigma : e.sigma;
+    ratios.Set(e.name, Rounded(hac / e.white_sigma, 1e3));
+    if (over_logs && hac > 0.0) logs_ratios.Set(e.name, Rounded(e.logs_sigma / hac, 1e3));
   }
-  return JsonValue(Object{{"method", "hac"},
-                          {"kernel", "bartlett"},
-                          {"bandwidth_samples", oe.hac_bandwidth},
-                          {"bandwidth_s", Rounded(oe.hac_bandwidth * step, 1e9)},
-                          {"score_rho", Rounded(oe.hac_score_rho, 1e4)},
-                          {"sigma_over_white", std::move(ratios)}})
-      .Flow();
+  JsonValue out(Object{{"method", UncertaintyMethodName(oe.uncertainty)},
+                       {"kernel", "bartlett"},
+                       {"bandwidth_samples", oe.hac_bandwidth},
+                       {"bandwidth_s", Rounded(oe.hac_bandwidth * step, 1e9)},
+                       {"score_rho", Rounded(oe.hac_score_rho, 1e4)},
+                       {"sigma_over_white", std::move(ratios)}});
+  if (over_logs) {
+    out.Set("logs", oe.logs);
+    out.Set("logs_t_quantile", Rounded(oe.logs_t_quantile, 1e4));
+    out.Set("interval", Quoted("the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs"));
+    out.Set("sigma_logs_over_hac", std::move(logs_ratios));
+  }
+  return std::move(out).Flow();
 }
 
 // alignment, channel_delays (s), their sigma and, for estimated delays, the rule and the

@@ -93,6 +93,24 @@ LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& 
   return out;
 }
 
+ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series) {
+  ClusterCovariance out;
+  const Eigen::Index p = series.empty() ? 0 : series.front().cols();
+  out.meat = Eigen::MatrixXd::Zero(p, p);
+  for (const Eigen::MatrixXd& s : series) {
+    if (s.rows() == 0) continue;
+    const Eigen::VectorXd total = s.colwise().sum().transpose();
+    out.meat.noalias() += total * total.transpose();
+    ++out.clusters;
+  }
+  if (out.clusters < 2) {
+    out.meat.setZero();
+    return out;
+  }
+  out.meat *= static_cast<double>(out.clusters) / (out.clusters - 1.0);
+  return out;
+}
+
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat) {
   const Eigen::MatrixXd c = bread * meat * bread.transpose();
   return 0.5 * (c + c.transpose());

@@ -22,6 +22,16 @@
 // a series boundary, and one bandwidth is chosen from all of them (the AR(1) fits pool the
 // lag-0 and lag-1 products).
 //
+// Cluster-robust (over series). The long-run covariance above sees only the correlation
+// within a series' bandwidth: an error that is one draw per series (a log's unmodelled
+// effect at one phase, e.g. a cogging torque that the rig meets near one configuration)
+// looks like a constant to it, and the shooting states absorb most of it. With C >= 2
+// independent series (logs) whose scores have the same expectation, the meat is estimated
+// from the series' totals s_c = sum_k g_{c,k} instead: S_CR = C / (C - 1) sum_c s_c s_c^T
+// (Liang and Zeger 1986, with the usual small-sample factor), which holds every correlation
+// inside a series whatever its length, at the price of C - 1 degrees of freedom: intervals
+// from it use the Student-t quantile at C - 1 (identification/student_t.h).
+//
 // Thread safety: pure functions.
 #pragma once
 
@@ -48,6 +58,14 @@ struct LongRunCovariance {
 // score components. Every matrix must have the same number of columns.
 LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& series,
                                             const LongRunCovarianceOptions& options = {});
+
+struct ClusterCovariance {
+  Eigen::MatrixXd meat;  // S_CR, p x p (zero with fewer than two clusters)
+  int clusters = 0;      // C: the series with at least one instant
+};
+
+// `series` as for EstimateLongRunCovariance; an empty series is no cluster.
+ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series);
 
 // The sandwich bread * S * bread (bread = H^-1, symmetric), symmetrised.
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat);

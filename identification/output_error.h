@@ -91,7 +91,21 @@
 // reports/identification_uncertainty/). It measures the variance that correlated residuals
 // add, not the bias of a model that lacks a term: see that report for what it covers.
 // The delta method and the intervals are as above, from the sandwich; ParameterEstimate
-// keeps the white sigma beside it (white_sigma). The covariance step (Schur information,
+// keeps the white sigma beside it (white_sigma).
+//
+// Scatter between recordings (`uncertainty: hac_and_logs`, the default; with one log it is
+// `hac`). An unmodelled effect that is one draw per recording (a cogging torque the rig
+// meets near one configuration, at a phase of its own in every log) moves the estimates by
+// a different amount in every log, but within one log it is nearly constant and the shooting
+// states absorb most of it: the HAC meat does not see it (reports/identification_uncertainty/).
+// With C >= 2 estimation logs the fit also takes the cluster-robust meat over the logs,
+// S_CR = C / (C - 1) sum_c s_c s_c^T with s_c the sum of log c's profile scores
+// (identification/long_run_covariance.h), plus the joins' and priors' information as in the
+// HAC meat; per parameter the interval half-width (in z) is the wider of 1.96 sigma_HAC and
+// t_{0.975, C - 1} sigma_CR (identification/student_t.h: 12.7 for two logs, 4.30 for three),
+// the covariance is the HAC one with its rows and columns scaled by that widening (the HAC
+// correlation kept), and `sigma` is the half-width / 1.96. It covers scatter between
+// recordings, not a bias that is the same in every recording (a missing friction term). The covariance step (Schur information,
 // rank test, white and sandwich covariance, intervals) is identification/
 // output_error_covariance.h; output_error.cc builds and solves the shooting problem in named
 // steps: ShootingProblem (the parameter block z, the segments with their start states and
@@ -142,8 +156,10 @@ struct OutputErrorOptions {
   int num_threads = 1;
   bool compute_covariance = true;
   // kHac: sandwich covariance with a Newey-West long-run covariance of the profile scores
-  // (see the header); kWhite: the inverse information matrix (white residuals assumed).
-  UncertaintyMethod uncertainty = UncertaintyMethod::kHac;
+  // (see the header); kHacAndLogs: that and, with two or more logs, the cluster-robust
+  // sandwich over the logs (the wider per parameter); kWhite: the inverse information matrix
+  // (white residuals assumed).
+  UncertaintyMethod uncertainty = UncertaintyMethod::kHacAndLogs;
   // RK4 sub-steps per step (spec shooting_substeps): 0 chooses them from the start values
   // (StableSubsteps in shooting_model.h: 1 unless one RK4 step is unstable in the Coulomb
   // band), fixed for the whole fit.
@@ -171,6 +187,11 @@ struct ParameterEstimate {
   // The white-residual 1-sigma (inverse information), beside `sigma` when that is the HAC
   // one; NaN where sigma is.
   double white_sigma = 0.0;
+  // kHacAndLogs with two or more logs (OutputErrorResult::logs > 0): the HAC 1-sigma and the
+  // cluster-robust one over the logs; `sigma` is then the wider interval's half-width / 1.96
+  // (max(hac_sigma, t logs_sigma / 1.96), t = logs_t_quantile). NaN otherwise.
+  double hac_sigma = std::nan("");
+  double logs_sigma = std::nan("");
   bool fixed = false;
   bool identifiable = true;
   // The fit drove this positive parameter to zero (below 1e-6 of its start): the data put it
@@ -207,6 +228,10 @@ struct OutputErrorResult {
   UncertaintyMethod uncertainty = UncertaintyMethod::kWhite;
   int hac_bandwidth = 0;
   double hac_score_rho = 0.0;
+  // kHacAndLogs: the number of logs C of the cluster-robust meat and the Student-t quantile
+  // t_{0.975, C - 1} of its intervals (0 and 0 when the fit had one log: kHac then).
+  int logs = 0;
+  double logs_t_quantile = 0.0;
   bool covariance_failed = false;
   std::string covariance_message;                  // why, when it failed
   std::vector<SolveRecord> solves;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "identification/long_run_covariance.h"
+#include "identification/student_t.h"
 
 namespace ninatune::identification {
 namespace {
@@ -29,6 +30,8 @@ bool AtZero(const ParameterStart& s, double value) { return value < kAtZeroFract
 // than this fraction of its diagonal entry: fewer than ten of the sixteen digits cancelled
 // (a pivot d_i = D_ii - what the earlier states explain; invariant to the states' scaling).
 constexpr double kPivotFraction = 1e-10;
+// The standard normal's 0.975 quantile: the half-width of a 95 % interval in sigmas.
+constexpr double kNormal975 = 1.96;
 
 // The directions that the data alone do not see and a prior decides (see the header): the
 // rank test of `info` (free parameters, z coordinates) with the priors taken off.
@@ -233,11 +236,70 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
   return separable;
 }
 
+// The z variances of the free parameters beside the one the intervals use: the white one
+// (inverse information), and with the cluster term over logs the HAC and the cluster ones
+// (empty without it).
+struct SideVariances {
+  Eigen::VectorXd white;
+  Eigen::VectorXd hac;
+  Eigen::VectorXd logs;
+};
+
+// The sandwich (see output_error.h): the HAC meat of the profile scores plus the joins' and
+// the priors' information (pseudo-observations), and for kHacAndLogs with two or more logs
+// the cluster-robust meat over the logs plus the same pseudo-observations; the covariance
+// then is the HAC one scaled per parameter to the wider of the two 95 % half-widths. `cov`:
+// the white covariance in, the sandwich out. False: not finite.
+bool SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& free,
+                             const Eigen::MatrixXd& state_projection, UncertaintyMethod method,
+                             Eigen::MatrixXd* cov, SideVariances* side, OutputErrorResult* result) {
+  const int nz = static_cast<int>(free.size());
+  const ShootingScores scores =
+      ShootingScoreSeries(c.jacobian, c.residuals, state_projection, nz, c.layout, c.num_logs);
+  // A meat of the output residuals plus the joins' and the priors' information.
+  const auto with_pseudo_observations = [&](const Eigen::MatrixXd& data) {
+    Eigen::MatrixXd s = data + scores.join_information;
+    for (int k = 0; k < nz; ++k) {
+      const ParameterStart& ps = c.start[free[k]];
+      if (!ps.prior) continue;
+      const double slope = (c.is_log[free[k]] ? c.values[free[k]] : 1.0) / ps.prior->sigma;
+      s(k, k) += slope * slope;
+    }
+    return s;
+  };
+  const LongRunCovariance meat = EstimateLongRunCovariance(scores.series);
+  const Eigen::MatrixXd bread = *cov;
+  *cov = SandwichCovariance(bread, with_pseudo_observations(meat.meat));
+  if (!cov->allFinite()) return false;
+  result->uncertainty = UncertaintyMethod::kHac;
+  result->hac_bandwidth = meat.bandwidth;
+  result->hac_score_rho = meat.mean_rho;
+  if (method != UncertaintyMethod::kHacAndLogs) return true;
+  const ClusterCovariance clusters = EstimateClusterCovariance(scores.series);
+  if (clusters.clusters < 2) return true;
+  const Eigen::MatrixXd logs = SandwichCovariance(bread, with_pseudo_observations(clusters.meat));
+  if (!logs.allFinite()) return false;
+  const double t = StudentTQuantile(0.975, clusters.clusters - 1);
+  side->hac = cov->diagonal();
+  side->logs = logs.diagonal();
+  Eigen::VectorXd widen = Eigen::VectorXd::Ones(nz);
+  for (int k = 0; k < nz; ++k) {
+    const double hac = std::sqrt(std::max(side->hac[k], 0.0));
+    const double cluster = std::sqrt(std::max(side->logs[k], 0.0));
+    if (hac > 0.0 && t * cluster > kNormal975 * hac) widen[k] = t * cluster / (kNormal975 * hac);
+  }
+  *cov = widen.asDiagonal() * *cov * widen.asDiagonal();
+  result->uncertainty = UncertaintyMethod::kHacAndLogs;
+  result->logs = clusters.clusters;
+  result->logs_t_quantile = t;
+  return true;
+}
+
 // The delta method from z to the parameters, the correlation, and the free parameters'
 // sigmas and intervals (see output_error.h).
 void WriteIntervals(const CovarianceStep& c, const std::vector<int>& free,
                     const std::vector<bool>& separable, const Eigen::MatrixXd& cov_z_free,
-                    const Eigen::VectorXd& white_variance, OutputErrorResult* out) {
+                    const SideVariances& side, OutputErrorResult* out) {
   const int np = static_cast<int>(c.names.size());
   const int nz = static_cast<int>(free.size());
   const std::vector<bool>& is_log = c.is_log;
@@ -273,13 +335,18 @@ void WriteIntervals(const CovarianceStep& c, const std::vector<int>& free,
     }
     const double sigma_z = std::sqrt(std::max(cov_z_free(k, k), 0.0));
     e.sigma = std::sqrt(std::max(cov(j, j), 0.0));
-    e.white_sigma = (is_log[j] ? p[j] : 1.0) * std::sqrt(std::max(white_variance[k], 0.0));
+    const double slope = is_log[j] ? p[j] : 1.0;
+    e.white_sigma = slope * std::sqrt(std::max(side.white[k], 0.0));
+    if (side.logs.size() > 0) {
+      e.hac_sigma = slope * std::sqrt(std::max(side.hac[k], 0.0));
+      e.logs_sigma = slope * std::sqrt(std::max(side.logs[k], 0.0));
+    }
     if (is_log[j]) {
-      e.lower95 = std::exp(z[j] - 1.96 * sigma_z);
-      e.upper95 = std::exp(z[j] + 1.96 * sigma_z);
+      e.lower95 = std::exp(z[j] - kNormal975 * sigma_z);
+      e.upper95 = std::exp(z[j] + kNormal975 * sigma_z);
     } else {
-      e.lower95 = e.value - 1.96 * e.sigma;
-      e.upper95 = e.value + 1.96 * e.sigma;
+      e.lower95 = e.value - kNormal975 * e.sigma;
+      e.upper95 = e.value + kNormal975 * e.sigma;
     }
   }
 }
@@ -340,27 +407,13 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
     result.covariance_method =
         elimination == StateElimination::kQr ? "schur_complement_qr" : "schur_complement";
   }
-  const Eigen::VectorXd white_variance = cov_z_free.diagonal();
-  if (method == UncertaintyMethod::kHac) {
-    // Sandwich: Cov = Schur^-1 S Schur^-1, S the HAC long-run covariance of the profile
-    // scores plus the joins' and the priors' information (pseudo-observations).
-    const ShootingScores scores =
-        ShootingScoreSeries(c.jacobian, c.residuals, state_projection, nz, c.layout, c.num_logs);
-    const LongRunCovariance meat = EstimateLongRunCovariance(scores.series);
-    Eigen::MatrixXd s = meat.meat + scores.join_information;
-    for (int k = 0; k < nz; ++k) {
-      const ParameterStart& ps = start[free[k]];
-      if (!ps.prior) continue;
-      const double slope = (c.is_log[free[k]] ? c.values[free[k]] : 1.0) / ps.prior->sigma;
-      s(k, k) += slope * slope;
-    }
-    cov_z_free = SandwichCovariance(cov_z_free, s);
-    if (!cov_z_free.allFinite()) return fail("the sandwich covariance is not finite");
-    result.uncertainty = UncertaintyMethod::kHac;
-    result.hac_bandwidth = meat.bandwidth;
-    result.hac_score_rho = meat.mean_rho;
+  SideVariances side;
+  side.white = cov_z_free.diagonal();
+  if (method != UncertaintyMethod::kWhite &&
+      !SandwichCovarianceOfFit(c, free, state_projection, method, &cov_z_free, &side, &result)) {
+    return fail("the sandwich covariance is not finite");
   }
-  WriteIntervals(c, free, separable, cov_z_free, white_variance, &result);
+  WriteIntervals(c, free, separable, cov_z_free, side, &result);
 }
 
 }  // namespace ninatune::identification

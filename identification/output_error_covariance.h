@@ -4,8 +4,9 @@
 // (Schur complement: the LDL^T of the state block, or the QR of its unit-scaled columns when
 // that block is too ill-conditioned for the normal equations), its rank test (not_separable,
 // rank_deficiencies, at_zero, decided_by_prior), the white covariance (ceres::Covariance through a callback, or the
-// pseudo-inverse of the Schur complement), the sandwich (HAC) covariance, and the parameters'
-// sigmas and 95 % intervals. No Ceres header here: the caller evaluates the problem.
+// pseudo-inverse of the Schur complement), the sandwich covariance (HAC; with two or more
+// logs also the cluster-robust one over the logs), and the parameters' sigmas and 95 %
+// intervals. No Ceres header here: the caller evaluates the problem.
 //
 // Thread safety: ComputeCovariance shares nothing between calls.
 #pragma once

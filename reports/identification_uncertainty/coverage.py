@@ -11,8 +11,16 @@ one, so both intervals come from one fit: HAC = the printed 95 % interval; white
 centre with sigma / ratio (for the positive parameters exp(log p +- 1.96 sigma_z), as the fit
 makes them). A parameter counts as covered when its interval holds the truth.
 
+With `--logs C` (C >= 2) every replicate is C logs, each with its own seed (so its own
+cogging / ripple phase and noise: seeds first_seed + C r .. first_seed + C r + C - 1), fitted
+jointly by one `identify` with C `--log`s; its default `uncertainty: hac_and_logs` then makes
+each interval the wider of the HAC one and the cluster-robust one over the logs
+(t_{0.975, C - 1} sigma_logs). The table then gives the printed (combined) intervals'
+coverage, the HAC ones' (the same centre with the HAC sigma, from the plant file's
+sigma_logs_over_hac and logs_t_quantile), the white ones', and the median sigma_logs / sigma_hac.
+
     /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
-        [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--values]
+        [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--logs 1] [--values]
 
 Prints one markdown table row per case and parameter group; exits 0.
 """
@@ -41,7 +49,7 @@ CASES = {
 }
 
 
-def run_replicate(binary, work, case, seed, duration):
+def synth_log(binary, work, case, seed, duration, name):
     spec = os.path.join(work, "excitation.yaml")
     with open(spec, "w") as f:
         f.write(f"""excitation:
@@ -53,13 +61,31 @@ def run_replicate(binary, work, case, seed, duration):
             torque_sensor_offset: 0.15}}
 {CASES[case]}
 """)
-    log = os.path.join(work, "log.csv")
-    plant = os.path.join(work, "plant.yaml")
+    log = os.path.join(work, name)
     subprocess.run([binary, "synth-log", "--plant", os.path.join(ROOT, "configs/identification/rig_2kg_truth.yaml"),
                     "--excitation", spec, "--out", log, "--seed", str(seed)], check=True,
                    stdout=subprocess.DEVNULL)
-    out = subprocess.run([binary, "identify", "--model", "rig", "--log", log, "--out", plant],
-                         capture_output=True, text=True)
+    return log
+
+
+def flow_map(text, key):
+    m = re.search(key + r": \{([^}]*)\}", text)
+    out = {}
+    if m:
+        for item in m.group(1).split(","):
+            k, v = item.split(":")
+            out[k.strip()] = float(v)
+    return out
+
+
+def run_replicate(binary, work, case, seeds, duration):
+    """Fits the logs of `seeds` jointly: (printed rows, sigma_over_white, sigma_logs_over_hac, t)."""
+    logs = [synth_log(binary, work, case, seed, duration, f"log{i}.csv") for i, seed in enumerate(seeds)]
+    plant = os.path.join(work, "plant.yaml")
+    command = [binary, "identify", "--model", "rig", "--out", plant]
+    for log in logs:
+        command += ["--log", log]
+    out = subprocess.run(command, capture_output=True, text=True)
     if out.returncode != 0 or not os.path.exists(plant):
         return None
     rows = {}
@@ -68,18 +94,23 @@ def run_replicate(binary, work, case, seed, duration):
         if m and m.group(1) in TRUTH:
             rows[m.group(1)] = [float(m.group(i)) for i in range(2, 6)]
     text = open(plant).read()
-    m = re.search(r"sigma_over_white: \{([^}]*)\}", text)
-    ratio = {}
-    if m:
-        for item in m.group(1).split(","):
-            k, v = item.split(":")
-            ratio[k.strip()] = float(v)
+    ratio = flow_map(text, "sigma_over_white")
+    logs_ratio = flow_map(text, "sigma_logs_over_hac")
+    m = re.search(r"logs_t_quantile: (\S+?),", text)
+    t = float(m.group(1)) if m else None
     os.remove(plant)
-    return rows, ratio
+    return rows, ratio, logs_ratio, t
 
 
-def white_interval(name, value, sigma, ratio):
-    s = sigma / ratio
+def hac_sigma(sigma, logs_ratio, t):
+    """The HAC sigma behind a printed one that is max(sigma_hac, t sigma_logs / 1.96)."""
+    if logs_ratio is None or t is None:
+        return sigma
+    return sigma / max(1.0, t * logs_ratio / 1.96)
+
+
+def interval(name, value, s):
+    """The 95 % interval with 1-sigma s, as the fit makes it."""
     if name in OFFSETS:
         return value - 1.96 * s, value + 1.96 * s
     sz = s / value
@@ -93,42 +124,64 @@ def main():
     parser.add_argument("--case", action="append", choices=sorted(CASES))
     parser.add_argument("--duration", type=float, default=6.0)
     parser.add_argument("--first-seed", type=int, default=1000)
+    parser.add_argument("--logs", type=int, default=1,
+                        help="logs per replicate, each with its own seed, fitted jointly")
     parser.add_argument("--values", action="store_true",
-                        help="print every replicate's estimates and HAC sigmas on stderr")
+                        help="print every replicate's estimates and sigmas on stderr")
     args = parser.parse_args()
+    if args.logs < 1:
+        parser.error("--logs must be at least 1")
     cases = args.case or ["none", "ripple_50urad", "cogging_1mNm", "load_coulomb_5mNm"]
-    print("| case | replicates | HAC coverage % (pooled) | white coverage % (pooled) | "
-          "HAC covered per parameter | white covered per parameter | median sigma HAC / white |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+    if args.logs == 1:
+        print("| case | replicates | HAC coverage % (pooled) | white coverage % (pooled) | "
+              "HAC covered per parameter | white covered per parameter | median sigma HAC / white |")
+        print("| --- | --- | --- | --- | --- | --- | --- |")
+    else:
+        print(f"| case | replicates of {args.logs} logs | printed (hac_and_logs) coverage % | "
+              "HAC coverage % | white coverage % | printed covered per parameter | "
+              "HAC covered per parameter | median sigma_logs / sigma_hac | median sigma HAC / white |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     with tempfile.TemporaryDirectory() as work:
         for case in cases:
+            printed = {k: 0 for k in TRUTH}
             hac = {k: 0 for k in TRUTH}
             white = {k: 0 for k in TRUTH}
-            ratios = []
+            ratios, logs_ratios = [], []
             done = 0
             for r in range(args.replicates):
-                result = run_replicate(args.bin, work, case, args.first_seed + r, args.duration)
+                seeds = [args.first_seed + args.logs * r + i for i in range(args.logs)]
+                result = run_replicate(args.bin, work, case, seeds, args.duration)
                 if result is None:
-                    print(f"# {case} seed {args.first_seed + r}: identify failed", file=sys.stderr)
+                    print(f"# {case} seeds {seeds}: identify failed", file=sys.stderr)
                     continue
-                rows, ratio = result
+                rows, ratio, logs_ratio, t = result
                 done += 1
                 if args.values:
-                    print(f"# {case} seed {args.first_seed + r}: " +
+                    print(f"# {case} seeds {seeds}: " +
                           " ".join(f"{k} {rows[k][0]:.6g} +- {rows[k][1]:.2g}" for k in TRUTH),
                           file=sys.stderr)
                 for name, truth in TRUTH.items():
                     value, sigma, lo, hi = rows[name]
-                    hac[name] += lo <= truth <= hi
-                    wl, wh = white_interval(name, value, sigma, ratio.get(name, 1.0))
+                    printed[name] += lo <= truth <= hi
+                    s_hac = hac_sigma(sigma, logs_ratio.get(name), t)
+                    hl, hh = (lo, hi) if t is None else interval(name, value, s_hac)
+                    hac[name] += hl <= truth <= hh
+                    wl, wh = interval(name, value, s_hac / ratio.get(name, 1.0))
                     white[name] += wl <= truth <= wh
                     ratios.append(ratio.get(name, 1.0))
-            n = done * len(TRUTH)
-            ratios.sort()
+                    if name in logs_ratio:
+                        logs_ratios.append(logs_ratio[name])
+            n = max(done * len(TRUTH), 1)
+            median = lambda v: sorted(v)[len(v) // 2] if v else float("nan")
             per = lambda d: ", ".join(f"{k} {v}" for k, v in d.items())
-            print(f"| {case} | {done} | {100.0 * sum(hac.values()) / max(n, 1):.1f} | "
-                  f"{100.0 * sum(white.values()) / max(n, 1):.1f} | {per(hac)} | {per(white)} | "
-                  f"{ratios[len(ratios) // 2] if ratios else float('nan'):.2f} |", flush=True)
+            pct = lambda d: f"{100.0 * sum(d.values()) / n:.1f}"
+            if args.logs == 1:
+                print(f"| {case} | {done} | {pct(hac)} | {pct(white)} | {per(hac)} | {per(white)} | "
+                      f"{median(ratios):.2f} |", flush=True)
+            else:
+                print(f"| {case} | {done} | {pct(printed)} | {pct(hac)} | {pct(white)} | "
+                      f"{per(printed)} | {per(hac)} | {median(logs_ratios):.2f} | "
+                      f"{median(ratios):.2f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,132 @@
+// The cluster-robust meat over logs (identification/long_run_covariance.h) on a problem with a
+// known answer, and the Student-t quantile of its intervals (identification/student_t.h).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <random>
+#include <vector>
+
+#include "identification/long_run_covariance.h"
+#include "identification/student_t.h"
+
+namespace ninatune::identification {
+namespace {
+
+// The quantiles of the tables (two-sided 95 %: 0.975), to their printed three decimals.
+TEST(StudentTTest, QuantilesMatchTheTables) {
+  EXPECT_NEAR(StudentTQuantile(0.975, 1), 12.706, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.975, 2), 4.303, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.975, 3), 3.182, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.975, 4), 2.776, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.975, 5), 2.571, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.975, 30), 2.042, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.95, 1), 6.314, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.995, 9), 3.250, 5e-4);
+  EXPECT_NEAR(StudentTQuantile(0.975, 2000), 1.9612, 5e-4);  // towards the normal's 1.95996
+  EXPECT_DOUBLE_EQ(StudentTQuantile(0.5, 3), 0.0);
+}
+
+// The distribution function: symmetric, 1/2 at zero, and for one degree of freedom the
+// Cauchy's 1/2 + atan(t) / pi; for two, 1/2 + t / (2 sqrt(2 + t^2)).
+TEST(StudentTTest, DistributionFunctionIsTheClosedForm) {
+  for (const double t : {-30.0, -2.5, -0.3, 0.0, 0.7, 4.0, 100.0}) {
+    EXPECT_NEAR(StudentTCdf(t, 1), 0.5 + std::atan(t) / std::numbers::pi, 1e-15) << t;
+    EXPECT_NEAR(StudentTCdf(t, 2), 0.5 + t / (2.0 * std::sqrt(2.0 + t * t)), 1e-15) << t;
+    for (const int dof : {3, 4, 7, 12}) {
+      EXPECT_NEAR(StudentTCdf(t, dof) + StudentTCdf(-t, dof), 1.0, 1e-15) << t << " " << dof;
+    }
+  }
+  EXPECT_THROW(StudentTQuantile(0.975, 0), std::invalid_argument);
+  EXPECT_THROW(StudentTQuantile(1.0, 3), std::invalid_argument);
+}
+
+// y_ck = a + b x_ck + u_c + e_ck, fitted jointly (one a, one b) to C = 4 groups of 500
+// samples: x white, e white (sigma 1), u_c one draw per group (sigma 0.2), which moves the
+// intercept by the groups' mean offset. The exact covariance of the estimate is
+// (X^T X)^-1 X^T Sigma X (X^T X)^-1, Sigma = I + 0.04 blockdiag(1 1^T): var(a) about
+// 0.04 / C + 1 / N, some 20 times the white 1 / N. Within a group the offset is a constant
+// that the HAC meat (a few lags, bandwidth from the scores' small lag-one correlation) barely
+// sees; the cluster meat over the groups has it, unbiased (the C / (C - 1) factor), and its
+// intervals with t_{0.975, C - 1} = 3.18 cover a in about 95 % of 400 replicates, the HAC
+// ones in under half. The slope (no group effect) is covered by the wider of the two
+// intervals, as the fit makes them (identification/output_error.h).
+TEST(ClusterCovarianceTest, ClusterIntervalsCoverAGroupOffsetThatHacMisses) {
+  constexpr int kGroups = 4;
+  constexpr int kPerGroup = 500;
+  constexpr int kReplicates = 400;
+  constexpr double kOffsetSigma = 0.2;
+  constexpr int kSamples = kGroups * kPerGroup;
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd x(kSamples, 2);
+  for (int k = 0; k < kSamples; ++k) {
+    x(k, 0) = 1.0;
+    x(k, 1) = normal(rng);
+  }
+  const Eigen::MatrixXd bread = (x.transpose() * x).inverse();
+  Eigen::MatrixXd xsx = x.transpose() * x;
+  for (int c = 0; c < kGroups; ++c) {
+    const Eigen::VectorXd sum = x.middleRows(c * kPerGroup, kPerGroup).colwise().sum().transpose();
+    xsx += kOffsetSigma * kOffsetSigma * sum * sum.transpose();
+  }
+  const Eigen::MatrixXd exact = bread * xsx * bread;
+  const double t = StudentTQuantile(0.975, kGroups - 1);
+  double cluster_sum = 0.0;
+  int hac_covered = 0, cluster_covered = 0, slope_covered = 0;
+  const auto wider = [&](double hac, double cluster) {
+    return std::max(1.96 * std::sqrt(hac), t * std::sqrt(cluster));
+  };
+  for (int r = 0; r < kReplicates; ++r) {
+    Eigen::VectorXd y(kSamples);
+    for (int c = 0; c < kGroups; ++c) {
+      const double u = kOffsetSigma * normal(rng);
+      for (int k = c * kPerGroup; k < (c + 1) * kPerGroup; ++k) {
+        y[k] = 1.0 + 0.5 * x(k, 1) + u + normal(rng);
+      }
+    }
+    const Eigen::VectorXd theta = bread * (x.transpose() * y);
+    const Eigen::VectorXd residual = y - x * theta;
+    const Eigen::MatrixXd scores = x.array().colwise() * residual.array();
+    std::vector<Eigen::MatrixXd> series;
+    for (int c = 0; c < kGroups; ++c) series.push_back(scores.middleRows(c * kPerGroup, kPerGroup));
+    const ClusterCovariance clusters = EstimateClusterCovariance(series);
+    ASSERT_EQ(clusters.clusters, kGroups);
+    const Eigen::MatrixXd cluster = SandwichCovariance(bread, clusters.meat);
+    const Eigen::MatrixXd hac = SandwichCovariance(bread, EstimateLongRunCovariance(series).meat);
+    cluster_sum += cluster(0, 0);
+    hac_covered += std::abs(theta[0] - 1.0) <= 1.96 * std::sqrt(hac(0, 0)) ? 1 : 0;
+    cluster_covered += std::abs(theta[0] - 1.0) <= t * std::sqrt(cluster(0, 0)) ? 1 : 0;
+    slope_covered += std::abs(theta[1] - 0.5) <= wider(hac(1, 1), cluster(1, 1)) ? 1 : 0;
+  }
+  const double ratio = cluster_sum / kReplicates / exact(0, 0);
+  std::printf("[ cluster ] var(a) exact / white %.1f; cluster / exact %.3f; coverage of a: "
+              "cluster %d, hac %d of %d; of b: the wider %d\n",
+              exact(0, 0) / bread(0, 0), ratio, cluster_covered, hac_covered, kReplicates,
+              slope_covered);
+  EXPECT_GT(exact(0, 0) / bread(0, 0), 15.0);  // the group offsets dominate
+  EXPECT_NEAR(ratio, 1.0, 0.12);
+  EXPECT_GE(cluster_covered, 0.92 * kReplicates);
+  EXPECT_LE(cluster_covered, 0.98 * kReplicates);
+  EXPECT_LT(hac_covered, 0.5 * kReplicates);
+  EXPECT_GE(slope_covered, 0.93 * kReplicates);
+  EXPECT_LE(slope_covered, 0.995 * kReplicates);
+}
+
+// Fewer than two non-empty series: no cluster meat (zero), and the count says so.
+TEST(ClusterCovarianceTest, OneSeriesIsNoCluster) {
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);
+  const ClusterCovariance single = EstimateClusterCovariance({one, Eigen::MatrixXd(0, 2)});
+  EXPECT_EQ(single.clusters, 1);
+  EXPECT_EQ(single.meat.norm(), 0.0);
+  const ClusterCovariance two = EstimateClusterCovariance({one, -one});
+  EXPECT_EQ(two.clusters, 2);
+  // Totals (10, 10) and (-10, -10): 2 / 1 x (2 x 100) in every entry.
+  EXPECT_NEAR(two.meat(0, 1), 400.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace ninatune::identification
