@@ -119,8 +119,9 @@ void CheckResidualRms(IdentifyResult* r) {
        fmt::format("the output-error fit's residual RMS is {} noise sigmas over its {} "
                    "output residuals (the data's noise levels, from the channels' "
                    "high-frequency content: {}), above max_residual_rms {} "
-                   "(identification.max_residual_rms in the spec, or --max-residual-rms): the fit does not explain "
-                   "its log (one that does measures of order 1). Likely causes: {}; a model "
+                   "(identification.max_residual_rms in the spec, or --max-residual-rms): the "
+                   "fit does not explain its log (one that does measures of order 1). Likely "
+                   "causes: {}; a model "
                    "that lacks an effect of the rig;{} or noise levels below the log's real "
                    "noise (a quantised encoder whose steps the filter hides)",
                    Num(rms), oe.measurement_residuals, NoiseLevels(oe),

@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 
+#include "identification/ceres_jacobian.h"
 #include "identification/output_error_covariance.h"
 #include "identification/output_error_residuals.h"
 #include "identification/shooting_model.h"
@@ -126,14 +127,17 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
                                         const std::vector<PreprocessedLog>& filtered,
                                         const KnownConstants& constants,
                                         const std::vector<ParameterStart>& start,
-                                        const OutputErrorOptions& options, OutputErrorResult* result)
+                                        const OutputErrorOptions& options,
+                                        OutputErrorResult* result)
     : kind_(kind), logs_(logs), filtered_(filtered), constants_(constants), start_(start),
       options_(options), result_(*result), names_(ParameterNames(kind)) {
   result_.channels = ChannelNames(kind);
   channels_ = static_cast<int>(result_.channels.size());
   channel_logged_.assign(channels_, true);
   for (int c = 0; c < channels_; ++c) {
-    for (const ExperimentLog& log : logs) channel_logged_[c] = channel_logged_[c] && log.has(result_.channels[c]);
+    for (const ExperimentLog& log : logs) {
+      channel_logged_[c] = channel_logged_[c] && log.has(result_.channels[c]);
+    }
   }
   if (kind == ModelKind::kRig && !channel_logged_[2]) start_[8].fixed = true;  // offset unseen
 
@@ -153,7 +157,9 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
   for (int c = 0; c < channels_; ++c) {
     if (!channel_logged_[c]) continue;
     double sum = 0.0;
-    for (const PreprocessedLog& f : filtered) sum += std::pow(f.noise_rms.at(result_.channels[c]), 2);
+    for (const PreprocessedLog& f : filtered) {
+      sum += std::pow(f.noise_rms.at(result_.channels[c]), 2);
+    }
     result_.channel_sigma[c] = std::max(std::sqrt(sum / filtered.size()), 1e-9);
   }
   result_.data_noise_sigma = result_.channel_sigma;
@@ -193,7 +199,9 @@ std::unique_ptr<SegmentData> ShootingProblem<Model>::MakeSegment(std::size_t l, 
       ++seg->num_active_channels;
     }
   }
-  for (int c = 0; c < channels_; ++c) seg->outputs.push_back(channel_logged_[c] ? seg->output_values[c].data() : nullptr);
+  for (int c = 0; c < channels_; ++c) {
+    seg->outputs.push_back(channel_logged_[c] ? seg->output_values[c].data() : nullptr);
+  }
   seg->residual_weight.assign(static_cast<std::size_t>(steps * channels_), 1.0);
   return seg;
 }
@@ -214,11 +222,12 @@ void ShootingProblem<Model>::BuildSegments(int divisor) {
     const int n = static_cast<int>(log.size());
     const int d = std::max(1, options_.decimation);
     const int coarse = (n - 1) / d + 1;  // samples 0, d, 2d, ...
-    const int per_segment =
-        std::max(10, static_cast<int>(std::lround(options_.segment_duration / (d * log.sample_time)))) / divisor;
+    const long full = std::lround(options_.segment_duration / (d * log.sample_time));
+    const int per_segment = std::max(10, static_cast<int>(full)) / divisor;
     for (int k0 = 0; k0 < coarse - 1; k0 += per_segment) {
       int steps = std::min(per_segment, coarse - k0);
-      if (coarse - (k0 + steps) < per_segment / 2 && k0 + steps < coarse) steps = coarse - k0;  // no stub
+      // No stub segment at the end.
+      if (coarse - (k0 + steps) < per_segment / 2 && k0 + steps < coarse) steps = coarse - k0;
       std::unique_ptr<SegmentData> seg = MakeSegment(l, k0, steps);
       const int fi = std::clamp(k0 * d, 0, static_cast<int>(f.size()) - 1);
       std::array<double, ns> x0{};
@@ -248,7 +257,8 @@ void ShootingProblem<Model>::SetWeights() {
     d->continuity_weight.assign(ns, 0.0);
     for (int i = 0; i < ns; ++i) {
       const int pos = i % Model::kPositionStates;
-      const double sigma = result_.channel_sigma[pos] * (i < Model::kPositionStates ? 1.0 : kVelocityScale);
+      const double sigma =
+          result_.channel_sigma[pos] * (i < Model::kPositionStates ? 1.0 : kVelocityScale);
       d->continuity_weight[i] = 1.0 / (kContinuityFraction * sigma);
     }
   }
@@ -257,7 +267,8 @@ void ShootingProblem<Model>::SetWeights() {
 template <typename Model>
 FitStatus ShootingProblem<Model>::Termination(const ceres::Solver::Summary& s) {
   if (s.termination_type == ceres::FAILURE || !s.IsSolutionUsable()) return FitStatus::kFailed;
-  return s.termination_type == ceres::CONVERGENCE ? FitStatus::kConverged : FitStatus::kNoConvergence;
+  return s.termination_type == ceres::CONVERGENCE ? FitStatus::kConverged
+                                                  : FitStatus::kNoConvergence;
 }
 
 // The prior residuals, the fixed parameters (a SubsetManifold) and the bounds (on z).
@@ -303,7 +314,8 @@ void ShootingProblem<Model>::Solve(const std::string& stage) {
     ceres::CostFunction* cost = SegmentResidual<Model>::Create(segments_[s].get());
     segment_blocks_.push_back(
         segments_[s]->join == SegmentJoin::kToNext
-            ? problem->AddResidualBlock(cost, nullptr, z_.data(), states_[s].data(), states_[s + 1].data())
+            ? problem->AddResidualBlock(cost, nullptr, z_.data(), states_[s].data(),
+                                        states_[s + 1].data())
             : problem->AddResidualBlock(cost, nullptr, z_.data(), states_[s].data()));
   }
   AddPriorsBoundsAndFixed(problem.get());
@@ -332,9 +344,11 @@ template <typename Visit>
 bool ShootingProblem<Model>::VisitOutputResiduals(Visit visit) {
   for (std::size_t s = 0; s < segments_.size(); ++s) {
     SegmentData& d = *segments_[s];
-    std::vector<double> r(static_cast<std::size_t>(SegmentResidual<Model>::NumResiduals(d, SegmentJoin::kLast)));
+    const int count = SegmentResidual<Model>::NumResiduals(d, SegmentJoin::kLast);
+    std::vector<double> r(static_cast<std::size_t>(count));
+    const double* no_next_state = nullptr;
     if (!SegmentResidual<Model>(&d, OutputUnits::kRaw)
-             .Evaluate(z_.data(), states_[s].data(), static_cast<const double*>(nullptr), r.data())) {
+             .Evaluate(z_.data(), states_[s].data(), no_next_state, r.data())) {
       return false;
     }
     int ri = 0;
@@ -381,7 +395,8 @@ template <typename Model>
 bool ShootingProblem<Model>::Fail(const std::string& why) {
   const std::string solve =
       result_.solves.empty() ? "the start" : "solve '" + result_.solves.back().stage + "'";
-  failure_ = fmt::format("the model does not simulate the log at the solution of {} ({})", solve, why);
+  failure_ =
+      fmt::format("the model does not simulate the log at the solution of {} ({})", solve, why);
   return false;
 }
 
@@ -401,7 +416,8 @@ void ShootingProblem<Model>::RecordResidualRms() {
   });
   result_.residual_rms_channel.assign(channels_, 0.0);
   for (int c = 0; c < channels_; ++c) {
-    if (channel_count[c] > 0) result_.residual_rms_channel[c] = std::sqrt(channel_sum[c] / channel_count[c]);
+    if (channel_count[c] == 0) continue;
+    result_.residual_rms_channel[c] = std::sqrt(channel_sum[c] / channel_count[c]);
   }
   evaluations_ = evaluations;
   non_finite_ = non_finite;
@@ -476,23 +492,13 @@ void ShootingProblem<Model>::Conclude() {
 // the residuals at the solution, segments first, in order (the score layout), then the priors.
 template <typename Model>
 CovarianceStep ShootingProblem<Model>::CovarianceInput() {
-  ceres::Problem::EvaluateOptions evaluate;
-  evaluate.parameter_blocks.push_back(z_.data());
-  for (auto& x : states_) evaluate.parameter_blocks.push_back(x.data());
-  evaluate.residual_blocks = segment_blocks_;
-  evaluate.residual_blocks.insert(evaluate.residual_blocks.end(), prior_blocks_.begin(), prior_blocks_.end());
-  ceres::CRSMatrix crs;
+  std::vector<double*> parameter_blocks = {z_.data()};
+  for (auto& x : states_) parameter_blocks.push_back(x.data());
+  std::vector<ceres::ResidualBlockId> residual_blocks = segment_blocks_;
+  residual_blocks.insert(residual_blocks.end(), prior_blocks_.begin(), prior_blocks_.end());
   CovarianceStep step;
-  step.evaluated = problem_->Evaluate(evaluate, nullptr, &step.residuals, nullptr, &crs);
-  if (step.evaluated) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(crs.values.size());
-    for (int row = 0; row < crs.num_rows; ++row) {
-      for (int a = crs.rows[row]; a < crs.rows[row + 1]; ++a) triplets.emplace_back(row, crs.cols[a], crs.values[a]);
-    }
-    step.jacobian.resize(crs.num_rows, crs.num_cols);
-    step.jacobian.setFromTriplets(triplets.begin(), triplets.end());
-  }
+  step.evaluated = EvaluateResidualsAndJacobian(problem_.get(), parameter_blocks, residual_blocks,
+                                                &step.residuals, &step.jacobian);
   step.num_states = static_cast<int>(states_.size());
   step.state_size = ns;
   for (std::size_t s = 0; s < segments_.size(); ++s) {
@@ -509,22 +515,8 @@ CovarianceStep ShootingProblem<Model>::CovarianceInput() {
   for (const ParameterInfo& row : ParameterTable(kind_)) step.sign.push_back(row.sign);
   if (result_.num_residuals <= options_.ceres_covariance_max_residuals) {
     // ceres::Covariance (sparse QR of the whole Jacobian), in the tangent space of the
-    // SubsetManifold: the free coordinates, in ascending order. The ambient-space variant
-    // lifts through the manifold's Jacobian in matrices that libceres.a allocates with its
-    // own Eigen alignment settings and this binary may free with another's
-    // (AddressSanitizer: bad-free); nothing here needs the zero rows of the fixed coordinates.
-    step.sparse_qr_covariance = [this](int nz, Eigen::MatrixXd* out) {
-      ceres::Covariance::Options covariance_options;
-      covariance_options.algorithm_type = ceres::SPARSE_QR;
-      covariance_options.num_threads = options_.num_threads;
-      ceres::Covariance covariance(covariance_options);
-      std::vector<std::pair<const double*, const double*>> blocks = {{z_.data(), z_.data()}};
-      if (!covariance.Compute(blocks, problem_.get())) return false;
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(nz, nz);
-      covariance.GetCovarianceBlockInTangentSpace(z_.data(), z_.data(), c.data());
-      *out = c;
-      return true;
-    };
+    // SubsetManifold: the free coordinates, in ascending order.
+    step.sparse_qr_covariance = SparseQrCovariance(problem_.get(), z_.data(), options_.num_threads);
   }
   return step;
 }
@@ -580,7 +572,8 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
     ComputeCovariance(shooting.CovarianceInput(), options.uncertainty, &result);
   }
   shooting.TakeCounts();
-  result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const auto wall = std::chrono::steady_clock::now() - wall_start;
+  result.solve_seconds = std::chrono::duration<double>(wall).count();
   return result;
 }
 

@@ -148,17 +148,25 @@ TEST(ExperimentSpecPriorTest, PriorsAreReadAndCheckedAtTheirKey) {
                 .parameters.at("q_load_offset").prior->mean, -1e-3);
 }
 
-// `uncertainty` chooses the output error's intervals: hac (the default) or white; anything
-// else is an input error at its line naming the choices. `decimation_filter` likewise.
+// `uncertainty` chooses the output error's intervals: hac_and_logs (the default), hac or
+// white; anything else is an input error at its line naming the choices. `decimation_filter`
+// likewise.
 TEST(ExperimentSpecTest, UncertaintyAndDecimationFilterAreChoices) {
-  EXPECT_EQ(ParseExperimentSpec("identification: {}\n", "spec.yaml").uncertainty, UncertaintyMethod::kHac);
+  EXPECT_EQ(ParseExperimentSpec("identification: {}\n", "spec.yaml").uncertainty,
+            UncertaintyMethod::kHacAndLogs);
+  EXPECT_EQ(
+      ParseExperimentSpec("identification:\n  uncertainty: hac_and_logs\n", "spec.yaml").uncertainty,
+      UncertaintyMethod::kHacAndLogs);
   EXPECT_EQ(ParseExperimentSpec("identification:\n  uncertainty: white\n", "spec.yaml").uncertainty,
             UncertaintyMethod::kWhite);
   EXPECT_EQ(ParseExperimentSpec("identification:\n  uncertainty: hac\n", "spec.yaml").uncertainty,
             UncertaintyMethod::kHac);
   EXPECT_TRUE(ThrowsInputError(
       [] { ParseExperimentSpec("identification:\n  uncertainty: bootstrap\n", "spec.yaml"); },
-      "spec.yaml", 2, "identification.uncertainty", "hac"));
+      "spec.yaml", 2, "identification.uncertainty", "hac_and_logs, hac, white"));
+  EXPECT_TRUE(ThrowsInputError(
+      [] { ParseExperimentSpec("identification:\n  uncertainty: logs\n", "spec.yaml"); },
+      "spec.yaml", 2, "identification.uncertainty", "hac_and_logs, hac, white"));
   EXPECT_EQ(ParseExperimentSpec("identification: {}\n", "spec.yaml").preprocessing.decimation_filter,
             DecimationFilter::kNone);
   EXPECT_EQ(ParseExperimentSpec("identification:\n  preprocessing: {decimation: 10, decimation_filter: chebyshev}\n",
