@@ -93,22 +93,31 @@ LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& 
   return out;
 }
 
-ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series) {
+ClusterCovariance EstimateClusterCovarianceFromTotals(const std::vector<Eigen::VectorXd>& totals) {
   ClusterCovariance out;
-  const Eigen::Index p = series.empty() ? 0 : series.front().cols();
+  const Eigen::Index p = totals.empty() ? 0 : totals.front().size();
   out.meat = Eigen::MatrixXd::Zero(p, p);
-  for (const Eigen::MatrixXd& s : series) {
-    if (s.rows() == 0) continue;
-    const Eigen::VectorXd total = s.colwise().sum().transpose();
-    out.meat.noalias() += total * total.transpose();
-    ++out.clusters;
-  }
+  for (const Eigen::VectorXd& total : totals) out.meat.noalias() += total * total.transpose();
+  out.clusters = static_cast<int>(totals.size());
   if (out.clusters < 2) {
     out.meat.setZero();
     return out;
   }
   out.meat *= static_cast<double>(out.clusters) / (out.clusters - 1.0);
   return out;
+}
+
+ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series) {
+  std::vector<Eigen::VectorXd> totals;
+  for (const Eigen::MatrixXd& s : series) {
+    if (s.rows() > 0) totals.push_back(s.colwise().sum().transpose());
+  }
+  if (totals.empty() && !series.empty()) {
+    ClusterCovariance out;
+    out.meat = Eigen::MatrixXd::Zero(series.front().cols(), series.front().cols());
+    return out;
+  }
+  return EstimateClusterCovarianceFromTotals(totals);
 }
 
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat) {

@@ -64,7 +64,10 @@ struct ClusterCovariance {
   int clusters = 0;      // C: the series with at least one instant
 };
 
-// `series` as for EstimateLongRunCovariance; an empty series is no cluster.
+// From the clusters' score totals s_c (each p long).
+ClusterCovariance EstimateClusterCovarianceFromTotals(const std::vector<Eigen::VectorXd>& totals);
+// `series` as for EstimateLongRunCovariance, s_c the column sums; an empty series is no
+// cluster.
 ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series);
 
 // The sandwich bread * S * bread (bread = H^-1, symmetric), symmetrised.

@@ -99,9 +99,9 @@
 // a different amount in every log, but within one log it is nearly constant and the shooting
 // states absorb most of it: the HAC meat does not see it (reports/identification_uncertainty/).
 // With C >= 2 estimation logs the fit also takes the cluster-robust meat over the logs,
-// S_CR = C / (C - 1) sum_c s_c s_c^T with s_c the sum of log c's profile scores
-// (identification/long_run_covariance.h), plus the joins' and priors' information as in the
-// HAC meat; per parameter the interval half-width (in z) is the wider of 1.96 sigma_HAC and
+// S_CR = C / (C - 1) sum_c s_c s_c^T with s_c the sum of log c's profile scores, its output
+// residuals' and its joins' (identification/shooting_scores.h,
+// identification/long_run_covariance.h), plus the priors' information; per parameter the interval half-width (in z) is the wider of 1.96 sigma_HAC and
 // t_{0.975, C - 1} sigma_CR (identification/student_t.h: 12.7 for two logs, 4.30 for three),
 // the covariance is the HAC one with its rows and columns scaled by that widening (the HAC
 // correlation kept), and `sigma` is the half-width / 1.96. It covers scatter between

@@ -245,9 +245,21 @@ struct SideVariances {
   Eigen::VectorXd logs;
 };
 
+// The priors' information (pseudo-observations with their stated sigma), added to a meat.
+void AddPriorInformation(const CovarianceStep& c, const std::vector<int>& free,
+                         Eigen::MatrixXd* meat) {
+  for (int k = 0; k < static_cast<int>(free.size()); ++k) {
+    const ParameterStart& ps = c.start[free[k]];
+    if (!ps.prior) continue;
+    const double slope = (c.is_log[free[k]] ? c.values[free[k]] : 1.0) / ps.prior->sigma;
+    (*meat)(k, k) += slope * slope;
+  }
+}
+
 // The sandwich (see output_error.h): the HAC meat of the profile scores plus the joins' and
 // the priors' information (pseudo-observations), and for kHacAndLogs with two or more logs
-// the cluster-robust meat over the logs plus the same pseudo-observations; the covariance
+// the cluster-robust meat of the logs' total scores (output residuals and joins:
+// shooting_scores.h) plus the priors' information; the covariance
 // then is the HAC one scaled per parameter to the wider of the two 95 % half-widths. `cov`:
 // the white covariance in, the sandwich out. False: not finite.
 bool SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& free,
@@ -256,28 +268,27 @@ bool SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& fr
   const int nz = static_cast<int>(free.size());
   const ShootingScores scores =
       ShootingScoreSeries(c.jacobian, c.residuals, state_projection, nz, c.layout, c.num_logs);
-  // A meat of the output residuals plus the joins' and the priors' information.
-  const auto with_pseudo_observations = [&](const Eigen::MatrixXd& data) {
-    Eigen::MatrixXd s = data + scores.join_information;
-    for (int k = 0; k < nz; ++k) {
-      const ParameterStart& ps = c.start[free[k]];
-      if (!ps.prior) continue;
-      const double slope = (c.is_log[free[k]] ? c.values[free[k]] : 1.0) / ps.prior->sigma;
-      s(k, k) += slope * slope;
-    }
-    return s;
-  };
   const LongRunCovariance meat = EstimateLongRunCovariance(scores.series);
+  Eigen::MatrixXd hac_meat = meat.meat + scores.join_information;
+  AddPriorInformation(c, free, &hac_meat);
   const Eigen::MatrixXd bread = *cov;
-  *cov = SandwichCovariance(bread, with_pseudo_observations(meat.meat));
+  *cov = SandwichCovariance(bread, hac_meat);
   if (!cov->allFinite()) return false;
   result->uncertainty = UncertaintyMethod::kHac;
   result->hac_bandwidth = meat.bandwidth;
   result->hac_score_rho = meat.mean_rho;
   if (method != UncertaintyMethod::kHacAndLogs) return true;
-  const ClusterCovariance clusters = EstimateClusterCovariance(scores.series);
+  // Each log's total score: its output residuals' and its joins' (shooting_scores.h).
+  std::vector<Eigen::VectorXd> totals;
+  for (std::size_t l = 0; l < scores.series.size(); ++l) {
+    if (scores.series[l].rows() == 0) continue;
+    totals.push_back(scores.series[l].colwise().sum().transpose() + scores.join_totals[l]);
+  }
+  const ClusterCovariance clusters = EstimateClusterCovarianceFromTotals(totals);
   if (clusters.clusters < 2) return true;
-  const Eigen::MatrixXd logs = SandwichCovariance(bread, with_pseudo_observations(clusters.meat));
+  Eigen::MatrixXd logs_meat = clusters.meat;
+  AddPriorInformation(c, free, &logs_meat);
+  const Eigen::MatrixXd logs = SandwichCovariance(bread, logs_meat);
   if (!logs.allFinite()) return false;
   const double t = StudentTQuantile(0.975, clusters.clusters - 1);
   side->hac = cov->diagonal();

@@ -22,6 +22,7 @@ ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
   ShootingScores out;
   out.series.resize(num_logs);
   out.join_information = Eigen::MatrixXd::Zero(nz, nz);
+  out.join_totals.assign(num_logs, Eigen::VectorXd::Zero(nz));
   for (std::size_t l = 0; l < num_logs; ++l) out.series[l] = Eigen::MatrixXd::Zero(instants[l], nz);
   Eigen::Index row = 0;
   for (const ShootingBlockLayout& b : blocks) {
@@ -33,6 +34,8 @@ ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
     }
     for (int i = 0; i < b.continuity; ++i, ++row) {
       out.join_information.noalias() += projected.row(row).transpose() * projected.row(row);
+      out.join_totals[b.log] +=
+          residuals[static_cast<std::size_t>(row)] * projected.row(row).transpose();
     }
   }
   return out;

@@ -16,6 +16,13 @@
 // and the truth then falls outside for k_s and q_load_offset on every seed: the RK4 and join
 // bias the white intervals hide.)
 //
+// For the cluster-robust meat over logs (long_run_covariance.h) the joins' scores are also
+// summed per log (join_totals): a log's total score is its output residuals' plus its
+// joins', which sum to minus the priors' gradient over all logs at the solution, so that the
+// cluster meat sees only how the logs differ. (The output residuals' totals alone carry the
+// joins' systematic pull, the same in every log: two copies of one log then looked like
+// scatter, sigma_logs up to 2.1 sigma_hac.)
+//
 // Thread safety: pure function.
 #pragma once
 
@@ -43,6 +50,7 @@ struct ShootingBlockLayout {
 struct ShootingScores {
   std::vector<Eigen::MatrixXd> series;  // per log: instants x num_parameters
   Eigen::MatrixXd join_information;     // sum of Jtilde^T Jtilde over the join rows
+  std::vector<Eigen::VectorXd> join_totals;  // per log: sum of Jtilde^T r over its join rows
 };
 ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
                                    const std::vector<double>& residuals,

@@ -82,6 +82,25 @@ TEST(LogsUncertaintyTest, ThreeLogsWidenTheHacIntervalsByTheScatterBetweenThem) 
   EXPECT_DOUBLE_EQ(r.plant.uncertainty.at("J_load"), oe.parameters[0].sigma);
 }
 
+// Two copies of one log: no scatter between them, so the cluster term adds nothing (each
+// log's total score is its output residuals' and its joins': they are equal and sum to zero
+// without priors). With the output residuals' totals alone, the joins' pull, the same in
+// both copies, looked like scatter (sigma_logs up to 2.1 sigma_hac, J_motor).
+TEST(LogsUncertaintyTest, TwoCopiesOfOneLogShowNoScatter) {
+  const io::testing::ScratchDir dir;
+  IdentifyOptions options;
+  const std::string path = dir.Write("copy.csv", CoggingLog(1004));
+  options.logs = {path, path};
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  EXPECT_EQ(r.output_error.logs, 2);
+  for (const ParameterEstimate& e : r.output_error.parameters) {
+    if (e.fixed) continue;
+    EXPECT_LT(e.logs_sigma, 1e-3 * e.hac_sigma) << e.name;
+    EXPECT_DOUBLE_EQ(e.sigma, e.hac_sigma) << e.name;
+  }
+}
+
 // One log: the default (hac_and_logs) is the HAC fit, byte for byte: the same plant file as
 // `uncertainty: hac`, which records method hac and no logs term.
 TEST(LogsUncertaintyTest, OneLogIsTheHacFitByteForByte) {
