@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstddef>
 #include <cstdio>
 #include <filesystem>
 #include <iterator>
@@ -32,7 +33,6 @@ std::string UnsearchableParent(const std::string& directory) {
   for (auto it = path.begin(); it != path.end(); ++it) {
     if (std::next(it) == path.end()) break;  // the directory itself: read, not searched
     prefix /= *it;
-    if (it->empty()) continue;  // the "" of a trailing slash
     if (::faccessat(AT_FDCWD, prefix.c_str(), X_OK, AT_EACCESS) != 0 && errno == EACCES) {
       return prefix.string();
     }
@@ -148,20 +148,22 @@ DirectoryLock::~DirectoryLock() {
 }
 
 void CreatedDirectories::CreateAndStage(
-    const std::string& directory, const std::vector<std::pair<std::string, std::string>>& files,
-    AtomicFileSet* set) {
+    const std::string& directory,
+    const std::vector<std::pair<std::string, std::string_view>>& files, AtomicFileSet* set) {
   namespace fs = std::filesystem;
   const DirectoryLock lock(root_, LockWait::kUntilHeld);
-  // Under the lock no other ninatune creates or removes these, so what is missing now is
-  // what this call creates.
-  std::vector<std::string> missing;
+  // Under the lock no other command that takes it (another compare into this root) creates
+  // or removes these, so what is missing now is what this call creates, unless a writer that
+  // does not take the lock creates one meanwhile: RemoveEmpty then may remove that one too
+  // while it is still empty. Recorded before the creation, so that levels a failing
+  // create_directories made (it throws after some) are removed too.
+  const std::size_t first = created_.size();
   std::error_code ec;
   for (fs::path up = directory; !up.empty() && !fs::exists(up, ec); up = up.parent_path()) {
-    missing.push_back(up.string());
+    created_.insert(created_.begin() + static_cast<std::ptrdiff_t>(first), up.string());
     if (up == up.parent_path()) break;
   }
   fs::create_directories(directory);
-  created_.insert(created_.end(), missing.rbegin(), missing.rend());
   for (const auto& [name, contents] : files) {
     set->Stage((fs::path(directory) / name).string(), contents);
   }
@@ -171,14 +173,18 @@ void CreatedDirectories::RemoveEmpty() noexcept {
   if (created_.empty()) return;
   try {
     const DirectoryLock lock(root_, LockWait::kUntilHeld);
-    // rmdir removes an empty directory and nothing else: one holding another writer's
-    // files (ENOTEMPTY), one already gone (ENOENT) or a file put there meanwhile (ENOTDIR)
-    // is left as it is.
-    for (auto it = created_.rbegin(); it != created_.rend(); ++it) ::rmdir(it->c_str());
+    RemoveEmptyDirectories({created_.rbegin(), created_.rend()});  // deepest first
   } catch (const std::exception&) {
     // The lock could not be had: the directories stay (see the header).
   }
   created_.clear();
+}
+
+void RemoveEmptyDirectories(const std::vector<std::string>& directories) noexcept {
+  // rmdir removes an empty directory and nothing else: one holding another writer's files
+  // (ENOTEMPTY), one already gone (ENOENT) or a file put there meanwhile (ENOTDIR) is left
+  // as it is.
+  for (const std::string& directory : directories) ::rmdir(directory.c_str());
 }
 
 }  // namespace ninatune::io

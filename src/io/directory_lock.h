@@ -44,6 +44,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -73,7 +74,9 @@ class DirectoryLock {
 
 // The directories a command creates for its outputs inside an existing `root` (compare's
 // DIR/<controller>/ and DIR/<controller>/<parameter>_<value>/), removed again, those still
-// empty, when the command fails, so that a failed command leaves no new empty directory.
+// empty, when the command fails, so that a failed command leaves no new empty directory
+// below `root`. The root itself is not one of them: compare's DIR, when new, is created by
+// app::PrepareOutputDirectory before the work and stays, empty, after a failure.
 //
 // Two commands writing into one root at once (two `compare --out DIR`) would race: one
 // removing an empty directory it created while the other, which found it (or created it
@@ -82,7 +85,9 @@ class DirectoryLock {
 // its files in it before it lets go, and a directory with a staged temporary is not empty,
 // so RemoveEmpty (rmdir: an empty directory or nothing) leaves it; a removal that goes first
 // is followed by the writer's creating the directory again. Only directories are removed,
-// never a file that took a directory's name meanwhile.
+// never a file that took a directory's name meanwhile. The lock excludes only the commands
+// that take it (compare's run directories); any other writer of the root may still create
+// or remove directories there meanwhile.
 class CreatedDirectories {
  public:
   explicit CreatedDirectories(std::string root) : root_(std::move(root)) {}
@@ -91,10 +96,12 @@ class CreatedDirectories {
 
   // Under the root's lock (waiting for it as LockWait::kUntilHeld does): creates `directory`
   // (inside the root) and the missing directories above it, recording those it created,
-  // then stages `files` (name in `directory`, contents) in `set`. Throws what
-  // DirectoryLock, create_directories and AtomicFileSet::Stage throw.
+  // then stages `files` (name in `directory`, contents, not copied) in `set`. Throws what
+  // DirectoryLock, create_directories and AtomicFileSet::Stage throw; the levels missing
+  // before the call are recorded first, so those a failing create_directories made are
+  // removed too.
   void CreateAndStage(const std::string& directory,
-                      const std::vector<std::pair<std::string, std::string>>& files,
+                      const std::vector<std::pair<std::string, std::string_view>>& files,
                       AtomicFileSet* set);
   // Under the root's lock: removes the recorded directories that are empty, deepest first.
   // Best effort, never throws: when the lock cannot be had (the root is gone; a termination
@@ -105,5 +112,10 @@ class CreatedDirectories {
   std::string root_;
   std::vector<std::string> created_;  // in the order created (a parent before its children)
 };
+
+// Removes each of `directories` that is an empty directory (rmdir), in the order given (list
+// a child before its parent); one that holds anything, is gone or is not a directory (a file
+// that took its name) is left as it is. Never throws.
+void RemoveEmptyDirectories(const std::vector<std::string>& directories) noexcept;
 
 }  // namespace ninatune::io

@@ -7,6 +7,7 @@
 #include "src/io/directory_lock.h"
 
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -404,6 +405,70 @@ TEST(DirectoryLockTest, AnEmptyCreatedDirectoryIsRemovedOnlyUnderTheRootsLock) {
   EXPECT_EQ(ReadText((created / "trace.csv").string()), "second");
   ::close(removal[0]);
   ::close(removal[1]);
+}
+
+// CreateAndStage takes the root's lock itself: while another holds it, a child's
+// CreateAndStage waits, creating nothing, and goes on (creates, stages) once it is released.
+TEST(DirectoryLockTest, CreateAndStageWaitsForTheRootsLock) {
+  ScratchDir root;
+  const fs::path created = root.path() / "nina" / "stiffness_scale_0.8";
+  const Child child = ForkChild([&](int ready) {
+    try {
+      CreatedDirectories directories(root.path().string());
+      AtomicFileSet set;
+      directories.CreateAndStage(created.string(), {{"trace.csv", "staged"}}, &set);
+      if (::write(ready, "s", 1) != 1) ::_exit(3);
+      set.Commit();
+    } catch (...) {
+      ::_exit(4);
+    }
+  });
+  ASSERT_GT(child.pid, 0);
+  auto held = std::make_unique<DirectoryLock>(root.path().string(), LockWait::kUntilHeld);
+  ASSERT_EQ(held->state(), DirectoryLock::State::kHeld);
+  ASSERT_EQ(::write(child.go, "g", 1), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  pollfd staged{child.ready, POLLIN, 0};
+  EXPECT_EQ(::poll(&staged, 1, 0), 0) << "staged while another held the root's lock";
+  EXPECT_FALSE(fs::exists(root.path() / "nina")) << "created while another held the lock";
+  held.reset();
+  char c = 0;
+  ASSERT_EQ(::read(child.ready, &c, 1), 1);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child.pid, &status, 0), child.pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_EQ(ReadText((created / "trace.csv").string()), "staged");
+  ::close(child.go);
+  ::close(child.ready);
+}
+
+// create_directories that fails after creating some levels (a name too long for the file
+// system below two new ones): the levels it made are recorded and removed by RemoveEmpty.
+TEST(DirectoryLockTest, LevelsOfAFailedCreationAreRemoved) {
+  ScratchDir root;
+  CreatedDirectories directories(root.path().string());
+  AtomicFileSet set;
+  const fs::path too_long = root.path() / "a" / "b" / std::string(300, 'x');
+  EXPECT_THROW(directories.CreateAndStage(too_long.string(), {}, &set), std::exception);
+  ASSERT_TRUE(fs::is_directory(root.path() / "a" / "b")) << "nothing was created before";
+  directories.RemoveEmpty();
+  EXPECT_TRUE(fs::is_empty(root.path()));
+}
+
+// RemoveEmptyDirectories removes the empty directories only: one holding a file stays, and
+// a file that took a listed directory's name is never removed.
+TEST(DirectoryLockTest, RemoveEmptyDirectoriesNeverRemovesAFileOrANonEmptyDirectory) {
+  ScratchDir root;
+  fs::create_directories(root.path() / "a" / "empty");
+  fs::create_directories(root.path() / "a" / "full");
+  std::ofstream(root.path() / "a" / "full" / "kept.md") << "kept";
+  std::ofstream(root.path() / "a" / "file") << "a file where a directory was";
+  RemoveEmptyDirectories({(root.path() / "a" / "empty").string(),
+                          (root.path() / "a" / "full").string(),
+                          (root.path() / "a" / "file").string(), (root.path() / "a").string()});
+  EXPECT_FALSE(fs::exists(root.path() / "a" / "empty"));
+  EXPECT_EQ(ReadText((root.path() / "a" / "full" / "kept.md").string()), "kept");
+  EXPECT_EQ(ReadText((root.path() / "a" / "file").string()), "a file where a directory was");
 }
 
 }  // namespace
