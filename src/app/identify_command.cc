@@ -64,6 +64,7 @@
 #include "src/app/path_collision.h"
 #include "src/core/input_error.h"
 #include "src/io/atomic_file.h"
+#include "src/io/directory_lock.h"
 #include "src/io/plant_file.h"
 
 namespace ninatune::app {
@@ -155,10 +156,21 @@ void CheckPlacedOutputFile(const std::string& path, const std::string& option) {
   if (std::filesystem::is_directory(parent.empty() ? "." : parent, ec)) CheckOutputFile(path, option);
 }
 
-// The directories one identify run creates: Discard removes them (deepest first; one that
-// holds anything else stays), so a write that fails after the fit (a full disk, a path taken
-// meanwhile) leaves no empty directories. The files themselves are replaced together or not
-// at all (io::AtomicFileSet): a failure before the commit leaves every earlier file as it was.
+// The directories one identify run creates: Discard removes those still empty (deepest
+// first, rmdir through io::RemoveEmptyDirectories: one that holds anything, or a file that
+// took a directory's name meanwhile, stays), so a write that fails after the fit (a full
+// disk, a path taken meanwhile) leaves no empty directories. The files themselves are
+// replaced together or not at all (io::AtomicFileSet): a failure before the commit leaves
+// every earlier file as it was.
+//
+// Not io::CreatedDirectories: that one creates below one existing root, under the root's
+// lock, so that two compares into one DIR never remove a run directory the other is about to
+// write into. identify's --out and --report may be created from different existing
+// ancestors (any directory up to /), so there is no one directory to lock; they are created
+// with PrepareOutputDirectory's checks and messages (exit 2) instead. What is given up: a
+// second ninatune writing into a directory this run created, at the same moment this run
+// fails, may find it removed before it stages its file (its write then fails; nothing that
+// was there is lost).
 class CreatedDirectories {
  public:
   // Creates the directory of the file `path` (checked before by CheckOutputFileLocation).
@@ -176,7 +188,6 @@ class CreatedDirectories {
     PrepareOutputDirectory(dir, option);
   }
   void Discard() {
-    std::error_code ec;
     // Deepest first, by components of the absolute path (two spellings of one tree agree).
     auto depth = [](const std::filesystem::path& p) {
       std::error_code absolute_ec;
@@ -185,7 +196,9 @@ class CreatedDirectories {
     };
     std::sort(directories_.begin(), directories_.end(),
               [&](const auto& a, const auto& b) { return depth(a) > depth(b); });
-    for (const std::filesystem::path& dir : directories_) std::filesystem::remove(dir, ec);
+    std::vector<std::string> deepest_first;
+    for (const std::filesystem::path& dir : directories_) deepest_first.push_back(dir.string());
+    io::RemoveEmptyDirectories(deepest_first);
   }
 
  private:
