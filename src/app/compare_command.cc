@@ -214,12 +214,14 @@ std::vector<double> RunValues(const io::CompareConfig& config) {
   return config.sweep ? config.sweep->values : std::vector<double>{0.0};
 }
 
-// A run's directory DIR/`directory` that would fail its files after the work: a file (or a
-// FIFO, ...) where it or a directory above it goes, a directory or non-regular file at its
-// trace.csv or metrics.json, or, where it is still to be created, a nearest existing
-// directory that is not writable. Exit 2 naming the path before the first simulation.
+// A run's directory DIR/`directory` that would fail its files after the work: a name too
+// long for the file system (io::CheckTargetName, on its trace.csv), a file (or a FIFO, ...)
+// where it or a directory above it goes, a directory or non-regular file at its trace.csv or
+// metrics.json, or, where it is still to be created, a nearest existing directory that is
+// not writable. Exit 2 naming the path before the first simulation.
 void CheckRunDirectory(const fs::path& out, const std::string& directory,
                        const std::string& controller) {
+  io::CheckTargetName((out / directory / "trace.csv").string(), "compare.controllers.name");
   std::error_code ec;
   if (!fs::is_directory(out, ec)) return;  // DIR itself: PrepareOutputDirectory
   fs::path existing = out;
@@ -230,7 +232,8 @@ void CheckRunDirectory(const fs::path& out, const std::string& directory,
     if (!fs::is_directory(status)) {
       throw core::InputError(next.string(), 0, "--out",
                              fmt::format("expected a directory of the '{}' controller's runs, "
-                                         "found a file; move it away or choose another --out",
+                                         "found something that is not a directory; move it "
+                                         "away or choose another --out",
                                          controller));
     }
     existing = next;
@@ -240,10 +243,11 @@ void CheckRunDirectory(const fs::path& out, const std::string& directory,
       CheckOutputFile((existing / name).string(), "--out");  // not a directory, writable
     }
   } else if (::faccessat(AT_FDCWD, existing.c_str(), W_OK | X_OK, AT_EACCESS) != 0) {
+    const int error = errno;  // before the calls below can change it
     throw core::InputError((out / directory).string(), 0, "--out",
                            fmt::format("cannot create the directory: '{}' is not writable ({})",
                                        existing.string(),
-                                       std::generic_category().message(errno)));
+                                       std::generic_category().message(error)));
   }
 }
 
@@ -367,10 +371,11 @@ std::vector<RunResult> SimulateAndStage(const io::CompareConfig& config,
         fmt::print(stderr, "compare: {} ended early: {}: {}\n", run.controller,
                    simulation::StatusName(run.simulation.status), run.simulation.message);
       }
+      // Staged from these strings, not copies of them (a sweep's traces can be large).
+      const std::string trace = io::FormatTraceCsv(run.simulation.trace);
+      const std::string metrics = io::FormatMetricsJson(run.metrics);
       created->CreateAndStage((out / run.directory).string(),
-                              {{"trace.csv", io::FormatTraceCsv(run.simulation.trace)},
-                               {"metrics.json", io::FormatMetricsJson(run.metrics)}},
-                              set);
+                              {{"trace.csv", trace}, {"metrics.json", metrics}}, set);
       fmt::print(stderr, "compare: {} done in {:.2f} s ({})\n", run.controller, run.simulation.wall_seconds,
                  run.metrics.status);
       // Keep only what the tables need beyond the files (traces of sweeps can be large).

@@ -1,7 +1,11 @@
 #include "src/io/compare_file.h"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <cstddef>
+#include <map>
 #include <set>
+#include <vector>
 
 #include "src/core/check.h"
 #include "src/core/time_grid.h"
@@ -82,14 +86,21 @@ CompareConfig LoadCompareFile(const std::string& path) {
     const YamlNode values = sweep->Get("values");
     s.values = values.AsDoubleList(NumberRule::Positive());
     if (s.values.empty()) values.Fail("expected at least one value, found none");
-    std::set<std::string> directories;
-    for (const double value : s.values) {
-      const std::string directory = SweepDirectoryName(s.parameter, value);
-      if (!directories.insert(directory).second) {
-        values.Fail(fmt::format("two values name the run directory '{}' ({:.17g} and one "
-                                "before it: the name keeps six significant digits)",
-                                directory, value));
-      }
+    // The run directory's name -> the value that named it first, as written.
+    std::map<std::string, std::string> directories;
+    const std::vector<YamlNode> written = values.Elements();
+    for (std::size_t i = 0; i < s.values.size(); ++i) {
+      const std::string directory = SweepDirectoryName(s.parameter, s.values[i]);
+      const std::string text = written[i].AsString();
+      const auto [first, inserted] = directories.emplace(directory, text);
+      if (inserted) continue;
+      const auto earlier = std::find(s.values.begin(), s.values.end(), s.values[i]);
+      values.Fail(fmt::format(
+          "the values {} and {} both name the run directory '{}'{}", first->second, text,
+          directory,
+          earlier < s.values.begin() + static_cast<std::ptrdiff_t>(i)
+              ? " (the same value twice)"
+              : " (the name keeps six significant digits)"));
     }
     config.sweep = s;
   }

@@ -126,6 +126,28 @@ TEST(OutputSetCommitTest, ACompareWithAFileAtAControllersDirectoryFailsBeforeThe
   fs::remove_all(dir);
 }
 
+// A controller name too long for the file system (300 characters: its directory cannot be
+// created) is exit 2 naming the key before the first simulation, and nothing is created
+// (before, the simulation ran, then creating the directory failed with exit 1 and left an
+// empty --out behind).
+TEST(OutputSetCommitTest, ACompareWithAControllerNameTooLongFailsBeforeTheWork) {
+  const fs::path dir = FreshDirectory("output_set_compare_long_name");
+  const fs::path out = dir / "out";
+  WriteCompareConfig(dir / "config.yaml");
+  std::string config = ReadAll(dir / "config.yaml");
+  const std::string name(300, 'n');
+  config.replace(config.find("name: ftsmc"), 11, "name: " + name);
+  std::ofstream(dir / "config.yaml") << config;
+  const CliResult result = RunNinatune("compare --no-figures --config " +
+                                       (dir / "config.yaml").string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("compare.controllers.name"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("NAME_MAX"), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find("compare: nina"), std::string::npos) << "simulated first";
+  EXPECT_FALSE(fs::exists(out)) << result.output;
+  fs::remove_all(dir);
+}
+
 // A sweep's run directories are checked before the work like the controllers' own: a file
 // at the last value's directory of the last controller (DIR/ftsmc/stiffness_scale_1.2), a
 // directory at the first value's trace.csv, two values that name one directory are each
@@ -162,6 +184,17 @@ TEST(OutputSetCommitTest, ASweepWhoseLaterRunDirectoryIsTakenFailsBeforeTheWork)
   EXPECT_EQ(same.exit_code, 2) << same.output;
   EXPECT_NE(same.output.find("compare.sweep.values"), std::string::npos) << same.output;
   EXPECT_NE(same.output.find("stiffness_scale_1'"), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("the values 1 and 1.0000001"), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("six significant digits"), std::string::npos) << same.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  WriteCompareConfig(dir / "config.yaml",
+                     "  sweep: {parameter: stiffness_scale, values: [0.8, 0.8]}\n");
+  const CliResult twice = RunNinatune(command);
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("the values 0.8 and 0.8"), std::string::npos) << twice.output;
+  EXPECT_NE(twice.output.find("the same value twice"), std::string::npos) << twice.output;
+  EXPECT_EQ(twice.output.find("six significant digits"), std::string::npos) << twice.output;
   EXPECT_FALSE(fs::exists(out));
   fs::remove_all(dir);
 }
