@@ -133,13 +133,29 @@ class CascadeController {
                motor_);
   }
 
+  // What Advance needs of a sample period T, computed once for a run of many periods.
+  struct SamplePeriod {
+    double period;
+    std::vector<MotorReferenceStep> motor_reference;  // per joint
+  };
+  SamplePeriod MakeSamplePeriod(double period) const {
+    SamplePeriod p{period, {}};
+    for (const InverseMap& map : config_.inverse_map) p.motor_reference.emplace_back(map, period);
+    return p;
+  }
+
   // One sample period of a digital controller, given this sample's outputs and derivatives.
   void Advance(const CascadeOutputs<double>& out, const double* state_dot, double period,
                double* state) const {
-    for (int i = 0; i < beta_offset(); ++i) state[i] += period * state_dot[i];
+    Advance(out, state_dot, MakeSamplePeriod(period), state);
+  }
+  void Advance(const CascadeOutputs<double>& out, const double* state_dot, const SamplePeriod& sample,
+               double* state) const {
+    const int offset = beta_offset();
+    for (int i = 0; i < offset; ++i) state[i] += sample.period * state_dot[i];
     for (int j = 0; j < num_joints(); ++j) {
-      double& beta_r = state[beta_offset() + j];
-      beta_r = StepMotorReference(config_.inverse_map[j], beta_r, out.beta_input[j], period);
+      double& beta_r = state[offset + j];
+      beta_r = sample.motor_reference[j](beta_r, out.beta_input[j]);
     }
   }
 

@@ -39,11 +39,24 @@ T InitialMotorReference(const InverseMap& m, const T& alpha, const T& tau_alpha)
   return alpha + tau_alpha / T(m.k_s);
 }
 
+// The exact zero-order-hold update of Eq. (51) over one period T, with its factors
+// a = k_s/k_d and exp(-a T) computed once: a sampled run takes the same period every
+// sample, and the exponential was a tenth of its controller's instructions.
+class MotorReferenceStep {
+ public:
+  MotorReferenceStep(const InverseMap& m, double period)
+      : a_(m.k_s / m.k_d), decay_(std::exp(-a_ * period)), gain_(1.0 - decay_) {}
+  double operator()(double beta_r, double input) const { return decay_ * beta_r + gain_ * input / a_; }
+
+ private:
+  double a_;
+  double decay_;
+  double gain_;  // 1 - exp(-a T)
+};
+
 // Exact zero-order-hold update of Eq. (51) over one period.
 inline double StepMotorReference(const InverseMap& m, double beta_r, double input, double period) {
-  const double a = m.k_s / m.k_d;
-  const double decay = std::exp(-a * period);
-  return decay * beta_r + (1.0 - decay) * input / a;
+  return MotorReferenceStep(m, period)(beta_r, input);
 }
 
 }  // namespace ninatune::controllers

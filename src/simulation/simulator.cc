@@ -463,6 +463,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   const Scenario& scenario = loop.scenario();
   const controllers::CascadeController& controller = loop.controller();
   const double period = options.sample_time;
+  const controllers::CascadeController::SamplePeriod sample_period = controller.MakeSamplePeriod(period);
   const std::vector<double> initial = loop.InitialState();
   const int plant_size = loop.plant_state_size();
   std::vector<double> plant_x(initial.begin(), initial.begin() + plant_size);
@@ -523,7 +524,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
       Fail(status, system, *integrator, result);
       return;
     }
-    controller.Advance(outputs, state_dot.data(), period, state.data());
+    controller.Advance(outputs, state_dot.data(), sample_period, state.data());
     if (OverBudget(clock, options, result) || OverStepLimit(options, result)) return;
   }
 }
