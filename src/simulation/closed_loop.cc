@@ -76,6 +76,16 @@ ClosedLoop::ClosedLoop(const models::FlexiblePlant& plant,
   for (const controllers::ReferenceSpec& spec : scenario.reference) {
     references_.emplace_back(spec, scenario.duration);
   }
+  for (int j = 0; j < num_joints_; ++j) {
+    const controllers::InverseMap& map = controller_.config().inverse_map[j];
+    joints_.push_back({
+        .load_lambda = controller_.lambda(controllers::SubsystemSide::kLoad, j),
+        .motor_lambda = controller_.lambda(controllers::SubsystemSide::kMotor, j),
+        .gear_ratio = controller_.gear_ratio(j),
+        .motor_inertia = VisitPlant(plant_, [j](const auto& model) { return ValueOf(model.Motor(j).inertia); }),
+        .beta_r_rate = -map.k_s / map.k_d,
+    });
+  }
 }
 
 controllers::LoadReference<double> ClosedLoop::ReferenceAt(double t) const {
@@ -238,10 +248,7 @@ void ClosedLoop::ObserveSampled(double t, const double* plant_x, const controlle
                                 const controllers::CascadeOutputs<double>& outputs,
                                 const models::FlexibleJointTerms<double>& terms, Observation* obs) const {
   JointVector<double> beta_r_ddot(num_joints_);
-  for (int j = 0; j < num_joints_; ++j) {
-    const controllers::InverseMap& map = controller_.config().inverse_map[j];
-    beta_r_ddot[j] = -map.k_s / map.k_d * outputs.beta_r_dot[j];
-  }
+  for (int j = 0; j < num_joints_; ++j) beta_r_ddot[j] = joints_[j].beta_r_rate * outputs.beta_r_dot[j];
   Observe(plant_x, outputs, beta_r_ddot, reference, DisturbanceAt(t), terms, obs);
 }
 
@@ -258,7 +265,7 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
   // Load side, as vectors over the joints (M couples them).
   JointVector<double> xi_load(n), xi_dot_load(n);
   for (int j = 0; j < n; ++j) {
-    const double lambda = controller_.lambda(controllers::SubsystemSide::kLoad, j);
+    const double lambda = joints_[j].load_lambda;
     const double e = reference.ref[j] - q[j];
     const double e_dot = reference.ref_dot[j] - q_dot[j];
     xi_load[j] = lambda * e + e_dot;
@@ -295,8 +302,8 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
     load.Fs_hat = out.load.fs_hat[j];
     load.saturated = out.load.saturation[j] != 0;
 
-    const double eta = controller_.gear_ratio(j);
-    const double lambda = controller_.lambda(controllers::SubsystemSide::kMotor, j);
+    const double eta = joints_[j].gear_ratio;
+    const double lambda = joints_[j].motor_lambda;
     SubsystemObservation& motor = obs.subsystems[2 * j + 1];
     motor.ref = eta * out.beta_r[j];
     motor.ref_dot = eta * out.beta_r_dot[j];
@@ -307,7 +314,7 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
     const double e_dot = motor.ref_dot - motor.q_dot;
     motor.xi = lambda * motor.e + e_dot;
     const double xi_dot = lambda * e_dot + eta * beta_r_ddot[j] - terms.motor_ddot[j];
-    const double inertia = VisitPlant(plant_, [j](const auto& model) { return ValueOf(model.Motor(j).inertia); });
+    const double inertia = joints_[j].motor_inertia;
     motor.tau = out.motor.torque[j];
     motor.F = motor.tau + inertia * xi_dot;
     motor.F_hat = out.motor.f_hat[j];

@@ -106,11 +106,22 @@ class ClosedLoop {
                const models::JointVector<double>& disturbance,
                const models::FlexibleJointTerms<double>& terms, Observation* obs) const;
 
+  // What a record reads of each joint's controller and plant, looked up once (through the
+  // variants of the side laws and of the plant) instead of at every record.
+  struct JointConstants {
+    double load_lambda;
+    double motor_lambda;
+    double gear_ratio;
+    double motor_inertia;
+    double beta_r_rate;  // -k_s/k_d of the controller's inverse map, 1/s
+  };
+
   models::FlexiblePlant plant_;
   controllers::CascadeController controller_;
   Scenario scenario_;
   int num_joints_;
   std::vector<controllers::Reference> references_;
+  std::vector<JointConstants> joints_;
 };
 
 }  // namespace ninatune::simulation

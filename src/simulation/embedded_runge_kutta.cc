@@ -37,15 +37,25 @@ EmbeddedRungeKuttaIntegrator::EmbeddedRungeKuttaIntegrator(OdeSystem* system,
   k_.assign(pair.stages, std::vector<double>(n_));
 }
 
+void EmbeddedRungeKuttaIntegrator::CopyState(const double* from, double* to) const {
+  // A loop of a size known at compile time is a few moves; std::copy of n_ doubles was a
+  // library memcpy call, three of them a sample period.
+  WithStateSize([&](auto size) {
+    constexpr int kSize = decltype(size)::value;
+    const int n = kSize > 0 ? kSize : n_;
+    for (int i = 0; i < n; ++i) to[i] = from[i];
+  });
+}
+
 void EmbeddedRungeKuttaIntegrator::Restart(double t, const double* x) {
   t_ = t;
-  std::copy(x, x + n_, x_.begin());
+  CopyState(x, x_.data());
   first_stage_valid_ = false;
   ++counters_.restarts;
 }
 
 void EmbeddedRungeKuttaIntegrator::ProvideDerivative(const double* x_dot) {
-  std::copy(x_dot, x_dot + n_, k_[0].begin());
+  CopyState(x_dot, k_[0].data());
   first_stage_valid_ = true;
 }
 
@@ -84,7 +94,7 @@ double EmbeddedRungeKuttaIntegrator::GrowthFactor(double err, bool rejected) con
 IntegratorStatus EmbeddedRungeKuttaIntegrator::AdvanceTo(double t_out, double /*t_stop*/, double* x) {
   const IntegratorStatus status = Step(t_out);
   // Like CVODE, the state reached is handed back on failure too (the trace ends there).
-  std::copy(x_.begin(), x_.end(), x);
+  CopyState(x_.data(), x);
   return status;
 }
 

@@ -83,6 +83,8 @@ class EmbeddedRungeKuttaIntegrator : public Integrator {
   std::vector<std::vector<double>> k_;
 
  private:
+  // The n_ values of a state from `from` to `to`.
+  void CopyState(const double* from, double* to) const;
   // Steps from t_ to t_out (AdvanceTo without the copy-out).
   IntegratorStatus Step(double t_out);
   double ErrorNorm() const;

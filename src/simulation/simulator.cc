@@ -220,12 +220,13 @@ void ValidateOptions(const SimulationOptions& o, const Scenario& s) {
 }
 
 bool AllFinite(const Observation& obs) {
+  // 0 v is a zero for a finite v and NaN for an infinite or NaN one, so the sum is a zero
+  // exactly when every value is finite: no branch per value.
+  double zeros = 0.0;
   for (const SubsystemObservation& o : obs.subsystems) {
-    for (double v : {o.ref, o.ref_dot, o.q, o.q_dot, o.e, o.xi, o.tau, o.F, o.F_hat}) {
-      if (!std::isfinite(v)) return false;
-    }
+    for (double v : {o.ref, o.ref_dot, o.q, o.q_dot, o.e, o.xi, o.tau, o.F, o.F_hat}) zeros += 0.0 * v;
   }
-  return true;
+  return zeros == 0.0;
 }
 
 // Ends the run when the record shows a failure; returns true if the run goes on.
@@ -361,9 +362,20 @@ class Sensor {
   Sensor(const MeasurementNoise& noise, int num_joints, double period)
       : noise_(noise), n_(num_joints), period_(period), rng_(noise.seed) {}
 
-  FlexibleJointState<double> Measure(const double* plant_x) {
-    FlexibleJointState<double> m = FlexibleJointState<double>::FromArray(n_, plant_x);
-    if (noise_.IsClean()) return m;
+  // Into `measured` (its storage reused from one sample to the next).
+  void Measure(const double* plant_x, FlexibleJointState<double>* measured) {
+    FlexibleJointState<double>& m = *measured;
+    m.q.resize(n_);
+    m.motor.resize(n_);
+    m.q_dot.resize(n_);
+    m.motor_dot.resize(n_);
+    for (int j = 0; j < n_; ++j) {
+      m.q[j] = plant_x[j];
+      m.motor[j] = plant_x[n_ + j];
+      m.q_dot[j] = plant_x[2 * n_ + j];
+      m.motor_dot[j] = plant_x[3 * n_ + j];
+    }
+    if (noise_.IsClean()) return;
     for (int j = 0; j < n_; ++j) {
       // A fixed draw order (four normals per joint and sample) keeps runs reproducible.
       const double n_q = normal_(rng_), n_m = normal_(rng_), n_qd = normal_(rng_), n_md = normal_(rng_);
@@ -380,7 +392,6 @@ class Sensor {
       }
     }
     previous_ = m;
-    return m;
   }
 
  private:
@@ -488,9 +499,10 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   Observation obs;
   models::FlexibleJointTerms<double> terms;
   std::vector<double> plant_dot(plant_size);
+  FlexibleJointState<double> measured;
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * period;
-    const FlexibleJointState<double> measured = sensor.Measure(plant_x.data());
+    sensor.Measure(plant_x.data(), &measured);
     const controllers::LoadReference<double> reference = loop.ReferenceAt(t);
     controllers::CascadeOutputs<double> outputs;
     controller.Evaluate(reference, measured, state.data(), &outputs, state_dot.data());
