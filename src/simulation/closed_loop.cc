@@ -272,9 +272,16 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
     xi_dot_load[j] = lambda * e_dot + reference.ref_ddot[j] - terms.q_ddot[j];
   }
   // Eigen's own evaluation of the products (its order of the terms and of the factor 1/2,
-  // signed zeros included, which hand-written sums do not reproduce for two joints).
-  const JointVector<double> f_load =
-      out.load.torque + terms.mass * xi_dot_load + 0.5 * terms.mass_dot * xi_load;
+  // signed zeros included, which hand-written sums do not reproduce for two joints). For one
+  // joint each product is one multiplication, (0.5 M_dot) xi the second one: the scalar
+  // expression is Eigen's to the bit (subnormals and signed zeros too), without the cost of
+  // its expression evaluation at every record.
+  JointVector<double> f_load(n);
+  if (n == 1) {
+    f_load[0] = out.load.torque[0] + terms.mass(0, 0) * xi_dot_load[0] + 0.5 * terms.mass_dot(0, 0) * xi_load[0];
+  } else {
+    f_load = out.load.torque + terms.mass * xi_dot_load + 0.5 * terms.mass_dot * xi_load;
+  }
 
   Observation& obs = *record;
   obs.subsystems.resize(2 * n);

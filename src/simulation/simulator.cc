@@ -119,7 +119,15 @@ class HeldTorqueSystem : public GuardedSystem {
   HeldTorqueSystem(const ClosedLoop& loop, const Stopwatch& clock, double budget)
       : GuardedSystem(clock, budget), loop_(loop), torque_(JointVector<double>::Zero(loop.num_joints())) {}
   int size() const override { return loop_.plant_state_size(); }
-  void Hold(const JointVector<double>& torque) { torque_ = torque; }
+  void Hold(const JointVector<double>& torque) {
+    // One joint by hand: Eigen copies a vector of a run-time size with a library memcpy call.
+    if (torque.size() == 1) {
+      torque_.resize(1);
+      torque_[0] = torque[0];
+    } else {
+      torque_ = torque;
+    }
+  }
   // The plant's derivative and terms at (t, x) under `torque` (what ClosedLoop::
   // PlantDerivative gives, to the bit) from the system's last evaluation, when that was at
   // the same state, and only the motor side depends on the torque: the record at a sample
@@ -146,7 +154,9 @@ class HeldTorqueSystemOf final : public HeldTorqueSystem {
         model_(model),
         undisturbed_(loop.scenario().disturbances.empty()),
         zero_(JointVector<double>::Zero(loop.num_joints())) {}
-  int Derivative(double t, const double* x, double* x_dot) override {
+  // Flattened: the model's functions inlined here (GCC kept the scalar evaluation out of line,
+  // a call with its prologue and its result through memory, four times a sample period).
+  [[gnu::flatten]] int Derivative(double t, const double* x, double* x_dot) override {
     if constexpr (models::ScalarJointModel<Model>) {
       if (undisturbed_) {
         // The terms kept for DerivativeFromLastEvaluation; x copied first (x_dot may be x).
@@ -365,15 +375,10 @@ class Sensor {
   // Into `measured` (its storage reused from one sample to the next).
   void Measure(const double* plant_x, FlexibleJointState<double>* measured) {
     FlexibleJointState<double>& m = *measured;
-    m.q.resize(n_);
-    m.motor.resize(n_);
-    m.q_dot.resize(n_);
-    m.motor_dot.resize(n_);
-    for (int j = 0; j < n_; ++j) {
-      m.q[j] = plant_x[j];
-      m.motor[j] = plant_x[n_ + j];
-      m.q_dot[j] = plant_x[2 * n_ + j];
-      m.motor_dot[j] = plant_x[3 * n_ + j];
+    if (n_ == 1) {
+      FillState<1>(plant_x, &m);
+    } else {
+      FillState<models::kMaxJoints>(plant_x, &m);
     }
     if (noise_.IsClean()) return;
     for (int j = 0; j < n_; ++j) {
@@ -395,6 +400,22 @@ class Sensor {
   }
 
  private:
+  // FlexibleJointState::FromArray for N joints, in place. The loop's length is a constant:
+  // GCC turns a loop over a run-time number of joints into one library memcpy call a block.
+  template <int N>
+  static void FillState(const double* plant_x, FlexibleJointState<double>* m) {
+    m->q.resize(N);
+    m->motor.resize(N);
+    m->q_dot.resize(N);
+    m->motor_dot.resize(N);
+    for (int j = 0; j < N; ++j) {
+      m->q[j] = plant_x[j];
+      m->motor[j] = plant_x[N + j];
+      m->q_dot[j] = plant_x[2 * N + j];
+      m->motor_dot[j] = plant_x[3 * N + j];
+    }
+  }
+
   static double Quantise(double angle, int counts) {
     if (counts <= 0) return angle;
     const double resolution = 2.0 * 3.141592653589793 / counts;
