@@ -7,8 +7,10 @@ namespace {
 constexpr double kLargestGrowthError = 1.04e-3;
 
 // point = x + a h k for a state of N components (0: n known at run time only).
+// `point` is none of the inputs (restrict lets the compiler pair the components).
 template <int N>
-void Offset(const double* x, double a, double h, const double* k, int n, double* point) {
+void Offset(const double* __restrict x, double a, double h, const double* __restrict k, int n,
+            double* __restrict point) {
   const int size = N > 0 ? N : n;
   for (int i = 0; i < size; ++i) point[i] = x[i] + a * h * k[i];
 }

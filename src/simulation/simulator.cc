@@ -370,7 +370,7 @@ void RunContinuous(const ClosedLoop& loop, const SimulationOptions& options, con
 class Sensor {
  public:
   Sensor(const MeasurementNoise& noise, int num_joints, double period)
-      : noise_(noise), n_(num_joints), period_(period), rng_(noise.seed) {}
+      : noise_(noise), clean_(noise.IsClean()), n_(num_joints), period_(period), rng_(noise.seed) {}
 
   // Into `measured` (its storage reused from one sample to the next).
   void Measure(const double* plant_x, FlexibleJointState<double>* measured) {
@@ -380,7 +380,7 @@ class Sensor {
     } else {
       FillState<models::kMaxJoints>(plant_x, &m);
     }
-    if (noise_.IsClean()) return;
+    if (clean_) return;
     for (int j = 0; j < n_; ++j) {
       // A fixed draw order (four normals per joint and sample) keeps runs reproducible.
       const double n_q = normal_(rng_), n_m = normal_(rng_), n_qd = normal_(rng_), n_md = normal_(rng_);
@@ -423,6 +423,7 @@ class Sensor {
   }
 
   MeasurementNoise noise_;
+  bool clean_;  // noise_.IsClean(), looked up once
   int n_;
   double period_;
   std::mt19937_64 rng_;
@@ -521,6 +522,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   models::FlexibleJointTerms<double> terms;
   std::vector<double> plant_dot(plant_size);
   FlexibleJointState<double> measured;
+  long until_record = 0;  // samples until the next record
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * period;
     sensor.Measure(plant_x.data(), &measured);
@@ -530,7 +532,9 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
     if (options.external_motor_torque) {
       options.external_motor_torque(t, measured, reference, &outputs.motor.torque);
     }
-    const bool observed = k % stride == 0;
+    // k % stride == 0, counted down instead of a 64-bit division every sample.
+    const bool observed = until_record == 0;
+    until_record = observed ? stride - 1 : until_record - 1;
     if (observed) {
       if (!system.DerivativeFromLastEvaluation(plant_x.data(), outputs.motor.torque, plant_dot.data(), &terms)) {
         loop.PlantDerivative(t, plant_x.data(), outputs.motor.torque, plant_dot.data(), &terms);
