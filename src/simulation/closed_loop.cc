@@ -244,6 +244,17 @@ void ClosedLoop::ObserveContinuous(double t, const double* x, Observation* obs) 
   Observe(x, out, beta_r_ddot, reference_now, disturbance, terms, obs);
 }
 
+JointVector<double> LoadSideNonlinearity(const JointVector<double>& tau, const models::JointMatrix<double>& mass,
+                                         const models::JointMatrix<double>& mass_dot,
+                                         const JointVector<double>& xi_dot, const JointVector<double>& xi) {
+  if (tau.size() == 1) {
+    JointVector<double> f(1);
+    f[0] = tau[0] + mass(0, 0) * xi_dot[0] + 0.5 * mass_dot(0, 0) * xi[0];
+    return f;
+  }
+  return tau + mass * xi_dot + 0.5 * mass_dot * xi;
+}
+
 void ClosedLoop::ObserveSampled(double t, const double* plant_x, const controllers::LoadReference<double>& reference,
                                 const controllers::CascadeOutputs<double>& outputs,
                                 const models::FlexibleJointTerms<double>& terms, Observation* obs) const {
@@ -271,17 +282,8 @@ void ClosedLoop::Observe(const double* plant_x, const controllers::CascadeOutput
     xi_load[j] = lambda * e + e_dot;
     xi_dot_load[j] = lambda * e_dot + reference.ref_ddot[j] - terms.q_ddot[j];
   }
-  // Eigen's own evaluation of the products (its order of the terms and of the factor 1/2,
-  // signed zeros included, which hand-written sums do not reproduce for two joints). For one
-  // joint each product is one multiplication, (0.5 M_dot) xi the second one: the scalar
-  // expression is Eigen's to the bit (subnormals and signed zeros too), without the cost of
-  // its expression evaluation at every record.
-  JointVector<double> f_load(n);
-  if (n == 1) {
-    f_load[0] = out.load.torque[0] + terms.mass(0, 0) * xi_dot_load[0] + 0.5 * terms.mass_dot(0, 0) * xi_load[0];
-  } else {
-    f_load = out.load.torque + terms.mass * xi_dot_load + 0.5 * terms.mass_dot * xi_load;
-  }
+  const JointVector<double> f_load =
+      LoadSideNonlinearity(out.load.torque, terms.mass, terms.mass_dot, xi_dot_load, xi_load);
 
   Observation& obs = *record;
   obs.subsystems.resize(2 * n);

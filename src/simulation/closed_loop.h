@@ -48,6 +48,18 @@ struct Observation {
   double max_motor_error = 0.0;  // max_j |e_motor_j| / eta_j, rad (link side)
 };
 
+// The load side's true nonlinearity F = tau + M xi_dot + (1/2) M_dot xi over the joints, as
+// Eigen evaluates the products (its order of the terms and of the factor 1/2, signed zeros
+// included, which hand-written sums do not reproduce for two joints). For one joint each
+// product is one multiplication, (0.5 M_dot) xi the second one, so the scalar expression
+// it takes there is Eigen's to the bit (subnormals and signed zeros too), without the cost
+// of Eigen's expression evaluation at every record.
+models::JointVector<double> LoadSideNonlinearity(const models::JointVector<double>& tau,
+                                                 const models::JointMatrix<double>& mass,
+                                                 const models::JointMatrix<double>& mass_dot,
+                                                 const models::JointVector<double>& xi_dot,
+                                                 const models::JointVector<double>& xi);
+
 class ClosedLoop {
  public:
   // `plant` is used as given: apply the scenario's perturbation before (models::Perturb).

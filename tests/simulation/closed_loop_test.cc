@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -244,6 +245,57 @@ TEST(ClosedLoopTest, TrueNonlinearityOfTheRigMatchesEquationElevenWithDifference
                          rig.parameters().J_motor * CentralDifference(motor->xi, trace.time, k),
                          "motor_1" + at, 1e-2);
   }
+}
+
+// The record's F of one joint is taken from a scalar expression instead of Eigen's products:
+// it must be Eigen's result bit for bit, signed zeros and subnormals included.
+TEST(LoadSideNonlinearityTest, OneJointGivesEigensBits) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-12, 12);
+  const std::vector<double> special = {0.0, -0.0, 1e-310, -1e-310, 4.9e-324, 1e300, -1e300, 1.0, -1.0, 0.5};
+  auto draw = [&] {
+    if (rng() % 3 == 0) return special[rng() % special.size()];
+    return mantissa(rng) * std::pow(10.0, exponent(rng));
+  };
+  int compared = 0, zeros = 0;
+  for (int i = 0; i < 200000; ++i) {
+    models::JointVector<double> tau(1), xi_dot(1), xi(1);
+    models::JointMatrix<double> mass(1, 1), mass_dot(1, 1);
+    tau[0] = draw();
+    mass(0, 0) = draw();
+    xi_dot[0] = draw();
+    mass_dot(0, 0) = draw();
+    xi[0] = draw();
+    const models::JointVector<double> eigen = tau + mass * xi_dot + 0.5 * mass_dot * xi;
+    const models::JointVector<double> f = LoadSideNonlinearity(tau, mass, mass_dot, xi_dot, xi);
+    ASSERT_EQ(f.size(), 1);
+    if (std::isnan(eigen[0])) {
+      EXPECT_TRUE(std::isnan(f[0]));
+      continue;
+    }
+    ASSERT_EQ(std::memcmp(&f[0], &eigen[0], sizeof(double)), 0)
+        << tau[0] << " " << mass(0, 0) << " " << xi_dot[0] << " " << mass_dot(0, 0) << " " << xi[0] << ": "
+        << f[0] << " vs " << eigen[0];
+    ++compared;
+    if (eigen[0] == 0.0) ++zeros;
+  }
+  EXPECT_GT(compared, 150000);
+  EXPECT_GT(zeros, 200);  // signed zeros were among the cases
+}
+
+TEST(LoadSideNonlinearityTest, TwoJointsAreEigensProducts) {
+  models::JointVector<double> tau(2), xi_dot(2), xi(2);
+  models::JointMatrix<double> mass(2, 2), mass_dot(2, 2);
+  tau << 0.3, -1.2;
+  mass << 2.0, 0.4, 0.4, 0.7;
+  mass_dot << 0.1, -0.05, -0.05, 0.0;
+  xi_dot << 1.5, -0.25;
+  xi << -0.02, 0.3;
+  const models::JointVector<double> eigen = tau + mass * xi_dot + 0.5 * mass_dot * xi;
+  const models::JointVector<double> f = LoadSideNonlinearity(tau, mass, mass_dot, xi_dot, xi);
+  ASSERT_EQ(f.size(), 2);
+  EXPECT_EQ(std::memcmp(f.data(), eigen.data(), 2 * sizeof(double)), 0);
 }
 
 }  // namespace
