@@ -27,8 +27,8 @@ enum class IntegratorKind { kCvode, kRk4 };
 //   kDormandPrince  Dormand-Prince 5(4) (dormand_prince_integrator.h), whatever the
 //                   eigenvalues: 6 new evaluations a step.
 //   kRk43           RK4(3) (rk43_integrator.h), whatever the eigenvalues: 4 new evaluations
-//                   a step. On the rig it costs 0.50x the continuous run where
-//                   Dormand-Prince costs 0.61x (reports/simulation_benchmark).
+//                   a step. On the rig it costs 0.43x the continuous run where
+//                   Dormand-Prince costs 0.55x (reports/simulation_benchmark).
 // The tolerances below apply to each.
 enum class SampledPlantIntegrator { kAuto, kCvode, kDormandPrince, kRk43 };
 
