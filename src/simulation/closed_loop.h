@@ -48,6 +48,18 @@ struct Observation {
   double max_motor_error = 0.0;  // max_j |e_motor_j| / eta_j, rad (link side)
 };
 
+// The load side's true nonlinearity F = tau + M xi_dot + (1/2) M_dot xi over the joints, as
+// Eigen evaluates the products (its order of the terms and of the factor 1/2, signed zeros
+// included, which hand-written sums do not reproduce for two joints). For one joint each
+// product is one multiplication, (0.5 M_dot) xi the second one, so the scalar expression
+// it takes there is Eigen's to the bit (subnormals and signed zeros too), without the cost
+// of Eigen's expression evaluation at every record.
+models::JointVector<double> LoadSideNonlinearity(const models::JointVector<double>& tau,
+                                                 const models::JointMatrix<double>& mass,
+                                                 const models::JointMatrix<double>& mass_dot,
+                                                 const models::JointVector<double>& xi_dot,
+                                                 const models::JointVector<double>& xi);
+
 class ClosedLoop {
  public:
   // `plant` is used as given: apply the scenario's perturbation before (models::Perturb).
@@ -106,11 +118,22 @@ class ClosedLoop {
                const models::JointVector<double>& disturbance,
                const models::FlexibleJointTerms<double>& terms, Observation* obs) const;
 
+  // What a record reads of each joint's controller and plant, looked up once (through the
+  // variants of the side laws and of the plant) instead of at every record.
+  struct JointConstants {
+    double load_lambda;
+    double motor_lambda;
+    double gear_ratio;
+    double motor_inertia;
+    double beta_r_rate;  // -k_s/k_d of the controller's inverse map, 1/s
+  };
+
   models::FlexiblePlant plant_;
   controllers::CascadeController controller_;
   Scenario scenario_;
   int num_joints_;
   std::vector<controllers::Reference> references_;
+  std::vector<JointConstants> joints_;
 };
 
 }  // namespace ninatune::simulation

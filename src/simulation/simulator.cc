@@ -119,7 +119,15 @@ class HeldTorqueSystem : public GuardedSystem {
   HeldTorqueSystem(const ClosedLoop& loop, const Stopwatch& clock, double budget)
       : GuardedSystem(clock, budget), loop_(loop), torque_(JointVector<double>::Zero(loop.num_joints())) {}
   int size() const override { return loop_.plant_state_size(); }
-  void Hold(const JointVector<double>& torque) { torque_ = torque; }
+  void Hold(const JointVector<double>& torque) {
+    // One joint by hand: Eigen copies a vector of a run-time size with a library memcpy call.
+    if (torque.size() == 1) {
+      torque_.resize(1);
+      torque_[0] = torque[0];
+    } else {
+      torque_ = torque;
+    }
+  }
   // The plant's derivative and terms at (t, x) under `torque` (what ClosedLoop::
   // PlantDerivative gives, to the bit) from the system's last evaluation, when that was at
   // the same state, and only the motor side depends on the torque: the record at a sample
@@ -146,7 +154,9 @@ class HeldTorqueSystemOf final : public HeldTorqueSystem {
         model_(model),
         undisturbed_(loop.scenario().disturbances.empty()),
         zero_(JointVector<double>::Zero(loop.num_joints())) {}
-  int Derivative(double t, const double* x, double* x_dot) override {
+  // Flattened: the model's functions inlined here (GCC kept the scalar evaluation out of line,
+  // a call with its prologue and its result through memory, four times a sample period).
+  [[gnu::flatten]] int Derivative(double t, const double* x, double* x_dot) override {
     if constexpr (models::ScalarJointModel<Model>) {
       if (undisturbed_) {
         // The terms kept for DerivativeFromLastEvaluation; x copied first (x_dot may be x).
@@ -220,12 +230,13 @@ void ValidateOptions(const SimulationOptions& o, const Scenario& s) {
 }
 
 bool AllFinite(const Observation& obs) {
+  // 0 v is a zero for a finite v and NaN for an infinite or NaN one, so the sum is a zero
+  // exactly when every value is finite: no branch per value.
+  double zeros = 0.0;
   for (const SubsystemObservation& o : obs.subsystems) {
-    for (double v : {o.ref, o.ref_dot, o.q, o.q_dot, o.e, o.xi, o.tau, o.F, o.F_hat}) {
-      if (!std::isfinite(v)) return false;
-    }
+    for (double v : {o.ref, o.ref_dot, o.q, o.q_dot, o.e, o.xi, o.tau, o.F, o.F_hat}) zeros += 0.0 * v;
   }
-  return true;
+  return zeros == 0.0;
 }
 
 // Ends the run when the record shows a failure; returns true if the run goes on.
@@ -359,11 +370,17 @@ void RunContinuous(const ClosedLoop& loop, const SimulationOptions& options, con
 class Sensor {
  public:
   Sensor(const MeasurementNoise& noise, int num_joints, double period)
-      : noise_(noise), n_(num_joints), period_(period), rng_(noise.seed) {}
+      : noise_(noise), clean_(noise.IsClean()), n_(num_joints), period_(period), rng_(noise.seed) {}
 
-  FlexibleJointState<double> Measure(const double* plant_x) {
-    FlexibleJointState<double> m = FlexibleJointState<double>::FromArray(n_, plant_x);
-    if (noise_.IsClean()) return m;
+  // Into `measured` (its storage reused from one sample to the next).
+  void Measure(const double* plant_x, FlexibleJointState<double>* measured) {
+    FlexibleJointState<double>& m = *measured;
+    if (n_ == 1) {
+      FillState<1>(plant_x, &m);
+    } else {
+      FillState<models::kMaxJoints>(plant_x, &m);
+    }
+    if (clean_) return;
     for (int j = 0; j < n_; ++j) {
       // A fixed draw order (four normals per joint and sample) keeps runs reproducible.
       const double n_q = normal_(rng_), n_m = normal_(rng_), n_qd = normal_(rng_), n_md = normal_(rng_);
@@ -380,10 +397,25 @@ class Sensor {
       }
     }
     previous_ = m;
-    return m;
   }
 
  private:
+  // FlexibleJointState::FromArray for N joints, in place. The loop's length is a constant:
+  // GCC turns a loop over a run-time number of joints into one library memcpy call a block.
+  template <int N>
+  static void FillState(const double* plant_x, FlexibleJointState<double>* m) {
+    m->q.resize(N);
+    m->motor.resize(N);
+    m->q_dot.resize(N);
+    m->motor_dot.resize(N);
+    for (int j = 0; j < N; ++j) {
+      m->q[j] = plant_x[j];
+      m->motor[j] = plant_x[N + j];
+      m->q_dot[j] = plant_x[2 * N + j];
+      m->motor_dot[j] = plant_x[3 * N + j];
+    }
+  }
+
   static double Quantise(double angle, int counts) {
     if (counts <= 0) return angle;
     const double resolution = 2.0 * 3.141592653589793 / counts;
@@ -391,6 +423,7 @@ class Sensor {
   }
 
   MeasurementNoise noise_;
+  bool clean_;  // noise_.IsClean(), looked up once
   int n_;
   double period_;
   std::mt19937_64 rng_;
@@ -463,6 +496,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   const Scenario& scenario = loop.scenario();
   const controllers::CascadeController& controller = loop.controller();
   const double period = options.sample_time;
+  const controllers::CascadeController::SamplePeriod sample_period = controller.MakeSamplePeriod(period);
   const std::vector<double> initial = loop.InitialState();
   const int plant_size = loop.plant_state_size();
   std::vector<double> plant_x(initial.begin(), initial.begin() + plant_size);
@@ -487,16 +521,20 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
   Observation obs;
   models::FlexibleJointTerms<double> terms;
   std::vector<double> plant_dot(plant_size);
+  FlexibleJointState<double> measured;
+  long until_record = 0;  // samples until the next record
   for (long k = 0; k <= samples; ++k) {
     const double t = static_cast<double>(k) * period;
-    const FlexibleJointState<double> measured = sensor.Measure(plant_x.data());
+    sensor.Measure(plant_x.data(), &measured);
     const controllers::LoadReference<double> reference = loop.ReferenceAt(t);
     controllers::CascadeOutputs<double> outputs;
     controller.Evaluate(reference, measured, state.data(), &outputs, state_dot.data());
     if (options.external_motor_torque) {
       options.external_motor_torque(t, measured, reference, &outputs.motor.torque);
     }
-    const bool observed = k % stride == 0;
+    // k % stride == 0, counted down instead of a 64-bit division every sample.
+    const bool observed = until_record == 0;
+    until_record = observed ? stride - 1 : until_record - 1;
     if (observed) {
       if (!system.DerivativeFromLastEvaluation(plant_x.data(), outputs.motor.torque, plant_dot.data(), &terms)) {
         loop.PlantDerivative(t, plant_x.data(), outputs.motor.torque, plant_dot.data(), &terms);
@@ -523,7 +561,7 @@ void RunSampled(const ClosedLoop& loop, const SimulationOptions& options, const 
       Fail(status, system, *integrator, result);
       return;
     }
-    controller.Advance(outputs, state_dot.data(), period, state.data());
+    controller.Advance(outputs, state_dot.data(), sample_period, state.data());
     if (OverBudget(clock, options, result) || OverStepLimit(options, result)) return;
   }
 }
