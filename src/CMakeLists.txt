@@ -22,6 +22,8 @@ target_link_libraries(ninatune_simulation PRIVATE SUNDIALS::cvode)
 # that has one. The sampled loop hands the trace record's plant derivative (closed_loop.cc)
 # to the embedded Runge-Kutta pairs as the first stage that
 # simulator.cc would evaluate: both copies of the model must compile to the same operations.
+# closed_loop.cc's one-joint LoadSideNonlinearity is Eigen's product to the bit only without
+# contraction (with it, 31,010 of 200,000 random cases differed on an FMA target).
 set_source_files_properties(simulation/cvode_integrator.cc simulation/dormand_prince_integrator.cc
                             simulation/embedded_runge_kutta.cc simulation/rk43_integrator.cc
                             simulation/rk4_integrator.cc

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <variant>
 #include <vector>
 
@@ -149,8 +150,10 @@ class CascadeController {
                double* state) const {
     Advance(out, state_dot, MakeSamplePeriod(period), state);
   }
+  // `sample` from this controller's MakeSamplePeriod.
   void Advance(const CascadeOutputs<double>& out, const double* state_dot, const SamplePeriod& sample,
                double* state) const {
+    assert(static_cast<int>(sample.motor_reference.size()) == num_joints());
     const int offset = beta_offset();
     for (int i = 0; i < offset; ++i) state[i] += sample.period * state_dot[i];
     for (int j = 0; j < num_joints(); ++j) {

@@ -52,8 +52,9 @@ struct Observation {
 // Eigen evaluates the products (its order of the terms and of the factor 1/2, signed zeros
 // included, which hand-written sums do not reproduce for two joints). For one joint each
 // product is one multiplication, (0.5 M_dot) xi the second one, so the scalar expression
-// it takes there is Eigen's to the bit (subnormals and signed zeros too), without the cost
-// of Eigen's expression evaluation at every record.
+// it takes there is Eigen's to the bit (subnormals and signed zeros too; closed_loop.cc is
+// compiled without floating-point contraction, src/CMakeLists.txt, which this relies on),
+// without the cost of Eigen's expression evaluation at every record.
 models::JointVector<double> LoadSideNonlinearity(const models::JointVector<double>& tau,
                                                  const models::JointMatrix<double>& mass,
                                                  const models::JointMatrix<double>& mass_dot,
