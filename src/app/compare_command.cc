@@ -215,13 +215,18 @@ std::vector<double> RunValues(const io::CompareConfig& config) {
 }
 
 // A run's directory DIR/`directory` that would fail its files after the work: a name too
-// long for the file system (io::CheckTargetName, on its trace.csv), a file (or a FIFO, ...)
+// long for the file system (io::CheckTargetName, on both its files), a file (or a FIFO, ...)
 // where it or a directory above it goes, a directory or non-regular file at its trace.csv or
 // metrics.json, or, where it is still to be created, a nearest existing directory that is
 // not writable. Exit 2 naming the path before the first simulation.
 void CheckRunDirectory(const fs::path& out, const std::string& directory,
                        const std::string& controller) {
-  io::CheckTargetName((out / directory / "trace.csv").string(), "compare.controllers.name");
+  // --out's own path first, so that a limit it breaks is not blamed on the name; then both
+  // files of the run (metrics.json, the longer name, decides the path's length).
+  io::CheckTargetName((out / "metrics.json").string(), "--out");
+  for (const char* name : {"trace.csv", "metrics.json"}) {
+    io::CheckTargetName((out / directory / name).string(), "compare.controllers.name");
+  }
   std::error_code ec;
   if (!fs::is_directory(out, ec)) return;  // DIR itself: PrepareOutputDirectory
   fs::path existing = out;

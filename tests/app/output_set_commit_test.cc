@@ -148,6 +148,34 @@ TEST(OutputSetCommitTest, ACompareWithAControllerNameTooLongFailsBeforeTheWork) 
   fs::remove_all(dir);
 }
 
+// The path limit decided by a run's longer file name: an --out 4067 bytes long leaves room for
+// DIR/nina/trace.csv's temporary but not for DIR/nina/metrics.json's, which is exit 2 naming
+// the key before the work (the check on trace.csv alone let it fail after the simulations,
+// exit 1); 10 bytes longer, --out itself breaks the limit, and the message names --out.
+TEST(OutputSetCommitTest, ARunDirectoryPathTooLongForItsLongerFileFailsBeforeTheWork) {
+  const fs::path dir = FreshDirectory("output_set_compare_long_path");
+  WriteCompareConfig(dir / "config.yaml");
+  auto out_of_length = [&](std::size_t length) {
+    std::string path = dir.string();
+    while (path.size() + 201 < length) path += "/" + std::string(200, 'p');
+    path += "/" + std::string(length - path.size() - 1, 'q');
+    return path;
+  };
+  for (const auto& [length, key] : {std::pair<std::size_t, std::string>{4067, "compare.controllers.name"},
+                                    std::pair<std::size_t, std::string>{4077, "--out"}}) {
+    const std::string out = out_of_length(length);
+    ASSERT_EQ(out.size(), length);
+    const CliResult result =
+        RunNinatune("compare --no-figures --config " + (dir / "config.yaml").string() + " --out " + out);
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("'" + key + "'"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("PATH_MAX"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("compare: nina"), std::string::npos) << "simulated first";
+  }
+  EXPECT_FALSE(fs::exists(dir / std::string(200, 'p')));
+  fs::remove_all(dir);
+}
+
 // A sweep's run directories are checked before the work like the controllers' own: a file
 // at the last value's directory of the last controller (DIR/ftsmc/stiffness_scale_1.2), a
 // directory at the first value's trace.csv, two values that name one directory are each
