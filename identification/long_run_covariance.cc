@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <utility>
 
 namespace ninatune::identification {
 namespace {
@@ -93,31 +95,31 @@ LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& 
   return out;
 }
 
-ClusterCovariance EstimateClusterCovarianceFromTotals(const std::vector<Eigen::VectorXd>& totals) {
+ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series,
+                                            const std::vector<Eigen::VectorXd>& extra_totals) {
   ClusterCovariance out;
-  const Eigen::Index p = totals.empty() ? 0 : totals.front().size();
+  const Eigen::Index p = series.empty() ? 0 : series.front().cols();
   out.meat = Eigen::MatrixXd::Zero(p, p);
-  for (const Eigen::VectorXd& total : totals) out.meat.noalias() += total * total.transpose();
+  std::vector<Eigen::VectorXd> totals;
+  for (std::size_t c = 0; c < series.size(); ++c) {
+    if (series[c].rows() == 0) continue;
+    Eigen::VectorXd total = series[c].colwise().sum().transpose();
+    if (c < extra_totals.size()) total += extra_totals[c];
+    totals.push_back(std::move(total));
+  }
   out.clusters = static_cast<int>(totals.size());
-  if (out.clusters < 2) {
-    out.meat.setZero();
-    return out;
+  if (out.clusters < 2) return out;
+  // Centred: the totals sum to minus the priors' (or an active bound's) pull, not to zero,
+  // and that common pull is no scatter between the clusters.
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(p);
+  for (const Eigen::VectorXd& total : totals) mean += total;
+  mean /= static_cast<double>(out.clusters);
+  for (const Eigen::VectorXd& total : totals) {
+    const Eigen::VectorXd d = total - mean;
+    out.meat.noalias() += d * d.transpose();
   }
   out.meat *= static_cast<double>(out.clusters) / (out.clusters - 1.0);
   return out;
-}
-
-ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series) {
-  std::vector<Eigen::VectorXd> totals;
-  for (const Eigen::MatrixXd& s : series) {
-    if (s.rows() > 0) totals.push_back(s.colwise().sum().transpose());
-  }
-  if (totals.empty() && !series.empty()) {
-    ClusterCovariance out;
-    out.meat = Eigen::MatrixXd::Zero(series.front().cols(), series.front().cols());
-    return out;
-  }
-  return EstimateClusterCovarianceFromTotals(totals);
 }
 
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat) {

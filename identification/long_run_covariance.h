@@ -27,10 +27,21 @@
 // effect at one phase, e.g. a cogging torque that the rig meets near one configuration)
 // looks like a constant to it, and the shooting states absorb most of it. With C >= 2
 // independent series (logs) whose scores have the same expectation, the meat is estimated
-// from the series' totals s_c = sum_k g_{c,k} instead: S_CR = C / (C - 1) sum_c s_c s_c^T
-// (Liang and Zeger 1986, with the usual small-sample factor), which holds every correlation
-// inside a series whatever its length, at the price of C - 1 degrees of freedom: intervals
-// from it use the Student-t quantile at C - 1 (identification/student_t.h).
+// from the series' totals s_c = sum_k g_{c,k} instead: S_CR = C / (C - 1) sum_c (s_c - sbar)
+// (s_c - sbar)^T, sbar their mean (Liang and Zeger 1986, with the usual small-sample
+// factor), which holds every correlation inside a series whatever its length, at the price
+// of C - 1 degrees of freedom: intervals from it use the Student-t quantile at C - 1
+// (identification/student_t.h). Centred because with priors, an active bound or a fit
+// stopped short of convergence the totals sum to that common pull, not to zero; uncentred,
+// the pull counted as scatter (two copies of one log with a tight prior on k_s: its cluster
+// sigma far above the HAC one instead of about zero).
+//
+// Limit (CR1): S_CR assumes the clusters carry comparable information. When they do not
+// (one log much shorter or less exciting), E[S_CR] falls short of S (for C = 2 and a share
+// w of the information in one log, 4 w (1 - w) times it) and t_{C-1} intervals under-cover:
+// in a linear model, 87 % for groups of 500/500/50 samples, 85 % for 500/50, 84 % for
+// 1000/1000/20 (95 % for equal groups; ClusterCovarianceTest). No leverage adjustment
+// (CR2) is made; the plant file records each log's information share (output_error.h).
 //
 // Thread safety: pure functions.
 #pragma once
@@ -64,11 +75,11 @@ struct ClusterCovariance {
   int clusters = 0;      // C: the series with at least one instant
 };
 
-// From the clusters' score totals s_c (each p long).
-ClusterCovariance EstimateClusterCovarianceFromTotals(const std::vector<Eigen::VectorXd>& totals);
-// `series` as for EstimateLongRunCovariance, s_c the column sums; an empty series is no
-// cluster.
-ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series);
+// `series` as for EstimateLongRunCovariance; a cluster's total s_c is its column sum plus
+// extra_totals[c] where given (a log's joins' scores: shooting_scores.h). An empty series is
+// no cluster.
+ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series,
+                                            const std::vector<Eigen::VectorXd>& extra_totals = {});
 
 // The sandwich bread * S * bread (bread = H^-1, symmetric), symmetrised.
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat);

@@ -259,10 +259,11 @@ void AddPriorInformation(const CovarianceStep& c, const std::vector<int>& free,
 // The sandwich (see output_error.h): the HAC meat of the profile scores plus the joins' and
 // the priors' information (pseudo-observations), and for kHacAndLogs with two or more logs
 // the cluster-robust meat of the logs' total scores (output residuals and joins:
-// shooting_scores.h) plus the priors' information; the covariance
+// shooting_scores.h), the priors' part at the normal quantile; the covariance
 // then is the HAC one scaled per parameter to the wider of the two 95 % half-widths. `cov`:
-// the white covariance in, the sandwich out. False: not finite.
-bool SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& free,
+// the white covariance in, the sandwich out. Returns which term was not finite, if any.
+enum class SandwichFailure { kNone, kHac, kLogs };
+SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& free,
                              const Eigen::MatrixXd& state_projection, UncertaintyMethod method,
                              Eigen::MatrixXd* cov, SideVariances* side, OutputErrorResult* result) {
   const int nz = static_cast<int>(free.size());
@@ -273,26 +274,25 @@ bool SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& fr
   AddPriorInformation(c, free, &hac_meat);
   const Eigen::MatrixXd bread = *cov;
   *cov = SandwichCovariance(bread, hac_meat);
-  if (!cov->allFinite()) return false;
+  if (!cov->allFinite()) return SandwichFailure::kHac;
   result->uncertainty = UncertaintyMethod::kHac;
   result->hac_bandwidth = meat.bandwidth;
   result->hac_score_rho = meat.mean_rho;
-  if (method != UncertaintyMethod::kHacAndLogs) return true;
+  if (method != UncertaintyMethod::kHacAndLogs) return SandwichFailure::kNone;
   // Each log's total score: its output residuals' and its joins' (shooting_scores.h).
-  std::vector<Eigen::VectorXd> totals;
-  for (std::size_t l = 0; l < scores.series.size(); ++l) {
-    if (scores.series[l].rows() == 0) continue;
-    totals.push_back(scores.series[l].colwise().sum().transpose() + scores.join_totals[l]);
-  }
-  const ClusterCovariance clusters = EstimateClusterCovarianceFromTotals(totals);
-  if (clusters.clusters < 2) return true;
-  Eigen::MatrixXd logs_meat = clusters.meat;
-  AddPriorInformation(c, free, &logs_meat);
-  const Eigen::MatrixXd logs = SandwichCovariance(bread, logs_meat);
-  if (!logs.allFinite()) return false;
+  const ClusterCovariance clusters = EstimateClusterCovariance(scores.series, scores.join_totals);
+  if (clusters.clusters < 2) return SandwichFailure::kNone;
+  // The between-log part is estimated (C - 1 degrees of freedom: t), the priors' part is
+  // known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs + 1.96^2 V_priors. (Both
+  // with t, a tight prior alone widened two copies of one log 3.6 times.)
+  const Eigen::MatrixXd logs = SandwichCovariance(bread, clusters.meat);
+  Eigen::MatrixXd prior_meat = Eigen::MatrixXd::Zero(nz, nz);
+  AddPriorInformation(c, free, &prior_meat);
+  const Eigen::MatrixXd priors = SandwichCovariance(bread, prior_meat);
+  if (!logs.allFinite() || !priors.allFinite()) return SandwichFailure::kLogs;
   const double t = StudentTQuantile(0.975, clusters.clusters - 1);
   side->hac = cov->diagonal();
-  side->logs = logs.diagonal();
+  side->logs = logs.diagonal() + (kNormal975 * kNormal975 / (t * t)) * priors.diagonal();
   Eigen::VectorXd widen = Eigen::VectorXd::Ones(nz);
   for (int k = 0; k < nz; ++k) {
     const double hac = std::sqrt(std::max(side->hac[k], 0.0));
@@ -303,7 +303,7 @@ bool SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& fr
   result->uncertainty = UncertaintyMethod::kHacAndLogs;
   result->logs = clusters.clusters;
   result->logs_t_quantile = t;
-  return true;
+  return SandwichFailure::kNone;
 }
 
 // The delta method from z to the parameters, the correlation, and the free parameters'
@@ -420,9 +420,17 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   }
   SideVariances side;
   side.white = cov_z_free.diagonal();
-  if (method != UncertaintyMethod::kWhite &&
-      !SandwichCovarianceOfFit(c, free, state_projection, method, &cov_z_free, &side, &result)) {
-    return fail("the sandwich covariance is not finite");
+  if (method != UncertaintyMethod::kWhite) {
+    switch (SandwichCovarianceOfFit(c, free, state_projection, method, &cov_z_free, &side,
+                                    &result)) {
+      case SandwichFailure::kNone:
+        break;
+      case SandwichFailure::kHac:
+        return fail("the sandwich covariance (HAC term) is not finite");
+      case SandwichFailure::kLogs:
+        return fail("the sandwich covariance's term over the logs (cluster-robust) is not "
+                    "finite; `uncertainty: hac` gives the HAC intervals alone");
+    }
   }
   WriteIntervals(c, free, separable, cov_z_free, side, &result);
 }

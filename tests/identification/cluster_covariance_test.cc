@@ -116,6 +116,89 @@ TEST(ClusterCovarianceTest, ClusterIntervalsCoverAGroupOffsetThatHacMisses) {
   EXPECT_LE(slope_covered, 0.995 * kReplicates);
 }
 
+// The share of 400 replicates whose t_{0.975, C - 1} cluster interval covers coefficient
+// `coefficient` (0: a, 1: b) of y = a + b x + u_c + e fitted jointly to groups of the given
+// sizes (x, e white, u_c one draw per group of sigma `offset_sigma`, as above).
+double Coverage(const std::vector<int>& sizes, int coefficient, double offset_sigma,
+                std::uint64_t seed) {
+  constexpr int kReplicates = 400;
+  int samples = 0;
+  for (const int n : sizes) samples += n;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  const double t = StudentTQuantile(0.975, static_cast<int>(sizes.size()) - 1);
+  int covered = 0;
+  for (int r = 0; r < kReplicates; ++r) {
+    Eigen::MatrixXd x(samples, 2);
+    Eigen::VectorXd y(samples);
+    int group_end = 0;
+    double u = 0.0;
+    for (int k = 0, g = 0; k < samples; ++k) {
+      if (k == group_end) {
+        group_end += sizes[g++];
+        u = offset_sigma * normal(rng);
+      }
+      x(k, 0) = 1.0;
+      x(k, 1) = normal(rng);
+      y[k] = 1.0 + 0.5 * x(k, 1) + u + normal(rng);
+    }
+    const Eigen::MatrixXd bread = (x.transpose() * x).inverse();
+    const Eigen::VectorXd theta = bread * (x.transpose() * y);
+    const Eigen::VectorXd residual = y - x * theta;
+    const Eigen::MatrixXd scores = x.array().colwise() * residual.array();
+    std::vector<Eigen::MatrixXd> series;
+    int first = 0;
+    for (const int n : sizes) {
+      series.push_back(scores.middleRows(first, n));
+      first += n;
+    }
+    const Eigen::MatrixXd cluster =
+        SandwichCovariance(bread, EstimateClusterCovariance(series).meat);
+    const double truth = coefficient == 0 ? 1.0 : 0.5;
+    covered += std::abs(theta[coefficient] - truth) <=
+                       t * std::sqrt(cluster(coefficient, coefficient))
+                   ? 1
+                   : 0;
+  }
+  return static_cast<double>(covered) / kReplicates;
+}
+
+// The limit of the cluster meat (CR1, no leverage adjustment: long_run_covariance.h): with
+// groups of very different information it falls short, and the t intervals under-cover.
+// Measured here for the intercept with group offsets of sigma 0.2 (400 replicates each,
+// binomial sigma about 1.5 %): equal groups of 500 94.0 %; 500/500/50 86.8 %, 500/50 82.8 %,
+// 1000/1000/20 81.0 %. (For the slope, or without offsets, 91-93 %.) This states the
+// limit; it is not a target.
+TEST(ClusterCovarianceTest, UnbalancedGroupsUnderCover) {
+  constexpr double kOffset = 0.2;
+  const double equal = Coverage({500, 500, 500}, 0, kOffset, 21);
+  const double one_small = Coverage({500, 500, 50}, 0, kOffset, 22);
+  const double two_unequal = Coverage({500, 50}, 0, kOffset, 23);
+  const double tiny = Coverage({1000, 1000, 20}, 0, kOffset, 24);
+  std::printf("[ cluster ] coverage of a by t sigma_CR: 500/500/500 %.3f, 500/500/50 %.3f, "
+              "500/50 %.3f, 1000/1000/20 %.3f\n",
+              equal, one_small, two_unequal, tiny);
+  EXPECT_GE(equal, 0.92);
+  EXPECT_LE(equal, 0.98);
+  EXPECT_LT(one_small, 0.90);
+  EXPECT_LT(two_unequal, 0.90);
+  EXPECT_LT(tiny, 0.90);
+}
+
+// The meat is centred: a shift common to every cluster's total (the priors' pull at the
+// solution) changes nothing.
+TEST(ClusterCovarianceTest, ACommonShiftOfTheTotalsIsNoScatter) {
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);
+  const Eigen::VectorXd shift = Eigen::Vector2d(3.0, -7.0);
+  const ClusterCovariance plain = EstimateClusterCovariance({one, -one, 2.0 * one});
+  const ClusterCovariance shifted =
+      EstimateClusterCovariance({one, -one, 2.0 * one}, {shift, shift, shift});
+  ASSERT_EQ(shifted.clusters, 3);
+  EXPECT_LT((shifted.meat - plain.meat).norm(), 1e-12 * plain.meat.norm());
+  // Two equal totals: no scatter whatever their value.
+  EXPECT_EQ(EstimateClusterCovariance({one, one}).meat.norm(), 0.0);
+}
+
 // Fewer than two non-empty series: no cluster meat (zero), and the count says so.
 TEST(ClusterCovarianceTest, OneSeriesIsNoCluster) {
   const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);

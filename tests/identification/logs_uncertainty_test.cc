@@ -101,6 +101,30 @@ TEST(LogsUncertaintyTest, TwoCopiesOfOneLogShowNoScatter) {
   }
 }
 
+// The same with a tight prior on k_s: the logs' totals then sum to minus the prior's
+// gradient, not to zero, and the cluster meat is centred on their mean, so the prior's pull
+// is no scatter either; the prior's own variance enters at the normal quantile, not at
+// t_{0.975, 1} = 12.7. (Uncentred, k_s's sigma was 1.08 N m/rad against a HAC 0.037; centred
+// but with the prior's part at t, 0.134.)
+TEST(LogsUncertaintyTest, TwoCopiesOfOneLogWithAPriorShowNoScatter) {
+  const io::testing::ScratchDir dir;
+  IdentifyOptions options;
+  const std::string path = dir.Write("copy.csv", CoggingLog(1004));
+  options.logs = {path, path};
+  options.spec_path = dir.Write(
+      "spec.yaml", "identification: {parameters: {k_s: {prior: {mean: 850.6, sigma: 0.05}}}}\n");
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  EXPECT_EQ(r.output_error.logs, 2);
+  const double t = r.output_error.logs_t_quantile;
+  for (const ParameterEstimate& e : r.output_error.parameters) {
+    if (e.fixed) continue;
+    // sigma_logs holds the priors' part alone (at 1.96 / t): inside the HAC half-width.
+    EXPECT_LT(t * e.logs_sigma, 1.96 * e.hac_sigma) << e.name;
+    EXPECT_DOUBLE_EQ(e.sigma, e.hac_sigma) << e.name;
+  }
+}
+
 // One log: the default (hac_and_logs) is the HAC fit, byte for byte: the same plant file as
 // `uncertainty: hac`, which records method hac and no logs term.
 TEST(LogsUncertaintyTest, OneLogIsTheHacFitByteForByte) {
