@@ -97,8 +97,14 @@ JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
   if (over_logs) {
     out.Set("logs", oe.logs);
     out.Set("logs_t_quantile", Rounded(oe.logs_t_quantile, 1e4));
-    out.Set("interval", Quoted("the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs"));
+    out.Set("interval",
+            Quoted("the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs; sigma and the "
+                   "covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, "
+                   "not Student-t ones; the between-log scatter has rank <= logs - 1)"));
     out.Set("sigma_logs_over_hac", std::move(logs_ratios));
+    JsonValue shares = JsonValue::EmptyArray();
+    for (const double w : oe.logs_information_share) shares.Append(Rounded(w, 1e3));
+    out.Set("logs_information_share", std::move(shares).Flow());
   }
   return std::move(out).Flow();
 }

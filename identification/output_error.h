@@ -99,15 +99,27 @@
 // a different amount in every log, but within one log it is nearly constant and the shooting
 // states absorb most of it: the HAC meat does not see it (reports/identification_uncertainty/).
 // With C >= 2 estimation logs the fit also takes the cluster-robust meat over the logs,
-// S_CR = C / (C - 1) sum_c s_c s_c^T with s_c the sum of log c's profile scores, its output
-// residuals' and its joins' (identification/shooting_scores.h,
-// identification/long_run_covariance.h), plus the priors' information; per parameter the interval half-width (in z) is the wider of 1.96 sigma_HAC and
-// t_{0.975, C - 1} sigma_CR (identification/student_t.h: 12.7 for two logs, 4.30 for three),
-// the covariance is the HAC one with its rows and columns scaled by that widening (the HAC
-// correlation kept), and `sigma` is the half-width / 1.96. It covers scatter between
-// recordings, not a bias that is the same in every recording (a missing friction term). The covariance step (Schur information,
-// rank test, white and sandwich covariance, intervals) is identification/
-// output_error_covariance.h; output_error.cc builds and solves the shooting problem in named
+// S_CR = C / (C - 1) sum_c (s_c - sbar)(s_c - sbar)^T with s_c the sum of log c's profile
+// scores, its output residuals' and its joins' (identification/shooting_scores.h,
+// identification/long_run_covariance.h), sbar their mean (with priors, an active bound or a
+// fit short of convergence the totals sum to that common pull, not to zero: centred, it is
+// no scatter). Per parameter the interval half-width (in z) is the wider of 1.96 sigma_HAC
+// and t_{0.975, C - 1} sigma_logs (identification/student_t.h: 12.7 for two logs, 4.30 for
+// three), with t^2 sigma_logs^2 = t^2 V_CR + 1.96^2 V_priors (the priors' part is known,
+// not estimated from C logs), and `sigma` is the half-width / 1.96. It covers scatter
+// between recordings, not a bias that is the same in every recording (a missing friction
+// term). Limit: no leverage adjustment (CR1); with logs of very different information the
+// cluster term falls short and under-covers (long_run_covariance.h), so the plant file
+// records each log's information share (logs_information_share).
+//
+// The covariance handed on (the plant file's, which tune and verify sample as N(p, Sigma))
+// is the HAC one with its rows and columns scaled by the per-parameter widening, the HAC
+// correlation kept: its 1-sigma is the 95 % half-width / 1.96, so a normal draw has the
+// interval's 95 % width but not the Student-t's heavier tails, and it does not have the
+// shape of the between-log scatter (of rank at most C - 1).
+//
+// The covariance step (Schur information, rank test, white and sandwich covariance,
+// intervals) is identification/output_error_covariance.h; output_error.cc builds and solves the shooting problem in named
 // steps: ShootingProblem (the parameter block z, the segments with their start states and
 // the residuals of identification/output_error_residuals.h, the noise levels), its
 // continuation (short segments, full segments, re-solves with re-estimated noise levels),
@@ -188,8 +200,9 @@ struct ParameterEstimate {
   // one; NaN where sigma is.
   double white_sigma = 0.0;
   // kHacAndLogs with two or more logs (OutputErrorResult::logs > 0): the HAC 1-sigma and the
-  // cluster-robust one over the logs; `sigma` is then the wider interval's half-width / 1.96
-  // (max(hac_sigma, t logs_sigma / 1.96), t = logs_t_quantile). NaN otherwise.
+  // cluster-robust one over the logs (its priors' part scaled by 1.96 / t: see above);
+  // `sigma` is then the wider interval's half-width / 1.96 (max(hac_sigma, t logs_sigma /
+  // 1.96), t = logs_t_quantile). NaN otherwise.
   double hac_sigma = std::nan("");
   double logs_sigma = std::nan("");
   bool fixed = false;
@@ -229,9 +242,13 @@ struct OutputErrorResult {
   int hac_bandwidth = 0;
   double hac_score_rho = 0.0;
   // kHacAndLogs: the number of logs C of the cluster-robust meat and the Student-t quantile
-  // t_{0.975, C - 1} of its intervals (0 and 0 when the fit had one log: kHac then).
+  // t_{0.975, C - 1} of its intervals (0 and 0 when the fit had one log: kHac then), and
+  // per log (those with samples, in order) its share of the information: the mean over the
+  // free parameters of H_c,kk / H_kk, H_c the profile information of log c's output
+  // residuals (1 / C each for equal logs; a share far from it: see the limit above).
   int logs = 0;
   double logs_t_quantile = 0.0;
+  std::vector<double> logs_information_share;
   bool covariance_failed = false;
   std::string covariance_message;                  // why, when it failed
   std::vector<SolveRecord> solves;

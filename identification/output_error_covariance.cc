@@ -256,6 +256,26 @@ void AddPriorInformation(const CovarianceStep& c, const std::vector<int>& free,
   }
 }
 
+// Per log with samples: the mean over the parameters (those with information) of its share
+// H_c,kk / H_kk of the output residuals' information (output_error.h).
+std::vector<double> InformationShares(const ShootingScores& scores) {
+  Eigen::VectorXd total = Eigen::VectorXd::Zero(scores.join_information.rows());
+  for (const Eigen::VectorXd& d : scores.information_diagonal) total += d;
+  std::vector<double> shares;
+  for (std::size_t l = 0; l < scores.series.size(); ++l) {
+    if (scores.series[l].rows() == 0) continue;
+    double sum = 0.0;
+    int counted = 0;
+    for (Eigen::Index k = 0; k < total.size(); ++k) {
+      if (!(total[k] > 0.0)) continue;
+      sum += scores.information_diagonal[l][k] / total[k];
+      ++counted;
+    }
+    shares.push_back(counted > 0 ? sum / counted : 0.0);
+  }
+  return shares;
+}
+
 // The sandwich (see output_error.h): the HAC meat of the profile scores plus the joins' and
 // the priors' information (pseudo-observations), and for kHacAndLogs with two or more logs
 // the cluster-robust meat of the logs' total scores (output residuals and joins:
@@ -303,6 +323,7 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   result->uncertainty = UncertaintyMethod::kHacAndLogs;
   result->logs = clusters.clusters;
   result->logs_t_quantile = t;
+  result->logs_information_share = InformationShares(scores);
   return SandwichFailure::kNone;
 }
 

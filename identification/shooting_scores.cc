@@ -23,13 +23,16 @@ ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
   out.series.resize(num_logs);
   out.join_information = Eigen::MatrixXd::Zero(nz, nz);
   out.join_totals.assign(num_logs, Eigen::VectorXd::Zero(nz));
+  out.information_diagonal.assign(num_logs, Eigen::VectorXd::Zero(nz));
   for (std::size_t l = 0; l < num_logs; ++l) out.series[l] = Eigen::MatrixXd::Zero(instants[l], nz);
   Eigen::Index row = 0;
   for (const ShootingBlockLayout& b : blocks) {
     Eigen::MatrixXd& s = out.series[b.log];
+    Eigen::VectorXd& information = out.information_diagonal[b.log];
     for (int k = 0; k < b.steps; ++k) {
       for (int c = 0; c < b.channels; ++c, ++row) {
         s.row(b.first_instant + k) += residuals[static_cast<std::size_t>(row)] * projected.row(row);
+        information += projected.row(row).transpose().cwiseAbs2();
       }
     }
     for (int i = 0; i < b.continuity; ++i, ++row) {

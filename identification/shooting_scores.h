@@ -18,10 +18,13 @@
 //
 // For the cluster-robust meat over logs (long_run_covariance.h) the joins' scores are also
 // summed per log (join_totals): a log's total score is its output residuals' plus its
-// joins', which sum to minus the priors' gradient over all logs at the solution, so that the
-// cluster meat sees only how the logs differ. (The output residuals' totals alone carry the
-// joins' systematic pull, the same in every log: two copies of one log then looked like
-// scatter, sigma_logs up to 2.1 sigma_hac.)
+// joins'. At the solution the totals over all logs sum to minus the priors' gradient (and an
+// active bound's or an unconverged fit's residual gradient), the same pull whatever the
+// logs; the cluster meat is centred on their mean, so it sees how the logs differ, not that
+// pull. (The output residuals' totals alone carry the joins' systematic pull, the same in
+// every log: two copies of one log then looked like scatter, sigma_logs up to 2.1
+// sigma_hac.) information_diagonal is per log the diagonal of Jtilde^T Jtilde over its
+// output rows (each log's share of the information, output_error.h).
 //
 // Thread safety: pure function.
 #pragma once
@@ -51,6 +54,7 @@ struct ShootingScores {
   std::vector<Eigen::MatrixXd> series;  // per log: instants x num_parameters
   Eigen::MatrixXd join_information;     // sum of Jtilde^T Jtilde over the join rows
   std::vector<Eigen::VectorXd> join_totals;  // per log: sum of Jtilde^T r over its join rows
+  std::vector<Eigen::VectorXd> information_diagonal;  // per log: diag Jtilde^T Jtilde, outputs
 };
 ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
                                    const std::vector<double>& residuals,

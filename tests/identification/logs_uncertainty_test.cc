@@ -78,6 +78,15 @@ TEST(LogsUncertaintyTest, ThreeLogsWidenTheHacIntervalsByTheScatterBetweenThem) 
       << yaml;
   EXPECT_NE(yaml.find("logs: 3, logs_t_quantile: 4.3027, "), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("sigma_logs_over_hac: {J_load: "), std::string::npos) << yaml;
+  // Three logs of one length and excitation: about a third of the information each.
+  ASSERT_EQ(oe.logs_information_share.size(), 3u);
+  double share_sum = 0.0;
+  for (const double w : oe.logs_information_share) {
+    EXPECT_NEAR(w, 1.0 / 3.0, 0.05);
+    share_sum += w;
+  }
+  EXPECT_NEAR(share_sum, 1.0, 1e-12);
+  EXPECT_NE(yaml.find("logs_information_share: [0.3"), std::string::npos) << yaml;
   // The plant's 1-sigma is the widened one.
   EXPECT_DOUBLE_EQ(r.plant.uncertainty.at("J_load"), oe.parameters[0].sigma);
 }
