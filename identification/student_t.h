@@ -14,7 +14,8 @@
 
 namespace ninatune::identification {
 
-// P(T <= t) for T ~ Student-t with `dof` >= 1 degrees of freedom.
+// P(T <= t) for T ~ Student-t with `dof` >= 1 degrees of freedom; NaN for a NaN t (0 and 1
+// for -inf and +inf).
 double StudentTCdf(double t, int dof);
 
 // The t with P(T <= t) = probability, 0.5 <= probability < 1, `dof` >= 1 (bisection to a

@@ -40,6 +40,9 @@ TEST(StudentTTest, DistributionFunctionIsTheClosedForm) {
       EXPECT_NEAR(StudentTCdf(t, dof) + StudentTCdf(-t, dof), 1.0, 1e-15) << t << " " << dof;
     }
   }
+  EXPECT_TRUE(std::isnan(StudentTCdf(std::nan(""), 3)));
+  EXPECT_NEAR(StudentTCdf(-INFINITY, 4), 0.0, 1e-15);
+  EXPECT_NEAR(StudentTCdf(INFINITY, 4), 1.0, 1e-15);
   EXPECT_THROW(StudentTQuantile(0.975, 0), std::invalid_argument);
   EXPECT_THROW(StudentTQuantile(1.0, 3), std::invalid_argument);
 }
