@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
@@ -119,11 +120,11 @@ TEST(ClusterCovarianceTest, ClusterIntervalsCoverAGroupOffsetThatHacMisses) {
   EXPECT_LE(slope_covered, 0.995 * kReplicates);
 }
 
-// The share of 400 replicates whose t_{0.975, C - 1} cluster interval covers coefficient
-// `coefficient` (0: a, 1: b) of y = a + b x + u_c + e fitted jointly to groups of the given
-// sizes (x, e white, u_c one draw per group of sigma `offset_sigma`, as above).
-double Coverage(const std::vector<int>& sizes, int coefficient, double offset_sigma,
-                std::uint64_t seed) {
+// The share of 400 replicates whose t_{0.975, C - 1} cluster interval covers the intercept
+// a of y = a + b x + u_c + e fitted jointly to groups of the given sizes (x, e white, u_c one
+// draw per group of sigma `offset_sigma`, as above).
+double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma,
+                         std::uint64_t seed) {
   constexpr int kReplicates = 400;
   int samples = 0;
   for (const int n : sizes) samples += n;
@@ -157,11 +158,7 @@ double Coverage(const std::vector<int>& sizes, int coefficient, double offset_si
     }
     const Eigen::MatrixXd cluster =
         SandwichCovariance(bread, EstimateClusterCovariance(series).meat);
-    const double truth = coefficient == 0 ? 1.0 : 0.5;
-    covered += std::abs(theta[coefficient] - truth) <=
-                       t * std::sqrt(cluster(coefficient, coefficient))
-                   ? 1
-                   : 0;
+    covered += std::abs(theta[0] - 1.0) <= t * std::sqrt(cluster(0, 0)) ? 1 : 0;
   }
   return static_cast<double>(covered) / kReplicates;
 }
@@ -174,10 +171,10 @@ double Coverage(const std::vector<int>& sizes, int coefficient, double offset_si
 // limit; it is not a target.
 TEST(ClusterCovarianceTest, UnbalancedGroupsUnderCover) {
   constexpr double kOffset = 0.2;
-  const double equal = Coverage({500, 500, 500}, 0, kOffset, 21);
-  const double one_small = Coverage({500, 500, 50}, 0, kOffset, 22);
-  const double two_unequal = Coverage({500, 50}, 0, kOffset, 23);
-  const double tiny = Coverage({1000, 1000, 20}, 0, kOffset, 24);
+  const double equal = InterceptCoverage({500, 500, 500}, kOffset, 21);
+  const double one_small = InterceptCoverage({500, 500, 50}, kOffset, 22);
+  const double two_unequal = InterceptCoverage({500, 50}, kOffset, 23);
+  const double tiny = InterceptCoverage({1000, 1000, 20}, kOffset, 24);
   std::printf("[ cluster ] coverage of a by t sigma_CR: 500/500/500 %.3f, 500/500/50 %.3f, "
               "500/50 %.3f, 1000/1000/20 %.3f\n",
               equal, one_small, two_unequal, tiny);
