@@ -284,8 +284,9 @@ std::vector<double> InformationShares(const ShootingScores& scores) {
 // the white covariance in, the sandwich out. Returns which term was not finite, if any.
 enum class SandwichFailure { kNone, kHac, kLogs };
 SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vector<int>& free,
-                             const Eigen::MatrixXd& state_projection, UncertaintyMethod method,
-                             Eigen::MatrixXd* cov, SideVariances* side, OutputErrorResult* result) {
+                                        const Eigen::MatrixXd& state_projection,
+                                        UncertaintyMethod method, Eigen::MatrixXd* cov,
+                                        SideVariances* side, OutputErrorResult* result) {
   const int nz = static_cast<int>(free.size());
   const ShootingScores scores =
       ShootingScoreSeries(c.jacobian, c.residuals, state_projection, nz, c.layout, c.num_logs);
