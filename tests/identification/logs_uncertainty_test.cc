@@ -78,6 +78,15 @@ TEST(LogsUncertaintyTest, ThreeLogsWidenTheHacIntervalsByTheScatterBetweenThem) 
       << yaml;
   EXPECT_NE(yaml.find("logs: 3, logs_t_quantile: 4.3027, "), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("sigma_logs_over_hac: {J_load: "), std::string::npos) << yaml;
+  // Three logs of one length and excitation: about a third of the information each.
+  ASSERT_EQ(oe.logs_information_share.size(), 3u);
+  double share_sum = 0.0;
+  for (const double w : oe.logs_information_share) {
+    EXPECT_NEAR(w, 1.0 / 3.0, 0.05);
+    share_sum += w;
+  }
+  EXPECT_NEAR(share_sum, 1.0, 1e-12);
+  EXPECT_NE(yaml.find("logs_information_share: [0.3"), std::string::npos) << yaml;
   // The plant's 1-sigma is the widened one.
   EXPECT_DOUBLE_EQ(r.plant.uncertainty.at("J_load"), oe.parameters[0].sigma);
 }
@@ -97,6 +106,30 @@ TEST(LogsUncertaintyTest, TwoCopiesOfOneLogShowNoScatter) {
   for (const ParameterEstimate& e : r.output_error.parameters) {
     if (e.fixed) continue;
     EXPECT_LT(e.logs_sigma, 1e-3 * e.hac_sigma) << e.name;
+    EXPECT_DOUBLE_EQ(e.sigma, e.hac_sigma) << e.name;
+  }
+}
+
+// The same with a tight prior on k_s: the logs' totals then sum to minus the prior's
+// gradient, not to zero, and the cluster meat is centred on their mean, so the prior's pull
+// is no scatter either; the prior's own variance enters at the normal quantile, not at
+// t_{0.975, 1} = 12.7. (Uncentred, k_s's sigma was 1.08 N m/rad against a HAC 0.037; centred
+// but with the prior's part at t, 0.134.)
+TEST(LogsUncertaintyTest, TwoCopiesOfOneLogWithAPriorShowNoScatter) {
+  const io::testing::ScratchDir dir;
+  IdentifyOptions options;
+  const std::string path = dir.Write("copy.csv", CoggingLog(1004));
+  options.logs = {path, path};
+  options.spec_path = dir.Write(
+      "spec.yaml", "identification: {parameters: {k_s: {prior: {mean: 850.6, sigma: 0.05}}}}\n");
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  EXPECT_EQ(r.output_error.logs, 2);
+  const double t = r.output_error.logs_t_quantile;
+  for (const ParameterEstimate& e : r.output_error.parameters) {
+    if (e.fixed) continue;
+    // sigma_logs holds the priors' part alone (at 1.96 / t): inside the HAC half-width.
+    EXPECT_LT(t * e.logs_sigma, 1.96 * e.hac_sigma) << e.name;
     EXPECT_DOUBLE_EQ(e.sigma, e.hac_sigma) << e.name;
   }
 }
