@@ -96,26 +96,36 @@ LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& 
 }
 
 ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series,
-                                            const std::vector<Eigen::VectorXd>& extra_totals) {
+                                            const std::vector<Eigen::VectorXd>& extra_totals,
+                                            const std::vector<Eigen::MatrixXd>& information) {
   ClusterCovariance out;
   const Eigen::Index p = series.empty() ? 0 : series.front().cols();
   out.meat = Eigen::MatrixXd::Zero(p, p);
   std::vector<Eigen::VectorXd> totals;
+  std::vector<Eigen::MatrixXd> weights;  // H_c, when given
+  const bool weighted = !information.empty();
   for (std::size_t c = 0; c < series.size(); ++c) {
     if (series[c].rows() == 0) continue;
     Eigen::VectorXd total = series[c].colwise().sum().transpose();
     if (c < extra_totals.size()) total += extra_totals[c];
     totals.push_back(std::move(total));
+    if (weighted) weights.push_back(information[c]);
   }
   out.clusters = static_cast<int>(totals.size());
   if (out.clusters < 2) return out;
   // Centred: the totals sum to minus the priors' (or an active bound's) pull, not to zero,
-  // and that common pull is no scatter between the clusters.
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(p);
-  for (const Eigen::VectorXd& total : totals) mean += total;
-  mean /= static_cast<double>(out.clusters);
-  for (const Eigen::VectorXd& total : totals) {
-    const Eigen::VectorXd d = total - mean;
+  // and log c's part of it, H_c H^-1 times the sum, is no scatter between the clusters.
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(p);
+  for (const Eigen::VectorXd& total : totals) sum += total;
+  Eigen::VectorXd pull = sum / static_cast<double>(out.clusters);  // per cluster, unweighted
+  if (weighted) {
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(p, p);
+    for (const Eigen::MatrixXd& w : weights) h += w;
+    pull = h.completeOrthogonalDecomposition().solve(sum);  // H^-1 sum
+  }
+  for (std::size_t c = 0; c < totals.size(); ++c) {
+    const Eigen::VectorXd d = weighted ? Eigen::VectorXd(totals[c] - weights[c] * pull)
+                                       : Eigen::VectorXd(totals[c] - pull);
     out.meat.noalias() += d * d.transpose();
   }
   out.meat *= static_cast<double>(out.clusters) / (out.clusters - 1.0);

@@ -31,17 +31,24 @@
 // (s_c - sbar)^T, sbar their mean (Liang and Zeger 1986, with the usual small-sample
 // factor), which holds every correlation inside a series whatever its length, at the price
 // of C - 1 degrees of freedom: intervals from it use the Student-t quantile at C - 1
-// (identification/student_t.h). Centred because with priors, an active bound or a fit
-// stopped short of convergence the totals sum to that common pull, not to zero; uncentred,
-// the pull counted as scatter (two copies of one log with a tight prior on k_s: its cluster
-// sigma far above the HAC one instead of about zero).
+// (identification/student_t.h). Centred, with sbar replaced by H_c H^-1 sum_c' s_c' (H_c a
+// series' information, H their sum) where the information is given: with priors, an active
+// bound or a fit stopped short of convergence the totals sum to that common pull, not to
+// zero, and log c's part of it is about H_c Delta (proportional to its information, not
+// equal); uncentred, the pull counted as scatter (two copies of one log with a tight prior
+// on k_s: its cluster sigma far above the HAC one instead of about zero), and centred on the
+// plain mean it still did for logs of unequal information ((H_c - Hbar) Delta). The weights
+// sum to one (the centred totals sum to zero) and are 1 / C for equal logs (the plain mean).
 //
 // Limit (CR1): S_CR assumes the clusters carry comparable information. When they do not
-// (one log much shorter or less exciting), E[S_CR] falls short of S (for C = 2 and a share
-// w of the information in one log, 4 w (1 - w) times it) and t_{C-1} intervals under-cover:
-// in a linear model, 87 % for groups of 500/500/50 samples, 85 % for 500/50, 84 % for
-// 1000/1000/20 (95 % for equal groups; ClusterCovarianceTest). No leverage adjustment
-// (CR2) is made; the plant file records each log's information share (output_error.h).
+// (one log much shorter or less exciting), E[S_CR] falls short of S and t_{C-1} intervals
+// under-cover. For C = 2 and a share w of the information in one log, E[S_CR] = 4 w (1 - w)
+// S when there is no effect between logs (each log's score variance proportional to its
+// information); with a dominant offset per log it is 8 w^2 (1 - w)^2 / (w^2 + (1 - w)^2) S.
+// In a linear model with a group offset: 86.8 % for groups of 500/500/50 samples, 82.8 % for
+// 500/50, 81.0 % for 1000/1000/20 (94.0 % for equal groups; ClusterCovarianceTest). No
+// leverage adjustment (CR2) is made; the plant file records each log's information share
+// (output_error.h).
 //
 // Thread safety: pure functions.
 #pragma once
@@ -76,10 +83,12 @@ struct ClusterCovariance {
 };
 
 // `series` as for EstimateLongRunCovariance; a cluster's total s_c is its column sum plus
-// extra_totals[c] where given (a log's joins' scores: shooting_scores.h). An empty series is
-// no cluster.
+// extra_totals[c] where given (a log's joins' scores: shooting_scores.h). `information`: per
+// series its information H_c (p x p), the centring's weights; empty: the plain mean. An empty
+// series is no cluster.
 ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series,
-                                            const std::vector<Eigen::VectorXd>& extra_totals = {});
+                                            const std::vector<Eigen::VectorXd>& extra_totals = {},
+                                            const std::vector<Eigen::MatrixXd>& information = {});
 
 // The sandwich bread * S * bread (bread = H^-1, symmetric), symmetrised.
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat);

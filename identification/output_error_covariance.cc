@@ -301,7 +301,7 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   result->hac_score_rho = meat.mean_rho;
   if (method != UncertaintyMethod::kHacAndLogs) return SandwichFailure::kNone;
   // Each log's total score: its output residuals' and its joins' (shooting_scores.h).
-  const ClusterCovariance clusters = EstimateClusterCovariance(scores.series, scores.join_totals);
+  const ClusterCovariance clusters = EstimateClusterCovariance(scores.series, scores.join_totals, scores.information);
   if (clusters.clusters < 2) return SandwichFailure::kNone;
   // The between-log part is estimated (C - 1 degrees of freedom: t), the priors' part is
   // known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs + 1.96^2 V_priors. (Both

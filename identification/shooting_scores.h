@@ -20,11 +20,13 @@
 // summed per log (join_totals): a log's total score is its output residuals' plus its
 // joins'. At the solution the totals over all logs sum to minus the priors' gradient (and an
 // active bound's or an unconverged fit's residual gradient), the same pull whatever the
-// logs; the cluster meat is centred on their mean, so it sees how the logs differ, not that
-// pull. (The output residuals' totals alone carry the joins' systematic pull, the same in
+// logs in total but apportioned by information (log c's part about H_c Delta); the cluster
+// meat centres each total on its information's share of the sum, so it sees how the logs
+// differ, not that pull. (The output residuals' totals alone carry the joins' systematic pull, the same in
 // every log: two copies of one log then looked like scatter, sigma_logs up to 2.1
 // sigma_hac.) information_diagonal is per log the diagonal of Jtilde^T Jtilde over its
-// output rows (each log's share of the information, output_error.h).
+// output rows (each log's share of the information, output_error.h); information is per log
+// the whole Jtilde^T Jtilde over its output and join rows (the centring's weights).
 //
 // Thread safety: pure function.
 #pragma once
@@ -55,6 +57,7 @@ struct ShootingScores {
   Eigen::MatrixXd join_information;     // sum of Jtilde^T Jtilde over the join rows
   std::vector<Eigen::VectorXd> join_totals;  // per log: sum of Jtilde^T r over its join rows
   std::vector<Eigen::VectorXd> information_diagonal;  // per log: diag Jtilde^T Jtilde, outputs
+  std::vector<Eigen::MatrixXd> information;  // per log: Jtilde^T Jtilde, outputs and joins
 };
 ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
                                    const std::vector<double>& residuals,

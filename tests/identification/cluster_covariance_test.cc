@@ -199,6 +199,37 @@ TEST(ClusterCovarianceTest, ACommonShiftOfTheTotalsIsNoScatter) {
   EXPECT_EQ(EstimateClusterCovariance({one, one}).meat.norm(), 0.0);
 }
 
+// Centred by information: at the solution a log's part of a common pull (a prior's, an
+// active bound's) is about H_c Delta, proportional to its information. With logs of unequal
+// information (here 10:1 and differently shaped) that pull is no scatter, and on top of
+// scatter that sums to zero it leaves the scatter's meat; the plain mean would count
+// (H_c - Hbar) Delta.
+TEST(ClusterCovarianceTest, APullProportionalToEachLogsInformationIsNoScatter) {
+  Eigen::MatrixXd h_long(2, 2), h_short(2, 2);
+  h_long << 500.0, 40.0, 40.0, 300.0;
+  h_short << 50.0, -10.0, -10.0, 20.0;
+  const Eigen::VectorXd delta = Eigen::Vector2d(0.2, -0.05);
+  const Eigen::MatrixXd one_row_long = (h_long * delta).transpose();
+  const Eigen::MatrixXd one_row_short = (h_short * delta).transpose();
+  const ClusterCovariance pull =
+      EstimateClusterCovariance({one_row_long, one_row_short}, {}, {h_long, h_short});
+  ASSERT_EQ(pull.clusters, 2);
+  EXPECT_LT(pull.meat.norm(), 1e-12 * (h_long * delta).squaredNorm());
+  const ClusterCovariance plain = EstimateClusterCovariance({one_row_long, one_row_short});
+  EXPECT_GT(plain.meat.norm(), 0.1 * (h_long * delta).squaredNorm());
+  // Scatter (+-g, summing to zero) under the pull: the scatter's meat, 2 x 2 g g^T.
+  const Eigen::VectorXd g = Eigen::Vector2d(3.0, 1.0);
+  const ClusterCovariance both = EstimateClusterCovariance(
+      {one_row_long, one_row_short}, {g, Eigen::VectorXd(-g)}, {h_long, h_short});
+  EXPECT_LT((both.meat - 4.0 * g * g.transpose()).norm(), 1e-9 * g.squaredNorm());
+  // Equal information: the plain mean.
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);
+  const ClusterCovariance equal =
+      EstimateClusterCovariance({one, -one, 2.0 * one}, {}, {h_long, h_long, h_long});
+  const ClusterCovariance mean = EstimateClusterCovariance({one, -one, 2.0 * one});
+  EXPECT_LT((equal.meat - mean.meat).norm(), 1e-12 * mean.meat.norm());
+}
+
 // Fewer than two non-empty series: no cluster meat (zero), and the count says so.
 TEST(ClusterCovarianceTest, OneSeriesIsNoCluster) {
   const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);
