@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -111,7 +112,7 @@ TEST(LogsUncertaintyTest, TwoCopiesOfOneLogShowNoScatter) {
 }
 
 // The same with a tight prior on k_s: the logs' totals then sum to minus the prior's
-// gradient, not to zero, and the cluster meat is centred on their mean, so the prior's pull
+// gradient, not to zero, and the cluster meat centres each on its information's share, so the pull
 // is no scatter either; the prior's own variance enters at the normal quantile, not at
 // t_{0.975, 1} = 12.7. (Uncentred, k_s's sigma was 1.08 N m/rad against a HAC 0.037; centred
 // but with the prior's part at t, 0.134.)
@@ -131,6 +132,13 @@ TEST(LogsUncertaintyTest, TwoCopiesOfOneLogWithAPriorShowNoScatter) {
     // sigma_logs holds the priors' part alone (at 1.96 / t): inside the HAC half-width.
     EXPECT_LT(t * e.logs_sigma, 1.96 * e.hac_sigma) << e.name;
     EXPECT_DOUBLE_EQ(e.sigma, e.hac_sigma) << e.name;
+    if (e.name == "k_s") {
+      // The prior's part is there: t sigma_logs = 1.96 sqrt(B P B), measured 0.564 of
+      // 1.96 sigma_hac for k_s; without the 1.96^2 / t^2 term it is about zero (copies).
+      std::printf("[ logs ] k_s: t sigma_logs / (1.96 sigma_hac) = %.4f\n",
+                  t * e.logs_sigma / (1.96 * e.hac_sigma));
+      EXPECT_GT(t * e.logs_sigma, 0.5 * 1.96 * e.hac_sigma) << e.name;
+    }
   }
 }
 
