@@ -301,7 +301,8 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   result->hac_score_rho = meat.mean_rho;
   if (method != UncertaintyMethod::kHacAndLogs) return SandwichFailure::kNone;
   // Each log's total score: its output residuals' and its joins' (shooting_scores.h).
-  const ClusterCovariance clusters = EstimateClusterCovariance(scores.series, scores.join_totals, scores.information);
+  const ClusterCovariance clusters =
+      EstimateClusterCovariance(scores.series, scores.join_totals, scores.information);
   if (clusters.clusters < 2) return SandwichFailure::kNone;
   // The between-log part is estimated (C - 1 degrees of freedom: t), the priors' part is
   // known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs + 1.96^2 V_priors. (Both
@@ -451,7 +452,8 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
         return fail("the sandwich covariance (HAC term) is not finite");
       case SandwichFailure::kLogs:
         return fail("the sandwich covariance's term over the logs (cluster-robust) is not "
-                    "finite; `uncertainty: hac` gives the HAC intervals alone");
+                    "finite; `identification.uncertainty: hac` in the spec gives the HAC "
+                    "intervals alone");
     }
   }
   WriteIntervals(c, free, separable, cov_z_free, side, &result);

@@ -19,11 +19,11 @@
 // For the cluster-robust meat over logs (long_run_covariance.h) the joins' scores are also
 // summed per log (join_totals): a log's total score is its output residuals' plus its
 // joins'. At the solution the totals over all logs sum to minus the priors' gradient (and an
-// active bound's or an unconverged fit's residual gradient), the same pull whatever the
-// logs in total but apportioned by information (log c's part about H_c Delta); the cluster
-// meat centres each total on its information's share of the sum, so it sees how the logs
-// differ, not that pull. (The output residuals' totals alone carry the joins' systematic pull, the same in
-// every log: two copies of one log then looked like scatter, sigma_logs up to 2.1
+// active bound's or an unconverged fit's residual gradient), a pull that falls on the logs in
+// proportion to their information (log c's part about H_c Delta); the cluster meat centres
+// each total on its information's share of the sum, so it sees how the logs differ, not
+// that pull. (The output residuals' totals alone carry the joins' systematic pull, the same
+// in every log: two copies of one log then looked like scatter, sigma_logs up to 2.1
 // sigma_hac.) information_diagonal is per log the diagonal of Jtilde^T Jtilde over its
 // output rows (each log's share of the information, output_error.h); information is per log
 // the whole Jtilde^T Jtilde over its output and join rows (the centring's weights).

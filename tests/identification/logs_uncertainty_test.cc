@@ -113,9 +113,9 @@ TEST(LogsUncertaintyTest, TwoCopiesOfOneLogShowNoScatter) {
 
 // The same with a tight prior on k_s: the logs' totals then sum to minus the prior's
 // gradient, not to zero, and the cluster meat centres each total on its information's
-// share of the sum, so the prior's pull is no scatter either; the prior's own variance enters at the normal quantile, not at
-// t_{0.975, 1} = 12.7. (Uncentred, k_s's sigma was 1.08 N m/rad against a HAC 0.037; centred
-// but with the prior's part at t, 0.134.)
+// share of the sum, so the prior's pull is no scatter either; the prior's own variance
+// enters at the normal quantile, not at t_{0.975, 1} = 12.7. (Uncentred, k_s's sigma was
+// 1.08 N m/rad against a HAC 0.037; centred but with the prior's part at t, 0.134.)
 TEST(LogsUncertaintyTest, TwoCopiesOfOneLogWithAPriorShowNoScatter) {
   const io::testing::ScratchDir dir;
   IdentifyOptions options;
