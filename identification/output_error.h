@@ -101,16 +101,20 @@
 // With C >= 2 estimation logs the fit also takes the cluster-robust meat over the logs,
 // S_CR = C / (C - 1) sum_c (s_c - sbar)(s_c - sbar)^T with s_c the sum of log c's profile
 // scores, its output residuals' and its joins' (identification/shooting_scores.h,
-// identification/long_run_covariance.h), sbar their mean (with priors, an active bound or a
-// fit short of convergence the totals sum to that common pull, not to zero: centred, it is
-// no scatter). Per parameter the interval half-width (in z) is the wider of 1.96 sigma_HAC
-// and t_{0.975, C - 1} sigma_logs (identification/student_t.h: 12.7 for two logs, 4.30 for
-// three), with t^2 sigma_logs^2 = t^2 V_CR + 1.96^2 V_priors (the priors' part is known,
-// not estimated from C logs), and `sigma` is the half-width / 1.96. It covers scatter
-// between recordings, not a bias that is the same in every recording (a missing friction
-// term). Limit: no leverage adjustment (CR1); with logs of very different information the
-// cluster term falls short and under-covers (long_run_covariance.h), so the plant file
-// records each log's information share (logs_information_share).
+// identification/long_run_covariance.h), sbar replaced by H_c H^-1 sum_c' s_c' (H_c log c's
+// information over its output and join rows: with priors, an active bound or a fit short of
+// convergence the totals sum to that common pull, not to zero, and it falls on each log in
+// proportion to its information: so centred, it is no scatter). Per parameter the interval
+// half-width (in z) is the wider of 1.96 sigma_HAC and t_{0.975, C - 1} sigma_logs
+// (identification/student_t.h: 12.7 for two logs, 4.30 for three), with
+// t^2 sigma_logs^2 = t^2 V_CR + 1.96^2 V_priors: the priors' part is known, not estimated
+// from C logs, so z for the known-variance part and t for the estimated one (a conservative
+// Behrens-Fisher-type interval, as in Banerjee 1961); `sigma` is the half-width / 1.96. It
+// covers scatter between recordings, not a bias that is the same in every recording (a
+// missing friction term). Limit: no leverage adjustment (CR1); with logs of very different
+// information the cluster term falls short and under-covers (long_run_covariance.h), so the
+// plant file records each log's information share (logs_information_share, one per log in
+// the order of the logs, 0 for a log without samples).
 //
 // The covariance handed on (the plant file's, which tune and verify sample as N(p, Sigma))
 // is the HAC one with its rows and columns scaled by the per-parameter widening, the HAC

@@ -256,14 +256,18 @@ void AddPriorInformation(const CovarianceStep& c, const std::vector<int>& free,
   }
 }
 
-// Per log with samples: the mean over the parameters (those with information) of its share
-// H_c,kk / H_kk of the output residuals' information (output_error.h).
+// Per log, in the order of the logs (0 for one without samples): the mean over the
+// parameters (those with information) of its share H_c,kk / H_kk of the output residuals'
+// information (output_error.h).
 std::vector<double> InformationShares(const ShootingScores& scores) {
   Eigen::VectorXd total = Eigen::VectorXd::Zero(scores.join_information.rows());
   for (const Eigen::VectorXd& d : scores.information_diagonal) total += d;
   std::vector<double> shares;
   for (std::size_t l = 0; l < scores.series.size(); ++l) {
-    if (scores.series[l].rows() == 0) continue;
+    if (scores.series[l].rows() == 0) {
+      shares.push_back(0.0);
+      continue;
+    }
     double sum = 0.0;
     int counted = 0;
     for (Eigen::Index k = 0; k < total.size(); ++k) {
