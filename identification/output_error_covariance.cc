@@ -256,14 +256,18 @@ void AddPriorInformation(const CovarianceStep& c, const std::vector<int>& free,
   }
 }
 
-// Per log with samples: the mean over the parameters (those with information) of its share
-// H_c,kk / H_kk of the output residuals' information (output_error.h).
+// Per log, in the order of the logs (0 for one without samples): the mean over the
+// parameters (those with information) of its share H_c,kk / H_kk of the output residuals'
+// information (output_error.h).
 std::vector<double> InformationShares(const ShootingScores& scores) {
   Eigen::VectorXd total = Eigen::VectorXd::Zero(scores.join_information.rows());
   for (const Eigen::VectorXd& d : scores.information_diagonal) total += d;
   std::vector<double> shares;
   for (std::size_t l = 0; l < scores.series.size(); ++l) {
-    if (scores.series[l].rows() == 0) continue;
+    if (scores.series[l].rows() == 0) {
+      shares.push_back(0.0);
+      continue;
+    }
     double sum = 0.0;
     int counted = 0;
     for (Eigen::Index k = 0; k < total.size(); ++k) {
@@ -301,7 +305,8 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   result->hac_score_rho = meat.mean_rho;
   if (method != UncertaintyMethod::kHacAndLogs) return SandwichFailure::kNone;
   // Each log's total score: its output residuals' and its joins' (shooting_scores.h).
-  const ClusterCovariance clusters = EstimateClusterCovariance(scores.series, scores.join_totals);
+  const ClusterCovariance clusters =
+      EstimateClusterCovariance(scores.series, scores.join_totals, scores.information);
   if (clusters.clusters < 2) return SandwichFailure::kNone;
   // The between-log part is estimated (C - 1 degrees of freedom: t), the priors' part is
   // known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs + 1.96^2 V_priors. (Both
@@ -451,7 +456,8 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
         return fail("the sandwich covariance (HAC term) is not finite");
       case SandwichFailure::kLogs:
         return fail("the sandwich covariance's term over the logs (cluster-robust) is not "
-                    "finite; `uncertainty: hac` gives the HAC intervals alone");
+                    "finite; `identification.uncertainty: hac` in the spec gives the HAC "
+                    "intervals alone");
     }
   }
   WriteIntervals(c, free, separable, cov_z_free, side, &result);
