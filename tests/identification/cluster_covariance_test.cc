@@ -185,8 +185,9 @@ TEST(ClusterCovarianceTest, UnbalancedGroupsUnderCover) {
   EXPECT_LT(tiny, 0.90);
 }
 
-// The meat is centred: a shift common to every cluster's total (the priors' pull at the
-// solution) changes nothing.
+// Without the logs' information the meat is centred on the totals' mean: a shift common to
+// every cluster's total changes nothing. (A prior's pull is proportional to each log's
+// information instead, which the centring by information removes: the next test.)
 TEST(ClusterCovarianceTest, ACommonShiftOfTheTotalsIsNoScatter) {
   const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);
   const Eigen::VectorXd shift = Eigen::Vector2d(3.0, -7.0);
