@@ -1,4 +1,4 @@
-# The bundled example of `ninatune run` (issue 6): from the example rig logs to verified,
+# The bundled example of `ninatune run`: from the example rig logs to verified,
 # exported NINA gains and a report, in one command:
 #
 #     ninatune run configs/pipeline/rig.yaml --out runs/rig
