@@ -22,13 +22,7 @@ namespace {
 // 3 s at 1 kHz of the truth rig under the estimation multisine with the real sensors and a
 // 1 mN m cogging torque (48 periods per motor revolution, its phase drawn from the seed).
 std::string CoggingLog(std::uint64_t seed) {
-  ExcitationSpec e;
-  e.duration = 3.0;
-  e.ramp_time = 0.5;
-  e.substeps = 4;
-  e.load_encoder_counts = 65536;
-  e.motor_encoder_counts = 4096;
-  e.torque_sensor_std = 0.05;
+  ExcitationSpec e = RealSensorExcitation();
   e.torque_sensor_offset = 0.15;
   e.cogging_amplitude = 1e-3;
   e.cogging_periods = 48;

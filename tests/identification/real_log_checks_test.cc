@@ -19,6 +19,7 @@
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
 #include "src/models/plant.h"
+#include "tests/identification/truth_rig.h"
 
 namespace ninatune::identification {
 namespace {
@@ -43,16 +44,7 @@ models::FlexibleJointRig<double> Rig(double g_load) {
   return models::FlexibleJointRig<double>(p, {50.0, 0.05});
 }
 
-ExcitationSpec Short() {
-  ExcitationSpec e;
-  e.duration = 3.0;
-  e.ramp_time = 0.5;
-  e.substeps = 4;
-  e.load_encoder_counts = 65536;
-  e.motor_encoder_counts = 4096;
-  e.torque_sensor_std = 0.05;
-  return e;
-}
+ExcitationSpec Short() { return RealSensorExcitation(); }
 
 // The first `lines` lines of a shipped example log, each through `edit` (data lines only).
 // Whether the log keeps its `# gear_ratio` metadata line.
