@@ -11,6 +11,16 @@ one, so both intervals come from one fit: HAC = the printed 95 % interval; white
 centre with sigma / ratio (for the positive parameters exp(log p +- 1.96 sigma_z), as the fit
 makes them). A parameter counts as covered when its interval holds the truth.
 
+Each log's set point is 0.6 rad plus a uniform draw in +- 0.01 rad from its seed
+(`--set-point-spread`). Without it every seed ran the same trajectory: the excitation is
+deterministic and its controller acts on the quantised, noise-free motor encoder, so the seed
+changed only the torque sensor's noise (and the cogging / ripple phases), and every log of
+every replicate carried the same encoder quantisation error. Its effect on the fit (k_s
++0.017 %, ~2 single-log sigmas) then counted as a bias common to all replicates, and with
+three logs (the same error three times, the sigma sqrt(3) smaller) k_s and q_load_offset
+were never covered. A different set point gives a different quantisation error: with it the
+mean error over seeds is zero within its standard error.
+
 With `--logs C` (C >= 2) every replicate is C logs, each with its own seed (so its own
 cogging / ripple phase and noise: seeds first_seed + C r .. first_seed + C r + C - 1), fitted
 jointly by one `identify` with C `--log`s; its default `uncertainty: hac_and_logs` then makes
@@ -27,6 +37,7 @@ Prints one markdown table row per case and parameter group; exits 0.
 import argparse
 import math
 import os
+import random
 import re
 import subprocess
 import sys
@@ -49,11 +60,17 @@ CASES = {
 }
 
 
-def synth_log(binary, work, case, seed, duration, name):
+def set_point(seed, spread):
+    """The log's set point (rad): 0.6 plus a uniform draw in +- spread from the seed."""
+    return 0.6 + random.Random(seed).uniform(-spread, spread)
+
+
+def synth_log(binary, work, case, seed, duration, name, spread):
     spec = os.path.join(work, "excitation.yaml")
     with open(spec, "w") as f:
         f.write(f"""excitation:
   duration: {duration}
+  set_point: {set_point(seed, spread)!r}
   ramp_time: 1.0
   substeps: 4
   signal: {{type: multisine, amplitude: 0.3, f_min: 0.2, f_max: 15.0, num_tones: 30}}
@@ -78,9 +95,10 @@ def flow_map(text, key):
     return out
 
 
-def run_replicate(binary, work, case, seeds, duration):
+def run_replicate(binary, work, case, seeds, duration, spread):
     """Fits the logs of `seeds` jointly: (printed rows, sigma_over_white, sigma_logs_over_hac, t)."""
-    logs = [synth_log(binary, work, case, seed, duration, f"log{i}.csv") for i, seed in enumerate(seeds)]
+    logs = [synth_log(binary, work, case, seed, duration, f"log{i}.csv", spread)
+            for i, seed in enumerate(seeds)]
     plant = os.path.join(work, "plant.yaml")
     command = [binary, "identify", "--model", "rig", "--out", plant]
     for log in logs:
@@ -126,6 +144,9 @@ def main():
     parser.add_argument("--first-seed", type=int, default=1000)
     parser.add_argument("--logs", type=int, default=1,
                         help="logs per replicate, each with its own seed, fitted jointly")
+    parser.add_argument("--set-point-spread", type=float, default=0.01,
+                        help="rad: each log's set point is 0.6 + U(-s, s) from its seed (0: every "
+                             "log 0.6, one trajectory and one quantisation error for all seeds)")
     parser.add_argument("--values", action="store_true",
                         help="print every replicate's estimates and sigmas on stderr")
     args = parser.parse_args()
@@ -150,7 +171,7 @@ def main():
             done = 0
             for r in range(args.replicates):
                 seeds = [args.first_seed + args.logs * r + i for i in range(args.logs)]
-                result = run_replicate(args.bin, work, case, seeds, args.duration)
+                result = run_replicate(args.bin, work, case, seeds, args.duration, args.set_point_spread)
                 if result is None:
                     print(f"# {case} seeds {seeds}: identify failed", file=sys.stderr)
                     continue
