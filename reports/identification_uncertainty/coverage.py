@@ -31,6 +31,7 @@ sigma_logs_over_hac and logs_t_quantile), the white ones', and the median sigma_
 
     /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
         [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--logs 1] [--values]
+        [--set-point-spread 0.01]
 
 Prints one markdown table row per case and parameter group; exits 0.
 """
