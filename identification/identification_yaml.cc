@@ -73,8 +73,10 @@ JsonValue NumericalOutcomes(const IdentifyResult& r) {
 // How the output error's intervals were made (identification/output_error.h): the method
 // and, for hac, the Bartlett bandwidth and how much wider than the white intervals they are;
 // for hac_and_logs (two or more logs) also the number of logs, the Student-t quantile of the
-// cluster intervals, and the cluster sigma over the HAC one (sigma_over_white stays the HAC
-// sigma's; the interval is the wider of 1.96 sigma_hac and t sigma_logs).
+// cluster intervals, the cluster meat's leverage correction (cr2), and the cluster sigma over
+// the HAC one (sigma_over_white stays the HAC sigma's; the interval is the wider of 1.96
+// sigma_hac and t sigma_logs), and the parameters whose scatter over the logs one log alone
+// decides (logs_scatter_not_estimable: no sigma_logs, the HAC interval; logs numbered from 1).
 JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
   if (oe.uncertainty == UncertaintyMethod::kWhite) {
     return JsonValue(Object{{"method", "white"}}).Flow();
@@ -86,7 +88,9 @@ JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
     if (e.fixed || !std::isfinite(e.sigma) || !(e.white_sigma > 0.0)) continue;
     const double hac = over_logs ? e.hac_sigma : e.sigma;
     ratios.Set(e.name, Rounded(hac / e.white_sigma, 1e3));
-    if (over_logs && hac > 0.0) logs_ratios.Set(e.name, Rounded(e.logs_sigma / hac, 1e3));
+    if (over_logs && hac > 0.0 && std::isfinite(e.logs_sigma)) {
+      logs_ratios.Set(e.name, Rounded(e.logs_sigma / hac, 1e3));
+    }
   }
   JsonValue out(Object{{"method", UncertaintyMethodName(oe.uncertainty)},
                        {"kernel", "bartlett"},
@@ -97,6 +101,7 @@ JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
   if (over_logs) {
     out.Set("logs", oe.logs);
     out.Set("logs_t_quantile", Rounded(oe.logs_t_quantile, 1e4));
+    out.Set("cluster_correction", oe.logs_correction);
     out.Set("interval",
             Quoted("the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs; sigma and the "
                    "covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, "
@@ -105,6 +110,16 @@ JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
     JsonValue shares = JsonValue::EmptyArray();
     for (const double w : oe.logs_information_share) shares.Append(Rounded(w, 1e3));
     out.Set("logs_information_share", std::move(shares).Flow());
+    if (!oe.logs_not_estimable.empty()) {
+      JsonValue held = JsonValue::EmptyArray();
+      for (const int log : oe.logs_holding_all) held.Append(log + 1);
+      out.Set("logs_scatter_not_estimable",
+              JsonValue(Object{{"parameters", JsonValue(oe.logs_not_estimable).Flow()},
+                               {"held_by_logs", std::move(held).Flow()},
+                               {"interval", Quoted("the HAC one: one log holds all the logs' "
+                                                   "information on them")}})
+                  .Flow());
+    }
   }
   return std::move(out).Flow();
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace ninatune::identification {
@@ -95,40 +97,142 @@ LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& 
   return out;
 }
 
+const char* ClusterCorrectionName(ClusterCorrection correction) {
+  return correction == ClusterCorrection::kCr2 ? "cr2" : "cr1";
+}
+
+namespace {
+
+// Eigenvalues of H (unit-diagonal scaled) below this fraction of the largest: outside its range.
+constexpr double kRangeFraction = 1e-10;
+// An eigenvalue of B_c above 1 - this: cluster c holds all the information of that direction.
+constexpr double kLeverageFloor = 1e-6;
+
+// The clusters' totals and, when weighted, their information (empty series dropped).
+struct Clusters {
+  std::vector<Eigen::VectorXd> totals;
+  std::vector<Eigen::MatrixXd> information;
+  std::vector<int> index;  // the series each came from
+};
+
+// CR1 (see the header): centred on the plain mean, or by information with H^-1 from a
+// complete orthogonal decomposition.
+Eigen::MatrixXd Cr1Meat(const Clusters& k, const Eigen::VectorXd& sum) {
+  const Eigen::Index p = sum.size();
+  const int clusters = static_cast<int>(k.totals.size());
+  const bool weighted = !k.information.empty();
+  Eigen::VectorXd pull = sum / static_cast<double>(clusters);  // per cluster, unweighted
+  if (weighted) {
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(p, p);
+    for (const Eigen::MatrixXd& w : k.information) h += w;
+    pull = h.completeOrthogonalDecomposition().solve(sum);  // H^-1 sum
+  }
+  Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(p, p);
+  for (std::size_t c = 0; c < k.totals.size(); ++c) {
+    const Eigen::VectorXd d = weighted ? Eigen::VectorXd(k.totals[c] - k.information[c] * pull)
+                                       : Eigen::VectorXd(k.totals[c] - pull);
+    meat.noalias() += d * d.transpose();
+  }
+  return meat * (static_cast<double>(clusters) / (clusters - 1.0));
+}
+
+// CR2 (see the header): H = L L^T on its range (L = S^-1 U Lambda^1/2 from the unit-diagonal
+// scaling S H S = U Lambda U^T), W = S U Lambda^-1/2 (so W^T H W = I and H^+ = W W^T), each
+// d_c = s_c - H_c H^+ sum s corrected by L (I - B_c)^{-1/2} W^T, B_c = W^T H_c W.
+void Cr2Meat(const Clusters& k, const Eigen::VectorXd& sum, ClusterCovariance* out) {
+  const Eigen::Index p = sum.size();
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(p, p);
+  for (const Eigen::MatrixXd& w : k.information) h += w;
+  Eigen::VectorXd scale(p);
+  for (Eigen::Index a = 0; a < p; ++a) scale[a] = h(a, a) > 0.0 ? 1.0 / std::sqrt(h(a, a)) : 1.0;
+  const Eigen::MatrixXd scaled = scale.asDiagonal() * h * scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (scaled + scaled.transpose()));
+  const Eigen::VectorXd lambda = eig.eigenvalues();
+  const double largest = lambda.size() > 0 ? lambda.maxCoeff() : 0.0;
+  std::vector<Eigen::Index> range;
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) {
+    if (lambda[i] > kRangeFraction * largest) range.push_back(i);
+  }
+  const Eigen::Index r = static_cast<Eigen::Index>(range.size());
+  Eigen::MatrixXd l(p, r), w(p, r);
+  for (Eigen::Index j = 0; j < r; ++j) {
+    const Eigen::VectorXd u = eig.eigenvectors().col(range[j]);
+    l.col(j) = scale.cwiseInverse().cwiseProduct(u) * std::sqrt(lambda[range[j]]);
+    w.col(j) = scale.cwiseProduct(u) / std::sqrt(lambda[range[j]]);
+  }
+  const Eigen::VectorXd pull = w * (w.transpose() * sum);  // H^+ sum
+  Eigen::MatrixXd lost(r, 0);  // whitened directions left out of the meat
+  for (std::size_t c = 0; c < k.totals.size(); ++c) {
+    const Eigen::VectorXd d = k.totals[c] - k.information[c] * pull;
+    const Eigen::MatrixXd b = w.transpose() * k.information[c] * w;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> leverage(0.5 * (b + b.transpose()));
+    Eigen::VectorXd factor(r);
+    bool holds_all = false;
+    for (Eigen::Index i = 0; i < r; ++i) {
+      const double free = 1.0 - std::clamp(leverage.eigenvalues()[i], 0.0, 1.0);
+      if (free > kLeverageFloor) {
+        factor[i] = 1.0 / std::sqrt(free);
+        continue;
+      }
+      factor[i] = 0.0;
+      holds_all = true;
+      lost.conservativeResize(Eigen::NoChange, lost.cols() + 1);
+      lost.rightCols(1) = leverage.eigenvectors().col(i);
+    }
+    if (holds_all) out->not_estimable_logs.push_back(k.index[c]);
+    const Eigen::MatrixXd& v = leverage.eigenvectors();
+    const Eigen::VectorXd corrected = l * (v * factor.asDiagonal() * (v.transpose() * (w.transpose() * d)));
+    out->meat.noalias() += corrected * corrected.transpose();
+  }
+  out->not_estimable_share = Eigen::VectorXd::Zero(p);
+  if (lost.cols() == 0) return;
+  // The share of parameter a's variance (W W^T)_aa in the span of the lost directions.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(lost, Eigen::ComputeThinU);
+  const Eigen::Index rank = (svd.singularValues().array() > 1e-8).count();
+  const Eigen::MatrixXd basis = svd.matrixU().leftCols(rank);
+  for (Eigen::Index a = 0; a < p; ++a) {
+    const Eigen::VectorXd row = w.row(a).transpose();
+    const double total = row.squaredNorm();
+    if (total > 0.0) out->not_estimable_share[a] = (basis.transpose() * row).squaredNorm() / total;
+  }
+}
+
+}  // namespace
+
 ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series,
                                             const std::vector<Eigen::VectorXd>& extra_totals,
-                                            const std::vector<Eigen::MatrixXd>& information) {
+                                            const std::vector<Eigen::MatrixXd>& information,
+                                            ClusterCorrection correction) {
+  if (!information.empty() && information.size() != series.size()) {
+    throw std::invalid_argument("EstimateClusterCovariance: " + std::to_string(information.size()) +
+                                " information matrices for " + std::to_string(series.size()) +
+                                " series (one per series, or none)");
+  }
   ClusterCovariance out;
   const Eigen::Index p = series.empty() ? 0 : series.front().cols();
   out.meat = Eigen::MatrixXd::Zero(p, p);
-  std::vector<Eigen::VectorXd> totals;
-  std::vector<Eigen::MatrixXd> weights;  // H_c, when given
+  Clusters k;
   const bool weighted = !information.empty();
   for (std::size_t c = 0; c < series.size(); ++c) {
     if (series[c].rows() == 0) continue;
     Eigen::VectorXd total = series[c].colwise().sum().transpose();
     if (c < extra_totals.size()) total += extra_totals[c];
-    totals.push_back(std::move(total));
-    if (weighted) weights.push_back(information[c]);
+    k.totals.push_back(std::move(total));
+    k.index.push_back(static_cast<int>(c));
+    if (weighted) k.information.push_back(information[c]);
   }
-  out.clusters = static_cast<int>(totals.size());
+  out.clusters = static_cast<int>(k.totals.size());
   if (out.clusters < 2) return out;
   // Centred: the totals sum to minus the priors' (or an active bound's) pull, not to zero,
   // and log c's part of it, H_c H^-1 times the sum, is no scatter between the clusters.
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(p);
-  for (const Eigen::VectorXd& total : totals) sum += total;
-  Eigen::VectorXd pull = sum / static_cast<double>(out.clusters);  // per cluster, unweighted
-  if (weighted) {
-    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(p, p);
-    for (const Eigen::MatrixXd& w : weights) h += w;
-    pull = h.completeOrthogonalDecomposition().solve(sum);  // H^-1 sum
+  for (const Eigen::VectorXd& total : k.totals) sum += total;
+  if (weighted && correction == ClusterCorrection::kCr2) {
+    out.correction = ClusterCorrection::kCr2;
+    Cr2Meat(k, sum, &out);
+  } else {
+    out.meat = Cr1Meat(k, sum);
   }
-  for (std::size_t c = 0; c < totals.size(); ++c) {
-    const Eigen::VectorXd d = weighted ? Eigen::VectorXd(totals[c] - weights[c] * pull)
-                                       : Eigen::VectorXd(totals[c] - pull);
-    out.meat.noalias() += d * d.transpose();
-  }
-  out.meat *= static_cast<double>(out.clusters) / (out.clusters - 1.0);
   return out;
 }
 

@@ -40,15 +40,31 @@
 // plain mean it still did for logs of unequal information ((H_c - Hbar) Delta). The weights
 // sum to one (the centred totals sum to zero) and are 1 / C for equal logs (the plain mean).
 //
-// Limit (CR1): S_CR assumes the clusters carry comparable information. When they do not
-// (one log much shorter or less exciting), E[S_CR] falls short of S and t_{C-1} intervals
-// under-cover. For C = 2 and a share w of the information in one log, E[S_CR] = 4 w (1 - w)
-// S when there is no effect between logs (each log's score variance proportional to its
-// information); with a dominant offset per log it is 8 w^2 (1 - w)^2 / (w^2 + (1 - w)^2) S.
-// In a linear model with a group offset: 86.8 % for groups of 500/500/50 samples, 82.8 % for
-// 500/50, 81.0 % for 1000/1000/20 (94.0 % for equal groups; ClusterCovarianceTest). No
-// leverage adjustment (CR2) is made; the plant file records each log's information share
-// (output_error.h).
+// Leverage (CR2, the default where the information is given). S_CR assumes the clusters
+// carry comparable information. When they do not (one log much shorter or less exciting), a
+// log that carries most of the information pulls the fit towards itself and its own centred
+// total is shrunk: E[S_CR] falls short of S and t_{C-1} intervals under-cover (CR1: for C = 2
+// and a share w of the information in one log, E[S_CR] = 4 w (1 - w) S when there is no
+// effect between logs; in a linear model with a group offset 86.8 % for groups of 500/500/50
+// samples, 82.8 % for 500/50, 81.0 % for 1000/1000/20, 94.0 % for equal groups). Bell and
+// McCaffrey (2002) correct each cluster's residuals by (I - P_cc)^{-1/2}, P_cc = X_c (X^T
+// X)^-1 X_c^T; in parameter space (X_c^T f(X_c A X_c^T) = f(X_c^T X_c A) X_c^T) that is
+// d_c* = (I - H_c H^-1)^{-1/2} d_c = L (I - B_c)^{-1/2} L^-1 d_c, H = L L^T, B_c = L^-1 H_c L^-T
+// (symmetric, eigenvalues in [0, 1]), and S_CR2 = sum_c d_c* d_c*^T (no C / (C - 1): for equal
+// logs, B_c = I / C, it is exactly that factor). H is the logs' information sum_c H_c without
+// the priors: centred as above, d_c = s_c - H_c H^-1 sum s is exactly the score of the fit
+// without the priors (in a linear model the priors' pull and noise cancel), whose leverage is
+// H_c H^-1; with it E[S_CR2] = sigma^2 H under homoskedastic errors, for any group sizes
+// (ClusterLeverageTest; with the priors in H it falls short again). H is taken on its range
+// (unit-diagonal scaling, eigenvalues above 1e-10 of the largest): a direction no log
+// informs has no scores either. An eigenvalue of B_c within 1e-6 of 1 is a direction in which
+// log c holds all the logs' information: the other logs cannot show its scatter (d_c is zero
+// there and the correction infinite); that direction is left out of the meat and reported
+// (not_estimable_share: per parameter the share of its variance H^-1_kk in such directions,
+// not_estimable_logs: the logs that hold them). Measured in the same linear model: 87.8 % for
+// 500/500/50, 90.0 % for 500/50, 83.8 % for 1000/1000/20, 94.0 % for equal groups
+// (ClusterCovarianceTest): the meat's expectation is restored, the rest of the shortfall is
+// the degrees of freedom, which stay C - 1 (no Satterthwaite / Bell-McCaffrey df).
 //
 // Thread safety: pure functions.
 #pragma once
@@ -77,18 +93,34 @@ struct LongRunCovariance {
 LongRunCovariance EstimateLongRunCovariance(const std::vector<Eigen::MatrixXd>& series,
                                             const LongRunCovarianceOptions& options = {});
 
+// How each cluster's centred total is corrected for its leverage (see the header).
+enum class ClusterCorrection {
+  kCr2,  // (I - H_c H^-1)^{-1/2} d_c, Bell and McCaffrey; needs the clusters' information
+  kCr1,  // C / (C - 1) sum d_c d_c^T, Liang and Zeger
+};
+const char* ClusterCorrectionName(ClusterCorrection correction);  // "cr2", "cr1"
+
 struct ClusterCovariance {
   Eigen::MatrixXd meat;  // S_CR, p x p (zero with fewer than two clusters)
   int clusters = 0;      // C: the series with at least one instant
+  // The correction applied: kCr2 only when it was asked for and the information was given.
+  ClusterCorrection correction = ClusterCorrection::kCr1;
+  // kCr2: per parameter the share of its variance H^-1_kk in directions whose scatter the
+  // clusters cannot show (one cluster holds all their information: left out of the meat),
+  // zero elsewhere (p; empty for kCr1); and the series indices of the clusters that hold them.
+  Eigen::VectorXd not_estimable_share;
+  std::vector<int> not_estimable_logs;
 };
 
 // `series` as for EstimateLongRunCovariance; a cluster's total s_c is its column sum plus
 // extra_totals[c] where given (a log's joins' scores: shooting_scores.h). `information`: per
-// series its information H_c (p x p), the centring's weights; empty: the plain mean. An empty
-// series is no cluster.
+// series its information H_c (p x p), the centring's weights and the leverage's; empty: the
+// plain mean and kCr1 whatever `correction` asks; otherwise it must have one entry per series
+// (std::invalid_argument). An empty series is no cluster.
 ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& series,
                                             const std::vector<Eigen::VectorXd>& extra_totals = {},
-                                            const std::vector<Eigen::MatrixXd>& information = {});
+                                            const std::vector<Eigen::MatrixXd>& information = {},
+                                            ClusterCorrection correction = ClusterCorrection::kCr2);
 
 // The sandwich bread * S * bread (bread = H^-1, symmetric), symmetrised.
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat);

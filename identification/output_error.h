@@ -99,8 +99,9 @@
 // a different amount in every log, but within one log it is nearly constant and the shooting
 // states absorb most of it: the HAC meat does not see it (reports/identification_uncertainty/).
 // With C >= 2 estimation logs the fit also takes the cluster-robust meat over the logs,
-// S_CR = C / (C - 1) sum_c (s_c - sbar)(s_c - sbar)^T with s_c the sum of log c's profile
-// scores, its output residuals' and its joins' (identification/shooting_scores.h,
+// S_CR = sum_c d_c* d_c*^T (CR2, below; for equal logs C / (C - 1) sum_c (s_c - sbar)
+// (s_c - sbar)^T) with s_c the sum of log c's profile scores, its output residuals' and its
+// joins' (identification/shooting_scores.h,
 // identification/long_run_covariance.h), sbar replaced by H_c H^-1 sum_c' s_c' (H_c log c's
 // information over its output and join rows: with priors, an active bound or a fit short of
 // convergence the totals sum to that common pull, not to zero, and it falls on each log in
@@ -111,10 +112,17 @@
 // from C logs, so z for the known-variance part and t for the estimated one (a conservative
 // Behrens-Fisher-type interval, as in Banerjee 1961); `sigma` is the half-width / 1.96. It
 // covers scatter between recordings, not a bias that is the same in every recording (a
-// missing friction term). Limit: no leverage adjustment (CR1); with logs of very different
-// information the cluster term falls short and under-covers (long_run_covariance.h), so the
-// plant file records each log's information share (logs_information_share, one per log in
-// the order of the logs, 0 for a log without samples).
+// missing friction term). Leverage (CR2, Bell and McCaffrey 2002; long_run_covariance.h): a
+// log that carries most of the information pulls the fit towards itself and shrinks its own
+// centred total, so each is corrected to (I - H_c H^-1)^{-1/2} (s_c - H_c H^-1 sum s) with H
+// the logs' information sum_c H_c, and S_CR = sum_c of their outer products (for equal logs
+// exactly the C / (C - 1) above; without it, CR1, logs of very different information
+// under-covered). A parameter whose variance lies (more than 1 %) in a direction that one log
+// alone informs has no scatter the other logs could show: its interval is the HAC one, and
+// the plant file names it and the log (logs_scatter_not_estimable). The plant file records
+// the correction (cluster_correction: cr2) and each log's information share
+// (logs_information_share, one per log in the order of the logs, 0 for a log without
+// samples). The quantile stays t_{C - 1} (no Satterthwaite degrees of freedom).
 //
 // The covariance handed on (the plant file's, which tune and verify sample as N(p, Sigma))
 // is the HAC one with its rows and columns scaled by the per-parameter widening, the HAC
@@ -206,7 +214,8 @@ struct ParameterEstimate {
   // kHacAndLogs with two or more logs (OutputErrorResult::logs > 0): the HAC 1-sigma and the
   // cluster-robust one over the logs (its priors' part scaled by 1.96 / t: see above);
   // `sigma` is then the wider interval's half-width / 1.96 (max(hac_sigma, t logs_sigma /
-  // 1.96), t = logs_t_quantile). NaN otherwise.
+  // 1.96), t = logs_t_quantile). NaN otherwise, and logs_sigma NaN for a parameter whose
+  // scatter over the logs cannot be estimated (OutputErrorResult::logs_not_estimable).
   double hac_sigma = std::nan("");
   double logs_sigma = std::nan("");
   bool fixed = false;
@@ -253,6 +262,13 @@ struct OutputErrorResult {
   int logs = 0;
   double logs_t_quantile = 0.0;
   std::vector<double> logs_information_share;
+  // kHacAndLogs with two or more logs: the cluster meat's leverage correction ("cr2"; "cr1"
+  // without the logs' information), the parameters whose scatter over the logs cannot be
+  // estimated (one log holds all the logs' information on them: their interval is the HAC
+  // one, logs_sigma NaN) and the logs (indices in the order of the logs) that hold it.
+  std::string logs_correction;
+  std::vector<std::string> logs_not_estimable;
+  std::vector<int> logs_holding_all;
   bool covariance_failed = false;
   std::string covariance_message;                  // why, when it failed
   std::vector<SolveRecord> solves;

@@ -236,6 +236,10 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
   return separable;
 }
 
+// A parameter with more than this share of its variance in directions that one log alone
+// informs (long_run_covariance.h) has no interval over the logs: its interval is the HAC one.
+constexpr double kNotEstimableShare = 0.01;
+
 // The z variances of the free parameters beside the one the intervals use: the white one
 // (inverse information), and with the cluster term over logs the HAC and the cluster ones
 // (empty without it).
@@ -305,8 +309,8 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   result->hac_score_rho = meat.mean_rho;
   if (method != UncertaintyMethod::kHacAndLogs) return SandwichFailure::kNone;
   // Each log's total score: its output residuals' and its joins' (shooting_scores.h).
-  const ClusterCovariance clusters =
-      EstimateClusterCovariance(scores.series, scores.join_totals, scores.information);
+  const ClusterCovariance clusters = EstimateClusterCovariance(
+      scores.series, scores.join_totals, scores.information, ClusterCorrection::kCr2);
   if (clusters.clusters < 2) return SandwichFailure::kNone;
   // The between-log part is estimated (C - 1 degrees of freedom: t), the priors' part is
   // known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs + 1.96^2 V_priors. (Both
@@ -321,6 +325,13 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   side->logs = logs.diagonal() + (kNormal975 * kNormal975 / (t * t)) * priors.diagonal();
   Eigen::VectorXd widen = Eigen::VectorXd::Ones(nz);
   for (int k = 0; k < nz; ++k) {
+    if (clusters.not_estimable_share.size() > 0 &&
+        clusters.not_estimable_share[k] > kNotEstimableShare) {
+      // One log holds all the logs' information on it: the logs cannot show its scatter.
+      side->logs[k] = std::nan("");
+      result->logs_not_estimable.push_back(c.names[free[k]]);
+      continue;
+    }
     const double hac = std::sqrt(std::max(side->hac[k], 0.0));
     const double cluster = std::sqrt(std::max(side->logs[k], 0.0));
     if (hac > 0.0 && t * cluster > kNormal975 * hac) widen[k] = t * cluster / (kNormal975 * hac);
@@ -330,6 +341,8 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   result->logs = clusters.clusters;
   result->logs_t_quantile = t;
   result->logs_information_share = InformationShares(scores);
+  result->logs_correction = ClusterCorrectionName(clusters.correction);
+  if (!result->logs_not_estimable.empty()) result->logs_holding_all = clusters.not_estimable_logs;
   return SandwichFailure::kNone;
 }
 

@@ -24,7 +24,9 @@ ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
   out.join_information = Eigen::MatrixXd::Zero(nz, nz);
   out.join_totals.assign(num_logs, Eigen::VectorXd::Zero(nz));
   out.information_diagonal.assign(num_logs, Eigen::VectorXd::Zero(nz));
-  out.information.assign(num_logs, Eigen::MatrixXd::Zero(nz, nz));
+  // Each log's whole information weighs the cluster meat over logs alone (two or more logs).
+  const bool per_log_information = num_logs >= 2;
+  if (per_log_information) out.information.assign(num_logs, Eigen::MatrixXd::Zero(nz, nz));
   for (std::size_t l = 0; l < num_logs; ++l) out.series[l] = Eigen::MatrixXd::Zero(instants[l], nz);
   Eigen::Index row = 0;
   for (const ShootingBlockLayout& b : blocks) {
@@ -34,12 +36,16 @@ ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
       for (int c = 0; c < b.channels; ++c, ++row) {
         s.row(b.first_instant + k) += residuals[static_cast<std::size_t>(row)] * projected.row(row);
         information += projected.row(row).transpose().cwiseAbs2();
-        out.information[b.log].noalias() += projected.row(row).transpose() * projected.row(row);
+        if (per_log_information) {
+          out.information[b.log].noalias() += projected.row(row).transpose() * projected.row(row);
+        }
       }
     }
     for (int i = 0; i < b.continuity; ++i, ++row) {
       out.join_information.noalias() += projected.row(row).transpose() * projected.row(row);
-      out.information[b.log].noalias() += projected.row(row).transpose() * projected.row(row);
+      if (per_log_information) {
+        out.information[b.log].noalias() += projected.row(row).transpose() * projected.row(row);
+      }
       out.join_totals[b.log] +=
           residuals[static_cast<std::size_t>(row)] * projected.row(row).transpose();
     }

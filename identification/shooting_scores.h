@@ -26,7 +26,9 @@
 // in every log: two copies of one log then looked like scatter, sigma_logs up to 2.1
 // sigma_hac.) information_diagonal is per log the diagonal of Jtilde^T Jtilde over its
 // output rows (each log's share of the information, output_error.h); information is per log
-// the whole Jtilde^T Jtilde over its output and join rows (the centring's weights).
+// the whole Jtilde^T Jtilde over its output and join rows (the centring's weights and the
+// leverage of the cluster meat's CR2 correction), computed for two or more logs only (empty
+// for one: the cluster meat needs two).
 //
 // Thread safety: pure function.
 #pragma once
@@ -58,6 +60,7 @@ struct ShootingScores {
   std::vector<Eigen::VectorXd> join_totals;  // per log: sum of Jtilde^T r over its join rows
   std::vector<Eigen::VectorXd> information_diagonal;  // per log: diag Jtilde^T Jtilde, outputs
   std::vector<Eigen::MatrixXd> information;  // per log: Jtilde^T Jtilde, outputs and joins
+                                             // (empty with one log)
 };
 ShootingScores ShootingScoreSeries(const Eigen::SparseMatrix<double>& jacobian,
                                    const std::vector<double>& residuals,

@@ -21,6 +21,9 @@ sigma_logs_over_hac and logs_t_quantile), the white ones', and the median sigma_
 
     /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
         [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--logs 1] [--values]
+        [--durations 6,6,1.5]
+
+`--durations` gives each log its own length (logs of unequal information; it sets --logs).
 
 Prints one markdown table row per case and parameter group; exits 0.
 """
@@ -78,9 +81,11 @@ def flow_map(text, key):
     return out
 
 
-def run_replicate(binary, work, case, seeds, duration):
-    """Fits the logs of `seeds` jointly: (printed rows, sigma_over_white, sigma_logs_over_hac, t)."""
-    logs = [synth_log(binary, work, case, seed, duration, f"log{i}.csv") for i, seed in enumerate(seeds)]
+def run_replicate(binary, work, case, seeds, durations):
+    """Fits the logs of `seeds` (of `durations` s) jointly: (printed rows, sigma_over_white,
+    sigma_logs_over_hac, t)."""
+    logs = [synth_log(binary, work, case, seed, duration, f"log{i}.csv")
+            for i, (seed, duration) in enumerate(zip(seeds, durations))]
     plant = os.path.join(work, "plant.yaml")
     command = [binary, "identify", "--model", "rig", "--out", plant]
     for log in logs:
@@ -126,9 +131,19 @@ def main():
     parser.add_argument("--first-seed", type=int, default=1000)
     parser.add_argument("--logs", type=int, default=1,
                         help="logs per replicate, each with its own seed, fitted jointly")
+    parser.add_argument("--durations", type=str, default=None,
+                        help="comma-separated duration of each log (s), e.g. 6,6,1.5: logs of "
+                             "unequal length; sets --logs to their number")
     parser.add_argument("--values", action="store_true",
                         help="print every replicate's estimates and sigmas on stderr")
     args = parser.parse_args()
+    if args.durations is not None:
+        durations = [float(d) for d in args.durations.split(",")]
+        if not durations or min(durations) <= 0.0:
+            parser.error("--durations must be positive seconds, comma-separated")
+        args.logs = len(durations)
+    else:
+        durations = [args.duration] * args.logs
     if args.logs < 1:
         parser.error("--logs must be at least 1")
     cases = args.case or ["none", "ripple_50urad", "cogging_1mNm", "load_coulomb_5mNm"]
@@ -150,7 +165,7 @@ def main():
             done = 0
             for r in range(args.replicates):
                 seeds = [args.first_seed + args.logs * r + i for i in range(args.logs)]
-                result = run_replicate(args.bin, work, case, seeds, args.duration)
+                result = run_replicate(args.bin, work, case, seeds, durations)
                 if result is None:
                     print(f"# {case} seeds {seeds}: identify failed", file=sys.stderr)
                     continue

@@ -122,9 +122,10 @@ TEST(ClusterCovarianceTest, ClusterIntervalsCoverAGroupOffsetThatHacMisses) {
 
 // The share of 400 replicates whose t_{0.975, C - 1} cluster interval covers the intercept
 // a of y = a + b x + u_c + e fitted jointly to groups of the given sizes (x, e white, u_c one
-// draw per group of sigma `offset_sigma`, as above).
-double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma,
-                         std::uint64_t seed) {
+// draw per group of sigma `offset_sigma`, as above). kCr1: the meat without the groups'
+// information (the plain mean, as before the leverage correction); kCr2: with it.
+double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma, std::uint64_t seed,
+                         ClusterCorrection correction = ClusterCorrection::kCr1) {
   constexpr int kReplicates = 400;
   int samples = 0;
   for (const int n : sizes) samples += n;
@@ -150,14 +151,18 @@ double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma,
     const Eigen::VectorXd theta = bread * (x.transpose() * y);
     const Eigen::VectorXd residual = y - x * theta;
     const Eigen::MatrixXd scores = x.array().colwise() * residual.array();
-    std::vector<Eigen::MatrixXd> series;
+    std::vector<Eigen::MatrixXd> series, information;
     int first = 0;
     for (const int n : sizes) {
       series.push_back(scores.middleRows(first, n));
+      information.push_back(x.middleRows(first, n).transpose() * x.middleRows(first, n));
       first += n;
     }
-    const Eigen::MatrixXd cluster =
-        SandwichCovariance(bread, EstimateClusterCovariance(series).meat);
+    const ClusterCovariance meat =
+        correction == ClusterCorrection::kCr2
+            ? EstimateClusterCovariance(series, {}, information, ClusterCorrection::kCr2)
+            : EstimateClusterCovariance(series);
+    const Eigen::MatrixXd cluster = SandwichCovariance(bread, meat.meat);
     covered += std::abs(theta[0] - 1.0) <= t * std::sqrt(cluster(0, 0)) ? 1 : 0;
   }
   return static_cast<double>(covered) / kReplicates;
@@ -183,6 +188,32 @@ TEST(ClusterCovarianceTest, UnbalancedGroupsUnderCover) {
   EXPECT_LT(one_small, 0.90);
   EXPECT_LT(two_unequal, 0.90);
   EXPECT_LT(tiny, 0.90);
+}
+
+// The leverage correction (CR2, Bell and McCaffrey) on the same groups and seeds as above.
+// Measured (400 replicates each, binomial sigma about 1.5 %): 500/500/500 94.0 % (CR1 94.0),
+// 500/500/50 87.8 % (86.8), 500/50 90.0 % (82.8), 1000/1000/20 83.8 % (81.0). CR2 restores
+// the meat's expectation (ClusterLeverageTest) but not all of the coverage: the rest is the
+// degrees of freedom (t_{C - 1}; with one small group the estimate has fewer effective ones).
+// Asserted: each at most three binomial sigmas below its figure, none above 98.3 %, and on
+// the same replicates never below CR1 (a correction that only widens).
+TEST(ClusterCovarianceTest, LeverageCorrectedUnbalancedGroupsCoverMore) {
+  constexpr double kOffset = 0.2;
+  const ClusterCorrection cr2 = ClusterCorrection::kCr2;
+  const std::vector<std::vector<int>> sizes = {
+      {500, 500, 500}, {500, 500, 50}, {500, 50}, {1000, 1000, 20}};
+  const std::vector<double> measured = {0.940, 0.878, 0.900, 0.838};
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::uint64_t seed = 21 + i;
+    const double cr1_coverage = InterceptCoverage(sizes[i], kOffset, seed);
+    const double cr2_coverage = InterceptCoverage(sizes[i], kOffset, seed, cr2);
+    std::printf("[ cluster ] coverage of a, groups %zu: CR1 %.4f, CR2 %.4f\n", i, cr1_coverage,
+                cr2_coverage);
+    const double sigma = std::sqrt(measured[i] * (1.0 - measured[i]) / 400.0);
+    EXPECT_GE(cr2_coverage, measured[i] - 3.0 * sigma) << i;
+    EXPECT_LE(cr2_coverage, 0.983) << i;
+    EXPECT_GE(cr2_coverage, cr1_coverage) << i;
+  }
 }
 
 // Without the logs' information the meat is centred on the totals' mean: a shift common to
@@ -218,11 +249,21 @@ TEST(ClusterCovarianceTest, APullProportionalToEachLogsInformationIsNoScatter) {
   EXPECT_LT(pull.meat.norm(), 1e-12 * (h_long * delta).squaredNorm());
   const ClusterCovariance plain = EstimateClusterCovariance({one_row_long, one_row_short});
   EXPECT_GT(plain.meat.norm(), 0.1 * (h_long * delta).squaredNorm());
-  // Scatter (+-g, summing to zero) under the pull: the scatter's meat, 2 x 2 g g^T.
+  // Scatter (+-g, summing to zero) under the pull: the scatter's meat, for CR1 2 x 2 g g^T;
+  // for CR2 the corrected meat of the scatter alone (the pull is removed before the leverage
+  // correction, so it is not amplified).
   const Eigen::VectorXd g = Eigen::Vector2d(3.0, 1.0);
-  const ClusterCovariance both = EstimateClusterCovariance(
-      {one_row_long, one_row_short}, {g, Eigen::VectorXd(-g)}, {h_long, h_short});
+  const ClusterCovariance both =
+      EstimateClusterCovariance({one_row_long, one_row_short}, {g, Eigen::VectorXd(-g)},
+                                {h_long, h_short}, ClusterCorrection::kCr1);
   EXPECT_LT((both.meat - 4.0 * g * g.transpose()).norm(), 1e-9 * g.squaredNorm());
+  const Eigen::MatrixXd none = Eigen::MatrixXd::Zero(1, 2);
+  const ClusterCovariance scatter_cr2 = EstimateClusterCovariance(
+      {none, none}, {g, Eigen::VectorXd(-g)}, {h_long, h_short});
+  const ClusterCovariance both_cr2 = EstimateClusterCovariance(
+      {one_row_long, one_row_short}, {g, Eigen::VectorXd(-g)}, {h_long, h_short});
+  EXPECT_GT(scatter_cr2.meat.norm(), 4.0 * g.squaredNorm());  // the short log's leverage
+  EXPECT_LT((both_cr2.meat - scatter_cr2.meat).norm(), 1e-9 * scatter_cr2.meat.norm());
   // Equal information: the plain mean.
   const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);
   const ClusterCovariance equal =
