@@ -72,11 +72,12 @@ JsonValue NumericalOutcomes(const IdentifyResult& r) {
 
 // How the output error's intervals were made (identification/output_error.h): the method
 // and, for hac, the Bartlett bandwidth and how much wider than the white intervals they are;
-// for hac_and_logs (two or more logs) also the number of logs, the Student-t quantile of the
-// cluster intervals, the cluster meat's leverage correction (cr2), and the cluster sigma over
-// the HAC one (sigma_over_white stays the HAC sigma's; the interval is the wider of 1.96
-// sigma_hac and t sigma_logs), and the parameters whose scatter over the logs one log alone
-// decides (logs_scatter_not_estimable: no sigma_logs, the HAC interval; logs numbered from 1).
+// for hac_and_logs (two or more logs) also the number of logs, the Student-t quantile at
+// logs - 1 degrees of freedom, the cluster meat's leverage correction (cr2), per parameter the
+// cluster sigma over the HAC one, its Bell-McCaffrey degrees of freedom and the t quantile at
+// them (sigma_over_white stays the HAC sigma's; the interval is the wider of 1.96 sigma_hac
+// and t sigma_logs), and the parameters whose scatter over the logs one log alone decides
+// (logs_scatter_not_estimable: no sigma_logs, the HAC interval; logs numbered from 1).
 JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
   if (oe.uncertainty == UncertaintyMethod::kWhite) {
     return JsonValue(Object{{"method", "white"}}).Flow();
@@ -84,12 +85,16 @@ JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
   const bool over_logs = oe.uncertainty == UncertaintyMethod::kHacAndLogs;
   JsonValue ratios = JsonValue::EmptyObject();
   JsonValue logs_ratios = JsonValue::EmptyObject();
+  JsonValue logs_dof = JsonValue::EmptyObject();
+  JsonValue logs_t = JsonValue::EmptyObject();
   for (const ParameterEstimate& e : oe.parameters) {
     if (e.fixed || !std::isfinite(e.sigma) || !(e.white_sigma > 0.0)) continue;
     const double hac = over_logs ? e.hac_sigma : e.sigma;
     ratios.Set(e.name, Rounded(hac / e.white_sigma, 1e3));
     if (over_logs && hac > 0.0 && std::isfinite(e.logs_sigma)) {
       logs_ratios.Set(e.name, Rounded(e.logs_sigma / hac, 1e3));
+      logs_dof.Set(e.name, Rounded(e.logs_dof, 1e3));
+      logs_t.Set(e.name, Rounded(e.logs_t_quantile, 1e4));
     }
   }
   JsonValue out(Object{{"method", UncertaintyMethodName(oe.uncertainty)},
@@ -103,10 +108,12 @@ JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
     out.Set("logs_t_quantile", Rounded(oe.logs_t_quantile, 1e4));
     out.Set("cluster_correction", oe.logs_correction);
     out.Set("interval",
-            Quoted("the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs; sigma and the "
+            Quoted("the wider of 1.96 sigma_hac and logs_t_quantiles sigma_logs; sigma and the "
                    "covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, "
                    "not Student-t ones; the between-log scatter has rank <= logs - 1)"));
     out.Set("sigma_logs_over_hac", std::move(logs_ratios));
+    out.Set("logs_degrees_of_freedom", std::move(logs_dof));
+    out.Set("logs_t_quantiles", std::move(logs_t));
     JsonValue shares = JsonValue::EmptyArray();
     for (const double w : oe.logs_information_share) shares.Append(Rounded(w, 1e3));
     out.Set("logs_information_share", std::move(shares).Flow());

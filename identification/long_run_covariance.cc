@@ -181,9 +181,13 @@ void Cr2Meat(const Clusters& k, const Eigen::VectorXd& sum, ClusterCovariance* o
     }
     if (holds_all) out->not_estimable_logs.push_back(k.index[c]);
     const Eigen::MatrixXd& v = leverage.eigenvectors();
-    const Eigen::VectorXd corrected = l * (v * factor.asDiagonal() * (v.transpose() * (w.transpose() * d)));
+    Eigen::MatrixXd correction = l * (v * factor.asDiagonal() * v.transpose()) * w.transpose();
+    const Eigen::VectorXd corrected = correction * d;
     out->meat.noalias() += corrected * corrected.transpose();
+    out->corrections.push_back(std::move(correction));
+    out->cluster_information.push_back(k.information[c]);
   }
+  out->information_inverse = w * w.transpose();
   out->not_estimable_share = Eigen::VectorXd::Zero(p);
   if (lost.cols() == 0) return;
   // The share of parameter a's variance (W W^T)_aa in the span of the lost directions.
@@ -234,6 +238,30 @@ ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& 
     out.meat = Cr1Meat(k, sum);
   }
   return out;
+}
+
+Eigen::VectorXd ClusterDegreesOfFreedom(const ClusterCovariance& clusters,
+                                        const Eigen::MatrixXd& bread) {
+  const Eigen::Index p = bread.rows();
+  const int n = static_cast<int>(clusters.corrections.size());
+  Eigen::VectorXd dof = Eigen::VectorXd::Constant(p, std::max(clusters.clusters - 1, 0));
+  if (clusters.correction != ClusterCorrection::kCr2 || n < 2) return dof;
+  for (Eigen::Index k = 0; k < p; ++k) {
+    // Q_ce = delta_ce u_c^T H_c u_c - (H_c u_c)^T H^+ (H_e u_e), u_c = T_c^T bread e_k.
+    Eigen::MatrixXd hu(p, n);
+    Eigen::VectorXd own(n);
+    for (int c = 0; c < n; ++c) {
+      const Eigen::VectorXd u = clusters.corrections[c].transpose() * bread.col(k);
+      hu.col(c) = clusters.cluster_information[c] * u;
+      own[c] = u.dot(hu.col(c));
+    }
+    Eigen::MatrixXd q = -(hu.transpose() * clusters.information_inverse * hu);
+    q.diagonal() += own;
+    const double trace = q.trace();
+    const double squares = q.squaredNorm();
+    if (trace > 0.0 && squares > 0.0) dof[k] = std::min(trace * trace / squares, dof[k]);
+  }
+  return dof;
 }
 
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat) {

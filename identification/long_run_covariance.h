@@ -110,6 +110,11 @@ struct ClusterCovariance {
   // zero elsewhere (p; empty for kCr1); and the series indices of the clusters that hold them.
   Eigen::VectorXd not_estimable_share;
   std::vector<int> not_estimable_logs;
+  // kCr2, for ClusterDegreesOfFreedom: per cluster its correction T_c (d_c* = T_c d_c) and
+  // its information H_c, and H^+ (the logs' information's pseudo-inverse).
+  std::vector<Eigen::MatrixXd> corrections;
+  std::vector<Eigen::MatrixXd> cluster_information;
+  Eigen::MatrixXd information_inverse;
 };
 
 // `series` as for EstimateLongRunCovariance; a cluster's total s_c is its column sum plus
@@ -121,6 +126,15 @@ ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& 
                                             const std::vector<Eigen::VectorXd>& extra_totals = {},
                                             const std::vector<Eigen::MatrixXd>& information = {},
                                             ClusterCorrection correction = ClusterCorrection::kCr2);
+
+// Per parameter k, the degrees of freedom of (bread S_CR2 bread)_kk by Bell and McCaffrey's
+// (2002) Satterthwaite approximation under the working model of independent homoskedastic
+// errors: (tr Q)^2 / tr Q^2 with Q_ce = delta_ce u_c^T H_c u_c - (H_c u_c)^T H^+ (H_e u_e),
+// u_c = T_c^T bread e_k (the covariance of the clusters' terms u_c^T d_c, in parameter space
+// alone), capped at C - 1 (the approximation can exceed it slightly for unequal clusters);
+// C - 1 for equal logs, fewer when one log's term dominates. C - 1 for kCr1.
+Eigen::VectorXd ClusterDegreesOfFreedom(const ClusterCovariance& clusters,
+                                        const Eigen::MatrixXd& bread);
 
 // The sandwich bread * S * bread (bread = H^-1, symmetric), symmetrised.
 Eigen::MatrixXd SandwichCovariance(const Eigen::MatrixXd& bread, const Eigen::MatrixXd& meat);

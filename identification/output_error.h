@@ -106,8 +106,10 @@
 // information over its output and join rows: with priors, an active bound or a fit short of
 // convergence the totals sum to that common pull, not to zero, and it falls on each log in
 // proportion to its information: so centred, it is no scatter). Per parameter the interval
-// half-width (in z) is the wider of 1.96 sigma_HAC and t_{0.975, C - 1} sigma_logs
-// (identification/student_t.h: 12.7 for two logs, 4.30 for three), with
+// half-width (in z) is the wider of 1.96 sigma_HAC and t_{0.975, nu} sigma_logs, nu Bell and
+// McCaffrey's degrees of freedom of that parameter's cluster variance (at most C - 1, fewer
+// where one log's term dominates: long_run_covariance.h; identification/student_t.h: t is
+// 12.7 at nu = 1, 4.30 at 2, 6.02 at 1.5), with
 // t^2 sigma_logs^2 = t^2 V_CR + 1.96^2 V_priors: the priors' part is known, not estimated
 // from C logs, so z for the known-variance part and t for the estimated one (a conservative
 // Behrens-Fisher-type interval, as in Banerjee 1961); `sigma` is the half-width / 1.96. It
@@ -122,7 +124,7 @@
 // the plant file names it and the log (logs_scatter_not_estimable). The plant file records
 // the correction (cluster_correction: cr2) and each log's information share
 // (logs_information_share, one per log in the order of the logs, 0 for a log without
-// samples). The quantile stays t_{C - 1} (no Satterthwaite degrees of freedom).
+// samples).
 //
 // The covariance handed on (the plant file's, which tune and verify sample as N(p, Sigma))
 // is the HAC one with its rows and columns scaled by the per-parameter widening, the HAC
@@ -214,10 +216,14 @@ struct ParameterEstimate {
   // kHacAndLogs with two or more logs (OutputErrorResult::logs > 0): the HAC 1-sigma and the
   // cluster-robust one over the logs (its priors' part scaled by 1.96 / t: see above);
   // `sigma` is then the wider interval's half-width / 1.96 (max(hac_sigma, t logs_sigma /
-  // 1.96), t = logs_t_quantile). NaN otherwise, and logs_sigma NaN for a parameter whose
+  // 1.96), t = logs_t_quantile below). NaN otherwise, and logs_sigma NaN for a parameter whose
   // scatter over the logs cannot be estimated (OutputErrorResult::logs_not_estimable).
   double hac_sigma = std::nan("");
   double logs_sigma = std::nan("");
+  // The cluster term's Bell-McCaffrey degrees of freedom and its t_{0.975} quantile (NaN as
+  // logs_sigma).
+  double logs_dof = std::nan("");
+  double logs_t_quantile = std::nan("");
   bool fixed = false;
   bool identifiable = true;
   // The fit drove this positive parameter to zero (below 1e-6 of its start): the data put it
@@ -255,7 +261,9 @@ struct OutputErrorResult {
   int hac_bandwidth = 0;
   double hac_score_rho = 0.0;
   // kHacAndLogs: the number of logs C of the cluster-robust meat and the Student-t quantile
-  // t_{0.975, C - 1} of its intervals (0 and 0 when the fit had one log: kHac then), and
+  // t_{0.975, C - 1} at its most degrees of freedom (each parameter's own, at its
+  // Bell-McCaffrey degrees of freedom: ParameterEstimate; 0 and 0 when the fit had one log:
+  // kHac then), and
   // per log (those with samples, in order) its share of the information: the mean over the
   // free parameters of H_c,kk / H_kk, H_c the profile information of log c's output
   // residuals (1 / C each for equal logs; a share far from it: see the limit above).

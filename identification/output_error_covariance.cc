@@ -247,6 +247,8 @@ struct SideVariances {
   Eigen::VectorXd white;
   Eigen::VectorXd hac;
   Eigen::VectorXd logs;
+  Eigen::VectorXd logs_dof;  // the cluster term's degrees of freedom and its t quantile
+  Eigen::VectorXd logs_t;
 };
 
 // The priors' information (pseudo-observations with their stated sigma), added to a meat.
@@ -312,34 +314,43 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   const ClusterCovariance clusters = EstimateClusterCovariance(
       scores.series, scores.join_totals, scores.information, ClusterCorrection::kCr2);
   if (clusters.clusters < 2) return SandwichFailure::kNone;
-  // The between-log part is estimated (C - 1 degrees of freedom: t), the priors' part is
-  // known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs + 1.96^2 V_priors. (Both
-  // with t, a tight prior alone widened two copies of one log 3.6 times.)
+  // The between-log part is estimated (Bell and McCaffrey's degrees of freedom, at most
+  // C - 1: t), the priors' part is known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs
+  // + 1.96^2 V_priors. (Both with t, a tight prior alone widened two copies of one log 3.6
+  // times.)
   const Eigen::MatrixXd logs = SandwichCovariance(bread, clusters.meat);
   Eigen::MatrixXd prior_meat = Eigen::MatrixXd::Zero(nz, nz);
   AddPriorInformation(c, free, &prior_meat);
   const Eigen::MatrixXd priors = SandwichCovariance(bread, prior_meat);
   if (!logs.allFinite() || !priors.allFinite()) return SandwichFailure::kLogs;
-  const double t = StudentTQuantile(0.975, clusters.clusters - 1);
+  const double t_clusters = StudentTQuantile(0.975, clusters.clusters - 1);
+  // Per parameter t at Bell and McCaffrey's degrees of freedom (C - 1 for equal logs, fewer
+  // where one log's term dominates the estimate; long_run_covariance.h).
+  const Eigen::VectorXd dof = ClusterDegreesOfFreedom(clusters, bread);
   side->hac = cov->diagonal();
-  side->logs = logs.diagonal() + (kNormal975 * kNormal975 / (t * t)) * priors.diagonal();
+  side->logs = logs.diagonal();
+  side->logs_dof = dof;
+  side->logs_t = Eigen::VectorXd::Constant(nz, std::nan(""));
   Eigen::VectorXd widen = Eigen::VectorXd::Ones(nz);
   for (int k = 0; k < nz; ++k) {
     if (clusters.not_estimable_share.size() > 0 &&
         clusters.not_estimable_share[k] > kNotEstimableShare) {
       // One log holds all the logs' information on it: the logs cannot show its scatter.
-      side->logs[k] = std::nan("");
+      side->logs[k] = side->logs_dof[k] = std::nan("");
       result->logs_not_estimable.push_back(c.names[free[k]]);
       continue;
     }
+    const double t = StudentTQuantileFractional(0.975, dof[k]);
+    side->logs[k] += (kNormal975 * kNormal975 / (t * t)) * priors(k, k);
     const double hac = std::sqrt(std::max(side->hac[k], 0.0));
     const double cluster = std::sqrt(std::max(side->logs[k], 0.0));
     if (hac > 0.0 && t * cluster > kNormal975 * hac) widen[k] = t * cluster / (kNormal975 * hac);
+    side->logs_t[k] = t;
   }
   *cov = widen.asDiagonal() * *cov * widen.asDiagonal();
   result->uncertainty = UncertaintyMethod::kHacAndLogs;
   result->logs = clusters.clusters;
-  result->logs_t_quantile = t;
+  result->logs_t_quantile = t_clusters;
   result->logs_information_share = InformationShares(scores);
   result->logs_correction = ClusterCorrectionName(clusters.correction);
   if (!result->logs_not_estimable.empty()) result->logs_holding_all = clusters.not_estimable_logs;
@@ -391,6 +402,8 @@ void WriteIntervals(const CovarianceStep& c, const std::vector<int>& free,
     if (side.logs.size() > 0) {
       e.hac_sigma = slope * std::sqrt(std::max(side.hac[k], 0.0));
       e.logs_sigma = slope * std::sqrt(std::max(side.logs[k], 0.0));
+      e.logs_dof = side.logs_dof[k];
+      e.logs_t_quantile = side.logs_t[k];
     }
     if (is_log[j]) {
       e.lower95 = std::exp(z[j] - kNormal975 * sigma_z);

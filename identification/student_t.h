@@ -22,4 +22,10 @@ double StudentTCdf(double t, int dof);
 // relative 1e-13; t_{0.975, 1} = 12.706, t_{0.975, 2} = 4.303, t_{0.975, 30} = 2.042).
 double StudentTQuantile(double probability, int dof);
 
+// The same for a real number of degrees of freedom `dof` > 0 (a Satterthwaite approximation's,
+// long_run_covariance.h): P(|T| > |t|) = I_{dof / (dof + t^2)}(dof / 2, 1 / 2), the regularised
+// incomplete beta function by its continued fraction (modified Lentz, to 1e-15).
+double StudentTCdfFractional(double t, double dof);
+double StudentTQuantileFractional(double probability, double dof);
+
 }  // namespace ninatune::identification

@@ -103,6 +103,9 @@ def run_replicate(binary, work, case, seeds, durations):
     logs_ratio = flow_map(text, "sigma_logs_over_hac")
     m = re.search(r"logs_t_quantile: (\S+?),", text)
     t = float(m.group(1)) if m else None
+    # Per parameter (Bell-McCaffrey degrees of freedom) where the plant file has them.
+    per_t = flow_map(text, "logs_t_quantiles")
+    t = {k: per_t.get(k, t) for k in TRUTH} if t is not None else None
     os.remove(plant)
     return rows, ratio, logs_ratio, t
 
@@ -178,7 +181,7 @@ def main():
                 for name, truth in TRUTH.items():
                     value, sigma, lo, hi = rows[name]
                     printed[name] += lo <= truth <= hi
-                    s_hac = hac_sigma(sigma, logs_ratio.get(name), t)
+                    s_hac = hac_sigma(sigma, logs_ratio.get(name), None if t is None else t[name])
                     hl, hh = (lo, hi) if t is None else interval(name, value, s_hac)
                     hac[name] += hl <= truth <= hh
                     wl, wh = interval(name, value, s_hac / ratio.get(name, 1.0))

@@ -124,8 +124,11 @@ TEST(ClusterCovarianceTest, ClusterIntervalsCoverAGroupOffsetThatHacMisses) {
 // a of y = a + b x + u_c + e fitted jointly to groups of the given sizes (x, e white, u_c one
 // draw per group of sigma `offset_sigma`, as above). kCr1: the meat without the groups'
 // information (the plain mean, as before the leverage correction); kCr2: with it.
+// kBellMcCaffrey: t at ClusterDegreesOfFreedom's (CR2 only) instead of C - 1.
+enum class Quantile { kClusters, kBellMcCaffrey };
 double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma, std::uint64_t seed,
-                         ClusterCorrection correction = ClusterCorrection::kCr1) {
+                         ClusterCorrection correction = ClusterCorrection::kCr1,
+                         Quantile quantile = Quantile::kClusters) {
   constexpr int kReplicates = 400;
   int samples = 0;
   for (const int n : sizes) samples += n;
@@ -163,7 +166,11 @@ double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma, std
             ? EstimateClusterCovariance(series, {}, information, ClusterCorrection::kCr2)
             : EstimateClusterCovariance(series);
     const Eigen::MatrixXd cluster = SandwichCovariance(bread, meat.meat);
-    covered += std::abs(theta[0] - 1.0) <= t * std::sqrt(cluster(0, 0)) ? 1 : 0;
+    const double quantile_a = quantile == Quantile::kBellMcCaffrey
+                                  ? StudentTQuantileFractional(
+                                        0.975, ClusterDegreesOfFreedom(meat, bread)[0])
+                                  : t;
+    covered += std::abs(theta[0] - 1.0) <= quantile_a * std::sqrt(cluster(0, 0)) ? 1 : 0;
   }
   return static_cast<double>(covered) / kReplicates;
 }
@@ -207,8 +214,10 @@ TEST(ClusterCovarianceTest, LeverageCorrectedUnbalancedGroupsCoverMore) {
     const std::uint64_t seed = 21 + i;
     const double cr1_coverage = InterceptCoverage(sizes[i], kOffset, seed);
     const double cr2_coverage = InterceptCoverage(sizes[i], kOffset, seed, cr2);
-    std::printf("[ cluster ] coverage of a, groups %zu: CR1 %.4f, CR2 %.4f\n", i, cr1_coverage,
-                cr2_coverage);
+    const double bm_coverage =
+        InterceptCoverage(sizes[i], kOffset, seed, cr2, Quantile::kBellMcCaffrey);
+    std::printf("[ cluster ] coverage of a, groups %zu: CR1 %.4f, CR2 %.4f, CR2 with BM df %.4f\n",
+                i, cr1_coverage, cr2_coverage, bm_coverage);
     const double sigma = std::sqrt(measured[i] * (1.0 - measured[i]) / 400.0);
     EXPECT_GE(cr2_coverage, measured[i] - 3.0 * sigma) << i;
     EXPECT_LE(cr2_coverage, 0.983) << i;

@@ -4,6 +4,7 @@
 // information of a direction, and the size check of its information argument.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
@@ -53,6 +54,26 @@ Eigen::MatrixXd RowSpaceCr2(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
   return meat;
 }
 
+// Bell and McCaffrey's degrees of freedom of (A S_CR2 A)_kk in the row space: (tr G^T G)^2 /
+// tr (G^T G)^2, column c of G = (I - P)_{c rows}^T (I - P_cc)^{-1/2} X_c A e_k.
+double RowSpaceDegreesOfFreedom(const Eigen::MatrixXd& x, const std::vector<int>& sizes, int k) {
+  const Eigen::Index n = x.rows();
+  const Eigen::MatrixXd a = (x.transpose() * x).inverse();
+  const Eigen::MatrixXd residual_maker = Eigen::MatrixXd::Identity(n, n) - x * a * x.transpose();
+  Eigen::MatrixXd g(n, static_cast<Eigen::Index>(sizes.size()));
+  int first = 0;
+  for (std::size_t c = 0; c < sizes.size(); ++c) {
+    const Eigen::MatrixXd xc = x.middleRows(first, sizes[c]);
+    const Eigen::MatrixXd free =
+        Eigen::MatrixXd::Identity(sizes[c], sizes[c]) - xc * a * xc.transpose();
+    g.col(static_cast<Eigen::Index>(c)) = residual_maker.middleRows(first, sizes[c]).transpose() *
+                                           (InverseSqrt(free) * (xc * a.col(k)));
+    first += sizes[c];
+  }
+  const Eigen::MatrixXd gg = g.transpose() * g;
+  return gg.trace() * gg.trace() / gg.squaredNorm();
+}
+
 // The inputs of EstimateClusterCovariance for the fit of y to x with an optional Gaussian
 // prior on every coefficient (pseudo-observations sqrt(prior) (theta - mean)): per group the
 // scores X_c^T e_c row by row, and its information X_c^T X_c.
@@ -91,6 +112,13 @@ TEST(ClusterLeverageTest, ParameterSpaceEqualsTheRowSpaceDefinition) {
   ASSERT_EQ(cr2.correction, ClusterCorrection::kCr2);
   const Eigen::MatrixXd expected = RowSpaceCr2(x, y, sizes);
   EXPECT_LT((cr2.meat - expected).norm(), 1e-10 * expected.norm());
+  const Eigen::VectorXd dof = ClusterDegreesOfFreedom(cr2, (x.transpose() * x).inverse());
+  for (int k = 0; k < 3; ++k) {
+    const double row_space = std::min(RowSpaceDegreesOfFreedom(x, sizes, k), 3.0);  // C - 1
+    EXPECT_NEAR(dof[k], row_space, 1e-9 * row_space) << k;
+    EXPECT_GT(dof[k], 0.0);
+    EXPECT_LT(dof[k], 2.9) << k;  // the group of 6 counts less
+  }
   EXPECT_TRUE(cr2.not_estimable_logs.empty());
   EXPECT_EQ(cr2.not_estimable_share.norm(), 0.0);
   // CR1 differs here (it is not the same estimator for unequal groups).
@@ -150,6 +178,12 @@ TEST(ClusterLeverageTest, EqualLogsGiveTheCr1Factor) {
       EstimateClusterCovariance(series, {}, information, ClusterCorrection::kCr1);
   EXPECT_EQ(cr2.correction, ClusterCorrection::kCr2);
   EXPECT_LT((cr2.meat - cr1.meat).norm(), 1e-12 * cr1.meat.norm());
+  // And Bell and McCaffrey's degrees of freedom are C - 1.
+  const Eigen::MatrixXd bread = (3.0 * hc).inverse();
+  const Eigen::VectorXd dof = ClusterDegreesOfFreedom(cr2, bread);
+  EXPECT_NEAR(dof[0], 2.0, 1e-12);
+  EXPECT_NEAR(dof[1], 2.0, 1e-12);
+  EXPECT_EQ(ClusterDegreesOfFreedom(cr1, bread), Eigen::VectorXd::Constant(2, 2.0));
 }
 
 // A direction that one log alone informs (here the second parameter: the other log's column

@@ -60,7 +60,14 @@ TEST(LogsUncertaintyTest, ThreeLogsWidenTheHacIntervalsByTheScatterBetweenThem) 
     if (e.fixed) continue;
     ASSERT_TRUE(e.identifiable) << e.name;
     ASSERT_TRUE(std::isfinite(e.hac_sigma) && std::isfinite(e.logs_sigma)) << e.name;
-    const double expected = std::max(e.hac_sigma, oe.logs_t_quantile * e.logs_sigma / 1.96);
+    // Each parameter's t at its Bell-McCaffrey degrees of freedom: at most C - 1, and for
+    // three logs of one length and excitation close to it.
+    std::printf("[ logs ] %s: degrees of freedom %.4f, t %.4f\n", e.name.c_str(), e.logs_dof,
+                e.logs_t_quantile);
+    EXPECT_LE(e.logs_dof, 2.0) << e.name;
+    EXPECT_GT(e.logs_dof, 1.9) << e.name;
+    EXPECT_NEAR(e.logs_t_quantile, StudentTQuantileFractional(0.975, e.logs_dof), 1e-9) << e.name;
+    const double expected = std::max(e.hac_sigma, e.logs_t_quantile * e.logs_sigma / 1.96);
     EXPECT_NEAR(e.sigma / expected, 1.0, 1e-9) << e.name;
     const auto [lo, hi] = HacInterval(e);
     EXPECT_LE(e.lower95, lo * (1.0 + 1e-12) + 1e-15) << e.name;
