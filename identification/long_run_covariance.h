@@ -55,16 +55,17 @@
 // the priors: centred as above, d_c = s_c - H_c H^-1 sum s is exactly the score of the fit
 // without the priors (in a linear model the priors' pull and noise cancel), whose leverage is
 // H_c H^-1; with it E[S_CR2] = sigma^2 H under homoskedastic errors, for any group sizes
-// (ClusterLeverageTest; with the priors in H it falls short again). H is taken on its range
-// (unit-diagonal scaling, eigenvalues above 1e-10 of the largest): a direction no log
-// informs has no scores either. An eigenvalue of B_c within 1e-6 of 1 is a direction in which
+// (ClusterLeverageTest; with the priors in H the correction would be smaller and fall
+// short). H is taken on its range (unit-diagonal scaling, eigenvalues above 1e-10 of the
+// largest): a direction no log informs has no scores either. An eigenvalue of B_c within 1e-6 of 1 is a direction in which
 // log c holds all the logs' information: the other logs cannot show its scatter (d_c is zero
 // there and the correction infinite); that direction is left out of the meat and reported
 // (not_estimable_share: per parameter the share of its variance H^-1_kk in such directions,
-// not_estimable_logs: the logs that hold them). Measured in the same linear model: 87.8 % for
-// 500/500/50, 90.0 % for 500/50, 83.8 % for 1000/1000/20, 94.0 % for equal groups
-// (ClusterCovarianceTest): the meat's expectation is restored, the rest of the shortfall is
-// the degrees of freedom, which stay C - 1 (no Satterthwaite / Bell-McCaffrey df).
+// not_estimable_logs: the logs that hold them). Measured in the same linear model with t at
+// C - 1: 87.8 % for 500/500/50, 90.0 % for 500/50, 83.8 % for 1000/1000/20, 94.0 % for equal
+// groups: the meat's expectation is restored, the rest of the shortfall is the degrees of
+// freedom; at Bell and McCaffrey's (ClusterDegreesOfFreedom, below) 96.0 %, 90.0 % (two
+// groups: one either way), 94.8 %, 94.0 % (ClusterCovarianceTest).
 //
 // Thread safety: pure functions.
 #pragma once

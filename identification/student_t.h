@@ -24,7 +24,8 @@ double StudentTQuantile(double probability, int dof);
 
 // The same for a real number of degrees of freedom `dof` > 0 (a Satterthwaite approximation's,
 // long_run_covariance.h): P(|T| > |t|) = I_{dof / (dof + t^2)}(dof / 2, 1 / 2), the regularised
-// incomplete beta function by its continued fraction (modified Lentz, to 1e-15).
+// incomplete beta function by its continued fraction (modified Lentz; the quantile to about
+// 1e-9 relative).
 double StudentTCdfFractional(double t, double dof);
 double StudentTQuantileFractional(double probability, double dof);
 

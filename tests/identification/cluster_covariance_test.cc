@@ -197,19 +197,22 @@ TEST(ClusterCovarianceTest, UnbalancedGroupsUnderCover) {
   EXPECT_LT(tiny, 0.90);
 }
 
-// The leverage correction (CR2, Bell and McCaffrey) on the same groups and seeds as above.
-// Measured (400 replicates each, binomial sigma about 1.5 %): 500/500/500 94.0 % (CR1 94.0),
-// 500/500/50 87.8 % (86.8), 500/50 90.0 % (82.8), 1000/1000/20 83.8 % (81.0). CR2 restores
-// the meat's expectation (ClusterLeverageTest) but not all of the coverage: the rest is the
-// degrees of freedom (t_{C - 1}; with one small group the estimate has fewer effective ones).
+// The leverage correction (CR2, Bell and McCaffrey) on the same groups and seeds as above,
+// with t at C - 1 and at Bell and McCaffrey's degrees of freedom (ClusterDegreesOfFreedom).
+// Measured (400 replicates each, binomial sigma about 1.1-1.6 %), CR1 / CR2 / CR2 with their
+// degrees of freedom: 500/500/500 94.0 / 94.0 / 94.0 %, 500/500/50 86.8 / 87.8 / 96.0 %, 500/50
+// 82.8 / 90.0 / 90.0 % (two groups: one degree of freedom either way), 1000/1000/20 81.0 /
+// 83.8 / 94.8 %. CR2 restores the meat's expectation (ClusterLeverageTest); the rest of the
+// shortfall was the degrees of freedom (one small group: fewer effective clusters).
 // Asserted: each at most three binomial sigmas below its figure, none above 98.3 %, and on
-// the same replicates never below CR1 (a correction that only widens).
+// the same replicates never below the step before (corrections that only widen).
 TEST(ClusterCovarianceTest, LeverageCorrectedUnbalancedGroupsCoverMore) {
   constexpr double kOffset = 0.2;
   const ClusterCorrection cr2 = ClusterCorrection::kCr2;
   const std::vector<std::vector<int>> sizes = {
       {500, 500, 500}, {500, 500, 50}, {500, 50}, {1000, 1000, 20}};
   const std::vector<double> measured = {0.940, 0.878, 0.900, 0.838};
+  const std::vector<double> measured_bm = {0.940, 0.960, 0.900, 0.948};
   for (std::size_t i = 0; i < sizes.size(); ++i) {
     const std::uint64_t seed = 21 + i;
     const double cr1_coverage = InterceptCoverage(sizes[i], kOffset, seed);
@@ -222,6 +225,10 @@ TEST(ClusterCovarianceTest, LeverageCorrectedUnbalancedGroupsCoverMore) {
     EXPECT_GE(cr2_coverage, measured[i] - 3.0 * sigma) << i;
     EXPECT_LE(cr2_coverage, 0.983) << i;
     EXPECT_GE(cr2_coverage, cr1_coverage) << i;
+    const double sigma_bm = std::sqrt(measured_bm[i] * (1.0 - measured_bm[i]) / 400.0);
+    EXPECT_GE(bm_coverage, measured_bm[i] - 3.0 * sigma_bm) << i;
+    EXPECT_LE(bm_coverage, 0.983) << i;
+    EXPECT_GE(bm_coverage, cr2_coverage) << i;
   }
 }
 
