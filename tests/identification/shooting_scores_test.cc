@@ -60,7 +60,7 @@ Problem RandomProblem(const std::vector<int>& segments, int steps, std::uint64_t
 }
 
 TEST(ShootingScoresTest, EachLogsInformationIsItsRowsAndTheyAddToTheSchurComplement) {
-  const Problem p = RandomProblem({3, 1}, 4, 13);
+  const Problem p = RandomProblem({3, 2}, 4, 13);
   const Eigen::MatrixXd jz = p.jacobian.leftCols(kParameters);
   const Eigen::MatrixXd jx = p.jacobian.rightCols(p.jacobian.cols() - kParameters);
   const Eigen::MatrixXd d = jx.transpose() * jx;
@@ -82,8 +82,8 @@ TEST(ShootingScoresTest, EachLogsInformationIsItsRowsAndTheyAddToTheSchurComplem
   const Eigen::MatrixXd prior = jz.bottomRows(1).transpose() * jz.bottomRows(1);
   const Eigen::MatrixXd sum = scores.information[0] + scores.information[1] + prior;
   EXPECT_LT((sum - schur).norm(), 1e-10 * schur.norm());
-  // The log of three segments holds about three quarters of the outputs' information.
-  EXPECT_GT(scores.information[0].trace(), 2.0 * scores.information[1].trace());
+  // The log of three segments holds about three fifths of the information.
+  EXPECT_GT(scores.information[0].trace(), 1.2 * scores.information[1].trace());
 }
 
 // With one log no cluster meat is made, and its information is not computed.
