@@ -31,7 +31,9 @@ sigma_logs_over_hac and logs_t_quantile), the white ones', and the median sigma_
 
     /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
         [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--logs 1] [--values]
-        [--set-point-spread 0.01]
+        [--set-point-spread 0.01] [--durations 6,6,1.5]
+
+`--durations` gives each log its own length (logs of unequal information; it sets --logs).
 
 Prints one markdown table row per case and parameter group; exits 0.
 """
@@ -96,10 +98,11 @@ def flow_map(text, key):
     return out
 
 
-def run_replicate(binary, work, case, seeds, duration, spread):
-    """Fits the logs of `seeds` jointly: (printed rows, sigma_over_white, sigma_logs_over_hac, t)."""
+def run_replicate(binary, work, case, seeds, durations, spread):
+    """Fits the logs of `seeds` (of `durations` s) jointly: (printed rows, sigma_over_white,
+    sigma_logs_over_hac, t)."""
     logs = [synth_log(binary, work, case, seed, duration, f"log{i}.csv", spread)
-            for i, seed in enumerate(seeds)]
+            for i, (seed, duration) in enumerate(zip(seeds, durations))]
     plant = os.path.join(work, "plant.yaml")
     command = [binary, "identify", "--model", "rig", "--out", plant]
     for log in logs:
@@ -117,6 +120,9 @@ def run_replicate(binary, work, case, seeds, duration, spread):
     logs_ratio = flow_map(text, "sigma_logs_over_hac")
     m = re.search(r"logs_t_quantile: (\S+?),", text)
     t = float(m.group(1)) if m else None
+    # Per parameter (Bell-McCaffrey degrees of freedom) where the plant file has them.
+    per_t = flow_map(text, "logs_t_quantiles")
+    t = {k: per_t.get(k, t) for k in TRUTH} if t is not None else None
     os.remove(plant)
     return rows, ratio, logs_ratio, t
 
@@ -148,9 +154,19 @@ def main():
     parser.add_argument("--set-point-spread", type=float, default=0.01,
                         help="rad: each log's set point is 0.6 + U(-s, s) from its seed (0: every "
                              "log 0.6, one trajectory and one quantisation error for all seeds)")
+    parser.add_argument("--durations", type=str, default=None,
+                        help="comma-separated duration of each log (s), e.g. 6,6,1.5: logs of "
+                             "unequal length; sets --logs to their number")
     parser.add_argument("--values", action="store_true",
                         help="print every replicate's estimates and sigmas on stderr")
     args = parser.parse_args()
+    if args.durations is not None:
+        durations = [float(d) for d in args.durations.split(",")]
+        if not durations or min(durations) <= 0.0:
+            parser.error("--durations must be positive seconds, comma-separated")
+        args.logs = len(durations)
+    else:
+        durations = [args.duration] * args.logs
     if args.logs < 1:
         parser.error("--logs must be at least 1")
     cases = args.case or ["none", "ripple_50urad", "cogging_1mNm", "load_coulomb_5mNm"]
@@ -172,7 +188,7 @@ def main():
             done = 0
             for r in range(args.replicates):
                 seeds = [args.first_seed + args.logs * r + i for i in range(args.logs)]
-                result = run_replicate(args.bin, work, case, seeds, args.duration, args.set_point_spread)
+                result = run_replicate(args.bin, work, case, seeds, durations, args.set_point_spread)
                 if result is None:
                     print(f"# {case} seeds {seeds}: identify failed", file=sys.stderr)
                     continue
@@ -185,7 +201,7 @@ def main():
                 for name, truth in TRUTH.items():
                     value, sigma, lo, hi = rows[name]
                     printed[name] += lo <= truth <= hi
-                    s_hac = hac_sigma(sigma, logs_ratio.get(name), t)
+                    s_hac = hac_sigma(sigma, logs_ratio.get(name), None if t is None else t[name])
                     hl, hh = (lo, hi) if t is None else interval(name, value, s_hac)
                     hac[name] += hl <= truth <= hh
                     wl, wh = interval(name, value, s_hac / ratio.get(name, 1.0))

@@ -122,9 +122,13 @@ TEST(ClusterCovarianceTest, ClusterIntervalsCoverAGroupOffsetThatHacMisses) {
 
 // The share of 400 replicates whose t_{0.975, C - 1} cluster interval covers the intercept
 // a of y = a + b x + u_c + e fitted jointly to groups of the given sizes (x, e white, u_c one
-// draw per group of sigma `offset_sigma`, as above).
-double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma,
-                         std::uint64_t seed) {
+// draw per group of sigma `offset_sigma`, as above). kCr1: the meat without the groups'
+// information (the plain mean, as before the leverage correction); kCr2: with it.
+// kBellMcCaffrey: t at ClusterDegreesOfFreedom's (CR2 only) instead of C - 1.
+enum class Quantile { kClusters, kBellMcCaffrey };
+double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma, std::uint64_t seed,
+                         ClusterCorrection correction = ClusterCorrection::kCr1,
+                         Quantile quantile = Quantile::kClusters) {
   constexpr int kReplicates = 400;
   int samples = 0;
   for (const int n : sizes) samples += n;
@@ -150,15 +154,23 @@ double InterceptCoverage(const std::vector<int>& sizes, double offset_sigma,
     const Eigen::VectorXd theta = bread * (x.transpose() * y);
     const Eigen::VectorXd residual = y - x * theta;
     const Eigen::MatrixXd scores = x.array().colwise() * residual.array();
-    std::vector<Eigen::MatrixXd> series;
+    std::vector<Eigen::MatrixXd> series, information;
     int first = 0;
     for (const int n : sizes) {
       series.push_back(scores.middleRows(first, n));
+      information.push_back(x.middleRows(first, n).transpose() * x.middleRows(first, n));
       first += n;
     }
-    const Eigen::MatrixXd cluster =
-        SandwichCovariance(bread, EstimateClusterCovariance(series).meat);
-    covered += std::abs(theta[0] - 1.0) <= t * std::sqrt(cluster(0, 0)) ? 1 : 0;
+    const ClusterCovariance meat =
+        correction == ClusterCorrection::kCr2
+            ? EstimateClusterCovariance(series, {}, information, ClusterCorrection::kCr2)
+            : EstimateClusterCovariance(series);
+    const Eigen::MatrixXd cluster = SandwichCovariance(bread, meat.meat);
+    const double quantile_a = quantile == Quantile::kBellMcCaffrey
+                                  ? StudentTQuantileFractional(
+                                        0.975, ClusterDegreesOfFreedom(meat, bread)[0])
+                                  : t;
+    covered += std::abs(theta[0] - 1.0) <= quantile_a * std::sqrt(cluster(0, 0)) ? 1 : 0;
   }
   return static_cast<double>(covered) / kReplicates;
 }
@@ -183,6 +195,41 @@ TEST(ClusterCovarianceTest, UnbalancedGroupsUnderCover) {
   EXPECT_LT(one_small, 0.90);
   EXPECT_LT(two_unequal, 0.90);
   EXPECT_LT(tiny, 0.90);
+}
+
+// The leverage correction (CR2, Bell and McCaffrey) on the same groups and seeds as above,
+// with t at C - 1 and at Bell and McCaffrey's degrees of freedom (ClusterDegreesOfFreedom).
+// Measured (400 replicates each, binomial sigma about 1.1-1.6 %), CR1 / CR2 / CR2 with their
+// degrees of freedom: 500/500/500 94.0 / 94.0 / 94.0 %, 500/500/50 86.8 / 87.8 / 96.0 %, 500/50
+// 82.8 / 90.0 / 90.0 % (two groups: one degree of freedom either way), 1000/1000/20 81.0 /
+// 83.8 / 94.8 %. CR2 restores the meat's expectation (ClusterLeverageTest); the rest of the
+// shortfall was the degrees of freedom (one small group: fewer effective clusters).
+// Asserted: each at most three binomial sigmas below its figure, none above 98.3 %, and on
+// the same replicates never below the step before (corrections that only widen).
+TEST(ClusterCovarianceTest, LeverageCorrectedUnbalancedGroupsCoverMore) {
+  constexpr double kOffset = 0.2;
+  const ClusterCorrection cr2 = ClusterCorrection::kCr2;
+  const std::vector<std::vector<int>> sizes = {
+      {500, 500, 500}, {500, 500, 50}, {500, 50}, {1000, 1000, 20}};
+  const std::vector<double> measured = {0.940, 0.878, 0.900, 0.838};
+  const std::vector<double> measured_bm = {0.940, 0.960, 0.900, 0.948};
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::uint64_t seed = 21 + i;
+    const double cr1_coverage = InterceptCoverage(sizes[i], kOffset, seed);
+    const double cr2_coverage = InterceptCoverage(sizes[i], kOffset, seed, cr2);
+    const double bm_coverage =
+        InterceptCoverage(sizes[i], kOffset, seed, cr2, Quantile::kBellMcCaffrey);
+    std::printf("[ cluster ] coverage of a, groups %zu: CR1 %.4f, CR2 %.4f, CR2 with BM df %.4f\n",
+                i, cr1_coverage, cr2_coverage, bm_coverage);
+    const double sigma = std::sqrt(measured[i] * (1.0 - measured[i]) / 400.0);
+    EXPECT_GE(cr2_coverage, measured[i] - 3.0 * sigma) << i;
+    EXPECT_LE(cr2_coverage, 0.983) << i;
+    EXPECT_GE(cr2_coverage, cr1_coverage) << i;
+    const double sigma_bm = std::sqrt(measured_bm[i] * (1.0 - measured_bm[i]) / 400.0);
+    EXPECT_GE(bm_coverage, measured_bm[i] - 3.0 * sigma_bm) << i;
+    EXPECT_LE(bm_coverage, 0.983) << i;
+    EXPECT_GE(bm_coverage, cr2_coverage) << i;
+  }
 }
 
 // Without the logs' information the meat is centred on the totals' mean: a shift common to
@@ -218,11 +265,21 @@ TEST(ClusterCovarianceTest, APullProportionalToEachLogsInformationIsNoScatter) {
   EXPECT_LT(pull.meat.norm(), 1e-12 * (h_long * delta).squaredNorm());
   const ClusterCovariance plain = EstimateClusterCovariance({one_row_long, one_row_short});
   EXPECT_GT(plain.meat.norm(), 0.1 * (h_long * delta).squaredNorm());
-  // Scatter (+-g, summing to zero) under the pull: the scatter's meat, 2 x 2 g g^T.
+  // Scatter (+-g, summing to zero) under the pull: the scatter's meat, for CR1 2 x 2 g g^T;
+  // for CR2 the corrected meat of the scatter alone (the pull is removed before the leverage
+  // correction, so it is not amplified).
   const Eigen::VectorXd g = Eigen::Vector2d(3.0, 1.0);
-  const ClusterCovariance both = EstimateClusterCovariance(
-      {one_row_long, one_row_short}, {g, Eigen::VectorXd(-g)}, {h_long, h_short});
+  const ClusterCovariance both =
+      EstimateClusterCovariance({one_row_long, one_row_short}, {g, Eigen::VectorXd(-g)},
+                                {h_long, h_short}, ClusterCorrection::kCr1);
   EXPECT_LT((both.meat - 4.0 * g * g.transpose()).norm(), 1e-9 * g.squaredNorm());
+  const Eigen::MatrixXd none = Eigen::MatrixXd::Zero(1, 2);
+  const ClusterCovariance scatter_cr2 = EstimateClusterCovariance(
+      {none, none}, {g, Eigen::VectorXd(-g)}, {h_long, h_short});
+  const ClusterCovariance both_cr2 = EstimateClusterCovariance(
+      {one_row_long, one_row_short}, {g, Eigen::VectorXd(-g)}, {h_long, h_short});
+  EXPECT_GT(scatter_cr2.meat.norm(), 4.0 * g.squaredNorm());  // the short log's leverage
+  EXPECT_LT((both_cr2.meat - scatter_cr2.meat).norm(), 1e-9 * scatter_cr2.meat.norm());
   // Equal information: the plain mean.
   const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(10, 2);
   const ClusterCovariance equal =
