@@ -95,23 +95,32 @@ double GoldenSection(const std::function<double(double)>& f, double a, double b,
   return 0.5 * (a + b);
 }
 
-// A stiff joint: the link follows the motor to within 0.5 % of its motion (the KUKA axes: the
-// deflection is near the encoder resolution). The equation error's link row is then mostly
-// noise and model error, and q_load's delay is the one that makes the deflection smallest.
+// A stiff joint: the deflection's RMS below the link's motion over one sample period (the
+// RMS of q_load_dot times h; both about their means). A q_load delay of d samples adds about
+// d h q_load_dot to the deflection that the equation error's link row sees, so on such a joint
+// a fraction of a sample already changes the spring column by as much as the spring's own
+// deflection: the row trades the delay against its damping (k_s d h = b_load) and, where the
+// link row is mostly model error (the KUKA axes: the coupling to the other axes), its profile
+// likelihood falls towards the end of the search range. q_load's delay is then the one that
+// makes the deflection smallest. The ratio does not depend on the excitation's amplitude (the
+// inertial deflection and the velocity scale alike), as the deflection against the link
+// motion's own RMS did: that ratio passed 0.5 % on a recording with a smaller link motion.
+// Measured: the KUKA axes 0.74-0.79, the 2 kg synthetic rig at 1 kHz 24.
 bool Stiff(const std::vector<PreprocessedLog>& filtered, double gear_ratio) {
   double motion = 0.0, deflection = 0.0;
   for (const PreprocessedLog& f : filtered) {
     const std::vector<double>& q = f.at("q_load");
+    const std::vector<double>& v = f.at("q_load_dot");
     const std::vector<double>& m = f.at("q_motor");
-    double mq = 0.0, md = 0.0;
-    for (std::size_t i = 0; i < q.size(); ++i) mq += q[i], md += m[i] / gear_ratio - q[i];
-    mq /= q.size(), md /= q.size();
+    double mv = 0.0, md = 0.0;
+    for (std::size_t i = 0; i < q.size(); ++i) mv += v[i], md += m[i] / gear_ratio - q[i];
+    mv /= q.size(), md /= q.size();
     for (std::size_t i = 0; i < q.size(); ++i) {
-      motion += (q[i] - mq) * (q[i] - mq);
+      motion += std::pow((v[i] - mv) * f.sample_time, 2);
       deflection += std::pow(m[i] / gear_ratio - q[i] - md, 2);
     }
   }
-  return deflection < 0.005 * 0.005 * motion;
+  return deflection < motion;
 }
 
 // Variance of the deflection q_motor/eta - q_load(t + d), d in samples, over the logs.
