@@ -234,6 +234,50 @@ void ReadMethod(const io::YamlNode& id, ExperimentSpec* spec) {
   }
 }
 
+// A prior: {mean, sigma} (Gaussian, parameter units; the mean against the parameter's sign
+// rule) or {median, factor} (log-normal; only for a parameter that must be positive).
+PriorSpec ReadPrior(const io::YamlNode& prior, const std::string& name, ParameterSign sign) {
+  prior.ExpectKeys({"mean", "sigma", "median", "factor"});
+  const bool log_normal = prior.Find("median") || prior.Find("factor");
+  PriorSpec spec;
+  if (!log_normal) {
+    if (!prior.Find("mean") || !prior.Find("sigma")) {
+      prior.Fail("a prior needs both 'mean' and 'sigma' (parameter units)");
+    }
+    CheckParameterSign(prior, name, sign, "mean");
+    spec.mean = prior.Get("mean").AsDouble();
+    spec.sigma = prior.Get("sigma").AsDouble(io::NumberRule::Positive());
+    return spec;
+  }
+  for (const char* gaussian : {"mean", "sigma"}) {
+    if (const auto key = prior.Find(gaussian)) {
+      key->Fail(fmt::format(
+          "a prior is either Gaussian {{mean, sigma}} or log-normal {{median, factor}}; '{}' "
+          "does not go with 'median' or 'factor'",
+          gaussian));
+    }
+  }
+  if (!prior.Find("median") || !prior.Find("factor")) {
+    prior.Fail("a log-normal prior needs both 'median' (parameter units) and 'factor' (> 1)");
+  }
+  if (sign != ParameterSign::kPositive) {
+    prior.Get("median").Fail(fmt::format(
+        "a log-normal prior {{median, factor}} is for a parameter that must be positive; {} may "
+        "be 0, give it a Gaussian prior {{mean, sigma}}",
+        name));
+  }
+  spec.kind = PriorKind::kLogNormal;
+  spec.median = prior.Get("median").AsDouble(io::NumberRule::Positive());
+  const double factor = prior.Get("factor").AsDouble();
+  if (!(factor > 1.0) || !std::isfinite(factor)) {
+    prior.Get("factor").Fail(fmt::format(
+        "expected a number > 1 (the factor within which the parameter lies at one sigma), found {}",
+        io::FormatDouble(factor)));
+  }
+  spec.factor = factor;
+  return spec;
+}
+
 // One entry of `parameters`: initial, fixed, lower, upper and prior of parameter `name`,
 // each against the parameter's sign rule, the bounds ordered and holding `initial`.
 ParameterSpec ReadParameter(const io::YamlNode& value, const std::string& name, ModelKind kind) {
@@ -248,18 +292,12 @@ ParameterSpec ReadParameter(const io::YamlNode& value, const std::string& name, 
   p.upper = value.FindDouble("upper");
   if (p.fixed && !p.initial) value.Fail("a fixed parameter needs an 'initial' value");
   if (const auto prior = value.Find("prior")) {
-    prior->ExpectKeys({"mean", "sigma"});
-    if (!prior->Find("mean") || !prior->Find("sigma")) {
-      prior->Fail("a prior needs both 'mean' and 'sigma' (parameter units)");
-    }
-    CheckParameterSign(*prior, name, sign, "mean");
     if (p.fixed) {
       prior->Fail(
           "a fixed parameter has no prior: drop 'fixed: true' to let the data and "
           "the prior decide it, or drop the prior");
     }
-    p.prior = PriorSpec{prior->Get("mean").AsDouble(),
-                        prior->Get("sigma").AsDouble(io::NumberRule::Positive())};
+    p.prior = ReadPrior(*prior, name, sign);
   }
   if (p.lower && p.upper && !(*p.lower < *p.upper)) {
     value.Fail(fmt::format("expected lower < upper, found {} and {}", *p.lower, *p.upper));

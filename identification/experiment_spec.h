@@ -20,6 +20,8 @@
 //                                     # made (see UncertaintyMethod)
 //     parameters: {k_s: {initial: 900, fixed: false, lower: 100, upper: 5000}}
 //     parameters: {k_s: {prior: {mean: 4.6e6, sigma: 2.3e6}}}   # a datasheet value (MAP)
+//     parameters: {k_d: {prior: {median: 2000, factor: 3}}}     # a scale: log-normal, within a
+//                                     # factor 3 at one sigma (positive parameters only)
 //     min_fit_percent: 50             # reject a plant whose validation free-run fit is below
 //     max_residual_rms: 300           # reject an output-error fit whose residual RMS is above
 //                                     # this many of the data's noise sigmas (see below)
@@ -42,6 +44,7 @@
 // at q = 0); rigid_axis M, F_v, F_c, offset.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -60,11 +63,37 @@ struct ColumnMapping {
   double scale = 1.0;  // signal = scale * column value
 };
 
-// A Gaussian prior on a parameter (MAP: one residual (p - mean) / sigma in the output error),
-// parameter units.
+// A prior on a parameter (MAP: one residual in the output error). Gaussian (`prior: {mean,
+// sigma}`, parameter units): (p - mean) / sigma. Log-normal (`prior: {median, factor}`, only
+// for a parameter that must be positive): log p ~ N(log median, (log factor)^2), "within a
+// factor `factor` of `median` at one sigma", the prior for a scale whose order of magnitude is
+// all one knows: (log p - log median) / log factor, which, unlike a Gaussian, grows without
+// bound as p -> 0.
+enum class PriorKind { kGaussian, kLogNormal };
+
 struct PriorSpec {
-  double mean = 0.0;
-  double sigma = 1.0;  // > 0
+  double mean = 0.0;   // Gaussian
+  double sigma = 1.0;  // Gaussian, > 0
+  PriorKind kind = PriorKind::kGaussian;
+  double median = 1.0;  // log-normal, > 0
+  double factor = 2.0;  // log-normal, > 1
+
+  // The prior's centre: the mean or the median (a start, or what "driven to zero" is
+  // measured against).
+  double Centre() const { return kind == PriorKind::kGaussian ? mean : median; }
+  // The prior's sigma in its own units: parameter units (Gaussian) or log units (log-normal).
+  double Sigma() const { return kind == PriorKind::kGaussian ? sigma : std::log(factor); }
+  // The prior residual's slope d r / d z at p, z = log p for a log parameter, else z = p.
+  double Slope(double p, bool log_parameter) const {
+    if (kind == PriorKind::kGaussian) return (log_parameter ? p : 1.0) / sigma;
+    return (log_parameter ? 1.0 : 1.0 / p) / std::log(factor);
+  }
+  // How much the data narrowed the prior: the posterior sigma over the prior's, in the
+  // prior's units (for a log-normal one: sigma / value, the posterior's sigma of log p).
+  double PosteriorRatio(double value, double posterior_sigma) const {
+    return kind == PriorKind::kGaussian ? posterior_sigma / sigma
+                                        : posterior_sigma / value / std::log(factor);
+  }
 };
 
 struct ParameterSpec {

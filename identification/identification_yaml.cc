@@ -242,7 +242,8 @@ void AddSensorOffsets(const std::vector<ParameterEstimate>& parameters, JsonValu
 }
 
 // priors (per parameter with a prior: mean, sigma, the posterior sigma and posterior / prior
-// sigma, how much the data narrowed it) and not_identifiable (the parameters the data alone
+// sigma, how much the data narrowed it; a log-normal prior: kind log_normal, median, factor,
+// the posterior sigma, that of log p and its ratio to log factor) and not_identifiable (the parameters the data alone
 // do not see, which their prior decides; [] when none).
 void AddPriors(const ExperimentSpec& spec, const IdentifyResult& r, JsonValue* out) {
   JsonValue priors = JsonValue::EmptyObject();
@@ -250,11 +251,22 @@ void AddPriors(const ExperimentSpec& spec, const IdentifyResult& r, JsonValue* o
     const auto it = spec.parameters.find(e.name);
     if (it == spec.parameters.end() || !it->second.prior) continue;
     const PriorSpec& prior = *it->second.prior;
-    priors.Set(e.name, JsonValue(Object{{"mean", prior.mean},
-                                        {"sigma", prior.sigma},
-                                        {"posterior_sigma", SigmaOr(e.sigma, kNan)},
-                                        {"posterior_over_prior_sigma",
-                                         SigmaOr(e.sigma, kNan) / prior.sigma}})
+    const double sigma = SigmaOr(e.sigma, kNan);
+    if (prior.kind == PriorKind::kGaussian) {
+      priors.Set(e.name, JsonValue(Object{{"mean", prior.mean},
+                                          {"sigma", prior.sigma},
+                                          {"posterior_sigma", sigma},
+                                          {"posterior_over_prior_sigma", sigma / prior.sigma}})
+                             .Flow());
+      continue;
+    }
+    // Log-normal: the posterior sigma of log p (sigma / value) over the prior's, log factor.
+    priors.Set(e.name, JsonValue(Object{{"kind", "log_normal"},
+                                        {"median", prior.median},
+                                        {"factor", prior.factor},
+                                        {"posterior_sigma", sigma},
+                                        {"posterior_sigma_log", sigma / e.value},
+                                        {"posterior_over_prior_sigma", prior.PosteriorRatio(e.value, sigma)}})
                            .Flow());
   }
   JsonValue listed = JsonValue::EmptyArray();

@@ -289,14 +289,15 @@ std::vector<ParameterStart> OutputErrorStart(ModelKind kind, const ExperimentSpe
     }
     if (it != spec.parameters.end() && it->second.prior) {
       start[j].prior = it->second.prior;
-      // A start the equation error cannot give (deficient, not positive) is the prior's mean.
+      // A start the equation error cannot give (deficient, not positive) is the prior's mean
+      // (or median).
       const bool deficient = std::any_of(
           ee.rank_deficiencies.begin(), ee.rank_deficiencies.end(), [&](const RankDeficiency& d) {
             return std::find(d.parameters.begin(), d.parameters.end(), names[j]) !=
                    d.parameters.end();
           });
       if (!it->second.initial && (deficient || !std::isfinite(v) || (!offset && !(v > floor)))) {
-        v = it->second.prior->mean;
+        v = it->second.prior->Centre();
       }
     }
     if (!offset && !(v > floor)) start[j].below_floor = std::exchange(v, floor);

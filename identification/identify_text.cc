@@ -16,11 +16,18 @@ std::string FormatPriors(const IdentifyResult& result) {
     const auto it = result.spec.parameters.find(e.name);
     if (it == result.spec.parameters.end() || !it->second.prior || !std::isfinite(e.sigma))
       continue;
+    const PriorSpec& prior = *it->second.prior;
+    if (prior.kind == PriorKind::kLogNormal) {
+      out += fmt::format(
+          "prior {}: log-normal, median {:.6g}, factor {:.4g}; posterior {:.6g}, sigma {:.4g} "
+          "(in log units {:.3g} of the prior's)\n",
+          e.name, prior.median, prior.factor, e.value, e.sigma, prior.PosteriorRatio(e.value, e.sigma));
+      continue;
+    }
     out += fmt::format(
         "prior {}: mean {:.6g}, sigma {:.4g}; posterior {:.6g}, sigma {:.4g} ({:.3g} of the "
         "prior's)\n",
-        e.name, it->second.prior->mean, it->second.prior->sigma, e.value, e.sigma,
-        e.sigma / it->second.prior->sigma);
+        e.name, prior.mean, prior.sigma, e.value, e.sigma, e.sigma / prior.sigma);
   }
   return out;
 }

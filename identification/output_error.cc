@@ -278,7 +278,7 @@ void ShootingProblem<Model>::AddPriorsBoundsAndFixed(ceres::Problem* problem) {
     if (!start_[j].prior || start_[j].fixed) continue;
     prior_blocks_.push_back(problem->AddResidualBlock(
         new ceres::AutoDiffCostFunction<PriorResidual<np>, 1, np>(
-            new PriorResidual<np>{j, is_log_[j], start_[j].prior->mean, start_[j].prior->sigma}),
+            new PriorResidual<np>{j, is_log_[j], *start_[j].prior}),
         nullptr, z_.data()));
   }
   std::vector<int> fixed;

@@ -139,10 +139,11 @@
 // parametrisation, not to the data): listed in at_zero (and, if it must be > 0, k_d, a rank
 // deficiency); an elimination that fails or a non-finite information sets covariance_failed.
 //
-// Priors (spec `prior: {mean, sigma}`): one residual (p - mean) / sigma per parameter with a
-// prior, in every solve; the covariance is then the posterior one. The rank test runs twice:
-// on the posterior information (its deficiencies are faults) and on the data's alone (with
-// the priors' (dp/dz / sigma)^2 taken off the diagonal); a direction the data do not see
+// Priors (spec `prior: {mean, sigma}` or `prior: {median, factor}`): one residual (p - mean) /
+// sigma, or (log p - log median) / log factor, per parameter with a prior, in every solve; the
+// covariance is then the posterior one. The rank test runs twice: on the posterior
+// information (its deficiencies are faults) and on the data's alone (with the priors'
+// (dr/dz)^2 taken off the diagonal, PriorSpec::Slope); a direction the data do not see
 // but the posterior does is listed in decided_by_prior.
 //
 // Thread safety: FitOutputError shares nothing between calls.
@@ -186,7 +187,7 @@ struct ParameterStart {
   double value = 0.0;
   bool fixed = false;
   std::optional<double> lower, upper;
-  std::optional<PriorSpec> prior;  // a Gaussian prior residual (p - mean) / sigma (MAP)
+  std::optional<PriorSpec> prior;  // a prior residual (MAP), experiment_spec.h
   // The value the start was raised from to the parameter's floor (an equation-error value
   // that is not positive, or not finite); empty when the start is not a floor.
   std::optional<double> below_floor;

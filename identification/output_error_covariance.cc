@@ -14,18 +14,33 @@
 namespace ninatune::identification {
 namespace {
 
-// A positive parameter below this fraction of its start (or of its prior's mean, if that is
-// smaller) has been driven to zero by the fit.
+// A positive parameter below this fraction of its start (or of its prior's mean or median, if
+// that is smaller) has been driven to zero by the fit.
 constexpr double kAtZeroFraction = 1e-6;
 
-// What "driven to zero" is measured against: the start, or the prior's mean where that is
-// smaller (a start far above the prior's mean must not make the prior's own value look like
-// zero).
+// What "driven to zero" is measured against: the start, or the prior's centre (mean or
+// median) where that is smaller (a start far above the prior's centre must not make the
+// prior's own value look like zero).
 double AtZeroReference(const ParameterStart& s) {
-  return s.prior ? std::min(s.value, s.prior->mean) : s.value;
+  return s.prior ? std::min(s.value, s.prior->Centre()) : s.value;
 }
 
 bool AtZero(const ParameterStart& s, double value) { return value < kAtZeroFraction * AtZeroReference(s); }
+// What the message of a positive parameter driven to zero despite its prior says of the prior:
+// a Gaussian one costs only (mean / sigma)^2 / 2 at zero, a log-normal one grows without bound
+// (its cost at the value reached).
+std::string AgainstPrior(const PriorSpec& prior, double value) {
+  if (prior.kind == PriorKind::kGaussian) {
+    return fmt::format(", despite its prior (mean {:.6g}, sigma {:.6g}, which costs only {:.3g} at zero; "
+                       "a prior whose sigma is well below its mean holds it)",
+                       prior.mean, prior.sigma, 0.5 * (prior.mean / prior.sigma) * (prior.mean / prior.sigma));
+  }
+  const double r = (std::log(value) - std::log(prior.median)) / std::log(prior.factor);
+  return fmt::format(", despite its log-normal prior (median {:.6g}, factor {:.4g}, which costs {:.3g} there: "
+                     "what the data gain by it is more)",
+                     prior.median, prior.factor, 0.5 * r * r);
+}
+
 // The LDL^T of the shooting-state block D = J_x^T J_x is used while every pivot keeps more
 // than this fraction of its diagonal entry: fewer than ten of the sixteen digits cancelled
 // (a pivot d_i = D_ii - what the earlier states explain; invariant to the states' scaling).
@@ -45,7 +60,7 @@ void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& fre
   for (int k = 0; k < nz; ++k) {
     const ParameterStart& s = start[free[k]];
     if (!s.prior) continue;
-    const double slope = (is_log[free[k]] ? p[free[k]] : 1.0) / s.prior->sigma;
+    const double slope = s.prior->Slope(p[free[k]], is_log[free[k]]);
     data(k, k) -= slope * slope;
     any = true;
   }
@@ -204,7 +219,8 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
   // does not give it. A prior does not change that: a Gaussian prior on p costs at most
   // (mean / sigma)^2 / 2 at p = 0, and in z = log p its pull p (p - mean) / sigma^2 vanishes
   // with p, so a parameter at zero despite its prior is where the data (or a term the model
-  // lacks) put it, not where the prior decided.
+  // lacks) put it, not where the prior decided. (A log-normal prior's cost grows without bound
+  // as p -> 0; a parameter below 1e-6 of its median despite it is no plant either.)
   for (int k = 0; k < nz; ++k) {
     const int j = free[k];
     if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || !AtZero(start[j], p[j])) continue;
@@ -214,14 +230,13 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
       result.at_zero.push_back(names[j]);
     }
     const std::optional<PriorSpec>& prior = start[j].prior;
-    const bool below_prior_mean = prior && prior->mean < start[j].value;
-    const std::string reference =
-        fmt::format("{} {:.6g}", below_prior_mean ? "its prior's mean" : "its start", AtZeroReference(start[j]));
-    const std::string against_prior =
-        prior ? fmt::format(", despite its prior (mean {:.6g}, sigma {:.6g}, which costs only {:.3g} at zero; "
-                            "a prior whose sigma is well below its mean holds it)",
-                            prior->mean, prior->sigma, 0.5 * (prior->mean / prior->sigma) * (prior->mean / prior->sigma))
-              : "";
+    const bool below_prior_centre = prior && prior->Centre() < start[j].value;
+    const std::string reference = fmt::format(
+        "{} {:.6g}",
+        below_prior_centre ? (prior->kind == PriorKind::kGaussian ? "its prior's mean" : "its prior's median")
+                           : "its start",
+        AtZeroReference(start[j]));
+    const std::string against_prior = prior ? AgainstPrior(*prior, p[j]) : "";
     result.rank_deficiencies.push_back(
         {{names[j]},
          fmt::format("the fit drove it to zero ({:.3g}, below {:.0e} of {}), its lower limit{}, and "
@@ -245,13 +260,14 @@ struct SideVariances {
   Eigen::VectorXd logs;
 };
 
-// The priors' information (pseudo-observations with their stated sigma), added to a meat.
+// The priors' information (pseudo-observations with their stated sigma, in parameter or, for a
+// log-normal prior, log units), added to a meat.
 void AddPriorInformation(const CovarianceStep& c, const std::vector<int>& free,
                          Eigen::MatrixXd* meat) {
   for (int k = 0; k < static_cast<int>(free.size()); ++k) {
     const ParameterStart& ps = c.start[free[k]];
     if (!ps.prior) continue;
-    const double slope = (c.is_log[free[k]] ? c.values[free[k]] : 1.0) / ps.prior->sigma;
+    const double slope = ps.prior->Slope(c.values[free[k]], c.is_log[free[k]]);
     (*meat)(k, k) += slope * slope;
   }
 }

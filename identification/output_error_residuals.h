@@ -1,5 +1,5 @@
 // The residuals of the output-error shooting problem (identification/output_error.h): one
-// segment's output and continuity residuals, and a parameter's Gaussian prior. Internal to
+// segment's output and continuity residuals, and a parameter's prior. Internal to
 // identification/output_error.cc (Ceres types; no public header includes it).
 //
 // Segment s, with p = exp(z) for the log parameters and x simulated by RK4 from its start
@@ -139,17 +139,27 @@ struct SegmentResidual {
   OutputUnits units_;
 };
 
-// The Gaussian prior of parameter j: (p - mean) / sigma, p = exp(z_j) for a log parameter.
+// The prior of parameter j (experiment_spec.h PriorSpec), p = exp(z_j) for a log parameter:
+// Gaussian (p - mean) / sigma; log-normal (log p - log median) / log factor, which is
+// (z_j - log median) / log factor for a log parameter (a non-positive p of a parameter that is
+// not log-scaled is no residual: the evaluation fails).
 template <int kNumParameters>
 struct PriorResidual {
   int j = 0;
   bool log = false;
-  double mean = 0.0, sigma = 1.0;
+  PriorSpec prior;
   template <typename T>
   bool operator()(const T* z, T* residual) const {
     using std::exp;
-    const T p = log ? exp(z[j]) : z[j];
-    residual[0] = (p - T(mean)) / T(sigma);
+    using std::log;
+    if (prior.kind == PriorKind::kGaussian) {
+      const T p = this->log ? exp(z[j]) : z[j];
+      residual[0] = (p - T(prior.mean)) / T(prior.sigma);
+      return true;
+    }
+    if (!this->log && !(z[j] > T(0.0))) return false;
+    const T log_p = this->log ? z[j] : log(z[j]);
+    residual[0] = (log_p - T(std::log(prior.median))) / T(std::log(prior.factor));
     return true;
   }
 };
