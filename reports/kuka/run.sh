@@ -1,9 +1,9 @@
 #!/bin/sh
 # The KUKA KR300 R2500 ultra recordings (../shared/datasets/kuka_kr300/, axes 2 and 3,
 # recordings A, B, C) through `ninatune identify` with the specs
-# configs/identification/kuka_axis{2,3}.yaml (default settings otherwise: channel delays
+# configs/identification/kuka_axis{2,3}[_prior|_damping_prior|_scale_priors].yaml (default settings otherwise: channel delays
 # estimated, output error), one run per axis and recording. Writes
-# reports/kuka/out/<axis>_<rec>.txt (the printed result) and the plant file or its rejected
+# reports/kuka/out/<axis>_<rec>[_variant].txt (the printed result) and the plant file or its rejected
 # copy beside it, then prints a summary table. README.md quotes these files.
 #
 #   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
@@ -14,9 +14,10 @@ DATA=${2:-$HERE/../../../shared/datasets/kuka_kr300}
 OUT=$HERE/out
 mkdir -p "$OUT"
 rm -f "$OUT"/*.yaml "$OUT"/*.txt  # no stale plant or rejected file from an earlier run
-# Each axis three times: the spec as it is, with the stiffness prior (kuka_axis<N>_prior.yaml),
-# and with a damping prior as well (kuka_axis<N>_damping_prior.yaml).
-for variant in "" _prior _damping_prior; do
+# Each axis four times: the spec as it is, with the stiffness prior (kuka_axis<N>_prior.yaml),
+# with a damping prior as well (kuka_axis<N>_damping_prior.yaml), and with log-normal scale
+# priors on k_s and k_d and the encoders' zeros within 10 mrad (kuka_axis<N>_scale_priors.yaml).
+for variant in "" _prior _damping_prior _scale_priors; do
   for axis in 2 3; do
     for rec in A B C; do
       timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
@@ -25,6 +26,14 @@ for variant in "" _prior _damping_prior; do
       echo "exit $?" >> "$OUT/axis${axis}_$rec$variant.txt"
     done
   done
+done
+# Axis 2 once more: the scale priors started from recording A's scale-prior estimates
+# (kuka_axis2_scale_priors_start.yaml), for recordings B and C.
+for rec in B C; do
+  timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
+    --spec "$HERE/../../configs/identification/kuka_axis2_scale_priors_start.yaml" \
+    --out "$OUT/axis2_${rec}_scale_priors_start.yaml" > "$OUT/axis2_${rec}_scale_priors_start.txt" 2>&1
+  echo "exit $?" >> "$OUT/axis2_${rec}_scale_priors_start.txt"
 done
 for f in "$OUT"/axis*.txt; do
   echo "== $(basename "$f" .txt)"
