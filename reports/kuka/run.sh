@@ -35,6 +35,16 @@ for rec in B C; do
     --out "$OUT/axis2_${rec}_scale_priors_start.yaml" > "$OUT/axis2_${rec}_scale_priors_start.txt" 2>&1
   echo "exit $?" >> "$OUT/axis2_${rec}_scale_priors_start.txt"
 done
+# Axis 2's joint fits (uncertainty hac_and_logs over the logs), the same spec: A + B, A + B + C.
+for recs in AB ABC; do
+  logs=""
+  for rec in $(echo $recs | sed 's/./& /g'); do logs="$logs --log $DATA/kuka_${rec}_axes23.csv"; done
+  # shellcheck disable=SC2086
+  timeout 900 "$BIN" identify --model rig $logs \
+    --spec "$HERE/../../configs/identification/kuka_axis2_scale_priors_start.yaml" \
+    --out "$OUT/axis2_${recs}_scale_priors_start.yaml" > "$OUT/axis2_${recs}_scale_priors_start.txt" 2>&1
+  echo "exit $?" >> "$OUT/axis2_${recs}_scale_priors_start.txt"
+done
 for f in "$OUT"/axis*.txt; do
   echo "== $(basename "$f" .txt)"
   grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|q_load_offset|prior|fit on|exit)|identify: [a-z_]+:" "$f"

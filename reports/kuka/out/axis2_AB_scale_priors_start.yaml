@@ -1,0 +1,85 @@
+# Plant model (ninatune plant file, DESIGN.md section 9).
+plant:
+  model: flexible_joint_rig
+  gear_ratio: 267.42857142857144
+  coulomb_velocity: 0.005654  # rad/s on the motor shaft
+  parameters:
+    J_load: 22.842559156484782  # kg m^2
+    b_load: 0  # N m s/rad
+    g_load: 845.6252551407297  # N m
+    k_s: 339181.8598188414  # N m/rad
+    k_d: 15.341252111201857  # N m s/rad
+    J_motor: 0.040349518163098605  # kg m^2
+    b_motor: 0.030504634386872845  # N m s/rad
+    tau_c_motor: 1.884244164129379  # N m
+  uncertainty:  # 1-sigma
+    J_load: 34.260487570376824
+    g_load: 1575.2366086388588
+    k_s: 510444.3082627093
+    k_d: 59.656772587262395
+    J_motor: 0.03755696443711962
+    b_motor: 0.01564179389140613
+    tau_c_motor: 0.7272405284447961
+  identification:
+    method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
+    logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
+    spec: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start.yaml'
+    constants:
+      gear_ratio: {value: 267.42857142857144, from: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start.yaml (identification.constants)'}
+      coulomb_velocity: {value: 0.005654, from: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start.yaml (identification.constants)'}
+    preprocessing: {low_pass: zero-phase Butterworth (forward-backward), order: 4, cutoff_hz: 50.00000000000551, cutoff_from: 'data: 2 x the 95 % energy frequency of the position increments, at least 2 x the joint mode seen in the deflection (51.09375000000563 Hz)', derivatives: central differences, decimation: 1, trim_start_s: 0, trim_end_s: 0}
+    alignment: estimated
+    channel_delays: {q_load: 0.0030882505650236345, tau_motor: 0}
+    channel_delays_sigma: {q_load: 1.2366444053350395e-05, tau_motor: .inf}
+    channel_delay_rule: 'an estimate below half a sample period is not applied'
+    channel_delay_estimates: {q_load: {estimate: 0.0030882505650236345, applied: true, at_limit: false, method: 'smallest deflection'}, tau_motor: {estimate: 0.031964996237076354, applied: false, at_limit: true, method: 'equation error'}}
+    equation_error:
+      values: {values: {J_load: 10.283145477294374, b_load: 0, g_load: 0, k_s: 228575.69738568974, k_d: 17.136772273291037, J_motor: 0.03115323311433917, b_motor: 0.032528439438043386, tau_c_motor: 1.7002688269201338, tau_sensor_offset: 0, q_load_offset: -0.008132862218925146, tau_load_bias: -1842.5791609903658}, sigma: {J_load: 1.4004723787324938, b_load: 0, g_load: 0, k_s: 14685.706627097446, k_d: 229.07203857138737, J_motor: 0.00016246800181392103, b_motor: 0.00041724559986803985, tau_c_motor: 0.024026600600067737, tau_sensor_offset: 0, q_load_offset: 1.972813870242135e-05, tau_load_bias: 4.588588957189036}}
+    output_error: {status: converged, segments: 100, segment_duration_s: 0.2, decimation: 1, residuals: 10399, iterations: 388, initial_cost: 7799144428.193208, final_cost: 13697.431288498476, measurement_residuals: 10004, residual_rms_sigma: 178.3261, loss: none, rk4_substeps: 1, step_stiffness: 35.37730221468595}
+    uncertainty: {method: hac_and_logs, kernel: bartlett, bandwidth_samples: 328, bandwidth_s: 1.312, score_rho: 0.9479, sigma_over_white: {J_load: 18.109, g_load: 5.462, k_s: 18.071, k_d: 1.488, J_motor: 5.482, b_motor: 4.172, tau_c_motor: 5.993, q_load_offset: 18.191, tau_load_bias: 6.706}, logs: 2, logs_t_quantile: 12.7062, interval: 'the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs; sigma and the covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, not Student-t ones; the between-log scatter has rank <= logs - 1)', sigma_logs_over_hac: {J_load: 0.466, g_load: 2.557, k_s: 0.474, k_d: 0.724, J_motor: 8.04, b_motor: 2.202, tau_c_motor: 1.333, q_load_offset: 0.412, tau_load_bias: 3.145}, logs_information_share: [0.602, 0.398]}
+    noise_sigma: {q_load: 0.000566210891786331, q_motor: 0.06341928494809404, tau_load: 1}
+    data_noise_sigma: {q_load: 1.1660661780561654e-05, q_motor: 0.00026706114071670204}
+    parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset, tau_load_bias]
+    correlation:
+      - [1, 0, 0.5039, 0.9999, 0.5814, -0.2342, 0.0687, 0.0575, 0, 0.9987, 0.2839]
+      - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+      - [0.5039, 0, 1, 0.5032, 0.2621, -0.1293, -0.0261, 0.0264, 0, 0.5323, 0.1375]
+      - [0.9999, 0, 0.5032, 1, 0.5781, -0.2334, 0.071, 0.0576, 0, 0.9988, 0.2916]
+      - [0.5814, 0, 0.2621, 0.5781, 1, -0.2333, -0.3138, 0.239, 0, 0.5723, -0.0964]
+      - [-0.2342, 0, -0.1293, -0.2334, -0.2333, 1, -0.0938, 0.1003, 0, -0.2529, 0.3046]
+      - [0.0687, 0, -0.0261, 0.071, -0.3138, -0.0938, 1, -0.5979, 0, 0.0644, -0.1428]
+      - [0.0575, 0, 0.0264, 0.0576, 0.239, 0.1003, -0.5979, 1, 0, 0.0611, 0.4192]
+      - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0]
+      - [0.9987, 0, 0.5323, 0.9988, 0.5723, -0.2529, 0.0644, 0.0611, 0, 1, 0.3029]
+      - [0.2839, 0, 0.1375, 0.2916, -0.0964, 0.3046, -0.1428, 0.4192, 0, 0.3029, 1]
+    torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
+    sensor_offsets: {q_load: -0.005303567863347002, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.0069460173922089785, tau_load: 0}
+    sensor_offsets_estimated: {q_load: true, tau_load: false}
+    load_bias: {value: -1829.0483982933029, sigma: 387.02801979002584, estimated: true}
+    priors:
+      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 510444.3082627093, posterior_sigma_log: 1.504928089418874, posterior_over_prior_sigma: 0.9350643959559977}
+      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 59.656772587262395, posterior_sigma_log: 3.8886508190359694, posterior_over_prior_sigma: 1.998371209957358}
+      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.0069460173922089785, posterior_over_prior_sigma: 0.6946017392208979}
+    not_identifiable: []
+    min_fit_percent: 50
+    max_residual_rms: 300
+    validation_horizon_s: 0.5
+    fit:
+      estimation:
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 68.7508, rmse: 0.007877752105016714, white: false, lags_outside: 20}, q_motor: {fit_percent: 67.6401, rmse: 2.134977029182768, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 71.095, rmse: 0.004546229445790868, white: false, lags_outside: 20}, q_motor: {fit_percent: 71.4909, rmse: 1.1858867108427156, white: false, lags_outside: 20}}}
+    numerical_outcomes:
+      faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
+      residual_evaluations: 136892
+      non_finite_evaluations: 4
+      covariance: schur_complement_qr
+      at_zero: [b_load]
+      solves:
+        - {stage: 'short segments', termination: converged, iterations: 125}
+        - {stage: 'full segments', termination: converged, iterations: 87}
+        - {stage: 're-solve 1', termination: converged, iterations: 176}
+      equation_error_condition_number: 7.496825769883337
+    warnings:
+      - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
+      - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'
