@@ -21,8 +21,8 @@
 // minimum is decided by model error (on the KUKA axes it runs to 28-32 ms), so q_load's delay
 // is the one that minimises the deflection's variance instead. (The deflection against 0.5 %
 // of the link motion's RMS, the rule before, depends on the excitation's amplitude: axis 2's
-// recording C, the smallest link motion, measured 0.51 % and took the equation error's 30 ms.) An estimate at
-// the end of the +-8-sample range is not resolved (at_limit) and not applied.
+// recording C, the smallest link motion, measured 0.51 % and took the equation error's 30 ms.)
+// An estimate at the end of the +-8-sample range is not resolved (at_limit) and not applied.
 // The motor torque is a held command: in the equation error the torque acting at t_k is the
 // mean of the commands before and after t_k (the logged sequence half a sample late), so a
 // zero-order-hold log without delay has tau_motor delay 0, as the output error (which holds

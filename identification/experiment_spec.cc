@@ -263,8 +263,8 @@ PriorSpec ReadPrior(const io::YamlNode& prior, const std::string& name, Paramete
   if (sign != ParameterSign::kPositive) {
     prior.Get("median").Fail(fmt::format(
         "a log-normal prior {{median, factor}} is for a parameter that must be positive; {} may "
-        "be 0, give it a Gaussian prior {{mean, sigma}}",
-        name));
+        "be {}, give it a Gaussian prior {{mean, sigma}}",
+        name, sign == ParameterSign::kAny ? "0 or negative" : "0"));
   }
   spec.kind = PriorKind::kLogNormal;
   spec.median = prior.Get("median").AsDouble(io::NumberRule::Positive());

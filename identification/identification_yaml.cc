@@ -243,8 +243,8 @@ void AddSensorOffsets(const std::vector<ParameterEstimate>& parameters, JsonValu
 
 // priors (per parameter with a prior: mean, sigma, the posterior sigma and posterior / prior
 // sigma, how much the data narrowed it; a log-normal prior: kind log_normal, median, factor,
-// the posterior sigma, that of log p and its ratio to log factor) and not_identifiable (the parameters the data alone
-// do not see, which their prior decides; [] when none).
+// the posterior sigma, that of log p and its ratio to log factor) and not_identifiable (the
+// parameters the data alone do not see, which their prior decides; [] when none).
 void AddPriors(const ExperimentSpec& spec, const IdentifyResult& r, JsonValue* out) {
   JsonValue priors = JsonValue::EmptyObject();
   for (const ParameterEstimate& e : r.parameters) {
@@ -261,13 +261,15 @@ void AddPriors(const ExperimentSpec& spec, const IdentifyResult& r, JsonValue* o
       continue;
     }
     // Log-normal: the posterior sigma of log p (sigma / value) over the prior's, log factor.
-    priors.Set(e.name, JsonValue(Object{{"kind", "log_normal"},
-                                        {"median", prior.median},
-                                        {"factor", prior.factor},
-                                        {"posterior_sigma", sigma},
-                                        {"posterior_sigma_log", sigma / e.value},
-                                        {"posterior_over_prior_sigma", prior.PosteriorRatio(e.value, sigma)}})
-                           .Flow());
+    priors.Set(
+        e.name,
+        JsonValue(Object{{"kind", "log_normal"},
+                         {"median", prior.median},
+                         {"factor", prior.factor},
+                         {"posterior_sigma", sigma},
+                         {"posterior_sigma_log", sigma / e.value},
+                         {"posterior_over_prior_sigma", prior.PosteriorRatio(e.value, sigma)}})
+            .Flow());
   }
   JsonValue listed = JsonValue::EmptyArray();
   for (const RankDeficiency& d : r.output_error.decided_by_prior) {

@@ -21,7 +21,8 @@ std::string FormatPriors(const IdentifyResult& result) {
       out += fmt::format(
           "prior {}: log-normal, median {:.6g}, factor {:.4g}; posterior {:.6g}, sigma {:.4g} "
           "(in log units {:.3g} of the prior's)\n",
-          e.name, prior.median, prior.factor, e.value, e.sigma, prior.PosteriorRatio(e.value, e.sigma));
+          e.name, prior.median, prior.factor, e.value, e.sigma,
+          prior.PosteriorRatio(e.value, e.sigma));
       continue;
     }
     out += fmt::format(

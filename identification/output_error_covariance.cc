@@ -31,14 +31,16 @@ bool AtZero(const ParameterStart& s, double value) { return value < kAtZeroFract
 // (its cost at the value reached).
 std::string AgainstPrior(const PriorSpec& prior, double value) {
   if (prior.kind == PriorKind::kGaussian) {
-    return fmt::format(", despite its prior (mean {:.6g}, sigma {:.6g}, which costs only {:.3g} at zero; "
-                       "a prior whose sigma is well below its mean holds it)",
-                       prior.mean, prior.sigma, 0.5 * (prior.mean / prior.sigma) * (prior.mean / prior.sigma));
+    return fmt::format(
+        ", despite its prior (mean {:.6g}, sigma {:.6g}, which costs only {:.3g} at zero; "
+        "a prior whose sigma is well below its mean holds it)",
+        prior.mean, prior.sigma, 0.5 * (prior.mean / prior.sigma) * (prior.mean / prior.sigma));
   }
   const double r = (std::log(value) - std::log(prior.median)) / std::log(prior.factor);
-  return fmt::format(", despite its log-normal prior (median {:.6g}, factor {:.4g}, which costs {:.3g} there: "
-                     "what the data gain by it is more)",
-                     prior.median, prior.factor, 0.5 * r * r);
+  return fmt::format(
+      ", despite its log-normal prior (median {:.6g}, factor {:.4g}, which costs {:.3g} there: "
+      "what the data gain by it is more)",
+      prior.median, prior.factor, 0.5 * r * r);
 }
 
 // The LDL^T of the shooting-state block D = J_x^T J_x is used while every pivot keeps more
@@ -233,8 +235,9 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
     const bool below_prior_centre = prior && prior->Centre() < start[j].value;
     const std::string reference = fmt::format(
         "{} {:.6g}",
-        below_prior_centre ? (prior->kind == PriorKind::kGaussian ? "its prior's mean" : "its prior's median")
-                           : "its start",
+        below_prior_centre
+            ? (prior->kind == PriorKind::kGaussian ? "its prior's mean" : "its prior's median")
+            : "its start",
         AtZeroReference(start[j]));
     const std::string against_prior = prior ? AgainstPrior(*prior, p[j]) : "";
     result.rank_deficiencies.push_back(

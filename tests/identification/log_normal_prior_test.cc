@@ -13,6 +13,7 @@
 #include "identification/synthetic_log.h"
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
+#include "tests/identification/truth_rig.h"
 #include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
@@ -22,8 +23,9 @@ using io::testing::ThrowsInputError;
 
 // A spec whose line 3 is `    <name>: <body>`.
 ExperimentSpec Parse(const std::string& name, const std::string& body) {
-  return ParseExperimentSpec("identification:\n  parameters:\n    " + name + ": " + body + "\n  model: rig\n",
-                             "spec.yaml");
+  return ParseExperimentSpec(
+      "identification:\n  parameters:\n    " + name + ": " + body + "\n  model: rig\n",
+      "spec.yaml");
 }
 
 TEST(LogNormalPriorTest, IsReadAndEachBadKeyIsNamed) {
@@ -42,42 +44,39 @@ TEST(LogNormalPriorTest, IsReadAndEachBadKeyIsNamed) {
                                "needs both 'median' (parameter units) and 'factor' (> 1)"));
   EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {factor: 3}}"); }, "spec.yaml", 3, key,
                                "needs both 'median'"));
-  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 2000, factor: 1}}"); }, "spec.yaml", 3,
-                               key + ".factor", "expected a number > 1"));
-  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 2000, factor: 0.5}}"); }, "spec.yaml", 3,
-                               key + ".factor", "found 0.5"));
-  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 0, factor: 3}}"); }, "spec.yaml", 3,
-                               key + ".median", "> 0"));
-  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: -5, factor: 3}}"); }, "spec.yaml", 3,
-                               key + ".median", "> 0"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 2000, factor: 1}}"); },
+                               "spec.yaml", 3, key + ".factor", "expected a number > 1"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 2000, factor: 0.5}}"); },
+                               "spec.yaml", 3, key + ".factor", "found 0.5"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 0, factor: 3}}"); }, "spec.yaml",
+                               3, key + ".median", "> 0"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: -5, factor: 3}}"); },
+                               "spec.yaml", 3, key + ".median", "> 0"));
   EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 2000, factor: 3, sigma: 5}}"); },
-                               "spec.yaml", 3, key + ".sigma", "either Gaussian {mean, sigma} or log-normal"));
-  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {mean: 2000, factor: 3}}"); }, "spec.yaml", 3,
-                               key + ".mean", "does not go with 'median' or 'factor'"));
-  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 2000, factor: 3, x: 1}}"); }, "spec.yaml",
-                               3, key + ".x", "unknown key 'x'"));
+                               "spec.yaml", 3, key + ".sigma",
+                               "either Gaussian {mean, sigma} or log-normal"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {mean: 2000, factor: 3}}"); },
+                               "spec.yaml", 3, key + ".mean",
+                               "does not go with 'median' or 'factor'"));
+  EXPECT_TRUE(ThrowsInputError([] { Parse("k_d", "{prior: {median: 2000, factor: 3, x: 1}}"); },
+                               "spec.yaml", 3, key + ".x", "unknown key 'x'"));
   // Only for a parameter that must be positive: b_load may be 0, an offset any sign.
-  EXPECT_TRUE(ThrowsInputError([] { Parse("b_load", "{prior: {median: 0.1, factor: 3}}"); }, "spec.yaml", 3,
-                               "identification.parameters.b_load.prior.median",
+  EXPECT_TRUE(ThrowsInputError([] { Parse("b_load", "{prior: {median: 0.1, factor: 3}}"); },
+                               "spec.yaml", 3, "identification.parameters.b_load.prior.median",
                                "for a parameter that must be positive; b_load may be 0"));
-  EXPECT_TRUE(ThrowsInputError([] { Parse("q_load_offset", "{prior: {median: 0.1, factor: 3}}"); },
-                               "spec.yaml", 3, "identification.parameters.q_load_offset.prior.median",
-                               "must be positive"));
   EXPECT_TRUE(ThrowsInputError(
-      [] { Parse("k_d", "{initial: 1, fixed: true, prior: {median: 2000, factor: 3}}"); }, "spec.yaml", 3, key,
-      "fixed"));
+      [] { Parse("q_load_offset", "{prior: {median: 0.1, factor: 3}}"); }, "spec.yaml", 3,
+      "identification.parameters.q_load_offset.prior.median", "must be positive"));
+  EXPECT_TRUE(ThrowsInputError(
+      [] { Parse("k_d", "{initial: 1, fixed: true, prior: {median: 2000, factor: 3}}"); },
+      "spec.yaml", 3, key, "fixed"));
 }
 
 const ParameterEstimate& Find(const std::vector<ParameterEstimate>& p, const std::string& name) {
-  const auto it = std::find_if(p.begin(), p.end(), [&](const ParameterEstimate& e) { return e.name == name; });
+  const auto it =
+      std::find_if(p.begin(), p.end(), [&](const ParameterEstimate& e) { return e.name == name; });
   EXPECT_NE(it, p.end()) << name;
   return *it;
-}
-
-models::FlexibleJointRig<double> Truth() {
-  return std::get<models::FlexibleJointRig<double>>(
-      io::LoadPlantFile(std::string(NINATUNE_SOURCE_DIR) + "/configs/identification/rig_2kg_truth.yaml")
-          .model);
 }
 
 ExcitationSpec SensorDefects(double duration) {
@@ -96,14 +95,15 @@ ExcitationSpec SensorDefects(double duration) {
 TEST(LogNormalPriorTest, AHugeFactorChangesAnInformativeEstimateNegligiblyAndIsRecorded) {
   const io::testing::ScratchDir dir;
   IdentifyOptions options;
-  options.logs = {dir.Write("informative.csv", SynthesizeRigLog(Truth(), SensorDefects(4.0), 7))};
+  options.logs = {
+      dir.Write("informative.csv", SynthesizeRigLog(TruthRig(), SensorDefects(4.0), 7))};
   const IdentifyResult data = Identify(options);
   ASSERT_TRUE(data.faults.empty()) << FormatFaults(data.faults);
   const ParameterEstimate k = Find(data.parameters, "k_s");
   ASSERT_GT(k.sigma, 0.0);
-  options.spec_path = dir.Write(
-      "wide.yaml", "identification:\n  parameters: {k_s: {prior: {median: " + std::to_string(2.0 * k.value) +
-                       ", factor: 1e6}}}\n");
+  options.spec_path =
+      dir.Write("wide.yaml", "identification:\n  parameters: {k_s: {prior: {median: " +
+                                 std::to_string(2.0 * k.value) + ", factor: 1e6}}}\n");
   const IdentifyResult wide = Identify(options);
   ASSERT_TRUE(wide.faults.empty()) << FormatFaults(wide.faults);
   const ParameterEstimate& post = Find(wide.parameters, "k_s");
@@ -120,8 +120,10 @@ TEST(LogNormalPriorTest, AHugeFactorChangesAnInformativeEstimateNegligiblyAndIsR
   EXPECT_NEAR(prior.Get("posterior_sigma").AsDouble(), post.sigma, 1e-6 * post.sigma);
   EXPECT_NEAR(prior.Get("posterior_sigma_log").AsDouble(), post.sigma / post.value, 1e-6);
   // In log units: the data's sigma of log k_s over log(1e6).
-  EXPECT_NEAR(prior.Get("posterior_over_prior_sigma").AsDouble(), post.sigma / post.value / std::log(1e6), 1e-6);
-  EXPECT_NE(FormatPriors(wide).find("prior k_s: log-normal, median"), std::string::npos) << FormatPriors(wide);
+  EXPECT_NEAR(prior.Get("posterior_over_prior_sigma").AsDouble(),
+              post.sigma / post.value / std::log(1e6), 1e-6);
+  EXPECT_NE(FormatPriors(wide).find("prior k_s: log-normal, median"), std::string::npos)
+      << FormatPriors(wide);
 }
 
 // A log that pushes k_d through zero: the motor encoder 10 ms late and the delay not undone
@@ -136,21 +138,23 @@ TEST(LogNormalPriorTest, HoldsAPositiveParameterThatAGaussianPriorOfTheSameScale
   ExcitationSpec e = SensorDefects(3.0);
   e.q_motor_delay = 0.01;
   IdentifyOptions options;
-  options.logs = {dir.Write("late_motor.csv", SynthesizeRigLog(Truth(), e, 7))};
+  options.logs = {dir.Write("late_motor.csv", SynthesizeRigLog(TruthRig(), e, 7))};
   auto k_d_fault = [](const IdentifyResult& r) {
     return std::any_of(r.faults.begin(), r.faults.end(), [](const IdentificationFault& f) {
       return f.kind == FaultKind::kNotIdentifiable &&
              std::find(f.parameters.begin(), f.parameters.end(), "k_d") != f.parameters.end();
     });
   };
-  options.spec_path = dir.Write("gaussian.yaml",
-                                "identification:\n  alignment: off\n  parameters: {k_d: {prior: {mean: 1.8, sigma: 1.8}}}\n");
+  options.spec_path = dir.Write(
+      "gaussian.yaml",
+      "identification:\n  alignment: off\n  parameters: {k_d: {prior: {mean: 1.8, sigma: 1.8}}}\n");
   const IdentifyResult gaussian = Identify(options);
   EXPECT_TRUE(Find(gaussian.parameters, "k_d").at_zero) << Find(gaussian.parameters, "k_d").value;
   EXPECT_TRUE(k_d_fault(gaussian)) << FormatFaults(gaussian.faults);
 
   options.spec_path = dir.Write("log_normal.yaml",
-                                "identification:\n  alignment: off\n  parameters: {k_d: {prior: {median: 1.8, factor: 3}}}\n");
+                                "identification:\n  alignment: off\n  parameters: {k_d: {prior: "
+                                "{median: 1.8, factor: 3}}}\n");
   const IdentifyResult log_normal = Identify(options);
   const ParameterEstimate& k_d = Find(log_normal.parameters, "k_d");
   EXPECT_FALSE(k_d.at_zero);

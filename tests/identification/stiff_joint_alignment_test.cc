@@ -48,8 +48,10 @@ ExperimentLog StiffJointLog(double delay) {
     // J_motor q_motor_ddot + (k_s / eta) deflection, J_motor 0.03, k_s 3e5 (the deflection's
     // torque at the motor), by the second difference of the motor angle.
     const double h = 1e-4;
-    const double ddot = kEta * (Link(s + h) - 2.0 * Link(s) + Link(s - h) + Deflection(s + h) -
-                                2.0 * Deflection(s) + Deflection(s - h)) / (h * h);
+    const double ddot = kEta *
+                        (Link(s + h) - 2.0 * Link(s) + Link(s - h) + Deflection(s + h) -
+                         2.0 * Deflection(s) + Deflection(s - h)) /
+                        (h * h);
     tau[i] = 0.03 * ddot + 3e5 / kEta * Deflection(s);
   }
   log.signals = {{"t", t}, {"q_load", q_load}, {"q_motor", q_motor}, {"tau_motor", tau}};
@@ -80,8 +82,8 @@ TEST(StiffJointAlignmentTest, ASmallLinkMotionDoesNotMakeAStiffJointFlexible) {
 // recording's link-encoder delay is about 3 ms. Skipped where the dataset is absent.
 TEST(StiffJointAlignmentTest, KukaAxis2RecordingCFindsTheThreeMillisecondDelay) {
   const char* env = std::getenv("NINATUNE_SHARED_DIR");
-  const std::filesystem::path csv =
-      std::filesystem::path(env != nullptr ? env : "/work/shared") / "datasets" / "kuka_kr300" / "kuka_C_axes23.csv";
+  const std::filesystem::path csv = std::filesystem::path(env != nullptr ? env : "/work/shared") /
+                                    "datasets" / "kuka_kr300" / "kuka_C_axes23.csv";
   const std::filesystem::path spec_path =
       std::filesystem::path(NINATUNE_SOURCE_DIR) / "configs" / "identification" / "kuka_axis2.yaml";
   if (!std::filesystem::exists(csv)) GTEST_SKIP() << csv << " absent";
