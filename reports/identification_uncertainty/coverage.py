@@ -11,15 +11,19 @@ one, so both intervals come from one fit: HAC = the printed 95 % interval; white
 centre with sigma / ratio (for the positive parameters exp(log p +- 1.96 sigma_z), as the fit
 makes them). A parameter counts as covered when its interval holds the truth.
 
-Each log's set point is 0.6 rad plus a uniform draw in +- 0.01 rad from its seed
+Each log's set point is SET_POINT (0.6 rad) plus a uniform draw in +- 0.01 rad from its seed
 (`--set-point-spread`). Without it every seed ran the same trajectory: the excitation is
 deterministic and its controller acts on the quantised, noise-free motor encoder, so the seed
 changed only the torque sensor's noise (and the cogging / ripple phases), and every log of
 every replicate carried the same encoder quantisation error. Its effect on the fit (k_s
-+0.017 %, ~2 single-log sigmas) then counted as a bias common to all replicates, and with
-three logs (the same error three times, the sigma sqrt(3) smaller) k_s and q_load_offset
-were never covered. A different set point gives a different quantisation error: with it the
-mean error over seeds is zero within its standard error.
++0.017 %, ~2 single-log sigmas) is an error common to every log of that trajectory, and with
+three such logs (the same error three times, the sigma sqrt(3) smaller) k_s and q_load_offset
+were never covered. `--same-set-point` puts the logs of a replicate at one set point drawn
+from the replicate's first seed (one experiment repeated on one rig): their common
+quantisation error is not covered either. A different set point gives a different
+quantisation error (recordings decorrelate once their set points differ by ~1e-5 rad, a tenth
+of a load-encoder count); the mean error over set points is small but not zero (60 three-log
+replicates: k_s +0.0019 +- 0.0004 %, J_load +0.0024 +- 0.00065 %).
 
 With `--logs C` (C >= 2) every replicate is C logs, each with its own seed (so its own
 cogging / ripple phase and noise: seeds first_seed + C r .. first_seed + C r + C - 1), fitted
@@ -31,7 +35,7 @@ sigma_logs_over_hac and logs_t_quantile), the white ones', and the median sigma_
 
     /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
         [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--logs 1] [--values]
-        [--set-point-spread 0.01]
+        [--set-point-spread 0.01] [--same-set-point]
 
 Prints one markdown table row per case and parameter group; exits 0.
 """
@@ -45,6 +49,7 @@ import sys
 import tempfile
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+SET_POINT = 0.6  # rad, the centre of every log's set point
 TRUTH = {"J_load": 1.25, "b_load": 0.08, "g_load": 16.5, "k_s": 850.0, "k_d": 1.8,
          "J_motor": 5.2e-4, "b_motor": 3.0e-4, "tau_c_motor": 0.012,
          "tau_sensor_offset": 0.15, "q_load_offset": 0.0}
@@ -62,16 +67,16 @@ CASES = {
 
 
 def set_point(seed, spread):
-    """The log's set point (rad): 0.6 plus a uniform draw in +- spread from the seed."""
-    return 0.6 + random.Random(seed).uniform(-spread, spread)
+    """The log's set point (rad): SET_POINT plus a uniform draw in +- spread from the seed."""
+    return SET_POINT + random.Random(seed).uniform(-spread, spread)
 
 
-def synth_log(binary, work, case, seed, duration, name, spread):
+def synth_log(binary, work, case, seed, point_seed, duration, name, spread):
     spec = os.path.join(work, "excitation.yaml")
     with open(spec, "w") as f:
         f.write(f"""excitation:
   duration: {duration}
-  set_point: {set_point(seed, spread)!r}
+  set_point: {set_point(point_seed, spread)!r}
   ramp_time: 1.0
   substeps: 4
   signal: {{type: multisine, amplitude: 0.3, f_min: 0.2, f_max: 15.0, num_tones: 30}}
@@ -96,10 +101,11 @@ def flow_map(text, key):
     return out
 
 
-def run_replicate(binary, work, case, seeds, duration, spread):
-    """Fits the logs of `seeds` jointly: (printed rows, sigma_over_white, sigma_logs_over_hac, t)."""
-    logs = [synth_log(binary, work, case, seed, duration, f"log{i}.csv", spread)
-            for i, seed in enumerate(seeds)]
+def run_replicate(binary, work, case, seeds, point_seeds, duration, spread):
+    """Fits the logs of `seeds` (set points drawn from `point_seeds`) jointly: (printed rows,
+    sigma_over_white, sigma_logs_over_hac, t)."""
+    logs = [synth_log(binary, work, case, seed, point_seed, duration, f"log{i}.csv", spread)
+            for i, (seed, point_seed) in enumerate(zip(seeds, point_seeds))]
     plant = os.path.join(work, "plant.yaml")
     command = [binary, "identify", "--model", "rig", "--out", plant]
     for log in logs:
@@ -146,8 +152,12 @@ def main():
     parser.add_argument("--logs", type=int, default=1,
                         help="logs per replicate, each with its own seed, fitted jointly")
     parser.add_argument("--set-point-spread", type=float, default=0.01,
-                        help="rad: each log's set point is 0.6 + U(-s, s) from its seed (0: every "
-                             "log 0.6, one trajectory and one quantisation error for all seeds)")
+                        help="rad: each log's set point is SET_POINT + U(-s, s) from its seed (0: "
+                             "every log at SET_POINT, one trajectory and one quantisation error for "
+                             "all seeds)")
+    parser.add_argument("--same-set-point", action="store_true",
+                        help="every log of a replicate at one set point, drawn from the "
+                             "replicate's first seed (one experiment repeated on one rig)")
     parser.add_argument("--values", action="store_true",
                         help="print every replicate's estimates and sigmas on stderr")
     args = parser.parse_args()
@@ -172,7 +182,9 @@ def main():
             done = 0
             for r in range(args.replicates):
                 seeds = [args.first_seed + args.logs * r + i for i in range(args.logs)]
-                result = run_replicate(args.bin, work, case, seeds, args.duration, args.set_point_spread)
+                point_seeds = [seeds[0]] * len(seeds) if args.same_set_point else seeds
+                result = run_replicate(args.bin, work, case, seeds, point_seeds, args.duration,
+                                       args.set_point_spread)
                 if result is None:
                     print(f"# {case} seeds {seeds}: identify failed", file=sys.stderr)
                     continue
