@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -36,7 +38,8 @@ ExcitationSpec CoverageExcitation(double set_point) {
   return e;
 }
 
-IdentifyResult Fit(const io::testing::ScratchDir& dir, const ExcitationSpec& e, std::uint64_t seed) {
+IdentifyResult Fit(const io::testing::ScratchDir& dir, const ExcitationSpec& e,
+                   std::uint64_t seed) {
   IdentifyOptions options;
   options.logs = {dir.Write("bias.csv", SynthesizeRigLog(TruthRig(), e, seed))};
   return Identify(options);
@@ -67,8 +70,8 @@ TEST(FitBiasTest, AModelExactLogIsRecoveredFarInsideTheSensorsError) {
 
 struct KsErrors {
   double mean = 0.0;          // of (k_s - truth), N m/rad
+  double spread = 0.0;        // their standard deviation
   double standard_error = 0.0;  // of the mean
-  double rms = 0.0;           // of (k_s - truth)
   double rms_sigma = 0.0;     // of the fits' own sigma
 };
 
@@ -85,22 +88,34 @@ KsErrors KsErrorsOver(const io::testing::ScratchDir& dir, const std::vector<doub
   const double n = static_cast<double>(errors.size());
   KsErrors out;
   for (const double x : errors) out.mean += x / n;
-  double var = 0.0, sq = 0.0;
-  for (const double x : errors) {
-    var += (x - out.mean) * (x - out.mean) / (n - 1.0);
-    sq += x * x / n;
-  }
+  double var = 0.0;
+  for (const double x : errors) var += (x - out.mean) * (x - out.mean) / (n - 1.0);
+  out.spread = std::sqrt(var);
   out.standard_error = std::sqrt(var / n);
-  out.rms = std::sqrt(sq);
   out.rms_sigma = std::sqrt(sigma2 / n);
   return out;
 }
 
-// Over eight trajectories (set points 0.59-0.61 rad, one seed each) the k_s errors average
-// to well under half the fits' sigma: no bias of the size once attributed to the fit (1.9
-// sigma). Over six seeds of one trajectory they barely scatter (only the torque sensor's
-// noise differs; the quantisation error, the larger part of the error, is the same in every
-// log), so a mean over such seeds is one draw of that error, not a bias.
+// The claim: the quantisation error's effect on k_s changes with the trajectory, not with the
+// seed. Eight trajectories (set points 0.59-0.61 rad, 0.0027 apart: 28 load-encoder counts, far
+// beyond the ~1e-5 rad at which recordings decorrelate; one seed each) against six seeds of one
+// trajectory (set point 0.6: only the torque sensor's noise differs, the quantisation error is
+// the same in every log). Measured: spread (SD) of the k_s error over trajectories 0.056 N m/rad
+// (0.0066 % of 850), over the seeds of one trajectory 0.0059 N m/rad (0.0007 %; 12 seeds of
+// the coverage study's log at 0.6 give 0.0022 %, reports/identification_uncertainty/bias.py),
+// a ratio of 9.6; the fits' sigma 0.075 N m/rad.
+// - spread across > 4 x spread within: were the error a bias of the fit independent of the
+//   trajectory, both spreads would be the torque noise's, and the ratio of two SDs of one
+//   distribution from 8 and 6 samples exceeds 4 with probability 0.4 % (F(7, 5) > 16); the
+//   measured 9.6 leaves a factor 2.4. Broken on purpose it fails: all eight set points 0.6
+//   gives 0.0130 against 4 x 0.0059; unquantised encoders with a constant 0.03 N m/rad added
+//   to every error (a pure bias of 0.4 sigma) gives 0.0009 against 4 x 0.0004.
+// - spread within < 0.35 x the fits' sigma (measured 0.08): the seeds of one trajectory scatter
+//   by a small part of the sigma, so a mean over them is one draw of that trajectory's error,
+//   not a bias of the fit.
+// - |mean across| < 0.5 x the fits' sigma (measured 0.21): over trajectories the error
+//   averages to well under the 1.9 sigma once put on the fit. (It is not zero: over 60
+//   three-log replicates of the coverage study k_s +0.0019 % +- 0.0004 %.)
 TEST(FitBiasTest, TheQuantisationErrorBelongsToTheTrajectoryNotToTheSeed) {
   const io::testing::ScratchDir dir;
   std::vector<double> varied, fixed;
@@ -115,13 +130,13 @@ TEST(FitBiasTest, TheQuantisationErrorBelongsToTheTrajectoryNotToTheSeed) {
   }
   const KsErrors across = KsErrorsOver(dir, varied, varied_seeds);
   const KsErrors within = KsErrorsOver(dir, fixed, fixed_seeds);
-  const double within_spread = within.standard_error * std::sqrt(6.0);
-  std::printf("[ k_s ] trajectories: mean %.4f +- %.4f, RMS %.4f, RMS sigma %.4f; one trajectory: "
-              "mean %.4f, spread %.4f, RMS sigma %.4f\n",
-              across.mean, across.standard_error, across.rms, across.rms_sigma, within.mean,
-              within_spread, within.rms_sigma);
+  std::printf("[ k_s ] trajectories: mean %.4f +- %.4f, spread %.4f, RMS sigma %.4f; one "
+              "trajectory: mean %.4f, spread %.4f, RMS sigma %.4f\n",
+              across.mean, across.standard_error, across.spread, across.rms_sigma, within.mean,
+              within.spread, within.rms_sigma);
+  EXPECT_GT(across.spread, 4.0 * within.spread);
+  EXPECT_LT(within.spread, 0.35 * within.rms_sigma);
   EXPECT_LT(std::abs(across.mean), 0.5 * across.rms_sigma);
-  EXPECT_LT(within_spread, 0.35 * within.rms_sigma);
 }
 
 }  // namespace
