@@ -73,9 +73,9 @@
 // p +- 1.96 sigma_p for offsets. Rank deficiency: the Schur complement is eigen-decomposed
 // after scaling to unit diagonal; eigenvectors with eigenvalue below 1e-8 of the largest name
 // the parameters that the data cannot separate, and those parameters get no interval.
-// Coverage over 50 noisy 3 s replicates of one trajectory: 98.4 % (IdentificationUncertaintyTest);
-// the intervals of b_load, k_s and k_d are about 2.5-4x wider than the estimates' scatter (why is
-// unverified: perhaps the soft joins leave the velocities partly free; not measured).
+// Coverage over 50 noisy 3 s replicates at 50 set points: 97.2 % (IdentificationUncertaintyTest);
+// there the RMS sigma of b_load, k_s and k_d is 1.1-1.35x their RMS error (1.8-2.1x at one set
+// point; why it is wider is unverified: perhaps the soft joins leave the velocities partly free).
 //
 // Non-white residuals (`uncertainty: hac`, the default; `white` gives the covariance above
 // alone). The covariance above is the inverse information Schur^-1, right only when the

@@ -229,9 +229,9 @@ TEST(IdentificationRecoveryTest, OutputErrorFromFiftyPercentStartConverges) {
   ExpectNear(r, 0.05);
 }
 
-// Over 50 noisy, quantised replicates the 95 % intervals of the output error cover the truth
-// 85-99 % of the time (pooled over the ten parameters, the load encoder's zero offset included). Short 4 s logs sampled at 2 ms
-// keep it fast; the fit is the full pipeline with its default settings.
+// Over 50 noisy, quantised replicates, each at its own set point (0.6 + 0.0004 r rad: its own
+// trajectory and encoder quantisation error), the default fit's 95 % intervals cover the truth
+// 85-99 % of the time, pooled over the ten parameters (q_load_offset too); 3 s logs at 2 ms.
 TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
   const io::testing::ScratchDir dir;
   double truth[10];
@@ -244,7 +244,7 @@ TEST(IdentificationUncertaintyTest, NinetyFivePercentIntervalsCoverTheTruth) {
   int covered = 0, total = 0;
   std::vector<int> per_parameter(10, 0);
   std::vector<double> sum_error2(10, 0.0), sum_sigma2(10, 0.0);
-  for (int replicate = 0; replicate < 50; ++replicate) {
+  for (int replicate = 0; replicate < 50; ++replicate, e.set_point += 0.0004) {
     const std::string path = dir.Write("cover.csv", SynthesizeRigLog(TruthRig(), e, 100 + replicate));
     IdentifyOptions options;
     options.logs = {path};
