@@ -70,6 +70,8 @@ JsonValue NumericalOutcomes(const IdentifyResult& r) {
   return out;
 }
 
+}  // namespace
+
 // How the output error's intervals were made (identification/output_error.h): the method
 // and, for hac, the Bartlett bandwidth and how much wider than the white intervals they are;
 // for hac_and_logs (two or more logs) also the number of logs, the Student-t quantile at
@@ -77,8 +79,9 @@ JsonValue NumericalOutcomes(const IdentifyResult& r) {
 // cluster sigma over the HAC one, its Bell-McCaffrey degrees of freedom and the t quantile at
 // them (sigma_over_white stays the HAC sigma's; the interval is the wider of 1.96 sigma_hac
 // and t sigma_logs), and the parameters whose scatter over the logs one log alone decides
-// (logs_scatter_not_estimable: no sigma_logs, the HAC interval; logs numbered from 1).
-JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
+// (logs_scatter_not_estimable: with more than 1 % of their variance in directions one log
+// alone informs, that share, and those logs numbered from 1).
+io::JsonValue UncertaintyBlock(const OutputErrorResult& oe, double step) {
   if (oe.uncertainty == UncertaintyMethod::kWhite) {
     return JsonValue(Object{{"method", "white"}}).Flow();
   }
@@ -120,16 +123,23 @@ JsonValue Uncertainty(const OutputErrorResult& oe, double step) {
     if (!oe.logs_not_estimable.empty()) {
       JsonValue held = JsonValue::EmptyArray();
       for (const int log : oe.logs_holding_all) held.Append(log + 1);
+      JsonValue share = JsonValue::EmptyObject();
+      for (std::size_t i = 0; i < oe.logs_not_estimable.size(); ++i) {
+        share.Set(oe.logs_not_estimable[i], Rounded(oe.logs_not_estimable_share[i], 1e3));
+      }
       out.Set("logs_scatter_not_estimable",
               JsonValue(Object{{"parameters", JsonValue(oe.logs_not_estimable).Flow()},
+                               {"variance_share", std::move(share).Flow()},
                                {"held_by_logs", std::move(held).Flow()},
-                               {"interval", Quoted("the HAC one: one log holds all the logs' "
-                                                   "information on them")}})
+                               {"interval", Quoted("the same rule; sigma_logs leaves out the "
+                                                   "share one log alone informs")}})
                   .Flow());
     }
   }
   return std::move(out).Flow();
 }
+
+namespace {
 
 // alignment, channel_delays (s), their sigma and, for estimated delays, the rule and the
 // estimates; nothing without delays.
@@ -219,7 +229,7 @@ void AddOutputError(const ExperimentSpec& spec, const std::vector<std::string>& 
   }
   out->Set("output_error", std::move(fit).Flow());
   if (oe.covariance_method != "not_computed") {
-    out->Set("uncertainty", Uncertainty(oe, spec.output_error_decimation * log_sample_time));
+    out->Set("uncertainty", UncertaintyBlock(oe, spec.output_error_decimation * log_sample_time));
   }
   JsonValue noise = JsonValue::EmptyObject();
   for (std::size_t c = 0; c < oe.channels.size(); ++c) noise.Set(oe.channels[c], oe.channel_sigma[c]);

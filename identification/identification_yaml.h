@@ -17,6 +17,9 @@ namespace ninatune::identification {
 // `log_sample_time`: the first estimation log's sample period (the HAC bandwidth in s).
 io::JsonValue IdentificationBlock(const IdentifyOptions& options, const IdentifyResult& result,
                                   double log_sample_time);
+// The output error's uncertainty record (`uncertainty:`): the method, the HAC bandwidth
+// (`step`: the fit's sample period) and for hac_and_logs the record over the logs.
+io::JsonValue UncertaintyBlock(const OutputErrorResult& oe, double step);
 // The block as YAML text (io::FormatYaml of IdentificationBlock).
 std::string IdentificationYaml(const IdentifyOptions& options, const IdentifyResult& result,
                                double log_sample_time);

@@ -94,6 +94,9 @@ IdentifyResult Identify(const IdentifyOptions& options);
 // One line per parameter with a prior: its mean and sigma, the posterior value and sigma and
 // their ratio (how much the data narrowed it); "" without priors.
 std::string FormatPriors(const IdentifyResult& result);
+// One line per parameter whose scatter over the logs one log alone informs in part
+// (OutputErrorResult::logs_not_estimable); empty otherwise.
+std::string FormatLogsNotEstimable(const IdentifyResult& result);
 
 // The printed table: parameter, value, 1-sigma, 95 % interval.
 std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters);

@@ -25,6 +25,18 @@ std::string FormatPriors(const IdentifyResult& result) {
   return out;
 }
 
+std::string FormatLogsNotEstimable(const IdentifyResult& result) {
+  const OutputErrorResult& oe = result.output_error;
+  std::string out;
+  for (std::size_t i = 0; i < oe.logs_not_estimable.size(); ++i) {
+    out += fmt::format(
+        "notice: {}: {:.0f} % of its variance is informed by one log alone; its scatter over "
+        "the logs covers the rest (logs_scatter_not_estimable)\n",
+        oe.logs_not_estimable[i], 100.0 * oe.logs_not_estimable_share[i]);
+  }
+  return out;
+}
+
 std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
   std::string out;
   for (const IdentificationFault& f : faults) {

@@ -168,6 +168,7 @@ void Cr2Meat(const Clusters& k, const Eigen::VectorXd& sum, ClusterCovariance* o
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> leverage(0.5 * (b + b.transpose()));
     Eigen::VectorXd factor(r);
     bool holds_all = false;
+    const Eigen::Index lost_before = lost.cols();
     for (Eigen::Index i = 0; i < r; ++i) {
       const double free = 1.0 - std::clamp(leverage.eigenvalues()[i], 0.0, 1.0);
       if (free > kLeverageFloor) {
@@ -179,7 +180,17 @@ void Cr2Meat(const Clusters& k, const Eigen::VectorXd& sum, ClusterCovariance* o
       lost.conservativeResize(Eigen::NoChange, lost.cols() + 1);
       lost.rightCols(1) = leverage.eigenvectors().col(i);
     }
-    if (holds_all) out->not_estimable_logs.push_back(k.index[c]);
+    if (holds_all) {
+      // This log's lost directions (orthonormal eigenvectors): each parameter's share in them.
+      const Eigen::MatrixXd own = lost.rightCols(lost.cols() - lost_before);
+      Eigen::VectorXd share = Eigen::VectorXd::Zero(p);
+      for (Eigen::Index a = 0; a < p; ++a) {
+        const double total = w.row(a).squaredNorm();
+        if (total > 0.0) share[a] = (own.transpose() * w.row(a).transpose()).squaredNorm() / total;
+      }
+      out->not_estimable_logs.push_back(k.index[c]);
+      out->not_estimable_share_by_log.push_back(std::move(share));
+    }
     const Eigen::MatrixXd& v = leverage.eigenvectors();
     Eigen::MatrixXd correction = l * (v * factor.asDiagonal() * v.transpose()) * w.transpose();
     const Eigen::VectorXd corrected = correction * d;

@@ -111,6 +111,9 @@ struct ClusterCovariance {
   // zero elsewhere (p; empty for kCr1); and the series indices of the clusters that hold them.
   Eigen::VectorXd not_estimable_share;
   std::vector<int> not_estimable_logs;
+  // Per entry of not_estimable_logs: each parameter's share of its variance in that log's
+  // lost directions (the logs behind a parameter flagged by not_estimable_share).
+  std::vector<Eigen::VectorXd> not_estimable_share_by_log;
   // kCr2, for ClusterDegreesOfFreedom: per cluster its correction T_c (d_c* = T_c d_c) and
   // its information H_c, and H^+ (the logs' information's pseudo-inverse).
   std::vector<Eigen::MatrixXd> corrections;

@@ -119,9 +119,13 @@
 // centred total, so each is corrected to (I - H_c H^-1)^{-1/2} (s_c - H_c H^-1 sum s) with H
 // the logs' information sum_c H_c, and S_CR = sum_c of their outer products (for equal logs
 // exactly the C / (C - 1) above; without it, CR1, logs of very different information
-// under-covered). A parameter whose variance lies (more than 1 %) in a direction that one log
-// alone informs has no scatter the other logs could show: its interval is the HAC one, and
-// the plant file names it and the log (logs_scatter_not_estimable). The plant file records
+// under-covered). A direction that one log alone informs has no scatter the other logs could
+// show: the meat leaves it out, and a parameter with more than 1 % of its variance in such
+// directions keeps the same interval max(1.96 sigma_HAC, t sigma_logs) with sigma_logs over
+// the remaining directions (bread S_CR2 bread is a valid between-log variance for them; in
+// the linear model, theta2 informed by one of two logs of 30: coverage 98.6 %, against 88.7 %
+// for the HAC interval alone); the plant file names it, its share and the log
+// (logs_scatter_not_estimable), and identify prints a notice. The plant file records
 // the correction (cluster_correction: cr2) and each log's information share
 // (logs_information_share, one per log in the order of the logs, 0 for a log without
 // samples).
@@ -216,8 +220,9 @@ struct ParameterEstimate {
   // kHacAndLogs with two or more logs (OutputErrorResult::logs > 0): the HAC 1-sigma and the
   // cluster-robust one over the logs (its priors' part scaled by 1.96 / t: see above);
   // `sigma` is then the wider interval's half-width / 1.96 (max(hac_sigma, t logs_sigma /
-  // 1.96), t = logs_t_quantile below). NaN otherwise, and logs_sigma NaN for a parameter whose
-  // scatter over the logs cannot be estimated (OutputErrorResult::logs_not_estimable).
+  // 1.96), t = logs_t_quantile below). NaN otherwise. For a parameter in
+  // OutputErrorResult::logs_not_estimable logs_sigma leaves out the directions one log alone
+  // informs (the HAC sigma covers those).
   double hac_sigma = std::nan("");
   double logs_sigma = std::nan("");
   // The cluster term's Bell-McCaffrey degrees of freedom and its t_{0.975} quantile (NaN as
@@ -271,11 +276,13 @@ struct OutputErrorResult {
   double logs_t_quantile = 0.0;
   std::vector<double> logs_information_share;
   // kHacAndLogs with two or more logs: the cluster meat's leverage correction ("cr2"; "cr1"
-  // without the logs' information), the parameters whose scatter over the logs cannot be
-  // estimated (one log holds all the logs' information on them: their interval is the HAC
-  // one, logs_sigma NaN) and the logs (indices in the order of the logs) that hold it.
+  // without the logs' information), the parameters with more than 1 % of their variance in
+  // directions that one log alone informs (their scatter there cannot be estimated: their
+  // logs_sigma is the scatter over the other directions, still max'ed with the HAC one), that
+  // share of each, and the logs (indices in the order of the logs) behind those directions.
   std::string logs_correction;
   std::vector<std::string> logs_not_estimable;
+  std::vector<double> logs_not_estimable_share;
   std::vector<int> logs_holding_all;
   bool covariance_failed = false;
   std::string covariance_message;                  // why, when it failed

@@ -237,8 +237,25 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
 }
 
 // A parameter with more than this share of its variance in directions that one log alone
-// informs (long_run_covariance.h) has no interval over the logs: its interval is the HAC one.
+// informs (long_run_covariance.h) is named: its sigma_logs leaves that part out (the HAC
+// sigma covers it). A log is named behind it when its own lost directions hold more than
+// kBehindShare of that variance (below it: rounding).
 constexpr double kNotEstimableShare = 0.01;
+constexpr double kBehindShare = 1e-6;
+
+// The logs (indices) whose lost directions hold a flagged parameter's variance.
+std::vector<int> LogsBehind(const ClusterCovariance& clusters, const std::vector<int>& flagged) {
+  std::vector<int> logs;
+  for (std::size_t i = 0; i < clusters.not_estimable_logs.size(); ++i) {
+    for (const int k : flagged) {
+      if (clusters.not_estimable_share_by_log[i][k] > kBehindShare) {
+        logs.push_back(clusters.not_estimable_logs[i]);
+        break;
+      }
+    }
+  }
+  return logs;
+}
 
 // The z variances of the free parameters beside the one the intervals use: the white one
 // (inverse information), and with the cluster term over logs the HAC and the cluster ones
@@ -332,13 +349,15 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   side->logs_dof = dof;
   side->logs_t = Eigen::VectorXd::Constant(nz, std::nan(""));
   Eigen::VectorXd widen = Eigen::VectorXd::Ones(nz);
+  std::vector<int> flagged;
   for (int k = 0; k < nz; ++k) {
     if (clusters.not_estimable_share.size() > 0 &&
         clusters.not_estimable_share[k] > kNotEstimableShare) {
-      // One log holds all the logs' information on it: the logs cannot show its scatter.
-      side->logs[k] = side->logs_dof[k] = std::nan("");
+      // One log holds all the logs' information on part of it: the meat leaves that part out,
+      // the rest is still a valid between-log variance (the HAC term covers the part left out).
       result->logs_not_estimable.push_back(c.names[free[k]]);
-      continue;
+      result->logs_not_estimable_share.push_back(clusters.not_estimable_share[k]);
+      flagged.push_back(k);
     }
     const double t = StudentTQuantileFractional(0.975, dof[k]);
     side->logs[k] += (kNormal975 * kNormal975 / (t * t)) * priors(k, k);
@@ -353,7 +372,7 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   result->logs_t_quantile = t_clusters;
   result->logs_information_share = InformationShares(scores);
   result->logs_correction = ClusterCorrectionName(clusters.correction);
-  if (!result->logs_not_estimable.empty()) result->logs_holding_all = clusters.not_estimable_logs;
+  result->logs_holding_all = LogsBehind(clusters, flagged);
   return SandwichFailure::kNone;
 }
 

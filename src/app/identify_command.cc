@@ -348,6 +348,7 @@ int RunIdentify(const IdentifyArguments& args) {
   if (!result.parameters.empty()) {
     fmt::print("{}", identification::FormatParameterTable(result.parameters));
     fmt::print("{}", identification::FormatPriors(result));
+    fmt::print("{}", identification::FormatLogsNotEstimable(result));
   }
   PrintNumericalOutcomes(stdout, result);
   if (const int code = IdentifyExitCode(result); code != 0) {

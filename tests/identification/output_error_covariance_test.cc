@@ -7,10 +7,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "identification/identification_yaml.h"
 #include "identification/output_error_covariance.h"
+#include "identification/student_t.h"
+#include "src/io/yaml_writer.h"
 
 namespace ninatune::identification {
 namespace {
@@ -158,6 +162,73 @@ TEST(OutputErrorCovarianceTest, APositiveParameterAtItsPriorMeanFarBelowItsStart
   for (const RankDeficiency& d : result.rank_deficiencies) {
     EXPECT_EQ(d.reason.find("k_d > 0"), std::string::npos) << d.reason;
   }
+}
+
+// Two logs of 30 samples, y = 2 + theta2 x + e + g_log (e ~ N(0, 1), the logs' offsets g ~
+// N(0, 0.5^2)), x informative in the first log only (zero in the second): theta2's direction
+// is one log's alone. Its interval stays max(1.96 sigma_hac, t sigma_logs) with sigma_logs
+// over the directions both logs inform (88.7 % coverage with the HAC interval alone, 98.6 %
+// so, in 2000 replicates); the result, the plant record and the console name it and its share.
+TEST(OutputErrorCovarianceTest, AParameterOneLogAloneInformsKeepsTheIntervalOverTheLogs) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd x(60, 2);
+  Eigen::VectorXd y(60);
+  const double offsets[2] = {0.5 * normal(rng), 0.5 * normal(rng)};
+  for (int k = 0; k < 60; ++k) {
+    x(k, 0) = 1.0;
+    x(k, 1) = k < 30 ? normal(rng) + 0.4 : 0.0;
+    y[k] = 2.0 + x(k, 1) + normal(rng) + offsets[k < 30 ? 0 : 1];
+  }
+  const Eigen::VectorXd beta = (x.transpose() * x).ldlt().solve(x.transpose() * y);
+  const Eigen::VectorXd r = x * beta - y;  // residual x z - y: its Jacobian is x
+  CovarianceStep step;
+  step.evaluated = true;
+  step.jacobian = Sparse(x);
+  step.residuals.assign(r.data(), r.data() + r.size());
+  step.layout = {{0, 0, 30, 1, 0}, {1, 0, 30, 1, 0}};
+  step.num_logs = 2;
+  step.names = {"q_load_offset", "tau_sensor_offset"};
+  step.start.assign(2, ParameterStart{});
+  step.z = step.values = {beta[0], beta[1]};
+  step.is_log = {false, false};
+  step.sign = {ParameterSign::kAny, ParameterSign::kAny};
+  IdentifyResult identified;
+  OutputErrorResult& oe = identified.output_error;
+  oe.parameters.resize(2);
+  for (int k = 0; k < 2; ++k) oe.parameters[k].name = step.names[k], oe.parameters[k].value = beta[k];
+  ComputeCovariance(step, UncertaintyMethod::kHacAndLogs, &oe);
+  ASSERT_FALSE(oe.covariance_failed) << oe.covariance_message;
+  ASSERT_EQ(oe.uncertainty, UncertaintyMethod::kHacAndLogs);
+  ASSERT_EQ(oe.logs_not_estimable, std::vector<std::string>{"tau_sensor_offset"});
+  const Eigen::MatrixXd h = x.transpose() * x;
+  ASSERT_EQ(oe.logs_not_estimable_share.size(), 1u);
+  EXPECT_NEAR(oe.logs_not_estimable_share[0], 1.0 / (h(1, 1) * h.inverse()(1, 1)), 1e-9);
+  EXPECT_EQ(oe.logs_holding_all, std::vector<int>{0});
+  for (const ParameterEstimate& e : oe.parameters) {
+    ASSERT_TRUE(std::isfinite(e.logs_sigma)) << e.name;
+    EXPECT_GT(e.logs_sigma, 0.0) << e.name;
+    EXPECT_NEAR(e.logs_dof, 1.0, 1e-9) << e.name;  // two logs: C - 1
+    EXPECT_NEAR(e.logs_t_quantile, StudentTQuantileFractional(0.975, e.logs_dof), 1e-12);
+    const double expected = std::max(e.hac_sigma, e.logs_t_quantile * e.logs_sigma / 1.96);
+    EXPECT_NEAR(e.sigma, expected, 1e-12 * expected) << e.name;
+  }
+  const std::string yaml = io::FormatYaml(UncertaintyBlock(oe, 1e-3));
+  EXPECT_NE(yaml.find("logs_scatter_not_estimable: {parameters: [tau_sensor_offset], "
+                      "variance_share: {tau_sensor_offset: "),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("held_by_logs: [1]"), std::string::npos) << yaml;
+  // The record of the correction and of each parameter's degrees of freedom and t.
+  EXPECT_NE(yaml.find("cluster_correction: cr2\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("logs_degrees_of_freedom:\n  q_load_offset: 1\n  tau_sensor_offset: 1\n"),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("logs_t_quantiles:\n  q_load_offset: 12.7062\n  tau_sensor_offset: 12.7062\n"),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(FormatLogsNotEstimable(identified).find("notice: tau_sensor_offset: "),
+            std::string::npos);
 }
 
 }  // namespace
