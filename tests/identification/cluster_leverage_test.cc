@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -211,6 +210,38 @@ TEST(ClusterLeverageTest, ALogHoldingAllTheInformationOfADirectionIsReported) {
   EXPECT_LT(cr2.not_estimable_share[0], 1e-12);
   // The intercept's direction is estimable: the other log has half its information.
   EXPECT_GT(cr2.meat(0, 0), 0.0);
+}
+
+// Bell and McCaffrey's ratio can exceed C - 1 when the logs' designs differ (the slope's
+// spread and the third column's mean per group here): the degrees of freedom are capped at
+// C - 1, the most C totals can carry; the reference is the uncapped row-space ratio.
+TEST(ClusterLeverageTest, DegreesOfFreedomAreCappedAtTheLogsLessOne) {
+  const std::vector<int> sizes = {26, 26, 6};
+  const double spread[3] = {0.2, 2.5, 1.0};
+  const double shift[3] = {-1.5, 1.8, 0.3};
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd x = Design(sizes, &rng);
+  int first = 0;
+  for (int c = 0; c < 3; ++c) {
+    x.block(first, 1, sizes[c], 1) *= spread[c];
+    x.block(first, 2, sizes[c], 1).array() += shift[c];
+    first += sizes[c];
+  }
+  Eigen::VectorXd y(x.rows());
+  for (Eigen::Index k = 0; k < x.rows(); ++k) y[k] = 1.0 + x(k, 1) + normal(rng);
+  const GroupScores g = Scores(x, y, sizes, Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(3));
+  const ClusterCovariance cr2 = EstimateClusterCovariance(g.series, {}, g.information);
+  const Eigen::VectorXd dof = ClusterDegreesOfFreedom(cr2, (x.transpose() * x).inverse());
+  // The intercept's ratio is above 2 (2.066), the others below it.
+  const double raw = RowSpaceDegreesOfFreedom(x, sizes, 0);
+  ASSERT_GT(raw, 2.05);
+  EXPECT_EQ(dof[0], 2.0);
+  for (int k = 1; k < 3; ++k) {
+    const double below = RowSpaceDegreesOfFreedom(x, sizes, k);
+    ASSERT_LT(below, 2.0) << k;
+    EXPECT_NEAR(dof[k], below, 1e-9 * below) << k;
+  }
 }
 
 // The information must be one matrix per series, or none (a programming error otherwise).
