@@ -103,9 +103,15 @@ const char* ClusterCorrectionName(ClusterCorrection correction) {
 
 namespace {
 
-// Eigenvalues of H (unit-diagonal scaled) below this fraction of the largest: outside its range.
-constexpr double kRangeFraction = 1e-10;
-// An eigenvalue of B_c above 1 - this: cluster c holds all the information of that direction.
+// Eigenvalues of H (unit-diagonal scaled) below this fraction of the largest: outside its
+// range (the covariance step's rank test on the same scaled information uses 1e-8 too).
+// B_c = W^T H_c W is then accurate to about eps lambda_max / lambda <= 2e-16 / 1e-8 = 2e-8
+// in each retained direction (W scales by lambda^-1/2), 50 times below kLeverageFloor, so
+// rounding alone cannot mark a direction lost.
+constexpr double kRangeFraction = 1e-8;
+// An eigenvalue of B_c above 1 - this: cluster c holds all the information of that direction
+// (a log that does hold it gives 1 to rounding, 1e-8 at worst, far above this; a share of
+// 1 - 1e-6 is one log all but alone, its (1 - B)^-1/2 = 1000 already).
 constexpr double kLeverageFloor = 1e-6;
 
 // The clusters' totals and, when weighted, their information (empty series dropped).

@@ -344,6 +344,7 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   // Per parameter t at Bell and McCaffrey's degrees of freedom (C - 1 for equal logs, fewer
   // where one log's term dominates the estimate; long_run_covariance.h).
   const Eigen::VectorXd dof = ClusterDegreesOfFreedom(clusters, bread);
+  if (!dof.allFinite()) return SandwichFailure::kLogs;  // its trace or squares overflowed
   side->hac = cov->diagonal();
   side->logs = logs.diagonal();
   side->logs_dof = dof;

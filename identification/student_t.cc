@@ -102,9 +102,9 @@ double StudentTCdfFractional(double t, double dof) {
 }
 
 double StudentTQuantileFractional(double probability, double dof) {
-  if (!(dof > 0.0) || !(probability >= 0.5 && probability < 1.0)) {
+  if (!(dof > 0.0 && dof <= kMaxFractionalDof) || !(probability >= 0.5 && probability < 1.0)) {
     throw std::invalid_argument(
-        "StudentTQuantileFractional: needs dof > 0 and 0.5 <= probability < 1");
+        "StudentTQuantileFractional: needs 0 < dof <= 1e6 (finite) and 0.5 <= probability < 1");
   }
   double lo = 0.0, hi = 1.0;
   while (StudentTCdfFractional(hi, dof) < probability) {

@@ -1,7 +1,9 @@
-// Student's t distribution with an integer number of degrees of freedom: its distribution
-// function in closed form and its quantile by bisection (no special-function library in the
-// stack). Used by the cluster-robust intervals over logs (identification/long_run_covariance.h),
-// whose degrees of freedom are the number of logs less one.
+// Student's t distribution: with an integer number of degrees of freedom its distribution
+// function in closed form, with a real number by the incomplete beta function, and their
+// quantiles by bisection (no special-function library in the stack). Used by the
+// cluster-robust intervals over logs (identification/long_run_covariance.h), whose degrees of
+// freedom are each parameter's Bell-McCaffrey ones, real and at most the number of logs less
+// one.
 //
 // The closed form (Abramowitz and Stegun 26.7.3-4): with theta = atan(t / sqrt(nu)),
 // A(t | nu) = P(|T| < t) is, for odd nu, (2 / pi) (theta + sin theta (cos theta +
@@ -24,8 +26,11 @@ double StudentTQuantile(double probability, int dof);
 
 // The same for a real number of degrees of freedom `dof` > 0 (a Satterthwaite approximation's,
 // long_run_covariance.h): P(|T| > |t|) = I_{dof / (dof + t^2)}(dof / 2, 1 / 2), the regularised
-// incomplete beta function by its continued fraction (modified Lentz; the quantile to about
-// 1e-9 relative).
+// incomplete beta function by its continued fraction (modified Lentz). The quantile needs a
+// finite 0 < dof <= kMaxFractionalDof (std::invalid_argument otherwise): against 40-digit
+// values it is good to 1e-13 relative at dof 1.179 and 1.5 and to 1e-10 at 1e6, but the
+// continued fraction loses it beyond (1e15 gave 0.25); in use dof <= logs - 1.
+constexpr double kMaxFractionalDof = 1e6;
 double StudentTCdfFractional(double t, double dof);
 double StudentTQuantileFractional(double probability, double dof);
 

@@ -13,7 +13,11 @@ namespace ninatune::identification {
 namespace {
 
 TEST(StudentTFractionalTest, QuantilesMatchReferenceValues) {
-  EXPECT_NEAR(StudentTQuantileFractional(0.975, 1.5), 6.016663107990447, 1e-8);
+  // Below 2 (an end-to-end fit's 1.179; scipy's t.ppf is off these by 1e-9 relative: the
+  // references are mpmath's at 40 digits, the root of 1 - I_{x}(nu / 2, 1 / 2) / 2 = 0.975).
+  EXPECT_NEAR(StudentTQuantileFractional(0.975, 1.179), 8.943054160304599, 1e-11);
+  EXPECT_NEAR(StudentTQuantileFractional(0.975, 1.5), 6.016663104427932, 1e-11);
+  EXPECT_NEAR(StudentTQuantileFractional(0.975, 1e6), 1.959966356814107, 1e-9);
   EXPECT_NEAR(StudentTQuantileFractional(0.975, 2.5), 3.5746548420118773, 1e-8);
   EXPECT_NEAR(StudentTQuantileFractional(0.975, 3.7), 2.8675207071912086, 1e-8);
   EXPECT_NEAR(StudentTQuantileFractional(0.975, 10.3), 2.219373375499725, 1e-8);
@@ -35,6 +39,9 @@ TEST(StudentTFractionalTest, IntegersGiveTheClosedForm) {
   EXPECT_EQ(StudentTCdfFractional(INFINITY, 2.5), 1.0);
   EXPECT_EQ(StudentTCdfFractional(-INFINITY, 2.5), 0.0);
   EXPECT_THROW(StudentTQuantileFractional(0.975, 0.0), std::invalid_argument);
+  EXPECT_THROW(StudentTQuantileFractional(0.975, INFINITY), std::invalid_argument);
+  EXPECT_THROW(StudentTQuantileFractional(0.975, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(StudentTQuantileFractional(0.975, 1e15), std::invalid_argument);
   EXPECT_THROW(StudentTCdfFractional(1.0, -1.0), std::invalid_argument);
 }
 
