@@ -30,8 +30,8 @@
 // from the series' totals s_c = sum_k g_{c,k} instead: S_CR = C / (C - 1) sum_c (s_c - sbar)
 // (s_c - sbar)^T, sbar their mean (Liang and Zeger 1986, with the usual small-sample
 // factor), which holds every correlation inside a series whatever its length, at the price
-// of C - 1 degrees of freedom: intervals from it use the Student-t quantile at C - 1
-// (identification/student_t.h). Centred, with sbar replaced by H_c H^-1 sum_c' s_c' (H_c a
+// of C - 1 degrees of freedom: intervals from CR1 use the Student-t quantile at C - 1, those
+// from CR2 (below) at Bell and McCaffrey's degrees of freedom (identification/student_t.h). Centred, with sbar replaced by H_c H^-1 sum_c' s_c' (H_c a
 // series' information, H their sum) where the information is given: with priors, an active
 // bound or a fit stopped short of convergence the totals sum to that common pull, not to
 // zero, and log c's part of it is about H_c Delta (proportional to its information, not
@@ -136,7 +136,11 @@ ClusterCovariance EstimateClusterCovariance(const std::vector<Eigen::MatrixXd>& 
 // errors: (tr Q)^2 / tr Q^2 with Q_ce = delta_ce u_c^T H_c u_c - (H_c u_c)^T H^+ (H_e u_e),
 // u_c = T_c^T bread e_k (the covariance of the clusters' terms u_c^T d_c, in parameter space
 // alone), capped at C - 1 (the approximation can exceed it slightly for unequal clusters);
-// C - 1 for equal logs, fewer when one log's term dominates. C - 1 for kCr1.
+// C - 1 for equal logs. Fewer when one log's term is small: the others' centred terms are
+// then nearly opposite (two big logs and a short one: about one contrast, 1.18). The working
+// model assumes independent homoskedastic errors within a log; the output residuals are
+// autocorrelated (HAC bandwidth about 14), so the degrees of freedom are approximate.
+// C - 1 for kCr1.
 Eigen::VectorXd ClusterDegreesOfFreedom(const ClusterCovariance& clusters,
                                         const Eigen::MatrixXd& bread);
 

@@ -108,7 +108,8 @@
 // proportion to its information: so centred, it is no scatter). Per parameter the interval
 // half-width (in z) is the wider of 1.96 sigma_HAC and t_{0.975, nu} sigma_logs, nu Bell and
 // McCaffrey's degrees of freedom of that parameter's cluster variance (at most C - 1, fewer
-// where one log's term dominates: long_run_covariance.h; identification/student_t.h: t is
+// where one log's term is small, the others' centred terms then nearly opposite, one
+// contrast; independent errors within a log assumed: long_run_covariance.h; identification/student_t.h: t is
 // 12.7 at nu = 1, 4.30 at 2, 6.02 at 1.5), with
 // t^2 sigma_logs^2 = t^2 V_CR + 1.96^2 V_priors: the priors' part is known, not estimated
 // from C logs, so z for the known-variance part and t for the estimated one (a conservative

@@ -342,7 +342,7 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   if (!logs.allFinite() || !priors.allFinite()) return SandwichFailure::kLogs;
   const double t_clusters = StudentTQuantile(0.975, clusters.clusters - 1);
   // Per parameter t at Bell and McCaffrey's degrees of freedom (C - 1 for equal logs, fewer
-  // where one log's term dominates the estimate; long_run_covariance.h).
+  // where one log's term is small and the others' are nearly opposite; long_run_covariance.h).
   const Eigen::VectorXd dof = ClusterDegreesOfFreedom(clusters, bread);
   if (!dof.allFinite()) return SandwichFailure::kLogs;  // its trace or squares overflowed
   side->hac = cov->diagonal();

@@ -15,9 +15,11 @@ With `--logs C` (C >= 2) every replicate is C logs, each with its own seed (so i
 cogging / ripple phase and noise: seeds first_seed + C r .. first_seed + C r + C - 1), fitted
 jointly by one `identify` with C `--log`s; its default `uncertainty: hac_and_logs` then makes
 each interval the wider of the HAC one and the cluster-robust one over the logs
-(t_{0.975, C - 1} sigma_logs). The table then gives the printed (combined) intervals'
-coverage, the HAC ones' (the same centre with the HAC sigma, from the plant file's
-sigma_logs_over_hac and logs_t_quantile), the white ones', and the median sigma_logs / sigma_hac.
+(t sigma_logs, t at each parameter's Bell-McCaffrey degrees of freedom). The table then gives
+the printed (combined) intervals' coverage, the HAC ones' (the same centre with the HAC
+sigma, from the plant file's sigma_logs_over_hac and the per-parameter logs_t_quantiles, or
+logs_t_quantile at C - 1 for plant files without them), the white ones', and the median
+sigma_logs / sigma_hac.
 
     /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
         [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--logs 1] [--values]

@@ -199,7 +199,7 @@ TEST(ClusterCovarianceTest, UnbalancedGroupsUnderCover) {
 
 // The leverage correction (CR2, Bell and McCaffrey) on the same groups and seeds as above,
 // with t at C - 1 and at Bell and McCaffrey's degrees of freedom (ClusterDegreesOfFreedom).
-// Measured (400 replicates each, binomial sigma about 1.1-1.6 %), CR1 / CR2 / CR2 with their
+// Measured (400 replicates each, binomial sigma about 1.1-1.9 %: 1.84 % at 83.8 %), CR1 / CR2 / CR2 with their
 // degrees of freedom: 500/500/500 94.0 / 94.0 / 94.0 %, 500/500/50 86.8 / 87.8 / 96.0 %, 500/50
 // 82.8 / 90.0 / 90.0 % (two groups: one degree of freedom either way), 1000/1000/20 81.0 /
 // 83.8 / 94.8 %. CR2 restores the meat's expectation (ClusterLeverageTest); the rest of the
