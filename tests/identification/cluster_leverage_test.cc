@@ -244,6 +244,30 @@ TEST(ClusterLeverageTest, DegreesOfFreedomAreCappedAtTheLogsLessOne) {
   }
 }
 
+// Two directions each one log's alone (the slope's in the first log, the third column's in
+// the last): each log's share names only its own parameter, so the logs behind a flagged
+// parameter are told apart.
+TEST(ClusterLeverageTest, EachLogsLostDirectionsNameItsOwnParameters) {
+  const std::vector<int> sizes = {30, 30, 30};
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd x = Design(sizes, &rng);
+  x.block(30, 1, 60, 1).setZero();
+  x.block(0, 2, 60, 1).setZero();
+  Eigen::VectorXd y(x.rows());
+  for (Eigen::Index k = 0; k < x.rows(); ++k) y[k] = 1.0 + x(k, 1) - x(k, 2) + normal(rng);
+  const GroupScores g = Scores(x, y, sizes, Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(3));
+  const ClusterCovariance cr2 = EstimateClusterCovariance(g.series, {}, g.information);
+  ASSERT_EQ(cr2.not_estimable_logs, (std::vector<int>{0, 2}));
+  ASSERT_EQ(cr2.not_estimable_share_by_log.size(), 2u);
+  const Eigen::MatrixXd h = x.transpose() * x;
+  const Eigen::MatrixXd a = h.inverse();
+  EXPECT_NEAR(cr2.not_estimable_share_by_log[0][1], 1.0 / (h(1, 1) * a(1, 1)), 1e-9);
+  EXPECT_LT(cr2.not_estimable_share_by_log[0][2], 1e-12);
+  EXPECT_NEAR(cr2.not_estimable_share_by_log[1][2], 1.0 / (h(2, 2) * a(2, 2)), 1e-9);
+  EXPECT_LT(cr2.not_estimable_share_by_log[1][1], 1e-12);
+}
+
 // The information must be one matrix per series, or none (a programming error otherwise).
 TEST(ClusterLeverageTest, InformationOfTheWrongSizeThrows) {
   const Eigen::MatrixXd one = Eigen::MatrixXd::Ones(4, 2);
