@@ -103,9 +103,15 @@ const char* ClusterCorrectionName(ClusterCorrection correction) {
 
 namespace {
 
-// Eigenvalues of H (unit-diagonal scaled) below this fraction of the largest: outside its range.
-constexpr double kRangeFraction = 1e-10;
-// An eigenvalue of B_c above 1 - this: cluster c holds all the information of that direction.
+// Eigenvalues of H (unit-diagonal scaled) below this fraction of the largest: outside its
+// range (the covariance step's rank test on the same scaled information uses 1e-8 too).
+// B_c = W^T H_c W is then accurate to about eps lambda_max / lambda <= 2e-16 / 1e-8 = 2e-8
+// in each retained direction (W scales by lambda^-1/2), 50 times below kLeverageFloor, so
+// rounding alone cannot mark a direction lost.
+constexpr double kRangeFraction = 1e-8;
+// An eigenvalue of B_c above 1 - this: cluster c holds all the information of that direction
+// (a log that does hold it gives 1 to rounding, 1e-8 at worst, far above this; a share of
+// 1 - 1e-6 is one log all but alone, its (1 - B)^-1/2 = 1000 already).
 constexpr double kLeverageFloor = 1e-6;
 
 // The clusters' totals and, when weighted, their information (empty series dropped).
@@ -168,6 +174,7 @@ void Cr2Meat(const Clusters& k, const Eigen::VectorXd& sum, ClusterCovariance* o
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> leverage(0.5 * (b + b.transpose()));
     Eigen::VectorXd factor(r);
     bool holds_all = false;
+    const Eigen::Index lost_before = lost.cols();
     for (Eigen::Index i = 0; i < r; ++i) {
       const double free = 1.0 - std::clamp(leverage.eigenvalues()[i], 0.0, 1.0);
       if (free > kLeverageFloor) {
@@ -179,7 +186,17 @@ void Cr2Meat(const Clusters& k, const Eigen::VectorXd& sum, ClusterCovariance* o
       lost.conservativeResize(Eigen::NoChange, lost.cols() + 1);
       lost.rightCols(1) = leverage.eigenvectors().col(i);
     }
-    if (holds_all) out->not_estimable_logs.push_back(k.index[c]);
+    if (holds_all) {
+      // This log's lost directions (orthonormal eigenvectors): each parameter's share in them.
+      const Eigen::MatrixXd own = lost.rightCols(lost.cols() - lost_before);
+      Eigen::VectorXd share = Eigen::VectorXd::Zero(p);
+      for (Eigen::Index a = 0; a < p; ++a) {
+        const double total = w.row(a).squaredNorm();
+        if (total > 0.0) share[a] = (own.transpose() * w.row(a).transpose()).squaredNorm() / total;
+      }
+      out->not_estimable_logs.push_back(k.index[c]);
+      out->not_estimable_share_by_log.push_back(std::move(share));
+    }
     const Eigen::MatrixXd& v = leverage.eigenvectors();
     Eigen::MatrixXd correction = l * (v * factor.asDiagonal() * v.transpose()) * w.transpose();
     const Eigen::VectorXd corrected = correction * d;
