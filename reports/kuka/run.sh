@@ -35,6 +35,15 @@ for rec in B C; do
     --out "$OUT/axis2_${rec}_scale_priors_start.yaml" > "$OUT/axis2_${rec}_scale_priors_start.txt" 2>&1
   echo "exit $?" >> "$OUT/axis2_${rec}_scale_priors_start.txt"
 done
+# Axis 2, whether the start chooses the minimum: A from B's plant, B from C's estimates (both with
+# the scale priors), and B from A's estimates without any prior.
+for run in A:scale_priors_start_from_B B:scale_priors_start_from_C B:start_no_priors; do
+  rec=${run%%:*}; variant=${run#*:}
+  timeout 600 "$BIN" identify --model rig --log "$DATA/kuka_${rec}_axes23.csv" \
+    --spec "$HERE/../../configs/identification/kuka_axis2_$variant.yaml" \
+    --out "$OUT/axis2_${rec}_$variant.yaml" > "$OUT/axis2_${rec}_$variant.txt" 2>&1
+  echo "exit $?" >> "$OUT/axis2_${rec}_$variant.txt"
+done
 # Axis 2's joint fits (uncertainty hac_and_logs over the logs), the same spec: A + B, A + B + C.
 for recs in AB ABC; do
   logs=""
