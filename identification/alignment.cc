@@ -95,34 +95,6 @@ double GoldenSection(const std::function<double(double)>& f, double a, double b,
   return 0.5 * (a + b);
 }
 
-// A stiff joint: the deflection's RMS below the link's motion over one sample period (the
-// RMS of q_load_dot times h; both about their means). A q_load delay of d samples adds about
-// d h q_load_dot to the deflection that the equation error's link row sees, so on such a joint
-// a fraction of a sample already changes the spring column by as much as the spring's own
-// deflection: the row trades the delay against its damping (k_s d h = b_load) and, where the
-// link row is mostly model error (the KUKA axes: the coupling to the other axes), its profile
-// likelihood falls towards the end of the search range. q_load's delay is then the one that
-// makes the deflection smallest. The ratio does not depend on the excitation's amplitude (the
-// inertial deflection and the velocity scale alike), as the deflection against the link
-// motion's own RMS did: that ratio passed 0.5 % on a recording with a smaller link motion.
-// Measured: the KUKA axes 0.74-0.79, the 2 kg synthetic rig at 1 kHz 24.
-bool Stiff(const std::vector<PreprocessedLog>& filtered, double gear_ratio) {
-  double motion = 0.0, deflection = 0.0;
-  for (const PreprocessedLog& f : filtered) {
-    const std::vector<double>& q = f.at("q_load");
-    const std::vector<double>& v = f.at("q_load_dot");
-    const std::vector<double>& m = f.at("q_motor");
-    double mv = 0.0, md = 0.0;
-    for (std::size_t i = 0; i < q.size(); ++i) mv += v[i], md += m[i] / gear_ratio - q[i];
-    mv /= q.size(), md /= q.size();
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      motion += std::pow((v[i] - mv) * f.sample_time, 2);
-      deflection += std::pow(m[i] / gear_ratio - q[i] - md, 2);
-    }
-  }
-  return deflection < motion;
-}
-
 // Variance of the deflection q_motor/eta - q_load(t + d), d in samples, over the logs.
 double DeflectionObjective(const std::vector<PreprocessedLog>& filtered, double gear_ratio, double d) {
   double total = 0.0;
@@ -140,6 +112,60 @@ double DeflectionObjective(const std::vector<PreprocessedLog>& filtered, double 
     total += count * std::log(std::max(sum2 / count - (sum / count) * (sum / count), 1e-300));
   }
   return 0.5 * total;
+}
+
+// The shift (in samples, within +-8) that makes the deflection's variance smallest: a grid of
+// whole samples, then a golden-section search within +-1 sample of the best.
+double SmallestDeflectionShift(const std::vector<PreprocessedLog>& filtered, double gear_ratio) {
+  double best = 0.0, best_value = INFINITY;
+  for (int k = -kGridSamples; k <= kGridSamples; ++k) {
+    const double v = DeflectionObjective(filtered, gear_ratio, k);
+    if (v < best_value) best_value = v, best = k;
+  }
+  const double lo = std::max(best - 1.0, -static_cast<double>(kGridSamples));
+  const double hi = std::min(best + 1.0, static_cast<double>(kGridSamples));
+  return GoldenSection([&](double d) { return DeflectionObjective(filtered, gear_ratio, d); }, lo, hi, 2e-2);
+}
+
+// A stiff joint: after the provisional shift d* that makes the deflection smallest, the
+// residual deflection's RMS (q_motor/eta - q_load(t + d*), about its mean) is below
+// kStiffRatio times the link's motion over one sample period (h RMS(q_load_dot), about its
+// mean). A q_load delay of d samples adds about d h q_load_dot to the deflection the equation
+// error's link row sees, so on such a joint a fraction of a sample changes the spring column
+// by as much as the spring's own deflection: the row trades the delay against its damping
+// (k_s d h = b_load) and, where the link row is mostly model error (the KUKA axes: the
+// coupling to the other axes), its profile likelihood falls towards the end of the search
+// range. q_load's delay is then d*. The deflection is measured after the shift because
+// before it the lag's own d h q_load_dot is most of it (on the KUKA logs 3.06 ms of a 4 ms
+// sample), which made the decision depend on the lag and the sample time. The ratio still
+// depends on the sample time (h in the denominator) and on what part of the deflection the
+// excitation drives (inertial, friction, coupling), not only on the joint. kStiffRatio 1,
+// measured: the KUKA axes 0.09-0.19 at 4 ms (0.24 on axis 2 C resampled to 2 ms), the 2 kg
+// synthetic rig's defect logs at 1 kHz 22.1-23.8 (reports/identification_defects): a margin
+// of 5x on the stiff side and 22x on the flexible one.
+bool Stiff(const std::vector<PreprocessedLog>& filtered, double gear_ratio) {
+  constexpr double kStiffRatio = 1.0;
+  const double d = SmallestDeflectionShift(filtered, gear_ratio);
+  double motion = 0.0, deflection = 0.0;
+  for (const PreprocessedLog& f : filtered) {
+    const std::vector<double>& q = f.at("q_load");
+    const std::vector<double>& v = f.at("q_load_dot");
+    const std::vector<double>& m = f.at("q_motor");
+    const long n = static_cast<long>(q.size());
+    std::vector<double> delta;
+    double mv = 0.0, md = 0.0;
+    for (long i = kMargin; i < n - kMargin; ++i) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      delta.push_back(m[u] / gear_ratio - At(q, static_cast<double>(i) + d, Interpolation::kCubic));
+      mv += v[u], md += delta.back();
+    }
+    mv /= delta.size(), md /= delta.size();
+    for (std::size_t k = 0; k < delta.size(); ++k) {
+      motion += std::pow((v[k + kMargin] - mv) * f.sample_time, 2);
+      deflection += std::pow(delta[k] - md, 2);
+    }
+  }
+  return deflection < kStiffRatio * kStiffRatio * motion;
 }
 
 }  // namespace

@@ -14,14 +14,18 @@
 // channels' delays are coupled, golden-section searches within +-2 and then +-0.5 samples),
 // on at most 1000 rows per log. The
 // filtered signals are shifted (filtering commutes with the shift), so the filter runs once.
-// A stiff joint (the deflection's RMS below the link's motion over one sample, RMS(q_load_dot)
-// h: 0.74-0.79 of it on the KUKA axes; the 2 kg synthetic rig at 1 kHz, 24 times it, is not):
-// a fraction of a sample of q_load delay changes the deflection the equation error's link row
-// sees by as much as the deflection itself, the row trades the delay against b_load and its
-// minimum is decided by model error (on the KUKA axes it runs to 28-32 ms), so q_load's delay
-// is the one that minimises the deflection's variance instead. (The deflection against 0.5 %
-// of the link motion's RMS, the rule before, depends on the excitation's amplitude: axis 2's
-// recording C, the smallest link motion, measured 0.51 % and took the equation error's 30 ms.)
+// A stiff joint (after the provisional shift that makes the deflection smallest, the residual
+// deflection's RMS below the link's motion over one sample, RMS(q_load_dot) h: 0.09-0.19 of
+// it on the KUKA axes; the 2 kg synthetic rig at 1 kHz, 22-24 times it, is not; measured
+// after the shift, since before it the lag's own delay times q_load_dot is most of the
+// deflection; the ratio scales with 1 / h and with the part of the deflection the excitation
+// drives): a fraction of a sample of q_load delay changes the deflection the equation error's
+// link row sees by as much as the deflection itself, the row trades the delay against b_load
+// and its minimum is decided by model error (on the KUKA axes it runs to 28-32 ms), so
+// q_load's delay is the one that minimises the deflection's variance instead. (The deflection
+// against 0.5 % of the link motion's RMS, an earlier rule, depends on the excitation's
+// amplitude: axis 2's recording C, the smallest link motion, measured 0.51 % and took the
+// equation error's 30 ms.)
 // An estimate at the end of the +-8-sample range is not resolved (at_limit) and not applied.
 // The motor torque is a held command: in the equation error the torque acting at t_k is the
 // mean of the commands before and after t_k (the logged sequence half a sample late), so a
