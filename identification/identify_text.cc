@@ -10,6 +10,16 @@
 
 namespace ninatune::identification {
 
+namespace {
+
+// A posterior sigma above the prior's (the HAC sandwich can give one): the data did not
+// narrow the prior at all, so the interval is the prior's compromise, not a measurement.
+std::string WiderThanPrior(double ratio) {
+  return ratio > 1.0 ? ": WIDER than the prior, the data do not narrow it (the prior decides it)" : "";
+}
+
+}  // namespace
+
 std::string FormatPriors(const IdentifyResult& result) {
   std::string out;
   for (const ParameterEstimate& e : result.parameters) {
@@ -20,15 +30,16 @@ std::string FormatPriors(const IdentifyResult& result) {
     if (prior.kind == PriorKind::kLogNormal) {
       out += fmt::format(
           "prior {}: log-normal, median {:.6g}, factor {:.4g}; posterior {:.6g}, sigma {:.4g} "
-          "(in log units {:.3g} of the prior's)\n",
+          "(in log units {:.3g} of the prior's){}\n",
           e.name, prior.median, prior.factor, e.value, e.sigma,
-          prior.PosteriorRatio(e.value, e.sigma));
+          prior.PosteriorRatio(e.value, e.sigma), WiderThanPrior(prior.PosteriorRatio(e.value, e.sigma)));
       continue;
     }
     out += fmt::format(
         "prior {}: mean {:.6g}, sigma {:.4g}; posterior {:.6g}, sigma {:.4g} ({:.3g} of the "
-        "prior's)\n",
-        e.name, prior.mean, prior.sigma, e.value, e.sigma, e.sigma / prior.sigma);
+        "prior's){}\n",
+        e.name, prior.mean, prior.sigma, e.value, e.sigma, e.sigma / prior.sigma,
+        WiderThanPrior(e.sigma / prior.sigma));
   }
   return out;
 }

@@ -52,6 +52,49 @@ constexpr double kNormal975 = 1.96;
 
 // The directions that the data alone do not see and a prior decides (see the header): the
 // rank test of `info` (free parameters, z coordinates) with the priors taken off.
+// A parameter the log barely sees: its data-only information is below its prior's. In the
+// posterior (data and prior) the marginal variance of z_k is then above half the prior's
+// variance 1 / slope^2 (one parameter: 1 / (d + p) > 1 / (2 p) exactly when d < p; with
+// correlated parameters the marginal variance counts what the others take away). Such a
+// parameter is listed in decided_by_prior, with the numbers, unless the rank test above
+// listed it already; the data's marginal information, reported, is 1 / variance - the prior's.
+// `info` is the posterior information (the data's and the priors').
+void ListPriorDominated(const Eigen::MatrixXd& info, const std::vector<int>& free, const std::vector<std::string>& names,
+                        const std::vector<ParameterStart>& start, const std::vector<bool>& is_log,
+                        const std::vector<double>& p, OutputErrorResult* result) {
+  const int nz = static_cast<int>(free.size());
+  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::MatrixXd normalised =
+      scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normalised);
+  if (ldlt.info() != Eigen::Success) return;
+  const Eigen::MatrixXd cov = scale.cwiseInverse().asDiagonal() *
+                              ldlt.solve(Eigen::MatrixXd::Identity(nz, nz)) *
+                              scale.cwiseInverse().asDiagonal();
+  for (int k = 0; k < nz; ++k) {
+    const ParameterStart& s = start[free[k]];
+    if (!s.prior) continue;
+    const double slope = s.prior->Slope(p[free[k]], is_log[free[k]]);
+    const double prior_information = slope * slope;
+    const double variance_ratio = cov(k, k) * prior_information;  // posterior / prior variance
+    if (!(prior_information > 0.0) || !(variance_ratio > 0.5) || !std::isfinite(variance_ratio)) continue;
+    const std::string& name = names[free[k]];
+    bool listed = false;
+    for (const RankDeficiency& d : result->decided_by_prior) {
+      listed = listed || std::find(d.parameters.begin(), d.parameters.end(), name) != d.parameters.end();
+    }
+    if (listed) continue;
+    RankDeficiency d;
+    d.parameters = {name};
+    d.reason = fmt::format(
+        "the data's information on it is {:.3g} of its prior's (posterior variance {:.3g} of the "
+        "prior's{}, above one half): the prior on {} decides it, not the log",
+        std::max(1.0 / variance_ratio - 1.0, 0.0), variance_ratio,
+        is_log[free[k]] ? ", in log units" : "", name);
+    result->decided_by_prior.push_back(std::move(d));
+  }
+}
+
 void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& free,
                         const std::vector<std::string>& names,
                         const std::vector<ParameterStart>& start, const std::vector<bool>& is_log,
@@ -91,6 +134,7 @@ void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& fre
         std::max(eig.eigenvalues()[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
     result->decided_by_prior.push_back(std::move(d));
   }
+  ListPriorDominated(info, free, names, start, is_log, p, result);
 }
 
 // How the shooting states were eliminated from the information (SchurInformation).

@@ -73,8 +73,54 @@ TEST(PriorTest, PosteriorIsTheLinearGaussianOne) {
   const io::YamlNode prior = y.Get("priors").Get("k_s");
   EXPECT_EQ(prior.Get("sigma").AsDouble(), k.sigma);
   EXPECT_NEAR(prior.Get("posterior_over_prior_sigma").AsDouble(), 1.0 / std::sqrt(2.0), 0.05);
-  EXPECT_TRUE(y.Get("not_identifiable").Elements().empty());  // the data see k_s
+  // (With s = sigma the data and the prior carry the same information on k_s: whether it is
+  // listed as decided by the prior, the rule of output_error.h, is the noise's call here;
+  // the next test asserts both sides of the rule.)
   EXPECT_NE(FormatPriors(map).find("prior k_s"), std::string::npos);
+}
+
+bool DecidedByPrior(const IdentifyResult& r, const std::string& name) {
+  for (const RankDeficiency& d : r.output_error.decided_by_prior) {
+    if (std::find(d.parameters.begin(), d.parameters.end(), name) != d.parameters.end()) return true;
+  }
+  return false;
+}
+
+// A prior ten times narrower than what the log says about k_s (the data's information on it
+// 0.01 of the prior's) decides it: listed in decided_by_prior, with the numbers, and in the
+// plant file's not_identifiable; a prior ten times wider (the data's information 100 times
+// the prior's) does not.
+TEST(PriorTest, APriorThatOutweighsTheDataIsListedAsDecidingTheParameter) {
+  const io::testing::ScratchDir dir;
+  IdentifyOptions options;
+  options.logs = {RigLog(dir, "decide.csv")};
+  const IdentifyResult data = Identify(options);
+  ASSERT_TRUE(data.faults.empty()) << FormatFaults(data.faults);
+  const ParameterEstimate k = Find(data.parameters, "k_s");
+  ASSERT_GT(k.sigma, 0.0);
+  for (const double width : {0.1, 10.0}) {
+    char spec[256];
+    std::snprintf(spec, sizeof spec, "identification:\n  parameters: {k_s: {prior: {mean: %.17g, sigma: %.17g}}}\n",
+                  k.value, width * k.sigma);
+    options.spec_path = dir.Write("decide.yaml", spec);
+    const IdentifyResult r = Identify(options);
+    ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+    const std::string path = dir.Write("decide_plant.yaml", "");
+    io::WritePlantFile(path, r.plant);
+    const io::YamlNode y = io::YamlNode::Parse(io::LoadPlantFile(path).identification_yaml, path);
+    if (width < 1.0) {
+      ASSERT_TRUE(DecidedByPrior(r, "k_s")) << "prior sigma " << width << " of the data's";
+      EXPECT_FALSE(y.Get("not_identifiable").Elements().empty());
+      bool numbers = false;
+      for (const RankDeficiency& d : r.output_error.decided_by_prior) {
+        numbers = numbers || d.reason.find("of its prior's (posterior variance") != std::string::npos;
+      }
+      EXPECT_TRUE(numbers);
+    } else {
+      EXPECT_FALSE(DecidedByPrior(r, "k_s")) << "prior sigma " << width << " of the data's";
+      EXPECT_TRUE(y.Get("not_identifiable").Elements().empty());  // the data see k_s
+    }
+  }
 }
 
 // A rigid axis whose velocity never changes sign: F_c and the force offset are collinear
