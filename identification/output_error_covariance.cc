@@ -290,8 +290,9 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
                      "a rig needs {} > 0: the log does not separate {} from the other terms of the "
                      "model (or a term the model lacks takes its place)",
                      p[j], kAtZeroFraction, reference, against_prior, names[j], names[j])});
-    // Not decided by its prior, then (FindDecidedByPrior's rank test cannot tell: at p -> 0 the
-    // data's and the prior's information in z = log p both scale as p^2).
+    // Not decided by its prior, then, but a fault (FindDecidedByPrior cannot tell: at p -> 0
+    // the data's information in z = log p scales as p^2, a Gaussian prior's too, (p / sigma)^2,
+    // and a log-normal prior's is the constant 1 / (log factor)^2, so the prior looks decisive).
     for (RankDeficiency& d : result.decided_by_prior) std::erase(d.parameters, names[j]);
     std::erase_if(result.decided_by_prior, [](const RankDeficiency& d) { return d.parameters.empty(); });
   }

@@ -3,19 +3,20 @@
 # sigma). No stiffness or damping is published for this robot (the data authors' model is
 # rigid): the medians are orders of magnitude from the joint mode and the inertia, not
 # datasheet values (reports/kuka/README.md, "Log-normal scale priors").
-#   k_s = omega^2 J_r: the joint mode 18-20 Hz (omega = 2 pi 19 = 119 rad/s, omega^2 = 14,250)
+#   k_s = omega^2 J_r: a joint mode of 19 Hz (omega = 2 pi 19 = 119 rad/s, omega^2 = 14,250),
+#     taken from the flexible fits' own output (18-20 Hz), not an independent measurement,
 #     and J_r, the reduced inertia of the link and the reflected motor, at most a quarter of
 #     the total link-side inertia (an equal split) and far less for an uneven one: the total
 #     from the rigid torque balance (reports/kuka/rigid_regression.py) is about
-#     2,500 kg m^2 (2,274-2,848 on recordings A-C); J_r = total / 20 = 125 kg m^2 (the geometric middle of
+#     2,500 kg m^2 (2,274-2,848 on recordings A-C); J_r = total / 20 (a choice) = 125 kg m^2 (chosen as the geometric middle of
 #     total / 100 .. total / 4, a factor 5 either side): 14,250 x 125 = 1.8e6 N m/rad, factor 5.
-#   k_d = 2 zeta omega J_r: a damping ratio zeta of 0.07 (within a factor 3: 0.025-0.2) of the
+#   k_d = 2 zeta omega J_r: a damping ratio zeta of 0.07, a choice, not measured (within a factor 3: 0.025-0.2) of the
 #     same mode and J_r: 2 x 0.07 x 119 x 125 = 2.1e3 N m s/rad; the factors 3 and 5 combined
 #     (exp(sqrt(log(3)^2 + log(5)^2)) = 7): factor 7. Unlike the Gaussian 2000 +- 2000 of
 #     kuka_axis2_damping_prior.yaml (cost 0.5 at k_d = 0), this one costs 0.5 (log(k_d /
 #     median) / log 7)^2: 18 at a millionth of the median.
-#   q_load_offset ~ N(0, 0.01 rad): the two encoders are zeroed within 10 mrad (the dataset's
-#     README and the fits give about 1e-3 rad).
+#   q_load_offset ~ N(0, 0.01 rad): 10 mrad is a choice: the dataset's README gives no number
+#     for the encoders' zero; fits without this prior put the offset at a few mrad.
 identification:
   parameters:
     k_s: {prior: {median: 1.8e6, factor: 5}}
