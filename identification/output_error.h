@@ -160,8 +160,9 @@
 // information (its deficiencies are faults) and on the data's alone (with the priors'
 // (dr/dz)^2 taken off the diagonal, PriorSpec::Slope); a direction the data do not see
 // but the posterior does is listed in decided_by_prior, and so is a parameter whose data-only
-// (marginal) information is below its prior's, i.e. whose posterior variance is above half
-// the prior's (output_error_covariance.cc, ListPriorDominated; the message gives both).
+// (marginal) information is below its prior's, i.e. whose posterior variance, in the
+// covariance the intervals are made of (the sandwich by default), is above half the prior's
+// (output_error_covariance.cc, ListPriorDominated; the message gives both).
 //
 // Thread safety: FitOutputError shares nothing between calls.
 #pragma once

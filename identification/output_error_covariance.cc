@@ -50,30 +50,24 @@ constexpr double kPivotFraction = 1e-10;
 // The standard normal's 0.975 quantile: the half-width of a 95 % interval in sigmas.
 constexpr double kNormal975 = 1.96;
 
-// The directions that the data alone do not see and a prior decides (see the header): the
-// rank test of `info` (free parameters, z coordinates) with the priors taken off.
 // A parameter the log barely sees: its data-only information is below its prior's. In the
 // posterior (data and prior) the marginal variance of z_k is then above half the prior's
 // variance 1 / slope^2 (one parameter: 1 / (d + p) > 1 / (2 p) exactly when d < p; with
-// correlated parameters the marginal variance counts what the others take away). Such a
-// parameter is listed in decided_by_prior, with the numbers, unless the rank test above
-// listed it already; the data's marginal information, reported, is 1 / variance - the prior's.
-// `info` is the posterior information (the data's and the priors').
-void ListPriorDominated(const Eigen::MatrixXd& info, const std::vector<int>& free, const std::vector<std::string>& names,
+// correlated parameters the marginal variance counts what the others take away). `cov` is
+// the covariance the intervals are made of (z coordinates, free parameters: the white one,
+// or the sandwich that widens it for correlated residuals and the scatter between logs), so
+// d is the data's effective information, the one the printed interval shows. Such a
+// parameter is listed in decided_by_prior, with the numbers, unless the rank test listed it
+// already, or it is not separable, or at zero (a fault, RankTest); the data's marginal
+// information, reported, is 1 / variance - the prior's.
+void ListPriorDominated(const Eigen::MatrixXd& cov, const std::vector<int>& free,
+                        const std::vector<bool>& separable, const std::vector<std::string>& names,
                         const std::vector<ParameterStart>& start, const std::vector<bool>& is_log,
                         const std::vector<double>& p, OutputErrorResult* result) {
   const int nz = static_cast<int>(free.size());
-  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
-  const Eigen::MatrixXd normalised =
-      scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normalised);
-  if (ldlt.info() != Eigen::Success) return;
-  const Eigen::MatrixXd cov = scale.cwiseInverse().asDiagonal() *
-                              ldlt.solve(Eigen::MatrixXd::Identity(nz, nz)) *
-                              scale.cwiseInverse().asDiagonal();
   for (int k = 0; k < nz; ++k) {
     const ParameterStart& s = start[free[k]];
-    if (!s.prior) continue;
+    if (!s.prior || !separable[free[k]] || result->parameters[free[k]].at_zero) continue;
     const double slope = s.prior->Slope(p[free[k]], is_log[free[k]]);
     const double prior_information = slope * slope;
     const double variance_ratio = cov(k, k) * prior_information;  // posterior / prior variance
@@ -95,6 +89,8 @@ void ListPriorDominated(const Eigen::MatrixXd& info, const std::vector<int>& fre
   }
 }
 
+// The directions that the data alone do not see and a prior decides (see the header): the
+// rank test of `info` (free parameters, z coordinates) with the priors taken off.
 void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& free,
                         const std::vector<std::string>& names,
                         const std::vector<ParameterStart>& start, const std::vector<bool>& is_log,
@@ -134,7 +130,6 @@ void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& fre
         std::max(eig.eigenvalues()[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
     result->decided_by_prior.push_back(std::move(d));
   }
-  ListPriorDominated(info, free, names, start, is_log, p, result);
 }
 
 // How the shooting states were eliminated from the information (SchurInformation).
@@ -570,6 +565,7 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
                     "intervals alone");
     }
   }
+  ListPriorDominated(cov_z_free, free, separable, c.names, start, c.is_log, c.values, &result);
   WriteIntervals(c, free, separable, cov_z_free, side, &result);
 }
 
