@@ -6,6 +6,26 @@
 
 namespace ninatune::identification {
 
+namespace {
+
+// The `probability` quantile (0.5 <= probability < 1) of a distribution function rising from
+// 0.5 at 0: the upper end doubled from 1 until it passes, then bisection to 1e-13 relative.
+template <typename Cdf>
+double QuantileByBisection(double probability, const Cdf& cdf) {
+  double lo = 0.0, hi = 1.0;
+  while (cdf(hi) < probability) {
+    lo = hi;
+    hi *= 2.0;
+  }
+  while (hi - lo > 1e-13 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (cdf(mid) < probability ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
 double StudentTCdf(double t, int dof) {
   if (dof < 1) throw std::invalid_argument("StudentTCdf: dof must be >= 1");
   const double theta = std::atan(std::abs(t) / std::sqrt(static_cast<double>(dof)));
@@ -38,16 +58,7 @@ double StudentTQuantile(double probability, int dof) {
   if (dof < 1 || !(probability >= 0.5 && probability < 1.0)) {
     throw std::invalid_argument("StudentTQuantile: needs dof >= 1 and 0.5 <= probability < 1");
   }
-  double lo = 0.0, hi = 1.0;
-  while (StudentTCdf(hi, dof) < probability) {
-    lo = hi;
-    hi *= 2.0;
-  }
-  while (hi - lo > 1e-13 * hi) {
-    const double mid = 0.5 * (lo + hi);
-    (StudentTCdf(mid, dof) < probability ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return QuantileByBisection(probability, [dof](double t) { return StudentTCdf(t, dof); });
 }
 
 namespace {
@@ -106,16 +117,8 @@ double StudentTQuantileFractional(double probability, double dof) {
     throw std::invalid_argument(
         "StudentTQuantileFractional: needs 0 < dof <= 1e6 (finite) and 0.5 <= probability < 1");
   }
-  double lo = 0.0, hi = 1.0;
-  while (StudentTCdfFractional(hi, dof) < probability) {
-    lo = hi;
-    hi *= 2.0;
-  }
-  while (hi - lo > 1e-13 * hi) {
-    const double mid = 0.5 * (lo + hi);
-    (StudentTCdfFractional(mid, dof) < probability ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return QuantileByBisection(probability,
+                             [dof](double t) { return StudentTCdfFractional(t, dof); });
 }
 
 }  // namespace ninatune::identification
