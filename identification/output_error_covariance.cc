@@ -394,7 +394,23 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   // C - 1: t), the priors' part is known (the normal quantile): t^2 sigma_logs^2 = t^2 V_logs
   // + 1.96^2 V_priors. (Both with t, a tight prior alone widened two copies of one log 3.6
   // times.)
-  const Eigen::MatrixXd logs = SandwichCovariance(bread, clusters.meat);
+  // A parameter at zero (its lower limit) gets no interval (WriteIntervals) and has no
+  // scatter between the logs: it is held at its limit. Its row and column are left out of
+  // the term over the logs. With next to no information its white variance is huge (6.6e276
+  // for b_load in the KUKA axis 2 A + B fit, reports/kuka/), and the leverage correction
+  // leaves rounding of 1e-27 in its row of the meat, where the HAC meat has 1e-274: bread *
+  // meat * bread overflowed for every parameter. Without a parameter at zero, `held` is
+  // `bread` and `logs_meat` the cluster meat, bit for bit.
+  Eigen::MatrixXd held = bread;
+  Eigen::MatrixXd logs_meat = clusters.meat;
+  for (int k = 0; k < nz; ++k) {
+    if (!result->parameters[free[k]].at_zero) continue;
+    held.row(k).setZero();
+    held.col(k).setZero();
+    logs_meat.row(k).setZero();
+    logs_meat.col(k).setZero();
+  }
+  const Eigen::MatrixXd logs = SandwichCovariance(held, logs_meat);
   Eigen::MatrixXd prior_meat = Eigen::MatrixXd::Zero(nz, nz);
   AddPriorInformation(c, free, &prior_meat);
   const Eigen::MatrixXd priors = SandwichCovariance(bread, prior_meat);
@@ -402,7 +418,7 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   const double t_clusters = StudentTQuantile(0.975, clusters.clusters - 1);
   // Per parameter t at Bell and McCaffrey's degrees of freedom (C - 1 for equal logs, fewer
   // where one log's term is small and the others' are nearly opposite; long_run_covariance.h).
-  const Eigen::VectorXd dof = ClusterDegreesOfFreedom(clusters, bread);
+  const Eigen::VectorXd dof = ClusterDegreesOfFreedom(clusters, held);
   if (!dof.allFinite()) return SandwichFailure::kLogs;  // its trace or squares overflowed
   side->hac = cov->diagonal();
   side->logs = logs.diagonal();
