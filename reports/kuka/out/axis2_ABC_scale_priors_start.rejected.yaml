@@ -13,13 +13,13 @@ plant:
     b_motor: 0.031452949509233316  # N m s/rad
     tau_c_motor: 1.8401513593479617  # N m
   uncertainty:  # 1-sigma
-    J_load: 28.281580869511657
-    g_load: 2094.075053816733
-    k_s: 464654.51697964466
-    k_d: 103.70384864875105
-    J_motor: 0.01719617126905625
-    b_motor: 0.0015457507934370064
-    tau_c_motor: 0.1943502484205834
+    J_load: 39.83580211024218
+    g_load: 3029.160462042155
+    k_s: 678142.3001289278
+    k_d: 165.70261092421515
+    J_motor: 0.020444537532985658
+    b_motor: 0.0034061349459229987
+    tau_c_motor: 0.3362715014204251
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv']
@@ -36,7 +36,7 @@ plant:
     equation_error:
       values: {values: {J_load: 12.270343470182889, b_load: 0.8270418264692063, g_load: 36.54818078695796, k_s: 251720.80111459157, k_d: 18.894897931900577, J_motor: 0.0294680920762929, b_motor: 0.028091117283385602, tau_c_motor: 2.0769587972251586, tau_sensor_offset: 0, q_load_offset: -0.007993405250376742, tau_load_bias: -2020.4089969000702}, sigma: {J_load: 1.5377562418442976, b_load: 7.918867591380868, g_load: 9.067502510710726, k_s: 8927.317370623721, k_d: 253.02031775987075, J_motor: 0.00015770968497517404, b_motor: 0.0004036471076221937, tau_c_motor: 0.021393720710166476, tau_sensor_offset: 0, q_load_offset: 1.5950084732851006e-05, tau_load_bias: 4.30165708393477}}
     output_error: {status: converged, segments: 150, segment_duration_s: 0.2, decimation: 1, residuals: 15597, iterations: 353, initial_cost: 11925055847.129282, final_cost: 17244.780727833957, measurement_residuals: 15006, residual_rms_sigma: 214.4976, loss: none, rk4_substeps: 1, step_stiffness: 35.37730221468595}
-    uncertainty: {method: hac_and_logs, kernel: bartlett, bandwidth_samples: 481, bandwidth_s: 1.924, score_rho: 0.9427, sigma_over_white: {J_load: 19.212, g_load: 6.964, k_s: 19.902, k_d: 6.618, J_motor: 10.22, b_motor: 3.117, tau_c_motor: 3.265, q_load_offset: 19.949, tau_load_bias: 6.35}, logs: 3, logs_t_quantile: 4.3027, interval: 'the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs; sigma and the covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, not Student-t ones; the between-log scatter has rank <= logs - 1)', sigma_logs_over_hac: {J_load: 1.428, g_load: 6.029, k_s: 1.4, k_d: 0.544, J_motor: 4.503, b_motor: 0.658, tau_c_motor: 1.458, q_load_offset: 1.332, tau_load_bias: 6.478}, logs_information_share: [0.391, 0.273, 0.336]}
+    uncertainty: {method: hac_and_logs, kernel: bartlett, bandwidth_samples: 481, bandwidth_s: 1.924, score_rho: 0.9427, sigma_over_white: {J_load: 19.212, g_load: 6.964, k_s: 19.902, k_d: 6.618, J_motor: 10.22, b_motor: 3.117, tau_c_motor: 3.265, q_load_offset: 19.949, tau_load_bias: 6.35}, logs: 3, logs_t_quantile: 4.3027, cluster_correction: cr2, interval: 'the wider of 1.96 sigma_hac and logs_t_quantiles sigma_logs; sigma and the covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, not Student-t ones; the between-log scatter has rank <= logs - 1)', sigma_logs_over_hac: {J_load: 1.659, g_load: 6.717, k_s: 1.628, k_d: 0.702, J_motor: 5.227, b_motor: 1.387, tau_c_motor: 2.479, q_load_offset: 1.59, tau_load_bias: 7.021}, logs_degrees_of_freedom: {J_load: 1.673, g_load: 1.585, k_s: 1.627, k_d: 1.644, J_motor: 1.952, b_motor: 1.912, tau_c_motor: 1.964, q_load_offset: 1.505, tau_load_bias: 2}, logs_t_quantiles: {J_load: 5.2174, g_load: 5.5868, k_s: 5.4, k_d: 5.3309, J_motor: 4.4064, b_motor: 4.4985, tau_c_motor: 4.3796, q_load_offset: 5.9873, tau_load_bias: 4.3027}, logs_information_share: [0.391, 0.273, 0.336]}
     noise_sigma: {q_load: 0.0009162305283702479, q_motor: 0.07825416999603393, tau_load: 1}
     data_noise_sigma: {q_load: 1.0367761668628236e-05, q_motor: 0.00026009651595972484}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset, tau_load_bias]
@@ -54,14 +54,16 @@ plant:
       - [0.3291, 0, -0.4417, 0.3182, 0.0607, -0.3327, -0.0062, 0.1414, 0, 0.3197, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
     sensor_offsets: {q_load: -0.0056342132714136866, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.007491745839502993, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.012445879852658114, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
-    load_bias: {value: -1982.0009808350387, sigma: 265.75604645255135, estimated: true}
+    load_bias: {value: -1982.0009808350387, sigma: 288.033752917841, estimated: true}
     priors:
-      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 464654.51697964466, posterior_sigma_log: 1.36760273581743, posterior_over_prior_sigma: 0.8497393563626691}
-      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 103.70384864875105, posterior_sigma_log: 0.8081909388454289, posterior_over_prior_sigma: 0.4153279837909185}
-      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.007491745839502993, posterior_over_prior_sigma: 0.7491745839502993}
-    not_identifiable: []
+      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 678142.3001289278, posterior_sigma_log: 1.9959544802412301, posterior_over_prior_sigma: 1.2401562463646487}
+      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 165.70261092421515, posterior_sigma_log: 1.291363343182858, posterior_over_prior_sigma: 0.6636294814587302}
+      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.012445879852658114, posterior_over_prior_sigma: 1.2445879852658115}
+    not_identifiable:
+      - {parameter: k_s, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 1.54 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.00017 rad, 1.94e+05 times the load encoder''s smallest step (8.7e-10 rad)'}
+      - {parameter: q_load_offset, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 1.55 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'}
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
@@ -83,4 +85,6 @@ plant:
       equation_error_condition_number: 5.6075713435614585
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
+      - 'k_s is not identifiable from these logs: the data''s information on it is 0 of its prior''s (posterior variance 1.54 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.00017 rad, 1.94e+05 times the load encoder''s smallest step (8.7e-10 rad)'
+      - 'q_load_offset is not identifiable from these logs: the data''s information on it is 0 of its prior''s (posterior variance 1.55 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'
       - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'

@@ -13,13 +13,13 @@ plant:
     b_motor: 0.030504634386872845  # N m s/rad
     tau_c_motor: 1.884244164129379  # N m
   uncertainty:  # 1-sigma
-    J_load: 34.260487570376824
-    g_load: 1575.2366086388588
-    k_s: 510444.3082627093
-    k_d: 59.656772587262395
-    J_motor: 0.03755696443711962
-    b_motor: 0.01564179389140613
-    tau_c_motor: 0.7272405284447961
+    J_load: 39.268523911638624
+    g_load: 1763.2184723356538
+    k_s: 584993.5334394306
+    k_d: 73.53838208556544
+    J_motor: 0.03759879726212461
+    b_motor: 0.01433839355867906
+    tau_c_motor: 0.6366051545269643
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
@@ -36,7 +36,7 @@ plant:
     equation_error:
       values: {values: {J_load: 10.283145477294374, b_load: 0, g_load: 0, k_s: 228575.69738568974, k_d: 17.136772273291037, J_motor: 0.03115323311433917, b_motor: 0.032528439438043386, tau_c_motor: 1.7002688269201338, tau_sensor_offset: 0, q_load_offset: -0.008132862218925146, tau_load_bias: -1842.5791609903658}, sigma: {J_load: 1.4004723787324938, b_load: 0, g_load: 0, k_s: 14685.706627097446, k_d: 229.07203857138737, J_motor: 0.00016246800181392103, b_motor: 0.00041724559986803985, tau_c_motor: 0.024026600600067737, tau_sensor_offset: 0, q_load_offset: 1.972813870242135e-05, tau_load_bias: 4.588588957189036}}
     output_error: {status: converged, segments: 100, segment_duration_s: 0.2, decimation: 1, residuals: 10399, iterations: 388, initial_cost: 7799144428.193208, final_cost: 13697.431288498476, measurement_residuals: 10004, residual_rms_sigma: 178.3261, loss: none, rk4_substeps: 1, step_stiffness: 35.37730221468595}
-    uncertainty: {method: hac_and_logs, kernel: bartlett, bandwidth_samples: 328, bandwidth_s: 1.312, score_rho: 0.9479, sigma_over_white: {J_load: 18.109, g_load: 5.462, k_s: 18.071, k_d: 1.488, J_motor: 5.482, b_motor: 4.172, tau_c_motor: 5.993, q_load_offset: 18.191, tau_load_bias: 6.706}, logs: 2, logs_t_quantile: 12.7062, interval: 'the wider of 1.96 sigma_hac and logs_t_quantile sigma_logs; sigma and the covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, not Student-t ones; the between-log scatter has rank <= logs - 1)', sigma_logs_over_hac: {J_load: 0.466, g_load: 2.557, k_s: 0.474, k_d: 0.724, J_motor: 8.04, b_motor: 2.202, tau_c_motor: 1.333, q_load_offset: 0.412, tau_load_bias: 3.145}, logs_information_share: [0.602, 0.398]}
+    uncertainty: {method: hac_and_logs, kernel: bartlett, bandwidth_samples: 328, bandwidth_s: 1.312, score_rho: 0.9479, sigma_over_white: {J_load: 18.109, g_load: 5.462, k_s: 18.071, k_d: 1.488, J_motor: 5.482, b_motor: 4.172, tau_c_motor: 5.993, q_load_offset: 18.191, tau_load_bias: 6.706}, logs: 2, logs_t_quantile: 12.7062, cluster_correction: cr2, interval: 'the wider of 1.96 sigma_hac and logs_t_quantiles sigma_logs; sigma and the covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, not Student-t ones; the between-log scatter has rank <= logs - 1)', sigma_logs_over_hac: {J_load: 0.534, g_load: 2.862, k_s: 0.543, k_d: 0.893, J_motor: 8.049, b_motor: 2.019, tau_c_motor: 1.167, q_load_offset: 0.476, tau_load_bias: 3.7}, logs_degrees_of_freedom: {J_load: 1, g_load: 1, k_s: 1, k_d: 1, J_motor: 1, b_motor: 1, tau_c_motor: 1, q_load_offset: 1, tau_load_bias: 1}, logs_t_quantiles: {J_load: 12.7062, g_load: 12.7062, k_s: 12.7062, k_d: 12.7062, J_motor: 12.7062, b_motor: 12.7062, tau_c_motor: 12.7062, q_load_offset: 12.7062, tau_load_bias: 12.7062}, logs_information_share: [0.602, 0.398]}
     noise_sigma: {q_load: 0.000566210891786331, q_motor: 0.06341928494809404, tau_load: 1}
     data_noise_sigma: {q_load: 1.1660661780561654e-05, q_motor: 0.00026706114071670204}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset, tau_load_bias]
@@ -54,14 +54,17 @@ plant:
       - [0.2839, 0, 0.1375, 0.2916, -0.0964, 0.3046, -0.1428, 0.4192, 0, 0.3029, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
     sensor_offsets: {q_load: -0.005303567863347002, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.0069460173922089785, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.008011727415286331, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
-    load_bias: {value: -1829.0483982933029, sigma: 387.02801979002584, estimated: true}
+    load_bias: {value: -1829.0483982933029, sigma: 455.27508508454883, estimated: true}
     priors:
-      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 510444.3082627093, posterior_sigma_log: 1.504928089418874, posterior_over_prior_sigma: 0.9350643959559977}
-      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 59.656772587262395, posterior_sigma_log: 3.8886508190359694, posterior_over_prior_sigma: 1.998371209957358}
-      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.0069460173922089785, posterior_over_prior_sigma: 0.6946017392208979}
-    not_identifiable: []
+      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 584993.5334394306, posterior_sigma_log: 1.7247193990618437, posterior_over_prior_sigma: 1.0716284149497837}
+      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 73.53838208556544, posterior_sigma_log: 4.79350587243588, posterior_over_prior_sigma: 2.463374721984464}
+      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.008011727415286331, posterior_over_prior_sigma: 0.801172741528633}
+    not_identifiable:
+      - {parameter: k_s, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 1.15 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'}
+      - {parameter: k_d, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 6.07 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'}
+      - {parameter: q_load_offset, decided_by: prior, reason: 'the data''s information on it is 0.558 of its prior''s (posterior variance 0.642 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'}
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
@@ -82,4 +85,7 @@ plant:
       equation_error_condition_number: 7.496825769883337
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
+      - 'k_s is not identifiable from these logs: the data''s information on it is 0 of its prior''s (posterior variance 1.15 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'
+      - 'k_d is not identifiable from these logs: the data''s information on it is 0 of its prior''s (posterior variance 6.07 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'
+      - 'q_load_offset is not identifiable from these logs: the data''s information on it is 0.558 of its prior''s (posterior variance 0.642 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'
       - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'

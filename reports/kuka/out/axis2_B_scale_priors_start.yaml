@@ -61,7 +61,8 @@ plant:
       k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 224908.845640762, posterior_sigma_log: 0.5579936096743026, posterior_over_prior_sigma: 0.3467009229516644}
       k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 23.59653844286271, posterior_sigma_log: 3.1795762887996357, posterior_over_prior_sigma: 1.6339789842522965}
       q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.0025607847166878505, posterior_over_prior_sigma: 0.25607847166878506}
-    not_identifiable: []
+    not_identifiable:
+      - {parameter: k_d, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 2.67 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 9.6e-05 rad, 2.56e+04 times the load encoder''s smallest step (3.8e-09 rad)'}
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
@@ -81,4 +82,5 @@ plant:
       equation_error_condition_number: 18.76028929414265
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
+      - 'k_d is not identifiable from this log: the data''s information on it is 0 of its prior''s (posterior variance 2.67 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 9.6e-05 rad, 2.56e+04 times the load encoder''s smallest step (3.8e-09 rad)'
       - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'

@@ -61,7 +61,10 @@ plant:
       k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 124599.75836075601, posterior_sigma_log: 1.2472944969495914, posterior_over_prior_sigma: 0.7749876446387384}
       k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 5.981079125305097, posterior_sigma_log: 1.8843419805157604, posterior_over_prior_sigma: 0.9683602202447824}
       q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.029362341041753975, posterior_over_prior_sigma: 2.9362341041753974}
-    not_identifiable: []
+    not_identifiable:
+      - {parameter: k_s, decided_by: prior, reason: 'the data''s information on it is 0.665 of its prior''s (posterior variance 0.601 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 7.4e-05 rad, 3.04e+04 times the load encoder''s smallest step (2.4e-09 rad)'}
+      - {parameter: k_d, decided_by: prior, reason: 'the data''s information on it is 0.0664 of its prior''s (posterior variance 0.938 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 7.4e-05 rad, 3.04e+04 times the load encoder''s smallest step (2.4e-09 rad)'}
+      - {parameter: q_load_offset, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 8.62 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'}
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
@@ -81,4 +84,7 @@ plant:
       equation_error_condition_number: 14.43523646931044
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
+      - 'k_s is not identifiable from this log: the data''s information on it is 0.665 of its prior''s (posterior variance 0.601 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 7.4e-05 rad, 3.04e+04 times the load encoder''s smallest step (2.4e-09 rad)'
+      - 'k_d is not identifiable from this log: the data''s information on it is 0.0664 of its prior''s (posterior variance 0.938 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 7.4e-05 rad, 3.04e+04 times the load encoder''s smallest step (2.4e-09 rad)'
+      - 'q_load_offset is not identifiable from this log: the data''s information on it is 0 of its prior''s (posterior variance 8.62 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'
       - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'

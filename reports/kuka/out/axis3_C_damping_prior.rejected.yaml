@@ -60,7 +60,8 @@ plant:
     priors:
       k_s: {mean: 4600000, sigma: 2300000, posterior_sigma: 352067.8288183675, posterior_over_prior_sigma: 0.15307296905146414}
       k_d: {mean: 2000, sigma: 2000, posterior_sigma: 2371.6958256132043, posterior_over_prior_sigma: 1.1858479128066022}
-    not_identifiable: []
+    not_identifiable:
+      - {parameter: k_d, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 1.41 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 6.3e-05 rad, 1.54e+04 times the load encoder''s smallest step (4.1e-09 rad)'}
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
@@ -79,4 +80,5 @@ plant:
       equation_error_condition_number: 116.65580070697906
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
+      - 'k_d is not identifiable from this log: the data''s information on it is 0 of its prior''s (posterior variance 1.41 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 6.3e-05 rad, 1.54e+04 times the load encoder''s smallest step (4.1e-09 rad)'
       - 'the fit drove g_load to zero, its lower limit: the data put it at 0 (no interval)'
