@@ -364,4 +364,31 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
   return result;
 }
 
+// The equation error's values as the final estimates (95 % intervals of +-1.96 sigma; a
+// parameter held at 0 is at_zero, without an interval).
+std::vector<ParameterEstimate> EquationErrorEstimates(const EquationErrorResult& ee) {
+  std::vector<ParameterEstimate> estimates;
+  for (std::size_t j = 0; j < ee.names.size(); ++j) {
+    ParameterEstimate e;
+    e.name = ee.names[j];
+    e.value = ee.values[j];
+    e.fixed = !ee.estimated[j];
+    e.sigma = ee.sigma[j];
+    e.lower95 = e.value - 1.96 * e.sigma;
+    e.upper95 = e.value + 1.96 * e.sigma;
+    e.identifiable = std::isfinite(e.sigma);
+    if (!e.identifiable) e.lower95 = -INFINITY, e.upper95 = INFINITY;
+    if (std::find(ee.at_bound.begin(), ee.at_bound.end(), e.name) != ee.at_bound.end()) {
+      e.fixed = false;
+      e.at_zero = true;
+      e.identifiable = false;
+      e.sigma = std::nan("");
+      e.lower95 = 0.0;
+      e.upper95 = INFINITY;
+    }
+    estimates.push_back(e);
+  }
+  return estimates;
+}
+
 }  // namespace ninatune::identification

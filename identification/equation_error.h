@@ -46,6 +46,7 @@
 
 #include "identification/experiment_log.h"
 #include "identification/numerical_outcome.h"
+#include "identification/output_error.h"
 #include "identification/preprocessing.h"
 
 namespace ninatune::identification {
@@ -81,5 +82,10 @@ enum class TorqueSensorRows {
 EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
                                      const KnownConstants& constants, TorqueSensorRows sensor_rows,
                                      const std::map<std::string, double>& fixed);
+
+// The equation error's values as final estimates (the method's result when it is the
+// method): 95 % intervals of +-1.96 sigma; a parameter held at 0 is at_zero, without an
+// interval.
+std::vector<ParameterEstimate> EquationErrorEstimates(const EquationErrorResult& ee);
 
 }  // namespace ninatune::identification

@@ -232,6 +232,16 @@ void ReadMethod(const io::YamlNode& id, ExperimentSpec* spec) {
                                    : LossKind::kCauchy;
     spec->loss_scale = node->GetDoubleOr("scale", spec->loss_scale, io::NumberRule::Positive());
   }
+  if (const auto node = id.Find("starts")) {
+    if (!spec->output_error) node->Fail("several starts are for the output error (method: output_error)");
+    node->ExpectKeys({"count", "factor", "seed"});
+    if (const auto count = node->Find("count")) spec->starts.count = count->AsInt(1, 1000);
+    if (const auto factor = node->Find("factor")) {
+      spec->starts.factor = factor->AsDouble(io::NumberRule::Between(1.0, 1e6));
+      if (!(spec->starts.factor > 1.0)) factor->Fail("expected a factor above 1, found 1");
+    }
+    if (const auto seed = node->Find("seed")) spec->starts.seed = seed->AsInt(0, 2147483647);
+  }
 }
 
 // A prior: {mean, sigma} (Gaussian, parameter units; the mean against the parameter's sign
@@ -343,7 +353,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
                  "segment_duration", "output_error_decimation", "loss", "parameters",
                  "min_fit_percent", "max_residual_rms", "max_iterations", "alignment",
                  "uncertainty", "load_bias", "validation_horizon", "max_samples",
-                 "shooting_substeps"});
+                 "shooting_substeps", "starts"});
   ReadValidationAndLimits(id, &spec);
   if (const auto node = id.Find("model")) {
     spec.model =

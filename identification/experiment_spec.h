@@ -33,6 +33,7 @@
 //                                     # positive = the channel lags q_motor)
 //     max_samples: 200000             # a longer log is refused up front (--max-samples)
 //     shooting_substeps: auto         # or N: RK4 sub-steps of the output error's step
+//     starts: {count: 8, factor: 10, seed: 1}   # output error from several starts (StartsSpec)
 //
 // Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
 // Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
@@ -88,6 +89,12 @@ struct PriorSpec {
     if (kind == PriorKind::kGaussian) return (log_parameter ? p : 1.0) / sigma;
     return (log_parameter ? 1.0 : 1.0 / p) / std::log(factor);
   }
+  // The prior's residual at p (the fit's prior residual block): (p - mean) / sigma or
+  // (log p - log median) / log factor; NaN for a log-normal prior at p <= 0.
+  double Residual(double p) const {
+    if (kind == PriorKind::kGaussian) return (p - mean) / sigma;
+    return p > 0.0 ? (std::log(p) - std::log(median)) / std::log(factor) : std::nan("");
+  }
   // How much the data narrowed the prior: the posterior sigma over the prior's, in the
   // prior's units (for a log-normal one: sigma / value, the posterior's sigma of log p).
   double PosteriorRatio(double value, double posterior_sigma) const {
@@ -140,6 +147,16 @@ enum class AlignmentMode { kAuto, kOff, kGiven };
 // {initial: 0, fixed: true} into `parameters` for kOff.
 enum class LoadBias { kOff, kEstimate };
 
+// Several starts of the output error (identification/multi_start.h): the usual start
+// (OutputErrorStart) and count - 1 more, each free positive parameter's drawn log-uniformly
+// within `factor` of its usual start (the offsets keep theirs) from `seed`. count 1, the
+// default: the one fit, as without the key.
+struct StartsSpec {
+  int count = 1;
+  double factor = 10.0;  // > 1
+  int seed = 1;
+};
+
 struct ExperimentSpec {
   std::string source;                      // spec file, "" when none was given
   std::optional<ModelKind> model;
@@ -180,6 +197,7 @@ struct ExperimentSpec {
   // RK4 sub-steps per output-error step (output_error.h): 0 = auto (chosen from the start
   // values so that the step is stable in the Coulomb band; 1 wherever one step is stable).
   int shooting_substeps = 0;
+  StartsSpec starts;
   // The line of a key checked against the logs ("preprocessing.cutoff_hz",
   // "alignment.q_load", "max_samples", "columns.tau_motor.scale"), and the command-line flag
   // that overrode a key.

@@ -318,6 +318,46 @@ void AddPriors(const ExperimentSpec& spec, const IdentifyResult& r, JsonValue* o
 
 }  // namespace
 
+namespace {
+
+// Several starts (multi_start.h): the spec's draw, the test, every start's outcome and the
+// intervals the set widened (start numbers from 1, as printed).
+JsonValue StartsBlock(const StartsSpec& spec, const StartsDecision& d) {
+  JsonValue records = io::JsonArrayOf(d.records, [](const StartRecord& r) {
+    return JsonValue(Object{{"start", r.start + 1},
+                            {"outcome", r.outcome},
+                            {"objective", r.objective},
+                            {"statistic", r.statistic},
+                            {"in_set", r.in_set},
+                            {"same_as_best", r.same_as_best}})
+        .Flow();
+  });
+  JsonValue widened = JsonValue::EmptyObject();
+  for (std::size_t i = 0; i < d.widened.size(); ++i) {
+    JsonValue interval = JsonValue::EmptyArray();
+    interval.Append(d.widened_lower[i]);
+    interval.Append(d.widened_upper[i]);
+    widened.Set(d.widened[i], JsonValue(Object{{"interval", std::move(interval).Flow()},
+                                               {"sigma_factor", d.widening[i]}})
+                                  .Flow());
+  }
+  JsonValue out(Object{{"count", spec.count}, {"factor", spec.factor}, {"seed", spec.seed},
+                       {"best", d.best + 1}});
+  if (d.dof > 0.0) {
+    out.Set("test", JsonValue(Object{{"statistic", "QLR / c, QLR = 2 (cost - best cost)"},
+                                     {"probability", 0.95},
+                                     {"scale_c", d.scale},
+                                     {"degrees_of_freedom", d.dof},
+                                     {"threshold", d.threshold}})
+                        .Flow());
+  }
+  out.Set("records", std::move(records));
+  out.Set("widened", std::move(widened));
+  return out;
+}
+
+}  // namespace
+
 io::JsonValue IdentificationBlock(const IdentifyOptions& options, const IdentifyResult& result,
                                   double log_sample_time) {
   const ExperimentSpec& spec = result.spec;
@@ -356,6 +396,7 @@ io::JsonValue IdentificationBlock(const IdentifyOptions& options, const Identify
                            .Flow());
   }
   AddPriors(spec, result, &y);
+  if (result.starts) y.Set("starts", StartsBlock(spec.starts, *result.starts));
   // Lists, not maps keyed by the log: the same log may be given twice.
   y.Set("min_fit_percent", spec.min_fit_percent);
   if (result.output_error_used) y.Set("max_residual_rms", spec.max_residual_rms);

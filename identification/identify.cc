@@ -13,6 +13,7 @@
 #include "identification/fit_gates.h"
 #include "identification/identifiability.h"
 #include "identification/message_text.h"
+#include "identification/multi_start.h"
 #include "identification/identification_yaml.h"
 #include "identification/shooting_substeps.h"
 #include "identification/spec_log_checks.h"
@@ -38,6 +39,7 @@ void ApplyOverrides(const IdentifyOptions& o, ExperimentSpec* spec) {
   if (o.output_error_decimation) spec->output_error_decimation = *o.output_error_decimation;
   if (o.min_fit_percent) spec->min_fit_percent = *o.min_fit_percent;
   if (o.max_residual_rms) spec->max_residual_rms = *o.max_residual_rms;
+  if (o.starts) spec->starts.count = *o.starts;
 }
 
 // The logs of one identification as its steps hand them on.
@@ -331,23 +333,36 @@ void ListSpringDecidedByPrior(IdentifyResult* result) {
   if (!spring.parameters.empty()) decided.insert(decided.begin(), std::move(spring));
 }
 
-// The output error from OutputErrorStart, its faults (AddOutputErrorFaults) and its warnings
-// (what a prior decides, what the fit drove to zero); its estimates are the result's.
-void RunOutputError(const IdentifyOptions& options, const IdentifyLogs& logs,
-                    IdentifyResult* result) {
-  const ModelKind kind = options.model;
-  const ExperimentSpec& spec = result->spec;
+// The output error's options from the spec (substeps: the spec's, 0 for auto).
+OutputErrorOptions OutputErrorOptionsOf(const ExperimentSpec& spec, int num_threads) {
   OutputErrorOptions oe;
   oe.segment_duration = spec.segment_duration;
   oe.decimation = spec.output_error_decimation;
   oe.loss = spec.loss;
   oe.loss_scale = spec.loss_scale;
-  oe.num_threads = options.num_threads;
+  oe.num_threads = num_threads;
   oe.max_iterations = spec.max_iterations;
   oe.uncertainty = spec.uncertainty;
-  oe.substeps = spec.shooting_substeps;  // 0: auto, decided here from the start
-  const std::vector<ParameterStart> start = OutputErrorStart(kind, spec, result->equation_error);
-  oe.substeps = DecideShootingSubsteps(kind, spec, logs.estimation, result->constants, start, oe);
+  oe.substeps = spec.shooting_substeps;
+  return oe;
+}
+
+// The RK4 sub-steps of the output error, decided from `start` when the spec says auto.
+int ShootingSubstepsFor(ModelKind kind, const IdentifyLogs& logs, const IdentifyResult& result,
+                        const std::vector<ParameterStart>& start) {
+  const ExperimentSpec& spec = result.spec;
+  return DecideShootingSubsteps(kind, spec, logs.estimation, result.constants, start,
+                                OutputErrorOptionsOf(spec, 1));
+}
+
+// The output error from `start` with `substeps`, its faults (AddOutputErrorFaults) and its
+// warnings (what a prior decides, what the fit drove to zero); its estimates are the result's.
+void RunOutputError(const IdentifyOptions& options, const IdentifyLogs& logs,
+                    const std::vector<ParameterStart>& start, int substeps,
+                    IdentifyResult* result) {
+  const ModelKind kind = options.model;
+  OutputErrorOptions oe = OutputErrorOptionsOf(result->spec, options.num_threads);
+  oe.substeps = substeps;
   result->output_error = FitOutputError(kind, logs.estimation, logs.filtered, result->constants, start, oe);
   OutputErrorResult& fit = result->output_error;
   if (kind == ModelKind::kRig) {
@@ -369,33 +384,6 @@ void RunOutputError(const IdentifyOptions& options, const IdentifyLogs& logs,
     result->warnings.push_back(fmt::format(
         "the fit drove {} to zero, its lower limit: the data put it at 0 (no interval)", name));
   }
-}
-
-// The equation error's values as the final estimates (95 % intervals of +-1.96 sigma; a
-// parameter held at 0 is at_zero, without an interval).
-std::vector<ParameterEstimate> EquationErrorEstimates(const EquationErrorResult& ee) {
-  std::vector<ParameterEstimate> estimates;
-  for (std::size_t j = 0; j < ee.names.size(); ++j) {
-    ParameterEstimate e;
-    e.name = ee.names[j];
-    e.value = ee.values[j];
-    e.fixed = !ee.estimated[j];
-    e.sigma = ee.sigma[j];
-    e.lower95 = e.value - 1.96 * e.sigma;
-    e.upper95 = e.value + 1.96 * e.sigma;
-    e.identifiable = std::isfinite(e.sigma);
-    if (!e.identifiable) e.lower95 = -INFINITY, e.upper95 = INFINITY;
-    if (std::find(ee.at_bound.begin(), ee.at_bound.end(), e.name) != ee.at_bound.end()) {
-      e.fixed = false;
-      e.at_zero = true;
-      e.identifiable = false;
-      e.sigma = std::nan("");
-      e.lower95 = 0.0;
-      e.upper95 = INFINITY;
-    }
-    estimates.push_back(e);
-  }
-  return estimates;
 }
 
 // The final values in ParameterNames(kind) order.
@@ -513,6 +501,58 @@ io::PlantFile PlantFromEstimates(const IdentifyOptions& options, const IdentifyR
   return plant;
 }
 
+// The output error from `start` and, without a fault, the validation and its gates.
+void FitAndValidate(const IdentifyOptions& options, const IdentifyLogs& logs,
+                    const std::vector<ParameterStart>& start, int substeps, IdentifyResult* result) {
+  RunOutputError(options, logs, start, substeps, result);
+  if (!result->faults.empty()) return;
+  ValidateEstimates(options.model, logs, FinalValues(options.model, *result), result);
+}
+
+// The output error from several starts (multi_start.h), each fitted and validated on its
+// own copy of the result, `options.start_threads` at a time (one Ceres thread each: the same
+// bytes at any count); the best passing start is the result (start 0 when none passes), its
+// intervals widened to the hull over the starts the data do not reject.
+void RunStarts(const IdentifyOptions& options, const IdentifyLogs& logs,
+               const std::vector<ParameterStart>& base, int substeps, IdentifyResult* result) {
+  const std::vector<std::vector<ParameterStart>> starts =
+      DrawStarts(base, ParameterTable(options.model), result->spec.starts);
+  std::vector<IdentifyResult> fits(starts.size(), *result);
+  IdentifyOptions one = options;
+  one.num_threads = 1;
+  ForEachStart(starts.size(), options.start_threads, [&](std::size_t i) {
+    FitAndValidate(one, logs, starts[i], substeps, &fits[i]);
+    return fits[i].faults.empty() ? "plant" : FaultKindName(fits[i].faults.front().kind);
+  });
+  std::vector<StartOutcome> outcomes;
+  for (const IdentifyResult& fit : fits) {
+    outcomes.push_back(OutcomeOf(fit.faults, fit.parameters, fit.output_error));
+  }
+  StartsDecision decision = DecideStarts(outcomes, base);
+  *result = std::move(fits[decision.best >= 0 ? decision.best : 0]);
+  if (decision.best >= 0) {
+    WidenToStartSet(outcomes, &decision, &result->parameters, &result->output_error.covariance);
+    result->output_error.parameters = result->parameters;
+  }
+  result->starts = std::move(decision);
+}
+
+// The final method's estimates, validated: the output error from one start or several, or
+// the equation error.
+void EstimateAndValidate(const IdentifyOptions& options, const IdentifyLogs& logs,
+                         IdentifyResult* result) {
+  const ModelKind kind = options.model;
+  if (!result->output_error_used) {
+    result->parameters = EquationErrorEstimates(result->equation_error);
+    if (result->faults.empty()) ValidateEstimates(kind, logs, FinalValues(kind, *result), result);
+    return;
+  }
+  const std::vector<ParameterStart> start = OutputErrorStart(kind, result->spec, result->equation_error);
+  const int substeps = ShootingSubstepsFor(kind, logs, *result, start);
+  if (result->spec.starts.count > 1) return RunStarts(options, logs, start, substeps, result);
+  FitAndValidate(options, logs, start, substeps, result);
+}
+
 // The steps of Identify (identify.h); each returns early, without a plant, on a fault.
 void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
   const ModelKind kind = options.model;
@@ -527,22 +567,15 @@ void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
   FilterForShooting(kind, &logs, result);
   if (!result->faults.empty()) return;
   RunEquationError(kind, logs, result);
-  if (result->output_error_used) {
-    RunOutputError(options, logs, result);
-  } else {
-    result->parameters = EquationErrorEstimates(result->equation_error);
-  }
-  if (!result->faults.empty()) return;
-  const std::vector<double> values = FinalValues(kind, *result);
-  ValidateEstimates(kind, logs, values, result);
+  EstimateAndValidate(options, logs, result);
   const bool rejected =
       !result->faults.empty() &&
       std::all_of(result->faults.begin(), result->faults.end(), [](const IdentificationFault& f) {
         return f.kind == FaultKind::kValidationRejected;
       });
   if (!result->faults.empty() && !rejected) return;
-  io::PlantFile plant =
-      PlantFromEstimates(options, *result, values, logs.estimation.front().sample_time);
+  io::PlantFile plant = PlantFromEstimates(options, *result, FinalValues(kind, *result),
+                                           logs.estimation.front().sample_time);
   if (rejected) {
     result->rejected_plant = std::move(plant);
   } else {

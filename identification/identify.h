@@ -5,7 +5,8 @@
 // plant file (DESIGN.md section 9) with an `identification` block that records every step.
 // identify.cc runs them as named steps, in this order: LoadAndCheckLogs,
 // PreprocessEstimationLogs, ChooseMethod, CheckExcitation, AlignChannels, FilterForShooting,
-// RunEquationError, RunOutputError (or EquationErrorEstimates), ValidateEstimates (with the
+// RunEquationError, RunOutputError (or EquationErrorEstimates; RunStarts for several starts,
+// multi_start.h), ValidateEstimates (with the
 // min_fit_percent and max_residual_rms gates, fit_gates.h) and PlantFromEstimates (the block
 // is a document of the one YAML writer, identification_yaml.h). The printed texts below are
 // in identify_text.cc.
@@ -36,6 +37,7 @@
 #include "identification/equation_error.h"
 #include "identification/experiment_log.h"
 #include "identification/experiment_spec.h"
+#include "identification/multi_start.h"
 #include "identification/numerical_outcome.h"
 #include "identification/output_error.h"
 #include "identification/validation.h"
@@ -50,7 +52,10 @@ struct IdentifyOptions {
   std::optional<std::string> spec_path;
   std::optional<double> gear_ratio;
   std::optional<bool> output_error;  // overrides the spec's method
-  int num_threads = 1;
+  int num_threads = 1;   // Ceres's, for one start
+  // Several starts (spec starts.count > 1) are fitted this many at a time, each with one
+  // Ceres thread (the same bytes at any count); 0: one per core.
+  int start_threads = 0;
   // Command-line overrides of the spec (absent: the spec's value or its default).
   std::optional<int> output_error_max_iterations;  // per Ceres solve
   std::optional<double> segment_duration;          // s
@@ -60,6 +65,7 @@ struct IdentifyOptions {
   std::optional<double> min_fit_percent;
   std::optional<double> max_residual_rms;          // noise sigmas
   std::optional<int> max_samples;                  // rows per log (spec max_samples)
+  std::optional<int> starts;                       // the output error's (spec starts.count)
 };
 
 struct IdentifyResult {
@@ -83,6 +89,10 @@ struct IdentifyResult {
   // k_s and/or k_d when the spring deflection is below the load encoder's step and their
   // priors decide them (the output error's decided_by_prior then starts with it).
   std::optional<RankDeficiency> spring_decided_by_prior;
+  // With several starts (spec starts.count > 1, multi_start.h): every start's outcome, the
+  // test against the best and the intervals it widened. The rest of the result is the
+  // chosen start's (the best passing one, else start 0).
+  std::optional<StartsDecision> starts;
   double seconds = 0.0;
 };
 
@@ -97,6 +107,10 @@ std::string FormatPriors(const IdentifyResult& result);
 // One line per parameter whose scatter over the logs one log alone informs in part
 // (OutputErrorResult::logs_not_estimable); empty otherwise.
 std::string FormatLogsNotEstimable(const IdentifyResult& result);
+
+// With several starts: one line of the decision, one per start (outcome, objective, its
+// statistic against the best, in the set or not) and one per widened interval; "" otherwise.
+std::string FormatStarts(const IdentifyResult& result);
 
 // The printed table: parameter, value, 1-sigma, 95 % interval.
 std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters);

@@ -1,7 +1,8 @@
 // The printed texts of an identification (identify.h): the priors, the faults and the
-// parameter table.
+// parameter table, the starts.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -52,6 +53,35 @@ std::string FormatLogsNotEstimable(const IdentifyResult& result) {
         "notice: {}: {:.0f} % of its variance is informed by one log alone; its scatter over "
         "the logs covers the rest (logs_scatter_not_estimable)\n",
         oe.logs_not_estimable[i], 100.0 * oe.logs_not_estimable_share[i]);
+  }
+  return out;
+}
+
+std::string FormatStarts(const IdentifyResult& result) {
+  if (!result.starts) return "";
+  const StartsDecision& d = *result.starts;
+  const auto passed = std::count_if(d.records.begin(), d.records.end(),
+                                    [](const StartRecord& r) { return r.outcome == "plant"; });
+  std::string out = fmt::format("starts: {} fitted, {} passed every gate", d.records.size(), passed);
+  if (d.best < 0) return out + "; none is a plant: the result is start 1's\n";
+  out += fmt::format("; the best is start {}", d.best + 1);
+  if (d.dof > 0.0) {
+    out += fmt::format("; in the 95 % set: QLR / c <= chi^2_{{0.95, {:.3g}}} = {:.4g} (c = {:.4g})",
+                       d.dof, d.threshold, d.scale);
+  } else {
+    out += " (no covariance: no test, the best alone)";
+  }
+  out += fmt::format("\n{:>7} {:<22} {:>14} {:>10} {:>7} {}\n", "start", "outcome", "objective",
+                     "QLR / c", "in set", "");
+  for (const StartRecord& r : d.records) {
+    out += fmt::format("{:>7} {:<22} {:>14.7g} {:>10.4g} {:>7} {}\n", r.start + 1, r.outcome,
+                       r.objective, r.statistic, r.in_set ? "yes" : "no",
+                       r.start == d.best ? "(best)" : r.same_as_best ? "(the best's minimum)" : "");
+  }
+  for (std::size_t i = 0; i < d.widened.size(); ++i) {
+    out += fmt::format("starts: the {} interval widened {:.3g}x to [{:.6g}, {:.6g}] by the set's "
+                       "other minima\n",
+                       d.widened[i], d.widening[i], d.widened_lower[i], d.widened_upper[i]);
   }
   return out;
 }

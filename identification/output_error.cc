@@ -415,6 +415,7 @@ void ShootingProblem<Model>::RecordResidualRms() {
     ++channel_count[c];
   });
   result_.residual_rms_channel.assign(channels_, 0.0);
+  result_.residual_count_channel = channel_count;
   for (int c = 0; c < channels_; ++c) {
     if (channel_count[c] == 0) continue;
     result_.residual_rms_channel[c] = std::sqrt(channel_sum[c] / channel_count[c]);
@@ -562,7 +563,8 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
                       const std::vector<ParameterStart>& start, const OutputErrorOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   // Ceres logs rejected (non-finite) trial steps as glog warnings; they are expected here.
-  FLAGS_minloglevel = std::max(FLAGS_minloglevel, 3);
+  // Written only when it changes: several starts fit at once (multi_start.h) and only read it.
+  if (FLAGS_minloglevel < 3) FLAGS_minloglevel = 3;
   OutputErrorResult result;
   ShootingProblem<Model> shooting(kind, logs, filtered, constants, start, options, &result);
   SolveWithContinuation(options, &shooting, &result);

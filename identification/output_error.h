@@ -289,6 +289,13 @@ struct OutputErrorResult {
   std::vector<std::string> logs_not_estimable;
   std::vector<double> logs_not_estimable_share;
   std::vector<int> logs_holding_all;
+  // The eigenvalues lambda of H Sigma (H the information with the priors, Sigma the
+  // covariance the intervals use, both over the directions the data see), ascending: how
+  // much wider than the white one the covariance is along each of H's principal directions
+  // (all 1 for kWhite). The quasi-likelihood ratio 2 (cost(p) - cost(p_hat)) of a nearby p
+  // is then distributed as sum_i lambda_i chi^2_1 (Rao and Scott's design effects; the
+  // starts' test, multi_start.h). Empty when the covariance was not computed.
+  std::vector<double> variance_inflation;
   bool covariance_failed = false;
   std::string covariance_message;                  // why, when it failed
   std::vector<SolveRecord> solves;
@@ -314,6 +321,9 @@ struct OutputErrorResult {
   double residual_rms_sigma = std::nan("");
   // Per channel, the RMS of those raw residuals (channel units; 0 for an unlogged channel).
   std::vector<double> residual_rms_channel;
+  // Per channel, how many raw residuals that RMS is over (0 for an unlogged channel): with
+  // it, the output part of the cost under any channel weights (multi_start.h).
+  std::vector<double> residual_count_channel;
   // residual_rms_sigma as the plant file records it (four decimals): what the gate compares
   // and its message prints, so that file, message and decision agree.
   double RecordedResidualRms() const { return std::round(residual_rms_sigma * 1e4) / 1e4; }

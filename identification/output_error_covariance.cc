@@ -362,6 +362,30 @@ std::vector<double> InformationShares(const ShootingScores& scores) {
   return shares;
 }
 
+// OutputErrorResult::variance_inflation: the eigenvalues of H Sigma over the directions the
+// data see, H = s V diag(e) V^T s from the scaled information's eigen-decomposition `eig`
+// (s: `scale`), as those of diag(e)^1/2 V^T s Sigma s V diag(e)^1/2 (symmetric; I for the
+// white Sigma = H^-1).
+std::vector<double> VarianceInflation(const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig,
+                                      const Eigen::VectorXd& scale, const Eigen::MatrixXd& cov) {
+  const Eigen::VectorXd& e = eig.eigenvalues();
+  const double largest = e.maxCoeff();
+  std::vector<Eigen::Index> seen;
+  for (Eigen::Index k = 0; k < e.size(); ++k) {
+    if (e[k] > 1e-8 * largest) seen.push_back(k);
+  }
+  Eigen::MatrixXd root(e.size(), static_cast<Eigen::Index>(seen.size()));
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    root.col(static_cast<Eigen::Index>(i)) = eig.eigenvectors().col(seen[i]) * std::sqrt(e[seen[i]]);
+  }
+  const Eigen::MatrixXd scaled = scale.asDiagonal() * cov * scale.asDiagonal();
+  const Eigen::MatrixXd m = root.transpose() * scaled * root;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> inflation(0.5 * (m + m.transpose()),
+                                                           Eigen::EigenvaluesOnly);
+  const Eigen::VectorXd& lambda = inflation.eigenvalues();
+  return std::vector<double>(lambda.data(), lambda.data() + lambda.size());
+}
+
 // The sandwich (see output_error.h): the HAC meat of the profile scores plus the joins' and
 // the priors' information (pseudo-observations), and for kHacAndLogs with two or more logs
 // the cluster-robust meat of the logs' total scores (output residuals and joins:
@@ -583,6 +607,7 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   }
   ListPriorDominated(cov_z_free, free, separable, c.names, start, c.is_log, c.values, &result);
   WriteIntervals(c, free, separable, cov_z_free, side, &result);
+  result.variance_inflation = VarianceInflation(eig, scale, cov_z_free);
 }
 
 }  // namespace ninatune::identification

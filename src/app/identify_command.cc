@@ -2,7 +2,7 @@
 //                   [--validate C.csv ...] [--gear-ratio N] [--method output_error|equation_error]
 //                   [--max-iterations N] [--segment-duration S] [--cutoff-hz F]
 //                   [--decimation N] [--output-error-decimation N] [--min-fit-percent P]
-//                   [--max-residual-rms R] [--max-samples N]
+//                   [--max-residual-rms R] [--max-samples N] [--starts N] [--threads N]
 //                   --out plant.yaml [--report DIR]
 //
 // Identifies the plant from logs (identification/identify.h), writes the plant file
@@ -75,7 +75,8 @@ struct IdentifyArguments {
   std::vector<std::string> logs, validate;
   std::string spec, out, report, method;
   double gear_ratio = 0.0;
-  std::optional<int> max_iterations, decimation, output_error_decimation, max_samples;
+  std::optional<int> max_iterations, decimation, output_error_decimation, max_samples, starts;
+  int threads = 0;
   std::optional<double> segment_duration, cutoff_hz, min_fit_percent, max_residual_rms;
 };
 
@@ -284,6 +285,8 @@ int RunIdentify(const IdentifyArguments& args) {
   options.min_fit_percent = args.min_fit_percent;
   options.max_residual_rms = args.max_residual_rms;
   options.max_samples = args.max_samples;
+  options.starts = args.starts;
+  options.start_threads = args.threads;
   {
     std::vector<NamedPath> inputs = {{"--spec", args.spec}};
     for (const std::string& log : args.logs) inputs.push_back({"--log", log});
@@ -349,6 +352,7 @@ int RunIdentify(const IdentifyArguments& args) {
     fmt::print("{}", identification::FormatParameterTable(result.parameters));
     fmt::print("{}", identification::FormatPriors(result));
     fmt::print("{}", identification::FormatLogsNotEstimable(result));
+    fmt::print("{}", identification::FormatStarts(result));
   }
   PrintNumericalOutcomes(stdout, result);
   if (const int code = IdentifyExitCode(result); code != 0) {
@@ -414,6 +418,13 @@ CommandRunner RegisterIdentify(CLI::App& app) {
   cmd->add_option("--max-samples", args->max_samples,
                   "Refuse a log with more rows than this (spec max_samples, default 200000)")
       ->check(CLI::Range(50, 1000000000));
+  cmd->add_option("--starts", args->starts,
+                  "Output error: fit from this many starts and widen the intervals to the "
+                  "minima the data do not reject (spec starts.count, default 1)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--threads", args->threads,
+                  "Starts fitted at once (0: every core); the plant file is the same at any count")
+      ->check(CLI::Range(0, 1024));
   return [args] { return RunIdentify(*args); };
 }
 

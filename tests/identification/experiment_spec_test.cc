@@ -148,6 +148,35 @@ TEST(ExperimentSpecPriorTest, PriorsAreReadAndCheckedAtTheirKey) {
                 .parameters.at("q_load_offset").prior->mean, -1e-3);
 }
 
+// `starts: {count, factor, seed}`: the output error from several starts (multi_start.h);
+// absent, one start. Each bad value is an input error at its line and key.
+TEST(ExperimentSpecTest, StartsAreReadAndChecked) {
+  const StartsSpec none = ParseExperimentSpec("identification: {}\n", "spec.yaml").starts;
+  EXPECT_EQ(none.count, 1);
+  const StartsSpec s =
+      ParseExperimentSpec("identification:\n  starts: {count: 8, factor: 3.5, seed: 11}\n", "spec.yaml")
+          .starts;
+  EXPECT_EQ(s.count, 8);
+  EXPECT_EQ(s.factor, 3.5);
+  EXPECT_EQ(s.seed, 11);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"{count: 0}", ".count"},      {"{count: 2.5}", ".count"},    {"{factor: 1}", ".factor"},
+      {"{factor: 0.5}", ".factor"},  {"{factor: .nan}", ".factor"}, {"{factor: 1e9}", ".factor"},
+      {"{seed: -1}", ".seed"},       {"{draws: 3}", ".draws"},      {"8", ""}};
+  for (const auto& [value, key] : bad) {
+    EXPECT_TRUE(ThrowsInputError(
+        [&] { ParseExperimentSpec("identification:\n  starts: " + value + "\n", "spec.yaml"); },
+        "spec.yaml", 2, "identification.starts" + key, ""))
+        << value;
+  }
+  EXPECT_TRUE(ThrowsInputError(
+      [] {
+        ParseExperimentSpec("identification:\n  method: equation_error\n  starts: {count: 4}\n",
+                            "spec.yaml");
+      },
+      "spec.yaml", 3, "identification.starts", "output error"));
+}
+
 // `uncertainty` chooses the output error's intervals: hac_and_logs (the default), hac or
 // white; anything else is an input error at its line naming the choices. `decimation_filter`
 // likewise.

@@ -1,0 +1,128 @@
+// Several starts of the output error (`identification.starts: {count, factor, seed}`,
+// experiment_spec.h StartsSpec), and the intervals over the minima the data cannot tell apart.
+//
+// Why: under model mismatch the shooting cost of a real log has several minima that pass
+// every gate (reports/kuka/README.md: KUKA axis 2 B from two starts, k_s 3.6e5 and 4e6, each
+// with a local 95 % interval that excludes the other). The local interval describes one
+// minimum; a second minimum the data do not reject is a parameter vector the interval should
+// hold.
+//
+// The starts: start 0 is the usual one (identify.cc OutputErrorStart); start i >= 1 draws
+// every free positive parameter log-uniformly within `factor` of its usual start (within its
+// bounds and above its floor); the offsets, the fixed parameters and the priors are kept.
+// Each start is fitted and validated as the one fit is (with the shooting sub-steps of start
+// 0, so that every fit is of the same problem), on its own thread.
+//
+// The decision:
+// - a start passes when its fit is a plant: no fault of any kind (validation gates
+//   included);
+// - the best is the passing start of the lowest objective at the data's noise levels (the
+//   same weights for every start: OutputErrorResult::data_noise_sigma) plus its priors';
+// - against the best, each passing start j gets the quasi-likelihood ratio
+//   QLR_j = 2 (F(p_j) - F(p_best)), F the fit's cost at the best's final weights (its
+//   channel sigma: the weights its information H and its covariance were made with), output
+//   and prior residuals (the joins, the shooting states' continuity, nearly 0 at a converged
+//   fit, are left out; a robust loss is taken as least squares here). Under the best fit's
+//   covariance QLR ~ sum_k lambda_k chi^2_1, lambda the eigenvalues of H Sigma
+//   (OutputErrorResult::variance_inflation: 1 for white residuals, larger with correlated
+//   ones). Satterthwaite's two-moment match (Rao and Scott's second-order correction):
+//   QLR / c ~ chi^2_nu with c = sum lambda^2 / sum lambda, nu = (sum lambda)^2 / sum lambda^2.
+//   Start j is in the 95 % set when QLR_j / c <= chi^2_{0.95, nu} (a joint test of the whole
+//   parameter vector);
+// - every interval of the best is widened to the hull of the intervals (and values) of the
+//   starts in the set (but those at the best's own minimum: every free parameter within 0.1
+//   of its sigma); its sigma is scaled by the widening (the larger of the two sides'),
+//   and so are its row and column of the covariance (the correlation kept). A parameter
+//   without a finite interval in some start of the set contributes that start's value only.
+//
+// It is the asymptotic test of a quadratic cost around the best minimum: far from it, where
+// the cost is not quadratic, it is an approximation, and the set holds only the minima the
+// starts found. With no passing start the result is start 0's (its faults).
+//
+// Thread safety: pure functions, but ForEachStart, which runs its callback on several
+// threads at once.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "identification/experiment_spec.h"
+#include "identification/numerical_outcome.h"
+#include "identification/output_error.h"
+
+namespace ninatune::identification {
+
+// One start's fit as the decision sees it.
+struct StartOutcome {
+  bool passed = false;   // a plant: no fault
+  std::string outcome;   // "plant", or the kind of its first fault
+  std::vector<ParameterEstimate> parameters;
+  std::vector<double> residual_rms_channel, residual_count_channel;  // output_error.h
+  std::vector<double> channel_sigma;     // its final weights' noise levels
+  std::vector<double> data_noise_sigma;  // the data's (the same for every start)
+  std::vector<double> variance_inflation;
+};
+
+struct StartRecord {
+  int start = 0;
+  std::string outcome;
+  double objective = 0.0;  // at the data's noise levels, with the priors (chooses the best)
+  double statistic = 0.0;  // QLR / c against the best (0 for the best; NaN: did not pass)
+  bool in_set = false;
+  bool same_as_best = false;  // every free parameter within 0.1 of the best's sigma
+};
+
+struct StartsDecision {
+  int best = -1;  // the start whose fit is the result; -1: none passed
+  double scale = 0.0, dof = 0.0, threshold = 0.0;  // c, nu, chi^2_{0.95, nu}
+  std::vector<StartRecord> records;                // one per start, in order
+  // The parameters whose interval the set widened, their hull and the sigma's factor.
+  std::vector<std::string> widened;
+  std::vector<double> widened_lower, widened_upper, widening;
+};
+
+// A start's outcome from its fit's faults (none: "plant"), estimates and output error.
+StartOutcome OutcomeOf(const std::vector<IdentificationFault>& faults,
+                       const std::vector<ParameterEstimate>& parameters, const OutputErrorResult& fit);
+
+// Calls fit(i) for every i < count, `threads` at a time (0: one per core; std::thread, not
+// OpenMP: the identification library is compiled without it, so that Eigen's products stay
+// single-threaded and bit-identical whatever the count), and prints "identify: start i of
+// count: <what fit returned>" to stderr as each ends. Rethrows the first exception (by i)
+// once all have ended.
+void ForEachStart(std::size_t count, int threads, const std::function<const char*(std::size_t)>& fit);
+
+// Start 0 is `base`; starts 1 .. count - 1 as above, from spec.seed (the same draws on every
+// machine: a 64-bit Mersenne twister's top 53 bits).
+std::vector<std::vector<ParameterStart>> DrawStarts(const std::vector<ParameterStart>& base,
+                                                    const std::vector<ParameterInfo>& table,
+                                                    const StartsSpec& spec);
+
+// 1/2 sum_c n_c rms_c^2 / sigma_c^2 over the channels with residuals, plus 1/2 the squared
+// prior residuals of `start`'s priors at the fit's values.
+double CostAtNoiseLevels(const StartOutcome& s, const std::vector<double>& sigma,
+                         const std::vector<ParameterStart>& start);
+
+// Satterthwaite's c and nu of sum_k lambda_k chi^2_1 (positive lambdas; c = 1, nu = the count
+// when all are 1). std::invalid_argument for an empty list or a lambda that is not finite and > 0.
+struct Satterthwaite {
+  double scale = 1.0;
+  double dof = 0.0;
+};
+Satterthwaite SatterthwaiteOf(const std::vector<double>& lambda);
+
+// The best start, each start's statistic and whether it is in the 95 % set. `start`: the
+// priors (those of every start).
+StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
+                            const std::vector<ParameterStart>& start);
+
+// Widens `best`'s intervals (and sigma, and the covariance's rows and columns, physical units,
+// ParameterNames order; may be empty) to the hull over the starts in the set; records them in
+// `decision`.
+void WidenToStartSet(const std::vector<StartOutcome>& outcomes, StartsDecision* decision,
+                     std::vector<ParameterEstimate>* best,
+                     std::vector<std::vector<double>>* covariance);
+
+}  // namespace ninatune::identification

@@ -1,0 +1,71 @@
+// `ninatune identify --starts N` (identification/multi_start.h) as a user runs it: the same
+// plant file at any --threads, one start the same file as no --starts, and the decision in
+// the plant file and on the console.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "tests/app/cli_runner.h"
+
+namespace ninatune::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The first 8 s of the example's estimation log (1 kHz): four fits take a few seconds.
+fs::path ShortLog(const fs::path& dir) {
+  const fs::path log = dir / "short.csv";
+  CopyHead("configs/examples/rig_2kg_estimation.csv", log, 8000);
+  return log;
+}
+
+TEST(IdentifyStartsCliTest, TheSamePlantFileAtAnyThreadCount) {
+  const fs::path dir = FreshDirectory("identify_starts_threads");
+  const std::string base = "identify --model rig --log " + ShortLog(dir).string() + " --starts 3";
+  const CliResult one = RunNinatune(base + " --threads 1 --out " + (dir / "one.yaml").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const CliResult two = RunNinatune(base + " --threads 2 --out " + (dir / "two.yaml").string());
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  const std::string plant = ReadText(dir / "one.yaml");
+  EXPECT_EQ(plant, ReadText(dir / "two.yaml"));
+  EXPECT_NE(plant.find("starts:"), std::string::npos) << plant;
+  EXPECT_NE(plant.find("records:"), std::string::npos) << plant;
+  EXPECT_NE(plant.find("degrees_of_freedom:"), std::string::npos) << plant;
+  EXPECT_NE(one.output.find("starts: 3 fitted"), std::string::npos) << one.output;
+  EXPECT_NE(one.output.find("(best)"), std::string::npos) << one.output;
+}
+
+TEST(IdentifyStartsCliTest, OneStartIsTheFitWithoutTheKey) {
+  const fs::path dir = FreshDirectory("identify_starts_one");
+  const std::string base = "identify --model rig --log " + ShortLog(dir).string();
+  const CliResult plain = RunNinatune(base + " --out " + (dir / "plain.yaml").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const CliResult one = RunNinatune(base + " --starts 1 --out " + (dir / "one.yaml").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const std::string plant = ReadText(dir / "plain.yaml");
+  EXPECT_EQ(plant, ReadText(dir / "one.yaml"));
+  EXPECT_EQ(plant.find("starts:"), std::string::npos) << plant;
+  EXPECT_EQ(one.output.find("starts:"), std::string::npos) << one.output;
+}
+
+TEST(IdentifyStartsCliTest, BadStartCountsAreUsageErrors) {
+  const fs::path dir = FreshDirectory("identify_starts_bad");
+  for (const char* bad : {"0", "-3", "1001", "two"}) {
+    const CliResult r = RunNinatune("identify --model rig --log " +
+                                    SourcePath("configs/examples/rig_2kg_estimation.csv") +
+                                    " --starts " + bad + " --out " + (dir / "p.yaml").string());
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--starts"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "p.yaml"));
+  }
+}
+
+}  // namespace
+}  // namespace ninatune::testing
