@@ -233,8 +233,8 @@ void ReadMethod(const io::YamlNode& id, ExperimentSpec* spec) {
     spec->loss_scale = node->GetDoubleOr("scale", spec->loss_scale, io::NumberRule::Positive());
   }
   if (const auto node = id.Find("starts")) {
-    if (!spec->output_error) node->Fail("several starts are for the output error (method: output_error)");
     node->ExpectKeys({"count", "factor", "seed"});
+    spec->key_lines["starts"] = node->line();
     if (const auto count = node->Find("count")) spec->starts.count = count->AsInt(1, 1000);
     if (const auto factor = node->Find("factor")) {
       spec->starts.factor = factor->AsDouble(io::NumberRule::Between(1.0, 1e6));

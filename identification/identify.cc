@@ -39,7 +39,11 @@ void ApplyOverrides(const IdentifyOptions& o, ExperimentSpec* spec) {
   if (o.output_error_decimation) spec->output_error_decimation = *o.output_error_decimation;
   if (o.min_fit_percent) spec->min_fit_percent = *o.min_fit_percent;
   if (o.max_residual_rms) spec->max_residual_rms = *o.max_residual_rms;
-  if (o.starts) spec->starts.count = *o.starts;
+  if (o.starts) {
+    spec->starts.count = *o.starts;
+    spec->key_flags["starts"] = "--starts";
+  }
+  if (o.start_seed) spec->starts.seed = *o.start_seed;
 }
 
 // The logs of one identification as its steps hand them on.
@@ -127,6 +131,7 @@ void ChooseMethod(const IdentifyOptions& options, const IdentifyLogs& logs,
   const ExperimentSpec& spec = result->spec;
   result->output_error_used = options.output_error.value_or(spec.output_error);
   if (result->output_error_used) {
+    CheckMethodSettings(spec, true);
     std::map<std::string, double> fixed = FixedValues(spec);
     const bool sensor_logged = std::all_of(logs.estimation.begin(), logs.estimation.end(),
                                            [](const ExperimentLog& l) { return l.has("tau_load"); });
@@ -141,13 +146,9 @@ void ChooseMethod(const IdentifyOptions& options, const IdentifyLogs& logs,
                                                      "have no tau_load column)"
                                                    : ""));
   }
-  for (const auto& [name, p] : spec.parameters) {
-    if (!p.prior) continue;
-    throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
-                           "a prior acts in the output error only; --method equation_error "
-                           "has no prior residual (drop the prior or use the output error)");
-  }
+  CheckMethodSettings(spec, false);
 }
+
 
 // A no_excitation fault when no estimation log moves: nothing can be fitted then.
 void CheckExcitation(ModelKind kind, IdentifyResult* result) {
@@ -517,28 +518,31 @@ void RunStarts(const IdentifyOptions& options, const IdentifyLogs& logs,
                const std::vector<ParameterStart>& base, int substeps, IdentifyResult* result) {
   const std::vector<std::vector<ParameterStart>> starts =
       DrawStarts(base, ParameterTable(options.model), result->spec.starts);
-  std::vector<IdentifyResult> fits(starts.size(), *result);
+  std::vector<IdentifyResult> fits(starts.size());  // without the (common) preprocessed logs
   IdentifyOptions one = options;
   one.num_threads = 1;
   ForEachStart(starts.size(), options.start_threads, [&](std::size_t i) {
-    FitAndValidate(one, logs, starts[i], substeps, &fits[i]);
+    IdentifyResult fit = *result;
+    FitAndValidate(one, logs, starts[i], substeps, &fit);
+    fit.preprocessed = {};
+    fits[i] = std::move(fit);
     return fits[i].faults.empty() ? "plant" : FaultKindName(fits[i].faults.front().kind);
   });
   std::vector<StartOutcome> outcomes;
-  for (const IdentifyResult& fit : fits) {
-    outcomes.push_back(OutcomeOf(fit.faults, fit.parameters, fit.output_error));
-  }
+  for (const IdentifyResult& f : fits) outcomes.push_back(OutcomeOf(f.faults, f.parameters, f.output_error));
   StartsDecision decision = DecideStarts(outcomes, base);
+  std::vector<PreprocessedLog> preprocessed = std::move(result->preprocessed);
   *result = std::move(fits[decision.best >= 0 ? decision.best : 0]);
+  result->preprocessed = std::move(preprocessed);
   if (decision.best >= 0) {
-    WidenToStartSet(outcomes, &decision, &result->parameters, &result->output_error.covariance);
+    WidenToStartSet(outcomes, ParameterTable(options.model), &decision, &result->parameters,
+                    &result->output_error.covariance);
     result->output_error.parameters = result->parameters;
   }
   result->starts = std::move(decision);
 }
 
-// The final method's estimates, validated: the output error from one start or several, or
-// the equation error.
+// The final method's estimates (output error from one start or several, or equation error), validated.
 void EstimateAndValidate(const IdentifyOptions& options, const IdentifyLogs& logs,
                          IdentifyResult* result) {
   const ModelKind kind = options.model;

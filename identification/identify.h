@@ -66,6 +66,7 @@ struct IdentifyOptions {
   std::optional<double> max_residual_rms;          // noise sigmas
   std::optional<int> max_samples;                  // rows per log (spec max_samples)
   std::optional<int> starts;                       // the output error's (spec starts.count)
+  std::optional<int> start_seed;                   // spec starts.seed
 };
 
 struct IdentifyResult {

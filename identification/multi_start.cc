@@ -1,5 +1,6 @@
 #include "identification/multi_start.h"
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,8 +9,8 @@
 #include <cstdio>
 #include <exception>
 #include <limits>
-#include <random>
 #include <mutex>
+#include <random>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -27,17 +28,55 @@ double Uniform(std::mt19937_64* generator) {
   return static_cast<double>((*generator)() >> 11) * 0x1.0p-53;
 }
 
-// True when every free parameter of `a` is within 0.1 of the best's sigma of `best`'s value
-// (relative 1e-6 where the best has no finite sigma).
-bool SameMinimum(const std::vector<ParameterEstimate>& a, const std::vector<ParameterEstimate>& best) {
-  for (std::size_t k = 0; k < best.size(); ++k) {
-    if (best[k].fixed) continue;
-    const double tolerance = std::isfinite(best[k].sigma) && best[k].sigma > 0.0
-                                 ? 0.1 * best[k].sigma
-                                 : 1e-6 * std::abs(best[k].value);
-    if (!(std::abs(a[k].value - best[k].value) <= tolerance)) return false;
+// True when `a` is the best's own minimum: within its one-sigma ellipsoid over the free
+// parameters with a finite sigma (multi_start.h), or without a covariance every such
+// parameter within 0.1 of its sigma.
+bool SameMinimum(const std::vector<ParameterEstimate>& a, const StartOutcome& best) {
+  std::vector<std::size_t> free;
+  for (std::size_t k = 0; k < best.parameters.size(); ++k) {
+    const ParameterEstimate& e = best.parameters[k];
+    if (!e.fixed && std::isfinite(e.sigma) && e.sigma > 0.0) free.push_back(k);
   }
-  return true;
+  const Eigen::Index n = static_cast<Eigen::Index>(free.size());
+  Eigen::VectorXd d(n);
+  for (Eigen::Index i = 0; i < n; ++i) d[i] = a[free[i]].value - best.parameters[free[i]].value;
+  const std::vector<std::vector<double>>& cov = best.covariance;
+  if (cov.size() < best.parameters.size()) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!(std::abs(d[i]) <= 0.1 * best.parameters[free[i]].sigma)) return false;
+    }
+    return true;
+  }
+  Eigen::MatrixXd sigma(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) sigma(i, j) = cov[free[i]][free[j]];
+  }
+  // Scaled to unit diagonal (the parameters' scales span decades), then pseudo-inverted.
+  const Eigen::VectorXd scale = sigma.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::MatrixXd r = scale.cwiseInverse().asDiagonal() * sigma * scale.cwiseInverse().asDiagonal();
+  const Eigen::VectorXd u = scale.cwiseInverse().asDiagonal() * d;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (r + r.transpose()));
+  const double largest = eig.eigenvalues().maxCoeff();
+  const Eigen::VectorXd projected = eig.eigenvectors().transpose() * u;
+  double distance = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double l = eig.eigenvalues()[i];
+    if (l > 1e-12 * largest) distance += projected[i] * projected[i] / l;
+  }
+  return distance <= 1.0;
+}
+
+// The passing start of the lowest cost at `sigma` (the first of equal ones), -1 for none.
+int LowestCost(const std::vector<StartOutcome>& outcomes, const std::vector<double>& sigma,
+               const std::vector<ParameterStart>& start) {
+  int best = -1;
+  double lowest = INFINITY;
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    if (!outcomes[i].passed) continue;
+    const double cost = CostAtNoiseLevels(outcomes[i], sigma, start);
+    if (best < 0 || cost < lowest) best = static_cast<int>(i), lowest = cost;
+  }
+  return best;
 }
 
 }  // namespace
@@ -53,6 +92,10 @@ StartOutcome OutcomeOf(const std::vector<IdentificationFault>& faults,
   o.channel_sigma = fit.channel_sigma;
   o.data_noise_sigma = fit.data_noise_sigma;
   o.variance_inflation = fit.variance_inflation;
+  o.join_defect_squares = fit.join_defect_squares;
+  o.join_sigma_channel = fit.join_sigma_channel;
+  o.join_sigma_factor = fit.join_sigma_factor;
+  o.covariance = fit.covariance;
   return o;
 }
 
@@ -117,6 +160,10 @@ double CostAtNoiseLevels(const StartOutcome& s, const std::vector<double>& sigma
     const double ratio = s.residual_rms_channel[c] / sigma[c];
     cost += 0.5 * s.residual_count_channel[c] * ratio * ratio;
   }
+  for (std::size_t i = 0; i < s.join_defect_squares.size(); ++i) {
+    const double level = s.join_sigma_factor[i] * sigma[static_cast<std::size_t>(s.join_sigma_channel[i])];
+    cost += 0.5 * s.join_defect_squares[i] / (level * level);
+  }
   for (std::size_t j = 0; j < start.size(); ++j) {
     if (!start[j].prior) continue;
     const double r = start[j].prior->Residual(s.parameters[j].value);
@@ -150,12 +197,15 @@ StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
     r.objective = outcomes[i].passed
                       ? CostAtNoiseLevels(outcomes[i], outcomes[i].data_noise_sigma, start)
                       : kNan;
-    // The first of equal objectives: the same choice at any thread count.
-    if (outcomes[i].passed && (d.best < 0 || r.objective < d.records[d.best].objective)) {
-      d.best = static_cast<int>(i);
-    }
   }
+  d.best = outcomes.empty() ? -1 : LowestCost(outcomes, outcomes.front().data_noise_sigma, start);
   if (d.best < 0) return d;
+  // Until the best is the lowest at its own weights (a cycle ends after one pass per start).
+  for (std::size_t pass = 0; pass < outcomes.size(); ++pass) {
+    const int next = LowestCost(outcomes, outcomes[d.best].channel_sigma, start);
+    if (next == d.best) break;
+    d.best = next;
+  }
   const StartOutcome& best = outcomes[d.best];
   // The lambdas at or below 0 are rounding of directions the covariance does not widen.
   std::vector<double> lambda;
@@ -171,17 +221,32 @@ StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     if (!outcomes[i].passed) continue;
     StartRecord& r = d.records[i];
-    // Chosen at the data's levels, a start can be lower at the best's own: no evidence against it.
+    // Below 0 only if the passes above ended in a cycle: no evidence against the start.
     const double ratio = 2.0 * (CostAtNoiseLevels(outcomes[i], best.channel_sigma, start) - best_cost);
     r.statistic = std::max(ratio, 0.0) / s.scale;
     r.in_set = r.statistic <= d.threshold;
-    r.same_as_best = SameMinimum(outcomes[i].parameters, best.parameters);
+    r.same_as_best = SameMinimum(outcomes[i].parameters, best);
   }
   return d;
 }
 
-void WidenToStartSet(const std::vector<StartOutcome>& outcomes, StartsDecision* decision,
-                     std::vector<ParameterEstimate>* best,
+namespace {
+
+// The factor that takes the half-width `from` to `to` (in log p for a log-scaled parameter);
+// 0 (no factor) for a side of zero width or a log-scaled end at or below 0.
+double SideFactor(double value, double from, double to, bool log_scaled) {
+  if (log_scaled) {
+    if (!(from > 0.0 && to > 0.0 && value > 0.0)) return 0.0;
+    from = std::log(from), to = std::log(to), value = std::log(value);
+  }
+  const double old_width = std::abs(from - value);
+  return old_width > 0.0 ? std::abs(to - value) / old_width : 0.0;
+}
+
+}  // namespace
+
+void WidenToStartSet(const std::vector<StartOutcome>& outcomes, const std::vector<ParameterInfo>& table,
+                     StartsDecision* decision, std::vector<ParameterEstimate>* best,
                      std::vector<std::vector<double>>* covariance) {
   for (std::size_t k = 0; k < best->size(); ++k) {
     ParameterEstimate& e = (*best)[k];
@@ -197,8 +262,9 @@ void WidenToStartSet(const std::vector<StartOutcome>& outcomes, StartsDecision* 
       upper = std::max(upper, interval ? std::max(other.upper95, other.value) : other.value);
     }
     if (!(lower < e.lower95) && !(upper > e.upper95)) continue;
-    const double factor =
-        std::max((upper - e.value) / (e.upper95 - e.value), (e.value - lower) / (e.value - e.lower95));
+    const bool log_scaled = table[k].log_scaled;
+    const double factor = std::max({1.0, SideFactor(e.value, e.upper95, upper, log_scaled),
+                                    SideFactor(e.value, e.lower95, lower, log_scaled)});
     decision->widened.push_back(e.name);
     decision->widened_lower.push_back(lower);
     decision->widened_upper.push_back(upper);

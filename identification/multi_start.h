@@ -16,28 +16,45 @@
 // The decision:
 // - a start passes when its fit is a plant: no fault of any kind (validation gates
 //   included);
-// - the best is the passing start of the lowest objective at the data's noise levels (the
-//   same weights for every start: OutputErrorResult::data_noise_sigma) plus its priors';
+// - F(p; sigma) is a fit's cost at channel noise levels sigma: its output residuals, its
+//   joins (the shooting states' continuity defects: not small on a real log, where the
+//   states absorb model error) and its priors, at the final solution (least squares:
+//   starts are refused with a robust loss, whose IRLS weights the information carries);
+// - the best is the passing start of the lowest F at the data's noise levels (the same
+//   weights for every start: OutputErrorResult::data_noise_sigma), then, until it stays, the
+//   passing start of the lowest F at the best's own final weights (its channel sigma: the
+//   weights its information H and its covariance were made with), so that the best is the
+//   minimum of the cost it is tested on (at most one pass per start);
 // - against the best, each passing start j gets the quasi-likelihood ratio
-//   QLR_j = 2 (F(p_j) - F(p_best)), F the fit's cost at the best's final weights (its
-//   channel sigma: the weights its information H and its covariance were made with), output
-//   and prior residuals (the joins, the shooting states' continuity, nearly 0 at a converged
-//   fit, are left out; a robust loss is taken as least squares here). Under the best fit's
+//   QLR_j = 2 (F(p_j) - F(p_best)) at the best's final weights. Under the best fit's
 //   covariance QLR ~ sum_k lambda_k chi^2_1, lambda the eigenvalues of H Sigma
 //   (OutputErrorResult::variance_inflation: 1 for white residuals, larger with correlated
 //   ones). Satterthwaite's two-moment match (Rao and Scott's second-order correction):
 //   QLR / c ~ chi^2_nu with c = sum lambda^2 / sum lambda, nu = (sum lambda)^2 / sum lambda^2.
 //   Start j is in the 95 % set when QLR_j / c <= chi^2_{0.95, nu} (a joint test of the whole
 //   parameter vector);
+// - a start is at the best's own minimum (reached again, within the solver's tolerance) when
+//   its parameters lie within the best's one-sigma ellipsoid: (p_j - p_best)^T Sigma^+
+//   (p_j - p_best) <= 1 over the free parameters with a finite sigma (Sigma the best's
+//   covariance; without one, every such parameter within 0.1 of its sigma);
 // - every interval of the best is widened to the hull of the intervals (and values) of the
-//   starts in the set (but those at the best's own minimum: every free parameter within 0.1
-//   of its sigma); its sigma is scaled by the widening (the larger of the two sides'),
-//   and so are its row and column of the covariance (the correlation kept). A parameter
-//   without a finite interval in some start of the set contributes that start's value only.
+//   other starts in the set, those at its own minimum left out; its sigma is scaled by the
+//   widening, the larger of the two sides' (in log p for a log-scaled parameter, whose
+//   interval is exp(z +- 1.96 sigma_z); a side whose old half-width is 0, or whose new end is
+//   at or below 0 for a log-scaled one, gives no factor), and so are its row and column of
+//   the covariance (the correlation kept). A parameter without a finite interval in some
+//   start of the set contributes that start's value only. The widened interval is the hull
+//   of marginal 95 % intervals of minima a joint test keeps: neither a marginal nor a
+//   simultaneous 95 % interval; the plant file and the console name every widened one.
 //
 // It is the asymptotic test of a quadratic cost around the best minimum: far from it, where
 // the cost is not quadratic, it is an approximation, and the set holds only the minima the
-// starts found. With no passing start the result is start 0's (its faults).
+// starts found (more starts, more minima: the result depends on count and seed). With
+// hac_and_logs the covariance carries the per-parameter t / 1.96 widening, which the lambdas
+// then include (conservative). The shooting sub-steps are start 0's, so a draw much stiffer
+// than it can fail where its own sub-steps would not. With no passing start the result is
+// start 0's (its faults). Memory: each start's result (without the preprocessed logs) is
+// kept until the decision, about the size of its validation trajectories.
 //
 // Thread safety: pure functions, but ForEachStart, which runs its callback on several
 // threads at once.
@@ -60,9 +77,13 @@ struct StartOutcome {
   std::string outcome;   // "plant", or the kind of its first fault
   std::vector<ParameterEstimate> parameters;
   std::vector<double> residual_rms_channel, residual_count_channel;  // output_error.h
+  std::vector<double> join_defect_squares;                            // output_error.h
+  std::vector<int> join_sigma_channel;
+  std::vector<double> join_sigma_factor;
   std::vector<double> channel_sigma;     // its final weights' noise levels
   std::vector<double> data_noise_sigma;  // the data's (the same for every start)
   std::vector<double> variance_inflation;
+  std::vector<std::vector<double>> covariance;  // OutputErrorResult::covariance
 };
 
 struct StartRecord {
@@ -71,7 +92,7 @@ struct StartRecord {
   double objective = 0.0;  // at the data's noise levels, with the priors (chooses the best)
   double statistic = 0.0;  // QLR / c against the best (0 for the best; NaN: did not pass)
   bool in_set = false;
-  bool same_as_best = false;  // every free parameter within 0.1 of the best's sigma
+  bool same_as_best = false;  // within the best's one-sigma ellipsoid (see above)
 };
 
 struct StartsDecision {
@@ -100,8 +121,9 @@ std::vector<std::vector<ParameterStart>> DrawStarts(const std::vector<ParameterS
                                                     const std::vector<ParameterInfo>& table,
                                                     const StartsSpec& spec);
 
-// 1/2 sum_c n_c rms_c^2 / sigma_c^2 over the channels with residuals, plus 1/2 the squared
-// prior residuals of `start`'s priors at the fit's values.
+// The fit's cost at noise levels `sigma`: 1/2 sum_c n_c rms_c^2 / sigma_c^2 over the channels
+// with residuals, the joins' 1/2 sum_i D_i / (f_i sigma_{c_i})^2 (OutputErrorResult::
+// join_defect_squares), and 1/2 the squared residuals of `start`'s priors at the fit's values.
 double CostAtNoiseLevels(const StartOutcome& s, const std::vector<double>& sigma,
                          const std::vector<ParameterStart>& start);
 
@@ -120,8 +142,9 @@ StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
 
 // Widens `best`'s intervals (and sigma, and the covariance's rows and columns, physical units,
 // ParameterNames order; may be empty) to the hull over the starts in the set; records them in
-// `decision`.
-void WidenToStartSet(const std::vector<StartOutcome>& outcomes, StartsDecision* decision,
+// `decision`. `table`: which parameters are log-scaled (their factor is taken in log p).
+void WidenToStartSet(const std::vector<StartOutcome>& outcomes, const std::vector<ParameterInfo>& table,
+                     StartsDecision* decision,
                      std::vector<ParameterEstimate>* best,
                      std::vector<std::vector<double>>* covariance);
 

@@ -93,6 +93,8 @@ class ShootingProblem {
   // are not visited).
   template <typename Visit>
   bool VisitOutputResiduals(Visit visit);
+  // OutputErrorResult::join_defect_squares and its weights' channel and factor.
+  void RecordJoinDefects();
 
   ModelKind kind_;
   const std::vector<ExperimentLog>& logs_;
@@ -420,11 +422,40 @@ void ShootingProblem<Model>::RecordResidualRms() {
     if (channel_count[c] == 0) continue;
     result_.residual_rms_channel[c] = std::sqrt(channel_sum[c] / channel_count[c]);
   }
+  RecordJoinDefects();  // a measurement as well: before the counts are put back
   evaluations_ = evaluations;
   non_finite_ = non_finite;
   result_.measurement_residuals = evaluated ? n : 0;
   result_.residual_rms_sigma = evaluated && n > 0 ? std::sqrt(sum / n) : std::nan("");
   if (!evaluated && failure_.empty()) Fail("a segment's states are not finite");
+}
+
+template <typename Model>
+void ShootingProblem<Model>::RecordJoinDefects() {
+  std::vector<double>& squares = result_.join_defect_squares;
+  squares.assign(ns, 0.0);
+  result_.join_sigma_channel.assign(ns, 0);
+  result_.join_sigma_factor.assign(ns, 0.0);
+  for (int i = 0; i < ns; ++i) {  // as SetWeights
+    result_.join_sigma_channel[i] = i % Model::kPositionStates;
+    result_.join_sigma_factor[i] =
+        kContinuityFraction * (i < Model::kPositionStates ? 1.0 : kVelocityScale);
+  }
+  for (std::size_t s = 0; s + 1 < segments_.size(); ++s) {
+    SegmentData& d = *segments_[s];
+    if (d.join != SegmentJoin::kToNext) continue;
+    std::vector<double> r(static_cast<std::size_t>(SegmentResidual<Model>::NumResiduals(d, d.join)));
+    if (!SegmentResidual<Model>(&d, OutputUnits::kRaw)
+             .Evaluate(z_.data(), states_[s].data(), states_[s + 1].data(), r.data())) {
+      squares.assign(ns, std::nan(""));
+      return;
+    }
+    const std::size_t first = r.size() - static_cast<std::size_t>(ns);
+    for (int i = 0; i < ns; ++i) {
+      const double defect = r[first + static_cast<std::size_t>(i)] / d.continuity_weight[i];
+      squares[i] += defect * defect;
+    }
+  }
 }
 
 template <typename Model>
@@ -563,8 +594,12 @@ OutputErrorResult Fit(ModelKind kind, const std::vector<ExperimentLog>& logs,
                       const std::vector<ParameterStart>& start, const OutputErrorOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   // Ceres logs rejected (non-finite) trial steps as glog warnings; they are expected here.
-  // Written only when it changes: several starts fit at once (multi_start.h) and only read it.
-  if (FLAGS_minloglevel < 3) FLAGS_minloglevel = 3;
+  // Set once (a thread-safe static): several starts fit at once (multi_start.h).
+  static const bool quiet = [] {
+    FLAGS_minloglevel = std::max(FLAGS_minloglevel, 3);
+    return true;
+  }();
+  (void)quiet;
   OutputErrorResult result;
   ShootingProblem<Model> shooting(kind, logs, filtered, constants, start, options, &result);
   SolveWithContinuation(options, &shooting, &result);

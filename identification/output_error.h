@@ -324,6 +324,13 @@ struct OutputErrorResult {
   // Per channel, how many raw residuals that RMS is over (0 for an unlogged channel): with
   // it, the output part of the cost under any channel weights (multi_start.h).
   std::vector<double> residual_count_channel;
+  // Per shooting state i, the sum over the joins of its squared continuity defect (state
+  // units; NaN when a segment does not simulate), and its join weight's noise level:
+  // 1 / (join_sigma_factor_i channel_sigma[join_sigma_channel_i]). With them, the joins'
+  // part of the cost under any channel weights (multi_start.h).
+  std::vector<double> join_defect_squares;
+  std::vector<int> join_sigma_channel;
+  std::vector<double> join_sigma_factor;
   // residual_rms_sigma as the plant file records it (four decimals): what the gate compares
   // and its message prints, so that file, message and decision agree.
   double RecordedResidualRms() const { return std::round(residual_rms_sigma * 1e4) / 1e4; }

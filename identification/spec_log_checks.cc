@@ -293,4 +293,26 @@ std::optional<IdentificationFault> CheckEncoders(ModelKind kind, const Experimen
   return std::nullopt;
 }
 
+void CheckMethodSettings(const ExperimentSpec& spec, bool output_error) {
+  const SpecKeyLocation starts = LocateSpecKey(spec, "starts");
+  if (output_error) {
+    if (spec.starts.count <= 1 || spec.loss == LossKind::kNone) return;
+    throw core::InputError(starts.file, starts.line, starts.key,
+                           "several starts are tested on the least-squares cost, and a robust "
+                           "loss (identification.loss) reweights it: drop the starts or the loss");
+  }
+  for (const auto& [name, p] : spec.parameters) {
+    if (!p.prior) continue;
+    throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
+                           "a prior acts in the output error only; --method equation_error "
+                           "has no prior residual (drop the prior or use the output error)");
+  }
+  if (spec.starts.count > 1) {
+    throw core::InputError(starts.file, starts.line, starts.key,
+                           "several starts are for the output error; the equation error is "
+                           "linear least squares, with one solution (drop the starts or use "
+                           "the output error)");
+  }
+}
+
 }  // namespace ninatune::identification

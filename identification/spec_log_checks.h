@@ -41,6 +41,12 @@ inline constexpr double kDeadEncoderTravel = 0.2;  // rad, link side
 // Given delays and the cut-off against every log (estimation and validation).
 void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs);
 
+// The spec's settings against the method chosen (the command line's or the spec's): with the
+// equation error no prior (it has no prior residual) and no starts (linear least squares has
+// one solution); with the output error no starts beside a robust loss (their test is of the
+// least-squares cost, identification/multi_start.h). core::InputError at the key or flag.
+void CheckMethodSettings(const ExperimentSpec& spec, bool output_error);
+
 // The partial correlation of the motor torque (rig: tau_motor, rigid axis: tau) with the
 // motor acceleration, given the other terms of the motor's balance (DESIGN.md section 2):
 // velocity, Coulomb column and a constant, and for the rig the spring deflection

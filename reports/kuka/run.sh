@@ -7,6 +7,7 @@
 # copy beside it, then prints a summary table. README.md quotes these files.
 #
 #   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
+# (with run_starts.sh's 11 runs: about 16 min on 2 cores)
 set -u
 BIN=${1:-build/src/app/ninatune}
 HERE=$(dirname "$0")
@@ -54,7 +55,9 @@ for recs in AB ABC; do
     --out "$OUT/axis2_${recs}_scale_priors_start.yaml" > "$OUT/axis2_${recs}_scale_priors_start.txt" 2>&1
   echo "exit $?" >> "$OUT/axis2_${recs}_scale_priors_start.txt"
 done
+# Every fit from 16 starts (run_starts.sh: 11 more runs).
+sh "$HERE/run_starts.sh" "$BIN" "$DATA"
 for f in "$OUT"/axis*.txt; do
   echo "== $(basename "$f" .txt)"
-  grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|q_load_offset|prior|fit on|exit)|identify: [a-z_]+:" "$f"
+  grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|q_load_offset|prior|fit on|starts|exit)|identify: [a-z_]+:" "$f"
 done

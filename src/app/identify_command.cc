@@ -2,7 +2,8 @@
 //                   [--validate C.csv ...] [--gear-ratio N] [--method output_error|equation_error]
 //                   [--max-iterations N] [--segment-duration S] [--cutoff-hz F]
 //                   [--decimation N] [--output-error-decimation N] [--min-fit-percent P]
-//                   [--max-residual-rms R] [--max-samples N] [--starts N] [--threads N]
+//                   [--max-residual-rms R] [--max-samples N] [--starts N] [--start-seed S]
+//                   [--threads N]
 //                   --out plant.yaml [--report DIR]
 //
 // Identifies the plant from logs (identification/identify.h), writes the plant file
@@ -75,7 +76,8 @@ struct IdentifyArguments {
   std::vector<std::string> logs, validate;
   std::string spec, out, report, method;
   double gear_ratio = 0.0;
-  std::optional<int> max_iterations, decimation, output_error_decimation, max_samples, starts;
+  std::optional<int> max_iterations, decimation, output_error_decimation, max_samples, starts,
+      start_seed;
   int threads = 0;
   std::optional<double> segment_duration, cutoff_hz, min_fit_percent, max_residual_rms;
 };
@@ -286,6 +288,7 @@ int RunIdentify(const IdentifyArguments& args) {
   options.max_residual_rms = args.max_residual_rms;
   options.max_samples = args.max_samples;
   options.starts = args.starts;
+  options.start_seed = args.start_seed;
   options.start_threads = args.threads;
   {
     std::vector<NamedPath> inputs = {{"--spec", args.spec}};
@@ -422,8 +425,12 @@ CommandRunner RegisterIdentify(CLI::App& app) {
                   "Output error: fit from this many starts and widen the intervals to the "
                   "minima the data do not reject (spec starts.count, default 1)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--start-seed", args->start_seed,
+                  "Output error: the seed of the starts' draws (spec starts.seed, default 1)")
+      ->check(CLI::Range(0, 2147483647));
   cmd->add_option("--threads", args->threads,
-                  "Starts fitted at once (0: every core); the plant file is the same at any count")
+                  "Starts fitted at once, one Ceres thread each (0: one per core; no effect with "
+                  "one start); the plant file is the same at any count")
       ->check(CLI::Range(0, 1024));
   return [args] { return RunIdentify(*args); };
 }

@@ -57,14 +57,36 @@ TEST(IdentifyStartsCliTest, OneStartIsTheFitWithoutTheKey) {
 
 TEST(IdentifyStartsCliTest, BadStartCountsAreUsageErrors) {
   const fs::path dir = FreshDirectory("identify_starts_bad");
-  for (const char* bad : {"0", "-3", "1001", "two"}) {
+  for (const char* flag : {"--starts", "--start-seed", "--threads"}) {
+    for (const char* bad : {"-3", "two", "1e20"}) {
+      const CliResult r = RunNinatune("identify --model rig --log " +
+                                      SourcePath("configs/examples/rig_2kg_estimation.csv") + " " +
+                                      flag + " " + bad + " --out " + (dir / "p.yaml").string());
+      EXPECT_EQ(r.exit_code, 2) << flag << " " << bad << ": " << r.output;
+      EXPECT_NE(r.output.find(flag), std::string::npos) << r.output;
+      EXPECT_FALSE(fs::exists(dir / "p.yaml"));
+    }
+  }
+  for (const char* bad : {"0", "1001"}) {
     const CliResult r = RunNinatune("identify --model rig --log " +
                                     SourcePath("configs/examples/rig_2kg_estimation.csv") +
                                     " --starts " + bad + " --out " + (dir / "p.yaml").string());
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("--starts"), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(dir / "p.yaml"));
   }
+}
+
+// The equation error has one solution: several starts with it are an input error naming the
+// flag, and nothing is written.
+TEST(IdentifyStartsCliTest, StartsWithTheEquationErrorAreAnInputError) {
+  const fs::path dir = FreshDirectory("identify_starts_ee");
+  const CliResult r = RunNinatune("identify --model rig --log " + ShortLog(dir).string() +
+                                  " --method equation_error --starts 3 --out " +
+                                  (dir / "p.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--starts"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("equation error"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "p.yaml"));
 }
 
 }  // namespace

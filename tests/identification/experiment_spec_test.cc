@@ -169,12 +169,10 @@ TEST(ExperimentSpecTest, StartsAreReadAndChecked) {
         "spec.yaml", 2, "identification.starts" + key, ""))
         << value;
   }
-  EXPECT_TRUE(ThrowsInputError(
-      [] {
-        ParseExperimentSpec("identification:\n  method: equation_error\n  starts: {count: 4}\n",
-                            "spec.yaml");
-      },
-      "spec.yaml", 3, "identification.starts", "output error"));
+  // With the equation error as the spec's method it is read (--method output_error may
+  // override that); identify refuses it if the equation error is the method in the end.
+  EXPECT_EQ(ParseExperimentSpec("identification:\n  method: equation_error\n  starts: {count: 4}\n",
+                                "spec.yaml").starts.count, 4);
 }
 
 // `uncertainty` chooses the output error's intervals: hac_and_logs (the default), hac or

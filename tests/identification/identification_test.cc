@@ -343,6 +343,15 @@ TEST(IdentificationUncertaintyTest, WhiteIsTheInverseInformationAndHacIsRecorded
     EXPECT_GT(hac.parameters[j].sigma / white.parameters[j].sigma, 0.5) << name;
     EXPECT_LT(hac.parameters[j].sigma / white.parameters[j].sigma, 1.5) << name;
   }
+  // The eigenvalues of H Sigma (multi_start.h's lambdas): 1 for the inverse information, near
+  // 1 for the sandwich of a model-exact log.
+  ASSERT_EQ(white.variance_inflation.size(), 10u);
+  for (const double l : white.variance_inflation) EXPECT_NEAR(l, 1.0, 1e-9);
+  ASSERT_EQ(hac.variance_inflation.size(), 10u);
+  for (const double l : hac.variance_inflation) {
+    EXPECT_GT(l, 0.1);
+    EXPECT_LT(l, 4.0);
+  }
   const std::string path = dir.Write("hac_id.csv", in.text);
   IdentifyOptions options;
   options.logs = {path};

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "identification/chi_square.h"
 
@@ -53,6 +54,19 @@ TEST(MultiStartTest, StartZeroIsTheBaseAndTheOthersStayWithinTheFactor) {
   EXPECT_EQ(DrawStarts(base, table, StartsSpec{1, 4.0, 7}).size(), 1u);
 }
 
+TEST(MultiStartTest, CostAtNoiseLevelsCountsTheJoins) {
+  StartOutcome s;
+  s.residual_rms_channel = {0.0, 0.0};
+  s.residual_count_channel = {0.0, 0.0};
+  s.parameters.resize(1);
+  // State 0's joins at channel 1's level x 0.1, state 1's at channel 0's x 10.
+  s.join_defect_squares = {4.0, 9.0};
+  s.join_sigma_channel = {1, 0};
+  s.join_sigma_factor = {0.1, 10.0};
+  EXPECT_DOUBLE_EQ(CostAtNoiseLevels(s, {3.0, 2.0}, std::vector<ParameterStart>(1)),
+                   0.5 * (4.0 / (0.2 * 0.2) + 9.0 / (30.0 * 30.0)));
+}
+
 TEST(MultiStartTest, CostAtNoiseLevelsCountsEveryChannelAndThePriors) {
   StartOutcome s;
   s.residual_rms_channel = {2.0, 3.0, 0.0};
@@ -81,6 +95,9 @@ TEST(MultiStartTest, SatterthwaiteMatchesTheFirstTwoMoments) {
   EXPECT_THROW(SatterthwaiteOf({1.0, 0.0}), std::invalid_argument);
   EXPECT_THROW(SatterthwaiteOf({1.0, std::nan("")}), std::invalid_argument);
 }
+
+// One parameter, not log-scaled (its widening factor in p).
+const std::vector<ParameterInfo> kLinear = {{"k_s", ParameterSign::kAny, 0.0, false}};
 
 // Outcomes of one channel (sigma 1 everywhere), 2 n rms^2 / 2 = the cost.
 StartOutcome Outcome(bool passed, double cost, double value, std::vector<double> lambda) {
@@ -128,6 +145,45 @@ TEST(MultiStartTest, TheSetHoldsTheStartsTheTestDoesNotReject) {
   EXPECT_TRUE(d.records[2].in_set);
 }
 
+// The priors are part of the cost the starts are ranked and tested on.
+TEST(MultiStartTest, ThePriorsEnterTheTest) {
+  const std::vector<double> white = {1.0, 1.0};
+  // Equal data costs; start 1's k_s sits 3 prior sigmas from the mean, start 0's on it.
+  const std::vector<StartOutcome> outcomes = {Outcome(true, 100.0, 2.0, white), Outcome(true, 100.0, 5.0, white)};
+  std::vector<ParameterStart> start(1);
+  PriorSpec prior;
+  prior.mean = 2.0;
+  prior.sigma = 1.0;
+  start[0].prior = prior;
+  const StartsDecision d = DecideStarts(outcomes, start);
+  EXPECT_EQ(d.best, 0);
+  EXPECT_NEAR(d.records[1].statistic, 9.0, 1e-9);  // 2 x 9 / 2
+  EXPECT_FALSE(d.records[1].in_set);               // > 5.99
+}
+
+// The best is chosen at the data's noise levels, then again at its own final weights until it
+// stays: the test's cost is the one the best minimises.
+TEST(MultiStartTest, TheBestIsTheLowestAtItsOwnWeights) {
+  const std::vector<double> white = {1.0};
+  // Two channels. At the data's levels (1, 1) start 0 is lower (50 + 200 against 200 + 60);
+  // at start 0's weights (sigma 10, 1) start 1 is (2 + 60 against 0.5 + 200).
+  auto two = [&](double rms0, double rms1, std::vector<double> sigma) {
+    StartOutcome o = Outcome(true, 0.0, 0.0, white);
+    o.residual_rms_channel = {rms0, rms1};
+    o.residual_count_channel = {2.0, 2.0};
+    o.data_noise_sigma = {1.0, 1.0};
+    o.channel_sigma = std::move(sigma);
+    return o;
+  };
+  const std::vector<StartOutcome> outcomes = {two(std::sqrt(50.0), std::sqrt(200.0), {10.0, 1.0}),
+                                              two(std::sqrt(200.0), std::sqrt(60.0), {10.0, 1.0})};
+  const StartsDecision d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
+  EXPECT_LT(d.records[0].objective, d.records[1].objective);
+  EXPECT_EQ(d.best, 1);
+  EXPECT_EQ(d.records[1].statistic, 0.0);
+  EXPECT_NEAR(d.records[0].statistic, 2.0 * ((0.5 + 200.0) - (2.0 + 60.0)), 1e-9);
+}
+
 TEST(MultiStartTest, NoPassingStartHasNoBest) {
   const std::vector<StartOutcome> outcomes = {Outcome(false, 1.0, 1.0, {}), Outcome(false, 2.0, 1.0, {})};
   EXPECT_EQ(DecideStarts(outcomes, std::vector<ParameterStart>(1)).best, -1);
@@ -141,7 +197,7 @@ TEST(MultiStartTest, WidensTheBestToTheHullOfTheSet) {
   StartsDecision d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
   std::vector<ParameterEstimate> best = outcomes[1].parameters;
   std::vector<std::vector<double>> covariance = {{0.25}};
-  WidenToStartSet(outcomes, &d, &best, &covariance);
+  WidenToStartSet(outcomes, kLinear, &d, &best, &covariance);
   ASSERT_EQ(d.widened.size(), 1u);
   EXPECT_EQ(best[0].lower95, 1.0);
   EXPECT_EQ(best[0].upper95, 5.0);
@@ -154,9 +210,84 @@ TEST(MultiStartTest, WidensTheBestToTheHullOfTheSet) {
   d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
   best = outcomes[1].parameters;
   covariance.clear();
-  WidenToStartSet(outcomes, &d, &best, &covariance);
+  WidenToStartSet(outcomes, kLinear, &d, &best, &covariance);
   EXPECT_EQ(best[0].upper95, 4.0);
   EXPECT_EQ(best[0].lower95, 1.0);
+}
+
+// A log-scaled parameter's interval is exp(z +- 1.96 sigma_z): its sigma is scaled by the
+// widening in log p, not in p.
+TEST(MultiStartTest, ALogScaledIntervalIsWidenedInLogUnits) {
+  const std::vector<double> white = {1.0, 1.0};
+  std::vector<StartOutcome> outcomes = {Outcome(true, 100.0, 100.0, white), Outcome(true, 101.0, 1000.0, white)};
+  for (StartOutcome& o : outcomes) {  // [v / 2, 2 v]
+    o.parameters[0].lower95 = o.parameters[0].value / 2.0;
+    o.parameters[0].upper95 = o.parameters[0].value * 2.0;
+  }
+  StartsDecision d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
+  ASSERT_TRUE(d.records[1].in_set);
+  std::vector<ParameterEstimate> best = outcomes[0].parameters;
+  std::vector<std::vector<double>> covariance;
+  const std::vector<ParameterInfo> log_scaled = {{"k_s", ParameterSign::kPositive, 1e-9, true}};
+  WidenToStartSet(outcomes, log_scaled, &d, &best, &covariance);
+  EXPECT_EQ(best[0].lower95, 50.0);
+  EXPECT_EQ(best[0].upper95, 2000.0);
+  // log(2000 / 100) / log(200 / 100); in p it would have been (2000 - 100) / (200 - 100) = 19.
+  EXPECT_NEAR(d.widening[0], std::log(20.0) / std::log(2.0), 1e-12);
+  EXPECT_NEAR(best[0].sigma, 0.5 * std::log(20.0) / std::log(2.0), 1e-12);
+}
+
+// A side of zero width gives no factor (no inf or NaN in the covariance).
+TEST(MultiStartTest, AZeroHalfWidthGivesNoFactor) {
+  const std::vector<double> white = {1.0, 1.0};
+  std::vector<StartOutcome> outcomes = {Outcome(true, 100.0, 2.0, white), Outcome(true, 101.0, 4.0, white)};
+  outcomes[0].parameters[0].upper95 = 2.0;  // [1, 2]: no room above the value
+  StartsDecision d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
+  std::vector<ParameterEstimate> best = outcomes[0].parameters;
+  std::vector<std::vector<double>> covariance = {{0.25}};
+  WidenToStartSet(outcomes, kLinear, &d, &best, &covariance);
+  EXPECT_EQ(best[0].upper95, 5.0);
+  EXPECT_DOUBLE_EQ(d.widening[0], 1.0);  // the lower side: (2 - 1) / (2 - 1)
+  EXPECT_TRUE(std::isfinite(covariance[0][0]));
+}
+
+// Two parameters whose covariance is nearly singular along k_s = J_load: a start 0.3 sigma
+// away along that direction is the best's minimum (the solver's tolerance), one 0.3 sigma
+// across it is another minimum.
+TEST(MultiStartTest, TheSameMinimumIsJudgedInTheCovariancesMetric) {
+  const std::vector<double> white = {1.0, 1.0};
+  auto pair = [&](double a, double b) {
+    StartOutcome o = Outcome(true, 100.0, a, white);
+    ParameterEstimate second = o.parameters[0];
+    second.name = "J_load";
+    second.value = b;
+    o.parameters.push_back(second);
+    o.covariance = {{0.25, 0.25 * 0.999}, {0.25 * 0.999, 0.25}};
+    return o;
+  };
+  const StartOutcome best = pair(2.0, 2.0);
+  const std::vector<StartOutcome> along = {best, pair(2.15, 2.15)};
+  const std::vector<StartOutcome> across = {best, pair(2.15, 1.85)};
+  EXPECT_TRUE(DecideStarts(along, std::vector<ParameterStart>(1)).records[1].same_as_best);
+  EXPECT_FALSE(DecideStarts(across, std::vector<ParameterStart>(1)).records[1].same_as_best);
+}
+
+// Every start runs, at any thread count, and the first exception (by start) is rethrown.
+TEST(MultiStartTest, ForEachStartRunsEveryStartAndRethrowsTheFirstError) {
+  for (const int threads : {1, 3}) {
+    std::vector<int> ran(5, 0);
+    try {
+      ForEachStart(ran.size(), threads, [&](std::size_t i) {
+        ran[i] = 1;
+        if (i == 1 || i == 3) throw std::runtime_error("start " + std::to_string(i));
+        return "plant";
+      });
+      ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "start 1");
+    }
+    EXPECT_EQ(ran, std::vector<int>(5, 1)) << threads;
+  }
 }
 
 TEST(MultiStartTest, TheSameMinimumWidensNothing) {
@@ -168,7 +299,7 @@ TEST(MultiStartTest, TheSameMinimumWidensNothing) {
   EXPECT_TRUE(d.records[1].same_as_best);
   std::vector<ParameterEstimate> best = outcomes[0].parameters;
   std::vector<std::vector<double>> covariance;
-  WidenToStartSet(outcomes, &d, &best, &covariance);
+  WidenToStartSet(outcomes, kLinear, &d, &best, &covariance);
   // Its interval [1 + 1e-6, 3 + 1e-6] is the best's, moved by the solver's tolerance.
   EXPECT_TRUE(d.widened.empty());
   EXPECT_EQ(best[0].upper95, 3.0);
