@@ -79,6 +79,36 @@ int LowestCost(const std::vector<StartOutcome>& outcomes, const std::vector<doub
   return best;
 }
 
+// Each passing start's statistic against d->best, whether it is in the set and whether it is
+// the best's own minimum; the test's scale, degrees of freedom and threshold.
+void TestAgainstBest(const std::vector<StartOutcome>& outcomes, const std::vector<ParameterStart>& start,
+                     StartsDecision* d) {
+  const StartOutcome& best = outcomes[static_cast<std::size_t>(d->best)];
+  d->scale = d->dof = d->threshold = 0.0;
+  for (StartRecord& r : d->records) r.statistic = kNan, r.in_set = r.same_as_best = false;
+  // The lambdas at or below 0 are rounding of directions the covariance does not widen.
+  std::vector<double> lambda;
+  for (const double l : best.variance_inflation) {
+    if (l > 0.0) lambda.push_back(l);
+  }
+  if (lambda.empty()) return;  // no covariance: no test, the best alone
+  const Satterthwaite s = SatterthwaiteOf(lambda);
+  d->scale = s.scale;
+  d->dof = s.dof;
+  d->threshold = ChiSquareQuantile(0.95, s.dof);
+  const double best_cost = CostAtNoiseLevels(best, best.channel_sigma, start);
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    if (!outcomes[i].passed) continue;
+    StartRecord& r = d->records[i];
+    // Below 0 only within the solver's tolerance or after a cycle of the re-picks: no
+    // evidence against the start.
+    const double ratio = 2.0 * (CostAtNoiseLevels(outcomes[i], best.channel_sigma, start) - best_cost);
+    r.statistic = std::max(ratio, 0.0) / s.scale;
+    r.in_set = r.statistic <= d->threshold;
+    r.same_as_best = SameMinimum(outcomes[i].parameters, best);
+  }
+}
+
 }  // namespace
 
 StartOutcome OutcomeOf(const std::vector<IdentificationFault>& faults,
@@ -206,26 +236,14 @@ StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
     if (next == d.best) break;
     d.best = next;
   }
-  const StartOutcome& best = outcomes[d.best];
-  // The lambdas at or below 0 are rounding of directions the covariance does not widen.
-  std::vector<double> lambda;
-  for (const double l : best.variance_inflation) {
-    if (l > 0.0) lambda.push_back(l);
-  }
-  if (lambda.empty()) return d;  // no covariance: no test, the best alone
-  const Satterthwaite s = SatterthwaiteOf(lambda);
-  d.scale = s.scale;
-  d.dof = s.dof;
-  d.threshold = ChiSquareQuantile(0.95, s.dof);
-  const double best_cost = CostAtNoiseLevels(best, best.channel_sigma, start);
-  for (std::size_t i = 0; i < outcomes.size(); ++i) {
-    if (!outcomes[i].passed) continue;
-    StartRecord& r = d.records[i];
-    // Below 0 only if the passes above ended in a cycle: no evidence against the start.
-    const double ratio = 2.0 * (CostAtNoiseLevels(outcomes[i], best.channel_sigma, start) - best_cost);
-    r.statistic = std::max(ratio, 0.0) / s.scale;
-    r.in_set = r.statistic <= d.threshold;
-    r.same_as_best = SameMinimum(outcomes[i].parameters, best);
+  TestAgainstBest(outcomes, start, &d);
+  // The best's own minimum, reached first by an earlier start, is that start's (within the
+  // solver's tolerance): the plant fewer starts give when they find it.
+  for (int i = 0; i < d.best; ++i) {
+    if (!d.records[static_cast<std::size_t>(i)].same_as_best) continue;
+    d.best = i;
+    TestAgainstBest(outcomes, start, &d);
+    break;
   }
   return d;
 }

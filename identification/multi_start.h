@@ -24,7 +24,9 @@
 //   weights for every start: OutputErrorResult::data_noise_sigma), then, until it stays, the
 //   passing start of the lowest F at the best's own final weights (its channel sigma: the
 //   weights its information H and its covariance were made with), so that the best is the
-//   minimum of the cost it is tested on (at most one pass per start);
+//   minimum of the cost it is tested on (at most one pass per start); and where an earlier
+//   start reached the best's own minimum (below), that start is the best, so that more
+//   starts that find the same minimum give the plant of fewer;
 // - against the best, each passing start j gets the quasi-likelihood ratio
 //   QLR_j = 2 (F(p_j) - F(p_best)) at the best's final weights. Under the best fit's
 //   covariance QLR ~ sum_k lambda_k chi^2_1, lambda the eigenvalues of H Sigma

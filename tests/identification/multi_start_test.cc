@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "identification/chi_square.h"
 
@@ -167,16 +168,16 @@ TEST(MultiStartTest, TheBestIsTheLowestAtItsOwnWeights) {
   const std::vector<double> white = {1.0};
   // Two channels. At the data's levels (1, 1) start 0 is lower (50 + 200 against 200 + 60);
   // at start 0's weights (sigma 10, 1) start 1 is (2 + 60 against 0.5 + 200).
-  auto two = [&](double rms0, double rms1, std::vector<double> sigma) {
-    StartOutcome o = Outcome(true, 0.0, 0.0, white);
+  auto two = [&](double rms0, double rms1, std::vector<double> sigma, double value) {
+    StartOutcome o = Outcome(true, 0.0, value, white);
     o.residual_rms_channel = {rms0, rms1};
     o.residual_count_channel = {2.0, 2.0};
     o.data_noise_sigma = {1.0, 1.0};
     o.channel_sigma = std::move(sigma);
     return o;
   };
-  const std::vector<StartOutcome> outcomes = {two(std::sqrt(50.0), std::sqrt(200.0), {10.0, 1.0}),
-                                              two(std::sqrt(200.0), std::sqrt(60.0), {10.0, 1.0})};
+  const std::vector<StartOutcome> outcomes = {two(std::sqrt(50.0), std::sqrt(200.0), {10.0, 1.0}, 0.0),
+                                              two(std::sqrt(200.0), std::sqrt(60.0), {10.0, 1.0}, 5.0)};
   const StartsDecision d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
   EXPECT_LT(d.records[0].objective, d.records[1].objective);
   EXPECT_EQ(d.best, 1);
@@ -296,6 +297,14 @@ TEST(MultiStartTest, TheSameMinimumWidensNothing) {
                                         Outcome(true, 100.0 + 1e-9, 2.0 + 1e-6, white)};
   StartsDecision d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
   EXPECT_EQ(d.best, 0);
+  // Reached first by start 0 but a little lower from start 1: start 0's, the plant of one start.
+  std::swap(outcomes[0].residual_rms_channel, outcomes[1].residual_rms_channel);
+  EXPECT_EQ(DecideStarts(outcomes, std::vector<ParameterStart>(1)).best, 0);
+  // Another minimum a little lower stays the best.
+  outcomes[1].parameters[0].value = 3.0;
+  EXPECT_EQ(DecideStarts(outcomes, std::vector<ParameterStart>(1)).best, 1);
+  std::swap(outcomes[0].residual_rms_channel, outcomes[1].residual_rms_channel);
+  outcomes[1].parameters[0].value = 2.0 + 1e-6;
   EXPECT_TRUE(d.records[1].same_as_best);
   std::vector<ParameterEstimate> best = outcomes[0].parameters;
   std::vector<std::vector<double>> covariance;
