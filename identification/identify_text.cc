@@ -71,13 +71,15 @@ std::string FormatStarts(const IdentifyResult& result) {
   } else {
     out += " (no covariance: no test, the best alone)";
   }
-  out += fmt::format("\n{:>7} {:<22} {:>14} {:>10} {:>7} {}\n", "start", "outcome", "objective",
+  out += fmt::format("\n{:>7} {:<22} {:>14} {:>10} {:>7} {}\n", "start", "outcome", "objective*",
                      "QLR / c", "in set", "");
   for (const StartRecord& r : d.records) {
     out += fmt::format("{:>7} {:<22} {:>14.7g} {:>10.4g} {:>7} {}\n", r.start + 1, r.outcome,
                        r.objective, r.statistic, r.in_set ? "yes" : "no",
                        r.start == d.best ? "(best)" : r.same_as_best ? "(the best's minimum)" : "");
   }
+  out += "  * the cost at the data's noise levels; the best is the lowest at its own weights, "
+         "on which QLR is taken\n";
   for (std::size_t i = 0; i < d.widened.size(); ++i) {
     out += fmt::format("starts: the {} interval widened {:.3g}x to [{:.6g}, {:.6g}] by the set's "
                        "other minima\n",

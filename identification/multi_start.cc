@@ -38,6 +38,7 @@ bool SameMinimum(const std::vector<ParameterEstimate>& a, const StartOutcome& be
     if (!e.fixed && std::isfinite(e.sigma) && e.sigma > 0.0) free.push_back(k);
   }
   const Eigen::Index n = static_cast<Eigen::Index>(free.size());
+  if (n == 0) return true;  // nothing free with a sigma: no parameter tells them apart
   Eigen::VectorXd d(n);
   for (Eigen::Index i = 0; i < n; ++i) d[i] = a[free[i]].value - best.parameters[free[i]].value;
   const std::vector<std::vector<double>>& cov = best.covariance;
@@ -74,6 +75,7 @@ int LowestCost(const std::vector<StartOutcome>& outcomes, const std::vector<doub
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     if (!outcomes[i].passed) continue;
     const double cost = CostAtNoiseLevels(outcomes[i], sigma, start);
+    if (!std::isfinite(cost)) continue;
     if (best < 0 || cost < lowest) best = static_cast<int>(i), lowest = cost;
   }
   return best;

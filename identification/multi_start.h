@@ -11,7 +11,7 @@
 // every free positive parameter log-uniformly within `factor` of its usual start (within its
 // bounds and above its floor); the offsets, the fixed parameters and the priors are kept.
 // Each start is fitted and validated as the one fit is (with the shooting sub-steps of start
-// 0, so that every fit is of the same problem), on its own thread.
+// 0, so that every fit is of the same problem), `--threads` of them at a time.
 //
 // The decision:
 // - a start passes when its fit is a plant: no fault of any kind (validation gates
@@ -24,11 +24,16 @@
 //   weights for every start: OutputErrorResult::data_noise_sigma), then, until it stays, the
 //   passing start of the lowest F at the best's own final weights (its channel sigma: the
 //   weights its information H and its covariance were made with), so that the best is the
-//   minimum of the cost it is tested on (at most one pass per start); and where an earlier
+//   lowest of the starts at the cost it is tested on (at most one pass per start; it is a
+//   stationary point of that cost only as far as the fit's re-solve rule makes it one: the
+//   re-solve at the re-estimated levels is skipped when their ratios moved by less than
+//   10 %, output_error.cc); and where an earlier
 //   start reached the best's own minimum (below), that start is the best, so that more
 //   starts that find the same minimum give the plant of fewer;
 // - against the best, each passing start j gets the quasi-likelihood ratio
-//   QLR_j = 2 (F(p_j) - F(p_best)) at the best's final weights. Under the best fit's
+//   QLR_j = 2 (F(p_j) - F(p_best)) at the best's final weights, each start's cost at its
+//   own solution (states and parameters not re-minimised at those weights: a QLR no smaller
+//   than the re-minimised one, so the test rejects rather more than the exact one). Under the best fit's
 //   covariance QLR ~ sum_k lambda_k chi^2_1, lambda the eigenvalues of H Sigma
 //   (OutputErrorResult::variance_inflation: 1 for white residuals, larger with correlated
 //   ones). Satterthwaite's two-moment match (Rao and Scott's second-order correction):
@@ -36,9 +41,12 @@
 //   Start j is in the 95 % set when QLR_j / c <= chi^2_{0.95, nu} (a joint test of the whole
 //   parameter vector);
 // - a start is at the best's own minimum (reached again, within the solver's tolerance) when
-//   its parameters lie within the best's one-sigma ellipsoid: (p_j - p_best)^T Sigma^+
-//   (p_j - p_best) <= 1 over the free parameters with a finite sigma (Sigma the best's
-//   covariance; without one, every such parameter within 0.1 of its sigma);
+//   its parameters lie within the best's one-sigma ellipsoid: d^T R^+ d <= 1, d the
+//   difference over the free parameters with a finite sigma in units of their sigmas, R the
+//   best's covariance of them scaled to unit diagonal (a correlation matrix) and R^+ its
+//   pseudo-inverse (eigenvalues below 1e-12 of the largest dropped: a direction of zero
+//   variance there is one the data do not see, output_error.h, and a move along it does not
+//   count); without a covariance, every such parameter within 0.1 of its sigma;
 // - every interval of the best is widened to the hull of the intervals (and values) of the
 //   other starts in the set, those at its own minimum left out; its sigma is scaled by the
 //   widening, the larger of the two sides' (in log p for a log-scaled parameter, whose
@@ -91,7 +99,9 @@ struct StartOutcome {
 struct StartRecord {
   int start = 0;
   std::string outcome;
-  double objective = 0.0;  // at the data's noise levels, with the priors (chooses the best)
+  // The cost at the data's noise levels (where the choice of the best begins; the best is
+  // then the lowest at its own weights, which need not be the lowest objective).
+  double objective = 0.0;
   double statistic = 0.0;  // QLR / c against the best (0 for the best; NaN: did not pass)
   bool in_set = false;
   bool same_as_best = false;  // within the best's one-sigma ellipsoid (see above)

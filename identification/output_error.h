@@ -325,8 +325,8 @@ struct OutputErrorResult {
   // it, the output part of the cost under any channel weights (multi_start.h).
   std::vector<double> residual_count_channel;
   // Per shooting state i, the sum over the joins of its squared continuity defect (state
-  // units; NaN when a segment does not simulate), and its join weight's noise level:
-  // 1 / (join_sigma_factor_i channel_sigma[join_sigma_channel_i]). With them, the joins'
+  // units; NaN when a segment does not simulate), and its join's noise level
+  // join_sigma_factor_i channel_sigma[join_sigma_channel_i] (the weight is its inverse). With them, the joins'
   // part of the cost under any channel weights (multi_start.h).
   std::vector<double> join_defect_squares;
   std::vector<int> join_sigma_channel;

@@ -89,5 +89,23 @@ TEST(IdentifyStartsCliTest, StartsWithTheEquationErrorAreAnInputError) {
   EXPECT_FALSE(fs::exists(dir / "p.yaml"));
 }
 
+// The starts' test is of the least-squares cost: with a robust loss they are an input error
+// naming the flag (or the spec's key), and nothing is written.
+TEST(IdentifyStartsCliTest, StartsWithARobustLossAreAnInputError) {
+  const fs::path dir = FreshDirectory("identify_starts_loss");
+  std::ofstream(dir / "huber.yaml") << "identification:\n  loss: {type: huber}\n";
+  std::ofstream(dir / "both.yaml") << "identification:\n  loss: {type: cauchy}\n  starts: {count: 3}\n";
+  const std::string base = "identify --model rig --log " + ShortLog(dir).string() + " --out " +
+                           (dir / "p.yaml").string() + " --spec ";
+  CliResult r = RunNinatune(base + (dir / "huber.yaml").string() + " --starts 3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--starts: several starts are tested on the least-squares cost"),
+            std::string::npos) << r.output;
+  r = RunNinatune(base + (dir / "both.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("both.yaml:3: 'identification.starts'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "p.yaml"));
+}
+
 }  // namespace
 }  // namespace ninatune::testing

@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "identification/chi_square.h"
+#include "identification/identify.h"
+#include "tests/io/io_test_util.h"
 
 namespace ninatune::identification {
 namespace {
@@ -66,6 +69,38 @@ TEST(MultiStartTest, CostAtNoiseLevelsCountsTheJoins) {
   s.join_sigma_factor = {0.1, 10.0};
   EXPECT_DOUBLE_EQ(CostAtNoiseLevels(s, {3.0, 2.0}, std::vector<ParameterStart>(1)),
                    0.5 * (4.0 / (0.2 * 0.2) + 9.0 / (30.0 * 30.0)));
+}
+
+// The first `rows` lines of the example's estimation log (1 kHz), identified with one start.
+IdentifyResult IdentifyExampleHead(const io::testing::ScratchDir& dir, int rows) {
+  std::ifstream in(std::string(NINATUNE_SOURCE_DIR) + "/configs/examples/rig_2kg_estimation.csv");
+  std::string line, text;
+  for (int n = 0; n < rows && std::getline(in, line); ++n) text += line + "\n";
+  IdentifyOptions options;
+  options.logs = {dir.Write("head.csv", text)};
+  return Identify(options);
+}
+
+// The cost the starts are ranked and tested on is the solver's: outputs, joins and priors at
+// the final solution equal Ceres's final cost at the weights of the last solve (the data's
+// levels when the re-solve was skipped, the re-estimated ones after a re-solve).
+TEST(MultiStartTest, CostAtNoiseLevelsIsTheSolversFinalCost) {
+  const io::testing::ScratchDir dir;
+  for (const auto& [rows, resolved] : std::vector<std::pair<int, bool>>{{8000, false}, {2000, true}}) {
+    const IdentifyResult r = IdentifyExampleHead(dir, rows);
+    ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+    const OutputErrorResult& fit = r.output_error;
+    ASSERT_EQ(fit.solves.size(), resolved ? 3u : 2u) << rows;
+    const StartOutcome o = OutcomeOf(r.faults, r.parameters, fit);
+    // A re-solve's weights are channel_sigma, the levels re-estimated before it (once: no
+    // robust loss).
+    const std::vector<double>& levels = resolved ? fit.channel_sigma : fit.data_noise_sigma;
+    const double cost = CostAtNoiseLevels(o, levels, std::vector<ParameterStart>(r.parameters.size()));
+    EXPECT_NEAR(cost, fit.final_cost, 1e-9 * fit.final_cost) << rows;
+    double joins = 0.0;
+    for (const double d : fit.join_defect_squares) joins += d;
+    EXPECT_GT(joins, 0.0) << rows;
+  }
 }
 
 TEST(MultiStartTest, CostAtNoiseLevelsCountsEveryChannelAndThePriors) {
@@ -163,26 +198,29 @@ TEST(MultiStartTest, ThePriorsEnterTheTest) {
 }
 
 // The best is chosen at the data's noise levels, then again at its own final weights until it
-// stays: the test's cost is the one the best minimises.
+// stays: the test's cost is the one it is the lowest at. Three starts, a chain of two re-picks.
 TEST(MultiStartTest, TheBestIsTheLowestAtItsOwnWeights) {
   const std::vector<double> white = {1.0};
-  // Two channels. At the data's levels (1, 1) start 0 is lower (50 + 200 against 200 + 60);
-  // at start 0's weights (sigma 10, 1) start 1 is (2 + 60 against 0.5 + 200).
-  auto two = [&](double rms0, double rms1, std::vector<double> sigma, double value) {
+  // Two channels, two residuals each: the cost at sigma is a / sigma_0^2 + b / sigma_1^2.
+  auto two = [&](double a, double b, std::vector<double> sigma, double value) {
     StartOutcome o = Outcome(true, 0.0, value, white);
-    o.residual_rms_channel = {rms0, rms1};
+    o.residual_rms_channel = {std::sqrt(a), std::sqrt(b)};
     o.residual_count_channel = {2.0, 2.0};
     o.data_noise_sigma = {1.0, 1.0};
     o.channel_sigma = std::move(sigma);
     return o;
   };
-  const std::vector<StartOutcome> outcomes = {two(std::sqrt(50.0), std::sqrt(200.0), {10.0, 1.0}, 0.0),
-                                              two(std::sqrt(200.0), std::sqrt(60.0), {10.0, 1.0}, 5.0)};
+  // At the data's levels (1, 1): 250, 260, 1040 (start 0). At start 0's (10, 1): 200.5, 62,
+  // 1000.4 (start 1). At start 1's (1, 10): 52, 200.6, 50 (start 2), which stays at its own.
+  const std::vector<StartOutcome> outcomes = {two(50.0, 200.0, {10.0, 1.0}, 0.0),
+                                              two(200.0, 60.0, {1.0, 10.0}, 5.0),
+                                              two(40.0, 1000.0, {1.0, 10.0}, 10.0)};
   const StartsDecision d = DecideStarts(outcomes, std::vector<ParameterStart>(1));
   EXPECT_LT(d.records[0].objective, d.records[1].objective);
-  EXPECT_EQ(d.best, 1);
-  EXPECT_EQ(d.records[1].statistic, 0.0);
-  EXPECT_NEAR(d.records[0].statistic, 2.0 * ((0.5 + 200.0) - (2.0 + 60.0)), 1e-9);
+  EXPECT_EQ(d.best, 2);
+  EXPECT_EQ(d.records[2].statistic, 0.0);
+  EXPECT_NEAR(d.records[0].statistic, 2.0 * (52.0 - 50.0), 1e-9);
+  EXPECT_NEAR(d.records[1].statistic, 2.0 * (200.6 - 50.0), 1e-9);
 }
 
 TEST(MultiStartTest, NoPassingStartHasNoBest) {
@@ -252,25 +290,32 @@ TEST(MultiStartTest, AZeroHalfWidthGivesNoFactor) {
   EXPECT_TRUE(std::isfinite(covariance[0][0]));
 }
 
-// Two parameters whose covariance is nearly singular along k_s = J_load: a start 0.3 sigma
-// away along that direction is the best's minimum (the solver's tolerance), one 0.3 sigma
-// across it is another minimum.
+// Two parameters of sigmas 0.5 and 5 correlated at 0.999: a start 0.3 sigma away along the
+// long axis is the best's minimum (the solver's tolerance), one 0.3 sigma across it another
+// minimum. With the correlation 1 (a direction the data do not see) the move across it does
+// not count.
 TEST(MultiStartTest, TheSameMinimumIsJudgedInTheCovariancesMetric) {
   const std::vector<double> white = {1.0, 1.0};
-  auto pair = [&](double a, double b) {
+  auto pair = [&](double a, double b, double correlation) {
     StartOutcome o = Outcome(true, 100.0, a, white);
     ParameterEstimate second = o.parameters[0];
     second.name = "J_load";
     second.value = b;
+    second.sigma = 5.0;
     o.parameters.push_back(second);
-    o.covariance = {{0.25, 0.25 * 0.999}, {0.25 * 0.999, 0.25}};
+    o.covariance = {{0.25, 2.5 * correlation}, {2.5 * correlation, 25.0}};
     return o;
   };
-  const StartOutcome best = pair(2.0, 2.0);
-  const std::vector<StartOutcome> along = {best, pair(2.15, 2.15)};
-  const std::vector<StartOutcome> across = {best, pair(2.15, 1.85)};
+  const StartOutcome best = pair(2.0, 20.0, 0.999);
+  const std::vector<StartOutcome> along = {best, pair(2.15, 21.5, 0.999)};
+  const std::vector<StartOutcome> across = {best, pair(2.15, 18.5, 0.999)};
   EXPECT_TRUE(DecideStarts(along, std::vector<ParameterStart>(1)).records[1].same_as_best);
   EXPECT_FALSE(DecideStarts(across, std::vector<ParameterStart>(1)).records[1].same_as_best);
+  const std::vector<StartOutcome> unseen = {pair(2.0, 20.0, 1.0), pair(2.15, 18.5, 1.0)};
+  EXPECT_TRUE(DecideStarts(unseen, std::vector<ParameterStart>(1)).records[1].same_as_best);
+  // Further along the long axis than one sigma: another minimum.
+  const std::vector<StartOutcome> far = {best, pair(3.0, 30.0, 0.999)};
+  EXPECT_FALSE(DecideStarts(far, std::vector<ParameterStart>(1)).records[1].same_as_best);
 }
 
 // Every start runs, at any thread count, and the first exception (by start) is rethrown.
