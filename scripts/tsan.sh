@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ThreadSanitizer run of the parallel tuner tests.
+# ThreadSanitizer run of the parallel tuner tests and of identify's several starts.
 # Usage: scripts/tsan.sh [BUILD_DIR]   (default: build-tsan)
 #
 # What runs: every test that drives tuners/batch_evaluator.cc (OpenMP `parallel for` over
@@ -10,7 +10,9 @@
 #   Verify*, MonteCarloVerify*, Export*  in process with 2 threads, or `ninatune verify` /
 #             `export` with the default thread count (= OMP_NUM_THREADS=2);
 #   RunPipeline*  `ninatune run` (tune and verify stages, default thread count);
-#   SplitMix64Test, Theorem2*  the rest of tests/tuners/ (not parallel, milliseconds).
+#   SplitMix64Test, Theorem2*  the rest of tests/tuners/ (not parallel, milliseconds);
+#   IdentifyStartsCliTest, MultiStartTest.ForEachStart*  `ninatune identify --starts 3
+#             --threads 2` (std::thread, identification/multi_start.h) and its thread pool.
 # OMP_NUM_THREADS=2 makes every "default threads" evaluator use two threads. Both the test
 # binary and the `ninatune` it starts are TSan builds; every report of either process goes to
 # a log file (log_path), and any such file, a test failure or a non-zero exit fails the run.
@@ -64,7 +66,7 @@ work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 mkdir -p "${work}/tmp" "${work}/reports"
 
-filter='Tune*:Verify*:Export*:MonteCarloVerify*:SplitMix64Test.*:Theorem2*:RunPipeline*'
+filter='Tune*:Verify*:Export*:MonteCarloVerify*:SplitMix64Test.*:Theorem2*:RunPipeline*:IdentifyStartsCliTest.*:MultiStartTest.ForEachStart*'
 tsan_options="halt_on_error=1:ignore_noninstrumented_modules=1"
 tsan_options+=":suppressions=${root}/tests/tsan.supp"
 if [[ -x "${llvm_dir}/bin/llvm-symbolizer" ]]; then
