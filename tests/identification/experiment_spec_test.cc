@@ -163,10 +163,11 @@ TEST(ExperimentSpecTest, StartsAreReadAndChecked) {
       {"{count: 0}", ".count"},      {"{count: 2.5}", ".count"},    {"{factor: 1}", ".factor"},
       {"{factor: 0.5}", ".factor"},  {"{factor: .nan}", ".factor"}, {"{factor: 1e9}", ".factor"},
       {"{seed: -1}", ".seed"},       {"{draws: 3}", ".draws"},      {"8", ""}};
-  for (const auto& [value, key] : bad) {
+  for (const auto& entry : bad) {  // not a structured binding: clang 14 cannot capture one
+    const std::string& value = entry.first;
     EXPECT_TRUE(ThrowsInputError(
         [&] { ParseExperimentSpec("identification:\n  starts: " + value + "\n", "spec.yaml"); },
-        "spec.yaml", 2, "identification.starts" + key, ""))
+        "spec.yaml", 2, "identification.starts" + entry.second, ""))
         << value;
   }
   // With the equation error as the spec's method it is read (--method output_error may
