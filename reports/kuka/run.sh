@@ -7,7 +7,7 @@
 # copy beside it, then prints a summary table. README.md quotes these files.
 #
 #   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
-# (with run_starts.sh's 11 runs: about 16 min on 2 cores)
+# (then run_starts.sh's 13 runs, about 28 min more on 2 cores)
 set -u
 BIN=${1:-build/src/app/ninatune}
 HERE=$(dirname "$0")
@@ -55,7 +55,7 @@ for recs in AB ABC; do
     --out "$OUT/axis2_${recs}_scale_priors_start.yaml" > "$OUT/axis2_${recs}_scale_priors_start.txt" 2>&1
   echo "exit $?" >> "$OUT/axis2_${recs}_scale_priors_start.txt"
 done
-# Every fit from 16 starts (run_starts.sh: 11 more runs).
+# Several starts (run_starts.sh: 13 more runs).
 sh "$HERE/run_starts.sh" "$BIN" "$DATA"
 for f in "$OUT"/axis*.txt; do
   echo "== $(basename "$f" .txt)"

@@ -1,11 +1,11 @@
 #!/bin/sh
-# The KUKA recordings through `ninatune identify --starts 16` (identification/multi_start.h):
+# The KUKA recordings through `ninatune identify --starts 16` (and 48; identification/multi_start.h):
 # each fit from 16 starts, the best passing minimum, its intervals widened to the hull of the
 # minima the quasi-likelihood-ratio test does not reject. Axis 2 with the scale priors from
 # the equation-error start (kuka_axis2_scale_priors.yaml) and from recording A's estimates
 # (kuka_axis2_scale_priors_start.yaml), axis 3 with its scale priors; recordings A, B, C.
 # Writes reports/kuka/out/axis<N>_<rec>_<variant>_starts<count>[_seed<S>].{txt,yaml} (run.sh
-# calls it too): 13 runs, about 25 min on 2 cores.
+# calls it too): 13 runs, about 28 min on 2 cores.
 #
 #   reports/kuka/run_starts.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
 set -u
