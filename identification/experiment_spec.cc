@@ -242,6 +242,11 @@ void ReadMethod(const io::YamlNode& id, ExperimentSpec* spec) {
     }
     if (const auto seed = node->Find("seed")) spec->starts.seed = seed->AsInt(0, 2147483647);
   }
+  if (const auto node = id.Find("jackknife")) {
+    node->ExpectKeys({"blocks"});
+    spec->key_lines["jackknife"] = node->line();
+    spec->jackknife.blocks = node->Get("blocks").AsInt(2, 50);
+  }
 }
 
 // A prior: {mean, sigma} (Gaussian, parameter units; the mean against the parameter's sign
@@ -353,7 +358,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
                  "segment_duration", "output_error_decimation", "loss", "parameters",
                  "min_fit_percent", "max_residual_rms", "max_iterations", "alignment",
                  "uncertainty", "load_bias", "validation_horizon", "max_samples",
-                 "shooting_substeps", "starts"});
+                 "shooting_substeps", "starts", "jackknife"});
   ReadValidationAndLimits(id, &spec);
   if (const auto node = id.Find("model")) {
     spec.model =

@@ -34,6 +34,8 @@
 //     max_samples: 200000             # a longer log is refused up front (--max-samples)
 //     shooting_substeps: auto         # or N: RK4 sub-steps of the output error's step
 //     starts: {count: 8, factor: 10, seed: 1}   # output error from several starts (StartsSpec)
+//     jackknife: {blocks: 5}          # intervals from the fit without each fifth of the logs
+//                                     # (JackknifeSpec; off by default)
 //
 // Model signals: rig t, q_load, q_motor, tau_motor, tau_load (optional); rigid_axis t, q, tau.
 // Parameters: rig J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor,
@@ -157,6 +159,14 @@ struct StartsSpec {
   int seed = 1;
 };
 
+// The delete-one-block jackknife of the output error (identification/jackknife.h): the
+// estimation logs, end to end, cut into `blocks` blocks of equal sample count, the fit
+// repeated `blocks` times with one block left out, the intervals widened to the jackknife's. 0, the default: off (a given
+// count is 2 to 50).
+struct JackknifeSpec {
+  int blocks = 0;
+};
+
 struct ExperimentSpec {
   std::string source;                      // spec file, "" when none was given
   std::optional<ModelKind> model;
@@ -198,6 +208,7 @@ struct ExperimentSpec {
   // values so that the step is stable in the Coulomb band; 1 wherever one step is stable).
   int shooting_substeps = 0;
   StartsSpec starts;
+  JackknifeSpec jackknife;
   // The line of a key checked against the logs ("preprocessing.cutoff_hz",
   // "alignment.q_load", "max_samples", "columns.tau_motor.scale"), and the command-line flag
   // that overrode a key.

@@ -356,6 +356,40 @@ JsonValue StartsBlock(const StartsSpec& spec, const StartsDecision& d) {
   return out;
 }
 
+// The jackknife (jackknife.h): its blocks, t, each fit's outcome, each parameter's values
+// over the fits and its jackknife interval (in log p, or in p for those listed in in_p),
+// and the intervals it widened.
+JsonValue JackknifeBlock(const std::vector<std::string>& names, const JackknifeResult& j) {
+  JsonValue fits = io::JsonArrayOf(j.outcomes, Quoted);
+  JsonValue estimates = JsonValue::EmptyObject(), intervals = JsonValue::EmptyObject();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (j.lower95.size() <= k || !std::isfinite(j.lower95[k])) continue;
+    JsonValue values = JsonValue::EmptyArray();
+    for (const std::vector<double>& fit : j.values) values.Append(fit[k]);
+    estimates.Set(names[k], std::move(values).Flow());
+    JsonValue interval = JsonValue::EmptyArray();
+    interval.Append(j.lower95[k]);
+    interval.Append(j.upper95[k]);
+    intervals.Set(names[k], std::move(interval).Flow());
+  }
+  JsonValue widened = JsonValue::EmptyObject();
+  for (std::size_t i = 0; i < j.widened.size(); ++i) {
+    JsonValue interval = JsonValue::EmptyArray();
+    interval.Append(j.widened_lower[i]);
+    interval.Append(j.widened_upper[i]);
+    widened.Set(j.widened[i], JsonValue(Object{{"interval", std::move(interval).Flow()},
+                                               {"sigma_factor", j.widening[i]}})
+                                  .Flow());
+  }
+  return JsonValue(Object{{"blocks", j.blocks},
+                          {"t_quantile", j.t_quantile},
+                          {"fits", std::move(fits)},
+                          {"estimates", std::move(estimates)},
+                          {"intervals_95", std::move(intervals)},
+                          {"in_p", io::JsonArrayOf(j.in_p, Quoted).Flow()},
+                          {"widened", std::move(widened)}});
+}
+
 }  // namespace
 
 io::JsonValue IdentificationBlock(const IdentifyOptions& options, const IdentifyResult& result,
@@ -397,6 +431,7 @@ io::JsonValue IdentificationBlock(const IdentifyOptions& options, const Identify
   }
   AddPriors(spec, result, &y);
   if (result.starts) y.Set("starts", StartsBlock(spec.starts, *result.starts));
+  if (result.jackknife) y.Set("jackknife", JackknifeBlock(names, *result.jackknife));
   // Lists, not maps keyed by the log: the same log may be given twice.
   y.Set("min_fit_percent", spec.min_fit_percent);
   if (result.output_error_used) y.Set("max_residual_rms", spec.max_residual_rms);

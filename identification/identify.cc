@@ -44,6 +44,10 @@ void ApplyOverrides(const IdentifyOptions& o, ExperimentSpec* spec) {
     spec->key_flags["starts"] = "--starts";
   }
   if (o.start_seed) spec->starts.seed = *o.start_seed;
+  if (o.jackknife_blocks) {
+    spec->jackknife.blocks = *o.jackknife_blocks;
+    spec->key_flags["jackknife"] = "--jackknife";
+  }
 }
 
 // The logs of one identification as its steps hand them on.
@@ -542,6 +546,50 @@ void RunStarts(const IdentifyOptions& options, const IdentifyLogs& logs,
   result->starts = std::move(decision);
 }
 
+// The jackknife (jackknife.h) from the estimates: its K fits, the intervals widened to its
+// own, and a fault when a fit did not converge or an interval is not finite.
+void RunJackknifeFits(const IdentifyOptions& options, const IdentifyLogs& logs,
+                      std::vector<ParameterStart> start, IdentifyResult* result) {
+  const std::vector<ParameterInfo>& table = ParameterTable(options.model);
+  for (std::size_t k = 0; k < start.size(); ++k) {
+    if (start[k].fixed) continue;
+    // A parameter the fit drove to zero starts at its floor (z = log p must be finite).
+    const ParameterEstimate& e = result->parameters[k];
+    const bool zero = table[k].log_scaled && (e.at_zero || !(e.value > 0.0));
+    start[k].value = zero ? std::max(e.value, table[k].start_floor) : e.value;
+    start[k].below_floor.reset();
+  }
+  OutputErrorOptions oe = OutputErrorOptionsOf(result->spec, 1);
+  oe.substeps = result->output_error.substeps;
+  oe.first_noise_sigma = result->output_error.data_noise_sigma;
+  const int blocks = result->spec.jackknife.blocks;
+  JackknifeResult& jack = result->jackknife.emplace(RunJackknife(
+      options.model, logs.estimation, logs.filtered, result->constants, start, oe, blocks,
+      options.start_threads));
+  for (std::size_t j = 0; j < jack.outcomes.size(); ++j) {
+    if (jack.status[j] == FitStatus::kConverged) continue;
+    const bool failed = jack.status[j] == FitStatus::kFailed;
+    result->faults.push_back({failed ? FaultKind::kFitFailed : FaultKind::kNoConvergence, {},
+                              fmt::format("the jackknife has no interval: its fit without block "
+                                          "{} of {} {} ({}); the fit without the jackknife stands "
+                                          "alone (drop identification.jackknife), or raise "
+                                          "identification.max_iterations or use fewer blocks",
+                                          j + 1, blocks, failed ? "failed" : "did not converge",
+                                          jack.outcomes[j])});
+  }
+  WidenToJackknife(table, &jack, &result->parameters,
+                   &result->output_error.covariance);
+  result->output_error.parameters = result->parameters;
+  for (std::string& w : UndeterminedWarnings(table, jack, result->parameters)) {
+    result->warnings.push_back(std::move(w));
+  }
+  if (jack.unbounded.empty()) return;
+  result->faults.push_back({FaultKind::kNotIdentifiable, jack.unbounded,
+                            fmt::format("the jackknife's interval of {} is not finite: the fits "
+                                        "without one block each do not bound it",
+                                        JoinNames(jack.unbounded))});
+}
+
 // The final method's estimates (output error from one start or several, or equation error), validated.
 void EstimateAndValidate(const IdentifyOptions& options, const IdentifyLogs& logs,
                          IdentifyResult* result) {
@@ -553,8 +601,15 @@ void EstimateAndValidate(const IdentifyOptions& options, const IdentifyLogs& log
   }
   const std::vector<ParameterStart> start = OutputErrorStart(kind, result->spec, result->equation_error);
   const int substeps = ShootingSubstepsFor(kind, logs, *result, start);
-  if (result->spec.starts.count > 1) return RunStarts(options, logs, start, substeps, result);
-  FitAndValidate(options, logs, start, substeps, result);
+  CheckJackknifeBlocks(result->spec, logs.estimation, OutputErrorOptionsOf(result->spec, 1));
+  if (result->spec.starts.count > 1) {
+    RunStarts(options, logs, start, substeps, result);
+  } else {
+    FitAndValidate(options, logs, start, substeps, result);
+  }
+  if (result->spec.jackknife.blocks == 0) return;
+  if (result->faults.empty()) return RunJackknifeFits(options, logs, start, result);
+  result->warnings.push_back("the jackknife was not run: the fit itself has a fault");
 }
 
 // The steps of Identify (identify.h); each returns early, without a plant, on a fault.

@@ -6,8 +6,9 @@
 // identify.cc runs them as named steps, in this order: LoadAndCheckLogs,
 // PreprocessEstimationLogs, ChooseMethod, CheckExcitation, AlignChannels, FilterForShooting,
 // RunEquationError, RunOutputError (or EquationErrorEstimates; RunStarts for several starts,
-// multi_start.h), ValidateEstimates (with the
-// min_fit_percent and max_residual_rms gates, fit_gates.h) and PlantFromEstimates (the block
+// multi_start.h), ValidateEstimates (with the min_fit_percent and max_residual_rms gates,
+// fit_gates.h), RunJackknifeFits (jackknife.h; only for a fit without a fault: it widens the
+// intervals, the estimates and so the validation stay) and PlantFromEstimates (the block
 // is a document of the one YAML writer, identification_yaml.h). The printed texts below are
 // in identify_text.cc.
 //
@@ -37,6 +38,7 @@
 #include "identification/equation_error.h"
 #include "identification/experiment_log.h"
 #include "identification/experiment_spec.h"
+#include "identification/jackknife.h"
 #include "identification/multi_start.h"
 #include "identification/numerical_outcome.h"
 #include "identification/output_error.h"
@@ -67,6 +69,7 @@ struct IdentifyOptions {
   std::optional<int> max_samples;                  // rows per log (spec max_samples)
   std::optional<int> starts;                       // the output error's (spec starts.count)
   std::optional<int> start_seed;                   // spec starts.seed
+  std::optional<int> jackknife_blocks;             // spec jackknife.blocks
 };
 
 struct IdentifyResult {
@@ -94,6 +97,9 @@ struct IdentifyResult {
   // test against the best and the intervals it widened. The rest of the result is the
   // chosen start's (the best passing one, else start 0).
   std::optional<StartsDecision> starts;
+  // With the jackknife (spec jackknife.blocks, jackknife.h): its fits, its intervals and
+  // those it widened (after the starts').
+  std::optional<JackknifeResult> jackknife;
   double seconds = 0.0;
 };
 
@@ -112,6 +118,9 @@ std::string FormatLogsNotEstimable(const IdentifyResult& result);
 // With several starts: one line of the decision, one per start (outcome, objective, its
 // statistic against the best, in the set or not) and one per widened interval; "" otherwise.
 std::string FormatStarts(const IdentifyResult& result);
+
+// The jackknife's fits and the intervals it widened; "" without it.
+std::string FormatJackknife(const IdentifyResult& result);
 
 // The printed table: parameter, value, 1-sigma, 95 % interval.
 std::string FormatParameterTable(const std::vector<ParameterEstimate>& parameters);

@@ -88,6 +88,40 @@ std::string FormatStarts(const IdentifyResult& result) {
   return out;
 }
 
+std::string FormatJackknife(const IdentifyResult& result) {
+  if (!result.jackknife) return "";
+  const JackknifeResult& j = *result.jackknife;
+  const auto converged = std::count(j.outcomes.begin(), j.outcomes.end(), "converged");
+  std::string out = fmt::format("jackknife: {} fits, each without one of {} blocks of the logs; "
+                                "{} converged; t_{{0.975, {}}} = {:.4g}{}\n",
+                                j.outcomes.size(), j.blocks, converged, j.blocks - 1, j.t_quantile,
+                                j.complete ? "; each fit's estimates and the jackknife's 95 % interval:"
+                                           : "; no interval:");
+  if (!j.complete) {
+    for (std::size_t b = 0; b < j.outcomes.size(); ++b) {
+      out += fmt::format("  without block {}: {}\n", b + 1, j.outcomes[b]);
+    }
+    return out;
+  }
+  out += fmt::format("  {:<16}", "without block");
+  for (int b = 1; b <= j.blocks; ++b) out += fmt::format(" {:>12}", b);
+  out += "\n";
+  for (std::size_t k = 0; k < result.parameters.size() && k < j.lower95.size(); ++k) {
+    const ParameterEstimate& p = result.parameters[k];
+    const bool listed = std::find(j.unbounded.begin(), j.unbounded.end(), p.name) != j.unbounded.end();
+    if (!std::isfinite(j.lower95[k]) && !listed) continue;
+    out += fmt::format("  {:<16}", p.name);
+    for (const std::vector<double>& fit : j.values) out += fmt::format(" {:>12.5g}", fit[k]);
+    out += listed ? "  interval not finite\n"
+                  : fmt::format("  [{:.5g}, {:.5g}]\n", j.lower95[k], j.upper95[k]);
+  }
+  for (std::size_t i = 0; i < j.widened.size(); ++i) {
+    out += fmt::format("jackknife: the {} interval widened {:.3g}x to [{:.6g}, {:.6g}]\n",
+                       j.widened[i], j.widening[i], j.widened_lower[i], j.widened_upper[i]);
+  }
+  return out;
+}
+
 std::string FormatFaults(const std::vector<IdentificationFault>& faults) {
   std::string out;
   for (const IdentificationFault& f : faults) {

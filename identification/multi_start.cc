@@ -131,7 +131,8 @@ StartOutcome OutcomeOf(const std::vector<IdentificationFault>& faults,
   return o;
 }
 
-void ForEachStart(std::size_t count, int threads, const std::function<const char*(std::size_t)>& fit) {
+void ForEachStart(std::size_t count, int threads, const std::function<const char*(std::size_t)>& fit,
+                  const char* what) {
   const std::size_t wanted =
       threads > 0 ? static_cast<std::size_t>(threads) : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::exception_ptr> errors(count);
@@ -142,7 +143,7 @@ void ForEachStart(std::size_t count, int threads, const std::function<const char
       try {
         const char* outcome = fit(i);
         const std::lock_guard<std::mutex> lock(print);
-        fmt::print(stderr, "identify: start {} of {}: {}\n", i + 1, count, outcome);
+        fmt::print(stderr, "identify: {} {} of {}: {}\n", what, i + 1, count, outcome);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -252,18 +253,35 @@ StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
 
 namespace {
 
-// The factor that takes the half-width `from` to `to` (in log p for a log-scaled parameter);
-// 0 (no factor) for a side of zero width or a log-scaled end at or below 0.
-double SideFactor(double value, double from, double to, bool log_scaled) {
-  if (log_scaled) {
-    if (!(from > 0.0 && to > 0.0 && value > 0.0)) return 0.0;
-    from = std::log(from), to = std::log(to), value = std::log(value);
-  }
-  const double old_width = std::abs(from - value);
-  return old_width > 0.0 ? std::abs(to - value) / old_width : 0.0;
+// The half-width in z (log p for a log-scaled parameter) from `value` to the end `to`; 0 for
+// a log-scaled end at or below 0 (no side to measure).
+double HalfWidthInZ(double value, double to, bool log_scaled) {
+  if (!log_scaled) return std::abs(to - value);
+  return to > 0.0 && value > 0.0 ? std::abs(std::log(to) - std::log(value)) : 0.0;
 }
 
 }  // namespace
+
+double WidenInterval(double lower, double upper, bool log_scaled, std::size_t k, ParameterEstimate* e,
+                     std::vector<std::vector<double>>* covariance, double min_sigma) {
+  // The wider side against the wider side as it stands: after an earlier, one-sided widening
+  // (which scaled sigma to that side) a second one does not compound.
+  const double before = std::max(HalfWidthInZ(e->value, e->upper95, log_scaled),
+                                 HalfWidthInZ(e->value, e->lower95, log_scaled));
+  e->lower95 = std::min(e->lower95, lower);
+  e->upper95 = std::max(e->upper95, upper);
+  const double after = std::max(HalfWidthInZ(e->value, e->upper95, log_scaled),
+                                HalfWidthInZ(e->value, e->lower95, log_scaled));
+  double factor = before > 0.0 ? std::max(1.0, after / before) : 1.0;
+  if (e->sigma > 0.0) factor = std::max(factor, min_sigma / e->sigma);
+  e->sigma *= factor;
+  if (covariance->empty()) return factor;
+  for (std::size_t m = 0; m < covariance->size(); ++m) {
+    (*covariance)[k][m] *= factor;
+    (*covariance)[m][k] *= factor;
+  }
+  return factor;
+}
 
 void WidenToStartSet(const std::vector<StartOutcome>& outcomes, const std::vector<ParameterInfo>& table,
                      StartsDecision* decision, std::vector<ParameterEstimate>* best,
@@ -282,21 +300,10 @@ void WidenToStartSet(const std::vector<StartOutcome>& outcomes, const std::vecto
       upper = std::max(upper, interval ? std::max(other.upper95, other.value) : other.value);
     }
     if (!(lower < e.lower95) && !(upper > e.upper95)) continue;
-    const bool log_scaled = table[k].log_scaled;
-    const double factor = std::max({1.0, SideFactor(e.value, e.upper95, upper, log_scaled),
-                                    SideFactor(e.value, e.lower95, lower, log_scaled)});
     decision->widened.push_back(e.name);
     decision->widened_lower.push_back(lower);
     decision->widened_upper.push_back(upper);
-    decision->widening.push_back(factor);
-    e.lower95 = lower;
-    e.upper95 = upper;
-    e.sigma *= factor;
-    if (covariance->empty()) continue;
-    for (std::size_t m = 0; m < covariance->size(); ++m) {
-      (*covariance)[k][m] *= factor;
-      (*covariance)[m][k] *= factor;
-    }
+    decision->widening.push_back(WidenInterval(lower, upper, table[k].log_scaled, k, &e, covariance));
   }
 }
 

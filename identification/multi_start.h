@@ -125,7 +125,9 @@ StartOutcome OutcomeOf(const std::vector<IdentificationFault>& faults,
 // single-threaded and bit-identical whatever the count), and prints "identify: start i of
 // count: <what fit returned>" to stderr as each ends. Rethrows the first exception (by i)
 // once all have ended.
-void ForEachStart(std::size_t count, int threads, const std::function<const char*(std::size_t)>& fit);
+// `what` names the unit in that line ("start", "jackknife fit").
+void ForEachStart(std::size_t count, int threads, const std::function<const char*(std::size_t)>& fit,
+                  const char* what = "start");
 
 // Start 0 is `base`; starts 1 .. count - 1 as above, from spec.seed (the same draws on every
 // machine: a 64-bit Mersenne twister's top 53 bits).
@@ -151,6 +153,16 @@ Satterthwaite SatterthwaiteOf(const std::vector<double>& lambda);
 // priors (those of every start).
 StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
                             const std::vector<ParameterStart>& start);
+
+// Widens e's interval (index k) to the hull of it and [lower, upper], and its sigma by the
+// factor of the interval's wider side from the value, after over before (in z: log p for a
+// log-scaled parameter, where an end at or below 0 measures no side; none when no side had
+// a width), or so that sigma is at least `min_sigma`, at least 1; so row and column k of the
+// covariance (physical units; may be empty). The wider side, not each side on its own: after
+// a one-sided widening (which scaled sigma to that side) a second one does not compound.
+// Returns the factor.
+double WidenInterval(double lower, double upper, bool log_scaled, std::size_t k, ParameterEstimate* e,
+                     std::vector<std::vector<double>>* covariance, double min_sigma = 0.0);
 
 // Widens `best`'s intervals (and sigma, and the covariance's rows and columns, physical units,
 // ParameterNames order; may be empty) to the hull over the starts in the set; records them in

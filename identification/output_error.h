@@ -199,6 +199,11 @@ struct OutputErrorOptions {
   // (StableSubsteps in shooting_model.h: 1 unless one RK4 step is unstable in the Coulomb
   // band), fixed for the whole fit.
   int substeps = 0;
+  // The first guess of the noise levels (one per output channel, channel units; the
+  // OutputErrorResult::channels order) instead of the filtered logs' high-frequency part:
+  // the jackknife's fits (jackknife.h) take the whole fit's, whose logs they are parts of.
+  // Empty: from the logs.
+  std::vector<double> first_noise_sigma;
 };
 
 struct ParameterStart {

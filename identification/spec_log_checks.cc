@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 
+#include "identification/jackknife.h"
 #include "identification/message_text.h"
 #include "identification/validation.h"
 #include "src/core/input_error.h"
@@ -301,6 +302,12 @@ void CheckMethodSettings(const ExperimentSpec& spec, bool output_error) {
                            "several starts are tested on the least-squares cost, and a robust "
                            "loss (identification.loss) reweights it: drop the starts or the loss");
   }
+  if (spec.jackknife.blocks > 0) {
+    const SpecKeyLocation jackknife = LocateSpecKey(spec, "jackknife");
+    throw core::InputError(jackknife.file, jackknife.line, jackknife.key,
+                           "the jackknife repeats the output error; the equation error's "
+                           "intervals are its own (drop the jackknife or use the output error)");
+  }
   for (const auto& [name, p] : spec.parameters) {
     if (!p.prior) continue;
     throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
@@ -313,6 +320,32 @@ void CheckMethodSettings(const ExperimentSpec& spec, bool output_error) {
                            "linear least squares, with one solution (drop the starts or use "
                            "the output error)");
   }
+}
+
+void CheckJackknifeBlocks(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs,
+                          const OutputErrorOptions& options) {
+  if (spec.jackknife.blocks == 0) return;
+  std::size_t total = 0, shortest = 0;
+  for (const ExperimentLog& log : logs) {
+    total += log.size();
+    shortest = std::max(shortest, JackknifeMinSamples(log, options));
+  }
+  const std::size_t block = total / static_cast<std::size_t>(spec.jackknife.blocks);
+  if (block >= shortest) return;
+  const SpecKeyLocation key = LocateSpecKey(spec, "jackknife");
+  if (total < 2 * shortest) {
+    throw core::InputError(
+        key.file, key.line, key.key,
+        fmt::format("the {} estimation samples are too few for a jackknife: two blocks need "
+                    "{} samples, one shooting segment each (identification.segment_duration)",
+                    total, 2 * shortest));
+  }
+  throw core::InputError(
+      key.file, key.line, key.key,
+      fmt::format("{} blocks of the {} estimation samples are {} samples each, fewer than one "
+                  "shooting segment ({} samples, identification.segment_duration): use at most "
+                  "{} blocks",
+                  spec.jackknife.blocks, total, block, shortest, total / shortest));
 }
 
 }  // namespace ninatune::identification

@@ -31,6 +31,7 @@
 #include "identification/experiment_log.h"
 #include "identification/experiment_spec.h"
 #include "identification/numerical_outcome.h"
+#include "identification/output_error.h"
 #include "identification/preprocessing.h"
 
 namespace ninatune::identification {
@@ -42,10 +43,17 @@ inline constexpr double kDeadEncoderTravel = 0.2;  // rad, link side
 void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs);
 
 // The spec's settings against the method chosen (the command line's or the spec's): with the
-// equation error no prior (it has no prior residual) and no starts (linear least squares has
-// one solution); with the output error no starts beside a robust loss (their test is of the
-// least-squares cost, identification/multi_start.h). core::InputError at the key or flag.
+// equation error no prior (it has no prior residual), no starts (linear least squares has
+// one solution) and no jackknife (it repeats the output error); with the output error no
+// starts beside a robust loss (their test is of the least-squares cost,
+// identification/multi_start.h). core::InputError at the key or flag.
 void CheckMethodSettings(const ExperimentSpec& spec, bool output_error);
+
+// The jackknife's blocks (spec jackknife.blocks) against the estimation logs: every block at
+// least one shooting segment long (jackknife.h JackknifeMinSamples, the longest over the
+// logs), else core::InputError naming the key and the largest count that fits.
+void CheckJackknifeBlocks(const ExperimentSpec& spec, const std::vector<ExperimentLog>& logs,
+                          const OutputErrorOptions& options);
 
 // The partial correlation of the motor torque (rig: tau_motor, rigid axis: tau) with the
 // motor acceleration, given the other terms of the motor's balance (DESIGN.md section 2):

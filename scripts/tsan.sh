@@ -12,7 +12,9 @@
 #   RunPipeline*  `ninatune run` (tune and verify stages, default thread count);
 #   SplitMix64Test, Theorem2*  the rest of tests/tuners/ (not parallel, milliseconds);
 #   IdentifyStartsCliTest, MultiStartTest.ForEachStart*  `ninatune identify --starts 3
-#             --threads 2` (std::thread, identification/multi_start.h) and its thread pool.
+#             --threads 2` (std::thread, identification/multi_start.h) and its thread pool;
+#   IdentifyJackknifeCliTest.TheSamePlantFileAtAnyThreadCount  `identify --jackknife 3
+#             --threads 2` (identification/jackknife.h, the same pool).
 # OMP_NUM_THREADS=2 makes every "default threads" evaluator use two threads. Both the test
 # binary and the `ninatune` it starts are TSan builds; every report of either process goes to
 # a log file (log_path), and any such file, a test failure or a non-zero exit fails the run.
@@ -66,7 +68,7 @@ work="$(mktemp -d)"
 trap 'rm -rf "${work}"' EXIT
 mkdir -p "${work}/tmp" "${work}/reports"
 
-filter='Tune*:Verify*:Export*:MonteCarloVerify*:SplitMix64Test.*:Theorem2*:RunPipeline*:IdentifyStartsCliTest.*:MultiStartTest.ForEachStart*'
+filter='Tune*:Verify*:Export*:MonteCarloVerify*:SplitMix64Test.*:Theorem2*:RunPipeline*:IdentifyStartsCliTest.*:MultiStartTest.ForEachStart*:IdentifyJackknifeCliTest.TheSamePlantFileAtAnyThreadCount'
 tsan_options="halt_on_error=1:ignore_noninstrumented_modules=1"
 tsan_options+=":suppressions=${root}/tests/tsan.supp"
 if [[ -x "${llvm_dir}/bin/llvm-symbolizer" ]]; then

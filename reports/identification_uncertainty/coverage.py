@@ -37,9 +37,14 @@ sigma_logs / sigma_hac.
 
     /usr/bin/python3 reports/identification_uncertainty/coverage.py [--bin build/src/app/ninatune]
         [--replicates 40] [--case cogging_1mNm ...] [--duration 6] [--logs 1] [--values]
-        [--set-point-spread 0.01] [--same-set-point] [--durations 6,6,1.5]
+        [--set-point-spread 0.01] [--same-set-point] [--durations 6,6,1.5] [--jackknife 5]
 
 `--durations` gives each log its own length (logs of unequal information; it sets --logs).
+`--jackknife K` runs `identify --jackknife K` (identification/jackknife.h; one log per
+replicate): the printed interval is then the hull of the HAC one and the jackknife's; the
+table gives its coverage, the jackknife's alone (the plant file's
+identification.jackknife.intervals_95) and the HAC one's (the printed sigma over the
+jackknife's sigma_factor, as the fit makes the interval).
 
 Prints one markdown table row per case and parameter group; exits 0.
 """
@@ -105,13 +110,25 @@ def flow_map(text, key):
     return out
 
 
-def run_replicate(binary, work, case, seeds, point_seeds, durations, spread):
+def jackknife_intervals(text):
+    """The plant file's identification.jackknife.intervals_95 ({} without the jackknife)."""
+    block = re.search(r"\n\s+intervals_95:\n((?:\s+\w+: \[\S+, \S+\]\n)+)", text)
+    out = {}
+    if block:
+        for m in re.finditer(r"(\w+): \[(\S+), (\S+)\]", block.group(1)):
+            out[m.group(1)] = (float(m.group(2)), float(m.group(3)))
+    return out
+
+
+def run_replicate(binary, work, case, seeds, point_seeds, durations, spread, jackknife=0):
     """Fits the logs of `seeds` (of `durations` s, set points drawn from `point_seeds`) jointly:
-    (printed rows, sigma_over_white, sigma_logs_over_hac, t)."""
+    (printed rows, sigma_over_white, sigma_logs_over_hac, t, the jackknife's intervals)."""
     logs = [synth_log(binary, work, case, seed, point_seed, duration, f"log{i}.csv", spread)
             for i, (seed, point_seed, duration) in enumerate(zip(seeds, point_seeds, durations))]
     plant = os.path.join(work, "plant.yaml")
     command = [binary, "identify", "--model", "rig", "--out", plant]
+    if jackknife:
+        command += ["--jackknife", str(jackknife), "--threads", "1"]
     for log in logs:
         command += ["--log", log]
     out = subprocess.run(command, capture_output=True, text=True)
@@ -130,8 +147,13 @@ def run_replicate(binary, work, case, seeds, point_seeds, durations, spread):
     # Per parameter (Bell-McCaffrey degrees of freedom) where the plant file has them.
     per_t = flow_map(text, "logs_t_quantiles")
     t = {k: per_t.get(k, t) for k in TRUTH} if t is not None else None
+    jack = jackknife_intervals(text)
+    # The HAC sigma behind a jackknife-widened one: the printed sigma over its factor.
+    jack_block = text[text.find("\n    jackknife:"):] if "\n    jackknife:" in text else ""
+    for m in re.finditer(r"(\w+): \{interval: \[\S+, \S+\], sigma_factor: (\S+)\}", jack_block):
+        jack.setdefault("sigma_factor", {})[m.group(1)] = float(m.group(2))
     os.remove(plant)
-    return rows, ratio, logs_ratio, t
+    return rows, ratio, logs_ratio, t, jack
 
 
 def hac_sigma(sigma, logs_ratio, t):
@@ -168,6 +190,10 @@ def main():
     parser.add_argument("--durations", type=str, default=None,
                         help="comma-separated duration of each log (s), e.g. 6,6,1.5: logs of "
                              "unequal length; sets --logs to their number")
+    parser.add_argument("--jackknife", type=int, default=0,
+                        help="identify --jackknife K (one log only): the table gives the printed "
+                             "intervals' coverage (the hull of the HAC and the jackknife's), the "
+                             "jackknife's alone and the HAC ones'")
     parser.add_argument("--values", action="store_true",
                         help="print every replicate's estimates and sigmas on stderr")
     args = parser.parse_args()
@@ -180,8 +206,15 @@ def main():
         durations = [args.duration] * args.logs
     if args.logs < 1:
         parser.error("--logs must be at least 1")
+    if args.jackknife and args.logs != 1:
+        parser.error("--jackknife takes one log per replicate")
     cases = args.case or ["none", "ripple_50urad", "cogging_1mNm", "load_coulomb_5mNm"]
-    if args.logs == 1:
+    if args.jackknife:
+        print(f"| case | replicates | printed (HAC and jackknife K = {args.jackknife}) coverage % | "
+              "jackknife coverage % | HAC coverage % | printed covered per parameter | "
+              "jackknife covered per parameter | HAC covered per parameter |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    elif args.logs == 1:
         print("| case | replicates | HAC coverage % (pooled) | white coverage % (pooled) | "
               "HAC covered per parameter | white covered per parameter | median sigma HAC / white |")
         print("| --- | --- | --- | --- | --- | --- | --- |")
@@ -195,17 +228,18 @@ def main():
             printed = {k: 0 for k in TRUTH}
             hac = {k: 0 for k in TRUTH}
             white = {k: 0 for k in TRUTH}
+            jackknifed = {k: 0 for k in TRUTH}
             ratios, logs_ratios = [], []
             done = 0
             for r in range(args.replicates):
                 seeds = [args.first_seed + args.logs * r + i for i in range(args.logs)]
                 point_seeds = [seeds[0]] * len(seeds) if args.same_set_point else seeds
                 result = run_replicate(args.bin, work, case, seeds, point_seeds, durations,
-                                       args.set_point_spread)
+                                       args.set_point_spread, args.jackknife)
                 if result is None:
                     print(f"# {case} seeds {seeds}: identify failed", file=sys.stderr)
                     continue
-                rows, ratio, logs_ratio, t = result
+                rows, ratio, logs_ratio, t, jack = result
                 done += 1
                 if args.values:
                     print(f"# {case} seeds {seeds}: " +
@@ -214,6 +248,12 @@ def main():
                 for name, truth in TRUTH.items():
                     value, sigma, lo, hi = rows[name]
                     printed[name] += lo <= truth <= hi
+                    if args.jackknife:
+                        jl, jh = jack.get(name, (lo, hi))
+                        jackknifed[name] += jl <= truth <= jh
+                        hl, hh = interval(name, value, sigma / jack.get("sigma_factor", {}).get(name, 1.0))
+                        hac[name] += hl <= truth <= hh
+                        continue
                     s_hac = hac_sigma(sigma, logs_ratio.get(name), None if t is None else t[name])
                     hl, hh = (lo, hi) if t is None else interval(name, value, s_hac)
                     hac[name] += hl <= truth <= hh
@@ -226,7 +266,10 @@ def main():
             median = lambda v: sorted(v)[len(v) // 2] if v else float("nan")
             per = lambda d: ", ".join(f"{k} {v}" for k, v in d.items())
             pct = lambda d: f"{100.0 * sum(d.values()) / n:.1f}"
-            if args.logs == 1:
+            if args.jackknife:
+                print(f"| {case} | {done} | {pct(printed)} | {pct(jackknifed)} | {pct(hac)} | "
+                      f"{per(printed)} | {per(jackknifed)} | {per(hac)} |", flush=True)
+            elif args.logs == 1:
                 print(f"| {case} | {done} | {pct(hac)} | {pct(white)} | {per(hac)} | {per(white)} | "
                       f"{median(ratios):.2f} |", flush=True)
             else:

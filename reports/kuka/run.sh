@@ -7,7 +7,8 @@
 # copy beside it, then prints a summary table. README.md quotes these files.
 #
 #   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
-# (then run_starts.sh's 13 runs, about 28 min more on 2 cores)
+# (then run_starts.sh's 13 runs, about 28 min more on 2 cores, and run_jackknife.sh's 22,
+# about 15 min)
 set -u
 BIN=${1:-build/src/app/ninatune}
 HERE=$(dirname "$0")
@@ -55,8 +56,9 @@ for recs in AB ABC; do
     --out "$OUT/axis2_${recs}_scale_priors_start.yaml" > "$OUT/axis2_${recs}_scale_priors_start.txt" 2>&1
   echo "exit $?" >> "$OUT/axis2_${recs}_scale_priors_start.txt"
 done
-# Several starts (run_starts.sh: 13 more runs).
+# Several starts (run_starts.sh: 13 more runs) and the jackknife (run_jackknife.sh: 22 more).
 sh "$HERE/run_starts.sh" "$BIN" "$DATA"
+sh "$HERE/run_jackknife.sh" "$BIN" "$DATA"
 for f in "$OUT"/axis*.txt; do
   echo "== $(basename "$f" .txt)"
   grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|q_load_offset|prior|fit on|starts|exit)|identify: [a-z_]+:" "$f"

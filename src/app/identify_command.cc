@@ -77,7 +77,7 @@ struct IdentifyArguments {
   std::string spec, out, report, method;
   double gear_ratio = 0.0;
   std::optional<int> max_iterations, decimation, output_error_decimation, max_samples, starts,
-      start_seed;
+      start_seed, jackknife_blocks;
   int threads = 0;
   std::optional<double> segment_duration, cutoff_hz, min_fit_percent, max_residual_rms;
 };
@@ -289,6 +289,7 @@ int RunIdentify(const IdentifyArguments& args) {
   options.max_samples = args.max_samples;
   options.starts = args.starts;
   options.start_seed = args.start_seed;
+  options.jackknife_blocks = args.jackknife_blocks;
   options.start_threads = args.threads;
   {
     std::vector<NamedPath> inputs = {{"--spec", args.spec}};
@@ -356,6 +357,7 @@ int RunIdentify(const IdentifyArguments& args) {
     fmt::print("{}", identification::FormatPriors(result));
     fmt::print("{}", identification::FormatLogsNotEstimable(result));
     fmt::print("{}", identification::FormatStarts(result));
+    fmt::print("{}", identification::FormatJackknife(result));
   }
   PrintNumericalOutcomes(stdout, result);
   if (const int code = IdentifyExitCode(result); code != 0) {
@@ -428,9 +430,14 @@ CommandRunner RegisterIdentify(CLI::App& app) {
   cmd->add_option("--start-seed", args->start_seed,
                   "Output error: the seed of the starts' draws (spec starts.seed, default 1)")
       ->check(CLI::Range(0, 2147483647));
+  cmd->add_option("--jackknife", args->jackknife_blocks,
+                  "Output error: widen the intervals to the jackknife's over this many blocks "
+                  "of the logs, one fit without each (spec jackknife.blocks; default off)")
+      ->check(CLI::Range(2, 50));
   cmd->add_option("--threads", args->threads,
-                  "Starts fitted at once, one Ceres thread each (0: one per core; no effect with "
-                  "one start); the plant file is the same at any count")
+                  "Starts (and jackknife fits) fitted at once, one Ceres thread each (0: one per "
+                  "core; no effect with one start and no jackknife); the plant file is the same "
+                  "at any count")
       ->check(CLI::Range(0, 1024));
   return [args] { return RunIdentify(*args); };
 }

@@ -286,7 +286,7 @@ TEST(MultiStartTest, AZeroHalfWidthGivesNoFactor) {
   std::vector<std::vector<double>> covariance = {{0.25}};
   WidenToStartSet(outcomes, kLinear, &d, &best, &covariance);
   EXPECT_EQ(best[0].upper95, 5.0);
-  EXPECT_DOUBLE_EQ(d.widening[0], 1.0);  // the lower side: (2 - 1) / (2 - 1)
+  EXPECT_DOUBLE_EQ(d.widening[0], 3.0);  // the wider side: (5 - 2) / (2 - 1)
   EXPECT_TRUE(std::isfinite(covariance[0][0]));
 }
 

@@ -1,0 +1,44 @@
+#!/bin/sh
+# The KUKA recordings through `ninatune identify --jackknife K` (identification/jackknife.h):
+# each fit repeated K times without one K-th of the log, its intervals widened to the
+# jackknife's. K = 5 and 10 on: axis 2 A from the equation-error start
+# (kuka_axis2_scale_priors.yaml); axis 2 A, B, C from recording A's estimates
+# (kuka_axis2_scale_priors_start.yaml); the two start checks of run.sh (A from B's plant, B
+# from C's estimates), whose intervals excluded the reported ones; axis 3 A, B, C
+# (kuka_axis3_scale_priors.yaml); the joint fit of A and B. Then K = 10 after 16 starts
+# (seed 1) on axis 2 A and B, the best minima of run_starts.sh. Writes
+# reports/kuka/out/axis<N>_<rec>_<variant>[_starts16]_jk<K>.{txt,yaml}: 22 runs, about 15 min
+# on 2 cores (run.sh calls it too).
+#
+#   reports/kuka/run_jackknife.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
+set -u
+BIN=${1:-build/src/app/ninatune}
+HERE=$(dirname "$0")
+DATA=${2:-$HERE/../../../shared/datasets/kuka_kr300}
+OUT=$HERE/out
+mkdir -p "$OUT"
+rm -f "$OUT"/*_jk[0-9]*.yaml "$OUT"/*_jk[0-9]*.txt
+# One run: axis, recordings (AB: both logs), spec variant, K, then any further flags; named
+# axis<N>_<recs>_<variant>[_starts16]_jk<K>.
+run() {
+  axis=$1 recs=$2 variant=$3 k=$4
+  shift 4
+  name=axis${axis}_${recs}_$variant$( [ $# -gt 0 ] && echo "_starts16")_jk$k
+  logs=""
+  for rec in $(echo "$recs" | sed 's/./& /g'); do logs="$logs --log $DATA/kuka_${rec}_axes23.csv"; done
+  # shellcheck disable=SC2086
+  timeout 1800 "$BIN" identify --model rig $logs \
+    --spec "$HERE/../../configs/identification/kuka_axis${axis}_$variant.yaml" \
+    --jackknife "$k" --threads 2 "$@" --out "$OUT/$name.yaml" > "$OUT/$name.txt" 2>&1
+  echo "exit $?" >> "$OUT/$name.txt"
+}
+for k in 5 10; do
+  run 2 A scale_priors "$k"
+  for rec in A B C; do run 2 $rec scale_priors_start "$k"; done
+  run 2 A scale_priors_start_from_B "$k"
+  run 2 B scale_priors_start_from_C "$k"
+  for rec in A B C; do run 3 $rec scale_priors "$k"; done
+  run 2 AB scale_priors_start "$k"
+done
+run 2 A scale_priors 10 --starts 16 --start-seed 1
+run 2 B scale_priors_start 10 --starts 16 --start-seed 1
