@@ -552,6 +552,7 @@ void RunJackknifeFits(const IdentifyOptions& options, const IdentifyLogs& logs,
                       std::vector<ParameterStart> start, IdentifyResult* result) {
   const std::vector<ParameterInfo>& table = ParameterTable(options.model);
   for (std::size_t k = 0; k < start.size(); ++k) {
+    start[k].fixed = start[k].fixed || result->parameters[k].fixed;  // as the fit held it
     if (start[k].fixed) continue;
     // A parameter the fit drove to zero starts at its floor (z = log p must be finite).
     const ParameterEstimate& e = result->parameters[k];
@@ -563,8 +564,16 @@ void RunJackknifeFits(const IdentifyOptions& options, const IdentifyLogs& logs,
   oe.substeps = result->output_error.substeps;
   oe.first_noise_sigma = result->output_error.data_noise_sigma;
   const int blocks = result->spec.jackknife.blocks;
+  // The fit's channels: a channel it did not use (tau_load, absent from some log) stays out
+  // of every part, even of those whose logs all have it.
+  std::vector<ExperimentLog> estimation = logs.estimation;
+  const OutputErrorResult& fit = result->output_error;
+  for (std::size_t c = 0; c < fit.channels.size() && c < fit.channel_logged.size(); ++c) {
+    if (fit.channel_logged[c]) continue;
+    for (ExperimentLog& log : estimation) log.signals.erase(fit.channels[c]);
+  }
   JackknifeResult& jack = result->jackknife.emplace(RunJackknife(
-      options.model, logs.estimation, logs.filtered, result->constants, start, oe, blocks,
+      options.model, estimation, logs.filtered, result->constants, start, oe, blocks,
       options.start_threads));
   for (std::size_t j = 0; j < jack.outcomes.size(); ++j) {
     if (jack.status[j] == FitStatus::kConverged) continue;
@@ -573,7 +582,8 @@ void RunJackknifeFits(const IdentifyOptions& options, const IdentifyLogs& logs,
                               fmt::format("the jackknife has no interval: its fit without block "
                                           "{} of {} {} ({}); the fit without the jackknife stands "
                                           "alone (drop identification.jackknife), or raise "
-                                          "identification.max_iterations or use fewer blocks",
+                                          "identification.max_iterations (--max-iterations) or "
+                                          "use fewer blocks",
                                           j + 1, blocks, failed ? "failed" : "did not converge",
                                           jack.outcomes[j])});
   }

@@ -87,11 +87,8 @@ PreprocessedLog SliceFiltered(const PreprocessedLog& filtered, std::size_t first
 
 std::pair<double, double> JackknifeInterval(double z_hat, const std::vector<double>& z, double t) {
   if (z.size() < 2) throw std::invalid_argument("JackknifeInterval: fewer than two fits");
-  double mean = 0.0;
-  for (const double v : z) mean += v;
-  mean /= static_cast<double>(z.size());
   double squares = 0.0;
-  for (const double v : z) squares += (v - mean) * (v - mean);
+  for (const double v : z) squares += (v - z_hat) * (v - z_hat);
   const double k = static_cast<double>(z.size());
   const double half = t * std::sqrt((k - 1.0) / k * squares);
   return {z_hat - half, z_hat + half};
@@ -196,9 +193,11 @@ std::vector<std::string> UndeterminedWarnings(const std::vector<ParameterInfo>& 
     const double lower = jackknife.lower95[k], upper = jackknife.upper95[k];
     if (!table[k].log_scaled || !std::isfinite(lower) || !(upper > kUndetermined * lower)) continue;
     out.push_back(fmt::format(
-        "the jackknife's fits do not agree on {}: its jackknife interval [{:.3g}, {:.3g}] spans "
-        "more than a factor {:g}; the log's blocks do not determine it",
-        estimates[k].name, lower, upper, kUndetermined));
+        "the jackknife's fits do not agree on {}: its jackknife interval [{:.3g}, {:.3g}] {}; "
+        "the log's blocks do not determine it",
+        estimates[k].name, lower, upper,
+        lower > 0.0 ? fmt::format("spans more than a factor {:g}", kUndetermined)
+                    : std::string("reaches 0 (a fit without a block drove it there)")));
   }
   return out;
 }

@@ -16,15 +16,20 @@
 // other logs are kept whole. The blocks are of equal sample count, not of equal time, when
 // the logs' sample times differ. With several logs a block may span two of them, and the
 // jackknife then also sees how the logs differ (as the cluster term over the logs does,
-// output_error.h, but through refits rather than a linearisation). Every fit j starts at the estimates, with the same
-// sub-steps, spec and noise-level rule as the fit itself (its first-guess noise levels the
-// fit's own: OutputErrorOptions::first_noise_sigma), without its covariance. In z
-// (log p for a log-scaled parameter, p for an offset), with z_(j) fit j's value and z_. their
-// mean, the jackknife variance is
-//   v = (K - 1) / K sum_j (z_(j) - z_.)^2
-// (Efron and Stein; the grouped jackknife of dependent data, blocks long against the
-// residuals' correlation), and the jackknife interval z_hat +- t_{0.975, K - 1} sqrt(v), z_hat
-// the whole log's estimate. Where a fit drove a positive parameter to zero (below 1e-6 of the
+// output_error.h, but through refits rather than a linearisation). Every fit j starts at
+// the estimates (a parameter the fit drove to zero at its floor), with the same channels (one
+// the fit did not use stays out), fixed parameters, sub-steps, spec and noise-level rule as
+// the fit itself (its first-guess noise levels the fit's own:
+// OutputErrorOptions::first_noise_sigma), without its covariance. In z
+// (log p for a log-scaled parameter, p for an offset), with z_(j) fit j's value and z_hat the
+// whole log's estimate, the jackknife variance is
+//   v = (K - 1) / K sum_j (z_(j) - z_hat)^2
+// (the grouped jackknife of dependent data, blocks long against the residuals' correlation;
+// about z_hat rather than about the fits' mean z_.: their sum of squares is larger by
+// K (z_. - z_hat)^2, so that fits that all move one way, the nonlinear bias the mean form
+// leaves out, widen it too: with K = 2 two fits that agree with each other 2.5 sigma from
+// z_hat gave an interval that held neither), and the jackknife interval
+// z_hat +- t_{0.975, K - 1} sqrt(v). Where a fit drove a positive parameter to zero (below 1e-6 of the
 // estimate, where log p says nothing of it), its jackknife is taken in p instead: the lower
 // end clipped at 0, and its sigma at least the jackknife's half-width / 1.96 in p (so that
 // the plant's sigma carries the spread that the clipped side cannot show). Each free parameter with an interval gets the hull of its own
@@ -81,7 +86,7 @@ ExperimentLog SliceLog(const ExperimentLog& log, std::size_t first, std::size_t 
 PreprocessedLog SliceFiltered(const PreprocessedLog& filtered, std::size_t first, std::size_t last);
 
 // The jackknife interval in z of an estimate z_hat from the K fits' values: {lower, upper}
-// = z_hat -+ t sqrt((K - 1) / K sum (z_j - mean)^2). K >= 2.
+// = z_hat -+ t sqrt((K - 1) / K sum (z_j - z_hat)^2). K >= 2.
 std::pair<double, double> JackknifeInterval(double z_hat, const std::vector<double>& z, double t);
 
 struct JackknifeResult {
@@ -94,7 +99,8 @@ struct JackknifeResult {
   std::vector<std::vector<double>> values;
   bool complete = false;  // every fit converged
   // Per parameter (ParameterNames order): the jackknife interval (NaN where there is none:
-  // fixed, at zero, not identifiable, or no complete jackknife).
+  // fixed, at zero, not identifiable, a sigma that is not finite, an interval that is not
+  // (unbounded, below), or no complete jackknife).
   std::vector<double> lower95, upper95;
   // The parameters whose interval it widened, their new interval and the sigma's factor.
   std::vector<std::string> widened;
@@ -107,7 +113,8 @@ struct JackknifeResult {
 };
 
 // The K fits without one block each, from `start` (the estimates, with the spec's fixed
-// parameters, bounds and priors), `threads` at a time; fills outcomes, values, complete.
+// parameters, bounds and priors), `threads` at a time; fills status, outcomes, values,
+// complete.
 // `options`: the fit's own (its sub-steps; the covariance is not computed).
 JackknifeResult RunJackknife(ModelKind kind, const std::vector<ExperimentLog>& logs,
                              const std::vector<PreprocessedLog>& filtered,
@@ -115,7 +122,7 @@ JackknifeResult RunJackknife(ModelKind kind, const std::vector<ExperimentLog>& l
                              OutputErrorOptions options, int blocks, int threads);
 
 // A warning per positive parameter whose jackknife interval spans more than a factor
-// kUndetermined (two decades: the log does not give its order of magnitude).
+// kUndetermined (two decades: the log does not give its order of magnitude) or reaches 0.
 inline constexpr double kUndetermined = 100.0;
 std::vector<std::string> UndeterminedWarnings(const std::vector<ParameterInfo>& table,
                                               const JackknifeResult& jackknife,
@@ -126,8 +133,9 @@ std::size_t JackknifeMinSamples(const ExperimentLog& log, const OutputErrorOptio
 
 // With a complete jackknife: each free parameter's jackknife interval, and its interval (and
 // sigma, and the covariance's row and column, physical units; may be empty) widened to the
-// hull of both; a parameter whose jackknife interval is not finite is listed in `unbounded`
-// and left as it was. `table`: which parameters are log-scaled.
+// hull of both (a parameter taken in p: sigma at least its jackknife half-width / 1.96, and
+// listed in `in_p`); a parameter whose jackknife interval is not finite is listed in
+// `unbounded` and left as it was. `table`: which parameters are log-scaled.
 void WidenToJackknife(const std::vector<ParameterInfo>& table, JackknifeResult* jackknife,
                       std::vector<ParameterEstimate>* estimates,
                       std::vector<std::vector<double>>* covariance);

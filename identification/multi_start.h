@@ -49,10 +49,10 @@
 //   count); without a covariance, every such parameter within 0.1 of its sigma;
 // - every interval of the best is widened to the hull of the intervals (and values) of the
 //   other starts in the set, those at its own minimum left out; its sigma is scaled by the
-//   widening, the larger of the two sides' (in log p for a log-scaled parameter, whose
-//   interval is exp(z +- 1.96 sigma_z); a side whose old half-width is 0, or whose new end is
-//   at or below 0 for a log-scaled one, gives no factor), and so are its row and column of
-//   the covariance (the correlation kept). A parameter without a finite interval in some
+//   widening of the interval's wider side from the value (WidenInterval: in log p for a
+//   log-scaled parameter, whose interval is exp(z +- 1.96 sigma_z); an end at or below 0 for
+//   a log-scaled one measures no side; no factor when neither side had a width), and so are
+//   its row and column of the covariance (the correlation kept). A parameter without a finite interval in some
 //   start of the set contributes that start's value only. The widened interval is the hull
 //   of marginal 95 % intervals of minima a joint test keeps: neither a marginal nor a
 //   simultaneous 95 % interval; the plant file and the console name every widened one.
@@ -157,7 +157,8 @@ StartsDecision DecideStarts(const std::vector<StartOutcome>& outcomes,
 // Widens e's interval (index k) to the hull of it and [lower, upper], and its sigma by the
 // factor of the interval's wider side from the value, after over before (in z: log p for a
 // log-scaled parameter, where an end at or below 0 measures no side; none when no side had
-// a width), or so that sigma is at least `min_sigma`, at least 1; so row and column k of the
+// a width), or so that sigma is at least `min_sigma` (a sigma of 0 stays 0), at least 1; so
+// row and column k of the
 // covariance (physical units; may be empty). The wider side, not each side on its own: after
 // a one-sided widening (which scaled sigma to that side) a second one does not compound.
 // Returns the factor.

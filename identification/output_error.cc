@@ -163,8 +163,8 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
       sum += std::pow(f.noise_rms.at(result_.channels[c]), 2);
     }
     result_.channel_sigma[c] = std::max(std::sqrt(sum / filtered.size()), 1e-9);
-    if (options.first_noise_sigma.size() == static_cast<std::size_t>(channels_)) {
-      result_.channel_sigma[c] = options.first_noise_sigma[static_cast<std::size_t>(c)];
+    if (!options.first_noise_sigma.empty()) {
+      result_.channel_sigma[c] = std::max(options.first_noise_sigma.at(static_cast<std::size_t>(c)), 1e-9);
     }
   }
   result_.data_noise_sigma = result_.channel_sigma;

@@ -202,7 +202,8 @@ struct OutputErrorOptions {
   // The first guess of the noise levels (one per output channel, channel units; the
   // OutputErrorResult::channels order) instead of the filtered logs' high-frequency part:
   // the jackknife's fits (jackknife.h) take the whole fit's, whose logs they are parts of.
-  // Empty: from the logs.
+  // Empty: from the logs; otherwise one per channel (std::out_of_range when short), floored
+  // at 1e-9 as the logs' are.
   std::vector<double> first_noise_sigma;
 };
 

@@ -8,7 +8,11 @@
 # (kuka_axis3_scale_priors.yaml); the joint fit of A and B. Then K = 10 after 16 starts
 # (seed 1) on axis 2 A and B, the best minima of run_starts.sh. Writes
 # reports/kuka/out/axis<N>_<rec>_<variant>[_starts16]_jk<K>.{txt,yaml}: 22 runs, about 15 min
-# on 2 cores (run.sh calls it too).
+# on 2 cores (run.sh calls it too). `--max-iterations 5000` (the specs' 1000 per solve): a
+# refit without a block starts at the whole log's minimum, which moves under it; at 1000 some
+# refits stop short (axis 2 C, and A from B's plant, at block 5 of 5), and one that does not
+# converge leaves no interval. It changes no converged fit: a solve that converges within
+# 1000 iterations stops at the same point.
 #
 #   reports/kuka/run_jackknife.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
 set -u
@@ -29,7 +33,7 @@ run() {
   # shellcheck disable=SC2086
   timeout 1800 "$BIN" identify --model rig $logs \
     --spec "$HERE/../../configs/identification/kuka_axis${axis}_$variant.yaml" \
-    --jackknife "$k" --threads 2 "$@" --out "$OUT/$name.yaml" > "$OUT/$name.txt" 2>&1
+    --jackknife "$k" --threads 2 --max-iterations 5000 "$@" --out "$OUT/$name.yaml" > "$OUT/$name.txt" 2>&1
   echo "exit $?" >> "$OUT/$name.txt"
 }
 for k in 5 10; do

@@ -37,7 +37,8 @@ TEST(JackknifeTest, OneLogKeepsThePartsBeforeAndAfterTheBlock) {
 }
 
 TEST(JackknifeTest, TheBlocksRunOverTheLogsEndToEnd) {
-  // 60 + 40 samples in 4 blocks of 25: blocks 1 and 2 touch the first log, 2 and 3 the second.
+  // 60 + 40 samples in 4 blocks of 25 (counted from 1): blocks 1-3 touch the first log, 3 and
+  // 4 the second.
   const std::vector<std::size_t> sizes = {60, 40}, shortest = {5, 5};
   const auto k0 = KeptRanges(sizes, 4, 0, shortest);
   EXPECT_EQ(k0[0], (Ranges{{25, 60}}));
@@ -85,10 +86,14 @@ TEST(JackknifeTest, TheFilteredSliceIsTheSlicedLogsOwnSamples) {
 }
 
 TEST(JackknifeTest, TheIntervalIsTheEstimatePlusMinusTTimesTheJackknifeSigma) {
-  // mean 2.5, sum of squares 5, (K - 1) / K x 5 = 3.75.
+  // About the estimate 2.4: sum of squares 1.96 + 0.16 + 0.36 + 2.56 = 5.04, x (K - 1) / K.
   const auto [lower, upper] = JackknifeInterval(2.4, {1.0, 2.0, 3.0, 4.0}, 2.0);
-  EXPECT_NEAR(lower, 2.4 - 2.0 * std::sqrt(3.75), 1e-14);
-  EXPECT_NEAR(upper, 2.4 + 2.0 * std::sqrt(3.75), 1e-14);
+  EXPECT_NEAR(lower, 2.4 - 2.0 * std::sqrt(0.75 * 5.04), 1e-14);
+  EXPECT_NEAR(upper, 2.4 + 2.0 * std::sqrt(0.75 * 5.04), 1e-14);
+  // Fits that agree with each other away from the estimate still widen it.
+  const auto [shifted_lower, shifted_upper] = JackknifeInterval(0.0, {1.0, 1.0}, 12.7);
+  EXPECT_NEAR(shifted_lower, -12.7 * std::sqrt(0.5 * 2.0), 1e-14);
+  EXPECT_NEAR(shifted_upper, 12.7 * std::sqrt(0.5 * 2.0), 1e-14);
   const auto [same_lower, same_upper] = JackknifeInterval(1.0, {1.0, 1.0, 1.0}, 4.3);
   EXPECT_EQ(same_lower, 1.0);
   EXPECT_EQ(same_upper, 1.0);
@@ -138,8 +143,8 @@ TEST(JackknifeTest, WidensToTheHullOfItsOwnAndTheJackknifesInterval) {
   EXPECT_EQ(e[1].sigma, 0.5);
   EXPECT_EQ(e[2].sigma, 0.0);
   EXPECT_TRUE(std::isnan(j.lower95[2]));
-  // g: one fit at 0, so in p: mean 7.6, sum of squares 77.2.
-  const double g_half = j.t_quantile * std::sqrt(0.8 * 77.2);
+  // g: one fit at 0, so in p: about 10, sum of squares 100 + 4 + 1 + 0 + 1 = 106.
+  const double g_half = j.t_quantile * std::sqrt(0.8 * 106.0);
   EXPECT_NEAR(j.upper95[3], 10.0 + g_half, 1e-12);
   EXPECT_EQ(j.lower95[3], 0.0);
   EXPECT_EQ(e[3].lower95, 0.0);
@@ -187,10 +192,79 @@ TEST(JackknifeTest, AParameterTheBlocksDoNotDetermineIsNamed) {
   const std::vector<ParameterEstimate> e = {Estimate("k_s", 300.0, 10.0, 1e4, 1.0),
                                             Estimate("J_load", 10.0, 1.0, 99.0, 1.0),
                                             Estimate("q_load_offset", 0.0, -1e3, 1e3, 1.0)};
-  const std::vector<std::string> warnings = UndeterminedWarnings(table, j, e);
+  std::vector<std::string> warnings = UndeterminedWarnings(table, j, e);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0], "the jackknife's fits do not agree on k_s: its jackknife interval [10, 1e+04] "
                          "spans more than a factor 100; the log's blocks do not determine it");
+  j.lower95[1] = 0.0;  // taken in p: a fit drove it to zero
+  warnings = UndeterminedWarnings(table, j, e);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[1], "the jackknife's fits do not agree on J_load: its jackknife interval [0, 99] "
+                         "reaches 0 (a fit without a block drove it there); the log's blocks do not "
+                         "determine it");
+}
+
+// The console: a table of each fit's estimates and the jackknife's interval, or, when a fit
+// failed, each fit's outcome and no interval.
+TEST(JackknifeTest, TheConsoleShowsTheFitsOrWhyThereIsNoInterval) {
+  IdentifyResult r;
+  r.parameters = {Estimate("J_load", 1.0, 0.9, 1.1, 0.05), Estimate("k_s", 800.0, 700.0, 900.0, 50.0)};
+  JackknifeResult& j = r.jackknife.emplace();
+  j.blocks = 2;
+  j.t_quantile = 12.71;
+  j.status = {FitStatus::kConverged, FitStatus::kConverged};
+  j.outcomes = {"converged", "converged"};
+  j.values = {{1.0, 750.0}, {1.1, 850.0}};
+  j.complete = true;
+  j.lower95 = {std::nan(""), 500.0};
+  j.upper95 = {std::nan(""), 1300.0};
+  j.widened = {"k_s"};
+  j.widening = {4.0};
+  j.widened_lower = {500.0};
+  j.widened_upper = {1300.0};
+  std::string text = FormatJackknife(r);
+  EXPECT_NE(text.find("jackknife: 2 fits, each without one of 2 blocks of the logs; 2 converged; "
+                      "t_{0.975, 1} = 12.71; each fit's estimates and the jackknife's 95 % interval:"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("  k_s                       750          850  [500, 1300]"), std::string::npos) << text;
+  EXPECT_EQ(text.find("  J_load "), std::string::npos) << text;  // no jackknife interval
+  EXPECT_NE(text.find("jackknife: the k_s interval widened 4x to [500, 1300]"), std::string::npos) << text;
+  j.complete = false;
+  j.status[1] = FitStatus::kNoConvergence;
+  j.outcomes[1] = "no_convergence: Maximum number of iterations reached.";
+  text = FormatJackknife(r);
+  EXPECT_NE(text.find("1 converged; t_{0.975, 1} = 12.71; no interval:\n"
+                      "  without block 1: converged\n"
+                      "  without block 2: no_convergence: Maximum number of iterations reached.\n"),
+            std::string::npos) << text;
+  EXPECT_EQ(FormatJackknife(IdentifyResult{}), "");
+}
+
+// The refits' first-guess noise levels are the fit's own when given (the whole log's: a part
+// alone would estimate its own), and recorded as the data's.
+TEST(JackknifeTest, GivenFirstNoiseLevelsAreTheFitsFirstWeights) {
+  const ExperimentSpec spec;
+  const ExperimentLog log = ParseExperimentLog(SynthesizeRigLog(TruthRig(), RealSensorExcitation(), 9),
+                                               "log.csv", ModelKind::kRig, spec);
+  PreprocessingSpec pre;
+  pre.cutoff_hz = 30.0;
+  const KnownConstants constants{50.0, 0.05, {}};
+  const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, pre, constants);
+  std::vector<ParameterStart> start(ParameterNames(ModelKind::kRig).size());
+  const models::RigParameters<double> p = TruthRig().parameters();
+  const double values[] = {p.J_load, p.b_load, p.g_load, p.k_s, p.k_d, p.J_motor, p.b_motor, p.tau_c_motor};
+  for (std::size_t k = 0; k < 8; ++k) start[k].value = values[k];
+  start[10].fixed = true;
+  OutputErrorOptions options;
+  options.max_iterations = 1;
+  options.compute_covariance = false;
+  const OutputErrorResult own = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, options);
+  options.first_noise_sigma = {2e-4, 3e-3, 0.5};
+  const OutputErrorResult given = FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, options);
+  EXPECT_EQ(given.data_noise_sigma, options.first_noise_sigma);
+  EXPECT_NE(own.data_noise_sigma, options.first_noise_sigma);
+  options.first_noise_sigma = {2e-4};
+  EXPECT_THROW(FitOutputError(ModelKind::kRig, {log}, {filtered}, constants, start, options), std::out_of_range);
 }
 
 TEST(JackknifeTest, AnIncompleteJackknifeWidensNothing) {

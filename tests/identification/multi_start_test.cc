@@ -276,8 +276,9 @@ TEST(MultiStartTest, ALogScaledIntervalIsWidenedInLogUnits) {
   EXPECT_NEAR(best[0].sigma, 0.5 * std::log(20.0) / std::log(2.0), 1e-12);
 }
 
-// A side of zero width gives no factor (no inf or NaN in the covariance).
-TEST(MultiStartTest, AZeroHalfWidthGivesNoFactor) {
+// A side of zero width: the factor is the wider side's, after over before (no inf or NaN in
+// the covariance).
+TEST(MultiStartTest, AZeroHalfWidthSideIsMeasuredByTheWiderSide) {
   const std::vector<double> white = {1.0, 1.0};
   std::vector<StartOutcome> outcomes = {Outcome(true, 100.0, 2.0, white), Outcome(true, 101.0, 4.0, white)};
   outcomes[0].parameters[0].upper95 = 2.0;  // [1, 2]: no room above the value
