@@ -212,8 +212,8 @@ def main():
     if args.jackknife:
         print(f"| case | replicates | printed (HAC and jackknife K = {args.jackknife}) coverage % | "
               "jackknife coverage % | HAC coverage % | printed covered per parameter | "
-              "jackknife covered per parameter | HAC covered per parameter |")
-        print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+              "jackknife covered per parameter | HAC covered per parameter | median sigma printed / HAC |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     elif args.logs == 1:
         print("| case | replicates | HAC coverage % (pooled) | white coverage % (pooled) | "
               "HAC covered per parameter | white covered per parameter | median sigma HAC / white |")
@@ -251,8 +251,10 @@ def main():
                     if args.jackknife:
                         jl, jh = jack.get(name, (lo, hi))
                         jackknifed[name] += jl <= truth <= jh
-                        hl, hh = interval(name, value, sigma / jack.get("sigma_factor", {}).get(name, 1.0))
+                        widening = jack.get("sigma_factor", {}).get(name, 1.0)
+                        hl, hh = interval(name, value, sigma / widening)
                         hac[name] += hl <= truth <= hh
+                        ratios.append(widening)
                         continue
                     s_hac = hac_sigma(sigma, logs_ratio.get(name), None if t is None else t[name])
                     hl, hh = (lo, hi) if t is None else interval(name, value, s_hac)
@@ -268,7 +270,8 @@ def main():
             pct = lambda d: f"{100.0 * sum(d.values()) / n:.1f}"
             if args.jackknife:
                 print(f"| {case} | {done} | {pct(printed)} | {pct(jackknifed)} | {pct(hac)} | "
-                      f"{per(printed)} | {per(jackknifed)} | {per(hac)} |", flush=True)
+                      f"{per(printed)} | {per(jackknifed)} | {per(hac)} | {median(ratios):.2f} |",
+                      flush=True)
             elif args.logs == 1:
                 print(f"| {case} | {done} | {pct(hac)} | {pct(white)} | {per(hac)} | {per(white)} | "
                       f"{median(ratios):.2f} |", flush=True)

@@ -8,7 +8,7 @@
 #
 #   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
 # (then run_starts.sh's 13 runs, about 28 min more on 2 cores, and run_jackknife.sh's 22,
-# about 15 min)
+# about 22 min)
 set -u
 BIN=${1:-build/src/app/ninatune}
 HERE=$(dirname "$0")

@@ -7,12 +7,16 @@
 # from C's estimates), whose intervals excluded the reported ones; axis 3 A, B, C
 # (kuka_axis3_scale_priors.yaml); the joint fit of A and B. Then K = 10 after 16 starts
 # (seed 1) on axis 2 A and B, the best minima of run_starts.sh. Writes
-# reports/kuka/out/axis<N>_<rec>_<variant>[_starts16]_jk<K>.{txt,yaml}: 22 runs, about 15 min
+# reports/kuka/out/axis<N>_<rec>_<variant>[_starts16]_jk<K>.{txt,yaml}: 22 runs, about 22 min
 # on 2 cores (run.sh calls it too). `--max-iterations 5000` (the specs' 1000 per solve): a
 # refit without a block starts at the whole log's minimum, which moves under it; at 1000 some
 # refits stop short (axis 2 C, and A from B's plant, at block 5 of 5), and one that does not
-# converge leaves no interval. It changes no converged fit: a solve that converges within
-# 1000 iterations stops at the same point.
+# converge leaves no interval. It changes no fit that converged at 1000 (a solve that
+# converges within 1000 iterations stops at the same point), but it does change those that
+# did not: axis 3 B converges to a plant, 3 A still does not converge, 3 C is rejected at a
+# residual RMS of 346 instead of 412; and, with 16 starts, which starts pass (A 12 of 16
+# instead of 13, B 14 instead of 11; the best start and its minimum are those of
+# run_starts.sh).
 #
 #   reports/kuka/run_jackknife.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
 set -u

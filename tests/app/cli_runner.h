@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -55,6 +56,20 @@ inline void CopyHead(const std::string& from, const std::filesystem::path& to, i
   std::ofstream out(to);
   std::string line;
   for (int n = 0; n < lines && std::getline(in, line); ++n) out << line << "\n";
+}
+
+// The whole text of a file ("" when it cannot be read).
+inline std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The first 8 s of the example's estimation log (1 kHz) as dir/short.csv: a few fits take
+// a few seconds.
+inline std::filesystem::path ShortExampleLog(const std::filesystem::path& dir) {
+  const std::filesystem::path log = dir / "short.csv";
+  CopyHead("configs/examples/rig_2kg_estimation.csv", log, 8000);
+  return log;
 }
 
 }  // namespace ninatune::testing

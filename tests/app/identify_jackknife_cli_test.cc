@@ -14,21 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// The first 8 s of the example's estimation log (1 kHz).
-fs::path ShortLog(const fs::path& dir) {
-  const fs::path log = dir / "short.csv";
-  CopyHead("configs/examples/rig_2kg_estimation.csv", log, 8000);
-  return log;
-}
-
 TEST(IdentifyJackknifeCliTest, TheSamePlantFileAtAnyThreadCount) {
   const fs::path dir = FreshDirectory("identify_jackknife_threads");
-  const std::string base = "identify --model rig --log " + ShortLog(dir).string() + " --jackknife 3";
+  const std::string base = "identify --model rig --log " + ShortExampleLog(dir).string() + " --jackknife 3";
   const CliResult one = RunNinatune(base + " --threads 1 --out " + (dir / "one.yaml").string());
   ASSERT_EQ(one.exit_code, 0) << one.output;
   const CliResult two = RunNinatune(base + " --threads 2 --out " + (dir / "two.yaml").string());
@@ -44,7 +32,7 @@ TEST(IdentifyJackknifeCliTest, TheSamePlantFileAtAnyThreadCount) {
 
 TEST(IdentifyJackknifeCliTest, BadCountsAreUsageErrors) {
   const fs::path dir = FreshDirectory("identify_jackknife_bad");
-  const fs::path log = ShortLog(dir);
+  const fs::path log = ShortExampleLog(dir);
   for (const char* bad : {"1", "51", "-2", "five", "1e3"}) {
     const CliResult r = RunNinatune("identify --model rig --log " + log.string() + " --jackknife " + bad +
                                     " --out " + (dir / "p.yaml").string());
@@ -58,7 +46,7 @@ TEST(IdentifyJackknifeCliTest, BadCountsAreUsageErrors) {
 // file, the line and the key.
 TEST(IdentifyJackknifeCliTest, BadSpecKeysNameTheFileTheLineAndTheKey) {
   const fs::path dir = FreshDirectory("identify_jackknife_spec");
-  const fs::path log = ShortLog(dir);
+  const fs::path log = ShortExampleLog(dir);
   const std::string bad[] = {"{blocks: 1}", "{blocks: 51}", "{blocks: 2.5}", "{blocks: many}",
                              "{count: 3}", "5", "{}"};
   for (const std::string& value : bad) {
@@ -74,7 +62,7 @@ TEST(IdentifyJackknifeCliTest, BadSpecKeysNameTheFileTheLineAndTheKey) {
 
 TEST(IdentifyJackknifeCliTest, TheJackknifeWithTheEquationErrorIsAnInputError) {
   const fs::path dir = FreshDirectory("identify_jackknife_ee");
-  const CliResult r = RunNinatune("identify --model rig --log " + ShortLog(dir).string() +
+  const CliResult r = RunNinatune("identify --model rig --log " + ShortExampleLog(dir).string() +
                                   " --method equation_error --jackknife 4 --out " + (dir / "p.yaml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--jackknife: the jackknife repeats the output error"), std::string::npos) << r.output;
@@ -84,7 +72,7 @@ TEST(IdentifyJackknifeCliTest, TheJackknifeWithTheEquationErrorIsAnInputError) {
 // Blocks shorter than one shooting segment are refused before the fit, with the count that fits.
 TEST(IdentifyJackknifeCliTest, BlocksShorterThanASegmentAreAnInputError) {
   const fs::path dir = FreshDirectory("identify_jackknife_short");
-  const CliResult r = RunNinatune("identify --model rig --log " + ShortLog(dir).string() +
+  const CliResult r = RunNinatune("identify --model rig --log " + ShortExampleLog(dir).string() +
                                   " --jackknife 50 --out " + (dir / "p.yaml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--jackknife: 50 blocks of the 7995 estimation samples are 159 samples each, "

@@ -14,21 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// The first 8 s of the example's estimation log (1 kHz): four fits take a few seconds.
-fs::path ShortLog(const fs::path& dir) {
-  const fs::path log = dir / "short.csv";
-  CopyHead("configs/examples/rig_2kg_estimation.csv", log, 8000);
-  return log;
-}
-
 TEST(IdentifyStartsCliTest, TheSamePlantFileAtAnyThreadCount) {
   const fs::path dir = FreshDirectory("identify_starts_threads");
-  const std::string base = "identify --model rig --log " + ShortLog(dir).string() + " --starts 3";
+  const std::string base = "identify --model rig --log " + ShortExampleLog(dir).string() + " --starts 3";
   const CliResult one = RunNinatune(base + " --threads 1 --out " + (dir / "one.yaml").string());
   ASSERT_EQ(one.exit_code, 0) << one.output;
   const CliResult two = RunNinatune(base + " --threads 2 --out " + (dir / "two.yaml").string());
@@ -44,7 +32,7 @@ TEST(IdentifyStartsCliTest, TheSamePlantFileAtAnyThreadCount) {
 
 TEST(IdentifyStartsCliTest, OneStartIsTheFitWithoutTheKey) {
   const fs::path dir = FreshDirectory("identify_starts_one");
-  const std::string base = "identify --model rig --log " + ShortLog(dir).string();
+  const std::string base = "identify --model rig --log " + ShortExampleLog(dir).string();
   const CliResult plain = RunNinatune(base + " --out " + (dir / "plain.yaml").string());
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   const CliResult one = RunNinatune(base + " --starts 1 --out " + (dir / "one.yaml").string());
@@ -80,7 +68,7 @@ TEST(IdentifyStartsCliTest, BadStartCountsAreUsageErrors) {
 // flag, and nothing is written.
 TEST(IdentifyStartsCliTest, StartsWithTheEquationErrorAreAnInputError) {
   const fs::path dir = FreshDirectory("identify_starts_ee");
-  const CliResult r = RunNinatune("identify --model rig --log " + ShortLog(dir).string() +
+  const CliResult r = RunNinatune("identify --model rig --log " + ShortExampleLog(dir).string() +
                                   " --method equation_error --starts 3 --out " +
                                   (dir / "p.yaml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -95,7 +83,7 @@ TEST(IdentifyStartsCliTest, StartsWithARobustLossAreAnInputError) {
   const fs::path dir = FreshDirectory("identify_starts_loss");
   std::ofstream(dir / "huber.yaml") << "identification:\n  loss: {type: huber}\n";
   std::ofstream(dir / "both.yaml") << "identification:\n  loss: {type: cauchy}\n  starts: {count: 3}\n";
-  const std::string base = "identify --model rig --log " + ShortLog(dir).string() + " --out " +
+  const std::string base = "identify --model rig --log " + ShortExampleLog(dir).string() + " --out " +
                            (dir / "p.yaml").string() + " --spec ";
   CliResult r = RunNinatune(base + (dir / "huber.yaml").string() + " --starts 3");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -25,6 +25,30 @@ namespace {
 
 using Ranges = std::vector<std::pair<std::size_t, std::size_t>>;
 
+// One 3 s log of the truth rig (from `seed`), its filtered log, and a start at `scale` x the
+// truth (the offsets at 0, tau_load_bias held at 0).
+struct TruthFit {
+  TruthFit(std::uint64_t seed, double scale)
+      : log(ParseExperimentLog(SynthesizeRigLog(TruthRig(), RealSensorExcitation(), seed), "log.csv",
+                               ModelKind::kRig, ExperimentSpec{})),
+        filtered(Preprocess(log, ModelKind::kRig, Pre(), constants)),
+        start(ParameterNames(ModelKind::kRig).size()) {
+    const models::RigParameters<double> p = TruthRig().parameters();
+    const double values[] = {p.J_load, p.b_load, p.g_load, p.k_s, p.k_d, p.J_motor, p.b_motor, p.tau_c_motor};
+    for (std::size_t k = 0; k < 8; ++k) start[k].value = scale * values[k];
+    start[10].fixed = true;
+  }
+  static PreprocessingSpec Pre() {
+    PreprocessingSpec pre;
+    pre.cutoff_hz = 30.0;
+    return pre;
+  }
+  KnownConstants constants{50.0, 0.05, {}};
+  ExperimentLog log;
+  PreprocessedLog filtered;
+  std::vector<ParameterStart> start;
+};
+
 TEST(JackknifeTest, OneLogKeepsThePartsBeforeAndAfterTheBlock) {
   const std::vector<std::size_t> sizes = {100}, shortest = {10};
   EXPECT_EQ(KeptRanges(sizes, 5, 0, shortest)[0], (Ranges{{20, 100}}));
@@ -243,18 +267,11 @@ TEST(JackknifeTest, TheConsoleShowsTheFitsOrWhyThereIsNoInterval) {
 // The refits' first-guess noise levels are the fit's own when given (the whole log's: a part
 // alone would estimate its own), and recorded as the data's.
 TEST(JackknifeTest, GivenFirstNoiseLevelsAreTheFitsFirstWeights) {
-  const ExperimentSpec spec;
-  const ExperimentLog log = ParseExperimentLog(SynthesizeRigLog(TruthRig(), RealSensorExcitation(), 9),
-                                               "log.csv", ModelKind::kRig, spec);
-  PreprocessingSpec pre;
-  pre.cutoff_hz = 30.0;
-  const KnownConstants constants{50.0, 0.05, {}};
-  const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, pre, constants);
-  std::vector<ParameterStart> start(ParameterNames(ModelKind::kRig).size());
-  const models::RigParameters<double> p = TruthRig().parameters();
-  const double values[] = {p.J_load, p.b_load, p.g_load, p.k_s, p.k_d, p.J_motor, p.b_motor, p.tau_c_motor};
-  for (std::size_t k = 0; k < 8; ++k) start[k].value = values[k];
-  start[10].fixed = true;
+  const TruthFit truth(9, 1.0);
+  const ExperimentLog& log = truth.log;
+  const PreprocessedLog& filtered = truth.filtered;
+  const KnownConstants& constants = truth.constants;
+  const std::vector<ParameterStart>& start = truth.start;
   OutputErrorOptions options;
   options.max_iterations = 1;
   options.compute_covariance = false;
@@ -320,22 +337,13 @@ TEST(JackknifeTest, BlocksShorterThanASegmentOverAllLogsAreRefused) {
 // A fit without a block that does not converge leaves the jackknife incomplete, with the
 // reason, and widens nothing (Identify turns it into a fault: no plant).
 TEST(JackknifeTest, AFitThatDoesNotConvergeLeavesTheJackknifeIncomplete) {
-  ExcitationSpec excitation = RealSensorExcitation();
-  const ExperimentSpec spec;
-  const ExperimentLog log = ParseExperimentLog(SynthesizeRigLog(TruthRig(), excitation, 5), "log.csv",
-                                               ModelKind::kRig, spec);
-  PreprocessingSpec pre;
-  pre.cutoff_hz = 30.0;
-  const KnownConstants constants{50.0, 0.05, {}};
-  const PreprocessedLog filtered = Preprocess(log, ModelKind::kRig, pre, constants);
-  std::vector<ParameterStart> start(ParameterNames(ModelKind::kRig).size());
-  const models::RigParameters<double> p = TruthRig().parameters();
-  const double values[] = {p.J_load, p.b_load, p.g_load, p.k_s, p.k_d, p.J_motor, p.b_motor, p.tau_c_motor};
-  for (std::size_t k = 0; k < 8; ++k) start[k].value = 3.0 * values[k];  // far off
-  start[8].fixed = start[10].fixed = true;  // tau_sensor_offset and tau_load_bias at 0
+  const TruthFit truth(5, 3.0);  // far off
+  std::vector<ParameterStart> start = truth.start;
+  start[8].fixed = true;  // tau_sensor_offset at 0
   OutputErrorOptions options;
   options.max_iterations = 1;
-  JackknifeResult j = RunJackknife(ModelKind::kRig, {log}, {filtered}, constants, start, options, 3, 2);
+  JackknifeResult j = RunJackknife(ModelKind::kRig, {truth.log}, {truth.filtered}, truth.constants,
+                                   start, options, 3, 2);
   EXPECT_FALSE(j.complete);
   ASSERT_EQ(j.outcomes.size(), 3u);
   for (std::size_t b = 0; b < 3; ++b) {
