@@ -9,11 +9,14 @@
 # (seed 1) on axis 2 A and B, the best minima of run_starts.sh. Writes
 # reports/kuka/out/axis<N>_<rec>_<variant>[_starts16]_jk<K>.{txt,yaml}: 22 runs, about 22 min
 # on 2 cores (run.sh calls it too). `--max-iterations 5000` (the specs' 1000 per solve): a
-# refit without a block starts at the whole log's minimum, which moves under it; at 1000 some
-# refits stop short (axis 2 C, and A from B's plant, at block 5 of 5), and one that does not
-# converge leaves no interval. It changes no fit that converged at 1000 (a solve that
-# converges within 1000 iterations stops at the same point), but it does change those that
-# did not: axis 3 B converges to a plant, 3 A still does not converge, 3 C is rejected at a
+# refit without a block starts at the whole log's minimum, which moves under it, and at 1000
+# some refits stopped short (seen on a first run of this script, whose outputs were
+# overwritten); one that does not converge leaves no interval. At 5000 three still do not
+# converge (A from B's plant at K 5, block 5; C at K 10, block 6; A and B jointly at K 5,
+# block 4). It changes no fit that converged at 1000 (a solve that converges within 1000
+# iterations stops at the same point), but it does change those that did not: axis 3 B
+# converges to a plant; 3 A, rejected at 1000 (windowed fit 23 %, two of its solves stopped
+# at 1000), ends in no_convergence (its re-solve stops at 5000); 3 C is rejected at a
 # residual RMS of 346 instead of 412; and, with 16 starts, which starts pass (A 12 of 16
 # instead of 13, B 14 instead of 11; the best start and its minimum are those of
 # run_starts.sh).
