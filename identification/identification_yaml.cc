@@ -320,6 +320,22 @@ void AddPriors(const ExperimentSpec& spec, const IdentifyResult& r, JsonValue* o
 
 namespace {
 
+// The intervals a widening changed (the starts', the jackknife's): per parameter its new
+// interval and the sigma's factor.
+JsonValue WidenedIntervals(const std::vector<std::string>& names, const std::vector<double>& lower,
+                           const std::vector<double>& upper, const std::vector<double>& factor) {
+  JsonValue widened = JsonValue::EmptyObject();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    JsonValue interval = JsonValue::EmptyArray();
+    interval.Append(lower[i]);
+    interval.Append(upper[i]);
+    widened.Set(names[i], JsonValue(Object{{"interval", std::move(interval).Flow()},
+                                           {"sigma_factor", factor[i]}})
+                              .Flow());
+  }
+  return widened;
+}
+
 // Several starts (multi_start.h): the spec's draw, the test, every start's outcome and the
 // intervals the set widened (start numbers from 1, as printed).
 JsonValue StartsBlock(const StartsSpec& spec, const StartsDecision& d) {
@@ -332,15 +348,7 @@ JsonValue StartsBlock(const StartsSpec& spec, const StartsDecision& d) {
                             {"same_as_best", r.same_as_best}})
         .Flow();
   });
-  JsonValue widened = JsonValue::EmptyObject();
-  for (std::size_t i = 0; i < d.widened.size(); ++i) {
-    JsonValue interval = JsonValue::EmptyArray();
-    interval.Append(d.widened_lower[i]);
-    interval.Append(d.widened_upper[i]);
-    widened.Set(d.widened[i], JsonValue(Object{{"interval", std::move(interval).Flow()},
-                                               {"sigma_factor", d.widening[i]}})
-                                  .Flow());
-  }
+  JsonValue widened = WidenedIntervals(d.widened, d.widened_lower, d.widened_upper, d.widening);
   JsonValue out(Object{{"count", spec.count}, {"factor", spec.factor}, {"seed", spec.seed},
                        {"best", d.best + 1}});
   if (d.dof > 0.0) {
@@ -372,15 +380,7 @@ JsonValue JackknifeBlock(const std::vector<std::string>& names, const JackknifeR
     interval.Append(j.upper95[k]);
     intervals.Set(names[k], std::move(interval).Flow());
   }
-  JsonValue widened = JsonValue::EmptyObject();
-  for (std::size_t i = 0; i < j.widened.size(); ++i) {
-    JsonValue interval = JsonValue::EmptyArray();
-    interval.Append(j.widened_lower[i]);
-    interval.Append(j.widened_upper[i]);
-    widened.Set(j.widened[i], JsonValue(Object{{"interval", std::move(interval).Flow()},
-                                               {"sigma_factor", j.widening[i]}})
-                                  .Flow());
-  }
+  JsonValue widened = WidenedIntervals(j.widened, j.widened_lower, j.widened_upper, j.widening);
   return JsonValue(Object{{"blocks", j.blocks},
                           {"t_quantile", j.t_quantile},
                           {"fits", std::move(fits)},
