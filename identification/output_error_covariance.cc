@@ -567,7 +567,25 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   }
   if (!info.allFinite()) return fail("the information matrix is not finite");
   FindDecidedByPrior(info, free, c.names, start, c.is_log, c.values, &result);
-  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  // A log-scaled parameter driven to zero has the column d/dz = p d/dp, which vanishes with
+  // p; the unit-diagonal scaling below would make it whole again unless it is below 1e-150
+  // (where its diagonal falls under the 1e-300 floor), so whether the rank test saw it at zero
+  // depended on how far the solver happened to take it (1e-74 and 1e-200 both seen). Its row
+  // and column are taken out: held at zero, every such parameter goes to the rank test's
+  // at-zero branch, and the others' covariance is the same at any depth. (Its scale is 1, not
+  // the floor's 1e-150: rounding in its row of the eigenvectors must not be multiplied by
+  // 1e150.)
+  std::vector<bool> held_at_zero(nz, false);
+  for (int k = 0; k < nz; ++k) {
+    if (!c.is_log[free[k]] || !AtZero(start[free[k]], c.values[free[k]])) continue;
+    held_at_zero[k] = true;
+    info.row(k).setZero();
+    info.col(k).setZero();
+  }
+  Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  for (int k = 0; k < nz; ++k) {
+    if (held_at_zero[k]) scale[k] = 1.0;
+  }
   const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
   if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) {
@@ -589,6 +607,11 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
                  eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
     result.covariance_method =
         elimination == StateElimination::kQr ? "schur_complement_qr" : "schur_complement";
+  }
+  for (int k = 0; k < nz; ++k) {
+    if (!held_at_zero[k]) continue;
+    cov_z_free.row(k).setZero();
+    cov_z_free.col(k).setZero();
   }
   SideVariances side;
   side.white = cov_z_free.diagonal();

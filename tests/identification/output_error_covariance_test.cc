@@ -130,6 +130,43 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifi
   EXPECT_FALSE(result.parameters[2].identifiable);
 }
 
+// b_load (may be 0) driven to 1e-12 of its start with a column of its own that is small, not
+// zero (1e-12: d/dz = p d/dp of a friction the fit left at 1e-74 instead of 1e-200): at zero
+// all the same, the data's answer and no fault; before, the unit-diagonal scaling made such a
+// column whole, and b_load came out "identified" with an interval [0, inf].
+TEST(OutputErrorCovarianceTest, ANonNegativeParameterAtZeroIsAtZeroHoweverSmallItsColumn) {
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3, 2);
+  j(0, 0) = 2.0;
+  j(1, 0) = 1.0;
+  j(2, 1) = 1e-12;
+  CovarianceStep step;
+  step.evaluated = true;
+  step.jacobian = Sparse(j);
+  step.residuals = {0.1, -0.2, 0.3};
+  step.layout = {{0, 0, 3, 1, 0}};
+  step.num_logs = 1;
+  step.names = {"J_load", "b_load"};
+  step.start.assign(2, ParameterStart{});
+  for (ParameterStart& s : step.start) s.value = 1.0;
+  step.values = {1.0, 1e-12};
+  step.z = {0.0, std::log(1e-12)};
+  step.is_log = {true, true};
+  step.sign = {ParameterSign::kPositive, ParameterSign::kNonNegative};
+  OutputErrorResult result;
+  result.parameters.resize(2);
+  for (int k = 0; k < 2; ++k) result.parameters[k].name = step.names[k], result.parameters[k].value = step.values[k];
+  ComputeCovariance(step, UncertaintyMethod::kWhite, &result);
+  ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
+  EXPECT_EQ(result.at_zero, std::vector<std::string>{"b_load"});
+  EXPECT_TRUE(result.rank_deficiencies.empty());
+  EXPECT_TRUE(result.parameters[1].at_zero);
+  EXPECT_FALSE(result.parameters[1].identifiable);
+  EXPECT_EQ(result.parameters[1].lower95, 0.0);
+  EXPECT_TRUE(result.parameters[0].identifiable);
+  // J_load's sigma is that of its own column (residual scale 1: white, sqrt(1 / 5)).
+  EXPECT_NEAR(result.parameters[0].sigma, std::sqrt(1.0 / 5.0), 1e-12);
+}
+
 // The same fit with a prior on k_d (mean 1, sigma 0.5) that left it at 1e-12, two prior sigmas
 // below the mean: the prior did not decide it (zero is only two sigma away, a cost of 2, and in log p its
 // pull vanishes), so it is named as without a prior, and the reason says the prior was there.
