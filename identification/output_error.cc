@@ -211,6 +211,21 @@ std::unique_ptr<SegmentData> ShootingProblem<Model>::MakeSegment(std::size_t l, 
   return seg;
 }
 
+// Signal `name` of the filtered log at the log's sample `k`. Preprocess drops two samples at
+// each end, so the filtered index is k - 2; the log's samples 0 and 1 (before the first
+// filtered one) are extrapolated back along the signal's filtered derivative ("q" -> "q_dot",
+// "q_dot" -> "q_ddot"), and those past the last filtered one take it.
+double FilteredAtLogSample(const PreprocessedLog& f, const std::string& name, int k) {
+  constexpr int kDropped = 2;
+  const int last = static_cast<int>(f.size()) - 1;
+  const int i = std::min(k - kDropped, last);
+  if (i >= 0) return f.at(name)[i];
+  const bool velocity = name.ends_with("_dot");
+  const std::string derivative =
+      velocity ? name.substr(0, name.size() - 4) + "_ddot" : name + "_dot";
+  return f.at(name)[0] + i * f.sample_time * f.at(derivative)[0];
+}
+
 template <typename Model>
 void ShootingProblem<Model>::BuildSegments(int divisor) {
   problem_.reset();  // it points into the states
@@ -234,9 +249,8 @@ void ShootingProblem<Model>::BuildSegments(int divisor) {
       // No stub segment at the end.
       if (coarse - (k0 + steps) < per_segment / 2 && k0 + steps < coarse) steps = coarse - k0;
       std::unique_ptr<SegmentData> seg = MakeSegment(l, k0, steps);
-      const int fi = std::clamp(k0 * d, 0, static_cast<int>(f.size()) - 1);
       std::array<double, ns> x0{};
-      for (int i = 0; i < ns; ++i) x0[i] = f.at(state_signals[i])[fi];
+      for (int i = 0; i < ns; ++i) x0[i] = FilteredAtLogSample(f, state_signals[i], k0 * d);
       if (kind_ == ModelKind::kRig) x0[0] -= start_[RigShootingModel::kLoadEncoderOffset].value;
       const auto solved = solved_states_.find({l, k0});
       states_.push_back(solved != solved_states_.end() ? solved->second : x0);

@@ -63,11 +63,12 @@ TEST(IdentifyRejectionCliTest, AValidationHorizonUnderTwoSamplesIsBadInput) {
 }
 
 // The 2 kg example rig's first 2 s with k_s held at 300 N m/rad (the truth is 850): the fit
-// cannot explain the log (residual RMS 540 of the data's noise sigmas); min_fit_percent 0
-// keeps the free-run gate out of the way, so the residual gate alone decides.
+// cannot explain the log (residual RMS 622 of the data's noise sigmas); min_fit_percent 0
+// keeps the free-run gate out of the way, so the residual gate alone decides. The wrong model
+// needs more than the default 50 iterations a solve (131 in all at a limit of 100).
 void WriteWrongStiffnessCase(const fs::path& dir, const std::string& extra_spec_line) {
   CopyHead("configs/examples/rig_2kg_estimation.csv", dir / "log.csv", 2001);
-  std::ofstream(dir / "spec.yaml") << "identification:\n  min_fit_percent: 0\n"
+  std::ofstream(dir / "spec.yaml") << "identification:\n  min_fit_percent: 0\n  max_iterations: 100\n"
                                    << "  parameters: {k_s: {initial: 300, fixed: true}}\n"
                                    << extra_spec_line;
 }
@@ -80,7 +81,7 @@ TEST(IdentifyRejectionCliTest, AResidualRmsAboveTheLimitExitsOneAndWritesOnlyThe
                            (dir / "plant.yaml").string();
   CliResult r = RunNinatune(base);
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("validation_rejected: the output-error fit's residual RMS is 539"),
+  EXPECT_NE(r.output.find("validation_rejected: the output-error fit's residual RMS is 621.5"),
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("above max_residual_rms 300 (identification.max_residual_rms in the "
@@ -92,13 +93,13 @@ TEST(IdentifyRejectionCliTest, AResidualRmsAboveTheLimitExitsOneAndWritesOnlyThe
   ASSERT_TRUE(fs::exists(dir / "plant.rejected.yaml"));
   std::ifstream rejected(dir / "plant.rejected.yaml");
   const std::string text((std::istreambuf_iterator<char>(rejected)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("residual_rms_sigma: 539."), std::string::npos) << text;
+  EXPECT_NE(text.find("residual_rms_sigma: 621.5"), std::string::npos) << text;
   // The same fit with the key raised above its RMS is a result.
   fs::remove(dir / "plant.rejected.yaml");
   WriteWrongStiffnessCase(dir, "  max_residual_rms: 1000\n");
   r = RunNinatune(base);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("residual RMS 539."), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("residual RMS 621.5"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir / "plant.yaml"));
   EXPECT_FALSE(fs::exists(dir / "plant.rejected.yaml"));
 }

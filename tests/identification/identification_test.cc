@@ -309,6 +309,24 @@ TruthFitInputs ShortTruthFitInputs(std::uint64_t seed, const std::string& name) 
   return in;
 }
 
+// The shooting states start at their own sample: Preprocess drops two samples at each end,
+// so the filtered log's index i is the log's sample i + 2. At the truth, with no solve, the
+// segments' outputs and joins then differ from the data by the sensor noise and the filter's
+// error alone. sqrt(2 cost / residuals) of the first solve's start, measured with the states
+// read s samples late: 5.0 (s = 0), 8.2 (s = 1 early or late), 14.0 (s = 2, the index taken
+// as the log's sample): the bound is between the right sample and one off.
+TEST(IdentificationRecoveryTest, ShootingStatesStartAtTheirOwnSample) {
+  const TruthFitInputs in = ShortTruthFitInputs(22, "start.csv");
+  OutputErrorOptions options;
+  options.max_iterations = 0;
+  options.compute_covariance = false;
+  const OutputErrorResult r = in.Fit(options);
+  ASSERT_GT(r.num_residuals, 0u);
+  const double rms = std::sqrt(2.0 * r.initial_cost / static_cast<double>(r.num_residuals));
+  std::printf("[ start ] sqrt(2 cost / N) at the truth: %.3f\n", rms);
+  EXPECT_LT(rms, 6.5);
+}
+
 // The two covariance paths agree: ceres::Covariance (sparse QR of the whole Jacobian) and
 // the inverse Schur complement of J^T J with the shooting states eliminated.
 TEST(IdentificationUncertaintyTest, SchurComplementMatchesCeresCovariance) {

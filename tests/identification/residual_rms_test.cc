@@ -73,8 +73,11 @@ IdentifyResult IdentifyWrongStiffness(const io::testing::ScratchDir& dir, const 
   IdentifyOptions options;
   options.model = ModelKind::kRig;
   options.logs = {dir.Write("log.csv", csv)};
-  options.spec_path = dir.Write("spec.yaml", "identification:\n  min_fit_percent: 0\n"
-                                             "  parameters: {k_s: {initial: 300, fixed: true}}\n" +
+  // With the torque sensor the wrong model needs more than the default 50 iterations a solve
+  // (131 in all at 100); without it, 50 end in the rejection the last test looks at.
+  const std::string iterations = tau_load == TorqueColumn::kKept ? "  max_iterations: 100\n" : "";
+  options.spec_path = dir.Write("spec.yaml", "identification:\n  min_fit_percent: 0\n" + iterations +
+                                                 "  parameters: {k_s: {initial: 300, fixed: true}}\n" +
                                                  spec_lines);
   return Identify(options);
 }
@@ -122,15 +125,15 @@ TEST(ResidualRmsTest, CountsTheOutputResidualsOnlyAgainstTheDataNoiseLevels) {
 }
 
 // The measuring evaluation after the last solve is not a trial of the solver: the counts are
-// those of the tree before the residual RMS existed (3962 evaluations, 2 not finite, on this
-// case: the `identify` of that tree), not 3962 + one per segment.
+// the solver's own (7100 evaluations, none not finite, on this case), not 7119 (measured with
+// the measurement counted: one more per segment and per join).
 TEST(ResidualRmsTest, TheMeasuringEvaluationIsNotCounted) {
   const io::testing::ScratchDir dir;
   const IdentifyResult r = IdentifyWrongStiffness(dir, "  max_residual_rms: 1000\n");
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   ASSERT_EQ(r.output_error.num_segments, 10);
-  EXPECT_EQ(r.output_error.residual_evaluations, 3962);
-  EXPECT_EQ(r.output_error.non_finite_evaluations, 2);
+  EXPECT_EQ(r.output_error.residual_evaluations, 7100);
+  EXPECT_EQ(r.output_error.non_finite_evaluations, 0);
 }
 
 // A robust loss's IRLS weights do not enter it either: raw residuals, the data's levels.
