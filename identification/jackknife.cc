@@ -14,10 +14,6 @@ namespace ninatune::identification {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-// Preprocess drops this many samples at each end of a log (one-sided second differences):
-// the filtered log's sample i is the log's sample i + 2.
-constexpr std::size_t kPreprocessingEdge = 2;
-
 // Sample index where block j of `blocks` begins in a log of n samples.
 std::size_t BlockBegin(std::size_t n, int blocks, int j) {
   return n * static_cast<std::size_t>(j) / static_cast<std::size_t>(blocks);

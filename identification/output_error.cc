@@ -19,6 +19,7 @@
 #include "identification/output_error_residuals.h"
 #include "identification/shooting_model.h"
 #include "identification/shooting_substeps.h"
+#include "src/core/check.h"
 
 namespace ninatune::identification {
 
@@ -211,12 +212,12 @@ std::unique_ptr<SegmentData> ShootingProblem<Model>::MakeSegment(std::size_t l, 
   return seg;
 }
 
-// Signal `name` of the filtered log at the log's sample `k`. Preprocess drops two samples at
-// each end, so the filtered index is k - 2; the log's samples 0 and 1 (before the first
-// filtered one) are extrapolated back along the signal's filtered derivative ("q" -> "q_dot",
-// "q_dot" -> "q_ddot"), and those past the last filtered one take it.
+// Signal `name` of the undecimated filtered log at the log's sample `k`. Preprocess drops
+// kPreprocessingEdge samples at each end, so the filtered index is k - 2; the log's samples 0
+// and 1 (before the first filtered one) are extrapolated back along the signal's filtered
+// derivative ("q" -> "q_dot", "q_dot" -> "q_ddot"), and those past the last filtered one take it.
 double FilteredAtLogSample(const PreprocessedLog& f, const std::string& name, int k) {
-  constexpr int kDropped = 2;
+  constexpr int kDropped = static_cast<int>(kPreprocessingEdge);
   const int last = static_cast<int>(f.size()) - 1;
   const int i = std::min(k - kDropped, last);
   if (i >= 0) return f.at(name)[i];
@@ -239,6 +240,8 @@ void ShootingProblem<Model>::BuildSegments(int divisor) {
   for (std::size_t l = 0; l < logs_.size(); ++l) {
     const ExperimentLog& log = logs_[l];
     const PreprocessedLog& f = filtered_[l];
+    NINATUNE_CHECK(f.decimation == 1 && f.size() + 2 * kPreprocessingEdge == log.size(),
+                   "the output error needs the undecimated filtered log");
     const int n = static_cast<int>(log.size());
     const int d = std::max(1, options_.decimation);
     const int coarse = (n - 1) / d + 1;  // samples 0, d, 2d, ...

@@ -17,12 +17,20 @@ namespace {
 // A positive parameter below this fraction of its start (or of its prior's mean or median, if
 // that is smaller) has been driven to zero by the fit.
 constexpr double kAtZeroFraction = 1e-6;
+// ... and is held at zero when, besides, its information in z = log p (weighted residuals) is
+// below this: sigma_z above 1 even with the others known, p / sigma_p below 1 (ComputeCovariance).
+constexpr double kHeldInformation = 1.0;
 
-// What "driven to zero" is measured against: the start, or the prior's centre (mean or
-// median) where that is smaller (a start far above the prior's centre must not make the
-// prior's own value look like zero).
+// Whether a prior's centre (mean or median) is what "driven to zero" is measured against:
+// when it is positive and below the start (a start far above the prior's centre must not make
+// the prior's own value look like zero). A Gaussian prior centred at 0 is not a reference:
+// nothing would be below it.
+bool PriorCentreIsReference(const ParameterStart& s) {
+  return s.prior && s.prior->Centre() > 0.0 && s.prior->Centre() < s.value;
+}
+
 double AtZeroReference(const ParameterStart& s) {
-  return s.prior ? std::min(s.value, s.prior->Centre()) : s.value;
+  return PriorCentreIsReference(s) ? s.prior->Centre() : s.value;
 }
 
 bool AtZero(const ParameterStart& s, double value) { return value < kAtZeroFraction * AtZeroReference(s); }
@@ -197,25 +205,58 @@ bool SchurInformation(const Eigen::SparseMatrix<double>& jac, int nz, Eigen::Mat
   return true;
 }
 
+// The eigen-decomposition of the scaled information: eigenvalues (ascending within the held
+// and within the others) and eigenvectors (columns) over the free parameters.
+struct ScaledEigen {
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+};
+
+// `normalised` decomposed over the parameters not held at zero; each held one is its own
+// eigenvector e_k with eigenvalue 0, first. (Decomposed with them, an exact 0 beside a
+// collinearity's rounding-level eigenvalue let the solver mix the two eigenvectors, and a
+// held parameter was named inside the collinearity.) False when the decomposition failed.
+bool DecomposeNotHeld(const Eigen::MatrixXd& normalised, const std::vector<bool>& held, ScaledEigen* out) {
+  const Eigen::Index nz = normalised.rows();
+  std::vector<Eigen::Index> kept, held_index;
+  for (Eigen::Index k = 0; k < nz; ++k) (held[static_cast<std::size_t>(k)] ? held_index : kept).push_back(k);
+  const Eigen::Index nk = static_cast<Eigen::Index>(kept.size());
+  out->values = Eigen::VectorXd::Zero(nz);
+  out->vectors = Eigen::MatrixXd::Zero(nz, nz);
+  Eigen::Index column = 0;
+  for (const Eigen::Index k : held_index) out->vectors(k, column++) = 1.0;
+  if (nk == 0) return true;
+  Eigen::MatrixXd sub(nk, nk);
+  for (Eigen::Index a = 0; a < nk; ++a) {
+    for (Eigen::Index b = 0; b < nk; ++b) sub(a, b) = normalised(kept[a], kept[b]);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sub);
+  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) return false;
+  for (Eigen::Index i = 0; i < nk; ++i, ++column) {
+    out->values[column] = eig.eigenvalues()[i];
+    for (Eigen::Index a = 0; a < nk; ++a) out->vectors(kept[a], column) = eig.eigenvectors()(a, i);
+  }
+  return true;
+}
+
 // The rank test of the scaled information (see output_error.h): the separable parameters;
 // fills not_separable, rank_deficiencies and at_zero.
 std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free,
-                           const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig,
-                           OutputErrorResult* out) {
+                           const ScaledEigen& eig, OutputErrorResult* out) {
   const int nz = static_cast<int>(free.size());
   const std::vector<std::string>& names = c.names;
   const std::vector<bool>& is_log = c.is_log;
   const std::vector<double>& p = c.values;
   const std::vector<ParameterStart>& start = c.start;
   OutputErrorResult& result = *out;
-  const double largest = eig.eigenvalues().maxCoeff();
+  const double largest = eig.values.maxCoeff();
   std::vector<bool> separable(names.size(), true);
   for (int k = 0; k < nz; ++k) {
-    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
+    if (eig.values[k] > 1e-8 * largest) continue;
     std::string members;
     std::vector<std::pair<double, std::string>> terms;
     RankDeficiency deficiency;
-    const Eigen::VectorXd v = eig.eigenvectors().col(k);
+    const Eigen::VectorXd v = eig.vectors.col(k);
     for (int i = 0; i < nz; ++i) {
       if (std::abs(v[i]) < 0.1) continue;
       separable[free[i]] = false;
@@ -235,6 +276,10 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
     if (all_at_zero) {
       for (const auto& term : terms) {
         const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
+        // At zero is the data's answer, not the prior's (FindDecidedByPrior ran on the whole
+        // information and may have listed it).
+        for (RankDeficiency& d : result.decided_by_prior) std::erase(d.parameters, names[j]);
+        std::erase_if(result.decided_by_prior, [](const RankDeficiency& d) { return d.parameters.empty(); });
         if (result.parameters[j].at_zero) continue;
         result.parameters[j].at_zero = true;
         result.at_zero.push_back(names[j]);
@@ -248,7 +293,7 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
             ? fmt::format("no output depends on it (its output-error Jacobian column, with the "
                           "shooting states eliminated, is zero or a combination of the others: "
                           "eigenvalue {:.2g} of the largest)",
-                          eig.eigenvalues()[k] / largest)
+                          eig.values[k] / largest)
             : fmt::format("their output-error Jacobian columns are collinear (the scaled "
                           "combination {} changes no output)",
                           combination);
@@ -271,7 +316,7 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
       result.at_zero.push_back(names[j]);
     }
     const std::optional<PriorSpec>& prior = start[j].prior;
-    const bool below_prior_centre = prior && prior->Centre() < start[j].value;
+    const bool below_prior_centre = PriorCentreIsReference(start[j]);
     const std::string reference = fmt::format(
         "{} {:.6g}",
         below_prior_centre
@@ -366,9 +411,9 @@ std::vector<double> InformationShares(const ShootingScores& scores) {
 // data see, H = s V diag(e) V^T s from the scaled information's eigen-decomposition `eig`
 // (s: `scale`), as those of diag(e)^1/2 V^T s Sigma s V diag(e)^1/2 (symmetric; I for the
 // white Sigma = H^-1).
-std::vector<double> VarianceInflation(const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig,
-                                      const Eigen::VectorXd& scale, const Eigen::MatrixXd& cov) {
-  const Eigen::VectorXd& e = eig.eigenvalues();
+std::vector<double> VarianceInflation(const ScaledEigen& eig, const Eigen::VectorXd& scale,
+                                      const Eigen::MatrixXd& cov) {
+  const Eigen::VectorXd& e = eig.values;
   const double largest = e.maxCoeff();
   std::vector<Eigen::Index> seen;
   for (Eigen::Index k = 0; k < e.size(); ++k) {
@@ -376,7 +421,7 @@ std::vector<double> VarianceInflation(const Eigen::SelfAdjointEigenSolver<Eigen:
   }
   Eigen::MatrixXd root(e.size(), static_cast<Eigen::Index>(seen.size()));
   for (std::size_t i = 0; i < seen.size(); ++i) {
-    root.col(static_cast<Eigen::Index>(i)) = eig.eigenvectors().col(seen[i]) * std::sqrt(e[seen[i]]);
+    root.col(static_cast<Eigen::Index>(i)) = eig.vectors.col(seen[i]) * std::sqrt(e[seen[i]]);
   }
   const Eigen::MatrixXd scaled = scale.asDiagonal() * cov * scale.asDiagonal();
   const Eigen::MatrixXd m = root.transpose() * scaled * root;
@@ -570,30 +615,30 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   // A log-scaled parameter driven to zero has the column d/dz = p d/dp, which vanishes with
   // p; the unit-diagonal scaling below would make it whole again unless it is below 1e-150
   // (where its diagonal falls under the 1e-300 floor), so whether the rank test saw it at zero
-  // depended on how far the solver happened to take it (1e-74 and 1e-200 both seen). Its row
-  // and column are taken out: held at zero, every such parameter goes to the rank test's
-  // at-zero branch, and the others' covariance is the same at any depth. (Its scale is 1, not
-  // the floor's 1e-150: rounding in its row of the eigenvectors must not be multiplied by
-  // 1e150.)
+  // depended on how far the solver happened to take it (1e-74 and 1e-200 both seen). One below
+  // kAtZeroFraction of its reference that the data cannot tell from 0 (its information in z
+  // under kHeldInformation: even with every other parameter known, p is within one sigma of
+  // zero) is held at zero: left out of the decomposition (its scale 1, not the floor's
+  // 1e-150), its own eigenvector with eigenvalue 0, so the rank test takes it as at zero and
+  // the others' covariance is the same at any depth. One the data do pin down, however far
+  // below its start, is a value like any other.
   std::vector<bool> held_at_zero(nz, false);
   for (int k = 0; k < nz; ++k) {
-    if (!c.is_log[free[k]] || !AtZero(start[free[k]], c.values[free[k]])) continue;
-    held_at_zero[k] = true;
-    info.row(k).setZero();
-    info.col(k).setZero();
+    held_at_zero[k] = c.is_log[free[k]] && AtZero(start[free[k]], c.values[free[k]]) &&
+                      info(k, k) < kHeldInformation;
   }
   Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
   for (int k = 0; k < nz; ++k) {
     if (held_at_zero[k]) scale[k] = 1.0;
   }
   const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
-  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) {
+  ScaledEigen eig;
+  if (!DecomposeNotHeld(normalised, held_at_zero, &eig)) {
     return fail("the eigen-decomposition of the scaled information matrix failed");
   }
-  const double largest = eig.eigenvalues().maxCoeff();
+  const double largest = eig.values.maxCoeff();
   bool rank_deficient = false;
-  for (int k = 0; k < nz; ++k) rank_deficient = rank_deficient || !(eig.eigenvalues()[k] > 1e-8 * largest);
+  for (int k = 0; k < nz; ++k) rank_deficient = rank_deficient || !(eig.values[k] > 1e-8 * largest);
   const std::vector<bool> separable = RankTest(c, free, eig, &result);
   Eigen::MatrixXd cov_z_free;  // nz x nz in z coordinates
   if (!rank_deficient && c.sparse_qr_covariance && c.sparse_qr_covariance(nz, &cov_z_free)) {
@@ -601,17 +646,12 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   } else {
     // Pseudo-inverse of the Schur complement on the separable subspace (the same marginal
     // covariance as ceres::Covariance when the problem has full rank).
-    Eigen::VectorXd inv = eig.eigenvalues();
+    Eigen::VectorXd inv = eig.values;
     for (int k = 0; k < nz; ++k) inv[k] = inv[k] > 1e-8 * largest ? 1.0 / inv[k] : 0.0;
-    cov_z_free = scale.cwiseInverse().asDiagonal() * eig.eigenvectors() * inv.asDiagonal() *
-                 eig.eigenvectors().transpose() * scale.cwiseInverse().asDiagonal();
+    cov_z_free = scale.cwiseInverse().asDiagonal() * eig.vectors * inv.asDiagonal() *
+                 eig.vectors.transpose() * scale.cwiseInverse().asDiagonal();
     result.covariance_method =
         elimination == StateElimination::kQr ? "schur_complement_qr" : "schur_complement";
-  }
-  for (int k = 0; k < nz; ++k) {
-    if (!held_at_zero[k]) continue;
-    cov_z_free.row(k).setZero();
-    cov_z_free.col(k).setZero();
   }
   SideVariances side;
   side.white = cov_z_free.diagonal();

@@ -36,6 +36,7 @@
 //              decimated like the torques, its constants stay 1.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -79,6 +80,10 @@ struct PreprocessedLog {
   std::size_t size() const { return signals.begin()->second.size(); }
   const std::vector<double>& at(const std::string& s) const { return signals.at(s); }
 };
+
+// Preprocess drops this many samples at each end of a log (one-sided second differences):
+// the undecimated filtered log's sample i is the log's sample i + kPreprocessingEdge.
+inline constexpr std::size_t kPreprocessingEdge = 2;
 
 // `constants`: the rig's gear ratio (for the deflection, whose joint mode the automatic
 // cut-off passes) and Coulomb velocity (for the q_motor_coulomb column).

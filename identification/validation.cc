@@ -68,7 +68,7 @@ ValidationResult Validate(ModelKind kind, const ExperimentLog& log, const Prepro
     const auto rig = RigShootingModel::Rig(p.data(), c);
     // Preprocessing drops two samples at each end: simulate from raw sample 2, where the
     // (undecimated) filtered log's index 0 is.
-    const std::size_t begin = 2, end = log.size() - 2;
+    const std::size_t begin = kPreprocessingEdge, end = log.size() - kPreprocessingEdge;
     NINATUNE_CHECK(f.size() == end - begin, "validation needs the undecimated filtered log");
     // A horizon as long as the log or longer (1e300 s) is the one window over the whole log.
     const double samples = horizon / log.sample_time;

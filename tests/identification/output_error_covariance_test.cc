@@ -130,41 +130,141 @@ TEST(OutputErrorCovarianceTest, APositiveParameterDrivenToZeroIsNamedNotIdentifi
   EXPECT_FALSE(result.parameters[2].identifiable);
 }
 
-// b_load (may be 0) driven to 1e-12 of its start with a column of its own that is small, not
-// zero (1e-12: d/dz = p d/dp of a friction the fit left at 1e-74 instead of 1e-200): at zero
-// all the same, the data's answer and no fault; before, the unit-diagonal scaling made such a
-// column whole, and b_load came out "identified" with an interval [0, inf].
-TEST(OutputErrorCovarianceTest, ANonNegativeParameterAtZeroIsAtZeroHoweverSmallItsColumn) {
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3, 2);
-  j(0, 0) = 2.0;
-  j(1, 0) = 1.0;
-  j(2, 1) = 1e-12;
+ParameterStart StartAt(double value) {
+  ParameterStart s;
+  s.value = value;
+  return s;
+}
+
+// A covariance step without shooting states over the parameters `names` (kNonNegative but
+// the first, kPositive; all log-scaled, started at 1) from a dense Jacobian in z = log p
+// (one output channel, one log, one segment of the rows but the last `prior_rows`, the priors'),
+// values `values`.
+OutputErrorResult CovarianceOf(const Eigen::MatrixXd& j, const std::vector<std::string>& names,
+                               const std::vector<double>& values, UncertaintyMethod method,
+                               const std::vector<ParameterStart>& starts = {}, int prior_rows = 0) {
+  const int n = static_cast<int>(names.size());
   CovarianceStep step;
   step.evaluated = true;
   step.jacobian = Sparse(j);
-  step.residuals = {0.1, -0.2, 0.3};
-  step.layout = {{0, 0, 3, 1, 0}};
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  for (Eigen::Index r = 0; r < j.rows(); ++r) step.residuals.push_back(normal(rng));
+  step.layout = {{0, 0, static_cast<int>(j.rows()) - prior_rows, 1, 0}};
   step.num_logs = 1;
-  step.names = {"J_load", "b_load"};
-  step.start.assign(2, ParameterStart{});
-  for (ParameterStart& s : step.start) s.value = 1.0;
-  step.values = {1.0, 1e-12};
-  step.z = {0.0, std::log(1e-12)};
-  step.is_log = {true, true};
-  step.sign = {ParameterSign::kPositive, ParameterSign::kNonNegative};
+  step.names = names;
+  step.start = starts.empty() ? std::vector<ParameterStart>(n, StartAt(1.0)) : starts;
+  step.values = values;
+  for (const double v : values) step.z.push_back(std::log(v));
+  step.is_log.assign(n, true);
+  step.sign.assign(n, ParameterSign::kNonNegative);
+  step.sign[0] = ParameterSign::kPositive;
   OutputErrorResult result;
-  result.parameters.resize(2);
-  for (int k = 0; k < 2; ++k) result.parameters[k].name = step.names[k], result.parameters[k].value = step.values[k];
-  ComputeCovariance(step, UncertaintyMethod::kWhite, &result);
-  ASSERT_FALSE(result.covariance_failed) << result.covariance_message;
-  EXPECT_EQ(result.at_zero, std::vector<std::string>{"b_load"});
-  EXPECT_TRUE(result.rank_deficiencies.empty());
-  EXPECT_TRUE(result.parameters[1].at_zero);
-  EXPECT_FALSE(result.parameters[1].identifiable);
-  EXPECT_EQ(result.parameters[1].lower95, 0.0);
-  EXPECT_TRUE(result.parameters[0].identifiable);
-  // J_load's sigma is that of its own column (residual scale 1: white, sqrt(1 / 5)).
-  EXPECT_NEAR(result.parameters[0].sigma, std::sqrt(1.0 / 5.0), 1e-12);
+  result.parameters.resize(n);
+  for (int k = 0; k < n; ++k) result.parameters[k].name = names[k], result.parameters[k].value = values[k];
+  ComputeCovariance(step, method, &result);
+  return result;
+}
+
+// J_load seen and b_load (may be 0) driven below 1e-6 of its start, with a column of its own
+// d/dz = p d/dp that shrinks with it and leans on J_load's (correlation 0.6), under the HAC
+// sandwich: at zero at every depth, the data's answer and no fault, and J_load's sigma the
+// same at every depth (b_load held at 0). Before, the unit-diagonal scaling made a column
+// above 1e-150 whole again: at 1e-12 and 1e-74 b_load came out "identified" with [0, inf].
+TEST(OutputErrorCovarianceTest, ANonNegativeParameterAtZeroIsAtZeroAtEveryDepth) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd base(40, 2);
+  for (int r = 0; r < 40; ++r) {
+    base(r, 0) = 1.0 + normal(rng);
+    base(r, 1) = 0.6 * base(r, 0) + 0.8 * normal(rng);
+  }
+  double sigma_at_first_depth = 0.0;
+  for (const double depth : {1e-12, 1e-74, 1e-200}) {
+    Eigen::MatrixXd j = base;
+    j.col(1) *= depth;
+    const OutputErrorResult r = CovarianceOf(j, {"J_load", "b_load"}, {1.0, depth}, UncertaintyMethod::kHac);
+    ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+    EXPECT_EQ(r.at_zero, std::vector<std::string>{"b_load"}) << depth;
+    EXPECT_TRUE(r.rank_deficiencies.empty()) << depth;
+    EXPECT_FALSE(r.parameters[1].identifiable) << depth;
+    EXPECT_EQ(r.parameters[1].lower95, 0.0) << depth;
+    EXPECT_TRUE(r.parameters[0].identifiable) << depth;
+    if (sigma_at_first_depth == 0.0) sigma_at_first_depth = r.parameters[0].sigma;
+    EXPECT_EQ(r.parameters[0].sigma, sigma_at_first_depth) << depth;
+  }
+  EXPECT_GT(sigma_at_first_depth, 0.0);
+}
+
+// b_load at 1e-4, far below its start of 1000 (below 1e-6 of it), but pinned by the data (its
+// column in z 100 long: p / sigma_p about 600): a value like any other, with its interval, not
+// at zero; J_load's sigma counts it.
+TEST(OutputErrorCovarianceTest, ANonNegativeParameterTheDataPinFarBelowItsStartIsNotAtZero) {
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd j(40, 2);
+  for (int r = 0; r < 40; ++r) {
+    j(r, 0) = 1.0 + normal(rng);
+    j(r, 1) = 100.0 * (0.6 * j(r, 0) + 0.8 * normal(rng));
+  }
+  std::vector<ParameterStart> starts(2, StartAt(1.0));
+  starts[1].value = 1000.0;
+  const OutputErrorResult r = CovarianceOf(j, {"J_load", "b_load"}, {1.0, 1e-4}, UncertaintyMethod::kWhite, starts);
+  ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+  EXPECT_TRUE(r.at_zero.empty());
+  EXPECT_TRUE(r.parameters[1].identifiable);
+  EXPECT_GT(r.parameters[1].lower95, 0.0);
+  EXPECT_LT(r.parameters[1].upper95, 2e-4);
+  // The white covariance of the two columns: J_load's variance is (J^T J)^-1's first entry.
+  const Eigen::MatrixXd inverse = (j.transpose() * j).inverse();
+  EXPECT_NEAR(r.parameters[0].sigma, std::sqrt(inverse(0, 0)), 1e-9 * std::sqrt(inverse(0, 0)));
+}
+
+// b_load held at zero (1e-9) beside a genuine collinearity, tau_sensor_offset = 0.7 J_load -
+// 1.3 k_s, over 200 random Jacobians: the deficiency names J_load, k_s and tau_sensor_offset
+// and never b_load, which is at zero with [0, inf). (Decomposed with it, its exact 0 beside the
+// collinearity's rounding-level eigenvalue let the solver mix the two eigenvectors: 547 of
+// 2000 such Jacobians named b_load inside the collinearity, and it lost its at_zero flag.)
+TEST(OutputErrorCovarianceTest, AParameterHeldAtZeroIsNotMixedIntoACollinearity) {
+  std::mt19937_64 rng(6);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::MatrixXd j(30, 4);
+    for (int r = 0; r < 30; ++r) {
+      j(r, 0) = normal(rng);
+      j(r, 1) = 1e-9 * normal(rng);
+      j(r, 2) = normal(rng);
+      j(r, 3) = 0.7 * j(r, 0) - 1.3 * j(r, 2);
+    }
+    const OutputErrorResult r = CovarianceOf(j, {"J_load", "b_load", "k_s", "tau_sensor_offset"},
+                                             {1.0, 1e-9, 1.0, 1.0}, UncertaintyMethod::kWhite);
+    ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+    ASSERT_EQ(r.at_zero, std::vector<std::string>{"b_load"}) << trial;
+    EXPECT_EQ(r.parameters[1].lower95, 0.0) << trial;
+    ASSERT_EQ(r.rank_deficiencies.size(), 1u) << trial;
+    EXPECT_EQ(r.rank_deficiencies[0].parameters,
+              (std::vector<std::string>{"J_load", "k_s", "tau_sensor_offset"}))
+        << trial;
+  }
+}
+
+// A Gaussian prior centred at 0 (allowed for a parameter that may be 0) is no reference for
+// "driven to zero" (nothing is below it): the start is, and b_load at 1e-74 is at zero. Its
+// prior's row (p - 0) / 0.01 has the slope p / 0.01 in z.
+TEST(OutputErrorCovarianceTest, APriorCentredAtZeroLeavesTheStartAsTheReference) {
+  Eigen::MatrixXd j(4, 2);
+  j << 2.0, 0.0, 1.0, 0.0, 0.0, 1e-74, 0.0, 1e-72;
+  std::vector<ParameterStart> starts(2, StartAt(1.0));
+  starts[1].prior = PriorSpec{};
+  starts[1].prior->sigma = 0.01;
+  const OutputErrorResult r =
+      CovarianceOf(j, {"J_load", "b_load"}, {1.0, 1e-74}, UncertaintyMethod::kWhite, starts, 1);
+  ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+  EXPECT_EQ(r.at_zero, std::vector<std::string>{"b_load"});
+  EXPECT_FALSE(r.parameters[1].identifiable);
+  for (const RankDeficiency& d : r.decided_by_prior) {
+    EXPECT_EQ(std::count(d.parameters.begin(), d.parameters.end(), "b_load"), 0) << d.reason;
+  }
 }
 
 // The same fit with a prior on k_d (mean 1, sigma 0.5) that left it at 1e-12, two prior sigmas
