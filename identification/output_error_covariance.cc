@@ -14,23 +14,40 @@
 namespace ninatune::identification {
 namespace {
 
-// A positive parameter below this fraction of its start (or of its prior's mean or median, if
-// that is smaller) has been driven to zero by the fit.
+// A positive parameter below this fraction of its start (or of its prior's scale, if that is
+// smaller) has been driven to zero by the fit ...
 constexpr double kAtZeroFraction = 1e-6;
-// ... and is held at zero when, besides, its information in z = log p (weighted residuals) is
-// below this: sigma_z above 1 even with the others known, p / sigma_p below 1 (ComputeCovariance).
-constexpr double kHeldInformation = 1.0;
+// ... and is held at zero (ComputeCovariance) when, besides, the data alone cannot tell it from
+// 0: their information on z = log p (weighted residuals, without the priors) is below 1.96^2,
+// p / sigma_p below 1.96 even with every other parameter known, so that 0 is inside its
+// conditional 95 % interval.
+constexpr double kHeldInformation = 1.96 * 1.96;
 
-// Whether a prior's centre (mean or median) is what "driven to zero" is measured against:
-// when it is positive and below the start (a start far above the prior's centre must not make
-// the prior's own value look like zero). A Gaussian prior centred at 0 is not a reference:
-// nothing would be below it.
-bool PriorCentreIsReference(const ParameterStart& s) {
-  return s.prior && s.prior->Centre() > 0.0 && s.prior->Centre() < s.value;
+// A prior's scale, what "driven to zero" is measured against when it is below the start (a
+// start far above the prior must not make the prior's own value look like zero): a log-normal
+// prior's median; a Gaussian prior's mean or, if larger, its sigma (a mean of 0 or 1e-6
+// would put nothing, or next to nothing, below it). Empty without a prior or above the start.
+struct PriorReference {
+  double value = 0.0;
+  const char* what = "";
+};
+std::optional<PriorReference> PriorScale(const ParameterStart& s) {
+  if (!s.prior) return std::nullopt;
+  const PriorSpec& prior = *s.prior;
+  PriorReference r;
+  if (prior.kind == PriorKind::kGaussian) {
+    r = prior.mean >= prior.sigma ? PriorReference{prior.mean, "its prior's mean"}
+                                  : PriorReference{prior.sigma, "its prior's sigma"};
+  } else {
+    r = {prior.median, "its prior's median"};
+  }
+  if (!(r.value > 0.0) || !(r.value < s.value)) return std::nullopt;
+  return r;
 }
 
 double AtZeroReference(const ParameterStart& s) {
-  return PriorCentreIsReference(s) ? s.prior->Centre() : s.value;
+  const std::optional<PriorReference> prior = PriorScale(s);
+  return prior ? prior->value : s.value;
 }
 
 bool AtZero(const ParameterStart& s, double value) { return value < kAtZeroFraction * AtZeroReference(s); }
@@ -97,10 +114,69 @@ void ListPriorDominated(const Eigen::MatrixXd& cov, const std::vector<int>& free
   }
 }
 
+// The eigen-decomposition of the scaled information: eigenvalues (ascending within the held
+// and within the others) and eigenvectors (columns) over the free parameters.
+struct ScaledEigen {
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+};
+
+// `normalised` decomposed over the parameters not held at zero; each held one is its own
+// eigenvector e_k with eigenvalue 0, first. (Decomposed with them, an exact 0 beside a
+// collinearity's rounding-level eigenvalue let the solver mix the two eigenvectors, and a
+// held parameter was named inside the collinearity.) False when the decomposition failed.
+bool DecomposeNotHeld(const Eigen::MatrixXd& normalised, const std::vector<bool>& held, ScaledEigen* out) {
+  const Eigen::Index nz = normalised.rows();
+  std::vector<Eigen::Index> kept, held_index;
+  for (Eigen::Index k = 0; k < nz; ++k) (held[static_cast<std::size_t>(k)] ? held_index : kept).push_back(k);
+  const Eigen::Index nk = static_cast<Eigen::Index>(kept.size());
+  out->values = Eigen::VectorXd::Zero(nz);
+  out->vectors = Eigen::MatrixXd::Zero(nz, nz);
+  Eigen::Index column = 0;
+  for (const Eigen::Index k : held_index) out->vectors(k, column++) = 1.0;
+  if (nk == 0) return true;
+  Eigen::MatrixXd sub(nk, nk);
+  for (Eigen::Index a = 0; a < nk; ++a) {
+    for (Eigen::Index b = 0; b < nk; ++b) sub(a, b) = normalised(kept[a], kept[b]);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sub);
+  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) return false;
+  for (Eigen::Index i = 0; i < nk; ++i, ++column) {
+    out->values[column] = eig.eigenvalues()[i];
+    for (Eigen::Index a = 0; a < nk; ++a) out->vectors(kept[a], column) = eig.eigenvectors()(a, i);
+  }
+  return true;
+}
+
+// The unit-diagonal scale of `info` (its diagonal's square root, floored at 1e-150), 1 for a
+// parameter held at zero (rounding in its row must not be multiplied by 1e150).
+Eigen::VectorXd InformationScale(const Eigen::MatrixXd& info, const std::vector<bool>& held) {
+  Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  for (Eigen::Index k = 0; k < scale.size(); ++k) {
+    if (held[static_cast<std::size_t>(k)]) scale[k] = 1.0;
+  }
+  return scale;
+}
+
+// The data's own information on each free z (the diagonal of `info` without the priors' terms).
+Eigen::VectorXd DataInformation(const Eigen::MatrixXd& info, const std::vector<int>& free,
+                                const std::vector<ParameterStart>& start, const std::vector<bool>& is_log,
+                                const std::vector<double>& p) {
+  Eigen::VectorXd data = info.diagonal();
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    const ParameterStart& s = start[free[k]];
+    if (!s.prior) continue;
+    const double slope = s.prior->Slope(p[free[k]], is_log[free[k]]);
+    data[static_cast<Eigen::Index>(k)] -= slope * slope;
+  }
+  return data;
+}
+
 // The directions that the data alone do not see and a prior decides (see the header): the
-// rank test of `info` (free parameters, z coordinates) with the priors taken off.
+// rank test of `info` (free parameters, z coordinates) with the priors taken off, over the
+// parameters not held at zero (a held one is at zero, the data's answer, not the prior's).
 void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& free,
-                        const std::vector<std::string>& names,
+                        const std::vector<bool>& held, const std::vector<std::string>& names,
                         const std::vector<ParameterStart>& start, const std::vector<bool>& is_log,
                         const std::vector<double>& p, OutputErrorResult* result) {
   const int nz = static_cast<int>(free.size());
@@ -114,28 +190,31 @@ void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& fre
     any = true;
   }
   if (!any) return;
-  const Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  const Eigen::VectorXd scale = InformationScale(info, held);
   const Eigen::MatrixXd normalised =
       scale.cwiseInverse().asDiagonal() * data * scale.cwiseInverse().asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(normalised);
-  const double largest = eig.eigenvalues().maxCoeff();
+  ScaledEigen eig;
+  if (!DecomposeNotHeld(normalised, held, &eig)) return;  // the posterior's decomposition fails too
+  const double largest = eig.values.maxCoeff();
   for (int k = 0; k < nz; ++k) {
-    if (eig.eigenvalues()[k] > 1e-8 * largest) continue;
+    if (eig.values[k] > 1e-8 * largest) continue;
     RankDeficiency d;
     std::vector<std::pair<double, std::string>> terms;
     std::vector<std::string> with_prior;
+    bool held_alone = false;
     for (int i = 0; i < nz; ++i) {
-      if (std::abs(eig.eigenvectors()(i, k)) < 0.1) continue;
+      if (std::abs(eig.vectors(i, k)) < 0.1) continue;
+      held_alone = held[i];  // a held parameter's own e_k has no other member
       d.parameters.push_back(names[free[i]]);
-      terms.emplace_back(eig.eigenvectors()(i, k), names[free[i]]);
+      terms.emplace_back(eig.vectors(i, k), names[free[i]]);
       if (start[free[i]].prior) with_prior.push_back(names[free[i]]);
     }
-    if (with_prior.empty()) continue;  // the posterior test finds it: a fault
+    if (held_alone || with_prior.empty()) continue;  // at zero; or the posterior test finds it: a fault
     d.reason = fmt::format(
         "the data alone do not see {} (the scaled combination {}: eigenvalue {:.2g} of the "
         "largest without the priors); the prior on {} decides it",
         d.parameters.size() == 1 ? "it" : "them", FormatCombination(terms),
-        std::max(eig.eigenvalues()[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
+        std::max(eig.values[k], 0.0) / largest, fmt::format("{}", fmt::join(with_prior, ", ")));
     result->decided_by_prior.push_back(std::move(d));
   }
 }
@@ -205,53 +284,29 @@ bool SchurInformation(const Eigen::SparseMatrix<double>& jac, int nz, Eigen::Mat
   return true;
 }
 
-// The eigen-decomposition of the scaled information: eigenvalues (ascending within the held
-// and within the others) and eigenvectors (columns) over the free parameters.
-struct ScaledEigen {
-  Eigen::VectorXd values;
-  Eigen::MatrixXd vectors;
-};
-
-// `normalised` decomposed over the parameters not held at zero; each held one is its own
-// eigenvector e_k with eigenvalue 0, first. (Decomposed with them, an exact 0 beside a
-// collinearity's rounding-level eigenvalue let the solver mix the two eigenvectors, and a
-// held parameter was named inside the collinearity.) False when the decomposition failed.
-bool DecomposeNotHeld(const Eigen::MatrixXd& normalised, const std::vector<bool>& held, ScaledEigen* out) {
-  const Eigen::Index nz = normalised.rows();
-  std::vector<Eigen::Index> kept, held_index;
-  for (Eigen::Index k = 0; k < nz; ++k) (held[static_cast<std::size_t>(k)] ? held_index : kept).push_back(k);
-  const Eigen::Index nk = static_cast<Eigen::Index>(kept.size());
-  out->values = Eigen::VectorXd::Zero(nz);
-  out->vectors = Eigen::MatrixXd::Zero(nz, nz);
-  Eigen::Index column = 0;
-  for (const Eigen::Index k : held_index) out->vectors(k, column++) = 1.0;
-  if (nk == 0) return true;
-  Eigen::MatrixXd sub(nk, nk);
-  for (Eigen::Index a = 0; a < nk; ++a) {
-    for (Eigen::Index b = 0; b < nk; ++b) sub(a, b) = normalised(kept[a], kept[b]);
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sub);
-  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) return false;
-  for (Eigen::Index i = 0; i < nk; ++i, ++column) {
-    out->values[column] = eig.eigenvalues()[i];
-    for (Eigen::Index a = 0; a < nk; ++a) out->vectors(kept[a], column) = eig.eigenvectors()(a, i);
-  }
-  return true;
-}
-
 // The rank test of the scaled information (see output_error.h): the separable parameters;
 // fills not_separable, rank_deficiencies and at_zero.
 std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free,
-                           const ScaledEigen& eig, OutputErrorResult* out) {
+                           const ScaledEigen& eig, const std::vector<bool>& held, OutputErrorResult* out) {
   const int nz = static_cast<int>(free.size());
   const std::vector<std::string>& names = c.names;
-  const std::vector<bool>& is_log = c.is_log;
   const std::vector<double>& p = c.values;
   const std::vector<ParameterStart>& start = c.start;
   OutputErrorResult& result = *out;
   const double largest = eig.values.maxCoeff();
   std::vector<bool> separable(names.size(), true);
+  // Parameters held at zero (ComputeCovariance): d/dz = p d/dp vanishes with p, so the
+  // direction is lost to the log parametrisation, not to the data, which put them at their
+  // lower limit (Table 5's rig has no friction at all). Each is its own eigenvector.
   for (int k = 0; k < nz; ++k) {
+    if (!held[k]) continue;
+    separable[free[k]] = false;
+    result.parameters[free[k]].at_zero = true;
+    result.at_zero.push_back(names[free[k]]);
+  }
+  // The held ones' eigenvectors come first (DecomposeNotHeld); the others are the test.
+  const int held_count = static_cast<int>(std::count(held.begin(), held.end(), true));
+  for (int k = held_count; k < nz; ++k) {
     if (eig.values[k] > 1e-8 * largest) continue;
     std::string members;
     std::vector<std::pair<double, std::string>> terms;
@@ -265,27 +320,6 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
       terms.emplace_back(v[i], names[free[i]]);
     }
     const std::string combination = FormatCombination(terms);
-    // Positive parameters that the fit drove to zero: d/dz = p d/dp vanishes with p, so the
-    // direction is lost to the log parametrisation, not to the data, which put them at their
-    // lower limit (Table 5's rig has no friction at all). Two of them at zero span a
-    // degenerate null space whose eigenvectors mix them: every member at zero is the test.
-    const bool all_at_zero = std::all_of(terms.begin(), terms.end(), [&](const auto& term) {
-      const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
-      return is_log[j] && AtZero(start[j], p[j]);
-    });
-    if (all_at_zero) {
-      for (const auto& term : terms) {
-        const int j = static_cast<int>(std::find(names.begin(), names.end(), term.second) - names.begin());
-        // At zero is the data's answer, not the prior's (FindDecidedByPrior ran on the whole
-        // information and may have listed it).
-        for (RankDeficiency& d : result.decided_by_prior) std::erase(d.parameters, names[j]);
-        std::erase_if(result.decided_by_prior, [](const RankDeficiency& d) { return d.parameters.empty(); });
-        if (result.parameters[j].at_zero) continue;
-        result.parameters[j].at_zero = true;
-        result.at_zero.push_back(names[j]);
-      }
-      continue;
-    }
     result.not_separable.push_back(fmt::format("{} (the scaled combination {} is not seen)",
                                                members, combination));
     deficiency.reason =
@@ -300,29 +334,20 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
     result.rank_deficiencies.push_back(std::move(deficiency));
   }
   // At zero is the data's answer for a parameter that may be 0 (friction); one that must be
-  // > 0 (an inertia, the spring, the joint damping) driven below kAtZeroFraction of its start
-  // is no plant, whether or not its (scaled) column still shows in the rank test: the log
-  // does not give it. A prior does not change that: a Gaussian prior on p costs at most
+  // > 0 (an inertia, the spring, the joint damping) held at zero (below kAtZeroFraction of its
+  // start and not told from 0 by the data) is no plant: the log does not give it. (One the
+  // data pin far below its start is a value.) A prior does not change that: a Gaussian prior on p costs at most
   // (mean / sigma)^2 / 2 at p = 0, and in z = log p its pull p (p - mean) / sigma^2 vanishes
   // with p, so a parameter at zero despite its prior is where the data (or a term the model
   // lacks) put it, not where the prior decided. (A log-normal prior's cost grows without bound
   // as p -> 0; a parameter below 1e-6 of its median despite it is no plant either.)
   for (int k = 0; k < nz; ++k) {
     const int j = free[k];
-    if (c.sign[j] != ParameterSign::kPositive || !is_log[j] || !AtZero(start[j], p[j])) continue;
-    separable[j] = false;
-    if (!result.parameters[j].at_zero) {
-      result.parameters[j].at_zero = true;
-      result.at_zero.push_back(names[j]);
-    }
+    if (c.sign[j] != ParameterSign::kPositive || !held[k]) continue;
     const std::optional<PriorSpec>& prior = start[j].prior;
-    const bool below_prior_centre = PriorCentreIsReference(start[j]);
-    const std::string reference = fmt::format(
-        "{} {:.6g}",
-        below_prior_centre
-            ? (prior->kind == PriorKind::kGaussian ? "its prior's mean" : "its prior's median")
-            : "its start",
-        AtZeroReference(start[j]));
+    const std::optional<PriorReference> scale = PriorScale(start[j]);
+    const std::string reference =
+        fmt::format("{} {:.6g}", scale ? scale->what : "its start", AtZeroReference(start[j]));
     const std::string against_prior = prior ? AgainstPrior(*prior, p[j]) : "";
     result.rank_deficiencies.push_back(
         {{names[j]},
@@ -330,11 +355,10 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
                      "a rig needs {} > 0: the log does not separate {} from the other terms of the "
                      "model (or a term the model lacks takes its place)",
                      p[j], kAtZeroFraction, reference, against_prior, names[j], names[j])});
-    // Not decided by its prior, then, but a fault (FindDecidedByPrior cannot tell: at p -> 0
-    // the data's information in z = log p scales as p^2, a Gaussian prior's too, (p / sigma)^2,
-    // and a log-normal prior's is the constant 1 / (log factor)^2, so the prior looks decisive).
-    for (RankDeficiency& d : result.decided_by_prior) std::erase(d.parameters, names[j]);
-    std::erase_if(result.decided_by_prior, [](const RankDeficiency& d) { return d.parameters.empty(); });
+    // Not decided by its prior, then, but a fault: FindDecidedByPrior leaves held parameters
+    // out (at p -> 0 the data's information in z = log p scales as p^2, a Gaussian prior's
+    // too, (p / sigma)^2, and a log-normal prior's is the constant 1 / (log factor)^2, so the
+    // prior would look decisive).
   }
   return separable;
 }
@@ -419,6 +443,7 @@ std::vector<double> VarianceInflation(const ScaledEigen& eig, const Eigen::Vecto
   for (Eigen::Index k = 0; k < e.size(); ++k) {
     if (e[k] > 1e-8 * largest) seen.push_back(k);
   }
+  if (seen.empty()) return {};  // every free parameter held at zero or unseen
   Eigen::MatrixXd root(e.size(), static_cast<Eigen::Index>(seen.size()));
   for (std::size_t i = 0; i < seen.size(); ++i) {
     root.col(static_cast<Eigen::Index>(i)) = eig.vectors.col(seen[i]) * std::sqrt(e[seen[i]]);
@@ -496,7 +521,7 @@ SandwichFailure SandwichCovarianceOfFit(const CovarianceStep& c, const std::vect
   Eigen::VectorXd widen = Eigen::VectorXd::Ones(nz);
   std::vector<int> flagged;
   for (int k = 0; k < nz; ++k) {
-    if (clusters.not_estimable_share.size() > 0 &&
+    if (clusters.not_estimable_share.size() > 0 && !result->parameters[free[k]].at_zero &&
         clusters.not_estimable_share[k] > kNotEstimableShare) {
       // One log holds all the logs' information on part of it: the meat leaves that part out,
       // the rest is still a valid between-log variance (the HAC term covers the part left out).
@@ -611,26 +636,23 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
                             kPivotFraction));
   }
   if (!info.allFinite()) return fail("the information matrix is not finite");
-  FindDecidedByPrior(info, free, c.names, start, c.is_log, c.values, &result);
   // A log-scaled parameter driven to zero has the column d/dz = p d/dp, which vanishes with
   // p; the unit-diagonal scaling below would make it whole again unless it is below 1e-150
   // (where its diagonal falls under the 1e-300 floor), so whether the rank test saw it at zero
   // depended on how far the solver happened to take it (1e-74 and 1e-200 both seen). One below
-  // kAtZeroFraction of its reference that the data cannot tell from 0 (its information in z
-  // under kHeldInformation: even with every other parameter known, p is within one sigma of
-  // zero) is held at zero: left out of the decomposition (its scale 1, not the floor's
-  // 1e-150), its own eigenvector with eigenvalue 0, so the rank test takes it as at zero and
-  // the others' covariance is the same at any depth. One the data do pin down, however far
-  // below its start, is a value like any other.
+  // kAtZeroFraction of its reference that the data alone cannot tell from 0 (their information
+  // on z below kHeldInformation) is held at zero: left out of the decompositions (here and in
+  // FindDecidedByPrior), its own eigenvector with eigenvalue 0, so the rank test takes it as at
+  // zero and the others' covariance is the same at any depth. One the data do pin down,
+  // however far below its start, is a value like any other.
+  const Eigen::VectorXd data_information = DataInformation(info, free, start, c.is_log, c.values);
   std::vector<bool> held_at_zero(nz, false);
   for (int k = 0; k < nz; ++k) {
     held_at_zero[k] = c.is_log[free[k]] && AtZero(start[free[k]], c.values[free[k]]) &&
-                      info(k, k) < kHeldInformation;
+                      data_information[k] < kHeldInformation;
   }
-  Eigen::VectorXd scale = info.diagonal().cwiseMax(1e-300).cwiseSqrt();
-  for (int k = 0; k < nz; ++k) {
-    if (held_at_zero[k]) scale[k] = 1.0;
-  }
+  FindDecidedByPrior(info, free, held_at_zero, c.names, start, c.is_log, c.values, &result);
+  const Eigen::VectorXd scale = InformationScale(info, held_at_zero);
   const Eigen::MatrixXd normalised = scale.cwiseInverse().asDiagonal() * info * scale.cwiseInverse().asDiagonal();
   ScaledEigen eig;
   if (!DecomposeNotHeld(normalised, held_at_zero, &eig)) {
@@ -639,7 +661,7 @@ void ComputeCovariance(const CovarianceStep& c, UncertaintyMethod method, Output
   const double largest = eig.values.maxCoeff();
   bool rank_deficient = false;
   for (int k = 0; k < nz; ++k) rank_deficient = rank_deficient || !(eig.values[k] > 1e-8 * largest);
-  const std::vector<bool> separable = RankTest(c, free, eig, &result);
+  const std::vector<bool> separable = RankTest(c, free, eig, held_at_zero, &result);
   Eigen::MatrixXd cov_z_free;  // nz x nz in z coordinates
   if (!rank_deficient && c.sparse_qr_covariance && c.sparse_qr_covariance(nz, &cov_z_free)) {
     result.covariance_method = "ceres_sparse_qr";

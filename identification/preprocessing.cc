@@ -266,7 +266,8 @@ PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const Prepr
     // picked at the same samples, not filtered.
     const std::size_t d = static_cast<std::size_t>(spec.decimation);
     for (auto& [name, values] : full) {
-      const std::vector<double> inner(values.begin() + 2, values.end() - 2);
+      const auto edge = static_cast<std::ptrdiff_t>(kPreprocessingEdge);
+      const std::vector<double> inner(values.begin() + edge, values.end() - edge);
       if (name != "t") {
         out.signals[name] = ChebyshevDecimate(inner, spec.decimation);
         continue;
@@ -280,7 +281,8 @@ PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const Prepr
     // Drop two samples at each end (one-sided second differences), then decimate.
     for (auto& [name, values] : full) {
       std::vector<double> kept;
-      for (std::size_t i = 2; i + 2 < n; i += static_cast<std::size_t>(spec.decimation)) {
+      for (std::size_t i = kPreprocessingEdge; i + kPreprocessingEdge < n;
+           i += static_cast<std::size_t>(spec.decimation)) {
         kept.push_back(values[i]);
       }
       out.signals[name] = std::move(kept);

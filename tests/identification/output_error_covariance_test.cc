@@ -136,8 +136,9 @@ ParameterStart StartAt(double value) {
   return s;
 }
 
-// A covariance step without shooting states over the parameters `names` (kNonNegative but
-// the first, kPositive; all log-scaled, started at 1) from a dense Jacobian in z = log p
+// A covariance step without shooting states over the parameters `names` (J_load, k_s, k_d and
+// J_motor kPositive, the others kNonNegative; all log-scaled, started at 1) from a dense
+// Jacobian in z = log p
 // (one output channel, one log, one segment of the rows but the last `prior_rows`, the priors'),
 // values `values`.
 OutputErrorResult CovarianceOf(const Eigen::MatrixXd& j, const std::vector<std::string>& names,
@@ -157,8 +158,10 @@ OutputErrorResult CovarianceOf(const Eigen::MatrixXd& j, const std::vector<std::
   step.values = values;
   for (const double v : values) step.z.push_back(std::log(v));
   step.is_log.assign(n, true);
-  step.sign.assign(n, ParameterSign::kNonNegative);
-  step.sign[0] = ParameterSign::kPositive;
+  for (const std::string& name : names) {
+    const bool positive = name == "J_load" || name == "k_s" || name == "k_d" || name == "J_motor";
+    step.sign.push_back(positive ? ParameterSign::kPositive : ParameterSign::kNonNegative);
+  }
   OutputErrorResult result;
   result.parameters.resize(n);
   for (int k = 0; k < n; ++k) result.parameters[k].name = names[k], result.parameters[k].value = values[k];
@@ -248,12 +251,14 @@ TEST(OutputErrorCovarianceTest, AParameterHeldAtZeroIsNotMixedIntoACollinearity)
   }
 }
 
-// A Gaussian prior centred at 0 (allowed for a parameter that may be 0) is no reference for
-// "driven to zero" (nothing is below it): the start is, and b_load at 1e-74 is at zero. Its
-// prior's row (p - 0) / 0.01 has the slope p / 0.01 in z.
-TEST(OutputErrorCovarianceTest, APriorCentredAtZeroLeavesTheStartAsTheReference) {
+// A Gaussian prior centred at 0 (allowed for a parameter that may be 0) and a column the data
+// leave at 0: "driven to zero" is measured against the prior's sigma (its mean 0 put nothing
+// below it: b_load came out "identified" with [0, inf]), b_load at 1e-74 is at zero, and not
+// also decided by its prior (the data alone do not see it, so FindDecidedByPrior listed it).
+// Its prior's row (p - 0) / 0.01 has the slope p / 0.01 in z.
+TEST(OutputErrorCovarianceTest, AParameterAtZeroUnderAPriorCentredAtZeroIsAtZeroNotDecidedByIt) {
   Eigen::MatrixXd j(4, 2);
-  j << 2.0, 0.0, 1.0, 0.0, 0.0, 1e-74, 0.0, 1e-72;
+  j << 2.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1e-72;
   std::vector<ParameterStart> starts(2, StartAt(1.0));
   starts[1].prior = PriorSpec{};
   starts[1].prior->sigma = 0.01;
@@ -262,9 +267,85 @@ TEST(OutputErrorCovarianceTest, APriorCentredAtZeroLeavesTheStartAsTheReference)
   ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
   EXPECT_EQ(r.at_zero, std::vector<std::string>{"b_load"});
   EXPECT_FALSE(r.parameters[1].identifiable);
-  for (const RankDeficiency& d : r.decided_by_prior) {
-    EXPECT_EQ(std::count(d.parameters.begin(), d.parameters.end(), "b_load"), 0) << d.reason;
+  EXPECT_TRUE(r.decided_by_prior.empty()) << r.decided_by_prior[0].reason;
+}
+
+// b_load (may be 0) under a log-normal prior (median 1, factor 2) left at 1e-8 of its median,
+// the data blind to it: the prior's information in z is the constant 1 / log(2)^2 = 2.08, so
+// with it b_load's information never fell below the bound and it was not held (an interval
+// [p / 3.9, 3.9 p] about 1e-8 and "decided by the prior"); the data's own information (0)
+// decides: at zero, not decided by the prior.
+TEST(OutputErrorCovarianceTest, ALogNormalPriorDoesNotKeepAParameterTheDataPutAtZeroOffZero) {
+  Eigen::MatrixXd j(4, 2);
+  const double factor_log = std::log(2.0);
+  j << 2.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0 / factor_log;
+  std::vector<ParameterStart> starts(2, StartAt(1.0));
+  PriorSpec prior;
+  prior.kind = PriorKind::kLogNormal;
+  prior.median = 1.0;
+  prior.factor = 2.0;
+  starts[1].prior = prior;
+  const OutputErrorResult r =
+      CovarianceOf(j, {"J_load", "b_load"}, {1.0, 1e-8}, UncertaintyMethod::kWhite, starts, 1);
+  ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+  EXPECT_EQ(r.at_zero, std::vector<std::string>{"b_load"});
+  EXPECT_TRUE(r.decided_by_prior.empty()) << r.decided_by_prior[0].reason;
+}
+
+// Every free parameter held at zero (a spec that fixes all but two frictions of a frictionless
+// rig): no covariance to speak of, and no crash (the variance inflation had an empty matrix).
+TEST(OutputErrorCovarianceTest, EveryFreeParameterHeldAtZeroIsNoCrash) {
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(5, 2);
+  j(0, 0) = 1e-80;
+  j(1, 1) = 1e-90;
+  const OutputErrorResult r = CovarianceOf(j, {"b_load", "b_motor"}, {1e-80, 1e-90}, UncertaintyMethod::kHac);
+  ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+  EXPECT_EQ(r.at_zero, (std::vector<std::string>{"b_load", "b_motor"}));
+  EXPECT_TRUE(r.rank_deficiencies.empty());
+  EXPECT_TRUE(r.variance_inflation.empty());
+}
+
+// b_load and b_motor both below 1e-6 of their starts of 1000 but pinned by the data (columns in
+// z 100 long), collinear with each other: the data see their sum, not the split. A rank
+// deficiency naming both, not "at zero" for both (the at-zero test had looked at the values
+// alone: every member of the null direction below 1e-6 of its start).
+TEST(OutputErrorCovarianceTest, TwoParametersPinnedFarBelowTheirStartsAndCollinearAreADeficiency) {
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd j(40, 3);
+  for (int r = 0; r < 40; ++r) {
+    j(r, 0) = 1.0 + normal(rng);
+    j(r, 1) = 100.0 * normal(rng);
+    j(r, 2) = 0.5 * j(r, 1);
   }
+  std::vector<ParameterStart> starts(3, StartAt(1000.0));
+  starts[0].value = 1.0;
+  const OutputErrorResult r = CovarianceOf(j, {"J_load", "b_load", "b_motor"}, {1.0, 1e-4, 1e-4},
+                                           UncertaintyMethod::kWhite, starts);
+  ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+  EXPECT_TRUE(r.at_zero.empty());
+  ASSERT_EQ(r.rank_deficiencies.size(), 1u);
+  EXPECT_EQ(r.rank_deficiencies[0].parameters, (std::vector<std::string>{"b_load", "b_motor"}));
+}
+
+// k_d (must be > 0) at 0.5, far below an equation-error start of 1e7, pinned by the data: a
+// value with its interval, not "driven to zero" (a fault whose message was false).
+TEST(OutputErrorCovarianceTest, APositiveParameterThePinFarBelowItsStartIsAValue) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd j(40, 2);
+  for (int r = 0; r < 40; ++r) {
+    j(r, 0) = 1.0 + normal(rng);
+    j(r, 1) = 100.0 * normal(rng);
+  }
+  std::vector<ParameterStart> starts(2, StartAt(1.0));
+  starts[1].value = 1e7;
+  const OutputErrorResult r = CovarianceOf(j, {"J_load", "k_d"}, {1.0, 0.5}, UncertaintyMethod::kWhite, starts);
+  ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+  EXPECT_TRUE(r.at_zero.empty());
+  EXPECT_TRUE(r.rank_deficiencies.empty());
+  EXPECT_TRUE(r.parameters[1].identifiable);
+  EXPECT_GT(r.parameters[1].lower95, 0.4);
 }
 
 // The same fit with a prior on k_d (mean 1, sigma 0.5) that left it at 1e-12, two prior sigmas

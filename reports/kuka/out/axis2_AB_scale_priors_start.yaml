@@ -4,22 +4,22 @@ plant:
   gear_ratio: 267.42857142857144
   coulomb_velocity: 0.005654  # rad/s on the motor shaft
   parameters:
-    J_load: 22.842559156484782  # kg m^2
-    b_load: 0  # N m s/rad
-    g_load: 845.6252551407297  # N m
-    k_s: 339181.8598188414  # N m/rad
-    k_d: 15.341252111201857  # N m s/rad
-    J_motor: 0.040349518163098605  # kg m^2
-    b_motor: 0.030504634386872845  # N m s/rad
-    tau_c_motor: 1.884244164129379  # N m
+    J_load: 2179.989977444737  # kg m^2
+    b_load: 4.670227249206873e-52  # N m s/rad
+    g_load: 2491.036495136344  # N m
+    k_s: 378468.8697423728  # N m/rad
+    k_d: 399.44456312129194  # N m s/rad
+    J_motor: 0.039926496415652594  # kg m^2
+    b_motor: 0.027351051801912454  # N m s/rad
+    tau_c_motor: 2.1418770834182737  # N m
   uncertainty:  # 1-sigma
-    J_load: 39.268523911638624
-    g_load: 1763.2184723356538
-    k_s: 584993.5334394306
-    k_d: 73.53838208556544
-    J_motor: 0.03759879726212461
-    b_motor: 0.01433839355867906
-    tau_c_motor: 0.6366051545269643
+    J_load: 5459.253880237808
+    g_load: 1368.7666438462768
+    k_s: 50924.3684995709
+    k_d: 223.43362882851386
+    J_motor: 0.03624410977983837
+    b_motor: 0.014011987008267472
+    tau_c_motor: 0.5352368595946231
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
@@ -35,57 +35,51 @@ plant:
     channel_delay_estimates: {q_load: {estimate: 0.0030882505650236345, applied: true, at_limit: false, method: 'smallest deflection'}, tau_motor: {estimate: 0.031964996237076354, applied: false, at_limit: true, method: 'equation error'}}
     equation_error:
       values: {values: {J_load: 10.283145477294374, b_load: 0, g_load: 0, k_s: 228575.69738568974, k_d: 17.136772273291037, J_motor: 0.03115323311433917, b_motor: 0.032528439438043386, tau_c_motor: 1.7002688269201338, tau_sensor_offset: 0, q_load_offset: -0.008132862218925146, tau_load_bias: -1842.5791609903658}, sigma: {J_load: 1.4004723787324938, b_load: 0, g_load: 0, k_s: 14685.706627097446, k_d: 229.07203857138737, J_motor: 0.00016246800181392103, b_motor: 0.00041724559986803985, tau_c_motor: 0.024026600600067737, tau_sensor_offset: 0, q_load_offset: 1.972813870242135e-05, tau_load_bias: 4.588588957189036}}
-    output_error: {status: converged, segments: 100, segment_duration_s: 0.2, decimation: 1, residuals: 10399, iterations: 388, initial_cost: 7799144428.193208, final_cost: 13697.431288498476, measurement_residuals: 10004, residual_rms_sigma: 178.3261, loss: none, rk4_substeps: 1, step_stiffness: 35.37730221468595}
-    uncertainty: {method: hac_and_logs, kernel: bartlett, bandwidth_samples: 328, bandwidth_s: 1.312, score_rho: 0.9479, sigma_over_white: {J_load: 18.109, g_load: 5.462, k_s: 18.071, k_d: 1.488, J_motor: 5.482, b_motor: 4.172, tau_c_motor: 5.993, q_load_offset: 18.191, tau_load_bias: 6.706}, logs: 2, logs_t_quantile: 12.7062, cluster_correction: cr2, interval: 'the wider of 1.96 sigma_hac and logs_t_quantiles sigma_logs; sigma and the covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, not Student-t ones; the between-log scatter has rank <= logs - 1)', sigma_logs_over_hac: {J_load: 0.534, g_load: 2.862, k_s: 0.543, k_d: 0.893, J_motor: 8.049, b_motor: 2.019, tau_c_motor: 1.167, q_load_offset: 0.476, tau_load_bias: 3.7}, logs_degrees_of_freedom: {J_load: 1, g_load: 1, k_s: 1, k_d: 1, J_motor: 1, b_motor: 1, tau_c_motor: 1, q_load_offset: 1, tau_load_bias: 1}, logs_t_quantiles: {J_load: 12.7062, g_load: 12.7062, k_s: 12.7062, k_d: 12.7062, J_motor: 12.7062, b_motor: 12.7062, tau_c_motor: 12.7062, q_load_offset: 12.7062, tau_load_bias: 12.7062}, logs_information_share: [0.602, 0.398]}
-    noise_sigma: {q_load: 0.000566210891786331, q_motor: 0.06341928494809404, tau_load: 1}
+    output_error: {status: converged, segments: 100, segment_duration_s: 0.2, decimation: 1, residuals: 10399, iterations: 171, initial_cost: 799448350.6148472, final_cost: 10973.207025831181, measurement_residuals: 10004, residual_rms_sigma: 87.7902, loss: none, rk4_substeps: 1, step_stiffness: 35.37730221468595}
+    uncertainty: {method: hac_and_logs, kernel: bartlett, bandwidth_samples: 420, bandwidth_s: 1.68, score_rho: 0.9868, sigma_over_white: {J_load: 16.104, g_load: 11.576, k_s: 13.469, k_d: 1.822, J_motor: 15.902, b_motor: 4.893, tau_c_motor: 6.922, q_load_offset: 12.444, tau_load_bias: 7.787}, logs: 2, logs_t_quantile: 12.7062, cluster_correction: cr2, interval: 'the wider of 1.96 sigma_hac and logs_t_quantiles sigma_logs; sigma and the covariance: the HAC ones scaled to that half-width / 1.96 (normal tails, not Student-t ones; the between-log scatter has rank <= logs - 1)', sigma_logs_over_hac: {J_load: 1.091, g_load: 0.337, k_s: 0.101, k_d: 0.205, J_motor: 1.512, b_motor: 0.914, tau_c_motor: 0.436, q_load_offset: 0.552, tau_load_bias: 2.615}, logs_degrees_of_freedom: {J_load: 1, g_load: 1, k_s: 1, k_d: 1, J_motor: 1, b_motor: 1, tau_c_motor: 1, q_load_offset: 1, tau_load_bias: 1}, logs_t_quantiles: {J_load: 12.7062, g_load: 12.7062, k_s: 12.7062, k_d: 12.7062, J_motor: 12.7062, b_motor: 12.7062, tau_c_motor: 12.7062, q_load_offset: 12.7062, tau_load_bias: 12.7062}, logs_information_share: [0.622, 0.378]}
+    noise_sigma: {q_load: 0.0012018620855558525, q_motor: 0.018484931805551327, tau_load: 1}
     data_noise_sigma: {q_load: 1.1660661780561654e-05, q_motor: 0.00026706114071670204}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset, tau_load_bias]
     correlation:
-      - [1, 0, 0.5039, 0.9999, 0.5814, -0.2342, 0.0687, 0.0575, 0, 0.9987, 0.2839]
+      - [1, 0, 0.8919, 0.541, 0.089, -0.5607, -0.0942, -0.22, 0, 0.5784, -0.498]
       - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-      - [0.5039, 0, 1, 0.5032, 0.2621, -0.1293, -0.0261, 0.0264, 0, 0.5323, 0.1375]
-      - [0.9999, 0, 0.5032, 1, 0.5781, -0.2334, 0.071, 0.0576, 0, 0.9988, 0.2916]
-      - [0.5814, 0, 0.2621, 0.5781, 1, -0.2333, -0.3138, 0.239, 0, 0.5723, -0.0964]
-      - [-0.2342, 0, -0.1293, -0.2334, -0.2333, 1, -0.0938, 0.1003, 0, -0.2529, 0.3046]
-      - [0.0687, 0, -0.0261, 0.071, -0.3138, -0.0938, 1, -0.5979, 0, 0.0644, -0.1428]
-      - [0.0575, 0, 0.0264, 0.0576, 0.239, 0.1003, -0.5979, 1, 0, 0.0611, 0.4192]
+      - [0.8919, 0, 1, 0.8111, 0.2333, -0.3306, -0.1118, -0.131, 0, 0.8592, -0.2881]
+      - [0.541, 0, 0.8111, 1, 0.415, 0.2701, -0.2441, 0.0564, 0, 0.9496, -0.1077]
+      - [0.089, 0, 0.2333, 0.415, 1, 0.3216, -0.4383, -0.3211, 0, 0.3533, 0.0568]
+      - [-0.5607, 0, -0.3306, 0.2701, 0.3216, 1, -0.2157, 0.2708, 0, 0.0725, 0.1809]
+      - [-0.0942, 0, -0.1118, -0.2441, -0.4383, -0.2157, 1, -0.3549, 0, -0.2238, 0.3004]
+      - [-0.22, 0, -0.131, 0.0564, -0.3211, 0.2708, -0.3549, 1, 0, 0.0479, -0.1731]
       - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0]
-      - [0.9987, 0, 0.5323, 0.9988, 0.5723, -0.2529, 0.0644, 0.0611, 0, 1, 0.3029]
-      - [0.2839, 0, 0.1375, 0.2916, -0.0964, 0.3046, -0.1428, 0.4192, 0, 0.3029, 1]
+      - [0.5784, 0, 0.8592, 0.9496, 0.3533, 0.0725, -0.2238, 0.0479, 0, 1, -0.0375]
+      - [-0.498, 0, -0.2881, -0.1077, 0.0568, 0.1809, 0.3004, -0.1731, 0, -0.0375, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
-    sensor_offsets: {q_load: -0.005303567863347002, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.008011727415286331, tau_load: 0}
+    sensor_offsets: {q_load: -0.004899620703497206, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.0022852678954448703, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
-    load_bias: {value: -1829.0483982933029, sigma: 455.27508508454883, estimated: true}
+    load_bias: {value: -1912.881820272008, sigma: 1016.8266791069417, estimated: true}
     priors:
-      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 584993.5334394306, posterior_sigma_log: 1.7247193990618437, posterior_over_prior_sigma: 1.0716284149497837}
-      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 73.53838208556544, posterior_sigma_log: 4.79350587243588, posterior_over_prior_sigma: 2.463374721984464}
-      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.008011727415286331, posterior_over_prior_sigma: 0.801172741528633}
-    not_identifiable:
-      - {parameter: k_s, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 1.15 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'}
-      - {parameter: k_d, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 6.07 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'}
-      - {parameter: q_load_offset, decided_by: prior, reason: 'the data''s information on it is 0.558 of its prior''s (posterior variance 0.642 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'}
+      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 50924.3684995709, posterior_sigma_log: 0.13455365175538897, posterior_over_prior_sigma: 0.08360288440819141}
+      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 223.43362882851386, posterior_sigma_log: 0.5593607961079393, posterior_over_prior_sigma: 0.28745458590649414}
+      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.0022852678954448703, posterior_over_prior_sigma: 0.22852678954448702}
+    not_identifiable: []
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 68.7508, rmse: 0.007877752105016714, white: false, lags_outside: 20}, q_motor: {fit_percent: 67.6401, rmse: 2.134977029182768, white: false, lags_outside: 20}}}
-        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 71.095, rmse: 0.004546229445790868, white: false, lags_outside: 20}, q_motor: {fit_percent: 71.4909, rmse: 1.1858867108427156, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 50.2158, rmse: 0.012550346429907506, white: false, lags_outside: 20}, q_motor: {fit_percent: 51.4149, rmse: 3.2054510220894876, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 65.1418, rmse: 0.005482554199249759, white: false, lags_outside: 20}, q_motor: {fit_percent: 67.4436, rmse: 1.3542413696752722, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
-      residual_evaluations: 136892
-      non_finite_evaluations: 4
+      residual_evaluations: 90456
+      non_finite_evaluations: 0
       covariance: schur_complement_qr
       at_zero: [b_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 125}
-        - {stage: 'full segments', termination: converged, iterations: 87}
-        - {stage: 're-solve 1', termination: converged, iterations: 176}
+        - {stage: 'short segments', termination: converged, iterations: 104}
+        - {stage: 'full segments', termination: converged, iterations: 59}
+        - {stage: 're-solve 1', termination: converged, iterations: 8}
       equation_error_condition_number: 7.496825769883337
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
-      - 'k_s is not identifiable from these logs: the data''s information on it is 0 of its prior''s (posterior variance 1.15 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'
-      - 'k_d is not identifiable from these logs: the data''s information on it is 0 of its prior''s (posterior variance 6.07 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.0001 rad, 1.16e+05 times the load encoder''s smallest step (8.7e-10 rad)'
-      - 'q_load_offset is not identifiable from these logs: the data''s information on it is 0.558 of its prior''s (posterior variance 0.642 of the prior''s, above one half): the prior on q_load_offset decides it, not the log'
       - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'

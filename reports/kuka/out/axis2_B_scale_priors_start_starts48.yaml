@@ -4,22 +4,32 @@ plant:
   gear_ratio: 267.42857142857144
   coulomb_velocity: 0.005654  # rad/s on the motor shaft
   parameters:
-    J_load: 1905.028839020839  # kg m^2
-    b_load: 3.70995979882454e-220  # N m s/rad
-    g_load: 2647.555430249246  # N m
-    k_s: 323167.3940922158  # N m/rad
-    k_d: 12221.412792894589  # N m s/rad
-    J_motor: 0.04054447382671757  # kg m^2
-    b_motor: 0.031098943651384475  # N m s/rad
-    tau_c_motor: 1.9606081395598032  # N m
+    J_load: 2385.503154664811  # kg m^2
+    b_load: 576.8582866125508  # N m s/rad
+    g_load: 3922.4610502756177  # N m
+    k_s: 753489.1995647486  # N m/rad
+    k_d: 234.66204208195964  # N m s/rad
+    J_motor: 0.04555598647243089  # kg m^2
+    b_motor: 0.0423415800236235  # N m s/rad
+    tau_c_motor: 1.3798856190814168  # N m
   uncertainty:  # 1-sigma
-    J_load: 524.0270175694197
-    g_load: 686.8913951916949
-    k_s: 81675.08942624457
-    k_d: 2958.0616626970336
-    J_motor: 0.0015383956578852258
-    b_motor: 0.0030316540769008493
-    tau_c_motor: 0.23591667850267206
+    J_load: 366.0085246202612
+    b_load: 446.5391937531696
+    g_load: 403.9157942992078
+    k_s: 65577.2652564303
+    k_d: 533.3482548274353
+    J_motor: 0.003118703116977756
+    b_motor: 0.004255450155278699
+    tau_c_motor: 0.23715716597512737
+  covariance:  # parameter order: J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor
+    - [133962.24009470033, -26610.470034944123, 120389.7729039427, 2485438.8948702486, 1917.2800428172752, -0.37548609123582444, 0.7001915146706885, -44.07233547417537]
+    - [-26610.470034944123, 199397.25155773078, -33705.88540307876, -1310254.0401224422, -189641.34840383392, 0.4446458328104345, -1.2172598515363275, 0.3966192534008528]
+    - [120389.7729039427, -33705.88540307876, 163147.96888435993, 15353924.789083319, -18831.465805211956, 0.09752176472397923, 0.7996225308939772, -37.42587587399705]
+    - [2485438.8948702486, -1310254.0401224422, 15353924.789083319, 4300377718.51222, -2212509.4911767077, 135.4371333109179, 16.2760462862393, 3050.194532146624]
+    - [1917.2800428172752, -189641.34840383392, -18831.465805211956, -2212509.4911767077, 284460.36092747084, -0.7064559641831722, 0.43650292156202886, 33.83379048997186]
+    - [-0.37548609123582444, 0.4446458328104345, 0.09752176472397923, 135.4371333109179, -0.7064559641831722, 9.726309131846772e-06, -1.5842015431907571e-06, 0.00011884571467318256]
+    - [0.7001915146706885, -1.2172598515363275, 0.7996225308939772, 16.2760462862393, 0.43650292156202886, -1.5842015431907571e-06, 1.81088560240615e-05, -0.0006466076952991466]
+    - [-44.07233547417537, 0.3966192534008528, -37.42587587399705, 3050.194532146624, 33.83379048997186, 0.00011884571467318256, -0.0006466076952991466, 0.05624352137335411]
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
@@ -35,105 +45,107 @@ plant:
     channel_delay_estimates: {q_load: {estimate: 0.003097740495340771, applied: true, at_limit: false, method: 'smallest deflection'}, tau_motor: {estimate: 0.031964996237076354, applied: false, at_limit: true, method: 'equation error'}}
     equation_error:
       values: {values: {J_load: 0.4938746475704682, b_load: 0.12016077490280795, g_load: 0, k_s: 9636.466264148074, k_d: -1.864110636877293, J_motor: 0.04095073300972679, b_motor: 0.03409170302778607, tau_c_motor: 1.7146316010752507, tau_sensor_offset: 0, q_load_offset: -0.2011467053770008, tau_load_bias: -1937.825587709741}, sigma: {J_load: 0.6274694804535297, b_load: 2.9020837843010376, g_load: 0, k_s: 6125.553455121573, k_d: 100.85856056384051, J_motor: 0.00021227119254745515, b_motor: 0.0004504465072791119, tau_c_motor: 0.02200774150056881, tau_sensor_offset: 0, q_load_offset: 0.0004550800565305513, tau_load_bias: 4.402943097430395}}
-    output_error: {status: converged, segments: 50, segment_duration_s: 0.2, decimation: 1, residuals: 5201, iterations: 182, initial_cost: 58592371435.24516, final_cost: 27469186.24280085, measurement_residuals: 5002, residual_rms_sigma: 78.5533, loss: none, rk4_substeps: 1, step_stiffness: 148.55225538651536}
-    uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: 333, bandwidth_s: 1.332, score_rho: 0.9887, sigma_over_white: {J_load: 10.685, g_load: 8.348, k_s: 13.709, k_d: 9.205, J_motor: 6.735, b_motor: 7.049, tau_c_motor: 11.09, q_load_offset: 14.254, tau_load_bias: 8.435}}
-    noise_sigma: {q_load: 0.000713824319598708, q_motor: 0.019039161617506246, tau_load: 1}
+    output_error: {status: converged, segments: 50, segment_duration_s: 0.2, decimation: 1, residuals: 5201, iterations: 751, initial_cost: 3665295182.425046, final_cost: 7372.79721831672, measurement_residuals: 5002, residual_rms_sigma: 76.634, loss: none, rk4_substeps: 1, step_stiffness: 9.547972448388828}
+    uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: 304, bandwidth_s: 1.216, score_rho: 0.9844, sigma_over_white: {J_load: 6.572, b_load: 7.718, g_load: 4.139, k_s: 6.8, k_d: 3.279, J_motor: 8.352, b_motor: 5.287, tau_c_motor: 8.228, q_load_offset: 8.067, tau_load_bias: 5.678}}
+    noise_sigma: {q_load: 0.0005736855576095799, q_motor: 0.02127138505643341, tau_load: 1}
     data_noise_sigma: {q_load: 9.303812513109075e-06, q_motor: 0.00023697917198180242}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset, tau_load_bias]
     correlation:
-      - [1, 0, 0.9387, 0.879, 0.4697, -0.4922, -0.3406, 0.0739, 0, 0.8631, -0.0647]
-      - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-      - [0.9387, 0, 1, 0.8868, 0.4506, -0.3465, -0.3331, 0.1404, 0, 0.8778, 0.1475]
-      - [0.879, 0, 0.8868, 1, 0.439, -0.2606, -0.4558, 0.3764, 0, 0.9975, 0.2052]
-      - [0.4697, 0, 0.4506, 0.439, 1, -0.0878, -0.5957, 0.5081, 0, 0.4626, -0.3721]
-      - [-0.4922, 0, -0.3465, -0.2606, -0.0878, 1, 0.0968, 0.2071, 0, -0.2591, 0.1513]
-      - [-0.3406, 0, -0.3331, -0.4558, -0.5957, 0.0968, 1, -0.8046, 0, -0.4931, -0.1077]
-      - [0.0739, 0, 0.1404, 0.3764, 0.5081, 0.2071, -0.8046, 1, 0, 0.4126, 0.1407]
+      - [1, -0.1628, 0.8143, 0.1036, 0.0098, -0.3289, 0.4496, -0.5077, 0, 0.1834, 0.0073]
+      - [-0.1628, 1, -0.1869, -0.0447, -0.7963, 0.3193, -0.6406, 0.0037, 0, -0.0684, -0.3767]
+      - [0.8143, -0.1869, 1, 0.5797, -0.0874, 0.0774, 0.4652, -0.3907, 0, 0.6182, -0.0577]
+      - [0.1036, -0.0447, 0.5797, 1, -0.0633, 0.6622, 0.0583, 0.1961, 0, 0.9718, -0.101]
+      - [0.0098, -0.7963, -0.0874, -0.0633, 1, -0.4247, 0.1923, 0.2675, 0, -0.0061, 0.5761]
+      - [-0.3289, 0.3193, 0.0774, 0.6622, -0.4247, 1, -0.1194, 0.1607, 0, 0.5866, -0.3293]
+      - [0.4496, -0.6406, 0.4652, 0.0583, 0.1923, -0.1194, 1, -0.6407, 0, 0.0896, 0.0895]
+      - [-0.5077, 0.0037, -0.3907, 0.1961, 0.2675, 0.1607, -0.6407, 1, 0, 0.0953, -0.1794]
       - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0]
-      - [0.8631, 0, 0.8778, 0.9975, 0.4626, -0.2591, -0.4931, 0.4126, 0, 1, 0.2304]
-      - [-0.0647, 0, 0.1475, 0.2052, -0.3721, 0.1513, -0.1077, 0.1407, 0, 0.2304, 1]
+      - [0.1834, -0.0684, 0.6182, 0.9718, -0.0061, 0.5866, 0.0896, 0.0953, 0, 1, 0.0698]
+      - [0.0073, -0.3767, -0.0577, -0.101, 0.5761, -0.3293, 0.0895, -0.1794, 0, 0.0698, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
-    sensor_offsets: {q_load: -0.005996876064761775, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.0015856897166757488, tau_load: 0}
+    sensor_offsets: {q_load: -0.0026363367498787667, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.00028703591338781107, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
-    load_bias: {value: -1834.7882067550877, sigma: 56.70945628587271, estimated: true}
+    load_bias: {value: -1699.2725352341827, sigma: 48.39635298545618, estimated: true}
     priors:
-      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 81675.08942624457, posterior_sigma_log: 0.2527330755495048, posterior_over_prior_sigma: 0.157031888957601}
-      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 2958.0616626970336, posterior_sigma_log: 0.24203925624841197, posterior_over_prior_sigma: 0.12438357257446624}
-      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.0015856897166757488, posterior_over_prior_sigma: 0.1585689716675749}
-    not_identifiable: []
+      k_s: {kind: log_normal, median: 1800000, factor: 5, posterior_sigma: 65577.2652564303, posterior_sigma_log: 0.08703146016467239, posterior_over_prior_sigma: 0.054075686606044185}
+      k_d: {kind: log_normal, median: 2000, factor: 7, posterior_sigma: 533.3482548274353, posterior_sigma_log: 2.2728356494961144, posterior_over_prior_sigma: 1.1680064727549289}
+      q_load_offset: {mean: 0, sigma: 0.01, posterior_sigma: 0.00028703591338781107, posterior_over_prior_sigma: 0.028703591338781108}
+    not_identifiable:
+      - {parameter: k_d, decided_by: prior, reason: 'the data''s information on it is 0 of its prior''s (posterior variance 1.36 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 9.6e-05 rad, 2.56e+04 times the load encoder''s smallest step (3.8e-09 rad)'}
     starts:
       count: 48
       factor: 10
       seed: 1
-      best: 16
-      test: {statistic: 'QLR / c, QLR = 2 (cost - best cost)', probability: 0.95, scale_c: 209.22646684882324, degrees_of_freedom: 3.662104407223769, threshold: 8.934546130920925}
+      best: 32
+      test: {statistic: 'QLR / c, QLR = 2 (cost - best cost)', probability: 0.95, scale_c: 147.43975091168682, degrees_of_freedom: 4.084680776915052, threshold: 9.624728975362196}
       records:
-        - {start: 1, outcome: plant, objective: 175803561.59288606, statistic: 218.42427327900035, in_set: false, same_as_best: false}
-        - {start: 2, outcome: plant, objective: 221965135.29373172, statistic: 287.18979422931517, in_set: false, same_as_best: false}
-        - {start: 3, outcome: plant, objective: 152345210.55158705, statistic: 185.15543822589902, in_set: false, same_as_best: false}
-        - {start: 4, outcome: plant, objective: 162093822.27007994, statistic: 197.9613634835313, in_set: false, same_as_best: false}
-        - {start: 5, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 6, outcome: plant, objective: 179955376.11189616, statistic: 223.88735612489575, in_set: false, same_as_best: false}
-        - {start: 7, outcome: plant, objective: 249539558.60669, statistic: 327.08442673621573, in_set: false, same_as_best: false}
-        - {start: 8, outcome: plant, objective: 249081670.91402844, statistic: 326.38946066416355, in_set: false, same_as_best: false}
-        - {start: 9, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 1, outcome: plant, objective: 336155258.8660762, statistic: 473.9628877528791, in_set: false, same_as_best: false}
+        - {start: 2, outcome: plant, objective: 542726001.5316181, statistic: 817.5069513229276, in_set: false, same_as_best: false}
+        - {start: 3, outcome: plant, objective: 77456034.74246384, statistic: 70.37178789267182, in_set: false, same_as_best: false}
+        - {start: 4, outcome: plant, objective: 210187128.25377125, statistic: 272.5445598037981, in_set: false, same_as_best: false}
+        - {start: 5, outcome: plant, objective: 1159585833.2470531, statistic: 3650.7306817322105, in_set: false, same_as_best: false}
+        - {start: 6, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 7, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 8, outcome: plant, objective: 84793937.75451021, statistic: 84.8850747940716, in_set: false, same_as_best: false}
+        - {start: 9, outcome: plant, objective: 208366539.1696451, statistic: 252.48954105377075, in_set: false, same_as_best: false}
         - {start: 10, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 11, outcome: plant, objective: 170601053.85617393, statistic: 210.10551497360467, in_set: false, same_as_best: false}
-        - {start: 12, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 11, outcome: plant, objective: 185108705.94254568, statistic: 215.8307360417345, in_set: false, same_as_best: false}
+        - {start: 12, outcome: plant, objective: 162495706.74232146, statistic: 180.56403917908227, in_set: false, same_as_best: false}
         - {start: 13, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 14, outcome: plant, objective: 178488789.0596423, statistic: 221.88862677770152, in_set: false, same_as_best: false}
-        - {start: 15, outcome: plant, objective: 142163021.63009888, statistic: 169.21906935380707, in_set: false, same_as_best: false}
-        - {start: 16, outcome: plant, objective: 27469186.242737893, statistic: 0, in_set: true, same_as_best: true}
-        - {start: 17, outcome: plant, objective: 48373234.106899135, statistic: 29.25595866741125, in_set: false, same_as_best: false}
-        - {start: 18, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 19, outcome: plant, objective: 158449836.34899068, statistic: 192.08650638311062, in_set: false, same_as_best: false}
-        - {start: 20, outcome: plant, objective: 654103946.6811347, statistic: 928.237034263312, in_set: false, same_as_best: false}
-        - {start: 21, outcome: plant, objective: 220225501.18562648, statistic: 284.2508590887128, in_set: false, same_as_best: false}
-        - {start: 22, outcome: plant, objective: 337707622.0018911, statistic: 458.2544639964556, in_set: false, same_as_best: false}
-        - {start: 23, outcome: plant, objective: 255741084.88222846, statistic: 336.4009391284506, in_set: false, same_as_best: false}
-        - {start: 24, outcome: plant, objective: 167662802.79888782, statistic: 205.86852531690315, in_set: false, same_as_best: false}
-        - {start: 25, outcome: plant, objective: 158699818.7654312, statistic: 192.98006362809915, in_set: false, same_as_best: false}
-        - {start: 26, outcome: plant, objective: 162100658.8177694, statistic: 197.6227289825169, in_set: false, same_as_best: false}
+        - {start: 14, outcome: plant, objective: 210885444.66224787, statistic: 265.6855014421894, in_set: false, same_as_best: false}
+        - {start: 15, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 16, outcome: plant, objective: 216028773.21492398, statistic: 274.6144013666863, in_set: false, same_as_best: false}
+        - {start: 17, outcome: plant, objective: 63808168.16933858, statistic: 11.465032483769214, in_set: false, same_as_best: false}
+        - {start: 18, outcome: plant, objective: 174994653.04726934, statistic: 196.50570575458593, in_set: false, same_as_best: false}
+        - {start: 19, outcome: plant, objective: 172874689.28556314, statistic: 193.05644212608993, in_set: false, same_as_best: false}
+        - {start: 20, outcome: plant, objective: 531319300.6639983, statistic: 892.5659406498434, in_set: false, same_as_best: false}
+        - {start: 21, outcome: plant, objective: 953672695.7463526, statistic: 1737.371571068155, in_set: false, same_as_best: false}
+        - {start: 22, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 23, outcome: plant, objective: 228805485.07149085, statistic: 327.2204164837151, in_set: false, same_as_best: false}
+        - {start: 24, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 25, outcome: plant, objective: 153653508.4966428, statistic: 161.63087736747536, in_set: false, same_as_best: false}
+        - {start: 26, outcome: plant, objective: 193527854.47664848, statistic: 253.28265866912304, in_set: false, same_as_best: false}
         - {start: 27, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
         - {start: 28, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 29, outcome: plant, objective: 594793721.8064635, statistic: 839.0657466627653, in_set: false, same_as_best: false}
-        - {start: 30, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 31, outcome: plant, objective: 671141836.9559007, statistic: 952.581391117965, in_set: false, same_as_best: false}
-        - {start: 32, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 33, outcome: plant, objective: 53326675.86750348, statistic: 41.00529507438053, in_set: false, same_as_best: false}
-        - {start: 34, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 35, outcome: plant, objective: 212396452.09112123, statistic: 272.3470523770333, in_set: false, same_as_best: false}
-        - {start: 36, outcome: plant, objective: 500937992.2834793, statistic: 711.0174647678381, in_set: false, same_as_best: false}
-        - {start: 37, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 38, outcome: plant, objective: 209542410.71547619, statistic: 267.82606789452524, in_set: false, same_as_best: false}
-        - {start: 39, outcome: plant, objective: 221436937.54076952, statistic: 288.62575212375674, in_set: false, same_as_best: false}
-        - {start: 40, outcome: plant, objective: 85383138.67819601, statistic: 85.02534675188274, in_set: false, same_as_best: false}
+        - {start: 29, outcome: plant, objective: 298595366.95900136, statistic: 418.54932301365386, in_set: false, same_as_best: false}
+        - {start: 30, outcome: plant, objective: 239357186.57765847, statistic: 471.3518599260494, in_set: false, same_as_best: false}
+        - {start: 31, outcome: plant, objective: 316067775.1008248, statistic: 436.61111653217887, in_set: false, same_as_best: false}
+        - {start: 32, outcome: plant, objective: 45385758.53222185, statistic: 0, in_set: true, same_as_best: true}
+        - {start: 33, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 34, outcome: plant, objective: 275412410.032488, statistic: 571.1881962510473, in_set: false, same_as_best: false}
+        - {start: 35, outcome: plant, objective: 160970682.82381797, statistic: 175.96912343933994, in_set: false, same_as_best: false}
+        - {start: 36, outcome: plant, objective: 615139353.0363625, statistic: 1143.8137672318608, in_set: false, same_as_best: false}
+        - {start: 37, outcome: plant, objective: 414810999.5274164, statistic: 609.4102381418596, in_set: false, same_as_best: false}
+        - {start: 38, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 39, outcome: plant, objective: 234720771.04817224, statistic: 345.1827237150733, in_set: false, same_as_best: false}
+        - {start: 40, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
         - {start: 41, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 42, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 43, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 44, outcome: not_identifiable, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 45, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 46, outcome: plant, objective: 170142416.31611067, statistic: 209.42221089077066, in_set: false, same_as_best: false}
+        - {start: 42, outcome: plant, objective: 201410484.05992618, statistic: 242.2070220277337, in_set: false, same_as_best: false}
+        - {start: 43, outcome: plant, objective: 171471719.03650007, statistic: 191.9415155756952, in_set: false, same_as_best: false}
+        - {start: 44, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
+        - {start: 45, outcome: plant, objective: 299245984.2371778, statistic: 406.5733939046973, in_set: false, same_as_best: false}
+        - {start: 46, outcome: no_convergence, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
         - {start: 47, outcome: validation_rejected, objective: .nan, statistic: .nan, in_set: false, same_as_best: false}
-        - {start: 48, outcome: plant, objective: 359336701.2821426, statistic: 493.5254130573935, in_set: false, same_as_best: false}
+        - {start: 48, outcome: plant, objective: 180840385.86689615, statistic: 211.11744431732305, in_set: false, same_as_best: false}
       widened: {}
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 68.3223, rmse: 0.004982254756205022, white: false, lags_outside: 20}, q_motor: {fit_percent: 70.4065, rmse: 1.2309966249771773, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 66.3395, rmse: 0.005294096346139989, white: false, lags_outside: 20}, q_motor: {fit_percent: 67.0855, rmse: 1.369140392122496, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
-      residual_evaluations: 32838
-      non_finite_evaluations: 0
+      residual_evaluations: 93964
+      non_finite_evaluations: 10
       covariance: schur_complement_qr
-      at_zero: [b_load]
+      at_zero: []
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 66}
-        - {stage: 'full segments', termination: converged, iterations: 116}
+        - {stage: 'short segments', termination: converged, iterations: 107}
+        - {stage: 'full segments', termination: converged, iterations: 117}
+        - {stage: 're-solve 1', termination: converged, iterations: 527}
       equation_error_condition_number: 18.76028929414265
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
-      - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'
+      - 'k_d is not identifiable from this log: the data''s information on it is 0 of its prior''s (posterior variance 1.36 of the prior''s, in log units, above one half): the prior on k_d decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 9.6e-05 rad, 2.56e+04 times the load encoder''s smallest step (3.8e-09 rad)'

@@ -4,22 +4,32 @@ plant:
   gear_ratio: 267.42857142857144
   coulomb_velocity: 0.005654  # rad/s on the motor shaft
   parameters:
-    J_load: 4.376487980424889  # kg m^2
-    b_load: 0  # N m s/rad
-    g_load: 9.20377411120511  # N m
-    k_s: 99887.97881906232  # N m/rad
-    k_d: 314.232893329733  # N m s/rad
-    J_motor: 0.025944529897377933  # kg m^2
-    b_motor: 0.029422615777730265  # N m s/rad
-    tau_c_motor: 2.0825137848673614  # N m
+    J_load: 4.218802977043542  # kg m^2
+    b_load: 1.49116229515631  # N m s/rad
+    g_load: 0.39227537371513976  # N m
+    k_s: 99879.62284067828  # N m/rad
+    k_d: 6.728239676011373  # N m s/rad
+    J_motor: 0.0245100679982391  # kg m^2
+    b_motor: 0.028999557106050317  # N m s/rad
+    tau_c_motor: 2.079978183543781  # N m
   uncertainty:  # 1-sigma
-    J_load: 2.177759473052864
-    g_load: 26.234036871896063
-    k_s: 52456.88892809626
-    k_d: 274.6643248038701
-    J_motor: 0.001553717223380749
-    b_motor: 0.0013639869918028367
-    tau_c_motor: 0.06168146968000163
+    J_load: 3.9892611020864552
+    b_load: 7.58174271860553
+    g_load: 21.213086256969042
+    k_s: 94476.92801863102
+    k_d: 7.699207059086167
+    J_motor: 0.0012363562313211162
+    b_motor: 0.0018361795706510803
+    tau_c_motor: 0.10726715093187818
+  covariance:  # parameter order: J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor
+    - [15.91420414062004, 12.549104289120862, -4.269406348385162, 376887.3097463924, 19.019986796334276, -0.0007861305442494191, 0.005830182153867562, -0.40003705493278996]
+    - [12.549104289120862, 57.48282265112797, -45.6890044116334, 298287.7268923073, -18.85207143420233, -0.004039260706632474, 0.0034416328251219634, -0.33595171609250063]
+    - [-4.269406348385162, -45.6890044116334, 449.9950285456088, -107362.01585195688, 44.42962602811885, 0.02008568491291151, -0.005592981973063177, 0.17492976662058568]
+    - [376887.3097463924, 298287.7268923073, -107362.01585195688, 8925889927.837587, 448794.1728243209, -18.990746549259025, 138.10312561006833, -9476.066225669352]
+    - [19.019986796334276, -18.85207143420233, 44.42962602811885, 448794.1728243209, 59.277789338682275, 0.0031306296473038076, 0.008177757185819026, -0.46889531117266386]
+    - [-0.0007861305442494191, -0.004039260706632474, 0.02008568491291151, -18.990746549259025, 0.0031306296473038076, 1.5285767307265535e-06, -2.6291857835098446e-07, 2.331346005464471e-05]
+    - [0.005830182153867562, 0.0034416328251219634, -0.005592981973063177, 138.10312561006833, 0.008177757185819026, -2.6291857835098446e-07, 3.3715554156763852e-06, -0.00016977868388701534]
+    - [-0.40003705493278996, -0.33595171609250063, 0.17492976662058568, -9476.066225669352, -0.46889531117266386, 2.331346005464471e-05, -0.00016977868388701534, 0.011506241669042332]
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
     logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv']
@@ -35,48 +45,47 @@ plant:
     channel_delay_estimates: {q_load: {estimate: 0.0031284505549487615, applied: true, at_limit: false, method: 'smallest deflection'}, tau_motor: {estimate: 0.031964996237076354, applied: false, at_limit: true, method: 'equation error'}}
     equation_error:
       values: {values: {J_load: 4.173769354027174, b_load: 0, g_load: 0.34841715250765853, k_s: 99879.62573361746, k_d: 6.315015284810088, J_motor: 0.024509635419549897, b_motor: 0.028938710198748448, tau_c_motor: 2.0799817746216815, tau_sensor_offset: 0, q_load_offset: -0.02333744790060799, tau_load_bias: -2353.5804136189913}, sigma: {J_load: 1.4330533842457445, b_load: 0, g_load: 12.203948729751392, k_s: 18171.835098851454, k_d: 198.2923914393473, J_motor: 0.0002751754264110164, b_motor: 0.0007243143439703662, tau_c_motor: 0.03214647119399905, tau_sensor_offset: 0, q_load_offset: 7.507501218536812e-05, tau_load_bias: 6.388092159402658}}
-    output_error: {status: converged, segments: 50, segment_duration_s: 0.2, decimation: 1, residuals: 5199, iterations: 125, initial_cost: 3357796866.584385, final_cost: 6889.744475779556, measurement_residuals: 5002, residual_rms_sigma: 325.0866, loss: none, rk4_substeps: 1, step_stiffness: 60.042826970651284}
-    uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: 53, bandwidth_s: 0.212, score_rho: 0.8824, sigma_over_white: {J_load: 1.604, g_load: 2.122, k_s: 1.742, k_d: 2.587, J_motor: 9.792, b_motor: 3.101, tau_c_motor: 4.33, q_load_offset: 1.741, tau_load_bias: 3.474}}
-    noise_sigma: {q_load: 0.00043748091458101196, q_motor: 0.11146726619367442, tau_load: 1}
+    output_error: {status: converged, segments: 50, segment_duration_s: 0.2, decimation: 1, residuals: 5199, iterations: 1200, initial_cost: 894809070.1715006, final_cost: 7379.47206159923, measurement_residuals: 5002, residual_rms_sigma: 351.511, loss: none, rk4_substeps: 1, step_stiffness: 60.042826970651284}
+    uncertainty: {method: hac, kernel: bartlett, bandwidth_samples: 44, bandwidth_s: 0.176, score_rho: 0.8598, sigma_over_white: {J_load: 4.136, b_load: 0.857, g_load: 1.46, k_s: 4.147, k_d: 0.871, J_motor: 8.071, b_motor: 3.017, tau_c_motor: 3.649, q_load_offset: 4.151, tau_load_bias: 3.91}}
+    noise_sigma: {q_load: 0.0005824948635943072, q_motor: 0.11928233091670291, tau_load: 1}
     data_noise_sigma: {q_load: 7.1238011374282316e-06, q_motor: 0.00024557542035258726}
     parameter_order: [J_load, b_load, g_load, k_s, k_d, J_motor, b_motor, tau_c_motor, tau_sensor_offset, q_load_offset, tau_load_bias]
     correlation:
-      - [1, 0, 0.4186, 0.9113, 0.7038, 0.0018, 0.1626, -0.2568, 0, 0.9111, -0.2263]
-      - [0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-      - [0.4186, 0, 1, 0.6358, 0.6741, 0.5577, -0.2182, 0.1691, 0, 0.6358, -0.209]
-      - [0.9113, 0, 0.6358, 1, 0.7168, 0.279, 0.0224, -0.0524, 0, 1, -0.2067]
-      - [0.7038, 0, 0.6741, 0.7168, 1, 0.483, -0.1415, 0.1978, 0, 0.7169, -0.0939]
-      - [0.0018, 0, 0.5577, 0.279, 0.483, 1, -0.5204, 0.808, 0, 0.2797, 0.1816]
-      - [0.1626, 0, -0.2182, 0.0224, -0.1415, -0.5204, 1, -0.6593, 0, 0.0216, -0.2953]
-      - [-0.2568, 0, 0.1691, -0.0524, 0.1978, 0.808, -0.6593, 1, 0, -0.0512, 0.4823]
+      - [1, 0.4149, -0.0505, 1, 0.6193, -0.1594, 0.7959, -0.9348, 0, 0.9999, 0.3818]
+      - [0.4149, 1, -0.2841, 0.4164, -0.323, -0.4309, 0.2472, -0.4131, 0, 0.4175, 0.3024]
+      - [-0.0505, -0.2841, 1, -0.0536, 0.272, 0.7658, -0.1436, 0.0769, 0, -0.0576, -0.5455]
+      - [1, 0.4164, -0.0536, 1, 0.617, -0.1626, 0.7961, -0.9351, 0, 1, 0.3839]
+      - [0.6193, -0.323, 0.272, 0.617, 1, 0.3289, 0.5785, -0.5678, 0, 0.6146, -0.061]
+      - [-0.1594, -0.4309, 0.7658, -0.1626, 0.3289, 1, -0.1158, 0.1758, 0, -0.168, -0.7435]
+      - [0.7959, 0.2472, -0.1436, 0.7961, 0.5785, -0.1158, 1, -0.862, 0, 0.7945, 0.1102]
+      - [-0.9348, -0.4131, 0.0769, -0.9351, -0.5678, 0.1758, -0.862, 1, 0, -0.9335, -0.1746]
       - [0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0]
-      - [0.9111, 0, 0.6358, 1, 0.7169, 0.2797, 0.0216, -0.0512, 0, 1, -0.2045]
-      - [-0.2263, 0, -0.209, -0.2067, -0.0939, 0.1816, -0.2953, 0.4823, 0, -0.2045, 1]
+      - [0.9999, 0.4175, -0.0576, 1, 0.6146, -0.168, 0.7945, -0.9335, 0, 1, 0.3908]
+      - [0.3818, 0.3024, -0.5455, 0.3839, -0.061, -0.7435, 0.1102, -0.1746, 0, 0.3908, 1]
     torque_sensor_offset: {value: 0, sigma: 0, estimated: false}
-    sensor_offsets: {q_load: -0.023353173097252974, tau_load: 0}
-    sensor_offsets_sigma: {q_load: 0.012370085026164834, tau_load: 0}
+    sensor_offsets: {q_load: -0.023383052684654168, tau_load: 0}
+    sensor_offsets_sigma: {q_load: 0.022359249154179126, tau_load: 0}
     sensor_offsets_estimated: {q_load: true, tau_load: false}
-    load_bias: {value: -2354.1714104335933, sigma: 2.6267819868781954, estimated: true}
+    load_bias: {value: -2353.581492198603, sigma: 18.373347227989914, estimated: true}
     priors:
-      k_s: {mean: 4600000, sigma: 2300000, posterior_sigma: 52456.88892809626, posterior_over_prior_sigma: 0.022807343012215767}
+      k_s: {mean: 4600000, sigma: 2300000, posterior_sigma: 94476.92801863102, posterior_over_prior_sigma: 0.04107692522549175}
     not_identifiable: []
     min_fit_percent: 50
     max_residual_rms: 300
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv', channels: {q_load: {fit_percent: 44.1171, rmse: 0.009349323957710369, white: false, lags_outside: 20}, q_motor: {fit_percent: 43.1489, rmse: 2.4966102626326814, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv', channels: {q_load: {fit_percent: 41.5436, rmse: 0.009779876371660902, white: false, lags_outside: 20}, q_motor: {fit_percent: 40.5508, rmse: 2.610707851601141, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 2}
-      residual_evaluations: 27533
-      non_finite_evaluations: 3
+      residual_evaluations: 406119
+      non_finite_evaluations: 7
       covariance: schur_complement_qr
-      at_zero: [b_load]
+      at_zero: []
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 66}
-        - {stage: 'full segments', termination: converged, iterations: 28}
-        - {stage: 're-solve 1', termination: converged, iterations: 31}
+        - {stage: 'short segments', termination: no_convergence, iterations: 1000}
+        - {stage: 'full segments', termination: converged, iterations: 119}
+        - {stage: 're-solve 1', termination: converged, iterations: 81}
       equation_error_condition_number: 14.43523646931044
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
-      - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'
