@@ -33,8 +33,9 @@ Log SliceSignals(const Log& log, std::size_t first, std::size_t last) {
   return out;
 }
 
-// A fit's value below this fraction of the estimate is at zero (as the output error's
-// at_zero rule, output_error.h, against its start).
+// A fit's value below this fraction of the estimate is at zero (the fraction of the output
+// error's at_zero rule, output_error.h, against the estimate instead of the start, on the
+// value alone).
 constexpr double kAtZero = 1e-6;
 
 // The values a fit reports, as its z (log p where log-scaled).

@@ -149,10 +149,12 @@
 // its trust region); every such evaluation is counted in non_finite_evaluations, of
 // residual_evaluations in all. Every Ceres solve is recorded (stage, termination,
 // iterations); the status is the last solve's. Rank deficiency of the Schur complement gives
-// rank_deficiencies (and the not_separable text), except for a positive parameter that the
-// fit drove to zero (its z-column vanishes with p = exp(z), so the rank is lost to the
-// parametrisation, not to the data): listed in at_zero (and, if it must be > 0, k_d, a rank
-// deficiency); an elimination that fails or a non-finite information sets covariance_failed.
+// rank_deficiencies (and the not_separable text), except for a positive parameter held at
+// zero: the fit drove it below 1e-6 of its start (or of its prior's scale) and the data alone
+// cannot tell it from 0 (their white information on z = log p, with the others known, below
+// 1.96^2); its z-column vanishes with p = exp(z), so the rank is lost to the parametrisation,
+// not to the data: listed in at_zero (and, if it must be > 0, k_d, a rank deficiency). One
+// the data pin far below its start is a value; an elimination that fails or a non-finite information sets covariance_failed.
 //
 // Priors (spec `prior: {mean, sigma}` or `prior: {median, factor}`): one residual (p - mean) /
 // sigma, or (log p - log median) / log factor, per parameter with a prior, in every solve; the
@@ -242,8 +244,9 @@ struct ParameterEstimate {
   double logs_t_quantile = std::nan("");
   bool fixed = false;
   bool identifiable = true;
-  // The fit drove this positive parameter to zero (below 1e-6 of its start): the data put it
-  // at its lower limit; it has no sigma (identifiable = false) and the interval [0, inf).
+  // The fit drove this positive parameter to zero and the data cannot tell it from 0 (held at
+  // zero, see above): the data put it at its lower limit; it has no sigma (identifiable =
+  // false) and the interval [0, inf).
   bool at_zero = false;
 };
 

@@ -19,8 +19,10 @@ namespace {
 constexpr double kAtZeroFraction = 1e-6;
 // ... and is held at zero (ComputeCovariance) when, besides, the data alone cannot tell it from
 // 0: their information on z = log p (weighted residuals, without the priors) is below 1.96^2,
-// p / sigma_p below 1.96 even with every other parameter known, so that 0 is inside its
-// conditional 95 % interval.
+// p / sigma_p below 1.96 with every other parameter known and white residuals, so that 0 is
+// inside that conditional white 95 % interval. (Conditional and white on purpose: the
+// sandwich and the marginal covariance depend on which parameters are held. A parameter just
+// above the bound whose sandwich interval is wider is not held, and gets a log interval.)
 constexpr double kHeldInformation = 1.96 * 1.96;
 
 // A prior's scale, what "driven to zero" is measured against when it is below the start (a
@@ -83,7 +85,8 @@ constexpr double kNormal975 = 1.96;
 // or the sandwich that widens it for correlated residuals and the scatter between logs), so
 // d is the data's effective information, the one the printed interval shows. Such a
 // parameter is listed in decided_by_prior, with the numbers, unless the rank test listed it
-// already, or it is not separable, or at zero (a fault, RankTest); the data's marginal
+// already, or it is not separable, or at zero (the data's answer; a fault if it must be > 0:
+// RankTest); the data's marginal
 // information, reported, is 1 / variance - the prior's.
 void ListPriorDominated(const Eigen::MatrixXd& cov, const std::vector<int>& free,
                         const std::vector<bool>& separable, const std::vector<std::string>& names,
@@ -196,20 +199,20 @@ void FindDecidedByPrior(const Eigen::MatrixXd& info, const std::vector<int>& fre
   ScaledEigen eig;
   if (!DecomposeNotHeld(normalised, held, &eig)) return;  // the posterior's decomposition fails too
   const double largest = eig.values.maxCoeff();
-  for (int k = 0; k < nz; ++k) {
+  // The held ones' eigenvectors come first (DecomposeNotHeld): at zero, not the prior's.
+  const int held_count = static_cast<int>(std::count(held.begin(), held.end(), true));
+  for (int k = held_count; k < nz; ++k) {
     if (eig.values[k] > 1e-8 * largest) continue;
     RankDeficiency d;
     std::vector<std::pair<double, std::string>> terms;
     std::vector<std::string> with_prior;
-    bool held_alone = false;
     for (int i = 0; i < nz; ++i) {
       if (std::abs(eig.vectors(i, k)) < 0.1) continue;
-      held_alone = held[i];  // a held parameter's own e_k has no other member
       d.parameters.push_back(names[free[i]]);
       terms.emplace_back(eig.vectors(i, k), names[free[i]]);
       if (start[free[i]].prior) with_prior.push_back(names[free[i]]);
     }
-    if (held_alone || with_prior.empty()) continue;  // at zero; or the posterior test finds it: a fault
+    if (with_prior.empty()) continue;  // the posterior test finds it: a fault
     d.reason = fmt::format(
         "the data alone do not see {} (the scaled combination {}: eigenvalue {:.2g} of the "
         "largest without the priors); the prior on {} decides it",
@@ -336,11 +339,11 @@ std::vector<bool> RankTest(const CovarianceStep& c, const std::vector<int>& free
   // At zero is the data's answer for a parameter that may be 0 (friction); one that must be
   // > 0 (an inertia, the spring, the joint damping) held at zero (below kAtZeroFraction of its
   // start and not told from 0 by the data) is no plant: the log does not give it. (One the
-  // data pin far below its start is a value.) A prior does not change that: a Gaussian prior on p costs at most
-  // (mean / sigma)^2 / 2 at p = 0, and in z = log p its pull p (p - mean) / sigma^2 vanishes
+  // data pin far below its start is a value.) A prior does not change that: a Gaussian
+  // prior on p costs at most (mean / sigma)^2 / 2 at p = 0, and in z = log p its pull p (p - mean) / sigma^2 vanishes
   // with p, so a parameter at zero despite its prior is where the data (or a term the model
   // lacks) put it, not where the prior decided. (A log-normal prior's cost grows without bound
-  // as p -> 0; a parameter below 1e-6 of its median despite it is no plant either.)
+  // as p -> 0; a parameter held below 1e-6 of its median despite it is no plant either.)
   for (int k = 0; k < nz; ++k) {
     const int j = free[k];
     if (c.sign[j] != ParameterSign::kPositive || !held[k]) continue;

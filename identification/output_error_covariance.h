@@ -39,8 +39,9 @@ struct CovarianceStep {
   std::vector<double> z;              // the solution, fit coordinates
   std::vector<double> values;         // the solution, physical
   std::vector<bool> is_log;           // p = exp(z)
-  // The sign each parameter must have (ParameterTable): a kPositive one driven to zero is a
-  // rank deficiency (not identifiable), a kNonNegative one at zero is only at_zero.
+  // The sign each parameter must have (ParameterTable): a kPositive one held at zero (driven
+  // below 1e-6 of its start, the data blind to it) is a rank deficiency (not identifiable), a
+  // kNonNegative one only at_zero.
   std::vector<ParameterSign> sign;
   // The marginal covariance of the free parameters by ceres::Covariance (sparse QR), or empty
   // (too many residuals): the pseudo-inverse of the Schur complement is used instead.

@@ -252,7 +252,7 @@ PreprocessedLog Preprocess(const ExperimentLog& log, ModelKind kind, const Prepr
   }
   full["t"] = log.at("t");
   const std::size_t n = log.size();
-  if (spec.decimation_filter == DecimationFilter::kChebyshev && spec.decimation > 1 && n > 4) {
+  if (spec.decimation_filter == DecimationFilter::kChebyshev && spec.decimation > 1 && n > 2 * kPreprocessingEdge) {
     // The nonlinear regressor columns, decimated as columns (see the file comment).
     if (kind == ModelKind::kRig) {
       std::vector<double>& v = full["q_load_sin"];

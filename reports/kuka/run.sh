@@ -6,16 +6,24 @@
 # reports/kuka/out/<axis>_<rec>[_variant].txt (the printed result) and the plant file or its rejected
 # copy beside it, then prints a summary table. README.md quotes these files.
 #
-#   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300]
+#   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300] [main]
 # (then run_starts.sh's 13 runs, about 28 min more on 2 cores, and run_jackknife.sh's 22,
-# about 22 min)
+# about 22 min; with the third argument `main`, the 27 runs above alone, leaving those
+# scripts' outputs as they are)
 set -u
 BIN=${1:-build/src/app/ninatune}
 HERE=$(dirname "$0")
 DATA=${2:-$HERE/../../../shared/datasets/kuka_kr300}
 OUT=$HERE/out
+ONLY=${3:-all}
 mkdir -p "$OUT"
-rm -f "$OUT"/*.yaml "$OUT"/*.txt  # no stale plant or rejected file from an earlier run
+if [ "$ONLY" = main ]; then
+  # no stale plant or rejected file from an earlier run: every output but the starts' and
+  # the jackknife's
+  find "$OUT" -maxdepth 1 \( -name '*.yaml' -o -name '*.txt' \) ! -name '*_starts*' ! -name '*_jk*' -exec rm -f {} +
+else
+  rm -f "$OUT"/*.yaml "$OUT"/*.txt  # no stale plant or rejected file from an earlier run
+fi
 # Each axis four times: the spec as it is, with the stiffness prior (kuka_axis<N>_prior.yaml),
 # with a damping prior as well (kuka_axis<N>_damping_prior.yaml), and with log-normal scale
 # priors on k_s and k_d and the encoders' zeros within 10 mrad (kuka_axis<N>_scale_priors.yaml).
@@ -57,8 +65,10 @@ for recs in AB ABC; do
   echo "exit $?" >> "$OUT/axis2_${recs}_scale_priors_start.txt"
 done
 # Several starts (run_starts.sh: 13 more runs) and the jackknife (run_jackknife.sh: 22 more).
-sh "$HERE/run_starts.sh" "$BIN" "$DATA"
-sh "$HERE/run_jackknife.sh" "$BIN" "$DATA"
+if [ "$ONLY" != main ]; then
+  sh "$HERE/run_starts.sh" "$BIN" "$DATA"
+  sh "$HERE/run_jackknife.sh" "$BIN" "$DATA"
+fi
 for f in "$OUT"/axis*.txt; do
   echo "== $(basename "$f" .txt)"
   grep -E "^(channel delays|output error|J_load|b_load|g_load|k_s|k_d|J_motor|b_motor|tau_c_motor|q_load_offset|prior|fit on|starts|exit)|identify: [a-z_]+:" "$f"

@@ -270,6 +270,38 @@ TEST(OutputErrorCovarianceTest, AParameterAtZeroUnderAPriorCentredAtZeroIsAtZero
   EXPECT_TRUE(r.decided_by_prior.empty()) << r.decided_by_prior[0].reason;
 }
 
+// A Gaussian prior with a tiny positive mean (1e-6, sigma 0.01): b_load at 1e-10, between
+// 1e-6 of the mean (1e-12) and 1e-6 of the sigma (1e-8), the data blind to it, is at zero:
+// "driven to zero" is measured against the prior's scale, the larger of its mean and sigma.
+TEST(OutputErrorCovarianceTest, AGaussianPriorsScaleIsTheLargerOfItsMeanAndSigma) {
+  Eigen::MatrixXd j(4, 2);
+  j << 2.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1e-10 / 0.01;
+  std::vector<ParameterStart> starts(2, StartAt(1.0));
+  starts[1].prior = PriorSpec{};
+  starts[1].prior->mean = 1e-6;
+  starts[1].prior->sigma = 0.01;
+  const OutputErrorResult r =
+      CovarianceOf(j, {"J_load", "b_load"}, {1.0, 1e-10}, UncertaintyMethod::kWhite, starts, 1);
+  ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+  EXPECT_EQ(r.at_zero, std::vector<std::string>{"b_load"});
+}
+
+// The bound on the data's information: b_load below 1e-6 of its start with a column in z of
+// information 3 (p / sigma_p 1.73: 0 inside its 95 % interval) is held at zero; with 5 (2.24)
+// it is a value.
+TEST(OutputErrorCovarianceTest, HeldAtZeroWhenZeroIsInsideItsConditionalInterval) {
+  for (const double information : {3.0, 5.0}) {
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3, 2);
+    j(0, 0) = 2.0;
+    j(1, 0) = 1.0;
+    j(2, 1) = std::sqrt(information);
+    const OutputErrorResult r = CovarianceOf(j, {"J_load", "b_load"}, {1.0, 1e-9}, UncertaintyMethod::kWhite);
+    ASSERT_FALSE(r.covariance_failed) << r.covariance_message;
+    EXPECT_EQ(r.parameters[1].at_zero, information < 1.96 * 1.96) << information;
+    EXPECT_EQ(r.parameters[1].identifiable, information > 1.96 * 1.96) << information;
+  }
+}
+
 // b_load (may be 0) under a log-normal prior (median 1, factor 2) left at 1e-8 of its median,
 // the data blind to it: the prior's information in z is the constant 1 / log(2)^2 = 2.08, so
 // with it b_load's information never fell below the bound and it was not held (an interval
