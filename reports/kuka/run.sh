@@ -7,8 +7,8 @@
 # copy beside it, then prints a summary table. README.md quotes these files.
 #
 #   reports/kuka/run.sh [build/src/app/ninatune] [../shared/datasets/kuka_kr300] [main]
-# (then run_starts.sh's 13 runs, about 28 min more on 2 cores, and run_jackknife.sh's 22,
-# about 22 min; with the third argument `main`, the 27 runs above alone, leaving those
+# (then run_starts.sh's 13 runs, about 28 min more on 2 cores, and run_jackknife.sh's 23,
+# about 30 min; with the third argument `main`, the 31 runs above alone, leaving those
 # scripts' outputs as they are)
 set -u
 BIN=${1:-build/src/app/ninatune}
@@ -64,7 +64,7 @@ for recs in AB ABC; do
     --out "$OUT/axis2_${recs}_scale_priors_start.yaml" > "$OUT/axis2_${recs}_scale_priors_start.txt" 2>&1
   echo "exit $?" >> "$OUT/axis2_${recs}_scale_priors_start.txt"
 done
-# Several starts (run_starts.sh: 13 more runs) and the jackknife (run_jackknife.sh: 22 more).
+# Several starts (run_starts.sh: 13 more runs) and the jackknife (run_jackknife.sh: 23 more).
 if [ "$ONLY" != main ]; then
   sh "$HERE/run_starts.sh" "$BIN" "$DATA"
   sh "$HERE/run_jackknife.sh" "$BIN" "$DATA"

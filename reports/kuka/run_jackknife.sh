@@ -7,7 +7,7 @@
 # from C's estimates), whose intervals excluded the reported ones; axis 3 A, B, C
 # (kuka_axis3_scale_priors.yaml); the joint fit of A and B. Then K = 10 after 16 starts
 # (seed 1) on axis 2 A and B, the best minima of run_starts.sh. Writes
-# reports/kuka/out/axis<N>_<rec>_<variant>[_starts16]_jk<K>.{txt,yaml}: 22 runs, about 22 min
+# reports/kuka/out/axis<N>_<rec>_<variant>[_starts16,_starts48]_jk<K>.{txt,yaml}: 23 runs, about 30 min
 # on 2 cores (run.sh calls it too). `--max-iterations 5000` (the specs' 1000 per solve): a
 # refit without a block starts at the whole log's minimum, which moves under it, and at 1000
 # some refits stopped short (seen on a first run of this script, whose outputs were
@@ -34,7 +34,7 @@ rm -f "$OUT"/*_jk[0-9]*.yaml "$OUT"/*_jk[0-9]*.txt
 run() {
   axis=$1 recs=$2 variant=$3 k=$4
   shift 4
-  name=axis${axis}_${recs}_$variant$( [ $# -gt 0 ] && echo "_starts16")_jk$k
+  name=axis${axis}_${recs}_$variant$( [ $# -gt 0 ] && echo "_starts$2")_jk$k  # flags: --starts N --start-seed S
   logs=""
   for rec in $(echo "$recs" | sed 's/./& /g'); do logs="$logs --log $DATA/kuka_${rec}_axes23.csv"; done
   # shellcheck disable=SC2086
@@ -53,3 +53,5 @@ for k in 5 10; do
 done
 run 2 A scale_priors 10 --starts 16 --start-seed 1
 run 2 B scale_priors_start 10 --starts 16 --start-seed 1
+# B's lowest minimum found (48 starts: run_starts.sh) under the jackknife too.
+run 2 B scale_priors_start 10 --starts 48 --start-seed 1

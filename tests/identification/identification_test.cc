@@ -545,8 +545,10 @@ TEST(IdentificationFaultTest, UnstableEstimatesAreNotPhysical) {
   EXPECT_FALSE(r.rejected_plant.has_value());
 }
 
-// The paper's Table 5 rig has no friction: the fit drives tau_c_motor to zero, where its
-// log-parameter column vanishes. That is the data's answer (0), not a rank fault.
+// The paper's Table 5 rig has no friction: the fit drives tau_c_motor and b_motor to zero
+// (1e-74 and 8e-20 on this log), where their log-parameter columns vanish. That is the data's
+// answer (0), not a rank fault: both at zero, without an interval (before the at-zero fix a
+// friction left above 1e-150 came out "identified" with [0, inf]).
 TEST(IdentificationFaultTest, FrictionDrivenToZeroIsNotAFault) {
   const io::testing::ScratchDir dir;
   ExcitationSpec e = ShortExcitation(Sensors::kReal);
@@ -557,11 +559,16 @@ TEST(IdentificationFaultTest, FrictionDrivenToZeroIsNotAFault) {
   const IdentifyResult r = Identify(options);
   EXPECT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   ASSERT_FALSE(r.output_error.at_zero.empty());
+  for (const std::string friction : {"tau_c_motor", "b_motor"}) {
+    EXPECT_EQ(std::count(r.output_error.at_zero.begin(), r.output_error.at_zero.end(), friction), 1)
+        << friction;
+  }
   for (const std::string& name : r.output_error.at_zero) {
     const auto it = std::find_if(r.parameters.begin(), r.parameters.end(),
                                  [&](const ParameterEstimate& x) { return x.name == name; });
     ASSERT_NE(it, r.parameters.end());
     EXPECT_TRUE(it->at_zero);
+    EXPECT_FALSE(it->identifiable) << name;
     EXPECT_LT(it->value, 1e-9) << name;
     EXPECT_EQ(it->lower95, 0.0) << name;
   }
