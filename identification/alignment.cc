@@ -36,7 +36,8 @@ double At(const std::vector<double>& x, double u, Interpolation interpolation) {
 // The equation error's profile log-likelihood sum_b n_b log(rms_b) for the given delays (in
 // samples) on the filtered logs.
 double Objective(const std::vector<PreprocessedLog>& filtered, const KnownConstants& constants,
-                 const std::map<std::string, double>& fixed, const std::map<std::string, double>& shift) {
+                 const std::map<std::string, double>& fixed, GravitySign gravity,
+                 const std::map<std::string, double>& shift) {
   std::vector<PreprocessedLog> rows;
   for (const PreprocessedLog& f : filtered) {
     const long n = static_cast<long>(f.size());
@@ -68,7 +69,7 @@ double Objective(const std::vector<PreprocessedLog>& filtered, const KnownConsta
     }
     rows.push_back(std::move(s));
   }
-  const EquationErrorResult r = FitEquationError(rows, ModelKind::kRig, constants, TorqueSensorRows::kUse, fixed);
+  const EquationErrorResult r = FitEquationError(rows, ModelKind::kRig, constants, TorqueSensorRows::kUse, fixed, gravity);
   double objective = 0.0;
   for (const auto& [block, rms] : r.block_rms) {
     objective += static_cast<double>(r.num_equations) * std::log(std::max(rms, 1e-300));
@@ -196,7 +197,7 @@ ExperimentLog AdvanceChannels(const ExperimentLog& log, const std::vector<Channe
 std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<ExperimentLog>& logs,
                                          const KnownConstants& constants,
                                          const PreprocessingSpec& pre,
-                                         const std::map<std::string, double>& fixed) {
+                                         const std::map<std::string, double>& fixed, GravitySign gravity) {
   const std::vector<std::string> channels = AlignedChannels(kind, logs);
   std::vector<ChannelDelay> result;
   if (channels.empty()) return result;
@@ -213,7 +214,7 @@ std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<Exper
     if (stiff && channel == "q_load") return DeflectionObjective(filtered, constants.gear_ratio, d);
     std::map<std::string, double> trial = shift;
     trial[channel] = d;
-    return Objective(filtered, constants, fixed, trial);
+    return Objective(filtered, constants, fixed, gravity, trial);
   };
   for (int round = 0; round < 3; ++round) {
     for (const std::string& c : channels) {

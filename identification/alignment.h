@@ -77,10 +77,11 @@ std::vector<std::string> AlignedChannels(ModelKind kind, const std::vector<Exper
 // `log` with every channel in `delays` advanced by its delay.
 ExperimentLog AdvanceChannels(const ExperimentLog& log, const std::vector<ChannelDelay>& delays);
 
-// Estimates the delays (see the file comment). `pre` must have its cut-off set.
+// Estimates the delays (see the file comment). `pre` must have its cut-off set; `fixed` and
+// `gravity` as the equation error takes them (the spec's fixed values and gravity_sign).
 std::vector<ChannelDelay> EstimateDelays(ModelKind kind, const std::vector<ExperimentLog>& logs,
                                          const KnownConstants& constants,
                                          const PreprocessingSpec& pre,
-                                         const std::map<std::string, double>& fixed);
+                                         const std::map<std::string, double>& fixed, GravitySign gravity);
 
 }  // namespace ninatune::identification

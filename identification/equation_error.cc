@@ -326,7 +326,7 @@ EquationErrorResult SolveEquationError(const std::vector<PreprocessedLog>& logs,
 
 EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
                                      const KnownConstants& constants, TorqueSensorRows sensor_rows,
-                                     const std::map<std::string, double>& fixed) {
+                                     const std::map<std::string, double>& fixed, GravitySign gravity) {
   // Sign constraints by an active set: the most negative (in sigmas) of the parameters that
   // may be 0 but not negative is held at 0 and the rest re-solved, until none is negative.
   std::map<std::string, double> held = fixed;
@@ -337,7 +337,7 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
     int worst = -1;
     double worst_score = 0.0;
     for (std::size_t j = 0; j < result.names.size(); ++j) {
-      if (!result.estimated[j] || RequiredSign(kind, result.names[j]) != ParameterSign::kNonNegative) {
+      if (!result.estimated[j] || RequiredSign(kind, gravity, result.names[j]) != ParameterSign::kNonNegative) {
         continue;
       }
       if (!(result.values[j] < 0.0)) continue;
@@ -356,7 +356,7 @@ EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, M
     result.estimated[static_cast<std::size_t>(it - result.names.begin())] = true;
   }
   for (std::size_t j = 0; j < result.names.size(); ++j) {
-    if (result.estimated[j] && RequiredSign(kind, result.names[j]) == ParameterSign::kPositive &&
+    if (result.estimated[j] && RequiredSign(kind, gravity, result.names[j]) == ParameterSign::kPositive &&
         !(result.values[j] > 0.0)) {
       result.not_positive.push_back(result.names[j]);
     }

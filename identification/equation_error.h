@@ -78,10 +78,11 @@ enum class TorqueSensorRows {
   kIgnore,  // the motor and link rows only (the fit without the sensor, for comparison)
 };
 
-// `fixed`: parameter name -> value held fixed.
+// `fixed`: parameter name -> value held fixed. `gravity`: the spec's gravity_sign (g_load >= 0
+// by the active set below, or of either sign).
 EquationErrorResult FitEquationError(const std::vector<PreprocessedLog>& logs, ModelKind kind,
                                      const KnownConstants& constants, TorqueSensorRows sensor_rows,
-                                     const std::map<std::string, double>& fixed);
+                                     const std::map<std::string, double>& fixed, GravitySign gravity);
 
 // The equation error's values as final estimates (the method's result when it is the
 // method): 95 % intervals of +-1.96 sigma; a parameter held at 0 is at_zero, without an

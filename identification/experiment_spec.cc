@@ -32,37 +32,43 @@ std::vector<std::string> OptionalSignals(ModelKind kind) {
   return {};
 }
 
-const std::vector<ParameterInfo>& ParameterTable(ModelKind kind) {
+const std::vector<ParameterInfo>& ParameterTable(ModelKind kind, GravitySign gravity) {
   // The rig's signs are models::ValidityProblems(RigParameters): inertias, stiffness and the
-  // joint damping k_d (Eq. (51) divides by it) > 0; frictions and the gravity torque >= 0;
-  // the sensor offsets (torque sensor, load-encoder zero) and the constant link torque have
-  // either sign. The rigid axis: inertia M > 0, frictions >= 0, force offset either sign.
+  // joint damping k_d (Eq. (51) divides by it) > 0; frictions >= 0; the gravity torque >= 0
+  // (gravity_sign: non_negative) or of either sign (any: an offset's row); the sensor offsets
+  // (torque sensor, load-encoder zero) and the constant link torque have either sign. The
+  // rigid axis: inertia M > 0, frictions >= 0, force offset either sign.
   // Start floors: the smallest output-error start (an equation-error value below it, or not
   // finite, starts there), about 1e-3 of the example rig's values.
   using S = ParameterSign;
-  static const std::vector<ParameterInfo> kRig = {
-      {"J_load", S::kPositive, 1e-3, true},        {"b_load", S::kNonNegative, 1e-4, true},
-      {"g_load", S::kNonNegative, 1e-2, true},     {"k_s", S::kPositive, 1.0, true},
-      {"k_d", S::kPositive, 1e-3, true},           {"J_motor", S::kPositive, 1e-6, true},
-      {"b_motor", S::kNonNegative, 1e-7, true},    {"tau_c_motor", S::kNonNegative, 1e-5, true},
-      {"tau_sensor_offset", S::kAny, 0.0, false},  {"q_load_offset", S::kAny, 0.0, false},
-      {"tau_load_bias", S::kAny, 0.0, false}};
+  auto rig = [](const ParameterInfo& gravity_row) {
+    return std::vector<ParameterInfo>{
+        {"J_load", S::kPositive, 1e-3, true},        {"b_load", S::kNonNegative, 1e-4, true},
+        gravity_row,                                 {"k_s", S::kPositive, 1.0, true},
+        {"k_d", S::kPositive, 1e-3, true},           {"J_motor", S::kPositive, 1e-6, true},
+        {"b_motor", S::kNonNegative, 1e-7, true},    {"tau_c_motor", S::kNonNegative, 1e-5, true},
+        {"tau_sensor_offset", S::kAny, 0.0, false},  {"q_load_offset", S::kAny, 0.0, false},
+        {"tau_load_bias", S::kAny, 0.0, false}};
+  };
+  static const std::vector<ParameterInfo> kRig = rig({"g_load", S::kNonNegative, 1e-2, true});
+  static const std::vector<ParameterInfo> kRigSignedGravity = rig({"g_load", S::kAny, 0.0, false});
   static const std::vector<ParameterInfo> kRigidAxis = {
       {"M", S::kPositive, 1e-3, true},
       {"F_v", S::kNonNegative, 1e-3, true},
       {"F_c", S::kNonNegative, 1e-3, true},
       {"offset", S::kAny, 0.0, false}};
-  return kind == ModelKind::kRig ? kRig : kRigidAxis;
+  if (kind != ModelKind::kRig) return kRigidAxis;
+  return gravity == GravitySign::kAny ? kRigSignedGravity : kRig;
 }
 
 std::vector<std::string> ParameterNames(ModelKind kind) {
   std::vector<std::string> names;
-  for (const ParameterInfo& p : ParameterTable(kind)) names.push_back(p.name);
+  for (const ParameterInfo& p : ParameterTable(kind, GravitySign::kNonNegative)) names.push_back(p.name);
   return names;
 }
 
-ParameterSign RequiredSign(ModelKind kind, const std::string& name) {
-  for (const ParameterInfo& p : ParameterTable(kind)) {
+ParameterSign RequiredSign(ModelKind kind, GravitySign gravity, const std::string& name) {
+  for (const ParameterInfo& p : ParameterTable(kind, gravity)) {
     if (p.name == name) return p.sign;
   }
   return ParameterSign::kAny;
@@ -83,9 +89,12 @@ void CheckParameterSign(const io::YamlNode& value, const std::string& name, Para
   const std::string why =
       sign == ParameterSign::kPositive
           ? fmt::format("{} must be positive for the model", name)
-          : fmt::format("{} may be 0 but not negative{}", name,
+          : fmt::format("{} may be 0 but not negative{}{}", name,
                         field == "upper" ? "; an upper bound of 0 leaves only 0, write "
                                            "{initial: 0, fixed: true} for that"
+                                         : "",
+                        name == "g_load" ? "; a gravity whose zero is not the encoder's takes "
+                                           "either sign with `gravity_sign: any`"
                                          : "");
   node->Fail(fmt::format("expected a number {} 0 ({}), found {}", strict ? ">" : ">=", why,
                          io::FormatDouble(v)));
@@ -295,9 +304,10 @@ PriorSpec ReadPrior(const io::YamlNode& prior, const std::string& name, Paramete
 
 // One entry of `parameters`: initial, fixed, lower, upper and prior of parameter `name`,
 // each against the parameter's sign rule, the bounds ordered and holding `initial`.
-ParameterSpec ReadParameter(const io::YamlNode& value, const std::string& name, ModelKind kind) {
+ParameterSpec ReadParameter(const io::YamlNode& value, const std::string& name, ModelKind kind,
+                            GravitySign gravity) {
   value.ExpectKeys({"initial", "fixed", "lower", "upper", "prior"});
-  const ParameterSign sign = RequiredSign(kind, name);
+  const ParameterSign sign = RequiredSign(kind, gravity, name);
   for (const char* field : {"initial", "lower", "upper"})
     CheckParameterSign(value, name, sign, field);
   ParameterSpec p;
@@ -331,7 +341,7 @@ ParameterSpec ReadParameter(const io::YamlNode& value, const std::string& name, 
 void ReadParameters(const io::YamlNode& node, ModelKind kind, ExperimentSpec* spec) {
   node.ExpectKeys(ParameterNames(kind));
   for (const auto& [key, value] : node.Entries())
-    spec->parameters[key] = ReadParameter(value, key, kind);
+    spec->parameters[key] = ReadParameter(value, key, kind, spec->gravity_sign);
   if (const auto bias = node.Find("tau_load_bias"); bias && spec->load_bias == LoadBias::kOff) {
     bias->Fail(
         "tau_load_bias is held at 0 unless the spec says `load_bias: estimate` "
@@ -357,7 +367,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   id.ExpectKeys({"model", "constants", "columns", "ranges", "max_jitter", "preprocessing", "method",
                  "segment_duration", "output_error_decimation", "loss", "parameters",
                  "min_fit_percent", "max_residual_rms", "max_iterations", "alignment",
-                 "uncertainty", "load_bias", "validation_horizon", "max_samples",
+                 "uncertainty", "load_bias", "gravity_sign", "validation_horizon", "max_samples",
                  "shooting_substeps", "starts", "jackknife"});
   ReadValidationAndLimits(id, &spec);
   if (const auto node = id.Find("model")) {
@@ -370,6 +380,11 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
     if (kind != ModelKind::kRig) node->Fail("the constant link torque is for the rig model only");
     spec.load_bias =
         node->AsChoice({"off", "estimate"}) == "estimate" ? LoadBias::kEstimate : LoadBias::kOff;
+  }
+  if (const auto node = id.Find("gravity_sign")) {
+    if (kind != ModelKind::kRig) node->Fail("g_load, the gravity torque, is the rig model's only");
+    spec.gravity_sign = node->AsChoice({"non_negative", "any"}) == "any" ? GravitySign::kAny
+                                                                          : GravitySign::kNonNegative;
   }
   std::vector<std::string> signals = RequiredSignals(kind);
   for (const std::string& s : OptionalSignals(kind)) signals.push_back(s);

@@ -29,6 +29,7 @@
 //                                     # over the whole log), identification/validation.h
 //     max_iterations: 50              # per output-error Ceres solve
 //     load_bias: off                  # or estimate: the constant link torque tau_load_bias
+//     gravity_sign: non_negative      # or any: g_load of either sign (GravitySign)
 //     alignment: auto                 # channel delays: auto, off, or {q_load: 0.0027, ...} (s,
 //                                     # positive = the channel lags q_motor)
 //     max_samples: 200000             # a longer log is refused up front (--max-samples)
@@ -149,6 +150,16 @@ enum class AlignmentMode { kAuto, kOff, kGiven };
 // {initial: 0, fixed: true} into `parameters` for kOff.
 enum class LoadBias { kOff, kEstimate };
 
+// The sign of the rig's g_load. kNonNegative (the default): the rig of DESIGN.md, which hangs
+// at its encoder's zero, g_load = m g r >= 0, fitted as log g_load. kAny: an arm axis whose
+// gravity zero is not the encoder's: g sin(q - q_h) = g cos(q_h) sin q - g sin(q_h) cos q,
+// whose second term tau_load_bias takes to first order (cos q near 1: `load_bias:
+// estimate`), so g_load = g cos(q_h), negative when the link at q = 0 is above its pivot's
+// horizontal (reports/kuka/README.md: the rigid torque balance of four of the six KUKA
+// recordings puts it below 0); fitted linearly, with no floor, no start draws and no at-zero
+// hold (an offset's treatment).
+enum class GravitySign { kNonNegative, kAny };
+
 // Several starts of the output error (identification/multi_start.h): the usual start
 // (OutputErrorStart) and count - 1 more, each free positive parameter's drawn log-uniformly
 // within `factor` of its usual start (the offsets keep theirs) from `seed`. count 1, the
@@ -200,6 +211,7 @@ struct ExperimentSpec {
   int max_iterations = 50;  // per Ceres solve of the output error
   AlignmentMode alignment = AlignmentMode::kAuto;
   LoadBias load_bias = LoadBias::kOff;
+  GravitySign gravity_sign = GravitySign::kNonNegative;
   std::map<std::string, double> given_delays;  // s, for kGiven
   // A log with more rows than this is refused before any fitting (a 60 s, 1 kHz log has
   // 60,000; identification needs no more): decimate the log or raise the limit.
@@ -234,9 +246,11 @@ ExperimentSpec ParseExperimentSpec(const std::string& text, const std::string& s
 void HoldSwitchedOffParameters(ModelKind kind, ExperimentSpec* spec);
 
 // The sign a model parameter must have (and so its `initial`, `lower` and `upper` in a spec;
-// an `upper` must be > 0 also for kNonNegative). Agrees with models::ValidityProblems.
+// an `upper` must be > 0 also for kNonNegative), under the spec's `gravity_sign` (g_load's:
+// kNonNegative or kAny; the other parameters' do not depend on it). Agrees with
+// models::ValidityProblems, which takes g_load of either sign.
 enum class ParameterSign { kAny, kPositive, kNonNegative };
-ParameterSign RequiredSign(ModelKind kind, const std::string& name);
+ParameterSign RequiredSign(ModelKind kind, GravitySign gravity, const std::string& name);
 
 // One row of a model's parameter table (ParameterNames order): the sign the parameter must
 // have, the smallest output-error start, and whether the output error fits its logarithm
@@ -248,7 +262,8 @@ struct ParameterInfo {
   double start_floor = 0.0;  // parameter units; 0 for the offsets (no floor)
   bool log_scaled = false;
 };
-const std::vector<ParameterInfo>& ParameterTable(ModelKind kind);
+// `gravity`: the spec's gravity_sign (g_load's row; the rigid axis has no gravity term).
+const std::vector<ParameterInfo>& ParameterTable(ModelKind kind, GravitySign gravity);
 
 // The model's signal names (required first, then optional) and parameter names.
 std::vector<std::string> RequiredSignals(ModelKind kind);

@@ -1,5 +1,7 @@
 #include "identification/fit_gates.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -78,18 +80,30 @@ void CheckValidationFit(IdentifyResult* r) {
     }
   }
   if (low.empty()) return;
+  // A negative gravity torque (gravity_sign: any) pushes the link away from q = 0, and
+  // nothing holds the motor in a free run: a run over the whole log diverges whatever the fit.
+  const auto gravity = std::find_if(r->parameters.begin(), r->parameters.end(),
+                                    [](const ParameterEstimate& e) { return e.name == "g_load"; });
+  const std::string unstable =
+      gravity != r->parameters.end() && gravity->value < 0.0 && !(r->spec.validation_horizon > 0.0)
+          ? fmt::format("; g_load is {} < 0, so the free-running rig is unstable (its link falls "
+                        "away from q = 0 and nothing holds the motor) and one free run over the "
+                        "whole log diverges: validate over windows (identification."
+                        "validation_horizon: <s>, e.g. 10 periods of the joint mode)",
+                        Num(gravity->value))
+          : "";
   r->faults.push_back(
       {FaultKind::kValidationRejected, {},
        fmt::format("the identified plant's free-run fit{} on the {} log(s) is below "
                    "min_fit_percent {} % (identification.min_fit_percent in the spec, or "
                    "--min-fit-percent): {}; the model does not reproduce the log (check the "
-                   "channel delays, units and the fit's warnings)",
+                   "channel delays, units and the fit's warnings){}",
                    r->spec.validation_horizon > 0.0
                        ? fmt::format(" over {} s windows (validation_horizon)",
                                      Num(r->spec.validation_horizon))
                        : "",
                    held_out ? "validation" : "estimation", Num(r->spec.min_fit_percent),
-                   JoinNames(low))});
+                   JoinNames(low), unstable)});
 }
 
 void CheckResidualRms(IdentifyResult* r) {

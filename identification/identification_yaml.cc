@@ -428,6 +428,8 @@ io::JsonValue IdentificationBlock(const IdentifyOptions& options, const Identify
                                         {"sigma", SigmaOr(bias.sigma, kNan)},
                                         {"estimated", !bias.fixed}})
                            .Flow());
+    // Written only when not the default, so that the default's plant files stay as they were.
+    if (spec.gravity_sign == GravitySign::kAny) y.Set("gravity_sign", "any");
   }
   AddPriors(spec, result, &y);
   if (result.starts) y.Set("starts", StartsBlock(spec.starts, *result.starts));

@@ -176,7 +176,8 @@ void AlignChannels(ModelKind kind, IdentifyLogs* logs, IdentifyResult* r) {
   const std::vector<std::string> channels = AlignedChannels(kind, logs->estimation);
   if (channels.empty()) return;
   if (spec.alignment == AlignmentMode::kAuto) {
-    r->delays = EstimateDelays(kind, logs->estimation, r->constants, logs->pre, FixedValues(spec));
+    r->delays = EstimateDelays(kind, logs->estimation, r->constants, logs->pre, FixedValues(spec),
+                               spec.gravity_sign);
   } else {
     for (const std::string& c : channels) {
       const auto it = spec.given_delays.find(c);
@@ -252,10 +253,11 @@ void RunEquationError(ModelKind kind, const IdentifyLogs& logs, IdentifyResult* 
   bool have_sensor = kind == ModelKind::kRig;
   for (const ExperimentLog& log : logs.estimation) have_sensor = have_sensor && log.has("tau_load");
   result->equation_error = FitEquationError(result->preprocessed, kind, result->constants,
-                                            TorqueSensorRows::kUse, fixed);
+                                            TorqueSensorRows::kUse, fixed, result->spec.gravity_sign);
   if (have_sensor) {
-    result->equation_error_without_sensor = FitEquationError(
-        result->preprocessed, kind, result->constants, TorqueSensorRows::kIgnore, fixed);
+    result->equation_error_without_sensor =
+        FitEquationError(result->preprocessed, kind, result->constants, TorqueSensorRows::kIgnore, fixed,
+                         result->spec.gravity_sign);
   }
   if (!result->output_error_used) {
     AddEquationErrorFaults(logs.estimation.size(), result);
@@ -275,7 +277,7 @@ void RunEquationError(ModelKind kind, const IdentifyLogs& logs, IdentifyResult* 
 std::vector<ParameterStart> OutputErrorStart(ModelKind kind, const ExperimentSpec& spec,
                                              const EquationErrorResult& ee) {
   const std::vector<std::string> names = ParameterNames(kind);
-  const std::vector<ParameterInfo>& table = ParameterTable(kind);
+  const std::vector<ParameterInfo>& table = ParameterTable(kind, spec.gravity_sign);
   std::vector<ParameterStart> start(names.size());
   for (std::size_t j = 0; j < names.size(); ++j) {
     // The offsets (either sign) have no floor; the positive parameters start at least at
@@ -349,6 +351,7 @@ OutputErrorOptions OutputErrorOptionsOf(const ExperimentSpec& spec, int num_thre
   oe.max_iterations = spec.max_iterations;
   oe.uncertainty = spec.uncertainty;
   oe.substeps = spec.shooting_substeps;
+  oe.gravity_sign = spec.gravity_sign;
   return oe;
 }
 
@@ -521,7 +524,7 @@ void FitAndValidate(const IdentifyOptions& options, const IdentifyLogs& logs,
 void RunStarts(const IdentifyOptions& options, const IdentifyLogs& logs,
                const std::vector<ParameterStart>& base, int substeps, IdentifyResult* result) {
   const std::vector<std::vector<ParameterStart>> starts =
-      DrawStarts(base, ParameterTable(options.model), result->spec.starts);
+      DrawStarts(base, ParameterTable(options.model, result->spec.gravity_sign), result->spec.starts);
   std::vector<IdentifyResult> fits(starts.size());  // without the (common) preprocessed logs
   IdentifyOptions one = options;
   one.num_threads = 1;
@@ -539,7 +542,7 @@ void RunStarts(const IdentifyOptions& options, const IdentifyLogs& logs,
   *result = std::move(fits[decision.best >= 0 ? decision.best : 0]);
   result->preprocessed = std::move(preprocessed);
   if (decision.best >= 0) {
-    WidenToStartSet(outcomes, ParameterTable(options.model), &decision, &result->parameters,
+    WidenToStartSet(outcomes, ParameterTable(options.model, result->spec.gravity_sign), &decision, &result->parameters,
                     &result->output_error.covariance);
     result->output_error.parameters = result->parameters;
   }
@@ -550,7 +553,7 @@ void RunStarts(const IdentifyOptions& options, const IdentifyLogs& logs,
 // own, and a fault when a fit did not converge or an interval is not finite.
 void RunJackknifeFits(const IdentifyOptions& options, const IdentifyLogs& logs,
                       std::vector<ParameterStart> start, IdentifyResult* result) {
-  const std::vector<ParameterInfo>& table = ParameterTable(options.model);
+  const std::vector<ParameterInfo>& table = ParameterTable(options.model, result->spec.gravity_sign);
   for (std::size_t k = 0; k < start.size(); ++k) {
     start[k].fixed = start[k].fixed || result->parameters[k].fixed;  // as the fit held it
     if (start[k].fixed) continue;

@@ -147,7 +147,7 @@ ShootingProblem<Model>::ShootingProblem(ModelKind kind, const std::vector<Experi
   // Log parameters: those the parameter table marks log_scaled (the positive ones) that the
   // fit moves. A fixed parameter is held at exactly its given value, so it stays linear (0
   // has no logarithm).
-  const std::vector<ParameterInfo>& table = ParameterTable(kind);
+  const std::vector<ParameterInfo>& table = ParameterTable(kind, options_.gravity_sign);
   for (int j = 0; j < np; ++j) is_log_[j] = !start_[j].fixed && table[j].log_scaled;
   // The RK4 sub-steps of every segment, fixed for the whole fit so that the cost stays smooth.
   const SubstepChoice choice = ChooseShootingSubsteps(kind_, logs_, constants_, start_, options_);
@@ -564,7 +564,7 @@ CovarianceStep ShootingProblem<Model>::CovarianceInput() {
   step.z.assign(z_.begin(), z_.end());
   for (const ParameterEstimate& e : result_.parameters) step.values.push_back(e.value);
   for (int j = 0; j < np; ++j) step.is_log.push_back(is_log_[j]);
-  for (const ParameterInfo& row : ParameterTable(kind_)) step.sign.push_back(row.sign);
+  for (const ParameterInfo& row : ParameterTable(kind_, options_.gravity_sign)) step.sign.push_back(row.sign);
   if (result_.num_residuals <= options_.ceres_covariance_max_residuals) {
     // ceres::Covariance (sparse QR of the whole Jacobian), in the tangent space of the
     // SubsetManifold: the free coordinates, in ascending order.

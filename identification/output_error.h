@@ -181,6 +181,8 @@ namespace ninatune::identification {
 
 struct OutputErrorOptions {
   double segment_duration = 0.2;  // s
+  // g_load's sign (experiment_spec.h): kAny fits it linearly, as an offset.
+  GravitySign gravity_sign = GravitySign::kNonNegative;
   // Output-error decimation d: RK4 step d x the log period, input = mean of the d held
   // torques of the step (exact impulse), residuals at every d-th sample. See the header.
   int decimation = 1;

@@ -8,17 +8,20 @@ namespace ninatune::models {
 namespace {
 
 template <typename Params>
-std::vector<std::string> CheckSigns(const Params& p, std::initializer_list<std::string_view> positive) {
+std::vector<std::string> CheckSigns(const Params& p, std::initializer_list<std::string_view> positive,
+                                    std::initializer_list<std::string_view> either_sign = {}) {
   std::vector<std::string> problems;
   for (const auto& field : Params::Fields()) {
     const double value = p.*(field.member);
     const bool must_be_positive =
         std::find(positive.begin(), positive.end(), field.name) != positive.end();
+    const bool may_be_negative =
+        std::find(either_sign.begin(), either_sign.end(), field.name) != either_sign.end();
     if (!std::isfinite(value)) {
       problems.push_back(fmt::format("{} must be finite, found {}", field.name, value));
     } else if (must_be_positive && !(value > 0.0)) {
       problems.push_back(fmt::format("{} must be > 0 {}, found {}", field.name, field.unit, value));
-    } else if (value < 0.0) {
+    } else if (value < 0.0 && !may_be_negative) {
       problems.push_back(fmt::format("{} must be >= 0 {}, found {}", field.name, field.unit, value));
     }
   }
@@ -47,9 +50,10 @@ std::vector<std::string> ValidityProblems(const TwoLinkParameters<double>& p) {
 }
 
 std::vector<std::string> ValidityProblems(const RigParameters<double>& p) {
-  // g_load may be zero (a horizontal rig) but not negative; damping k_d must be > 0
-  // because Eq. (51) divides by it.
-  return CheckSigns(p, {"J_load", "k_s", "k_d", "J_motor"});
+  // g_load may be zero (a horizontal rig) or negative (g sin q about an encoder zero above
+  // the pivot's horizontal: an arm axis, identification `gravity_sign: any`); damping k_d
+  // must be > 0 because Eq. (51) divides by it.
+  return CheckSigns(p, {"J_load", "k_s", "k_d", "J_motor"}, {"g_load"});
 }
 
 FlexiblePlant Perturb(const FlexiblePlant& plant, const PlantPerturbation& perturbation) {

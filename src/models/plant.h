@@ -61,7 +61,8 @@ inline constexpr double kMaxCoulombVelocity = 1e3;
 std::string CoulombVelocityProblem(double value, const std::string& written);
 
 // Physical-validity problems of a parameter set (empty when valid): inertias, masses,
-// lengths and stiffness must be positive and finite; frictions and dampings non-negative.
+// lengths and stiffness must be positive and finite; frictions and dampings non-negative;
+// the rig's gravity torque g_load finite, of either sign.
 std::vector<std::string> ValidityProblems(const TwoLinkParameters<double>& p);
 std::vector<std::string> ValidityProblems(const RigParameters<double>& p);
 

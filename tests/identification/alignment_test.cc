@@ -149,7 +149,7 @@ TEST(AlignmentTest, EstimatesSubSampleTorqueAndEncoderDelays) {
     const KnownConstants constants = ResolveConstants(ModelKind::kRig, logs, ExperimentSpec{}, std::nullopt);
     PreprocessingSpec pre;
     pre.cutoff_hz = Preprocess(logs.front(), ModelKind::kRig, pre, constants).cutoff_hz;
-    const std::vector<ChannelDelay> d = EstimateDelays(ModelKind::kRig, logs, constants, pre, {});
+    const std::vector<ChannelDelay> d = EstimateDelays(ModelKind::kRig, logs, constants, pre, {}, GravitySign::kNonNegative);
     ASSERT_EQ(d.size(), 2u);
     EXPECT_EQ(d[0].channel, "q_load");
     EXPECT_NEAR(d[0].estimated, c.q_load, 2e-4) << c.tau_motor;

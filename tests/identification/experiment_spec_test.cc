@@ -75,8 +75,10 @@ TEST(ExperimentSpecTest, OffsetsTakeEitherSign) {
             -1.0);
 }
 
-// The spec's rules are the plant file's: a value the spec refuses as `initial` is one
-// models::ValidityProblems refuses in a plant, and the other way round.
+// The spec's rules are the plant file's: with `gravity_sign: any` a value the spec refuses as
+// `initial` is one models::ValidityProblems refuses in a plant, and the other way round; by
+// default the spec is stricter for g_load alone (>= 0: the rig that hangs at its encoder's
+// zero), and its message names the switch.
 TEST(ExperimentSpecTest, SignRulesAgreeWithThePlantValidityRules) {
   for (const auto& field : models::RigParameters<double>::Fields()) {
     const std::string name(field.name);
@@ -84,15 +86,20 @@ TEST(ExperimentSpecTest, SignRulesAgreeWithThePlantValidityRules) {
       models::RigParameters<double> p;
       p.*(field.member) = value;
       const bool plant_refuses = !models::ValidityProblems(p).empty();
-      bool spec_refuses = false;
-      try {
-        Parse("rig", name, "{initial: " + io::FormatDouble(value) + "}");
-      } catch (const core::InputError&) {
-        spec_refuses = true;
+      for (const bool any : {true, false}) {
+        bool spec_refuses = false;
+        try {
+          Parse(any ? "rig\n  gravity_sign: any" : "rig", name, "{initial: " + io::FormatDouble(value) + "}");
+        } catch (const core::InputError&) {
+          spec_refuses = true;
+        }
+        const bool stricter = !any && name == "g_load" && value < 0.0;
+        EXPECT_EQ(spec_refuses, plant_refuses || stricter) << name << " = " << value << (any ? " (any)" : "");
       }
-      EXPECT_EQ(spec_refuses, plant_refuses) << name << " = " << value;
     }
   }
+  EXPECT_TRUE(ThrowsInputError([] { Parse("rig", "g_load", "{initial: -1}"); }, "spec.yaml", 3,
+                               "identification.parameters.g_load.initial", "gravity_sign: any"));
 }
 
 TEST(ExperimentSpecTest, BoundsMustBeOrderedAndHoldTheInitialValue) {
@@ -322,6 +329,10 @@ TEST(ExperimentSpecStepTest, EachStepNamesTheKeyOfTheValueItRefuses) {
       ThrowsInputError(parse("  alignment: late\n"), "bad.yaml", 2, id + "alignment", "auto"));
   EXPECT_TRUE(ThrowsInputError(parse("  model: rigid_axis\n  load_bias: estimate\n"), "bad.yaml", 3,
                                id + "load_bias", "rig model only"));
+  EXPECT_TRUE(ThrowsInputError(parse("  model: rigid_axis\n  gravity_sign: any\n"), "bad.yaml", 3,
+                               id + "gravity_sign", "rig model's only"));
+  EXPECT_TRUE(ThrowsInputError(parse("  gravity_sign: negative\n"), "bad.yaml", 2, id + "gravity_sign",
+                               "non_negative"));
   // Signals: the columns and ranges of the model's own signals, a non-zero scale.
   EXPECT_TRUE(ThrowsInputError(parse("  columns: {q_load: {column: enc, scale: 0}}\n"), "bad.yaml",
                                2, id + "columns.q_load.scale", "non-zero scale"));

@@ -352,7 +352,7 @@ TEST(JackknifeTest, AFitThatDoesNotConvergeLeavesTheJackknifeIncomplete) {
   }
   std::vector<ParameterEstimate> e(11, Estimate("x", 1.0, 0.9, 1.1, 0.05));
   std::vector<std::vector<double>> none;
-  WidenToJackknife(ParameterTable(ModelKind::kRig), &j, &e, &none);
+  WidenToJackknife(ParameterTable(ModelKind::kRig, GravitySign::kNonNegative), &j, &e, &none);
   EXPECT_TRUE(j.widened.empty());
   EXPECT_EQ(e[3].upper95, 1.1);
 }

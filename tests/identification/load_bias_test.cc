@@ -65,7 +65,7 @@ TEST(LoadBiasSpecTest, OffHoldsItAtZeroAndEstimateFreesIt) {
   EXPECT_EQ(on.load_bias, LoadBias::kEstimate);
   HoldSwitchedOffParameters(ModelKind::kRig, &on);
   EXPECT_EQ(on.parameters.count("tau_load_bias"), 0u);
-  EXPECT_EQ(RequiredSign(ModelKind::kRig, "tau_load_bias"), ParameterSign::kAny);
+  EXPECT_EQ(RequiredSign(ModelKind::kRig, GravitySign::kNonNegative, "tau_load_bias"), ParameterSign::kAny);
   EXPECT_EQ(ParameterNames(ModelKind::kRig).back(), "tau_load_bias");
 }
 

@@ -25,7 +25,7 @@ std::vector<ParameterStart> RigStart() {
 }
 
 TEST(MultiStartTest, StartZeroIsTheBaseAndTheOthersStayWithinTheFactor) {
-  const std::vector<ParameterInfo>& table = ParameterTable(ModelKind::kRig);
+  const std::vector<ParameterInfo>& table = ParameterTable(ModelKind::kRig, GravitySign::kNonNegative);
   std::vector<ParameterStart> base = RigStart();
   base[3].fixed = true;        // k_s held
   base[0].upper = 1.5;         // J_load bounded above

@@ -58,7 +58,7 @@ TEST(SensorOffsetContractTest, TheSpecNamesTheLoadEncoderOffsetWithEitherSign) {
   ASSERT_EQ(names.size(), 11u);
   EXPECT_EQ(names[8], "tau_sensor_offset");  // the old order is kept (plant covariance)
   EXPECT_EQ(names[9], "q_load_offset");
-  EXPECT_EQ(RequiredSign(ModelKind::kRig, "q_load_offset"), ParameterSign::kAny);
+  EXPECT_EQ(RequiredSign(ModelKind::kRig, GravitySign::kNonNegative, "q_load_offset"), ParameterSign::kAny);
   const ExperimentSpec spec = ParseExperimentSpec(
       "identification:\n  parameters: {q_load_offset: {initial: -0.002, lower: -0.01, upper: 0.01}}\n",
       "spec.yaml");
@@ -73,12 +73,13 @@ TEST(SensorOffsetEquationErrorTest, RecoversTheOffsetFromTheConstantSpringTorque
                                                "offset.csv", ModelKind::kRig, ExperimentSpec{});
   const KnownConstants constants = ResolveConstants(ModelKind::kRig, {log}, ExperimentSpec{}, 50.0);
   const PreprocessedLog f = Preprocess(log, ModelKind::kRig, PreprocessingSpec{}, constants);
-  const EquationErrorResult ee = FitEquationError({f}, ModelKind::kRig, constants, TorqueSensorRows::kUse, {});
+  const EquationErrorResult ee = FitEquationError({f}, ModelKind::kRig, constants, TorqueSensorRows::kUse, {}, GravitySign::kNonNegative);
   ASSERT_TRUE(ee.estimated[9]);
   EXPECT_NEAR(ee.values[9], kOffset, 0.1 * kOffset);
   // Fixed: exactly the given value, folded into the deflection.
   const EquationErrorResult fixed =
-      FitEquationError({f}, ModelKind::kRig, constants, TorqueSensorRows::kUse, {{"q_load_offset", kOffset}});
+      FitEquationError({f}, ModelKind::kRig, constants, TorqueSensorRows::kUse, {{"q_load_offset", kOffset}},
+                       GravitySign::kNonNegative);
   EXPECT_FALSE(fixed.estimated[9]);
   EXPECT_EQ(fixed.values[9], kOffset);
   EXPECT_NEAR(fixed.values[3] / Truth().parameters().k_s, 1.0, 0.05);

@@ -65,7 +65,7 @@ std::vector<ChannelDelay> DelaysOf(const ExperimentLog& log) {
   constants.coulomb_velocity = 0.01;
   PreprocessingSpec pre;
   pre.cutoff_hz = 20.0;
-  return EstimateDelays(ModelKind::kRig, {log}, constants, pre, {});
+  return EstimateDelays(ModelKind::kRig, {log}, constants, pre, {}, GravitySign::kNonNegative);
 }
 
 // The deflection is 0.9 % of the link motion's RMS (the rule before, 0.5 %, called it
@@ -120,7 +120,7 @@ TEST(StiffJointAlignmentTest, KukaAxis2RecordingCFindsTheThreeMillisecondDelay) 
   const KnownConstants constants = ResolveConstants(ModelKind::kRig, logs, spec, std::nullopt);
   PreprocessingSpec pre;
   pre.cutoff_hz = Preprocess(logs.front(), ModelKind::kRig, pre, constants).cutoff_hz;
-  const std::vector<ChannelDelay> d = EstimateDelays(ModelKind::kRig, logs, constants, pre, {});
+  const std::vector<ChannelDelay> d = EstimateDelays(ModelKind::kRig, logs, constants, pre, {}, GravitySign::kNonNegative);
   ASSERT_FALSE(d.empty());
   EXPECT_EQ(d[0].method, "smallest deflection");
   EXPECT_NEAR(d[0].estimated, 0.0031, 3e-4);
