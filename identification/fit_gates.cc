@@ -67,6 +67,19 @@ void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
   }
 }
 
+std::string UnstableFreeRunHint(const IdentifyResult& r) {
+  // A negative gravity torque pushes the link away from q = 0, and nothing holds the motor in
+  // a free run: a run over the whole log diverges whatever the fit.
+  const auto gravity = std::find_if(r.parameters.begin(), r.parameters.end(),
+                                    [](const ParameterEstimate& e) { return e.name == "g_load"; });
+  if (gravity == r.parameters.end() || !(gravity->value < 0.0) || r.spec.validation_horizon > 0.0) return "";
+  return fmt::format("; g_load is {} < 0, so the free-running rig is unstable (its link falls "
+                     "away from q = 0 and nothing holds the motor) and one free run over the "
+                     "whole log diverges: validate over windows (identification."
+                     "validation_horizon: <s>, e.g. 10 periods of the joint mode)",
+                     Num(gravity->value));
+}
+
 void CheckValidationFit(IdentifyResult* r) {
   const bool held_out = !r->validation.empty();
   const std::vector<ValidationResult>& set = held_out ? r->validation : r->estimation_fit;
@@ -80,18 +93,7 @@ void CheckValidationFit(IdentifyResult* r) {
     }
   }
   if (low.empty()) return;
-  // A negative gravity torque (gravity_sign: any) pushes the link away from q = 0, and
-  // nothing holds the motor in a free run: a run over the whole log diverges whatever the fit.
-  const auto gravity = std::find_if(r->parameters.begin(), r->parameters.end(),
-                                    [](const ParameterEstimate& e) { return e.name == "g_load"; });
-  const std::string unstable =
-      gravity != r->parameters.end() && gravity->value < 0.0 && !(r->spec.validation_horizon > 0.0)
-          ? fmt::format("; g_load is {} < 0, so the free-running rig is unstable (its link falls "
-                        "away from q = 0 and nothing holds the motor) and one free run over the "
-                        "whole log diverges: validate over windows (identification."
-                        "validation_horizon: <s>, e.g. 10 periods of the joint mode)",
-                        Num(gravity->value))
-          : "";
+  const std::string unstable = UnstableFreeRunHint(*r);
   r->faults.push_back(
       {FaultKind::kValidationRejected, {},
        fmt::format("the identified plant's free-run fit{} on the {} log(s) is below "

@@ -20,6 +20,12 @@ namespace ninatune::identification {
 void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
                           std::vector<IdentificationFault>* faults);
 
+// "; g_load is <g> < 0, so the free-running rig is unstable ...: validate over windows
+// (identification.validation_horizon ...)" when the result's g_load is negative (gravity_sign:
+// any) and the spec validates in one free run over the whole log; "" otherwise. Appended to
+// the messages of a free run that fails (CheckValidationFit, a non-finite simulation).
+std::string UnstableFreeRunHint(const IdentifyResult& result);
+
 // The free-run fit of every position channel of the validation logs (the estimation logs
 // when there are none) against min_fit_percent: one validation_rejected fault for the lot.
 void CheckValidationFit(IdentifyResult* result);

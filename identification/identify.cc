@@ -83,6 +83,12 @@ IdentifyLogs LoadAndCheckLogs(const IdentifyOptions& options, IdentifyResult* re
                            fmt::format("the spec is for the {} model, --model says {}",
                                        ModelKindName(*spec.model), ModelKindName(kind)));
   }
+  // A spec without `model:` read its rig-only keys as the rig's (experiment_spec.cc).
+  if (kind != ModelKind::kRig && (spec.load_bias != LoadBias::kOff || spec.gravity_sign != GravitySign::kNonNegative)) {
+    const char* key = spec.load_bias != LoadBias::kOff ? "load_bias" : "gravity_sign";
+    throw core::InputError(spec.source, 0, std::string("identification.") + key,
+                           fmt::format("{} is for the rig model only; --model says {}", key, ModelKindName(kind)));
+  }
   IdentifyLogs logs;
   for (const std::string& path : options.logs) {
     logs.estimation.push_back(LoadExperimentLog(path, kind, spec));
@@ -414,8 +420,9 @@ void AddNonFiniteSimulationFaults(IdentifyResult* result) {
         result->faults.push_back(
             {FaultKind::kNonFiniteModel, {},
              fmt::format("the identified model's simulation of {} is not finite from t = {:.4g} s "
-                         "on ({}): the estimates do not describe a stable plant",
-                         v.source, at < v.time.size() ? v.time[at] : 0.0, c.name)});
+                         "on ({}): the estimates do not describe a stable plant{}",
+                         v.source, at < v.time.size() ? v.time[at] : 0.0, c.name,
+                         UnstableFreeRunHint(*result))});
         break;
       }
     }

@@ -70,7 +70,7 @@
 // inverse of the Schur complement of J^T J (states by LDL^T, QR if D is ill-conditioned), mapped
 // to the parameters by the delta method (sigma_p = p sigma_z for log parameters); 95 %
 // intervals are exp(z +- 1.96 sigma_z) for log parameters (always positive) and
-// p +- 1.96 sigma_p for offsets. Rank deficiency: the Schur complement is eigen-decomposed
+// p +- 1.96 sigma_p for offsets (and g_load under gravity_sign: any). Rank deficiency: the Schur complement is eigen-decomposed
 // after scaling to unit diagonal; eigenvectors with eigenvalue below 1e-8 of the largest name
 // the parameters that the data cannot separate, and those parameters get no interval.
 // Coverage over 50 noisy 3 s replicates at 50 set points: 97.2 % (IdentificationUncertaintyTest);

@@ -309,10 +309,18 @@ void CheckMethodSettings(const ExperimentSpec& spec, bool output_error) {
                            "intervals are its own (drop the jackknife or use the output error)");
   }
   for (const auto& [name, p] : spec.parameters) {
-    if (!p.prior) continue;
-    throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
-                           "a prior acts in the output error only; --method equation_error "
-                           "has no prior residual (drop the prior or use the output error)");
+    if (p.prior) {
+      throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
+                             "a prior acts in the output error only; --method equation_error "
+                             "has no prior residual (drop the prior or use the output error)");
+    }
+    // The equation error's least squares ignored them (k_s 850 within [100, 200], exit 0).
+    if (p.fixed || (!p.lower && !p.upper)) continue;
+    throw core::InputError(spec.source, 0,
+                           "identification.parameters." + name + (p.lower ? ".lower" : ".upper"),
+                           "bounds act in the output error only; the equation error is linear "
+                           "least squares and does not hold them (drop the bound, fix the "
+                           "parameter, or use the output error)");
   }
   if (spec.starts.count > 1) {
     throw core::InputError(starts.file, starts.line, starts.key,

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "src/core/input_error.h"
+#include "src/io/yaml_reader.h"
 #include "tuners/split_mix64.h"
 
 namespace ninatune::tuners {
@@ -45,13 +46,34 @@ std::vector<double> NominalParameters(const models::FlexiblePlant& plant) {
       plant);
 }
 
-// The validity problems of `values` as parameters of `nominal`'s model (empty: physical).
+// The validity problems of `values` as parameters of `nominal`'s model (empty: physical);
+// a rig's g_load below 0 is one unless `signed_gravity`.
 std::vector<std::string> Problems(const models::FlexiblePlant& nominal,
-                                  const std::vector<double>& values) {
+                                  const std::vector<double>& values, bool signed_gravity) {
   if (std::holds_alternative<models::TwoLinkFlexibleArm<double>>(nominal)) {
     return models::ValidityProblems(models::TwoLinkParameters<double>::FromArray(values.data()));
   }
-  return models::ValidityProblems(models::RigParameters<double>::FromArray(values.data()));
+  const auto p = models::RigParameters<double>::FromArray(values.data());
+  std::vector<std::string> problems = models::ValidityProblems(p);
+  if (!signed_gravity && p.g_load < 0.0) {
+    problems.push_back(fmt::format("g_load must be >= 0 (the plant file's gravity_sign is not "
+                                   "`any`), found {}",
+                                   p.g_load));
+  }
+  return problems;
+}
+
+// Whether the file's rig may have g_load < 0: its nominal value is, or identify fitted it with
+// `gravity_sign: any` (the file's identification.gravity_sign).
+bool SignedGravity(const io::PlantFile& file, const models::FlexiblePlant& nominal,
+                   const std::string& plant_path) {
+  const auto* rig = std::get_if<models::FlexibleJointRig<double>>(&nominal);
+  if (rig == nullptr) return false;
+  if (rig->parameters().g_load < 0.0) return true;
+  if (file.identification_yaml.empty()) return false;
+  const io::YamlNode doc = io::YamlNode::Parse(file.identification_yaml, plant_path);
+  const auto sign = doc.Find("gravity_sign");
+  return sign && sign->AsString() == "any";
 }
 
 }  // namespace
@@ -68,7 +90,8 @@ PlantSampler::PlantSampler(const io::PlantFile& file, const std::string& plant_p
       plant_path_(plant_path),
       seed_(seed),
       names_(io::PlantParameterNames(file.model)),
-      mean_(NominalParameters(nominal_)) {
+      mean_(NominalParameters(nominal_)),
+      signed_gravity_(SignedGravity(file, nominal_, plant_path)) {
   if (file.covariance.empty()) {
     throw core::InputError(plant_path, 0, "plant.covariance",
                            "plants drawn from the covariance were requested, but the plant file "
@@ -93,7 +116,7 @@ std::vector<double> PlantSampler::Parameters(int index) const {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t k = 0; k <= i; ++k) values[i] += cholesky_[i][k] * z[k];
     }
-    last_problems = Problems(nominal_, values);
+    last_problems = Problems(nominal_, values, signed_gravity_);
     if (last_problems.empty()) return values;
   }
   throw core::InputError(

@@ -12,7 +12,10 @@
 // and a distributed run may draw any sample on any rank. A draw whose parameters are not
 // physical (models::ValidityProblems: J_load <= 0, b_load < 0, ...) is replaced by the next
 // draw of the same stream; the sample distribution is therefore the Gaussian truncated to
-// physical parameters, not the Gaussian itself.
+// physical parameters, not the Gaussian itself. A rig's g_load below 0 is physical (a link
+// above its pivot's horizontal at q = 0) only where the file says so: its nominal g_load is
+// negative, or its `identification.gravity_sign` is `any` (identify with `gravity_sign: any`);
+// otherwise the draws stay truncated at g_load >= 0, as the fit that made the file was.
 //
 // Pitfalls: fitted covariances are often only positive semidefinite (a parameter held fixed,
 // two parameters that only act as a sum). A Cholesky pivot at or below 1e-12 times its
@@ -61,6 +64,7 @@ class PlantSampler {
   std::uint64_t seed_;
   std::vector<std::string> names_;
   std::vector<double> mean_;
+  bool signed_gravity_ = false;  // a rig whose g_load may be drawn below 0 (see above)
   std::vector<std::vector<double>> cholesky_;  // lower triangle, n x n (n <= parameters)
 };
 

@@ -24,7 +24,7 @@ template <typename T>
 struct RigParameters : ParameterSet<RigParameters, T> {
   T J_load = T(1.090);       // kg m^2, link and end load about the joint
   T b_load = T(0.0);         // N m s/rad, link-side viscous friction
-  T g_load = T(15.12);       // N m, gravity torque amplitude (m g r)
+  T g_load = T(15.12);       // N m, gravity torque amplitude (m g r; < 0: q = 0 above the pivot's horizontal)
   T k_s = T(927.0);          // N m/rad, joint stiffness (link side)
   T k_d = T(1.54);           // N m s/rad, joint damping (link side)
   T J_motor = T(4.65e-4);    // kg m^2, motor-shaft inertia

@@ -68,7 +68,7 @@ TEST(GravitySignSpecTest, ALogNormalPriorNeedsAPositiveGLoad) {
             "identification:\n  gravity_sign: any\n  parameters:\n    g_load: {prior: {median: 100, factor: 3}}\n",
             "any.yaml");
       },
-      "any.yaml", 4, "identification.parameters.g_load.prior.median", "give it a Gaussian prior"));
+      "any.yaml", 4, "identification.parameters.g_load.prior.median", "g_load may be 0 or negative"));
 }
 
 TEST(GravitySignPlantTest, APlantTakesGLoadOfEitherSignButFinite) {
@@ -159,8 +159,68 @@ TEST(GravitySignIdentifyTest, RecoversANegativeGravityTorqueThatTheDefaultHoldsA
   EXPECT_EQ(loaded.parameters().g_load, g.value);
   const io::YamlNode doc = io::YamlNode::Parse(r.plant.identification_yaml, "plant");
   EXPECT_EQ(doc.Get("gravity_sign").AsString(), "any");
-  EXPECT_FALSE(io::YamlNode::Parse(r0.plant.identification_yaml.empty() ? "{}" : r0.plant.identification_yaml, "plant")
-                   .Find("gravity_sign"));
+}
+
+// The default's plant file carries no gravity_sign (its files stay as they were).
+TEST(GravitySignIdentifyTest, TheDefaultWritesNoGravitySign) {
+  const io::testing::ScratchDir dir;
+  const auto rig = std::get<models::FlexibleJointRig<double>>(
+      io::LoadPlantFile(std::string(NINATUNE_SOURCE_DIR) + "/configs/identification/rig_2kg_truth.yaml").model);
+  ExcitationSpec e;
+  e.duration = 4.0;
+  IdentifyOptions options;
+  options.logs = {dir.Write("hanging.csv", SynthesizeRigLog(rig, e, 5))};
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  const io::YamlNode doc = io::YamlNode::Parse(r.plant.identification_yaml, "plant");
+  EXPECT_TRUE(doc.Find("load_bias").has_value());  // the block is the rig's
+  EXPECT_FALSE(doc.Find("gravity_sign").has_value());
+}
+
+// The several starts and the jackknife under `any`: g_load keeps its sign in every refit
+// (a refit in log g_load could not hold a negative value) and its interval is finite and
+// below 0.
+TEST(GravitySignIdentifyTest, StartsAndTheJackknifeKeepANegativeGravity) {
+  const io::testing::ScratchDir dir;
+  const models::RigParameters<double> t = InvertedTruth().parameters();
+  IdentifyOptions options;
+  options.logs = {dir.Write("inverted.csv", InvertedLog(11))};
+  options.spec_path = dir.Write("any.yaml",
+                                "identification:\n  load_bias: estimate\n  gravity_sign: any\n"
+                                "  validation_horizon: 0.5\n  starts: {count: 3}\n  jackknife: {blocks: 3}\n");
+  const IdentifyResult r = Identify(options);
+  ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
+  ASSERT_TRUE(r.starts.has_value());
+  ASSERT_TRUE(r.jackknife.has_value());
+  const ParameterEstimate& g = Find(r.parameters, "g_load");
+  EXPECT_NEAR(RelativeError(r, "g_load", t.g_load), 0.0, 0.02);
+  EXPECT_TRUE(std::isfinite(g.lower95) && std::isfinite(g.upper95));
+  EXPECT_LE(g.lower95, t.g_load);
+  EXPECT_GE(g.upper95, t.g_load);
+  EXPECT_LT(g.upper95, 0.0);
+  const auto k = static_cast<std::size_t>(2);  // g_load's row
+  ASSERT_EQ(r.parameters[k].name, "g_load");
+  for (const std::vector<double>& fit : r.jackknife->values) EXPECT_LT(fit[k], 0.0);
+}
+
+// A spec without `model:` is read as the rig's; its rig-only keys are refused once --model
+// says otherwise, before any log is read.
+TEST(GravitySignIdentifyTest, TheRigOnlyKeysAreRefusedForTheRigidAxis) {
+  const io::testing::ScratchDir dir;
+  for (const std::string key : {"gravity_sign: any", "load_bias: estimate"}) {
+    IdentifyOptions options;
+    options.model = ModelKind::kRigidAxis;
+    options.logs = {dir.File("never_read.csv")};
+    options.spec_path = dir.Write("rig_keys.yaml", "identification:\n  " + key + "\n");
+    try {
+      Identify(options);
+      ADD_FAILURE() << key;
+    } catch (const core::InputError& e) {
+      const std::string name = key.substr(0, key.find(':'));
+      EXPECT_NE(std::string(e.what()).find("identification." + name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("rig model only"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -228,6 +228,29 @@ TEST(JackknifeTest, AParameterTheBlocksDoNotDetermineIsNamed) {
                          "determine it");
 }
 
+// g_load of either sign (gravity_sign: any) whose jackknife interval holds 0: its sign, the
+// question `any` asks, is undetermined; an offset's interval holding 0 is no warning.
+TEST(JackknifeTest, AGravityOfUndeterminedSignIsNamed) {
+  const std::vector<ParameterInfo>& table = ParameterTable(ModelKind::kRig, GravitySign::kAny);
+  ASSERT_EQ(table[2].name, "g_load");
+  JackknifeResult j;
+  std::vector<ParameterEstimate> e;
+  for (const ParameterInfo& row : table) {
+    j.lower95.push_back(row.log_scaled ? 1.0 : -1.0);
+    j.upper95.push_back(row.log_scaled ? 2.0 : 1.0);
+    e.push_back(Estimate(row.name, row.log_scaled ? 1.5 : 0.0, j.lower95.back(), j.upper95.back(), 0.1));
+  }
+  j.lower95[2] = -124.0;
+  j.upper95[2] = 974.0;
+  std::vector<std::string> warnings = UndeterminedWarnings(table, j, e);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "the jackknife's fits do not agree on the sign of g_load: its jackknife "
+                         "interval [-124, 974] holds 0; the log's blocks do not determine whether "
+                         "the link's gravity pulls it towards q = 0 or away");
+  j.lower95[2] = 300.0;  // one sign: no warning
+  EXPECT_TRUE(UndeterminedWarnings(table, j, e).empty());
+}
+
 // The console: a table of each fit's estimates and the jackknife's interval, or, when a fit
 // failed, each fit's outcome and no interval.
 TEST(JackknifeTest, TheConsoleShowsTheFitsOrWhyThereIsNoInterval) {

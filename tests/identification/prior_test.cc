@@ -183,6 +183,31 @@ TEST(PriorTest, TheEquationErrorRefusesAPriorNamingTheKey) {
   }
 }
 
+// The equation error's least squares ignored a bound: k_s 850 with `{lower: 100, upper: 200}`,
+// exit 0. Refused like a prior, at the bound's key.
+TEST(PriorTest, TheEquationErrorRefusesBoundsNamingTheKey) {
+  const io::testing::ScratchDir dir;
+  IdentifyOptions options;
+  options.logs = {RigLog(dir, "ee_bounds.csv")};
+  options.output_error = false;
+  for (const std::string bound : {"lower: 100", "upper: 200"}) {
+    options.spec_path =
+        dir.Write("ee_bounds.yaml", "identification:\n  parameters: {k_s: {" + bound + "}}\n");
+    try {
+      Identify(options);
+      ADD_FAILURE() << "no InputError for " << bound;
+    } catch (const core::InputError& e) {
+      const std::string key = "identification.parameters.k_s." + bound.substr(0, 5);
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bounds act in the output error only"), std::string::npos) << e.what();
+    }
+  }
+  // A fixed parameter's bounds hold its value already: no refusal.
+  options.spec_path = dir.Write(
+      "ee_fixed.yaml", "identification:\n  parameters: {k_s: {initial: 850, fixed: true, lower: 100, upper: 5000}}\n");
+  EXPECT_NO_THROW(Identify(options));
+}
+
 }  // namespace
 }  // namespace ninatune::identification
 

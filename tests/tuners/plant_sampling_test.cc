@@ -162,6 +162,37 @@ TEST(PlantSamplingTest, MissingOrUnphysicalCovarianceIsAnInputErrorNamingThePlan
   }
 }
 
+// g_load (index 2) with a sigma as large as its value: below 0 only where the file says the
+// gravity has either sign (its identification.gravity_sign is `any`, or its nominal g_load is
+// negative); otherwise truncated at 0, as the default fit's g_load >= 0 is.
+TEST(PlantSamplingTest, ANegativeGravityIsDrawnOnlyWhereTheFileAllowsIt) {
+  io::PlantFile file = RigWithCovariance(0.0);
+  const double g = NominalParameters(file)[2];
+  file.covariance[2][2] = g * g;  // sigma = g: about 16 % of the Gaussian is below 0
+  auto negative_draws = [&](const io::PlantFile& f) {
+    const PlantSampler sampler(f, kRigPath, 3);
+    int negative = 0;
+    for (int i = 0; i < 200; ++i) negative += sampler.Parameters(i)[2] < 0.0;
+    return negative;
+  };
+  EXPECT_EQ(negative_draws(file), 0);
+  io::PlantFile any = file;
+  any.identification_yaml = "gravity_sign: any\n";
+  const int from_any = negative_draws(any);
+  EXPECT_GT(from_any, 10);   // 200 x 0.16 = 32 expected
+  EXPECT_LT(from_any, 60);
+  io::PlantFile other = file;
+  other.identification_yaml = "gravity_sign: non_negative\n";
+  EXPECT_EQ(negative_draws(other), 0);
+  // A nominal g_load below 0 is a rig with that sign.
+  io::PlantFile inverted = file;
+  auto& rig = std::get<models::FlexibleJointRig<double>>(inverted.model);
+  models::RigParameters<double> p = rig.parameters();
+  p.g_load = -g;
+  rig = models::FlexibleJointRig<double>(p, rig.constants());
+  EXPECT_GT(negative_draws(inverted), 100);
+}
+
 // The tuning problem's `covariance_samples` are the shared sampler's samples 0 .. N-1.
 TEST(PlantSamplingTest, TuningProblemCovarianceSamplesAreTheSamplersSamples) {
   const auto dir = testing::TempDir("covariance_samples");
