@@ -41,22 +41,29 @@ const std::vector<ParameterInfo>& ParameterTable(ModelKind kind, GravitySign gra
   // Start floors: the smallest output-error start (an equation-error value below it, or not
   // finite, starts there), about 1e-3 of the example rig's values.
   using S = ParameterSign;
-  auto rig = [](const ParameterInfo& gravity_row) {
-    return std::vector<ParameterInfo>{
-        {"J_load", S::kPositive, 1e-3, true},        {"b_load", S::kNonNegative, 1e-4, true},
-        gravity_row,                                 {"k_s", S::kPositive, 1.0, true},
-        {"k_d", S::kPositive, 1e-3, true},           {"J_motor", S::kPositive, 1e-6, true},
-        {"b_motor", S::kNonNegative, 1e-7, true},    {"tau_c_motor", S::kNonNegative, 1e-5, true},
-        {"tau_sensor_offset", S::kAny, 0.0, false},  {"q_load_offset", S::kAny, 0.0, false},
-        {"tau_load_bias", S::kAny, 0.0, false}};
+  auto row = [](const char* name, S sign, double floor, bool log_scaled, bool drawn_signed = false) {
+    ParameterInfo p;
+    p.name = name;
+    p.sign = sign;
+    p.start_floor = floor;
+    p.log_scaled = log_scaled;
+    p.drawn_signed = drawn_signed;
+    return p;
   };
-  static const std::vector<ParameterInfo> kRig = rig({"g_load", S::kNonNegative, 1e-2, true});
-  static const std::vector<ParameterInfo> kRigSignedGravity = rig({"g_load", S::kAny, 0.0, false});
+  auto rig = [&](const ParameterInfo& gravity_row) {
+    return std::vector<ParameterInfo>{
+        row("J_load", S::kPositive, 1e-3, true),       row("b_load", S::kNonNegative, 1e-4, true),
+        gravity_row,                                   row("k_s", S::kPositive, 1.0, true),
+        row("k_d", S::kPositive, 1e-3, true),          row("J_motor", S::kPositive, 1e-6, true),
+        row("b_motor", S::kNonNegative, 1e-7, true),   row("tau_c_motor", S::kNonNegative, 1e-5, true),
+        row("tau_sensor_offset", S::kAny, 0.0, false), row("q_load_offset", S::kAny, 0.0, false),
+        row("tau_load_bias", S::kAny, 0.0, false)};
+  };
+  static const std::vector<ParameterInfo> kRig = rig(row("g_load", S::kNonNegative, 1e-2, true));
+  static const std::vector<ParameterInfo> kRigSignedGravity = rig(row("g_load", S::kAny, 0.0, false, true));
   static const std::vector<ParameterInfo> kRigidAxis = {
-      {"M", S::kPositive, 1e-3, true},
-      {"F_v", S::kNonNegative, 1e-3, true},
-      {"F_c", S::kNonNegative, 1e-3, true},
-      {"offset", S::kAny, 0.0, false}};
+      row("M", S::kPositive, 1e-3, true), row("F_v", S::kNonNegative, 1e-3, true),
+      row("F_c", S::kNonNegative, 1e-3, true), row("offset", S::kAny, 0.0, false)};
   if (kind != ModelKind::kRig) return kRigidAxis;
   return gravity == GravitySign::kAny ? kRigSignedGravity : kRig;
 }

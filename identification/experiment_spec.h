@@ -261,6 +261,10 @@ struct ParameterInfo {
   ParameterSign sign = ParameterSign::kAny;
   double start_floor = 0.0;  // parameter units; 0 for the offsets (no floor)
   bool log_scaled = false;
+  // A parameter of either sign that several starts draw (multi_start.h: linearly, within
+  // (factor - 1) |start| of its start): g_load under gravity_sign: any, whose sign is the
+  // question. The offsets are not drawn.
+  bool drawn_signed = false;
 };
 // `gravity`: the spec's gravity_sign (g_load's row; the rigid axis has no gravity term).
 const std::vector<ParameterInfo>& ParameterTable(ModelKind kind, GravitySign gravity);

@@ -6,6 +6,8 @@
 // noise levels against max_residual_rms).
 #pragma once
 
+#include <string>
+
 #include <cstddef>
 #include <vector>
 

@@ -186,7 +186,7 @@ std::vector<std::string> UndeterminedWarnings(const std::vector<ParameterInfo>& 
                                               const JackknifeResult& jackknife,
                                               const std::vector<ParameterEstimate>& estimates) {
   std::vector<std::string> out;
-  for (std::size_t k = 0; k < jackknife.lower95.size() && k < estimates.size(); ++k) {
+  for (std::size_t k = 0; k < jackknife.lower95.size() && k < estimates.size() && k < table.size(); ++k) {
     const double lower = jackknife.lower95[k], upper = jackknife.upper95[k];
     // g_load of either sign (gravity_sign: any): whether its gravity pulls the link towards
     // q = 0 or away is the question the sign answers.

@@ -173,9 +173,11 @@ std::vector<std::vector<ParameterStart>> DrawStarts(const std::vector<ParameterS
   for (std::size_t i = 1; i < starts.size(); ++i) {
     for (std::size_t j = 0; j < base.size(); ++j) {
       ParameterStart& s = starts[i][j];
-      if (s.fixed || table[j].sign == ParameterSign::kAny) continue;
-      double v = base[j].value * std::exp((2.0 * Uniform(&generator) - 1.0) * log_factor);
-      v = std::max(v, table[j].start_floor);
+      if (s.fixed || (table[j].sign == ParameterSign::kAny && !table[j].drawn_signed)) continue;
+      const double u = 2.0 * Uniform(&generator) - 1.0;
+      double v = table[j].drawn_signed ? base[j].value + std::abs(base[j].value) * (spec.factor - 1.0) * u
+                                       : base[j].value * std::exp(u * log_factor);
+      if (!table[j].drawn_signed) v = std::max(v, table[j].start_floor);  // 0: no floor, not a bound
       if (s.lower) v = std::max(v, *s.lower);
       if (s.upper) v = std::min(v, *s.upper);
       s.value = v;

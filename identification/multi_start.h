@@ -9,7 +9,10 @@
 //
 // The starts: start 0 is the usual one (identify.cc OutputErrorStart); start i >= 1 draws
 // every free positive parameter log-uniformly within `factor` of its usual start (within its
-// bounds and above its floor); the offsets, the fixed parameters and the priors are kept.
+// bounds and above its floor), and a free parameter of either sign that the table marks
+// drawn_signed (g_load under gravity_sign: any) uniformly within (factor - 1) |start| of its
+// start, so of either sign for a factor above 2 (within its bounds); the offsets, the fixed
+// parameters and the priors are kept.
 // Each start is fitted and validated as the one fit is (with the shooting sub-steps of start
 // 0, so that every fit is of the same problem), `--threads` of them at a time.
 //

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "identification/experiment_spec.h"
+#include "identification/fit_gates.h"
 #include "identification/identify.h"
 #include "identification/synthetic_log.h"
 #include "src/core/input_error.h"
@@ -159,6 +160,27 @@ TEST(GravitySignIdentifyTest, RecoversANegativeGravityTorqueThatTheDefaultHoldsA
   EXPECT_EQ(loaded.parameters().g_load, g.value);
   const io::YamlNode doc = io::YamlNode::Parse(r.plant.identification_yaml, "plant");
   EXPECT_EQ(doc.Get("gravity_sign").AsString(), "any");
+}
+
+// The hint of a free run that fails (validation_rejected, or a non-finite simulation): only
+// for g_load < 0 validated in one run over the whole log.
+TEST(GravitySignIdentifyTest, TheUnstableFreeRunHintIsForANegativeGravityWithoutWindows) {
+  IdentifyResult r;
+  ParameterEstimate g;
+  g.name = "g_load";
+  g.value = -16.5;
+  r.parameters = {g};
+  EXPECT_NE(UnstableFreeRunHint(r).find("g_load is -16.5 < 0, so the free-running rig is unstable"),
+            std::string::npos)
+      << UnstableFreeRunHint(r);
+  r.spec.validation_horizon = 0.5;
+  EXPECT_EQ(UnstableFreeRunHint(r), "");
+  r.spec.validation_horizon = 0.0;
+  r.parameters[0].value = 16.5;
+  EXPECT_EQ(UnstableFreeRunHint(r), "");
+  r.parameters[0].name = "M";  // the rigid axis has no g_load
+  r.parameters[0].value = -1.0;
+  EXPECT_EQ(UnstableFreeRunHint(r), "");
 }
 
 // The default's plant file carries no gravity_sign (its files stay as they were).

@@ -58,6 +58,39 @@ TEST(MultiStartTest, StartZeroIsTheBaseAndTheOthersStayWithinTheFactor) {
   EXPECT_EQ(DrawStarts(base, table, StartsSpec{1, 4.0, 7}).size(), 1u);
 }
 
+// Under gravity_sign: any, g_load (of either sign) is drawn linearly within (factor - 1)
+// |start| of its start, so both signs for factor 10; the offsets stay; the default's draws of
+// the other parameters are unchanged where g_load's draw comes after them in the stream.
+TEST(MultiStartTest, ASignedGravityIsDrawnOfEitherSign) {
+  const std::vector<ParameterInfo>& table = ParameterTable(ModelKind::kRig, GravitySign::kAny);
+  ASSERT_EQ(table[2].name, "g_load");
+  EXPECT_TRUE(table[2].drawn_signed);
+  for (const ParameterInfo& row : table) EXPECT_EQ(row.drawn_signed, row.name == "g_load") << row.name;
+  std::vector<ParameterStart> base = RigStart();
+  base[2].value = 781.0;
+  const StartsSpec spec{40, 10.0, 1};
+  const auto starts = DrawStarts(base, table, spec);
+  int negative = 0;
+  for (std::size_t i = 1; i < starts.size(); ++i) {
+    const double g = starts[i][2].value;
+    EXPECT_GE(g, 781.0 - 9.0 * 781.0);
+    EXPECT_LE(g, 781.0 + 9.0 * 781.0);
+    negative += g < 0.0;
+    for (std::size_t j = 0; j < base.size(); ++j) {
+      if (table[j].sign == ParameterSign::kAny && !table[j].drawn_signed) {
+        EXPECT_EQ(starts[i][j].value, base[j].value) << table[j].name;
+      }
+    }
+  }
+  EXPECT_GT(negative, 5);   // 39 x 0.4 = 15.6 expected
+  EXPECT_LT(negative, 30);
+  // J_load and b_load, drawn before g_load in each start's stream, are the default's draws in
+  // start 1.
+  const auto by_default = DrawStarts(base, ParameterTable(ModelKind::kRig, GravitySign::kNonNegative), spec);
+  EXPECT_EQ(starts[1][0].value, by_default[1][0].value);
+  EXPECT_EQ(starts[1][1].value, by_default[1][1].value);
+}
+
 TEST(MultiStartTest, CostAtNoiseLevelsCountsTheJoins) {
   StartOutcome s;
   s.residual_rms_channel = {0.0, 0.0};
