@@ -155,9 +155,9 @@ enum class LoadBias { kOff, kEstimate };
 // gravity zero is not the encoder's: g sin(q - q_h) = g cos(q_h) sin q - g sin(q_h) cos q,
 // whose second term tau_load_bias takes to first order (cos q near 1: `load_bias:
 // estimate`), so g_load = g cos(q_h), negative when the link at q = 0 is above its pivot's
-// horizontal (reports/kuka/README.md: the rigid torque balance of four of the six KUKA
-// recordings puts it below 0); fitted linearly, with no floor, no start draws and no at-zero
-// hold (an offset's treatment).
+// horizontal (reports/kuka/README.md: the rigid torque balance puts it below 0 on four of
+// the six KUKA recordings, and its interval holds 0 on all six); fitted linearly, with no
+// floor and no at-zero hold, as an offset, but drawn by several starts (multi_start.h).
 enum class GravitySign { kNonNegative, kAny };
 
 // Several starts of the output error (identification/multi_start.h): the usual start

@@ -3,8 +3,9 @@
 # torque (load_bias: estimate) g_load sin q + tau_load_bias is the first-order form of a gravity
 # g sin(q - q_h) whose zero q_h is not the encoder's, and g_load = g cos q_h has the sign of
 # the link's position at q = 0 against its pivot's horizontal; the rigid torque balance puts it
-# below 0 on four of the six recordings (reports/kuka/README.md, "A gravity torque of either
-# sign"), where the default (g_load >= 0) holds it at zero.
+# below 0 on four of the six recordings, with an interval that holds 0 on all six
+# (reports/kuka/README.md, "A gravity torque of either sign"); the default (g_load >= 0) holds
+# a fit that wants it below 0 at zero.
 #
 # KUKA KR300 R2500 ultra, axis 3, as a single flexible joint, with log-normal *scale* priors
 # (prior: {median, factor}: log p ~ N(log median, (log factor)^2), within the factor at one

@@ -5,6 +5,9 @@ fitted by least squares with three gravity forms (standard library only, no nump
   g sin q            the rig model's single gravity term (load_bias: off),
   g sin q + c        with the constant link torque tau_load_bias (load_bias: estimate),
   a sin q + b cos q  a gravity whose zero is not the encoder's.
+Then the gravity term of the second form, g sin q + c: g with its delete-one-block jackknife
+95 % interval (10 blocks of equal length, g +- t_{0.975, 9} sqrt(9/10 sum (g_j - g)^2)), the
+sign that `gravity_sign: any` lets the flexible fit take.
 Angles from the motor encoder (link-side units), 20 Hz zero-phase Butterworth (2nd order,
 forward and backward), central differences; the first and last 0.1 s dropped. The fit % is
 100 (1 - rms(residual) / rms(eta tau_motor - mean)).
@@ -71,6 +74,7 @@ def lstsq(cols, y):
     return x, math.sqrt(sum(v * v for v in res) / len(y))
 
 
+GRAVITY_ROWS = []
 print("| axis | rec. | q range (deg) | fit % g sin q | fit % g sin q + c | c (N m, link) | residual RMS with c (N m) | fit % a sin q + b cos q | J (kg m^2) with c |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 for axis in (2, 3):
@@ -95,3 +99,17 @@ for axis in (2, 3):
         _, r2 = lstsq(base + [sin_q, [math.cos(x) for x in qk]], y)
         span = math.degrees(max(q) - min(q))
         print(f"| {axis} | {rec} | {span:.1f} | {fit(r0):.1f} | {fit(r1):.1f} | {x1[-1]:.0f} | {r1:.0f} | {fit(r2):.1f} | {x1[0]:.0f} |")
+        cols = base + [sin_q, [1.0] * len(y)]
+        n = len(y)
+        g_blocks = []
+        for j in range(10):
+            keep_j = [i for i in range(n) if not j * n // 10 <= i < (j + 1) * n // 10]
+            xj, _ = lstsq([[c[i] for i in keep_j] for c in cols], [y[i] for i in keep_j])
+            g_blocks.append(xj[-2])
+        half = 2.262 * math.sqrt(0.9 * sum((gj - x1[-2]) ** 2 for gj in g_blocks))
+        GRAVITY_ROWS.append(f"| {axis} | {rec} | {x1[-2]:.0f} | [{x1[-2] - half:.0f}, {x1[-2] + half:.0f}] |")
+print()
+print("| axis | rec. | g (N m) in g sin q + c | jackknife 95 % (10 blocks) |")
+print("| --- | --- | --- | --- |")
+for line in GRAVITY_ROWS:
+    print(line)
