@@ -162,8 +162,9 @@ enum class GravitySign { kNonNegative, kAny };
 
 // Several starts of the output error (identification/multi_start.h): the usual start
 // (OutputErrorStart) and count - 1 more, each free positive parameter's drawn log-uniformly
-// within `factor` of its usual start (the offsets keep theirs) from `seed`. count 1, the
-// default: the one fit, as without the key.
+// within `factor` of its usual start, and g_load under gravity_sign: any (drawn_signed)
+// uniformly within (factor - 1) |start| of it (the offsets keep theirs), from `seed`. count 1,
+// the default: the one fit, as without the key.
 struct StartsSpec {
   int count = 1;
   double factor = 10.0;  // > 1

@@ -5,7 +5,7 @@
 # the link's position at q = 0 against its pivot's horizontal; the rigid torque balance puts it
 # below 0 on four of the six recordings, with an interval that holds 0 on all six
 # (reports/kuka/README.md, "A gravity torque of either sign"); the default (g_load >= 0) holds
-# a fit that wants it below 0 at zero.
+# B's best of 16 starts at zero, where with `any` no axis 2 plant puts g_load below 0.
 #
 # KUKA KR300 R2500 ultra, axis 2, as a single flexible joint, with log-normal *scale* priors
 # (prior: {median, factor}: log p ~ N(log median, (log factor)^2), within the factor at one

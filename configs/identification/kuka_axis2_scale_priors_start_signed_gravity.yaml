@@ -1,6 +1,8 @@
 # KUKA KR300 R2500 ultra, axis 2: kuka_axis2_scale_priors_start.yaml (started from recording A's
 # estimates; its priors, gates and every other setting, below) with `gravity_sign: any`, as
-# kuka_axis2_scale_priors_signed_gravity.yaml is kuka_axis2_scale_priors.yaml with it.
+# kuka_axis2_scale_priors_signed_gravity.yaml is kuka_axis2_scale_priors.yaml with it. The
+# comments below are the parent spec's, of its default runs (with `any`, B's equation-error
+# start ends in J_load 0.68, k_s 1.8e4 and a simulation that is not finite).
 #
 # KUKA KR300 R2500 ultra, axis 2: the log-normal scale priors of kuka_axis2_scale_priors.yaml,
 # started from the estimates of that spec's fit of recording A (reports/kuka/out/

@@ -5,7 +5,7 @@
 # the link's position at q = 0 against its pivot's horizontal; the rigid torque balance puts it
 # below 0 on four of the six recordings, with an interval that holds 0 on all six
 # (reports/kuka/README.md, "A gravity torque of either sign"); the default (g_load >= 0) holds
-# a fit that wants it below 0 at zero.
+# B's fits at zero, where with `any` B's best of 16 starts puts it at -340 [-732, 262].
 #
 # KUKA KR300 R2500 ultra, axis 3, as a single flexible joint, with log-normal *scale* priors
 # (prior: {median, factor}: log p ~ N(log median, (log factor)^2), within the factor at one

@@ -2,7 +2,8 @@
 # The KUKA recordings with `gravity_sign: any` (g_load of either sign; identification/
 # experiment_spec.h GravitySign): the specs kuka_axis{2,3}_scale_priors_signed_gravity.yaml and
 # kuka_axis2_scale_priors_start_signed_gravity.yaml, which are the scale-prior specs of run.sh
-# with that one line more. One start on every axis and recording (and A + B jointly), the
+# with that one line more. One start on every axis and recording (on axis 2 from the equation
+# error's and from A's estimates, and A + B jointly), the
 # jackknife (K = 10) on axis 2 from A's estimates, the best of 16 starts under the jackknife on
 # axis 2 A and B (as run_jackknife.sh's last runs) and without it or with K = 5, and 16 starts
 # on axis 3. Writes

@@ -14,6 +14,7 @@
 #include "identification/fit_gates.h"
 #include "identification/identify.h"
 #include "identification/synthetic_log.h"
+#include "tests/identification/estimate_lookup.h"
 #include "src/core/input_error.h"
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
@@ -103,20 +104,6 @@ std::string InvertedLog(std::uint64_t seed) {
   return SynthesizeRigLog(InvertedTruth(), e, seed);
 }
 
-const ParameterEstimate& Find(const std::vector<ParameterEstimate>& p, const std::string& name) {
-  const auto it = std::find_if(p.begin(), p.end(), [&](const ParameterEstimate& e) { return e.name == name; });
-  if (it == p.end()) {
-    ADD_FAILURE() << name;
-    static const ParameterEstimate kMissing{};
-    return kMissing;
-  }
-  return *it;
-}
-
-double RelativeError(const IdentifyResult& r, const std::string& name, double truth) {
-  return Find(r.parameters, name).value / truth - 1.0;
-}
-
 TEST(GravitySignIdentifyTest, RecoversANegativeGravityTorqueThatTheDefaultHoldsAtZero) {
   const io::testing::ScratchDir dir;
   const models::RigParameters<double> t = InvertedTruth().parameters();
@@ -126,7 +113,7 @@ TEST(GravitySignIdentifyTest, RecoversANegativeGravityTorqueThatTheDefaultHoldsA
   const IdentifyResult r0 = Identify(options);
   // Measured (seed 11): the default holds g_load at zero (2e-148) and the rest takes the
   // torque: J_load +237 %, k_s +88 %, J_motor +53 %, k_d driven to 0 (a not_identifiable fault).
-  const ParameterEstimate& g0 = Find(r0.parameters, "g_load");
+  const ParameterEstimate& g0 = FindEstimate(r0.parameters, "g_load");
   EXPECT_TRUE(g0.at_zero);
   EXPECT_GT(std::abs(RelativeError(r0, "J_load", t.J_load)), 0.5);
   EXPECT_FALSE(r0.faults.empty());
@@ -145,7 +132,7 @@ TEST(GravitySignIdentifyTest, RecoversANegativeGravityTorqueThatTheDefaultHoldsA
   // Measured: g_load -16.4996 [-16.5017, -16.4976] (truth -16.5), J_load, k_s within 1e-4,
   // J_motor +0.02 %, k_d +0.07 %.
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
-  const ParameterEstimate& g = Find(r.parameters, "g_load");
+  const ParameterEstimate& g = FindEstimate(r.parameters, "g_load");
   EXPECT_NEAR(RelativeError(r, "g_load", t.g_load), 0.0, 0.02);
   EXPECT_LE(g.lower95, t.g_load);
   EXPECT_GE(g.upper95, t.g_load);
@@ -195,8 +182,8 @@ TEST(GravitySignIdentifyTest, TheDefaultWritesNoGravitySign) {
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   const io::YamlNode doc = io::YamlNode::Parse(r.plant.identification_yaml, "plant");
-  EXPECT_TRUE(doc.Find("load_bias").has_value());  // the block is the rig's
-  EXPECT_FALSE(doc.Find("gravity_sign").has_value());
+  EXPECT_TRUE(doc.FindEstimate("load_bias").has_value());  // the block is the rig's
+  EXPECT_FALSE(doc.FindEstimate("gravity_sign").has_value());
 }
 
 // The several starts and the jackknife under `any`: g_load keeps its sign in every refit
@@ -214,7 +201,7 @@ TEST(GravitySignIdentifyTest, StartsAndTheJackknifeKeepANegativeGravity) {
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   ASSERT_TRUE(r.starts.has_value());
   ASSERT_TRUE(r.jackknife.has_value());
-  const ParameterEstimate& g = Find(r.parameters, "g_load");
+  const ParameterEstimate& g = FindEstimate(r.parameters, "g_load");
   EXPECT_NEAR(RelativeError(r, "g_load", t.g_load), 0.0, 0.02);
   EXPECT_TRUE(std::isfinite(g.lower95) && std::isfinite(g.upper95));
   EXPECT_LE(g.lower95, t.g_load);

@@ -13,6 +13,7 @@
 #include "identification/experiment_spec.h"
 #include "identification/identify.h"
 #include "identification/synthetic_log.h"
+#include "tests/identification/estimate_lookup.h"
 #include "src/core/input_error.h"
 #include "src/io/plant_file.h"
 #include "src/io/yaml_reader.h"
@@ -37,20 +38,6 @@ std::string BiasedLog(double duration, std::uint64_t seed) {
   e.torque_sensor = false;
   e.load_bias = kBias;
   return SynthesizeRigLog(Truth(), e, seed);
-}
-
-const ParameterEstimate& Find(const std::vector<ParameterEstimate>& p, const std::string& name) {
-  const auto it = std::find_if(p.begin(), p.end(), [&](const ParameterEstimate& e) { return e.name == name; });
-  if (it == p.end()) {
-    ADD_FAILURE() << name;
-    static const ParameterEstimate kMissing{};
-    return kMissing;
-  }
-  return *it;
-}
-
-double RelativeError(const IdentifyResult& r, const std::string& name, double truth) {
-  return Find(r.parameters, name).value / truth - 1.0;
 }
 
 TEST(LoadBiasSpecTest, OffHoldsItAtZeroAndEstimateFreesIt) {
@@ -111,7 +98,7 @@ TEST(LoadBiasIdentifyTest, RecoversAConstantLinkTorqueThatTheDefaultModelCannotT
   EXPECT_NEAR(RelativeError(r, "k_s", t.k_s), 0.0, 0.02);
   EXPECT_NEAR(RelativeError(r, "J_motor", t.J_motor), 0.0, 0.03);
   EXPECT_NEAR(RelativeError(r, "k_d", t.k_d), 0.0, 0.10);
-  const ParameterEstimate& bias = Find(r.parameters, "tau_load_bias");
+  const ParameterEstimate& bias = FindEstimate(r.parameters, "tau_load_bias");
   EXPECT_NEAR(bias.value, kBias, 0.02 * kBias);
   EXPECT_LE(bias.lower95, kBias);
   EXPECT_GE(bias.upper95, kBias);
@@ -134,7 +121,7 @@ TEST(LoadBiasIdentifyTest, OffIsExactlyZero) {
   options.logs = {dir.Write("off.csv", BiasedLog(3.0, 12))};
   options.output_error = false;
   const IdentifyResult r = Identify(options);
-  const ParameterEstimate& bias = Find(r.parameters, "tau_load_bias");
+  const ParameterEstimate& bias = FindEstimate(r.parameters, "tau_load_bias");
   EXPECT_TRUE(bias.fixed);
   EXPECT_EQ(bias.value, 0.0);
 }

@@ -32,11 +32,11 @@ plant:
     - [5.152919934110711, 8.820268064077357, -6.334751393302841, 4675.770746125888, 38.89901040393985, -5.623543284036198e-05, -0.0004647218246981399, 0.031847779900757]
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
-    logs: ['/work/main/reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
-    spec: '/work/main/reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml'
+    logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
+    spec: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml'
     constants:
-      gear_ratio: {value: 267.42857142857144, from: '/work/main/reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
-      coulomb_velocity: {value: 0.005654, from: '/work/main/reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
+      gear_ratio: {value: 267.42857142857144, from: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
+      coulomb_velocity: {value: 0.005654, from: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
     preprocessing: {low_pass: zero-phase Butterworth (forward-backward), order: 4, cutoff_hz: 50.00000000000551, cutoff_from: 'data: 2 x the 95 % energy frequency of the position increments, at least 2 x the joint mode seen in the deflection (47.343750000005215 Hz)', derivatives: central differences, decimation: 1, trim_start_s: 0, trim_end_s: 0}
     alignment: estimated
     channel_delays: {q_load: 0.003097740495340771, tau_motor: 0}
@@ -102,7 +102,7 @@ plant:
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: '/work/main/reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 72.2175, rmse: 0.004369615117082706, white: false, lags_outside: 20}, q_motor: {fit_percent: 72.9292, rmse: 1.126060430871671, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 72.2175, rmse: 0.004369615117082706, white: false, lags_outside: 20}, q_motor: {fit_percent: 72.9292, rmse: 1.126060430871671, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
       residual_evaluations: 430075

@@ -32,11 +32,11 @@ plant:
     - [211.47832282528609, 92.89513162720903, -68.45737105132898, 659679.7032327158, -6324.849102671832, 0.0021897624925998824, -0.015450750757187473, 1.1914596566712228]
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
-    logs: ['/work/main/reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
-    spec: '/work/main/reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml'
+    logs: ['reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv']
+    spec: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml'
     constants:
-      gear_ratio: {value: 267.42857142857144, from: '/work/main/reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
-      coulomb_velocity: {value: 0.005654, from: '/work/main/reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
+      gear_ratio: {value: 267.42857142857144, from: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
+      coulomb_velocity: {value: 0.005654, from: 'reports/kuka/../../configs/identification/kuka_axis2_scale_priors_start_signed_gravity.yaml (identification.constants)'}
     preprocessing: {low_pass: zero-phase Butterworth (forward-backward), order: 4, cutoff_hz: 50.00000000000551, cutoff_from: 'data: 2 x the 95 % energy frequency of the position increments, at least 2 x the joint mode seen in the deflection (47.343750000005215 Hz)', derivatives: central differences, decimation: 1, trim_start_s: 0, trim_end_s: 0}
     alignment: estimated
     channel_delays: {q_load: 0.003097740495340771, tau_motor: 0}
@@ -145,7 +145,7 @@ plant:
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: '/work/main/reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 68.8646, rmse: 0.0048969616692172814, white: false, lags_outside: 20}, q_motor: {fit_percent: 70.362, rmse: 1.2328464252673552, white: false, lags_outside: 20}}}
+        - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 68.8646, rmse: 0.0048969616692172814, white: false, lags_outside: 20}, q_motor: {fit_percent: 70.362, rmse: 1.2328464252673552, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
       residual_evaluations: 2077275
