@@ -182,8 +182,8 @@ TEST(GravitySignIdentifyTest, TheDefaultWritesNoGravitySign) {
   const IdentifyResult r = Identify(options);
   ASSERT_TRUE(r.faults.empty()) << FormatFaults(r.faults);
   const io::YamlNode doc = io::YamlNode::Parse(r.plant.identification_yaml, "plant");
-  EXPECT_TRUE(doc.FindEstimate("load_bias").has_value());  // the block is the rig's
-  EXPECT_FALSE(doc.FindEstimate("gravity_sign").has_value());
+  EXPECT_TRUE(doc.Find("load_bias").has_value());  // the block is the rig's
+  EXPECT_FALSE(doc.Find("gravity_sign").has_value());
 }
 
 // The several starts and the jackknife under `any`: g_load keeps its sign in every refit
