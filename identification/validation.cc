@@ -202,6 +202,10 @@ std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLo
   return warnings;
 }
 
+std::string FitPercentText(double percent) {
+  return std::abs(percent) < 1e6 ? fmt::format("{:.2f}", percent) : fmt::format("{:.4g}", percent);
+}
+
 std::string ValidationCsv(const ValidationResult& result) {
   std::string out = "t";
   for (const ChannelValidation& c : result.channels) {

@@ -75,6 +75,10 @@ std::string MotionProblem(ModelKind kind, const PreprocessedLog& log);
 std::vector<std::string> ExcitationWarnings(ModelKind kind, const PreprocessedLog& log,
                                             const KnownConstants& constants);
 
+// A fit % for the terminal: two decimals, or four significant digits once it passes 1e6 in
+// magnitude (a diverged free run's -3.9e+118 % printed in fixed point ran to 120 digits).
+std::string FitPercentText(double percent);
+
 // Writes DIR/<stem>_validation.csv: t, then <channel>_measured, <channel>_simulated.
 std::string ValidationCsv(const ValidationResult& result);
 

@@ -58,6 +58,7 @@
 #include <vector>
 
 #include "identification/identify.h"
+#include "identification/validation.h"
 #include "src/app/cli_checks.h"
 #include "src/app/commands.h"
 #include "src/app/identify_outcome.h"
@@ -95,7 +96,8 @@ void PrintFits(const char* title, const std::vector<identification::ValidationRe
     fmt::print("{} {}{}:", title, v.source,
                v.horizon > 0.0 ? fmt::format(" (free runs over {:.3g} s windows)", v.horizon) : "");
     for (const auto& c : v.channels) {
-      fmt::print("  {} fit {:.2f} %, RMSE {:.4g}, residual {}", c.name, c.fit_percent, c.rmse,
+      fmt::print("  {} fit {} %, RMSE {:.4g}, residual {}", c.name,
+                 identification::FitPercentText(c.fit_percent), c.rmse,
                  c.white ? "white" : fmt::format("not white ({}/20 lags)", c.lags_outside));
     }
     fmt::print("\n");

@@ -14,6 +14,7 @@
 
 #include "identification/identification_record.h"
 #include "identification/identify.h"
+#include "identification/validation.h"
 #include "src/app/evaluator.h"
 #include "src/app/exit_codes.h"
 #include "src/app/identify_outcome.h"
@@ -120,7 +121,9 @@ int RunIdentifyStage(const PipelineConfig& c, const std::string& work) {
   if (!r.parameters.empty()) fmt::print("{}", identification::FormatParameterTable(r.parameters));
   for (const auto& v : r.validation) {
     fmt::print("  validation {}:", fs::path(v.source).filename().string());
-    for (const auto& ch : v.channels) fmt::print(" {} fit {:.2f} %", ch.name, ch.fit_percent);
+    for (const auto& ch : v.channels) {
+      fmt::print(" {} fit {} %", ch.name, identification::FitPercentText(ch.fit_percent));
+    }
     fmt::print("\n");
   }
   PrintNumericalOutcomes(stdout, r, "  ");

@@ -95,5 +95,15 @@ TEST(ValidationHorizonTest, ZeroIsTheFreeRunOverTheWholeLog) {
   EXPECT_ANY_THROW(ParseExperimentSpec("identification:\n  validation_horizon: -1\n", "h.yaml"));
 }
 
+// A free run that diverges scores, say, -3.89e+118 %: the terminal line prints it in four
+// significant digits, not the 120 of fixed point; ordinary fits keep two decimals.
+TEST(ValidationHorizonTest, ADivergedFitPercentPrintsInFourDigits) {
+  EXPECT_EQ(FitPercentText(-3.8903310671789799e118), "-3.89e+118");
+  EXPECT_EQ(FitPercentText(97.1234), "97.12");
+  EXPECT_EQ(FitPercentText(-12345.678), "-12345.68");
+  EXPECT_EQ(FitPercentText(-2.5e6), "-2.5e+06");
+  EXPECT_EQ(FitPercentText(std::nan("")), "nan");
+}
+
 }  // namespace
 }  // namespace ninatune::identification
