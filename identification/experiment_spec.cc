@@ -347,8 +347,14 @@ ParameterSpec ReadParameter(const io::YamlNode& value, const std::string& name, 
 // only with `load_bias: estimate`, a prior only with the output error.
 void ReadParameters(const io::YamlNode& node, ModelKind kind, ExperimentSpec* spec) {
   node.ExpectKeys(ParameterNames(kind));
-  for (const auto& [key, value] : node.Entries())
+  for (const auto& [key, value] : node.Entries()) {
     spec->parameters[key] = ReadParameter(value, key, kind, spec->gravity_sign);
+    for (const char* field : {"lower", "upper", "prior"}) {
+      if (const auto entry = value.Find(field)) {
+        spec->key_lines["parameters." + key + "." + field] = entry->line();
+      }
+    }
+  }
   if (const auto bias = node.Find("tau_load_bias"); bias && spec->load_bias == LoadBias::kOff) {
     bias->Fail(
         "tau_load_bias is held at 0 unless the spec says `load_bias: estimate` "
@@ -385,11 +391,13 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   ReadAlignment(id, kind, &spec);
   if (const auto node = id.Find("load_bias")) {
     if (kind != ModelKind::kRig) node->Fail("the constant link torque is for the rig model only");
+    spec.key_lines["load_bias"] = node->line();
     spec.load_bias =
         node->AsChoice({"off", "estimate"}) == "estimate" ? LoadBias::kEstimate : LoadBias::kOff;
   }
   if (const auto node = id.Find("gravity_sign")) {
     if (kind != ModelKind::kRig) node->Fail("g_load, the gravity torque, is the rig model's only");
+    spec.key_lines["gravity_sign"] = node->line();
     spec.gravity_sign = node->AsChoice({"non_negative", "any"}) == "any" ? GravitySign::kAny
                                                                           : GravitySign::kNonNegative;
   }
@@ -399,7 +407,10 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
   spec.max_jitter = id.GetDoubleOr("max_jitter", spec.max_jitter, io::NumberRule::Positive());
   if (const auto node = id.Find("preprocessing")) spec.preprocessing = ReadPreprocessing(*node, &spec);
   ReadMethod(id, &spec);
-  if (const auto node = id.Find("parameters")) ReadParameters(*node, kind, &spec);
+  if (const auto node = id.Find("parameters")) {
+    spec.key_lines["parameters"] = node->line();
+    ReadParameters(*node, kind, &spec);
+  }
   return spec;
 }
 

@@ -85,8 +85,9 @@ IdentifyLogs LoadAndCheckLogs(const IdentifyOptions& options, IdentifyResult* re
   }
   // A spec without `model:` read its rig-only keys as the rig's (experiment_spec.cc).
   if (kind != ModelKind::kRig && (spec.load_bias != LoadBias::kOff || spec.gravity_sign != GravitySign::kNonNegative)) {
-    const char* key = spec.load_bias != LoadBias::kOff ? "load_bias" : "gravity_sign";
-    throw core::InputError(spec.source, 0, std::string("identification.") + key,
+    const std::string key = spec.load_bias != LoadBias::kOff ? "load_bias" : "gravity_sign";
+    const SpecKeyLocation at = LocateSpecKey(spec, key);
+    throw core::InputError(at.file, at.line, at.key,
                            fmt::format("{} is for the rig model only; --model says {}", key, ModelKindName(kind)));
   }
   IdentifyLogs logs;
@@ -141,14 +142,15 @@ void ChooseMethod(const IdentifyOptions& options, const IdentifyLogs& logs,
   const ExperimentSpec& spec = result->spec;
   result->output_error_used = options.output_error.value_or(spec.output_error);
   if (result->output_error_used) {
-    CheckMethodSettings(spec, true);
+    CheckMethodSettings(spec, options.model, true);
     std::map<std::string, double> fixed = FixedValues(spec);
     const bool sensor_logged = std::all_of(logs.estimation.begin(), logs.estimation.end(),
                                            [](const ExperimentLog& l) { return l.has("tau_load"); });
     const bool offset_held = options.model == ModelKind::kRig && !sensor_logged;
     if (offset_held) fixed.emplace("tau_sensor_offset", 0.0);
     if (fixed.size() < ParameterNames(options.model).size()) return;
-    throw core::InputError(spec.source, 0, "identification.parameters",
+    const SpecKeyLocation at = LocateSpecKey(spec, "parameters");
+    throw core::InputError(at.file, at.line, at.key,
                            fmt::format("every parameter is fixed{}, so the output error has "
                                        "nothing to fit; free one, or check the fixed plant "
                                        "against the logs with --method equation_error",
@@ -156,7 +158,7 @@ void ChooseMethod(const IdentifyOptions& options, const IdentifyLogs& logs,
                                                      "have no tau_load column)"
                                                    : ""));
   }
-  CheckMethodSettings(spec, false);
+  CheckMethodSettings(spec, options.model, false);
 }
 
 

@@ -188,14 +188,14 @@ std::vector<std::string> UndeterminedWarnings(const std::vector<ParameterInfo>& 
   std::vector<std::string> out;
   for (std::size_t k = 0; k < jackknife.lower95.size() && k < estimates.size() && k < table.size(); ++k) {
     const double lower = jackknife.lower95[k], upper = jackknife.upper95[k];
-    // g_load of either sign (gravity_sign: any): whether its gravity pulls the link towards
-    // q = 0 or away is the question the sign answers.
-    if (estimates[k].name == "g_load" && !table[k].log_scaled && lower <= 0.0 && upper >= 0.0) {
+    // A parameter whose sign is the question (drawn_signed: g_load under gravity_sign: any,
+    // whether its gravity pulls the link towards q = 0 or away).
+    if (table[k].drawn_signed && lower <= 0.0 && upper >= 0.0) {
       out.push_back(fmt::format(
-          "the jackknife's fits do not agree on the sign of g_load: its jackknife interval "
+          "the jackknife's fits do not agree on the sign of {}: its jackknife interval "
           "[{:.3g}, {:.3g}] holds 0; the log's blocks do not determine whether the link's "
           "gravity pulls it towards q = 0 or away",
-          lower, upper));
+          estimates[k].name, lower, upper));
       continue;
     }
     if (!table[k].log_scaled || !std::isfinite(lower) || !(upper > kUndetermined * lower)) continue;

@@ -294,7 +294,7 @@ std::optional<IdentificationFault> CheckEncoders(ModelKind kind, const Experimen
   return std::nullopt;
 }
 
-void CheckMethodSettings(const ExperimentSpec& spec, bool output_error) {
+void CheckMethodSettings(const ExperimentSpec& spec, ModelKind kind, bool output_error) {
   const SpecKeyLocation starts = LocateSpecKey(spec, "starts");
   if (output_error) {
     if (spec.starts.count <= 1 || spec.loss == LossKind::kNone) return;
@@ -310,14 +310,20 @@ void CheckMethodSettings(const ExperimentSpec& spec, bool output_error) {
   }
   for (const auto& [name, p] : spec.parameters) {
     if (p.prior) {
-      throw core::InputError(spec.source, 0, "identification.parameters." + name + ".prior",
+      const SpecKeyLocation at = LocateSpecKey(spec, "parameters." + name + ".prior");
+      throw core::InputError(at.file, at.line, at.key,
                              "a prior acts in the output error only; --method equation_error "
                              "has no prior residual (drop the prior or use the output error)");
     }
     // The equation error's least squares ignored them (k_s 850 within [100, 200], exit 0).
     if (p.fixed || (!p.lower && !p.upper)) continue;
-    throw core::InputError(spec.source, 0,
-                           "identification.parameters." + name + (p.lower ? ".lower" : ".upper"),
+    // b_load: {lower: 0} is what the equation error's active set holds anyway.
+    const bool sign_rule_only = !p.upper && *p.lower <= 0.0 &&
+                                RequiredSign(kind, spec.gravity_sign, name) == ParameterSign::kNonNegative;
+    if (sign_rule_only) continue;
+    const SpecKeyLocation at =
+        LocateSpecKey(spec, "parameters." + name + (p.lower ? ".lower" : ".upper"));
+    throw core::InputError(at.file, at.line, at.key,
                            "bounds act in the output error only; the equation error is linear "
                            "least squares and does not hold them (drop the bound, fix the "
                            "parameter, or use the output error)");

@@ -70,7 +70,7 @@ TEST(DegenerateIdentificationTest, EveryParameterFixedIsBadInputForTheOutputErro
   const std::string spec = dir.Write(
       "all_fixed_oe.yaml", std::string("identification:\n  parameters:\n") + kEveryParameterFixed);
   options.spec_path = spec;
-  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
+  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 2,
                                             "identification.parameters",
                                             "the output error has nothing to fit"));
 }
@@ -89,7 +89,7 @@ TEST(DegenerateIdentificationTest, EveryOtherParameterFixedWithoutTorqueSensorIs
   const std::string spec = dir.Write(
       "all_but_offset_fixed.yaml", std::string("identification:\n  parameters:\n") + fixed);
   options.spec_path = spec;
-  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 0,
+  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, spec, 2,
                                             "identification.parameters",
                                             "tau_sensor_offset is held"));
 }

@@ -220,7 +220,7 @@ TEST(GravitySignIdentifyTest, TheRigOnlyKeysAreRefusedForTheRigidAxis) {
     IdentifyOptions options;
     options.model = ModelKind::kRigidAxis;
     options.logs = {dir.File("never_read.csv")};
-    options.spec_path = dir.Write("rig_keys.yaml", "identification:\n  " + key + "\n");
+    options.spec_path = dir.Write("rig_keys.yaml", "identification:\n  max_jitter: 0.1\n  " + key + "\n");
     try {
       Identify(options);
       ADD_FAILURE() << key;
@@ -228,6 +228,7 @@ TEST(GravitySignIdentifyTest, TheRigOnlyKeysAreRefusedForTheRigidAxis) {
       const std::string name = key.substr(0, key.find(':'));
       EXPECT_NE(std::string(e.what()).find("identification." + name), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("rig model only"), std::string::npos) << e.what();
+      EXPECT_EQ(e.line(), 3) << e.what();  // the key's own line
     }
   }
 }

@@ -200,12 +200,29 @@ TEST(PriorTest, TheEquationErrorRefusesBoundsNamingTheKey) {
       const std::string key = "identification.parameters.k_s." + bound.substr(0, 5);
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("bounds act in the output error only"), std::string::npos) << e.what();
+      EXPECT_EQ(e.line(), 2) << e.what();
     }
   }
   // A fixed parameter's bounds hold its value already: no refusal.
   options.spec_path = dir.Write(
       "ee_fixed.yaml", "identification:\n  parameters: {k_s: {initial: 850, fixed: true, lower: 100, upper: 5000}}\n");
   EXPECT_NO_THROW(Identify(options));
+  // Nor does a friction's lower bound of 0, which the active set holds; a negative lower bound
+  // on a parameter of either sign (the sensor offset) is refused. (A negative one on a friction
+  // is refused when the spec is read.)
+  options.spec_path = dir.Write("ee_zero.yaml",
+                                "identification:\n  parameters:\n    b_load: {lower: 0}\n    b_motor: {lower: 0}\n");
+  EXPECT_NO_THROW(Identify(options));
+  options.spec_path = dir.Write("ee_offset.yaml",
+                                "identification:\n  parameters:\n    b_load: {lower: 0}\n    tau_sensor_offset: {lower: -1}\n");
+  try {
+    Identify(options);
+    ADD_FAILURE() << "no InputError for tau_sensor_offset's lower bound";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("identification.parameters.tau_sensor_offset.lower"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.line(), 4) << e.what();
+  }
 }
 
 }  // namespace
