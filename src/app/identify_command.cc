@@ -307,7 +307,7 @@ int RunIdentify(const IdentifyArguments& args) {
     std::vector<NamedPath> estimation, validation;
     for (const std::string& log : args.logs) estimation.push_back({"--log", log});
     for (const std::string& log : args.validate) validation.push_back({"--validate", log});
-    CheckValidationLogsAreHeldOut(validation, estimation);
+    CheckIdentificationLogs(validation, estimation);
   }
   CheckOutputFileLocation(args.out, "--out");
   CheckPlacedOutputFile(RejectedPath(args.out), "--out");

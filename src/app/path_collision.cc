@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 
 #include "src/core/input_error.h"
@@ -50,6 +55,22 @@ bool Under(const std::string& path, const std::string& dir) {
     if (pi == p.end() || *pi != *di) return false;
   }
   return pi != p.end();
+}
+
+// Two regular files of one size with the same bytes: a copy. Anything else (a pipe, a missing
+// or unreadable file, which its loader reports) is not compared.
+bool SameBytes(const NamedPath& a, const NamedPath& b) {
+  std::error_code ec;
+  if (a.path.empty() || b.path.empty() || !fs::is_regular_file(a.path, ec) ||
+      !fs::is_regular_file(b.path, ec)) {
+    return false;
+  }
+  const std::uintmax_t size = fs::file_size(a.path, ec);
+  if (ec || fs::file_size(b.path, ec) != size || ec) return false;
+  std::ifstream fa(a.path, std::ios::binary), fb(b.path, std::ios::binary);
+  if (!fa || !fb) return false;
+  return std::equal(std::istreambuf_iterator<char>(fa), std::istreambuf_iterator<char>(),
+                    std::istreambuf_iterator<char>(fb), std::istreambuf_iterator<char>());
 }
 
 std::string Name(const NamedPath& p) {
@@ -141,11 +162,30 @@ void CheckDistinctInputs(const std::vector<NamedPath>& first, const std::vector<
   }
 }
 
-void CheckValidationLogsAreHeldOut(const std::vector<NamedPath>& validation,
-                                   const std::vector<NamedPath>& estimation) {
-  CheckDistinctInputs(validation, estimation,
-                      "a validation on the log the fit was made on validates nothing (give a "
-                      "held-out log)");
+void CheckIdentificationLogs(const std::vector<NamedPath>& validation,
+                             const std::vector<NamedPath>& estimation) {
+  const std::string not_held_out =
+      "a validation on the log the fit was made on validates nothing (give a held-out log)";
+  CheckDistinctInputs(validation, estimation, not_held_out);
+  for (const NamedPath& v : validation) {
+    for (const NamedPath& e : estimation) {
+      if (!SameBytes(v, e)) continue;
+      throw core::InputError(v.path, 0, v.option,
+                             fmt::format("the same bytes as {} (a copy of it); {}", Name(e), not_held_out));
+    }
+  }
+  const std::string twice =
+      "a recording given twice counts twice (its information doubles and every interval "
+      "narrows by a factor sqrt(2)): give each log once";
+  for (std::size_t j = 1; j < estimation.size(); ++j) {
+    CheckDistinctInputs({estimation[j]}, {estimation.begin(), estimation.begin() + static_cast<std::ptrdiff_t>(j)},
+                        twice);
+    for (std::size_t i = 0; i < j; ++i) {
+      if (!SameBytes(estimation[j], estimation[i])) continue;
+      throw core::InputError(estimation[j].path, 0, estimation[j].option,
+                             fmt::format("the same bytes as {} (a copy of it); {}", Name(estimation[i]), twice));
+    }
+  }
 }
 
 }  // namespace ninatune::app

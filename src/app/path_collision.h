@@ -38,9 +38,13 @@ void CheckNoPathCollisions(const std::vector<NamedPath>& inputs,
 void CheckDistinctInputs(const std::vector<NamedPath>& first, const std::vector<NamedPath>& second,
                          const std::string& why);
 
-// CheckDistinctInputs for identification: no validation log may be one of the estimation logs
-// (`identify --log/--validate`, `run`'s pipeline.identify.logs/validate).
-void CheckValidationLogsAreHeldOut(const std::vector<NamedPath>& validation,
-                                   const std::vector<NamedPath>& estimation);
+// The logs of an identification (`identify --log/--validate`, `run`'s
+// pipeline.identify.logs/validate): no validation log may be one of the estimation logs, and no
+// estimation log may be given twice, either as the same file (CheckDistinctInputs) or as a
+// copy with the same bytes (two regular files of one size and content; a pipe is not read
+// here). A recording given twice counted twice: its information doubled, and every interval
+// narrowed by sqrt(2) (exit 0). core::InputError naming the second of the two.
+void CheckIdentificationLogs(const std::vector<NamedPath>& validation,
+                             const std::vector<NamedPath>& estimation);
 
 }  // namespace ninatune::app

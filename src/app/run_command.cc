@@ -287,7 +287,7 @@ void CheckPipelinePaths(const PipelineConfig& config, const std::string& pipelin
   for (const std::string& log : config.validation_logs) {
     validation.push_back({"pipeline.identify.validate", log});
   }
-  CheckValidationLogsAreHeldOut(validation, estimation);
+  CheckIdentificationLogs(validation, estimation);
 }
 
 int RunPipeline(const RunArguments& args) {

@@ -231,6 +231,44 @@ TEST(FailClosedPathTest, NoSubcommandWritesOverAnInput) {
   EXPECT_FALSE(fs::exists(d / "run_out" / "identify"));
 }
 
+// One recording given twice, as the same file or as a copy: it counted twice (its information
+// doubled, every interval narrower by sqrt(2)), exit 0. And a copy as the validation log.
+// Refused before any work, naming the second of the two.
+TEST(FailClosedPathTest, ALogGivenTwiceOrAsItsOwnValidationCopyIsRefused) {
+  const fs::path d = FreshDirectory("twice");
+  fs::copy_file(SourcePath("configs/examples/rig_2kg_estimation.csv"), d / "log.csv");
+  fs::copy_file(d / "log.csv", d / "copy.csv");
+  struct Twice {
+    std::string logs, message;
+  };
+  const std::vector<Twice> twice = {
+      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "log.csv"), "'--log': the same file as --log"},
+      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "copy.csv"), "'--log': the same bytes as --log"},
+      {"--log " + Q(d / "log.csv") + " --validate " + Q(d / "copy.csv"),
+       "'--validate': the same bytes as --log"},
+  };
+  for (const Twice& t : twice) {
+    const auto again = RunNinatune("identify --model rig " + t.logs + " --out " + Q(d / "p.yaml"));
+    EXPECT_EQ(again.exit_code, 2) << t.logs << "\n" << again.output;
+    EXPECT_NE(again.output.find(t.message), std::string::npos) << again.output;
+    EXPECT_FALSE(fs::exists(d / "p.yaml"));
+  }
+  EXPECT_NE(RunNinatune("identify --model rig " + twice[1].logs + " --out " + Q(d / "p.yaml"))
+                .output.find("a recording given twice counts twice"),
+            std::string::npos);
+  Write(d / "pipe_twice.yaml", "pipeline:\n  identify:\n    model: rig\n    logs: [" +
+                                   (d / "log.csv").string() + ", " + (d / "copy.csv").string() +
+                                   "]\n  tune:\n    problem: " +
+                                   SourcePath("configs/pipeline/rig_tune_quick.yaml") +
+                                   "\n  verify: {}\n  export:\n    formats: [yaml]\n");
+  const auto run_twice = RunNinatune("run " + Q(d / "pipe_twice.yaml") + " --out " + Q(d / "run_out"));
+  EXPECT_EQ(run_twice.exit_code, 2) << run_twice.output;
+  EXPECT_NE(run_twice.output.find("'pipeline.identify.logs': the same bytes as pipeline.identify.logs"),
+            std::string::npos)
+      << run_twice.output;
+  EXPECT_FALSE(fs::exists(d / "run_out" / "identify"));
+}
+
 // --- class 3: degenerate durations, periods and steps --------------------------------------
 
 TEST(FailClosedTimeGridTest, DegenerateNumbersAreExitTwoNamingTheKeyOrFlag) {
