@@ -384,6 +384,7 @@ ExperimentSpec FromRoot(const io::YamlNode& root, const std::string& source) {
                  "shooting_substeps", "starts", "jackknife"});
   ReadValidationAndLimits(id, &spec);
   if (const auto node = id.Find("model")) {
+    spec.key_lines["model"] = node->line();
     spec.model =
         node->AsChoice({"rig", "rigid_axis"}) == "rig" ? ModelKind::kRig : ModelKind::kRigidAxis;
   }

@@ -79,7 +79,8 @@ IdentifyLogs LoadAndCheckLogs(const IdentifyOptions& options, IdentifyResult* re
   const ExperimentSpec& spec = result->spec;
   const ModelKind kind = options.model;
   if (spec.model && *spec.model != kind) {
-    throw core::InputError(spec.source, 0, "identification.model",
+    const SpecKeyLocation at = LocateSpecKey(spec, "model");
+    throw core::InputError(at.file, at.line, at.key,
                            fmt::format("the spec is for the {} model, --model says {}",
                                        ModelKindName(*spec.model), ModelKindName(kind)));
   }

@@ -317,12 +317,14 @@ void CheckMethodSettings(const ExperimentSpec& spec, ModelKind kind, bool output
     }
     // The equation error's least squares ignored them (k_s 850 within [100, 200], exit 0).
     if (p.fixed || (!p.lower && !p.upper)) continue;
-    // b_load: {lower: 0} is what the equation error's active set holds anyway.
-    const bool sign_rule_only = !p.upper && *p.lower <= 0.0 &&
-                                RequiredSign(kind, spec.gravity_sign, name) == ParameterSign::kNonNegative;
-    if (sign_rule_only) continue;
+    // b_load: {lower: 0} is what the equation error's active set holds anyway (a negative lower
+    // bound on a non-negative parameter is refused when the spec is read, so this is 0 or -0).
+    const bool lower_held = p.lower && *p.lower <= 0.0 &&
+                            RequiredSign(kind, spec.gravity_sign, name) == ParameterSign::kNonNegative;
+    if (lower_held && !p.upper) continue;
+    const bool lower_refused = p.lower && !lower_held;
     const SpecKeyLocation at =
-        LocateSpecKey(spec, "parameters." + name + (p.lower ? ".lower" : ".upper"));
+        LocateSpecKey(spec, "parameters." + name + (lower_refused ? ".lower" : ".upper"));
     throw core::InputError(at.file, at.line, at.key,
                            "bounds act in the output error only; the equation error is linear "
                            "least squares and does not hold them (drop the bound, fix the "

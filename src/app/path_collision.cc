@@ -57,8 +57,8 @@ bool Under(const std::string& path, const std::string& dir) {
   return pi != p.end();
 }
 
-// Two regular files of one size with the same bytes: a copy. Anything else (a pipe, a missing
-// or unreadable file, which its loader reports) is not compared.
+// Two non-empty regular files of one size with the same bytes: a copy. Anything else (a pipe,
+// an empty, missing or unreadable file, which its loader reports) is not compared.
 bool SameBytes(const NamedPath& a, const NamedPath& b) {
   std::error_code ec;
   if (a.path.empty() || b.path.empty() || !fs::is_regular_file(a.path, ec) ||
@@ -66,7 +66,7 @@ bool SameBytes(const NamedPath& a, const NamedPath& b) {
     return false;
   }
   const std::uintmax_t size = fs::file_size(a.path, ec);
-  if (ec || fs::file_size(b.path, ec) != size || ec) return false;
+  if (ec || size == 0 || fs::file_size(b.path, ec) != size || ec) return false;  // empty: the loader says so
   std::ifstream fa(a.path, std::ios::binary), fb(b.path, std::ios::binary);
   if (!fa || !fb) return false;
   return std::equal(std::istreambuf_iterator<char>(fa), std::istreambuf_iterator<char>(),
@@ -175,8 +175,8 @@ void CheckIdentificationLogs(const std::vector<NamedPath>& validation,
     }
   }
   const std::string twice =
-      "a recording given twice counts twice (its information doubles and every interval "
-      "narrows by a factor sqrt(2)): give each log once";
+      "a recording given twice counts twice (its information doubles, and its intervals "
+      "narrow, by a factor sqrt(2) where no prior acts): give each log once";
   for (std::size_t j = 1; j < estimation.size(); ++j) {
     CheckDistinctInputs({estimation[j]}, {estimation.begin(), estimation.begin() + static_cast<std::ptrdiff_t>(j)},
                         twice);

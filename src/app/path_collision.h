@@ -41,9 +41,10 @@ void CheckDistinctInputs(const std::vector<NamedPath>& first, const std::vector<
 // The logs of an identification (`identify --log/--validate`, `run`'s
 // pipeline.identify.logs/validate): no validation log may be one of the estimation logs, and no
 // estimation log may be given twice, either as the same file (CheckDistinctInputs) or as a
-// copy with the same bytes (two regular files of one size and content; a pipe is not read
-// here). A recording given twice counted twice: its information doubled, and every interval
-// narrowed by sqrt(2) (exit 0). core::InputError naming the second of the two.
+// copy with the same bytes (two non-empty regular files of one size and content; a pipe is
+// not read here). A recording given twice counted twice: its information doubled, and its
+// intervals narrowed (by sqrt(2) where no prior acts), exit 0. core::InputError naming the
+// second of the two. Validation logs are not checked against each other.
 void CheckIdentificationLogs(const std::vector<NamedPath>& validation,
                              const std::vector<NamedPath>& estimation);
 

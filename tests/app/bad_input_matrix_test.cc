@@ -211,7 +211,7 @@ TEST(BadInputSpecTest, SpecDefectsNameFileLineAndKey) {
   ExpectExit2(spec("trim.yaml", "  preprocessing: {trim_start: 100}\n"),
               {"log.csv", "identification.preprocessing", "at least 50"}, out);
   ExpectExit2(Identify(dir, log, "--spec " + Write(dir / "model.yaml", "identification:\n  model: rigid_axis\n")),
-              {"model.yaml", "identification.model", "rigid_axis"}, out);
+              {"model.yaml:2:", "identification.model", "rigid_axis"}, out);
   ExpectExit2(spec("negative.yaml", "  parameters: {J_load: {initial: -1}}\n"),
               {"negative.yaml:3:", "'identification.parameters.J_load.initial'", "> 0", "found -1"}, out);
   ExpectExit2(spec("zero_bound.yaml", "  parameters:\n    k_s:\n      lower: 0\n"),

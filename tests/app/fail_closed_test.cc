@@ -238,11 +238,15 @@ TEST(FailClosedPathTest, ALogGivenTwiceOrAsItsOwnValidationCopyIsRefused) {
   const fs::path d = FreshDirectory("twice");
   fs::copy_file(SourcePath("configs/examples/rig_2kg_estimation.csv"), d / "log.csv");
   fs::copy_file(d / "log.csv", d / "copy.csv");
+  fs::create_symlink(d / "log.csv", d / "link.csv");
+  fs::create_hard_link(d / "log.csv", d / "hard.csv");
   struct Twice {
     std::string logs, message;
   };
   const std::vector<Twice> twice = {
       {"--log " + Q(d / "log.csv") + " --log " + Q(d / "log.csv"), "'--log': the same file as --log"},
+      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "link.csv"), "'--log': the same file as --log"},
+      {"--log " + Q(d / "hard.csv") + " --log " + Q(d / "." / "log.csv"), "'--log': the same file as --log"},
       {"--log " + Q(d / "log.csv") + " --log " + Q(d / "copy.csv"), "'--log': the same bytes as --log"},
       {"--log " + Q(d / "log.csv") + " --validate " + Q(d / "copy.csv"),
        "'--validate': the same bytes as --log"},
@@ -256,6 +260,26 @@ TEST(FailClosedPathTest, ALogGivenTwiceOrAsItsOwnValidationCopyIsRefused) {
   EXPECT_NE(RunNinatune("identify --model rig " + twice[1].logs + " --out " + Q(d / "p.yaml"))
                 .output.find("a recording given twice counts twice"),
             std::string::npos);
+  // A file of the same size that differs in one byte is another file: past this check (here
+  // to the loader, which names the row the changed byte broke), as are two empty files.
+  std::string text = ReadAll(d / "log.csv");
+  const std::size_t last_digit = text.find_last_of("0123456789");
+  ASSERT_NE(last_digit, std::string::npos);
+  text[last_digit] = 'x';
+  Write(d / "changed.csv", text);
+  Write(d / "empty_a.csv", "");
+  Write(d / "empty_b.csv", "");
+  const std::vector<Twice> past_the_check = {
+      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "changed.csv"), "changed.csv:"},
+      {"--log " + Q(d / "empty_a.csv") + " --log " + Q(d / "empty_b.csv"), "empty_a.csv: the file is empty"},
+  };
+  for (const Twice& t : past_the_check) {
+    const auto past = RunNinatune("identify --model rig " + t.logs + " --out " + Q(d / "p.yaml"));
+    EXPECT_EQ(past.exit_code, 2) << past.output;
+    EXPECT_EQ(past.output.find("the same bytes"), std::string::npos) << past.output;
+    EXPECT_NE(past.output.find(t.message), std::string::npos) << past.output;
+    EXPECT_FALSE(fs::exists(d / "p.yaml"));
+  }
   Write(d / "pipe_twice.yaml", "pipeline:\n  identify:\n    model: rig\n    logs: [" +
                                    (d / "log.csv").string() + ", " + (d / "copy.csv").string() +
                                    "]\n  tune:\n    problem: " +

@@ -181,6 +181,16 @@ TEST(PriorTest, TheEquationErrorRefusesAPriorNamingTheKey) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("identification.parameters.k_s.prior"), std::string::npos) << e.what();
   }
+  // At the prior's own line, not its parameter's or the parameters' key.
+  options.spec_path = dir.Write("ee_prior_block.yaml",
+                                "identification:\n  parameters:\n    k_s:\n      initial: 900\n"
+                                "      prior: {mean: 900, sigma: 90}\n");
+  try {
+    Identify(options);
+    ADD_FAILURE() << "no InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.line(), 5) << e.what();
+  }
 }
 
 // The equation error's least squares ignored a bound: k_s 850 with `{lower: 100, upper: 200}`,
@@ -222,6 +232,23 @@ TEST(PriorTest, TheEquationErrorRefusesBoundsNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("identification.parameters.tau_sensor_offset.lower"), std::string::npos)
         << e.what();
     EXPECT_EQ(e.line(), 4) << e.what();
+  }
+  // Block style: the bound's own line (4), not its parameter's (3); and beside a lower bound of 0
+  // that is held anyway, the refused bound is the upper one.
+  struct Case {
+    std::string bounds, key;
+    int line;
+  };
+  for (const Case& c : {Case{"      lower: 100\n", "k_s.lower", 4}, Case{"      lower: 0\n      upper: 1\n", "b_load.upper", 5}}) {
+    const std::string name = c.key.substr(0, c.key.find('.'));
+    options.spec_path = dir.Write("ee_block.yaml", "identification:\n  parameters:\n    " + name + ":\n" + c.bounds);
+    try {
+      Identify(options);
+      ADD_FAILURE() << "no InputError for " << c.bounds;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("identification.parameters." + c.key), std::string::npos) << e.what();
+      EXPECT_EQ(e.line(), c.line) << e.what();
+    }
   }
 }
 
