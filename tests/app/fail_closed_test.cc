@@ -48,6 +48,15 @@ const ShippedRigText& RigText() {
 }
 std::string LoadKAndA(const std::string& k) { return "K: " + k + ", A: " + RigText().a; }
 
+// A `run` pipeline file on the rig with these identify logs and validation logs (YAML list
+// bodies) and the quick tuning problem.
+std::string PipelineWithLogs(const std::string& logs, const std::string& validate) {
+  return "pipeline:\n  identify:\n    model: rig\n    logs: [" + logs + "]\n" +
+         (validate.empty() ? "" : "    validate: [" + validate + "]\n") +
+         "  tune:\n    problem: " + SourcePath("configs/pipeline/rig_tune_quick.yaml") +
+         "\n  verify: {}\n  export:\n    formats: [yaml]\n";
+}
+
 // --- class 1: the stability block is bound to its gains ----------------------------------
 
 TEST(FailClosedStabilityTest, ShippedTunedGainsCarryABoundBlock) {
@@ -167,10 +176,7 @@ TEST(FailClosedPathTest, NoSubcommandWritesOverAnInput) {
   fs::copy_file(kTable2, d / "cmp" / "nina" / "g.yaml");
   Write(d / "compare.yaml", "compare:\n  name: c\n  plant: " + kArm + "\n  scenario: " + kSinusoid +
                                 "\n  controllers:\n    - {name: nina, gains: cmp/nina/g.yaml}\n");
-  Write(d / "pipe.yaml", "pipeline:\n  identify:\n    model: rig\n    logs: [" +
-                            (d / "log.csv").string() + "]\n  tune:\n    problem: " +
-                            SourcePath("configs/pipeline/rig_tune_quick.yaml") +
-                            "\n  verify: {}\n  export:\n    formats: [yaml]\n");
+  Write(d / "pipe.yaml", PipelineWithLogs((d / "log.csv").string(), ""));
   const std::string excitation = SourcePath("configs/excitation/chirp_validation.yaml");
   const std::vector<Collision> cases = {
       {"identify --log " + Q(d / "log.csv") + " --out " + Q(d / "log.csv"), {d / "log.csv"}, "--log"},
@@ -218,11 +224,7 @@ TEST(FailClosedPathTest, NoSubcommandWritesOverAnInput) {
   EXPECT_NE(r.output.find("'--validate': the same file as --log"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "p.yaml"));
   // The same through run's pipeline file: refused before the identify stage starts.
-  Write(d / "pipe_validate.yaml", "pipeline:\n  identify:\n    model: rig\n    logs: [" +
-                                      (d / "log.csv").string() + "]\n    validate: [" +
-                                      (d / "hard.csv").string() + "]\n  tune:\n    problem: " +
-                                      SourcePath("configs/pipeline/rig_tune_quick.yaml") +
-                                      "\n  verify: {}\n  export:\n    formats: [yaml]\n");
+  Write(d / "pipe_validate.yaml", PipelineWithLogs((d / "log.csv").string(), (d / "hard.csv").string()));
   const auto run = RunNinatune("run " + Q(d / "pipe_validate.yaml") + " --out " + Q(d / "run_out"));
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("'pipeline.identify.validate': the same file as pipeline.identify.logs"),
@@ -280,11 +282,8 @@ TEST(FailClosedPathTest, ALogGivenTwiceOrAsItsOwnValidationCopyIsRefused) {
     EXPECT_NE(past.output.find(t.message), std::string::npos) << past.output;
     EXPECT_FALSE(fs::exists(d / "p.yaml"));
   }
-  Write(d / "pipe_twice.yaml", "pipeline:\n  identify:\n    model: rig\n    logs: [" +
-                                   (d / "log.csv").string() + ", " + (d / "copy.csv").string() +
-                                   "]\n  tune:\n    problem: " +
-                                   SourcePath("configs/pipeline/rig_tune_quick.yaml") +
-                                   "\n  verify: {}\n  export:\n    formats: [yaml]\n");
+  Write(d / "pipe_twice.yaml",
+        PipelineWithLogs((d / "log.csv").string() + ", " + (d / "copy.csv").string(), ""));
   const auto run_twice = RunNinatune("run " + Q(d / "pipe_twice.yaml") + " --out " + Q(d / "run_out"));
   EXPECT_EQ(run_twice.exit_code, 2) << run_twice.output;
   EXPECT_NE(run_twice.output.find("'pipeline.identify.logs': the same bytes as pipeline.identify.logs"),
