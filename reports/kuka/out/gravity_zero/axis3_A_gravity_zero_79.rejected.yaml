@@ -21,7 +21,7 @@ plant:
     J_motor: 1.9127537667733606e+76
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
-    logs: ['/tmp/tmp.9p2E9kizEg/kuka_A_axes23.csv']
+    logs: ['/tmp/tmp.5KDH6dmuJU/kuka_A_axes23.csv']
     spec: 'reports/kuka/../../configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml'
     constants:
       gear_ratio: {value: 252.33333333333334, from: 'reports/kuka/../../configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml (identification.constants)'}
@@ -72,7 +72,7 @@ plant:
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: '/tmp/tmp.9p2E9kizEg/kuka_A_axes23.csv', channels: {q_load: {fit_percent: -3.89033106717898e+118, rmse: 4.7864669665182363e+114, white: true, lags_outside: 1}, q_motor: {fit_percent: -2.8326005075625584e+81, rmse: 8.507538244334304e+79, white: true, lags_outside: 1}}}
+        - {log: '/tmp/tmp.5KDH6dmuJU/kuka_A_axes23.csv', channels: {q_load: {fit_percent: -3.89033106717898e+118, rmse: 4.7864669665182363e+114, white: true, lags_outside: 1}, q_motor: {fit_percent: -2.8326005075625584e+81, rmse: 8.507538244334304e+79, white: true, lags_outside: 1}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 2}
       residual_evaluations: 28935
@@ -85,7 +85,7 @@ plant:
         - {stage: 're-solve 1', termination: converged, iterations: 29}
       equation_error_condition_number: 91.7315332830304
     warnings:
-      - '/tmp/tmp.9p2E9kizEg/kuka_A_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'
+      - '/tmp/tmp.5KDH6dmuJU/kuka_A_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'
       - 'the delay of tau_motor is not resolved: its estimate (-32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
       - 'k_s, k_d are not identifiable from this log: the data alone do not see them (the scaled combination 0.23 k_s + 0.97 k_d: eigenvalue 0 of the largest without the priors); the prior on k_s, k_d decides it; the spring deflection q_motor/eta - q_load varies by RMS 0.00011 rad, 2.73e+03 times the load encoder''s smallest step (4e-08 rad)'
       - 'q_load_offset is not identifiable from this log: the data alone do not see it (the scaled combination 1.00 q_load_offset: eigenvalue 0 of the largest without the priors); the prior on q_load_offset decides it'
