@@ -88,8 +88,9 @@ IdentifyLogs LoadAndCheckLogs(const IdentifyOptions& options, IdentifyResult* re
   if (kind != ModelKind::kRig && (spec.load_bias != LoadBias::kOff || spec.gravity_sign != GravitySign::kNonNegative)) {
     const std::string key = spec.load_bias != LoadBias::kOff ? "load_bias" : "gravity_sign";
     const SpecKeyLocation at = LocateSpecKey(spec, key);
-    throw core::InputError(at.file, at.line, at.key,
-                           fmt::format("{} is for the rig model only; --model says {}", key, ModelKindName(kind)));
+    throw core::InputError(
+        at.file, at.line, at.key,
+        fmt::format("{} is for the rig model only; --model says {}", key, ModelKindName(kind)));
   }
   IdentifyLogs logs;
   for (const std::string& path : options.logs) {

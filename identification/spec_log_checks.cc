@@ -319,8 +319,9 @@ void CheckMethodSettings(const ExperimentSpec& spec, ModelKind kind, bool output
     if (p.fixed || (!p.lower && !p.upper)) continue;
     // b_load: {lower: 0} is what the equation error's active set holds anyway (a negative lower
     // bound on a non-negative parameter is refused when the spec is read, so this is 0 or -0).
-    const bool lower_held = p.lower && *p.lower <= 0.0 &&
-                            RequiredSign(kind, spec.gravity_sign, name) == ParameterSign::kNonNegative;
+    const bool lower_held =
+        p.lower && *p.lower <= 0.0 &&
+        RequiredSign(kind, spec.gravity_sign, name) == ParameterSign::kNonNegative;
     if (lower_held && !p.upper) continue;
     const bool lower_refused = p.lower && !lower_held;
     const SpecKeyLocation at =

@@ -47,8 +47,8 @@ void CheckSpecAgainstLogs(const ExperimentSpec& spec, const std::vector<Experime
 // one solution) and no jackknife (it repeats the output error); with the output error no
 // starts beside a robust loss (their test is of the least-squares cost,
 // identification/multi_start.h). The equation error's bounds are refused too, but for a lower
-// bound at or below 0 alone on a non-negative parameter (a friction, g_load by default), which the equation
-// error's active set holds anyway. core::InputError at the key or flag.
+// bound at or below 0 alone on a non-negative parameter (a friction, g_load by default), which the
+// equation error's active set holds anyway. core::InputError at the key or flag.
 void CheckMethodSettings(const ExperimentSpec& spec, ModelKind kind, bool output_error);
 
 // The jackknife's blocks (spec jackknife.blocks) against the estimation logs: every block at

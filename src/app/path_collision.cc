@@ -66,7 +66,8 @@ bool SameBytes(const NamedPath& a, const NamedPath& b) {
     return false;
   }
   const std::uintmax_t size = fs::file_size(a.path, ec);
-  if (ec || size == 0 || fs::file_size(b.path, ec) != size || ec) return false;  // empty: the loader says so
+  if (ec || size == 0 || fs::file_size(b.path, ec) != size || ec)
+    return false;  // empty: the loader says so
   std::ifstream fa(a.path, std::ios::binary), fb(b.path, std::ios::binary);
   if (!fa || !fb) return false;
   return std::equal(std::istreambuf_iterator<char>(fa), std::istreambuf_iterator<char>(),
@@ -170,20 +171,23 @@ void CheckIdentificationLogs(const std::vector<NamedPath>& validation,
   for (const NamedPath& v : validation) {
     for (const NamedPath& e : estimation) {
       if (!SameBytes(v, e)) continue;
-      throw core::InputError(v.path, 0, v.option,
-                             fmt::format("the same bytes as {} (a copy of it); {}", Name(e), not_held_out));
+      throw core::InputError(
+          v.path, 0, v.option,
+          fmt::format("the same bytes as {} (a copy of it); {}", Name(e), not_held_out));
     }
   }
   const std::string twice =
       "a recording given twice counts twice (its information doubles, and its intervals "
       "narrow, by a factor sqrt(2) where no prior acts): give each log once";
   for (std::size_t j = 1; j < estimation.size(); ++j) {
-    CheckDistinctInputs({estimation[j]}, {estimation.begin(), estimation.begin() + static_cast<std::ptrdiff_t>(j)},
+    CheckDistinctInputs({estimation[j]},
+                        {estimation.begin(), estimation.begin() + static_cast<std::ptrdiff_t>(j)},
                         twice);
     for (std::size_t i = 0; i < j; ++i) {
       if (!SameBytes(estimation[j], estimation[i])) continue;
-      throw core::InputError(estimation[j].path, 0, estimation[j].option,
-                             fmt::format("the same bytes as {} (a copy of it); {}", Name(estimation[i]), twice));
+      throw core::InputError(
+          estimation[j].path, 0, estimation[j].option,
+          fmt::format("the same bytes as {} (a copy of it); {}", Name(estimation[i]), twice));
     }
   }
 }

@@ -224,7 +224,8 @@ TEST(FailClosedPathTest, NoSubcommandWritesOverAnInput) {
   EXPECT_NE(r.output.find("'--validate': the same file as --log"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "p.yaml"));
   // The same through run's pipeline file: refused before the identify stage starts.
-  Write(d / "pipe_validate.yaml", PipelineWithLogs((d / "log.csv").string(), (d / "hard.csv").string()));
+  Write(d / "pipe_validate.yaml",
+        PipelineWithLogs((d / "log.csv").string(), (d / "hard.csv").string()));
   const auto run = RunNinatune("run " + Q(d / "pipe_validate.yaml") + " --out " + Q(d / "run_out"));
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("'pipeline.identify.validate': the same file as pipeline.identify.logs"),
@@ -246,10 +247,14 @@ TEST(FailClosedPathTest, ALogGivenTwiceOrAsItsOwnValidationCopyIsRefused) {
     std::string logs, message;
   };
   const std::vector<Twice> twice = {
-      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "log.csv"), "'--log': the same file as --log"},
-      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "link.csv"), "'--log': the same file as --log"},
-      {"--log " + Q(d / "hard.csv") + " --log " + Q(d / "." / "log.csv"), "'--log': the same file as --log"},
-      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "copy.csv"), "'--log': the same bytes as --log"},
+      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "log.csv"),
+       "'--log': the same file as --log"},
+      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "link.csv"),
+       "'--log': the same file as --log"},
+      {"--log " + Q(d / "hard.csv") + " --log " + Q(d / "." / "log.csv"),
+       "'--log': the same file as --log"},
+      {"--log " + Q(d / "log.csv") + " --log " + Q(d / "copy.csv"),
+       "'--log': the same bytes as --log"},
       {"--log " + Q(d / "log.csv") + " --validate " + Q(d / "copy.csv"),
        "'--validate': the same bytes as --log"},
   };
@@ -273,7 +278,8 @@ TEST(FailClosedPathTest, ALogGivenTwiceOrAsItsOwnValidationCopyIsRefused) {
   Write(d / "empty_b.csv", "");
   const std::vector<Twice> past_the_check = {
       {"--log " + Q(d / "log.csv") + " --log " + Q(d / "changed.csv"), "changed.csv:"},
-      {"--log " + Q(d / "empty_a.csv") + " --log " + Q(d / "empty_b.csv"), "empty_a.csv: the file is empty"},
+      {"--log " + Q(d / "empty_a.csv") + " --log " + Q(d / "empty_b.csv"),
+       "empty_a.csv: the file is empty"},
   };
   for (const Twice& t : past_the_check) {
     const auto past = RunNinatune("identify --model rig " + t.logs + " --out " + Q(d / "p.yaml"));
@@ -284,10 +290,12 @@ TEST(FailClosedPathTest, ALogGivenTwiceOrAsItsOwnValidationCopyIsRefused) {
   }
   Write(d / "pipe_twice.yaml",
         PipelineWithLogs((d / "log.csv").string() + ", " + (d / "copy.csv").string(), ""));
-  const auto run_twice = RunNinatune("run " + Q(d / "pipe_twice.yaml") + " --out " + Q(d / "run_out"));
+  const auto run_twice =
+      RunNinatune("run " + Q(d / "pipe_twice.yaml") + " --out " + Q(d / "run_out"));
   EXPECT_EQ(run_twice.exit_code, 2) << run_twice.output;
-  EXPECT_NE(run_twice.output.find("'pipeline.identify.logs': the same bytes as pipeline.identify.logs"),
-            std::string::npos)
+  EXPECT_NE(
+      run_twice.output.find("'pipeline.identify.logs': the same bytes as pipeline.identify.logs"),
+      std::string::npos)
       << run_twice.output;
   EXPECT_FALSE(fs::exists(d / "run_out" / "identify"));
 }

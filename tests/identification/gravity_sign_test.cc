@@ -220,7 +220,8 @@ TEST(GravitySignIdentifyTest, TheRigOnlyKeysAreRefusedForTheRigidAxis) {
     IdentifyOptions options;
     options.model = ModelKind::kRigidAxis;
     options.logs = {dir.File("never_read.csv")};
-    options.spec_path = dir.Write("rig_keys.yaml", "identification:\n  max_jitter: 0.1\n  " + key + "\n");
+    options.spec_path =
+        dir.Write("rig_keys.yaml", "identification:\n  max_jitter: 0.1\n  " + key + "\n");
     try {
       Identify(options);
       ADD_FAILURE() << key;

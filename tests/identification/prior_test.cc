@@ -220,16 +220,19 @@ TEST(PriorTest, TheEquationErrorRefusesBoundsNamingTheKey) {
   // Nor does a friction's lower bound of 0, which the active set holds; a negative lower bound
   // on a parameter of either sign (the sensor offset) is refused. (A negative one on a friction
   // is refused when the spec is read.)
-  options.spec_path = dir.Write("ee_zero.yaml",
-                                "identification:\n  parameters:\n    b_load: {lower: 0}\n    b_motor: {lower: 0}\n");
+  options.spec_path = dir.Write(
+      "ee_zero.yaml",
+      "identification:\n  parameters:\n    b_load: {lower: 0}\n    b_motor: {lower: 0}\n");
   EXPECT_NO_THROW(Identify(options));
   options.spec_path = dir.Write("ee_offset.yaml",
-                                "identification:\n  parameters:\n    b_load: {lower: 0}\n    tau_sensor_offset: {lower: -1}\n");
+                                "identification:\n  parameters:\n    b_load: {lower: 0}\n    "
+                                "tau_sensor_offset: {lower: -1}\n");
   try {
     Identify(options);
     ADD_FAILURE() << "no InputError for tau_sensor_offset's lower bound";
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("identification.parameters.tau_sensor_offset.lower"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("identification.parameters.tau_sensor_offset.lower"),
+              std::string::npos)
         << e.what();
     EXPECT_EQ(e.line(), 4) << e.what();
   }
@@ -239,14 +242,17 @@ TEST(PriorTest, TheEquationErrorRefusesBoundsNamingTheKey) {
     std::string bounds, key;
     int line;
   };
-  for (const Case& c : {Case{"      lower: 100\n", "k_s.lower", 4}, Case{"      lower: 0\n      upper: 1\n", "b_load.upper", 5}}) {
+  for (const Case& c : {Case{"      lower: 100\n", "k_s.lower", 4},
+                        Case{"      lower: 0\n      upper: 1\n", "b_load.upper", 5}}) {
     const std::string name = c.key.substr(0, c.key.find('.'));
-    options.spec_path = dir.Write("ee_block.yaml", "identification:\n  parameters:\n    " + name + ":\n" + c.bounds);
+    options.spec_path = dir.Write("ee_block.yaml",
+                                  "identification:\n  parameters:\n    " + name + ":\n" + c.bounds);
     try {
       Identify(options);
       ADD_FAILURE() << "no InputError for " << c.bounds;
     } catch (const core::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("identification.parameters." + c.key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("identification.parameters." + c.key), std::string::npos)
+          << e.what();
       EXPECT_EQ(e.line(), c.line) << e.what();
     }
   }
