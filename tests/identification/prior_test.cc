@@ -173,45 +173,37 @@ TEST(PriorTest, TheEquationErrorRefusesAPriorNamingTheKey) {
   IdentifyOptions options;
   options.logs = {RigLog(dir, "ee_prior.csv")};
   options.output_error = false;
+  const std::string key = "identification.parameters.k_s.prior";
+  const std::string message = "a prior acts in the output error only";
   options.spec_path = dir.Write("ee_prior.yaml",
                                 "identification:\n  parameters: {k_s: {prior: {mean: 900, sigma: 90}}}\n");
-  try {
-    Identify(options);
-    ADD_FAILURE() << "no InputError";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("identification.parameters.k_s.prior"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, *options.spec_path, 2, key,
+                                            message));
   // At the prior's own line, not its parameter's or the parameters' key.
   options.spec_path = dir.Write("ee_prior_block.yaml",
                                 "identification:\n  parameters:\n    k_s:\n      initial: 900\n"
                                 "      prior: {mean: 900, sigma: 90}\n");
-  try {
-    Identify(options);
-    ADD_FAILURE() << "no InputError";
-  } catch (const core::InputError& e) {
-    EXPECT_EQ(e.line(), 5) << e.what();
-  }
+  EXPECT_TRUE(io::testing::ThrowsInputError([&] { Identify(options); }, *options.spec_path, 5, key,
+                                            message));
 }
 
 // The equation error's least squares ignored a bound: k_s 850 with `{lower: 100, upper: 200}`,
-// exit 0. Refused like a prior, at the bound's key.
+// exit 0. Refused like a prior, at the bound's key and line.
 TEST(PriorTest, TheEquationErrorRefusesBoundsNamingTheKey) {
   const io::testing::ScratchDir dir;
   IdentifyOptions options;
   options.logs = {RigLog(dir, "ee_bounds.csv")};
   options.output_error = false;
+  const std::string message = "bounds act in the output error only";
+  auto refused = [&](const std::string& file, const std::string& text, int line,
+                     const std::string& key) {
+    options.spec_path = dir.Write(file, text);
+    return io::testing::ThrowsInputError([&] { Identify(options); }, *options.spec_path, line,
+                                         "identification.parameters." + key, message);
+  };
   for (const std::string bound : {"lower: 100", "upper: 200"}) {
-    options.spec_path =
-        dir.Write("ee_bounds.yaml", "identification:\n  parameters: {k_s: {" + bound + "}}\n");
-    try {
-      Identify(options);
-      ADD_FAILURE() << "no InputError for " << bound;
-    } catch (const core::InputError& e) {
-      const std::string key = "identification.parameters.k_s." + bound.substr(0, 5);
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("bounds act in the output error only"), std::string::npos) << e.what();
-      EXPECT_EQ(e.line(), 2) << e.what();
-    }
+    EXPECT_TRUE(refused("ee_bounds.yaml", "identification:\n  parameters: {k_s: {" + bound + "}}\n",
+                        2, "k_s." + bound.substr(0, 5)));
   }
   // A fixed parameter's bounds hold its value already: no refusal.
   options.spec_path = dir.Write(
@@ -224,38 +216,19 @@ TEST(PriorTest, TheEquationErrorRefusesBoundsNamingTheKey) {
       "ee_zero.yaml",
       "identification:\n  parameters:\n    b_load: {lower: 0}\n    b_motor: {lower: 0}\n");
   EXPECT_NO_THROW(Identify(options));
-  options.spec_path = dir.Write("ee_offset.yaml",
-                                "identification:\n  parameters:\n    b_load: {lower: 0}\n    "
-                                "tau_sensor_offset: {lower: -1}\n");
-  try {
-    Identify(options);
-    ADD_FAILURE() << "no InputError for tau_sensor_offset's lower bound";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("identification.parameters.tau_sensor_offset.lower"),
-              std::string::npos)
-        << e.what();
-    EXPECT_EQ(e.line(), 4) << e.what();
-  }
+  EXPECT_TRUE(refused("ee_offset.yaml",
+                      "identification:\n  parameters:\n    b_load: {lower: 0}\n    "
+                      "tau_sensor_offset: {lower: -1}\n",
+                      4, "tau_sensor_offset.lower"));
   // Block style: the bound's own line (4), not its parameter's (3); and beside a lower bound of 0
   // that is held anyway, the refused bound is the upper one.
-  struct Case {
-    std::string bounds, key;
-    int line;
-  };
-  for (const Case& c : {Case{"      lower: 100\n", "k_s.lower", 4},
-                        Case{"      lower: 0\n      upper: 1\n", "b_load.upper", 5}}) {
-    const std::string name = c.key.substr(0, c.key.find('.'));
-    options.spec_path = dir.Write("ee_block.yaml",
-                                  "identification:\n  parameters:\n    " + name + ":\n" + c.bounds);
-    try {
-      Identify(options);
-      ADD_FAILURE() << "no InputError for " << c.bounds;
-    } catch (const core::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("identification.parameters." + c.key), std::string::npos)
-          << e.what();
-      EXPECT_EQ(e.line(), c.line) << e.what();
-    }
-  }
+  EXPECT_TRUE(refused("ee_block.yaml",
+                      "identification:\n  parameters:\n    k_s:\n      lower: 100\n", 4,
+                      "k_s.lower"));
+  EXPECT_TRUE(
+      refused("ee_block_zero.yaml",
+              "identification:\n  parameters:\n    b_load:\n      lower: 0\n      upper: 1\n", 5,
+              "b_load.upper"));
 }
 
 }  // namespace
