@@ -1,6 +1,7 @@
 #include "identification/fit_gates.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -34,19 +35,23 @@ const char* FitStatusName(FitStatus status) {
   return "failed";
 }
 
+std::string CostText(double cost) {
+  return std::isnan(cost) ? std::string("not evaluable") : fmt::format("{:.4g}", cost);
+}
+
 void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
                           std::vector<IdentificationFault>* faults) {
-  if (oe.status == FitStatus::kFailed) {
+  if (oe.status == FitStatus::kFailed) {  // its message says why and ends with Ceres's
     if (oe.non_finite_evaluations > 0) {
       faults->push_back(
           {FaultKind::kNonFiniteModel, {},
            fmt::format("the output-error fit failed: {} of {} residual evaluations were not "
                        "finite (the RK4 shooting of the model diverged); check the spec's "
-                       "initial values and output_error_decimation (Ceres: {})",
+                       "initial values and output_error_decimation ({})",
                        oe.non_finite_evaluations, oe.residual_evaluations, oe.message)});
     } else {
       faults->push_back({FaultKind::kFitFailed, {},
-                         fmt::format("the output-error fit failed (Ceres: {})", oe.message)});
+                         fmt::format("the output-error fit failed: {}", oe.message)});
     }
     return;
   }

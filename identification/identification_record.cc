@@ -67,8 +67,8 @@ void AppendFitsJson(const std::string& role, const std::vector<id::ValidationRes
                           return JsonValue(Object{{"name", c.name},
                                                   {"fit_percent", c.fit_percent},
                                                   {"rmse", c.rmse},
-                                                  {"white", c.white},
-                                                  {"lags_outside", c.lags_outside}});
+                                                  {"white", WhiteJson(c)},
+                                                  {"lags_outside", LagsOutsideJson(c)}});
                         })}});
   }
 }
@@ -87,8 +87,19 @@ JsonValue FaultCountsJson(const std::vector<id::IdentificationFault>& faults) {
 JsonValue SolveRecordJson(const id::SolveRecord& s) {
   return JsonValue(Object{{"stage", JsonValue(s.stage).Quoted()},
                           {"termination", id::FitStatusName(s.termination)},
-                          {"iterations", s.iterations}})
+                          {"iterations", s.iterations},
+                          {"initial_cost", s.initial_cost},
+                          {"final_cost", s.final_cost},
+                          {"weights", s.reweighted ? "residuals" : "data_noise"}})
       .Flow();
+}
+
+JsonValue WhiteJson(const id::ChannelValidation& c) {
+  return c.whiteness_measured ? JsonValue(c.white) : JsonValue(nullptr);
+}
+
+JsonValue LagsOutsideJson(const id::ChannelValidation& c) {
+  return c.whiteness_measured ? JsonValue(c.lags_outside) : JsonValue(nullptr);
 }
 
 JsonValue IdentifyOutcomesJson(const id::IdentifyResult& r) {
@@ -157,7 +168,9 @@ JsonValue IdentifyRecordJson(const std::string& model, const id::IdentifyResult&
                                                         {"iterations", oe.iterations},
                                                         {"segments", oe.num_segments},
                                                         {"initial_cost", oe.initial_cost},
-                                                        {"final_cost", oe.final_cost}})
+                                                        {"final_cost", oe.final_cost},
+                                                        {"residual_rms_sigma",
+                                                         oe.RecordedResidualRms()}})
                                      : JsonValue();
   JsonValue fits = JsonValue::EmptyArray();
   AppendFitsJson("estimation", r.estimation_fit, &fits);

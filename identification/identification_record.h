@@ -16,14 +16,19 @@ namespace ninatune::identification {
 
 // The field tables both records and the plant file's block use (io::JsonValue marks are
 // YAML presentation; JSON ignores them): the fault count per kind {<FaultKindName>: n, ...}
-// (flow) and one Ceres solve {"stage" (quoted), "termination", "iterations"} (flow).
+// (flow), one Ceres solve {"stage" (quoted), "termination", "iterations", "initial_cost",
+// "final_cost", "weights": "data_noise" | "residuals" (a re-solve's: its costs do not compare
+// with the others')} (flow), and a channel's "white" and "lags_outside" (null when the
+// whiteness was not measured: a residual that is not finite or constant).
 io::JsonValue FaultCountsJson(const std::vector<IdentificationFault>& faults);
 io::JsonValue SolveRecordJson(const SolveRecord& solve);
+io::JsonValue WhiteJson(const ChannelValidation& channel);
+io::JsonValue LagsOutsideJson(const ChannelValidation& channel);
 
 // identify/numerical_outcomes.json: {"stage": "identify", "summary", "faults" (by kind),
 // "fault_list": [{"kind", "parameters", "message"}], "not_identifiable", "method",
-// "residual_evaluations", "non_finite_evaluations", "solves": [{"stage", "termination",
-// "iterations"}], "covariance", "at_zero", "equation_error_condition_number"}.
+// "residual_evaluations", "non_finite_evaluations", "solves": [SolveRecordJson],
+// "covariance", "at_zero", "equation_error_condition_number"}.
 io::JsonValue IdentifyOutcomesJson(const IdentifyResult& result);
 
 // One log of the identification: {"role", "path", "hash", "rows", "duration", "sample_time",
@@ -33,8 +38,9 @@ io::JsonValue IdentifyLogJson(const std::string& role, const std::string& path,
                               ModelKind kind,
                               const ExperimentSpec& spec);
 
-// identify/identify.json: {"model", "method", "seconds", "output_error" (null for the
-// equation error), "logs" (IdentifyLogJson), "warnings", "faults", "parameters": [{"name",
+// identify/identify.json: {"model", "method", "seconds", "output_error" ({"status", "message",
+// "iterations", "segments", "initial_cost" (the first solve's), "final_cost" (the last's,
+// under its own weights), "residual_rms_sigma"}; null for the equation error), "logs" (IdentifyLogJson), "warnings", "faults", "parameters": [{"name",
 // "value", "sigma", "lower95", "upper95", "fixed", "identifiable", "at_zero"}], "correlation"
 // ({"names", "matrix"} or null), "not_separable", "fits": [{"role", "source", "channels":
 // [{"name", "fit_percent", "rmse", "white", "lags_outside"}]}], "validation_csv"}.

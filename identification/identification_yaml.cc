@@ -49,8 +49,8 @@ JsonValue FitsList(const std::vector<ValidationResult>& results) {
     for (const ChannelValidation& c : v.channels) {
       channels.Set(c.name, Object{{"fit_percent", Rounded(c.fit_percent, 1e4)},
                                   {"rmse", c.rmse},
-                                  {"white", c.white},
-                                  {"lags_outside", c.lags_outside}});
+                                  {"white", WhiteJson(c)},
+                                  {"lags_outside", LagsOutsideJson(c)}});
     }
     return JsonValue(Object{{"log", Quoted(v.source)}, {"channels", std::move(channels)}}).Flow();
   });

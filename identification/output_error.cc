@@ -62,8 +62,9 @@ class ShootingProblem {
   // Output weights 1 / sigma_c and continuity weights from the current noise levels.
   void SetWeights();
   // One Ceres solve of the current segments (recorded in result.solves); the problem stays
-  // alive for the covariance step.
-  void Solve(const std::string& stage);
+  // alive for the covariance step. False when Ceres ended it without a usable solution: the
+  // fit failed there (Conclude), and no later stage may start from its point.
+  bool Solve(const std::string& stage);
   // The noise levels from the residual RMS of every channel; kRobust also the IRLS weights of
   // the robust loss. False (the levels kept, the fit failed: Conclude) when a segment does
   // not evaluate at the solution or a level is not finite.
@@ -123,6 +124,10 @@ class ShootingProblem {
   // noise levels that are not finite), set by Fail (false); Conclude makes it the status.
   std::string failure_;
   bool Fail(const std::string& why);
+  // Whether the noise levels are the ones re-estimated from a solve's residuals (SolveRecord).
+  bool reweighted_ = false;
+  // A solve ended without a usable solution (Solve; its failure_ says so, with its costs).
+  bool solve_failed_ = false;
 };
 
 template <typename Model>
@@ -325,7 +330,7 @@ void ShootingProblem<Model>::AddPriorsBoundsAndFixed(ceres::Problem* problem) {
 }
 
 template <typename Model>
-void ShootingProblem<Model>::Solve(const std::string& stage) {
+bool ShootingProblem<Model>::Solve(const std::string& stage) {
   const bool first = result_.solves.empty();
   segment_blocks_.clear();
   prior_blocks_.clear();
@@ -353,12 +358,25 @@ void ShootingProblem<Model>::Solve(const std::string& stage) {
   solver.parameter_tolerance = 1e-10;
   ceres::Solver::Summary s;
   ceres::Solve(solver, problem.get(), &s);
-  if (first) result_.initial_cost = s.initial_cost;
+  // Ceres's -1 for a cost it could not evaluate is recorded as NaN (null in the files).
+  auto cost = [](double c) { return c < 0.0 ? std::nan("") : c; };
+  if (first) result_.initial_cost = cost(s.initial_cost);
   const int iterations = std::max(0, static_cast<int>(s.iterations.size()) - 1);
   result_.iterations += iterations;
-  result_.solves.push_back({stage, Termination(s), iterations, s.message});
+  result_.solves.push_back({stage, Termination(s), iterations, s.message, cost(s.initial_cost),
+                            cost(s.final_cost), reweighted_});
   summary_ = s;
   problem_ = std::move(problem);
+  const SolveRecord& record = result_.solves.back();
+  if (record.termination != FitStatus::kFailed) return true;
+  solve_failed_ = true;
+  failure_ = fmt::format(
+      "solve '{}' ended without a usable solution after {} iterations (cost {} -> {}), so the "
+      "fit stops there (e.g. the model's outputs at its start or at a step so far from the log "
+      "that Ceres cannot evaluate them or their derivatives; Ceres's message says which); give "
+      "initial values or priors in the spec, or a smaller output_error_decimation",
+      stage, iterations, CostText(record.initial_cost), CostText(record.final_cost));
+  return false;
 }
 
 template <typename Model>
@@ -410,6 +428,7 @@ bool ShootingProblem<Model>::UpdateNoiseLevels(WeightUpdate update) {
                             "finite", fmt::join(not_finite, ", ")));
   }
   result_.channel_sigma = sigma;
+  reweighted_ = true;
   return true;
 }
 
@@ -500,13 +519,15 @@ void ShootingProblem<Model>::Conclude() {
   OutputErrorResult& result = result_;
   result.status = Termination(summary_);
   result.message = summary_.message;
-  result.final_cost = summary_.final_cost;
+  result.final_cost = result.solves.empty() ? std::nan("") : result.solves.back().final_cost;
   result.num_residuals = static_cast<std::size_t>(summary_.num_residuals);
   // A cost of 0 or a non-finite cost is no fit, whatever Ceres's termination says: the noise
   // of a real log never fits exactly, and a start whose shooting cost is not finite (an
-  // unstable equation-error start) leaves nothing to converge from.
-  if (!std::isfinite(result.initial_cost) || !std::isfinite(result.final_cost) ||
-      !(result.final_cost > 0.0)) {
+  // unstable equation-error start) leaves nothing to converge from. (A failed solve says so
+  // itself, with its costs: failure_.)
+  if (!solve_failed_ &&
+      (!std::isfinite(result.initial_cost) || !std::isfinite(result.final_cost) ||
+       !(result.final_cost > 0.0))) {
     result.status = FitStatus::kFailed;
     result.message = fmt::format(
         "the shooting cost went from {:.6g} to {:.6g}, which is not a fit (a cost of 0 or not "
@@ -519,7 +540,7 @@ void ShootingProblem<Model>::Conclude() {
   }
   if (!failure_.empty()) {
     result.status = FitStatus::kFailed;
-    result.message = fmt::format("{}; {}", failure_, result.message);
+    result.message = fmt::format("{}; Ceres: {}", failure_, result.message);
   }
   // Physical values.
   result.parameters.resize(np);
@@ -530,7 +551,9 @@ void ShootingProblem<Model>::Conclude() {
     e.fixed = start_[j].fixed;
     e.lower95 = e.upper95 = e.value;
   }
-  if (result.status == FitStatus::kFailed) {  // the values it reached, without intervals
+  // A failed fit: the values it reached (after a solve that failed, that solve's start, which
+  // Ceres restores), without intervals.
+  if (result.status == FitStatus::kFailed) {
     for (ParameterEstimate& e : result.parameters) {
       if (e.fixed) continue;
       e.sigma = e.white_sigma = std::nan("");
@@ -583,13 +606,14 @@ template <typename Model>
 void SolveWithContinuation(const OutputErrorOptions& options, ShootingProblem<Model>* shooting,
                            OutputErrorResult* result) {
   shooting->BuildSegments(kFirstStageDivisor);
+  result->num_segments = shooting->num_segments();  // the last solve's
   shooting->SetWeights();
-  shooting->Solve("short segments");
+  if (!shooting->Solve("short segments")) return;
   shooting->KeepSolvedStates();
   shooting->BuildSegments(1);
   result->num_segments = shooting->num_segments();
   shooting->SetWeights();
-  shooting->Solve("full segments");
+  if (!shooting->Solve("full segments")) return;
   using WeightUpdate = typename ShootingProblem<Model>::WeightUpdate;
   const bool robust = options.loss != LossKind::kNone;
   const int passes = robust ? 3 : 1;
@@ -604,7 +628,7 @@ void SolveWithContinuation(const OutputErrorOptions& options, ShootingProblem<Mo
     // levels keep their ratios within 10 %, the solution stands (the cost functions read the
     // new weights, so the covariance step uses them) and the re-solve is skipped.
     if (!robust && shooting->NoiseRatiosKept(before)) break;
-    shooting->Solve(fmt::format("re-solve {}", pass + 1));
+    if (!shooting->Solve(fmt::format("re-solve {}", pass + 1))) break;
   }
 }
 

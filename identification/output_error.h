@@ -54,7 +54,8 @@
 // A robust loss (spec `loss`) acts per sample by iteratively reweighted least squares
 // (a Ceres LossFunction would act on the whole segment block).
 //
-// Residual RMS (residual_rms_sigma): after the last solve, the RMS of the raw output
+// Residual RMS (residual_rms_sigma): after the last solve (a failed one: at its start, which
+// Ceres restores), the RMS of the raw output
 // residuals (measured minus simulated; not the joins or priors, not a robust loss's weights)
 // in units of the first-guess noise levels, the same yardstick for every fit of a log at one
 // preprocessing (the levels follow the cut-off); sqrt(2 final_cost / N) is not, since after a
@@ -148,7 +149,11 @@
 // residuals are not finite returns false to Ceres (which rejects the trial step and shrinks
 // its trust region); every such evaluation is counted in non_finite_evaluations, of
 // residual_evaluations in all. Every Ceres solve is recorded (stage, termination,
-// iterations); the status is the last solve's. Rank deficiency of the Schur complement gives
+// iterations, costs); the status is the last solve's, and a solve that Ceres ends without a
+// usable solution (FAILURE: its residuals or Jacobian not evaluable at its start or at an
+// accepted step, or its linear solver failing; Ceres then restores the solve's start) ends the
+// fit as failed: no later stage starts from there (a re-solve weighted by the residuals of a
+// diverged point "converges" at a cost near 0 whatever the fit). Rank deficiency of the Schur complement gives
 // rank_deficiencies (and the not_separable text), except for a positive parameter held at
 // zero: the fit drove it below 1e-6 of its start (or of its prior's scale) and the data alone
 // cannot tell it from 0 (their white information on z = log p, with the others known, below
@@ -223,6 +228,9 @@ struct ParameterStart {
 
 enum class FitStatus { kConverged, kNoConvergence, kFailed };
 const char* FitStatusName(FitStatus status);
+// A recorded cost as printed: "{:.4g}", or "not evaluable" for NaN (a cost Ceres could not
+// evaluate, SolveRecord).
+std::string CostText(double cost);
 
 struct ParameterEstimate {
   std::string name;
@@ -252,16 +260,23 @@ struct ParameterEstimate {
   bool at_zero = false;
 };
 
-// One Ceres solve of the fit: which stage, how it ended, after how many iterations.
+// One Ceres solve of the fit: which stage, how it ended, after how many iterations, and its
+// cost at the start and the end under its own weights: the data's noise levels for the first
+// two stages, the noise levels re-estimated from the previous solve's residuals for a
+// re-solve (`reweighted`). Costs under different weights do not compare: a re-solve's weights
+// pull its cost towards N/2 whatever the fit (output_error.h, residual_rms_sigma).
 struct SolveRecord {
   std::string stage;  // "short segments", "full segments", "re-solve 1", ...
   FitStatus termination = FitStatus::kFailed;
   int iterations = 0;
   std::string message;  // Ceres's
+  double initial_cost = std::nan(""), final_cost = std::nan("");  // NaN: not evaluable
+  bool reweighted = false;
 };
 
 struct OutputErrorResult {
   FitStatus status = FitStatus::kFailed;
+  // Ceres's message; for a failed fit, why it failed, then "Ceres: " and Ceres's message.
   std::string message;
   std::vector<ParameterEstimate> parameters;       // ParameterNames(kind) order
   std::vector<std::vector<double>> covariance;     // physical units; empty if not computed
@@ -345,9 +360,11 @@ struct OutputErrorResult {
   // residual_rms_sigma as the plant file records it (four decimals): what the gate compares
   // and its message prints, so that file, message and decision agree.
   double RecordedResidualRms() const { return std::round(residual_rms_sigma * 1e4) / 1e4; }
+  // The first solve's start and the last solve's end, each under its own weights (SolveRecord:
+  // they do not compare after a re-solve); NaN where Ceres could not evaluate them.
   double initial_cost = 0.0, final_cost = 0.0;
   int iterations = 0;
-  int num_segments = 0;
+  int num_segments = 0;  // of the last solve (the short segments' when that one failed)
   int substeps = 1;             // RK4 sub-steps of each step (OutputErrorOptions::substeps)
   double step_stiffness = 0.0;  // h lambda of one step at the start (StiffestSlope)
   std::size_t num_residuals = 0;

@@ -7,7 +7,11 @@
 //   outputs      w_c r_{k,c} (y_k - y_hat_k) for every step k and logged channel c, w_c = 1/sigma_c
 //                and r_{k,c} the IRLS weight of a robust loss (1 without);
 //   continuity   w_i (x_hat(end of s) - x_{s+1})_i, when the segment is joined to the next.
-// A state or residual that is not finite returns false (Ceres rejects the trial step).
+// A state or residual that is not finite, value or derivative, returns false (Ceres rejects a
+// trial step as one of infinite cost, and a Jacobian it cannot use ends the solve), and so does
+// a segment whose weighted residuals are each finite but whose sum of squares is not (outputs
+// beyond 1e154 noise levels: Ceres's cost would be inf); each is counted as a non-finite
+// evaluation. (ceres::isfinite of a Jet tests its value only: AllFinite tests both.)
 #pragma once
 
 #include <ceres/ceres.h>
@@ -61,6 +65,19 @@ inline double RobustResidualWeight(LossKind loss, double scaled) {
   return 1.0;
 }
 
+// The value of a residual, without the derivatives of an autodiff Jet; whether a residual is
+// finite, value and derivatives.
+inline double ValueOf(double x) { return x; }
+template <typename T, int N>
+double ValueOf(const ceres::Jet<T, N>& x) {
+  return x.a;
+}
+inline bool AllFinite(double x) { return std::isfinite(x); }
+template <typename T, int N>
+bool AllFinite(const ceres::Jet<T, N>& x) {
+  return std::isfinite(x.a) && x.v.allFinite();
+}
+
 // Output and continuity residuals of one segment (see the header for the maths).
 template <typename Model>
 struct SegmentResidual {
@@ -104,9 +121,12 @@ struct SegmentResidual {
     if (x_next != nullptr) {
       for (int i = 0; i < n; ++i) residuals[r++] = T(data_->continuity_weight[i]) * (x[i] - x_next[i]);
     }
+    double squares = 0.0;
     for (int i = 0; i < r; ++i) {
-      if (!isfinite(residuals[i])) return not_finite();
+      if (!AllFinite(residuals[i])) return not_finite();
+      squares += ValueOf(residuals[i]) * ValueOf(residuals[i]);
     }
+    if (units_ == OutputUnits::kWeighted && !std::isfinite(squares)) return not_finite();
     return true;
   }
 

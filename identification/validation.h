@@ -19,7 +19,9 @@
 //
 // Per channel: fit % = 100 (1 - ||y - y_hat|| / ||y - mean(y)||), RMSE, and whiteness: the
 // residual's normalised autocorrelation at lags 1..20 (in samples of the channel) against the
-// 95 % band +-1.96/sqrt(N); "white" when at most 1 lag of 20 falls outside.
+// 95 % band +-1.96/sqrt(N); "white" when at most 1 lag of 20 falls outside. A residual that
+// is not finite (a diverged run) or constant has no autocorrelation: whiteness_measured is
+// false, and it is neither white nor counted.
 #pragma once
 
 #include <string>
@@ -36,6 +38,7 @@ struct ChannelValidation {
   double rmse = 0.0;
   int lags_outside = 0;  // of 20
   bool white = false;
+  bool whiteness_measured = true;
   std::vector<double> measured, simulated;
 };
 

@@ -41,6 +41,18 @@ def load_json(path):
         return json.load(f)
 
 
+def solve_cost(solve):
+    """", cost a -> b" of one Ceres solve record ("re-weighted" for a re-solve, whose weights
+    are the noise levels from the previous residuals; a cost Ceres could not evaluate is null);
+    empty for a record written before the costs were recorded."""
+    if "initial_cost" not in solve:
+        return ""
+    def cost(c):
+        return "not evaluable" if c is None else fmt(c)
+    weights = "re-weighted " if solve.get("weights") == "residuals" else ""
+    return f", {weights}cost {cost(solve['initial_cost'])} -> {cost(solve['final_cost'])}"
+
+
 def fmt(x, digits=5):
     if x is None:
         return "-"
@@ -259,8 +271,8 @@ def numerical_outcomes(r, outcomes):
         r.para(f"Output error: {ident['non_finite_evaluations']} of {ident['residual_evaluations']} "
                f"residual evaluations not finite (rejected trial steps); covariance from "
                f"{ident['covariance']}; Ceres solves: " +
-               "; ".join(f"{x['stage']} {x['termination']} ({x['iterations']} iterations)"
-                         for x in ident["solves"]) + "." +
+               "; ".join(f"{x['stage']} {x['termination']} ({x['iterations']} iterations"
+                         + solve_cost(x) + ")" for x in ident["solves"]) + "." +
                (f" Driven to zero (no interval): {', '.join(ident['at_zero'])}."
                 if ident["at_zero"] else ""))
     r.table(["failed tuning simulations", "count"],
@@ -333,8 +345,11 @@ def main():
     method = ident["method"].replace("_", " ")
     if oe:
         r.para(f"Method: {method} (multiple shooting, {oe['segments']} segments), "
-               f"{oe['status']} after {oe['iterations']} iterations, cost {fmt(oe['initial_cost'])}"
-               f" -> {fmt(oe['final_cost'])}; {fmt(ident['seconds'], 3)} s.")
+               f"{oe['status']} after {oe['iterations']} iterations"
+               + (f", residual RMS {fmt(oe['residual_rms_sigma'])} noise sigmas (the data's noise "
+                  f"levels; each solve's cost is under Numerical outcomes)"
+                  if "residual_rms_sigma" in oe else "") +
+               f"; {fmt(ident['seconds'], 3)} s.")
     else:
         r.para(f"Method: {method}; {fmt(ident['seconds'], 3)} s.")
     rows = []
@@ -383,7 +398,8 @@ def main():
     r.heading("3. Measured vs simulated")
     r.table(["log", "role", "channel", "fit %", "RMSE", "residual"],
             [[os.path.basename(f["source"]), f["role"], c["name"], round(c["fit_percent"], 3),
-              c["rmse"], "white" if c["white"] else f"not white ({c['lags_outside']}/20 lags)"]
+              c["rmse"], "whiteness not measured" if c["white"] is None
+              else "white" if c["white"] else f"not white ({c['lags_outside']}/20 lags)"]
              for f in ident["fits"] for c in f["channels"]])
     r.para("fit % = 100 (1 - ||y - y_hat|| / ||y - mean(y)||); the simulation is a free run "
            "from the measured motor torque.")

@@ -98,7 +98,9 @@ void PrintFits(const char* title, const std::vector<identification::ValidationRe
     for (const auto& c : v.channels) {
       fmt::print("  {} fit {} %, RMSE {:.4g}, residual {}", c.name,
                  identification::FitPercentText(c.fit_percent), c.rmse,
-                 c.white ? "white" : fmt::format("not white ({}/20 lags)", c.lags_outside));
+                 !c.whiteness_measured ? "whiteness not measured (not finite or constant)"
+                 : c.white             ? "white"
+                                       : fmt::format("not white ({}/20 lags)", c.lags_outside));
     }
     fmt::print("\n");
   }
@@ -325,10 +327,11 @@ int RunIdentify(const IdentifyArguments& args) {
              result.output_error_used ? "output error (multiple shooting)" : "equation error");
   if (result.output_error_used && !result.output_error.parameters.empty()) {
     const auto& oe = result.output_error;
-    // The status is the fit's own (a cost of 0 or not finite is `failed`, never `converged`).
-    fmt::print("output error: {} after {} iterations, {} segments, cost {:.6g} -> {:.6g}\n",
-               identification::FitStatusName(oe.status), oe.iterations, oe.num_segments,
-               oe.initial_cost, oe.final_cost);
+    // The status is the fit's own (a cost of 0 or not finite, or a solve without a usable
+    // solution, is `failed`, never `converged`); the costs are each solve's under its own
+    // weights (numerical outcomes, below), which do not compare across a re-weighting.
+    fmt::print("output error: {} after {} iterations, {} segments\n",
+               identification::FitStatusName(oe.status), oe.iterations, oe.num_segments);
     if (oe.status != identification::FitStatus::kFailed) {
       fmt::print("output error: residual RMS {:.4g} noise sigmas over {} output residuals (the "
                  "data's noise levels; max_residual_rms {:.6g})\n",

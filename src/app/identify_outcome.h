@@ -28,8 +28,9 @@ inline int IdentifyExitCode(const identification::IdentifyResult& result) {
   return kExitFailure;
 }
 
-// One line of counts on `out`: non-finite evaluations, solves and how they ended, the
-// covariance method, faults.
+// One line of counts on `out`: non-finite evaluations, solves and how they ended with their
+// costs (a re-solve's under the noise levels from the previous residuals, so not comparable
+// with the others'), the covariance method, faults.
 inline void PrintNumericalOutcomes(std::FILE* out, const identification::IdentifyResult& r,
                                    const char* indent = "") {
   std::string line = fmt::format("{}numerical outcomes: {} fault(s)", indent, r.faults.size());
@@ -38,8 +39,11 @@ inline void PrintNumericalOutcomes(std::FILE* out, const identification::Identif
     line += fmt::format(", {} of {} residual evaluations not finite, solves:",
                         oe.non_finite_evaluations, oe.residual_evaluations);
     for (const identification::SolveRecord& s : oe.solves) {
-      line += fmt::format(" {} {} ({} it.);", s.stage, identification::FitStatusName(s.termination),
-                          s.iterations);
+      line += fmt::format(" {} {} ({} it., {}cost {} -> {});", s.stage,
+                          identification::FitStatusName(s.termination), s.iterations,
+                          s.reweighted ? "re-weighted " : "",
+                          identification::CostText(s.initial_cost),
+                          identification::CostText(s.final_cost));
     }
     line += fmt::format(" covariance {}", oe.covariance_method);
   }

@@ -1,19 +1,24 @@
-// A fit whose solution does not simulate its log is a failed fit: noise levels re-estimated
-// from such a solution are not finite, and they must never become the weights of a re-solve
-// (weights of 0 make every residual vanish: a cost of ~0, a residual RMS of 0 and a plant
-// file with noise levels of inf) nor reach a plant file. Once on a real recording (it needs
-// the KUKA dataset), once on a synthetic log that reaches the same guard without it.
+// A fit whose solution does not simulate its log is a failed fit, and so is one whose solve
+// Ceres ends without a usable solution: neither may go on to a re-solve weighted by noise
+// levels re-estimated from there (levels of inf give weights of 0, which make every residual
+// vanish: a cost of ~0, a residual RMS of 0 and a plant file with noise levels of inf; finite
+// but huge levels let a re-solve "converge" at a cost near 0), nor reach a plant file. On real
+// recordings (they need the KUKA dataset) and on a synthetic log that reaches the noise-level
+// guard without it.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "identification/identify.h"
+#include "src/io/text_file.h"
 #include "tests/identification/one_way_axis_log.h"
 #include "tests/io/io_test_util.h"
 
@@ -25,16 +30,16 @@ std::string SharedDir() {
   return env != nullptr ? env : "/work/shared";
 }
 
-// A failed output-error fit: fit_failed first among the faults, no plant file (nor a
-// rejected one), no re-solve from the overflowed levels, which stayed the last finite ones.
-void ExpectFailedFitWithoutPlant(const IdentifyResult& r) {
+// A failed output-error fit: `kind` first among the faults, its message with `reason`, no
+// plant file (nor a rejected one), no re-solve, and noise levels that stayed finite.
+void ExpectFailedFitWithoutPlant(const IdentifyResult& r, FaultKind kind,
+                                 const std::string& reason) {
   const OutputErrorResult& oe = r.output_error;
   ASSERT_TRUE(r.output_error_used);
   EXPECT_EQ(oe.status, FitStatus::kFailed) << oe.message;
   ASSERT_FALSE(r.faults.empty());
-  EXPECT_EQ(r.faults.front().kind, FaultKind::kFitFailed) << FormatFaults(r.faults);
-  EXPECT_NE(r.faults.front().message.find("does not simulate the log"), std::string::npos)
-      << r.faults.front().message;
+  EXPECT_EQ(r.faults.front().kind, kind) << FormatFaults(r.faults);
+  EXPECT_NE(r.faults.front().message.find(reason), std::string::npos) << r.faults.front().message;
   EXPECT_TRUE(r.plant.identification_yaml.empty());
   EXPECT_FALSE(r.rejected_plant.has_value());
   // No re-solve ran from the overflowed levels: they stayed the last finite ones.
@@ -43,9 +48,11 @@ void ExpectFailedFitWithoutPlant(const IdentifyResult& r) {
 }
 
 // KUKA KR300 axis 2, recording B, with a stiffness and a joint-damping prior: the full-segment
-// solve fails from the short segments' solution (its cost overflows), and the residuals there
-// overflow the noise levels. Runs in under a second.
-TEST(OutputErrorFailureTest, NoiseLevelsThatOverflowFailTheFitWithoutAPlant) {
+// solve cannot evaluate the short segments' solution (a segment's cost overflows, counted as a
+// non-finite evaluation), and the fit stops there. Before, the solve ran on from a cost of inf,
+// and the residuals of where it ended overflowed the re-estimated noise levels (which then
+// gave weights of 0 and, before that guard, a plant file). Runs in under a second.
+TEST(OutputErrorFailureTest, AFullSegmentStartThatCannotBeEvaluatedFailsTheFitWithoutAPlant) {
   const std::string log = SharedDir() + "/datasets/kuka_kr300/kuka_B_axes23.csv";
   if (!std::filesystem::exists(log)) GTEST_SKIP() << log << " absent";
   const io::testing::ScratchDir dir;
@@ -71,7 +78,80 @@ TEST(OutputErrorFailureTest, NoiseLevelsThatOverflowFailTheFitWithoutAPlant) {
       "    q_load: {column: act_pos_se_deg_2, scale: 0.017453292519943295}\n"
       "    q_motor: {column: act_pos_mot_deg_2, scale: 4.667509085333407}\n"
       "    tau_motor: {column: act_torque_abs_nm_2}\n");
-  ExpectFailedFitWithoutPlant(Identify(options));
+  const IdentifyResult r = Identify(options);
+  ExpectFailedFitWithoutPlant(r, FaultKind::kNonFiniteModel,
+                              "solve 'full segments' ended without a usable solution");
+  EXPECT_GT(r.output_error.non_finite_evaluations, 0);
+  ASSERT_FALSE(r.output_error.solves.empty());
+  EXPECT_EQ(r.output_error.solves.back().stage, "full segments");
+}
+
+// `path` with every row's `columns` (by header name) shifted by `shift`, written with 17
+// significant digits as reports/kuka/run_gravity_zero.sh's awk does (printf "%.17g"); comment
+// lines as they are.
+std::string ShiftedColumns(const std::string& path, const std::vector<std::string>& columns,
+                           double shift) {
+  std::istringstream in(io::ReadTextFile(path));
+  std::string line, out;
+  std::vector<bool> shifted;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') {
+      out += line + "\n";
+      continue;
+    }
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    if (shifted.empty()) {  // the header
+      for (const std::string& f : fields) {
+        shifted.push_back(std::find(columns.begin(), columns.end(), f) != columns.end());
+      }
+    } else {
+      for (std::size_t i = 0; i < fields.size() && i < shifted.size(); ++i) {
+        if (!shifted[i]) continue;
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, "%.17g", std::strtod(fields[i].c_str(), nullptr) + shift);
+        fields[i] = buffer;
+      }
+    }
+    for (std::size_t i = 0; i < fields.size(); ++i) out += (i > 0 ? "," : "") + fields[i];
+    out += "\n";
+  }
+  return out;
+}
+
+// KUKA KR300 axis 3, recording A, its angles shifted by -79 degrees (run_gravity_zero.sh): the
+// short segments converge, and the full-segment solve ends without a usable solution (Ceres:
+// its Jacobian cannot be evaluated, at a cost near 1e203). The continuation went on to a
+// re-solve weighted by that point's residual RMS (9.7e48 noise levels), which "converged" at a
+// cost of 1.8e-14, and identify printed "output error: converged". A failed solve now ends the
+// fit: status failed, no later stage, the fault naming the solve (non_finite_model: the
+// Jacobian's derivatives there are not finite, which ceres::isfinite of a Jet does not see and
+// the residual now counts). Runs in about a second.
+TEST(OutputErrorFailureTest, ASolveWithoutAUsableSolutionEndsTheFitAsFailed) {
+  const std::string log = SharedDir() + "/datasets/kuka_kr300/kuka_A_axes23.csv";
+  if (!std::filesystem::exists(log)) GTEST_SKIP() << log << " absent";
+  const io::testing::ScratchDir dir;
+  IdentifyOptions options;
+  options.model = ModelKind::kRig;
+  options.logs = {dir.Write("kuka_A_axes23.csv",
+                            ShiftedColumns(log, {"act_pos_se_deg_3", "act_pos_mot_deg_3"}, -79.0))};
+  options.spec_path = io::testing::SourcePath("configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml");
+  const IdentifyResult r = Identify(options);
+  const OutputErrorResult& oe = r.output_error;
+  ASSERT_TRUE(r.output_error_used);
+  // The premise: a solve that Ceres ended without a usable solution.
+  const auto failed = std::find_if(oe.solves.begin(), oe.solves.end(), [](const SolveRecord& s) {
+    return s.termination == FitStatus::kFailed;
+  });
+  ASSERT_NE(failed, oe.solves.end()) << "no solve failed: the log no longer tests this";
+  EXPECT_EQ(failed->stage, "full segments");
+  EXPECT_EQ(failed + 1, oe.solves.end()) << (failed + 1)->stage << " ran after the failed solve";
+  EXPECT_EQ(oe.status, FitStatus::kFailed);
+  ExpectFailedFitWithoutPlant(r, FaultKind::kNonFiniteModel,
+                              "solve 'full segments' ended without a usable solution");
+  EXPECT_GT(oe.non_finite_evaluations, 0);
+  for (const SolveRecord& s : oe.solves) EXPECT_FALSE(s.reweighted) << s.stage;
 }
 
 // The one-way rigid-axis log (1e-5 rad encoder noise) with q raised by 1e153 rad from 1.5 s
@@ -100,7 +180,7 @@ TEST(OutputErrorFailureTest, NoiseLevelsThatOverflowOnASyntheticLogFailTheFitWit
                                 "  ranges: {q: [-1e200, 1e200]}\n"
                                 "  parameters: {F_c: {initial: 1.5, fixed: true}}\n");
   const IdentifyResult r = Identify(options);
-  ExpectFailedFitWithoutPlant(r);
+  ExpectFailedFitWithoutPlant(r, FaultKind::kFitFailed, "does not simulate the log");
   EXPECT_NE(r.output_error.message.find("noise levels of q re-estimated from its residuals are "
                                         "not finite"),
             std::string::npos)

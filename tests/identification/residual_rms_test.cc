@@ -122,6 +122,22 @@ TEST(ResidualRmsTest, CountsTheOutputResidualsOnlyAgainstTheDataNoiseLevels) {
   EXPECT_GT(oe.residual_rms_sigma, 100.0);
   // The case tells the two yardsticks apart: in the re-estimated levels it is near 1.
   EXPECT_LT(RmsIn(oe, oe.channel_sigma), 0.05 * in_data_levels);
+  // Each solve's costs are under its own weights: the first two under the data's levels, the
+  // re-solve under the re-estimated ones, whose cost sqrt(2 cost / N) is near 1 (1.41 here)
+  // however far the fit is from its log, so it does not compare with the others'.
+  for (const SolveRecord& s : oe.solves) {
+    EXPECT_TRUE(std::isfinite(s.initial_cost) && s.initial_cost > 0.0) << s.stage;
+    EXPECT_TRUE(std::isfinite(s.final_cost) && s.final_cost > 0.0) << s.stage;
+    EXPECT_LE(s.final_cost, s.initial_cost) << s.stage;
+  }
+  EXPECT_EQ(oe.solves[0].initial_cost, oe.initial_cost);
+  EXPECT_EQ(oe.solves.back().final_cost, oe.final_cost);
+  EXPECT_FALSE(oe.solves[0].reweighted);
+  EXPECT_FALSE(oe.solves[1].reweighted);
+  EXPECT_TRUE(oe.solves[2].reweighted);
+  const double n = static_cast<double>(oe.num_residuals);
+  EXPECT_LT(std::sqrt(2.0 * oe.solves[2].final_cost / n), 2.0);
+  EXPECT_GT(std::sqrt(2.0 * oe.solves[1].final_cost / n), 50.0);
 }
 
 // The measuring evaluation after the last solve is not a trial of the solver: the counts are
