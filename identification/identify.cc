@@ -660,6 +660,9 @@ void RunIdentification(const IdentifyOptions& options, IdentifyResult* result) {
   io::PlantFile plant = PlantFromEstimates(options, *result, FinalValues(kind, *result),
                                            logs.estimation.front().sample_time);
   if (rejected) {
+    for (const IdentificationFault& f : result->faults) {
+      plant.rejected.push_back(fmt::format("{}: {}", FaultKindName(f.kind), f.message));
+    }
     result->rejected_plant = std::move(plant);
   } else {
     result->plant = std::move(plant);

@@ -156,6 +156,13 @@ PlantFile ReadPlant(const YamlNode& root) {
   root.ExpectKeys({"plant"});
   const YamlNode plant = root.Get("plant");
   plant.ExpectMap();
+  if (const auto node = plant.Find("rejected")) {
+    node->Fail(fmt::format(
+        "this plant was rejected by identify ({}) and is kept beside its --out for inspection "
+        "only: it is no result, so it is not read as one; fix the identification (the reasons "
+        "are this key's list), or delete this key to use the plant anyway",
+        node->IsList() ? fmt::format("{} fault(s)", node->Elements().size()) : node->Describe()));
+  }
   const std::string model = plant.Get("model").AsChoice({kTwoLink, kRig, kRigidAxis});
 
   std::vector<std::string> allowed = {"model", "parameters", "uncertainty", "covariance",
@@ -239,7 +246,9 @@ PlantFile ParsePlantFile(const std::string& text, const std::string& source_name
 }
 
 std::string FormatPlantFile(const PlantFile& plant) {
-  JsonValue out(JsonValue::Object{{"model", PlantModelName(plant.model)}});
+  JsonValue out = JsonValue::EmptyObject();
+  if (!plant.rejected.empty()) out.Set("rejected", plant.rejected);
+  out.Set("model", PlantModelName(plant.model));
   if (const auto* arm = std::get_if<models::TwoLinkFlexibleArm<double>>(&plant.model)) {
     out.Set("link_inertia", arm->link_inertia() == models::LinkInertia::kUniformRod ? kUniformRod
                                                                                      : kPointMass);
@@ -281,8 +290,12 @@ std::string FormatPlantFile(const PlantFile& plant) {
   if (!plant.identification_yaml.empty()) {
     out.Set("identification", JsonValue::CarriedYaml(plant.identification_yaml));
   }
-  return "# Plant model (ninatune plant file, DESIGN.md section 9).\n" +
-         FormatYaml(JsonValue(JsonValue::Object{{"plant", std::move(out)}}));
+  const char* header =
+      plant.rejected.empty()
+          ? "# Plant model (ninatune plant file, DESIGN.md section 9).\n"
+          : "# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for\n"
+            "# inspection only, not a result; plant.rejected says why, and no command reads it.\n";
+  return header + FormatYaml(JsonValue(JsonValue::Object{{"plant", std::move(out)}}));
 }
 
 void WritePlantFile(const std::string& path, const PlantFile& plant) {

@@ -11,6 +11,13 @@
 //     uncertainty: {J_load: 0.004}   # optional, 1-sigma (>= 0), any subset of the parameters
 //     covariance: [[...], ...]       # optional, n x n in parameter order, symmetric, diag >= 0
 //     identification: {...}         # optional map, carried through verbatim (not interpreted)
+//     rejected: ['validation_rejected: ...']  # only in identify's <out>.rejected.yaml
+//
+// `rejected` (written first, before `model`) marks a plant that `identify` rejected (a free-run
+// fit below min_fit_percent, a residual RMS above max_residual_rms): its faults, one string
+// each. It is kept beside --out for inspection and is no result, so reading it is refused
+// (core::InputError at the key: tune, verify, export, simulate, compare and synth-log all read
+// plants through this file); deleting the key is the deliberate way to use it anyway.
 //
 // Parameter names and order are the models' Fields() tables (two_link_flexible_arm.h,
 // flexible_joint_rig.h, rigid_axis.h); the same table drives reading and writing, so
@@ -37,6 +44,7 @@ struct PlantFile {
   std::map<std::string, double> uncertainty;    // 1-sigma, keyed by parameter name
   std::vector<std::vector<double>> covariance;  // empty, or n x n in parameter order
   std::string identification_yaml;              // the `identification` map as YAML; "" if absent
+  std::vector<std::string> rejected;            // identify's faults; empty for a result
 };
 
 // "two_link_flexible_arm", "flexible_joint_rig" or "rigid_axis".
@@ -44,7 +52,8 @@ std::string PlantModelName(const PlantModel& model);
 // The model's parameter names in packing order.
 std::vector<std::string> PlantParameterNames(const PlantModel& model);
 
-// Reads and validates a plant file. Throws core::InputError naming file, line and key.
+// Reads and validates a plant file. Throws core::InputError naming file, line and key (also
+// for a rejected plant, at `plant.rejected`).
 PlantFile LoadPlantFile(const std::string& path);
 // Same, from text; `source_name` stands for the file name in messages.
 PlantFile ParsePlantFile(const std::string& text, const std::string& source_name);

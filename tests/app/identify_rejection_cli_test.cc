@@ -28,6 +28,23 @@ TEST(IdentifyRejectionCliTest, BelowMinFitExitsOneAndWritesOnlyTheRejectedPlant)
   EXPECT_TRUE(fs::exists(dir / "plant.rejected.yaml"));
   EXPECT_NE(r.output.find("plant.rejected.yaml (for inspection; not a result)"), std::string::npos)
       << r.output;
+  // No command takes the rejected plant for a result (tune tuned gains on it, exit 0).
+  const std::string rejected = (dir / "plant.rejected.yaml").string();
+  for (const std::string& command :
+       {"tune --problem " + SourcePath("configs/pipeline/rig_tune.yaml") + " --plant " + rejected +
+            " --out " + (dir / "gains.yaml").string() + " --quiet",
+        "simulate --plant " + rejected + " --gains " + SourcePath("configs/gains/rig_table5.yaml") +
+            " --scenario " + SourcePath("configs/scenarios/section7_ramp_swing.yaml") + " --out " +
+            (dir / "sim").string()}) {
+    const CliResult refused = RunNinatune(command);
+    EXPECT_EQ(refused.exit_code, 2) << command << refused.output;
+    EXPECT_NE(refused.output.find("plant.rejected.yaml:4: 'plant.rejected': this plant was "
+                                  "rejected by identify (1 fault(s))"),
+              std::string::npos)
+        << refused.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "gains.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "sim"));
   // The same log at the default threshold is a result.
   fs::remove(dir / "plant.rejected.yaml");
   r = RunNinatune(base);

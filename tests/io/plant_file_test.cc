@@ -171,6 +171,29 @@ TEST(PlantFileTest, WriteThenLoadFromDiskGivesTheSamePlant) {
   EXPECT_EQ(dir.Entries(), std::vector<std::string>{"plant.yaml"});
 }
 
+// A plant that identify rejected (its <out>.rejected.yaml) is kept for inspection and is no
+// result: reading it is refused at its `rejected` key, which comes first (before the model), and
+// its header says so. `tune --plant x.rejected.yaml` used to tune gains on it and exit 0.
+// Without the key the same text reads (the deliberate way to use it anyway).
+TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
+  PlantFile rejected = Parse(kRigText);
+  rejected.rejected = {"validation_rejected: the identified plant's free-run fit is below "
+                       "min_fit_percent 50 %: q_load 12 %",
+                       "validation_rejected: the residual RMS is 621.5 noise sigmas"};
+  const std::string text = FormatPlantFile(rejected);
+  EXPECT_EQ(text.rfind("# Plant model REJECTED by identify", 0), 0u) << text;
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(text); }, "plant.yaml", 4, "plant.rejected",
+                               "this plant was rejected by identify (2 fault(s)) and is kept "
+                               "beside its --out for inspection only"))
+      << text;
+  const std::string line = "  rejected:\n";
+  const std::size_t at = text.find(line);
+  ASSERT_NE(at, std::string::npos) << text;
+  std::string kept = text;
+  kept.erase(at, text.find("  model:") - at);
+  ExpectSamePlantFile(Parse(kept), Parse(kRigText));
+}
+
 TEST(PlantFileTest, MissingParameterIsNamedWithTheModelsList) {
   EXPECT_TRUE(ThrowsInputError([] { Parse(Replace(kRigText, "    k_d: 1.54\n", "")); },
                                "plant.yaml", 4, "plant.parameters.k_d", "missing parameter 'k_d'"));
