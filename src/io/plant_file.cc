@@ -152,17 +152,35 @@ double ReadCoulombVelocity(const YamlNode& node) {
 
 namespace {
 
+// A rejected plant written before `rejected` marked it: its identification block counts a
+// validation_rejected fault, which no result has (identify writes --out only without faults).
+void RefuseUnmarkedRejectedPlant(const YamlNode& plant) {
+  const auto identification = plant.Find("identification");
+  if (!identification || !identification->IsMap()) return;
+  const auto outcomes = identification->Find("numerical_outcomes");
+  if (!outcomes || !outcomes->IsMap()) return;
+  const auto faults = outcomes->Find("faults");
+  if (!faults || !faults->IsMap()) return;
+  const auto count = faults->Find("validation_rejected");
+  if (!count || !count->IsScalar() || count->AsString() == "0") return;
+  count->Fail("this plant records identify's validation_rejected fault(s): it is a rejected "
+              "plant (from before rejected plants were marked plant.rejected), kept for "
+              "inspection only and not read as a result; fix the identification, or set this "
+              "count to 0 to use the plant anyway");
+}
+
 PlantFile ReadPlant(const YamlNode& root) {
   root.ExpectKeys({"plant"});
   const YamlNode plant = root.Get("plant");
   plant.ExpectMap();
-  if (const auto node = plant.Find("rejected")) {
+  if (const auto node = plant.Find("rejected")) {  // whatever its value
     node->Fail(fmt::format(
-        "this plant was rejected by identify ({}) and is kept beside its --out for inspection "
-        "only: it is no result, so it is not read as one; fix the identification (the reasons "
-        "are this key's list), or delete this key to use the plant anyway",
+        "this plant was rejected by identify ({}) and is kept for inspection only: it is no "
+        "result, so it is not read as one; fix the identification (the reasons are this key's "
+        "list), or delete this key to use the plant anyway",
         node->IsList() ? fmt::format("{} fault(s)", node->Elements().size()) : node->Describe()));
   }
+  RefuseUnmarkedRejectedPlant(plant);
   const std::string model = plant.Get("model").AsChoice({kTwoLink, kRig, kRigidAxis});
 
   std::vector<std::string> allowed = {"model", "parameters", "uncertainty", "covariance",
@@ -294,7 +312,8 @@ std::string FormatPlantFile(const PlantFile& plant) {
       plant.rejected.empty()
           ? "# Plant model (ninatune plant file, DESIGN.md section 9).\n"
           : "# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for\n"
-            "# inspection only, not a result; plant.rejected says why, and no command reads it.\n";
+            "# inspection only, not a result; plant.rejected says why, and no command reads the\n"
+            "# file while that key is there.\n";
   return header + FormatYaml(JsonValue(JsonValue::Object{{"plant", std::move(out)}}));
 }
 

@@ -15,15 +15,18 @@
 //
 // `rejected` (written first, before `model`) marks a plant that `identify` rejected (a free-run
 // fit below min_fit_percent, a residual RMS above max_residual_rms): its faults, one string
-// each. It is kept beside --out for inspection and is no result, so reading it is refused
-// (core::InputError at the key: tune, verify, export, simulate, compare and synth-log all read
-// plants through this file); deleting the key is the deliberate way to use it anyway.
+// each. It is kept for inspection (identify's <out>.rejected.yaml, run's
+// identify/plant.rejected.yaml) and is no result, so reading it is refused, whatever the key's
+// value (core::InputError at the key; every command that reads a plant file reads it here);
+// deleting the key is the deliberate way to use it anyway. A rejected plant written before the
+// key existed is refused by its identification block's count of validation_rejected faults
+// (identification.numerical_outcomes.faults.validation_rejected > 0, which no result has).
 //
 // Parameter names and order are the models' Fields() tables (two_link_flexible_arm.h,
 // flexible_joint_rig.h, rigid_axis.h); the same table drives reading and writing, so
-// ParsePlantFile(FormatPlantFile(p)) == p bit for bit. Every parameter must be given (a plant
-// file is a measurement, so a silent default would be a lie); values must pass
-// models::ValidityProblems (rigid axis: M > 0, F_v >= 0, F_c >= 0, offset any).
+// ParsePlantFile(FormatPlantFile(p)) == p bit for bit (for p.rejected empty). Every parameter
+// must be given (a plant file is a measurement, so a silent default would be a lie); values
+// must pass models::ValidityProblems (rigid axis: M > 0, F_v >= 0, F_c >= 0, offset any).
 #pragma once
 
 #include <map>

@@ -35,10 +35,11 @@ TEST(IdentifyRejectionCliTest, BelowMinFitExitsOneAndWritesOnlyTheRejectedPlant)
             " --out " + (dir / "gains.yaml").string() + " --quiet",
         "simulate --plant " + rejected + " --gains " + SourcePath("configs/gains/rig_table5.yaml") +
             " --scenario " + SourcePath("configs/scenarios/section7_ramp_swing.yaml") + " --out " +
-            (dir / "sim").string()}) {
+            (dir / "sim").string(),
+        "verify --plant " + rejected + " --gains " + SourcePath("configs/gains/rig_table5.yaml")}) {
     const CliResult refused = RunNinatune(command);
     EXPECT_EQ(refused.exit_code, 2) << command << refused.output;
-    EXPECT_NE(refused.output.find("plant.rejected.yaml:4: 'plant.rejected': this plant was "
+    EXPECT_NE(refused.output.find("plant.rejected.yaml:5: 'plant.rejected': this plant was "
                                   "rejected by identify (1 fault(s))"),
               std::string::npos)
         << refused.output;
@@ -177,6 +178,8 @@ std::string ExpectRunStopsBeforeTune(const fs::path& dir, const std::string& log
   EXPECT_NE(r.output.find("  tune: not run"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "identify" / "plant.yaml"));
   EXPECT_TRUE(fs::exists(out / "identify" / "plant.rejected.yaml"));
+  EXPECT_NE(ReadText(out / "identify" / "plant.rejected.yaml").find("\n  rejected:\n    - 'validation_rejected: "),
+            std::string::npos);  // marked, so that no later command reads it
   EXPECT_FALSE(fs::exists(out / "tune"));
   return r.output;
 }

@@ -212,6 +212,8 @@ TEST(ResidualRmsTest, TheRejectionNamesOnlyLoggedChannelsAndTheFixedParameters) 
             std::string::npos)
       << m;
   ASSERT_TRUE(r.rejected_plant.has_value());
+  ASSERT_EQ(r.rejected_plant->rejected.size(), r.faults.size());  // marked with its faults
+  EXPECT_EQ(r.rejected_plant->rejected.front().rfind("validation_rejected: ", 0), 0u);
   const io::YamlNode y = io::YamlNode::Parse(r.rejected_plant->identification_yaml, "plant");
   EXPECT_TRUE(y.Get("data_noise_sigma").Find("q_motor").has_value());
   EXPECT_FALSE(y.Get("data_noise_sigma").Find("tau_load").has_value());

@@ -182,16 +182,35 @@ TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
                        "validation_rejected: the residual RMS is 621.5 noise sigmas"};
   const std::string text = FormatPlantFile(rejected);
   EXPECT_EQ(text.rfind("# Plant model REJECTED by identify", 0), 0u) << text;
-  EXPECT_TRUE(ThrowsInputError([&] { Parse(text); }, "plant.yaml", 4, "plant.rejected",
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(text); }, "plant.yaml", 5, "plant.rejected",
                                "this plant was rejected by identify (2 fault(s)) and is kept "
-                               "beside its --out for inspection only"))
+                               "for inspection only"))
       << text;
-  const std::string line = "  rejected:\n";
-  const std::size_t at = text.find(line);
+  const std::size_t at = text.find("  rejected:\n");
   ASSERT_NE(at, std::string::npos) << text;
   std::string kept = text;
   kept.erase(at, text.find("  model:") - at);
   ExpectSamePlantFile(Parse(kept), Parse(kRigText));
+  // Any value of the key is refused.
+  EXPECT_TRUE(ThrowsInputError([] { Parse(Replace(kRigText, "plant:\n", "plant:\n  rejected: false\n")); },
+                               "plant.yaml", 2, "plant.rejected", "rejected by identify"));
+}
+
+// A rejected plant written before `plant.rejected` existed is known by its identification
+// block's count of validation_rejected faults (no result has one): refused at that count; a
+// count of 0 (every result's) reads.
+TEST(PlantFileTest, AnUnmarkedRejectedPlantIsRefusedByItsFaultCount) {
+  const std::string block =
+      "  identification:\n"                                               // 13
+      "    numerical_outcomes:\n"                                         // 14
+      "      faults: {fit_failed: 0, validation_rejected: COUNT}\n";      // 15
+  const std::string rejected = std::string(kRigText) + Replace(block, "COUNT", "2");
+  EXPECT_TRUE(ThrowsInputError(
+      [&] { Parse(rejected); }, "plant.yaml", 15,
+      "plant.identification.numerical_outcomes.faults.validation_rejected",
+      "this plant records identify's validation_rejected fault(s): it is a rejected plant"));
+  const PlantFile result = Parse(std::string(kRigText) + Replace(block, "COUNT", "0"));
+  EXPECT_NE(result.identification_yaml.find("validation_rejected: 0"), std::string::npos);
 }
 
 TEST(PlantFileTest, MissingParameterIsNamedWithTheModelsList) {
