@@ -28,33 +28,28 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
   }
   c.fit_percent = var2 > 0.0 ? 100.0 * (1.0 - std::sqrt(err2 / var2)) : 0.0;
   c.rmse = std::sqrt(err2 / static_cast<double>(n));
-  // The autocorrelation of the residual over its largest magnitude, so that a diverged run's
-  // residual (1e150 and more) does not overflow the sums; a residual that is not finite, or
-  // constant (its variation within 1e-12 of its size, the rounding of its mean), has none:
-  // whiteness not measured.
-  double scale = 0.0;
-  for (const double v : e) scale = std::max(scale, std::abs(v));  // NaN is skipped: below
-  const bool finite = std::all_of(e.begin(), e.end(), [](double v) { return std::isfinite(v); });
-  double e_mean = 0.0, spread = 0.0;
-  if (finite && scale > 0.0) {
-    for (double& v : e) {
-      v /= scale;
-      e_mean += v;
-    }
-    e_mean /= static_cast<double>(n);
-    for (double& v : e) {
-      v -= e_mean;
-      spread = std::max(spread, std::abs(v));
-    }
+  // Whiteness is not measured for a residual whose sum of squares is not finite (a diverged
+  // run: RMSE inf), nor for one in which a single sample holds more than half of the sum of
+  // squares about the mean (a free run that diverges within a few samples: the
+  // autocorrelation is then that sample's, and an explosive growth, 1e10 a sample, reads as
+  // white), nor for a constant one (its variation within 1e-12 of its size, the rounding of
+  // its mean). Otherwise every sum below is at most err2.
+  double e_mean = 0.0;
+  for (const double v : e) e_mean += v;
+  e_mean /= static_cast<double>(n);
+  double r0 = 0.0, largest_square = 0.0;
+  for (double& v : e) {
+    v -= e_mean;
+    r0 += v * v;
+    largest_square = std::max(largest_square, v * v);
   }
-  c.whiteness_measured = finite && spread > 1e-12;
+  c.whiteness_measured =
+      std::isfinite(err2) && r0 > 1e-24 * err2 && largest_square <= 0.5 * r0;
   if (!c.whiteness_measured) {
     c.measured = std::move(measured);
     c.simulated = std::move(simulated);
     return c;
   }
-  double r0 = 0.0;
-  for (const double v : e) r0 += v * v;
   const double band = 1.96 / std::sqrt(static_cast<double>(n));
   for (int lag = 1; lag <= 20; ++lag) {
     double r = 0.0;

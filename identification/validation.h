@@ -19,9 +19,10 @@
 //
 // Per channel: fit % = 100 (1 - ||y - y_hat|| / ||y - mean(y)||), RMSE, and whiteness: the
 // residual's normalised autocorrelation at lags 1..20 (in samples of the channel) against the
-// 95 % band +-1.96/sqrt(N); "white" when at most 1 lag of 20 falls outside. A residual that
-// is not finite (a diverged run) or constant has no autocorrelation: whiteness_measured is
-// false, and it is neither white nor counted.
+// 95 % band +-1.96/sqrt(N); "white" when at most 1 lag of 20 falls outside. A residual whose
+// sum of squares is not finite (a diverged run, RMSE inf), one whose largest sample holds more
+// than half of its sum of squares about the mean (a run that diverges within a few samples),
+// and a constant one are not tested: whiteness_measured is false, neither white nor counted.
 #pragma once
 
 #include <string>

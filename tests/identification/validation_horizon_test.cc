@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -105,46 +106,43 @@ TEST(ValidationHorizonTest, ADivergedFitPercentPrintsInFourDigits) {
   EXPECT_EQ(FitPercentText(std::nan("")), "nan");
 }
 
-// The whiteness of a residual: a diverged run's residual (growing to 1e170, whose squares
-// overflow) is as correlated as a residual gets, 20 lags of 20 outside the band (it printed
-// "residual white": its sums were inf and every comparison with their NaN ratio false); one
-// that is not finite, or constant, has no autocorrelation to test: neither white nor counted.
+// The whiteness of a residual. Diverged free runs printed "residual white": KUKA axis 3 A with
+// its angles shifted (RMSE 4.8e114, finite: 1 lag of 20 outside, since a window that explodes
+// within a few samples decides the autocorrelation), and a residual growing to 1e170 (its sum
+// of squares inf, every comparison with the NaN ratio false: 0 lags). Neither is tested now,
+// nor is a constant residual or one with a NaN; a large but finite, spread sum of squares is
+// (a ramp's residual: 20 lags of 20 outside at any scale).
 TEST(ValidationHorizonTest, ADivergedOrConstantResidualIsNotCalledWhite) {
   const int n = 500;
-  const std::vector<double> measured(n, 0.0), offset(n, 0.25);
-  std::vector<double> diverged(n), ramp(n);
+  const std::vector<double> measured(n, 0.0), offset(n, 0.25), tenth(n, 0.1);
+  std::vector<double> diverged(n), explosive(n, 0.0), finite_explosive(n, 1e-3), ramp(n);
   for (int i = 0; i < n; ++i) {
     diverged[i] = std::pow(10.0, 150.0 + 0.04 * i);  // 1e150 .. 1e170
     ramp[i] = 1e-3 * i;
   }
-  const ChannelValidation d = CompareChannel("q_load", measured, diverged);
-  EXPECT_TRUE(d.whiteness_measured);
-  EXPECT_FALSE(d.white);
-  EXPECT_EQ(d.lags_outside, 20);
-  diverged.back() = INFINITY;
-  const ChannelValidation inf = CompareChannel("q_load", measured, diverged);
-  EXPECT_FALSE(inf.whiteness_measured);
-  EXPECT_FALSE(inf.white);
-  const ChannelValidation c = CompareChannel("q_load", measured, offset);
-  EXPECT_FALSE(c.whiteness_measured);
-  EXPECT_FALSE(c.white);
-  // a constant that is not a binary fraction is constant too
-  const std::vector<double> tenth(n, 0.1);
-  EXPECT_FALSE(CompareChannel("q_load", measured, tenth).whiteness_measured);
+  for (int i = 0; i < 5; ++i) {
+    explosive[n - 5 + i] = std::pow(10.0, 260.0 + 10.0 * i);          // RMSE inf
+    finite_explosive[n - 5 + i] = std::pow(10.0, 74.0 + 10.0 * i);    // RMSE 4.9e112
+  }
+  EXPECT_TRUE(std::isfinite(CompareChannel("q_load", measured, finite_explosive).rmse));
+  for (const std::vector<double>* run : std::initializer_list<const std::vector<double>*>{
+           &diverged, &explosive, &finite_explosive, &offset, &tenth}) {
+    const ChannelValidation c = CompareChannel("q_load", measured, *run);
+    EXPECT_FALSE(c.whiteness_measured) << c.rmse;
+    EXPECT_FALSE(c.white) << c.rmse;
+  }
+  EXPECT_FALSE(std::isfinite(CompareChannel("q_load", measured, diverged).rmse));
   std::vector<double> nan_run = ramp;
   nan_run[100] = std::nan("");
   EXPECT_FALSE(CompareChannel("q_load", measured, nan_run).whiteness_measured);
-  // A ramp's residual is as correlated as a residual gets: 20 lags of 20 outside, at 0.5 and at
-  // 5e153 at most alike (the sums are of the residual over its largest magnitude).
-  const ChannelValidation r = CompareChannel("q_load", measured, ramp);
-  EXPECT_TRUE(r.whiteness_measured);
-  EXPECT_FALSE(r.white);
-  EXPECT_EQ(r.lags_outside, 20);
-  std::vector<double> huge_ramp = ramp;
-  for (double& v : huge_ramp) v *= 1e154;  // squares summing past 1e308
-  const ChannelValidation h = CompareChannel("q_load", measured, huge_ramp);
-  EXPECT_TRUE(h.whiteness_measured);
-  EXPECT_EQ(h.lags_outside, 20);
+  for (const double scale : {1.0, 1e100}) {
+    std::vector<double> scaled = ramp;
+    for (double& v : scaled) v *= scale;
+    const ChannelValidation r = CompareChannel("q_load", measured, scaled);
+    EXPECT_TRUE(r.whiteness_measured) << scale;
+    EXPECT_FALSE(r.white) << scale;
+    EXPECT_EQ(r.lags_outside, 20) << scale;
+  }
 }
 
 }  // namespace
