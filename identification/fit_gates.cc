@@ -1,11 +1,10 @@
 #include "identification/fit_gates.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "identification/message_text.h"
@@ -44,14 +43,15 @@ void AddOutputErrorFaults(const OutputErrorResult& oe, std::size_t num_logs,
   if (oe.status == FitStatus::kFailed) {  // its message says why and ends with Ceres's
     if (oe.non_finite_evaluations > 0) {
       faults->push_back(
-          {FaultKind::kNonFiniteModel, {},
+          {FaultKind::kNonFiniteModel,
+           {},
            fmt::format("the output-error fit failed: {} of {} residual evaluations were not "
                        "finite (the RK4 shooting of the model diverged); check the spec's "
                        "initial values and output_error_decimation ({})",
                        oe.non_finite_evaluations, oe.residual_evaluations, oe.message)});
     } else {
-      faults->push_back({FaultKind::kFitFailed, {},
-                         fmt::format("the output-error fit failed: {}", oe.message)});
+      faults->push_back(
+          {FaultKind::kFitFailed, {}, fmt::format("the output-error fit failed: {}", oe.message)});
     }
     return;
   }

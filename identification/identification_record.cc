@@ -162,16 +162,15 @@ JsonValue IdentifyRecordJson(const std::string& model, const id::IdentifyResult&
                                                           return JsonValue(row);
                                                         })}})
           : JsonValue();
-  const JsonValue output_error = r.output_error_used
-                                     ? JsonValue(Object{{"status", id::FitStatusName(oe.status)},
-                                                        {"message", oe.message},
-                                                        {"iterations", oe.iterations},
-                                                        {"segments", oe.num_segments},
-                                                        {"initial_cost", oe.initial_cost},
-                                                        {"final_cost", oe.final_cost},
-                                                        {"residual_rms_sigma",
-                                                         oe.RecordedResidualRms()}})
-                                     : JsonValue();
+  const JsonValue output_error =
+      r.output_error_used ? JsonValue(Object{{"status", id::FitStatusName(oe.status)},
+                                             {"message", oe.message},
+                                             {"iterations", oe.iterations},
+                                             {"segments", oe.num_segments},
+                                             {"initial_cost", oe.initial_cost},
+                                             {"final_cost", oe.final_cost},
+                                             {"residual_rms_sigma", oe.RecordedResidualRms()}})
+                          : JsonValue();
   JsonValue fits = JsonValue::EmptyArray();
   AppendFitsJson("estimation", r.estimation_fit, &fits);
   AppendFitsJson("validation", r.validation, &fits);

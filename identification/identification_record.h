@@ -40,8 +40,9 @@ io::JsonValue IdentifyLogJson(const std::string& role, const std::string& path,
 
 // identify/identify.json: {"model", "method", "seconds", "output_error" ({"status", "message",
 // "iterations", "segments", "initial_cost" (the first solve's), "final_cost" (the last's,
-// under its own weights), "residual_rms_sigma"}; null for the equation error), "logs" (IdentifyLogJson), "warnings", "faults", "parameters": [{"name",
-// "value", "sigma", "lower95", "upper95", "fixed", "identifiable", "at_zero"}], "correlation"
+// under its own weights), "residual_rms_sigma"}; null for the equation error), "logs"
+// (IdentifyLogJson), "warnings", "faults", "parameters": [{"name", "value", "sigma", "lower95",
+// "upper95", "fixed", "identifiable", "at_zero"}], "correlation"
 // ({"names", "matrix"} or null), "not_separable", "fits": [{"role", "source", "channels":
 // [{"name", "fit_percent", "rmse", "white", "lags_outside"}]}], "validation_csv"}.
 io::JsonValue IdentifyRecordJson(const std::string& model, const IdentifyResult& r,

@@ -525,9 +525,8 @@ void ShootingProblem<Model>::Conclude() {
   // of a real log never fits exactly, and a start whose shooting cost is not finite (an
   // unstable equation-error start) leaves nothing to converge from. (A failed solve says so
   // itself, with its costs: failure_.)
-  if (!solve_failed_ &&
-      (!std::isfinite(result.initial_cost) || !std::isfinite(result.final_cost) ||
-       !(result.final_cost > 0.0))) {
+  if (!solve_failed_ && (!std::isfinite(result.initial_cost) || !std::isfinite(result.final_cost) ||
+                         !(result.final_cost > 0.0))) {
     result.status = FitStatus::kFailed;
     result.message = fmt::format(
         "the shooting cost went from {:.6g} to {:.6g}, which is not a fit (a cost of 0 or not "

@@ -153,8 +153,9 @@
 // usable solution (FAILURE: its residuals or Jacobian not evaluable at its start or at an
 // accepted step, or its linear solver failing; Ceres then restores the solve's start) ends the
 // fit as failed: no later stage starts from there (a re-solve weighted by the residuals of a
-// diverged point "converges" at a cost near 0 whatever the fit). Rank deficiency of the Schur complement gives
-// rank_deficiencies (and the not_separable text), except for a positive parameter held at
+// diverged point "converges" at a cost near 0 whatever the fit). Rank deficiency of the Schur
+// complement gives rank_deficiencies (and the not_separable text), except for a positive
+// parameter held at
 // zero: the fit drove it below 1e-6 of its start (or of its prior's scale) and the data alone
 // cannot tell it from 0 (their white information on z = log p, with the others known, below
 // 1.96^2); its z-column vanishes with p = exp(z), so the rank is lost to the parametrisation,

@@ -43,8 +43,7 @@ ChannelValidation CompareChannel(const std::string& name, std::vector<double> me
     r0 += v * v;
     largest_square = std::max(largest_square, v * v);
   }
-  c.whiteness_measured =
-      std::isfinite(err2) && r0 > 1e-24 * err2 && largest_square <= 0.5 * r0;
+  c.whiteness_measured = std::isfinite(err2) && r0 > 1e-24 * err2 && largest_square <= 0.5 * r0;
   if (!c.whiteness_measured) {
     c.measured = std::move(measured);
     c.simulated = std::move(simulated);

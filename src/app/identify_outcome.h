@@ -39,11 +39,11 @@ inline void PrintNumericalOutcomes(std::FILE* out, const identification::Identif
     line += fmt::format(", {} of {} residual evaluations not finite, solves:",
                         oe.non_finite_evaluations, oe.residual_evaluations);
     for (const identification::SolveRecord& s : oe.solves) {
-      line += fmt::format(" {} {} ({} it., {}cost {} -> {});", s.stage,
-                          identification::FitStatusName(s.termination), s.iterations,
-                          s.reweighted ? "re-weighted " : "",
-                          identification::CostText(s.initial_cost),
-                          identification::CostText(s.final_cost));
+      line +=
+          fmt::format(" {} {} ({} it., {}cost {} -> {});", s.stage,
+                      identification::FitStatusName(s.termination), s.iterations,
+                      s.reweighted ? "re-weighted " : "", identification::CostText(s.initial_cost),
+                      identification::CostText(s.final_cost));
     }
     line += fmt::format(" covariance {}", oe.covariance_method);
   }

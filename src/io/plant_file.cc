@@ -163,10 +163,11 @@ void RefuseUnmarkedRejectedPlant(const YamlNode& plant) {
   if (!faults || !faults->IsMap()) return;
   const auto count = faults->Find("validation_rejected");
   if (!count || !count->IsScalar() || count->AsString() == "0") return;
-  count->Fail("this plant records identify's validation_rejected fault(s): it is a rejected "
-              "plant (from before rejected plants were marked plant.rejected), kept for "
-              "inspection only and not read as a result; fix the identification, or set this "
-              "count to 0 to use the plant anyway");
+  count->Fail(
+      "this plant records identify's validation_rejected fault(s): it is a rejected "
+      "plant (from before rejected plants were marked plant.rejected), kept for "
+      "inspection only and not read as a result; fix the identification, or set this "
+      "count to 0 to use the plant anyway");
 }
 
 PlantFile ReadPlant(const YamlNode& root) {

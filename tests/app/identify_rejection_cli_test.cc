@@ -178,7 +178,8 @@ std::string ExpectRunStopsBeforeTune(const fs::path& dir, const std::string& log
   EXPECT_NE(r.output.find("  tune: not run"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "identify" / "plant.yaml"));
   EXPECT_TRUE(fs::exists(out / "identify" / "plant.rejected.yaml"));
-  EXPECT_NE(ReadText(out / "identify" / "plant.rejected.yaml").find("\n  rejected:\n    - 'validation_rejected: "),
+  EXPECT_NE(ReadText(out / "identify" / "plant.rejected.yaml")
+                .find("\n  rejected:\n    - 'validation_rejected: "),
             std::string::npos);  // marked, so that no later command reads it
   EXPECT_FALSE(fs::exists(out / "tune"));
   return r.output;

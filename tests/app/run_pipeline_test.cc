@@ -390,7 +390,9 @@ TEST_F(RunPipelineTest, NumericalOutcomesAreInTheSummaryTheStampsAndTheReport) {
   }
   EXPECT_NE(ident.find("\"non_finite_evaluations\":"), std::string::npos) << ident;
   // Every solve with its costs and its weights (the data's levels; no re-solve here).
-  EXPECT_NE(ident.find("{\"stage\":\"short segments\",\"termination\":\"converged\","), std::string::npos) << ident;
+  EXPECT_NE(ident.find("{\"stage\":\"short segments\",\"termination\":\"converged\","),
+            std::string::npos)
+      << ident;
   EXPECT_NE(ident.find("\"initial_cost\":"), std::string::npos) << ident;
   EXPECT_NE(ident.find("\"weights\":\"data_noise\"}"), std::string::npos) << ident;
   // Verification: the failed scenario simulations (and their kinds).

@@ -110,7 +110,8 @@ std::string ShiftedColumns(const std::string& path, const std::vector<std::strin
       for (std::size_t i = 0; i < fields.size() && i < shifted.size(); ++i) {
         if (!shifted[i]) continue;
         char buffer[64];
-        std::snprintf(buffer, sizeof buffer, "%.17g", std::strtod(fields[i].c_str(), nullptr) + shift);
+        std::snprintf(buffer, sizeof buffer, "%.17g",
+                      std::strtod(fields[i].c_str(), nullptr) + shift);
         fields[i] = buffer;
       }
     }
@@ -136,7 +137,8 @@ TEST(OutputErrorFailureTest, ASolveWithoutAUsableSolutionEndsTheFitAsFailed) {
   options.model = ModelKind::kRig;
   options.logs = {dir.Write("kuka_A_axes23.csv",
                             ShiftedColumns(log, {"act_pos_se_deg_3", "act_pos_mot_deg_3"}, -79.0))};
-  options.spec_path = io::testing::SourcePath("configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml");
+  options.spec_path =
+      io::testing::SourcePath("configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml");
   const IdentifyResult r = Identify(options);
   const OutputErrorResult& oe = r.output_error;
   ASSERT_TRUE(r.output_error_used);

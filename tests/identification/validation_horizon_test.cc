@@ -121,8 +121,8 @@ TEST(ValidationHorizonTest, ADivergedOrConstantResidualIsNotCalledWhite) {
     ramp[i] = 1e-3 * i;
   }
   for (int i = 0; i < 5; ++i) {
-    explosive[n - 5 + i] = std::pow(10.0, 260.0 + 10.0 * i);          // RMSE inf
-    finite_explosive[n - 5 + i] = std::pow(10.0, 74.0 + 10.0 * i);    // RMSE 4.9e112
+    explosive[n - 5 + i] = std::pow(10.0, 260.0 + 10.0 * i);        // RMSE inf
+    finite_explosive[n - 5 + i] = std::pow(10.0, 74.0 + 10.0 * i);  // RMSE 4.9e112
   }
   EXPECT_TRUE(std::isfinite(CompareChannel("q_load", measured, finite_explosive).rmse));
   for (const std::vector<double>* run : std::initializer_list<const std::vector<double>*>{

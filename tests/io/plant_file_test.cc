@@ -177,9 +177,10 @@ TEST(PlantFileTest, WriteThenLoadFromDiskGivesTheSamePlant) {
 // Without the key the same text reads (the deliberate way to use it anyway).
 TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
   PlantFile rejected = Parse(kRigText);
-  rejected.rejected = {"validation_rejected: the identified plant's free-run fit is below "
-                       "min_fit_percent 50 %: q_load 12 %",
-                       "validation_rejected: the residual RMS is 621.5 noise sigmas"};
+  rejected.rejected = {
+      "validation_rejected: the identified plant's free-run fit is below "
+      "min_fit_percent 50 %: q_load 12 %",
+      "validation_rejected: the residual RMS is 621.5 noise sigmas"};
   const std::string text = FormatPlantFile(rejected);
   EXPECT_EQ(text.rfind("# Plant model REJECTED by identify", 0), 0u) << text;
   EXPECT_TRUE(ThrowsInputError([&] { Parse(text); }, "plant.yaml", 5, "plant.rejected",
@@ -192,8 +193,9 @@ TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
   kept.erase(at, text.find("  model:") - at);
   ExpectSamePlantFile(Parse(kept), Parse(kRigText));
   // Any value of the key is refused.
-  EXPECT_TRUE(ThrowsInputError([] { Parse(Replace(kRigText, "plant:\n", "plant:\n  rejected: false\n")); },
-                               "plant.yaml", 2, "plant.rejected", "rejected by identify"));
+  EXPECT_TRUE(
+      ThrowsInputError([] { Parse(Replace(kRigText, "plant:\n", "plant:\n  rejected: false\n")); },
+                       "plant.yaml", 2, "plant.rejected", "rejected by identify"));
 }
 
 // A rejected plant written before `plant.rejected` existed is known by its identification
@@ -201,9 +203,9 @@ TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
 // count of 0 (every result's) reads.
 TEST(PlantFileTest, AnUnmarkedRejectedPlantIsRefusedByItsFaultCount) {
   const std::string block =
-      "  identification:\n"                                               // 13
-      "    numerical_outcomes:\n"                                         // 14
-      "      faults: {fit_failed: 0, validation_rejected: COUNT}\n";      // 15
+      "  identification:\n"                                           // 13
+      "    numerical_outcomes:\n"                                     // 14
+      "      faults: {fit_failed: 0, validation_rejected: COUNT}\n";  // 15
   const std::string rejected = std::string(kRigText) + Replace(block, "COUNT", "2");
   EXPECT_TRUE(ThrowsInputError(
       [&] { Parse(rejected); }, "plant.yaml", 15,

@@ -76,14 +76,14 @@ plant:
         - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 58.3009, rmse: 0.010513822296878052, white: false, lags_outside: 20}, q_motor: {fit_percent: 58.771, rmse: 2.7201258952327994, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
-      residual_evaluations: 312205
-      non_finite_evaluations: 2
+      residual_evaluations: 311900
+      non_finite_evaluations: 5
       covariance: schur_complement_qr
       at_zero: []
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 593}
-        - {stage: 'full segments', termination: no_convergence, iterations: 1000}
-        - {stage: 're-solve 1', termination: converged, iterations: 34}
+        - {stage: 'short segments', termination: converged, iterations: 593, initial_cost: 505595114.8694927, final_cost: 84294093.44043398, weights: data_noise}
+        - {stage: 'full segments', termination: no_convergence, iterations: 1000, initial_cost: 23809541662.365242, final_cost: 751885907.3470421, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 34, initial_cost: 11071.39383495346, final_cost: 6740.585254953378, weights: residuals}
       equation_error_condition_number: 7.754560831016629
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (-32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

@@ -76,9 +76,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: [b_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 104}
-        - {stage: 'full segments', termination: converged, iterations: 59}
-        - {stage: 're-solve 1', termination: converged, iterations: 8}
+        - {stage: 'short segments', termination: converged, iterations: 104, initial_cost: 799448350.6148472, final_cost: 26342555.300475948, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 59, initial_cost: 46263933698.58144, final_cost: 79465128.38639121, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 8, initial_cost: 10973.207025831181, final_cost: 10973.207025831181, weights: residuals}
       equation_error_condition_number: 7.496825769883337
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

@@ -79,14 +79,14 @@ plant:
         - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 64.8634, rmse: 0.008859186793471654, white: false, lags_outside: 20}, q_motor: {fit_percent: 64.2013, rmse: 2.361856381931711, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
-      residual_evaluations: 154492
-      non_finite_evaluations: 1
+      residual_evaluations: 154285
+      non_finite_evaluations: 2
       covariance: schur_complement_qr
       at_zero: []
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 153}
-        - {stage: 'full segments', termination: no_convergence, iterations: 1000}
-        - {stage: 're-solve 1', termination: converged, iterations: 133}
+        - {stage: 'short segments', termination: converged, iterations: 153, initial_cost: 505595117.0655132, final_cost: 91874179.41080633, weights: data_noise}
+        - {stage: 'full segments', termination: no_convergence, iterations: 1000, initial_cost: 25209474881.5146, final_cost: 531790445.85919964, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 133, initial_cost: 10594.827584065617, final_cost: 5627.660594249364, weights: residuals}
       equation_error_condition_number: 7.754560831016629
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (-32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

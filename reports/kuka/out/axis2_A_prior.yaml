@@ -78,14 +78,14 @@ plant:
         - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 64.9153, rmse: 0.008846092770296658, white: false, lags_outside: 20}, q_motor: {fit_percent: 64.256, rmse: 2.3582482295885856, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
-      residual_evaluations: 256780
-      non_finite_evaluations: 1
+      residual_evaluations: 256573
+      non_finite_evaluations: 2
       covariance: schur_complement_qr
       at_zero: []
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 669}
-        - {stage: 'full segments', termination: converged, iterations: 102}
-        - {stage: 're-solve 1', termination: converged, iterations: 75}
+        - {stage: 'short segments', termination: converged, iterations: 669, initial_cost: 505595116.586278, final_cost: 93053752.83981067, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 102, initial_cost: 25153906650.338326, final_cost: 515364094.62112826, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 75, initial_cost: 16610.60710180617, final_cost: 6858.027135953808, weights: residuals}
       equation_error_condition_number: 7.754560831016629
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (-32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

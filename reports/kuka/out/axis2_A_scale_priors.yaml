@@ -80,14 +80,14 @@ plant:
         - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv', channels: {q_load: {fit_percent: 66.5085, rmse: 0.008444399423212333, white: false, lags_outside: 20}, q_motor: {fit_percent: 65.8262, rmse: 2.254652767634135, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
-      residual_evaluations: 436872
-      non_finite_evaluations: 1
+      residual_evaluations: 436665
+      non_finite_evaluations: 2
       covariance: schur_complement_qr
       at_zero: []
       solves:
-        - {stage: 'short segments', termination: no_convergence, iterations: 1000}
-        - {stage: 'full segments', termination: converged, iterations: 574}
-        - {stage: 're-solve 1', termination: converged, iterations: 264}
+        - {stage: 'short segments', termination: no_convergence, iterations: 1000, initial_cost: 505595117.5189242, final_cost: 80346885.72314896, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 574, initial_cost: 22871668968.40397, final_cost: 1262600349.3843422, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 264, initial_cost: 6200.354706261376, final_cost: 1631.1940261331888, weights: residuals}
       equation_error_condition_number: 7.754560831016629
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (-32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

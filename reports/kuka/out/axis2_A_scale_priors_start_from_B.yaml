@@ -75,9 +75,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: [b_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 53}
-        - {stage: 'full segments', termination: converged, iterations: 46}
-        - {stage: 're-solve 1', termination: converged, iterations: 24}
+        - {stage: 'short segments', termination: converged, iterations: 53, initial_cost: 586236293.9017369, final_cost: 55756414.61097563, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 46, initial_cost: 12918747581.325941, final_cost: 301259423.63621646, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 24, initial_cost: 7158.981957356573, final_cost: 6468.514919443, weights: residuals}
       equation_error_condition_number: 7.754560831016629
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (-32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

@@ -75,9 +75,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: [b_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 177}
-        - {stage: 'full segments', termination: converged, iterations: 65}
-        - {stage: 're-solve 1', termination: converged, iterations: 794}
+        - {stage: 'short segments', termination: converged, iterations: 177, initial_cost: 477247224.42195404, final_cost: 27051402.28302578, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 65, initial_cost: 6920155263.41476, final_cost: 206744828.72428375, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 794, initial_cost: 11661.313363203426, final_cost: 11137.748482536848, weights: residuals}
       equation_error_condition_number: 18.76028929414265
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

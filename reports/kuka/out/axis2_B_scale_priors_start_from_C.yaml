@@ -80,14 +80,14 @@ plant:
         - {log: 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 71.0723, rmse: 0.004549729565402777, white: false, lags_outside: 20}, q_motor: {fit_percent: 70.7185, rmse: 1.218015529470279, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 0}
-      residual_evaluations: 274323
-      non_finite_evaluations: 7
+      residual_evaluations: 274116
+      non_finite_evaluations: 8
       covariance: ceres_sparse_qr
       at_zero: []
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 413}
-        - {stage: 'full segments', termination: no_convergence, iterations: 1000}
-        - {stage: 're-solve 1', termination: converged, iterations: 324}
+        - {stage: 'short segments', termination: converged, iterations: 413, initial_cost: 1057073870.5559493, final_cost: 4512613.543422199, weights: data_noise}
+        - {stage: 'full segments', termination: no_convergence, iterations: 1000, initial_cost: 16020094390.272837, final_cost: 79761116.2609485, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 324, initial_cost: 20439.098838159425, final_cost: 13692.168966805255, weights: residuals}
       equation_error_condition_number: 18.76028929414265
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

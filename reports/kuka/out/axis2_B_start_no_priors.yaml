@@ -71,9 +71,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: [b_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 292}
-        - {stage: 'full segments', termination: no_convergence, iterations: 1000}
-        - {stage: 're-solve 1', termination: converged, iterations: 255}
+        - {stage: 'short segments', termination: converged, iterations: 292, initial_cost: 477247223.099634, final_cost: 26717542.15227677, weights: data_noise}
+        - {stage: 'full segments', termination: no_convergence, iterations: 1000, initial_cost: 6903233021.938838, final_cost: 165951519.201067, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 255, initial_cost: 12661.725539370002, final_cost: 6638.180245761283, weights: residuals}
       equation_error_condition_number: 18.76028929414265
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

@@ -1,5 +1,10 @@
-# Plant model (ninatune plant file, DESIGN.md section 9).
+# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for
+# inspection only, not a result; plant.rejected says why, and no command reads the
+# file while that key is there.
 plant:
+  rejected:
+    - 'validation_rejected: the identified plant''s free-run fit over 0.5 s windows (validation_horizon) on the estimation log(s) is below min_fit_percent 50 % (identification.min_fit_percent in the spec, or --min-fit-percent): q_load 41.55 % on reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv, q_motor 40.54 % on reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv; the model does not reproduce the log (check the channel delays, units and the fit''s warnings)'
+    - 'validation_rejected: the output-error fit''s residual RMS is 345.1687 noise sigmas over its 5002 output residuals (the data''s noise levels, from the channels'' high-frequency content: q_load 7.12e-06, q_motor 0.000246), above max_residual_rms 300 (identification.max_residual_rms in the spec, or --max-residual-rms): the fit does not explain its log (one that does measures of order 1). Likely causes: a local minimum (a start far from the solution, or a prior the data contradict: give initial values or priors); a model that lacks an effect of the rig; a fixed parameter held at a value the log contradicts (fixed: tau_sensor_offset); or noise levels below the log''s real noise (a quantised encoder whose steps the filter hides)'
   model: flexible_joint_rig
   gear_ratio: 267.42857142857144
   coulomb_velocity: 0.005654  # rad/s on the motor shaft
@@ -81,9 +86,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: []
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 334}
-        - {stage: 'full segments', termination: converged, iterations: 39}
-        - {stage: 're-solve 1', termination: converged, iterations: 97}
+        - {stage: 'short segments', termination: converged, iterations: 334, initial_cost: 894809068.2574095, final_cost: 676600948.8768933, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 39, initial_cost: 48494298643.04024, final_cost: 1432021695.0303998, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 97, initial_cost: 8626.83108842912, final_cost: 7859.642223917526, weights: residuals}
       equation_error_condition_number: 14.43523646931044
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

@@ -1,5 +1,10 @@
-# Plant model (ninatune plant file, DESIGN.md section 9).
+# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for
+# inspection only, not a result; plant.rejected says why, and no command reads the
+# file while that key is there.
 plant:
+  rejected:
+    - 'validation_rejected: the identified plant''s free-run fit over 0.5 s windows (validation_horizon) on the estimation log(s) is below min_fit_percent 50 % (identification.min_fit_percent in the spec, or --min-fit-percent): q_load 41.54 % on reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv, q_motor 40.55 % on reports/kuka/../../../shared/datasets/kuka_kr300/kuka_C_axes23.csv; the model does not reproduce the log (check the channel delays, units and the fit''s warnings)'
+    - 'validation_rejected: the output-error fit''s residual RMS is 351.511 noise sigmas over its 5002 output residuals (the data''s noise levels, from the channels'' high-frequency content: q_load 7.12e-06, q_motor 0.000246), above max_residual_rms 300 (identification.max_residual_rms in the spec, or --max-residual-rms): the fit does not explain its log (one that does measures of order 1). Likely causes: a local minimum (1 of the solves stopped short: ''short segments'' no_convergence after 1000 iterations; give initial values or priors, or more max_iterations); a model that lacks an effect of the rig; a fixed parameter held at a value the log contradicts (fixed: tau_sensor_offset); or noise levels below the log''s real noise (a quantised encoder whose steps the filter hides)'
   model: flexible_joint_rig
   gear_ratio: 267.42857142857144
   coulomb_velocity: 0.005654  # rad/s on the motor shaft
@@ -83,9 +88,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: []
       solves:
-        - {stage: 'short segments', termination: no_convergence, iterations: 1000}
-        - {stage: 'full segments', termination: converged, iterations: 119}
-        - {stage: 're-solve 1', termination: converged, iterations: 81}
+        - {stage: 'short segments', termination: no_convergence, iterations: 1000, initial_cost: 894809070.1715006, final_cost: 648227356.0594335, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 119, initial_cost: 48357292817.45473, final_cost: 1245052514.188742, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 81, initial_cost: 9289.229975535873, final_cost: 7379.47206159923, weights: residuals}
       equation_error_condition_number: 14.43523646931044
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

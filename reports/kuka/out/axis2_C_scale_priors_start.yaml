@@ -75,9 +75,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: [b_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 389}
-        - {stage: 'full segments', termination: converged, iterations: 40}
-        - {stage: 're-solve 1', termination: converged, iterations: 854}
+        - {stage: 'short segments', termination: converged, iterations: 389, initial_cost: 1682540396.7846408, final_cost: 71235653.76301439, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 40, initial_cost: 17041513751.988127, final_cost: 312907434.4163823, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 854, initial_cost: 6745.950307900962, final_cost: 6603.464914853709, weights: residuals}
       equation_error_condition_number: 14.43523646931044
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

@@ -1,5 +1,9 @@
-# Plant model (ninatune plant file, DESIGN.md section 9).
+# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for
+# inspection only, not a result; plant.rejected says why, and no command reads the
+# file while that key is there.
 plant:
+  rejected:
+    - 'validation_rejected: the identified plant''s free-run fit over 0.5 s windows (validation_horizon) on the estimation log(s) is below min_fit_percent 50 % (identification.min_fit_percent in the spec, or --min-fit-percent): q_load 24.34 % on reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv, q_motor 21.82 % on reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv; the model does not reproduce the log (check the channel delays, units and the fit''s warnings)'
   model: flexible_joint_rig
   gear_ratio: 252.33333333333334
   coulomb_velocity: 0.0250182  # rad/s on the motor shaft
@@ -75,9 +79,9 @@ plant:
       covariance: schur_complement
       at_zero: [b_load, g_load]
       solves:
-        - {stage: 'short segments', termination: no_convergence, iterations: 1000}
-        - {stage: 'full segments', termination: no_convergence, iterations: 1000}
-        - {stage: 're-solve 1', termination: converged, iterations: 275}
+        - {stage: 'short segments', termination: no_convergence, iterations: 1000, initial_cost: 2496713262.9704046, final_cost: 104087890.34340686, weights: data_noise}
+        - {stage: 'full segments', termination: no_convergence, iterations: 1000, initial_cost: 43274521021.47971, final_cost: 628155043.5247841, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 275, initial_cost: 6817.909964639891, final_cost: 6724.382324270381, weights: residuals}
       equation_error_condition_number: 56.33901949956586
     warnings:
       - 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_A_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'

@@ -1,5 +1,9 @@
-# Plant model (ninatune plant file, DESIGN.md section 9).
+# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for
+# inspection only, not a result; plant.rejected says why, and no command reads the
+# file while that key is there.
 plant:
+  rejected:
+    - 'validation_rejected: the output-error fit''s residual RMS is 349.9615 noise sigmas over its 5002 output residuals (the data''s noise levels, from the channels'' high-frequency content: q_load 1.06e-06, q_motor 0.000247), above max_residual_rms 300 (identification.max_residual_rms in the spec, or --max-residual-rms): the fit does not explain its log (one that does measures of order 1). Likely causes: a local minimum (1 of the solves stopped short: ''full segments'' no_convergence after 1000 iterations; give initial values or priors, or more max_iterations); a model that lacks an effect of the rig; a fixed parameter held at a value the log contradicts (fixed: tau_sensor_offset); or noise levels below the log''s real noise (a quantised encoder whose steps the filter hides)'
   model: flexible_joint_rig
   gear_ratio: 252.33333333333334
   coulomb_velocity: 0.0250182  # rad/s on the motor shaft
@@ -70,9 +74,9 @@ plant:
       covariance: schur_complement
       at_zero: [b_load, g_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 431}
-        - {stage: 'full segments', termination: no_convergence, iterations: 1000}
-        - {stage: 're-solve 1', termination: converged, iterations: 483}
+        - {stage: 'short segments', termination: converged, iterations: 431, initial_cost: 1183703563.8342874, final_cost: 80557040.29050764, weights: data_noise}
+        - {stage: 'full segments', termination: no_convergence, iterations: 1000, initial_cost: 23593071071.643543, final_cost: 763574677.7612008, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 483, initial_cost: 7932.8462629901705, final_cost: 6986.412586891349, weights: residuals}
       equation_error_condition_number: 45.97385679650377
     warnings:
       - 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'

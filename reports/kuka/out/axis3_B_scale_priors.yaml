@@ -74,8 +74,8 @@ plant:
       covariance: schur_complement
       at_zero: [b_load, g_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 478}
-        - {stage: 'full segments', termination: converged, iterations: 342}
+        - {stage: 'short segments', termination: converged, iterations: 478, initial_cost: 1062114108.6398507, final_cost: 39857447.57682159, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 342, initial_cost: 18160345354.165825, final_cost: 479248696.59086365, weights: data_noise}
       equation_error_condition_number: 45.97385679650377
     warnings:
       - 'reports/kuka/../../../shared/datasets/kuka_kr300/kuka_B_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'

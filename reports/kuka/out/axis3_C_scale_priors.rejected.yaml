@@ -1,5 +1,9 @@
-# Plant model (ninatune plant file, DESIGN.md section 9).
+# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for
+# inspection only, not a result; plant.rejected says why, and no command reads the
+# file while that key is there.
 plant:
+  rejected:
+    - 'validation_rejected: the output-error fit''s residual RMS is 393.202 noise sigmas over its 5002 output residuals (the data''s noise levels, from the channels'' high-frequency content: q_load 8.59e-07, q_motor 0.000231), above max_residual_rms 300 (identification.max_residual_rms in the spec, or --max-residual-rms): the fit does not explain its log (one that does measures of order 1). Likely causes: a local minimum (a start far from the solution, or a prior the data contradict: give initial values or priors); a model that lacks an effect of the rig; a fixed parameter held at a value the log contradicts (fixed: tau_sensor_offset); or noise levels below the log''s real noise (a quantised encoder whose steps the filter hides)'
   model: flexible_joint_rig
   gear_ratio: 252.33333333333334
   coulomb_velocity: 0.0250182  # rad/s on the motor shaft
@@ -77,9 +81,9 @@ plant:
       covariance: schur_complement_qr
       at_zero: [g_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 80}
-        - {stage: 'full segments', termination: converged, iterations: 140}
-        - {stage: 're-solve 1', termination: converged, iterations: 622}
+        - {stage: 'short segments', termination: converged, iterations: 80, initial_cost: 1444313703.5916216, final_cost: 110374463.11310932, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 140, initial_cost: 59665159281.69921, final_cost: 974706250.979243, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 622, initial_cost: 7041.257156548917, final_cost: 6670.8481417407165, weights: residuals}
       equation_error_condition_number: 116.65580070697906
     warnings:
       - 'the delay of tau_motor is not resolved: its estimate (32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'

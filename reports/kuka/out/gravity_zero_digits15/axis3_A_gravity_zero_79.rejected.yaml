@@ -1,5 +1,10 @@
-# Plant model (ninatune plant file, DESIGN.md section 9).
+# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for
+# inspection only, not a result; plant.rejected says why, and no command reads the
+# file while that key is there.
 plant:
+  rejected:
+    - 'validation_rejected: the identified plant''s free-run fit over 0.5 s windows (validation_horizon) on the estimation log(s) is below min_fit_percent 50 % (identification.min_fit_percent in the spec, or --min-fit-percent): q_load -inf % on /tmp/tmp.bQruolEG8Q/kuka_A_axes23.csv, q_motor -inf % on /tmp/tmp.bQruolEG8Q/kuka_A_axes23.csv; the model does not reproduce the log (check the channel delays, units and the fit''s warnings)'
+    - 'validation_rejected: the output-error fit''s residual RMS is 4.12476934207635e+82 noise sigmas over its 5002 output residuals (the data''s noise levels, from the channels'' high-frequency content: q_load 1.68e-06, q_motor 0.000236), above max_residual_rms 300 (identification.max_residual_rms in the spec, or --max-residual-rms): the fit does not explain its log (one that does measures of order 1). Likely causes: a local minimum (a start far from the solution, or a prior the data contradict: give initial values or priors); a model that lacks an effect of the rig; a fixed parameter held at a value the log contradicts (fixed: tau_sensor_offset); or noise levels below the log''s real noise (a quantised encoder whose steps the filter hides)'
   model: flexible_joint_rig
   gear_ratio: 252.33333333333334
   coulomb_velocity: 0.0250182  # rad/s on the motor shaft
@@ -21,7 +26,7 @@ plant:
     J_motor: 9739.787778804244
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
-    logs: ['/tmp/tmp.S5RB2vDuqc/kuka_A_axes23.csv']
+    logs: ['/tmp/tmp.bQruolEG8Q/kuka_A_axes23.csv']
     spec: 'reports/kuka/../../configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml'
     constants:
       gear_ratio: {value: 252.33333333333334, from: 'reports/kuka/../../configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml (identification.constants)'}
@@ -70,7 +75,7 @@ plant:
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: '/tmp/tmp.S5RB2vDuqc/kuka_A_axes23.csv', channels: {q_load: {fit_percent: -.inf, rmse: .inf, white: true, lags_outside: 0}, q_motor: {fit_percent: -.inf, rmse: .inf, white: true, lags_outside: 0}}}
+        - {log: '/tmp/tmp.bQruolEG8Q/kuka_A_axes23.csv', channels: {q_load: {fit_percent: -.inf, rmse: .inf, white: null, lags_outside: null}, q_motor: {fit_percent: -.inf, rmse: .inf, white: null, lags_outside: null}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 2}
       residual_evaluations: 14026
@@ -78,12 +83,12 @@ plant:
       covariance: schur_complement_qr
       at_zero: [b_motor, tau_c_motor]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 30}
-        - {stage: 'full segments', termination: converged, iterations: 36}
-        - {stage: 're-solve 1', termination: converged, iterations: 13}
+        - {stage: 'short segments', termination: converged, iterations: 30, initial_cost: 6.232792247135255e+65, final_cost: 8.820076413167027e+36, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 36, initial_cost: 8.290187988916142e+197, final_cost: 1.2168845668478198e+174, weights: data_noise}
+        - {stage: 're-solve 1', termination: converged, iterations: 13, initial_cost: 1.6443825797853993e+150, final_cost: 110739349002.87314, weights: residuals}
       equation_error_condition_number: 91.73153328251436
     warnings:
-      - '/tmp/tmp.S5RB2vDuqc/kuka_A_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'
+      - '/tmp/tmp.bQruolEG8Q/kuka_A_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'
       - 'the delay of tau_motor is not resolved: its estimate (-32 ms, equation error) is at the end of the search range of +-8 samples, so model error rather than timing decides it; not applied (give it in the spec: identification.alignment: {tau_motor: <s>})'
       - 'q_load_offset is not identifiable from this log: the data alone do not see it (the scaled combination -1.00 q_load_offset: eigenvalue 0 of the largest without the priors); the prior on q_load_offset decides it'
       - 'k_s is not identifiable from this log: the data''s information on it is 0 of its prior''s (posterior variance 20.9 of the prior''s, in log units, above one half): the prior on k_s decides it, not the log; the spring deflection q_motor/eta - q_load varies by RMS 0.00011 rad, 2.73e+03 times the load encoder''s smallest step (4e-08 rad)'

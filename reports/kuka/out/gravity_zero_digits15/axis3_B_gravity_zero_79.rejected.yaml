@@ -1,5 +1,10 @@
-# Plant model (ninatune plant file, DESIGN.md section 9).
+# Plant model REJECTED by identify (ninatune plant file, DESIGN.md section 9): for
+# inspection only, not a result; plant.rejected says why, and no command reads the
+# file while that key is there.
 plant:
+  rejected:
+    - 'validation_rejected: the identified plant''s free-run fit over 0.5 s windows (validation_horizon) on the estimation log(s) is below min_fit_percent 50 % (identification.min_fit_percent in the spec, or --min-fit-percent): q_load 40.77 % on /tmp/tmp.bQruolEG8Q/kuka_B_axes23.csv, q_motor 41.3 % on /tmp/tmp.bQruolEG8Q/kuka_B_axes23.csv; the model does not reproduce the log (check the channel delays, units and the fit''s warnings)'
+    - 'validation_rejected: the output-error fit''s residual RMS is 456.077 noise sigmas over its 5002 output residuals (the data''s noise levels, from the channels'' high-frequency content: q_load 1.06e-06, q_motor 0.000247), above max_residual_rms 300 (identification.max_residual_rms in the spec, or --max-residual-rms): the fit does not explain its log (one that does measures of order 1). Likely causes: a local minimum (a start far from the solution, or a prior the data contradict: give initial values or priors); a model that lacks an effect of the rig; a fixed parameter held at a value the log contradicts (fixed: tau_sensor_offset); or noise levels below the log''s real noise (a quantised encoder whose steps the filter hides)'
   model: flexible_joint_rig
   gear_ratio: 252.33333333333334
   coulomb_velocity: 0.0250182  # rad/s on the motor shaft
@@ -22,7 +27,7 @@ plant:
     tau_c_motor: 0.25632276811041627
   identification:
     method: output_error (multiple shooting in two stages, segment_duration / 4 then segment_duration; RK4 at decimation x the log period, ZOH torque)
-    logs: ['/tmp/tmp.S5RB2vDuqc/kuka_B_axes23.csv']
+    logs: ['/tmp/tmp.bQruolEG8Q/kuka_B_axes23.csv']
     spec: 'reports/kuka/../../configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml'
     constants:
       gear_ratio: {value: 252.33333333333334, from: 'reports/kuka/../../configs/identification/kuka_axis3_scale_priors_signed_gravity.yaml (identification.constants)'}
@@ -68,7 +73,7 @@ plant:
     validation_horizon_s: 0.5
     fit:
       estimation:
-        - {log: '/tmp/tmp.S5RB2vDuqc/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 40.7724, rmse: 0.006874397202195373, white: false, lags_outside: 20}, q_motor: {fit_percent: 41.2991, rmse: 1.7274798928988289, white: false, lags_outside: 20}}}
+        - {log: '/tmp/tmp.bQruolEG8Q/kuka_B_axes23.csv', channels: {q_load: {fit_percent: 40.7724, rmse: 0.006874397202195373, white: false, lags_outside: 20}, q_motor: {fit_percent: 41.2991, rmse: 1.7274798928988289, white: false, lags_outside: 20}}}
     numerical_outcomes:
       faults: {no_excitation: 0, not_identifiable: 0, fit_failed: 0, no_convergence: 0, non_finite_model: 0, covariance_failed: 0, not_physical: 0, validation_rejected: 2}
       residual_evaluations: 61925
@@ -76,9 +81,9 @@ plant:
       covariance: schur_complement
       at_zero: [b_load]
       solves:
-        - {stage: 'short segments', termination: converged, iterations: 163}
-        - {stage: 'full segments', termination: converged, iterations: 34}
+        - {stage: 'short segments', termination: converged, iterations: 163, initial_cost: 1306569727.5529158, final_cost: 65855963.19586714, weights: data_noise}
+        - {stage: 'full segments', termination: converged, iterations: 34, initial_cost: 39668045215.868004, final_cost: 2520234232.1098804, weights: data_noise}
       equation_error_condition_number: 189.55529089519567
     warnings:
-      - '/tmp/tmp.S5RB2vDuqc/kuka_B_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'
+      - '/tmp/tmp.bQruolEG8Q/kuka_B_axes23.csv: the velocity changes sign only once: tau_c_motor is seen at a single reversal, so it is poorly separated from the offset and viscous friction'
       - 'the fit drove b_load to zero, its lower limit: the data put it at 0 (no interval)'
