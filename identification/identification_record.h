@@ -19,7 +19,7 @@ namespace ninatune::identification {
 // (flow), one Ceres solve {"stage" (quoted), "termination", "iterations", "initial_cost",
 // "final_cost", "weights": "data_noise" | "residuals" (a re-solve's: its costs do not compare
 // with the others')} (flow), and a channel's "white" and "lags_outside" (null when the
-// whiteness was not measured: a residual that is not finite or constant).
+// whiteness was not measured: a diverged or constant residual, validation.h).
 io::JsonValue FaultCountsJson(const std::vector<IdentificationFault>& faults);
 io::JsonValue SolveRecordJson(const SolveRecord& solve);
 io::JsonValue WhiteJson(const ChannelValidation& channel);

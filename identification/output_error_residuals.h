@@ -7,11 +7,12 @@
 //   outputs      w_c r_{k,c} (y_k - y_hat_k) for every step k and logged channel c, w_c = 1/sigma_c
 //                and r_{k,c} the IRLS weight of a robust loss (1 without);
 //   continuity   w_i (x_hat(end of s) - x_{s+1})_i, when the segment is joined to the next.
-// A state or residual that is not finite, value or derivative, returns false (Ceres rejects a
-// trial step as one of infinite cost, and a Jacobian it cannot use ends the solve), and so does
-// a segment whose weighted residuals are each finite but whose sum of squares is not (outputs
-// beyond 1e154 noise levels: Ceres's cost would be inf); each is counted as a non-finite
-// evaluation. (ceres::isfinite of a Jet tests its value only: AllFinite tests both.)
+// A state whose value, or a residual whose value or derivatives, is not finite returns false
+// (Ceres rejects a trial step as one of infinite cost, and a Jacobian it cannot use ends the
+// solve), and so does a segment whose weighted residuals (outputs and joins) are each finite
+// but whose sum of squares is not (beyond 1e154 noise levels: Ceres's cost would be inf); each
+// is counted as a non-finite evaluation. (ceres::isfinite of a Jet tests its value only:
+// AllFinite tests both.)
 #pragma once
 
 #include <ceres/ceres.h>

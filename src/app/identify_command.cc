@@ -98,7 +98,7 @@ void PrintFits(const char* title, const std::vector<identification::ValidationRe
     for (const auto& c : v.channels) {
       fmt::print("  {} fit {} %, RMSE {:.4g}, residual {}", c.name,
                  identification::FitPercentText(c.fit_percent), c.rmse,
-                 !c.whiteness_measured ? "whiteness not measured (not finite or constant)"
+                 !c.whiteness_measured ? "whiteness not measured (a diverged or constant residual)"
                  : c.white             ? "white"
                                        : fmt::format("not white ({}/20 lags)", c.lags_outside));
     }

@@ -178,7 +178,8 @@ PlantFile ReadPlant(const YamlNode& root) {
     node->Fail(fmt::format(
         "this plant was rejected by identify ({}) and is kept for inspection only: it is no "
         "result, so it is not read as one; fix the identification (the reasons are this key's "
-        "list), or delete this key to use the plant anyway",
+        "list), or, to use the plant anyway, delete this key and set "
+        "identification.numerical_outcomes.faults.validation_rejected to 0",
         node->IsList() ? fmt::format("{} fault(s)", node->Elements().size()) : node->Describe()));
   }
   RefuseUnmarkedRejectedPlant(plant);

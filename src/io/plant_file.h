@@ -17,10 +17,11 @@
 // fit below min_fit_percent, a residual RMS above max_residual_rms): its faults, one string
 // each. It is kept for inspection (identify's <out>.rejected.yaml, run's
 // identify/plant.rejected.yaml) and is no result, so reading it is refused, whatever the key's
-// value (core::InputError at the key; every command that reads a plant file reads it here);
-// deleting the key is the deliberate way to use it anyway. A rejected plant written before the
-// key existed is refused by its identification block's count of validation_rejected faults
-// (identification.numerical_outcomes.faults.validation_rejected > 0, which no result has).
+// value (core::InputError at the key; every command that reads a plant file reads it here).
+// A rejected plant is also refused by its identification block's count of validation_rejected
+// faults (identification.numerical_outcomes.faults.validation_rejected > 0, which no result
+// has), so that one written before the key existed is refused too; deleting the key and
+// setting that count to 0 is the deliberate way to use the plant anyway.
 //
 // Parameter names and order are the models' Fields() tables (two_link_flexible_arm.h,
 // flexible_joint_rig.h, rigid_axis.h); the same table drives reading and writing, so

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 
@@ -173,10 +174,13 @@ TEST(PlantFileTest, WriteThenLoadFromDiskGivesTheSamePlant) {
 
 // A plant that identify rejected (its <out>.rejected.yaml) is kept for inspection and is no
 // result: reading it is refused at its `rejected` key, which comes first (before the model), and
-// its header says so. `tune --plant x.rejected.yaml` used to tune gains on it and exit 0.
-// Without the key the same text reads (the deliberate way to use it anyway).
+// its header says so. `tune --plant x.rejected.yaml` used to tune gains on it and exit 0. Its
+// identification block counts its validation_rejected faults, as identify writes it: without
+// the key it is refused at that count, and with the count set to 0 as well it reads (the
+// deliberate way to use it anyway, which the message gives).
 TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
   PlantFile rejected = Parse(kRigText);
+  rejected.identification_yaml = "numerical_outcomes:\n  faults: {validation_rejected: 2}\n";
   rejected.rejected = {
       "validation_rejected: the identified plant's free-run fit is below "
       "min_fit_percent 50 %: q_load 12 %",
@@ -187,11 +191,24 @@ TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
                                "this plant was rejected by identify (2 fault(s)) and is kept "
                                "for inspection only"))
       << text;
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(text); }, "plant.yaml", 5, "plant.rejected",
+                               "delete this key and set "
+                               "identification.numerical_outcomes.faults.validation_rejected to 0"));
   const std::size_t at = text.find("  rejected:\n");
   ASSERT_NE(at, std::string::npos) << text;
-  std::string kept = text;
-  kept.erase(at, text.find("  model:") - at);
-  ExpectSamePlantFile(Parse(kept), Parse(kRigText));
+  std::string unmarked = text;
+  unmarked.erase(at, text.find("  model:") - at);
+  const std::size_t count_at = unmarked.find("validation_rejected: 2");
+  ASSERT_NE(count_at, std::string::npos) << unmarked;
+  const int count_line =
+      1 + static_cast<int>(std::count(unmarked.begin(), unmarked.begin() + count_at, '\n'));
+  EXPECT_TRUE(ThrowsInputError([&] { Parse(unmarked); }, "plant.yaml", count_line,
+                               "plant.identification.numerical_outcomes.faults.validation_rejected",
+                               "it is a rejected plant"))
+      << unmarked;
+  const PlantFile kept = Parse(Replace(unmarked, "validation_rejected: 2", "validation_rejected: 0"));
+  ExpectSamePlantFile(PlantFile{kept.model, kept.uncertainty, kept.covariance, "", {}},
+                      Parse(kRigText));
   // Any value of the key is refused.
   EXPECT_TRUE(
       ThrowsInputError([] { Parse(Replace(kRigText, "plant:\n", "plant:\n  rejected: false\n")); },
