@@ -191,9 +191,10 @@ TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
                                "this plant was rejected by identify (2 fault(s)) and is kept "
                                "for inspection only"))
       << text;
-  EXPECT_TRUE(ThrowsInputError([&] { Parse(text); }, "plant.yaml", 5, "plant.rejected",
-                               "delete this key and set "
-                               "identification.numerical_outcomes.faults.validation_rejected to 0"));
+  EXPECT_TRUE(
+      ThrowsInputError([&] { Parse(text); }, "plant.yaml", 5, "plant.rejected",
+                       "delete this key and set "
+                       "identification.numerical_outcomes.faults.validation_rejected to 0"));
   const std::size_t at = text.find("  rejected:\n");
   ASSERT_NE(at, std::string::npos) << text;
   std::string unmarked = text;
@@ -206,7 +207,8 @@ TEST(PlantFileTest, ARejectedPlantIsRefusedAtItsRejectedKey) {
                                "plant.identification.numerical_outcomes.faults.validation_rejected",
                                "it is a rejected plant"))
       << unmarked;
-  const PlantFile kept = Parse(Replace(unmarked, "validation_rejected: 2", "validation_rejected: 0"));
+  const PlantFile kept =
+      Parse(Replace(unmarked, "validation_rejected: 2", "validation_rejected: 0"));
   ExpectSamePlantFile(PlantFile{kept.model, kept.uncertainty, kept.covariance, "", {}},
                       Parse(kRigText));
   // Any value of the key is refused.
